@@ -1,0 +1,28 @@
+// Bundles the command-line tool (src/cli) into build/cli/kinelab.mjs with esbuild,
+// so that `npx kinelab` starts fast on Node 20, which cannot run TypeScript itself.
+// It runs on `npm install` (the prepare script) and again from bin/kinelab.mjs
+// whenever a source file is newer than the bundle.
+import { build } from 'esbuild';
+import { fileURLToPath } from 'node:url';
+import { dirname, join } from 'node:path';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+
+export async function buildCli({ quiet = false } = {}) {
+  await build({
+    entryPoints: [join(root, 'src/cli/main.ts')],
+    outfile: join(root, 'build/cli/kinelab.mjs'),
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    sourcemap: 'inline',
+    logLevel: quiet ? 'error' : 'warning',
+    // Bundled CommonJS (yaml, zod are ESM; this is a safety net) may call require.
+    banner: { js: "import { createRequire as __kinelabCreateRequire } from 'node:module'; const require = __kinelabCreateRequire(import.meta.url);" },
+  });
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  await buildCli();
+}

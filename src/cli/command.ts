@@ -1,0 +1,16 @@
+/** The shape every subcommand has, so that main.ts can list and dispatch them. */
+export interface Io {
+  readonly stdout: (text: string) => void;
+  readonly stderr: (text: string) => void;
+}
+
+export interface Command {
+  /** Words that select it, e.g. ['bvh', 'info']. */
+  readonly path: readonly string[];
+  /** One line for --help. */
+  readonly summary: string;
+  /** The synopsis and flags, shown by `kinelab --help` and `kinelab <command> --help`. */
+  readonly usage: string;
+  /** Returns the exit code. Throws UsageError or InputError for failures. */
+  run(args: string[], io: Io): Promise<number> | number;
+}

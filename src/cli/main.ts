@@ -1,0 +1,73 @@
+/**
+ * `kinelab`: the command line. Every subcommand lives in its own module under
+ * commands/ and is listed here; --help prints them all with their flags.
+ */
+import type { Command, Io } from './command';
+import { InputError, UsageError } from './errors';
+import { commands } from './commands';
+
+const defaultIo: Io = {
+  stdout: (text) => process.stdout.write(text),
+  stderr: (text) => process.stderr.write(text),
+};
+
+export function helpText(): string {
+  const lines = [
+    'kinelab: forward and inverse kinematics from the command line (GAMES-105, lecture 3).',
+    '',
+    'Usage: kinelab <command> [options]',
+    '',
+    'Commands:',
+  ];
+  for (const c of commands) lines.push('', `  ${c.path.join(' ')}  ${c.summary}`, ...c.usage.split('\n').map((l) => `    ${l}`));
+  lines.push('', 'Exit codes: 0 success, 1 a problem in an input file (FILE:LINE:COLUMN: message), 2 a usage error.', '');
+  return lines.join('\n');
+}
+
+function findCommand(args: string[]): [Command, string[]] | undefined {
+  let best: [Command, string[]] | undefined;
+  for (const c of commands) {
+    if (c.path.every((w, i) => args[i] === w) && (!best || c.path.length > best[0].path.length)) best = [c, args.slice(c.path.length)];
+  }
+  return best;
+}
+
+export async function main(args: string[], io: Io = defaultIo): Promise<number> {
+  if (args.length === 0 || args[0] === '--help' || args[0] === '-h' || args[0] === 'help') {
+    io.stdout(helpText());
+    return args.length === 0 ? 2 : 0;
+  }
+  if (args[0] === '--version') {
+    io.stdout('kinelab 0.1.0\n');
+    return 0;
+  }
+  const found = findCommand(args);
+  if (!found) {
+    io.stderr(`kinelab: unknown command "${args.join(' ')}"; run kinelab --help for the list\n`);
+    return 2;
+  }
+  const [command, rest] = found;
+  if (rest.includes('--help') || rest.includes('-h')) {
+    io.stdout(`Usage: kinelab ${command.path.join(' ')} ${command.usage}\n`);
+    return 0;
+  }
+  try {
+    return await command.run(rest, io);
+  } catch (err) {
+    if (err instanceof UsageError) {
+      io.stderr(`kinelab ${command.path.join(' ')}: ${err.message}\n`);
+      return 2;
+    }
+    if (err instanceof InputError) {
+      io.stderr(`${err.format()}\n`);
+      return 1;
+    }
+    const e = err as { code?: string; path?: string; message?: string };
+    if (e && typeof e.code === 'string' && e.path) {
+      io.stderr(`${e.path}: ${e.code === 'ENOENT' ? 'no such file' : e.message}\n`);
+      return 1;
+    }
+    io.stderr(`kinelab: internal error: ${e?.message ?? String(err)}\n`);
+    return 1;
+  }
+}

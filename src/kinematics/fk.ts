@@ -1,0 +1,158 @@
+/**
+ * Forward kinematics, root to leaf, as the lecture writes it for a tree:
+ *   Q_i = Q_parent R_i,    p_i = p_parent + Q_parent t_i
+ * where R_i and t_i are joint i's local rotation and translation (t_i = l_i plus any
+ * translation DOFs). For a chain this is Q_i = Q_{i−1} R_i, p_{i+1} = p_i + Q_i l_{i+1}.
+ *
+ * Everything writes into a preallocated FkState; nothing here allocates per call.
+ * The loops are hand-inlined quaternion algebra over Float64Arrays because they run
+ * every frame for every joint (see bench/fk.bench.ts for what that buys).
+ */
+import type { Skeleton } from './skeleton';
+
+export interface FkState {
+  /** Local rotations R_i as quaternions, 4 per joint. */
+  readonly R: Float64Array;
+  /** Local translations t_i (offset plus translation DOFs) in the parent frame, 3 per joint. */
+  readonly t: Float64Array;
+  /** Global orientations Q_i as quaternions, 4 per joint. */
+  readonly Q: Float64Array;
+  /** Global positions p_i of the joints' origins, 3 per joint. */
+  readonly p: Float64Array;
+}
+
+export function createFkState(skeleton: Skeleton): FkState {
+  const n = skeleton.jointCount;
+  const state: FkState = { R: new Float64Array(4 * n), t: new Float64Array(3 * n), Q: new Float64Array(4 * n), p: new Float64Array(3 * n) };
+  for (let i = 0; i < n; i++) {
+    state.R[4 * i + 3] = 1;
+    state.Q[4 * i + 3] = 1;
+  }
+  state.t.set(skeleton.offsets);
+  return state;
+}
+
+/**
+ * Decodes θ into local transforms: for joint i, starting from R = I and t = l_i,
+ * each DOF in order applies  R ← R R_axis(θ)  (rotation)  or  t ← t + R (axis θ)  (translation).
+ */
+export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, state: FkState): void {
+  const { jointCount: n, offsets, dofStart, dofKind, dofAxis, dofPrincipal } = skeleton;
+  const { R, t } = state;
+  for (let i = 0; i < n; i++) {
+    let rx = 0, ry = 0, rz = 0, rw = 1;
+    let tx = offsets[3 * i], ty = offsets[3 * i + 1], tz = offsets[3 * i + 2];
+    for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
+      const th = theta[k];
+      if (dofKind[k] === 0) {
+        const h = 0.5 * th;
+        const s = Math.sin(h), c = Math.cos(h);
+        const a = dofPrincipal[k];
+        // R ← R · (s a, c); for a principal axis most products vanish.
+        if (a === 0) {
+          const x = rx * c + rw * s, y = ry * c + rz * s, z = rz * c - ry * s, w = rw * c - rx * s;
+          rx = x; ry = y; rz = z; rw = w;
+        } else if (a === 1) {
+          const x = rx * c - rz * s, y = ry * c + rw * s, z = rz * c + rx * s, w = rw * c - ry * s;
+          rx = x; ry = y; rz = z; rw = w;
+        } else if (a === 2) {
+          const x = rx * c + ry * s, y = ry * c - rx * s, z = rz * c + rw * s, w = rw * c - rz * s;
+          rx = x; ry = y; rz = z; rw = w;
+        } else {
+          const bx = dofAxis[3 * k] * s, by = dofAxis[3 * k + 1] * s, bz = dofAxis[3 * k + 2] * s;
+          const x = rx * c + rw * bx + ry * bz - rz * by;
+          const y = ry * c + rw * by + rz * bx - rx * bz;
+          const z = rz * c + rw * bz + rx * by - ry * bx;
+          const w = rw * c - rx * bx - ry * by - rz * bz;
+          rx = x; ry = y; rz = z; rw = w;
+        }
+      } else {
+        const vx = dofAxis[3 * k] * th, vy = dofAxis[3 * k + 1] * th, vz = dofAxis[3 * k + 2] * th;
+        // t ← t + R v, with R v = v + w u + q⃗ × u and u = 2 q⃗ × v.
+        const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
+        tx += vx + rw * ux + (ry * uz - rz * uy);
+        ty += vy + rw * uy + (rz * ux - rx * uz);
+        tz += vz + rw * uz + (rx * uy - ry * ux);
+      }
+    }
+    R[4 * i] = rx; R[4 * i + 1] = ry; R[4 * i + 2] = rz; R[4 * i + 3] = rw;
+    t[3 * i] = tx; t[3 * i + 1] = ty; t[3 * i + 2] = tz;
+  }
+}
+
+/**
+ * Root to leaf from local transforms already decoded (what playback uses):
+ *   Q_i = Q_parent R_i,   p_i = p_parent + Q_parent t_i.
+ * A root's parent is the world frame (Q = I, p = 0).
+ */
+export function fkFromLocal(skeleton: Skeleton, state: FkState): void {
+  const { jointCount: n, parents } = skeleton;
+  const { R, t, Q, p } = state;
+  for (let i = 0; i < n; i++) {
+    const par = parents[i];
+    const bx = R[4 * i], by = R[4 * i + 1], bz = R[4 * i + 2], bw = R[4 * i + 3];
+    const vx = t[3 * i], vy = t[3 * i + 1], vz = t[3 * i + 2];
+    if (par < 0) {
+      Q[4 * i] = bx; Q[4 * i + 1] = by; Q[4 * i + 2] = bz; Q[4 * i + 3] = bw;
+      p[3 * i] = vx; p[3 * i + 1] = vy; p[3 * i + 2] = vz;
+      continue;
+    }
+    const ax = Q[4 * par], ay = Q[4 * par + 1], az = Q[4 * par + 2], aw = Q[4 * par + 3];
+    // Q_i = Q_parent R_i
+    Q[4 * i] = ax * bw + aw * bx + ay * bz - az * by;
+    Q[4 * i + 1] = ay * bw + aw * by + az * bx - ax * bz;
+    Q[4 * i + 2] = az * bw + aw * bz + ax * by - ay * bx;
+    Q[4 * i + 3] = aw * bw - ax * bx - ay * by - az * bz;
+    // p_i = p_parent + Q_parent t_i
+    const ux = 2 * (ay * vz - az * vy), uy = 2 * (az * vx - ax * vz), uz = 2 * (ax * vy - ay * vx);
+    p[3 * i] = p[3 * par] + vx + aw * ux + (ay * uz - az * uy);
+    p[3 * i + 1] = p[3 * par + 1] + vy + aw * uy + (az * ux - ax * uz);
+    p[3 * i + 2] = p[3 * par + 2] + vz + aw * uz + (ax * uy - ay * ux);
+  }
+}
+
+/** Root-to-leaf FK from the pose vector θ: decode the DOFs, then compose. */
+export function forwardKinematics(skeleton: Skeleton, theta: ArrayLike<number>, state: FkState): FkState {
+  localFromTheta(skeleton, theta, state);
+  fkFromLocal(skeleton, state);
+  return state;
+}
+
+/** out = p_k + Q_k x₀: a point given in joint k's frame, in world coordinates. */
+export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[]): Float64Array | number[] {
+  const { Q, p } = state;
+  const qx = Q[4 * k], qy = Q[4 * k + 1], qz = Q[4 * k + 2], qw = Q[4 * k + 3];
+  const vx = x0[0], vy = x0[1], vz = x0[2];
+  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+  out[0] = p[3 * k] + vx + qw * ux + (qy * uz - qz * uy);
+  out[1] = p[3 * k + 1] + vy + qw * uy + (qz * ux - qx * uz);
+  out[2] = p[3 * k + 2] + vz + qw * uz + (qx * uy - qy * ux);
+  return out;
+}
+
+/**
+ * Leaf to root, the lecture's second derivation: a point x₀ in joint k's frame is
+ * carried up one joint at a time,  x ← t_i + R_i x  for i = k, parent(k), …, root,
+ * ending in world coordinates. Uses only local transforms (state.R, state.t, which
+ * localFromTheta fills), never the global Q and p. `onStep(i, x)` sees x after each step.
+ */
+export function fkLeafToRoot(
+  skeleton: Skeleton, state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[],
+  onStep?: (joint: number, x: Float64Array | number[]) => void,
+): Float64Array | number[] {
+  const { parents } = skeleton;
+  const { R, t } = state;
+  let x = x0[0], y = x0[1], z = x0[2];
+  for (let i = k; i >= 0; i = parents[i]) {
+    const qx = R[4 * i], qy = R[4 * i + 1], qz = R[4 * i + 2], qw = R[4 * i + 3];
+    // x ← t_i + R_i x
+    const ux = 2 * (qy * z - qz * y), uy = 2 * (qz * x - qx * z), uz = 2 * (qx * y - qy * x);
+    const nx = t[3 * i] + x + qw * ux + (qy * uz - qz * uy);
+    const ny = t[3 * i + 1] + y + qw * uy + (qz * ux - qx * uz);
+    const nz = t[3 * i + 2] + z + qw * uz + (qx * uy - qy * ux);
+    x = nx; y = ny; z = nz;
+    if (onStep) { out[0] = x; out[1] = y; out[2] = z; onStep(i, out); }
+  }
+  out[0] = x; out[1] = y; out[2] = z;
+  return out;
+}

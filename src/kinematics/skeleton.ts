@@ -1,0 +1,288 @@
+/**
+ * The skeleton: joints in topological order (a parent before its children), each
+ * with a name, a parent index, an offset (the lecture's l: the joint's origin in its
+ * parent's frame) and an ordered list of degrees of freedom.
+ *
+ * A joint's local transform is its offset followed by its DOFs in the listed order:
+ *   T_i = Trans(l_i) · D_1(θ_1) · D_2(θ_2) · …
+ * where a rotation DOF is R_axis(θ) and a translation DOF is Trans(axis · θ). So a
+ * BVH joint with "Zrotation Xrotation Yrotation" is R = R_Z R_X R_Y, and a root with
+ * three positions then three rotations translates in its parent's frame first.
+ */
+import type { EulerOrder } from './rotation';
+
+export type DofKind = 'rotation' | 'translation';
+export type AxisName = 'X' | 'Y' | 'Z';
+export type JointKind = 'fixed' | 'hinge' | 'ball' | 'free' | 'stretch' | 'custom';
+
+export interface DofSpec {
+  readonly kind: DofKind;
+  /** A principal axis of the joint's frame, or any non-zero vector in it. */
+  readonly axis: AxisName | readonly [number, number, number];
+  /** Limits in radians (rotation) or metres (translation); unlimited if omitted. */
+  readonly min?: number;
+  readonly max?: number;
+  /** Overrides the DOF's name suffix, e.g. "stretch" gives "Forearm.stretch". */
+  readonly label?: string;
+}
+
+export interface JointSpec {
+  readonly name: string;
+  /** Index of the parent among the joints before this one, or its name; null or −1 for a root. */
+  readonly parent: number | string | null;
+  readonly offset: readonly [number, number, number];
+  readonly dofs?: readonly DofSpec[];
+  readonly kind?: JointKind;
+  /** A BVH End Site: a named point with no DOFs. */
+  readonly endSite?: boolean;
+}
+
+export interface Dof {
+  readonly kind: DofKind;
+  /** Unit axis in the joint's local frame. */
+  readonly axis: readonly [number, number, number];
+  /** 0, 1 or 2 for the x, y or z axis; −1 for any other axis. */
+  readonly principal: -1 | 0 | 1 | 2;
+  readonly min: number;
+  readonly max: number;
+  /** Unique name in the pose vector, e.g. "RightArm.Zrotation". */
+  readonly name: string;
+  readonly joint: number;
+  /** Index of this DOF in the pose vector θ. */
+  readonly index: number;
+}
+
+export interface Joint {
+  readonly name: string;
+  readonly index: number;
+  readonly parent: number;
+  readonly offset: readonly [number, number, number];
+  readonly dofs: readonly Dof[];
+  /** Index of the joint's first DOF in θ. */
+  readonly dofStart: number;
+  readonly kind: JointKind;
+  readonly endSite: boolean;
+  readonly children: readonly number[];
+}
+
+/**
+ * An immutable skeleton. Besides the joint objects it keeps flat typed arrays of
+ * the same data, which the hot loops (FK, Jacobians) read without chasing objects.
+ */
+export interface Skeleton {
+  readonly joints: readonly Joint[];
+  readonly dofs: readonly Dof[];
+  readonly jointCount: number;
+  readonly dofCount: number;
+  readonly parents: Int32Array;
+  /** l_i for every joint, 3 per joint. */
+  readonly offsets: Float64Array;
+  /** dofStart[i] … dofStart[i+1] − 1 are joint i's DOFs; length jointCount + 1. */
+  readonly dofStart: Int32Array;
+  /** 0 for rotation, 1 for translation. */
+  readonly dofKind: Uint8Array;
+  /** Unit axes, 3 per DOF. */
+  readonly dofAxis: Float64Array;
+  /** 0/1/2 for a principal axis, −1 otherwise. */
+  readonly dofPrincipal: Int8Array;
+  readonly dofMin: Float64Array;
+  readonly dofMax: Float64Array;
+  readonly roots: readonly number[];
+}
+
+export class SkeletonError extends Error {
+  override name = 'SkeletonError';
+}
+
+const PRINCIPAL: Record<AxisName, [number, number, number]> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+
+/** Validates joint specs and builds the skeleton with its flat arrays. */
+export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
+  const byName = new Map<string, number>();
+  const joints: Joint[] = [];
+  const dofs: Dof[] = [];
+  const children: number[][] = [];
+  const roots: number[] = [];
+  const dofNames = new Set<string>();
+
+  specs.forEach((spec, index) => {
+    const where = `joint ${index} ("${spec.name}")`;
+    if (typeof spec.name !== 'string' || spec.name.length === 0) throw new SkeletonError(`joint ${index}: a joint needs a name`);
+    let parent: number;
+    if (spec.parent === null || spec.parent === -1) parent = -1;
+    else if (typeof spec.parent === 'string') {
+      const p = byName.get(spec.parent);
+      if (p === undefined) throw new SkeletonError(`${where}: parent "${spec.parent}" is not a joint listed before it`);
+      parent = p;
+    } else {
+      parent = spec.parent;
+      if (!Number.isInteger(parent) || parent < 0 || parent >= index) {
+        throw new SkeletonError(`${where}: parent ${parent} must be the index of a joint listed before it`);
+      }
+    }
+    const offset = spec.offset;
+    if (offset.length !== 3 || !offset.every(Number.isFinite)) throw new SkeletonError(`${where}: offset must be three finite numbers`);
+
+    const dofStart = dofs.length;
+    const jointDofs: Dof[] = [];
+    const counts = new Map<string, number>();
+    for (const d of spec.dofs ?? []) {
+      let axis: [number, number, number];
+      let principal: -1 | 0 | 1 | 2 = -1;
+      let suffix: string;
+      if (typeof d.axis === 'string') {
+        const a = PRINCIPAL[d.axis];
+        if (!a) throw new SkeletonError(`${where}: unknown axis "${String(d.axis)}"`);
+        axis = [a[0], a[1], a[2]];
+        principal = ({ X: 0, Y: 1, Z: 2 } as const)[d.axis];
+        suffix = `${d.axis}${d.kind === 'rotation' ? 'rotation' : 'position'}`;
+      } else {
+        const [x, y, z] = d.axis;
+        const len = Math.hypot(x, y, z);
+        if (!(len > 0) || !Number.isFinite(len)) throw new SkeletonError(`${where}: a DOF axis must be a non-zero vector`);
+        axis = [x / len, y / len, z / len];
+        // A general axis that happens to be principal keeps the fast path.
+        for (let k = 0; k < 3; k++) if (Math.abs(axis[k]) === 1) principal = k as 0 | 1 | 2;
+        suffix = d.kind;
+      }
+      if (d.label) suffix = d.label;
+      const seen = counts.get(suffix) ?? 0;
+      counts.set(suffix, seen + 1);
+      const name = `${spec.name}.${seen === 0 ? suffix : suffix + (seen + 1)}`;
+      if (dofNames.has(name)) throw new SkeletonError(`${where}: DOF name "${name}" is used twice`);
+      dofNames.add(name);
+      const min = d.min ?? -Infinity;
+      const max = d.max ?? Infinity;
+      if (Number.isNaN(min) || Number.isNaN(max) || min > max) throw new SkeletonError(`${where}: DOF limits [${min}, ${max}] are not an interval`);
+      const dof: Dof = { kind: d.kind, axis, principal, min, max, name, joint: index, index: dofs.length };
+      dofs.push(dof);
+      jointDofs.push(dof);
+    }
+    const kind: JointKind = spec.kind ?? inferKind(jointDofs);
+    const joint: Joint = {
+      name: spec.name, index, parent, offset: [offset[0], offset[1], offset[2]], dofs: jointDofs, dofStart,
+      kind, endSite: spec.endSite ?? false, children: [],
+    };
+    children.push([]);
+    if (parent >= 0) children[parent].push(index);
+    else roots.push(index);
+    if (!byName.has(spec.name)) byName.set(spec.name, index);
+    joints.push(joint);
+  });
+  joints.forEach((j, i) => ((j as { children: readonly number[] }).children = children[i]));
+
+  const n = joints.length;
+  const m = dofs.length;
+  const parents = new Int32Array(n);
+  const offsets = new Float64Array(3 * n);
+  const dofStart = new Int32Array(n + 1);
+  joints.forEach((j, i) => {
+    parents[i] = j.parent;
+    offsets.set(j.offset, 3 * i);
+    dofStart[i] = j.dofStart;
+  });
+  dofStart[n] = m;
+  const dofKind = new Uint8Array(m);
+  const dofAxis = new Float64Array(3 * m);
+  const dofPrincipal = new Int8Array(m);
+  const dofMin = new Float64Array(m);
+  const dofMax = new Float64Array(m);
+  dofs.forEach((d, k) => {
+    dofKind[k] = d.kind === 'rotation' ? 0 : 1;
+    dofAxis.set(d.axis, 3 * k);
+    dofPrincipal[k] = d.principal;
+    dofMin[k] = d.min;
+    dofMax[k] = d.max;
+  });
+  return { joints, dofs, jointCount: n, dofCount: m, parents, offsets, dofStart, dofKind, dofAxis, dofPrincipal, dofMin, dofMax, roots };
+}
+
+function inferKind(dofs: readonly Dof[]): JointKind {
+  const rot = dofs.filter((d) => d.kind === 'rotation').length;
+  const tr = dofs.length - rot;
+  if (dofs.length === 0) return 'fixed';
+  if (tr === 0 && rot === 1) return 'hinge';
+  if (tr === 0 && rot === 3) return 'ball';
+  if (tr === 3 && rot === 3) return 'free';
+  return 'custom';
+}
+
+/** Index of the first joint with this name, or −1. */
+export function findJoint(skeleton: Skeleton, name: string): number {
+  return skeleton.joints.findIndex((j) => j.name === name);
+}
+
+/** Index of the DOF with this name (e.g. "RightArm.Zrotation"), or −1. */
+export function findDof(skeleton: Skeleton, name: string): number {
+  return skeleton.dofs.findIndex((d) => d.name === name);
+}
+
+/** The pose-vector layout: the name of every entry of θ, in order. */
+export function dofNames(skeleton: Skeleton): string[] {
+  return skeleton.dofs.map((d) => d.name);
+}
+
+/** A pose at rest: θ = 0, clamped into each DOF's limits. */
+export function restPose(skeleton: Skeleton): Float64Array {
+  const theta = new Float64Array(skeleton.dofCount);
+  clampToLimits(skeleton, theta);
+  return theta;
+}
+
+/** θ_k ← clamp(θ_k, θmin_k, θmax_k) in place; returns θ. */
+export function clampToLimits(skeleton: Skeleton, theta: Float64Array): Float64Array {
+  const { dofMin, dofMax } = skeleton;
+  for (let k = 0; k < theta.length; k++) {
+    const v = theta[k];
+    theta[k] = v < dofMin[k] ? dofMin[k] : v > dofMax[k] ? dofMax[k] : v;
+  }
+  return theta;
+}
+
+/** The joints from the root down to joint k, root first. */
+export function pathFromRoot(skeleton: Skeleton, k: number): number[] {
+  const path: number[] = [];
+  for (let j = k; j >= 0; j = skeleton.parents[j]) path.push(j);
+  return path.reverse();
+}
+
+// ---- Joint types built from DOFs -----------------------------------------------
+
+export interface Limits { readonly min?: number; readonly max?: number }
+
+/** No DOFs: the joint is rigidly attached to its parent. */
+export function fixedJoint(): DofSpec[] {
+  return [];
+}
+
+/** One rotation about any axis, with limits [θmin, θmax] in radians. */
+export function hingeJoint(axis: AxisName | readonly [number, number, number] = 'Z', limits: Limits = {}): DofSpec[] {
+  return [{ kind: 'rotation', axis, min: limits.min, max: limits.max }];
+}
+
+/**
+ * Three rotations composed intrinsically in the given Euler order (R = R_A R_B R_C
+ * for order "ABC"), with optional limits per axis in the same order.
+ */
+export function ballJoint(order: EulerOrder = 'ZXY', limits: readonly [Limits?, Limits?, Limits?] = []): DofSpec[] {
+  return [...order].map((axis, k) => ({ kind: 'rotation' as const, axis: axis as AxisName, min: limits[k]?.min, max: limits[k]?.max }));
+}
+
+/** The 6-DOF root: three translations in the parent (world) frame, then a ball. */
+export function freeJoint(order: EulerOrder = 'ZXY'): DofSpec[] {
+  return [
+    { kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' },
+    ...ballJoint(order),
+  ];
+}
+
+/**
+ * A stretchable bone: a translation along the bone (the joint's offset direction in
+ * its parent's frame), so |l| becomes |l| + θ. Limits default to keeping the bone's
+ * length non-negative.
+ */
+export function stretchDof(offset: readonly [number, number, number], limits: Limits = {}): DofSpec {
+  const len = Math.hypot(offset[0], offset[1], offset[2]);
+  if (!(len > 0)) throw new SkeletonError('a stretchable bone needs a non-zero offset to stretch along');
+  return { kind: 'translation', axis: offset, min: limits.min ?? -len, max: limits.max, label: 'stretch' };
+}
