@@ -1,0 +1,140 @@
+/**
+ * An IK problem: a skeleton, one or more end effectors (a joint and a point in its
+ * frame) with a target each, the DOFs that may move, limits and weights.
+ *
+ * The moving DOFs are the rotations on the path from a base joint to each effector.
+ * When the base is an ancestor of the effector that is the sub-chain below it (base
+ * included). When it is not (a planted foot, a reaching hand), the path runs from the
+ * base up to the common ancestor and down to the effector; the base then stays fixed
+ * in the world and the root's transform follows (`pinnedBase`, see reroot.ts).
+ */
+import type { Skeleton } from '../kinematics/skeleton';
+
+export type Vec3Tuple = [number, number, number];
+
+export interface EffectorSpec {
+  /** Joint index or name. */
+  readonly joint: number | string;
+  /** The effector point in the joint's frame; the joint's origin if omitted. */
+  readonly point?: readonly [number, number, number];
+  readonly target: readonly [number, number, number];
+  /** Weight w of this effector's residual rows (default 1). */
+  readonly weight?: number;
+}
+
+export interface ProblemSpec {
+  readonly skeleton: Skeleton;
+  readonly effectors: readonly EffectorSpec[];
+  /** Joint index or name of the base; the effector's root if omitted. */
+  readonly base?: number | string;
+  /** Override the moving DOFs (indices into θ); default: the rotations on the path(s). */
+  readonly dofs?: readonly number[];
+  /** Also move translation DOFs on the path (stretchable bones); default false. */
+  readonly includeTranslations?: boolean;
+  /** Honour each DOF's [min, max] (default true). */
+  readonly limits?: boolean;
+}
+
+export interface Effector {
+  readonly joint: number;
+  readonly name: string;
+  readonly point: Vec3Tuple;
+  target: Vec3Tuple;
+  readonly weight: number;
+}
+
+export interface Problem {
+  readonly skeleton: Skeleton;
+  readonly effectors: Effector[];
+  readonly base: number;
+  /** Indices into θ of the moving DOFs, in skeleton order: the columns of J. */
+  readonly dofs: Int32Array;
+  /** +1 for a DOF on the effector side of the path, −1 for one between base and common ancestor (see reroot.ts). */
+  readonly dofSide: Int8Array;
+  /** True when the base is not an ancestor of every effector: the base is pinned and the root follows. */
+  readonly pinnedBase: boolean;
+  readonly limits: boolean;
+  /** Rows of J: 3 per effector. */
+  readonly m: number;
+  /** Columns of J. */
+  readonly n: number;
+}
+
+export class ProblemError extends Error {
+  override name = 'ProblemError';
+}
+
+function jointIndex(skeleton: Skeleton, j: number | string, what: string): number {
+  if (typeof j === 'number') {
+    if (!Number.isInteger(j) || j < 0 || j >= skeleton.jointCount) throw new ProblemError(`${what}: no joint with index ${j}`);
+    return j;
+  }
+  const k = skeleton.joints.findIndex((x) => x.name === j);
+  if (k < 0) throw new ProblemError(`${what}: unknown joint "${j}"`);
+  return k;
+}
+
+function ancestors(skeleton: Skeleton, k: number): number[] {
+  const out: number[] = [];
+  for (let j = k; j >= 0; j = skeleton.parents[j]) out.push(j);
+  return out;
+}
+
+const finite3 = (v: readonly number[]) => v.length === 3 && v.every(Number.isFinite);
+
+export function createProblem(spec: ProblemSpec): Problem {
+  const { skeleton } = spec;
+  if (spec.effectors.length === 0) throw new ProblemError('a problem needs at least one effector');
+  const effectors: Effector[] = spec.effectors.map((e, i) => {
+    const joint = jointIndex(skeleton, e.joint, `effector ${i}`);
+    const point = e.point ?? [0, 0, 0];
+    if (!finite3(point)) throw new ProblemError(`effector ${i}: point must be three finite numbers`);
+    if (!finite3(e.target)) throw new ProblemError(`effector ${i}: target must be three finite numbers`);
+    const weight = e.weight ?? 1;
+    if (!(weight > 0) || !Number.isFinite(weight)) throw new ProblemError(`effector ${i}: weight must be a positive number`);
+    return { joint, name: skeleton.joints[joint].name, point: [point[0], point[1], point[2]], target: [e.target[0], e.target[1], e.target[2]], weight };
+  });
+  const first = effectors[0].joint;
+  const base = spec.base === undefined ? ancestors(skeleton, first).at(-1)! : jointIndex(skeleton, spec.base, 'base');
+
+  // side[j] = +1: joint j's DOFs move an effector with the base fixed below the common
+  // ancestor; −1: joint j is between the base and the common ancestor (base side).
+  const side = new Int8Array(skeleton.jointCount);
+  let pinnedBase = false;
+  const baseUp = ancestors(skeleton, base);
+  for (const e of effectors) {
+    if (e.joint === base) throw new ProblemError(`effector "${e.name}" is the base itself; nothing can move it`);
+    const up = ancestors(skeleton, e.joint);
+    const at = up.indexOf(base);
+    if (at >= 0) {
+      // Base is an ancestor: the sub-chain from the base (included) to the effector.
+      for (let i = 0; i <= at; i++) side[up[i]] = side[up[i]] || 1;
+    } else {
+      const lca = up.find((j) => baseUp.includes(j));
+      if (lca === undefined) throw new ProblemError(`effector "${e.name}" and base "${skeleton.joints[base].name}" are in different trees`);
+      pinnedBase = true;
+      // Effector side: below the common ancestor. Its own DOFs move both branches alike, so they do not count.
+      for (const j of up) { if (j === lca) break; side[j] = side[j] || 1; }
+      for (const j of baseUp) { if (j === lca) break; side[j] = -1; }
+    }
+  }
+
+  let dofs: number[];
+  if (spec.dofs) {
+    dofs = [...spec.dofs];
+    for (const k of dofs) if (!Number.isInteger(k) || k < 0 || k >= skeleton.dofCount) throw new ProblemError(`dofs: no DOF with index ${k}`);
+    dofs.sort((a, b) => a - b);
+  } else {
+    dofs = [];
+    for (const d of skeleton.dofs) {
+      if (side[d.joint] === 0) continue;
+      if (d.kind === 'translation' && !spec.includeTranslations) continue;
+      dofs.push(d.index);
+    }
+  }
+  const dofSide = Int8Array.from(dofs, (k) => (side[skeleton.dofs[k].joint] === -1 ? -1 : 1));
+  return {
+    skeleton, effectors, base, dofs: Int32Array.from(dofs), dofSide, pinnedBase,
+    limits: spec.limits ?? true, m: 3 * effectors.length, n: dofs.length,
+  };
+}

@@ -1,0 +1,60 @@
+/**
+ * The two ways to run any solver, built on its init/step pair:
+ *  - solve(): the fast path for dragging a target at 60 frames a second. No sink is
+ *    passed, so steps make no event objects and no copies.
+ *  - record(): a Trace with every event the method reports, for playback.
+ */
+import type { Problem } from './problem';
+import type { CommonOptions, Solver, SolverState, EventSink } from './solver';
+import type { Trace, TraceEvent } from '../trace/trace';
+
+export interface SolveResult {
+  readonly status: SolverState['status'];
+  readonly iterations: number;
+  readonly error: number;
+  /** The state's own θ (not a copy): copy it if the state will be reused. */
+  readonly theta: Float64Array;
+}
+
+/** Steps until the solver sets a final status, at most maxIterations + 1 times as a guard. */
+export function solve<O extends CommonOptions, S extends SolverState>(
+  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O, state?: S,
+): SolveResult {
+  const s = state ?? solver.init(problem, theta0, options);
+  const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
+  for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s);
+  if (s.status === 'running') s.status = 'max-iterations';
+  return { status: s.status, iterations: s.iteration, error: s.error, theta: s.theta };
+}
+
+/** Runs the solver from θ₀ and records every event it reports. */
+export function record<O extends CommonOptions, S extends SolverState>(
+  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O,
+): Trace {
+  const events: TraceEvent[] = [];
+  const sink: EventSink = (e) => events.push(e);
+  const s = solver.init(problem, theta0, options);
+  sink(snapshot(s, 'start', { endsIteration: true }));
+  const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
+  for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
+  if (s.status === 'running') s.status = 'max-iterations';
+  sink(snapshot(s, 'end', { endsIteration: true, status: s.status }));
+  return {
+    version: 1,
+    solver: solver.kind,
+    options: { ...solver.defaults(options) },
+    dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
+    effectorNames: problem.effectors.map((e) => e.name),
+    targets: problem.effectors.map((e) => [e.target[0], e.target[1], e.target[2]] as [number, number, number]),
+    events,
+    status: s.status,
+    iterations: s.iteration,
+  };
+}
+
+/** An event with copies of θ, the effector positions and the error of a state. */
+export function snapshot(s: SolverState, type: string, extra: Record<string, unknown> & { endsIteration: boolean }): TraceEvent {
+  const effectors: [number, number, number][] = [];
+  for (let i = 0; i < s.f.length; i += 3) effectors.push([s.f[i], s.f[i + 1], s.f[i + 2]]);
+  return { type, iteration: s.iteration, theta: Array.from(s.theta), effectors, error: s.error, ...extra };
+}
