@@ -3,6 +3,7 @@
 // It runs on `npm install` (the prepare script) and again from bin/kinelab.mjs
 // whenever a source file is newer than the bundle.
 import { build } from 'esbuild';
+import { existsSync, mkdirSync, symlinkSync, lstatSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
 
@@ -23,6 +24,19 @@ export async function buildCli({ quiet = false } = {}) {
   });
 }
 
+// npm links the bins of dependencies into node_modules/.bin but not the project's own;
+// linking it there lets `npx kinelab` find it without resolving the whole tree (about
+// 0.5 s faster) and lets npm scripts call `kinelab` by name.
+function linkOwnBin() {
+  const dir = join(root, 'node_modules/.bin');
+  const link = join(dir, 'kinelab');
+  if (!existsSync(join(root, 'node_modules'))) return;
+  mkdirSync(dir, { recursive: true });
+  try { lstatSync(link); return; } catch { /* not there yet */ }
+  symlinkSync('../../bin/kinelab.mjs', link);
+}
+
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   await buildCli();
+  linkOwnBin();
 }
