@@ -4,7 +4,7 @@ import globals from 'globals';
 
 // The core (kinematics, bvh, solvers, trace, lesson parsing) runs the same in a
 // page, a worker, Vitest and the CLI, so it may import neither three.js nor the DOM.
-const coreFolders = ['src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**'];
+const coreFolders = ['src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**', 'src/motion/**'];
 const domGlobals = ['window', 'document', 'navigator', 'localStorage', 'location', 'HTMLElement', 'requestAnimationFrame'];
 
 export default tseslint.config(
