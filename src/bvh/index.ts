@@ -1,0 +1,6 @@
+export * from './errors';
+export * from './clip';
+export * from './read';
+export * from './write';
+export * from './sample';
+export * from './bounds';
