@@ -21,6 +21,7 @@ export interface FkState {
   readonly p: Float64Array;
 }
 
+/** A fresh state for this skeleton: R = Q = identity, t = l, p = 0. */
 export function createFkState(skeleton: Skeleton): FkState {
   const n = skeleton.jointCount;
   const state: FkState = { R: new Float64Array(4 * n), t: new Float64Array(3 * n), Q: new Float64Array(4 * n), p: new Float64Array(3 * n) };
@@ -39,6 +40,8 @@ export function createFkState(skeleton: Skeleton): FkState {
 export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, state: FkState): void {
   const { jointCount: n, offsets, dofStart, dofKind, dofAxis, dofPrincipal } = skeleton;
   const { R, t } = state;
+  if (theta.length < skeleton.dofCount) throw new RangeError(`θ has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
+  if (R.length < 4 * n || t.length < 3 * n) throw new RangeError(`the FK state holds ${R.length / 4} joints, the skeleton has ${n}`);
   for (let i = 0; i < n; i++) {
     let rx = 0, ry = 0, rz = 0, rw = 1;
     let tx = offsets[3 * i], ty = offsets[3 * i + 1], tz = offsets[3 * i + 2];
@@ -83,11 +86,14 @@ export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, sta
 /**
  * Root to leaf from local transforms already decoded (what playback uses):
  *   Q_i = Q_parent R_i,   p_i = p_parent + Q_parent t_i.
- * A root's parent is the world frame (Q = I, p = 0).
+ * A root's parent is the world frame (Q = I, p = 0). R must hold unit quaternions.
  */
 export function fkFromLocal(skeleton: Skeleton, state: FkState): void {
   const { jointCount: n, parents } = skeleton;
   const { R, t, Q, p } = state;
+  if (Q.length < 4 * n || p.length < 3 * n || R.length < 4 * n || t.length < 3 * n) {
+    throw new RangeError(`the FK state holds ${Q.length / 4} joints, the skeleton has ${n}`);
+  }
   for (let i = 0; i < n; i++) {
     const par = parents[i];
     const bx = R[4 * i], by = R[4 * i + 1], bz = R[4 * i + 2], bw = R[4 * i + 3];
@@ -118,7 +124,7 @@ export function forwardKinematics(skeleton: Skeleton, theta: ArrayLike<number>, 
   return state;
 }
 
-/** out = p_k + Q_k x₀: a point given in joint k's frame, in world coordinates. */
+/** out = p_k + Q_k x₀: a point given in joint k's frame, in world coordinates (out may alias x₀). */
 export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[]): Float64Array | number[] {
   const { Q, p } = state;
   const qx = Q[4 * k], qy = Q[4 * k + 1], qz = Q[4 * k + 2], qw = Q[4 * k + 3];
@@ -134,7 +140,8 @@ export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, o
  * Leaf to root, the lecture's second derivation: a point x₀ in joint k's frame is
  * carried up one joint at a time,  x ← t_i + R_i x  for i = k, parent(k), …, root,
  * ending in world coordinates. Uses only local transforms (state.R, state.t, which
- * localFromTheta fills), never the global Q and p. `onStep(i, x)` sees x after each step.
+ * localFromTheta fills), never the global Q and p. `onStep(i, x)` sees x after each
+ * step (x is `out`, valid only during the call). out may alias x₀.
  */
 export function fkLeafToRoot(
   skeleton: Skeleton, state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[],
@@ -142,6 +149,7 @@ export function fkLeafToRoot(
 ): Float64Array | number[] {
   const { parents } = skeleton;
   const { R, t } = state;
+  if (!(k >= 0 && k < skeleton.jointCount) || !Number.isInteger(k)) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
   let x = x0[0], y = x0[1], z = x0[2];
   for (let i = k; i >= 0; i = parents[i]) {
     const qx = R[4 * i], qy = R[4 * i + 1], qz = R[4 * i + 2], qw = R[4 * i + 3];
@@ -154,5 +162,28 @@ export function fkLeafToRoot(
     if (onStep) { out[0] = x; out[1] = y; out[2] = z; onStep(i, out); }
   }
   out[0] = x; out[1] = y; out[2] = z;
+  return out;
+}
+
+/**
+ * Every joint's global transform as a column-major 4×4 matrix [Q_i p_i; 0 1], 16 per
+ * joint in `out` (the layout of three.js's Matrix4.elements and gl-matrix's mat4).
+ */
+export function worldMatrices(skeleton: Skeleton, state: FkState, out: Float64Array): Float64Array {
+  const n = skeleton.jointCount;
+  const { Q, p } = state;
+  if (out.length < 16 * n) throw new RangeError(`out holds ${Math.floor(out.length / 16)} matrices, the skeleton has ${n} joints`);
+  for (let i = 0; i < n; i++) {
+    const x = Q[4 * i], y = Q[4 * i + 1], z = Q[4 * i + 2], w = Q[4 * i + 3];
+    const o = 16 * i;
+    // R(q) = I + 2w[v]× + 2[v]×², column by column.
+    const x2 = x + x, y2 = y + y, z2 = z + z;
+    const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
+    const wx = w * x2, wy = w * y2, wz = w * z2;
+    out[o] = 1 - (yy + zz); out[o + 1] = xy + wz; out[o + 2] = xz - wy; out[o + 3] = 0;
+    out[o + 4] = xy - wz; out[o + 5] = 1 - (xx + zz); out[o + 6] = yz + wx; out[o + 7] = 0;
+    out[o + 8] = xz + wy; out[o + 9] = yz - wx; out[o + 10] = 1 - (xx + yy); out[o + 11] = 0;
+    out[o + 12] = p[3 * i]; out[o + 13] = p[3 * i + 1]; out[o + 14] = p[3 * i + 2]; out[o + 15] = 1;
+  }
   return out;
 }

@@ -2,6 +2,7 @@ export * from './units';
 export * from './quat';
 export * from './rotation';
 export * from './skeleton';
+export * from './pose';
 export * from './fk';
 export * from './fk-steps';
 export * from './orientation';

@@ -4,16 +4,50 @@
  */
 import type { Skeleton } from './skeleton';
 
-/** R_i = Q_parentᵀ Q_i for every joint (R_i = Q_i at a root), 4 per joint in outR. */
+/**
+ * R_i = Q_parentᵀ Q_i for every joint (R_i = Q_i at a root), 4 per joint in outR.
+ * outR may be Q itself: joints are visited leaf end first, so each Q_parent is read
+ * before it is overwritten (a parent always comes before its children).
+ */
 export function rotationsFromOrientations(skeleton: Skeleton, Q: ArrayLike<number>, outR: Float64Array): Float64Array {
   const { parents, jointCount: n } = skeleton;
-  for (let i = 0; i < n; i++) relativeRotationInto(Q, i, parents[i], outR, 4 * i);
+  checkLength('Q', Q, 4 * n, n);
+  checkLength('outR', outR, 4 * n, n);
+  for (let i = n - 1; i >= 0; i--) relativeRotationInto(Q, i, parents[i], outR, 4 * i);
   return outR;
 }
 
 /**
+ * Q_i = Q_parent R_i for every joint (Q_i = R_i at a root): the orientations alone,
+ * the inverse of rotationsFromOrientations. outQ may be R itself (parents are
+ * visited first, and each R_i is read before Q_i is written over it).
+ */
+export function orientationsFromRotations(skeleton: Skeleton, R: ArrayLike<number>, outQ: Float64Array): Float64Array {
+  const { parents, jointCount: n } = skeleton;
+  checkLength('R', R, 4 * n, n);
+  checkLength('outQ', outQ, 4 * n, n);
+  for (let i = 0; i < n; i++) {
+    const o = 4 * i, par = parents[i];
+    const bx = R[o], by = R[o + 1], bz = R[o + 2], bw = R[o + 3];
+    if (par < 0) { outQ[o] = bx; outQ[o + 1] = by; outQ[o + 2] = bz; outQ[o + 3] = bw; continue; }
+    const ax = outQ[4 * par], ay = outQ[4 * par + 1], az = outQ[4 * par + 2], aw = outQ[4 * par + 3];
+    // Q_i = Q_parent R_i
+    outQ[o] = ax * bw + aw * bx + ay * bz - az * by;
+    outQ[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
+    outQ[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
+    outQ[o + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
+  return outQ;
+}
+
+function checkLength(what: string, a: ArrayLike<number>, need: number, n: number): void {
+  if (a.length < need) throw new RangeError(`${what} holds ${Math.floor(a.length / 4)} quaternions, the skeleton has ${n} joints`);
+}
+
+/**
  * R_i^j = Q_jᵀ Q_i: the rotation of joint i's frame seen from joint j's frame.
- * j < 0 means the world frame (R_i^world = Q_i).
+ * j < 0 means the world frame (R_i^world = Q_i). Q holds 4 values per joint (FkState.Q);
+ * the Q's must be unit quaternions (Q_jᵀ is taken as the conjugate).
  */
 export function relativeRotation(Q: ArrayLike<number>, i: number, j: number, out: Float64Array | number[]): Float64Array | number[] {
   relativeRotationInto(Q, i, j, out, 0);
@@ -21,6 +55,7 @@ export function relativeRotation(Q: ArrayLike<number>, i: number, j: number, out
 }
 
 function relativeRotationInto(Q: ArrayLike<number>, i: number, j: number, out: Float64Array | number[], o: number): void {
+  // R_i^j = Q_jᵀ Q_i
   const bx = Q[4 * i], by = Q[4 * i + 1], bz = Q[4 * i + 2], bw = Q[4 * i + 3];
   if (j < 0) {
     out[o] = bx; out[o + 1] = by; out[o + 2] = bz; out[o + 3] = bw;

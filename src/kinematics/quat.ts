@@ -1,15 +1,31 @@
 /**
  * Unit quaternions [x, y, z, w] stored in Float64Arrays (gl-matrix's layout, in
  * double precision). Functions follow gl-matrix: `out` first, `out` returned, and
- * `out` may alias an input. Hot loops in fk.ts inline these by hand; this module
- * is for everything else.
+ * `out` may alias an input (every function reads all of its inputs before it writes).
+ * Only `quatCreate` and `quatFromValues` allocate. Hot loops in fk.ts inline these by
+ * hand; this module is for everything else.
+ *
+ * Degenerate inputs have defined results instead of NaN, documented per function:
+ * a zero or non-finite quaternion normalises to the identity, a zero axis gives the
+ * identity rotation, and the identity has the x axis as its axis.
  */
 export type Quat = Float64Array | number[];
 export type Vec3 = Float64Array | number[];
 
+/** Below this length a vector part counts as zero (the rotation is the identity). */
+const EPS_AXIS = 1e-15;
+
+/** A new identity quaternion [0, 0, 0, 1]. */
 export function quatCreate(): Float64Array {
   const q = new Float64Array(4);
   q[3] = 1;
+  return q;
+}
+
+/** A new quaternion [x, y, z, w] (not normalised). */
+export function quatFromValues(x: number, y: number, z: number, w: number): Float64Array {
+  const q = new Float64Array(4);
+  q[0] = x; q[1] = y; q[2] = z; q[3] = w;
   return q;
 }
 
@@ -18,9 +34,21 @@ export function quatIdentity(out: Quat): Quat {
   return out;
 }
 
+/** out = a[offset … offset+3]; reads a quaternion out of a packed array (4 per joint). */
 export function quatCopy(out: Quat, a: ArrayLike<number>, offset = 0): Quat {
-  out[0] = a[offset]; out[1] = a[offset + 1]; out[2] = a[offset + 2]; out[3] = a[offset + 3];
+  const x = a[offset], y = a[offset + 1], z = a[offset + 2], w = a[offset + 3];
+  out[0] = x; out[1] = y; out[2] = z; out[3] = w;
   return out;
+}
+
+/** a · b, the 4D dot product; |a · b| = cos(angle / 2) for unit quaternions. */
+export function quatDot(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+}
+
+/** ‖q‖, which is 1 for a rotation. */
+export function quatLength(q: ArrayLike<number>): number {
+  return Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
 }
 
 /** out = a · b (apply b first, then a, when rotating vectors). */
@@ -40,7 +68,20 @@ export function quatConjugate(out: Quat, q: ArrayLike<number>): Quat {
   return out;
 }
 
-/** out = āb, the quaternion of Aᵀ B. */
+/**
+ * out = q⁻¹ = q̄ / ‖q‖², the inverse of any non-zero quaternion. A zero (or
+ * non-finite) quaternion has no inverse; it gives the identity.
+ */
+export function quatInvert(out: Quat, q: ArrayLike<number>): Quat {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const n2 = x * x + y * y + z * z + w * w;
+  if (!(n2 > 0) || !Number.isFinite(n2)) return quatIdentity(out);
+  const inv = 1 / n2;
+  out[0] = -x * inv; out[1] = -y * inv; out[2] = -z * inv; out[3] = w * inv;
+  return out;
+}
+
+/** out = āb, the quaternion of Aᵀ B (for unit a). */
 export function quatConjugateMultiply(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
   const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
   const bx = b[0], by = b[1], bz = b[2], bw = b[3];
@@ -65,37 +106,73 @@ export function quatNormalize(out: Quat, q: ArrayLike<number>): Quat {
 }
 
 /**
- * q = (sin(θ/2) a, cos(θ/2)) for a rotation θ about axis a. A zero axis gives the
- * identity; the axis need not be unit.
+ * out = ±q with w ≥ 0 (q and −q are the same rotation). The canonical sign makes
+ * the angle of the rotation lie in [0, π]; with w = 0 the first non-zero of z, y, x
+ * is made positive so that the choice is still unique.
+ */
+export function quatCanonical(out: Quat, q: ArrayLike<number>): Quat {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const flip = w < 0 || (w === 0 && (z < 0 || (z === 0 && (y < 0 || (y === 0 && x < 0)))));
+  const s = flip ? -1 : 1;
+  out[0] = s * x; out[1] = s * y; out[2] = s * z; out[3] = s * w;
+  return out;
+}
+
+/**
+ * q = (sin(θ/2) a, cos(θ/2)) for a rotation θ about axis a. The axis need not be
+ * unit; a zero or non-finite axis gives the identity.
  */
 export function quatFromAxisAngle(out: Quat, axis: ArrayLike<number>, theta: number): Quat {
   const ax = axis[0], ay = axis[1], az = axis[2];
   const len = Math.sqrt(ax * ax + ay * ay + az * az);
-  if (!(len > 0)) return quatIdentity(out);
+  if (!(len > 0) || !Number.isFinite(len)) return quatIdentity(out);
   const s = Math.sin(theta / 2) / len;
   out[0] = ax * s; out[1] = ay * s; out[2] = az * s; out[3] = Math.cos(theta / 2);
   return out;
 }
 
 /**
- * Axis and angle of a unit quaternion, angle in [0, π]. The identity has no axis; it
- * returns the x axis with angle 0.
+ * Axis and angle of a quaternion (any non-zero length), angle in [0, π]. The identity
+ * (and a zero or non-finite quaternion) has no axis: it returns the x axis and angle 0.
  */
 export function quatToAxisAngle(outAxis: Vec3, q: ArrayLike<number>): number {
   let x = q[0], y = q[1], z = q[2], w = q[3];
   // q and −q are the same rotation; pick w ≥ 0 so that the angle is in [0, π].
   if (w < 0) { x = -x; y = -y; z = -z; w = -w; }
   const s = Math.sqrt(x * x + y * y + z * z);
-  if (s < 1e-15) {
+  if (!(s > EPS_AXIS * Math.abs(w)) || !Number.isFinite(s + w)) {
     outAxis[0] = 1; outAxis[1] = 0; outAxis[2] = 0;
     return 0;
   }
   outAxis[0] = x / s; outAxis[1] = y / s; outAxis[2] = z / s;
-  // θ = 2 atan2(‖v‖, w) is accurate near 0 and π, unlike 2 acos(w).
+  // θ = 2 atan2(‖v‖, w) is accurate near 0 and π, unlike 2 acos(w), and ignores ‖q‖.
   return 2 * Math.atan2(s, w);
 }
 
-/** out = q v q̄, the vector v rotated by q. */
+/**
+ * q = exp(v/2): the rotation by angle ‖v‖ about v/‖v‖ (the rotation vector, or
+ * exponential map). A zero vector is the identity; small ‖v‖ uses the series of
+ * sin(θ/2)/θ so that there is no 0/0.
+ */
+export function quatFromRotationVector(out: Quat, v: ArrayLike<number>): Quat {
+  const vx = v[0], vy = v[1], vz = v[2];
+  const theta = Math.sqrt(vx * vx + vy * vy + vz * vz);
+  if (!Number.isFinite(theta)) return quatIdentity(out);
+  // k = sin(θ/2)/θ, which tends to 1/2 − θ²/48 as θ → 0.
+  const k = theta < 1e-4 ? 0.5 - (theta * theta) / 48 : Math.sin(theta / 2) / theta;
+  const x = vx * k, y = vy * k, z = vz * k;
+  out[0] = x; out[1] = y; out[2] = z; out[3] = Math.cos(theta / 2);
+  return out;
+}
+
+/** v = θ a, the rotation vector of q (angle in [0, π]); the identity gives 0. */
+export function quatToRotationVector(out: Vec3, q: ArrayLike<number>): Vec3 {
+  const theta = quatToAxisAngle(out, q);
+  out[0] *= theta; out[1] *= theta; out[2] *= theta;
+  return out;
+}
+
+/** out = q v q̄, the vector v rotated by the unit quaternion q. */
 export function quatRotateVec3(out: Vec3, q: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
   const qx = q[0], qy = q[1], qz = q[2], qw = q[3];
   const vx = v[0], vy = v[1], vz = v[2];
@@ -107,6 +184,30 @@ export function quatRotateVec3(out: Vec3, q: ArrayLike<number>, v: ArrayLike<num
   out[1] = vy + qw * ty + (qz * tx - qx * tz);
   out[2] = vz + qw * tz + (qx * ty - qy * tx);
   return out;
+}
+
+/**
+ * The shortest rotation that turns direction a into direction b (neither need be
+ * unit): q ∝ (a × b, ‖a‖‖b‖ + a · b). When a and b are opposite the axis is any
+ * vector perpendicular to a; a zero vector gives the identity.
+ */
+export function quatFromUnitVectors(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
+  const ax = a[0], ay = a[1], az = a[2], bx = b[0], by = b[1], bz = b[2];
+  const la = Math.sqrt(ax * ax + ay * ay + az * az), lb = Math.sqrt(bx * bx + by * by + bz * bz);
+  if (!(la > 0) || !(lb > 0) || !Number.isFinite(la * lb)) return quatIdentity(out);
+  const w = la * lb + (ax * bx + ay * by + az * bz);
+  if (w <= 1e-12 * la * lb) {
+    // a ≈ −b: rotate by π about an axis perpendicular to a (cross a with the world
+    // axis it is least aligned with).
+    let px: number, py: number, pz: number;
+    if (Math.abs(ax) <= Math.abs(ay) && Math.abs(ax) <= Math.abs(az)) { px = 0; py = -az; pz = ay; }
+    else if (Math.abs(ay) <= Math.abs(az)) { px = az; py = 0; pz = -ax; }
+    else { px = -ay; py = ax; pz = 0; }
+    out[0] = px; out[1] = py; out[2] = pz; out[3] = 0;
+    return quatNormalize(out, out);
+  }
+  out[0] = ay * bz - az * by; out[1] = az * bx - ax * bz; out[2] = ax * by - ay * bx; out[3] = w;
+  return quatNormalize(out, out);
 }
 
 /** Spherical linear interpolation along the shorter arc; out may alias a or b. */
@@ -130,8 +231,20 @@ export function quatSlerp(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>,
   return quatNormalize(out, out);
 }
 
-/** The angle between two rotations, in [0, π]; q and −q are the same rotation. */
+/**
+ * The angle between two rotations, in [0, π]; q and −q are the same rotation.
+ * Computed as 2 atan2(‖r⃗‖, |r_w|) of r = āb, which stays accurate for tiny angles
+ * (2 acos|a·b| loses half the digits there) and does not need unit inputs. A
+ * non-finite input gives 0 rather than NaN.
+ */
 export function quatAngleBetween(a: ArrayLike<number>, b: ArrayLike<number>): number {
-  const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-  return 2 * Math.acos(Math.min(1, d));
+  const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
+  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  const x = ax * bw + aw * bx + ay * bz - az * by;
+  const y = ay * bw + aw * by + az * bx - ax * bz;
+  const z = az * bw + aw * bz + ax * by - ay * bx;
+  const w = aw * bw - ax * bx - ay * by - az * bz;
+  const s = Math.sqrt(x * x + y * y + z * z);
+  if (!Number.isFinite(s + w)) return 0;
+  return 2 * Math.atan2(s, Math.abs(w));
 }

@@ -1,13 +1,22 @@
 /**
  * Conversions between the rotation representations the lecture uses: unit
- * quaternions [x, y, z, w], 3×3 and 4×4 column-major matrices (gl-matrix's layout,
- * m[col·3 + row]), axis-angle, and Euler angles in all six orders.
+ * quaternions [x, y, z, w], 3×3 and 4×4 column-major matrices (gl-matrix's and
+ * three.js's layout, m[col·3 + row] and m[col·4 + row]), axis-angle, and Euler
+ * angles in all six orders. Every pair converts both ways, directly or through the
+ * quaternion.
  *
  * Euler angles are intrinsic and read left to right, as a BVH CHANNELS line does:
- * order 'ZXY' with angles (a, b, c) is R = R_Z(a) R_X(b) R_Y(c). This is also how
- * three.js's Euler order strings read ('XYZ' is R_X R_Y R_Z).
+ * order 'ZXY' with angles (a, b, c) is R = R_Z(a) R_X(b) R_Y(c), i.e. rotate about z,
+ * then about the new x, then about the newest y. The angles are given in the order's
+ * own sequence (a belongs to the first letter). three.js's Euler order strings read
+ * the same way ('XYZ' is R_X R_Y R_Z), but three's Euler(x, y, z, order) takes the
+ * angles by axis, not by position: order 'ZXY' with (a, b, c) is three's
+ * Euler(b, c, a, 'ZXY').
+ *
+ * Conversions follow gl-matrix (`out` first, `out` returned) and allocate nothing:
+ * they use module-scope temporaries and call no user code, so they are safe to nest.
+ * Degenerate inputs have documented results, never NaN from finite input.
  */
-import { mat3, mat4, quat } from 'gl-matrix';
 import { quatFromAxisAngle, quatMultiply, quatNormalize, quatToAxisAngle, type Quat, type Vec3 } from './quat';
 
 export type EulerOrder = 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX';
@@ -16,6 +25,12 @@ export type Mat3 = Float64Array | number[];
 export type Mat4 = Float64Array | number[];
 
 const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
+
+/**
+ * Below this cos b (the cosine of the middle Euler angle) the decomposition is in
+ * gimbal lock: only a ± c is defined, and c is set to 0.
+ */
+export const GIMBAL_EPS = 1e-12;
 
 export function isEulerOrder(s: string): s is EulerOrder {
   return (EULER_ORDERS as readonly string[]).includes(s);
@@ -26,87 +41,233 @@ export function eulerAxes(order: EulerOrder): [number, number, number] {
   return [AXIS_INDEX[order[0] as 'X'], AXIS_INDEX[order[1] as 'X'], AXIS_INDEX[order[2] as 'X']];
 }
 
-/** out = R as a unit quaternion (Shepperd's method, via gl-matrix). */
+const _q = new Float64Array(4);
+const _qa = new Float64Array(4);
+const _qb = new Float64Array(4);
+const _m3 = new Float64Array(9);
+
+// ---- Quaternion ↔ 3×3 matrix ---------------------------------------------------
+
+/**
+ * out = the rotation matrix of q, column-major:
+ *   R = I + 2w[v]× + 2[v]×²  for a unit q = (v, w).
+ * Any non-zero q is accepted (it is scaled by s = 2/‖q‖² instead of 2), so a slightly
+ * non-unit quaternion still gives an orthonormal matrix; a zero or non-finite q
+ * gives the identity.
+ */
+export function mat3FromQuat(out: Mat3, q: ArrayLike<number>): Mat3 {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const n = x * x + y * y + z * z + w * w;
+  if (!(n > 0) || !Number.isFinite(n)) {
+    out[0] = 1; out[1] = 0; out[2] = 0; out[3] = 0; out[4] = 1; out[5] = 0; out[6] = 0; out[7] = 0; out[8] = 1;
+    return out;
+  }
+  const s = 2 / n;
+  const xs = x * s, ys = y * s, zs = z * s;
+  const wx = w * xs, wy = w * ys, wz = w * zs;
+  const xx = x * xs, xy = x * ys, xz = x * zs;
+  const yy = y * ys, yz = y * zs, zz = z * zs;
+  out[0] = 1 - (yy + zz); out[1] = xy + wz; out[2] = xz - wy;
+  out[3] = xy - wz; out[4] = 1 - (xx + zz); out[5] = yz + wx;
+  out[6] = xz + wy; out[7] = yz - wx; out[8] = 1 - (xx + yy);
+  return out;
+}
+
+/**
+ * out = the unit quaternion of a rotation matrix (column-major), by Shepperd's
+ * method: of 4w² = 1 + tr R, 4x² = 1 + 2R₀₀ − tr R, … it takes the square root of the
+ * largest, so it never divides by a small number. Each column is first divided by
+ * its length, so a matrix with (positive) scale gives the rotation within it, as
+ * three.js's Matrix4.decompose does. A zero or non-finite matrix gives the identity;
+ * a matrix that is not a rotation otherwise (a reflection, shear) gives some unit
+ * quaternion, not necessarily the nearest rotation.
+ */
 export function quatFromMat3(out: Quat, m: ArrayLike<number>): Quat {
-  quat.fromMat3(out as quat, m as unknown as mat3);
+  return quatFromColumns(out, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+}
+
+function quatFromColumns(
+  out: Quat,
+  a00: number, a10: number, a20: number, a01: number, a11: number, a21: number, a02: number, a12: number, a22: number,
+): Quat {
+  // Remove a per-column scale: R = M diag(1/‖m₀‖, 1/‖m₁‖, 1/‖m₂‖).
+  const s0 = Math.hypot(a00, a10, a20), s1 = Math.hypot(a01, a11, a21), s2 = Math.hypot(a02, a12, a22);
+  const i0 = s0 > 0 ? 1 / s0 : 0, i1 = s1 > 0 ? 1 / s1 : 0, i2 = s2 > 0 ? 1 / s2 : 0;
+  const m00 = a00 * i0, m10 = a10 * i0, m20 = a20 * i0;
+  const m01 = a01 * i1, m11 = a11 * i1, m21 = a21 * i1;
+  const m02 = a02 * i2, m12 = a12 * i2, m22 = a22 * i2;
+  const tr = m00 + m11 + m22;
+  let x: number, y: number, z: number, w: number;
+  if (tr >= m00 && tr >= m11 && tr >= m22) {
+    // w² is the largest: w = ½√(1 + tr R), v = (R − Rᵀ)^∨ / (4w)
+    const r = Math.sqrt(1 + tr), f = 0.5 / r;
+    w = 0.5 * r; x = (m21 - m12) * f; y = (m02 - m20) * f; z = (m10 - m01) * f;
+  } else if (m00 >= m11 && m00 >= m22) {
+    const r = Math.sqrt(1 + m00 - m11 - m22), f = 0.5 / r;
+    x = 0.5 * r; y = (m01 + m10) * f; z = (m02 + m20) * f; w = (m21 - m12) * f;
+  } else if (m11 >= m22) {
+    const r = Math.sqrt(1 + m11 - m00 - m22), f = 0.5 / r;
+    y = 0.5 * r; x = (m01 + m10) * f; z = (m12 + m21) * f; w = (m02 - m20) * f;
+  } else {
+    const r = Math.sqrt(1 + m22 - m00 - m11), f = 0.5 / r;
+    z = 0.5 * r; x = (m02 + m20) * f; y = (m12 + m21) * f; w = (m10 - m01) * f;
+  }
+  out[0] = x; out[1] = y; out[2] = z; out[3] = w;
+  // Renormalise: exact for a rotation, and the identity for NaN input.
   return quatNormalize(out, out);
 }
 
-/** out = the rotation matrix of a unit quaternion, column-major. */
-export function mat3FromQuat(out: Mat3, q: ArrayLike<number>): Mat3 {
-  mat3.fromQuat(out as mat3, q as unknown as quat);
-  return out;
-}
+// ---- 4×4 rigid transforms --------------------------------------------------------
 
-/** out = the 4×4 rigid transform [R(q) p; 0 1], column-major. */
+/** out = the 4×4 rigid transform [R(q) p; 0 1], column-major (any non-zero q, see mat3FromQuat). */
 export function mat4FromRotationTranslation(out: Mat4, q: ArrayLike<number>, p: ArrayLike<number>): Mat4 {
-  mat4.fromRotationTranslation(out as mat4, q as unknown as quat, p as unknown as [number, number, number]);
+  const px = p[0], py = p[1], pz = p[2];
+  mat3FromQuat(_m3, q);
+  out[0] = _m3[0]; out[1] = _m3[1]; out[2] = _m3[2]; out[3] = 0;
+  out[4] = _m3[3]; out[5] = _m3[4]; out[6] = _m3[5]; out[7] = 0;
+  out[8] = _m3[6]; out[9] = _m3[7]; out[10] = _m3[8]; out[11] = 0;
+  out[12] = px; out[13] = py; out[14] = pz; out[15] = 1;
   return out;
 }
 
-/** The rotation of a rigid 4×4 transform as a unit quaternion. */
+/** out = [R(q) 0; 0 1], a pure rotation as a 4×4 matrix. */
+export function mat4FromQuat(out: Mat4, q: ArrayLike<number>): Mat4 {
+  mat3FromQuat(_m3, q);
+  out[0] = _m3[0]; out[1] = _m3[1]; out[2] = _m3[2]; out[3] = 0;
+  out[4] = _m3[3]; out[5] = _m3[4]; out[6] = _m3[5]; out[7] = 0;
+  out[8] = _m3[6]; out[9] = _m3[7]; out[10] = _m3[8]; out[11] = 0;
+  out[12] = 0; out[13] = 0; out[14] = 0; out[15] = 1;
+  return out;
+}
+
+/**
+ * The rotation of a 4×4 transform as a unit quaternion: its upper-left 3×3 block
+ * through quatFromMat3 (so a positive scale is removed; translation is ignored).
+ */
 export function quatFromMat4(out: Quat, m: ArrayLike<number>): Quat {
-  const r = new Float64Array([m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]);
-  return quatFromMat3(out, r);
+  return quatFromColumns(out, m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]);
 }
 
-/** R = R_axis(θ) as a matrix: Rodrigues' formula R = I + sin θ [a]× + (1 − cos θ)[a]×². */
+/** out = the upper-left 3×3 block of a 4×4 matrix (column-major both). */
+export function mat3FromMat4(out: Mat3, m: ArrayLike<number>): Mat3 {
+  const a00 = m[0], a10 = m[1], a20 = m[2], a01 = m[4], a11 = m[5], a21 = m[6], a02 = m[8], a12 = m[9], a22 = m[10];
+  out[0] = a00; out[1] = a10; out[2] = a20; out[3] = a01; out[4] = a11; out[5] = a21; out[6] = a02; out[7] = a12; out[8] = a22;
+  return out;
+}
+
+/** out = [R 0; 0 1] for a 3×3 matrix R (column-major both). */
+export function mat4FromMat3(out: Mat4, m: ArrayLike<number>): Mat4 {
+  const a00 = m[0], a10 = m[1], a20 = m[2], a01 = m[3], a11 = m[4], a21 = m[5], a02 = m[6], a12 = m[7], a22 = m[8];
+  out[0] = a00; out[1] = a10; out[2] = a20; out[3] = 0;
+  out[4] = a01; out[5] = a11; out[6] = a21; out[7] = 0;
+  out[8] = a02; out[9] = a12; out[10] = a22; out[11] = 0;
+  out[12] = 0; out[13] = 0; out[14] = 0; out[15] = 1;
+  return out;
+}
+
+// ---- Axis-angle ----------------------------------------------------------------
+
+/**
+ * R = R_axis(θ) as a matrix, Rodrigues' formula R = I + sin θ [a]× + (1 − cos θ)[a]×²
+ * (computed through the quaternion). The axis need not be unit; a zero axis gives I.
+ */
 export function mat3FromAxisAngle(out: Mat3, axis: ArrayLike<number>, theta: number): Mat3 {
-  const q = quatFromAxisAngle(new Float64Array(4), axis, theta);
-  return mat3FromQuat(out, q);
+  return mat3FromQuat(out, quatFromAxisAngle(_q, axis, theta));
 }
 
-/** Axis (unit) and angle in [0, π] of a rotation matrix. */
+/** Axis (unit) and angle in [0, π] of a rotation matrix; the identity gives the x axis and 0. */
 export function mat3ToAxisAngle(outAxis: Vec3, m: ArrayLike<number>): number {
-  const q = quatFromMat3(new Float64Array(4), m);
-  return quatToAxisAngle(outAxis, q);
+  return quatToAxisAngle(outAxis, quatFromMat3(_q, m));
 }
+
+/** The 4×4 rotation [R_axis(θ) 0; 0 1] (see mat3FromAxisAngle). */
+export function mat4FromAxisAngle(out: Mat4, axis: ArrayLike<number>, theta: number): Mat4 {
+  return mat4FromQuat(out, quatFromAxisAngle(_q, axis, theta));
+}
+
+/** Axis and angle of the rotation of a 4×4 transform (see quatFromMat4). */
+export function mat4ToAxisAngle(outAxis: Vec3, m: ArrayLike<number>): number {
+  return quatToAxisAngle(outAxis, quatFromMat4(_q, m));
+}
+
+// ---- Euler angles --------------------------------------------------------------
 
 /**
  * q = q_A(a) q_B(b) q_C(c) for order "ABC": intrinsic rotations, the first listed is
  * outermost. Angles in radians, given in the order's own sequence.
  */
 export function quatFromEuler(out: Quat, a: number, b: number, c: number, order: EulerOrder): Quat {
-  const [i, j, k] = eulerAxes(order);
-  const qa = [0, 0, 0, Math.cos(a / 2)]; qa[i] = Math.sin(a / 2);
-  const qb = [0, 0, 0, Math.cos(b / 2)]; qb[j] = Math.sin(b / 2);
-  const qc = [0, 0, 0, Math.cos(c / 2)]; qc[k] = Math.sin(c / 2);
-  quatMultiply(out, qa, qb);
-  return quatMultiply(out, out, qc);
+  const i = AXIS_INDEX[order[0] as 'X'], j = AXIS_INDEX[order[1] as 'X'], k = AXIS_INDEX[order[2] as 'X'];
+  _qa[0] = 0; _qa[1] = 0; _qa[2] = 0; _qa[i] = Math.sin(a / 2); _qa[3] = Math.cos(a / 2);
+  _qb[0] = 0; _qb[1] = 0; _qb[2] = 0; _qb[j] = Math.sin(b / 2); _qb[3] = Math.cos(b / 2);
+  // q_A q_B, then (q_A q_B) q_C with q_C's components read in place.
+  quatMultiply(_q, _qa, _qb);
+  _qa[0] = 0; _qa[1] = 0; _qa[2] = 0; _qa[k] = Math.sin(c / 2); _qa[3] = Math.cos(c / 2);
+  return quatMultiply(out, _q, _qa);
 }
 
 /** R = R_A(a) R_B(b) R_C(c) as a column-major matrix. */
 export function mat3FromEuler(out: Mat3, a: number, b: number, c: number, order: EulerOrder): Mat3 {
-  return mat3FromQuat(out, quatFromEuler(new Float64Array(4), a, b, c, order));
+  return mat3FromQuat(out, quatFromEuler(_q, a, b, c, order));
+}
+
+/** [R_A(a) R_B(b) R_C(c) 0; 0 1] as a column-major 4×4 matrix. */
+export function mat4FromEuler(out: Mat4, a: number, b: number, c: number, order: EulerOrder): Mat4 {
+  return mat4FromQuat(out, quatFromEuler(_q, a, b, c, order));
 }
 
 /**
- * The Euler angles (a, b, c) of R for order "ABC", with the middle angle b in
- * [−π/2, π/2]. At gimbal lock (|b| = π/2) only a ± c is defined; c is set to 0.
- *
- * With (i, j, k) the order's axes and s = +1 for a cyclic order (XYZ, YZX, ZXY),
- * −1 otherwise:  b = asin(s R_ik),  a = atan2(−s R_jk, R_kk),  c = atan2(−s R_ij, R_ii).
+ * The Euler angles (a, b, c) of R for order "ABC", with a, c in [−π, π] and the
+ * middle angle b in [−π/2, π/2]. With (i, j, k) the order's axes and s = +1 for a
+ * cyclic order (XYZ, YZX, ZXY), −1 otherwise:
+ *   b = atan2(s R_ik, √(R_ii² + R_ij²)),   a = atan2(−s R_jk, R_kk),
+ *   c = atan2(s M_ji, M_jj)  with  M = R_A(a)ᵀ R = R_B(b) R_C(c),
+ * so that c is computed from a and the pair stays consistent near gimbal lock.
+ * At gimbal lock (cos b < GIMBAL_EPS) only a ± c is defined: c is set to 0 and
+ * a = atan2(s R_kj, R_jj), as three.js does.
  */
 export function eulerFromMat3(out: Vec3, m: ArrayLike<number>, order: EulerOrder): Vec3 {
-  const [i, j, k] = eulerAxes(order);
+  const i = AXIS_INDEX[order[0] as 'X'], j = AXIS_INDEX[order[1] as 'X'], k = AXIS_INDEX[order[2] as 'X'];
   const s = (j - i + 3) % 3 === 1 ? 1 : -1;
-  // R[r][c] of a column-major matrix is m[c·3 + r].
-  const R = (r: number, c: number) => m[c * 3 + r];
-  const sinB = Math.max(-1, Math.min(1, s * R(i, k)));
-  const b = Math.asin(sinB);
-  if (Math.abs(sinB) < 1 - 1e-12) {
-    out[0] = Math.atan2(-s * R(j, k), R(k, k));
-    out[1] = b;
-    out[2] = Math.atan2(-s * R(i, j), R(i, i));
+  // R_rc of a column-major matrix is m[c·3 + r].
+  const Rii = m[i * 3 + i], Rij = m[j * 3 + i], Rik = m[k * 3 + i];
+  const Rji = m[i * 3 + j], Rjj = m[j * 3 + j], Rjk = m[k * 3 + j];
+  const Rki = m[i * 3 + k], Rkj = m[j * 3 + k], Rkk = m[k * 3 + k];
+  const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
+  // b = atan2(sin b, cos b) is accurate everywhere, unlike asin near ±π/2.
+  const b = Math.atan2(s * Rik, cosB);
+  let a: number, c: number;
+  if (cosB > GIMBAL_EPS) {
+    a = Math.atan2(-s * Rjk, Rkk);
+    const ca = Math.cos(a), sa = Math.sin(a);
+    // Row j of M = R_A(a)ᵀ R is cos a · (row j of R) + s sin a · (row k of R).
+    c = Math.atan2(s * (ca * Rji + s * sa * Rki), ca * Rjj + s * sa * Rkj);
   } else {
-    out[0] = Math.atan2(s * R(k, j), R(j, j));
-    out[1] = b;
-    out[2] = 0;
+    a = Math.atan2(s * Rkj, Rjj);
+    c = 0;
   }
+  // A NaN or infinite entry would spread; the identity's angles are the fallback.
+  if (!Number.isFinite(a + b + c)) { out[0] = 0; out[1] = 0; out[2] = 0; return out; }
+  out[0] = a; out[1] = b; out[2] = c;
   return out;
 }
 
-/** The Euler angles of a unit quaternion for an order (see eulerFromMat3). */
+/** The Euler angles of a quaternion (any non-zero length) for an order (see eulerFromMat3). */
 export function eulerFromQuat(out: Vec3, q: ArrayLike<number>, order: EulerOrder): Vec3 {
-  return eulerFromMat3(out, mat3FromQuat(new Float64Array(9), q), order);
+  return eulerFromMat3(out, mat3FromQuat(_m3, q), order);
+}
+
+/** The Euler angles of the rotation of a 4×4 transform (see eulerFromMat3). */
+export function eulerFromMat4(out: Vec3, m: ArrayLike<number>, order: EulerOrder): Vec3 {
+  return eulerFromMat3(out, mat3FromMat4(_m3, m), order);
+}
+
+/** The Euler angles of R_axis(θ) (see eulerFromMat3). */
+export function eulerFromAxisAngle(out: Vec3, axis: ArrayLike<number>, theta: number, order: EulerOrder): Vec3 {
+  return eulerFromQuat(out, quatFromAxisAngle(_q, axis, theta), order);
+}
+
+/** Axis (into outAxis) and angle in [0, π] of R_A(a) R_B(b) R_C(c). */
+export function axisAngleFromEuler(outAxis: Vec3, a: number, b: number, c: number, order: EulerOrder): number {
+  return quatToAxisAngle(outAxis, quatFromEuler(_q, a, b, c, order));
 }
