@@ -1,0 +1,75 @@
+/**
+ * The convergence-basin map: for every start pose on a grid over two DOFs (grid.ts),
+ * run one solver to the same target and keep how many iterations it needed, how it
+ * ended and the final error. Where a method depends on its start (CCD, GN) the map
+ * breaks into regions; where it is robust (LM) it is one colour.
+ *
+ *   const map = runJob(basinJob(problem, lm, { resolution: 100 }, { maxIterations: 100 }));
+ *   map.iterations[j * map.nx + i], STATUS_CODES[map.status[j * map.nx + i]]
+ *
+ * One job unit is one start pose. Each start re-initialises the solver (its init
+ * allocates a workspace); the iterations themselves run on solve()'s fast path.
+ */
+import type { Problem } from '../solvers/problem';
+import { solve } from '../solvers/run';
+import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
+import type { SolverKind } from '../trace/trace';
+import { gridX, gridY, resolveGrid, type Grid, type GridSpec } from './grid';
+import type { Job } from './job';
+import { emptyStatusCounts, statusCode, STATUS_CODES, type StatusCounts } from './status';
+
+export interface BasinMap extends Grid {
+  readonly solver: SolverKind;
+  /** Iterations used from each start (row-major j·nx + i). */
+  readonly iterations: Int32Array;
+  /** Index into STATUS_CODES of how each solve ended. */
+  readonly status: Uint8Array;
+  /** Final error ‖f(θ) − x̃‖ of each solve. */
+  readonly error: Float64Array;
+  readonly counts: StatusCounts;
+  /** Share of starts that converged, in [0, 1]. */
+  readonly successRate: number;
+  /** Most iterations any converged start needed (the colour scale's top). */
+  readonly maxIterations: number;
+}
+
+export function basinJob<O extends CommonOptions>(
+  problem: Problem, solver: Solver<O, SolverState>, spec: GridSpec = {}, options?: O,
+): Job<BasinMap> {
+  const grid = resolveGrid(problem, { resolution: 100, ...spec });
+  const { nx, ny, dofs: [a, b] } = grid;
+  const total = nx * ny;
+  const iterations = new Int32Array(total);
+  const status = new Uint8Array(total);
+  const error = new Float64Array(total);
+  const counts = emptyStatusCounts();
+  const theta0 = Float64Array.from(grid.theta);
+  let done = 0;
+  let maxIterations = 0;
+  return {
+    total,
+    get done() { return done; },
+    advance(units: number): boolean {
+      const end = Math.min(total, done + Math.max(1, units));
+      for (; done < end; done++) {
+        const i = done % nx, j = (done - i) / nx;
+        theta0[a] = gridX(grid, i);
+        theta0[b] = gridY(grid, j);
+        const r = solve(solver, problem, theta0, options);
+        iterations[done] = r.iterations;
+        status[done] = statusCode(r.status);
+        // A solver must never report NaN; if one does, the map shows it as a failure at +∞.
+        error[done] = Number.isNaN(r.error) ? Infinity : r.error;
+        counts[r.status] = (counts[r.status] ?? 0) + 1;
+        if (r.status === 'converged' && r.iterations > maxIterations) maxIterations = r.iterations;
+      }
+      return done >= total;
+    },
+    result(): BasinMap {
+      if (done < total) throw new Error('basinJob: result() before the job finished');
+      return { ...grid, solver: solver.kind, iterations, status, error, counts, successRate: counts.converged / total, maxIterations };
+    },
+  };
+}
+
+export { STATUS_CODES };

@@ -1,0 +1,136 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import '../test-utils';
+import { conditioning, manipulabilityEllipsoid, svd, symmetricEigen } from '../../src/analysis';
+
+/** U Σ Vᵀ as a rows × cols row-major matrix. */
+function recompose(U: Float64Array, sigma: Float64Array, V: Float64Array, m: number, n: number): Float64Array {
+  const k = sigma.length;
+  const out = new Float64Array(m * n);
+  for (let r = 0; r < m; r++) for (let c = 0; c < n; c++) {
+    let s = 0;
+    for (let q = 0; q < k; q++) s += U[r * k + q] * sigma[q] * V[c * k + q];
+    out[r * n + c] = s;
+  }
+  return out;
+}
+
+/** The planar 2-link arm's J (3 × 2): columns a_z × (x − p_i). */
+function armJacobian(l1: number, l2: number, t1: number, t2: number): number[] {
+  const s1 = Math.sin(t1), c1 = Math.cos(t1), s12 = Math.sin(t1 + t2), c12 = Math.cos(t1 + t2);
+  return [-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12, 0, 0];
+}
+
+const matrix = (m: number, n: number) => fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: m * n, maxLength: m * n });
+
+describe('svd', () => {
+  it('recomposes J = U Σ Vᵀ with orthonormal V and descending σ ≥ 0, tall and wide', () => {
+    for (const [m, n] of [[3, 2], [2, 3], [6, 4], [3, 7]] as const) {
+      fc.assert(fc.property(matrix(m, n), (entries) => {
+        const { U, sigma, V } = svd(entries, m, n);
+        const k = Math.min(m, n);
+        expect(sigma).toHaveLength(k);
+        for (let q = 0; q + 1 < k; q++) expect(sigma[q]).toBeGreaterThanOrEqual(sigma[q + 1]);
+        expect(sigma[k - 1]).toBeGreaterThanOrEqual(0);
+        expect(recompose(U, sigma, V, m, n)).toBeCloseToArray(entries, 1e-11);
+        for (let a = 0; a < k; a++) for (let b = 0; b < k; b++) {
+          let d = 0;
+          for (let r = 0; r < n; r++) d += V[r * k + a] * V[r * k + b];
+          expect(d).toBeCloseTo(a === b ? 1 : 0, 10);
+        }
+      }), { seed: 42, numRuns: 100 });
+    }
+  });
+
+  it('gives σ = 0 and no NaN for a zero or rank-deficient J', () => {
+    const zero = svd(new Float64Array(6), 3, 2);
+    expect(Array.from(zero.sigma)).toEqual([0, 0]);
+    expect(Array.from(zero.U).every(Number.isFinite)).toBe(true);
+    // The stretched 2-link arm: both columns parallel, rank 1.
+    const J = armJacobian(1, 1, 0.4, 0);
+    const s = svd(J, 3, 2);
+    expect(s.sigma[1]).toBe(0);
+    expect(Array.from(s.U).every(Number.isFinite)).toBe(true);
+  });
+});
+
+describe('symmetricEigen', () => {
+  it('decomposes A = V Λ Vᵀ for random symmetric matrices', () => {
+    fc.assert(fc.property(matrix(4, 4), (e) => {
+      const A = new Float64Array(16);
+      for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) A[r * 4 + c] = e[r * 4 + c] + e[c * 4 + r];
+      const { values, vectors } = symmetricEigen(A, 4);
+      const back = recompose(vectors, values, vectors, 4, 4);
+      expect(back).toBeCloseToArray(A, 1e-11);
+      for (let q = 0; q < 3; q++) expect(values[q]).toBeGreaterThanOrEqual(values[q + 1]);
+    }), { seed: 42, numRuns: 100 });
+  });
+});
+
+describe('conditioning', () => {
+  it('gives σ₁σ₂ = l₁l₂|sin θ₂| for the 2-link arm, and cond = σ₁/σ₂', () => {
+    for (const t2 of [0.3, 1, 2.5, -1.2]) {
+      const c = conditioning(armJacobian(1, 0.6, 0.7, t2), 3, 2);
+      // det of the 2 × 2 block: l₁ l₂ sin θ₂
+      expect(c.sigma[0] * c.sigma[1]).toBeCloseTo(0.6 * Math.abs(Math.sin(t2)), 12);
+      expect(c.cond).toBeCloseTo(c.sigmaMax / c.sigmaMin, 10);
+      expect(c.rank).toBe(2);
+    }
+  });
+  it('reports the stretched arm as singular: σ_min = 0, cond = ∞, rank 1', () => {
+    const c = conditioning(armJacobian(1, 1, 0.2, 0), 3, 2);
+    expect(c.sigmaMin).toBe(0);
+    expect(c.cond).toBe(Infinity);
+    expect(c.rank).toBe(1);
+  });
+  it('gives cond = 1 for a zero J instead of 0/0', () => {
+    expect(conditioning(new Float64Array(6), 3, 2).cond).toBe(1);
+  });
+});
+
+describe('manipulabilityEllipsoid', () => {
+  it('has radii² = the eigenvalues of J Jᵀ and axes that are its eigenvectors (an independent check of the SVD)', () => {
+    fc.assert(fc.property(matrix(3, 4), (J) => {
+      const ell = manipulabilityEllipsoid(J, 3, 4, 0, [1, 2, 3]);
+      const JJt = new Float64Array(9);
+      for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) {
+        let s = 0;
+        for (let c = 0; c < 4; c++) s += J[a * 4 + c] * J[b * 4 + c];
+        JJt[a * 3 + b] = s;
+      }
+      const eig = symmetricEigen(JJt, 3);
+      expect(ell.radii.map((r) => r * r)).toBeCloseToArray(eig.values, 1e-10);
+      for (let k = 0; k < 3; k++) {
+        // (J Jᵀ) a_k = r_k² a_k
+        const a = ell.axes[k];
+        const Ja = [0, 1, 2].map((r) => JJt[r * 3] * a[0] + JJt[r * 3 + 1] * a[1] + JJt[r * 3 + 2] * a[2]);
+        expect(Ja).toBeCloseToArray(a.map((x) => x * ell.radii[k] ** 2), 1e-10);
+        expect(Math.hypot(...a)).toBeCloseTo(1, 12);
+      }
+      // w² = det(J Jᵀ) = Π λ_k (compared squared: √ of a rounding-level λ is ~1e−9)
+      expect(ell.manipulability ** 2).toBeCloseTo(eig.values[0] * eig.values[1] * eig.values[2], 9);
+      expect(ell.centre).toEqual([1, 2, 3]);
+    }), { seed: 42, numRuns: 200 });
+  });
+  it('gives a 2-link arm radii σ₁σ₂ = l₁l₂|sin θ₂| in the plane, zero across it, and a right-handed frame', () => {
+    const ell = manipulabilityEllipsoid(armJacobian(1, 0.5, 0.3, 1.2), 3, 2);
+    expect(ell.radii[0] * ell.radii[1]).toBeCloseTo(0.5 * Math.sin(1.2), 12);
+    expect(ell.radii[2]).toBe(0);
+    expect(Math.abs(ell.axes[2][2])).toBeCloseTo(1, 12);
+    const [a, b, c] = ell.axes;
+    const cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    expect(cross).toBeCloseToArray(c, 1e-12);
+  });
+  it('flattens to a segment for the stretched arm, its long axis across the arm', () => {
+    const ell = manipulabilityEllipsoid(armJacobian(1, 1, 0, 0), 3, 2);
+    // Stretched along x: every joint moves the tip along y, with radius √(2² + 1²).
+    expect(ell.radii).toBeCloseToArray([Math.sqrt(5), 0, 0], 1e-12);
+    expect(Math.abs(ell.axes[0][1])).toBeCloseTo(1, 12);
+  });
+  it('picks the rows of the chosen effector of a stacked J', () => {
+    const J = [...armJacobian(1, 1, 0.3, 0.5), ...armJacobian(2, 1, 0.1, 1.1)];
+    const second = manipulabilityEllipsoid(J, 6, 2, 1);
+    expect(second.radii).toBeCloseToArray(manipulabilityEllipsoid(armJacobian(2, 1, 0.1, 1.1), 3, 2).radii, 1e-12);
+    expect(() => manipulabilityEllipsoid(J, 6, 2, 2)).toThrow(/no effector 2/);
+  });
+});

@@ -1,0 +1,97 @@
+import { describe, expect, it } from 'vitest';
+import '../test-utils';
+import { seededRandom } from '../test-utils';
+import { createFkState, forwardKinematics, planarArm, pointToWorld } from '../../src/kinematics';
+import { createProblem } from '../../src/solvers/problem';
+import { gridX, gridY, landscapeJob, runJob, AnalysisError, resolveGrid } from '../../src/analysis';
+
+const target: [number, number, number] = [0.6, 0.9, 0];
+
+describe('landscapeJob', () => {
+  it('gives F = ½‖f(θ) − x̃‖² by the 2-link arm\'s trigonometry at every node', () => {
+    const l = [1, 0.7];
+    const problem = createProblem({ skeleton: planarArm(l), effectors: [{ joint: 'end', target }] });
+    const land = runJob(landscapeJob(problem, { resolution: [41, 37] }));
+    expect(land.nx).toBe(41);
+    expect(land.ny).toBe(37);
+    expect(land.ranges[0]).toBeCloseToArray([-Math.PI, Math.PI], 0);
+    let worst = 0;
+    for (let j = 0; j < land.ny; j++) {
+      for (let i = 0; i < land.nx; i++) {
+        const t1 = gridX(land, i), t2 = gridY(land, j);
+        // f(θ) = (l₁ cos θ₁ + l₂ cos(θ₁+θ₂), l₁ sin θ₁ + l₂ sin(θ₁+θ₂))
+        const fx = l[0] * Math.cos(t1) + l[1] * Math.cos(t1 + t2);
+        const fy = l[0] * Math.sin(t1) + l[1] * Math.sin(t1 + t2);
+        const F = 0.5 * ((fx - target[0]) ** 2 + (fy - target[1]) ** 2);
+        worst = Math.max(worst, Math.abs(land.values[j * land.nx + i] - F));
+      }
+    }
+    expect(worst).toBeLessThan(1e-14);
+    expect(land.min).toBeLessThan(land.max);
+  });
+
+  it('slices a 4-link arm through two chosen DOFs, the others held at the base pose, matching direct FK', () => {
+    const arm = planarArm([1, 0.8, 0.6, 0.4]);
+    const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'end', target: [1, 1, 0], weight: 2 }] });
+    const base = [0.3, -0.5, 0.9, 0.2];
+    const land = runJob(landscapeJob(problem, { dofs: [1, 3], theta: base, resolution: 25, ranges: [[-1, 2], [0, 3]] }));
+    const fk = createFkState(arm);
+    const x = [0, 0, 0];
+    const rand = seededRandom(7);
+    for (let s = 0; s < 50; s++) {
+      const i = Math.floor(rand() * 25), j = Math.floor(rand() * 25);
+      const theta = [...base];
+      theta[1] = -1 + (3 * i) / 24;
+      theta[3] = (3 * j) / 24;
+      forwardKinematics(arm, theta, fk);
+      pointToWorld(fk, 4, [0, 0, 0], x);
+      // weighted: F = ½ w² ‖f − x̃‖²
+      const F = 0.5 * 4 * ((x[0] - 1) ** 2 + (x[1] - 1) ** 2 + x[2] ** 2);
+      expect(land.values[j * 25 + i]).toBeCloseTo(F, 13);
+    }
+    expect(land.names).toEqual(['joint1.Zrotation', 'joint3.Zrotation']);
+  });
+
+  it('reports the grid minimum at a pose that reaches the target', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 1]), effectors: [{ joint: 'end', target: [1, 1, 0] }] });
+    const land = runJob(landscapeJob(problem, { resolution: 201 }));
+    // Exact solutions: (0, π/2) and (π/2, −π/2); the grid has both nodes.
+    expect(land.min).toBeCloseTo(0, 12);
+    const [a, b] = land.argmin;
+    const ok = (Math.abs(a) < 1e-9 && Math.abs(b - Math.PI / 2) < 1e-9) || (Math.abs(a - Math.PI / 2) < 1e-9 && Math.abs(b + Math.PI / 2) < 1e-9);
+    expect(ok).toBe(true);
+  });
+
+  it('advances row by row and refuses a result before the end', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 1]), effectors: [{ joint: 'end', target }] });
+    const job = landscapeJob(problem, { resolution: 10 });
+    expect(job.total).toBe(10);
+    expect(job.advance(3)).toBe(false);
+    expect(job.done).toBe(3);
+    expect(() => job.result()).toThrow(/before the job finished/);
+    expect(job.advance(100)).toBe(true);
+    expect(job.result().values.every(Number.isFinite)).toBe(true);
+  });
+
+  it('uses finite DOF limits as the default range', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 1], { min: -1, max: 2 }), effectors: [{ joint: 'end', target }] });
+    const grid = resolveGrid(problem, {});
+    expect(grid.ranges[0]).toBeCloseToArray([-1, 2], 0);
+  });
+});
+
+describe('resolveGrid', () => {
+  const problem = createProblem({ skeleton: planarArm([1, 1]), effectors: [{ joint: 'end', target }] });
+  it('names what is wrong with a bad spec', () => {
+    expect(() => resolveGrid(problem, { dofs: [0, 0] })).toThrow(AnalysisError);
+    expect(() => resolveGrid(problem, { dofs: [0, 5] })).toThrow(/no DOF with index 5/);
+    expect(() => resolveGrid(problem, { ranges: [[1, 0], [0, 1]] })).toThrow(/ranges\[0\]/);
+    expect(() => resolveGrid(problem, { resolution: 1 })).toThrow(/nx = 1/);
+    expect(() => resolveGrid(problem, { theta: [0] })).toThrow(/expected 2 values/);
+    expect(() => resolveGrid(problem, { theta: [0, NaN] })).toThrow(/theta\[1\]/);
+  });
+  it('refuses a one-DOF problem with a clear message', () => {
+    const one = createProblem({ skeleton: planarArm([1]), effectors: [{ joint: 'end', target: [1, 0, 0] }] });
+    expect(() => resolveGrid(one, {})).toThrow(/needs two/);
+  });
+});
