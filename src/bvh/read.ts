@@ -180,17 +180,20 @@ function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; fram
 
   let C = 0;
   for (const spec of specs) C += spec.channels.length;
-  // Refuse a lying frame count before allocating: C values need at least 2C − 1
-  // characters and each frame after the first a line break, so N frames need 2NC − 1.
   const remaining = s.length - s.pos;
-  const minChars = C > 0 ? 2 * frameCount * C - 1 : frameCount - 1;
-  if (frameCount > 0 && minChars > remaining) {
-    throw new BvhParseError(
-      `Frames: ${frameCount} cannot fit: ${frameCount} frames of ${C} values need at least ${minChars} more characters, but the file has ${remaining}`,
-      countLine, countColumn,
-    );
+  // Never allocate for a lying frame count: C values need at least 2C − 1 characters
+  // and a line break after them, so at most ⌊(remaining + 1) / 2C⌋ frames can follow.
+  // Reading stops with "the file ends after k frames" long before that many are read.
+  const capacity = C > 0 ? Math.min(frameCount, Math.floor((remaining + 1) / (2 * C))) : 0;
+  if (C === 0 && frameCount > 0) {
+    // With no channels each frame is an empty line; a count the file cannot hold is a lie.
+    let room = 0;
+    for (let p = s.pos; p < s.length; p++) if (s.text.charCodeAt(p) === 10) room++;
+    if (frameCount > room) {
+      throw new BvhParseError(`Frames: ${frameCount} cannot fit: the skeleton has no channels, so each frame is an empty line, and the file has room for ${room}`, countLine, countColumn);
+    }
   }
-  const motion = new Float64Array(frameCount * C);
+  const motion = new Float64Array(capacity * C);
   if (C > 0) readFrames(s, specs, motion, frameCount, C, framesLine);
   if (s.next()) {
     const extra = Number.isFinite(s.tokenNumber()) ? 'more frame data' : s.found();
@@ -206,6 +209,7 @@ function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: numb
       throw s.errorHere(`the file ends after ${f} frame${f === 1 ? '' : 's'}, expected ${N} (Frames: ${N} at line ${framesLine})`);
     }
     const line = s.line;
+    // f < capacity whenever this frame can be complete; a write past the end is a no-op.
     const base = f * C;
     let count = 0;
     while (!s.skipInlineSpace()) {
