@@ -1,0 +1,19 @@
+/**
+ * Lessons: the file format (schema.ts, source.ts, lessons/README.md), parsing with
+ * line numbers (parse.ts), inheritance (merge.ts), running a step headless
+ * (runner.ts, trace.ts), expectations (expect.ts) and the whole check (check.ts).
+ * No DOM and no three.js here; the page's narration renderer is src/ui/lesson.
+ */
+export * from './schema';
+export { StepSchema, type StepInput } from './partial';
+export * from './issues';
+export { splitLesson, type Block, type LessonSource, type StepSource } from './source';
+export { parseLesson, findStep, type Lesson, type LessonStep, type ParseResult } from './parse';
+export { mergeState } from './merge';
+export { buildScene, poseToTheta, StateError, type BvhLoader, type BuiltScene } from './scene';
+export { cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace, type TraceKind } from './trace';
+export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
+export { checkExpect, compareAt, show, type ExpectFault } from './expect';
+export { lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, type LiveFilter, type LiveRef, type Lookup, type ValuePath } from './values';
+export { checkLesson, type CheckOptions, type CheckResult, type NarrationReport } from './check';
+export { lessonJsonSchema, lessonJsonSchemaText } from './json-schema';

@@ -1,0 +1,111 @@
+/**
+ * Runs a step headless: its resolved state becomes a skeleton, a pose θ₀ and, for a
+ * solve, a Problem (src/solvers/problem.ts); the trace is recorded deterministically
+ * (the same state gives the same trace, bit for bit) and the cursor placed by `run`.
+ * Steps with the same problem share one recorded trace through the cache.
+ */
+import { createProblem, type EffectorSpec, type Problem } from '../solvers/problem';
+import { record } from '../solvers/run';
+import type { Solver } from '../solvers/solver';
+import type { SolverKind } from '../trace/trace';
+import type { Skeleton } from '../kinematics/skeleton';
+import type { StepState } from './schema';
+import type { LessonStep } from './parse';
+import { buildScene, jointByName, poseToTheta, StateError, type BvhLoader } from './scene';
+import { cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace } from './trace';
+import { listNames } from './issues';
+
+/** The Solver for a kind (src/solvers/registry.ts), or undefined if it is not available. */
+export type SolverLookup = (kind: SolverKind) => Solver | undefined;
+
+export interface RunOptions {
+  readonly solvers?: SolverLookup;
+  readonly loadBvh?: BvhLoader;
+  /** Traces by problem, shared between the steps of a lesson. */
+  readonly cache?: Map<string, StepRun>;
+}
+
+export interface StepRun {
+  readonly skeleton: Skeleton;
+  /** θ₀: the pose the trace starts from (radians, metres). */
+  readonly theta0: Float64Array;
+  readonly problem?: Problem;
+  readonly trace: LessonTrace;
+  /** The event index the step's `run` places the cursor on. */
+  readonly cursor: number;
+}
+
+/** Runs one resolved step; a fault in its state throws StateError with the field's path. */
+export function runStep(step: Pick<LessonStep, 'state'>, options: RunOptions = {}): StepRun {
+  const { state } = step;
+  const key = traceKey(state);
+  const cached = options.cache?.get(key);
+  const base = cached ?? record_(state, options);
+  if (!cached) options.cache?.set(key, base);
+  return { ...base, cursor: cursorOf(base.trace, state.run) };
+}
+
+function traceKey(s: StepState): string {
+  const { scene, pose, target, effector, effectors, base, solver } = s;
+  const { trace, joint, point, relativeTo } = s.run;
+  return JSON.stringify({ scene, pose, target, effector, effectors, base, solver, trace, joint, point, relativeTo });
+}
+
+function record_(state: StepState, options: RunOptions): StepRun {
+  const scene = buildScene(state.scene, options.loadBvh);
+  const { skeleton } = scene;
+  const theta0 = poseToTheta(skeleton, scene.theta, state.pose);
+  const run = state.run;
+  if (run.trace === 'fk') {
+    const j = run.relativeTo === undefined ? undefined : jointByName(skeleton, run.relativeTo, ['run', 'relativeTo']);
+    return { skeleton, theta0, trace: fkRootToLeafTrace(skeleton, theta0, j), cursor: 0 };
+  }
+  if (run.trace === 'fk-leaf-to-root') {
+    const fallback = state.effector?.joint ?? (scene.end === undefined ? undefined : skeleton.joints[scene.end].name);
+    const name = run.joint ?? fallback;
+    if (name === undefined) throw new StateError(['run', 'joint'], 'missing: which joint\'s frame the point x₀ is in');
+    const k = jointByName(skeleton, name, run.joint ? ['run', 'joint'] : ['effector', 'joint']);
+    const x0 = run.point ?? (state.effector?.point as [number, number, number] | undefined) ?? [0, 0, 0];
+    return { skeleton, theta0, trace: fkLeafToRootTrace(skeleton, theta0, k, x0), cursor: 0 };
+  }
+
+  const problem = buildProblem(state, skeleton, scene.end);
+  if (!state.solver) throw new StateError(['solver'], 'missing: a solve step needs a solver (solver: { kind: … })');
+  const { kind, ...opts } = state.solver;
+  const solver = options.solvers?.(kind);
+  if (!solver) throw new StateError(['solver', 'kind'], `the ${kind} solver is not available in this build`);
+  const known = Object.keys(solver.defaults());
+  for (const name of Object.keys(opts)) {
+    if (!known.includes(name)) throw new StateError(['solver', name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
+  }
+  let trace;
+  try {
+    trace = record(solver, problem, theta0, opts as never);
+  } catch (err) {
+    throw new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`);
+  }
+  return { skeleton, theta0, problem, trace: fromSolverTrace(trace), cursor: 0 };
+}
+
+function buildProblem(state: StepState, skeleton: Skeleton, end: number | undefined): Problem {
+  if (state.target && state.effectors) throw new StateError(['effectors'], 'set either target (one effector) or effectors (several), not both: set the other to null');
+  let effectors: EffectorSpec[];
+  if (state.effectors) {
+    effectors = state.effectors.map((e, i) => ({
+      joint: jointByName(skeleton, e.joint, ['effectors', i, 'joint']), point: e.point, target: e.target, weight: e.weight,
+    }));
+  } else {
+    if (!state.target) throw new StateError(['target'], 'missing: a solve step needs a target [x, y, z] (or effectors)');
+    const name = state.effector?.joint;
+    if (name === undefined && end === undefined) throw new StateError(['effector'], 'missing: a BVH scene needs effector: { joint: … }');
+    const joint = name === undefined ? end! : jointByName(skeleton, name, ['effector', 'joint']);
+    effectors = [{ joint, point: state.effector?.point, target: state.target }];
+  }
+  const base = state.base === undefined ? undefined : jointByName(skeleton, state.base, ['base']);
+  try {
+    return createProblem({ skeleton, effectors, base });
+  } catch (err) {
+    const message = (err as Error).message;
+    throw new StateError(state.base !== undefined && /base/.test(message) ? ['base'] : state.effectors ? ['effectors'] : ['effector'], message);
+  }
+}

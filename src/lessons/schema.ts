@@ -1,0 +1,253 @@
+/**
+ * The one schema of a lesson file. Everything else is derived from it: the
+ * TypeScript types (z.infer), the per-step authoring schema (every field optional,
+ * null allowed, see partial.ts) and lessons/schema.json for editor completion
+ * (json-schema.ts).
+ *
+ * Units at this edge: angles in degrees (a lesson author thinks in degrees, the
+ * solvers in radians; the runner converts), lengths in metres.
+ *
+ * Messages written here start with a lowercase letter; errors.ts rewrites zod's own
+ * (capitalised) messages into the same style.
+ */
+import * as z from 'zod';
+
+/** A list of choices whose error names what was given and what is allowed. */
+function oneOf<const T extends readonly [string, ...string[]]>(values: T, noun: string) {
+  return z.enum(values, {
+    error: (iss) => `unknown ${noun} ${JSON.stringify(iss.input)} (expected one of ${values.join(', ')})`,
+  });
+}
+
+const finite = z.number({ error: (iss) => `expected a number, got ${describeInput(iss.input)}` })
+  .refine(Number.isFinite, { message: 'expected a finite number' });
+
+/** How an unexpected input reads in an error message. */
+export function describeInput(input: unknown): string {
+  if (input === undefined) return 'nothing';
+  if (input === null) return 'null';
+  if (Array.isArray(input)) return `a list of ${input.length}`;
+  if (typeof input === 'object') return 'a mapping';
+  if (typeof input === 'string') return JSON.stringify(input);
+  return `${typeof input} ${String(input)}`;
+}
+
+export const Vec3Schema = z.tuple([finite, finite, finite], {
+  error: (iss) => `expected [x, y, z], got ${describeInput(iss.input)}`,
+}).describe('A point or vector [x, y, z] in metres.');
+
+/** A [min, max] pair; degrees for rotations, metres for translations. */
+const RangeSchema = z.tuple([finite, finite], {
+  error: (iss) => `expected [min, max], got ${describeInput(iss.input)}`,
+});
+
+export const SOLVER_KINDS = ['two-joint', 'ccd', 'gd', 'gn', 'lm'] as const;
+export const TRACE_KINDS = ['solve', 'fk', 'fk-leaf-to-root'] as const;
+export const SOLVE_STATUSES = ['converged', 'stalled', 'diverged', 'max-iterations', 'unreachable'] as const;
+export const OVERLAYS = [
+  'frames', 'hinge-axes', 'limits', 'ball-joints', 'labels', 'positions', 'effector', 'target', 'grid', 'workspace',
+  'leaf-to-root', 'ccd-vectors', 'jacobian', 'residual', 'step', 'ghost', 'manipulability', 'trust-region',
+] as const;
+export const PLOTS = ['error', 'lambda', 'rho', 'mu', 'alpha', 'step-size', 'fd-error'] as const;
+export const FORMULAS = [
+  'none', 'fk-root-to-leaf', 'fk-leaf-to-root', 'rotations', 'relative-rotation', 'reachability', 'two-joint',
+  'ccd', 'jacobian', 'gd', 'gn', 'lm',
+] as const;
+export const CAMERA_PRESETS = ['front', 'top', 'side', 'iso'] as const;
+export const LOCKABLE = ['scene', 'pose', 'target', 'solver', 'parameters', 'playback', 'camera'] as const;
+export const SCENE_SPECIALS = ['target', 'effector', 'base', 'workspace', 'origin'] as const;
+
+// ---- Scene ----------------------------------------------------------------------
+
+export const BoneSchema = z.strictObject({
+  name: z.string().min(1).optional().describe('Name of the joint at the start of this bone (default joint0, joint1, …).'),
+  length: finite.refine((v) => v >= 0, { message: 'a bone length cannot be negative' })
+    .describe('Bone length l_i in metres.'),
+  joint: oneOf(['hinge', 'ball', 'fixed'], 'joint type').default('hinge')
+    .describe('The joint at the start of this bone: hinge (one rotation), ball (three, in `order`) or fixed.'),
+  axis: z.union([oneOf(['X', 'Y', 'Z'], 'axis'), Vec3Schema], {
+    error: (iss) => `expected X, Y, Z or [x, y, z], got ${describeInput(iss.input)}`,
+  }).optional().describe('A hinge\'s axis in its own frame (default Z).'),
+  order: oneOf(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'], 'Euler order').optional()
+    .describe('A ball joint\'s Euler order, intrinsic, read left to right (default ZXY, as BVH).'),
+  limits: z.union([RangeSchema, z.tuple([RangeSchema, RangeSchema, RangeSchema])], {
+    error: () => 'expected [min, max] (hinge) or three [min, max] pairs (ball), in degrees',
+  }).optional().describe('Joint limits in degrees: [min, max] for a hinge, three pairs for a ball (in `order`).'),
+  stretch: z.union([z.boolean(), RangeSchema], {
+    error: (iss) => `expected true, false or [min, max] in metres, got ${describeInput(iss.input)}`,
+  }).optional().describe('A stretchable bone: adds a translation along the bone (limits in metres).'),
+});
+
+export const ChainSchema = z.strictObject({
+  bones: z.array(BoneSchema).min(1, { message: 'a chain needs at least one bone' })
+    .describe('The bones from the root outwards; each starts at a joint.'),
+  direction: oneOf(['X', 'Y'], 'bone direction').default('X').describe('Direction the bones point at rest.'),
+  end: z.string().min(1).default('end').describe('Name of the joint at the tip (the default effector).'),
+});
+
+export const BvhSceneSchema = z.strictObject({
+  file: z.string().min(1).describe('Path of a BVH file, relative to the lesson file.'),
+  frame: z.number().int().nonnegative().default(0).describe('The frame whose pose the step starts from.'),
+});
+
+export const SceneSchema = z.strictObject({
+  chain: ChainSchema.optional().describe('A chain described inline.'),
+  bvh: BvhSceneSchema.optional().describe('A BVH clip.'),
+});
+
+// ---- Problem --------------------------------------------------------------------
+
+export const EffectorSchema = z.strictObject({
+  joint: z.string().min(1).describe('The joint that carries the effector.'),
+  point: Vec3Schema.optional().describe('The effector point in that joint\'s frame (default its origin).'),
+});
+
+export const EffectorTargetSchema = z.strictObject({
+  joint: z.string().min(1),
+  point: Vec3Schema.optional(),
+  target: Vec3Schema,
+  weight: finite.refine((v) => v > 0, { message: 'a weight must be positive' }).optional(),
+});
+
+/** Degrees for rotation DOFs, metres for translations: a list in θ order, or DOF name → value. */
+export const PoseSchema = z.union([z.array(finite), z.record(z.string(), finite)], {
+  error: () => 'expected a list of DOF values or a mapping from DOF name to value',
+}).describe('The pose θ in degrees (rotations) and metres (translations): a list in DOF order, or DOF name → value.');
+
+const SolverOptionValue = z.union([z.number(), z.string(), z.boolean()]);
+
+export const SolverSchema = z.strictObject({
+  kind: oneOf(SOLVER_KINDS, 'solver').describe('The IK method.'),
+  maxIterations: z.number().int().positive().optional(),
+  tolerance: finite.refine((v) => v > 0, { message: 'the tolerance must be positive' }).optional(),
+}).catchall(SolverOptionValue).describe('The solver and its options (the solver\'s own option names, e.g. lambda0).');
+
+// ---- Playback and view ----------------------------------------------------------
+
+export const RunSchema = z.strictObject({
+  trace: oneOf(TRACE_KINDS, 'trace').default('solve')
+    .describe('What this step plays: the solver on the problem (solve), root-to-leaf FK (fk) or leaf-to-root FK.'),
+  granularity: z.string().min(1).default('iteration')
+    .describe('The unit of `count`: iteration, event, or an event type such as ccd-joint or lm-trial.'),
+  count: z.union([z.number().int().nonnegative(), z.literal('end')], {
+    error: (iss) => `expected a whole number ≥ 0 or "end", got ${describeInput(iss.input)}`,
+  }).default('end').describe('Where the cursor stands: this many units from the start of the trace, or the end.'),
+  joint: z.string().min(1).optional().describe('fk-leaf-to-root: the joint whose frame x₀ is in (default the effector).'),
+  point: Vec3Schema.optional().describe('fk-leaf-to-root: the point x₀ in that frame (default the effector point).'),
+  relativeTo: z.string().min(1).optional().describe('fk: also report R_i^j = Q_jᵀ Q_i relative to this joint.'),
+});
+
+export const CameraSchema = z.strictObject({
+  preset: oneOf(CAMERA_PRESETS, 'camera preset').optional(),
+  position: Vec3Schema.optional(),
+  lookAt: Vec3Schema.optional(),
+  zoom: finite.refine((v) => v > 0, { message: 'zoom must be positive' }).optional(),
+});
+
+export const ThetaSpaceSchema = z.union([z.boolean(), z.strictObject({
+  dofs: z.tuple([z.string().min(1), z.string().min(1)]).describe('The two DOFs (names) spanning the panel.'),
+})], { error: () => 'expected true, false or { dofs: [name, name] }' });
+
+export const ViewSchema = z.strictObject({
+  overlays: z.array(oneOf(OVERLAYS, 'overlay')).default(['frames', 'effector', 'target', 'grid']),
+  plots: z.array(oneOf(PLOTS, 'plot')).default([]),
+  formula: oneOf(FORMULAS, 'formula').default('none'),
+  camera: CameraSchema.default({ preset: 'front' }),
+  thetaSpace: ThetaSpaceSchema.default(false),
+});
+
+export const HighlightSchema = z.strictObject({
+  terms: z.array(z.string().min(1)).optional().describe('Terms of the formula, as the formula panel names them (e.g. Q_{i-1}).'),
+  objects: z.array(z.string().min(1)).optional().describe('Joints by name, or target, effector, base, workspace, origin.'),
+  series: z.array(oneOf(PLOTS, 'plot series')).optional(),
+});
+
+// ---- Expectations ---------------------------------------------------------------
+
+/** The name of another value at the cursor, e.g. xRootToLeaf or theta[1]. */
+const ValueName = z.string().regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*$/, { message: 'expected a number or a value name such as theta[1]' });
+const BoundSchema = z.union([finite, ValueName], { error: () => 'expected a number or a value name such as theta[1]' });
+
+export const ComparatorSchema = z.union([
+  finite, z.boolean(), z.string(), z.array(finite),
+  z.strictObject({
+    below: BoundSchema.optional(), above: BoundSchema.optional(),
+    atMost: BoundSchema.optional(), atLeast: BoundSchema.optional(),
+    near: z.union([finite, z.array(finite), ValueName]).optional(),
+    tol: finite.refine((v) => v >= 0, { message: 'tol cannot be negative' }).optional(),
+    equals: z.union([finite, z.boolean(), z.string()]).optional(),
+  }),
+], { error: () => 'expected a value, a list of numbers, or { below, above, atMost, atLeast, near, tol, equals }' });
+
+const CountRange = z.union([z.number().int().nonnegative(), z.strictObject({
+  min: z.number().int().nonnegative().optional(),
+  max: z.number().int().nonnegative().optional(),
+})], { error: () => 'expected a whole number or { min, max }' });
+
+export const ExpectSchema = z.strictObject({
+  status: z.union([oneOf(SOLVE_STATUSES, 'status'), z.array(oneOf(SOLVE_STATUSES, 'status'))])
+    .optional().describe('How the whole solve ended (one status or a list of allowed ones).'),
+  iterations: CountRange.optional().describe('Iterations of the whole solve.'),
+  events: CountRange.optional().describe('Events in the whole trace.'),
+  event: z.string().min(1).optional().describe('The type of the event at the cursor, e.g. lm-trial.'),
+  error: ComparatorSchema.optional().describe('The error ‖f(θ) − x̃‖ at the cursor.'),
+  at: z.record(z.string(), ComparatorSchema).optional()
+    .describe('Values at the cursor by name, e.g. rho, accepted, theta[1], p[2], Q.'),
+  shrinks: z.array(z.string().min(1)).optional().describe('Values smaller at the cursor than at the previous event that has them.'),
+  grows: z.array(z.string().min(1)).optional().describe('Values larger at the cursor than at the previous event that has them.'),
+  nonIncreasing: z.array(z.string().min(1)).optional().describe('Values that never rise from the start to the cursor.'),
+});
+
+// ---- A step and the lesson ------------------------------------------------------
+
+/** The keys a step inherits from the previous one. */
+export const StateSchema = z.strictObject({
+  scene: SceneSchema.optional(),
+  pose: PoseSchema.optional(),
+  target: Vec3Schema.optional().describe('The target x̃ of the single effector.'),
+  effector: EffectorSchema.optional().describe('The single effector (default the chain\'s end joint).'),
+  effectors: z.array(EffectorTargetSchema).min(1).optional().describe('Several effectors with a target each (instead of target).'),
+  base: z.string().min(1).optional().describe('The base joint: the moving joints are the path from it to the effector.'),
+  solver: SolverSchema.optional(),
+  run: RunSchema.default({ trace: 'solve', granularity: 'iteration', count: 'end' }),
+  view: ViewSchema.default({ overlays: ['frames', 'effector', 'target', 'grid'], plots: [], formula: 'none', camera: { preset: 'front' }, thetaSpace: false }),
+  lock: z.array(oneOf(LOCKABLE, 'control')).default([]).describe('Controls a student cannot change in this step.'),
+});
+
+/** The keys that belong to one step only and are not inherited. */
+export const StepOwnSchema = z.strictObject({
+  id: z.string().regex(/^[a-z][a-z0-9-]*$/, { message: 'a step id is lowercase letters, digits and hyphens, starting with a letter' })
+    .optional().describe('A stable name for links (#/lesson/<lesson>/<id>).'),
+  title: z.string().min(1).optional(),
+  notes: z.string().optional().describe('Presenter notes.'),
+  highlight: HighlightSchema.optional(),
+  expect: ExpectSchema.optional(),
+});
+
+export const INHERITED_KEYS = Object.keys(StateSchema.shape) as (keyof typeof StateSchema.shape)[];
+export const STEP_OWN_KEYS = Object.keys(StepOwnSchema.shape) as (keyof typeof StepOwnSchema.shape)[];
+
+export const LessonMetaSchema = z.strictObject({
+  id: z.string().regex(/^[a-z][a-z0-9-]*$/, { message: 'a lesson id is lowercase letters, digits and hyphens, starting with a letter' }),
+  title: z.string().min(1),
+  summary: z.string().min(1).describe('One line for the home page.'),
+  order: z.number().int().nonnegative().describe('Position in the lesson list.'),
+  thumbnail: z.string().min(1).optional().describe('Image path relative to the lesson file.'),
+  lecture: z.string().optional().describe('Where this is in the lecture, e.g. "GAMES-105 lecture 3, FK".'),
+  tags: z.array(z.string()).optional(),
+});
+
+export type Bone = z.output<typeof BoneSchema>;
+export type Chain = z.output<typeof ChainSchema>;
+export type Scene = z.output<typeof SceneSchema>;
+export type Pose = z.output<typeof PoseSchema>;
+export type SolverSpec = z.output<typeof SolverSchema>;
+export type RunSpec = z.output<typeof RunSchema>;
+export type ViewSpec = z.output<typeof ViewSchema>;
+export type Highlight = z.output<typeof HighlightSchema>;
+export type Comparator = z.output<typeof ComparatorSchema>;
+export type Expect = z.output<typeof ExpectSchema>;
+/** A step's complete, resolved state (inherited keys with defaults applied). */
+export type StepState = z.output<typeof StateSchema>;
+export type StepOwn = z.output<typeof StepOwnSchema>;
+export type LessonMeta = z.output<typeof LessonMetaSchema>;

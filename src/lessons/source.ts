@@ -1,0 +1,123 @@
+/**
+ * Splits a lesson file into its parts, keeping line numbers:
+ *
+ *   ---                      front matter: YAML between the first two `---` lines
+ *   id: ccd
+ *   ---
+ *   ```yaml                  step 1: an optional fenced YAML block of state,
+ *   solver: { kind: ccd }    which must be the first thing in the step,
+ *   ```
+ *   Narration in Markdown…   then the narration
+ *   ---                      a line that is exactly `---` (outside a code fence) ends a step
+ *   ```yaml                  step 2 …
+ *
+ * Inside a fenced code block (``` or ~~~) a `---` line is text, not a separator.
+ * Narration cannot use `---` as a horizontal rule (write `***`) or as a setext
+ * heading underline (write `## Heading`).
+ */
+import type { LessonIssue } from './issues';
+
+export interface Block {
+  readonly text: string;
+  /** 1-based line of the block's first line in the file. */
+  readonly line: number;
+}
+
+export interface StepSource {
+  /** 0-based position of the step in the lesson. */
+  readonly index: number;
+  /** Line of the step's first line (just after the `---` before it). */
+  readonly line: number;
+  /** The fenced YAML block, if the step has one. */
+  readonly yaml?: Block;
+  readonly narration: Block;
+}
+
+export interface LessonSource {
+  readonly file: string;
+  readonly frontMatter?: Block;
+  readonly steps: StepSource[];
+}
+
+const SEPARATOR = /^---[ \t]*$/;
+const FENCE_OPEN = /^ {0,3}(`{3,}|~{3,})(.*)$/;
+const YAML_FENCE = /^(`{3,}|~{3,})[ \t]*ya?ml[ \t]*$/;
+
+/** Splits the text; faults in the file's structure are added to `issues`. */
+export function splitLesson(text: string, file: string, issues: LessonIssue[]): LessonSource {
+  const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
+  const fault = (line: number, message: string) => issues.push({ file, line, path: [], message });
+  if (!SEPARATOR.test(lines[0] ?? '')) {
+    fault(1, 'a lesson starts with YAML front matter between two --- lines (id, title, summary, order)');
+    return { file, steps: [] };
+  }
+  let end = 1;
+  while (end < lines.length && !SEPARATOR.test(lines[end])) end++;
+  if (end >= lines.length) {
+    fault(1, 'the front matter is not closed: add a --- line after it');
+    return { file, steps: [] };
+  }
+  const frontMatter: Block = { text: lines.slice(1, end).join('\n'), line: 2 };
+
+  // Steps: split the body at separator lines outside code fences.
+  const chunks: { start: number; end: number }[] = [];
+  let start = end + 1;
+  let fence: string | null = null;
+  for (let i = start; i < lines.length; i++) {
+    const l = lines[i];
+    if (fence) {
+      if (closesFence(l, fence)) fence = null;
+      continue;
+    }
+    const m = FENCE_OPEN.exec(l);
+    if (m) { fence = m[1]; continue; }
+    if (SEPARATOR.test(l)) {
+      chunks.push({ start, end: i });
+      start = i + 1;
+    }
+  }
+  if (fence) fault(lines.length, `a code fence (${fence}) is never closed`);
+  chunks.push({ start, end: lines.length });
+
+  const steps: StepSource[] = [];
+  for (const c of chunks) {
+    const index = steps.length;
+    let i = c.start;
+    while (i < c.end && lines[i].trim() === '') i++;
+    let yaml: Block | undefined;
+    const m = i < c.end ? YAML_FENCE.exec(lines[i]) : null;
+    if (m) {
+      const close = m[1];
+      let j = i + 1;
+      while (j < c.end && !closesFence(lines[j], close)) j++;
+      if (j >= c.end) {
+        fault(i + 1, `step ${index + 1}: the yaml block is not closed with ${close}`);
+        yaml = { text: lines.slice(i + 1, c.end).join('\n'), line: i + 2 };
+        i = c.end;
+      } else {
+        yaml = { text: lines.slice(i + 1, j).join('\n'), line: i + 2 };
+        i = j + 1;
+      }
+    }
+    const narration: Block = { text: lines.slice(i, c.end).join('\n').trim(), line: firstNonBlank(lines, i, c.end) + 1 };
+    if (!yaml && narration.text === '') {
+      // A trailing separator at the very end of the file is harmless; anything else is a mistake.
+      if (c.end === lines.length) continue;
+      fault(c.start + 1, `step ${index + 1} is empty: give it a yaml block or narration, or remove the extra ---`);
+    }
+    steps.push({ index, line: c.start + 1, yaml, narration });
+  }
+  if (steps.length === 0) fault(end + 1, 'a lesson needs at least one step after the front matter');
+  return { file, frontMatter, steps };
+}
+
+/** A closing fence: the opening fence's character, at least as many, nothing else. */
+function closesFence(line: string, open: string): boolean {
+  const t = line.trim();
+  return t.length >= open.length && t === open[0].repeat(t.length);
+}
+
+function firstNonBlank(lines: readonly string[], from: number, to: number): number {
+  for (let i = from; i < to; i++) if (lines[i].trim() !== '') return i;
+  return from;
+}

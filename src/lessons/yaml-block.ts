@@ -1,0 +1,70 @@
+/**
+ * One YAML block of a lesson (the front matter or a step's state), parsed with the
+ * yaml package's source positions so that a field's path maps back to its line.
+ */
+import { isMap, isPair, isScalar, isSeq, LineCounter, parseDocument, type Document, type Node } from 'yaml';
+import type { Block } from './source';
+import type { LessonIssue, Path } from './issues';
+
+export interface YamlBlock {
+  readonly value: unknown;
+  /** The line of the field at `path`, or of its deepest ancestor present in the block. */
+  lineOf(path: Path): number;
+  /** Whether the block writes a value (or null) at this exact path. */
+  has(path: Path): boolean;
+  /** The block's first line in the file. */
+  readonly line: number;
+}
+
+export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]): YamlBlock | undefined {
+  const lineCounter = new LineCounter();
+  const doc = parseDocument(block.text, { lineCounter, prettyErrors: false, uniqueKeys: true });
+  const toFileLine = (offset: number) => block.line + lineCounter.linePos(offset).line - 1;
+  let broken = false;
+  for (const e of doc.errors) {
+    broken = true;
+    issues.push({ file, line: toFileLine(e.pos[0]), path: [], message: `YAML: ${yamlMessage(e.message)}` });
+  }
+  if (broken) return undefined;
+  const value = doc.toJS({ maxAliasCount: 100 }) as unknown;
+  return {
+    value: value ?? {},
+    line: block.line,
+    lineOf: (path) => toFileLine(offsetOf(doc, path)),
+    has: (path) => find(doc, path).complete,
+  };
+}
+
+/** The first line of yaml's message, without its own position suffix. */
+function yamlMessage(message: string): string {
+  return message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '').trim();
+}
+
+interface Found { node: Node | null; keyOffset: number | undefined; complete: boolean }
+
+function find(doc: Document, path: Path): Found {
+  let node = doc.contents as Node | null;
+  let keyOffset: number | undefined = node?.range?.[0];
+  let complete = true;
+  for (const seg of path) {
+    if (isMap(node)) {
+      const pair = node.items.find((p) => isPair(p) && isScalar(p.key) && String(p.key.value) === String(seg));
+      if (!pair) { complete = false; break; }
+      keyOffset = (pair.key as Node).range?.[0] ?? keyOffset;
+      node = (pair.value as Node | null) ?? null;
+      if (node === null) { keyOffset = (pair.key as Node).range?.[0] ?? keyOffset; }
+    } else if (isSeq(node) && typeof seg === 'number' && seg < node.items.length) {
+      node = node.items[seg] as Node;
+      keyOffset = node?.range?.[0] ?? keyOffset;
+    } else {
+      complete = false;
+      break;
+    }
+  }
+  return { node, keyOffset, complete };
+}
+
+function offsetOf(doc: Document, path: Path): number {
+  const f = find(doc, path);
+  return f.keyOffset ?? 0;
+}
