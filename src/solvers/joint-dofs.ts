@@ -1,0 +1,174 @@
+/**
+ * What the geometric solvers (two-joint, CCD) need from one joint's DOFs: its local
+ * rotation R and translation t from θ, the world axis of one rotation DOF, and the
+ * way back from a rotation to the joint's Euler angles. Nothing here allocates, so
+ * CCD's solve() can call it every joint step.
+ *
+ * These solvers turn rotations only. A joint they turn must list its translation DOFs
+ * (if any) before its rotations, as every BVH joint does, so that turning the joint
+ * does not move its own origin p_i (see jointRotationInfo).
+ */
+import type { Skeleton } from '../kinematics/skeleton';
+import type { EulerOrder } from '../kinematics/rotation';
+import { ProblemError } from './problem';
+
+export type RotationKind = 'ball' | 'hinge' | 'dofs';
+
+export interface JointRotationInfo {
+  readonly joint: number;
+  /**
+   * 'ball': three rotations about distinct principal axes (an Euler order): any
+   * rotation can be written back with eulerIntoTheta. 'hinge': exactly one rotation.
+   * 'dofs': any other set (two rotations, general axes): only per-DOF steps apply.
+   */
+  readonly kind: RotationKind;
+  /** θ indices of the joint's rotation DOFs, in the joint's order. */
+  readonly dofs: Int32Array;
+  /** The Euler order of a 'ball' joint ('' otherwise). */
+  readonly order: EulerOrder | '';
+}
+
+/** Classifies joint j's rotation DOFs; throws a ProblemError when a translation follows a rotation. */
+export function jointRotationInfo(skeleton: Skeleton, j: number): JointRotationInfo {
+  const joint = skeleton.joints[j];
+  const rot: number[] = [];
+  let seenRotation = false;
+  for (const d of joint.dofs) {
+    if (d.kind === 'rotation') { rot.push(d.index); seenRotation = true; }
+    else if (seenRotation) {
+      throw new ProblemError(`joint "${joint.name}": translation DOF ${d.name} follows a rotation, so turning the joint would move its own origin; list translations first`);
+    }
+  }
+  let kind: RotationKind = 'dofs';
+  let order: EulerOrder | '' = '';
+  if (rot.length === 1) kind = 'hinge';
+  else if (rot.length === 3) {
+    const p = rot.map((k) => skeleton.dofPrincipal[k]);
+    if (p.every((a) => a >= 0) && new Set(p).size === 3) {
+      kind = 'ball';
+      order = p.map((a) => 'XYZ'[a]).join('') as EulerOrder;
+    }
+  }
+  return { joint: j, kind, dofs: Int32Array.from(rot), order };
+}
+
+/**
+ * Joint j's local transform from θ, as localFromTheta in fk.ts does for every joint:
+ * starting from R = I and t = l_j, each DOF applies R ← R R_axis(θ) or t ← t + R (axis θ).
+ * Writes R at outR[ro..ro+3] and t at outT[to..to+2].
+ */
+export function jointLocal(skeleton: Skeleton, theta: ArrayLike<number>, j: number, outR: Float64Array, ro: number, outT: Float64Array, to: number): void {
+  const { offsets, dofStart, dofKind, dofAxis } = skeleton;
+  let rx = 0, ry = 0, rz = 0, rw = 1;
+  let tx = offsets[3 * j], ty = offsets[3 * j + 1], tz = offsets[3 * j + 2];
+  for (let k = dofStart[j], end = dofStart[j + 1]; k < end; k++) {
+    const th = theta[k];
+    const ax = dofAxis[3 * k], ay = dofAxis[3 * k + 1], az = dofAxis[3 * k + 2];
+    if (dofKind[k] === 0) {
+      // R ← R (sin(θ/2) a, cos(θ/2))
+      const s = Math.sin(0.5 * th), c = Math.cos(0.5 * th);
+      const bx = ax * s, by = ay * s, bz = az * s;
+      const x = rx * c + rw * bx + ry * bz - rz * by;
+      const y = ry * c + rw * by + rz * bx - rx * bz;
+      const z = rz * c + rw * bz + rx * by - ry * bx;
+      const w = rw * c - rx * bx - ry * by - rz * bz;
+      rx = x; ry = y; rz = z; rw = w;
+    } else {
+      const vx = ax * th, vy = ay * th, vz = az * th;
+      // t ← t + R v, with R v = v + w u + q⃗ × u and u = 2 q⃗ × v
+      const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
+      tx += vx + rw * ux + (ry * uz - rz * uy);
+      ty += vy + rw * uy + (rz * ux - rx * uz);
+      tz += vz + rw * uz + (rx * uy - ry * ux);
+    }
+  }
+  outR[ro] = rx; outR[ro + 1] = ry; outR[ro + 2] = rz; outR[ro + 3] = rw;
+  outT[to] = tx; outT[to + 1] = ty; outT[to + 2] = tz;
+}
+
+/**
+ * The world axis of rotation DOF k of joint j: a = Q_parent R_1 ⋯ R_{d−1} a_k, the
+ * lecture's Euler axes carried to the global frame (a_x = Q_{i−1} e_x, a_y = Q_{i−1} R_x e_y, …).
+ * Qp holds the parent's orientation at Qp[qo..qo+3] (identity for a root). out gets the unit axis.
+ */
+export function dofWorldAxis(skeleton: Skeleton, theta: ArrayLike<number>, k: number, Qp: ArrayLike<number>, qo: number, out: Float64Array, oo: number): void {
+  const { dofStart, dofKind, dofAxis } = skeleton;
+  const j = skeleton.dofs[k].joint;
+  let rx = Qp[qo], ry = Qp[qo + 1], rz = Qp[qo + 2], rw = Qp[qo + 3];
+  for (let d = dofStart[j]; d < k; d++) {
+    if (dofKind[d] !== 0) continue;
+    const s = Math.sin(0.5 * theta[d]), c = Math.cos(0.5 * theta[d]);
+    const bx = dofAxis[3 * d] * s, by = dofAxis[3 * d + 1] * s, bz = dofAxis[3 * d + 2] * s;
+    const x = rx * c + rw * bx + ry * bz - rz * by;
+    const y = ry * c + rw * by + rz * bx - rx * bz;
+    const z = rz * c + rw * bz + rx * by - ry * bx;
+    const w = rw * c - rx * bx - ry * by - rz * bz;
+    rx = x; ry = y; rz = z; rw = w;
+  }
+  const vx = dofAxis[3 * k], vy = dofAxis[3 * k + 1], vz = dofAxis[3 * k + 2];
+  // a = q v q̄
+  const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
+  out[oo] = vx + rw * ux + (ry * uz - rz * uy);
+  out[oo + 1] = vy + rw * uy + (rz * ux - rx * uz);
+  out[oo + 2] = vz + rw * uz + (rx * uy - ry * ux);
+}
+
+const _R = new Float64Array(9);
+const AXES: Record<EulerOrder, readonly [number, number, number]> = {
+  XYZ: [0, 1, 2], XZY: [0, 2, 1], YXZ: [1, 0, 2], YZX: [1, 2, 0], ZXY: [2, 0, 1], ZYX: [2, 1, 0],
+};
+
+/**
+ * Writes the Euler angles (a, b, c) of the unit quaternion q (at q[qo..qo+3]) for
+ * order "ABC" into theta[dofs[0..2]], so that R_A(a) R_B(b) R_C(c) = q.
+ *
+ * The middle angle is b = atan2(s R_ik, √(R_ii² + R_ij²)) ∈ [−π/2, π/2] (accurate even
+ * near gimbal lock, unlike asin), a = atan2(−s R_jk, R_kk), and then c is read from
+ * q_c = (q_A(a) q_B(b))⁻¹ q rather than from R, so that the three angles rebuild q
+ * to rounding even when a is ill-determined (at gimbal lock only a ± c is defined;
+ * there a is 0 and c takes the whole angle). s = +1 for a cyclic order, −1 otherwise.
+ */
+export function eulerIntoTheta(q: ArrayLike<number>, qo: number, order: EulerOrder, theta: Float64Array, dofs: ArrayLike<number>): void {
+  const x = q[qo], y = q[qo + 1], z = q[qo + 2], w = q[qo + 3];
+  // R from q, row-major here: _R[3r + c] = R_rc.
+  _R[0] = 1 - 2 * (y * y + z * z); _R[1] = 2 * (x * y - z * w); _R[2] = 2 * (x * z + y * w);
+  _R[3] = 2 * (x * y + z * w); _R[4] = 1 - 2 * (x * x + z * z); _R[5] = 2 * (y * z - x * w);
+  _R[6] = 2 * (x * z - y * w); _R[7] = 2 * (y * z + x * w); _R[8] = 1 - 2 * (x * x + y * y);
+  const [i, j, k] = AXES[order];
+  const s = (j - i + 3) % 3 === 1 ? 1 : -1;
+  const b = Math.atan2(s * _R[3 * i + k], Math.hypot(_R[3 * i + i], _R[3 * i + j]));
+  const Rjk = _R[3 * j + k], Rkk = _R[3 * k + k];
+  const a = Rjk === 0 && Rkk === 0 ? 0 : Math.atan2(-s * Rjk, Rkk);
+  // q_ab = q_A(a) q_B(b): a rotation about axis i, then about axis j.
+  const sa = Math.sin(0.5 * a), ca = Math.cos(0.5 * a), sb = Math.sin(0.5 * b), cb = Math.cos(0.5 * b);
+  let px = 0, py = 0, pz = 0;
+  // q_A(a) = (sa e_i, ca), q_B(b) = (sb e_j, cb); product = (ca sb e_j + cb sa e_i + sa sb e_i × e_j, ca cb)
+  const cross = s * sa * sb; // e_i × e_j = s e_k
+  const vi = cb * sa, vj = ca * sb;
+  if (i === 0) px = vi; else if (i === 1) py = vi; else pz = vi;
+  if (j === 0) px = vj; else if (j === 1) py = vj; else pz = vj;
+  if (k === 0) px = cross; else if (k === 1) py = cross; else pz = cross;
+  const pw = ca * cb;
+  // q_c = q_abᵀ q (conjugate times q); its k-th and w components carry c.
+  const cx = -px * w + pw * x - py * z + pz * y;
+  const cy = -py * w + pw * y - pz * x + px * z;
+  const cz = -pz * w + pw * z - px * y + py * x;
+  const cw = pw * w + px * x + py * y + pz * z;
+  const ck = k === 0 ? cx : k === 1 ? cy : cz;
+  let c = 2 * Math.atan2(ck, cw);
+  // c = 2 atan2(·) lies in (−2π, 2π]; bring it to (−π, π].
+  if (c > Math.PI) c -= 2 * Math.PI; else if (c <= -Math.PI) c += 2 * Math.PI;
+  theta[dofs[0]] = a; theta[dofs[1]] = b; theta[dofs[2]] = c;
+}
+
+/** θ_k ← clamp(θ_k, min_k, max_k) for the given DOFs; returns whether any value moved. */
+export function clampDofs(skeleton: Skeleton, theta: Float64Array, dofs: ArrayLike<number>): boolean {
+  let moved = false;
+  for (let d = 0; d < dofs.length; d++) {
+    const k = dofs[d];
+    const v = theta[k];
+    const c = v < skeleton.dofMin[k] ? skeleton.dofMin[k] : v > skeleton.dofMax[k] ? skeleton.dofMax[k] : v;
+    if (c !== v) { theta[k] = c; moved = true; }
+  }
+  return moved;
+}
