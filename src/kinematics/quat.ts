@@ -188,25 +188,30 @@ export function quatRotateVec3(out: Vec3, q: ArrayLike<number>, v: ArrayLike<num
 
 /**
  * The shortest rotation that turns direction a into direction b (neither need be
- * unit): q ∝ (a × b, ‖a‖‖b‖ + a · b). When a and b are opposite the axis is any
- * vector perpendicular to a; a zero vector gives the identity.
+ * unit): with â, b̂ the unit vectors, q ∝ (â × b̂, 1 + â · b̂), where 1 + â · b̂ is
+ * computed as ‖â + b̂‖²/2 so that it keeps its digits when a and b are nearly
+ * opposite. When they are opposite to within ‖â + b̂‖ < 1e-8 (below that â × b̂ is
+ * rounding noise) the result is π about an axis perpendicular to a. A zero or
+ * non-finite vector gives the identity.
  */
 export function quatFromUnitVectors(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
-  const ax = a[0], ay = a[1], az = a[2], bx = b[0], by = b[1], bz = b[2];
-  const la = Math.sqrt(ax * ax + ay * ay + az * az), lb = Math.sqrt(bx * bx + by * by + bz * bz);
+  const la = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), lb = Math.sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
   if (!(la > 0) || !(lb > 0) || !Number.isFinite(la * lb)) return quatIdentity(out);
-  const w = la * lb + (ax * bx + ay * by + az * bz);
-  if (w <= 1e-12 * la * lb) {
-    // a ≈ −b: rotate by π about an axis perpendicular to a (cross a with the world
-    // axis it is least aligned with).
+  const ux = a[0] / la, uy = a[1] / la, uz = a[2] / la;
+  const vx = b[0] / lb, vy = b[1] / lb, vz = b[2] / lb;
+  const sx = ux + vx, sy = uy + vy, sz = uz + vz;
+  const s2 = sx * sx + sy * sy + sz * sz;
+  if (s2 < 1e-16) {
+    // â ≈ −b̂: rotate by π about â × e, e the world axis â is least aligned with.
     let px: number, py: number, pz: number;
-    if (Math.abs(ax) <= Math.abs(ay) && Math.abs(ax) <= Math.abs(az)) { px = 0; py = -az; pz = ay; }
-    else if (Math.abs(ay) <= Math.abs(az)) { px = az; py = 0; pz = -ax; }
-    else { px = -ay; py = ax; pz = 0; }
+    if (Math.abs(ux) <= Math.abs(uy) && Math.abs(ux) <= Math.abs(uz)) { px = 0; py = -uz; pz = uy; }
+    else if (Math.abs(uy) <= Math.abs(uz)) { px = uz; py = 0; pz = -ux; }
+    else { px = -uy; py = ux; pz = 0; }
     out[0] = px; out[1] = py; out[2] = pz; out[3] = 0;
     return quatNormalize(out, out);
   }
-  out[0] = ay * bz - az * by; out[1] = az * bx - ax * bz; out[2] = ax * by - ay * bx; out[3] = w;
+  // q ∝ (â × b̂, 1 + â · b̂)
+  out[0] = uy * vz - uz * vy; out[1] = uz * vx - ux * vz; out[2] = ux * vy - uy * vx; out[3] = 0.5 * s2;
   return quatNormalize(out, out);
 }
 

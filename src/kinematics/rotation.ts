@@ -27,10 +27,13 @@ export type Mat4 = Float64Array | number[];
 const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
 
 /**
- * Below this cos b (the cosine of the middle Euler angle) the decomposition is in
- * gimbal lock: only a ± c is defined, and c is set to 0.
+ * Below this cos b (the cosine of the middle Euler angle) eulerFromMat3 treats the
+ * rotation as in gimbal lock: only a ± c is defined, a takes it and c ≈ 0. Above it,
+ * even very close to the lock, the general formulas still rebuild R to rounding
+ * (a may be poorly determined there, but c is computed from a to make up for it);
+ * the branch itself costs an error of at most cos b, hence so small a threshold.
  */
-export const GIMBAL_EPS = 1e-12;
+export const GIMBAL_EPS = 1e-14;
 
 export function isEulerOrder(s: string): s is EulerOrder {
   return (EULER_ORDERS as readonly string[]).includes(s);
@@ -223,8 +226,9 @@ export function mat4FromEuler(out: Mat4, a: number, b: number, c: number, order:
  *   b = atan2(s R_ik, √(R_ii² + R_ij²)),   a = atan2(−s R_jk, R_kk),
  *   c = atan2(s M_ji, M_jj)  with  M = R_A(a)ᵀ R = R_B(b) R_C(c),
  * so that c is computed from a and the pair stays consistent near gimbal lock.
- * At gimbal lock (cos b < GIMBAL_EPS) only a ± c is defined: c is set to 0 and
- * a = atan2(s R_kj, R_jj), as three.js does.
+ * At gimbal lock (cos b < GIMBAL_EPS) only a ± c is defined: a = atan2(s R_kj, R_jj)
+ * takes all of it, as three.js does, and c comes out 0 up to rounding. In every case
+ * the angles rebuild R to rounding.
  */
 export function eulerFromMat3(out: Vec3, m: ArrayLike<number>, order: EulerOrder): Vec3 {
   const i = AXIS_INDEX[order[0] as 'X'], j = AXIS_INDEX[order[1] as 'X'], k = AXIS_INDEX[order[2] as 'X'];
@@ -236,16 +240,13 @@ export function eulerFromMat3(out: Vec3, m: ArrayLike<number>, order: EulerOrder
   const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
   // b = atan2(sin b, cos b) is accurate everywhere, unlike asin near ±π/2.
   const b = Math.atan2(s * Rik, cosB);
-  let a: number, c: number;
-  if (cosB > GIMBAL_EPS) {
-    a = Math.atan2(-s * Rjk, Rkk);
-    const ca = Math.cos(a), sa = Math.sin(a);
-    // Row j of M = R_A(a)ᵀ R is cos a · (row j of R) + s sin a · (row k of R).
-    c = Math.atan2(s * (ca * Rji + s * sa * Rki), ca * Rjj + s * sa * Rkj);
-  } else {
-    a = Math.atan2(s * Rkj, Rjj);
-    c = 0;
-  }
+  // Away from gimbal lock a comes from column k; at it, column k is (0, 0, ±1) and
+  // a takes the whole in-plane rotation a ± c from column j, leaving c ≈ 0.
+  const a = cosB > GIMBAL_EPS ? Math.atan2(-s * Rjk, Rkk) : Math.atan2(s * Rkj, Rjj);
+  const ca = Math.cos(a), sa = Math.sin(a);
+  // Row j of M = R_A(a)ᵀ R is cos a · (row j of R) + s sin a · (row k of R), and row j
+  // of R_B(b) R_C(c) is row j of R_C(c) = (s sin c at column i, cos c at column j).
+  const c = Math.atan2(s * (ca * Rji + s * sa * Rki), ca * Rjj + s * sa * Rkj);
   // A NaN or infinite entry would spread; the identity's angles are the fallback.
   if (!Number.isFinite(a + b + c)) { out[0] = 0; out[1] = 0; out[2] = 0; return out; }
   out[0] = a; out[1] = b; out[2] = c;
