@@ -15,3 +15,4 @@ export * from './linalg';
 export * from './conditioning';
 export * from './status';
 export * from './random';
+export * from './theta-path';
