@@ -49,8 +49,22 @@ export interface Problem {
   readonly base: number;
   /** Indices into θ of the moving DOFs, in skeleton order: the columns of J. */
   readonly dofs: Int32Array;
-  /** +1 for a DOF on the effector side of the path, −1 for one between base and common ancestor (see reroot.ts). */
+  /**
+   * Per column: +1 for a DOF on the effector side of the path, −1 for one between the
+   * base and the common ancestor (it moves the effector by −a × (x − p), since the base
+   * stays put and the rest of the body turns the other way; see reroot.ts), 0 for a DOF
+   * that moves base and effectors alike (the common ancestor and above, when pinned).
+   * With several effectors this is a summary; `signs` has the sign per effector.
+   */
   readonly dofSide: Int8Array;
+  /**
+   * signs[e·n + c] ∈ {−1, 0, +1}: how column c moves effector e,
+   *   sign = [joint(c) is an ancestor-or-self of effector e] − pinned · [joint(c) is an ancestor-or-self of the base].
+   * The geometric Jacobian multiplies each column by it.
+   */
+  readonly signs: Int8Array;
+  /** The root of the tree that holds the base and the effectors; its free DOFs follow when the base is pinned. */
+  readonly root: number;
   /** True when the base is not an ancestor of every effector: the base is pinned and the root follows. */
   readonly pinnedBase: boolean;
   readonly limits: boolean;
@@ -81,6 +95,33 @@ function ancestors(skeleton: Skeleton, k: number): number[] {
 }
 
 const finite3 = (v: readonly number[]) => v.length === 3 && v.every(Number.isFinite);
+
+/**
+ * A pinned base needs a root that can follow: three translations along X, Y, Z in one
+ * block and three rotations about three different principal axes (a BVH root).
+ */
+function assertFreeRoot(skeleton: Skeleton, root: number, base: number, effectors: readonly Effector[]): void {
+  const j = skeleton.joints[root];
+  const ds = j.dofs;
+  const tr = ds.filter((d) => d.kind === 'translation');
+  const rot = ds.filter((d) => d.kind === 'rotation');
+  const trAxes = new Set(tr.map((d) => d.principal));
+  const rotAxes = new Set(rot.map((d) => d.principal));
+  const block = tr.length === 3 && tr[2].index - tr[0].index === 2;
+  const ok = ds.length === 6 && tr.length === 3 && block && !trAxes.has(-1) && trAxes.size === 3 && !rotAxes.has(-1) && rotAxes.size === 3;
+  if (!ok) {
+    const what = ds.length === 0 ? 'no DOFs' : ds.map((d) => d.name.slice(j.name.length + 1)).join(' ');
+    throw new ProblemError(
+      `base "${skeleton.joints[base].name}" is not an ancestor of effector "${effectors.find((e) => !isAncestorOf(skeleton, base, e.joint))?.name}", ` +
+      `so the base stays fixed and the root "${j.name}" must follow it; that needs a free root (Xposition Yposition Zposition and three rotations about different axes), but "${j.name}" has ${what}`,
+    );
+  }
+}
+
+function isAncestorOf(skeleton: Skeleton, j: number, k: number): boolean {
+  for (let i = k; i >= 0; i = skeleton.parents[i]) if (i === j) return true;
+  return false;
+}
 
 export function createProblem(spec: ProblemSpec): Problem {
   const { skeleton } = spec;
@@ -132,9 +173,23 @@ export function createProblem(spec: ProblemSpec): Problem {
       dofs.push(d.index);
     }
   }
-  const dofSide = Int8Array.from(dofs, (k) => (side[skeleton.dofs[k].joint] === -1 ? -1 : 1));
+  const root = baseUp.at(-1)!;
+  if (pinnedBase) assertFreeRoot(skeleton, root, base, effectors);
+  // Ancestor-or-self tests against the base and each effector give the column signs.
+  const isAncestor = (j: number, k: number) => isAncestorOf(skeleton, j, k);
+  const n = dofs.length;
+  const signs = new Int8Array(effectors.length * n);
+  effectors.forEach((e, ei) => dofs.forEach((k, c) => {
+    const j = skeleton.dofs[k].joint;
+    signs[ei * n + c] = (isAncestor(j, e.joint) ? 1 : 0) - (pinnedBase && isAncestor(j, base) ? 1 : 0);
+  }));
+  const dofSide = Int8Array.from(dofs, (k) => {
+    const j = skeleton.dofs[k].joint;
+    if (pinnedBase && isAncestor(j, base)) return effectors.every((e) => isAncestor(j, e.joint)) ? 0 : -1;
+    return 1;
+  });
   return {
-    skeleton, effectors, base, dofs: Int32Array.from(dofs), dofSide, pinnedBase,
-    limits: spec.limits ?? true, m: 3 * effectors.length, n: dofs.length,
+    skeleton, effectors, base, dofs: Int32Array.from(dofs), dofSide, signs, root, pinnedBase,
+    limits: spec.limits ?? true, m: 3 * effectors.length, n,
   };
 }

@@ -1,0 +1,225 @@
+/**
+ * What gradient descent, Gauss–Newton and Levenberg–Marquardt share: the workspace
+ * (θ, f, r, J, g = Jᵀr and trial buffers, all allocated once in init), the choice of
+ * Jacobian, trial evaluation and acceptance (with joint limits and the pinned base),
+ * and the stopping tests.
+ *
+ * Objective: F(θ) = ½‖r(θ)‖², r = W (f(θ) − x̃) (kinematics.ts), gradient g = Jᵀ r.
+ * error = ‖r‖ (for one effector of weight 1, the distance to the target).
+ * J is 3m × n, row-major (see jacobian.ts).
+ */
+import type { CommonOptions, SolverState } from './solver';
+import type { Problem } from './problem';
+import { commitRoot, createEvaluator, evaluate, type Evaluator } from './kinematics';
+import { createGeometricJacobian, geometricJacobian, type GeometricJacobian } from './jacobian';
+import { createFdJacobian, fdJacobian, type FdJacobian, type FdMode } from './jacobian-fd';
+import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
+import { clampMoving, projectStep } from './limits';
+import { matTVec, norm, normInf } from './linalg';
+import type { SolveStatus } from '../trace/trace';
+
+export type JacobianMethod = 'geometric' | 'fd' | 'ad';
+
+export interface IterativeOptions extends CommonOptions {
+  /** How J is computed (default 'geometric'). */
+  readonly jacobian?: JacobianMethod;
+  /** Finite-difference step h and scheme, for jacobian 'fd' (default 1e-6, 'central'). */
+  readonly fdStep?: number;
+  readonly fdMode?: FdMode;
+  /** Stationary when ‖g‖∞ = ‖Jᵀr‖∞ falls below this at a positive error (default 1e-12). */
+  readonly gradientTolerance?: number;
+  /** Stalled when an accepted step has ‖Δθ‖ ≤ stepTolerance · (‖θ‖ + stepTolerance) (default 1e-12). */
+  readonly stepTolerance?: number;
+}
+
+export const ITERATIVE_DEFAULTS = {
+  maxIterations: 100, tolerance: 1e-6, jacobian: 'geometric' as JacobianMethod, fdStep: 1e-6, fdMode: 'central' as FdMode,
+  gradientTolerance: 1e-12, stepTolerance: 1e-12,
+};
+
+export interface IterativeState extends SolverState {
+  readonly ev: Evaluator;
+  /** Weighted residual r = W (f − x̃), 3m. */
+  readonly r: Float64Array;
+  /** J at θ, 3m × n row-major. */
+  readonly J: Float64Array;
+  /** g = Jᵀ r, n: the gradient of F. */
+  readonly g: Float64Array;
+  /** The step of the current trial (projected), n. */
+  readonly dTheta: Float64Array;
+  readonly thetaTrial: Float64Array;
+  readonly fTrial: Float64Array;
+  readonly rTrial: Float64Array;
+  /** Per column: 1 free, 0 frozen at a limit for this step (limits.ts). */
+  readonly active: Uint8Array;
+  /** F = ½‖r‖². */
+  F: number;
+  errorTrial: number;
+  /** Whether a joint limit cut the last trial's step. */
+  clipped: boolean;
+  /** Why the solve ended, in words ('' while running). */
+  reason: string;
+  /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial). */
+  fkCurrent: boolean;
+  readonly jacobian: JacobianMethod;
+  readonly fdStep: number;
+  readonly fdMode: FdMode;
+  readonly gradientTolerance: number;
+  readonly stepTolerance: number;
+  readonly tolerance: number;
+  readonly maxIterations: number;
+  readonly geo: GeometricJacobian;
+  readonly fd: FdJacobian | null;
+  readonly ad: AdJacobian | null;
+}
+
+type Resolved = Required<IterativeOptions>;
+
+/** Checks the shared options and says which one is wrong. */
+export function checkIterativeOptions(o: Resolved, solver: string): void {
+  const positive = (v: number, name: string) => {
+    if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${solver}: option ${name} must be a positive number, got ${v}`);
+  };
+  if (!Number.isInteger(o.maxIterations) || o.maxIterations < 0) throw new RangeError(`${solver}: option maxIterations must be a non-negative integer, got ${o.maxIterations}`);
+  if (!(o.tolerance >= 0)) throw new RangeError(`${solver}: option tolerance must be ≥ 0, got ${o.tolerance}`);
+  positive(o.fdStep, 'fdStep');
+  if (!['geometric', 'fd', 'ad'].includes(o.jacobian)) throw new RangeError(`${solver}: option jacobian must be 'geometric', 'fd' or 'ad', got ${String(o.jacobian)}`);
+  if (!['forward', 'central'].includes(o.fdMode)) throw new RangeError(`${solver}: option fdMode must be 'forward' or 'central', got ${String(o.fdMode)}`);
+  if (!(o.gradientTolerance >= 0)) throw new RangeError(`${solver}: option gradientTolerance must be ≥ 0`);
+  if (!(o.stepTolerance >= 0)) throw new RangeError(`${solver}: option stepTolerance must be ≥ 0`);
+}
+
+/** Allocates the shared workspace, clamps θ₀ into the limits and evaluates it. */
+export function initIterative(problem: Problem, theta0: ArrayLike<number>, o: Resolved): IterativeState {
+  const { skeleton, m, n } = problem;
+  if (theta0.length !== skeleton.dofCount) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${skeleton.dofCount} DOFs`);
+  for (let k = 0; k < theta0.length; k++) {
+    if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+  }
+  const theta = Float64Array.from(theta0);
+  clampMoving(problem, theta);
+  const ev = createEvaluator(problem, theta);
+  const s: IterativeState = {
+    problem, theta, f: new Float64Array(m), iteration: 0, error: 0, status: 'running',
+    ev, r: new Float64Array(m), J: new Float64Array(m * n), g: new Float64Array(n), dTheta: new Float64Array(n),
+    thetaTrial: new Float64Array(theta.length), fTrial: new Float64Array(m), rTrial: new Float64Array(m),
+    active: new Uint8Array(n).fill(1), F: 0, errorTrial: 0, clipped: false, reason: '', fkCurrent: true,
+    jacobian: o.jacobian, fdStep: o.fdStep, fdMode: o.fdMode, gradientTolerance: o.gradientTolerance,
+    stepTolerance: o.stepTolerance, tolerance: o.tolerance, maxIterations: o.maxIterations,
+    geo: createGeometricJacobian(problem),
+    fd: o.jacobian === 'fd' ? createFdJacobian(problem, theta, ev.pin) : null,
+    ad: o.jacobian === 'ad' ? createAdJacobian(problem, ev.pin) : null,
+  };
+  s.error = evaluate(ev, theta, s.f, s.r);
+  s.F = 0.5 * s.error * s.error;
+  if (s.error <= o.tolerance) finish(s, 'converged', 'the start pose is already within the tolerance');
+  else if (o.maxIterations === 0) finish(s, 'max-iterations', 'maxIterations is 0');
+  return s;
+}
+
+/** J and g = Jᵀr at the current θ, by the chosen method. */
+export function updateJacobian(s: IterativeState): void {
+  const { problem, theta, J } = s;
+  if (s.jacobian === 'geometric') {
+    if (!s.fkCurrent) { evaluate(s.ev, theta, s.f, s.r); s.fkCurrent = true; }
+    geometricJacobian(s.geo, s.ev, theta, s.f, J);
+  } else if (s.jacobian === 'fd') fdJacobian(s.fd!, theta, J, s.fdStep, s.fdMode);
+  else adJacobian(s.ad!, theta, J);
+  // g = Jᵀ r
+  matTVec(s.g, J, problem.m, problem.n, s.r);
+}
+
+/** thetaTrial = P(θ + Δθ) (Δθ replaced by the projected step); evaluates it; returns its error. */
+export function evaluateTrial(s: IterativeState): number {
+  s.clipped = projectStep(s.problem, s.theta, s.dTheta, s.thetaTrial);
+  s.errorTrial = evaluate(s.ev, s.thetaTrial, s.fTrial, s.rTrial);
+  s.fkCurrent = false;
+  return s.errorTrial;
+}
+
+/** Makes the last evaluated trial the current point (the root follows a pinned base). */
+export function acceptTrial(s: IterativeState): void {
+  s.theta.set(s.thetaTrial);
+  s.f.set(s.fTrial);
+  s.r.set(s.rTrial);
+  s.error = s.errorTrial;
+  s.F = 0.5 * s.error * s.error;
+  commitRoot(s.ev, s.theta);
+  s.fkCurrent = true;
+}
+
+export function finish(s: IterativeState, status: SolveStatus, reason: string): void {
+  s.status = status;
+  s.reason = reason;
+}
+
+/** ‖g‖∞ below the gradient tolerance. */
+export function isStationary(s: IterativeState): boolean {
+  return normInf(s.g, s.problem.n) <= s.gradientTolerance;
+}
+
+/** An accepted step too small to matter: ‖Δθ‖ ≤ tol (‖θ‖ + tol) over the moving DOFs. */
+export function isTinyStep(s: IterativeState): boolean {
+  let t2 = 0;
+  for (let c = 0; c < s.problem.n; c++) { const v = s.theta[s.problem.dofs[c]]; t2 += v * v; }
+  const tol = s.stepTolerance;
+  return norm(s.dTheta, s.problem.n) <= tol * (Math.sqrt(t2) + tol);
+}
+
+/**
+ * Ends a solve that stopped moving at a positive error: 'unreachable' when the target
+ * is provably out of reach (the chain cannot get there in any pose), else 'stalled'.
+ */
+export function finishStopped(s: IterativeState, why: string): void {
+  const out = outOfReach(s);
+  if (out !== null) finish(s, 'unreachable', `${why}; the target is ${out.toPrecision(4)} beyond the reach of the chain`);
+  else finish(s, 'stalled', why);
+}
+
+/** Ends the iteration's bookkeeping: max-iterations when the budget is spent. */
+export function endIteration(s: IterativeState): void {
+  if (s.status === 'running' && s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
+  if (s.status === 'running' && s.iteration >= s.maxIterations) finish(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
+}
+
+/**
+ * How far a single effector's target lies beyond the chain's reach, or null when
+ * that cannot be shown: with one effector, no pinned base, only rotations, and every
+ * moving joint below the base, the effector stays within Σ|l| (bone lengths from the
+ * base down to it, plus its point) of the base's origin, which does not move.
+ */
+function outOfReach(s: IterativeState): number | null {
+  const { problem } = s;
+  const { skeleton } = problem;
+  if (problem.effectors.length !== 1 || problem.pinnedBase) return null;
+  const e = problem.effectors[0];
+  const below = (j: number) => { for (let i = j; i >= 0; i = skeleton.parents[i]) if (i === problem.base) return true; return false; };
+  for (let c = 0; c < problem.n; c++) {
+    const k = problem.dofs[c];
+    if (skeleton.dofKind[k] !== 0 || !below(skeleton.dofs[k].joint)) return null;
+  }
+  let reach = Math.hypot(e.point[0], e.point[1], e.point[2]);
+  // |t_j|: the bone from joint j's parent to j (offset plus any fixed translation DOFs).
+  const t = s.ev.fk.t;
+  for (let j = e.joint; j !== problem.base; j = skeleton.parents[j]) reach += Math.hypot(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
+  const b = problem.base, p = s.ev.fk.p;
+  const dist = Math.hypot(e.target[0] - p[3 * b], e.target[1] - p[3 * b + 1], e.target[2] - p[3 * b + 2]);
+  const beyond = dist - reach;
+  return beyond > s.tolerance ? beyond : null;
+}
+
+// ---- Event payload helpers (only called when a sink is recording) -----------------
+
+/** A row-major matrix as rows of plain numbers, for a trace event. */
+export function matrixRows(A: ArrayLike<number>, rows: number, cols: number): number[][] {
+  const out: number[][] = [];
+  for (let i = 0; i < rows; i++) out.push(Array.from({ length: cols }, (_, j) => A[i * cols + j]));
+  return out;
+}
+
+/** A trial point for an event: θ, the effector positions and the error there. */
+export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): { theta: number[]; effectors: [number, number, number][]; error: number } {
+  const effectors: [number, number, number][] = [];
+  for (let i = 0; i < f.length; i += 3) effectors.push([f[i], f[i + 1], f[i + 2]]);
+  return { theta: Array.from(theta), effectors, error: Number.isFinite(error) ? error : Number.MAX_VALUE };
+}

@@ -1,0 +1,300 @@
+/**
+ * Small dense linear algebra in Float64, for the IK solvers: Gram matrices, Cholesky
+ * solves, a one-sided Jacobi SVD (for σ_min and cond(J)), and the lecture's two
+ * pseudoinverses.
+ *
+ * Every matrix is ROW-MAJOR: entry (i, j) of a rows × cols matrix A is A[i·cols + j].
+ * (gl-matrix is column-major; these are not gl-matrix matrices.) Functions take
+ * `out` first and never allocate, except the ones documented as lesson/test helpers.
+ */
+
+/** out (cols × cols) = AᵀA. */
+export function gramAtA(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number): Float64Array {
+  for (let i = 0; i < cols; i++) {
+    for (let j = i; j < cols; j++) {
+      let s = 0;
+      for (let k = 0; k < rows; k++) s += A[k * cols + i] * A[k * cols + j];
+      out[i * cols + j] = s;
+      out[j * cols + i] = s;
+    }
+  }
+  return out;
+}
+
+/** out (rows × rows) = AAᵀ. */
+export function gramAAt(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number): Float64Array {
+  for (let i = 0; i < rows; i++) {
+    for (let j = i; j < rows; j++) {
+      let s = 0;
+      for (let k = 0; k < cols; k++) s += A[i * cols + k] * A[j * cols + k];
+      out[i * rows + j] = s;
+      out[j * rows + i] = s;
+    }
+  }
+  return out;
+}
+
+/** out (rows) = A x. `out` must not alias x. */
+export function matVec(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number, x: ArrayLike<number>): Float64Array {
+  for (let i = 0; i < rows; i++) {
+    let s = 0;
+    for (let j = 0; j < cols; j++) s += A[i * cols + j] * x[j];
+    out[i] = s;
+  }
+  return out;
+}
+
+/** out (cols) = Aᵀ x. `out` must not alias x. */
+export function matTVec(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number, x: ArrayLike<number>): Float64Array {
+  for (let j = 0; j < cols; j++) out[j] = 0;
+  for (let i = 0; i < rows; i++) {
+    const xi = x[i];
+    if (xi === 0) continue;
+    for (let j = 0; j < cols; j++) out[j] += A[i * cols + j] * xi;
+  }
+  return out;
+}
+
+export function dot(a: ArrayLike<number>, b: ArrayLike<number>, n: number): number {
+  let s = 0;
+  for (let i = 0; i < n; i++) s += a[i] * b[i];
+  return s;
+}
+
+/** ‖a‖₂ of the first n entries. */
+export function norm(a: ArrayLike<number>, n: number): number {
+  return Math.sqrt(dot(a, a, n));
+}
+
+/** max |a_i| of the first n entries. */
+export function normInf(a: ArrayLike<number>, n: number): number {
+  let m = 0;
+  for (let i = 0; i < n; i++) { const v = Math.abs(a[i]); if (v > m) m = v; }
+  return m;
+}
+
+/**
+ * Cholesky factorisation A = L Lᵀ of a symmetric positive definite n × n matrix, in
+ * place: L overwrites the lower triangle (the upper triangle is left as it was).
+ * Returns false, leaving A partly overwritten, when a pivot is not greater than
+ * `tol` (absolute) or is not finite: A is then not (numerically) positive definite.
+ */
+export function choleskyFactor(A: Float64Array, n: number, tol = 0): boolean {
+  for (let j = 0; j < n; j++) {
+    // L_jj² = A_jj − Σ_{k<j} L_jk²
+    let d = A[j * n + j];
+    for (let k = 0; k < j; k++) d -= A[j * n + k] * A[j * n + k];
+    if (!(d > tol) || !Number.isFinite(d)) return false;
+    const Ljj = Math.sqrt(d);
+    A[j * n + j] = Ljj;
+    for (let i = j + 1; i < n; i++) {
+      // L_ij = (A_ij − Σ_{k<j} L_ik L_jk) / L_jj
+      let s = A[i * n + j];
+      for (let k = 0; k < j; k++) s -= A[i * n + k] * A[j * n + k];
+      A[i * n + j] = s / Ljj;
+    }
+  }
+  return true;
+}
+
+/** Solves L Lᵀ x = b with the factor from choleskyFactor; `out` may alias b. */
+export function choleskySolve(L: ArrayLike<number>, n: number, b: ArrayLike<number>, out: Float64Array): Float64Array {
+  // Forward: L y = b
+  for (let i = 0; i < n; i++) {
+    let s = b[i];
+    for (let k = 0; k < i; k++) s -= L[i * n + k] * out[k];
+    out[i] = s / L[i * n + i];
+  }
+  // Back: Lᵀ x = y
+  for (let i = n - 1; i >= 0; i--) {
+    let s = out[i];
+    for (let k = i + 1; k < n; k++) s -= L[k * n + i] * out[k];
+    out[i] = s / L[i * n + i];
+  }
+  return out;
+}
+
+/**
+ * Workspace for the one-sided Jacobi SVD of matrices up to maxRows × maxCols.
+ * After svd(ws, A, rows, cols):
+ *  - k = min(rows, cols) singular values are in ws.s[0..k) (not sorted);
+ *  - ws.W holds k columns w_j = σ_j u_j (length max(rows, cols), row-major, k wide);
+ *  - ws.V (k × k, row-major) holds the right rotations, so that
+ *      rows ≥ cols:  A  = W Vᵀ,  A⁺ = V Σ⁻² Wᵀ
+ *      rows < cols:  Aᵀ = W Vᵀ,  A⁺ = W Σ⁻² Vᵀ.
+ */
+export interface SvdWorkspace {
+  readonly W: Float64Array;
+  readonly V: Float64Array;
+  readonly s: Float64Array;
+  rows: number;
+  cols: number;
+  /** min(rows, cols) of the last decomposition. */
+  k: number;
+}
+
+export function createSvdWorkspace(maxRows: number, maxCols: number): SvdWorkspace {
+  const k = Math.max(1, Math.min(maxRows, maxCols));
+  return { W: new Float64Array(Math.max(1, maxRows * maxCols)), V: new Float64Array(k * k), s: new Float64Array(k), rows: 0, cols: 0, k: 0 };
+}
+
+/**
+ * One-sided Jacobi (Hestenes) SVD. The narrower side is orthogonalised: the columns
+ * of A when rows ≥ cols, else the columns of Aᵀ, so a 3 × 60 Jacobian costs three
+ * columns of length 60. Accurate to rounding even for tiny σ (unlike eig(JᵀJ)).
+ * A zero matrix gives σ = 0 (no NaN). Never allocates.
+ */
+export function svd(ws: SvdWorkspace, A: ArrayLike<number>, rows: number, cols: number): SvdWorkspace {
+  const tall = rows >= cols;
+  const len = tall ? rows : cols; // length of each column of W
+  const k = tall ? cols : rows; // number of columns of W
+  const { W, V, s } = ws;
+  ws.rows = rows; ws.cols = cols; ws.k = k;
+  // W = A (tall) or Aᵀ (wide), stored len × k row-major.
+  for (let i = 0; i < len; i++) for (let j = 0; j < k; j++) W[i * k + j] = tall ? A[i * cols + j] : A[j * cols + i];
+  for (let i = 0; i < k; i++) for (let j = 0; j < k; j++) V[i * k + j] = i === j ? 1 : 0;
+  const eps = 2.220446049250313e-16;
+  for (let sweep = 0; sweep < 60; sweep++) {
+    let rotated = false;
+    for (let p = 0; p < k - 1; p++) {
+      for (let q = p + 1; q < k; q++) {
+        let alpha = 0, beta = 0, gamma = 0;
+        for (let i = 0; i < len; i++) {
+          const wp = W[i * k + p], wq = W[i * k + q];
+          alpha += wp * wp; beta += wq * wq; gamma += wp * wq;
+        }
+        // Columns already orthogonal to working precision: no rotation.
+        if (gamma === 0 || Math.abs(gamma) <= eps * Math.sqrt(alpha * beta)) continue;
+        rotated = true;
+        // The Jacobi rotation that zeroes w_p · w_q: ζ = (β − α)/(2γ), t = sign(ζ)/(|ζ| + √(1 + ζ²)).
+        const zeta = (beta - alpha) / (2 * gamma);
+        const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + Math.sqrt(1 + zeta * zeta));
+        const c = 1 / Math.sqrt(1 + t * t), sn = c * t;
+        for (let i = 0; i < len; i++) {
+          const wp = W[i * k + p], wq = W[i * k + q];
+          W[i * k + p] = c * wp - sn * wq;
+          W[i * k + q] = sn * wp + c * wq;
+        }
+        for (let i = 0; i < k; i++) {
+          const vp = V[i * k + p], vq = V[i * k + q];
+          V[i * k + p] = c * vp - sn * vq;
+          V[i * k + q] = sn * vp + c * vq;
+        }
+      }
+    }
+    if (!rotated) break;
+  }
+  for (let j = 0; j < k; j++) {
+    let n2 = 0;
+    for (let i = 0; i < len; i++) n2 += W[i * k + j] * W[i * k + j];
+    s[j] = Math.sqrt(n2);
+  }
+  return ws;
+}
+
+/** The largest and smallest singular value of the last svd(). */
+export function sigmaRange(ws: SvdWorkspace): { max: number; min: number } {
+  let max = 0, min = Infinity;
+  for (let j = 0; j < ws.k; j++) { const v = ws.s[j]; if (v > max) max = v; if (v < min) min = v; }
+  return { max, min: ws.k === 0 ? 0 : min };
+}
+
+/** cond(J) = σ_max / σ_min, capped at 1/ε (≈ 4.5e15) so that it stays finite and JSON-safe; 1 for a zero matrix. */
+export function conditionNumber(sigmaMax: number, sigmaMin: number): number {
+  const cap = 1 / 2.220446049250313e-16;
+  if (!(sigmaMax > 0)) return 1;
+  if (!(sigmaMin > sigmaMax / cap)) return cap;
+  return sigmaMax / sigmaMin;
+}
+
+/**
+ * out = A⁺ b from the last svd(), dropping singular values σ ≤ rcond·σ_max (the
+ * truncated pseudoinverse; they would give Infinity). Returns the rank used.
+ * `tmp` needs k entries. Never allocates.
+ */
+export function svdPseudoinverseApply(ws: SvdWorkspace, b: ArrayLike<number>, out: Float64Array, tmp: Float64Array, rcond = 1e-12): number {
+  const { W, V, s, rows, cols, k } = ws;
+  const tall = rows >= cols;
+  const len = tall ? rows : cols;
+  const { max } = sigmaRange(ws);
+  let rank = 0;
+  // tall: A⁺b = V Σ⁻² (Wᵀ b);  wide: A⁺b = W Σ⁻² (Vᵀ b).
+  for (let j = 0; j < k; j++) {
+    let c = 0;
+    if (tall) for (let i = 0; i < len; i++) c += W[i * k + j] * b[i];
+    else for (let i = 0; i < k; i++) c += V[i * k + j] * b[i];
+    const sj = s[j];
+    if (sj > rcond * max && sj > 0) { tmp[j] = c / (sj * sj); rank++; } else tmp[j] = 0;
+  }
+  const outLen = tall ? cols : len;
+  for (let i = 0; i < outLen; i++) {
+    let v = 0;
+    if (tall) for (let j = 0; j < k; j++) v += V[i * k + j] * tmp[j];
+    else for (let j = 0; j < k; j++) v += W[i * k + j] * tmp[j];
+    out[i] = v;
+  }
+  return rank;
+}
+
+// ---- The lecture's pseudoinverses (lesson and test helpers; these allocate) ----
+
+/**
+ * The left pseudoinverse (eq. 7), for m ≥ n and J of full column rank:
+ *   J⁺ = (JᵀJ)⁻¹ Jᵀ   (n × m, row-major).
+ * Returns null when JᵀJ is numerically singular.
+ */
+export function leftPseudoinverse(J: ArrayLike<number>, m: number, n: number): Float64Array | null {
+  const G = gramAtA(new Float64Array(n * n), J, m, n);
+  if (!choleskyFactor(G, n, 1e-14 * maxDiag(G, n))) return null;
+  const out = new Float64Array(n * m);
+  const col = new Float64Array(n);
+  for (let j = 0; j < m; j++) {
+    // column j of (JᵀJ)⁻¹Jᵀ solves (JᵀJ) x = (row j of J)ᵀ
+    for (let i = 0; i < n; i++) col[i] = J[j * n + i];
+    choleskySolve(G, n, col, col);
+    for (let i = 0; i < n; i++) out[i * m + j] = col[i];
+  }
+  return out;
+}
+
+/**
+ * The right pseudoinverse (eq. 8), for m ≤ n and J of full row rank:
+ *   J⁺ = Jᵀ (JJᵀ)⁻¹   (n × m, row-major).
+ * Returns null when JJᵀ is numerically singular.
+ */
+export function rightPseudoinverse(J: ArrayLike<number>, m: number, n: number): Float64Array | null {
+  const G = gramAAt(new Float64Array(m * m), J, m, n);
+  if (!choleskyFactor(G, m, 1e-14 * maxDiag(G, m))) return null;
+  const out = new Float64Array(n * m);
+  const e = new Float64Array(m);
+  for (let j = 0; j < m; j++) {
+    // column j of Jᵀ(JJᵀ)⁻¹ is Jᵀ u with (JJᵀ) u = e_j
+    e.fill(0); e[j] = 1;
+    choleskySolve(G, m, e, e);
+    for (let i = 0; i < n; i++) {
+      let v = 0;
+      for (let k = 0; k < m; k++) v += J[k * n + i] * e[k];
+      out[i * m + j] = v;
+    }
+  }
+  return out;
+}
+
+/** The Moore–Penrose pseudoinverse from the SVD (n × m, row-major), σ ≤ rcond·σ_max dropped. */
+export function pseudoinverseSvd(J: ArrayLike<number>, m: number, n: number, rcond = 1e-12): Float64Array {
+  const ws = svd(createSvdWorkspace(m, n), J, m, n);
+  const out = new Float64Array(n * m);
+  const e = new Float64Array(m), col = new Float64Array(n), tmp = new Float64Array(ws.k);
+  for (let j = 0; j < m; j++) {
+    e.fill(0); e[j] = 1;
+    svdPseudoinverseApply(ws, e, col, tmp, rcond);
+    for (let i = 0; i < n; i++) out[i * m + j] = col[i];
+  }
+  return out;
+}
+
+export function maxDiag(A: ArrayLike<number>, n: number): number {
+  let m = 0;
+  for (let i = 0; i < n; i++) { const v = A[i * n + i]; if (v > m) m = v; }
+  return m;
+}

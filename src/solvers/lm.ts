@@ -1,0 +1,356 @@
+/**
+ * Levenberg–Marquardt, in the lecture's notation. Each iteration solves the damped
+ * normal equations
+ *   (JᵀJ + λ DᵀD) Δθ = −Jᵀ r
+ * for a trial step, measures it, and accepts it or damps harder, until one trial is
+ * accepted (one trace event per trial).
+ *
+ *  - Scaling D: 'identity' (Levenberg, D = I) or 'marquardt' (D² = diag(JᵀJ), floored at
+ *    1e-8 · max diag(JᵀJ) so that a column that does not move the effector, such as a
+ *    twist about the bone, cannot make D singular).
+ *  - Gain ratio  ρ = actual / predicted reduction,
+ *      actual    = F(θ) − F(θ + Δθ),              F = ½‖r‖²
+ *      predicted = L(0) − L(Δθ) = −rᵀJΔθ − ½‖JΔθ‖²   (L the Gauss–Newton model ½‖r + JΔθ‖²)
+ *    both for the step actually taken (projected into the joint limits). A trial is
+ *    accepted when ρ > rhoAccept (default 1e-4); so an accepted step never raises F.
+ *    A projected step with predicted ≤ 0 gets ρ = −1 (rejected).
+ *  - form 'damped' adapts λ from ρ:
+ *      'nielsen' (default): accepted: λ ← λ · max(1/3, 1 − (2ρ − 1)³), ν ← 2;
+ *                           rejected: λ ← λ ν, ν ← 2ν            (Nielsen 1999);
+ *      'classic':           ρ < rhoLow: λ ← λ · lambdaUp;  ρ > rhoHigh: λ ← λ / lambdaDown
+ *                           (defaults 0.25, 0.75, ×2, ÷3).
+ *    The equivalent trust radius of a damped step is μ = ‖D Δθ‖.
+ *  - form 'trust-region' (Moré 1978): minimise the model subject to ‖D Δθ‖ ≤ μ. The
+ *    Gauss–Newton step (λ → 0) is taken if it fits; otherwise λ is found by a few
+ *    safeguarded Newton iterations on the secular equation  1/μ − 1/‖DΔθ(λ)‖ = 0  until
+ *    ‖DΔθ‖ is within secularTolerance (10 %) of μ. Then μ adapts from ρ:
+ *    ρ < rhoLow: μ ← muShrink · μ;  ρ > rhoHigh: μ ← max(μ, muGrow · ‖DΔθ‖).
+ *
+ * How it is computed: with Ĵ = J D⁻¹ and y = DΔθ the system is (ĴᵀĴ + λI) y = −Ĵᵀr.
+ * When J has fewer rows than columns (one effector, many joints) the equivalent
+ * y = −Ĵᵀ(ĴĴᵀ + λI)⁻¹ r needs only a 3m × 3m Cholesky; otherwise the n × n one is used.
+ * λ is never below 1e-12 · (largest diagonal entry of that Gram matrix), so a zero
+ * row of J (a planar arm's z) cannot make the solve singular.
+ *
+ * Event 'lm-trial' (one per trial; θ, effectors, error are after the trial: the new
+ * point when accepted, unchanged when rejected):
+ *   J: number[][] (3m × n, at the iteration's θ), r: number[] (3m), g: number[] (Jᵀr),
+ *   D: number[] (diagonal of D, n), lambda (λ of this trial), dTheta: number[] (the
+ *   step tried, projected), predicted, actual, rho, accepted: boolean,
+ *   mu (‖DΔθ‖ of this trial), radius (the bound μ the trial had to respect: in the
+ *   damped form equal to mu), lambdaNext, radiusNext (after adapting), form, scaling,
+ *   clipped (a joint limit cut the step), secularIterations (trust-region form),
+ *   trial: the trial point { theta, effectors, error }, and on the event that ends the
+ *   solve, status and reason.
+ */
+import type { Solver, EventSink } from './solver';
+import type { Problem } from './problem';
+import { snapshot } from './run';
+import {
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, initIterative, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, trialPoint, updateJacobian, type IterativeOptions, type IterativeState,
+} from './iterative';
+import { freezeAtLimits } from './limits';
+import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matVec, maxDiag, norm } from './linalg';
+
+export interface LmOptions extends IterativeOptions {
+  /** Initial λ, or 'auto': τ · max_c (ĴᵀĴ)_cc (Nielsen's choice). Default 'auto'. */
+  readonly lambda0?: number | 'auto';
+  /** τ for lambda0 'auto' (default 1e-3). */
+  readonly tau?: number;
+  readonly scaling?: 'identity' | 'marquardt';
+  readonly form?: 'damped' | 'trust-region';
+  readonly update?: 'nielsen' | 'classic';
+  /** Reject a trial when ρ ≤ rhoAccept (default 1e-4; must be ≥ 0). */
+  readonly rhoAccept?: number;
+  readonly rhoLow?: number;
+  readonly rhoHigh?: number;
+  /** Classic update factors (default ×2 and ÷3). */
+  readonly lambdaUp?: number;
+  readonly lambdaDown?: number;
+  /** Initial trust radius μ (trust-region form), or 'auto': ‖r(θ₀)‖. */
+  readonly mu0?: number | 'auto';
+  readonly muShrink?: number;
+  readonly muGrow?: number;
+  /** Trials allowed in one iteration before the solve is called stalled (default 40). */
+  readonly maxTrials?: number;
+  readonly secularTolerance?: number;
+  readonly maxSecularIterations?: number;
+}
+
+export const LM_DEFAULTS: Required<LmOptions> = {
+  ...ITERATIVE_DEFAULTS,
+  lambda0: 'auto', tau: 1e-3, scaling: 'identity', form: 'damped', update: 'nielsen',
+  rhoAccept: 1e-4, rhoLow: 0.25, rhoHigh: 0.75, lambdaUp: 2, lambdaDown: 3,
+  mu0: 'auto', muShrink: 0.25, muGrow: 2, maxTrials: 40, secularTolerance: 0.1, maxSecularIterations: 10,
+};
+
+export interface LmState extends IterativeState {
+  readonly options: Required<LmOptions>;
+  lambda: number;
+  nu: number;
+  /** Trust radius (trust-region form). */
+  mu: number;
+  /** ‖DΔθ‖ of the last trial. */
+  stepNorm: number;
+  /** Diagonal of D, n. */
+  readonly D: Float64Array;
+  /** Ĵ = J D⁻¹ with frozen columns zeroed, 3m × n. */
+  readonly Js: Float64Array;
+  /** ĝ = Ĵᵀ r, n. */
+  readonly gs: Float64Array;
+  /** True when the 3m × 3m form is used (3m < n). */
+  readonly wide: boolean;
+  /** The Gram matrix ĴĴᵀ (wide) or ĴᵀĴ, its damped copy and factor, and solve vectors. */
+  readonly gram: Float64Array;
+  readonly fac: Float64Array;
+  readonly u: Float64Array;
+  readonly w: Float64Array;
+  readonly y: Float64Array;
+  readonly Jd: Float64Array;
+  lambdaMin: number;
+  /** max_c (ĴᵀĴ)_cc, the scale of λ. */
+  colScale: number;
+  trials: number;
+  secularIterations: number;
+}
+
+function resolve(options?: LmOptions): Required<LmOptions> {
+  const o = { ...LM_DEFAULTS, ...options } as Required<LmOptions>;
+  checkIterativeOptions(o, 'lm');
+  const pos = (v: number, name: string) => { if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`lm: option ${name} must be a positive number, got ${v}`); };
+  if (o.lambda0 !== 'auto') { if (!(o.lambda0 >= 0) || !Number.isFinite(o.lambda0)) throw new RangeError(`lm: option lambda0 must be ≥ 0 or 'auto', got ${o.lambda0}`); }
+  if (o.mu0 !== 'auto') pos(o.mu0, 'mu0');
+  pos(o.tau, 'tau'); pos(o.lambdaDown, 'lambdaDown'); pos(o.muGrow, 'muGrow'); pos(o.secularTolerance, 'secularTolerance');
+  if (!(o.lambdaUp > 1)) throw new RangeError(`lm: option lambdaUp must be > 1, got ${o.lambdaUp}`);
+  if (!(o.muShrink > 0 && o.muShrink < 1)) throw new RangeError(`lm: option muShrink must be in (0, 1), got ${o.muShrink}`);
+  if (!(o.rhoAccept >= 0 && o.rhoAccept < 1)) throw new RangeError(`lm: option rhoAccept must be in [0, 1), got ${o.rhoAccept}`);
+  if (!(o.rhoLow >= o.rhoAccept && o.rhoLow <= o.rhoHigh && o.rhoHigh < 1)) throw new RangeError(`lm: options need rhoAccept ≤ rhoLow ≤ rhoHigh < 1, got ${o.rhoAccept}, ${o.rhoLow}, ${o.rhoHigh}`);
+  if (!['identity', 'marquardt'].includes(o.scaling)) throw new RangeError(`lm: option scaling must be 'identity' or 'marquardt', got ${String(o.scaling)}`);
+  if (!['damped', 'trust-region'].includes(o.form)) throw new RangeError(`lm: option form must be 'damped' or 'trust-region', got ${String(o.form)}`);
+  if (!['nielsen', 'classic'].includes(o.update)) throw new RangeError(`lm: option update must be 'nielsen' or 'classic', got ${String(o.update)}`);
+  if (!Number.isInteger(o.maxTrials) || o.maxTrials < 1) throw new RangeError(`lm: option maxTrials must be a positive integer, got ${o.maxTrials}`);
+  if (!Number.isInteger(o.maxSecularIterations) || o.maxSecularIterations < 1) throw new RangeError(`lm: option maxSecularIterations must be a positive integer`);
+  return o;
+}
+
+/**
+ * After J changed: D, the active set, Ĵ = J D⁻¹, ĝ = Ĵᵀr and the Gram matrix.
+ */
+function prepare(s: LmState): void {
+  const { problem, J, D, Js, gs, active, r } = s;
+  const { m, n } = problem;
+  freezeAtLimits(problem, s.theta, s.g, active);
+  // D² = diag(JᵀJ) (Marquardt), floored; or D = I.
+  let maxCol = 0;
+  if (s.options.scaling === 'marquardt') {
+    for (let c = 0; c < n; c++) {
+      let d2 = 0;
+      for (let i = 0; i < m; i++) d2 += J[i * n + c] * J[i * n + c];
+      D[c] = d2;
+      if (d2 > maxCol) maxCol = d2;
+    }
+    const floor = maxCol > 0 ? 1e-8 * maxCol : 1;
+    for (let c = 0; c < n; c++) D[c] = Math.sqrt(D[c] > floor ? D[c] : floor);
+  } else D.fill(1);
+  // Ĵ = J D⁻¹, frozen columns left out
+  let colScale = 0;
+  for (let c = 0; c < n; c++) {
+    const k = active[c] ? 1 / D[c] : 0;
+    let c2 = 0;
+    for (let i = 0; i < m; i++) { const v = J[i * n + c] * k; Js[i * n + c] = v; c2 += v * v; }
+    if (c2 > colScale) colScale = c2;
+  }
+  s.colScale = colScale;
+  // ĝ = Ĵᵀ r
+  for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * r[i]; gs[c] = v; }
+  if (s.wide) gramAAt(s.gram, Js, m, n); else gramAtA(s.gram, Js, m, n);
+  const size = s.wide ? m : n;
+  const md = maxDiag(s.gram, size);
+  s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
+}
+
+/**
+ * y = DΔθ(λ) and Δθ for damping λ (floored at lambdaMin); returns ‖y‖, or −1 if the
+ * factorisation fails (only for non-finite input). Leaves the Cholesky factor in
+ * s.fac and, in the wide form, u = (ĴĴᵀ + λI)⁻¹ r in s.u.
+ */
+function solveDamped(s: LmState, lambda: number): number {
+  const { problem, gram, fac, u, y, Js, gs, D, dTheta } = s;
+  const { m, n } = problem;
+  const size = s.wide ? m : n;
+  const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
+  for (let i = 0; i < size * size; i++) fac[i] = gram[i];
+  for (let i = 0; i < size; i++) fac[i * size + i] += lam;
+  if (!choleskyFactor(fac, size)) return -1;
+  if (s.wide) {
+    // u = (ĴĴᵀ + λI)⁻¹ r,  y = −Ĵᵀ u
+    choleskySolve(fac, size, s.r, u);
+    for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * u[i]; y[c] = -v; }
+  } else {
+    // (ĴᵀĴ + λI) y = −ĝ
+    for (let c = 0; c < n; c++) y[c] = -gs[c];
+    choleskySolve(fac, size, y, y);
+  }
+  // Δθ = D⁻¹ y
+  for (let c = 0; c < n; c++) dTheta[c] = y[c] / D[c];
+  return norm(y, n);
+}
+
+/** d‖y‖²/dλ at the last solveDamped (factor in s.fac). */
+function dNorm2(s: LmState, lambda: number): number {
+  const { problem, fac, u, w, y } = s;
+  const size = s.wide ? problem.m : problem.n;
+  const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
+  if (s.wide) {
+    // ‖y‖² = uᵀGu, d/dλ = −2 uᵀ G (G + λI)⁻¹ u = −2 (u·u − λ u·w) with w = (G + λI)⁻¹ u
+    choleskySolve(fac, size, u, w);
+    return -2 * (dot(u, u, size) - lam * dot(u, w, size));
+  }
+  // d‖y‖²/dλ = −2 yᵀ (H + λI)⁻¹ y
+  choleskySolve(fac, size, y, w);
+  return -2 * dot(y, w, size);
+}
+
+/**
+ * Moré's trust-region step: λ ≥ 0 with ‖y(λ)‖ ≈ μ, or the Gauss–Newton step if it fits.
+ * Returns ‖y‖ and leaves Δθ; sets s.lambda to the λ used.
+ */
+function solveTrustRegion(s: LmState): number {
+  const mu = s.mu, sigma = s.options.secularTolerance;
+  s.secularIterations = 0;
+  let yn = solveDamped(s, 0);
+  if (yn >= 0 && yn <= (1 + sigma) * mu) { s.lambda = 0; return yn; }
+  // Bounds: φ(λ) = 1/μ − 1/‖y(λ)‖ is increasing; ‖y(λ)‖ ≤ ‖ĝ‖/λ gives hi = ‖ĝ‖/μ.
+  let lo = 0, hi = norm(s.gs, s.problem.n) / mu;
+  let lam = s.lambda > 0 && s.lambda < hi ? s.lambda : Math.max(1e-3 * hi, Math.sqrt(s.lambdaMin * hi));
+  for (let it = 0; it < s.options.maxSecularIterations; it++) {
+    s.secularIterations++;
+    yn = solveDamped(s, lam);
+    if (yn < 0) { lo = lam; lam = Math.sqrt(lo * hi) || hi; continue; }
+    if (Math.abs(yn - mu) <= sigma * mu) break;
+    if (yn > mu) lo = lam; else hi = lam;
+    // Newton on φ: λ ← λ − φ/φ′, φ′ = (d‖y‖²/dλ) / (2‖y‖³)
+    const d = dNorm2(s, lam);
+    let next = d < 0 ? lam - (1 / mu - 1 / yn) * 2 * yn * yn * yn / d : NaN;
+    if (!(next > lo && next < hi)) next = Math.max(1e-3 * hi, Math.sqrt(lo * hi));
+    lam = next;
+  }
+  if (yn < 0) { yn = solveDamped(s, hi); lam = hi; }
+  s.lambda = lam;
+  return yn;
+}
+
+function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions): LmState {
+  const o = resolve(options);
+  const base = initIterative(problem, theta0, o);
+  const { m, n } = problem;
+  const wide = m < n;
+  const size = wide ? m : n;
+  const s = Object.assign(base, {
+    options: o, lambda: 0, nu: 2, mu: 0, stepNorm: 0,
+    D: new Float64Array(n).fill(1), Js: new Float64Array(m * n), gs: new Float64Array(n), wide,
+    gram: new Float64Array(size * size), fac: new Float64Array(size * size),
+    u: new Float64Array(size), w: new Float64Array(Math.max(size, n)), y: new Float64Array(n), Jd: new Float64Array(m),
+    lambdaMin: 0, colScale: 0, trials: 0, secularIterations: 0,
+  }) as LmState;
+  if (s.status !== 'running') return s;
+  updateJacobian(s);
+  prepare(s);
+  s.lambda = o.lambda0 === 'auto' ? o.tau * (s.colScale > 0 ? s.colScale : 1) : o.lambda0;
+  s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
+  if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+  return s;
+}
+
+/** λ and μ after a trial with gain ratio ρ. */
+function adapt(s: LmState, rho: number, accepted: boolean): void {
+  const o = s.options;
+  if (o.form === 'trust-region') {
+    if (rho < o.rhoLow) s.mu *= o.muShrink;
+    else if (rho > o.rhoHigh) s.mu = Math.max(s.mu, o.muGrow * s.stepNorm);
+    return;
+  }
+  if (o.update === 'nielsen') {
+    if (accepted) {
+      const t = 2 * rho - 1;
+      s.lambda *= Math.max(1 / 3, 1 - t * t * t);
+      s.nu = 2;
+    } else {
+      s.lambda *= s.nu;
+      s.nu *= 2;
+    }
+  } else if (rho < o.rhoLow) s.lambda *= o.lambdaUp;
+  else if (rho > o.rhoHigh) s.lambda /= o.lambdaDown;
+  // λ = 0 (lambda0: 0) would never grow: restart it from the floor.
+  if (!accepted && s.lambda < s.lambdaMin) s.lambda = 10 * s.lambdaMin;
+}
+
+function step(s: LmState, sink?: EventSink): void {
+  if (s.status !== 'running') return;
+  const { problem } = s;
+  const { m, n } = problem;
+  const o = s.options;
+  s.iteration++;
+  for (let trial = 1; ; trial++) {
+    s.trials++;
+    const lambdaUsed = o.form === 'damped' ? Math.max(s.lambda, 0) : 0;
+    const radius = s.mu;
+    let yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
+    if (yn < 0) { yn = 0; s.dTheta.fill(0); }
+    s.stepNorm = yn;
+    const lambdaTrial = o.form === 'damped' ? lambdaUsed : s.lambda;
+    evaluateTrial(s);
+    const clipped = s.clipped;
+    // predicted = −rᵀJΔθ − ½‖JΔθ‖² for the step taken (projected)
+    matVec(s.Jd, s.J, m, n, s.dTheta);
+    const predicted = -dot(s.r, s.Jd, m) - 0.5 * dot(s.Jd, s.Jd, m);
+    const Ftrial = 0.5 * s.errorTrial * s.errorTrial;
+    const actual = Number.isFinite(Ftrial) ? s.F - Ftrial : -Infinity;
+    const rho = predicted > 0 && Number.isFinite(actual) ? actual / predicted : -1;
+    const accepted = rho > o.rhoAccept;
+    adapt(s, rho, accepted);
+    // Copies for the event before the current point moves on.
+    const extra = sink ? {
+      J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), D: Array.from(s.D), lambda: lambdaTrial,
+      dTheta: Array.from(s.dTheta), predicted, actual: Number.isFinite(actual) ? actual : null, rho, accepted,
+      mu: yn, radius: o.form === 'damped' ? yn : radius, form: o.form, scaling: o.scaling, clipped,
+      secularIterations: o.form === 'trust-region' ? s.secularIterations : 0,
+      trial: trialPoint(s.thetaTrial, s.fTrial, s.errorTrial),
+    } : null;
+    let ends = false;
+    if (accepted) {
+      acceptTrial(s);
+      updateJacobian(s);
+      prepare(s);
+      ends = true;
+      if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
+      else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
+      else if (isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
+    } else if (isTinyStep(s) && s.error > s.tolerance) {
+      ends = true;
+      finishStopped(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
+    } else if (o.form === 'damped' && s.lambda > 1e16 * (s.colScale > 0 ? s.colScale : 1)) {
+      ends = true;
+      finish(s, 'stalled', `λ ran away (${s.lambda.toExponential(2)}): no step reduces the error`);
+    } else if (trial >= o.maxTrials) {
+      ends = true;
+      finish(s, 'stalled', `${o.maxTrials} trials in one iteration without a reduction`);
+    }
+    if (ends) endIteration(s);
+    if (sink && extra) {
+      sink(snapshot(s, 'lm-trial', {
+        endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
+        ...(s.status !== 'running' ? { status: s.status, reason: s.reason } : {}),
+      }));
+    }
+    if (ends) return;
+  }
+}
+
+export const lm: Solver<LmOptions, LmState> = {
+  kind: 'lm',
+  defaults: (options?: LmOptions) => resolve(options),
+  init,
+  step,
+};

@@ -1,0 +1,156 @@
+/**
+ * The pinned base (re-rooting). When the base is not an ancestor of the effector (a
+ * planted foot while a hand reaches), the path runs base → common ancestor →
+ * effector, the base must stay where it is in the world, and the root follows.
+ *
+ * Ordinary FK from θ puts the base at T_base(θ). The whole tree is then moved rigidly
+ * by the correction
+ *   C = T_pin · T_base(θ)⁻¹,
+ * so that the base lands on its pinned transform T_pin (its world transform at the
+ * start). In particular the root's world transform becomes
+ *   T_root ← T_pin · T_base(θ)⁻¹ · T_root(θ),
+ * and `followRoot` writes that back into the root's six free DOFs (three translations
+ * and three rotations in the root's own channel order), so that θ alone reproduces
+ * the pose. This is the lecture's leaf-to-root kinematics: the base is the new root.
+ *
+ * All of this is allocation-free; the Pin holds its own temporaries.
+ */
+import { eulerFromMat3, mat3FromQuat, type EulerOrder } from '../kinematics/rotation';
+import { forwardKinematics, type FkState } from '../kinematics/fk';
+import type { Problem } from './problem';
+
+export interface Pin {
+  readonly base: number;
+  readonly root: number;
+  /** T_pin: the base's world rotation (quaternion) and position at the start. */
+  readonly q: Float64Array;
+  readonly p: Float64Array;
+  /** The joints of the root's tree, which the correction moves. */
+  readonly tree: Int32Array;
+  /** The root's rotation DOFs (θ indices) in channel order and their Euler order. */
+  readonly rotDofs: Int32Array;
+  readonly order: EulerOrder;
+  /** The root's translation DOFs (θ indices, along X, Y, Z in some order) and their axes. */
+  readonly trDofs: Int32Array;
+  readonly trAxes: Int8Array;
+  /** Rotation DOFs that come before the translation block (their product rotates it). */
+  readonly rotBeforeTr: number;
+  readonly _m3: Float64Array;
+  readonly _e: Float64Array;
+}
+
+export class RerootError extends Error {
+  override name = 'RerootError';
+}
+
+/** Records the base's world transform at θ₀ (ordinary FK into `fk`) as T_pin. */
+export function createPin(problem: Problem, theta0: ArrayLike<number>, fk: FkState): Pin {
+  const { skeleton, base, root } = problem;
+  const joint = skeleton.joints[root];
+  const rot = joint.dofs.filter((d) => d.kind === 'rotation');
+  const tr = joint.dofs.filter((d) => d.kind === 'translation');
+  if (rot.length !== 3 || tr.length !== 3 || rot.some((d) => d.principal < 0) || tr.some((d) => d.principal < 0)) {
+    throw new RerootError(`root "${joint.name}" is not a free joint (three translations and three rotations about principal axes), so it cannot follow the pinned base`);
+  }
+  const order = rot.map((d) => 'XYZ'[d.principal]).join('') as EulerOrder;
+  forwardKinematics(skeleton, theta0, fk);
+  const tree: number[] = [];
+  for (let i = 0; i < skeleton.jointCount; i++) {
+    let r = i;
+    while (skeleton.parents[r] >= 0) r = skeleton.parents[r];
+    if (r === root) tree.push(i);
+  }
+  return {
+    base, root,
+    q: Float64Array.from(fk.Q.subarray(4 * base, 4 * base + 4)),
+    p: Float64Array.from(fk.p.subarray(3 * base, 3 * base + 3)),
+    tree: Int32Array.from(tree),
+    rotDofs: Int32Array.from(rot, (d) => d.index),
+    order,
+    trDofs: Int32Array.from(tr, (d) => d.index),
+    trAxes: Int8Array.from(tr, (d) => d.principal),
+    rotBeforeTr: rot.filter((d) => d.index < tr[0].index).length,
+    _m3: new Float64Array(9),
+    _e: new Float64Array(3),
+  };
+}
+
+/**
+ * Moves every joint of the tree by C = T_pin · T_base⁻¹ in place (after ordinary FK
+ * into `fk`):  Q_i ← q_C Q_i,  p_i ← q_C p_i + p_C,  with q_C = q_pin q̄_base and
+ * p_C = p_pin − q_C p_base. Afterwards the base is exactly at T_pin (to rounding).
+ */
+export function applyPin(pin: Pin, fk: FkState): void {
+  const { Q, p } = fk;
+  const b = pin.base;
+  const bx = -Q[4 * b], by = -Q[4 * b + 1], bz = -Q[4 * b + 2], bw = Q[4 * b + 3];
+  const ax = pin.q[0], ay = pin.q[1], az = pin.q[2], aw = pin.q[3];
+  // q_C = q_pin q̄_base
+  const cx = ax * bw + aw * bx + ay * bz - az * by;
+  const cy = ay * bw + aw * by + az * bx - ax * bz;
+  const cz = az * bw + aw * bz + ax * by - ay * bx;
+  const cw = aw * bw - ax * bx - ay * by - az * bz;
+  // p_C = p_pin − q_C p_base
+  let vx = p[3 * b], vy = p[3 * b + 1], vz = p[3 * b + 2];
+  let ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  const pcx = pin.p[0] - (vx + cw * ux + (cy * uz - cz * uy));
+  const pcy = pin.p[1] - (vy + cw * uy + (cz * ux - cx * uz));
+  const pcz = pin.p[2] - (vz + cw * uz + (cx * uy - cy * ux));
+  const tree = pin.tree;
+  for (let t = 0; t < tree.length; t++) {
+    const i = tree[t];
+    const qx = Q[4 * i], qy = Q[4 * i + 1], qz = Q[4 * i + 2], qw = Q[4 * i + 3];
+    Q[4 * i] = cx * qw + cw * qx + cy * qz - cz * qy;
+    Q[4 * i + 1] = cy * qw + cw * qy + cz * qx - cx * qz;
+    Q[4 * i + 2] = cz * qw + cw * qz + cx * qy - cy * qx;
+    Q[4 * i + 3] = cw * qw - cx * qx - cy * qy - cz * qz;
+    vx = p[3 * i]; vy = p[3 * i + 1]; vz = p[3 * i + 2];
+    ux = 2 * (cy * vz - cz * vy); uy = 2 * (cz * vx - cx * vz); uz = 2 * (cx * vy - cy * vx);
+    p[3 * i] = pcx + vx + cw * ux + (cy * uz - cz * uy);
+    p[3 * i + 1] = pcy + vy + cw * uy + (cz * ux - cx * uz);
+    p[3 * i + 2] = pcz + vz + cw * uz + (cx * uy - cy * ux);
+  }
+}
+
+const TWO_PI = 2 * Math.PI;
+/** The angle a + 2πk nearest to `near`. */
+function unwrap(a: number, near: number): number {
+  return a + TWO_PI * Math.round((near - a) / TWO_PI);
+}
+
+/**
+ * Writes the root's world transform in `fk` (after applyPin) into the root's free
+ * DOFs of θ. Euler angles are not unique: of the two solutions (a, b, c) and
+ * (a + π, π − b, c + π), each unwrapped by 2π, it picks the one nearest the current
+ * θ, so the root's angles change continuously and a BVH written back stays smooth.
+ */
+export function followRoot(pin: Pin, problem: Problem, fk: FkState, theta: Float64Array): void {
+  const { skeleton } = problem;
+  const r = pin.root;
+  const m3 = pin._m3, e = pin._e;
+  mat3FromQuat(m3, fk.Q.subarray(4 * r, 4 * r + 4));
+  eulerFromMat3(e, m3, pin.order);
+  const k0 = pin.rotDofs[0], k1 = pin.rotDofs[1], k2 = pin.rotDofs[2];
+  const a1 = unwrap(e[0], theta[k0]), b1 = unwrap(e[1], theta[k1]), c1 = unwrap(e[2], theta[k2]);
+  const a2 = unwrap(e[0] + Math.PI, theta[k0]), b2 = unwrap(Math.PI - e[1], theta[k1]), c2 = unwrap(e[2] + Math.PI, theta[k2]);
+  const d1 = (a1 - theta[k0]) ** 2 + (b1 - theta[k1]) ** 2 + (c1 - theta[k2]) ** 2;
+  const d2 = (a2 - theta[k0]) ** 2 + (b2 - theta[k1]) ** 2 + (c2 - theta[k2]) ** 2;
+  if (d1 <= d2) { theta[k0] = a1; theta[k1] = b1; theta[k2] = c1; } else { theta[k0] = a2; theta[k1] = b2; theta[k2] = c2; }
+
+  // t_root = l_root + R_pre v, where R_pre is the product of the rotation DOFs listed
+  // before the translation block (none, for a BVH root); so v = R_preᵀ (p_root − l_root).
+  const l = skeleton.offsets;
+  let vx = fk.p[3 * r] - l[3 * r], vy = fk.p[3 * r + 1] - l[3 * r + 1], vz = fk.p[3 * r + 2] - l[3 * r + 2];
+  for (let i = 0; i < pin.rotBeforeTr; i++) {
+    // R_preᵀ = R_Bᵀ R_Aᵀ for R_pre = R_A R_B: v ← R_axis(−θ) v, first rotation first.
+    const k = pin.rotDofs[i], ax = skeleton.dofPrincipal[k];
+    const c = Math.cos(theta[k]), s = -Math.sin(theta[k]);
+    if (ax === 0) { const y = c * vy - s * vz; vz = s * vy + c * vz; vy = y; }
+    else if (ax === 1) { const z = c * vz - s * vx; vx = s * vz + c * vx; vz = z; }
+    else { const x = c * vx - s * vy; vy = s * vx + c * vy; vx = x; }
+  }
+  for (let i = 0; i < 3; i++) {
+    const ax = pin.trAxes[i];
+    theta[pin.trDofs[i]] = ax === 0 ? vx : ax === 1 ? vy : vz;
+  }
+}
