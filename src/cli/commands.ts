@@ -1,4 +1,11 @@
 /** Every subcommand, in the order --help lists them. */
 import type { Command } from './command';
+import { fkCommand } from './commands/fk';
+import { bvhInfoCommand } from './commands/bvh-info';
+import { lessonCheckCommand } from './commands/lesson-check';
 
-export const commands: Command[] = [];
+export const commands: Command[] = [
+  fkCommand,
+  bvhInfoCommand,
+  lessonCheckCommand,
+];
