@@ -69,6 +69,7 @@ export class ClipTargetSolver {
   private readonly fkCheck: FkState;
   /** The previous frame's solution (valid when `warm` is true). */
   private readonly previous: Float64Array;
+  private readonly clip: Float64Array;
   private warm = false;
   private readonly x = new Float64Array(3);
   private readonly t: Vec3Tuple = [0, 0, 0];
@@ -86,6 +87,7 @@ export class ClipTargetSolver {
     this.fk = createFkState(skeleton);
     this.fkCheck = createFkState(skeleton);
     this.previous = new Float64Array(skeleton.dofCount);
+    this.clip = new Float64Array(skeleton.dofCount);
   }
 
   /** Forget the previous frame (call when playback jumps). */
@@ -110,12 +112,15 @@ export class ClipTargetSolver {
     // Targets come from the clip's own pose on this frame.
     forwardKinematics(skeleton, thetaClip, fk);
     for (let i = 0; i < this.setup.targets.length; i++) targetOnFrame(this.setup.targets[i], fk, this.root, problem.effectors[i].target);
-    if (out !== thetaClip) out.set(thetaClip);
+    // out may be θ_clip itself: keep the clip's pose for the pin before warm-starting over it.
+    const clip = this.clip;
+    clip.set(thetaClip);
+    out.set(clip);
     if (this.warm && this.setup.warmStart !== false) {
       for (let c = 0; c < problem.n; c++) out[problem.dofs[c]] = this.previous[problem.dofs[c]];
       if (problem.pinnedBase) {
         // The base stays where the clip has it on this frame: move the warm pose rigidly onto it, root following.
-        const pin = createPin(problem, thetaClip, this.fkCheck);
+        const pin = createPin(problem, clip, this.fkCheck);
         forwardKinematics(skeleton, out, this.fkCheck);
         applyPin(pin, this.fkCheck);
         followRoot(pin, problem, this.fkCheck, out);

@@ -50,15 +50,15 @@ const ROLE_RANK: Record<JointRole, number> = { hand: 0, foot: 1, head: 2, toe: 3
 
 /**
  * Every joint that can be an effector (all but the roots), hands and feet first:
- * left hand, right hand, left foot, right foot, then the rest in skeleton order.
- * Of a hand and its End Site the joint itself comes first.
+ * left hand, right hand, left foot, right foot, head, toes, the other joints in
+ * skeleton order, then the End Sites in the same order (hand ends first).
  */
 export function effectorCandidates(skeleton: Skeleton): JointInfo[] {
   const infos = skeleton.joints.filter((x) => x.parent >= 0).map((x) => jointInfo(skeleton, x.index));
   const sideRank = (s: Side) => (s === 'left' ? 0 : s === 'right' ? 1 : 2);
-  return infos.sort((a, b) => ROLE_RANK[a.role] - ROLE_RANK[b.role]
+  return infos.sort((a, b) => Number(a.endSite) - Number(b.endSite)
+    || ROLE_RANK[a.role] - ROLE_RANK[b.role]
     || (a.role === 'other' ? 0 : sideRank(a.side) - sideRank(b.side))
-    || Number(a.endSite) - Number(b.endSite)
     || a.joint - b.joint);
 }
 

@@ -1,0 +1,83 @@
+import { describe, expect, it } from 'vitest';
+import '../test-utils';
+import { createFkState, forwardKinematics } from '../../src/kinematics/fk';
+import { findJoint } from '../../src/kinematics/skeleton';
+import { lm } from '../../src/solvers/lm';
+import { ccd } from '../../src/solvers/ccd';
+import { humanoidWalk } from '../../src/motion/humanoid-clips';
+import { frameView } from '../../src/motion/motion';
+import { IkSession, resolveBase } from '../../src/motion/character-ik';
+
+const walk = humanoidWalk();
+const s = walk.skeleton;
+const J = (name: string) => findJoint(s, name);
+const fk = createFkState(s);
+const pos = (theta: ArrayLike<number>, name: string) => {
+  forwardKinematics(s, theta, fk);
+  return Array.from(fk.p.subarray(3 * J(name), 3 * J(name) + 3));
+};
+
+describe('resolveBase', () => {
+  it('uses the limb default without pins and plants a pinned foot when pins lie outside the limb', () => {
+    expect(s.joints[resolveBase(s, J('LeftHand'), [])].name).toBe('LeftArm');
+    expect(s.joints[resolveBase(s, J('LeftHand'), [J('LeftFoot'), J('RightFoot')])].name).toBe('LeftFoot');
+    expect(s.joints[resolveBase(s, J('LeftFoot'), [J('RightFoot')])].name).toBe('RightFoot');
+    expect(resolveBase(s, J('LeftHand'), [], J('Hips'))).toBe(J('Hips'));
+  });
+});
+
+describe('IkSession.dragTo', () => {
+  it('brings the hand to a reachable target moving only the arm (base: the shoulder)', () => {
+    const theta0 = frameView(walk, 10);
+    const session = new IkSession(s, theta0, { effector: J('LeftHand') }, { solver: lm });
+    const hand0 = pos(theta0, 'LeftHand');
+    const target = [hand0[0] + 0.1, hand0[1] + 0.25, hand0[2] + 0.15];
+    const step = session.dragTo(target);
+    expect(step.status).toBe('converged');
+    expect(step.error).toBeLessThan(1e-6);
+    expect(pos(session.theta, 'LeftHand')).toBeCloseToArray(target, 1e-6);
+    // Only LeftArm, LeftForeArm and LeftHand DOFs may change.
+    const moving = new Set(['LeftArm', 'LeftForeArm', 'LeftHand'].map(J));
+    for (const d of s.dofs) if (!moving.has(d.joint)) expect(session.theta[d.index]).toBe(theta0[d.index]);
+  });
+
+  it('keeps both pinned feet within 1e-3 of their pins while the hand is dragged (planted left foot, root follows)', () => {
+    const theta0 = frameView(walk, 3);
+    const session = new IkSession(s, theta0, { effector: J('LeftHand'), pins: [J('LeftFoot'), J('RightFoot')] }, { solver: lm });
+    expect(s.joints[session.base].name).toBe('LeftFoot');
+    const left0 = pos(theta0, 'LeftFoot'), right0 = pos(theta0, 'RightFoot'), hand0 = pos(theta0, 'LeftHand');
+    // A target beyond the arm's reach from the shoulder: the body has to lean.
+    const target = [hand0[0] + 0.45, hand0[1] + 0.1, hand0[2] + 0.35];
+    let before = Math.hypot(hand0[0] - target[0], hand0[1] - target[1], hand0[2] - target[2]);
+    // Dragged in steps, as a pointer does.
+    for (let i = 1; i <= 8; i++) {
+      const x = hand0.map((h, a) => h + (i / 8) * (target[a] - h));
+      const step = session.dragTo(x);
+      expect(step.pinError).toBeLessThan(1e-3);
+      expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(left0, 1e-9);
+      expect(pos(session.theta, 'RightFoot')).toBeCloseToArray(right0, 1e-3);
+    }
+    const after = session.lastStep.error;
+    expect(after).toBeLessThan(0.05 * before);
+    // The root moved (it follows the planted foot) while the foot stayed.
+    expect(Math.hypot(session.theta[0] - theta0[0], session.theta[1] - theta0[1], session.theta[2] - theta0[2])).toBeGreaterThan(1e-3);
+    before = after;
+  });
+
+  it('resets to the start pose and refuses a non-finite target', () => {
+    const theta0 = frameView(walk, 0);
+    const session = new IkSession(s, theta0, { effector: J('RightFoot') }, { solver: lm });
+    session.dragTo([0, 0.3, 0.2]);
+    session.reset();
+    expect(session.theta).toEqual(Float64Array.from(theta0));
+    expect(() => session.dragTo([0, Number.NaN, 0])).toThrow(/finite/);
+  });
+
+  it('runs with another registered solver (CCD) on a limb', () => {
+    const theta0 = frameView(walk, 10);
+    const session = new IkSession(s, theta0, { effector: J('RightHand') }, { solver: ccd, options: { maxIterations: 200, tolerance: 1e-5 } });
+    const hand0 = pos(theta0, 'RightHand');
+    const step = session.dragTo([hand0[0] - 0.1, hand0[1] + 0.2, hand0[2] + 0.1]);
+    expect(step.error).toBeLessThan(1e-4);
+  });
+});
