@@ -48,7 +48,7 @@ describe('IkSession.dragTo', () => {
     const left0 = pos(theta0, 'LeftFoot'), right0 = pos(theta0, 'RightFoot'), hand0 = pos(theta0, 'LeftHand');
     // A target beyond the arm's reach from the shoulder: the body has to lean.
     const target = [hand0[0] + 0.45, hand0[1] + 0.1, hand0[2] + 0.35];
-    let before = Math.hypot(hand0[0] - target[0], hand0[1] - target[1], hand0[2] - target[2]);
+    const before = Math.hypot(hand0[0] - target[0], hand0[1] - target[1], hand0[2] - target[2]);
     // Dragged in steps, as a pointer does.
     for (let i = 1; i <= 8; i++) {
       const x = hand0.map((h, a) => h + (i / 8) * (target[a] - h));
@@ -61,7 +61,6 @@ describe('IkSession.dragTo', () => {
     expect(after).toBeLessThan(0.05 * before);
     // The root moved (it follows the planted foot) while the foot stayed.
     expect(Math.hypot(session.theta[0] - theta0[0], session.theta[1] - theta0[1], session.theta[2] - theta0[2])).toBeGreaterThan(1e-3);
-    before = after;
   });
 
   it('resets to the start pose and refuses a non-finite target', () => {

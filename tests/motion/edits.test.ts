@@ -15,7 +15,7 @@ describe('commit', () => {
     h = commit(h, m, makeEdit(m, 'b', 0, new Float64Array(n).fill(2)));
     expect(canRedo(h)).toBe(false);
     expect(h.edits.map((e) => e.label)).toEqual(['b']);
-    h = undo(h, m);
+    undo(h, m);
     expect(m.theta).toEqual(original);
   });
 });
