@@ -101,14 +101,17 @@ export function classifyTarget(
   let nearest: Vec3Tuple = [target[0], target[1], target[2]];
   if (!reachable) {
     const r = cls === 'unreachable-outside' ? outer : inner;
-    let len = d;
-    if (!(len > 0)) {
+    if (!(d > 0)) {
       const f = options.fallback;
-      if (f) { dx = f[0] - center[0]; dy = f[1] - center[1]; dz = f[2] - center[2]; len = Math.hypot(dx, dy, dz); }
-      if (!(len > 0)) { dx = 1; dy = 0; dz = 0; len = 1; }
+      if (f) { dx = f[0] - center[0]; dy = f[1] - center[1]; dz = f[2] - center[2]; }
+      if (!(Math.hypot(dx, dy, dz) > 0)) { dx = 1; dy = 0; dz = 0; }
     }
     // x_near = p_0 + r (x̃ − p_0) / d
-    nearest = [center[0] + (r * dx) / len, center[1] + (r * dy) / len, center[2] + (r * dz) / len];
+    // Scale by the largest component first: a tiny (subnormal) d has too few bits for a direction.
+    const big = Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
+    dx /= big; dy /= big; dz /= big;
+    const unit = Math.hypot(dx, dy, dz);
+    nearest = [center[0] + r * (dx / unit), center[1] + r * (dy / unit), center[2] + r * (dz / unit)];
   }
   const solutions = !reachable ? 'none' : cls === 'reachable' ? 'several' : 'one';
   return { class: cls, reachable, solutions, center: [center[0], center[1], center[2]], distance: d, inner, outer, nearest };

@@ -201,7 +201,16 @@ function bend(s: TwoJointState, sink?: EventSink): void {
   sub(_u, _p0, _p1); // u = p₀ − p₁ = −l₀₁
   sub(_v, _x, _p1); // v = x − p₁ = l₁₂
   const l01 = norm(_u), l12 = norm(_v);
-  const d = Math.hypot(target[0] - _p0[0], target[1] - _p0[1], target[2] - _p0[2]);
+  sub(_t, target, _p0); // l₀ₓ
+  let d = norm(_t);
+  // A hinge base can only swing l₀₂ about its axis a, keeping l₀₂·a: the nearest it can
+  // come is at the distance d² = |l₀ₓ − (l₀ₓ·a) a|² + (l₀₂·a)², which is |l₀ₓ| for a target
+  // in its plane of motion (exact for a planar arm, whose axes are parallel).
+  if (s.A.kind === 'hinge') {
+    hingeAxis(s, s.A, _a);
+    const xa = dot(_t, _a), l02a = (_x[0] - _p0[0]) * _a[0] + (_x[1] - _p0[1]) * _a[1] + (_x[2] - _p0[2]) * _a[2];
+    d = Math.sqrt(Math.max(0, d * d - xa * xa + l02a * l02a));
+  }
   // The distance the arm can make: d_c = clamp(d, |l₀₁ − l₁₂|, l₀₁ + l₁₂).
   const dc = Math.min(l01 + l12, Math.max(Math.abs(l01 - l12), d));
   // Law of cosines: d_c² = l₀₁² + l₁₂² − 2 l₀₁ l₁₂ cos β, β the interior angle at B.
