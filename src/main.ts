@@ -1,3 +1,13 @@
-// The page's entry point: hand over to the app, which owns routing and layout.
-const app = document.getElementById('app')!;
-app.textContent = 'Kinelab is starting…';
+// The page's entry point: styles, error reporting, then the app (routes and views).
+import './ui/styles.css';
+import { installGlobalErrorHandlers, renderError } from './ui/errors';
+import { startApp } from './app/app';
+
+const root = document.getElementById('app')!;
+installGlobalErrorHandlers();
+try {
+  startApp(root);
+} catch (err) {
+  root.textContent = '';
+  renderError(root, 'Kinelab could not start', err);
+}

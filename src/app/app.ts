@@ -1,0 +1,117 @@
+/**
+ * The page shell: the top bar with the navigation, and the view of the current
+ * route, loaded lazily and remounted when the route changes.
+ */
+import { parseRoute, type Route } from './router';
+import { findRoute, routes } from './routes';
+import type { View, ViewContext } from './view';
+import { renderError, toast } from '../ui/errors';
+
+export function startApp(root: HTMLElement): void {
+  root.textContent = '';
+  const bar = document.createElement('header');
+  bar.className = 'topbar';
+  const brand = document.createElement('a');
+  brand.className = 'brand';
+  brand.href = '#/';
+  const logo = document.createElement('img');
+  logo.src = './favicon.svg';
+  logo.alt = '';
+  brand.append(logo, 'Kinelab');
+  const nav = document.createElement('nav');
+  nav.setAttribute('aria-label', 'Views');
+  for (const r of routes.filter((x) => x.nav).sort((a, b) => a.nav!.order - b.nav!.order)) {
+    const a = document.createElement('a');
+    a.href = r.nav!.href;
+    a.textContent = r.nav!.label;
+    a.dataset.route = r.name;
+    nav.appendChild(a);
+  }
+  const spacer = document.createElement('div');
+  spacer.className = 'spacer';
+  const copy = document.createElement('button');
+  copy.type = 'button';
+  copy.textContent = 'Copy link';
+  copy.title = 'Copy a link that reopens exactly this view';
+  copy.addEventListener('click', () => {
+    const url = location.href;
+    navigator.clipboard?.writeText(url).then(() => toast('Link copied: it reopens this exact view.'), () => toast(url));
+  });
+  bar.append(brand, nav, spacer, copy);
+  const main = document.createElement('main');
+  main.className = 'view';
+  root.append(bar, main);
+
+  let current: { name: string; view: View } | null = null;
+  let generation = 0;
+
+  const ctxFor = (route: Route): ViewContext => ({
+    root: main,
+    route,
+    navigate: (hash) => { location.hash = hash; },
+    replaceQuery: (query) => {
+      const path = location.hash.replace(/^#/, '').split('?')[0] || '/';
+      const qs = query.toString().replace(/%2C/gi, ',').replace(/%2F/gi, '/');
+      history.replaceState(history.state, '', `${location.pathname}${location.search}#${path}${qs ? '?' + qs : ''}`);
+    },
+    toast,
+  });
+
+  async function show(): Promise<void> {
+    const route = parseRoute(location.hash, location.search);
+    const def = findRoute(route.path);
+    for (const a of nav.querySelectorAll('a')) {
+      if (def && a.dataset.route === def.name) a.setAttribute('aria-current', 'page');
+      else a.removeAttribute('aria-current');
+    }
+    if (current && def && current.name === def.name && current.view.update) {
+      current.view.update(route);
+      return;
+    }
+    const mine = ++generation;
+    current?.view.unmount();
+    current = null;
+    main.textContent = '';
+    if (!def) {
+      document.title = 'Not found · Kinelab';
+      renderNotFound(main, route);
+      return;
+    }
+    document.title = def.title;
+    try {
+      const mod = await def.load();
+      if (mine !== generation) return;
+      const view = await mod.mount(ctxFor(route));
+      if (mine !== generation) { view.unmount(); return; }
+      current = { name: def.name, view };
+    } catch (err) {
+      if (mine !== generation) return;
+      main.textContent = '';
+      renderError(main, `The ${def.name} view could not start`, err);
+    }
+  }
+
+  window.addEventListener('hashchange', () => void show());
+  void show();
+}
+
+function renderNotFound(host: HTMLElement, route: Route): void {
+  const box = document.createElement('div');
+  box.className = 'home';
+  const h = document.createElement('h1');
+  h.textContent = 'No such page';
+  const p = document.createElement('p');
+  p.className = 'lead';
+  p.textContent = `Kinelab has no view at "#/${route.path.join('/')}". The views are:`;
+  const ul = document.createElement('ul');
+  for (const r of routes.filter((x) => x.nav)) {
+    const li = document.createElement('li');
+    const a = document.createElement('a');
+    a.href = r.nav!.href;
+    a.textContent = `${r.nav!.label} (${r.nav!.href})`;
+    li.appendChild(a);
+    ul.appendChild(li);
+  }
+  box.append(h, p, ul);
+  host.appendChild(box);
+}

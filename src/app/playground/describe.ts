@@ -1,0 +1,209 @@
+/**
+ * The formula panel's content for a trace event or an FK pose: the method's update
+ * formula, then the same formula with the event's numbers substituted. The term the
+ * step changes is highlighted, and every symbol has the colour of its arrow in the
+ * scene and its series on the plots (palette.ts).
+ *
+ * Sign convention (as the solvers compute it): r = f(θ) − x̃, F = ½‖r‖², g = Jᵀr.
+ */
+import type { FkState } from '../../kinematics/fk';
+import type { Skeleton } from '../../kinematics/skeleton';
+import { mat3FromQuat } from '../../kinematics/rotation';
+import type { Problem } from '../../solvers/problem';
+import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
+import { palette } from '../../scene/palette';
+import type { FormulaRow } from '../../ui/formula-panel';
+import { colored, texMatrix, texNumber, texVector } from '../../ui/tex';
+import { matrixOf } from './event-overlay';
+
+const C = {
+  r: (s: string) => colored(palette.residual, s),
+  J: (s: string) => colored(palette.jacobian, s),
+  d: (s: string) => colored(palette.step, s),
+  lambda: (s: string) => colored(palette.lambda, s),
+  rho: (s: string) => colored(palette.rho, s),
+  f: (s: string) => colored(palette.effector, s),
+  x: (s: string) => colored(palette.target, s),
+};
+/** The term the current step changes, on a pale background. */
+const hl = (tex: string) => `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}`;
+const num = (v: unknown, digits = 3) => (typeof v === 'number' ? texNumber(v, digits) : '\\text{--}');
+const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
+
+/** What a finer-than-iteration event is called, for the granularity menu. */
+export function eventName(kind: SolverKind): string {
+  return ({ ccd: 'joint', lm: 'trial', gd: 'evaluation', gn: 'evaluation', 'two-joint': 'phase' } as const)[kind];
+}
+
+export function eventLabel(e: TraceEvent): string {
+  switch (e.type) {
+    case 'start': return 'start pose θ₀';
+    case 'end': return 'end';
+    case 'ccd-joint': return `joint ${String(e.joint)}`;
+    case 'lm-trial': return `trial ${e.accepted ? 'accepted' : 'rejected'}`;
+    case 'line-search': return `line search α = ${typeof e.alpha === 'number' ? e.alpha.toPrecision(3) : '?'}`;
+    case 'two-joint-phase': return `phase: ${String(e.phase)}`;
+    default: return e.type.replace(/-/g, ' ');
+  }
+}
+
+export interface EventDescription {
+  readonly explain: string;
+  readonly rows: FormulaRow[];
+}
+
+/** The first effector's rows of J (3 × n) and r (3). */
+function jr(e: TraceEvent, problem: Problem): { J: number[] | null; r: number[] | null } {
+  const J = matrixOf(e.J, problem.m, problem.n);
+  const r = isNums(e.r) && e.r.length === problem.m ? e.r : null;
+  return { J: J ? J.slice(0, 3 * problem.n) : null, r: r ? r.slice(0, 3) : null };
+}
+
+function residualOf(e: TraceEvent, target: readonly number[]): number[] {
+  const f = e.effectors[0] ?? [0, 0, 0];
+  return [f[0] - target[0], f[1] - target[1], f[2] - target[2]];
+}
+
+export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | null, problem: Problem): EventDescription {
+  const target = trace.targets[0] ?? [0, 0, 0];
+  const errRow: FormulaRow = {
+    key: 'error',
+    tex: `\\|${C.r('r')}\\| = \\|${C.f('f(\\theta)')} - ${C.x('\\tilde x')}\\| = ${C.r(num(e.error, 4))}`,
+  };
+  const n = problem.n;
+  switch (e.type) {
+    case 'start':
+      return {
+        explain: `The start pose θ₀. The ${titleOf(trace.solver)} solve begins here; step forward (→) to see its first ${eventName(trace.solver)}.`,
+        rows: [
+          { text: 'Start pose θ₀' },
+          { key: 'residual', tex: `${C.r('r')} = ${C.f('f(\\theta_0)')} - ${C.x('\\tilde x')} = ${C.r(texVector(residualOf(e, target)))}` },
+          errRow,
+        ],
+      };
+    case 'end':
+      return {
+        explain: `The solve ended: ${trace.status}${typeof e.reason === 'string' && e.reason ? ` (${e.reason})` : ''}, after ${trace.iterations} iterations.`,
+        rows: [{ text: `Result: ${trace.status} after ${trace.iterations} iterations` }, errRow],
+      };
+    case 'ccd-joint': {
+      const ev = isNums(e.effectorVector) ? e.effectorVector : [0, 0, 0];
+      const tv = isNums(e.targetVector) ? e.targetVector : [0, 0, 0];
+      const axis = isNums(e.axis) ? e.axis : [0, 0, 1];
+      return {
+        explain: `CCD turns one joint at a time (${String(trace.options.order ?? 'leaf-to-root')}): joint ${String(e.joint)} rotates about its axis a so that the vector to the effector e points at the vector to the target t.`,
+        rows: [
+          { text: `Iteration ${e.iteration}, joint ${String(e.joint)}${e.clamped ? ' (clamped at its limit)' : ''}` },
+          { key: 'vectors', tex: `${C.f('e')} = ${C.f('f') } - p_i = ${C.f(texVector(ev))},\\quad ${C.x('t')} = ${C.x('\\tilde x')} - p_i = ${C.x(texVector(tv))}` },
+          { key: 'axis', tex: `a = ${texVector(axis)}` },
+          { key: 'update', tex: `\\varphi = \\operatorname{atan2}\\big(a\\cdot(${C.f('e_\\perp')}\\times ${C.x('t_\\perp')}),\\ ${C.f('e_\\perp')}\\cdot ${C.x('t_\\perp')}\\big) = ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` },
+          { key: 'theta', tex: `\\theta_i \\leftarrow \\theta_i + \\varphi` },
+          errRow,
+        ],
+      };
+    }
+    case 'two-joint-phase': {
+      const rows: FormulaRow[] = [{ text: `Two-joint IK, phase ${String(e.phase)}: joint ${String(e.joint)}` }];
+      let explain: string;
+      if (e.phase === 'bend') {
+        explain = 'Step 1: bend the middle joint so that the distance from the base to the effector equals the distance to the target (the law of cosines).';
+        rows.push({ key: 'update', tex: `\\cos\\beta = \\frac{l_{01}^2 + l_{12}^2 - \\|l_{0x}\\|^2}{2\\,l_{01}\\,l_{12}} = ${hl(num(e.cosBeta, 4))}` });
+        rows.push({ tex: `l_{01} = ${num(e.l01)},\\ l_{12} = ${num(e.l12)},\\ \\|l_{0x}\\| = ${num(e.l0x)}` });
+      } else if (e.phase === 'align') {
+        explain = 'Step 2: turn the base joint so that the line from the base to the effector points at the target.';
+        rows.push({ key: 'update', tex: `\\text{turn about } a = ${texVector(isNums(e.axis) ? e.axis : [0, 0, 0])} \\text{ by } ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` });
+      } else {
+        explain = 'Step 3: twist about the base-to-target line to place the elbow toward the pole; the effector does not move.';
+        rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` });
+      }
+      rows.push(errRow);
+      return { explain, rows };
+    }
+    default:
+      return describeIterative(trace, e, prev, problem, errRow, n);
+  }
+}
+
+function titleOf(kind: SolverKind): string {
+  return ({ ccd: 'CCD', gd: 'gradient descent', gn: 'Gauss–Newton', lm: 'Levenberg–Marquardt', 'two-joint': 'two-joint' } as const)[kind];
+}
+
+/** GD, GN, LM and line-search events: J, r, Δθ and the method's own numbers. */
+function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null, problem: Problem, errRow: FormulaRow, n: number): EventDescription {
+  const { J, r } = jr(e, problem);
+  const rows: FormulaRow[] = [];
+  const dTheta = isNums(e.dTheta) ? e.dTheta : null;
+  const Jtex = J ? C.J(texMatrix(J, 3, n, 3)) : C.J('J');
+  const rtex = r ? C.r(texVector(r)) : C.r('r');
+  const dtex = dTheta ? C.d(texVector(dTheta)) : C.d('\\Delta\\theta');
+  let explain: string;
+  if (trace.solver === 'gd') {
+    explain = e.type === 'line-search'
+      ? 'Line search: try a step length α along −g and keep it if the error falls enough (Armijo), else halve α.'
+      : 'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α.';
+    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    rows.push({ key: 'formula', tex: `${C.d('\\Delta\\theta')} = -\\alpha\\, ${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
+    rows.push({ key: 'update', tex: `${hl(dtex)} = -${hl(num(e.alpha))}\\, ${Jtex}^{\\mathsf T} ${rtex}` });
+  } else if (trace.solver === 'gn') {
+    const right = problem.m < n;
+    explain = right
+      ? 'Gauss–Newton with more DOFs than residuals: the right pseudoinverse gives the smallest step that zeroes the linearised residual. Near a singular J it blows up.'
+      : 'Gauss–Newton solves the linearised problem exactly with the left pseudoinverse. Near a singular J the step blows up.';
+    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    rows.push({ key: 'formula', tex: right ? `${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}(${C.J('J')}${C.J('J')}^{\\mathsf T})^{-1} ${C.r('r')}` : `${C.d('\\Delta\\theta')} = -(${C.J('J')}^{\\mathsf T}${C.J('J')})^{-1}${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
+    rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
+    rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${hl(dtex)}` });
+  } else {
+    explain = 'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
+    const D = typeof trace.options.scaling === 'string' ? trace.options.scaling : 'identity';
+    const Dtex = D === 'marquardt' ? 'D^2 = \\operatorname{diag}(J^{\\mathsf T}J)' : 'D = I';
+    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    rows.push({ key: 'formula', tex: `(${C.J('J')}^{\\mathsf T}${C.J('J')} + ${C.lambda('\\lambda')} D^{\\mathsf T}D)\\,${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}${C.r('r')},\\quad ${Dtex}` });
+    rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
+    rows.push({ key: 'lambda', tex: `${C.lambda('\\lambda')} = ${hl(C.lambda(num(e.lambda)))}${typeof e.mu === 'number' ? `,\\quad \\|D${C.d('\\Delta\\theta')}\\| = ${num(e.mu)}` : ''}` });
+    rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${dtex}` });
+    rows.push({ key: 'rho', tex: `${C.rho('\\rho')} = \\frac{F(\\theta) - F(\\theta + ${C.d('\\Delta\\theta')})}{L(0) - L(${C.d('\\Delta\\theta')})} = \\frac{${num(e.actual)}}{${num(e.predicted)}} = ${hl(C.rho(num(e.rho)))}` });
+    rows.push({ key: 'accepted', tex: e.accepted ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}` : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}` });
+  }
+  void prev;
+  rows.push(errRow);
+  return { explain, rows };
+}
+
+const _m = new Float64Array(9);
+const _mp = new Float64Array(9);
+const _mr = new Float64Array(9);
+
+function texMat3(m: ArrayLike<number>): string {
+  // Column-major m[c·3 + r] to a row-major 3 × 3.
+  const rm = [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
+  return texMatrix(rm, 3, 3, 3);
+}
+
+/**
+ * FK for the active joint i with parent j:  Q_i = Q_j R_i  and  p_i = p_j + Q_j l_i,
+ * with the numbers of the current pose; R_i (what the slider changes) is highlighted.
+ */
+export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof: number): FormulaRow[] {
+  const joint = skeleton.joints[i];
+  const par = joint.parent;
+  mat3FromQuat(_m, fk.Q.subarray(4 * i, 4 * i + 4));
+  mat3FromQuat(_mr, fk.R.subarray(4 * i, 4 * i + 4));
+  const rows: FormulaRow[] = [{ text: `Joint ${i} (${joint.name})${par >= 0 ? `, parent ${par} (${skeleton.joints[par].name})` : ', the root'}` }];
+  const dofs = joint.dofs.map((d) => `\\theta_{${d.index + 1}}`).join(',');
+  const sub = `{${i}}`, psub = `{${par}}`;
+  if (par < 0) {
+    rows.push({ key: 'Q', tex: `Q_${sub} = R_${sub} = ${hl(texMat3(_mr))}` });
+    rows.push({ key: 'p', tex: `p_${sub} = l_${sub} = ${texVector(fk.p.subarray(3 * i, 3 * i + 3))}` });
+  } else {
+    mat3FromQuat(_mp, fk.Q.subarray(4 * par, 4 * par + 4));
+    rows.push({ key: 'Qformula', tex: `Q_${sub} = Q_${psub}\\,R_${sub}${dofs ? `(${dofs})` : ''}` });
+    rows.push({ key: 'Q', tex: `${texMat3(_m)} = ${texMat3(_mp)}\\,${hl(texMat3(_mr))}` });
+    rows.push({ key: 'pformula', tex: `p_${sub} = p_${psub} + Q_${psub}\\, l_${sub}` });
+    rows.push({ key: 'p', tex: `${texVector(fk.p.subarray(3 * i, 3 * i + 3))} = ${texVector(fk.p.subarray(3 * par, 3 * par + 3))} + Q_${psub} ${texVector(fk.t.subarray(3 * i, 3 * i + 3))}` });
+  }
+  if (activeDof >= 0 && skeleton.dofs[activeDof].joint === i) {
+    rows.push({ hint: true, text: `The slider changed ${skeleton.dofs[activeDof].name}: only R_${i} changed, and with it Q and p of this joint and all below it.` });
+  } else rows.push({ hint: true, text: 'Move a slider (or click a row of the table) to pick a joint.' });
+  return rows;
+}

@@ -1,0 +1,72 @@
+/**
+ * What the scene draws for one trace event: read from the event's own fields (the
+ * solvers record everything a view draws, see trace.ts), never re-computed, so the
+ * picture is exactly what the method saw.
+ */
+import type { FkState } from '../../kinematics/fk';
+import type { Problem } from '../../solvers/problem';
+import type { TraceEvent } from '../../trace/trace';
+
+export interface EventOverlay {
+  readonly effector: readonly number[];
+  /** J's columns for the first effector, 3 per moving DOF, and which to draw thicker. */
+  readonly columns: { origin: readonly number[]; cols: Float64Array; n: number; highlight: number } | null;
+  /** The full pose vector of the proposed step θ + Δθ. */
+  readonly ghostTheta: Float64Array | null;
+  /** CCD (and two-joint phases): pivot, effector and target points, rotation axis. */
+  readonly ccd: { pivot: number[]; effector: number[]; target: number[]; axis: number[] | null } | null;
+}
+
+const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
+const vec3 = (v: unknown): number[] | null => (isNums(v) && v.length === 3 ? v : null);
+
+/** A row-major 3m × n matrix as recorded: a flat array, or an array of rows. */
+export function matrixOf(v: unknown, m: number, n: number): number[] | null {
+  if (isNums(v) && v.length === m * n) return v;
+  if (Array.isArray(v) && v.length === m && v.every((row) => isNums(row) && row.length === n)) return (v as number[][]).flat();
+  return null;
+}
+
+export function eventOverlay(e: TraceEvent, prev: TraceEvent | null, problem: Problem, fk: FkState, target: readonly number[]): EventOverlay {
+  const effector = e.effectors[0] ?? [0, 0, 0];
+  const { m, n } = problem;
+  let columns: EventOverlay['columns'] = null;
+  const J = matrixOf(e.J, m, n);
+  if (J) {
+    const cols = new Float64Array(3 * n);
+    // Column k of the first effector's rows: ∂f/∂θ_k = (J[0][k], J[1][k], J[2][k]).
+    for (let k = 0; k < n; k++) for (let c = 0; c < 3; c++) cols[3 * k + c] = J[c * n + k];
+    // The effector J was taken at: the start of the step (the previous event's pose).
+    const at = prev?.effectors[0] ?? effector;
+    columns = { origin: at, cols, n, highlight: -1 };
+  }
+
+  // The ghost and the solid chain are the two ends of the step Δθ: after an accepted
+  // step the solid chain is θ + Δθ and the ghost the pose it came from; after a
+  // rejected trial the solid chain stays at θ and the ghost is the rejected θ + Δθ.
+  let ghostTheta: Float64Array | null = null;
+  const tp = e.trial as { theta?: unknown } | undefined;
+  const trial = tp && isNums(tp.theta) && tp.theta.length === e.theta.length ? tp.theta
+    : isNums(e.thetaTrial) && e.thetaTrial.length === e.theta.length ? e.thetaTrial : null;
+  const dTheta = isNums(e.dTheta) && e.dTheta.length === n ? e.dTheta : null;
+  const moved = prev !== null && prev.theta.some((v, k) => Math.abs(v - e.theta[k]) > 1e-12);
+  if (e.accepted === false && trial) ghostTheta = Float64Array.from(trial);
+  else if (e.accepted === false && dTheta && prev) {
+    ghostTheta = Float64Array.from(prev.theta);
+    for (let c = 0; c < n; c++) ghostTheta[problem.dofs[c]] += dTheta[c];
+  } else if (moved && e.type !== 'end') ghostTheta = Float64Array.from(prev!.theta);
+
+  let ccd: EventOverlay['ccd'] = null;
+  const pivot = vec3(e.pivot);
+  const ev = vec3(e.effectorVector), tv = vec3(e.targetVector);
+  if (pivot && ev && tv) {
+    ccd = { pivot, effector: [pivot[0] + ev[0], pivot[1] + ev[1], pivot[2] + ev[2]], target: [pivot[0] + tv[0], pivot[1] + tv[1], pivot[2] + tv[2]], axis: vec3(e.axis) };
+  } else if (e.type === 'two-joint-phase' && typeof e.joint === 'string') {
+    const j = problem.skeleton.joints.findIndex((x) => x.name === e.joint);
+    if (j >= 0) {
+      const p = [fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]];
+      ccd = { pivot: p, effector: [...(prev?.effectors[0] ?? effector)], target: [target[0], target[1], target[2]], axis: vec3(e.axis) };
+    }
+  }
+  return { effector, columns, ghostTheta, ccd };
+}

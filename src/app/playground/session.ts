@@ -1,0 +1,133 @@
+/**
+ * The playground's model, without the DOM: a chain, its start pose θ₀, a target, a
+ * solver with its options, the pose on screen, and the trace recorded from θ₀.
+ *
+ *  - Dragging the target re-solves every frame with the fast path (solve()),
+ *    warm-started from the pose on screen, like a rig in an animation tool.
+ *  - When the drag ends, the pose before the drag becomes θ₀ and the solve from θ₀
+ *    to the new target is recorded (record()), so the playback shows the whole move.
+ *  - Playback is a cursor over that trace: it never re-solves.
+ */
+import { createProblem, type Problem } from '../../solvers/problem';
+import { record, solve } from '../../solvers/run';
+import type { SolveStatus, SolverKind, Trace, TraceEvent } from '../../trace/trace';
+import type { ChainPreset } from '../chains';
+import { quantiseDegrees, quantiseMetres, type Granularity, type OptionValue } from '../url-state';
+import { getSolver } from './solver-host';
+
+export interface LiveResult {
+  readonly error: number;
+  readonly iterations: number;
+  readonly status: SolveStatus;
+}
+
+export class IkSession {
+  problem: Problem;
+  /** The pose on screen (radians / metres), one per DOF. */
+  readonly theta: Float64Array;
+  private readonly dragStart: Float64Array;
+  trace: Trace | null = null;
+  /** Event indices of the cursor positions for each granularity. */
+  private positionsByGranularity: Record<Granularity, number[]> = { iteration: [], event: [] };
+
+  constructor(
+    readonly preset: ChainPreset,
+    public solverKind: SolverKind,
+    public options: Record<string, OptionValue>,
+    public limits: boolean,
+    target: readonly number[],
+  ) {
+    this.problem = this.makeProblem(target);
+    this.theta = new Float64Array(preset.skeleton.dofCount);
+    this.dragStart = new Float64Array(preset.skeleton.dofCount);
+  }
+
+  private makeProblem(target: readonly number[]): Problem {
+    return createProblem({
+      skeleton: this.preset.skeleton,
+      effectors: [{ joint: this.preset.effector, target: [target[0], target[1], target[2]] }],
+      base: this.preset.base,
+      limits: this.limits,
+    });
+  }
+
+  get target(): readonly [number, number, number] { return this.problem.effectors[0].target; }
+
+  setTarget(x: number, y: number, z: number): void {
+    const t = this.problem.effectors[0].target;
+    t[0] = x; t[1] = y; t[2] = z;
+  }
+
+  setSolver(kind: SolverKind, options: Record<string, OptionValue>, limits: boolean): void {
+    this.solverKind = kind;
+    this.options = options;
+    if (limits !== this.limits) {
+      this.limits = limits;
+      this.problem = this.makeProblem(this.target);
+    }
+  }
+
+  /** The solver's options after defaults (what the parameter panel shows). */
+  resolvedOptions(): Record<string, unknown> {
+    return getSolver(this.solverKind).defaults(this.options as Record<string, unknown>) as Record<string, unknown>;
+  }
+
+  beginDrag(): void {
+    this.dragStart.set(this.theta);
+  }
+
+  /** One frame of dragging: solve from the pose on screen to the current target. */
+  solveLive(): LiveResult {
+    const solver = getSolver(this.solverKind);
+    const r = solve(solver, this.problem, this.theta, this.options as Record<string, unknown>);
+    this.theta.set(r.theta);
+    return { error: r.error, iterations: r.iterations, status: r.status };
+  }
+
+  /**
+   * The pose before the drag in degrees (quantised, so that a link made from it
+   * re-records exactly this trace), and the quantised target.
+   */
+  endDrag(): { theta0Deg: number[]; target: [number, number, number] } {
+    const t = this.target;
+    const target: [number, number, number] = [quantiseMetres(t[0]), quantiseMetres(t[1]), quantiseMetres(t[2])];
+    this.setTarget(target[0], target[1], target[2]);
+    return { theta0Deg: toDegrees(this.preset, this.dragStart), target };
+  }
+
+  /** Records the solve from θ₀ (degrees) to the current target. */
+  recordFrom(theta0Deg: readonly number[]): Trace {
+    const theta0 = fromDegrees(this.preset, theta0Deg);
+    const trace = record(getSolver(this.solverKind), this.problem, theta0, this.options as Record<string, unknown>);
+    this.trace = trace;
+    const iteration: number[] = [];
+    const event: number[] = [];
+    trace.events.forEach((e, i) => {
+      event.push(i);
+      if (e.endsIteration) iteration.push(i);
+    });
+    this.positionsByGranularity = { iteration, event };
+    return trace;
+  }
+
+  positions(g: Granularity): readonly number[] {
+    return this.positionsByGranularity[g];
+  }
+
+  /** The pose on screen becomes event i's θ (the full pose vector). */
+  showEvent(i: number): TraceEvent | null {
+    const e = this.trace?.events[i];
+    if (!e) return null;
+    for (let k = 0; k < this.theta.length && k < e.theta.length; k++) this.theta[k] = e.theta[k];
+    return e;
+  }
+}
+
+/** θ in radians/metres → degrees/metres per DOF, quantised (0.01°, 0.1 mm). */
+export function toDegrees(preset: ChainPreset, theta: ArrayLike<number>): number[] {
+  return preset.skeleton.dofs.map((d, k) => (d.kind === 'rotation' ? quantiseDegrees((theta[k] * 180) / Math.PI) : quantiseMetres(theta[k])));
+}
+
+export function fromDegrees(preset: ChainPreset, deg: readonly number[]): Float64Array {
+  return Float64Array.from(preset.skeleton.dofs, (d, k) => (d.kind === 'rotation' ? (deg[k] * Math.PI) / 180 : deg[k]));
+}

@@ -1,0 +1,130 @@
+/**
+ * Everything the playground draws, behind one object the app can drive without
+ * touching three.js: the viewport, a grid, the chain, the ghost pose, the target
+ * handle, the workspace regions and the solver overlays.
+ */
+import { GridHelper, Vector3 } from 'three';
+import type { FkState } from '../kinematics/fk';
+import type { Skeleton } from '../kinematics/skeleton';
+import { ChainView } from './chain-view';
+import { OverlayView } from './overlay-view';
+import { palette } from './palette';
+import { TargetHandle, type TargetHandleEvents } from './target-handle';
+import { Viewport, type FrameCallback, type FrameStats } from './viewport';
+import { WorkspaceView } from './workspace-view';
+
+export interface ChainSceneOptions {
+  readonly skeleton: Skeleton;
+  /** The chain moves in the xy plane (hinges about z): the camera faces that plane. */
+  readonly planar: boolean;
+  readonly effector: number;
+  /** Where the chain is fixed, and the reach radii for the workspace view. */
+  readonly base: readonly [number, number, number];
+  readonly rMin: number;
+  readonly rMax: number;
+  readonly target: readonly [number, number, number];
+  readonly handle: TargetHandleEvents;
+}
+
+const _v = new Vector3();
+
+export class ChainScene {
+  readonly viewport: Viewport;
+  readonly chain: ChainView;
+  readonly ghost: ChainView;
+  readonly overlays: OverlayView;
+  readonly handle: TargetHandle;
+  private readonly workspace: WorkspaceView;
+  private readonly scale: number;
+
+  constructor(host: HTMLElement, private readonly options: ChainSceneOptions) {
+    const { skeleton, planar, rMax } = options;
+    this.viewport = new Viewport(host);
+    // Thicknesses follow the mean bone length, so a 20-joint chain is not all spheres.
+    let total = 0, bones = 0;
+    for (const j of skeleton.joints) {
+      const l = Math.hypot(...j.offset);
+      if (j.parent >= 0 && l > 1e-9) { total += l; bones++; }
+    }
+    const mean = bones > 0 ? total / bones : 1;
+    this.scale = Math.min(mean, rMax / 4);
+    const s = this.scale;
+
+    const extent = Math.max(rMax * 1.4, 1);
+    const step = niceStep(extent / 6);
+    const divisions = 2 * Math.ceil(extent / step);
+    const grid = new GridHelper(divisions * step, divisions, palette.gridMajor, palette.grid);
+    if (planar) grid.rotation.x = Math.PI / 2;
+    grid.position.set(options.base[0], options.base[1], options.base[2] - (planar ? 0.004 * rMax : 0));
+    this.viewport.scene.add(grid);
+
+    this.workspace = new WorkspaceView(options.rMin, options.rMax, planar);
+    this.workspace.position.set(options.base[0], options.base[1], this.workspace.position.z + options.base[2]);
+    this.workspace.visible = false;
+    this.viewport.scene.add(this.workspace);
+
+    this.chain = new ChainView(skeleton, { scale: s, effector: options.effector });
+    this.ghost = new ChainView(skeleton, { scale: s, ghost: true });
+    this.ghost.visible = false;
+    this.overlays = new OverlayView(s);
+    this.viewport.scene.add(this.chain, this.ghost, this.overlays);
+
+    this.handle = new TargetHandle(this.viewport, s, planar, options.handle);
+    this.handle.set(options.target[0], options.target[1], options.target[2]);
+    this.resetCamera();
+  }
+
+  resetCamera(): void {
+    const { base, rMax, planar } = this.options;
+    _v.set(base[0], base[1] + (planar ? 0 : rMax * 0.35), base[2]);
+    const dir = planar ? new Vector3(0, 0, 1) : new Vector3(1.1, 0.7, 1.6);
+    this.viewport.frame(_v, rMax * 1.05, dir);
+  }
+
+  setPose(fk: FkState): void {
+    this.chain.update(fk);
+    this.viewport.requestRender();
+  }
+
+  /** The ghost pose (e.g. θ + Δθ), or null to hide it. */
+  setGhost(fk: FkState | null): void {
+    this.ghost.visible = fk !== null;
+    if (fk) this.ghost.update(fk);
+    this.viewport.requestRender();
+  }
+
+  setTarget(x: number, y: number, z: number): void {
+    this.handle.set(x, y, z);
+  }
+
+  set showFrames(v: boolean) { this.chain.showFrames = v; this.viewport.requestRender(); }
+  set showHinges(v: boolean) { this.chain.showHinges = v; this.viewport.requestRender(); }
+  set showWorkspace(v: boolean) { this.workspace.visible = v; this.viewport.requestRender(); }
+
+  get stats(): FrameStats { return this.viewport.stats; }
+
+  onFrame(cb: FrameCallback): () => void { return this.viewport.onFrame(cb); }
+
+  requestRender(): void { this.viewport.requestRender(); }
+
+  /** A world point in CSS pixels relative to the canvas's top-left corner. */
+  toScreen(x: number, y: number, z: number): { x: number; y: number } {
+    _v.set(x, y, z).project(this.viewport.camera);
+    const r = this.viewport.canvas.getBoundingClientRect();
+    return { x: ((_v.x + 1) / 2) * r.width, y: ((1 - _v.y) / 2) * r.height };
+  }
+
+  distinctColours(): number { return this.viewport.distinctColours(); }
+
+  dispose(): void {
+    this.handle.dispose();
+    this.viewport.dispose();
+  }
+}
+
+/** 1, 2 or 5 times a power of ten, the nearest at or above x. */
+function niceStep(x: number): number {
+  const p = 10 ** Math.floor(Math.log10(x));
+  const m = x / p;
+  return (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p;
+}

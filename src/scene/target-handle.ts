@@ -1,0 +1,68 @@
+/**
+ * The target x̃: a sphere inside a ring, dragged with three's TransformControls. The
+ * orbit camera pauses while the handle is dragged, so one gesture never does both.
+ */
+import { Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry } from 'three';
+import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
+import type { Viewport } from './viewport';
+import { palette } from './palette';
+
+export interface TargetHandleEvents {
+  onDragStart(): void;
+  onMove(x: number, y: number, z: number): void;
+  onDragEnd(): void;
+}
+
+export class TargetHandle {
+  readonly object = new Group();
+  readonly controls: TransformControls;
+  private dragging = false;
+
+  constructor(private readonly viewport: Viewport, scale: number, planar: boolean, events: TargetHandleEvents) {
+    const mat = new MeshStandardMaterial({ color: palette.target, roughness: 0.4, emissive: palette.target, emissiveIntensity: 0.15 });
+    const ball = new Mesh(new SphereGeometry(0.1 * scale, 24, 16), mat);
+    ball.name = 'target';
+    const ring = new Mesh(new TorusGeometry(0.2 * scale, 0.022 * scale, 10, 48), mat);
+    if (!planar) ring.rotation.x = Math.PI / 2;
+    this.object.add(ball, ring);
+    viewport.scene.add(this.object);
+
+    this.controls = new TransformControls(viewport.camera, viewport.canvas);
+    this.controls.setMode('translate');
+    this.controls.setSize(0.8);
+    // A planar chain moves in the xy plane: dragging off it would only confuse.
+    if (planar) this.controls.showZ = false;
+    this.controls.attach(this.object);
+    viewport.scene.add(this.controls.getHelper());
+    this.controls.addEventListener('dragging-changed', (e) => {
+      const on = Boolean((e as unknown as { value: boolean }).value);
+      viewport.controls.enabled = !on;
+      this.dragging = on;
+      if (on) events.onDragStart(); else events.onDragEnd();
+      viewport.requestRender();
+    });
+    this.controls.addEventListener('objectChange', () => {
+      const p = this.object.position;
+      events.onMove(p.x, p.y, p.z);
+      viewport.requestRender();
+    });
+    this.controls.addEventListener('change', () => viewport.requestRender());
+  }
+
+  get isDragging(): boolean { return this.dragging; }
+
+  set(x: number, y: number, z: number): void {
+    this.object.position.set(x, y, z);
+    this.viewport.requestRender();
+  }
+
+  set enabled(v: boolean) {
+    this.controls.enabled = v;
+    this.controls.getHelper().visible = v;
+  }
+
+  dispose(): void {
+    this.controls.detach();
+    this.controls.dispose();
+  }
+}

@@ -1,0 +1,70 @@
+/**
+ * Errors in the page, never a blank page: an uncaught error or rejected promise is
+ * shown with where it happened (file:line:column from the stack, or the location a
+ * parser put in the message), and the rest of the page keeps working.
+ */
+
+/** "file:line:col" of the first stack frame that is ours, or '' if the stack says nothing. */
+export function errorLocation(err: unknown): string {
+  const stack = err instanceof Error ? err.stack ?? '' : '';
+  for (const line of stack.split('\n').slice(1)) {
+    const m = /\(?((?:https?|file):\/\/[^\s)]+):(\d+):(\d+)\)?\s*$/.exec(line.trim());
+    if (m) {
+      const file = m[1].replace(/^.*\/(assets|src)\//, '$1/');
+      return `${file}:${m[2]}:${m[3]}`;
+    }
+  }
+  return '';
+}
+
+export function describeError(err: unknown): string {
+  if (err instanceof Error) return `${err.name === 'Error' ? '' : err.name + ': '}${err.message}`;
+  return String(err);
+}
+
+/** A box in `host` saying what failed, where, and what still works. */
+export function renderError(host: HTMLElement, title: string, err: unknown): HTMLElement {
+  const box = document.createElement('div');
+  box.className = 'error-box';
+  box.setAttribute('role', 'alert');
+  const h = document.createElement('h2');
+  h.textContent = title;
+  const msg = document.createElement('pre');
+  const where = errorLocation(err);
+  msg.textContent = describeError(err) + (where ? `\n  at ${where}` : '');
+  const hint = document.createElement('p');
+  hint.innerHTML = 'The rest of Kinelab still works: <a href="#/">go to the home page</a> or reload.';
+  box.append(h, msg, hint);
+  host.appendChild(box);
+  return box;
+}
+
+let toastHost: HTMLElement | null = null;
+
+export function toast(message: string, kind: 'info' | 'error' = 'info'): void {
+  if (!toastHost) {
+    toastHost = document.createElement('div');
+    toastHost.className = 'toast-host';
+    toastHost.setAttribute('aria-live', 'polite');
+    document.body.appendChild(toastHost);
+  }
+  const t = document.createElement('div');
+  t.className = `toast ${kind}`;
+  t.textContent = message;
+  t.addEventListener('click', () => t.remove());
+  toastHost.appendChild(t);
+  if (kind === 'info') setTimeout(() => t.remove(), 3500);
+}
+
+/** Uncaught errors become a toast with their location instead of a silent console line. */
+export function installGlobalErrorHandlers(): void {
+  window.addEventListener('error', (e) => {
+    const err = e.error ?? new Error(`${e.message} (${e.filename}:${e.lineno}:${e.colno})`);
+    const where = errorLocation(err);
+    toast(`${describeError(err)}${where ? ` (at ${where})` : ''}`, 'error');
+  });
+  window.addEventListener('unhandledrejection', (e) => {
+    const where = errorLocation(e.reason);
+    toast(`${describeError(e.reason)}${where ? ` (at ${where})` : ''}`, 'error');
+  });
+}

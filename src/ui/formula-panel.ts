@@ -1,0 +1,66 @@
+/**
+ * The formula panel: a list of TeX rows rendered by KaTeX. KaTeX (and its CSS and
+ * fonts) is loaded on first use, so the first view does not pay for it. Rows that did
+ * not change are not re-rendered, so stepping through a trace stays instant.
+ */
+type Katex = typeof import('katex').default;
+
+let katexPromise: Promise<Katex> | null = null;
+
+export function loadKatex(): Promise<Katex> {
+  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([k]) => k.default);
+  return katexPromise;
+}
+
+export interface FormulaRow {
+  /** TeX source; rendered in display style. */
+  readonly tex?: string;
+  /** Or a line of plain text (a caption above the formulas). */
+  readonly text?: string;
+  /** Plain text as a quiet hint rather than a caption. */
+  readonly hint?: boolean;
+  /** A stable key so the test suite and lessons can find a row ("update", "rho"). */
+  readonly key?: string;
+}
+
+export class FormulaPanel {
+  readonly element = document.createElement('div');
+  private rendered: string[] = [];
+  private katex: Katex | null = null;
+  private pending: readonly FormulaRow[] | null = null;
+
+  constructor() {
+    this.element.className = 'formula';
+    this.element.setAttribute('aria-live', 'off');
+    loadKatex().then((k) => {
+      this.katex = k;
+      if (this.pending) this.show(this.pending);
+    }, (err) => {
+      this.element.textContent = `The formula renderer could not load: ${(err as Error).message}`;
+    });
+  }
+
+  show(rows: readonly FormulaRow[]): void {
+    if (!this.katex) { this.pending = rows; return; }
+    this.pending = null;
+    const el = this.element;
+    while (el.children.length > rows.length) el.lastElementChild!.remove();
+    rows.forEach((row, i) => {
+      const src = row.tex !== undefined ? `tex:${row.tex}` : `text${row.hint ? '-hint' : ''}:${row.text ?? ''}`;
+      let div = el.children[i] as HTMLElement | undefined;
+      if (!div) { div = document.createElement('div'); el.appendChild(div); }
+      div.className = row.tex !== undefined ? 'row' : row.hint ? 'row hint' : 'row event-title';
+      if (row.key) div.dataset.key = row.key; else delete div.dataset.key;
+      if (this.rendered[i] === src) return;
+      this.rendered[i] = src;
+      if (row.tex !== undefined) {
+        div.dataset.tex = row.tex;
+        this.katex!.render(row.tex, div, { displayMode: true, throwOnError: false, strict: 'ignore', output: 'htmlAndMathml' });
+      } else {
+        delete div.dataset.tex;
+        div.textContent = row.text ?? '';
+      }
+    });
+    this.rendered.length = rows.length;
+  }
+}

@@ -1,0 +1,177 @@
+/**
+ * The parameter panel (lil-gui): the chain, the solver and its options, and what
+ * the scene shows. Solver options are built from the solver's own defaults() so a
+ * new option appears without a UI change; OPTION_META only adds labels, ranges and
+ * choices for the ones the lecture names.
+ */
+import GUI, { type Controller } from 'lil-gui';
+import type { SolverKind } from '../trace/trace';
+import type { Overlay, OptionValue } from '../app/url-state';
+
+export interface OptionMeta {
+  readonly label?: string;
+  readonly min?: number;
+  readonly max?: number;
+  readonly step?: number;
+  /** For a string option: its values and their labels. */
+  readonly choices?: Record<string, string>;
+  /** Hidden unless another option has this value, e.g. h only for finite differences. */
+  readonly when?: { readonly option: string; readonly is: readonly OptionValue[] };
+}
+
+export const OPTION_META: Record<string, OptionMeta> = {
+  maxIterations: { label: 'max iterations', min: 1, max: 1000, step: 1 },
+  tolerance: { label: 'tolerance ‖r‖', min: 1e-12, max: 1 },
+  alpha: { label: 'step α', min: 1e-4, max: 10 },
+  lineSearch: { label: 'line search' },
+  lambda: { label: 'λ', min: 1e-9, max: 1e6 },
+  lambda0: { label: 'λ₀ (number or auto)' },
+  tau: { label: 'τ (λ₀ auto = τ max diag JᵀJ)', min: 1e-9, max: 1, when: { option: 'lambda0', is: ['auto'] } },
+  scaling: { label: 'scaling D', choices: { identity: 'D = I (Levenberg)', marquardt: 'Marquardt: D² = diag(JᵀJ)' } },
+  update: { label: 'λ update', choices: { nielsen: 'Nielsen', classic: 'classic ×2 / ÷3' }, when: { option: 'form', is: ['damped'] } },
+  lambdaUp: { label: 'λ up factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
+  lambdaDown: { label: 'λ down factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
+  mu0: { label: 'μ₀ (number or auto)', when: { option: 'form', is: ['trust-region'] } },
+  muShrink: { label: 'μ shrink', min: 0.01, max: 1, when: { option: 'form', is: ['trust-region'] } },
+  muGrow: { label: 'μ grow', min: 1, max: 10, when: { option: 'form', is: ['trust-region'] } },
+  maxTrials: { label: 'max trials per iteration', min: 1, max: 200, step: 1 },
+  secularTolerance: { label: 'secular tolerance', min: 0.001, max: 1, when: { option: 'form', is: ['trust-region'] } },
+  maxSecularIterations: { label: 'max secular iterations', min: 1, max: 100, step: 1, when: { option: 'form', is: ['trust-region'] } },
+  fdMode: { label: 'FD scheme', choices: { forward: 'forward', central: 'central' }, when: { option: 'jacobian', is: ['fd'] } },
+  gradientTolerance: { label: 'gradient tolerance', min: 0, max: 1 },
+  stepTolerance: { label: 'step tolerance', min: 0, max: 1 },
+  minImprovement: { label: 'min improvement', min: 0, max: 1 },
+  ball: { label: 'ball joints', choices: { 'axis-angle': 'one axis-angle turn', 'per-dof': 'one turn per Euler DOF' } },
+  elbow: { label: 'elbow', choices: { 'toward-pole': 'toward the pole', 'away-from-pole': 'away from the pole' } },
+  rho1: { label: 'ρ shrink below', min: 0, max: 1 },
+  rho2: { label: 'ρ grow above', min: 0, max: 1 },
+  rhoLow: { label: 'ρ shrink below', min: 0, max: 1 },
+  rhoHigh: { label: 'ρ grow above', min: 0, max: 1 },
+  rhoAccept: { label: 'ρ accept above', min: 0, max: 1 },
+  form: { label: 'form', choices: { damped: 'damped (λ adapts from ρ)', 'trust-region': 'trust region ‖DΔθ‖ ≤ μ' } },
+  order: { label: 'CCD order', choices: { 'leaf-to-root': 'leaf → root', 'root-to-leaf': 'root → leaf' } },
+  jacobian: { label: 'Jacobian', choices: { geometric: 'geometric a × r', fd: 'finite differences', ad: 'autodiff (dual numbers)' } },
+  fdStep: { label: 'FD step h', min: 1e-12, max: 1e-1, when: { option: 'jacobian', is: ['fd'] } },
+  pseudoinverse: { label: 'pseudoinverse', choices: { auto: 'auto', left: 'left (JᵀJ)⁻¹Jᵀ', right: 'right Jᵀ(JJᵀ)⁻¹', svd: 'SVD' } },
+};
+
+export interface ParamsPanelSpec {
+  readonly chains: readonly { id: string; title: string }[];
+  readonly chain: string;
+  readonly solvers: readonly { kind: SolverKind; title: string }[];
+  readonly solver: SolverKind;
+  /** The solver's resolved options (defaults applied). */
+  readonly options: Record<string, unknown>;
+  readonly limits: boolean;
+  readonly overlays: readonly Overlay[];
+  readonly keyStep: number;
+}
+
+export interface ParamsPanelEvents {
+  onChain(id: string): void;
+  onSolver(kind: SolverKind): void;
+  onOption(name: string, value: OptionValue): void;
+  onLimits(on: boolean): void;
+  onOverlay(o: Overlay, on: boolean): void;
+  onKeyStep(step: number): void;
+  onResetCamera(): void;
+  onUseAsStart(): void;
+}
+
+const OVERLAY_LABELS: Record<Overlay, string> = {
+  frames: 'local frames (RGB axes)',
+  hinges: 'hinge axes and limits',
+  workspace: 'reachable workspace',
+  jacobian: 'columns of J',
+  residual: 'residual r',
+  ghost: 'ghost: other end of Δθ',
+};
+
+export class ParamsPanel {
+  readonly gui: GUI;
+  private solverFolder: GUI;
+  private readonly controllers = new Map<string, Controller>();
+
+  constructor(container: HTMLElement, private spec: ParamsPanelSpec, private readonly events: ParamsPanelEvents) {
+    this.gui = new GUI({ container, title: 'Parameters' });
+    const top = { chain: spec.chain, solver: spec.solver, limits: spec.limits };
+    this.gui.add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id]))).name('chain').onChange((v: string) => events.onChain(v));
+    this.gui.add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind]))).name('solver').onChange((v: SolverKind) => events.onSolver(v));
+    this.gui.add(top, 'limits').name('joint limits').onChange((v: boolean) => events.onLimits(v));
+    this.solverFolder = this.gui.addFolder('Solver options');
+    this.buildSolverFolder();
+
+    const show = this.gui.addFolder('Show');
+    const flags = Object.fromEntries(Object.keys(OVERLAY_LABELS).map((k) => [k, spec.overlays.includes(k as Overlay)]));
+    for (const k of Object.keys(OVERLAY_LABELS) as Overlay[]) {
+      show.add(flags, k).name(OVERLAY_LABELS[k]).onChange((v: boolean) => events.onOverlay(k, v));
+    }
+    const keys = { step: spec.keyStep };
+    show.add(keys, 'step', { '1 cm': 0.01, '5 cm': 0.05, '10 cm': 0.1, '25 cm': 0.25 }).name('arrow-key step').onChange((v: number) => events.onKeyStep(Number(v)));
+    const actions = { useAsStart: () => events.onUseAsStart(), resetCamera: () => events.onResetCamera() };
+    this.gui.add(actions, 'useAsStart').name('use this pose as start θ₀');
+    this.gui.add(actions, 'resetCamera').name('reset camera');
+  }
+
+  /** The solver's options changed (another solver, or defaults): rebuild its folder. */
+  setSolverOptions(options: Record<string, unknown>): void {
+    this.spec = { ...this.spec, options };
+    this.buildSolverFolder();
+  }
+
+  private buildSolverFolder(): void {
+    for (const c of [...this.solverFolder.controllers]) c.destroy();
+    this.controllers.clear();
+    const values = { ...this.spec.options } as Record<string, OptionValue>;
+    for (const [name, value] of Object.entries(values)) {
+      if (typeof value !== 'number' && typeof value !== 'string' && typeof value !== 'boolean') continue;
+      const meta = OPTION_META[name] ?? {};
+      let c: Controller;
+      if (typeof value === 'string' && !meta.choices) {
+        // A free value such as λ₀ = 'auto' or a number: a text field, read back as a number when it is one.
+        const text = { v: value };
+        c = this.solverFolder.add(text, 'v');
+        c.name(meta.label ?? name);
+        c.onFinishChange((v: string) => {
+          const t = v.trim();
+          const parsed: OptionValue = t !== '' && Number.isFinite(Number(t)) ? Number(t) : t;
+          values[name] = parsed;
+          this.events.onOption(name, parsed);
+          this.updateVisibility(values);
+        });
+        this.controllers.set(name, c);
+        continue;
+      } else if (typeof value === 'string') {
+        const choices = meta.choices ?? {};
+        const opts = Object.fromEntries(Object.entries(choices).map(([v, l]) => [l, v]));
+        if (!Object.values(opts).includes(value)) opts[value] = value;
+        c = this.solverFolder.add(values, name, opts);
+      } else if (typeof value === 'number') {
+        c = this.solverFolder.add(values, name);
+        if (meta.min !== undefined) c.min(meta.min);
+        if (meta.max !== undefined) c.max(meta.max);
+        if (meta.step !== undefined) c.step(meta.step);
+      } else {
+        c = this.solverFolder.add(values, name);
+      }
+      c.name(meta.label ?? name);
+      c.onFinishChange((v: OptionValue) => {
+        this.events.onOption(name, v);
+        this.updateVisibility(values);
+      });
+      this.controllers.set(name, c);
+    }
+    this.updateVisibility(values);
+  }
+
+  private updateVisibility(values: Record<string, OptionValue>): void {
+    for (const [name, c] of this.controllers) {
+      const w = OPTION_META[name]?.when;
+      c.show(!w || w.is.includes(values[w.option]));
+    }
+  }
+
+  dispose(): void {
+    this.gui.destroy();
+  }
+}

@@ -1,0 +1,163 @@
+/**
+ * The trace's plots (uPlot, loaded on first use): the error ‖r‖ against iteration
+ * on a log scale, and λ (log scale) and ρ per LM trial. Both show the playback
+ * cursor as a vertical line, and a click on either moves the cursor there.
+ *
+ * x is the iteration; an event inside an iteration sits at a fraction of the way
+ * to the next one, so "iteration 3" on the axis is where iteration 3 ends.
+ */
+import type uPlotType from 'uplot';
+import { palette } from '../scene/palette';
+import { textNumber } from './tex';
+
+type UPlot = typeof uPlotType;
+let uplotPromise: Promise<UPlot> | null = null;
+function loadUplot(): Promise<UPlot> {
+  uplotPromise ??= Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(([m]) => m.default);
+  return uplotPromise;
+}
+
+export interface PlotSeries {
+  readonly x: number[];
+  readonly error: number[];
+  /** λ and ρ per trial (same length as trialX); empty when the method has no trials. */
+  readonly trialX: number[];
+  readonly lambda: (number | null)[];
+  readonly rho: (number | null)[];
+  readonly accepted: (boolean | null)[];
+}
+
+/** Labels only at powers of ten on a log axis ("1e-6"), so the labels never collide. */
+const decades = (_u: uPlotType, vals: number[]) => vals.map((v) => {
+  const e = Math.log10(v);
+  return Math.abs(e - Math.round(e)) < 1e-9 ? (Math.round(e) === 0 ? '1' : `1e${Math.round(e)}`) : '';
+});
+
+/** Positive values only on a log scale: 0 (a converged error) is drawn at the floor. */
+const floorLog = (v: number) => (v > 1e-16 ? v : 1e-16);
+
+export class TracePlots {
+  readonly errorHost = document.createElement('div');
+  readonly trialHost = document.createElement('div');
+  private errorPlot: uPlotType | null = null;
+  private trialPlot: uPlotType | null = null;
+  private data: PlotSeries | null = null;
+  private cursorX = 0;
+  private readonly ro: ResizeObserver;
+  private U: UPlot | null = null;
+
+  constructor(host: HTMLElement, private readonly onSeek: (x: number) => void) {
+    const box = (title: string, el: HTMLElement, key: string) => {
+      const wrap = document.createElement('div');
+      wrap.className = 'plot';
+      wrap.dataset.plot = key;
+      const h = document.createElement('h3');
+      h.innerHTML = title;
+      wrap.append(h, el);
+      host.appendChild(wrap);
+      return wrap;
+    };
+    box(`error <span style="color:${palette.residual}">‖r‖</span> per iteration (log scale)`, this.errorHost, 'error');
+    box(`LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`, this.trialHost, 'trials');
+    this.ro = new ResizeObserver(() => this.resize());
+    this.ro.observe(host);
+    void loadUplot().then((U) => { this.U = U; if (this.data) this.setData(this.data); });
+  }
+
+  private size(el: HTMLElement): { width: number; height: number } {
+    const r = el.parentElement!.getBoundingClientRect();
+    return { width: Math.max(120, Math.floor(r.width)), height: Math.max(80, Math.floor(r.height - 22)) };
+  }
+
+  private resize(): void {
+    if (this.errorPlot) this.errorPlot.setSize(this.size(this.errorHost));
+    if (this.trialPlot) this.trialPlot.setSize(this.size(this.trialHost));
+  }
+
+  private cursorHook() {
+    return (u: uPlotType) => {
+      const x = u.valToPos(this.cursorX, 'x', true);
+      const ctx = u.ctx;
+      ctx.save();
+      ctx.strokeStyle = palette.ink;
+      ctx.lineWidth = 2 * devicePixelRatio;
+      ctx.setLineDash([6 * devicePixelRatio, 4 * devicePixelRatio]);
+      ctx.beginPath();
+      ctx.moveTo(x, u.bbox.top);
+      ctx.lineTo(x, u.bbox.top + u.bbox.height);
+      ctx.stroke();
+      ctx.restore();
+    };
+  }
+
+  private attachClick(u: uPlotType): void {
+    u.over.addEventListener('click', (e) => {
+      const x = u.posToVal((e as MouseEvent).offsetX, 'x');
+      if (Number.isFinite(x)) this.onSeek(x);
+    });
+    u.over.style.cursor = 'pointer';
+  }
+
+  setData(d: PlotSeries): void {
+    this.data = d;
+    const U = this.U;
+    if (!U) return;
+    this.errorPlot?.destroy();
+    this.trialPlot?.destroy();
+    this.errorPlot = null;
+    this.trialPlot = null;
+    this.errorHost.textContent = '';
+    this.trialHost.textContent = '';
+    const font = `${Math.round(parseFloat(getComputedStyle(document.documentElement).fontSize) * 0.78)}px system-ui, sans-serif`;
+    const axis = (extra: Partial<uPlotType.Axis> = {}): uPlotType.Axis => ({ font, stroke: palette.muted, grid: { stroke: '#e3e6ec', width: 1 }, ticks: { stroke: '#d0d4dc' }, ...extra });
+    const fmt = (_u: uPlotType, v: number | null) => (v === null ? '–' : textNumber(v, 3));
+    this.errorPlot = new U({
+      ...this.size(this.errorHost),
+      legend: { show: false },
+      cursor: { drag: { x: false, y: false }, points: { show: false } },
+      scales: { x: { time: false }, y: { distr: 3 } },
+      axes: [axis({ label: 'iteration', labelFont: font, labelSize: 18 }), axis({ size: 60, values: decades })],
+      series: [{}, { label: '‖r‖', stroke: palette.residual, width: 2.5, points: { show: true, size: 6, fill: palette.residual }, value: fmt }],
+      hooks: { draw: [this.cursorHook()] },
+    }, [d.x, d.error.map(floorLog)], this.errorHost);
+    this.attachClick(this.errorPlot);
+
+    if (d.trialX.length === 0) {
+      const p = document.createElement('p');
+      p.className = 'empty';
+      p.textContent = 'Only Levenberg–Marquardt has trials with a damping λ and a gain ratio ρ.';
+      this.trialHost.appendChild(p);
+    } else {
+      this.trialPlot = new U({
+        ...this.size(this.trialHost),
+        legend: { show: false },
+        cursor: { drag: { x: false, y: false }, points: { show: false } },
+        scales: { x: { time: false }, lambda: { distr: 3 }, rho: { auto: true } },
+        axes: [
+          axis({ label: 'iteration', labelFont: font, labelSize: 18 }),
+          axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades }),
+          axis({ scale: 'rho', side: 1, size: 50, stroke: palette.rho, grid: { show: false } }),
+        ],
+        series: [
+          {},
+          { label: 'λ', scale: 'lambda', stroke: palette.lambda, width: 2.5, points: { show: true, size: 7, fill: palette.lambda }, value: fmt },
+          { label: 'ρ', scale: 'rho', stroke: palette.rho, width: 2, dash: [6, 4], points: { show: true, size: 7, fill: palette.rho }, value: fmt },
+        ],
+        hooks: { draw: [this.cursorHook()] },
+      }, [d.trialX, d.lambda.map((v) => (v === null ? null : floorLog(v))), d.rho], this.trialHost);
+      this.attachClick(this.trialPlot);
+    }
+  }
+
+  setCursor(x: number): void {
+    this.cursorX = x;
+    this.errorPlot?.redraw(false, false);
+    this.trialPlot?.redraw(false, false);
+  }
+
+  dispose(): void {
+    this.ro.disconnect();
+    this.errorPlot?.destroy();
+    this.trialPlot?.destroy();
+  }
+}

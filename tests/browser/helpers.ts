@@ -1,0 +1,74 @@
+/**
+ * Shared set-up for the browser tests: Debian's Chromium through playwright-core
+ * (flags from DESIGN.md), and the built site served from dist/ by scripts/serve.mjs
+ * on a free port of 127.0.0.1, under a base path like a real host would use.
+ */
+import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
+// @ts-expect-error: a plain .mjs script without types
+import { serve } from '../../scripts/serve.mjs';
+
+export const CHROMIUM = '/usr/bin/chromium';
+export const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run',
+];
+
+export interface Site {
+  readonly url: string;
+  close(): Promise<void>;
+}
+
+export function serveDist(base = '/sub/kinelab/'): Promise<Site> {
+  return serve({ dir: 'dist', base, port: 0 }) as Promise<Site>;
+}
+
+export function launch(): Promise<Browser> {
+  return chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
+}
+
+/** Console errors, page errors and failed requests (a 404 on load counts) of a page. */
+export function watchProblems(page: Page): string[] {
+  const problems: string[] = [];
+  page.on('console', (m: ConsoleMessage) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  page.on('requestfailed', (r) => problems.push(`failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  return problems;
+}
+
+export interface Probe {
+  chain: string;
+  mode: string;
+  solver: string;
+  target: number[];
+  effector: number[];
+  error: number | null;
+  liveError: number;
+  position: number;
+  positions: number;
+  eventIndex: number | null;
+  iterations: number | null;
+  status: string | null;
+  stats: { update: number; render: number; frames: number };
+  targetOnScreen: { x: number; y: number };
+  effectorOnScreen: { x: number; y: number };
+}
+
+/** The playground's read-only facts (see probe() in src/app/views/playground.ts). */
+export function probe(page: Page): Promise<Probe> {
+  return page.evaluate(() => {
+    const pg = (window as unknown as { kinelab: { playground: { probe(): Record<string, unknown> } } }).kinelab.playground;
+    const p = pg.probe();
+    delete p.distinctColours;
+    return p;
+  }) as Promise<Probe>;
+}
+
+/** Opens a route and waits until the playground has drawn and its formulas rendered. */
+export async function openPlayground(page: Page, base: string, query: string): Promise<void> {
+  await page.goto(`${base}#/playground?${query}`);
+  await page.waitForFunction(() => {
+    const w = window as unknown as { kinelab?: { playground?: unknown } };
+    return !!w.kinelab?.playground && document.querySelector('.formula .katex') !== null;
+  }, undefined, { timeout: 20_000 });
+}
