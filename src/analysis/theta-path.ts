@@ -6,8 +6,10 @@
  * and b (D diagonal, as in Levenberg's D = I and Marquardt's D² = diag(JᵀJ)) its slice
  * is the axis-aligned ellipse with semi-axes μ / D_a and μ / D_b: a circle when D = I.
  *
- * Fields read from an 'lm-trial' event: dTheta (per column of J), mu (else computed as
- * ‖D Δθ‖), D (per column, or one number, or absent for I), accepted, rho, lambda.
+ * Fields read from an 'lm-trial' event (src/solvers/lm.ts): dTheta (per column of J),
+ * radius (the bound μ the trial had to respect; else mu; else ‖D Δθ‖), D (per column,
+ * one number, or absent for I), trial.theta (the trial point; else centre + Δθ),
+ * accepted, rho, lambda.
  * Events carry θ after the event, so a trial's centre is the θ of the event before it.
  */
 import type { Trace, TraceEvent } from '../trace/trace';
@@ -58,6 +60,13 @@ function dEntry(D: number[] | number | null, c: number): number {
   return c >= 0 && c < D.length ? D[c] : 1;
 }
 
+/** The trial point's (θ_a, θ_b) when the event carries it as trial.theta. */
+function trialOf(e: TraceEvent, ka: number, kb: number): [number, number] | null {
+  const t = e.trial as { theta?: unknown } | undefined;
+  const th = t && typeof t === 'object' ? numbers(t.theta) : null;
+  return th && ka < th.length && kb < th.length ? [th[ka], th[kb]] : null;
+}
+
 /**
  * @param dofs  the two DOFs of the plane, as indices into θ
  * @param columns  the moving DOFs (the problem's `dofs`: column c of J turns θ[columns[c]])
@@ -83,7 +92,7 @@ export function thetaPath(trace: Pick<Trace, 'events'>, dofs: readonly [number, 
     const da = ca >= 0 ? dTheta[ca] ?? 0 : 0, db = cb >= 0 ? dTheta[cb] ?? 0 : 0;
     const Draw = numbers(e.D) ?? num(e.D);
     const circle = Draw === null || (typeof Draw === 'number' ? Draw === 1 : Draw.every((x) => x === 1));
-    let mu = num(e.mu);
+    let mu = num(e.radius) ?? num(e.mu);
     if (mu === null) {
       // μ = ‖D Δθ‖
       let s = 0;
@@ -94,7 +103,7 @@ export function thetaPath(trace: Pick<Trace, 'events'>, dofs: readonly [number, 
     // Semi-axis μ / D_k; a zero D_k (a column of J that is zero) leaves that direction unbounded.
     const radii: [number, number] = [Da > 0 ? mu / Da : Infinity, Db > 0 ? mu / Db : Infinity];
     trials.push({
-      event: k, iteration: e.iteration, centre, trial: [centre[0] + da, centre[1] + db], radii, circle, mu,
+      event: k, iteration: e.iteration, centre, trial: trialOf(e, ka, kb) ?? [centre[0] + da, centre[1] + db], radii, circle, mu,
       accepted: e.accepted !== false, rho: num(e.rho), lambda: num(e.lambda),
     });
   }
