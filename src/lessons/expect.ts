@@ -168,7 +168,11 @@ function near(name: string, v: unknown, expected: number | readonly number[], to
 
 /** Numbers to 6 significant digits, lists in brackets, for messages. */
 export function show(v: unknown): string {
-  if (typeof v === 'number') return Number.isFinite(v) ? String(Number(v.toPrecision(6))) : String(v);
+  if (typeof v === 'number') {
+    if (!Number.isFinite(v)) return String(v);
+    const a = Math.abs(v);
+    return a !== 0 && (a < 1e-4 || a >= 1e6) ? v.toExponential(3).replace(/\.?0+e/, 'e') : String(Number(v.toPrecision(6)));
+  }
   if (Array.isArray(v)) return `[${v.map(show).join(', ')}]`;
   if (typeof v === 'string') return JSON.stringify(v);
   return String(v);
