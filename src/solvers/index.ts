@@ -16,3 +16,5 @@ export * from './reachability';
 export * from './joint-dofs';
 export * from './two-joint';
 export * from './ccd';
+export * from './gd';
+export * from './gn';

@@ -17,6 +17,7 @@ import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
 import { clampMoving, projectStep } from './limits';
 import { matTVec, norm, normInf } from './linalg';
 import type { SolveStatus } from '../trace/trace';
+import { reachability } from './reachability';
 
 export type JacobianMethod = 'geometric' | 'fd' | 'ad';
 
@@ -59,6 +60,8 @@ export interface IterativeState extends SolverState {
   clipped: boolean;
   /** Why the solve ended, in words ('' while running). */
   reason: string;
+  /** For status 'unreachable': the reachable point nearest the target. */
+  nearest: [number, number, number] | null;
   /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial). */
   fkCurrent: boolean;
   readonly jacobian: JacobianMethod;
@@ -103,7 +106,7 @@ export function initIterative(problem: Problem, theta0: ArrayLike<number>, o: Re
     problem, theta, f: new Float64Array(m), iteration: 0, error: 0, status: 'running',
     ev, r: new Float64Array(m), J: new Float64Array(m * n), g: new Float64Array(n), dTheta: new Float64Array(n),
     thetaTrial: new Float64Array(theta.length), fTrial: new Float64Array(m), rTrial: new Float64Array(m),
-    active: new Uint8Array(n).fill(1), F: 0, errorTrial: 0, clipped: false, reason: '', fkCurrent: true,
+    active: new Uint8Array(n).fill(1), F: 0, errorTrial: 0, clipped: false, reason: '', nearest: null, fkCurrent: true,
     jacobian: o.jacobian, fdStep: o.fdStep, fdMode: o.fdMode, gradientTolerance: o.gradientTolerance,
     stepTolerance: o.stepTolerance, tolerance: o.tolerance, maxIterations: o.maxIterations,
     geo: createGeometricJacobian(problem),
@@ -167,45 +170,28 @@ export function isTinyStep(s: IterativeState): boolean {
 }
 
 /**
- * Ends a solve that stopped moving at a positive error: 'unreachable' when the target
- * is provably out of reach (the chain cannot get there in any pose), else 'stalled'.
+ * Ends a solve that stopped moving at a positive error: 'unreachable' when the
+ * reachability module (reachability.ts) shows the target lies outside the chain's
+ * workspace (s.nearest is then the nearest reachable point), else 'stalled'.
  */
 export function finishStopped(s: IterativeState, why: string): void {
-  const out = outOfReach(s);
-  if (out !== null) finish(s, 'unreachable', `${why}; the target is ${out.toPrecision(4)} beyond the reach of the chain`);
-  else finish(s, 'stalled', why);
+  const { problem } = s;
+  if (problem.effectors.length === 1 && !problem.pinnedBase) {
+    const reach = reachability(problem, s.theta, 0, { tolerance: Math.max(s.tolerance, 1e-9) });
+    if (!reach.reachable) {
+      s.nearest = reach.nearest;
+      const where = reach.class === 'unreachable-inside' ? `closer than the inner radius ${reach.inner.toPrecision(4)}` : `beyond the reach ${reach.outer.toPrecision(4)}`;
+      finish(s, 'unreachable', `${why}; the target is ${where} (distance ${reach.distance.toPrecision(4)} from the first pivot)`);
+      return;
+    }
+  }
+  finish(s, 'stalled', why);
 }
 
 /** Ends the iteration's bookkeeping: max-iterations when the budget is spent. */
 export function endIteration(s: IterativeState): void {
   if (s.status === 'running' && s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
   if (s.status === 'running' && s.iteration >= s.maxIterations) finish(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
-}
-
-/**
- * How far a single effector's target lies beyond the chain's reach, or null when
- * that cannot be shown: with one effector, no pinned base, only rotations, and every
- * moving joint below the base, the effector stays within Σ|l| (bone lengths from the
- * base down to it, plus its point) of the base's origin, which does not move.
- */
-function outOfReach(s: IterativeState): number | null {
-  const { problem } = s;
-  const { skeleton } = problem;
-  if (problem.effectors.length !== 1 || problem.pinnedBase) return null;
-  const e = problem.effectors[0];
-  const below = (j: number) => { for (let i = j; i >= 0; i = skeleton.parents[i]) if (i === problem.base) return true; return false; };
-  for (let c = 0; c < problem.n; c++) {
-    const k = problem.dofs[c];
-    if (skeleton.dofKind[k] !== 0 || !below(skeleton.dofs[k].joint)) return null;
-  }
-  let reach = Math.hypot(e.point[0], e.point[1], e.point[2]);
-  // |t_j|: the bone from joint j's parent to j (offset plus any fixed translation DOFs).
-  const t = s.ev.fk.t;
-  for (let j = e.joint; j !== problem.base; j = skeleton.parents[j]) reach += Math.hypot(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
-  const b = problem.base, p = s.ev.fk.p;
-  const dist = Math.hypot(e.target[0] - p[3 * b], e.target[1] - p[3 * b + 1], e.target[2] - p[3 * b + 2]);
-  const beyond = dist - reach;
-  return beyond > s.tolerance ? beyond : null;
 }
 
 // ---- Event payload helpers (only called when a sink is recording) -----------------
