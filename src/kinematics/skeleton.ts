@@ -167,7 +167,8 @@ export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
         // one must not: the fast path rotates about the positive axis).
         const unit = axis.indexOf(1);
         if (unit >= 0 && axis[(unit + 1) % 3] === 0 && axis[(unit + 2) % 3] === 0) principal = unit as 0 | 1 | 2;
-        suffix = d.kind;
+        // Named like a BVH channel when the vector is a principal axis, else by kind.
+        suffix = principal >= 0 ? `${'XYZ'[principal]}${d.kind === 'rotation' ? 'rotation' : 'position'}` : d.kind;
       }
       if (d.label !== undefined) {
         if (typeof d.label !== 'string' || d.label.length === 0) throw new SkeletonError(`${at}: label must be a non-empty string`);
