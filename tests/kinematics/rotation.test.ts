@@ -151,7 +151,7 @@ describe('mat4FromRotationTranslation', () => {
     const q = quatNormalize(q4(), [0.3, 0.1, -0.2, 0.9]);
     const m = mat4FromRotationTranslation(m4(), q, [1, 2, 3]);
     expect(mat3FromMat4(m3(), m)).toBeCloseToArray(mat3FromQuat(m3(), q), 0);
-    expect(Array.from(m.subarray(12))).toEqual([1, 2, 3, 1]);
+    expect(Array.from(m).slice(12)).toEqual([1, 2, 3, 1]);
     expect([m[3], m[7], m[11]]).toEqual([0, 0, 0]);
   });
 
@@ -189,7 +189,7 @@ describe('mat3FromMat4', () => {
     const m = mat3FromQuat(m3(), quatNormalize(q4(), [0.3, 0.1, -0.2, 0.9]));
     const big = mat4FromMat3(m4(), m);
     expect(mat3FromMat4(m3(), big)).toBeCloseToArray(m, 0);
-    expect(Array.from(big.subarray(12))).toEqual([0, 0, 0, 1]);
+    expect(Array.from(big).slice(12)).toEqual([0, 0, 0, 1]);
     checkOutParam(mat3FromMat4, m3, [big]);
     checkOutParam(mat4FromMat3, m4, [m]);
   });
@@ -300,7 +300,7 @@ describe('mat4FromEuler', () => {
   it('is mat3FromEuler in a 4×4', () => {
     const m = mat4FromEuler(m4(), 0.1, -0.7, 2.0, 'YZX');
     expect(mat3FromMat4(m3(), m)).toBeCloseToArray(mat3FromEuler(m3(), 0.1, -0.7, 2.0, 'YZX'), 0);
-    expect(Array.from(m.subarray(12))).toEqual([0, 0, 0, 1]);
+    expect(Array.from(m).slice(12)).toEqual([0, 0, 0, 1]);
     checkOutParam(mat4FromEuler, m4, [0.1, 0.2, 0.3, 'XZY']);
   });
 });
