@@ -86,15 +86,23 @@ export function mat3FromQuat(out: Mat3, q: ArrayLike<number>): Mat3 {
  * quaternion, not necessarily the nearest rotation.
  */
 export function quatFromMat3(out: Quat, m: ArrayLike<number>): Quat {
-  return quatFromColumns(out, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+  return quatFromColumns(out, m, 0, 3, 6);
 }
 
-function quatFromColumns(
-  out: Quat,
-  a00: number, a10: number, a20: number, a01: number, a11: number, a21: number, a02: number, a12: number, a22: number,
-): Quat {
+/**
+ * Shepperd's method on the 3×3 block whose columns start at m[c0], m[c1], m[c2].
+ * (Column offsets, not nine doubles, are passed: doubles passed to a call that is not
+ * inlined are boxed, which would allocate per call.)
+ */
+function quatFromColumns(out: Quat, m: ArrayLike<number>, c0: number, c1: number, c2: number): Quat {
+  const a00 = m[c0], a10 = m[c0 + 1], a20 = m[c0 + 2];
+  const a01 = m[c1], a11 = m[c1 + 1], a21 = m[c1 + 2];
+  const a02 = m[c2], a12 = m[c2 + 1], a22 = m[c2 + 2];
   // Remove a per-column scale: R = M diag(1/‖m₀‖, 1/‖m₁‖, 1/‖m₂‖).
-  const s0 = Math.hypot(a00, a10, a20), s1 = Math.hypot(a01, a11, a21), s2 = Math.hypot(a02, a12, a22);
+  // (Math.sqrt, not Math.hypot, which allocates in V8.)
+  const s0 = Math.sqrt(a00 * a00 + a10 * a10 + a20 * a20);
+  const s1 = Math.sqrt(a01 * a01 + a11 * a11 + a21 * a21);
+  const s2 = Math.sqrt(a02 * a02 + a12 * a12 + a22 * a22);
   const i0 = s0 > 0 ? 1 / s0 : 0, i1 = s1 > 0 ? 1 / s1 : 0, i2 = s2 > 0 ? 1 / s2 : 0;
   const m00 = a00 * i0, m10 = a10 * i0, m20 = a20 * i0;
   const m01 = a01 * i1, m11 = a11 * i1, m21 = a21 * i1;
@@ -148,7 +156,7 @@ export function mat4FromQuat(out: Mat4, q: ArrayLike<number>): Mat4 {
  * through quatFromMat3 (so a positive scale is removed; translation is ignored).
  */
 export function quatFromMat4(out: Quat, m: ArrayLike<number>): Quat {
-  return quatFromColumns(out, m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]);
+  return quatFromColumns(out, m, 0, 4, 8);
 }
 
 /** out = the upper-left 3×3 block of a 4×4 matrix (column-major both). */
