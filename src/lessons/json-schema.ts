@@ -16,7 +16,6 @@ function definition(schema: z.ZodType): Record<string, unknown> {
 export function lessonJsonSchema(): Record<string, unknown> {
   return {
     $schema: 'https://json-schema.org/draft/2020-12/schema',
-    $id: 'https://kinelab.invalid/lessons/schema.json',
     title: 'Kinelab lesson',
     description:
       'The YAML of a Kinelab lesson file (lessons/README.md): the front matter, and each step\'s state. ' +

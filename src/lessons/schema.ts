@@ -29,7 +29,7 @@ export function describeInput(input: unknown): string {
   if (Array.isArray(input)) return `a list of ${input.length}`;
   if (typeof input === 'object') return 'a mapping';
   if (typeof input === 'string') return JSON.stringify(input);
-  return `${typeof input} ${String(input)}`;
+  return String(input);
 }
 
 export const Vec3Schema = z.tuple([finite, finite, finite], {

@@ -63,6 +63,7 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
   const chunks: { start: number; end: number }[] = [];
   let start = end + 1;
   let fence: string | null = null;
+  let fenceLine = -1;
   for (let i = start; i < lines.length; i++) {
     const l = lines[i];
     if (fence) {
@@ -70,13 +71,12 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
       continue;
     }
     const m = FENCE_OPEN.exec(l);
-    if (m) { fence = m[1]; continue; }
+    if (m) { fence = m[1]; fenceLine = i; continue; }
     if (SEPARATOR.test(l)) {
       chunks.push({ start, end: i });
       start = i + 1;
     }
   }
-  if (fence) fault(lines.length, `a code fence (${fence}) is never closed`);
   chunks.push({ start, end: lines.length });
 
   const steps: StepSource[] = [];
@@ -91,6 +91,7 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
       let j = i + 1;
       while (j < c.end && !closesFence(lines[j], close)) j++;
       if (j >= c.end) {
+        if (i === fenceLine) fence = null;
         fault(i + 1, `step ${index + 1}: the yaml block is not closed with ${close}`);
         yaml = { text: lines.slice(i + 1, c.end).join('\n'), line: i + 2 };
         i = c.end;
@@ -107,6 +108,8 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
     }
     steps.push({ index, line: c.start + 1, yaml, narration });
   }
+  // An unclosed fence in narration swallows the rest of the file, separators included.
+  if (fence) fault(fenceLine + 1, `this code fence (${fence}) is never closed, so the rest of the file is inside it`);
   if (steps.length === 0) fault(end + 1, 'a lesson needs at least one step after the front matter');
   return { file, frontMatter, steps };
 }

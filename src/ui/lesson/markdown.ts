@@ -64,6 +64,8 @@ function mathInline(state: StateInline, silent: boolean): boolean {
     end = src.indexOf(display ? '$$' : '$', end);
     if (end < 0 || end >= posMax) return false;
     if (src[end - 1] === '\\') { end++; continue; }
+    // Inline maths never spans a code span or a blank line.
+    if (/`|\n\s*\n/.test(src.slice(start, end))) return false;
     if (!display && (/\s/.test(src[end - 1]) || /\d/.test(src[end + 1] ?? ''))) { end++; continue; }
     break;
   }
@@ -86,7 +88,7 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
   const first = state.src.slice(begin + 2, max);
   let content: string;
   let last = startLine;
-  if (first.trim().endsWith('$$')) {
+  if (first.trim().endsWith('$$') && first.trim().length >= 2) {
     content = first.trim().slice(0, -2);
   } else {
     const parts = [first];
@@ -108,7 +110,8 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
   state.line = last + 1;
   const token = state.push('math_block', 'math', 0);
   token.block = true;
-  token.content = content.trim();
+  // Untrimmed, so that a line count inside the content is a line count in the file.
+  token.content = content;
   token.markup = '$$';
   token.map = [startLine, state.line];
   return true;
