@@ -415,7 +415,24 @@ function layoutOf(problem: Problem): CcdLayout {
   return layout;
 }
 
-export const ccd: Solver<CcdOptions, CcdState> = {
+/** Makes a used state start again from θ₀ (same problem, its targets as they are now), allocating nothing. */
+function reset(s: CcdState, theta0: ArrayLike<number>): CcdState {
+  const { problem } = s;
+  if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
+  for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
+  if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
+  forwardKinematics(problem.skeleton, s.theta, s.fk);
+  s.iteration = 0;
+  s.status = 'running';
+  s.reach = null;
+  s.nearest = null;
+  effectorsFromFk(s);
+  if (s.error <= s.options.tolerance) s.status = 'converged';
+  else if (s.options.maxIterations === 0) finalStatus(s, 'max-iterations');
+  return s;
+}
+
+export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
   kind: 'ccd',
   defaults(options = {}) {
     return {
@@ -430,6 +447,9 @@ export const ccd: Solver<CcdOptions, CcdState> = {
     const { skeleton } = problem;
     if (problem.pinnedBase) throw new ProblemError('CCD needs the base to be an ancestor of the effectors; for a pinned base use gd, gn or lm');
     if (theta0.length !== skeleton.dofCount) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
+    for (let k = 0; k < theta0.length; k++) {
+      if (!Number.isFinite(theta0[k])) throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+    }
     const opts = this.defaults(options);
     if (!(Number.isInteger(opts.maxIterations) && opts.maxIterations >= 0)) throw new ProblemError('maxIterations must be a non-negative integer');
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
@@ -449,6 +469,7 @@ export const ccd: Solver<CcdOptions, CcdState> = {
     else if (opts.maxIterations === 0) finalStatus(s, 'max-iterations');
     return s;
   },
+  reset,
   step(s, sink) {
     if (s.status !== 'running') return;
     s.iteration++;

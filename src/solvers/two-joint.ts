@@ -51,7 +51,7 @@ export interface TwoJointState extends SolverState {
   readonly A: JointRotationInfo;
   readonly B: JointRotationInfo;
   readonly options: Required<TwoJointOptions>;
-  /** The pole direction used (the default resolved at init). */
+  /** The pole direction used (the default resolved at init or reset). */
   readonly pole: Vec3Tuple;
   /** Classification of the target against |l₀₁|, |l₁₂| after the solve (null before). */
   reach: Reachability | null;
@@ -368,7 +368,28 @@ function finish(s: TwoJointState): void {
   }
 }
 
-export const twoJoint: Solver<TwoJointOptions, TwoJointState> = {
+/** The default pole: the elbow's direction from the base, p₁ − p₀, in the current FK. */
+function defaultPole(s: TwoJointState): void {
+  const { p } = s.fk;
+  const A = s.A.joint, B = s.B.joint;
+  const o = s.options.pole;
+  for (let i = 0; i < 3; i++) s.pole[i] = o ? o[i] : p[3 * B + i] - p[3 * A + i];
+}
+
+/** Makes a used state start again from θ₀ (same problem, its target as it is now), allocating nothing. */
+function reset(s: TwoJointState, theta0: ArrayLike<number>): TwoJointState {
+  if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
+  for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
+  refresh(s);
+  defaultPole(s);
+  s.iteration = 0;
+  s.status = 'running';
+  s.reach = null;
+  s.nearest = null;
+  return s;
+}
+
+export const twoJoint: Solver<TwoJointOptions, TwoJointState> & { reset: typeof reset } = {
   kind: 'two-joint',
   defaults(options = {}) {
     return {
@@ -395,23 +416,25 @@ export const twoJoint: Solver<TwoJointOptions, TwoJointState> = {
       }
     }
     if (theta0.length !== skeleton.dofCount) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
+    for (let k = 0; k < theta0.length; k++) {
+      if (!Number.isFinite(theta0[k])) throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+    }
     const opts = this.defaults(options);
     if (opts.pole && !opts.pole.every(Number.isFinite)) throw new ProblemError('pole must be three finite numbers');
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
     const fk = createFkState(skeleton);
     const theta = Float64Array.from(theta0);
     forwardKinematics(skeleton, theta, fk);
-    // Default pole: the elbow's direction from the base at θ₀.
-    const pole: Vec3Tuple = opts.pole
-      ? [opts.pole[0], opts.pole[1], opts.pole[2]]
-      : [fk.p[3 * B] - fk.p[3 * A], fk.p[3 * B + 1] - fk.p[3 * A + 1], fk.p[3 * B + 2] - fk.p[3 * A + 2]];
     const s: TwoJointState = {
       problem, theta, f: new Float64Array(3), iteration: 0, error: 0, status: 'running',
-      fk, A: infoA, B: infoB, options: opts, pole, reach: null, nearest: null,
+      fk, A: infoA, B: infoB, options: opts, pole: [0, 0, 0], reach: null, nearest: null,
     };
     s.error = effectorError(s);
+    // Default pole: the elbow's direction from the base at θ₀.
+    defaultPole(s);
     return s;
   },
+  reset,
   step(s, sink) {
     if (s.status !== 'running') return;
     s.iteration++;
