@@ -134,3 +134,10 @@ describe('formatValue', () => {
     expect(formatValue('a}b\\c', {}, 'tex')).toBe('\\text{abc}');
   });
 });
+
+describe('formatValue of a vector', () => {
+  it('shows rounding noise next to the largest entry as 0', () => {
+    expect(formatValue([-7.25e-17, 0, 1], {}, 'text')).toBe('(0, 0, 1)');
+    expect(formatValue([1e-14, 2e-14, 0], {}, 'text')).toBe('(1×10⁻¹⁴, 2×10⁻¹⁴, 0)');
+  });
+});

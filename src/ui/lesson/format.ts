@@ -43,6 +43,16 @@ function quatAxis(q: readonly number[]): number[] {
   return [sign * q[0] / s, sign * q[1] / s, sign * q[2] / s];
 }
 
+/**
+ * Entries of a vector that are rounding noise next to its largest entry (below 1e-12
+ * of it) show as 0: (0, 0, 1), not (−7.3×10⁻¹⁷, 0, 1).
+ */
+function snapTiny(v: readonly number[]): number[] {
+  let max = 0;
+  for (const x of v) if (Number.isFinite(x)) max = Math.max(max, Math.abs(x));
+  return v.map((x) => (Math.abs(x) < 1e-12 * max ? 0 : x));
+}
+
 const isNumberList = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 
 export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>, mode: FormatMode): string {
@@ -52,13 +62,13 @@ export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>,
   if (ref.filter === 'angle' || ref.filter === 'axis') {
     if (!isNumberList(v) || v.length !== 4) return MISSING[mode];
     if (ref.filter === 'angle') return formatNumber(quatAngleDeg(v), mode, digits) + (mode === 'tex' ? '^\\circ' : '°');
-    return formatList(quatAxis(v).map((x) => num(x)), mode);
+    return formatList(snapTiny(quatAxis(v)).map((x) => num(x)), mode);
   }
   const deg = ref.filter === 'deg';
   if (typeof v === 'number') return num(v, deg);
   if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : v ? 'yes' : 'no';
   if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : v;
-  if (isNumberList(v)) return formatList(v.map((x) => num(x, deg)), mode);
+  if (isNumberList(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode);
   if (Array.isArray(v) && v.every(isNumberList)) return formatMatrix((v as number[][]).map((row) => row.map((x) => num(x, deg))), mode);
   return MISSING[mode];
 }
