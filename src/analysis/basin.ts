@@ -7,8 +7,9 @@
  *   const map = runJob(basinJob(problem, lm, { resolution: 100 }, { maxIterations: 100 }));
  *   map.iterations[j * map.nx + i], STATUS_CODES[map.status[j * map.nx + i]]
  *
- * One job unit is one start pose. Each start re-initialises the solver (its init
- * allocates a workspace); the iterations themselves run on solve()'s fast path.
+ * One job unit is one start pose. With the solver's `reset` (src/solvers/registry.ts)
+ * one workspace serves every start; without it each start calls init again. The
+ * iterations run on solve()'s fast path either way.
  */
 import type { Problem } from '../solvers/problem';
 import { solve } from '../solvers/run';
@@ -33,8 +34,12 @@ export interface BasinMap extends Grid {
   readonly maxIterations: number;
 }
 
+/** Starts a used state again from θ₀ without allocating (the registry's `reset`). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type ResetFn = (state: any, theta0: ArrayLike<number>) => SolverState;
+
 export function basinJob<O extends CommonOptions>(
-  problem: Problem, solver: Solver<O, SolverState>, spec: GridSpec = {}, options?: O,
+  problem: Problem, solver: Solver<O, SolverState>, spec: GridSpec = {}, options?: O, reset?: ResetFn,
 ): Job<BasinMap> {
   const grid = resolveGrid(problem, { resolution: 100, ...spec });
   const { nx, ny, dofs: [a, b] } = grid;
@@ -46,6 +51,7 @@ export function basinJob<O extends CommonOptions>(
   const theta0 = Float64Array.from(grid.theta);
   let done = 0;
   let maxIterations = 0;
+  let state: SolverState | null = null;
   return {
     total,
     get done() { return done; },
@@ -55,7 +61,8 @@ export function basinJob<O extends CommonOptions>(
         const i = done % nx, j = (done - i) / nx;
         theta0[a] = gridX(grid, i);
         theta0[b] = gridY(grid, j);
-        const r = solve(solver, problem, theta0, options);
+        if (reset) state = state ? reset(state, theta0) : solver.init(problem, theta0, options);
+        const r = solve(solver, problem, theta0, options, state ?? undefined);
         iterations[done] = r.iterations;
         status[done] = statusCode(r.status);
         // A solver must never report NaN; if one does, the map shows it as a failure at +∞.

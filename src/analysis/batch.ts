@@ -12,6 +12,7 @@
  */
 import type { Problem } from '../solvers/problem';
 import { solve } from '../solvers/run';
+import type { SolverState } from '../solvers/solver';
 import type { SolveStatus, SolverKind } from '../trace/trace';
 import { AnalysisError, createObjective, evaluateError } from './objective';
 import type { Job } from './job';
@@ -62,7 +63,7 @@ export interface BatchResult {
 
 /** count reachable targets for the problem: f(θ) at uniform random poses of the moving DOFs. */
 export function randomReachableTargets(problem: Problem, count: number, seed: number, theta0?: ArrayLike<number>): Float64Array {
-  const obj = createObjective(problem);
+  const obj = createObjective(problem, theta0);
   const rand = mulberry32(seed);
   const theta = new Float64Array(problem.skeleton.dofCount);
   if (theta0) theta.set(Array.from(theta0));
@@ -111,6 +112,7 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
   }));
   const total = count * contestants.length;
   let done = 0;
+  const states: (SolverState | null)[] = contestants.map(() => null);
   return {
     total,
     get done() { return done; },
@@ -126,7 +128,10 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
           });
         }
         const c = contestants[s];
-        const r = solve(c.solver, local, theta0, c.options);
+        // With a reset, one workspace per contestant serves every target (the targets are read from the problem each step).
+        let st = states[s];
+        if (c.reset) st = states[s] = st ? c.reset(st, theta0) : c.solver.init(local, theta0, c.options);
+        const r = solve(c.solver, local, theta0, c.options, st ?? undefined);
         const p = per[s];
         p.iterations[t] = r.iterations;
         p.errors[t] = Number.isNaN(r.error) ? Infinity : r.error;

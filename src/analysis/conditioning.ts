@@ -6,6 +6,9 @@
  * (= the singular values of J_e). Near the stretched arm σ_min → 0, the ellipsoid
  * flattens, cond(J) → ∞ and Gauss–Newton's (JᵀJ)⁻¹ blows up; LM's λ keeps it bounded.
  */
+import type { Problem } from '../solvers/problem';
+import { createGeometricJacobian, geometricJacobian } from '../solvers/jacobian';
+import { createObjective, evaluateError } from './objective';
 import { svd } from './linalg';
 
 export interface Conditioning {
@@ -81,4 +84,28 @@ function completeAxes(axes: Ellipsoid['axes'], k: number): void {
   axes[1] = [u[0] / len, u[1] / len, u[2] / len];
   const b = axes[1];
   axes[2] = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+
+export interface PoseConditioning extends Conditioning {
+  /** J at the pose, 3m × n row-major (the solvers' geometric Jacobian). */
+  readonly J: Float64Array;
+  readonly rows: number;
+  readonly cols: number;
+  /** One ellipsoid per effector, centred at the effector. */
+  readonly ellipsoids: Ellipsoid[];
+}
+
+/**
+ * Conditioning at any pose of a problem (an event of any method's trace, CCD's too):
+ * J from the solvers' geometric Jacobian, then σ, cond(J) and the ellipsoids. This
+ * allocates a small workspace per call: it runs once per cursor move, not in a loop.
+ */
+export function conditioningAt(problem: Problem, theta: ArrayLike<number>): PoseConditioning {
+  const obj = createObjective(problem, theta);
+  evaluateError(obj, theta);
+  const J = new Float64Array(problem.m * problem.n);
+  geometricJacobian(createGeometricJacobian(problem), obj.ev, theta, obj.f, J);
+  const c = conditioning(J, problem.m, problem.n);
+  const ellipsoids = problem.effectors.map((_, e) => manipulabilityEllipsoid(J, problem.m, problem.n, e, obj.f.subarray(3 * e, 3 * e + 3)));
+  return { ...c, J, rows: problem.m, cols: problem.n, ellipsoids };
 }

@@ -23,7 +23,7 @@ export interface Landscape extends Grid {
 
 export function landscapeJob(problem: Problem, spec: GridSpec = {}): Job<Landscape> {
   const grid = resolveGrid(problem, spec);
-  const obj = createObjective(problem);
+  const obj = createObjective(problem, grid.theta);
   const { nx, ny, dofs: [a, b] } = grid;
   const values = new Float64Array(nx * ny);
   const theta = Float64Array.from(grid.theta);

@@ -13,6 +13,7 @@ import { record } from '../solvers/run';
 import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
 import type { SolveStatus, SolverKind, Trace } from '../trace/trace';
 import { countEvaluations, type EvaluationCounts } from './evaluations';
+import type { ResetFn } from './basin';
 
 export type AlignMeasure = 'iteration' | 'jacobian' | 'function';
 export const ALIGN_MEASURES: readonly AlignMeasure[] = ['iteration', 'jacobian', 'function'];
@@ -22,6 +23,8 @@ export interface RaceContestant {
   // eslint-disable-next-line @typescript-eslint/no-explicit-any
   readonly solver: Solver<any, SolverState>;
   readonly options?: CommonOptions & Record<string, unknown>;
+  /** The registry's reset, so batch solves reuse one workspace (optional). */
+  readonly reset?: ResetFn;
 }
 
 export interface RaceSummary {

@@ -6,15 +6,16 @@
  */
 import type { Solver, SolverState } from '../solvers/solver';
 import type { SolverKind } from '../trace/trace';
-import { basinJob } from './basin';
+import { basinJob, type ResetFn } from './basin';
 import { batchJob } from './batch';
 import type { Job } from './job';
 import { landscapeJob } from './landscape';
 import type { RaceContestant } from './race';
 import { SLICE_MS, transferables, type AnalysisRequest, type AnalysisResponse, type JobRequest } from './worker-protocol';
 
+/** A solver by kind, with its reset when it has one (the registry's SolverEntry has this shape). */
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
-export type SolverResolver = (kind: SolverKind) => Solver<any, SolverState>;
+export type SolverResolver = (kind: SolverKind) => { readonly solver: Solver<any, SolverState>; readonly reset?: ResetFn };
 export type Post = (message: AnalysisResponse, transfer?: ArrayBuffer[]) => void;
 
 interface Running { readonly id: number; readonly job: Job<unknown>; readonly started: number }
@@ -48,9 +49,15 @@ export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, la
   const makeJob = (r: JobRequest): Job<unknown> => {
     switch (r.type) {
       case 'landscape': return landscapeJob(r.problem, r.grid);
-      case 'basin': return basinJob(r.problem, resolveSolver(r.solver.kind), r.grid, r.solver.options);
+      case 'basin': {
+        const e = resolveSolver(r.solver.kind);
+        return basinJob(r.problem, e.solver, r.grid, r.solver.options, e.reset);
+      }
       case 'batch': {
-        const contestants: RaceContestant[] = r.solvers.map((s) => ({ kind: s.kind, solver: resolveSolver(s.kind), options: s.options }));
+        const contestants: RaceContestant[] = r.solvers.map((s) => {
+          const e = resolveSolver(s.kind);
+          return { kind: s.kind, solver: e.solver, reset: e.reset, options: s.options };
+        });
         return batchJob(r.problem, contestants, r.batch);
       }
     }

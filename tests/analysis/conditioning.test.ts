@@ -134,3 +134,17 @@ describe('manipulabilityEllipsoid', () => {
     expect(() => manipulabilityEllipsoid(J, 6, 2, 2)).toThrow(/no effector 2/);
   });
 });
+
+describe('conditioningAt', () => {
+  it('matches the 2-link arm\'s hand-derived J at a pose and centres the ellipsoid on the effector', async () => {
+    const { planarArm } = await import('../../src/kinematics');
+    const { createProblem } = await import('../../src/solvers/problem');
+    const { conditioningAt } = await import('../../src/analysis');
+    const problem = createProblem({ skeleton: planarArm([1, 0.6]), effectors: [{ joint: 'end', target: [1, 1, 0] }] });
+    const c = conditioningAt(problem, [0.7, 1.1]);
+    expect(c.J).toBeCloseToArray(armJacobian(1, 0.6, 0.7, 1.1), 1e-12);
+    expect(c.sigma[0] * c.sigma[1]).toBeCloseTo(0.6 * Math.sin(1.1), 12);
+    const tip = [Math.cos(0.7) + 0.6 * Math.cos(1.8), Math.sin(0.7) + 0.6 * Math.sin(1.8), 0];
+    expect(c.ellipsoids[0].centre).toBeCloseToArray(tip, 1e-12);
+  });
+});

@@ -12,8 +12,8 @@
  * Renders on demand (after a change), not every frame.
  */
 import {
-  AmbientLight, BufferAttribute, BufferGeometry, Color, DirectionalLight, GridHelper, Group, LineBasicMaterial, LineSegments, Mesh,
-  MeshStandardMaterial, PerspectiveCamera, Plane, Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
+  AmbientLight, Color, CylinderGeometry, DirectionalLight, GridHelper, Group, Mesh, MeshStandardMaterial, PerspectiveCamera, Plane,
+  Quaternion, Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
@@ -30,28 +30,34 @@ export interface RaceSceneOptions {
 const _v = new Vector3();
 const _ndc = new Vector2();
 const _hit = new Vector3();
+const _a = new Vector3();
+const _b = new Vector3();
+const _up = new Vector3(0, 1, 0);
+const _q = new Quaternion();
+const sphere = new SphereGeometry(1, 16, 12);
+const cylinder = new CylinderGeometry(1, 1, 1, 12);
 
 class PoseView extends Group {
   readonly fk: FkState;
   private readonly positions: Float64Array;
-  private readonly lineGeometry = new BufferGeometry();
   private readonly joints: Mesh[] = [];
+  /** One cylinder per joint with a parent: the bone from the parent to it. */
+  private readonly bones: (Mesh | null)[] = [];
 
-  constructor(readonly skeleton: Skeleton, colour: string, radius: number, private readonly effector: number) {
+  constructor(readonly skeleton: Skeleton, colour: string, private readonly radius: number, private readonly effector: number) {
     super();
     this.fk = createFkState(skeleton);
     const n = skeleton.jointCount;
     this.positions = new Float64Array(3 * n);
-    this.lineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6 * n), 3));
-    const line = new LineSegments(this.lineGeometry, new LineBasicMaterial({ color: colour, linewidth: 2 }));
-    this.add(line);
-    const mat = new MeshStandardMaterial({ color: colour, roughness: 0.5, transparent: true, opacity: 0.9 });
-    const sphere = new SphereGeometry(1, 16, 12);
+    const mat = new MeshStandardMaterial({ color: colour, roughness: 0.5 });
     for (let i = 0; i < n; i++) {
       const m = new Mesh(sphere, mat);
       m.scale.setScalar(i === effector ? radius * 1.5 : radius);
       this.joints.push(m);
       this.add(m);
+      const bone = skeleton.parents[i] >= 0 ? new Mesh(cylinder, mat) : null;
+      if (bone) this.add(bone);
+      this.bones.push(bone);
     }
   }
 
@@ -59,16 +65,22 @@ class PoseView extends Group {
     forwardKinematics(this.skeleton, theta, this.fk);
     const { p } = this.fk;
     const { parents } = this.skeleton;
-    const attr = this.lineGeometry.getAttribute('position') as BufferAttribute;
-    const arr = attr.array as Float32Array;
     for (let i = 0; i < this.skeleton.jointCount; i++) {
       this.positions[3 * i] = p[3 * i]; this.positions[3 * i + 1] = p[3 * i + 1]; this.positions[3 * i + 2] = p[3 * i + 2];
       this.joints[i].position.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-      const par = parents[i] >= 0 ? parents[i] : i;
-      arr.set([p[3 * par], p[3 * par + 1], p[3 * par + 2], p[3 * i], p[3 * i + 1], p[3 * i + 2]], 6 * i);
+      const bone = this.bones[i];
+      if (!bone) continue;
+      const par = parents[i];
+      _a.set(p[3 * par], p[3 * par + 1], p[3 * par + 2]);
+      _b.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+      const len = _a.distanceTo(_b);
+      bone.visible = len > 1e-9;
+      if (!bone.visible) continue;
+      // The unit cylinder lies along y: rotate y onto the bone, centre it, stretch it to the bone's length.
+      bone.position.copy(_a).add(_b).multiplyScalar(0.5);
+      bone.quaternion.copy(_q.setFromUnitVectors(_up, _b.sub(_a).divideScalar(len)));
+      bone.scale.set(0.45 * this.radius, len, 0.45 * this.radius);
     }
-    attr.needsUpdate = true;
-    this.lineGeometry.computeBoundingSphere();
   }
 
   /** The effector's world position after the last setPose. */
@@ -180,7 +192,8 @@ export class RaceScene {
     this.canvas.removeEventListener('pointercancel', this.onUp);
     for (const s of this.scenes) s.traverse((o) => {
       const m = o as Mesh;
-      m.geometry?.dispose();
+      // The shared unit sphere and cylinder stay for the next scene.
+      if (m.geometry && m.geometry !== sphere && m.geometry !== cylinder) m.geometry.dispose();
       const mat = m.material as { dispose?: () => void } | undefined;
       mat?.dispose?.();
     });
@@ -190,20 +203,34 @@ export class RaceScene {
 
   private viewportRect(k: number, w: number, h: number): { x: number; y: number; w: number; h: number } {
     if (this.layout === 'overlay') return { x: 0, y: 0, w, h };
+    // A near-square grid of panes (2 × 2 for four methods), first row at the top.
     const n = this.scenes.length;
-    const cw = w / n;
-    return { x: k * cw, y: 0, w: cw, h };
+    const cols = Math.ceil(Math.sqrt(n)), rows = Math.ceil(n / cols);
+    const cw = w / cols, ch = h / rows;
+    const c = k % cols, r = Math.floor(k / cols);
+    return { x: c * cw, y: h - (r + 1) * ch, w: cw, h: ch };
   }
 
   private resize(): void {
     const w = Math.max(1, this.host.clientWidth), h = Math.max(1, this.host.clientHeight);
+    // The canvas is absolutely positioned in the host (CSS), so sizing it cannot resize the host.
     this.renderer.setSize(w, h, false);
-    this.canvas.style.width = `${w}px`;
-    this.canvas.style.height = `${h}px`;
     const rect = this.viewportRect(0, w, h);
     this.camera.aspect = rect.w / rect.h;
     this.camera.updateProjectionMatrix();
+    this.fitCamera();
     this.invalidate();
+  }
+
+  /** Keeps the view direction and moves the camera so a sphere of 1.15 × the reach fits the pane. */
+  private fitCamera(): void {
+    const halfV = Math.tan(((this.camera.fov / 2) * Math.PI) / 180);
+    const half = Math.min(halfV, halfV * this.camera.aspect);
+    const dist = (1.15 * this.reach) / half;
+    _v.copy(this.camera.position).sub(this.controls.target);
+    const len = _v.length();
+    if (len > 0) this.camera.position.copy(this.controls.target).addScaledVector(_v, dist / len);
+    this.controls.update();
   }
 
   private invalidate(): void {
@@ -244,10 +271,14 @@ export class RaceScene {
   private pick(e: PointerEvent): boolean {
     const r = this.canvas.getBoundingClientRect();
     const x = e.clientX - r.left, y = e.clientY - r.top;
-    const n = this.layout === 'split' ? this.scenes.length : 1;
-    const k = Math.min(n - 1, Math.floor((x / r.width) * n));
-    const rect = this.viewportRect(k, r.width, r.height);
-    _ndc.set(((x - rect.x) / rect.w) * 2 - 1, -(y / rect.h) * 2 + 1);
+    // The pane under the pointer (rects are in GL coordinates, y up).
+    const yGl = r.height - y;
+    let rect = this.viewportRect(0, r.width, r.height);
+    for (let k = 0; k < (this.layout === 'split' ? this.scenes.length : 1); k++) {
+      const q = this.viewportRect(k, r.width, r.height);
+      if (x >= q.x && x <= q.x + q.w && yGl >= q.y && yGl <= q.y + q.h) { rect = q; break; }
+    }
+    _ndc.set(((x - rect.x) / rect.w) * 2 - 1, ((yGl - rect.y) / rect.h) * 2 - 1);
     this.raycaster.setFromCamera(_ndc, this.camera);
     return true;
   }

@@ -52,7 +52,8 @@ export class RacePlot {
   }
 
   private size(): { width: number; height: number } {
-    return { width: Math.max(200, this.host.clientWidth), height: Math.max(160, this.host.clientHeight - 8) };
+    // The host's height is fixed by CSS; only its width follows the layout (no resize loop).
+    return { width: Math.max(200, this.host.clientWidth), height: Math.max(160, this.host.clientHeight - 34) };
   }
 
   private resize(): void {
@@ -69,7 +70,17 @@ export class RacePlot {
       scales: { x: { time: false }, y: { distr: 3, log: 10 } },
       axes: [
         { label: xLabel, stroke: '#1b2230', grid: { stroke: '#d5d9e1' } },
-        { label: 'error ‖r‖ (log)', stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, values: (_u, vals) => vals.map((v) => (v == null ? '' : Number(v).toExponential(0))), size: 60 },
+        {
+          label: 'error ‖r‖ (log)', stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, size: 60,
+          // One tick per decade (uPlot's log axis would put nine in each).
+          splits: (_u, _i, min, max) => {
+            const out: number[] = [];
+            const step = Math.max(1, Math.ceil((Math.log10(max) - Math.log10(min)) / 8));
+            for (let e = Math.ceil(Math.log10(min)); e <= Math.floor(Math.log10(max)); e += step) out.push(10 ** e);
+            return out;
+          },
+          values: (_u, vals) => vals.map((v) => (v == null ? '' : `1e${Math.round(Math.log10(Number(v)))}`)),
+        },
       ],
       series: [{ label: xLabel }, ...labels.map((label, k) => ({ label, stroke: colours[k], width: 2.5, points: { show: series.x.length < 60 } }))],
       legend: { show: true },
