@@ -102,8 +102,11 @@ function buildProblem(state: StepState, skeleton: Skeleton, end: number | undefi
     effectors = [{ joint, point: state.effector?.point, target: state.target }];
   }
   const base = state.base === undefined ? undefined : jointByName(skeleton, state.base, ['base']);
+  // A chain's only translations are its stretchable bones, which a lesson means to move;
+  // a BVH root's translations stay (the solvers that cannot move them ignore them anyway).
+  const includeTranslations = state.scene?.chain !== undefined;
   try {
-    return createProblem({ skeleton, effectors, base });
+    return createProblem({ skeleton, effectors, base, includeTranslations });
   } catch (err) {
     const message = (err as Error).message;
     throw new StateError(state.base !== undefined && /base/.test(message) ? ['base'] : state.effectors ? ['effectors'] : ['effector'], message);

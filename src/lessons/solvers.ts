@@ -1,19 +1,8 @@
-/**
- * The solvers a lesson can name, by kind. (src/solvers/registry.ts will own this
- * mapping; until it lands, the lessons list the solvers that exist.)
- */
+/** The solvers a lesson can name: src/solvers/registry.ts by kind. */
 import type { Solver } from '../solvers/solver';
 import type { SolverKind } from '../trace/trace';
-import { ccd } from '../solvers/ccd';
-import { lm } from '../solvers/lm';
-import { twoJoint } from '../solvers/two-joint';
-
-const SOLVERS: Partial<Record<SolverKind, Solver>> = {
-  'two-joint': twoJoint as unknown as Solver,
-  ccd: ccd as unknown as Solver,
-  lm: lm as unknown as Solver,
-};
+import { getSolver, isSolverKind } from '../solvers/registry';
 
 export function lessonSolver(kind: SolverKind): Solver | undefined {
-  return SOLVERS[kind];
+  return isSolverKind(kind) ? (getSolver(kind).solver as Solver) : undefined;
 }
