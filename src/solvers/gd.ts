@@ -19,14 +19,14 @@
  *  'gd-iteration' (ends each iteration): J: number[][] (before the step), r, g:
  *   number[], alpha (the step length used), dTheta (the step taken, projected),
  *   gradientNorm ‖g‖, evaluations, errorBefore, clipped; on the event that ends the
- *   solve, status and reason.
+ *   solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
  */
-import type { EventSink, Solver } from './solver';
+import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, initIterative, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, trialPoint, updateJacobian, type IterativeOptions, type IterativeState,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
@@ -67,12 +67,35 @@ function resolve(options?: GdOptions): Required<GdOptions> {
   return o;
 }
 
+class GdWorkspace extends IterativeWorkspace implements GdState {
+  readonly options: Required<GdOptions>;
+  alpha: number;
+  increases = 0;
+
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<GdOptions>) {
+    super(problem, theta0, o);
+    this.options = o;
+    this.alpha = o.alpha;
+  }
+}
+
 function init(problem: Problem, theta0: ArrayLike<number>, options?: GdOptions): GdState {
-  const o = resolve(options);
-  const s = Object.assign(initIterative(problem, theta0, o), { options: o, alpha: o.alpha, increases: 0 }) as GdState;
-  if (s.status !== 'running') return s;
+  const s = new GdWorkspace(problem, theta0, resolve(options));
+  begin(s);
+  return s;
+}
+
+function begin(s: GdState): void {
+  s.increases = 0; s.alpha = s.options.alpha;
+  if (s.status !== 'running') return;
   updateJacobian(s);
   if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+}
+
+/** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
+function reset(s: GdState, theta0: ArrayLike<number>): GdState {
+  resetIterative(s, theta0);
+  begin(s);
   return s;
 }
 
@@ -136,14 +159,15 @@ function step(s: GdState, sink?: EventSink): void {
   if (sink && pre) {
     sink(snapshot(s, 'gd-iteration', {
       endsIteration: true, ...pre, alpha, dTheta: Array.from(s.dTheta), evaluations, errorBefore, clipped: s.clipped,
-      ...(s.status !== 'running' ? { status: s.status, reason: s.reason } : {}),
+      ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
     }));
   }
 }
 
-export const gd: Solver<GdOptions, GdState> = {
+export const gd: ResettableSolver<GdOptions, GdState> = {
   kind: 'gd',
   defaults: (options?: GdOptions) => resolve(options),
   init,
   step,
+  reset,
 };

@@ -23,14 +23,14 @@
  *   dTheta: number[] (the step taken, projected), pseudoinverse: 'left' | 'right' |
  *   'truncated-svd', rows, cols (m, n that took part), sigma: number[] (singular values,
  *   descending), sigmaMax, sigmaMin, cond, singular: boolean, rank, stepNorm ‖Δθ‖,
- *   errorBefore, clipped, and on the event that ends the solve, status and reason.
+ *   errorBefore, clipped, and on the event that ends the solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
  */
-import type { EventSink, Solver } from './solver';
+import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, initIterative, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, updateJacobian, type IterativeOptions, type IterativeState,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import {
@@ -90,20 +90,62 @@ function resolve(options?: GnOptions): Required<GnOptions> {
   return o;
 }
 
+class GnWorkspace extends IterativeWorkspace implements GnState {
+  readonly options: Required<GnOptions>;
+  readonly Je: Float64Array;
+  readonly re: Float64Array;
+  readonly rowOf: Int32Array;
+  readonly colOf: Int32Array;
+  me = 0;
+  ne = 0;
+  readonly gram: Float64Array;
+  readonly u: Float64Array;
+  readonly step: Float64Array;
+  readonly svd: SvdWorkspace;
+  readonly svdTmp: Float64Array;
+  sigmaMax = 0;
+  sigmaMin = 0;
+  cond = 1;
+  singular = false;
+  rank = 0;
+  pseudoinverse: Pseudoinverse = 'left';
+  increases = 0;
+  bestError = 0;
+  sinceBest = 0;
+
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<GnOptions>) {
+    super(problem, theta0, o);
+    const { m, n } = problem;
+    this.options = o;
+    this.Je = new Float64Array(m * n);
+    this.re = new Float64Array(m);
+    this.rowOf = new Int32Array(m);
+    this.colOf = new Int32Array(n);
+    this.gram = new Float64Array(Math.max(m, n) ** 2);
+    this.u = new Float64Array(Math.max(m, n));
+    this.step = new Float64Array(n);
+    this.svd = createSvdWorkspace(m, n);
+    this.svdTmp = new Float64Array(Math.max(1, Math.min(m, n)));
+  }
+}
+
 function init(problem: Problem, theta0: ArrayLike<number>, options?: GnOptions): GnState {
-  const o = resolve(options);
-  const base = initIterative(problem, theta0, o);
-  const { m, n } = problem;
-  const k = Math.max(1, Math.min(m, n));
-  const s = Object.assign(base, {
-    options: o, Je: new Float64Array(m * n), re: new Float64Array(m), rowOf: new Int32Array(m), colOf: new Int32Array(n),
-    me: 0, ne: 0, gram: new Float64Array(Math.max(m, n) ** 2), u: new Float64Array(Math.max(m, n)), step: new Float64Array(n),
-    svd: createSvdWorkspace(m, n), svdTmp: new Float64Array(k),
-    sigmaMax: 0, sigmaMin: 0, cond: 1, singular: false, rank: 0, pseudoinverse: 'left' as Pseudoinverse, increases: 0, bestError: base.error, sinceBest: 0,
-  }) as GnState;
-  if (s.status !== 'running') return s;
+  const s = new GnWorkspace(problem, theta0, resolve(options));
+  begin(s);
+  return s;
+}
+
+function begin(s: GnState): void {
+  s.increases = 0; s.bestError = s.error; s.sinceBest = 0;
+  if (s.status !== 'running') return;
   updateJacobian(s);
   if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+}
+
+/** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
+function reset(s: GnState, theta0: ArrayLike<number>): GnState {
+  resetIterative(s, theta0);
+  begin(s);
   return s;
 }
 
@@ -216,14 +258,15 @@ function step(s: GnState, sink?: EventSink): void {
   if (sink && extra) {
     sink(snapshot(s, 'gn-iteration', {
       endsIteration: true, ...extra, dTheta: Array.from(s.dTheta), stepNorm: norm(s.dTheta, n), clipped: s.clipped,
-      ...(s.status !== 'running' ? { status: s.status, reason: s.reason } : {}),
+      ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
     }));
   }
 }
 
-export const gn: Solver<GnOptions, GnState> = {
+export const gn: ResettableSolver<GnOptions, GnState> = {
   kind: 'gn',
   defaults: (options?: GnOptions) => resolve(options),
   init,
   step,
+  reset,
 };

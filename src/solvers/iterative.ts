@@ -8,7 +8,7 @@
  * error = ‖r‖ (for one effector of weight 1, the distance to the target).
  * J is 3m × n, row-major (see jacobian.ts).
  */
-import type { CommonOptions, SolverState } from './solver';
+import type { CommonOptions, Solver, SolverState } from './solver';
 import type { Problem } from './problem';
 import { commitRoot, createEvaluator, evaluate, type Evaluator } from './kinematics';
 import { createGeometricJacobian, geometricJacobian, type GeometricJacobian } from './jacobian';
@@ -18,6 +18,13 @@ import { clampMoving, projectStep } from './limits';
 import { matTVec, norm, normInf } from './linalg';
 import type { SolveStatus } from '../trace/trace';
 import { reachability } from './reachability';
+import { resetPin } from './reroot';
+
+/** A solver whose state can be restarted in place (no new workspace), e.g. every frame of a drag. */
+export type ResettableSolver<O extends IterativeOptions, S extends IterativeState> = Solver<O, S> & {
+  /** Restarts `state` from θ₀ with the problem's current targets; allocates nothing. */
+  reset(state: S, theta0: ArrayLike<number>): S;
+};
 
 export type JacobianMethod = 'geometric' | 'fd' | 'ad';
 
@@ -92,32 +99,105 @@ export function checkIterativeOptions(o: Resolved, solver: string): void {
   if (!(o.stepTolerance >= 0)) throw new RangeError(`${solver}: option stepTolerance must be ≥ 0`);
 }
 
-/** Allocates the shared workspace, clamps θ₀ into the limits and evaluates it. */
-export function initIterative(problem: Problem, theta0: ArrayLike<number>, o: Resolved): IterativeState {
-  const { skeleton, m, n } = problem;
-  if (theta0.length !== skeleton.dofCount) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${skeleton.dofCount} DOFs`);
-  for (let k = 0; k < theta0.length; k++) {
-    if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+/**
+ * The shared workspace, allocated once: clamps θ₀ into the limits and evaluates it.
+ * A class (not an object literal extended later) so that every state has one fixed
+ * shape: V8 then keeps the numeric fields unboxed and step() allocates nothing.
+ */
+export class IterativeWorkspace implements IterativeState {
+  readonly problem: Problem;
+  readonly theta: Float64Array;
+  readonly f: Float64Array;
+  iteration = 0;
+  error = 0;
+  status: SolveStatus = 'running';
+  readonly ev: Evaluator;
+  readonly r: Float64Array;
+  readonly J: Float64Array;
+  readonly g: Float64Array;
+  readonly dTheta: Float64Array;
+  readonly thetaTrial: Float64Array;
+  readonly fTrial: Float64Array;
+  readonly rTrial: Float64Array;
+  readonly active: Uint8Array;
+  F = 0;
+  errorTrial = 0;
+  clipped = false;
+  reason = '';
+  nearest: [number, number, number] | null = null;
+  fkCurrent = true;
+  readonly jacobian: JacobianMethod;
+  readonly fdStep: number;
+  readonly fdMode: FdMode;
+  readonly gradientTolerance: number;
+  readonly stepTolerance: number;
+  readonly tolerance: number;
+  readonly maxIterations: number;
+  readonly geo: GeometricJacobian;
+  readonly fd: FdJacobian | null;
+  readonly ad: AdJacobian | null;
+
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: Resolved) {
+    const { skeleton, m, n } = problem;
+    if (theta0.length !== skeleton.dofCount) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${skeleton.dofCount} DOFs`);
+    for (let k = 0; k < theta0.length; k++) {
+      if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+    }
+    this.problem = problem;
+    this.theta = Float64Array.from(theta0);
+    clampMoving(problem, this.theta);
+    this.f = new Float64Array(m);
+    this.ev = createEvaluator(problem, this.theta);
+    this.r = new Float64Array(m);
+    this.J = new Float64Array(m * n);
+    this.g = new Float64Array(n);
+    this.dTheta = new Float64Array(n);
+    this.thetaTrial = new Float64Array(this.theta.length);
+    this.fTrial = new Float64Array(m);
+    this.rTrial = new Float64Array(m);
+    this.active = new Uint8Array(n).fill(1);
+    this.jacobian = o.jacobian;
+    this.fdStep = o.fdStep;
+    this.fdMode = o.fdMode;
+    this.gradientTolerance = o.gradientTolerance;
+    this.stepTolerance = o.stepTolerance;
+    this.tolerance = o.tolerance;
+    this.maxIterations = o.maxIterations;
+    this.geo = createGeometricJacobian(problem);
+    this.fd = o.jacobian === 'fd' ? createFdJacobian(problem, this.theta, this.ev.pin) : null;
+    this.ad = o.jacobian === 'ad' ? createAdJacobian(problem, this.ev.pin) : null;
+    start(this);
   }
-  const theta = Float64Array.from(theta0);
-  clampMoving(problem, theta);
-  const ev = createEvaluator(problem, theta);
-  const s: IterativeState = {
-    problem, theta, f: new Float64Array(m), iteration: 0, error: 0, status: 'running',
-    ev, r: new Float64Array(m), J: new Float64Array(m * n), g: new Float64Array(n), dTheta: new Float64Array(n),
-    thetaTrial: new Float64Array(theta.length), fTrial: new Float64Array(m), rTrial: new Float64Array(m),
-    active: new Uint8Array(n).fill(1), F: 0, errorTrial: 0, clipped: false, reason: '', nearest: null, fkCurrent: true,
-    jacobian: o.jacobian, fdStep: o.fdStep, fdMode: o.fdMode, gradientTolerance: o.gradientTolerance,
-    stepTolerance: o.stepTolerance, tolerance: o.tolerance, maxIterations: o.maxIterations,
-    geo: createGeometricJacobian(problem),
-    fd: o.jacobian === 'fd' ? createFdJacobian(problem, theta, ev.pin) : null,
-    ad: o.jacobian === 'ad' ? createAdJacobian(problem, ev.pin) : null,
-  };
-  s.error = evaluate(ev, theta, s.f, s.r);
+}
+
+/** Evaluates θ and sets the start status. */
+function start(s: IterativeState): void {
+  s.error = evaluate(s.ev, s.theta, s.f, s.r);
   s.F = 0.5 * s.error * s.error;
-  if (s.error <= o.tolerance) finish(s, 'converged', 'the start pose is already within the tolerance');
-  else if (o.maxIterations === 0) finish(s, 'max-iterations', 'maxIterations is 0');
-  return s;
+  if (s.error <= s.tolerance) finish(s, 'converged', 'the start pose is already within the tolerance');
+  else if (s.maxIterations === 0) finish(s, 'max-iterations', 'maxIterations is 0');
+}
+
+/**
+ * Restarts a state from θ₀ in its own workspace (no allocation): the next frame of a
+ * drag, or the next target of a batch. A pinned base is re-pinned at θ₀. Targets are
+ * read from the problem, so set them before.
+ */
+export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): void {
+  const { problem } = s;
+  if (theta0.length !== s.theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${s.theta.length} DOFs`);
+  for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
+  clampMoving(problem, s.theta);
+  if (s.ev.pin) resetPin(s.ev.pin, problem, s.theta, s.ev.fk);
+  s.iteration = 0;
+  s.status = 'running';
+  s.reason = '';
+  s.nearest = null;
+  s.clipped = false;
+  s.fkCurrent = true;
+  s.active.fill(1);
+  s.dTheta.fill(0);
+  start(s);
 }
 
 /** J and g = Jᵀr at the current θ, by the chosen method. */

@@ -41,14 +41,14 @@
  *   damped form equal to mu), lambdaNext, radiusNext (after adapting), form, scaling,
  *   clipped (a joint limit cut the step), secularIterations (trust-region form),
  *   trial: the trial point { theta, effectors, error }, and on the event that ends the
- *   solve, status and reason.
+ *   solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
  */
-import type { Solver, EventSink } from './solver';
+import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, initIterative, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, trialPoint, updateJacobian, type IterativeOptions, type IterativeState,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matVec, maxDiag, norm } from './linalg';
@@ -241,25 +241,67 @@ function solveTrustRegion(s: LmState): number {
   return yn;
 }
 
+class LmWorkspace extends IterativeWorkspace implements LmState {
+  readonly options: Required<LmOptions>;
+  lambda = 0;
+  nu = 2;
+  mu = 0;
+  stepNorm = 0;
+  readonly D: Float64Array;
+  readonly Js: Float64Array;
+  readonly gs: Float64Array;
+  readonly wide: boolean;
+  readonly gram: Float64Array;
+  readonly fac: Float64Array;
+  readonly u: Float64Array;
+  readonly w: Float64Array;
+  readonly y: Float64Array;
+  readonly Jd: Float64Array;
+  lambdaMin = 0;
+  colScale = 0;
+  trials = 0;
+  secularIterations = 0;
+
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<LmOptions>) {
+    super(problem, theta0, o);
+    const { m, n } = problem;
+    this.options = o;
+    this.wide = m < n;
+    const size = this.wide ? m : n;
+    this.D = new Float64Array(n).fill(1);
+    this.Js = new Float64Array(m * n);
+    this.gs = new Float64Array(n);
+    this.gram = new Float64Array(size * size);
+    this.fac = new Float64Array(size * size);
+    this.u = new Float64Array(size);
+    this.w = new Float64Array(Math.max(size, n));
+    this.y = new Float64Array(n);
+    this.Jd = new Float64Array(m);
+  }
+}
+
 function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions): LmState {
-  const o = resolve(options);
-  const base = initIterative(problem, theta0, o);
-  const { m, n } = problem;
-  const wide = m < n;
-  const size = wide ? m : n;
-  const s = Object.assign(base, {
-    options: o, lambda: 0, nu: 2, mu: 0, stepNorm: 0,
-    D: new Float64Array(n).fill(1), Js: new Float64Array(m * n), gs: new Float64Array(n), wide,
-    gram: new Float64Array(size * size), fac: new Float64Array(size * size),
-    u: new Float64Array(size), w: new Float64Array(Math.max(size, n)), y: new Float64Array(n), Jd: new Float64Array(m),
-    lambdaMin: 0, colScale: 0, trials: 0, secularIterations: 0,
-  }) as LmState;
-  if (s.status !== 'running') return s;
+  const s = new LmWorkspace(problem, theta0, resolve(options));
+  begin(s);
+  return s;
+}
+
+/** J, D, λ₀ and μ₀ at the start point. */
+function begin(s: LmState): void {
+  const o = s.options;
+  s.nu = 2; s.trials = 0; s.secularIterations = 0; s.stepNorm = 0;
+  if (s.status !== 'running') return;
   updateJacobian(s);
   prepare(s);
   s.lambda = o.lambda0 === 'auto' ? o.tau * (s.colScale > 0 ? s.colScale : 1) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
   if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+}
+
+/** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
+function reset(s: LmState, theta0: ArrayLike<number>): LmState {
+  resetIterative(s, theta0);
+  begin(s);
   return s;
 }
 
@@ -341,16 +383,17 @@ function step(s: LmState, sink?: EventSink): void {
     if (sink && extra) {
       sink(snapshot(s, 'lm-trial', {
         endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
-        ...(s.status !== 'running' ? { status: s.status, reason: s.reason } : {}),
+        ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
       }));
     }
     if (ends) return;
   }
 }
 
-export const lm: Solver<LmOptions, LmState> = {
+export const lm: ResettableSolver<LmOptions, LmState> = {
   kind: 'lm',
   defaults: (options?: LmOptions) => resolve(options),
   init,
   step,
+  reset,
 };

@@ -75,6 +75,14 @@ export function createPin(problem: Problem, theta0: ArrayLike<number>, fk: FkSta
   };
 }
 
+/** Re-pins the base at its transform at θ (ordinary FK into `fk`), reusing the Pin. */
+export function resetPin(pin: Pin, problem: Problem, theta: ArrayLike<number>, fk: FkState): void {
+  forwardKinematics(problem.skeleton, theta, fk);
+  const b = pin.base;
+  for (let i = 0; i < 4; i++) pin.q[i] = fk.Q[4 * b + i];
+  for (let i = 0; i < 3; i++) pin.p[i] = fk.p[3 * b + i];
+}
+
 /**
  * Moves every joint of the tree by C = T_pin · T_base⁻¹ in place (after ordinary FK
  * into `fk`):  Q_i ← q_C Q_i,  p_i ← q_C p_i + p_C,  with q_C = q_pin q̄_base and
