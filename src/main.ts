@@ -3,6 +3,7 @@ import './ui/styles.css';
 import { installGlobalErrorHandlers, renderError } from './ui/errors';
 import { startApp } from './app/app';
 
+performance.mark('kinelab:start');
 const root = document.getElementById('app')!;
 installGlobalErrorHandlers();
 try {

@@ -28,6 +28,8 @@ export class Viewport {
   readonly controls: OrbitControls;
   readonly canvas: HTMLCanvasElement;
   readonly stats: FrameStats = { update: 0, render: 0, frames: 0 };
+  /** JS time of the callbacks of the last frames that had work (ms), newest last, at most 600. */
+  readonly updateTimes: number[] = [];
   private readonly callbacks = new Set<FrameCallback>();
   private dirty = true;
   private raf = 0;
@@ -108,22 +110,18 @@ export class Viewport {
   }
 
   /**
-   * Renders, then samples a grid of pixels and returns how many distinct colours it
-   * saw: 1 means a blank canvas. Reads right after rendering, in the same task, so it
-   * needs no preserveDrawingBuffer.
+   * Renders, then reads the whole drawing buffer and returns how many distinct
+   * colours it holds: 1 means a blank canvas. Reads right after rendering, in the same
+   * task, so it needs no preserveDrawingBuffer. For tests and diagnostics only.
    */
-  distinctColours(samples = 24): number {
+  distinctColours(): number {
     this.renderNow();
     const gl = this.renderer.getContext();
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
-    const px = new Uint8Array(4);
+    const px = new Uint8Array(4 * w * h);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const seen = new Set<number>();
-    for (let i = 0; i < samples; i++) {
-      for (let j = 0; j < samples; j++) {
-        gl.readPixels(Math.floor(((i + 0.5) * w) / samples), Math.floor(((j + 0.5) * h) / samples), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-        seen.add((px[0] << 16) | (px[1] << 8) | px[2]);
-      }
-    }
+    for (let i = 0; i < px.length; i += 4) seen.add((px[i] << 16) | (px[i + 1] << 8) | px[i + 2]);
     return seen.size;
   }
 
@@ -135,7 +133,10 @@ export class Viewport {
       let again = false;
       for (const cb of this.callbacks) if (cb(now)) again = true;
       if (again) this.dirty = true;
-      if (this.dirty) this.stats.update = performance.now() - t0;
+      if (again) {
+        this.stats.update = performance.now() - t0;
+        if (this.updateTimes.push(this.stats.update) > 600) this.updateTimes.shift();
+      }
     }
     if (this.dirty) {
       this.renderNow();

@@ -12,6 +12,11 @@ export function loadKatex(): Promise<Katex> {
   return katexPromise;
 }
 
+/** Runs `f` after the next frame has been painted, so that loading it never delays the first picture. */
+export function afterFirstPaint(f: () => void): void {
+  requestAnimationFrame(() => setTimeout(f, 0));
+}
+
 export interface FormulaRow {
   /** TeX source; rendered in display style. */
   readonly tex?: string;
@@ -32,12 +37,12 @@ export class FormulaPanel {
   constructor() {
     this.element.className = 'formula';
     this.element.setAttribute('aria-live', 'off');
-    loadKatex().then((k) => {
+    afterFirstPaint(() => void loadKatex().then((k) => {
       this.katex = k;
       if (this.pending) this.show(this.pending);
     }, (err) => {
       this.element.textContent = `The formula renderer could not load: ${(err as Error).message}`;
-    });
+    }));
   }
 
   show(rows: readonly FormulaRow[]): void {

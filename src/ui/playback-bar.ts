@@ -102,8 +102,10 @@ export class PlaybackBar {
 
     this.onKey = (e: KeyboardEvent) => {
       const t = e.target as HTMLElement | null;
-      if (t && (t.closest('input, select, textarea, [contenteditable="true"], .lil-gui') || t.tagName === 'CANVAS')) return;
+      if (t && t.closest('input, select, textarea, [contenteditable="true"], .lil-gui')) return;
       if (e.altKey || e.ctrlKey || e.metaKey) return;
+      // In the 3D view the arrow keys move the target; Home, End and space still play.
+      if (t?.tagName === 'CANVAS' && e.key.startsWith('Arrow')) return;
       let handled = true;
       if (e.key === 'ArrowRight') this.step(1);
       else if (e.key === 'ArrowLeft') this.step(-1);

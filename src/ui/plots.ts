@@ -9,6 +9,7 @@
 import type uPlotType from 'uplot';
 import { palette } from '../scene/palette';
 import { textNumber } from './tex';
+import { afterFirstPaint } from './formula-panel';
 
 type UPlot = typeof uPlotType;
 let uplotPromise: Promise<UPlot> | null = null;
@@ -61,7 +62,7 @@ export class TracePlots {
     box(`LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`, this.trialHost, 'trials');
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(host);
-    void loadUplot().then((U) => { this.U = U; if (this.data) this.setData(this.data); });
+    afterFirstPaint(() => void loadUplot().then((U) => { this.U = U; if (this.data) this.setData(this.data); }));
   }
 
   private size(el: HTMLElement): { width: number; height: number } {

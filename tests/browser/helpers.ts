@@ -51,6 +51,7 @@ export interface Probe {
   status: string | null;
   stats: { update: number; render: number; frames: number };
   targetOnScreen: { x: number; y: number };
+  handleAxis: string | null;
   effectorOnScreen: { x: number; y: number };
 }
 
@@ -60,8 +61,9 @@ export function probe(page: Page): Promise<Probe> {
     const pg = (window as unknown as { kinelab: { playground: { probe(): Record<string, unknown> } } }).kinelab.playground;
     const p = pg.probe();
     delete p.distinctColours;
+    delete p.frameTimes;
     return p;
-  }) as Promise<Probe>;
+  }) as unknown as Promise<Probe>;
 }
 
 /** Opens a route and waits until the playground has drawn and its formulas rendered. */
@@ -72,3 +74,6 @@ export async function openPlayground(page: Page, base: string, query: string): P
     return !!w.kinelab?.playground && document.querySelector('.formula .katex') !== null;
   }, undefined, { timeout: 20_000 });
 }
+
+/** Small enough that software WebGL renders quickly, large enough for the full layout. */
+export const VIEWPORT = { width: 1100, height: 720 };

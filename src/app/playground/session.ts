@@ -15,6 +15,13 @@ import type { ChainPreset } from '../chains';
 import { quantiseDegrees, quantiseMetres, type Granularity, type OptionValue } from '../url-state';
 import { getSolver } from './solver-host';
 
+/**
+ * Iterations per frame while dragging. The solve is warm-started from the last
+ * frame's pose, so a few iterations per frame converge within a few frames, and an
+ * unreachable target cannot make a frame spend the whole iteration budget.
+ */
+export const LIVE_MAX_ITERATIONS = 25;
+
 export interface LiveResult {
   readonly error: number;
   readonly iterations: number;
@@ -38,6 +45,7 @@ export class IkSession {
     target: readonly number[],
   ) {
     this.problem = this.makeProblem(target);
+    this.liveOptions = liveOptionsOf(options);
     this.theta = new Float64Array(preset.skeleton.dofCount);
     this.dragStart = new Float64Array(preset.skeleton.dofCount);
   }
@@ -58,9 +66,13 @@ export class IkSession {
     t[0] = x; t[1] = y; t[2] = z;
   }
 
+  /** The options for live solves, built once per change (not per frame). */
+  private liveOptions: Record<string, unknown> = {};
+
   setSolver(kind: SolverKind, options: Record<string, OptionValue>, limits: boolean): void {
     this.solverKind = kind;
     this.options = options;
+    this.liveOptions = liveOptionsOf(options);
     if (limits !== this.limits) {
       this.limits = limits;
       this.problem = this.makeProblem(this.target);
@@ -79,7 +91,7 @@ export class IkSession {
   /** One frame of dragging: solve from the pose on screen to the current target. */
   solveLive(): LiveResult {
     const solver = getSolver(this.solverKind);
-    const r = solve(solver, this.problem, this.theta, this.options as Record<string, unknown>);
+    const r = solve(solver, this.problem, this.theta, this.liveOptions);
     this.theta.set(r.theta);
     return { error: r.error, iterations: r.iterations, status: r.status };
   }
@@ -121,6 +133,11 @@ export class IkSession {
     for (let k = 0; k < this.theta.length && k < e.theta.length; k++) this.theta[k] = e.theta[k];
     return e;
   }
+}
+
+function liveOptionsOf(options: Record<string, OptionValue>): Record<string, unknown> {
+  const max = typeof options.maxIterations === 'number' ? Math.min(options.maxIterations, LIVE_MAX_ITERATIONS) : LIVE_MAX_ITERATIONS;
+  return { ...options, maxIterations: max };
 }
 
 /** θ in radians/metres → degrees/metres per DOF, quantised (0.01°, 0.1 mm). */

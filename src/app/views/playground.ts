@@ -221,6 +221,9 @@ class Playground {
     this.setMode(this.state.mode, false);
     this.resolve(this.state.cursor);
     exposeForTests(this);
+    // The budget script measures "interactive" as this mark: the chain is drawn and the target can be dragged.
+    this.scene.viewport.renderNow();
+    performance.mark('kinelab:interactive');
   }
 
   // ---- state and links ----
@@ -580,6 +583,8 @@ class Playground {
       status: this.session.trace?.status ?? null,
       stats: { ...this.scene.stats },
       targetOnScreen: this.scene.toScreen(...this.session.target),
+      handleAxis: this.scene.handle.controls.axis,
+      frameTimes: [...this.scene.viewport.updateTimes],
       effectorOnScreen: this.scene.toScreen(this.fk.p[3 * j], this.fk.p[3 * j + 1], this.fk.p[3 * j + 2]),
       distinctColours: () => this.scene.distinctColours(),
     };

@@ -1,0 +1,123 @@
+/**
+ * A BVH character drawn as joints and bones from its FK state: one instanced sphere
+ * per joint and one instanced cylinder per bone (parent origin to child origin), so
+ * a skeleton of thousands of joints is still two draw calls. Joints can be coloured
+ * one by one (selected, hovered, effector, pinned) and picked with a ray.
+ */
+import {
+  Color, CylinderGeometry, Group, InstancedMesh, Matrix4, MeshStandardMaterial, Quaternion, Raycaster, SphereGeometry, Vector2, Vector3,
+  type Camera,
+} from 'three';
+import type { FkState } from '../../kinematics/fk';
+import type { Skeleton } from '../../kinematics/skeleton';
+import { palette } from '../palette';
+
+const _m = new Matrix4();
+const _q = new Quaternion();
+const _a = new Vector3();
+const _b = new Vector3();
+const _d = new Vector3();
+const _s = new Vector3();
+const _y = new Vector3(0, 1, 0);
+const _c = new Color();
+const _ray = new Raycaster();
+const _ndc = new Vector2();
+
+export type JointMark = 'none' | 'selected' | 'hover' | 'effector' | 'pinned' | 'base';
+
+const MARK_COLOURS: Record<JointMark, string> = {
+  none: palette.joint, selected: palette.jacobian, hover: palette.rho, effector: palette.effector, pinned: palette.lambda, base: palette.hinge,
+};
+
+export class CharacterView extends Group {
+  readonly joints: InstancedMesh;
+  readonly bones: InstancedMesh;
+  /** Bone b goes from parent boneParent[b] to child boneChild[b]. */
+  private readonly boneChild: Int32Array;
+  private readonly boneParent: Int32Array;
+  private readonly radius: Float64Array;
+  private readonly boneRadius: number;
+  private readonly marks: JointMark[];
+
+  /** `size`: a length for the whole character (e.g. its height); thicknesses are fractions of it. */
+  constructor(readonly skeleton: Skeleton, size: number) {
+    super();
+    const n = skeleton.jointCount;
+    const jointR = 0.016 * size;
+    this.boneRadius = 0.007 * size;
+    this.radius = new Float64Array(n);
+    const children: number[] = [], parents: number[] = [];
+    for (const j of skeleton.joints) {
+      this.radius[j.index] = j.endSite ? 0.6 * jointR : j.parent < 0 ? 1.4 * jointR : jointR;
+      if (j.parent >= 0) { children.push(j.index); parents.push(j.parent); }
+    }
+    this.boneChild = Int32Array.from(children);
+    this.boneParent = Int32Array.from(parents);
+    this.joints = new InstancedMesh(new SphereGeometry(1, 16, 12), new MeshStandardMaterial({ roughness: 0.45, metalness: 0.05 }), n);
+    this.joints.name = 'joints';
+    this.bones = new InstancedMesh(new CylinderGeometry(1, 1, 1, 10), new MeshStandardMaterial({ color: palette.bone, roughness: 0.6 }), Math.max(1, children.length));
+    this.bones.name = 'bones';
+    this.bones.count = children.length;
+    this.marks = new Array<JointMark>(n).fill('none');
+    for (let i = 0; i < n; i++) this.joints.setColorAt(i, _c.set(MARK_COLOURS.none));
+    // Bounds change every frame; culling by the rest pose's sphere would hide a walking character.
+    this.joints.frustumCulled = false;
+    this.bones.frustumCulled = false;
+    this.add(this.bones, this.joints);
+  }
+
+  /** Places every joint and bone from the world frames Q_i, p_i. */
+  update(fk: FkState): void {
+    const { p } = fk;
+    const n = this.skeleton.jointCount;
+    for (let i = 0; i < n; i++) {
+      const r = this.marks[i] === 'none' ? this.radius[i] : 1.35 * this.radius[i];
+      _m.makeScale(r, r, r).setPosition(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+      this.joints.setMatrixAt(i, _m);
+    }
+    this.joints.instanceMatrix.needsUpdate = true;
+    for (let b = 0; b < this.boneChild.length; b++) {
+      const c = this.boneChild[b], par = this.boneParent[b];
+      _a.set(p[3 * par], p[3 * par + 1], p[3 * par + 2]);
+      _b.set(p[3 * c], p[3 * c + 1], p[3 * c + 2]);
+      _d.subVectors(_b, _a);
+      const len = _d.length();
+      // A zero-length bone (a joint on its parent's origin) is drawn as nothing, not as NaN.
+      if (len < 1e-12) { _m.makeScale(0, 0, 0); this.bones.setMatrixAt(b, _m); continue; }
+      _q.setFromUnitVectors(_y, _d.divideScalar(len));
+      _s.set(this.boneRadius, len, this.boneRadius);
+      _m.compose(_a.add(_b).multiplyScalar(0.5), _q, _s);
+      this.bones.setMatrixAt(b, _m);
+    }
+    this.bones.instanceMatrix.needsUpdate = true;
+  }
+
+  /** Colours joint j by its role; 'none' restores the default. */
+  mark(j: number, m: JointMark): void {
+    if (j < 0 || j >= this.marks.length || this.marks[j] === m) return;
+    this.marks[j] = m;
+    this.joints.setColorAt(j, _c.set(MARK_COLOURS[m]));
+    if (this.joints.instanceColor) this.joints.instanceColor.needsUpdate = true;
+  }
+
+  markOf(j: number): JointMark {
+    return this.marks[j] ?? 'none';
+  }
+
+  /** The joint under a point in normalised device coordinates (−1…1), or −1. */
+  pick(ndcX: number, ndcY: number, camera: Camera): number {
+    _ndc.set(ndcX, ndcY);
+    _ray.setFromCamera(_ndc, camera);
+    const hits = _ray.intersectObject(this.joints, false);
+    return hits.length > 0 && hits[0].instanceId !== undefined ? hits[0].instanceId : -1;
+  }
+
+  override dispose(): void {
+    this.joints.geometry.dispose();
+    (this.joints.material as MeshStandardMaterial).dispose();
+    this.bones.geometry.dispose();
+    (this.bones.material as MeshStandardMaterial).dispose();
+    this.joints.dispose();
+    this.bones.dispose();
+  }
+}

@@ -1,0 +1,150 @@
+/**
+ * The playground in a real browser: dragging the target with the mouse and moving
+ * it with the keyboard moves the effector and lowers the error; the playback buttons
+ * and keys step through the trace and the formula panel's numbers follow; a copied
+ * link reopens the same moment.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launch, openPlayground, probe, serveDist, VIEWPORT, watchProblems, type Site } from './helpers';
+
+let site: Site;
+let browser: Browser;
+
+beforeAll(async () => {
+  [site, browser] = await Promise.all([serveDist('/sub/kinelab/'), launch()]);
+});
+afterAll(async () => {
+  await browser?.close();
+  await site?.close();
+});
+
+const dist = (a: number[], b: number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+const formulaText = (page: Page) => page.locator('.formula').innerText();
+const canvasBox = async (page: Page) => (await page.locator('.viewport-canvas').boundingBox())!;
+
+/** A point on the target handle's X arrow: hover along it until TransformControls picks the axis. */
+async function findHandle(page: Page): Promise<{ x: number; y: number }> {
+  const box = await canvasBox(page);
+  const p = await probe(page);
+  for (let dx = 12; dx < 160; dx += 6) {
+    const x = box.x + p.targetOnScreen.x + dx, y = box.y + p.targetOnScreen.y;
+    await page.mouse.move(x, y);
+    if ((await probe(page)).handleAxis === 'X') return { x, y };
+  }
+  throw new Error('no point on the target handle picks the X axis');
+}
+
+describe('the playground', () => {
+  it('follows the target dragged with the mouse, solving as it goes, and records the solve', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    const problems = watchProblems(page);
+    await openPlayground(page, site.url, 'chain=arm3&solver=lm&target=1.2,1,0');
+    const before = await probe(page);
+    expect(before.error!).toBeLessThan(1e-5);
+    const start = await findHandle(page);
+    await page.mouse.down();
+    // Drag to the left: the target moves along x by several tenths of a metre.
+    for (let i = 1; i <= 10; i++) await page.mouse.move(start.x - 14 * i, start.y);
+    const during = await probe(page);
+    expect(during.target[0]).toBeLessThan(before.target[0] - 0.2);
+    await page.mouse.up();
+    await expect.poll(async () => (await probe(page)).target[0]).toBeLessThan(before.target[0] - 0.2);
+    const after = await probe(page);
+    expect(dist(after.effector, before.effector)).toBeGreaterThan(0.2);
+    expect(after.error!).toBeLessThan(1e-5);
+    expect(dist(after.effector, after.target)).toBeLessThan(1e-4);
+    // The recorded solve starts at the pose before the drag, where the error was large.
+    await page.keyboard.press('Home');
+    expect((await probe(page)).error!).toBeGreaterThan(0.2);
+    expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
+    await page.close();
+  });
+
+  it('moves the target with the arrow keys when the 3D view has focus', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    await openPlayground(page, site.url, 'chain=arm3&solver=ccd&target=1.2,1,0');
+    const before = await probe(page);
+    await page.locator('.viewport-canvas').focus();
+    for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowLeft');
+    const after = await probe(page);
+    expect(after.target[1]).toBeCloseTo(before.target[1] + 0.2, 6);
+    expect(after.target[0]).toBeCloseTo(before.target[0] - 0.05, 6);
+    expect(dist(after.effector, before.effector)).toBeGreaterThan(0.1);
+    expect(after.error!).toBeLessThan(1e-3);
+    await page.close();
+  });
+
+  it('steps through the trace with the buttons and the keys, and the formula numbers follow', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    await openPlayground(page, site.url, 'chain=arm3&solver=lm&target=-0.9,1.2,0&theta0=5,5,5');
+    const end = await probe(page);
+    expect(end.positions).toBeGreaterThan(3);
+    expect(end.position).toBe(end.positions - 1);
+    const atEnd = await formulaText(page);
+    await page.click('.playbar [data-action="start"]');
+    expect((await probe(page)).position).toBe(0);
+    const atStart = await formulaText(page);
+    expect(atStart).not.toBe(atEnd);
+    await page.click('.playbar [data-action="forward"]');
+    expect((await probe(page)).position).toBe(1);
+    const first = await formulaText(page);
+    expect(first).not.toBe(atStart);
+    // Keys work when focus is on the page (not in the 3D view or a field).
+    await page.locator('.sidebar h2').first().click();
+    await page.keyboard.press('ArrowRight');
+    expect((await probe(page)).position).toBe(2);
+    expect(await formulaText(page)).not.toBe(first);
+    await page.keyboard.press('ArrowLeft');
+    expect(await formulaText(page)).toBe(first);
+    await page.keyboard.press('End');
+    expect((await probe(page)).position).toBe(end.positions - 1);
+    await page.keyboard.press('Home');
+    expect((await probe(page)).position).toBe(0);
+    // Space plays to the end.
+    await page.keyboard.press(' ');
+    await expect.poll(async () => (await probe(page)).position, { timeout: 15_000 }).toBe(end.positions - 1);
+    await page.close();
+  });
+
+  it('steps trial by trial for LM when asked, with λ and ρ changing in the formula', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    // A far target from a stretched start makes LM reject trials: finer events than iterations.
+    await openPlayground(page, site.url, 'chain=arm2&solver=lm&target=-1.2,-0.6,0&theta0=0.5,0.5&g=event');
+    const p = await probe(page);
+    expect(p.positions).toBeGreaterThan(p.iterations! + 1);
+    await page.click('.playbar [data-action="start"]');
+    await page.click('.playbar [data-action="forward"]');
+    const a = await page.locator('.formula [data-key="lambda"]').innerText();
+    await page.click('.playbar [data-action="forward"]');
+    const b = await page.locator('.formula [data-key="lambda"]').innerText();
+    expect(a).not.toBe(b);
+    await page.close();
+  });
+
+  it('reopens the same moment from a copied link', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    await openPlayground(page, site.url, 'chain=arm3&solver=gd&target=0.4,1.3,0');
+    await page.locator('.viewport-canvas').focus();
+    await page.keyboard.press('ArrowLeft');
+    await page.click('.playbar [data-action="start"]');
+    for (let i = 0; i < 3; i++) await page.click('.playbar [data-action="forward"]');
+    const want = await probe(page);
+    const wantFormula = await formulaText(page);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('t=');
+    const link = await page.evaluate(() => location.href);
+    const other = await browser.newPage({ viewport: VIEWPORT });
+    await other.goto(link);
+    await other.waitForFunction(() => document.querySelector('.formula .katex') !== null);
+    const got = await probe(other);
+    expect(got.solver).toBe('gd');
+    expect(got.target).toEqual(want.target);
+    expect(got.eventIndex).toBe(want.eventIndex);
+    expect(got.error).toBe(want.error);
+    expect(got.effector).toEqual(want.effector);
+    expect(await formulaText(other)).toBe(wantFormula);
+    await other.close();
+    await page.close();
+  });
+});
