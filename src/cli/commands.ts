@@ -3,9 +3,11 @@ import type { Command } from './command';
 import { fkCommand } from './commands/fk';
 import { bvhInfoCommand } from './commands/bvh-info';
 import { lessonCheckCommand } from './commands/lesson-check';
+import { solveCommand } from './commands/solve';
 
 export const commands: Command[] = [
   fkCommand,
   bvhInfoCommand,
   lessonCheckCommand,
+  solveCommand,
 ];

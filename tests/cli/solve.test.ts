@@ -1,0 +1,202 @@
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { AnimationMixer, Object3D, Vector3, type Bone } from 'three';
+import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import '../test-utils';
+import { main } from '../../src/cli/main';
+import { poseAtFrame, readBvh } from '../../src/bvh';
+import { createFkState, forwardKinematics } from '../../src/kinematics';
+import { readTargetsCsv } from '../../src/cli/commands/solve';
+
+const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
+const WALK = FILE('games105_walk60.bvh');
+const dir = mkdtempSync(join(tmpdir(), 'kinelab-solve-'));
+
+async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  let stdout = '', stderr = '';
+  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  return { code, stdout, stderr };
+}
+
+/** World position of a joint at frame k by three.js alone: its BVHLoader reads the file, its mixer plays it. */
+function threePosition(text: string, joint: string, frame: number): Vector3 {
+  const { skeleton, clip } = new BVHLoader().parse(text);
+  const bones: Bone[] = skeleton.bones;
+  const root = new Object3D() as Object3D & { bones: Bone[] };
+  root.bones = bones;
+  root.add(bones[0]);
+  const mixer = new AnimationMixer(root);
+  mixer.clipAction(clip).play();
+  mixer.setTime(frame * readBvh(text).frameTime);
+  root.updateMatrixWorld(true);
+  return bones.find((b) => b.name === joint)!.getWorldPosition(new Vector3());
+}
+
+const walk = readFileSync(WALK, 'utf8');
+const clip = readBvh(walk);
+const wristAt = (theta: ArrayLike<number>): number[] => {
+  const fk = forwardKinematics(clip.skeleton, theta, createFkState(clip.skeleton));
+  const k = clip.skeleton.joints.findIndex((j) => j.name === 'lWrist');
+  return Array.from(fk.p.subarray(3 * k, 3 * k + 3));
+};
+
+describe('kinelab solve', () => {
+  it('solves with LM by default and prints status, iterations, error, effector and the DOFs by name', async () => {
+    const { code, stdout, stderr } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3');
+    expect(stderr).toBe('');
+    expect(code).toBe(0);
+    expect(stdout.endsWith('\n')).toBe(true);
+    const r = JSON.parse(stdout);
+    expect(r.status).toBe('converged');
+    expect(r.error).toBeLessThan(1e-6);
+    expect(r.effector).toBeCloseToArray([0.3, 1.0, 0.3], 1e-6);
+    // The path from the root to the wrist turns: root rotations, spine, clavicle, shoulder, elbow, wrist.
+    expect(Object.keys(r.dofs)).toContain('RootJoint.Xrotation');
+    expect(Object.keys(r.dofs)).toContain('lElbow.Yrotation');
+    expect(Object.keys(r.dofs)).not.toContain('RootJoint.Xposition');
+    expect(Object.keys(r.dofs)).not.toContain('rHip.Xrotation');
+    // The printed degrees, put back into the frame, reach the target.
+    const theta = poseAtFrame(clip, 0);
+    for (const [name, deg] of Object.entries(r.dofs as Record<string, number>)) theta[clip.skeleton.dofs.findIndex((d) => d.name === name)] = (deg * Math.PI) / 180;
+    expect(wristAt(theta)).toBeCloseToArray([0.3, 1.0, 0.3], 1e-6);
+  });
+
+  it('writes the clip back with frame N replaced and every other value untouched, as three.js reads it', async () => {
+    const out = join(dir, 'solved.bvh');
+    const { code, stdout } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.35,1.05,0.25', '--frame', '7', '--solver', 'two-joint', '--base', 'lShoulder', '--out', out);
+    expect(code).toBe(0);
+    expect(JSON.parse(stdout).status).toBe('converged');
+    const text = readFileSync(out, 'utf8');
+    const solved = readBvh(text);
+    const C = clip.channelCount;
+    let changed = 0;
+    for (let i = 0; i < clip.motion.length; i++) {
+      if (solved.motion[i] === clip.motion[i]) continue;
+      changed++;
+      // Only frame 7's shoulder and elbow channels change.
+      expect(Math.floor(i / C)).toBe(7);
+      expect(clip.channels[i % C].joint === clip.skeleton.joints.findIndex((j) => j.name === 'lShoulder') ||
+        clip.channels[i % C].joint === clip.skeleton.joints.findIndex((j) => j.name === 'lElbow')).toBe(true);
+    }
+    expect(changed).toBeGreaterThan(0);
+    expect(changed).toBeLessThanOrEqual(6);
+    expect(wristAt(poseAtFrame(solved, 7))).toBeCloseToArray([0.35, 1.05, 0.25], 1e-9);
+    // An independent FK: three.js's own loader and mixer, in float32.
+    const p = threePosition(text, 'lWrist', 7);
+    expect([p.x, p.y, p.z]).toBeCloseToArray([0.35, 1.05, 0.25], 1e-5);
+  });
+
+  it('keeps a base that is not an ancestor fixed in the world and moves the root', async () => {
+    const out = join(dir, 'pinned.bvh');
+    const { code, stdout } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--base', 'lAnkle', '--frame', '20', '--out', out);
+    expect(code).toBe(0);
+    const r = JSON.parse(stdout);
+    expect(r.status).toBe('converged');
+    expect(Object.keys(r.dofs)).toContain('RootJoint.Xposition');
+    const solved = readBvh(readFileSync(out, 'utf8'));
+    const ankle = clip.skeleton.joints.findIndex((j) => j.name === 'lAnkle');
+    const before = forwardKinematics(clip.skeleton, poseAtFrame(clip, 20), createFkState(clip.skeleton));
+    const after = forwardKinematics(solved.skeleton, poseAtFrame(solved, 20), createFkState(solved.skeleton));
+    expect(after.p.subarray(3 * ankle, 3 * ankle + 3)).toBeCloseToArray(before.p.subarray(3 * ankle, 3 * ankle + 3), 1e-9);
+    expect(wristAt(poseAtFrame(solved, 20))).toBeCloseToArray([0.3, 1.0, 0.3], 1e-6);
+  });
+
+  it('writes the trace of the solve as JSON', async () => {
+    const trace = join(dir, 'trace.json');
+    const { code, stdout } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', 'ccd', '--max-iter', '50', '--trace', trace);
+    expect(code).toBe(0);
+    const t = JSON.parse(readFileSync(trace, 'utf8'));
+    const r = JSON.parse(stdout);
+    expect(t.solver).toBe('ccd');
+    expect(t.status).toBe(r.status);
+    expect(t.iterations).toBe(r.iterations);
+    expect(t.events[0].type).toBe('start');
+    expect(t.events.filter((e: { type: string }) => e.type === 'ccd-joint').length).toBeGreaterThan(0);
+    expect(t.events.at(-1).error).toBe(r.error);
+  });
+
+  it('stops at --tol (a distance in file units) and --max-iter', async () => {
+    const loose = JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', 'ccd', '--tol', '0.01')).stdout);
+    expect(loose.status).toBe('converged');
+    expect(loose.error).toBeLessThan(0.01);
+    expect(loose.error).toBeGreaterThan(1e-4);
+    const short = JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', 'gd', '--max-iter', '2')).stdout);
+    expect(short.status).toBe('max-iterations');
+    expect(short.iterations).toBe(2);
+  });
+
+  it('solves several effectors jointly', async () => {
+    const { code, stdout } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--effector', 'rWrist', '--target=-0.3,1.1,0.2');
+    expect(code).toBe(0);
+    const r = JSON.parse(stdout);
+    expect(r.status).toBe('converged');
+    expect(r.effectors.lWrist).toBeCloseToArray([0.3, 1.0, 0.3], 1e-6);
+    expect(r.effectors.rWrist).toBeCloseToArray([-0.3, 1.1, 0.2], 1e-6);
+  });
+
+  it('reports an unreachable target with the nearest reachable point', async () => {
+    const r = JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '3,1,0.3', '--base', 'lShoulder', '--solver', 'two-joint')).stdout);
+    expect(r.status).toBe('unreachable');
+    expect(r.nearest).toBeCloseToArray(r.effector, 1e-9);
+    expect(r.error).toBeGreaterThan(2);
+  });
+
+  it('solves each target of --targets from the same start pose, one JSON line each', async () => {
+    const csv = join(dir, 'targets.csv');
+    writeFileSync(csv, '# x,y,z\n0.3,1.0,0.3\n\n0.2,1.1,0.2\r\n0.1, 1.2, 0.3\n');
+    const { code, stdout } = await run('solve', WALK, '--effector', 'lWrist', '--targets', csv, '--solver', 'ccd');
+    expect(code).toBe(0);
+    const lines = stdout.trim().split('\n').map((l) => JSON.parse(l));
+    expect(lines.length).toBe(3);
+    expect(lines.map((l) => l.status)).toEqual(['converged', 'converged', 'converged']);
+    expect(lines[2].effector).toBeCloseToArray([0.1, 1.2, 0.3], 1e-6);
+    // Same start pose: the second line equals a solve of that target alone.
+    const alone = JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.2,1.1,0.2', '--solver', 'ccd')).stdout);
+    expect(lines[1]).toEqual(alone);
+  });
+
+  it('refuses bad input with one line on stderr and exit 2', async () => {
+    const cases: [string[], RegExp][] = [
+      [['--effector', 'lWristX', '--target', '1,1,1'], /--effector: no joint named "lWristX"/],
+      [['--effector', 'lWrist', '--target', '1,1'], /--target must be three numbers x,y,z/],
+      [['--effector', 'lWrist', '--target', '1,a,1'], /"a" in "1,a,1" is not a number/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--frame', '182'], /--frame 182: the clip has 182 frames, 0 to 181/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--base', 'lWrist'], /--base "lWrist" is the effector itself/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--base', 'nope'], /--base: no joint named "nope"/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--solver', 'two-joint'], /two-joint needs --base to be the effector's grandparent: --base lShoulder/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--solver', 'newton'], /--solver must be/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--base', 'lAnkle', '--solver', 'ccd'], /--solver ccd: .*ancestor/],
+      [['--effector', 'lWrist'], /each --effector needs its --target/],
+      [['--target', '1,1,1'], /--effector NAME is required/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--max-iter=-1'], /--max-iter must be at least 0/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--tol', 'x'], /--tol must be a number/],
+      [['--effector', 'lWrist', '--targets', 'x.csv', '--out', 'o.bvh'], /cannot be used with --targets/],
+    ];
+    for (const [args, message] of cases) {
+      const { code, stdout, stderr } = await run('solve', WALK, ...args);
+      expect(code, args.join(' ')).toBe(2);
+      expect(stdout).toBe('');
+      expect(stderr.split('\n').length, stderr).toBe(2);
+      expect(stderr).toMatch(message);
+    }
+  });
+
+  it('reports a bad targets file as FILE:LINE:COLUMN and exit 1', async () => {
+    const csv = join(dir, 'bad.csv');
+    writeFileSync(csv, '0.1,0.2,0.3\n0.1,,0.3\n');
+    const { code, stderr } = await run('solve', WALK, '--effector', 'lWrist', '--targets', csv);
+    expect(code).toBe(1);
+    expect(stderr).toBe(`${csv}:2:5: "" is not a finite number\n`);
+  });
+});
+
+describe('readTargetsCsv', () => {
+  it('reads one x,y,z per line, skipping blank lines and comments, with a BOM and CRLF', () => {
+    expect(readTargetsCsv('t.csv', '\uFEFF1,2,3\r\n# c\n\n-1e-3, .5 ,4\n')).toEqual([[1, 2, 3], [-0.001, 0.5, 4]]);
+    expect(() => readTargetsCsv('t.csv', '1,2,3,4\n')).toThrow(/expected three numbers x,y,z, found 4 fields/);
+    expect(() => readTargetsCsv('t.csv', '\n# nothing\n')).toThrow(/no targets/);
+  });
+});
