@@ -26,7 +26,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
@@ -55,7 +55,7 @@ export interface GdState extends IterativeState {
   increases: number;
 }
 
-function resolve(options?: GdOptions): Required<GdOptions> {
+const resolve = lastResolved(function resolveOptions(options?: GdOptions): Required<GdOptions> {
   const o = { ...GD_DEFAULTS, ...options } as Required<GdOptions>;
   checkIterativeOptions(o, 'gd');
   if (!(o.alpha > 0) || !Number.isFinite(o.alpha)) throw new RangeError(`gd: option alpha must be a positive number, got ${o.alpha}`);
@@ -65,7 +65,7 @@ function resolve(options?: GdOptions): Required<GdOptions> {
   if (!Number.isInteger(o.maxEvaluations) || o.maxEvaluations < 1) throw new RangeError(`gd: option maxEvaluations must be a positive integer, got ${o.maxEvaluations}`);
   if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1) throw new RangeError(`gd: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
   return o;
-}
+});
 
 class GdWorkspace extends IterativeWorkspace implements GdState {
   readonly options: Required<GdOptions>;

@@ -30,7 +30,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import {
@@ -80,7 +80,7 @@ export interface GnState extends IterativeState {
   sinceBest: number;
 }
 
-function resolve(options?: GnOptions): Required<GnOptions> {
+const resolve = lastResolved(function resolveOptions(options?: GnOptions): Required<GnOptions> {
   const o = { ...GN_DEFAULTS, ...options } as Required<GnOptions>;
   checkIterativeOptions(o, 'gn');
   if (!(o.rcond >= 0 && o.rcond < 1)) throw new RangeError(`gn: option rcond must be in [0, 1), got ${o.rcond}`);
@@ -88,7 +88,7 @@ function resolve(options?: GnOptions): Required<GnOptions> {
   if (!Number.isInteger(o.noProgressAfter) || o.noProgressAfter < 1) throw new RangeError(`gn: option noProgressAfter must be a positive integer, got ${o.noProgressAfter}`);
   if (!(o.maxStep > 0)) throw new RangeError(`gn: option maxStep must be positive, got ${o.maxStep}`);
   return o;
-}
+});
 
 class GnWorkspace extends IterativeWorkspace implements GnState {
   readonly options: Required<GnOptions>;

@@ -85,6 +85,22 @@ export interface IterativeState extends SolverState {
 
 type Resolved = Required<IterativeOptions>;
 
+/**
+ * Wraps an options resolver so that calling it again with the same options object
+ * (or none) returns the same frozen result: solve() asks for the defaults on every
+ * call, and a drag calls solve() every frame. Options objects are read-only inputs;
+ * a caller that mutates one between calls must pass a new object.
+ */
+export function lastResolved<O extends object, R extends object>(resolve: (options?: O) => R): (options?: O) => R {
+  let lastIn: O | undefined, lastOut: R | null = null;
+  return (options?: O) => {
+    if (lastOut !== null && options === lastIn) return lastOut;
+    const out = Object.freeze(resolve(options));
+    lastIn = options; lastOut = out;
+    return out;
+  };
+}
+
 /** Checks the shared options and says which one is wrong. */
 export function checkIterativeOptions(o: Resolved, solver: string): void {
   const positive = (v: number, name: string) => {

@@ -48,7 +48,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, type IterativeOptions, type IterativeState, type ResettableSolver,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matVec, maxDiag, norm } from './linalg';
@@ -115,7 +115,7 @@ export interface LmState extends IterativeState {
   secularIterations: number;
 }
 
-function resolve(options?: LmOptions): Required<LmOptions> {
+const resolve = lastResolved(function resolveOptions(options?: LmOptions): Required<LmOptions> {
   const o = { ...LM_DEFAULTS, ...options } as Required<LmOptions>;
   checkIterativeOptions(o, 'lm');
   const pos = (v: number, name: string) => { if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`lm: option ${name} must be a positive number, got ${v}`); };
@@ -132,7 +132,7 @@ function resolve(options?: LmOptions): Required<LmOptions> {
   if (!Number.isInteger(o.maxTrials) || o.maxTrials < 1) throw new RangeError(`lm: option maxTrials must be a positive integer, got ${o.maxTrials}`);
   if (!Number.isInteger(o.maxSecularIterations) || o.maxSecularIterations < 1) throw new RangeError(`lm: option maxSecularIterations must be a positive integer`);
   return o;
-}
+});
 
 /**
  * After J changed: D, the active set, Ĵ = J D⁻¹, ĝ = Ĵᵀr and the Gram matrix.

@@ -79,21 +79,29 @@ describe('gn', () => {
     const first = trace.events.find((e) => e.type === 'gn-iteration')!;
     expect(first.singular).toBe(true);
     expect(first.pseudoinverse).toBe('truncated-svd');
-    expect(['unreachable', 'diverged', 'stalled']).toContain(trace.status);
+    expect(trace.status).toBe('diverged');
     expect(JSON.stringify(trace)).not.toMatch(/NaN|Infinity|null/);
     for (const e of trace.events) expect(Number.isFinite(e.error)).toBe(true);
   });
 
-  it('ends "diverged" with a reason when the error keeps rising', () => {
-    // From nearly straight toward a target just inside the reach, the huge steps of an undamped GN
-    // throw the arm around; whatever happens, the status says so and the numbers stay finite.
-    const arm = planarArm([1, 1, 1]);
-    const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'end', target: [2.9, 0.3, 0] }] });
-    const st = gn.init(problem, Float64Array.from([0, 1e-9, -1e-9]), { maxIterations: 200 });
-    const res = solve(gn, problem, Float64Array.from([0, 1e-9, -1e-9]), { maxIterations: 200 }, st);
-    expect(['converged', 'diverged', 'stalled']).toContain(res.status);
-    expect(st.reason.length).toBeGreaterThan(0);
-    expect(Number.isFinite(res.error)).toBe(true);
+  it('ends "diverged" with the reason when a near-singular J asks for an absurd step, keeping θ finite', () => {
+    // Almost straight (θ₂ = 1e-6), target well inside: Δθ = −J⁺r is millions of radians long.
+    const problem = createProblem({ skeleton: planarArm([1, 1, 1]), effectors: [{ joint: 'end', target: [0.5, 0.5, 0] }] });
+    const st = gn.init(problem, Float64Array.from([0, 1e-6, 0]), { maxIterations: 200 });
+    const res = solve(gn, problem, Float64Array.from([0, 1e-6, 0]), {}, st);
+    expect(res.status).toBe('diverged');
+    expect(st.reason).toMatch(/step is .* long \(cond\(J\) = .*\): J is near singular/);
+    expect(st.cond).toBeGreaterThan(1e6);
+    // The absurd step was not taken.
+    expect(Array.from(res.theta)).toEqual([0, 1e-6, 0]);
+  });
+
+  it('ends "diverged" when it oscillates without progress at an unreachable target', () => {
+    const problem = createProblem({ skeleton: ballChain(3), effectors: [{ joint: 'end', target: [5, 0.5, 0] }] });
+    const st = gn.init(problem, restPose(problem.skeleton), { maxIterations: 100 });
+    const res = solve(gn, problem, restPose(problem.skeleton), {}, st);
+    expect(res.status).toBe('diverged');
+    expect(st.reason).toMatch(/no progress in 20 iterations/);
   });
 
   it('converges on 3-DOF ball chains from a bent start for targets inside the reach', () => {
