@@ -1,0 +1,125 @@
+/**
+ * The page's way to open a BVH file or URL. Small files (under `workerThreshold`,
+ * 2 MB by default) are parsed right away on the main thread, which takes a few
+ * milliseconds; bigger ones go to the BVH worker, which reports progress while it
+ * reads and parses, so the page stays responsive. Either way the result is a Motion
+ * or a LoadFailure with the file name, line and column.
+ */
+import { failureOf, motionFromPayload, parseBvhPayload, type LoadFailure } from '../../motion/bvh-load';
+import type { Motion } from '../../motion/motion';
+import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from './bvh-protocol';
+
+export type LoadResult = { readonly ok: true; readonly motion: Motion } | { readonly ok: false; readonly failure: LoadFailure };
+
+export interface LoadOptions {
+  /** Called with the phase and bytes (reading) or characters (parsing) done so far. */
+  onProgress?(phase: LoadPhase, loaded: number, total: number): void;
+}
+
+export interface BvhClient {
+  openFile(file: File, options?: LoadOptions): Promise<LoadResult>;
+  openUrl(url: string, options?: LoadOptions): Promise<LoadResult>;
+  dispose(): void;
+}
+
+/** The last path segment of a URL, for messages ("walk.bvh"). */
+export function nameOfUrl(url: string): string {
+  try {
+    const u = new URL(url, location.href);
+    return decodeURIComponent(u.pathname.split('/').filter(Boolean).pop() ?? u.host) || url;
+  } catch {
+    return url;
+  }
+}
+
+export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
+  let worker: Worker | null = null;
+  let nextId = 1;
+  const pending = new Map<number, { resolve(r: LoadResult): void; options?: LoadOptions }>();
+
+  function ensureWorker(): Worker {
+    if (worker) return worker;
+    worker = new Worker(new URL('../../workers/bvh.worker.ts', import.meta.url), { type: 'module', name: 'kinelab-bvh' });
+    worker.addEventListener('message', (e: MessageEvent<BvhWorkerResponse>) => {
+      const m = e.data;
+      const job = pending.get(m.id);
+      if (!job) return;
+      if (m.type === 'progress') { job.options?.onProgress?.(m.phase, m.loaded, m.total); return; }
+      pending.delete(m.id);
+      if (m.type === 'done') {
+        try { job.resolve({ ok: true, motion: motionFromPayload(m.payload) }); } catch (err) { job.resolve({ ok: false, failure: failureOf(m.payload.name, err) }); }
+      } else job.resolve({ ok: false, failure: m.failure });
+    });
+    worker.addEventListener('error', (e) => {
+      for (const [id, job] of pending) { pending.delete(id); job.resolve({ ok: false, failure: { name: 'BVH worker', message: e.message || 'the worker failed' } }); }
+    });
+    return worker;
+  }
+
+  function viaWorker(req: Omit<BvhWorkerRequest, 'id'>, options?: LoadOptions, transfer: Transferable[] = []): Promise<LoadResult> {
+    const id = nextId++;
+    return new Promise((resolve) => {
+      pending.set(id, { resolve, options });
+      ensureWorker().postMessage({ ...req, id }, transfer);
+    });
+  }
+
+  function parseHere(text: string, name: string): LoadResult {
+    try {
+      return { ok: true, motion: motionFromPayload(parseBvhPayload(text, name)) };
+    } catch (err) {
+      return { ok: false, failure: failureOf(name, err) };
+    }
+  }
+
+  return {
+    async openFile(file, options) {
+      if (file.size > workerThreshold && typeof Worker !== 'undefined') return viaWorker({ type: 'parse', name: file.name, file }, options);
+      try {
+        return parseHere(await file.text(), file.name);
+      } catch (err) {
+        return { ok: false, failure: failureOf(file.name, err) };
+      }
+    },
+    async openUrl(url, options) {
+      const name = nameOfUrl(url);
+      let res: Response;
+      try {
+        res = await fetch(url);
+      } catch (err) {
+        return { ok: false, failure: { name, message: `could not fetch it (${err instanceof Error ? err.message : String(err)}); the host must allow cross-origin requests (CORS)` } };
+      }
+      if (!res.ok) return { ok: false, failure: { name, message: `could not fetch it: HTTP ${res.status} ${res.statusText}`.trim() } };
+      // Read the body here in chunks (the download does not block the page), then parse
+      // a small file right away or hand the chunks to the worker without copying them.
+      const total = Number(res.headers.get('content-length')) || 0;
+      const chunks: ArrayBuffer[] = [];
+      let loaded = 0;
+      try {
+        if (!res.body) chunks.push(await res.arrayBuffer());
+        else {
+          const reader = res.body.getReader();
+          for (;;) {
+            const { done, value } = await reader.read();
+            if (done) break;
+            loaded += value.byteLength;
+            chunks.push(value.buffer.byteLength === value.byteLength ? value.buffer as ArrayBuffer : value.slice().buffer);
+            options?.onProgress?.('reading', loaded, Math.max(total, loaded));
+          }
+        }
+      } catch (err) {
+        return { ok: false, failure: { name, message: `the download stopped: ${err instanceof Error ? err.message : String(err)}` } };
+      }
+      const bytes = chunks.reduce((a, c) => a + c.byteLength, 0);
+      if (bytes > workerThreshold && typeof Worker !== 'undefined') return viaWorker({ type: 'parse', name, chunks }, options, chunks);
+      const decoder = new TextDecoder('utf-8');
+      const text = chunks.map((c, i) => decoder.decode(c, { stream: i < chunks.length - 1 })).join('');
+      return parseHere(text, name);
+    },
+    dispose() {
+      worker?.terminate();
+      worker = null;
+      for (const [id, job] of pending) { pending.delete(id); job.resolve({ ok: false, failure: { name: 'BVH worker', message: 'cancelled' } }); }
+    },
+  };
+}
