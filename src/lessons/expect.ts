@@ -154,7 +154,10 @@ export function compareAt(trace: LessonTrace, cursor: number, path: readonly (st
 function near(name: string, v: unknown, expected: number | readonly number[], tol: number): string | undefined {
   if (typeof expected === 'number') {
     if (typeof v !== 'number') return `${name} is ${show(v)}, not a number`;
-    return Math.abs(v - expected) <= tol ? undefined : `${name} is ${show(v)}, expected ${show(expected)} ± ${show(tol)}`;
+    if (Math.abs(v - expected) <= tol) return undefined;
+    // Close misses need more digits than show() gives to tell the two numbers apart.
+    const precise = (x: number) => (Math.abs(v - expected) < 1e-4 * Math.max(1, Math.abs(expected)) ? String(x) : show(x));
+    return `${name} is ${precise(v)}, expected ${precise(expected)} ± ${show(tol)}`;
   }
   if (!Array.isArray(v) || v.length !== expected.length) return `${name} is ${show(v)}, expected a list of ${expected.length} numbers`;
   let worst = -1, worstErr = 0;
