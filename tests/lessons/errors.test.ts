@@ -41,7 +41,7 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
     "narration-faults.md:17: narration: {{ lamda }}: no value \"lamda\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type)",
     "narration-faults.md:17: narration: {{ p | furlongs }}: unknown format \"furlongs\" (expected deg, angle, axis, sci or a number of digits 1–15)",
     "narration-faults.md:18: narration: maths: Unexpected end of input in a macro argument, expected '}' at end of input: \\frac{1}{",
-    "narration-faults.md:20: narration: {{ nope }}: no value \"nope\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type)",
+    "narration-faults.md:21: narration: {{ nope }}: no value \"nope\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type)",
   ],
   'no-front-matter.md': [
     "no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)",
