@@ -9,14 +9,21 @@
  * An Evaluator owns its FK state; evaluating never allocates. Targets are read from
  * the problem on every call, so a dragged target needs no new evaluator.
  */
-import { createFkState, forwardKinematics, type FkState } from '../kinematics/fk';
+import { createFkState, type FkState } from '../kinematics/fk';
 import type { Problem } from './problem';
 import { applyPin, createPin, followRoot, type Pin } from './reroot';
 
 export interface Evaluator {
   readonly problem: Problem;
-  /** FK of the last evaluated θ (pin applied). */
+  /** FK of the last evaluated θ (pin applied): Q and p of every joint (R and t are not filled). */
   readonly fk: FkState;
+  /**
+   * Per DOF k, the world frame just before DOF k is applied (pin applied): its
+   * orientation dofQ[4k…4k+3] and origin dofP[3k…3k+2]. The geometric Jacobian reads
+   * its axes a = dofQ · axis_k and pivots p = dofP from here, with no trigonometry.
+   */
+  readonly dofQ: Float64Array;
+  readonly dofP: Float64Array;
   /** The pinned base transform, or null when the base is an ancestor of every effector. */
   readonly pin: Pin | null;
 }
@@ -28,13 +35,67 @@ export interface Evaluator {
 export function createEvaluator(problem: Problem, theta0: ArrayLike<number>, pin?: Pin | null): Evaluator {
   const fk = createFkState(problem.skeleton);
   const p = pin !== undefined ? pin : problem.pinnedBase ? createPin(problem, theta0, fk) : null;
-  return { problem, fk, pin: p };
+  const d = problem.skeleton.dofCount;
+  return { problem, fk, pin: p, dofQ: new Float64Array(4 * d), dofP: new Float64Array(3 * d) };
 }
 
-/** FK at θ (with the pin), leaving the world frames in ev.fk. */
+/**
+ * FK at θ (with the pin), leaving the world frames in ev.fk and the frame before
+ * every DOF in ev.dofQ / ev.dofP. The same kinematics as fk.ts, composed directly in
+ * the world frame so that the intermediate frames come for free: for joint i,
+ *   q ← Q_parent,  p ← p_parent + Q_parent l_i,  then for each DOF k in order
+ *   (record q, p as DOF k's frame)  rotation: q ← q R_axis(θ_k);  translation: p ← p + (q axis) θ_k,
+ * and finally Q_i = q, p_i = p  (which is Q_parent R_i and p_parent + Q_parent t_i).
+ */
 export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
-  forwardKinematics(ev.problem.skeleton, theta, ev.fk);
-  if (ev.pin) applyPin(ev.pin, ev.fk);
+  const { jointCount, parents, offsets, dofStart, dofKind, dofAxis, dofPrincipal } = ev.problem.skeleton;
+  const { Q, p } = ev.fk;
+  const { dofQ, dofP } = ev;
+  for (let i = 0; i < jointCount; i++) {
+    const par = parents[i];
+    let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
+    const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];
+    if (par >= 0) {
+      qx = Q[4 * par]; qy = Q[4 * par + 1]; qz = Q[4 * par + 2]; qw = Q[4 * par + 3];
+      // p = p_parent + Q_parent l_i
+      const ux = 2 * (qy * lz - qz * ly), uy = 2 * (qz * lx - qx * lz), uz = 2 * (qx * ly - qy * lx);
+      px = p[3 * par] + lx + qw * ux + (qy * uz - qz * uy);
+      py = p[3 * par + 1] + ly + qw * uy + (qz * ux - qx * uz);
+      pz = p[3 * par + 2] + lz + qw * uz + (qx * uy - qy * ux);
+    } else { px = lx; py = ly; pz = lz; }
+    for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
+      dofQ[4 * k] = qx; dofQ[4 * k + 1] = qy; dofQ[4 * k + 2] = qz; dofQ[4 * k + 3] = qw;
+      dofP[3 * k] = px; dofP[3 * k + 1] = py; dofP[3 * k + 2] = pz;
+      const th = theta[k];
+      if (dofKind[k] === 0) {
+        // q ← q (s a, c) with s = sin(θ/2), c = cos(θ/2); principal axes skip the zero products.
+        const h = 0.5 * th, sn = Math.sin(h), cs = Math.cos(h);
+        const a = dofPrincipal[k];
+        let nx: number, ny: number, nz: number, nw: number;
+        if (a === 0) { nx = qx * cs + qw * sn; ny = qy * cs + qz * sn; nz = qz * cs - qy * sn; nw = qw * cs - qx * sn; }
+        else if (a === 1) { nx = qx * cs - qz * sn; ny = qy * cs + qw * sn; nz = qz * cs + qx * sn; nw = qw * cs - qy * sn; }
+        else if (a === 2) { nx = qx * cs + qy * sn; ny = qy * cs - qx * sn; nz = qz * cs + qw * sn; nw = qw * cs - qz * sn; }
+        else {
+          const bx = dofAxis[3 * k] * sn, by = dofAxis[3 * k + 1] * sn, bz = dofAxis[3 * k + 2] * sn;
+          nx = qx * cs + qw * bx + qy * bz - qz * by;
+          ny = qy * cs + qw * by + qz * bx - qx * bz;
+          nz = qz * cs + qw * bz + qx * by - qy * bx;
+          nw = qw * cs - qx * bx - qy * by - qz * bz;
+        }
+        qx = nx; qy = ny; qz = nz; qw = nw;
+      } else {
+        // p ← p + (q axis) θ
+        const vx = dofAxis[3 * k] * th, vy = dofAxis[3 * k + 1] * th, vz = dofAxis[3 * k + 2] * th;
+        const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+        px += vx + qw * ux + (qy * uz - qz * uy);
+        py += vy + qw * uy + (qz * ux - qx * uz);
+        pz += vz + qw * uz + (qx * uy - qy * ux);
+      }
+    }
+    Q[4 * i] = qx; Q[4 * i + 1] = qy; Q[4 * i + 2] = qz; Q[4 * i + 3] = qw;
+    p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
+  }
+  if (ev.pin) applyPin(ev.pin, ev.fk, ev.problem.skeleton, dofQ, dofP);
   return ev.fk;
 }
 

@@ -18,6 +18,7 @@
 import { eulerFromMat3, mat3FromQuat, type EulerOrder } from '../kinematics/rotation';
 import { forwardKinematics, type FkState } from '../kinematics/fk';
 import type { Problem } from './problem';
+import type { Skeleton } from '../kinematics/skeleton';
 
 export interface Pin {
   readonly base: number;
@@ -88,7 +89,7 @@ export function resetPin(pin: Pin, problem: Problem, theta: ArrayLike<number>, f
  * into `fk`):  Q_i ← q_C Q_i,  p_i ← q_C p_i + p_C,  with q_C = q_pin q̄_base and
  * p_C = p_pin − q_C p_base. Afterwards the base is exactly at T_pin (to rounding).
  */
-export function applyPin(pin: Pin, fk: FkState): void {
+export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofQ?: Float64Array, dofP?: Float64Array): void {
   const { Q, p } = fk;
   const b = pin.base;
   const bx = -Q[4 * b], by = -Q[4 * b + 1], bz = -Q[4 * b + 2], bw = Q[4 * b + 3];
@@ -99,25 +100,32 @@ export function applyPin(pin: Pin, fk: FkState): void {
   const cz = az * bw + aw * bz + ax * by - ay * bx;
   const cw = aw * bw - ax * bx - ay * by - az * bz;
   // p_C = p_pin − q_C p_base
-  let vx = p[3 * b], vy = p[3 * b + 1], vz = p[3 * b + 2];
-  let ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  const vx = p[3 * b], vy = p[3 * b + 1], vz = p[3 * b + 2];
+  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
   const pcx = pin.p[0] - (vx + cw * ux + (cy * uz - cz * uy));
   const pcy = pin.p[1] - (vy + cw * uy + (cz * ux - cx * uz));
   const pcz = pin.p[2] - (vz + cw * uz + (cx * uy - cy * ux));
   const tree = pin.tree;
   for (let t = 0; t < tree.length; t++) {
     const i = tree[t];
-    const qx = Q[4 * i], qy = Q[4 * i + 1], qz = Q[4 * i + 2], qw = Q[4 * i + 3];
-    Q[4 * i] = cx * qw + cw * qx + cy * qz - cz * qy;
-    Q[4 * i + 1] = cy * qw + cw * qy + cz * qx - cx * qz;
-    Q[4 * i + 2] = cz * qw + cw * qz + cx * qy - cy * qx;
-    Q[4 * i + 3] = cw * qw - cx * qx - cy * qy - cz * qz;
-    vx = p[3 * i]; vy = p[3 * i + 1]; vz = p[3 * i + 2];
-    ux = 2 * (cy * vz - cz * vy); uy = 2 * (cz * vx - cx * vz); uz = 2 * (cx * vy - cy * vx);
-    p[3 * i] = pcx + vx + cw * ux + (cy * uz - cz * uy);
-    p[3 * i + 1] = pcy + vy + cw * uy + (cz * ux - cx * uz);
-    p[3 * i + 2] = pcz + vz + cw * uz + (cx * uy - cy * ux);
+    moveFrame(Q, 4 * i, p, 3 * i, cx, cy, cz, cw, pcx, pcy, pcz);
+    // The frames before the joint's DOFs move with it.
+    if (skeleton && dofQ && dofP) for (let k = skeleton.dofStart[i]; k < skeleton.dofStart[i + 1]; k++) moveFrame(dofQ, 4 * k, dofP, 3 * k, cx, cy, cz, cw, pcx, pcy, pcz);
   }
+}
+
+/** (Q, p) ← (q_C Q, q_C p + p_C) for the frame at offsets qo, po. */
+function moveFrame(Q: Float64Array, qo: number, p: Float64Array, po: number, cx: number, cy: number, cz: number, cw: number, pcx: number, pcy: number, pcz: number): void {
+  const qx = Q[qo], qy = Q[qo + 1], qz = Q[qo + 2], qw = Q[qo + 3];
+  Q[qo] = cx * qw + cw * qx + cy * qz - cz * qy;
+  Q[qo + 1] = cy * qw + cw * qy + cz * qx - cx * qz;
+  Q[qo + 2] = cz * qw + cw * qz + cx * qy - cy * qx;
+  Q[qo + 3] = cw * qw - cx * qx - cy * qy - cz * qz;
+  const vx = p[po], vy = p[po + 1], vz = p[po + 2];
+  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  p[po] = pcx + vx + cw * ux + (cy * uz - cz * uy);
+  p[po + 1] = pcy + vy + cw * uy + (cz * ux - cx * uz);
+  p[po + 2] = pcz + vz + cw * uz + (cx * uy - cy * ux);
 }
 
 const TWO_PI = 2 * Math.PI;

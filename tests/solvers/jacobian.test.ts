@@ -2,11 +2,11 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import '../test-utils';
 import { createProblem, type Problem } from '../../src/solvers/problem';
-import { createEvaluator, evaluate } from '../../src/solvers/kinematics';
+import { createEvaluator, evaluate, evaluateFk } from '../../src/solvers/kinematics';
 import { createGeometricJacobian, geometricJacobian } from '../../src/solvers/jacobian';
 import { createFdJacobian, fdErrorCurve, fdJacobian } from '../../src/solvers/jacobian-fd';
 import { adJacobian, createAdJacobian } from '../../src/solvers/jacobian-ad';
-import { createSkeleton, freeJoint, hingeJoint, quatFromEuler, quatRotateVec3 } from '../../src/kinematics';
+import { createFkState, createSkeleton, forwardKinematics, freeJoint, hingeJoint, quatFromEuler, quatRotateVec3 } from '../../src/kinematics';
 import { ballChain, planarArm, randomSkeleton, randomTheta, seededRandom } from './test-problems';
 
 /** The three Jacobians of a problem at θ. */
@@ -137,5 +137,21 @@ describe('adJacobian', () => {
     const J = adJacobian(createAdJacobian(problem, null), Float64Array.from(th), new Float64Array(6));
     const s0 = Math.sin(th[0]), c0 = Math.cos(th[0]), s01 = Math.sin(th[0] + th[1]), c01 = Math.cos(th[0] + th[1]);
     expect(J).toBeCloseToArray([-l[0] * s0 - l[1] * s01, -l[1] * s01, l[0] * c0 + l[1] * c01, l[1] * c01, 0, 0], 1e-15);
+  });
+});
+
+describe('evaluateFk', () => {
+  it('gives the same Q and p as forwardKinematics when the base is not pinned (random trees)', () => {
+    fc.assert(fc.property(fc.integer({ min: 1, max: 2 ** 31 - 1 }), (seed) => {
+      const rand = seededRandom(seed);
+      const skeleton = randomSkeleton(rand, { joints: 2 + Math.floor(rand() * 10) });
+      const theta = randomTheta(rand, skeleton);
+      const problem = createProblem({ skeleton, effectors: [{ joint: skeleton.jointCount - 1, target: [0, 0, 0] }], base: 0 });
+      const ev = createEvaluator(problem, theta);
+      evaluateFk(ev, theta);
+      const ref = forwardKinematics(skeleton, theta, createFkState(skeleton));
+      expect(ev.fk.p).toBeCloseToArray(ref.p, 1e-12);
+      for (let i = 0; i < skeleton.jointCount; i++) expect(ev.fk.Q.subarray(4 * i, 4 * i + 4)).toBeSameRotation(ref.Q.subarray(4 * i, 4 * i + 4), 1e-12);
+    }), { seed: 42, numRuns: 200 });
   });
 });
