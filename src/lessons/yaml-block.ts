@@ -20,12 +20,12 @@ export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]
   const lineCounter = new LineCounter();
   const doc = parseDocument(block.text, { lineCounter, prettyErrors: false, uniqueKeys: true });
   const toFileLine = (offset: number) => block.line + lineCounter.linePos(offset).line - 1;
-  let broken = false;
-  for (const e of doc.errors) {
-    broken = true;
-    issues.push({ file, line: toFileLine(e.pos[0]), path: [], message: `YAML: ${yamlMessage(e.message)}` });
+  // Only the first syntax error: the ones after it are nearly always its echoes.
+  const first = doc.errors[0];
+  if (first) {
+    issues.push({ file, line: toFileLine(first.pos[0]), path: [], message: `YAML: ${yamlMessage(first.message)}${hint(first.message)}` });
+    return undefined;
   }
-  if (broken) return undefined;
   const value = doc.toJS({ maxAliasCount: 100 }) as unknown;
   return {
     value: value ?? {},
@@ -33,6 +33,13 @@ export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]
     lineOf: (path) => toFileLine(offsetOf(doc, path)),
     has: (path) => find(doc, path).complete,
   };
+}
+
+/** What usually causes the yaml package's less obvious messages in a lesson. */
+function hint(message: string): string {
+  if (/Nested mappings are not allowed in compact mappings/.test(message)) return ' (quote a value that contains ": ")';
+  if (/flow sequence items|flow-map-start|flow collection/i.test(message)) return ' (quote an item that contains {, }, [, ] or a comma, e.g. \'l_{02}\')';
+  return '';
 }
 
 /** The first line of yaml's message, without its own position suffix. */

@@ -123,3 +123,14 @@ describe('findStep', () => {
     expect(findStep(lesson!, 'nope')).toBe(-1);
   });
 });
+
+describe('parseLesson with broken YAML', () => {
+  it('reports only the first syntax error of a block, with a hint for the usual causes', () => {
+    const colon = parseLesson('---\nid: a\ntitle: T\nsummary: three steps: bend, align\norder: 1\n---\ntext\n', 'c.md').issues;
+    expect(colon.map((i) => `${i.line}: ${i.message}`)).toEqual(['4: YAML: Nested mappings are not allowed in compact mappings (quote a value that contains ": ")']);
+    const braces = parseLesson('---\nid: a\ntitle: T\nsummary: S\norder: 1\n---\n```yaml\nhighlight:\n  terms: [l_{02}, x]\nview: {}\n```\ntext\n', 'b.md').issues;
+    expect(braces).toHaveLength(1);
+    expect(braces[0].line).toBe(9);
+    expect(braces[0].message).toMatch(/quote an item that contains/);
+  });
+});
