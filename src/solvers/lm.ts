@@ -339,11 +339,15 @@ function step(s: LmState, sink?: EventSink): void {
     const lambdaUsed = o.form === 'damped' ? Math.max(s.lambda, 0) : 0;
     const radius = s.mu;
     let yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
-    if (yn < 0) { yn = 0; s.dTheta.fill(0); }
-    s.stepNorm = yn;
+    if (yn < 0) s.dTheta.fill(0);
     const lambdaTrial = o.form === 'damped' ? lambdaUsed : s.lambda;
     evaluateTrial(s);
     const clipped = s.clipped;
+    // μ = ‖DΔθ‖ of the step actually tried (a joint limit can only shorten it).
+    yn = 0;
+    for (let c = 0; c < n; c++) { const v = s.D[c] * s.dTheta[c]; yn += v * v; }
+    yn = Math.sqrt(yn);
+    s.stepNorm = yn;
     // predicted = −rᵀJΔθ − ½‖JΔθ‖² for the step taken (projected)
     matVec(s.Jd, s.J, m, n, s.dTheta);
     const predicted = -dot(s.r, s.Jd, m) - 0.5 * dot(s.Jd, s.Jd, m);

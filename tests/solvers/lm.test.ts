@@ -12,7 +12,7 @@ function chainProblem(bones: number, target: readonly [number, number, number]) 
 }
 
 describe('lm', () => {
-  for (const bones of [5, 10, 15, 20]) {
+  for (let bones = 5; bones <= 20; bones++) {
     it(`converges 100 % to 1e-6 from rest on 200 targets inside 0.7 of the reach (${bones} unit bones, 3-DOF balls)`, () => {
       const targets = targetsInReach(1000 + bones, 200, bones, 0.7);
       const problem = chainProblem(bones, [0, 0, 0]);
