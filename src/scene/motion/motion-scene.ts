@@ -144,6 +144,12 @@ export class MotionScene {
     this.viewport.requestRender();
   }
 
+  /** The handle's position, or null when it is hidden. */
+  handlePosition(): [number, number, number] | null {
+    const o = this.handle.object;
+    return o.visible ? [o.position.x, o.position.y, o.position.z] : null;
+  }
+
   get dragging(): boolean {
     return this.handle.isDragging;
   }

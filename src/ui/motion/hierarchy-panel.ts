@@ -2,8 +2,8 @@
  * The joint tree: each joint with its channels, DOF count and current values
  * (rotations in degrees, positions in the file's units), and for the selected joint
  * its global orientation Q_i (quaternion and matrix) and position p_i. Clicking a
- * row selects the joint. Values are refreshed at most a few times a second while
- * playing; a skeleton of thousands of joints shows its first 400 rows.
+ * row selects the joint. Values are refreshed at most four times a second while
+ * playing, and only in the rows on screen; a skeleton of thousands of joints shows its first 400 rows.
  */
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
@@ -24,6 +24,9 @@ export class HierarchyPanel {
   private readonly values: HTMLSpanElement[] = [];
   private selected = -1;
   private lastRefresh = -Infinity;
+  /** Rows on screen: only these get new values while playing. */
+  private readonly visible = new Set<number>();
+  private readonly observer: IntersectionObserver;
 
   constructor(private readonly skeleton: Skeleton, private readonly onSelect: (joint: number) => void) {
     const el = this.element;
@@ -58,6 +61,13 @@ export class HierarchyPanel {
       this.list.appendChild(li);
     }
     el.append(h, this.detail, this.list);
+    this.observer = new IntersectionObserver((entries) => {
+      for (const e of entries) {
+        const i = Number((e.target as HTMLElement).dataset.joint);
+        if (e.isIntersecting) this.visible.add(i); else this.visible.delete(i);
+      }
+    });
+    for (const r of this.rows) this.observer.observe(r);
     if (skeleton.jointCount > shown) {
       const more = document.createElement('p');
       more.className = 'muted';
@@ -76,10 +86,10 @@ export class HierarchyPanel {
 
   /** Updates the values shown; `force` ignores the refresh rate (when paused or scrubbing). */
   refresh(theta: ArrayLike<number>, fk: FkState, now: number, force: boolean): void {
-    if (!force && now - this.lastRefresh < 150) return;
+    if (!force && now - this.lastRefresh < 250) return;
     this.lastRefresh = now;
     const s = this.skeleton;
-    for (let i = 0; i < this.values.length; i++) {
+    for (const i of this.visible) {
       const j = s.joints[i];
       if (j.dofs.length === 0) continue;
       let text = '';
@@ -116,6 +126,7 @@ export class HierarchyPanel {
   }
 
   dispose(): void {
+    this.observer.disconnect();
     this.element.remove();
   }
 }

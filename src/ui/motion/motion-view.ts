@@ -158,6 +158,10 @@ class MotionView implements Transport {
   private lastFrameEdit: { frame: number; before: Float64Array; after: Float64Array; label: string } | null = null;
   private liveSolver: ClipTargetSolver | null = null;
   private liveFrame = -2;
+  private lastStatus = -Infinity;
+  private readonly pinPoints: number[][] = [];
+  private readonly targetPoints: number[][] = [];
+  private readonly handleAt = [0, 0, 0];
   private errorText = '';
   private loadToken = 0;
   private readonly offFrame: () => void;
@@ -342,7 +346,13 @@ class MotionView implements Transport {
   frameTime(): number { return this.motion.frameTime; }
   seekFrame(k: number): void { this.time = clampFrame(this.motion, k) * this.motion.frameTime; this.scene.viewport.requestRender(); }
   playing(): boolean { return this.isPlaying; }
-  setPlaying(on: boolean): void { this.isPlaying = on && this.motion.frameCount > 1; this.lastNow = -1; this.scene.viewport.requestRender(); }
+  setPlaying(on: boolean): void {
+    // Paused, the view rests on a whole frame: the one IK edits and the scrubber shows.
+    if (!on) this.time = this.frame() * this.motion.frameTime;
+    this.isPlaying = on && this.motion.frameCount > 1;
+    this.lastNow = -1;
+    this.scene.viewport.requestRender();
+  }
   speed(): number { return this.rate; }
   setSpeed(s: number): void { this.rate = s; }
   loop(): boolean { return this.looping; }
@@ -380,7 +390,11 @@ class MotionView implements Transport {
         if (k !== this.liveFrame + 1) this.liveSolver.reset();
         const r = this.liveSolver.solveFrame(frameView(m, k), this.theta);
         this.liveFrame = k;
-        this.clipStatus.textContent = `frame ${k}: error ${r.error.toExponential(2)} m, ${r.iterations} iterations (${r.status})`;
+        // The status line changes a few times a second, not every frame (it is for reading).
+        if (!this.isPlaying || now - this.lastStatus > 250) {
+          this.lastStatus = now;
+          this.clipStatus.textContent = `frame ${k}: error ${r.error.toExponential(2)} m, ${r.iterations} iterations (${r.status})`;
+        }
         forwardKinematics(m.skeleton, this.theta, this.fk);
       }
     } else {
@@ -398,12 +412,20 @@ class MotionView implements Transport {
 
   /** The handle sits on the effector when paused; pins show where their joints are. */
   private placeHandleAndMarkers(): void {
-    const fk = this.fk;
+    const p = this.fk.p;
     const show = !this.isPlaying && this.effector >= 0 && !this.liveSolver;
-    this.scene.showHandle(show ? [fk.p[3 * this.effector], fk.p[3 * this.effector + 1], fk.p[3 * this.effector + 2]] : null);
-    const pins: number[][] = [];
-    for (const j of this.pins) pins.push([fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]]);
-    const targets: number[][] = [];
+    if (show) { const e = this.effector; this.handleAt[0] = p[3 * e]; this.handleAt[1] = p[3 * e + 1]; this.handleAt[2] = p[3 * e + 2]; }
+    this.scene.showHandle(show ? this.handleAt : null);
+    // Reused point arrays: this runs every frame while playing.
+    const pins = this.pinPoints, targets = this.targetPoints;
+    let i = 0;
+    for (const j of this.pins) {
+      const q = (pins[i] ??= [0, 0, 0]);
+      q[0] = p[3 * j]; q[1] = p[3 * j + 1]; q[2] = p[3 * j + 2];
+      i++;
+    }
+    pins.length = i;
+    targets.length = 0;
     if (this.liveSolver) for (const e of this.liveSolver.problem.effectors) targets.push(e.target);
     this.scene.setMarkers(pins, targets);
   }
@@ -753,6 +775,8 @@ class MotionView implements Transport {
       positions: Object.fromEntries(s.joints.map((j) => [j.name, at(j.index)])),
       onScreen: Object.fromEntries(s.joints.map((j) => { const p = screen(j.index); return [j.name, { x: p.x + rect.left, y: p.y + rect.top }]; })),
       ik: this.ikStatus.textContent, clip: this.clipStatus.textContent,
+      target: this.session ? [...this.session.target] : this.scene.handlePosition(),
+      dragging: this.session !== null,
       error: this.errorText, canUndo: canUndo(this.history), canRedo: canRedo(this.history),
       history: this.history.edits.slice(0, this.history.cursor).map((e) => e.label),
       stats: { ...this.scene.viewport.stats },
