@@ -6,8 +6,8 @@
  * The skeleton is the GAMES-105 walk file's (20 joints + 5 End Sites = 25 nodes,
  * 63 channels). Bigger files repeat its 182 frames of motion: ×10, ×100, and a
  * 100,000-frame file (about 70 MB) that shows the parse stays linear. Vitest prints
- * hz per task; the afterAll hook prints the derived figures (MB/s, ratios) from the
- * best of the same runs.
+ * hz per task (wall clock); the afterAll hook prints the derived figures (MB/s,
+ * ratios) from the CPU time of the best of the same runs.
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, bench, describe } from 'vitest';
@@ -28,22 +28,24 @@ function repeatedWalk(frames: number): string {
   return out.join('');
 }
 
-// ---- timing: every task is wrapped so the table can use the runs vitest makes.
+// ---- timing: every task is wrapped so the table can use the runs vitest makes. It records
+// the CPU time of each run (process.cpuUsage: user + system, all threads, so three's
+// garbage collection counts). On a shared machine wall-clock time mostly measures the
+// other processes once a run lasts longer than a scheduler slice; vitest's own table
+// above shows wall-clock time.
 const samples = new Map<string, number[]>();
 let sink = 0;
 function timed(key: string, fn: () => number): () => void {
   const list: number[] = [];
   samples.set(key, list);
   return () => {
-    const t0 = performance.now();
+    const c0 = process.cpuUsage();
     sink += fn();
-    list.push(performance.now() - t0);
+    const c = process.cpuUsage(c0);
+    list.push((c.user + c.system) / 1000);
   };
 }
-/**
- * The best run. On a shared machine the slower runs mostly measure the other
- * processes (a run of a second is preempted many times), so the figures use the best.
- */
+/** The least CPU time of the runs, in ms. */
 function best(key: string): number {
   const s = samples.get(key) ?? [];
   return s.length === 0 ? Number.NaN : Math.min(...s);
@@ -114,18 +116,18 @@ for (const size of sizes.slice(0, 3)) {
 }
 
 afterAll(() => {
-  const rows: string[][] = [['BVH parse', 'MB', 'kinelab ms', 'MB/s', 'three ms', 'MB/s', 'kinelab faster by']];
+  const rows: string[][] = [['BVH parse', 'MB', 'kinelab CPU ms', 'MB/s', 'three CPU ms', 'MB/s', 'kinelab faster by']];
   for (const s of sizes) {
     const MB = s.text.length / 1e6, ours = best(`parse:ours:${s.label}`), three = best(`parse:three:${s.label}`);
     rows.push([s.label, MB.toFixed(2), ours.toFixed(2), (MB / (ours / 1e3)).toFixed(0), three.toFixed(2), (MB / (three / 1e3)).toFixed(0), `${(three / ours).toFixed(1)}×`]);
   }
   rows.push([]);
-  rows.push(['parse + FK, whole clip', 'frames', 'kinelab ms', 'µs/frame', 'three ms', 'µs/frame', 'kinelab faster by (target ≥ 3×)']);
+  rows.push(['parse + FK, whole clip', 'frames', 'kinelab CPU ms', 'µs/frame', 'three CPU ms', 'µs/frame', 'kinelab faster by (target ≥ 3×)']);
   for (const s of sizes.slice(0, 3)) {
     const ours = best(`clip:ours:${s.label}`), three = best(`clip:three:${s.label}`);
     rows.push([s.label, String(s.frames), ours.toFixed(2), ((ours * 1e3) / s.frames).toFixed(2), three.toFixed(2), ((three * 1e3) / s.frames).toFixed(2), `${(three / ours).toFixed(1)}×`]);
   }
-  printTable('BVH benchmark (best of the runs above)', rows);
+  printTable('BVH benchmark: CPU time of the best run (process.cpuUsage), so MB/s and ratios do not depend on the machine\'s other load', rows);
   if (Number.isNaN(sink)) process.stdout.write('(checksum NaN)\n');
 });
 

@@ -210,18 +210,12 @@ function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: numb
     }
     const line = s.line;
     // f < capacity whenever this frame can be complete; a write past the end is a no-op.
-    const base = f * C;
-    let count = 0;
-    while (!s.skipInlineSpace()) {
-      s.readToken();
-      const v = s.tokenNumber();
-      if (!Number.isFinite(v)) {
-        const where = `frame ${f}, value ${count + 1}${count < C ? ` (${channelLabel(specs, count)})` : ''}`;
-        if (Number.isNaN(v) && !s.tokenIs('NAN')) throw s.errorAtToken(`${where}: expected a number, found ${s.found()}`);
-        throw s.errorAtToken(`${where}: ${s.found()} is not a finite number`);
-      }
-      if (count < C) motion[base + count] = v;
-      count++;
+    const count = s.readNumberLine(motion, f * C, C);
+    if (count < 0) {
+      const k = -count - 1;
+      const where = `frame ${f}, value ${k + 1}${k < C ? ` (${channelLabel(specs, k)})` : ''}`;
+      if (Number.isNaN(s.tokenNumber()) && !s.tokenIs('NAN')) throw s.errorAtToken(`${where}: expected a number, found ${s.found()}`);
+      throw s.errorAtToken(`${where}: ${s.found()} is not a finite number`);
     }
     if (count !== C) throw new BvhParseError(`frame ${f} has ${count} values, expected ${C}`, line, 1);
   }

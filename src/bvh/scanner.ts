@@ -229,6 +229,52 @@ export class Scanner {
     return negative ? -v : v;
   }
 
+  /**
+   * Reads the numbers on the rest of this line into out[base], out[base + 1], … (at
+   * most `max` of them, counting the rest) in one pass, the hot loop of the MOTION
+   * section. Plain decimals ("-12.345678") take the fast path of tokenNumber inline;
+   * anything else goes through Number(). Returns how many numbers the line holds, or
+   * −(k + 1) if value k is not a finite number, with that value as the current token.
+   */
+  readNumberLine(out: Float64Array, base: number, max: number): number {
+    const text = this.text, length = this.length;
+    let p = this.pos, count = 0;
+    for (;;) {
+      let c = text.charCodeAt(p);
+      while (c === SPACE || c === TAB || c === VT || c === FF) c = text.charCodeAt(++p);
+      if (p >= length || c === LF || c === CR) break;
+      const start = p;
+      let negative = false;
+      if (c === MINUS) { negative = true; c = text.charCodeAt(++p); } else if (c === PLUS) c = text.charCodeAt(++p);
+      let m = 0, digits = 0, fraction = 0;
+      while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; c = text.charCodeAt(++p); }
+      if (c === DOT) {
+        c = text.charCodeAt(++p);
+        while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; fraction++; c = text.charCodeAt(++p); }
+      }
+      let v: number;
+      if (digits > 0 && m < EXACT_LIMIT && fraction <= 22 && (p >= length || isSeparator(c))) {
+        // value = ±m / 10^fraction, one correctly rounded division of exact doubles.
+        v = fraction === 0 ? m : m / POW10[fraction];
+        if (negative) v = -v;
+      } else {
+        while (p < length && !isSeparator(text.charCodeAt(p))) p++;
+        v = Number(text.slice(start, p));
+        if (!Number.isFinite(v)) {
+          this.tokStart = start;
+          this.tokEnd = this.pos = p;
+          this.tokLine = this.line;
+          this.tokColumn = start - this.lineStart + 1;
+          return -(count + 1);
+        }
+      }
+      if (count < max) out[base + count] = v;
+      count++;
+    }
+    this.pos = p;
+    return count;
+  }
+
   private slowNumber(): number {
     return Number(this.text.slice(this.tokStart, this.tokEnd));
   }

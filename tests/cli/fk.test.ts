@@ -6,6 +6,8 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import { main } from '../../src/cli/main';
+import { parseFrameRange, parseNumber, parseVec3, resolveFrameRange } from '../../src/cli/args';
+import { UsageError } from '../../src/cli/errors';
 import { poseAtFrame, readBvh } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 
@@ -145,5 +147,37 @@ describe('kinelab --help', () => {
     spawnSync('node', ['bin/kinelab.mjs', '--help'], { cwd: ROOT }); // rebuilds the bundle if a source changed
     const own = best(['bin/kinelab.mjs', '--help']) - best(['-e', '']);
     expect(own).toBeLessThan(200);
+  });
+});
+
+describe('parseFrameRange', () => {
+  it('reads all, N, A:B, A: and :B, and resolves them against the clip', () => {
+    expect(resolveFrameRange('--frames', parseFrameRange('--frames', 'all'), 10)).toEqual([0, 10]);
+    expect(resolveFrameRange('--frames', parseFrameRange('--frames', '4'), 10)).toEqual([4, 5]);
+    expect(resolveFrameRange('--frames', parseFrameRange('--frames', '2:5'), 10)).toEqual([2, 5]);
+    expect(resolveFrameRange('--frames', parseFrameRange('--frames', '7:'), 10)).toEqual([7, 10]);
+    expect(resolveFrameRange('--frames', parseFrameRange('--frames', ':3'), 10)).toEqual([0, 3]);
+    expect(() => resolveFrameRange('--frames', parseFrameRange('--frames', '0'), 0)).toThrow('--frames 0: the clip has 0 frames');
+    for (const bad of ['', '1.5', 'a:b', '3:1', '1:2:3', '-2']) expect(() => parseFrameRange('--frames', bad)).toThrow(UsageError);
+  });
+});
+
+describe('parseVec3', () => {
+  it('reads x,y,z and names the part that is not a number', () => {
+    expect(parseVec3('--target', '0.5,-1,2e-3')).toEqual([0.5, -1, 0.002]);
+    expect(() => parseVec3('--target', '1,2')).toThrow('--target must be three numbers x,y,z, not "1,2"');
+    expect(() => parseVec3('--target', '1,,3')).toThrow('--target: "" in "1,,3" is not a number (expected x,y,z)');
+    expect(() => parseVec3('--target', '1,NaN,3')).toThrow('--target: "NaN" in "1,NaN,3" is not a number');
+  });
+});
+
+describe('parseNumber', () => {
+  it('checks finiteness, whole numbers and bounds, naming the flag', () => {
+    expect(parseNumber('--lambda', '0.01', { min: 0 })).toBe(0.01);
+    expect(parseNumber('--iterations', '20', { integer: true, min: 1 })).toBe(20);
+    expect(() => parseNumber('--iterations', '2.5', { integer: true })).toThrow('--iterations must be a whole number, not "2.5"');
+    expect(() => parseNumber('--lambda', '-1', { min: 0 })).toThrow('--lambda must be at least 0, not -1');
+    expect(() => parseNumber('--lambda', 'Infinity')).toThrow('--lambda must be a number, not "Infinity"');
+    expect(() => parseNumber('--lambda', ' ')).toThrow(UsageError);
   });
 });
