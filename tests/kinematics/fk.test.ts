@@ -130,15 +130,18 @@ describe('forwardKinematics', () => {
   it('satisfies p_c = p_parent + Q_parent t_c, t_c from the DOFs by 4×4 matrices (translation DOFs too)', () => {
     fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
       const s = forwardKinematics(sk, theta, createFkState(sk));
+      const expectedP: number[] = [], expectedR: number[] = [], gotR: number[] = [];
       for (let c = 0; c < sk.jointCount; c++) {
         const T = referenceLocal(sk, theta, c);
         const tc = [T[12], T[13], T[14]];
         const par = sk.parents[c];
-        const expected = par < 0 ? tc : Array.from(quatRotateVec3([0, 0, 0], q4(s.Q, par), tc), (v, k) => v + s.p[3 * par + k]);
-        expect(v3(s, c)).toBeCloseToArray(expected, 1e-13);
-        // And the local rotation is the same as the matrices' R_i.
-        expect(mat3FromQuat(new Float64Array(9), q4(s.R, c))).toBeCloseToArray(rotationBlock(T), 1e-14);
+        expectedP.push(...(par < 0 ? tc : Array.from(quatRotateVec3([0, 0, 0], q4(s.Q, par), tc), (v, k) => v + s.p[3 * par + k])));
+        // And the local rotation is the matrices' R_i.
+        expectedR.push(...rotationBlock(T));
+        gotR.push(...mat3FromQuat(new Float64Array(9), q4(s.R, c)));
       }
+      expect(s.p).toBeCloseToArray(expectedP, 1e-13);
+      expect(gotR).toBeCloseToArray(expectedR, 1e-14);
     }), { seed: 42, numRuns: 300 });
   });
 
@@ -146,10 +149,9 @@ describe('forwardKinematics', () => {
     fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
       const s = forwardKinematics(sk, theta, createFkState(sk));
       const W = referenceWorld(sk, theta);
-      for (let i = 0; i < sk.jointCount; i++) {
-        expect(v3(s, i)).toBeCloseToArray([W[i][12], W[i][13], W[i][14]], 1e-12);
-        expect(mat3FromQuat(new Float64Array(9), q4(s.Q, i))).toBeCloseToArray(rotationBlock(W[i]), 1e-13);
-      }
+      expect(s.p).toBeCloseToArray(W.flatMap((w) => [w[12], w[13], w[14]]), 1e-12);
+      const gotQ = Array.from({ length: sk.jointCount }, (_, i) => Array.from(mat3FromQuat(new Float64Array(9), q4(s.Q, i)))).flat();
+      expect(gotQ).toBeCloseToArray(W.flatMap(rotationBlock), 1e-13);
     }), { seed: 42, numRuns: 300 });
   });
 

@@ -409,7 +409,7 @@ describe('eulerFromAxisAngle', () => {
     const axis = v3();
     expect(axisAngleFromEuler(axis, 0, 0, -0.7, 'ZYX')).toBeCloseTo(0.7, 15);
     expect(axis).toBeCloseToArray([-1, 0, 0], 1e-15);
-    checkOutParam(eulerFromAxisAngle, v3, [[0, 1, 0], 0.7, 'ZYX']);
+    checkOutParam(eulerFromAxisAngle, v3, [[0, 1, 0], 0.7, 'ZYX'], [0], 1e-16);
   });
 
   it('gives zero angles for a zero axis', () => {
@@ -417,5 +417,20 @@ describe('eulerFromAxisAngle', () => {
     const axis = v3();
     expect(axisAngleFromEuler(axis, 0, 0, 0, 'XYZ')).toBe(0);
     expect(quatToAxisAngle(axis, [0, 0, 0, 1])).toBe(0);
+  });
+});
+
+describe('axis-angle readers', () => {
+  it('leave their inputs untouched and write only the axis', () => {
+    const q = [0.1, 0.2, 0.3, 0.9], m = mat3FromQuat(m3(), q), M = mat4FromQuat(m4(), q);
+    const copies = [Array.from(q), Array.from(m), Array.from(M)];
+    const axes = [v3(), v3(), v3(), v3()];
+    const angles = [quatToAxisAngle(axes[0], q), mat3ToAxisAngle(axes[1], m), mat4ToAxisAngle(axes[2], M), axisAngleFromEuler(axes[3], 0.1, 0.2, 0.3, 'XYZ')];
+    expect([Array.from(q), Array.from(m), Array.from(M)]).toEqual(copies);
+    expect(angles[1]).toBeCloseTo(angles[0], 15);
+    expect(angles[2]).toBeCloseTo(angles[0], 15);
+    expect(axes[1]).toBeCloseToArray(axes[0], 1e-15);
+    expect(axes[2]).toBeCloseToArray(axes[0], 1e-15);
+    expect(quatFromAxisAngle(q4(), axes[3], angles[3])).toBeSameRotation(quatFromEuler(q4(), 0.1, 0.2, 0.3, 'XYZ'), 1e-15);
   });
 });
