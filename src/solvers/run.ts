@@ -38,7 +38,13 @@ export function record<O extends CommonOptions, S extends SolverState>(
   const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
   for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
   if (s.status === 'running') s.status = 'max-iterations';
-  sink(snapshot(s, 'end', { endsIteration: true, status: s.status }));
+  // The end event says how the solve ended and why (the reason and, for an unreachable
+  // target, the nearest reachable point, where the solver reports them on its state).
+  const why = s as SolverState & { reason?: unknown; nearest?: unknown };
+  const end: Record<string, unknown> & { endsIteration: boolean } = { endsIteration: true, status: s.status };
+  if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
+  if (why.nearest !== undefined && why.nearest !== null) end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
+  sink(snapshot(s, 'end', end));
   return {
     version: 1,
     solver: solver.kind,
