@@ -2,11 +2,15 @@
  * Forward kinematics, root to leaf, as the lecture writes it for a tree:
  *   Q_i = Q_parent R_i,    p_i = p_parent + Q_parent t_i
  * where R_i and t_i are joint i's local rotation and translation (t_i = l_i plus any
- * translation DOFs). For a chain this is Q_i = Q_{i−1} R_i, p_{i+1} = p_i + Q_i l_{i+1}.
+ * translation DOFs). A joint's offset is its origin in its parent's frame, so for a
+ * chain the lecture's  Q_i = Q_{i−1} R_i,  p_{i+1} = p_i + Q_i l_i  reads with the
+ * lecture's l_i (the next joint's offset in frame i) stored on joint i+1.
  *
- * Everything writes into a preallocated FkState; nothing here allocates per call.
- * The loops are hand-inlined quaternion algebra over Float64Arrays because they run
- * every frame for every joint (see bench/fk.bench.ts for what that buys).
+ * Everything writes into a preallocated FkState; nothing here allocates per call
+ * (tests/kinematics/alloc.test.ts measures it). The loops are hand-inlined
+ * quaternion algebra over Float64Arrays because they run every frame for every joint.
+ * Wrong sizes (θ or a state made for another skeleton) are programming errors and
+ * throw a RangeError up front, rather than filling the state with NaN.
  */
 import type { Skeleton } from './skeleton';
 

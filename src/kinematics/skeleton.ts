@@ -307,6 +307,7 @@ export function clampToLimits(skeleton: Skeleton, theta: Float64Array): Float64A
 
 /** The joints from the root down to joint k, root first. */
 export function pathFromRoot(skeleton: Skeleton, k: number): number[] {
+  if (!Number.isInteger(k) || k < 0 || k >= skeleton.jointCount) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
   const path: number[] = [];
   for (let j = k; j >= 0; j = skeleton.parents[j]) path.push(j);
   return path.reverse();

@@ -194,5 +194,6 @@ describe('pathFromRoot', () => {
     const sk = createSkeleton(arm);
     expect(pathFromRoot(sk, 3)).toEqual([0, 1, 2, 3]);
     expect(pathFromRoot(sk, 0)).toEqual([0]);
+    expect(() => pathFromRoot(sk, 4)).toThrow('no joint 4: the skeleton has 4 joints');
   });
 });
