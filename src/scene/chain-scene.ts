@@ -76,9 +76,10 @@ export class ChainScene {
 
   resetCamera(): void {
     const { base, rMax, planar } = this.options;
+    // A little room above and below for the page's status line and legend.
     _v.set(base[0], base[1] + (planar ? 0 : rMax * 0.35), base[2]);
     const dir = planar ? new Vector3(0, 0, 1) : new Vector3(1.1, 0.7, 1.6);
-    this.viewport.frame(_v, rMax * 1.05, dir);
+    this.viewport.frame(_v, rMax * 1.2, dir);
   }
 
   setPose(fk: FkState): void {

@@ -17,8 +17,8 @@ export const palette = {
   limitArc: '#9aa7bf',
   /** f(θ), the end effector. */
   effector: '#e69f00',
-  /** x̃, the target. */
-  target: '#d55e00',
+  /** x̃, the target: black, the one Okabe–Ito colour no vector uses. */
+  target: '#1b2230',
   /** r = x̃ − f(θ) and the error ‖r‖ (scene arrow, plot series, formula). */
   residual: '#d55e00',
   /** Columns of J. */
@@ -30,7 +30,7 @@ export const palette = {
   /** LM's gain ratio ρ. */
   rho: '#56b4e9',
   /** CCD: rotation axis of the current joint. */
-  axis: '#000000',
+  axis: '#5b6478',
   /** Frame axes: x, y, z in the usual RGB. */
   axisX: '#d62728',
   axisY: '#2ca02c',

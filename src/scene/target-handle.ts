@@ -19,7 +19,7 @@ export class TargetHandle {
   private dragging = false;
 
   constructor(private readonly viewport: Viewport, scale: number, planar: boolean, events: TargetHandleEvents) {
-    const mat = new MeshStandardMaterial({ color: palette.target, roughness: 0.4, emissive: palette.target, emissiveIntensity: 0.15 });
+    const mat = new MeshStandardMaterial({ color: palette.target, roughness: 0.4 });
     const ball = new Mesh(new SphereGeometry(0.1 * scale, 24, 16), mat);
     ball.name = 'target';
     const ring = new Mesh(new TorusGeometry(0.2 * scale, 0.022 * scale, 10, 48), mat);

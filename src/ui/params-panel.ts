@@ -23,7 +23,14 @@ export const OPTION_META: Record<string, OptionMeta> = {
   maxIterations: { label: 'max iterations', min: 1, max: 1000, step: 1 },
   tolerance: { label: 'tolerance ‖r‖', min: 1e-12, max: 1 },
   alpha: { label: 'step α', min: 1e-4, max: 10 },
-  lineSearch: { label: 'line search' },
+  lineSearch: { label: 'line search', choices: { armijo: 'Armijo backtracking', none: 'none (fixed α)' } },
+  armijoC: { label: 'Armijo c', min: 1e-6, max: 0.5, when: { option: 'lineSearch', is: ['armijo'] } },
+  backtrack: { label: 'backtrack factor', min: 0.05, max: 0.95, when: { option: 'lineSearch', is: ['armijo'] } },
+  maxEvaluations: { label: 'max evaluations', min: 1, max: 100, step: 1, when: { option: 'lineSearch', is: ['armijo'] } },
+  divergeAfter: { label: 'diverged after rises', min: 1, max: 100, step: 1 },
+  rcond: { label: 'SVD rcond', min: 0, max: 1e-2 },
+  maxStep: { label: 'max step ‖Δθ‖', min: 0 },
+  noProgressAfter: { label: 'stalled after', min: 1, max: 100, step: 1 },
   lambda: { label: 'λ', min: 1e-9, max: 1e6 },
   lambda0: { label: 'λ₀ (number or auto)' },
   tau: { label: 'τ (λ₀ auto = τ max diag JᵀJ)', min: 1e-9, max: 1, when: { option: 'lambda0', is: ['auto'] } },
@@ -98,10 +105,11 @@ export class ParamsPanel {
     this.gui.add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id]))).name('chain').onChange((v: string) => events.onChain(v));
     this.gui.add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind]))).name('solver').onChange((v: SolverKind) => events.onSolver(v));
     this.gui.add(top, 'limits').name('joint limits').onChange((v: boolean) => events.onLimits(v));
-    this.solverFolder = this.gui.addFolder('Solver options');
+    // Folded at first so the formulas stay in sight; the title opens them.
+    this.solverFolder = this.gui.addFolder('Solver options').close();
     this.buildSolverFolder();
 
-    const show = this.gui.addFolder('Show');
+    const show = this.gui.addFolder('Show').close();
     const flags = Object.fromEntries(Object.keys(OVERLAY_LABELS).map((k) => [k, spec.overlays.includes(k as Overlay)]));
     for (const k of Object.keys(OVERLAY_LABELS) as Overlay[]) {
       show.add(flags, k).name(OVERLAY_LABELS[k]).onChange((v: boolean) => events.onOverlay(k, v));

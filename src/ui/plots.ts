@@ -28,11 +28,22 @@ export interface PlotSeries {
   readonly accepted: (boolean | null)[];
 }
 
+const isDecade = (v: number) => { const e = Math.log10(v); return Math.abs(e - Math.round(e)) < 1e-9; };
+
 /** Labels only at powers of ten on a log axis ("1e-6"), so the labels never collide. */
-const decades = (_u: uPlotType, vals: number[]) => vals.map((v) => {
-  const e = Math.log10(v);
-  return Math.abs(e - Math.round(e)) < 1e-9 ? (Math.round(e) === 0 ? '1' : `1e${Math.round(e)}`) : '';
-});
+const decades = (_u: uPlotType, vals: number[]) => {
+  const exps = vals.filter((v) => isDecade(v)).map((v) => Math.round(Math.log10(v)));
+  // At most about five labels: every k-th decade.
+  const k = Math.max(1, Math.ceil(exps.length / 5));
+  return vals.map((v) => {
+    if (!isDecade(v)) return '';
+    const e = Math.round(Math.log10(v));
+    return e % k !== 0 ? '' : e === 0 ? '1' : `1e${e}`;
+  });
+};
+
+/** Grid lines and ticks only at powers of ten on a log axis. */
+const decadeFilter = (_u: uPlotType, splits: number[]) => splits.map((v) => (isDecade(v) ? v : null));
 
 /** Positive values only on a log scale: 0 (a converged error) is drawn at the floor. */
 const floorLog = (v: number) => (v > 1e-16 ? v : 1e-16);
@@ -110,14 +121,17 @@ export class TracePlots {
     this.errorHost.textContent = '';
     this.trialHost.textContent = '';
     const font = `${Math.round(parseFloat(getComputedStyle(document.documentElement).fontSize) * 0.78)}px system-ui, sans-serif`;
-    const axis = (extra: Partial<uPlotType.Axis> = {}): uPlotType.Axis => ({ font, stroke: palette.muted, grid: { stroke: '#e3e6ec', width: 1 }, ticks: { stroke: '#d0d4dc' }, ...extra });
+    const axis = (extra: Partial<uPlotType.Axis> = {}, log = false): uPlotType.Axis => ({
+      font, stroke: palette.muted, ticks: { show: false },
+      grid: { stroke: '#e3e6ec', width: 1, ...(log ? { filter: decadeFilter } : {}) }, ...extra,
+    });
     const fmt = (_u: uPlotType, v: number | null) => (v === null ? '–' : textNumber(v, 3));
     this.errorPlot = new U({
       ...this.size(this.errorHost),
       legend: { show: false },
       cursor: { drag: { x: false, y: false }, points: { show: false } },
       scales: { x: { time: false }, y: { distr: 3 } },
-      axes: [axis({ label: 'iteration', labelFont: font, labelSize: 18 }), axis({ size: 60, values: decades })],
+      axes: [axis({ label: 'iteration', labelFont: font, labelSize: 18 }), axis({ size: 60, values: decades, filter: decadeFilter }, true)],
       series: [{}, { label: '‖r‖', stroke: palette.residual, width: 2.5, points: { show: true, size: 6, fill: palette.residual }, value: fmt }],
       hooks: { draw: [this.cursorHook()] },
     }, [d.x, d.error.map(floorLog)], this.errorHost);
@@ -136,7 +150,7 @@ export class TracePlots {
         scales: { x: { time: false }, lambda: { distr: 3 }, rho: { auto: true } },
         axes: [
           axis({ label: 'iteration', labelFont: font, labelSize: 18 }),
-          axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades }),
+          axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades, filter: decadeFilter }, true),
           axis({ scale: 'rho', side: 1, size: 50, stroke: palette.rho, grid: { show: false } }),
         ],
         series: [

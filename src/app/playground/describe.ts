@@ -137,15 +137,18 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
   const rtex = r ? C.r(texVector(r)) : C.r('r');
   const dtex = dTheta ? C.d(texVector(dTheta)) : C.d('\\Delta\\theta');
   let explain: string;
-  if (trace.solver === 'gd') {
-    explain = e.type === 'line-search'
-      ? 'Line search: try a step length α along −g and keep it if the error falls enough (Armijo), else halve α.'
-      : 'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α.';
+  if (trace.solver === 'gd' && e.type === 'line-search') {
+    explain = 'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
+    rows.push({ text: `Iteration ${e.iteration}, evaluation ${num(e.evaluation)}: ${e.accepted ? 'accepted' : 'rejected'}` });
+    rows.push({ key: 'formula', tex: `F(\\theta - \\alpha g) \\le F(\\theta) + c\\, g^{\\mathsf T}${C.d('\\Delta\\theta')}` });
+    rows.push({ key: 'update', tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(typeof e.bound === 'number' && typeof e.F0 === 'number' ? e.bound - e.F0 : NaN)}) = ${num(e.bound, 4)}` });
+  } else if (trace.solver === 'gd') {
+    explain = 'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α: cheap, but slow and zig-zagging in narrow valleys.';
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
     rows.push({ key: 'formula', tex: `${C.d('\\Delta\\theta')} = -\\alpha\\, ${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${hl(dtex)} = -${hl(num(e.alpha))}\\, ${Jtex}^{\\mathsf T} ${rtex}` });
   } else if (trace.solver === 'gn') {
-    const right = problem.m < n;
+    const right = e.pseudoinverse === 'right' || (e.pseudoinverse === undefined && problem.m < n);
     explain = right
       ? 'Gauss–Newton with more DOFs than residuals: the right pseudoinverse gives the smallest step that zeroes the linearised residual. Near a singular J it blows up.'
       : 'Gauss–Newton solves the linearised problem exactly with the left pseudoinverse. Near a singular J the step blows up.';
@@ -153,6 +156,9 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
     rows.push({ key: 'formula', tex: right ? `${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}(${C.J('J')}${C.J('J')}^{\\mathsf T})^{-1} ${C.r('r')}` : `${C.d('\\Delta\\theta')} = -(${C.J('J')}^{\\mathsf T}${C.J('J')})^{-1}${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${hl(dtex)}` });
+    if (typeof e.sigmaMin === 'number') {
+      rows.push({ key: 'conditioning', tex: `\\sigma_{\\min}(${C.J('J')}) = ${num(e.sigmaMin)},\\quad \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}` });
+    }
   } else {
     explain = 'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
     const D = typeof trace.options.scaling === 'string' ? trace.options.scaling : 'identity';

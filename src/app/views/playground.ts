@@ -62,6 +62,8 @@ class Playground {
   private readonly playbar: PlaybackBar;
   private readonly plots: TracePlots;
   private readonly statusEl = document.createElement('div');
+  private readonly legend = document.createElement('div');
+  private plotsEl!: HTMLElement;
   private readonly explainEl = document.createElement('p');
   private readonly modeButtons: Record<'ik' | 'fk', HTMLButtonElement>;
   private readonly fkHost = document.createElement('div');
@@ -120,12 +122,8 @@ class Playground {
     this.modeButtons = { ik: mk('ik', 'IK: drag the target', 'Inverse kinematics: drag the target and the solver follows'), fk: mk('fk', 'FK: set the joints', 'Forward kinematics: a slider per joint') };
     this.statusEl.className = 'status';
     this.statusEl.setAttribute('aria-live', 'polite');
-    const legend = document.createElement('div');
-    legend.className = 'legend';
-    const sw = (c: string, t: string) => `<span class="sw" style="background:${c}"></span>${t}`;
-    legend.innerHTML = sw(palette.effector, 'effector f(θ)') + sw(palette.target, 'target x̃') + sw(palette.residual, '−r = x̃ − f(θ)')
-      + sw(palette.jacobian, 'columns of J') + sw(palette.step, 'ghost: other end of the step Δθ');
-    hud.append(modebar, this.statusEl, legend);
+    this.legend.className = 'legend';
+    hud.append(modebar, this.statusEl);
     const guiHost = document.createElement('div');
     guiHost.className = 'gui-host';
     const keyhint = document.createElement('div');
@@ -133,9 +131,12 @@ class Playground {
     keyhint.textContent = preset.planar
       ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
       : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
-    stage.append(hud, keyhint);
+    const foot = document.createElement('div');
+    foot.className = 'foot';
+    foot.append(this.legend, keyhint);
+    stage.append(hud, foot);
 
-    const plotsEl = document.createElement('section');
+    const plotsEl = this.plotsEl = document.createElement('section');
     plotsEl.className = 'plots';
     plotsEl.setAttribute('aria-label', 'Plots');
     const side = document.createElement('aside');
@@ -190,7 +191,7 @@ class Playground {
       overlays: this.state.overlays, keyStep: this.keyStep,
     }, {
       onChain: (id) => this.ctx.navigate(`#/playground?chain=${encodeURIComponent(id)}`),
-      onSolver: (kind) => { this.state.solver = kind; this.state.options = {}; this.state.cursor = -1; this.resolve(); this.params.setSolverOptions(this.safeOptions()); },
+      onSolver: (kind) => { this.state.solver = kind; this.updateLegend(); this.state.options = {}; this.state.cursor = -1; this.resolve(); this.params.setSolverOptions(this.safeOptions()); },
       onOption: (name, value) => { this.state.options[name] = value; this.state.cursor = -1; this.resolve(); },
       onLimits: (on) => { this.state.limits = on; this.state.cursor = -1; this.resolve(); },
       onOverlay: (o, on) => this.setOverlay(o, on),
@@ -540,6 +541,8 @@ class Playground {
     for (const k of ['ik', 'fk'] as const) this.modeButtons[k].setAttribute('aria-pressed', String(k === m));
     this.fkHost.hidden = m !== 'fk';
     this.playbar.element.hidden = m === 'fk';
+    this.plotsEl.hidden = m === 'fk';
+    this.updateLegend();
     this.scene.handle.enabled = m === 'ik';
     this.playing = false;
     if (m === 'fk') this.refreshPose();
@@ -557,7 +560,24 @@ class Playground {
     this.saveUrl();
   }
 
+  /** The legend names only what is on screen. */
+  private updateLegend(): void {
+    const has = (o: Overlay) => this.state.overlays.includes(o);
+    const sw = (c: string, t: string) => `<span class="sw" style="background:${c}"></span>${t}`;
+    let html = sw(palette.effector, 'effector f(θ)');
+    if (this.state.mode === 'ik') {
+      html += sw(palette.target, 'target x̃');
+      if (has('residual')) html += sw(palette.residual, '−r = x̃ − f(θ)');
+      if (has('jacobian') && ['gd', 'gn', 'lm'].includes(this.state.solver)) html += sw(palette.jacobian, 'columns of J');
+      if (has('ghost')) html += sw(palette.step, 'ghost: other end of the step Δθ');
+      if (this.state.solver === 'ccd') html += sw(palette.effector, 'e: joint → effector') + sw(palette.target, 't: joint → target');
+    }
+    if (has('workspace')) html += '<br>' + sw(palette.reachable, 'reachable band') + sw(palette.unreachable, 'unreachable (outside, inner hole); joint limits ignored');
+    this.legend.innerHTML = html;
+  }
+
   private applyOverlays(): void {
+    this.updateLegend();
     const has = (o: Overlay) => this.state.overlays.includes(o);
     this.scene.showFrames = has('frames');
     this.scene.showHinges = has('hinges');

@@ -211,8 +211,14 @@ export class RaceScene {
     return { x: c * cw, y: h - (r + 1) * ch, w: cw, h: ch };
   }
 
+  private lastSize = '';
+
   private resize(): void {
     const w = Math.max(1, this.host.clientWidth), h = Math.max(1, this.host.clientHeight);
+    // Re-allocating the drawing buffer is costly (in software rendering ~100 ms): only on a real change.
+    const key = `${w}x${h}x${this.layout}`;
+    if (key === this.lastSize) return;
+    this.lastSize = key;
     // The canvas is absolutely positioned in the host (CSS), so sizing it cannot resize the host.
     this.renderer.setSize(w, h, false);
     const rect = this.viewportRect(0, w, h);
