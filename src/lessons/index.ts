@@ -10,7 +10,7 @@ export * from './issues';
 export { splitLesson, type Block, type LessonSource, type StepSource } from './source';
 export { parseLesson, findStep, type Lesson, type LessonStep, type ParseResult } from './parse';
 export { mergeState } from './merge';
-export { buildScene, poseToTheta, StateError, type BvhLoader, type BuiltScene } from './scene';
+export { buildScene, poseToTheta, StateError, type BvhLoader, type BvhScene, type BuiltScene } from './scene';
 export { cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace, type TraceKind } from './trace';
 export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
 export { checkExpect, compareAt, show, type ExpectFault } from './expect';

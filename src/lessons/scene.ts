@@ -16,8 +16,15 @@ export class StateError extends Error {
   }
 }
 
-/** Loads a BVH scene: the skeleton and the pose θ (radians) at a frame. Supplied by the caller (files or fetch). */
-export type BvhLoader = (file: string, frame: number) => { skeleton: Skeleton; theta: Float64Array };
+/** A BVH clip as a scene needs it: its skeleton, frame count and the pose θ (radians) at a frame. */
+export interface BvhScene {
+  readonly skeleton: Skeleton;
+  readonly frameCount: number;
+  pose(frame: number): Float64Array;
+}
+
+/** Loads a BVH scene by the path the lesson gives. Supplied by the caller (files in the CLI, fetch in the page). */
+export type BvhLoader = (file: string) => BvhScene;
 
 export interface BuiltScene {
   readonly skeleton: Skeleton;
@@ -32,12 +39,15 @@ export function buildScene(scene: Scene | undefined, loadBvh?: BvhLoader): Built
   if (scene.chain && scene.bvh) throw new StateError(['scene'], 'set either chain or bvh, not both (set the other to null)');
   if (scene.bvh) {
     if (!loadBvh) throw new StateError(['scene', 'bvh'], 'BVH scenes cannot be loaded here (no BVH loader was given)');
+    let clip: BvhScene;
     try {
-      const { skeleton, theta } = loadBvh(scene.bvh.file, scene.bvh.frame);
-      return { skeleton, theta: Float64Array.from(theta) };
+      clip = loadBvh(scene.bvh.file);
     } catch (err) {
       throw new StateError(['scene', 'bvh', 'file'], (err as Error).message);
     }
+    const { frame } = scene.bvh;
+    if (frame >= clip.frameCount) throw new StateError(['scene', 'bvh', 'frame'], `frame ${frame} is past the clip's last frame, ${clip.frameCount - 1}`);
+    return { skeleton: clip.skeleton, theta: Float64Array.from(clip.pose(frame)) };
   }
   const skeleton = buildChain(scene.chain!);
   return { skeleton, end: skeleton.jointCount - 1, theta: new Float64Array(skeleton.dofCount) };

@@ -28,6 +28,17 @@ describe('kinelab lesson check', () => {
     expect(lines).toContain(`${fixtures}/no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)`);
   });
 
+  it('loads BVH scenes relative to the lesson file, and reports a frame past the end or a missing file', async () => {
+    const r = await run(['lesson', 'check', `${fixtures}/bvh-scene.md`]);
+    expect(r.code).toBe(1);
+    expect(r.err).toBe([
+      `${fixtures}/bvh-scene.md:36: scene.bvh.frame: frame 5 is past the clip's last frame, 1`,
+      `${fixtures}/bvh-scene.md:44: scene.bvh.file: no such file ${fixtures}/missing.bvh`,
+      '2 faults in 1 of 1 lesson',
+      '',
+    ].join('\n'));
+  });
+
   it('reports a lesson id used by two files', async () => {
     const r = await run(['lesson', 'check', `${fixtures}/valid.md`, `${fixtures}/valid.md`]);
     expect(r.code).toBe(1);

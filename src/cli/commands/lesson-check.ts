@@ -5,7 +5,7 @@
  * the others from being checked.
  */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
+import { dirname, join, relative, resolve } from 'node:path';
 import type { Command, Io } from '../command';
 import { UsageError } from '../errors';
 import { checkLesson, formatIssue, sortIssues, type BvhLoader, type LessonIssue } from '../../lessons';
@@ -38,15 +38,25 @@ export function lessonFiles(args: readonly string[]): string[] {
 
 /** Reads BVH scenes from files relative to the lesson, each file parsed once. */
 function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoader {
-  return (file, frame) => {
+  return (file) => {
     const path = resolve(dirname(lessonFile), file);
     let clip = clips.get(path);
     if (!clip) {
-      clip = readBvh(readFileSync(path, 'utf8'));
+      let text: string;
+      try {
+        text = readFileSync(path, 'utf8');
+      } catch (err) {
+        throw new Error((err as NodeJS.ErrnoException).code === 'ENOENT' ? `no such file ${relative(process.cwd(), path) || path}` : (err as Error).message, { cause: err });
+      }
+      try {
+        clip = readBvh(text);
+      } catch (err) {
+        throw new Error(`${file}: ${(err as Error).message}`, { cause: err });
+      }
       clips.set(path, clip);
     }
-    if (frame >= clip.frameCount) throw new Error(`frame ${frame} is past the clip's last frame, ${clip.frameCount - 1}`);
-    return { skeleton: clip.skeleton, theta: poseAtFrame(clip, frame) };
+    const c = clip;
+    return { skeleton: c.skeleton, frameCount: c.frameCount, pose: (frame) => poseAtFrame(c, frame) };
   };
 }
 
