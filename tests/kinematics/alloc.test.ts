@@ -99,20 +99,22 @@ const hot: [string, () => void][] = [
   ['quatNormalize', () => quatNormalize(q2, q)],
 ];
 
-describe('hot paths', () => {
-  it('the measurement sees an allocation of one small array per call', async () => {
+describe('bytesPerCall', () => {
+  it('sees an allocation of one small array per call', async () => {
     const bytes = await bytesPerCall(() => { sink = [x[0], x[1], x[2]]; });
     const empty = await bytesPerCall(() => { sink = x; });
     expect(bytes - empty).toBeGreaterThanOrEqual(16);
     expect(sink).toBe(x);
   });
+});
 
-  for (const [name, f] of hot) {
-    it(`${name} allocates nothing per call`, async () => {
+for (const [name, f] of hot) {
+  describe(name, () => {
+    it('allocates nothing per call', async () => {
       const empty = await bytesPerCall(() => { sink = x; });
       const bytes = await bytesPerCall(f);
       // One heap number or the smallest object would be ≥ 16 bytes per call.
       expect(bytes - empty, `${name}: ${(bytes - empty).toFixed(2)} bytes per call`).toBeLessThan(1);
     });
-  }
-});
+  });
+}
