@@ -1,0 +1,32 @@
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { lessonFiles } from '../../src/cli/commands/lesson-check';
+import { checkLesson, formatIssue } from '../../src/lessons';
+import { lessonSolver } from '../../src/lessons/solvers';
+import { inspectNarration } from '../../src/ui/lesson/markdown';
+
+const files = lessonFiles(['lessons']);
+
+describe('the lessons in lessons/', () => {
+  const results = files.map((file) => ({ file, ...checkLesson(readFileSync(file, 'utf8'), file, { solvers: lessonSolver, inspectNarration }) }));
+
+  for (const { file, lesson, issues } of results) {
+    it(`${file} has no fault, 5–12 steps, each with a title, narration and presenter notes`, () => {
+      expect(issues.map(formatIssue)).toEqual([]);
+      expect(lesson!.steps.length).toBeGreaterThanOrEqual(5);
+      expect(lesson!.steps.length).toBeLessThanOrEqual(12);
+      for (const s of lesson!.steps) {
+        expect(s.title, `step ${s.number}`).toBeTruthy();
+        expect(s.own.notes?.trim(), `step ${s.number} notes`).toBeTruthy();
+        expect(s.narration.text.length, `step ${s.number} narration`).toBeGreaterThan(80);
+      }
+    });
+  }
+
+  it('have distinct ids and orders, and file names that start with the order', () => {
+    const metas = results.map((r) => ({ file: r.file, ...r.lesson!.meta }));
+    expect(new Set(metas.map((m) => m.id)).size).toBe(metas.length);
+    expect(new Set(metas.map((m) => m.order)).size).toBe(metas.length);
+    for (const m of metas) expect(m.file).toMatch(new RegExp(`^lessons/${String(m.order).padStart(2, '0')}-`));
+  });
+});
