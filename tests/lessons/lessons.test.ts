@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { lessonFiles } from '../../src/cli/commands/lesson-check';
-import { checkLesson, formatIssue } from '../../src/lessons';
+import { checkLesson, formatIssue, lookupValue } from '../../src/lessons';
 import { lessonSolver } from '../../src/lessons/solvers';
-import { inspectNarration } from '../../src/ui/lesson/markdown';
+import { inspectNarration, narrationToHtml } from '../../src/ui/lesson/markdown';
 
 const files = lessonFiles(['lessons']);
 
@@ -20,6 +20,19 @@ describe('the lessons in lessons/', () => {
         expect(s.own.notes?.trim(), `step ${s.number} notes`).toBeTruthy();
         expect(s.narration.text.length, `step ${s.number} narration`).toBeGreaterThan(80);
       }
+    });
+  }
+
+  for (const { file, lesson, runs } of results) {
+    it(`${file} typesets every formula with the live values at each step's cursor`, () => {
+      lesson!.steps.forEach((s, i) => {
+        const run = runs[i]!;
+        const html = narrationToHtml(s.narration.text, (ref) => lookupValue(run.trace, run.cursor, ref.path).value);
+        expect(html, `step ${s.number}`).not.toContain('katex-error');
+        expect(html, `step ${s.number}`).not.toContain('kl-live-error');
+        // Every live value has a value at the step's own cursor.
+        expect(html, `step ${s.number}`).not.toMatch(/data-live="[^"]*">—</);
+      });
     });
   }
 
