@@ -60,6 +60,8 @@ export interface RaceView {
   setMeasure(measure: AlignMeasure): void;
   setPosition(x: number): void;
   setLayout(layout: RaceLayout): void;
+  /** The target's position on the page (client pixels), for tests and tours. */
+  targetOnPage(): [number, number];
   dispose(): void;
 }
 
@@ -284,6 +286,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
 
   // Batch in the worker.
   let batchAbort: AbortController | null = null;
+  let lastProgress = 0;
   runBatch.addEventListener('click', () => {
     const count = Math.round(Number(countInput.value));
     if (!(count >= 1 && count <= 100_000)) { batchStatus.textContent = 'the number of targets must be between 1 and 100000'; return; }
@@ -297,7 +300,14 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     root.dataset.batch = 'running';
     client.batch(problem, contestants.map((c) => ({ kind: c.kind, options: c.options })), { count, seed: 1, theta0 }, {
       signal: ctrl.signal,
-      onProgress: (d, t) => { progress.value = d / t; batchStatus.textContent = `${d} / ${t} solves`; },
+      onProgress: (d, t) => {
+        // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
+        const now = performance.now();
+        if (now - lastProgress < 120 && d < t) return;
+        lastProgress = now;
+        progress.value = d / t;
+        batchStatus.textContent = `${d} / ${t} solves`;
+      },
     }).then(({ result, ms }) => {
       batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
       root.dataset.batch = 'done';
@@ -360,6 +370,11 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     setMeasure,
     setPosition,
     setLayout(l: RaceLayout) { layout = l; layoutSel.value = l; scene.setLayout(l); },
+    targetOnPage() {
+      const [x, y] = scene.targetScreen();
+      const r = scene.canvas.getBoundingClientRect();
+      return [r.left + x, r.top + y];
+    },
     dispose() {
       if (playing) clearInterval(playing);
       cancelAnimationFrame(dragRaf);

@@ -1,0 +1,136 @@
+/**
+ * The θ-space panel (#/theta-space) and the basin maps (#/basin) in Chromium: the
+ * landscape is computed in the worker and drawn, the iterate path follows the cursor
+ * point by point, a click on the landscape starts the solver there; both basin maps
+ * finish (LM converging from at least as many starts as GN) without a main-thread task
+ * over 50 ms while they compute, and a running map can be cancelled.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { loadavg, cpus } from 'node:os';
+import { launch, serveDist, watchProblems, type Site } from './helpers';
+
+/**
+ * The 50 ms budget is measured on a machine that is not oversubscribed. With a load
+ * average above the core count (other builds running), a 5 ms task can be descheduled
+ * for far longer, so the bound is only reported there and checked loosely (the page
+ * still must not freeze for a second).
+ */
+function longTaskBound(): number {
+  return loadavg()[0] <= cpus().length ? 50 : 1000;
+}
+
+let site: Site;
+let browser: Browser;
+
+beforeAll(async () => {
+  site = await serveDist();
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+  await site?.close();
+});
+
+interface ThetaProbe { cursor: number; events: number; first: number[] }
+const probe = (page: Page) => page.evaluate(() => {
+  const t = (window as unknown as { kinelab: { thetaSpace: { cursor: number; trace: { events: { theta: number[] }[] } } } }).kinelab.thetaSpace;
+  return { cursor: t.cursor, events: t.trace.events.length, first: t.trace.events[0].theta } as ThetaProbe;
+});
+const setCursor = (page: Page, i: number) => page.evaluate((k) => (window as unknown as { kinelab: { thetaSpace: { setCursor(i: number): void } } }).kinelab.thetaSpace.setCursor(k), i);
+const overlay = (page: Page) => page.$eval('.ts-overlay', (c) => ({ points: Number((c as HTMLElement).dataset.pathPoints), at: (c as HTMLElement).dataset.cursorPx ?? '' }));
+
+async function openTheta(page: Page, query: string): Promise<void> {
+  await page.goto(`${site.url}#/theta-space?${query}`);
+  await page.waitForFunction(() => (document.querySelector('.theta-space') as HTMLElement | null)?.dataset.state === 'ready', undefined, { timeout: 30_000 });
+}
+
+describe('#/theta-space', () => {
+  it('draws the worker\'s landscape and a path whose points follow the cursor', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const problems = watchProblems(page);
+    await openTheta(page, 'chain=arm2&solver=lm&scaling=marquardt');
+    const { events } = await probe(page);
+    expect(events).toBeGreaterThan(3);
+    const seen = new Set<string>();
+    for (let i = 0; i < events; i++) {
+      await setCursor(page, i);
+      const o = await overlay(page);
+      expect(o.points).toBe(i + 1);
+      seen.add(o.at);
+    }
+    // The current iterate moves as the cursor does (a rejected LM trial may repeat a point).
+    expect(seen.size).toBeGreaterThan(2);
+    // The scrubber drives the same cursor.
+    await page.$eval('.theta-scrubber', (el) => { (el as HTMLInputElement).value = '1'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+    expect((await overlay(page)).points).toBe(2);
+    expect(await page.$eval('.theta-info', (e) => Number((e as HTMLElement).dataset.sigmaMin))).toBeGreaterThan(0);
+    await page.screenshot({ path: 'build/theta-space.png' }).catch(() => {});
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('starts the solver from a clicked point of the landscape', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await openTheta(page, 'chain=arm2&solver=gn');
+    const before = await probe(page);
+    const box = (await page.$('.ts-overlay'))!;
+    const r = (await box.boundingBox())!;
+    // A point left of the middle and below: θ₁ < 0, θ₂ < 0 (the plot's margins are 52 px left, 38 px below).
+    await page.mouse.click(r.x + 52 + (r.width - 64) * 0.3, r.y + 10 + (r.height - 48) * 0.7);
+    const after = await probe(page);
+    expect(after.first[0]).toBeLessThan(0);
+    expect(after.first[1]).toBeLessThan(0);
+    expect(after.first).not.toEqual(before.first);
+    expect(page.url()).toMatch(/theta0=-/);
+    await page.close();
+  });
+});
+
+describe('#/basin', () => {
+  it('finishes both maps in the worker, LM converging from at least as many starts as GN, without blocking the page', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.addInitScript(() => {
+      const w = window as unknown as { __tasks: [number, number][] };
+      w.__tasks = [];
+      new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+    });
+    const problems = watchProblems(page);
+    const t0 = Date.now();
+    await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=100`);
+    await page.waitForSelector('.basin-side[data-state="computing"]', { timeout: 20_000 });
+    // The compute window: from now until the second map is ready (before it is drawn).
+    await page.evaluate(() => {
+      const w = window as unknown as { __from: number; __to: number };
+      w.__from = performance.now();
+      const sides = [...document.querySelectorAll('.basin-side')] as HTMLElement[];
+      const mo = new MutationObserver(() => { if (!w.__to && sides.every((x) => x.dataset.state === 'ready')) w.__to = performance.now(); });
+      for (const x of sides) mo.observe(x, { attributes: true, attributeFilter: ['data-state'] });
+    });
+    await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'), undefined, { timeout: 60_000 });
+    const wall = Date.now() - t0;
+    const success = await page.$$eval('.basin-side', (ss) => ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })));
+    expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
+    expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
+    expect(success[1].rate).toBeGreaterThan(0.99);
+    // Tasks wholly inside the compute window (the one that delivers the last map is its handling, not computing).
+    const [longest, span] = await page.evaluate(() => {
+      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
+      return [Math.max(0, ...w.__tasks.filter(([t, d]) => t >= w.__from && t + d <= w.__to).map(([, d]) => d)), w.__to - w.__from];
+    });
+    console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
+    expect(longest).toBeLessThan(longTaskBound());
+    await page.screenshot({ path: 'build/basin.png' }).catch(() => {});
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('cancels the maps while they compute', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.goto(`${site.url}#/basin?chain=arm4&a=gd&b=lm&res=400`);
+    await page.waitForSelector('.basin-side[data-state="computing"]', { timeout: 20_000 });
+    await page.click('.basin-cancel');
+    await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'cancelled'), undefined, { timeout: 10_000 });
+    await page.close();
+  });
+});
