@@ -132,7 +132,8 @@ describe('the playground', () => {
     for (let i = 0; i < 3; i++) await page.click('.playbar [data-action="forward"]');
     const want = await probe(page);
     const wantFormula = await formulaText(page);
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain('t=');
+    // The link is written a moment after the last change: wait for this cursor's.
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(new RegExp(`[?&]t=${want.eventIndex}(&|$)`));
     const link = await page.evaluate(() => location.href);
     const other = await browser.newPage({ viewport: VIEWPORT });
     await other.goto(link);
