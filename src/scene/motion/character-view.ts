@@ -23,6 +23,13 @@ const _c = new Color();
 const _ray = new Raycaster();
 const _ndc = new Vector2();
 
+// Shared by every character: disposing a material releases its shader program, and on
+// software GL recompiling it for the next file costs about a second on the main thread.
+const jointGeometry = new SphereGeometry(1, 16, 12);
+const boneGeometry = new CylinderGeometry(1, 1, 1, 10);
+const jointMaterial = new MeshStandardMaterial({ roughness: 0.45, metalness: 0.05 });
+const boneMaterial = new MeshStandardMaterial({ color: palette.bone, roughness: 0.6 });
+
 export type JointMark = 'none' | 'selected' | 'hover' | 'effector' | 'pinned' | 'base';
 
 const MARK_COLOURS: Record<JointMark, string> = {
@@ -53,9 +60,9 @@ export class CharacterView extends Group {
     }
     this.boneChild = Int32Array.from(children);
     this.boneParent = Int32Array.from(parents);
-    this.joints = new InstancedMesh(new SphereGeometry(1, 16, 12), new MeshStandardMaterial({ roughness: 0.45, metalness: 0.05 }), n);
+    this.joints = new InstancedMesh(jointGeometry, jointMaterial, n);
     this.joints.name = 'joints';
-    this.bones = new InstancedMesh(new CylinderGeometry(1, 1, 1, 10), new MeshStandardMaterial({ color: palette.bone, roughness: 0.6 }), Math.max(1, children.length));
+    this.bones = new InstancedMesh(boneGeometry, boneMaterial, Math.max(1, children.length));
     this.bones.name = 'bones';
     this.bones.count = children.length;
     this.marks = new Array<JointMark>(n).fill('none');
@@ -112,11 +119,8 @@ export class CharacterView extends Group {
     return hits.length > 0 && hits[0].instanceId !== undefined ? hits[0].instanceId : -1;
   }
 
+  /** Frees the instance buffers (geometry and materials are shared and stay). */
   override dispose(): void {
-    this.joints.geometry.dispose();
-    (this.joints.material as MeshStandardMaterial).dispose();
-    this.bones.geometry.dispose();
-    (this.bones.material as MeshStandardMaterial).dispose();
     this.joints.dispose();
     this.bones.dispose();
   }

@@ -5,7 +5,7 @@
  * and can follow the root (it moves with the root's horizontal position, keeping
  * the angle the user chose).
  */
-import { GridHelper, Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry, Vector3 } from 'three';
+import { GridHelper, Group, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry, Vector3 } from 'three';
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { Viewport } from '../viewport';
@@ -43,6 +43,7 @@ export class MotionScene {
   private hasRoot = false;
   private readonly pinMarkers: Mesh[] = [];
   private readonly targetMarkers: Mesh[] = [];
+  private readonly gridMaterial = new LineBasicMaterial({ vertexColors: true, toneMapped: false });
   private readonly pinMaterial = new MeshStandardMaterial({ color: hexNumber(palette.lambda) });
   private readonly targetMaterial = new MeshStandardMaterial({ color: hexNumber(palette.target), emissive: hexNumber(palette.target), emissiveIntensity: 0.2 });
 
@@ -61,7 +62,7 @@ export class MotionScene {
     this.viewport.scene.add(this.character);
     this.size = bounds.size;
     this.handle.object.scale.setScalar(0.12 * bounds.size);
-    if (this.grid) { this.viewport.scene.remove(this.grid); this.grid.dispose(); }
+    if (this.grid) { this.viewport.scene.remove(this.grid); this.grid.geometry.dispose(); }
     // A floor under the whole motion, in steps of a tenth of the character's size rounded to 1, 2 or 5.
     const extent = Math.max(bounds.max[0] - bounds.min[0], bounds.max[2] - bounds.min[2], bounds.size) * 1.4;
     const raw = bounds.size / 4;
@@ -69,6 +70,9 @@ export class MotionScene {
     const step = [1, 2, 5, 10].map((k) => k * pow).find((s) => s >= raw) ?? raw;
     const divisions = Math.min(400, Math.max(4, Math.ceil(extent / step)));
     this.grid = new GridHelper(divisions * step, divisions, palette.gridMajor, palette.grid);
+    // One line material for every grid, so its shader program survives a new file.
+    (this.grid.material as LineBasicMaterial).dispose();
+    this.grid.material = this.gridMaterial;
     this.grid.position.set((bounds.min[0] + bounds.max[0]) / 2, Math.min(0, bounds.min[1]), (bounds.min[2] + bounds.max[2]) / 2);
     this.viewport.scene.add(this.grid);
     this.frameAll(bounds);
@@ -185,7 +189,8 @@ export class MotionScene {
     this.targetMaterial.dispose();
     this.handle.dispose();
     this.character?.dispose();
-    this.grid?.dispose();
+    this.grid?.geometry.dispose();
+    this.gridMaterial.dispose();
     this.viewport.dispose();
   }
 }

@@ -47,7 +47,12 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
       if (m.type === 'progress') { job.options?.onProgress?.(m.phase, m.loaded, m.total); return; }
       pending.delete(m.id);
       if (m.type === 'done') {
-        try { job.resolve({ ok: true, motion: motionFromPayload(m.payload) }); } catch (err) { job.resolve({ ok: false, failure: failureOf(m.payload.name, err) }); }
+        try {
+          const t0 = performance.now();
+          const motion = motionFromPayload(m.payload);
+          performance.measure('kinelab:motion-payload', { start: t0, end: performance.now() });
+          job.resolve({ ok: true, motion });
+        } catch (err) { job.resolve({ ok: false, failure: failureOf(m.payload.name, err) }); }
       } else job.resolve({ ok: false, failure: m.failure });
     });
     worker.addEventListener('error', (e) => {

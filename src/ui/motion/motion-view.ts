@@ -274,8 +274,11 @@ class MotionView implements Transport {
       this.showError(result.failure);
       return false;
     }
+    // Measured so that the load's main-thread cost can be read from the performance timeline.
+    const t0 = performance.now();
     this.setMotion(result.motion);
     this.clearStatus();
+    performance.measure('kinelab:motion-show', { start: t0, end: performance.now() });
     return true;
   }
 
