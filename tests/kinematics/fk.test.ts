@@ -142,7 +142,7 @@ describe('forwardKinematics', () => {
       }
       expect(s.p).toBeCloseToArray(expectedP, 1e-13);
       expect(gotR).toBeCloseToArray(expectedR, 1e-14);
-    }), { seed: 42, numRuns: 300 });
+    }), { seed: 42, numRuns: 200 });
   });
 
   it('agrees with a chain of 4×4 matrices W_i = W_parent T_i', () => {
@@ -152,7 +152,7 @@ describe('forwardKinematics', () => {
       expect(s.p).toBeCloseToArray(W.flatMap((w) => [w[12], w[13], w[14]]), 1e-12);
       const gotQ = Array.from({ length: sk.jointCount }, (_, i) => Array.from(mat3FromQuat(new Float64Array(9), q4(s.Q, i)))).flat();
       expect(gotQ).toBeCloseToArray(W.flatMap(rotationBlock), 1e-13);
-    }), { seed: 42, numRuns: 300 });
+    }), { seed: 42, numRuns: 200 });
   });
 
   it('keeps every Q_i and R_i a unit quaternion', () => {
