@@ -11,7 +11,7 @@
  * expects to see between two keyframes.
  */
 import { createFkState, localFromTheta, type FkState } from '../kinematics/fk';
-import { eulerFromMat3, mat3FromQuat } from '../kinematics/rotation';
+import { eulerFromQuat } from '../kinematics/rotation';
 import type { BvhClip } from './clip';
 
 const TWO_PI = 2 * Math.PI;
@@ -89,7 +89,6 @@ export class ClipSampler {
   private readonly theta1: Float64Array;
   private readonly local0: FkState;
   private readonly local1: FkState;
-  private readonly m = new Float64Array(9);
   private readonly q = new Float64Array(4);
   private readonly euler = new Float64Array(3);
   /** Set by locate(): the frames around the last sample time and the blend weight. */
@@ -173,11 +172,11 @@ export class ClipSampler {
       }
       if (order === null) continue;
       // The joint's translations come first in its DOFs, so its rotation quaternion is R_i.
-      const { local0: a, local1: b, q, m, euler } = this;
+      const { local0: a, local1: b, q, euler } = this;
       this.jointRotation(i, th0, a);
       this.jointRotation(i, th1, b);
       slerpAt(q, a.R, b.R, 4 * i, alpha, 0);
-      eulerFromMat3(euler, mat3FromQuat(m, q), order);
+      eulerFromQuat(euler, q, order);
       const r = end - 3;
       for (let j = 0; j < 3; j++) theta[r + j] = unwrapNear(euler[j], th0[r + j]);
     }
