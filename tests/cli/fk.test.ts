@@ -1,5 +1,5 @@
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -146,7 +146,9 @@ describe('kinelab --help', () => {
     };
     spawnSync('node', ['bin/kinelab.mjs', '--help'], { cwd: ROOT }); // rebuilds the bundle if a source changed
     const own = best(['bin/kinelab.mjs', '--help']) - best(['-e', '']);
-    expect(own).toBeLessThan(200);
+    const bundleMB = statSync(join(ROOT, 'build/cli/kinelab.mjs')).size / 1e6;
+    expect(own, `kinelab --help takes ${own.toFixed(0)} ms more than a bare node (target < 200 ms); the bundle is ${bundleMB.toFixed(1)} MB: `
+      + 'load heavy command dependencies lazily and keep the source map out of the bundle').toBeLessThan(200);
   });
 });
 
