@@ -391,7 +391,15 @@ class MotionView implements Transport {
       const k = clampFrame(m, Math.floor(this.sampler.framePosition(this.time, this.looping)));
       if (k !== this.liveFrame) {
         if (k !== this.liveFrame + 1) this.liveSolver.reset();
-        const r = this.liveSolver.solveFrame(frameView(m, k), this.theta);
+        let r;
+        try {
+          r = this.liveSolver.solveFrame(frameView(m, k), this.theta);
+        } catch (err) {
+          this.liveBox.checked = false;
+          this.liveSolver = null;
+          this.clipStatus.textContent = err instanceof Error ? err.message : String(err);
+          return false;
+        }
         this.liveFrame = k;
         // The status line changes a few times a second, not every frame (it is for reading).
         if (!this.isPlaying || now - this.lastStatus > 250) {
@@ -594,7 +602,14 @@ class MotionView implements Transport {
     const session = this.session;
     if (!session) return;
     const t0 = performance.now();
-    const r = session.dragTo([x, y, z]);
+    let r;
+    try {
+      r = session.dragTo([x, y, z]);
+    } catch (err) {
+      // e.g. the two-joint method asked for a chain it cannot solve: say so, keep the pose.
+      this.ikStatus.textContent = `${SOLVER_NAMES[session.choice.solver.kind] ?? 'The solver'}: ${err instanceof Error ? err.message : String(err)}`;
+      return;
+    }
     forwardKinematics(this.motion.skeleton, session.theta, this.fk);
     this.theta.set(session.theta);
     this.scene.draw(this.fk, this.motion.skeleton.roots[0] ?? 0);
