@@ -1,26 +1,30 @@
 #!/usr/bin/env node
 // Entry point of `kinelab`. Runs the bundled CLI; in a checkout it first rebuilds the
-// bundle if any source file is newer (a stat walk of src/ costs about a millisecond).
-import { existsSync, readdirSync, statSync } from 'node:fs';
+// bundle if any of the source files it was built from is newer (build/cli/inputs.json
+// lists them; a stat of each costs well under a millisecond in all).
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const bundle = join(root, 'build/cli/kinelab.mjs');
+const inputsFile = join(root, 'build/cli/inputs.json');
 
-function newestSource(dir) {
-  let newest = 0;
-  for (const entry of readdirSync(dir, { withFileTypes: true })) {
-    const path = join(dir, entry.name);
-    if (entry.isDirectory()) newest = Math.max(newest, newestSource(path));
-    else if (entry.name.endsWith('.ts')) newest = Math.max(newest, statSync(path).mtimeMs);
+function isStale() {
+  if (!existsSync(bundle) || !existsSync(inputsFile)) return true;
+  const built = statSync(bundle).mtimeMs;
+  for (const file of JSON.parse(readFileSync(inputsFile, 'utf8'))) {
+    try {
+      if (statSync(join(root, file)).mtimeMs > built) return true;
+    } catch {
+      return true; // a source file was removed or renamed
+    }
   }
-  return newest;
+  // A new command module is picked up through main.ts/commands.ts, which are inputs too.
+  return false;
 }
 
-const src = join(root, 'src');
-const stale = !existsSync(bundle) || (existsSync(src) && newestSource(src) > statSync(bundle).mtimeMs);
-if (stale) {
+if (existsSync(join(root, 'src')) && isStale()) {
   const { buildCli } = await import(pathToFileURL(join(root, 'scripts/build-cli.mjs')).href);
   await buildCli({ quiet: true });
 }

@@ -1,0 +1,82 @@
+/**
+ * The work of `kinelab lesson check`: parse every lesson, run every step headless and
+ * collect the faults. Kept apart from lesson-check.ts because it pulls in the lesson
+ * runner, KaTeX, markdown-it, zod and yaml, which `kinelab --help` and the other
+ * commands should not have to load.
+ */
+import { readFileSync } from 'node:fs';
+import { dirname, relative, resolve } from 'node:path';
+import { checkLesson, sortIssues, type BvhLoader, type LessonIssue } from '../../lessons';
+import { lessonSolver } from '../../lessons/solvers';
+import { inspectNarration } from '../../ui/lesson/markdown';
+import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
+
+export { formatIssue } from '../../lessons';
+
+/** Reads BVH scenes from files relative to the lesson, each file parsed once. */
+function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoader {
+  return (file) => {
+    const path = resolve(dirname(lessonFile), file);
+    let clip = clips.get(path);
+    if (!clip) {
+      let text: string;
+      try {
+        text = readFileSync(path, 'utf8');
+      } catch (err) {
+        throw new Error((err as NodeJS.ErrnoException).code === 'ENOENT' ? `no such file ${relative(process.cwd(), path) || path}` : (err as Error).message, { cause: err });
+      }
+      try {
+        clip = readBvh(text);
+      } catch (err) {
+        throw new Error(`${file}: ${(err as Error).message}`, { cause: err });
+      }
+      clips.set(path, clip);
+    }
+    const c = clip;
+    return { skeleton: c.skeleton, frameCount: c.frameCount, pose: (frame) => poseAtFrame(c, frame) };
+  };
+}
+
+export interface CheckSummary {
+  readonly files: number;
+  readonly steps: number;
+  readonly issues: LessonIssue[];
+}
+
+export function checkLessonFiles(files: readonly string[]): CheckSummary {
+  const issues: LessonIssue[] = [];
+  const ids = new Map<string, string>();
+  const clips = new Map<string, BvhClip>();
+  let steps = 0;
+  for (const file of files) {
+    let text: string;
+    try {
+      text = readFileSync(file, 'utf8');
+    } catch (err) {
+      issues.push({ file, line: 1, path: [], message: (err as NodeJS.ErrnoException).code === 'ENOENT' ? 'no such file' : (err as Error).message });
+      continue;
+    }
+    let result;
+    try {
+      result = checkLesson(text, file, { solvers: lessonSolver, loadBvh: bvhLoaderFor(file, clips), inspectNarration });
+    } catch (err) {
+      // A bug in a solver or the runner is reported against this file; the others still run.
+      issues.push({ file, line: 1, path: [], message: `internal error while checking: ${(err as Error).message}` });
+      continue;
+    }
+    issues.push(...result.issues);
+    const lesson = result.lesson;
+    if (!lesson) continue;
+    steps += lesson.steps.length;
+    const other = ids.get(lesson.meta.id);
+    if (other) issues.push({ file, line: idLine(text), path: ['id'], message: `lesson id "${lesson.meta.id}" is already used by ${other}` });
+    else ids.set(lesson.meta.id, file);
+  }
+  return { files: files.length, steps, issues: sortIssues(issues) };
+}
+
+function idLine(text: string): number {
+  const i = text.split(/\r\n|\r|\n/).findIndex((l) => /^id\s*:/.test(l));
+  return i < 0 ? 1 : i + 1;
+}
+
