@@ -32,8 +32,8 @@
 import type { CommonOptions, EventSink, Solver, SolverState } from './solver';
 import { ProblemError, type Problem, type Vec3Tuple } from './problem';
 import { snapshot } from './run';
-import { reachability, pathJoints, type Reachability } from './reachability';
-import { clampDofs, dofWorldAxis, eulerIntoTheta, jointLocal, type RotationKind } from './joint-dofs';
+import { chainLinks, classifyTarget, pathJoints, type ChainLinks, type Reachability } from './reachability';
+import { clampDofs, dofWorldAxis, eulerAxesIntoTheta, jointLocal, orderAxes, type RotationKind } from './joint-dofs';
 import { createFkState, forwardKinematics, type FkState } from '../kinematics/fk';
 import type { EulerOrder } from '../kinematics/rotation';
 
@@ -58,6 +58,8 @@ export interface CcdState extends SolverState {
   /** Per joint: how it turns ('ball' whole, or per DOF) and its moving rotation DOFs. */
   readonly kind: (RotationKind | null)[];
   readonly order: (EulerOrder | '')[];
+  /** A ball joint's Euler axes (0 = x, 1 = y, 2 = z), three per joint. */
+  readonly axes: Int8Array;
   readonly rotDofs: (Int32Array | null)[];
   /** affects[j · m + k] = 1 when joint j moves effector k. */
   readonly affects: Uint8Array;
@@ -65,6 +67,11 @@ export interface CcdState extends SolverState {
   reach: Reachability[] | null;
   /** After an unreachable solve: the reachable point nearest each target (null otherwise). */
   nearest: Vec3Tuple[] | null;
+  /** θ₀ of the last init/reset and the FK it gave, so that reset() from the same θ₀ only copies. */
+  readonly theta0: Float64Array;
+  readonly fk0: FkState;
+  /** The chains' links for reachability at θ₀ (CCD never changes a link's length), made when first needed. */
+  links: ChainLinks[] | null;
 }
 
 const EPS = 1e-14;
@@ -74,11 +81,15 @@ const _q = new Float64Array(4), _d = new Float64Array(4), _old = new Float64Arra
 const _save = new Float64Array(3);
 const IDENTITY = new Float64Array([0, 0, 0, 1]);
 
-/** Q_j = Q_parent R_j and p_j = p_parent + Q_parent t_j for one joint (world frame for a root). */
+/**
+ * Q_j = Q_parent R_j and p_j = p_parent + Q_parent t_j for one joint (world frame for a
+ * root), from the stored local R_j and t_j: they are kept current from θ (by FK at init
+ * and reset, and by refreshRotation whenever a step changes a joint's θ), so no
+ * trigonometry is redone here.
+ */
 function fkJoint(s: CcdState, j: number): void {
   const { R, t, Q, p } = s.fk;
   const par = s.problem.skeleton.parents[j];
-  jointLocal(s.problem.skeleton, s.theta, j, R, 4 * j, t, 3 * j);
   const bx = R[4 * j], by = R[4 * j + 1], bz = R[4 * j + 2], bw = R[4 * j + 3];
   const vx = t[3 * j], vy = t[3 * j + 1], vz = t[3 * j + 2];
   if (par < 0) {
@@ -97,10 +108,15 @@ function fkJoint(s: CcdState, j: number): void {
   p[3 * j + 2] = p[3 * par + 2] + vz + aw * uz + (ax * uy - ay * ux);
 }
 
-/** Only joint j's Q after its θ changed (its p does not move: translations precede rotations). */
+/** Joint j's local R (and t) from θ after its θ changed, then its Q. */
 function refreshRotation(s: CcdState, j: number): void {
-  const { R, t, Q } = s.fk;
-  jointLocal(s.problem.skeleton, s.theta, j, R, 4 * j, t, 3 * j);
+  jointLocal(s.problem.skeleton, s.theta, j, s.fk.R, 4 * j, s.fk.t, 3 * j);
+  composeRotation(s, j);
+}
+
+/** Q_j = Q_parent R_j from the stored R_j (p_j does not move: translations precede rotations). */
+function composeRotation(s: CcdState, j: number): void {
+  const { R, Q } = s.fk;
   const par = s.problem.skeleton.parents[j];
   const A = par < 0 ? IDENTITY : Q, o = par < 0 ? 0 : 4 * par;
   const ax = A[o], ay = A[o + 1], az = A[o + 2], aw = A[o + 3];
@@ -189,39 +205,36 @@ function vectors(s: CcdState, j: number): [Vec3Tuple, Vec3Tuple] {
  * the limits would make the step raise the error, so that the caller goes per DOF.
  */
 function ballStep(s: CcdState, j: number, k: number, last: boolean, sink?: EventSink): boolean {
-  const { Q, p } = s.fk;
+  const { Q, R, p } = s.fk;
   const target = s.problem.effectors[k].target;
   const px = p[3 * j], py = p[3 * j + 1], pz = p[3 * j + 2];
   const ex = s.f[3 * k] - px, ey = s.f[3 * k + 1] - py, ez = s.f[3 * k + 2] - pz;
   const tx = target[0] - px, ty = target[1] - py, tz = target[2] - pz;
-  // a |e × t| = e × t;  φ = atan2(|e × t|, e · t)
+  // e × t = a |e||t| sin φ,  e · t = |e||t| cos φ
   let ax = ey * tz - ez * ty, ay = ez * tx - ex * tz, az = ex * ty - ey * tx;
   const sn = Math.sqrt(ax * ax + ay * ay + az * az), cs = ex * tx + ey * ty + ez * tz;
   const le = Math.sqrt(ex * ex + ey * ey + ez * ez), lt = Math.sqrt(tx * tx + ty * ty + tz * tz);
-  let phi = 0;
-  if (le > EPS && lt > EPS) {
-    phi = Math.atan2(sn, cs);
-    if (sn > EPS * le * lt) { ax /= sn; ay /= sn; az /= sn; }
-    else if (cs < 0) {
-      // e and t point opposite ways: any axis perpendicular to e turns it by π.
-      const m = Math.min(Math.abs(ex), Math.abs(ey), Math.abs(ez));
-      if (m === Math.abs(ex)) { ax = 0; ay = -ez; az = ey; } else if (m === Math.abs(ey)) { ax = ez; ay = 0; az = -ex; } else { ax = -ey; ay = ex; az = 0; }
-      const l = Math.sqrt(ax * ax + ay * ay + az * az);
-      ax /= l; ay /= l; az /= l;
-      phi = Math.PI;
-    } else { phi = 0; ax = 1; ay = 0; az = 0; }
-  } else { ax = 1; ay = 0; az = 0; }
+  // With a sink every step keeps s.error current; without, it is only exact at a sweep's start and end.
   const before = s.error;
-  if (phi === 0) {
-    if (sink) emit(s, sink, j, -1, 'axis-angle', [ex, ey, ez], [tx, ty, tz], [ax, ay, az], 0, 0, false, before, last);
+  // Δ = (sin(φ/2) a, cos(φ/2)) is, without trigonometry, the normalised (e × t, |e||t| + e · t).
+  let dx = ax, dy = ay, dz = az, dw = le * lt + cs;
+  if (!(le > EPS && lt > EPS) || (sn === 0 && cs > 0)) {
+    // No direction to turn toward (e or t is zero), or already aligned.
+    if (sink) emit(s, sink, j, -1, 'axis-angle', [ex, ey, ez], [tx, ty, tz], [1, 0, 0], 0, 0, false, before, last);
     return true;
   }
+  if (!(sn > EPS * le * lt) && cs < 0) {
+    // e and t point opposite ways: any axis perpendicular to e turns it by π (Δ = (a, 0)).
+    const m = Math.min(Math.abs(ex), Math.abs(ey), Math.abs(ez));
+    if (m === Math.abs(ex)) { ax = 0; ay = -ez; az = ey; } else if (m === Math.abs(ey)) { ax = ez; ay = 0; az = -ex; } else { ax = -ey; ay = ex; az = 0; }
+    dx = ax; dy = ay; dz = az; dw = 0;
+  }
+  const ld = Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw);
+  dx /= ld; dy /= ld; dz /= ld; dw /= ld;
   const dofs = s.rotDofs[j]!;
   for (let d = 0; d < 3; d++) _save[d] = s.theta[dofs[d]];
   _old[0] = Q[4 * j]; _old[1] = Q[4 * j + 1]; _old[2] = Q[4 * j + 2]; _old[3] = Q[4 * j + 3];
-  // Δ = (sin(φ/2) a, cos(φ/2));  _q = Q_parentᵀ Δ Q_j
-  const h = Math.sin(0.5 * phi);
-  const dx = ax * h, dy = ay * h, dz = az * h, dw = Math.cos(0.5 * phi);
+  // _q = R' = Q_parentᵀ Δ Q_j
   const bx = _old[0], by = _old[1], bz = _old[2], bw = _old[3];
   const rx = dx * bw + dw * bx + dy * bz - dz * by;
   const ry = dy * bw + dw * by + dz * bx - dx * bz;
@@ -235,26 +248,39 @@ function ballStep(s: CcdState, j: number, k: number, last: boolean, sink?: Event
     _q[2] = cz * rw + cw * rz + cx * ry - cy * rx;
     _q[3] = cw * rw - cx * rx - cy * ry - cz * rz;
   } else { _q[0] = rx; _q[1] = ry; _q[2] = rz; _q[3] = rw; }
-  eulerIntoTheta(_q, 0, s.order[j] as EulerOrder, s.theta, dofs);
+  const o = 3 * j;
+  eulerAxesIntoTheta(_q, 0, s.axes[o], s.axes[o + 1], s.axes[o + 2], s.theta, dofs);
   const clamped = s.problem.limits && clampDofs(s.problem.skeleton, s.theta, dofs);
-  refreshRotation(s, j);
+  // The error before this step, needed to undo a clamped step that would raise it.
+  const errorBefore = sink ? before : clamped ? errorOf(s) : 0;
+  if (clamped) refreshRotation(s, j);
+  else {
+    // The Euler angles rebuild R' to rounding, so R' itself is the local rotation:
+    // no need to redo R from θ with six more sines and cosines.
+    const lq = Math.sqrt(_q[0] * _q[0] + _q[1] * _q[1] + _q[2] * _q[2] + _q[3] * _q[3]);
+    R[4 * j] = _q[0] / lq; R[4 * j + 1] = _q[1] / lq; R[4 * j + 2] = _q[2] / lq; R[4 * j + 3] = _q[3] / lq;
+    composeRotation(s, j);
+  }
   deltaFromOld(s, j);
   // Keep the effector for a possible undo (this joint moves only effector k).
   const fx = s.f[3 * k], fy = s.f[3 * k + 1], fz = s.f[3 * k + 2];
   moveEffectors(s, j);
-  const after = errorOf(s);
-  if (clamped && after > before) {
+  // Only a clamped step, or one being recorded, needs the error now.
+  const after = clamped || sink ? errorOf(s) : 0;
+  if (clamped && after > errorBefore) {
     for (let d = 0; d < 3; d++) s.theta[dofs[d]] = _save[d];
     Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
     jointLocal(s.problem.skeleton, s.theta, j, s.fk.R, 4 * j, s.fk.t, 3 * j);
     s.f[3 * k] = fx; s.f[3 * k + 1] = fy; s.f[3 * k + 2] = fz;
     return false;
   }
-  s.error = after;
+  if (clamped || sink) s.error = after;
   if (sink) {
-    // The angle actually turned: that of Δ = Q_j' Q_jᵀ.
-    const turned = 2 * Math.atan2(Math.hypot(_d[0], _d[1], _d[2]), Math.abs(_d[3]));
-    emit(s, sink, j, -1, 'axis-angle', [ex, ey, ez], [tx, ty, tz], [ax, ay, az], turned, phi, clamped, before, last);
+    // The angle asked for, φ = atan2(|e × t|, e · t), and the angle of Δ = Q_j' Q_jᵀ actually turned.
+    const phi = Math.atan2(sn, cs);
+    const turned = 2 * Math.atan2(Math.sqrt(_d[0] * _d[0] + _d[1] * _d[1] + _d[2] * _d[2]), Math.abs(_d[3]));
+    const l = Math.sqrt(ax * ax + ay * ay + az * az);
+    emit(s, sink, j, -1, 'axis-angle', [ex, ey, ez], [tx, ty, tz], [ax / l, ay / l, az / l], turned, phi, clamped, before, last);
   }
   return true;
 }
@@ -303,7 +329,7 @@ function dofStep(s: CcdState, j: number, k: number, last: boolean, sink?: EventS
     _d[0] = ax * h; _d[1] = ay * h; _d[2] = az * h; _d[3] = Math.cos(0.5 * turned);
     refreshRotation(s, j);
     moveEffectors(s, j);
-    s.error = errorOf(s);
+    if (sink) s.error = errorOf(s);
   }
   if (sink) emit(s, sink, j, k, 'per-dof', ev![0], ev![1], [ax, ay, az], turned, phi, clamped, before, last);
 }
@@ -354,7 +380,12 @@ function sweep(s: CcdState, sink?: EventSink): void {
 
 function finalStatus(s: CcdState, status: 'max-iterations' | 'stalled'): void {
   // Only now is the workspace worth computing: a solve that got there never needs it.
-  const reach = s.problem.effectors.map((_, k) => reachability(s.problem, s.theta, k));
+  // The links are kept for later solves from the same θ₀ (reset), only the targets change.
+  s.links ??= s.problem.effectors.map((_, k) => chainLinks(s.problem, s.theta, k));
+  const reach = s.problem.effectors.map((e, k) => {
+    const l = s.links![k];
+    return classifyTarget(l.center, l.min, l.max, e.target, { fallback: l.effector });
+  });
   s.reach = reach;
   if (reach.some((r) => !r.reachable)) {
     s.status = 'unreachable';
@@ -369,6 +400,7 @@ interface CcdLayout {
   readonly order: (EulerOrder | '')[];
   readonly rotDofs: (Int32Array | null)[];
   readonly affects: Uint8Array;
+  readonly axes: Int8Array;
 }
 
 // A problem's joints and DOFs never change (only its targets do), so the layout is
@@ -410,7 +442,9 @@ function layoutOf(problem: Problem): CcdLayout {
     kind[j] = isBall ? 'ball' : rot.length === 1 ? 'hinge' : 'dofs';
     order[j] = isBall ? (axes.map((a) => 'XYZ'[a]).join('') as EulerOrder) : '';
   });
-  const layout: CcdLayout = { path: Int32Array.from(list), pivot, kind, order, rotDofs, affects };
+  const axes = new Int8Array(3 * n);
+  for (let j = 0; j < n; j++) if (order[j]) axes.set(orderAxes(order[j] as EulerOrder), 3 * j);
+  const layout: CcdLayout = { path: Int32Array.from(list), pivot, kind, order, rotDofs, affects, axes };
   layouts.set(problem, layout);
   return layout;
 }
@@ -419,9 +453,20 @@ function layoutOf(problem: Problem): CcdLayout {
 function reset(s: CcdState, theta0: ArrayLike<number>): CcdState {
   const { problem } = s;
   if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
-  for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
-  if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
-  forwardKinematics(problem.skeleton, s.theta, s.fk);
+  let same = true;
+  for (let k = 0; k < theta0.length; k++) if (theta0[k] !== s.theta0[k]) { same = false; break; }
+  if (same) {
+    // The same start pose (e.g. many targets from one frame): copy θ and its FK.
+    s.theta.set(s.theta0);
+    if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
+    copyFk(s.fk, s.fk0);
+  } else {
+    for (let k = 0; k < theta0.length; k++) { s.theta[k] = theta0[k]; s.theta0[k] = theta0[k]; }
+    if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
+    forwardKinematics(problem.skeleton, s.theta, s.fk);
+    copyFk(s.fk0, s.fk);
+    s.links = null;
+  }
   s.iteration = 0;
   s.status = 'running';
   s.reach = null;
@@ -430,6 +475,10 @@ function reset(s: CcdState, theta0: ArrayLike<number>): CcdState {
   if (s.error <= s.options.tolerance) s.status = 'converged';
   else if (s.options.maxIterations === 0) finalStatus(s, 'max-iterations');
   return s;
+}
+
+function copyFk(out: FkState, a: FkState): void {
+  out.R.set(a.R); out.t.set(a.t); out.Q.set(a.Q); out.p.set(a.p);
 }
 
 export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
@@ -453,16 +502,19 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
     const opts = this.defaults(options);
     if (!(Number.isInteger(opts.maxIterations) && opts.maxIterations >= 0)) throw new ProblemError('maxIterations must be a non-negative integer');
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
-    const { path, pivot, kind, order, rotDofs, affects } = layoutOf(problem);
+    const { path, pivot, kind, order, rotDofs, affects, axes } = layoutOf(problem);
     const m = problem.effectors.length;
     const theta = Float64Array.from(theta0);
     // Start inside the limits, so that no step has to undo a violation.
     if (problem.limits) clampDofs(skeleton, theta, problem.dofs);
     const fk = createFkState(skeleton);
     forwardKinematics(skeleton, theta, fk);
+    const fk0 = createFkState(skeleton);
+    copyFk(fk0, fk);
     const s: CcdState = {
       problem, theta, f: new Float64Array(3 * m), iteration: 0, error: 0, status: 'running',
-      fk, options: opts, path, pivot, kind, order, rotDofs, affects, reach: null, nearest: null,
+      fk, options: opts, path, pivot, kind, order, axes, rotDofs, affects, reach: null, nearest: null,
+      theta0: Float64Array.from(theta0), fk0, links: null,
     };
     effectorsFromFk(s);
     if (s.error <= opts.tolerance) s.status = 'converged';

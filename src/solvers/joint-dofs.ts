@@ -114,9 +114,33 @@ export function dofWorldAxis(skeleton: Skeleton, theta: ArrayLike<number>, k: nu
 }
 
 const _R = new Float64Array(9);
-const AXES: Record<EulerOrder, readonly [number, number, number]> = {
-  XYZ: [0, 1, 2], XZY: [0, 2, 1], YXZ: [1, 0, 2], YZX: [1, 2, 0], ZXY: [2, 0, 1], ZYX: [2, 1, 0],
+/** The axis indices (0 = x, 1 = y, 2 = z) of each order, three per order. */
+const ORDER_AXES: Record<EulerOrder, Int8Array> = {
+  XYZ: Int8Array.of(0, 1, 2), XZY: Int8Array.of(0, 2, 1), YXZ: Int8Array.of(1, 0, 2),
+  YZX: Int8Array.of(1, 2, 0), ZXY: Int8Array.of(2, 0, 1), ZYX: Int8Array.of(2, 1, 0),
 };
+
+/** The three axis indices of an Euler order (for eulerAxesIntoTheta). */
+export function orderAxes(order: EulerOrder): Int8Array {
+  return ORDER_AXES[order];
+}
+
+/**
+ * (cos(x/2), sin(x/2)) from (cos x, sin x) without trigonometry, into _half:
+ * the half-angle formulas, each branch taken where it does not divide by ~0.
+ */
+const _half = new Float64Array(2);
+function halfAngle(c: number, s: number): void {
+  if (c >= 0) {
+    // cos(x/2) = √((1 + cos x)/2) ≥ √½, sin(x/2) = sin x / (2 cos(x/2))
+    const ch = Math.sqrt(0.5 * (1 + c));
+    _half[0] = ch; _half[1] = s / (2 * ch);
+  } else {
+    // sin(x/2) = ±√((1 − cos x)/2) ≥ √½ in size, cos(x/2) = sin x / (2 sin(x/2))
+    const sh = (s >= 0 ? 1 : -1) * Math.sqrt(0.5 * (1 - c));
+    _half[1] = sh; _half[0] = s / (2 * sh);
+  }
+}
 
 /**
  * Writes the Euler angles (a, b, c) of the unit quaternion q (at q[qo..qo+3]) for
@@ -129,21 +153,35 @@ const AXES: Record<EulerOrder, readonly [number, number, number]> = {
  * there a is 0 and c takes the whole angle). s = +1 for a cyclic order, −1 otherwise.
  */
 export function eulerIntoTheta(q: ArrayLike<number>, qo: number, order: EulerOrder, theta: Float64Array, dofs: ArrayLike<number>): void {
+  const axes = ORDER_AXES[order];
+  eulerAxesIntoTheta(q, qo, axes[0], axes[1], axes[2], theta, dofs);
+}
+
+/** eulerIntoTheta with the order given as its axis indices i, j, k (no lookups: CCD's hot loop). */
+export function eulerAxesIntoTheta(q: ArrayLike<number>, qo: number, i: number, j: number, k: number, theta: Float64Array, dofs: ArrayLike<number>): void {
   const x = q[qo], y = q[qo + 1], z = q[qo + 2], w = q[qo + 3];
   // R from q, row-major here: _R[3r + c] = R_rc.
   _R[0] = 1 - 2 * (y * y + z * z); _R[1] = 2 * (x * y - z * w); _R[2] = 2 * (x * z + y * w);
   _R[3] = 2 * (x * y + z * w); _R[4] = 1 - 2 * (x * x + z * z); _R[5] = 2 * (y * z - x * w);
   _R[6] = 2 * (x * z - y * w); _R[7] = 2 * (y * z + x * w); _R[8] = 1 - 2 * (x * x + y * y);
-  const [i, j, k] = AXES[order];
   const s = (j - i + 3) % 3 === 1 ? 1 : -1;
-  const b = Math.atan2(s * _R[3 * i + k], Math.hypot(_R[3 * i + i], _R[3 * i + j]));
+  const Rii = _R[3 * i + i], Rij = _R[3 * i + j];
+  // cos b = √(R_ii² + R_ij²) ≥ 0, sin b = s R_ik
+  const cosB = Math.sqrt(Rii * Rii + Rij * Rij), sinB = s * _R[3 * i + k];
+  const b = Math.atan2(sinB, cosB);
   const Rjk = _R[3 * j + k], Rkk = _R[3 * k + k];
-  const a = Rjk === 0 && Rkk === 0 ? 0 : Math.atan2(-s * Rjk, Rkk);
-  // q_ab = q_A(a) q_B(b): a rotation about axis i, then about axis j.
-  const sa = Math.sin(0.5 * a), ca = Math.cos(0.5 * a), sb = Math.sin(0.5 * b), cb = Math.cos(0.5 * b);
+  // (cos a, sin a) ∝ (R_kk, −s R_jk); a = 0 at gimbal lock, where both vanish.
+  const la = Math.sqrt(Rjk * Rjk + Rkk * Rkk);
+  const a = la === 0 ? 0 : Math.atan2(-s * Rjk, Rkk);
+  halfAngle(la === 0 ? 1 : Rkk / la, la === 0 ? 0 : (-s * Rjk) / la);
+  const ca = _half[0], sa = _half[1];
+  // (cos b, sin b) is a unit pair up to rounding; normalise it before halving.
+  const lb = Math.sqrt(cosB * cosB + sinB * sinB);
+  halfAngle(cosB / lb, sinB / lb);
+  const cb = _half[0], sb = _half[1];
+  // q_ab = q_A(a) q_B(b) = (cb sa e_i + ca sb e_j + sa sb e_i × e_j, ca cb), with e_i × e_j = s e_k.
   let px = 0, py = 0, pz = 0;
-  // q_A(a) = (sa e_i, ca), q_B(b) = (sb e_j, cb); product = (ca sb e_j + cb sa e_i + sa sb e_i × e_j, ca cb)
-  const cross = s * sa * sb; // e_i × e_j = s e_k
+  const cross = s * sa * sb;
   const vi = cb * sa, vj = ca * sb;
   if (i === 0) px = vi; else if (i === 1) py = vi; else pz = vi;
   if (j === 0) px = vj; else if (j === 1) py = vj; else pz = vj;

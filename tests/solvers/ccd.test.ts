@@ -175,7 +175,8 @@ describe('ccd', () => {
 
   it('allocates nothing per iteration in solve(): the same state keeps its arrays', () => {
     const sk = serialChain({ lengths: [1, 1, 1, 1], joint: 'ball' });
-    const problem = createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [1, 2, 1] }] });
+    // Out of reach (|x̃| ≈ 5.2 > 4), so that all 50 sweeps run.
+    const problem = createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [3, 3, 3] }] });
     const s = ccd.init(problem, new Float64Array(sk.dofCount), { tolerance: 0, minImprovement: -1, maxIterations: 50 });
     const { theta, f, fk } = s;
     solve(ccd, problem, theta, undefined, s);

@@ -1,0 +1,69 @@
+/**
+ * `kinelab solve --targets` as a whole process (Node start-up, BVH parse, 50,000
+ * solves with LM, 50,000 JSON lines) beside a plain Node script that runs three.js's
+ * CCDIKSolver on the same 50,000 targets and prints the same kind of lines
+ * (bench/ccdik-targets.mjs). The chain: 10 unit bones with 3-DOF ball joints, written
+ * as a BVH file; targets inside 0.7 of the reach. Target (issue #3): kinelab ≥ 10×
+ * faster. Both write to a file; the wall-clock time of each process counts.
+ */
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { bench, describe } from 'vitest';
+import { makeClip, writeBvh, type BvhJointSpec } from '../src/bvh';
+import { makeTargets } from './ik-peers';
+
+const BONES = 10;
+const COUNT = 50_000;
+const root = fileURLToPath(new URL('..', import.meta.url));
+const dir = mkdtempSync(join(tmpdir(), 'kinelab-bench-'));
+
+// The chain as BVH: bone0 … bone9, each three rotation channels, then an End Site (bone9_end).
+const specs: BvhJointSpec[] = [];
+for (let i = 0; i < BONES; i++) specs.push({ name: `bone${i}`, parent: i - 1, offset: [i === 0 ? 0 : 1, 0, 0], channels: ['Xrotation', 'Yrotation', 'Zrotation'] });
+specs.push({ parent: BONES - 1, offset: [1, 0, 0], endSite: true });
+const bvh = join(dir, 'chain.bvh');
+writeFileSync(bvh, writeBvh(makeClip(specs, new Float64Array(3 * BONES), 1, 1 / 30)));
+const csv = join(dir, 'targets.csv');
+writeFileSync(csv, makeTargets(BONES, COUNT, 7).map((t) => t.join(',')).join('\n') + '\n');
+
+interface Run { readonly name: string; readonly args: string[]; best: number; lines: number; within: number }
+const runs: Run[] = [
+  { name: 'kinelab solve --targets (LM)', args: [join(root, 'bin/kinelab.mjs'), 'solve', bvh, '--effector', `bone${BONES - 1}_end`, '--targets', csv], best: Infinity, lines: 0, within: 0 },
+  { name: 'node + three CCDIKSolver', args: [join(root, 'bench/ccdik-targets.mjs'), String(BONES), csv], best: Infinity, lines: 0, within: 0 },
+];
+
+function runOnce(r: Run): void {
+  const out = join(dir, `${r.name.split(' ')[0]}.jsonl`);
+  const t0 = performance.now();
+  const p = spawnSync(process.execPath, r.args, { cwd: root, stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 1 << 30 });
+  const ms = performance.now() - t0;
+  if (p.status !== 0) throw new Error(`${r.name} failed with exit code ${p.status}`);
+  writeFileSync(out, p.stdout);
+  r.best = Math.min(r.best, ms);
+  const lines = readFileSync(out, 'utf8').trim().split('\n');
+  r.lines = lines.length;
+  r.within = lines.filter((l) => JSON.parse(l).error <= 1e-6).length;
+}
+
+// Warm the CLI bundle (bin/kinelab.mjs rebuilds it when a source is newer), then time
+// each process three times, interleaved, and keep the best.
+spawnSync(process.execPath, [join(root, 'bin/kinelab.mjs'), '--version'], { cwd: root });
+for (let round = 0; round < 3; round++) for (const r of runs) runOnce(r);
+
+{
+  const [ours, three] = runs;
+  const lines = ['', `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of 3)`, ''];
+  for (const r of runs) {
+    lines.push(`  ${r.name.padEnd(30)} ${(r.best / 1000).toFixed(2).padStart(7)} s   ${((r.best * 1000) / COUNT).toFixed(2).padStart(7)} µs/target   ${r.lines} lines, ${((100 * r.within) / r.lines).toFixed(1)} % within 1e-6`);
+  }
+  const ratio = three.best / ours.best;
+  lines.push('', `  kinelab is ${ratio.toFixed(1)}× faster; target ≥ 10×: ${ratio >= 10 ? 'met' : 'NOT met'}`, '');
+  console.log(lines.join('\n'));
+}
+
+describe(`${COUNT} targets as a whole process`, () => {
+  for (const r of runs) bench(r.name, () => { spawnSync(process.execPath, r.args, { cwd: root, stdio: 'ignore' }); }, { iterations: 1, time: 0, warmupIterations: 0, warmupTime: 0 });
+});
