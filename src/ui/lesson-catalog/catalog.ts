@@ -1,0 +1,60 @@
+/**
+ * The lessons as a list of links, each with its title, its one-line summary and a
+ * thumbnail of its first step. A lesson that cannot be read is listed with its first
+ * fault (file:line: field: message) and still links to its page, which shows them all.
+ *
+ *   renderLessonCatalog(host)    // appends a <section class="lesson-catalog"> to host
+ */
+import { formatIssue } from '../../lessons';
+import { lessonLibrary } from '../lesson-view/library';
+import { thumbnailSvg } from './thumbnail';
+import './catalog.css';
+
+export function renderLessonCatalog(host: HTMLElement): HTMLElement {
+  const list = document.createElement('ol');
+  list.className = 'lesson-catalog';
+  list.setAttribute('aria-label', 'Lessons');
+  for (const entry of lessonLibrary().entries) {
+    const li = document.createElement('li');
+    const a = document.createElement('a');
+    a.className = 'lesson-card';
+    a.href = `#/lesson/${encodeURIComponent(entry.id)}`;
+    a.dataset.lesson = entry.id;
+    const lesson = entry.lesson;
+    const thumb = document.createElement('div');
+    thumb.className = 'thumb';
+    thumb.setAttribute('aria-hidden', 'true');
+    const first = lesson?.steps[0];
+    const svg = first ? thumbnailSvg(first, lesson!.meta.title) : null;
+    if (svg) thumb.innerHTML = svg;
+    else thumb.classList.add('none');
+    const text = document.createElement('div');
+    text.className = 'text';
+    const h = document.createElement('h3');
+    const p = document.createElement('p');
+    if (lesson) {
+      h.textContent = `${lesson.meta.order}. ${lesson.meta.title}`;
+      p.textContent = lesson.meta.summary;
+      const meta = document.createElement('span');
+      meta.className = 'meta';
+      meta.textContent = `${lesson.steps.length} steps`;
+      text.append(h, p, meta);
+    } else {
+      h.textContent = entry.file;
+      p.textContent = 'This lesson cannot be read.';
+      text.append(h, p);
+    }
+    if (entry.issues.length > 0) {
+      a.classList.add('faulty');
+      const f = document.createElement('code');
+      f.className = 'fault';
+      f.textContent = formatIssue(entry.issues[0]) + (entry.issues.length > 1 ? ` (and ${entry.issues.length - 1} more)` : '');
+      text.appendChild(f);
+    }
+    a.append(thumb, text);
+    li.appendChild(a);
+    list.appendChild(li);
+  }
+  host.appendChild(list);
+  return list;
+}

@@ -1,0 +1,200 @@
+/**
+ * The formula panel of a lesson step: the step's formula with the numbers of the event
+ * at the cursor, and the terms the step highlights (`highlight.terms`, written as in
+ * the lesson: Q_0, R_1, Q_0^T, p_{i+1}) on a pale background.
+ *
+ *  - FK root to leaf, per joint j with parent k:  p_j = p_k + Q_k l_k,  Q_j = Q_k R_j;
+ *  - FK leaf to root, per joint j:               x ← l_k + R_j x;
+ *  - rotations:  R_j = Q_kᵀ Q_j  and, relative to a joint m,  R_j^m = Q_mᵀ Q_j;
+ *  - reachability: r_min ≤ ‖x̃ − p_base‖ ≤ r_max;  the Jacobian: J = ∂f/∂θ, column by column;
+ *  - the solvers' update formulas come from the playground's describeEvent, so the
+ *    page says the same thing in both places.
+ */
+import { mat3FromQuat } from '../../kinematics/rotation';
+import type { Skeleton } from '../../kinematics/skeleton';
+import type { LessonTrace, StepState } from '../../lessons';
+import type { Problem } from '../../solvers/problem';
+import type { TraceEvent } from '../../trace/trace';
+import { conditioningAt } from '../../analysis/conditioning';
+import { chainReach } from '../../app/chains';
+import { describeEvent } from '../../app/playground/describe';
+import { matrixOf } from '../../app/playground/event-overlay';
+import { palette } from '../../scene/palette';
+import type { FormulaRow } from '../formula-panel';
+import { colored, texMatrix, texNumber, texVector } from '../tex';
+
+export interface FormulaContext {
+  readonly state: StepState;
+  readonly trace: LessonTrace;
+  readonly cursor: number;
+  readonly skeleton: Skeleton;
+  readonly problem?: Problem;
+  readonly terms: readonly string[];
+}
+
+export interface FormulaContent {
+  /** A sentence on what the method does at this event (plain text). */
+  readonly explain: string;
+  readonly rows: FormulaRow[];
+}
+
+/** "Q_{0}^{\mathsf T}", "Q_0^T" and "Q_{0}^T" all name the same term. */
+export function termKey(t: string): string {
+  return t.replace(/\\mathsf\s*/g, '').replace(/[{}\s\\]/g, '');
+}
+
+const _m = new Float64Array(9);
+const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
+const vec = (v: unknown) => (isNums(v) ? texVector(v) : '\\text{--}');
+const deg = (rad: number) => `${texNumber((rad * 180) / Math.PI, 4)}^\\circ`;
+
+/**
+ * A rotation as the reader would write it: I, R_z(45°) for a turn about one world
+ * axis, otherwise its 3 × 3 matrix.
+ */
+export function texRotation(q: unknown): string {
+  if (!isNums(q) || q.length !== 4) return '\\text{--}';
+  const [x, y, z, w] = q;
+  const s = Math.hypot(x, y, z);
+  if (s < 1e-12) return 'I';
+  // angle = 2 atan2(|v|, w); a single-axis turn names that axis.
+  const angle = 2 * Math.atan2(s, w);
+  const axes: [number, string][] = [[x, 'x'], [y, 'y'], [z, 'z']];
+  const only = axes.filter(([c]) => Math.abs(c) > 1e-12);
+  if (only.length === 1) return `R_${only[0][1]}(${deg(Math.sign(only[0][0]) * angle)})`;
+  mat3FromQuat(_m, q);
+  // Column-major m[c·3 + r] to row-major.
+  const rm = [_m[0], _m[3], _m[6], _m[1], _m[4], _m[7], _m[2], _m[5], _m[8]];
+  return texMatrix(rm, 3, 3, 3);
+}
+
+export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
+  const { state, trace } = ctx;
+  const formula = state.view.formula;
+  if (formula === 'none') return null;
+  const marked = new Set(ctx.terms.map(termKey));
+  /** A term, highlighted when the step names it. */
+  const T = (key: string, tex: string) => (marked.has(termKey(key)) ? `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}` : tex);
+  const e = trace.events[ctx.cursor];
+  if (!e) return null;
+  if (trace.kind === 'fk') return fkRows(ctx, e, T);
+  if (trace.kind === 'fk-leaf-to-root') return leafRows(ctx, e, T);
+  const solve = trace.solve;
+  if (!solve || !ctx.problem) return null;
+  const ev = e as TraceEvent;
+  const prev = ctx.cursor > 0 ? (trace.events[ctx.cursor - 1] as TraceEvent) : null;
+  const base = describeEvent(solve, ev, prev, ctx.problem);
+  const rows: FormulaRow[] = [];
+  let explain = base.explain;
+  if (formula === 'jacobian') {
+    const j = jacobianRows(ctx, ev, T);
+    rows.push(...j.rows);
+    explain = j.explain;
+  } else {
+    if (formula === 'reachability') rows.push(...reachRows(ctx, T));
+    rows.push(...base.rows);
+  }
+  if (state.view.overlays.includes('manipulability')) {
+    const c = conditioningAt(ctx.problem, ev.theta);
+    rows.push({ key: 'conditioning', tex: `\\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}` });
+  }
+  return { explain, rows };
+}
+
+type Mark = (key: string, tex: string) => string;
+
+function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Mark): FormulaContent {
+  const { skeleton, state } = ctx;
+  const rows: FormulaRow[] = [];
+  const relTo = state.run.relativeTo;
+  const rotations = state.view.formula === 'rotations' || state.view.formula === 'relative-rotation';
+  if (e.type === 'start') {
+    const theta = isNums(e.theta) ? e.theta : [];
+    const shown = theta.map((v, k) => (skeleton.dofs[k]?.kind === 'translation' ? `${texNumber(v)}\\,\\text{m}` : deg(v)));
+    rows.push({ text: 'Root to leaf: every joint from its parent' });
+    rows.push({ key: 'formula', tex: rotations ? `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')} \\iff ${T('R_i', 'R_i')} = ${T('Q_{i-1}^T', 'Q_{i-1}^{\\mathsf T}')}\\,${T('Q_i', 'Q_i')}`
+      : `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')},\\qquad ${T('p_{i+1}', 'p_{i+1}')} = ${T('p_i', 'p_i')} + ${T('Q_i', 'Q_i')}\\,${T('l_i', 'l_i')}` });
+    if (shown.length) rows.push({ key: 'theta', tex: `\\theta = (${shown.join(',\\ ')})` });
+    return { explain: 'The pose θ is given; forward kinematics computes every joint\'s orientation Q and position p from it, starting at the root.', rows };
+  }
+  const j = e.joint as number;
+  const k = e.parent as number;
+  const name = String(e.name);
+  rows.push({ text: k < 0 ? `Joint ${j}, ${name}: the root` : `Joint ${j}, ${name}; its parent is joint ${k}, ${skeleton.joints[k]?.name ?? '?'}` });
+  const J = `{${j}}`, K = `{${k}}`;
+  if (k < 0) {
+    rows.push({ key: 'Q', tex: `${T(`Q_${j}`, `Q_${J}`)} = ${T(`R_${j}`, `R_${J}`)} = ${texRotation(e.Q)}` });
+    rows.push({ key: 'p', tex: `${T(`p_${j}`, `p_${J}`)} = ${vec(e.p)}` });
+  } else {
+    rows.push({ key: 'pformula', tex: `${T(`p_${j}`, `p_${J}`)} = ${T(`p_${k}`, `p_${K}`)} + ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`l_${k}`, `l_${K}`)}` });
+    rows.push({ key: 'p', tex: `${vec(e.p)} = ${vec(e.pParent)} + ${texRotation(e.Qparent)}\\,${vec(e.l)}` });
+    rows.push({ key: 'Qformula', tex: `${T(`Q_${j}`, `Q_${J}`)} = ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`R_${j}`, `R_${J}`)} = ${texRotation(e.Qparent)}\\,${texRotation(e.R)} = ${texRotation(e.Q)}` });
+  }
+  if (rotations && k >= 0) {
+    rows.push({ key: 'recovered', tex: `${T(`R_${j}`, `R_${J}`)} = ${T(`Q_${k}^T`, `Q_${K}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrecovered)}` });
+  }
+  if (relTo !== undefined && e.Rrel !== undefined) {
+    const m = skeleton.joints.findIndex((x) => x.name === relTo);
+    const M = `{${m}}`;
+    rows.push({ key: 'relative', tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})` });
+  }
+  return {
+    explain: k < 0 ? 'The root\'s parent is the world: its orientation is its own rotation.'
+      : 'The parent\'s orientation turns the bone into world axes; adding it to the parent\'s position places this joint. Orientations compose parent on the left.',
+    rows,
+  };
+}
+
+function leafRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Mark): FormulaContent {
+  const { skeleton, trace } = ctx;
+  const rows: FormulaRow[] = [];
+  if (e.type === 'start') {
+    rows.push({ text: `Leaf to root: the point x₀ in the frame of ${String(e.name)}` });
+    rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${T('l_{i-1}', 'l_{i-1}')} + ${T('R_i', 'R_i')}\\,${T('x', 'x')}` });
+    rows.push({ key: 'x', tex: `${T('x_0', 'x_0')} = ${vec(e.x)}` });
+    return { explain: 'Start with the point in its own joint\'s frame and move it up one frame per joint, towards the root.', rows };
+  }
+  const j = e.joint as number;
+  const k = skeleton.parents[j];
+  const J = `{${j}}`, K = `{${k}}`;
+  rows.push({ text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}` });
+  rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${T(`l_${k}`, `l_${K}`)} + ${T(`R_${j}`, `R_${J}`)}\\,${T('x', 'x')}` });
+  rows.push({ key: 'x', tex: `${vec(e.x)} = ${vec(e.l)} + ${texRotation(e.R)}\\,${vec(e.xBefore)}` });
+  if (ctx.cursor === trace.events.length - 1) {
+    rows.push({ key: 'check', tex: `\\text{root to leaf: } p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}` });
+  }
+  return { explain: 'Each step rotates the point by the joint\'s own rotation and adds the bone that leads to it: the point is now in the parent\'s frame.', rows };
+}
+
+function reachRows(ctx: FormulaContext, T: Mark): FormulaRow[] {
+  const { problem, state } = ctx;
+  if (!problem || !state.target) return [];
+  const eff = problem.effectors[0].joint;
+  const { rMin, rMax } = chainReach(problem.skeleton, problem.base, eff);
+  const d = Math.hypot(state.target[0], state.target[1], state.target[2]);
+  const where = d > rMax ? 'outside the reach: unreachable' : d < rMin ? 'inside the inner hole: unreachable' : 'in the reachable band';
+  return [
+    { key: 'reach', tex: `${T('r_{min}', 'r_{\\min}')} = ${texNumber(rMin)} \\le ${T('\\|\\tilde x - p_0\\|', '\\|\\tilde x - p_0\\|')} = ${texNumber(d)} \\le ${T('r_{max}', 'r_{\\max}')} = ${texNumber(rMax)}` },
+    { hint: true, text: `The target is ${where}.` },
+  ];
+}
+
+function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaContent {
+  const problem = ctx.problem!;
+  const { n, m } = problem;
+  const J = matrixOf(e.J, m, n);
+  const o = ctx.trace.solve?.options ?? {};
+  const method = String(o.jacobian ?? 'geometric');
+  const methodText = method === 'fd' ? `finite differences, ${String(o.fdMode ?? 'central')}, h = ${String(o.fdStep ?? 1e-6)}` : method === 'ad' || method === 'autodiff' ? 'automatic differentiation' : 'geometric';
+  const rows: FormulaRow[] = [{ text: `The Jacobian at the start of iteration ${e.iteration} (${methodText})` }];
+  const col = (k: number) => colored(palette.jacobian, `\\frac{\\partial f}{\\partial \\theta_{${k + 1}}}`);
+  rows.push({ key: 'formula', tex: `${T('J', colored(palette.jacobian, 'J'))} = \\begin{bmatrix}${Array.from({ length: Math.min(n, 6) }, (_, k) => col(k)).join('&')}${n > 6 ? '&\\cdots' : ''}\\end{bmatrix}` });
+  rows.push({ key: 'column', tex: `\\text{hinge } i:\\ ${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})` });
+  if (J) rows.push({ key: 'J', tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(J.slice(0, 3 * n), 3, n, 4))}` });
+  const explain = method === 'geometric'
+    ? 'Each column is how fast the effector moves per radian of one joint: for a hinge, the axis a crossed with the lever from the joint to the effector.'
+    : method === 'fd'
+      ? 'Finite differences: move one DOF by a small h, run FK again and divide the change of the effector by h.'
+      : 'Automatic differentiation: FK run once on dual numbers gives each column exactly.';
+  return { explain, rows };
+}
