@@ -12,7 +12,9 @@ import { chromium } from 'playwright-core';
 import { serve } from '../scripts/serve.mjs';
 
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
-const site = await serve({ dir: 'dist', base: '/kinelab/' });
+// KINELAB_DIST=/tmp/my-build measures another build than dist/ (see tests/browser/helpers.ts).
+const DIST = process.env.KINELAB_DIST || 'dist';
+const site = await serve({ dir: DIST, base: '/kinelab/' });
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ARGS });
 const stat = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -32,7 +34,7 @@ async function firstView(route, readyFn) {
   if (interactive) console.log(`  (${route}: main.ts ran at ${start?.toFixed(0)} ms, interactive at ${interactive.toFixed(0)} ms)`);
   let gz = 0, raw = 0;
   for (const f of js) {
-    const body = await readFile(join('dist', f));
+    const body = await readFile(join(DIST, f));
     raw += body.length;
     gz += gzipSync(body, { level: 9 }).length;
   }

@@ -2,6 +2,10 @@
  * Shared set-up for the browser tests: Debian's Chromium through playwright-core
  * (flags from DESIGN.md), and the built site served from dist/ by scripts/serve.mjs
  * on a free port of 127.0.0.1, under a base path like a real host would use.
+ *
+ * KINELAB_DIST=/tmp/my-build serves another build instead of dist/ (Vite refuses a
+ * second build into dist/ while another one runs, so an engineer testing their own
+ * change builds with `npx vite build --outDir /tmp/my-build` and points the tests there).
  */
 import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
 // @ts-expect-error: a plain .mjs script without types
@@ -18,8 +22,11 @@ export interface Site {
   close(): Promise<void>;
 }
 
+/** The build the tests serve: $KINELAB_DIST, or dist/. */
+export const DIST_DIR = process.env.KINELAB_DIST || 'dist';
+
 export function serveDist(base = '/sub/kinelab/'): Promise<Site> {
-  return serve({ dir: 'dist', base, port: 0 }) as Promise<Site>;
+  return serve({ dir: DIST_DIR, base, port: 0 }) as Promise<Site>;
 }
 
 export function launch(): Promise<Browser> {

@@ -2,14 +2,19 @@
  * The playground's model, without the DOM: a chain, its start pose θ₀, a target, a
  * solver with its options, the pose on screen, and the trace recorded from θ₀.
  *
- *  - Dragging the target re-solves every frame with the fast path (solve()),
- *    warm-started from the pose on screen, like a rig in an animation tool.
+ *  - Dragging the target re-solves every frame with the fast path, warm-started
+ *    from the pose on screen, like a rig in an animation tool. The solver's state is
+ *    made once (init) and restarted every frame with reset(state, θ), so a frame
+ *    allocates nothing; it is made again only when the solver, its options or the
+ *    problem change.
  *  - When the drag ends, the pose before the drag becomes θ₀ and the solve from θ₀
  *    to the new target is recorded (record()), so the playback shows the whole move.
  *  - Playback is a cursor over that trace: it never re-solves.
  */
 import { createProblem, type Problem } from '../../solvers/problem';
-import { record, solve } from '../../solvers/run';
+import { record } from '../../solvers/run';
+import { getSolver as registryEntry, type SolverEntry } from '../../solvers/registry';
+import type { SolverState } from '../../solvers/solver';
 import type { SolveStatus, SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import type { ChainPreset } from '../chains';
 import { quantiseDegrees, quantiseMetres, type Granularity, type OptionValue } from '../url-state';
@@ -26,6 +31,15 @@ export interface LiveResult {
   readonly error: number;
   readonly iterations: number;
   readonly status: SolveStatus;
+}
+
+/** The live solve's reusable state and what it was made for. */
+interface LiveSolver {
+  readonly entry: SolverEntry;
+  readonly state: SolverState;
+  readonly problem: Problem;
+  /** step() calls allowed per frame: maxIterations + 1, as in run.ts's solve(). */
+  readonly limit: number;
 }
 
 export class IkSession {
@@ -69,13 +83,24 @@ export class IkSession {
   /** The options for live solves, built once per change (not per frame). */
   private liveOptions: Record<string, unknown> = {};
 
+  private live: LiveSolver | null = null;
+  /** What solveLive() returns: one object, overwritten every frame. */
+  private readonly liveResult: { error: number; iterations: number; status: SolveStatus } = { error: 0, iterations: 0, status: 'running' };
+  /** How many times the live state was built (init); the tests check that a drag builds it once. */
+  liveInits = 0;
+
   setSolver(kind: SolverKind, options: Record<string, OptionValue>, limits: boolean): void {
+    const changed = kind !== this.solverKind || JSON.stringify(options) !== JSON.stringify(this.options);
     this.solverKind = kind;
     this.options = options;
-    this.liveOptions = liveOptionsOf(options);
+    if (changed) {
+      this.liveOptions = liveOptionsOf(options);
+      this.live = null;
+    }
     if (limits !== this.limits) {
       this.limits = limits;
       this.problem = this.makeProblem(this.target);
+      this.live = null;
     }
   }
 
@@ -88,12 +113,32 @@ export class IkSession {
     this.dragStart.set(this.theta);
   }
 
-  /** One frame of dragging: solve from the pose on screen to the current target. */
+  /**
+   * One frame of dragging: solve from the pose on screen to the current target. The
+   * state is restarted in place (reset reads the problem's target as it is now), so
+   * nothing is allocated; the returned object is reused by the next call.
+   */
   solveLive(): LiveResult {
-    const solver = getSolver(this.solverKind);
-    const r = solve(solver, this.problem, this.theta, this.liveOptions);
-    this.theta.set(r.theta);
-    return { error: r.error, iterations: r.iterations, status: r.status };
+    const live = this.liveSolver();
+    const s = live.entry.reset(live.state, this.theta);
+    const { solver } = live.entry;
+    for (let k = 0; s.status === 'running' && k < live.limit; k++) solver.step(s);
+    if (s.status === 'running') s.status = 'max-iterations';
+    this.theta.set(s.theta);
+    const r = this.liveResult;
+    r.error = s.error; r.iterations = s.iteration; r.status = s.status;
+    return r;
+  }
+
+  /** The live state for the current solver, options and problem, made on first use. */
+  private liveSolver(): LiveSolver {
+    if (this.live && this.live.problem === this.problem && this.live.entry.kind === this.solverKind) return this.live;
+    const entry = registryEntry(this.solverKind);
+    const state = entry.solver.init(this.problem, this.theta, this.liveOptions);
+    this.liveInits++;
+    const max = entry.solver.defaults(this.liveOptions).maxIterations;
+    this.live = { entry, state, problem: this.problem, limit: (typeof max === 'number' ? max : LIVE_MAX_ITERATIONS) + 1 };
+    return this.live;
   }
 
   /**

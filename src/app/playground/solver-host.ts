@@ -1,41 +1,37 @@
 /**
- * The solvers the page can run: every Solver the solvers layer exports (an object
- * with a kind, init and step), found by kind. Reading the exports instead of a
- * hand-kept list means a solver that lands is offered without a UI change.
+ * The solvers the page can run, read from the solvers layer's registry
+ * (src/solvers/registry.ts: kind → solver, defaults, reset, capabilities), so a
+ * solver added there is offered in the page's menu without a UI change.
  */
-import * as solversLayer from '../../solvers';
+import { getSolver as registryEntry, listSolvers, unsupportedReason } from '../../solvers/registry';
+import type { Problem } from '../../solvers/problem';
 import type { Solver } from '../../solvers/solver';
 import type { SolverKind } from '../../trace/trace';
 
-export const SOLVER_TITLES: Record<SolverKind, string> = {
-  'two-joint': 'Two-joint (analytic)',
-  ccd: 'CCD',
-  gd: 'Gradient descent',
-  gn: 'Gauss–Newton',
-  lm: 'Levenberg–Marquardt',
-};
+/** Menu and legend names by kind, from the registry's labels. */
+export const SOLVER_TITLES: Record<SolverKind, string> = Object.fromEntries(listSolvers().map((e) => [e.kind, e.label])) as Record<SolverKind, string>;
 
 type AnySolver = Solver<Record<string, unknown>>;
-const ORDER: SolverKind[] = ['lm', 'gn', 'gd', 'ccd', 'two-joint'];
 
-const isSolver = (v: unknown): v is AnySolver =>
-  !!v && typeof v === 'object' && typeof (v as AnySolver).kind === 'string' && typeof (v as AnySolver).init === 'function'
-  && typeof (v as AnySolver).step === 'function' && typeof (v as AnySolver).defaults === 'function';
-
-let table: Map<SolverKind, AnySolver> | null = null;
-function registry(): Map<SolverKind, AnySolver> {
-  if (table) return table;
-  table = new Map();
-  for (const v of Object.values(solversLayer as Record<string, unknown>)) if (isSolver(v)) table.set(v.kind, v);
-  return table;
-}
-
+/** Every solver kind, in the registry's (the lecture's) order. */
 export function availableSolvers(): SolverKind[] {
-  return ORDER.filter((k) => registry().has(k));
+  return listSolvers().map((e) => e.kind);
 }
 
+export interface SolverChoice {
+  readonly kind: SolverKind;
+  readonly title: string;
+  readonly description: string;
+  /** Why this solver cannot take the problem, or null if it can. */
+  readonly unsupported: string | null;
+}
+
+/** The menu for a problem: every solver with a reason where it cannot solve this one. */
+export function solverChoices(problem: Problem): SolverChoice[] {
+  return listSolvers().map((e) => ({ kind: e.kind, title: e.label, description: e.description, unsupported: unsupportedReason(e.kind, problem) }));
+}
+
+/** The solver object of a kind; an unknown kind throws an error that lists the known ones. */
 export function getSolver(kind: SolverKind): AnySolver {
-  const s = registry().get(kind);
-  if (!s) throw new Error(`the ${SOLVER_TITLES[kind] ?? kind} solver is not available in this build (have: ${availableSolvers().join(', ') || 'none'})`);
-  return s;
+  return registryEntry(kind).solver as AnySolver;
 }

@@ -22,7 +22,7 @@ import { TracePlots, type PlotSeries } from '../../ui/plots';
 import { textNumber } from '../../ui/tex';
 import { palette } from '../../scene/palette';
 import { IkSession, fromDegrees } from '../playground/session';
-import { availableSolvers, SOLVER_TITLES } from '../playground/solver-host';
+import { solverChoices, SOLVER_TITLES } from '../playground/solver-host';
 import { describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
 import { eventOverlay } from '../playground/event-overlay';
 
@@ -56,6 +56,7 @@ class Playground {
   private readonly fk: FkState;
   private readonly fkGhost: FkState;
   private readonly ghostTheta: Float64Array;
+  private readonly effectorTmp = new Float64Array(3);
   private readonly formula = new FormulaPanel();
   private readonly fkPanel: FkPanel;
   private readonly params: ParamsPanel;
@@ -183,7 +184,11 @@ class Playground {
     });
     this.fkHost.appendChild(this.fkPanel.element);
 
-    const solvers = availableSolvers().map((k) => ({ kind: k, title: SOLVER_TITLES[k] }));
+    // The registry's solvers that can take this chain's problem (two-joint needs a grandparent base, …).
+    const choices = solverChoices(this.session.problem);
+    const solvers = choices.filter((c) => c.unsupported === null || c.kind === this.state.solver).map((c) => ({ kind: c.kind, title: c.title }));
+    const cannot = choices.find((c) => c.kind === this.state.solver)?.unsupported;
+    if (cannot) ctx.toast(`${SOLVER_TITLES[this.state.solver]}: ${cannot}`, 'error');
     this.params = new ParamsPanel(guiHost, {
       chains: chainPresets().map((c) => ({ id: c.id, title: c.title })), chain: preset.id,
       solvers: solvers.length ? solvers : [{ kind: this.state.solver, title: SOLVER_TITLES[this.state.solver] }],
@@ -501,9 +506,11 @@ class Playground {
     this.playbar.refresh();
   }
 
-  private effectorPos(): number[] {
-    const j = this.preset.effector;
-    return [this.fk.p[3 * j], this.fk.p[3 * j + 1], this.fk.p[3 * j + 2]];
+  /** The effector's position from the FK on screen, in a buffer reused every frame. */
+  private effectorPos(): Float64Array {
+    const j = this.preset.effector, e = this.effectorTmp;
+    e[0] = this.fk.p[3 * j]; e[1] = this.fk.p[3 * j + 1]; e[2] = this.fk.p[3 * j + 2];
+    return e;
   }
 
   private refreshFormulas(): void {
