@@ -198,23 +198,25 @@ class ResultWriter {
   }
 
   line(s: SolverState): string {
-    const parts: string[] = [`{"status":"${s.status}","iterations":${s.iteration},"error":${num(s.error)},"effector":${vec(s.f)}`];
+    // Built with += (V8 joins such strings lazily), which makes far less garbage than parts and join.
+    let text = `{"status":"${s.status}","iterations":${s.iteration},"error":${num(s.error)},"effector":${vec(s.f)}`;
     if (this.problem.effectors.length > 1) {
-      parts.push(`,"effectors":{${this.effKeys.map((k, i) => `${k}:${vec(s.f, 3 * i)}`).join(',')}}`);
+      text += ',"effectors":{';
+      for (let i = 0; i < this.effKeys.length; i++) text += `${i ? ',' : ''}${this.effKeys[i]}:${vec(s.f, 3 * i)}`;
+      text += '}';
     }
     const nearest = (s as SolverState & { nearest?: unknown }).nearest;
     if (s.status === 'unreachable' && Array.isArray(nearest)) {
       const first = (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[];
-      parts.push(`,"nearest":${vec(first)}`);
+      text += `,"nearest":${vec(first)}`;
     }
-    parts.push(',"dofs":{');
+    text += ',"dofs":{';
     for (let i = 0; i < this.dofs.length; i++) {
       const k = this.dofs[i];
       const v = s.theta[k] === this.theta0[k] ? this.fileValue[i] : s.theta[k] * this.dofScale[i];
-      parts.push(`${i ? ',' : ''}${this.dofKeys[i]}:${num(v)}`);
+      text += `${i ? ',' : ''}${this.dofKeys[i]}:${num(v)}`;
     }
-    parts.push('}}\n');
-    return parts.join('');
+    return `${text}}}\n`;
   }
 }
 
