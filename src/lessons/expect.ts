@@ -27,7 +27,8 @@ export function checkExpect(expect: Expect | undefined, trace: LessonTrace, curs
   const fail = (path: Path, message: string) => faults.push({ path: ['expect', ...path], message });
   const solveOnly = (key: string) => {
     if (trace.kind === 'solve') return true;
-    fail([key], `an ${trace.kind} trace has no ${key}; it applies to solve steps`);
+    const article = /^(fk|[aeiou])/.test(trace.kind) ? 'an' : 'a';
+    fail([key], `${article} ${trace.kind} trace has no ${key}; it applies to solve steps${trace.kind === 'race' || trace.kind === 'batch' ? ' (a contestant\'s is at.<name>.status, e.g. lm.status)' : ''}`);
     return false;
   };
 
@@ -124,10 +125,15 @@ export function compareAt(trace: LessonTrace, cursor: number, path: readonly (st
     if (!r || !r.found) return `${what}: ${r?.reason ?? `"${b}" is not a value name`}`;
     return r.value as number | number[];
   };
-  if (typeof c === 'boolean' || typeof c === 'string') {
+  if (typeof c === 'boolean' || typeof c === 'string' || c === null) {
     return v === c ? undefined : `${name} is ${show(v)}, expected ${show(c)}`;
   }
-  if (typeof c === 'number' || Array.isArray(c)) return near(name, v, c, DEFAULT_TOL);
+  if (Array.isArray(c) && c.some((x) => typeof x === 'string')) {
+    // A list of names (DOFs, joints) is compared exactly, entry by entry.
+    const same = Array.isArray(v) && v.length === c.length && c.every((x, i) => v[i] === x);
+    return same ? undefined : `${name} is ${show(v)}, expected ${show(c)}`;
+  }
+  if (typeof c === 'number' || Array.isArray(c)) return near(name, v, c as number | number[], DEFAULT_TOL);
   const num = (x: unknown) => (typeof x === 'number' ? x : undefined);
   const checks: [keyof typeof c, (x: number, b: number) => boolean, string][] = [
     ['below', (x, b) => x < b, 'below'], ['above', (x, b) => x > b, 'above'],

@@ -11,7 +11,9 @@ export { splitLesson, type Block, type LessonSource, type StepSource } from './s
 export { parseLesson, findStep, type Lesson, type LessonStep, type ParseResult } from './parse';
 export { mergeState } from './merge';
 export { buildScene, poseToTheta, StateError, type BvhLoader, type BvhScene, type BuiltScene } from './scene';
-export { cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace, type TraceKind } from './trace';
+export { clipTrace, cursorOf, eulerOrderOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace, type TraceKind } from './trace';
+export { batchTrace, contestantName, raceTrace, type NamedContestant } from './race-trace';
+export { builtInCharacter, builtInClip, type BuiltInCharacter, type BuiltInClip } from './builtins';
 export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
 export { checkExpect, compareAt, show, type ExpectFault } from './expect';
 export { lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, type LiveFilter, type LiveRef, type Lookup, type ValuePath } from './values';

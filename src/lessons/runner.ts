@@ -12,8 +12,9 @@ import type { Skeleton } from '../kinematics/skeleton';
 import type { StepState } from './schema';
 import type { LessonStep } from './parse';
 import { buildScene, jointByName, poseToTheta, StateError, type BvhLoader } from './scene';
-import { cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace } from './trace';
-import { listNames } from './issues';
+import { clipTrace, cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace } from './trace';
+import { batchTrace, contestantName, raceTrace, type NamedContestant } from './race-trace';
+import { listNames, type Path } from './issues';
 
 /** The Solver for a kind (src/solvers/registry.ts), or undefined if it is not available. */
 export type SolverLookup = (kind: SolverKind) => Solver | undefined;
@@ -46,9 +47,11 @@ export function runStep(step: Pick<LessonStep, 'state'>, options: RunOptions = {
 }
 
 function traceKey(s: StepState): string {
-  const { scene, pose, target, effector, effectors, base, solver } = s;
+  const { scene, pose, target, effector, effectors, base, solver, race } = s;
   const { trace, joint, point, relativeTo } = s.run;
-  return JSON.stringify({ scene, pose, target, effector, effectors, base, solver, trace, joint, point, relativeTo });
+  // Only what the trace depends on: a solve ignores `race`, a race ignores `solver`.
+  const method = trace === 'race' || trace === 'batch' ? { race } : { solver };
+  return JSON.stringify({ scene, pose, target, effector, effectors, base, ...method, trace, joint, point, relativeTo });
 }
 
 function record_(state: StepState, options: RunOptions): StepRun {
@@ -58,7 +61,17 @@ function record_(state: StepState, options: RunOptions): StepRun {
   const run = state.run;
   if (run.trace === 'fk') {
     const j = run.relativeTo === undefined ? undefined : jointByName(skeleton, run.relativeTo, ['run', 'relativeTo']);
-    return { skeleton, theta0, trace: fkRootToLeafTrace(skeleton, theta0, j), cursor: 0 };
+    const clip: Record<string, unknown> = {};
+    if (scene.clip) {
+      clip.frame = scene.frame;
+      clip.frameCount = scene.clip.frameCount;
+      if (scene.clip.frameTime !== undefined) clip.frameTime = scene.clip.frameTime;
+    }
+    return { skeleton, theta0, trace: fkRootToLeafTrace(skeleton, theta0, j, clip), cursor: 0 };
+  }
+  if (run.trace === 'clip') {
+    if (!scene.clip) throw new StateError(['run', 'trace'], 'a clip trace plays the frames of a BVH clip: set scene.bvh (a file or a builtin)');
+    return { skeleton, theta0: Float64Array.from(scene.clip.pose(0)), trace: clipTrace(skeleton, scene.clip), cursor: 0 };
   }
   if (run.trace === 'fk-leaf-to-root') {
     const fallback = state.effector?.joint ?? (scene.end === undefined ? undefined : skeleton.joints[scene.end].name);
@@ -70,14 +83,10 @@ function record_(state: StepState, options: RunOptions): StepRun {
   }
 
   const problem = buildProblem(state, skeleton, scene.end);
+  if (run.trace === 'race' || run.trace === 'batch') return recordRace(state, skeleton, theta0, problem, options);
   if (!state.solver) throw new StateError(['solver'], 'missing: a solve step needs a solver (solver: { kind: … })');
   const { kind, ...opts } = state.solver;
-  const solver = options.solvers?.(kind);
-  if (!solver) throw new StateError(['solver', 'kind'], `the ${kind} solver is not available in this build`);
-  const known = Object.keys(solver.defaults());
-  for (const name of Object.keys(opts)) {
-    if (!known.includes(name)) throw new StateError(['solver', name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
-  }
+  const solver = solverFor(kind, opts, ['solver'], options);
   let trace;
   try {
     trace = record(solver, problem, theta0, opts as never);
@@ -85,6 +94,42 @@ function record_(state: StepState, options: RunOptions): StepRun {
     throw new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`);
   }
   return { skeleton, theta0, problem, trace: fromSolverTrace(trace), cursor: 0 };
+}
+
+/** The solver of a kind, with its options checked against the solver's own names. */
+function solverFor(kind: SolverKind, opts: Record<string, unknown>, at: Path, options: RunOptions): Solver {
+  const solver = options.solvers?.(kind);
+  if (!solver) throw new StateError([...at, 'kind'], `the ${kind} solver is not available in this build`);
+  const known = Object.keys(solver.defaults());
+  for (const name of Object.keys(opts)) {
+    if (!known.includes(name)) throw new StateError([...at, name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
+  }
+  return solver;
+}
+
+/** A race (one target, aligned traces) or a batch (many random targets) over `race.solvers`. */
+function recordRace(state: StepState, skeleton: Skeleton, theta0: Float64Array, problem: Problem, options: RunOptions): StepRun {
+  const spec = state.race;
+  if (!spec) throw new StateError(['race'], `missing: a ${state.run.trace} step needs race: { solvers: [{ kind: ccd }, { kind: lm }, …] }`);
+  const seen = new Map<string, number>();
+  const contestants: NamedContestant[] = spec.solvers.map((c, i) => {
+    const { kind, name: _name, ...opts } = c;
+    const at: Path = ['race', 'solvers', i];
+    const name = contestantName(c);
+    const before = seen.get(name);
+    if (before !== undefined) throw new StateError([...at, c.name ? 'name' : 'kind'], `"${name}" already names contestant ${before + 1}: give each contestant its own name (e.g. name: ${name}2)`);
+    seen.set(name, i);
+    return { kind, name, spec: c, solver: solverFor(kind, opts, at, options), options: opts as never };
+  });
+  let trace: LessonTrace;
+  try {
+    trace = state.run.trace === 'race'
+      ? raceTrace(problem, theta0, contestants, spec.align)
+      : batchTrace(problem, theta0, contestants, spec.targets, spec.seed);
+  } catch (err) {
+    throw new StateError(['race', 'solvers'], `the ${state.run.trace} cannot run: ${(err as Error).message}`);
+  }
+  return { skeleton, theta0, problem, trace, cursor: 0 };
 }
 
 function buildProblem(state: StepState, skeleton: Skeleton, end: number | undefined): Problem {

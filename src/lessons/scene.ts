@@ -8,6 +8,7 @@ import { toRadians } from '../kinematics/units';
 import type { EulerOrder } from '../kinematics/rotation';
 import type { Chain, Pose, Scene } from './schema';
 import { listNames, type Path } from './issues';
+import { builtInClip, builtInCharacter } from './builtins';
 
 export class StateError extends Error {
   override name = 'StateError';
@@ -20,6 +21,8 @@ export class StateError extends Error {
 export interface BvhScene {
   readonly skeleton: Skeleton;
   readonly frameCount: number;
+  /** Seconds per frame, when the loader knows it (the clip trace then gives each frame's time). */
+  readonly frameTime?: number;
   pose(frame: number): Float64Array;
 }
 
@@ -32,22 +35,35 @@ export interface BuiltScene {
   readonly end?: number;
   /** θ from the scene itself (a BVH frame), before `pose` is applied. */
   readonly theta: Float64Array;
+  /** The clip of a BVH scene, and the frame θ came from. */
+  readonly clip?: BvhScene;
+  readonly frame?: number;
 }
 
 export function buildScene(scene: Scene | undefined, loadBvh?: BvhLoader): BuiltScene {
-  if (!scene || (!scene.chain && !scene.bvh)) throw new StateError(['scene'], 'missing: set scene.chain (bones inline) or scene.bvh (a clip)');
-  if (scene.chain && scene.bvh) throw new StateError(['scene'], 'set either chain or bvh, not both (set the other to null)');
+  const kinds = scene ? (['chain', 'bvh', 'character'] as const).filter((k) => scene[k] !== undefined) : [];
+  if (!scene || kinds.length === 0) throw new StateError(['scene'], 'missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)');
+  if (kinds.length > 1) throw new StateError(['scene'], `set one of chain, bvh and character, not ${kinds.join(' and ')} (set the others to null)`);
+  if (scene.character) {
+    const skeleton = builtInCharacter(scene.character);
+    return { skeleton, theta: new Float64Array(skeleton.dofCount) };
+  }
   if (scene.bvh) {
-    if (!loadBvh) throw new StateError(['scene', 'bvh'], 'BVH scenes cannot be loaded here (no BVH loader was given)');
+    const { file, builtin, frame } = scene.bvh;
+    if (file !== undefined && builtin !== undefined) throw new StateError(['scene', 'bvh'], 'set either file or builtin, not both (set the other to null)');
+    if (file === undefined && builtin === undefined) throw new StateError(['scene', 'bvh'], 'missing: file (a BVH file next to the lesson) or builtin (one of the project\'s own clips)');
     let clip: BvhScene;
-    try {
-      clip = loadBvh(scene.bvh.file);
-    } catch (err) {
-      throw new StateError(['scene', 'bvh', 'file'], (err as Error).message);
+    if (builtin !== undefined) clip = builtInClip(builtin);
+    else {
+      if (!loadBvh) throw new StateError(['scene', 'bvh'], 'BVH scenes cannot be loaded here (no BVH loader was given)');
+      try {
+        clip = loadBvh(file!);
+      } catch (err) {
+        throw new StateError(['scene', 'bvh', 'file'], (err as Error).message);
+      }
     }
-    const { frame } = scene.bvh;
     if (frame >= clip.frameCount) throw new StateError(['scene', 'bvh', 'frame'], `frame ${frame} is past the clip's last frame, ${clip.frameCount - 1}`);
-    return { skeleton: clip.skeleton, theta: Float64Array.from(clip.pose(frame)) };
+    return { skeleton: clip.skeleton, theta: Float64Array.from(clip.pose(frame)), clip, frame };
   }
   const skeleton = buildChain(scene.chain!);
   return { skeleton, end: skeleton.jointCount - 1, theta: new Float64Array(skeleton.dofCount) };

@@ -42,7 +42,13 @@ const RangeSchema = z.tuple([finite, finite], {
 });
 
 export const SOLVER_KINDS = ['two-joint', 'ccd', 'gd', 'gn', 'lm'] as const;
-export const TRACE_KINDS = ['solve', 'fk', 'fk-leaf-to-root'] as const;
+export const TRACE_KINDS = ['solve', 'fk', 'fk-leaf-to-root', 'clip', 'race', 'batch'] as const;
+/** The project's own characters (src/motion/humanoid.ts), at θ = 0 (the T-pose). */
+export const BUILTIN_CHARACTERS = ['humanoid'] as const;
+/** The project's own clips (src/motion/builtins.ts), written as BVH by src/bvh and read back. */
+export const BUILTIN_CLIPS = ['walk', 'wave'] as const;
+/** The shared axis of a race (src/analysis/race.ts). */
+export const RACE_ALIGNMENTS = ['iteration', 'jacobian', 'function'] as const;
 export const SOLVE_STATUSES = ['converged', 'stalled', 'diverged', 'max-iterations', 'unreachable'] as const;
 export const OVERLAYS = [
   'frames', 'hinge-axes', 'limits', 'ball-joints', 'labels', 'positions', 'effector', 'target', 'grid', 'workspace',
@@ -86,13 +92,17 @@ export const ChainSchema = z.strictObject({
 });
 
 export const BvhSceneSchema = z.strictObject({
-  file: z.string().min(1).describe('Path of a BVH file, relative to the lesson file.'),
+  file: z.string().min(1).optional().describe('Path of a BVH file, relative to the lesson file (or set builtin).'),
+  builtin: oneOf(BUILTIN_CLIPS, 'built-in clip').optional()
+    .describe('One of the project\'s own clips, written as BVH by its writer and read back by its reader (instead of file).'),
   frame: z.number().int().nonnegative().default(0).describe('The frame whose pose the step starts from.'),
 });
 
 export const SceneSchema = z.strictObject({
   chain: ChainSchema.optional().describe('A chain described inline.'),
   bvh: BvhSceneSchema.optional().describe('A BVH clip.'),
+  character: oneOf(BUILTIN_CHARACTERS, 'character').optional()
+    .describe('One of the project\'s own characters, at θ = 0 (the T-pose).'),
 });
 
 // ---- Problem --------------------------------------------------------------------
@@ -126,7 +136,7 @@ export const SolverSchema = z.strictObject({
 
 export const RunSchema = z.strictObject({
   trace: oneOf(TRACE_KINDS, 'trace').default('solve')
-    .describe('What this step plays: the solver on the problem (solve), root-to-leaf FK (fk) or leaf-to-root FK.'),
+    .describe('What this step plays: the solver on the problem (solve), root-to-leaf FK (fk), leaf-to-root FK, the frames of a BVH clip (clip), several solvers on one target (race) or on many random targets (batch).'),
   granularity: z.string().min(1).default('iteration')
     .describe('The unit of `count`: iteration, event, or an event type such as ccd-joint or lm-trial.'),
   count: z.union([z.number().int().nonnegative(), z.literal('end')], {
@@ -135,6 +145,22 @@ export const RunSchema = z.strictObject({
   joint: z.string().min(1).optional().describe('fk-leaf-to-root: the joint whose frame x₀ is in (default the effector).'),
   point: Vec3Schema.optional().describe('fk-leaf-to-root: the point x₀ in that frame (default the effector point).'),
   relativeTo: z.string().min(1).optional().describe('fk: also report R_i^j = Q_jᵀ Q_i relative to this joint.'),
+});
+
+/** A race contestant: a solver with its options, and a name for its values (default the kind). */
+export const ContestantSchema = SolverSchema.extend({
+  name: z.string().regex(/^[a-z][a-z0-9_]*$/, { message: 'a contestant name is lowercase letters, digits and _, starting with a letter' })
+    .optional().describe('The name its values go by, e.g. lm.error (default the kind, two-joint as two_joint).'),
+}).describe('A contestant: the solver, its options, and optionally a name.');
+
+export const RaceSchema = z.strictObject({
+  solvers: z.array(ContestantSchema).min(1, { message: 'a race needs at least one solver' })
+    .describe('The contestants, each from the same start pose on the same problem.'),
+  align: oneOf(RACE_ALIGNMENTS, 'race alignment').default('iteration')
+    .describe('The shared axis: each solver\'s own iterations, Jacobian evaluations or function evaluations.'),
+  targets: z.number().int().min(1).max(5000).default(200)
+    .describe('batch: how many random reachable targets (f(θ) of uniform random poses within the limits).'),
+  seed: z.number().int().nonnegative().default(1).describe('batch: the seed of the target generator.'),
 });
 
 export const CameraSchema = z.strictObject({
@@ -169,7 +195,7 @@ const ValueName = z.string().regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-
 const BoundSchema = z.union([finite, ValueName], { error: () => 'expected a number or a value name such as theta[1]' });
 
 export const ComparatorSchema = z.union([
-  finite, z.boolean(), z.string(), z.array(finite),
+  finite, z.boolean(), z.string(), z.null(), z.array(finite), z.array(z.string()),
   z.strictObject({
     below: BoundSchema.optional(), above: BoundSchema.optional(),
     atMost: BoundSchema.optional(), atLeast: BoundSchema.optional(),
@@ -177,7 +203,7 @@ export const ComparatorSchema = z.union([
     tol: finite.refine((v) => v >= 0, { message: 'tol cannot be negative' }).optional(),
     equals: z.union([finite, z.boolean(), z.string()]).optional(),
   }),
-], { error: () => 'expected a value, a list of numbers, or { below, above, atMost, atLeast, near, tol, equals }' });
+], { error: () => 'expected a value, null, a list of numbers or of names, or { below, above, atMost, atLeast, near, tol, equals }' });
 
 const CountRange = z.union([z.number().int().nonnegative(), z.strictObject({
   min: z.number().int().nonnegative().optional(),
@@ -209,6 +235,7 @@ export const StateSchema = z.strictObject({
   effectors: z.array(EffectorTargetSchema).min(1).optional().describe('Several effectors with a target each (instead of target).'),
   base: z.string().min(1).optional().describe('The base joint: the moving joints are the path from it to the effector.'),
   solver: SolverSchema.optional(),
+  race: RaceSchema.optional().describe('The contestants of a race or batch step (run.trace: race or batch).'),
   run: RunSchema.default({ trace: 'solve', granularity: 'iteration', count: 'end' }),
   view: ViewSchema.default({ overlays: ['frames', 'effector', 'target', 'grid'], plots: [], formula: 'none', camera: { preset: 'front' }, thetaSpace: false }),
   lock: z.array(oneOf(LOCKABLE, 'control')).default([]).describe('Controls a student cannot change in this step.'),
@@ -243,6 +270,8 @@ export type Scene = z.output<typeof SceneSchema>;
 export type Pose = z.output<typeof PoseSchema>;
 export type SolverSpec = z.output<typeof SolverSchema>;
 export type RunSpec = z.output<typeof RunSchema>;
+export type RaceSpec = z.output<typeof RaceSchema>;
+export type Contestant = z.output<typeof ContestantSchema>;
 export type ViewSpec = z.output<typeof ViewSchema>;
 export type Highlight = z.output<typeof HighlightSchema>;
 export type Comparator = z.output<typeof ComparatorSchema>;

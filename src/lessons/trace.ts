@@ -1,14 +1,17 @@
 /**
- * What a lesson step plays: a solver's recorded Trace, or forward kinematics shown
- * joint by joint. All three share one shape, a list of events (event 0 is the start)
- * and values that hold for the whole trace, so that the cursor, `expect` and the
- * narration's live values work the same on each.
+ * What a lesson step plays: a solver's recorded Trace, forward kinematics shown
+ * joint by joint, or the frames of a BVH clip (race.ts adds races and batches). All
+ * share one shape, a list of events (event 0 is the start) and values that hold for
+ * the whole trace, so that the cursor, `expect` and the narration's live values work
+ * the same on each.
  */
 import { createFkState, forwardKinematics, pointToWorld } from '../kinematics/fk';
 import { fkLeafToRootSteps, fkRootToLeafSteps } from '../kinematics/fk-steps';
 import { relativeRotation, rotationsFromOrientations } from '../kinematics/orientation';
-import type { Skeleton } from '../kinematics/skeleton';
+import type { Joint, Skeleton } from '../kinematics/skeleton';
 import type { Trace } from '../trace/trace';
+import type { Race } from '../analysis/race';
+import type { BatchResult } from '../analysis/batch';
 import type { RunSpec } from './schema';
 import { StateError } from './scene';
 import { listNames } from './issues';
@@ -23,6 +26,10 @@ export interface LessonTrace {
   readonly summary: Readonly<Record<string, unknown>>;
   /** The solver's own trace, for a 'solve' step. */
   readonly solve?: Trace;
+  /** The aligned traces of every contestant, for a 'race' step (the page's race view draws them). */
+  readonly race?: Race;
+  /** Every contestant's result on every target, for a 'batch' step (success rates, histograms). */
+  readonly batch?: BatchResult;
 }
 
 export function fromSolverTrace(trace: Trace): LessonTrace {
@@ -41,12 +48,45 @@ export function fromSolverTrace(trace: Trace): LessonTrace {
 const tuple = (a: ArrayLike<number>, o: number, n: number) => Array.from({ length: n }, (_, k) => a[o + k]);
 
 /**
+ * The Euler order of a joint's rotation DOFs when they are three distinct principal
+ * axes in a row (a ball joint, a BVH joint's ZXY), e.g. "ZXY"; else null.
+ */
+export function eulerOrderOf(joint: Joint): string | null {
+  const rot = joint.dofs.filter((d) => d.kind === 'rotation');
+  if (rot.length !== 3 || rot.some((d) => d.principal < 0)) return null;
+  const order = rot.map((d) => 'XYZ'[d.principal]).join('');
+  return new Set(order).size === 3 ? order : null;
+}
+
+/** What a joint is, for lessons about joint types: its kind, Euler order, DOF names and where they start in θ. */
+function jointFacts(joint: Joint): Record<string, unknown> {
+  return { jointKind: joint.kind, eulerOrder: eulerOrderOf(joint), jointDofs: joint.dofs.map((d) => d.name), dofStart: joint.dofStart };
+}
+
+/** Joint positions from a flat p (3 per joint) as a list by index and a mapping by name. */
+function positionsOf(skeleton: Skeleton, p: ArrayLike<number>): { positions: number[][]; position: Record<string, number[]> } {
+  const positions = skeleton.joints.map((j) => tuple(p, 3 * j.index, 3));
+  const position: Record<string, number[]> = {};
+  skeleton.joints.forEach((j, i) => { if (!(j.name in position)) position[j.name] = positions[i]; });
+  return { positions, position };
+}
+
+/** Values every kinematic trace of a skeleton shares. */
+function skeletonFacts(skeleton: Skeleton): Record<string, unknown> {
+  return {
+    joints: skeleton.joints.map((j) => j.name), dofNames: skeleton.dofs.map((d) => d.name),
+    jointCount: skeleton.jointCount, dofCount: skeleton.dofCount,
+    parents: skeleton.joints.map((j) => (j.parent < 0 ? null : skeleton.joints[j.parent].name)),
+  };
+}
+
+/**
  * Root-to-leaf FK, one event per joint in topological order: R_i, l (the joint's
  * offset in its parent's frame, the lecture's l_{i−1}), Q_parent, p_parent, the bone in
  * world axes Ql = Q_parent l, and the results Q_i = Q_parent R_i, p_i = p_parent + Q_parent l. Also Rrecovered =
  * Q_parentᵀ Q_i (which must equal R_i), and with `relativeTo` = j, Rrel = Q_jᵀ Q_i.
  */
-export function fkRootToLeafTrace(skeleton: Skeleton, theta: Float64Array, relativeTo?: number): LessonTrace {
+export function fkRootToLeafTrace(skeleton: Skeleton, theta: Float64Array, relativeTo?: number, extra: Record<string, unknown> = {}): LessonTrace {
   const steps = fkRootToLeafSteps(skeleton, theta);
   const s = forwardKinematics(skeleton, theta, createFkState(skeleton));
   const recovered = rotationsFromOrientations(skeleton, s.Q, new Float64Array(4 * skeleton.jointCount));
@@ -56,19 +96,48 @@ export function fkRootToLeafTrace(skeleton: Skeleton, theta: Float64Array, relat
     const e: Record<string, unknown> = {
       type: 'fk-joint', theta: th, joint: st.joint, name: st.name, parent: st.parent,
       R: st.R, l: st.t, Qparent: st.Qparent, pParent: st.pParent, Ql: st.QparentT, Q: st.Q, p: st.p,
-      Rrecovered: tuple(recovered, 4 * st.joint, 4),
+      Rrecovered: tuple(recovered, 4 * st.joint, 4), ...jointFacts(skeleton.joints[st.joint]),
     };
     if (relativeTo !== undefined) e.Rrel = Array.from(relativeRotation(s.Q, st.joint, relativeTo, [0, 0, 0, 0]));
     events.push(e);
   }
   const last = skeleton.jointCount - 1;
+  const { position } = positionsOf(skeleton, s.p);
   return {
     kind: 'fk', events,
     summary: {
-      joints: skeleton.joints.map((j) => j.name), dofNames: skeleton.dofs.map((d) => d.name),
-      positions: steps.map((x) => x.p), orientations: steps.map((x) => x.Q), end: steps[last]?.p, eventCount: events.length,
+      ...skeletonFacts(skeleton), ...extra,
+      positions: steps.map((x) => x.p), position, orientations: steps.map((x) => x.Q), end: steps[last]?.p, eventCount: events.length,
     },
   };
+}
+
+/**
+ * The frames of a BVH clip, one event per frame (event k is frame k): θ of the frame,
+ * its time (when the frame time is known) and every joint's position, as a list by
+ * index (`positions[3]`) and by name (`position.LeftToe`). The summary's `frames` is
+ * the list of events, so a value can name another frame: `frames[20].position.LeftToe`.
+ */
+export function clipTrace(skeleton: Skeleton, clip: { frameCount: number; frameTime?: number; pose(frame: number): Float64Array }): LessonTrace {
+  const fk = createFkState(skeleton);
+  const events: Record<string, unknown>[] = [];
+  for (let f = 0; f < clip.frameCount; f++) {
+    const theta = clip.pose(f);
+    forwardKinematics(skeleton, theta, fk);
+    const e: Record<string, unknown> = { type: f === 0 ? 'start' : 'frame', frame: f, theta: Array.from(theta), ...positionsOf(skeleton, fk.p) };
+    if (clip.frameTime !== undefined) e.time = f * clip.frameTime;
+    events.push(e);
+  }
+  const summary: Record<string, unknown> = {
+    ...skeletonFacts(skeleton), frameCount: clip.frameCount, channelCount: skeleton.dofCount, frames: events, eventCount: events.length,
+  };
+  if (clip.frameTime !== undefined) {
+    summary.frameTime = clip.frameTime;
+    // fps = 1 / frame time; duration = (frames − 1) · frame time, first frame to last.
+    summary.fps = 1 / clip.frameTime;
+    summary.duration = (clip.frameCount - 1) * clip.frameTime;
+  }
+  return { kind: 'clip', events, summary };
 }
 
 /**
@@ -88,7 +157,7 @@ export function fkLeafToRootTrace(skeleton: Skeleton, theta: Float64Array, k: nu
   return {
     kind: 'fk-leaf-to-root', events,
     summary: {
-      joints: skeleton.joints.map((j) => j.name), dofNames: skeleton.dofs.map((d) => d.name),
+      ...skeletonFacts(skeleton),
       x0: [...x0], frame: skeleton.joints[k].name, xRootToLeaf, xLeafToRoot: steps.at(-1)?.x ?? [...x0], eventCount: events.length,
     },
   };

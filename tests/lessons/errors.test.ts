@@ -28,7 +28,7 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
     'expect-faults.md:20: expect.at.name: name is "joint1", expected "elbow" (at event 2 of 3, fk-joint)',
     'expect-faults.md:21: expect.at.p[0]: p[0] is 1, expected below 0.5 (at event 2 of 3, fk-joint)',
     'expect-faults.md:22: expect.at.pParent[0]: pParent[0] is 0, expected above 1 (at event 2 of 3, fk-joint)',
-    'expect-faults.md:23: expect.at.nothing: no value "nothing" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type) (at event 2 of 3, fk-joint)',
+    'expect-faults.md:23: expect.at.nothing: no value "nothing" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type) (at event 2 of 3, fk-joint)',
     'expect-faults.md:24: expect.shrinks[0]: joint went from 0 (event 1) to 1, expected it to shrink (at event 2 of 3, fk-joint)',
     // The solve step's numbers belong to the LM solver; only their form is pinned here.
     /^expect-faults\.md:36: expect\.status: the solve ended converged, expected stalled or diverged$/,
@@ -38,16 +38,16 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
   ],
 
   'narration-faults.md': [
-    "narration-faults.md:17: narration: {{ lamda }}: no value \"lamda\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type)",
+    "narration-faults.md:17: narration: {{ lamda }}: no value \"lamda\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)",
     "narration-faults.md:17: narration: {{ p | furlongs }}: unknown format \"furlongs\" (expected deg, angle, axis, sci or a number of digits 1–15)",
     "narration-faults.md:18: narration: maths: Unexpected end of input in a macro argument, expected '}' at end of input: \\frac{1}{",
-    "narration-faults.md:21: narration: {{ nope }}: no value \"nope\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofNames, end, eventCount, joint, joints, l, name, orientations, p, pParent, parent, positions, theta, type)",
+    "narration-faults.md:21: narration: {{ nope }}: no value \"nope\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)",
   ],
   'no-front-matter.md': [
     "no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)",
   ],
   'resolve-faults.md': [
-    "resolve-faults.md:9: scene: missing: set scene.chain (bones inline) or scene.bvh (a clip)",
+    "resolve-faults.md:9: scene: missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)",
     "resolve-faults.md:31: pose: 3 values for 2 DOFs (shoulder.Zrotation, elbow.Zrotation)",
     "resolve-faults.md:39: pose[0]: 120° is outside shoulder.Zrotation's limits [-90, 90]°",
     "resolve-faults.md:47: pose.elbow.Yrotation: unknown DOF \"elbow.Yrotation\" (expected one of shoulder.Zrotation, elbow.Zrotation)",
@@ -63,7 +63,7 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
     "schema-faults.md:13: scene.chain.bones[1].length: expected a number, got \"abc\"",
     "schema-faults.md:14: target: expected [x, y, z], got a list of 2",
     "schema-faults.md:16: solver.kind: unknown solver \"lmm\" (expected one of two-joint, ccd, gd, gn, lm)",
-    "schema-faults.md:17: targt: unknown field \"targt\" (expected one of id, title, notes, highlight, expect, scene, pose, target, effector, effectors, base, solver, run, view, lock)",
+    "schema-faults.md:17: targt: unknown field \"targt\" (expected one of id, title, notes, highlight, expect, scene, pose, target, effector, effectors, base, solver, race, run, view, lock)",
     "schema-faults.md:18: run.count: must be ≥ 0, got -1",
     "schema-faults.md:20: view.overlays[0]: unknown overlay \"frame\" (expected one of frames, hinge-axes, limits, ball-joints, labels, positions, effector, target, grid, workspace, leaf-to-root, ccd-vectors, jacobian, residual, step, ghost, manipulability, trust-region)",
   ],
