@@ -151,6 +151,7 @@ function halfAngle(c: number, s: number): void {
  * q_c = (q_A(a) q_B(b))⁻¹ q rather than from R, so that the three angles rebuild q
  * to rounding even when a is ill-determined (at gimbal lock only a ± c is defined;
  * there a is 0 and c takes the whole angle). s = +1 for a cyclic order, −1 otherwise.
+ * Of the equivalent triples, the one nearest the values already in θ is written.
  */
 export function eulerIntoTheta(q: ArrayLike<number>, qo: number, order: EulerOrder, theta: Float64Array, dofs: ArrayLike<number>): void {
   const axes = ORDER_AXES[order];
@@ -193,10 +194,26 @@ export function eulerAxesIntoTheta(q: ArrayLike<number>, qo: number, i: number, 
   const cz = -pz * w + pw * z - px * y + py * x;
   const cw = pw * w + px * x + py * y + pz * z;
   const ck = k === 0 ? cx : k === 1 ? cy : cz;
-  let c = 2 * Math.atan2(ck, cw);
-  // c = 2 atan2(·) lies in (−2π, 2π]; bring it to (−π, π].
-  if (c > Math.PI) c -= 2 * Math.PI; else if (c <= -Math.PI) c += 2 * Math.PI;
-  theta[dofs[0]] = a; theta[dofs[1]] = b; theta[dofs[2]] = c;
+  const c = 2 * Math.atan2(ck, cw);
+  // Every rotation has two Euler triples, (a, b, c) and (a + π, π − b, c + π), and each
+  // angle may move by 2π. Keep the one nearest the joint's current values, so that a
+  // solve does not jump to a far representation (animation curves stay continuous and
+  // limits, usually around the rest pose, clamp the representation the joint is in).
+  const a0 = theta[dofs[0]], b0 = theta[dofs[1]], c0 = theta[dofs[2]];
+  const a1 = near(a, a0), b1 = near(b, b0), c1 = near(c, c0);
+  const a2 = near(a + Math.PI, a0), b2 = near(Math.PI - b, b0), c2 = near(c + Math.PI, c0);
+  const d1 = (a1 - a0) ** 2 + (b1 - b0) ** 2 + (c1 - c0) ** 2;
+  const d2 = (a2 - a0) ** 2 + (b2 - b0) ** 2 + (c2 - c0) ** 2;
+  if (d2 < d1) { theta[dofs[0]] = a2; theta[dofs[1]] = b2; theta[dofs[2]] = c2; }
+  else { theta[dofs[0]] = a1; theta[dofs[1]] = b1; theta[dofs[2]] = c1; }
+}
+
+const TWO_PI = 2 * Math.PI;
+
+/** x + 2πk for the whole k that brings it nearest `ref` (x itself when ref is not finite). */
+function near(x: number, ref: number): number {
+  if (!Number.isFinite(ref)) return x;
+  return x + TWO_PI * Math.round((ref - x) / TWO_PI);
 }
 
 /** θ_k ← clamp(θ_k, min_k, max_k) for the given DOFs; returns whether any value moved. */
