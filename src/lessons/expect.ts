@@ -128,7 +128,7 @@ export function compareAt(trace: LessonTrace, cursor: number, path: readonly (st
   if (typeof c === 'boolean' || typeof c === 'string' || c === null) {
     return v === c ? undefined : `${name} is ${show(v)}, expected ${show(c)}`;
   }
-  if (Array.isArray(c) && c.some((x) => typeof x === 'string')) {
+  if (Array.isArray(c) && c.some((x) => typeof x === 'string' || x === null)) {
     // A list of names (DOFs, joints) is compared exactly, entry by entry.
     const same = Array.isArray(v) && v.length === c.length && c.every((x, i) => v[i] === x);
     return same ? undefined : `${name} is ${show(v)}, expected ${show(c)}`;

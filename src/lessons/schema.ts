@@ -195,7 +195,7 @@ const ValueName = z.string().regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-
 const BoundSchema = z.union([finite, ValueName], { error: () => 'expected a number or a value name such as theta[1]' });
 
 export const ComparatorSchema = z.union([
-  finite, z.boolean(), z.string(), z.null(), z.array(finite), z.array(z.string()),
+  finite, z.boolean(), z.string(), z.null(), z.array(finite), z.array(z.union([z.string(), z.null()])),
   z.strictObject({
     below: BoundSchema.optional(), above: BoundSchema.optional(),
     atMost: BoundSchema.optional(), atLeast: BoundSchema.optional(),

@@ -1,14 +1,24 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
 import { lessonFiles } from '../../src/cli/commands/lesson-check';
-import { checkLesson, formatIssue, lookupValue } from '../../src/lessons';
+import { checkLesson, formatIssue, lookupValue, type BvhLoader } from '../../src/lessons';
+import { poseAtFrame, readBvh } from '../../src/bvh';
 import { lessonSolver } from '../../src/lessons/solvers';
 import { inspectNarration, narrationToHtml } from '../../src/ui/lesson/markdown';
 
 const files = lessonFiles(['lessons']);
 
+/** BVH files next to the lesson, as the CLI and the page read them (the page also knows the frame time). */
+function loaderFor(file: string): BvhLoader {
+  return (bvh) => {
+    const clip = readBvh(readFileSync(resolve(dirname(file), bvh), 'utf8'));
+    return { skeleton: clip.skeleton, frameCount: clip.frameCount, frameTime: clip.frameTime, pose: (f) => poseAtFrame(clip, f) };
+  };
+}
+
 describe('the lessons in lessons/', () => {
-  const results = files.map((file) => ({ file, ...checkLesson(readFileSync(file, 'utf8'), file, { solvers: lessonSolver, inspectNarration }) }));
+  const results = files.map((file) => ({ file, ...checkLesson(readFileSync(file, 'utf8'), file, { solvers: lessonSolver, loadBvh: loaderFor(file), inspectNarration }) }));
 
   for (const { file, lesson, issues } of results) {
     it(`${file} has no fault, 5–12 steps, each with a title, narration and presenter notes`, () => {
