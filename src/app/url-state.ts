@@ -8,8 +8,8 @@ import type { SolverKind } from '../trace/trace';
 
 export type Mode = 'ik' | 'fk';
 export type Granularity = 'iteration' | 'event';
-export type Overlay = 'frames' | 'hinges' | 'workspace' | 'jacobian' | 'residual' | 'ghost';
-export const OVERLAYS: readonly Overlay[] = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost'];
+export type Overlay = 'frames' | 'hinges' | 'workspace' | 'jacobian' | 'residual' | 'ghost' | 'ellipsoid';
+export const OVERLAYS: readonly Overlay[] = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost', 'ellipsoid'];
 export const DEFAULT_OVERLAYS: readonly Overlay[] = ['hinges', 'jacobian', 'residual', 'ghost'];
 const SOLVER_KINDS: readonly SolverKind[] = ['two-joint', 'ccd', 'gd', 'gn', 'lm'];
 

@@ -7,6 +7,7 @@ import { GridHelper, Vector3 } from 'three';
 import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { ChainView } from './chain-view';
+import { EllipsoidView, type EllipsoidShape } from './ellipsoid-view';
 import { OverlayView } from './overlay-view';
 import { palette } from './palette';
 import { TargetHandle, type TargetHandleEvents } from './target-handle';
@@ -28,12 +29,19 @@ export interface ChainSceneOptions {
 
 const _v = new Vector3();
 
+/**
+ * The joint step's norm ‖Δθ‖ (radians) the manipulability ellipsoid is drawn for:
+ * it shows where the effector goes, to first order, for a step of about 14°.
+ */
+export const ELLIPSOID_STEP = 0.25;
+
 export class ChainScene {
   readonly viewport: Viewport;
   readonly chain: ChainView;
   readonly ghost: ChainView;
   readonly overlays: OverlayView;
   readonly handle: TargetHandle;
+  readonly ellipsoid: EllipsoidView;
   private readonly workspace: WorkspaceView;
   private readonly scale: number;
 
@@ -67,7 +75,8 @@ export class ChainScene {
     this.ghost = new ChainView(skeleton, { scale: s, ghost: true });
     this.ghost.visible = false;
     this.overlays = new OverlayView(s);
-    this.viewport.scene.add(this.chain, this.ghost, this.overlays);
+    this.ellipsoid = new EllipsoidView(s);
+    this.viewport.scene.add(this.chain, this.ghost, this.overlays, this.ellipsoid);
 
     this.handle = new TargetHandle(this.viewport, s, planar, options.handle);
     this.handle.set(options.target[0], options.target[1], options.target[2]);
@@ -91,6 +100,15 @@ export class ChainScene {
   setGhost(fk: FkState | null): void {
     this.ghost.visible = fk !== null;
     if (fk) this.ghost.update(fk);
+    this.viewport.requestRender();
+  }
+
+  /**
+   * The manipulability ellipsoid {J Δθ : ‖Δθ‖ ≤ step} at the effector (from
+   * analysis' conditioningAt(...).ellipsoids), or null to hide it.
+   */
+  setEllipsoid(e: EllipsoidShape | null, step = ELLIPSOID_STEP): void {
+    this.ellipsoid.set(e, step);
     this.viewport.requestRender();
   }
 

@@ -35,6 +35,8 @@ export const palette = {
   axisX: '#d62728',
   axisY: '#2ca02c',
   axisZ: '#1f63c6',
+  /** The manipulability ellipsoid from J Jᵀ and σ_min, cond(J) in the formula panel. */
+  ellipsoid: '#6a3d9a',
   reachable: '#009e73',
   unreachable: '#d55e00',
   /** Text on a background of the same family. */

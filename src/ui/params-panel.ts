@@ -92,6 +92,7 @@ const OVERLAY_LABELS: Record<Overlay, string> = {
   jacobian: 'columns of J',
   residual: 'residual r',
   ghost: 'ghost: other end of Δθ',
+  ellipsoid: 'manipulability ellipsoid (J Jᵀ)',
 };
 
 export class ParamsPanel {

@@ -60,6 +60,8 @@ export interface Probe {
   targetOnScreen: { x: number; y: number };
   handleAxis: string | null;
   effectorOnScreen: { x: number; y: number };
+  /** J's conditioning at the pose on screen, and whether the ellipsoid is drawn. */
+  conditioning: { sigmaMin: number; cond: number; radii: number[] | null; ellipsoidShown: boolean } | null;
 }
 
 /** The playground's read-only facts (see probe() in src/app/views/playground.ts). */

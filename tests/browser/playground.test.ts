@@ -123,6 +123,33 @@ describe('the playground', () => {
     await page.close();
   });
 
+  it('shows σ_min, cond(J) and a flattened manipulability ellipse where GN starts at the stretched arm', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    const problems = watchProblems(page);
+    await openPlayground(page, site.url, 'chain=arm2&solver=gn&target=1.79,0.05,0&theta0=0.5,0.5&show=hinges,residual,ellipsoid&t=0');
+    const start = (await probe(page)).conditioning!;
+    expect(start.cond).toBeGreaterThan(100);
+    expect(start.sigmaMin).toBeLessThan(0.01);
+    expect(start.ellipsoidShown).toBe(true);
+    // Flattened: the short radius is a tiny fraction of the long one.
+    expect(start.radii![1] / start.radii![0]).toBeLessThan(0.01);
+    const condRow = page.locator('.formula [data-key="cond"]');
+    await expect.poll(() => condRow.innerText()).toContain('cond');
+    const before = await condRow.innerText();
+    // GN's first step from there jumps far: the next pose is bent and well conditioned.
+    await page.click('.playbar [data-action="forward"]');
+    const next = (await probe(page)).conditioning!;
+    expect(next.cond).toBeLessThan(start.cond / 10);
+    await expect.poll(() => condRow.innerText()).not.toBe(before);
+    // The toggle in "Show" hides the ellipse and keeps the numbers.
+    await page.locator('.lil-gui .lil-title', { hasText: 'Show' }).click();
+    await page.locator('.lil-gui .lil-controller', { hasText: 'manipulability ellipsoid' }).locator('input').uncheck();
+    await expect.poll(async () => (await probe(page)).conditioning!.ellipsoidShown).toBe(false);
+    expect(await condRow.count()).toBe(1);
+    expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
+    await page.close();
+  });
+
   it('reopens the same moment from a copied link', async () => {
     const page = await browser.newPage({ viewport: VIEWPORT });
     await openPlayground(page, site.url, 'chain=arm3&solver=gd&target=0.4,1.3,0');

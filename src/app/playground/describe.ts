@@ -13,7 +13,7 @@ import type { Problem } from '../../solvers/problem';
 import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import { palette } from '../../scene/palette';
 import type { FormulaRow } from '../../ui/formula-panel';
-import { colored, texMatrix, texNumber, texVector } from '../../ui/tex';
+import { colored, texMatrix, texNumber, texVector, textNumber } from '../../ui/tex';
 import { matrixOf } from './event-overlay';
 
 const C = {
@@ -24,6 +24,7 @@ const C = {
   rho: (s: string) => colored(palette.rho, s),
   f: (s: string) => colored(palette.effector, s),
   x: (s: string) => colored(palette.target, s),
+  e: (s: string) => colored(palette.ellipsoid, s),
 };
 /** The term the current step changes, on a pale background. */
 const hl = (tex: string) => `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}`;
@@ -157,7 +158,8 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${hl(dtex)}` });
     if (typeof e.sigmaMin === 'number') {
-      rows.push({ key: 'conditioning', tex: `\\sigma_{\\min}(${C.J('J')}) = ${num(e.sigmaMin)},\\quad \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}` });
+      // The J this step used (at the step's start), which is what (JᵀJ)⁻¹ amplified.
+      rows.push({ key: 'conditioning', tex: `\\text{this step's } ${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}` });
     }
   } else {
     explain = 'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
@@ -174,6 +176,39 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
   void prev;
   rows.push(errRow);
   return { explain, rows };
+}
+
+/** σ_min, σ_max and cond(J) of a pose (see playground/conditioning.ts). */
+export interface ConditioningNumbers {
+  readonly sigmaMin: number;
+  readonly sigmaMax: number;
+  readonly cond: number;
+}
+
+/** Above this cond(J), a pose is called nearly singular in the hint. */
+const NEARLY_SINGULAR = 100;
+
+/**
+ * The conditioning of J at the pose shown, with what it means for the step: the
+ * effector moves σ per radian along the ellipsoid's axes, so undoing a residual along
+ * the shortest axis takes a joint step 1/σ_min times as large. Gauss–Newton takes
+ * it (and overshoots); LM's λ adds to every σ² and keeps the step bounded.
+ */
+export function describeConditioning(c: ConditioningNumbers): FormulaRow[] {
+  const rows: FormulaRow[] = [
+    { text: 'Conditioning of J at the pose shown' },
+    { key: 'pose-conditioning', tex: `${C.e(`\\sigma_{\\min}(${C.J('J')}) = ${num(c.sigmaMin)}`)},\\quad \\sigma_{\\max}(${C.J('J')}) = ${num(c.sigmaMax)}` },
+    { key: 'cond', tex: `\\operatorname{cond}(${C.J('J')}) = \\frac{\\sigma_{\\max}}{\\sigma_{\\min}} = ${C.e(num(c.cond))}` },
+  ];
+  let hint: string;
+  if (!(c.sigmaMax > 0)) hint = 'J is zero here: no joint moves the effector.';
+  else if (!Number.isFinite(c.cond) || c.sigmaMin <= 1e-12 * c.sigmaMax) {
+    hint = 'J has lost rank: the effector cannot move along the ellipsoid’s flat axis at all, so (JᵀJ)⁻¹ does not exist. Gauss–Newton’s step is undefined here; LM’s λ keeps it finite.';
+  } else if (c.cond > NEARLY_SINGULAR) {
+    hint = `Nearly singular (the arm is close to stretched or folded): a residual along the ellipsoid’s short axis needs a joint step 1/σ_min ≈ ${textNumber(1 / c.sigmaMin, 2)} rad per metre. Gauss–Newton takes it and overshoots; LM’s damping λ caps it.`;
+  } else hint = 'Well conditioned: the effector moves about equally easily in every direction, so Gauss–Newton’s step is safe.';
+  rows.push({ key: 'conditioning-hint', hint: true, text: hint });
+  return rows;
 }
 
 const _m = new Float64Array(9);

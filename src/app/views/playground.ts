@@ -10,7 +10,7 @@
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
 import type { SolverKind, TraceEvent } from '../../trace/trace';
 import { chainPreset, chainPresets, chainReach, DEFAULT_CHAIN, type ChainPreset } from '../chains';
-import { defaultState, readState, writeState, type Overlay, type PlaygroundState, type Granularity } from '../url-state';
+import { defaultState, OVERLAYS, readState, writeState, type Overlay, type PlaygroundState, type Granularity } from '../url-state';
 import type { Route } from '../router';
 import type { View, ViewContext } from '../view';
 import { ChainScene } from '../../scene/chain-scene';
@@ -23,8 +23,10 @@ import { textNumber } from '../../ui/tex';
 import { palette } from '../../scene/palette';
 import { IkSession, fromDegrees } from '../playground/session';
 import { solverChoices, SOLVER_TITLES } from '../playground/solver-host';
-import { describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
+import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
 import { eventOverlay } from '../playground/event-overlay';
+import { poseConditioning, type PoseConditioning } from '../playground/conditioning';
+import { ELLIPSOID_STEP } from '../../scene/chain-scene';
 
 /** Cursor positions per second at 1× speed. */
 const BASE_RATE = 3;
@@ -81,6 +83,8 @@ class Playground {
   private urlTimer = 0;
   private liveError = 0;
   private liveIterations = 0;
+  /** J's conditioning at the pose on screen (cursor or FK sliders); null while dragging. */
+  private poseCond: PoseConditioning | null = null;
   private disposed = false;
 
   constructor(private readonly ctx: ViewContext, route: Route) {
@@ -307,6 +311,8 @@ class Playground {
     this.session.beginDrag();
     this.scene.overlays.hideAll();
     this.scene.setGhost(null);
+    this.scene.setEllipsoid(null);
+    this.poseCond = null;
   }
 
   private endMove(): void {
@@ -474,6 +480,8 @@ class Playground {
     if (!e) {
       forwardKinematics(skeleton, fromDegrees(this.preset, this.state.theta0Deg), this.fk);
       this.scene.setPose(this.fk);
+      this.scene.setEllipsoid(null);
+      this.poseCond = null;
       this.statusEl.textContent = 'No trace recorded.';
       return;
     }
@@ -494,6 +502,7 @@ class Playground {
       forwardKinematics(skeleton, this.ghostTheta, this.fkGhost);
       this.scene.setGhost(this.fkGhost);
     } else this.scene.setGhost(null);
+    this.updateConditioning(this.session.theta);
 
     const t = this.session.trace!;
     const final = idx === t.events.length - 1;
@@ -516,7 +525,7 @@ class Playground {
   private refreshFormulas(): void {
     if (this.state.mode === 'fk') {
       this.explainEl.textContent = 'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s own rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
-      this.formula.show(describeFk(this.preset.skeleton, this.fk, this.activeJoint, this.activeDof));
+      this.formula.show([...describeFk(this.preset.skeleton, this.fk, this.activeJoint, this.activeDof), ...this.conditioningRows()]);
       return;
     }
     const e = this.currentEvent();
@@ -526,7 +535,22 @@ class Playground {
     const prev = idx > 0 ? t.events[idx - 1] : null;
     const d = describeEvent(t, e, prev, this.session.problem);
     this.explainEl.textContent = d.explain;
-    this.formula.show(d.rows);
+    this.formula.show([...d.rows, ...this.conditioningRows()]);
+  }
+
+  private conditioningRows() {
+    return this.poseCond ? describeConditioning(this.poseCond) : [];
+  }
+
+  /** σ_min, cond(J) and the manipulability ellipsoid at pose θ (the pose on screen). */
+  private updateConditioning(theta: ArrayLike<number>): void {
+    try {
+      this.poseCond = poseConditioning(this.session.problem, theta, this.preset.planar);
+    } catch {
+      // A pose the Jacobian cannot take (it should not happen for the presets): show no numbers rather than wrong ones.
+      this.poseCond = null;
+    }
+    this.scene.setEllipsoid(this.state.overlays.includes('ellipsoid') ? this.poseCond?.ellipsoid ?? null : null);
   }
 
   /** FK mode: θ₀ from the sliders, drawn with its frames and table. */
@@ -536,6 +560,7 @@ class Playground {
     this.scene.setPose(this.fk);
     this.scene.overlays.hideAll();
     this.scene.setGhost(null);
+    this.updateConditioning(theta);
     this.fkPanel.setValues(this.state.theta0Deg);
     this.fkPanel.setFk(this.fk, this.activeJoint);
     const j = this.preset.effector;
@@ -561,7 +586,7 @@ class Playground {
   private setOverlay(o: Overlay, on: boolean): void {
     const set = new Set(this.state.overlays);
     if (on) set.add(o); else set.delete(o);
-    this.state.overlays = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost'].filter((x) => set.has(x as Overlay)) as Overlay[];
+    this.state.overlays = OVERLAYS.filter((x) => set.has(x));
     this.applyOverlays();
     this.showCursor();
     this.saveUrl();
@@ -579,6 +604,7 @@ class Playground {
       if (has('ghost')) html += sw(palette.step, 'ghost: other end of the step Δθ');
       if (this.state.solver === 'ccd') html += sw(palette.effector, 'e: joint → effector') + sw(palette.target, 't: joint → target');
     }
+    if (has('ellipsoid')) html += sw(palette.ellipsoid, `ellipsoid: where f(θ) goes for ‖Δθ‖ = ${ELLIPSOID_STEP} rad`);
     if (has('workspace')) html += '<br>' + sw(palette.reachable, 'reachable band') + sw(palette.unreachable, 'unreachable (outside, inner hole); joint limits ignored');
     this.legend.innerHTML = html;
   }
@@ -613,6 +639,11 @@ class Playground {
       handleAxis: this.scene.handle.controls.axis,
       frameTimes: [...this.scene.viewport.updateTimes],
       effectorOnScreen: this.scene.toScreen(this.fk.p[3 * j], this.fk.p[3 * j + 1], this.fk.p[3 * j + 2]),
+      conditioning: this.poseCond && {
+        sigmaMin: this.poseCond.sigmaMin, cond: this.poseCond.cond,
+        radii: this.poseCond.ellipsoid ? [...this.poseCond.ellipsoid.radii] : null,
+        ellipsoidShown: this.scene.ellipsoid.visible,
+      },
       distinctColours: () => this.scene.distinctColours(),
     };
   }
