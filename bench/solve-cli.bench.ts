@@ -7,11 +7,11 @@
  * faster. Both write to a file; the wall-clock time of each process counts.
  */
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { bench, describe } from 'vitest';
+import { afterAll, bench, describe } from 'vitest';
 import { makeClip, writeBvh, type BvhJointSpec } from '../src/bvh';
 import { makeTargets } from './ik-peers';
 
@@ -64,6 +64,10 @@ for (let round = 0; round < 3; round++) for (const r of runs) runOnce(r);
   console.log(lines.join('\n'));
 }
 
+// The outputs (about 60 MB each) are not needed after the counts above.
+for (const r of runs) rmSync(join(dir, `${r.name.split(' ')[0]}.jsonl`), { force: true });
+
 describe(`${COUNT} targets as a whole process`, () => {
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
   for (const r of runs) bench(r.name, () => { spawnSync(process.execPath, r.args, { cwd: root, stdio: 'ignore' }); }, { iterations: 1, time: 0, warmupIterations: 0, warmupTime: 0 });
 });

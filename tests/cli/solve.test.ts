@@ -1,8 +1,8 @@
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { AnimationMixer, Object3D, Vector3, type Bone } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import '../test-utils';
@@ -14,6 +14,7 @@ import { readTargetsCsv } from '../../src/cli/commands/solve';
 const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
 const WALK = FILE('games105_walk60.bvh');
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-solve-'));
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
   let stdout = '', stderr = '';
