@@ -19,8 +19,9 @@
  * A batch: many random reachable targets, each solved by every contestant. Event k
  * (1 … targets) is target k, with its `target` point and, per contestant, that
  * target's `status`, `iterations` and `error` and the running totals over targets
- * 1 … k: `converged`, `successRate` (converged / k) and `meanIterations` (of the
- * converged solves). At the last event these are the whole batch's numbers.
+ * 1 … k: `converged`, `successRate` (converged / k), `meanIterations` (of the
+ * converged solves) and `counts` by status (converged, stalled, diverged,
+ * maxIterations, unreachable). At the last event these are the whole batch's numbers.
  */
 import type { Problem } from '../solvers/problem';
 import { measureOf, eventAt, raceEntry, type AlignMeasure, type Race, type RaceContestant } from '../analysis/race';
@@ -95,6 +96,8 @@ export function batchTrace(problem: Problem, theta0: Float64Array, contestants: 
   const batch = runJob(batchJob(problem, contestants, { count, seed, theta0 }));
   const names = contestants.map((c) => c.name);
   const converged = new Array<number>(names.length).fill(0);
+  // Running counts by status; max-iterations as maxIterations, so that a value path can name it.
+  const counts = names.map(() => ({ converged: 0, stalled: 0, diverged: 0, maxIterations: 0, unreachable: 0 }));
   const iterationSum = new Array<number>(names.length).fill(0);
   const events: Record<string, unknown>[] = [{ type: 'start', theta: Array.from(theta0) }];
   const m = problem.m;
@@ -103,10 +106,13 @@ export function batchTrace(problem: Problem, theta0: Float64Array, contestants: 
     batch.solvers.forEach((s, i) => {
       const ok = s.status[t] === 'converged';
       if (ok) { converged[i]++; iterationSum[i] += s.iterations[t]; }
+      const key = s.status[t] === 'max-iterations' ? 'maxIterations' : s.status[t];
+      if (key in counts[i]) counts[i][key as keyof (typeof counts)[number]]++;
       e[names[i]] = {
         kind: s.kind, status: s.status[t], iterations: s.iterations[t], error: s.errors[t],
         // Running totals over targets 1 … t+1: success rate = converged / solved.
         converged: converged[i], successRate: converged[i] / (t + 1), meanIterations: converged[i] ? iterationSum[i] / converged[i] : 0,
+        counts: { ...counts[i] },
       };
     });
     events.push(e);
