@@ -11,7 +11,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { afterAll, bench, describe } from 'vitest';
+import { bench, describe } from 'vitest';
 import { makeClip, writeBvh, type BvhJointSpec } from '../src/bvh';
 import { makeTargets } from './ik-peers';
 
@@ -19,6 +19,8 @@ const BONES = 10;
 const COUNT = 50_000;
 const root = fileURLToPath(new URL('..', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-bench-'));
+// vitest's bench mode runs no afterAll after the benches, so clean up when the worker exits.
+process.on('exit', () => rmSync(dir, { recursive: true, force: true }));
 
 // The chain as BVH: bone0 … bone9, each three rotation channels, then an End Site (bone9_end).
 const specs: BvhJointSpec[] = [];
@@ -68,6 +70,5 @@ for (let round = 0; round < 3; round++) for (const r of runs) runOnce(r);
 for (const r of runs) rmSync(join(dir, `${r.name.split(' ')[0]}.jsonl`), { force: true });
 
 describe(`${COUNT} targets as a whole process`, () => {
-  afterAll(() => rmSync(dir, { recursive: true, force: true }));
   for (const r of runs) bench(r.name, () => { spawnSync(process.execPath, r.args, { cwd: root, stdio: 'ignore' }); }, { iterations: 1, time: 0, warmupIterations: 0, warmupTime: 0 });
 });
