@@ -21,7 +21,7 @@ export interface ParsedFlags {
 export function parseFlags(args: string[], options: FlagSpec, positionals: readonly string[] = [], extraPositionals = false): ParsedFlags {
   let parsed: ParsedFlags;
   try {
-    parsed = parseArgs({ args, options, strict: true, allowPositionals: true });
+    parsed = parseArgs({ args: joinNegativeValues(args, options), options, strict: true, allowPositionals: true });
   } catch (err) {
     throw new UsageError(describeParseArgsError(err, options));
   }
@@ -31,6 +31,25 @@ export function parseFlags(args: string[], options: FlagSpec, positionals: reado
     throw new UsageError(`unexpected argument "${got[positionals.length]}"${positionals.length ? ` after ${positionals.join(' ')}` : ''}`);
   }
   return parsed;
+}
+
+/**
+ * parseArgs refuses `--target -0.3,1,0` as ambiguous (the value starts with "-"), yet
+ * negative coordinates are everyday input here. A value-taking flag followed by a word
+ * that reads as a number (or a list starting with one) is joined as `--target=-0.3,1,0`.
+ */
+function joinNegativeValues(args: readonly string[], options: FlagSpec): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < args.length; i++) {
+    const a = args[i];
+    const name = a.startsWith('--') ? a.slice(2) : undefined;
+    const next = args[i + 1];
+    if (name && options[name]?.type === 'string' && next !== undefined && /^-(\d|\.\d)/.test(next)) {
+      out.push(`${a}=${next}`);
+      i++;
+    } else out.push(a);
+  }
+  return out;
 }
 
 /** parseArgs' messages, reworded to name the flag and what it takes. */

@@ -11,6 +11,13 @@ const defaultIo: Io = {
   stderr: (text) => process.stderr.write(text),
 };
 
+// `kinelab fk walk.bvh | head` closes the pipe early: that is the reader's choice, not an
+// error, so stop quietly instead of dying with an unhandled EPIPE.
+process.stdout.on('error', (err: NodeJS.ErrnoException) => {
+  if (err.code === 'EPIPE') process.exit(process.exitCode ?? 0);
+  throw err;
+});
+
 export function helpText(): string {
   const lines = [
     'kinelab: forward and inverse kinematics from the command line (GAMES-105, lecture 3).',

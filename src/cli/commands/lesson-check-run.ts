@@ -33,7 +33,7 @@ function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoade
       clips.set(path, clip);
     }
     const c = clip;
-    return { skeleton: c.skeleton, frameCount: c.frameCount, pose: (frame) => poseAtFrame(c, frame) };
+    return { skeleton: c.skeleton, frameCount: c.frameCount, frameTime: c.frameTime, pose: (frame) => poseAtFrame(c, frame) };
   };
 }
 
