@@ -7,6 +7,7 @@
  */
 import { formatIssue } from '../../lessons';
 import { lessonLibrary } from '../lesson-view/library';
+import { loaderFor, prepareBvh } from '../lesson-view/run-step';
 import { thumbnailSvg } from './thumbnail';
 import './catalog.css';
 
@@ -28,6 +29,13 @@ export function renderLessonCatalog(host: HTMLElement): HTMLElement {
     const svg = first ? thumbnailSvg(first, lesson!.meta.title) : null;
     if (svg) thumb.innerHTML = svg;
     else thumb.classList.add('none');
+    // A BVH file next to the lesson is fetched first; the card is drawn meanwhile.
+    if (!svg && first?.state.scene?.bvh?.file) {
+      void prepareBvh(entry.file, first.state).then(() => {
+        const late = thumbnailSvg(first, lesson!.meta.title, loaderFor(entry.file));
+        if (late) { thumb.innerHTML = late; thumb.classList.remove('none'); }
+      }, () => undefined);
+    }
     const text = document.createElement('div');
     text.className = 'text';
     const h = document.createElement('h3');

@@ -5,17 +5,17 @@
  * oblique projection (x right, y up, z towards the viewer and down-left).
  */
 import { createFkState, forwardKinematics } from '../../kinematics/fk';
-import { buildScene, poseToTheta, type LessonStep } from '../../lessons';
+import { buildScene, poseToTheta, type BvhLoader, type LessonStep } from '../../lessons';
 import { palette } from '../../scene/palette';
 
 const W = 160, H = 100, PAD = 12;
 
 /** SVG markup, or null when the step's scene cannot be built (a BVH clip, a fault). */
-export function thumbnailSvg(step: LessonStep, title: string): string | null {
+export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoader): string | null {
   let pts: [number, number, number][];
   let parents: ArrayLike<number>;
   try {
-    const scene = buildScene(step.state.scene);
+    const scene = buildScene(step.state.scene, loadBvh);
     const theta = poseToTheta(scene.skeleton, scene.theta, step.state.pose);
     const fk = forwardKinematics(scene.skeleton, theta, createFkState(scene.skeleton));
     pts = scene.skeleton.joints.map((j) => [fk.p[3 * j.index], fk.p[3 * j.index + 1], fk.p[3 * j.index + 2]]);

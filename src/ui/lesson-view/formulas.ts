@@ -71,12 +71,15 @@ export function texRotation(q: unknown): string {
 export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   const { state, trace } = ctx;
   const formula = state.view.formula;
-  if (formula === 'none') return null;
+  // A race or batch has no formula of its own: its rows are the contestants' numbers.
+  if (formula === 'none' && trace.kind !== 'race' && trace.kind !== 'batch') return null;
   const marked = new Set(ctx.terms.map(termKey));
   /** A term, highlighted when the step names it. */
   const T = (key: string, tex: string) => (marked.has(termKey(key)) ? `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}` : tex);
   const e = trace.events[ctx.cursor];
   if (!e) return null;
+  if (trace.kind === 'race' || trace.kind === 'batch') return contestRows(trace, e);
+  if (trace.kind === 'clip') return clipRows(trace, e);
   if (trace.kind === 'fk') return fkRows(ctx, e, T);
   if (trace.kind === 'fk-leaf-to-root') return leafRows(ctx, e, T);
   const solve = trace.solve;
@@ -197,4 +200,42 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
       ? 'Finite differences: move one DOF by a small h, run FK again and divide the change of the effector by h.'
       : 'Automatic differentiation: FK run once on dual numbers gives each column exactly.';
   return { explain, rows };
+}
+
+const pct = (v: unknown) => (typeof v === 'number' ? `${Math.round(v * 100)}\\%` : '--');
+
+/** A race or a batch: one row per contestant, at the shared position of the cursor. */
+function contestRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): FormulaContent {
+  const names = (trace.summary.contestants as string[] | undefined) ?? [];
+  const rows: FormulaRow[] = [];
+  if (trace.kind === 'race') {
+    rows.push({ text: `The race after ${String(e.x)} ${String(trace.summary.align)}${e.x === 1 ? '' : 's'} of work each` });
+    for (const n of names) {
+      const c = e[n] as Record<string, unknown> | undefined;
+      if (!c) continue;
+      rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error as number, 3)}\\quad \\text{(${c.done ? `${String(c.status)} after ${String(c.iterations)} iterations` : `iteration ${String(c.iteration)}`})}` });
+    }
+    const ranking = trace.summary.ranking as string[] | undefined;
+    if (ranking) rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (converged first, by ${String(trace.summary.align)}s).` });
+    return { explain: 'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.', rows };
+  }
+  const k = typeof e.index === 'number' ? e.index : 0;
+  rows.push({ text: k === 0 ? `A batch of ${String(trace.summary.count)} random reachable targets` : `After ${k} of ${String(trace.summary.count)} targets` });
+  if (k > 0) {
+    for (const n of names) {
+      const c = e[n] as Record<string, unknown> | undefined;
+      if (!c) continue;
+      rows.push({ key: `batch-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${texNumber(c.meanIterations as number, 3)} \\text{ iterations}` });
+    }
+  }
+  return { explain: 'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.', rows };
+}
+
+function clipRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): FormulaContent {
+  const n = Number(trace.summary.frameCount);
+  const time = typeof e.time === 'number' ? `, t = ${texNumber(e.time, 3)}\\,\\text{s}` : '';
+  return {
+    explain: 'Each frame of the MOTION section is one pose θ: the character is drawn by forward kinematics of that row.',
+    rows: [{ key: 'frame', tex: `\\text{frame } ${String(e.frame)} \\text{ of } ${n - 1}${time}` }],
+  };
 }

@@ -34,6 +34,9 @@ export function describeStop(trace: LessonTrace, index: number): string {
   const e = trace.events[index];
   if (!e) return 'no trace';
   const n = trace.events.length - 1;
+  if (trace.kind === 'clip') return `frame ${String(e.frame)} of ${n}`;
+  if (trace.kind === 'race') return `${String(e.x)} of ${n} ${String(trace.summary.align)}s`;
+  if (trace.kind === 'batch') return index === 0 ? 'start' : `target ${index} of ${n}`;
   if (trace.kind !== 'solve') return e.type === 'start' ? `start · ${n} joints to go` : `joint ${index} of ${n}: ${String(e.name)}`;
   const iterations = Number(trace.summary.iterations);
   const it = `iteration ${String(e.iteration)} of ${iterations}`;

@@ -41,7 +41,8 @@ export async function prepareBvh(lessonFile: string, state: StepState): Promise<
   }
 }
 
-function loaderFor(lessonFile: string): BvhLoader {
+/** The runner's BVH loader for a lesson's files (after prepareBvh). */
+export function loaderFor(lessonFile: string): BvhLoader {
   return (file) => {
     const path = resolvePath(lessonFile, file);
     const clip = clips.get(path);
@@ -57,9 +58,13 @@ export function withOverrides(state: StepState, o: StepOverrides): StepState {
   // A different method starts from its own defaults (as `kind` does in a lesson file).
   if (o.solver && s.solver && o.solver !== s.solver.kind) {
     const solver: NonNullable<StepState['solver']> = { kind: o.solver };
-    if (s.solver.maxIterations !== undefined) solver.maxIterations = s.solver.maxIterations;
-    if (s.solver.tolerance !== undefined) solver.tolerance = s.solver.tolerance;
-    s = { ...s, solver };
+    // The step's budget and tolerance carry over where the new method has them.
+    const known = lessonSolver(o.solver)?.defaults() as Record<string, unknown> | undefined;
+    if (s.solver.maxIterations !== undefined && known && 'maxIterations' in known) solver.maxIterations = s.solver.maxIterations;
+    if (s.solver.tolerance !== undefined && known && 'tolerance' in known) solver.tolerance = s.solver.tolerance;
+    // A count of one method's events (ccd-joint, lm-trial) means nothing to another: count iterations.
+    const g = s.run.granularity;
+    s = { ...s, solver, run: g === 'iteration' || g === 'event' ? s.run : { ...s.run, granularity: 'iteration' } };
   }
   return s;
 }

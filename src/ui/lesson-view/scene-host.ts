@@ -144,9 +144,11 @@ export class LessonScene {
     const frameJoint = trace.kind === 'fk-leaf-to-root' && e && typeof e.joint === 'number'
       ? (e.type === 'start' ? e.joint : this.skeleton.parents[e.joint]) : -2;
     const showNames = ov.has('labels') || ov.has('positions');
+    // A character's two dozen names would cover it: there only the highlighted ones and the root.
+    const crowded = this.skeleton.jointCount > 12;
     this.skeleton.joints.forEach((j) => {
       const isHl = hl.has(j.name);
-      if (!showNames && !isHl) return;
+      if ((!showNames || (crowded && j.parent >= 0)) && !isHl) return;
       const el = document.createElement('div');
       el.className = 'lv-label';
       if (isHl) el.classList.add('hl');

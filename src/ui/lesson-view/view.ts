@@ -219,6 +219,7 @@ class LessonView {
   private dragTimer = 0;
   private urlTimer = 0;
   private disposed = false;
+  private reported = false;
   private generation = 0;
   readonly mode: LessonLink['mode'];
   private readonly figure: LessonLink['figure'];
@@ -379,6 +380,14 @@ class LessonView {
 
   /** Everything for the current step and overrides. */
   private render(changedStep: boolean, loadError?: string): void {
+    const t0 = performance.now();
+    try { this.render_(changedStep, loadError); } finally { this.renderMs = performance.now() - t0; }
+  }
+
+  /** JS time of the last step render (ms), for the budget in the tests. */
+  private renderMs = 0;
+
+  private render_(changedStep: boolean, loadError?: string): void {
     const step = this.step!;
     const lesson = this.lesson;
     this.setPlaying(false);
@@ -416,7 +425,8 @@ class LessonView {
 
     const locked = new Set(state.lock);
     this.playbar.element.hidden = locked.has('playback') && this.mode !== 'embed';
-    this.formulaBox.hidden = state.view.formula === 'none';
+    const contest = outcome.ok && (outcome.run.trace.kind === 'race' || outcome.run.trace.kind === 'batch');
+    this.formulaBox.hidden = state.view.formula === 'none' && !contest;
     if (!outcome.ok) {
       this.scene?.dispose();
       this.scene = null;
@@ -464,7 +474,8 @@ class LessonView {
       const s = this.step!;
       this.announcer.announce(`Step ${s.number} of ${this.lesson.steps.length}: ${s.title ?? ''}. ${this.outcome?.ok ? describeCursor(this.outcome.run.trace.events[this.stops[this.position]], this.stops[this.position], this.outcome.run.trace.events.length) : ''}`);
       this.projector?.stepChanged();
-      this.embed?.report('step');
+      this.embed?.report(this.reported ? 'step' : 'ready');
+      this.reported = true;
     }
     expose(this);
   }
@@ -728,7 +739,8 @@ class LessonView {
       mode: this.mode, ok: !!o?.ok, fault: o && !o.ok ? o.message : null, cursor, stops: this.stops.length, position: this.position,
       events: o?.ok ? o.run.trace.events.length : 0, error: typeof e?.error === 'number' ? e.error : null,
       eventType: e?.type ?? null, playing: this.playing, announced: this.announcer.last,
-      theta: !!this.theta, canvas: !!this.scene,
+      theta: !!this.theta, canvas: !!this.scene, title: this.step?.title ?? null, renderMs: this.renderMs,
+      steps: this.lesson.steps.map((x) => ({ number: x.number, id: x.id ?? null, title: x.title ?? null })),
     };
   }
 
@@ -770,6 +782,10 @@ function statusHtml(run: StepRun, cursor: number): string {
   const trace = run.trace;
   const e = trace.events[cursor] as Record<string, unknown> | undefined;
   if (!e) return '';
+  if (trace.kind === 'clip' || trace.kind === 'race' || trace.kind === 'batch') {
+    const what = trace.kind === 'clip' ? 'BVH clip' : trace.kind === 'race' ? `race of ${((trace.summary.contestants as string[]) ?? []).join(', ')}` : 'batch';
+    return `${what} · ${describeStop(trace, cursor)}`;
+  }
   if (trace.kind !== 'solve') {
     const name = e.type === 'start' ? 'start' : `joint ${String(e.name)}`;
     const what = trace.kind === 'fk' ? 'FK root to leaf' : 'FK leaf to root';
