@@ -30,12 +30,18 @@ export interface PlaygroundState {
   cursor: number;
   granularity: Granularity;
   overlays: Overlay[];
+  /** The θ-space panel beside the 3D view (link: ts=on|off; the default is on for a chain with two moving DOFs). */
+  thetaSpace: boolean;
+  /** The two DOFs (indices into θ) the θ-space panel spans; null = the first two moving DOFs (link: dofs=i,j). */
+  thetaDofs: [number, number] | null;
 }
 
-export function defaultState(chain: string, target: readonly number[], theta0Deg: readonly number[]): PlaygroundState {
+/** `thetaSpace`: whether the chain's playground opens with the θ-space panel (its own default). */
+export function defaultState(chain: string, target: readonly number[], theta0Deg: readonly number[], thetaSpace = false): PlaygroundState {
   return {
     chain, mode: 'ik', solver: 'lm', options: {}, limits: true, target: [target[0], target[1], target[2]],
     theta0Deg: [...theta0Deg], cursor: -1, granularity: 'iteration', overlays: [...DEFAULT_OVERLAYS],
+    thetaSpace, thetaDofs: null,
   };
 }
 
@@ -62,6 +68,8 @@ export function writeState(s: PlaygroundState, base: PlaygroundState): URLSearch
   if (s.granularity !== 'iteration') q.set('g', s.granularity);
   if (s.cursor >= 0) q.set('t', String(s.cursor));
   if (s.overlays.join(',') !== DEFAULT_OVERLAYS.join(',')) q.set('show', s.overlays.join(',') || 'none');
+  if (s.thetaSpace !== base.thetaSpace) q.set('ts', s.thetaSpace ? 'on' : 'off');
+  if (s.thetaDofs) q.set('dofs', s.thetaDofs.join(','));
   return q;
 }
 
@@ -70,7 +78,10 @@ export function writeState(s: PlaygroundState, base: PlaygroundState): URLSearch
  * and left at its default, so one typo in a slide's link still opens the page.
  */
 export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: number): { state: PlaygroundState; problems: string[] } {
-  const s: PlaygroundState = { ...base, options: {}, target: [...base.target], theta0Deg: [...base.theta0Deg], overlays: [...base.overlays] };
+  const s: PlaygroundState = {
+    ...base, options: {}, target: [...base.target], theta0Deg: [...base.theta0Deg], overlays: [...base.overlays],
+    thetaDofs: base.thetaDofs ? [base.thetaDofs[0], base.thetaDofs[1]] : null,
+  };
   const problems: string[] = [];
   const field = (name: string, f: (v: string) => void) => {
     const v = q.get(name);
@@ -109,6 +120,17 @@ export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: n
     const list = v === 'none' ? [] : v.split(',');
     for (const o of list) if (!(OVERLAYS as readonly string[]).includes(o)) throw new Error(`unknown overlay "${o}" (expected ${OVERLAYS.join(', ')})`);
     s.overlays = list as Overlay[];
+  });
+  field('ts', (v) => {
+    if (!['on', 'off', 'true', 'false', '1', '0'].includes(v)) throw new Error(`expected on or off, got "${v}"`);
+    s.thetaSpace = v === 'on' || v === 'true' || v === '1';
+  });
+  field('dofs', (v) => {
+    const d = v.split(',').map(num);
+    if (d.length !== 2 || !d.every((k) => Number.isInteger(k) && k >= 0 && k < dofCount) || d[0] === d[1]) {
+      throw new Error(`expected two different DOF indices between 0 and ${dofCount - 1}, got "${v}"`);
+    }
+    s.thetaDofs = [d[0], d[1]];
   });
   for (const [k, v] of q) {
     if (!k.startsWith('o.')) continue;

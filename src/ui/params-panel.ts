@@ -72,6 +72,8 @@ export interface ParamsPanelSpec {
   readonly limits: boolean;
   readonly overlays: readonly Overlay[];
   readonly keyStep: number;
+  /** The θ-space panel's toggle in "Show"; absent = no toggle (a chain with fewer than two DOFs). */
+  readonly thetaSpace?: boolean;
 }
 
 export interface ParamsPanelEvents {
@@ -83,6 +85,7 @@ export interface ParamsPanelEvents {
   onKeyStep(step: number): void;
   onResetCamera(): void;
   onUseAsStart(): void;
+  onThetaSpace?(on: boolean): void;
 }
 
 const OVERLAY_LABELS: Record<Overlay, string> = {
@@ -114,6 +117,10 @@ export class ParamsPanel {
     const flags = Object.fromEntries(Object.keys(OVERLAY_LABELS).map((k) => [k, spec.overlays.includes(k as Overlay)]));
     for (const k of Object.keys(OVERLAY_LABELS) as Overlay[]) {
       show.add(flags, k).name(OVERLAY_LABELS[k]).onChange((v: boolean) => events.onOverlay(k, v));
+    }
+    if (spec.thetaSpace !== undefined) {
+      const ts = { on: spec.thetaSpace };
+      show.add(ts, 'on').name('θ-space panel').onChange((v: boolean) => events.onThetaSpace?.(v));
     }
     const keys = { step: spec.keyStep };
     show.add(keys, 'step', { '1 cm': 0.01, '5 cm': 0.05, '10 cm': 0.1, '25 cm': 0.25 }).name('arrow-key step').onChange((v: number) => events.onKeyStep(Number(v)));

@@ -15,12 +15,33 @@ describe('writeState', () => {
     expect(state).toEqual(s);
   });
 
+  it('writes the θ-space panel only where it differs from the chain’s default, and its DOFs', () => {
+    const two = defaultState('arm2', [1, 1, 0], [20, 40], true);
+    expect(writeState(two, two).has('ts')).toBe(false);
+    const off = writeState({ ...two, thetaSpace: false }, two);
+    expect(off.get('ts')).toBe('off');
+    const slice = { ...base, thetaSpace: true, thetaDofs: [2, 0] as [number, number] };
+    const q = writeState(slice, base);
+    expect(q.get('ts')).toBe('on');
+    expect(q.get('dofs')).toBe('2,0');
+    expect(readState(q, base, 3).state).toEqual(slice);
+  });
+
   it('leaves defaults out of the link', () => {
     expect(writeState(base, base).toString()).toBe('chain=arm3&solver=lm&target=1.2%2C1%2C0');
   });
 });
 
 describe('readState', () => {
+  it('refuses θ-space DOFs that are not two different indices of the chain', () => {
+    for (const bad of ['1', '1,1', '0,3', '0,x', '-1,0']) {
+      const { state, problems } = readState(new URLSearchParams(`dofs=${bad}`), base, 3);
+      expect(state.thetaDofs).toBeNull();
+      expect(problems[0]).toMatch(/^dofs: /);
+    }
+    expect(readState(new URLSearchParams('ts=maybe'), base, 3).problems).toEqual(['ts: expected on or off, got "maybe"']);
+  });
+
   it('reports each bad field and keeps its default', () => {
     const { state, problems } = readState(new URLSearchParams('solver=lmm&target=1,x,0&theta0=1,2&t=-1&show=frames,nope'), base, 3);
     expect(problems).toEqual([

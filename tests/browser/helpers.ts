@@ -48,6 +48,7 @@ export interface Probe {
   mode: string;
   solver: string;
   target: number[];
+  theta0Deg: number[];
   effector: number[];
   error: number | null;
   liveError: number;
@@ -61,6 +62,8 @@ export interface Probe {
   handleAxis: string | null;
   effectorOnScreen: { x: number; y: number };
   /** J's conditioning at the pose on screen, and whether the ellipsoid is drawn. */
+  /** The θ-space panel, when shown: its data-state, the path points drawn and the cursor's pixel. */
+  thetaSpace: { state: string; pathPoints: number; cursorPx: string | null } | null;
   conditioning: { sigmaMin: number; cond: number; radii: number[] | null; ellipsoidShown: boolean } | null;
 }
 

@@ -150,6 +150,55 @@ describe('the playground', () => {
     await page.close();
   });
 
+  it('shows the θ-space of a 2-link arm beside the 3D view: the path follows the cursor and a click sets the start pose', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const problems = watchProblems(page);
+    await openPlayground(page, site.url, 'chain=arm2&solver=lm&target=-1.2,-0.6,0&theta0=0.5,0.5&g=event');
+    await expect.poll(async () => (await probe(page)).thetaSpace?.state, { timeout: 30_000 }).toBe('ready');
+    const end = await probe(page);
+    expect(end.thetaSpace!.pathPoints).toBe(end.eventIndex! + 1);
+    await page.click('.playbar [data-action="start"]');
+    await expect.poll(async () => (await probe(page)).thetaSpace!.pathPoints).toBe(1);
+    const at0 = (await probe(page)).thetaSpace!.cursorPx;
+    await page.click('.playbar [data-action="forward"]');
+    await page.click('.playbar [data-action="forward"]');
+    const p2 = await probe(page);
+    expect(p2.thetaSpace!.pathPoints).toBe(p2.eventIndex! + 1);
+    expect(p2.thetaSpace!.cursorPx).not.toBe(at0);
+    // The 3D view, the θ-space and the sidebar sit side by side without overlapping.
+    const [stage, theta, side] = await Promise.all(['.stage', '.theta-host', '.sidebar'].map(async (s) => (await page.locator(s).boundingBox())!));
+    expect(stage.x + stage.width).toBeLessThanOrEqual(theta.x + 1);
+    expect(theta.x + theta.width).toBeLessThanOrEqual(side.x + 1);
+    expect(theta.width).toBeGreaterThan(250);
+    expect(stage.width).toBeGreaterThan(400);
+    // A click on the landscape starts the solve there: θ₀ changes and the trace is recorded again.
+    const map = (await page.locator('.ts-overlay').boundingBox())!;
+    await page.mouse.click(map.x + map.width * 0.7, map.y + map.height * 0.3);
+    await expect.poll(async () => (await probe(page)).theta0Deg.join(',')).not.toBe('0.5,0.5');
+    const after = await probe(page);
+    expect(after.position).toBe(after.positions - 1);
+    expect(after.thetaSpace!.pathPoints).toBe(after.eventIndex! + 1);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain(`theta0=${after.theta0Deg.join(',')}`);
+    // FK mode has no trace to draw: the panel goes away and comes back with IK.
+    await page.click('.modebar [data-mode="fk"]');
+    expect((await probe(page)).thetaSpace).toBeNull();
+    await page.click('.modebar [data-mode="ik"]');
+    expect((await probe(page)).thetaSpace).not.toBeNull();
+    expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
+    await page.close();
+  });
+
+  it('offers a θ-space slice for a longer chain only when asked (ts=on), over the DOFs the link names', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await openPlayground(page, site.url, 'chain=arm3&solver=gd');
+    expect((await probe(page)).thetaSpace).toBeNull();
+    await openPlayground(page, site.url, 'chain=arm3&solver=gd&ts=on&dofs=1,2');
+    await expect.poll(async () => (await probe(page)).thetaSpace?.state, { timeout: 30_000 }).toBe('ready');
+    expect(await page.locator('.theta-host .theta-note').innerText()).toContain('slice through the start pose');
+    expect(await page.locator('.theta-space select').first().inputValue()).toBe('1');
+    await page.close();
+  });
+
   it('reopens the same moment from a copied link', async () => {
     const page = await browser.newPage({ viewport: VIEWPORT });
     await openPlayground(page, site.url, 'chain=arm3&solver=gd&target=0.4,1.3,0');

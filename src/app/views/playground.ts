@@ -21,7 +21,8 @@ import { PlaybackBar, type PlaybackModel } from '../../ui/playback-bar';
 import { TracePlots, type PlotSeries } from '../../ui/plots';
 import { textNumber } from '../../ui/tex';
 import { palette } from '../../scene/palette';
-import { IkSession, fromDegrees } from '../playground/session';
+import { IkSession, fromDegrees, toDegrees } from '../playground/session';
+import { ThetaSpaceHost, thetaDofsFor } from '../playground/theta-host';
 import { solverChoices, SOLVER_TITLES } from '../playground/solver-host';
 import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
 import { eventOverlay } from '../playground/event-overlay';
@@ -31,8 +32,9 @@ import { ELLIPSOID_STEP } from '../../scene/chain-scene';
 /** Cursor positions per second at 1× speed. */
 const BASE_RATE = 3;
 
+/** A chain with two DOFs (the lecture's planar arm) opens with its θ-space beside the 3D view. */
 function baseState(preset: ChainPreset): PlaygroundState {
-  return defaultState(preset.id, preset.target, preset.theta0Deg);
+  return defaultState(preset.id, preset.target, preset.theta0Deg, preset.skeleton.dofCount === 2);
 }
 
 export function mount(ctx: ViewContext): View {
@@ -70,6 +72,7 @@ class Playground {
   private readonly explainEl = document.createElement('p');
   private readonly modeButtons: Record<'ik' | 'fk', HTMLButtonElement>;
   private readonly fkHost = document.createElement('div');
+  private readonly theta: ThetaSpaceHost;
   private readonly unsubscribe: () => void;
   private position = 0;
   private playing = false;
@@ -153,7 +156,16 @@ class Playground {
     fh.textContent = 'Joints';
     this.fkHost.append(fh);
     side.append(guiHost, h, this.explainEl, this.formula.element, this.fkHost);
-    this.el.append(stage, plotsEl, side);
+    this.theta = new ThetaSpaceHost({
+      onStartPose: (theta) => {
+        this.state.theta0Deg = toDegrees(preset, theta);
+        this.state.cursor = -1;
+        this.resolve();
+      },
+      onDofs: (d) => { this.state.thetaDofs = d; this.saveUrl(); this.updateThetaSpace(); },
+      onError: (m) => ctx.toast(m, 'error'),
+    });
+    this.el.append(stage, this.theta.element, plotsEl, side);
     ctx.root.appendChild(this.el);
 
     // ---- scene ----
@@ -198,6 +210,7 @@ class Playground {
       solvers: solvers.length ? solvers : [{ kind: this.state.solver, title: SOLVER_TITLES[this.state.solver] }],
       solver: this.state.solver, options: this.safeOptions(), limits: this.state.limits,
       overlays: this.state.overlays, keyStep: this.keyStep,
+      thetaSpace: skeleton.dofCount >= 2 ? this.state.thetaSpace : undefined,
     }, {
       onChain: (id) => this.ctx.navigate(`#/playground?chain=${encodeURIComponent(id)}`),
       onSolver: (kind) => { this.state.solver = kind; this.updateLegend(); this.state.options = {}; this.state.cursor = -1; this.resolve(); this.params.setSolverOptions(this.safeOptions()); },
@@ -207,6 +220,7 @@ class Playground {
       onKeyStep: (s) => { this.keyStep = s; },
       onResetCamera: () => this.scene.resetCamera(),
       onUseAsStart: () => this.useCurrentAsStart(),
+      onThetaSpace: (on) => { this.state.thetaSpace = on; this.updateThetaSpace(); this.saveUrl(); },
     });
 
     const model: PlaybackModel = {
@@ -291,7 +305,22 @@ class Playground {
     } else this.position = Math.max(0, pos.length - 1);
     this.updatePlots();
     this.showCursor();
+    this.updateThetaSpace();
     this.saveUrl();
+  }
+
+  /** Shows or hides the θ-space panel and gives it the current problem, trace and cursor. */
+  private updateThetaSpace(): void {
+    const on = this.state.thetaSpace && this.state.mode === 'ik' && this.session.problem.n >= 2;
+    this.el.classList.toggle('with-theta', on);
+    if (!on) { this.theta.hide(); return; }
+    this.theta.show({
+      problem: this.session.problem,
+      trace: this.session.trace,
+      cursor: this.positions()[this.position] ?? 0,
+      theta0: fromDegrees(this.preset, this.state.theta0Deg),
+      dofs: thetaDofsFor(this.session.problem, this.state.thetaDofs),
+    });
   }
 
   private positions(): readonly number[] {
@@ -511,6 +540,7 @@ class Playground {
     this.statusEl.innerHTML = `${SOLVER_TITLES[t.solver]} · <span class="err">error ${textNumber(e.error, 3)}</span> · `
       + `<span class="st ${cls}">${final ? t.status : `iteration ${e.iteration} of ${t.iterations}`}</span>`;
     this.plots.setCursor(this.plotX()[idx]);
+    this.theta.setCursor(idx);
     this.refreshFormulas();
     this.playbar.refresh();
   }
@@ -574,6 +604,7 @@ class Playground {
     this.fkHost.hidden = m !== 'fk';
     this.playbar.element.hidden = m === 'fk';
     this.plotsEl.hidden = m === 'fk';
+    this.updateThetaSpace();
     this.updateLegend();
     this.scene.handle.enabled = m === 'ik';
     this.playing = false;
@@ -626,6 +657,7 @@ class Playground {
       mode: this.state.mode,
       solver: this.state.solver,
       target: [...this.session.target],
+      theta0Deg: [...this.state.theta0Deg],
       effector: [this.fk.p[3 * j], this.fk.p[3 * j + 1], this.fk.p[3 * j + 2]],
       error: e?.error ?? null,
       liveError: this.liveError,
@@ -639,6 +671,11 @@ class Playground {
       handleAxis: this.scene.handle.controls.axis,
       frameTimes: [...this.scene.viewport.updateTimes],
       effectorOnScreen: this.scene.toScreen(this.fk.p[3 * j], this.fk.p[3 * j + 1], this.fk.p[3 * j + 2]),
+      thetaSpace: this.theta.visible ? {
+        state: (this.theta.element.querySelector('.theta-space') as HTMLElement | null)?.dataset.state ?? 'loading',
+        pathPoints: Number((this.theta.element.querySelector('.ts-overlay') as HTMLElement | null)?.dataset.pathPoints ?? 0),
+        cursorPx: (this.theta.element.querySelector('.ts-overlay') as HTMLElement | null)?.dataset.cursorPx ?? null,
+      } : null,
       conditioning: this.poseCond && {
         sigmaMin: this.poseCond.sigmaMin, cond: this.poseCond.cond,
         radii: this.poseCond.ellipsoid ? [...this.poseCond.ellipsoid.radii] : null,
@@ -655,6 +692,7 @@ class Playground {
     this.playbar.dispose();
     this.params.dispose();
     this.plots.dispose();
+    this.theta.dispose();
     this.scene.dispose();
     this.el.remove();
     if ((window as unknown as { kinelab?: { playground?: unknown } }).kinelab?.playground === this) delete (window as unknown as { kinelab: { playground?: unknown } }).kinelab.playground;
