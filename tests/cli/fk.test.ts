@@ -87,7 +87,7 @@ describe('kinelab fk', () => {
       [['fk', WALK, '--frames', '182'], 'kinelab fk: --frames 182: the clip has 182 frames, 0 to 181\n'],
       [['fk', WALK, '--frames', '0:500'], 'kinelab fk: --frames 0:500: the clip has 182 frames, 0 to 181\n'],
       [['fk', WALK, '--frames', '5:5'], 'kinelab fk: --frames 5:5 selects no frames (A:B means frames A to B − 1, so B must be greater than A)\n'],
-      [['fk', WALK, '--frames', '-1'], 'kinelab fk: --frames needs a value (to give one that starts with "-", write --frames=VALUE)\n'],
+      [['fk', WALK, '--frames', '-1'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n'],
       [['fk', WALK, '--frames=-1'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n'],
       [['fk', WALK, '--frames', 'x'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "x"\n'],
       [['fk', WALK, '--frames'], 'kinelab fk: --frames needs a value\n'],
