@@ -137,7 +137,8 @@ describe('a lesson', () => {
   }, 180_000);
 
   it('steps through the trace with Shift+arrows and Home/End, the live values follow and the link keeps the cursor', async () => {
-    await page.evaluate(() => { location.hash = '#/lesson/ccd/first-joint'; });
+    await page.goto('about:blank');
+    await page.goto(`${site.url}#/lesson/ccd/first-joint`);
     const start = await showing(page, 'ccd', 2);
     expect(start.cursor).toBe(1);
     const live = () => page.locator('.lv-narration [data-live]').allInnerTexts();
@@ -151,9 +152,12 @@ describe('a lesson', () => {
     await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/#\/lesson\/ccd\/2\?t=2$/);
     await page.keyboard.press('End');
     const end = await probe(page);
+    const focused = await page.evaluate(() => `${document.activeElement?.tagName}.${document.activeElement?.className}`);
+    expect(end.cursor, `focus on ${focused}`).toBe(end.events - 1);
     expect(end.cursor).toBe(end.events - 1);
     expect(end.error!).toBeLessThan(1e-6);
-    // A copied link with t reopens the same moment.
+    // A copied link with t reopens the same moment (the link is written just after the cursor moves).
+    await expect.poll(() => page.evaluate(() => location.hash)).toBe(`#/lesson/ccd/2?t=${end.events - 1}`);
     const link = await page.evaluate(() => location.href);
     await page.goto('about:blank');
     await page.goto(link);
