@@ -2,7 +2,7 @@
  * The page shell: the top bar with the navigation, and the view of the current
  * route, loaded lazily and remounted when the route changes.
  */
-import { parseRoute, type Route } from './router';
+import { formatRoute, parseRoute, type Route } from './router';
 import { findRoute, routes } from './routes';
 import type { View, ViewContext } from './view';
 import { renderError, toast } from '../ui/errors';
@@ -58,6 +58,7 @@ export function startApp(root: HTMLElement): void {
   });
 
   async function show(): Promise<void> {
+    if (openBvhInMotion()) return;
     const route = parseRoute(location.hash, location.search);
     const def = findRoute(route.path);
     for (const a of nav.querySelectorAll('a')) {
@@ -91,8 +92,45 @@ export function startApp(root: HTMLElement): void {
     }
   }
 
+  /**
+   * `?bvh=URL` on any route opens that file in the motion view (#4). The link is
+   * rewritten, without a new history entry, to `#/motion?bvh=URL`: the parameter moves
+   * from before the hash into the motion route's own query, so that it does not send
+   * every later route back to the motion view. Returns whether it navigated (the
+   * resulting hashchange shows the motion view).
+   */
+  function openBvhInMotion(): boolean {
+    const search = new URLSearchParams(location.search);
+    const route = parseRoute(location.hash, location.search);
+    const bvh = route.query.get('bvh');
+    if (!bvh) return false;
+    const motion = routes.find((r) => r.name === 'motion');
+    const def = findRoute(route.path);
+    const fromSearch = search.has('bvh');
+    if (def === motion && !fromSearch) return false;
+    if (!motion) { toast(`This build has no motion view to open ${bvh} in.`, 'error'); return false; }
+    search.delete('bvh');
+    const query = def === motion ? new URLSearchParams(route.query) : new URLSearchParams();
+    query.delete('bvh');
+    query.set('bvh', bvh);
+    const qs = search.toString();
+    const hash = formatRoute(['motion'], query);
+    history.replaceState(history.state, '', `${location.pathname}${qs ? '?' + qs : ''}${hash}`);
+    if (def !== motion) toast(`Opened ${fileName(bvh)} in the Motion view: a ?bvh= link opens its file there from any view.`);
+    // replaceState fires no hashchange: show the motion view now.
+    void show();
+    return true;
+  }
+
   window.addEventListener('hashchange', () => void show());
   void show();
+}
+
+/** The last path segment of a URL, for messages ("walk.bvh"). */
+function fileName(url: string): string {
+  const clean = url.split(/[?#]/)[0];
+  const last = clean.slice(clean.lastIndexOf('/') + 1);
+  try { return decodeURIComponent(last) || url; } catch { return last || url; }
 }
 
 function renderNotFound(host: HTMLElement, route: Route): void {

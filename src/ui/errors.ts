@@ -53,7 +53,8 @@ export function toast(message: string, kind: 'info' | 'error' = 'info'): void {
   t.textContent = message;
   t.addEventListener('click', () => t.remove());
   toastHost.appendChild(t);
-  if (kind === 'info') setTimeout(() => t.remove(), 3500);
+  // Long enough to read: 3.5 s plus about the time a sentence takes, at most 12 s.
+  if (kind === 'info') setTimeout(() => t.remove(), Math.min(12_000, 3500 + 50 * message.length));
 }
 
 /** Uncaught errors become a toast with their location instead of a silent console line. */

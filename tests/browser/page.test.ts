@@ -1,10 +1,12 @@
 /**
  * The built site under a sub-path: it loads with no console error and no 404, every
  * built-in route renders, the canvas is not blank, and a bad link shows its error in
- * the page instead of a blank page.
+ * the page instead of a blank page; `?bvh=URL` on any route opens that file in the
+ * motion view and says so.
  */
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { launch, openPlayground, serveDist, VIEWPORT, watchProblems, type Site } from './helpers';
 
 let site: Site;
@@ -68,6 +70,44 @@ describe('the built page', () => {
     expect(toasts.some((t) => t.includes('target: "x" is not a number'))).toBe(true);
     // The page still works: the chain is drawn and a trace was recorded with the defaults.
     expect(await page.locator('.playbar .pos').textContent()).toContain('iteration');
+    await page.close();
+  });
+});
+
+describe('a ?bvh= link', () => {
+  const BVH = 'http://bvh.example/files/arm.bvh';
+  const body = readFileSync('tests/lessons/fixtures/arm.bvh', 'utf8');
+  /** The BVH host, answered by the browser itself: any CORS-enabled host would do the same. */
+  const withBvh = async (page: Page) => page.route(BVH, (r) => r.fulfill({ status: 200, body, headers: { 'access-control-allow-origin': '*', 'content-type': 'text/plain' } }));
+  const motionFile = (page: Page) => page.evaluate(() => (window as unknown as { kinelab?: { motion?: { probe(): { name: string } } } }).kinelab?.motion?.probe().name ?? null);
+
+  it('opens the file in the motion view from another route, says so, and lets the student leave', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    const problems = watchProblems(page);
+    await withBvh(page);
+    await page.goto(`${site.url}?bvh=${encodeURIComponent(BVH)}#/playground?chain=arm2`);
+    await page.waitForSelector('.toast:has-text("Opened arm.bvh in the Motion view")', { timeout: 20_000 });
+    await expect.poll(() => motionFile(page), { timeout: 20_000 }).toBe('arm.bvh');
+    const where = await page.evaluate(() => ({ search: location.search, hash: location.hash }));
+    expect(where.search).toBe('');
+    expect(decodeURIComponent(where.hash)).toBe(`#/motion?bvh=${BVH}`);
+    // The file's link no longer sends every view to the motion view.
+    await page.click('.topbar nav a[href="#/playground"]');
+    await page.waitForSelector('.playground canvas');
+    // A redirect would have happened before the playground mounted.
+    const after = await page.evaluate(() => location.href);
+    expect(after).toMatch(/#\/playground/);
+    expect(after).not.toContain('bvh');
+    expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
+    await page.close();
+  });
+
+  it('in a route\'s own query opens it in the motion view too', async () => {
+    const page = await browser.newPage({ viewport: VIEWPORT });
+    await withBvh(page);
+    await page.goto(`${site.url}#/race?bvh=${encodeURIComponent(BVH)}`);
+    await expect.poll(() => motionFile(page), { timeout: 20_000 }).toBe('arm.bvh');
+    expect(await page.evaluate(() => location.hash.split('?')[0])).toBe('#/motion');
     await page.close();
   });
 });
