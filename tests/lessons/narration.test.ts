@@ -140,4 +140,30 @@ describe('formatValue of a vector', () => {
     expect(formatValue([-7.25e-17, 0, 1], {}, 'text')).toBe('(0, 0, 1)');
     expect(formatValue([1e-14, 2e-14, 0], {}, 'text')).toBe('(1×10⁻¹⁴, 2×10⁻¹⁴, 0)');
   });
+
+  it('writes a row in inline maths and a column in display maths', () => {
+    expect(formatValue([1, -2, 0.5], {}, 'tex', true)).toBe('(1, -2, 0.5)');
+    expect(formatValue([1, -2, 0.5], {}, 'tex', false)).toBe('\\begin{pmatrix}1\\\\-2\\\\0.5\\end{pmatrix}');
+    expect(substituteTex('a = {{ a }}', () => [0, 0, 1], false)).toBe('a = (0, 0, 1)');
+    expect(substituteTex('a = {{ a }}', () => [0, 0, 1], true)).toBe('a = \\begin{pmatrix}0\\\\0\\\\1\\end{pmatrix}');
+  });
+});
+
+describe('formatValue of a matrix', () => {
+  it('shows entries below 1e-12 of the largest entry as 0, and inline as a small matrix', () => {
+    const J = [[-1.5, 3.331e-16], [0.5, 1]];
+    expect(formatValue(J, {}, 'text')).toBe('[−1.5, 0; 0.5, 1]');
+    expect(formatValue(J, {}, 'tex')).toBe('\\begin{bmatrix}-1.5&0\\\\0.5&1\\end{bmatrix}');
+    expect(formatValue(J, {}, 'tex', true)).toBe('\\left[\\begin{smallmatrix}-1.5&0\\\\0.5&1\\end{smallmatrix}\\right]');
+    // A small matrix as a whole keeps its entries: the threshold is relative to its own scale.
+    expect(formatValue([[1e-14, 0], [0, 2e-14]], {}, 'text')).toBe('[1×10⁻¹⁴, 0; 0, 2×10⁻¹⁴]');
+  });
+});
+
+describe('narrationToHtml with a vector in inline maths', () => {
+  it('keeps the vector on the line as a row', () => {
+    const html = narrationToHtml('so the axis is $a = {{ axis }}$ here.', values({ axis: [0, 0, 1] }));
+    expect(html).not.toContain('pmatrix');
+    expect(html).toMatch(/<mo[^>]*>\(<\/mo><mn>0<\/mn>/);
+  });
 });

@@ -3,6 +3,8 @@
  * `| N` given), very small or large ones as a × 10ⁿ, vectors as (x, y, z),
  * matrices row by row; `deg` shows radians as degrees, `angle` and `axis` take a
  * quaternion [x, y, z, w] apart. Text mode is for prose, TeX mode for inside $…$.
+ * In inline TeX (`inline`) a vector is a row (x, y, z) and a matrix a small one, so a
+ * live value in a sentence does not stretch the line; display maths keeps columns.
  */
 import type { LiveRef } from '../../lessons/values';
 
@@ -43,43 +45,60 @@ function quatAxis(q: readonly number[]): number[] {
   return [sign * q[0] / s, sign * q[1] / s, sign * q[2] / s];
 }
 
+/** Below this fraction of the largest entry, an entry of a vector or matrix is rounding noise. */
+const NOISE = 1e-12;
+
+/** The largest finite |entry| of a vector or matrix (0 when there is none). */
+function scaleOf(rows: readonly (readonly number[])[]): number {
+  let max = 0;
+  for (const r of rows) for (const x of r) if (Number.isFinite(x)) max = Math.max(max, Math.abs(x));
+  return max;
+}
+
 /**
  * Entries of a vector that are rounding noise next to its largest entry (below 1e-12
  * of it) show as 0: (0, 0, 1), not (−7.3×10⁻¹⁷, 0, 1).
  */
-function snapTiny(v: readonly number[]): number[] {
-  let max = 0;
-  for (const x of v) if (Number.isFinite(x)) max = Math.max(max, Math.abs(x));
-  return v.map((x) => (Math.abs(x) < 1e-12 * max ? 0 : x));
+function snapTiny(v: readonly number[], max = scaleOf([v])): number[] {
+  return v.map((x) => (Math.abs(x) < NOISE * max ? 0 : x));
+}
+
+/** The same for a matrix, against the largest entry of the whole matrix (J's 3.3×10⁻¹⁶ shows as 0). */
+function snapTinyMatrix(m: readonly (readonly number[])[]): number[][] {
+  const max = scaleOf(m);
+  return m.map((r) => snapTiny(r, max));
 }
 
 const isNumberList = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 
-export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>, mode: FormatMode): string {
+/** `inline`: the value sits in inline maths ($…$), so vectors are rows and matrices small (TeX mode only). */
+export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>, mode: FormatMode, inline = false): string {
   const digits = ref.digits ?? 4;
   const num = (x: number, deg = false) => formatNumber(deg ? x * 180 / Math.PI : x, mode, digits, ref.filter === 'sci') + (deg ? (mode === 'tex' ? '^\\circ' : '°') : '');
   if (v === undefined || v === null) return MISSING[mode];
   if (ref.filter === 'angle' || ref.filter === 'axis') {
     if (!isNumberList(v) || v.length !== 4) return MISSING[mode];
     if (ref.filter === 'angle') return formatNumber(quatAngleDeg(v), mode, digits) + (mode === 'tex' ? '^\\circ' : '°');
-    return formatList(snapTiny(quatAxis(v)).map((x) => num(x)), mode);
+    return formatList(snapTiny(quatAxis(v)).map((x) => num(x)), mode, inline);
   }
   const deg = ref.filter === 'deg';
   if (typeof v === 'number') return num(v, deg);
   if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : v ? 'yes' : 'no';
   if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : v;
-  if (isNumberList(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode);
-  if (Array.isArray(v) && v.every(isNumberList)) return formatMatrix((v as number[][]).map((row) => row.map((x) => num(x, deg))), mode);
+  if (isNumberList(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode, inline);
+  if (Array.isArray(v) && v.every(isNumberList)) return formatMatrix(snapTinyMatrix(v as number[][]).map((row) => row.map((x) => num(x, deg))), mode, inline);
   return MISSING[mode];
 }
 
-function formatList(items: string[], mode: FormatMode): string {
+function formatList(items: string[], mode: FormatMode, inline: boolean): string {
   const shown = items.length > 8 ? [...items.slice(0, 7), '…'] : items;
+  if (mode === 'tex' && inline) return `(${shown.map((s) => (s === '…' ? '\\ldots' : s)).join(', ')})`;
   if (mode === 'tex') return `\\begin{pmatrix}${shown.map((s) => (s === '…' ? '\\vdots' : s)).join('\\\\')}\\end{pmatrix}`;
   return `(${shown.join(', ')})`;
 }
 
-function formatMatrix(rows: string[][], mode: FormatMode): string {
+function formatMatrix(rows: string[][], mode: FormatMode, inline: boolean): string {
+  if (mode === 'tex' && inline) return `\\left[\\begin{smallmatrix}${rows.map((r) => r.join('&')).join('\\\\')}\\end{smallmatrix}\\right]`;
   if (mode === 'tex') return `\\begin{bmatrix}${rows.map((r) => r.join('&')).join('\\\\')}\\end{bmatrix}`;
   return `[${rows.map((r) => r.join(', ')).join('; ')}]`;
 }

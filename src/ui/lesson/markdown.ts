@@ -136,18 +136,21 @@ function liveInline(state: StateInline, silent: boolean): boolean {
 
 // ---- Rendering ------------------------------------------------------------------
 
-/** Replaces each {{ name }} in TeX with its value (or a placeholder). */
-export function substituteTex(tex: string, values?: LiveValues): string {
+/**
+ * Replaces each {{ name }} in TeX with its value (or a placeholder). `display` false
+ * (inline maths) writes vectors as rows, so they keep to the line's height.
+ */
+export function substituteTex(tex: string, values?: LiveValues, display = true): string {
   return tex.replace(LIVE_IN_TEX, (_, inner: string) => {
     const ref = parseLiveRef(inner);
     if (typeof ref === 'string') return '\\text{?}';
-    return formatValue(values ? values(ref) : undefined, ref, 'tex');
+    return formatValue(values ? values(ref) : undefined, ref, 'tex', !display);
   });
 }
 
 function renderMath(tex: string, display: boolean, env: Env): string {
   const live = new RegExp(LIVE_IN_TEX.source).test(tex);
-  const html = katex.renderToString(live ? substituteTex(tex, env.values) : tex, { ...KATEX_OPTIONS, displayMode: display });
+  const html = katex.renderToString(live ? substituteTex(tex, env.values, display) : tex, { ...KATEX_OPTIONS, displayMode: display });
   const tag = display ? 'div' : 'span';
   const cls = `kl-math${display ? ' kl-math-display' : ''}${live ? ' kl-live-math' : ''}`;
   const data = live ? ` data-tex="${escapeHtml(tex)}" data-display="${display ? 1 : 0}"` : '';
@@ -212,7 +215,7 @@ export function inspectNarration(markdown: string): NarrationInspection {
   const checkTex = (tex: string, display: boolean, line: number) => {
     for (const m of tex.matchAll(LIVE_IN_TEX)) refs.push({ text: m[1], line: lineIn(line, tex, m.index ?? 0) });
     try {
-      katex.renderToString(substituteTex(tex, () => 1), { ...KATEX_OPTIONS, throwOnError: true, displayMode: display });
+      katex.renderToString(substituteTex(tex, () => 1, display), { ...KATEX_OPTIONS, throwOnError: true, displayMode: display });
     } catch (err) {
       problems.push({ line, message: `maths: ${(err as Error).message.replace(/^KaTeX parse error: /, '')}` });
     }

@@ -91,8 +91,9 @@ export function mountNarration(container: HTMLElement, markdown: string, values?
         s.textContent = typeof ref === 'string' ? '?' : formatValue(v(ref), ref, 'text');
       });
       for (const m of maths) {
-        katex.render(substituteTex(m.dataset.tex ?? '', v), m, {
-          throwOnError: false, trust: false, strict: 'ignore', maxExpand: 1000, maxSize: 20, displayMode: m.dataset.display === '1',
+        const display = m.dataset.display === '1';
+        katex.render(substituteTex(m.dataset.tex ?? '', v, display), m, {
+          throwOnError: false, trust: false, strict: 'ignore', maxExpand: 1000, maxSize: 20, displayMode: display,
         });
       }
     },
