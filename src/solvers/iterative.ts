@@ -10,7 +10,7 @@
  */
 import type { CommonOptions, Solver, SolverState } from './solver';
 import type { Problem } from './problem';
-import { commitRoot, createEvaluator, evaluate, type Evaluator } from './kinematics';
+import { commitRoot, createEvaluator, evaluate, residual, type Evaluator } from './kinematics';
 import { createGeometricJacobian, geometricJacobian, type GeometricJacobian } from './jacobian';
 import { createFdJacobian, fdJacobian, type FdJacobian, type FdMode } from './jacobian-fd';
 import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
@@ -67,10 +67,25 @@ export interface IterativeState extends SolverState {
   clipped: boolean;
   /** Why the solve ended, in words ('' while running). */
   reason: string;
+  /**
+   * The error at which finishConverged ended the solve, ≥ 0, or −1: the reason
+   * "error E ≤ tolerance T" is then formatted only when someone reads it (a batch of
+   * solves never does, and toExponential costs more than an LM iteration's 3 × 3 solve).
+   */
+  convergedError: number;
   /** For status 'unreachable': the reachable point nearest the target. */
   nearest: [number, number, number] | null;
-  /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial). */
+  /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial, or a start taken from the cache). */
   fkCurrent: boolean;
+  /**
+   * The start cache: θ and f(θ) of the last start point that was evaluated afresh, and
+   * a count of such evaluations. A reset to the same θ₀ (every target of a batch, or a
+   * drag that restarts from one pose) takes f from here instead of running FK again;
+   * a solver can key its own start-point data (LM's J) on startGeneration.
+   */
+  readonly startTheta: Float64Array;
+  readonly startF: Float64Array;
+  startGeneration: number;
   readonly jacobian: JacobianMethod;
   readonly fdStep: number;
   readonly fdMode: FdMode;
@@ -139,9 +154,13 @@ export class IterativeWorkspace implements IterativeState {
   F = 0;
   errorTrial = 0;
   clipped = false;
-  reason = '';
+  convergedError = -1;
+  private reasonText = '';
   nearest: [number, number, number] | null = null;
   fkCurrent = true;
+  readonly startTheta: Float64Array;
+  readonly startF: Float64Array;
+  startGeneration = 0;
   readonly jacobian: JacobianMethod;
   readonly fdStep: number;
   readonly fdMode: FdMode;
@@ -172,6 +191,8 @@ export class IterativeWorkspace implements IterativeState {
     this.fTrial = new Float64Array(m);
     this.rTrial = new Float64Array(m);
     this.active = new Uint8Array(n).fill(1);
+    this.startTheta = new Float64Array(this.theta.length);
+    this.startF = new Float64Array(m);
     this.jacobian = o.jacobian;
     this.fdStep = o.fdStep;
     this.fdMode = o.fdMode;
@@ -184,11 +205,27 @@ export class IterativeWorkspace implements IterativeState {
     this.ad = o.jacobian === 'ad' ? createAdJacobian(problem, this.ev.pin) : null;
     start(this);
   }
+
+  get reason(): string {
+    return this.convergedError >= 0 ? `error ${this.convergedError.toExponential(3)} ≤ tolerance ${this.tolerance}` : this.reasonText;
+  }
+
+  set reason(text: string) {
+    this.reasonText = text;
+    this.convergedError = -1;
+  }
 }
 
-/** Evaluates θ and sets the start status. */
+/** Evaluates θ, keeps it in the start cache and sets the start status. */
 function start(s: IterativeState): void {
   s.error = evaluate(s.ev, s.theta, s.f, s.r);
+  s.startTheta.set(s.theta);
+  s.startF.set(s.f);
+  s.startGeneration++;
+  startStatus(s);
+}
+
+function startStatus(s: IterativeState): void {
   s.F = 0.5 * s.error * s.error;
   if (s.error <= s.tolerance) finish(s, 'converged', 'the start pose is already within the tolerance');
   else if (s.maxIterations === 0) finish(s, 'max-iterations', 'maxIterations is 0');
@@ -198,13 +235,21 @@ function start(s: IterativeState): void {
  * Restarts a state from θ₀ in its own workspace (no allocation): the next frame of a
  * drag, or the next target of a batch. A pinned base is re-pinned at θ₀. Targets are
  * read from the problem, so set them before.
+ *
+ * When θ₀ (clamped) is the start point of the last fresh start, bit for bit, f(θ₀)
+ * and the pin (both functions of θ₀ alone) are taken from the start cache and only
+ * r = W (f − x̃) is recomputed for the new targets; ev.fk is then not current.
  */
 export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): void {
-  const { problem } = s;
-  if (theta0.length !== s.theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${s.theta.length} DOFs`);
-  for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
-  clampMoving(problem, s.theta);
-  if (s.ev.pin) resetPin(s.ev.pin, problem, s.theta, s.ev.fk);
+  const { problem, theta, startTheta } = s;
+  if (theta0.length !== theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${theta.length} DOFs`);
+  let same = true;
+  for (let k = 0; k < theta0.length; k++) { const v = theta0[k]; theta[k] = v; if (v !== startTheta[k]) same = false; }
+  if (problem.limits) {
+    clampMoving(problem, theta);
+    if (!same) { same = true; for (let k = 0; k < theta.length; k++) if (theta[k] !== startTheta[k]) { same = false; break; } }
+  }
+  if (s.ev.pin && !same) resetPin(s.ev.pin, problem, theta, s.ev.fk);
   s.iteration = 0;
   s.status = 'running';
   s.reason = '';
@@ -213,11 +258,18 @@ export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): vo
   s.fkCurrent = true;
   s.active.fill(1);
   s.dTheta.fill(0);
-  start(s);
+  if (!same) { start(s); return; }
+  s.f.set(s.startF);
+  s.error = residual(problem, s.f, s.r);
+  s.fkCurrent = false;
+  startStatus(s);
 }
 
-/** J and g = Jᵀr at the current θ, by the chosen method. */
-export function updateJacobian(s: IterativeState): void {
+/**
+ * J and g = Jᵀr at the current θ, by the chosen method. A solver that computes g in
+ * its own pass over J (LM's prepare) passes gradient = false.
+ */
+export function updateJacobian(s: IterativeState, gradient = true): void {
   const { problem, theta, J } = s;
   if (s.jacobian === 'geometric') {
     if (!s.fkCurrent) { evaluate(s.ev, theta, s.f, s.r); s.fkCurrent = true; }
@@ -225,7 +277,7 @@ export function updateJacobian(s: IterativeState): void {
   } else if (s.jacobian === 'fd') fdJacobian(s.fd!, theta, J, s.fdStep, s.fdMode);
   else adJacobian(s.ad!, theta, J);
   // g = Jᵀ r
-  matTVec(s.g, J, problem.m, problem.n, s.r);
+  if (gradient) matTVec(s.g, J, problem.m, problem.n, s.r);
 }
 
 /** thetaTrial = P(θ + Δθ) (Δθ replaced by the projected step); evaluates it; returns its error. */
@@ -252,6 +304,12 @@ export function finish(s: IterativeState, status: SolveStatus, reason: string): 
   s.reason = reason;
 }
 
+/** Ends the solve as converged at the current error; the reason "error E ≤ tolerance T" is formatted when read. */
+export function finishConverged(s: IterativeState): void {
+  s.status = 'converged';
+  s.convergedError = s.error;
+}
+
 /** ‖g‖∞ below the gradient tolerance. */
 export function isStationary(s: IterativeState): boolean {
   return normInf(s.g, s.problem.n) <= s.gradientTolerance;
@@ -263,6 +321,12 @@ export function isTinyStep(s: IterativeState): boolean {
   for (let c = 0; c < s.problem.n; c++) { const v = s.theta[s.problem.dofs[c]]; t2 += v * v; }
   const tol = s.stepTolerance;
   return norm(s.dTheta, s.problem.n) <= tol * (Math.sqrt(t2) + tol);
+}
+
+/** isTinyStep from ‖Δθ‖ and ‖θ‖² (over the moving DOFs) that the solver already has. */
+export function isTinyStepOf(s: IterativeState, dThetaNorm: number, theta2: number): boolean {
+  const tol = s.stepTolerance;
+  return dThetaNorm <= tol * (Math.sqrt(theta2) + tol);
 }
 
 /**

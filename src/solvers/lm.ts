@@ -47,11 +47,13 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishConverged, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
-import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matVec, maxDiag, norm } from './linalg';
+import { evaluate } from './kinematics';
+import { geometricJacobianGram } from './jacobian';
+import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
 
 export interface LmOptions extends IterativeOptions {
   /** Initial λ, or 'auto': τ · max_c (ĴᵀĴ)_cc (Nielsen's choice). Default 'auto'. */
@@ -111,6 +113,21 @@ export interface LmState extends IterativeState {
   lambdaMin: number;
   /** max_c (ĴᵀĴ)_cc, the scale of λ. */
   colScale: number;
+  /**
+   * The fast path: one effector, 3 < n, the geometric J, D = I and no finite joint
+   * limit on a moving DOF (so no column is ever frozen and Ĵ = J). J, g and ĴĴᵀ then
+   * come from one pass (geometricJacobianGram), and J and ĴĴᵀ at the start point are
+   * kept for the next reset to the same θ₀ (the start cache of iterative.ts).
+   */
+  readonly fused: boolean;
+  /** J, ĴĴᵀ and max_c ‖J_c‖² at the start point of start generation jGeneration (fast path only). */
+  readonly J0: Float64Array;
+  readonly gram0: Float64Array;
+  colScale0: number;
+  jGeneration: number;
+  /** ‖θ‖² and ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
+  theta2: number;
+  thetaTrial2: number;
   trials: number;
   secularIterations: number;
 }
@@ -135,15 +152,22 @@ const resolve = lastResolved(function resolveOptions(options?: LmOptions): Requi
 });
 
 /**
- * After J changed: D, the active set, Ĵ = J D⁻¹, ĝ = Ĵᵀr and the Gram matrix.
+ * After J changed: g = Jᵀr, the active set, D, Ĵ = J D⁻¹, ĝ = Ĵᵀr and the Gram
+ * matrix, in one pass over the columns (the fast path of a drag computes them from
+ * J while its column is at hand, not in six passes).
  */
 function prepare(s: LmState): void {
-  const { problem, J, D, Js, gs, active, r } = s;
-  const { m, n } = problem;
-  freezeAtLimits(problem, s.theta, s.g, active);
-  // D² = diag(JᵀJ) (Marquardt), floored; or D = I.
-  let maxCol = 0;
-  if (s.options.scaling === 'marquardt') {
+  const { problem, J, D, Js, gs, g, active, r, theta } = s;
+  const { m, n, dofs, limits } = problem;
+  const { dofMin, dofMax } = problem.skeleton;
+  const marquardt = s.options.scaling === 'marquardt';
+  if (m !== 3) {
+    // g = Jᵀ r
+    matTVec(g, J, m, n, r);
+  }
+  // D² = diag(JᵀJ) (Marquardt), floored; with D = I, D stays all ones from init.
+  if (marquardt) {
+    let maxCol = 0;
     for (let c = 0; c < n; c++) {
       let d2 = 0;
       for (let i = 0; i < m; i++) d2 += J[i * n + c] * J[i * n + c];
@@ -152,21 +176,51 @@ function prepare(s: LmState): void {
     }
     const floor = maxCol > 0 ? 1e-8 * maxCol : 1;
     for (let c = 0; c < n; c++) D[c] = Math.sqrt(D[c] > floor ? D[c] : floor);
-  } else D.fill(1);
-  // Ĵ = J D⁻¹, frozen columns left out
+  }
   let colScale = 0;
-  for (let c = 0; c < n; c++) {
-    const k = active[c] ? 1 / D[c] : 0;
-    let c2 = 0;
-    for (let i = 0; i < m; i++) { const v = J[i * n + c] * k; Js[i * n + c] = v; c2 += v * v; }
-    if (c2 > colScale) colScale = c2;
+  if (m === 3) {
+    // One effector: the three rows of J and r held in registers, ĴĴᵀ summed as we go.
+    const r0 = r[0], r1 = r[1], r2 = r[2];
+    let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0;
+    for (let c = 0; c < n; c++) {
+      const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+      // g = Jᵀ r
+      const gc = j0 * r0 + j1 * r1 + j2 * r2;
+      g[c] = gc;
+      // Frozen (limits.ts): on a bound with the descent direction −g pointing out of the box.
+      const k = dofs[c];
+      const frozen = limits && ((theta[k] <= dofMin[k] && gc > 0) || (theta[k] >= dofMax[k] && gc < 0));
+      active[c] = frozen ? 0 : 1;
+      // Ĵ = J D⁻¹, frozen columns left out
+      const sc = frozen ? 0 : marquardt ? 1 / D[c] : 1;
+      const v0 = j0 * sc, v1 = j1 * sc, v2 = j2 * sc;
+      Js[c] = v0; Js[n + c] = v1; Js[2 * n + c] = v2;
+      const c2 = v0 * v0 + v1 * v1 + v2 * v2;
+      if (c2 > colScale) colScale = c2;
+      // ĝ = Ĵᵀ r
+      gs[c] = v0 * r0 + v1 * r1 + v2 * r2;
+      // ĴĴᵀ (3 × 3)
+      G00 += v0 * v0; G01 += v0 * v1; G02 += v0 * v2; G11 += v1 * v1; G12 += v1 * v2; G22 += v2 * v2;
+    }
+    if (s.wide) {
+      const G = s.gram;
+      G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
+    } else gramAtA(s.gram, Js, m, n);
+  } else {
+    freezeAtLimits(problem, theta, g, active);
+    // Ĵ = J D⁻¹, frozen columns left out
+    for (let c = 0; c < n; c++) {
+      const k = active[c] ? 1 / D[c] : 0;
+      let c2 = 0;
+      for (let i = 0; i < m; i++) { const v = J[i * n + c] * k; Js[i * n + c] = v; c2 += v * v; }
+      if (c2 > colScale) colScale = c2;
+    }
+    // ĝ = Ĵᵀ r
+    for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * r[i]; gs[c] = v; }
+    if (s.wide) gramAAt(s.gram, Js, m, n); else gramAtA(s.gram, Js, m, n);
   }
   s.colScale = colScale;
-  // ĝ = Ĵᵀ r
-  for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * r[i]; gs[c] = v; }
-  if (s.wide) gramAAt(s.gram, Js, m, n); else gramAtA(s.gram, Js, m, n);
-  const size = s.wide ? m : n;
-  const md = maxDiag(s.gram, size);
+  const md = maxDiag(s.gram, s.wide ? m : n);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
 }
 
@@ -183,9 +237,22 @@ function solveDamped(s: LmState, lambda: number): number {
   for (let i = 0; i < size * size; i++) fac[i] = gram[i];
   for (let i = 0; i < size; i++) fac[i * size + i] += lam;
   if (!choleskyFactor(fac, size)) return -1;
+  const identity = s.options.scaling === 'identity';
+  let y2 = 0;
   if (s.wide) {
     // u = (ĴĴᵀ + λI)⁻¹ r,  y = −Ĵᵀ u
     choleskySolve(fac, size, s.r, u);
+    if (m === 3) {
+      const u0 = u[0], u1 = u[1], u2 = u[2];
+      for (let c = 0; c < n; c++) {
+        const v = -(Js[c] * u0 + Js[n + c] * u1 + Js[2 * n + c] * u2);
+        y[c] = v;
+        y2 += v * v;
+        // Δθ = D⁻¹ y
+        dTheta[c] = identity ? v : v / D[c];
+      }
+      return Math.sqrt(y2);
+    }
     for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * u[i]; y[c] = -v; }
   } else {
     // (ĴᵀĴ + λI) y = −ĝ
@@ -193,8 +260,8 @@ function solveDamped(s: LmState, lambda: number): number {
     choleskySolve(fac, size, y, y);
   }
   // Δθ = D⁻¹ y
-  for (let c = 0; c < n; c++) dTheta[c] = y[c] / D[c];
-  return norm(y, n);
+  for (let c = 0; c < n; c++) { const v = y[c]; y2 += v * v; dTheta[c] = identity ? v : v / D[c]; }
+  return Math.sqrt(y2);
 }
 
 /** d‖y‖²/dλ at the last solveDamped (factor in s.fac). */
@@ -261,6 +328,13 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
   colScale = 0;
   trials = 0;
   secularIterations = 0;
+  readonly fused: boolean;
+  readonly J0: Float64Array;
+  readonly gram0: Float64Array;
+  colScale0 = 0;
+  jGeneration = -1;
+  theta2 = 0;
+  thetaTrial2 = 0;
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<LmOptions>) {
     super(problem, theta0, o);
@@ -277,7 +351,58 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
     this.w = new Float64Array(Math.max(size, n));
     this.y = new Float64Array(n);
     this.Jd = new Float64Array(m);
+    this.fused = o.jacobian === 'geometric' && o.scaling === 'identity' && m === 3 && this.wide && !hasFiniteLimits(problem);
+    this.J0 = new Float64Array(this.fused ? m * n : 0);
+    this.gram0 = new Float64Array(this.fused ? size * size : 0);
   }
+}
+
+/** Whether a joint limit can bind: the problem honours limits and a moving DOF has a finite bound. */
+function hasFiniteLimits(problem: Problem): boolean {
+  if (!problem.limits) return false;
+  const { dofMin, dofMax } = problem.skeleton;
+  for (let c = 0; c < problem.n; c++) {
+    const k = problem.dofs[c];
+    if (Number.isFinite(dofMin[k]) || Number.isFinite(dofMax[k])) return true;
+  }
+  return false;
+}
+
+/** J at θ and what prepare derives from it (g, D, the active set, Ĵ, ĝ, the Gram matrix, λ's floor). */
+function linearise(s: LmState): void {
+  if (!s.fused) {
+    updateJacobian(s, false);
+    prepare(s);
+    return;
+  }
+  if (!s.fkCurrent) { evaluate(s.ev, s.theta, s.f, s.r); s.fkCurrent = true; }
+  // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen).
+  s.colScale = geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
+  s.Js.set(s.J);
+  s.gs.set(s.g);
+  const md = maxDiag(s.gram, 3);
+  s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
+}
+
+/** linearise at the start point, from the J kept for this θ₀ when there is one (fast path). */
+function lineariseStart(s: LmState): void {
+  if (!s.fused) { linearise(s); return; }
+  if (s.jGeneration !== s.startGeneration) {
+    linearise(s);
+    s.J0.set(s.J); s.gram0.set(s.gram); s.colScale0 = s.colScale;
+    s.jGeneration = s.startGeneration;
+    return;
+  }
+  const { J, g, r } = s;
+  const n = s.problem.n;
+  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0;
+  // g = Jᵀ r for this start's targets
+  const r0 = r[0], r1 = r[1], r2 = r[2];
+  for (let c = 0; c < n; c++) g[c] = J[c] * r0 + J[n + c] * r1 + J[2 * n + c] * r2;
+  s.Js.set(J);
+  s.gs.set(g);
+  const md = maxDiag(s.gram, 3);
+  s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
 }
 
 function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions): LmState {
@@ -291,8 +416,7 @@ function begin(s: LmState): void {
   const o = s.options;
   s.nu = 2; s.trials = 0; s.secularIterations = 0; s.stepNorm = 0;
   if (s.status !== 'running') return;
-  updateJacobian(s);
-  prepare(s);
+  lineariseStart(s);
   s.lambda = o.lambda0 === 'auto' ? o.tau * (s.colScale > 0 ? s.colScale : 1) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
   if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
@@ -303,6 +427,82 @@ function reset(s: LmState, theta0: ArrayLike<number>): LmState {
   resetIterative(s, theta0);
   begin(s);
   return s;
+}
+
+/** Jd = J Δθ (the model's change of r) and returns ‖DΔθ‖², in one pass over the columns for one effector. */
+function stepNormAndJd(s: LmState): number {
+  const { J, D, dTheta, Jd } = s;
+  const { m, n } = s.problem;
+  let mu2 = 0;
+  if (m === 3) {
+    let d0 = 0, d1 = 0, d2 = 0;
+    for (let c = 0; c < n; c++) {
+      const d = dTheta[c];
+      const v = D[c] * d;
+      mu2 += v * v;
+      d0 += J[c] * d; d1 += J[n + c] * d; d2 += J[2 * n + c] * d;
+    }
+    Jd[0] = d0; Jd[1] = d1; Jd[2] = d2;
+    return mu2;
+  }
+  for (let c = 0; c < n; c++) { const v = D[c] * dTheta[c]; mu2 += v * v; }
+  matVec(Jd, J, m, n, dTheta);
+  return mu2;
+}
+
+/**
+ * The damped trial on the fast path (s.fused: D = I, nothing frozen, no bound to clip),
+ * all in one pass over the columns after a 3 × 3 Cholesky solve:
+ *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = y = −Ĵᵀ u,   θ_trial = θ + Δθ,   JΔθ,
+ * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ‖² and ‖θ_trial‖² over
+ * the moving DOFs in s.theta2 and s.thetaTrial2 for the small-step test. The same
+ * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd.
+ */
+function dampedTrialFast(s: LmState, lambda: number): number {
+  const { gram: G, u, y, Js, J, Jd, dTheta, theta, thetaTrial, r } = s;
+  const { n, dofs } = s.problem;
+  const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
+  // (ĴĴᵀ + λI) = L Lᵀ, unrolled; a pivot that is not positive and finite fails (as choleskyFactor).
+  let u0 = 0, u1 = 0, u2 = 0;
+  const A00 = G[0] + lam, A11 = G[4] + lam, A22 = G[8] + lam;
+  const L00 = Math.sqrt(A00);
+  const L10 = G[3] / L00, L20 = G[6] / L00;
+  const d1 = A11 - L10 * L10;
+  const L11 = Math.sqrt(d1);
+  const L21 = (G[7] - L20 * L10) / L11;
+  const d2 = A22 - L20 * L20 - L21 * L21;
+  const L22 = Math.sqrt(d2);
+  if (A00 > 0 && Number.isFinite(A00) && d1 > 0 && Number.isFinite(d1) && d2 > 0 && Number.isFinite(d2)) {
+    // L z = r, then Lᵀ u = z
+    const z0 = r[0] / L00, z1 = (r[1] - L10 * z0) / L11, z2 = (r[2] - L20 * z0 - L21 * z1) / L22;
+    u2 = z2 / L22;
+    u1 = (z1 - L21 * u2) / L11;
+    u0 = (z0 - L10 * u1 - L20 * u2) / L00;
+  }
+  u[0] = u0; u[1] = u1; u[2] = u2;
+  thetaTrial.set(theta);
+  let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, th2 = 0, tt2 = 0;
+  for (let c = 0; c < n; c++) {
+    // y = −Ĵᵀ u, Δθ = y (a failed factorisation leaves u = 0, so Δθ = 0)
+    const v = -(Js[c] * u0 + Js[n + c] * u1 + Js[2 * n + c] * u2);
+    y[c] = v;
+    const k = dofs[c];
+    const t0 = theta[k];
+    const t = t0 + (Number.isFinite(v) ? v : 0);
+    thetaTrial[k] = t;
+    const d = t - t0;
+    dTheta[c] = d;
+    mu2 += d * d;
+    // JΔθ
+    jd0 += J[c] * d; jd1 += J[n + c] * d; jd2 += J[2 * n + c] * d;
+    th2 += t0 * t0; tt2 += t * t;
+  }
+  Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
+  s.theta2 = th2; s.thetaTrial2 = tt2;
+  s.clipped = false;
+  s.errorTrial = evaluate(s.ev, thetaTrial, s.fTrial, s.rTrial);
+  s.fkCurrent = false;
+  return mu2;
 }
 
 /** λ and μ after a trial with gain ratio ρ. */
@@ -338,18 +538,20 @@ function step(s: LmState, sink?: EventSink): void {
     s.trials++;
     const lambdaUsed = o.form === 'damped' ? Math.max(s.lambda, 0) : 0;
     const radius = s.mu;
-    let yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
-    if (yn < 0) s.dTheta.fill(0);
+    const fast = s.fused && o.form === 'damped';
+    let yn: number;
+    if (fast) yn = Math.sqrt(dampedTrialFast(s, lambdaUsed));
+    else {
+      yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
+      if (yn < 0) s.dTheta.fill(0);
+      evaluateTrial(s);
+      // μ = ‖DΔθ‖ of the step actually tried (a joint limit can only shorten it), and JΔθ.
+      yn = Math.sqrt(stepNormAndJd(s));
+    }
     const lambdaTrial = o.form === 'damped' ? lambdaUsed : s.lambda;
-    evaluateTrial(s);
     const clipped = s.clipped;
-    // μ = ‖DΔθ‖ of the step actually tried (a joint limit can only shorten it).
-    yn = 0;
-    for (let c = 0; c < n; c++) { const v = s.D[c] * s.dTheta[c]; yn += v * v; }
-    yn = Math.sqrt(yn);
     s.stepNorm = yn;
     // predicted = −rᵀJΔθ − ½‖JΔθ‖² for the step taken (projected)
-    matVec(s.Jd, s.J, m, n, s.dTheta);
     const predicted = -dot(s.r, s.Jd, m) - 0.5 * dot(s.Jd, s.Jd, m);
     const Ftrial = 0.5 * s.errorTrial * s.errorTrial;
     const actual = Number.isFinite(Ftrial) ? s.F - Ftrial : -Infinity;
@@ -367,13 +569,15 @@ function step(s: LmState, sink?: EventSink): void {
     let ends = false;
     if (accepted) {
       acceptTrial(s);
-      updateJacobian(s);
-      prepare(s);
       ends = true;
-      if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
-      else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
-      else if (isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
-    } else if (isTinyStep(s) && s.error > s.tolerance) {
+      // Converged: J, g and the Gram matrix at the new θ would never be used.
+      if (s.error <= s.tolerance) finishConverged(s);
+      else {
+        linearise(s);
+        if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
+        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
+      }
+    } else if ((fast ? isTinyStepOf(s, yn, s.theta2) : isTinyStep(s)) && s.error > s.tolerance) {
       ends = true;
       finishStopped(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
     } else if (o.form === 'damped' && s.lambda > 1e16 * (s.colScale > 0 ? s.colScale : 1)) {
