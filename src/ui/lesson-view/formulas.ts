@@ -45,7 +45,15 @@ export function termKey(t: string): string {
 
 const _m = new Float64Array(9);
 const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
-const vec = (v: unknown) => (isNums(v) ? texVector(v) : '\\text{--}');
+/** Entries below 1e-12 of the largest are rounding noise: R_y(90°) l gives (0, 0, −1), not (2.2×10⁻¹⁶, 0, −1). */
+function snapNoise(v: readonly number[]): number[] {
+  let max = 0;
+  for (const x of v) if (Number.isFinite(x)) max = Math.max(max, Math.abs(x));
+  return v.map((x) => (Math.abs(x) < 1e-12 * max ? 0 : x));
+}
+const vec = (v: unknown) => (isNums(v) ? texVector(snapNoise(v)) : '\\text{--}');
+/** A rotation that is written as a matrix (not I or R_x(…)), which needs a row of its own. */
+const isMatrixTex = (tex: string) => tex.startsWith('\\begin');
 const deg = (rad: number) => `${texNumber((rad * 180) / Math.PI, 4)}^\\circ`;
 
 /**
@@ -65,7 +73,7 @@ export function texRotation(q: unknown): string {
   mat3FromQuat(_m, q);
   // Column-major m[c·3 + r] to row-major.
   const rm = [_m[0], _m[3], _m[6], _m[1], _m[4], _m[7], _m[2], _m[5], _m[8]];
-  return texMatrix(rm, 3, 3, 3);
+  return texMatrix(snapNoise(rm), 3, 3, 3);
 }
 
 export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
@@ -130,8 +138,16 @@ function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Ma
     rows.push({ key: 'p', tex: `${T(`p_${j}`, `p_${J}`)} = ${vec(e.p)}` });
   } else {
     rows.push({ key: 'pformula', tex: `${T(`p_${j}`, `p_${J}`)} = ${T(`p_${k}`, `p_${K}`)} + ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`l_${k}`, `l_${K}`)}` });
-    rows.push({ key: 'p', tex: `${vec(e.p)} = ${vec(e.pParent)} + ${texRotation(e.Qparent)}\\,${vec(e.l)}` });
-    rows.push({ key: 'Qformula', tex: `${T(`Q_${j}`, `Q_${J}`)} = ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`R_${j}`, `R_${J}`)} = ${texRotation(e.Qparent)}\\,${texRotation(e.R)} = ${texRotation(e.Q)}` });
+    // A parent orientation that is a 3 × 3 matrix stays a symbol here (its matrix is in the Q row), so the row fits.
+    const Qk = texRotation(e.Qparent);
+    rows.push({ key: 'p', tex: `${vec(e.p)} = ${vec(e.pParent)} + ${isMatrixTex(Qk) ? `Q_${K}` : Qk}\\,${vec(e.l)}` });
+    const Q = texRotation(e.Q);
+    const product = `${T(`Q_${j}`, `Q_${J}`)} = ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`R_${j}`, `R_${J}`)} = ${texRotation(e.Qparent)}\\,${texRotation(e.R)}`;
+    // A 3 × 3 result on the same line overflows the panel: it gets a line of its own.
+    if (isMatrixTex(Q)) {
+      rows.push({ key: 'Qformula', tex: product });
+      rows.push({ key: 'Q', tex: `${T(`Q_${j}`, `Q_${J}`)} = ${Q}` });
+    } else rows.push({ key: 'Qformula', tex: `${product} = ${Q}` });
   }
   if (rotations && k >= 0) {
     rows.push({ key: 'recovered', tex: `${T(`R_${j}`, `R_${J}`)} = ${T(`Q_${k}^T`, `Q_${K}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrecovered)}` });

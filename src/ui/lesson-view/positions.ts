@@ -29,7 +29,7 @@ export function stopAt(stops: readonly number[], index: number): number {
   return p < 0 ? stops.length - 1 : p;
 }
 
-/** "iteration 2 of 12 · trial rejected", "joint 2 of 4: elbow". */
+/** "iteration 2 of 12 · trial rejected", "2/4: joint 1, elbow". */
 export function describeStop(trace: LessonTrace, index: number): string {
   const e = trace.events[index];
   if (!e) return 'no trace';
@@ -37,7 +37,8 @@ export function describeStop(trace: LessonTrace, index: number): string {
   if (trace.kind === 'clip') return `frame ${String(e.frame)} of ${n}`;
   if (trace.kind === 'race') return `${String(e.x)} of ${n} ${String(trace.summary.align)}s`;
   if (trace.kind === 'batch') return index === 0 ? 'start' : `target ${index} of ${n}`;
-  if (trace.kind !== 'solve') return e.type === 'start' ? `start · ${n} joints to go` : `joint ${index} of ${n}: ${String(e.name)}`;
+  // The joint's own index (from 0, as in the narration and the formula panel), after the position in the pass.
+  if (trace.kind !== 'solve') return e.type === 'start' ? `start · ${n} joints to go` : `${index}/${n}: joint ${String(e.joint)}, ${String(e.name)}`;
   const iterations = Number(trace.summary.iterations);
   const it = `iteration ${String(e.iteration)} of ${iterations}`;
   // "gd iteration · iteration 3" says it twice.

@@ -265,23 +265,30 @@ export class LessonScene {
     const rl = Math.hypot(r[0], r[1], r[2]);
     r = rl > 1e-9 ? [r[0] / rl, r[1] / rl, r[2] / rl] : [1, 0, 0];
     const u = [d[1] * r[2] - d[2] * r[1], d[2] * r[0] - d[0] * r[2], d[0] * r[1] - d[1] * r[0]];
-    let hx = 0, hy = 0, hz = 0;
-    for (let c = 0; c < 8; c++) {
-      const q = [(c & 1 ? box[3] : box[0]) - center[0], (c & 2 ? box[4] : box[1]) - center[1], (c & 4 ? box[5] : box[2]) - center[2]];
-      hx = Math.max(hx, Math.abs(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]));
-      hy = Math.max(hy, Math.abs(q[0] * u[0] + q[1] * u[1] + q[2] * u[2]));
-      hz = Math.max(hz, Math.abs(q[0] * d[0] + q[1] * d[1] + q[2] * d[2]));
-    }
-    const minHalf = 0.35;
-    // Room around the content for the status line above and the legend below.
-    hx = Math.max(hx, minHalf) * 1.15;
-    hy = Math.max(hy, minHalf) * 1.3;
     const tanV = Math.tan((camera.fov * Math.PI) / 360);
     // The canvas's size now (the camera's aspect follows a resize only after layout).
     const host = this.canvas.parentElement ?? this.canvas;
     const aspect = host.clientWidth > 0 && host.clientHeight > 0 ? host.clientWidth / host.clientHeight : camera.aspect;
     const tanH = tanV * aspect;
-    let distance = cam.position ? len : Math.max(hx / tanH, hy / tanV) + hz;
+    // Each corner of the box, at depth q·d towards the camera and q·r, q·u across and up,
+    // is in the picture when distance ≥ q·d + |q·r| / tanH and ≥ q·d + |q·u| / tanV; the
+    // largest over the corners frames the box exactly (a ball's box seen from iso is no
+    // longer pushed back by its nearest corner's depth plus its widest corner's width).
+    // Room around the content: up, 30 % for the status line and the legend; across, about
+    // 90 px a side for the markers and the labels to the right of them (a target at the
+    // edge of the box kept only half its ring and label), between 15 % and 35 %.
+    const halfPx = host.clientWidth > 0 ? host.clientWidth / 2 : 400;
+    const marginX = Math.min(1.35, Math.max(1.15, halfPx / Math.max(1, halfPx - 90)));
+    const minHalf = 0.35;
+    let distance = Math.max((minHalf * marginX) / tanH, (minHalf * 1.3) / tanV);
+    for (let c = 0; c < 8; c++) {
+      const q = [(c & 1 ? box[3] : box[0]) - center[0], (c & 2 ? box[4] : box[1]) - center[1], (c & 4 ? box[5] : box[2]) - center[2]];
+      const across = Math.abs(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) * marginX;
+      const up = Math.abs(q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) * 1.3;
+      const depth = q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
+      distance = Math.max(distance, depth + across / tanH, depth + up / tanV);
+    }
+    if (cam.position) distance = len;
     distance /= cam.zoom ?? 1;
     camera.position.set(center[0] + d[0] * distance, center[1] + d[1] * distance, center[2] + d[2] * distance);
     camera.near = distance / 100;
@@ -298,7 +305,9 @@ export class LessonScene {
 
   private outside(box: number[]): boolean {
     const f = this.framedBox;
-    const pad = 0.15 * Math.hypot(f[3] - f[0], f[4] - f[1], f[5] - f[2]);
+    // Only the frame's own margin is spare: content past the framed box would be cut off at
+    // the canvas edge (lesson 4's stretched arm put its target half outside the picture).
+    const pad = 0;
     return box[0] < f[0] - pad || box[1] < f[1] - pad || box[2] < f[2] - pad || box[3] > f[3] + pad || box[4] > f[4] + pad || box[5] > f[5] + pad;
   }
 
