@@ -101,9 +101,10 @@ describe('inspectNarration', () => {
   it('finds live values and maths faults with their lines', () => {
     const r = inspectNarration('Line {{ error }}\nand $\\frac{1}{$ here\n\n$$\nx = {{ rho | 2 }}\n$$\n\n`{{ code }}`');
     expect(r.refs).toEqual([{ text: 'error', line: 0 }, { text: 'rho | 2', line: 4 }]);
-    expect(r.problems).toHaveLength(1);
-    expect(r.problems[0].line).toBe(1);
+    // The code span's {{ code }} is no live value, but a fault: the page would show it as written.
+    expect(r.problems.map((p) => p.line)).toEqual([1, 7]);
     expect(r.problems[0].message).toMatch(/^maths: /);
+    expect(r.problems[1].message).toMatch(/inside code/);
   });
 });
 
@@ -157,6 +158,15 @@ describe('formatValue of a matrix', () => {
     expect(formatValue(J, {}, 'tex', true)).toBe('\\left[\\begin{smallmatrix}-1.5&0\\\\0.5&1\\end{smallmatrix}\\right]');
     // A small matrix as a whole keeps its entries: the threshold is relative to its own scale.
     expect(formatValue([[1e-14, 0], [0, 2e-14]], {}, 'text')).toBe('[1×10⁻¹⁴, 0; 0, 2×10⁻¹⁴]');
+  });
+});
+
+describe('inspectNarration of code', () => {
+  it('reports a live value inside a code span or block, with its line', () => {
+    const r = inspectNarration('Fine {{ error }}.\n\nThe pass is at `{{ name }}` now.\n\n```\n{{ x }}\n```\n');
+    expect(r.problems.map((p) => p.line)).toEqual([2, 4]);
+    expect(r.problems[0].message).toMatch(/live value \{\{ name \}\} inside code/);
+    expect(inspectNarration('Code `x_{i}` and `a {{b}}`? no: `{{b}}` is one too.').problems).toHaveLength(2);
   });
 });
 

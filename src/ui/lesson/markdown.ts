@@ -18,6 +18,9 @@ import { formatValue } from './format';
 /** The value of a live reference at the cursor (undefined shows as —). */
 export type LiveValues = (ref: LiveRef) => unknown;
 
+/** A live value in code (`{{ name }}`), which the page would show as written. */
+const LIVE_IN_CODE = /\{\{\s*[^{}\s][^{}]*?\s*\}\}/;
+
 /** `{{ name }}` inside TeX: spaces required on both sides. */
 export const LIVE_IN_TEX = /\{\{\s+([^{}]+?)\s+\}\}/g;
 
@@ -226,6 +229,10 @@ export function inspectNarration(markdown: string): NarrationInspection {
       if (t.type === 'math_block') checkTex(t.content, true, line);
       else if (t.type === 'math_inline') checkTex(t.content, t.markup === '$$', line);
       else if (t.type === 'live') refs.push({ text: t.content, line });
+      // Code is shown as written, so a live value there would read "{{ name }}" on the page.
+      else if ((t.type === 'code_inline' || t.type === 'fence' || t.type === 'code_block') && LIVE_IN_CODE.test(t.content)) {
+        problems.push({ line, message: `live value ${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''} inside code is shown as written: take it out of the backticks` });
+      }
       if (t.children) walk(t.children, t.map ? t.map[0] : line, t.content);
     }
   };
