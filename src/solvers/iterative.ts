@@ -291,8 +291,9 @@ export function evaluateTrial(s: IterativeState): number {
 /** Makes the last evaluated trial the current point (the root follows a pinned base). */
 export function acceptTrial(s: IterativeState): void {
   s.theta.set(s.thetaTrial);
-  s.f.set(s.fTrial);
-  s.r.set(s.rTrial);
+  // f and r hold 3 numbers per effector: a loop is cheaper than set() for so few.
+  const { f, r, fTrial, rTrial } = s;
+  for (let i = 0; i < f.length; i++) { f[i] = fTrial[i]; r[i] = rTrial[i]; }
   s.error = s.errorTrial;
   s.F = 0.5 * s.error * s.error;
   commitRoot(s.ev, s.theta);
@@ -313,6 +314,11 @@ export function finishConverged(s: IterativeState): void {
 /** ‖g‖∞ below the gradient tolerance. */
 export function isStationary(s: IterativeState): boolean {
   return normInf(s.g, s.problem.n) <= s.gradientTolerance;
+}
+
+/** isStationary from ‖g‖∞ that the solver already has. */
+export function isStationaryOf(s: IterativeState, gradientNormInf: number): boolean {
+  return gradientNormInf <= s.gradientTolerance;
 }
 
 /** An accepted step too small to matter: ‖Δθ‖ ≤ tol (‖θ‖ + tol) over the moving DOFs. */

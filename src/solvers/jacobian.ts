@@ -28,8 +28,9 @@ export function createGeometricJacobian(problem: Problem): GeometricJacobian {
 }
 
 /**
- * J at θ, from the world frames the evaluator recorded at its last evaluate at this θ
- * (ev.dofQ, ev.dofP: the frame before each DOF) and the effector positions f. Writes
+ * J at θ, from the axes and pivots the evaluator recorded at its last evaluate at this θ
+ * (ev.dofA, ev.dofP: each DOF's world axis and the origin of the frame before it) and
+ * the effector positions f. Writes
  * every entry of J (3m × n); no trigonometry, never allocates. θ is not read (the
  * frames already hold it); it stays in the signature so that all three Jacobians
  * are called alike.
@@ -38,15 +39,13 @@ export function geometricJacobian(jac: GeometricJacobian, ev: Evaluator, _theta:
   const { problem } = jac;
   if (problem.effectors.length === 1) return oneEffectorJacobian(problem, ev, f, J);
   const { skeleton, effectors, signs, n, dofs } = problem;
-  const { dofKind, dofAxis, dofPrincipal } = skeleton;
-  const { dofQ, dofP } = ev;
+  const { dofKind } = skeleton;
+  const { dofA, dofP } = ev;
   const me = effectors.length;
   for (let c = 0; c < n; c++) {
     const k = dofs[c];
-    // a = q_k axis_k: the DOF's axis in the world, from the frame just before it.
-    const q = 4 * k;
-    const a = dofPrincipal[k];
-    const ax = worldAxisX(dofQ, q, a, dofAxis, 3 * k), ay = worldAxisY(dofQ, q, a, dofAxis, 3 * k), az = worldAxisZ(dofQ, q, a, dofAxis, 3 * k);
+    // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
+    const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
     const px = dofP[3 * k], py = dofP[3 * k + 1], pz = dofP[3 * k + 2];
     const rot = dofKind[k] === 0;
     for (let e = 0; e < me; e++) {
@@ -76,18 +75,16 @@ export function geometricJacobian(jac: GeometricJacobian, ev: Evaluator, _theta:
  */
 function oneEffectorJacobian(problem: Problem, ev: Evaluator, f: ArrayLike<number>, J: Float64Array): Float64Array {
   const { skeleton, signs, n, dofs } = problem;
-  const { dofKind, dofAxis, dofPrincipal } = skeleton;
-  const { dofQ, dofP } = ev;
+  const { dofKind } = skeleton;
+  const { dofA, dofP } = ev;
   const weight = problem.effectors[0].weight;
   const fx = f[0], fy = f[1], fz = f[2];
   for (let c = 0; c < n; c++) {
     const s = signs[c];
     if (s === 0) { J[c] = 0; J[c + n] = 0; J[c + 2 * n] = 0; continue; }
     const k = dofs[c];
-    // a = q_k axis_k: the DOF's axis in the world, from the frame just before it.
-    const q = 4 * k;
-    const a = dofPrincipal[k];
-    const ax = worldAxisX(dofQ, q, a, dofAxis, 3 * k), ay = worldAxisY(dofQ, q, a, dofAxis, 3 * k), az = worldAxisZ(dofQ, q, a, dofAxis, 3 * k);
+    // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
+    const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
     const w = s * weight;
     if (dofKind[k] === 0) {
       // ∂x/∂θ = a × (x − p)
@@ -107,29 +104,28 @@ function oneEffectorJacobian(problem: Problem, ev: Evaluator, f: ArrayLike<numbe
  * One effector (m = 3): J as geometricJacobian writes it, and in the same pass over the
  * columns the gradient and the 3 × 3 Gram matrix,
  *   g = Jᵀ r  (n),   G = J Jᵀ  (row-major 3 × 3),
- * the right (m < n) normal matrix of GN and LM. Returns max_c ‖J_c‖², the largest
- * diagonal entry of JᵀJ. Every sum runs over the columns in order, so the numbers are
- * the bits that the separate passes (matTVec, gramAAt) give.
+ * the right (m < n) normal matrix of GN and LM, and two norms into `norms`:
+ * norms[0] = max_c ‖J_c‖² (the largest diagonal entry of JᵀJ, LM's scale for λ) and
+ * norms[1] = ‖g‖∞ (the stationarity test). Every sum runs over the columns in order,
+ * so the numbers are the bits that the separate passes (matTVec, gramAAt) give.
  */
-export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array): number {
+export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array, norms: Float64Array): void {
   const { problem } = jac;
   if (problem.effectors.length !== 1) throw new RangeError('geometricJacobianGram: the problem has more than one effector');
   const { skeleton, signs, n, dofs } = problem;
-  const { dofKind, dofAxis, dofPrincipal } = skeleton;
-  const { dofQ, dofP } = ev;
+  const { dofKind } = skeleton;
+  const { dofA, dofP } = ev;
   const weight = problem.effectors[0].weight;
   const fx = f[0], fy = f[1], fz = f[2];
   const r0 = r[0], r1 = r[1], r2 = r[2];
-  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, colMax = 0;
+  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, colMax = 0, gMax = 0;
   for (let c = 0; c < n; c++) {
     const s = signs[c];
     let j0 = 0, j1 = 0, j2 = 0;
     if (s !== 0) {
       const k = dofs[c];
-      // a = q_k axis_k: the DOF's axis in the world, from the frame just before it.
-      const q = 4 * k;
-      const a = dofPrincipal[k];
-      const ax = worldAxisX(dofQ, q, a, dofAxis, 3 * k), ay = worldAxisY(dofQ, q, a, dofAxis, 3 * k), az = worldAxisZ(dofQ, q, a, dofAxis, 3 * k);
+      // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
+      const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
       const w = s * weight;
       if (dofKind[k] === 0) {
         // ∂x/∂θ = a × (x − p)
@@ -142,7 +138,10 @@ export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: 
     }
     J[c] = j0; J[c + n] = j1; J[c + 2 * n] = j2;
     // g_c = J_cᵀ r
-    g[c] = j0 * r0 + j1 * r1 + j2 * r2;
+    const gc = j0 * r0 + j1 * r1 + j2 * r2;
+    g[c] = gc;
+    const ga = Math.abs(gc);
+    if (ga > gMax) gMax = ga;
     // (JᵀJ)_cc = ‖J_c‖²
     const c2 = j0 * j0 + j1 * j1 + j2 * j2;
     if (c2 > colMax) colMax = c2;
@@ -150,42 +149,5 @@ export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: 
     G00 += j0 * j0; G01 += j0 * j1; G02 += j0 * j2; G11 += j1 * j1; G12 += j1 * j2; G22 += j2 * j2;
   }
   G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
-  return colMax;
-}
-
-// The world axis a = q v for the frame quaternion q = (x, y, z, w) at Q[o…o+3] and the
-// DOF's local axis v, one component at a time (so no temporary is allocated):
-//   a = v + w u + q⃗ × u,  u = 2 q⃗ × v.
-// A principal axis (index 0, 1, 2; −1 for a general axis read from V[vo…vo+2]) is a
-// column of the rotation matrix of q; the expressions are the general ones with the
-// zero terms of v left out, so both give the same bits.
-function worldAxisX(Q: Float64Array, o: number, principal: number, V: Float64Array, vo: number): number {
-  const qx = Q[o], qy = Q[o + 1], qz = Q[o + 2], qw = Q[o + 3];
-  // e_x: u = (0, 2qz, −2qy);  e_y: u = (−2qz, 0, 2qx);  e_z: u = (2qy, −2qx, 0)
-  if (principal === 0) return 1 + (qy * (-2 * qy) - qz * (2 * qz));
-  if (principal === 1) return qw * (-2 * qz) + (qy * (2 * qx));
-  if (principal === 2) return qw * (2 * qy) + (-(qz * (-2 * qx)));
-  const vx = V[vo], vy = V[vo + 1], vz = V[vo + 2];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-  return vx + qw * ux + (qy * uz - qz * uy);
-}
-
-function worldAxisY(Q: Float64Array, o: number, principal: number, V: Float64Array, vo: number): number {
-  const qx = Q[o], qy = Q[o + 1], qz = Q[o + 2], qw = Q[o + 3];
-  if (principal === 0) return qw * (2 * qz) + (-(qx * (-2 * qy)));
-  if (principal === 1) return 1 + (qz * (-2 * qz) - qx * (2 * qx));
-  if (principal === 2) return qw * (-2 * qx) + (qz * (2 * qy));
-  const vx = V[vo], vy = V[vo + 1], vz = V[vo + 2];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-  return vy + qw * uy + (qz * ux - qx * uz);
-}
-
-function worldAxisZ(Q: Float64Array, o: number, principal: number, V: Float64Array, vo: number): number {
-  const qx = Q[o], qy = Q[o + 1], qz = Q[o + 2], qw = Q[o + 3];
-  if (principal === 0) return qw * (-2 * qy) + (qx * (2 * qz));
-  if (principal === 1) return qw * (2 * qx) + (-(qy * (-2 * qz)));
-  if (principal === 2) return 1 + (qx * (-2 * qx) - qy * (2 * qy));
-  const vx = V[vo], vy = V[vo + 1], vz = V[vo + 2];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-  return vz + qw * uz + (qx * uy - qy * ux);
+  norms[0] = colMax; norms[1] = gMax;
 }

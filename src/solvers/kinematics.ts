@@ -18,11 +18,12 @@ export interface Evaluator {
   /** FK of the last evaluated θ (pin applied): Q and p of every joint (R and t are not filled). */
   readonly fk: FkState;
   /**
-   * Per DOF k, the world frame just before DOF k is applied (pin applied): its
-   * orientation dofQ[4k…4k+3] and origin dofP[3k…3k+2]. The geometric Jacobian reads
-   * its axes a = dofQ · axis_k and pivots p = dofP from here, with no trigonometry.
+   * Per DOF k, from the world frame (q, p) just before DOF k is applied (pin applied):
+   * the DOF's axis in the world a_k = q axis_k in dofA[3k…3k+2] and the frame's origin
+   * (the pivot) in dofP[3k…3k+2]. The geometric Jacobian reads them from here, with no
+   * trigonometry and no rotation of its own.
    */
-  readonly dofQ: Float64Array;
+  readonly dofA: Float64Array;
   readonly dofP: Float64Array;
   /** The pinned base transform, or null when the base is an ancestor of every effector. */
   readonly pin: Pin | null;
@@ -36,21 +37,27 @@ export function createEvaluator(problem: Problem, theta0: ArrayLike<number>, pin
   const fk = createFkState(problem.skeleton);
   const p = pin !== undefined ? pin : problem.pinnedBase ? createPin(problem, theta0, fk) : null;
   const d = problem.skeleton.dofCount;
-  return { problem, fk, pin: p, dofQ: new Float64Array(4 * d), dofP: new Float64Array(3 * d) };
+  return { problem, fk, pin: p, dofA: new Float64Array(3 * d), dofP: new Float64Array(3 * d) };
 }
 
 /**
- * FK at θ (with the pin), leaving the world frames in ev.fk and the frame before
- * every DOF in ev.dofQ / ev.dofP. The same kinematics as fk.ts, composed directly in
- * the world frame so that the intermediate frames come for free: for joint i,
+ * FK at θ (with the pin), leaving the world frames in ev.fk and, for every DOF, its
+ * world axis and pivot in ev.dofA / ev.dofP. The same kinematics as fk.ts, composed
+ * directly in the world frame so that the intermediate frames come for free: for joint i,
  *   q ← Q_parent,  p ← p_parent + Q_parent l_i,  then for each DOF k in order
- *   (record q, p as DOF k's frame)  rotation: q ← q R_axis(θ_k);  translation: p ← p + (q axis) θ_k,
+ *   (record a_k = q axis_k and p as DOF k's axis and pivot)
+ *   rotation: q ← q R_axis(θ_k);  translation: p ← p + (q axis) θ_k,
  * and finally Q_i = q, p_i = p  (which is Q_parent R_i and p_parent + Q_parent t_i).
+ *
+ * a = q v = v + w u + q⃗ × u with u = 2 q⃗ × v (q = (q⃗, w)); for a principal axis v = e_x,
+ * e_y or e_z this is a column of the rotation matrix of q, written as the general
+ * expression with its zero terms left out (so both give the same bits):
+ *   e_x: u = (0, 2qz, −2qy);  e_y: u = (−2qz, 0, 2qx);  e_z: u = (2qy, −2qx, 0).
  */
 export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
   const { jointCount, parents, offsets, dofStart, dofKind, dofAxis, dofPrincipal } = ev.problem.skeleton;
   const { Q, p } = ev.fk;
-  const { dofQ, dofP } = ev;
+  const { dofA, dofP } = ev;
   for (let i = 0; i < jointCount; i++) {
     const par = parents[i];
     let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
@@ -64,18 +71,30 @@ export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
       pz = p[3 * par + 2] + lz + qw * uz + (qx * uy - qy * ux);
     } else { px = lx; py = ly; pz = lz; }
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
-      dofQ[4 * k] = qx; dofQ[4 * k + 1] = qy; dofQ[4 * k + 2] = qz; dofQ[4 * k + 3] = qw;
       dofP[3 * k] = px; dofP[3 * k + 1] = py; dofP[3 * k + 2] = pz;
       const th = theta[k];
+      const a = dofPrincipal[k];
       if (dofKind[k] === 0) {
         // q ← q (s a, c) with s = sin(θ/2), c = cos(θ/2); principal axes skip the zero products.
         const h = 0.5 * th, sn = Math.sin(h), cs = Math.cos(h);
-        const a = dofPrincipal[k];
         let nx: number, ny: number, nz: number, nw: number;
-        if (a === 0) { nx = qx * cs + qw * sn; ny = qy * cs + qz * sn; nz = qz * cs - qy * sn; nw = qw * cs - qx * sn; }
-        else if (a === 1) { nx = qx * cs - qz * sn; ny = qy * cs + qw * sn; nz = qz * cs + qx * sn; nw = qw * cs - qy * sn; }
-        else if (a === 2) { nx = qx * cs + qy * sn; ny = qy * cs - qx * sn; nz = qz * cs + qw * sn; nw = qw * cs - qz * sn; }
-        else {
+        if (a === 0) {
+          dofA[3 * k] = 1 + (qy * (-2 * qy) - qz * (2 * qz));
+          dofA[3 * k + 1] = qw * (2 * qz) + (-(qx * (-2 * qy)));
+          dofA[3 * k + 2] = qw * (-2 * qy) + (qx * (2 * qz));
+          nx = qx * cs + qw * sn; ny = qy * cs + qz * sn; nz = qz * cs - qy * sn; nw = qw * cs - qx * sn;
+        } else if (a === 1) {
+          dofA[3 * k] = qw * (-2 * qz) + (qy * (2 * qx));
+          dofA[3 * k + 1] = 1 + (qz * (-2 * qz) - qx * (2 * qx));
+          dofA[3 * k + 2] = qw * (2 * qx) + (-(qy * (-2 * qz)));
+          nx = qx * cs - qz * sn; ny = qy * cs + qw * sn; nz = qz * cs + qx * sn; nw = qw * cs - qy * sn;
+        } else if (a === 2) {
+          dofA[3 * k] = qw * (2 * qy) + (-(qz * (-2 * qx)));
+          dofA[3 * k + 1] = qw * (-2 * qx) + (qz * (2 * qy));
+          dofA[3 * k + 2] = 1 + (qx * (-2 * qx) - qy * (2 * qy));
+          nx = qx * cs + qy * sn; ny = qy * cs - qx * sn; nz = qz * cs + qw * sn; nw = qw * cs - qz * sn;
+        } else {
+          worldAxis(dofA, 3 * k, qx, qy, qz, qw, dofAxis[3 * k], dofAxis[3 * k + 1], dofAxis[3 * k + 2]);
           const bx = dofAxis[3 * k] * sn, by = dofAxis[3 * k + 1] * sn, bz = dofAxis[3 * k + 2] * sn;
           nx = qx * cs + qw * bx + qy * bz - qz * by;
           ny = qy * cs + qw * by + qz * bx - qx * bz;
@@ -84,6 +103,7 @@ export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
         }
         qx = nx; qy = ny; qz = nz; qw = nw;
       } else {
+        worldAxis(dofA, 3 * k, qx, qy, qz, qw, dofAxis[3 * k], dofAxis[3 * k + 1], dofAxis[3 * k + 2]);
         // p ← p + (q axis) θ
         const vx = dofAxis[3 * k] * th, vy = dofAxis[3 * k + 1] * th, vz = dofAxis[3 * k + 2] * th;
         const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
@@ -95,8 +115,16 @@ export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
     Q[4 * i] = qx; Q[4 * i + 1] = qy; Q[4 * i + 2] = qz; Q[4 * i + 3] = qw;
     p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
   }
-  if (ev.pin) applyPin(ev.pin, ev.fk, ev.problem.skeleton, dofQ, dofP);
+  if (ev.pin) applyPin(ev.pin, ev.fk, ev.problem.skeleton, dofA, dofP);
   return ev.fk;
+}
+
+/** out[o…o+2] = q v = v + w u + q⃗ × u, u = 2 q⃗ × v (any axis v). */
+function worldAxis(out: Float64Array, o: number, qx: number, qy: number, qz: number, qw: number, vx: number, vy: number, vz: number): void {
+  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+  out[o] = vx + qw * ux + (qy * uz - qz * uy);
+  out[o + 1] = vy + qw * uy + (qz * ux - qx * uz);
+  out[o + 2] = vz + qw * uz + (qx * uy - qy * ux);
 }
 
 /** f = the effector positions from ev.fk (3 per effector). */

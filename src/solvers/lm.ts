@@ -48,7 +48,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishConverged, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
+  isStationaryOf, isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
@@ -125,6 +125,8 @@ export interface LmState extends IterativeState {
   readonly gram0: Float64Array;
   colScale0: number;
   jGeneration: number;
+  /** Fast path: [max_c ‖J_c‖², ‖g‖∞] from the last linearisation. */
+  readonly norms: Float64Array;
   /** ‖θ‖² and ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
   theta2: number;
   thetaTrial2: number;
@@ -333,6 +335,7 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
   readonly gram0: Float64Array;
   colScale0 = 0;
   jGeneration = -1;
+  readonly norms = new Float64Array(2);
   theta2 = 0;
   thetaTrial2 = 0;
 
@@ -342,16 +345,17 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
     this.options = o;
     this.wide = m < n;
     const size = this.wide ? m : n;
+    this.fused = o.jacobian === 'geometric' && o.scaling === 'identity' && m === 3 && this.wide && !hasFiniteLimits(problem);
     this.D = new Float64Array(n).fill(1);
-    this.Js = new Float64Array(m * n);
-    this.gs = new Float64Array(n);
+    // On the fast path Ĵ = J and ĝ = g: the same arrays.
+    this.Js = this.fused ? this.J : new Float64Array(m * n);
+    this.gs = this.fused ? this.g : new Float64Array(n);
     this.gram = new Float64Array(size * size);
     this.fac = new Float64Array(size * size);
     this.u = new Float64Array(size);
     this.w = new Float64Array(Math.max(size, n));
     this.y = new Float64Array(n);
     this.Jd = new Float64Array(m);
-    this.fused = o.jacobian === 'geometric' && o.scaling === 'identity' && m === 3 && this.wide && !hasFiniteLimits(problem);
     this.J0 = new Float64Array(this.fused ? m * n : 0);
     this.gram0 = new Float64Array(this.fused ? size * size : 0);
   }
@@ -376,10 +380,9 @@ function linearise(s: LmState): void {
     return;
   }
   if (!s.fkCurrent) { evaluate(s.ev, s.theta, s.f, s.r); s.fkCurrent = true; }
-  // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen).
-  s.colScale = geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
-  s.Js.set(s.J);
-  s.gs.set(s.g);
+  // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen; the same arrays).
+  geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram, s.norms);
+  s.colScale = s.norms[0];
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
 }
@@ -395,12 +398,17 @@ function lineariseStart(s: LmState): void {
   }
   const { J, g, r } = s;
   const n = s.problem.n;
-  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0;
-  // g = Jᵀ r for this start's targets
+  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0; s.norms[0] = s.colScale0;
+  // g = Jᵀ r for this start's targets (Ĵ = J, ĝ = g)
   const r0 = r[0], r1 = r[1], r2 = r[2];
-  for (let c = 0; c < n; c++) g[c] = J[c] * r0 + J[n + c] * r1 + J[2 * n + c] * r2;
-  s.Js.set(J);
-  s.gs.set(g);
+  let gMax = 0;
+  for (let c = 0; c < n; c++) {
+    const gc = J[c] * r0 + J[n + c] * r1 + J[2 * n + c] * r2;
+    g[c] = gc;
+    const ga = Math.abs(gc);
+    if (ga > gMax) gMax = ga;
+  }
+  s.norms[1] = gMax;
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
 }
@@ -456,10 +464,11 @@ function stepNormAndJd(s: LmState): number {
  *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = y = −Ĵᵀ u,   θ_trial = θ + Δθ,   JΔθ,
  * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ‖² and ‖θ_trial‖² over
  * the moving DOFs in s.theta2 and s.thetaTrial2 for the small-step test. The same
- * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd.
+ * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd (y is
+ * not stored: only the trust-region form reads it).
  */
 function dampedTrialFast(s: LmState, lambda: number): number {
-  const { gram: G, u, y, Js, J, Jd, dTheta, theta, thetaTrial, r } = s;
+  const { gram: G, u, J, Jd, dTheta, theta, thetaTrial, r } = s;
   const { n, dofs } = s.problem;
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
   // (ĴĴᵀ + λI) = L Lᵀ, unrolled; a pivot that is not positive and finite fails (as choleskyFactor).
@@ -483,9 +492,9 @@ function dampedTrialFast(s: LmState, lambda: number): number {
   thetaTrial.set(theta);
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, th2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
-    // y = −Ĵᵀ u, Δθ = y (a failed factorisation leaves u = 0, so Δθ = 0)
-    const v = -(Js[c] * u0 + Js[n + c] * u1 + Js[2 * n + c] * u2);
-    y[c] = v;
+    // Δθ = y = −Ĵᵀ u with Ĵ = J (a failed factorisation leaves u = 0, so Δθ = 0)
+    const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+    const v = -(j0 * u0 + j1 * u1 + j2 * u2);
     const k = dofs[c];
     const t0 = theta[k];
     const t = t0 + (Number.isFinite(v) ? v : 0);
@@ -494,7 +503,7 @@ function dampedTrialFast(s: LmState, lambda: number): number {
     dTheta[c] = d;
     mu2 += d * d;
     // JΔθ
-    jd0 += J[c] * d; jd1 += J[n + c] * d; jd2 += J[2 * n + c] * d;
+    jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
     th2 += t0 * t0; tt2 += t * t;
   }
   Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
@@ -574,7 +583,7 @@ function step(s: LmState, sink?: EventSink): void {
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
+        if (fast ? isStationaryOf(s, s.norms[1]) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
         else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
       }
     } else if ((fast ? isTinyStepOf(s, yn, s.theta2) : isTinyStep(s)) && s.error > s.tolerance) {

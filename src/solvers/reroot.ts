@@ -88,8 +88,10 @@ export function resetPin(pin: Pin, problem: Problem, theta: ArrayLike<number>, f
  * Moves every joint of the tree by C = T_pin · T_base⁻¹ in place (after ordinary FK
  * into `fk`):  Q_i ← q_C Q_i,  p_i ← q_C p_i + p_C,  with q_C = q_pin q̄_base and
  * p_C = p_pin − q_C p_base. Afterwards the base is exactly at T_pin (to rounding).
+ * With a skeleton, the DOFs' world axes dofA (a ← q_C a) and pivots dofP (p ← q_C p + p_C)
+ * of the tree's joints move with them.
  */
-export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofQ?: Float64Array, dofP?: Float64Array): void {
+export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofA?: Float64Array, dofP?: Float64Array): void {
   const { Q, p } = fk;
   const b = pin.base;
   const bx = -Q[4 * b], by = -Q[4 * b + 1], bz = -Q[4 * b + 2], bw = Q[4 * b + 3];
@@ -109,9 +111,23 @@ export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofQ?: Floa
   for (let t = 0; t < tree.length; t++) {
     const i = tree[t];
     moveFrame(Q, 4 * i, p, 3 * i, cx, cy, cz, cw, pcx, pcy, pcz);
-    // The frames before the joint's DOFs move with it.
-    if (skeleton && dofQ && dofP) for (let k = skeleton.dofStart[i]; k < skeleton.dofStart[i + 1]; k++) moveFrame(dofQ, 4 * k, dofP, 3 * k, cx, cy, cz, cw, pcx, pcy, pcz);
+    // The DOFs' axes and pivots move with the joint.
+    if (skeleton && dofA && dofP) {
+      for (let k = skeleton.dofStart[i]; k < skeleton.dofStart[i + 1]; k++) {
+        rotateVector(dofA, 3 * k, cx, cy, cz, cw, 0, 0, 0);
+        rotateVector(dofP, 3 * k, cx, cy, cz, cw, pcx, pcy, pcz);
+      }
+    }
   }
+}
+
+/** v ← q_C v + t for the vector at offset o. */
+function rotateVector(v: Float64Array, o: number, cx: number, cy: number, cz: number, cw: number, tx: number, ty: number, tz: number): void {
+  const vx = v[o], vy = v[o + 1], vz = v[o + 2];
+  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  v[o] = tx + vx + cw * ux + (cy * uz - cz * uy);
+  v[o + 1] = ty + vy + cw * uy + (cz * ux - cx * uz);
+  v[o + 2] = tz + vz + cw * uz + (cx * uy - cy * ux);
 }
 
 /** (Q, p) ← (q_C Q, q_C p + p_C) for the frame at offsets qo, po. */
