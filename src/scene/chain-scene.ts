@@ -30,10 +30,23 @@ export interface ChainSceneOptions {
 const _v = new Vector3();
 
 /**
- * The joint step's norm ‖Δθ‖ (radians) the manipulability ellipsoid is drawn for:
- * it shows where the effector goes, to first order, for a step of about 14°.
+ * The default joint step's norm ‖Δθ‖ (radians) the manipulability ellipsoid is drawn
+ * for: where the effector goes, to first order, for a step of about 29°.
  */
-export const ELLIPSOID_STEP = 0.25;
+export const ELLIPSOID_STEP = 0.5;
+
+const NICE_STEPS = [1, 0.5, 0.25, 0.2, 0.1, 0.05, 0.02, 0.01];
+
+/**
+ * A step ‖Δθ‖ for a chain's ellipsoids: the largest of 1, 0.5, 0.25, 0.2, 0.1, … rad
+ * whose ellipsoid at a typical pose (σ_max there) is at most `fraction` of the reach,
+ * so a long chain's ellipsoid does not cover the chain and a short arm's is not hidden
+ * under the target handle.
+ */
+export function ellipsoidStepFor(sigmaMax: number, rMax: number, fraction = 0.6): number {
+  if (!(sigmaMax > 0) || !(rMax > 0)) return ELLIPSOID_STEP;
+  return NICE_STEPS.find((s) => s * sigmaMax <= fraction * rMax) ?? NICE_STEPS[NICE_STEPS.length - 1];
+}
 
 export class ChainScene {
   readonly viewport: Viewport;
@@ -55,11 +68,14 @@ export class ChainScene {
       if (j.parent >= 0 && l > 1e-9) { total += l; bones++; }
     }
     const mean = bones > 0 ? total / bones : 1;
-    this.scale = Math.min(mean, rMax / 4);
+    // …but not thinner than a twelfth of the reach, or a 20-joint chain is a hairline on a projector.
+    this.scale = Math.min(Math.max(mean, rMax / 12), rMax / 4);
     const s = this.scale;
 
-    const extent = Math.max(rMax * 1.4, 1);
-    const step = niceStep(extent / 6);
+    // Cells sized by the reach; the grid itself runs well past it, so that it fills a
+    // wide viewport instead of ending in a visible square around the chain.
+    const step = niceStep(Math.max(rMax * 1.4, 1) / 6);
+    const extent = Math.max(rMax * 4, 2.5);
     const divisions = 2 * Math.ceil(extent / step);
     const grid = new GridHelper(divisions * step, divisions, palette.gridMajor, palette.grid);
     if (planar) grid.rotation.x = Math.PI / 2;

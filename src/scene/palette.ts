@@ -28,7 +28,7 @@ export const palette = {
   /** LM's damping λ. */
   lambda: '#009e73',
   /** LM's gain ratio ρ. */
-  rho: '#56b4e9',
+  rho: '#1a94d0',
   /** CCD: rotation axis of the current joint. */
   axis: '#5b6478',
   /** Frame axes: x, y, z in the usual RGB. */

@@ -26,6 +26,30 @@ export interface PlotSeries {
   readonly lambda: (number | null)[];
   readonly rho: (number | null)[];
   readonly accepted: (boolean | null)[];
+  /**
+   * For a method without LM's trials, what the second plot shows instead (GN's step
+   * length and cond(J), GD's step, CCD's joint angles); absent = a short note.
+   */
+  readonly method?: MethodPlot;
+  /** The note in the second plot's place when there is neither trials nor a method plot. */
+  readonly emptyText?: string;
+}
+
+/** One or two series against the iteration axis, each on its own scale (left, right). */
+export interface MethodPlot {
+  /** The heading, as HTML (symbols in their colours). */
+  readonly title: string;
+  readonly x: number[];
+  readonly series: readonly MethodSeries[];
+}
+
+export interface MethodSeries {
+  readonly label: string;
+  readonly colour: string;
+  readonly values: (number | null)[];
+  /** A log scale (for quantities that span decades: cond(J), ‖Δθ‖, α). */
+  readonly log: boolean;
+  readonly dash?: boolean;
 }
 
 const isDecade = (v: number) => { const e = Math.log10(v); return Math.abs(e - Math.round(e)) < 1e-9; };
@@ -45,6 +69,15 @@ const decades = (_u: uPlotType, vals: number[]) => {
 /** Grid lines and ticks only at powers of ten on a log axis. */
 const decadeFilter = (_u: uPlotType, splits: number[]) => splits.map((v) => (isDecade(v) ? v : null));
 
+/**
+ * The x axis counts iterations: ticks at whole numbers only (1, 2, 5 × 10ᵏ steps),
+ * even where trials sit at fractions between them, so "1.5" never labels an axis.
+ */
+export const WHOLE_INCRS = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000];
+const wholeValues = (_u: uPlotType, vals: number[]) => vals.map((v) => (Number.isInteger(v) ? String(v) : ''));
+
+const LM_TITLE = `LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`;
+
 /** Positive values only on a log scale: 0 (a converged error) is drawn at the floor. */
 const floorLog = (v: number) => (v > 1e-16 ? v : 1e-16);
 
@@ -57,6 +90,7 @@ export class TracePlots {
   private cursorX = 0;
   private readonly ro: ResizeObserver;
   private U: UPlot | null = null;
+  private readonly trialTitle: HTMLElement;
 
   constructor(host: HTMLElement, private readonly onSeek: (x: number) => void) {
     const box = (title: string, el: HTMLElement, key: string) => {
@@ -70,7 +104,7 @@ export class TracePlots {
       return wrap;
     };
     box(`error <span style="color:${palette.residual}">‖r‖</span> per iteration (log scale)`, this.errorHost, 'error');
-    box(`LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`, this.trialHost, 'trials');
+    this.trialTitle = box(LM_TITLE, this.trialHost, 'trials').querySelector('h3')!;
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(host);
     afterFirstPaint(() => void loadUplot().then((U) => { this.U = U; if (this.data) this.setData(this.data); }));
@@ -126,30 +160,66 @@ export class TracePlots {
       grid: { stroke: '#e3e6ec', width: 1, ...(log ? { filter: decadeFilter } : {}) }, ...extra,
     });
     const fmt = (_u: uPlotType, v: number | null) => (v === null ? '–' : textNumber(v, 3));
+    // Both plots span the error plot's iterations, so the cursor lines stand at the same x.
+    const x0 = d.x.length ? d.x[0] : 0, x1 = d.x.length ? d.x[d.x.length - 1] : 1;
+    const xScale: uPlotType.Scale = { time: false, range: (_u, min, max) => [Math.min(min, x0), Math.max(max, x1, x0 + 1)] };
+    // The label sits right under the tick values (uPlot's default axis height leaves a gap).
+    const xAxis = () => axis({ label: 'iteration', labelFont: font, labelSize: 16, labelGap: 0, size: 26, incrs: WHOLE_INCRS, values: wholeValues });
     this.errorPlot = new U({
       ...this.size(this.errorHost),
       legend: { show: false },
       cursor: { drag: { x: false, y: false }, points: { show: false } },
-      scales: { x: { time: false }, y: { distr: 3 } },
-      axes: [axis({ label: 'iteration', labelFont: font, labelSize: 18 }), axis({ size: 60, values: decades, filter: decadeFilter }, true)],
+      scales: { x: xScale, y: { distr: 3 } },
+      axes: [xAxis(), axis({ size: 60, values: decades, filter: decadeFilter }, true)],
       series: [{}, { label: '‖r‖', stroke: palette.residual, width: 2.5, points: { show: true, size: 6, fill: palette.residual }, value: fmt }],
       hooks: { draw: [this.cursorHook()] },
     }, [d.x, d.error.map(floorLog)], this.errorHost);
     this.attachClick(this.errorPlot);
 
-    if (d.trialX.length === 0) {
-      const p = document.createElement('p');
-      p.className = 'empty';
-      p.textContent = 'Only Levenberg–Marquardt has trials with a damping λ and a gain ratio ρ.';
-      this.trialHost.appendChild(p);
-    } else {
+    if (d.trialX.length === 0 && d.method && d.method.x.length > 0) {
+      const m = d.method;
+      this.trialTitle.innerHTML = m.title;
+      this.trialHost.parentElement!.dataset.plot = 'method';
+      const scales: uPlotType.Scales = { x: xScale };
+      const axes: uPlotType.Axis[] = [xAxis()];
+      m.series.forEach((s, k) => {
+        const key = `s${k}`;
+        scales[key] = s.log ? { distr: 3 } : { auto: true };
+        axes.push(s.log
+          ? axis({ scale: key, side: k === 0 ? 3 : 1, size: 60, stroke: s.colour, values: decades, filter: decadeFilter, ...(k > 0 ? { grid: { show: false } } : {}) }, k === 0)
+          : axis({ scale: key, side: k === 0 ? 3 : 1, size: 50, stroke: s.colour, ...(k > 0 ? { grid: { show: false } } : {}) }));
+      });
       this.trialPlot = new U({
         ...this.size(this.trialHost),
         legend: { show: false },
         cursor: { drag: { x: false, y: false }, points: { show: false } },
-        scales: { x: { time: false }, lambda: { distr: 3 }, rho: { auto: true } },
+        scales,
+        axes,
+        series: [{}, ...m.series.map((s, k) => ({
+          label: s.label, scale: `s${k}`, stroke: s.colour, width: s.dash ? 2 : 2.5, ...(s.dash ? { dash: [6, 4] } : {}),
+          points: { show: true, size: 6, fill: s.colour }, value: fmt,
+        }))],
+        hooks: { draw: [this.cursorHook()] },
+      }, [m.x, ...m.series.map((s) => (s.log ? s.values.map((v) => (v === null ? null : floorLog(v))) : s.values))], this.trialHost);
+      this.attachClick(this.trialPlot);
+    } else if (d.trialX.length === 0) {
+      this.trialTitle.innerHTML = LM_TITLE;
+      this.trialHost.parentElement!.dataset.plot = 'trials';
+      const p = document.createElement('p');
+      p.className = 'empty';
+      p.textContent = d.emptyText ?? 'Only Levenberg–Marquardt has trials with a damping λ and a gain ratio ρ.';
+      this.trialHost.appendChild(p);
+    } else {
+      this.trialTitle.innerHTML = LM_TITLE;
+      this.trialHost.parentElement!.dataset.plot = 'trials';
+      this.trialPlot = new U({
+        ...this.size(this.trialHost),
+        legend: { show: false },
+        cursor: { drag: { x: false, y: false }, points: { show: false } },
+        // ρ's scale always spans 0 … 1, where the accept and λ-update thresholds lie, whatever the outliers.
+        scales: { x: xScale, lambda: { distr: 3 }, rho: { auto: true, range: (_u, min, max) => [Math.min(min, 0), Math.max(max, 1)] } },
         axes: [
-          axis({ label: 'iteration', labelFont: font, labelSize: 18 }),
+          xAxis(),
           axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades, filter: decadeFilter }, true),
           axis({ scale: 'rho', side: 1, size: 50, stroke: palette.rho, grid: { show: false } }),
         ],

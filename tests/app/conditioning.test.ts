@@ -53,6 +53,7 @@ describe('describeConditioning', () => {
   it('names a lost rank and a well-conditioned pose, never printing NaN', () => {
     expect(hint({ sigmaMin: 0, sigmaMax: 2, cond: Infinity })).toContain('lost rank');
     expect(hint({ sigmaMin: 0.8, sigmaMax: 1.2, cond: 1.5 })).toContain('Well conditioned');
+    expect(describeConditioning({ sigmaMin: 0.8, sigmaMax: 1.2, cond: 1.5 }, 'gn').find((r) => r.key === 'conditioning-hint')!.text).toContain('Gauss–Newton step is safe');
     expect(hint({ sigmaMin: 0, sigmaMax: 0, cond: 1 })).toContain('J is zero');
     const rows = describeConditioning({ sigmaMin: 0, sigmaMax: 2, cond: Infinity });
     expect(rows.map((r) => r.tex ?? r.text).join(' ')).not.toContain('NaN');

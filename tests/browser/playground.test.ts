@@ -92,7 +92,7 @@ describe('the playground', () => {
     const first = await formulaText(page);
     expect(first).not.toBe(atStart);
     // Keys work when focus is on the page (not in the 3D view or a field).
-    await page.locator('.sidebar h2').first().click();
+    await page.locator('.sidebar h2:visible').first().click();
     await page.keyboard.press('ArrowRight');
     expect((await probe(page)).position).toBe(2);
     expect(await formulaText(page)).not.toBe(first);

@@ -194,7 +194,7 @@ const NEARLY_SINGULAR = 100;
  * the shortest axis takes a joint step 1/σ_min times as large. Gauss–Newton takes
  * it (and overshoots); LM's λ adds to every σ² and keeps the step bounded.
  */
-export function describeConditioning(c: ConditioningNumbers): FormulaRow[] {
+export function describeConditioning(c: ConditioningNumbers, solver?: SolverKind): FormulaRow[] {
   const rows: FormulaRow[] = [
     { text: 'Conditioning of J at the pose shown' },
     { key: 'pose-conditioning', tex: `${C.e(`\\sigma_{\\min}(${C.J('J')}) = ${num(c.sigmaMin)}`)},\\quad \\sigma_{\\max}(${C.J('J')}) = ${num(c.sigmaMax)}` },
@@ -206,7 +206,7 @@ export function describeConditioning(c: ConditioningNumbers): FormulaRow[] {
     hint = 'J has lost rank: the effector cannot move along the ellipsoid’s flat axis at all, so (JᵀJ)⁻¹ does not exist. Gauss–Newton’s step is undefined here; LM’s λ keeps it finite.';
   } else if (c.cond > NEARLY_SINGULAR) {
     hint = `Nearly singular (the arm is close to stretched or folded): a residual along the ellipsoid’s short axis needs a joint step 1/σ_min ≈ ${textNumber(1 / c.sigmaMin, 2)} rad per metre. Gauss–Newton takes it and overshoots; LM’s damping λ caps it.`;
-  } else hint = 'Well conditioned: the effector moves about equally easily in every direction, so Gauss–Newton’s step is safe.';
+  } else hint = `Well conditioned: the effector moves about equally easily in every direction${solver === 'gn' || solver === 'lm' ? ', so the Gauss–Newton step is safe here' : ''}.`;
   rows.push({ key: 'conditioning-hint', hint: true, text: hint });
   return rows;
 }

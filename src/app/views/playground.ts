@@ -26,8 +26,9 @@ import { ThetaSpaceHost, thetaDofsFor } from '../playground/theta-host';
 import { solverChoices, SOLVER_TITLES } from '../playground/solver-host';
 import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
 import { eventOverlay } from '../playground/event-overlay';
+import { methodPlot } from '../playground/method-plot';
 import { poseConditioning, type PoseConditioning } from '../playground/conditioning';
-import { ELLIPSOID_STEP } from '../../scene/chain-scene';
+import { ellipsoidStepFor } from '../../scene/chain-scene';
 
 /** Cursor positions per second at 1× speed. */
 const BASE_RATE = 3;
@@ -70,6 +71,8 @@ class Playground {
   private readonly legend = document.createElement('div');
   private plotsEl!: HTMLElement;
   private readonly explainEl = document.createElement('p');
+  private readonly explainTitle = document.createElement('h2');
+  private readonly keyhint = document.createElement('div');
   private readonly modeButtons: Record<'ik' | 'fk', HTMLButtonElement>;
   private readonly fkHost = document.createElement('div');
   private readonly theta: ThetaSpaceHost;
@@ -88,6 +91,8 @@ class Playground {
   private liveIterations = 0;
   /** J's conditioning at the pose on screen (cursor or FK sliders); null while dragging. */
   private poseCond: PoseConditioning | null = null;
+  /** ‖Δθ‖ the ellipsoid is drawn for: fixed per chain (from its own start pose), so links compare. */
+  private readonly ellipsoidStep: number;
   private disposed = false;
 
   constructor(private readonly ctx: ViewContext, route: Route) {
@@ -105,6 +110,8 @@ class Playground {
     this.fkGhost = createFkState(skeleton);
     this.ghostTheta = new Float64Array(skeleton.dofCount);
     this.session = new IkSession(preset, this.state.solver, this.state.options, this.state.limits, this.state.target);
+    const reachOf = chainReach(skeleton, preset.base, preset.effector);
+    this.ellipsoidStep = ellipsoidStepFor(poseConditioning(this.session.problem, fromDegrees(preset, preset.theta0Deg), preset.planar).sigmaMax, reachOf.rMax);
 
     // ---- layout ----
     this.el.className = 'playground';
@@ -134,11 +141,8 @@ class Playground {
     hud.append(modebar, this.statusEl);
     const guiHost = document.createElement('div');
     guiHost.className = 'gui-host';
-    const keyhint = document.createElement('div');
+    const keyhint = this.keyhint;
     keyhint.className = 'keyhint';
-    keyhint.textContent = preset.planar
-      ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
-      : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
     const foot = document.createElement('div');
     foot.className = 'foot';
     foot.append(this.legend, keyhint);
@@ -149,13 +153,13 @@ class Playground {
     plotsEl.setAttribute('aria-label', 'Plots');
     const side = document.createElement('aside');
     side.className = 'sidebar';
-    const h = document.createElement('h2');
-    h.textContent = 'What the solver does';
+    const h = this.explainTitle;
     this.explainEl.className = 'explain';
     const fh = document.createElement('h2');
     fh.textContent = 'Joints';
     this.fkHost.append(fh);
-    side.append(guiHost, h, this.explainEl, this.formula.element, this.fkHost);
+    // The sliders (FK mode only) come first: they are what FK mode is for.
+    side.append(guiHost, this.fkHost, h, this.explainEl, this.formula.element);
     this.theta = new ThetaSpaceHost({
       onStartPose: (theta) => {
         this.state.theta0Deg = toDegrees(preset, theta);
@@ -486,7 +490,7 @@ class Playground {
   private updatePlots(): void {
     const t = this.session.trace;
     const xs = this.plotX();
-    const d: PlotSeries = { x: [], error: [], trialX: [], lambda: [], rho: [], accepted: [] };
+    const d = { x: [] as number[], error: [] as number[], trialX: [] as number[], lambda: [] as (number | null)[], rho: [] as (number | null)[], accepted: [] as (boolean | null)[] };
     if (t) {
       t.events.forEach((e, i) => {
         if (e.endsIteration) { d.x.push(xs[i]); d.error.push(e.error); }
@@ -498,7 +502,8 @@ class Playground {
         }
       });
     }
-    this.plots.setData(d);
+    const series: PlotSeries = { ...d, ...(t ? methodPlot(t, xs) : {}) };
+    this.plots.setData(series);
   }
 
   /** Draws the trace at the cursor: pose, overlays, formula, status, plot cursor. */
@@ -569,7 +574,7 @@ class Playground {
   }
 
   private conditioningRows() {
-    return this.poseCond ? describeConditioning(this.poseCond) : [];
+    return this.poseCond ? describeConditioning(this.poseCond, this.state.mode === 'ik' ? this.state.solver : undefined) : [];
   }
 
   /** σ_min, cond(J) and the manipulability ellipsoid at pose θ (the pose on screen). */
@@ -580,7 +585,7 @@ class Playground {
       // A pose the Jacobian cannot take (it should not happen for the presets): show no numbers rather than wrong ones.
       this.poseCond = null;
     }
-    this.scene.setEllipsoid(this.state.overlays.includes('ellipsoid') ? this.poseCond?.ellipsoid ?? null : null);
+    this.scene.setEllipsoid(this.state.overlays.includes('ellipsoid') ? this.poseCond?.ellipsoid ?? null : null, this.ellipsoidStep);
   }
 
   /** FK mode: θ₀ from the sliders, drawn with its frames and table. */
@@ -603,10 +608,17 @@ class Playground {
     for (const k of ['ik', 'fk'] as const) this.modeButtons[k].setAttribute('aria-pressed', String(k === m));
     this.fkHost.hidden = m !== 'fk';
     this.playbar.element.hidden = m === 'fk';
+    this.explainTitle.textContent = m === 'fk' ? 'What forward kinematics does' : 'What the solver does';
+    this.keyhint.textContent = m === 'fk' ? 'Move the joint sliders on the right. Drag the empty space to orbit.'
+      : this.preset.planar ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
+        : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
     this.plotsEl.hidden = m === 'fk';
     this.updateThetaSpace();
     this.updateLegend();
     this.scene.handle.enabled = m === 'ik';
+    // FK has no target: drawing one would suggest a goal the sliders do not have.
+    this.scene.handle.object.visible = m === 'ik';
+    this.scene.requestRender();
     this.playing = false;
     if (m === 'fk') this.refreshPose();
     else if (save) this.resolve();
@@ -635,7 +647,7 @@ class Playground {
       if (has('ghost')) html += sw(palette.step, 'ghost: other end of the step Δθ');
       if (this.state.solver === 'ccd') html += sw(palette.effector, 'e: joint → effector') + sw(palette.target, 't: joint → target');
     }
-    if (has('ellipsoid')) html += sw(palette.ellipsoid, `ellipsoid: where f(θ) goes for ‖Δθ‖ = ${ELLIPSOID_STEP} rad`);
+    if (has('ellipsoid')) html += sw(palette.ellipsoid, `ellipsoid: f + JΔθ for ‖Δθ‖ ≤ ${this.ellipsoidStep} rad`);
     if (has('workspace')) html += '<br>' + sw(palette.reachable, 'reachable band') + sw(palette.unreachable, 'unreachable (outside, inner hole); joint limits ignored');
     this.legend.innerHTML = html;
   }

@@ -13,6 +13,9 @@ function loadUplot(): Promise<UPlot> {
   return uplotPromise;
 }
 
+/** 1, 2, 5 × 10ᵏ from 1 up: the x axis's tick steps. */
+const WHOLE_INCRS = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000];
+
 /** A log axis cannot show 0 (an exact hit): draw it at the floor. */
 const FLOOR = 1e-16;
 
@@ -69,7 +72,8 @@ export class RacePlot {
       ...this.size(),
       scales: { x: { time: false }, y: { distr: 3, log: 10 } },
       axes: [
-        { label: xLabel, stroke: '#1b2230', grid: { stroke: '#d5d9e1' } },
+        // Iterations and evaluations are counts: whole-number ticks only (uPlot would also try 0.5 steps).
+        { label: xLabel, stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, incrs: WHOLE_INCRS, values: (_u, vals) => vals.map((v) => (v == null ? '' : String(Math.round(Number(v))))) },
         {
           label: 'error ‖r‖ (log)', stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, size: 60,
           // One tick per decade (uPlot's log axis would put nine in each).
@@ -83,7 +87,8 @@ export class RacePlot {
         },
       ],
       series: [{ label: xLabel }, ...labels.map((label, k) => ({ label, stroke: colours[k], width: 2.5, points: { show: series.x.length < 60 } }))],
-      legend: { show: true },
+      // Names and colours only: a live legend reads "CCD: --" for every method until the pointer is on the plot.
+      legend: { show: true, live: false },
       cursor: { drag: { x: false, y: false } },
       hooks: {
         draw: [(u: uPlotType) => {

@@ -1,0 +1,76 @@
+/**
+ * What the second plot shows for a method without LM's trials, read from the trace's
+ * own events (never re-computed):
+ *  - Gauss–Newton: the step length ‖Δθ‖ and cond(J) per iteration, both on log
+ *    scales, so the step's blow-up is seen next to the conditioning that causes it;
+ *  - gradient descent: ‖Δθ‖ and the step length α per iteration;
+ *  - CCD: the angle |φ| each joint step turns (degrees, log), joint by joint;
+ *  - two-joint IK: nothing to plot (a note says why).
+ */
+import { palette } from '../../scene/palette';
+import type { MethodPlot } from '../../ui/plots';
+import type { Trace, TraceEvent } from '../../trace/trace';
+
+const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
+const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+/** ‖Δθ‖ of an event's step, or null when it has none. */
+const stepNorm = (e: TraceEvent): number | null => {
+  if (typeof e.stepNorm === 'number') return finite(e.stepNorm);
+  return isNums(e.dTheta) ? Math.hypot(...e.dTheta) : null;
+};
+const span = (colour: string, text: string) => `<span style="color:${colour}">${text}</span>`;
+
+export interface MethodPlotContent {
+  readonly method?: MethodPlot;
+  readonly emptyText?: string;
+}
+
+/** `xs[i]` is event i's position on the plots' iteration axis. */
+export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotContent {
+  const pick = (type: string) => trace.events.map((e, i) => ({ e, x: xs[i] })).filter((p) => p.e.type === type);
+  switch (trace.solver) {
+    case 'gn': {
+      const it = pick('gn-iteration');
+      return {
+        method: {
+          title: `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
+          x: it.map((p) => p.x),
+          series: [
+            { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
+            { label: 'cond(J)', colour: palette.ellipsoid, values: it.map((p) => finite(p.e.cond)), log: true, dash: true },
+          ],
+        },
+      };
+    }
+    case 'gd': {
+      const it = pick('gd-iteration');
+      return {
+        method: {
+          title: `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
+          x: it.map((p) => p.x),
+          series: [
+            { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
+            { label: 'α', colour: palette.muted, values: it.map((p) => finite(p.e.alpha)), log: true, dash: true },
+          ],
+        },
+      };
+    }
+    case 'ccd': {
+      const steps = pick('ccd-joint');
+      return {
+        method: {
+          title: `CCD: each joint’s turn ${span(palette.step, '|φ|')} in degrees (log)`,
+          x: steps.map((p) => p.x),
+          series: [{
+            label: '|φ|°', colour: palette.step, log: true,
+            values: steps.map((p) => { const a = finite(p.e.angle); return a === null ? null : (Math.abs(a) * 180) / Math.PI; }),
+          }],
+        },
+      };
+    }
+    case 'two-joint':
+      return { emptyText: 'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes to plot. Step through the phases with “step by: phase”.' };
+    default:
+      return {};
+  }
+}
