@@ -170,6 +170,16 @@ describe('inspectNarration of code', () => {
   });
 });
 
+describe('inspectNarration of a table', () => {
+  it('reports a live value that a | in a table cell split apart', () => {
+    const r = inspectNarration('| a | b |\n|---|---|\n| x | {{ rate | 3 }} |\n');
+    expect(r.problems).toHaveLength(1);
+    expect(r.problems[0].line).toBe(2);
+    expect(r.problems[0].message).toMatch(/table/);
+    expect(inspectNarration('| a | b |\n|---|---|\n| x | {{ rate }} |\n').problems).toEqual([]);
+  });
+});
+
 describe('narrationToHtml with a vector in inline maths', () => {
   it('keeps the vector on the line as a row', () => {
     const html = narrationToHtml('so the axis is $a = {{ axis }}$ here.', values({ axis: [0, 0, 1] }));

@@ -107,7 +107,8 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   }
   if (state.view.overlays.includes('manipulability')) {
     const c = conditioningAt(ctx.problem, ev.theta);
-    rows.push({ key: 'conditioning', tex: `\\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}` });
+    // At the pose shown (after the step), which is not the J the step used: say so.
+    rows.push({ key: 'conditioning', tex: `\\text{at the pose shown: } \\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}` });
   }
   return { explain, rows };
 }
@@ -209,7 +210,7 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
   const col = (k: number) => colored(palette.jacobian, `\\frac{\\partial f}{\\partial \\theta_{${k + 1}}}`);
   rows.push({ key: 'formula', tex: `${T('J', colored(palette.jacobian, 'J'))} = \\begin{bmatrix}${Array.from({ length: Math.min(n, 6) }, (_, k) => col(k)).join('&')}${n > 6 ? '&\\cdots' : ''}\\end{bmatrix}` });
   rows.push({ key: 'column', tex: `\\text{hinge } i:\\ ${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})` });
-  if (J) rows.push({ key: 'J', tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(J.slice(0, 3 * n), 3, n, 4))}` });
+  if (J) rows.push({ key: 'J', tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(snapNoise(Array.from(J.slice(0, 3 * n))), 3, n, 4))}` });
   const explain = method === 'geometric'
     ? 'Each column is how fast the effector moves per radian of one joint: for a hinge, the axis a crossed with the lever from the joint to the effector.'
     : method === 'fd'

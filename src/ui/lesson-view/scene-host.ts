@@ -274,17 +274,21 @@ export class LessonScene {
     // is in the picture when distance ≥ q·d + |q·r| / tanH and ≥ q·d + |q·u| / tanV; the
     // largest over the corners frames the box exactly (a ball's box seen from iso is no
     // longer pushed back by its nearest corner's depth plus its widest corner's width).
-    // Room around the content: up, 30 % for the status line and the legend; across, about
-    // 90 px a side for the markers and the labels to the right of them (a target at the
-    // edge of the box kept only half its ring and label), between 15 % and 35 %.
+    // Room around the content: across, about 90 px a side for the markers and the labels
+    // to their right (a target at the edge of the box kept only half its ring and label),
+    // between 15 % and 35 %.
     const halfPx = host.clientWidth > 0 ? host.clientWidth / 2 : 400;
     const marginX = Math.min(1.35, Math.max(1.15, halfPx / Math.max(1, halfPx - 90)));
+    // Up and down, about 80 px a side for the status line and the legend over the picture
+    // (a canvas shortened by a plot needs more than 30 %), between 30 % and 60 %.
+    const halfPy = host.clientHeight > 0 ? host.clientHeight / 2 : 300;
+    const marginY = Math.min(1.6, Math.max(1.3, halfPy / Math.max(1, halfPy - 80)));
     const minHalf = 0.35;
-    let distance = Math.max((minHalf * marginX) / tanH, (minHalf * 1.3) / tanV);
+    let distance = Math.max((minHalf * marginX) / tanH, (minHalf * marginY) / tanV);
     for (let c = 0; c < 8; c++) {
       const q = [(c & 1 ? box[3] : box[0]) - center[0], (c & 2 ? box[4] : box[1]) - center[1], (c & 4 ? box[5] : box[2]) - center[2]];
       const across = Math.abs(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) * marginX;
-      const up = Math.abs(q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) * 1.3;
+      const up = Math.abs(q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) * marginY;
       const depth = q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
       distance = Math.max(distance, depth + across / tanH, depth + up / tanV);
     }

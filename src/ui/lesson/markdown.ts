@@ -224,11 +224,21 @@ export function inspectNarration(markdown: string): NarrationInspection {
     }
   };
   const walk = (list: Token[], base: number, content: string) => {
+    // A table cell's inline token has no line of its own: it takes its row's (the last one seen).
+    let blockLine = base;
     for (const t of list) {
-      const line = t.map ? t.map[0] : lineIn(base, content, (t.meta as { offset?: number } | null)?.offset ?? 0);
+      if (t.map) blockLine = t.map[0];
+      const offset = (t.meta as { offset?: number } | null)?.offset;
+      const line = t.map ? t.map[0] : offset !== undefined ? lineIn(base, content, offset) : blockLine;
       if (t.type === 'math_block') checkTex(t.content, true, line);
       else if (t.type === 'math_inline') checkTex(t.content, t.markup === '$$', line);
       else if (t.type === 'live') refs.push({ text: t.content, line });
+      // Braces left in the text are a live value Markdown took apart (a `|` in a table cell).
+      else if (t.type === 'text' && LIVE_IN_CODE.test(t.content)) {
+        problems.push({ line, message: `"${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''}" is not a live value here (in a table, a | inside it splits the cell: leave out the format)` });
+      } else if (t.type === 'text' && /\{\{[^{}]*$/.test(t.content)) {
+        problems.push({ line, message: `"{{" without its "}}": a live value split apart (in a table, a | inside it splits the cell: leave out the format)` });
+      }
       // Code is shown as written, so a live value there would read "{{ name }}" on the page.
       else if ((t.type === 'code_inline' || t.type === 'fence' || t.type === 'code_block') && LIVE_IN_CODE.test(t.content)) {
         problems.push({ line, message: `live value ${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''} inside code is shown as written: take it out of the backticks` });
