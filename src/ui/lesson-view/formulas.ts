@@ -178,7 +178,9 @@ function leafRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: 
   const k = skeleton.parents[j];
   const J = `{${j}}`, K = `{${k}}`;
   rows.push({ text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}` });
-  rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${T(`l_${k}`, `l_${K}`)} + ${T(`R_${j}`, `R_${J}`)}\\,${T('x', 'x')}` });
+  // The root has no parent bone: its own position p_0 takes the place of l_{k} (not "l_{-1}").
+  const L = k >= 0 ? T(`l_${k}`, `l_${K}`) : T(`p_${j}`, `p_${J}`);
+  rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${L} + ${T(`R_${j}`, `R_${J}`)}\\,${T('x', 'x')}` });
   rows.push({ key: 'x', tex: `${vec(e.x)} = ${vec(e.l)} + ${texRotation(e.R)}\\,${vec(e.xBefore)}` });
   if (ctx.cursor === trace.events.length - 1) {
     rows.push({ key: 'check', tex: `\\text{root to leaf: } p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}` });
