@@ -14,7 +14,7 @@ import { commitRoot, createEvaluator, evaluate, residual, type Evaluator } from 
 import { createGeometricJacobian, geometricJacobian, type GeometricJacobian } from './jacobian';
 import { createFdJacobian, fdJacobian, type FdJacobian, type FdMode } from './jacobian-fd';
 import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
-import { clampMoving, projectStep } from './limits';
+import { clampMoving, hasFiniteLimits, projectStep } from './limits';
 import { matTVec, norm, normInf } from './linalg';
 import type { SolveStatus } from '../trace/trace';
 import { reachability } from './reachability';
@@ -86,6 +86,8 @@ export interface IterativeState extends SolverState {
   readonly startTheta: Float64Array;
   readonly startF: Float64Array;
   startGeneration: number;
+  /** Whether a joint limit can bind (limits honoured and a moving DOF with a finite bound): else nothing is ever clamped or frozen. */
+  readonly bounded: boolean;
   readonly jacobian: JacobianMethod;
   readonly fdStep: number;
   readonly fdMode: FdMode;
@@ -161,6 +163,7 @@ export class IterativeWorkspace implements IterativeState {
   readonly startTheta: Float64Array;
   readonly startF: Float64Array;
   startGeneration = 0;
+  readonly bounded: boolean;
   readonly jacobian: JacobianMethod;
   readonly fdStep: number;
   readonly fdMode: FdMode;
@@ -179,6 +182,7 @@ export class IterativeWorkspace implements IterativeState {
       if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
     this.problem = problem;
+    this.bounded = hasFiniteLimits(problem);
     this.theta = Float64Array.from(theta0);
     clampMoving(problem, this.theta);
     this.f = new Float64Array(m);
@@ -245,7 +249,7 @@ export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): vo
   if (theta0.length !== theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${theta.length} DOFs`);
   let same = true;
   for (let k = 0; k < theta0.length; k++) { const v = theta0[k]; theta[k] = v; if (v !== startTheta[k]) same = false; }
-  if (problem.limits) {
+  if (s.bounded) {
     clampMoving(problem, theta);
     if (!same) { same = true; for (let k = 0; k < theta.length; k++) if (theta[k] !== startTheta[k]) { same = false; break; } }
   }

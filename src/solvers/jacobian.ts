@@ -21,10 +21,21 @@ import type { Evaluator } from './kinematics';
 
 export interface GeometricJacobian {
   readonly problem: Problem;
+  /** Per column, for the first effector: 3·dofs[c] (where its axis and pivot are recorded), sign · weight, and 1 for a rotation. */
+  readonly colOffset: Int32Array;
+  readonly colWeight: Float64Array;
+  readonly colRotation: Uint8Array;
 }
 
 export function createGeometricJacobian(problem: Problem): GeometricJacobian {
-  return { problem };
+  const { n, dofs, signs } = problem;
+  const w = problem.effectors[0].weight;
+  return {
+    problem,
+    colOffset: Int32Array.from(dofs, (k) => 3 * k),
+    colWeight: Float64Array.from({ length: n }, (_, c) => signs[c] * w),
+    colRotation: Uint8Array.from(dofs, (k) => (problem.skeleton.dofKind[k] === 0 ? 1 : 0)),
+  };
 }
 
 /**
@@ -104,37 +115,31 @@ function oneEffectorJacobian(problem: Problem, ev: Evaluator, f: ArrayLike<numbe
  * One effector (m = 3): J as geometricJacobian writes it, and in the same pass over the
  * columns the gradient and the 3 × 3 Gram matrix,
  *   g = Jᵀ r  (n),   G = J Jᵀ  (row-major 3 × 3),
- * the right (m < n) normal matrix of GN and LM, and two norms into `norms`:
- * norms[0] = max_c ‖J_c‖² (the largest diagonal entry of JᵀJ, LM's scale for λ) and
- * norms[1] = ‖g‖∞ (the stationarity test). Every sum runs over the columns in order,
- * so the numbers are the bits that the separate passes (matTVec, gramAAt) give.
+ * the right (m < n) normal matrix of GN and LM. Returns ‖g‖∞ (the stationarity test).
+ * Every sum runs over the columns in order, so the numbers are the bits that the
+ * separate passes (matTVec, gramAAt) give (a column that does not move the effector
+ * is w · (a × d) with w = 0, a signed zero).
  */
-export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array, norms: Float64Array): void {
-  const { problem } = jac;
+export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array): number {
+  const { problem, colOffset, colWeight, colRotation } = jac;
   if (problem.effectors.length !== 1) throw new RangeError('geometricJacobianGram: the problem has more than one effector');
-  const { skeleton, signs, n, dofs } = problem;
-  const { dofKind } = skeleton;
+  const { n } = problem;
   const { dofA, dofP } = ev;
-  const weight = problem.effectors[0].weight;
   const fx = f[0], fy = f[1], fz = f[2];
   const r0 = r[0], r1 = r[1], r2 = r[2];
-  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, colMax = 0, gMax = 0;
+  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, gMax = 0;
   for (let c = 0; c < n; c++) {
-    const s = signs[c];
-    let j0 = 0, j1 = 0, j2 = 0;
-    if (s !== 0) {
-      const k = dofs[c];
-      // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
-      const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
-      const w = s * weight;
-      if (dofKind[k] === 0) {
-        // ∂x/∂θ = a × (x − p)
-        const dx = fx - dofP[3 * k], dy = fy - dofP[3 * k + 1], dz = fz - dofP[3 * k + 2];
-        j0 = w * (ay * dz - az * dy); j1 = w * (az * dx - ax * dz); j2 = w * (ax * dy - ay * dx);
-      } else {
-        // ∂x/∂θ = a
-        j0 = w * ax; j1 = w * ay; j2 = w * az;
-      }
+    const o = colOffset[c], w = colWeight[c];
+    // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
+    const ax = dofA[o], ay = dofA[o + 1], az = dofA[o + 2];
+    let j0: number, j1: number, j2: number;
+    if (colRotation[c] === 1) {
+      // ∂x/∂θ = a × (x − p)
+      const dx = fx - dofP[o], dy = fy - dofP[o + 1], dz = fz - dofP[o + 2];
+      j0 = w * (ay * dz - az * dy); j1 = w * (az * dx - ax * dz); j2 = w * (ax * dy - ay * dx);
+    } else {
+      // ∂x/∂θ = a
+      j0 = w * ax; j1 = w * ay; j2 = w * az;
     }
     J[c] = j0; J[c + n] = j1; J[c + 2 * n] = j2;
     // g_c = J_cᵀ r
@@ -142,12 +147,20 @@ export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: 
     g[c] = gc;
     const ga = Math.abs(gc);
     if (ga > gMax) gMax = ga;
-    // (JᵀJ)_cc = ‖J_c‖²
-    const c2 = j0 * j0 + j1 * j1 + j2 * j2;
-    if (c2 > colMax) colMax = c2;
     // J Jᵀ = Σ_c J_c J_cᵀ
     G00 += j0 * j0; G01 += j0 * j1; G02 += j0 * j2; G11 += j1 * j1; G12 += j1 * j2; G22 += j2 * j2;
   }
   G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
-  norms[0] = colMax; norms[1] = gMax;
+  return gMax;
+}
+
+/** max_c ‖J_c‖² (the largest diagonal entry of JᵀJ) of a row-major 3 × n J. */
+export function maxColumnNorm2(J: ArrayLike<number>, n: number): number {
+  let colMax = 0;
+  for (let c = 0; c < n; c++) {
+    const j0 = J[c], j1 = J[c + n], j2 = J[c + 2 * n];
+    const c2 = j0 * j0 + j1 * j1 + j2 * j2;
+    if (c2 > colMax) colMax = c2;
+  }
+  return colMax;
 }

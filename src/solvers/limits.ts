@@ -11,6 +11,17 @@
  */
 import type { Problem } from './problem';
 
+/** Whether a joint limit can bind: the problem honours limits and a moving DOF has a finite bound. */
+export function hasFiniteLimits(problem: Problem): boolean {
+  if (!problem.limits) return false;
+  const { dofMin, dofMax } = problem.skeleton;
+  for (let c = 0; c < problem.n; c++) {
+    const k = problem.dofs[c];
+    if (Number.isFinite(dofMin[k]) || Number.isFinite(dofMax[k])) return true;
+  }
+  return false;
+}
+
 /** θ ← P(θ) on the moving DOFs (when the problem honours limits). */
 export function clampMoving(problem: Problem, theta: Float64Array): void {
   if (!problem.limits) return;

@@ -52,7 +52,7 @@ import {
 } from './iterative';
 import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
-import { geometricJacobianGram } from './jacobian';
+import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
 import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
 
 export interface LmOptions extends IterativeOptions {
@@ -111,7 +111,7 @@ export interface LmState extends IterativeState {
   readonly y: Float64Array;
   readonly Jd: Float64Array;
   lambdaMin: number;
-  /** max_c (ĴᵀĴ)_cc, the scale of λ. */
+  /** max_c (ĴᵀĴ)_cc, the scale of λ; −1 on the fast path until columnScale() is asked for it. */
   colScale: number;
   /**
    * The fast path: one effector, 3 < n, the geometric J, D = I and no finite joint
@@ -125,10 +125,9 @@ export interface LmState extends IterativeState {
   readonly gram0: Float64Array;
   colScale0: number;
   jGeneration: number;
-  /** Fast path: [max_c ‖J_c‖², ‖g‖∞] from the last linearisation. */
-  readonly norms: Float64Array;
-  /** ‖θ‖² and ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
-  theta2: number;
+  /** Fast path: ‖g‖∞ from the last linearisation. */
+  gradInf: number;
+  /** ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
   thetaTrial2: number;
   trials: number;
   secularIterations: number;
@@ -335,8 +334,7 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
   readonly gram0: Float64Array;
   colScale0 = 0;
   jGeneration = -1;
-  readonly norms = new Float64Array(2);
-  theta2 = 0;
+  gradInf = 0;
   thetaTrial2 = 0;
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<LmOptions>) {
@@ -345,7 +343,7 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
     this.options = o;
     this.wide = m < n;
     const size = this.wide ? m : n;
-    this.fused = o.jacobian === 'geometric' && o.scaling === 'identity' && m === 3 && this.wide && !hasFiniteLimits(problem);
+    this.fused = o.jacobian === 'geometric' && o.scaling === 'identity' && m === 3 && this.wide && !this.bounded;
     this.D = new Float64Array(n).fill(1);
     // On the fast path Ĵ = J and ĝ = g: the same arrays.
     this.Js = this.fused ? this.J : new Float64Array(m * n);
@@ -361,17 +359,6 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
   }
 }
 
-/** Whether a joint limit can bind: the problem honours limits and a moving DOF has a finite bound. */
-function hasFiniteLimits(problem: Problem): boolean {
-  if (!problem.limits) return false;
-  const { dofMin, dofMax } = problem.skeleton;
-  for (let c = 0; c < problem.n; c++) {
-    const k = problem.dofs[c];
-    if (Number.isFinite(dofMin[k]) || Number.isFinite(dofMax[k])) return true;
-  }
-  return false;
-}
-
 /** J at θ and what prepare derives from it (g, D, the active set, Ĵ, ĝ, the Gram matrix, λ's floor). */
 function linearise(s: LmState): void {
   if (!s.fused) {
@@ -381,10 +368,22 @@ function linearise(s: LmState): void {
   }
   if (!s.fkCurrent) { evaluate(s.ev, s.theta, s.f, s.r); s.fkCurrent = true; }
   // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen; the same arrays).
-  geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram, s.norms);
-  s.colScale = s.norms[0];
+  s.gradInf = geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
+  s.colScale = -1;
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
+}
+
+/** max_c (ĴᵀĴ)_cc (computed from Ĵ = J on the fast path, where only λ₀ and the runaway test need it). */
+function columnScale(s: LmState): number {
+  if (s.colScale < 0) s.colScale = maxColumnNorm2(s.Js, s.problem.n);
+  return s.colScale;
+}
+
+/** The scale of λ: max_c (ĴᵀĴ)_cc, or 1 when J vanishes. */
+function lambdaScale(s: LmState): number {
+  const c = columnScale(s);
+  return c > 0 ? c : 1;
 }
 
 /** linearise at the start point, from the J kept for this θ₀ when there is one (fast path). */
@@ -392,13 +391,13 @@ function lineariseStart(s: LmState): void {
   if (!s.fused) { linearise(s); return; }
   if (s.jGeneration !== s.startGeneration) {
     linearise(s);
-    s.J0.set(s.J); s.gram0.set(s.gram); s.colScale0 = s.colScale;
+    s.J0.set(s.J); s.gram0.set(s.gram); s.colScale0 = columnScale(s);
     s.jGeneration = s.startGeneration;
     return;
   }
   const { J, g, r } = s;
   const n = s.problem.n;
-  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0; s.norms[0] = s.colScale0;
+  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0;
   // g = Jᵀ r for this start's targets (Ĵ = J, ĝ = g)
   const r0 = r[0], r1 = r[1], r2 = r[2];
   let gMax = 0;
@@ -408,7 +407,7 @@ function lineariseStart(s: LmState): void {
     const ga = Math.abs(gc);
     if (ga > gMax) gMax = ga;
   }
-  s.norms[1] = gMax;
+  s.gradInf = gMax;
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
 }
@@ -425,7 +424,7 @@ function begin(s: LmState): void {
   s.nu = 2; s.trials = 0; s.secularIterations = 0; s.stepNorm = 0;
   if (s.status !== 'running') return;
   lineariseStart(s);
-  s.lambda = o.lambda0 === 'auto' ? o.tau * (s.colScale > 0 ? s.colScale : 1) : o.lambda0;
+  s.lambda = o.lambda0 === 'auto' ? o.tau * lambdaScale(s) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
   if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
 }
@@ -462,8 +461,8 @@ function stepNormAndJd(s: LmState): number {
  * The damped trial on the fast path (s.fused: D = I, nothing frozen, no bound to clip),
  * all in one pass over the columns after a 3 × 3 Cholesky solve:
  *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = y = −Ĵᵀ u,   θ_trial = θ + Δθ,   JΔθ,
- * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ‖² and ‖θ_trial‖² over
- * the moving DOFs in s.theta2 and s.thetaTrial2 for the small-step test. The same
+ * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ_trial‖² over the
+ * moving DOFs in s.thetaTrial2 for the small-step test of an accepted trial. The same
  * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd (y is
  * not stored: only the trust-region form reads it).
  */
@@ -490,7 +489,7 @@ function dampedTrialFast(s: LmState, lambda: number): number {
   }
   u[0] = u0; u[1] = u1; u[2] = u2;
   thetaTrial.set(theta);
-  let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, th2 = 0, tt2 = 0;
+  let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
     // Δθ = y = −Ĵᵀ u with Ĵ = J (a failed factorisation leaves u = 0, so Δθ = 0)
     const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
@@ -504,10 +503,10 @@ function dampedTrialFast(s: LmState, lambda: number): number {
     mu2 += d * d;
     // JΔθ
     jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
-    th2 += t0 * t0; tt2 += t * t;
+    tt2 += t * t;
   }
   Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
-  s.theta2 = th2; s.thetaTrial2 = tt2;
+  s.thetaTrial2 = tt2;
   s.clipped = false;
   s.errorTrial = evaluate(s.ev, thetaTrial, s.fTrial, s.rTrial);
   s.fkCurrent = false;
@@ -583,13 +582,13 @@ function step(s: LmState, sink?: EventSink): void {
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        if (fast ? isStationaryOf(s, s.norms[1]) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
+        if (fast ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
         else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
       }
-    } else if ((fast ? isTinyStepOf(s, yn, s.theta2) : isTinyStep(s)) && s.error > s.tolerance) {
+    } else if (isTinyStep(s) && s.error > s.tolerance) {
       ends = true;
       finishStopped(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
-    } else if (o.form === 'damped' && s.lambda > 1e16 * (s.colScale > 0 ? s.colScale : 1)) {
+    } else if (o.form === 'damped' && s.lambda > 1e16 * lambdaScale(s)) {
       ends = true;
       finish(s, 'stalled', `λ ran away (${s.lambda.toExponential(2)}): no step reduces the error`);
     } else if (trial >= o.maxTrials) {
