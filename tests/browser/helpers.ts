@@ -7,7 +7,7 @@
  * second build into dist/ while another one runs, so an engineer testing their own
  * change builds with `npx vite build --outDir /tmp/my-build` and points the tests there).
  */
-import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContextOptions, type ConsoleMessage, type Page } from 'playwright-core';
 // @ts-expect-error: a plain .mjs script without types
 import { serve } from '../../scripts/serve.mjs';
 
@@ -84,8 +84,27 @@ export async function openPlayground(page: Page, base: string, query: string): P
   await page.waitForFunction(() => {
     const w = window as unknown as { kinelab?: { playground?: unknown } };
     return !!w.kinelab?.playground && document.querySelector('.formula .katex') !== null;
-  }, undefined, { timeout: 20_000 });
+  }, undefined, { timeout: ACTION_TIMEOUT });
 }
 
 /** Small enough that software WebGL renders quickly, large enough for the full layout. */
 export const VIEWPORT = { width: 1100, height: 720 };
+
+/**
+ * Limits for a machine that other builds and test runs share. Every wait is on a
+ * state (a probe, a selector, the link); these only bound it, generously, so that a
+ * loaded machine makes a test slower, not red. Pass WAIT to expect.poll (whose own
+ * default gives up after one second).
+ */
+export const WAIT = { timeout: 30_000, interval: 100 } as const;
+/** Per test and per hook (vitest's describe/beforeAll option). */
+export const TEST_TIMEOUT = 180_000;
+/** Per playwright action and wait (its default is 30 s). */
+export const ACTION_TIMEOUT = 60_000;
+
+/** A page with the generous action timeout and the given viewport. */
+export async function newPage(browser: Browser, viewport: BrowserContextOptions['viewport'] = VIEWPORT): Promise<Page> {
+  const page = await browser.newPage({ viewport });
+  page.setDefaultTimeout(ACTION_TIMEOUT);
+  return page;
+}

@@ -7,22 +7,22 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launch, openPlayground, serveDist, VIEWPORT, watchProblems, type Site } from './helpers';
+import { launch, newPage, openPlayground, serveDist, TEST_TIMEOUT, WAIT, watchProblems, type Site } from './helpers';
 
 let site: Site;
 let browser: Browser;
 
 beforeAll(async () => {
   [site, browser] = await Promise.all([serveDist('/sub/kinelab/'), launch()]);
-});
+}, TEST_TIMEOUT);
 afterAll(async () => {
   await browser?.close();
   await site?.close();
 });
 
-describe('the built page', () => {
+describe('the built page', { timeout: TEST_TIMEOUT }, () => {
   it('loads the home page under /sub/kinelab/ with a title, a favicon and no console error or 404', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(`${site.url}`);
     await page.waitForSelector('.home .card');
@@ -36,7 +36,7 @@ describe('the built page', () => {
   });
 
   it('draws a canvas that is not blank in the playground, with its formulas and plots', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await openPlayground(page, site.url, 'chain=arm3&solver=lm');
     const colours = await page.evaluate(() => (window as unknown as { kinelab: { playground: { probe(): { distinctColours(): number } } } }).kinelab.playground.probe().distinctColours());
@@ -49,7 +49,7 @@ describe('the built page', () => {
   });
 
   it('goes from the home page to the playground by a card and back by the navigation', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(site.url);
     await page.click('.home .card >> nth=0');
@@ -61,9 +61,9 @@ describe('the built page', () => {
   });
 
   it('shows an unknown route and bad link fields as messages in the page, never a blank page', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     await page.goto(`${site.url}#/no-such-view`);
-    await expect.poll(() => page.locator('h1').textContent()).toBe('No such page');
+    await expect.poll(() => page.locator('h1').textContent(), WAIT).toBe('No such page');
     await openPlayground(page, site.url, 'chain=arm2&solver=lmm&target=1,x,0');
     const toasts = await page.locator('.toast.error').allTextContents();
     expect(toasts.some((t) => t.includes('solver: unknown solver "lmm"'))).toBe(true);
@@ -74,7 +74,7 @@ describe('the built page', () => {
   });
 });
 
-describe('a ?bvh= link', () => {
+describe('a ?bvh= link', { timeout: TEST_TIMEOUT }, () => {
   const BVH = 'http://bvh.example/files/arm.bvh';
   const body = readFileSync('tests/lessons/fixtures/arm.bvh', 'utf8');
   /** The BVH host, answered by the browser itself: any CORS-enabled host would do the same. */
@@ -82,12 +82,12 @@ describe('a ?bvh= link', () => {
   const motionFile = (page: Page) => page.evaluate(() => (window as unknown as { kinelab?: { motion?: { probe(): { name: string } } } }).kinelab?.motion?.probe().name ?? null);
 
   it('opens the file in the motion view from another route, says so, and lets the student leave', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await withBvh(page);
     await page.goto(`${site.url}?bvh=${encodeURIComponent(BVH)}#/playground?chain=arm2`);
-    await page.waitForSelector('.toast:has-text("Opened arm.bvh in the Motion view")', { timeout: 20_000 });
-    await expect.poll(() => motionFile(page), { timeout: 20_000 }).toBe('arm.bvh');
+    await page.waitForSelector('.toast:has-text("Opened arm.bvh in the Motion view")', { timeout: 60_000 });
+    await expect.poll(() => motionFile(page), WAIT).toBe('arm.bvh');
     const where = await page.evaluate(() => ({ search: location.search, hash: location.hash }));
     expect(where.search).toBe('');
     expect(decodeURIComponent(where.hash)).toBe(`#/motion?bvh=${BVH}`);
@@ -103,10 +103,10 @@ describe('a ?bvh= link', () => {
   });
 
   it('in a route\'s own query opens it in the motion view too', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     await withBvh(page);
     await page.goto(`${site.url}#/race?bvh=${encodeURIComponent(BVH)}`);
-    await expect.poll(() => motionFile(page), { timeout: 20_000 }).toBe('arm.bvh');
+    await expect.poll(() => motionFile(page), WAIT).toBe('arm.bvh');
     expect(await page.evaluate(() => location.hash.split('?')[0])).toBe('#/motion');
     await page.close();
   });

@@ -6,14 +6,14 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launch, openPlayground, probe, serveDist, VIEWPORT, watchProblems, type Site } from './helpers';
+import { launch, newPage, openPlayground, probe, serveDist, TEST_TIMEOUT, WAIT, watchProblems, type Site } from './helpers';
 
 let site: Site;
 let browser: Browser;
 
 beforeAll(async () => {
   [site, browser] = await Promise.all([serveDist('/sub/kinelab/'), launch()]);
-});
+}, TEST_TIMEOUT);
 afterAll(async () => {
   await browser?.close();
   await site?.close();
@@ -35,9 +35,9 @@ async function findHandle(page: Page): Promise<{ x: number; y: number }> {
   throw new Error('no point on the target handle picks the X axis');
 }
 
-describe('the playground', () => {
+describe('the playground', { timeout: TEST_TIMEOUT }, () => {
   it('follows the target dragged with the mouse, solving as it goes, and records the solve', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await openPlayground(page, site.url, 'chain=arm3&solver=lm&target=1.2,1,0');
     const before = await probe(page);
@@ -49,7 +49,7 @@ describe('the playground', () => {
     const during = await probe(page);
     expect(during.target[0]).toBeLessThan(before.target[0] - 0.2);
     await page.mouse.up();
-    await expect.poll(async () => (await probe(page)).target[0]).toBeLessThan(before.target[0] - 0.2);
+    await expect.poll(async () => (await probe(page)).target[0], WAIT).toBeLessThan(before.target[0] - 0.2);
     const after = await probe(page);
     expect(dist(after.effector, before.effector)).toBeGreaterThan(0.2);
     expect(after.error!).toBeLessThan(1e-5);
@@ -62,7 +62,7 @@ describe('the playground', () => {
   });
 
   it('moves the target with the arrow keys when the 3D view has focus', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     await openPlayground(page, site.url, 'chain=arm3&solver=ccd&target=1.2,1,0');
     const before = await probe(page);
     await page.locator('.viewport-canvas').focus();
@@ -77,7 +77,7 @@ describe('the playground', () => {
   });
 
   it('steps through the trace with the buttons and the keys, and the formula numbers follow', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     await openPlayground(page, site.url, 'chain=arm3&solver=lm&target=-0.9,1.2,0&theta0=5,5,5');
     const end = await probe(page);
     expect(end.positions).toBeGreaterThan(3);
@@ -102,14 +102,16 @@ describe('the playground', () => {
     expect((await probe(page)).position).toBe(end.positions - 1);
     await page.keyboard.press('Home');
     expect((await probe(page)).position).toBe(0);
-    // Space plays to the end.
+    // Space plays to the end (at 8×, so the test does not wait on the playback's pace).
+    await page.selectOption('.playbar select >> nth=0', '8');
+    await page.locator('.sidebar h2:visible').first().click();
     await page.keyboard.press(' ');
-    await expect.poll(async () => (await probe(page)).position, { timeout: 15_000 }).toBe(end.positions - 1);
+    await expect.poll(async () => (await probe(page)).position, WAIT).toBe(end.positions - 1);
     await page.close();
   });
 
   it('steps trial by trial for LM when asked, with λ and ρ changing in the formula', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     // A far target from a stretched start makes LM reject trials: finer events than iterations.
     await openPlayground(page, site.url, 'chain=arm2&solver=lm&target=-1.2,-0.6,0&theta0=0.5,0.5&g=event');
     const p = await probe(page);
@@ -124,7 +126,7 @@ describe('the playground', () => {
   });
 
   it('shows σ_min, cond(J) and a flattened manipulability ellipse where GN starts at the stretched arm', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     const problems = watchProblems(page);
     await openPlayground(page, site.url, 'chain=arm2&solver=gn&target=1.79,0.05,0&theta0=0.5,0.5&show=hinges,residual,ellipsoid&t=0');
     const start = (await probe(page)).conditioning!;
@@ -134,31 +136,31 @@ describe('the playground', () => {
     // Flattened: the short radius is a tiny fraction of the long one.
     expect(start.radii![1] / start.radii![0]).toBeLessThan(0.01);
     const condRow = page.locator('.formula [data-key="cond"]');
-    await expect.poll(() => condRow.innerText()).toContain('cond');
+    await expect.poll(() => condRow.innerText(), WAIT).toContain('cond');
     const before = await condRow.innerText();
     // GN's first step from there jumps far: the next pose is bent and well conditioned.
     await page.click('.playbar [data-action="forward"]');
     const next = (await probe(page)).conditioning!;
     expect(next.cond).toBeLessThan(start.cond / 10);
-    await expect.poll(() => condRow.innerText()).not.toBe(before);
+    await expect.poll(() => condRow.innerText(), WAIT).not.toBe(before);
     // The toggle in "Show" hides the ellipse and keeps the numbers.
     await page.locator('.lil-gui .lil-title', { hasText: 'Show' }).click();
     await page.locator('.lil-gui .lil-controller', { hasText: 'manipulability ellipsoid' }).locator('input').uncheck();
-    await expect.poll(async () => (await probe(page)).conditioning!.ellipsoidShown).toBe(false);
+    await expect.poll(async () => (await probe(page)).conditioning!.ellipsoidShown, WAIT).toBe(false);
     expect(await condRow.count()).toBe(1);
     expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
     await page.close();
   });
 
   it('shows the θ-space of a 2-link arm beside the 3D view: the path follows the cursor and a click sets the start pose', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const page = await newPage(browser, { width: 1280, height: 800 });
     const problems = watchProblems(page);
     await openPlayground(page, site.url, 'chain=arm2&solver=lm&target=-1.2,-0.6,0&theta0=0.5,0.5&g=event');
-    await expect.poll(async () => (await probe(page)).thetaSpace?.state, { timeout: 30_000 }).toBe('ready');
+    await expect.poll(async () => (await probe(page)).thetaSpace?.state, WAIT).toBe('ready');
     const end = await probe(page);
     expect(end.thetaSpace!.pathPoints).toBe(end.eventIndex! + 1);
     await page.click('.playbar [data-action="start"]');
-    await expect.poll(async () => (await probe(page)).thetaSpace!.pathPoints).toBe(1);
+    await expect.poll(async () => (await probe(page)).thetaSpace!.pathPoints, WAIT).toBe(1);
     const at0 = (await probe(page)).thetaSpace!.cursorPx;
     await page.click('.playbar [data-action="forward"]');
     await page.click('.playbar [data-action="forward"]');
@@ -174,11 +176,11 @@ describe('the playground', () => {
     // A click on the landscape starts the solve there: θ₀ changes and the trace is recorded again.
     const map = (await page.locator('.ts-overlay').boundingBox())!;
     await page.mouse.click(map.x + map.width * 0.7, map.y + map.height * 0.3);
-    await expect.poll(async () => (await probe(page)).theta0Deg.join(',')).not.toBe('0.5,0.5');
+    await expect.poll(async () => (await probe(page)).theta0Deg.join(','), WAIT).not.toBe('0.5,0.5');
     const after = await probe(page);
     expect(after.position).toBe(after.positions - 1);
     expect(after.thetaSpace!.pathPoints).toBe(after.eventIndex! + 1);
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain(`theta0=${after.theta0Deg.join(',')}`);
+    await expect.poll(() => page.evaluate(() => location.hash), WAIT).toContain(`theta0=${after.theta0Deg.join(',')}`);
     // FK mode has no trace to draw: the panel goes away and comes back with IK.
     await page.click('.modebar [data-mode="fk"]');
     expect((await probe(page)).thetaSpace).toBeNull();
@@ -189,18 +191,18 @@ describe('the playground', () => {
   });
 
   it('offers a θ-space slice for a longer chain only when asked (ts=on), over the DOFs the link names', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const page = await newPage(browser, { width: 1280, height: 800 });
     await openPlayground(page, site.url, 'chain=arm3&solver=gd');
     expect((await probe(page)).thetaSpace).toBeNull();
     await openPlayground(page, site.url, 'chain=arm3&solver=gd&ts=on&dofs=1,2');
-    await expect.poll(async () => (await probe(page)).thetaSpace?.state, { timeout: 30_000 }).toBe('ready');
+    await expect.poll(async () => (await probe(page)).thetaSpace?.state, WAIT).toBe('ready');
     expect(await page.locator('.theta-host .theta-note').innerText()).toContain('slice through the start pose');
     expect(await page.locator('.theta-space select').first().inputValue()).toBe('1');
     await page.close();
   });
 
   it('reopens the same moment from a copied link', async () => {
-    const page = await browser.newPage({ viewport: VIEWPORT });
+    const page = await newPage(browser);
     await openPlayground(page, site.url, 'chain=arm3&solver=gd&target=0.4,1.3,0');
     await page.locator('.viewport-canvas').focus();
     await page.keyboard.press('ArrowLeft');
@@ -209,9 +211,9 @@ describe('the playground', () => {
     const want = await probe(page);
     const wantFormula = await formulaText(page);
     // The link is written a moment after the last change: wait for this cursor's.
-    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(new RegExp(`[?&]t=${want.eventIndex}(&|$)`));
+    await expect.poll(() => page.evaluate(() => location.hash), WAIT).toMatch(new RegExp(`[?&]t=${want.eventIndex}(&|$)`));
     const link = await page.evaluate(() => location.href);
-    const other = await browser.newPage({ viewport: VIEWPORT });
+    const other = await newPage(browser);
     await other.goto(link);
     await other.waitForFunction(() => document.querySelector('.formula .katex') !== null);
     const got = await probe(other);
