@@ -37,6 +37,9 @@ import { prepareBvh, runLessonStep, type StepOutcome } from './run-step';
 import { LessonScene } from './scene-host';
 import { lessonFormula } from './formulas';
 import { describeStop, hasFinerEvents, stopAt, stopsOf } from './positions';
+import { RacePlot } from '../race/race-plot';
+import { methodColors, methodShort } from '../race/method-colors';
+import { raceSeries, type AlignMeasure } from '../../analysis/race';
 import './lesson-view.css';
 
 /** Cursor positions per second while playing (one per second with reduced motion). */
@@ -194,6 +197,10 @@ class LessonView {
   private readonly solverSel = el('select', 'lv-solver');
   private readonly thetaHost = el('section', 'lv-theta');
   private readonly plotsEl = el('section', 'plots lv-plots');
+  /** A race step's plot: every method's error on one log chart against the shared axis (made on first use). */
+  private readonly racePlotEl = el('section', 'plots lv-plots one lv-race-plot');
+  private racePlotHost: HTMLElement | null = null;
+  private racePlot: RacePlot | null = null;
   private readonly playbar: PlaybackBar;
   private readonly plots: TracePlots;
   private readonly announcer: Announcer;
@@ -304,7 +311,9 @@ class LessonView {
     this.playbar = new PlaybackBar(model, document.createElement('div'));
     this.playbar.element.classList.add('lv-playbar');
     this.plotsEl.setAttribute('aria-label', 'Plots of the trace');
-    this.main.append(this.figures, this.playbar.element, this.plotsEl);
+    this.racePlotEl.setAttribute('aria-label', 'Error of every method');
+    this.racePlotEl.hidden = true;
+    this.main.append(this.figures, this.playbar.element, this.plotsEl, this.racePlotEl);
     this.plots = new TracePlots(this.plotsEl, (x) => this.seekToX(x));
 
     this.root.append(head, this.text, this.main);
@@ -437,6 +446,7 @@ class LessonView {
       this.formula.show([]);
       this.playbar.refresh();
       this.plotsEl.hidden = true;
+      this.racePlotEl.hidden = true;
       this.closeTheta();
       this.afterStepChange(changedStep);
       return;
@@ -566,6 +576,7 @@ class LessonView {
     this.formula.show(f?.rows ?? []);
     this.statusEl.innerHTML = statusHtml(run, cursor);
     if (run.trace.solve) this.plots.setCursor(plotX(run.trace.solve.events)[cursor] ?? 0);
+    if (run.trace.race && !this.racePlotEl.hidden) this.racePlot?.setCursor(Number(run.trace.events[cursor]?.x ?? 0));
     this.theta?.setCursor(cursor);
     this.playbar.refresh();
     expose(this);
@@ -606,6 +617,7 @@ class LessonView {
     if (this.mode === 'embed' && this.figure === 'plots' && wanted.length === 0) wanted = ['error'];
     const show = wanted.length > 0 && !!solve && (this.mode !== 'embed' || this.figure === 'plots');
     this.plotsEl.hidden = !show;
+    this.updateRacePlot(wanted, run);
     if (!show || !solve) return;
     const trials = wanted.some((p) => p === 'lambda' || p === 'rho' || p === 'mu');
     this.plots.trialHost.parentElement!.hidden = !trials;
@@ -623,6 +635,35 @@ class LessonView {
       }
     });
     this.plots.setData(d);
+  }
+
+  /** A race's error curves (event x of a race trace is position x on the shared axis). */
+  private updateRacePlot(wanted: readonly string[], run: StepRun): void {
+    const race = run.trace.race;
+    const show = !!race && wanted.includes('error') && (this.mode !== 'embed' || this.figure === 'plots');
+    this.racePlotEl.hidden = !show;
+    if (!show || !race) return;
+    if (!this.racePlot) {
+      const wrap = el('div', 'plot');
+      const h = el('h3');
+      this.racePlotHost = el('div');
+      wrap.append(h, this.racePlotHost);
+      this.racePlotEl.append(wrap);
+      this.racePlot = new RacePlot(this.racePlotHost, (x) => this.seekToRaceX(x));
+    }
+    const align = String(run.trace.summary.align ?? 'iteration') as AlignMeasure;
+    const measure = align === 'function' ? 'function evaluations' : align === 'jacobian' ? 'Jacobian evaluations' : 'iterations';
+    this.racePlotEl.querySelector('h3')!.textContent = `error ‖r‖ of every method against ${measure} (log scale)`;
+    this.racePlot.setData(raceSeries(race, align), race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), measure);
+  }
+
+  private seekToRaceX(x: number): void {
+    if (!this.outcome?.ok) return;
+    const ev = this.outcome.run.trace.events;
+    let best = 0;
+    for (let p = 0; p < this.stops.length; p++) if (Math.abs(Number(ev[this.stops[p]]?.x ?? 0) - x) < Math.abs(Number(ev[this.stops[best]]?.x ?? 0) - x)) best = p;
+    this.setPlaying(false);
+    this.seek(best);
   }
 
   private seekToX(x: number): void {
@@ -753,6 +794,7 @@ class LessonView {
     this.closeTheta();
     this.scene?.dispose();
     this.plots.dispose();
+    this.racePlot?.dispose();
     this.playbar.dispose();
     this.projector?.dispose();
     this.embed?.dispose();
