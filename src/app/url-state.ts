@@ -5,13 +5,13 @@
  * back exactly the state that was recorded, and the re-recorded trace is identical.
  */
 import type { SolverKind } from '../trace/trace';
+import { SOLVER_KINDS } from '../solvers/registry';
 
 export type Mode = 'ik' | 'fk';
 export type Granularity = 'iteration' | 'event';
 export type Overlay = 'frames' | 'hinges' | 'workspace' | 'jacobian' | 'residual' | 'ghost' | 'ellipsoid';
 export const OVERLAYS: readonly Overlay[] = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost', 'ellipsoid'];
 export const DEFAULT_OVERLAYS: readonly Overlay[] = ['hinges', 'jacobian', 'residual', 'ghost'];
-const SOLVER_KINDS: readonly SolverKind[] = ['two-joint', 'ccd', 'gd', 'gn', 'lm'];
 
 export type OptionValue = number | string | boolean;
 
