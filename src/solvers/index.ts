@@ -18,3 +18,4 @@ export * from './two-joint';
 export * from './ccd';
 export * from './gd';
 export * from './gn';
+export * from './registry';

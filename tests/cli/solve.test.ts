@@ -5,11 +5,12 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
 import { AnimationMixer, Object3D, Vector3, type Bone } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import '../test-utils';
+import { seededRandom } from '../test-utils';
 import { main } from '../../src/cli/main';
 import { poseAtFrame, readBvh } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 import { readTargetsCsv } from '../../src/cli/commands/solve';
+import { JsonLines, numberText } from '../../src/cli/commands/solve-output';
 
 const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
 const WALK = FILE('games105_walk60.bvh');
@@ -199,5 +200,53 @@ describe('readTargetsCsv', () => {
     expect(readTargetsCsv('t.csv', '\uFEFF1,2,3\r\n# c\n\n-1e-3, .5 ,4\n')).toEqual([[1, 2, 3], [-0.001, 0.5, 4]]);
     expect(() => readTargetsCsv('t.csv', '1,2,3,4\n')).toThrow(/expected three numbers x,y,z, found 4 fields/);
     expect(() => readTargetsCsv('t.csv', '\n# nothing\n')).toThrow(/no targets/);
+  });
+});
+
+describe('numberText', () => {
+  it('prints every double as String(x) does: random bit patterns, degrees, decimals, powers of two and ten', () => {
+    const rand = seededRandom(7);
+    const bits = new Float64Array(1), words = new Uint32Array(bits.buffer);
+    const values: number[] = [];
+    for (let i = 0; i < 60000; i++) {
+      words[0] = Math.floor(rand() * 2 ** 32); words[1] = Math.floor(rand() * 2 ** 32);
+      if (Number.isFinite(bits[0])) values.push(bits[0]);
+      values.push((rand() - 0.5) * 1440, (rand() - 0.5) * 10 ** (Math.floor(rand() * 40) - 20));
+    }
+    for (let i = -1074; i < 1024; i++) values.push(2 ** i, -(2 ** i), 3 * 2 ** (i - 2));
+    for (let i = -30; i < 25; i++) values.push(10 ** i, Number(`1e${i}`), 1.5 * 10 ** i, Number(`9.999999999999999e${i}`), Number(`123456789e${i}`));
+    for (let i = 0; i < 5000; i++) values.push(i, i / 10, i / 3, -i / 7, i * 1e-7, 90 - i / 100);
+    values.push(0.1, 0.30000000000000004, 1e21, 1e-7, 5e-324, Number.MAX_VALUE, Number.MIN_VALUE, 2 ** 53 + 2, 1.736314972858099e-8, 725.2571893202754);
+    let mismatches = 0;
+    for (const x of values) if (numberText(x) !== String(x)) mismatches++;
+    expect(mismatches).toBe(0);
+    expect(values.length).toBeGreaterThan(180000);
+  });
+
+  it('prints −0 as 0 and NaN and ±Infinity as null, as JSON does', () => {
+    expect([numberText(-0), numberText(0), numberText(NaN), numberText(Infinity), numberText(-Infinity)]).toEqual(['0', '0', 'null', 'null', 'null']);
+  });
+});
+
+describe('JsonLines', () => {
+  it('hands over whole lines in large chunks and reads back as the JSON it stands for', () => {
+    const chunks: string[] = [];
+    const out = new JsonLines((t) => chunks.push(t), 256);
+    out.notAscii();
+    const rand = seededRandom(3);
+    const expected: unknown[] = [];
+    for (let i = 0; i < 200; i++) {
+      const v = [(rand() - 0.5) * 1e3, rand() * 1e-9, -rand()];
+      out.text('{"i":'); out.int(i); out.text(',"v":['); out.number(v[0]); out.byte(44); out.number(v[1]); out.byte(44); out.number(v[2]);
+      out.text('],'); out.bytes(JsonLines.utf8('"naïve":')); out.number(-0); out.text('}');
+      out.endLine();
+      expect(out.length).toBeLessThan(256 + 200);
+      expected.push({ i, v, 'naïve': 0 });
+    }
+    out.flush();
+    expect(chunks.length).toBeGreaterThan(20);
+    for (const c of chunks) expect(c.endsWith('\n')).toBe(true);
+    const text = chunks.join('');
+    expect(text.trim().split('\n').map((l) => JSON.parse(l))).toEqual(expected);
   });
 });

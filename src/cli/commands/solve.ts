@@ -18,7 +18,8 @@ import type { SolverKind } from '../../trace/trace';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
 import { InputError, UsageError } from '../errors';
-import { OutputBuffer, readClipFile } from './fk';
+import { readClipFile } from './fk';
+import { JsonLines } from './solve-output';
 
 const usage = `FILE.bvh --effector NAME --target x,y,z [--effector NAME --target x,y,z ...] [--base NAME]
       [--frame N] [--solver lm|gn|gd|ccd|two-joint] [--max-iter N] [--tol T] [--pole x,y,z]
@@ -175,49 +176,64 @@ function changedDofs(problem: Problem): number[] {
   return [...set].sort((a, b) => a - b);
 }
 
-/** A finite number as JSON prints it (−0 as 0); never NaN (the solvers guarantee finite values). */
-const num = (v: number): string => (v === 0 ? '0' : Number.isFinite(v) ? String(v) : 'null');
-const vec = (a: ArrayLike<number>, o = 0): string => `[${num(a[o])},${num(a[o + 1])},${num(a[o + 2])}]`;
-
-/** Writes one result as a JSON object on one line (built by hand: --targets prints tens of thousands). */
+/**
+ * Writes one result as a JSON object on one line, as bytes into a JsonLines buffer
+ * (--targets prints tens of thousands): keys are encoded once, numbers are printed
+ * without a string each (solve-output.ts), and the text goes out in 1 MB chunks.
+ */
 class ResultWriter {
-  private readonly dofKeys: string[];
+  private readonly dofKeys: Uint8Array[];
   private readonly dofScale: Float64Array;
-  private readonly effKeys: string[];
+  private readonly effKeys: Uint8Array[];
   /** The frame's own value of each DOF in file units, printed as-is when the solve left it alone. */
   private readonly fileValue: Float64Array;
+  private readonly ascii: boolean;
   constructor(clip: BvhClip, frame: number, private readonly problem: Problem, private readonly dofs: number[], private readonly theta0: Float64Array) {
     const { skeleton } = clip;
     const byDof = new Float64Array(skeleton.dofCount);
     for (let c = 0; c < clip.channelCount; c++) byDof[clip.channelToDof[c]] = clip.motion[frame * clip.channelCount + c];
     this.fileValue = Float64Array.from(dofs, (k) => byDof[k]);
-    this.dofKeys = dofs.map((k) => JSON.stringify(skeleton.dofs[k].name));
+    // ,"NAME": and ,"NAME": for the effectors, as UTF-8 once.
+    const names = dofs.map((k) => JSON.stringify(skeleton.dofs[k].name));
+    this.dofKeys = names.map((name, i) => JsonLines.utf8(`${i ? ',' : ''}${name}:`));
+    const effNames = problem.effectors.map((e) => JSON.stringify(e.name));
+    this.effKeys = effNames.map((name, i) => JsonLines.utf8(`${i ? ',' : ''}${name}:`));
+    this.ascii = [...names, ...effNames].every((t) => /^[\x20-\x7e]*$/.test(t));
     // File units: degrees for rotations (θ is in radians), the file's length for translations.
     this.dofScale = Float64Array.from(dofs, (k) => (skeleton.dofKind[k] === 0 ? 180 / Math.PI : 1));
-    this.effKeys = problem.effectors.map((e) => JSON.stringify(e.name));
   }
 
-  line(s: SolverState): string {
-    // Built with += (V8 joins such strings lazily), which makes far less garbage than parts and join.
-    let text = `{"status":"${s.status}","iterations":${s.iteration},"error":${num(s.error)},"effector":${vec(s.f)}`;
+  write(s: SolverState, out: JsonLines): void {
+    if (!this.ascii) out.notAscii();
+    out.text('{"status":"'); out.text(s.status);
+    out.text('","iterations":'); out.int(s.iteration);
+    out.text(',"error":'); out.number(s.error);
+    out.text(',"effector":'); vec(out, s.f, 0);
     if (this.problem.effectors.length > 1) {
-      text += ',"effectors":{';
-      for (let i = 0; i < this.effKeys.length; i++) text += `${i ? ',' : ''}${this.effKeys[i]}:${vec(s.f, 3 * i)}`;
-      text += '}';
+      out.text(',"effectors":{');
+      for (let i = 0; i < this.effKeys.length; i++) { out.bytes(this.effKeys[i]); vec(out, s.f, 3 * i); }
+      out.byte(125);
     }
     const nearest = (s as SolverState & { nearest?: unknown }).nearest;
     if (s.status === 'unreachable' && Array.isArray(nearest)) {
       const first = (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[];
-      text += `,"nearest":${vec(first)}`;
+      out.text(',"nearest":'); vec(out, first, 0);
     }
-    text += ',"dofs":{';
+    out.text(',"dofs":{');
+    const { theta } = s;
     for (let i = 0; i < this.dofs.length; i++) {
       const k = this.dofs[i];
-      const v = s.theta[k] === this.theta0[k] ? this.fileValue[i] : s.theta[k] * this.dofScale[i];
-      text += `${i ? ',' : ''}${this.dofKeys[i]}:${num(v)}`;
+      out.bytes(this.dofKeys[i]);
+      out.number(theta[k] === this.theta0[k] ? this.fileValue[i] : theta[k] * this.dofScale[i]);
     }
-    return `${text}}}\n`;
+    out.text('}}');
+    out.endLine();
   }
+}
+
+/** [x,y,z] of a[o…o+2]. */
+function vec(out: JsonLines, a: ArrayLike<number>, o: number): void {
+  out.byte(91); out.number(a[o]); out.byte(44); out.number(a[o + 1]); out.byte(44); out.number(a[o + 2]); out.byte(93);
 }
 
 /**
@@ -276,12 +292,12 @@ export const solveCommand: Command = {
     if (p.targetsFile !== undefined) {
       // One state for every target: reset() starts it again from θ₀ without allocating.
       const state = initState(entry, problem, theta0, options);
-      const out = new OutputBuffer(io);
+      const out = new JsonLines(io.stdout);
       for (let i = 0; i < targetList.length; i++) {
         problem.effectors[0].target = targetList[i];
         if (i > 0) entry.reset(state, theta0);
         solve(entry.solver, problem, theta0, options, state);
-        out.write(writer.line(state));
+        writer.write(state, out);
       }
       out.flush();
       return 0;
@@ -293,7 +309,9 @@ export const solveCommand: Command = {
       writeFileSync(p.trace, JSON.stringify(trace));
     }
     solve(entry.solver, problem, theta0, options, state);
-    io.stdout(writer.line(state));
+    const out = new JsonLines(io.stdout);
+    writer.write(state, out);
+    out.flush();
     if (p.out !== undefined) writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, state.theta, theta0, dofs)));
     return 0;
   },

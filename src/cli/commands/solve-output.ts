@@ -1,0 +1,248 @@
+/**
+ * Output for `kinelab solve`: JSON lines written as bytes into one large buffer, and
+ * numbers printed as JavaScript prints them (the shortest decimal that reads back as
+ * the same double, Number.prototype.toString's layout), without making a string per
+ * number. `--targets` prints tens of thousands of lines of 34 full-precision numbers;
+ * String(x) and string concatenation cost more than the solves.
+ *
+ * The digits: for a double v = |x| the decimal scaling V = v · 10^k with V ∈ [10^16,
+ * 10^17) is formed in double-double arithmetic (10^k exact as a sum of two doubles for
+ * k ≤ 45, Dekker's exact product, an error far below 10^-12), and so is the half-gap
+ * W to the neighbouring doubles, in the same units. Every number in (V − W, V + W)
+ * reads back as v. The shortest output is the multiple of the largest power 10^j that
+ * lies in that interval (17 − j significant digits), the one nearest V when there are
+ * two. A decision closer than 10^-6 to a boundary or a tie, and every v outside
+ * [10^-29, 10^17), falls back to String(x): so the text is always String(x)'s.
+ */
+
+const F64 = new Float64Array(1);
+const U32 = new Uint32Array(F64.buffer);
+/** Veltkamp's splitter 2^27 + 1: a = a_hi + a_lo with 26-bit halves. */
+const SPLIT = 134217729;
+/** 10^k = P10_HI[k] + P10_LO[k] exactly, k = 0 … 45 (5^k < 2^106). */
+const P10_HI = new Float64Array(46);
+const P10_LO = new Float64Array(46);
+for (let k = 0; k < 46; k++) {
+  const exact = BigInt(10) ** BigInt(k);
+  const hi = Number(exact);
+  P10_HI[k] = hi;
+  P10_LO[k] = Number(exact - BigInt(hi));
+}
+const LOG10_2 = 0.30102999566398120;
+/** Decisions closer than this (in units of the 17th digit) to a boundary go to String(x). */
+const MARGIN = 1e-6;
+
+/** Growing byte buffer of JSON text, handed to `sink` as a string in large chunks. */
+export class JsonLines {
+  private buf: Buffer;
+  private pos = 0;
+  /** ASCII only so far (then latin1 decoding is a plain copy). */
+  private ascii = true;
+  private readonly digits = new Uint8Array(20);
+
+  constructor(private readonly sink: (text: string) => void, private readonly chunk = 1 << 20) {
+    this.buf = Buffer.allocUnsafe(chunk + 4096);
+  }
+
+  /** Room for `n` more bytes (flushes full chunks; grows for one oversized line). */
+  reserve(n: number): void {
+    if (this.pos + n <= this.buf.length) return;
+    if (this.pos >= this.chunk) this.flush();
+    if (this.pos + n > this.buf.length) {
+      const bigger = Buffer.allocUnsafe(Math.max(2 * this.buf.length, this.pos + n));
+      this.buf.copy(bigger, 0, 0, this.pos);
+      this.buf = bigger;
+    }
+  }
+
+  /** Ends a line; hands the text over once a chunk is full. */
+  endLine(): void {
+    this.byte(10);
+    if (this.pos >= this.chunk) this.flush();
+  }
+
+  flush(): void {
+    if (this.pos === 0) return;
+    this.sink(this.buf.toString(this.ascii ? 'latin1' : 'utf8', 0, this.pos));
+    this.pos = 0;
+  }
+
+  byte(b: number): void {
+    this.reserve(1);
+    this.buf[this.pos++] = b;
+  }
+
+  /** Text known in advance (keys, punctuation), as UTF-8 bytes from utf8(). */
+  bytes(b: Uint8Array): void {
+    this.reserve(b.length);
+    const { buf } = this;
+    let p = this.pos;
+    for (let i = 0; i < b.length; i++) buf[p++] = b[i];
+    this.pos = p;
+  }
+
+  /** Text made once, as UTF-8 bytes for bytes(). */
+  static utf8(text: string): Uint8Array {
+    return Buffer.from(text, 'utf8');
+  }
+
+  /** Says that non-ASCII bytes will be written: call it before writing them, so every chunk is decoded as UTF-8. */
+  notAscii(): void {
+    this.ascii = false;
+  }
+
+  /** Bytes written and not yet handed over. */
+  get length(): number {
+    return this.pos;
+  }
+
+  /** A non-negative integer below 2^31. */
+  int(n: number): void {
+    if (!(n >= 0 && n < 2147483648 && n === Math.floor(n))) { this.text(String(n)); return; }
+    const d = this.digits;
+    let a = n | 0, len = 0;
+    do { const q = (a / 10) | 0; d[len++] = 48 + a - 10 * q; a = q; } while (a > 0);
+    this.reserve(len);
+    const { buf } = this;
+    for (let i = len - 1; i >= 0; i--) buf[this.pos++] = d[i];
+  }
+
+  /** ASCII text. */
+  text(s: string): void {
+    this.reserve(s.length);
+    for (let i = 0; i < s.length; i++) this.buf[this.pos++] = s.charCodeAt(i);
+  }
+
+  /** A finite number as JSON prints it (−0 as 0); null for NaN or ±Infinity. */
+  number(x: number): void {
+    if (x === 0) { this.byte(48); return; }
+    if (!Number.isFinite(x)) { this.text('null'); return; }
+    this.reserve(32);
+    if (!this.shortest(x)) this.text(String(x));
+  }
+
+  /** Writes the shortest round-trip text of a finite x ≠ 0; false (nothing written) when unsure. */
+  private shortest(x: number): boolean {
+    const v = x < 0 ? -x : x;
+    F64[0] = v;
+    const be = U32[1] >>> 20; // biased exponent (v > 0: the sign bit is clear)
+    if (be <= 54 || be === 0x7ff) return false; // subnormal, tiny (the half-gap would be subnormal), not finite
+    const pow2 = (U32[1] & 0xfffff) === 0 && U32[0] === 0;
+    const e2 = be - 1023; // v ∈ [2^e2, 2^(e2+1))
+    // 10^k v ∈ [10^16, 10^18) for k = 16 − floor(e2 log10 2); one step down if ≥ 10^17.
+    let k = 16 - Math.floor(e2 * LOG10_2);
+    if (k < 0 || k > 45) return false;
+    let hi: number, lo: number;
+    for (let pass = 0; ; pass++) {
+      // V = v (P_hi + P_lo): Dekker's exact product v P_hi = hi + err, plus v P_lo.
+      const b = P10_HI[k];
+      hi = v * b;
+      let t = SPLIT * v;
+      const ah = t - (t - v), al = v - ah;
+      t = SPLIT * b;
+      const bh = t - (t - b), bl = b - bh;
+      lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl + v * P10_LO[k];
+      if (hi > 1e17 || (hi === 1e17 && lo >= 0)) { if (pass > 0 || k === 0) return false; k--; continue; }
+      if (hi < 1e16 || (hi === 1e16 && lo < 0)) return false;
+      break;
+    }
+    // Half the gap to the next double up, 2^(e2−53), and down (half that below a power of two), scaled.
+    U32[1] = (be - 53) << 20; U32[0] = 0;
+    const half = F64[0];
+    const wHi = half * P10_HI[k] + half * P10_LO[k];
+    const wLo = pow2 ? 0.5 * wHi : wHi;
+    // V = A·10^8 + t with A an integer (9 digits) and t ∈ [0, 10^8) (error < 10^-8).
+    let A = Math.floor(hi / 1e8);
+    let B = hi - A * 1e8; // exact: A·10^8 and the difference are representable
+    if (B < 0) { A -= 1; B += 1e8; } else if (B >= 1e8) { A += 1; B -= 1e8; }
+    let t = B + lo;
+    if (t < 0) { A -= 1; t += 1e8; } else if (t >= 1e8) { A += 1; t -= 1e8; }
+    if (A < 1e8 || A >= 1e9) return false;
+    // The largest j with a multiple of 10^j in (V − wLo, V + wHi); j = 0 always has one (the width is > 1).
+    let j = 0, r = 0, down = false;
+    for (let jj = 0; jj <= 17; jj++) {
+      let rr: number, up: number;
+      if (jj <= 8) {
+        const M = P10_HI[jj];
+        const q = Math.floor(t / M);
+        rr = t - q * M;
+        if (rr < 0) rr += M; else if (rr >= M) rr -= M;
+        up = M - rr;
+      } else {
+        // A multiple of 10^jj (> 10^8) is within W of V only when A mod 10^(jj−8) is 0 (and t ≈ 0) or all nines (and t ≈ 10^8).
+        const a = A % P10_HI[jj - 8];
+        rr = a === 0 ? t : Infinity;
+        up = a === P10_HI[jj - 8] - 1 ? 1e8 - t : Infinity;
+      }
+      if (Math.abs(rr - wLo) <= MARGIN || Math.abs(up - wHi) <= MARGIN) return false;
+      const inDown = rr < wLo, inUp = up < wHi;
+      if (!inDown && !inUp) { if (jj === 0) return false; break; }
+      if (inDown && inUp && Math.abs(rr - up) <= MARGIN) return false; // a tie: let String(x) choose
+      j = jj; r = rr; down = inDown && (!inUp || rr < up);
+    }
+    // The chosen multiple C = A·10^8 + T of 10^j.
+    let T: number;
+    if (j <= 8) {
+      const M = P10_HI[j];
+      T = t - r; // exact: a multiple of 10^j
+      if (!down) T += M;
+      if (T >= 1e8) { A += 1; T -= 1e8; }
+    } else {
+      T = 0;
+      if (!down) A = A - (A % P10_HI[j - 8]) + P10_HI[j - 8];
+    }
+    // Digits d1 … d17 of C (or "1" when C = 10^17); value = 0.d1d2… × 10^n.
+    const d = this.digits;
+    let p: number, n: number;
+    if (A >= 1e9) { d[0] = 49; p = 1; n = 18 - k; } else {
+      let a = A | 0;
+      for (let i = 8; i >= 0; i--) { const q = (a / 10) | 0; d[i] = 48 + a - 10 * q; a = q; }
+      let b = T | 0;
+      for (let i = 16; i >= 9; i--) { const q = (b / 10) | 0; d[i] = 48 + b - 10 * q; b = q; }
+      p = 17 - j;
+      n = 17 - k;
+    }
+    this.layout(x < 0, p, n);
+    return true;
+  }
+
+  /** Number::toString's layout of digits d[0…p) with value 0.d × 10^n (ECMA-262, Number::toString). */
+  private layout(negative: boolean, p: number, n: number): void {
+    const { buf, digits: d } = this;
+    let pos = this.pos;
+    if (negative) buf[pos++] = 45; // -
+    if (p <= n && n <= 21) {
+      for (let i = 0; i < p; i++) buf[pos++] = d[i];
+      for (let i = p; i < n; i++) buf[pos++] = 48;
+    } else if (0 < n && n <= 21) {
+      for (let i = 0; i < n; i++) buf[pos++] = d[i];
+      buf[pos++] = 46; // .
+      for (let i = n; i < p; i++) buf[pos++] = d[i];
+    } else if (-6 < n && n <= 0) {
+      buf[pos++] = 48; buf[pos++] = 46;
+      for (let i = n; i < 0; i++) buf[pos++] = 48;
+      for (let i = 0; i < p; i++) buf[pos++] = d[i];
+    } else {
+      buf[pos++] = d[0];
+      if (p > 1) { buf[pos++] = 46; for (let i = 1; i < p; i++) buf[pos++] = d[i]; }
+      buf[pos++] = 101; // e
+      let e = n - 1;
+      buf[pos++] = e < 0 ? 45 : 43;
+      if (e < 0) e = -e;
+      if (e >= 100) { buf[pos++] = 48 + ((e / 100) | 0); e %= 100; buf[pos++] = 48 + ((e / 10) | 0); buf[pos++] = 48 + (e % 10); }
+      else if (e >= 10) { buf[pos++] = 48 + ((e / 10) | 0); buf[pos++] = 48 + (e % 10); }
+      else buf[pos++] = 48 + e;
+    }
+    this.pos = pos;
+  }
+}
+
+let scratchText = '';
+const scratch = new JsonLines((text) => { scratchText = text; }, 64);
+
+/** The text JsonLines.number writes for x (for tests and single values). */
+export function numberText(x: number): string {
+  scratch.number(x);
+  scratch.flush();
+  return scratchText;
+}
