@@ -201,6 +201,13 @@ describe('readTargetsCsv', () => {
     expect(() => readTargetsCsv('t.csv', '1,2,3,4\n')).toThrow(/expected three numbers x,y,z, found 4 fields/);
     expect(() => readTargetsCsv('t.csv', '\n# nothing\n')).toThrow(/no targets/);
   });
+
+  it('reads zeros, spaces and comments with commas the same on its quick and careful paths', () => {
+    expect(readTargetsCsv('t.csv', '0,1,2\n 1 , 2,3\r\n  # a,b,c\n-0,0.5,1e2\n')).toEqual([[0, 1, 2], [1, 2, 3], [-0, 0.5, 100]]);
+    expect(() => readTargetsCsv('t.csv', '1,2,3\n1, ,3\n')).toThrow(/"" is not a finite number/);
+    expect(() => readTargetsCsv('t.csv', '1,2,3\n1,2,x\n')).toThrow(/"x" is not a finite number/);
+    expect(() => readTargetsCsv('t.csv', '1,2,3\n1,2,3,\n')).toThrow(/found 4 fields/);
+  });
 });
 
 describe('numberText', () => {

@@ -105,6 +105,26 @@ function parse(args: string[]): Parsed {
   };
 }
 
+/**
+ * One x,y,z row the quick way: two commas, three fields that Number() reads as finite
+ * and non-zero (a blank field reads as 0, so 0 takes the careful path), nothing else
+ * on the line. Returns null when the row needs the careful reading in readTargetsCsv.
+ */
+function quickRow(text: string, start: number, end: number): [number, number, number] | null {
+  const c1 = text.indexOf(',', start);
+  if (c1 < 0 || c1 >= end) return null;
+  const c2 = text.indexOf(',', c1 + 1);
+  if (c2 < 0 || c2 >= end) return null;
+  const c3 = text.indexOf(',', c2 + 1);
+  if (c3 >= 0 && c3 < end) return null;
+  const first = text.charCodeAt(start);
+  if (first === 35 || first === 0xfeff) return null; // '#', a BOM
+  const x = Number(text.slice(start, c1)), y = Number(text.slice(c1 + 1, c2)), z = Number(text.slice(c2 + 1, end));
+  // Number() accepts what the careful path accepts except that it reads a blank field as 0.
+  if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) || x === 0 || y === 0 || z === 0) return null;
+  return [x, y, z];
+}
+
 /** Reads --targets: one x,y,z per line; a bad line is an InputError at FILE:LINE:COLUMN. */
 export function readTargetsCsv(file: string, text: string): [number, number, number][] {
   const out: [number, number, number][] = [];
@@ -113,6 +133,8 @@ export function readTargetsCsv(file: string, text: string): [number, number, num
     let end = text.indexOf('\n', start);
     if (end < 0) end = text.length;
     line++;
+    const quick = quickRow(text, start, end);
+    if (quick) { out.push(quick); start = end + 1; continue; }
     let row = text.slice(start, end);
     start = end + 1;
     if (row.endsWith('\r')) row = row.slice(0, -1);
