@@ -48,8 +48,9 @@ for (const row of rows) {
 
 // The timing pass, done here rather than read back from vitest's table: rounds
 // interleave the contestants (so a busy machine slows them alike) and the best pass
-// of each counts. vitest's own table below times the same passes again.
-const ROUNDS = 5;
+// of each counts (ten rounds: on a shared machine the best pass is the one least
+// slowed by other work). vitest's own table below times the same passes again.
+const ROUNDS = 10;
 for (const row of rows) row.runner.run(targetsFor.get(row.n)!); // JIT warm-up
 for (let round = 0; round < ROUNDS; round++) {
   for (const row of rows) {

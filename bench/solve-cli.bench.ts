@@ -51,13 +51,15 @@ function runOnce(r: Run): void {
 }
 
 // Warm the CLI bundle (bin/kinelab.mjs rebuilds it when a source is newer), then time
-// each process three times, interleaved, and keep the best.
+// each process five times, interleaved, and keep the best (the machines are shared:
+// the best run is the one least slowed by other work).
 spawnSync(process.execPath, [join(root, 'bin/kinelab.mjs'), '--version'], { cwd: root });
-for (let round = 0; round < 3; round++) for (const r of runs) runOnce(r);
+const ROUNDS = 5;
+for (let round = 0; round < ROUNDS; round++) for (const r of runs) runOnce(r);
 
 {
   const [ours, three] = runs;
-  const lines = ['', `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of 3)`, ''];
+  const lines = ['', `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of ${ROUNDS})`, ''];
   for (const r of runs) {
     lines.push(`  ${r.name.padEnd(30)} ${(r.best / 1000).toFixed(2).padStart(7)} s   ${((r.best * 1000) / COUNT).toFixed(2).padStart(7)} µs/target   ${r.lines} lines, ${((100 * r.within) / r.lines).toFixed(1)} % within 1e-6`);
   }

@@ -426,7 +426,7 @@ function begin(s: LmState): void {
   lineariseStart(s);
   s.lambda = o.lambda0 === 'auto' ? o.tau * lambdaScale(s) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
-  if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+  if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
 }
 
 /** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
@@ -582,7 +582,7 @@ function step(s: LmState, sink?: EventSink): void {
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        if (fast ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
+        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
         else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
       }
     } else if (isTinyStep(s) && s.error > s.tolerance) {
