@@ -340,6 +340,7 @@ class LessonView {
       }, this.mode === 'present');
     }
     document.addEventListener('keydown', this.onKey);
+    window.addEventListener('hashchange', this.onHashChange);
     expose(this);
   }
 
@@ -509,6 +510,12 @@ class LessonView {
     this.writeLink();
     this.render(false);
   }
+
+  // Someone else moved the link (a click, a typed link, the back button): a cursor write
+  // still pending from this step would put the old step back over it, so drop it.
+  private readonly onHashChange = (): void => {
+    clearTimeout(this.urlTimer);
+  };
 
   private writeLink(): void {
     const hash = lessonHash(this.lesson.meta.id, this.index + 1, this.mode, this.overrides, this.figure);
@@ -791,6 +798,7 @@ class LessonView {
     clearTimeout(this.urlTimer);
     cancelAnimationFrame(this.dragTimer);
     document.removeEventListener('keydown', this.onKey);
+    window.removeEventListener('hashchange', this.onHashChange);
     this.closeTheta();
     this.scene?.dispose();
     this.plots.dispose();
