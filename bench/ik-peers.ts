@@ -28,17 +28,9 @@ export type Vec3 = [number, number, number];
 type DofName = 'X' | 'Y' | 'Z' | 'EX' | 'EY' | 'EZ';
 const DOF = (ccik as unknown as { DOF: Record<DofName, number> }).DOF;
 
-/** mulberry32, as in tests/test-utils.ts. */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** mulberry32, the same generator the tests and the batch runs use. */
+import { mulberry32 as seededRandom } from '../src/analysis/random';
+export { seededRandom };
 
 /** `count` targets inside `frac` of the reach n: a uniform direction and a uniform radius in (0.05, frac]·n. */
 export function makeTargets(n: number, count: number, seed = 42, frac = 0.7): Vec3[] {

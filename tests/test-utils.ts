@@ -97,14 +97,6 @@ export function checkOutParam(
   }
 }
 
-/** A seeded random number generator (mulberry32) for tests and benchmarks. */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** A seeded random number generator (mulberry32) for tests: the one the batch runs use. */
+import { mulberry32 as seededRandom } from '../src/analysis/random';
+export { seededRandom };
