@@ -7,6 +7,7 @@
  * second build into dist/ while another one runs, so an engineer testing their own
  * change builds with `npx vite build --outDir /tmp/my-build` and points the tests there).
  */
+import { cpus, loadavg } from 'node:os';
 import { chromium, type Browser, type BrowserContextOptions, type ConsoleMessage, type Page } from 'playwright-core';
 // @ts-expect-error: a plain .mjs script without types
 import { serve } from '../../scripts/serve.mjs';
@@ -107,4 +108,14 @@ export async function newPage(browser: Browser, viewport: BrowserContextOptions[
   const page = await browser.newPage({ viewport });
   page.setDefaultTimeout(ACTION_TIMEOUT);
   return page;
+}
+
+/**
+ * The 50 ms budget is measured on a machine that is not oversubscribed. With a load
+ * average above the core count (other builds running), a 5 ms task can be descheduled
+ * for far longer, so the bound is only reported there and checked loosely (the page
+ * still must not freeze for a second).
+ */
+export function longTaskBound(): number {
+  return loadavg()[0] <= cpus().length ? 50 : 1000;
 }

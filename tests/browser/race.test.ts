@@ -5,18 +5,9 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { loadavg, cpus } from 'node:os';
-import { launch, serveDist, watchProblems, type Site } from './helpers';
+import { loadavg } from 'node:os';
+import { launch, longTaskBound, serveDist, watchProblems, type Site } from './helpers';
 
-/**
- * The 50 ms budget is measured on a machine that is not oversubscribed. With a load
- * average above the core count (other builds running), a 5 ms task can be descheduled
- * for far longer, so the bound is only reported there and checked loosely (the page
- * still must not freeze for a second).
- */
-function longTaskBound(): number {
-  return loadavg()[0] <= cpus().length ? 50 : 1000;
-}
 
 let site: Site;
 let browser: Browser;
