@@ -151,7 +151,11 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const stage = side.canvas.parentElement!;
     const w = Math.max(50, stage.clientWidth), h = Math.max(50, stage.clientHeight);
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    side.canvas.width = Math.round(w * dpr); side.canvas.height = Math.round(h * dpr);
+    // Setting a canvas's size reallocates its backing store even when the size is the
+    // same (a long task with software rendering): only resize when it really changed.
+    const cw = Math.round(w * dpr), ch = Math.round(h * dpr);
+    if (side.canvas.width !== cw) side.canvas.width = cw;
+    if (side.canvas.height !== ch) side.canvas.height = ch;
     const ctx = side.canvas.getContext('2d');
     if (!ctx) return;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
