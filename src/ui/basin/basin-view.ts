@@ -134,8 +134,10 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
       side.progress.value = 1;
       const fails = Object.entries(result.counts).filter(([k, v]) => k !== 'converged' && v > 0).map(([k, v]) => `${k} ${v}`).join(', ');
       side.status.textContent = `${(100 * result.successRate).toFixed(1)} % converge${fails ? ` · ${fails}` : ''} · ${(ms / 1000).toFixed(2)} s`;
-      // The shared colour scale may have changed: redraw both.
-      sides.forEach(draw);
+      // The other map is redrawn only when the shared colour scale changed: each draw is
+      // a main-thread task (software raster), and the page must stay responsive.
+      const top = sharedTop();
+      if (top !== drawnTop) { drawnTop = top; sides.forEach(draw); } else draw(side);
       drawLegend();
     }, (e: unknown) => {
       if (e instanceof AnalysisCancelled) {
@@ -167,8 +169,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const { nx, ny } = map;
     const img = new ImageData(nx, ny);
     // One scale for both maps (so equal colours mean equal work), logarithmic so 3 vs 6 iterations differ as much as 30 vs 60.
-    const top = Math.max(1, ...sides.map((s) => s.map?.maxIterations ?? 0));
-    const logTop = Math.log1p(top);
+    const logTop = Math.log1p(sharedTop());
     for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
       const k = j * nx + i;
       const st = STATUS_CODES[map.status[k]];
@@ -217,6 +218,12 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     text.innerHTML = items.join('');
     legend.replaceChildren(text, cancelAll);
   }
+
+  /** The iteration count at the top of the shared colour scale. */
+  function sharedTop(): number {
+    return Math.max(1, ...sides.map((s) => s.map?.maxIterations ?? 0));
+  }
+  let drawnTop = sharedTop();
 
   const ro = new ResizeObserver(() => sides.forEach(draw));
   ro.observe(grid);
