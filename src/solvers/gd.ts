@@ -26,8 +26,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
-} from './iterative';
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
 
@@ -159,7 +158,7 @@ function step(s: GdState, sink?: EventSink): void {
   if (sink && pre) {
     sink(snapshot(s, 'gd-iteration', {
       endsIteration: true, ...pre, alpha, dTheta: Array.from(s.dTheta), evaluations, errorBefore, clipped: s.clipped,
-      ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
+      ...outcomeFields(s),
     }));
   }
 }

@@ -30,8 +30,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
-} from './iterative';
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import {
   choleskyFactor, choleskySolve, conditionNumber, createSvdWorkspace, gramAAt, gramAtA, maxDiag, norm, sigmaRange, svd,
@@ -258,7 +257,7 @@ function step(s: GnState, sink?: EventSink): void {
   if (sink && extra) {
     sink(snapshot(s, 'gn-iteration', {
       endsIteration: true, ...extra, dTheta: Array.from(s.dTheta), stepNorm: norm(s.dTheta, n), clipped: s.clipped,
-      ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
+      ...outcomeFields(s),
     }));
   }
 }

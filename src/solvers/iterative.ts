@@ -304,6 +304,15 @@ export function acceptTrial(s: IterativeState): void {
   s.fkCurrent = true;
 }
 
+/**
+ * The fields an event carries on the step that ends the solve: its status, the reason
+ * and, for an unreachable target, the nearest reachable point. Empty while running.
+ */
+export function outcomeFields(s: IterativeState): Record<string, unknown> {
+  if (s.status === 'running') return {};
+  return s.nearest ? { status: s.status, reason: s.reason, nearest: s.nearest } : { status: s.status, reason: s.reason };
+}
+
 export function finish(s: IterativeState, status: SolveStatus, reason: string): void {
   s.status = status;
   s.reason = reason;

@@ -48,8 +48,7 @@ import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
   acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishConverged, finishStopped, IterativeWorkspace, isStationary,
-  isStationaryOf, isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver,
-} from './iterative';
+  isStationaryOf, isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
 import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
@@ -599,7 +598,7 @@ function step(s: LmState, sink?: EventSink): void {
     if (sink && extra) {
       sink(snapshot(s, 'lm-trial', {
         endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
-        ...(s.status !== 'running' ? { status: s.status, reason: s.reason, ...(s.nearest ? { nearest: s.nearest } : {}) } : {}),
+        ...outcomeFields(s),
       }));
     }
     if (ends) return;
