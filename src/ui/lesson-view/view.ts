@@ -511,6 +511,14 @@ class LessonView {
     this.render(false);
   }
 
+  private linkIsOurs(): boolean {
+    const m = /^#\/lesson\/([^/?]+)(?:\/([^/?]+))?/.exec(location.hash);
+    if (!m || decodeURIComponent(m[1]) !== this.lesson.meta.id) return false;
+    if (m[2] === undefined) return this.index === 0;
+    const ref = decodeURIComponent(m[2]);
+    return ref === String(this.index + 1) || ref === this.lesson.steps[this.index]?.id;
+  }
+
   // Someone else moved the link (a click, a typed link, the back button): a cursor write
   // still pending from this step would put the old step back over it, so drop it.
   private readonly onHashChange = (): void => {
@@ -518,6 +526,10 @@ class LessonView {
   };
 
   private writeLink(): void {
+    // Write only over a link to the step this view shows: if the link already names
+    // another step or page (a navigation this view has not caught up with yet), a write
+    // from here would take the reader back.
+    if (!this.linkIsOurs()) return;
     const hash = lessonHash(this.lesson.meta.id, this.index + 1, this.mode, this.overrides, this.figure);
     history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
   }
