@@ -116,6 +116,45 @@ describe('#/basin', () => {
     await page.close();
   });
 
+  it('aligns the two maps and shows every tick label whole, on a laptop, a projector and a narrow window', async () => {
+    for (const viewport of [{ width: 1280, height: 800 }, { width: 1920, height: 1080 }, { width: 800, height: 700 }]) {
+      const page = await browser.newPage({ viewport });
+      await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=40`);
+      await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'), undefined, { timeout: 60_000 });
+      const layout = await page.evaluate(() => {
+        const box = (e: Element) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+        return [...document.querySelectorAll('.basin-side')].map((side) => ({
+          plot: box(side.querySelector('.pf-plot')!),
+          ticks: [...side.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({ text: t.textContent, ...box(t) })),
+          status: side.querySelector('.basin-status')!.textContent,
+        }));
+      });
+      const where = `at ${viewport.width}×${viewport.height}`;
+      expect(layout, where).toHaveLength(2);
+      const [a, b] = layout;
+      // GN's status is longer than LM's (it lists failures); the maps must still line up.
+      expect(a.status!.length, where).toBeGreaterThan(b.status!.length);
+      expect(Math.abs(a.plot.y - b.plot.y), where).toBeLessThan(0.5);
+      expect(Math.abs(a.plot.h - b.plot.h), where).toBeLessThan(0.5);
+      expect(a.plot.w, where).toBeCloseTo(a.plot.h, 0);
+      expect(a.plot.w, where).toBeGreaterThan(viewport.width * 0.25);
+      for (const side of layout) {
+        // −180°, −90°, 0°, 90°, 180° on both axes, each wholly inside the window.
+        expect(side.ticks.map((t) => t.text).filter((t) => t === '180°'), where).toHaveLength(2);
+        for (const t of side.ticks) {
+          expect(t.x, `${t.text} ${where}`).toBeGreaterThanOrEqual(0);
+          expect(t.x + t.w, `${t.text} ${where}`).toBeLessThanOrEqual(viewport.width);
+          expect(t.y, `${t.text} ${where}`).toBeGreaterThanOrEqual(0);
+          expect(t.y + t.h, `${t.text} ${where}`).toBeLessThanOrEqual(viewport.height);
+        }
+      }
+      // The right map's axes do not run into the left map's.
+      expect(Math.max(...a.ticks.map((t) => t.x + t.w)), where).toBeLessThan(Math.min(...b.ticks.map((t) => t.x)));
+      await page.screenshot({ path: `build/basin-${viewport.width}.png` }).catch(() => {});
+      await page.close();
+    }
+  });
+
   it('cancels the maps while they compute', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.goto(`${site.url}#/basin?chain=arm4&a=gd&b=lm&res=400`);

@@ -11,15 +11,22 @@
  *
  * For tests: each side has data-method and data-state = computing | ready | cancelled | error,
  * and data-success (the converged share) when ready.
+ *
+ * Main-thread cost: each map is a canvas of one pixel per start pose (100 × 100), scaled
+ * by CSS without smoothing, and the axes are HTML (plot-frame.ts). A canvas as large as
+ * the map on screen cost 10–25 ms per map in every frame it changed, in Chromium's
+ * software compositing (copying its pixels for the compositor), plus forced layouts to
+ * size it; this way a result costs one putImageData of 10⁴ pixels, and a resize none.
  */
 import type { Problem } from '../../solvers/problem';
 import type { SolverKind } from '../../trace/trace';
 import type { BasinMap } from '../../analysis/basin';
-import { STATUS_CODES } from '../../analysis/status';
+import { resolveGrid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
 import { methodColors, methodLabels } from '../race/method-colors';
 import { viridis, lutCss } from '../theta-space/colormap';
-import { Plane, degrees, ticks } from '../theta-space/plane';
+import { createPlotFrame, type PlotFrame } from '../theta-space/plot-frame';
+import { FAIL, paintBasin } from './paint';
 import './basin.css';
 
 export interface BasinViewOptions {
@@ -46,12 +53,6 @@ export interface BasinView {
 }
 
 const BASIN_KINDS: readonly SolverKind[] = ['ccd', 'gd', 'gn', 'lm'];
-/** Failure colours, apart from the iteration scale: readable on a projector and in grey. */
-const FAIL: Record<string, [number, number, number]> = {
-  stalled: [150, 150, 150], diverged: [179, 38, 30], 'max-iterations': [30, 30, 30], unreachable: [230, 159, 0], running: [255, 255, 255],
-};
-const MARGIN = { left: 46, right: 8, top: 8, bottom: 34 };
-
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (cls) e.className = cls;
@@ -63,9 +64,11 @@ interface Side {
   kind: SolverKind;
   readonly box: HTMLElement;
   readonly select: HTMLSelectElement;
+  readonly frame: PlotFrame;
   readonly canvas: HTMLCanvasElement;
   readonly progress: HTMLProgressElement;
   readonly status: HTMLElement;
+  image: ImageData | null;
   map: BasinMap | null;
   abort: AbortController | null;
   done: Promise<void>;
@@ -95,12 +98,14 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const status = el('span', 'basin-status');
     head.append(select, progress, status);
     const stage = el('div', 'basin-stage');
+    const frame = createPlotFrame();
     const canvas = el('canvas');
     canvas.setAttribute('role', 'img');
-    stage.append(canvas);
+    frame.plot.append(canvas);
+    stage.append(frame.element);
     box.append(head, stage);
     grid.append(box);
-    const side: Side = { kind, box, select, canvas, progress, status, map: null, abort: null, done: Promise.resolve() };
+    const side: Side = { kind, box, select, frame, canvas, progress, status, image: null, map: null, abort: null, done: Promise.resolve() };
     select.addEventListener('change', () => {
       side.kind = select.value as SolverKind;
       options.onSolverChange?.(i as 0 | 1, side.kind);
@@ -111,6 +116,32 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
   legend.append(cancelAll);
   cancelAll.addEventListener('click', () => { for (const s of sides) s.abort?.abort(); });
 
+  /**
+   * The axes before the worker answers: the grid the job will use, resolved here (cheap),
+   * so the frame does not jump when the map arrives. Each cell is one start pose drawn
+   * as a square, so the axis runs half a cell past the first and last node.
+   */
+  function showAxes(side: Side) {
+    let g;
+    try { g = resolveGrid(problem, { resolution, dofs: options.dofs, theta: options.theta }); } catch { return; }
+    const half = (k: 0 | 1, n: number) => (g.ranges[k][1] - g.ranges[k][0]) / (2 * (n - 1));
+    const hx = half(0, g.nx), hy = half(1, g.ny);
+    const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
+    side.frame.setAxes(
+      { range: [g.ranges[0][0] - hx, g.ranges[0][1] + hx], angle: rot(g.dofs[0]), name: `start ${g.names[0]}` },
+      { range: [g.ranges[1][0] - hy, g.ranges[1][1] + hy], angle: rot(g.dofs[1]), name: `start ${g.names[1]}` },
+    );
+  }
+
+  // Progress bars are written at most once per frame: the worker reports every ~12 ms.
+  let progressFrame = 0;
+  const pendingProgress = new Map<Side, number>();
+  const flushProgress = () => {
+    progressFrame = 0;
+    for (const [s, v] of pendingProgress) s.progress.value = v;
+    pendingProgress.clear();
+  };
+
   function compute(side: Side) {
     side.abort?.abort();
     const ctrl = new AbortController();
@@ -120,24 +151,29 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     side.box.dataset.state = 'computing';
     delete side.box.dataset.success;
     side.box.style.setProperty('--method', methodColors[side.kind]);
+    side.canvas.setAttribute('aria-label', `${methodLabels[side.kind]}: iterations to converge from each start pose`);
     side.progress.value = 0;
     side.status.textContent = 'computing…';
-    draw(side);
+    showAxes(side);
+    paint(side);
     side.done = client.basin(problem, { resolution, dofs: options.dofs, theta: options.theta }, { kind: side.kind, options: options.options?.[side.kind] }, {
       signal: ctrl.signal,
-      onProgress: (d, t) => { side.progress.value = d / t; },
+      onProgress: (d, t) => {
+        pendingProgress.set(side, d / t);
+        progressFrame ||= requestAnimationFrame(flushProgress);
+      },
     }).then(({ result, ms }) => {
       if (ctrl.signal.aborted) return;
+      pendingProgress.delete(side);
       side.map = result;
       side.box.dataset.state = 'ready';
       side.box.dataset.success = String(result.successRate);
       side.progress.value = 1;
       const fails = Object.entries(result.counts).filter(([k, v]) => k !== 'converged' && v > 0).map(([k, v]) => `${k} ${v}`).join(', ');
       side.status.textContent = `${(100 * result.successRate).toFixed(1)} % converge${fails ? ` · ${fails}` : ''} · ${(ms / 1000).toFixed(2)} s`;
-      // The other map is redrawn only when the shared colour scale changed: each draw is
-      // a main-thread task (software raster), and the page must stay responsive.
+      // The other map is repainted only when the shared colour scale changed.
       const top = sharedTop();
-      if (top !== drawnTop) { drawnTop = top; sides.forEach(draw); } else draw(side);
+      if (top !== paintedTop) { paintedTop = top; sides.forEach(paint); } else paint(side);
       drawLegend();
     }, (e: unknown) => {
       if (e instanceof AnalysisCancelled) {
@@ -149,64 +185,18 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     });
   }
 
-  function draw(side: Side) {
-    const stage = side.canvas.parentElement!;
-    const w = Math.max(50, stage.clientWidth), h = Math.max(50, stage.clientHeight);
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    // Setting a canvas's size reallocates its backing store even when the size is the
-    // same (a long task with software rendering): only resize when it really changed.
-    const cw = Math.round(w * dpr), ch = Math.round(h * dpr);
-    if (side.canvas.width !== cw) side.canvas.width = cw;
-    if (side.canvas.height !== ch) side.canvas.height = ch;
+  /** The map into its canvas, one pixel per start pose; without a map the canvas is cleared (the plot's grey shows). */
+  function paint(side: Side) {
     const ctx = side.canvas.getContext('2d');
     if (!ctx) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, w, h);
-    const size = Math.min(w - MARGIN.left - MARGIN.right, h - MARGIN.top - MARGIN.bottom);
-    const rect = { x: MARGIN.left, y: MARGIN.top, w: size, h: size };
     const map = side.map;
-    if (!map) { ctx.fillStyle = '#e3e6ec'; ctx.fillRect(rect.x, rect.y, rect.w, rect.h); return; }
+    if (!map) { ctx.clearRect(0, 0, side.canvas.width, side.canvas.height); return; }
     const { nx, ny } = map;
-    const img = new ImageData(nx, ny);
-    // One scale for both maps (so equal colours mean equal work), logarithmic so 3 vs 6 iterations differ as much as 30 vs 60.
-    const logTop = Math.log1p(sharedTop());
-    for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
-      const k = j * nx + i;
-      const st = STATUS_CODES[map.status[k]];
-      let rgb: [number, number, number];
-      if (st === 'converged') {
-        // Few iterations dark, many bright: the basin's edge lights up where starts struggle.
-        const c = 3 * Math.min(255, Math.round((255 * Math.log1p(map.iterations[k])) / logTop));
-        rgb = [viridis[c], viridis[c + 1], viridis[c + 2]];
-      } else rgb = FAIL[st] ?? FAIL.running;
-      const o = 4 * ((ny - 1 - j) * nx + i);
-      img.data[o] = rgb[0]; img.data[o + 1] = rgb[1]; img.data[o + 2] = rgb[2]; img.data[o + 3] = 255;
-    }
-    const tmp = document.createElement('canvas');
-    tmp.width = nx; tmp.height = ny;
-    tmp.getContext('2d')!.putImageData(img, 0, 0);
-    // Each cell is one start pose: no smoothing, so a student sees the grid's resolution.
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(tmp, rect.x, rect.y, rect.w, rect.h);
-    const plane = new Plane(rect, map.ranges);
-    ctx.strokeStyle = methodColors[side.kind]; ctx.lineWidth = 3;
-    ctx.strokeRect(rect.x - 1.5, rect.y - 1.5, rect.w + 3, rect.h + 3);
-    ctx.fillStyle = '#1b2230'; ctx.font = '12px system-ui, sans-serif';
-    const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
-    const fmt = (v: number, angle: boolean) => (angle ? degrees(v) : v.toFixed(2));
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (const t of ticks(map.ranges[0][0], map.ranges[0][1], rot(map.dofs[0]))) ctx.fillText(fmt(t, rot(map.dofs[0])), plane.px(t) , rect.y + rect.h + 4);
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const t of ticks(map.ranges[1][0], map.ranges[1][1], rot(map.dofs[1]))) ctx.fillText(fmt(t, rot(map.dofs[1])), rect.x - 5, plane.py(t));
-    ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
-    ctx.textBaseline = 'top';
-    ctx.fillText(`start ${map.names[0]}`, rect.x + rect.w / 2, rect.y + rect.h + 18);
-    ctx.save();
-    ctx.translate(10, rect.y + rect.h / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textBaseline = 'middle';
-    ctx.fillText(`start ${map.names[1]}`, 0, 0);
-    ctx.restore();
+    if (side.canvas.width !== nx) side.canvas.width = nx;
+    if (side.canvas.height !== ny) side.canvas.height = ny;
+    if (!side.image || side.image.width !== nx || side.image.height !== ny) side.image = ctx.createImageData(nx, ny);
+    paintBasin(side.image, map, sharedTop());
+    ctx.putImageData(side.image, 0, 0);
   }
 
   function drawLegend() {
@@ -223,10 +213,8 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
   function sharedTop(): number {
     return Math.max(1, ...sides.map((s) => s.map?.maxIterations ?? 0));
   }
-  let drawnTop = sharedTop();
+  let paintedTop = sharedTop();
 
-  const ro = new ResizeObserver(() => sides.forEach(draw));
-  ro.observe(grid);
   drawLegend();
   sides.forEach(compute);
 
@@ -238,7 +226,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     ready: () => Promise.all(sides.map((s) => s.done)).then(() => undefined),
     dispose() {
       for (const s of sides) s.abort?.abort();
-      ro.disconnect();
+      if (progressFrame) cancelAnimationFrame(progressFrame);
       if (ownClient) client.dispose();
       root.remove();
     },
