@@ -2,6 +2,12 @@
 export interface Io {
   readonly stdout: (text: string) => void;
   readonly stderr: (text: string) => void;
+  /**
+   * Bytes for stdout, when the Io can take them without a string in between (large
+   * outputs such as `solve --targets`). The callee owns `bytes` from then on: the
+   * caller never writes into it again. Absent: output goes through stdout(text).
+   */
+  readonly stdoutBytes?: (bytes: Uint8Array) => void;
 }
 
 export interface Command {

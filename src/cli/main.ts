@@ -8,6 +8,8 @@ import { commands } from './commands';
 
 const defaultIo: Io = {
   stdout: (text) => process.stdout.write(text),
+  // The buffer is handed over (Io.stdoutBytes), so the stream may keep it until written.
+  stdoutBytes: (bytes) => process.stdout.write(bytes),
   stderr: (text) => process.stderr.write(text),
 };
 

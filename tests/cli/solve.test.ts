@@ -256,4 +256,22 @@ describe('JsonLines', () => {
     const text = chunks.join('');
     expect(text.trim().split('\n').map((l) => JSON.parse(l))).toEqual(expected);
   });
+
+  it('hands whole chunks to a byte sink and never writes into a chunk it gave away', () => {
+    const chunks: Uint8Array[] = [];
+    const copies: string[] = [];
+    const out = new JsonLines(() => { throw new Error('text sink used'); }, 256, (b) => { chunks.push(b); copies.push(Buffer.from(b).toString('utf8')); });
+    const expected: string[] = [];
+    for (let i = 0; i < 100; i++) {
+      out.text('{"i":'); out.int(i); out.text(',"x":'); out.number(i / 7); out.bytes(JsonLines.utf8(',"ü":1}'));
+      out.endLine();
+      expected.push(`{"i":${i},"x":${String(i / 7)},"ü":1}`);
+    }
+    out.flush();
+    expect(chunks.length).toBeGreaterThan(5);
+    // Each chunk still holds what it held when handed over: no later line overwrote it.
+    expect(chunks.map((b) => Buffer.from(b).toString('utf8'))).toEqual(copies);
+    expect(new Set(chunks.map((b) => b.buffer)).size).toBe(chunks.length);
+    expect(copies.join('')).toBe(`${expected.join('\n')}\n`);
+  });
 });

@@ -15,6 +15,8 @@
  * [10^-29, 10^17), falls back to String(x): so the text is always String(x)'s.
  */
 
+import type { Io } from '../command';
+
 const F64 = new Float64Array(1);
 const U32 = new Uint32Array(F64.buffer);
 /** Veltkamp's splitter 2^27 + 1: a = a_hi + a_lo with 26-bit halves. */
@@ -32,7 +34,11 @@ const LOG10_2 = 0.30102999566398120;
 /** Decisions closer than this (in units of the 17th digit) to a boundary go to String(x). */
 const MARGIN = 1e-6;
 
-/** Growing byte buffer of JSON text, handed to `sink` as a string in large chunks. */
+/**
+ * Growing byte buffer of JSON text, handed over in large chunks: as bytes to
+ * `bytesSink` when there is one (the chunk is given away and a fresh one allocated,
+ * so nothing is copied or decoded), otherwise to `sink` as a string.
+ */
 export class JsonLines {
   private buf: Buffer;
   private pos = 0;
@@ -40,8 +46,18 @@ export class JsonLines {
   private ascii = true;
   private readonly digits = new Uint8Array(20);
 
-  constructor(private readonly sink: (text: string) => void, private readonly chunk = 1 << 20) {
-    this.buf = Buffer.allocUnsafe(chunk + 4096);
+  constructor(private readonly sink: (text: string) => void, private readonly chunk = 1 << 20, private readonly bytesSink?: (bytes: Uint8Array) => void) {
+    this.buf = JsonLines.alloc(chunk);
+  }
+
+  /** Writes to an Io: as bytes when it takes them (Io.stdoutBytes), else as text. */
+  static forIo(io: Io, chunk?: number): JsonLines {
+    return new JsonLines(io.stdout, chunk, io.stdoutBytes);
+  }
+
+  /** A chunk's buffer, with room for one line past the chunk size. Its own ArrayBuffer (no pool), so it can be transferred. */
+  private static alloc(chunk: number): Buffer {
+    return Buffer.allocUnsafeSlow(chunk + 4096);
   }
 
   /** Room for `n` more bytes (flushes full chunks; grows for one oversized line). */
@@ -49,7 +65,7 @@ export class JsonLines {
     if (this.pos + n <= this.buf.length) return;
     if (this.pos >= this.chunk) this.flush();
     if (this.pos + n > this.buf.length) {
-      const bigger = Buffer.allocUnsafe(Math.max(2 * this.buf.length, this.pos + n));
+      const bigger = Buffer.allocUnsafeSlow(Math.max(2 * this.buf.length, this.pos + n));
       this.buf.copy(bigger, 0, 0, this.pos);
       this.buf = bigger;
     }
@@ -63,6 +79,14 @@ export class JsonLines {
 
   flush(): void {
     if (this.pos === 0) return;
+    if (this.bytesSink) {
+      // The sink owns the chunk from here on (it may still be queued for writing).
+      const full = this.buf.subarray(0, this.pos);
+      this.buf = JsonLines.alloc(this.chunk);
+      this.pos = 0;
+      this.bytesSink(full);
+      return;
+    }
     this.sink(this.buf.toString(this.ascii ? 'latin1' : 'utf8', 0, this.pos));
     this.pos = 0;
   }

@@ -314,7 +314,7 @@ export const solveCommand: Command = {
     if (p.targetsFile !== undefined) {
       // One state for every target: reset() starts it again from θ₀ without allocating.
       const state = initState(entry, problem, theta0, options);
-      const out = new JsonLines(io.stdout);
+      const out = JsonLines.forIo(io);
       for (let i = 0; i < targetList.length; i++) {
         problem.effectors[0].target = targetList[i];
         if (i > 0) entry.reset(state, theta0);
@@ -331,7 +331,7 @@ export const solveCommand: Command = {
       writeFileSync(p.trace, JSON.stringify(trace));
     }
     solve(entry.solver, problem, theta0, options, state);
-    const out = new JsonLines(io.stdout);
+    const out = JsonLines.forIo(io);
     writer.write(state, out);
     out.flush();
     if (p.out !== undefined) writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, state.theta, theta0, dofs)));
