@@ -13,9 +13,15 @@
  *
  * Targets (issue #3): LM ≥ 10× faster than CCDIKSolver on 10 bones with 100 % within
  * 1e-6; CCD per iteration no slower than CCDIKSolver.
+ *
+ * The contestants run from an esbuild bundle of ik-peers.ts (native.ts says why): as
+ * the page and the CLI run our code, and as Node runs three.js and closed-chain-ik.
  */
 import { bench, describe } from 'vitest';
-import { ccikRunner, makeTargets, mean, newResult, oursRunner, share, threeRunner, type Runner, type RunResult, type Vec3 } from './ik-peers';
+import type { Runner, RunResult, Vec3 } from './ik-peers';
+import { loadNative } from './native';
+
+const { ccikRunner, makeTargets, mean, newResult, oursRunner, share, threeRunner } = await loadNative<typeof import('./ik-peers')>('./ik-peers.ts');
 
 const SIZES = [5, 10, 20] as const;
 const COUNT = 200;
