@@ -20,6 +20,11 @@ export function isoLevels(min: number, max: number, count: number): number[] {
   return out;
 }
 
+/** Where `level` crosses the edge from value a to value b, as a fraction t ∈ [0, 1] of the edge: t = (level − a)/(b − a); ½ on a flat edge. */
+function crossing(level: number, a: number, b: number): number {
+  return a === b ? 0.5 : (level - a) / (b - a);
+}
+
 /**
  * Segments where the bilinear interpolant of `values` crosses `level`, appended to `out`
  * as x0, y0, x1, y1 in grid coordinates. A saddle cell is resolved by its centre value
@@ -34,11 +39,11 @@ export function isoSegments(values: ArrayLike<number>, nx: number, ny: number, l
       const c = (v0 > level ? 1 : 0) | (v1 > level ? 2 : 0) | (v2 > level ? 4 : 0) | (v3 > level ? 8 : 0);
       if (c === 0 || c === 15) continue;
       // Crossing points on the four edges: bottom (0–1), right (1–2), top (3–2), left (0–3).
-      const t = (a: number, b: number) => (a === b ? 0.5 : (level - a) / (b - a));
-      const bx = i + t(v0, v1), by = j;
-      const rx = i + 1, ry = j + t(v1, v2);
-      const tx = i + t(v3, v2), ty = j + 1;
-      const lx = i, ly = j + t(v0, v3);
+      // (Computed only for cells the level crosses: most cells are skipped above.)
+      const bx = i + crossing(level, v0, v1), by = j;
+      const rx = i + 1, ry = j + crossing(level, v1, v2);
+      const tx = i + crossing(level, v3, v2), ty = j + 1;
+      const lx = i, ly = j + crossing(level, v0, v3);
       switch (c) {
         case 1: case 14: out.push(lx, ly, bx, by); break;
         case 2: case 13: out.push(bx, by, rx, ry); break;

@@ -19,7 +19,7 @@ import type { SolverKind } from '../trace/trace';
 import type { BasinMap } from './basin';
 import type { BatchResult, BatchSpec } from './batch';
 import type { GridSpec } from './grid';
-import type { Landscape } from './landscape';
+import type { Landscape, LandscapeSpec } from './landscape';
 
 export const SLICE_MS = 12;
 
@@ -28,7 +28,7 @@ export interface ContestantSpec {
   readonly options?: CommonOptions & Record<string, unknown>;
 }
 
-export interface LandscapeRequest { readonly type: 'landscape'; readonly id: number; readonly problem: Problem; readonly grid: GridSpec }
+export interface LandscapeRequest { readonly type: 'landscape'; readonly id: number; readonly problem: Problem; readonly grid: LandscapeSpec }
 export interface BasinRequest {
   readonly type: 'basin'; readonly id: number; readonly problem: Problem; readonly grid: GridSpec;
   readonly solver: ContestantSpec;
@@ -59,7 +59,7 @@ export type AnalysisResponse = ProgressMessage | ResultMessage | ErrorMessage | 
 export function transferables(result: ResultTypes[JobRequest['type']]): ArrayBuffer[] {
   const out: ArrayBuffer[] = [];
   const add = (a: { buffer: ArrayBufferLike }) => { if (a.buffer instanceof ArrayBuffer && !out.includes(a.buffer)) out.push(a.buffer); };
-  if ('values' in result) add(result.values);
+  if ('values' in result) { add(result.values); for (const line of result.iso) add(line.segments); }
   if ('iterations' in result && 'status' in result && 'error' in result) { add(result.iterations); add(result.status); add(result.error); }
   if ('targets' in result && 'solvers' in result) {
     add(result.targets);

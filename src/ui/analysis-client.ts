@@ -14,7 +14,7 @@
 import type { BasinMap } from '../analysis/basin';
 import type { BatchResult, BatchSpec } from '../analysis/batch';
 import type { GridSpec } from '../analysis/grid';
-import type { Landscape } from '../analysis/landscape';
+import type { Landscape, LandscapeSpec } from '../analysis/landscape';
 import type { AnalysisRequest, AnalysisResponse, ContestantSpec, JobRequest, ResultTypes } from '../analysis/worker-protocol';
 import type { Problem } from '../solvers/problem';
 
@@ -42,7 +42,8 @@ export class AnalysisCancelled extends Error {
 }
 
 export interface AnalysisClient {
-  landscape(problem: Problem, grid: GridSpec, options?: JobOptions): Promise<JobOutcome<Landscape>>;
+  /** The landscape F(θ) over a grid; `grid.isoLevels` asks the worker to trace that many iso-lines too. */
+  landscape(problem: Problem, grid: LandscapeSpec, options?: JobOptions): Promise<JobOutcome<Landscape>>;
   basin(problem: Problem, grid: GridSpec, solver: ContestantSpec, options?: JobOptions): Promise<JobOutcome<BasinMap>>;
   batch(problem: Problem, solvers: readonly ContestantSpec[], batch: BatchSpec, options?: JobOptions): Promise<JobOutcome<BatchResult>>;
   dispose(): void;

@@ -3,7 +3,7 @@ import '../test-utils';
 import { seededRandom } from '../test-utils';
 import { createFkState, forwardKinematics, planarArm, pointToWorld } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
-import { gridX, gridY, landscapeJob, runJob, AnalysisError, resolveGrid } from '../../src/analysis';
+import { gridX, gridY, isoLevels, isoSegments, landscapeJob, runJob, AnalysisError, resolveGrid } from '../../src/analysis';
 
 const target: [number, number, number] = [0.6, 0.9, 0];
 
@@ -71,6 +71,42 @@ describe('landscapeJob', () => {
     expect(() => job.result()).toThrow(/before the job finished/);
     expect(job.advance(100)).toBe(true);
     expect(job.result().values.every(Number.isFinite)).toBe(true);
+  });
+
+  it('traces the iso-lines asked for as more job units, the same as contours gives them from its values', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 0.7]), effectors: [{ joint: 'end', target }] });
+    const job = landscapeJob(problem, { resolution: 30, isoLevels: 5 });
+    expect(job.total).toBe(30 + 5);
+    // Row by row, then level by level, with the count of done units never going back.
+    const seen: number[] = [];
+    while (!job.advance(4)) seen.push(job.done);
+    expect(seen).toEqual([4, 8, 12, 16, 20, 24, 28, 32]);
+    expect(job.done).toBe(job.total);
+    const land = job.result();
+    const levels = isoLevels(land.min, land.max, 5);
+    expect(land.iso.map((l) => l.level)).toEqual(levels);
+    for (const [k, line] of land.iso.entries()) {
+      expect(line.segments).toBeInstanceOf(Float64Array);
+      expect(line.segments.length).toBeGreaterThan(0);
+      expect(Array.from(line.segments)).toEqual(isoSegments(land.values, land.nx, land.ny, levels[k]));
+    }
+    // Without isoLevels the job has only its rows and no lines.
+    const plain = runJob(landscapeJob(problem, { resolution: 30 }));
+    expect(plain.iso).toEqual([]);
+    expect(Array.from(plain.values)).toEqual(Array.from(land.values));
+  });
+
+  it('finishes a flat landscape with no iso-lines (no level lies strictly inside it)', () => {
+    // The target at the base: F = ½‖f − x̃‖² is constant when both DOFs only turn a zero-length chain.
+    const problem = createProblem({ skeleton: planarArm([0, 0]), effectors: [{ joint: 'end', target: [0, 0, 0] }] });
+    const job = landscapeJob(problem, { resolution: 6, isoLevels: 3 });
+    expect(runJob(job).iso).toEqual([]);
+    expect(job.done).toBe(job.total);
+  });
+
+  it('rejects an isoLevels that is not a small whole number, naming the field', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 1]), effectors: [{ joint: 'end', target }] });
+    for (const bad of [-1, 2.5, 65, NaN]) expect(() => landscapeJob(problem, { isoLevels: bad })).toThrow(/landscape.isoLevels: .* must be an integer in \[0, 64\]/);
   });
 
   it('uses finite DOF limits as the default range', () => {

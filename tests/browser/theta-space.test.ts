@@ -65,15 +65,82 @@ describe('#/theta-space', () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await openTheta(page, 'chain=arm2&solver=gn');
     const before = await probe(page);
-    const box = (await page.$('.ts-overlay'))!;
-    const r = (await box.boundingBox())!;
-    // A point left of the middle and below: θ₁ < 0, θ₂ < 0 (the plot's margins are 52 px left, 38 px below).
-    await page.mouse.click(r.x + 52 + (r.width - 64) * 0.3, r.y + 10 + (r.height - 48) * 0.7);
+    // The overlay covers exactly the plot area (the axes are outside it).
+    const r = (await (await page.$('.ts-overlay'))!.boundingBox())!;
+    // A point left of the middle and below: θ₁ < 0, θ₂ < 0.
+    await page.mouse.click(r.x + r.width * 0.3, r.y + r.height * 0.7);
     const after = await probe(page);
     expect(after.first[0]).toBeLessThan(0);
     expect(after.first[1]).toBeLessThan(0);
     expect(after.first).not.toEqual(before.first);
     expect(page.url()).toMatch(/theta0=-/);
+    await page.close();
+  });
+  it('reads on a projector: tick labels of at least 14 px at 1920 wide, none clipped, the plot filling the panel', async () => {
+    for (const viewport of [{ width: 1920, height: 1080 }, { width: 1280, height: 800 }, { width: 800, height: 700 }]) {
+      const page = await browser.newPage({ viewport });
+      await openTheta(page, 'chain=arm2&solver=lm');
+      const where = `at ${viewport.width}×${viewport.height}`;
+      const m = await page.evaluate(() => {
+        const box = (e: Element) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+        const panel = document.querySelector('.theta-space')!;
+        return {
+          panel: box(panel),
+          plot: box(panel.querySelector('.pf-plot')!),
+          overlay: box(panel.querySelector('.ts-overlay')!),
+          ticks: [...panel.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({ text: t.textContent, size: parseFloat(getComputedStyle(t).fontSize), ...box(t) })),
+          names: ['.pf-xname', '.pf-yname'].map((q) => panel.querySelector(q)!).map((n) => ({ text: n.textContent, ...box(n) })),
+        };
+      });
+      if (viewport.width >= 1920) for (const t of m.ticks) expect(t.size, `${t.text} ${where}`).toBeGreaterThanOrEqual(14);
+      for (const t of m.ticks) expect(t.size, `${t.text} ${where}`).toBeGreaterThanOrEqual(12);
+      // Both axes run −180° … 180°, and every label lies wholly inside the panel (nothing clips it).
+      expect(m.ticks.filter((t) => t.text === '180°'), where).toHaveLength(2);
+      expect(m.ticks.filter((t) => t.text === '-180°'), where).toHaveLength(2);
+      for (const t of [...m.ticks, ...m.names]) {
+        expect(t.x, `${t.text} ${where}`).toBeGreaterThanOrEqual(m.panel.x);
+        expect(t.x + t.w, `${t.text} ${where}`).toBeLessThanOrEqual(m.panel.x + m.panel.w + 0.5);
+        expect(t.y, `${t.text} ${where}`).toBeGreaterThanOrEqual(m.panel.y);
+        expect(t.y + t.h, `${t.text} ${where}`).toBeLessThanOrEqual(m.panel.y + m.panel.h + 0.5);
+      }
+      expect(m.names.map((n) => n.text), where).toEqual(['joint0.Zrotation', 'joint1.Zrotation']);
+      // The overlay is the plot area, and the plot takes most of the panel.
+      expect(m.overlay, where).toEqual(m.plot);
+      expect(m.plot.w * m.plot.h, where).toBeGreaterThan(0.5 * m.panel.w * m.panel.h);
+      await page.screenshot({ path: `build/theta-space-${viewport.width}.png` }).catch(() => {});
+      await page.close();
+    }
+  });
+
+  it('computes the 200 × 200 landscape in the worker without a main-thread task over 50 ms', async () => {
+    const page = await browser.newPage({ viewport: { width: 1920, height: 1080 } });
+    await page.addInitScript(() => {
+      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
+      w.__tasks = [];
+      new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+      // The compute window: from the panel's first 'computing' to its 'ready' (the result drawn).
+      new MutationObserver((ms) => {
+        for (const m of ms) {
+          const state = (m.target as HTMLElement).dataset.state;
+          if (state === 'computing' && !w.__from) w.__from = performance.now();
+          if (state === 'ready' && !w.__to) w.__to = performance.now();
+        }
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
+    });
+    const problems = watchProblems(page);
+    await openTheta(page, 'chain=arm2&solver=lm&scaling=marquardt');
+    // Let the task that drew the result end, so it is observed too.
+    await page.waitForTimeout(300);
+    const [longest, span, status] = await page.evaluate(() => {
+      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
+      // Tasks that start in the window, so the one that handles the result and draws it counts
+      // (the route's start-up task, which asked for the landscape, is not computing).
+      return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from, document.querySelector('.ts-status')!.textContent];
+    });
+    console.log(`landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
+    expect(status).toMatch(/^200 × 200 in \d+ ms/);
+    expect(longest).toBeLessThan(longTaskBound());
+    expect(problems).toEqual([]);
     await page.close();
   });
 });
@@ -82,32 +149,33 @@ describe('#/basin', () => {
   it('finishes both maps in the worker, LM converging from at least as many starts as GN, without blocking the page', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.addInitScript(() => {
-      const w = window as unknown as { __tasks: [number, number][] };
+      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
       w.__tasks = [];
       new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+      // The compute window, seen by the page itself (a poll from the test could miss its start
+      // on a loaded machine): from the first map's 'computing' until both are 'ready'.
+      new MutationObserver(() => {
+        const sides = [...document.querySelectorAll('.basin-side')] as HTMLElement[];
+        if (!w.__from && sides.some((x) => x.dataset.state === 'computing')) w.__from = performance.now();
+        if (w.__from && !w.__to && sides.length === 2 && sides.every((x) => x.dataset.state === 'ready')) w.__to = performance.now();
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
     });
     const problems = watchProblems(page);
     const t0 = Date.now();
     await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=100`);
-    await page.waitForSelector('.basin-side[data-state="computing"]', { timeout: 20_000 });
-    // The compute window: from now until the second map is ready (before it is drawn).
-    await page.evaluate(() => {
-      const w = window as unknown as { __from: number; __to: number };
-      w.__from = performance.now();
-      const sides = [...document.querySelectorAll('.basin-side')] as HTMLElement[];
-      const mo = new MutationObserver(() => { if (!w.__to && sides.every((x) => x.dataset.state === 'ready')) w.__to = performance.now(); });
-      for (const x of sides) mo.observe(x, { attributes: true, attributeFilter: ['data-state'] });
-    });
     await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'), undefined, { timeout: 60_000 });
     const wall = Date.now() - t0;
+    // Let the task that painted the second map end, so it is observed too.
+    await page.waitForTimeout(300);
     const success = await page.$$eval('.basin-side', (ss) => ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })));
     expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
     expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
     expect(success[1].rate).toBeGreaterThan(0.99);
-    // Tasks wholly inside the compute window (the one that delivers the last map is its handling, not computing).
+    // Tasks that start in the window: progress, the first map's result and the second's (which
+    // paint them) all count; the route's start-up task, which asked for the maps, does not.
     const [longest, span] = await page.evaluate(() => {
       const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-      return [Math.max(0, ...w.__tasks.filter(([t, d]) => t >= w.__from && t + d <= w.__to).map(([, d]) => d)), w.__to - w.__from];
+      return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from];
     });
     console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
     expect(longest).toBeLessThan(longTaskBound());

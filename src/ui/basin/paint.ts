@@ -4,7 +4,7 @@
  */
 import type { BasinMap } from '../../analysis/basin';
 import { STATUS_CODES } from '../../analysis/status';
-import { viridis } from '../theta-space/colormap';
+import { viridis, type Pixels } from '../theta-space/colormap';
 
 /** Failure colours, apart from the iteration scale: readable on a projector and in grey. */
 export const FAIL: Readonly<Record<string, readonly [number, number, number]>> = {
@@ -13,9 +13,6 @@ export const FAIL: Readonly<Record<string, readonly [number, number, number]>> =
 /** FAIL by status code (STATUS_CODES' order), so the pixel loop reads colours by index. */
 const FAIL_RGB = Uint8Array.from(STATUS_CODES.flatMap((st) => FAIL[st] ?? FAIL.running));
 const CONVERGED = STATUS_CODES.indexOf('converged');
-
-/** What paintBasin writes into: an ImageData, or anything with its shape (tests). */
-export interface Pixels { readonly data: Uint8ClampedArray; readonly width: number; readonly height: number }
 
 /**
  * The map's pixels: converged starts on the viridis scale by iterations (log, so 3 vs 6

@@ -27,3 +27,6 @@ export function lutCss(table: Uint8ClampedArray, t: number): string {
   const h = (v: number) => v.toString(16).padStart(2, '0');
   return `#${h(table[3 * i])}${h(table[3 * i + 1])}${h(table[3 * i + 2])}`;
 }
+
+/** What a colour-mapped image is written into: an ImageData, or anything with its shape (tests). */
+export interface Pixels { readonly data: Uint8ClampedArray; readonly width: number; readonly height: number }

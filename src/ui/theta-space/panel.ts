@@ -16,19 +16,30 @@
  *   await panel.ready();            // the current landscape is drawn
  *   panel.dispose();
  *
- * For tests and tooling the overlay canvas carries data-path-points (points drawn up to
- * the cursor) and data-cursor-px ("x,y" of the current iterate in CSS pixels), and the
- * root carries data-state = computing | ready | error.
+ * For tests and tooling the overlay (.ts-overlay, an SVG over the plot area) carries
+ * data-path-points (points drawn up to the cursor) and data-cursor-px ("x,y" of the
+ * current iterate in CSS pixels of the plot area), and the root carries
+ * data-state = computing | ready | error.
+ *
+ * Main-thread cost: the heat map is a canvas of one pixel per grid node (200 × 200)
+ * scaled by CSS, the iso-lines and the path are SVG, and the axes are HTML
+ * (plot-frame.ts). Two canvases the size of the panel cost 20–55 ms each per changed
+ * frame in Chromium's software compositing (their pixels copied for the compositor),
+ * and were reallocated on every redraw; now a landscape costs one putImageData of
+ * 4·10⁴ pixels, a cursor move a few SVG nodes, and a resize only the overlay.
  */
 import type { Problem } from '../../solvers/problem';
 import type { Trace } from '../../trace/trace';
 import type { Landscape } from '../../analysis/landscape';
-import { isoLevels, isoSegments } from '../../analysis/contours';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
+import { resolveGrid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
 import { methodColors, methodShort } from '../race/method-colors';
 import { viridis, lutCss } from './colormap';
-import { Plane, degrees, periodOf, ticks } from './plane';
+import { isoPathData, paintLandscape } from './landscape-image';
+import { overlayMarkup, REJECTED } from './overlay-svg';
+import { Plane, degrees, periodOf } from './plane';
+import { createPlotFrame } from './plot-frame';
 import './theta-space.css';
 
 export interface ThetaSpaceOptions {
@@ -58,8 +69,7 @@ export interface ThetaSpacePanel {
 }
 
 const ISO_LEVELS = 12;
-const REJECTED = '#b3261e';
-const MARGIN = { left: 52, right: 12, top: 10, bottom: 38 };
+const SVG_NS = 'http://www.w3.org/2000/svg';
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -89,25 +99,37 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const status = el('span', 'ts-status', '');
   bar.append(labelA, labelB, status);
   const stage = el('div', 'ts-stage');
+  const frame = createPlotFrame();
+  const plotArea = frame.plot;
+  plotArea.setAttribute('role', 'img');
+  plotArea.setAttribute('aria-label', 'θ-space landscape; click to start the solver from that pose');
   const base = el('canvas', 'ts-base');
-  const overlay = el('canvas', 'ts-overlay');
-  overlay.setAttribute('role', 'img');
-  overlay.setAttribute('aria-label', 'θ-space landscape; click to start the solver from that pose');
+  const iso = document.createElementNS(SVG_NS, 'svg');
+  iso.setAttribute('class', 'ts-iso');
+  iso.setAttribute('preserveAspectRatio', 'none');
+  iso.setAttribute('aria-hidden', 'true');
+  const isoMinor = document.createElementNS(SVG_NS, 'path'), isoMajor = document.createElementNS(SVG_NS, 'path');
+  isoMinor.setAttribute('class', 'minor'); isoMajor.setAttribute('class', 'major');
+  iso.append(isoMinor, isoMajor);
+  const overlay = document.createElementNS(SVG_NS, 'svg');
+  overlay.setAttribute('class', 'ts-overlay');
+  overlay.setAttribute('aria-hidden', 'true');
   const readout = el('div', 'ts-readout');
-  stage.append(base, overlay, readout);
+  plotArea.append(base, iso, overlay, readout);
+  stage.append(frame.element);
   const legend = el('div', 'ts-legend');
   const errorBox = el('div', 'ts-error');
   root.append(bar, stage, legend, errorBox);
   container.appendChild(root);
 
   let landscape: Landscape | null = null;
-  let segments: number[][] = [];
   let path: ThetaPath | null = null;
   let plane: Plane | null = null;
   let abort: AbortController | null = null;
   let readyPromise: Promise<void> = Promise.resolve();
   let disposed = false;
-  let cssW = 0, cssH = 0, dpr = 1;
+  /** The plot area's size in CSS pixels, from the ResizeObserver (reading it would force a layout). */
+  let plotW = 0, plotH = 0;
 
   function sliceFrom(theta?: ArrayLike<number>): Float64Array {
     const out = new Float64Array(problem.skeleton.dofCount);
@@ -149,14 +171,13 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     root.dataset.state = 'computing';
     status.textContent = 'computing the landscape…';
     errorBox.textContent = '';
-    readyPromise = client.landscape(problem, { dofs, resolution, theta: slice }, {
+    // The worker traces the iso-lines too: on the main thread they cost 50–75 ms per landscape.
+    readyPromise = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS }, {
       signal: ctrl.signal,
       onProgress: (d, t) => { if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`; },
     }).then(({ result, ms }) => {
       if (ctrl.signal.aborted || disposed) return;
       landscape = result;
-      const levels = isoLevels(result.min, result.max, ISO_LEVELS);
-      segments = levels.map((l) => isoSegments(result.values, result.nx, result.ny, l));
       status.textContent = `${result.nx} × ${result.ny} in ${ms.toFixed(0)} ms · min F = ${result.min.toExponential(2)}`;
       root.dataset.state = 'ready';
       rebuildPath();
@@ -178,182 +199,53 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     path = trace ? thetaPath(trace, dofs, problem.dofs) : null;
   }
 
+  /** The θ plane the landscape (or, before it arrives, the grid it will have) spans, mapped onto the plot area. */
   function layout() {
-    const r = stage.getBoundingClientRect();
-    cssW = Math.max(1, Math.floor(r.width));
-    cssH = Math.max(1, Math.floor(r.height));
-    dpr = Math.min(window.devicePixelRatio || 1, 2);
-    for (const c of [base, overlay]) {
-      c.width = Math.round(cssW * dpr);
-      c.height = Math.round(cssH * dpr);
+    let ranges: readonly [readonly [number, number], readonly [number, number]] = [[-Math.PI, Math.PI], [-Math.PI, Math.PI]];
+    // A landscape of other DOFs (a new pair is being computed) does not give this plane's ranges.
+    if (landscape && landscape.dofs[0] === dofs[0] && landscape.dofs[1] === dofs[1]) ranges = landscape.ranges;
+    else {
+      try { ranges = resolveGrid(problem, { dofs, resolution: 2, theta: slice }).ranges; } catch { /* shown by recompute's error */ }
     }
-    const rect = { x: MARGIN.left, y: MARGIN.top, w: Math.max(10, cssW - MARGIN.left - MARGIN.right), h: Math.max(10, cssH - MARGIN.top - MARGIN.bottom) };
-    const ranges = landscape ? landscape.ranges : [[-Math.PI, Math.PI], [-Math.PI, Math.PI]] as const;
     const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
-    plane = new Plane(rect, ranges, [periodOf(ranges[0], rot(dofs[0])), periodOf(ranges[1], rot(dofs[1]))]);
+    frame.setAxes(
+      { range: ranges[0], angle: rot(dofs[0]), name: problem.skeleton.dofs[dofs[0]].name },
+      { range: ranges[1], angle: rot(dofs[1]), name: problem.skeleton.dofs[dofs[1]].name },
+    );
+    plane = new Plane({ x: 0, y: 0, w: Math.max(1, plotW), h: Math.max(1, plotH) }, ranges, [periodOf(ranges[0], rot(dofs[0])), periodOf(ranges[1], rot(dofs[1]))]);
   }
 
+  /** The heat map (one pixel per node) and the iso-lines (SVG in grid coordinates); CSS scales both. */
   function drawBase() {
     layout();
     const ctx = base.getContext('2d');
-    if (!ctx || !plane) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, cssW, cssH);
-    const { rect } = plane;
-    if (landscape) {
-      const { nx, ny, values, min, max } = landscape;
-      // Colour by log F between a floor and the maximum (see contours.isoLevels for why log).
-      const floor = Math.max(max * 1e-6, Number.MIN_VALUE);
-      const l0 = Math.log(Math.max(min, floor)), l1 = Math.log(Math.max(max, floor * 1.0001));
-      const img = new ImageData(nx, ny);
-      for (let j = 0; j < ny; j++) {
-        for (let i = 0; i < nx; i++) {
-          const v = Math.log(Math.max(values[j * nx + i], floor));
-          const t = l1 > l0 ? (v - l0) / (l1 - l0) : 0;
-          const c = 3 * Math.max(0, Math.min(255, Math.round(t * 255)));
-          // Image rows run top to bottom; θ_b grows upwards.
-          const o = 4 * ((ny - 1 - j) * nx + i);
-          img.data[o] = viridis[c]; img.data[o + 1] = viridis[c + 1]; img.data[o + 2] = viridis[c + 2]; img.data[o + 3] = 255;
-        }
-      }
-      const tmp = document.createElement('canvas');
-      tmp.width = nx; tmp.height = ny;
-      tmp.getContext('2d')!.putImageData(img, 0, 0);
-      ctx.imageSmoothingEnabled = true;
-      ctx.drawImage(tmp, rect.x, rect.y, rect.w, rect.h);
-      // Iso-lines: grid coordinates (i, j) → pixels.
-      const sx = rect.w / (nx - 1), sy = rect.h / (ny - 1);
-      ctx.lineWidth = 1;
-      segments.forEach((seg, k) => {
-        ctx.strokeStyle = k % 3 === 2 ? 'rgba(255,255,255,0.75)' : 'rgba(255,255,255,0.35)';
-        ctx.beginPath();
-        for (let s = 0; s < seg.length; s += 4) {
-          ctx.moveTo(rect.x + seg[s] * sx, rect.y + rect.h - seg[s + 1] * sy);
-          ctx.lineTo(rect.x + seg[s + 2] * sx, rect.y + rect.h - seg[s + 3] * sy);
-        }
-        ctx.stroke();
-      });
-    } else {
-      ctx.fillStyle = '#e3e6ec';
-      ctx.fillRect(rect.x, rect.y, rect.w, rect.h);
+    if (!ctx) return;
+    if (!landscape) {
+      ctx.clearRect(0, 0, base.width, base.height);
+      isoMinor.removeAttribute('d'); isoMajor.removeAttribute('d');
+      return;
     }
-    drawAxes(ctx);
-  }
-
-  function drawAxes(ctx: CanvasRenderingContext2D) {
-    if (!plane) return;
-    const { rect, ranges } = plane;
-    ctx.strokeStyle = '#5b6478';
-    ctx.lineWidth = 1;
-    ctx.strokeRect(rect.x + 0.5, rect.y + 0.5, rect.w - 1, rect.h - 1);
-    ctx.fillStyle = '#1b2230';
-    ctx.font = '12px system-ui, sans-serif';
-    const angleA = problem.skeleton.dofs[dofs[0]].kind === 'rotation', angleB = problem.skeleton.dofs[dofs[1]].kind === 'rotation';
-    const fmt = (v: number, angle: boolean) => (angle ? degrees(v) : v.toFixed(2));
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (const t of ticks(ranges[0][0], ranges[0][1], angleA)) {
-      const x = rect.x + ((t - ranges[0][0]) / (ranges[0][1] - ranges[0][0])) * rect.w;
-      ctx.fillRect(x, rect.y + rect.h, 1, 4);
-      ctx.fillText(fmt(t, angleA), x, rect.y + rect.h + 5);
-    }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const t of ticks(ranges[1][0], ranges[1][1], angleB)) {
-      const y = rect.y + rect.h - ((t - ranges[1][0]) / (ranges[1][1] - ranges[1][0])) * rect.h;
-      ctx.fillRect(rect.x - 4, y, 4, 1);
-      ctx.fillText(fmt(t, angleB), rect.x - 6, y);
-    }
-    ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
-    ctx.fillText(problem.skeleton.dofs[dofs[0]].name, rect.x + rect.w / 2, cssH - 1);
-    ctx.save();
-    ctx.translate(12, rect.y + rect.h / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textBaseline = 'middle';
-    ctx.fillText(problem.skeleton.dofs[dofs[1]].name, 0, 0);
-    ctx.restore();
+    const { nx, ny } = landscape;
+    if (base.width !== nx) base.width = nx;
+    if (base.height !== ny) base.height = ny;
+    const img = ctx.createImageData(nx, ny);
+    paintLandscape(img, landscape);
+    ctx.putImageData(img, 0, 0);
+    const d = isoPathData(landscape.iso.map((line) => line.segments), ny);
+    iso.setAttribute('viewBox', `0 0 ${nx - 1} ${ny - 1}`);
+    isoMinor.setAttribute('d', d.minor);
+    isoMajor.setAttribute('d', d.major);
   }
 
   function drawOverlay() {
-    const ctx = overlay.getContext('2d');
-    if (!ctx || !plane) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, cssW, cssH);
-    overlay.dataset.pathPoints = '0';
-    delete overlay.dataset.cursorPx;
-    if (!path || path.points.length === 0) return;
-    const pl = plane;
-    const { rect } = pl;
+    if (!plane) return;
     const colour = trace ? methodColors[trace.solver] : '#ffffff';
-    const last = Math.max(0, Math.min(cursor, path.points.length - 1));
-    ctx.save();
-    ctx.beginPath();
-    ctx.rect(rect.x, rect.y, rect.w, rect.h);
-    ctx.clip();
-
-    // LM trials up to the cursor: the trust region around the trial's start, the step, and × if rejected.
-    const [kx, ky] = pl.scale();
-    const trials = path.trials.filter((t) => t.event <= last);
-    trials.forEach((t, k) => {
-      const current = k === trials.length - 1;
-      const cx = pl.px(t.centre[0]), cy = pl.py(t.centre[1]);
-      const rx = t.radii[0] * kx, ry = t.radii[1] * ky;
-      if (Number.isFinite(rx) && Number.isFinite(ry) && rx < 4 * rect.w && ry < 4 * rect.h) {
-        ctx.beginPath();
-        ctx.ellipse(cx, cy, Math.max(rx, 0.5), Math.max(ry, 0.5), 0, 0, 2 * Math.PI);
-        ctx.lineWidth = current ? 2.5 : 1;
-        ctx.setLineDash(t.accepted ? [] : [4, 3]);
-        ctx.strokeStyle = t.accepted ? (current ? '#ffffff' : 'rgba(255,255,255,0.45)') : (current ? REJECTED : 'rgba(179,38,30,0.55)');
-        ctx.stroke();
-        ctx.setLineDash([]);
-      }
-      if (!t.accepted) {
-        const tx = pl.px(t.trial[0]), ty = pl.py(t.trial[1]);
-        if (!pl.jumps(t.centre[0], t.centre[1], t.trial[0], t.trial[1])) {
-          ctx.beginPath();
-          ctx.moveTo(cx, cy); ctx.lineTo(tx, ty);
-          ctx.setLineDash([3, 3]);
-          ctx.strokeStyle = REJECTED; ctx.lineWidth = 1.5;
-          ctx.stroke();
-          ctx.setLineDash([]);
-        }
-        const s = current ? 6 : 4;
-        ctx.beginPath();
-        ctx.moveTo(tx - s, ty - s); ctx.lineTo(tx + s, ty + s);
-        ctx.moveTo(tx - s, ty + s); ctx.lineTo(tx + s, ty - s);
-        ctx.strokeStyle = REJECTED; ctx.lineWidth = 2.5;
-        ctx.stroke();
-      }
-    });
-
-    // The path of iterates up to the cursor: a white casing under the method's colour reads on any part of the map.
-    const pts = path.points;
-    for (const [width, style] of [[5, 'rgba(255,255,255,0.9)'], [2.5, colour]] as const) {
-      ctx.beginPath();
-      for (let k = 0; k <= last; k++) {
-        const p = pts[k];
-        const x = pl.px(p.a), y = pl.py(p.b);
-        if (k === 0 || pl.jumps(pts[k - 1].a, pts[k - 1].b, p.a, p.b)) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-      }
-      ctx.lineWidth = width; ctx.lineJoin = 'round'; ctx.strokeStyle = style;
-      ctx.stroke();
-    }
-    // Iterates as dots at iteration ends; the start as a ring; the cursor as a large dot.
-    ctx.fillStyle = colour;
-    for (let k = 1; k < last; k++) {
-      const p = pts[k];
-      if (trace && !trace.events[k].endsIteration) continue;
-      ctx.beginPath(); ctx.arc(pl.px(p.a), pl.py(p.b), 3, 0, 2 * Math.PI); ctx.fill();
-    }
-    const s0 = pts[0];
-    ctx.beginPath(); ctx.arc(pl.px(s0.a), pl.py(s0.b), 6, 0, 2 * Math.PI);
-    ctx.lineWidth = 2.5; ctx.strokeStyle = '#ffffff'; ctx.stroke();
-    const cur = pts[last];
-    const cx = pl.px(cur.a), cy = pl.py(cur.b);
-    ctx.beginPath(); ctx.arc(cx, cy, 6.5, 0, 2 * Math.PI);
-    ctx.fillStyle = colour; ctx.fill();
-    ctx.lineWidth = 2; ctx.strokeStyle = '#ffffff'; ctx.stroke();
-    ctx.restore();
-    overlay.dataset.pathPoints = String(last + 1);
-    overlay.dataset.cursorPx = `${cx.toFixed(1)},${cy.toFixed(1)}`;
+    const t = trace;
+    const m = overlayMarkup(path, plane, cursor, colour, (k) => !t || !!t.events[k]?.endsIteration);
+    overlay.innerHTML = m.svg;
+    overlay.dataset.pathPoints = String(m.points);
+    if (m.cursor) overlay.dataset.cursorPx = `${m.cursor[0].toFixed(1)},${m.cursor[1].toFixed(1)}`;
+    else delete overlay.dataset.cursorPx;
   }
 
   function drawLegend() {
@@ -379,7 +271,7 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   // Hover: θ and F under the pointer; click: the start pose.
   const thetaAt = (e: MouseEvent): [number, number] | null => {
     if (!plane) return null;
-    const r = overlay.getBoundingClientRect();
+    const r = plotArea.getBoundingClientRect();
     return plane.theta(e.clientX - r.left, e.clientY - r.top);
   };
   const onMove = (e: MouseEvent) => {
@@ -389,12 +281,12 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     const i = Math.round(((th[0] - ranges[0][0]) / (ranges[0][1] - ranges[0][0])) * (nx - 1));
     const j = Math.round(((th[1] - ranges[1][0]) / (ranges[1][1] - ranges[1][0])) * (ny - 1));
     const F = values[Math.max(0, Math.min(ny - 1, j)) * nx + Math.max(0, Math.min(nx - 1, i))];
-    const r = overlay.getBoundingClientRect();
+    const r = plotArea.getBoundingClientRect();
     const fa = problem.skeleton.dofs[dofs[0]].kind === 'rotation' ? degrees(th[0]) : th[0].toFixed(3);
     const fb = problem.skeleton.dofs[dofs[1]].kind === 'rotation' ? degrees(th[1]) : th[1].toFixed(3);
     readout.textContent = `(${fa}, ${fb})  F ≈ ${F.toExponential(2)}`;
     readout.style.display = 'block';
-    readout.style.left = `${Math.min(e.clientX - r.left + 12, cssW - 170)}px`;
+    readout.style.left = `${Math.max(0, Math.min(e.clientX - r.left + 12, r.width - 170))}px`;
     readout.style.top = `${Math.max(0, e.clientY - r.top - 26)}px`;
   };
   const onLeave = () => { readout.style.display = 'none'; };
@@ -406,12 +298,19 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     theta[dofs[1]] = th[1];
     options.onStartPose(theta);
   };
-  overlay.addEventListener('mousemove', onMove);
-  overlay.addEventListener('mouseleave', onLeave);
-  overlay.addEventListener('click', onClick);
+  plotArea.addEventListener('mousemove', onMove);
+  plotArea.addEventListener('mouseleave', onLeave);
+  plotArea.addEventListener('click', onClick);
 
-  const ro = new ResizeObserver(() => { drawBase(); drawOverlay(); });
-  ro.observe(stage);
+  // Only the overlay is in pixels: a resize redraws it from the observer's size (no forced layout).
+  const ro = new ResizeObserver((entries) => {
+    const r = entries[entries.length - 1].contentRect;
+    if (r.width === plotW && r.height === plotH) return;
+    plotW = r.width; plotH = r.height;
+    layout();
+    drawOverlay();
+  });
+  ro.observe(plotArea);
 
   fillPickers();
   drawBase();
