@@ -17,7 +17,9 @@ const outdir = join(root, 'build/cli');
 
 export async function buildCli({ quiet = false } = {}) {
   const result = await build({
-    entryPoints: { kinelab: join(root, 'src/cli/main.ts') },
+    // The solver thread of `solve --targets --threads N` is an entry of its own: a Worker
+    // loads it by file (src/cli/commands/solve-threads.ts finds it beside kinelab.mjs).
+    entryPoints: { kinelab: join(root, 'src/cli/main.ts'), 'solve-worker': join(root, 'src/cli/solve-worker.ts') },
     outdir,
     outExtension: { '.js': '.mjs' },
     chunkNames: 'chunks/[name]-[hash]',

@@ -1,7 +1,8 @@
 /**
- * The CLI's two kinds of failure. A UsageError is a mistake in the command line
- * (exit 2, names the flag); an InputError is a problem in an input file (exit 1,
- * printed as FILE:LINE:COLUMN: message). Neither prints a stack trace.
+ * The CLI's kinds of failure. A UsageError is a mistake in the command line (exit 2,
+ * names the flag); an InputError is a problem in an input file (exit 1, printed as
+ * FILE:LINE:COLUMN: message); a RunError is work that failed on the way (a solver
+ * thread that died; exit 1, printed after the command's name). None prints a stack trace.
  */
 export class UsageError extends Error {
   override name = 'UsageError';
@@ -17,4 +18,8 @@ export class InputError extends Error {
     const where = [this.file, this.line, this.column].filter((x) => x !== undefined).join(':');
     return `${where}: ${this.message}`;
   }
+}
+
+export class RunError extends Error {
+  override name = 'RunError';
 }

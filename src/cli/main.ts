@@ -3,7 +3,7 @@
  * commands/ and is listed here; --help prints them all with their flags.
  */
 import type { Command, Io } from './command';
-import { InputError, UsageError } from './errors';
+import { InputError, RunError, UsageError } from './errors';
 import { commands } from './commands';
 
 const defaultIo: Io = {
@@ -66,6 +66,10 @@ export async function main(args: string[], io: Io = defaultIo): Promise<number> 
     if (err instanceof UsageError) {
       io.stderr(`kinelab ${command.path.join(' ')}: ${err.message}\n`);
       return 2;
+    }
+    if (err instanceof RunError) {
+      io.stderr(`kinelab ${command.path.join(' ')}: ${err.message}\n`);
+      return 1;
     }
     if (err instanceof InputError) {
       io.stderr(`${err.format()}\n`);

@@ -31,6 +31,9 @@ for (let k = 0; k < 46; k++) {
   P10_LO[k] = Number(exact - BigInt(hi));
 }
 const LOG10_2 = 0.30102999566398120;
+/** "00" … "99" in ASCII: the digits of i are PAIRS[2i] and PAIRS[2i + 1]. */
+const PAIRS = new Uint8Array(200);
+for (let i = 0; i < 100; i++) { PAIRS[2 * i] = 48 + Math.floor(i / 10); PAIRS[2 * i + 1] = 48 + (i % 10); }
 /** Decisions closer than this (in units of the 17th digit) to a boundary go to String(x). */
 const MARGIN = 1e-6;
 
@@ -219,10 +222,14 @@ export class JsonLines {
     const d = this.digits;
     let p: number, n: number;
     if (A >= 1e9) { d[0] = 49; p = 1; n = 18 - k; } else {
+      // Two digits at a time from PAIRS. q = ⌊a · 0.01⌋ is ⌊a / 100⌋ for 0 ≤ a < 2^31: the
+      // double 0.01 is a hair above 1/100, so a multiple of 100 is not rounded down, and the
+      // excess (below 10^-9) cannot carry a remainder of 99 over the next integer.
       let a = A | 0;
-      for (let i = 8; i >= 0; i--) { const q = (a / 10) | 0; d[i] = 48 + a - 10 * q; a = q; }
+      for (let i = 7; i > 0; i -= 2) { const q = (a * 0.01) | 0; const r = (a - 100 * q) << 1; d[i] = PAIRS[r]; d[i + 1] = PAIRS[r + 1]; a = q; }
+      d[0] = 48 + a;
       let b = T | 0;
-      for (let i = 16; i >= 9; i--) { const q = (b / 10) | 0; d[i] = 48 + b - 10 * q; b = q; }
+      for (let i = 15; i > 8; i -= 2) { const q = (b * 0.01) | 0; const r = (b - 100 * q) << 1; d[i] = PAIRS[r]; d[i + 1] = PAIRS[r + 1]; b = q; }
       p = 17 - j;
       n = 17 - k;
     }

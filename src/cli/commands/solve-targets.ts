@@ -1,0 +1,116 @@
+/**
+ * `kinelab solve --targets FILE.csv`: the targets file (one x,y,z per line, read in
+ * full and checked before any solving) and the loop that solves each target from the
+ * same start pose and writes its JSON line. The loop is the same in the main thread
+ * (--threads 1) and in each worker (solve-worker.ts), so the lines are the same bytes
+ * whichever thread solves a target.
+ */
+import { solve } from '../../solvers/run';
+import type { SolverState } from '../../solvers/solver';
+import { InputError } from '../errors';
+import type { JsonLines } from './solve-output';
+import { initState, type SolveSetup } from './solve-setup';
+
+/** The row just read (module scope: no array per row). */
+const ROW = new Float64Array(3);
+
+/**
+ * One x,y,z row the quick way: two commas, three fields that Number() reads as finite
+ * and non-zero (a blank field reads as 0, so 0 takes the careful path), nothing else
+ * on the line, into ROW. Returns false when the row needs the careful reading in readTargets.
+ */
+function quickRow(text: string, start: number, end: number): boolean {
+  const c1 = text.indexOf(',', start);
+  if (c1 < 0 || c1 >= end) return false;
+  const c2 = text.indexOf(',', c1 + 1);
+  if (c2 < 0 || c2 >= end) return false;
+  const c3 = text.indexOf(',', c2 + 1);
+  if (c3 >= 0 && c3 < end) return false;
+  const first = text.charCodeAt(start);
+  if (first === 35 || first === 0xfeff) return false; // '#', a BOM
+  const x = Number(text.slice(start, c1)), y = Number(text.slice(c1 + 1, c2)), z = Number(text.slice(c2 + 1, end));
+  // Number() accepts what the careful path accepts except that it reads a blank field as 0.
+  if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) || x === 0 || y === 0 || z === 0) return false;
+  ROW[0] = x; ROW[1] = y; ROW[2] = z;
+  return true;
+}
+
+/** Reads --targets: one x,y,z per line; a bad line is an InputError at FILE:LINE:COLUMN. */
+export function readTargetsCsv(file: string, text: string): [number, number, number][] {
+  const xyz = readTargets(file, text);
+  const out: [number, number, number][] = [];
+  for (let i = 0; i < xyz.length; i += 3) out.push([xyz[i], xyz[i + 1], xyz[i + 2]]);
+  return out;
+}
+
+/** readTargetsCsv's targets as one array, x y z of each in turn (what goes to the solver threads). */
+export function readTargets(file: string, text: string): Float64Array {
+  let xyz = new Float64Array(3 * Math.max(16, countLines(text)));
+  let n = 0;
+  const push = (x: number, y: number, z: number): void => {
+    if (n + 3 > xyz.length) { const more = new Float64Array(2 * xyz.length); more.set(xyz); xyz = more; }
+    xyz[n] = x; xyz[n + 1] = y; xyz[n + 2] = z;
+    n += 3;
+  };
+  let line = 0;
+  for (let start = 0; start <= text.length;) {
+    let end = text.indexOf('\n', start);
+    if (end < 0) end = text.length;
+    line++;
+    if (quickRow(text, start, end)) { push(ROW[0], ROW[1], ROW[2]); start = end + 1; continue; }
+    let row = text.slice(start, end);
+    start = end + 1;
+    if (row.endsWith('\r')) row = row.slice(0, -1);
+    if (line === 1 && row.charCodeAt(0) === 0xfeff) row = row.slice(1);
+    const trimmed = row.trim();
+    if (trimmed === '' || trimmed.startsWith('#')) continue;
+    const parts = row.split(',');
+    if (parts.length !== 3) throw new InputError(`expected three numbers x,y,z, found ${parts.length} field${parts.length === 1 ? '' : 's'}`, file, line, 1);
+    let column = 1;
+    for (let k = 0; k < 3; k++) {
+      const p = parts[k];
+      const x = p.trim() === '' ? Number.NaN : Number(p);
+      if (!Number.isFinite(x)) throw new InputError(`"${p.trim()}" is not a finite number`, file, line, column + (p.length - p.trimStart().length));
+      ROW[k] = x;
+      column += p.length + 1;
+    }
+    push(ROW[0], ROW[1], ROW[2]);
+  }
+  if (n === 0) throw new InputError('no targets (expected one x,y,z per line)', file);
+  return xyz.slice(0, n);
+}
+
+/** The number of lines of `text`: at least the number of targets it holds, known before reading them. */
+export function countLines(text: string): number {
+  let n = 1;
+  for (let i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) n++;
+  return n;
+}
+
+/**
+ * Solves targets one after another with one solver state: each from θ₀ (reset() starts
+ * the state again without allocating), each written as one JSON line.
+ */
+export class TargetRunner {
+  private state: SolverState | undefined;
+  private readonly target: [number, number, number];
+
+  constructor(private readonly setup: SolveSetup) {
+    // The problem's own target, changed in place for each solve.
+    this.target = setup.problem.effectors[0].target;
+  }
+
+  /** Solves targets [from, to) of `xyz` (x, y, z of each in turn) and writes a line for each. */
+  run(xyz: Float64Array, from: number, to: number, out: JsonLines): void {
+    const { entry, problem, theta0, options, writer } = this.setup;
+    const target = this.target;
+    for (let i = from; i < to; i++) {
+      target[0] = xyz[3 * i]; target[1] = xyz[3 * i + 1]; target[2] = xyz[3 * i + 2];
+      // The first solve starts from init's fresh state, every later one from a reset to θ₀.
+      if (this.state) entry.reset(this.state, theta0);
+      else this.state = initState(this.setup);
+      solve(entry.solver, problem, theta0, options, this.state);
+      writer.write(this.state, out);
+    }
+  }
+}

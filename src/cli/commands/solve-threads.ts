@@ -1,0 +1,177 @@
+/**
+ * `kinelab solve --targets` on several threads (node:worker_threads). Each worker
+ * (solve-worker.ts) sets up the same problem from the same frame and solves the chunks
+ * of targets it is handed with the same loop as the main thread (TargetRunner), one
+ * state reset to θ₀ per target, so a target's line is the same bytes whichever thread
+ * solved it. Chunks go out dynamically (two in flight per worker, so none waits for
+ * the main thread), come back as JSON bytes in transferred buffers, and are written
+ * strictly in input order.
+ */
+import { existsSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { Worker } from 'node:worker_threads';
+import type { BvhJointSpec } from '../../bvh';
+import { RunError } from '../errors';
+import { JsonLines } from './solve-output';
+import type { SolveSpec } from './solve-setup';
+import type { TargetRunner } from './solve-targets';
+
+/** What each worker needs to set up the problem: plain data (structured clone). */
+export interface WorkerJob {
+  /** The clip's joints and channels (clipSpecs) … */
+  readonly specs: readonly BvhJointSpec[];
+  /** … and the start frame's channel values: the worker's clip is that one frame. */
+  readonly motion: Float64Array;
+  readonly frameTime: number;
+  readonly spec: SolveSpec;
+  /** Test hook (fault injection): "throw" makes each worker fail on its first chunk. */
+  readonly fault?: string;
+}
+
+/** main → worker: solve targets xyz (x, y, z of each in turn). */
+export interface ChunkRequest { readonly id: number; readonly xyz: Float64Array }
+/** worker → main: chunk id's JSON lines, in order, in buffers handed over with the message. */
+export interface ChunkReply { readonly id: number; readonly parts: Uint8Array[] }
+
+/** The most threads `auto` uses: past this, writing and memory bandwidth gain little. */
+export const MAX_AUTO_THREADS = 8;
+/**
+ * Below this many targets per thread a worker does not pay for itself: starting one
+ * (a new V8 isolate, the bundle's solver chunk, the setup, a cold JIT) costs about as
+ * much as solving this many targets (bench/README.md, `--threads`).
+ */
+export const MIN_TARGETS_PER_THREAD = 2000;
+
+/**
+ * The worker script, next to the bundle (build/cli/solve-worker.mjs), or undefined
+ * when there is none: running from TypeScript source (Vitest imports src/cli), or a
+ * bundle built without it. Then --targets runs on the main thread alone.
+ */
+export function workerUrl(): URL | undefined {
+  const here = import.meta.url;
+  if (!here.startsWith('file:') || !here.endsWith('.mjs')) return undefined;
+  // This module is bundled either into the entry (build/cli) or a chunk (build/cli/chunks).
+  for (const rel of ['./solve-worker.mjs', '../solve-worker.mjs']) {
+    const url = new URL(rel, here);
+    if (existsSync(fileURLToPath(url))) return url;
+  }
+  return undefined;
+}
+
+/**
+ * How many threads solve `count` targets: `requested` (a number ≥ 1) or, for auto,
+ * the cores (at most MAX_AUTO_THREADS) while each thread gets at least
+ * MIN_TARGETS_PER_THREAD targets. Never more threads than chunks; 1 without workers.
+ */
+export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean): number {
+  if (!haveWorkers) return 1;
+  const wanted = requested === 'auto'
+    ? Math.min(availableParallelism(), MAX_AUTO_THREADS, Math.floor(count / MIN_TARGETS_PER_THREAD))
+    : requested;
+  return Math.max(1, Math.min(wanted, Math.ceil(count / chunkSize(count, Math.max(1, wanted)))));
+}
+
+/**
+ * Targets per chunk: about 16 chunks per thread, so that the threads finish close
+ * together, within [250, 4000] so that messages stay rare and a chunk's lines (about
+ * 1.3 kB a target on a 10-bone chain) stay a few MB.
+ */
+export function chunkSize(count: number, threads: number): number {
+  return Math.min(4000, Math.max(250, Math.ceil(count / (16 * threads))));
+}
+
+/**
+ * Worker threads started ahead of the targets (they boot while the main thread reads
+ * the CSV file). run() hands out the chunks to them and to the main thread, which
+ * solves chunks too between the workers' replies, and writes the lines in input order;
+ * close() ends every worker. A failing worker rejects run() with one RunError.
+ */
+export class SolvePool {
+  private readonly workers: Worker[] = [];
+  private state: 'running' | 'done' | 'failed' = 'running';
+  /** The first failure, kept for run() when it came before. */
+  private error: Error | undefined;
+  private reject: ((err: Error) => void) | undefined;
+
+  /** Starts `workers` worker threads (the main thread is one more solver). */
+  constructor(url: URL, job: WorkerJob, workers: number) {
+    for (let w = 0; w < workers; w++) {
+      const worker = new Worker(url, { workerData: job });
+      // An exception in a worker (its setup or a chunk) ends it and arrives here.
+      worker.on('error', (err) => this.fail(new RunError(`solver thread ${w + 1} failed: ${err.message}`)));
+      worker.on('exit', (code) => this.fail(new RunError(`solver thread ${w + 1} stopped (exit code ${code}) before it finished its targets`)));
+      this.workers.push(worker);
+    }
+  }
+
+  /**
+   * Solves targets xyz, chunk by chunk, on the workers and with `local` on this
+   * thread, and passes each chunk's lines to `write` in input order.
+   */
+  async run(xyz: Float64Array, local: TargetRunner, write: (bytes: Uint8Array) => void): Promise<void> {
+    if (this.error) throw this.error;
+    const count = xyz.length / 3;
+    const size = chunkSize(count, this.workers.length + 1);
+    const chunks = Math.ceil(count / size);
+    const done: (Uint8Array[] | undefined)[] = new Array(chunks);
+    let next = 0, written = 0;
+    let finish: () => void = () => {};
+    const finished = new Promise<void>((resolve, reject) => { finish = resolve; this.reject = reject; });
+    // A failure while this thread is busy with a chunk is awaited below, not unhandled.
+    finished.catch(() => {});
+    /** Writes every chunk that is now next in input order, and lets it go. */
+    const drain = (): void => {
+      for (let parts = done[written]; parts; parts = done[written]) {
+        done[written++] = undefined;
+        for (const bytes of parts) write(bytes);
+      }
+      if (written === chunks && this.state === 'running') { this.state = 'done'; finish(); }
+    };
+    const send = (worker: Worker): void => {
+      if (next >= chunks) return;
+      const id = next++;
+      // A copy of the chunk's targets, transferred (not copied again) to the worker.
+      const part = xyz.slice(3 * id * size, 3 * Math.min(count, (id + 1) * size));
+      const request: ChunkRequest = { id, xyz: part };
+      worker.postMessage(request, [part.buffer]);
+    };
+    for (const worker of this.workers) {
+      worker.on('message', (reply: ChunkReply) => {
+        if (this.state !== 'running') return;
+        done[reply.id] = reply.parts;
+        drain();
+        send(worker);
+      });
+      // Two chunks in flight, so a worker never waits while this thread solves one of its own.
+      send(worker);
+      send(worker);
+    }
+    let parts: Uint8Array[] = [];
+    const out = new JsonLines(() => { throw new Error('chunks are written as bytes'); }, 2 << 20, (bytes) => parts.push(bytes));
+    while (next < chunks && this.state === 'running') {
+      const id = next++;
+      local.run(xyz, id * size, Math.min(count, (id + 1) * size), out);
+      out.flush();
+      done[id] = parts;
+      parts = [];
+      drain();
+      // Let the workers' replies in (and send them more) before the next chunk here.
+      await new Promise<void>((resolve) => setImmediate(resolve));
+    }
+    await finished;
+  }
+
+  /** Ends every worker (after run() settled, or to give up before it). */
+  async close(): Promise<void> {
+    if (this.state === 'running') this.state = 'done';
+    await Promise.all(this.workers.map((w) => w.terminate()));
+  }
+
+  private fail(err: Error): void {
+    if (this.state !== 'running') return;
+    this.state = 'failed';
+    this.error = err;
+    this.reject?.(err);
+  }
+}
