@@ -57,6 +57,8 @@ export class ChainScene {
   readonly ellipsoid: EllipsoidView;
   private readonly workspace: WorkspaceView;
   private readonly scale: number;
+  /** Contestants' poses in a race, one tinted view per colour (made on first use). */
+  private readonly contestants = new Map<string, ChainView>();
 
   constructor(host: HTMLElement, private readonly options: ChainSceneOptions) {
     const { skeleton, planar, rMax } = options;
@@ -116,6 +118,28 @@ export class ChainScene {
   setGhost(fk: FkState | null): void {
     this.ghost.visible = fk !== null;
     if (fk) this.ghost.update(fk);
+    this.viewport.requestRender();
+  }
+
+  /**
+   * Several poses at once, each in its own colour (a race: one per method), drawn
+   * instead of the chain; null shows the chain again. The views are kept per position
+   * and colour, so scrubbing a race moves meshes and makes none.
+   */
+  setContestants(poses: readonly { readonly fk: FkState; readonly colour: string }[] | null): void {
+    for (const v of this.contestants.values()) v.visible = false;
+    this.chain.visible = poses === null;
+    (poses ?? []).forEach(({ fk, colour }, index) => {
+      const key = `${index}:${colour}`;
+      let view = this.contestants.get(key);
+      if (!view) {
+        view = new ChainView(this.options.skeleton, { scale: this.scale, tint: colour });
+        this.contestants.set(key, view);
+        this.viewport.scene.add(view);
+      }
+      view.visible = true;
+      view.update(fk);
+    });
     this.viewport.requestRender();
   }
 

@@ -27,6 +27,12 @@ export interface ChainViewOptions {
   /** A length typical of the bones; every thickness is a fraction of it. */
   readonly scale: number;
   readonly ghost?: boolean;
+  /**
+   * A ghost in one solid colour (a method's pose in a race, its colour from
+   * method-colors.ts) instead of the step colour; more opaque, so that four of them
+   * stay apart where they cross.
+   */
+  readonly tint?: string;
   /** Index of the effector joint, drawn in the effector colour. */
   readonly effector?: number;
 }
@@ -53,10 +59,12 @@ export class ChainView extends Group {
     const s = options.scale;
     this.boneRadius = 0.055 * s;
     this.frameLength = 0.38 * s;
-    const ghost = options.ghost ?? false;
-    const mat = (color: string) => ghost
-      ? new MeshStandardMaterial({ color: palette.step, transparent: true, opacity: 0.38, depthWrite: false, roughness: 0.8 })
-      : new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05 });
+    const ghost = (options.ghost ?? false) || options.tint !== undefined;
+    const mat = (color: string) => options.tint !== undefined
+      ? new MeshStandardMaterial({ color: options.tint, transparent: true, opacity: 0.8, roughness: 0.6 })
+      : ghost
+        ? new MeshStandardMaterial({ color: palette.step, transparent: true, opacity: 0.38, depthWrite: false, roughness: 0.8 })
+        : new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05 });
     const boneMat = mat(palette.bone);
     const jointMat = mat(palette.joint);
     const ballMat = mat(palette.ball);

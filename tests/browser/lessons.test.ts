@@ -28,6 +28,7 @@ interface StepInfo { number: number; id: string | null; title: string | null }
 interface LessonProbe {
   lesson: string; step: number; count: number; id: string | null; title: string | null; ok: boolean; fault: string | null;
   cursor: number; events: number; error: number | null; canvas: boolean; announced: string; steps: StepInfo[]; mode: string;
+  racePoses: { colour: string; effector: [number, number, number] }[]; legend: string;
 }
 
 const probe = (p: Page) => p.evaluate(() => (window as unknown as { kinelab: { lesson: { probe(): unknown } } }).kinelab.lesson.probe()) as Promise<LessonProbe>;
@@ -164,6 +165,26 @@ describe('a lesson', () => {
     expect((await showing(page, 'ccd', 2)).cursor).toBe(end.events - 1);
     await page.keyboard.press('Home');
     expect((await probe(page)).cursor).toBe(0);
+    expect(real()).toEqual([]);
+  });
+
+  it('draws a race as one arm per method in its colour, and the arms move with the cursor', async () => {
+    await page.evaluate(() => { location.hash = '#/lesson/race/2'; });
+    const one = await showing(page, 'race', 2);
+    // After one iteration each: four arms, four colours, named in the legend.
+    expect(one.racePoses).toHaveLength(4);
+    expect(new Set(one.racePoses.map((p) => p.colour)).size).toBe(4);
+    expect(one.legend).toMatch(/CCD.*GD.*GN.*LM.*target/);
+    // CCD's first sweep and GD's first step leave the hand in different places.
+    const [ccd, gd] = one.racePoses.map((p) => p.effector);
+    expect(Math.hypot(ccd[0] - gd[0], ccd[1] - gd[1], ccd[2] - gd[2])).toBeGreaterThan(0.1);
+    await page.keyboard.press('Shift+ArrowRight');
+    const two = await probe(page);
+    expect(two.cursor).toBe(one.cursor + 1);
+    expect(two.racePoses.map((p) => p.effector)).not.toEqual(one.racePoses.map((p) => p.effector));
+    // A plain solve step draws the chain itself again, with no race arms.
+    await page.evaluate(() => { location.hash = '#/lesson/ccd/1'; });
+    expect((await showing(page, 'ccd', 1)).racePoses).toEqual([]);
     expect(real()).toEqual([]);
   });
 

@@ -223,19 +223,23 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
 
 const pct = (v: unknown) => (typeof v === 'number' ? `${Math.round(v * 100)}\\%` : '--');
 
+/** The race's align measure as a noun for "after 3 … of work". */
+const ALIGN_UNITS: Readonly<Record<string, string>> = { iteration: 'iteration', jacobian: 'Jacobian evaluation', function: 'function evaluation' };
+
 /** A race or a batch: one row per contestant, at the shared position of the cursor. */
 function contestRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): FormulaContent {
   const names = (trace.summary.contestants as string[] | undefined) ?? [];
   const rows: FormulaRow[] = [];
   if (trace.kind === 'race') {
-    rows.push({ text: `The race after ${String(e.x)} ${String(trace.summary.align)}${e.x === 1 ? '' : 's'} of work each` });
+    const unit = ALIGN_UNITS[String(trace.summary.align)] ?? String(trace.summary.align);
+    rows.push({ text: `The race after ${String(e.x)} ${unit}${e.x === 1 ? '' : 's'} of work each` });
     for (const n of names) {
       const c = e[n] as Record<string, unknown> | undefined;
       if (!c) continue;
       rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error as number, 3)}\\quad \\text{(${c.done ? `${String(c.status)} after ${String(c.iterations)} iterations` : `iteration ${String(c.iteration)}`})}` });
     }
     const ranking = trace.summary.ranking as string[] | undefined;
-    if (ranking) rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (converged first, by ${String(trace.summary.align)}s).` });
+    if (ranking) rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (the converged first, by ${unit}s to converge; the others by final error).` });
     return { explain: 'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.', rows };
   }
   const k = typeof e.index === 'number' ? e.index : 0;

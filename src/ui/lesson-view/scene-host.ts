@@ -13,6 +13,8 @@ import { ChainScene } from '../../scene/chain-scene';
 import { chainReach } from '../../app/chains';
 import { eventOverlay } from '../../app/playground/event-overlay';
 import { textNumber } from '../tex';
+import { methodColors } from '../race/method-colors';
+import type { SolverKind } from '../../trace/trace';
 
 export interface SceneEvents {
   /** The student dragged the target to (x, y, z); `done` when the drag ended. */
@@ -37,6 +39,10 @@ export class LessonScene {
   private readonly fk: FkState;
   private readonly fkGhost: FkState;
   private readonly ghostTheta: Float64Array;
+  /** A race's poses at the cursor, one FK state per contestant (made on first use). */
+  private readonly contestantFk: FkState[] = [];
+  /** What the figure shows of a race at the cursor: each contestant's colour and effector (for tests). */
+  racePosesShown: { colour: string; effector: [number, number, number] }[] = [];
   private readonly layer = document.createElement('div');
   private labels: Label[] = [];
   private readonly rings: HTMLElement[] = [];
@@ -108,6 +114,10 @@ export class LessonScene {
     const o = s.overlays;
     o.hideAll();
     s.setGhost(null);
+    const poses = trace.kind === 'race' && e ? this.racePoses(trace, e) : null;
+    s.setContestants(poses);
+    const k = this.effector;
+    this.racePosesShown = (poses ?? []).map(({ fk, colour }) => ({ colour, effector: [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]] }));
     if (e && run.problem && trace.kind === 'solve') {
       const prev = cursor > 0 ? (trace.events[cursor - 1] as TraceEvent) : null;
       const d = eventOverlay(e, prev, run.problem, this.fk, run.problem.effectors[0].target);
@@ -131,6 +141,26 @@ export class LessonScene {
     this.place();
   }
 
+  /**
+   * Every contestant's pose at a race event, in its method's colour (as on #/race):
+   * the event names, per contestant, the index of its own trace's event at the cursor.
+   */
+  private racePoses(trace: LessonTrace, e: TraceEvent): { fk: FkState; colour: string }[] | null {
+    const names = trace.summary.contestants as string[] | undefined;
+    const entries = trace.race?.entries;
+    if (!names || !entries) return null;
+    const out: { fk: FkState; colour: string }[] = [];
+    names.forEach((name, i) => {
+      const at = (e as unknown as Record<string, { event?: number; kind?: SolverKind } | undefined>)[name];
+      const ev = at?.event !== undefined ? entries[i]?.trace.events[at.event] : undefined;
+      if (!ev) return;
+      const fk = (this.contestantFk[i] ??= createFkState(this.skeleton));
+      forwardKinematics(this.skeleton, ev.theta, fk);
+      out.push({ fk, colour: methodColors[at?.kind ?? entries[i].kind] ?? methodColors.lm });
+    });
+    return out.length > 0 ? out : null;
+  }
+
   /** Labels and highlight rings, rebuilt per step (a handful of elements). */
   private buildLabels(state: StepState, trace: LessonTrace, cursor: number, highlights: readonly string[]): void {
     const ov = new Set(state.view.overlays);
@@ -143,7 +173,9 @@ export class LessonScene {
     const fkJoint = trace.kind === 'fk' && e && typeof e.joint === 'number' && e.type !== 'start' ? e.joint : Infinity;
     const frameJoint = trace.kind === 'fk-leaf-to-root' && e && typeof e.joint === 'number'
       ? (e.type === 'start' ? e.joint : this.skeleton.parents[e.joint]) : -2;
-    const showNames = ov.has('labels') || ov.has('positions');
+    // In a race the figure is four arms: names on one of them would mislead.
+    const wantNames = ov.has('labels') || ov.has('positions');
+    const showNames = wantNames && trace.kind !== 'race';
     // A character's two dozen names would cover it: there only the highlighted ones and the root.
     const crowded = this.skeleton.jointCount > 12;
     this.skeleton.joints.forEach((j) => {
@@ -162,7 +194,7 @@ export class LessonScene {
       this.layer.appendChild(el);
       this.labels.push({ el, joint: j.index });
     });
-    if (this.target && this.scene.handle.object.visible && (showNames || hl.has('target'))) {
+    if (this.target && this.scene.handle.object.visible && (wantNames || hl.has('target'))) {
       const el = document.createElement('div');
       el.className = 'lv-label target' + (hl.has('target') ? ' hl' : '');
       el.textContent = 'target x̃';
@@ -315,21 +347,24 @@ export class LessonScene {
     return box[0] < f[0] - pad || box[1] < f[1] - pad || box[2] < f[2] - pad || box[3] > f[3] + pad || box[4] > f[4] + pad || box[5] > f[5] + pad;
   }
 
-  /** [minX, minY, minZ, maxX, maxY, maxZ] over the trace's poses (up to 200 of them) and the target. */
+  /** [minX, minY, minZ, maxX, maxY, maxZ] over the trace's poses (up to 200 of each trace) and the target. */
   private contentBox(run: StepRun, workspace: boolean): number[] {
     const b = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
     const add = (x: number, y: number, z: number) => {
       b[0] = Math.min(b[0], x); b[1] = Math.min(b[1], y); b[2] = Math.min(b[2], z);
       b[3] = Math.max(b[3], x); b[4] = Math.max(b[4], y); b[5] = Math.max(b[5], z);
     };
-    const ev = run.trace.events;
-    const every = Math.max(1, Math.ceil(ev.length / 200));
     const fk = this.fkGhost;
-    for (let i = 0; i < ev.length; i = i === ev.length - 1 ? ev.length : Math.min(i + every, ev.length - 1)) {
-      const theta = ev[i].theta as number[] | undefined;
-      if (!theta) continue;
-      forwardKinematics(this.skeleton, theta, fk);
-      for (let j = 0; j < this.skeleton.jointCount; j++) add(fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]);
+    // A race draws every contestant's poses: frame all of their traces, not only the first's.
+    const traces = run.trace.kind === 'race' && run.trace.race ? run.trace.race.entries.map((e) => e.trace.events) : [run.trace.events];
+    for (const ev of traces) {
+      const every = Math.max(1, Math.ceil(ev.length / 200));
+      for (let i = 0; i < ev.length; i = i === ev.length - 1 ? ev.length : Math.min(i + every, ev.length - 1)) {
+        const theta = ev[i].theta as ArrayLike<number> | undefined;
+        if (!theta) continue;
+        forwardKinematics(this.skeleton, theta, fk);
+        for (let j = 0; j < this.skeleton.jointCount; j++) add(fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]);
+      }
     }
     if (!Number.isFinite(b[0])) add(0, 0, 0);
     if (run.problem) for (const e of run.problem.effectors) add(e.target[0], e.target[1], e.target[2]);

@@ -23,6 +23,7 @@ import { FormulaPanel } from '../formula-panel';
 import { PlaybackBar, type PlaybackModel } from '../playback-bar';
 import { TracePlots, type PlotSeries } from '../plots';
 import { mountNarration, liveValuesAt } from '../lesson/narration';
+import { escapeHtml } from '../lesson/markdown';
 import { textNumber } from '../tex';
 import { palette } from '../../scene/palette';
 import { mountThetaSpacePanel, type ThetaSpacePanel } from '../theta-space/panel';
@@ -736,6 +737,17 @@ class LessonView {
     const { state, run } = this.outcome;
     const ov = new Set(state.view.overlays);
     const sw = (c: string, t: string) => `<span class="sw" style="background:${c}"></span>${t}`;
+    if (run.trace.kind === 'race' && run.trace.race) {
+      // The figure is one arm per method, in the method's colour (scene-host.ts): say which is which.
+      const names = (run.trace.summary.contestants as string[] | undefined) ?? [];
+      let race = '';
+      run.trace.race.entries.forEach((e, i) => {
+        const label = names[i] && names[i] !== e.kind.replace(/-/g, '_') ? `${methodShort[e.kind]} (${escapeHtml(names[i])})` : methodShort[e.kind];
+        race += sw(methodColors[e.kind], label);
+      });
+      this.legend.innerHTML = race + (run.problem ? sw(palette.target, 'target x̃') : '');
+      return;
+    }
     let html = sw(palette.effector, 'effector');
     if (run.problem) html += sw(palette.target, 'target x̃');
     if (run.trace.kind === 'solve') {
@@ -800,6 +812,7 @@ class LessonView {
       events: o?.ok ? o.run.trace.events.length : 0, error: typeof e?.error === 'number' ? e.error : null,
       eventType: e?.type ?? null, playing: this.playing, announced: this.announcer.last,
       theta: !!this.theta, canvas: !!this.scene, title: this.step?.title ?? null, renderMs: this.renderMs,
+      racePoses: this.scene?.racePosesShown ?? [], legend: this.legend.textContent ?? '',
       steps: this.lesson.steps.map((x) => ({ number: x.number, id: x.id ?? null, title: x.title ?? null })),
     };
   }

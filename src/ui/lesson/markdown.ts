@@ -46,7 +46,7 @@ export function isLocalImage(src: string): boolean {
   return !SCHEME.test(u) && !/^[\\/]{2}/.test(u);
 }
 
-function escapeHtml(s: string): string {
+export function escapeHtml(s: string): string {
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&#39;');
 }
 
