@@ -9,7 +9,7 @@
 import type { Problem } from '../solvers/problem';
 import { createGeometricJacobian, geometricJacobian } from '../solvers/jacobian';
 import { createObjective, evaluateError } from './objective';
-import { svd } from './linalg';
+import { sortedSvd } from './svd-sorted';
 
 export interface Conditioning {
   /** σ_1 ≥ … ≥ σ_k ≥ 0, k = min(rows, cols). */
@@ -18,13 +18,13 @@ export interface Conditioning {
   readonly sigmaMin: number;
   /** σ_max / σ_min; Infinity when σ_min = 0 (J loses rank), 1 for a zero J by convention (every direction equally dead). */
   readonly cond: number;
-  /** Number of σ above the rank tolerance (see linalg.svd). */
+  /** Number of σ above the rank tolerance (see svd-sorted.ts). */
   readonly rank: number;
 }
 
 /** σ, σ_min and cond(J) of a rows × cols Jacobian. */
 export function conditioning(J: ArrayLike<number>, rows: number, cols: number): Conditioning {
-  const { sigma } = svd(J, rows, cols);
+  const { sigma } = sortedSvd(J, rows, cols);
   const s = Array.from(sigma);
   const sigmaMax = s.length ? s[0] : 0;
   const sigmaMin = s.length ? s[s.length - 1] : 0;
@@ -56,7 +56,7 @@ export function manipulabilityEllipsoid(J: ArrayLike<number>, rows: number, cols
   if (!Number.isInteger(effector) || effector < 0 || 3 * effector + 3 > rows) throw new Error(`manipulabilityEllipsoid: no effector ${effector} in a J with ${rows} rows`);
   const Je = new Float64Array(3 * cols);
   for (let i = 0; i < 3 * cols; i++) Je[i] = J[3 * effector * cols + i];
-  const { sigma, U } = svd(Je, 3, cols);
+  const { sigma, U } = sortedSvd(Je, 3, cols);
   const k = sigma.length;
   const radii = [0, 0, 0] as [number, number, number];
   const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as Ellipsoid['axes'];

@@ -11,7 +11,7 @@ export * from './basin';
 export * from './evaluations';
 export * from './race';
 export * from './batch';
-export * from './linalg';
+export * from './svd-sorted';
 export * from './conditioning';
 export * from './status';
 export * from './random';

@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import '../test-utils';
-import { conditioning, manipulabilityEllipsoid, svd, symmetricEigen } from '../../src/analysis';
+import { conditioning, manipulabilityEllipsoid, sortedSvd } from '../../src/analysis';
+import { symmetricEigen } from './symmetric-eigen';
+import { createSvdWorkspace, svd } from '../../src/solvers/linalg';
 
 /** U Σ Vᵀ as a rows × cols row-major matrix. */
 function recompose(U: Float64Array, sigma: Float64Array, V: Float64Array, m: number, n: number): Float64Array {
@@ -23,11 +25,11 @@ function armJacobian(l1: number, l2: number, t1: number, t2: number): number[] {
 
 const matrix = (m: number, n: number) => fc.array(fc.double({ min: -3, max: 3, noNaN: true }), { minLength: m * n, maxLength: m * n });
 
-describe('svd', () => {
+describe('sortedSvd', () => {
   it('recomposes J = U Σ Vᵀ with orthonormal V and descending σ ≥ 0, tall and wide', () => {
     for (const [m, n] of [[3, 2], [2, 3], [6, 4], [3, 7]] as const) {
       fc.assert(fc.property(matrix(m, n), (entries) => {
-        const { U, sigma, V } = svd(entries, m, n);
+        const { U, sigma, V } = sortedSvd(entries, m, n);
         const k = Math.min(m, n);
         expect(sigma).toHaveLength(k);
         for (let q = 0; q + 1 < k; q++) expect(sigma[q]).toBeGreaterThanOrEqual(sigma[q + 1]);
@@ -43,14 +45,71 @@ describe('svd', () => {
   });
 
   it('gives σ = 0 and no NaN for a zero or rank-deficient J', () => {
-    const zero = svd(new Float64Array(6), 3, 2);
+    const zero = sortedSvd(new Float64Array(6), 3, 2);
     expect(Array.from(zero.sigma)).toEqual([0, 0]);
     expect(Array.from(zero.U).every(Number.isFinite)).toBe(true);
     // The stretched 2-link arm: both columns parallel, rank 1.
     const J = armJacobian(1, 1, 0.4, 0);
-    const s = svd(J, 3, 2);
+    const s = sortedSvd(J, 3, 2);
     expect(s.sigma[1]).toBe(0);
     expect(Array.from(s.U).every(Number.isFinite)).toBe(true);
+  });
+});
+
+/** max |QᵀQ − I| of a rows × k row-major matrix. */
+function orthonormalError(Q: Float64Array, rows: number, k: number): number {
+  let worst = 0;
+  for (let a = 0; a < k; a++) for (let b = 0; b < k; b++) {
+    let d = 0;
+    for (let r = 0; r < rows; r++) d += Q[r * k + a] * Q[r * k + b];
+    worst = Math.max(worst, Math.abs(d - (a === b ? 1 : 0)));
+  }
+  return worst;
+}
+
+describe('sortedSvd (adapting the solvers\' svd)', () => {
+  it('gives the solvers\' own σ (the ones Gauss–Newton uses), sorted', () => {
+    fc.assert(fc.property(matrix(3, 5), matrix(6, 2), (wide, tall) => {
+      for (const [J, m, n] of [[wide, 3, 5], [tall, 6, 2]] as const) {
+        const ws = svd(createSvdWorkspace(m, n), J, m, n);
+        const theirs = Array.from(ws.s.subarray(0, ws.k)).sort((a, b) => b - a);
+        expect(Array.from(sortedSvd(J, m, n).sigma)).toBeCloseToArray(theirs, 1e-12);
+      }
+    }), { seed: 42, numRuns: 100 });
+  });
+
+  it('keeps U and V orthonormal for rank-deficient J, completing the directions of σ = 0, tall and wide', () => {
+    const vec = (k: number) => fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: k, maxLength: k });
+    for (const [m, n] of [[5, 3], [3, 5], [3, 3]] as const) {
+      fc.assert(fc.property(vec(m), vec(n), (a, b) => {
+        // Rank one (or zero): J = a bᵀ.
+        const J = new Float64Array(m * n);
+        for (let r = 0; r < m; r++) for (let c = 0; c < n; c++) J[r * n + c] = a[r] * b[c];
+        const { U, sigma, V } = sortedSvd(J, m, n);
+        const k = Math.min(m, n);
+        for (let q = 1; q < k; q++) expect(sigma[q]).toBe(0);
+        expect(sigma[0]).toBeCloseTo(Math.hypot(...a) * Math.hypot(...b), 10);
+        expect(orthonormalError(U, m, k)).toBeLessThan(1e-10);
+        expect(orthonormalError(V, n, k)).toBeLessThan(1e-10);
+        expect(recompose(U, sigma, V, m, n)).toBeCloseToArray(J, 1e-11);
+      }), { seed: 42, numRuns: 100 });
+    }
+  });
+
+  it('scales: σ(cJ) = |c| σ(J) with the same vectors, down to 1e−160 and up to 1e+160 (no underflow in the sweeps)', () => {
+    const J = [0.3, -1.2, 2.0, 0.7, -0.4, 1.1];
+    const ref = sortedSvd(J, 3, 2);
+    for (const c of [1e-160, 1e160, -3]) {
+      const s = sortedSvd(J.map((v) => c * v), 3, 2);
+      expect(Array.from(s.sigma, (v) => v / Math.abs(c))).toBeCloseToArray(ref.sigma, 1e-12);
+      expect(orthonormalError(s.U, 3, 2)).toBeLessThan(1e-12);
+      expect(orthonormalError(s.V, 2, 2)).toBeLessThan(1e-12);
+    }
+  });
+
+  it('rejects a matrix whose size does not match its entries', () => {
+    expect(() => sortedSvd([1, 2, 3], 2, 2)).toThrow(/2 × 2 matrix needs 4 entries, got 3/);
+    expect(() => sortedSvd([], 0, 2)).toThrow(/at least 1 × 1/);
   });
 });
 
