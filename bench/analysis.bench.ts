@@ -15,6 +15,8 @@ const arm4 = createProblem({ skeleton: planarArm([0.8, 0.7, 0.6, 0.5]), effector
 
 describe('landscape (budget: 200 × 200 < 1000 ms)', () => {
   bench('2-link arm, 200 × 200', () => { runJob(landscapeJob(arm2, { resolution: 200 })); }, { iterations: 5 });
+  // What the θ-space panel asks the worker for: the values and 12 iso-lines.
+  bench('2-link arm, 200 × 200 with 12 iso-lines (the θ-space panel)', () => { runJob(landscapeJob(arm2, { resolution: 200, isoLevels: 12 })); }, { iterations: 5 });
   bench('4-link arm slice, 200 × 200', () => { runJob(landscapeJob(arm4, { dofs: [1, 2], resolution: 200 })); }, { iterations: 5 });
 });
 
