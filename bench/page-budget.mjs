@@ -4,10 +4,16 @@
 //    (≤ 350 KB), for the home page and for a playground link;
 //  - interactive: from navigation start to the playground's 'kinelab:interactive' mark (≤ 2 s);
 //  - JS per frame while dragging the 20-joint chain with LM (≤ 4 ms): the frame callbacks'
-//    time (live solve + scene update), and the renderer.render call's time, per frame.
+//    time (live solve + scene update), and the renderer.render call's time, per frame;
+//  - the analysis views (issue #6, ≤ 50 ms): the longest main-thread task while the two
+//    100 × 100 basin maps, the 200 × 200 θ-space landscape and a 300-target race batch
+//    compute in the worker, counting the tasks that draw their results. Each is run a few
+//    times at a laptop's and a projector's size; with a load average above the core count
+//    the figures measure the machine's other work as much as the page's, so it is printed.
 import { readFile } from 'node:fs/promises';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
+import { cpus, loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 import { serve } from '../scripts/serve.mjs';
 
@@ -80,5 +86,52 @@ const f = stat(frames), r = stat(renderTimes);
 console.log(`drag chain20 + LM: ${f.n} frames; JS in frame callbacks (solve + scene): median ${ms(f.median)}, p95 ${ms(f.p95)}, max ${ms(f.max)}`);
 console.log(`                   renderer.render JS: median ${ms(r.median)}, p95 ${ms(r.p95)}, max ${ms(r.max)}`);
 console.log(`                   target now (${p.target.map((v) => v.toFixed(2)).join(', ')}), recorded solve: error ${p.error?.toExponential(2)}, ${p.status}`);
+
+// The analysis views: the longest long task that starts while the worker computes.
+const WATCH = () => {
+  window.__tasks = [];
+  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+  // From the first view's 'computing' (or the race batch's 'running') to every one 'ready' ('done').
+  new MutationObserver(() => {
+    const els = [...document.querySelectorAll('.basin-side, .theta-space')];
+    const race = document.querySelector('.race');
+    if (!window.__from && (els.some((x) => x.dataset.state === 'computing') || race?.dataset.batch === 'running')) window.__from = performance.now();
+    const ready = race ? race.dataset.batch === 'done' : els.length > 0 && els.every((x) => x.dataset.state === 'ready');
+    if (window.__from && !window.__to && ready) window.__to = performance.now();
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state', 'data-batch'] });
+};
+const longestInWindow = () => page2.evaluate(() => Math.max(0, ...window.__tasks.filter(([t]) => t >= window.__from && t <= window.__to).map(([, d]) => d)));
+let page2;
+async function analysisRun(route, viewport, start) {
+  page2 = await browser.newPage({ viewport });
+  await page2.addInitScript(WATCH);
+  await page2.goto(site.url + route);
+  if (start) await start(page2);
+  await page2.waitForFunction(() => window.__to > 0, undefined, { timeout: 120_000 });
+  // Let the task that drew the result end, so it is observed too.
+  await page2.waitForTimeout(300);
+  const longest = await longestInWindow();
+  const span = await page2.evaluate(() => window.__to - window.__from);
+  await page2.close();
+  return { longest, span };
+}
+const raceStart = async (p) => {
+  await p.waitForSelector('.race-plot .u-over', { timeout: 30_000 });
+  await p.waitForTimeout(500);
+  await p.fill('.race-batch-bar input[type=number]', '300');
+  await p.click('.race-batch-run');
+};
+const views = [
+  ['basin maps 2 × 100 × 100 (GN, LM)', '#/basin?chain=arm2&a=gn&b=lm&res=100', null],
+  ['θ-space landscape 200 × 200', '#/theta-space?chain=arm2&solver=lm&scaling=marquardt', null],
+  ['race batch, 300 targets × 4', '#/race', raceStart],
+];
+for (const [name, route, start] of views) {
+  for (const viewport of [{ width: 1280, height: 800 }, { width: 1920, height: 1080 }]) {
+    const runs = [];
+    for (let i = 0; i < 3; i++) runs.push({ ...(await analysisRun(route, viewport, start)), load: loadavg()[0] });
+    console.log(`${name} at ${viewport.width}×${viewport.height}: longest main-thread task while computing ${runs.map((r) => `${r.longest.toFixed(0)} ms`).join(', ')} (window ${runs.map((r) => r.span.toFixed(0)).join(', ')} ms; load ${runs.map((r) => r.load.toFixed(1)).join(', ')} on ${cpus().length} cores)`);
+  }
+}
 await browser.close();
 await site.close();
