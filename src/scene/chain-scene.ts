@@ -10,6 +10,7 @@ import { ChainView } from './chain-view';
 import { EllipsoidView, type EllipsoidShape } from './ellipsoid-view';
 import { OverlayView } from './overlay-view';
 import { palette } from './palette';
+import { PointCloud } from './point-cloud';
 import { TargetHandle, type TargetHandleEvents } from './target-handle';
 import { Viewport, type FrameCallback, type FrameStats } from './viewport';
 import { WorkspaceView } from './workspace-view';
@@ -55,6 +56,8 @@ export class ChainScene {
   readonly overlays: OverlayView;
   readonly handle: TargetHandle;
   readonly ellipsoid: EllipsoidView;
+  /** Dots with a colour each (a batch's targets by outcome); empty unless set. */
+  readonly cloud: PointCloud;
   private readonly workspace: WorkspaceView;
   private readonly scale: number;
   /** Contestants' poses in a race, one tinted view per colour (made on first use). */
@@ -94,7 +97,8 @@ export class ChainScene {
     this.ghost.visible = false;
     this.overlays = new OverlayView(s);
     this.ellipsoid = new EllipsoidView(s);
-    this.viewport.scene.add(this.chain, this.ghost, this.overlays, this.ellipsoid);
+    this.cloud = new PointCloud(0.06 * s);
+    this.viewport.scene.add(this.chain, this.ghost, this.overlays, this.ellipsoid, this.cloud);
 
     this.handle = new TargetHandle(this.viewport, s, planar, options.handle);
     this.handle.set(options.target[0], options.target[1], options.target[2]);
@@ -140,6 +144,12 @@ export class ChainScene {
       view.visible = true;
       view.update(fk);
     });
+    this.viewport.requestRender();
+  }
+
+  /** Dots at points[3i…3i+2], i < count, each in colours[i]; count 0 hides them. */
+  setPoints(points: ArrayLike<number>, colours: readonly string[], count: number): void {
+    this.cloud.set(points, colours, count);
     this.viewport.requestRender();
   }
 

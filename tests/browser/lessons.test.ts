@@ -28,7 +28,7 @@ interface StepInfo { number: number; id: string | null; title: string | null }
 interface LessonProbe {
   lesson: string; step: number; count: number; id: string | null; title: string | null; ok: boolean; fault: string | null;
   cursor: number; events: number; error: number | null; canvas: boolean; announced: string; steps: StepInfo[]; mode: string;
-  racePoses: { colour: string; effector: [number, number, number] }[]; legend: string;
+  racePoses: { colour: string; effector: [number, number, number] }[]; batchTargets: number; legend: string;
 }
 
 const probe = (p: Page) => p.evaluate(() => (window as unknown as { kinelab: { lesson: { probe(): unknown } } }).kinelab.lesson.probe()) as Promise<LessonProbe>;
@@ -168,8 +168,8 @@ describe('a lesson', () => {
     expect(real()).toEqual([]);
   });
 
-  it('draws a race as one arm per method in its colour, and the arms move with the cursor', async () => {
-    await page.evaluate(() => { location.hash = '#/lesson/race/2'; });
+  it('draws a race as one arm per method in its colour and a batch as its targets, and both follow the cursor', async () => {
+    await page.goto(`${site.url}#/lesson/race/2`);
     const one = await showing(page, 'race', 2);
     // After one iteration each: four arms, four colours, named in the legend.
     expect(one.racePoses).toHaveLength(4);
@@ -182,6 +182,15 @@ describe('a lesson', () => {
     const two = await probe(page);
     expect(two.cursor).toBe(one.cursor + 1);
     expect(two.racePoses.map((p) => p.effector)).not.toEqual(one.racePoses.map((p) => p.effector));
+    // A batch draws its targets so far as dots, coloured by who missed them.
+    await page.evaluate(() => { location.hash = '#/lesson/race/8'; });
+    const batch = await showing(page, 'race', 8);
+    expect(batch.batchTargets).toBe(200);
+    expect(batch.legend).toMatch(/every method converged.*missed by CCD/);
+    await page.keyboard.press('Home');
+    expect((await probe(page)).batchTargets).toBe(0);
+    await page.keyboard.press('Shift+ArrowRight');
+    expect((await probe(page)).batchTargets).toBe(1);
     // A plain solve step draws the chain itself again, with no race arms.
     await page.evaluate(() => { location.hash = '#/lesson/ccd/1'; });
     expect((await showing(page, 'ccd', 1)).racePoses).toEqual([]);

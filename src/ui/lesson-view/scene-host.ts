@@ -14,6 +14,7 @@ import { chainReach } from '../../app/chains';
 import { eventOverlay } from '../../app/playground/event-overlay';
 import { textNumber } from '../tex';
 import { methodColors } from '../race/method-colors';
+import { palette } from '../../scene/palette';
 import type { SolverKind } from '../../trace/trace';
 
 export interface SceneEvents {
@@ -33,6 +34,15 @@ const DIRECTIONS: Record<string, [number, number, number]> = {
 
 interface Label { el: HTMLElement; joint: number; special?: string }
 
+/**
+ * A batch target's dot: ink when every method converged on it, the colour of the one
+ * method that missed it, or the step colour when several did.
+ */
+export function batchDotColour(missedBy: readonly SolverKind[]): string {
+  if (missedBy.length === 0) return palette.target;
+  return missedBy.length === 1 ? methodColors[missedBy[0]] : palette.step;
+}
+
 export class LessonScene {
   readonly scene: ChainScene;
   readonly planar: boolean;
@@ -41,6 +51,10 @@ export class LessonScene {
   private readonly ghostTheta: Float64Array;
   /** A race's poses at the cursor, one FK state per contestant (made on first use). */
   private readonly contestantFk: FkState[] = [];
+  /** A batch's targets (first effector) and their colours by outcome, kept per trace. */
+  private batchDots: { trace: LessonTrace; points: Float64Array; colours: string[] } | null = null;
+  /** How many of a batch's targets the figure shows (for tests). */
+  batchTargetsShown = 0;
   /** What the figure shows of a race at the cursor: each contestant's colour and effector (for tests). */
   racePosesShown: { colour: string; effector: [number, number, number] }[] = [];
   private readonly layer = document.createElement('div');
@@ -107,13 +121,17 @@ export class LessonScene {
     // The target: only where the step has one (not in an FK step).
     const t = run.problem ? run.problem.effectors[0].target : null;
     this.target = t ? [t[0], t[1], t[2]] : null;
-    s.handle.object.visible = this.target !== null && (ov.has('target') || trace.kind === 'solve');
+    // A batch's event is one of its targets: the handle shows that one.
+    const batchTarget = trace.kind === 'batch' && e && Array.isArray((e as { target?: unknown }).target) ? (e as unknown as { target: number[] }).target : null;
+    if (batchTarget) this.target = [batchTarget[0], batchTarget[1], batchTarget[2]];
+    s.handle.object.visible = this.target !== null && (ov.has('target') || trace.kind === 'solve' || batchTarget !== null);
     if (this.target && !this.dragging) s.setTarget(...this.target);
     s.handle.enabled = this.target !== null && targetEditable;
 
     const o = s.overlays;
     o.hideAll();
     s.setGhost(null);
+    this.showBatchTargets(trace, e);
     const poses = trace.kind === 'race' && e ? this.racePoses(trace, e) : null;
     s.setContestants(poses);
     const k = this.effector;
@@ -159,6 +177,29 @@ export class LessonScene {
       out.push({ fk, colour: methodColors[at?.kind ?? entries[i].kind] ?? methodColors.lm });
     });
     return out.length > 0 ? out : null;
+  }
+
+  /**
+   * A batch's targets up to the cursor's as dots coloured by batchDotColour, so the
+   * misses show where they cluster (near the edge of the reach, mostly).
+   */
+  private showBatchTargets(trace: LessonTrace, e: TraceEvent | undefined): void {
+    const batch = trace.kind === 'batch' ? trace.batch : undefined;
+    if (!batch || !e) { this.scene.setPoints([], [], 0); this.batchTargetsShown = 0; return; }
+    if (this.batchDots?.trace !== trace) {
+      const m = batch.targets.length / Math.max(batch.count, 1);
+      const points = new Float64Array(3 * batch.count);
+      const colours: string[] = [];
+      for (let t = 0; t < batch.count; t++) {
+        points.set(batch.targets.subarray(t * m, t * m + 3), 3 * t);
+        const missed = batch.solvers.filter((sv) => sv.status[t] !== 'converged');
+        colours.push(batchDotColour(missed.map((sv) => sv.kind)));
+      }
+      this.batchDots = { trace, points, colours };
+    }
+    const index = typeof (e as { index?: unknown }).index === 'number' ? (e as unknown as { index: number }).index : 0;
+    this.batchTargetsShown = Math.min(index, batch.count);
+    this.scene.setPoints(this.batchDots.points, this.batchDots.colours, this.batchTargetsShown);
   }
 
   /** Labels and highlight rings, rebuilt per step (a handful of elements). */
@@ -365,6 +406,11 @@ export class LessonScene {
         forwardKinematics(this.skeleton, theta, fk);
         for (let j = 0; j < this.skeleton.jointCount; j++) add(fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]);
       }
+    }
+    if (run.trace.kind === 'batch' && run.trace.batch) {
+      const { targets, count } = run.trace.batch;
+      const m = targets.length / Math.max(count, 1);
+      for (let t = 0; t < count; t++) add(targets[t * m], targets[t * m + 1], targets[t * m + 2]);
     }
     if (!Number.isFinite(b[0])) add(0, 0, 0);
     if (run.problem) for (const e of run.problem.effectors) add(e.target[0], e.target[1], e.target[2]);

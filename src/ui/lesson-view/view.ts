@@ -35,7 +35,7 @@ import { renderLessonCatalog } from '../lesson-catalog/catalog';
 import { issueLines, lessonLibrary, LESSONS_UPDATED, type LessonEntry } from './library';
 import { lessonHash, readLessonLink, type LessonLink, type StepOverrides } from './link';
 import { prepareBvh, runLessonStep, type StepOutcome } from './run-step';
-import { LessonScene } from './scene-host';
+import { batchDotColour, LessonScene } from './scene-host';
 import { lessonFormula } from './formulas';
 import { describeStop, hasFinerEvents, stopAt, stopsOf } from './positions';
 import { RacePlot } from '../race/race-plot';
@@ -748,6 +748,17 @@ class LessonView {
       this.legend.innerHTML = race + (run.problem ? sw(palette.target, 'target x̃') : '');
       return;
     }
+    if (run.trace.kind === 'batch' && run.trace.batch) {
+      // The dots are the batch's targets so far, by outcome (scene-host.ts).
+      const { solvers, count } = run.trace.batch;
+      const seen = new Set<string>();
+      for (let t = 0; t < count; t++) seen.add(batchDotColour(solvers.filter((sv) => sv.status[t] !== 'converged').map((sv) => sv.kind)));
+      let batch = sw(palette.target, 'target: every method converged');
+      for (const sv of solvers) if (seen.has(methodColors[sv.kind])) batch += sw(methodColors[sv.kind], `missed by ${methodShort[sv.kind]} only`);
+      if (seen.has(palette.step)) batch += sw(palette.step, 'missed by several');
+      this.legend.innerHTML = sw(palette.effector, 'effector (start pose)') + batch;
+      return;
+    }
     let html = sw(palette.effector, 'effector');
     if (run.problem) html += sw(palette.target, 'target x̃');
     if (run.trace.kind === 'solve') {
@@ -812,7 +823,7 @@ class LessonView {
       events: o?.ok ? o.run.trace.events.length : 0, error: typeof e?.error === 'number' ? e.error : null,
       eventType: e?.type ?? null, playing: this.playing, announced: this.announcer.last,
       theta: !!this.theta, canvas: !!this.scene, title: this.step?.title ?? null, renderMs: this.renderMs,
-      racePoses: this.scene?.racePosesShown ?? [], legend: this.legend.textContent ?? '',
+      racePoses: this.scene?.racePosesShown ?? [], batchTargets: this.scene?.batchTargetsShown ?? 0, legend: this.legend.textContent ?? '',
       steps: this.lesson.steps.map((x) => ({ number: x.number, id: x.id ?? null, title: x.title ?? null })),
     };
   }
