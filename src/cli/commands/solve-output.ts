@@ -18,6 +18,8 @@
 import type { Io } from '../command';
 
 const F64 = new Float64Array(1);
+/** The number being printed, handed from number() to shortest(). */
+const X = new Float64Array(1);
 const U32 = new Uint32Array(F64.buffer);
 /** Veltkamp's splitter 2^27 + 1: a = a_hi + a_lo with 26-bit halves. */
 const SPLIT = 134217729;
@@ -30,6 +32,20 @@ for (let k = 0; k < 46; k++) {
   P10_HI[k] = hi;
   P10_LO[k] = Number(exact - BigInt(hi));
 }
+/** Veltkamp's halves of P10_HI[k], for Dekker's product. */
+const P10_HI_H = new Float64Array(46);
+const P10_HI_L = new Float64Array(46);
+/** 1 / 10^j (rounded), j = 0 … 8. */
+const INV_P10 = new Float64Array(9);
+for (let k = 0; k < 46; k++) {
+  const b = P10_HI[k], t = SPLIT * b;
+  P10_HI_H[k] = t - (t - b);
+  P10_HI_L[k] = b - P10_HI_H[k];
+  if (k < 9) INV_P10[k] = 1 / b;
+}
+/** Half the gap above a double of biased exponent be: 2^(be − 1023 − 53) (used for be > 54). */
+const HALF_GAP = new Float64Array(2048);
+for (let be = 55; be < 2047; be++) HALF_GAP[be] = 2 ** (be - 1076);
 const LOG10_2 = 0.30102999566398120;
 /** "00" … "99" in ASCII: the digits of i are PAIRS[2i] and PAIRS[2i + 1]. */
 const PAIRS = new Uint8Array(200);
@@ -145,11 +161,15 @@ export class JsonLines {
     if (x === 0) { this.byte(48); return; }
     if (!Number.isFinite(x)) { this.text('null'); return; }
     this.reserve(32);
-    if (!this.shortest(x)) this.text(String(x));
+    // x goes over in X, not as an argument: a double passed to a call that is not
+    // inlined is boxed (a heap allocation per number, 1.7 million for 50,000 targets).
+    X[0] = x;
+    if (!this.shortest()) this.text(String(x));
   }
 
-  /** Writes the shortest round-trip text of a finite x ≠ 0; false (nothing written) when unsure. */
-  private shortest(x: number): boolean {
+  /** Writes the shortest round-trip text of the finite x = X[0] ≠ 0; false (nothing written) when unsure. */
+  private shortest(): boolean {
+    const x = X[0];
     const v = x < 0 ? -x : x;
     F64[0] = v;
     const be = U32[1] >>> 20; // biased exponent (v > 0: the sign bit is clear)
@@ -162,25 +182,23 @@ export class JsonLines {
     let hi: number, lo: number;
     for (let pass = 0; ; pass++) {
       // V = v (P_hi + P_lo): Dekker's exact product v P_hi = hi + err, plus v P_lo.
-      const b = P10_HI[k];
-      hi = v * b;
-      let t = SPLIT * v;
+      hi = v * P10_HI[k];
+      const t = SPLIT * v;
       const ah = t - (t - v), al = v - ah;
-      t = SPLIT * b;
-      const bh = t - (t - b), bl = b - bh;
+      const bh = P10_HI_H[k], bl = P10_HI_L[k];
       lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl + v * P10_LO[k];
       if (hi > 1e17 || (hi === 1e17 && lo >= 0)) { if (pass > 0 || k === 0) return false; k--; continue; }
       if (hi < 1e16 || (hi === 1e16 && lo < 0)) return false;
       break;
     }
     // Half the gap to the next double up, 2^(e2−53), and down (half that below a power of two), scaled.
-    U32[1] = (be - 53) << 20; U32[0] = 0;
-    const half = F64[0];
+    const half = HALF_GAP[be];
     const wHi = half * P10_HI[k] + half * P10_LO[k];
     const wLo = pow2 ? 0.5 * wHi : wHi;
     // V = A·10^8 + t with A an integer (9 digits) and t ∈ [0, 10^8) (error < 10^-8).
-    let A = Math.floor(hi / 1e8);
-    let B = hi - A * 1e8; // exact: A·10^8 and the difference are representable
+    // ⌊hi · 10^-8⌋ may be one off ⌊hi / 10^8⌋ (a multiply is faster than a divide): the tests below put it right.
+    let A = Math.floor(hi * 1e-8);
+    let B = hi - A * 1e8; // exact: A·10^8 (A·5^8 < 2^53) and the difference are representable
     if (B < 0) { A -= 1; B += 1e8; } else if (B >= 1e8) { A += 1; B -= 1e8; }
     let t = B + lo;
     if (t < 0) { A -= 1; t += 1e8; } else if (t >= 1e8) { A += 1; t -= 1e8; }
@@ -191,7 +209,8 @@ export class JsonLines {
       let rr: number, up: number;
       if (jj <= 8) {
         const M = P10_HI[jj];
-        const q = Math.floor(t / M);
+        // q may be one off ⌊t / M⌋ (a multiply, not a divide): rr is exact either way and put right below.
+        const q = Math.floor(t * INV_P10[jj]);
         rr = t - q * M;
         if (rr < 0) rr += M; else if (rr >= M) rr -= M;
         up = M - rr;
@@ -218,44 +237,46 @@ export class JsonLines {
       T = 0;
       if (!down) A = A - (A % P10_HI[j - 8]) + P10_HI[j - 8];
     }
-    // Digits d1 … d17 of C (or "1" when C = 10^17); value = 0.d1d2… × 10^n.
-    const d = this.digits;
-    let p: number, n: number;
-    if (A >= 1e9) { d[0] = 49; p = 1; n = 18 - k; } else {
-      // Two digits at a time from PAIRS. q = ⌊a · 0.01⌋ is ⌊a / 100⌋ for 0 ≤ a < 2^31: the
-      // double 0.01 is a hair above 1/100, so a multiple of 100 is not rounded down, and the
-      // excess (below 10^-9) cannot carry a remainder of 99 over the next integer.
-      let a = A | 0;
-      for (let i = 7; i > 0; i -= 2) { const q = (a * 0.01) | 0; const r = (a - 100 * q) << 1; d[i] = PAIRS[r]; d[i + 1] = PAIRS[r + 1]; a = q; }
-      d[0] = 48 + a;
-      let b = T | 0;
-      for (let i = 15; i > 8; i -= 2) { const q = (b * 0.01) | 0; const r = (b - 100 * q) << 1; d[i] = PAIRS[r]; d[i + 1] = PAIRS[r + 1]; b = q; }
-      p = 17 - j;
-      n = 17 - k;
-    }
-    this.layout(x < 0, p, n);
+    // C has p = 17 − j significant digits d1 … dp (or is 10^17: the one digit "1"), and
+    // the value is 0.d1d2…dp × 10^n.
+    if (A >= 1e9) this.layout(x < 0, 1, 18 - k, 1e8, 0);
+    else this.layout(x < 0, 17 - j, 17 - k, A, T);
     return true;
   }
 
-  /** Number::toString's layout of digits d[0…p) with value 0.d × 10^n (ECMA-262, Number::toString). */
-  private layout(negative: boolean, p: number, n: number): void {
-    const { buf, digits: d } = this;
+  /**
+   * Number::toString's layout (ECMA-262) of the digits of C = A·10^8 + T (17 digits; A
+   * = 10^8, T = 0 for the one digit "1"), of which the first p count, with value
+   * 0.d1d2…dp × 10^n. The digits are written straight into the buffer where they end up
+   * (one byte left of it where a decimal point goes in after n of them), so nothing is
+   * copied but the n ≤ 21 digits before a point. reserve(32) has made room for all 17.
+   */
+  private layout(negative: boolean, p: number, n: number, A: number, T: number): void {
+    const { buf } = this;
     let pos = this.pos;
     if (negative) buf[pos++] = 45; // -
     if (p <= n && n <= 21) {
-      for (let i = 0; i < p; i++) buf[pos++] = d[i];
-      for (let i = p; i < n; i++) buf[pos++] = 48;
+      // ddd000: the digits, then zeros up to the point.
+      digits17(buf, pos, A, T);
+      for (let i = p; i < n; i++) buf[pos + i] = 48;
+      pos += n;
     } else if (0 < n && n <= 21) {
-      for (let i = 0; i < n; i++) buf[pos++] = d[i];
-      buf[pos++] = 46; // .
-      for (let i = n; i < p; i++) buf[pos++] = d[i];
+      // dd.ddd: written one byte right, the n digits before the point moved back.
+      digits17(buf, pos + 1, A, T);
+      for (let i = 0; i < n; i++) buf[pos + i] = buf[pos + i + 1];
+      buf[pos + n] = 46; // .
+      pos += p + 1;
     } else if (-6 < n && n <= 0) {
+      // 0.000ddd
       buf[pos++] = 48; buf[pos++] = 46;
       for (let i = n; i < 0; i++) buf[pos++] = 48;
-      for (let i = 0; i < p; i++) buf[pos++] = d[i];
+      digits17(buf, pos, A, T);
+      pos += p;
     } else {
-      buf[pos++] = d[0];
-      if (p > 1) { buf[pos++] = 46; for (let i = 1; i < p; i++) buf[pos++] = d[i]; }
+      // d.ddde±x
+      digits17(buf, pos + 1, A, T);
+      buf[pos] = buf[pos + 1];
+      if (p > 1) { buf[pos + 1] = 46; pos += p + 1; } else pos += 1;
       buf[pos++] = 101; // e
       let e = n - 1;
       buf[pos++] = e < 0 ? 45 : 43;
@@ -266,6 +287,21 @@ export class JsonLines {
     }
     this.pos = pos;
   }
+}
+
+/**
+ * The 17 digits of A·10^8 + T (A < 10^9 with 9 digits, T < 10^8 with 8) into
+ * buf[at … at + 17), two at a time from PAIRS. q = ⌊a · 0.01⌋ is ⌊a / 100⌋ for
+ * 0 ≤ a < 2^31: the double 0.01 is a hair above 1/100, so a multiple of 100 is not
+ * rounded down, and the excess (below 10^-9) cannot carry a remainder of 99 over the
+ * next integer (checked for every a < 10^9).
+ */
+function digits17(buf: Uint8Array, at: number, A: number, T: number): void {
+  let a = A | 0;
+  for (let i = at + 7; i > at; i -= 2) { const q = (a * 0.01) | 0; const r = (a - 100 * q) << 1; buf[i] = PAIRS[r]; buf[i + 1] = PAIRS[r + 1]; a = q; }
+  buf[at] = 48 + a;
+  let b = T | 0;
+  for (let i = at + 15; i > at + 8; i -= 2) { const q = (b * 0.01) | 0; const r = (b - 100 * q) << 1; buf[i] = PAIRS[r]; buf[i + 1] = PAIRS[r + 1]; b = q; }
 }
 
 let scratchText = '';
