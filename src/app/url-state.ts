@@ -9,9 +9,9 @@ import { SOLVER_KINDS } from '../solvers/registry';
 
 export type Mode = 'ik' | 'fk';
 export type Granularity = 'iteration' | 'event';
-export type Overlay = 'frames' | 'hinges' | 'workspace' | 'jacobian' | 'residual' | 'ghost' | 'ellipsoid';
-export const OVERLAYS: readonly Overlay[] = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost', 'ellipsoid'];
-export const DEFAULT_OVERLAYS: readonly Overlay[] = ['hinges', 'jacobian', 'residual', 'ghost'];
+export type Overlay = 'frames' | 'hinges' | 'workspace' | 'jacobian' | 'residual' | 'ghost' | 'ellipsoid' | 'labels';
+export const OVERLAYS: readonly Overlay[] = ['frames', 'hinges', 'workspace', 'jacobian', 'residual', 'ghost', 'ellipsoid', 'labels'];
+export const DEFAULT_OVERLAYS: readonly Overlay[] = ['hinges', 'jacobian', 'residual', 'ghost', 'labels'];
 
 export type OptionValue = number | string | boolean;
 

@@ -96,6 +96,7 @@ const OVERLAY_LABELS: Record<Overlay, string> = {
   residual: 'residual r',
   ghost: 'ghost: other end of Δθ',
   ellipsoid: 'manipulability ellipsoid (J Jᵀ)',
+  labels: 'joint names',
 };
 
 export class ParamsPanel {

@@ -49,7 +49,7 @@ describe('readState', () => {
       'target: "x" is not a number',
       'theta0: expected 3 angles (one per DOF), got 2',
       't: expected an event index ≥ 0, got -1',
-      'show: unknown overlay "nope" (expected frames, hinges, workspace, jacobian, residual, ghost, ellipsoid)',
+      'show: unknown overlay "nope" (expected frames, hinges, workspace, jacobian, residual, ghost, ellipsoid, labels)',
     ]);
     expect(state).toEqual(base);
   });

@@ -62,9 +62,11 @@ export interface Probe {
   targetOnScreen: { x: number; y: number };
   handleAxis: string | null;
   effectorOnScreen: { x: number; y: number };
-  /** J's conditioning at the pose on screen, and whether the ellipsoid is drawn. */
+  /** The joint names shown over the 3D view, in joint order. */
+  jointLabels: string[];
   /** The θ-space panel, when shown: its data-state, the path points drawn and the cursor's pixel. */
   thetaSpace: { state: string; pathPoints: number; cursorPx: string | null } | null;
+  /** J's conditioning at the pose on screen, and whether the ellipsoid is drawn. */
   conditioning: { sigmaMin: number; cond: number; radii: number[] | null; ellipsoidShown: boolean } | null;
 }
 

@@ -201,6 +201,24 @@ describe('the playground', { timeout: TEST_TIMEOUT }, () => {
     await page.close();
   });
 
+  it('names the joints over the 3D view, beside each joint, only the base and the effector on a long chain, and not with show= without labels', async () => {
+    const page = await newPage(browser);
+    await openPlayground(page, site.url, 'chain=arm3');
+    expect((await probe(page)).jointLabels).toEqual(['joint0', 'joint1', 'joint2', 'end']);
+    // The effector's name sits just right of and above the effector on screen.
+    const p = await probe(page);
+    const canvas = await canvasBox(page);
+    const label = (await page.locator('.joint-label.effector').boundingBox())!;
+    expect(label.x - canvas.x - p.effectorOnScreen.x).toBeGreaterThan(0);
+    expect(label.x - canvas.x - p.effectorOnScreen.x).toBeLessThan(40);
+    expect(Math.abs(label.y - canvas.y - p.effectorOnScreen.y)).toBeLessThan(40);
+    await openPlayground(page, site.url, 'chain=chain20');
+    expect((await probe(page)).jointLabels).toEqual(['joint0', 'end']);
+    await openPlayground(page, site.url, 'chain=arm3&show=hinges,residual');
+    expect((await probe(page)).jointLabels).toEqual([]);
+    await page.close();
+  });
+
   it('reopens the same moment from a copied link', async () => {
     const page = await newPage(browser);
     await openPlayground(page, site.url, 'chain=arm3&solver=gd&target=0.4,1.3,0');

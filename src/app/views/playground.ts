@@ -29,6 +29,7 @@ import { eventOverlay } from '../playground/event-overlay';
 import { methodPlot } from '../playground/method-plot';
 import { poseConditioning, type PoseConditioning } from '../playground/conditioning';
 import { ellipsoidStepFor } from '../../scene/chain-scene';
+import { JointLabels } from '../../ui/joint-labels';
 
 /** Cursor positions per second at 1× speed. */
 const BASE_RATE = 3;
@@ -57,6 +58,9 @@ class Playground {
   private readonly base: PlaygroundState;
   private readonly el = document.createElement('div');
   private readonly scene: ChainScene;
+  /** Joint names over the 3D view (the 'labels' overlay). */
+  private readonly labels: JointLabels;
+  private readonly unsubscribeLabels: () => void;
   private readonly session: IkSession;
   private readonly fk: FkState;
   private readonly fkGhost: FkState;
@@ -187,8 +191,11 @@ class Playground {
       },
     });
     stage.insertBefore(this.scene.viewport.canvas, hud);
+    this.labels = new JointLabels(stage, skeleton, preset.effector, (x, y, z) => this.scene.toScreen(x, y, z));
     this.scene.viewport.canvas.addEventListener('keydown', (e) => this.onCanvasKey(e));
     this.unsubscribe = this.scene.onFrame((now) => this.frame(now));
+    // Each drawn frame may follow a camera move or a new pose: the names follow the joints.
+    this.unsubscribeLabels = this.scene.onFrame(() => { this.labels.place(this.fk.p); return false; });
 
     // ---- panels ----
     this.fkPanel = new FkPanel(skeleton, {
@@ -658,6 +665,8 @@ class Playground {
     this.scene.showFrames = has('frames');
     this.scene.showHinges = has('hinges');
     this.scene.showWorkspace = has('workspace');
+    this.labels.visible = has('labels');
+    this.labels.place(this.fk.p);
   }
 
   /** For the browser tests and for instructors' scripts: read-only facts about the view. */
@@ -693,6 +702,7 @@ class Playground {
         radii: this.poseCond.ellipsoid ? [...this.poseCond.ellipsoid.radii] : null,
         ellipsoidShown: this.scene.ellipsoid.visible,
       },
+      jointLabels: this.labels.names,
       distinctColours: () => this.scene.distinctColours(),
     };
   }
@@ -701,6 +711,8 @@ class Playground {
     this.disposed = true;
     clearTimeout(this.urlTimer);
     this.unsubscribe();
+    this.unsubscribeLabels();
+    this.labels.dispose();
     this.playbar.dispose();
     this.params.dispose();
     this.plots.dispose();
