@@ -94,6 +94,12 @@ describe('kinelab solve --threads', () => {
     const spawned = kinelab(['solve', WALK, '--effector', 'lWrist', '--targets', csv, '--threads', '0']);
     expect(spawned.status).toBe(2);
     expect(spawned.stderr.toString()).toBe('kinelab solve: --threads must be at least 1, not 0\n');
+    // A usage error found after the workers started ends them too: one line, exit 2, no hang.
+    const late = kinelab(['solve', WALK, '--effector', 'lWristX', '--targets', csv, '--threads', '3']);
+    expect(late.error).toBeUndefined();
+    expect(late.status).toBe(2);
+    expect(late.stdout.length).toBe(0);
+    expect(late.stderr.toString()).toBe('kinelab solve: --effector: no joint named "lWristX"\n');
   }, 60_000);
 
   it('says --threads in its usage text', () => {

@@ -29,7 +29,8 @@ export interface WorkerJob {
   readonly fault?: string;
 }
 
-/** main → worker: solve targets xyz (x, y, z of each in turn). */
+/** main → worker: first the job (once), then chunks of targets xyz (x, y, z of each in turn). */
+export type WorkerMessage = { readonly job: WorkerJob } | ChunkRequest;
 export interface ChunkRequest { readonly id: number; readonly xyz: Float64Array }
 /** worker → main: chunk id's JSON lines, in order, in buffers handed over with the message. */
 export interface ChunkReply { readonly id: number; readonly parts: Uint8Array[] }
@@ -82,10 +83,11 @@ export function chunkSize(count: number, threads: number): number {
 }
 
 /**
- * Worker threads started ahead of the targets (they boot while the main thread reads
- * the CSV file). run() hands out the chunks to them and to the main thread, which
- * solves chunks too between the workers' replies, and writes the lines in input order;
- * close() ends every worker. A failing worker rejects run() with one RunError.
+ * Worker threads started ahead of the work: they boot while the main thread reads the
+ * clip and the targets. start() gives them the job; run() hands out the chunks to them
+ * and to the main thread, which solves chunks too between the workers' replies, and
+ * writes the lines in input order; close() ends every worker. A failing worker rejects
+ * run() with one RunError.
  */
 export class SolvePool {
   private readonly workers: Worker[] = [];
@@ -95,14 +97,20 @@ export class SolvePool {
   private reject: ((err: Error) => void) | undefined;
 
   /** Starts `workers` worker threads (the main thread is one more solver). */
-  constructor(url: URL, job: WorkerJob, workers: number) {
+  constructor(url: URL, workers: number) {
     for (let w = 0; w < workers; w++) {
-      const worker = new Worker(url, { workerData: job });
+      const worker = new Worker(url);
       // An exception in a worker (its setup or a chunk) ends it and arrives here.
       worker.on('error', (err) => this.fail(new RunError(`solver thread ${w + 1} failed: ${err.message}`)));
       worker.on('exit', (code) => this.fail(new RunError(`solver thread ${w + 1} stopped (exit code ${code}) before it finished its targets`)));
       this.workers.push(worker);
     }
+  }
+
+  /** Sends every worker the problem to set up. */
+  start(job: WorkerJob): void {
+    const message: WorkerMessage = { job };
+    for (const worker of this.workers) worker.postMessage(message);
   }
 
   /**

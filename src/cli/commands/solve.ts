@@ -20,7 +20,7 @@ import { readClipFile } from './fk';
 import { JsonLines } from './solve-output';
 import { initState, setUpSolve, type SolveSpec } from './solve-setup';
 import { countLines, readTargets, TargetRunner } from './solve-targets';
-import { SolvePool, threadCount, workerUrl, type WorkerJob } from './solve-threads';
+import { SolvePool, threadCount, workerUrl } from './solve-threads';
 
 export { readTargetsCsv } from './solve-targets';
 
@@ -129,41 +129,52 @@ export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<num
 /** Stands in for the targets of --targets while the problem is set up and checked (each solve sets its own). */
 const STAND_IN = [0, 0, 0] as const;
 
+/** The clip of FILE.bvh, checked to have the frame --frame names. */
+function readStartClip(p: Parsed): BvhClip {
+  const clip = readClipFile(p.file);
+  if (clip.frameCount === 0) throw new InputError('the clip has no frames to solve', p.file);
+  if (p.frame >= clip.frameCount) {
+    throw new UsageError(`--frame ${p.frame}: the clip has ${clip.frameCount} frame${clip.frameCount === 1 ? '' : 's'}, 0 to ${clip.frameCount - 1}`);
+  }
+  return clip;
+}
+
 /**
- * --targets: the problem is set up and checked first (usage errors before the file is
- * read), then the targets are read in full (a bad line is reported before any solve),
- * then solved on this thread or on worker threads, which start before the file is read
- * so that they boot meanwhile. The lines are the same for any number of threads.
+ * --targets. The worker threads (if more than one thread is worth it) start first, so
+ * that they boot while this thread reads the clip, sets up and checks the problem
+ * (usage errors), and reads every target (a bad line is reported before any solve).
+ * The lines are the same for any number of threads.
  */
-async function solveTargets(p: Parsed & { targetsFile: string }, clip: BvhClip, io: Io): Promise<number> {
-  const setup = setUpSolve(clip, p.frame, p, p.effectors.map(() => STAND_IN));
-  initState(setup); // the solver's own checks of the problem and options
+async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promise<number> {
   const text = readFileSync(p.targetsFile, 'utf8');
   const url = workerUrl();
   const threads = threadCount(p.threads, countLines(text), url !== undefined);
-  if (threads === 1 || url === undefined) {
-    const xyz = readTargets(p.targetsFile, text);
-    const out = JsonLines.forIo(io);
-    new TargetRunner(setup).run(xyz, 0, xyz.length / 3, out);
-    out.flush();
-    return 0;
-  }
-  const C = clip.channelCount;
-  const job: WorkerJob = {
-    specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
-    spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole },
-    fault: process.env.KINELAB_TEST_FAULT,
-  };
   // The main thread is one of the solving threads.
-  const pool = new SolvePool(url, job, threads - 1);
+  const pool = url !== undefined && threads > 1 ? new SolvePool(url, threads - 1) : undefined;
   try {
+    const clip = readStartClip(p);
+    const setup = setUpSolve(clip, p.frame, p, p.effectors.map(() => STAND_IN));
+    initState(setup); // the solver's own checks of the problem and options
+    if (!pool) {
+      const xyz = readTargets(p.targetsFile, text);
+      const out = JsonLines.forIo(io);
+      new TargetRunner(setup).run(xyz, 0, xyz.length / 3, out);
+      out.flush();
+      return 0;
+    }
+    const C = clip.channelCount;
+    pool.start({
+      specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
+      spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole },
+      fault: process.env.KINELAB_TEST_FAULT,
+    });
     const xyz = readTargets(p.targetsFile, text);
     const write = io.stdoutBytes ?? ((b: Uint8Array) => io.stdout(Buffer.from(b.buffer, b.byteOffset, b.byteLength).toString('utf8')));
     await pool.run(xyz, new TargetRunner(setup), write);
+    return 0;
   } finally {
-    await pool.close();
+    await pool?.close();
   }
-  return 0;
 }
 
 export const solveCommand: Command = {
@@ -172,13 +183,9 @@ export const solveCommand: Command = {
   usage,
   run(args: string[], io: Io): number | Promise<number> {
     const p = parse(args);
-    const clip = readClipFile(p.file);
-    if (clip.frameCount === 0) throw new InputError('the clip has no frames to solve', p.file);
-    if (p.frame >= clip.frameCount) {
-      throw new UsageError(`--frame ${p.frame}: the clip has ${clip.frameCount} frame${clip.frameCount === 1 ? '' : 's'}, 0 to ${clip.frameCount - 1}`);
-    }
-    if (p.targetsFile !== undefined) return solveTargets({ ...p, targetsFile: p.targetsFile }, clip, io);
+    if (p.targetsFile !== undefined) return solveTargets({ ...p, targetsFile: p.targetsFile }, io);
 
+    const clip = readStartClip(p);
     const setup = setUpSolve(clip, p.frame, p, p.targets);
     const { entry, problem, theta0, options, dofs, writer } = setup;
     const state = initState(setup);
