@@ -63,3 +63,18 @@ export function isoSegments(values: ArrayLike<number>, nx: number, ny: number, l
   }
   return out;
 }
+
+/** A grid coordinate to 2 decimals: a hundredth of a cell, far below a pixel. */
+const fmt = (v: number) => String(Math.round(v * 100) / 100);
+
+/**
+ * Segments (x0, y0, x1, y1 in grid coordinates) as path data "M x0 y0 L x1 y1 …" for an
+ * SVG whose viewBox is the grid, "0 0 (nx − 1) (ny − 1)". SVG's y runs downwards, so
+ * y is written as (ny − 1) − y: θ_b grows upwards on screen.
+ */
+export function segmentsPathData(segments: ArrayLike<number>, ny: number): string {
+  const top = ny - 1;
+  const out: string[] = [];
+  for (let s = 0; s + 3 < segments.length; s += 4) out.push(`M${fmt(segments[s])} ${fmt(top - segments[s + 1])}L${fmt(segments[s + 2])} ${fmt(top - segments[s + 3])}`);
+  return out.join('');
+}

@@ -7,6 +7,7 @@ export * from './job';
 export * from './grid';
 export * from './landscape';
 export * from './contours';
+export * from './heatmap';
 export * from './basin';
 export * from './evaluations';
 export * from './race';

@@ -59,7 +59,11 @@ export type AnalysisResponse = ProgressMessage | ResultMessage | ErrorMessage | 
 export function transferables(result: ResultTypes[JobRequest['type']]): ArrayBuffer[] {
   const out: ArrayBuffer[] = [];
   const add = (a: { buffer: ArrayBufferLike }) => { if (a.buffer instanceof ArrayBuffer && !out.includes(a.buffer)) out.push(a.buffer); };
-  if ('values' in result) { add(result.values); for (const line of result.iso) add(line.segments); }
+  if ('values' in result) {
+    add(result.values);
+    for (const line of result.iso) add(line.segments);
+    if (result.rgba) add(result.rgba);
+  }
   if ('iterations' in result && 'status' in result && 'error' in result) { add(result.iterations); add(result.status); add(result.error); }
   if ('targets' in result && 'solvers' in result) {
     add(result.targets);

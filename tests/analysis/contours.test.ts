@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
-import { isoLevels, isoSegments } from '../../src/analysis';
+import { isoLevels, isoSegments, segmentsPathData } from '../../src/analysis';
 
 describe('isoLevels', () => {
   it('spaces levels evenly in log F strictly between the floor and the maximum', () => {
@@ -42,5 +42,32 @@ describe('isoSegments', () => {
     // Centre 0.5 > 0.4: corners 0 and 2 connect, so the lines cut off corners 1 and 3.
     // Corner 3 (0,1) is cut by left (0, 0.6) – top (0.4, 1); corner 1 (1,0) by bottom (0.6, 0) – right (1, 0.4).
     expect(centreAbove).toBeCloseToArray([0, 0.6, 0.4, 1, 0.6, 0, 1, 0.4], 1e-12);
+  });
+});
+
+/** The numbers of an SVG path's M/L commands, as [command, x, y] triples. */
+function commands(d: string): [string, number, number][] {
+  return [...d.matchAll(/([ML])(-?[\d.]+) (-?[\d.]+)/g)].map((m) => [m[1], Number(m[2]), Number(m[3])]);
+}
+
+describe('segmentsPathData', () => {
+  it('writes each segment as M x y L x y, y flipped for an SVG viewBox of the grid, to two decimals', () => {
+    // ny = 5: y' = 4 − y.
+    expect(commands(segmentsPathData([0, 0, 1, 2, 1.234, 0.5, 3.005, 3], 5))).toEqual([['M', 0, 4], ['L', 1, 2], ['M', 1.23, 3.5], ['L', 3.01, 1]]);
+    expect(segmentsPathData([], 5)).toBe('');
+  });
+
+  it('round-trips the circle of r² to within a hundredth of a cell', () => {
+    const n = 41, c = 20;
+    const values = new Float64Array(n * n);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) values[j * n + i] = (i - c) ** 2 + (j - c) ** 2;
+    const seg = isoSegments(values, n, n, 144);
+    const back = commands(segmentsPathData(seg, n));
+    expect(back).toHaveLength(seg.length / 2);
+    back.forEach(([cmd, x, y], k) => {
+      expect(cmd).toBe(k % 2 === 0 ? 'M' : 'L');
+      expect(Math.abs(x - seg[2 * k])).toBeLessThanOrEqual(0.005 + 1e-12);
+      expect(Math.abs(n - 1 - y - seg[2 * k + 1])).toBeLessThanOrEqual(0.005 + 1e-12);
+    });
   });
 });

@@ -3,7 +3,7 @@ import '../test-utils';
 import { seededRandom } from '../test-utils';
 import { createFkState, forwardKinematics, planarArm, pointToWorld } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
-import { gridX, gridY, isoLevels, isoSegments, landscapeJob, runJob, AnalysisError, resolveGrid } from '../../src/analysis';
+import { gridX, gridY, isoLevels, isoSegments, landscapeJob, logHeatmap, runJob, segmentsPathData, AnalysisError, resolveGrid } from '../../src/analysis';
 
 const target: [number, number, number] = [0.6, 0.9, 0];
 
@@ -89,11 +89,27 @@ describe('landscapeJob', () => {
       expect(line.segments).toBeInstanceOf(Float64Array);
       expect(line.segments.length).toBeGreaterThan(0);
       expect(Array.from(line.segments)).toEqual(isoSegments(land.values, land.nx, land.ny, levels[k]));
+      expect(line.path).toBe(segmentsPathData(line.segments, land.ny));
     }
+    expect(land.rgba).toBeNull();
     // Without isoLevels the job has only its rows and no lines.
     const plain = runJob(landscapeJob(problem, { resolution: 30 }));
     expect(plain.iso).toEqual([]);
     expect(Array.from(plain.values)).toEqual(Array.from(land.values));
+  });
+
+  it('colours the grid with the table it is given as one more unit, the same bytes as logHeatmap', () => {
+    const problem = createProblem({ skeleton: planarArm([1, 0.7]), effectors: [{ joint: 'end', target }] });
+    const table = Uint8Array.from({ length: 768 }, (_, i) => (i * 7) % 256);
+    const job = landscapeJob(problem, { resolution: 12, isoLevels: 2, colourTable: table });
+    expect(job.total).toBe(12 + 2 + 1);
+    expect(job.advance(14)).toBe(false);
+    expect(job.done).toBe(14);
+    expect(job.advance(1)).toBe(true);
+    const land = job.result();
+    expect(Array.from(land.rgba!)).toEqual(Array.from(logHeatmap(new Uint8ClampedArray(4 * 144), land.values, 12, 12, land.min, land.max, table)));
+    const bad = [new Uint8Array(767), Float64Array.from({ length: 768 }, (_, i) => (i === 5 ? 256 : 0)), Float64Array.from({ length: 768 }, () => NaN)];
+    for (const t of bad) expect(() => landscapeJob(problem, { colourTable: t })).toThrow(/landscape.colourTable: needs 768 numbers in \[0, 255\]/);
   });
 
   it('finishes a flat landscape with no iso-lines (no level lies strictly inside it)', () => {

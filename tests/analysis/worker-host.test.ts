@@ -67,3 +67,16 @@ describe('createAnalysisHost', () => {
     expect(messages.find((m) => m.type === 'error')).toEqual({ type: 'error', id: 4, message: expect.stringMatching(/no DOF with index 9/) });
   });
 });
+
+describe('transferables', () => {
+  it('moves every buffer of a landscape drawn in the worker (values, iso-line segments, colours), each once', async () => {
+    const { transferables } = await import('../../src/analysis/worker-protocol');
+    const land = runJob(landscapeJob(problem, { resolution: 20, isoLevels: 3, colourTable: new Uint8Array(768) }));
+    const buffers = transferables(land);
+    expect(buffers).toContain(land.values.buffer);
+    expect(buffers).toContain(land.rgba!.buffer);
+    for (const line of land.iso) expect(buffers).toContain(line.segments.buffer);
+    expect(buffers).toHaveLength(2 + land.iso.length);
+    expect(new Set(buffers).size).toBe(buffers.length);
+  });
+});

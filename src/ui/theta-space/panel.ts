@@ -33,10 +33,10 @@ import type { Trace } from '../../trace/trace';
 import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
+import { logHeatmap } from '../../analysis/heatmap';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
 import { methodColors, methodShort } from '../race/method-colors';
 import { viridis, lutCss } from './colormap';
-import { isoPathData, paintLandscape } from './landscape-image';
 import { overlayMarkup, REJECTED } from './overlay-svg';
 import { Plane, degrees, periodOf } from './plane';
 import { createPlotFrame } from './plot-frame';
@@ -171,8 +171,9 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     root.dataset.state = 'computing';
     status.textContent = 'computing the landscape…';
     errorBox.textContent = '';
-    // The worker traces the iso-lines too: on the main thread they cost 50–75 ms per landscape.
-    readyPromise = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS }, {
+    // The worker traces the iso-lines and colours the grid too: on the main thread, in code
+    // that has not warmed up, the contours took 50–75 ms and the colours and path data 25–55 ms.
+    readyPromise = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS, colourTable: viridis }, {
       signal: ctrl.signal,
       onProgress: (d, t) => { if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`; },
     }).then(({ result, ms }) => {
@@ -228,13 +229,16 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     const { nx, ny } = landscape;
     if (base.width !== nx) base.width = nx;
     if (base.height !== ny) base.height = ny;
-    const img = ctx.createImageData(nx, ny);
-    paintLandscape(img, landscape);
+    // The worker's colours (log F through viridis); a landscape without them is coloured here.
+    const { rgba } = landscape;
+    const ready = rgba !== null && rgba.length === 4 * nx * ny;
+    const img = ready ? new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, nx, ny) : ctx.createImageData(nx, ny);
+    if (!ready) logHeatmap(img.data, landscape.values, nx, ny, landscape.min, landscape.max, viridis);
     ctx.putImageData(img, 0, 0);
-    const d = isoPathData(landscape.iso.map((line) => line.segments), ny);
+    // Every third level is brighter, so the bowl's shape reads at a glance.
     iso.setAttribute('viewBox', `0 0 ${nx - 1} ${ny - 1}`);
-    isoMinor.setAttribute('d', d.minor);
-    isoMajor.setAttribute('d', d.major);
+    isoMinor.setAttribute('d', landscape.iso.filter((_, k) => k % 3 !== 2).map((l) => l.path).join(''));
+    isoMajor.setAttribute('d', landscape.iso.filter((_, k) => k % 3 === 2).map((l) => l.path).join(''));
   }
 
   function drawOverlay() {
