@@ -221,3 +221,5 @@ export function mean(a: Float64Array): number {
   for (const v of a) if (!Number.isNaN(v)) { s += v; k++; }
   return k ? s / k : Number.NaN;
 }
+
+export { plainLmRunner } from './plain-lm';

@@ -21,9 +21,10 @@ import { bench, describe } from 'vitest';
 import type { Runner, RunResult, Vec3 } from './ik-peers';
 import { loadNative } from './native';
 
-const { ccikRunner, makeTargets, mean, newResult, oursRunner, share, threeRunner } = await loadNative<typeof import('./ik-peers')>('./ik-peers.ts');
+const { ccikRunner, makeTargets, mean, newResult, oursRunner, plainLmRunner, share, threeRunner } = await loadNative<typeof import('./ik-peers')>('./ik-peers.ts');
 
 const SIZES = [5, 10, 20] as const;
+// bench/plain-lm.ts: the textbook LM loop for this one problem, as a yardstick for ours.
 const COUNT = 200;
 
 interface Row {
@@ -39,7 +40,7 @@ const targetsFor = new Map<number, Vec3[]>();
 
 for (const n of SIZES) {
   targetsFor.set(n, makeTargets(n, COUNT));
-  for (const runner of [oursRunner('lm', n), oursRunner('ccd', n), threeRunner(n), ccikRunner(n)]) {
+  for (const runner of [oursRunner('lm', n), plainLmRunner(n), oursRunner('ccd', n), threeRunner(n), ccikRunner(n)]) {
     rows.push({ n, runner, result: newResult(COUNT), best: Infinity });
   }
 }
@@ -95,11 +96,12 @@ const padL = (s: string, w: number) => s.padStart(w);
   lines.push('', 'Ratios (higher is better for kinelab)');
   for (const n of SIZES) {
     const get = (name: string) => rows.find((r) => r.n === n && r.runner.name === name)!;
-    const lm = get('kinelab LM'), three = get('three CCDIKSolver'), ccik = get('closed-chain-ik');
+    const lm = get('kinelab LM'), three = get('three CCDIKSolver'), ccik = get('closed-chain-ik'), plain = get('plain LM (reference)');
     const lmVsThree = three.best / lm.best;
     const ccdIter = perIter.get(`${n} three CCDIKSolver`)! / perIter.get(`${n} kinelab CCD`)!;
     lines.push(`  ${n} bones: LM ${lmVsThree.toFixed(1)}× faster per solve than CCDIKSolver (LM ${pct(share(lm.result.errors, 1e-6))} within 1e-6)` +
-      `; CCD per iteration ${ccdIter.toFixed(2)}× CCDIKSolver's speed; LM ${(ccik.best / lm.best).toFixed(0)}× faster than closed-chain-ik`);
+      `; CCD per iteration ${ccdIter.toFixed(2)}× CCDIKSolver's speed; LM ${(ccik.best / lm.best).toFixed(0)}× faster than closed-chain-ik` +
+      `; the plain reference LM is ${(three.best / plain.best).toFixed(1)}× CCDIKSolver, ${(plain.best / lm.best).toFixed(2)}× kinelab LM's time`);
   }
   const lm10 = rows.find((r) => r.n === 10 && r.runner.name === 'kinelab LM')!;
   const three10 = rows.find((r) => r.n === 10 && r.runner.name === 'three CCDIKSolver')!;
