@@ -14,6 +14,7 @@
  */
 import { createFkState, forwardKinematics, pointToWorld, type FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
+import { unwrapTurns } from '../solvers/wrap';
 import { createProblem, type Problem, type Vec3Tuple } from '../solvers/problem';
 import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
 import type { SolveStatus } from '../trace/trace';
@@ -93,6 +94,8 @@ export class IkSession {
   /** The pose the session started from, and the current solution. */
   readonly start: Float64Array;
   readonly theta: Float64Array;
+  /** 0 … dofCount − 1, for unwrapTurns over the whole pose. */
+  private readonly everyDof: Int32Array;
   readonly choice: SolverChoice;
   private readonly fk: FkState;
   private last: IkStep;
@@ -105,6 +108,7 @@ export class IkSession {
     this.choice = choice;
     this.start = Float64Array.from(theta0);
     this.theta = Float64Array.from(theta0);
+    this.everyDof = Int32Array.from({ length: skeleton.dofCount }, (_, k) => k);
     this.fk = createFkState(skeleton);
     forwardKinematics(skeleton, this.start, this.fk);
     const pins: IkPin[] = (setup.pins ?? []).map((p) => (typeof p === 'number' ? { joint: p, target: jointPosition(this.fk, p, [0, 0, 0]) } : p))
@@ -151,7 +155,11 @@ export class IkSession {
     // A solver never hands back NaN, but a pose is only taken if every value is finite.
     let finite = true;
     for (let i = 0; i < state.theta.length; i++) if (!Number.isFinite(state.theta[i])) { finite = false; break; }
-    if (finite) this.theta.set(state.theta);
+    if (finite) {
+      this.theta.set(state.theta);
+      // Whole turns a solve added are taken out (same pose): the edit stays near the frame's own angles.
+      unwrapTurns(this.skeleton, this.everyDof, this.theta, this.start);
+    }
     forwardKinematics(this.skeleton, this.theta, this.fk);
     pointToWorld(this.fk, this.effector, [0, 0, 0], _p);
     const error = Math.hypot(_p[0] - x, _p[1] - y, _p[2] - z);

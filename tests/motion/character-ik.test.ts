@@ -63,6 +63,20 @@ describe('IkSession.dragTo', () => {
     expect(Math.hypot(session.theta[0] - theta0[0], session.theta[1] - theta0[1], session.theta[2] - theta0[2])).toBeGreaterThan(1e-3);
   });
 
+  it('hands back every rotation within half a turn of the frame\'s own angle, whatever turns the solve took', () => {
+    const theta0 = frameView(walk, 10);
+    const hand0 = pos(theta0, 'LeftHand');
+    // Jumps to targets all round the shoulder, each from the frame's pose: some make LM turn the arm a long way.
+    for (let i = 0; i < 24; i++) {
+      const session = new IkSession(s, theta0, { effector: J('LeftHand') }, { solver: lm });
+      const a = (i / 24) * 2 * Math.PI;
+      const target = [hand0[0] + 0.45 * Math.cos(a), hand0[1] + 0.45 * Math.sin(a), hand0[2] + 0.3 * Math.cos(3 * a)];
+      const step = session.dragTo(target);
+      for (const d of s.dofs) if (d.kind === 'rotation') expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
+      if (step.status === 'converged') expect(pos(session.theta, 'LeftHand')).toBeCloseToArray(target, 1e-6);
+    }
+  });
+
   it('resets to the start pose and refuses a non-finite target', () => {
     const theta0 = frameView(walk, 0);
     const session = new IkSession(s, theta0, { effector: J('RightFoot') }, { solver: lm });
