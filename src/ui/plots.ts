@@ -76,6 +76,19 @@ const decadeFilter = (_u: uPlotType, splits: number[]) => splits.map((v) => (isD
 export const WHOLE_INCRS = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000];
 const wholeValues = (_u: uPlotType, vals: number[]) => vals.map((v) => (Number.isInteger(v) ? String(v) : ''));
 
+/**
+ * ρ's axis: always 0 … 1 (reject below 0, a perfect model at 1), widened to what the
+ * trials reach but never past −1 … 2. A rejected trial can have ρ = −1000 (the error
+ * rose far more than the model fell); on an axis to −1000 the thresholds that decide
+ * λ (ρ_low, ρ_high near 0.25 and 0.75) would be one pixel apart. Points beyond the
+ * range leave the plot downwards or upwards; the readout keeps their true value.
+ */
+export function rhoRange(min: number, max: number): [number, number] {
+  const lo = Number.isFinite(min) ? Math.max(Math.min(min, 0), -1) : 0;
+  const hi = Number.isFinite(max) ? Math.min(Math.max(max, 1), 2) : 1;
+  return [lo, hi];
+}
+
 const LM_TITLE = `LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`;
 
 /** Positive values only on a log scale: 0 (a converged error) is drawn at the floor. */
@@ -217,7 +230,7 @@ export class TracePlots {
         legend: { show: false },
         cursor: { drag: { x: false, y: false }, points: { show: false } },
         // ρ's scale always spans 0 … 1, where the accept and λ-update thresholds lie, whatever the outliers.
-        scales: { x: xScale, lambda: { distr: 3 }, rho: { auto: true, range: (_u, min, max) => [Math.min(min, 0), Math.max(max, 1)] } },
+        scales: { x: xScale, lambda: { distr: 3 }, rho: { auto: true, range: (_u, min, max) => rhoRange(min, max) } },
         axes: [
           xAxis(),
           axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades, filter: decadeFilter }, true),
