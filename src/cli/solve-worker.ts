@@ -11,7 +11,7 @@ import { makeClip } from '../bvh';
 import { JsonLines } from './commands/solve-output';
 import { setUpSolve } from './commands/solve-setup';
 import { TargetRunner } from './commands/solve-targets';
-import type { ChunkReply, WorkerJob, WorkerMessage } from './commands/solve-threads';
+import type { ChunkReply, WorkerJob, WorkerMessage, WorkerReply } from './commands/solve-threads';
 
 const port = parentPort;
 if (!port) throw new Error('solve-worker.ts runs as a worker thread of kinelab solve --targets');
@@ -29,10 +29,12 @@ port.on('message', (message: WorkerMessage) => {
     const clip = makeClip(job.specs, job.motion, 1, job.frameTime);
     // The targets come in chunks; any finite stand-in does for the setup (each solve sets its own).
     runner = new TargetRunner(setUpSolve(clip, 0, job.spec, job.spec.effectors.map(() => [0, 0, 0] as const)));
+    const ready: WorkerReply = { ready: true };
+    port.postMessage(ready);
     return;
   }
   if (!job || !runner) throw new Error('a chunk of targets came before the job');
-  if (job.fault === 'throw') throw new Error(`injected fault (KINELAB_TEST_FAULT) at chunk ${message.id}`);
+  if (job.test === 'fail') throw new Error(`injected fault (KINELAB_TEST_THREADS=fail) at chunk ${message.id}`);
   runner.run(message.xyz, 0, message.xyz.length / 3, out);
   out.flush();
   const reply: ChunkReply = { id: message.id, parts };

@@ -41,15 +41,19 @@ describe('kinelab solve --threads', () => {
   it('prints the same bytes on 1 and 3 threads as the in-process command (which runs on one)', async () => {
     const one = kinelab([...args, '--threads', '1']);
     const three = kinelab([...args, '--threads', '3']);
+    // Every chunk solved by the two workers (none by the main thread), written in order.
+    const workers = kinelab([...args, '--threads', '3'], { KINELAB_TEST_THREADS: 'workers-only' });
     expect(one.stderr.toString()).toBe('');
     expect(three.stderr.toString()).toBe('');
-    expect([one.status, three.status]).toEqual([0, 0]);
+    expect(workers.stderr.toString()).toBe('');
+    expect([one.status, three.status, workers.status]).toEqual([0, 0, 0]);
     const lines = one.stdout.toString('utf8').trim().split('\n');
     expect(lines.length).toBe(COUNT);
     const statuses = new Set(lines.map((l) => JSON.parse(l).status));
     expect(statuses.has('converged')).toBe(true);
     expect(statuses.size).toBeGreaterThan(1);
     expect(Buffer.compare(three.stdout, one.stdout)).toBe(0);
+    expect(Buffer.compare(workers.stdout, one.stdout)).toBe(0);
     const here = await inProcess(...args);
     expect(here.code).toBe(0);
     expect(here.stdout).toBe(one.stdout.toString('utf8'));
@@ -67,12 +71,16 @@ describe('kinelab solve --threads', () => {
   }, 60_000);
 
   it('reports a solver thread that fails as one line, exit 1, and does not hang', () => {
-    const r = kinelab([...args, '--threads', '3'], { KINELAB_TEST_FAULT: 'throw' });
+    // Enough targets that the main thread is still solving when the workers fail on their first chunk.
+    const many = join(dir, 'many.csv');
+    const rand = seededRandom(5);
+    writeFileSync(many, Array.from({ length: 20_000 }, () => `${0.3 + 0.4 * (rand() - 0.5)},${1 + 0.4 * (rand() - 0.5)},0.3`).join('\n'));
+    const r = kinelab(['solve', WALK, '--effector', 'lWrist', '--targets', many, '--threads', '3'], { KINELAB_TEST_THREADS: 'fail' });
     expect(r.error).toBeUndefined(); // not killed by the timeout
     expect(r.status).toBe(1);
     const stderr = r.stderr.toString();
     expect(stderr.split('\n').length, stderr).toBe(2);
-    expect(stderr).toMatch(/^kinelab solve: solver thread [12] failed: injected fault \(KINELAB_TEST_FAULT\) at chunk \d+\n$/);
+    expect(stderr).toMatch(/^kinelab solve: solver thread [12] failed: injected fault \(KINELAB_TEST_THREADS=fail\) at chunk \d+\n$/);
   }, 120_000);
 
   it('refuses --threads 0, --threads x and --threads without --targets as usage errors (exit 2)', async () => {

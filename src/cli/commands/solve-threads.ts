@@ -25,14 +25,19 @@ export interface WorkerJob {
   readonly motion: Float64Array;
   readonly frameTime: number;
   readonly spec: SolveSpec;
-  /** Test hook (fault injection): "throw" makes each worker fail on its first chunk. */
-  readonly fault?: string;
+  /**
+   * Test hooks, from KINELAB_TEST_THREADS (tests/cli/solve-threads.test.ts): "fail" makes
+   * each worker throw on its first chunk; "workers-only" leaves every chunk to the
+   * workers, so that a test sees their lines and not the main thread's.
+   */
+  readonly test?: string;
 }
 
 /** main → worker: first the job (once), then chunks of targets xyz (x, y, z of each in turn). */
 export type WorkerMessage = { readonly job: WorkerJob } | ChunkRequest;
 export interface ChunkRequest { readonly id: number; readonly xyz: Float64Array }
-/** worker → main: chunk id's JSON lines, in order, in buffers handed over with the message. */
+/** worker → main: set up and ready for chunks; then each chunk's JSON lines, in order, in buffers handed over with the message. */
+export type WorkerReply = { readonly ready: true } | ChunkReply;
 export interface ChunkReply { readonly id: number; readonly parts: Uint8Array[] }
 
 /** The most threads `auto` uses: past this, writing and memory bandwidth gain little. */
@@ -82,15 +87,41 @@ export function chunkSize(count: number, threads: number): number {
   return Math.min(4000, Math.max(250, Math.ceil(count / (16 * threads))));
 }
 
+/** A chunk's status: 0 not yet handed out, SENT in a worker's hands, SOLVED (its lines kept or written). */
+const SENT = 1, SOLVED = 2;
+
+/** One run() of the pool: the targets, their chunks and what became of each. */
+interface Batch {
+  readonly xyz: Float64Array;
+  readonly count: number;
+  readonly size: number;
+  readonly chunks: number;
+  readonly status: Uint8Array;
+  /** Lines of solved chunks not yet written. */
+  readonly lines: (Uint8Array[] | undefined)[];
+  /** The first chunk not handed out (to a worker or this thread), the first not yet written. */
+  next: number;
+  written: number;
+  readonly write: (bytes: Uint8Array) => void;
+  readonly finish: () => void;
+}
+
 /**
  * Worker threads started ahead of the work: they boot while the main thread reads the
  * clip and the targets. start() gives them the job; run() hands out the chunks to them
- * and to the main thread, which solves chunks too between the workers' replies, and
- * writes the lines in input order; close() ends every worker. A failing worker rejects
- * run() with one RunError.
+ * (once each has set up, two in flight) and to the main thread, and writes the lines in
+ * input order; close() ends every worker. When no chunk is left to hand out, the main
+ * thread solves the first chunk still in a worker's hands itself, rather than wait for
+ * a worker that is slow (still booting, a cold JIT, a busy core): the lines are the same
+ * bytes whoever solves a chunk, and whichever copy comes first is written. A failing
+ * worker rejects run() with one RunError.
  */
 export class SolvePool {
   private readonly workers: Worker[] = [];
+  private readonly ready: boolean[] = [];
+  private readonly inFlight: number[] = [];
+  private batch: Batch | undefined;
+  private job: WorkerJob | undefined;
   private state: 'running' | 'done' | 'failed' = 'running';
   /** The first failure, kept for run() when it came before. */
   private error: Error | undefined;
@@ -103,12 +134,16 @@ export class SolvePool {
       // An exception in a worker (its setup or a chunk) ends it and arrives here.
       worker.on('error', (err) => this.fail(new RunError(`solver thread ${w + 1} failed: ${err.message}`)));
       worker.on('exit', (code) => this.fail(new RunError(`solver thread ${w + 1} stopped (exit code ${code}) before it finished its targets`)));
+      worker.on('message', (reply: WorkerReply) => this.received(w, reply));
       this.workers.push(worker);
+      this.ready.push(false);
+      this.inFlight.push(0);
     }
   }
 
   /** Sends every worker the problem to set up. */
   start(job: WorkerJob): void {
+    this.job = job;
     const message: WorkerMessage = { job };
     for (const worker of this.workers) worker.postMessage(message);
   }
@@ -122,48 +157,25 @@ export class SolvePool {
     const count = xyz.length / 3;
     const size = chunkSize(count, this.workers.length + 1);
     const chunks = Math.ceil(count / size);
-    const done: (Uint8Array[] | undefined)[] = new Array(chunks);
-    let next = 0, written = 0;
     let finish: () => void = () => {};
     const finished = new Promise<void>((resolve, reject) => { finish = resolve; this.reject = reject; });
     // A failure while this thread is busy with a chunk is awaited below, not unhandled.
     finished.catch(() => {});
-    /** Writes every chunk that is now next in input order, and lets it go. */
-    const drain = (): void => {
-      for (let parts = done[written]; parts; parts = done[written]) {
-        done[written++] = undefined;
-        for (const bytes of parts) write(bytes);
-      }
-      if (written === chunks && this.state === 'running') { this.state = 'done'; finish(); }
-    };
-    const send = (worker: Worker): void => {
-      if (next >= chunks) return;
-      const id = next++;
-      // A copy of the chunk's targets, transferred (not copied again) to the worker.
-      const part = xyz.slice(3 * id * size, 3 * Math.min(count, (id + 1) * size));
-      const request: ChunkRequest = { id, xyz: part };
-      worker.postMessage(request, [part.buffer]);
-    };
-    for (const worker of this.workers) {
-      worker.on('message', (reply: ChunkReply) => {
-        if (this.state !== 'running') return;
-        done[reply.id] = reply.parts;
-        drain();
-        send(worker);
-      });
-      // Two chunks in flight, so a worker never waits while this thread solves one of its own.
-      send(worker);
-      send(worker);
-    }
+    const batch: Batch = { xyz, count, size, chunks, status: new Uint8Array(chunks), lines: new Array(chunks), next: 0, written: 0, write, finish };
+    this.batch = batch;
+    for (let w = 0; w < this.workers.length; w++) this.feed(w);
+    if (this.job?.test === 'workers-only') { await finished; return; }
     let parts: Uint8Array[] = [];
     const out = new JsonLines(() => { throw new Error('chunks are written as bytes'); }, 2 << 20, (bytes) => parts.push(bytes));
-    while (next < chunks && this.state === 'running') {
-      const id = next++;
+    while (this.state === 'running') {
+      let id = batch.next < chunks ? batch.next++ : -1;
+      // Nothing left to hand out: take over the first chunk a worker still has.
+      if (id < 0) for (let k = batch.written; k < chunks; k++) if (batch.status[k] === SENT) { id = k; break; }
+      if (id < 0) break;
       local.run(xyz, id * size, Math.min(count, (id + 1) * size), out);
       out.flush();
-      done[id] = parts;
+      this.solved(id, parts);
       parts = [];
-      drain();
       // Let the workers' replies in (and send them more) before the next chunk here.
       await new Promise<void>((resolve) => setImmediate(resolve));
     }
@@ -174,6 +186,42 @@ export class SolvePool {
   async close(): Promise<void> {
     if (this.state === 'running') this.state = 'done';
     await Promise.all(this.workers.map((w) => w.terminate()));
+  }
+
+  private received(w: number, reply: WorkerReply): void {
+    if (this.state !== 'running') return;
+    if ('ready' in reply) this.ready[w] = true;
+    else { this.inFlight[w]--; this.solved(reply.id, reply.parts); }
+    this.feed(w);
+  }
+
+  /** Keeps two chunks in flight at worker w (once it has set up), so it never waits for this thread. */
+  private feed(w: number): void {
+    const b = this.batch;
+    if (!b || !this.ready[w]) return;
+    while (this.inFlight[w] < 2 && b.next < b.chunks) {
+      const id = b.next++;
+      b.status[id] = SENT;
+      // A copy of the chunk's targets, transferred (not copied again) to the worker.
+      const part = b.xyz.slice(3 * id * b.size, 3 * Math.min(b.count, (id + 1) * b.size));
+      const request: ChunkRequest = { id, xyz: part };
+      this.workers[w].postMessage(request, [part.buffer]);
+      this.inFlight[w]++;
+    }
+  }
+
+  /** Chunk id's lines (the first copy of them; a second is dropped), then every chunk now next in input order is written. */
+  private solved(id: number, parts: Uint8Array[]): void {
+    const b = this.batch;
+    if (!b || b.status[id] === SOLVED) return;
+    b.status[id] = SOLVED;
+    b.lines[id] = parts;
+    while (b.written < b.chunks && b.lines[b.written]) {
+      const ready = b.lines[b.written]!;
+      b.lines[b.written++] = undefined;
+      for (const bytes of ready) b.write(bytes);
+    }
+    if (b.written === b.chunks && this.state === 'running') { this.state = 'done'; b.finish(); }
   }
 
   private fail(err: Error): void {

@@ -166,7 +166,7 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
     pool.start({
       specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
       spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole },
-      fault: process.env.KINELAB_TEST_FAULT,
+      test: process.env.KINELAB_TEST_THREADS,
     });
     const xyz = readTargets(p.targetsFile, text);
     const write = io.stdoutBytes ?? ((b: Uint8Array) => io.stdout(Buffer.from(b.buffer, b.byteOffset, b.byteLength).toString('utf8')));
