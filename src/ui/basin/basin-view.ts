@@ -21,7 +21,7 @@
 import type { Problem } from '../../solvers/problem';
 import type { SolverKind } from '../../trace/trace';
 import type { BasinMap } from '../../analysis/basin';
-import { resolveGrid } from '../../analysis/grid';
+import { resolveGrid, type Grid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
 import { methodColors, methodLabels } from '../race/method-colors';
 import { viridis, lutCss } from '../theta-space/colormap';
@@ -122,7 +122,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
    * as a square, so the axis runs half a cell past the first and last node.
    */
   function showAxes(side: Side) {
-    let g;
+    let g: Grid;
     try { g = resolveGrid(problem, { resolution, dofs: options.dofs, theta: options.theta }); } catch { return; }
     const half = (k: 0 | 1, n: number) => (g.ranges[k][1] - g.ranges[k][0]) / (2 * (n - 1));
     const hx = half(0, g.nx), hy = half(1, g.ny);
@@ -159,6 +159,8 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     side.done = client.basin(problem, { resolution, dofs: options.dofs, theta: options.theta }, { kind: side.kind, options: options.options?.[side.kind] }, {
       signal: ctrl.signal,
       onProgress: (d, t) => {
+        // A report of a job this side has already replaced must not move the new bar.
+        if (ctrl.signal.aborted) return;
         pendingProgress.set(side, d / t);
         progressFrame ||= requestAnimationFrame(flushProgress);
       },
