@@ -111,7 +111,9 @@ describe('motion view', () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await openMotion(page, `${site.url}#/motion`);
     expect((await probe(page)).name).toBe('Walk (built in)');
-    await page.locator('input.motion-file').setInputFiles(join(tmp, 'broken.bvh'));
+    // The toolbar's "Open BVH file…" button opens the file chooser, as a student would use it.
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('[data-action="open"]')]);
+    await chooser.setFiles(join(tmp, 'broken.bvh'));
     await page.waitForSelector('.motion-error-text', { timeout: 10_000 });
     const text = await page.locator('.motion-error-text').textContent();
     expect(text).toMatch(/^broken\.bvh:130:\d+: frame 5 has 62 values, expected 63/);

@@ -203,7 +203,15 @@ class MotionView implements Transport {
       if (f) void this.openFile(f);
       this.fileInput.value = '';
     });
-    const open = labelled('Open BVH', this.fileInput);
+    // The browser's own file control reads "Choose File · No file chosen", cut short in a
+    // toolbar: a plain button opens it instead, and the input itself stays out of sight.
+    const openBtn = el('button', 'motion-open', 'Open BVH file…');
+    openBtn.type = 'button';
+    openBtn.dataset.action = 'open';
+    openBtn.onclick = () => this.fileInput.click();
+    this.fileInput.tabIndex = -1;
+    const open = el('span', 'motion-open-wrap');
+    open.append(openBtn, this.fileInput);
     this.builtInSel.add(new Option('built-in…', ''));
     for (const id of BUILT_IN_IDS) this.builtInSel.add(new Option(id === 'walk' ? 'Walk (built in)' : 'Wave (built in)', id));
     this.builtInSel.addEventListener('change', () => {
