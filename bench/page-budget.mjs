@@ -107,7 +107,8 @@ async function analysisRun(route, viewport, start) {
   await page2.addInitScript(WATCH);
   await page2.goto(site.url + route);
   if (start) await start(page2);
-  await page2.waitForFunction(() => window.__to > 0, undefined, { timeout: 120_000 });
+  // One evaluate the page resolves: waitForFunction would poll from here and add its own tasks to the window.
+  await page2.evaluate(() => new Promise((ok) => { const t = setInterval(() => { if (window.__to) { clearInterval(t); ok(); } }, 50); }));
   // Let the task that drew the result end, so it is observed too.
   await page2.waitForTimeout(300);
   const longest = await longestInWindow();

@@ -36,6 +36,19 @@ async function openTheta(page: Page, query: string): Promise<void> {
   await page.waitForFunction(() => (document.querySelector('.theta-space') as HTMLElement | null)?.dataset.state === 'ready', undefined, { timeout: 30_000 });
 }
 
+/**
+ * Waits until the page's own observer has seen the end of the compute window, with one
+ * evaluate whose promise the page resolves: page.waitForFunction would poll from the
+ * test and add its own main-thread tasks (its injected script) to the window it measures.
+ */
+const computeWindowEnd = (page: Page) => page.evaluate(() => new Promise<void>((resolve, reject) => {
+  const w = window as unknown as { __to?: number };
+  const started = performance.now();
+  const tick = setInterval(() => {
+    if (w.__to) { clearInterval(tick); resolve(); } else if (performance.now() - started > 60_000) { clearInterval(tick); reject(new Error('the compute window did not end within 60 s')); }
+  }, 50);
+}));
+
 describe('#/theta-space', () => {
   it('draws the worker\'s landscape and a path whose points follow the cursor', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
@@ -128,7 +141,8 @@ describe('#/theta-space', () => {
       }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
     });
     const problems = watchProblems(page);
-    await openTheta(page, 'chain=arm2&solver=lm&scaling=marquardt');
+    await page.goto(`${site.url}#/theta-space?chain=arm2&solver=lm&scaling=marquardt`);
+    await computeWindowEnd(page);
     // Let the task that drew the result end, so it is observed too.
     await page.waitForTimeout(300);
     const [longest, span, status] = await page.evaluate(() => {
@@ -163,7 +177,7 @@ describe('#/basin', () => {
     const problems = watchProblems(page);
     const t0 = Date.now();
     await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=100`);
-    await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'), undefined, { timeout: 60_000 });
+    await computeWindowEnd(page);
     const wall = Date.now() - t0;
     // Let the task that painted the second map end, so it is observed too.
     await page.waitForTimeout(300);
