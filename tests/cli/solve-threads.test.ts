@@ -129,16 +129,24 @@ describe('threadCount', () => {
     expect(threadCount('auto', 100_000, false)).toBe(1);
   });
 
-  it('does auto: the cores, at most MAX_AUTO_THREADS, and 1 below the break-even', () => {
-    const cores = Math.min(availableParallelism(), MAX_AUTO_THREADS);
-    expect(threadCount('auto', 10_000_000, true)).toBe(cores);
-    expect(threadCount('auto', MIN_TARGETS_PER_THREAD - 1, true)).toBe(1);
-    expect(threadCount('auto', 10, true)).toBe(1);
-    expect(threadCount('auto', 2 * MIN_TARGETS_PER_THREAD, true)).toBe(Math.min(cores, 2));
+  it('does auto: the free cores, at most MAX_AUTO_THREADS, and 1 below the break-even', () => {
+    const many = 10_000_000;
+    expect(threadCount('auto', many, true, 2, 0.1)).toBe(2);
+    expect(threadCount('auto', many, true, 2, 1.2)).toBe(2); // one core busy elsewhere: this thread and one worker
+    expect(threadCount('auto', many, true, 2, 1.6)).toBe(1);
+    expect(threadCount('auto', many, true, 2, 7.5)).toBe(1);
+    expect(threadCount('auto', many, true, 8, 3)).toBe(6);
+    expect(threadCount('auto', many, true, 64, 0)).toBe(MAX_AUTO_THREADS);
+    expect(threadCount('auto', MIN_TARGETS_PER_THREAD - 1, true, 8, 0)).toBe(1);
+    expect(threadCount('auto', 10, true, 8, 0)).toBe(1);
+    expect(threadCount('auto', 2 * MIN_TARGETS_PER_THREAD, true, 8, 0)).toBe(2);
+    // By default, this machine's cores and load.
+    expect(threadCount('auto', many, true)).toBeGreaterThanOrEqual(1);
+    expect(threadCount('auto', many, true)).toBeLessThanOrEqual(Math.min(availableParallelism(), MAX_AUTO_THREADS));
   });
 
   it('does what was asked, but never more threads than chunks of targets', () => {
-    expect(threadCount(3, 100_000, true)).toBe(3);
+    expect(threadCount(3, 100_000, true, 2, 9)).toBe(3);
     expect(threadCount(16, 100_000, true)).toBe(16);
     expect(threadCount(8, 600, true)).toBe(Math.ceil(600 / chunkSize(600, 8)));
     expect(threadCount(5, 1, true)).toBe(1);

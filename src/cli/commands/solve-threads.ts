@@ -8,7 +8,7 @@
  * strictly in input order.
  */
 import { existsSync } from 'node:fs';
-import { availableParallelism } from 'node:os';
+import { availableParallelism, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import type { BvhJointSpec } from '../../bvh';
@@ -47,7 +47,7 @@ export const MAX_AUTO_THREADS = 8;
  * (a new V8 isolate, the bundle's solver chunk, the setup, a cold JIT) costs about as
  * much as solving this many targets (bench/README.md, `--threads`).
  */
-export const MIN_TARGETS_PER_THREAD = 2000;
+export const MIN_TARGETS_PER_THREAD = 3000;
 
 /**
  * The worker script, next to the bundle (build/cli/solve-worker.mjs), or undefined
@@ -67,13 +67,19 @@ export function workerUrl(): URL | undefined {
 
 /**
  * How many threads solve `count` targets: `requested` (a number ≥ 1) or, for auto,
- * the cores (at most MAX_AUTO_THREADS) while each thread gets at least
- * MIN_TARGETS_PER_THREAD targets. Never more threads than chunks; 1 without workers.
+ * one per core that is free (the cores less the 1-minute load average, rounded, plus
+ * this thread; at most MAX_AUTO_THREADS) while each thread gets at least
+ * MIN_TARGETS_PER_THREAD targets. On a machine whose cores are all busy a second
+ * thread costs more than it brings: every worker boots its own V8 (about 0.1 s of CPU),
+ * warms its own JIT and runs its own GC helpers, and on 2 shared cores at load 6–9 two
+ * threads took 1.4–1.6× as long as one (bench/README.md). Never more threads than
+ * chunks; 1 without workers.
  */
-export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean): number {
+export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean, cores = availableParallelism(), load = loadavg()[0]): number {
   if (!haveWorkers) return 1;
+  const free = Math.max(0, Math.round(cores - load));
   const wanted = requested === 'auto'
-    ? Math.min(availableParallelism(), MAX_AUTO_THREADS, Math.floor(count / MIN_TARGETS_PER_THREAD))
+    ? Math.min(cores, MAX_AUTO_THREADS, 1 + free, Math.floor(count / MIN_TARGETS_PER_THREAD))
     : requested;
   return Math.max(1, Math.min(wanted, Math.ceil(count / chunkSize(count, Math.max(1, wanted)))));
 }

@@ -45,8 +45,9 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
   --trace FILE.json   write the recorded trace (every event of the solve) as JSON
   --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
                       the same start pose, print one JSON line per target (one --effector, no --target)
-  --threads N|auto    --targets: solve on N threads (default auto: one per core, at most 8, and 1
-                      for fewer than 2000 targets a thread); the output is the same for any N`;
+  --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
+                      default): one per free core (the cores less the load average, this thread
+                      counted; at most 8), and no more than one per 3000 targets`;
 
 interface Parsed extends SolveSpec {
   readonly file: string;
