@@ -132,8 +132,8 @@ describe('threadCount', () => {
   it('does auto: the free cores, at most MAX_AUTO_THREADS, and 1 below the break-even', () => {
     const many = 10_000_000;
     expect(threadCount('auto', many, true, 2, 0.1)).toBe(2);
-    expect(threadCount('auto', many, true, 2, 1.2)).toBe(2); // one core busy elsewhere: this thread and one worker
-    expect(threadCount('auto', many, true, 2, 1.6)).toBe(1);
+    expect(threadCount('auto', many, true, 2, 0.9)).toBe(2); // one core free: this thread and one worker
+    expect(threadCount('auto', many, true, 2, 1.2)).toBe(1);
     expect(threadCount('auto', many, true, 2, 7.5)).toBe(1);
     expect(threadCount('auto', many, true, 8, 3)).toBe(6);
     expect(threadCount('auto', many, true, 64, 0)).toBe(MAX_AUTO_THREADS);

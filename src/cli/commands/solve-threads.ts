@@ -44,10 +44,11 @@ export interface ChunkReply { readonly id: number; readonly parts: Uint8Array[] 
 export const MAX_AUTO_THREADS = 8;
 /**
  * Below this many targets per thread a worker does not pay for itself: starting one
- * (a new V8 isolate, the bundle's solver chunk, the setup, a cold JIT) costs about as
- * much as solving this many targets (bench/README.md, `--threads`).
+ * (a new V8 isolate, the bundle's solver chunk, the setup, a cold JIT) costs about
+ * 0.1 s of wall clock and 0.2–0.3 s of CPU, what the main thread needs for about 5,000
+ * targets of a 10-bone chain (bench/README.md, `--threads`).
  */
-export const MIN_TARGETS_PER_THREAD = 3000;
+export const MIN_TARGETS_PER_THREAD = 5000;
 
 /**
  * The worker script, next to the bundle (build/cli/solve-worker.mjs), or undefined
@@ -67,17 +68,17 @@ export function workerUrl(): URL | undefined {
 
 /**
  * How many threads solve `count` targets: `requested` (a number ≥ 1) or, for auto,
- * one per core that is free (the cores less the 1-minute load average, rounded, plus
- * this thread; at most MAX_AUTO_THREADS) while each thread gets at least
+ * one per core that is free (the cores less the 1-minute load average, rounded down,
+ * plus this thread; at most MAX_AUTO_THREADS) while each thread gets at least
  * MIN_TARGETS_PER_THREAD targets. On a machine whose cores are all busy a second
  * thread costs more than it brings: every worker boots its own V8 (about 0.1 s of CPU),
- * warms its own JIT and runs its own GC helpers, and on 2 shared cores at load 6–9 two
- * threads took 1.4–1.6× as long as one (bench/README.md). Never more threads than
- * chunks; 1 without workers.
+ * warms its own JIT and runs its own GC and compiler work on V8's helper threads, and on
+ * 2 shared cores at load 2–9 two threads took 1.07–1.6× as long as one (bench/README.md).
+ * Never more threads than chunks; 1 without workers.
  */
 export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean, cores = availableParallelism(), load = loadavg()[0]): number {
   if (!haveWorkers) return 1;
-  const free = Math.max(0, Math.round(cores - load));
+  const free = Math.max(0, Math.floor(cores - load));
   const wanted = requested === 'auto'
     ? Math.min(cores, MAX_AUTO_THREADS, 1 + free, Math.floor(count / MIN_TARGETS_PER_THREAD))
     : requested;

@@ -47,7 +47,7 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       the same start pose, print one JSON line per target (one --effector, no --target)
   --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
                       default): one per free core (the cores less the load average, this thread
-                      counted; at most 8), and no more than one per 3000 targets`;
+                      counted; at most 8), and no more than one per 5000 targets`;
 
 interface Parsed extends SolveSpec {
   readonly file: string;
