@@ -89,7 +89,7 @@ describe('#/theta-space', () => {
     expect(page.url()).toMatch(/theta0=-/);
     await page.close();
   });
-  it('reads on a projector: tick labels of at least 14 px at 1920 wide, none clipped, the plot filling the panel', async () => {
+  it('reads on a projector: tick labels of at least 14 px at 1920 wide, none clipped, the plot a square as large as fits', async () => {
     for (const viewport of [{ width: 1920, height: 1080 }, { width: 1280, height: 800 }, { width: 800, height: 700 }]) {
       const page = await browser.newPage({ viewport });
       await openTheta(page, 'chain=arm2&solver=lm');
@@ -117,9 +117,11 @@ describe('#/theta-space', () => {
         expect(t.y + t.h, `${t.text} ${where}`).toBeLessThanOrEqual(m.panel.y + m.panel.h + 0.5);
       }
       expect(m.names.map((n) => n.text), where).toEqual(['joint0.Zrotation', 'joint1.Zrotation']);
-      // The overlay is the plot area, and the plot takes most of the panel.
+      // The overlay is the plot area: two full turns drawn to the same scale (a square, so
+      // a D = I trust region is a circle), as large as the panel's shorter side allows.
       expect(m.overlay, where).toEqual(m.plot);
-      expect(m.plot.w * m.plot.h, where).toBeGreaterThan(0.5 * m.panel.w * m.panel.h);
+      expect(Math.abs(m.plot.w - m.plot.h), where).toBeLessThanOrEqual(1);
+      expect(Math.max(m.plot.w / m.panel.w, m.plot.h / m.panel.h), where).toBeGreaterThan(0.75);
       await page.screenshot({ path: `build/theta-space-${viewport.width}.png` }).catch(() => {});
       await page.close();
     }

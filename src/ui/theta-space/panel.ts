@@ -209,6 +209,12 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
       try { ranges = resolveGrid(problem, { dofs, resolution: 2, theta: slice }).ranges; } catch { /* shown by recompute's error */ }
     }
     const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
+    // Two DOFs of one kind share a unit: draw them to the same scale, so a trust region
+    // ‖Δθ‖ ≤ μ with D = I is a circle on screen, as the legend says, not an ellipse.
+    const same = rot(dofs[0]) === rot(dofs[1]);
+    const spanA = ranges[0][1] - ranges[0][0], spanB = ranges[1][1] - ranges[1][0];
+    stage.classList.toggle('equal', same && spanA > 0 && spanB > 0);
+    if (same && spanA > 0 && spanB > 0) stage.style.setProperty('--ts-aspect', String(spanA / spanB));
     frame.setAxes(
       { range: ranges[0], angle: rot(dofs[0]), name: problem.skeleton.dofs[dofs[0]].name },
       { range: ranges[1], angle: rot(dofs[1]), name: problem.skeleton.dofs[dofs[1]].name },
