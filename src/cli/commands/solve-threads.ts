@@ -1,11 +1,11 @@
 /**
- * `kinelab solve --targets` on several threads (node:worker_threads). Each worker
- * (solve-worker.ts) sets up the same problem from the same frame and solves the chunks
- * of targets it is handed with the same loop as the main thread (TargetRunner), one
- * state reset to θ₀ per target, so a target's line is the same bytes whichever thread
- * solved it. Chunks go out dynamically (two in flight per worker, so none waits for
- * the main thread), come back as JSON bytes in transferred buffers, and are written
- * strictly in input order.
+ * `kinelab solve --targets` on several threads (node:worker_threads): N − 1 workers
+ * and the main thread. Each worker (solve-worker.ts) sets up the same problem from the
+ * same frame and solves the chunks of targets it is handed with the same loop as the
+ * main thread (TargetRunner), one state reset to θ₀ per target, so a target's line is
+ * the same bytes whichever thread solved it. Chunks go out dynamically (two in flight
+ * per worker, so none waits for the main thread), come back as JSON bytes in
+ * transferred buffers, and are written strictly in input order.
  */
 import { existsSync } from 'node:fs';
 import { availableParallelism, loadavg } from 'node:os';
@@ -72,9 +72,10 @@ export function workerUrl(): URL | undefined {
  * plus this thread; at most MAX_AUTO_THREADS) while each thread gets at least
  * MIN_TARGETS_PER_THREAD targets. On a machine whose cores are all busy a second
  * thread costs more than it brings: every worker boots its own V8 (about 0.1 s of CPU),
- * warms its own JIT and runs its own GC and compiler work on V8's helper threads, and on
- * 2 shared cores at load 2–9 two threads took 1.07–1.6× as long as one (bench/README.md).
- * Never more threads than chunks; 1 without workers.
+ * warms its own JIT and runs its own GC and compiler work on V8's helper threads. On 2
+ * shared cores at load 2–4.5, two threads were at best 1.06–1.09× faster than one at
+ * 50,000 targets and slower at 2,000–20,000; at load 8–9 they took 1.5× as long
+ * (bench/README.md). Never more threads than chunks; 1 without workers.
  */
 export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean, cores = availableParallelism(), load = loadavg()[0]): number {
   if (!haveWorkers) return 1;
