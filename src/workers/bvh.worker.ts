@@ -1,11 +1,15 @@
 /**
- * Parses a BVH file off the main thread, so a 100 MB file never freezes the page.
+ * Parses a BVH file off the main thread, so a 100 MB file never freezes the page, and
+ * writes one for an export of the same size (the text is built here and handed back
+ * as a Blob).
  * Reads a File in chunks (reporting bytes as they arrive) or takes the chunks the page
  * downloaded, parses with the
  * project's reader, converts to θ and posts it back as a transferred buffer.
  * Messages: src/ui/motion/bvh-protocol.ts.
  */
 import { failureOf, parseBvhPayload } from '../motion/bvh-load';
+import { makeClip } from '../bvh/clip';
+import { writeBvh } from '../bvh/write';
 import type { BvhWorkerRequest, BvhWorkerResponse } from '../ui/motion/bvh-protocol';
 
 const post = (m: BvhWorkerResponse, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
@@ -33,6 +37,15 @@ async function readStream(id: number, stream: ReadableStream<Uint8Array>, total:
 
 self.addEventListener('message', async (e: MessageEvent<BvhWorkerRequest>) => {
   const req = e.data;
+  if (req.type === 'write') {
+    try {
+      const text = writeBvh(makeClip(req.specs, req.motion, req.frameCount, req.frameTime));
+      post({ type: 'written', id: req.id, blob: new Blob([text], { type: 'text/plain' }) });
+    } catch (err) {
+      post({ type: 'write-error', id: req.id, message: err instanceof Error ? err.message : String(err) });
+    }
+    return;
+  }
   if (req.type !== 'parse') return;
   const { id, name } = req;
   try {

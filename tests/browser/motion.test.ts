@@ -243,6 +243,18 @@ describe('motion view', () => {
       .filter((e) => e.name === 'kinelab:motion-payload' || e.name === 'kinelab:motion-show').slice(-2).reduce((a, e) => a + e.duration, 0));
     console.log(`100 MB load: ${mb.toFixed(0)} MB, ${frames} frames in ${seconds.toFixed(1)} s; main-thread work of the load ${mainMs.toFixed(0)} ms; longest main-thread task ${longest.toFixed(0)} ms (this machine's idle playback alone shows tasks of several hundred ms)`);
     expect(mainMs).toBeLessThan(500);
+
+    // Exporting it again is written in the worker too: the page answers meanwhile and the file is whole.
+    const downloaded = page.waitForEvent('download', { timeout: 120_000 });
+    await page.locator('button[data-action="export"]').click();
+    await expect.poll(() => page.locator('button[data-action="export"]').textContent()).toBe('Exporting…');
+    const during = await page.evaluate(() => new Promise<number>((done) => { const t = performance.now(); setTimeout(() => done(performance.now() - t), 0); }));
+    expect(during).toBeLessThan(500);
+    const file = await (await downloaded).path();
+    const written = (await readFile(file, 'utf8'));
+    expect(written.length / 1048576).toBeGreaterThan(90);
+    expect(written.trimEnd().split('\n').length).toBe(text.trimEnd().split('\n').length);
+    expect(await page.locator('button[data-action="export"]').textContent()).toBe('Export BVH');
     await page.close();
-  }, 180_000);
+  }, 240_000);
 });

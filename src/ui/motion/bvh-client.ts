@@ -8,6 +8,8 @@
 import { failureOf, motionFromPayload, parseBvhPayload, type LoadFailure } from '../../motion/bvh-load';
 import type { Motion } from '../../motion/motion';
 import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from './bvh-protocol';
+import { clipSpecs, type BvhClip } from '../../bvh/clip';
+import { writeBvh } from '../../bvh/write';
 
 export type LoadResult = { readonly ok: true; readonly motion: Motion } | { readonly ok: false; readonly failure: LoadFailure };
 
@@ -19,6 +21,12 @@ export interface LoadOptions {
 export interface BvhClient {
   openFile(file: File, options?: LoadOptions): Promise<LoadResult>;
   openUrl(url: string, options?: LoadOptions): Promise<LoadResult>;
+  /**
+   * The clip as a BVH file: written on the main thread when small, in the worker when
+   * its text would pass the same threshold (about 10 bytes a value), so a 100 MB
+   * export does not freeze the page. Rejects with the writer's message.
+   */
+  writeFile(clip: BvhClip): Promise<Blob>;
   dispose(): void;
 }
 
@@ -36,12 +44,19 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
   let worker: Worker | null = null;
   let nextId = 1;
   const pending = new Map<number, { resolve(r: LoadResult): void; options?: LoadOptions }>();
+  const writes = new Map<number, { resolve(b: Blob): void; reject(e: Error): void }>();
 
   function ensureWorker(): Worker {
     if (worker) return worker;
     worker = new Worker(new URL('../../workers/bvh.worker.ts', import.meta.url), { type: 'module', name: 'kinelab-bvh' });
     worker.addEventListener('message', (e: MessageEvent<BvhWorkerResponse>) => {
       const m = e.data;
+      if (m.type === 'written' || m.type === 'write-error') {
+        const w = writes.get(m.id);
+        writes.delete(m.id);
+        if (m.type === 'written') w?.resolve(m.blob); else w?.reject(new Error(m.message));
+        return;
+      }
       const job = pending.get(m.id);
       if (!job) return;
       if (m.type === 'progress') { job.options?.onProgress?.(m.phase, m.loaded, m.total); return; }
@@ -57,11 +72,12 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
     });
     worker.addEventListener('error', (e) => {
       for (const [id, job] of pending) { pending.delete(id); job.resolve({ ok: false, failure: { name: 'BVH worker', message: e.message || 'the worker failed' } }); }
+      for (const [id, w] of writes) { writes.delete(id); w.reject(new Error(`the BVH worker failed: ${e.message || 'no message'}`)); }
     });
     return worker;
   }
 
-  function viaWorker(req: Omit<BvhWorkerRequest, 'id'>, options?: LoadOptions, transfer: Transferable[] = []): Promise<LoadResult> {
+  function viaWorker(req: Omit<Extract<BvhWorkerRequest, { type: 'parse' }>, 'id'>, options?: LoadOptions, transfer: Transferable[] = []): Promise<LoadResult> {
     const id = nextId++;
     return new Promise((resolve) => {
       pending.set(id, { resolve, options });
@@ -78,6 +94,19 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
   }
 
   return {
+    writeFile(clip) {
+      // About 10 characters per value ("-123.4567 "): the worker takes what would be a big file.
+      if (clip.motion.length * 10 <= workerThreshold || typeof Worker === 'undefined') {
+        try { return Promise.resolve(new Blob([writeBvh(clip)], { type: 'text/plain' })); } catch (err) { return Promise.reject(err as Error); }
+      }
+      const id = nextId++;
+      const motion = Float64Array.from(clip.motion);
+      return new Promise<Blob>((resolve, reject) => {
+        writes.set(id, { resolve, reject });
+        const req: BvhWorkerRequest = { type: 'write', id, specs: clipSpecs(clip), motion, frameCount: clip.frameCount, frameTime: clip.frameTime };
+        ensureWorker().postMessage(req, [motion.buffer]);
+      });
+    },
     async openFile(file, options) {
       if (file.size > workerThreshold && typeof Worker !== 'undefined') return viaWorker({ type: 'parse', name: file.name, file }, options);
       try {

@@ -135,6 +135,8 @@ class MotionView implements Transport {
   private readonly scene: MotionScene;
   private readonly transport: TransportBar;
   private readonly client = createBvhClient();
+  /** Downloads started (for tests). */
+  private exported = 0;
   private hierarchy: HierarchyPanel | null = null;
 
   private motion!: Motion;
@@ -221,7 +223,7 @@ class MotionView implements Transport {
     this.builtInSel.setAttribute('aria-label', 'Open a built-in motion');
     this.undoBtn.onclick = () => this.undoRedo(-1);
     this.redoBtn.onclick = () => this.undoRedo(1);
-    this.exportBtn.onclick = () => this.download();
+    this.exportBtn.onclick = () => { void this.download(); };
     for (const b of [this.undoBtn, this.redoBtn, this.exportBtn]) b.type = 'button';
     this.undoBtn.dataset.action = 'undo';
     this.redoBtn.dataset.action = 'redo';
@@ -770,11 +772,31 @@ class MotionView implements Transport {
     return writeBvh(clipFromMotion(this.motion));
   }
 
-  private download(): void {
-    const text = this.exportBvh();
+  /**
+   * Saves the edited motion as a .bvh download. A long clip is written in the BVH
+   * worker (bvh-client.ts), so the page keeps answering while 100 MB of text is made;
+   * the button says so meanwhile.
+   */
+  private async download(): Promise<void> {
+    if (this.exportBtn.disabled) return;
     const base = this.motion.name.replace(/\.bvh$/i, '').replace(/\s*\(built in\)$/i, '').replace(/[^\w.-]+/g, '-').toLowerCase() || 'motion';
     const name = `${base}${canUndo(this.history) ? '-edited' : ''}.bvh`;
-    const url = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
+    const label = this.exportBtn.textContent;
+    this.exportBtn.disabled = true;
+    this.exportBtn.textContent = 'Exporting…';
+    let blob: Blob;
+    try {
+      blob = await this.client.writeFile(clipFromMotion(this.motion));
+    } catch (err) {
+      const message = `export failed: ${err instanceof Error ? err.message : String(err)}`;
+      this.options.onError?.(message, { name: this.motion.name, message });
+      return;
+    } finally {
+      this.exportBtn.disabled = false;
+      this.exportBtn.textContent = label;
+    }
+    this.exported++;
+    const url = URL.createObjectURL(blob);
     const a = el('a');
     a.href = url;
     a.download = name;
@@ -807,6 +829,7 @@ class MotionView implements Transport {
       history: this.history.edits.slice(0, this.history.cursor).map((e) => e.label),
       stats: { ...this.scene.viewport.stats },
       frameTheta: Array.from(frameView(this.motion, this.frame())),
+      exported: this.exported,
     };
   }
 
