@@ -16,6 +16,15 @@ import type { Skeleton } from '../kinematics/skeleton';
 
 const TWO_PI = 2 * Math.PI;
 
+/** One rotation angle θ moved by whole turns to within half a turn of θ₀, or θ itself when that would leave [min, max]. */
+export function unwrapTurn(theta: number, theta0: number, min = -Infinity, max = Infinity): number {
+  // w(d) = d − 2π round(d / 2π): whole turns only, so a step under half a turn is never touched
+  const turns = Math.round((theta - theta0) / TWO_PI);
+  if (turns === 0 || !Number.isFinite(turns)) return theta;
+  const v = theta - turns * TWO_PI;
+  return v < min || v > max ? theta : v;
+}
+
 /** Wraps θ's rotation DOFs among `dofs` to within half a turn of θ₀ (in place); returns how many changed. */
 export function unwrapTurns(skeleton: Skeleton, dofs: ArrayLike<number>, theta: Float64Array, theta0: ArrayLike<number>): number {
   const { dofKind, dofMin, dofMax } = skeleton;
@@ -23,14 +32,8 @@ export function unwrapTurns(skeleton: Skeleton, dofs: ArrayLike<number>, theta: 
   for (let c = 0; c < dofs.length; c++) {
     const k = dofs[c];
     if (dofKind[k] !== 0) continue;
-    const d = theta[k] - theta0[k];
-    // w(d) = d − 2π round(d / 2π): whole turns only, so a small step is never touched
-    const turns = Math.round(d / TWO_PI);
-    if (turns === 0 || !Number.isFinite(turns)) continue;
-    const v = theta[k] - turns * TWO_PI;
-    if (v < dofMin[k] || v > dofMax[k]) continue;
-    theta[k] = v;
-    changed++;
+    const v = unwrapTurn(theta[k], theta0[k], dofMin[k], dofMax[k]);
+    if (v !== theta[k]) { theta[k] = v; changed++; }
   }
   return changed;
 }

@@ -7,7 +7,7 @@ import { AnimationMixer, Object3D, Vector3, type Bone } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { seededRandom } from '../test-utils';
 import { main } from '../../src/cli/main';
-import { poseAtFrame, readBvh } from '../../src/bvh';
+import { makeClip, poseAtFrame, readBvh, writeBvh, type BvhJointSpec } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 import { readTargetsCsv } from '../../src/cli/commands/solve';
 import { JsonLines, numberText } from '../../src/cli/commands/solve-output';
@@ -158,6 +158,35 @@ describe('kinelab solve', () => {
     // Same start pose: the second line equals a solve of that target alone.
     const alone = JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.2,1.1,0.2', '--solver', 'ccd')).stdout);
     expect(lines[1]).toEqual(alone);
+  });
+
+  it('prints and writes each rotation within half a turn of the frame\'s value, the same pose as the solve found', async () => {
+    // A straight 10-bone ball chain: LM's first steps from it turn joints by several radians.
+    const specs: BvhJointSpec[] = [];
+    for (let i = 0; i < 10; i++) specs.push({ name: `b${i}`, parent: i - 1, offset: [i === 0 ? 0 : 1, 0, 0], channels: ['Xrotation', 'Yrotation', 'Zrotation'] });
+    specs.push({ parent: 9, offset: [1, 0, 0], endSite: true });
+    const file = join(dir, 'chain10.bvh');
+    writeFileSync(file, writeBvh(makeClip(specs, new Float64Array(30), 1, 1 / 30)));
+    const csv = join(dir, 'chain-targets.csv');
+    writeFileSync(csv, '-3.2,4.3,-2.8\n-3.7,2.5,-1.5\n2.2,0.24,0.49\n');
+    const out = join(dir, 'chain-solved.bvh');
+    const lines = (await run('solve', file, '--effector', 'b9_end', '--targets', csv)).stdout.trim().split('\n').map((l) => JSON.parse(l));
+    const one = JSON.parse((await run('solve', file, '--effector', 'b9_end', '--target', '-3.2,4.3,-2.8', '--out', out)).stdout);
+    const targets = [[-3.2, 4.3, -2.8], [-3.7, 2.5, -1.5], [2.2, 0.24, 0.49]];
+    const solved = readBvh(readFileSync(out, 'utf8'));
+    const fk = createFkState(solved.skeleton);
+    for (const [i, line] of lines.entries()) {
+      expect(line.status).toBe('converged');
+      const degrees = Object.values(line.dofs as Record<string, number>);
+      for (const v of degrees) expect(Math.abs(v)).toBeLessThanOrEqual(180 + 1e-9);
+      // The printed angles put the tip on the target: only whole turns were taken out.
+      const theta = Float64Array.from(degrees, (v) => (v * Math.PI) / 180);
+      forwardKinematics(solved.skeleton, theta, fk);
+      const tip = solved.skeleton.jointCount - 1;
+      expect(Array.from(fk.p.subarray(3 * tip, 3 * tip + 3))).toBeCloseToArray(targets[i], 1e-6);
+    }
+    // --out writes those same angles.
+    expect(Array.from(solved.motion)).toBeCloseToArray(Object.values(one.dofs as Record<string, number>), 1e-9);
   });
 
   it('refuses bad input with one line on stderr and exit 2', async () => {

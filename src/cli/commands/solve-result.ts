@@ -5,6 +5,7 @@
  */
 import type { BvhClip } from '../../bvh';
 import type { Problem } from '../../solvers/problem';
+import { unwrapTurn } from '../../solvers/wrap';
 import type { SolverState } from '../../solvers/solver';
 import { JsonLines } from './solve-output';
 
@@ -53,10 +54,13 @@ export class ResultWriter {
     }
     out.text(',"dofs":{');
     const { theta } = s;
+    const { dofKind, dofMin, dofMax } = this.problem.skeleton;
     for (let i = 0; i < this.dofs.length; i++) {
       const k = this.dofs[i];
       out.bytes(this.dofKeys[i]);
-      out.number(theta[k] === this.theta0[k] ? this.fileValue[i] : theta[k] * this.dofScale[i]);
+      // A rotation is printed within half a turn of the frame's own value (the same pose; see unwrapTurn).
+      const v = dofKind[k] === 0 ? unwrapTurn(theta[k], this.theta0[k], dofMin[k], dofMax[k]) : theta[k];
+      out.number(v === this.theta0[k] ? this.fileValue[i] : v * this.dofScale[i]);
     }
     out.text('}}');
     out.endLine();

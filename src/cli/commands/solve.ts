@@ -11,6 +11,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { record, solve } from '../../solvers/run';
+import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
 import type { SolverKind } from '../../trace/trace';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
@@ -198,7 +199,12 @@ export const solveCommand: Command = {
     const out = JsonLines.forIo(io);
     writer.write(state, out);
     out.flush();
-    if (p.out !== undefined) writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, state.theta, theta0, dofs)));
+    if (p.out !== undefined) {
+      // Whole turns the solve took are left out of the file, as in the printed values (unwrapTurns).
+      const solved = Float64Array.from(state.theta);
+      unwrapTurns(problem.skeleton, dofs, solved, theta0);
+      writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs)));
+    }
     return 0;
   },
 };
