@@ -7,7 +7,6 @@
  * second build into dist/ while another one runs, so an engineer testing their own
  * change builds with `npx vite build --outDir /tmp/my-build` and points the tests there).
  */
-import { cpus, loadavg } from 'node:os';
 import { chromium, type Browser, type BrowserContextOptions, type ConsoleMessage, type Page } from 'playwright-core';
 // @ts-expect-error: a plain .mjs script without types
 import { serve } from '../../scripts/serve.mjs';
@@ -113,11 +112,48 @@ export async function newPage(browser: Browser, viewport: BrowserContextOptions[
 }
 
 /**
- * The 50 ms budget is measured on a machine that is not oversubscribed. With a load
- * average above the core count (other builds running), a 5 ms task can be descheduled
- * for far longer, so the bound is only reported there and checked loosely (the page
- * still must not freeze for a second).
+ * The wall-clock bound on a main-thread task while a worker computes. The 50 ms budget
+ * itself is checked in CPU time (stopMainThreadTrace): on 2 cores, with the worker busy
+ * on one and the browser's compositor and raster threads on the other, a task of 10 ms
+ * of work is often 60–180 ms of wall clock whatever the load average says. In wall
+ * time the page must only never freeze.
  */
 export function longTaskBound(): number {
-  return loadavg()[0] <= cpus().length ? 50 : 1000;
+  return 1000;
+}
+
+/** The main thread's tasks in a window, from a Chromium trace: wall time and thread (CPU) time. */
+export interface MainThreadTasks {
+  /** Tasks that started inside the window. */
+  readonly count: number;
+  /** The longest task's wall-clock duration, ms (what a PerformanceObserver 'longtask' sees). */
+  readonly longestWall: number;
+  /** The most CPU time any one task used, ms: the work that blocked the main thread, whatever the load. */
+  readonly longestCpu: number;
+}
+
+/** Starts a trace of the page's renderer with the timeline and user-timing categories. */
+export function startMainThreadTrace(browser: Browser, page: Page): Promise<void> {
+  return browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'blink.user_timing'] });
+}
+
+/**
+ * Stops the trace and reads the renderer main thread's tasks between two
+ * performance.mark()s the page made. A task's thread time (tdur) is the CPU it used;
+ * its wall time (dur) also counts the time the OS gave the core to someone else, which
+ * on a 2-core machine computing in a worker can be several times longer.
+ */
+export async function stopMainThreadTrace(browser: Browser, from: string, to: string): Promise<MainThreadTasks> {
+  type Ev = { name: string; ph: string; ts: number; dur?: number; tdur?: number; pid: number; tid: number; args?: { name?: string } };
+  const { traceEvents } = JSON.parse((await browser.stopTracing()).toString('utf8')) as { traceEvents: Ev[] };
+  const main = traceEvents.find((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  const mark = (name: string) => traceEvents.find((e) => e.name === name && (main ? e.pid === main.pid : true));
+  const a = mark(from), b = mark(to);
+  if (!main || !a || !b) throw new Error(`the trace lacks ${!main ? 'the renderer main thread' : `the mark "${!a ? from : to}"`}`);
+  const tasks = traceEvents.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.name === 'RunTask' && e.ts >= a.ts && e.ts <= b.ts);
+  return {
+    count: tasks.length,
+    longestWall: Math.max(0, ...tasks.map((e) => (e.dur ?? 0) / 1000)),
+    longestCpu: Math.max(0, ...tasks.map((e) => (e.tdur ?? e.dur ?? 0) / 1000)),
+  };
 }

@@ -6,7 +6,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
-import { launch, longTaskBound, serveDist, watchProblems, type Site } from './helpers';
+import { launch, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchProblems, type Site } from './helpers';
 
 
 let site: Site;
@@ -134,17 +134,21 @@ describe('#/race', () => {
       const w = window as unknown as { __from: number; __to: number };
       const race = document.querySelector('.race') as HTMLElement;
       new MutationObserver(() => {
-        if (race.dataset.batch === 'running' && !w.__from) w.__from = performance.now();
-        if (race.dataset.batch === 'done' && !w.__to) w.__to = performance.now();
+        if (race.dataset.batch === 'running' && !w.__from) { w.__from = performance.now(); performance.mark('kinelab:batch-from'); }
+        if (race.dataset.batch === 'done' && !w.__to) { w.__to = performance.now(); performance.mark('kinelab:batch-to'); }
       }).observe(race, { attributes: true, attributeFilter: ['data-batch'] });
     });
+    await startMainThreadTrace(browser, page);
     await page.click('.race-batch-run');
     await page.waitForFunction(() => (document.querySelector('.race') as HTMLElement).dataset.batch === 'done', undefined, { timeout: 60_000 });
+    const traced = await stopMainThreadTrace(browser, 'kinelab:batch-from', 'kinelab:batch-to');
     const [from, to] = await page.evaluate(() => { const w = window as unknown as { __from: number; __to: number }; return [w.__from, w.__to]; });
     const cards = await page.$$eval('.race-batch-card', (cs) => cs.map((c) => (c as HTMLElement).dataset.method));
     expect(cards).toEqual(['ccd', 'gd', 'gn', 'lm']);
     const during = await longestBetween(page, from, to);
-    console.log(`race batch: ${(to - from).toFixed(0)} ms in the worker; longest main-thread task meanwhile ${during.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
+    console.log(`race batch: ${(to - from).toFixed(0)} ms in the worker; longest main-thread task meanwhile ${during.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
+    // The budget in CPU time (a 2-core machine's scheduling stretches wall time), and never frozen.
+    expect(traced.longestCpu).toBeLessThan(50);
     expect(during).toBeLessThan(longTaskBound());
     await page.close();
   });

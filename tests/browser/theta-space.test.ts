@@ -8,7 +8,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
-import { launch, longTaskBound, serveDist, watchProblems, type Site } from './helpers';
+import { launch, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchProblems, type Site } from './helpers';
 
 
 let site: Site;
@@ -137,24 +137,31 @@ describe('#/theta-space', () => {
       new MutationObserver((ms) => {
         for (const m of ms) {
           const state = (m.target as HTMLElement).dataset.state;
-          if (state === 'computing' && !w.__from) w.__from = performance.now();
-          if (state === 'ready' && !w.__to) w.__to = performance.now();
+          if (state === 'computing' && !w.__from) { w.__from = performance.now(); performance.mark('kinelab:compute-from'); }
+          if (state === 'ready' && !w.__to) { w.__to = performance.now(); performance.mark('kinelab:compute-to'); }
         }
       }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
     });
     const problems = watchProblems(page);
+    await startMainThreadTrace(browser, page);
     await page.goto(`${site.url}#/theta-space?chain=arm2&solver=lm&scaling=marquardt`);
     await computeWindowEnd(page);
     // Let the task that drew the result end, so it is observed too.
     await page.waitForTimeout(300);
+    const traced = await stopMainThreadTrace(browser, 'kinelab:compute-from', 'kinelab:compute-to');
     const [longest, span, status] = await page.evaluate(() => {
       const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
       // Tasks that start in the window, so the one that handles the result and draws it counts
       // (the route's start-up task, which asked for the landscape, is not computing).
       return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from, document.querySelector('.ts-status')!.textContent];
     });
-    console.log(`landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
+    console.log(`landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
     expect(status).toMatch(/^200 × 200 in \d+ ms/);
+    expect(traced.count).toBeGreaterThan(0);
+    // The budget: no task of the page's own work over 50 ms, counted in CPU time so that a
+    // busy machine's scheduling (the worker computing on one of two cores) cannot fail it...
+    expect(traced.longestCpu).toBeLessThan(50);
+    // ...and, in wall-clock time, the page never freezes.
     expect(longest).toBeLessThan(longTaskBound());
     expect(problems).toEqual([]);
     await page.close();
@@ -172,17 +179,19 @@ describe('#/basin', () => {
       // on a loaded machine): from the first map's 'computing' until both are 'ready'.
       new MutationObserver(() => {
         const sides = [...document.querySelectorAll('.basin-side')] as HTMLElement[];
-        if (!w.__from && sides.some((x) => x.dataset.state === 'computing')) w.__from = performance.now();
-        if (w.__from && !w.__to && sides.length === 2 && sides.every((x) => x.dataset.state === 'ready')) w.__to = performance.now();
+        if (!w.__from && sides.some((x) => x.dataset.state === 'computing')) { w.__from = performance.now(); performance.mark('kinelab:compute-from'); }
+        if (w.__from && !w.__to && sides.length === 2 && sides.every((x) => x.dataset.state === 'ready')) { w.__to = performance.now(); performance.mark('kinelab:compute-to'); }
       }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
     });
     const problems = watchProblems(page);
+    await startMainThreadTrace(browser, page);
     const t0 = Date.now();
     await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=100`);
     await computeWindowEnd(page);
     const wall = Date.now() - t0;
     // Let the task that painted the second map end, so it is observed too.
     await page.waitForTimeout(300);
+    const traced = await stopMainThreadTrace(browser, 'kinelab:compute-from', 'kinelab:compute-to');
     const success = await page.$$eval('.basin-side', (ss) => ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })));
     expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
     expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
@@ -193,7 +202,10 @@ describe('#/basin', () => {
       const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
       return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from];
     });
-    console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms (load ${loadavg()[0].toFixed(1)}, bound ${longTaskBound()} ms)`);
+    console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
+    expect(traced.count).toBeGreaterThan(0);
+    // As for the landscape: 50 ms of the page's own work at most, and never frozen.
+    expect(traced.longestCpu).toBeLessThan(50);
     expect(longest).toBeLessThan(longTaskBound());
     await page.screenshot({ path: 'build/basin.png' }).catch(() => {});
     expect(problems).toEqual([]);
