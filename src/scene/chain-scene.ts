@@ -4,7 +4,7 @@
  * handle, the workspace regions and the solver overlays.
  */
 import { GridHelper, Vector3 } from 'three';
-import type { FkState } from '../kinematics/fk';
+import { createFkState, forwardKinematics, type FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { ChainView } from './chain-view';
 import { EllipsoidView, type EllipsoidShape } from './ellipsoid-view';
@@ -26,6 +26,8 @@ export interface ChainSceneOptions {
   readonly rMax: number;
   readonly target: readonly [number, number, number];
   readonly handle: TargetHandleEvents;
+  /** Height of the floor grid for a spatial chain (default: its lowest joint in the rest pose). */
+  readonly floor?: number;
 }
 
 const _v = new Vector3();
@@ -84,7 +86,10 @@ export class ChainScene {
     const divisions = 2 * Math.ceil(extent / step);
     const grid = new GridHelper(divisions * step, divisions, palette.gridMajor, palette.grid);
     if (planar) grid.rotation.x = Math.PI / 2;
-    grid.position.set(options.base[0], options.base[1], options.base[2] - (planar ? 0.004 * rMax : 0));
+    // A spatial figure stands on the grid: at its lowest joint in the rest pose (a
+    // character's feet), not through its base (a character's hips, where a grid seen
+    // from the front is a bright line across the body).
+    grid.position.set(options.base[0], planar ? options.base[1] : Math.min(options.base[1], options.floor ?? restFloor(skeleton)), options.base[2] - (planar ? 0.004 * rMax : 0));
     this.viewport.scene.add(grid);
 
     this.workspace = new WorkspaceView(options.rMin, options.rMax, planar);
@@ -137,7 +142,8 @@ export class ChainScene {
       const key = `${index}:${colour}`;
       let view = this.contestants.get(key);
       if (!view) {
-        view = new ChainView(this.options.skeleton, { scale: this.scale, tint: colour });
+        // Each later contestant a little thinner, so coinciding poses show as rims (as on #/race).
+        view = new ChainView(this.options.skeleton, { scale: this.scale * Math.max(0.4, 1 - 0.17 * index), tint: colour });
         this.contestants.set(key, view);
         this.viewport.scene.add(view);
       }
@@ -189,6 +195,15 @@ export class ChainScene {
     this.handle.dispose();
     this.viewport.dispose();
   }
+}
+
+/** The lowest y of any joint with every DOF at zero (the rest pose). */
+function restFloor(skeleton: Skeleton): number {
+  const fk = createFkState(skeleton);
+  forwardKinematics(skeleton, new Float64Array(skeleton.dofCount), fk);
+  let y = Infinity;
+  for (let i = 0; i < skeleton.jointCount; i++) y = Math.min(y, fk.p[3 * i + 1]);
+  return Number.isFinite(y) ? y : 0;
 }
 
 /** 1, 2 or 5 times a power of ten, the nearest at or above x. */

@@ -84,8 +84,8 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
       };
     case 'end':
       return {
-        explain: `The solve ended: ${trace.status}${typeof e.reason === 'string' && e.reason ? ` (${e.reason})` : ''}, after ${trace.iterations} iterations.`,
-        rows: [{ text: `Result: ${trace.status} after ${trace.iterations} iterations` }, errRow],
+        explain: `The solve ended: ${trace.status}${typeof e.reason === 'string' && e.reason ? ` (${e.reason})` : ''}, after ${iterationsText(trace.iterations)}.`,
+        rows: [{ text: `Result: ${trace.status} after ${iterationsText(trace.iterations)}` }, errRow],
       };
     case 'ccd-joint': {
       const ev = isNums(e.effectorVector) ? e.effectorVector : [0, 0, 0];
@@ -136,7 +136,9 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
   const dTheta = isNums(e.dTheta) ? e.dTheta : null;
   const Jtex = J ? C.J(texMatrix(J, 3, n, 3)) : C.J('J');
   const rtex = r ? C.r(texVector(r)) : C.r('r');
-  const dtex = dTheta ? C.d(texVector(dTheta)) : C.d('\\Delta\\theta');
+  // Δθ is in radians (metres for a translation), though poses are shown in degrees: say so.
+  const unit = problem.dofs.every((k) => problem.skeleton.dofKind[k] === 0) ? '\\,\\text{rad}' : '';
+  const dtex = dTheta ? `${C.d(texVector(dTheta))}${unit}` : C.d('\\Delta\\theta');
   let explain: string;
   if (trace.solver === 'gd' && e.type === 'line-search') {
     explain = 'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
@@ -174,7 +176,8 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
     rows.push({ key: 'accepted', tex: e.accepted ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}` : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}` });
   }
   void prev;
-  rows.push(errRow);
+  // J, r and Δθ above are at the iteration's start; the error is the one it leaves.
+  rows.push({ ...errRow, tex: `\\text{then } ${errRow.tex}` });
   return { explain, rows };
 }
 
@@ -247,4 +250,9 @@ export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof
     rows.push({ hint: true, text: `The slider changed ${skeleton.dofs[activeDof].name}: only R_${i} changed, and with it Q and p of this joint and all below it.` });
   } else rows.push({ hint: true, text: 'Move a slider (or click a row of the table) to pick a joint.' });
   return rows;
+}
+
+/** "1 iteration", "4 iterations". */
+function iterationsText(n: number): string {
+  return `${n} iteration${n === 1 ? '' : 's'}`;
 }

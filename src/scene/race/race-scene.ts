@@ -130,7 +130,7 @@ export class RaceScene {
     this.controls.addEventListener('change', () => this.invalidate());
 
     const radius = 0.035 * this.reach;
-    colours.forEach((c) => {
+    colours.forEach((c, i) => {
       const scene = new Scene();
       scene.background = new Color('#f5f6f8');
       scene.add(new AmbientLight(0xffffff, 1.1));
@@ -140,7 +140,9 @@ export class RaceScene {
       const grid = new GridHelper(4 * this.reach, 16, 0x9aa2b1, 0xc3c8d2);
       if (planar) grid.rotation.x = Math.PI / 2;
       scene.add(grid);
-      const pose = new PoseView(skeleton, c, radius, effector);
+      // Each later method a little thinner: where two methods reach the same pose (GN and
+      // LM often do), the one beneath still shows as a rim instead of vanishing.
+      const pose = new PoseView(skeleton, c, radius * (1 - 0.17 * i), effector);
       scene.add(pose);
       const target = new Mesh(new SphereGeometry(radius * 1.8, 20, 14), new MeshStandardMaterial({ color: '#1b2230', roughness: 0.4 }));
       scene.add(target);

@@ -156,7 +156,9 @@ function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Ma
   if (relTo !== undefined && e.Rrel !== undefined) {
     const m = skeleton.joints.findIndex((x) => x.name === relTo);
     const M = `{${m}}`;
-    rows.push({ key: 'relative', tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})` });
+    // The step is about this row: it goes first, under the joint's title, where a
+    // short panel still shows it (the FK rows below are the context).
+    rows.splice(1, 0, { key: 'relative', tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})` });
   }
   return {
     explain: k < 0 ? 'The root\'s parent is the world: its orientation is its own rotation.'
@@ -236,7 +238,7 @@ function contestRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): 
     for (const n of names) {
       const c = e[n] as Record<string, unknown> | undefined;
       if (!c) continue;
-      rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error as number, 3)}\\quad \\text{(${c.done ? `${String(c.status)} after ${String(c.iterations)} iterations` : `iteration ${String(c.iteration)}`})}` });
+      rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error as number, 3)}\\quad \\text{(${c.done ? `${String(c.status)} after ${String(c.iterations)} iteration${c.iterations === 1 ? '' : 's'}` : `iteration ${String(c.iteration)}`})}` });
     }
     const ranking = trace.summary.ranking as string[] | undefined;
     if (ranking) rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (the converged first, by ${unit}s to converge; the others by final error).` });

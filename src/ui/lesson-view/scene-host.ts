@@ -78,7 +78,11 @@ export class LessonScene {
     const base = run.problem?.base ?? 0;
     const reach = chainReach(skeleton, base, this.effector);
     forwardKinematics(skeleton, run.theta0, this.fk);
+    // The floor under the start pose: a character's feet, wherever its root channels put the hips.
+    let floor = Infinity;
+    for (let i = 0; i < skeleton.jointCount; i++) floor = Math.min(floor, this.fk.p[3 * i + 1]);
     this.scene = new ChainScene(host, {
+      floor: Number.isFinite(floor) ? floor : undefined,
       skeleton, planar: this.planar, effector: this.effector,
       base: [this.fk.p[3 * base], this.fk.p[3 * base + 1], this.fk.p[3 * base + 2]],
       rMin: reach.rMin, rMax: Math.max(reach.rMax, 1e-3), target: [0, 0, 0],

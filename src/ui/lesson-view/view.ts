@@ -594,7 +594,7 @@ class LessonView {
     const f = lessonFormula({ state, trace: run.trace, cursor, skeleton: run.skeleton, problem: run.problem, terms: this.step!.own.highlight?.terms ?? [] });
     this.explainEl.textContent = f?.explain ?? '';
     this.formula.show(f?.rows ?? []);
-    this.statusEl.innerHTML = statusHtml(run, cursor);
+    this.statusEl.innerHTML = statusHtml(run, cursor, state.view.formula === 'jacobian');
     if (run.trace.solve) this.plots.setCursor(plotX(run.trace.solve.events)[cursor] ?? 0);
     if (run.trace.race && !this.racePlotEl.hidden) this.racePlot?.setCursor(Number(run.trace.events[cursor]?.x ?? 0));
     this.theta?.setCursor(cursor);
@@ -864,10 +864,17 @@ function plotX(events: readonly TraceEvent[]): number[] {
   return xs;
 }
 
-function statusHtml(run: StepRun, cursor: number): string {
+function statusHtml(run: StepRun, cursor: number, jacobianStep = false): string {
   const trace = run.trace;
   const e = trace.events[cursor] as Record<string, unknown> | undefined;
   if (!e) return '';
+  // A step about J shows the pose J was taken at (scene-host.ts): the start of the
+  // iteration, not the solver's result. The line names that pose and its error, not the solver.
+  if (jacobianStep && trace.kind === 'solve' && cursor > 0 && e.J !== undefined) {
+    const at = trace.events[cursor - 1] as Record<string, unknown>;
+    const where = at.type === 'start' ? 'the start pose θ₀' : `the pose after iteration ${String(at.iteration)}`;
+    return `Jacobian J at ${where} · <span class="err">error ${textNumber(at.error as number, 3)}</span>`;
+  }
   if (trace.kind === 'clip' || trace.kind === 'race' || trace.kind === 'batch') {
     const what = trace.kind === 'clip' ? 'BVH clip' : trace.kind === 'race' ? `race of ${((trace.summary.contestants as string[]) ?? []).join(', ')}` : 'batch';
     return `${what} · ${describeStop(trace, cursor)}`;
