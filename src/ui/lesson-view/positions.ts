@@ -34,7 +34,11 @@ export function describeStop(trace: LessonTrace, index: number): string {
   const e = trace.events[index];
   if (!e) return 'no trace';
   const n = trace.events.length - 1;
-  if (trace.kind === 'clip') return `frame ${String(e.frame)} of ${n}`;
+  // Frames count from 0, as in the file and `kinelab solve --frame`: "frame 0 of 0–65", never "of 65" for 66 frames.
+  if (trace.kind === 'clip') {
+    const frames = typeof trace.summary.frameCount === 'number' ? trace.summary.frameCount : n + 1;
+    return `frame ${String(e.frame)} of 0–${frames - 1} (${frames} frames)`;
+  }
   if (trace.kind === 'race') return `${String(e.x)} of ${n} ${String(trace.summary.align)}s`;
   if (trace.kind === 'batch') return index === 0 ? 'start' : `target ${index} of ${n}`;
   // The joint's own index (from 0, as in the narration and the formula panel), after the position in the pass.
