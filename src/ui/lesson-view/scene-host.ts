@@ -13,6 +13,7 @@ import { ChainScene } from '../../scene/chain-scene';
 import { chainReach } from '../../app/chains';
 import { eventOverlay } from '../../app/playground/event-overlay';
 import { textNumber } from '../tex';
+import { layoutLabels } from '../label-layout';
 import { methodColors } from '../race/method-colors';
 import { palette } from '../../scene/palette';
 import type { SolverKind } from '../../trace/trace';
@@ -32,7 +33,7 @@ const DIRECTIONS: Record<string, [number, number, number]> = {
   front: [0, 0, 1], side: [1, 0, 0], top: [0, 1, 0.01], iso: [1.1, 0.7, 1.6],
 };
 
-interface Label { el: HTMLElement; joint: number; special?: string }
+interface Label { el: HTMLElement; joint: number; special?: string; w?: number; h?: number }
 
 /**
  * A batch target's dot: ink when every method converged on it, the colour of the one
@@ -274,10 +275,15 @@ export class LessonScene {
   }
 
   private place(): void {
-    for (const l of this.labels) {
+    // Highlighted names first, so they keep their usual spot; the others step aside (label-layout.ts).
+    const order = [...this.labels].sort((a, b) => Number(b.el.classList.contains('hl')) - Number(a.el.classList.contains('hl')));
+    const spots = layoutLabels(order.map((l) => {
+      // A label's size is read once (its text is fixed until the next buildLabels).
+      if (l.w === undefined || l.h === undefined || l.w === 0) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
       const s = this.screenOf(l.special === 'target' ? -1 : l.joint);
-      l.el.style.transform = `translate(${Math.round(s.x + 12)}px, ${Math.round(s.y - 26)}px)`;
-    }
+      return { x: s.x, y: s.y, w: l.w, h: l.h };
+    }));
+    order.forEach((l, i) => { l.el.style.transform = `translate(${Math.round(spots[i].x)}px, ${Math.round(spots[i].y)}px)`; });
     for (const r of this.rings) {
       const s = this.screenOf(Number(r.dataset.joint));
       r.style.transform = `translate(${Math.round(s.x)}px, ${Math.round(s.y)}px)`;
