@@ -53,9 +53,29 @@ export interface MethodSeries {
 }
 
 const isDecade = (v: number) => { const e = Math.log10(v); return Math.abs(e - Math.round(e)) < 1e-9; };
+/** 2 × 10ᵏ or 5 × 10ᵏ: the in-between ticks of a log axis that spans less than two decades. */
+const isHalfStep = (v: number) => {
+  if (!(v > 0)) return false;
+  const m = v / 10 ** Math.floor(Math.log10(v) + 1e-9);
+  return Math.abs(m - 2) < 1e-6 || Math.abs(m - 5) < 1e-6;
+};
+/** Whether a log axis with these splits shows fewer than two powers of ten (then 2 and 5 get ticks too). */
+const narrow = (vals: readonly number[]) => vals.filter((v) => v > 0 && isDecade(v)).length < 2;
+/** "1e-6", "1", "0.5", "20", "2e-4": short, as a log axis label. */
+const logLabel = (v: number) => {
+  const e = Math.floor(Math.log10(v) + 1e-9);
+  const m = Math.round(v / 10 ** e);
+  if (e >= -2 && e <= 3) return String(Number((m * 10 ** e).toPrecision(1)));
+  return m === 1 ? `1e${e}` : `${m}e${e}`;
+};
 
-/** Labels only at powers of ten on a log axis ("1e-6"), so the labels never collide. */
-const decades = (_u: uPlotType, vals: number[]) => {
+/**
+ * Labels at powers of ten on a log axis ("1e-6"), at most about five, so they never
+ * collide; an axis spanning less than two decades (an error on a plateau) also labels
+ * 2 × 10ᵏ and 5 × 10ᵏ, so it never shows a single number.
+ */
+export function logTickLabels(vals: readonly number[]): string[] {
+  if (narrow(vals)) return vals.map((v) => (v > 0 && (isDecade(v) || isHalfStep(v)) ? logLabel(v) : ''));
   const exps = vals.filter((v) => isDecade(v)).map((v) => Math.round(Math.log10(v)));
   // At most about five labels: every k-th decade.
   const k = Math.max(1, Math.ceil(exps.length / 5));
@@ -64,10 +84,14 @@ const decades = (_u: uPlotType, vals: number[]) => {
     const e = Math.round(Math.log10(v));
     return e % k !== 0 ? '' : e === 0 ? '1' : `1e${e}`;
   });
-};
+}
+const decades = (_u: uPlotType, vals: number[]) => logTickLabels(vals);
 
-/** Grid lines and ticks only at powers of ten on a log axis. */
-const decadeFilter = (_u: uPlotType, splits: number[]) => splits.map((v) => (isDecade(v) ? v : null));
+/** Grid lines and ticks at powers of ten on a log axis (and at 2 and 5 on a narrow one). */
+const decadeFilter = (_u: uPlotType, splits: number[]) => {
+  const wide = !narrow(splits);
+  return splits.map((v) => (isDecade(v) || (!wide && isHalfStep(v)) ? v : null));
+};
 
 /**
  * The x axis counts iterations: ticks at whole numbers only (1, 2, 5 × 10ᵏ steps),

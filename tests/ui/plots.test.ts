@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { rhoRange } from '../../src/ui/plots';
+import { logTickLabels, rhoRange } from '../../src/ui/plots';
 
 describe(rhoRange, () => {
   it('always shows 0 … 1, where the acceptance thresholds lie', () => {
@@ -16,5 +16,17 @@ describe(rhoRange, () => {
   it('falls back to 0 … 1 with no finite trial', () => {
     expect(rhoRange(Number.NaN, Number.NaN)).toEqual([0, 1]);
     expect(rhoRange(-Infinity, Infinity)).toEqual([0, 1]);
+  });
+});
+
+describe(logTickLabels, () => {
+  it('labels only powers of ten, at most about five, on an axis of many decades', () => {
+    const vals = [1e-8, 2e-8, 5e-8, 1e-6, 1e-4, 1e-2, 1, 2];
+    expect(logTickLabels(vals)).toEqual(['1e-8', '', '', '1e-6', '1e-4', '1e-2', '1', '']);
+  });
+
+  it('labels 2 and 5 as well on an axis of less than two decades, so a plateau never shows one number', () => {
+    expect(logTickLabels([0.3, 0.5, 0.7, 1, 2])).toEqual(['', '0.5', '', '1', '2']);
+    expect(logTickLabels([2e-5, 5e-5, 7e-5])).toEqual(['2e-5', '5e-5', '']);
   });
 });
