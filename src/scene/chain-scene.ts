@@ -197,13 +197,18 @@ export class ChainScene {
   }
 }
 
+/** The lowest y of any joint in a pose (where its floor is), or undefined for no joints. */
+export function lowestJointY(fk: FkState, jointCount: number): number | undefined {
+  let y = Infinity;
+  for (let i = 0; i < jointCount; i++) y = Math.min(y, fk.p[3 * i + 1]);
+  return Number.isFinite(y) ? y : undefined;
+}
+
 /** The lowest y of any joint with every DOF at zero (the rest pose). */
 function restFloor(skeleton: Skeleton): number {
   const fk = createFkState(skeleton);
   forwardKinematics(skeleton, new Float64Array(skeleton.dofCount), fk);
-  let y = Infinity;
-  for (let i = 0; i < skeleton.jointCount; i++) y = Math.min(y, fk.p[3 * i + 1]);
-  return Number.isFinite(y) ? y : 0;
+  return lowestJointY(fk, skeleton.jointCount) ?? 0;
 }
 
 /** 1, 2 or 5 times a power of ten, the nearest at or above x. */

@@ -29,32 +29,13 @@ export interface MethodPlotContent {
 export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotContent {
   const pick = (type: string) => trace.events.map((e, i) => ({ e, x: xs[i] })).filter((p) => p.e.type === type);
   switch (trace.solver) {
-    case 'gn': {
-      const it = pick('gn-iteration');
-      return {
-        method: {
-          title: `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
-          x: it.map((p) => p.x),
-          series: [
-            { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
-            { label: 'cond(J)', colour: palette.ellipsoid, values: it.map((p) => finite(p.e.cond)), log: true, dash: true },
-          ],
-        },
-      };
-    }
-    case 'gd': {
-      const it = pick('gd-iteration');
-      return {
-        method: {
-          title: `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
-          x: it.map((p) => p.x),
-          series: [
-            { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
-            { label: 'α', colour: palette.muted, values: it.map((p) => finite(p.e.alpha)), log: true, dash: true },
-          ],
-        },
-      };
-    }
+    case 'gn':
+      // The step's blow-up beside the conditioning that causes it.
+      return stepAndSecond(pick('gn-iteration'), `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
+        'cond(J)', palette.ellipsoid, (e) => finite(e.cond));
+    case 'gd':
+      return stepAndSecond(pick('gd-iteration'), `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
+        'α', palette.muted, (e) => finite(e.alpha));
     case 'ccd': {
       const steps = pick('ccd-joint');
       return {
@@ -73,4 +54,18 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
     default:
       return {};
   }
+}
+
+/** ‖Δθ‖ per iteration and a second quantity (dashed), both on log scales. */
+function stepAndSecond(it: readonly { e: TraceEvent; x: number }[], title: string, label: string, colour: string, value: (e: TraceEvent) => number | null): MethodPlotContent {
+  return {
+    method: {
+      title,
+      x: it.map((p) => p.x),
+      series: [
+        { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
+        { label, colour, values: it.map((p) => value(p.e)), log: true, dash: true },
+      ],
+    },
+  };
 }

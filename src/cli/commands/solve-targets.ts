@@ -43,12 +43,15 @@ export function readTargetsCsv(file: string, text: string): [number, number, num
   return out;
 }
 
-/** readTargetsCsv's targets as one array, x y z of each in turn (what goes to the solver threads). */
-export function readTargets(file: string, text: string): Float64Array {
-  let xyz = new Float64Array(3 * Math.max(16, countLines(text)));
+/**
+ * readTargetsCsv's targets as one array, x y z of each in turn (what goes to the solver
+ * threads). Each line holds at most one target, so 3 · countLines numbers always suffice
+ * (the caller may pass the count it already took).
+ */
+export function readTargets(file: string, text: string, lines = countLines(text)): Float64Array {
+  const xyz = new Float64Array(3 * lines);
   let n = 0;
   const push = (x: number, y: number, z: number): void => {
-    if (n + 3 > xyz.length) { const more = new Float64Array(2 * xyz.length); more.set(xyz); xyz = more; }
     xyz[n] = x; xyz[n + 1] = y; xyz[n + 2] = z;
     n += 3;
   };
@@ -95,9 +98,11 @@ export class TargetRunner {
   private state: SolverState | undefined;
   private readonly target: [number, number, number];
 
-  constructor(private readonly setup: SolveSetup) {
+  /** `state`: one init already made for this setup (the usage checks make one), used for the first target. */
+  constructor(private readonly setup: SolveSetup, state?: SolverState) {
     // The problem's own target, changed in place for each solve.
     this.target = setup.problem.effectors[0].target;
+    this.state = state;
   }
 
   /** Solves targets [from, to) of `xyz` (x, y, z of each in turn) and writes a line for each. */

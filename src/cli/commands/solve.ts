@@ -13,7 +13,6 @@ import { makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { record, solve } from '../../solvers/run';
 import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
-import type { SolverKind } from '../../trace/trace';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
 import { InputError, UsageError } from '../errors';
@@ -54,7 +53,6 @@ interface Parsed extends SolveSpec {
   readonly file: string;
   readonly targets: [number, number, number][];
   readonly frame: number;
-  readonly solver: SolverKind;
   readonly out?: string;
   readonly trace?: string;
   readonly targetsFile?: string;
@@ -150,17 +148,19 @@ function readStartClip(p: Parsed): BvhClip {
 async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promise<number> {
   const text = readFileSync(p.targetsFile, 'utf8');
   const url = workerUrl();
-  const threads = threadCount(p.threads, countLines(text), url !== undefined);
+  const lines = countLines(text);
+  const threads = threadCount(p.threads, lines, url !== undefined);
   // The main thread is one of the solving threads.
   const pool = url !== undefined && threads > 1 ? new SolvePool(url, threads - 1) : undefined;
   try {
     const clip = readStartClip(p);
     const setup = setUpSolve(clip, p.frame, p, p.effectors.map(() => STAND_IN));
-    initState(setup); // the solver's own checks of the problem and options
+    // The solver's own checks of the problem and options; the state serves the first target.
+    const first = initState(setup);
     if (!pool) {
-      const xyz = readTargets(p.targetsFile, text);
+      const xyz = readTargets(p.targetsFile, text, lines);
       const out = JsonLines.forIo(io);
-      new TargetRunner(setup).run(xyz, 0, xyz.length / 3, out);
+      new TargetRunner(setup, first).run(xyz, 0, xyz.length / 3, out);
       out.flush();
       return 0;
     }
@@ -170,9 +170,9 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
       spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole },
       test: process.env.KINELAB_TEST_THREADS,
     });
-    const xyz = readTargets(p.targetsFile, text);
+    const xyz = readTargets(p.targetsFile, text, lines);
     const write = io.stdoutBytes ?? ((b: Uint8Array) => io.stdout(Buffer.from(b.buffer, b.byteOffset, b.byteLength).toString('utf8')));
-    await pool.run(xyz, new TargetRunner(setup), write);
+    await pool.run(xyz, new TargetRunner(setup, first), write);
     return 0;
   } finally {
     await pool?.close();

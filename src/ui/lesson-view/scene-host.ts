@@ -9,14 +9,13 @@ import { createFkState, forwardKinematics, type FkState } from '../../kinematics
 import type { Skeleton } from '../../kinematics/skeleton';
 import type { LessonTrace, StepRun, StepState } from '../../lessons';
 import type { TraceEvent } from '../../trace/trace';
-import { ChainScene } from '../../scene/chain-scene';
+import { ChainScene, lowestJointY } from '../../scene/chain-scene';
 import { chainReach } from '../../app/chains';
 import { eventOverlay } from '../../app/playground/event-overlay';
 import { textNumber } from '../tex';
 import { layoutLabels } from '../label-layout';
 import { methodColors } from '../race/method-colors';
-import { palette } from '../../scene/palette';
-import type { SolverKind } from '../../trace/trace';
+import { batchDots } from './batch-dots';
 
 export interface SceneEvents {
   /** The student dragged the target to (x, y, z); `done` when the drag ended. */
@@ -35,14 +34,6 @@ const DIRECTIONS: Record<string, [number, number, number]> = {
 
 interface Label { el: HTMLElement; joint: number; special?: string; w?: number; h?: number }
 
-/**
- * A batch target's dot: ink when every method converged on it, the colour of the one
- * method that missed it, or the step colour when several did.
- */
-export function batchDotColour(missedBy: readonly SolverKind[]): string {
-  if (missedBy.length === 0) return palette.target;
-  return missedBy.length === 1 ? methodColors[missedBy[0]] : palette.step;
-}
 
 export class LessonScene {
   readonly scene: ChainScene;
@@ -52,8 +43,6 @@ export class LessonScene {
   private readonly ghostTheta: Float64Array;
   /** A race's poses at the cursor, one FK state per contestant (made on first use). */
   private readonly contestantFk: FkState[] = [];
-  /** A batch's targets (first effector) and their colours by outcome, kept per trace. */
-  private batchDots: { trace: LessonTrace; points: Float64Array; colours: string[] } | null = null;
   /** How many of a batch's targets the figure shows (for tests). */
   batchTargetsShown = 0;
   /** What the figure shows of a race at the cursor: each contestant's colour and effector (for tests). */
@@ -79,11 +68,9 @@ export class LessonScene {
     const base = run.problem?.base ?? 0;
     const reach = chainReach(skeleton, base, this.effector);
     forwardKinematics(skeleton, run.theta0, this.fk);
-    // The floor under the start pose: a character's feet, wherever its root channels put the hips.
-    let floor = Infinity;
-    for (let i = 0; i < skeleton.jointCount; i++) floor = Math.min(floor, this.fk.p[3 * i + 1]);
     this.scene = new ChainScene(host, {
-      floor: Number.isFinite(floor) ? floor : undefined,
+      // The floor under the start pose: a character's feet, wherever its root channels put the hips.
+      floor: lowestJointY(this.fk, skeleton.jointCount),
       skeleton, planar: this.planar, effector: this.effector,
       base: [this.fk.p[3 * base], this.fk.p[3 * base + 1], this.fk.p[3 * base + 2]],
       rMin: reach.rMin, rMax: Math.max(reach.rMax, 1e-3), target: [0, 0, 0],
@@ -174,12 +161,12 @@ export class LessonScene {
     if (!names || !entries) return null;
     const out: { fk: FkState; colour: string }[] = [];
     names.forEach((name, i) => {
-      const at = (e as unknown as Record<string, { event?: number; kind?: SolverKind } | undefined>)[name];
+      const at = (e as unknown as Record<string, { event?: number } | undefined>)[name];
       const ev = at?.event !== undefined ? entries[i]?.trace.events[at.event] : undefined;
       if (!ev) return;
       const fk = (this.contestantFk[i] ??= createFkState(this.skeleton));
       forwardKinematics(this.skeleton, ev.theta, fk);
-      out.push({ fk, colour: methodColors[at?.kind ?? entries[i].kind] ?? methodColors.lm });
+      out.push({ fk, colour: methodColors[entries[i].kind] });
     });
     return out.length > 0 ? out : null;
   }
@@ -191,20 +178,10 @@ export class LessonScene {
   private showBatchTargets(trace: LessonTrace, e: TraceEvent | undefined): void {
     const batch = trace.kind === 'batch' ? trace.batch : undefined;
     if (!batch || !e) { this.scene.setPoints([], [], 0); this.batchTargetsShown = 0; return; }
-    if (this.batchDots?.trace !== trace) {
-      const m = batch.targets.length / Math.max(batch.count, 1);
-      const points = new Float64Array(3 * batch.count);
-      const colours: string[] = [];
-      for (let t = 0; t < batch.count; t++) {
-        points.set(batch.targets.subarray(t * m, t * m + 3), 3 * t);
-        const missed = batch.solvers.filter((sv) => sv.status[t] !== 'converged');
-        colours.push(batchDotColour(missed.map((sv) => sv.kind)));
-      }
-      this.batchDots = { trace, points, colours };
-    }
+    const dots = batchDots(batch);
     const index = typeof (e as { index?: unknown }).index === 'number' ? (e as unknown as { index: number }).index : 0;
     this.batchTargetsShown = Math.min(index, batch.count);
-    this.scene.setPoints(this.batchDots.points, this.batchDots.colours, this.batchTargetsShown);
+    this.scene.setPoints(dots.points, dots.colours, this.batchTargetsShown);
   }
 
   /** Labels and highlight rings, rebuilt per step (a handful of elements). */
@@ -279,7 +256,7 @@ export class LessonScene {
     const order = [...this.labels].sort((a, b) => Number(b.el.classList.contains('hl')) - Number(a.el.classList.contains('hl')));
     const spots = layoutLabels(order.map((l) => {
       // A label's size is read once (its text is fixed until the next buildLabels).
-      if (l.w === undefined || l.h === undefined || l.w === 0) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
+      if (!l.w || l.h === undefined) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
       const s = this.screenOf(l.special === 'target' ? -1 : l.joint);
       return { x: s.x, y: s.y, w: l.w, h: l.h };
     }));
@@ -418,9 +395,8 @@ export class LessonScene {
       }
     }
     if (run.trace.kind === 'batch' && run.trace.batch) {
-      const { targets, count } = run.trace.batch;
-      const m = targets.length / Math.max(count, 1);
-      for (let t = 0; t < count; t++) add(targets[t * m], targets[t * m + 1], targets[t * m + 2]);
+      const { points } = batchDots(run.trace.batch);
+      for (let i = 0; i < points.length; i += 3) add(points[i], points[i + 1], points[i + 2]);
     }
     if (!Number.isFinite(b[0])) add(0, 0, 0);
     if (run.problem) for (const e of run.problem.effectors) add(e.target[0], e.target[1], e.target[2]);

@@ -35,7 +35,8 @@ import { renderLessonCatalog } from '../lesson-catalog/catalog';
 import { issueLines, lessonLibrary, LESSONS_UPDATED, type LessonEntry } from './library';
 import { lessonHash, readLessonLink, type LessonLink, type StepOverrides } from './link';
 import { prepareBvh, runLessonStep, type StepOutcome } from './run-step';
-import { batchDotColour, LessonScene } from './scene-host';
+import { LessonScene } from './scene-host';
+import { batchDots } from './batch-dots';
 import { lessonFormula } from './formulas';
 import { describeStop, hasFinerEvents, stopAt, stopsOf } from './positions';
 import { RacePlot } from '../race/race-plot';
@@ -750,11 +751,9 @@ class LessonView {
     }
     if (run.trace.kind === 'batch' && run.trace.batch) {
       // The dots are the batch's targets so far, by outcome (scene-host.ts).
-      const { solvers, count } = run.trace.batch;
-      const seen = new Set<string>();
-      for (let t = 0; t < count; t++) seen.add(batchDotColour(solvers.filter((sv) => sv.status[t] !== 'converged').map((sv) => sv.kind)));
+      const seen = new Set(batchDots(run.trace.batch).colours);
       let batch = sw(palette.target, 'target: every method converged');
-      for (const sv of solvers) if (seen.has(methodColors[sv.kind])) batch += sw(methodColors[sv.kind], `missed by ${methodShort[sv.kind]} only`);
+      for (const sv of run.trace.batch.solvers) if (seen.has(methodColors[sv.kind])) batch += sw(methodColors[sv.kind], `missed by ${methodShort[sv.kind]} only`);
       if (seen.has(palette.step)) batch += sw(palette.step, 'missed by several');
       this.legend.innerHTML = sw(palette.effector, 'effector (start pose)') + batch;
       return;
