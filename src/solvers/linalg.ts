@@ -115,6 +115,35 @@ export function choleskySolve(L: ArrayLike<number>, n: number, b: ArrayLike<numb
 }
 
 /**
+ * The 3 × 3 case of choleskyFactor for A + λI, unrolled, into L (the same layout and
+ * the same arithmetic in the same order, so the same bits as choleskyFactor): the
+ * one-effector LM solves this several times per trial. False when a pivot is not
+ * positive and finite.
+ */
+export function cholesky3(A: ArrayLike<number>, lambda: number, L: Float64Array): boolean {
+  const A00 = A[0] + lambda, A11 = A[4] + lambda, A22 = A[8] + lambda;
+  const L00 = Math.sqrt(A00);
+  const L10 = A[3] / L00, L20 = A[6] / L00;
+  // L₁₁² = A₁₁ − L₁₀²,  L₂₁ = (A₂₁ − L₂₀L₁₀) / L₁₁,  L₂₂² = A₂₂ − L₂₀² − L₂₁²
+  const d1 = A11 - L10 * L10;
+  const L11 = Math.sqrt(d1);
+  const L21 = (A[7] - L20 * L10) / L11;
+  const d2 = A22 - L20 * L20 - L21 * L21;
+  L[0] = L00; L[3] = L10; L[6] = L20; L[4] = L11; L[7] = L21; L[8] = Math.sqrt(d2);
+  return A00 > 0 && Number.isFinite(A00) && d1 > 0 && Number.isFinite(d1) && d2 > 0 && Number.isFinite(d2);
+}
+
+/** choleskySolve for n = 3, unrolled: L Lᵀ x = b with L from cholesky3; `out` may alias b. */
+export function cholesky3Solve(L: ArrayLike<number>, b: ArrayLike<number>, out: Float64Array): void {
+  const L00 = L[0], L10 = L[3], L20 = L[6], L11 = L[4], L21 = L[7], L22 = L[8];
+  // L z = b, then Lᵀ x = z
+  const z0 = b[0] / L00, z1 = (b[1] - L10 * z0) / L11, z2 = (b[2] - L20 * z0 - L21 * z1) / L22;
+  const x2 = z2 / L22;
+  const x1 = (z1 - L21 * x2) / L11;
+  out[0] = (z0 - L10 * x1 - L20 * x2) / L00; out[1] = x1; out[2] = x2;
+}
+
+/**
  * Workspace for the one-sided Jacobi SVD of matrices up to maxRows × maxCols.
  * After svd(ws, A, rows, cols):
  *  - k = min(rows, cols) singular values are in ws.s[0..k) (not sorted);

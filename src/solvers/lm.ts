@@ -52,7 +52,7 @@ import {
 import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
 import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
-import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
+import { cholesky3, cholesky3Solve, choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
 
 export interface LmOptions extends IterativeOptions {
   /** Initial λ, or 'auto': τ · max_c (ĴᵀĴ)_cc (Nielsen's choice). Default 'auto'. */
@@ -271,7 +271,7 @@ function dNorm2(s: LmState, lambda: number): number {
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
   if (s.wide) {
     // ‖y‖² = uᵀGu, d/dλ = −2 uᵀ G (G + λI)⁻¹ u = −2 (u·u − λ u·w) with w = (G + λI)⁻¹ u
-    choleskySolve(fac, size, u, w);
+    if (size === 3) cholesky3Solve(fac, u, w); else choleskySolve(fac, size, u, w);
     return -2 * (dot(u, u, size) - lam * dot(u, w, size));
   }
   // d‖y‖²/dλ = −2 yᵀ (H + λI)⁻¹ y
@@ -283,17 +283,17 @@ function dNorm2(s: LmState, lambda: number): number {
  * Moré's trust-region step: λ ≥ 0 with ‖y(λ)‖ ≈ μ, or the Gauss–Newton step if it fits.
  * Returns ‖y‖ and leaves Δθ; sets s.lambda to the λ used.
  */
-function solveTrustRegion(s: LmState): number {
+function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: number) => number = solveDamped): number {
   const mu = s.mu, sigma = s.options.secularTolerance;
   s.secularIterations = 0;
-  let yn = solveDamped(s, 0);
+  let yn = stepNorm(s, 0);
   if (yn >= 0 && yn <= (1 + sigma) * mu) { s.lambda = 0; return yn; }
   // Bounds: φ(λ) = 1/μ − 1/‖y(λ)‖ is increasing; ‖y(λ)‖ ≤ ‖ĝ‖/λ gives hi = ‖ĝ‖/μ.
   let lo = 0, hi = norm(s.gs, s.problem.n) / mu;
   let lam = s.lambda > 0 && s.lambda < hi ? s.lambda : Math.max(1e-3 * hi, Math.sqrt(s.lambdaMin * hi));
   for (let it = 0; it < s.options.maxSecularIterations; it++) {
     s.secularIterations++;
-    yn = solveDamped(s, lam);
+    yn = stepNorm(s, lam);
     if (yn < 0) { lo = lam; lam = Math.sqrt(lo * hi) || hi; continue; }
     if (Math.abs(yn - mu) <= sigma * mu) break;
     if (yn > mu) lo = lam; else hi = lam;
@@ -303,9 +303,26 @@ function solveTrustRegion(s: LmState): number {
     if (!(next > lo && next < hi)) next = Math.max(1e-3 * hi, Math.sqrt(lo * hi));
     lam = next;
   }
-  if (yn < 0) { yn = solveDamped(s, hi); lam = hi; }
+  if (yn < 0) { yn = stepNorm(s, hi); lam = hi; }
   s.lambda = lam;
   return yn;
+}
+
+/**
+ * ‖y(λ)‖ on the fast path without forming y: with one effector (3 rows) and D = I,
+ *   (ĴĴᵀ + λI) u = r,   y = −Ĵᵀu,   ‖y‖² = uᵀ(ĴĴᵀ)u,
+ * all 3 × 3, so the secular iterations of the trust-region form cost nothing per column.
+ * Leaves the factor in s.fac and u in s.u (for dNorm2); −1 if the factorisation fails.
+ */
+function wideStepNorm(s: LmState, lambda: number): number {
+  const { gram: G, fac, u, r } = s;
+  const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
+  if (!cholesky3(G, lam, fac)) return -1;
+  cholesky3Solve(fac, r, u);
+  const u0 = u[0], u1 = u[1], u2 = u[2];
+  // uᵀ G u
+  const q = u0 * (G[0] * u0 + G[1] * u1 + G[2] * u2) + u1 * (G[3] * u0 + G[4] * u1 + G[5] * u2) + u2 * (G[6] * u0 + G[7] * u1 + G[8] * u2);
+  return Math.sqrt(q > 0 ? q : 0);
 }
 
 class LmWorkspace extends IterativeWorkspace implements LmState {
@@ -469,24 +486,9 @@ function dampedTrialFast(s: LmState, lambda: number): number {
   const { gram: G, u, J, Jd, dTheta, theta, thetaTrial, r } = s;
   const { n, dofs } = s.problem;
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
-  // (ĴĴᵀ + λI) = L Lᵀ, unrolled; a pivot that is not positive and finite fails (as choleskyFactor).
-  let u0 = 0, u1 = 0, u2 = 0;
-  const A00 = G[0] + lam, A11 = G[4] + lam, A22 = G[8] + lam;
-  const L00 = Math.sqrt(A00);
-  const L10 = G[3] / L00, L20 = G[6] / L00;
-  const d1 = A11 - L10 * L10;
-  const L11 = Math.sqrt(d1);
-  const L21 = (G[7] - L20 * L10) / L11;
-  const d2 = A22 - L20 * L20 - L21 * L21;
-  const L22 = Math.sqrt(d2);
-  if (A00 > 0 && Number.isFinite(A00) && d1 > 0 && Number.isFinite(d1) && d2 > 0 && Number.isFinite(d2)) {
-    // L z = r, then Lᵀ u = z
-    const z0 = r[0] / L00, z1 = (r[1] - L10 * z0) / L11, z2 = (r[2] - L20 * z0 - L21 * z1) / L22;
-    u2 = z2 / L22;
-    u1 = (z1 - L21 * u2) / L11;
-    u0 = (z0 - L10 * u1 - L20 * u2) / L00;
-  }
-  u[0] = u0; u[1] = u1; u[2] = u2;
+  // (ĴĴᵀ + λI) = L Lᵀ; a failed factorisation (not positive and finite) leaves u = 0
+  if (cholesky3(G, lam, s.fac)) cholesky3Solve(s.fac, r, u); else u.fill(0);
+  const u0 = u[0], u1 = u[1], u2 = u[2];
   thetaTrial.set(theta);
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
@@ -545,9 +547,9 @@ function step(s: LmState, sink?: EventSink): void {
     s.trials++;
     const lambdaUsed = o.form === 'damped' ? Math.max(s.lambda, 0) : 0;
     const radius = s.mu;
-    const fast = s.fused && o.form === 'damped';
+    const fast = s.fused;
     let yn: number;
-    if (fast) yn = Math.sqrt(dampedTrialFast(s, lambdaUsed));
+    if (fast) yn = Math.sqrt(dampedTrialFast(s, o.form === 'damped' ? lambdaUsed : (solveTrustRegion(s, wideStepNorm), s.lambda)));
     else {
       yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
       if (yn < 0) s.dTheta.fill(0);

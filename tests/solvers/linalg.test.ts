@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import '../test-utils';
 import {
-  choleskyFactor, choleskySolve, conditionNumber, createSvdWorkspace, gramAAt, gramAtA, leftPseudoinverse, matTVec, matVec,
+  cholesky3, cholesky3Solve, choleskyFactor, choleskySolve, conditionNumber, createSvdWorkspace, gramAAt, gramAtA, leftPseudoinverse, matTVec, matVec,
   pseudoinverseSvd, rightPseudoinverse, sigmaRange, svd,
 } from '../../src/solvers/linalg';
 import { seededRandom } from './test-problems';
@@ -130,5 +130,31 @@ describe('gramAAt', () => {
     expect(gramAAt(new Float64Array(9), J, 3, 5)).toBeCloseToArray(mul(J, transpose(J, 3, 5), 3, 5, 3), 1e-15);
     const x = [1, -2, 0.5];
     expect(matTVec(new Float64Array(5), J, 3, 5, x)).toBeCloseToArray(mul(transpose(J, 3, 5), x, 5, 3, 1), 1e-15);
+  });
+});
+
+describe('cholesky3', () => {
+  it('gives the same bits as choleskyFactor and choleskySolve on A + λI (the LM fast path relies on it)', () => {
+    fc.assert(fc.property(fc.integer({ min: 1, max: 1e9 }), fc.double({ min: 0, max: 10, noNaN: true }), (seed, lambda) => {
+      const rand = seededRandom(seed);
+      const B = randomMatrix(rand, 3, 5);
+      const A = gramAAt(new Float64Array(9), B, 3, 5);
+      const b = randomMatrix(rand, 3, 1);
+      const F = Float64Array.from(A);
+      for (let i = 0; i < 3; i++) F[4 * i] += lambda;
+      const L = new Float64Array(9), x = new Float64Array(3), xRef = new Float64Array(3);
+      expect(cholesky3(A, lambda, L)).toBe(choleskyFactor(F, 3));
+      for (const k of [0, 3, 4, 6, 7, 8]) expect(L[k]).toBe(F[k]);
+      cholesky3Solve(L, b, x);
+      choleskySolve(F, 3, b, xRef);
+      expect(Array.from(x)).toEqual(Array.from(xRef));
+    }));
+  });
+
+  it('reports a singular or non-finite matrix as false', () => {
+    const L = new Float64Array(9);
+    expect(cholesky3(new Float64Array(9), 0, L)).toBe(false);
+    expect(cholesky3(Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, NaN), 0, L)).toBe(false);
+    expect(cholesky3(Float64Array.of(1, 2, 0, 2, 1, 0, 0, 0, 1), 0, L)).toBe(false);
   });
 });

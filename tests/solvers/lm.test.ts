@@ -97,6 +97,30 @@ describe('lm', () => {
     expect(trace.status).toBe('converged');
   });
 
+  it('takes the same trust-region steps on the one-effector fast path as on the general path', () => {
+    // Far limits (never reached) send the same problem down the general path: n × 1 steps
+    // and ‖DΔθ‖ summed over the columns, where the fast path solves the secular equation
+    // with 3 × 3 algebra only (‖y‖² = uᵀ(JJᵀ)u). They may differ only by rounding.
+    for (const [t, mu0] of [[[2, 3, -1], 0.05], [[0.5, -1, 0.2], 1], [[4, 1, 1], 'auto']] as const) {
+      const fast = chainProblem(6, t);
+      const general = createProblem({ skeleton: ballChain(6), effectors: [{ joint: 'end', target: t }] });
+      general.skeleton.dofMin.fill(-1e9); general.skeleton.dofMax.fill(1e9);
+      const options: LmOptions = { form: 'trust-region', mu0 };
+      const a = record(lm, fast, restPose(fast.skeleton), options), b = record(lm, general, restPose(general.skeleton), options);
+      expect(a.status).toBe('converged');
+      expect(b.status).toBe(a.status);
+      const ta = a.events.filter((e) => e.type === 'lm-trial'), tb = b.events.filter((e) => e.type === 'lm-trial');
+      expect(tb.length).toBe(ta.length);
+      for (let i = 0; i < ta.length; i++) {
+        const ea = ta[i], eb = tb[i];
+        expect(eb.accepted).toBe(ea.accepted);
+        expect(eb.secularIterations).toBe(ea.secularIterations);
+        expect(eb.lambda as number).toBeCloseTo(ea.lambda as number, 9);
+        expect(eb.error as number).toBeCloseTo(ea.error as number, 9);
+      }
+    }
+  });
+
   it('converges quadratically on a planar arm (a zero z row of J does not make it singular)', () => {
     const arm = planarArm([1, 1, 1]);
     const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'end', target: [1.2, 1.5, 0] }] });
