@@ -42,6 +42,21 @@
  *   clipped (a joint limit cut the step), secularIterations (trust-region form),
  *   trial: the trial point { theta, effectors, error }, and on the event that ends the
  *   solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
+ *
+ * Option rotations: 'euler' (default, the lecture's: every DOF is stepped additively,
+ * θ ← θ + Δθ, and a ball joint's columns are its Euler axes) or 'local': each ball joint
+ * (its moving DOFs exactly three rotations about different principal axes, any Euler
+ * order) keeps its local rotation as a quaternion and is stepped on SO(3),
+ *   R_j ← exp([ω]) R_j,   ω = its three entries of Δθ, in the parent frame,
+ * with the columns a × (x − p_j), a = Q_parent e_x, Q_parent e_y, Q_parent e_z
+ * (local-rotations.ts). Only on the fast path (one effector, D = I, the damped form, no
+ * finite limit on a moving DOF, no pinned base, the geometric Jacobian, n > 3); init
+ * throws a RangeError naming the condition that fails otherwise. θ's ball entries are
+ * written back from the quaternions (Euler angles in the joint's order, nearest the
+ * previous values) when the solve ends and, when recording, before every event; the
+ * events then carry rotations: 'local', and dTheta holds ω for the ball joints. The
+ * option is left out of the resolved options unless it is given, so that traces and
+ * option lists of the default are exactly what they were.
  */
 import type { EventSink } from './solver';
 import type { Problem } from './problem';
@@ -53,6 +68,10 @@ import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
 import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
 import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
+import { acceptRotations, evaluateLocal, evaluateLocalFk, localJacobianGram, LocalRotations, quatsFromTheta, rotationsNorm2, stepRotations, writeEuler } from './local-rotations';
+
+/** How ball joints are stepped: 'euler' (θ ← θ + Δθ on their angles) or 'local' (R_j ← exp([ω]) R_j). */
+export type LmRotations = 'euler' | 'local';
 
 export interface LmOptions extends IterativeOptions {
   /** Initial λ, or 'auto': τ · max_c (ĴᵀĴ)_cc (Nielsen's choice). Default 'auto'. */
@@ -77,9 +96,14 @@ export interface LmOptions extends IterativeOptions {
   readonly maxTrials?: number;
   readonly secularTolerance?: number;
   readonly maxSecularIterations?: number;
+  /** 'euler' (default) or 'local': ball joints stepped on SO(3) (fast path only; see the header). */
+  readonly rotations?: LmRotations;
 }
 
-export const LM_DEFAULTS: Required<LmOptions> = {
+/** The options after defaults; rotations is present only when it was given (see the header). */
+export type ResolvedLmOptions = Required<Omit<LmOptions, 'rotations'>> & { readonly rotations?: LmRotations };
+
+export const LM_DEFAULTS: Required<Omit<LmOptions, 'rotations'>> = {
   ...ITERATIVE_DEFAULTS,
   lambda0: 'auto', tau: 1e-3, scaling: 'identity', form: 'damped', update: 'nielsen',
   rhoAccept: 1e-4, rhoLow: 0.25, rhoHigh: 0.75, lambdaUp: 2, lambdaDown: 3,
@@ -87,7 +111,7 @@ export const LM_DEFAULTS: Required<LmOptions> = {
 };
 
 export interface LmState extends IterativeState {
-  readonly options: Required<LmOptions>;
+  readonly options: ResolvedLmOptions;
   lambda: number;
   nu: number;
   /** Trust radius (trust-region form). */
@@ -130,10 +154,12 @@ export interface LmState extends IterativeState {
   thetaTrial2: number;
   trials: number;
   secularIterations: number;
+  /** The ball joints stepped on SO(3) (rotations: 'local'), or null. */
+  readonly local: LocalRotations | null;
 }
 
-const resolve = lastResolved(function resolveOptions(options?: LmOptions): Required<LmOptions> {
-  const o = { ...LM_DEFAULTS, ...options } as Required<LmOptions>;
+const resolve = lastResolved(function resolveOptions(options?: LmOptions): ResolvedLmOptions {
+  const o: ResolvedLmOptions = { ...LM_DEFAULTS, ...options };
   checkIterativeOptions(o, 'lm');
   const pos = (v: number, name: string) => { if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`lm: option ${name} must be a positive number, got ${v}`); };
   if (o.lambda0 !== 'auto') { if (!(o.lambda0 >= 0) || !Number.isFinite(o.lambda0)) throw new RangeError(`lm: option lambda0 must be ≥ 0 or 'auto', got ${o.lambda0}`); }
@@ -148,6 +174,7 @@ const resolve = lastResolved(function resolveOptions(options?: LmOptions): Requi
   if (!['nielsen', 'classic'].includes(o.update)) throw new RangeError(`lm: option update must be 'nielsen' or 'classic', got ${String(o.update)}`);
   if (!Number.isInteger(o.maxTrials) || o.maxTrials < 1) throw new RangeError(`lm: option maxTrials must be a positive integer, got ${o.maxTrials}`);
   if (!Number.isInteger(o.maxSecularIterations) || o.maxSecularIterations < 1) throw new RangeError(`lm: option maxSecularIterations must be a positive integer`);
+  if (o.rotations !== undefined && o.rotations !== 'euler' && o.rotations !== 'local') throw new RangeError(`lm: option rotations must be 'euler' or 'local', got ${String(o.rotations)}`);
   return o;
 });
 
@@ -309,7 +336,7 @@ function solveTrustRegion(s: LmState): number {
 }
 
 class LmWorkspace extends IterativeWorkspace implements LmState {
-  readonly options: Required<LmOptions>;
+  readonly options: ResolvedLmOptions;
   lambda = 0;
   nu = 2;
   mu = 0;
@@ -335,8 +362,9 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
   jGeneration = -1;
   gradInf = 0;
   thetaTrial2 = 0;
+  readonly local: LocalRotations | null;
 
-  constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<LmOptions>) {
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: ResolvedLmOptions) {
     super(problem, theta0, o);
     const { m, n } = problem;
     this.options = o;
@@ -355,7 +383,29 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
     this.Jd = new Float64Array(m);
     this.J0 = new Float64Array(this.fused ? m * n : 0);
     this.gram0 = new Float64Array(this.fused ? size * size : 0);
+    if (o.rotations === 'local') {
+      const why = localUnsupported(problem, o, this.bounded);
+      if (why.length) throw new RangeError(`lm: rotations 'local' needs the fast path (one effector, D = I, the damped form, no finite limit on a moving DOF, no pinned base, the geometric Jacobian, more than 3 moving DOFs), but ${why.join('; ')}`);
+    }
+    this.local = o.rotations === 'local' ? new LocalRotations(problem) : null;
   }
+}
+
+/** The fast-path conditions that rotations 'local' needs and this problem and these options miss, in words. */
+function localUnsupported(problem: Problem, o: ResolvedLmOptions, bounded: boolean): string[] {
+  const why: string[] = [];
+  if (problem.effectors.length !== 1) why.push(`the problem has ${problem.effectors.length} effectors`);
+  if (o.scaling !== 'identity') why.push(`scaling is '${o.scaling}' (D = I needs 'identity')`);
+  if (o.form !== 'damped') why.push(`form is '${o.form}' (needs 'damped')`);
+  if (bounded) {
+    const { dofMin, dofMax, dofs } = problem.skeleton;
+    const k = Array.from(problem.dofs).find((d) => Number.isFinite(dofMin[d]) || Number.isFinite(dofMax[d]));
+    why.push(`moving DOF ${k === undefined ? '?' : dofs[k].name} has a finite limit (limits can be switched off in the problem)`);
+  }
+  if (problem.pinnedBase) why.push(`the base "${problem.skeleton.joints[problem.base].name}" is pinned (not an ancestor of the effector)`);
+  if (o.jacobian !== 'geometric') why.push(`jacobian is '${o.jacobian}' (needs 'geometric')`);
+  if (!(problem.n > problem.m)) why.push(`only ${problem.n} moving DOFs for ${problem.m} residual rows`);
+  return why;
 }
 
 /** J at θ and what prepare derives from it (g, D, the active set, Ĵ, ĝ, the Gram matrix, λ's floor). */
@@ -365,9 +415,13 @@ function linearise(s: LmState): void {
     prepare(s);
     return;
   }
-  if (!s.fkCurrent) { evaluate(s.ev, s.theta, s.f, s.r); s.fkCurrent = true; }
+  if (!s.fkCurrent) {
+    if (s.local) evaluateLocal(s.local, s.ev, s.theta, s.local.q, s.f, s.r);
+    else evaluate(s.ev, s.theta, s.f, s.r);
+    s.fkCurrent = true;
+  }
   // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen; the same arrays).
-  s.gradInf = geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
+  s.gradInf = s.local ? localJacobianGram(s.local, s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram) : geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
   s.colScale = -1;
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
@@ -389,6 +443,9 @@ function lambdaScale(s: LmState): number {
 function lineariseStart(s: LmState): void {
   if (!s.fused) { linearise(s); return; }
   if (s.jGeneration !== s.startGeneration) {
+    // 'local': the axes and pivots of the ball joints' columns come from the local FK
+    // (ev.fk holds the Euler FK of the start); f(θ₀) is the same point.
+    if (s.local) { evaluateLocalFk(s.local, s.ev, s.theta, s.local.q); s.fkCurrent = true; }
     linearise(s);
     s.J0.set(s.J); s.gram0.set(s.gram); s.colScale0 = columnScale(s);
     s.jGeneration = s.startGeneration;
@@ -421,11 +478,23 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions):
 function begin(s: LmState): void {
   const o = s.options;
   s.nu = 2; s.trials = 0; s.secularIterations = 0; s.stepNorm = 0;
+  if (s.local) startRotations(s, s.local);
   if (s.status !== 'running') return;
   lineariseStart(s);
   s.lambda = o.lambda0 === 'auto' ? o.tau * lambdaScale(s) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
   if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+}
+
+/** The ball joints' quaternions at θ₀, from the start cache when θ₀ is the cached start point. */
+function startRotations(s: LmState, lr: LocalRotations): void {
+  if (lr.generation === s.startGeneration) lr.q.set(lr.q0);
+  else {
+    quatsFromTheta(lr, s.theta, lr.q);
+    lr.q0.set(lr.q);
+    lr.generation = s.startGeneration;
+  }
+  lr.dirty = false;
 }
 
 /** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
@@ -457,17 +526,12 @@ function stepNormAndJd(s: LmState): number {
 }
 
 /**
- * The damped trial on the fast path (s.fused: D = I, nothing frozen, no bound to clip),
- * all in one pass over the columns after a 3 × 3 Cholesky solve:
- *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = y = −Ĵᵀ u,   θ_trial = θ + Δθ,   JΔθ,
- * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ_trial‖² over the
- * moving DOFs in s.thetaTrial2 for the small-step test of an accepted trial. The same
- * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd (y is
- * not stored: only the trust-region form reads it).
+ * u = (ĴĴᵀ + λI)⁻¹ r into s.u for one effector (3 × 3, λ floored at lambdaMin), by an
+ * unrolled Cholesky factorisation; a pivot that is not positive and finite (only from
+ * non-finite input) leaves u = 0, so the step is Δθ = 0.
  */
-function dampedTrialFast(s: LmState, lambda: number): number {
-  const { gram: G, u, J, Jd, dTheta, theta, thetaTrial, r } = s;
-  const { n, dofs } = s.problem;
+function dampedU3(s: LmState, lambda: number): void {
+  const { gram: G, u, r } = s;
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
   // (ĴĴᵀ + λI) = L Lᵀ, unrolled; a pivot that is not positive and finite fails (as choleskyFactor).
   let u0 = 0, u1 = 0, u2 = 0;
@@ -487,6 +551,22 @@ function dampedTrialFast(s: LmState, lambda: number): number {
     u0 = (z0 - L10 * u1 - L20 * u2) / L00;
   }
   u[0] = u0; u[1] = u1; u[2] = u2;
+}
+
+/**
+ * The damped trial on the fast path (s.fused: D = I, nothing frozen, no bound to clip),
+ * all in one pass over the columns after a 3 × 3 Cholesky solve:
+ *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = y = −Ĵᵀ u,   θ_trial = θ + Δθ,   JΔθ,
+ * then f(θ_trial). Returns ‖Δθ‖² (= ‖DΔθ‖², D = I) and leaves ‖θ_trial‖² over the
+ * moving DOFs in s.thetaTrial2 for the small-step test of an accepted trial. The same
+ * arithmetic, in the same order, as solveDamped, projectStep and stepNormAndJd (y is
+ * not stored: only the trust-region form reads it).
+ */
+function dampedTrialFast(s: LmState, lambda: number): number {
+  const { u, J, Jd, dTheta, theta, thetaTrial } = s;
+  const { n, dofs } = s.problem;
+  dampedU3(s, lambda);
+  const u0 = u[0], u1 = u[1], u2 = u[2];
   thetaTrial.set(theta);
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
@@ -510,6 +590,78 @@ function dampedTrialFast(s: LmState, lambda: number): number {
   s.errorTrial = evaluate(s.ev, thetaTrial, s.fTrial, s.rTrial);
   s.fkCurrent = false;
   return mu2;
+}
+
+/**
+ * dampedTrialFast with the ball joints on SO(3) (rotations 'local'): the same
+ *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = −Ĵᵀ u,   JΔθ,
+ * then θ_trial = θ + Δθ on the other moving DOFs and q_trial = exp(ω/2) ⊗ q on each ball
+ * joint (ω its entries of Δθ), and f at (θ_trial, q_trial). θ_trial's ball entries keep
+ * θ's values (written from q_trial only when an event needs them). Returns ‖Δθ‖² and
+ * leaves ‖θ_trial‖² (balls measured by stepRotations) in s.thetaTrial2.
+ */
+function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): number {
+  const { u, J, Jd, dTheta, theta, thetaTrial } = s;
+  const { n, dofs } = s.problem;
+  const ball = lr.colBall;
+  dampedU3(s, lambda);
+  const u0 = u[0], u1 = u[1], u2 = u[2];
+  thetaTrial.set(theta);
+  let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
+  for (let c = 0; c < n; c++) {
+    // Δθ = y = −Ĵᵀ u with Ĵ = J (a failed factorisation leaves u = 0, so Δθ = 0)
+    const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+    const v = -(j0 * u0 + j1 * u1 + j2 * u2);
+    let d = Number.isFinite(v) ? v : 0;
+    if (ball[c] === 0) {
+      // θ_trial = θ + Δθ for a DOF that stays additive
+      const k = dofs[c];
+      const t0 = theta[k];
+      const t = t0 + d;
+      thetaTrial[k] = t;
+      d = t - t0;
+      tt2 += t * t;
+    }
+    dTheta[c] = d;
+    mu2 += d * d;
+    // JΔθ
+    jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
+  }
+  Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
+  // q_trial = exp(ω/2) ⊗ q per ball joint
+  s.thetaTrial2 = tt2 + stepRotations(lr, dTheta);
+  s.clipped = false;
+  s.errorTrial = evaluateLocal(lr, s.ev, thetaTrial, lr.qTrial, s.fTrial, s.rTrial);
+  s.fkCurrent = false;
+  return mu2;
+}
+
+/** ‖θ‖² over the moving DOFs at the current point, the balls measured as stepRotations does ('local'). */
+function thetaNorm2Local(s: LmState, lr: LocalRotations): number {
+  const { theta, problem } = s;
+  let t2 = rotationsNorm2(lr);
+  for (let c = 0; c < problem.n; c++) if (lr.colBall[c] === 0) { const v = theta[problem.dofs[c]]; t2 += v * v; }
+  return t2;
+}
+
+/** 'local': writes θ's ball entries from the current quaternions if they moved since the last write. */
+function syncTheta(s: LmState): void {
+  const lr = s.local;
+  if (lr && lr.dirty) { writeEuler(lr, lr.q, s.theta); lr.dirty = false; }
+}
+
+/**
+ * 'local', recording: θ and θ_trial as the event shows them, the ball entries written
+ * from q and q_trial (θ_trial's nearest θ's, so a trial reads as a move from θ).
+ */
+function observeTrial(s: LmState, lr: LocalRotations): void {
+  syncTheta(s);
+  const { theta, thetaTrial } = s;
+  for (let b = 0; b < lr.count; b++) {
+    const d = lr.orderDofs[b];
+    thetaTrial[d[0]] = theta[d[0]]; thetaTrial[d[1]] = theta[d[1]]; thetaTrial[d[2]] = theta[d[2]];
+  }
+  writeEuler(lr, lr.qTrial, thetaTrial);
 }
 
 /** λ and μ after a trial with gain ratio ρ. */
@@ -540,6 +692,7 @@ function step(s: LmState, sink?: EventSink): void {
   const { problem } = s;
   const { m, n } = problem;
   const o = s.options;
+  const local = s.local;
   s.iteration++;
   for (let trial = 1; ; trial++) {
     s.trials++;
@@ -547,7 +700,7 @@ function step(s: LmState, sink?: EventSink): void {
     const radius = s.mu;
     const fast = s.fused && o.form === 'damped';
     let yn: number;
-    if (fast) yn = Math.sqrt(dampedTrialFast(s, lambdaUsed));
+    if (fast) yn = Math.sqrt(local ? dampedTrialLocal(s, local, lambdaUsed) : dampedTrialFast(s, lambdaUsed));
     else {
       yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
       if (yn < 0) s.dTheta.fill(0);
@@ -565,6 +718,7 @@ function step(s: LmState, sink?: EventSink): void {
     const rho = predicted > 0 && Number.isFinite(actual) ? actual / predicted : -1;
     const accepted = rho > o.rhoAccept;
     adapt(s, rho, accepted);
+    if (sink && local) observeTrial(s, local);
     // Copies for the event before the current point moves on.
     const extra = sink ? {
       J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), D: Array.from(s.D), lambda: lambdaTrial,
@@ -572,20 +726,24 @@ function step(s: LmState, sink?: EventSink): void {
       mu: yn, radius: o.form === 'damped' ? yn : radius, form: o.form, scaling: o.scaling, clipped,
       secularIterations: o.form === 'trust-region' ? s.secularIterations : 0,
       trial: trialPoint(s.thetaTrial, s.fTrial, s.errorTrial),
+      ...(local ? { rotations: 'local' } : {}),
     } : null;
     let ends = false;
     if (accepted) {
       acceptTrial(s);
+      if (local) acceptRotations(local);
       ends = true;
       // Converged: J, g and the Gram matrix at the new θ would never be used.
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
-        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) finishStopped(s, 'the accepted step ‖Δθ‖ is negligible');
+        // finishStopped reads θ (reachability): 'local' writes the ball entries first.
+        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) { syncTheta(s); finishStopped(s, 'the gradient Jᵀr vanishes at a positive error'); }
+        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) { syncTheta(s); finishStopped(s, 'the accepted step ‖Δθ‖ is negligible'); }
       }
-    } else if (isTinyStep(s) && s.error > s.tolerance) {
+    } else if ((local ? isTinyStepOf(s, yn, thetaNorm2Local(s, local)) : isTinyStep(s)) && s.error > s.tolerance) {
       ends = true;
+      syncTheta(s);
       finishStopped(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
     } else if (o.form === 'damped' && s.lambda > 1e16 * lambdaScale(s)) {
       ends = true;
@@ -595,6 +753,8 @@ function step(s: LmState, sink?: EventSink): void {
       finish(s, 'stalled', `${o.maxTrials} trials in one iteration without a reduction`);
     }
     if (ends) endIteration(s);
+    // 'local': θ is observed when the solve has ended (and before every event, above).
+    if (local && s.status !== 'running') syncTheta(s);
     if (sink && extra) {
       sink(snapshot(s, 'lm-trial', {
         endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
@@ -607,7 +767,8 @@ function step(s: LmState, sink?: EventSink): void {
 
 export const lm: ResettableSolver<LmOptions, LmState> = {
   kind: 'lm',
-  defaults: (options?: LmOptions) => resolve(options),
+  // Required<LmOptions> by the Solver interface; rotations is absent unless given (see the header).
+  defaults: (options?: LmOptions) => resolve(options) as Required<LmOptions>,
   init,
   step,
   reset,
