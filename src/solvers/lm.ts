@@ -68,7 +68,7 @@ import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
 import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
 import { choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
-import { acceptRotations, evaluateLocal, evaluateLocalFk, localJacobianGram, LocalRotations, quatsFromTheta, rotationsNorm2, stepRotations, writeEuler } from './local-rotations';
+import { acceptRotations, evaluateLocal, evaluateLocalFk, localJacobianGram, LocalRotations, quatsFromTheta, rotationsNorm2, stepRotation, writeEuler } from './local-rotations';
 
 /** How ball joints are stepped: 'euler' (θ ← θ + Δθ on their angles) or 'local' (R_j ← exp([ω]) R_j). */
 export type LmRotations = 'euler' | 'local';
@@ -603,33 +603,47 @@ function dampedTrialFast(s: LmState, lambda: number): number {
 function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): number {
   const { u, J, Jd, dTheta, theta, thetaTrial } = s;
   const { n, dofs } = s.problem;
-  const ball = lr.colBall;
+  const { colFirstBall, orderAxes } = lr;
   dampedU3(s, lambda);
   const u0 = u[0], u1 = u[1], u2 = u[2];
   thetaTrial.set(theta);
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
-    // Δθ = y = −Ĵᵀ u with Ĵ = J (a failed factorisation leaves u = 0, so Δθ = 0)
+    const b = colFirstBall[c];
+    if (b >= 0) {
+      // A ball's three columns (contiguous): ω by axis, then q_trial = exp(ω/2) ⊗ q.
+      let wx = 0, wy = 0, wz = 0;
+      for (let i = 0; i < 3; i++, c++) {
+        // ω_a = Δθ_c = −Ĵ_cᵀ u (a failed factorisation leaves u = 0, so ω = 0)
+        const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+        const v = -(j0 * u0 + j1 * u1 + j2 * u2);
+        const d = Number.isFinite(v) ? v : 0;
+        dTheta[c] = d;
+        mu2 += d * d;
+        // JΔθ
+        jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
+        const a = orderAxes[3 * b + i];
+        if (a === 0) wx = d; else if (a === 1) wy = d; else wz = d;
+      }
+      c--; // the loop's own c++ moves past the ball's last column
+      tt2 += stepRotation(lr, b, wx, wy, wz);
+      continue;
+    }
+    // Δθ = y = −Ĵᵀ u with Ĵ = J, and θ_trial = θ + Δθ for a DOF that stays additive
     const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
     const v = -(j0 * u0 + j1 * u1 + j2 * u2);
-    let d = Number.isFinite(v) ? v : 0;
-    if (ball[c] === 0) {
-      // θ_trial = θ + Δθ for a DOF that stays additive
-      const k = dofs[c];
-      const t0 = theta[k];
-      const t = t0 + d;
-      thetaTrial[k] = t;
-      d = t - t0;
-      tt2 += t * t;
-    }
+    const k = dofs[c];
+    const t0 = theta[k];
+    const t = t0 + (Number.isFinite(v) ? v : 0);
+    thetaTrial[k] = t;
+    const d = t - t0;
     dTheta[c] = d;
     mu2 += d * d;
-    // JΔθ
     jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
+    tt2 += t * t;
   }
   Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
-  // q_trial = exp(ω/2) ⊗ q per ball joint
-  s.thetaTrial2 = tt2 + stepRotations(lr, dTheta);
+  s.thetaTrial2 = tt2;
   s.clipped = false;
   s.errorTrial = evaluateLocal(lr, s.ev, thetaTrial, lr.qTrial, s.fTrial, s.rTrial);
   s.fkCurrent = false;

@@ -44,6 +44,8 @@ export class LocalRotations {
   readonly colFirstBall: Int32Array;
   /** Per ball b: the parent joint (−1 for a root), whose frame Q_parent carries the axes. */
   readonly parent: Int32Array;
+  /** Per ball b: 1 when the joint has no DOFs but its three rotations (FK skips its DOF loop). */
+  readonly pure: Uint8Array;
   /** Per ball b: the pivot p_j (the frame's origin just before R_j), written by evaluateLocalFk (3 per ball). */
   readonly pivot: Float64Array;
   /** R_j as unit quaternions [x, y, z, w], 4 per ball: at the current point and at the trial point (swapped on acceptance). */
@@ -61,7 +63,7 @@ export class LocalRotations {
     const colOf = new Int32Array(skeleton.dofCount).fill(-1);
     for (let c = 0; c < n; c++) colOf[dofs[c]] = c;
     this.slot = new Int32Array(jointCount).fill(-1);
-    const first: number[] = [], parent: number[] = [], axisDof: number[] = [], axisCol: number[] = [], orderAxes: number[] = [];
+    const first: number[] = [], parent: number[] = [], pure: number[] = [], axisDof: number[] = [], axisCol: number[] = [], orderAxes: number[] = [];
     const orderDofs: Int32Array[] = [];
     for (let j = 0; j < jointCount; j++) {
       // The joint's rotation DOFs; they must be exactly its moving DOFs.
@@ -80,6 +82,7 @@ export class LocalRotations {
       this.slot[j] = b;
       first.push(rot[0]);
       parent.push(skeleton.parents[j]);
+      pure.push(dofStart[j + 1] - dofStart[j] === 3 ? 1 : 0);
       orderAxes.push(...axes);
       orderDofs.push(Int32Array.from(rot));
       for (let a = 0; a < 3; a++) {
@@ -94,6 +97,7 @@ export class LocalRotations {
     this.orderAxes = Int8Array.from(orderAxes);
     this.orderDofs = orderDofs;
     this.parent = Int32Array.from(parent);
+    this.pure = Uint8Array.from(pure);
     this.pivot = new Float64Array(3 * this.count);
     this.colBall = new Uint8Array(n);
     for (const c of axisCol) this.colBall[c] = 1;
@@ -118,10 +122,65 @@ export function quatsFromTheta(lr: LocalRotations, theta: ArrayLike<number>, q: 
   }
 }
 
-/** Writes every ball joint's Euler angles into θ from q (each nearest the value θ already holds). */
+/**
+ * Below this cos b (the middle Euler angle's cosine) writeEuler hands a joint to
+ * eulerAxesIntoTheta, which stays exact at gimbal lock; above it the direct formulas
+ * lose at most ~1e-16 / cos b ≤ 1e-13 in a and c, and cost half as much.
+ */
+const DIRECT_COS_B = 1e-3;
+const TWO_PI = 2 * Math.PI;
+
+/** x + 2πk for the whole k that brings it nearest `ref`. */
+function near(x: number, ref: number): number {
+  const d = ref - x;
+  return d <= Math.PI && d >= -Math.PI ? x : x + TWO_PI * Math.round(d / TWO_PI);
+}
+
+/**
+ * Writes every ball joint's Euler angles into θ from q. For order "ABC" with axes
+ * (i, j, k), s = +1 for a cyclic order and −1 otherwise, and R = R(q) (R_rc its entries):
+ *   b = atan2(s R_ik, √(R_ii² + R_ij²)),   a = atan2(−s R_jk, R_kk),   c = atan2(−s R_ij, R_ii),
+ * and of the two triples of one rotation, (a, b, c) and (a + π, π − b, c + π), each
+ * angle moved by whole turns to the value θ already holds, the nearer triple is kept
+ * (as eulerAxesIntoTheta does, which takes over near gimbal lock: cos b < DIRECT_COS_B).
+ */
 export function writeEuler(lr: LocalRotations, q: Float64Array, theta: Float64Array): void {
   const ax = lr.orderAxes;
-  for (let b = 0; b < lr.count; b++) eulerAxesIntoTheta(q, 4 * b, ax[3 * b], ax[3 * b + 1], ax[3 * b + 2], theta, lr.orderDofs[b]);
+  for (let bb = 0; bb < lr.count; bb++) {
+    const i = ax[3 * bb], j = ax[3 * bb + 1], k = ax[3 * bb + 2];
+    const dofs = lr.orderDofs[bb];
+    const o = 4 * bb;
+    const x = q[o], y = q[o + 1], z = q[o + 2], w = q[o + 3];
+    const s = (j - i + 3) % 3 === 1 ? 1 : -1;
+    const Rii = rotEntry(x, y, z, w, i, i), Rij = rotEntry(x, y, z, w, i, j);
+    const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
+    if (!(cosB >= DIRECT_COS_B)) { eulerAxesIntoTheta(q, o, i, j, k, theta, dofs); continue; }
+    const b = Math.atan2(s * rotEntry(x, y, z, w, i, k), cosB);
+    const a = Math.atan2(-s * rotEntry(x, y, z, w, j, k), rotEntry(x, y, z, w, k, k));
+    const c = Math.atan2(-s * Rij, Rii);
+    const a0 = theta[dofs[0]], b0 = theta[dofs[1]], c0 = theta[dofs[2]];
+    const a1 = near(a, a0), b1 = near(b, b0), c1 = near(c, c0);
+    const a2 = near(a + Math.PI, a0), b2 = near(Math.PI - b, b0), c2 = near(c + Math.PI, c0);
+    const d1 = (a1 - a0) ** 2 + (b1 - b0) ** 2 + (c1 - c0) ** 2;
+    const d2 = (a2 - a0) ** 2 + (b2 - b0) ** 2 + (c2 - c0) ** 2;
+    if (d2 < d1) { theta[dofs[0]] = a2; theta[dofs[1]] = b2; theta[dofs[2]] = c2; }
+    else { theta[dofs[0]] = a1; theta[dofs[1]] = b1; theta[dofs[2]] = c1; }
+  }
+}
+
+/** R_rc of the rotation matrix of the unit quaternion (x, y, z, w). */
+function rotEntry(x: number, y: number, z: number, w: number, r: number, c: number): number {
+  switch (3 * r + c) {
+    case 0: return 1 - 2 * (y * y + z * z);
+    case 1: return 2 * (x * y - z * w);
+    case 2: return 2 * (x * z + y * w);
+    case 3: return 2 * (x * y + z * w);
+    case 4: return 1 - 2 * (x * x + z * z);
+    case 5: return 2 * (y * z - x * w);
+    case 6: return 2 * (x * z - y * w);
+    case 7: return 2 * (y * z + x * w);
+    default: return 1 - 2 * (x * x + y * y);
+  }
 }
 
 /**
@@ -138,7 +197,7 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
   const { jointCount, parents, offsets, dofStart, dofKind, dofAxis } = ev.problem.skeleton;
   const { Q, p } = ev.fk;
   const { dofA, dofP } = ev;
-  const { slot, firstDof, pivot } = lr;
+  const { slot, firstDof, pivot, pure } = lr;
   for (let i = 0; i < jointCount; i++) {
     const par = parents[i];
     let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
@@ -152,6 +211,18 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
       pz = p[3 * par + 2] + lz + qw * uz + (qx * uy - qy * ux);
     } else { px = lx; py = ly; pz = lz; }
     const b = slot[i];
+    if (b >= 0 && pure[b] === 1) {
+      // A joint that is just a ball (the common case): pivot p_j, then q ← q R_j.
+      pivot[3 * b] = px; pivot[3 * b + 1] = py; pivot[3 * b + 2] = pz;
+      const o = 4 * b;
+      const bx = qb[o], by = qb[o + 1], bz = qb[o + 2], bw = qb[o + 3];
+      Q[4 * i] = qw * bx + qx * bw + qy * bz - qz * by;
+      Q[4 * i + 1] = qw * by + qy * bw + qz * bx - qx * bz;
+      Q[4 * i + 2] = qw * bz + qz * bw + qx * by - qy * bx;
+      Q[4 * i + 3] = qw * bw - qx * bx - qy * by - qz * bz;
+      p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
+      continue;
+    }
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
       if (b >= 0 && dofKind[k] === 0) {
         if (k !== firstDof[b]) continue; // the ball's other two angles: R_j is applied once
@@ -202,35 +273,30 @@ export function evaluateLocal(lr: LocalRotations, ev: Evaluator, theta: ArrayLik
 }
 
 /**
- * The trial rotations: qTrial_b = exp(ω_b/2) ⊗ q_b, normalised, with ω_b the ball's
- * three entries of Δθ (by axis, see axisCol). Returns Σ_b 4‖q⃗_trial‖² = Σ_b (2 sin(φ_b/2))²,
- * the balls' share of ‖θ_trial‖² in the small-step test (each rotation's chord for its angles).
+ * The trial rotation of ball b: qTrial_b = exp(ω/2) ⊗ q_b, ω = (wx, wy, wz) its step
+ * in the parent frame. Returns 4‖q⃗_trial‖² = (2 sin(φ_t/2))² (φ_t the trial rotation's
+ * angle), the ball's share of ‖θ_trial‖² in the small-step test, measured as a chord.
  */
-export function stepRotations(lr: LocalRotations, dTheta: ArrayLike<number>): number {
-  const { q, qTrial, axisCol } = lr;
-  let t2 = 0;
-  for (let b = 0; b < lr.count; b++) {
-    const wx = dTheta[axisCol[3 * b]], wy = dTheta[axisCol[3 * b + 1]], wz = dTheta[axisCol[3 * b + 2]];
-    // φ = ‖ω‖; exp(ω/2) = (sin(φ/2)/φ · ω, cos(φ/2)), with sin(φ/2)/φ → ½ as φ → 0 (error φ²/48)
-    const phi = Math.sqrt(wx * wx + wy * wy + wz * wz);
-    const h = 0.5 * phi;
-    const k = phi > 1e-8 ? Math.sin(h) / phi : 0.5;
-    const c = phi > 1e-8 ? Math.cos(h) : 1;
-    const ex = wx * k, ey = wy * k, ez = wz * k;
-    const o = 4 * b;
-    const bx = q[o], by = q[o + 1], bz = q[o + 2], bw = q[o + 3];
-    // exp(ω/2) ⊗ q_b: ω is in the parent frame, so it multiplies from the left. Not
-    // renormalised (measured: a sixth of this loop's time): exp(ω/2) is unit to rounding,
-    // so ‖q‖ moves by ~1e-16 a step, at most ~1e-14 over a solve (q is rebuilt from θ₀ at
-    // every start), far below what FK or the Euler write-back would notice.
-    const x = c * bx + ex * bw + (ey * bz - ez * by);
-    const y = c * by + ey * bw + (ez * bx - ex * bz);
-    const z = c * bz + ez * bw + (ex * by - ey * bx);
-    const w = c * bw - (ex * bx + ey * by + ez * bz);
-    qTrial[o] = x; qTrial[o + 1] = y; qTrial[o + 2] = z; qTrial[o + 3] = w;
-    t2 += 4 * (x * x + y * y + z * z);
-  }
-  return t2;
+export function stepRotation(lr: LocalRotations, b: number, wx: number, wy: number, wz: number): number {
+  const { q, qTrial } = lr;
+  // φ = ‖ω‖; exp(ω/2) = (sin(φ/2)/φ · ω, cos(φ/2)), with sin(φ/2)/φ → ½ as φ → 0 (error φ²/48)
+  const phi = Math.sqrt(wx * wx + wy * wy + wz * wz);
+  const h = 0.5 * phi;
+  const k = phi > 1e-8 ? Math.sin(h) / phi : 0.5;
+  const c = phi > 1e-8 ? Math.cos(h) : 1;
+  const ex = wx * k, ey = wy * k, ez = wz * k;
+  const o = 4 * b;
+  const bx = q[o], by = q[o + 1], bz = q[o + 2], bw = q[o + 3];
+  // exp(ω/2) ⊗ q_b: ω is in the parent frame, so it multiplies from the left. Not
+  // renormalised (measured: a sixth of this function's time): exp(ω/2) is unit to
+  // rounding, so ‖q‖ moves by ~1e-16 a step, at most ~1e-14 over a solve (q is rebuilt
+  // from θ₀ at every start), far below what FK or the Euler write-back would notice.
+  const x = c * bx + ex * bw + (ey * bz - ez * by);
+  const y = c * by + ey * bw + (ez * bx - ex * bz);
+  const z = c * bz + ez * bw + (ex * by - ey * bx);
+  const w = c * bw - (ex * bx + ey * by + ez * bz);
+  qTrial[o] = x; qTrial[o + 1] = y; qTrial[o + 2] = z; qTrial[o + 3] = w;
+  return 4 * (x * x + y * y + z * z);
 }
 
 /** The balls' share of ‖θ‖² at the current point, as stepRotations measures it for a trial. */
