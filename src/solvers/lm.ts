@@ -486,8 +486,12 @@ function begin(s: LmState): void {
   if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
 }
 
-/** The ball joints' quaternions at θ₀, from the start cache when θ₀ is the cached start point. */
+/**
+ * The ball joints' quaternions at θ₀, from the start cache when θ₀ is the cached start
+ * point; and θ_trial = θ₀, which the trials then keep equal to θ off the additive moving DOFs.
+ */
 function startRotations(s: LmState, lr: LocalRotations): void {
+  s.thetaTrial.set(s.theta);
   if (lr.generation === s.startGeneration) lr.q.set(lr.q0);
   else {
     quatsFromTheta(lr, s.theta, lr.q);
@@ -596,9 +600,12 @@ function dampedTrialFast(s: LmState, lambda: number): number {
  * dampedTrialFast with the ball joints on SO(3) (rotations 'local'): the same
  *   u = (ĴĴᵀ + λI)⁻¹ r,   Δθ = −Ĵᵀ u,   JΔθ,
  * then θ_trial = θ + Δθ on the other moving DOFs and q_trial = exp(ω/2) ⊗ q on each ball
- * joint (ω its entries of Δθ), and f at (θ_trial, q_trial). θ_trial's ball entries keep
- * θ's values (written from q_trial only when an event needs them). Returns ‖Δθ‖² and
- * leaves ‖θ_trial‖² (balls measured by stepRotations) in s.thetaTrial2.
+ * joint (ω its entries of Δθ), and f at (θ_trial, q_trial). Only the additive moving
+ * entries of θ_trial are written: the rest already equal θ's (startRotations copies θ
+ * once per start, acceptTrialLocal copies back only these entries), and the ball
+ * entries are written from q_trial only when an event needs them (observeTrial), which
+ * saves a copy of the whole pose per trial. Returns ‖Δθ‖² and leaves ‖θ_trial‖² (balls
+ * measured by stepRotation) in s.thetaTrial2.
  */
 function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): number {
   const { u, J, Jd, dTheta, theta, thetaTrial } = s;
@@ -606,7 +613,6 @@ function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): numbe
   const { colFirstBall, orderAxes } = lr;
   dampedU3(s, lambda);
   const u0 = u[0], u1 = u[1], u2 = u[2];
-  thetaTrial.set(theta);
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
     const b = colFirstBall[c];
@@ -648,6 +654,24 @@ function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): numbe
   s.errorTrial = evaluateLocal(lr, s.ev, thetaTrial, lr.qTrial, s.fTrial, s.rTrial);
   s.fkCurrent = false;
   return mu2;
+}
+
+/**
+ * acceptTrial for 'local': the trial becomes the current point, copying only what the
+ * trial changed (f, r, the error and the additive moving DOFs; the ball joints' new
+ * rotations come with acceptRotations). No pinned base here, so no root to follow.
+ */
+function acceptTrialLocal(s: LmState, lr: LocalRotations): void {
+  const { theta, thetaTrial, f, r, fTrial, rTrial } = s;
+  const { n, dofs } = s.problem;
+  const ball = lr.colBall;
+  for (let c = 0; c < n; c++) if (ball[c] === 0) { const k = dofs[c]; theta[k] = thetaTrial[k]; }
+  f[0] = fTrial[0]; f[1] = fTrial[1]; f[2] = fTrial[2];
+  r[0] = rTrial[0]; r[1] = rTrial[1]; r[2] = rTrial[2];
+  s.error = s.errorTrial;
+  s.F = 0.5 * s.error * s.error;
+  s.fkCurrent = true;
+  acceptRotations(lr);
 }
 
 /** ‖θ‖² over the moving DOFs at the current point, the balls measured as stepRotations does ('local'). */
@@ -744,8 +768,8 @@ function step(s: LmState, sink?: EventSink): void {
     } : null;
     let ends = false;
     if (accepted) {
-      acceptTrial(s);
-      if (local) acceptRotations(local);
+      if (local) acceptTrialLocal(s, local);
+      else acceptTrial(s);
       ends = true;
       // Converged: J, g and the Gram matrix at the new θ would never be used.
       if (s.error <= s.tolerance) finishConverged(s);
@@ -770,6 +794,7 @@ function step(s: LmState, sink?: EventSink): void {
     // 'local': θ is observed when the solve has ended (and before every event, above).
     if (local && s.status !== 'running') syncTheta(s);
     if (sink && extra) {
+      if (local) syncTheta(s);
       sink(snapshot(s, 'lm-trial', {
         endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
         ...outcomeFields(s),
