@@ -40,7 +40,9 @@ const targetsFor = new Map<number, Vec3[]>();
 
 for (const n of SIZES) {
   targetsFor.set(n, makeTargets(n, COUNT));
-  for (const runner of [oursRunner('lm', n), plainLmRunner(n), oursRunner('ccd', n), threeRunner(n), ccikRunner(n)]) {
+  // 'kinelab LM (local rotations)': the same LM with ball joints stepped on SO(3) (lm.ts, option rotations).
+  const local: Runner = { ...oursRunner('lm', n, { rotations: 'local' }), name: 'kinelab LM (local rotations)' };
+  for (const runner of [oursRunner('lm', n), local, plainLmRunner(n), oursRunner('ccd', n), threeRunner(n), ccikRunner(n)]) {
     rows.push({ n, runner, result: newResult(COUNT), best: Infinity });
   }
 }
@@ -84,14 +86,14 @@ const padL = (s: string, w: number) => s.padStart(w);
 {
   const lines: string[] = [];
   lines.push('', 'IK on ball chains (same chains and targets for all; µs per solve = best pass / targets)', '');
-  lines.push(`${pad('bones', 6)}${pad('solver', 20)}${padL('µs/solve', 10)}${padL('iter', 7)}${padL('µs/iter', 9)}${padL('≤1e-3', 9)}${padL('≤1e-6', 9)}`);
+  lines.push(`${pad('bones', 6)}${pad('solver', 30)}${padL('µs/solve', 10)}${padL('iter', 7)}${padL('µs/iter', 9)}${padL('≤1e-3', 9)}${padL('≤1e-6', 9)}`);
   const perIter = new Map<string, number>();
   for (const row of rows) {
     const us = (row.best * 1000) / COUNT;
     const it = mean(row.result.iterations);
     const usIt = Number.isNaN(it) ? Number.NaN : us / it;
     perIter.set(`${row.n} ${row.runner.name}`, usIt);
-    lines.push(`${pad(String(row.n), 6)}${pad(row.runner.name, 20)}${padL(us.toFixed(2), 10)}${padL(Number.isNaN(it) ? '—' : it.toFixed(1), 7)}${padL(Number.isNaN(usIt) ? '—' : usIt.toFixed(3), 9)}${padL(pct(share(row.result.errors, 1e-3)), 9)}${padL(pct(share(row.result.errors, 1e-6)), 9)}`);
+    lines.push(`${pad(String(row.n), 6)}${pad(row.runner.name, 30)}${padL(us.toFixed(2), 10)}${padL(Number.isNaN(it) ? '—' : it.toFixed(1), 7)}${padL(Number.isNaN(usIt) ? '—' : usIt.toFixed(3), 9)}${padL(pct(share(row.result.errors, 1e-3)), 9)}${padL(pct(share(row.result.errors, 1e-6)), 9)}`);
   }
   lines.push('', 'Ratios (higher is better for kinelab)');
   for (const n of SIZES) {
@@ -102,11 +104,17 @@ const padL = (s: string, w: number) => s.padStart(w);
     lines.push(`  ${n} bones: LM ${lmVsThree.toFixed(1)}× faster per solve than CCDIKSolver (LM ${pct(share(lm.result.errors, 1e-6))} within 1e-6)` +
       `; CCD per iteration ${ccdIter.toFixed(2)}× CCDIKSolver's speed; LM ${(ccik.best / lm.best).toFixed(0)}× faster than closed-chain-ik` +
       `; the plain reference LM is ${(three.best / plain.best).toFixed(1)}× CCDIKSolver, ${(plain.best / lm.best).toFixed(2)}× kinelab LM's time`);
+    const local = get('kinelab LM (local rotations)');
+    lines.push(`  ${n} bones: LM (local rotations) ${(three.best / local.best).toFixed(1)}× faster per solve than CCDIKSolver (${pct(share(local.result.errors, 1e-6))} within 1e-6)` +
+      `, ${(lm.best / local.best).toFixed(2)}× as fast as LM with Euler steps`);
   }
   const lm10 = rows.find((r) => r.n === 10 && r.runner.name === 'kinelab LM')!;
   const three10 = rows.find((r) => r.n === 10 && r.runner.name === 'three CCDIKSolver')!;
   const ok = three10.best / lm10.best >= 10 && share(lm10.result.errors, 1e-6) === 1;
   lines.push('', `Target "LM ≥ 10× CCDIKSolver on 10 bones, 100 % within 1e-6": ${ok ? 'met' : 'NOT met'}`);
+  const local10 = rows.find((r) => r.n === 10 && r.runner.name === 'kinelab LM (local rotations)')!;
+  const okLocal = three10.best / local10.best >= 10 && share(local10.result.errors, 1e-6) === 1;
+  lines.push(`The same target with rotations 'local': ${okLocal ? 'met' : 'NOT met'}`);
   const ccdOk = SIZES.every((n) => perIter.get(`${n} three CCDIKSolver`)! >= perIter.get(`${n} kinelab CCD`)!);
   lines.push(`Target "CCD per iteration no slower than CCDIKSolver" (5, 10, 20 bones): ${ccdOk ? 'met' : 'NOT met'}`, '');
   console.log(lines.join('\n'));
