@@ -610,29 +610,27 @@ function dampedTrialFast(s: LmState, lambda: number): number {
 function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number): number {
   const { u, J, Jd, dTheta, theta, thetaTrial } = s;
   const { n, dofs } = s.problem;
-  const { colFirstBall, orderAxes } = lr;
+  const { colFirstBall, axisCol } = lr;
   dampedU3(s, lambda);
   const u0 = u[0], u1 = u[1], u2 = u[2];
   let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
   for (let c = 0; c < n; c++) {
     const b = colFirstBall[c];
     if (b >= 0) {
-      // A ball's three columns (contiguous): ω by axis, then q_trial = exp(ω/2) ⊗ q.
-      let wx = 0, wy = 0, wz = 0;
-      for (let i = 0; i < 3; i++, c++) {
-        // ω_a = Δθ_c = −Ĵ_cᵀ u (a failed factorisation leaves u = 0, so ω = 0)
-        const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
-        const v = -(j0 * u0 + j1 * u1 + j2 * u2);
-        const d = Number.isFinite(v) ? v : 0;
-        dTheta[c] = d;
-        mu2 += d * d;
-        // JΔθ
-        jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
-        const a = orderAxes[3 * b + i];
-        if (a === 0) wx = d; else if (a === 1) wy = d; else wz = d;
-      }
-      c--; // the loop's own c++ moves past the ball's last column
-      tt2 += stepRotation(lr, b, wx, wy, wz);
+      // A ball's three columns c, c + 1, c + 2 (contiguous), unrolled (measured: a nested
+      // loop over them ran at half the speed): ω_a = Δθ = −Ĵ_cᵀ u (a failed factorisation
+      // leaves u = 0, so ω = 0), ‖Δθ‖² and JΔθ, then q_trial = exp(ω/2) ⊗ q.
+      const a0 = J[c], a1 = J[n + c], a2 = J[2 * n + c];
+      const b0 = J[c + 1], b1 = J[n + c + 1], b2 = J[2 * n + c + 1];
+      const e0 = J[c + 2], e1 = J[n + c + 2], e2 = J[2 * n + c + 2];
+      const va = -(a0 * u0 + a1 * u1 + a2 * u2), vb = -(b0 * u0 + b1 * u1 + b2 * u2), ve = -(e0 * u0 + e1 * u1 + e2 * u2);
+      const da = Number.isFinite(va) ? va : 0, db = Number.isFinite(vb) ? vb : 0, de = Number.isFinite(ve) ? ve : 0;
+      dTheta[c] = da; dTheta[c + 1] = db; dTheta[c + 2] = de;
+      mu2 += da * da + db * db + de * de;
+      // JΔθ
+      jd0 += a0 * da + b0 * db + e0 * de; jd1 += a1 * da + b1 * db + e1 * de; jd2 += a2 * da + b2 * db + e2 * de;
+      tt2 += stepRotation(lr, b, dTheta[axisCol[3 * b]], dTheta[axisCol[3 * b + 1]], dTheta[axisCol[3 * b + 2]]);
+      c += 2;
       continue;
     }
     // Δθ = y = −Ĵᵀ u with Ĵ = J, and θ_trial = θ + Δθ for a DOF that stays additive

@@ -321,11 +321,13 @@ export function acceptRotations(lr: LocalRotations): void {
  *   ball joint j, axis a:  J_c = w (Q_parent e_a) × (x − p_j);
  *   other rotation:        J_c = w a_k × (x − p_k);   translation: J_c = w a_k.
  * A ball's three columns are contiguous; R(Q_parent) is formed once for them. Returns ‖g‖∞.
+ * (Since a_x, a_y, a_z are orthonormal the ball adds |d|²I − ddᵀ to G, d = x − p_j; the sum
+ * over its columns is kept instead, the same to rounding, so G is JJᵀ of the J it writes.)
  */
 export function localJacobianGram(lr: LocalRotations, jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array): number {
   const { n } = jac.problem;
   const { colOffset, colWeight, colRotation } = jac;
-  const { colFirstBall, parent, pivot, orderAxes } = lr;
+  const { colFirstBall, parent, pivot, axisCol } = lr;
   const { dofA, dofP } = ev;
   const Q = ev.fk.Q;
   const fx = f[0], fy = f[1], fz = f[2];
@@ -337,28 +339,31 @@ export function localJacobianGram(lr: LocalRotations, jac: GeometricJacobian, ev
       const par = parent[b];
       let qx = 0, qy = 0, qz = 0, qw = 1;
       if (par >= 0) { qx = Q[4 * par]; qy = Q[4 * par + 1]; qz = Q[4 * par + 2]; qw = Q[4 * par + 3]; }
-      // x − p_j
-      const dx = fx - pivot[3 * b], dy = fy - pivot[3 * b + 1], dz = fz - pivot[3 * b + 2];
-      for (let i = 0; i < 3; i++, c++) {
-        // a = Q_parent e_a: column a of R(Q_parent)
-        const axis = orderAxes[3 * b + i];
-        let ax: number, ay: number, az: number;
-        if (axis === 0) { ax = 1 - 2 * (qy * qy + qz * qz); ay = 2 * (qx * qy + qw * qz); az = 2 * (qx * qz - qw * qy); }
-        else if (axis === 1) { ax = 2 * (qx * qy - qw * qz); ay = 1 - 2 * (qx * qx + qz * qz); az = 2 * (qy * qz + qw * qx); }
-        else { ax = 2 * (qx * qz + qw * qy); ay = 2 * (qy * qz - qw * qx); az = 1 - 2 * (qx * qx + qy * qy); }
-        const w = colWeight[c];
-        // ∂x/∂ω_a = a × (x − p_j)
-        const j0 = w * (ay * dz - az * dy), j1 = w * (az * dx - ax * dz), j2 = w * (ax * dy - ay * dx);
-        J[c] = j0; J[c + n] = j1; J[c + 2 * n] = j2;
-        // g_c = J_cᵀ r
-        const gc = j0 * r0 + j1 * r1 + j2 * r2;
-        g[c] = gc;
-        const ga = Math.abs(gc);
-        if (ga > gMax) gMax = ga;
-        // J Jᵀ = Σ_c J_c J_cᵀ
-        G00 += j0 * j0; G01 += j0 * j1; G02 += j0 * j2; G11 += j1 * j1; G12 += j1 * j2; G22 += j2 * j2;
-      }
-      c--; // the loop's own c++ moves past the ball's last column
+      // x − p_j, scaled by the weight w (the ball's three columns share it)
+      const w = colWeight[c];
+      const dx = w * (fx - pivot[3 * b]), dy = w * (fy - pivot[3 * b + 1]), dz = w * (fz - pivot[3 * b + 2]);
+      // a = Q_parent e_x, e_y, e_z: the columns of R(Q_parent)
+      const xx = 1 - 2 * (qy * qy + qz * qz), xy = 2 * (qx * qy + qw * qz), xz = 2 * (qx * qz - qw * qy);
+      const yx = 2 * (qx * qy - qw * qz), yy = 1 - 2 * (qx * qx + qz * qz), yz = 2 * (qy * qz + qw * qx);
+      const zx = 2 * (qx * qz + qw * qy), zy = 2 * (qy * qz - qw * qx), zz = 1 - 2 * (qx * qx + qy * qy);
+      // ∂x/∂ω_a = a × (x − p_j), unrolled over the three axes (no branch on the Euler order:
+      // each column goes to the DOF about its axis, axisCol)
+      const X0 = xy * dz - xz * dy, X1 = xz * dx - xx * dz, X2 = xx * dy - xy * dx;
+      const Y0 = yy * dz - yz * dy, Y1 = yz * dx - yx * dz, Y2 = yx * dy - yy * dx;
+      const Z0 = zy * dz - zz * dy, Z1 = zz * dx - zx * dz, Z2 = zx * dy - zy * dx;
+      const cx = axisCol[3 * b], cy = axisCol[3 * b + 1], cz = axisCol[3 * b + 2];
+      J[cx] = X0; J[cx + n] = X1; J[cx + 2 * n] = X2;
+      J[cy] = Y0; J[cy + n] = Y1; J[cy + 2 * n] = Y2;
+      J[cz] = Z0; J[cz + n] = Z1; J[cz + 2 * n] = Z2;
+      // g_c = J_cᵀ r
+      const gx = X0 * r0 + X1 * r1 + X2 * r2, gy = Y0 * r0 + Y1 * r1 + Y2 * r2, gz = Z0 * r0 + Z1 * r1 + Z2 * r2;
+      g[cx] = gx; g[cy] = gy; g[cz] = gz;
+      const ga = Math.max(Math.abs(gx), Math.abs(gy), Math.abs(gz));
+      if (ga > gMax) gMax = ga;
+      // J Jᵀ = Σ_c J_c J_cᵀ
+      G00 += X0 * X0 + Y0 * Y0 + Z0 * Z0; G01 += X0 * X1 + Y0 * Y1 + Z0 * Z1; G02 += X0 * X2 + Y0 * Y2 + Z0 * Z2;
+      G11 += X1 * X1 + Y1 * Y1 + Z1 * Z1; G12 += X1 * X2 + Y1 * Y2 + Z1 * Z2; G22 += X2 * X2 + Y2 * Y2 + Z2 * Z2;
+      c += 2; // past the ball's three columns
       continue;
     }
     const o = colOffset[c], w = colWeight[c];
