@@ -128,6 +128,7 @@ export function quatsFromTheta(lr: LocalRotations, theta: ArrayLike<number>, q: 
  * lose at most ~1e-16 / cos b ≤ 1e-13 in a and c, and cost half as much.
  */
 const DIRECT_COS_B = 1e-3;
+const _R = new Float64Array(9);
 const TWO_PI = 2 * Math.PI;
 
 /** x + 2πk for the whole k that brings it nearest `ref`. */
@@ -152,11 +153,16 @@ export function writeEuler(lr: LocalRotations, q: Float64Array, theta: Float64Ar
     const o = 4 * bb;
     const x = q[o], y = q[o + 1], z = q[o + 2], w = q[o + 3];
     const s = (j - i + 3) % 3 === 1 ? 1 : -1;
-    const Rii = rotEntry(x, y, z, w, i, i), Rij = rotEntry(x, y, z, w, i, j);
+    // R from q, row-major: _R[3r + c] = R_rc.
+    const R = _R;
+    R[0] = 1 - 2 * (y * y + z * z); R[1] = 2 * (x * y - z * w); R[2] = 2 * (x * z + y * w);
+    R[3] = 2 * (x * y + z * w); R[4] = 1 - 2 * (x * x + z * z); R[5] = 2 * (y * z - x * w);
+    R[6] = 2 * (x * z - y * w); R[7] = 2 * (y * z + x * w); R[8] = 1 - 2 * (x * x + y * y);
+    const Rii = R[4 * i], Rij = R[3 * i + j];
     const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
     if (!(cosB >= DIRECT_COS_B)) { eulerAxesIntoTheta(q, o, i, j, k, theta, dofs); continue; }
-    const b = Math.atan2(s * rotEntry(x, y, z, w, i, k), cosB);
-    const a = Math.atan2(-s * rotEntry(x, y, z, w, j, k), rotEntry(x, y, z, w, k, k));
+    const b = Math.atan2(s * R[3 * i + k], cosB);
+    const a = Math.atan2(-s * R[3 * j + k], R[4 * k]);
     const c = Math.atan2(-s * Rij, Rii);
     const a0 = theta[dofs[0]], b0 = theta[dofs[1]], c0 = theta[dofs[2]];
     const a1 = near(a, a0), b1 = near(b, b0), c1 = near(c, c0);
@@ -168,20 +174,7 @@ export function writeEuler(lr: LocalRotations, q: Float64Array, theta: Float64Ar
   }
 }
 
-/** R_rc of the rotation matrix of the unit quaternion (x, y, z, w). */
-function rotEntry(x: number, y: number, z: number, w: number, r: number, c: number): number {
-  switch (3 * r + c) {
-    case 0: return 1 - 2 * (y * y + z * z);
-    case 1: return 2 * (x * y - z * w);
-    case 2: return 2 * (x * z + y * w);
-    case 3: return 2 * (x * y + z * w);
-    case 4: return 1 - 2 * (x * x + z * z);
-    case 5: return 2 * (y * z - x * w);
-    case 6: return 2 * (x * z - y * w);
-    case 7: return 2 * (y * z + x * w);
-    default: return 1 - 2 * (x * x + y * y);
-  }
-}
+
 
 /**
  * FK with the ball joints' rotations R_j taken from q (4 per ball) and every other DOF
