@@ -38,6 +38,8 @@ export class LocalRotations {
   /** Per ball b: its rotation DOFs in the joint's (Euler) order, and their axis indices (3 per ball). */
   readonly orderDofs: readonly Int32Array[];
   readonly orderAxes: Int8Array;
+  /** Per ball b: its Euler order, e.g. 'ZXY'. */
+  readonly orders: readonly EulerOrder[];
   /** Per column of J: 1 when it belongs to a ball joint stepped on SO(3). */
   readonly colBall: Uint8Array;
   /** Per column of J: the ball b whose first column (of three, contiguous) it is, or −1. */
@@ -96,6 +98,7 @@ export class LocalRotations {
     this.axisCol = Int32Array.from(axisCol);
     this.orderAxes = Int8Array.from(orderAxes);
     this.orderDofs = orderDofs;
+    this.orders = orderDofs.map((_, b) => orderAxes.slice(3 * b, 3 * b + 3).map((a) => 'XYZ'[a]).join('') as EulerOrder);
     this.parent = Int32Array.from(parent);
     this.pure = Uint8Array.from(pure);
     this.pivot = new Float64Array(3 * this.count);
@@ -110,15 +113,14 @@ export class LocalRotations {
   }
 }
 
-const ORDER_NAMES = ['X', 'Y', 'Z'] as const;
+const _q = new Float64Array(4);
 
-/** q_b = q_A(a) q_B(b) q_C(c) from θ's Euler angles, for every ball joint. */
+/** q_b = q_A(a) q_B(b) q_C(c) from θ's Euler angles, for every ball joint (at each fresh start; allocates nothing). */
 export function quatsFromTheta(lr: LocalRotations, theta: ArrayLike<number>, q: Float64Array): void {
   for (let b = 0; b < lr.count; b++) {
-    const d = lr.orderDofs[b], ax = lr.orderAxes;
-    const order = (ORDER_NAMES[ax[3 * b]] + ORDER_NAMES[ax[3 * b + 1]] + ORDER_NAMES[ax[3 * b + 2]]) as EulerOrder;
-    const out = q.subarray(4 * b, 4 * b + 4);
-    quatFromEuler(out, theta[d[0]], theta[d[1]], theta[d[2]], order);
+    const d = lr.orderDofs[b];
+    quatFromEuler(_q, theta[d[0]], theta[d[1]], theta[d[2]], lr.orders[b]);
+    q[4 * b] = _q[0]; q[4 * b + 1] = _q[1]; q[4 * b + 2] = _q[2]; q[4 * b + 3] = _q[3];
   }
 }
 
