@@ -283,7 +283,7 @@ export function stepRotation(lr: LocalRotations, b: number, wx: number, wy: numb
   const o = 4 * b;
   const bx = q[o], by = q[o + 1], bz = q[o + 2], bw = q[o + 3];
   // exp(ω/2) ⊗ q_b: ω is in the parent frame, so it multiplies from the left. Not
-  // renormalised (measured: a sixth of this function's time): exp(ω/2) is unit to
+  // renormalised (measured: a fifth of this step's time in a micro-benchmark): exp(ω/2) is unit to
   // rounding, so ‖q‖ moves by ~1e-16 a step, at most ~1e-14 over a solve (q is rebuilt
   // from θ₀ at every start), far below what FK or the Euler write-back would notice.
   const x = c * bx + ex * bw + (ey * bz - ez * by);

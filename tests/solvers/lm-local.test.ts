@@ -166,6 +166,24 @@ describe('lm', () => {
     expect(trace.status).toBe('converged');
   });
 
+  it("says unreachable for a target beyond the reach with 'local', the chain stretched toward it, and never gives NaN on degenerate targets", () => {
+    const far = chainProblem(5, [20, 5, -3]);
+    const res = solve(lm, far, restPose(far.skeleton), LOCAL);
+    expect(res.status).toBe('unreachable');
+    // Stretched: the effector lies on the segment towards the target, at the reach 5.
+    const fk = createFkState(far.skeleton);
+    forwardKinematics(far.skeleton, res.theta, fk);
+    const tip = fk.p.subarray(15, 18), len = Math.hypot(20, 5, -3);
+    expect(tip).toBeCloseToArray([(5 * 20) / len, (5 * 5) / len, (5 * -3) / len], 1e-3);
+    for (const target of [[0, 0, 0], [1, 0, 0], [5, 0, 0]] as [number, number, number][]) {
+      const p = chainProblem(5, target);
+      const r = solve(lm, p, restPose(p.skeleton), LOCAL);
+      expect(['converged', 'stalled', 'unreachable']).toContain(r.status);
+      expect(Array.from(r.theta).every(Number.isFinite)).toBe(true);
+      expect(Number.isFinite(r.error)).toBe(true);
+    }
+  });
+
   it("throws a RangeError naming the fast-path condition that 'local' misses", () => {
     const p = chainProblem(4, [1, 1, 1]);
     const th = restPose(p.skeleton);
