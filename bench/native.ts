@@ -19,12 +19,18 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 // Inside the project, so that the bundle's bare imports resolve from node_modules.
 const outdir = join(root, 'node_modules/.cache/kinelab-bench');
 
-/** Bundles `entry` (a path relative to bench/) and imports it; T is the module's type. */
-export async function loadNative<T>(entry: string): Promise<T> {
+/** Bundles `entry` (a path relative to bench/) into one ES module file; returns its path. */
+export async function bundleNative(entry: string): Promise<string> {
   const file = fileURLToPath(new URL(entry, import.meta.url));
   const outfile = join(outdir, `${basename(file).replace(/\.ts$/, '')}.mjs`);
   mkdirSync(outdir, { recursive: true });
   await build({ entryPoints: [file], outfile, bundle: true, platform: 'node', format: 'esm', target: 'node20', packages: 'external', logLevel: 'error' });
+  return outfile;
+}
+
+/** Bundles `entry` (a path relative to bench/) and imports it; T is the module's type. */
+export async function loadNative<T>(entry: string): Promise<T> {
+  const outfile = await bundleNative(entry);
   // A query string per build, so that a rebuilt bundle is not served from Node's module cache.
   return (await import(`${pathToFileURL(outfile).href}?t=${Date.now()}`)) as T;
 }

@@ -56,7 +56,10 @@
  * throws a RangeError naming the condition that fails otherwise. θ's ball entries are
  * written back from the quaternions (Euler angles in the joint's order, nearest the
  * previous values) when the solve ends and, when recording, before every event; the
- * events then carry rotations: 'local', and dTheta holds ω for the ball joints. The
+ * events then carry rotations: 'local', and dTheta holds ω for the ball joints. 'auto'
+ * steps the balls on SO(3) when the problem and the options allow it (and the problem
+ * has a ball joint), and as Euler angles otherwise, with no error (what a tool that
+ * solves whatever it is given wants: kinelab solve). The
  * option is left out of the resolved options unless it is given, so that traces and
  * option lists of the default are exactly what they were.
  */
@@ -72,8 +75,12 @@ import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
 import { cholesky3, cholesky3Solve, choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag, norm } from './linalg';
 import { acceptRotations, evaluateLocal, evaluateLocalFk, localJacobianGram, LocalRotations, quatsFromTheta, rotationsNorm2, stepRotation, writeEuler } from './local-rotations';
 
-/** How ball joints are stepped: 'euler' (θ ← θ + Δθ on their angles) or 'local' (R_j ← exp([ω]) R_j). */
-export type LmRotations = 'euler' | 'local';
+/** How ball joints are stepped: 'euler' (θ ← θ + Δθ on their angles), 'local' (R_j ← exp([ω]) R_j) or 'auto' (local where possible). */
+export type LmRotations = 'euler' | 'local' | 'auto';
+export const LM_ROTATIONS: readonly LmRotations[] = ['euler', 'local', 'auto'];
+/** The two forms: λ adapted from ρ ('damped'), or the trust radius μ adapted from ρ ('trust-region'). */
+export type LmForm = 'damped' | 'trust-region';
+export const LM_FORMS: readonly LmForm[] = ['damped', 'trust-region'];
 
 export interface LmOptions extends IterativeOptions {
   /** Initial λ, or 'auto': τ · max_c (ĴᵀĴ)_cc (Nielsen's choice). Default 'auto'. */
@@ -81,7 +88,7 @@ export interface LmOptions extends IterativeOptions {
   /** τ for lambda0 'auto' (default 1e-3). */
   readonly tau?: number;
   readonly scaling?: 'identity' | 'marquardt';
-  readonly form?: 'damped' | 'trust-region';
+  readonly form?: LmForm;
   readonly update?: 'nielsen' | 'classic';
   /** Reject a trial when ρ ≤ rhoAccept (default 1e-4; must be ≥ 0). */
   readonly rhoAccept?: number;
@@ -174,11 +181,11 @@ const resolve = lastResolved(function resolveOptions(options?: LmOptions): Resol
   if (!(o.rhoAccept >= 0 && o.rhoAccept < 1)) throw new RangeError(`lm: option rhoAccept must be in [0, 1), got ${o.rhoAccept}`);
   if (!(o.rhoLow >= o.rhoAccept && o.rhoLow <= o.rhoHigh && o.rhoHigh < 1)) throw new RangeError(`lm: options need rhoAccept ≤ rhoLow ≤ rhoHigh < 1, got ${o.rhoAccept}, ${o.rhoLow}, ${o.rhoHigh}`);
   if (!['identity', 'marquardt'].includes(o.scaling)) throw new RangeError(`lm: option scaling must be 'identity' or 'marquardt', got ${String(o.scaling)}`);
-  if (!['damped', 'trust-region'].includes(o.form)) throw new RangeError(`lm: option form must be 'damped' or 'trust-region', got ${String(o.form)}`);
+  if (!LM_FORMS.includes(o.form)) throw new RangeError(`lm: option form must be 'damped' or 'trust-region', got ${String(o.form)}`);
   if (!['nielsen', 'classic'].includes(o.update)) throw new RangeError(`lm: option update must be 'nielsen' or 'classic', got ${String(o.update)}`);
   if (!Number.isInteger(o.maxTrials) || o.maxTrials < 1) throw new RangeError(`lm: option maxTrials must be a positive integer, got ${o.maxTrials}`);
   if (!Number.isInteger(o.maxSecularIterations) || o.maxSecularIterations < 1) throw new RangeError(`lm: option maxSecularIterations must be a positive integer`);
-  if (o.rotations !== undefined && o.rotations !== 'euler' && o.rotations !== 'local') throw new RangeError(`lm: option rotations must be 'euler' or 'local', got ${String(o.rotations)}`);
+  if (o.rotations !== undefined && !LM_ROTATIONS.includes(o.rotations)) throw new RangeError(`lm: option rotations must be 'euler', 'local' or 'auto', got ${String(o.rotations)}`);
   return o;
 });
 
@@ -406,11 +413,17 @@ class LmWorkspace extends IterativeWorkspace implements LmState {
     this.Jd = new Float64Array(m);
     this.J0 = new Float64Array(this.fused ? m * n : 0);
     this.gram0 = new Float64Array(this.fused ? size * size : 0);
+    let local: LocalRotations | null = null;
     if (o.rotations === 'local') {
       const why = localUnsupported(problem, o, this.bounded);
       if (why.length) throw new RangeError(`lm: rotations 'local' needs the fast path (one effector, D = I, no finite limit on a moving DOF, no pinned base, the geometric Jacobian, more than 3 moving DOFs), but ${why.join('; ')}`);
+      local = new LocalRotations(problem);
+    } else if (o.rotations === 'auto' && localUnsupported(problem, o, this.bounded).length === 0) {
+      local = new LocalRotations(problem);
+      // No ball joint to step on SO(3): the Euler path is the same steps, without the bookkeeping.
+      if (local.count === 0) local = null;
     }
-    this.local = o.rotations === 'local' ? new LocalRotations(problem) : null;
+    this.local = local;
   }
 }
 

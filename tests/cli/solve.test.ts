@@ -45,6 +45,13 @@ const wristAt = (theta: ArrayLike<number>): number[] => {
   return Array.from(fk.p.subarray(3 * k, 3 * k + 3));
 };
 
+/** θ at frame 0 with the DOFs a solve printed put in by name (rotations in degrees; no positions move without a pinned base). */
+const clipPose = (dofs: Record<string, number>): Float64Array => {
+  const theta = poseAtFrame(clip, 0);
+  for (const [name, v] of Object.entries(dofs)) theta[clip.skeleton.dofs.findIndex((d) => d.name === name)] = (v * Math.PI) / 180;
+  return theta;
+};
+
 describe('kinelab solve', () => {
   it('solves with LM by default and prints status, iterations, error, effector and the DOFs by name', async () => {
     const { code, stdout, stderr } = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3');
@@ -118,6 +125,26 @@ describe('kinelab solve', () => {
     expect(t.events[0].type).toBe('start');
     expect(t.events.filter((e: { type: string }) => e.type === 'ccd-joint').length).toBeGreaterThan(0);
     expect(t.events.at(-1).error).toBe(r.error);
+  });
+
+  it('runs LM in its trust-region form with ball joints on SO(3) by default; --lm-form damped --lm-rotations euler is the lecture\'s first form', async () => {
+    const fast = join(dir, 'fast.json'), textbook = join(dir, 'textbook.json');
+    const a = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--trace', fast);
+    const b = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--lm-form', 'damped', '--lm-rotations', 'euler', '--trace', textbook);
+    for (const [r, file, form] of [[a, fast, 'trust-region'], [b, textbook, 'damped']] as const) {
+      expect(r.code).toBe(0);
+      const out = JSON.parse(r.stdout);
+      expect(out.status).toBe('converged');
+      expect(wristAt(clipPose(out.dofs))).toBeCloseToArray([0.3, 1.0, 0.3], 1e-6);
+      const trials = JSON.parse(readFileSync(file, 'utf8')).events.filter((e: { type: string }) => e.type === 'lm-trial');
+      expect(trials.every((e: { form: string }) => e.form === form)).toBe(true);
+      expect(trials.every((e: { rotations?: string }) => e.rotations === (form === 'damped' ? undefined : 'local'))).toBe(true);
+    }
+    // A pinned base cannot step on SO(3): auto falls back to the Euler steps, local says why.
+    expect(JSON.parse((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--base', 'lAnkle')).stdout).status).toBe('converged');
+    const local = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--base', 'lAnkle', '--lm-rotations', 'local');
+    expect(local.code).toBe(2);
+    expect(local.stderr).toMatch(/--solver lm: .*rotations 'local'.*base "lAnkle" is pinned/);
   });
 
   it('stops at --tol (a distance in file units) and --max-iter', async () => {
@@ -205,6 +232,9 @@ describe('kinelab solve', () => {
       [['--effector', 'lWrist', '--target', '1,1,1', '--max-iter=-1'], /--max-iter must be at least 0/],
       [['--effector', 'lWrist', '--target', '1,1,1', '--tol', 'x'], /--tol must be a number/],
       [['--effector', 'lWrist', '--targets', 'x.csv', '--out', 'o.bvh'], /cannot be used with --targets/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--lm-form', 'newton'], /--lm-form must be/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--lm-rotations', 'quaternion'], /--lm-rotations must be/],
+      [['--effector', 'lWrist', '--target', '1,1,1', '--solver', 'ccd', '--lm-form', 'damped'], /--lm-form is for --solver lm/],
     ];
     for (const [args, message] of cases) {
       const { code, stdout, stderr } = await run('solve', WALK, ...args);

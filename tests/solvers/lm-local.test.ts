@@ -37,16 +37,16 @@ function randomQuat(rand: () => number): number[] {
 }
 
 describe('lm', () => {
-  for (const bones of [5, 10, 20]) {
-    it(`converges 100 % to 1e-6 from rest on 200 targets inside 0.7 of the reach with rotations 'local' (${bones} unit bones, 3-DOF balls), FK of θ within 1e-9 of f`, () => {
+  for (const [bones, options] of [5, 10, 20].flatMap((b) => [[b, LOCAL], [b, { ...LOCAL, form: 'trust-region' }]] as const)) {
+    it(`converges 100 % to 1e-6 from rest on 200 targets inside 0.7 of the reach with ${JSON.stringify(options)} (${bones} unit bones, 3-DOF balls), FK of θ within 1e-9 of f`, () => {
       const problem = chainProblem(bones, [0, 0, 0]);
       const theta0 = restPose(problem.skeleton);
-      const state = lm.init(problem, theta0, LOCAL);
+      const state = lm.init(problem, theta0, options);
       let worst = 0, worstF = 0, iterations = 0;
       for (const t of targetsInReach(1000 + bones, 200, bones, 0.7)) {
         problem.effectors[0].target = [t[0], t[1], t[2]];
         lm.reset(state, theta0);
-        const res = solve(lm, problem, theta0, LOCAL, state);
+        const res = solve(lm, problem, theta0, options, state);
         expect(res.status, `target ${t}`).toBe('converged');
         worst = Math.max(worst, fkDistance(problem, res.theta, t));
         worstF = Math.max(worstF, fkDistance(problem, res.theta, state.f));
@@ -214,6 +214,26 @@ describe('lm', () => {
     expect(() => lm.init(one, restPose(one.skeleton), LOCAL)).toThrow(/only 3 moving DOFs/);
     // Every condition that fails is named, in one message.
     expect(() => lm.init(p, th, { ...LOCAL, scaling: 'marquardt', jacobian: 'fd' })).toThrow(/scaling is 'marquardt'.*; jacobian is 'fd'/);
+  });
+
+  it("with rotations 'auto' steps the balls on SO(3) where 'local' would be accepted, and as Euler angles (no error) where not", () => {
+    const AUTO: LmOptions = { rotations: 'auto' };
+    const p = chainProblem(4, [1, 1, 1]);
+    const th = restPose(p.skeleton);
+    expect((lm.init(p, th, AUTO) as LmState).local?.count).toBe(4);
+    expect((lm.init(p, th, { ...AUTO, form: 'trust-region' }) as LmState).local?.count).toBe(4);
+    // Where 'local' throws, 'auto' falls back to the Euler steps and still converges.
+    for (const options of [{ ...AUTO, scaling: 'marquardt' }, { ...AUTO, jacobian: 'fd' }] as LmOptions[]) {
+      const s = lm.init(p, th, options) as LmState;
+      expect(s.local).toBeNull();
+      expect(solve(lm, p, th, options, s).status).toBe('converged');
+    }
+    const two = createProblem({ skeleton: ballChain(4), effectors: [{ joint: 'end', target: [1, 1, 1] }, { joint: 2, target: [0, 1, 0] }] });
+    expect((lm.init(two, th, AUTO) as LmState).local).toBeNull();
+    // A chain of hinges has no ball to step: the Euler path, the same steps as the default.
+    const arm = createProblem({ skeleton: planarArm([1, 0.8, 0.5, 0.4]), effectors: [{ joint: 'end', target: [1, 1.2, 0] }] });
+    expect((lm.init(arm, [0.2, 0.3, 0.1, 0.1], AUTO) as LmState).local).toBeNull();
+    expect(solve(lm, arm, [0.2, 0.3, 0.1, 0.1], AUTO).theta).toEqual(solve(lm, arm, [0.2, 0.3, 0.1, 0.1]).theta);
   });
 
   it("keeps 'euler' (the default) bit for bit: traces and a batch equal those recorded with main's LM", () => {

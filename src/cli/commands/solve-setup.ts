@@ -11,6 +11,7 @@ import { createProblem, ProblemError, type Problem } from '../../solvers/problem
 import { getSolver, UnknownSolverError, type SolverEntry } from '../../solvers/registry';
 import type { SolverState } from '../../solvers/solver';
 import type { SolverKind } from '../../trace/trace';
+import type { LmForm, LmRotations } from '../../solvers/lm';
 import { UsageError } from '../errors';
 import { ResultWriter } from './solve-result';
 
@@ -22,6 +23,9 @@ export interface SolveSpec {
   readonly maxIter?: number;
   readonly tol?: number;
   readonly pole?: readonly [number, number, number];
+  /** --solver lm: its form and how ball joints are stepped (the LM options form and rotations). */
+  readonly lmForm?: LmForm;
+  readonly lmRotations?: LmRotations;
 }
 
 export interface SolveSetup {
@@ -92,6 +96,10 @@ function solverOptions(entry: SolverEntry, p: SolveSpec): Record<string, unknown
   if (p.maxIter !== undefined && entry.kind !== 'two-joint') o.maxIterations = p.maxIter;
   if (p.tol !== undefined) o.tolerance = p.tol;
   if (p.pole) o.pole = p.pole;
+  if (entry.kind === 'lm') {
+    if (p.lmForm) o.form = p.lmForm;
+    if (p.lmRotations) o.rotations = p.lmRotations;
+  }
   return o;
 }
 

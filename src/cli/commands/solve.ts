@@ -13,6 +13,7 @@ import { makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { record, solve } from '../../solvers/run';
 import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
+import { LM_FORMS, LM_ROTATIONS } from '../../solvers/lm';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
 import { InputError, UsageError } from '../errors';
@@ -26,7 +27,7 @@ export { readTargetsCsv } from './solve-targets';
 
 const usage = `FILE.bvh --effector NAME --target x,y,z [--effector NAME --target x,y,z ...] [--base NAME]
       [--frame N] [--solver lm|gn|gd|ccd|two-joint] [--max-iter N] [--tol T] [--pole x,y,z]
-      [--out solved.bvh] [--trace trace.json] [--targets FILE.csv [--threads N|auto]]
+      [--lm-form trust-region|damped] [--lm-rotations auto|local|euler] [--out solved.bvh] [--trace trace.json] [--targets FILE.csv [--threads N|auto]]
 Inverse kinematics at one frame of a BVH clip. The joints on the path from --base to each
 effector turn (rotations only); other values stay as the frame has them. Prints one JSON object:
 {"status", "iterations", "error", "effector": [x,y,z], "dofs": {"NAME.Zrotation": value, ...}}
@@ -41,6 +42,11 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
   --max-iter N        iteration limit (default: the solver's, 100; two-joint always takes 1)
   --tol T             converged when the distance to the target is below T, in file units (default 1e-6)
   --pole x,y,z        two-joint: a world direction for the elbow (default: where it points now)
+  --lm-form FORM      lm: trust-region (default; minimise the model within ‖DΔθ‖ ≤ μ, μ from
+                      the gain ratio ρ) or damped (λ from ρ, the lecture's first form)
+  --lm-rotations R    lm: auto (default: ball joints stepped on SO(3), R ← exp([ω]) R, when the
+                      problem allows it: one effector, no pinned base), local (the same, or say
+                      why not) or euler (every angle stepped additively, the lecture's columns)
   --out FILE.bvh      write the whole clip back with frame N replaced by the solved pose
   --trace FILE.json   write the recorded trace (every event of the solve) as JSON
   --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
@@ -71,6 +77,7 @@ function parse(args: string[]): Parsed {
     base: { type: 'string' }, frame: { type: 'string' }, solver: { type: 'string' },
     'max-iter': { type: 'string' }, tol: { type: 'string' }, pole: { type: 'string' },
     out: { type: 'string' }, trace: { type: 'string' }, targets: { type: 'string' }, threads: { type: 'string' },
+    'lm-form': { type: 'string' }, 'lm-rotations': { type: 'string' },
   }, ['FILE.bvh']);
   const effectors = list(flags, 'effector');
   const targetTexts = list(flags, 'target');
@@ -90,6 +97,11 @@ function parse(args: string[]): Parsed {
   const solver = parseChoice('--solver', solverText, SOLVER_KINDS);
   const poleText = stringFlag(flags, 'pole');
   if (poleText !== undefined && solver !== 'two-joint') throw new UsageError('--pole is for --solver two-joint');
+  const lmFormText = stringFlag(flags, 'lm-form');
+  const lmRotationsText = stringFlag(flags, 'lm-rotations');
+  for (const [flag, text] of [['--lm-form', lmFormText], ['--lm-rotations', lmRotationsText]] as const) {
+    if (text !== undefined && solver !== 'lm') throw new UsageError(`${flag} is for --solver lm`);
+  }
   const maxIterText = stringFlag(flags, 'max-iter');
   const tolText = stringFlag(flags, 'tol');
   const threadsText = stringFlag(flags, 'threads', 'auto');
@@ -103,6 +115,8 @@ function parse(args: string[]): Parsed {
     maxIter: maxIterText === undefined ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0 }),
     tol: tolText === undefined ? undefined : parseNumber('--tol', tolText, { min: 0 }),
     pole: poleText === undefined ? undefined : parseVec3('--pole', poleText),
+    lmForm: parseChoice('--lm-form', lmFormText ?? 'trust-region', LM_FORMS),
+    lmRotations: parseChoice('--lm-rotations', lmRotationsText ?? 'auto', LM_ROTATIONS),
     out: stringFlag(flags, 'out'),
     trace: stringFlag(flags, 'trace'),
     targetsFile,
@@ -167,7 +181,7 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
     const C = clip.channelCount;
     pool.start({
       specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
-      spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole },
+      spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole, lmForm: p.lmForm, lmRotations: p.lmRotations },
       test: process.env.KINELAB_TEST_THREADS,
     });
     const xyz = readTargets(p.targetsFile, text, lines);
