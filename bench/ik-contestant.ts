@@ -9,8 +9,8 @@
  * in both.)
  *
  * workerData: { contestant, n, count }. Messages: 'accuracy' → { errors, iterations };
- * 'pass' → the wall-clock ms of the best of at least three passes over the targets, run
- * back to back for at least SAMPLE_MS.
+ * 'sample' → the wall-clock ms of the best pass over the targets among passes run back to
+ * back for at least SAMPLE_MS (one pass when a pass takes longer); 'pass' → the ms of one pass.
  */
 import { parentPort, workerData } from 'node:worker_threads';
 import { ccikRunner, makeTargets, newResult, oursRunner, plainLmRunner, threeRunner, type Runner, type RunResult, type Vec3 } from './ik-peers';
@@ -24,7 +24,7 @@ export function contestantRunner(contestant: Contestant, n: number): Runner {
   switch (contestant) {
     case 'kinelab LM': return oursRunner('lm', n);
     // What `kinelab solve` runs by default (--lm-form trust-region, --lm-rotations auto).
-    case 'kinelab LM (trust region, SO(3))': return { ...oursRunner('lm', n, { form: 'trust-region', rotations: 'local' }), name: contestant };
+    case 'kinelab LM (trust region, SO(3))': return { ...oursRunner('lm', n, { form: 'trust-region', rotations: 'auto' }), name: contestant };
     case 'plain LM (reference)': return plainLmRunner(n);
     case 'kinelab CCD': return oursRunner('ccd', n);
     case 'three CCDIKSolver': return threeRunner(n);
@@ -37,7 +37,7 @@ if (parentPort) {
   const runner = contestantRunner(contestant, n) as Runner & { sweepCounts?: (t: readonly Vec3[], into: RunResult) => void };
   const targets = makeTargets(n, count);
   const port = parentPort;
-  port.on('message', (cmd: 'accuracy' | 'pass') => {
+  port.on('message', (cmd: 'accuracy' | 'sample' | 'pass') => {
     if (cmd === 'accuracy') {
       const result = newResult(count);
       if (runner.sweepCounts) runner.sweepCounts(targets, result);
@@ -48,7 +48,7 @@ if (parentPort) {
     // Passes back to back for at least SAMPLE_MS, the best of them: the first pass after
     // another contestant ran finds the caches and branch predictors full of its work.
     let best = Infinity;
-    for (let start = performance.now(), k = 0; k < 3 || performance.now() - start < SAMPLE_MS; k++) {
+    for (let start = performance.now(), k = 0; k < 1 || (cmd === 'sample' && performance.now() - start < SAMPLE_MS); k++) {
       const t0 = performance.now();
       runner.run(targets);
       best = Math.min(best, performance.now() - t0);

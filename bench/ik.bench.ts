@@ -43,15 +43,21 @@ interface Row {
   result: RunResult;
   /** Best time of one pass over the targets, ms. */
   best: number;
+  /** Why the worker is gone (an error thrown in it, or an exit), once it is. */
+  failure?: Error;
 }
 
-/** Sends a command to a contestant's worker and waits for its one answer. */
-function ask<T>(worker: Worker, cmd: 'accuracy' | 'pass'): Promise<T> {
+/** Sends a command to a contestant's worker and waits for its one answer; rejects if the worker fails or is gone. */
+function ask<T>(row: Row, cmd: 'accuracy' | 'sample' | 'pass'): Promise<T> {
+  const { worker } = row;
   return new Promise((resolve, reject) => {
-    const onError = (err: Error) => { worker.off('message', onMessage); reject(err); };
-    const onMessage = (value: T) => { worker.off('error', onError); resolve(value); };
-    worker.once('message', onMessage);
-    worker.once('error', onError);
+    if (row.failure) { reject(row.failure); return; }
+    const done = () => { worker.off('message', onMessage); worker.off('error', onGone); worker.off('exit', onGone); };
+    const onMessage = (value: T) => { done(); resolve(value); };
+    const onGone = () => { done(); reject(row.failure ?? new Error(`${row.name} (${row.n} bones): the worker is gone`)); };
+    worker.on('message', onMessage);
+    worker.on('error', onGone);
+    worker.on('exit', onGone);
     worker.postMessage(cmd);
   });
 }
@@ -61,30 +67,34 @@ for (const n of SIZES) {
   for (const name of CONTESTANTS) {
     const worker = new Worker(contestantBundle, { workerData: { contestant: name, n, count: COUNT } });
     worker.unref();
-    rows.push({ n, name, worker, result: { errors: new Float64Array(0), iterations: new Float64Array(0) }, best: Infinity });
+    const row: Row = { n, name, worker, result: { errors: new Float64Array(0), iterations: new Float64Array(0) }, best: Infinity };
+    // Kept from the start, so that a worker failing while another is asked is not lost.
+    worker.on('error', (err) => { row.failure ??= new Error(`${name} (${n} bones): ${err.message}`, { cause: err }); });
+    worker.on('exit', (code) => { row.failure ??= new Error(`${name} (${n} bones): the worker exited with code ${code}`); });
+    rows.push(row);
   }
 }
 
 // The accuracy pass (untimed): final distances and iterations per target.
-for (const row of rows) row.result = await ask<RunResult>(row.worker, 'accuracy');
+for (const row of rows) row.result = await ask<RunResult>(row, 'accuracy');
 
 // The timing pass, done here rather than read back from vitest's table: rounds
-// interleave the contestants (so a busy machine slows them alike) and the best pass
-// of each counts (on a shared machine the best pass is the one least slowed by other
-// work). vitest's own table below times the same passes again.
-const ROUNDS = 10;
-for (const row of rows) await ask(row.worker, 'pass'); // JIT warm-up
+// interleave the contestants (so a busy machine slows them alike) and the best sample
+// of each counts (on a shared machine the best is the one least slowed by other work).
+// vitest's own table below times single passes again, each a message round trip.
+const ROUNDS = 20;
+for (const row of rows) await ask(row, 'pass'); // JIT warm-up
 for (let round = 0; round < ROUNDS; round++) {
   for (const row of rows) {
     if (row.name === 'closed-chain-ik' && round >= 2) continue; // 0.5–7 ms a solve: two samples are plenty
-    row.best = Math.min(row.best, await ask<number>(row.worker, 'pass'));
+    row.best = Math.min(row.best, await ask<number>(row, 'sample'));
   }
 }
 
 for (const n of SIZES) {
   describe(`IK, ${n} bones, ${COUNT} targets per pass`, () => {
     for (const row of rows.filter((x) => x.n === n)) {
-      bench(row.name, async () => { await ask(row.worker, 'pass'); }, { time: 200, iterations: 3, warmupIterations: 1 });
+      bench(row.name, async () => { await ask(row, 'pass'); }, { time: 200, iterations: 3, warmupIterations: 1 });
     }
   });
 }

@@ -5,8 +5,9 @@
  * (bench/ccdik-targets.mjs). The chain: 10 unit bones with 3-DOF ball joints, written
  * as a BVH file; targets inside 0.7 of the reach. Target (issue #3): kinelab ≥ 10×
  * faster. kinelab runs twice: with its default (auto threads: one per core when there
- * are enough targets) and with --threads 1. Each writes to a file; the wall-clock time
- * of each process counts.
+ * are enough targets) and with --threads 1; and once more with no IK (--max-iter 0) as a
+ * yardstick for what start-up, the files and the lines cost without any solving. Each
+ * writes to a file; the wall-clock time of each process counts.
  */
 import { spawnSync } from 'node:child_process';
 import { closeSync, mkdtempSync, openSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -39,6 +40,11 @@ const runs: Run[] = [
   { name: 'kinelab solve --targets (LM)', file: 'auto', args: kinelab, best: Infinity, lines: 0, within: 0 },
   { name: '  … --threads 1', file: 'one', args: [...kinelab, '--threads', '1'], best: Infinity, lines: 0, within: 0 },
   { name: 'node + three CCDIKSolver', file: 'three', args: [join(root, 'bench/ccdik-targets.mjs'), String(BONES), csv], best: Infinity, lines: 0, within: 0 },
+  // A yardstick, not a contestant: the same process with no IK at all (each line is the
+  // start pose, its numbers mostly 0), i.e. start-up, the files, the setup per target and
+  // 50,000 lines of the same keys. What is left of the 10× budget after it is what the
+  // solves and their digits may take.
+  { name: '  … no IK (--max-iter 0)', file: 'zero', args: [...kinelab, '--threads', '1', '--max-iter', '0'], best: Infinity, lines: 0, within: 0 },
 ];
 const outFile = (r: Run): string => join(dir, `${r.file}.jsonl`);
 
@@ -65,7 +71,7 @@ const ROUNDS = 5;
 for (let round = 0; round < ROUNDS; round++) for (const r of runs) runOnce(r, round === ROUNDS - 1);
 
 {
-  const [auto, one, three] = runs;
+  const [auto, one, three, zero] = runs;
   // The threads change the time, never the text.
   const same = readFileSync(outFile(auto)).equals(readFileSync(outFile(one)));
   const lines = ['', `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of ${ROUNDS}), ${availableParallelism()} cores, load average ${loadavg().map((x) => x.toFixed(2)).join(' ')}`, ''];
@@ -78,6 +84,7 @@ for (let round = 0; round < ROUNDS; round++) for (const r of runs) runOnce(r, ro
     `  kinelab (auto threads) is ${ratio.toFixed(1)}× faster; target ≥ 10×: ${ratio >= 10 ? 'met' : 'NOT met'}`,
     `  kinelab --threads 1 is ${(three.best / one.best).toFixed(1)}× faster; auto threads vs 1: ${(one.best / auto.best).toFixed(2)}×`,
     `  output of auto threads and --threads 1 ${same ? 'identical' : 'DIFFERS'}`,
+    `  10× would need ${(three.best / 10000).toFixed(2)} s; with no IK at all kinelab takes ${(zero.best / 1000).toFixed(2)} s (${(three.best / zero.best).toFixed(1)}× the CCDIKSolver script)`,
     '',
   );
   console.log(lines.join('\n'));

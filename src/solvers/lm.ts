@@ -329,9 +329,12 @@ function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: number) => 
   // Bounds: φ(λ) = 1/μ − 1/‖y(λ)‖ is increasing; ‖y(λ)‖ ≤ ‖ĝ‖/λ gives hi = ‖ĝ‖/μ.
   let lo = 0, hi = norm(s.gs, s.problem.n) / mu;
   let lam = s.lambda > 0 && s.lambda < hi ? s.lambda : Math.max(1e-3 * hi, Math.sqrt(s.lambdaMin * hi));
+  // The λ whose step was measured last (yn is its ‖y‖): the step taken is that one.
+  let measured = lam;
   for (let it = 0; it < s.options.maxSecularIterations; it++) {
     s.secularIterations++;
     yn = stepNorm(s, lam);
+    measured = lam;
     if (yn < 0) { lo = lam; lam = Math.sqrt(lo * hi) || hi; continue; }
     if (Math.abs(yn - mu) <= sigma * mu) break;
     if (yn > mu) lo = lam; else hi = lam;
@@ -341,8 +344,10 @@ function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: number) => 
     if (!(next > lo && next < hi)) next = Math.max(1e-3 * hi, Math.sqrt(lo * hi));
     lam = next;
   }
-  if (yn < 0) { yn = stepNorm(s, hi); lam = hi; }
-  s.lambda = lam;
+  // Out of iterations with no step, or with one still too long: the upper bound hi always
+  // fits (‖y(hi)‖ ≤ μ: hi is ‖ĝ‖/μ or a λ whose step was measured inside μ).
+  if (yn < 0 || yn > (1 + sigma) * mu) { yn = stepNorm(s, hi); measured = hi; }
+  s.lambda = measured;
   return yn;
 }
 
@@ -728,7 +733,8 @@ function observeTrial(s: LmState, lr: LocalRotations): void {
 function adapt(s: LmState, rho: number, accepted: boolean): void {
   const o = s.options;
   if (o.form === 'trust-region') {
-    if (rho < o.rhoLow) s.mu = o.muShrink * Math.min(s.mu, s.stepNorm);
+    // (written so that a NaN step norm, which no path produces, would leave μ finite)
+    if (rho < o.rhoLow) s.mu = o.muShrink * (s.stepNorm < s.mu ? s.stepNorm : s.mu);
     else if (rho > o.rhoHigh) s.mu = Math.max(s.mu, o.muGrow * s.stepNorm);
     return;
   }

@@ -89,12 +89,20 @@ describe('lm', () => {
     expect(trace.status).toBe('converged');
   });
 
-  it('keeps ‖DΔθ‖ within the trust radius in the trust-region form', () => {
-    const trace = record(lm, chainProblem(6, [2, 3, -1]), restPose(ballChain(6)), { form: 'trust-region', mu0: 0.05 });
-    const trials = trace.events.filter((e) => e.type === 'lm-trial');
-    expect(trials.some((e) => (e.secularIterations as number) > 0)).toBe(true);
-    for (const e of trials) expect(e.mu as number).toBeLessThanOrEqual(1.1 * (e.radius as number) + 1e-15);
-    expect(trace.status).toBe('converged');
+  it('keeps ‖DΔθ‖ within the trust radius in the trust-region form, even when the secular iterations run out', () => {
+    for (const maxSecularIterations of [10, 1]) {
+      // The fast path (one effector, D = I) and the general one (far limits).
+      const fast = chainProblem(6, [2, 3, -1]);
+      const general = createProblem({ skeleton: ballChain(6), effectors: [{ joint: 'end', target: [2, 3, -1] }] });
+      general.skeleton.dofMin.fill(-1e9); general.skeleton.dofMax.fill(1e9);
+      for (const problem of [fast, general]) {
+        const trace = record(lm, problem, restPose(problem.skeleton), { form: 'trust-region', mu0: 0.05, maxSecularIterations });
+        const trials = trace.events.filter((e) => e.type === 'lm-trial');
+        expect(trials.some((e) => (e.secularIterations as number) > 0)).toBe(true);
+        for (const e of trials) expect(e.mu as number).toBeLessThanOrEqual(1.1 * (e.radius as number) + 1e-15);
+        expect(trace.status).toBe('converged');
+      }
+    }
   });
 
   it('takes the same trust-region steps on the one-effector fast path as on the general path', () => {

@@ -45,8 +45,9 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
   --lm-form FORM      lm: trust-region (default; minimise the model within ‖DΔθ‖ ≤ μ, μ from
                       the gain ratio ρ) or damped (λ from ρ, the lecture's first form)
   --lm-rotations R    lm: auto (default: ball joints stepped on SO(3), R ← exp([ω]) R, when the
-                      problem allows it: one effector, no pinned base), local (the same, or say
-                      why not) or euler (every angle stepped additively, the lecture's columns)
+                      problem allows it: one effector, no pinned base, more than 3 moving DOFs),
+                      local (the same, or say why not) or euler (every angle stepped additively,
+                      the lecture's columns)
   --out FILE.bvh      write the whole clip back with frame N replaced by the solved pose
   --trace FILE.json   write the recorded trace (every event of the solve) as JSON
   --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
