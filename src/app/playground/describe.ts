@@ -15,6 +15,7 @@ import { palette } from '../../scene/palette';
 import type { FormulaRow } from '../../ui/formula-panel';
 import { colored, texMatrix, texNumber, texVector, textNumber } from '../../ui/tex';
 import { matrixOf } from './event-overlay';
+import { isNums } from '../../trace/fields';
 
 const C = {
   r: (s: string) => colored(palette.residual, s),
@@ -29,7 +30,6 @@ const C = {
 /** The term the current step changes, on a pale background. */
 const hl = (tex: string) => `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}`;
 const num = (v: unknown, digits = 3) => (typeof v === 'number' ? texNumber(v, digits) : '\\text{--}');
-const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 
 /** What a finer-than-iteration event is called, for the granularity menu. */
 export function eventName(kind: SolverKind): string {

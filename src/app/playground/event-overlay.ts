@@ -6,6 +6,7 @@
 import type { FkState } from '../../kinematics/fk';
 import type { Problem } from '../../solvers/problem';
 import type { TraceEvent } from '../../trace/trace';
+import { isNums } from '../../trace/fields';
 
 export interface EventOverlay {
   readonly effector: readonly number[];
@@ -17,7 +18,6 @@ export interface EventOverlay {
   readonly ccd: { pivot: number[]; effector: number[]; target: number[]; axis: number[] | null } | null;
 }
 
-const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 const vec3 = (v: unknown): number[] | null => (isNums(v) && v.length === 3 ? v : null);
 
 /** A row-major 3m × n matrix as recorded: a flat array, or an array of rows. */

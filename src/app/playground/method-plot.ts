@@ -10,8 +10,8 @@
 import { palette } from '../../scene/palette';
 import type { MethodPlot } from '../../ui/plots';
 import type { Trace, TraceEvent } from '../../trace/trace';
+import { isNums } from '../../trace/fields';
 
-const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 /** ‖Δθ‖ of an event's step, or null when it has none. */
 const stepNorm = (e: TraceEvent): number | null => {

@@ -22,6 +22,7 @@ import { matrixOf } from '../../app/playground/event-overlay';
 import { palette } from '../../scene/palette';
 import type { FormulaRow } from '../formula-panel';
 import { colored, texMatrix, texNumber, texVector } from '../tex';
+import { isNums } from '../../trace/fields';
 
 export interface FormulaContext {
   readonly state: StepState;
@@ -44,7 +45,6 @@ export function termKey(t: string): string {
 }
 
 const _m = new Float64Array(9);
-const isNums = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
 /** Entries below 1e-12 of the largest are rounding noise: R_y(90°) l gives (0, 0, −1), not (2.2×10⁻¹⁶, 0, −1). */
 function snapNoise(v: readonly number[]): number[] {
   let max = 0;
