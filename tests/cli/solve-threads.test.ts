@@ -1,5 +1,5 @@
 import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { availableParallelism, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -7,6 +7,10 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { seededRandom } from '../test-utils';
 import { main } from '../../src/cli/main';
 import { chunkSize, MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, threadCount, workerUrl } from '../../src/cli/commands/solve-threads';
+import { JsonLines } from '../../src/cli/commands/solve-output';
+import { setUpTargets } from '../../src/cli/commands/solve-setup';
+import { readTargets, TargetRunner } from '../../src/cli/commands/solve-targets';
+import { readBvh } from '../../src/bvh';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
@@ -115,6 +119,33 @@ describe('kinelab solve --threads', () => {
     expect(r.status).toBe(0);
     expect(r.stdout.toString()).toMatch(/--threads N\|auto/);
   }, 30_000);
+});
+
+describe('TargetRunner.solveChunk', () => {
+  it('does the same bytes as run() into one buffer, in buffers of their own that a later chunk leaves untouched', () => {
+    const clip = readBvh(readFileSync(WALK, 'utf8'));
+    const spec = { effectors: ['lWrist'], base: 'lAnkle', solver: 'lm', maxIter: 30 } as const;
+    const xyz = readTargets(csv, readFileSync(csv, 'utf8')).subarray(0, 3 * 60);
+    let whole = '';
+    const out = new JsonLines((t) => { whole += t; });
+    new TargetRunner(setUpTargets(clip, 20, spec)).run(xyz, 0, 60, out);
+    out.flush();
+    // A fresh runner, as a worker has: three chunks of 20, one after another on one state.
+    const runner = new TargetRunner(setUpTargets(clip, 20, spec));
+    const text = (parts: Uint8Array[]): string => parts.map((b) => Buffer.from(b).toString('utf8')).join('');
+    const copies: string[] = [];
+    const chunks = [0, 20, 40].map((from) => {
+      const parts = runner.solveChunk(xyz, from, from + 20);
+      copies.push(text(parts)); // as it was when handed over
+      return parts;
+    });
+    for (const c of copies) expect(c.split('\n').length).toBe(21);
+    expect(copies.join('')).toBe(whole);
+    // Each chunk still holds its own lines (not overwritten by the next), each buffer its own ArrayBuffer (transferable).
+    expect(chunks.map(text)).toEqual(copies);
+    const buffers = chunks.flat().map((b) => b.buffer);
+    expect(new Set(buffers).size).toBe(buffers.length);
+  });
 });
 
 describe('workerUrl', () => {

@@ -50,6 +50,17 @@ export function setUpSolve(clip: BvhClip, frame: number, spec: SolveSpec, target
   return { problem, entry, options, theta0, dofs, writer };
 }
 
+/** Stands in for the targets of --targets while the problem is set up and checked (each solve sets its own). */
+const STAND_IN = [0, 0, 0] as const;
+
+/**
+ * setUpSolve for --targets, in the main thread and in every worker alike: the effectors
+ * start at a stand-in target (any finite point does), since each solve sets its own.
+ */
+export function setUpTargets(clip: BvhClip, frame: number, spec: SolveSpec): SolveSetup {
+  return setUpSolve(clip, frame, spec, spec.effectors.map(() => STAND_IN));
+}
+
 function jointIndex(clip: BvhClip, name: string, flag: string): number {
   const k = clip.skeleton.joints.findIndex((j) => j.name === name);
   if (k >= 0) return k;

@@ -8,7 +8,7 @@
 import { solve } from '../../solvers/run';
 import type { SolverState } from '../../solvers/solver';
 import { InputError } from '../errors';
-import type { JsonLines } from './solve-output';
+import { JsonLines } from './solve-output';
 import { initState, type SolveSetup } from './solve-setup';
 
 /** The row just read (module scope: no array per row). */
@@ -91,12 +91,21 @@ export function countLines(text: string): number {
 }
 
 /**
+ * The size of a chunk's JsonLines buffers: most chunks' lines fit in one (a chunk has at
+ * most 4000 targets of about 1.3 kB on a 10-bone chain), so a reply is one buffer.
+ */
+const CHUNK_BYTES = 2 << 20;
+
+/**
  * Solves targets one after another with one solver state: each from θ₀ (reset() starts
  * the state again without allocating), each written as one JSON line.
  */
 export class TargetRunner {
   private state: SolverState | undefined;
   private readonly target: [number, number, number];
+  /** solveChunk's buffer, made at its first call, and the buffers it has handed over so far. */
+  private chunkOut: JsonLines | undefined;
+  private parts: Uint8Array[] = [];
 
   /** `state`: one init already made for this setup (the usage checks make one), used for the first target. */
   constructor(private readonly setup: SolveSetup, state?: SolverState) {
@@ -117,5 +126,20 @@ export class TargetRunner {
       solve(entry.solver, problem, theta0, options, this.state);
       writer.write(this.state, out);
     }
+  }
+
+  /**
+   * Solves targets [from, to) of `xyz` and returns their lines as bytes, in buffers the
+   * caller owns from then on (each its own ArrayBuffer, so a worker can transfer them).
+   * A chunk of --threads: the main thread and every worker solve theirs with this, so a
+   * target's line is the same bytes whichever thread solved it.
+   */
+  solveChunk(xyz: Float64Array, from: number, to: number): Uint8Array[] {
+    this.chunkOut ??= new JsonLines(() => { throw new Error('a chunk is written as bytes only'); }, CHUNK_BYTES, (bytes) => this.parts.push(bytes));
+    this.run(xyz, from, to, this.chunkOut);
+    this.chunkOut.flush();
+    const parts = this.parts;
+    this.parts = [];
+    return parts;
   }
 }

@@ -13,7 +13,6 @@ import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import type { BvhJointSpec } from '../../bvh';
 import { RunError } from '../errors';
-import { JsonLines } from './solve-output';
 import type { SolveSpec } from './solve-setup';
 import type { TargetRunner } from './solve-targets';
 
@@ -173,17 +172,12 @@ export class SolvePool {
     this.batch = batch;
     for (let w = 0; w < this.workers.length; w++) this.feed(w);
     if (this.job?.test === 'workers-only') { await finished; return; }
-    let parts: Uint8Array[] = [];
-    const out = new JsonLines(() => { throw new Error('chunks are written as bytes'); }, 2 << 20, (bytes) => parts.push(bytes));
     while (this.state === 'running') {
       let id = batch.next < chunks ? batch.next++ : -1;
       // Nothing left to hand out: take over the first chunk a worker still has.
       if (id < 0) for (let k = batch.written; k < chunks; k++) if (batch.status[k] === SENT) { id = k; break; }
       if (id < 0) break;
-      local.run(xyz, id * size, Math.min(count, (id + 1) * size), out);
-      out.flush();
-      this.solved(id, parts);
-      parts = [];
+      this.solved(id, local.solveChunk(xyz, id * size, Math.min(count, (id + 1) * size)));
       // Let the workers' replies in (and send them more) before the next chunk here.
       await new Promise<void>((resolve) => setImmediate(resolve));
     }

@@ -19,7 +19,7 @@ import type { Command, Io } from '../command';
 import { InputError, UsageError } from '../errors';
 import { readClipFile } from './fk';
 import { JsonLines } from './solve-output';
-import { initState, setUpSolve, type SolveSpec } from './solve-setup';
+import { initState, setUpSolve, setUpTargets, type SolveSpec } from './solve-setup';
 import { countLines, readTargets, TargetRunner } from './solve-targets';
 import { SolvePool, threadCount, workerUrl } from './solve-threads';
 
@@ -141,9 +141,6 @@ export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<num
   return makeClip(clipSpecs(clip), motion, clip.frameCount, clip.frameTime);
 }
 
-/** Stands in for the targets of --targets while the problem is set up and checked (each solve sets its own). */
-const STAND_IN = [0, 0, 0] as const;
-
 /** The clip of FILE.bvh, checked to have the frame --frame names. */
 function readStartClip(p: Parsed): BvhClip {
   const clip = readClipFile(p.file);
@@ -169,7 +166,7 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
   const pool = url !== undefined && threads > 1 ? new SolvePool(url, threads - 1) : undefined;
   try {
     const clip = readStartClip(p);
-    const setup = setUpSolve(clip, p.frame, p, p.effectors.map(() => STAND_IN));
+    const setup = setUpTargets(clip, p.frame, p);
     // The solver's own checks of the problem and options; the state serves the first target.
     const first = initState(setup);
     if (!pool) {
