@@ -6,19 +6,29 @@ import type { Command, Io } from './command';
 import { InputError, RunError, UsageError } from './errors';
 import { commands } from './commands';
 
-const defaultIo: Io = {
-  stdout: (text) => process.stdout.write(text),
-  // The buffer is handed over (Io.stdoutBytes), so the stream may keep it until written.
-  stdoutBytes: (bytes) => process.stdout.write(bytes),
-  stderr: (text) => process.stderr.write(text),
-};
+let processIo: Io | undefined;
 
-// `kinelab fk walk.bvh | head` closes the pipe early: that is the reader's choice, not an
-// error, so stop quietly instead of dying with an unhandled EPIPE.
-process.stdout.on('error', (err: NodeJS.ErrnoException) => {
-  if (err.code === 'EPIPE') process.exit(process.exitCode ?? 0);
-  throw err;
-});
+/**
+ * The process's own streams, for main() called without an Io (bin/kinelab.mjs). Made at
+ * that call, not at import, so that importing main (the tests, which pass their own Io)
+ * installs no process handler.
+ */
+function stdio(): Io {
+  if (processIo) return processIo;
+  // `kinelab fk walk.bvh | head` closes the pipe early: that is the reader's choice, not an
+  // error, so stop quietly instead of dying with an unhandled EPIPE.
+  process.stdout.on('error', (err: NodeJS.ErrnoException) => {
+    if (err.code === 'EPIPE') process.exit(process.exitCode ?? 0);
+    throw err;
+  });
+  processIo = {
+    stdout: (text) => process.stdout.write(text),
+    // The buffer is handed over (Io.stdoutBytes), so the stream may keep it until written.
+    stdoutBytes: (bytes) => process.stdout.write(bytes),
+    stderr: (text) => process.stderr.write(text),
+  };
+  return processIo;
+}
 
 export function helpText(): string {
   const lines = [
@@ -41,7 +51,8 @@ function findCommand(args: string[]): [Command, string[]] | undefined {
   return best;
 }
 
-export async function main(args: string[], io: Io = defaultIo): Promise<number> {
+/** Runs `kinelab ARGS…` and returns the exit code; without `io`, on the process's stdout and stderr. */
+export async function main(args: string[], io: Io = stdio()): Promise<number> {
   if (args.length === 0 || args[0] === '--help' || args[0] === '-h' || args[0] === 'help') {
     io.stdout(helpText());
     return args.length === 0 ? 2 : 0;
