@@ -17,6 +17,6 @@ export interface Command {
   readonly summary: string;
   /** The synopsis and flags, shown by `kinelab --help` and `kinelab <command> --help`. */
   readonly usage: string;
-  /** Returns the exit code. Throws UsageError or InputError for failures. */
+  /** Returns the exit code. Throws UsageError, InputError or RunError for failures (main.ts prints them). */
   run(args: string[], io: Io): Promise<number> | number;
 }

@@ -6,6 +6,7 @@
  */
 export class UsageError extends Error {
   override name = 'UsageError';
+  readonly exitCode = 2;
 }
 
 export class InputError extends Error {
@@ -22,4 +23,5 @@ export class InputError extends Error {
 
 export class RunError extends Error {
   override name = 'RunError';
+  readonly exitCode = 1;
 }

@@ -74,13 +74,10 @@ export async function main(args: string[], io: Io = stdio()): Promise<number> {
   try {
     return await command.run(rest, io);
   } catch (err) {
-    if (err instanceof UsageError) {
+    // Both are printed after the command's name; each kind has its own exit code (errors.ts).
+    if (err instanceof UsageError || err instanceof RunError) {
       io.stderr(`kinelab ${command.path.join(' ')}: ${err.message}\n`);
-      return 2;
-    }
-    if (err instanceof RunError) {
-      io.stderr(`kinelab ${command.path.join(' ')}: ${err.message}\n`);
-      return 1;
+      return err.exitCode;
     }
     if (err instanceof InputError) {
       io.stderr(`${err.format()}\n`);
