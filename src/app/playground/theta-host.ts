@@ -15,7 +15,7 @@
 import type { Problem } from '../../solvers/problem';
 import type { Trace } from '../../trace/trace';
 import type { ThetaSpacePanel } from '../../ui/theta-space/panel';
-import type { AnalysisClient } from '../../ui/analysis-client';
+import type { AnalysisClient, WorkerLike } from '../../ui/analysis-client';
 
 export interface ThetaHostEvents {
   /** A click on the landscape: the full pose vector to start from (a fresh array). */
@@ -62,7 +62,8 @@ export class ThetaSpaceHost {
   private shownTrace: Trace | null = null;
   private disposed = false;
 
-  constructor(private readonly events: ThetaHostEvents) {
+  /** `worker` makes the analysis worker (default: the page's module worker); tests pass a stand-in. */
+  constructor(private readonly events: ThetaHostEvents, private readonly worker?: () => WorkerLike) {
     this.element.className = 'theta-host';
     this.element.setAttribute('aria-label', 'θ-space');
     this.heading.textContent = 'θ-space: F(θ) = ½‖f(θ) − x̃‖²';
@@ -105,7 +106,7 @@ export class ThetaSpaceHost {
       ]);
       if (this.disposed || !this.view) return;
       const v = this.view;
-      this.client = createAnalysisClient();
+      this.client = createAnalysisClient(this.worker);
       this.panel = mountThetaSpacePanel(this.body, {
         problem: v.problem, trace: v.trace, cursor: v.cursor, dofs: v.dofs, theta: v.theta0, client: this.client,
         onStartPose: (theta) => this.events.onStartPose(theta),
@@ -126,8 +127,8 @@ export class ThetaSpaceHost {
     const key = landscapeKey(v);
     if (key !== this.shownKey) {
       this.shownKey = key;
-      p.setDofs(v.dofs);
-      p.setProblem(v.problem, v.theta0);
+      // One call, one landscape job (the panel coalesces what a task asks for anyway).
+      p.setProblem(v.problem, v.theta0, v.dofs);
     }
     if (v.trace !== this.shownTrace) {
       this.shownTrace = v.trace;

@@ -12,7 +12,7 @@
  *     client,                       // a shared AnalysisClient (default: the panel makes its own)
  *     onStartPose: (theta) => …,    // a full pose vector, copy it if kept
  *   });
- *   panel.setCursor(i); panel.setTrace(trace, i); panel.setProblem(problem, theta);
+ *   panel.setCursor(i); panel.setTrace(trace, i); panel.setProblem(problem, theta, dofs?);
  *   await panel.ready();            // the current landscape is drawn
  *   panel.dispose();
  *
@@ -34,7 +34,7 @@ import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
 import { logHeatmap } from '../../analysis/heatmap';
-import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
+import { AnalysisCancelled, createAnalysisClient, type AnalysisClient, type JobOutcome } from '../analysis-client';
 import { methodColors, methodShort } from '../race/method-colors';
 import { viridis, lutCss } from './colormap';
 import { overlayMarkup, REJECTED } from './overlay-svg';
@@ -60,8 +60,12 @@ export interface ThetaSpacePanel {
   readonly element: HTMLElement;
   setCursor(index: number): void;
   setTrace(trace: Trace | null, cursor?: number): void;
-  /** A new problem (e.g. the target moved) or slice pose: recomputes the landscape. */
-  setProblem(problem: Problem, theta?: ArrayLike<number>): void;
+  /**
+   * A new problem (e.g. the target moved) or slice pose, and the DOFs to show if they
+   * change with it: recomputes the landscape. Changes made in one task (this and
+   * setDofs, say) start one job in the worker, of their sum.
+   */
+  setProblem(problem: Problem, theta?: ArrayLike<number>, dofs?: readonly [number, number]): void;
   setDofs(dofs: readonly [number, number]): void;
   /** Resolves once the latest requested landscape is drawn (rejects if it failed). */
   ready(): Promise<void>;
@@ -164,19 +168,48 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   pickA.addEventListener('change', onPick);
   pickB.addEventListener('change', onPick);
 
+  /** Whether a landscape job is due at the end of this task (see recompute). */
+  let due = false;
+
+  /**
+   * Asks for the landscape of the current problem, DOFs and slice. The job goes to the
+   * worker at the end of the task (a microtask), so changes made together (a host that
+   * sets the DOFs and the problem, a pick whose handler moves the host too) start one
+   * job, of what they add up to, instead of one each that the next one cancels.
+   */
   function recompute() {
+    // The landscape being computed is stale now: stop it at once.
     abort?.abort();
-    const ctrl = new AbortController();
-    abort = ctrl;
+    abort = null;
     root.dataset.state = 'computing';
     status.textContent = 'computing the landscape…';
     errorBox.textContent = '';
+    if (due) return;
+    due = true;
+    readyPromise = Promise.resolve().then(() => {
+      due = false;
+      return disposed ? undefined : startJob();
+    });
+    // ready() callers see failures; the panel itself has already shown them.
+    readyPromise.catch(() => {});
+  }
+
+  function startJob(): Promise<void> {
+    const ctrl = new AbortController();
+    abort = ctrl;
     // The worker traces the iso-lines and colours the grid too: on the main thread, in code
     // that has not warmed up, the contours took 50–75 ms and the colours and path data 25–55 ms.
-    readyPromise = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS, colourTable: viridis }, {
-      signal: ctrl.signal,
-      onProgress: (d, t) => { if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`; },
-    }).then(({ result, ms }) => {
+    let job: Promise<JobOutcome<Landscape>>;
+    try {
+      job = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS, colourTable: viridis }, {
+        signal: ctrl.signal,
+        onProgress: (d, t) => { if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`; },
+      });
+    } catch (e) {
+      // A worker that cannot even be created: shown like one that fails to load.
+      job = Promise.reject(e);
+    }
+    return job.then(({ result, ms }) => {
       if (ctrl.signal.aborted || disposed) return;
       landscape = result;
       status.textContent = `${result.nx} × ${result.ny} in ${ms.toFixed(0)} ms · min F = ${result.min.toExponential(2)}`;
@@ -192,8 +225,6 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
       errorBox.textContent = e instanceof Error ? e.message : String(e);
       throw e;
     });
-    // ready() callers see failures; the panel itself has already shown them.
-    readyPromise.catch(() => {});
   }
 
   function rebuildPath() {
@@ -339,11 +370,13 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
       drawOverlay();
       drawLegend();
     },
-    setProblem(p: Problem, theta?: ArrayLike<number>) {
+    setProblem(p: Problem, theta?: ArrayLike<number>, d?: readonly [number, number]) {
       problem = p;
+      if (d) dofs = [d[0], d[1]];
       if (!problem.dofs.includes(dofs[0]) || !problem.dofs.includes(dofs[1])) dofs = [problem.dofs[0], problem.dofs[1]];
       slice = sliceFrom(theta);
       fillPickers();
+      if (d) rebuildPath();
       recompute();
     },
     setDofs(d: readonly [number, number]) {
