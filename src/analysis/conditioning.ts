@@ -24,8 +24,11 @@ export interface Conditioning {
 
 /** σ, σ_min and cond(J) of a rows × cols Jacobian. */
 export function conditioning(J: ArrayLike<number>, rows: number, cols: number): Conditioning {
-  const { sigma } = sortedSvd(J, rows, cols);
-  const s = Array.from(sigma);
+  return fromSigma(Array.from(sortedSvd(J, rows, cols).sigma));
+}
+
+/** The figures of a J with singular values s (descending, from sortedSvd). */
+function fromSigma(s: number[]): Conditioning {
   const sigmaMax = s.length ? s[0] : 0;
   const sigmaMin = s.length ? s[s.length - 1] : 0;
   const rank = s.filter((x) => x > 0).length;
@@ -105,7 +108,8 @@ export function conditioningAt(problem: Problem, theta: ArrayLike<number>): Pose
   evaluateError(obj, theta);
   const J = new Float64Array(problem.m * problem.n);
   geometricJacobian(createGeometricJacobian(problem), obj.ev, theta, obj.f, J);
-  const c = conditioning(J, problem.m, problem.n);
   const ellipsoids = problem.effectors.map((_, e) => manipulabilityEllipsoid(J, problem.m, problem.n, e, obj.f.subarray(3 * e, 3 * e + 3)));
+  // One effector: J is J_e, whose SVD the ellipsoid has just taken; σ(J) are its first min(3, n) radii.
+  const c = problem.effectors.length === 1 ? fromSigma(ellipsoids[0].radii.slice(0, Math.min(3, problem.n))) : conditioning(J, problem.m, problem.n);
   return { ...c, J, rows: problem.m, cols: problem.n, ellipsoids };
 }

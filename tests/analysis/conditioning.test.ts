@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import '../test-utils';
+import { seededRandom } from '../test-utils';
 import { conditioning, manipulabilityEllipsoid, sortedSvd } from '../../src/analysis';
 import { symmetricEigen } from './symmetric-eigen';
 import { createSvdWorkspace, svd } from '../../src/solvers/linalg';
@@ -205,5 +205,22 @@ describe('conditioningAt', () => {
     expect(c.sigma[0] * c.sigma[1]).toBeCloseTo(0.6 * Math.sin(1.1), 12);
     const tip = [Math.cos(0.7) + 0.6 * Math.cos(1.8), Math.sin(0.7) + 0.6 * Math.sin(1.8), 0];
     expect(c.ellipsoids[0].centre).toBeCloseToArray(tip, 1e-12);
+  });
+
+  it('gives with one effector the σ, rank and cond(J) of conditioning(J) (read off the ellipsoid\'s SVD), for n below and above 3', async () => {
+    const { planarArm, serialChain } = await import('../../src/kinematics');
+    const { createProblem } = await import('../../src/solvers/problem');
+    const { conditioningAt } = await import('../../src/analysis');
+    const rand = seededRandom(5);
+    for (const skeleton of [planarArm([1, 0.6]), planarArm([1, 0.8, 0.5, 0.3]), serialChain({ lengths: [1, 1, 1], joint: 'ball' })]) {
+      const problem = createProblem({ skeleton, effectors: [{ joint: 'end', target: [1, 1, 0] }] });
+      for (let k = 0; k < 10; k++) {
+        const theta = Array.from({ length: skeleton.dofCount }, () => 4 * rand() - 2);
+        const c = conditioningAt(problem, theta);
+        const ref = conditioning(c.J, c.rows, c.cols);
+        expect(c.sigma).toEqual(ref.sigma);
+        expect([c.sigmaMin, c.sigmaMax, c.cond, c.rank]).toEqual([ref.sigmaMin, ref.sigmaMax, ref.cond, ref.rank]);
+      }
+    }
   });
 });
