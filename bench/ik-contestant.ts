@@ -13,14 +13,15 @@
  * back for at least SAMPLE_MS (one pass when a pass takes longer); 'pass' → the ms of one pass.
  */
 import { parentPort, workerData } from 'node:worker_threads';
-import { ccikRunner, makeTargets, newResult, oursRunner, plainLmRunner, threeRunner, type Runner, type RunResult, type Vec3 } from './ik-peers';
+import { ccikRunner, makeTargets, newResult, oursRunner, threeRunner, type Runner, type RunResult, type Vec3 } from './ik-peers';
+import { plainLmRunner } from './plain-lm';
 
 const SAMPLE_MS = 25;
 
 export type Contestant = 'kinelab LM' | 'kinelab LM (trust region, SO(3))' | 'plain LM (reference)' | 'kinelab CCD' | 'three CCDIKSolver' | 'closed-chain-ik';
 
 /** The runner for a contestant name on n bones. */
-export function contestantRunner(contestant: Contestant, n: number): Runner {
+function contestantRunner(contestant: Contestant, n: number): Runner {
   switch (contestant) {
     case 'kinelab LM': return oursRunner('lm', n);
     // What `kinelab solve` runs by default (--lm-form trust-region, --lm-rotations auto).
@@ -48,11 +49,12 @@ if (parentPort) {
     // Passes back to back for at least SAMPLE_MS, the best of them: the first pass after
     // another contestant ran finds the caches and branch predictors full of its work.
     let best = Infinity;
-    for (let start = performance.now(), k = 0; k < 1 || (cmd === 'sample' && performance.now() - start < SAMPLE_MS); k++) {
+    const start = performance.now();
+    do {
       const t0 = performance.now();
       runner.run(targets);
       best = Math.min(best, performance.now() - t0);
-    }
+    } while (cmd === 'sample' && performance.now() - start < SAMPLE_MS);
     port.postMessage(best);
   });
 }

@@ -1,10 +1,11 @@
 /**
- * The IK benchmark's four contestants on the same chains and targets: a serial chain
+ * The IK benchmark's contestants on the same chains and targets: a serial chain
  * of n unit bones along +x, each joint a 3-DOF ball, the effector at the tip, every
  * solve starting from the straight rest pose. Targets lie inside 0.7 of the reach
  * (random direction, uniform radius), from a seeded generator.
  *
- *  - ours: Levenberg–Marquardt and CCD from the registry (Float64, no allocation per solve);
+ *  - ours: Levenberg–Marquardt (any options) and CCD from the registry (Float64, no allocation per solve);
+ *  - the plain textbook LM of plain-lm.ts, a yardstick;
  *  - three.js's CCDIKSolver on a SkinnedMesh with no renderer (ik.iteration = 100);
  *  - closed-chain-ik's damped least squares Solver (its core only, no three.js).
  *
@@ -30,7 +31,6 @@ const DOF = (ccik as unknown as { DOF: Record<DofName, number> }).DOF;
 
 /** mulberry32, the same generator the tests and the batch runs use. */
 import { mulberry32 as seededRandom } from '../src/analysis/random';
-export { seededRandom };
 
 /** `count` targets inside `frac` of the reach n: a uniform direction and a uniform radius in (0.05, frac]·n. */
 export function makeTargets(n: number, count: number, seed = 42, frac = 0.7): Vec3[] {
@@ -198,18 +198,6 @@ export function ccikRunner(n: number, maxIterations = 100): Runner {
   };
 }
 
-/** Best of `repeats` timings of one full pass over the targets, in µs per solve. */
-export function microsPerSolve(runner: Runner, targets: readonly Vec3[], repeats = 5): number {
-  runner.run(targets); // warm up the JIT
-  let best = Infinity;
-  for (let r = 0; r < repeats; r++) {
-    const t0 = performance.now();
-    runner.run(targets);
-    best = Math.min(best, performance.now() - t0);
-  }
-  return (best * 1000) / targets.length;
-}
-
 export function share(errors: Float64Array, tol: number): number {
   let k = 0;
   for (const e of errors) if (e <= tol) k++;
@@ -222,4 +210,3 @@ export function mean(a: Float64Array): number {
   return k ? s / k : Number.NaN;
 }
 
-export { plainLmRunner } from './plain-lm';

@@ -22,10 +22,9 @@
 import { Worker } from 'node:worker_threads';
 import { bench, describe } from 'vitest';
 import type { Contestant } from './ik-contestant';
-import type { RunResult } from './ik-peers';
-import { bundleNative, loadNative } from './native';
+import { mean, share, type RunResult } from './ik-peers';
+import { bundleNative } from './native';
 
-const { mean, share } = await loadNative<typeof import('./ik-peers')>('./ik-peers.ts');
 const contestantBundle = await bundleNative('./ik-contestant.ts');
 
 const SIZES = [5, 10, 20] as const;
@@ -116,8 +115,9 @@ const padL = (s: string, w: number) => s.padStart(w);
     lines.push(`${pad(String(row.n), 6)}${pad(row.name, 34)}${padL(us.toFixed(2), 10)}${padL(Number.isNaN(it) ? '—' : it.toFixed(1), 7)}${padL(Number.isNaN(usIt) ? '—' : usIt.toFixed(3), 9)}${padL(pct(share(row.result.errors, 1e-3)), 9)}${padL(pct(share(row.result.errors, 1e-6)), 9)}`);
   }
   lines.push('', 'Ratios (higher is better for kinelab)');
+  const rowOf = (n: number, name: Contestant) => rows.find((r) => r.n === n && r.name === name)!;
   for (const n of SIZES) {
-    const get = (name: string) => rows.find((r) => r.n === n && r.name === name)!;
+    const get = (name: Contestant) => rowOf(n, name);
     const lm = get('kinelab LM'), three = get('three CCDIKSolver'), ccik = get('closed-chain-ik'), plain = get('plain LM (reference)');
     const lmVsThree = three.best / lm.best;
     const ccdIter = perIter.get(`${n} three CCDIKSolver`)! / perIter.get(`${n} kinelab CCD`)!;
@@ -128,9 +128,9 @@ const padL = (s: string, w: number) => s.padStart(w);
     lines.push(`  ${n} bones: LM (trust region, SO(3)) ${(three.best / fast.best).toFixed(1)}× faster per solve than CCDIKSolver (${pct(share(fast.result.errors, 1e-6))} within 1e-6)` +
       `, ${(lm.best / fast.best).toFixed(2)}× as fast as the lecture's damped LM with Euler steps`);
   }
-  const three10 = rows.find((r) => r.n === 10 && r.name === 'three CCDIKSolver')!;
+  const three10 = rowOf(10, 'three CCDIKSolver');
   const met = (name: Contestant) => {
-    const row = rows.find((r) => r.n === 10 && r.name === name)!;
+    const row = rowOf(10, name);
     return three10.best / row.best >= 10 && share(row.result.errors, 1e-6) === 1 ? 'met' : 'NOT met';
   };
   lines.push('', `Target "LM ≥ 10× CCDIKSolver on 10 bones, 100 % within 1e-6", kinelab solve's LM (trust region, SO(3)): ${met(FAST_LM)}`);

@@ -1,6 +1,6 @@
 /**
- * Loads a module of the project as the browser and the CLI run it: bundled by esbuild
- * into one file and imported by Node itself, not through vitest's module runner.
+ * Bundles a module of the project as the browser and the CLI run it: esbuild makes one
+ * file that Node itself loads (ik.bench.ts runs it in worker threads), not vitest's module runner.
  *
  * Why: vitest runs the project's TypeScript through Vite's SSR transform, which turns
  * every imported function into a property read on a module object at each call. Our
@@ -13,7 +13,7 @@
 import { build } from 'esbuild';
 import { mkdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { fileURLToPath } from 'node:url';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 // Inside the project, so that the bundle's bare imports resolve from node_modules.
@@ -28,9 +28,3 @@ export async function bundleNative(entry: string): Promise<string> {
   return outfile;
 }
 
-/** Bundles `entry` (a path relative to bench/) and imports it; T is the module's type. */
-export async function loadNative<T>(entry: string): Promise<T> {
-  const outfile = await bundleNative(entry);
-  // A query string per build, so that a rebuilt bundle is not served from Node's module cache.
-  return (await import(`${pathToFileURL(outfile).href}?t=${Date.now()}`)) as T;
-}

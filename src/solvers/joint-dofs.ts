@@ -161,11 +161,8 @@ export function eulerIntoTheta(q: ArrayLike<number>, qo: number, order: EulerOrd
 /** eulerIntoTheta with the order given as its axis indices i, j, k (no lookups: CCD's hot loop). */
 export function eulerAxesIntoTheta(q: ArrayLike<number>, qo: number, i: number, j: number, k: number, theta: Float64Array, dofs: ArrayLike<number>): void {
   const x = q[qo], y = q[qo + 1], z = q[qo + 2], w = q[qo + 3];
-  // R from q, row-major here: _R[3r + c] = R_rc.
-  _R[0] = 1 - 2 * (y * y + z * z); _R[1] = 2 * (x * y - z * w); _R[2] = 2 * (x * z + y * w);
-  _R[3] = 2 * (x * y + z * w); _R[4] = 1 - 2 * (x * x + z * z); _R[5] = 2 * (y * z - x * w);
-  _R[6] = 2 * (x * z - y * w); _R[7] = 2 * (y * z + x * w); _R[8] = 1 - 2 * (x * x + y * y);
-  const s = (j - i + 3) % 3 === 1 ? 1 : -1;
+  rowsFromQuat(_R, q, qo);
+  const s = eulerSign(i, j);
   const Rii = _R[3 * i + i], Rij = _R[3 * i + j];
   // cos b = √(R_ii² + R_ij²) ≥ 0, sin b = s R_ik
   const cosB = Math.sqrt(Rii * Rii + Rij * Rij), sinB = s * _R[3 * i + k];
@@ -195,10 +192,30 @@ export function eulerAxesIntoTheta(q: ArrayLike<number>, qo: number, i: number, 
   const cw = pw * w + px * x + py * y + pz * z;
   const ck = k === 0 ? cx : k === 1 ? cy : cz;
   const c = 2 * Math.atan2(ck, cw);
-  // Every rotation has two Euler triples, (a, b, c) and (a + π, π − b, c + π), and each
-  // angle may move by 2π. Keep the one nearest the joint's current values, so that a
-  // solve does not jump to a far representation (animation curves stay continuous and
-  // limits, usually around the rest pose, clamp the representation the joint is in).
+  writeNearestEuler(theta, dofs, a, b, c);
+}
+
+/** R of the unit quaternion q (at q[qo..qo+3]) into R, row-major: R[3r + c] = R_rc. */
+export function rowsFromQuat(R: Float64Array, q: ArrayLike<number>, qo: number): void {
+  const x = q[qo], y = q[qo + 1], z = q[qo + 2], w = q[qo + 3];
+  R[0] = 1 - 2 * (y * y + z * z); R[1] = 2 * (x * y - z * w); R[2] = 2 * (x * z + y * w);
+  R[3] = 2 * (x * y + z * w); R[4] = 1 - 2 * (x * x + z * z); R[5] = 2 * (y * z - x * w);
+  R[6] = 2 * (x * z - y * w); R[7] = 2 * (y * z + x * w); R[8] = 1 - 2 * (x * x + y * y);
+}
+
+/** s of an Euler order with axes i, j: +1 for a cyclic order (XYZ, YZX, ZXY), −1 otherwise. */
+export function eulerSign(i: number, j: number): number {
+  return (j - i + 3) % 3 === 1 ? 1 : -1;
+}
+
+/**
+ * Writes into θ[dofs[0..2]] the Euler triple of one rotation nearest the values already
+ * there. Every rotation has two triples, (a, b, c) and (a + π, π − b, c + π), and each
+ * angle may move by 2π. Keeping the nearest means a solve does not jump to a far
+ * representation (animation curves stay continuous, and limits, usually around the rest
+ * pose, clamp the representation the joint is in).
+ */
+export function writeNearestEuler(theta: Float64Array, dofs: ArrayLike<number>, a: number, b: number, c: number): void {
   const a0 = theta[dofs[0]], b0 = theta[dofs[1]], c0 = theta[dofs[2]];
   const a1 = near(a, a0), b1 = near(b, b0), c1 = near(c, c0);
   const a2 = near(a + Math.PI, a0), b2 = near(Math.PI - b, b0), c2 = near(c + Math.PI, c0);

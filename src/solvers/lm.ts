@@ -715,6 +715,12 @@ function syncTheta(s: LmState): void {
   if (lr && lr.dirty) { writeEuler(lr, lr.q, s.theta); lr.dirty = false; }
 }
 
+/** finishStopped, which reads θ (the reachability of the stopping point): 'local' writes θ's ball entries first. */
+function stopAt(s: LmState, reason: string): void {
+  syncTheta(s);
+  finishStopped(s, reason);
+}
+
 /**
  * 'local', recording: θ and θ_trial as the event shows them, the ball entries written
  * from q and q_trial (θ_trial's nearest θ's, so a trial reads as a move from θ).
@@ -767,8 +773,9 @@ function step(s: LmState, sink?: EventSink): void {
     const fast = s.fused;
     let yn: number;
     if (fast) {
-      // The trust-region form finds its λ with 3 × 3 algebra first (wideStepNorm).
-      const lam = o.form === 'damped' ? lambdaUsed : (solveTrustRegion(s, wideStepNorm), s.lambda);
+      // The trust-region form finds its λ with 3 × 3 algebra first (wideStepNorm), into s.lambda.
+      if (o.form === 'trust-region') solveTrustRegion(s, wideStepNorm);
+      const lam = o.form === 'damped' ? lambdaUsed : s.lambda;
       yn = Math.sqrt(local ? dampedTrialLocal(s, local, lam) : dampedTrialFast(s, lam));
     }
     else {
@@ -807,14 +814,12 @@ function step(s: LmState, sink?: EventSink): void {
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        // finishStopped reads θ (reachability): 'local' writes the ball entries first.
-        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) { syncTheta(s); finishStopped(s, 'the gradient Jᵀr vanishes at a positive error'); }
-        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) { syncTheta(s); finishStopped(s, 'the accepted step ‖Δθ‖ is negligible'); }
+        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) stopAt(s, 'the gradient Jᵀr vanishes at a positive error');
+        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) stopAt(s, 'the accepted step ‖Δθ‖ is negligible');
       }
     } else if ((local ? isTinyStepOf(s, yn, thetaNorm2Local(s, local)) : isTinyStep(s)) && s.error > s.tolerance) {
       ends = true;
-      syncTheta(s);
-      finishStopped(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
+      stopAt(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
     } else if (o.form === 'damped' && s.lambda > 1e16 * lambdaScale(s)) {
       ends = true;
       finish(s, 'stalled', `λ ran away (${s.lambda.toExponential(2)}): no step reduces the error`);
@@ -823,10 +828,9 @@ function step(s: LmState, sink?: EventSink): void {
       finish(s, 'stalled', `${o.maxTrials} trials in one iteration without a reduction`);
     }
     if (ends) endIteration(s);
-    // 'local': θ is observed when the solve has ended (and before every event, above).
-    if (local && s.status !== 'running') syncTheta(s);
+    // 'local': θ's ball entries are written when the solve has ended or an event shows θ.
+    if (local && (sink || s.status !== 'running')) syncTheta(s);
     if (sink && extra) {
-      if (local) syncTheta(s);
       sink(snapshot(s, 'lm-trial', {
         endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
         ...outcomeFields(s),

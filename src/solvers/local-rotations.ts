@@ -22,7 +22,7 @@ import type { Problem } from './problem';
 import type { Evaluator } from './kinematics';
 import type { GeometricJacobian } from './jacobian';
 import { effectorPositions, residual } from './kinematics';
-import { eulerAxesIntoTheta } from './joint-dofs';
+import { eulerAxesIntoTheta, eulerSign, rowsFromQuat, writeNearestEuler } from './joint-dofs';
 import { quatFromEuler, type EulerOrder } from '../kinematics/rotation';
 
 export class LocalRotations {
@@ -131,13 +131,6 @@ export function quatsFromTheta(lr: LocalRotations, theta: ArrayLike<number>, q: 
  */
 const DIRECT_COS_B = 1e-3;
 const _R = new Float64Array(9);
-const TWO_PI = 2 * Math.PI;
-
-/** x + 2πk for the whole k that brings it nearest `ref`. */
-function near(x: number, ref: number): number {
-  const d = ref - x;
-  return d <= Math.PI && d >= -Math.PI ? x : x + TWO_PI * Math.round(d / TWO_PI);
-}
 
 /**
  * Writes every ball joint's Euler angles into θ from q. For order "ABC" with axes
@@ -153,26 +146,16 @@ export function writeEuler(lr: LocalRotations, q: Float64Array, theta: Float64Ar
     const i = ax[3 * bb], j = ax[3 * bb + 1], k = ax[3 * bb + 2];
     const dofs = lr.orderDofs[bb];
     const o = 4 * bb;
-    const x = q[o], y = q[o + 1], z = q[o + 2], w = q[o + 3];
-    const s = (j - i + 3) % 3 === 1 ? 1 : -1;
-    // R from q, row-major: _R[3r + c] = R_rc.
+    const s = eulerSign(i, j);
     const R = _R;
-    R[0] = 1 - 2 * (y * y + z * z); R[1] = 2 * (x * y - z * w); R[2] = 2 * (x * z + y * w);
-    R[3] = 2 * (x * y + z * w); R[4] = 1 - 2 * (x * x + z * z); R[5] = 2 * (y * z - x * w);
-    R[6] = 2 * (x * z - y * w); R[7] = 2 * (y * z + x * w); R[8] = 1 - 2 * (x * x + y * y);
+    rowsFromQuat(R, q, o);
     const Rii = R[4 * i], Rij = R[3 * i + j];
     const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
     if (!(cosB >= DIRECT_COS_B)) { eulerAxesIntoTheta(q, o, i, j, k, theta, dofs); continue; }
     const b = Math.atan2(s * R[3 * i + k], cosB);
     const a = Math.atan2(-s * R[3 * j + k], R[4 * k]);
     const c = Math.atan2(-s * Rij, Rii);
-    const a0 = theta[dofs[0]], b0 = theta[dofs[1]], c0 = theta[dofs[2]];
-    const a1 = near(a, a0), b1 = near(b, b0), c1 = near(c, c0);
-    const a2 = near(a + Math.PI, a0), b2 = near(Math.PI - b, b0), c2 = near(c + Math.PI, c0);
-    const d1 = (a1 - a0) ** 2 + (b1 - b0) ** 2 + (c1 - c0) ** 2;
-    const d2 = (a2 - a0) ** 2 + (b2 - b0) ** 2 + (c2 - c0) ** 2;
-    if (d2 < d1) { theta[dofs[0]] = a2; theta[dofs[1]] = b2; theta[dofs[2]] = c2; }
-    else { theta[dofs[0]] = a1; theta[dofs[1]] = b1; theta[dofs[2]] = c1; }
+    writeNearestEuler(theta, dofs, a, b, c);
   }
 }
 
