@@ -6,20 +6,17 @@ import { createProblem } from '../../src/solvers/problem';
 import { lm, type LmOptions, type LmState } from '../../src/solvers/lm';
 import { record, solve } from '../../src/solvers/run';
 import {
-  ballJoint, createFkState, createSkeleton, EULER_ORDERS, forwardKinematics, freeJoint, hingeJoint, planarArm, quatFromEuler, restPose,
+  ballJoint, createFkState, createSkeleton, EULER_ORDERS, forwardKinematics, freeJoint, hingeJoint, planarArm, quatFromAxisAngle, quatFromEuler, quatFromRotationVector, quatMultiply, restPose,
   type EulerOrder,
 } from '../../src/kinematics';
 import { createGeometricJacobian } from '../../src/solvers/jacobian';
 import { createEvaluator } from '../../src/solvers/kinematics';
 import { evaluateLocal, evaluateLocalFk, localJacobianGram, LocalRotations, writeEuler } from '../../src/solvers/local-rotations';
 import { poseAtFrame, readBvh } from '../../src/bvh';
-import { ballChain, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
+import { ballChain, chainProblem, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
 
 const LOCAL: LmOptions = { rotations: 'local' };
 
-function chainProblem(bones: number, target: readonly [number, number, number], order?: EulerOrder) {
-  return createProblem({ skeleton: ballChain(bones, order), effectors: [{ joint: 'end', target }] });
-}
 
 /** ‖f_end − x‖ by plain FK (fk.ts) of θ, an FK this solver mode does not use. */
 function fkDistance(problem: ReturnType<typeof chainProblem>, theta: ArrayLike<number>, x: ArrayLike<number>): number {
@@ -153,10 +150,8 @@ describe('lm', () => {
     const first = trials[0];
     const w = first.dTheta as number[];
     const q = new Float64Array(4), qw = new Float64Array(4);
-    const phi = Math.hypot(w[1], w[2], w[0]);
-    // ZXY ball: columns (Z, X, Y) carry ω_z, ω_x, ω_y.
-    const ax = [w[1] / phi, w[2] / phi, w[0] / phi];
-    qw.set([ax[0] * Math.sin(phi / 2), ax[1] * Math.sin(phi / 2), ax[2] * Math.sin(phi / 2), Math.cos(phi / 2)]);
+    // ZXY ball: columns (Z, X, Y) carry ω_z, ω_x, ω_y; exp([ω]) as a quaternion.
+    quatFromRotationVector(qw, [w[1], w[2], w[0]]);
     const th = (first.trial as { theta: number[] }).theta;
     quatFromEuler(q, th[0], th[1], th[2], 'ZXY');
     expect(q).toBeSameRotation(qw, 1e-12);
@@ -336,14 +331,10 @@ describe('localJacobianGram', () => {
         const b = Math.floor(c / 3), a = lr.orderAxes[3 * b + (c - 3 * b)];
         for (const [sign, out] of [[1, fp], [-1, fm]] as const) {
           q.set(lr.q);
-          // q_b ← exp(± h e_a / 2) ⊗ q_b
-          const e = [0, 0, 0]; e[a] = Math.sin(sign * h / 2);
-          const cw = Math.cos(h / 2), o = 4 * b;
-          const bx = lr.q[o], by = lr.q[o + 1], bz = lr.q[o + 2], bw = lr.q[o + 3];
-          q[o] = cw * bx + e[0] * bw + (e[1] * bz - e[2] * by);
-          q[o + 1] = cw * by + e[1] * bw + (e[2] * bx - e[0] * bz);
-          q[o + 2] = cw * bz + e[2] * bw + (e[0] * by - e[1] * bx);
-          q[o + 3] = cw * bw - (e[0] * bx + e[1] * by + e[2] * bz);
+          // q_b ← exp(± h e_a / 2) ⊗ q_b (a turn by ± h about the parent frame's axis e_a)
+          const axis = [0, 0, 0]; axis[a] = 1;
+          const o = 4 * b;
+          quatMultiply(q.subarray(o, o + 4), quatFromAxisAngle(new Float64Array(4), axis, sign * h), lr.q.subarray(o, o + 4));
           evaluateLocal(lr, ev, theta, q, out, rr);
         }
         const col = [J[c], J[n + c], J[2 * n + c]];

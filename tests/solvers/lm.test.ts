@@ -2,14 +2,18 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import '../test-utils';
 import { createProblem } from '../../src/solvers/problem';
-import { lm, type LmOptions } from '../../src/solvers/lm';
+import { lm, type LmOptions, type LmState } from '../../src/solvers/lm';
 import { record, solve } from '../../src/solvers/run';
 import { createFkState, forwardKinematics, restPose, createSkeleton, hingeJoint } from '../../src/kinematics';
-import { ballChain, planarArm, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
+import { ballChain, chainProblem, generalPathChainProblem, planarArm, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
+import type { Problem } from '../../src/solvers/problem';
 
-function chainProblem(bones: number, target: readonly [number, number, number]) {
-  return createProblem({ skeleton: ballChain(bones), effectors: [{ joint: 'end', target }] });
+/** The twin problems of the fast/general comparisons really take the two paths. */
+function expectPaths(fast: Problem, general: Problem): void {
+  expect((lm.init(fast, restPose(fast.skeleton)) as LmState).fused).toBe(true);
+  expect((lm.init(general, restPose(general.skeleton)) as LmState).fused).toBe(false);
 }
+
 
 describe('lm', () => {
   for (let bones = 5; bones <= 20; bones++) {
@@ -92,9 +96,8 @@ describe('lm', () => {
   it('keeps ‖DΔθ‖ within the trust radius in the trust-region form, even when the secular iterations run out', () => {
     for (const maxSecularIterations of [10, 1]) {
       // The fast path (one effector, D = I) and the general one (far limits).
-      const fast = chainProblem(6, [2, 3, -1]);
-      const general = createProblem({ skeleton: ballChain(6), effectors: [{ joint: 'end', target: [2, 3, -1] }] });
-      general.skeleton.dofMin.fill(-1e9); general.skeleton.dofMax.fill(1e9);
+      const fast = chainProblem(6, [2, 3, -1]), general = generalPathChainProblem(6, [2, 3, -1]);
+      expectPaths(fast, general);
       for (const problem of [fast, general]) {
         const trace = record(lm, problem, restPose(problem.skeleton), { form: 'trust-region', mu0: 0.05, maxSecularIterations });
         const trials = trace.events.filter((e) => e.type === 'lm-trial');
@@ -110,9 +113,8 @@ describe('lm', () => {
     // and ‖DΔθ‖ summed over the columns, where the fast path solves the secular equation
     // with 3 × 3 algebra only (‖y‖² = uᵀ(JJᵀ)u). They may differ only by rounding.
     for (const [t, mu0] of [[[2, 3, -1], 0.05], [[0.5, -1, 0.2], 1], [[4, 1, 1], 'auto']] as const) {
-      const fast = chainProblem(6, t);
-      const general = createProblem({ skeleton: ballChain(6), effectors: [{ joint: 'end', target: t }] });
-      general.skeleton.dofMin.fill(-1e9); general.skeleton.dofMax.fill(1e9);
+      const fast = chainProblem(6, t), general = generalPathChainProblem(6, t);
+      expectPaths(fast, general);
       const options: LmOptions = { form: 'trust-region', mu0 };
       const a = record(lm, fast, restPose(fast.skeleton), options), b = record(lm, general, restPose(general.skeleton), options);
       expect(a.status).toBe('converged');

@@ -7,6 +7,7 @@ import {
   ballJoint, createSkeleton, EULER_ORDERS, freeJoint, hingeJoint, serialChain, planarArm, stretchDof,
   type DofSpec, type JointSpec, type Skeleton,
 } from '../../src/kinematics';
+import { createProblem, type Problem } from '../../src/solvers/problem';
 import { seededRandom } from '../test-utils';
 
 export { seededRandom, planarArm };
@@ -16,6 +17,22 @@ export type Vec3 = [number, number, number];
 /** A chain of `bones` unit bones along x with a 3-DOF ball (order ZXY by default) at each joint; the effector is "end". */
 export function ballChain(bones: number, order: (typeof EULER_ORDERS)[number] = 'ZXY'): Skeleton {
   return serialChain({ lengths: Array.from({ length: bones }, () => 1), joint: 'ball', order });
+}
+
+/** ballChain(bones, order) with its tip "end" as the one effector, aimed at `target`. */
+export function chainProblem(bones: number, target: readonly [number, number, number], order?: (typeof EULER_ORDERS)[number]): Problem {
+  return createProblem({ skeleton: ballChain(bones, order), effectors: [{ joint: 'end', target }] });
+}
+
+/**
+ * chainProblem with far limits (±1e9 rad, never reached) on every DOF: the same problem,
+ * but LM takes its general path (n × 1 steps, ‖DΔθ‖ summed over the columns), not the
+ * one-effector fast path that an unlimited chain gets.
+ */
+export function generalPathChainProblem(bones: number, target: readonly [number, number, number]): Problem {
+  const problem = chainProblem(bones, target);
+  problem.skeleton.dofMin.fill(-1e9); problem.skeleton.dofMax.fill(1e9);
+  return problem;
 }
 
 /** A random unit vector. */
