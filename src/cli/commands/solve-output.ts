@@ -26,19 +26,16 @@ const SPLIT = 134217729;
 /** 10^k = P10_HI[k] + P10_LO[k] exactly, k = 0 … 45 (5^k < 2^106). */
 const P10_HI = new Float64Array(46);
 const P10_LO = new Float64Array(46);
-for (let k = 0; k < 46; k++) {
-  const exact = BigInt(10) ** BigInt(k);
-  const hi = Number(exact);
-  P10_HI[k] = hi;
-  P10_LO[k] = Number(exact - BigInt(hi));
-}
 /** Veltkamp's halves of P10_HI[k], for Dekker's product. */
 const P10_HI_H = new Float64Array(46);
 const P10_HI_L = new Float64Array(46);
 /** 1 / 10^j (rounded), j = 0 … 8. */
 const INV_P10 = new Float64Array(9);
 for (let k = 0; k < 46; k++) {
-  const b = P10_HI[k], t = SPLIT * b;
+  const exact = BigInt(10) ** BigInt(k);
+  const b = Number(exact), t = SPLIT * b;
+  P10_HI[k] = b;
+  P10_LO[k] = Number(exact - BigInt(b));
   P10_HI_H[k] = t - (t - b);
   P10_HI_L[k] = b - P10_HI_H[k];
   if (k < 9) INV_P10[k] = 1 / b;
@@ -53,6 +50,11 @@ for (let i = 0; i < 100; i++) { PAIRS[2 * i] = 48 + Math.floor(i / 10); PAIRS[2 
 /** Decisions closer than this (in units of the 17th digit) to a boundary go to String(x). */
 const MARGIN = 1e-6;
 
+/** `io`'s stdout as a bytes sink: io.stdoutBytes, or the bytes decoded as UTF-8 into io.stdout. */
+export function bytesOut(io: Io): (bytes: Uint8Array) => void {
+  return io.stdoutBytes ?? ((b) => io.stdout(Buffer.from(b.buffer, b.byteOffset, b.byteLength).toString('utf8')));
+}
+
 /**
  * Growing byte buffer of JSON text, handed over in large chunks: as bytes to
  * `bytesSink` when there is one (the chunk is given away and a fresh one allocated,
@@ -65,13 +67,20 @@ export class JsonLines {
   private ascii = true;
   private readonly digits = new Uint8Array(20);
 
-  constructor(private readonly sink: (text: string) => void, private readonly chunk = 1 << 20, private readonly bytesSink?: (bytes: Uint8Array) => void) {
+  /** `sink` takes the text when there is no `bytesSink` (one of the two is needed). */
+  constructor(private readonly sink: ((text: string) => void) | undefined, private readonly chunk = 1 << 20, private readonly bytesSink?: (bytes: Uint8Array) => void) {
+    if (!sink && !bytesSink) throw new Error('JsonLines needs a text sink or a bytes sink');
     this.buf = JsonLines.alloc(chunk);
   }
 
   /** Writes to an Io: as bytes when it takes them (Io.stdoutBytes), else as text. */
   static forIo(io: Io, chunk?: number): JsonLines {
     return new JsonLines(io.stdout, chunk, io.stdoutBytes);
+  }
+
+  /** Hands every chunk to `bytesSink` as bytes (a --threads chunk: the buffers are transferred). */
+  static toBytes(bytesSink: (bytes: Uint8Array) => void, chunk?: number): JsonLines {
+    return new JsonLines(undefined, chunk, bytesSink);
   }
 
   /** A chunk's buffer, with room for one line past the chunk size. Its own ArrayBuffer (no pool), so it can be transferred. */
@@ -106,7 +115,7 @@ export class JsonLines {
       this.bytesSink(full);
       return;
     }
-    this.sink(this.buf.toString(this.ascii ? 'latin1' : 'utf8', 0, this.pos));
+    this.sink!(this.buf.toString(this.ascii ? 'latin1' : 'utf8', 0, this.pos));
     this.pos = 0;
   }
 

@@ -39,6 +39,18 @@ export interface SolveSetup {
   readonly writer: ResultWriter;
 }
 
+/**
+ * The SolveSpec fields of `p` (parsed flags, which extend it) and nothing else: what a
+ * worker thread is sent. Every field is named (the mapped type makes a missing one a
+ * type error), so a new field cannot be left out and make the workers solve another problem.
+ */
+export function specOf(p: SolveSpec): SolveSpec {
+  const spec: { [K in keyof Required<SolveSpec>]: SolveSpec[K] } = {
+    effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole, lmForm: p.lmForm, lmRotations: p.lmRotations,
+  };
+  return spec;
+}
+
 /** Everything a solve of `spec` at frame `frame` of `clip` needs; the effectors start with `targets`. */
 export function setUpSolve(clip: BvhClip, frame: number, spec: SolveSpec, targets: readonly (readonly [number, number, number])[]): SolveSetup {
   const problem = buildProblem(clip, spec, targets);

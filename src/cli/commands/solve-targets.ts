@@ -80,7 +80,8 @@ export function readTargets(file: string, text: string, lines = countLines(text)
     push(ROW[0], ROW[1], ROW[2]);
   }
   if (n === 0) throw new InputError('no targets (expected one x,y,z per line)', file);
-  return xyz.slice(0, n);
+  // Sized from the line count: exact unless blank lines or comments were skipped.
+  return n === xyz.length ? xyz : xyz.subarray(0, n);
 }
 
 /** The number of lines of `text`: at least the number of targets it holds, known before reading them. */
@@ -135,7 +136,7 @@ export class TargetRunner {
    * target's line is the same bytes whichever thread solved it.
    */
   solveChunk(xyz: Float64Array, from: number, to: number): Uint8Array[] {
-    this.chunkOut ??= new JsonLines(() => { throw new Error('a chunk is written as bytes only'); }, CHUNK_BYTES, (bytes) => this.parts.push(bytes));
+    this.chunkOut ??= JsonLines.toBytes((bytes) => this.parts.push(bytes), CHUNK_BYTES);
     this.run(xyz, from, to, this.chunkOut);
     this.chunkOut.flush();
     const parts = this.parts;

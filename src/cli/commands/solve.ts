@@ -18,10 +18,10 @@ import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type Parse
 import type { Command, Io } from '../command';
 import { InputError, UsageError } from '../errors';
 import { readClipFile } from './fk';
-import { JsonLines } from './solve-output';
-import { initState, setUpSolve, setUpTargets, type SolveSpec } from './solve-setup';
+import { bytesOut, JsonLines } from './solve-output';
+import { initState, setUpSolve, setUpTargets, specOf, type SolveSpec } from './solve-setup';
 import { countLines, readTargets, TargetRunner } from './solve-targets';
-import { SolvePool, threadCount, workerUrl } from './solve-threads';
+import { MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, SolvePool, threadCount, workerUrl } from './solve-threads';
 
 export { readTargetsCsv } from './solve-targets';
 
@@ -54,7 +54,7 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       the same start pose, print one JSON line per target (one --effector, no --target)
   --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
                       default): one per free core (the cores less the load average, this thread
-                      counted; at most 8), and no more than one per 5000 targets`;
+                      counted; at most ${MAX_AUTO_THREADS}), and no more than one per ${MIN_TARGETS_PER_THREAD} targets`;
 
 interface Parsed extends SolveSpec {
   readonly file: string;
@@ -179,12 +179,11 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
     const C = clip.channelCount;
     pool.start({
       specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
-      spec: { effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole, lmForm: p.lmForm, lmRotations: p.lmRotations },
+      spec: specOf(p),
       test: process.env.KINELAB_TEST_THREADS,
     });
     const xyz = readTargets(p.targetsFile, text, lines);
-    const write = io.stdoutBytes ?? ((b: Uint8Array) => io.stdout(Buffer.from(b.buffer, b.byteOffset, b.byteLength).toString('utf8')));
-    await pool.run(xyz, new TargetRunner(setup, first), write);
+    await pool.run(xyz, new TargetRunner(setup, first), bytesOut(io));
     return 0;
   } finally {
     await pool?.close();
