@@ -24,11 +24,15 @@ export interface Conditioning {
 
 /** σ, σ_min and cond(J) of a rows × cols Jacobian. */
 export function conditioning(J: ArrayLike<number>, rows: number, cols: number): Conditioning {
-  return fromSigma(Array.from(sortedSvd(J, rows, cols).sigma));
+  return conditioningOfSigma(Array.from(sortedSvd(J, rows, cols).sigma));
 }
 
-/** The figures of a J with singular values s (descending, from sortedSvd). */
-function fromSigma(s: number[]): Conditioning {
+/**
+ * The figures of a J with singular values s (descending, as sortedSvd gives them), for
+ * a caller that has them already: e.g. the radii of a one-effector J's ellipsoid, or
+ * their first min(2, n) for a planar chain's x and y rows.
+ */
+export function conditioningOfSigma(s: number[]): Conditioning {
   const sigmaMax = s.length ? s[0] : 0;
   const sigmaMin = s.length ? s[s.length - 1] : 0;
   const rank = s.filter((x) => x > 0).length;
@@ -110,6 +114,6 @@ export function conditioningAt(problem: Problem, theta: ArrayLike<number>): Pose
   geometricJacobian(createGeometricJacobian(problem), obj.ev, theta, obj.f, J);
   const ellipsoids = problem.effectors.map((_, e) => manipulabilityEllipsoid(J, problem.m, problem.n, e, obj.f.subarray(3 * e, 3 * e + 3)));
   // One effector: J is J_e, whose SVD the ellipsoid has just taken; σ(J) are its first min(3, n) radii.
-  const c = problem.effectors.length === 1 ? fromSigma(ellipsoids[0].radii.slice(0, Math.min(3, problem.n))) : conditioning(J, problem.m, problem.n);
+  const c = problem.effectors.length === 1 ? conditioningOfSigma(ellipsoids[0].radii.slice(0, Math.min(3, problem.n))) : conditioning(J, problem.m, problem.n);
   return { ...c, J, rows: problem.m, cols: problem.n, ellipsoids };
 }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { seededRandom } from '../test-utils';
-import { conditioning, manipulabilityEllipsoid, sortedSvd } from '../../src/analysis';
+import { conditioning, conditioningOfSigma, manipulabilityEllipsoid, sortedSvd } from '../../src/analysis';
 import { symmetricEigen } from './symmetric-eigen';
 import { createSvdWorkspace, svd } from '../../src/solvers/linalg';
 
@@ -144,6 +144,29 @@ describe('conditioning', () => {
   });
   it('gives cond = 1 for a zero J instead of 0/0', () => {
     expect(conditioning(new Float64Array(6), 3, 2).cond).toBe(1);
+  });
+});
+
+describe('conditioningOfSigma', () => {
+  it('gives the figures conditioning(J) gives from J\'s own σ', () => {
+    for (const t2 of [0.3, 2.5, 0]) {
+      const J = armJacobian(1, 0.6, 0.7, t2);
+      const ref = conditioning(J, 3, 2);
+      const c = conditioningOfSigma(Array.from(sortedSvd(J, 3, 2).sigma));
+      expect(c).toEqual(ref);
+    }
+  });
+  it('takes σ_max, σ_min and the rank from a given σ list, with ∞ for a zero σ_min and 1 for all zero', () => {
+    const c = conditioningOfSigma([4, 2, 0.5]);
+    expect(c.sigmaMax).toBe(4);
+    expect(c.sigmaMin).toBe(0.5);
+    expect(c.cond).toBeCloseTo(8, 12);
+    expect(c.rank).toBe(3);
+    const lost = conditioningOfSigma([3, 0]);
+    expect(lost.cond).toBe(Infinity);
+    expect(lost.rank).toBe(1);
+    expect(conditioningOfSigma([0, 0]).cond).toBe(1);
+    expect(conditioningOfSigma([]).cond).toBe(1);
   });
 });
 
