@@ -45,7 +45,8 @@ describe('mountThetaSpacePanel', () => {
     await endOfTask();
     panel.setDofs([0, 2]);
     await endOfTask();
-    panel.setProblem(session.problem, undefined, [1, 2]);
+    panel.setDofs([1, 2]);
+    panel.setProblem(session.problem);
     await panel.ready();
     expect(worker.jobs.map((j) => j.grid.dofs)).toEqual([[0, 1], [0, 2], [1, 2]]);
     expect(panel.element.dataset.state).toBe('ready');

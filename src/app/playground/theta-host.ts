@@ -127,8 +127,10 @@ export class ThetaSpaceHost {
     const key = landscapeKey(v);
     if (key !== this.shownKey) {
       this.shownKey = key;
-      // One call, one landscape job (the panel coalesces what a task asks for anyway).
-      p.setProblem(v.problem, v.theta0, v.dofs);
+      // DOFs first, so setProblem checks them against the new problem; the panel posts
+      // what one task asks for as one landscape job, so the two calls start one.
+      p.setDofs(v.dofs);
+      p.setProblem(v.problem, v.theta0);
     }
     if (v.trace !== this.shownTrace) {
       this.shownTrace = v.trace;

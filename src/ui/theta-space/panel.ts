@@ -12,7 +12,7 @@
  *     client,                       // a shared AnalysisClient (default: the panel makes its own)
  *     onStartPose: (theta) => …,    // a full pose vector, copy it if kept
  *   });
- *   panel.setCursor(i); panel.setTrace(trace, i); panel.setProblem(problem, theta, dofs?);
+ *   panel.setCursor(i); panel.setTrace(trace, i); panel.setDofs(dofs); panel.setProblem(problem, theta);
  *   await panel.ready();            // the current landscape is drawn
  *   panel.dispose();
  *
@@ -33,7 +33,6 @@ import type { Trace } from '../../trace/trace';
 import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
-import { logHeatmap } from '../../analysis/heatmap';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient, type JobOutcome } from '../analysis-client';
 import { methodColors, methodShort } from '../race/method-colors';
 import { viridis, lutCss } from './colormap';
@@ -61,11 +60,12 @@ export interface ThetaSpacePanel {
   setCursor(index: number): void;
   setTrace(trace: Trace | null, cursor?: number): void;
   /**
-   * A new problem (e.g. the target moved) or slice pose, and the DOFs to show if they
-   * change with it: recomputes the landscape. Changes made in one task (this and
-   * setDofs, say) start one job in the worker, of their sum.
+   * A new problem (e.g. the target moved) or slice pose: recomputes the landscape.
+   * Changes made in one task (setDofs and this, say) start one job in the worker, of
+   * their sum (see recompute).
    */
-  setProblem(problem: Problem, theta?: ArrayLike<number>, dofs?: readonly [number, number]): void;
+  setProblem(problem: Problem, theta?: ArrayLike<number>): void;
+  /** Other DOFs to show (kept only if both move in the problem setProblem gives next). */
   setDofs(dofs: readonly [number, number]): void;
   /** Resolves once the latest requested landscape is drawn (rejects if it failed). */
   ready(): Promise<void>;
@@ -266,12 +266,10 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     const { nx, ny } = landscape;
     if (base.width !== nx) base.width = nx;
     if (base.height !== ny) base.height = ny;
-    // The worker's colours (log F through viridis); a landscape without them is coloured here.
+    // The worker's colours (log F through viridis): every job the panel posts asks for them (colourTable).
     const { rgba } = landscape;
-    const ready = rgba !== null && rgba.length === 4 * nx * ny;
-    const img = ready ? new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, nx, ny) : ctx.createImageData(nx, ny);
-    if (!ready) logHeatmap(img.data, landscape.values, nx, ny, landscape.min, landscape.max, viridis);
-    ctx.putImageData(img, 0, 0);
+    if (!rgba || rgba.length !== 4 * nx * ny) throw new Error(`θ-space panel: the ${nx} × ${ny} landscape came without its ${4 * nx * ny} colour bytes (rgba), though the job asked for them`);
+    ctx.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, nx, ny), 0, 0);
     // Every third level is brighter, so the bowl's shape reads at a glance.
     iso.setAttribute('viewBox', `0 0 ${nx - 1} ${ny - 1}`);
     isoMinor.setAttribute('d', landscape.iso.filter((_, k) => k % 3 !== 2).map((l) => l.path).join(''));
@@ -370,13 +368,11 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
       drawOverlay();
       drawLegend();
     },
-    setProblem(p: Problem, theta?: ArrayLike<number>, d?: readonly [number, number]) {
+    setProblem(p: Problem, theta?: ArrayLike<number>) {
       problem = p;
-      if (d) dofs = [d[0], d[1]];
       if (!problem.dofs.includes(dofs[0]) || !problem.dofs.includes(dofs[1])) dofs = [problem.dofs[0], problem.dofs[1]];
       slice = sliceFrom(theta);
       fillPickers();
-      if (d) rebuildPath();
       recompute();
     },
     setDofs(d: readonly [number, number]) {
