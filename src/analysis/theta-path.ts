@@ -12,6 +12,7 @@
  * accepted, rho, lambda.
  * Events carry θ after the event, so a trial's centre is the θ of the event before it.
  */
+import { isNums } from '../trace/fields';
 import type { Trace, TraceEvent } from '../trace/trace';
 
 export interface PathPoint {
@@ -48,7 +49,7 @@ export interface ThetaPath {
 const num = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 
 function numbers(v: unknown): number[] | null {
-  if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return v as number[];
+  if (isNums(v)) return v;
   if (ArrayBuffer.isView(v) && !(v instanceof DataView)) return Array.from(v as unknown as ArrayLike<number>);
   return null;
 }

@@ -9,6 +9,7 @@
  *
  * Repeating the same text re-announces it (screen readers skip an unchanged region).
  */
+import { isNums } from '../../trace/fields';
 import { textNumber } from '../tex';
 
 export interface Announcer {
@@ -44,8 +45,8 @@ export function createAnnouncer(host: HTMLElement): Announcer {
 }
 
 const num = (v: unknown, digits = 2): string | null => (typeof v === 'number' ? textNumber(v, digits) : null);
-const vec = (v: unknown): string | null => (Array.isArray(v) && v.every((x) => typeof x === 'number')
-  ? `(${(v as number[]).map((x) => textNumber(Math.abs(x) < 1e-12 ? 0 : x, 3)).join(', ')})` : null);
+const vec = (v: unknown): string | null => (isNums(v)
+  ? `(${v.map((x) => textNumber(Math.abs(x) < 1e-12 ? 0 : x, 3)).join(', ')})` : null);
 
 /** A trace event in one spoken line. */
 export function describeCursor(e: Readonly<Record<string, unknown>> | undefined, index: number, count: number): string {

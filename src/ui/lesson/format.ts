@@ -7,6 +7,7 @@
  * live value in a sentence does not stretch the line; display maths keeps columns.
  */
 import type { LiveRef } from '../../lessons/values';
+import { isNums } from '../../trace/fields';
 
 export type FormatMode = 'text' | 'tex';
 
@@ -69,15 +70,13 @@ function snapTinyMatrix(m: readonly (readonly number[])[]): number[][] {
   return m.map((r) => snapTiny(r, max));
 }
 
-const isNumberList = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
-
 /** `inline`: the value sits in inline maths ($…$), so vectors are rows and matrices small (TeX mode only). */
 export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>, mode: FormatMode, inline = false): string {
   const digits = ref.digits ?? 4;
   const num = (x: number, deg = false) => formatNumber(deg ? x * 180 / Math.PI : x, mode, digits, ref.filter === 'sci') + (deg ? (mode === 'tex' ? '^\\circ' : '°') : '');
   if (v === undefined || v === null) return MISSING[mode];
   if (ref.filter === 'angle' || ref.filter === 'axis') {
-    if (!isNumberList(v) || v.length !== 4) return MISSING[mode];
+    if (!isNums(v) || v.length !== 4) return MISSING[mode];
     if (ref.filter === 'angle') return formatNumber(quatAngleDeg(v), mode, digits) + (mode === 'tex' ? '^\\circ' : '°');
     return formatList(snapTiny(quatAxis(v)).map((x) => num(x)), mode, inline);
   }
@@ -85,8 +84,8 @@ export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>,
   if (typeof v === 'number') return num(v, deg);
   if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : v ? 'yes' : 'no';
   if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : v;
-  if (isNumberList(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode, inline);
-  if (Array.isArray(v) && v.every(isNumberList)) return formatMatrix(snapTinyMatrix(v as number[][]).map((row) => row.map((x) => num(x, deg))), mode, inline);
+  if (isNums(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode, inline);
+  if (Array.isArray(v) && v.every(isNums)) return formatMatrix(snapTinyMatrix(v as number[][]).map((row) => row.map((x) => num(x, deg))), mode, inline);
   return MISSING[mode];
 }
 

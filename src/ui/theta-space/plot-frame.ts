@@ -39,7 +39,7 @@ function div(cls: string): HTMLDivElement {
 }
 
 /** A tick label as the axis shows it: degrees for a rotation, metres to 2 decimals otherwise. */
-export function tickLabel(v: number, angle: boolean): string {
+function tickLabel(v: number, angle: boolean): string {
   return angle ? degrees(v) : v.toFixed(2);
 }
 
