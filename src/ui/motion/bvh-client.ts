@@ -24,7 +24,9 @@ export interface BvhClient {
   /**
    * The clip as a BVH file: written on the main thread when small, in the worker when
    * its text would pass the same threshold (about 10 bytes a value), so a 100 MB
-   * export does not freeze the page. Rejects with the writer's message.
+   * export does not freeze the page. Rejects with the writer's message. Takes
+   * ownership of `clip.motion`: the worker path transfers its buffer (it is left
+   * detached, length 0), so pass a clip made for the export (clipFromMotion's is).
    */
   writeFile(clip: BvhClip): Promise<Blob>;
   dispose(): void;
@@ -100,7 +102,9 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
         try { return Promise.resolve(new Blob([writeBvh(clip)], { type: 'text/plain' })); } catch (err) { return Promise.reject(err as Error); }
       }
       const id = nextId++;
-      const motion = Float64Array.from(clip.motion);
+      // writeFile owns clip.motion (see BvhClient): its buffer goes to the worker as it is,
+      // without a copy of what may be 10⁷ values; the caller's clip is not read again.
+      const { motion } = clip;
       return new Promise<Blob>((resolve, reject) => {
         writes.set(id, { resolve, reject });
         const req: BvhWorkerRequest = { type: 'write', id, specs: clipSpecs(clip), motion, frameCount: clip.frameCount, frameTime: clip.frameTime };
