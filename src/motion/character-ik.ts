@@ -94,7 +94,11 @@ export class IkSession {
   /** The pose the session started from, and the current solution. */
   readonly start: Float64Array;
   readonly theta: Float64Array;
-  /** 0 … dofCount − 1, for unwrapTurns over the whole pose. */
+  /**
+   * 0 … dofCount − 1, for unwrapTurns over the whole pose. Not just problem.dofs: with a
+   * pinned base the root follows (followRoot writes its rotation channels, which are no
+   * columns of J), and dragging round a planted foot turns those by whole turns too.
+   */
   private readonly everyDof: Int32Array;
   readonly choice: SolverChoice;
   private readonly fk: FkState;

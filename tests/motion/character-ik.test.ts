@@ -77,6 +77,23 @@ describe('IkSession.dragTo', () => {
     }
   });
 
+  it('keeps the root\'s rotations, which follow a planted foot, within half a turn of the frame\'s own angles', () => {
+    const theta0 = frameView(walk, 3);
+    const hand0 = pos(theta0, 'LeftHand');
+    const session = new IkSession(s, theta0, { effector: J('LeftHand'), pins: [J('LeftFoot')] }, { solver: lm });
+    const root = session.problem.root;
+    // The root's rotations are not columns of J: followRoot writes them, here through several turns.
+    const rootRotations = s.dofs.filter((d) => d.joint === root && d.kind === 'rotation');
+    expect(rootRotations.some((d) => session.problem.dofs.includes(d.index))).toBe(false);
+    // Targets round the body, some out of reach, so the body spins about the planted foot.
+    for (let i = 0; i < 30; i++) {
+      const a = (i / 40) * 2 * Math.PI, r = 0.3 + (1.2 * ((i * 37) % 11)) / 11;
+      session.dragTo([hand0[0] + r * Math.cos(a), hand0[1] + 0.8 * Math.sin(1.3 * a), hand0[2] + r * Math.sin(a)]);
+      expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(pos(theta0, 'LeftFoot'), 1e-9);
+      for (const d of rootRotations) expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
+    }
+  });
+
   it('resets to the start pose and refuses a non-finite target', () => {
     const theta0 = frameView(walk, 0);
     const session = new IkSession(s, theta0, { effector: J('RightFoot') }, { solver: lm });
