@@ -153,10 +153,12 @@ export class ChainScene {
     this.viewport.requestRender();
   }
 
-  /** Dots at points[3i…3i+2], i < count, each in colours[i]; count 0 hides them. */
-  setPoints(points: ArrayLike<number>, colours: readonly string[], count: number): void {
-    this.cloud.set(points, colours, count);
-    this.viewport.requestRender();
+  /**
+   * Dots at points[3i…3i+2], i < count, each in colours[i] (0xrrggbb); count 0 hides
+   * them. The same arrays again write only the dots not shown yet (PointCloud.set).
+   */
+  setPoints(points: ArrayLike<number>, colours: ArrayLike<number>, count: number): void {
+    if (this.cloud.set(points, colours, count)) this.viewport.requestRender();
   }
 
   /**
@@ -184,9 +186,16 @@ export class ChainScene {
 
   /** A world point in CSS pixels relative to the canvas's top-left corner. */
   toScreen(x: number, y: number, z: number): { x: number; y: number } {
+    return this.toScreenIn(this.viewport.canvas.getBoundingClientRect(), x, y, z);
+  }
+
+  /**
+   * toScreen for a canvas of the given size: read the size once for many points, as
+   * each getBoundingClientRect after a style write forces a layout.
+   */
+  toScreenIn(size: { readonly width: number; readonly height: number }, x: number, y: number, z: number): { x: number; y: number } {
     _v.set(x, y, z).project(this.viewport.camera);
-    const r = this.viewport.canvas.getBoundingClientRect();
-    return { x: ((_v.x + 1) / 2) * r.width, y: ((1 - _v.y) / 2) * r.height };
+    return { x: ((_v.x + 1) / 2) * size.width, y: ((1 - _v.y) / 2) * size.height };
   }
 
   distinctColours(): number { return this.viewport.distinctColours(); }

@@ -4,12 +4,68 @@
  * projection the scene provides. A chain of more than a dozen joints would be covered
  * by its names, so there only the base and the effector are named.
  *
- *   const labels = new JointLabels(stage, skeleton, effector, (x, y, z) => scene.toScreen(x, y, z));
- *   labels.place(fk.p);   // after a pose change and on every drawn frame (the camera may have moved)
+ *   const labels = new JointLabels(stage, skeleton, effector, scene);   // a ChainScene
+ *   labels.place(fk.p);   // after a pose change, and on every animation-frame tick (cheap when nothing moved)
+ *
+ * ViewWatch is the check both this and the lesson figure (lesson-view/scene-host.ts) use
+ * to place HTML over the canvas only when the camera or the canvas size changed.
  */
 import type { Skeleton } from '../kinematics/skeleton';
 
-export type ToScreen = (x: number, y: number, z: number) => { x: number; y: number };
+/** What ViewWatch reads of a camera (a three.js PerspectiveCamera fits; no three.js import here). */
+export interface WatchedCamera {
+  readonly matrixWorld: { readonly elements: ArrayLike<number> };
+  readonly projectionMatrix: { readonly elements: ArrayLike<number> };
+  updateMatrixWorld(): void;
+}
+
+/** A canvas size in CSS pixels. */
+export interface ScreenSize { readonly width: number; readonly height: number }
+
+/**
+ * Remembers the camera's view matrix, its projection's scale and the canvas size it
+ * last saw, so that work placing HTML over a 3D view can be skipped on the many
+ * animation-frame ticks where none of them changed.
+ */
+export class ViewWatch {
+  /** The view matrix (16), the canvas width and height, then P[0] and P[5] (they change with the aspect). */
+  private readonly last = new Float64Array(20);
+  private seen = false;
+
+  /** True when a size was seen before and (width, height) differs from it. Does not remember it. */
+  resized(width: number, height: number): boolean {
+    const last = this.last;
+    return last[16] !== 0 && (last[16] !== width || last[17] !== height);
+  }
+
+  /**
+   * True on the first call and whenever the camera's view, its projection's scale or
+   * the canvas size differ from the last call's; remembers what it saw.
+   */
+  changed(camera: WatchedCamera, width: number, height: number): boolean {
+    camera.updateMatrixWorld();
+    const m = camera.matrixWorld.elements;
+    const P = camera.projectionMatrix.elements;
+    const last = this.last;
+    let moved = !this.seen || last[16] !== width || last[17] !== height || last[18] !== P[0] || last[19] !== P[5];
+    for (let i = 0; i < 16 && !moved; i++) moved = last[i] !== m[i];
+    if (!moved) return false;
+    for (let i = 0; i < 16; i++) last[i] = m[i];
+    last[16] = width;
+    last[17] = height;
+    last[18] = P[0];
+    last[19] = P[5];
+    this.seen = true;
+    return true;
+  }
+}
+
+/** What the labels need of the scene (a ChainScene fits). */
+export interface LabelScene {
+  readonly viewport: { readonly camera: WatchedCamera; readonly canvas: Element };
+  /** A world point in CSS pixels from the canvas's top-left corner, for a canvas of `size`. */
+  toScreenIn(size: ScreenSize, x: number, y: number, z: number): { x: number; y: number };
+}
 
 /** More joints than this and only the base and the effector keep a name. */
 const CROWDED = 12;
@@ -17,8 +73,11 @@ const CROWDED = 12;
 export class JointLabels {
   readonly element = document.createElement('div');
   private readonly labels: { el: HTMLElement; joint: number; at: string }[] = [];
+  private readonly view = new ViewWatch();
+  /** The labelled joints' positions at the last place, 3 per label (NaN before the first). */
+  private readonly placedAt: Float64Array;
 
-  constructor(host: HTMLElement, skeleton: Skeleton, effector: number, private readonly toScreen: ToScreen) {
+  constructor(host: HTMLElement, skeleton: Skeleton, effector: number, private readonly scene: LabelScene) {
     this.element.className = 'joint-labels';
     this.element.setAttribute('aria-hidden', 'true');
     const crowded = skeleton.jointCount > CROWDED;
@@ -30,20 +89,47 @@ export class JointLabels {
       this.element.appendChild(el);
       this.labels.push({ el, joint: j.index, at: '' });
     }
+    this.placedAt = new Float64Array(3 * this.labels.length).fill(NaN);
     host.appendChild(this.element);
   }
 
   set visible(v: boolean) { this.element.hidden = !v; }
   get visible(): boolean { return !this.element.hidden; }
 
-  /** Moves each label beside its joint at world positions p (3 per joint); writes only what moved. */
+  /**
+   * Moves each label beside its joint at world positions p (3 per joint). Returns at
+   * once unless the camera, the canvas size or a labelled joint moved since the last
+   * place; reads the canvas size once (each read may force a layout) and writes only
+   * the transforms that changed. While hidden nothing is placed, and what was last
+   * placed is still what the labels show, so showing them again needs no forced place.
+   */
   place(p: ArrayLike<number>): void {
     if (this.element.hidden) return;
+    const { camera, canvas } = this.scene.viewport;
+    const r = canvas.getBoundingClientRect();
+    // Both checks run: each remembers what it saw.
+    const viewMoved = this.view.changed(camera, r.width, r.height);
+    const poseMoved = this.poseChanged(p);
+    if (!viewMoved && !poseMoved) return;
     for (const l of this.labels) {
-      const s = this.toScreen(p[3 * l.joint], p[3 * l.joint + 1], p[3 * l.joint + 2]);
+      const s = this.scene.toScreenIn(r, p[3 * l.joint], p[3 * l.joint + 1], p[3 * l.joint + 2]);
       const at = `translate(${Math.round(s.x + 10)}px, ${Math.round(s.y - 24)}px)`;
       if (at !== l.at) { l.el.style.transform = at; l.at = at; }
     }
+  }
+
+  /** Whether a labelled joint's position differs from the last place's; remembers the new ones. */
+  private poseChanged(p: ArrayLike<number>): boolean {
+    const q = this.placedAt;
+    let moved = false;
+    for (let i = 0; i < this.labels.length; i++) {
+      const j = this.labels[i].joint;
+      for (let k = 0; k < 3; k++) {
+        const v = p[3 * j + k];
+        if (q[3 * i + k] !== v) { q[3 * i + k] = v; moved = true; }
+      }
+    }
+    return moved;
   }
 
   /** The names shown, in joint order (for tests). */

@@ -191,10 +191,11 @@ class Playground {
       },
     });
     stage.insertBefore(this.scene.viewport.canvas, hud);
-    this.labels = new JointLabels(stage, skeleton, preset.effector, (x, y, z) => this.scene.toScreen(x, y, z));
+    this.labels = new JointLabels(stage, skeleton, preset.effector, this.scene);
     this.scene.viewport.canvas.addEventListener('keydown', (e) => this.onCanvasKey(e));
     this.unsubscribe = this.scene.onFrame((now) => this.frame(now));
-    // Each drawn frame may follow a camera move or a new pose: the names follow the joints.
+    // Runs on every animation-frame tick, drawn or not: the names follow the joints after a
+    // camera move or a new pose, and place returns at once when neither changed.
     this.unsubscribeLabels = this.scene.onFrame(() => { this.labels.place(this.fk.p); return false; });
 
     // ---- panels ----

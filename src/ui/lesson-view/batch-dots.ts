@@ -11,8 +11,10 @@ import { methodColors } from '../race/method-colors';
 export interface BatchDots {
   /** 3 per target: the first effector's target point. */
   readonly points: Float64Array;
-  /** Per target, batchDotColour of the methods that did not converge on it. */
+  /** Per target, batchDotColour of the methods that did not converge on it (the legend reads these). */
   readonly colours: readonly string[];
+  /** The same colours as numbers 0xrrggbb, for the scene's dots (parsed once per batch, not per cursor move). */
+  readonly rgb: Uint32Array;
 }
 
 /**
@@ -24,6 +26,12 @@ export function batchDotColour(missedBy: readonly SolverKind[]): string {
   return missedBy.length === 1 ? methodColors[missedBy[0]] : palette.step;
 }
 
+/** '#rrggbb' as the number 0xrrggbb. */
+export function hexColour(colour: string): number {
+  if (!/^#[0-9a-f]{6}$/i.test(colour)) throw new Error(`batch dot colour "${colour}": expected #rrggbb`);
+  return parseInt(colour.slice(1), 16);
+}
+
 const cache = new WeakMap<BatchResult, BatchDots>();
 
 export function batchDots(batch: BatchResult): BatchDots {
@@ -32,11 +40,18 @@ export function batchDots(batch: BatchResult): BatchDots {
   const m = batch.targets.length / Math.max(batch.count, 1);
   const points = new Float64Array(3 * batch.count);
   const colours: string[] = [];
+  const rgb = new Uint32Array(batch.count);
+  // A handful of distinct colours: each is parsed once.
+  const parsed = new Map<string, number>();
   for (let t = 0; t < batch.count; t++) {
     points.set(batch.targets.subarray(t * m, t * m + 3), 3 * t);
-    colours.push(batchDotColour(batch.solvers.filter((sv) => sv.status[t] !== 'converged').map((sv) => sv.kind)));
+    const c = batchDotColour(batch.solvers.filter((sv) => sv.status[t] !== 'converged').map((sv) => sv.kind));
+    colours.push(c);
+    let v = parsed.get(c);
+    if (v === undefined) { v = hexColour(c); parsed.set(c, v); }
+    rgb[t] = v;
   }
-  dots = { points, colours };
+  dots = { points, colours, rgb };
   cache.set(batch, dots);
   return dots;
 }

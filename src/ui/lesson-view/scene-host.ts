@@ -16,6 +16,7 @@ import { textNumber } from '../tex';
 import { layoutLabels } from '../label-layout';
 import { methodColors } from '../race/method-colors';
 import { batchDots } from './batch-dots';
+import { ViewWatch } from '../joint-labels';
 
 export interface SceneEvents {
   /** The student dragged the target to (x, y, z); `done` when the drag ended. */
@@ -28,11 +29,14 @@ export function isPlanar(skeleton: Skeleton): boolean {
     && skeleton.joints.every((j) => Math.abs(j.offset[2]) < 1e-12);
 }
 
+/** The empty points and colours of a step without a batch. */
+const NO_POINTS = new Float64Array(0);
+
 const DIRECTIONS: Record<string, [number, number, number]> = {
   front: [0, 0, 1], side: [1, 0, 0], top: [0, 1, 0.01], iso: [1.1, 0.7, 1.6],
 };
 
-interface Label { el: HTMLElement; joint: number; special?: string; w?: number; h?: number }
+interface Label { el: HTMLElement; joint: number; special?: string; hl: boolean; w?: number; h?: number }
 
 
 export class LessonScene {
@@ -51,7 +55,7 @@ export class LessonScene {
   private labels: Label[] = [];
   private readonly rings: HTMLElement[] = [];
   private readonly unsubscribe: () => void;
-  private readonly lastCamera = new Float64Array(20);
+  private readonly view = new ViewWatch();
   private cameraKey = '';
   private target: [number, number, number] | null = null;
   private effector: number;
@@ -177,11 +181,13 @@ export class LessonScene {
    */
   private showBatchTargets(trace: LessonTrace, e: TraceEvent | undefined): void {
     const batch = trace.kind === 'batch' ? trace.batch : undefined;
-    if (!batch || !e) { this.scene.setPoints([], [], 0); this.batchTargetsShown = 0; return; }
+    // No dots: the cloud returns at once when it shows none already (every non-batch step).
+    if (!batch || !e) { this.scene.setPoints(NO_POINTS, NO_POINTS, 0); this.batchTargetsShown = 0; return; }
     const dots = batchDots(batch);
     const index = typeof (e as { index?: unknown }).index === 'number' ? (e as unknown as { index: number }).index : 0;
     this.batchTargetsShown = Math.min(index, batch.count);
-    this.scene.setPoints(dots.points, dots.colours, this.batchTargetsShown);
+    // The same arrays for the whole batch: a cursor step forward writes only the new dots.
+    this.scene.setPoints(dots.points, dots.rgb, this.batchTargetsShown);
   }
 
   /** Labels and highlight rings, rebuilt per step (a handful of elements). */
@@ -215,15 +221,19 @@ export class LessonScene {
         : j.name;
       if (j.index > fkJoint) el.title = 'not computed yet';
       this.layer.appendChild(el);
-      this.labels.push({ el, joint: j.index });
+      this.labels.push({ el, joint: j.index, hl: isHl });
     });
     if (this.target && this.scene.handle.object.visible && (wantNames || hl.has('target'))) {
       const el = document.createElement('div');
       el.className = 'lv-label target' + (hl.has('target') ? ' hl' : '');
       el.textContent = 'target x̃';
       this.layer.appendChild(el);
-      this.labels.push({ el, joint: -1, special: 'target' });
+      this.labels.push({ el, joint: -1, special: 'target', hl: hl.has('target') });
     }
+    // Highlighted names first, so they keep their usual spot; the others step aside
+    // (label-layout.ts). Ordered once here (a stable sort keeps the rest in joint order),
+    // not on every camera move; the DOM order, and so what is drawn on top, is unchanged.
+    this.labels.sort((a, b) => Number(b.hl) - Number(a.hl));
     for (const name of highlights) {
       const joint = name === 'effector' ? this.effector : name === 'base' || name === 'origin' ? 0 : this.skeleton.joints.findIndex((j) => j.name === name);
       if (joint < 0 && name !== 'target') continue;
@@ -252,11 +262,11 @@ export class LessonScene {
   }
 
   private place(): void {
-    // Highlighted names first, so they keep their usual spot; the others step aside (label-layout.ts).
-    const order = [...this.labels].sort((a, b) => Number(b.el.classList.contains('hl')) - Number(a.el.classList.contains('hl')));
+    // this.labels is in layout order already: highlighted first (buildLabels).
+    const order = this.labels;
     const spots = layoutLabels(order.map((l) => {
-      // A label's size is read once (its text is fixed until the next buildLabels).
-      if (!l.w || l.h === undefined) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
+      // A label's size is read once (its text is fixed until the next buildLabels), even when it is 0.
+      if (l.w === undefined || l.h === undefined) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
       const s = this.screenOf(l.special === 'target' ? -1 : l.joint);
       return { x: s.x, y: s.y, w: l.w, h: l.h };
     }));
@@ -273,25 +283,12 @@ export class LessonScene {
 
   /** Re-places the labels when the camera or the canvas size changed (checked once per frame). */
   private placeIfMoved(): void {
-    const cam = this.scene.viewport.camera;
-    cam.updateMatrixWorld();
-    const m = cam.matrixWorld.elements;
-    const P = cam.projectionMatrix.elements;
     const c = this.canvas;
-    const last = this.lastCamera;
-    // The view matrix, the canvas size and the projection's scale (the aspect changes after a resize).
-    const resized = last[16] !== c.clientWidth || last[17] !== c.clientHeight;
+    const w = c.clientWidth, h = c.clientHeight;
     // A new size (the θ-space panel opened, the window changed): frame the same content again.
-    if (resized && last[16] !== 0 && this.framing) this.applyFrame(this.framing.cam, this.framing.box);
-    let moved = resized || last[18] !== P[0] || last[19] !== P[5];
-    for (let i = 0; i < 16 && !moved; i++) moved = last[i] !== m[i];
-    if (!moved) return;
-    for (let i = 0; i < 16; i++) last[i] = m[i];
-    last[16] = c.clientWidth;
-    last[17] = c.clientHeight;
-    last[18] = P[0];
-    last[19] = P[5];
-    this.place();
+    if (this.view.resized(w, h) && this.framing) this.applyFrame(this.framing.cam, this.framing.box);
+    // The view matrix, the canvas size and the projection's scale (the aspect changes after a resize).
+    if (this.view.changed(this.scene.viewport.camera, w, h)) this.place();
   }
 
   /**
