@@ -157,3 +157,68 @@ export async function stopMainThreadTrace(browser: Browser, from: string, to: st
     longestCpu: Math.max(0, ...tasks.map((e) => (e.tdur ?? e.dur ?? 0) / 1000)),
   };
 }
+
+/** The performance.mark()s watchComputeWindow places at the start and the end of the compute window. */
+export const COMPUTE_MARKS = { from: 'kinelab:compute-from', to: 'kinelab:compute-to' } as const;
+
+/** Records every main-thread task over 50 ms from page load on (window.__tasks: [start, duration] in ms). */
+export async function watchLongTasks(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __tasks: [number, number][] };
+    w.__tasks = [];
+    new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+  });
+}
+
+/**
+ * The compute window, seen by the page itself from load on (a poll from the test could
+ * miss its start on a loaded machine): window.__from and mark COMPUTE_MARKS.from at the
+ * first data-state change that leaves an element matching `selector` 'computing';
+ * window.__to and COMPUTE_MARKS.to once at least `count` of them match and all are 'ready'.
+ */
+export async function watchComputeWindow(page: Page, selector: string, count = 1): Promise<void> {
+  await page.addInitScript(([sel, n, marks]) => {
+    const w = window as unknown as { __from: number; __to: number };
+    new MutationObserver(() => {
+      const els = [...document.querySelectorAll(sel)] as HTMLElement[];
+      if (!w.__from && els.some((x) => x.dataset.state === 'computing')) { w.__from = performance.now(); performance.mark(marks.from); }
+      if (w.__from && !w.__to && els.length >= n && els.every((x) => x.dataset.state === 'ready')) { w.__to = performance.now(); performance.mark(marks.to); }
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
+  }, [selector, count, COMPUTE_MARKS] as const);
+}
+
+/**
+ * Waits until the page's own observer has seen the end of the compute window, with one
+ * evaluate whose promise the page resolves: page.waitForFunction would poll from the
+ * test and add its own main-thread tasks (its injected script) to the window it measures.
+ */
+export function computeWindowEnd(page: Page): Promise<void> {
+  return page.evaluate(() => new Promise<void>((resolve, reject) => {
+    const w = window as unknown as { __to?: number };
+    const started = performance.now();
+    const tick = setInterval(() => {
+      if (w.__to) { clearInterval(tick); resolve(); } else if (performance.now() - started > 60_000) { clearInterval(tick); reject(new Error('the compute window did not end within 60 s')); }
+    }, 50);
+  }));
+}
+
+/**
+ * The longest task (watchLongTasks) that started inside the compute window
+ * (watchComputeWindow), 0 if none, and the window's length, ms. Tasks that start in the
+ * window count, so the one that handles the result and draws it does too; the route's
+ * start-up task, which asked for the result, is not computing and does not.
+ */
+export function longestInComputeWindow(page: Page): Promise<{ longest: number; span: number }> {
+  return page.evaluate(() => {
+    const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
+    return { longest: Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), span: w.__to - w.__from };
+  });
+}
+
+/**
+ * The longest task (watchLongTasks) that ran wholly inside [from, to) (performance.now() times); 0 if none.
+ * The task that delivers the result ends after `to` and is the result's own handling, not computing.
+ */
+export function longestBetween(page: Page, from: number, to: number): Promise<number> {
+  return page.evaluate(([a, b]) => Math.max(0, ...(window as unknown as { __tasks: [number, number][] }).__tasks.filter(([t, d]) => t >= a && t + d <= b).map(([, d]) => d)), [from, to]);
+}

@@ -6,7 +6,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
-import { launch, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchProblems, type Site } from './helpers';
+import { launch, longestBetween, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchLongTasks, watchProblems, type Site } from './helpers';
 
 
 let site: Site;
@@ -20,23 +20,6 @@ afterAll(async () => {
   await browser?.close();
   await site?.close();
 });
-
-/** Records every main-thread task over 50 ms from page load on (window.__tasks: [start, duration] in ms). */
-async function watchLongTasks(page: Page): Promise<void> {
-  await page.addInitScript(() => {
-    const w = window as unknown as { __tasks: [number, number][] };
-    w.__tasks = [];
-    new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
-  });
-}
-
-/**
- * The longest task that ran wholly inside [from, to) (performance.now() times); 0 if none.
- * The task that delivers the result ends after `to` and is the result's own handling, not computing.
- */
-export function longestBetween(page: Page, from: number, to: number): Promise<number> {
-  return page.evaluate(([a, b]) => Math.max(0, ...(window as unknown as { __tasks: [number, number][] }).__tasks.filter(([t, d]) => t >= a && t + d <= b).map(([, d]) => d)), [from, to]);
-}
 
 async function openRace(page: Page, query = ''): Promise<void> {
   await page.goto(`${site.url}#/race${query}`);

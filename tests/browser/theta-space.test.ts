@@ -8,7 +8,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
-import { launch, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchProblems, type Site } from './helpers';
+import {
+  COMPUTE_MARKS, computeWindowEnd, launch, longestInComputeWindow, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace,
+  watchComputeWindow, watchLongTasks, watchProblems, type Site,
+} from './helpers';
 
 
 let site: Site;
@@ -35,19 +38,6 @@ async function openTheta(page: Page, query: string): Promise<void> {
   await page.goto(`${site.url}#/theta-space?${query}`);
   await page.waitForFunction(() => (document.querySelector('.theta-space') as HTMLElement | null)?.dataset.state === 'ready', undefined, { timeout: 30_000 });
 }
-
-/**
- * Waits until the page's own observer has seen the end of the compute window, with one
- * evaluate whose promise the page resolves: page.waitForFunction would poll from the
- * test and add its own main-thread tasks (its injected script) to the window it measures.
- */
-const computeWindowEnd = (page: Page) => page.evaluate(() => new Promise<void>((resolve, reject) => {
-  const w = window as unknown as { __to?: number };
-  const started = performance.now();
-  const tick = setInterval(() => {
-    if (w.__to) { clearInterval(tick); resolve(); } else if (performance.now() - started > 60_000) { clearInterval(tick); reject(new Error('the compute window did not end within 60 s')); }
-  }, 50);
-}));
 
 describe('#/theta-space', () => {
   it('draws the worker\'s landscape and a path whose points follow the cursor', async () => {
@@ -129,32 +119,20 @@ describe('#/theta-space', () => {
 
   it('computes the 200 × 200 landscape in the worker without a main-thread task over 50 ms', async () => {
     const page = await browser.newPage({ viewport: { width: 1920, height: 1080 } });
-    await page.addInitScript(() => {
-      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-      w.__tasks = [];
-      new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
-      // The compute window: from the panel's first 'computing' to its 'ready' (the result drawn).
-      new MutationObserver((ms) => {
-        for (const m of ms) {
-          const state = (m.target as HTMLElement).dataset.state;
-          if (state === 'computing' && !w.__from) { w.__from = performance.now(); performance.mark('kinelab:compute-from'); }
-          if (state === 'ready' && !w.__to) { w.__to = performance.now(); performance.mark('kinelab:compute-to'); }
-        }
-      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
-    });
+    await watchLongTasks(page);
+    // The compute window: from the panel's first 'computing' to its 'ready' (the result drawn).
+    await watchComputeWindow(page, '.theta-space');
     const problems = watchProblems(page);
     await startMainThreadTrace(browser, page);
     await page.goto(`${site.url}#/theta-space?chain=arm2&solver=lm&scaling=marquardt`);
     await computeWindowEnd(page);
     // Let the task that drew the result end, so it is observed too.
     await page.waitForTimeout(300);
-    const traced = await stopMainThreadTrace(browser, 'kinelab:compute-from', 'kinelab:compute-to');
-    const [longest, span, status] = await page.evaluate(() => {
-      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-      // Tasks that start in the window, so the one that handles the result and draws it counts
-      // (the route's start-up task, which asked for the landscape, is not computing).
-      return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from, document.querySelector('.ts-status')!.textContent];
-    });
+    const traced = await stopMainThreadTrace(browser, COMPUTE_MARKS.from, COMPUTE_MARKS.to);
+    // Tasks that start in the window, so the one that handles the result and draws it counts
+    // (the route's start-up task, which asked for the landscape, is not computing).
+    const { longest, span } = await longestInComputeWindow(page);
+    const status = await page.$eval('.ts-status', (e) => e.textContent);
     console.log(`landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
     expect(status).toMatch(/^200 × 200 in \d+ ms/);
     expect(traced.count).toBeGreaterThan(0);
@@ -171,18 +149,9 @@ describe('#/theta-space', () => {
 describe('#/basin', () => {
   it('finishes both maps in the worker, LM converging from at least as many starts as GN, without blocking the page', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    await page.addInitScript(() => {
-      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-      w.__tasks = [];
-      new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
-      // The compute window, seen by the page itself (a poll from the test could miss its start
-      // on a loaded machine): from the first map's 'computing' until both are 'ready'.
-      new MutationObserver(() => {
-        const sides = [...document.querySelectorAll('.basin-side')] as HTMLElement[];
-        if (!w.__from && sides.some((x) => x.dataset.state === 'computing')) { w.__from = performance.now(); performance.mark('kinelab:compute-from'); }
-        if (w.__from && !w.__to && sides.length === 2 && sides.every((x) => x.dataset.state === 'ready')) { w.__to = performance.now(); performance.mark('kinelab:compute-to'); }
-      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
-    });
+    await watchLongTasks(page);
+    // The compute window: from the first map's 'computing' until both are 'ready'.
+    await watchComputeWindow(page, '.basin-side', 2);
     const problems = watchProblems(page);
     await startMainThreadTrace(browser, page);
     const t0 = Date.now();
@@ -191,17 +160,14 @@ describe('#/basin', () => {
     const wall = Date.now() - t0;
     // Let the task that painted the second map end, so it is observed too.
     await page.waitForTimeout(300);
-    const traced = await stopMainThreadTrace(browser, 'kinelab:compute-from', 'kinelab:compute-to');
+    const traced = await stopMainThreadTrace(browser, COMPUTE_MARKS.from, COMPUTE_MARKS.to);
     const success = await page.$$eval('.basin-side', (ss) => ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })));
     expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
     expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
     expect(success[1].rate).toBeGreaterThan(0.99);
     // Tasks that start in the window: progress, the first map's result and the second's (which
     // paint them) all count; the route's start-up task, which asked for the maps, does not.
-    const [longest, span] = await page.evaluate(() => {
-      const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-      return [Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), w.__to - w.__from];
-    });
+    const { longest, span } = await longestInComputeWindow(page);
     console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
     expect(traced.count).toBeGreaterThan(0);
     // As for the landscape: 50 ms of the page's own work at most, and never frozen.
