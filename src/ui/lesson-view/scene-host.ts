@@ -16,7 +16,7 @@ import { textNumber } from '../tex';
 import { layoutLabels } from '../label-layout';
 import { methodColors } from '../race/method-colors';
 import { batchDots } from './batch-dots';
-import { ViewWatch } from '../joint-labels';
+import { ViewWatch } from '../view-watch';
 
 export interface SceneEvents {
   /** The student dragged the target to (x, y, z); `done` when the drag ended. */
