@@ -6,6 +6,7 @@ export * from './linalg';
 export * from './kinematics';
 export * from './reroot';
 export * from './limits';
+export * from './work-bounds';
 export * from './wrap';
 export * from './jacobian';
 export * from './jacobian-fd';
