@@ -1,4 +1,5 @@
 export * from './units';
+export * from './magnitudes';
 export * from './quat';
 export * from './rotation';
 export * from './skeleton';
