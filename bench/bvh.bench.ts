@@ -16,7 +16,7 @@ import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { poseAtFrame, readBvh } from '../src/bvh';
 import { createFkState, forwardKinematics } from '../src/kinematics/fk';
 
-const walkText = readFileSync(new URL('../../shared/data/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
+const walkText = readFileSync(new URL('../tests/fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
 
 /** The walk's hierarchy with its motion repeated to `frames` frames. */
 function repeatedWalk(frames: number): string {

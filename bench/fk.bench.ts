@@ -19,7 +19,7 @@ import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { decodeClip, poseAtFrame, readBvh } from '../src/bvh';
 import { createFkState, fkFromLocal, forwardKinematics, localFromTheta, type FkState } from '../src/kinematics/fk';
 
-const text = readFileSync(new URL('../../shared/data/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
+const text = readFileSync(new URL('../tests/fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
 const clip = readBvh(text);
 const { skeleton, frameCount: F } = clip;
 const n = skeleton.jointCount;

@@ -1,11 +1,11 @@
 /**
- * The motion view in Chromium: a real file from ../shared/data/bvh opened by link
+ * The motion view in Chromium: a real file from tests/fixtures/bvh opened by link
  * plays; a malformed file shows its line while the previous motion stays; dragging
  * a hand of the built-in character with both feet pinned; export and re-open; a
  * 100 MB file loads in the worker without a long main-thread task; the per-frame JS
  * budget with live IK on one hand.
  *
- * The shared files are served (not copied) by a second small server with CORS, as
+ * The fixture files are served (not copied) by a second small server with CORS, as
  * any CORS-enabled host would serve them.
  */
 import { createServer, type Server } from 'node:http';
@@ -20,11 +20,11 @@ import { clipFromMotion } from '../../src/motion/bvh-motion';
 import { humanoidWalk } from '../../src/motion/humanoid-clips';
 import { createMotion } from '../../src/motion/motion';
 
-const SHARED = resolve('../shared/data/bvh');
+const SHARED = resolve('tests/fixtures/bvh');
 
 interface DataHost { url: string; close(): Promise<void> }
 
-/** Serves ../shared/data/bvh (read in place) and generated files, with CORS, on its own port. */
+/** Serves tests/fixtures/bvh (read in place) and generated files, with CORS, on its own port. */
 function serveData(extra: Map<string, string>): Promise<DataHost> {
   const server: Server = createServer(async (req, res) => {
     const name = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname).replace(/^\/+/, '');

@@ -6,7 +6,7 @@ import { poseAtFrame, readBvh } from '../../src/bvh';
 import { Scanner } from '../../src/bvh/scanner';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 
-const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
+const DATA = new URL('../fixtures/bvh/', import.meta.url);
 const walkText = readFileSync(new URL('games105_walk60.bvh', DATA), 'utf8');
 
 /** A small valid file; `body` replaces the hierarchy, `motion` the frame lines. */

@@ -4,7 +4,7 @@ import '../test-utils';
 import { ClipSampler, clipBounds, decodeClip, loadDecodedFrame, makeClip, poseAtFrame, readBvh, skeletonSize } from '../../src/bvh';
 import { createFkState, fkFromLocal, forwardKinematics, localFromTheta, quatAngleBetween, quatSlerp } from '../../src/kinematics';
 
-const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
+const DATA = new URL('../fixtures/bvh/', import.meta.url);
 const walk = readBvh(readFileSync(new URL('games105_walk60.bvh', DATA), 'utf8'));
 const run = readBvh(readFileSync(new URL('games105_run_forward.bvh', DATA), 'utf8'));
 

@@ -1,7 +1,7 @@
 /**
  * The independent check: three.js's own BVHLoader and scene graph are a second FK
  * implementation that no one here wrote. For every frame of every file in
- * ../shared/data/bvh, every bone's world position from three's AnimationMixer and
+ * tests/fixtures/bvh, every bone's world position from three's AnimationMixer and
  * updateMatrixWorld must match our forwardKinematics within 1e-5 of the skeleton's
  * size (three stores keyframes as float32, so it cannot agree to more).
  */
@@ -12,7 +12,7 @@ import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { poseAtFrame, readBvh, skeletonSize } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 
-const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
+const DATA = new URL('../fixtures/bvh/', import.meta.url);
 const files = readdirSync(DATA).filter((f) => f.endsWith('.bvh')).sort();
 
 describe('readBvh + forwardKinematics against three.js', () => {

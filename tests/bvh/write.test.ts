@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { CHANNEL_NAMES, makeClip, readBvh, writeBvh, type BvhClip, type BvhJointSpec, type ChannelName } from '../../src/bvh';
 
-const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
+const DATA = new URL('../fixtures/bvh/', import.meta.url);
 
 /** Everything that makes two clips the same clip. */
 function expectSameClip(a: BvhClip, b: BvhClip): void {
@@ -68,7 +68,7 @@ describe('writeBvh', () => {
     }), { seed: 42, numRuns: 300 });
   });
 
-  it('round-trips every file in ../shared/data/bvh', () => {
+  it('round-trips every file in tests/fixtures/bvh', () => {
     for (const f of ['games105_walk60', 'games105_idle', 'games105_run_forward', 'fairmotion_sinusoidal']) {
       const clip = readBvh(readFileSync(new URL(`${f}.bvh`, DATA), 'utf8'));
       expectSameClip(clip, readBvh(writeBvh(clip)));

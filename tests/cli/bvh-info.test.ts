@@ -7,7 +7,7 @@ import '../test-utils';
 import { main } from '../../src/cli/main';
 import { clipBounds, readBvh } from '../../src/bvh';
 
-const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
+const FILE = (name: string): string => fileURLToPath(new URL(`../fixtures/bvh/${name}`, import.meta.url));
 const WALK = FILE('games105_walk60.bvh');
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {

@@ -12,7 +12,7 @@ import { poseAtFrame, readBvh } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const walk = readBvh(readFileSync(WALK, 'utf8'));
 
 /** Runs `kinelab args…` in-process and captures what it prints. */

@@ -7,7 +7,7 @@ import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { seededRandom } from '../test-utils';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-main-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 

@@ -13,7 +13,7 @@ import { readTargets, TargetRunner } from '../../src/cli/commands/solve-targets'
 import { readBvh } from '../../src/bvh';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-threads-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 

@@ -12,7 +12,7 @@ import { createFkState, forwardKinematics } from '../../src/kinematics';
 import { readTargetsCsv } from '../../src/cli/commands/solve';
 import { JsonLines, numberText } from '../../src/cli/commands/solve-output';
 
-const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
+const FILE = (name: string): string => fileURLToPath(new URL(`../fixtures/bvh/${name}`, import.meta.url));
 const WALK = FILE('games105_walk60.bvh');
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-solve-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));

@@ -5,7 +5,7 @@ import { readBvh } from '../../src/bvh/read';
 import { motionFromClip } from '../../src/motion/bvh-motion';
 import { describeFailure, failureOf, motionFromPayload, parseBvhPayload } from '../../src/motion/bvh-load';
 
-const walkText = readFileSync('../shared/data/bvh/games105_walk60.bvh', 'utf8');
+const walkText = readFileSync('tests/fixtures/bvh/games105_walk60.bvh', 'utf8');
 
 describe('parseBvhPayload', () => {
   it('gives the same motion as reading the clip and converting it, through plain specs', () => {

@@ -9,7 +9,7 @@ import { builtInMotion } from '../../src/motion/builtins';
 import { createMotion } from '../../src/motion/motion';
 import { createSkeleton } from '../../src/kinematics/skeleton';
 
-const DATA = '../shared/data/bvh';
+const DATA = 'tests/fixtures/bvh';
 
 describe('motionFromClip', () => {
   it('turns the file values into θ: degrees to radians, positions as they are', () => {
@@ -34,7 +34,7 @@ describe('clipFromMotion', () => {
     expect(back.theta).toBeCloseToArray(walk.motion.theta, 1e-13);
   });
 
-  it('round-trips every real file in ../shared/data/bvh through export and re-open', () => {
+  it('round-trips every real file in tests/fixtures/bvh through export and re-open', () => {
     for (const file of ['games105_walk60.bvh', 'games105_idle.bvh', 'games105_run_forward.bvh', 'fairmotion_sinusoidal.bvh']) {
       const m = motionFromClip(readBvh(readFileSync(`${DATA}/${file}`, 'utf8')), file);
       const back = motionFromClip(readBvh(writeBvh(clipFromMotion(m))), file);

@@ -12,7 +12,7 @@ import { ClipTargetSolver, solveClipTargets, targetOnFrame } from '../../src/mot
 import { LAB_PRESETS, PresetError, resolvePreset } from '../../src/motion/lab-presets';
 import { humanoidSkeleton } from '../../src/motion/humanoid';
 
-const walk60 = motionFromClip(readBvh(readFileSync('../shared/data/bvh/games105_walk60.bvh', 'utf8')), 'walk60');
+const walk60 = motionFromClip(readBvh(readFileSync('tests/fixtures/bvh/games105_walk60.bvh', 'utf8')), 'walk60');
 
 describe('targetOnFrame', () => {
   it('mixes world, root-relative and clip-relative axes', () => {
@@ -89,7 +89,7 @@ describe('resolvePreset', () => {
   });
 
   it('names the joint a character lacks', () => {
-    const fair = motionFromClip(readBvh(readFileSync('../shared/data/bvh/fairmotion_sinusoidal.bvh', 'utf8')), 'f');
+    const fair = motionFromClip(readBvh(readFileSync('tests/fixtures/bvh/fairmotion_sinusoidal.bvh', 'utf8')), 'f');
     expect(() => resolvePreset(fair.skeleton, 'reach-waist-fixed')).toThrow(PresetError);
     expect(() => resolvePreset(fair.skeleton, 'reach-waist-fixed')).toThrow(/"RootJoint" or "Hips"/);
   });

@@ -5,7 +5,7 @@ import { findJoint } from '../../src/kinematics/skeleton';
 import { humanoidSkeleton } from '../../src/motion/humanoid';
 import { defaultBase, effectorCandidates, sideOfName } from '../../src/motion/joint-roles';
 
-const lab = readBvh(readFileSync('../shared/data/bvh/games105_walk60.bvh', 'utf8')).skeleton;
+const lab = readBvh(readFileSync('tests/fixtures/bvh/games105_walk60.bvh', 'utf8')).skeleton;
 
 describe('sideOfName', () => {
   it('reads the side from the usual spellings', () => {

@@ -77,7 +77,7 @@ describe('lm', () => {
   });
 
   it("solves a real BVH arm with 'local' (the root's ball follows its translations) and plain FK of θ agrees", () => {
-    const clip = readBvh(readFileSync(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url), 'utf8'));
+    const clip = readBvh(readFileSync(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8'));
     const theta0 = poseAtFrame(clip, 40);
     const problem = createProblem({ skeleton: clip.skeleton, effectors: [{ joint: 'lWrist', target: [0, 0, 0] }] });
     const fk = createFkState(clip.skeleton);

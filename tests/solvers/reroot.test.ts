@@ -13,7 +13,7 @@ import { poseAtFrame, readBvh } from '../../src/bvh';
 import { createFkState, forwardKinematics, freeJoint, createSkeleton, EULER_ORDERS, type Skeleton } from '../../src/kinematics';
 import { ballChain, randomSkeleton, randomTheta, seededRandom } from './test-problems';
 
-const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
+const DATA = new URL('../fixtures/bvh/', import.meta.url);
 
 /** three.js's scene graph as an independent FK: bones from BVHLoader, local transforms from θ. */
 function threeWorld(text: string, skeleton: Skeleton, theta: ArrayLike<number>): { positions: Vector3[]; quaternions: Quaternion[] } {
