@@ -92,7 +92,8 @@ export const ChainSchema = z.strictObject({
 });
 
 export const BvhSceneSchema = z.strictObject({
-  file: z.string().min(1).optional().describe('Path of a BVH file, relative to the lesson file (or set builtin).'),
+  file: z.string().min(1).optional().describe('Path of a *.bvh file in the lesson\'s folder or below it, relative to '
+    + 'the lesson file (no absolute path, no .., at most 16 MiB); or set builtin.'),
   builtin: oneOf(BUILTIN_CLIPS, 'built-in clip').optional()
     .describe('One of the project\'s own clips, written as BVH by its writer and read back by its reader (instead of file).'),
   frame: z.number().int().nonnegative().default(0).describe('The frame whose pose the step starts from.'),

@@ -4,38 +4,51 @@
  * runner, KaTeX, markdown-it, zod and yaml, which `kinelab --help` and the other
  * commands should not have to load.
  */
-import { readFileSync } from 'node:fs';
 import { dirname, relative, resolve } from 'node:path';
 import { checkLesson, sortIssues, type BvhLoader, type LessonIssue } from '../../lessons';
 import { lessonSolver } from '../../lessons/solvers';
 import { inspectNarration } from '../../ui/lesson/markdown';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
+import { bvhTooLargeMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES, notRegularMessage } from '../../lessons/bvh-path';
+import { lessonTooLargeMessage, MAX_LESSON_BYTES } from '../../lessons/limits';
+import { readRegularFile, realPathInside, type ReadRules } from './lesson-check-files';
 
 export { formatIssue } from '../../lessons';
 
-/** Reads BVH scenes from files relative to the lesson, each file parsed once. */
+/**
+ * Reads BVH scenes from files in the lesson's folder (lessonBvhPath says which paths
+ * qualify), each file parsed once.
+ */
 function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoader {
   return (file) => {
-    const path = resolve(dirname(lessonFile), file);
-    let clip = clips.get(path);
+    const folder = dirname(lessonFile);
+    const path = resolve(folder, lessonBvhPath(file));
+    const shown = relative(process.cwd(), path) || path;
+    const real = realPathInside(folder, path, shown);
+    let clip = clips.get(real);
     if (!clip) {
-      let text: string;
-      try {
-        text = readFileSync(path, 'utf8');
-      } catch (err) {
-        throw new Error((err as NodeJS.ErrnoException).code === 'ENOENT' ? `no such file ${relative(process.cwd(), path) || path}` : (err as Error).message, { cause: err });
-      }
+      const text = readRegularFile(real, shown, {
+        maxBytes: MAX_LESSON_BVH_BYTES,
+        tooLarge: (bytes) => bvhTooLargeMessage(shown, bytes),
+        notRegular: (kind) => notRegularMessage(shown, kind),
+      });
       try {
         clip = readBvh(text);
       } catch (err) {
         throw new Error(`${file}: ${(err as Error).message}`, { cause: err });
       }
-      clips.set(path, clip);
+      clips.set(real, clip);
     }
     const c = clip;
     return { skeleton: c.skeleton, frameCount: c.frameCount, frameTime: c.frameTime, pose: (frame) => poseAtFrame(c, frame) };
   };
 }
+
+const LESSON_FILE_RULES: ReadRules = {
+  maxBytes: MAX_LESSON_BYTES,
+  tooLarge: lessonTooLargeMessage,
+  notRegular: (kind) => `this is ${kind}, not a regular file: a lesson is a Markdown file`,
+};
 
 export interface CheckSummary {
   readonly files: number;
@@ -51,9 +64,9 @@ export function checkLessonFiles(files: readonly string[]): CheckSummary {
   for (const file of files) {
     let text: string;
     try {
-      text = readFileSync(file, 'utf8');
+      text = readRegularFile(file, '', LESSON_FILE_RULES);
     } catch (err) {
-      issues.push({ file, line: 1, path: [], message: (err as NodeJS.ErrnoException).code === 'ENOENT' ? 'no such file' : (err as Error).message });
+      issues.push({ file, line: 1, path: [], message: (err as Error).message });
       continue;
     }
     let result;

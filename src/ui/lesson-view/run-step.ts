@@ -10,30 +10,33 @@
 import { formatIssue, runStep, StateError, type BvhLoader, type LessonStep, type StepRun, type StepState } from '../../lessons';
 import { lessonSolver } from '../../lessons/solvers';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
+import { bvhTooLargeMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES } from '../../lessons/bvh-path';
 import type { StepOverrides } from './link';
 
 const bvhFiles = import.meta.glob<string>('/lessons/**/*.bvh', { query: '?raw', import: 'default' });
 const clips = new Map<string, BvhClip>();
 
-/** "lessons/a/b.md" + "../c.bvh" → "/lessons/c.bvh". */
+/** "lessons/a/b.md" + "c/d.bvh" → "/lessons/a/c/d.bvh"; throws for a path a lesson may not load (bvh-path.ts). */
 function resolvePath(lessonFile: string, file: string): string {
-  const parts = ('/' + lessonFile).split('/').slice(0, -1);
-  for (const seg of file.split('/')) {
-    if (seg === '..') parts.pop();
-    else if (seg !== '.' && seg !== '') parts.push(seg);
-  }
-  return parts.join('/');
+  return `${('/' + lessonFile).split('/').slice(0, -1).join('/')}/${lessonBvhPath(file)}`;
 }
 
 /** Fetches and parses the BVH file a step's scene names (before runStep asks for it synchronously). */
 export async function prepareBvh(lessonFile: string, state: StepState): Promise<void> {
   const file = state.scene?.bvh?.file;
   if (!file) return;
-  const path = resolvePath(lessonFile, file);
+  let path: string;
+  try {
+    path = resolvePath(lessonFile, file);
+  } catch {
+    return; // the loader reports the refused path with its line
+  }
   if (clips.has(path)) return;
   const load = bvhFiles[path];
   if (!load) return; // the loader reports the missing file with its line
   const text = await load();
+  // UTF-16 length ≤ UTF-8 bytes, so a text this long is over the limit in bytes too.
+  if (text.length > MAX_LESSON_BVH_BYTES) throw new StateError(['scene', 'bvh', 'file'], bvhTooLargeMessage(path.slice(1)));
   try {
     clips.set(path, readBvh(text));
   } catch (err) {
