@@ -40,7 +40,8 @@ export function lessonBvhPath(file: string): string {
 
 /** The message for a path that resolves (through a symbolic link) to a place outside the lesson's folder. */
 export function leavesFolderMessage(shown: string): string {
-  return `${shown} leads out of the lesson's folder (a symbolic link): a lesson's BVH files live in its folder or below it`;
+  return `${shown} leads out of the lesson's folder (a symbolic link): `
+    + 'a lesson\'s BVH files live in its folder or below it';
 }
 
 /** The message for a path that names something other than a regular file. */

@@ -10,6 +10,7 @@ import { StateError } from './scene';
 import { SCENE_SPECIALS } from './schema';
 import { listNames, sortIssues, type LessonIssue, type Path } from './issues';
 import { lookupValue, parseLiveRef } from './values';
+import { MAX_LESSON_MATH_CHARS, type MathBudget } from './limits';
 
 /** What the narration renderer finds in a step's Markdown (src/ui/lesson supplies it). */
 export interface NarrationReport {
@@ -20,7 +21,8 @@ export interface NarrationReport {
 }
 
 export interface CheckOptions extends RunOptions {
-  readonly inspectNarration?: (markdown: string) => NarrationReport;
+  /** Typesetting draws on `budget`, which the check gives MAX_LESSON_MATH_CHARS per lesson. */
+  readonly inspectNarration?: (markdown: string, budget: MathBudget) => NarrationReport;
 }
 
 export interface CheckResult {
@@ -35,6 +37,7 @@ export function checkLesson(text: string, file: string, options: CheckOptions = 
   const runs: (StepRun | undefined)[] = [];
   if (!lesson) return { runs, issues: sortIssues(issues) };
   const cache = options.cache ?? new Map<string, StepRun>();
+  const budget: MathBudget = { left: MAX_LESSON_MATH_CHARS };
   for (const step of lesson.steps) {
     const fault = (path: Path, message: string) => issues.push({ file, line: step.lineOf(path), path, message });
     let run: StepRun | undefined;
@@ -49,7 +52,7 @@ export function checkLesson(text: string, file: string, options: CheckOptions = 
     checkNames(step, run, fault);
     for (const f of checkExpect(step.own.expect, run.trace, run.cursor)) fault(f.path, f.message);
     if (options.inspectNarration && step.narration.text) {
-      const report = options.inspectNarration(step.narration.text);
+      const report = options.inspectNarration(step.narration.text, budget);
       const at = (line: number) => step.narration.line + line;
       for (const p of report.problems) issues.push({ file, line: at(p.line), path: ['narration'], message: p.message });
       for (const r of report.refs) {

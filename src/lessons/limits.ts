@@ -13,3 +13,31 @@ export function lessonTooLargeMessage(bytes?: number): string {
   const size = bytes === undefined ? 'larger than' : `${bytes} bytes, over`;
   return `the file is ${size} the limit of ${MAX_LESSON_BYTES} bytes (256 KiB) for a lesson`;
 }
+
+/** The most steps in a lesson: 100 (real lessons have at most a dozen). */
+export const MAX_STEPS = 100;
+
+/** The longest narration of one step: 16,000 characters (real ones stay under 1,200). */
+export const MAX_NARRATION_CHARS = 16_000;
+
+/** The longest formula: 2,000 characters of TeX (real ones stay under 250). */
+export const MAX_FORMULA_CHARS = 2_000;
+
+/**
+ * The maths of a whole lesson: 8,000 characters of TeX (real lessons have at most 1,100).
+ * Typesetting costs about 60 µs a character, so this keeps a lesson's check near half a second.
+ */
+export const MAX_LESSON_MATH_CHARS = 8_000;
+
+/** What is left of a lesson's MAX_LESSON_MATH_CHARS while its steps are checked in order. */
+export interface MathBudget {
+  left: number;
+}
+
+/** Whether `text` is longer than MAX_LESSON_BYTES in UTF-8. */
+export function lessonTooLarge(text: string): boolean {
+  // A UTF-16 unit is 1 to 3 bytes in UTF-8, so only texts between a third of the limit and the limit need counting.
+  if (text.length > MAX_LESSON_BYTES) return true;
+  if (text.length * 3 <= MAX_LESSON_BYTES) return false;
+  return new TextEncoder().encode(text).byteLength > MAX_LESSON_BYTES;
+}

@@ -16,6 +16,7 @@
  * heading underline (write `## Heading`).
  */
 import type { LessonIssue } from './issues';
+import { lessonTooLarge, lessonTooLargeMessage, MAX_NARRATION_CHARS, MAX_STEPS } from './limits';
 
 export interface Block {
   readonly text: string;
@@ -45,8 +46,12 @@ const YAML_FENCE = /^(`{3,}|~{3,})[ \t]*ya?ml[ \t]*$/;
 
 /** Splits the text; faults in the file's structure are added to `issues`. */
 export function splitLesson(text: string, file: string, issues: LessonIssue[]): LessonSource {
-  const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
   const fault = (line: number, message: string) => issues.push({ file, line, path: [], message });
+  if (lessonTooLarge(text)) {
+    fault(1, lessonTooLargeMessage());
+    return { file, steps: [] };
+  }
+  const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
   if (!SEPARATOR.test(lines[0] ?? '')) {
     fault(1, 'a lesson starts with YAML front matter between two --- lines (id, title, summary, order)');
     return { file, steps: [] };
@@ -64,6 +69,8 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
   let start = end + 1;
   let fence: string | null = null;
   let fenceLine = -1;
+  // Where the last step ends: the file's end, or the separator that would start a step past MAX_STEPS.
+  let bodyEnd = lines.length;
   for (let i = start; i < lines.length; i++) {
     const l = lines[i];
     if (fence) {
@@ -73,11 +80,17 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
     const m = FENCE_OPEN.exec(l);
     if (m) { fence = m[1]; fenceLine = i; continue; }
     if (SEPARATOR.test(l)) {
+      if (chunks.length + 1 === MAX_STEPS) {
+        fault(i + 1, `a lesson has at most ${MAX_STEPS} steps (the limit), and step ${MAX_STEPS + 1} starts here: `
+          + 'split the lesson in two');
+        bodyEnd = i;
+        break;
+      }
       chunks.push({ start, end: i });
       start = i + 1;
     }
   }
-  chunks.push({ start, end: lines.length });
+  chunks.push({ start, end: bodyEnd });
 
   const steps: StepSource[] = [];
   for (const c of chunks) {
@@ -100,11 +113,16 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
         i = j + 1;
       }
     }
-    const narration: Block = { text: lines.slice(i, c.end).join('\n').trim(), line: firstNonBlank(lines, i, c.end) + 1 };
+    let narration: Block = { text: lines.slice(i, c.end).join('\n').trim(), line: firstNonBlank(lines, i, c.end) + 1 };
     if (!yaml && narration.text === '') {
       // A trailing separator at the very end of the file is harmless; anything else is a mistake.
       if (c.end === lines.length) continue;
       fault(c.start + 1, `step ${index + 1} is empty: give it a yaml block or narration, or remove the extra ---`);
+    }
+    if (narration.text.length > MAX_NARRATION_CHARS) {
+      fault(narration.line, `step ${index + 1}: the narration is ${narration.text.length} characters, over the limit `
+        + `of ${MAX_NARRATION_CHARS} for a step: split the step`);
+      narration = { text: '', line: narration.line };
     }
     steps.push({ index, line: c.start + 1, yaml, narration });
   }

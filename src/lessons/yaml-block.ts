@@ -4,6 +4,7 @@
  */
 import { isMap, isPair, isScalar, isSeq, LineCounter, parseDocument, type Document, type Node } from 'yaml';
 import type { Block } from './source';
+import { aliasFault, MAX_YAML_VALUES, tooDeep } from './yaml-limits';
 import type { LessonIssue, Path } from './issues';
 
 export interface YamlBlock {
@@ -17,6 +18,12 @@ export interface YamlBlock {
 }
 
 export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]): YamlBlock | undefined {
+  const deep = tooDeep(block.text);
+  if (deep) {
+    const line = block.line + (block.text.slice(0, deep.offset).match(/\n/g)?.length ?? 0);
+    issues.push({ file, line, path: [], message: `YAML: ${deep.message}` });
+    return undefined;
+  }
   const lineCounter = new LineCounter();
   const doc = parseDocument(block.text, { lineCounter, prettyErrors: false, uniqueKeys: true });
   const toFileLine = (offset: number) => block.line + lineCounter.linePos(offset).line - 1;
@@ -26,7 +33,19 @@ export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]
     issues.push({ file, line: toFileLine(first.pos[0]), path: [], message: `YAML: ${yamlMessage(first.message)}${hint(first.message)}` });
     return undefined;
   }
-  const value = doc.toJS({ maxAliasCount: 100 }) as unknown;
+  const aliases = aliasFault(doc);
+  if (aliases) {
+    issues.push({ file, line: toFileLine(aliases.offset), path: [], message: `YAML: ${aliases.message}` });
+    return undefined;
+  }
+  let value: unknown;
+  try {
+    value = doc.toJS({ maxAliasCount: MAX_YAML_VALUES }) as unknown;
+  } catch (err) {
+    // aliasFault has bounded what toJS multiplies; this keeps any other refusal of the yaml package located.
+    issues.push({ file, line: block.line, path: [], message: `YAML: ${(err as Error).message}` });
+    return undefined;
+  }
   return {
     value: value ?? {},
     line: block.line,

@@ -7,7 +7,9 @@ import { readRegularFile, realPathInside, type ReadRules } from '../../src/cli/c
 
 const posix = process.platform !== 'win32';
 let dir = '';
-const rules: ReadRules = { maxBytes: 8, tooLarge: (n) => `too large (${n ?? '?'})`, notRegular: (kind) => `not regular: ${kind}` };
+const rules: ReadRules = {
+  maxBytes: 8, tooLarge: (n) => `too large (${n ?? '?'})`, notRegular: (kind) => `not regular: ${kind}`,
+};
 
 beforeAll(() => {
   dir = mkdtempSync(join(tmpdir(), 'kinelab-files-'));
@@ -36,7 +38,8 @@ describe('readRegularFile', () => {
   });
 
   it.skipIf(!posix)('refuses a FIFO without opening it, so it never waits for a writer', () => {
-    expect(() => readRegularFile(join(dir, 'lessons/fifo.bvh'), 'f', rules)).toThrow('not regular: a FIFO (named pipe)');
+    expect(() => readRegularFile(join(dir, 'lessons/fifo.bvh'), 'f', rules))
+      .toThrow('not regular: a FIFO (named pipe)');
   });
 
   it('says "no such file" with the name it was given', () => {

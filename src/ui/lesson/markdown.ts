@@ -13,6 +13,7 @@
 import MarkdownIt, { type MarkdownIt as Md, type StateBlock, type StateInline, type Token } from 'markdown-it';
 import katex from 'katex';
 import { parseLiveRef, type LiveRef } from '../../lessons/values';
+import { MAX_FORMULA_CHARS, MAX_LESSON_MATH_CHARS, type MathBudget } from '../../lessons/limits';
 import { formatValue } from './format';
 
 /** The value of a live reference at the cursor (undefined shows as —). */
@@ -151,7 +152,15 @@ export function substituteTex(tex: string, values?: LiveValues, display = true):
   });
 }
 
+/** The refusal of a formula over MAX_FORMULA_CHARS, in lesson check and on the page alike. */
+export function formulaTooLongMessage(chars: number): string {
+  return `maths: the formula is ${chars} characters, over the limit of ${MAX_FORMULA_CHARS}: split it`;
+}
+
 function renderMath(tex: string, display: boolean, env: Env): string {
+  if (tex.length > MAX_FORMULA_CHARS) {
+    return `<span class="katex-error">${escapeHtml(formulaTooLongMessage(tex.length))}</span>`;
+  }
   const live = new RegExp(LIVE_IN_TEX.source).test(tex);
   const html = katex.renderToString(live ? substituteTex(tex, env.values, display) : tex, { ...KATEX_OPTIONS, displayMode: display });
   const tag = display ? 'div' : 'span';
@@ -209,14 +218,30 @@ export interface NarrationInspection {
   readonly problems: { readonly line: number; readonly message: string }[];
 }
 
-/** The live references and the maths faults of a narration, with 0-based lines (for `lesson check`). */
-export function inspectNarration(markdown: string): NarrationInspection {
+/**
+ * The live references and the maths faults of a narration, with 0-based lines (for `lesson check`).
+ * Typesetting draws on `budget` (the lesson's maths so far); past it, formulas are reported, not typeset.
+ */
+export function inspectNarration(markdown: string, budget?: MathBudget): NarrationInspection {
   const tokens = narrationMarkdown().parse(markdown, {});
   const refs: { text: string; line: number }[] = [];
   const problems: { line: number; message: string }[] = [];
   const lineIn = (base: number, content: string, offset: number) => base + (content.slice(0, offset).match(/\n/g)?.length ?? 0);
   const checkTex = (tex: string, display: boolean, line: number) => {
     for (const m of tex.matchAll(LIVE_IN_TEX)) refs.push({ text: m[1], line: lineIn(line, tex, m.index ?? 0) });
+    if (tex.length > MAX_FORMULA_CHARS) {
+      problems.push({ line, message: formulaTooLongMessage(tex.length) });
+      return;
+    }
+    if (budget) {
+      // Reported once, at the formula that passes the limit; the ones after it are not typeset.
+      if (budget.left >= 0 && tex.length > budget.left) {
+        problems.push({ line, message: `maths: the lesson's formulas pass the limit of ${MAX_LESSON_MATH_CHARS} `
+          + 'characters in all here: shorten them or split the lesson' });
+      }
+      budget.left -= tex.length;
+      if (budget.left < 0) return;
+    }
     try {
       katex.renderToString(substituteTex(tex, () => 1, display), { ...KATEX_OPTIONS, throwOnError: true, displayMode: display });
     } catch (err) {
