@@ -23,10 +23,24 @@ export function formatPath(path: Path): string {
   return out;
 }
 
-/** `file:line: field: message`, or `file:line: message` when no field is at fault. */
+// Characters that would break an issue over lines or reorder it on a terminal: C0 and C1 controls, DEL,
+// the Unicode line and paragraph separators, and the bidirectional embeddings, overrides and isolates.
+// eslint-disable-next-line no-control-regex -- control characters are what this escapes
+const UNSAFE = /[\u0000-\u001f\u007f-\u009f\u2028\u2029\u202a-\u202e\u2066-\u2069]/g;
+const ESCAPES: Record<string, string> = { '\n': '\\n', '\r': '\\r', '\t': '\\t' };
+
+/** The text with every character that could break or reorder a line written as an escape (\n, \u202e). */
+export function oneLine(text: string): string {
+  return text.replace(UNSAFE, (c) => ESCAPES[c] ?? `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+}
+
+/**
+ * `file:line: field: message`, or `file:line: message` when no field is at fault; always one line,
+ * whatever names from the lesson the message quotes.
+ */
 export function formatIssue(issue: LessonIssue): string {
   const field = formatPath(issue.path);
-  return `${issue.file}:${issue.line}: ${field ? `${field}: ` : ''}${issue.message}`;
+  return oneLine(`${issue.file}:${issue.line}: ${field ? `${field}: ` : ''}${issue.message}`);
 }
 
 /** The issues in file order (then line), each once. */
