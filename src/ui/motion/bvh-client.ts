@@ -10,6 +10,7 @@ import type { Motion } from '../../motion/motion';
 import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from './bvh-protocol';
 import { clipSpecs, type BvhClip } from '../../bvh/clip';
 import { writeBvh } from '../../bvh/write';
+import { fetchBvh } from './bvh-url';
 
 export type LoadResult = { readonly ok: true; readonly motion: Motion } | { readonly ok: false; readonly failure: LoadFailure };
 
@@ -121,13 +122,9 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
     },
     async openUrl(url, options) {
       const name = nameOfUrl(url);
-      let res: Response;
-      try {
-        res = await fetch(url);
-      } catch (err) {
-        return { ok: false, failure: { name, message: `could not fetch it (${err instanceof Error ? err.message : String(err)}); the host must allow cross-origin requests (CORS)` } };
-      }
-      if (!res.ok) return { ok: false, failure: { name, message: `could not fetch it: HTTP ${res.status} ${res.statusText}`.trim() } };
+      const fetched = await fetchBvh(url, location.href);
+      if (!fetched.ok) return { ok: false, failure: { name, message: fetched.message } };
+      const res = fetched.response;
       // Read the body here in chunks (the download does not block the page), then parse
       // a small file right away or hand the chunks to the worker without copying them.
       const total = Number(res.headers.get('content-length')) || 0;
