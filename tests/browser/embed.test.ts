@@ -1,23 +1,34 @@
 /**
  * Embed mode in an iframe, as a slide deck would use it: one figure and a one-line
  * bar, no top bar, and the postMessage API (goto by number or id, play, pause, get)
- * answering and reporting each step change to the page around it.
+ * answering and reporting each step change to the page around it. The deck is on
+ * another origin (another port of 127.0.0.1) and the embed's link names it with
+ * `parent=`; without it, the embed ignores that page and tells it nothing.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Frame, Page } from 'playwright-core';
 import { launch, watchProblems, type Site } from './helpers';
+import { hostPageHtml, serveHostPage, type HostServer } from './embed-host';
 // @ts-expect-error: a plain .mjs script without types
 import { serve } from '../../scripts/serve.mjs';
 
 let site: Site;
+let siteOrigin: string;
+let deck: HostServer;
 let browser: Browser;
 let page: Page;
 let frame: Frame;
 
 interface Message { type: string; step?: number; id?: string | null; count?: number; playing?: boolean; t?: number; message?: string; lesson?: string }
+interface Received { origin: string; data: Message }
 
-const messages = () => page.evaluate(() => (window as unknown as { got: unknown[] }).got) as Promise<Message[]>;
-const send = (m: unknown) => page.evaluate((msg) => (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, '*'), m);
+const receivedBy = (p: Page) => p.evaluate(() => (window as unknown as { got: unknown[] }).got) as Promise<Received[]>;
+const messages = async () => (await receivedBy(page)).map((m) => m.data);
+/** Posts to the embed as a deck should: to the site's origin, not to '*'. */
+const sendFrom = (p: Page, m: unknown) => p.evaluate(([msg, to]) => (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, to as string), [m, siteOrigin] as const);
+const send = (m: unknown) => sendFrom(page, m);
+const embedLink = (hash: string, parent: string | null = deck.origin) => `${site.url}${hash}${parent ? `&parent=${parent}` : ''}`;
+const childFrame = (p: Page) => p.waitForFunction(() => document.querySelector('iframe') !== null).then(() => p.frames().find((f) => f !== p.mainFrame())!);
 /** The newest message of a type, once it satisfies `ok`. */
 async function received(type: string, ok: (m: Message) => boolean = () => true): Promise<Message> {
   let found: Message | undefined;
@@ -29,16 +40,16 @@ async function received(type: string, ok: (m: Message) => boolean = () => true):
 }
 
 beforeAll(async () => {
-  [site, browser] = await Promise.all([serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch()]);
+  [site, browser, deck] = await Promise.all([serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch(), serveHostPage()]);
+  siteOrigin = new URL(site.url).origin;
   page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
-  // The host page listens before the frame loads, like a slide deck's script.
-  await page.setContent(`<!doctype html><script>window.got = []; addEventListener('message', (e) => got.push(e.data));</script>
-    <iframe src="${site.url}#/lesson/ccd/2?embed" width="800" height="500" title="Kinelab"></iframe>`);
-  frame = page.frames().find((f) => f !== page.mainFrame())!;
+  // The deck listens before the frame loads, like a slide deck's script.
+  await page.goto(deck.pageFor(embedLink('#/lesson/ccd/2?embed')));
+  frame = await childFrame(page);
 });
 afterAll(async () => {
   await browser?.close();
-  await site?.close();
+  await Promise.all([site?.close(), deck?.close()]);
 });
 
 describe('embed mode', () => {
@@ -50,6 +61,8 @@ describe('embed mode', () => {
     expect(await frame.locator('.lv-text').isHidden()).toBe(true);
     expect(await frame.locator('.viewport-canvas').isVisible()).toBe(true);
     expect(await frame.locator('.lv-open').getAttribute('href')).toMatch(/#\/lesson\/ccd\/2$/);
+    // Every message the deck got came from the embed's origin.
+    expect(new Set((await receivedBy(page)).map((m) => m.origin))).toEqual(new Set([siteOrigin]));
     expect(problems.filter((p) => !p.includes('GPU stall'))).toEqual([]);
   });
 
@@ -61,6 +74,8 @@ describe('embed mode', () => {
     await send({ type: 'kinelab:goto', step: 3, t: 0 });
     await send({ type: 'kinelab:get' });
     expect((await received('kinelab:state', (m) => m.t === 0)).step).toBe(3);
+    // The link the embed rewrites on each step still names its parent, for a reload.
+    expect(new URLSearchParams(frame.url().split('?').pop()).get('parent')).toBe(deck.origin);
   });
 
   it('plays and pauses the trace on request, and says what it cannot do', async () => {
@@ -77,7 +92,7 @@ describe('embed mode', () => {
   });
 
   it('shows the θ-space panel as its one figure with embed=theta-space', async () => {
-    await page.evaluate((src) => { (document.querySelector('iframe') as HTMLIFrameElement).src = src; }, `${site.url}#/lesson/gradient-descent/2?embed=theta-space`);
+    await page.evaluate((src) => { (document.querySelector('iframe') as HTMLIFrameElement).src = src; }, embedLink('#/lesson/gradient-descent/2?embed=theta-space'));
     await expect.poll(async () => {
       const f = page.frames().find((x) => x !== page.mainFrame())!;
       return f.locator('.theta-space[data-state="ready"]').count().catch(() => 0);
@@ -85,4 +100,46 @@ describe('embed mode', () => {
     const f = page.frames().find((x) => x !== page.mainFrame())!;
     expect(await f.locator('.lv-stage').isHidden()).toBe(true);
   }, 40_000);
+});
+
+describe('embed mode, origins', () => {
+  it('ignores a deck on another origin that its link does not name, and tells it nothing', async () => {
+    const other = await browser.newPage({ viewport: { width: 1000, height: 700 } });
+    await other.goto(deck.pageFor(embedLink('#/lesson/ccd/2?embed', null)));
+    const f = await childFrame(other);
+    await f.locator('.viewport-canvas').waitFor();
+    await expect.poll(() => f.locator('.lv-step-select').inputValue(), { timeout: 15_000 }).toBe('2');
+    await sendFrom(other, { type: 'kinelab:goto', step: 4 });
+    await sendFrom(other, { type: 'kinelab:get' });
+    const note = f.locator('.kl-embed-note');
+    await note.waitFor();
+    expect(await note.textContent()).toContain(`add &parent=${deck.origin}`);
+    await other.waitForTimeout(1000);
+    expect(await f.locator('.lv-step-select').inputValue()).toBe('2');
+    expect(await receivedBy(other)).toEqual([]);
+    await other.close();
+  });
+
+  it('obeys a page on its own origin without parent=', async () => {
+    const own = await browser.newPage({ viewport: { width: 1000, height: 700 } });
+    const hostUrl = `${siteOrigin}/deck.html`;
+    await own.route(`${hostUrl}*`, (r) => r.fulfill({ contentType: 'text/html', body: hostPageHtml() }));
+    await own.goto(`${hostUrl}?src=${encodeURIComponent(embedLink('#/lesson/ccd/2?embed', null))}`);
+    await expect.poll(async () => (await receivedBy(own)).some((m) => m.data.type === 'kinelab:ready'), { timeout: 15_000 }).toBe(true);
+    await sendFrom(own, { type: 'kinelab:goto', step: 5 });
+    await expect.poll(async () => (await receivedBy(own)).some((m) => m.data.type === 'kinelab:step' && m.data.step === 5), { timeout: 15_000 }).toBe(true);
+    await own.close();
+  });
+
+  it('says on the figure when parent= is not an origin, and then obeys only its own origin', async () => {
+    const other = await browser.newPage({ viewport: { width: 1000, height: 700 } });
+    await other.goto(deck.pageFor(embedLink('#/lesson/ccd/2?embed', `${deck.origin}/talk.html`)));
+    const f = await childFrame(other);
+    const note = f.locator('.kl-embed-note');
+    await note.waitFor();
+    expect(await note.textContent()).toMatch(/^Embed link: parent: expected an origin such as https:\/\/slides\.example\.org \(scheme:\/\/host\[:port\], no path\), got "http:\/\/127\.0\.0\.1:\d+\/talk\.html"/);
+    await other.screenshot({ path: 'test-results/embed-parent-note.png' });
+    expect(await receivedBy(other)).toEqual([]);
+    await other.close();
+  });
 });

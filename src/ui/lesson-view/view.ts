@@ -501,7 +501,7 @@ class LessonView {
     const hash = lessonHash(this.lesson.meta.id, i + 1, this.mode, overrides, this.figure);
     if (this.mode === 'embed') {
       // An embed keeps no history: the slide deck's back button is not ours.
-      history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
+      history.replaceState(history.state, '', `${location.pathname}${location.search}${this.embed?.link(hash) ?? hash}`);
       this.show(i, String(i + 1), overrides);
     } else this.ctx.navigate(hash);
   }
@@ -533,7 +533,7 @@ class LessonView {
     // from here would take the reader back.
     if (!this.linkIsOurs()) return;
     const hash = lessonHash(this.lesson.meta.id, this.index + 1, this.mode, this.overrides, this.figure);
-    history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
+    history.replaceState(history.state, '', `${location.pathname}${location.search}${this.embed?.link(hash) ?? hash}`);
   }
 
   // ---- cursor and playback ----
