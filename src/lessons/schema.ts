@@ -12,6 +12,10 @@
  */
 import * as z from 'zod';
 
+// No code generated with new Function: the page's Content-Security-Policy forbids eval, and zod's
+// test for it would itself be reported as a violation. Checking a lesson takes microseconds either way.
+z.config({ jitless: true });
+
 /** A list of choices whose error names what was given and what is allowed. */
 function oneOf<const T extends readonly [string, ...string[]]>(values: T, noun: string) {
   return z.enum(values, {

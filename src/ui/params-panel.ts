@@ -5,6 +5,8 @@
  * choices for the ones the lecture names.
  */
 import GUI, { type Controller } from 'lil-gui';
+// The page's Content-Security-Policy refuses injected <style>: lil-gui's stylesheet is bundled instead.
+import 'lil-gui/dist/lil-gui.css';
 import type { SolverKind } from '../trace/trace';
 import type { Overlay, OptionValue } from '../app/url-state';
 
@@ -105,7 +107,7 @@ export class ParamsPanel {
   private readonly controllers = new Map<string, Controller>();
 
   constructor(container: HTMLElement, private spec: ParamsPanelSpec, private readonly events: ParamsPanelEvents) {
-    this.gui = new GUI({ container, title: 'Parameters' });
+    this.gui = new GUI({ container, title: 'Parameters', injectStyles: false });
     const top = { chain: spec.chain, solver: spec.solver, limits: spec.limits };
     this.gui.add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id]))).name('chain').onChange((v: string) => events.onChain(v));
     this.gui.add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind]))).name('solver').onChange((v: SolverKind) => events.onSolver(v));
