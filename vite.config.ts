@@ -34,7 +34,7 @@ function contentSecurityPolicy(): Plugin {
     apply: 'build',
     transformIndexHtml(html) {
       const charset = /<meta charset="[^"]*"\s*\/?>/i.exec(html);
-      if (!charset) throw new Error('index.html has no <meta charset>: the Content-Security-Policy goes right after it');
+      if (!charset) throw new Error('index.html has no <meta charset>: the Content-Security-Policy goes after it');
       const at = charset.index + charset[0].length;
       const meta = `\n    <meta http-equiv="Content-Security-Policy" content="${CONTENT_SECURITY_POLICY}" />`;
       return html.slice(0, at) + meta + html.slice(at);

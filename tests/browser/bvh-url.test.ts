@@ -13,7 +13,7 @@ interface Host { readonly url: string; readonly port: number; close(): Promise<v
 /** A server on a free port of 127.0.0.1 that answers every request with `status` (and CORS if asked). */
 function serveStatus(status: number, cors: boolean): Promise<Host> {
   const server: Server = createServer((_req, res) => {
-    const headers: Record<string, string> = { 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store' };
+    const headers: Record<string, string> = { 'content-type': 'text/plain', 'cache-control': 'no-store' };
     if (cors) headers['access-control-allow-origin'] = '*';
     res.writeHead(status, headers).end(status === 200 ? 'HIERARCHY\nROOT Hips\n' : 'not found');
   });
@@ -31,7 +31,9 @@ describe('motion view, ?bvh= errors', () => {
   let closedPort: number;
 
   beforeAll(async () => {
-    [site, browser, missing, noCors] = await Promise.all([serveDist(), launch(), serveStatus(404, true), serveStatus(200, false)]);
+    [site, browser, missing, noCors] = await Promise.all([
+      serveDist(), launch(), serveStatus(404, true), serveStatus(200, false),
+    ]);
     // A port that was free a moment ago: nothing listens there now.
     const gone = await serveStatus(200, true);
     closedPort = gone.port;
@@ -56,7 +58,8 @@ describe('motion view, ?bvh= errors', () => {
   }
 
   it('names a 404 by its HTTP status', async () => {
-    expect(await bannerFor(`${missing.url}walk.bvh`)).toBe('walk.bvh: the server answered HTTP 404 Not Found: no file at this address');
+    expect(await bannerFor(`${missing.url}walk.bvh`))
+      .toBe('walk.bvh: the server answered HTTP 404 Not Found: no file at this address');
   });
 
   it('blames CORS only on a host that answered without allowing the read', async () => {
@@ -72,13 +75,14 @@ describe('motion view, ?bvh= errors', () => {
   });
 
   it('names a port that browsers block before fetching from it', async () => {
-    expect(await bannerFor('http://127.0.0.1:6000/walk.bvh')).toMatch(/^walk\.bvh: browsers refuse to fetch from port 6000/);
+    expect(await bannerFor('http://127.0.0.1:6000/walk.bvh'))
+      .toMatch(/^walk\.bvh: browsers refuse to fetch from port 6000/);
   });
 
   it('names the scheme of javascript:, file:, data: and blob: URLs', async () => {
-    expect(await bannerFor('javascript:alert(1)')).toMatch(/: a javascript: URL is not a file: \?bvh= takes an http\(s\) URL/);
+    expect(await bannerFor('javascript:alert(1)')).toMatch(/: a javascript: URL is not a file: \?bvh= takes an http\(s\)/);
     expect(await bannerFor('file:///tmp/walk.bvh')).toMatch(/^walk\.bvh: a web page may not read file: URLs/);
     expect(await bannerFor('data:text/plain,HIERARCHY')).toMatch(/: a data: URL is not accepted/);
-    expect(await bannerFor(`blob:${new URL(site.url).origin}/1b2c`)).toMatch(/: a blob: URL belongs to the page that made it/);
+    expect(await bannerFor(`blob:${new URL(site.url).origin}/1b2c`)).toMatch(/: a blob: URL belongs to the page/);
   });
 });

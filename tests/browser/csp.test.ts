@@ -61,12 +61,13 @@ describe('Content-Security-Policy', () => {
       style.textContent = 'body { border-top: 7px solid red; }';
       const script = document.createElement('script');
       script.textContent = 'window.ran = true;';
-      const link = Object.assign(document.createElement('link'), { rel: 'stylesheet', href: 'https://fonts.example/x.css' });
+      const link = Object.assign(document.createElement('link'), { rel: 'stylesheet', href: 'https://x.example/' });
       document.head.append(style, script, link);
       return { border: getComputedStyle(document.body).borderTopWidth, ran: 'ran' in window };
     });
     expect(applied).toEqual({ border: '0px', ran: false });
-    await expect.poll(() => violations.filter((v) => /^(style-src-elem|script-src-elem)/.test(v)).length).toBeGreaterThanOrEqual(3);
+    const refused = () => violations.filter((v) => /^(style-src-elem|script-src-elem)/.test(v)).length;
+    await expect.poll(refused).toBeGreaterThanOrEqual(3);
     await page.close();
   });
 

@@ -15,7 +15,8 @@ export function hostPageHtml(): string {
   addEventListener('message', (e) => got.push({ origin: e.origin, data: e.data }));
   addEventListener('DOMContentLoaded', () => {
     const f = document.createElement('iframe');
-    Object.assign(f, { width: 800, height: 500, title: 'Kinelab', src: new URLSearchParams(location.search).get('src') });
+    Object.assign(f, { width: 800, height: 500, title: 'Kinelab' });
+    f.src = new URLSearchParams(location.search).get('src');
     document.body.append(f);
   });
 </script>`;
@@ -28,6 +29,10 @@ export function serveHostPage(): Promise<HostServer> {
   return new Promise((ok) => server.listen(0, '127.0.0.1', () => {
     const { port } = server.address() as { port: number };
     const origin = `http://127.0.0.1:${port}`;
-    ok({ origin, pageFor: (src) => `${origin}/deck.html?src=${encodeURIComponent(src)}`, close: () => new Promise((done) => server.close(() => done())) });
+    ok({
+      origin,
+      pageFor: (src) => `${origin}/deck.html?src=${encodeURIComponent(src)}`,
+      close: () => new Promise((done) => server.close(() => done())),
+    });
   }));
 }

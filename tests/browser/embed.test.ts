@@ -25,10 +25,19 @@ interface Received { origin: string; data: Message }
 const receivedBy = (p: Page) => p.evaluate(() => (window as unknown as { got: unknown[] }).got) as Promise<Received[]>;
 const messages = async () => (await receivedBy(page)).map((m) => m.data);
 /** Posts to the embed as a deck should: to the site's origin, not to '*'. */
-const sendFrom = (p: Page, m: unknown) => p.evaluate(([msg, to]) => (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, to as string), [m, siteOrigin] as const);
+const sendFrom = (p: Page, m: unknown) => p.evaluate(([msg, to]) => {
+  (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, to as string);
+}, [m, siteOrigin] as const);
 const send = (m: unknown) => sendFrom(page, m);
+/** The embed's link, naming `parent` (the deck's origin unless told otherwise; null: none). */
 const embedLink = (hash: string, parent: string | null = deck.origin) => `${site.url}${hash}${parent ? `&parent=${parent}` : ''}`;
-const childFrame = (p: Page) => p.waitForFunction(() => document.querySelector('iframe') !== null).then(() => p.frames().find((f) => f !== p.mainFrame())!);
+async function childFrame(p: Page): Promise<Frame> {
+  await p.waitForFunction(() => document.querySelector('iframe') !== null);
+  return p.frames().find((f) => f !== p.mainFrame())!;
+}
+/** Whether a page around an embed has received a message of `type` that satisfies `ok`. */
+const got = (p: Page, type: string, ok: (m: Message) => boolean = () => true) => async () =>
+  (await receivedBy(p)).some((m) => m.data.type === type && ok(m.data));
 /** The newest message of a type, once it satisfies `ok`. */
 async function received(type: string, ok: (m: Message) => boolean = () => true): Promise<Message> {
   let found: Message | undefined;
@@ -40,7 +49,10 @@ async function received(type: string, ok: (m: Message) => boolean = () => true):
 }
 
 beforeAll(async () => {
-  [site, browser, deck] = await Promise.all([serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch(), serveHostPage()]);
+  const dist = process.env.KINELAB_DIST ?? 'dist';
+  [site, browser, deck] = await Promise.all([
+    serve({ dir: dist, base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch(), serveHostPage(),
+  ]);
   siteOrigin = new URL(site.url).origin;
   page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
   // The deck listens before the frame loads, like a slide deck's script.
@@ -125,9 +137,9 @@ describe('embed mode, origins', () => {
     const hostUrl = `${siteOrigin}/deck.html`;
     await own.route(`${hostUrl}*`, (r) => r.fulfill({ contentType: 'text/html', body: hostPageHtml() }));
     await own.goto(`${hostUrl}?src=${encodeURIComponent(embedLink('#/lesson/ccd/2?embed', null))}`);
-    await expect.poll(async () => (await receivedBy(own)).some((m) => m.data.type === 'kinelab:ready'), { timeout: 15_000 }).toBe(true);
+    await expect.poll(got(own, 'kinelab:ready'), { timeout: 15_000 }).toBe(true);
     await sendFrom(own, { type: 'kinelab:goto', step: 5 });
-    await expect.poll(async () => (await receivedBy(own)).some((m) => m.data.type === 'kinelab:step' && m.data.step === 5), { timeout: 15_000 }).toBe(true);
+    await expect.poll(got(own, 'kinelab:step', (m) => m.step === 5), { timeout: 15_000 }).toBe(true);
     await own.close();
   });
 
@@ -137,7 +149,9 @@ describe('embed mode, origins', () => {
     const f = await childFrame(other);
     const note = f.locator('.kl-embed-note');
     await note.waitFor();
-    expect(await note.textContent()).toMatch(/^Embed link: parent: expected an origin such as https:\/\/slides\.example\.org \(scheme:\/\/host\[:port\], no path\), got "http:\/\/127\.0\.0\.1:\d+\/talk\.html"/);
+    const text = await note.textContent();
+    expect(text).toMatch(/^Embed link: parent: expected an origin such as https:\/\/slides\.example\.org \(scheme:\/\/host\[:port\], no path\)/);
+    expect(text).toMatch(/got "http:\/\/127\.0\.0\.1:\d+\/talk\.html"\. This embed obeys only its own origin\.$/);
     await other.screenshot({ path: 'test-results/embed-parent-note.png' });
     expect(await receivedBy(other)).toEqual([]);
     await other.close();

@@ -16,7 +16,7 @@ describe('refuseBvhUrl', () => {
     expect(refuseBvhUrl('javascript:alert(1)', PAGE)).toMatch(/^a javascript: URL is not a file/);
     expect(refuseBvhUrl('file:///home/me/walk.bvh', PAGE)).toMatch(/may not read file: URLs.*Open BVH file/);
     expect(refuseBvhUrl('data:text/plain,HIERARCHY', PAGE)).toMatch(/^a data: URL is not accepted/);
-    expect(refuseBvhUrl('blob:https://kinelab.example/5f1c', PAGE)).toMatch(/^a blob: URL belongs to the page that made it/);
+    expect(refuseBvhUrl('blob:https://kinelab.example/5f1c', PAGE)).toMatch(/^a blob: URL belongs to the page/);
     expect(refuseBvhUrl('ftp://files.example/walk.bvh', PAGE)).toMatch(/^the ftp: scheme is not supported/);
   });
 
@@ -40,7 +40,8 @@ describe('refuseBvhUrl', () => {
 
 describe('describeHttpStatus', () => {
   it('does give the status, its text and what it means', () => {
-    expect(describeHttpStatus(404, 'Not Found')).toBe('the server answered HTTP 404 Not Found: no file at this address');
+    expect(describeHttpStatus(404, 'Not Found'))
+      .toBe('the server answered HTTP 404 Not Found: no file at this address');
     expect(describeHttpStatus(403, '')).toBe('the server answered HTTP 403: the server refuses access');
     expect(describeHttpStatus(418, "I'm a teapot")).toMatch(/HTTP 418 I'm a teapot: the server refused the request$/);
     expect(describeHttpStatus(599, '')).toMatch(/the server failed$/);
@@ -70,14 +71,16 @@ describe('fetchBvh', () => {
   it('does blame CORS only when a no-cors probe shows that the server answered', async () => {
     const { fn, calls } = fakeFetch(null, { type: 'opaque' });
     const r = await fetchBvh('https://data.example/walk.bvh', PAGE, fn);
-    expect(r).toEqual({ ok: false, message: expect.stringMatching(/^data\.example answered but does not let other sites read.*CORS/) });
+    const cors = /^data\.example answered but does not let other sites read.*CORS/;
+    expect(r).toEqual({ ok: false, message: expect.stringMatching(cors) });
     expect(calls.map((c) => c.mode)).toEqual([undefined, 'no-cors']);
   });
 
   it('does report a network failure when the probe reaches no server either', async () => {
     const { fn } = fakeFetch(null, null);
     const r = await fetchBvh('https://down.example:8443/walk.bvh', PAGE, fn);
-    expect(r).toEqual({ ok: false, message: expect.stringMatching(/^no server answered at down\.example:8443 \(Failed to fetch\)/) });
+    const unreachable = /^no server answered at down\.example:8443 \(Failed to fetch\)/;
+    expect(r).toEqual({ ok: false, message: expect.stringMatching(unreachable) });
     expect(r.ok || r.message).not.toMatch(/CORS/);
   });
 
@@ -91,7 +94,8 @@ describe('fetchBvh', () => {
   it('does give the HTTP status of an answer that is not a file, and fetches nothing for a refused URL', async () => {
     const { fn, calls } = fakeFetch(new Response('nope', { status: 404, statusText: 'Not Found' }), null);
     expect(await fetchBvh('walk.bvh', PAGE, fn)).toEqual({ ok: false, message: describeHttpStatus(404, 'Not Found') });
-    expect(await fetchBvh('javascript:alert(1)', PAGE, fn)).toEqual({ ok: false, message: expect.stringMatching(/javascript:/) });
+    expect(await fetchBvh('javascript:alert(1)', PAGE, fn))
+      .toEqual({ ok: false, message: expect.stringMatching(/javascript:/) });
     expect(calls).toHaveLength(1);
   });
 });

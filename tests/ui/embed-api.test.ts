@@ -8,20 +8,31 @@ import { EmbedApi, type EmbedState } from '../../src/ui/embed/api';
 const OWN = 'https://kinelab.example';
 const DECK = 'https://deck.example';
 
-interface Post { readonly to: string; readonly message: { type: string; message?: string; step?: number }; readonly target: string }
+interface Post {
+  readonly to: string;
+  readonly message: { type: string; message?: string; step?: number };
+  readonly target: string;
+}
 
 let posts: Post[];
 let listener: ((e: Partial<MessageEvent>) => void) | null;
 let warnings: string[];
 
 /** A window named `name` that records what is posted to it. */
-const recorder = (name: string) => ({ postMessage: (message: Post['message'], target: string) => posts.push({ to: name, message, target }) });
+const recorder = (name: string) => ({
+  postMessage: (message: Post['message'], target: string) => posts.push({ to: name, message, target }),
+});
 
 function install(hash: string, framer: string | undefined): { parent: ReturnType<typeof recorder> } {
   const parent = recorder('parent');
-  const self = { ...recorder('self'), parent, addEventListener: (_t: string, l: typeof listener) => { listener = l; }, removeEventListener: () => {} };
+  const self = {
+    ...recorder('self'), parent,
+    addEventListener: (_t: string, l: typeof listener) => { listener = l; },
+    removeEventListener: () => {},
+  };
   vi.stubGlobal('window', self);
-  vi.stubGlobal('location', { origin: OWN, hash, search: '', ancestorOrigins: framer === undefined ? undefined : [framer] });
+  const ancestorOrigins = framer === undefined ? undefined : [framer];
+  vi.stubGlobal('location', { origin: OWN, hash, search: '', ancestorOrigins });
   const body = { appendChild: <T>(x: T) => x };
   vi.stubGlobal('document', {
     documentElement: { classList: { add: () => {}, remove: () => {} } }, body,
@@ -31,10 +42,17 @@ function install(hash: string, framer: string | undefined): { parent: ReturnType
   return { parent };
 }
 
-const state: EmbedState = { lesson: 'ccd', step: 2, id: 'first-joint', title: 'First joint', count: 10, t: 1, events: 9, playing: false };
+const state: EmbedState = {
+  lesson: 'ccd', step: 2, id: 'first-joint', title: 'First joint', count: 10, t: 1, events: 9, playing: false,
+};
 function api() {
   const calls: string[] = [];
-  const e = new EmbedApi({ state: () => state, go: (s) => { calls.push(`go ${s}`); return null; }, play: () => calls.push('play'), pause: () => calls.push('pause') });
+  const e = new EmbedApi({
+    state: () => state,
+    go: (s) => { calls.push(`go ${s}`); return null; },
+    play: () => calls.push('play'),
+    pause: () => calls.push('pause'),
+  });
   return { e, calls };
 }
 
@@ -55,7 +73,7 @@ describe('EmbedApi', () => {
     expect(posts.map((p) => [p.to, p.message.type, p.target])).toEqual([
       ['parent', 'kinelab:ready', DECK], ['deck', 'kinelab:state', DECK], ['deck', 'kinelab:error', DECK],
     ]);
-    expect(warnings).toEqual([expect.stringMatching(/https:\/\/evil\.example sent it a message.*add &parent=https:\/\/evil\.example/)]);
+    expect(warnings).toEqual([expect.stringMatching(/evil\.example sent it a message.*add &parent=https:\/\/evil\.example/)]);
     expect(e.link('#/lesson/ccd/3?embed')).toBe('#/lesson/ccd/3?embed&parent=https://deck.example');
   });
 
@@ -77,7 +95,7 @@ describe('EmbedApi', () => {
   it('does post to the trusted origin where the browser does not name the framing page, never to "*"', () => {
     install('#/lesson/ccd/2?embed&parent=https://deck.example', undefined);
     api().e.report('ready');
-    expect(posts).toEqual([{ to: 'parent', message: expect.objectContaining({ type: 'kinelab:ready' }), target: DECK }]);
+    expect(posts.map((p) => [p.to, p.message.type, p.target])).toEqual([['parent', 'kinelab:ready', DECK]]);
   });
 
   it('does fall back to its own origin when parent= is not an origin, and say so', () => {

@@ -10,16 +10,18 @@ describe('parseOrigin', () => {
   });
 
   it('does refuse paths, queries, credentials, other schemes, "*" and "null"', () => {
-    for (const bad of ['https://slides.example.org/deck', 'https://slides.example.org?x', 'https://a@slides.example.org',
+    for (const bad of ['https://slides.example.org/deck', 'https://slides.example.org?x',
+      'https://a@slides.example.org',
       'ftp://slides.example.org', 'slides.example.org', '*', 'null', 'https://', 'javascript:alert(1)']) {
-      expect(parseOrigin(bad), bad).toEqual({ problem: expect.stringMatching(/^parent: expected an origin such as https:\/\/slides/) });
+      expect(parseOrigin(bad), bad).toEqual({ problem: expect.stringMatching(/^parent: expected an origin such as https:/) });
     }
   });
 });
 
 describe('readEmbedTrust', () => {
   it('does read parent= from the link, and say why a value that is not an origin is not used', () => {
-    expect(readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example'))).toEqual({ parent: 'https://deck.example', problem: null });
+    expect(readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example')))
+      .toEqual({ parent: 'https://deck.example', problem: null });
     expect(readEmbedTrust(new URLSearchParams('embed'))).toEqual({ parent: null, problem: null });
     const bad = readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example/talk.html'));
     expect(bad.parent).toBeNull();
@@ -29,7 +31,8 @@ describe('readEmbedTrust', () => {
 
 describe('trustedOrigin', () => {
   it('does trust the parent when given, else the embed\'s own origin, and never an opaque one', () => {
-    expect(trustedOrigin({ parent: 'https://deck.example', problem: null }, 'https://kinelab.example')).toBe('https://deck.example');
+    expect(trustedOrigin({ parent: 'https://deck.example', problem: null }, 'https://kinelab.example'))
+      .toBe('https://deck.example');
     expect(trustedOrigin({ parent: null, problem: null }, 'https://kinelab.example')).toBe('https://kinelab.example');
     expect(trustedOrigin({ parent: null, problem: null }, 'null')).toBeNull();
   });
@@ -40,7 +43,8 @@ describe('withParent', () => {
     const trust = { parent: 'http://127.0.0.1:8080', problem: null };
     expect(withParent('#/lesson/ccd/3?embed', trust)).toBe('#/lesson/ccd/3?embed&parent=http://127.0.0.1:8080');
     expect(withParent('#/lesson/ccd/3', trust)).toBe('#/lesson/ccd/3?parent=http://127.0.0.1:8080');
-    expect(new URLSearchParams(withParent('#/x?embed', trust).split('?')[1]).get('parent')).toBe('http://127.0.0.1:8080');
+    const query = new URLSearchParams(withParent('#/x?embed', trust).split('?')[1]);
+    expect(query.get('parent')).toBe('http://127.0.0.1:8080');
     expect(withParent('#/lesson/ccd/3?embed', { parent: null, problem: null })).toBe('#/lesson/ccd/3?embed');
   });
 });

@@ -129,7 +129,8 @@ export class EmbedApi {
 
   /** A one-line note over the figure: the embed has no toast (embed.css hides it). */
   private note(text: string): void {
-    this.noteEl ??= document.body.appendChild(Object.assign(document.createElement('p'), { className: 'kl-embed-note' }));
+    this.noteEl ??= document.body.appendChild(document.createElement('p'));
+    this.noteEl.className = 'kl-embed-note';
     this.noteEl.setAttribute('role', 'status');
     this.noteEl.textContent = text;
   }

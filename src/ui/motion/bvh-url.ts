@@ -64,7 +64,8 @@ function isLoopback(host: string): boolean {
 }
 
 const REASONS: Readonly<Record<number, string>> = {
-  400: 'bad request', 401: 'the server asks for a login', 403: 'the server refuses access', 404: 'no file at this address',
+  400: 'bad request', 401: 'the server asks for a login', 403: 'the server refuses access',
+  404: 'no file at this address',
   410: 'the file was removed', 429: 'too many requests; try again later', 500: 'the server failed',
   502: 'the server failed (bad gateway)', 503: 'the server is unavailable', 504: 'the server timed out',
 };
@@ -72,11 +73,14 @@ const REASONS: Readonly<Record<number, string>> = {
 /** "HTTP 404 Not Found: no file at this address" (HTTP/2 has no status text: the reason stands alone). */
 export function describeHttpStatus(status: number, statusText: string): string {
   const head = `HTTP ${status}${statusText ? ` ${statusText}` : ''}`;
-  const reason = REASONS[status] ?? (status >= 500 ? 'the server failed' : status >= 400 ? 'the server refused the request' : '');
+  const reason = REASONS[status]
+    ?? (status >= 500 ? 'the server failed' : status >= 400 ? 'the server refused the request' : '');
   return reason ? `the server answered ${head}: ${reason}` : `the server answered ${head}`;
 }
 
-export type FetchBvhResult = { readonly ok: true; readonly response: Response } | { readonly ok: false; readonly message: string };
+export type FetchBvhResult =
+  | { readonly ok: true; readonly response: Response }
+  | { readonly ok: false; readonly message: string };
 
 /**
  * Fetches `raw` for reading, or says why it cannot. A cross-origin fetch that the host
@@ -103,7 +107,8 @@ export async function fetchBvh(raw: string, page: string, fetcher: typeof fetch 
     const host = url.host;
     const unreachable = `no server answered at ${host}${detail}: check the address, and that the host is up`;
     if (url.origin === new URL(page).origin) return { ok: false, message: unreachable };
-    const answered = await fetcher(url.href, { mode: 'no-cors', cache: 'no-store' }).then((r) => r.type === 'opaque', () => false);
+    const answered = await fetcher(url.href, { mode: 'no-cors', cache: 'no-store' })
+      .then((r) => r.type === 'opaque', () => false);
     return {
       ok: false,
       message: answered
