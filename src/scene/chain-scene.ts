@@ -9,7 +9,7 @@ import type { Skeleton } from '../kinematics/skeleton';
 import { ChainView } from './chain-view';
 import { EllipsoidView, type EllipsoidShape } from './ellipsoid-view';
 import { OverlayView } from './overlay-view';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 import { PointCloud } from './point-cloud';
 import { TargetHandle, type TargetHandleEvents } from './target-handle';
 import { Viewport, type FrameCallback, type FrameStats } from './viewport';

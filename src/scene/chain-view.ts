@@ -12,7 +12,7 @@ import {
 import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { Arrow, arrowMaterial } from './arrow';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 const sphere = new SphereGeometry(1, 24, 16);
 const cylinder = new CylinderGeometry(1, 1, 1, 16);

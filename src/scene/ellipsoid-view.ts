@@ -13,7 +13,7 @@
 import {
   BufferAttribute, BufferGeometry, DoubleSide, Group, Matrix4, Mesh, MeshBasicMaterial, SphereGeometry, Vector3,
 } from 'three';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 const SEGMENTS = 72;
 const _m = new Matrix4();

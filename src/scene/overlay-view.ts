@@ -11,7 +11,7 @@ import {
   BufferAttribute, BufferGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, Vector3,
 } from 'three';
 import { Arrow, arrowMaterial } from './arrow';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 const ARC_SEGMENTS = 32;
 const _u = new Vector3();

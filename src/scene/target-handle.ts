@@ -5,7 +5,7 @@
 import { Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { Viewport } from './viewport';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 export interface TargetHandleEvents {
   onDragStart(): void;

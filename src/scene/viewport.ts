@@ -9,7 +9,7 @@ import {
   AmbientLight, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 export type FrameCallback = (now: number) => boolean | void;
 

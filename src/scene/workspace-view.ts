@@ -9,7 +9,7 @@
 import {
   CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, SphereGeometry,
 } from 'three';
-import { palette } from './palette';
+import { palette } from '../explain/palette';
 
 export class WorkspaceView extends Group {
   constructor(rMin: number, rMax: number, planar: boolean) {

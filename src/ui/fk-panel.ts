@@ -7,7 +7,7 @@
 import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { quatToAxisAngle } from '../kinematics/quat';
-import { textNumber } from './tex';
+import { textNumber } from '../explain/tex';
 
 export interface FkPanelEvents {
   /** A slider or number field changed DOF k to `value` (degrees or metres). */

@@ -3,6 +3,8 @@
  * fonts) is loaded on first use, so the first view does not pay for it. Rows that did
  * not change are not re-rendered, so stepping through a trace stays instant.
  */
+import type { FormulaRow } from '../explain/tex';
+
 type Katex = typeof import('katex').default;
 
 let katexPromise: Promise<Katex> | null = null;
@@ -15,17 +17,6 @@ export function loadKatex(): Promise<Katex> {
 /** Runs `f` after the next frame has been painted, so that loading it never delays the first picture. */
 export function afterFirstPaint(f: () => void): void {
   requestAnimationFrame(() => setTimeout(f, 0));
-}
-
-export interface FormulaRow {
-  /** TeX source; rendered in display style. */
-  readonly tex?: string;
-  /** Or a line of plain text (a caption above the formulas). */
-  readonly text?: string;
-  /** Plain text as a quiet hint rather than a caption. */
-  readonly hint?: boolean;
-  /** A stable key so the test suite and lessons can find a row ("update", "rho"). */
-  readonly key?: string;
 }
 
 export class FormulaPanel {

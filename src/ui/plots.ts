@@ -7,8 +7,8 @@
  * to the next one, so "iteration 3" on the axis is where iteration 3 ends.
  */
 import type uPlotType from 'uplot';
-import { palette } from '../scene/palette';
-import { textNumber } from './tex';
+import { palette } from '../explain/palette';
+import { textNumber } from '../explain/tex';
 import { afterFirstPaint } from './formula-panel';
 
 type UPlot = typeof uPlotType;

@@ -10,7 +10,7 @@
 import { failureOf, parseBvhPayload } from '../motion/bvh-load';
 import { makeClip } from '../bvh/clip';
 import { writeBvh } from '../bvh/write';
-import type { BvhWorkerRequest, BvhWorkerResponse } from '../ui/motion/bvh-protocol';
+import type { BvhWorkerRequest, BvhWorkerResponse } from '../motion/bvh-protocol';
 
 const post = (m: BvhWorkerResponse, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { poseConditioning } from '../../src/app/playground/conditioning';
-import { describeConditioning } from '../../src/app/playground/describe';
+import { describeConditioning } from '../../src/explain/describe';
 import { fromDegrees, IkSession } from '../../src/app/playground/session';
 import { conditioningAt } from '../../src/analysis/conditioning';
 

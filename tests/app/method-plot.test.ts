@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { methodPlot } from '../../src/app/playground/method-plot';
 import { IkSession } from '../../src/app/playground/session';
 import type { SolverKind } from '../../src/trace/trace';

@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { poseConditioning } from '../../src/app/playground/conditioning';
 import { fromDegrees, IkSession } from '../../src/app/playground/session';
 import { conditioning, conditioningAt } from '../../src/analysis/conditioning';

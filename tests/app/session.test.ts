@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { IkSession, fromDegrees, LIVE_MAX_ITERATIONS } from '../../src/app/playground/session';
 import { getSolver } from '../../src/solvers/registry';
 import { solve } from '../../src/solvers/run';

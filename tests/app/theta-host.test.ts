@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { ThetaSpaceHost, type ThetaView } from '../../src/app/playground/theta-host';
 import { fromDegrees, IkSession } from '../../src/app/playground/session';
 import { installFakeDom, type FakeElement } from '../ui/fake-dom';

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { checkLesson, formatIssue } from '../../src/lessons';
 import { lessonSolver } from '../../src/lessons/solvers';
-import { inspectNarration } from '../../src/ui/lesson/markdown';
+import { inspectNarration } from '../../src/explain/markdown';
 
 const dir = 'tests/lessons/fixtures';
 

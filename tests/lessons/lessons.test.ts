@@ -5,7 +5,7 @@ import { lessonFiles } from '../../src/cli/commands/lesson-check';
 import { checkLesson, formatIssue, lookupValue, type BvhLoader } from '../../src/lessons';
 import { poseAtFrame, readBvh } from '../../src/bvh';
 import { lessonSolver } from '../../src/lessons/solvers';
-import { inspectNarration, narrationToHtml } from '../../src/ui/lesson/markdown';
+import { inspectNarration, narrationToHtml } from '../../src/explain/markdown';
 
 const files = lessonFiles(['lessons']);
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { formatNumber, formatValue } from '../../src/ui/lesson/format';
-import { inspectNarration, isAllowedLink, isLocalImage, narrationToHtml, substituteTex } from '../../src/ui/lesson/markdown';
+import { formatNumber, formatValue } from '../../src/explain/format';
+import { inspectNarration, isAllowedLink, isLocalImage, narrationToHtml, substituteTex } from '../../src/explain/markdown';
 import type { LiveRef } from '../../src/lessons';
 
 const values = (table: Record<string, unknown>) => (ref: LiveRef) => table[String(ref.path[0])] ?? undefined;

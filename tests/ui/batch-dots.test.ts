@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { batchDotColour, batchDots, hexColour } from '../../src/ui/lesson-view/batch-dots';
 import type { BatchResult, BatchSolverStats } from '../../src/analysis/batch';
 import type { SolveStatus } from '../../src/trace/trace';
-import { palette } from '../../src/scene/palette';
-import { methodColors } from '../../src/ui/race/method-colors';
+import { palette } from '../../src/explain/palette';
+import { methodColors } from '../../src/explain/method-colors';
 
 function batch(status: Record<'ccd' | 'lm', SolveStatus[]>): BatchResult {
   const count = status.ccd.length;

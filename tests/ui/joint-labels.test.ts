@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { JointLabels, type LabelScene } from '../../src/ui/joint-labels';
 import { ViewWatch } from '../../src/ui/view-watch';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { createFkState, forwardKinematics } from '../../src/kinematics/fk';
 import { FakeElement, installFakeDom } from './fake-dom';
 

@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { chainPreset } from '../../src/app/chains';
+import { chainPreset } from '../../src/explain/chains';
 import { fromDegrees, IkSession } from '../../src/app/playground/session';
 import { createAnalysisClient } from '../../src/ui/analysis-client';
 import { mountThetaSpacePanel } from '../../src/ui/theta-space/panel';

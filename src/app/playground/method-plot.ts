@@ -7,7 +7,7 @@
  *  - CCD: the angle |φ| each joint step turns (degrees, log), joint by joint;
  *  - two-joint IK: nothing to plot (a note says why).
  */
-import { palette } from '../../scene/palette';
+import { palette } from '../../explain/palette';
 import type { MethodPlot } from '../../ui/plots';
 import type { Trace, TraceEvent } from '../../trace/trace';
 import { isNums } from '../../trace/fields';

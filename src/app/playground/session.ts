@@ -16,7 +16,7 @@ import { record } from '../../solvers/run';
 import { getSolver as registryEntry, type SolverEntry } from '../../solvers/registry';
 import type { SolverState } from '../../solvers/solver';
 import type { SolveStatus, SolverKind, Trace, TraceEvent } from '../../trace/trace';
-import type { ChainPreset } from '../chains';
+import type { ChainPreset } from '../../explain/chains';
 import { quantiseDegrees, quantiseMetres, type Granularity, type OptionValue } from '../url-state';
 import { getSolver } from './solver-host';
 

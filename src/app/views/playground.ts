@@ -9,7 +9,7 @@
  */
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
 import type { SolverKind, TraceEvent } from '../../trace/trace';
-import { chainPreset, chainPresets, chainReach, DEFAULT_CHAIN, type ChainPreset } from '../chains';
+import { chainPreset, chainPresets, chainReach, DEFAULT_CHAIN, type ChainPreset } from '../../explain/chains';
 import { defaultState, OVERLAYS, readState, writeState, type Overlay, type PlaygroundState, type Granularity } from '../url-state';
 import type { Route } from '../router';
 import type { View, ViewContext } from '../view';
@@ -19,13 +19,13 @@ import { FormulaPanel } from '../../ui/formula-panel';
 import { ParamsPanel } from '../../ui/params-panel';
 import { PlaybackBar, type PlaybackModel } from '../../ui/playback-bar';
 import { TracePlots, type PlotSeries } from '../../ui/plots';
-import { textNumber } from '../../ui/tex';
-import { palette } from '../../scene/palette';
+import { textNumber } from '../../explain/tex';
+import { palette } from '../../explain/palette';
 import { IkSession, fromDegrees, toDegrees } from '../playground/session';
 import { ThetaSpaceHost, thetaDofsFor } from '../playground/theta-host';
 import { solverChoices, SOLVER_TITLES } from '../playground/solver-host';
-import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../playground/describe';
-import { eventOverlay } from '../playground/event-overlay';
+import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../../explain/describe';
+import { eventOverlay } from '../../explain/event-overlay';
 import { methodPlot } from '../playground/method-plot';
 import { poseConditioning, type PoseConditioning } from '../playground/conditioning';
 import { ellipsoidStepFor } from '../../scene/chain-scene';

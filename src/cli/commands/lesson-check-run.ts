@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { dirname, relative, resolve } from 'node:path';
 import { checkLesson, sortIssues, type BvhLoader, type LessonIssue } from '../../lessons';
 import { lessonSolver } from '../../lessons/solvers';
-import { inspectNarration } from '../../ui/lesson/markdown';
+import { inspectNarration } from '../../explain/markdown';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
 
 export { formatIssue } from '../../lessons';

@@ -10,7 +10,7 @@ import {
 } from 'three';
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
-import { palette } from '../palette';
+import { palette } from '../../explain/palette';
 
 const _m = new Matrix4();
 const _q = new Quaternion();

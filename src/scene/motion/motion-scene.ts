@@ -10,7 +10,7 @@ import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { Viewport } from '../viewport';
 import { TargetHandle } from '../target-handle';
-import { hexNumber, palette } from '../palette';
+import { hexNumber, palette } from '../../explain/palette';
 import { CharacterView, type JointMark } from './character-view';
 
 export interface MotionBounds {

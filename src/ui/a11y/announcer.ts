@@ -10,7 +10,7 @@
  * Repeating the same text re-announces it (screen readers skip an unchanged region).
  */
 import { isNums } from '../../trace/fields';
-import { textNumber } from '../tex';
+import { textNumber } from '../../explain/tex';
 
 export interface Announcer {
   readonly element: HTMLElement;

@@ -23,7 +23,7 @@ import type { SolverKind } from '../../trace/trace';
 import type { BasinMap } from '../../analysis/basin';
 import { resolveGrid, type Grid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
-import { methodColors, methodLabels } from '../race/method-colors';
+import { methodColors, methodLabels } from '../../explain/method-colors';
 import { viridis, lutCss } from '../theta-space/colormap';
 import { createPlotFrame, type PlotFrame } from '../theta-space/plot-frame';
 import { FAIL, paintBasin } from './paint';

@@ -6,7 +6,7 @@
  */
 import { createFkState, forwardKinematics } from '../../kinematics/fk';
 import { buildScene, poseToTheta, type BvhLoader, type LessonStep } from '../../lessons';
-import { palette } from '../../scene/palette';
+import { palette } from '../../explain/palette';
 
 const W = 160, H = 100, PAD = 12;
 

@@ -5,8 +5,8 @@
  */
 import type { BatchResult } from '../../analysis/batch';
 import type { SolverKind } from '../../trace/trace';
-import { palette } from '../../scene/palette';
-import { methodColors } from '../race/method-colors';
+import { palette } from '../../explain/palette';
+import { methodColors } from '../../explain/method-colors';
 
 export interface BatchDots {
   /** 3 per target: the first effector's target point. */

@@ -16,12 +16,12 @@ import type { LessonTrace, StepState } from '../../lessons';
 import type { Problem } from '../../solvers/problem';
 import type { TraceEvent } from '../../trace/trace';
 import { conditioningAt } from '../../analysis/conditioning';
-import { chainReach } from '../../app/chains';
-import { describeEvent } from '../../app/playground/describe';
-import { matrixOf } from '../../app/playground/event-overlay';
-import { palette } from '../../scene/palette';
-import type { FormulaRow } from '../formula-panel';
-import { colored, texMatrix, texNumber, texVector } from '../tex';
+import { chainReach } from '../../explain/chains';
+import { describeEvent } from '../../explain/describe';
+import { matrixOf } from '../../explain/event-overlay';
+import { palette } from '../../explain/palette';
+import type { FormulaRow } from '../../explain/tex';
+import { colored, texMatrix, texNumber, texVector } from '../../explain/tex';
 import { isNums } from '../../trace/fields';
 
 export interface FormulaContext {

@@ -7,7 +7,7 @@
  */
 import type { LessonTrace } from '../../lessons';
 import type { Granularity } from '../../app/url-state';
-import { eventLabel } from '../../app/playground/describe';
+import { eventLabel } from '../../explain/describe';
 import type { TraceEvent } from '../../trace/trace';
 
 export function stopsOf(trace: LessonTrace, g: Granularity, must: number): number[] {

@@ -10,11 +10,11 @@ import type { Skeleton } from '../../kinematics/skeleton';
 import type { LessonTrace, StepRun, StepState } from '../../lessons';
 import type { TraceEvent } from '../../trace/trace';
 import { ChainScene, lowestJointY } from '../../scene/chain-scene';
-import { chainReach } from '../../app/chains';
-import { eventOverlay } from '../../app/playground/event-overlay';
-import { textNumber } from '../tex';
+import { chainReach } from '../../explain/chains';
+import { eventOverlay } from '../../explain/event-overlay';
+import { textNumber } from '../../explain/tex';
 import { layoutLabels } from '../label-layout';
-import { methodColors } from '../race/method-colors';
+import { methodColors } from '../../explain/method-colors';
 import { batchDots } from './batch-dots';
 import { ViewWatch } from '../view-watch';
 

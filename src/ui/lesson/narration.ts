@@ -13,12 +13,12 @@ import DOMPurify from 'dompurify';
 import katex from 'katex';
 import { lookupValue, parseLiveRef } from '../../lessons/values';
 import type { LessonTrace } from '../../lessons/trace';
-import { isAllowedLink, isLocalImage, narrationToHtml, substituteTex, type LiveValues } from './markdown';
-import { formatValue } from './format';
+import { isAllowedLink, isLocalImage, narrationToHtml, substituteTex, type LiveValues } from '../../explain/markdown';
+import { formatValue } from '../../explain/format';
 
-export type { LiveValues } from './markdown';
-export { inspectNarration, narrationToHtml } from './markdown';
-export { formatNumber, formatValue } from './format';
+export type { LiveValues } from '../../explain/markdown';
+export { inspectNarration, narrationToHtml } from '../../explain/markdown';
+export { formatNumber, formatValue } from '../../explain/format';
 
 const FORBID_TAGS = ['script', 'style', 'iframe', 'frame', 'object', 'embed', 'form', 'input', 'button', 'textarea', 'select',
   'link', 'meta', 'base', 'video', 'audio', 'source', 'track', 'picture', 'foreignObject', 'use', 'image', 'animate', 'set'];

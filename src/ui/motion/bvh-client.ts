@@ -7,7 +7,7 @@
  */
 import { failureOf, motionFromPayload, parseBvhPayload, type LoadFailure } from '../../motion/bvh-load';
 import type { Motion } from '../../motion/motion';
-import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from './bvh-protocol';
+import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from '../../motion/bvh-protocol';
 import { clipSpecs, type BvhClip } from '../../bvh/clip';
 import { writeBvh } from '../../bvh/write';
 

@@ -27,7 +27,7 @@ import {
 import type { BatchResult } from '../../analysis/batch';
 import { RaceScene, type RaceLayout } from '../../scene/race/race-scene';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../analysis-client';
-import { methodColors, methodLabels, methodShort } from './method-colors';
+import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
 import { drawHistogram } from './histogram';
 import { RacePlot } from './race-plot';
 import './race.css';

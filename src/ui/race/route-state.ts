@@ -4,7 +4,7 @@
  * (degrees, one per DOF), and the view's own keys. Bad values throw an error naming
  * the key and what was expected; the route shows it in the page.
  */
-import { chainPreset, DEFAULT_CHAIN, type ChainPreset } from '../../app/chains';
+import { chainPreset, DEFAULT_CHAIN, type ChainPreset } from '../../explain/chains';
 import { toRadians } from '../../kinematics/units';
 import { createProblem, type Problem } from '../../solvers/problem';
 

@@ -34,7 +34,7 @@ import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient, type JobOutcome } from '../analysis-client';
-import { methodColors, methodShort } from '../race/method-colors';
+import { methodColors, methodShort } from '../../explain/method-colors';
 import { viridis, lutCss } from './colormap';
 import { overlayMarkup, REJECTED } from './overlay-svg';
 import { Plane, degrees, periodOf } from './plane';

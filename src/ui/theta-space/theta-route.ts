@@ -14,7 +14,7 @@ import { record } from '../../solvers/run';
 import type { Trace } from '../../trace/trace';
 import { conditioningAt } from '../../analysis/conditioning';
 import { createAnalysisClient } from '../analysis-client';
-import { methodColors, methodLabels } from '../race/method-colors';
+import { methodColors, methodLabels } from '../../explain/method-colors';
 import { fmtDegrees, readAnalysisState } from '../race/route-state';
 import { mountThetaSpacePanel, type ThetaSpacePanel } from './panel';
 import './theta-space.css';

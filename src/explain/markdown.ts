@@ -12,7 +12,7 @@
  */
 import MarkdownIt, { type MarkdownIt as Md, type StateBlock, type StateInline, type Token } from 'markdown-it';
 import katex from 'katex';
-import { parseLiveRef, type LiveRef } from '../../lessons/values';
+import { parseLiveRef, type LiveRef } from '../lessons/values';
 import { formatValue } from './format';
 
 /** The value of a live reference at the cursor (undefined shows as —). */

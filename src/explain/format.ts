@@ -6,8 +6,8 @@
  * In inline TeX (`inline`) a vector is a row (x, y, z) and a matrix a small one, so a
  * live value in a sentence does not stretch the line; display maths keeps columns.
  */
-import type { LiveRef } from '../../lessons/values';
-import { isNums } from '../../trace/fields';
+import type { LiveRef } from '../lessons/values';
+import { isNums } from '../trace/fields';
 
 export type FormatMode = 'text' | 'tex';
 

@@ -57,3 +57,15 @@ function elide<T>(list: T[], max: number): (T | null)[] {
   const head = Math.ceil((max - 1) / 2), tail = Math.floor((max - 1) / 2);
   return [...list.slice(0, head), null, ...list.slice(list.length - tail)];
 }
+
+/** One row of a formula panel: TeX, or a line of text. */
+export interface FormulaRow {
+  /** TeX source; rendered in display style. */
+  readonly tex?: string;
+  /** Or a line of plain text (a caption above the formulas). */
+  readonly text?: string;
+  /** Plain text as a quiet hint rather than a caption. */
+  readonly hint?: boolean;
+  /** A stable key so the test suite and lessons can find a row ("update", "rho"). */
+  readonly key?: string;
+}

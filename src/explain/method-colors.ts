@@ -4,7 +4,7 @@
  * same blue everywhere. Chosen from Okabe–Ito plus a purple, distinct from each other
  * for the common colour-blindnesses; the target is drawn in ink so it never competes.
  */
-import type { SolverKind } from '../../trace/trace';
+import type { SolverKind } from '../trace/trace';
 
 export const methodColors: Readonly<Record<SolverKind, string>> = {
   ccd: '#0072b2',

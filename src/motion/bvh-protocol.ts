@@ -1,6 +1,6 @@
 /** Messages between the page and src/workers/bvh.worker.ts. */
-import type { LoadFailure, MotionPayload } from '../../motion/bvh-load';
-import type { BvhJointSpec } from '../../bvh/clip';
+import type { LoadFailure, MotionPayload } from './bvh-load';
+import type { BvhJointSpec } from '../bvh/clip';
 
 export type BvhWorkerRequest =
   | { readonly type: 'parse'; readonly id: number; readonly name: string; readonly file?: File; readonly chunks?: ArrayBuffer[]; readonly text?: string }

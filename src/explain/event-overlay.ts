@@ -3,10 +3,10 @@
  * solvers record everything a view draws, see trace.ts), never re-computed, so the
  * picture is exactly what the method saw.
  */
-import type { FkState } from '../../kinematics/fk';
-import type { Problem } from '../../solvers/problem';
-import type { TraceEvent } from '../../trace/trace';
-import { isNums } from '../../trace/fields';
+import type { FkState } from '../kinematics/fk';
+import type { Problem } from '../solvers/problem';
+import type { TraceEvent } from '../trace/trace';
+import { isNums } from '../trace/fields';
 
 export interface EventOverlay {
   readonly effector: readonly number[];

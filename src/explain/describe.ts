@@ -6,16 +6,15 @@
  *
  * Sign convention (as the solvers compute it): r = f(θ) − x̃, F = ½‖r‖², g = Jᵀr.
  */
-import type { FkState } from '../../kinematics/fk';
-import type { Skeleton } from '../../kinematics/skeleton';
-import { mat3FromQuat } from '../../kinematics/rotation';
-import type { Problem } from '../../solvers/problem';
-import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
-import { palette } from '../../scene/palette';
-import type { FormulaRow } from '../../ui/formula-panel';
-import { colored, texMatrix, texNumber, texVector, textNumber } from '../../ui/tex';
+import type { FkState } from '../kinematics/fk';
+import type { Skeleton } from '../kinematics/skeleton';
+import { mat3FromQuat } from '../kinematics/rotation';
+import type { Problem } from '../solvers/problem';
+import type { SolverKind, Trace, TraceEvent } from '../trace/trace';
+import { palette } from './palette';
+import { colored, texMatrix, texNumber, texVector, textNumber, type FormulaRow } from './tex';
 import { matrixOf } from './event-overlay';
-import { isNums } from '../../trace/fields';
+import { isNums } from '../trace/fields';
 
 const C = {
   r: (s: string) => colored(palette.residual, s),
