@@ -2,9 +2,9 @@
  * The page shell: the top bar with the navigation, and the view of the current
  * route, loaded lazily and remounted when the route changes.
  */
-import { formatRoute, parseRoute, type Route } from './router';
+import { formatRoute, parseRoute, type Route } from '../ui/route';
 import { findRoute, routes } from './routes';
-import type { View, ViewContext } from './view';
+import type { View, ViewContext } from '../views/view';
 import { renderError, toast } from '../ui/errors';
 
 export function startApp(root: HTMLElement): void {

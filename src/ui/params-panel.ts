@@ -6,7 +6,10 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import type { SolverKind } from '../trace/trace';
-import type { Overlay, OptionValue } from '../app/url-state';
+import { OVERLAY_LABELS, PLAYGROUND_OVERLAYS, type PlaygroundOverlay } from '../explain/overlays';
+
+/** A solver option's value as the panel edits it. */
+export type OptionValue = number | string | boolean;
 
 export interface OptionMeta {
   readonly label?: string;
@@ -70,7 +73,7 @@ export interface ParamsPanelSpec {
   /** The solver's resolved options (defaults applied). */
   readonly options: Record<string, unknown>;
   readonly limits: boolean;
-  readonly overlays: readonly Overlay[];
+  readonly overlays: readonly PlaygroundOverlay[];
   readonly keyStep: number;
   /** The θ-space panel's toggle in "Show"; absent = no toggle (a chain with fewer than two DOFs). */
   readonly thetaSpace?: boolean;
@@ -81,23 +84,12 @@ export interface ParamsPanelEvents {
   onSolver(kind: SolverKind): void;
   onOption(name: string, value: OptionValue): void;
   onLimits(on: boolean): void;
-  onOverlay(o: Overlay, on: boolean): void;
+  onOverlay(o: PlaygroundOverlay, on: boolean): void;
   onKeyStep(step: number): void;
   onResetCamera(): void;
   onUseAsStart(): void;
   onThetaSpace?(on: boolean): void;
 }
-
-const OVERLAY_LABELS: Record<Overlay, string> = {
-  frames: 'local frames (RGB axes)',
-  hinges: 'hinge axes and limits',
-  workspace: 'reachable workspace',
-  jacobian: 'columns of J',
-  residual: 'residual r',
-  ghost: 'ghost: other end of Δθ',
-  ellipsoid: 'manipulability ellipsoid (J Jᵀ)',
-  labels: 'joint names',
-};
 
 export class ParamsPanel {
   readonly gui: GUI;
@@ -115,8 +107,8 @@ export class ParamsPanel {
     this.buildSolverFolder();
 
     const show = this.gui.addFolder('Show').close();
-    const flags = Object.fromEntries(Object.keys(OVERLAY_LABELS).map((k) => [k, spec.overlays.includes(k as Overlay)]));
-    for (const k of Object.keys(OVERLAY_LABELS) as Overlay[]) {
+    const flags = Object.fromEntries(PLAYGROUND_OVERLAYS.map((k) => [k, spec.overlays.includes(k)]));
+    for (const k of PLAYGROUND_OVERLAYS) {
       show.add(flags, k).name(OVERLAY_LABELS[k]).onChange((v: boolean) => events.onOverlay(k, v));
     }
     if (spec.thetaSpace !== undefined) {

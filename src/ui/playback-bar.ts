@@ -6,7 +6,7 @@
  * Keys (when focus is not in a text field or the 3D view): ← → step, space plays,
  * Home / End jump.
  */
-import type { Granularity } from '../app/url-state';
+import type { Granularity } from '../trace/player';
 
 export interface PlaybackModel {
   /** Number of cursor positions at the current granularity. */

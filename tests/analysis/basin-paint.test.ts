@@ -4,7 +4,7 @@ import { planarArm } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
 import { getSolver } from '../../src/solvers/registry';
 import { basinJob, runJob, STATUS_CODES, type BasinMap } from '../../src/analysis';
-import { FAIL, paintBasin } from '../../src/ui/basin/paint';
+import { FAIL, paintBasin } from '../../src/views/basin/paint';
 import { viridis } from '../../src/ui/theta-space/colormap';
 
 const problem = createProblem({ skeleton: planarArm([1, 0.8]), effectors: [{ joint: 'end', target: [0.9, 0.9, 0] }] });

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { poseConditioning } from '../../src/app/playground/conditioning';
+import { poseConditioning } from '../../src/views/playground/conditioning';
 import { describeConditioning } from '../../src/explain/describe';
-import { fromDegrees, IkSession } from '../../src/app/playground/session';
+import { fromDegrees, IkSession } from '../../src/views/playground/session';
 import { conditioningAt } from '../../src/analysis/conditioning';
 
 const problemOf = (id: string) => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { methodPlot } from '../../src/app/playground/method-plot';
-import { IkSession } from '../../src/app/playground/session';
+import { methodPlot } from '../../src/views/playground/method-plot';
+import { IkSession } from '../../src/views/playground/session';
 import type { SolverKind } from '../../src/trace/trace';
 
 function traceOf(kind: SolverKind, chain: string, target: [number, number, number], theta0Deg: number[]) {

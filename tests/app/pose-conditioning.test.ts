@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { poseConditioning } from '../../src/app/playground/conditioning';
-import { fromDegrees, IkSession } from '../../src/app/playground/session';
+import { poseConditioning } from '../../src/views/playground/conditioning';
+import { fromDegrees, IkSession } from '../../src/views/playground/session';
 import { conditioning, conditioningAt } from '../../src/analysis/conditioning';
 import { sortedSvd } from '../../src/analysis/svd-sorted';
 import '../test-utils';

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import { chainPreset } from '../../src/explain/chains';
-import { IkSession, fromDegrees, LIVE_MAX_ITERATIONS } from '../../src/app/playground/session';
+import { IkSession, fromDegrees, LIVE_MAX_ITERATIONS } from '../../src/views/playground/session';
 import { getSolver } from '../../src/solvers/registry';
 import { solve } from '../../src/solvers/run';
 import type { SolverKind } from '../../src/trace/trace';

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { ThetaSpaceHost, type ThetaView } from '../../src/app/playground/theta-host';
-import { fromDegrees, IkSession } from '../../src/app/playground/session';
+import { ThetaSpaceHost, type ThetaView } from '../../src/views/playground/theta-host';
+import { fromDegrees, IkSession } from '../../src/views/playground/session';
 import { installFakeDom, type FakeElement } from '../ui/fake-dom';
 import { endOfTask, RecordingWorker } from '../ui/recording-worker';
 

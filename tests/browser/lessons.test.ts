@@ -16,7 +16,7 @@ import type { Browser, Page } from 'playwright-core';
 import { launch, watchProblems, type Site } from './helpers';
 // @ts-expect-error: a plain .mjs script without types
 import { serve } from '../../scripts/serve.mjs';
-import { buildLibrary, idFromFile } from '../../src/ui/lesson-view/library';
+import { buildLibrary, idFromFile } from '../../src/ui/lesson-catalog/library';
 
 let site: Site;
 let browser: Browser;

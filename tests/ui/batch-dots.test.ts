@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { batchDotColour, batchDots, hexColour } from '../../src/ui/lesson-view/batch-dots';
+import { batchDotColour, batchDots, hexColour } from '../../src/views/lesson/batch-dots';
 import type { BatchResult, BatchSolverStats } from '../../src/analysis/batch';
 import type { SolveStatus } from '../../src/trace/trace';
 import { palette } from '../../src/explain/palette';

@@ -1,6 +1,6 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { makeClip, type BvhJointSpec } from '../../src/bvh/clip';
-import { createBvhClient } from '../../src/ui/motion/bvh-client';
+import { createBvhClient } from '../../src/views/motion/bvh-client';
 import type { BvhWorkerRequest } from '../../src/motion/bvh-protocol';
 
 /** A Worker stand-in that records what the page posts and answers a write with a blob. */

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { fromDegrees, IkSession } from '../../src/app/playground/session';
+import { fromDegrees, IkSession } from '../../src/views/playground/session';
 import { createAnalysisClient } from '../../src/ui/analysis-client';
 import { mountThetaSpacePanel } from '../../src/ui/theta-space/panel';
 import { FakeElement, installFakeDom } from './fake-dom';

@@ -6,8 +6,8 @@
  *   renderLessonCatalog(host)    // appends a <section class="lesson-catalog"> to host
  */
 import { formatIssue } from '../../lessons';
-import { lessonLibrary } from '../lesson-view/library';
-import { loaderFor, prepareBvh } from '../lesson-view/run-step';
+import { lessonLibrary } from './library';
+import { loaderFor, prepareBvh } from './run-step';
 import { thumbnailSvg } from './thumbnail';
 import './catalog.css';
 

@@ -40,6 +40,7 @@ import { overlayMarkup, REJECTED } from './overlay-svg';
 import { Plane, degrees, periodOf } from './plane';
 import { createPlotFrame } from './plot-frame';
 import './theta-space.css';
+import { el } from '../el';
 
 export interface ThetaSpaceOptions {
   readonly problem: Problem;
@@ -74,13 +75,6 @@ export interface ThetaSpacePanel {
 
 const ISO_LEVELS = 12;
 const SVG_NS = 'http://www.w3.org/2000/svg';
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpaceOptions): ThetaSpacePanel {
   let problem = options.problem;

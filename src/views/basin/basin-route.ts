@@ -1,0 +1,55 @@
+/**
+ * #/basin: two convergence-basin maps side by side. Query: chain (default arm2),
+ * target, a and b (solvers, default gn and lm), res (start poses per axis, default 100),
+ * maxIterations (default 100). window.kinelab.basin exposes the view for the tests.
+ */
+import type { View, ViewContext } from '../view';
+import type { Route } from '../../ui/route';
+import { isSolverKind } from '../../solvers/registry';
+import type { SolverKind } from '../../trace/trace';
+import { createAnalysisClient } from '../../ui/analysis-client';
+import { readAnalysisState } from '../../ui/analysis-route-state';
+import { mountBasinView, type BasinView } from './basin-view';
+
+function kindOf(q: URLSearchParams, key: string, fallback: SolverKind): SolverKind {
+  const v = q.get(key) ?? fallback;
+  if (!isSolverKind(v) || v === 'two-joint') throw new Error(`link: ${key}=${v} must be one of ccd, gd, gn, lm`);
+  return v;
+}
+
+export function mount(ctx: ViewContext): View {
+  const client = createAnalysisClient();
+  let view: BasinView | null = null;
+  let box: HTMLElement | null = null;
+  const open = (route: Route) => {
+    view?.dispose(); box?.remove(); view = null; box = null;
+    const q = route.query;
+    try {
+      const state = readAnalysisState(q, 'arm2');
+      const res = Number(q.get('res') ?? 100);
+      if (!Number.isInteger(res) || res < 2 || res > 400) throw new Error(`link: res=${q.get('res')} must be an integer in [2, 400]`);
+      const maxIterations = Number(q.get('maxIterations') ?? 100);
+      if (!Number.isInteger(maxIterations) || maxIterations < 1) throw new Error(`link: maxIterations=${q.get('maxIterations')} must be a positive integer`);
+      const a = kindOf(q, 'a', 'gn'), b = kindOf(q, 'b', 'lm');
+      const options = Object.fromEntries((['ccd', 'gd', 'gn', 'lm'] as const).map((k) => [k, { maxIterations }]));
+      view = mountBasinView(ctx.root, {
+        problem: state.problem, solvers: [a, b], client, resolution: res, theta: state.theta0, options,
+        onSolverChange: (side, kind) => { const next = new URLSearchParams(route.query); next.set(side === 0 ? 'a' : 'b', kind); ctx.replaceQuery(next); },
+      });
+    } catch (e) {
+      box = document.createElement('div');
+      box.className = 'race-error';
+      box.setAttribute('role', 'alert');
+      box.textContent = e instanceof Error ? e.message : String(e);
+      ctx.root.append(box);
+    }
+    const w = window as unknown as { kinelab?: Record<string, unknown> };
+    w.kinelab ??= {};
+    w.kinelab.basin = view;
+  };
+  open(ctx.route);
+  return {
+    update: (r) => open(r),
+    unmount() { view?.dispose(); box?.remove(); client.dispose(); delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.basin; },
+  };
+}

@@ -1,0 +1,28 @@
+/**
+ * The home page's lesson list (src/app/views/home.ts calls every
+ * src/ui/<feature>/home.ts's homeSection). The heading is drawn at once; the list
+ * itself (which parses every lesson) is loaded after it, so the home page's first
+ * JavaScript stays small.
+ */
+export function homeSection(host: HTMLElement): void {
+  const sec = document.createElement('section');
+  sec.className = 'home-section lessons-section';
+  const h = document.createElement('h2');
+  h.textContent = 'Lessons';
+  const p = document.createElement('p');
+  p.textContent = 'The lecture step by step: each lesson walks through one topic with its formulas, their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).';
+  const slot = document.createElement('div');
+  slot.className = 'lessons-slot';
+  slot.setAttribute('aria-busy', 'true');
+  sec.append(h, p, slot);
+  // Lessons go first, before the playground's starting points.
+  const cards = host.querySelector('h2');
+  host.insertBefore(sec, cards ?? null);
+  void import('../../ui/lesson-catalog/catalog').then(({ renderLessonCatalog }) => {
+    renderLessonCatalog(slot);
+    slot.removeAttribute('aria-busy');
+  }, (err: unknown) => {
+    slot.textContent = `The lessons could not be loaded: ${(err as Error).message}`;
+    slot.removeAttribute('aria-busy');
+  });
+}

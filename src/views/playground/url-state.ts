@@ -1,0 +1,144 @@
+/**
+ * The playground's view state and its link: every field that changes what is on
+ * screen is in the query, so a copied link reopens the same moment. Values are
+ * quantised when they are set (see quantise*), so writing and reading a link gives
+ * back exactly the state that was recorded, and the re-recorded trace is identical.
+ */
+import type { SolverKind } from '../../trace/trace';
+import { SOLVER_KINDS } from '../../solvers/registry';
+import type { Granularity } from '../../trace/player';
+import type { OptionValue } from '../../ui/params-panel';
+import {
+  DEFAULT_PLAYGROUND_OVERLAYS, linkWordOf, overlayOfLinkWord, PLAYGROUND_OVERLAYS, type PlaygroundOverlay,
+} from '../../explain/overlays';
+
+export type Mode = 'ik' | 'fk';
+
+export interface PlaygroundState {
+  chain: string;
+  mode: Mode;
+  solver: SolverKind;
+  /** Solver options that differ from the solver's defaults. */
+  options: Record<string, OptionValue>;
+  /** Joint limits honoured by the solver. */
+  limits: boolean;
+  target: [number, number, number];
+  /** Start pose θ₀ in degrees (metres for a translation DOF), one per DOF; empty = the chain's own. */
+  theta0Deg: number[];
+  /** Event index of the playback cursor; −1 = the end of the trace. */
+  cursor: number;
+  granularity: Granularity;
+  overlays: PlaygroundOverlay[];
+  /** The θ-space panel beside the 3D view (link: ts=on|off; the default is on for a chain with two moving DOFs). */
+  thetaSpace: boolean;
+  /** The two DOFs (indices into θ) the θ-space panel spans; null = the first two moving DOFs (link: dofs=i,j). */
+  thetaDofs: [number, number] | null;
+}
+
+/** `thetaSpace`: whether the chain's playground opens with the θ-space panel (its own default). */
+export function defaultState(chain: string, target: readonly number[], theta0Deg: readonly number[], thetaSpace = false): PlaygroundState {
+  return {
+    chain, mode: 'ik', solver: 'lm', options: {}, limits: true, target: [target[0], target[1], target[2]],
+    theta0Deg: [...theta0Deg], cursor: -1, granularity: 'iteration', overlays: [...DEFAULT_PLAYGROUND_OVERLAYS],
+    thetaSpace, thetaDofs: null,
+  };
+}
+
+/** Metres to 0.1 mm: finer than anyone drags, coarse enough for a readable link. */
+export const quantiseMetres = (x: number): number => Math.round(x * 1e4) / 1e4 + 0;
+/** Degrees to 0.01°. */
+export const quantiseDegrees = (x: number): number => Math.round(x * 100) / 100 + 0;
+
+const num = (s: string): number => {
+  const v = Number(s);
+  if (s.trim() === '' || !Number.isFinite(v)) throw new Error(`"${s}" is not a number`);
+  return v;
+};
+
+export function writeState(s: PlaygroundState, base: PlaygroundState): URLSearchParams {
+  const q = new URLSearchParams();
+  q.set('chain', s.chain);
+  if (s.mode !== 'ik') q.set('mode', s.mode);
+  q.set('solver', s.solver);
+  q.set('target', s.target.join(','));
+  if (s.theta0Deg.join(',') !== base.theta0Deg.join(',')) q.set('theta0', s.theta0Deg.join(','));
+  if (!s.limits) q.set('limits', 'off');
+  for (const k of Object.keys(s.options).sort()) q.set(`o.${k}`, String(s.options[k]));
+  if (s.granularity !== 'iteration') q.set('g', s.granularity);
+  if (s.cursor >= 0) q.set('t', String(s.cursor));
+  if (s.overlays.join(',') !== DEFAULT_PLAYGROUND_OVERLAYS.join(',')) q.set('show', s.overlays.map(linkWordOf).join(',') || 'none');
+  if (s.thetaSpace !== base.thetaSpace) q.set('ts', s.thetaSpace ? 'on' : 'off');
+  if (s.thetaDofs) q.set('dofs', s.thetaDofs.join(','));
+  return q;
+}
+
+/**
+ * Reads a link over the defaults of its chain. A bad field is reported (`problems`)
+ * and left at its default, so one typo in a slide's link still opens the page.
+ */
+export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: number): { state: PlaygroundState; problems: string[] } {
+  const s: PlaygroundState = {
+    ...base, options: {}, target: [...base.target], theta0Deg: [...base.theta0Deg], overlays: [...base.overlays],
+    thetaDofs: base.thetaDofs ? [base.thetaDofs[0], base.thetaDofs[1]] : null,
+  };
+  const problems: string[] = [];
+  const field = (name: string, f: (v: string) => void) => {
+    const v = q.get(name);
+    if (v === null) return;
+    try { f(v); } catch (e) { problems.push(`${name}: ${(e as Error).message}`); }
+  };
+  field('mode', (v) => {
+    if (v !== 'ik' && v !== 'fk') throw new Error(`unknown mode "${v}" (expected ik or fk)`);
+    s.mode = v;
+  });
+  field('solver', (v) => {
+    if (!(SOLVER_KINDS as readonly string[]).includes(v)) throw new Error(`unknown solver "${v}" (expected one of ${SOLVER_KINDS.join(', ')})`);
+    s.solver = v as SolverKind;
+  });
+  field('target', (v) => {
+    const t = v.split(',').map(num);
+    if (t.length !== 3) throw new Error(`expected three numbers x,y,z, got ${t.length}`);
+    s.target = [t[0], t[1], t[2]];
+  });
+  field('theta0', (v) => {
+    const t = v.split(',').map(num);
+    if (t.length !== dofCount) throw new Error(`expected ${dofCount} angles (one per DOF), got ${t.length}`);
+    s.theta0Deg = t;
+  });
+  field('limits', (v) => { s.limits = !(v === 'off' || v === 'false' || v === '0'); });
+  field('g', (v) => {
+    if (v !== 'iteration' && v !== 'event') throw new Error(`unknown granularity "${v}" (expected iteration or event)`);
+    s.granularity = v;
+  });
+  field('t', (v) => {
+    const t = num(v);
+    if (!Number.isInteger(t) || t < 0) throw new Error(`expected an event index ≥ 0, got ${v}`);
+    s.cursor = t;
+  });
+  field('show', (v) => {
+    const list = v === 'none' ? [] : v.split(',');
+    const overlays = list.map((o) => {
+      const overlay = overlayOfLinkWord(o);
+      if (!overlay) throw new Error(`unknown overlay "${o}" (expected ${PLAYGROUND_OVERLAYS.map(linkWordOf).join(', ')})`);
+      return overlay;
+    });
+    s.overlays = overlays;
+  });
+  field('ts', (v) => {
+    if (!['on', 'off', 'true', 'false', '1', '0'].includes(v)) throw new Error(`expected on or off, got "${v}"`);
+    s.thetaSpace = v === 'on' || v === 'true' || v === '1';
+  });
+  field('dofs', (v) => {
+    const d = v.split(',').map(num);
+    if (d.length !== 2 || !d.every((k) => Number.isInteger(k) && k >= 0 && k < dofCount) || d[0] === d[1]) {
+      throw new Error(`expected two different DOF indices between 0 and ${dofCount - 1}, got "${v}"`);
+    }
+    s.thetaDofs = [d[0], d[1]];
+  });
+  for (const [k, v] of q) {
+    if (!k.startsWith('o.')) continue;
+    const name = k.slice(2);
+    s.options[name] = v === 'true' ? true : v === 'false' ? false : v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : v;
+  }
+  return { state: s, problems };
+}

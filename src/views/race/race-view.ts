@@ -1,0 +1,382 @@
+/**
+ * The race view: the same chain, start pose and target solved by several methods (CCD,
+ * GD, GN, LM), shown together with one colour per method (method-colors.ts):
+ *  - a 3D view with every method's pose, overlaid as ghosts or split side by side;
+ *  - one shared scrubber aligned by iteration, Jacobian evaluations or function
+ *    evaluations (src/analysis/race.ts), moving every method at once;
+ *  - the error curves overlaid on one log plot (uPlot), with the scrubber's position;
+ *  - a table of iterations, evaluations, final error and status;
+ *  - dragging the target re-solves all of them (on the main thread: a race is a few
+ *    short solves, well under a frame);
+ *  - a batch over many random reachable targets in the analysis worker, with progress
+ *    and cancel: success rates and iteration histograms.
+ *
+ *   const view = mountRaceView(container, { problem, theta0, contestants, client });
+ *   view.setMeasure('function'); view.setPosition(5);
+ *   view.update({ target: [1, 0.5, 0] });   // or { problem, theta0, contestants }
+ *   view.dispose();
+ *
+ * For tests: the root has data-position and data-measure; each table row has
+ * data-method and data-event (the event index shown for that method).
+ */
+import type { Problem } from '../../solvers/problem';
+import type { SolverKind } from '../../trace/trace';
+import {
+  ALIGN_MEASURES, eventAt, raceExtent, raceSeries, runRace, type AlignMeasure, type Race, type RaceContestant,
+} from '../../analysis/race';
+import type { BatchResult } from '../../analysis/batch';
+import { RaceScene, type RaceLayout } from '../../scene/race/race-scene';
+import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../../ui/analysis-client';
+import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
+import { drawHistogram } from './histogram';
+import { RacePlot } from '../../ui/race/race-plot';
+import './race.css';
+import { el } from '../../ui/el';
+
+export interface RaceViewOptions {
+  readonly problem: Problem;
+  readonly theta0: ArrayLike<number>;
+  readonly contestants: readonly RaceContestant[];
+  readonly client?: AnalysisClient;
+  readonly measure?: AlignMeasure;
+  readonly layout?: RaceLayout;
+  /** Number of random targets for the batch (default 200). */
+  readonly batchCount?: number;
+  /** After a drag ends, with the new target (e.g. to put it in the URL). */
+  onTargetChange?(target: [number, number, number]): void;
+}
+
+export interface RaceUpdate {
+  readonly problem?: Problem;
+  readonly theta0?: ArrayLike<number>;
+  readonly target?: readonly [number, number, number];
+  readonly contestants?: readonly RaceContestant[];
+}
+
+export interface RaceView {
+  readonly element: HTMLElement;
+  readonly race: Race;
+  readonly position: number;
+  update(next: RaceUpdate): void;
+  setMeasure(measure: AlignMeasure): void;
+  setPosition(x: number): void;
+  setLayout(layout: RaceLayout): void;
+  /** The target's position on the page (client pixels), for tests and tours. */
+  targetOnPage(): [number, number];
+  dispose(): void;
+}
+
+const MEASURE_LABELS: Record<AlignMeasure, string> = {
+  iteration: 'iterations', jacobian: 'Jacobian evaluations', function: 'function evaluations',
+};
+
+const fmtError = (v: number) => (v === 0 ? '0' : v.toExponential(2));
+
+/** A private copy of the problem whose targets the view moves. */
+function ownProblem(p: Problem): Problem {
+  return { ...p, effectors: p.effectors.map((e) => ({ ...e, target: [e.target[0], e.target[1], e.target[2]] })) };
+}
+
+export function mountRaceView(container: HTMLElement, options: RaceViewOptions): RaceView {
+  let problem = ownProblem(options.problem);
+  let theta0 = Float64Array.from(options.theta0);
+  let contestants = [...options.contestants];
+  let measure: AlignMeasure = options.measure ?? 'iteration';
+  let layout: RaceLayout = options.layout ?? 'overlay';
+  const ownClient = !options.client;
+  let client: AnalysisClient | null = options.client ?? null;
+
+  const root = el('div', 'race');
+  const bar = el('div', 'race-bar');
+  const layoutSel = el('select');
+  layoutSel.setAttribute('aria-label', 'Layout');
+  for (const [v, t] of [['overlay', 'ghost poses in one view'], ['split', 'side by side']] as const) {
+    const o = el('option', undefined, t); o.value = v; layoutSel.append(o);
+  }
+  const measureSel = el('select');
+  measureSel.setAttribute('aria-label', 'Align by');
+  for (const m of ALIGN_MEASURES) { const o = el('option', undefined, MEASURE_LABELS[m]); o.value = m; measureSel.append(o); }
+  const back = el('button', 'race-step', '◀');
+  back.title = 'Step back (←)';
+  const play = el('button', 'race-play', '▶');
+  play.title = 'Play / pause (space)';
+  const fwd = el('button', 'race-step', '▶|');
+  fwd.title = 'Step forward (→)';
+  const scrub = el('input', 'race-scrubber');
+  scrub.type = 'range'; scrub.min = '0'; scrub.step = '1';
+  scrub.setAttribute('aria-label', 'Shared position of every method');
+  const posLabel = el('span', 'race-pos');
+  const lab = (t: string, c: HTMLElement) => { const l = el('label', undefined, t); l.append(c); return l; };
+  bar.append(lab('Show: ', layoutSel), lab('Align by: ', measureSel), back, play, fwd, scrub, posLabel);
+
+  const main = el('div', 'race-main');
+  const sceneHost = el('div', 'race-scene');
+  const side = el('div', 'race-side');
+  const plotHost = el('div', 'race-plot');
+  const table = el('table', 'race-table');
+  side.append(plotHost, table);
+  main.append(sceneHost, side);
+
+  const batchBox = el('section', 'race-batch');
+  const batchHead = el('div', 'race-batch-bar');
+  const countInput = el('input');
+  countInput.type = 'number'; countInput.min = '1'; countInput.max = '100000'; countInput.value = String(options.batchCount ?? 200);
+  countInput.setAttribute('aria-label', 'Number of random targets');
+  const runBatch = el('button', 'race-batch-run', 'Run batch');
+  const cancelBatch = el('button', 'race-batch-cancel', 'Cancel');
+  cancelBatch.disabled = true;
+  const progress = el('progress');
+  progress.max = 1; progress.value = 0;
+  const batchStatus = el('span', 'race-batch-status', '');
+  batchHead.append(el('strong', undefined, 'Batch: '), lab('random reachable targets ', countInput), runBatch, cancelBatch, progress, batchStatus);
+  const batchResults = el('div', 'race-batch-results');
+  batchBox.append(batchHead, batchResults);
+  root.append(bar, main, batchBox);
+  container.appendChild(root);
+
+  let scene = new RaceScene(sceneHost, problem.skeleton, problem.effectors[0].joint, contestants.map((c) => methodColors[c.kind]), {
+    layout, onTargetDrag: (t, phase) => onDrag(t, phase),
+  });
+  const plot = new RacePlot(plotHost, (x) => setPosition(x));
+
+  let race: Race = { entries: [] };
+  let position = 0;
+  let playing = 0;
+
+  function solveAll() {
+    race = runRace(problem, theta0, contestants);
+    buildTable();
+    refreshScale();
+  }
+
+  function refreshScale() {
+    const extent = raceExtent(race, measure);
+    scrub.max = String(extent);
+    position = Math.min(position, extent);
+    const s = raceSeries(race, measure);
+    plot.setData(s, race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), MEASURE_LABELS[measure]);
+    show();
+  }
+
+  const rows = new Map<SolverKind, { row: HTMLTableRowElement; now: HTMLTableCellElement }>();
+  function buildTable() {
+    rows.clear();
+    const head = el('tr');
+    for (const h of ['method', 'status', 'iterations', 'f evals', 'J evals', 'final error', 'error here']) head.append(el('th', undefined, h));
+    const body = race.entries.map((e) => {
+      const tr = el('tr');
+      tr.dataset.method = e.kind;
+      const name = el('td', 'race-method');
+      const sw = el('span', 'swatch');
+      sw.style.background = methodColors[e.kind];
+      name.append(sw, methodLabels[e.kind]);
+      const status = el('td', `race-status status-${e.summary.status}`, e.summary.status);
+      const now = el('td', 'race-now');
+      tr.append(name, status, el('td', 'num', String(e.summary.iterations)), el('td', 'num', String(e.summary.functionEvaluations)),
+        el('td', 'num', String(e.summary.jacobianEvaluations)), el('td', 'num', fmtError(e.summary.finalError)), now);
+      rows.set(e.kind, { row: tr, now });
+      return tr;
+    });
+    const thead = el('thead'); thead.append(head);
+    const tbody = el('tbody'); tbody.append(...body);
+    table.replaceChildren(thead, tbody);
+  }
+
+  function show() {
+    scrub.value = String(position);
+    const extent = raceExtent(race, measure);
+    posLabel.textContent = `${position} / ${extent} ${MEASURE_LABELS[measure]}`;
+    root.dataset.position = String(position);
+    root.dataset.measure = measure;
+    const thetas: number[][] = [];
+    race.entries.forEach((e) => {
+      const k = eventAt(e, measure, position);
+      const ev = e.trace.events[k];
+      thetas.push(ev.theta);
+      const r = rows.get(e.kind);
+      if (r) {
+        r.row.dataset.event = String(k);
+        r.now.textContent = fmtError(ev.error);
+        r.row.classList.toggle('finished', k === e.trace.events.length - 1);
+      }
+    });
+    scene.setPoses(thetas);
+    scene.setTarget(problem.effectors[0].target);
+    plot.setCursor(position);
+  }
+
+  function setPosition(x: number) {
+    const extent = raceExtent(race, measure);
+    position = Math.max(0, Math.min(extent, Math.round(x)));
+    show();
+  }
+
+  // Dragging the target: re-solve all methods once per frame, show where each ends.
+  let pendingTarget: [number, number, number] | null = null;
+  let dragRaf = 0;
+  function onDrag(t: [number, number, number], phase: 'move' | 'end') {
+    pendingTarget = t;
+    if (phase === 'end') {
+      cancelAnimationFrame(dragRaf); dragRaf = 0;
+      applyTarget();
+      options.onTargetChange?.(t);
+      return;
+    }
+    if (!dragRaf) dragRaf = requestAnimationFrame(() => { dragRaf = 0; applyTarget(); });
+  }
+  function applyTarget() {
+    if (!pendingTarget) return;
+    const t = pendingTarget;
+    pendingTarget = null;
+    const e = problem.effectors[0];
+    e.target[0] = t[0]; e.target[1] = t[1]; e.target[2] = t[2];
+    solveAll();
+    setPosition(raceExtent(race, measure));
+  }
+
+  // Playback: one step of the measure per 250 ms.
+  function togglePlay() {
+    if (playing) { clearInterval(playing); playing = 0; play.textContent = '▶'; return; }
+    if (position >= raceExtent(race, measure)) setPosition(0);
+    play.textContent = '❚❚';
+    playing = window.setInterval(() => {
+      if (position >= raceExtent(race, measure)) { togglePlay(); return; }
+      setPosition(position + 1);
+    }, 250);
+  }
+
+  layoutSel.value = layout;
+  measureSel.value = measure;
+  layoutSel.addEventListener('change', () => { layout = layoutSel.value as RaceLayout; scene.setLayout(layout); });
+  measureSel.addEventListener('change', () => setMeasure(measureSel.value as AlignMeasure));
+  scrub.addEventListener('input', () => setPosition(Number(scrub.value)));
+  back.addEventListener('click', () => setPosition(position - 1));
+  fwd.addEventListener('click', () => setPosition(position + 1));
+  play.addEventListener('click', togglePlay);
+  const onKey = (e: KeyboardEvent) => {
+    if (e.target instanceof HTMLInputElement && e.target.type !== 'range') return;
+    if (e.target instanceof HTMLSelectElement) return;
+    if (e.key === 'ArrowLeft') { setPosition(position - 1); e.preventDefault(); }
+    else if (e.key === 'ArrowRight') { setPosition(position + 1); e.preventDefault(); }
+    else if (e.key === 'Home') { setPosition(0); e.preventDefault(); }
+    else if (e.key === 'End') { setPosition(raceExtent(race, measure)); e.preventDefault(); }
+    else if (e.key === ' ' && !(e.target instanceof HTMLButtonElement)) { togglePlay(); e.preventDefault(); }
+  };
+  root.addEventListener('keydown', onKey);
+  root.tabIndex = -1;
+
+  function setMeasure(m: AlignMeasure) {
+    // Keep the moment: move to the first position of the new measure at which the first method reaches the same event.
+    const first = race.entries[0];
+    const k = first ? eventAt(first, measure, position) : 0;
+    measure = m;
+    measureSel.value = m;
+    refreshScale();
+    if (first) {
+      const next = m === 'iteration' ? first.counts.iteration[k] : m === 'jacobian' ? first.counts.jacobianEvaluations[k] : first.counts.functionEvaluations[k];
+      setPosition(next);
+    }
+  }
+
+  // Batch in the worker.
+  let batchAbort: AbortController | null = null;
+  let lastProgress = 0;
+  runBatch.addEventListener('click', () => {
+    const count = Math.round(Number(countInput.value));
+    if (!(count >= 1 && count <= 100_000)) { batchStatus.textContent = 'the number of targets must be between 1 and 100000'; return; }
+    batchAbort?.abort();
+    const ctrl = new AbortController();
+    batchAbort = ctrl;
+    client ??= createAnalysisClient();
+    runBatch.disabled = true; cancelBatch.disabled = false;
+    progress.value = 0;
+    batchStatus.textContent = 'running…';
+    root.dataset.batch = 'running';
+    client.batch(problem, contestants.map((c) => ({ kind: c.kind, options: c.options })), { count, seed: 1, theta0 }, {
+      signal: ctrl.signal,
+      onProgress: (d, t) => {
+        // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
+        const now = performance.now();
+        if (now - lastProgress < 120 && d < t) return;
+        lastProgress = now;
+        progress.value = d / t;
+        batchStatus.textContent = `${d} / ${t} solves`;
+      },
+    }).then(({ result, ms }) => {
+      batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
+      root.dataset.batch = 'done';
+      showBatch(result);
+    }, (e: unknown) => {
+      root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
+      batchStatus.textContent = e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
+    }).finally(() => {
+      if (batchAbort === ctrl) { runBatch.disabled = false; cancelBatch.disabled = true; batchAbort = null; }
+    });
+  });
+  cancelBatch.addEventListener('click', () => batchAbort?.abort());
+
+  function showBatch(result: BatchResult) {
+    batchResults.replaceChildren(...result.solvers.map((s) => {
+      const card = el('div', 'race-batch-card');
+      card.dataset.method = s.kind;
+      const h = el('h4');
+      const sw = el('span', 'swatch');
+      sw.style.background = methodColors[s.kind];
+      h.append(sw, methodShort[s.kind]);
+      const pct = (100 * s.successRate).toFixed(1);
+      const bar = el('div', 'race-success');
+      const fill = el('div', 'race-success-fill');
+      fill.style.width = `${pct}%`;
+      fill.style.background = methodColors[s.kind];
+      bar.append(fill);
+      const fails = Object.entries(s.statusCounts).filter(([k, v]) => k !== 'converged' && v > 0).map(([k, v]) => `${k} ${v}`).join(', ');
+      const text = el('p', undefined, `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`);
+      const canvas = el('canvas', 'race-histogram');
+      canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
+      card.append(h, bar, text, canvas);
+      requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
+      return card;
+    }));
+  }
+
+  solveAll();
+  setPosition(raceExtent(race, measure));
+
+  return {
+    element: root,
+    get race() { return race; },
+    get position() { return position; },
+    update(next: RaceUpdate) {
+      const kindsBefore = contestants.map((c) => c.kind).join();
+      if (next.problem) problem = ownProblem(next.problem);
+      if (next.theta0) theta0 = Float64Array.from(next.theta0);
+      if (next.contestants) contestants = [...next.contestants];
+      if (next.target) { const e = problem.effectors[0]; e.target[0] = next.target[0]; e.target[1] = next.target[1]; e.target[2] = next.target[2]; }
+      if (next.problem || contestants.map((c) => c.kind).join() !== kindsBefore) {
+        scene.dispose();
+        scene = new RaceScene(sceneHost, problem.skeleton, problem.effectors[0].joint, contestants.map((c) => methodColors[c.kind]), {
+          layout, onTargetDrag: (t, phase) => onDrag(t, phase),
+        });
+      }
+      solveAll();
+      setPosition(raceExtent(race, measure));
+    },
+    setMeasure,
+    setPosition,
+    setLayout(l: RaceLayout) { layout = l; layoutSel.value = l; scene.setLayout(l); },
+    targetOnPage() {
+      const [x, y] = scene.targetScreen();
+      const r = scene.canvas.getBoundingClientRect();
+      return [r.left + x, r.top + y];
+    },
+    dispose() {
+      if (playing) clearInterval(playing);
+      cancelAnimationFrame(dragRaf);
+      batchAbort?.abort();
+      if (ownClient) client?.dispose();
+      scene.dispose();
+      plot.dispose();
+      root.remove();
+    },
+  };
+}

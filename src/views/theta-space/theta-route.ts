@@ -1,0 +1,138 @@
+/**
+ * #/theta-space: the θ-space panel on its own page, with a solver, a scrubber over the
+ * recorded trace and the conditioning at the cursor (σ_min, cond(J), the manipulability
+ * ellipse's radii). Query (see ../race/route-state.ts): chain (default arm2), target,
+ * theta0, solver=lm|gn|gd|ccd, scaling=identity|marquardt and form=damped|trust-region
+ * (LM), dofs=i,j (indices into θ), cursor (event index). A click on the landscape
+ * starts the solver there and writes theta0 into the link. window.kinelab.thetaSpace
+ * exposes { panel, cursor, trace, setCursor } for the browser tests.
+ */
+import type { View, ViewContext } from '../view';
+import type { Route } from '../../ui/route';
+import { getSolver, isSolverKind } from '../../solvers/registry';
+import { record } from '../../solvers/run';
+import type { Trace } from '../../trace/trace';
+import { conditioningAt } from '../../analysis/conditioning';
+import { createAnalysisClient } from '../../ui/analysis-client';
+import { methodColors, methodLabels } from '../../explain/method-colors';
+import { fmtDegrees, readAnalysisState } from '../../ui/analysis-route-state';
+import { mountThetaSpacePanel, type ThetaSpacePanel } from '../../ui/theta-space/panel';
+import '../../ui/theta-space/theta-space.css';
+import { el } from '../../ui/el';
+
+const fmt = (v: number) => (!Number.isFinite(v) ? '∞' : v === 0 ? '0' : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e4 ? v.toPrecision(4) : v.toExponential(2));
+
+export function mount(ctx: ViewContext): View {
+  const client = createAnalysisClient();
+  let teardown: (() => void) | null = null;
+
+  const open = (route: Route) => {
+    teardown?.();
+    const q = route.query;
+    const page = el('div', 'theta-page');
+    ctx.root.append(page);
+    try {
+      const state = readAnalysisState(q, 'arm2');
+      const kind = q.get('solver') ?? 'lm';
+      if (!isSolverKind(kind) || kind === 'two-joint') throw new Error(`link: solver=${kind} must be one of lm, gn, gd, ccd`);
+      const options: Record<string, unknown> = {};
+      const scaling = q.get('scaling');
+      if (scaling !== null) { if (scaling !== 'identity' && scaling !== 'marquardt') throw new Error(`link: scaling=${scaling} must be identity or marquardt`); options.scaling = scaling; }
+      const form = q.get('form');
+      if (form !== null) { if (form !== 'damped' && form !== 'trust-region') throw new Error(`link: form=${form} must be damped or trust-region`); options.form = form; }
+      const problem = state.problem;
+      if (problem.n < 2) throw new Error(`the chain "${state.preset.id}" has ${problem.n} moving DOF; the θ-space view needs two`);
+      let dofs: [number, number] = [problem.dofs[0], problem.dofs[1]];
+      const dq = q.get('dofs');
+      if (dq) {
+        const d = dq.split(',').map(Number);
+        if (d.length !== 2 || !d.every((k) => problem.dofs.includes(k)) || d[0] === d[1]) throw new Error(`link: dofs=${dq} must be two different moving DOF indices (${Array.from(problem.dofs).join(', ')})`);
+        dofs = [d[0], d[1]];
+      }
+      const solver = getSolver(kind).solver;
+      let theta0 = state.theta0;
+      let trace: Trace = record(solver, problem, theta0, options);
+      let cursor = Math.min(trace.events.length - 1, Math.max(0, Number(q.get('cursor') ?? trace.events.length - 1) || 0));
+
+      const head = el('div', 'theta-head');
+      const title = el('h2', undefined, `θ-space of ${state.preset.title}: ${methodLabels[kind]}`);
+      title.style.color = methodColors[kind];
+      const scrub = el('input', 'theta-scrubber');
+      scrub.type = 'range'; scrub.min = '0'; scrub.step = '1';
+      scrub.setAttribute('aria-label', 'Trace position');
+      const where = el('span', 'theta-where');
+      head.append(title, scrub, where);
+      const body = el('div', 'theta-body');
+      const panelHost = el('div', 'theta-panel');
+      const info = el('div', 'theta-info');
+      body.append(panelHost, info);
+      page.append(head, body);
+
+      const writeLink = () => {
+        const next = new URLSearchParams(route.query);
+        next.set('theta0', Array.from(theta0, (v, k) => (problem.skeleton.dofs[k].kind === 'rotation' ? fmtDegrees((v * 180) / Math.PI) : fmtDegrees(v))).join(','));
+        next.set('cursor', String(cursor));
+        ctx.replaceQuery(next);
+      };
+
+      const panel: ThetaSpacePanel = mountThetaSpacePanel(panelHost, {
+        problem, trace, cursor, dofs, theta: theta0, client,
+        onStartPose: (theta) => {
+          theta0 = theta;
+          trace = record(solver, problem, theta0, options);
+          cursor = trace.events.length - 1;
+          panel.setTrace(trace, cursor);
+          show();
+          writeLink();
+        },
+        onDofsChange: (d) => { dofs = d; },
+      });
+
+      const show = () => {
+        scrub.max = String(trace.events.length - 1);
+        scrub.value = String(cursor);
+        const e = trace.events[cursor];
+        where.textContent = `event ${cursor} / ${trace.events.length - 1} · iteration ${e.iteration} · ${e.type} · error ${fmt(e.error)} · ${trace.status}`;
+        panel.setCursor(cursor);
+        // Conditioning at the cursor's pose: why GN jumps near the stretched arm and LM's λ helps.
+        const c = conditioningAt(problem, e.theta);
+        const ell = c.ellipsoids[0];
+        const rows: [string, string][] = [
+          ['σ_min(J)', fmt(c.sigmaMin)], ['σ_max(J)', fmt(c.sigmaMax)], ['cond(J) = σ_max/σ_min', fmt(c.cond)],
+          ['ellipse radii (J Jᵀ)', `${fmt(ell.radii[0])}, ${fmt(ell.radii[1])}`],
+        ];
+        if (e.type === 'lm-trial') {
+          rows.push(['λ', fmt(e.lambda as number)], ['ρ', fmt(e.rho as number)], ['μ = ‖DΔθ‖', fmt(e.mu as number)], ['trial', e.accepted ? 'accepted' : 'rejected']);
+        }
+        info.replaceChildren(...rows.map(([k, v]) => {
+          const r = el('div', 'theta-row');
+          r.append(el('span', 'k', k), el('span', 'v', v));
+          return r;
+        }));
+        info.dataset.sigmaMin = String(c.sigmaMin);
+        info.dataset.cond = String(c.cond);
+        expose();
+      };
+      scrub.addEventListener('input', () => { cursor = Number(scrub.value); show(); });
+      const onKey = (ev: KeyboardEvent) => {
+        if (ev.key === 'ArrowRight') { cursor = Math.min(trace.events.length - 1, cursor + 1); show(); }
+        else if (ev.key === 'ArrowLeft') { cursor = Math.max(0, cursor - 1); show(); }
+      };
+      page.addEventListener('keydown', onKey);
+      const expose = () => {
+        const w = window as unknown as { kinelab?: Record<string, unknown> };
+        w.kinelab ??= {};
+        w.kinelab.thetaSpace = { panel, cursor, trace, setCursor: (i: number) => { cursor = Math.max(0, Math.min(trace.events.length - 1, i)); show(); } };
+      };
+      show();
+      teardown = () => { panel.dispose(); page.remove(); delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.thetaSpace; };
+    } catch (e) {
+      const box = el('div', 'ts-error', e instanceof Error ? e.message : String(e));
+      box.setAttribute('role', 'alert');
+      page.append(box);
+      teardown = () => page.remove();
+    }
+  };
+  open(ctx.route);
+  return { update: (r) => open(r), unmount() { teardown?.(); client.dispose(); } };
+}
