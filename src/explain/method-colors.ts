@@ -4,6 +4,7 @@
  * same blue everywhere. Chosen from Okabe–Ito plus a purple, distinct from each other
  * for the common colour-blindnesses; the target is drawn in ink so it never competes.
  */
+import { listSolvers } from '../solvers/registry';
 import type { SolverKind } from '../trace/trace';
 
 export const methodColors: Readonly<Record<SolverKind, string>> = {
@@ -14,13 +15,9 @@ export const methodColors: Readonly<Record<SolverKind, string>> = {
   'two-joint': '#e69f00',
 };
 
-export const methodLabels: Readonly<Record<SolverKind, string>> = {
-  ccd: 'CCD',
-  gd: 'Gradient descent',
-  gn: 'Gauss–Newton',
-  lm: 'Levenberg–Marquardt',
-  'two-joint': 'Two-joint',
-};
+/** Menu, legend and title names by kind: the registry's labels, the one table of them. */
+export const methodLabels: Readonly<Record<SolverKind, string>> =
+  Object.fromEntries(listSolvers().map((e) => [e.kind, e.label])) as Record<SolverKind, string>;
 
 export const methodShort: Readonly<Record<SolverKind, string>> = {
   ccd: 'CCD', gd: 'GD', gn: 'GN', lm: 'LM', 'two-joint': '2-joint',

@@ -9,7 +9,7 @@ import { poseAtFrame, readBvh } from '../bvh';
 import { builtInMotion } from '../motion/builtins';
 import { humanoidSkeleton } from '../motion/humanoid';
 import type { BUILTIN_CHARACTERS, BUILTIN_CLIPS } from './schema';
-import type { BvhScene } from './scene';
+import type { BvhScene } from './bvh-scene';
 
 export type BuiltInCharacter = (typeof BUILTIN_CHARACTERS)[number];
 export type BuiltInClip = (typeof BUILTIN_CLIPS)[number];

@@ -9,6 +9,9 @@ import type { EulerOrder } from '../kinematics/rotation';
 import type { Chain, Pose, Scene } from './schema';
 import { listNames, type Path } from './issues';
 import { builtInClip, builtInCharacter } from './builtins';
+import type { BvhLoader, BvhScene } from './bvh-scene';
+
+export type { BvhLoader, BvhScene } from './bvh-scene';
 
 export class StateError extends Error {
   override name = 'StateError';
@@ -16,18 +19,6 @@ export class StateError extends Error {
     super(message);
   }
 }
-
-/** A BVH clip as a scene needs it: its skeleton, frame count and the pose θ (radians) at a frame. */
-export interface BvhScene {
-  readonly skeleton: Skeleton;
-  readonly frameCount: number;
-  /** Seconds per frame, when the loader knows it (the clip trace then gives each frame's time). */
-  readonly frameTime?: number;
-  pose(frame: number): Float64Array;
-}
-
-/** Loads a BVH scene by the path the lesson gives. Supplied by the caller (files in the CLI, fetch in the page). */
-export type BvhLoader = (file: string) => BvhScene;
 
 export interface BuiltScene {
   readonly skeleton: Skeleton;

@@ -10,6 +10,7 @@ import type uPlotType from 'uplot';
 import { palette } from '../explain/palette';
 import { textNumber } from '../explain/tex';
 import { afterFirstPaint } from './formula-panel';
+import type { TraceEvent } from '../trace/trace';
 
 type UPlot = typeof uPlotType;
 let uplotPromise: Promise<UPlot> | null = null;
@@ -282,4 +283,20 @@ export class TracePlots {
     this.errorPlot?.destroy();
     this.trialPlot?.destroy();
   }
+}
+
+/** x of every event on the plots: its iteration, plus a fraction for the events inside one. */
+export function plotX(events: readonly TraceEvent[]): number[] {
+  const xs: number[] = new Array(events.length);
+  let i = 0;
+  while (i < events.length) {
+    // An iteration's events run up to and including the one that ends it.
+    let j = i;
+    while (j < events.length - 1 && !events[j].endsIteration) j++;
+    const count = j - i + 1;
+    const it = events[j].iteration;
+    for (let k = i; k <= j; k++) xs[k] = count === 1 ? it : it - 1 + (k - i + 1) / count;
+    i = j + 1;
+  }
+  return xs;
 }

@@ -2,12 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
 import { poseConditioning } from '../../src/views/playground/conditioning';
 import { describeConditioning } from '../../src/explain/describe';
-import { fromDegrees, IkSession } from '../../src/views/playground/session';
+import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
 import { conditioningAt } from '../../src/analysis/conditioning';
 
 const problemOf = (id: string) => {
   const p = chainPreset(id);
-  return { preset: p, problem: new IkSession(p, 'lm', {}, true, p.target).problem };
+  return { preset: p, problem: new PlaygroundSession(p, 'lm', {}, true, p.target).problem };
 };
 
 describe('poseConditioning', () => {

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
 import { methodPlot } from '../../src/views/playground/method-plot';
-import { IkSession } from '../../src/views/playground/session';
+import { PlaygroundSession } from '../../src/views/playground/session';
 import type { SolverKind } from '../../src/trace/trace';
 
 function traceOf(kind: SolverKind, chain: string, target: [number, number, number], theta0Deg: number[]) {
-  const s = new IkSession(chainPreset(chain), kind, {}, true, target);
+  const s = new PlaygroundSession(chainPreset(chain), kind, {}, true, target);
   const t = s.recordFrom(theta0Deg);
   // The plots' x: each event at its iteration (enough for these checks).
   return { t, xs: t.events.map((e) => e.iteration) };

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
 import { poseConditioning } from '../../src/views/playground/conditioning';
-import { fromDegrees, IkSession } from '../../src/views/playground/session';
+import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
 import { conditioning, conditioningAt } from '../../src/analysis/conditioning';
 import { sortedSvd } from '../../src/analysis/svd-sorted';
 import '../test-utils';
@@ -16,7 +16,7 @@ const svdCalls = vi.mocked(sortedSvd);
 
 const problemOf = (id: string) => {
   const p = chainPreset(id);
-  return { preset: p, problem: new IkSession(p, 'lm', {}, true, p.target).problem };
+  return { preset: p, problem: new PlaygroundSession(p, 'lm', {}, true, p.target).problem };
 };
 
 describe('poseConditioning', () => {

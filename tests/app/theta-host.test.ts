@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
 import { ThetaSpaceHost, type ThetaView } from '../../src/views/playground/theta-host';
-import { fromDegrees, IkSession } from '../../src/views/playground/session';
+import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
 import { installFakeDom, type FakeElement } from '../ui/fake-dom';
 import { endOfTask, RecordingWorker } from '../ui/recording-worker';
 
@@ -12,7 +12,7 @@ describe('ThetaSpaceHost', () => {
 
   async function setup() {
     const preset = chainPreset('arm3');
-    const session = new IkSession(preset, 'lm', {}, true, preset.target);
+    const session = new PlaygroundSession(preset, 'lm', {}, true, preset.target);
     const trace = session.recordFrom(preset.theta0Deg);
     const worker = new RecordingWorker();
     let view: ThetaView = { problem: session.problem, trace, cursor: 0, theta0: fromDegrees(preset, preset.theta0Deg), dofs: [0, 1] };

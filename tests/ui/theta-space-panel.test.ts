@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { chainPreset } from '../../src/explain/chains';
-import { fromDegrees, IkSession } from '../../src/views/playground/session';
+import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
 import { createAnalysisClient } from '../../src/ui/analysis-client';
 import { mountThetaSpacePanel } from '../../src/ui/theta-space/panel';
 import { FakeElement, installFakeDom } from './fake-dom';
@@ -12,7 +12,7 @@ describe('mountThetaSpacePanel', () => {
 
   function mount() {
     const preset = chainPreset('arm3');
-    const session = new IkSession(preset, 'lm', {}, true, preset.target);
+    const session = new PlaygroundSession(preset, 'lm', {}, true, preset.target);
     const worker = new RecordingWorker();
     const client = createAnalysisClient(() => worker);
     const container = new FakeElement('div');

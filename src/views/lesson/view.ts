@@ -18,10 +18,10 @@ import type { Route } from '../../ui/route';
 import type { Granularity } from '../../trace/player';
 import { findStep, type Lesson, type LessonStep, type StepRun } from '../../lessons';
 import type { TraceEvent } from '../../trace/trace';
-import { SOLVER_TITLES } from '../playground/solver-host';
+import { eventName } from '../../explain/describe';
 import { FormulaPanel } from '../../ui/formula-panel';
 import { PlaybackBar, type PlaybackModel } from '../../ui/playback-bar';
-import { TracePlots, type PlotSeries } from '../../ui/plots';
+import { plotX, TracePlots, type PlotSeries } from '../../ui/plots';
 import { mountNarration, liveValuesAt } from '../../ui/lesson/narration';
 import { escapeHtml } from '../../explain/markdown';
 import { textNumber } from '../../explain/tex';
@@ -40,7 +40,7 @@ import { batchDots } from './batch-dots';
 import { lessonFormula } from './formulas';
 import { describeStop, hasFinerEvents, stopAt, stopsOf } from './positions';
 import { RacePlot } from '../../ui/race/race-plot';
-import { methodColors, methodShort } from '../../explain/method-colors';
+import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
 import { raceSeries, type AlignMeasure } from '../../analysis/race';
 import './lesson-view.css';
 import { el } from '../../ui/el';
@@ -279,7 +279,7 @@ class LessonView {
     const hud = el('div', 'hud');
     this.statusEl.setAttribute('aria-hidden', 'true');
     this.solverSel.setAttribute('aria-label', 'Solver for this step');
-    for (const [kind, title] of Object.entries(SOLVER_TITLES)) this.solverSel.add(new Option(title, kind));
+    for (const [kind, title] of Object.entries(methodLabels)) this.solverSel.add(new Option(title, kind));
     this.solverSel.addEventListener('change', () => this.setOverrides({ ...this.overrides, solver: this.solverSel.value as never, t: undefined }));
     hud.append(this.statusEl, this.solverSel);
     const foot = el('div', 'foot');
@@ -301,7 +301,7 @@ class LessonView {
       setGranularity: (g) => this.setGranularity(g),
       describe: () => (this.outcome?.ok ? describeStop(this.outcome.run.trace, this.stops[this.position]) : 'no trace'),
       hasFinerEvents: () => !!this.outcome?.ok && hasFinerEvents(this.outcome.run.trace),
-      eventName: () => (this.outcome?.ok && this.outcome.state.solver ? ({ ccd: 'joint', lm: 'trial', gd: 'evaluation', gn: 'evaluation', 'two-joint': 'phase' } as const)[this.outcome.state.solver.kind] : 'event'),
+      eventName: () => (this.outcome?.ok && this.outcome.state.solver ? eventName(this.outcome.state.solver.kind) : 'event'),
     };
     // The bar's own keys are off (a detached target): this view maps the keys itself.
     this.playbar = new PlaybackBar(model, document.createElement('div'));
@@ -842,21 +842,6 @@ class LessonView {
   }
 }
 
-/** x of every event on the plots: its iteration, plus a fraction for the events inside one. */
-function plotX(events: readonly TraceEvent[]): number[] {
-  const xs: number[] = new Array(events.length);
-  let i = 0;
-  while (i < events.length) {
-    let j = i;
-    while (j < events.length - 1 && !events[j].endsIteration) j++;
-    const count = j - i + 1;
-    const it = events[j].iteration;
-    for (let k = i; k <= j; k++) xs[k] = count === 1 ? it : it - 1 + (k - i + 1) / count;
-    i = j + 1;
-  }
-  return xs;
-}
-
 function statusHtml(run: StepRun, cursor: number, jacobianStep = false): string {
   const trace = run.trace;
   const e = trace.events[cursor] as Record<string, unknown> | undefined;
@@ -880,8 +865,8 @@ function statusHtml(run: StepRun, cursor: number, jacobianStep = false): string 
   const last = cursor === trace.events.length - 1;
   const status = String(trace.summary.status);
   const cls = status === 'converged' ? 'converged' : 'failed';
-  const kind = String(trace.summary.solver) as keyof typeof SOLVER_TITLES;
-  return `${SOLVER_TITLES[kind] ?? kind} · <span class="err">error ${textNumber(e.error as number, 3)}</span> · `
+  const kind = String(trace.summary.solver) as keyof typeof methodLabels;
+  return `${methodLabels[kind] ?? kind} · <span class="err">error ${textNumber(e.error as number, 3)}</span> · `
     + (last ? `<span class="st ${cls}">${status}</span>` : `iteration ${String(e.iteration)} of ${String(trace.summary.iterations)}`);
 }
 

@@ -35,7 +35,8 @@ import { MotionSampler } from '../../motion/sampling';
 import { MotionScene, type MotionBounds } from '../../scene/motion/motion-scene';
 import { createBvhClient, type LoadResult } from './bvh-client';
 import { HierarchyPanel } from './hierarchy-panel';
-import { MOTION_SOLVERS, SOLVER_NAMES, solverByKind } from './solvers';
+import { MOTION_SOLVERS, solverByKind } from './solvers';
+import { methodLabels } from '../../explain/method-colors';
 import { TransportBar, type Transport } from './transport';
 import './motion.css';
 import { el } from '../../ui/el';
@@ -506,7 +507,7 @@ class MotionView implements Transport {
       this.refreshMarks();
       this.describeBase();
     });
-    for (const s of MOTION_SOLVERS) this.solverSel.add(new Option(SOLVER_NAMES[s.kind] ?? s.kind, s.kind));
+    for (const s of MOTION_SOLVERS) this.solverSel.add(new Option(methodLabels[s.kind] ?? s.kind, s.kind));
     this.solverSel.value = 'lm';
     this.effectorSel.setAttribute('aria-label', 'End effector');
     this.baseSel.setAttribute('aria-label', 'Base');
@@ -611,7 +612,7 @@ class MotionView implements Transport {
       r = session.dragTo([x, y, z]);
     } catch (err) {
       // e.g. the two-joint method asked for a chain it cannot solve: say so, keep the pose.
-      this.ikStatus.textContent = `${SOLVER_NAMES[session.choice.solver.kind] ?? 'The solver'}: ${err instanceof Error ? err.message : String(err)}`;
+      this.ikStatus.textContent = `${methodLabels[session.choice.solver.kind] ?? 'The solver'}: ${err instanceof Error ? err.message : String(err)}`;
       return;
     }
     forwardKinematics(this.motion.skeleton, session.theta, this.fk);

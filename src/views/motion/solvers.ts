@@ -6,10 +6,6 @@ import * as solvers from '../../solvers/index';
 import type { Solver, SolverState } from '../../solvers/solver';
 import type { SolverKind } from '../../trace/trace';
 
-export const SOLVER_NAMES: Record<SolverKind, string> = {
-  lm: 'Levenberg–Marquardt', gn: 'Gauss–Newton', gd: 'Gradient descent', ccd: 'CCD', 'two-joint': 'Two-joint (analytic)',
-};
-
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 function isSolver(x: unknown): x is Solver<any, SolverState> {
   return typeof x === 'object' && x !== null && typeof (x as Solver).kind === 'string' && typeof (x as Solver).init === 'function' && typeof (x as Solver).step === 'function';

@@ -16,7 +16,7 @@
 import { conditioningAt, conditioningOfSigma, type Ellipsoid } from '../../analysis/conditioning';
 import type { Problem } from '../../solvers/problem';
 
-export interface PoseConditioning {
+export interface PanelConditioning {
   readonly sigmaMin: number;
   readonly sigmaMax: number;
   /** σ_max / σ_min; ∞ when σ_min = 0. */
@@ -31,7 +31,7 @@ export interface PoseConditioning {
  * σ_min, σ_max, cond(J) and the first effector's ellipsoid at pose θ. This allocates a
  * small workspace per call (conditioningAt's): it runs once per cursor move, not in a loop.
  */
-export function poseConditioning(problem: Problem, theta: ArrayLike<number>, planar: boolean): PoseConditioning {
+export function poseConditioning(problem: Problem, theta: ArrayLike<number>, planar: boolean): PanelConditioning {
   const c = conditioningAt(problem, theta);
   const ellipsoid = c.ellipsoids[0] ?? null;
   if (!planar || problem.effectors.length > 1 || !ellipsoid) {

@@ -20,7 +20,7 @@ import type { ChainPreset } from '../../explain/chains';
 import { quantiseDegrees, quantiseMetres } from './url-state';
 import type { Granularity } from '../../trace/player';
 import type { OptionValue } from '../../ui/params-panel';
-import { getSolver } from './solver-host';
+import { solverOfKind } from './solver-host';
 
 /**
  * Iterations per frame while dragging. The solve is warm-started from the last
@@ -44,7 +44,7 @@ interface LiveSolver {
   readonly limit: number;
 }
 
-export class IkSession {
+export class PlaygroundSession {
   problem: Problem;
   /** The pose on screen (radians / metres), one per DOF. */
   readonly theta: Float64Array;
@@ -108,7 +108,7 @@ export class IkSession {
 
   /** The solver's options after defaults (what the parameter panel shows). */
   resolvedOptions(): Record<string, unknown> {
-    return getSolver(this.solverKind).defaults(this.options as Record<string, unknown>) as Record<string, unknown>;
+    return solverOfKind(this.solverKind).defaults(this.options as Record<string, unknown>) as Record<string, unknown>;
   }
 
   beginDrag(): void {
@@ -157,7 +157,7 @@ export class IkSession {
   /** Records the solve from θ₀ (degrees) to the current target. */
   recordFrom(theta0Deg: readonly number[]): Trace {
     const theta0 = fromDegrees(this.preset, theta0Deg);
-    const trace = record(getSolver(this.solverKind), this.problem, theta0, this.options as Record<string, unknown>);
+    const trace = record(solverOfKind(this.solverKind), this.problem, theta0, this.options as Record<string, unknown>);
     this.trace = trace;
     const iteration: number[] = [];
     const event: number[] = [];

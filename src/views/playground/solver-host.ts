@@ -8,9 +8,6 @@ import type { Problem } from '../../solvers/problem';
 import type { Solver } from '../../solvers/solver';
 import type { SolverKind } from '../../trace/trace';
 
-/** Menu and legend names by kind, from the registry's labels. */
-export const SOLVER_TITLES: Record<SolverKind, string> = Object.fromEntries(listSolvers().map((e) => [e.kind, e.label])) as Record<SolverKind, string>;
-
 type AnySolver = Solver<Record<string, unknown>>;
 
 /** Every solver kind, in the registry's (the lecture's) order. */
@@ -32,6 +29,6 @@ export function solverChoices(problem: Problem): SolverChoice[] {
 }
 
 /** The solver object of a kind; an unknown kind throws an error that lists the known ones. */
-export function getSolver(kind: SolverKind): AnySolver {
+export function solverOfKind(kind: SolverKind): AnySolver {
   return registryEntry(kind).solver as AnySolver;
 }

@@ -20,16 +20,17 @@ import { FkPanel } from '../../ui/fk-panel';
 import { FormulaPanel } from '../../ui/formula-panel';
 import { ParamsPanel } from '../../ui/params-panel';
 import { PlaybackBar, type PlaybackModel } from '../../ui/playback-bar';
-import { TracePlots, type PlotSeries } from '../../ui/plots';
+import { plotX, TracePlots, type PlotSeries } from '../../ui/plots';
 import { textNumber } from '../../explain/tex';
 import { palette } from '../../explain/palette';
-import { IkSession, fromDegrees, toDegrees } from './session';
+import { PlaygroundSession, fromDegrees, toDegrees } from './session';
 import { ThetaSpaceHost, thetaDofsFor } from './theta-host';
-import { solverChoices, SOLVER_TITLES } from './solver-host';
+import { solverChoices } from './solver-host';
+import { methodLabels } from '../../explain/method-colors';
 import { describeConditioning, describeEvent, describeFk, eventName, eventLabel } from '../../explain/describe';
 import { eventOverlay } from '../../explain/event-overlay';
 import { methodPlot } from './method-plot';
-import { poseConditioning, type PoseConditioning } from './conditioning';
+import { poseConditioning, type PanelConditioning } from './conditioning';
 import { ellipsoidStepFor } from '../../scene/chain-scene';
 import { JointLabels } from '../../ui/joint-labels';
 
@@ -63,7 +64,7 @@ class Playground {
   /** Joint names over the 3D view (the 'labels' overlay). */
   private readonly labels: JointLabels;
   private readonly unsubscribeLabels: () => void;
-  private readonly session: IkSession;
+  private readonly session: PlaygroundSession;
   private readonly fk: FkState;
   private readonly fkGhost: FkState;
   private readonly ghostTheta: Float64Array;
@@ -96,7 +97,7 @@ class Playground {
   private liveError = 0;
   private liveIterations = 0;
   /** J's conditioning at the pose on screen (cursor or FK sliders); null while dragging. */
-  private poseCond: PoseConditioning | null = null;
+  private poseCond: PanelConditioning | null = null;
   /** ‖Δθ‖ the ellipsoid is drawn for: fixed per chain (from its own start pose), so links compare. */
   private readonly ellipsoidStep: number;
   private disposed = false;
@@ -115,7 +116,7 @@ class Playground {
     this.fk = createFkState(skeleton);
     this.fkGhost = createFkState(skeleton);
     this.ghostTheta = new Float64Array(skeleton.dofCount);
-    this.session = new IkSession(preset, this.state.solver, this.state.options, this.state.limits, this.state.target);
+    this.session = new PlaygroundSession(preset, this.state.solver, this.state.options, this.state.limits, this.state.target);
     const reachOf = chainReach(skeleton, preset.base, preset.effector);
     this.ellipsoidStep = ellipsoidStepFor(poseConditioning(this.session.problem, fromDegrees(preset, preset.theta0Deg), preset.planar).sigmaMax, reachOf.rMax);
 
@@ -218,10 +219,10 @@ class Playground {
     const choices = solverChoices(this.session.problem);
     const solvers = choices.filter((c) => c.unsupported === null || c.kind === this.state.solver).map((c) => ({ kind: c.kind, title: c.title }));
     const cannot = choices.find((c) => c.kind === this.state.solver)?.unsupported;
-    if (cannot) ctx.toast(`${SOLVER_TITLES[this.state.solver]}: ${cannot}`, 'error');
+    if (cannot) ctx.toast(`${methodLabels[this.state.solver]}: ${cannot}`, 'error');
     this.params = new ParamsPanel(guiHost, {
       chains: chainPresets().map((c) => ({ id: c.id, title: c.title })), chain: preset.id,
-      solvers: solvers.length ? solvers : [{ kind: this.state.solver, title: SOLVER_TITLES[this.state.solver] }],
+      solvers: solvers.length ? solvers : [{ kind: this.state.solver, title: methodLabels[this.state.solver] }],
       solver: this.state.solver, options: this.safeOptions(), limits: this.state.limits,
       overlays: this.state.overlays, keyStep: this.keyStep,
       thetaSpace: skeleton.dofCount >= 2 ? this.state.thetaSpace : undefined,
@@ -479,22 +480,9 @@ class Playground {
     return `${eventLabel(e)} · iteration ${e.iteration} of ${t.iterations}`;
   }
 
-  /** x of every event on the plots: its iteration, plus a fraction for events inside one. */
+  /** x of every event on the plots (plotX). */
   private plotX(): number[] {
-    const t = this.session.trace;
-    if (!t) return [];
-    const xs: number[] = new Array(t.events.length);
-    let i = 0;
-    while (i < t.events.length) {
-      // An iteration's events run up to and including the one that ends it.
-      let j = i;
-      while (j < t.events.length - 1 && !t.events[j].endsIteration) j++;
-      const count = j - i + 1;
-      const it = t.events[j].iteration;
-      for (let k = i; k <= j; k++) xs[k] = count === 1 ? it : it - 1 + (k - i + 1) / count;
-      i = j + 1;
-    }
-    return xs;
+    return this.session.trace ? plotX(this.session.trace.events) : [];
   }
 
   private updatePlots(): void {
@@ -552,7 +540,7 @@ class Playground {
     const final = idx === t.events.length - 1;
     const st = final ? t.status : 'running';
     const cls = st === 'converged' ? 'converged' : st === 'running' ? '' : 'failed';
-    this.statusEl.innerHTML = `${SOLVER_TITLES[t.solver]} · <span class="err">error ${textNumber(e.error, 3)}</span> · `
+    this.statusEl.innerHTML = `${methodLabels[t.solver]} · <span class="err">error ${textNumber(e.error, 3)}</span> · `
       + `<span class="st ${cls}">${final ? t.status : `iteration ${e.iteration} of ${t.iterations}`}</span>`;
     this.plots.setCursor(this.plotX()[idx]);
     this.theta.setCursor(idx);
