@@ -1,10 +1,14 @@
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
+import layers from './eslint/layers.js';
 
-// The core (kinematics, bvh, solvers, trace, lesson parsing) runs the same in a
-// page, a worker, Vitest and the CLI, so it may import neither three.js nor the DOM.
-const coreFolders = ['src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**', 'src/motion/**'];
+// The core and the explanations run the same in a page, a worker, Vitest and the CLI,
+// so they may use no DOM (and, by the layer order, no three.js: see docs/ARCHITECTURE.md).
+const coreFolders = [
+  'src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**', 'src/motion/**',
+  'src/explain/**',
+];
 const domGlobals = ['window', 'document', 'navigator', 'localStorage', 'location', 'HTMLElement', 'requestAnimationFrame'];
 
 export default tseslint.config(
@@ -19,25 +23,17 @@ export default tseslint.config(
     },
   },
   {
-    files: ['src/ui/**', 'src/app/**', 'src/cli/**'],
-    rules: {
-      'no-restricted-imports': ['error', {
-        patterns: [{ group: ['three', 'three/*'], message: 'Only src/scene imports three.js (see DESIGN.md).' }],
-      }],
-    },
+    // kinematics → trace → bvh → solvers → analysis → motion → lessons → explain → scene → ui → views → app;
+    // cli and workers take from below scene; three.js only in src/scene.
+    files: ['src/**/*.ts'],
+    plugins: { layers },
+    rules: { 'layers/order': 'error' },
   },
   {
     files: coreFolders,
-    ignores: ['src/lessons/render/**'],
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
-      'no-restricted-imports': ['error', {
-        patterns: [
-          { group: ['three', 'three/*'], message: 'The core must not import three.js (see DESIGN.md): only src/scene does.' },
-          { group: ['**/scene/**', '**/ui/**', '**/app/**'], message: 'The core must not depend on the page layers.' },
-        ],
-      }],
-      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({ name, message: 'The core must not use the DOM (see DESIGN.md).' }))],
+      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({ name, message: 'The core and src/explain must not use the DOM.' }))],
     },
   },
 );
