@@ -1,7 +1,7 @@
 /**
  * Whether a 3D view moved since it was last looked at: the check that lets HTML placed
  * over the canvas (joint names, lesson labels) skip the many animation-frame ticks on
- * which nothing changed. Used by joint-labels.ts and lesson-view/scene-host.ts.
+ * which nothing changed. Used by joint-labels.ts and views/lesson/scene-host.ts.
  */
 
 /** What ViewWatch reads of a camera (a three.js PerspectiveCamera fits; no three.js import here). */

@@ -2,8 +2,8 @@
  * What a route's view is: a module with `mount(ctx)`. Views are loaded lazily (the
  * first view's JavaScript stays small) and mounted into `ctx.root`.
  *
- * A feature folder can add a route without editing the app: a file
- * `src/ui/<feature>/route.ts` exporting `route: RouteDef` is picked up by
+ * A route folder adds a route without editing the app: its
+ * `src/views/<route>/route.ts` exporting `route: RouteDef` is picked up by
  * src/app/routes.ts. It should keep its view behind `load()` (a dynamic import).
  */
 import type { Route } from '../ui/route';

@@ -5,7 +5,7 @@
  * Reads a File in chunks (reporting bytes as they arrive) or takes the chunks the page
  * downloaded, parses with the
  * project's reader, converts to θ and posts it back as a transferred buffer.
- * Messages: src/ui/motion/bvh-protocol.ts.
+ * Messages: src/motion/bvh-protocol.ts.
  */
 import { failureOf, parseBvhPayload } from '../motion/bvh-load';
 import { makeClip } from '../bvh/clip';

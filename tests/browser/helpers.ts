@@ -1,6 +1,6 @@
 /**
  * Shared set-up for the browser tests: Debian's Chromium through playwright-core
- * (flags from DESIGN.md), and the built site served from dist/ by scripts/serve.mjs
+ * (CHROMIUM_ARGS below), and the built site served from dist/ by scripts/serve.mjs
  * on a free port of 127.0.0.1, under a base path like a real host would use.
  *
  * KINELAB_DIST=/tmp/my-build serves another build instead of dist/ (Vite refuses a
@@ -69,7 +69,7 @@ export interface Probe {
   conditioning: { sigmaMin: number; cond: number; radii: number[] | null; ellipsoidShown: boolean } | null;
 }
 
-/** The playground's read-only facts (see probe() in src/app/views/playground.ts). */
+/** The playground's read-only facts (see probe() in src/views/playground/view.ts). */
 export function probe(page: Page): Promise<Probe> {
   return page.evaluate(() => {
     const pg = (window as unknown as { kinelab: { playground: { probe(): Record<string, unknown> } } }).kinelab.playground;

@@ -1,8 +1,6 @@
 /**
- * The home page's lesson list (src/app/views/home.ts calls every
- * src/ui/<feature>/home.ts's homeSection). The heading is drawn at once; the list
- * itself (which parses every lesson) is loaded after it, so the home page's first
- * JavaScript stays small.
+ * The home page's lesson list. The heading is drawn at once; the list itself (which
+ * parses every lesson) is loaded after it, so the home page's first JavaScript stays small.
  */
 export function homeSection(host: HTMLElement): void {
   const sec = document.createElement('section');

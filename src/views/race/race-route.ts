@@ -1,5 +1,5 @@
 /**
- * #/race: the race view on a playground chain. Query (see route-state.ts):
+ * #/race: the race view on a playground chain. Query (see ui/analysis-route-state.ts):
  *   chain, target, theta0, measure=iteration|jacobian|function, layout=overlay|split,
  *   methods=ccd,gd,gn,lm (any subset available in this build, in that order).
  * Dragging the target writes it back into the link. window.kinelab.race exposes the

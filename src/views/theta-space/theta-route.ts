@@ -1,7 +1,7 @@
 /**
  * #/theta-space: the θ-space panel on its own page, with a solver, a scrubber over the
  * recorded trace and the conditioning at the cursor (σ_min, cond(J), the manipulability
- * ellipse's radii). Query (see ../race/route-state.ts): chain (default arm2), target,
+ * ellipse's radii). Query (see ui/analysis-route-state.ts): chain (default arm2), target,
  * theta0, solver=lm|gn|gd|ccd, scaling=identity|marquardt and form=damped|trust-region
  * (LM), dofs=i,j (indices into θ), cursor (event index). A click on the landscape
  * starts the solver there and writes theta0 into the link. window.kinelab.thetaSpace
