@@ -24,10 +24,10 @@ export default tseslint.config(
   },
   {
     // kinematics → trace → bvh → solvers → analysis → motion → lessons → explain → scene → ui → views → app;
-    // cli and workers take from below scene; three.js only in src/scene.
+    // cli and workers take from below scene; three.js only in src/scene; no import cycles.
     files: ['src/**/*.ts'],
     plugins: { layers },
-    rules: { 'layers/order': 'error' },
+    rules: { 'layers/order': 'error', 'layers/no-cycle': 'error' },
   },
   {
     files: coreFolders,

@@ -1,6 +1,7 @@
 // The layering of src/ (docs/ARCHITECTURE.md), as an ESLint rule. Each import is resolved
 // to the folder it lands in, so the check reads paths rather than the words in a specifier.
-import { dirname, join, relative, sep } from 'node:path';
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative, resolve, sep } from 'node:path';
 
 /** Lowest first: a layer imports only from itself and the layers before it. */
 export const LAYERS = [
@@ -78,4 +79,65 @@ const rule = {
   },
 };
 
-export default { rules: { order: rule } };
+// ---- no-cycle: no module reaches itself through its imports ----------------------
+
+const IMPORT = /(?:^|\n)\s*(?:import|export)\s[^;'"]*?(?:from\s+)?['"](\.{1,2}\/[^'"]+)['"]/g;
+const edges = new Map();
+
+function resolveFile(base) {
+  return [base, `${base}.ts`, join(base, 'index.ts')].find((p) => existsSync(p) && statSync(p).isFile()) ?? null;
+}
+
+/** The files a TypeScript file imports by relative path (read once per lint run). */
+function importsOf(file) {
+  let out = edges.get(file);
+  if (!out) {
+    out = [];
+    if (file.endsWith('.ts')) {
+      for (const m of readFileSync(file, 'utf8').matchAll(IMPORT)) {
+        const t = resolveFile(resolve(dirname(file), m[1]));
+        if (t) out.push(t);
+      }
+    }
+    edges.set(file, out);
+  }
+  return out;
+}
+
+/** A path from `start` back to `goal`, or null. */
+function pathBack(start, goal) {
+  const seen = new Set([start]);
+  const stack = [[start, [start]]];
+  while (stack.length) {
+    const [f, path] = stack.pop();
+    if (f === goal) return path;
+    for (const n of importsOf(f)) {
+      if (n === goal) return [...path, n];
+      if (!seen.has(n)) { seen.add(n); stack.push([n, [...path, n]]); }
+    }
+  }
+  return null;
+}
+
+const noCycle = {
+  meta: { type: 'problem', docs: { description: 'No import cycles between the modules of src/.' }, schema: [] },
+  create(context) {
+    const file = resolve(context.filename);
+    const src = join(context.cwd, 'src');
+    if (relative(src, file).startsWith('..')) return {};
+    const check = (node) => {
+      const spec = node.source?.value;
+      if (typeof spec !== 'string' || !spec.startsWith('.')) return;
+      const target = resolveFile(resolve(dirname(file), spec));
+      if (!target || target === file) return;
+      const back = pathBack(target, file);
+      if (back) {
+        const names = [file, ...back].map((f) => relative(src, f).split(sep).join('/'));
+        context.report({ node: node.source, message: `Import cycle: ${names.join(' → ')}. Move what both need into a module of its own.` });
+      }
+    };
+    return { ImportDeclaration: check, ExportNamedDeclaration: check, ExportAllDeclaration: check };
+  },
+};
+
+export default { rules: { order: rule, 'no-cycle': noCycle } };
