@@ -1,9 +1,9 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { chainPreset } from '../../src/explain/chains';
-import { ThetaSpaceHost, type ThetaView } from '../../src/views/playground/theta-host';
-import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
-import { installFakeDom, type FakeElement } from '../ui/fake-dom';
-import { endOfTask, RecordingWorker } from '../ui/recording-worker';
+import { chainPreset } from '../../../src/explain/chains';
+import { ThetaSpaceHost, type ThetaView } from '../../../src/views/playground/theta-host';
+import { fromDegrees, PlaygroundSession } from '../../../src/views/playground/session';
+import { installFakeDom, type FakeElement } from '../../ui/fake-dom';
+import { endOfTask, RecordingWorker } from '../../ui/recording-worker';
 
 
 describe('ThetaSpaceHost', () => {

@@ -1,15 +1,15 @@
 import { describe, expect, it, vi } from 'vitest';
-import { chainPreset } from '../../src/explain/chains';
-import { poseConditioning } from '../../src/views/playground/conditioning';
-import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
-import { conditioning, conditioningAt } from '../../src/analysis/conditioning';
-import { sortedSvd } from '../../src/analysis/svd-sorted';
-import '../test-utils';
-import { seededRandom } from '../test-utils';
+import { chainPreset } from '../../../src/explain/chains';
+import { poseConditioning } from '../../../src/views/playground/conditioning';
+import { fromDegrees, PlaygroundSession } from '../../../src/views/playground/session';
+import { conditioning, conditioningAt } from '../../../src/analysis/conditioning';
+import { sortedSvd } from '../../../src/analysis/svd-sorted';
+import '../../test-utils';
+import { seededRandom } from '../../test-utils';
 
 // Every decomposition the conditioning code makes goes through sortedSvd: count them.
-vi.mock('../../src/analysis/svd-sorted', async (importOriginal) => {
-  const actual = await importOriginal<typeof import('../../src/analysis/svd-sorted')>();
+vi.mock('../../../src/analysis/svd-sorted', async (importOriginal) => {
+  const actual = await importOriginal<typeof import('../../../src/analysis/svd-sorted')>();
   return { ...actual, sortedSvd: vi.fn(actual.sortedSvd) };
 });
 const svdCalls = vi.mocked(sortedSvd);

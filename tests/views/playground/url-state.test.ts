@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { defaultState, readState, writeState } from '../../src/views/playground/url-state';
-import { formatRoute, parseRoute } from '../../src/ui/route';
-import { texNumber, texVector } from '../../src/explain/tex';
+import { defaultState, readState, writeState } from '../../../src/views/playground/url-state';
+import { formatRoute, parseRoute } from '../../../src/ui/route';
+import { texNumber, texVector } from '../../../src/explain/tex';
 
 const base = defaultState('arm3', [1.2, 1, 0], [15, 30, 30]);
 

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import '../test-utils';
-import { chainPreset } from '../../src/explain/chains';
-import { PlaygroundSession, fromDegrees, LIVE_MAX_ITERATIONS } from '../../src/views/playground/session';
-import { getSolver } from '../../src/solvers/registry';
-import { solve } from '../../src/solvers/run';
-import type { SolverKind } from '../../src/trace/trace';
+import '../../test-utils';
+import { chainPreset } from '../../../src/explain/chains';
+import { PlaygroundSession, fromDegrees, LIVE_MAX_ITERATIONS } from '../../../src/views/playground/session';
+import { getSolver } from '../../../src/solvers/registry';
+import { solve } from '../../../src/solvers/run';
+import type { SolverKind } from '../../../src/trace/trace';
 
 /** A drag: the target walks in small steps, one live solve per step (a frame). */
 function drag(session: PlaygroundSession, from: readonly number[], to: readonly number[], frames: number): void {

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { chainPreset } from '../../src/explain/chains';
-import { poseConditioning } from '../../src/views/playground/conditioning';
-import { describeConditioning } from '../../src/explain/describe';
-import { fromDegrees, PlaygroundSession } from '../../src/views/playground/session';
-import { conditioningAt } from '../../src/analysis/conditioning';
+import { chainPreset } from '../../../src/explain/chains';
+import { poseConditioning } from '../../../src/views/playground/conditioning';
+import { describeConditioning } from '../../../src/explain/describe';
+import { fromDegrees, PlaygroundSession } from '../../../src/views/playground/session';
+import { conditioningAt } from '../../../src/analysis/conditioning';
 
 const problemOf = (id: string) => {
   const p = chainPreset(id);

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { chainPreset } from '../../src/explain/chains';
-import { methodPlot } from '../../src/views/playground/method-plot';
-import { PlaygroundSession } from '../../src/views/playground/session';
-import type { SolverKind } from '../../src/trace/trace';
+import { chainPreset } from '../../../src/explain/chains';
+import { methodPlot } from '../../../src/views/playground/method-plot';
+import { PlaygroundSession } from '../../../src/views/playground/session';
+import type { SolverKind } from '../../../src/trace/trace';
 
 function traceOf(kind: SolverKind, chain: string, target: [number, number, number], theta0Deg: number[]) {
   const s = new PlaygroundSession(chainPreset(chain), kind, {}, true, target);
