@@ -6,8 +6,8 @@ import layers from './eslint/layers.js';
 // The core and the explanations run the same in a page, a worker, Vitest and the CLI,
 // so they may use no DOM (and, by the layer order, no three.js: see docs/ARCHITECTURE.md).
 const coreFolders = [
-  'src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**', 'src/motion/**',
-  'src/explain/**',
+  'src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**',
+  'src/motion/**', 'src/explain/**',
 ];
 const domGlobals = ['window', 'document', 'navigator', 'localStorage', 'location', 'HTMLElement', 'requestAnimationFrame'];
 
@@ -33,7 +33,9 @@ export default tseslint.config(
     files: coreFolders,
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
-      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({ name, message: 'The core and src/explain must not use the DOM.' }))],
+      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({
+        name, message: 'The core and src/explain must not use the DOM.',
+      }))],
     },
   },
 );

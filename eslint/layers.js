@@ -31,9 +31,13 @@ function verdict(from, to) {
   if (a < 0) return null;
   if (SIDE.has(to.layer)) return `src/${from.layer} must not import src/${to.layer}`;
   if (b < 0) return null;
-  if (b > a) return `src/${from.layer} must not import src/${to.layer}: a layer imports only from the ones before it (${LAYERS.join(' → ')})`;
+  if (b > a) {
+    return `src/${from.layer} must not import src/${to.layer}: a layer imports only from the ones before it `
+      + `(${LAYERS.join(' → ')})`;
+  }
   if (from.layer === 'views' && to.route !== null && to.route !== from.route) {
-    return `src/views/${from.route ?? '*.ts'} must not import the route src/views/${to.route}: move what both need down to ui or explain`;
+    return `src/views/${from.route ?? '*.ts'} must not import the route src/views/${to.route}: `
+      + 'move what both need down to ui or explain';
   }
   return null;
 }
@@ -52,7 +56,9 @@ const rule = {
     const check = (node, spec) => {
       if (typeof spec !== 'string') return;
       if (spec === 'three' || spec.startsWith('three/')) {
-        if (from.layer !== 'scene') context.report({ node, message: `Only src/scene imports three.js (this is src/${from.layer}).` });
+        if (from.layer !== 'scene') {
+          context.report({ node, message: `Only src/scene imports three.js (this is src/${from.layer}).` });
+        }
         return;
       }
       if (!spec.startsWith('.')) return;
@@ -133,7 +139,8 @@ const noCycle = {
       const back = pathBack(target, file);
       if (back) {
         const names = [file, ...back].map((f) => relative(src, f).split(sep).join('/'));
-        context.report({ node: node.source, message: `Import cycle: ${names.join(' → ')}. Move what both need into a module of its own.` });
+        const message = `Import cycle: ${names.join(' → ')}. Move what both need into a module of its own.`;
+        context.report({ node: node.source, message });
       }
     };
     return { ImportDeclaration: check, ExportNamedDeclaration: check, ExportAllDeclaration: check };

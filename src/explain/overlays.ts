@@ -16,7 +16,9 @@ export const PLAYGROUND_OVERLAYS = [
 export type PlaygroundOverlay = (typeof PLAYGROUND_OVERLAYS)[number];
 
 /** What the playground shows when its link does not say. */
-export const DEFAULT_PLAYGROUND_OVERLAYS: readonly PlaygroundOverlay[] = ['hinge-axes', 'jacobian', 'residual', 'ghost', 'labels'];
+export const DEFAULT_PLAYGROUND_OVERLAYS: readonly PlaygroundOverlay[] = [
+  'hinge-axes', 'jacobian', 'residual', 'ghost', 'labels',
+];
 
 /** The playground link's word for each overlay (show=…). */
 const LINK_WORDS: Readonly<Record<PlaygroundOverlay, string>> = {

@@ -1,4 +1,4 @@
-/** What a lesson's scene reads from a BVH clip (built-in or loaded), apart from the scene builder so both can use it. */
+/** What a lesson's scene reads from a BVH clip (built-in or loaded), apart from scene.ts so builtins.ts can use it. */
 import type { Skeleton } from '../kinematics/skeleton';
 
 /** A BVH clip as a scene needs it: its skeleton, frame count and the pose θ (radians) at a frame. */

@@ -66,7 +66,9 @@ export function writeState(s: PlaygroundState, base: PlaygroundState): URLSearch
   for (const k of Object.keys(s.options).sort()) q.set(`o.${k}`, String(s.options[k]));
   if (s.granularity !== 'iteration') q.set('g', s.granularity);
   if (s.cursor >= 0) q.set('t', String(s.cursor));
-  if (s.overlays.join(',') !== DEFAULT_PLAYGROUND_OVERLAYS.join(',')) q.set('show', s.overlays.map(linkWordOf).join(',') || 'none');
+  if (s.overlays.join(',') !== DEFAULT_PLAYGROUND_OVERLAYS.join(',')) {
+    q.set('show', s.overlays.map(linkWordOf).join(',') || 'none');
+  }
   if (s.thetaSpace !== base.thetaSpace) q.set('ts', s.thetaSpace ? 'on' : 'off');
   if (s.thetaDofs) q.set('dofs', s.thetaDofs.join(','));
   return q;
@@ -119,7 +121,8 @@ export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: n
     const list = v === 'none' ? [] : v.split(',');
     const overlays = list.map((o) => {
       const overlay = overlayOfLinkWord(o);
-      if (!overlay) throw new Error(`unknown overlay "${o}" (expected ${PLAYGROUND_OVERLAYS.map(linkWordOf).join(', ')})`);
+      const expected = PLAYGROUND_OVERLAYS.map(linkWordOf).join(', ');
+      if (!overlay) throw new Error(`unknown overlay "${o}" (expected ${expected})`);
       return overlay;
     });
     s.overlays = overlays;
