@@ -5,12 +5,12 @@
  * Reads a File in chunks (reporting bytes as they arrive) or takes the chunks the page
  * downloaded, parses with the
  * project's reader, converts to θ and posts it back as a transferred buffer.
- * Messages: src/ui/motion/bvh-protocol.ts.
+ * Messages: src/motion/bvh-protocol.ts.
  */
 import { failureOf, parseBvhPayload } from '../motion/bvh-load';
 import { makeClip } from '../bvh/clip';
 import { writeBvh } from '../bvh/write';
-import type { BvhWorkerRequest, BvhWorkerResponse } from '../ui/motion/bvh-protocol';
+import type { BvhWorkerRequest, BvhWorkerResponse } from '../motion/bvh-protocol';
 
 const post = (m: BvhWorkerResponse, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
 

@@ -13,7 +13,7 @@ import {
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
 import { parseLesson } from '../../src/lessons';
-import { narrationToHtml } from '../../src/ui/lesson/markdown';
+import { narrationToHtml } from '../../src/explain/markdown';
 
 const HOSTILE = 'tests/fixtures/lessons/hostile';
 const posix = process.platform !== 'win32';

@@ -3,7 +3,7 @@ import { parseDocument } from 'yaml';
 import { aliasFault, MAX_YAML_DEPTH, MAX_YAML_VALUES, tooDeep } from '../../src/lessons/yaml-limits';
 import { lessonTooLarge, MAX_LESSON_BYTES, MAX_LESSON_MATH_CHARS, MAX_STEPS } from '../../src/lessons/limits';
 import { parseLesson, splitLesson, type LessonIssue } from '../../src/lessons';
-import { inspectNarration } from '../../src/ui/lesson/markdown';
+import { inspectNarration } from '../../src/explain/markdown';
 
 const FRONT = '---\nid: t\ntitle: T\nsummary: S\norder: 1\n---\n\n';
 

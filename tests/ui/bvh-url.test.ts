@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { BAD_PORTS, describeHttpStatus, fetchBvh, refuseBvhUrl } from '../../src/ui/motion/bvh-url';
+import { BAD_PORTS, describeHttpStatus, fetchBvh, refuseBvhUrl } from '../../src/views/motion/bvh-url';
 
 const PAGE = 'https://kinelab.example/sub/index.html#/motion';
 const LOCAL_PAGE = 'http://127.0.0.1:4173/sub/';

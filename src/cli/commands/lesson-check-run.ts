@@ -7,7 +7,7 @@
 import { dirname, relative, resolve } from 'node:path';
 import { checkLesson, sortIssues, type BvhLoader, type LessonIssue } from '../../lessons';
 import { lessonSolver } from '../../lessons/solvers';
-import { inspectNarration } from '../../ui/lesson/markdown';
+import { inspectNarration } from '../../explain/markdown';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
 import { bvhTooLargeMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES, notRegularMessage } from '../../lessons/bvh-path';
 import { lessonTooLargeMessage, MAX_LESSON_BYTES } from '../../lessons/limits';

@@ -21,7 +21,7 @@
  *   addEventListener('message', (e) => { if (e.origin === KINELAB && e.data.type === 'kinelab:step') … });
  */
 import './embed.css';
-import { parseRoute } from '../../app/router';
+import { parseRoute } from '../route';
 import { readEmbedTrust, trustedOrigin, withParent, type EmbedTrust } from './origins';
 
 export interface EmbedState {

@@ -34,12 +34,13 @@ import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient, type JobOutcome } from '../analysis-client';
-import { methodColors, methodShort } from '../race/method-colors';
+import { methodColors, methodShort } from '../../explain/method-colors';
 import { viridis, lutCss } from './colormap';
 import { overlayMarkup, REJECTED } from './overlay-svg';
 import { Plane, degrees, periodOf } from './plane';
 import { createPlotFrame } from './plot-frame';
 import './theta-space.css';
+import { el } from '../el';
 
 export interface ThetaSpaceOptions {
   readonly problem: Problem;
@@ -74,13 +75,6 @@ export interface ThetaSpacePanel {
 
 const ISO_LEVELS = 12;
 const SVG_NS = 'http://www.w3.org/2000/svg';
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpaceOptions): ThetaSpacePanel {
   let problem = options.problem;
