@@ -63,8 +63,7 @@ function dEntry(D: number[] | number | null, c: number): number {
 
 /** The trial point's (θ_a, θ_b) when the event carries it as trial.theta. */
 function trialOf(e: TraceEvent, ka: number, kb: number): [number, number] | null {
-  const t = e.trial as { theta?: unknown } | undefined;
-  const th = t && typeof t === 'object' ? numbers(t.theta) : null;
+  const th = 'trial' in e ? e.trial.theta : null;
   return th && ka < th.length && kb < th.length ? [th[ka], th[kb]] : null;
 }
 

@@ -32,10 +32,13 @@ export interface LessonTrace {
   readonly batch?: BatchResult;
 }
 
+/** Solver events seen as records: a lesson looks an event's fields up by name. */
+const asRecords = (events: readonly object[]): readonly Readonly<Record<string, unknown>>[] => events as Readonly<Record<string, unknown>>[];
+
 export function fromSolverTrace(trace: Trace): LessonTrace {
   return {
     kind: 'solve',
-    events: trace.events,
+    events: asRecords(trace.events),
     solve: trace,
     summary: {
       status: trace.status, iterations: trace.iterations, solver: trace.solver, options: trace.options,

@@ -16,7 +16,7 @@ import { createFdJacobian, fdJacobian, type FdJacobian, type FdMode } from './ja
 import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
 import { clampMoving, hasFiniteLimits, projectStep } from './limits';
 import { matTVec, norm, normInf } from './linalg';
-import type { SolveStatus } from '../trace/trace';
+import type { Outcome, SolveStatus, TrialPoint } from '../trace/trace';
 import { reachability } from './reachability';
 import { resetPin } from './reroot';
 
@@ -308,7 +308,7 @@ export function acceptTrial(s: IterativeState): void {
  * The fields an event carries on the step that ends the solve: its status, the reason
  * and, for an unreachable target, the nearest reachable point. Empty while running.
  */
-export function outcomeFields(s: IterativeState): Record<string, unknown> {
+export function outcomeFields(s: IterativeState): Outcome {
   if (s.status === 'running') return {};
   return s.nearest ? { status: s.status, reason: s.reason, nearest: s.nearest } : { status: s.status, reason: s.reason };
 }
@@ -383,7 +383,7 @@ export function matrixRows(A: ArrayLike<number>, rows: number, cols: number): nu
 }
 
 /** A trial point for an event: θ, the effector positions and the error there. */
-export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): { theta: number[]; effectors: [number, number, number][]; error: number } {
+export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): TrialPoint {
   const effectors: [number, number, number][] = [];
   for (let i = 0; i < f.length; i += 3) effectors.push([f[i], f[i + 1], f[i + 2]]);
   return { theta: Array.from(theta), effectors, error: Number.isFinite(error) ? error : Number.MAX_VALUE };

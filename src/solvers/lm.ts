@@ -803,7 +803,7 @@ function step(s: LmState, sink?: EventSink): void {
       mu: yn, radius: o.form === 'damped' ? yn : radius, form: o.form, scaling: o.scaling, clipped,
       secularIterations: o.form === 'trust-region' ? s.secularIterations : 0,
       trial: trialPoint(s.thetaTrial, s.fTrial, s.errorTrial),
-      ...(local ? { rotations: 'local' } : {}),
+      ...(local ? { rotations: 'local' as const } : {}),
     } : null;
     let ends = false;
     if (accepted) {

@@ -6,7 +6,7 @@
  */
 import type { Problem } from './problem';
 import type { CommonOptions, Solver, SolverState, EventSink } from './solver';
-import type { Trace, TraceEvent } from '../trace/trace';
+import type { EventFields, Trace, TraceEvent, TraceEventOf, TraceEventType } from '../trace/trace';
 
 export interface SolveResult {
   readonly status: SolverState['status'];
@@ -41,7 +41,7 @@ export function record<O extends CommonOptions, S extends SolverState>(
   // The end event says how the solve ended and why (the reason and, for an unreachable
   // target, the nearest reachable point, where the solver reports them on its state).
   const why = s as SolverState & { reason?: unknown; nearest?: unknown };
-  const end: Record<string, unknown> & { endsIteration: boolean } = { endsIteration: true, status: s.status };
+  const end: { -readonly [K in keyof EventFields<'end'>]: EventFields<'end'>[K] } = { endsIteration: true, status: s.status };
   if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
   if (why.nearest !== undefined && why.nearest !== null) end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
   sink(snapshot(s, 'end', end));
@@ -59,8 +59,9 @@ export function record<O extends CommonOptions, S extends SolverState>(
 }
 
 /** An event with copies of θ, the effector positions and the error of a state. */
-export function snapshot(s: SolverState, type: string, extra: Record<string, unknown> & { endsIteration: boolean }): TraceEvent {
+export function snapshot<K extends TraceEventType>(s: SolverState, type: K, extra: EventFields<K>): TraceEventOf<K> {
   const effectors: [number, number, number][] = [];
   for (let i = 0; i < s.f.length; i += 3) effectors.push([s.f[i], s.f[i + 1], s.f[i + 2]]);
-  return { type, iteration: s.iteration, theta: Array.from(s.theta), effectors, error: s.error, ...extra };
+  // The key order (type, iteration, θ, effectors, error, then the method's fields) is the trace JSON's.
+  return { type, iteration: s.iteration, theta: Array.from(s.theta), effectors, error: s.error, ...(extra as object) } as TraceEventOf<K>;
 }

@@ -3,8 +3,9 @@ import '../test-utils';
 import type { Trace, TraceEvent } from '../../src/trace/trace';
 import { countEvaluations, eventAt, raceCursor, raceEntry, raceExtent, raceSeries, type Race } from '../../src/analysis';
 
-function ev(type: string, iteration: number, error: number, extra: Record<string, unknown> = {}): TraceEvent {
-  return { type, iteration, theta: [iteration, 0], effectors: [[0, 0, 0]], error, endsIteration: false, ...extra };
+function ev(type: TraceEvent['type'], iteration: number, error: number, extra: Record<string, unknown> = {}): TraceEvent {
+  // A partial event: only the fields these tests read.
+  return { type, iteration, theta: [iteration, 0], effectors: [[0, 0, 0]], error, endsIteration: false, ...extra } as TraceEvent;
 }
 
 function trace(solver: Trace['solver'], events: TraceEvent[]): Trace {

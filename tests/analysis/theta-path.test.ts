@@ -3,8 +3,9 @@ import '../test-utils';
 import type { TraceEvent } from '../../src/trace/trace';
 import { thetaPath } from '../../src/analysis';
 
-const ev = (type: string, iteration: number, theta: number[], extra: Record<string, unknown> = {}): TraceEvent =>
-  ({ type, iteration, theta, effectors: [[0, 0, 0]], error: 1, endsIteration: true, ...extra });
+// A partial event: only the fields thetaPath reads.
+const ev = (type: TraceEvent['type'], iteration: number, theta: number[], extra: Record<string, unknown> = {}): TraceEvent =>
+  ({ type, iteration, theta, effectors: [[0, 0, 0]], error: 1, endsIteration: true, ...extra }) as TraceEvent;
 
 describe('thetaPath', () => {
   // θ has 3 entries; the moving columns are DOFs 0 and 2; the plane is (2, 0).

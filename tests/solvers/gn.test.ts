@@ -58,7 +58,9 @@ describe('gn', () => {
     }
     // A least-squares optimum with positive error: the gradient vanishes, so it stops as 'stalled'.
     expect(trace.status).toBe('stalled');
-    expect(Math.max(...(trace.events.at(-2)!.g as number[]).map(Math.abs))).toBeLessThan(1e-9);
+    const last = trace.events.at(-2)!;
+    expect(last.type).toBe('gn-iteration');
+    expect(Math.max(...(last.type === 'gn-iteration' ? last.g : [NaN]).map(Math.abs))).toBeLessThan(1e-9);
   });
 
   it('reports cond(J) and σ_min growing as the arm stretches, and ends with a status, not NaN', () => {

@@ -34,7 +34,8 @@ describe('record (GD, GN, LM)', () => {
       const { events } = trace;
       expect(events[0].type).toBe('start');
       expect(events.at(-1)!.type).toBe('end');
-      expect(events.at(-1)!.status).toBe(trace.status);
+      const end = events.at(-1)!;
+      expect(end.type === 'end' ? end.status : null).toBe(trace.status);
       // Iterations never go back; each iteration 1…N has exactly one event that ends it.
       for (let i = 1; i < events.length; i++) expect(events[i].iteration).toBeGreaterThanOrEqual(events[i - 1].iteration);
       const ends = events.filter((e) => e.endsIteration && e.type !== 'start' && e.type !== 'end').map((e) => e.iteration);

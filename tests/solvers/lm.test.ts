@@ -84,7 +84,7 @@ describe('lm', () => {
       expect((e.r as number[]).length).toBe(3);
       expect((e.D as number[]).length).toBe(12);
       expect((e.dTheta as number[]).length).toBe(12);
-      for (const k of ['lambda', 'predicted', 'actual', 'rho', 'mu']) expect(Number.isFinite(e[k] as number), k).toBe(true);
+      for (const k of ['lambda', 'predicted', 'actual', 'rho', 'mu'] as const) expect(Number.isFinite(e[k]), k).toBe(true);
       // ρ = actual / predicted, μ = ‖DΔθ‖
       expect(e.rho as number).toBeCloseTo((e.actual as number) / (e.predicted as number), 12);
       const D = e.D as number[], d = e.dTheta as number[];

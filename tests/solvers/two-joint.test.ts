@@ -96,20 +96,23 @@ describe('twoJoint', () => {
     const sk = serialChain({ lengths: [1, 0.8], joint: 'ball' });
     const problem = createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [0.5, 1, 0.3] }] });
     const trace = record(twoJoint, problem, new Float64Array(sk.dofCount), { pole: [0, 0, 1] });
-    expect(trace.events.map((e) => e.phase ?? e.type)).toEqual(['start', 'bend', 'align', 'twist', 'end']);
+    expect(trace.events.map((e) => (e.type === 'two-joint-phase' ? e.phase : e.type))).toEqual(['start', 'bend', 'align', 'twist', 'end']);
     expect(trace.events.map((e) => e.endsIteration)).toEqual([true, false, false, true, true]);
     const [, bend, align, twist] = trace.events;
+    if (bend.type !== 'two-joint-phase' || bend.phase !== 'bend') throw new Error('event 1 is not the bend');
+    if (align.type !== 'two-joint-phase' || align.phase !== 'align') throw new Error('event 2 is not the alignment');
+    if (twist.type !== 'two-joint-phase' || twist.phase !== 'twist') throw new Error('event 3 is not the twist');
     const d = Math.hypot(0.5, 1, 0.3);
     expect(bend.l01).toBeCloseTo(1, 14);
     expect(bend.l12).toBeCloseTo(0.8, 14);
     expect(bend.l0x).toBeCloseTo(d, 14);
     // Law of cosines: cos β = (l01² + l12² − d²) / (2 l01 l12), and the arm now has that interior angle.
     expect(bend.cosBeta).toBeCloseTo((1 + 0.64 - d * d) / 1.6, 14);
-    expect(Math.cos(bend.interiorAfter as number)).toBeCloseTo(bend.cosBeta as number, 12);
+    expect(Math.cos(bend.interiorAfter)).toBeCloseTo(bend.cosBeta, 12);
     // After the bend |l02| = |l0x|; after the alignment the effector is on the target.
     expect(norm(bend.effectors[0])).toBeCloseTo(d, 12);
     expect(align.error).toBeLessThan(1e-12);
-    expect(norm(align.axis as V)).toBeCloseTo(1, 12);
+    expect(norm(align.axis)).toBeCloseTo(1, 12);
     expect(twist.error).toBeLessThan(1e-12);
     expect(twist.applied).toBe(true);
     expect(trace.status).toBe('converged');

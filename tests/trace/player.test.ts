@@ -32,8 +32,9 @@ class FakeClock implements PlayerClock {
 
 /** A hand-made trace: start, iteration 1 with three events, iteration 2 with two, end. */
 function handTrace(): Trace {
-  const ev = (type: string, iteration: number, error: number, endsIteration: boolean): TraceEvent =>
-    ({ type, iteration, theta: [error], effectors: [[error, 0, 0]], error, endsIteration });
+  // Partial events: the player reads only the base fields.
+  const ev = (type: TraceEvent['type'], iteration: number, error: number, endsIteration: boolean): TraceEvent =>
+    ({ type, iteration, theta: [error], effectors: [[error, 0, 0]], error, endsIteration }) as TraceEvent;
   return {
     version: 1, solver: 'ccd', options: {}, dofNames: ['a'], effectorNames: ['e'], targets: [[0, 0, 0]],
     events: [

@@ -5,7 +5,7 @@ import { createProblem } from '../../src/solvers/problem';
 import { record } from '../../src/solvers/run';
 import { ccd } from '../../src/solvers/ccd';
 import { twoJoint } from '../../src/solvers/two-joint';
-import { roundTo, summarizeTrace } from '../../src/trace/summary';
+import { roundTo, summarizeTrace } from './summarize';
 
 describe('roundTo', () => {
   it('rounds to fixed decimals, turns −0 into 0 and keeps non-finite values printable', () => {

@@ -10,12 +10,10 @@ import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { mat3FromQuat } from '../../kinematics/rotation';
 import type { Problem } from '../../solvers/problem';
-import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
+import type { Linearisation, SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import { palette } from '../../scene/palette';
 import type { FormulaRow } from '../../ui/formula-panel';
 import { colored, texMatrix, texNumber, texVector, textNumber } from '../../ui/tex';
-import { matrixOf } from './event-overlay';
-import { isNums } from '../../trace/fields';
 
 const C = {
   r: (s: string) => colored(palette.residual, s),
@@ -40,10 +38,10 @@ export function eventLabel(e: TraceEvent): string {
   switch (e.type) {
     case 'start': return 'start pose θ₀';
     case 'end': return 'end';
-    case 'ccd-joint': return `joint ${String(e.joint)}`;
+    case 'ccd-joint': return `joint ${e.joint}`;
     case 'lm-trial': return `trial ${e.accepted ? 'accepted' : 'rejected'}`;
-    case 'line-search': return `line search α = ${typeof e.alpha === 'number' ? e.alpha.toPrecision(3) : '?'}`;
-    case 'two-joint-phase': return `phase: ${String(e.phase)}`;
+    case 'line-search': return `line search α = ${e.alpha.toPrecision(3)}`;
+    case 'two-joint-phase': return `phase: ${e.phase}`;
     default: return e.type.replace(/-/g, ' ');
   }
 }
@@ -54,10 +52,8 @@ export interface EventDescription {
 }
 
 /** The first effector's rows of J (3 × n) and r (3). */
-function jr(e: TraceEvent, problem: Problem): { J: number[] | null; r: number[] | null } {
-  const J = matrixOf(e.J, problem.m, problem.n);
-  const r = isNums(e.r) && e.r.length === problem.m ? e.r : null;
-  return { J: J ? J.slice(0, 3 * problem.n) : null, r: r ? r.slice(0, 3) : null };
+function jr(e: Linearisation): { J: number[]; r: number[] } {
+  return { J: e.J.slice(0, 3).flat(), r: e.r.slice(0, 3) };
 }
 
 function residualOf(e: TraceEvent, target: readonly number[]): number[] {
@@ -88,23 +84,21 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
         rows: [{ text: `Result: ${trace.status} after ${iterationsText(trace.iterations)}` }, errRow],
       };
     case 'ccd-joint': {
-      const ev = isNums(e.effectorVector) ? e.effectorVector : [0, 0, 0];
-      const tv = isNums(e.targetVector) ? e.targetVector : [0, 0, 0];
-      const axis = isNums(e.axis) ? e.axis : [0, 0, 1];
+      const { effectorVector: ev, targetVector: tv, axis } = e;
       return {
-        explain: `CCD turns one joint at a time (${String(trace.options.order ?? 'leaf-to-root')}): joint ${String(e.joint)} rotates about its axis a so that the vector to the effector e points at the vector to the target t.`,
+        explain: `CCD turns one joint at a time (${String(trace.options.order ?? 'leaf-to-root')}): joint ${e.joint} rotates about its axis a so that the vector to the effector e points at the vector to the target t.`,
         rows: [
-          { text: `Iteration ${e.iteration}, joint ${String(e.joint)}${e.clamped ? ' (clamped at its limit)' : ''}` },
+          { text: `Iteration ${e.iteration}, joint ${e.joint}${e.clamped ? ' (clamped at its limit)' : ''}` },
           { key: 'vectors', tex: `${C.f('e')} = ${C.f('f') } - p_i = ${C.f(texVector(ev))},\\quad ${C.x('t')} = ${C.x('\\tilde x')} - p_i = ${C.x(texVector(tv))}` },
           { key: 'axis', tex: `a = ${texVector(axis)}` },
-          { key: 'update', tex: `\\varphi = \\operatorname{atan2}\\big(a\\cdot(${C.f('e_\\perp')}\\times ${C.x('t_\\perp')}),\\ ${C.f('e_\\perp')}\\cdot ${C.x('t_\\perp')}\\big) = ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` },
+          { key: 'update', tex: `\\varphi = \\operatorname{atan2}\\big(a\\cdot(${C.f('e_\\perp')}\\times ${C.x('t_\\perp')}),\\ ${C.f('e_\\perp')}\\cdot ${C.x('t_\\perp')}\\big) = ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` },
           { key: 'theta', tex: `\\theta_i \\leftarrow \\theta_i + \\varphi` },
           errRow,
         ],
       };
     }
     case 'two-joint-phase': {
-      const rows: FormulaRow[] = [{ text: `Two-joint IK, phase ${String(e.phase)}: joint ${String(e.joint)}` }];
+      const rows: FormulaRow[] = [{ text: `Two-joint IK, phase ${e.phase}: joint ${e.joint}` }];
       let explain: string;
       if (e.phase === 'bend') {
         explain = 'Step 1: bend the middle joint so that the distance from the base to the effector equals the distance to the target (the law of cosines).';
@@ -112,10 +106,10 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
         rows.push({ tex: `l_{01} = ${num(e.l01)},\\ l_{12} = ${num(e.l12)},\\ \\|l_{0x}\\| = ${num(e.l0x)}` });
       } else if (e.phase === 'align') {
         explain = 'Step 2: turn the base joint so that the line from the base to the effector points at the target.';
-        rows.push({ key: 'update', tex: `\\text{turn about } a = ${texVector(isNums(e.axis) ? e.axis : [0, 0, 0])} \\text{ by } ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` });
+        rows.push({ key: 'update', tex: `\\text{turn about } a = ${texVector(e.axis)} \\text{ by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
       } else {
         explain = 'Step 3: twist about the base-to-target line to place the elbow toward the pole; the effector does not move.';
-        rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num(typeof e.angle === 'number' ? (e.angle * 180) / Math.PI : NaN)}^\\circ`))}` });
+        rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
       }
       rows.push(errRow);
       return { explain, rows };
@@ -129,29 +123,31 @@ function titleOf(kind: SolverKind): string {
   return ({ ccd: 'CCD', gd: 'gradient descent', gn: 'Gauss–Newton', lm: 'Levenberg–Marquardt', 'two-joint': 'two-joint' } as const)[kind];
 }
 
+type IterativeEvent = Exclude<TraceEvent, { type: 'start' | 'end' | 'ccd-joint' | 'two-joint-phase' }>;
+
 /** GD, GN, LM and line-search events: J, r, Δθ and the method's own numbers. */
-function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null, problem: Problem, errRow: FormulaRow, n: number): EventDescription {
-  const { J, r } = jr(e, problem);
+function describeIterative(trace: Trace, e: IterativeEvent, prev: TraceEvent | null, problem: Problem, errRow: FormulaRow, n: number): EventDescription {
   const rows: FormulaRow[] = [];
-  const dTheta = isNums(e.dTheta) ? e.dTheta : null;
-  const Jtex = J ? C.J(texMatrix(J, 3, n, 3)) : C.J('J');
-  const rtex = r ? C.r(texVector(r)) : C.r('r');
+  const dTheta = e.type === 'line-search' ? null : e.dTheta;
+  const lin = e.type === 'line-search' ? null : jr(e);
+  const Jtex = lin ? C.J(texMatrix(lin.J, 3, n, 3)) : C.J('J');
+  const rtex = lin ? C.r(texVector(lin.r)) : C.r('r');
   // Δθ is in radians (metres for a translation), though poses are shown in degrees: say so.
   const unit = problem.dofs.every((k) => problem.skeleton.dofKind[k] === 0) ? '\\,\\text{rad}' : '';
   const dtex = dTheta ? `${C.d(texVector(dTheta))}${unit}` : C.d('\\Delta\\theta');
   let explain: string;
-  if (trace.solver === 'gd' && e.type === 'line-search') {
+  if (e.type === 'line-search') {
     explain = 'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
     rows.push({ text: `Iteration ${e.iteration}, evaluation ${num(e.evaluation)}: ${e.accepted ? 'accepted' : 'rejected'}` });
     rows.push({ key: 'formula', tex: `F(\\theta - \\alpha g) \\le F(\\theta) + c\\, g^{\\mathsf T}${C.d('\\Delta\\theta')}` });
-    rows.push({ key: 'update', tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(typeof e.bound === 'number' && typeof e.F0 === 'number' ? e.bound - e.F0 : NaN)}) = ${num(e.bound, 4)}` });
-  } else if (trace.solver === 'gd') {
+    rows.push({ key: 'update', tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(e.bound - e.F0)}) = ${num(e.bound, 4)}` });
+  } else if (e.type === 'gd-iteration') {
     explain = 'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α: cheap, but slow and zig-zagging in narrow valleys.';
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
     rows.push({ key: 'formula', tex: `${C.d('\\Delta\\theta')} = -\\alpha\\, ${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${hl(dtex)} = -${hl(num(e.alpha))}\\, ${Jtex}^{\\mathsf T} ${rtex}` });
-  } else if (trace.solver === 'gn') {
-    const right = e.pseudoinverse === 'right' || (e.pseudoinverse === undefined && problem.m < n);
+  } else if (e.type === 'gn-iteration') {
+    const right = e.pseudoinverse === 'right';
     explain = right
       ? 'Gauss–Newton with more DOFs than residuals: the right pseudoinverse gives the smallest step that zeroes the linearised residual. Near a singular J it blows up.'
       : 'Gauss–Newton solves the linearised problem exactly with the left pseudoinverse. Near a singular J the step blows up.';
@@ -159,7 +155,7 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
     rows.push({ key: 'formula', tex: right ? `${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}(${C.J('J')}${C.J('J')}^{\\mathsf T})^{-1} ${C.r('r')}` : `${C.d('\\Delta\\theta')} = -(${C.J('J')}^{\\mathsf T}${C.J('J')})^{-1}${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${hl(dtex)}` });
-    if (typeof e.sigmaMin === 'number') {
+    {
       // The J this step used (at the step's start), which is what (JᵀJ)⁻¹ amplified.
       rows.push({ key: 'conditioning', tex: `\\text{this step's } ${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}` });
     }
@@ -170,7 +166,7 @@ function describeIterative(trace: Trace, e: TraceEvent, prev: TraceEvent | null,
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
     rows.push({ key: 'formula', tex: `(${C.J('J')}^{\\mathsf T}${C.J('J')} + ${C.lambda('\\lambda')} D^{\\mathsf T}D)\\,${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}${C.r('r')},\\quad ${Dtex}` });
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
-    rows.push({ key: 'lambda', tex: `${C.lambda('\\lambda')} = ${hl(C.lambda(num(e.lambda)))}${typeof e.mu === 'number' ? `,\\quad \\|D${C.d('\\Delta\\theta')}\\| = ${num(e.mu)}` : ''}` });
+    rows.push({ key: 'lambda', tex: `${C.lambda('\\lambda')} = ${hl(C.lambda(num(e.lambda)))},\\quad \\|D${C.d('\\Delta\\theta')}\\| = ${num(e.mu)}` });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${dtex}` });
     rows.push({ key: 'rho', tex: `${C.rho('\\rho')} = \\frac{F(\\theta) - F(\\theta + ${C.d('\\Delta\\theta')})}{L(0) - L(${C.d('\\Delta\\theta')})} = \\frac{${num(e.actual)}}{${num(e.predicted)}} = ${hl(C.rho(num(e.rho)))}` });
     rows.push({ key: 'accepted', tex: e.accepted ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}` : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}` });

@@ -18,8 +18,6 @@ export interface EventOverlay {
   readonly ccd: { pivot: number[]; effector: number[]; target: number[]; axis: number[] | null } | null;
 }
 
-const vec3 = (v: unknown): number[] | null => (isNums(v) && v.length === 3 ? v : null);
-
 /** A row-major 3m × n matrix as recorded: a flat array, or an array of rows. */
 export function matrixOf(v: unknown, m: number, n: number): number[] | null {
   if (isNums(v) && v.length === m * n) return v;
@@ -31,7 +29,7 @@ export function eventOverlay(e: TraceEvent, prev: TraceEvent | null, problem: Pr
   const effector = e.effectors[0] ?? [0, 0, 0];
   const { m, n } = problem;
   let columns: EventOverlay['columns'] = null;
-  const J = matrixOf(e.J, m, n);
+  const J = 'J' in e ? matrixOf(e.J, m, n) : null;
   if (J) {
     const cols = new Float64Array(3 * n);
     // Column k of the first effector's rows: ∂f/∂θ_k = (J[0][k], J[1][k], J[2][k]).
@@ -45,27 +43,20 @@ export function eventOverlay(e: TraceEvent, prev: TraceEvent | null, problem: Pr
   // step the solid chain is θ + Δθ and the ghost the pose it came from; after a
   // rejected trial the solid chain stays at θ and the ghost is the rejected θ + Δθ.
   let ghostTheta: Float64Array | null = null;
-  const tp = e.trial as { theta?: unknown } | undefined;
-  const trial = tp && isNums(tp.theta) && tp.theta.length === e.theta.length ? tp.theta
-    : isNums(e.thetaTrial) && e.thetaTrial.length === e.theta.length ? e.thetaTrial : null;
-  const dTheta = isNums(e.dTheta) && e.dTheta.length === n ? e.dTheta : null;
+  const rejected = (e.type === 'lm-trial' || e.type === 'line-search') && !e.accepted;
   const moved = prev !== null && prev.theta.some((v, k) => Math.abs(v - e.theta[k]) > 1e-12);
-  if (e.accepted === false && trial) ghostTheta = Float64Array.from(trial);
-  else if (e.accepted === false && dTheta && prev) {
-    ghostTheta = Float64Array.from(prev.theta);
-    for (let c = 0; c < n; c++) ghostTheta[problem.dofs[c]] += dTheta[c];
-  } else if (moved && e.type !== 'end') ghostTheta = Float64Array.from(prev!.theta);
+  if (rejected) ghostTheta = Float64Array.from(e.trial.theta);
+  else if (moved && e.type !== 'end') ghostTheta = Float64Array.from(prev!.theta);
 
   let ccd: EventOverlay['ccd'] = null;
-  const pivot = vec3(e.pivot);
-  const ev = vec3(e.effectorVector), tv = vec3(e.targetVector);
-  if (pivot && ev && tv) {
-    ccd = { pivot, effector: [pivot[0] + ev[0], pivot[1] + ev[1], pivot[2] + ev[2]], target: [pivot[0] + tv[0], pivot[1] + tv[1], pivot[2] + tv[2]], axis: vec3(e.axis) };
-  } else if (e.type === 'two-joint-phase' && typeof e.joint === 'string') {
+  if (e.type === 'ccd-joint') {
+    const { pivot, effectorVector: ev, targetVector: tv } = e;
+    ccd = { pivot, effector: [pivot[0] + ev[0], pivot[1] + ev[1], pivot[2] + ev[2]], target: [pivot[0] + tv[0], pivot[1] + tv[1], pivot[2] + tv[2]], axis: e.axis };
+  } else if (e.type === 'two-joint-phase') {
     const j = problem.skeleton.joints.findIndex((x) => x.name === e.joint);
     if (j >= 0) {
       const p = [fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]];
-      ccd = { pivot: p, effector: [...(prev?.effectors[0] ?? effector)], target: [target[0], target[1], target[2]], axis: vec3(e.axis) };
+      ccd = { pivot: p, effector: [...(prev?.effectors[0] ?? effector)], target: [target[0], target[1], target[2]], axis: e.axis };
     }
   }
   return { effector, columns, ghostTheta, ccd };

@@ -9,15 +9,13 @@
  */
 import { palette } from '../../scene/palette';
 import type { MethodPlot } from '../../ui/plots';
-import type { Trace, TraceEvent } from '../../trace/trace';
-import { isNums } from '../../trace/fields';
+import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEventType } from '../../trace/trace';
 
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 /** ‖Δθ‖ of an event's step, or null when it has none. */
-const stepNorm = (e: TraceEvent): number | null => {
-  if (typeof e.stepNorm === 'number') return finite(e.stepNorm);
-  return isNums(e.dTheta) ? Math.hypot(...e.dTheta) : null;
-};
+const stepNorm = (e: StepEvent): number | null => (e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta));
+/** The events that carry a whole iteration's step. */
+type StepEvent = GdIterationEvent | GnIterationEvent;
 const span = (colour: string, text: string) => `<span style="color:${colour}">${text}</span>`;
 
 export interface MethodPlotContent {
@@ -27,7 +25,8 @@ export interface MethodPlotContent {
 
 /** `xs[i]` is event i's position on the plots' iteration axis. */
 export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotContent {
-  const pick = (type: string) => trace.events.map((e, i) => ({ e, x: xs[i] })).filter((p) => p.e.type === type);
+  const pick = <K extends TraceEventType>(type: K) => trace.events.map((e, i) => ({ e, x: xs[i] }))
+    .filter((p): p is { e: TraceEventOf<K>; x: number } => p.e.type === type);
   switch (trace.solver) {
     case 'gn':
       // The step's blow-up beside the conditioning that causes it.
@@ -57,7 +56,7 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
 }
 
 /** ‖Δθ‖ per iteration and a second quantity (dashed), both on log scales. */
-function stepAndSecond(it: readonly { e: TraceEvent; x: number }[], title: string, label: string, colour: string, value: (e: TraceEvent) => number | null): MethodPlotContent {
+function stepAndSecond<E extends StepEvent>(it: readonly { e: E; x: number }[], title: string, label: string, colour: string, value: (e: E) => number | null): MethodPlotContent {
   return {
     method: {
       title,

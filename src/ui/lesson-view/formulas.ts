@@ -92,8 +92,9 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   if (trace.kind === 'fk-leaf-to-root') return leafRows(ctx, e, T);
   const solve = trace.solve;
   if (!solve || !ctx.problem) return null;
-  const ev = e as TraceEvent;
-  const prev = ctx.cursor > 0 ? (trace.events[ctx.cursor - 1] as TraceEvent) : null;
+  const ev = solve.events[ctx.cursor];
+  if (!ev) return null;
+  const prev = ctx.cursor > 0 ? solve.events[ctx.cursor - 1] : null;
   const base = describeEvent(solve, ev, prev, ctx.problem);
   const rows: FormulaRow[] = [];
   let explain = base.explain;
@@ -206,7 +207,7 @@ function reachRows(ctx: FormulaContext, T: Mark): FormulaRow[] {
 function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaContent {
   const problem = ctx.problem!;
   const { n, m } = problem;
-  const J = matrixOf(e.J, m, n);
+  const J = 'J' in e ? matrixOf(e.J, m, n) : null;
   const o = ctx.trace.solve?.options ?? {};
   const method = String(o.jacobian ?? 'geometric');
   const methodText = method === 'fd' ? `finite differences, ${String(o.fdMode ?? 'central')}, h = ${String(o.fdStep ?? 1e-6)}` : method === 'ad' || method === 'autodiff' ? 'automatic differentiation' : 'geometric';

@@ -8,7 +8,6 @@
 import type { LessonTrace } from '../../lessons';
 import type { Granularity } from '../../app/url-state';
 import { eventLabel } from '../../app/playground/describe';
-import type { TraceEvent } from '../../trace/trace';
 
 export function stopsOf(trace: LessonTrace, g: Granularity, must: number): number[] {
   const ev = trace.events;
@@ -44,7 +43,9 @@ export function describeStop(trace: LessonTrace, index: number): string {
   // The joint's own index (from 0, as in the narration and the formula panel), after the position in the pass.
   if (trace.kind !== 'solve') return e.type === 'start' ? `start · ${n} joints to go` : `${index}/${n}: joint ${String(e.joint)}, ${String(e.name)}`;
   const iterations = Number(trace.summary.iterations);
-  const it = `iteration ${String(e.iteration)} of ${iterations}`;
+  const ev = trace.solve?.events[index];
+  if (!ev) return 'no trace';
+  const it = `iteration ${ev.iteration} of ${iterations}`;
   // "gd iteration · iteration 3" says it twice.
-  return String(e.type).endsWith('-iteration') ? it : `${eventLabel(e as TraceEvent)} · ${it}`;
+  return ev.type.endsWith('-iteration') ? it : `${eventLabel(ev)} · ${it}`;
 }

@@ -8,7 +8,7 @@
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import type { LessonTrace, StepRun, StepState } from '../../lessons';
-import type { TraceEvent } from '../../trace/trace';
+import { isNums } from '../../trace/fields';
 import { ChainScene, lowestJointY } from '../../scene/chain-scene';
 import { chainReach } from '../../app/chains';
 import { eventOverlay } from '../../app/playground/event-overlay';
@@ -28,6 +28,9 @@ export function isPlanar(skeleton: Skeleton): boolean {
   return skeleton.dofs.every((d) => (d.kind === 'rotation' ? Math.abs(d.axis[0]) < 1e-12 && Math.abs(d.axis[1]) < 1e-12 : Math.abs(d.axis[2]) < 1e-12))
     && skeleton.joints.every((j) => Math.abs(j.offset[2]) < 1e-12);
 }
+
+/** A lesson trace's event record: a solver event, an FK joint, a clip frame, a race or batch position. */
+type LessonEvent = LessonTrace['events'][number];
 
 /** The empty points and colours of a step without a batch. */
 const NO_POINTS = new Float64Array(0);
@@ -101,13 +104,14 @@ export class LessonScene {
   /** Draws the event at `cursor` of the step's trace, with the step's overlays and highlights. */
   show(state: StepState, run: StepRun, cursor: number, highlights: readonly string[], targetEditable: boolean): void {
     const { trace } = run;
-    const e = trace.events[cursor] as TraceEvent | undefined;
+    const e = trace.events[cursor];
+    const solved = trace.solve?.events[cursor];
     const ov = new Set(state.view.overlays);
     const s = this.scene;
     // A step about the Jacobian shows the pose J was taken at: the start of the iteration.
-    const atJ = state.view.formula === 'jacobian' && trace.kind === 'solve' && cursor > 0 && e?.J !== undefined;
-    const shown = atJ ? (trace.events[cursor - 1] as TraceEvent) : e;
-    const theta = shown?.theta ?? Array.from(run.theta0);
+    const atJ = state.view.formula === 'jacobian' && trace.kind === 'solve' && cursor > 0 && solved !== undefined && 'J' in solved;
+    const shown = atJ ? trace.solve?.events[cursor - 1] : solved;
+    const theta = shown?.theta ?? (isNums(e?.theta) ? e.theta : Array.from(run.theta0));
     forwardKinematics(this.skeleton, theta, this.fk);
     s.setPose(this.fk);
     s.showFrames = ov.has('frames');
@@ -118,7 +122,7 @@ export class LessonScene {
     const t = run.problem ? run.problem.effectors[0].target : null;
     this.target = t ? [t[0], t[1], t[2]] : null;
     // A batch's event is one of its targets: the handle shows that one.
-    const batchTarget = trace.kind === 'batch' && e && Array.isArray((e as { target?: unknown }).target) ? (e as unknown as { target: number[] }).target : null;
+    const batchTarget = trace.kind === 'batch' && e && isNums(e.target) ? e.target : null;
     if (batchTarget) this.target = [batchTarget[0], batchTarget[1], batchTarget[2]];
     s.handle.object.visible = this.target !== null && (ov.has('target') || trace.kind === 'solve' || batchTarget !== null);
     if (this.target && !this.dragging) s.setTarget(...this.target);
@@ -132,9 +136,9 @@ export class LessonScene {
     s.setContestants(poses);
     const k = this.effector;
     this.racePosesShown = (poses ?? []).map(({ fk, colour }) => ({ colour, effector: [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]] }));
-    if (e && run.problem && trace.kind === 'solve') {
-      const prev = cursor > 0 ? (trace.events[cursor - 1] as TraceEvent) : null;
-      const d = eventOverlay(e, prev, run.problem, this.fk, run.problem.effectors[0].target);
+    if (solved && run.problem && trace.kind === 'solve') {
+      const prev = cursor > 0 ? trace.solve?.events[cursor - 1] ?? null : null;
+      const d = eventOverlay(solved, prev, run.problem, this.fk, run.problem.effectors[0].target);
       if (ov.has('residual')) o.setResidual(shown?.effectors[0] ?? d.effector, run.problem.effectors[0].target);
       if (ov.has('jacobian') && d.columns) o.setColumns(d.columns.origin, d.columns.cols, d.columns.n, d.columns.highlight);
       if (ov.has('ccd-vectors') && d.ccd) o.setCcd(d.ccd.pivot, d.ccd.effector, d.ccd.target, d.ccd.axis);
@@ -159,14 +163,15 @@ export class LessonScene {
    * Every contestant's pose at a race event, in its method's colour (as on #/race):
    * the event names, per contestant, the index of its own trace's event at the cursor.
    */
-  private racePoses(trace: LessonTrace, e: TraceEvent): { fk: FkState; colour: string }[] | null {
+  private racePoses(trace: LessonTrace, e: LessonEvent): { fk: FkState; colour: string }[] | null {
     const names = trace.summary.contestants as string[] | undefined;
     const entries = trace.race?.entries;
     if (!names || !entries) return null;
     const out: { fk: FkState; colour: string }[] = [];
     names.forEach((name, i) => {
-      const at = (e as unknown as Record<string, { event?: number } | undefined>)[name];
-      const ev = at?.event !== undefined ? entries[i]?.trace.events[at.event] : undefined;
+      const at = e[name];
+      const k = typeof at === 'object' && at !== null && 'event' in at && typeof at.event === 'number' ? at.event : undefined;
+      const ev = k !== undefined ? entries[i]?.trace.events[k] : undefined;
       if (!ev) return;
       const fk = (this.contestantFk[i] ??= createFkState(this.skeleton));
       forwardKinematics(this.skeleton, ev.theta, fk);
@@ -179,12 +184,12 @@ export class LessonScene {
    * A batch's targets up to the cursor's as dots coloured by batchDotColour, so the
    * misses show where they cluster (near the edge of the reach, mostly).
    */
-  private showBatchTargets(trace: LessonTrace, e: TraceEvent | undefined): void {
+  private showBatchTargets(trace: LessonTrace, e: LessonEvent | undefined): void {
     const batch = trace.kind === 'batch' ? trace.batch : undefined;
     // No dots: the cloud returns at once when it shows none already (every non-batch step).
     if (!batch || !e) { this.scene.setPoints(NO_POINTS, NO_POINTS, 0); this.batchTargetsShown = 0; return; }
     const dots = batchDots(batch);
-    const index = typeof (e as { index?: unknown }).index === 'number' ? (e as unknown as { index: number }).index : 0;
+    const index = typeof e.index === 'number' ? e.index : 0;
     this.batchTargetsShown = Math.min(index, batch.count);
     // The same arrays for the whole batch: a cursor step forward writes only the new dots.
     this.scene.setPoints(dots.points, dots.rgb, this.batchTargetsShown);

@@ -815,7 +815,7 @@ class LessonView {
   probe() {
     const o = this.outcome;
     const cursor = this.stops[this.position] ?? 0;
-    const e = o?.ok ? (o.run.trace.events[cursor] as TraceEvent | undefined) : undefined;
+    const e = o?.ok ? o.run.trace.events[cursor] : undefined;
     return {
       lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length, id: this.step?.id ?? null,
       mode: this.mode, ok: !!o?.ok, fault: o && !o.ok ? o.message : null, cursor, stops: this.stops.length, position: this.position,
@@ -865,14 +865,14 @@ function plotX(events: readonly TraceEvent[]): number[] {
 
 function statusHtml(run: StepRun, cursor: number, jacobianStep = false): string {
   const trace = run.trace;
-  const e = trace.events[cursor] as Record<string, unknown> | undefined;
+  const e = trace.events[cursor];
   if (!e) return '';
   // A step about J shows the pose J was taken at (scene-host.ts): the start of the
   // iteration, not the solver's result. The line names that pose and its error, not the solver.
-  if (jacobianStep && trace.kind === 'solve' && cursor > 0 && e.J !== undefined) {
-    const at = trace.events[cursor - 1] as Record<string, unknown>;
-    const where = at.type === 'start' ? 'the start pose θ₀' : `the pose after iteration ${String(at.iteration)}`;
-    return `Jacobian J at ${where} · <span class="err">error ${textNumber(at.error as number, 3)}</span>`;
+  if (jacobianStep && trace.kind === 'solve' && cursor > 0 && e.J !== undefined && trace.solve) {
+    const at = trace.solve.events[cursor - 1];
+    const where = at.type === 'start' ? 'the start pose θ₀' : `the pose after iteration ${at.iteration}`;
+    return `Jacobian J at ${where} · <span class="err">error ${textNumber(at.error, 3)}</span>`;
   }
   if (trace.kind === 'clip' || trace.kind === 'race' || trace.kind === 'batch') {
     const what = trace.kind === 'clip' ? 'BVH clip' : trace.kind === 'race' ? `race of ${((trace.summary.contestants as string[]) ?? []).join(', ')}` : 'batch';
@@ -887,7 +887,7 @@ function statusHtml(run: StepRun, cursor: number, jacobianStep = false): string 
   const status = String(trace.summary.status);
   const cls = status === 'converged' ? 'converged' : 'failed';
   const kind = String(trace.summary.solver) as keyof typeof SOLVER_TITLES;
-  return `${SOLVER_TITLES[kind] ?? kind} · <span class="err">error ${textNumber(e.error as number, 3)}</span> · `
+  return `${SOLVER_TITLES[kind] ?? kind} · <span class="err">error ${textNumber(typeof e.error === 'number' ? e.error : NaN, 3)}</span> · `
     + (last ? `<span class="st ${cls}">${status}</span>` : `iteration ${String(e.iteration)} of ${String(trace.summary.iterations)}`);
 }
 

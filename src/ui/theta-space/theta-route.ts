@@ -108,7 +108,7 @@ export function mount(ctx: ViewContext): View {
           ['ellipse radii (J Jᵀ)', `${fmt(ell.radii[0])}, ${fmt(ell.radii[1])}`],
         ];
         if (e.type === 'lm-trial') {
-          rows.push(['λ', fmt(e.lambda as number)], ['ρ', fmt(e.rho as number)], ['μ = ‖DΔθ‖', fmt(e.mu as number)], ['trial', e.accepted ? 'accepted' : 'rejected']);
+          rows.push(['λ', fmt(e.lambda)], ['ρ', fmt(e.rho)], ['μ = ‖DΔθ‖', fmt(e.mu)], ['trial', e.accepted ? 'accepted' : 'rejected']);
         }
         info.replaceChildren(...rows.map(([k, v]) => {
           const r = el('div', 'theta-row');

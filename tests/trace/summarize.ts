@@ -1,13 +1,16 @@
 /**
- * A rounded, structured summary of a trace: what a snapshot test or a lesson's
- * `expect` compares, and what `kinelab solve --trace` users read first. Raw floats
+ * A rounded, structured summary of a trace, for snapshot tests of what the solvers record. Raw floats
  * differ in their last bits between machines and refactorings; a summary rounds
  * every number to a fixed number of decimals (default 6), turns −0 into 0, and keeps
  * each event's own scalar quantities (angle, λ, ρ, α, accepted, …) and 3-vectors
  * (axis, effector vector, …) while leaving out θ copies and big matrices (J, r),
  * whose sizes it lists instead.
  */
-import type { Trace, TraceEvent } from './trace';
+import type { Trace, TraceEventBase } from '../../src/trace/trace';
+
+/** A trace whose events need only the base fields (a test may build a partial one by hand). */
+type SummarisableEvent = Omit<TraceEventBase, 'type'> & { readonly type: string };
+type SummarisableTrace = Omit<Trace, 'events'> & { readonly events: readonly SummarisableEvent[] };
 
 export interface SummaryOptions {
   /** Decimals kept in every number (default 6). */
@@ -74,18 +77,18 @@ function summarizeValue(v: unknown, digits: number): unknown {
   return String(v);
 }
 
-function summarizeEvent(e: TraceEvent, digits: number): EventSummary {
+function summarizeEvent(e: SummarisableEvent, digits: number): EventSummary {
   const fields: Record<string, unknown> = {};
-  for (const key of Object.keys(e).sort()) {
+  const entries = Object.entries(e) as [string, unknown][];
+  for (const [key, v] of entries.sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0))) {
     if (BASE_FIELDS.has(key)) continue;
-    const v = e[key];
     if (v === undefined) continue;
     fields[key] = summarizeValue(v, digits);
   }
   return { type: e.type, iteration: e.iteration, error: roundNum(e.error, digits), endsIteration: e.endsIteration, fields };
 }
 
-export function summarizeTrace(trace: Trace, options: SummaryOptions = {}): TraceSummary {
+export function summarizeTrace(trace: SummarisableTrace, options: SummaryOptions = {}): TraceSummary {
   const digits = options.digits ?? 6;
   if (!Number.isInteger(digits) || digits < 0 || digits > 15) throw new RangeError(`digits must be a whole number from 0 to 15, got ${digits}`);
   const counts: Record<string, number> = {};
