@@ -7,12 +7,14 @@
  * lecture's l_i (the next joint's offset in frame i) stored on joint i+1.
  *
  * Everything writes into a preallocated FkState; nothing here allocates per call
- * (tests/kinematics/alloc.test.ts measures it). The loops are hand-inlined
- * quaternion algebra over Float64Arrays because they run every frame for every joint.
+ * (tests/kinematics/alloc.test.ts measures it). The two loops that run every frame for
+ * every joint (localFromTheta, fkFromLocal) write their quaternion algebra out by hand;
+ * the rest call the offset helpers of packed.ts on the packed Q, p, R, t.
  * Wrong sizes (θ or a state made for another skeleton) are programming errors and
  * throw a RangeError up front, rather than filling the state with NaN.
  */
 import type { Skeleton } from './skeleton';
+import { quatTransformAt } from './packed';
 
 export interface FkState {
   /** Local rotations R_i as quaternions, 4 per joint. */
@@ -47,6 +49,8 @@ export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, sta
   if (theta.length < skeleton.dofCount) throw new RangeError(`θ has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
   if (R.length < 4 * n || t.length < 3 * n) throw new RangeError(`the FK state holds ${R.length / 4} joints, the skeleton has ${n}`);
   for (let i = 0; i < n; i++) {
+    // R and t stay in locals across a joint's DOFs: the principal-axis products below are
+    // quatMultiplyAt with most terms zero, and this loop is most of FK's cost from θ.
     let rx = 0, ry = 0, rz = 0, rw = 1;
     let tx = offsets[3 * i], ty = offsets[3 * i + 1], tz = offsets[3 * i + 2];
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
@@ -107,6 +111,8 @@ export function fkFromLocal(skeleton: Skeleton, state: FkState): void {
       p[3 * i] = vx; p[3 * i + 1] = vy; p[3 * i + 2] = vz;
       continue;
     }
+    // quatMultiplyAt and quatTransformAt written out, sharing Q_parent's loads: through the helpers
+    // bench/fk.bench.ts's fkFromLocal row is slower.
     const ax = Q[4 * par], ay = Q[4 * par + 1], az = Q[4 * par + 2], aw = Q[4 * par + 3];
     // Q_i = Q_parent R_i
     Q[4 * i] = ax * bw + aw * bx + ay * bz - az * by;
@@ -130,14 +136,7 @@ export function forwardKinematics(skeleton: Skeleton, theta: ArrayLike<number>, 
 
 /** out = p_k + Q_k x₀: a point given in joint k's frame, in world coordinates (out may alias x₀). */
 export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[]): Float64Array | number[] {
-  const { Q, p } = state;
-  const qx = Q[4 * k], qy = Q[4 * k + 1], qz = Q[4 * k + 2], qw = Q[4 * k + 3];
-  const vx = x0[0], vy = x0[1], vz = x0[2];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-  out[0] = p[3 * k] + vx + qw * ux + (qy * uz - qz * uy);
-  out[1] = p[3 * k + 1] + vy + qw * uy + (qz * ux - qx * uz);
-  out[2] = p[3 * k + 2] + vz + qw * uz + (qx * uy - qy * ux);
-  return out;
+  return quatTransformAt(out, 0, state.Q, 4 * k, x0, 0, state.p, 3 * k);
 }
 
 /**
@@ -154,18 +153,12 @@ export function fkLeafToRoot(
   const { parents } = skeleton;
   const { R, t } = state;
   if (!(k >= 0 && k < skeleton.jointCount) || !Number.isInteger(k)) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
-  let x = x0[0], y = x0[1], z = x0[2];
+  out[0] = x0[0]; out[1] = x0[1]; out[2] = x0[2];
   for (let i = k; i >= 0; i = parents[i]) {
-    const qx = R[4 * i], qy = R[4 * i + 1], qz = R[4 * i + 2], qw = R[4 * i + 3];
     // x ← t_i + R_i x
-    const ux = 2 * (qy * z - qz * y), uy = 2 * (qz * x - qx * z), uz = 2 * (qx * y - qy * x);
-    const nx = t[3 * i] + x + qw * ux + (qy * uz - qz * uy);
-    const ny = t[3 * i + 1] + y + qw * uy + (qz * ux - qx * uz);
-    const nz = t[3 * i + 2] + z + qw * uz + (qx * uy - qy * ux);
-    x = nx; y = ny; z = nz;
-    if (onStep) { out[0] = x; out[1] = y; out[2] = z; onStep(i, out); }
+    quatTransformAt(out, 0, R, 4 * i, out, 0, t, 3 * i);
+    if (onStep) onStep(i, out);
   }
-  out[0] = x; out[1] = y; out[2] = z;
   return out;
 }
 

@@ -2,8 +2,8 @@
  * Unit quaternions [x, y, z, w] stored in Float64Arrays (gl-matrix's layout, in
  * double precision). Functions follow gl-matrix: `out` first, `out` returned, and
  * `out` may alias an input (every function reads all of its inputs before it writes).
- * Only `quatCreate` and `quatFromValues` allocate. Hot loops in fk.ts inline these by
- * hand; this module is for everything else.
+ * Only `quatCreate` and `quatFromValues` allocate. Hot loops, which work on packed
+ * arrays (4 numbers per joint), use the offset forms in packed.ts instead.
  *
  * Degenerate inputs have defined results instead of NaN, documented per function:
  * a zero or non-finite quaternion normalises to the identity, a zero axis gives the
