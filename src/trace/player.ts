@@ -1,23 +1,37 @@
 /**
- * TracePlayer: a cursor over a recorded Trace. Playback never re-solves: stepping,
- * seeking, playing and scrubbing only move an index into trace.events, so they are
- * exact (every position shows exactly what the solver recorded) and instant.
+ * One playback cursor for every view: a position over a timeline of stops that
+ * stepping, seeking, playing and scrubbing move. Playback never re-solves: a
+ * position is an index into what was recorded (a trace's events, a clip's frames,
+ * a race's shared x axis), so every position shows exactly what was recorded.
  *
  * Granularity chooses the stops that next/prev/play visit:
- *  - 'event': every event (a CCD joint, an LM trial, a line-search evaluation, a
- *    two-joint phase);
- *  - 'iteration': the events that end an iteration (event.endsIteration), which
- *    includes the 'start' and 'end' events.
- * seek(index) goes to any event whatever the granularity (a scrubber).
+ *  - 'event': every position (a CCD joint, an LM trial, a line-search evaluation, a
+ *    two-joint phase, a frame);
+ *  - 'iteration': the positions that end an iteration (for a trace, the events with
+ *    endsIteration, which include 'start' and 'end'); a timeline without iterations
+ *    stops everywhere at both granularities.
+ * seek(index) goes to any position whatever the granularity (a scrubber).
  *
  * play() advances one stop every 1 / (rate · speed) seconds on an injectable clock,
  * so tests drive it with a fake clock; it catches up from the clock's time rather
- * than counting ticks, so a late timer never slows playback down. No DOM here: the
- * default clock is the global setTimeout, which a page, a worker and Node all have.
+ * than counting ticks, so a late timer never slows playback down. At the last stop
+ * it pauses, or with `loop` carries on from the first. No DOM here: the default
+ * clock is the global setTimeout, which a page, a worker and Node all have.
+ *
+ * How a view uses it: build one cursor per recording (`new TracePlayer(trace)` for a
+ * solver trace, `new PlaybackCursor(timeline)` for anything else, e.g.
+ * `frameTimeline(frameCount)` for a clip, `stopsTimeline(events, stops)` for a lesson
+ * step's own stops), subscribe with `on('change', …)` and draw the position there
+ * (never in the button handlers), wire the playback bar's buttons and keys to
+ * next/prev/first/last/toggle and its scrubber to seek, show `positionText()` beside
+ * it, and call dispose() when the view unmounts. The view keeps no index of its own.
  */
 import type { Trace, TraceEvent } from './trace';
 
-export type Granularity = 'event' | 'iteration';
+// Timelines and their stops live in timeline.ts; re-exported so a view imports one module.
+import { traceTimeline, type Granularity, type Timeline } from './timeline';
+export * from './timeline';
+
 
 /** The time source and timer play() uses; times in milliseconds. */
 export interface PlayerClock {
@@ -40,18 +54,21 @@ export interface PlayerOptions {
   readonly speed?: number;
   /** Whether play() at the last stop starts again from the first (default true). */
   readonly restartAtEnd?: boolean;
+  /** Whether playing carries on from the first stop after the last instead of pausing (default false). */
+  readonly loop?: boolean;
   readonly clock?: PlayerClock;
 }
 
-export interface PlayerChange {
+export interface PlayerChange<E = TraceEvent> {
   readonly index: number;
   readonly previous: number;
-  readonly event: TraceEvent;
+  /** What is recorded at the new position. */
+  readonly event: E;
 }
 
-export interface PlayerEvents {
+export interface PlayerEvents<E = TraceEvent> {
   /** The cursor moved. */
-  change: PlayerChange;
+  change: PlayerChange<E>;
   play: { readonly index: number };
   pause: { readonly index: number };
   /** Playing reached the last stop (then pause follows). */
@@ -60,53 +77,53 @@ export interface PlayerEvents {
   speed: { readonly speed: number };
 }
 
-type Listener<K extends keyof PlayerEvents> = (payload: PlayerEvents[K]) => void;
+type Listener<E, K extends keyof PlayerEvents<E>> = (payload: PlayerEvents<E>[K]) => void;
 
 export class PlayerError extends Error {
   override name = 'PlayerError';
 }
 
-export class TracePlayer {
-  readonly trace: Trace;
+export class PlaybackCursor<E = number> {
+  readonly timeline: Timeline<E>;
   private _index = 0;
   private _granularity: Granularity;
   private _speed: number;
   private readonly rate: number;
   private readonly restartAtEnd: boolean;
+  private _loop: boolean;
   private readonly clock: PlayerClock;
-  /** Event indices of the stops at each granularity, ascending. */
-  private readonly stopsFor: Record<Granularity, Int32Array>;
+  /** Positions of the stops at each granularity, ascending. */
+  private readonly stopsFor: Readonly<Record<Granularity, Int32Array>>;
   private _playing = false;
   private timer: unknown = null;
   /** While playing: the clock time and stop number that elapsed time is counted from. */
   private playStartTime = 0;
   private playStartStop = 0;
-  private readonly listeners: { [K in keyof PlayerEvents]: Set<Listener<K>> } = {
+  private readonly listeners: { [K in keyof PlayerEvents<E>]: Set<Listener<E, K>> } = {
     change: new Set(), play: new Set(), pause: new Set(), end: new Set(), granularity: new Set(), speed: new Set(),
   };
 
-  constructor(trace: Trace, options: PlayerOptions = {}) {
-    if (!trace || !Array.isArray(trace.events) || trace.events.length === 0) throw new PlayerError('a trace to play needs at least one event');
-    this.trace = trace;
+  constructor(timeline: Timeline<E>, options: PlayerOptions = {}) {
+    if (!(timeline.length >= 1)) throw new PlayerError('a timeline to play needs at least one position');
+    this.timeline = timeline;
     this._granularity = options.granularity ?? 'event';
     checkGranularity(this._granularity);
     this.rate = options.rate ?? 4;
     if (!(this.rate > 0) || !Number.isFinite(this.rate)) throw new PlayerError(`rate must be a positive number of stops per second, got ${options.rate}`);
     this._speed = checkSpeed(options.speed ?? 1);
     this.restartAtEnd = options.restartAtEnd ?? true;
+    this._loop = options.loop ?? false;
     this.clock = options.clock ?? systemClock;
-    const all = Int32Array.from(trace.events, (_, i) => i);
-    const ends: number[] = [];
-    trace.events.forEach((e, i) => { if (e.endsIteration || i === 0 || i === trace.events.length - 1) ends.push(i); });
-    this.stopsFor = { event: all, iteration: Int32Array.from(ends) };
+    this.stopsFor = timeline.stops;
   }
 
   // ---- State ---------------------------------------------------------------------
 
-  /** Index of the current event in trace.events. */
+  /** The current position (for a trace, the index into trace.events). */
   get index(): number { return this._index; }
-  get event(): TraceEvent { return this.trace.events[this._index]; }
-  get length(): number { return this.trace.events.length; }
+  /** What is recorded at the current position. */
+  get event(): E { return this.timeline.at(this._index); }
+  get length(): number { return this.timeline.length; }
   get granularity(): Granularity { return this._granularity; }
   get speed(): number { return this._speed; }
   get playing(): boolean { return this._playing; }
@@ -116,6 +133,18 @@ export class TracePlayer {
   get stop(): number { return this.stopAtOrBefore(this._index); }
   get atStart(): boolean { return this._index === 0; }
   get atEnd(): boolean { return this._index === this.length - 1; }
+  get loop(): boolean { return this._loop; }
+  /** The iteration of the current position, or null for a timeline without iterations. */
+  get iteration(): number | null { return this.timeline.iterationOf ? this.timeline.iterationOf(this._index) : null; }
+  /** The number of iterations, or null for a timeline without iterations. */
+  get iterations(): number | null { return this.timeline.iterationOf ? this.timeline.iterations ?? null : null; }
+
+  /** Where the cursor is, for the bar: "iteration 2 of 9", or "12 of 65" for a timeline without iterations. */
+  positionText(): string {
+    const it = this.iteration, of = this.iterations;
+    if (it !== null && of !== null) return it === 0 ? `start (${of} iteration${of === 1 ? '' : 's'})` : `iteration ${it} of ${of}`;
+    return `${this._index} of ${this.length - 1}`;
+  }
 
   // ---- Moving the cursor -----------------------------------------------------------
 
@@ -149,11 +178,13 @@ export class TracePlayer {
     return this.go(stops[Math.max(0, Math.min(stops.length - 1, Math.trunc(k)))]);
   }
 
-  /** To the event that ends iteration `iteration` (0: the start), or the last event before it. */
+  /** To the event that ends iteration `iteration` (0: the start), or the last before it; without iterations, to that position. */
   seekIteration(iteration: number): boolean {
     const ends = this.stopsFor.iteration;
     let best = ends[0];
-    for (let i = 0; i < ends.length; i++) if (this.trace.events[ends[i]].iteration <= iteration) best = ends[i];
+    const of = this.timeline.iterationOf;
+    if (!of) return this.seek(iteration);
+    for (let i = 0; i < ends.length; i++) if (of(ends[i]) <= iteration) best = ends[i];
     return this.go(best);
   }
 
@@ -166,6 +197,10 @@ export class TracePlayer {
     this._granularity = granularity;
     if (this._playing) { this.restartClock(); this.schedule(); }
     this.emit('granularity', { granularity });
+  }
+
+  setLoop(loop: boolean): void {
+    this._loop = loop;
   }
 
   setSpeed(speed: number): void {
@@ -208,16 +243,16 @@ export class TracePlayer {
   // ---- Listeners -------------------------------------------------------------------
 
   /** Adds a listener; returns the function that removes it. */
-  on<K extends keyof PlayerEvents>(type: K, listener: Listener<K>): () => void {
-    const set = this.listeners[type] as Set<Listener<K>>;
+  on<K extends keyof PlayerEvents<E>>(type: K, listener: Listener<E, K>): () => void {
+    const set = this.listeners[type] as Set<Listener<E, K>>;
     set.add(listener);
     return () => set.delete(listener);
   }
 
   // ---- Internals -------------------------------------------------------------------
 
-  private emit<K extends keyof PlayerEvents>(type: K, payload: PlayerEvents[K]): void {
-    for (const l of [...(this.listeners[type] as Set<Listener<K>>)]) l(payload);
+  private emit<K extends keyof PlayerEvents<E>>(type: K, payload: PlayerEvents<E>[K]): void {
+    for (const l of [...(this.listeners[type] as Set<Listener<E, K>>)]) l(payload);
   }
 
   /** A move asked for by the user: while playing, playback carries on from there. */
@@ -231,7 +266,7 @@ export class TracePlayer {
     if (index === this._index) return false;
     const previous = this._index;
     this._index = index;
-    this.emit('change', { index, previous, event: this.trace.events[index] });
+    this.emit('change', { index, previous, event: this.timeline.at(index) });
     return true;
   }
 
@@ -271,10 +306,26 @@ export class TracePlayer {
     if (stops[k] > this._index) this.moveTo(stops[k]);
     if (k >= stops.length - 1) {
       this.emit('end', { index: this._index });
+      if (this._loop && stops.length > 1) {
+        // The last stop is shown for one interval, then the first, and the clock counts from there.
+        this.timer = this.clock.setTimeout(() => { this.timer = null; if (this._playing) { this.moveTo(stops[0]); this.restartClock(); this.schedule(); } }, this.interval);
+        return;
+      }
       this.pause();
       return;
     }
     this.schedule();
+  }
+}
+
+/** The cursor over a solver trace: positions are trace.events, `event` is the TraceEvent there. */
+export class TracePlayer extends PlaybackCursor<TraceEvent> {
+  readonly trace: Trace;
+
+  constructor(trace: Trace, options: PlayerOptions = {}) {
+    if (!trace || !Array.isArray(trace.events) || trace.events.length === 0) throw new PlayerError('a trace to play needs at least one event');
+    super(traceTimeline(trace), options);
+    this.trace = trace;
   }
 }
 

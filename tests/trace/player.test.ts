@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
-import { TracePlayer, PlayerError, type PlayerClock, type PlayerChange } from '../../src/trace/player';
+import {
+  frameTimeline, PlaybackCursor, PlayerError, stopsTimeline, traceTimeline, TracePlayer, type PlayerChange, type PlayerClock,
+} from '../../src/trace/player';
 import type { Trace, TraceEvent } from '../../src/trace/trace';
 import { serialChain } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
@@ -208,5 +210,84 @@ describe('TracePlayer', () => {
     expect(() => new TracePlayer(handTrace(), { rate: -1 })).toThrow(/rate/);
     // @ts-expect-error: not a granularity
     expect(() => new TracePlayer(handTrace(), { granularity: 'joint' })).toThrow(/granularity/);
+  });
+});
+
+describe('traceTimeline', () => {
+  it('stops at every event, or at the events that end an iteration, with both ends always', () => {
+    const t = traceTimeline(handTrace());
+    expect(t.length).toBe(7);
+    expect(Array.from(t.stops.event)).toEqual([0, 1, 2, 3, 4, 5, 6]);
+    expect(Array.from(t.stops.iteration)).toEqual([0, 3, 5, 6]);
+    expect(t.iterationOf!(4)).toBe(2);
+    expect(t.iterations).toBe(2);
+    expect(t.at(3)).toMatchObject({ type: 'ccd-joint', iteration: 1, endsIteration: true });
+  });
+});
+
+describe('stopsTimeline', () => {
+  it('keeps the stops a view chose, sorted, without repeats or strays, and adds both ends', () => {
+    const t = stopsTimeline(['a', 'b', 'c', 'd', 'e'], [3, 1, 3, 9, -1, 1.5]);
+    expect(Array.from(t.stops.event)).toEqual([0, 1, 3, 4]);
+    expect(Array.from(t.stops.iteration)).toEqual([0, 1, 3, 4]);
+    expect(t.at(3)).toBe('d');
+    expect(t.iterationOf).toBeUndefined();
+  });
+
+  it('takes one list of stops per granularity', () => {
+    const t = stopsTimeline(['a', 'b', 'c', 'd', 'e'], { event: [0, 1, 2, 3, 4], iteration: [2] });
+    expect(Array.from(t.stops.event)).toEqual([0, 1, 2, 3, 4]);
+    expect(Array.from(t.stops.iteration)).toEqual([0, 2, 4]);
+  });
+});
+
+describe('PlaybackCursor', () => {
+  it('moves over a clip frame by frame, and says where it is without iterations', () => {
+    const c = new PlaybackCursor(frameTimeline(66), { clock: new FakeClock() });
+    expect(c.positionText()).toBe('0 of 65');
+    expect(c.iteration).toBeNull();
+    expect(c.iterations).toBeNull();
+    c.next(); c.next();
+    expect(c.event).toBe(2);
+    c.setGranularity('iteration');
+    c.next();
+    expect(c.index).toBe(3);
+    c.last();
+    expect(c.positionText()).toBe('65 of 65');
+    expect(c.next()).toBe(false);
+    c.seekIteration(10);
+    expect(c.index).toBe(10);
+  });
+
+  it('says "iteration k of N" over a trace, and "start" at the start', () => {
+    const p = new TracePlayer(handTrace(), { clock: new FakeClock() });
+    expect(p.iteration).toBe(0);
+    expect(p.iterations).toBe(2);
+    expect(p.positionText()).toBe('start (2 iterations)');
+    p.seek(4);
+    expect(p.positionText()).toBe('iteration 2 of 2');
+  });
+
+  it('with loop, plays on from the first stop after the last instead of pausing', () => {
+    const clock = new FakeClock();
+    const c = new PlaybackCursor(frameTimeline(3), { clock, rate: 10, loop: true });
+    const seen: number[] = [];
+    c.on('change', (e: PlayerChange<number>) => seen.push(e.event));
+    let ends = 0;
+    c.on('end', () => ends++);
+    c.play();
+    clock.advance(500);
+    expect(seen).toEqual([1, 2, 0, 1, 2]);
+    expect(ends).toBe(2);
+    expect(c.playing).toBe(true);
+    c.setLoop(false);
+    clock.advance(1000);
+    expect(c.playing).toBe(false);
+    expect(c.index).toBe(2);
+    expect(clock.pending).toBe(0);
+  });
+
+  it('refuses an empty timeline', () => {
+    expect(() => new PlaybackCursor(frameTimeline(0))).toThrow(/at least one position/);
   });
 });
