@@ -10,6 +10,7 @@
  * the problem on every call, so a dragged target needs no new evaluator.
  */
 import { createFkState, type FkState } from '../kinematics/fk';
+import { quatTransformAt } from '../kinematics/packed';
 import type { Problem } from './problem';
 import { applyPin, createPin, followRoot, type Pin } from './reroot';
 
@@ -132,14 +133,9 @@ export function effectorPositions(ev: Evaluator, f: Float64Array): Float64Array 
   const { Q, p } = ev.fk;
   const effs = ev.problem.effectors;
   for (let e = 0; e < effs.length; e++) {
-    const k = effs[e].joint, x0 = effs[e].point;
-    const qx = Q[4 * k], qy = Q[4 * k + 1], qz = Q[4 * k + 2], qw = Q[4 * k + 3];
-    const vx = x0[0], vy = x0[1], vz = x0[2];
-    // f = p_k + Q_k x₀, with Q x₀ = x₀ + w u + q⃗ × u and u = 2 q⃗ × x₀
-    const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-    f[3 * e] = p[3 * k] + vx + qw * ux + (qy * uz - qz * uy);
-    f[3 * e + 1] = p[3 * k + 1] + vy + qw * uy + (qz * ux - qx * uz);
-    f[3 * e + 2] = p[3 * k + 2] + vz + qw * uz + (qx * uy - qy * ux);
+    const k = effs[e].joint;
+    // f = p_k + Q_k x₀
+    quatTransformAt(f, 3 * e, Q, 4 * k, effs[e].point, 0, p, 3 * k);
   }
   return f;
 }
