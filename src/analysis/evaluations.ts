@@ -49,8 +49,8 @@ export function countEvaluations(trace: Pick<Trace, 'events'>): EvaluationCounts
     iteration[k] = e.iteration;
     if (fromEvents) {
       // Cumulative counts as the solver reported them; kept non-decreasing for the cursor.
-      f = Math.max(f, e.functionEvaluations as number);
-      j = Math.max(j, e.jacobianEvaluations as number);
+      f = Math.max(f, e.functionEvaluations ?? 0);
+      j = Math.max(j, e.jacobianEvaluations ?? 0);
     } else {
       switch (e.type) {
         case 'start': f += 1; break;

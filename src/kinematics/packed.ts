@@ -9,7 +9,9 @@
 type Out = Float64Array | number[];
 
 /** out[o…] = a[ia…] b[ib…], the Hamilton product (apply b first, then a, to a vector). */
-export function quatMultiplyAt(out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number): Out {
+export function quatMultiplyAt(
+  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+): Out {
   const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
   const bx = b[ib], by = b[ib + 1], bz = b[ib + 2], bw = b[ib + 3];
   out[o] = ax * bw + aw * bx + ay * bz - az * by;
@@ -20,7 +22,9 @@ export function quatMultiplyAt(out: Out, o: number, a: ArrayLike<number>, ia: nu
 }
 
 /** out[o…] = q v q⁻¹ for a unit quaternion q[iq…] and a vector v[iv…]. */
-export function quatRotateVec3At(out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number): Out {
+export function quatRotateVec3At(
+  out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number,
+): Out {
   const qx = q[iq], qy = q[iq + 1], qz = q[iq + 2], qw = q[iq + 3];
   const vx = v[iv], vy = v[iv + 1], vz = v[iv + 2];
   // u = 2 (q_v × v);  q v q⁻¹ = v + w u + q_v × u
@@ -31,9 +35,10 @@ export function quatRotateVec3At(out: Out, o: number, q: ArrayLike<number>, iq: 
   return out;
 }
 
-/** out[o…] = t[it…] + q v q⁻¹: a point v in a frame (q, t) in the parent's coordinates (p_i = p_parent + Q_parent l_i). */
+/** out[o…] = t[it…] + q v q⁻¹: point v of frame (q, t) in the parent's coordinates (p_i = p_parent + Q_parent l_i). */
 export function quatTransformAt(
-  out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number, t: ArrayLike<number>, it: number,
+  out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number,
+  t: ArrayLike<number>, it: number,
 ): Out {
   const qx = q[iq], qy = q[iq + 1], qz = q[iq + 2], qw = q[iq + 3];
   const vx = v[iv], vy = v[iv + 1], vz = v[iv + 2];
@@ -59,7 +64,9 @@ export function mat3FromQuatAt(out: Out, o: number, q: ArrayLike<number>, iq: nu
 }
 
 /** out[o…] = M v for a column-major 3×3 matrix m[im…] and a vector v[iv…]. */
-export function mat3MultiplyVec3At(out: Out, o: number, m: ArrayLike<number>, im: number, v: ArrayLike<number>, iv: number): Out {
+export function mat3MultiplyVec3At(
+  out: Out, o: number, m: ArrayLike<number>, im: number, v: ArrayLike<number>, iv: number,
+): Out {
   const x = v[iv], y = v[iv + 1], z = v[iv + 2];
   const r0 = m[im] * x + m[im + 3] * y + m[im + 6] * z;
   const r1 = m[im + 1] * x + m[im + 4] * y + m[im + 7] * z;
@@ -69,7 +76,9 @@ export function mat3MultiplyVec3At(out: Out, o: number, m: ArrayLike<number>, im
 }
 
 /** out[o…] = a[ia…] × b[ib…]. */
-export function vec3CrossAt(out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number): Out {
+export function vec3CrossAt(
+  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+): Out {
   const ax = a[ia], ay = a[ia + 1], az = a[ia + 2];
   const bx = b[ib], by = b[ib + 1], bz = b[ib + 2];
   out[o] = ay * bz - az * by;
@@ -79,7 +88,9 @@ export function vec3CrossAt(out: Out, o: number, a: ArrayLike<number>, ia: numbe
 }
 
 /** out[o…] = a[ia…] − b[ib…]. */
-export function vec3SubtractAt(out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number): Out {
+export function vec3SubtractAt(
+  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+): Out {
   const x = a[ia] - b[ib], y = a[ia + 1] - b[ib + 1], z = a[ia + 2] - b[ib + 2];
   out[o] = x; out[o + 1] = y; out[o + 2] = z;
   return out;

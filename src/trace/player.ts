@@ -142,8 +142,8 @@ export class PlaybackCursor<E = number> {
   /** Where the cursor is, for the bar: "iteration 2 of 9", or "12 of 65" for a timeline without iterations. */
   positionText(): string {
     const it = this.iteration, of = this.iterations;
-    if (it !== null && of !== null) return it === 0 ? `start (${of} iteration${of === 1 ? '' : 's'})` : `iteration ${it} of ${of}`;
-    return `${this._index} of ${this.length - 1}`;
+    if (it === null || of === null) return `${this._index} of ${this.length - 1}`;
+    return it === 0 ? `start (${of} iteration${of === 1 ? '' : 's'})` : `iteration ${it} of ${of}`;
   }
 
   // ---- Moving the cursor -----------------------------------------------------------
@@ -178,7 +178,10 @@ export class PlaybackCursor<E = number> {
     return this.go(stops[Math.max(0, Math.min(stops.length - 1, Math.trunc(k)))]);
   }
 
-  /** To the event that ends iteration `iteration` (0: the start), or the last before it; without iterations, to that position. */
+  /**
+   * To the event that ends iteration `iteration` (0: the start), or the last before it;
+   * on a timeline without iterations, to position `iteration`.
+   */
   seekIteration(iteration: number): boolean {
     const ends = this.stopsFor.iteration;
     let best = ends[0];
@@ -296,6 +299,15 @@ export class PlaybackCursor<E = number> {
     this.timer = this.clock.setTimeout(() => this.tick(), Math.max(0, due - this.clock.now()));
   }
 
+  /** Looping: from the last stop back to the first, and on from there. */
+  private wrap(): void {
+    this.timer = null;
+    if (!this._playing) return;
+    this.moveTo(this.stops[0]);
+    this.restartClock();
+    this.schedule();
+  }
+
   private tick(): void {
     this.timer = null;
     if (!this._playing) return;
@@ -308,7 +320,7 @@ export class PlaybackCursor<E = number> {
       this.emit('end', { index: this._index });
       if (this._loop && stops.length > 1) {
         // The last stop is shown for one interval, then the first, and the clock counts from there.
-        this.timer = this.clock.setTimeout(() => { this.timer = null; if (this._playing) { this.moveTo(stops[0]); this.restartClock(); this.schedule(); } }, this.interval);
+        this.timer = this.clock.setTimeout(() => this.wrap(), this.interval);
         return;
       }
       this.pause();
@@ -323,7 +335,9 @@ export class TracePlayer extends PlaybackCursor<TraceEvent> {
   readonly trace: Trace;
 
   constructor(trace: Trace, options: PlayerOptions = {}) {
-    if (!trace || !Array.isArray(trace.events) || trace.events.length === 0) throw new PlayerError('a trace to play needs at least one event');
+    if (!trace || !Array.isArray(trace.events) || trace.events.length === 0) {
+      throw new PlayerError('a trace to play needs at least one event');
+    }
     super(traceTimeline(trace), options);
     this.trace = trace;
   }

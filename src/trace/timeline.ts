@@ -65,5 +65,6 @@ export function stopsTimeline<E>(
     const both = withEnds(stops, n);
     return { length: n, at: (i) => events[i], stops: { event: both, iteration: both } };
   }
-  return { length: n, at: (i) => events[i], stops: { event: withEnds(stops.event, n), iteration: withEnds(stops.iteration, n) } };
+  const event = withEnds(stops.event, n), iteration = withEnds(stops.iteration, n);
+  return { length: n, at: (i) => events[i], stops: { event, iteration } };
 }

@@ -207,8 +207,8 @@ export type TraceEvent =
   | StartEvent | EndEvent | CcdJointEvent | LineSearchEvent | GdIterationEvent | GnIterationEvent | LmTrialEvent
   | TwoJointPhaseEvent;
 
-export type TraceEventType = 'start' | 'end' | 'ccd-joint' | 'line-search' | 'gd-iteration' | 'gn-iteration' | 'lm-trial'
-  | 'two-joint-phase';
+export type TraceEventType =
+  | 'start' | 'end' | 'ccd-joint' | 'line-search' | 'gd-iteration' | 'gn-iteration' | 'lm-trial' | 'two-joint-phase';
 
 /** The event record of one `type`. */
 export type TraceEventOf<K extends TraceEventType> = Extract<TraceEvent, { readonly type: K }>;

@@ -20,6 +20,10 @@ function packed(...parts: readonly (readonly number[])[]): { buf: Float64Array; 
   return { buf, at };
 }
 const f64 = (a: readonly number[]) => Float64Array.from(a);
+// gl-matrix's types say Float32Array; with setMatrixArrayType(Float64Array) its functions take and make Float64Arrays.
+const Q = (a: readonly number[]) => f64(a) as unknown as quat;
+const V = (a: readonly number[]) => f64(a) as unknown as glVec3;
+const M = (a: readonly number[]) => f64(a) as unknown as mat3;
 const slice = (a: ArrayLike<number>, o: number, n: number) => Array.from({ length: n }, (_, k) => a[o + k]);
 
 /**
@@ -49,7 +53,7 @@ function checkAt(
 describe('quatMultiplyAt', () => {
   it('is gl-matrix quat.multiply at offsets, and out may alias either factor', () => {
     fc.assert(fc.property(unitQuat, unitQuat, (a, b) => {
-      const expected = Array.from(quat.multiply(quat.create(), f64(a) as unknown as quat, f64(b) as unknown as quat));
+      const expected = Array.from(quat.multiply(quat.create(), Q(a), Q(b)));
       checkAt([a, b], 4, expected, (out, o, buf, at) => quatMultiplyAt(out, o, buf, at[0], buf, at[1]));
     }));
   });
@@ -58,7 +62,7 @@ describe('quatMultiplyAt', () => {
 describe('quatRotateVec3At', () => {
   it('is gl-matrix vec3.transformQuat at offsets, and out may alias the vector', () => {
     fc.assert(fc.property(unitQuat, vec3(2), (q, v) => {
-      const expected = Array.from(glVec3.transformQuat(glVec3.create(), f64(v) as unknown as glVec3, f64(q) as unknown as quat));
+      const expected = Array.from(glVec3.transformQuat(glVec3.create(), V(v), Q(q)));
       checkAt([q, v], 3, expected, (out, o, buf, at) => quatRotateVec3At(out, o, buf, at[0], buf, at[1]));
     }));
   });
@@ -67,8 +71,8 @@ describe('quatRotateVec3At', () => {
 describe('quatTransformAt', () => {
   it('is t + vec3.transformQuat(v, q) at offsets, and out may alias v or t', () => {
     fc.assert(fc.property(unitQuat, vec3(2), vec3(3), (q, v, t) => {
-      const r = glVec3.transformQuat(glVec3.create(), f64(v) as unknown as glVec3, f64(q) as unknown as quat);
-      const expected = Array.from(glVec3.add(glVec3.create(), r, f64(t) as unknown as glVec3));
+      const r = glVec3.transformQuat(glVec3.create(), V(v), Q(q));
+      const expected = Array.from(glVec3.add(glVec3.create(), r, V(t)));
       checkAt([q, v, t], 3, expected, (out, o, buf, at) => quatTransformAt(out, o, buf, at[0], buf, at[1], buf, at[2]));
     }));
   });
@@ -77,7 +81,7 @@ describe('quatTransformAt', () => {
 describe('mat3FromQuatAt', () => {
   it('is gl-matrix mat3.fromQuat (column-major) at offsets', () => {
     fc.assert(fc.property(unitQuat, (q) => {
-      const expected = Array.from(mat3.fromQuat(mat3.create(), f64(q) as unknown as quat));
+      const expected = Array.from(mat3.fromQuat(mat3.create(), Q(q)));
       checkAt([q], 9, expected, (out, o, buf, at) => mat3FromQuatAt(out, o, buf, at[0]));
     }));
   });
@@ -85,8 +89,9 @@ describe('mat3FromQuatAt', () => {
 
 describe('mat3MultiplyVec3At', () => {
   it('is gl-matrix vec3.transformMat3 at offsets, and out may alias the vector', () => {
-    fc.assert(fc.property(fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: 9, maxLength: 9 }), vec3(2), (m, v) => {
-      const expected = Array.from(glVec3.transformMat3(glVec3.create(), f64(v) as unknown as glVec3, f64(m) as unknown as mat3));
+    const matrix = fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: 9, maxLength: 9 });
+    fc.assert(fc.property(matrix, vec3(2), (m, v) => {
+      const expected = Array.from(glVec3.transformMat3(glVec3.create(), V(v), M(m)));
       checkAt([m, v], 3, expected, (out, o, buf, at) => mat3MultiplyVec3At(out, o, buf, at[0], buf, at[1]));
     }));
   });
@@ -95,7 +100,7 @@ describe('mat3MultiplyVec3At', () => {
 describe('vec3CrossAt', () => {
   it('is gl-matrix vec3.cross at offsets, and out may alias either factor', () => {
     fc.assert(fc.property(vec3(2), vec3(2), (a, b) => {
-      const expected = Array.from(glVec3.cross(glVec3.create(), f64(a) as unknown as glVec3, f64(b) as unknown as glVec3));
+      const expected = Array.from(glVec3.cross(glVec3.create(), V(a), V(b)));
       checkAt([a, b], 3, expected, (out, o, buf, at) => vec3CrossAt(out, o, buf, at[0], buf, at[1]));
     }));
   });
@@ -104,7 +109,7 @@ describe('vec3CrossAt', () => {
 describe('vec3SubtractAt', () => {
   it('is gl-matrix vec3.subtract at offsets, and out may alias either operand', () => {
     fc.assert(fc.property(vec3(2), vec3(2), (a, b) => {
-      const expected = Array.from(glVec3.subtract(glVec3.create(), f64(a) as unknown as glVec3, f64(b) as unknown as glVec3));
+      const expected = Array.from(glVec3.subtract(glVec3.create(), V(a), V(b)));
       checkAt([a, b], 3, expected, (out, o, buf, at) => vec3SubtractAt(out, o, buf, at[0], buf, at[1]), 15);
     }));
   });
@@ -114,7 +119,7 @@ describe('vec3DotAt', () => {
   it('is gl-matrix vec3.dot at offsets', () => {
     fc.assert(fc.property(vec3(2), vec3(2), (a, b) => {
       const { buf, at } = packed(a, b);
-      expect(vec3DotAt(buf, at[0], buf, at[1])).toBeCloseTo(glVec3.dot(f64(a) as unknown as glVec3, f64(b) as unknown as glVec3), 14);
+      expect(vec3DotAt(buf, at[0], buf, at[1])).toBeCloseTo(glVec3.dot(V(a), V(b)), 14);
     }));
   });
 });

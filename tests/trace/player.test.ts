@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  frameTimeline, PlaybackCursor, PlayerError, stopsTimeline, traceTimeline, TracePlayer, type PlayerChange, type PlayerClock,
+  frameTimeline, PlaybackCursor, PlayerError, stopsTimeline, traceTimeline, TracePlayer,
+  type PlayerChange, type PlayerClock,
 } from '../../src/trace/player';
 import type { Trace, TraceEvent } from '../../src/trace/trace';
 import { serialChain } from '../../src/kinematics';
