@@ -15,6 +15,7 @@
 import { createFkState, forwardKinematics, pointToWorld, type FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { unwrapTurns } from '../solvers/wrap';
+import { isCoordinate, MAX_COORDINATE } from '../kinematics/magnitudes';
 import { createProblem, type Problem, type Vec3Tuple } from '../solvers/problem';
 import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
 import type { SolveStatus } from '../trace/trace';
@@ -148,7 +149,9 @@ export class IkSession {
    */
   dragTo(target: ArrayLike<number>): IkStep {
     const x = target[0], y = target[1], z = target[2];
-    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) throw new CharacterIkError('the target must be three finite numbers');
+    if (!isCoordinate(x) || !isCoordinate(y) || !isCoordinate(z)) {
+      throw new CharacterIkError(`the target must be three finite numbers within ±MAX_COORDINATE = ${MAX_COORDINATE}`);
+    }
     const t = this.problem.effectors[0].target;
     t[0] = x; t[1] = y; t[2] = z;
     const { solver, options } = this.choice;

@@ -26,15 +26,26 @@
  * the path's FK once per sweep; root-to-leaf redoes each joint's Q and p from its
  * parent as it reaches it. The effector is recomputed exactly after every sweep.
  *
- * CCD turns rotations only (translation DOFs of the problem stay) and needs the base
- * to be an ancestor of the effectors; for a pinned base use GD, GN or LM.
+ * A base that is not an ancestor (a planted foot): the path runs up from the base to
+ * the common ancestor and down to the effector. Turning joint i on the way up by Δ
+ * keeps the base, and so i's own subtree, where it is and turns the rest of the body,
+ * the effector with it, about p_i by Δ⁻¹ (the re-rooted tree of reroot.ts). So such a
+ * joint takes Δ = R_a(φ)⁻¹ for the effector to turn by R_a(φ): the same e, t, axis
+ * and angle, the opposite turn of the joint. After a sweep the root follows: FK, the
+ * pin correction and the root's free DOFs written back (reroot.ts), so θ alone
+ * reproduces the pose with the base where it started.
+ *
+ * CCD turns rotations only (translation DOFs of the problem stay).
  */
 import type { CommonOptions, EventSink, Solver, SolverState } from './solver';
-import { ProblemError, type Problem, type Vec3Tuple } from './problem';
+import { assertTargets, ProblemError, type Problem, type Vec3Tuple } from './problem';
 import { snapshot } from './run';
-import { chainLinks, classifyTarget, pathJoints, type ChainLinks, type Reachability } from './reachability';
+import { pathJoints, type ChainLinks, type Reachability } from './reachability';
 import { clampDofs, dofWorldAxis, eulerAxesIntoTheta, jointLocal, orderAxes, type RotationKind } from './joint-dofs';
 import { createFkState, forwardKinematics, type FkState } from '../kinematics/fk';
+import { applyPin, createPin, followRoot, resetPin, type Pin } from './reroot';
+import { pathLinks, shortOutcome, STALL_REASON, StallWatch } from './outcome';
+import { checkMaxIterations } from './work-bounds';
 import type { EulerOrder } from '../kinematics/rotation';
 
 export type CcdOrder = 'leaf-to-root' | 'root-to-leaf';
@@ -63,6 +74,16 @@ export interface CcdState extends SolverState {
   readonly rotDofs: (Int32Array | null)[];
   /** affects[j · m + k] = 1 when joint j moves effector k. */
   readonly affects: Uint8Array;
+  /** Per joint: +1 when turning it turns the effectors it moves with it, −1 when the other way (on the way up from a pinned base). */
+  readonly sense: Int8Array;
+  /** Per path entry: 1 for a joint below the common ancestor on an effector's side (a pinned base's path), else 0. */
+  readonly down: Uint8Array;
+  /** The pinned base's world transform and the root that follows it (null when the base is an ancestor). */
+  readonly pin: Pin | null;
+  /** The stall test shared by the solvers (outcome.ts). */
+  readonly stall: StallWatch;
+  /** Why the solve ended, when the stall test ended it ('' otherwise). */
+  reason: string;
   /** Per effector: classification of its target, made when a solve ends short of it (null before). */
   reach: Reachability[] | null;
   /** After an unreachable solve: the reachable point nearest each target (null otherwise). */
@@ -70,6 +91,8 @@ export interface CcdState extends SolverState {
   /** θ₀ of the last init/reset and the FK it gave, so that reset() from the same θ₀ only copies. */
   readonly theta0: Float64Array;
   readonly fk0: FkState;
+  /** θ₀ clamped into the limits: the start point, where the reach test measures the paths. */
+  readonly start: Float64Array;
   /** The chains' links for reachability at θ₀ (CCD never changes a link's length), made when first needed. */
   links: ChainLinks[] | null;
 }
@@ -200,11 +223,41 @@ function vectors(s: CcdState, j: number): [Vec3Tuple, Vec3Tuple] {
 }
 
 /**
+ * After turning joint j on the way up from a pinned base: j's subtree (the base with it)
+ * stays put, so Q_j keeps its old value (_old), and the effectors turn by the inverse of
+ * the change FK gave j, Δ = Q_j' Q_jᵀ (in _d): _d ← Δ⁻¹.
+ */
+function keepSubtree(s: CcdState, j: number): void {
+  const { Q } = s.fk;
+  Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
+  _d[0] = -_d[0]; _d[1] = -_d[1]; _d[2] = -_d[2];
+}
+
+/**
+ * keepSubtree for one DOF's turn, whose effector rotation is already in _d: Q_j keeps its
+ * old value and the parent, outside j's subtree, turns with the effectors,
+ *   Q_parent ← Δ Q_parent,
+ * so that the joint's next DOF finds its world axis where it now is.
+ */
+function keepSubtreePerDof(s: CcdState, j: number, par: number): void {
+  const { Q } = s.fk;
+  Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
+  const ax = _d[0], ay = _d[1], az = _d[2], aw = _d[3];
+  const o = 4 * par;
+  const bx = Q[o], by = Q[o + 1], bz = Q[o + 2], bw = Q[o + 3];
+  Q[o] = ax * bw + aw * bx + ay * bz - az * by;
+  Q[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
+  Q[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
+  Q[o + 3] = aw * bw - ax * bx - ay * by - az * bz;
+}
+
+/**
  * The lecture's CCD step for a ball joint moving one effector: R' = Q_parentᵀ R_a(φ) Q_j
  * with a = e × t / |e × t|, φ = atan2(|e × t|, e · t). Returns false (θ unchanged) when
  * the limits would make the step raise the error, so that the caller goes per DOF.
  */
 function ballStep(s: CcdState, j: number, k: number, last: boolean, sink?: EventSink): boolean {
+  const up = s.sense[j] < 0;
   const { Q, R, p } = s.fk;
   const target = s.problem.effectors[k].target;
   const px = p[3 * j], py = p[3 * j + 1], pz = p[3 * j + 2];
@@ -234,12 +287,13 @@ function ballStep(s: CcdState, j: number, k: number, last: boolean, sink?: Event
   const dofs = s.rotDofs[j]!;
   for (let d = 0; d < 3; d++) _save[d] = s.theta[dofs[d]];
   _old[0] = Q[4 * j]; _old[1] = Q[4 * j + 1]; _old[2] = Q[4 * j + 2]; _old[3] = Q[4 * j + 3];
-  // _q = R' = Q_parentᵀ Δ Q_j
+  // _q = R' = Q_parentᵀ Δ Q_j, with Δ⁻¹ = (−x, −y, −z, w) on the way up from a pinned base.
   const bx = _old[0], by = _old[1], bz = _old[2], bw = _old[3];
-  const rx = dx * bw + dw * bx + dy * bz - dz * by;
-  const ry = dy * bw + dw * by + dz * bx - dx * bz;
-  const rz = dz * bw + dw * bz + dx * by - dy * bx;
-  const rw = dw * bw - dx * bx - dy * by - dz * bz;
+  const jx = up ? -dx : dx, jy = up ? -dy : dy, jz = up ? -dz : dz;
+  const rx = jx * bw + dw * bx + jy * bz - jz * by;
+  const ry = jy * bw + dw * by + jz * bx - jx * bz;
+  const rz = jz * bw + dw * bz + jx * by - jy * bx;
+  const rw = dw * bw - jx * bx - jy * by - jz * bz;
   const par = s.problem.skeleton.parents[j];
   if (par >= 0) {
     const cx = -Q[4 * par], cy = -Q[4 * par + 1], cz = -Q[4 * par + 2], cw = Q[4 * par + 3];
@@ -262,6 +316,7 @@ function ballStep(s: CcdState, j: number, k: number, last: boolean, sink?: Event
     composeRotation(s, j);
   }
   deltaFromOld(s, j);
+  if (up) keepSubtree(s, j);
   // Keep the effector for a possible undo (this joint moves only effector k).
   const fx = s.f[3 * k], fy = s.f[3 * k + 1], fz = s.f[3 * k + 2];
   moveEffectors(s, j);
@@ -315,19 +370,24 @@ function dofStep(s: CcdState, j: number, k: number, last: boolean, sink?: EventS
   let ev: [Vec3Tuple, Vec3Tuple] | null = null;
   if (sink) ev = vectors(s, j);
   const old = s.theta[k];
-  let v = old + phi;
+  const sense = s.sense[j];
+  // On the way up from a pinned base the joint turns by −φ for the effector to turn by φ.
+  let v = old + sense * phi;
   let clamped = false;
   if (s.problem.limits && (v < skeleton.dofMin[k] || v > skeleton.dofMax[k])) {
     v = v < skeleton.dofMin[k] ? skeleton.dofMin[k] : skeleton.dofMax[k];
     clamped = true;
   }
-  const turned = v - old;
+  // The angle the effectors turn by about a.
+  const turned = sense * (v - old);
   if (turned !== 0) {
     s.theta[k] = v;
     // Δ = (sin(φ/2) a, cos(φ/2)) for the angle actually turned; Q_j ← Δ Q_j.
     const h = Math.sin(0.5 * turned);
     _d[0] = ax * h; _d[1] = ay * h; _d[2] = az * h; _d[3] = Math.cos(0.5 * turned);
+    if (sense < 0) { _old[0] = Q[4 * j]; _old[1] = Q[4 * j + 1]; _old[2] = Q[4 * j + 2]; _old[3] = Q[4 * j + 3]; }
     refreshRotation(s, j);
+    if (sense < 0) keepSubtreePerDof(s, j, par);
     moveEffectors(s, j);
     if (sink) s.error = errorOf(s);
   }
@@ -339,6 +399,8 @@ function emit(
   e: Vec3Tuple, t: Vec3Tuple, axis: Vec3Tuple, angle: number, requested: number, clamped: boolean, errorBefore: number, last: boolean,
 ): void {
   const { skeleton } = s.problem;
+  // A turn on the way up from a pinned base moved the root: let it follow, so the event's θ shows the pose.
+  if (s.pin && s.sense[j] < 0) repin(s, s.pin);
   sink(snapshot(s, 'ccd-joint', {
     endsIteration: last, joint: skeleton.joints[j].name, dof: k >= 0 ? skeleton.dofs[k].name : null, mode,
     pivot: v3(s.fk.p, 3 * j), effectorVector: e, targetVector: t, axis, angle, requested, clamped,
@@ -359,6 +421,7 @@ function turn(s: CcdState, j: number, lastJoint: boolean, sink?: EventSink): voi
 }
 
 function sweep(s: CcdState, sink?: EventSink): void {
+  if (s.pin) { sweepPinned(s, s.pin, sink); return; }
   const { path, pivot } = s;
   let lastPivot = -1;
   if (s.options.order === 'root-to-leaf') {
@@ -378,18 +441,56 @@ function sweep(s: CcdState, sink?: EventSink): void {
   effectorsFromFk(s);
 }
 
+/**
+ * A sweep along a pinned base's path (in path order, base first). Leaf-to-root: the
+ * effector side first, each turn moving only what the order has visited; then the way
+ * up, each turn moving the effectors about p_i and leaving the joints still to visit
+ * (i's subtree) where they are. Root-to-leaf: the way up first, the root following
+ * after each turn (repin), then the effector side, each joint redone from its parent.
+ */
+function sweepPinned(s: CcdState, pin: Pin, sink?: EventSink): void {
+  const { path, pivot, down } = s;
+  let lastPivot = -1;
+  if (s.options.order === 'root-to-leaf') {
+    for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = 0; i < path.length; i++) {
+      const j = path[i];
+      if (down[i]) fkJoint(s, j);
+      if (!pivot[i]) continue;
+      turn(s, j, i === lastPivot, sink);
+      if (!down[i]) { repin(s, pin); effectorsFromFk(s); }
+    }
+  } else {
+    for (let i = 0; i < path.length; i++) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) turn(s, path[i], i === lastPivot, sink);
+  }
+  repin(s, pin);
+  effectorsFromFk(s);
+}
+
+/**
+ * The pose from θ with the base back on its pin and the root following (reroot.ts):
+ * FK, the correction C = T_pin · T_base⁻¹ on the whole tree, the root's free DOFs
+ * written into θ, and the root's local R and t redone from them.
+ */
+function repin(s: CcdState, pin: Pin): void {
+  const { skeleton } = s.problem;
+  forwardKinematics(skeleton, s.theta, s.fk);
+  applyPin(pin, s.fk);
+  followRoot(pin, s.problem, s.fk, s.theta);
+  const r = pin.root;
+  jointLocal(skeleton, s.theta, r, s.fk.R, 4 * r, s.fk.t, 3 * r);
+}
+
 function finalStatus(s: CcdState, status: 'max-iterations' | 'stalled'): void {
   // Only now is the workspace worth computing: a solve that got there never needs it.
   // The links are kept for later solves from the same θ₀ (reset), only the targets change.
-  s.links ??= s.problem.effectors.map((_, k) => chainLinks(s.problem, s.theta, k));
-  const reach = s.problem.effectors.map((e, k) => {
-    const l = s.links![k];
-    return classifyTarget(l.center, l.min, l.max, e.target, { fallback: l.effector });
-  });
-  s.reach = reach;
-  if (reach.some((r) => !r.reachable)) {
+  s.links ??= pathLinks(s.problem, s.start);
+  const out = shortOutcome(s.problem, s.links);
+  s.reach = out.reach;
+  if (out.unreachable) {
     s.status = 'unreachable';
-    s.nearest = reach.map((r) => r.nearest);
+    s.nearest = out.nearest;
   } else s.status = status;
 }
 
@@ -400,6 +501,8 @@ interface CcdLayout {
   readonly order: (EulerOrder | '')[];
   readonly rotDofs: (Int32Array | null)[];
   readonly affects: Uint8Array;
+  readonly sense: Int8Array;
+  readonly down: Uint8Array;
   readonly axes: Int8Array;
 }
 
@@ -414,13 +517,31 @@ function layoutOf(problem: Problem): CcdLayout {
   const n = skeleton.jointCount, m = problem.effectors.length;
   const onPath = new Uint8Array(n);
   const affects = new Uint8Array(n * m);
+  const sense = new Int8Array(n).fill(1);
+  // A joint's place on its path, base first (the same on every path it is on).
+  const place = new Int32Array(n);
+  const baseSide = new Uint8Array(n);
+  if (problem.pinnedBase) for (let j = problem.base; j >= 0; j = skeleton.parents[j]) baseSide[j] = 1;
   problem.effectors.forEach((e, k) => {
-    for (const j of pathJoints(problem, e.joint)) { onPath[j] = 1; affects[j * m + k] = 1; }
+    const path = pathJoints(problem, e.joint);
+    const effectorSide = new Uint8Array(n);
+    for (let j = e.joint; j >= 0; j = skeleton.parents[j]) effectorSide[j] = 1;
+    path.forEach((j, i) => {
+      onPath[j] = 1;
+      place[j] = i;
+      // sign = [j above the effector] − [j above a pinned base] (problem.ts): 0 moves nothing.
+      const sign = effectorSide[j] - baseSide[j];
+      if (sign !== 0) affects[j * m + k] = 1;
+      if (sign < 0) sense[j] = -1;
+    });
   });
   const moving = new Uint8Array(skeleton.dofCount);
   for (const k of problem.dofs) moving[k] = 1;
   const list: number[] = [];
   for (let j = 0; j < n; j++) if (onPath[j]) list.push(j);
+  // A pinned base's sweep follows the path (base first), not the skeleton's order.
+  if (problem.pinnedBase) list.sort((a, b) => place[a] - place[b]);
+  const down = Uint8Array.from(list, (j) => (baseSide[j] ? 0 : 1));
   const kind: (RotationKind | null)[] = new Array(n).fill(null);
   const order: (EulerOrder | '')[] = new Array(n).fill('');
   const rotDofs: (Int32Array | null)[] = new Array(n).fill(null);
@@ -428,7 +549,9 @@ function layoutOf(problem: Problem): CcdLayout {
   list.forEach((j, i) => {
     const joint = skeleton.joints[j];
     const rot = joint.dofs.filter((d) => d.kind === 'rotation' && moving[d.index]);
-    if (rot.length === 0) return;
+    let moves = false;
+    for (let k = 0; k < m; k++) if (affects[j * m + k]) moves = true;
+    if (rot.length === 0 || !moves) return;
     let seenRotation = false;
     for (const d of joint.dofs) {
       if (d.kind === 'rotation') seenRotation = true;
@@ -444,7 +567,7 @@ function layoutOf(problem: Problem): CcdLayout {
   });
   const axes = new Int8Array(3 * n);
   for (let j = 0; j < n; j++) if (order[j]) axes.set(orderAxes(order[j] as EulerOrder), 3 * j);
-  const layout: CcdLayout = { path: Int32Array.from(list), pivot, kind, order, rotDofs, affects, axes };
+  const layout: CcdLayout = { path: Int32Array.from(list), pivot, kind, order, rotDofs, affects, sense, down, axes };
   layouts.set(problem, layout);
   return layout;
 }
@@ -463,15 +586,20 @@ function reset(s: CcdState, theta0: ArrayLike<number>): CcdState {
   } else {
     for (let k = 0; k < theta0.length; k++) { s.theta[k] = theta0[k]; s.theta0[k] = theta0[k]; }
     if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
-    forwardKinematics(problem.skeleton, s.theta, s.fk);
+    s.start.set(s.theta);
+    if (s.pin) resetPin(s.pin, problem, s.theta, s.fk);
+    else forwardKinematics(problem.skeleton, s.theta, s.fk);
     copyFk(s.fk0, s.fk);
     s.links = null;
   }
+  assertTargets(problem);
   s.iteration = 0;
   s.status = 'running';
   s.reach = null;
   s.nearest = null;
+  s.reason = '';
   effectorsFromFk(s);
+  s.stall.restart(s.error);
   if (s.error <= s.options.tolerance) s.status = 'converged';
   else if (s.options.maxIterations === 0) finalStatus(s, 'max-iterations');
   return s;
@@ -494,29 +622,33 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
   },
   init(problem: Problem, theta0, options = {}) {
     const { skeleton } = problem;
-    if (problem.pinnedBase) throw new ProblemError('CCD needs the base to be an ancestor of the effectors; for a pinned base use gd, gn or lm');
     if (theta0.length !== skeleton.dofCount) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
     for (let k = 0; k < theta0.length; k++) {
       if (!Number.isFinite(theta0[k])) throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
     const opts = this.defaults(options);
     if (!(Number.isInteger(opts.maxIterations) && opts.maxIterations >= 0)) throw new ProblemError('maxIterations must be a non-negative integer');
+    checkMaxIterations(opts.maxIterations, 'ccd');
+    assertTargets(problem);
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
-    const { path, pivot, kind, order, rotDofs, affects, axes } = layoutOf(problem);
+    const { path, pivot, kind, order, rotDofs, affects, sense, down, axes } = layoutOf(problem);
     const m = problem.effectors.length;
     const theta = Float64Array.from(theta0);
     // Start inside the limits, so that no step has to undo a violation.
     if (problem.limits) clampDofs(skeleton, theta, problem.dofs);
     const fk = createFkState(skeleton);
-    forwardKinematics(skeleton, theta, fk);
+    // createPin records the base's transform at θ₀ from ordinary FK into fk.
+    const pin = problem.pinnedBase ? createPin(problem, theta, fk) : null;
+    if (!pin) forwardKinematics(skeleton, theta, fk);
     const fk0 = createFkState(skeleton);
     copyFk(fk0, fk);
     const s: CcdState = {
       problem, theta, f: new Float64Array(3 * m), iteration: 0, error: 0, status: 'running',
-      fk, options: opts, path, pivot, kind, order, axes, rotDofs, affects, reach: null, nearest: null,
-      theta0: Float64Array.from(theta0), fk0, links: null,
+      fk, options: opts, path, pivot, kind, order, axes, rotDofs, affects, sense, down, pin, stall: new StallWatch(), reason: '',
+      reach: null, nearest: null, theta0: Float64Array.from(theta0), fk0, start: Float64Array.from(theta), links: null,
     };
     effectorsFromFk(s);
+    s.stall.restart(s.error);
     if (s.error <= opts.tolerance) s.status = 'converged';
     else if (opts.maxIterations === 0) finalStatus(s, 'max-iterations');
     return s;
@@ -530,5 +662,6 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
     if (s.error <= s.options.tolerance) s.status = 'converged';
     else if (s.iteration >= s.options.maxIterations) finalStatus(s, 'max-iterations');
     else if (before - s.error <= s.options.minImprovement * before) finalStatus(s, 'stalled');
+    else if (s.stall.stalled(s.error)) { s.reason = STALL_REASON; finalStatus(s, 'stalled'); }
   },
 };

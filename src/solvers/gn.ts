@@ -18,12 +18,19 @@
  * longer than maxStep (default 1e6 rad),
  * 'stalled'/'unreachable' when the gradient or the step vanishes at a positive error.
  *
+ * Option pseudoinverse: 'left' or 'right' forces that formula whatever the shape of J
+ * (a lesson comparing the two). The forced inverse exists only when J has full rank in
+ * its dimension: (JᵀJ)⁻¹ needs rank n, (JJᵀ)⁻¹ rank m. When it does not, the step falls
+ * back to the truncated SVD and the event says why (pseudoinverseFallback). Left out,
+ * the shape decides, as above; the option then stays out of the resolved options.
+ *
  * Event 'gn-iteration' (one per iteration; θ, effectors, error after the step):
  *   J: number[][] (3m × n, before the step), r: number[], g: number[] (Jᵀr),
  *   dTheta: number[] (the step taken, projected), pseudoinverse: 'left' | 'right' |
  *   'truncated-svd', rows, cols (m, n that took part), sigma: number[] (singular values,
  *   descending), sigmaMax, sigmaMin, cond, singular: boolean, rank, stepNorm ‖Δθ‖,
- *   errorBefore, clipped, and on the event that ends the solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
+ *   errorBefore, clipped, pseudoinverseFallback (why a forced form was not used, '' when it was
+ *   or none was forced), and on the event that ends the solve, status and reason (and nearest, the reachable point nearest the target, when unreachable).
  */
 import type { EventSink } from './solver';
 import type { Problem } from './problem';
@@ -46,14 +53,21 @@ export interface GnOptions extends IterativeOptions {
   readonly maxStep?: number;
   /** 'diverged' when the error has not improved on its best for this many iterations (default 20). */
   readonly noProgressAfter?: number;
+  /** Force the left or the right pseudoinverse (default: by the shape of J; see the header). */
+  readonly pseudoinverse?: 'left' | 'right';
 }
 
-export const GN_DEFAULTS: Required<GnOptions> = { ...ITERATIVE_DEFAULTS, rcond: 1e-12, divergeAfter: 5, maxStep: 1e6, noProgressAfter: 20 };
+/** The options after defaults; pseudoinverse is present only when it was given. */
+export type ResolvedGnOptions = Required<Omit<GnOptions, 'pseudoinverse'>> & { readonly pseudoinverse?: 'left' | 'right' };
+
+export const GN_DEFAULTS: Required<Omit<GnOptions, 'pseudoinverse'>> = { ...ITERATIVE_DEFAULTS, rcond: 1e-12, divergeAfter: 5, maxStep: 1e6, noProgressAfter: 20 };
 
 export type Pseudoinverse = 'left' | 'right' | 'truncated-svd';
 
 export interface GnState extends IterativeState {
-  readonly options: Required<GnOptions>;
+  readonly options: ResolvedGnOptions;
+  /** Why the forced pseudoinverse was not used at the last step ('' when it was, or none was forced). */
+  fallback: string;
   /** The rows and columns taking part, compacted: Je (me × ne), re (me). */
   readonly Je: Float64Array;
   readonly re: Float64Array;
@@ -79,8 +93,12 @@ export interface GnState extends IterativeState {
   sinceBest: number;
 }
 
-const resolve = lastResolved(function resolveOptions(options?: GnOptions): Required<GnOptions> {
-  const o = { ...GN_DEFAULTS, ...options } as Required<GnOptions>;
+const resolve = lastResolved(function resolveOptions(options?: GnOptions): ResolvedGnOptions {
+  const o = { ...GN_DEFAULTS, ...options } as ResolvedGnOptions;
+  if (o.pseudoinverse === undefined) delete (o as { pseudoinverse?: unknown }).pseudoinverse;
+  else if (o.pseudoinverse !== 'left' && o.pseudoinverse !== 'right') {
+    throw new RangeError(`gn: option pseudoinverse must be 'left' or 'right', got ${String(o.pseudoinverse)}`);
+  }
   checkIterativeOptions(o, 'gn');
   if (!(o.rcond >= 0 && o.rcond < 1)) throw new RangeError(`gn: option rcond must be in [0, 1), got ${o.rcond}`);
   if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1) throw new RangeError(`gn: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
@@ -90,7 +108,8 @@ const resolve = lastResolved(function resolveOptions(options?: GnOptions): Requi
 });
 
 class GnWorkspace extends IterativeWorkspace implements GnState {
-  readonly options: Required<GnOptions>;
+  readonly options: ResolvedGnOptions;
+  fallback = '';
   readonly Je: Float64Array;
   readonly re: Float64Array;
   readonly rowOf: Int32Array;
@@ -112,7 +131,7 @@ class GnWorkspace extends IterativeWorkspace implements GnState {
   bestError = 0;
   sinceBest = 0;
 
-  constructor(problem: Problem, theta0: ArrayLike<number>, o: Required<GnOptions>) {
+  constructor(problem: Problem, theta0: ArrayLike<number>, o: ResolvedGnOptions) {
     super(problem, theta0, o);
     const { m, n } = problem;
     this.options = o;
@@ -172,9 +191,33 @@ function compact(s: GnState): void {
   s.me = me; s.ne = ne;
 }
 
+/** eq. 7: step = −(JᵀJ)⁻¹ Jᵀ r; false when JᵀJ does not factor. */
+function leftStep(s: GnState): boolean {
+  const { Je, re, gram, step } = s;
+  const me = s.me, ne = s.ne;
+  gramAtA(gram, Je, me, ne);
+  if (!choleskyFactor(gram, ne, 1e-300 + 1e-15 * maxDiag(gram, ne))) return false;
+  for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * re[a]; step[t] = -v; }
+  choleskySolve(gram, ne, step, step);
+  s.pseudoinverse = 'left';
+  return true;
+}
+
+/** eq. 8: step = −Jᵀ (JJᵀ)⁻¹ r; false when JJᵀ does not factor. */
+function rightStep(s: GnState): boolean {
+  const { Je, re, gram, u, step } = s;
+  const me = s.me, ne = s.ne;
+  gramAAt(gram, Je, me, ne);
+  if (!choleskyFactor(gram, me, 1e-300 + 1e-15 * maxDiag(gram, me))) return false;
+  choleskySolve(gram, me, re, u);
+  for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * u[a]; step[t] = -v; }
+  s.pseudoinverse = 'right';
+  return true;
+}
+
 /** step (ne) = −J⁺ r by the lecture's formula, or the truncated SVD pseudoinverse when J is singular. */
 function gnStep(s: GnState): void {
-  const { Je, re, gram, u, step } = s;
+  const { Je, re, step } = s;
   const me = s.me, ne = s.ne;
   svd(s.svd, Je, me, ne);
   const { max, min } = sigmaRange(s.svd);
@@ -183,28 +226,20 @@ function gnStep(s: GnState): void {
   s.singular = !(min > s.options.rcond * max);
   s.rank = 0;
   for (let j = 0; j < s.svd.k; j++) if (s.svd.s[j] > s.options.rcond * max) s.rank++;
+  const forced = s.options.pseudoinverse;
+  s.fallback = '';
   let ok = false;
-  if (!s.singular) {
-    if (me >= ne) {
-      // eq. 7: Δθ = −(JᵀJ)⁻¹ Jᵀ r
-      gramAtA(gram, Je, me, ne);
-      if (choleskyFactor(gram, ne, 1e-300 + 1e-15 * maxDiag(gram, ne))) {
-        for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * re[a]; step[t] = -v; }
-        choleskySolve(gram, ne, step, step);
-        s.pseudoinverse = 'left';
-        ok = true;
-      }
+  if (forced !== undefined) {
+    // The forced inverse exists only at full rank: (JᵀJ)⁻¹ needs rank n, (JJᵀ)⁻¹ rank m.
+    const need = forced === 'left' ? ne : me;
+    if (s.rank < need) {
+      const gram = forced === 'left' ? `JᵀJ (${ne} × ${ne})` : `JJᵀ (${me} × ${me})`;
+      s.fallback = `${forced} pseudoinverse asked, but ${gram} is singular: J has rank ${s.rank} < ${need}`;
     } else {
-      // eq. 8: Δθ = −Jᵀ (JJᵀ)⁻¹ r
-      gramAAt(gram, Je, me, ne);
-      if (choleskyFactor(gram, me, 1e-300 + 1e-15 * maxDiag(gram, me))) {
-        choleskySolve(gram, me, re, u);
-        for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * u[a]; step[t] = -v; }
-        s.pseudoinverse = 'right';
-        ok = true;
-      }
+      ok = forced === 'left' ? leftStep(s) : rightStep(s);
+      if (!ok) s.fallback = `${forced} pseudoinverse asked, but its Gram matrix did not factor`;
     }
-  }
+  } else if (!s.singular) ok = me >= ne ? leftStep(s) : rightStep(s);
   if (!ok) {
     // Δθ = −J⁺ r with J⁺ = V Σ⁺ Uᵀ, σ ≤ rcond σ_max dropped
     s.singular = true;
@@ -228,13 +263,14 @@ function step(s: GnState, sink?: EventSink): void {
     gnStep(s);
     for (let t = 0; t < s.ne; t++) s.dTheta[s.colOf[t]] = s.step[t];
   } else {
-    s.sigmaMax = 0; s.sigmaMin = 0; s.cond = 1; s.singular = true; s.rank = 0; s.pseudoinverse = 'truncated-svd';
+    s.sigmaMax = 0; s.sigmaMin = 0; s.cond = 1; s.singular = true; s.rank = 0; s.pseudoinverse = 'truncated-svd'; s.fallback = '';
   }
   const stepNorm = norm(s.dTheta, n);
   const extra = sink ? {
     J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), pseudoinverse: s.pseudoinverse, rows: s.me, cols: s.ne,
     sigma: Array.from(s.svd.s.subarray(0, s.me > 0 && s.ne > 0 ? s.svd.k : 0)).sort((a, b) => b - a),
     sigmaMax: s.sigmaMax, sigmaMin: s.sigmaMin, cond: s.cond, singular: s.singular, rank: s.rank, errorBefore,
+    pseudoinverseFallback: s.fallback,
   } : null;
   if (!Number.isFinite(stepNorm) || stepNorm > o.maxStep) {
     s.dTheta.fill(0);
@@ -264,7 +300,8 @@ function step(s: GnState, sink?: EventSink): void {
 
 export const gn: ResettableSolver<GnOptions, GnState> = {
   kind: 'gn',
-  defaults: (options?: GnOptions) => resolve(options),
+  // Required<GnOptions> by the Solver interface; pseudoinverse is absent unless given (see the header).
+  defaults: (options?: GnOptions) => resolve(options) as Required<GnOptions>,
   init,
   step,
   reset,

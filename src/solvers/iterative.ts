@@ -9,7 +9,7 @@
  * J is 3m × n, row-major (see jacobian.ts).
  */
 import type { CommonOptions, Solver, SolverState } from './solver';
-import type { Problem } from './problem';
+import { assertTargets, type Problem, type Vec3Tuple } from './problem';
 import { commitRoot, createEvaluator, evaluate, residual, type Evaluator } from './kinematics';
 import { createGeometricJacobian, geometricJacobian, type GeometricJacobian } from './jacobian';
 import { createFdJacobian, fdJacobian, type FdJacobian, type FdMode } from './jacobian-fd';
@@ -17,8 +17,10 @@ import { adJacobian, createAdJacobian, type AdJacobian } from './jacobian-ad';
 import { clampMoving, hasFiniteLimits, projectStep } from './limits';
 import { matTVec, norm, normInf } from './linalg';
 import type { SolveStatus } from '../trace/trace';
-import { reachability } from './reachability';
+import type { ChainLinks } from './reachability';
+import { pathLinks, shortOutcome, STALL_REASON, StallWatch } from './outcome';
 import { resetPin } from './reroot';
+import { checkMaxIterations } from './work-bounds';
 
 /** A solver whose state can be restarted in place (no new workspace), e.g. every frame of a drag. */
 export type ResettableSolver<O extends IterativeOptions, S extends IterativeState> = Solver<O, S> & {
@@ -73,8 +75,13 @@ export interface IterativeState extends SolverState {
    * solves never does, and toExponential costs more than an LM iteration's 3 × 3 solve).
    */
   convergedError: number;
-  /** For status 'unreachable': the reachable point nearest the target. */
-  nearest: [number, number, number] | null;
+  /** For status 'unreachable': the reachable point nearest the target (one effector), or each target's (several). */
+  nearest: Vec3Tuple | Vec3Tuple[] | null;
+  /** The stall test (outcome.ts), restarted with every solve. */
+  readonly stall: StallWatch;
+  /** The paths' links for the reach test, made when a solve first ends short, for the start point of reachGeneration. */
+  reachLinks: ChainLinks[] | null;
+  reachGeneration: number;
   /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial, or a start taken from the cache). */
   fkCurrent: boolean;
   /**
@@ -124,6 +131,7 @@ export function checkIterativeOptions(o: Resolved, solver: string): void {
     if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${solver}: option ${name} must be a positive number, got ${v}`);
   };
   if (!Number.isInteger(o.maxIterations) || o.maxIterations < 0) throw new RangeError(`${solver}: option maxIterations must be a non-negative integer, got ${o.maxIterations}`);
+  checkMaxIterations(o.maxIterations, solver);
   if (!(o.tolerance >= 0)) throw new RangeError(`${solver}: option tolerance must be ≥ 0, got ${o.tolerance}`);
   positive(o.fdStep, 'fdStep');
   if (!['geometric', 'fd', 'ad'].includes(o.jacobian)) throw new RangeError(`${solver}: option jacobian must be 'geometric', 'fd' or 'ad', got ${String(o.jacobian)}`);
@@ -158,7 +166,10 @@ export class IterativeWorkspace implements IterativeState {
   clipped = false;
   convergedError = -1;
   private reasonText = '';
-  nearest: [number, number, number] | null = null;
+  nearest: Vec3Tuple | Vec3Tuple[] | null = null;
+  readonly stall = new StallWatch();
+  reachLinks: ChainLinks[] | null = null;
+  reachGeneration = -1;
   fkCurrent = true;
   readonly startTheta: Float64Array;
   readonly startF: Float64Array;
@@ -181,6 +192,7 @@ export class IterativeWorkspace implements IterativeState {
     for (let k = 0; k < theta0.length; k++) {
       if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
+    assertTargets(problem);
     this.problem = problem;
     this.bounded = hasFiniteLimits(problem);
     this.theta = Float64Array.from(theta0);
@@ -231,6 +243,7 @@ function start(s: IterativeState): void {
 
 function startStatus(s: IterativeState): void {
   s.F = 0.5 * s.error * s.error;
+  s.stall.restart(s.error);
   if (s.error <= s.tolerance) finish(s, 'converged', 'the start pose is already within the tolerance');
   else if (s.maxIterations === 0) finish(s, 'max-iterations', 'maxIterations is 0');
 }
@@ -247,6 +260,7 @@ function startStatus(s: IterativeState): void {
 export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): void {
   const { problem, theta, startTheta } = s;
   if (theta0.length !== theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${theta.length} DOFs`);
+  assertTargets(problem);
   let same = true;
   for (let k = 0; k < theta0.length; k++) { const v = theta0[k]; theta[k] = v; if (v !== startTheta[k]) same = false; }
   if (s.bounded) {
@@ -349,28 +363,38 @@ export function isTinyStepOf(s: IterativeState, dThetaNorm: number, theta2: numb
 }
 
 /**
- * Ends a solve that stopped moving at a positive error: 'unreachable' when the
- * reachability module (reachability.ts) shows the target lies outside the chain's
- * workspace (s.nearest is then the nearest reachable point), else 'stalled'.
+ * Ends a solve that stopped short of the target with `status` (stalled, or out of
+ * iterations): 'unreachable' instead when some target lies outside its path's
+ * workspace (outcome.ts); s.nearest is then the nearest reachable point.
  */
-export function finishStopped(s: IterativeState, why: string): void {
+export function finishShort(s: IterativeState, status: 'stalled' | 'max-iterations', why: string): void {
   const { problem } = s;
-  if (problem.effectors.length === 1 && !problem.pinnedBase) {
-    const reach = reachability(problem, s.theta, 0, { tolerance: Math.max(s.tolerance, 1e-9) });
-    if (!reach.reachable) {
-      s.nearest = reach.nearest;
-      const where = reach.class === 'unreachable-inside' ? `closer than the inner radius ${reach.inner.toPrecision(4)}` : `beyond the reach ${reach.outer.toPrecision(4)}`;
-      finish(s, 'unreachable', `${why}; the target is ${where} (distance ${reach.distance.toPrecision(4)} from the first pivot)`);
-      return;
-    }
+  if (s.reachLinks === null || s.reachGeneration !== s.startGeneration) {
+    // At the start point: a path's links and centre do not depend on where the solve stopped.
+    s.reachLinks = pathLinks(problem, s.startTheta);
+    s.reachGeneration = s.startGeneration;
   }
-  finish(s, 'stalled', why);
+  const out = shortOutcome(problem, s.reachLinks, Math.max(s.tolerance, 1e-9));
+  if (out.unreachable) {
+    s.nearest = problem.effectors.length === 1 ? out.nearest[0] : out.nearest;
+    finish(s, 'unreachable', `${why}; ${out.where}`);
+  } else finish(s, status, why);
 }
 
-/** Ends the iteration's bookkeeping: max-iterations when the budget is spent. */
+/** Ends a solve that stopped moving at a positive error: 'stalled', or 'unreachable' (finishShort). */
+export function finishStopped(s: IterativeState, why: string): void {
+  finishShort(s, 'stalled', why);
+}
+
+/**
+ * Ends the iteration's bookkeeping: converged at the tolerance, stalled by the shared
+ * stall test (outcome.ts), max-iterations when the budget is spent.
+ */
 export function endIteration(s: IterativeState): void {
-  if (s.status === 'running' && s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
-  if (s.status === 'running' && s.iteration >= s.maxIterations) finish(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
+  if (s.status !== 'running') return;
+  if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
+  else if (s.stall.stalled(s.error)) finishStopped(s, STALL_REASON);
+  else if (s.iteration >= s.maxIterations) finishShort(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
 }
 
 // ---- Event payload helpers (only called when a sink is recording) -----------------

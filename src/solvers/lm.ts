@@ -67,7 +67,7 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishConverged, finishStopped, IterativeWorkspace, isStationary,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finishConverged, finishStopped, IterativeWorkspace, isStationary,
   isStationaryOf, isTinyStep, isTinyStepOf, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
@@ -822,10 +822,10 @@ function step(s: LmState, sink?: EventSink): void {
       stopAt(s, `no trial step reduces the error any more (‖Δθ‖ ≈ 0, λ = ${s.lambda.toExponential(2)})`);
     } else if (o.form === 'damped' && s.lambda > 1e16 * lambdaScale(s)) {
       ends = true;
-      finish(s, 'stalled', `λ ran away (${s.lambda.toExponential(2)}): no step reduces the error`);
+      stopAt(s, `λ ran away (${s.lambda.toExponential(2)}): no step reduces the error`);
     } else if (trial >= o.maxTrials) {
       ends = true;
-      finish(s, 'stalled', `${o.maxTrials} trials in one iteration without a reduction`);
+      stopAt(s, `${o.maxTrials} trials in one iteration without a reduction`);
     }
     if (ends) endIteration(s);
     // 'local': θ's ball entries are written when the solve has ended or an event shows θ.

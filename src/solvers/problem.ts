@@ -9,6 +9,7 @@
  * in the world and the root's transform follows (`pinnedBase`, see reroot.ts).
  */
 import type { Skeleton } from '../kinematics/skeleton';
+import { isCoordinate, MAX_COORDINATE } from '../kinematics/magnitudes';
 
 export type Vec3Tuple = [number, number, number];
 
@@ -96,6 +97,28 @@ function ancestors(skeleton: Skeleton, k: number): number[] {
 
 const finite3 = (v: readonly number[]) => v.length === 3 && v.every(Number.isFinite);
 
+/** Why target v cannot be solved for, or '' when it can: three coordinates within ±MAX_COORDINATE. */
+function targetFault(v: ArrayLike<number>): string {
+  if (v.length !== 3) return 'must be three numbers';
+  for (let i = 0; i < 3; i++) {
+    if (!isCoordinate(v[i])) return `component ${i} is ${v[i]}, but every coordinate must be finite and within ±MAX_COORDINATE = ${MAX_COORDINATE}`;
+  }
+  return '';
+}
+
+/**
+ * Checks every effector's current target (targets change between solves: a drag, a
+ * batch), so that no solve starts from a target its sums cannot hold.
+ */
+export function assertTargets(problem: Problem): void {
+  const effs = problem.effectors;
+  for (let i = 0; i < effs.length; i++) {
+    const t = effs[i].target;
+    if (isCoordinate(t[0]) && isCoordinate(t[1]) && isCoordinate(t[2])) continue;
+    throw new ProblemError(`effector ${i} ("${effs[i].name}"): target ${targetFault(t)}`);
+  }
+}
+
 /**
  * A pinned base needs a root that can follow: three translations along X, Y, Z in one
  * block and three rotations about three different principal axes (a BVH root).
@@ -130,7 +153,8 @@ export function createProblem(spec: ProblemSpec): Problem {
     const joint = jointIndex(skeleton, e.joint, `effector ${i}`);
     const point = e.point ?? [0, 0, 0];
     if (!finite3(point)) throw new ProblemError(`effector ${i}: point must be three finite numbers`);
-    if (!finite3(e.target)) throw new ProblemError(`effector ${i}: target must be three finite numbers`);
+    const fault = targetFault(e.target);
+    if (fault) throw new ProblemError(`effector ${i}: target ${fault}`);
     const weight = e.weight ?? 1;
     if (!(weight > 0) || !Number.isFinite(weight)) throw new ProblemError(`effector ${i}: weight must be a positive number`);
     return { joint, name: skeleton.joints[joint].name, point: [point[0], point[1], point[2]], target: [e.target[0], e.target[1], e.target[2]], weight };

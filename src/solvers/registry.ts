@@ -45,7 +45,7 @@ const entries: Record<SolverKind, SolverEntry> = {
   ccd: {
     kind: 'ccd', label: 'CCD', solver: ccd, reset: ccd.reset,
     description: 'Cyclic coordinate descent: turn one joint at a time so the effector vector points at the target.',
-    defaults: () => ({ ...ccd.defaults() }), multipleEffectors: true, pinnedBase: false, translations: false,
+    defaults: () => ({ ...ccd.defaults() }), multipleEffectors: true, pinnedBase: true, translations: false,
   },
   gd: {
     kind: 'gd', label: 'Gradient descent', solver: gd, reset: gd.reset,

@@ -28,7 +28,7 @@
  * one event per step, so record() and playback treat it like the iterative methods.
  */
 import type { CommonOptions, EventSink, Solver, SolverState } from './solver';
-import { ProblemError, type Problem, type Vec3Tuple } from './problem';
+import { assertTargets, ProblemError, type Problem, type Vec3Tuple } from './problem';
 import { snapshot } from './run';
 import { classifyTarget, type Reachability } from './reachability';
 import { clampDofs, dofWorldAxis, eulerIntoTheta, jointRotationInfo, type JointRotationInfo } from './joint-dofs';
@@ -379,6 +379,7 @@ function defaultPole(s: TwoJointState): void {
 /** Makes a used state start again from θ₀ (same problem, its target as it is now), allocating nothing. */
 function reset(s: TwoJointState, theta0: ArrayLike<number>): TwoJointState {
   if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
+  assertTargets(s.problem);
   for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
   refresh(s);
   defaultPole(s);
@@ -422,6 +423,7 @@ export const twoJoint: Solver<TwoJointOptions, TwoJointState> & { reset: typeof 
     const opts = this.defaults(options);
     if (opts.pole && !opts.pole.every(Number.isFinite)) throw new ProblemError('pole must be three finite numbers');
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
+    assertTargets(problem);
     const fk = createFkState(skeleton);
     const theta = Float64Array.from(theta0);
     forwardKinematics(skeleton, theta, fk);

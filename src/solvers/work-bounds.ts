@@ -7,3 +7,10 @@
  * expected to survive.
  */
 export const MAX_ITERATIONS_CEILING = 10_000_000;
+
+/** Refuses a maxIterations above MAX_ITERATIONS_CEILING, naming the ceiling. */
+export function checkMaxIterations(maxIterations: number, solver: string): void {
+  if (maxIterations > MAX_ITERATIONS_CEILING) {
+    throw new RangeError(`${solver}: option maxIterations must be at most MAX_ITERATIONS_CEILING = ${MAX_ITERATIONS_CEILING}, got ${maxIterations}`);
+  }
+}

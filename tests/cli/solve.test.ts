@@ -226,7 +226,6 @@ describe('kinelab solve', () => {
       [['--effector', 'lWrist', '--target', '1,1,1', '--base', 'nope'], /--base: no joint named "nope"/],
       [['--effector', 'lWrist', '--target', '1,1,1', '--solver', 'two-joint'], /two-joint needs --base to be the effector's grandparent: --base lShoulder/],
       [['--effector', 'lWrist', '--target', '1,1,1', '--solver', 'newton'], /--solver must be/],
-      [['--effector', 'lWrist', '--target', '1,1,1', '--base', 'lAnkle', '--solver', 'ccd'], /--solver ccd: .*ancestor/],
       [['--effector', 'lWrist'], /each --effector needs its --target/],
       [['--target', '1,1,1'], /--effector NAME is required/],
       [['--effector', 'lWrist', '--target', '1,1,1', '--max-iter=-1'], /--max-iter must be at least 0/],

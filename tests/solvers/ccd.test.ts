@@ -186,14 +186,4 @@ describe('ccd', () => {
     expect(s.iteration).toBe(50);
   });
 
-  it('refuses a pinned base', () => {
-    const sk = createSkeleton([
-      { name: 'hips', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' }, ...ballJoint()] },
-      { name: 'leg', parent: 0, offset: [0, -1, 0], dofs: ballJoint() },
-      { name: 'arm', parent: 0, offset: [0, 1, 0], dofs: ballJoint() },
-      { name: 'hand', parent: 2, offset: [1, 0, 0] },
-    ]);
-    const problem = createProblem({ skeleton: sk, base: 'leg', effectors: [{ joint: 'hand', target: [0, 0, 0] }] });
-    expect(() => ccd.init(problem, new Float64Array(sk.dofCount))).toThrow(/pinned base/);
-  });
 });

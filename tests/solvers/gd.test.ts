@@ -45,7 +45,7 @@ describe('gd', () => {
 
   it('with α far too large a fixed step ends with a status and finite numbers', () => {
     const trace = record(gd, createProblem({ skeleton: ballChain(6), effectors: [{ joint: 'end', target: [2, 3, 1] }] }), restPose(ballChain(6)), { lineSearch: 'none', alpha: 5, maxIterations: 300 });
-    expect(['diverged', 'max-iterations']).toContain(trace.status);
+    expect(['diverged', 'stalled', 'max-iterations']).toContain(trace.status);
     expect(trace.status).not.toBe('converged');
     expect(JSON.stringify(trace)).not.toMatch(/NaN|Infinity|null/);
   });

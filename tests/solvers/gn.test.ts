@@ -56,8 +56,12 @@ describe('gn', () => {
       const rows = [0, 1, 3, 4];
       expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
     }
-    // A least-squares optimum with positive error: the gradient vanishes, so it stops as 'stalled'.
-    expect(trace.status).toBe('stalled');
+    // A least-squares optimum with positive error: the gradient vanishes there, and the elbow's
+    // target (1.08 from the shoulder) is beyond its one bone, so the solve says 'unreachable'.
+    expect(trace.status).toBe('unreachable');
+    const nearest = trace.events.at(-1)!.nearest as number[][];
+    expect(nearest[0]).toBeCloseToArray([0.6 / Math.hypot(0.6, 0.9), 0.9 / Math.hypot(0.6, 0.9), 0], 1e-12);
+    expect(nearest[1]).toBeCloseToArray([0.2, 1.9, 0], 1e-12);
     expect(Math.max(...(trace.events.at(-2)!.g as number[]).map(Math.abs))).toBeLessThan(1e-9);
   });
 
@@ -122,4 +126,61 @@ describe('gn', () => {
     // Undamped GN is not globally convergent; most targets still converge from a generic start.
     expect(converged / targets.length).toBeGreaterThan(0.8);
   });
+
+describe('option pseudoinverse', () => {
+  // Tall J: two effectors (elbow and hand) on a 2-hinge planar arm, 4 useful rows and 2 columns.
+  const tall = () => createProblem({
+    skeleton: planarArm([1, 1]), effectors: [{ joint: 'joint1', target: [0.5, 0.7, 0] }, { joint: 'end', target: [0.2, 1.6, 0] }],
+  });
+  // Wide J: one effector on a 4-bone ball chain, 3 rows and 12 columns.
+  const wide = () => createProblem({ skeleton: ballChain(4), effectors: [{ joint: 'end', target: [1.5, 2, 0.5] }] });
+  const wideStart = () => Float64Array.from({ length: 12 }, (_, i) => 0.1 * Math.sin(i + 1));
+  const rows = [0, 1, 3, 4];
+
+  it("takes the left step −(JᵀJ)⁻¹Jᵀ r on a tall J when 'left' is asked", () => {
+    const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'left', maxIterations: 5 });
+    expect(trace.options.pseudoinverse).toBe('left');
+    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+      expect(e.pseudoinverse).toBe('left');
+      expect(e.pseudoinverseFallback).toBe('');
+      const J = e.J as number[][], r = e.r as number[];
+      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
+    }
+  });
+
+  it("takes the right step −Jᵀ(JJᵀ)⁻¹ r on a wide J when 'right' is asked", () => {
+    const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'right', maxIterations: 5 });
+    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+      expect(e.pseudoinverse).toBe('right');
+      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
+    }
+  });
+
+  it("falls back to the truncated SVD with the reason when 'right' is asked of a tall J (JJᵀ singular)", () => {
+    const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'right', maxIterations: 5 });
+    const iters = trace.events.filter((x) => x.type === 'gn-iteration');
+    expect(iters.length).toBeGreaterThan(0);
+    for (const e of iters) {
+      expect(e.pseudoinverse).toBe('truncated-svd');
+      expect(e.pseudoinverseFallback).toMatch(/right pseudoinverse asked, but JJᵀ \(4 × 4\) is singular: J has rank 2 < 4/);
+      // J has full column rank, so the truncated SVD step is the least-squares (left) step.
+      const J = e.J as number[][], r = e.r as number[];
+      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
+    }
+  });
+
+  it("falls back to the truncated SVD with the reason when 'left' is asked of a wide J (JᵀJ singular)", () => {
+    const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'left', maxIterations: 5 });
+    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+      expect(e.pseudoinverse).toBe('truncated-svd');
+      expect(e.pseudoinverseFallback).toMatch(/left pseudoinverse asked, but JᵀJ \(12 × 12\) is singular: J has rank 3 < 12/);
+      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
+    }
+  });
+
+  it('is left out of the options unless given, and refuses another value', () => {
+    expect('pseudoinverse' in gn.defaults()).toBe(false);
+    expect(() => gn.defaults({ pseudoinverse: 'middle' as 'left' })).toThrow(/pseudoinverse must be 'left' or 'right'/);
+  });
+});
 });

@@ -71,7 +71,8 @@ describe('unsupportedReason', () => {
       { name: 'hand', parent: 3, offset: [1, 0, 0] },
     ]);
     const pinned = createProblem({ skeleton: sk, base: 'leg', effectors: [{ joint: 'hand', target: [0, 0, 0] }] });
-    expect(unsupportedReason('ccd', pinned)).toMatch(/ancestor/);
+    expect(unsupportedReason('two-joint', pinned)).toMatch(/ancestor/);
+    expect(unsupportedReason('ccd', pinned)).toBeNull();
     expect(unsupportedReason('lm', pinned)).toBeNull();
     const short = createProblem({ skeleton: sk, base: 'fore', effectors: [{ joint: 'hand', target: [1, 1, 0] }] });
     expect(unsupportedReason('two-joint', short)).toMatch(/grandparent/);
