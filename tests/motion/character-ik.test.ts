@@ -110,4 +110,27 @@ describe('IkSession.dragTo', () => {
     const step = session.dragTo([hand0[0] - 0.1, hand0[1] + 0.2, hand0[2] + 0.1]);
     expect(step.error).toBeLessThan(1e-4);
   });
+
+  it('runs CCD through the root: a hand reaches from a planted foot, which stays where it was', () => {
+    const theta0 = frameView(walk, 10);
+    const setup = { effector: J('RightHand'), base: J('LeftFoot') };
+    const session = new IkSession(s, theta0, setup, { solver: ccd, options: { maxIterations: 500, tolerance: 1e-6 } });
+    const hand0 = pos(theta0, 'RightHand'), foot0 = pos(theta0, 'LeftFoot');
+    const target = [hand0[0] - 0.1, hand0[1] - 0.3, hand0[2] + 0.2];
+    const step = session.dragTo(target);
+    expect(step.status).toBe('converged');
+    expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(foot0, 1e-9);
+    expect(pos(session.theta, 'RightHand')).toBeCloseToArray(target, 1e-5);
+  });
+
+  it('runs CCD with both feet pinned while a hand is dragged (the planted base and a pin held as an effector)', () => {
+    const theta0 = frameView(walk, 10);
+    const setup = { effector: J('RightHand'), pins: [J('LeftFoot'), J('RightFoot')] };
+    const session = new IkSession(s, theta0, setup, { solver: ccd, options: { maxIterations: 500, tolerance: 1e-6 } });
+    const hand0 = pos(theta0, 'RightHand'), left0 = pos(theta0, 'LeftFoot');
+    const step = session.dragTo([hand0[0] - 0.05, hand0[1] - 0.1, hand0[2] + 0.1]);
+    expect(['converged', 'stalled', 'max-iterations']).toContain(step.status);
+    expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(left0, 1e-9);
+    expect(step.pinError).toBeLessThan(0.02);
+  });
 });
