@@ -22,6 +22,8 @@ import { pathLinks, shortOutcome, STALL_REASON, StallWatch } from './outcome';
 import { resetPin } from './reroot';
 import { checkMaxIterations } from './work-bounds';
 
+export { matrixRows, trialPoint } from './event-payload';
+
 /** A solver whose state can be restarted in place (no new workspace), e.g. every frame of a drag. */
 export type ResettableSolver<O extends IterativeOptions, S extends IterativeState> = Solver<O, S> & {
   /** Restarts `state` from θ₀ with the problem's current targets; allocates nothing. */
@@ -395,20 +397,4 @@ export function endIteration(s: IterativeState): void {
   if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
   else if (s.stall.stalled(s.error)) finishStopped(s, STALL_REASON);
   else if (s.iteration >= s.maxIterations) finishShort(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
-}
-
-// ---- Event payload helpers (only called when a sink is recording) -----------------
-
-/** A row-major matrix as rows of plain numbers, for a trace event. */
-export function matrixRows(A: ArrayLike<number>, rows: number, cols: number): number[][] {
-  const out: number[][] = [];
-  for (let i = 0; i < rows; i++) out.push(Array.from({ length: cols }, (_, j) => A[i * cols + j]));
-  return out;
-}
-
-/** A trial point for an event: θ, the effector positions and the error there. */
-export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): { theta: number[]; effectors: [number, number, number][]; error: number } {
-  const effectors: [number, number, number][] = [];
-  for (let i = 0; i < f.length; i += 3) effectors.push([f[i], f[i + 1], f[i + 2]]);
-  return { theta: Array.from(theta), effectors, error: Number.isFinite(error) ? error : Number.MAX_VALUE };
 }

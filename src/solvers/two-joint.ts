@@ -33,6 +33,9 @@ import { snapshot } from './run';
 import { classifyTarget, type Reachability } from './reachability';
 import { clampDofs, dofWorldAxis, eulerIntoTheta, jointRotationInfo, type JointRotationInfo } from './joint-dofs';
 import { createFkState, forwardKinematics, pointToWorld, type FkState } from '../kinematics/fk';
+import {
+  angleAbout, anyPerpendicular, cross, dot, norm, normalize, perp, rotate, sub, tuple, wrap
+} from './two-joint-vectors';
 
 export type ElbowSolution = 'toward-pole' | 'away-from-pole';
 
@@ -64,63 +67,8 @@ const _p0 = new Float64Array(3), _p1 = new Float64Array(3), _x = new Float64Arra
 const _u = new Float64Array(3), _v = new Float64Array(3), _w = new Float64Array(3);
 const _a = new Float64Array(3), _n = new Float64Array(3), _t = new Float64Array(3);
 const _q = new Float64Array(4), _r = new Float64Array(4);
-// Private to angleAbout and chooseBend, which run while the temporaries above hold values.
-const _aa = new Float64Array(3), _bb = new Float64Array(3);
+// Private to chooseBend, which runs while the temporaries above hold values.
 const _ax = new Float64Array(3), _lx = new Float64Array(3), _cv = new Float64Array(3), _ce = new Float64Array(3);
-
-const dot = (a: ArrayLike<number>, b: ArrayLike<number>) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const norm = (a: ArrayLike<number>) => Math.hypot(a[0], a[1], a[2]);
-function sub(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): Float64Array {
-  out[0] = a[0] - b[0]; out[1] = a[1] - b[1]; out[2] = a[2] - b[2];
-  return out;
-}
-function cross(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): Float64Array {
-  const x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x; out[1] = y; out[2] = z;
-  return out;
-}
-/** Normalises a in place; returns its former length (0 leaves it zero). */
-function normalize(a: Float64Array): number {
-  const l = norm(a);
-  if (l > 0) { a[0] /= l; a[1] /= l; a[2] /= l; }
-  return l;
-}
-/** out = a − (a·n) n: the part of a perpendicular to the unit vector n. */
-function perp(out: Float64Array, a: ArrayLike<number>, n: ArrayLike<number>): Float64Array {
-  const s = dot(a, n);
-  out[0] = a[0] - s * n[0]; out[1] = a[1] - s * n[1]; out[2] = a[2] - s * n[2];
-  return out;
-}
-/** Some unit vector perpendicular to a (a need not be unit; zero gives +y). */
-function anyPerpendicular(out: Float64Array, a: ArrayLike<number>): Float64Array {
-  // Cross with the world axis least aligned with a.
-  const ax = Math.abs(a[0]), ay = Math.abs(a[1]), az = Math.abs(a[2]);
-  if (ax <= ay && ax <= az) { out[0] = 0; out[1] = -a[2]; out[2] = a[1]; }
-  else if (ay <= az) { out[0] = a[2]; out[1] = 0; out[2] = -a[0]; }
-  else { out[0] = -a[1]; out[1] = a[0]; out[2] = 0; }
-  if (!(normalize(out) > 0)) { out[0] = 0; out[1] = 1; out[2] = 0; }
-  return out;
-}
-/** The angle φ ∈ (−π, π] about unit axis n that turns a's part ⊥ n toward b's: atan2(n·(a⊥ × b⊥), a⊥·b⊥). */
-function angleAbout(n: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<number>): number {
-  perp(_aa, a, n);
-  perp(_bb, b, n);
-  const c = dot(_aa, _bb);
-  cross(_aa, _aa, _bb);
-  const s = dot(n, _aa);
-  return s === 0 && c === 0 ? 0 : Math.atan2(s, c);
-}
-/** out = R_n(φ) v (Rodrigues): v cos φ + (n × v) sin φ + n (n·v)(1 − cos φ), n unit. */
-function rotate(out: Float64Array, n: ArrayLike<number>, phi: number, v: ArrayLike<number>): Float64Array {
-  const c = Math.cos(phi), s = Math.sin(phi), k = dot(n, v) * (1 - c);
-  const cx = n[1] * v[2] - n[2] * v[1], cy = n[2] * v[0] - n[0] * v[2], cz = n[0] * v[1] - n[1] * v[0];
-  out[0] = v[0] * c + cx * s + n[0] * k;
-  out[1] = v[1] * c + cy * s + n[1] * k;
-  out[2] = v[2] * c + cz * s + n[2] * k;
-  return out;
-}
-const wrap = (a: number) => (a > Math.PI ? a - 2 * Math.PI : a <= -Math.PI ? a + 2 * Math.PI : a);
-const tuple = (a: ArrayLike<number>): Vec3Tuple => [a[0], a[1], a[2]];
 
 function isAncestor(parents: Int32Array, a: number, b: number): boolean {
   for (let j = parents[b]; j >= 0; j = parents[j]) if (j === a) return true;

@@ -1,0 +1,17 @@
+/**
+ * Event payloads: copies of the solver's arrays as plain numbers, made only when a sink
+ * is recording.
+ */
+/** A row-major matrix as rows of plain numbers, for a trace event. */
+export function matrixRows(A: ArrayLike<number>, rows: number, cols: number): number[][] {
+  const out: number[][] = [];
+  for (let i = 0; i < rows; i++) out.push(Array.from({ length: cols }, (_, j) => A[i * cols + j]));
+  return out;
+}
+
+/** A trial point for an event: θ, the effector positions and the error there. */
+export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): { theta: number[]; effectors: [number, number, number][]; error: number } {
+  const effectors: [number, number, number][] = [];
+  for (let i = 0; i < f.length; i += 3) effectors.push([f[i], f[i + 1], f[i + 2]]);
+  return { theta: Array.from(theta), effectors, error: Number.isFinite(error) ? error : Number.MAX_VALUE };
+}
