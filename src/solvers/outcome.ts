@@ -82,7 +82,9 @@ export function shortOutcome(problem: Problem, links: readonly ChainLinks[], tol
   let where = '';
   if (first >= 0) {
     const r = reach[first];
-    const side = r.class === 'unreachable-inside' ? `closer than the inner radius ${r.inner.toPrecision(4)}` : `beyond the reach ${r.outer.toPrecision(4)}`;
+    const side = r.class === 'unreachable-inside'
+      ? `closer than the inner radius ${r.inner.toPrecision(4)}`
+      : `beyond the reach ${r.outer.toPrecision(4)}`;
     const who = problem.effectors.length > 1 ? ` of effector "${problem.effectors[first].name}"` : '';
     where = `the target${who} is ${side} (distance ${r.distance.toPrecision(4)} from the first pivot)`;
   }

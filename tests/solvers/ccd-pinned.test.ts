@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
-import { ballJoint, createFkState, createSkeleton, forwardKinematics, pointToWorld, type Skeleton } from '../../src/kinematics';
+import {
+  ballJoint, createFkState, createSkeleton, forwardKinematics, pointToWorld, type Skeleton,
+} from '../../src/kinematics';
 import { poseAtFrame } from '../../src/bvh';
 import { createProblem, type Problem } from '../../src/solvers/problem';
 import { record, solve } from '../../src/solvers/run';
@@ -37,11 +39,14 @@ describe('ccd', () => {
   const { skeleton } = clip;
   const theta0 = poseAtFrame(clip, 0);
   const index = (name: string) => skeleton.joints.findIndex((j) => j.name === name);
+  /** Where effector joint `name` is at θ₀. */
+  const startOf = (base: number, name: string) =>
+    effectorAt(createProblem({ skeleton, base, effectors: [{ joint: name, target: [0, 0, 0] }] }), theta0);
 
   describe.each(ORDERS)('through the root (%s)', (order) => {
     it.each(BALLS)('keeps a planted toe fixed in the world while the other foot reaches its target (%s)', (ball) => {
       const base = index('lToeJoint_end');
-      const start = effectorAt(createProblem({ skeleton, base, effectors: [{ joint: 'rToeJoint_end', target: [0, 0, 0] }] }), theta0);
+      const start = startOf(base, 'rToeJoint_end');
       const target: V = [start[0] + 0.1, start[1] + 0.15, start[2] - 0.1];
       const problem = createProblem({ skeleton, base, effectors: [{ joint: 'rToeJoint_end', target }] });
       expect(problem.pinnedBase).toBe(true);
@@ -56,7 +61,7 @@ describe('ccd', () => {
 
     it('keeps the base fixed when a hand reaches from a planted foot', () => {
       const base = index('lToeJoint_end');
-      const start = effectorAt(createProblem({ skeleton, base, effectors: [{ joint: 'rWrist', target: [0, 0, 0] }] }), theta0);
+      const start = startOf(base, 'rWrist');
       const target: V = [start[0] - 0.2, start[1] + 0.3, start[2] + 0.2];
       const problem = createProblem({ skeleton, base, effectors: [{ joint: 'rWrist', target }] });
       const res = solve(ccd, problem, theta0, { order, maxIterations: 500, tolerance: 1e-7 });
@@ -67,8 +72,9 @@ describe('ccd', () => {
 
     it('records events that carry e, t, the axis and the angle, turning e about the axis by the angle', () => {
       const base = index('lToeJoint_end');
-      const start = effectorAt(createProblem({ skeleton, base, effectors: [{ joint: 'rWrist', target: [0, 0, 0] }] }), theta0);
-      const problem = createProblem({ skeleton, base, effectors: [{ joint: 'rWrist', target: [start[0] - 0.2, start[1] + 0.3, start[2] + 0.2] }] });
+      const start = startOf(base, 'rWrist');
+      const target: V = [start[0] - 0.2, start[1] + 0.3, start[2] + 0.2];
+      const problem = createProblem({ skeleton, base, effectors: [{ joint: 'rWrist', target }] });
       const trace = record(ccd, problem, theta0, { order, maxIterations: 3 });
       const joints = trace.events.filter((e) => e.type === 'ccd-joint');
       expect(joints.length).toBeGreaterThan(0);
@@ -108,8 +114,9 @@ describe('ccd', () => {
   });
 
   it('holds a pinned base with several effectors, the base fixed', () => {
+    const freeTranslations = (['X', 'Y', 'Z'] as const).map((axis) => ({ kind: 'translation' as const, axis }));
     const sk = createSkeleton([
-      { name: 'hips', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' }, ...ballJoint()] },
+      { name: 'hips', parent: null, offset: [0, 0, 0], dofs: [...freeTranslations, ...ballJoint()] },
       { name: 'leg', parent: 0, offset: [0, -1, 0], dofs: ballJoint() },
       { name: 'foot', parent: 1, offset: [0, -1, 0] },
       { name: 'arm', parent: 0, offset: [0, 1, 0], dofs: ballJoint() },
@@ -119,12 +126,14 @@ describe('ccd', () => {
       { name: 'otherHand', parent: 6, offset: [-1, 0, 0] },
     ]);
     const targets: V[] = [[1.2, 0.8, 0.5], [-0.6, 0.9, 0.3]];
-    const problem = createProblem({ skeleton: sk, base: 'foot', effectors: [{ joint: 'hand', target: targets[0] }, { joint: 'otherHand', target: targets[1] }] });
+    const effectors = [{ joint: 'hand', target: targets[0] }, { joint: 'otherHand', target: targets[1] }];
+    const problem = createProblem({ skeleton: sk, base: 'foot', effectors });
     const theta = new Float64Array(sk.dofCount);
     const res = solve(ccd, problem, theta, { maxIterations: 2000, tolerance: 1e-8 });
     expect(jointAt(sk, res.theta, 2)).toBeCloseToArray(jointAt(sk, theta, 2), 1e-9);
     const f0 = effectorAt(problem, res.theta, 0), f1 = effectorAt(problem, res.theta, 1);
-    const error = Math.hypot(f0[0] - targets[0][0], f0[1] - targets[0][1], f0[2] - targets[0][2], f1[0] - targets[1][0], f1[1] - targets[1][1], f1[2] - targets[1][2]);
+    const d = [0, 1, 2].flatMap((i) => [f0[i] - targets[0][i], f1[i] - targets[1][i]]);
+    const error = Math.hypot(...d);
     expect(error).toBeCloseTo(res.error, 9);
     expect(res.status).toBe('converged');
   });

@@ -46,7 +46,8 @@ describe('MAX_ITERATIONS_CEILING', () => {
 
   it('is refused by every iterative solver above it, naming the ceiling', () => {
     for (const solver of [gd, gn, lm, ccd]) {
-      expect(() => solver.init(problem(), restPose(ballChain(3)), { maxIterations: Number.MAX_SAFE_INTEGER, tolerance: 0 }), solver.kind)
+      const options = { maxIterations: Number.MAX_SAFE_INTEGER, tolerance: 0 };
+      expect(() => solver.init(problem(), restPose(ballChain(3)), options), solver.kind)
         .toThrow(new RegExp(`MAX_ITERATIONS_CEILING = ${MAX_ITERATIONS_CEILING}`));
     }
   });
@@ -63,7 +64,8 @@ describe('MAX_ITERATIONS_CEILING', () => {
 
   it('lets gd with a fixed α that oscillates end as stalled, not at the ceiling', () => {
     const p = createProblem({ skeleton: ballChain(2), effectors: [{ joint: 'end', target: [0.3, 0.4, 0] }] });
-    const res = solve(gd, p, restPose(p.skeleton), { maxIterations: MAX_ITERATIONS_CEILING, tolerance: 0, lineSearch: 'none', alpha: 0.9 });
+    const options = { maxIterations: MAX_ITERATIONS_CEILING, tolerance: 0, lineSearch: 'none', alpha: 0.9 } as const;
+    const res = solve(gd, p, restPose(p.skeleton), options);
     expect(['stalled', 'converged', 'diverged']).toContain(res.status);
     expect(res.iterations).toBeLessThan(1_000_000);
   });
@@ -93,28 +95,30 @@ function solveKeeping(kind: string, p: Problem, theta0: ArrayLike<number>, optio
 describe('unreachable', () => {
   const clip = bvhClip('games105_walk60.bvh');
   const theta0 = poseAtFrame(clip, 0);
-  const problem = () => createProblem({ skeleton: clip.skeleton, base: 'lShoulder', effectors: [{ joint: 'lWrist', target: [3, 3, 3] }] });
+  const problem = () => createProblem({
+    skeleton: clip.skeleton, base: 'lShoulder', effectors: [{ joint: 'lWrist', target: [3, 3, 3] }],
+  });
   const reach = reachability(problem(), theta0);
 
-  it.each(FORMS)('is what %s says, with the nearest point, when the target is beyond the arm (walk60, lWrist from lShoulder)', (_, kind, options) => {
+  it.each(FORMS)('is what %s says, with the nearest point, for a target beyond the arm', (_, kind, options) => {
     const res = solveKeeping(kind, problem(), theta0, options);
     expect(res.status).toBe('unreachable');
     expect(res.nearest).toBeCloseToArray(reach.nearest, 1e-9);
     expect(res.error).toBeCloseTo(reach.distance - reach.outer, 6);
   });
 
-  it('is not what gn says there: its undamped steps diverge at the singular stretched arm, as lesson 10 teaches', () => {
+  it('is not what gn says there: its undamped steps diverge at the singular stretched arm (lesson 10)', () => {
     const res = solve(gn, problem(), Float64Array.from(theta0));
     expect(res.status).toBe('diverged');
   });
 
   it('is said for a pinned base too, with the nearest point, by every solver that takes one', () => {
     const target: [number, number, number] = [0, 5, 0];
-    const p0 = createProblem({ skeleton: clip.skeleton, base: 'lToeJoint_end', effectors: [{ joint: 'rWrist', target }] });
-    const near = reachability(p0, theta0).nearest;
+    const effectors = [{ joint: 'rWrist', target }];
+    const planted = () => createProblem({ skeleton: clip.skeleton, base: 'lToeJoint_end', effectors });
+    const near = reachability(planted(), theta0).nearest;
     for (const kind of SOLVER_KINDS.filter((k) => getSolver(k).pinnedBase && k !== 'gn')) {
-      const p = createProblem({ skeleton: clip.skeleton, base: 'lToeJoint_end', effectors: [{ joint: 'rWrist', target }] });
-      const res = solveKeeping(kind, p, theta0, { maxIterations: 2000 });
+      const res = solveKeeping(kind, planted(), theta0, { maxIterations: 2000 });
       expect(res.status, kind).toBe('unreachable');
       expect(res.nearest, kind).toBeCloseToArray(near, 1e-9);
     }
@@ -126,7 +130,9 @@ describe('finite numbers', () => {
     expect(() => chainProblem(3, [-1e154, 1e154, 0])).toThrow(new RegExp(`MAX_COORDINATE = ${MAX_COORDINATE}`));
     const p = chainProblem(3, [1, 0, 0]);
     p.effectors[0].target = [2e9, 0, 0];
-    for (const solver of [gd, gn, lm, ccd]) expect(() => solver.init(p, restPose(p.skeleton)), solver.kind).toThrow(ProblemError);
+    for (const solver of [gd, gn, lm, ccd]) {
+      expect(() => solver.init(p, restPose(p.skeleton)), solver.kind).toThrow(ProblemError);
+    }
   });
 
   it('never returns a NaN error or θ for targets at ±MAX_COORDINATE on a short chain, from any solver', () => {
