@@ -8,6 +8,8 @@ import { createProblem, type Problem } from '../../src/solvers/problem';
 import { record, solve } from '../../src/solvers/run';
 import { ccd, type CcdOrder } from '../../src/solvers/ccd';
 import { bvhClip } from './bvh-file';
+import { randomSkeleton, randomTheta, seededRandom } from './test-problems';
+import { ProblemError } from '../../src/solvers/problem';
 
 type V = [number, number, number];
 
@@ -136,5 +138,36 @@ describe('ccd', () => {
     const error = Math.hypot(...d);
     expect(error).toBeCloseTo(res.error, 9);
     expect(res.status).toBe('converged');
+  });
+
+  it('keeps a pinned base fixed and never raises the error, on random trees of hinges and balls (seeded)', () => {
+    let tried = 0;
+    for (let seed = 1; seed <= 60; seed++) {
+      const rand = seededRandom(seed);
+      const sk = randomSkeleton(rand, { joints: 10 });
+      const base = 1 + Math.floor(rand() * 9), effector = 1 + Math.floor(rand() * 9);
+      const theta0 = randomTheta(rand, sk, 1);
+      let problem: Problem;
+      try {
+        problem = createProblem({ skeleton: sk, base, effectors: [{ joint: effector, target: [0, 0, 0] }] });
+        if (!problem.pinnedBase) continue;
+        problem.effectors[0].target = effectorAt(problem, theta0).map((v) => v + 0.3 * (rand() - 0.5)) as V;
+        ccd.init(problem, theta0);
+      } catch (err) {
+        if (err instanceof ProblemError) continue; // the base is the effector, or a stretch after a rotation
+        throw err;
+      }
+      tried++;
+      const order = ORDERS[seed % 2], ball = BALLS[(seed >> 1) % 2];
+      const trace = record(ccd, problem, theta0, { order, ball, maxIterations: 6 });
+      const pinned = jointAt(sk, theta0, base);
+      for (const e of trace.events) {
+        expect(jointAt(sk, e.theta, base), `seed ${seed}`).toBeCloseToArray(pinned, 1e-9);
+        if (e.type === 'ccd-joint') expect(e.errorAfter as number).toBeLessThanOrEqual((e.errorBefore as number) + 1e-12);
+      }
+      const at = effectorAt(problem, trace.events.at(-1)!.theta), t = problem.effectors[0].target;
+      expect(Math.hypot(at[0] - t[0], at[1] - t[1], at[2] - t[2])).toBeCloseTo(trace.events.at(-1)!.error, 9);
+    }
+    expect(tried).toBeGreaterThanOrEqual(10);
   });
 });
