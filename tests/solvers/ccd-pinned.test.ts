@@ -163,7 +163,8 @@ describe('ccd', () => {
       const pinned = jointAt(sk, theta0, base);
       for (const e of trace.events) {
         expect(jointAt(sk, e.theta, base), `seed ${seed}`).toBeCloseToArray(pinned, 1e-9);
-        if (e.type === 'ccd-joint') expect(e.errorAfter as number).toBeLessThanOrEqual((e.errorBefore as number) + 1e-12);
+        if (e.type !== 'ccd-joint') continue;
+        expect(e.errorAfter as number).toBeLessThanOrEqual((e.errorBefore as number) + 1e-12);
       }
       const at = effectorAt(problem, trace.events.at(-1)!.theta), t = problem.effectors[0].target;
       expect(Math.hypot(at[0] - t[0], at[1] - t[1], at[2] - t[2])).toBeCloseTo(trace.events.at(-1)!.error, 9);
