@@ -45,8 +45,8 @@ export interface TrialPoint {
 export interface Outcome {
   readonly status?: SolveStatus;
   readonly reason?: string;
-  /** For an unreachable target: the nearest reachable point. */
-  readonly nearest?: Vec3Tuple;
+  /** For an unreachable target: the nearest reachable point (one effector), or each target's (several, and CCD). */
+  readonly nearest?: Vec3Tuple | Vec3Tuple[];
 }
 
 /** θ₀ before the first iteration. */
@@ -59,7 +59,7 @@ export interface EndEvent extends TraceEventBase {
   readonly type: 'end';
   readonly status: SolveStatus;
   readonly reason?: string;
-  readonly nearest?: number[];
+  readonly nearest?: number[] | number[][];
 }
 
 /** CCD: one joint (or one DOF of it) turned to bring the effector vector onto the target vector. */
@@ -133,6 +133,8 @@ export interface GnIterationEvent extends TraceEventBase, Linearisation, Outcome
   readonly dTheta: number[];
   readonly stepNorm: number;
   readonly clipped: boolean;
+  /** Why a forced pseudoinverse form was not used ('' when it was, absent when none was forced). */
+  readonly pseudoinverseFallback?: string;
 }
 
 /** Levenberg–Marquardt: one trial step (JᵀJ + λDᵀD)Δθ = −Jᵀr, accepted or not by ρ. */
