@@ -23,6 +23,8 @@
  */
 import { createSkeleton, type AxisName, type DofKind, type JointSpec, type Skeleton } from '../kinematics/skeleton';
 import { isEulerOrder, type EulerOrder } from '../kinematics/rotation';
+import { isCoordinate } from '../kinematics/magnitudes';
+import { coordinateProblem, frameTimeProblem } from './limits';
 
 export type ChannelName = 'Xposition' | 'Yposition' | 'Zposition' | 'Xrotation' | 'Yrotation' | 'Zrotation';
 export const CHANNEL_NAMES: readonly ChannelName[] = ['Xposition', 'Yposition', 'Zposition', 'Xrotation', 'Yrotation', 'Zrotation'];
@@ -124,6 +126,8 @@ export function endSiteNames(specs: readonly BvhJointSpec[]): string[] {
 export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, frameCount: number, frameTime: number): BvhClip {
   if (specs.length === 0) throw new BvhClipError('a clip needs at least one joint');
   if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw new BvhClipError(`frame time must be a positive number of seconds, got ${frameTime}`);
+  const timeProblem = frameTimeProblem(frameTime);
+  if (timeProblem) throw new BvhClipError(timeProblem);
   if (!Number.isSafeInteger(frameCount) || frameCount < 0) throw new BvhClipError(`frame count must be a whole number ≥ 0, got ${frameCount}`);
   const names = endSiteNames(specs);
   const seen = new Map<string, number>();
@@ -146,6 +150,8 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
     if (s.parent >= 0 && open.length === 0) throw new BvhClipError(`node ${i} ("${name}"): nodes must be listed depth-first, each right after its parent's subtree began`);
     if (s.parent >= 0 && specs[s.parent].endSite) throw new BvhClipError(`node ${i} ("${name}"): an End Site cannot have children`);
     open.push(i);
+    const bad = s.offset.findIndex((v) => !isCoordinate(v));
+    if (bad >= 0) throw new BvhClipError(`node ${i} ("${name}"): OFFSET ${'xyz'[bad]}: ${coordinateProblem(String(s.offset[bad]))}`);
     const list = s.channels ?? [];
     if (s.endSite && list.length > 0) throw new BvhClipError(`node ${i}: an End Site has no channels`);
     for (const c of list) if (!Object.hasOwn(CHANNEL_INFO, c)) throw new BvhClipError(`node ${i}: unknown channel "${String(c)}"`);

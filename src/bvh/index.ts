@@ -4,3 +4,4 @@ export * from './read';
 export * from './write';
 export * from './sample';
 export * from './bounds';
+export * from './limits';

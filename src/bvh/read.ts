@@ -11,6 +11,8 @@
  */
 import { BvhClipError, channelFromName, makeClip, type BvhClip, type BvhJointSpec, type ChannelName } from './clip';
 import { BvhParseError } from './errors';
+import { isCoordinate } from '../kinematics/magnitudes';
+import { coordinateProblem, frameTimeProblem } from './limits';
 import { Scanner } from './scanner';
 
 interface OpenJoint {
@@ -128,6 +130,7 @@ function readOffset(s: Scanner, owner: string): [number, number, number] {
   for (let k = 0; k < 3; k++) {
     if (!s.nextOnLine()) throw s.errorAtToken(`OFFSET needs 3 numbers, found ${k}`);
     offset[k] = s.expectFiniteNumber('an OFFSET number');
+    if (!isCoordinate(offset[k])) throw s.errorAtToken(`an OFFSET number: ${coordinateProblem(s.found())}`);
   }
   if (s.nextOnLine()) throw s.errorAtToken(`OFFSET has more than 3 numbers: expected end of line, found ${s.found()}`);
   return offset;
@@ -176,6 +179,8 @@ function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; fram
   readHeaderValue(s, 'TIME:', 'the frame time after Frame Time:');
   const frameTime = s.tokenNumber();
   if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw s.errorAtToken(`expected the frame time (seconds, a number > 0), found ${s.found()}`);
+  const timeProblem = frameTimeProblem(frameTime, s.found());
+  if (timeProblem) throw s.errorAtToken(timeProblem);
   if (s.nextOnLine()) throw s.errorAtToken(`expected end of line after Frame Time: ${frameTime}, found ${s.found()}`);
 
   let C = 0;
@@ -202,13 +207,17 @@ function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; fram
   return { motion, frameCount, frameTime };
 }
 
-/** The frame lines: exactly C finite numbers on each. Blank lines between frames are skipped. */
+/**
+ * The frame lines: exactly C finite numbers on each, position channels within
+ * ±MAX_COORDINATE. Blank lines between frames are skipped.
+ */
 function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: number, C: number, framesLine: number): void {
+  const positions = positionColumns(specs);
   for (let f = 0; f < N; f++) {
     if (!s.skipSpace()) {
       throw s.errorHere(`the file ends after ${f} frame${f === 1 ? '' : 's'}, expected ${N} (Frames: ${N} at line ${framesLine})`);
     }
-    const line = s.line;
+    const line = s.line, start = s.pos;
     // f < capacity whenever this frame can be complete; a write past the end is a no-op.
     const count = s.readNumberLine(motion, f * C, C);
     if (count < 0) {
@@ -218,7 +227,22 @@ function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: numb
       throw s.errorAtToken(`${where}: ${s.found()} is not a finite number`);
     }
     if (count !== C) throw new BvhParseError(`frame ${f} has ${count} values, expected ${C}`, line, 1);
+    const base = f * C;
+    for (let j = 0; j < positions.length; j++) {
+      const k = positions[j];
+      if (isCoordinate(motion[base + k])) continue;
+      s.tokenAt(start, k);
+      throw s.errorAtToken(`frame ${f}, value ${k + 1} (${channelLabel(specs, k)}): ${coordinateProblem(s.found())}`);
+    }
   }
+}
+
+/** The columns of the position channels (file order), the ones bounded by MAX_COORDINATE. */
+function positionColumns(specs: NodeSpec[]): Int32Array {
+  const out: number[] = [];
+  let c = 0;
+  for (const spec of specs) for (const name of spec.channels) { if (name.endsWith('position')) out.push(c); c++; }
+  return Int32Array.from(out);
 }
 
 /** "lHip.Xrotation" for channel c in file order (used only for error messages). */

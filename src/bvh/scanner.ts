@@ -275,6 +275,12 @@ export class Scanner {
     return count;
   }
 
+  /** Makes value k of the number line that starts at `from` (on the current line) the current token. */
+  tokenAt(from: number, k: number): void {
+    this.pos = from;
+    for (let i = 0; i <= k; i++) this.nextOnLine();
+  }
+
   private slowNumber(): number {
     return Number(this.text.slice(this.tokStart, this.tokEnd));
   }

@@ -3,10 +3,16 @@
  * (same hierarchy, channels, frame time and every motion value bit for bit). Numbers
  * are printed with JavaScript's shortest round-trip form, and −0 as "-0".
  *
+ * It refuses (BvhClipError) a clip with a value the reader would refuse (limits.ts): a
+ * position channel beyond ±MAX_COORDINATE or a value that is not finite, before
+ * writing anything, so what it writes is always a file kinelab reads.
+ *
  * Indentation is one tab per level up to 32 levels and no deeper: BVH ignores it, and
  * indenting a 20,000-joint chain fully would make the file quadratic in its depth.
  */
-import { clipSpecs, type BvhClip } from './clip';
+import { isCoordinate } from '../kinematics/magnitudes';
+import { BvhClipError, clipSpecs, type BvhClip } from './clip';
+import { coordinateProblem } from './limits';
 
 const MAX_INDENT = 32;
 
@@ -15,7 +21,20 @@ export function formatNumber(v: number): string {
   return Object.is(v, -0) ? '-0' : String(v);
 }
 
+/** Throws BvhClipError at the first motion value the reader would refuse. */
+export function checkWritable(clip: BvhClip): void {
+  const { motion, channels, channelCount: C } = clip;
+  for (let i = 0; i < motion.length; i++) {
+    const v = motion[i];
+    const c = channels[i % C];
+    if (c.kind === 'rotation' ? Number.isFinite(v) : isCoordinate(v)) continue;
+    const where = `frame ${Math.floor(i / C)}, ${clip.skeleton.joints[c.joint].name}.${c.name}`;
+    throw new BvhClipError(`${where}: ${Number.isFinite(v) ? coordinateProblem(String(v)) : `${v} is not a finite number`}`);
+  }
+}
+
 export function writeBvh(clip: BvhClip): string {
+  checkWritable(clip);
   const specs = clipSpecs(clip);
   const { joints } = clip.skeleton;
   const out: string[] = ['HIERARCHY'];

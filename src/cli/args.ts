@@ -5,6 +5,8 @@
  * what is wrong with it.
  */
 import { parseArgs, type ParseArgsConfig } from 'node:util';
+import { coordinateProblem } from '../bvh/limits';
+import { isCoordinate } from '../kinematics/magnitudes';
 import { UsageError } from './errors';
 
 export type FlagSpec = NonNullable<ParseArgsConfig['options']>;
@@ -102,13 +104,15 @@ export function parseNumber(flag: string, value: string, rule: NumberRule = {}):
   return v;
 }
 
-/** "x,y,z" as three finite numbers, e.g. --target 0.3,1.2,0. */
+/** "x,y,z" as three numbers within ±MAX_COORDINATE, e.g. --target 0.3,1.2,0. */
 export function parseVec3(flag: string, value: string): [number, number, number] {
   const parts = value.split(',');
   if (parts.length !== 3) throw new UsageError(`${flag} must be three numbers x,y,z, not "${value}"`);
   const v = parts.map((p) => (p.trim() === '' ? Number.NaN : Number(p)));
   const bad = v.findIndex((x) => !Number.isFinite(x));
   if (bad >= 0) throw new UsageError(`${flag}: "${parts[bad]}" in "${value}" is not a number (expected x,y,z)`);
+  const big = v.findIndex((x) => !isCoordinate(x));
+  if (big >= 0) throw new UsageError(`${flag}: ${coordinateProblem(`"${parts[big]}" in "${value}"`)}`);
   return [v[0], v[1], v[2]];
 }
 

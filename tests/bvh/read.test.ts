@@ -104,7 +104,7 @@ describe('readBvh', () => {
 
   it('reads every number form JavaScript reads', () => {
     const values = ['.0083', '1e-3', '-0', '+5', '1E+2', '5.', '-.5', '0x10', '123456789012345678901234', '2.2250738585072014e-308', '4.9e-324'];
-    const body = `ROOT r\n{\n OFFSET .5 -0 1e1\n CHANNELS ${values.length}${' Xposition'.repeat(values.length)}\n}`;
+    const body = `ROOT r\n{\n OFFSET .5 -0 1e1\n CHANNELS ${values.length}${' Xrotation'.repeat(values.length)}\n}`;
     const clip = readBvh(bvh(body, [values.join(' ')]));
     expect(Array.from(clip.motion)).toEqual(values.map(Number));
     expect(Object.is(clip.motion[2], -0)).toBe(true);

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { MAX_COORDINATE } from '../../src/kinematics/magnitudes';
 import { CHANNEL_NAMES, makeClip, readBvh, writeBvh, type BvhClip, type BvhJointSpec, type ChannelName } from '../../src/bvh';
 
 const DATA = new URL('../../../shared/data/bvh/', import.meta.url);
@@ -20,6 +21,8 @@ function expectSameClip(a: BvhClip, b: BvhClip): void {
 
 const nameChar = fc.constantFrom(...'abcXYZ019 :_-.é'.split(''));
 const finite = fc.double({ noNaN: true, noDefaultInfinity: true });
+/** Offsets and position channels stay within ±MAX_COORDINATE (bvh/limits.ts); rotations may be any finite angle. */
+const coordinate = fc.double({ min: -MAX_COORDINATE, max: MAX_COORDINATE, noNaN: true });
 
 /** A random depth-first hierarchy: each node hangs under some node on the current path, or starts a new ROOT. */
 const hierarchy = fc.array(
@@ -28,7 +31,7 @@ const hierarchy = fc.array(
     newRoot: fc.boolean(),
     endSite: fc.boolean(),
     name: fc.string({ unit: nameChar, maxLength: 6 }),
-    offset: fc.tuple(finite, finite, finite),
+    offset: fc.tuple(coordinate, coordinate, coordinate),
     channels: fc.shuffledSubarray([...CHANNEL_NAMES] as ChannelName[]),
   }),
   { minLength: 1, maxLength: 8 },
@@ -50,9 +53,9 @@ const hierarchy = fc.array(
 });
 
 const clipArb = hierarchy.chain((specs) => {
-  const C = specs.reduce((sum, s) => sum + (s.channels?.length ?? 0), 0);
+  const kinds = specs.flatMap((s) => (s.channels ?? []).map((c) => (c.endsWith('rotation') ? finite : coordinate)));
   return fc.record({
-    frames: fc.array(fc.array(finite, { minLength: C, maxLength: C }), { maxLength: 4 }),
+    frames: fc.array(fc.tuple(...kinds), { maxLength: 4 }),
     frameTime: fc.double({ min: 1e-6, max: 10, noNaN: true }),
   }).map(({ frames, frameTime }) => makeClip(specs, Float64Array.from(frames.flat()), frames.length, frameTime));
 });

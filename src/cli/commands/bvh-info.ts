@@ -7,6 +7,7 @@ import { basename } from 'node:path';
 import { clipBounds, clipDuration, type BvhClip, type ClipBounds } from '../../bvh';
 import { parseChoice, parseFlags, stringFlag } from '../args';
 import type { Command, Io } from '../command';
+import { firstNonFinite, nonFiniteError, requireFinite } from '../finite';
 import { readClipFile } from './fk';
 
 const FORMATS = ['text', 'json'] as const;
@@ -28,10 +29,20 @@ export const bvhInfoCommand: Command = {
     const file = flags.positionals[0];
     const clip = readClipFile(file);
     const bounds = clipBounds(clip);
+    checkFinite(clip, bounds);
     io.stdout(format === 'json' ? `${JSON.stringify(infoJson(file, clip, bounds), null, 2)}\n` : infoText(file, clip, bounds));
     return 0;
   },
 };
+
+/** Every bound is finite (the reader's limits keep them so), or a RunError naming the node. */
+function checkFinite(clip: BvhClip, bounds: ClipBounds): void {
+  for (const a of [bounds.min, bounds.max]) {
+    const bad = firstNonFinite(a);
+    if (bad >= 0) throw nonFiniteError(`the bounds of node "${clip.skeleton.joints[Math.floor(bad / 3)].name}"`, a[bad]);
+  }
+  requireFinite('the bounds of the clip', [...bounds.allMin, ...bounds.allMax, clipDuration(clip), 1 / clip.frameTime]);
+}
 
 /** Up to 6 significant digits, no exponent for ordinary sizes, −0 as 0. */
 function fmt(v: number): string {

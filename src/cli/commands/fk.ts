@@ -9,6 +9,7 @@ import { createFkState, forwardKinematics } from '../../kinematics/fk';
 import { parseChoice, parseFlags, parseFrameRange, resolveFrameRange, stringFlag } from '../args';
 import type { Command, Io } from '../command';
 import { InputError } from '../errors';
+import { firstNonFinite, nonFiniteError } from '../finite';
 
 /** Reads and parses a BVH file; a malformed file becomes an InputError (FILE:LINE:COLUMN: message). */
 export function readClipFile(file: string): BvhClip {
@@ -77,13 +78,18 @@ export const fkCommand: Command = {
   },
 };
 
-/** Runs FK for frames [start, end) and calls `emit` with each frame's p (3 per node). */
+/**
+ * Runs FK for frames [start, end) and calls `emit` with each frame's p (3 per node),
+ * checked finite first (a RunError naming the frame and node otherwise).
+ */
 function forEachFrame(clip: BvhClip, start: number, end: number, emit: (k: number, p: Float64Array) => void): void {
   const { skeleton } = clip;
   const state = createFkState(skeleton);
   const theta = new Float64Array(skeleton.dofCount);
   for (let k = start; k < end; k++) {
     forwardKinematics(skeleton, poseAtFrame(clip, k, theta), state);
+    const bad = firstNonFinite(state.p);
+    if (bad >= 0) throw nonFiniteError(`frame ${k}, node "${skeleton.joints[Math.floor(bad / 3)].name}"`, state.p[bad]);
     emit(k, state.p);
   }
 }

@@ -7,6 +7,7 @@ import type { BvhClip } from '../../bvh';
 import type { Problem } from '../../solvers/problem';
 import { unwrapTurn } from '../../solvers/wrap';
 import type { SolverState } from '../../solvers/solver';
+import { nonFiniteError, requireFinite } from '../finite';
 import { JsonLines } from './solve-output';
 
 /**
@@ -37,6 +38,7 @@ export class ResultWriter {
   }
 
   write(s: SolverState, out: JsonLines): void {
+    this.check(s);
     if (!this.ascii) out.notAscii();
     out.text('{"status":"'); out.text(s.status);
     out.text('","iterations":'); out.int(s.iteration);
@@ -64,6 +66,17 @@ export class ResultWriter {
     }
     out.text('}}');
     out.endLine();
+  }
+
+  /** Every number the line holds is finite, or a RunError before any of it is written. */
+  private check(s: SolverState): void {
+    if (!Number.isFinite(s.error)) throw nonFiniteError('the solve\'s error', s.error);
+    requireFinite('the effector positions', s.f);
+    const nearest = (s as SolverState & { nearest?: unknown }).nearest;
+    if (s.status === 'unreachable' && Array.isArray(nearest)) {
+      requireFinite('the nearest point', (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[], 0, 3);
+    }
+    for (const k of this.dofs) requireFinite(`DOF ${this.problem.skeleton.dofs[k].name}`, s.theta, k, k + 1);
   }
 }
 

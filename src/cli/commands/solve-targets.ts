@@ -7,6 +7,8 @@
  */
 import { solve } from '../../solvers/run';
 import type { SolverState } from '../../solvers/solver';
+import { coordinateProblem } from '../../bvh/limits';
+import { isCoordinate } from '../../kinematics/magnitudes';
 import { InputError } from '../errors';
 import { JsonLines } from './solve-output';
 import { initState, type SolveSetup } from './solve-setup';
@@ -30,7 +32,7 @@ function quickRow(text: string, start: number, end: number): boolean {
   if (first === 35 || first === 0xfeff) return false; // '#', a BOM
   const x = Number(text.slice(start, c1)), y = Number(text.slice(c1 + 1, c2)), z = Number(text.slice(c2 + 1, end));
   // Number() accepts what the careful path accepts except that it reads a blank field as 0.
-  if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) || x === 0 || y === 0 || z === 0) return false;
+  if (!(isCoordinate(x) && isCoordinate(y) && isCoordinate(z)) || x === 0 || y === 0 || z === 0) return false;
   ROW[0] = x; ROW[1] = y; ROW[2] = z;
   return true;
 }
@@ -73,7 +75,9 @@ export function readTargets(file: string, text: string, lines = countLines(text)
     for (let k = 0; k < 3; k++) {
       const p = parts[k];
       const x = p.trim() === '' ? Number.NaN : Number(p);
-      if (!Number.isFinite(x)) throw new InputError(`"${p.trim()}" is not a finite number`, file, line, column + (p.length - p.trimStart().length));
+      const at = column + (p.length - p.trimStart().length);
+      if (!Number.isFinite(x)) throw new InputError(`"${p.trim()}" is not a finite number`, file, line, at);
+      if (!isCoordinate(x)) throw new InputError(coordinateProblem(`"${p.trim()}"`), file, line, at);
       ROW[k] = x;
       column += p.length + 1;
     }

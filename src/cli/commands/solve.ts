@@ -9,14 +9,14 @@
  * printed as the file stores them (degrees for rotations).
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
+import { BvhClipError, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { record, solve } from '../../solvers/run';
 import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
 import { LM_FORMS, LM_ROTATIONS } from '../../solvers/lm';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
-import { InputError, UsageError } from '../errors';
+import { InputError, RunError, UsageError } from '../errors';
 import { readClipFile } from './fk';
 import { bytesOut, JsonLines } from './solve-output';
 import { initState, setUpSolve, setUpTargets, specOf, type SolveSpec } from './solve-setup';
@@ -141,6 +141,16 @@ export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<num
   return makeClip(clipSpecs(clip), motion, clip.frameCount, clip.frameTime);
 }
 
+/** The text of --out, or a RunError (before anything is written) when a value would make a file the reader refuses. */
+function solvedBvh(clip: BvhClip, out: string): string {
+  try {
+    return writeBvh(clip);
+  } catch (err) {
+    if (err instanceof BvhClipError) throw new RunError(`--out ${out}: not written: ${err.message}`);
+    throw err;
+  }
+}
+
 /** The clip of FILE.bvh, checked to have the frame --frame names. */
 function readStartClip(p: Parsed): BvhClip {
   const clip = readClipFile(p.file);
@@ -214,7 +224,7 @@ export const solveCommand: Command = {
       // Whole turns the solve took are left out of the file, as in the printed values (unwrapTurns).
       const solved = Float64Array.from(state.theta);
       unwrapTurns(problem.skeleton, dofs, solved, theta0);
-      writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs)));
+      writeFileSync(p.out, solvedBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs), p.out));
     }
     return 0;
   },
