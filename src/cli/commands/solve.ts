@@ -10,7 +10,8 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { BvhClipError, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
-import { record, solve } from '../../solvers/run';
+import { solve } from '../../solvers/run';
+import { MAX_ITERATIONS_CEILING } from '../../solvers/work-bounds';
 import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
 import { LM_FORMS, LM_ROTATIONS } from '../../solvers/lm';
@@ -21,6 +22,7 @@ import { readClipFile } from './fk';
 import { bytesOut, JsonLines } from './solve-output';
 import { initState, setUpSolve, setUpTargets, specOf, type SolveSpec } from './solve-setup';
 import { countLines, readTargets, TargetRunner } from './solve-targets';
+import { solveTraced } from './solve-trace';
 import { MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, SolvePool, threadCount, workerUrl } from './solve-threads';
 
 export { readTargetsCsv } from './solve-targets';
@@ -39,7 +41,7 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       effector (e.g. a foot): it stays fixed in the world and the root follows
   --frame N           the frame to start from and to replace, counted from 0 (default 0)
   --solver KIND       lm (default), gn, gd, ccd or two-joint (needs --base = the effector's grandparent)
-  --max-iter N        iteration limit (default: the solver's, 100; two-joint always takes 1)
+  --max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING} (default: the solver's; two-joint always takes 1)
   --tol T             converged when the distance to the target is below T, in file units (default 1e-6)
   --pole x,y,z        two-joint: a world direction for the elbow (default: where it points now)
   --lm-form FORM      lm: trust-region (default; minimise the model within ‖DΔθ‖ ≤ μ, μ from
@@ -49,7 +51,7 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       local (the same, or say why not) or euler (every angle stepped additively,
                       the lecture's columns)
   --out FILE.bvh      write the whole clip back with frame N replaced by the solved pose
-  --trace FILE.json   write the recorded trace (every event of the solve) as JSON
+  --trace FILE.json   write the recorded trace (every event of the solve) as JSON, streamed to the file
   --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
                       the same start pose, print one JSON line per target (one --effector, no --target)
   --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
@@ -113,7 +115,7 @@ function parse(args: string[]): Parsed {
     base: stringFlag(flags, 'base'),
     frame: parseNumber('--frame', stringFlag(flags, 'frame', '0'), { integer: true, min: 0 }),
     solver,
-    maxIter: maxIterText === undefined ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0 }),
+    maxIter: maxIterText === undefined ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
     tol: tolText === undefined ? undefined : parseNumber('--tol', tolText, { min: 0 }),
     pole: poleText === undefined ? undefined : parseVec3('--pole', poleText),
     lmForm: parseChoice('--lm-form', lmFormText ?? 'trust-region', LM_FORMS),
@@ -212,11 +214,8 @@ export const solveCommand: Command = {
     const setup = setUpSolve(clip, p.frame, p, p.targets);
     const { entry, problem, theta0, options, dofs, writer } = setup;
     const state = initState(setup);
-    if (p.trace !== undefined) {
-      const trace = record(entry.solver, problem, theta0, options);
-      writeFileSync(p.trace, JSON.stringify(trace));
-    }
-    solve(entry.solver, problem, theta0, options, state);
+    if (p.trace !== undefined) solveTraced(entry.solver, problem, options, state, p.trace);
+    else solve(entry.solver, problem, theta0, options, state);
     const out = JsonLines.forIo(io);
     writer.write(state, out);
     out.flush();
