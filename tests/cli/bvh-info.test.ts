@@ -5,7 +5,8 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import { main } from '../../src/cli/main';
-import { clipBounds, readBvh } from '../../src/bvh';
+import { clipBounds, makeClip, readBvh, type BvhJointSpec } from '../../src/bvh';
+import { infoJson, infoText } from '../../src/cli/commands/bvh-info';
 
 const FILE = (name: string): string => fileURLToPath(new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
 const WALK = FILE('games105_walk60.bvh');
@@ -75,5 +76,33 @@ describe('kinelab bvh info', () => {
     const { code, stdout } = await run('bvh', 'info', '--help');
     expect(code).toBe(0);
     expect(stdout.startsWith('Usage: kinelab bvh info FILE.bvh [--format text|json]\n')).toBe(true);
+  });
+});
+
+describe('infoText and infoJson', () => {
+  /** `a` behind a proxy that counts reads of its elements in reads.n. */
+  const counted = <T extends object>(a: readonly T[], reads: { n: number }): readonly T[] => new Proxy(a, {
+    get(target, key, receiver) {
+      if (typeof key === 'string' && /^\d+$/.test(key)) reads.n++;
+      return Reflect.get(target, key, receiver) as unknown;
+    },
+  });
+
+  it('read each channel and each node a bounded number of times, however many nodes there are (linear, not quadratic)', () => {
+    for (const joints of [200, 2000]) {
+      const specs: BvhJointSpec[] = [];
+      for (let i = 0; i < joints; i++) specs.push({ name: `j${i}`, parent: i - 1, offset: [1, 0, 0], channels: ['Zrotation'] });
+      const clip = makeClip(specs, new Float64Array(joints), 1, 0.1);
+      const bounds = clipBounds(clip);
+      const channelReads = { n: 0 }, nodeReads = { n: 0 };
+      const watched = { ...clip, channels: counted(clip.channels, channelReads), skeleton: { ...clip.skeleton, joints: counted(clip.skeleton.joints, nodeReads) } };
+      const text = infoText('chain.bvh', watched, bounds);
+      const json = JSON.stringify(infoJson('chain.bvh', watched, bounds));
+      expect(text.split('\n')).toHaveLength(joints + 9);
+      expect(JSON.parse(json).nodes).toHaveLength(joints);
+      // Each text and JSON pass reads the channels once; a per-node scan of them would be joints² = 4,000,000 reads.
+      expect(channelReads.n).toBeLessThanOrEqual(4 * clip.channelCount);
+      expect(nodeReads.n).toBeLessThanOrEqual(12 * joints);
+    }
   });
 });

@@ -53,12 +53,17 @@ function fmt(v: number): string {
 const vec = (a: ArrayLike<number>, o = 0): string => `(${fmt(a[o])}, ${fmt(a[o + 1])}, ${fmt(a[o + 2])})`;
 const plural = (n: number, word: string): string => `${n} ${word}${n === 1 ? '' : 's'}`;
 
-function channelsOf(clip: BvhClip, joint: number): string[] {
-  return clip.channels.filter((c) => c.joint === joint).map((c) => c.name);
+/** Each node's channel names in file order, in one pass over the channels (not one per node). */
+function channelsByNode(clip: BvhClip): string[][] {
+  const out: string[][] = clip.skeleton.joints.map(() => []);
+  for (const c of clip.channels) out[c.joint].push(c.name);
+  return out;
 }
 
-function infoJson(file: string, clip: BvhClip, bounds: ClipBounds): object {
+/** The object `--format json` prints. Linear in nodes + channels. */
+export function infoJson(file: string, clip: BvhClip, bounds: ClipBounds): object {
   const { skeleton } = clip;
+  const channels = channelsByNode(clip);
   return {
     file: basename(file),
     nodeCount: skeleton.jointCount,
@@ -76,7 +81,7 @@ function infoJson(file: string, clip: BvhClip, bounds: ClipBounds): object {
       parent: j.parent,
       endSite: j.endSite,
       offset: j.offset,
-      channels: channelsOf(clip, i),
+      channels: channels[i],
       dofs: j.dofs.map((d) => d.name),
       rotationOrder: clip.rotationOrder[i],
       min: Array.from(bounds.min.subarray(3 * i, 3 * i + 3)),
@@ -85,8 +90,10 @@ function infoJson(file: string, clip: BvhClip, bounds: ClipBounds): object {
   };
 }
 
-function infoText(file: string, clip: BvhClip, bounds: ClipBounds): string {
+/** The text `--format text` prints. Linear in nodes + channels. */
+export function infoText(file: string, clip: BvhClip, bounds: ClipBounds): string {
   const { skeleton } = clip;
+  const channelsOf = channelsByNode(clip);
   const endSites = skeleton.joints.filter((j) => j.endSite).length;
   const rotations = skeleton.dofs.filter((d) => d.kind === 'rotation').length;
   const N = clip.frameCount, dt = clip.frameTime;
@@ -104,7 +111,7 @@ function infoText(file: string, clip: BvhClip, bounds: ClipBounds): string {
   const depth = new Int32Array(skeleton.jointCount);
   const rows = skeleton.joints.map((j, i) => {
     depth[i] = j.parent < 0 ? 0 : depth[j.parent] + 1;
-    const channels = channelsOf(clip, i);
+    const channels = channelsOf[i];
     return [
       `${'  '.repeat(Math.min(depth[i], MAX_INDENT))}${j.name}`,
       j.endSite ? 'End Site' : String(j.dofs.length),
