@@ -5,3 +5,4 @@ export * from './write';
 export * from './sample';
 export * from './bounds';
 export * from './limits';
+export * from './units';

@@ -21,11 +21,18 @@ export interface ParsedFlags {
  * command takes (e.g. ['FILE.bvh']); `extraPositionals` allows more after them.
  */
 export function parseFlags(args: string[], options: FlagSpec, positionals: readonly string[] = [], extraPositionals = false): ParsedFlags {
-  let parsed: ParsedFlags;
+  let parsed: ParsedFlags & { tokens: readonly { kind: string; name?: string; rawName?: string }[] };
   try {
-    parsed = parseArgs({ args: joinNegativeValues(args, options), options, strict: true, allowPositionals: true });
+    parsed = parseArgs({ args: joinNegativeValues(args, options), options, strict: true, allowPositionals: true, tokens: true });
   } catch (err) {
     throw new UsageError(describeParseArgsError(err, options));
+  }
+  // A flag given twice would silently take its last value: only the flags that take a list may repeat.
+  const seen = new Set<string>();
+  for (const t of parsed.tokens) {
+    if (t.kind !== 'option' || t.name === undefined || options[t.name]?.multiple) continue;
+    if (seen.has(t.name)) throw new UsageError(`${t.rawName ?? `--${t.name}`} is given twice: give it once`);
+    seen.add(t.name);
   }
   const got = parsed.positionals;
   if (got.length < positionals.length) throw new UsageError(`missing ${positionals.slice(got.length).join(' ')}`);

@@ -8,6 +8,7 @@
  * builds, so writing and re-reading gives the same skeleton and the same θ.
  */
 import { makeClip, type BvhClip, type BvhJointSpec, type ChannelName } from '../bvh/clip';
+import { fileValue } from '../bvh/units';
 import type { Skeleton } from '../kinematics/skeleton';
 import { createMotion, MotionError, type Motion } from './motion';
 
@@ -59,7 +60,7 @@ export function clipFromMotion(motion: Motion): BvhClip {
   const { channelToDof, channelScale, channelCount: C } = probe;
   for (let f = 0; f < frameCount; f++) {
     const o = f * n, m = f * C;
-    for (let c = 0; c < C; c++) values[m + c] = theta[o + channelToDof[c]] / channelScale[c];
+    for (let c = 0; c < C; c++) values[m + c] = fileValue(theta[o + channelToDof[c]], channelScale[c]);
   }
   return makeClip(specs, values, frameCount, motion.frameTime);
 }

@@ -8,8 +8,9 @@
  * Units are the file's: targets and --tol are lengths in its unit, DOF values are
  * printed as the file stores them (degrees for rotations).
  */
-import { readFileSync, writeFileSync } from 'node:fs';
-import { BvhClipError, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { BvhClipError, fileValue, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { solve } from '../../solvers/run';
 import { MAX_ITERATIONS_CEILING } from '../../solvers/work-bounds';
 import { unwrapTurns } from '../../solvers/wrap';
@@ -105,6 +106,10 @@ function parse(args: string[]): Parsed {
   for (const [flag, text] of [['--lm-form', lmFormText], ['--lm-rotations', lmRotationsText]] as const) {
     if (text !== undefined && solver !== 'lm') throw new UsageError(`${flag} is for --solver lm`);
   }
+  for (const flag of ['out', 'trace']) {
+    const path = stringFlag(flags, flag);
+    if (path !== undefined) checkOutputPath(`--${flag}`, path);
+  }
   const maxIterText = stringFlag(flags, 'max-iter');
   const tolText = stringFlag(flags, 'tol');
   const threadsText = stringFlag(flags, 'threads', 'auto');
@@ -127,6 +132,13 @@ function parse(args: string[]): Parsed {
   };
 }
 
+/** Refuses, before any solving, a file that cannot be written: its folder does not exist, or it is a folder. */
+function checkOutputPath(flag: string, path: string): void {
+  const folder = dirname(resolve(path));
+  if (!statSync(folder, { throwIfNoEntry: false })?.isDirectory()) throw new UsageError(`${flag} ${path}: the folder ${folder} does not exist`);
+  if (statSync(path, { throwIfNoEntry: false })?.isDirectory()) throw new UsageError(`${flag} ${path} is a folder: give a file name`);
+}
+
 /**
  * The clip with frame N's values replaced by θ for the DOFs the solve changed. Every
  * other value is the file's own number, untouched (not sent through radians and back).
@@ -138,7 +150,7 @@ export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<num
   const C = clip.channelCount;
   for (let c = 0; c < C; c++) {
     const k = clip.channelToDof[c];
-    if (changed[k]) motion[frame * C + c] = theta[k] / clip.channelScale[c];
+    if (changed[k]) motion[frame * C + c] = fileValue(theta[k], clip.channelScale[c]);
   }
   return makeClip(clipSpecs(clip), motion, clip.frameCount, clip.frameTime);
 }
