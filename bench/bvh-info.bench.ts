@@ -22,7 +22,9 @@ const dir = mkdtempSync(join(tmpdir(), 'kinelab-bench-info-'));
 process.on('exit', () => rmSync(dir, { recursive: true, force: true }));
 
 const specs: BvhJointSpec[] = [];
-for (let i = 0; i < JOINTS; i++) specs.push({ name: `j${i}`, parent: i - 1, offset: [i === 0 ? 0 : 0.01, 0, 0], channels: ['Zrotation'] });
+for (let i = 0; i < JOINTS; i++) {
+  specs.push({ name: `j${i}`, parent: i - 1, offset: [i === 0 ? 0 : 0.01, 0, 0], channels: ['Zrotation'] });
+}
 specs.push({ parent: JOINTS - 1, offset: [0.01, 0, 0], endSite: true });
 const motion = new Float64Array(FRAMES * JOINTS);
 for (let k = 0; k < motion.length; k++) motion[k] = ((k * 7919) % 360) / 100;
@@ -30,7 +32,8 @@ const file = join(dir, 'chain50k.bvh');
 writeFileSync(file, writeBvh(makeClip(specs, motion, FRAMES, 1 / 30)));
 
 function kinelab(...args: string[]): void {
-  const p = spawnSync(process.execPath, [join(root, 'bin/kinelab.mjs'), ...args], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
+  const cli = join(root, 'bin/kinelab.mjs');
+  const p = spawnSync(process.execPath, [cli, ...args], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
   if (p.status !== 0) throw new Error(`kinelab ${args.join(' ')} failed with exit code ${p.status}`);
 }
 
@@ -38,7 +41,8 @@ function kinelab(...args: string[]): void {
 kinelab('--version');
 
 describe(`a ${JOINTS.toLocaleString('en')}-joint chain, one channel per joint, ${FRAMES} frames`, () => {
-  bench('kinelab bvh info', () => kinelab('bvh', 'info', file), { iterations: 3, time: 0, warmupIterations: 0 });
-  bench('kinelab bvh info --format json', () => kinelab('bvh', 'info', file, '--format', 'json'), { iterations: 3, time: 0, warmupIterations: 0 });
-  bench('kinelab fk (same file)', () => kinelab('fk', file), { iterations: 3, time: 0, warmupIterations: 0 });
+  const once = { iterations: 3, time: 0, warmupIterations: 0 };
+  bench('kinelab bvh info', () => kinelab('bvh', 'info', file), once);
+  bench('kinelab bvh info --format json', () => kinelab('bvh', 'info', file, '--format', 'json'), once);
+  bench('kinelab fk (same file)', () => kinelab('fk', file), once);
 });

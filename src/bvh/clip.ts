@@ -151,7 +151,10 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
     if (s.parent >= 0 && specs[s.parent].endSite) throw new BvhClipError(`node ${i} ("${name}"): an End Site cannot have children`);
     open.push(i);
     const bad = s.offset.findIndex((v) => !isCoordinate(v));
-    if (bad >= 0) throw new BvhClipError(`node ${i} ("${name}"): OFFSET ${'xyz'[bad]}: ${coordinateProblem(String(s.offset[bad]))}`);
+    if (bad >= 0) {
+      const problem = coordinateProblem(String(s.offset[bad]));
+      throw new BvhClipError(`node ${i} ("${name}"): OFFSET ${'xyz'[bad]}: ${problem}`);
+    }
     const list = s.channels ?? [];
     if (s.endSite && list.length > 0) throw new BvhClipError(`node ${i}: an End Site has no channels`);
     for (const c of list) if (!Object.hasOwn(CHANNEL_INFO, c)) throw new BvhClipError(`node ${i}: unknown channel "${String(c)}"`);

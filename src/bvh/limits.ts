@@ -21,7 +21,8 @@ export function coordinateProblem(text: string): string {
 /** Why a frame time cannot be used, or null if it can. */
 export function frameTimeProblem(frameTime: number, text = String(frameTime)): string | null {
   if (frameTime >= MIN_FRAME_TIME && frameTime <= MAX_FRAME_TIME) return null;
-  return `the frame time ${text} is outside ${short(MIN_FRAME_TIME)} … ${MAX_FRAME_TIME} s, the frame times kinelab accepts`;
+  const range = `${short(MIN_FRAME_TIME)} … ${MAX_FRAME_TIME} s`;
+  return `the frame time ${text} is outside ${range}, the frame times kinelab accepts`;
 }
 
 /** 1e9 rather than 1000000000 or 1e+9. */

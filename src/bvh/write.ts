@@ -29,7 +29,8 @@ export function checkWritable(clip: BvhClip): void {
     const c = channels[i % C];
     if (c.kind === 'rotation' ? Number.isFinite(v) : isCoordinate(v)) continue;
     const where = `frame ${Math.floor(i / C)}, ${clip.skeleton.joints[c.joint].name}.${c.name}`;
-    throw new BvhClipError(`${where}: ${Number.isFinite(v) ? coordinateProblem(String(v)) : `${v} is not a finite number`}`);
+    const problem = Number.isFinite(v) ? coordinateProblem(String(v)) : `${v} is not a finite number`;
+    throw new BvhClipError(`${where}: ${problem}`);
   }
 }
 

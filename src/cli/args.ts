@@ -23,7 +23,8 @@ export interface ParsedFlags {
 export function parseFlags(args: string[], options: FlagSpec, positionals: readonly string[] = [], extraPositionals = false): ParsedFlags {
   let parsed: ParsedFlags & { tokens: readonly { kind: string; name?: string; rawName?: string }[] };
   try {
-    parsed = parseArgs({ args: joinNegativeValues(args, options), options, strict: true, allowPositionals: true, tokens: true });
+    const all = joinNegativeValues(args, options);
+    parsed = parseArgs({ args: all, options, strict: true, allowPositionals: true, tokens: true });
   } catch (err) {
     throw new UsageError(describeParseArgsError(err, options));
   }

@@ -25,7 +25,15 @@ function bvhFixture(name: string): Buffer {
 
 const RUNS = Number(process.env.KINELAB_FUZZ_RUNS ?? 400);
 
-interface Base { readonly name: string; readonly bytes: Buffer; readonly text: string; readonly lines: string[]; readonly tokens: [number, number][]; readonly numbers: [number, number][] }
+interface Base {
+  readonly name: string;
+  readonly bytes: Buffer;
+  readonly text: string;
+  readonly lines: string[];
+  /** [start, end) of every token, and of the tokens that are numbers. */
+  readonly tokens: [number, number][];
+  readonly numbers: [number, number][];
+}
 const bases: Base[] = ['games105_walk60.bvh', 'fairmotion_sinusoidal.bvh'].map((name) => {
   const bytes = bvhFixture(name);
   const text = bytes.toString('utf8');
@@ -36,20 +44,29 @@ const bases: Base[] = ['games105_walk60.bvh', 'fairmotion_sinusoidal.bvh'].map((
 });
 
 const pick = <T>(list: readonly T[], k: number): T => list[k % list.length];
-const splice = (text: string, [a, b]: [number, number], by: string): string => `${text.slice(0, a)}${by}${text.slice(b)}`;
+const splice = (text: string, [a, b]: [number, number], by: string): string =>
+  `${text.slice(0, a)}${by}${text.slice(b)}`;
 const utf8 = (text: string): Buffer => Buffer.from(text, 'utf8');
 
-const WORDS = ['{', '}', 'ROOT', 'JOINT', 'End', 'Site', 'OFFSET', 'CHANNELS', 'MOTION', 'Frames:', 'Frame', 'Time:', 'HIERARCHY',
-  'Xrotation', 'Zposition', 'Wrotation', '6', '3', '0', '-1', '1.5', '1e3', 'x', '', '{}', 'Frames:-1', 'Time:0', '2.5.1'];
-const HUGE = ['1e308', '-1e308', '1e400', '-1e400', '1000000001', '-2e9', '1e9', '5e-324', '1e-320', '9007199254740993', '1e21', '-1.7976931348623157e308'];
-const NOT_FINITE = ['NaN', '-NaN', 'nan', 'Infinity', '-Infinity', '+Infinity', 'inf', '-inf', 'INF', '1/0', '0x', 'NaN0'];
-const BYTES = [[0xff], [0xc3, 0x28], [0x80], [0xe2, 0x82], [0xfe, 0xff], [0x00], [0xef, 0xbb, 0xbf], [0xed, 0xa0, 0x80], [0xf4, 0x90, 0x80, 0x80]];
+const WORDS = ['{', '}', 'ROOT', 'JOINT', 'End', 'Site', 'OFFSET', 'CHANNELS', 'MOTION', 'Frames:', 'Frame', 'Time:',
+  'HIERARCHY', 'Xrotation', 'Zposition', 'Wrotation', '6', '3', '0', '-1', '1.5', '1e3', 'x', '', '{}', 'Frames:-1',
+  'Time:0', '2.5.1'];
+const HUGE = ['1e308', '-1e308', '1e400', '-1e400', '1000000001', '-2e9', '1e9', '5e-324', '1e-320', '9007199254740993',
+  '1e21', '-1.7976931348623157e308'];
+const NOT_FINITE = ['NaN', '-NaN', 'nan', 'Infinity', '-Infinity', '+Infinity', 'inf', '-inf', 'INF', '1/0', '0x',
+  'NaN0'];
+const BYTES = [[0xff], [0xc3, 0x28], [0x80], [0xe2, 0x82], [0xfe, 0xff], [0x00], [0xef, 0xbb, 0xbf], [0xed, 0xa0, 0x80],
+  [0xf4, 0x90, 0x80, 0x80]];
 
 /** Each class: a mutant of the base file from two arbitrary naturals and an arbitrary choice. */
 type Mutate = (b: Base, i: number, j: number, k: number) => Buffer;
 const CLASSES: Record<string, Mutate> = {
   'line deleted': (b, i) => utf8(b.lines.filter((_, n) => n !== i % b.lines.length).join('\n')),
-  'line duplicated': (b, i) => { const l = [...b.lines]; l.splice(i % l.length, 0, l[i % l.length]); return utf8(l.join('\n')); },
+  'line duplicated': (b, i) => {
+    const l = [...b.lines];
+    l.splice(i % l.length, 0, l[i % l.length]);
+    return utf8(l.join('\n'));
+  },
   'lines swapped': (b, i, j) => {
     const l = [...b.lines], x = i % l.length, y = j % l.length;
     [l[x], l[y]] = [l[y], l[x]];
@@ -89,7 +106,10 @@ const NAMES = Object.keys(CLASSES);
 
 type Outcome = 'accepted' | 'refused' | 'failed';
 
-/** What `kinelab fk` and `bvh info` compute from a file's bytes; 'failed' with the reason for anything but a finite result or a located refusal. */
+/**
+ * What `kinelab fk` and `bvh info` compute from a file's bytes; 'failed', with the reason,
+ * for anything but a finite result or a located refusal.
+ */
 function outcome(bytes: Buffer): { outcome: Outcome; why?: string } {
   const text = bytes.toString('utf8');
   let clip;
@@ -98,8 +118,11 @@ function outcome(bytes: Buffer): { outcome: Outcome; why?: string } {
   } catch (err) {
     if (!(err instanceof BvhParseError)) return { outcome: 'failed', why: `threw ${String(err)}` };
     const lines = text.split(/\r\n|\r|\n/).length;
-    const located = Number.isInteger(err.line) && err.line >= 1 && err.line <= lines && Number.isInteger(err.column) && err.column >= 1;
-    if (!located || /[\r\n]/.test(err.message)) return { outcome: 'failed', why: `not a located one-line error: ${JSON.stringify(err.message)}` };
+    const located = Number.isInteger(err.line) && err.line >= 1 && err.line <= lines
+      && Number.isInteger(err.column) && err.column >= 1;
+    if (!located || /[\r\n]/.test(err.message)) {
+      return { outcome: 'failed', why: `not a located one-line error: ${JSON.stringify(err.message)}` };
+    }
     return { outcome: 'refused' };
   }
   const { skeleton } = clip;
@@ -110,10 +133,14 @@ function outcome(bytes: Buffer): { outcome: Outcome; why?: string } {
     if (!state.p.every(Number.isFinite)) return { outcome: 'failed', why: `FK of frame ${f} is not finite` };
   }
   const bounds = clipBounds(clip);
-  const numbers = [...bounds.min, ...bounds.max, ...bounds.allMin, ...bounds.allMax, clipDuration(clip), 1 / clip.frameTime, clip.frameCount * clip.frameTime];
+  const numbers = [...bounds.min, ...bounds.max, ...bounds.allMin, ...bounds.allMax,
+    clipDuration(clip), 1 / clip.frameTime, clip.frameCount * clip.frameTime];
   if (!numbers.every(Number.isFinite)) return { outcome: 'failed', why: 'the bounds, duration or fps are not finite' };
   const json = JSON.stringify(infoJson('fuzz.bvh', clip, bounds));
-  if (/NaN|Infinity/.test(json.replace(/"(?:[^"\\]|\\.)*"/g, '""'))) return { outcome: 'failed', why: 'bvh info JSON holds NaN or Infinity' };
+  // Outside its strings (a joint may be named NaN), the JSON holds no NaN or Infinity.
+  if (/NaN|Infinity/.test(json.replace(/"(?:[^"\\]|\\.)*"/g, '""'))) {
+    return { outcome: 'failed', why: 'bvh info JSON holds NaN or Infinity' };
+  }
   infoText('fuzz.bvh', clip, bounds);
   return { outcome: 'accepted' };
 }
@@ -122,15 +149,20 @@ describe('readBvh, FK and bvh info on mutated real files', () => {
   it('accept each mutant with finite output or refuse it with a located one-line error', () => {
     const counts = new Map(NAMES.map((n) => [n, { accepted: 0, refused: 0, failed: 0 }]));
     const failures: string[] = [];
-    const mutant = fc.record({ cls: fc.constantFrom(...NAMES), base: fc.nat(bases.length - 1), i: fc.nat(), j: fc.nat(), k: fc.nat() });
+    const mutant = fc.record({
+      cls: fc.constantFrom(...NAMES), base: fc.nat(bases.length - 1), i: fc.nat(), j: fc.nat(), k: fc.nat(),
+    });
     fc.assert(fc.property(mutant, ({ cls, base, i, j, k }) => {
       const r = outcome(CLASSES[cls](bases[base], i, j, k));
       counts.get(cls)![r.outcome]++;
       if (r.outcome === 'failed') failures.push(`${cls} of ${bases[base].name} (i=${i}, j=${j}, k=${k}): ${r.why}`);
       return r.outcome !== 'failed';
     }), { seed: 20261222, numRuns: RUNS, endOnFailure: true });
-    const rows = [...counts].map(([cls, c]) => `| ${cls.padEnd(20)} | ${String(c.accepted + c.refused + c.failed).padStart(5)} | ${String(c.accepted).padStart(8)} | ${String(c.refused).padStart(7)} | ${String(c.failed).padStart(6)} |`);
-    console.log([`BVH fuzz, ${RUNS} mutants (seed 20261222):`, '| class                | tried | accepted | refused | failed |',
+    const cell = (v: number, w: number): string => String(v).padStart(w);
+    const rows = [...counts].map(([cls, c]) => `| ${cls.padEnd(20)} | ${cell(c.accepted + c.refused + c.failed, 5)}`
+      + ` | ${cell(c.accepted, 8)} | ${cell(c.refused, 7)} | ${cell(c.failed, 6)} |`);
+    console.log([`BVH fuzz, ${RUNS} mutants (seed 20261222):`,
+      '| class                | tried | accepted | refused | failed |',
       '|----------------------|------:|---------:|--------:|-------:|', ...rows].join('\n'));
     expect(failures).toEqual([]);
   });

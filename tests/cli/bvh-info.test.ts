@@ -88,14 +88,17 @@ describe('infoText and infoJson', () => {
     },
   });
 
-  it('read each channel and each node a bounded number of times, however many nodes there are (linear, not quadratic)', () => {
+  it('read each channel and each node a bounded number of times however many nodes there are (linear)', () => {
     for (const joints of [200, 2000]) {
       const specs: BvhJointSpec[] = [];
-      for (let i = 0; i < joints; i++) specs.push({ name: `j${i}`, parent: i - 1, offset: [1, 0, 0], channels: ['Zrotation'] });
+      for (let i = 0; i < joints; i++) {
+        specs.push({ name: `j${i}`, parent: i - 1, offset: [1, 0, 0], channels: ['Zrotation'] });
+      }
       const clip = makeClip(specs, new Float64Array(joints), 1, 0.1);
       const bounds = clipBounds(clip);
       const channelReads = { n: 0 }, nodeReads = { n: 0 };
-      const watched = { ...clip, channels: counted(clip.channels, channelReads), skeleton: { ...clip.skeleton, joints: counted(clip.skeleton.joints, nodeReads) } };
+      const skeleton = { ...clip.skeleton, joints: counted(clip.skeleton.joints, nodeReads) };
+      const watched = { ...clip, channels: counted(clip.channels, channelReads), skeleton };
       const text = infoText('chain.bvh', watched, bounds);
       const json = JSON.stringify(infoJson('chain.bvh', watched, bounds));
       expect(text.split('\n')).toHaveLength(joints + 9);

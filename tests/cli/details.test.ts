@@ -21,11 +21,15 @@ const SOLVE = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3']
 
 describe('parseFlags', () => {
   it('refuses a flag given twice, and keeps the flags that take a list', () => {
-    const spec = { frame: { type: 'string' }, verbose: { type: 'boolean' }, effector: { type: 'string', multiple: true } } as const;
-    expect(() => parseFlags(['--frame', '1', '--frame', '2'], spec)).toThrow(new UsageError('--frame is given twice: give it once'));
+    const spec = {
+      frame: { type: 'string' }, verbose: { type: 'boolean' }, effector: { type: 'string', multiple: true },
+    } as const;
+    expect(() => parseFlags(['--frame', '1', '--frame', '2'], spec))
+      .toThrow(new UsageError('--frame is given twice: give it once'));
     expect(() => parseFlags(['--frame=1', '--frame=1'], spec)).toThrow('--frame is given twice');
     expect(() => parseFlags(['--verbose', '--verbose'], spec)).toThrow('--verbose is given twice');
-    expect(parseFlags(['--effector', 'a', '--effector', 'b', '--frame', '3'], spec).values).toEqual({ effector: ['a', 'b'], frame: '3' });
+    expect(parseFlags(['--effector', 'a', '--effector', 'b', '--frame', '3'], spec).values)
+      .toEqual({ effector: ['a', 'b'], frame: '3' });
   });
 });
 
@@ -44,13 +48,14 @@ describe('kinelab with a repeated flag', () => {
 
 describe('kinelab solve --out and --trace', () => {
   it('refuse a folder that does not exist before solving, with nothing on stdout', async () => {
-    const out = join(dir, 'no-such-folder', 'solved.bvh');
+    const missing = join(dir, 'no-such-folder'), out = join(missing, 'solved.bvh');
     expect(await run(...SOLVE, '--out', out)).toEqual({
-      code: 2, stdout: '', stderr: `kinelab solve: --out ${out}: the folder ${join(dir, 'no-such-folder')} does not exist\n` });
+      code: 2, stdout: '', stderr: `kinelab solve: --out ${out}: the folder ${missing} does not exist\n` });
     expect(await run(...SOLVE, '--trace', out)).toEqual({
-      code: 2, stdout: '', stderr: `kinelab solve: --trace ${out}: the folder ${join(dir, 'no-such-folder')} does not exist\n` });
+      code: 2, stdout: '', stderr: `kinelab solve: --trace ${out}: the folder ${missing} does not exist\n` });
     expect(existsSync(join(dir, 'no-such-folder'))).toBe(false);
-    expect((await run(...SOLVE, '--out', dir)).stderr).toBe(`kinelab solve: --out ${dir} is a folder: give a file name\n`);
+    expect((await run(...SOLVE, '--out', dir)).stderr)
+      .toBe(`kinelab solve: --out ${dir} is a folder: give a file name\n`);
   });
 
   it('write into a folder that exists', async () => {
@@ -60,7 +65,7 @@ describe('kinelab solve --out and --trace', () => {
     expect(readBvh(readFileSync(out, 'utf8')).frameCount).toBe(182);
   });
 
-  it('writes the numbers of the file for every value the solve left alone, and solved values that read back exactly', async () => {
+  it('writes the numbers of the file for every value the solve left alone', async () => {
     const out = join(dir, 'kept.bvh');
     const r = await run(...SOLVE, '--out', out);
     const solved = JSON.parse(r.stdout).dofs as Record<string, number>;

@@ -30,7 +30,8 @@ async function run(...args: string[]): Promise<{ code: number; stdout: string; s
  * little in every one of 2,000,000 iterations (it neither converges with --tol 0 nor stalls).
  */
 const CRAWL = ['HIERARCHY', 'ROOT base', '{', 'OFFSET 0 0 0', 'CHANNELS 1 Zrotation', 'JOINT tip', '{', 'OFFSET 1 0 0',
-  'CHANNELS 1 Zrotation', 'End Site', '{', 'OFFSET 0.001 0 0', '}', '}', '}', 'MOTION', 'Frames: 1', 'Frame Time: 0.1', '0 45', ''].join('\n');
+  'CHANNELS 1 Zrotation', 'End Site', '{', 'OFFSET 0.001 0 0', '}', '}', '}', 'MOTION', 'Frames: 1', 'Frame Time: 0.1',
+  '0 45', ''].join('\n');
 const crawl = join(dir, 'crawl.bvh');
 writeFileSync(crawl, CRAWL);
 
@@ -38,14 +39,16 @@ describe('solveTraced', () => {
   it('writes the same JSON as record(), byte for byte, and leaves the same result as an untraced solve', async () => {
     const clip = readBvh(readFileSync(WALK, 'utf8'));
     for (const solver of ['lm', 'gn', 'gd', 'ccd', 'two-joint'] as SolverKind[]) {
-      const spec = { effectors: ['lWrist'], solver, base: solver === 'two-joint' ? 'lShoulder' : undefined, maxIter: 30 };
+      const base = solver === 'two-joint' ? 'lShoulder' : undefined;
+      const spec = { effectors: ['lWrist'], solver, base, maxIter: 30 };
       const setup = setUpSolve(clip, 0, spec, [[0.3, 1.0, 0.3]]);
       const file = join(dir, `${solver}.json`);
       const state = setup.entry.solver.init(setup.problem, setup.theta0, setup.options);
       solveTraced(setup.entry.solver, setup.problem, setup.options, state, file);
-      expect(readFileSync(file, 'utf8'), solver).toBe(JSON.stringify(record(setup.entry.solver, setup.problem, setup.theta0, setup.options)));
-      const args = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', solver, '--max-iter', '30',
-        ...(spec.base ? ['--base', spec.base] : [])];
+      const recorded = record(setup.entry.solver, setup.problem, setup.theta0, setup.options);
+      expect(readFileSync(file, 'utf8'), solver).toBe(JSON.stringify(recorded));
+      const args = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', solver,
+        '--max-iter', '30', ...(base ? ['--base', base] : [])];
       const traced = await run(...args, '--trace', file);
       expect(traced.code).toBe(0);
       expect(traced.stdout).toBe((await run(...args)).stdout);
@@ -55,34 +58,43 @@ describe('solveTraced', () => {
 
 describe('kinelab solve --max-iter', () => {
   it(`refuses more than ${MAX_ITERATIONS_CEILING} iterations with exit 2, and says so in --help`, async () => {
-    expect(await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1,0.3', '--max-iter', '9007199254740991')).toEqual({
-      code: 2, stdout: '', stderr: `kinelab solve: --max-iter must be at most ${MAX_ITERATIONS_CEILING}, not 9007199254740991\n` });
-    expect((await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1,0.3', '--max-iter', '10000000', '--solver', 'ccd')).code).toBe(0);
-    expect((await run('solve', '--help')).stdout).toContain(`--max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING}`);
+    const solve = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1,0.3'];
+    expect(await run(...solve, '--max-iter', '9007199254740991')).toEqual({ code: 2, stdout: '',
+      stderr: `kinelab solve: --max-iter must be at most ${MAX_ITERATIONS_CEILING}, not 9007199254740991\n` });
+    expect((await run(...solve, '--max-iter', '10000000', '--solver', 'ccd')).code).toBe(0);
+    expect((await run('solve', '--help')).stdout)
+      .toContain(`--max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING}`);
   });
 });
 
 describe('kinelab solve --trace', () => {
-  it('streams a 2,000,000-iteration gradient descent to its file within a 256 MB heap', () => {
-    // The trace of this solve is about 2 GB of JSON; /dev/null takes it without filling the disk.
-    const args = ['--max-old-space-size=256', 'bin/kinelab.mjs', 'solve', crawl, '--effector', 'tip_end', '--target', '1,0.001,0',
-      '--solver', 'gd', '--tol', '0', '--max-iter', '2000000', '--trace', '/dev/null'];
+  it('streams a 500,000-iteration gradient descent to its file within a 64 MB heap', () => {
+    // The trace of this solve is about 540 MB of JSON, a million events: held in memory they
+    // would take gigabytes. /dev/null takes the file without filling the disk. (The same at
+    // 2,000,000 iterations and 256 MB takes four times as long.)
+    const args = ['--max-old-space-size=64', 'bin/kinelab.mjs', 'solve', crawl, '--effector', 'tip_end',
+      '--target', '1,0.001,0', '--solver', 'gd', '--tol', '0', '--max-iter', '500000', '--trace', '/dev/null'];
     const p = spawnSync(process.execPath, args, { cwd: ROOT, encoding: 'utf8' });
     expect(p.stderr).toBe('');
     expect(p.status).toBe(0);
-    expect(JSON.parse(p.stdout)).toMatchObject({ status: 'max-iterations', iterations: 2_000_000 });
+    expect(JSON.parse(p.stdout)).toMatchObject({ status: 'max-iterations', iterations: 500_000 });
   }, 120_000);
 
-  it('writes a trace the readers of trace files read: a Trace with every event, the status and iterations last', async () => {
+  it('writes a Trace the readers of trace files read: every event, then the status and iterations', async () => {
     const file = join(dir, 'crawl.json');
-    const r = await run('solve', crawl, '--effector', 'tip_end', '--target', '1,0.001,0', '--solver', 'gd', '--tol', '0',
-      '--max-iter', '2000', '--trace', file);
+    const r = await run('solve', crawl, '--effector', 'tip_end', '--target', '1,0.001,0', '--solver', 'gd',
+      '--tol', '0', '--max-iter', '2000', '--trace', file);
     const text = readFileSync(file, 'utf8');
     const t = JSON.parse(text);
-    expect(Object.keys(t)).toEqual(['version', 'solver', 'options', 'dofNames', 'effectorNames', 'targets', 'events', 'status', 'iterations']);
-    expect(t).toMatchObject({ version: 1, solver: 'gd', status: 'max-iterations', iterations: 2000, dofNames: ['base.Zrotation', 'tip.Zrotation'] });
-    expect(t.events.filter((e: { type: string }) => e.type === 'gd-iteration')).toHaveLength(2000);
-    const errors = t.events.filter((e: { type: string }) => e.type === 'gd-iteration').map((e: { error: number }) => e.error);
+    expect(Object.keys(t)).toEqual(
+      ['version', 'solver', 'options', 'dofNames', 'effectorNames', 'targets', 'events', 'status', 'iterations']);
+    expect(t).toMatchObject({
+      version: 1, solver: 'gd', status: 'max-iterations', iterations: 2000,
+      dofNames: ['base.Zrotation', 'tip.Zrotation'],
+    });
+    const iterations = t.events.filter((e: { type: string }) => e.type === 'gd-iteration');
+    expect(iterations).toHaveLength(2000);
+    const errors = iterations.map((e: { error: number }) => e.error);
     expect(errors.every((e: number, i: number) => i === 0 || e < errors[i - 1])).toBe(true);
     expect(t.events.at(-1).error).toBe(JSON.parse(r.stdout).error);
   });

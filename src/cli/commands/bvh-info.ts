@@ -39,7 +39,8 @@ export const bvhInfoCommand: Command = {
 function checkFinite(clip: BvhClip, bounds: ClipBounds): void {
   for (const a of [bounds.min, bounds.max]) {
     const bad = firstNonFinite(a);
-    if (bad >= 0) throw nonFiniteError(`the bounds of node "${clip.skeleton.joints[Math.floor(bad / 3)].name}"`, a[bad]);
+    if (bad < 0) continue;
+    throw nonFiniteError(`the bounds of node "${clip.skeleton.joints[Math.floor(bad / 3)].name}"`, a[bad]);
   }
   requireFinite('the bounds of the clip', [...bounds.allMin, ...bounds.allMax, clipDuration(clip), 1 / clip.frameTime]);
 }

@@ -42,7 +42,8 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       effector (e.g. a foot): it stays fixed in the world and the root follows
   --frame N           the frame to start from and to replace, counted from 0 (default 0)
   --solver KIND       lm (default), gn, gd, ccd or two-joint (needs --base = the effector's grandparent)
-  --max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING} (default: the solver's; two-joint always takes 1)
+  --max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING} (default: the solver's;
+                      two-joint always takes 1)
   --tol T             converged when the distance to the target is below T, in file units (default 1e-6)
   --pole x,y,z        two-joint: a world direction for the elbow (default: where it points now)
   --lm-form FORM      lm: trust-region (default; minimise the model within ‖DΔθ‖ ≤ μ, μ from
@@ -120,7 +121,8 @@ function parse(args: string[]): Parsed {
     base: stringFlag(flags, 'base'),
     frame: parseNumber('--frame', stringFlag(flags, 'frame', '0'), { integer: true, min: 0 }),
     solver,
-    maxIter: maxIterText === undefined ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
+    maxIter: maxIterText === undefined
+      ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
     tol: tolText === undefined ? undefined : parseNumber('--tol', tolText, { min: 0 }),
     pole: poleText === undefined ? undefined : parseVec3('--pole', poleText),
     lmForm: parseChoice('--lm-form', lmFormText ?? 'trust-region', LM_FORMS),
@@ -135,8 +137,12 @@ function parse(args: string[]): Parsed {
 /** Refuses, before any solving, a file that cannot be written: its folder does not exist, or it is a folder. */
 function checkOutputPath(flag: string, path: string): void {
   const folder = dirname(resolve(path));
-  if (!statSync(folder, { throwIfNoEntry: false })?.isDirectory()) throw new UsageError(`${flag} ${path}: the folder ${folder} does not exist`);
-  if (statSync(path, { throwIfNoEntry: false })?.isDirectory()) throw new UsageError(`${flag} ${path} is a folder: give a file name`);
+  if (!statSync(folder, { throwIfNoEntry: false })?.isDirectory()) {
+    throw new UsageError(`${flag} ${path}: the folder ${folder} does not exist`);
+  }
+  if (statSync(path, { throwIfNoEntry: false })?.isDirectory()) {
+    throw new UsageError(`${flag} ${path} is a folder: give a file name`);
+  }
 }
 
 /**
