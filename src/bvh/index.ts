@@ -4,3 +4,5 @@ export * from './read';
 export * from './write';
 export * from './sample';
 export * from './bounds';
+export * from './limits';
+export * from './units';

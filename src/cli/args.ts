@@ -5,6 +5,8 @@
  * what is wrong with it.
  */
 import { parseArgs, type ParseArgsConfig } from 'node:util';
+import { coordinateProblem } from '../bvh/limits';
+import { isCoordinate } from '../kinematics/magnitudes';
 import { UsageError } from './errors';
 
 export type FlagSpec = NonNullable<ParseArgsConfig['options']>;
@@ -19,11 +21,19 @@ export interface ParsedFlags {
  * command takes (e.g. ['FILE.bvh']); `extraPositionals` allows more after them.
  */
 export function parseFlags(args: string[], options: FlagSpec, positionals: readonly string[] = [], extraPositionals = false): ParsedFlags {
-  let parsed: ParsedFlags;
+  let parsed: ParsedFlags & { tokens: readonly { kind: string; name?: string; rawName?: string }[] };
   try {
-    parsed = parseArgs({ args: joinNegativeValues(args, options), options, strict: true, allowPositionals: true });
+    const all = joinNegativeValues(args, options);
+    parsed = parseArgs({ args: all, options, strict: true, allowPositionals: true, tokens: true });
   } catch (err) {
     throw new UsageError(describeParseArgsError(err, options));
+  }
+  // A flag given twice would silently take its last value: only the flags that take a list may repeat.
+  const seen = new Set<string>();
+  for (const t of parsed.tokens) {
+    if (t.kind !== 'option' || t.name === undefined || options[t.name]?.multiple) continue;
+    if (seen.has(t.name)) throw new UsageError(`${t.rawName ?? `--${t.name}`} is given twice: give it once`);
+    seen.add(t.name);
   }
   const got = parsed.positionals;
   if (got.length < positionals.length) throw new UsageError(`missing ${positionals.slice(got.length).join(' ')}`);
@@ -102,13 +112,15 @@ export function parseNumber(flag: string, value: string, rule: NumberRule = {}):
   return v;
 }
 
-/** "x,y,z" as three finite numbers, e.g. --target 0.3,1.2,0. */
+/** "x,y,z" as three numbers within ±MAX_COORDINATE, e.g. --target 0.3,1.2,0. */
 export function parseVec3(flag: string, value: string): [number, number, number] {
   const parts = value.split(',');
   if (parts.length !== 3) throw new UsageError(`${flag} must be three numbers x,y,z, not "${value}"`);
   const v = parts.map((p) => (p.trim() === '' ? Number.NaN : Number(p)));
   const bad = v.findIndex((x) => !Number.isFinite(x));
   if (bad >= 0) throw new UsageError(`${flag}: "${parts[bad]}" in "${value}" is not a number (expected x,y,z)`);
+  const big = v.findIndex((x) => !isCoordinate(x));
+  if (big >= 0) throw new UsageError(`${flag}: ${coordinateProblem(`"${parts[big]}" in "${value}"`)}`);
   return [v[0], v[1], v[2]];
 }
 

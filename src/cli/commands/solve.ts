@@ -8,19 +8,22 @@
  * Units are the file's: targets and --tol are lengths in its unit, DOF values are
  * printed as the file stores them (degrees for rotations).
  */
-import { readFileSync, writeFileSync } from 'node:fs';
-import { makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
-import { record, solve } from '../../solvers/run';
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { BvhClipError, fileValue, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
+import { solve } from '../../solvers/run';
+import { MAX_ITERATIONS_CEILING } from '../../solvers/work-bounds';
 import { unwrapTurns } from '../../solvers/wrap';
 import { SOLVER_KINDS } from '../../solvers/registry';
 import { LM_FORMS, LM_ROTATIONS } from '../../solvers/lm';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
-import { InputError, UsageError } from '../errors';
+import { InputError, RunError, UsageError } from '../errors';
 import { readClipFile } from './fk';
 import { bytesOut, JsonLines } from './solve-output';
 import { initState, setUpSolve, setUpTargets, specOf, type SolveSpec } from './solve-setup';
 import { countLines, readTargets, TargetRunner } from './solve-targets';
+import { solveTraced } from './solve-trace';
 import { MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, SolvePool, threadCount, workerUrl } from './solve-threads';
 
 export { readTargetsCsv } from './solve-targets';
@@ -39,7 +42,8 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       effector (e.g. a foot): it stays fixed in the world and the root follows
   --frame N           the frame to start from and to replace, counted from 0 (default 0)
   --solver KIND       lm (default), gn, gd, ccd or two-joint (needs --base = the effector's grandparent)
-  --max-iter N        iteration limit (default: the solver's, 100; two-joint always takes 1)
+  --max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING} (default: the solver's;
+                      two-joint always takes 1)
   --tol T             converged when the distance to the target is below T, in file units (default 1e-6)
   --pole x,y,z        two-joint: a world direction for the elbow (default: where it points now)
   --lm-form FORM      lm: trust-region (default; minimise the model within ‖DΔθ‖ ≤ μ, μ from
@@ -49,7 +53,7 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       local (the same, or say why not) or euler (every angle stepped additively,
                       the lecture's columns)
   --out FILE.bvh      write the whole clip back with frame N replaced by the solved pose
-  --trace FILE.json   write the recorded trace (every event of the solve) as JSON
+  --trace FILE.json   write the recorded trace (every event of the solve) as JSON, streamed to the file
   --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
                       the same start pose, print one JSON line per target (one --effector, no --target)
   --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
@@ -103,6 +107,10 @@ function parse(args: string[]): Parsed {
   for (const [flag, text] of [['--lm-form', lmFormText], ['--lm-rotations', lmRotationsText]] as const) {
     if (text !== undefined && solver !== 'lm') throw new UsageError(`${flag} is for --solver lm`);
   }
+  for (const flag of ['out', 'trace']) {
+    const path = stringFlag(flags, flag);
+    if (path !== undefined) checkOutputPath(`--${flag}`, path);
+  }
   const maxIterText = stringFlag(flags, 'max-iter');
   const tolText = stringFlag(flags, 'tol');
   const threadsText = stringFlag(flags, 'threads', 'auto');
@@ -113,7 +121,8 @@ function parse(args: string[]): Parsed {
     base: stringFlag(flags, 'base'),
     frame: parseNumber('--frame', stringFlag(flags, 'frame', '0'), { integer: true, min: 0 }),
     solver,
-    maxIter: maxIterText === undefined ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0 }),
+    maxIter: maxIterText === undefined
+      ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
     tol: tolText === undefined ? undefined : parseNumber('--tol', tolText, { min: 0 }),
     pole: poleText === undefined ? undefined : parseVec3('--pole', poleText),
     lmForm: parseChoice('--lm-form', lmFormText ?? 'trust-region', LM_FORMS),
@@ -123,6 +132,17 @@ function parse(args: string[]): Parsed {
     targetsFile,
     threads: threadsText === 'auto' ? 'auto' : parseNumber('--threads', threadsText, { integer: true, min: 1 }),
   };
+}
+
+/** Refuses, before any solving, a file that cannot be written: its folder does not exist, or it is a folder. */
+function checkOutputPath(flag: string, path: string): void {
+  const folder = dirname(resolve(path));
+  if (!statSync(folder, { throwIfNoEntry: false })?.isDirectory()) {
+    throw new UsageError(`${flag} ${path}: the folder ${folder} does not exist`);
+  }
+  if (statSync(path, { throwIfNoEntry: false })?.isDirectory()) {
+    throw new UsageError(`${flag} ${path} is a folder: give a file name`);
+  }
 }
 
 /**
@@ -136,9 +156,19 @@ export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<num
   const C = clip.channelCount;
   for (let c = 0; c < C; c++) {
     const k = clip.channelToDof[c];
-    if (changed[k]) motion[frame * C + c] = theta[k] / clip.channelScale[c];
+    if (changed[k]) motion[frame * C + c] = fileValue(theta[k], clip.channelScale[c]);
   }
   return makeClip(clipSpecs(clip), motion, clip.frameCount, clip.frameTime);
+}
+
+/** The text of --out, or a RunError (before anything is written) when a value would make a file the reader refuses. */
+function solvedBvh(clip: BvhClip, out: string): string {
+  try {
+    return writeBvh(clip);
+  } catch (err) {
+    if (err instanceof BvhClipError) throw new RunError(`--out ${out}: not written: ${err.message}`);
+    throw err;
+  }
 }
 
 /** The clip of FILE.bvh, checked to have the frame --frame names. */
@@ -202,11 +232,8 @@ export const solveCommand: Command = {
     const setup = setUpSolve(clip, p.frame, p, p.targets);
     const { entry, problem, theta0, options, dofs, writer } = setup;
     const state = initState(setup);
-    if (p.trace !== undefined) {
-      const trace = record(entry.solver, problem, theta0, options);
-      writeFileSync(p.trace, JSON.stringify(trace));
-    }
-    solve(entry.solver, problem, theta0, options, state);
+    if (p.trace !== undefined) solveTraced(entry.solver, problem, options, state, p.trace);
+    else solve(entry.solver, problem, theta0, options, state);
     const out = JsonLines.forIo(io);
     writer.write(state, out);
     out.flush();
@@ -214,7 +241,7 @@ export const solveCommand: Command = {
       // Whole turns the solve took are left out of the file, as in the printed values (unwrapTurns).
       const solved = Float64Array.from(state.theta);
       unwrapTurns(problem.skeleton, dofs, solved, theta0);
-      writeFileSync(p.out, writeBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs)));
+      writeFileSync(p.out, solvedBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs), p.out));
     }
     return 0;
   },
