@@ -27,24 +27,10 @@ export function solve<O extends CommonOptions, S extends SolverState>(
   return { status: s.status, iterations: s.iteration, error: s.error, theta: s.theta };
 }
 
-/** Runs the solver from θ₀ and records every event it reports. */
-export function record<O extends CommonOptions, S extends SolverState>(
-  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O,
-): Trace {
-  const events: TraceEvent[] = [];
-  const sink: EventSink = (e) => events.push(e);
-  const s = solver.init(problem, theta0, options);
-  sink(snapshot(s, 'start', { endsIteration: true }));
-  const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
-  for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
-  if (s.status === 'running') s.status = 'max-iterations';
-  // The end event says how the solve ended and why (the reason and, for an unreachable
-  // target, the nearest reachable point, where the solver reports them on its state).
-  const why = s as SolverState & { reason?: unknown; nearest?: unknown };
-  const end: { -readonly [K in keyof EventFields<'end'>]: EventFields<'end'>[K] } = { endsIteration: true, status: s.status };
-  if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
-  if (why.nearest !== undefined && why.nearest !== null) end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
-  sink(snapshot(s, 'end', end));
+/** What a Trace says before its events: the solver, its options and the names of J's columns and rows. */
+export type TraceHead = Omit<Trace, 'events' | 'status' | 'iterations'>;
+
+export function traceHead<O extends CommonOptions>(solver: Solver<O, SolverState>, problem: Problem, options?: O): TraceHead {
   return {
     version: 1,
     solver: solver.kind,
@@ -52,10 +38,40 @@ export function record<O extends CommonOptions, S extends SolverState>(
     dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
     effectorNames: problem.effectors.map((e) => e.name),
     targets: problem.effectors.map((e) => [e.target[0], e.target[1], e.target[2]] as [number, number, number]),
-    events,
-    status: s.status,
-    iterations: s.iteration,
   };
+}
+
+/**
+ * Steps a fresh state to its end as solve() does, handing every event to the sink:
+ * the start, the method's own events, then the end, which says how the solve ended
+ * and why (the reason and, for an unreachable target, the nearest reachable point,
+ * where the solver reports them on its state). record() keeps the events; the CLI's
+ * --trace streams them to a file.
+ */
+export function runRecorded<O extends CommonOptions, S extends SolverState>(
+  solver: Solver<O, S>, s: S, sink: EventSink, options?: O,
+): void {
+  sink(snapshot(s, 'start', { endsIteration: true }));
+  const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
+  for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
+  if (s.status === 'running') s.status = 'max-iterations';
+  const why = s as SolverState & { reason?: unknown; nearest?: unknown };
+  const end: { -readonly [K in keyof EventFields<'end'>]: EventFields<'end'>[K] } = { endsIteration: true, status: s.status };
+  if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
+  if (why.nearest !== undefined && why.nearest !== null) {
+    end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
+  }
+  sink(snapshot(s, 'end', end));
+}
+
+/** Runs the solver from θ₀ and records every event it reports. */
+export function record<O extends CommonOptions, S extends SolverState>(
+  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O,
+): Trace {
+  const events: TraceEvent[] = [];
+  const s = solver.init(problem, theta0, options);
+  runRecorded(solver, s, (e) => events.push(e), options);
+  return { ...traceHead(solver, problem, options), events, status: s.status, iterations: s.iteration };
 }
 
 /** An event with copies of θ, the effector positions and the error of a state. */

@@ -7,7 +7,7 @@
  * status and iteration count, known only at the end, after them.
  */
 import { closeSync, openSync, writeSync } from 'node:fs';
-import { snapshot } from '../../solvers/run';
+import { runRecorded, traceHead } from '../../solvers/run';
 import type { Problem } from '../../solvers/problem';
 import type { EventSink, Solver, SolverState } from '../../solvers/solver';
 
@@ -43,14 +43,7 @@ export function solveTraced<S extends SolverState>(
   const fd = openSync(file, 'w');
   try {
     const out = new FileText(fd);
-    const head = JSON.stringify({
-      version: 1,
-      solver: solver.kind,
-      options: { ...solver.defaults(options) },
-      dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
-      effectorNames: problem.effectors.map((e) => e.name),
-      targets: problem.effectors.map((e) => [e.target[0], e.target[1], e.target[2]]),
-    });
+    const head = JSON.stringify(traceHead(solver, problem, options));
     out.write(`${head.slice(0, -1)},"events":[`);
     let first = true;
     const sink: EventSink = (e) => {
@@ -58,17 +51,7 @@ export function solveTraced<S extends SolverState>(
       first = false;
     };
     const s = state;
-    sink(snapshot(s, 'start', { endsIteration: true }));
-    const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
-    for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
-    if (s.status === 'running') s.status = 'max-iterations';
-    const why = s as SolverState & { reason?: unknown; nearest?: unknown };
-    const end: Record<string, unknown> & { endsIteration: boolean } = { endsIteration: true, status: s.status };
-    if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
-    if (why.nearest !== undefined && why.nearest !== null) {
-      end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
-    }
-    sink(snapshot(s, 'end', end));
+    runRecorded(solver, s, sink, options);
     out.write(`],"status":${JSON.stringify(s.status)},"iterations":${s.iteration}}`);
     out.flush();
   } finally {
