@@ -11,6 +11,7 @@ import { SCENE_SPECIALS } from './schema';
 import { listNames, sortIssues, type LessonIssue, type Path } from './issues';
 import { lookupValue, parseLiveRef } from './values';
 import { MAX_LESSON_MATH_CHARS, type MathBudget } from './limits';
+import { assertedNumbers, findNumberClaims, isCovered, settingNumbers } from './claims';
 
 /** What the narration renderer finds in a step's Markdown (src/ui/lesson supplies it). */
 export interface NarrationReport {
@@ -51,6 +52,7 @@ export function checkLesson(text: string, file: string, options: CheckOptions = 
     if (!run) continue;
     checkNames(step, run, fault);
     for (const f of checkExpect(step.own.expect, run.trace, run.cursor)) fault(f.path, f.message);
+    checkClaims(step, run, (line, message) => issues.push({ file, line: step.narration.line + line, path: ['narration'], message }));
     if (options.inspectNarration && step.narration.text) {
       const report = options.inspectNarration(step.narration.text, budget);
       const at = (line: number) => step.narration.line + line;
@@ -63,6 +65,24 @@ export function checkLesson(text: string, file: string, options: CheckOptions = 
     }
   }
   return { lesson, runs, issues: sortIssues(issues) };
+}
+
+/**
+ * A literal number in the narration that reads as a claim (claims.ts) must be one the
+ * step's expect asserts; otherwise it is written as a live value, backed by an expect,
+ * or marked {{ !n }} as not a claim.
+ */
+function checkClaims(step: LessonStep, run: StepRun, fault: (line: number, message: string) => void): void {
+  if (!step.narration.text) return;
+  const claims = findNumberClaims(step.narration.text);
+  if (claims.length === 0) return;
+  const asserted = assertedNumbers(step.own.expect, run.trace, run.cursor);
+  const settings = settingNumbers(step.state, run.trace);
+  for (const c of claims) {
+    if (isCovered(c, asserted) || isCovered(c, settings)) continue;
+    fault(c.line, `the number ${c.text} reads as a claim that no expect on this step asserts: write it as a live value, `
+      + `assert it in expect, or mark it {{ !${c.text} }} if it is not a claim (lessons/README.md, "Claims in the narration")`);
+  }
 }
 
 /** Names in view and highlight must exist in the step's scene and plots. */

@@ -7,11 +7,14 @@
  * numbers the same entry by entry, true/false/text exact equality; a mapping any of
  * below / above (strict), atMost / atLeast, near (+ tol), equals. A bound may also
  * name another value at the cursor, e.g. `x: { near: xRootToLeaf, tol: 1e-12 }`.
+ * Checks over the course of the trace (step norms, never rising, oscillation, the
+ * order of finishing) are in expect-course.ts.
  */
 import type { Comparator, Expect } from './schema';
 import type { LessonTrace } from './trace';
 import type { Path } from './issues';
 import { lookupValue, parseValuePath, showPath } from './values';
+import { checkFinishOrder, checkNonIncreasing, checkOscillation, checkStepNorms } from './expect-course';
 
 export interface ExpectFault {
   readonly path: Path;
@@ -74,23 +77,12 @@ export function checkExpect(expect: Expect | undefined, trace: LessonTrace, curs
   });
   trend('shrinks', expect.shrinks ?? []);
   trend('grows', expect.grows ?? []);
-  (expect.nonIncreasing ?? []).forEach((name, i) => {
-    const path = parseValuePath(name);
-    if (!path) { fail(['nonIncreasing', i], `"${name}" is not a value name`); return; }
-    let last: number | undefined, lastAt = -1, count = 0;
-    for (let k = 0; k <= cursor; k++) {
-      const v = lookupValue(trace, k, path);
-      if (!v.found || typeof v.value !== 'number') continue;
-      count++;
-      // A rise larger than rounding (relative 1e-12) breaks the claim.
-      if (last !== undefined && v.value > last + 1e-12 * Math.max(1, Math.abs(last))) {
-        fail(['nonIncreasing', i], `${name} rose from ${show(last)} (event ${lastAt}) to ${show(v.value)} (event ${k})`);
-        return;
-      }
-      last = v.value; lastAt = k;
-    }
-    if (count === 0) fail(['nonIncreasing', i], `no event up to the cursor has a number ${name}`);
-  });
+  checkNonIncreasing(expect, trace, cursor, fail);
+  if (expect.stepNorm !== undefined || expect.maxStepNorm !== undefined) {
+    if (solveOnly(expect.stepNorm !== undefined ? 'stepNorm' : 'maxStepNorm')) checkStepNorms(expect, trace, cursor, at, fail);
+  }
+  checkOscillation(expect, trace, cursor, at, fail);
+  checkFinishOrder(expect, trace, cursor, fail);
   return faults;
 }
 
@@ -115,9 +107,12 @@ function describeCursor(trace: LessonTrace, cursor: number): string {
 /** A failure message, or undefined when the value at `path` satisfies the comparator. */
 export function compareAt(trace: LessonTrace, cursor: number, path: readonly (string | number)[], c: Comparator): string | undefined {
   const got = lookupValue(trace, cursor, path);
-  const name = showPath(path);
   if (!got.found) return got.reason;
-  const v = got.value;
+  return compareValue(trace, cursor, showPath(path), got.value, c);
+}
+
+/** The same for a value the check computed (‖Δθ‖, …), called `name` in messages; bounds may name values at the cursor. */
+export function compareValue(trace: LessonTrace, cursor: number, name: string, v: unknown, c: Comparator): string | undefined {
   const bound = (b: unknown, what: string): number | number[] | undefined | string => {
     if (typeof b !== 'string') return b as number | number[] | undefined;
     const p = parseValuePath(b);

@@ -41,6 +41,8 @@ export function fromSolverTrace(trace: Trace): LessonTrace {
       status: trace.status, iterations: trace.iterations, solver: trace.solver, options: trace.options,
       dofNames: trace.dofNames, effectorNames: trace.effectorNames, targets: trace.targets, target: trace.targets[0],
       eventCount: trace.events.length,
+      // Every event by index, so a value can name one the cursor has passed: events[1].angle.
+      events: trace.events,
     },
   };
 }

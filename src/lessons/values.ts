@@ -33,8 +33,16 @@ export interface Lookup {
   readonly reason?: string;
 }
 
+/**
+ * The head of a literal's path: `{{ !3 }}` is the text "3" shown as written, an
+ * author's mark that a number in the narration is not a claim (claims.ts). No value
+ * name starts with "!", so a literal never shadows one.
+ */
+export const LITERAL = '!';
+
 /** The value a path names at event `cursor` of the trace. */
 export function lookupValue(trace: LessonTrace, cursor: number, path: ValuePath): Lookup {
+  if (path[0] === LITERAL) return { found: true, value: String(path[1] ?? '') };
   const event = trace.events[cursor] as Record<string, unknown> | undefined;
   const name = path[0] as string;
   let v: unknown;
@@ -81,8 +89,17 @@ export interface LiveRef {
   readonly digits?: number;
 }
 
-/** `theta[2] | deg` → { path: ['theta', 2], filter: 'deg' }; a string says what is wrong. */
+/**
+ * `theta[2] | deg` → { path: ['theta', 2], filter: 'deg' }; `!3` → { path: ['!', '3'] },
+ * a literal shown as written; a string says what is wrong.
+ */
 export function parseLiveRef(text: string): LiveRef | string {
+  const trimmed = text.trim();
+  if (trimmed.startsWith(LITERAL)) {
+    const literal = trimmed.slice(LITERAL.length).trim();
+    if (literal === '') return '"{{ ! }}" marks nothing: write the number after the !, e.g. {{ !3 }}';
+    return { path: [LITERAL, literal] };
+  }
   const [head, ...filters] = text.split('|').map((s) => s.trim());
   const path = parseValuePath(head);
   if (!path) return `"${head}" is not a value name (e.g. error, lambda, theta[2], p[1])`;
