@@ -1,7 +1,8 @@
 /**
  * Lessons: the file format (schema.ts, source.ts, lessons/README.md), parsing with
  * line numbers (parse.ts), inheritance (merge.ts), running a step headless
- * (runner.ts, trace.ts), expectations (expect.ts) and the whole check (check.ts).
+ * (runner.ts, trace.ts), expectations (expect.ts, expect-course.ts), the numbers the
+ * narration claims (claims.ts) and the whole check (check.ts).
  * No DOM and no three.js here; the page's narration renderer is src/ui/lesson.
  */
 export * from './schema';
@@ -15,7 +16,9 @@ export { clipTrace, cursorOf, eulerOrderOf, fkLeafToRootTrace, fkRootToLeafTrace
 export { batchTrace, contestantName, raceTrace, type NamedContestant } from './race-trace';
 export { builtInCharacter, builtInClip, type BuiltInCharacter, type BuiltInClip } from './builtins';
 export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
-export { checkExpect, compareAt, show, type ExpectFault } from './expect';
-export { lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, type LiveFilter, type LiveRef, type Lookup, type ValuePath } from './values';
+export { checkExpect, compareAt, compareValue, show, type ExpectFault } from './expect';
+export { signChanges, stepNormAt } from './expect-course';
+export { assertedNumbers, findNumberClaims, isCovered, parseNumber, settingNumbers, type NumberClaim } from './claims';
+export { lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, LITERAL, type LiveFilter, type LiveRef, type Lookup, type ValuePath } from './values';
 export { checkLesson, type CheckOptions, type CheckResult, type NarrationReport } from './check';
 export { lessonJsonSchema, lessonJsonSchemaText } from './json-schema';
