@@ -7,6 +7,7 @@
  * the shared position x, and holds one mapping per contestant, by name:
  *
  *   lm.error       the error after x units of LM's work (its last event with measure ≤ x)
+ *   lm.theta       its pose there
  *   lm.iteration   its iteration there;  lm.functionEvaluations, lm.jacobianEvaluations so far
  *   lm.done        whether LM had finished by x
  *   lm.status, lm.iterations, lm.finalError, lm.totalFunctionEvaluations, lm.totalJacobianEvaluations
@@ -64,7 +65,7 @@ export function raceTrace(problem: Problem, theta0: Float64Array, contestants: r
       const m = measures[i];
       if (i === 0) { e.theta = Array.from(ev.theta); e.effectors = ev.effectors; }
       e[contestants[i].name] = {
-        kind: entry.kind, error: ev.error, iteration: entry.counts.iteration[k], event: k,
+        kind: entry.kind, error: ev.error, theta: Array.from(ev.theta), iteration: entry.counts.iteration[k], event: k,
         functionEvaluations: entry.counts.functionEvaluations[k], jacobianEvaluations: entry.counts.jacobianEvaluations[k],
         done: x >= m[m.length - 1], status: entry.summary.status, iterations: entry.summary.iterations,
         finalError: entry.summary.finalError, totalFunctionEvaluations: entry.summary.functionEvaluations,
