@@ -52,7 +52,9 @@ export function checkLesson(text: string, file: string, options: CheckOptions = 
     if (!run) continue;
     checkNames(step, run, fault);
     for (const f of checkExpect(step.own.expect, run.trace, run.cursor)) fault(f.path, f.message);
-    checkClaims(step, run, (line, message) => issues.push({ file, line: step.narration.line + line, path: ['narration'], message }));
+    checkClaims(step, run, (line, message) => {
+      issues.push({ file, line: step.narration.line + line, path: ['narration'], message });
+    });
     if (options.inspectNarration && step.narration.text) {
       const report = options.inspectNarration(step.narration.text, budget);
       const at = (line: number) => step.narration.line + line;
@@ -80,8 +82,9 @@ function checkClaims(step: LessonStep, run: StepRun, fault: (line: number, messa
   const settings = settingNumbers(step.state, run.trace);
   for (const c of claims) {
     if (isCovered(c, asserted) || isCovered(c, settings)) continue;
-    fault(c.line, `the number ${c.text} reads as a claim that no expect on this step asserts: write it as a live value, `
-      + `assert it in expect, or mark it {{ !${c.text} }} if it is not a claim (lessons/README.md, "Claims in the narration")`);
+    fault(c.line, `the number ${c.text} reads as a claim that no expect on this step asserts: `
+      + `write it as a live value, assert it in expect, or mark it {{ !${c.text} }} if it is not a claim `
+      + '(lessons/README.md, "Claims in the narration")');
   }
 }
 

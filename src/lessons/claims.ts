@@ -35,10 +35,11 @@ export interface NumberClaim {
   readonly line: number;
 }
 
-const LABELS = 'steps?|lessons?|lectures?|figures?|fig\\.|equations?|eqs?\\.|sections?|§|chapters?|slides?|pages?|parts?'
-  + '|items?|frames?|joints?|bones?|rows?|columns?|entries|entry|index|lines?|events?|trials?|#';
+const LABELS = 'steps?|lessons?|lectures?|figures?|fig\\.|equations?|eqs?\\.|sections?|§|chapters?|slides?|pages?'
+  + '|parts?|items?|frames?|joints?|bones?|rows?|columns?|entries|entry|index|lines?|events?|trials?|#';
 /** A label word and any list of numbers after it, right before the number. */
-const LABEL_BEFORE = new RegExp(`(?:^|[^\\p{L}])(?:${LABELS})\\s*(?:\\d+\\s*(?:,|and|or|to|–|-|through)\\s*)*$`, 'iu');
+const LABEL_BEFORE = new RegExp(
+  String.raw`(?:^|[^\p{L}])(?:${LABELS})\s*(?:\d+\s*(?:,|and|or|to|–|-|through)\s*)*$`, 'iu');
 const SUPER = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 
 interface Segment { readonly start: number; readonly end: number; readonly math: boolean }
@@ -102,7 +103,10 @@ function segments(s: string): Segment[] {
     }
     if (c === '$') {
       const end = mathEnd(s, i);
-      if (end) { i = cut(i, end.close, end.close + end.open, { start: i + end.open, end: end.close, math: true }); continue; }
+      if (end) {
+        i = cut(i, end.close, end.close + end.open, { start: i + end.open, end: end.close, math: true });
+        continue;
+      }
     }
     i++;
   }
@@ -128,7 +132,13 @@ function mathEnd(s: string, i: number): { close: number; open: number } | undefi
 
 interface Found extends Omit<NumberClaim, 'line'> { readonly at: number }
 
-const PROSE_NUMBER = /[-−]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?(?:[eE][-+−]?\d+|\s?[×x]\s?10[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+|[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?/gu;
+/** A superscript exponent, ⁻⁶. */
+const SUP_EXP = '[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+';
+/** 12, 0.5, 1,000, 5.2e-10, 2×10⁻⁴, 10⁻⁶, with a sign. */
+const PROSE_NUMBER = new RegExp(
+  String.raw`[-−]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?(?:[eE][-+−]?\d+|\s?[×x]\s?10${SUP_EXP}|${SUP_EXP})?`, 'gu');
+const PARSED_NUMBER = new RegExp(
+  String.raw`^(-?)(\d+)(?:\.(\d+))?(?:[eE]([-+]?\d+)|\s?[×x]\s?10(${SUP_EXP})|(${SUP_EXP}))?$`, 'u');
 
 function proseNumbers(text: string, seg: Segment): Found[] {
   const out: Found[] = [];
@@ -149,7 +159,8 @@ function proseNumbers(text: string, seg: Segment): Found[] {
     if (isYear(raw, text, at)) continue;
     const parsed = parseNumber(raw);
     if (!parsed) continue;
-    out.push({ ...parsed, text: raw + unitText(text.slice(at + raw.length, at + raw.length + 12)), unit: unitOf(text.slice(at + raw.length)), at });
+    const tail = text.slice(at + raw.length, at + raw.length + 12);
+    out.push({ ...parsed, text: raw + unitText(tail), unit: unitOf(tail), at });
   }
   return out;
 }
@@ -160,15 +171,19 @@ function isYear(raw: string, text: string, at: number): boolean {
   return /\($/.test(before) || /^\)/.test(text.slice(at + 4)) || /(?:\bin|\bsince|\p{Lu}\p{Ll}+)\s$/u.test(before);
 }
 
-const unitOf = (after: string): NumberClaim['unit'] => (/^\s?(°|\^\\circ|\^\{\\circ\})/.test(after) ? 'deg' : /^\s?(\\?%|per ?cent)/.test(after) ? 'percent' : '');
+function unitOf(after: string): NumberClaim['unit'] {
+  if (/^\s?(°|\^\\circ|\^\{\\circ\})/.test(after)) return 'deg';
+  return /^\s?(\\?%|per ?cent)/.test(after) ? 'percent' : '';
+}
 const unitText = (after: string) => /^\s?(°|%)/.exec(after)?.[0].trim() ?? '';
 
 /** `12`, `0.5`, `1,000`, `5.2e-10`, `2×10⁻⁴`, `10⁻⁶` → its value and half a unit of its last digit. */
 export function parseNumber(raw: string): { value: number; halfUlp: number } | undefined {
   const s = raw.replace(/−/g, '-').replace(/,/g, '');
-  const m = /^(-?)(\d+)(?:\.(\d+))?(?:[eE]([-+]?\d+)|\s?[×x]\s?10([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))?$/u.exec(s);
+  const m = PARSED_NUMBER.exec(s);
   if (!m) return undefined;
-  const fromSuper = (t: string) => Number([...t].map((c) => (c === '⁻' ? '-' : c === '⁺' ? '' : String(SUPER.indexOf(c)))).join(''));
+  const digit = (c: string) => (c === '⁻' ? '-' : c === '⁺' ? '' : String(SUPER.indexOf(c)));
+  const fromSuper = (t: string) => Number([...t].map(digit).join(''));
   const decimals = m[3]?.length ?? 0;
   let mantissa = `${m[1]}${m[2]}${m[3] ? `.${m[3]}` : ''}`;
   let exp = 0;
@@ -184,18 +199,28 @@ export function parseNumber(raw: string): { value: number; halfUlp: number } | u
   return { value: Number(`${mantissa}e${exp}`), halfUlp: 0.5 * 10 ** (exp - decimals) };
 }
 
+/** A number in TeX: 10^{-8}, 0.5, 3 \times 10^{-4}; then a unit, ° or %. */
+const TEX_NUMBER = String.raw`10\^\{?-?\d+\}?|-?\s*\d+(?:\.\d+)?(?:\s*\\times\s*10\^\{?-?\d+\}?)?`;
+const TEX_UNIT = String.raw`(\^\\circ|\^\{\\circ\}|°|\\%)?`;
+const TEX_ONLY_NUMBER = new RegExp(String.raw`^\s*(${TEX_NUMBER})\s*${TEX_UNIT}\s*$`);
+/** The number after ≈ (\approx, \sim), past thin spaces. */
+const TEX_APPROX = new RegExp(
+  String.raw`(?:\\approx|≈|\\sim)\s*(?:\\[,;:!]\s*)*(${TEX_NUMBER})(?![\d.^])\s*${TEX_UNIT}`, 'g');
+
 /** Numbers in maths: a formula that is only a number, and the number after ≈. */
 function mathNumbers(tex: string): Found[] {
   const t = tex.replace(/\{\{[^{}]*\}\}/g, ' ');
   const out: Found[] = [];
-  const only = /^\s*(-?\s*\d+(?:\.\d+)?(?:\s*\\times\s*10\^\{?-?\d+\}?)?|10\^\{?-?\d+\}?)\s*(\^\\circ|\^\{\\circ\}|°|\\%)?\s*$/.exec(t);
+  const only = TEX_ONLY_NUMBER.exec(t);
   const add = (num: string, unit: string | undefined) => {
     const parsed = parseTexNumber(num);
-    if (parsed) out.push({ ...parsed, text: num.trim() + (unit ? (unit === '\\%' ? '%' : '°') : ''), unit: !unit ? '' : unit === '\\%' ? 'percent' : 'deg', at: 0 });
+    if (!parsed) return;
+    const percent = unit === '\\%';
+    const kind: NumberClaim['unit'] = !unit ? '' : percent ? 'percent' : 'deg';
+    out.push({ ...parsed, text: num.trim() + (unit ? (percent ? '%' : '°') : ''), unit: kind, at: 0 });
   };
   if (only) { add(only[1], only[2]); return out; }
-  const approx = /(?:\\approx|≈|\\sim)\s*(?:\\[,;:!]\s*)*(10\^\{?-?\d+\}?|-?\s*\d+(?:\.\d+)?(?:\s*\\times\s*10\^\{?-?\d+\}?)?)(?![\d.^])\s*(\^\\circ|\^\{\\circ\}|°|\\%)?/g;
-  for (const m of t.matchAll(approx)) add(m[1], m[2]);
+  for (const m of t.matchAll(TEX_APPROX)) add(m[1], m[2]);
   return out;
 }
 

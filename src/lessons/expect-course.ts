@@ -106,7 +106,8 @@ function countedEvents(trace: LessonTrace, cursor: number): number[] {
 type Sample = number | readonly number[];
 
 function isSample(v: unknown): v is Sample {
-  return (typeof v === 'number' && Number.isFinite(v)) || (Array.isArray(v) && v.length > 0 && v.every((x) => typeof x === 'number' && Number.isFinite(x)));
+  const finite = (x: unknown) => typeof x === 'number' && Number.isFinite(x);
+  return finite(v) || (Array.isArray(v) && v.length > 0 && v.every(finite));
 }
 
 function minus(a: Sample, b: Sample): Sample | undefined {
@@ -163,8 +164,13 @@ export function checkOscillation(expect: Expect, trace: LessonTrace, cursor: num
   const n = signChanges(trace, cursor, o.value, o.of);
   if (typeof n === 'string') { fail(['oscillation', 'value'], n); return; }
   const what = o.of === 'change' ? `the changes of ${o.value}` : o.value;
-  if (o.atLeast !== undefined && n < o.atLeast) fail(['oscillation', 'atLeast'], `${what} changed sign ${n} times up to the cursor, expected at least ${o.atLeast} (${at})`);
-  if (o.atMost !== undefined && n > o.atMost) fail(['oscillation', 'atMost'], `${what} changed sign ${n} times up to the cursor, expected at most ${o.atMost} (${at})`);
+  const found = `${what} changed sign ${n} times up to the cursor`;
+  if (o.atLeast !== undefined && n < o.atLeast) {
+    fail(['oscillation', 'atLeast'], `${found}, expected at least ${o.atLeast} (${at})`);
+  }
+  if (o.atMost !== undefined && n > o.atMost) {
+    fail(['oscillation', 'atMost'], `${found}, expected at most ${o.atMost} (${at})`);
+  }
 }
 
 /** Where each contestant finishes: a race position on its axis, or a batch's mean iterations. */
@@ -190,7 +196,10 @@ export function checkFinishOrder(expect: Expect, trace: LessonTrace, cursor: num
   const groups = order.map((g) => (typeof g === 'string' ? [g] : g));
   for (let i = 0; i < groups.length; i++) {
     const unknown = groups[i].find((n) => !names.includes(n));
-    if (unknown !== undefined) { fail(['finishOrder', i], `"${unknown}" is not a contestant (they are ${names.join(', ')})`); return; }
+    if (unknown !== undefined) {
+      fail(['finishOrder', i], `"${unknown}" is not a contestant (they are ${names.join(', ')})`);
+      return;
+    }
   }
   const unit = trace.kind === 'batch' ? 'mean iterations' : `${String(trace.summary.align)} position`;
   const place = (n: string) => `${n} (${unit} ${show(finishOf(trace, cursor, n))})`;

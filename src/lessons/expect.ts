@@ -79,7 +79,8 @@ export function checkExpect(expect: Expect | undefined, trace: LessonTrace, curs
   trend('grows', expect.grows ?? []);
   checkNonIncreasing(expect, trace, cursor, fail);
   if (expect.stepNorm !== undefined || expect.maxStepNorm !== undefined) {
-    if (solveOnly(expect.stepNorm !== undefined ? 'stepNorm' : 'maxStepNorm')) checkStepNorms(expect, trace, cursor, at, fail);
+    const key = expect.stepNorm !== undefined ? 'stepNorm' : 'maxStepNorm';
+    if (solveOnly(key)) checkStepNorms(expect, trace, cursor, at, fail);
   }
   checkOscillation(expect, trace, cursor, at, fail);
   checkFinishOrder(expect, trace, cursor, fail);
@@ -111,8 +112,10 @@ export function compareAt(trace: LessonTrace, cursor: number, path: readonly (st
   return compareValue(trace, cursor, showPath(path), got.value, c);
 }
 
-/** The same for a value the check computed (‖Δθ‖, …), called `name` in messages; bounds may name values at the cursor. */
-export function compareValue(trace: LessonTrace, cursor: number, name: string, v: unknown, c: Comparator): string | undefined {
+/** The same for a value the check computed (‖Δθ‖, …), `name` in messages; a bound may name a value. */
+export function compareValue(
+  trace: LessonTrace, cursor: number, name: string, v: unknown, c: Comparator,
+): string | undefined {
   const bound = (b: unknown, what: string): number | number[] | undefined | string => {
     if (typeof b !== 'string') return b as number | number[] | undefined;
     const p = parseValuePath(b);

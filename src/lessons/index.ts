@@ -19,6 +19,9 @@ export { runStep, type RunOptions, type SolverLookup, type StepRun } from './run
 export { checkExpect, compareAt, compareValue, show, type ExpectFault } from './expect';
 export { signChanges, stepNormAt } from './expect-course';
 export { assertedNumbers, findNumberClaims, isCovered, parseNumber, settingNumbers, type NumberClaim } from './claims';
-export { lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, LITERAL, type LiveFilter, type LiveRef, type Lookup, type ValuePath } from './values';
+export {
+  lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, LITERAL,
+  type LiveFilter, type LiveRef, type Lookup, type ValuePath,
+} from './values';
 export { checkLesson, type CheckOptions, type CheckResult, type NarrationReport } from './check';
 export { lessonJsonSchema, lessonJsonSchemaText } from './json-schema';

@@ -227,21 +227,26 @@ export const ExpectSchema = z.strictObject({
     over: oneOf(['cursor', 'solve'], 'span').default('cursor')
       .describe('cursor: from the start to the cursor; solve: the whole trace, whatever the cursor.'),
   })], { error: () => 'expected a value name or { value, over: cursor | solve }' })).optional()
-    .describe('Values that never rise: a name (from the start to the cursor) or { value, over: solve } (the whole trace).'),
+    .describe('Values that never rise: a name (from the start to the cursor) or { value, over: solve } '
+      + '(the whole trace).'),
   stepNorm: ComparatorSchema.optional()
-    .describe('‖Δθ‖ of the step at the cursor: its dTheta (the step the method computed), else θ minus θ at the event before.'),
-  maxStepNorm: ComparatorSchema.optional().describe('The largest ‖Δθ‖ of the steps from the start to the cursor.'),
+    .describe('‖Δθ‖ of the step at the cursor: its dTheta (the step the method computed), '
+      + 'else θ minus θ at the event before.'),
+  maxStepNorm: ComparatorSchema.optional()
+    .describe('The largest ‖Δθ‖ of the steps from the start to the cursor.'),
   oscillation: z.strictObject({
     value: z.string().min(1).describe('A number or list of numbers at the events, e.g. error, dTheta[0], theta.'),
     of: oneOf(['value', 'change'], 'oscillation basis').default('value')
       .describe('value: sign changes of the value itself; change: of its successive differences.'),
     atLeast: z.number().int().nonnegative().optional(),
     atMost: z.number().int().nonnegative().optional(),
-  }).optional().describe('Sign changes between successive iterations (for a list: successive ones with a negative dot product).'),
+  }).optional()
+    .describe('Sign changes between successive iterations (for a list: successive ones with a negative dot product).'),
   finishOrder: z.array(z.union([z.string().min(1), z.array(z.string().min(1)).min(1)]), {
     error: () => 'expected a list of contestant names (a list of names inside it is a group, in any order)',
   }).min(2, { message: 'an order needs at least two contestants' }).optional()
-    .describe('Race or batch: the contestants in the order they finish, each strictly before the next; a nested list is a group.'),
+    .describe('Race or batch: the contestants in the order they finish, each strictly before the next; '
+      + 'a nested list is a group.'),
 });
 
 // ---- A step and the lesson ------------------------------------------------------

@@ -156,11 +156,13 @@ describe('lookupValue', () => {
 
   it('names an event the cursor has passed through a solve\'s events, and a race contestant\'s pose', () => {
     const [solve, race] = steps(
-      'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [0, 90]\ntarget: [1.5, 0.5, 0]\nsolver: { kind: ccd }\nrun: { count: end }',
+      'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [0, 90]\ntarget: [1.5, 0.5, 0]\n'
+        + 'solver: { kind: ccd }\nrun: { count: end }',
       'race: { solvers: [{ kind: ccd }, { kind: lm }] }\nrun: { trace: race, count: 1 }',
     );
     const s = runStep(solve, { solvers: lessonSolver });
-    expect(lookupValue(s.trace, s.cursor, ['events', 0, 'error'])).toEqual({ found: true, value: s.trace.events[0].error });
+    const first = s.trace.events[0].error;
+    expect(lookupValue(s.trace, s.cursor, ['events', 0, 'error'])).toEqual({ found: true, value: first });
     const r = runStep(race, { solvers: lessonSolver });
     const lm = r.trace.events[1].lm as { theta: number[] };
     expect(lookupValue(r.trace, 1, ['lm', 'theta'])).toEqual({ found: true, value: lm.theta });
