@@ -25,7 +25,7 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishShort, finishStopped, IterativeWorkspace, isStationary,
   isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
@@ -146,12 +146,12 @@ function step(s: GdState, sink?: EventSink): void {
     updateJacobian(s);
     s.increases = s.error > errorBefore ? s.increases + 1 : 0;
     if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
-    else if (s.increases >= o.divergeAfter) finish(s, 'diverged', `the error rose ${s.increases} iterations in a row: α = ${alpha} is too large`);
+    else if (s.increases >= o.divergeAfter) finishShort(s, 'diverged', `the error rose ${s.increases} iterations in a row: α = ${alpha} is too large`);
     else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
     else if (isTinyStep(s)) finishStopped(s, 'the step α‖Jᵀr‖ is negligible');
   } else {
     s.dTheta.fill(0);
-    if (o.lineSearch === 'none') finish(s, 'diverged', 'the step gave a non-finite error');
+    if (o.lineSearch === 'none') finishShort(s, 'diverged', 'the step gave a non-finite error');
     else finishStopped(s, `the line search found no sufficient decrease in ${o.maxEvaluations} evaluations (down to α = ${(alpha / o.backtrack).toExponential(2)})`);
   }
   endIteration(s);

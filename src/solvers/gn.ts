@@ -15,8 +15,9 @@
  * it does to the error. It ends 'diverged' when the error has risen divergeAfter
  * iterations in a row (default 5), has not improved on its best for noProgressAfter
  * iterations (default 20: it oscillates, as at an unreachable target), or a step is
- * longer than maxStep (default 1e6 rad),
- * 'stalled'/'unreachable' when the gradient or the step vanishes at a positive error.
+ * longer than maxStep (default 1e6 rad), and 'stalled' when the gradient or the step
+ * vanishes at a positive error; either becomes 'unreachable' (with the nearest point)
+ * when the target is out of the path's reach, the oscillation kept in the reason.
  *
  * Option pseudoinverse: 'left' or 'right' forces that formula whatever the shape of J
  * (a lesson comparing the two). The forced inverse exists only when J has full rank in
@@ -36,7 +37,7 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishShort, finishStopped, IterativeWorkspace, isStationary,
   isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import {
@@ -274,7 +275,7 @@ function step(s: GnState, sink?: EventSink): void {
   } : null;
   if (!Number.isFinite(stepNorm) || stepNorm > o.maxStep) {
     s.dTheta.fill(0);
-    finish(s, 'diverged', `the Gauss–Newton step is ${Number.isFinite(stepNorm) ? stepNorm.toExponential(2) : 'not finite'} long (cond(J) = ${s.cond.toExponential(2)}): J is near singular`);
+    finishShort(s, 'diverged', `the Gauss–Newton step is ${Number.isFinite(stepNorm) ? stepNorm.toExponential(2) : 'not finite'} long (cond(J) = ${s.cond.toExponential(2)}): J is near singular`);
   } else {
     evaluateTrial(s);
     acceptTrial(s);
@@ -283,9 +284,9 @@ function step(s: GnState, sink?: EventSink): void {
     if (s.error < s.bestError) { s.bestError = s.error; s.sinceBest = 0; } else s.sinceBest++;
     if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
     else if (s.increases >= o.divergeAfter) {
-      finish(s, 'diverged', `the error rose ${s.increases} iterations in a row (last cond(J) = ${s.cond.toExponential(2)}, σ_min = ${s.sigmaMin.toExponential(2)})`);
+      finishShort(s, 'diverged', `the error rose ${s.increases} iterations in a row (last cond(J) = ${s.cond.toExponential(2)}, σ_min = ${s.sigmaMin.toExponential(2)})`);
     } else if (s.sinceBest >= o.noProgressAfter) {
-      finish(s, 'diverged', `no progress in ${s.sinceBest} iterations: the error oscillates around ${s.error.toPrecision(3)} (best ${s.bestError.toPrecision(3)}); undamped steps overshoot where J is near singular`);
+      finishShort(s, 'diverged', `no progress in ${s.sinceBest} iterations: the error oscillates around ${s.error.toPrecision(3)} (best ${s.bestError.toPrecision(3)}); undamped steps overshoot where J is near singular`);
     } else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
     else if (isTinyStep(s)) finishStopped(s, s.singular ? `J is singular (σ_min = ${s.sigmaMin.toExponential(2)}) and the step left is negligible` : 'the step ‖Δθ‖ is negligible');
   }

@@ -365,11 +365,13 @@ export function isTinyStepOf(s: IterativeState, dThetaNorm: number, theta2: numb
 }
 
 /**
- * Ends a solve that stopped short of the target with `status` (stalled, or out of
- * iterations): 'unreachable' instead when some target lies outside its path's
- * workspace (outcome.ts); s.nearest is then the nearest reachable point.
+ * Ends a solve that stopped short of the target with `status` (stalled, diverged, or
+ * out of iterations): 'unreachable' instead when some target lies outside its path's
+ * workspace (outcome.ts), with the method's own reason kept before the reach's;
+ * s.nearest is then the nearest reachable point. So every solver says 'unreachable'
+ * for a target out of reach, however its iterations went.
  */
-export function finishShort(s: IterativeState, status: 'stalled' | 'max-iterations', why: string): void {
+export function finishShort(s: IterativeState, status: 'stalled' | 'diverged' | 'max-iterations', why: string): void {
   const { problem } = s;
   if (s.reachLinks === null || s.reachGeneration !== s.startGeneration) {
     // At the start point: a path's links and centre do not depend on where the solve stopped.

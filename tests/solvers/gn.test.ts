@@ -86,7 +86,7 @@ describe('gn', () => {
     const first = trace.events.find((e) => e.type === 'gn-iteration')!;
     expect(first.singular).toBe(true);
     expect(first.pseudoinverse).toBe('truncated-svd');
-    expect(trace.status).toBe('diverged');
+    expect(trace.status).toBe('unreachable');
     expect(JSON.stringify(trace)).not.toMatch(/NaN|Infinity|null/);
     for (const e of trace.events) expect(Number.isFinite(e.error)).toBe(true);
   });
@@ -103,12 +103,15 @@ describe('gn', () => {
     expect(Array.from(res.theta)).toEqual([0, 1e-6, 0]);
   });
 
-  it('ends "diverged" when it oscillates without progress at an unreachable target', () => {
+  it('ends "unreachable" at an unreachable target where it oscillates without progress, saying so', () => {
     const problem = createProblem({ skeleton: ballChain(3), effectors: [{ joint: 'end', target: [5, 0.5, 0] }] });
     const st = gn.init(problem, restPose(problem.skeleton), { maxIterations: 100 });
     const res = solve(gn, problem, restPose(problem.skeleton), {}, st);
-    expect(res.status).toBe('diverged');
-    expect(st.reason).toMatch(/no progress in 20 iterations/);
+    expect(res.status).toBe('unreachable');
+    expect(st.reason).toMatch(/^no progress in 20 iterations: the error oscillates/);
+    // The chain's reach is 3 along the target's direction: the nearest point is 3 t̂.
+    const t = Math.hypot(5, 0.5);
+    expect(st.nearest).toBeCloseToArray([(3 * 5) / t, (3 * 0.5) / t, 0], 1e-9);
   });
 
   it('converges on 3-DOF ball chains from a bent start for targets inside the reach', () => {

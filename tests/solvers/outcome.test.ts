@@ -107,9 +107,13 @@ describe('unreachable', () => {
     expect(res.error).toBeCloseTo(reach.distance - reach.outer, 6);
   });
 
-  it('is not what gn says there: its undamped steps diverge at the singular stretched arm (lesson 10)', () => {
-    const res = solve(gn, problem(), Float64Array.from(theta0));
-    expect(res.status).toBe('diverged');
+  it('is what gn says there too, its reason keeping how its undamped steps went (lesson 10)', () => {
+    const p = problem();
+    const st = gn.init(p, Float64Array.from(theta0));
+    const res = solve(gn, p, Float64Array.from(theta0), {}, st);
+    expect(res.status).toBe('unreachable');
+    expect(st.nearest).toBeCloseToArray(reachability(problem(), theta0).nearest, 1e-9);
+    expect(st.reason).toMatch(/no progress in \d+ iterations|the error rose|step is .* long/);
   });
 
   it('is said for a pinned base too, with the nearest point, by every solver that takes one', () => {
@@ -117,7 +121,7 @@ describe('unreachable', () => {
     const effectors = [{ joint: 'rWrist', target }];
     const planted = () => createProblem({ skeleton: clip.skeleton, base: 'lToeJoint_end', effectors });
     const near = reachability(planted(), theta0).nearest;
-    for (const kind of SOLVER_KINDS.filter((k) => getSolver(k).pinnedBase && k !== 'gn')) {
+    for (const kind of SOLVER_KINDS.filter((k) => getSolver(k).pinnedBase)) {
       const res = solveKeeping(kind, planted(), theta0, { maxIterations: 2000 });
       expect(res.status, kind).toBe('unreachable');
       expect(res.nearest, kind).toBeCloseToArray(near, 1e-9);
