@@ -23,7 +23,7 @@ import type { Comparator, Expect } from './schema';
 import type { LessonTrace } from './trace';
 import type { Path } from './issues';
 import { lookupValue, parseValuePath } from './values';
-import { compareValue, show } from './expect';
+import { compareValue, show } from './expect-compare';
 
 type Fail = (path: Path, message: string) => void;
 

@@ -16,7 +16,8 @@ export { clipTrace, cursorOf, eulerOrderOf, fkLeafToRootTrace, fkRootToLeafTrace
 export { batchTrace, contestantName, raceTrace, type NamedContestant } from './race-trace';
 export { builtInCharacter, builtInClip, type BuiltInCharacter, type BuiltInClip } from './builtins';
 export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
-export { checkExpect, compareAt, compareValue, show, type ExpectFault } from './expect';
+export { checkExpect, type ExpectFault } from './expect';
+export { compareAt, compareValue, show } from './expect-compare';
 export { signChanges, stepNormAt } from './expect-course';
 export { assertedNumbers, findNumberClaims, isCovered, parseNumber, settingNumbers, type NumberClaim } from './claims';
 export {

@@ -100,7 +100,7 @@ function record_(state: StepState, options: RunOptions): StepRun {
 function solverFor(kind: SolverKind, opts: Record<string, unknown>, at: Path, options: RunOptions): Solver {
   const solver = options.solvers?.(kind);
   if (!solver) throw new StateError([...at, 'kind'], `the ${kind} solver is not available in this build`);
-  const known = Object.keys(solver.defaults());
+  const known = [...Object.keys(solver.defaults()), ...(solver.optionalOptions ?? [])];
   for (const name of Object.keys(opts)) {
     if (!known.includes(name)) throw new StateError([...at, name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
   }

@@ -303,6 +303,7 @@ export const gn: ResettableSolver<GnOptions, GnState> = {
   kind: 'gn',
   // Required<GnOptions> by the Solver interface; pseudoinverse is absent unless given (see the header).
   defaults: (options?: GnOptions) => resolve(options) as Required<GnOptions>,
+  optionalOptions: ['pseudoinverse'],
   init,
   step,
   reset,

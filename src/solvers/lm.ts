@@ -138,6 +138,7 @@ export const lm: ResettableSolver<LmOptions, LmState> = {
   kind: 'lm',
   // Required<LmOptions> by the Solver interface; rotations is absent unless given (see the header).
   defaults: (options?: LmOptions) => resolve(options) as Required<LmOptions>,
+  optionalOptions: ['rotations'],
   init,
   step,
   reset,

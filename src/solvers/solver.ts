@@ -34,6 +34,8 @@ export interface Solver<O extends CommonOptions = CommonOptions, S extends Solve
   readonly kind: SolverKind;
   /** The options after defaults, for the trace and the UI. */
   defaults(options?: O): Required<O>;
+  /** Options that have no default and so are absent from defaults() unless given. */
+  readonly optionalOptions?: readonly string[];
   init(problem: Problem, theta0: ArrayLike<number>, options?: O): S;
   /** One iteration in place; sets state.status when the solve has ended. */
   step(state: S, sink?: EventSink): void;

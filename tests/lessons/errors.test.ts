@@ -53,7 +53,7 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
     "resolve-faults.md:47: pose.elbow.Yrotation: unknown DOF \"elbow.Yrotation\" (expected one of shoulder.Zrotation, elbow.Zrotation)",
     "resolve-faults.md:55: target: missing: a solve step needs a target [x, y, z] (or effectors)",
     "resolve-faults.md:66: effector.joint: unknown joint \"hnd\" (expected one of shoulder, elbow, hand)",
-    "resolve-faults.md:75: solver.lamda0: unknown option for lm (expected one of maxIterations, tolerance, jacobian, fdStep, fdMode, gradientTolerance, stepTolerance, lambda0, tau, scaling, form, update, rhoAccept, rhoLow, rhoHigh, lambdaUp, lambdaDown, mu0, muShrink, muGrow, maxTrials, secularTolerance, maxSecularIterations)",
+    "resolve-faults.md:75: solver.lamda0: unknown option for lm (expected one of maxIterations, tolerance, jacobian, fdStep, fdMode, gradientTolerance, stepTolerance, lambda0, tau, scaling, form, update, rhoAccept, rhoLow, rhoHigh, lambdaUp, lambdaDown, mu0, muShrink, muGrow, maxTrials, secularTolerance, maxSecularIterations, rotations)",
     "resolve-faults.md:84: run.granularity: no \"ccd-joint\" events in this lm trace (expected iteration, event, or one of its event types: start, lm-trial, end)",
     "resolve-faults.md:93: highlight.objects[1]: unknown object \"wrist\" (expected a joint, shoulder, elbow, hand, or one of target, effector, base, workspace, origin)",
     "resolve-faults.md:93: highlight.series[0]: \"rho\" is not plotted in this step (view.plots: none)",

@@ -98,6 +98,18 @@ describe('runStep', () => {
     expect(ra.problem!.n).toBe(2);
   });
 
+  it('passes the options that have no default: GN\'s pseudoinverse and LM\'s rotations', () => {
+    const arm = 'scene: { chain: { bones: [{ length: 1 }, { length: 1 }, { length: 1 }] } }\npose: [20, 20, 20]\ntarget: [1, 1, 0]';
+    const [gnRight, lmLocal] = steps(
+      `${arm}\nsolver: { kind: gn, pseudoinverse: right }\nrun: { count: 1 }`,
+      `${arm}\nsolver: { kind: lm, rotations: euler }\nrun: { count: end }`,
+    );
+    const events = runStep(gnRight, { solvers: lessonSolver }).trace.events;
+    const first = events.find((e) => e.type === 'gn-iteration');
+    expect(first?.pseudoinverse).toBe('right');
+    expect(runStep(lmLocal, { solvers: lessonSolver }).trace.summary.status).toBe('converged');
+  });
+
   it('converts the pose from degrees, and a stretch DOF in metres', () => {
     const [s] = steps('scene: { chain: { bones: [{ length: 1, stretch: [0, 1] }, { length: 1 }] } }\npose: { joint0.Zrotation: 90, joint1.stretch: 0.5 }\nrun: { trace: fk }');
     const r = runStep(s);
