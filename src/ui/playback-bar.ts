@@ -25,6 +25,19 @@ export interface PlaybackModel {
   hasFinerEvents(): boolean;
   /** What a finer event is called for this method: "joint", "trial", "evaluation", "phase". */
   eventName(): string;
+  /** Moves `delta` stops itself (a looping clip wraps round); without it the bar seeks position + delta, clamped. */
+  step?(delta: number): void;
+}
+
+export interface PlaybackBarOptions {
+  /** The toolbar's accessible name (default: the recorded solve's playback). */
+  readonly label?: string;
+  /** The scrubber's accessible name (default 'Trace position'). */
+  readonly scrubLabel?: string;
+  /** The speeds offered (default 0.25× … 8×). */
+  readonly speeds?: readonly number[];
+  /** Whether the bar offers "step by" (default true; a clip has frames only). */
+  readonly granularity?: boolean;
 }
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
@@ -59,11 +72,14 @@ export class PlaybackBar {
   private readonly granSel = document.createElement('select');
   private readonly onKey: (e: KeyboardEvent) => void;
 
-  constructor(private readonly model: PlaybackModel, private readonly keyTarget: HTMLElement | Document = document) {
+  constructor(
+    private readonly model: PlaybackModel, private readonly keyTarget: HTMLElement | Document = document,
+    options: PlaybackBarOptions = {},
+  ) {
     const el = this.element;
     el.className = 'playbar';
     el.setAttribute('role', 'toolbar');
-    el.setAttribute('aria-label', 'Playback of the recorded solve');
+    el.setAttribute('aria-label', options.label ?? 'Playback of the recorded solve');
     const start = button('start', 'Jump to the start (Home)', 'start');
     const back = button('back', 'Step back (←)', 'back');
     this.playBtn = button('play', 'Play / pause (space)', 'play');
@@ -78,14 +94,14 @@ export class PlaybackBar {
     this.scrub.type = 'range';
     this.scrub.min = '0';
     this.scrub.step = '1';
-    this.scrub.setAttribute('aria-label', 'Trace position');
+    this.scrub.setAttribute('aria-label', options.scrubLabel ?? 'Trace position');
     this.scrub.addEventListener('input', () => this.go(Number(this.scrub.value)));
     this.pos.className = 'pos';
     this.pos.setAttribute('aria-live', 'polite');
 
     const speedLabel = document.createElement('label');
     speedLabel.append('speed');
-    for (const s of SPEEDS) this.speedSel.add(new Option(`${s}×`, String(s)));
+    for (const s of options.speeds ?? SPEEDS) this.speedSel.add(new Option(`${s}×`, String(s)));
     this.speedSel.value = String(model.speed());
     this.speedSel.addEventListener('change', () => model.setSpeed(Number(this.speedSel.value)));
     speedLabel.appendChild(this.speedSel);
@@ -98,7 +114,8 @@ export class PlaybackBar {
       this.refresh();
     });
     granLabel.appendChild(this.granSel);
-    el.append(start, back, this.playBtn, fwd, end, this.scrub, this.pos, speedLabel, granLabel);
+    el.append(start, back, this.playBtn, fwd, end, this.scrub, this.pos, speedLabel);
+    if (options.granularity ?? true) el.append(granLabel);
 
     this.onKey = (e: KeyboardEvent) => {
       const t = e.target as HTMLElement | null;
@@ -126,7 +143,11 @@ export class PlaybackBar {
   }
 
   private step(d: number): void {
-    this.go(this.model.position() + d);
+    const m = this.model;
+    if (!m.step) { this.go(m.position() + d); return; }
+    m.setPlaying(false);
+    m.step(d);
+    this.refresh();
   }
 
   private togglePlay(): void {

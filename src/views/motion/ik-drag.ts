@@ -1,0 +1,115 @@
+/**
+ * Editing a frame by dragging the handle: a drag starts an IK session on the paused
+ * frame (effector, base and pins from the IK panel), each move solves and draws the
+ * pose, and the release commits the frame as one undoable edit. "Apply to range"
+ * then replaces that edit by the same edit blended over a range of frames.
+ */
+import { forwardKinematics } from '../../kinematics/fk';
+import { blendEditIntoRange, rangeSpan } from '../../motion/blend';
+import { IkSession } from '../../motion/character-ik';
+import { frameView } from '../../motion/motion';
+import type { MotionScene } from '../../scene/motion/motion-scene';
+import { methodLabels } from '../../explain/method-colors';
+import type { ClipDocument } from './clip-document';
+import { messageOf } from './fields';
+import type { IkPanel } from './ik-panel';
+
+export interface DragHost {
+  /** Pauses playback and returns the whole frame it rests on. */
+  pauseAt(): number;
+  /** A pose was drawn from the drag (the hierarchy shows its values). */
+  posed(now: number): void;
+  /** The history changed. */
+  edited(): void;
+}
+
+export class IkDrag {
+  private session: IkSession | null = null;
+  private sessionFrame = 0;
+
+  constructor(private readonly doc: ClipDocument, private readonly ik: IkPanel,
+    private readonly scene: MotionScene, private readonly host: DragHost) {}
+
+  get dragging(): boolean { return this.session !== null; }
+  /** Where the drag's target is, while dragging. */
+  get target(): number[] | null { return this.session ? [...this.session.target] : null; }
+
+  /** A new motion: any drag of the old one is dropped. */
+  reset(): void { this.session = null; }
+
+  start(): void {
+    const ik = this.ik;
+    if (ik.effector < 0) return;
+    const k = this.host.pauseAt();
+    const motion = this.doc.motion;
+    try {
+      this.session = new IkSession(motion.skeleton, frameView(motion, k), {
+        effector: ik.effector, base: ik.base, pins: ik.pinList,
+      }, ik.choice());
+      this.sessionFrame = k;
+    } catch (err) {
+      this.session = null;
+      ik.status.textContent = messageOf(err);
+    }
+  }
+
+  move(x: number, y: number, z: number): void {
+    const session = this.session;
+    if (!session) return;
+    const { doc, scene } = this;
+    const t0 = performance.now();
+    let r;
+    try {
+      r = session.dragTo([x, y, z]);
+    } catch (err) {
+      // e.g. the two-joint method asked for a chain it cannot solve: say so, keep the pose.
+      this.ik.status.textContent = `${methodLabels[session.choice.solver.kind] ?? 'The solver'}: ${messageOf(err)}`;
+      return;
+    }
+    forwardKinematics(doc.motion.skeleton, session.theta, doc.fk);
+    doc.theta.set(session.theta);
+    scene.draw(doc.fk, doc.motion.skeleton.roots[0] ?? 0);
+    scene.setMarkers(session.pins.map((p) => p.target), []);
+    this.host.posed(t0);
+    const pins = session.pins.length ? ` · pins within ${r.pinError.toExponential(1)}` : '';
+    const ms = (performance.now() - t0).toFixed(2);
+    const error = r.error.toExponential(2);
+    this.ik.status.textContent = `${r.status} in ${r.iterations} iterations · error ${error}${pins} · ${ms} ms`;
+  }
+
+  end(): void {
+    const session = this.session;
+    this.session = null;
+    if (!session) return;
+    const { doc } = this;
+    const k = this.sessionFrame;
+    const before = Float64Array.from(frameView(doc.motion, k));
+    let changed = false;
+    for (let i = 0; i < before.length; i++) if (before[i] !== session.theta[i]) { changed = true; break; }
+    if (!changed) return;
+    const label = `IK on ${doc.motion.skeleton.joints[session.effector].name}, frame ${k}`;
+    doc.edit(label, k, session.theta.slice());
+    doc.lastFrameEdit = { frame: k, before, after: session.theta.slice(), label };
+    this.ik.proposeRange(k, doc.motion.frameCount);
+    this.host.edited();
+  }
+
+  /** Replaces the last frame edit by the same edit laid over a range with a smooth blend. */
+  applyRange(): void {
+    const { doc, ik } = this;
+    const e = doc.lastFrameEdit;
+    if (!e) { ik.status.textContent = 'Drag an effector first: the range takes the last edited frame.'; return; }
+    if (doc.lastEdit !== e.label) {
+      ik.status.textContent = 'The last edit is no longer the frame edit; drag again.';
+      return;
+    }
+    // Back to the clip without the frame edit, then one edit for the whole range.
+    doc.undo();
+    const opts = ik.range();
+    const [first, lastFrame] = rangeSpan(doc.motion, opts);
+    const rows = blendEditIntoRange(doc.motion, e.frame, e.after, opts);
+    doc.edit(`${e.label} → frames ${first}–${lastFrame}`, first, rows);
+    ik.status.textContent = `Applied to frames ${first}–${lastFrame} (${opts.mode}, fade ${opts.fade}).`;
+    this.host.edited();
+  }
+}

@@ -1,0 +1,56 @@
+/**
+ * The status strip under the toolbar: a progress bar while a file is read and
+ * parsed, and the error of a file that failed ("name:line:column: message", with
+ * the motion still loaded and a Dismiss button). Hidden when there is nothing to say.
+ */
+import { describeFailure, type LoadFailure } from '../../motion/bvh-load';
+import { el } from '../../ui/el';
+
+export class LoadStatus {
+  readonly element = el('div', 'motion-status');
+  private readonly progress = el('progress', 'motion-progress');
+  private readonly progressText = el('span', 'motion-progress-text');
+  private readonly errorBox = el('div', 'motion-error');
+  /** The error shown, or '' (for the probe). */
+  errorText = '';
+
+  constructor() {
+    this.element.append(this.progress, this.progressText, this.errorBox);
+    this.element.hidden = true;
+    this.errorBox.setAttribute('role', 'alert');
+  }
+
+  showProgress(what: string, phase: string, loaded: number, total: number): void {
+    this.element.hidden = false;
+    this.progress.hidden = false;
+    if (phase === 'parsing' || total <= 0) this.progress.removeAttribute('value');
+    else { this.progress.max = total; this.progress.value = loaded; }
+    const mb = (b: number) => (b / 1048576).toFixed(1);
+    this.progressText.textContent = phase === 'parsing' ? `Parsing ${what}…`
+      : total > 0 ? `Reading ${what}: ${mb(loaded)} of ${mb(total)} MB` : `Opening ${what}…`;
+  }
+
+  /** Ends the progress; an error stays until dismissed. */
+  clear(): void {
+    this.progress.hidden = true;
+    this.progressText.textContent = '';
+    if (!this.errorText) this.element.hidden = true;
+  }
+
+  /** Shows the failure; `kept` names the motion still loaded, if any. Returns the text shown. */
+  showError(f: LoadFailure, kept: string | null): string {
+    const text = describeFailure(f);
+    this.errorText = text;
+    this.progress.hidden = true;
+    this.progressText.textContent = '';
+    this.element.hidden = false;
+    this.errorBox.innerHTML = '';
+    const pre = el('pre', 'motion-error-text', text);
+    const keep = el('p', '', kept !== null ? `“${kept}” is still loaded.` : '');
+    const close = el('button', '', 'Dismiss');
+    close.type = 'button';
+    close.onclick = () => { this.errorText = ''; this.errorBox.innerHTML = ''; this.clear(); };
+    this.errorBox.append(pre, keep, close);
+    return text;
+  }
+}

@@ -1,0 +1,81 @@
+/**
+ * The toolbar above the view: the motion's name, "Open BVH file…", the built-in
+ * clips, the drop hint, and Undo, Redo and Export BVH.
+ */
+import { BUILT_IN_IDS, type BuiltInId } from '../../motion/builtins';
+import type { Motion } from '../../motion/motion';
+import { el } from '../../ui/el';
+import type { ClipDocument } from './clip-document';
+
+export interface ToolbarActions {
+  openFile(file: File): void;
+  openBuiltIn(id: BuiltInId): void;
+  undoRedo(d: -1 | 1): void;
+  exportFile(): void;
+}
+
+export class MotionToolbar {
+  readonly element = el('div', 'motion-toolbar');
+  readonly exportBtn = el('button', '', 'Export BVH');
+  private readonly nameLabel = el('span', 'motion-name');
+  private readonly fileInput = el('input');
+  private readonly builtInSel = el('select');
+  private readonly undoBtn = el('button', '', 'Undo');
+  private readonly redoBtn = el('button', '', 'Redo');
+
+  constructor(actions: ToolbarActions) {
+    const input = this.fileInput;
+    input.type = 'file';
+    input.accept = '.bvh,text/plain';
+    input.className = 'motion-file';
+    input.setAttribute('aria-label', 'Open a BVH file');
+    input.addEventListener('change', () => {
+      const f = input.files?.[0];
+      if (f) actions.openFile(f);
+      input.value = '';
+    });
+    // The browser's own file control reads "Choose File · No file chosen", cut short in a
+    // toolbar: a plain button opens it instead, and the input itself stays out of sight.
+    const openBtn = el('button', 'motion-open', 'Open BVH file…');
+    openBtn.type = 'button';
+    openBtn.dataset.action = 'open';
+    openBtn.onclick = () => input.click();
+    input.tabIndex = -1;
+    const open = el('span', 'motion-open-wrap');
+    open.append(openBtn, input);
+    const sel = this.builtInSel;
+    sel.add(new Option('built-in…', ''));
+    for (const id of BUILT_IN_IDS) sel.add(new Option(id === 'walk' ? 'Walk (built in)' : 'Wave (built in)', id));
+    sel.addEventListener('change', () => {
+      const id = BUILT_IN_IDS.find((b) => b === sel.value);
+      if (id) actions.openBuiltIn(id);
+      sel.value = '';
+    });
+    sel.setAttribute('aria-label', 'Open a built-in motion');
+    this.undoBtn.onclick = () => actions.undoRedo(-1);
+    this.redoBtn.onclick = () => actions.undoRedo(1);
+    this.exportBtn.onclick = () => actions.exportFile();
+    for (const b of [this.undoBtn, this.redoBtn, this.exportBtn]) b.type = 'button';
+    this.undoBtn.dataset.action = 'undo';
+    this.redoBtn.dataset.action = 'redo';
+    this.exportBtn.dataset.action = 'export';
+    const hint = el('span', 'muted', 'or drop a .bvh file on the view');
+    this.element.append(this.nameLabel, open, sel, hint, el('span', 'spacer'),
+      this.undoBtn, this.redoBtn, this.exportBtn);
+  }
+
+  showMotion(motion: Motion): void {
+    const s = motion.skeleton;
+    this.nameLabel.textContent = motion.name;
+    const fps = (1 / motion.frameTime).toFixed(1);
+    this.nameLabel.title = `${s.jointCount} joints, ${s.dofCount} DOFs, ${motion.frameCount} frames at ${fps} fps`;
+  }
+
+  /** Undo and Redo say what they would take back or put back. */
+  showHistory(doc: ClipDocument): void {
+    this.undoBtn.disabled = !doc.canUndo;
+    this.redoBtn.disabled = !doc.canRedo;
+    this.undoBtn.title = doc.canUndo ? `Undo: ${doc.lastEdit} (Ctrl+Z)` : 'Nothing to undo';
+    this.redoBtn.title = doc.canRedo ? `Redo: ${doc.nextEdit} (Ctrl+Shift+Z)` : 'Nothing to redo';
+  }
+}

@@ -1,0 +1,92 @@
+/**
+ * The motion page's frame position between two frames: a PlaybackCursor over a
+ * clip's frames on a DueClock, read as k + φ while it plays.
+ */
+import { describe, expect, it } from 'vitest';
+import { frameTimeline, PlaybackCursor, type PlayerClock } from '../../../src/trace/player';
+import { DueClock } from '../../../src/views/motion/due-clock';
+
+/** A clock whose time moves only when the test says so; due timers run in time order. */
+class FakeClock implements PlayerClock {
+  time = 0;
+  private timers: { at: number; id: number; cb: () => void }[] = [];
+  private nextId = 1;
+  now() { return this.time; }
+  setTimeout(cb: () => void, ms: number) {
+    const id = this.nextId++;
+    this.timers.push({ at: this.time + ms, id, cb });
+    return id;
+  }
+  clearTimeout(h: unknown) { this.timers = this.timers.filter((t) => t.id !== h); }
+  advance(ms: number) {
+    const end = this.time + ms;
+    for (;;) {
+      this.timers.sort((a, b) => a.at - b.at || a.id - b.id);
+      const t = this.timers[0];
+      if (!t || t.at > end) break;
+      this.timers.shift();
+      this.time = t.at;
+      t.cb();
+    }
+    this.time = end;
+  }
+}
+
+/** A 30 fps clip of `frames` frames at `speed`, playing on a DueClock over a fake clock. */
+function playing(frames: number, speed = 1, loop = false) {
+  const fake = new FakeClock();
+  const clock = new DueClock(fake);
+  const cursor = new PlaybackCursor(frameTimeline(frames), { rate: 30, speed, loop, clock });
+  cursor.play();
+  const interval = 1000 / (30 * speed);
+  const position = () => cursor.index + (cursor.playing ? clock.phase(interval) : 0);
+  return { fake, clock, cursor, position };
+}
+
+describe('DueClock.phase', () => {
+  it('goes from 0 to 1 between two frames, so the frame position grows with the time played', () => {
+    const { fake, position } = playing(10);
+    expect(position()).toBeCloseTo(0, 9);
+    fake.advance(1000 / 60);
+    expect(position()).toBeCloseTo(0.5, 9);
+    fake.advance(1000 / 30);
+    expect(position()).toBeCloseTo(1.5, 9);
+    fake.advance(4 * 1000 / 30);
+    expect(position()).toBeCloseTo(5.5, 9);
+  });
+
+  it('follows the speed: at 2× a frame takes half the time', () => {
+    const { fake, position } = playing(10, 2);
+    fake.advance(1000 / 60 + 1000 / 120);
+    expect(position()).toBeCloseTo(1.5, 9);
+  });
+
+  it('rests on the last whole frame when a clip that does not loop ends', () => {
+    const { fake, cursor, position } = playing(4);
+    fake.advance(10_000);
+    expect(cursor.playing).toBe(false);
+    expect(position()).toBe(3);
+  });
+
+  it('when looping, runs from the last frame towards the first, then on from frame 0', () => {
+    const { fake, cursor, position } = playing(4, 1, true);
+    fake.advance(3 * 1000 / 30 + 1000 / 120);
+    expect(cursor.index).toBe(3);
+    expect(position()).toBeCloseTo(3.25, 9);
+    fake.advance(1000 / 30);
+    expect(cursor.index).toBe(0);
+    expect(position()).toBeCloseTo(0.25, 9);
+  });
+
+  it('stays within [0, 1]: a late timer holds φ at 1, a timer set further off than Δ holds it at 0', () => {
+    const fake = new FakeClock();
+    const clock = new DueClock(fake);
+    clock.setTimeout(() => {}, 10);
+    fake.time = 25;
+    expect(clock.phase(10)).toBe(1);
+    clock.setTimeout(() => {}, 30);
+    expect(clock.phase(10)).toBe(0);
+    fake.time = 50;
+    expect(clock.phase(10)).toBeCloseTo(0.5, 9);
+  });
+});
