@@ -3,7 +3,8 @@
  * GD, GN, LM), shown together with one colour per method (method-colors.ts):
  *  - a 3D view with every method's pose, overlaid as ghosts or split side by side;
  *  - one shared scrubber aligned by iteration, Jacobian evaluations or function
- *    evaluations (src/analysis/race.ts), moving every method at once;
+ *    evaluations (src/analysis/race.ts), moving every method at once: a PlaybackCursor
+ *    over that x axis (frameTimeline(extent + 1)), one step per 250 ms when playing;
  *  - the error curves overlaid on one log plot (uPlot), with the scrubber's position;
  *  - a table of iterations, evaluations, final error and status;
  *  - dragging the target re-solves all of them (on the main thread: a race is a few
@@ -20,6 +21,7 @@
  * data-method and data-event (the event index shown for that method).
  */
 import type { Problem } from '../../solvers/problem';
+import { frameTimeline, PlaybackCursor } from '../../trace/player';
 import type { SolverKind } from '../../trace/trace';
 import {
   ALIGN_MEASURES, eventAt, raceExtent, raceSeries, runRace, type AlignMeasure, type Race, type RaceContestant,
@@ -140,8 +142,20 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   const plot = new RacePlot(plotHost, (x) => setPosition(x));
 
   let race: Race = { entries: [] };
-  let position = 0;
-  let playing = 0;
+  /** Steps of the measure a second while playing. */
+  const PLAY_RATE = 4;
+  let cursor = newCursor(0);
+
+  /** The shared position over the x axis of the measure, 0 … extent; drawn on each move. */
+  function newCursor(at: number): PlaybackCursor {
+    const c = new PlaybackCursor(frameTimeline(raceExtent(race, measure) + 1), { rate: PLAY_RATE });
+    c.seek(at);
+    c.on('change', () => show());
+    const playing = () => { play.textContent = c.playing ? '❚❚' : '▶'; };
+    c.on('play', playing);
+    c.on('pause', playing);
+    return c;
+  }
 
   function solveAll() {
     race = runRace(problem, theta0, contestants);
@@ -152,7 +166,14 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   function refreshScale() {
     const extent = raceExtent(race, measure);
     scrub.max = String(extent);
-    position = Math.min(position, extent);
+    if (cursor.length !== extent + 1) {
+      // A new x axis (a re-solve, another measure): a cursor over it, at the same place and still playing if it was.
+      const wasPlaying = cursor.playing;
+      const at = Math.min(cursor.index, extent);
+      cursor.dispose();
+      cursor = newCursor(at);
+      if (wasPlaying) cursor.play();
+    }
     const s = raceSeries(race, measure);
     plot.setData(s, race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), MEASURE_LABELS[measure]);
     show();
@@ -183,6 +204,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   }
 
   function show() {
+    const position = cursor.index;
     scrub.value = String(position);
     const extent = raceExtent(race, measure);
     posLabel.textContent = `${position} / ${extent} ${MEASURE_LABELS[measure]}`;
@@ -205,10 +227,9 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     plot.setCursor(position);
   }
 
+  /** To position x of the measure (rounded, clamped); drawn even when the cursor is there already. */
   function setPosition(x: number) {
-    const extent = raceExtent(race, measure);
-    position = Math.max(0, Math.min(extent, Math.round(x)));
-    show();
+    if (!cursor.seek(Number.isFinite(x) ? Math.round(x) : 0)) show();
   }
 
   // Dragging the target: re-solve all methods once per frame, show where each ends.
@@ -234,32 +255,24 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     setPosition(raceExtent(race, measure));
   }
 
-  // Playback: one step of the measure per 250 ms.
-  function togglePlay() {
-    if (playing) { clearInterval(playing); playing = 0; play.textContent = '▶'; return; }
-    if (position >= raceExtent(race, measure)) setPosition(0);
-    play.textContent = '❚❚';
-    playing = window.setInterval(() => {
-      if (position >= raceExtent(race, measure)) { togglePlay(); return; }
-      setPosition(position + 1);
-    }, 250);
-  }
+  // Playing from the end starts again from 0; playing stops at the end.
+  const togglePlay = () => cursor.toggle();
 
   layoutSel.value = layout;
   measureSel.value = measure;
   layoutSel.addEventListener('change', () => { layout = layoutSel.value as RaceLayout; scene.setLayout(layout); });
   measureSel.addEventListener('change', () => setMeasure(measureSel.value as AlignMeasure));
   scrub.addEventListener('input', () => setPosition(Number(scrub.value)));
-  back.addEventListener('click', () => setPosition(position - 1));
-  fwd.addEventListener('click', () => setPosition(position + 1));
+  back.addEventListener('click', () => cursor.prev());
+  fwd.addEventListener('click', () => cursor.next());
   play.addEventListener('click', togglePlay);
   const onKey = (e: KeyboardEvent) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'range') return;
     if (e.target instanceof HTMLSelectElement) return;
-    if (e.key === 'ArrowLeft') { setPosition(position - 1); e.preventDefault(); }
-    else if (e.key === 'ArrowRight') { setPosition(position + 1); e.preventDefault(); }
-    else if (e.key === 'Home') { setPosition(0); e.preventDefault(); }
-    else if (e.key === 'End') { setPosition(raceExtent(race, measure)); e.preventDefault(); }
+    if (e.key === 'ArrowLeft') { cursor.prev(); e.preventDefault(); }
+    else if (e.key === 'ArrowRight') { cursor.next(); e.preventDefault(); }
+    else if (e.key === 'Home') { cursor.first(); e.preventDefault(); }
+    else if (e.key === 'End') { cursor.last(); e.preventDefault(); }
     else if (e.key === ' ' && !(e.target instanceof HTMLButtonElement)) { togglePlay(); e.preventDefault(); }
   };
   root.addEventListener('keydown', onKey);
@@ -268,7 +281,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   function setMeasure(m: AlignMeasure) {
     // Keep the moment: move to the first position of the new measure at which the first method reaches the same event.
     const first = race.entries[0];
-    const k = first ? eventAt(first, measure, position) : 0;
+    const k = first ? eventAt(first, measure, cursor.index) : 0;
     measure = m;
     measureSel.value = m;
     refreshScale();
@@ -345,7 +358,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   return {
     element: root,
     get race() { return race; },
-    get position() { return position; },
+    get position() { return cursor.index; },
     update(next: RaceUpdate) {
       const kindsBefore = contestants.map((c) => c.kind).join();
       if (next.problem) problem = ownProblem(next.problem);
@@ -370,7 +383,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
       return [r.left + x, r.top + y];
     },
     dispose() {
-      if (playing) clearInterval(playing);
+      cursor.dispose();
       cancelAnimationFrame(dragRaf);
       batchAbort?.abort();
       if (ownClient) client?.dispose();
