@@ -3,7 +3,7 @@
  * recorded trace and the conditioning at the cursor (σ_min, cond(J), the manipulability
  * ellipse's radii). Query (see ui/analysis-route-state.ts): chain (default arm2), target,
  * theta0, solver=lm|gn|gd|ccd, scaling=identity|marquardt and form=damped|trust-region
- * (LM), dofs=i,j (indices into θ), cursor (event index). A click on the landscape
+ * (LM), dofs=i,j (indices into θ), cursor (event index: a TracePlayer's). A click on the landscape
  * starts the solver there and writes theta0 into the link. window.kinelab.thetaSpace
  * exposes { panel, cursor, trace, setCursor } for the browser tests.
  */
@@ -12,6 +12,7 @@ import type { Route } from '../../ui/route';
 import { getSolver, isSolverKind } from '../../solvers/registry';
 import { record } from '../../solvers/run';
 import type { Trace } from '../../trace/trace';
+import { TracePlayer } from '../../trace/player';
 import { conditioningAt } from '../../analysis/conditioning';
 import { createAnalysisClient } from '../../ui/analysis-client';
 import { methodColors, methodLabels } from '../../explain/method-colors';
@@ -52,7 +53,15 @@ export function mount(ctx: ViewContext): View {
       const solver = getSolver(kind).solver;
       let theta0 = state.theta0;
       let trace: Trace = record(solver, problem, theta0, options);
-      let cursor = Math.min(trace.events.length - 1, Math.max(0, Number(q.get('cursor') ?? trace.events.length - 1) || 0));
+      const asked = Number(q.get('cursor') ?? trace.events.length - 1) || 0;
+      /** The position in the trace: a cursor over its events, drawn on each move. */
+      const playerAt = (t: Trace, at: number) => {
+        const p = new TracePlayer(t);
+        p.seek(at);
+        p.on('change', () => show());
+        return p;
+      };
+      let player = playerAt(trace, asked);
 
       const head = el('div', 'theta-head');
       const title = el('h2', undefined, `θ-space of ${state.preset.title}: ${methodLabels[kind]}`);
@@ -71,17 +80,18 @@ export function mount(ctx: ViewContext): View {
       const writeLink = () => {
         const next = new URLSearchParams(route.query);
         next.set('theta0', Array.from(theta0, (v, k) => (problem.skeleton.dofs[k].kind === 'rotation' ? fmtDegrees((v * 180) / Math.PI) : fmtDegrees(v))).join(','));
-        next.set('cursor', String(cursor));
+        next.set('cursor', String(player.index));
         ctx.replaceQuery(next);
       };
 
       const panel: ThetaSpacePanel = mountThetaSpacePanel(panelHost, {
-        problem, trace, cursor, dofs, theta: theta0, client,
+        problem, trace, cursor: player.index, dofs, theta: theta0, client,
         onStartPose: (theta) => {
           theta0 = theta;
           trace = record(solver, problem, theta0, options);
-          cursor = trace.events.length - 1;
-          panel.setTrace(trace, cursor);
+          player.dispose();
+          player = playerAt(trace, trace.events.length - 1);
+          panel.setTrace(trace, player.index);
           show();
           writeLink();
         },
@@ -89,6 +99,7 @@ export function mount(ctx: ViewContext): View {
       });
 
       const show = () => {
+        const cursor = player.index;
         scrub.max = String(trace.events.length - 1);
         scrub.value = String(cursor);
         const e = trace.events[cursor];
@@ -113,19 +124,26 @@ export function mount(ctx: ViewContext): View {
         info.dataset.cond = String(c.cond);
         expose();
       };
-      scrub.addEventListener('input', () => { cursor = Number(scrub.value); show(); });
+      /** To event i (clamped); drawn even when the cursor is there already. */
+      const setCursor = (i: number) => { if (!player.seek(Number.isFinite(i) ? i : 0)) show(); };
+      scrub.addEventListener('input', () => setCursor(Number(scrub.value)));
       const onKey = (ev: KeyboardEvent) => {
-        if (ev.key === 'ArrowRight') { cursor = Math.min(trace.events.length - 1, cursor + 1); show(); }
-        else if (ev.key === 'ArrowLeft') { cursor = Math.max(0, cursor - 1); show(); }
+        if (ev.key === 'ArrowRight') player.next();
+        else if (ev.key === 'ArrowLeft') player.prev();
       };
       page.addEventListener('keydown', onKey);
       const expose = () => {
         const w = window as unknown as { kinelab?: Record<string, unknown> };
         w.kinelab ??= {};
-        w.kinelab.thetaSpace = { panel, cursor, trace, setCursor: (i: number) => { cursor = Math.max(0, Math.min(trace.events.length - 1, i)); show(); } };
+        w.kinelab.thetaSpace = { panel, cursor: player.index, trace, setCursor };
       };
       show();
-      teardown = () => { panel.dispose(); page.remove(); delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.thetaSpace; };
+      teardown = () => {
+        player.dispose();
+        panel.dispose();
+        page.remove();
+        delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.thetaSpace;
+      };
     } catch (e) {
       const box = el('div', 'ts-error', e instanceof Error ? e.message : String(e));
       box.setAttribute('role', 'alert');
