@@ -7,6 +7,8 @@
  *   φ = 1 − (t_due − t_now) / Δ
  *
  * of the way from the current stop to the next, Δ apart (1 / (rate · speed) s).
+ * A timer that fires late (a busy page) lets φ run past 1 until it does: what is
+ * drawn keeps the clock's time while the cursor's own stop catches up.
  */
 import { systemClock, type PlayerClock } from '../../trace/player';
 
@@ -24,9 +26,9 @@ export class DueClock implements PlayerClock {
 
   clearTimeout(handle: unknown): void { this.base.clearTimeout(handle); }
 
-  /** φ for stops `intervalMs` apart, clamped to [0, 1] (a late timer holds φ at 1 until it fires). */
+  /** φ for stops `intervalMs` apart, at least 0 (a timer set further off than one interval holds it at 0). */
   phase(intervalMs: number): number {
     const phi = 1 - (this.due - this.base.now()) / intervalMs;
-    return phi < 0 ? 0 : phi > 1 ? 1 : phi;
+    return phi > 0 ? phi : 0;
   }
 }

@@ -5,10 +5,13 @@
  *
  * The cursor holds whole frames; the clip plays in between. While it plays, the
  * frame position drawn is u = k + φ, where k is the cursor's frame and
- * φ = 1 − (t_due − t_now) / Δ ∈ [0, 1] is how far playback has come towards the
+ * φ = 1 − (t_due − t_now) / Δ ≥ 0 is how far playback has come towards the
  * next stop (Δ = 1 / (fps · speed) apart, t_due the time the cursor's timer is set
- * for). The sampler interpolates frames k and k + 1 at u. Paused, u = k: the view
- * rests on the whole frame that IK edits and the scrubber shows.
+ * for). The sampler interpolates frames k and k + 1 at u (and, looping, the last
+ * frame and the first). φ may pass 1 while the cursor's timer is late, so a busy
+ * page draws the clock's time rather than lagging; without looping, u stops at the
+ * last frame. Paused, u = k: the view rests on the whole frame that IK edits and
+ * the scrubber shows.
  *
  * Keys (the bar's, when focus is not in a form field): space plays, ← → step one
  * frame (wrapping round when looping), Home / End jump; L toggles loop (keyboard.ts).
@@ -84,7 +87,8 @@ export class MotionPlayback {
   position(): number {
     const c = this.cursor;
     if (!c.playing) return c.index;
-    return c.index + this.clock.phase(1000 * this.frameTime / this.speed);
+    const u = c.index + this.clock.phase(1000 * this.frameTime / this.speed);
+    return this.looping ? u : Math.min(u, c.length - 1);
   }
 
   /** The clip time of position(), in seconds. */

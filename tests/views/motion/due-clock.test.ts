@@ -78,12 +78,12 @@ describe('DueClock.phase', () => {
     expect(position()).toBeCloseTo(0.25, 9);
   });
 
-  it('stays within [0, 1]: a late timer holds φ at 1, a timer set further off than Δ holds it at 0', () => {
+  it('runs past 1 while a timer is late, and holds at 0 for a timer set further off than one interval', () => {
     const fake = new FakeClock();
     const clock = new DueClock(fake);
     clock.setTimeout(() => {}, 10);
     fake.time = 25;
-    expect(clock.phase(10)).toBe(1);
+    expect(clock.phase(10)).toBeCloseTo(2.5, 9);
     clock.setTimeout(() => {}, 30);
     expect(clock.phase(10)).toBe(0);
     fake.time = 50;
