@@ -9,7 +9,7 @@
  *    problem change.
  *  - When the drag ends, the pose before the drag becomes θ₀ and the solve from θ₀
  *    to the new target is recorded (record()), so the playback shows the whole move.
- *  - Playback is a cursor over that trace: it never re-solves.
+ *  - Playback is a cursor over that trace (playback.ts): it never re-solves.
  */
 import { createProblem, type Problem } from '../../solvers/problem';
 import { record } from '../../solvers/run';
@@ -18,7 +18,6 @@ import type { SolverState } from '../../solvers/solver';
 import type { SolveStatus, SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import type { ChainPreset } from '../../explain/chains';
 import { quantiseDegrees, quantiseMetres } from './url-state';
-import type { Granularity } from '../../trace/player';
 import type { OptionValue } from '../../ui/params-panel';
 import { solverOfKind } from './solver-host';
 
@@ -50,8 +49,6 @@ export class PlaygroundSession {
   readonly theta: Float64Array;
   private readonly dragStart: Float64Array;
   trace: Trace | null = null;
-  /** Event indices of the cursor positions for each granularity. */
-  private positionsByGranularity: Record<Granularity, number[]> = { iteration: [], event: [] };
 
   constructor(
     readonly preset: ChainPreset,
@@ -159,18 +156,7 @@ export class PlaygroundSession {
     const theta0 = fromDegrees(this.preset, theta0Deg);
     const trace = record(solverOfKind(this.solverKind), this.problem, theta0, this.options as Record<string, unknown>);
     this.trace = trace;
-    const iteration: number[] = [];
-    const event: number[] = [];
-    trace.events.forEach((e, i) => {
-      event.push(i);
-      if (e.endsIteration) iteration.push(i);
-    });
-    this.positionsByGranularity = { iteration, event };
     return trace;
-  }
-
-  positions(g: Granularity): readonly number[] {
-    return this.positionsByGranularity[g];
   }
 
   /** The pose on screen becomes event i's θ (the full pose vector). */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../../src/explain/chains';
-import { methodPlot } from '../../../src/views/playground/method-plot';
+import { methodPlot, nearestStop, playgroundPlotSeries } from '../../../src/views/playground/plot-series';
 import { PlaygroundSession } from '../../../src/views/playground/session';
 import type { SolverKind } from '../../../src/trace/trace';
 
@@ -40,5 +40,42 @@ describe('methodPlot', () => {
     expect(methodPlot(two.t, two.xs)).toEqual({ emptyText: expect.stringContaining('analytic') });
     const lm = traceOf('lm', 'arm2', [1.1, 0.9, 0], [20, 40]);
     expect(methodPlot(lm.t, lm.xs)).toEqual({});
+  });
+});
+
+describe('playgroundPlotSeries', () => {
+  it('gives the error at every event that ends an iteration and λ, ρ, acceptance per LM trial', () => {
+    const s = new PlaygroundSession(chainPreset('arm2'), 'lm', {}, true, [-1.2, -0.6, 0]);
+    const t = s.recordFrom([0.5, 0.5]);
+    const { series, xs } = playgroundPlotSeries(t);
+    const ends = t.events.filter((e) => e.endsIteration);
+    expect(series.error).toEqual(ends.map((e) => e.error));
+    expect(series.x).toEqual(t.events.flatMap((e, i) => (e.endsIteration ? [xs[i]] : [])));
+    const trials = t.events.flatMap((e) => (e.type === 'lm-trial' ? [e] : []));
+    expect(trials.length).toBeGreaterThan(t.iterations - 1);
+    expect(series.lambda).toEqual(trials.map((e) => e.lambda));
+    expect(series.accepted).toEqual(trials.map((e) => e.accepted));
+    expect(series.accepted).toContain(false);
+    expect(series.trialX.length).toBe(trials.length);
+  });
+
+  it('gives empty series without a trace, and the method plot for a method without trials', () => {
+    expect(playgroundPlotSeries(null)).toEqual({
+      xs: [], series: { x: [], error: [], trialX: [], lambda: [], rho: [], accepted: [] },
+    });
+    const gn = playgroundPlotSeries(traceOf('gn', 'arm2', [1.79, 0.05, 0], [0.5, 0.5]).t).series;
+    expect(gn.trialX).toEqual([]);
+    expect(gn.method?.series.map((m) => m.label)).toEqual(['‖Δθ‖', 'cond(J)']);
+  });
+});
+
+describe('nearestStop', () => {
+  it('picks the stop whose event lies nearest to x, the first of equals', () => {
+    const xs = [0, 0.5, 1, 1.5, 2];
+    const stops = [0, 2, 4];
+    expect(nearestStop(xs, stops, 1.2)).toBe(1);
+    expect(nearestStop(xs, stops, 9)).toBe(2);
+    expect(nearestStop(xs, stops, 0.5)).toBe(0);
+    expect(nearestStop(xs, [], 3)).toBe(0);
   });
 });

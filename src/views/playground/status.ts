@@ -1,0 +1,28 @@
+/**
+ * The status line over the 3D view: what the pose on screen is (a moment of the
+ * recorded solve, a live drag, or FK's effector position), as HTML for `.status`.
+ */
+import { methodLabels } from '../../explain/method-colors';
+import { textNumber } from '../../explain/tex';
+import type { Trace, TraceEvent } from '../../trace/trace';
+
+export const NO_TRACE_STATUS = 'No trace recorded.';
+
+/** At event `index` of the trace: the method, the error, and the iteration (or, at the last event, how it ended). */
+export function traceStatus(trace: Trace, event: TraceEvent, index: number): string {
+  const final = index === trace.events.length - 1;
+  const st = final ? trace.status : 'running';
+  const cls = st === 'converged' ? 'converged' : st === 'running' ? '' : 'failed';
+  return `${methodLabels[trace.solver]} · <span class="err">error ${textNumber(event.error, 3)}</span> · `
+    + `<span class="st ${cls}">${final ? trace.status : `iteration ${event.iteration} of ${trace.iterations}`}</span>`;
+}
+
+/** While the target is dragged: the live solve's error and its iterations this frame. */
+export function dragStatus(error: number, iterations: number): string {
+  return `dragging · <span class="err">error ${textNumber(error, 3)}</span> after ${iterations} iterations`;
+}
+
+/** FK mode: where the effector is. */
+export function fkStatus(effector: ArrayLike<number>): string {
+  return `FK · effector at (${textNumber(effector[0], 3)}, ${textNumber(effector[1], 3)}, ${textNumber(effector[2], 3)})`;
+}

@@ -1,0 +1,97 @@
+/**
+ * Moving the target: while it is dragged (or nudged with a key) the solver re-solves
+ * once per animation frame from the pose on screen (the session's fast path), and
+ * the status line shows the live error. When the move ends, the pose before it becomes
+ * θ₀ and the owner records the solve from there (onEnd).
+ */
+import type { PlaygroundOverlay } from '../../explain/overlays';
+import type { TargetHandleEvents } from '../../scene/target-handle';
+import type { PlaygroundScene } from './scene-host';
+import type { PlaygroundSession } from './session';
+import { dragStatus } from './status';
+
+export interface DragHooks {
+  /** Whether the target can move now (IK mode). */
+  canMove(): boolean;
+  overlays(): readonly PlaygroundOverlay[];
+  /** A move starts: stop playing, forget what was drawn for the cursor. */
+  onBegin(): void;
+  /** A move ended at `target` (quantised), from the pose `theta0Deg` on screen when it began. */
+  onEnd(theta0Deg: number[], target: [number, number, number]): void;
+  status(html: string): void;
+  toast(message: string): void;
+}
+
+export class TargetDrag {
+  private dragging = false;
+  private pending = false;
+  /** The last live solve's error (for the probe). */
+  liveError = 0;
+  /** What the scene's target handle calls. */
+  readonly handle: TargetHandleEvents;
+  private scene: PlaygroundScene | null = null;
+
+  constructor(private readonly session: PlaygroundSession, private readonly hooks: DragHooks) {
+    this.handle = {
+      onDragStart: () => this.begin(),
+      onMove: (x, y, z) => { this.session.setTarget(x, y, z); this.pending = true; },
+      onDragEnd: () => this.end(),
+    };
+  }
+
+  /** The scene is made after the handle's events it takes: attach it once it exists. */
+  attach(scene: PlaygroundScene): void { this.scene = scene; }
+
+  /** The target moved by `d` at once (a key press): one move from start to end. */
+  nudge(d: readonly [number, number, number]): void {
+    const t = this.session.target;
+    this.begin();
+    this.session.setTarget(t[0] + d[0], t[1] + d[1], t[2] + d[2]);
+    this.scene?.chain.setTarget(t[0], t[1], t[2]);
+    this.pending = true;
+    this.end();
+  }
+
+  /** Once per animation frame: a live solve when the target moved; true = draw this frame. */
+  frame(): boolean {
+    if (!this.dragging || !this.pending) return false;
+    this.liveSolve();
+    return true;
+  }
+
+  private begin(): void {
+    if (!this.hooks.canMove()) return;
+    this.dragging = true;
+    // The pose on screen is where the move starts (and becomes θ₀ when it ends).
+    this.session.beginDrag();
+    this.scene?.hideMethodOverlays();
+    this.scene?.setEllipsoid(null);
+    this.hooks.onBegin();
+  }
+
+  private end(): void {
+    if (!this.dragging) return;
+    this.dragging = false;
+    if (this.pending) this.liveSolve();
+    const { theta0Deg, target } = this.session.endDrag();
+    this.scene?.chain.setTarget(...target);
+    this.hooks.onEnd(theta0Deg, target);
+  }
+
+  /** One live solve at the current target (the fast path), drawn at once. */
+  private liveSolve(): void {
+    this.pending = false;
+    let iterations: number;
+    try {
+      const r = this.session.solveLive();
+      this.liveError = r.error;
+      iterations = r.iterations;
+    } catch (e) {
+      this.hooks.toast(`Could not solve: ${e instanceof Error ? e.message : String(e)}`);
+      return;
+    }
+    this.scene?.showPose(this.session.theta);
+    if (this.hooks.overlays().includes('residual')) this.scene?.showResidual(this.session.target);
+    this.hooks.status(dragStatus(this.liveError, iterations));
+  }
+}
