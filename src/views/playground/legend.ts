@@ -5,7 +5,6 @@
  * Two steps, so that the list can be checked without a DOM and the drawing shared:
  * legendItems() says what to name, renderLegend() writes the swatches.
  */
-import { escapeHtml } from '../../explain/markdown';
 import { palette } from '../../explain/palette';
 import type { PlaygroundOverlay } from '../../explain/overlays';
 import type { SolverKind } from '../../trace/trace';
@@ -56,6 +55,13 @@ export function legendItems({ mode, solver, overlays, ellipsoidStep }: LegendInp
 
 /** The items as swatches in `host` (a `.legend` element); what was there before is replaced. */
 export function renderLegend(host: HTMLElement, items: readonly LegendItem[]): void {
-  host.innerHTML = items.map((i) => `${i.lineBefore ? '<br>' : ''}<span class="sw" style="background:${escapeHtml(i.colour)}">`
-    + `</span>${escapeHtml(i.text)}`).join('');
+  const nodes: Node[] = [];
+  for (const i of items) {
+    if (i.lineBefore) nodes.push(document.createElement('br'));
+    const sw = document.createElement('span');
+    sw.className = 'sw';
+    sw.setAttribute('style', `background:${i.colour}`);
+    nodes.push(sw, document.createTextNode(i.text));
+  }
+  host.replaceChildren(...nodes);
 }

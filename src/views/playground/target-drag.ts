@@ -14,7 +14,7 @@ export interface DragHooks {
   /** Whether the target can move now (IK mode). */
   canMove(): boolean;
   overlays(): readonly PlaygroundOverlay[];
-  /** A move starts: stop playing, forget what was drawn for the cursor. */
+  /** A move starts: stop playing, forget J's conditioning at the cursor (the ellipsoid goes too). */
   onBegin(): void;
   /** A move ended at `target` (quantised), from the pose `theta0Deg` on screen when it began. */
   onEnd(theta0Deg: number[], target: [number, number, number]): void;
@@ -65,7 +65,6 @@ export class TargetDrag {
     // The pose on screen is where the move starts (and becomes θ₀ when it ends).
     this.session.beginDrag();
     this.scene?.hideMethodOverlays();
-    this.scene?.setEllipsoid(null);
     this.hooks.onBegin();
   }
 

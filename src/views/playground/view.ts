@@ -9,20 +9,20 @@
  * reopens it. This file puts the parts together: the page (layout.ts), the 3D view
  * (scene-host.ts), moving the target (target-drag.ts, keyboard.ts), the playback cursor
  * (playback.ts), the plots (plot-series.ts), the legend (legend.ts), the status line
- * (status.ts), the formulas (formulas.ts) and the parameter panel (controls.ts).
+ * (status.ts), the formulas (formulas.ts), J's conditioning (conditioning-view.ts), FK
+ * mode's sliders (fk-mode.ts) and the parameter panel (controls.ts).
  */
-import { chainPreset, chainReach, DEFAULT_CHAIN, type ChainPreset } from '../../explain/chains';
+import { chainPreset, DEFAULT_CHAIN, type ChainPreset } from '../../explain/chains';
 import { PLAYGROUND_OVERLAYS, type PlaygroundOverlay } from '../../explain/overlays';
-import { ellipsoidStepFor } from '../../scene/chain-scene';
-import { FkPanel } from '../../ui/fk-panel';
 import { FormulaPanel } from '../../ui/formula-panel';
 import type { ParamsPanel } from '../../ui/params-panel';
 import { PlaybackBar } from '../../ui/playback-bar';
 import { TracePlots } from '../../ui/plots';
 import type { Route } from '../../ui/route';
 import type { View, ViewContext } from '../view';
-import { poseConditioning, type PanelConditioning } from './conditioning';
+import { ConditioningView } from './conditioning-view';
 import { createControls } from './controls';
+import { FkMode } from './fk-mode';
 import { Formulas } from './formulas';
 import { targetNudge } from './keyboard';
 import { buildLayout, showMode, type PlaygroundLayout } from './layout';
@@ -33,7 +33,7 @@ import { nearestStop, playgroundPlotSeries } from './plot-series';
 import { exposeForTests, playgroundProbe, unexpose } from './probe';
 import { PlaygroundScene } from './scene-host';
 import { PlaygroundSession, fromDegrees, toDegrees } from './session';
-import { fkStatus, NO_TRACE_STATUS, traceStatus } from './status';
+import { NO_TRACE_STATUS, traceStatus } from './status';
 import { TargetDrag } from './target-drag';
 import { ThetaSpaceHost, thetaDofsFor } from './theta-host';
 import { defaultState, type Mode, type PlaygroundState } from './url-state';
@@ -73,17 +73,12 @@ class Playground {
   private plotXs: number[] = [];
   private readonly formula = new FormulaPanel();
   private readonly formulas: Formulas;
-  private readonly fkPanel: FkPanel;
+  private readonly fkMode: FkMode;
+  private readonly conditioning: ConditioningView;
   private readonly params: ParamsPanel;
   private readonly theta: ThetaSpaceHost;
   private readonly unsubscribe: () => void;
-  private activeJoint = 0;
-  private activeDof = -1;
   private keyStep = 0.05;
-  /** J's conditioning at the pose on screen (cursor or FK sliders); null while dragging. */
-  private poseCond: PanelConditioning | null = null;
-  /** ‖Δθ‖ the ellipsoid is drawn for: fixed per chain (from its own start pose), so links compare. */
-  private readonly ellipsoidStep: number;
 
   constructor(private readonly ctx: ViewContext, route: Route) {
     const chainId = route.query.get('chain') ?? DEFAULT_CHAIN;
@@ -97,9 +92,6 @@ class Playground {
     this.link = new LinkSync(ctx, baseState(preset), skeleton.dofCount);
     const state = this.state = this.link.read(route);
     this.session = new PlaygroundSession(preset, state.solver, state.options, state.limits, state.target);
-    const { rMax } = chainReach(skeleton, preset.base, preset.effector);
-    const sigmaMax = poseConditioning(this.session.problem, fromDegrees(preset, preset.theta0Deg), preset.planar).sigmaMax;
-    this.ellipsoidStep = ellipsoidStepFor(sigmaMax, rMax);
 
     this.playback = new PlaygroundPlayback({
       onMove: () => this.onCursorMove(),
@@ -122,7 +114,7 @@ class Playground {
     this.drag = new TargetDrag(this.session, {
       canMove: () => this.state.mode === 'ik',
       overlays: () => this.state.overlays,
-      onBegin: () => { this.playback.pause(); this.poseCond = null; },
+      onBegin: () => { this.playback.pause(); this.conditioning.clear(); },
       onEnd: (theta0Deg, target) => {
         this.state.theta0Deg = theta0Deg;
         this.state.target = target;
@@ -137,19 +129,13 @@ class Playground {
     this.drag.attach(this.scene);
     this.scene.canvas.addEventListener('keydown', (e) => this.onCanvasKey(e));
     this.unsubscribe = this.scene.chain.onFrame(() => this.drag.frame());
+    this.conditioning = new ConditioningView(this.scene, preset, this.session.problem);
 
-    this.fkPanel = new FkPanel(skeleton, {
-      onChange: (k, v) => {
-        this.state.theta0Deg[k] = v;
-        this.activeDof = k;
-        this.activeJoint = skeleton.dofs[k].joint;
-        this.state.cursor = -1;
-        this.refreshPose();
-        this.saveUrl();
-      },
-      onActivate: (j) => { this.activeJoint = j; this.refreshFormulas(); this.fkPanel.setFk(this.scene.fk, j); },
+    this.fkMode = new FkMode(this.layout.fk, preset, {
+      scene: this.scene, conditioning: this.conditioning, status: this.layout.status,
+      state: () => this.state, problem: () => this.session.problem,
+      onStartPose: () => this.saveUrl(), refreshFormulas: () => this.refreshFormulas(),
     });
-    this.layout.fk.appendChild(this.fkPanel.element);
     this.params = this.createParams();
     this.plots = new TracePlots(this.layout.plots, (x) => this.seekToPlotX(x));
 
@@ -283,12 +269,11 @@ class Playground {
 
   /** Draws the trace at the cursor: pose, overlays, formula, status, plot cursor. */
   private showCursor(): void {
-    if (this.state.mode === 'fk') { this.refreshPose(); return; }
+    if (this.state.mode === 'fk') { this.fkMode.show(); return; }
     const { trace, event: e, index } = this.playback;
     if (!trace || !e || index === null) {
       this.scene.showPose(fromDegrees(this.preset, this.state.theta0Deg));
-      this.scene.setEllipsoid(null);
-      this.poseCond = null;
+      this.conditioning.clear();
       this.layout.status.textContent = NO_TRACE_STATUS;
       this.playbar.refresh();
       return;
@@ -296,7 +281,7 @@ class Playground {
     this.session.showEvent(index);
     this.scene.showPose(this.session.theta);
     this.scene.showEventOverlays(e, this.playback.previous, this.session.problem, this.session.target, this.state.overlays);
-    this.updateConditioning(this.session.theta);
+    this.conditioning.update(this.session.problem, this.session.theta, this.state.overlays.includes('manipulability'));
     this.layout.status.innerHTML = traceStatus(trace, e, index);
     this.plots.setCursor(this.plotXs[index]);
     this.theta.setCursor(index);
@@ -308,34 +293,10 @@ class Playground {
     const p = this.playback;
     this.formulas.show(
       this.state.mode === 'fk'
-        ? { mode: 'fk', fk: this.scene.fk, joint: this.activeJoint, dof: this.activeDof }
+        ? this.fkMode.moment()
         : { mode: 'ik', solver: this.state.solver, trace: p.trace, event: p.event, previous: p.previous },
-      this.session.problem, this.poseCond,
+      this.session.problem, this.conditioning.current,
     );
-  }
-
-  /** σ_min, cond(J) and the manipulability ellipsoid at pose θ (the pose on screen). */
-  private updateConditioning(theta: ArrayLike<number>): void {
-    try {
-      this.poseCond = poseConditioning(this.session.problem, theta, this.preset.planar);
-    } catch {
-      // A pose the Jacobian cannot take (it should not happen for the presets): show no numbers rather than wrong ones.
-      this.poseCond = null;
-    }
-    const shown = this.state.overlays.includes('manipulability') ? this.poseCond?.ellipsoid ?? null : null;
-    this.scene.setEllipsoid(shown, this.ellipsoidStep);
-  }
-
-  /** FK mode: θ₀ from the sliders, drawn with its frames and table. */
-  private refreshPose(): void {
-    const theta = fromDegrees(this.preset, this.state.theta0Deg);
-    this.scene.showPose(theta);
-    this.scene.hideMethodOverlays();
-    this.updateConditioning(theta);
-    this.fkPanel.setValues(this.state.theta0Deg);
-    this.fkPanel.setFk(this.scene.fk, this.activeJoint);
-    this.layout.status.innerHTML = fkStatus(this.scene.effector());
-    this.refreshFormulas();
   }
 
   // ---- mode and overlays ----
@@ -348,7 +309,7 @@ class Playground {
     this.updateLegend();
     this.scene.setHandle(m === 'ik');
     this.playback.pause();
-    if (m === 'fk') this.refreshPose();
+    if (m === 'fk') this.fkMode.show();
     else if (save) this.resolve();
     else this.showCursor();
     if (save) this.saveUrl();
@@ -366,7 +327,7 @@ class Playground {
   /** The legend names only what is on screen. */
   private updateLegend(): void {
     const { mode, solver, overlays } = this.state;
-    renderLegend(this.layout.legend, legendItems({ mode, solver, overlays, ellipsoidStep: this.ellipsoidStep }));
+    renderLegend(this.layout.legend, legendItems({ mode, solver, overlays, ellipsoidStep: this.conditioning.step }));
   }
 
   private applyOverlays(): void {
@@ -378,7 +339,7 @@ class Playground {
   probe() {
     return playgroundProbe({
       preset: this.preset, state: this.state, session: this.session, scene: this.scene, playback: this.playback,
-      theta: this.theta, conditioning: this.poseCond, liveError: this.drag.liveError,
+      theta: this.theta, conditioning: this.conditioning.current, liveError: this.drag.liveError,
     });
   }
 
