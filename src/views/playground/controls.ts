@@ -21,7 +21,9 @@ export interface ControlsSpec {
   readonly keyStep: number;
 }
 
-export function createControls(host: HTMLElement, ctx: ViewContext, spec: ControlsSpec, events: ParamsPanelEvents): ParamsPanel {
+export function createControls(
+  host: HTMLElement, ctx: ViewContext, spec: ControlsSpec, events: ParamsPanelEvents,
+): ParamsPanel {
   const { preset, state } = spec;
   const choices = solverChoices(spec.problem);
   const solvers = choices.filter((c) => c.unsupported === null || c.kind === state.solver)

@@ -11,8 +11,8 @@ import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import type { FormulaPanel } from '../../ui/formula-panel';
 import type { PanelConditioning } from './conditioning';
 
-const FK_EXPLAIN = 'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s own '
-  + 'rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
+const FK_EXPLAIN = 'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s '
+  + 'own rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
 
 export type FormulaMoment =
   | { readonly mode: 'fk'; readonly fk: FkState; readonly joint: number; readonly dof: number }

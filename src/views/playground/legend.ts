@@ -35,10 +35,15 @@ export function legendItems({ mode, solver, overlays, ellipsoidStep }: LegendInp
   if (mode === 'ik') {
     items.push({ colour: palette.target, text: 'target x̃' });
     if (has('residual')) items.push({ colour: palette.residual, text: '−r = x̃ − f(θ)' });
-    if (has('jacobian') && WITH_JACOBIAN.includes(solver)) items.push({ colour: palette.jacobian, text: 'columns of J' });
+    if (has('jacobian') && WITH_JACOBIAN.includes(solver)) {
+      items.push({ colour: palette.jacobian, text: 'columns of J' });
+    }
     if (has('ghost')) items.push({ colour: palette.step, text: 'ghost: other end of the step Δθ' });
     if (solver === 'ccd') {
-      items.push({ colour: palette.effector, text: 'e: joint → effector' }, { colour: palette.target, text: 't: joint → target' });
+      items.push(
+        { colour: palette.effector, text: 'e: joint → effector' },
+        { colour: palette.target, text: 't: joint → target' },
+      );
     }
   }
   if (has('manipulability')) {

@@ -15,7 +15,9 @@ export class LinkSync {
   private disposed = false;
 
   /** `base`: the chain's own defaults, which the link leaves out. */
-  constructor(private readonly ctx: ViewContext, private readonly base: PlaygroundState, private readonly dofCount: number) {}
+  constructor(
+    private readonly ctx: ViewContext, private readonly base: PlaygroundState, private readonly dofCount: number,
+  ) {}
 
   read(route: Route): PlaygroundState {
     const { state, problems } = readState(route.query, this.base, this.dofCount);

@@ -16,7 +16,8 @@ import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEven
 
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 /** ‖Δθ‖ of an event's step, or null when it has none. */
-const stepNorm = (e: StepEvent): number | null => (e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta));
+const stepNorm = (e: StepEvent): number | null =>
+  (e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta));
 /** The events that carry a whole iteration's step. */
 type StepEvent = GdIterationEvent | GnIterationEvent;
 const span = (colour: string, text: string) => `<span style="color:${colour}">${text}</span>`;
@@ -62,10 +63,12 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
   switch (trace.solver) {
     case 'gn':
       // The step's blow-up beside the conditioning that causes it.
-      return stepAndSecond(pick('gn-iteration'), `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
+      return stepAndSecond(pick('gn-iteration'),
+        `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
         'cond(J)', palette.ellipsoid, (e) => finite(e.cond));
     case 'gd':
-      return stepAndSecond(pick('gd-iteration'), `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
+      return stepAndSecond(pick('gd-iteration'),
+        `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
         'α', palette.muted, (e) => finite(e.alpha));
     case 'ccd': {
       const steps = pick('ccd-joint');
@@ -75,20 +78,28 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
           x: steps.map((p) => p.x),
           series: [{
             label: '|φ|°', colour: palette.step, log: true,
-            values: steps.map((p) => { const a = finite(p.e.angle); return a === null ? null : (Math.abs(a) * 180) / Math.PI; }),
+            values: steps.map((p) => {
+              const a = finite(p.e.angle);
+              return a === null ? null : (Math.abs(a) * 180) / Math.PI;
+            }),
           }],
         },
       };
     }
     case 'two-joint':
-      return { emptyText: 'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes to plot. Step through the phases with “step by: phase”.' };
+      return {
+        emptyText: 'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes '
+          + 'to plot. Step through the phases with “step by: phase”.',
+      };
     default:
       return {};
   }
 }
 
 /** ‖Δθ‖ per iteration and a second quantity (dashed), both on log scales. */
-function stepAndSecond<E extends StepEvent>(it: readonly { e: E; x: number }[], title: string, label: string, colour: string, value: (e: E) => number | null): MethodPlotContent {
+function stepAndSecond<E extends StepEvent>(
+  it: readonly { e: E; x: number }[], title: string, label: string, colour: string, value: (e: E) => number | null,
+): MethodPlotContent {
   return {
     method: {
       title,

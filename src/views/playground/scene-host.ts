@@ -74,8 +74,8 @@ export class PlaygroundScene {
     const show = (o: PlaygroundOverlay) => overlays.includes(o);
     const o = this.chain.overlays;
     if (show('residual')) o.setResidual(ov.effector, target); else o.hideResidual();
-    if (show('jacobian') && ov.columns) o.setColumns(ov.columns.origin, ov.columns.cols, ov.columns.n, ov.columns.highlight);
-    else o.hideColumns();
+    const cols = show('jacobian') ? ov.columns : undefined;
+    if (cols) o.setColumns(cols.origin, cols.cols, cols.n, cols.highlight); else o.hideColumns();
     if (ov.ccd) o.setCcd(ov.ccd.pivot, ov.ccd.effector, ov.ccd.target, ov.ccd.axis); else o.hideCcd();
     if (show('ghost') && ov.ghostTheta) {
       this.ghostTheta.set(ov.ghostTheta);

@@ -24,5 +24,6 @@ export function dragStatus(error: number, iterations: number): string {
 
 /** FK mode: where the effector is. */
 export function fkStatus(effector: ArrayLike<number>): string {
-  return `FK · effector at (${textNumber(effector[0], 3)}, ${textNumber(effector[1], 3)}, ${textNumber(effector[2], 3)})`;
+  const [x, y, z] = [0, 1, 2].map((k) => textNumber(effector[k], 3));
+  return `FK · effector at (${x}, ${y}, ${z})`;
 }

@@ -100,7 +100,11 @@ class Playground {
     });
     this.playbar = new PlaybackBar(this.playback.model);
     this.theta = new ThetaSpaceHost({
-      onStartPose: (theta) => { this.state.theta0Deg = toDegrees(preset, theta); this.state.cursor = -1; this.resolve(); },
+      onStartPose: (theta) => {
+        this.state.theta0Deg = toDegrees(preset, theta);
+        this.state.cursor = -1;
+        this.resolve();
+      },
       onDofs: (d) => { this.state.thetaDofs = d; this.saveUrl(); this.updateThetaSpace(); },
       onError: (m) => ctx.toast(m, 'error'),
     });
@@ -199,7 +203,7 @@ class Playground {
 
   // ---- solving ----
 
-  /** Re-records the trace from θ₀ to the target with the current solver and puts the cursor at `cursor` (−1: the end). */
+  /** Re-records the trace from θ₀ to the target with the current solver; the cursor goes to `cursor` (−1: the end). */
   private resolve(cursor = -1): void {
     this.session.setSolver(this.state.solver, this.state.options, this.state.limits);
     this.session.setTarget(...this.state.target);
@@ -280,7 +284,8 @@ class Playground {
     }
     this.session.showEvent(index);
     this.scene.showPose(this.session.theta);
-    this.scene.showEventOverlays(e, this.playback.previous, this.session.problem, this.session.target, this.state.overlays);
+    const { problem, target } = this.session;
+    this.scene.showEventOverlays(e, this.playback.previous, problem, target, this.state.overlays);
     this.conditioning.update(this.session.problem, this.session.theta, this.state.overlays.includes('manipulability'));
     this.layout.status.innerHTML = traceStatus(trace, e, index);
     this.plots.setCursor(this.plotXs[index]);

@@ -17,7 +17,8 @@ describe('legendItems', () => {
   });
 
   it('shows no target in FK mode, the ellipsoid’s step, and the workspace on a line of its own', () => {
-    const items = legendItems({ mode: 'fk', solver: 'lm', overlays: ['manipulability', 'workspace', 'residual'], ellipsoidStep: 0.25 });
+    const overlays = ['manipulability', 'workspace', 'residual'] as const;
+    const items = legendItems({ mode: 'fk', solver: 'lm', overlays: [...overlays], ellipsoidStep: 0.25 });
     expect(texts(items)).toEqual([
       'effector f(θ)', 'ellipsoid: f + JΔθ for ‖Δθ‖ ≤ 0.25 rad', 'reachable band',
       'unreachable (outside, inner hole); joint limits ignored',
