@@ -1,0 +1,113 @@
+/**
+ * What the playground's plots show, built from the recorded trace (never re-computed):
+ * playgroundPlotSeries() gives the error per iteration, LM's λ and ρ per trial, and the
+ * method's own second plot; nearestStop() turns a click on the plots into a cursor stop.
+ *
+ * The second plot, for a method without LM's trials (methodPlot):
+ *  - Gauss–Newton: the step length ‖Δθ‖ and cond(J) per iteration, both on log
+ *    scales, so the step's blow-up is seen next to the conditioning that causes it;
+ *  - gradient descent: ‖Δθ‖ and the step length α per iteration;
+ *  - CCD: the angle |φ| each joint step turns (degrees, log), joint by joint;
+ *  - two-joint IK: nothing to plot (a note says why).
+ */
+import { palette } from '../../explain/palette';
+import { plotX, type MethodPlot, type PlotSeries } from '../../ui/plots';
+import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEventType } from '../../trace/trace';
+
+const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+/** ‖Δθ‖ of an event's step, or null when it has none. */
+const stepNorm = (e: StepEvent): number | null =>
+  (e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta));
+/** The events that carry a whole iteration's step. */
+type StepEvent = GdIterationEvent | GnIterationEvent;
+const span = (colour: string, text: string) => `<span style="color:${colour}">${text}</span>`;
+
+/** The plots' data for a trace (null: no trace recorded, empty plots); `xs` is plotX of its events. */
+export function playgroundPlotSeries(trace: Trace | null): { readonly series: PlotSeries; readonly xs: number[] } {
+  const xs = trace ? plotX(trace.events) : [];
+  const x: number[] = [], error: number[] = [], trialX: number[] = [];
+  const lambda: (number | null)[] = [], rho: (number | null)[] = [], accepted: (boolean | null)[] = [];
+  trace?.events.forEach((e, i) => {
+    if (e.endsIteration) { x.push(xs[i]); error.push(e.error); }
+    if (e.type === 'lm-trial') {
+      trialX.push(xs[i]);
+      lambda.push(e.lambda);
+      // ρ is not finite when the model predicts no decrease: no point rather than a point at infinity.
+      rho.push(Number.isFinite(e.rho) ? e.rho : null);
+      accepted.push(e.accepted);
+    }
+  });
+  const series: PlotSeries = { x, error, trialX, lambda, rho, accepted, ...(trace ? methodPlot(trace, xs) : {}) };
+  return { series, xs };
+}
+
+/**
+ * The stop (an index into `stops`, event indices) whose event lies nearest to `x` on the
+ * plots' axis (`xs[i]`: event i's x); the first of equals, 0 when there are no stops.
+ */
+export function nearestStop(xs: readonly number[], stops: ArrayLike<number>, x: number): number {
+  let best = 0;
+  for (let k = 1; k < stops.length; k++) if (Math.abs(xs[stops[k]] - x) < Math.abs(xs[stops[best]] - x)) best = k;
+  return best;
+}
+
+export interface MethodPlotContent {
+  readonly method?: MethodPlot;
+  readonly emptyText?: string;
+}
+
+/** `xs[i]` is event i's position on the plots' iteration axis. */
+export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotContent {
+  const pick = <K extends TraceEventType>(type: K) => trace.events.map((e, i) => ({ e, x: xs[i] }))
+    .filter((p): p is { e: TraceEventOf<K>; x: number } => p.e.type === type);
+  switch (trace.solver) {
+    case 'gn':
+      // The step's blow-up beside the conditioning that causes it.
+      return stepAndSecond(pick('gn-iteration'),
+        `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
+        'cond(J)', palette.ellipsoid, (e) => finite(e.cond));
+    case 'gd':
+      return stepAndSecond(pick('gd-iteration'),
+        `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
+        'α', palette.muted, (e) => finite(e.alpha));
+    case 'ccd': {
+      const steps = pick('ccd-joint');
+      return {
+        method: {
+          title: `CCD: each joint’s turn ${span(palette.step, '|φ|')} in degrees (log)`,
+          x: steps.map((p) => p.x),
+          series: [{
+            label: '|φ|°', colour: palette.step, log: true,
+            values: steps.map((p) => {
+              const a = finite(p.e.angle);
+              return a === null ? null : (Math.abs(a) * 180) / Math.PI;
+            }),
+          }],
+        },
+      };
+    }
+    case 'two-joint':
+      return {
+        emptyText: 'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes '
+          + 'to plot. Step through the phases with “step by: phase”.',
+      };
+    default:
+      return {};
+  }
+}
+
+/** ‖Δθ‖ per iteration and a second quantity (dashed), both on log scales. */
+function stepAndSecond<E extends StepEvent>(
+  it: readonly { e: E; x: number }[], title: string, label: string, colour: string, value: (e: E) => number | null,
+): MethodPlotContent {
+  return {
+    method: {
+      title,
+      x: it.map((p) => p.x),
+      series: [
+        { label: '‖Δθ‖', colour: palette.step, values: it.map((p) => stepNorm(p.e)), log: true },
+        { label, colour, values: it.map((p) => value(p.e)), log: true, dash: true },
+      ],
+    },
+  };
+}
