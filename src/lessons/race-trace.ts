@@ -28,7 +28,7 @@ import { measureOf, eventAt, raceEntry, type AlignMeasure, type Race, type RaceC
 import { batchJob } from '../analysis/batch';
 import { runJob } from '../analysis/job';
 import { record } from '../solvers/run';
-import type { LessonTrace } from './trace';
+import type { BatchLessonTrace, BatchStanding, BatchStartRecord, BatchTargetRecord, RaceLessonTrace, RaceRecord, RaceStanding } from './trace';
 import type { Contestant } from './schema';
 
 /** A contestant ready to run: its name for values, and the solver with its options. */
@@ -43,7 +43,7 @@ export function contestantName(c: Pick<Contestant, 'kind' | 'name'>): string {
   return c.name ?? c.kind.replace(/-/g, '_');
 }
 
-export function raceTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], align: AlignMeasure): LessonTrace {
+export function raceTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], align: AlignMeasure): RaceLessonTrace {
   const entries = contestants.map((c) => {
     try {
       return raceEntry(record(c.solver, problem, theta0, c.options));
@@ -55,15 +55,16 @@ export function raceTrace(problem: Problem, theta0: Float64Array, contestants: r
   const measures = entries.map((e) => measureOf(e, align));
   let extent = 0;
   for (const m of measures) extent = Math.max(extent, m[m.length - 1] ?? 0);
-  const events: Record<string, unknown>[] = [];
+  const events: RaceRecord[] = [];
   for (let x = 0; x <= extent; x++) {
-    const e: Record<string, unknown> = { type: x === 0 ? 'start' : 'race-step', x };
+    // The first contestant's pose and effectors, then each contestant's standing by name.
+    const first = entries[0].trace.events[eventAt(entries[0], align, x)];
+    const standings: Record<string, RaceStanding> = {};
     entries.forEach((entry, i) => {
       const k = eventAt(entry, align, x);
       const ev = entry.trace.events[k];
       const m = measures[i];
-      if (i === 0) { e.theta = Array.from(ev.theta); e.effectors = ev.effectors; }
-      e[contestants[i].name] = {
+      standings[contestants[i].name] = {
         kind: entry.kind, error: ev.error, iteration: entry.counts.iteration[k], event: k,
         functionEvaluations: entry.counts.functionEvaluations[k], jacobianEvaluations: entry.counts.jacobianEvaluations[k],
         done: x >= m[m.length - 1], status: entry.summary.status, iterations: entry.summary.iterations,
@@ -71,7 +72,7 @@ export function raceTrace(problem: Problem, theta0: Float64Array, contestants: r
         totalJacobianEvaluations: entry.summary.jacobianEvaluations,
       };
     });
-    events.push(e);
+    events.push({ type: x === 0 ? 'start' : 'race-step', x, theta: Array.from(first.theta), effectors: first.effectors, ...standings });
   }
   const names = contestants.map((c) => c.name);
   // Converged first, by the work to converge on the align axis; then the rest by final error.
@@ -92,30 +93,31 @@ export function raceTrace(problem: Problem, theta0: Float64Array, contestants: r
   };
 }
 
-export function batchTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], count: number, seed: number): LessonTrace {
+export function batchTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], count: number, seed: number): BatchLessonTrace {
   const batch = runJob(batchJob(problem, contestants, { count, seed, theta0 }));
   const names = contestants.map((c) => c.name);
   const converged = new Array<number>(names.length).fill(0);
   // Running counts by status; max-iterations as maxIterations, so that a value path can name it.
   const counts = names.map(() => ({ converged: 0, stalled: 0, diverged: 0, maxIterations: 0, unreachable: 0 }));
   const iterationSum = new Array<number>(names.length).fill(0);
-  const events: Record<string, unknown>[] = [{ type: 'start', theta: Array.from(theta0) }];
+  const events: (BatchStartRecord | BatchTargetRecord)[] = [{ type: 'start', theta: Array.from(theta0) }];
   const m = problem.m;
   for (let t = 0; t < count; t++) {
-    const e: Record<string, unknown> = { type: 'batch-target', index: t + 1, theta: Array.from(theta0), target: Array.from(batch.targets.subarray(t * m, t * m + 3)) };
+    const standings: Record<string, BatchStanding> = {};
     batch.solvers.forEach((s, i) => {
       const ok = s.status[t] === 'converged';
       if (ok) { converged[i]++; iterationSum[i] += s.iterations[t]; }
       const key = s.status[t] === 'max-iterations' ? 'maxIterations' : s.status[t];
       if (key in counts[i]) counts[i][key as keyof (typeof counts)[number]]++;
-      e[names[i]] = {
+      standings[names[i]] = {
         kind: s.kind, status: s.status[t], iterations: s.iterations[t], error: s.errors[t],
         // Running totals over targets 1 … t+1: success rate = converged / solved.
         converged: converged[i], successRate: converged[i] / (t + 1), meanIterations: converged[i] ? iterationSum[i] / converged[i] : 0,
         counts: { ...counts[i] },
       };
     });
-    events.push(e);
+    const target = Array.from(batch.targets.subarray(t * m, t * m + 3));
+    events.push({ type: 'batch-target', index: t + 1, theta: Array.from(theta0), target, ...standings });
   }
   return {
     kind: 'batch', events, batch,

@@ -9,8 +9,8 @@ import { createFkState, forwardKinematics, pointToWorld } from '../kinematics/fk
 import { fkLeafToRootSteps, fkRootToLeafSteps } from '../kinematics/fk-steps';
 import { relativeRotation, rotationsFromOrientations } from '../kinematics/orientation';
 import type { Joint, Skeleton } from '../kinematics/skeleton';
-import type { Trace } from '../trace/trace';
-import type { Race } from '../analysis/race';
+import type { SolveStatus, SolverKind, Trace } from '../trace/trace';
+import type { AlignMeasure, Race } from '../analysis/race';
 import type { BatchResult } from '../analysis/batch';
 import type { RunSpec } from './schema';
 import { StateError } from './scene';
@@ -18,24 +18,232 @@ import { listNames } from './issues';
 
 export type TraceKind = RunSpec['trace'];
 
-export interface LessonTrace {
-  readonly kind: TraceKind;
-  /** Event 0 is the start; each later event is one step of the method (a joint of FK, a CCD joint, an LM trial, …). */
-  readonly events: readonly Readonly<Record<string, unknown>>[];
-  /** Values of the whole trace: status, iterations, solver, targets, … */
-  readonly summary: Readonly<Record<string, unknown>>;
-  /** The solver's own trace, for a 'solve' step. */
-  readonly solve?: Trace;
-  /** The aligned traces of every contestant, for a 'race' step (the page's race view draws them). */
-  readonly race?: Race;
-  /** Every contestant's result on every target, for a 'batch' step (success rates, histograms). */
-  readonly batch?: BatchResult;
+/**
+ * One record of a lesson trace. Lessons look fields up by name (values, `expect`, the
+ * narration's live values), so every record is also a plain mapping; the record types
+ * below name the fields each kind of trace has, for the code that draws them.
+ */
+export type LessonRecord = Readonly<Record<string, unknown>>;
+
+type Vec3 = readonly [number, number, number];
+type Quat = readonly [number, number, number, number];
+
+/** Values every kinematic trace of a skeleton shares (skeletonFacts). */
+export interface SkeletonFacts extends LessonRecord {
+  readonly joints: readonly string[];
+  readonly dofNames: readonly string[];
+  readonly jointCount: number;
+  readonly dofCount: number;
+  /** Each joint's parent's name, null for a root. */
+  readonly parents: readonly (string | null)[];
 }
 
-/** Solver events seen as records: a lesson looks an event's fields up by name. */
-const asRecords = (events: readonly object[]): readonly Readonly<Record<string, unknown>>[] => events as Readonly<Record<string, unknown>>[];
+/** What a joint is (jointFacts): its kind, Euler order, DOF names and where they start in θ. */
+export interface JointFacts {
+  readonly jointKind: Joint['kind'];
+  readonly eulerOrder: string | null;
+  readonly jointDofs: readonly string[];
+  readonly dofStart: number;
+}
 
-export function fromSolverTrace(trace: Trace): LessonTrace {
+/** A solve step: the solver's events, seen as records (`solve` holds them typed). */
+export interface SolveSummary extends LessonRecord {
+  readonly status: SolveStatus;
+  readonly iterations: number;
+  readonly solver: SolverKind;
+}
+
+/** Root-to-leaf FK before the first joint: the pose only. */
+export interface FkStartRecord extends LessonRecord {
+  readonly type: 'start';
+  readonly theta: readonly number[];
+  readonly joint: -1;
+}
+
+/** Root-to-leaf FK at joint `joint`: Q = Q_parent R, p = p_parent + Q_parent l. */
+export interface FkJointRecord extends LessonRecord, JointFacts {
+  readonly type: 'fk-joint';
+  readonly theta: readonly number[];
+  readonly joint: number;
+  readonly name: string;
+  /** The parent joint's index, −1 for a root. */
+  readonly parent: number;
+  readonly R: Quat;
+  readonly l: Vec3;
+  readonly Qparent: Quat;
+  readonly pParent: Vec3;
+  readonly Ql: Vec3;
+  readonly Q: Quat;
+  readonly p: Vec3;
+  readonly Rrecovered: readonly number[];
+  /** Q_mᵀ Q_j, with `relativeTo` = m. */
+  readonly Rrel?: readonly number[];
+}
+
+export interface FkSummary extends SkeletonFacts {
+  readonly positions: readonly Vec3[];
+  readonly position: Readonly<Record<string, readonly number[]>>;
+  readonly orientations: readonly Quat[];
+  readonly end: Vec3 | undefined;
+}
+
+/** Leaf-to-root FK before the first step: the point x₀ in joint `joint`'s frame. */
+export interface FkLeafStartRecord extends LessonRecord {
+  readonly type: 'start';
+  readonly theta: readonly number[];
+  readonly joint: number;
+  readonly name: string;
+  readonly x: readonly number[];
+}
+
+/** Leaf-to-root FK, one joint: x ← l + R x, the point now in the parent's frame. */
+export interface FkLeafStepRecord extends LessonRecord {
+  readonly type: 'fk-leaf-step';
+  readonly theta: readonly number[];
+  readonly joint: number;
+  readonly name: string;
+  readonly R: Quat;
+  readonly l: Vec3;
+  readonly xBefore: Vec3;
+  readonly Rx: Vec3;
+  readonly x: Vec3;
+}
+
+export interface FkLeafSummary extends SkeletonFacts {
+  readonly x0: readonly number[];
+  /** The name of the joint whose frame x₀ is in. */
+  readonly frame: string;
+  readonly xRootToLeaf: readonly number[];
+  readonly xLeafToRoot: readonly number[];
+}
+
+/** A frame of a BVH clip. */
+export interface ClipFrameRecord extends LessonRecord {
+  readonly type: 'start' | 'frame';
+  readonly frame: number;
+  readonly theta: readonly number[];
+  readonly positions: readonly (readonly number[])[];
+  readonly position: Readonly<Record<string, readonly number[]>>;
+  /** Seconds from the first frame, when the frame time is known. */
+  readonly time?: number;
+}
+
+export interface ClipSummary extends SkeletonFacts {
+  readonly frameCount: number;
+  readonly channelCount: number;
+  readonly frames: readonly ClipFrameRecord[];
+  readonly frameTime?: number;
+  readonly fps?: number;
+  readonly duration?: number;
+}
+
+/** One contestant of a race at a shared position x (race-trace.ts). */
+export interface RaceStanding {
+  readonly kind: SolverKind;
+  readonly error: number;
+  readonly iteration: number;
+  /** The index of the contestant's own trace event at x. */
+  readonly event: number;
+  readonly functionEvaluations: number;
+  readonly jacobianEvaluations: number;
+  readonly done: boolean;
+  readonly status: SolveStatus;
+  readonly iterations: number;
+  readonly finalError: number;
+  readonly totalFunctionEvaluations: number;
+  readonly totalJacobianEvaluations: number;
+}
+
+/** A race at position x of the shared axis; each contestant's RaceStanding is under its name. */
+export interface RaceRecord extends LessonRecord {
+  readonly type: 'start' | 'race-step';
+  readonly x: number;
+  /** The first contestant's pose and effectors. */
+  readonly theta: readonly number[];
+  readonly effectors: readonly (readonly number[])[];
+}
+
+export interface RaceSummary extends LessonRecord {
+  readonly align: AlignMeasure;
+  readonly extent: number;
+  readonly contestants: readonly string[];
+  readonly ranking: readonly string[];
+}
+
+/** One contestant of a batch after target `index`: that target's result and the running totals. */
+export interface BatchStanding {
+  readonly kind: SolverKind;
+  readonly status: SolveStatus;
+  readonly iterations: number;
+  readonly error: number;
+  readonly converged: number;
+  readonly successRate: number;
+  readonly meanIterations: number;
+  readonly counts: Readonly<Record<'converged' | 'stalled' | 'diverged' | 'maxIterations' | 'unreachable', number>>;
+}
+
+export interface BatchStartRecord extends LessonRecord {
+  readonly type: 'start';
+  readonly theta: readonly number[];
+}
+
+/** Target `index` (from 1) of a batch; each contestant's BatchStanding is under its name. */
+export interface BatchTargetRecord extends LessonRecord {
+  readonly type: 'batch-target';
+  readonly index: number;
+  readonly theta: readonly number[];
+  readonly target: readonly number[];
+}
+
+export interface BatchSummary extends LessonRecord {
+  readonly count: number;
+  readonly seed: number;
+  readonly contestants: readonly string[];
+}
+
+interface TraceOf<K extends TraceKind, E extends LessonRecord, S extends LessonRecord> {
+  readonly kind: K;
+  /** Event 0 is the start; each later event is one step of the method (a joint of FK, a CCD joint, an LM trial, …). */
+  readonly events: readonly E[];
+  /** Values of the whole trace: status, iterations, solver, targets, … */
+  readonly summary: S;
+}
+
+/** What only a solve, a race or a batch has: absent on the other kinds, so `trace.solve` reads on any trace. */
+interface Without<K extends 'solve' | 'race' | 'batch'> {
+  readonly solve?: K extends 'solve' ? never : undefined;
+  readonly race?: K extends 'race' ? never : undefined;
+  readonly batch?: K extends 'batch' ? never : undefined;
+}
+
+export interface SolveLessonTrace extends TraceOf<'solve', LessonRecord, SolveSummary>, Omit<Without<'solve'>, 'solve'> {
+  /** The solver's own trace. */
+  readonly solve?: Trace;
+}
+export interface FkLessonTrace extends TraceOf<'fk', FkStartRecord | FkJointRecord, FkSummary>, Without<never> {}
+export interface FkLeafLessonTrace
+  extends TraceOf<'fk-leaf-to-root', FkLeafStartRecord | FkLeafStepRecord, FkLeafSummary>, Without<never> {}
+export interface ClipLessonTrace extends TraceOf<'clip', ClipFrameRecord, ClipSummary>, Without<never> {}
+export interface RaceLessonTrace extends TraceOf<'race', RaceRecord, RaceSummary>, Omit<Without<'race'>, 'race'> {
+  /** The aligned traces of every contestant (the page's race view draws them). */
+  readonly race: Race;
+}
+export interface BatchLessonTrace
+  extends TraceOf<'batch', BatchStartRecord | BatchTargetRecord, BatchSummary>, Omit<Without<'batch'>, 'batch'> {
+  /** Every contestant's result on every target (success rates, histograms). */
+  readonly batch: BatchResult;
+}
+
+/**
+ * What a lesson step plays, one record type per kind: `kind` tells them apart, so a
+ * view narrows on it instead of casting a field.
+ */
+export type LessonTrace = SolveLessonTrace | FkLessonTrace | FkLeafLessonTrace | ClipLessonTrace | RaceLessonTrace | BatchLessonTrace;
+
+/** Solver events seen as records: a lesson looks an event's fields up by name. */
+const asRecords = (events: readonly object[]): readonly LessonRecord[] => events as LessonRecord[];
+
+export function fromSolverTrace(trace: Trace): SolveLessonTrace {
   return {
     kind: 'solve',
     events: asRecords(trace.events),
@@ -62,7 +270,7 @@ export function eulerOrderOf(joint: Joint): string | null {
 }
 
 /** What a joint is, for lessons about joint types: its kind, Euler order, DOF names and where they start in θ. */
-function jointFacts(joint: Joint): Record<string, unknown> {
+function jointFacts(joint: Joint): JointFacts {
   return { jointKind: joint.kind, eulerOrder: eulerOrderOf(joint), jointDofs: joint.dofs.map((d) => d.name), dofStart: joint.dofStart };
 }
 
@@ -75,7 +283,7 @@ function positionsOf(skeleton: Skeleton, p: ArrayLike<number>): { positions: num
 }
 
 /** Values every kinematic trace of a skeleton shares. */
-function skeletonFacts(skeleton: Skeleton): Record<string, unknown> {
+function skeletonFacts(skeleton: Skeleton): SkeletonFacts {
   return {
     joints: skeleton.joints.map((j) => j.name), dofNames: skeleton.dofs.map((d) => d.name),
     jointCount: skeleton.jointCount, dofCount: skeleton.dofCount,
@@ -89,20 +297,21 @@ function skeletonFacts(skeleton: Skeleton): Record<string, unknown> {
  * world axes Ql = Q_parent l, and the results Q_i = Q_parent R_i, p_i = p_parent + Q_parent l. Also Rrecovered =
  * Q_parentᵀ Q_i (which must equal R_i), and with `relativeTo` = j, Rrel = Q_jᵀ Q_i.
  */
-export function fkRootToLeafTrace(skeleton: Skeleton, theta: Float64Array, relativeTo?: number, extra: Record<string, unknown> = {}): LessonTrace {
+export function fkRootToLeafTrace(
+  skeleton: Skeleton, theta: Float64Array, relativeTo?: number, extra: Record<string, unknown> = {},
+): FkLessonTrace {
   const steps = fkRootToLeafSteps(skeleton, theta);
   const s = forwardKinematics(skeleton, theta, createFkState(skeleton));
   const recovered = rotationsFromOrientations(skeleton, s.Q, new Float64Array(4 * skeleton.jointCount));
   const th = Array.from(theta);
-  const events: Record<string, unknown>[] = [{ type: 'start', theta: th, joint: -1 }];
+  const events: (FkStartRecord | FkJointRecord)[] = [{ type: 'start', theta: th, joint: -1 }];
   for (const st of steps) {
-    const e: Record<string, unknown> = {
+    const e: FkJointRecord = {
       type: 'fk-joint', theta: th, joint: st.joint, name: st.name, parent: st.parent,
       R: st.R, l: st.t, Qparent: st.Qparent, pParent: st.pParent, Ql: st.QparentT, Q: st.Q, p: st.p,
       Rrecovered: tuple(recovered, 4 * st.joint, 4), ...jointFacts(skeleton.joints[st.joint]),
     };
-    if (relativeTo !== undefined) e.Rrel = Array.from(relativeRotation(s.Q, st.joint, relativeTo, [0, 0, 0, 0]));
-    events.push(e);
+    events.push(relativeTo === undefined ? e : { ...e, Rrel: Array.from(relativeRotation(s.Q, st.joint, relativeTo, [0, 0, 0, 0])) });
   }
   const last = skeleton.jointCount - 1;
   const { position } = positionsOf(skeleton, s.p);
@@ -121,26 +330,24 @@ export function fkRootToLeafTrace(skeleton: Skeleton, theta: Float64Array, relat
  * index (`positions[3]`) and by name (`position.LeftToe`). The summary's `frames` is
  * the list of events, so a value can name another frame: `frames[20].position.LeftToe`.
  */
-export function clipTrace(skeleton: Skeleton, clip: { frameCount: number; frameTime?: number; pose(frame: number): Float64Array }): LessonTrace {
+export function clipTrace(
+  skeleton: Skeleton, clip: { frameCount: number; frameTime?: number; pose(frame: number): Float64Array },
+): ClipLessonTrace {
   const fk = createFkState(skeleton);
-  const events: Record<string, unknown>[] = [];
+  const events: ClipFrameRecord[] = [];
   for (let f = 0; f < clip.frameCount; f++) {
     const theta = clip.pose(f);
     forwardKinematics(skeleton, theta, fk);
-    const e: Record<string, unknown> = { type: f === 0 ? 'start' : 'frame', frame: f, theta: Array.from(theta), ...positionsOf(skeleton, fk.p) };
-    if (clip.frameTime !== undefined) e.time = f * clip.frameTime;
-    events.push(e);
+    const e: ClipFrameRecord = { type: f === 0 ? 'start' : 'frame', frame: f, theta: Array.from(theta), ...positionsOf(skeleton, fk.p) };
+    events.push(clip.frameTime === undefined ? e : { ...e, time: f * clip.frameTime });
   }
-  const summary: Record<string, unknown> = {
+  const summary: ClipSummary = {
     ...skeletonFacts(skeleton), frameCount: clip.frameCount, channelCount: skeleton.dofCount, frames: events, eventCount: events.length,
   };
-  if (clip.frameTime !== undefined) {
-    summary.frameTime = clip.frameTime;
-    // fps = 1 / frame time; duration = (frames − 1) · frame time, first frame to last.
-    summary.fps = 1 / clip.frameTime;
-    summary.duration = (clip.frameCount - 1) * clip.frameTime;
-  }
-  return { kind: 'clip', events, summary };
+  if (clip.frameTime === undefined) return { kind: 'clip', events, summary };
+  // fps = 1 / frame time; duration = (frames − 1) · frame time, first frame to last.
+  const timing = { frameTime: clip.frameTime, fps: 1 / clip.frameTime, duration: (clip.frameCount - 1) * clip.frameTime };
+  return { kind: 'clip', events, summary: { ...summary, ...timing } };
 }
 
 /**
@@ -148,12 +355,14 @@ export function clipTrace(skeleton: Skeleton, clip: { frameCount: number; frameT
  * the root, each x ← l + R_i x (the lecture's x ← l_{i−1} + R_i x). The summary
  * holds the same point by root-to-leaf FK, xRootToLeaf = p_k + Q_k x₀, to compare.
  */
-export function fkLeafToRootTrace(skeleton: Skeleton, theta: Float64Array, k: number, x0: readonly [number, number, number]): LessonTrace {
+export function fkLeafToRootTrace(
+  skeleton: Skeleton, theta: Float64Array, k: number, x0: readonly [number, number, number],
+): FkLeafLessonTrace {
   const steps = fkLeafToRootSteps(skeleton, theta, k, x0);
   const s = forwardKinematics(skeleton, theta, createFkState(skeleton));
   const xRootToLeaf = Array.from(pointToWorld(s, k, x0, [0, 0, 0]));
   const th = Array.from(theta);
-  const events: Record<string, unknown>[] = [{ type: 'start', theta: th, joint: k, name: skeleton.joints[k].name, x: [...x0] }];
+  const events: (FkLeafStartRecord | FkLeafStepRecord)[] = [{ type: 'start', theta: th, joint: k, name: skeleton.joints[k].name, x: [...x0] }];
   for (const st of steps) {
     events.push({ type: 'fk-leaf-step', theta: th, joint: st.joint, name: st.name, R: st.R, l: st.t, xBefore: st.xBefore, Rx: st.Rx, x: st.x });
   }

@@ -57,7 +57,7 @@ describe('fkLeafToRootTrace', () => {
 
 describe('cursorOf', () => {
   const trace: LessonTrace = {
-    kind: 'solve', summary: { solver: 'ccd' },
+    kind: 'solve', summary: { solver: 'ccd', status: 'converged', iterations: 2 },
     events: [
       { type: 'start', iteration: 0, endsIteration: true },
       { type: 'ccd-joint', iteration: 1, endsIteration: false },
@@ -110,7 +110,7 @@ describe('runStep', () => {
 
 describe('checkExpect', () => {
   const trace: LessonTrace = {
-    kind: 'solve', summary: { status: 'converged', iterations: 3, other: [1, 2] },
+    kind: 'solve', summary: { solver: 'lm', status: 'converged', iterations: 3, other: [1, 2] },
     events: [
       { type: 'start', error: 1, lambda: 1 },
       { type: 'lm-trial', error: 0.5, lambda: 2, accepted: false, theta: [0.1, 0.2] },
@@ -148,7 +148,10 @@ describe('parseValuePath', () => {
 
 describe('lookupValue', () => {
   it('prefers the event\'s field and falls back to the trace\'s', () => {
-    const t: LessonTrace = { kind: 'fk', events: [{ type: 'start', p: [1, 2, 3] }], summary: { p: 'no', end: [4, 5, 6] } };
+    const t: LessonTrace = {
+      kind: 'solve', events: [{ type: 'start', p: [1, 2, 3] }],
+      summary: { solver: 'lm', status: 'converged', iterations: 0, p: 'no', end: [4, 5, 6] },
+    };
     expect(lookupValue(t, 0, ['p', 1])).toEqual({ found: true, value: 2 });
     expect(lookupValue(t, 0, ['end', 2])).toEqual({ found: true, value: 6 });
     expect(lookupValue(t, 0, ['q']).found).toBe(false);
