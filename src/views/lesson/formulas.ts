@@ -13,6 +13,10 @@
 import { mat3FromQuat } from '../../kinematics/rotation';
 import type { Skeleton } from '../../kinematics/skeleton';
 import type { LessonTrace, StepState } from '../../lessons';
+import type {
+  BatchLessonTrace, ClipLessonTrace, FkJointRecord, FkLeafLessonTrace, FkLeafStartRecord, FkLeafStepRecord, FkStartRecord,
+  BatchStartRecord, BatchTargetRecord, ClipFrameRecord, RaceLessonTrace, RaceRecord,
+} from '../../lessons/trace';
 import type { Problem } from '../../solvers/problem';
 import type { TraceEvent } from '../../trace/trace';
 import { conditioningAt } from '../../analysis/conditioning';
@@ -23,6 +27,7 @@ import { palette } from '../../explain/palette';
 import type { FormulaRow } from '../../explain/tex';
 import { colored, texMatrix, texNumber, texVector } from '../../explain/tex';
 import { isNums } from '../../trace/fields';
+import { batchStanding, raceStanding } from './standings';
 
 export interface FormulaContext {
   readonly state: StepState;
@@ -86,10 +91,11 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   const T = (key: string, tex: string) => (marked.has(termKey(key)) ? `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}` : tex);
   const e = trace.events[ctx.cursor];
   if (!e) return null;
-  if (trace.kind === 'race' || trace.kind === 'batch') return contestRows(trace, e);
-  if (trace.kind === 'clip') return clipRows(trace, e);
-  if (trace.kind === 'fk') return fkRows(ctx, e, T);
-  if (trace.kind === 'fk-leaf-to-root') return leafRows(ctx, e, T);
+  if (trace.kind === 'race') return raceRows(trace, trace.events[ctx.cursor]);
+  if (trace.kind === 'batch') return batchRows(trace, trace.events[ctx.cursor]);
+  if (trace.kind === 'clip') return clipRows(trace, trace.events[ctx.cursor]);
+  if (trace.kind === 'fk') return fkRows(ctx, trace.events[ctx.cursor], T);
+  if (trace.kind === 'fk-leaf-to-root') return leafRows(ctx, trace, trace.events[ctx.cursor], T);
   const solve = trace.solve;
   if (!solve || !ctx.problem) return null;
   const ev = solve.events[ctx.cursor];
@@ -116,7 +122,7 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
 
 type Mark = (key: string, tex: string) => string;
 
-function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Mark): FormulaContent {
+function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark): FormulaContent {
   const { skeleton, state } = ctx;
   const rows: FormulaRow[] = [];
   const relTo = state.run.relativeTo;
@@ -130,9 +136,9 @@ function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Ma
     if (shown.length) rows.push({ key: 'theta', tex: `\\theta = (${shown.join(',\\ ')})` });
     return { explain: 'The pose θ is given; forward kinematics computes every joint\'s orientation Q and position p from it, starting at the root.', rows };
   }
-  const j = e.joint as number;
-  const k = e.parent as number;
-  const name = String(e.name);
+  const j = e.joint;
+  const k = e.parent;
+  const name = e.name;
   rows.push({ text: k < 0 ? `Joint ${j}, ${name}: the root` : `Joint ${j}, ${name}; its parent is joint ${k}, ${skeleton.joints[k]?.name ?? '?'}` });
   const J = `{${j}}`, K = `{${k}}`;
   if (k < 0) {
@@ -168,8 +174,10 @@ function fkRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Ma
   };
 }
 
-function leafRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: Mark): FormulaContent {
-  const { skeleton, trace } = ctx;
+function leafRows(
+  ctx: FormulaContext, trace: FkLeafLessonTrace, e: FkLeafStartRecord | FkLeafStepRecord, T: Mark,
+): FormulaContent {
+  const { skeleton } = ctx;
   const rows: FormulaRow[] = [];
   if (e.type === 'start') {
     rows.push({ text: `Leaf to root: the point x₀ in the frame of ${String(e.name)}` });
@@ -177,7 +185,7 @@ function leafRows(ctx: FormulaContext, e: Readonly<Record<string, unknown>>, T: 
     rows.push({ key: 'x', tex: `${T('x_0', 'x_0')} = ${vec(e.x)}` });
     return { explain: 'Start with the point in its own joint\'s frame and move it up one frame per joint, towards the root.', rows };
   }
-  const j = e.joint as number;
+  const j = e.joint;
   const k = skeleton.parents[j];
   const J = `{${j}}`, K = `{${k}}`;
   rows.push({ text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}` });
@@ -229,39 +237,48 @@ const pct = (v: unknown) => (typeof v === 'number' ? `${Math.round(v * 100)}\\%`
 /** The race's align measure as a noun for "after 3 … of work". */
 const ALIGN_UNITS: Readonly<Record<string, string>> = { iteration: 'iteration', jacobian: 'Jacobian evaluation', function: 'function evaluation' };
 
-/** A race or a batch: one row per contestant, at the shared position of the cursor. */
-function contestRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): FormulaContent {
-  const names = (trace.summary.contestants as string[] | undefined) ?? [];
+/** A race: one row per contestant, at the shared position of the cursor. */
+function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
   const rows: FormulaRow[] = [];
-  if (trace.kind === 'race') {
-    const unit = ALIGN_UNITS[String(trace.summary.align)] ?? String(trace.summary.align);
-    rows.push({ text: `The race after ${String(e.x)} ${unit}${e.x === 1 ? '' : 's'} of work each` });
-    for (const n of names) {
-      const c = e[n] as Record<string, unknown> | undefined;
-      if (!c) continue;
-      rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error as number, 3)}\\quad \\text{(${c.done ? `${String(c.status)} after ${String(c.iterations)} iteration${c.iterations === 1 ? '' : 's'}` : `iteration ${String(c.iteration)}`})}` });
-    }
-    const ranking = trace.summary.ranking as string[] | undefined;
-    if (ranking) rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (the converged first, by ${unit}s to converge; the others by final error).` });
-    return { explain: 'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.', rows };
+  const unit = ALIGN_UNITS[trace.summary.align] ?? String(trace.summary.align);
+  rows.push({ text: `The race after ${e.x} ${unit}${e.x === 1 ? '' : 's'} of work each` });
+  for (const n of trace.summary.contestants) {
+    const c = raceStanding(e, n);
+    if (!c) continue;
+    const how = c.done ? `${c.status} after ${c.iterations} iteration${c.iterations === 1 ? '' : 's'}` : `iteration ${c.iteration}`;
+    rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error, 3)}\\quad \\text{(${how})}` });
   }
-  const k = typeof e.index === 'number' ? e.index : 0;
-  rows.push({ text: k === 0 ? `A batch of ${String(trace.summary.count)} random reachable targets` : `After ${k} of ${String(trace.summary.count)} targets` });
-  if (k > 0) {
-    for (const n of names) {
-      const c = e[n] as Record<string, unknown> | undefined;
-      if (!c) continue;
-      rows.push({ key: `batch-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${texNumber(c.meanIterations as number, 3)} \\text{ iterations}` });
-    }
+  const ranking = trace.summary.ranking;
+  if (ranking) {
+    const by = `the converged first, by ${unit}s to converge; the others by final error`;
+    rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (${by}).` });
   }
-  return { explain: 'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.', rows };
+  return { explain: 'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.', rows };
 }
 
-function clipRows(trace: LessonTrace, e: Readonly<Record<string, unknown>>): FormulaContent {
-  const n = Number(trace.summary.frameCount);
+/** A batch: one row per contestant, the running totals after the cursor's target. */
+function batchRows(trace: BatchLessonTrace, e: BatchStartRecord | BatchTargetRecord): FormulaContent {
+  const rows: FormulaRow[] = [];
+  const count = trace.summary.count;
+  const k = e.type === 'batch-target' ? e.index : 0;
+  rows.push({ text: k === 0 ? `A batch of ${count} random reachable targets` : `After ${k} of ${count} targets` });
+  if (e.type === 'batch-target' && k > 0) {
+    for (const n of trace.summary.contestants) {
+      const c = batchStanding(e, n);
+      if (!c) continue;
+      const mean = texNumber(c.meanIterations, 3);
+      rows.push({ key: `batch-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${mean} \\text{ iterations}` });
+    }
+  }
+  const explain = 'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.';
+  return { explain, rows };
+}
+
+function clipRows(trace: ClipLessonTrace, e: ClipFrameRecord): FormulaContent {
+  const n = trace.summary.frameCount;
   const time = typeof e.time === 'number' ? `, t = ${texNumber(e.time, 3)}\\,\\text{s}` : '';
   return {
     explain: 'Each frame of the MOTION section is one pose θ: the character is drawn by forward kinematics of that row.',
-    rows: [{ key: 'frame', tex: `\\text{frame } ${String(e.frame)} \\text{ of } ${n - 1}${time}` }],
+    rows: [{ key: 'frame', tex: `\\text{frame } ${e.frame} \\text{ of } ${n - 1}${time}` }],
   };
 }

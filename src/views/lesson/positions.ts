@@ -6,46 +6,50 @@
  * that stands on a single CCD joint can be reached in either granularity.
  */
 import type { LessonTrace } from '../../lessons';
-import type { Granularity } from '../../trace/player';
+import type { LessonRecord } from '../../lessons/trace';
+import { stopsTimeline, type Granularity, type Timeline } from '../../trace/timeline';
 import { eventLabel } from '../../explain/describe';
 
-export function stopsOf(trace: LessonTrace, g: Granularity, must: number): number[] {
+/** The stops of granularity `g`, ascending; every event in `must` is one of them. */
+export function stopsOf(trace: LessonTrace, g: Granularity, must: readonly number[]): number[] {
   const ev = trace.events;
   const out: number[] = [];
   for (let i = 0; i < ev.length; i++) {
-    if (g === 'event' || trace.kind !== 'solve' || i === 0 || i === must || ev[i].endsIteration === true || i === ev.length - 1) out.push(i);
+    const end = i === 0 || ev[i].endsIteration === true || i === ev.length - 1;
+    if (g === 'event' || trace.kind !== 'solve' || end || must.includes(i)) out.push(i);
   }
   return out;
+}
+
+/** The positions of a step's trace with the stops of both granularities (stopsOf), for a PlaybackCursor. */
+export function stepTimeline(trace: LessonTrace, must: readonly number[]): Timeline<LessonRecord> {
+  const events: readonly LessonRecord[] = trace.events;
+  return stopsTimeline(events, { event: stopsOf(trace, 'event', must), iteration: stopsOf(trace, 'iteration', must) });
 }
 
 export function hasFinerEvents(trace: LessonTrace): boolean {
   return trace.kind === 'solve' && trace.events.some((e, i) => i > 0 && e.endsIteration !== true && e.type !== 'end');
 }
 
-/** The stop at or after event `index` (the last if none). */
-export function stopAt(stops: readonly number[], index: number): number {
-  const p = stops.findIndex((i) => i >= index);
-  return p < 0 ? stops.length - 1 : p;
-}
-
 /** "iteration 2 of 12 · trial rejected", "2/4: joint 1, elbow". */
 export function describeStop(trace: LessonTrace, index: number): string {
-  const e = trace.events[index];
-  if (!e) return 'no trace';
   const n = trace.events.length - 1;
+  if (!trace.events[index]) return 'no trace';
   // Frames count from 0, as in the file and `kinelab solve --frame`: "frame 0 of 0–65", never "of 65" for 66 frames.
   if (trace.kind === 'clip') {
-    const frames = typeof trace.summary.frameCount === 'number' ? trace.summary.frameCount : n + 1;
-    return `frame ${String(e.frame)} of 0–${frames - 1} (${frames} frames)`;
+    const frames = trace.summary.frameCount;
+    return `frame ${trace.events[index].frame} of 0–${frames - 1} (${frames} frames)`;
   }
-  if (trace.kind === 'race') return `${String(e.x)} of ${n} ${String(trace.summary.align)}s`;
+  if (trace.kind === 'race') return `${trace.events[index].x} of ${n} ${trace.summary.align}s`;
   if (trace.kind === 'batch') return index === 0 ? 'start' : `target ${index} of ${n}`;
   // The joint's own index (from 0, as in the narration and the formula panel), after the position in the pass.
-  if (trace.kind !== 'solve') return e.type === 'start' ? `start · ${n} joints to go` : `${index}/${n}: joint ${String(e.joint)}, ${String(e.name)}`;
-  const iterations = Number(trace.summary.iterations);
+  if (trace.kind !== 'solve') {
+    const e = trace.events[index];
+    return e.type === 'start' ? `start · ${n} joints to go` : `${index}/${n}: joint ${e.joint}, ${e.name}`;
+  }
   const ev = trace.solve?.events[index];
   if (!ev) return 'no trace';
-  const it = `iteration ${ev.iteration} of ${iterations}`;
+  const it = `iteration ${ev.iteration} of ${trace.summary.iterations}`;
   // "gd iteration · iteration 3" says it twice.
   return ev.type.endsWith('-iteration') ? it : `${eventLabel(ev)} · ${it}`;
 }

@@ -1,0 +1,175 @@
+/**
+ * The DOM of a lesson on screen: the header (title, step menu, navigation, presenter
+ * or embed controls), the text column (step title, faults, narration, the formula at
+ * the cursor, the keys) and the figures (3D stage with its status line, solver menu
+ * and legend; θ-space; the playback bar's place; the plots). It only builds; the
+ * lesson view fills it in.
+ */
+import type { Lesson } from '../../lessons';
+import { lessonHash, type LessonLink } from '../../ui/lesson-catalog/link';
+import { FormulaPanel } from '../../ui/formula-panel';
+import type { SolverKind } from '../../trace/trace';
+import { SOLVER_KINDS } from '../../solvers/registry';
+import { methodLabels } from '../../explain/method-colors';
+import { el } from '../../ui/el';
+
+/** What the header's controls do. */
+export interface LayoutActions {
+  goStep(index: number): void;
+  /** The step shown now (from 0), for the back and next buttons. */
+  index(): number;
+  /** Presenter mode on or off (not in an embed). */
+  togglePresent(): void;
+  openNotes(): void;
+  /** The student picked a solver for this step. */
+  setSolver(kind: SolverKind): void;
+}
+
+export interface LessonLayout {
+  readonly root: HTMLElement;
+  readonly stepSel: HTMLSelectElement;
+  readonly prevBtn: HTMLButtonElement;
+  readonly nextBtn: HTMLButtonElement;
+  /** An embed's link to the step in Kinelab. */
+  readonly openLink: HTMLAnchorElement;
+  readonly text: HTMLElement;
+  readonly stepTitle: HTMLElement;
+  readonly narration: HTMLElement;
+  readonly faultEl: HTMLElement;
+  readonly formulaBox: HTMLElement;
+  readonly explainEl: HTMLElement;
+  readonly formula: FormulaPanel;
+  /** The figures column: the playback bar goes after `figures`. */
+  readonly main: HTMLElement;
+  readonly figures: HTMLElement;
+  readonly stage: HTMLElement;
+  readonly statusEl: HTMLElement;
+  readonly legend: HTMLElement;
+  readonly solverSel: HTMLSelectElement;
+  readonly thetaHost: HTMLElement;
+  readonly plotsEl: HTMLElement;
+  /** A race step's plot: every method's error on one log chart against the shared axis. */
+  readonly racePlotEl: HTMLElement;
+}
+
+function button(text: string, title: string, onClick: () => void): HTMLButtonElement {
+  const b = el('button', undefined, text);
+  b.type = 'button';
+  b.title = title;
+  b.onclick = onClick;
+  return b;
+}
+
+export function buildLayout(lesson: Lesson, link: Pick<LessonLink, 'mode' | 'figure'>, act: LayoutActions): LessonLayout {
+  const embed = link.mode === 'embed';
+  const root = el('div', 'lesson-view');
+  root.classList.add(`lv-${link.mode}`);
+  if (embed) root.classList.add(`lv-figure-${link.figure}`);
+
+  // ---- header: lesson, step menu, navigation, presenter controls ----
+  const head = el('header', 'lv-head');
+  const titleEl = el('h1', 'lv-lesson-title', lesson.meta.title);
+  const stepSel = el('select', 'lv-step-select');
+  stepSel.setAttribute('aria-label', 'Step');
+  for (const s of lesson.steps) stepSel.add(new Option(`${s.number}. ${s.title ?? `Step ${s.number}`}`, String(s.number)));
+  stepSel.addEventListener('change', () => act.goStep(Number(stepSel.value) - 1));
+  const prevBtn = button('← Back', 'Previous step (← or PageUp)', () => act.goStep(act.index() - 1));
+  const nextBtn = button('Next →', 'Next step (→ or PageDown)', () => act.goStep(act.index() + 1));
+  prevBtn.classList.add('lv-prev');
+  nextBtn.classList.add('lv-next');
+  const nav = el('nav', 'lv-nav');
+  nav.setAttribute('aria-label', 'Steps');
+  nav.append(prevBtn, stepSel, nextBtn);
+  const tools = el('div', 'lv-tools');
+  const openLink = el('a');
+  if (!embed) {
+    const present = button(link.mode === 'present' ? 'Leave presenter mode' : 'Present',
+      'Presenter mode: large type for a projector (F fullscreen, P presenter window, B blank)', () => act.togglePresent());
+    present.classList.add('lv-present-toggle');
+    const notes = button('Presenter window', 'Open the presenter window with the notes, the next step and a timer (P)',
+      () => act.openNotes());
+    tools.append(present, notes);
+  } else {
+    openLink.className = 'lv-open';
+    openLink.textContent = 'Open in Kinelab ↗';
+    openLink.target = '_blank';
+    openLink.rel = 'noopener';
+    tools.append(openLink);
+  }
+  head.append(titleEl, nav, tools);
+
+  // ---- narration and formulas ----
+  const text = el('article', 'lv-text');
+  const stepTitle = el('h2', 'lv-step-title');
+  const narration = el('div', 'lv-narration');
+  const faultEl = el('div', 'lv-step-fault');
+  faultEl.hidden = true;
+  faultEl.setAttribute('role', 'alert');
+  const formulaBox = el('section', 'lv-formula');
+  const explainEl = el('p', 'explain');
+  const formula = new FormulaPanel();
+  formulaBox.append(el('h3', undefined, 'The formula at the cursor'), explainEl, formula.element);
+  const keys = el('p', 'lv-keys', 'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace · space play'
+    + ' · Home / End · P presenter window · F fullscreen');
+  text.append(stepTitle, faultEl, narration, formulaBox, keys);
+
+  // ---- figures: 3D stage, θ-space, playback, plots ----
+  const hud = el('div', 'hud');
+  const statusEl = el('div', 'status');
+  statusEl.setAttribute('aria-hidden', 'true');
+  const solverSel = el('select', 'lv-solver');
+  solverSel.setAttribute('aria-label', 'Solver for this step');
+  for (const [kind, title] of Object.entries(methodLabels)) solverSel.add(new Option(title, kind));
+  solverSel.addEventListener('change', () => {
+    const kind = SOLVER_KINDS.find((k) => k === solverSel.value);
+    if (kind) act.setSolver(kind);
+  });
+  hud.append(statusEl, solverSel);
+  const legend = el('div', 'legend');
+  const foot = el('div', 'foot');
+  foot.append(legend);
+  const stage = el('section', 'stage lv-stage');
+  stage.setAttribute('aria-label', '3D view of the step');
+  stage.append(hud, foot);
+  const thetaHost = el('section', 'lv-theta');
+  thetaHost.setAttribute('aria-label', 'θ-space: the error landscape over two joint angles');
+  thetaHost.hidden = true;
+  const figures = el('div', 'lv-figures');
+  figures.append(stage, thetaHost);
+  const plotsEl = el('section', 'plots lv-plots');
+  plotsEl.setAttribute('aria-label', 'Plots of the trace');
+  const racePlotEl = el('section', 'plots lv-plots one lv-race-plot');
+  racePlotEl.setAttribute('aria-label', 'Error of every method');
+  racePlotEl.hidden = true;
+  const main = el('div', 'lv-main');
+  main.append(figures, plotsEl, racePlotEl);
+
+  root.append(head, text, main);
+  return {
+    root, stepSel, prevBtn, nextBtn, openLink, text, stepTitle, narration, faultEl, formulaBox, explainEl, formula,
+    main, figures, stage, statusEl, legend, solverSel, thetaHost, plotsEl, racePlotEl,
+  };
+}
+
+/** Shows `lines` (file:line: messages) in the step's fault box, or hides it when there are none. */
+export function showFaults(layout: LessonLayout, lines: readonly string[]): void {
+  const box = layout.faultEl;
+  box.hidden = lines.length === 0;
+  box.textContent = '';
+  if (lines.length === 0) return;
+  const pre = el('pre');
+  pre.textContent = lines.join('\n');
+  box.append(pre);
+}
+
+/** The header and the title for step `index` (from 0) of `lesson`: the menu, back and next, the link out of an embed. */
+export function showStepHead(layout: LessonLayout, lesson: Lesson, index: number): void {
+  const step = lesson.steps[index];
+  layout.stepSel.value = String(step.number);
+  layout.openLink.href = `${location.pathname}${location.search}${lessonHash(lesson.meta.id, step.number, 'normal')}`;
+  layout.prevBtn.disabled = index === 0;
+  layout.nextBtn.disabled = index >= lesson.steps.length - 1;
+  layout.stepTitle.textContent = step.title ?? `Step ${step.number}`;
+  layout.stepTitle.dataset.step = String(step.number);
+  document.title = `${lesson.meta.title} · ${step.number}. ${step.title ?? 'step'} · Kinelab`;
+}

@@ -1,0 +1,58 @@
+/**
+ * The legend over a lesson's figure: a swatch and a name for each colour the figure
+ * shows at this step (the effector, the target, each overlay that is on, a race's
+ * methods, a batch's dots by outcome), and nothing the figure does not show.
+ */
+import type { StepRun, StepState } from '../../lessons';
+import { escapeHtml } from '../../explain/markdown';
+import { methodColors, methodShort } from '../../explain/method-colors';
+import { palette } from '../../explain/palette';
+import { batchDots } from './batch-dots';
+
+/** One swatch of the legend: its colour ('#rrggbb') and its name (plain text). */
+export interface LegendItem {
+  readonly colour: string;
+  readonly label: string;
+}
+
+/** What the figure of a step shows, in the order the legend names it. */
+export function lessonLegend(state: StepState, run: StepRun): LegendItem[] {
+  const trace = run.trace;
+  const sw = (colour: string, label: string): LegendItem => ({ colour, label });
+  if (trace.kind === 'race') {
+    // The figure is one arm per method, in the method's colour (scene-host.ts): say which is which.
+    const names = trace.summary.contestants;
+    const items = trace.race.entries.map((e, i) => {
+      const own = names[i] && names[i] !== e.kind.replace(/-/g, '_');
+      return sw(methodColors[e.kind], own ? `${methodShort[e.kind]} (${names[i]})` : methodShort[e.kind]);
+    });
+    return run.problem ? [...items, sw(palette.target, 'target x̃')] : items;
+  }
+  if (trace.kind === 'batch') {
+    // The dots are the batch's targets so far, by outcome (scene-host.ts).
+    const seen = new Set(batchDots(trace.batch).colours);
+    const items = [sw(palette.effector, 'effector (start pose)'), sw(palette.target, 'target: every method converged')];
+    for (const sv of trace.batch.solvers) {
+      if (seen.has(methodColors[sv.kind])) items.push(sw(methodColors[sv.kind], `missed by ${methodShort[sv.kind]} only`));
+    }
+    if (seen.has(palette.step)) items.push(sw(palette.step, 'missed by several'));
+    return items;
+  }
+  const ov = new Set(state.view.overlays);
+  const items = [sw(palette.effector, 'effector')];
+  if (run.problem) items.push(sw(palette.target, 'target x̃'));
+  if (trace.kind === 'solve') {
+    if (ov.has('residual')) items.push(sw(palette.residual, 'residual r'));
+    if (ov.has('jacobian')) items.push(sw(palette.jacobian, 'columns of J'));
+    if (ov.has('ghost') || ov.has('step')) items.push(sw(palette.step, 'ghost: the other end of the step Δθ'));
+    if (ov.has('ccd-vectors')) items.push(sw(palette.effector, 'e: joint → effector'), sw(palette.target, 't: joint → target'));
+  }
+  if (ov.has('frames')) items.push(sw(palette.axisX, 'x'), sw(palette.axisY, 'y'), sw(palette.axisZ, 'z axes of each frame'));
+  if (ov.has('workspace')) items.push(sw(palette.reachable, 'reachable'), sw(palette.unreachable, 'unreachable'));
+  return items;
+}
+
+/** Writes the legend into `host`: a swatch then its name, for each item. */
+export function renderLegend(host: HTMLElement, items: readonly LegendItem[]): void {
+  host.innerHTML = items.map((i) => `<span class="sw" style="background:${i.colour}"></span>${escapeHtml(i.label)}`).join('');
+}

@@ -1,0 +1,111 @@
+import { describe, expect, it } from 'vitest';
+import { parseLesson, runStep, type StepRun, type StepState } from '../../../src/lessons';
+import type { AlignMeasure } from '../../../src/analysis/race';
+import { lessonSolver } from '../../../src/lessons/solvers';
+import { palette } from '../../../src/explain/palette';
+import { methodColors } from '../../../src/explain/method-colors';
+import { lessonLegend } from '../../../src/views/lesson/legend';
+import { nearestStop, raceMeasureName, solvePlotSeries } from '../../../src/views/lesson/plot-series';
+import { describeStop, stopsOf } from '../../../src/views/lesson/positions';
+import { raceStanding } from '../../../src/views/lesson/standings';
+import { statusHtml } from '../../../src/views/lesson/status-line';
+
+const header = '---\nid: t\ntitle: T\nsummary: S\norder: 1\n---\n';
+const arm = 'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [20, 20]\ntarget: [1, 1, 0]\n';
+
+/** The state of a lesson's one step written as `yaml`, and its run. */
+function run(yaml: string): { state: StepState; run: StepRun } {
+  const { lesson, issues } = parseLesson(`${header}\`\`\`yaml\n${yaml}\n\`\`\`\n\ntext\n`, 't.md');
+  expect(issues).toEqual([]);
+  const step = lesson!.steps[0];
+  return { state: step.state, run: runStep(step, { solvers: lessonSolver }) };
+}
+
+describe('lessonLegend', () => {
+  it('names the effector, the target and each overlay that is on, and nothing else', () => {
+    const { state, run: r } = run(`${arm}solver: { kind: lm }\nview: { overlays: [residual, frames] }`);
+    const labels = lessonLegend(state, r).map((i) => i.label);
+    expect(labels).toEqual(['effector', 'target x̃', 'residual r', 'x', 'y', 'z axes of each frame']);
+  });
+
+  it('names each method of a race in its own colour, then the target', () => {
+    const { state, run: r } = run(`${arm}race: { solvers: [{ kind: ccd }, { kind: lm, name: damped }] }\nrun: { trace: race }`);
+    expect(lessonLegend(state, r)).toEqual([
+      { colour: methodColors.ccd, label: 'CCD' }, { colour: methodColors.lm, label: 'LM (damped)' },
+      { colour: palette.target, label: 'target x̃' },
+    ]);
+  });
+});
+
+describe('solvePlotSeries', () => {
+  it('has the error at the start and at the end of every iteration, and one λ, ρ and verdict per LM trial', () => {
+    const { run: r } = run(`${arm}solver: { kind: lm }`);
+    const events = r.trace.solve!.events;
+    const d = solvePlotSeries(events);
+    const ends = events.filter((e, i) => i === 0 || e.endsIteration);
+    const trials = events.filter((e) => e.type === 'lm-trial');
+    expect(d.error).toEqual(ends.map((e) => e.error));
+    expect(d.x).toHaveLength(ends.length);
+    expect(d.lambda).toHaveLength(trials.length);
+    expect(d.accepted).toEqual(trials.map((e) => e.type === 'lm-trial' && e.accepted));
+  });
+});
+
+describe('nearestStop', () => {
+  it('gives the index of the stop whose x is nearest, the first of two equally near', () => {
+    const xs = [0, 0.5, 1, 2, 3];
+    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 1.4)).toBe(1);
+    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 1.5)).toBe(1);
+    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 9)).toBe(3);
+  });
+});
+
+describe('raceMeasureName', () => {
+  it('names what the shared axis counts', () => {
+    const aligns: AlignMeasure[] = ['iteration', 'jacobian', 'function'];
+    expect(aligns.map(raceMeasureName)).toEqual(
+      ['iterations', 'Jacobian evaluations', 'function evaluations']);
+  });
+});
+
+describe('stopsOf', () => {
+  it('stops at iteration ends, at both ends and at every event it must, ascending', () => {
+    const { run: r } = run(`${arm}solver: { kind: ccd }`);
+    const ev = r.trace.events;
+    const stops = stopsOf(r.trace, 'iteration', [2]);
+    expect(stops).toContain(2);
+    expect(stops[0]).toBe(0);
+    expect(stops.at(-1)).toBe(ev.length - 1);
+    expect([...stops].sort((a, b) => a - b)).toEqual(stops);
+    for (const i of stops) expect(i === 0 || i === 2 || i === ev.length - 1 || ev[i].endsIteration).toBe(true);
+    expect(stopsOf(r.trace, 'event', [])).toHaveLength(ev.length);
+  });
+});
+
+describe('statusHtml', () => {
+  it('names the FK joint at the cursor', () => {
+    const { run: r } = run(`${arm}run: { trace: fk, count: 2 }`);
+    expect(statusHtml(r, 2)).toBe('FK root to leaf · joint joint1');
+    expect(statusHtml(r, 0)).toBe('FK root to leaf · start');
+    expect(statusHtml(r, 99)).toBe('');
+  });
+
+  it('gives a solve\'s method, error and outcome at the last event', () => {
+    const { run: r } = run(`${arm}solver: { kind: lm }`);
+    const last = r.trace.events.length - 1;
+    expect(statusHtml(r, last)).toMatch(/^Levenberg–Marquardt · <span class="err">error [^<]+<\/span> · <span class="st converged">converged<\/span>$/);
+  });
+});
+
+describe('raceStanding', () => {
+  it('reads a contestant\'s standing at a race position by its name, and nothing for another name', () => {
+    const { run: r } = run(`${arm}race: { solvers: [{ kind: ccd }, { kind: lm }] }\nrun: { trace: race }`);
+    if (r.trace.kind !== 'race') throw new Error('expected a race');
+    const e = r.trace.events[1];
+    expect(raceStanding(e, 'lm')?.kind).toBe('lm');
+    expect(raceStanding(e, 'lm')?.event).toBeGreaterThan(0);
+    expect(raceStanding(e, 'gd')).toBeUndefined();
+    expect(raceStanding(e, 'x')).toBeUndefined();
+    expect(describeStop(r.trace, 1)).toBe(`1 of ${r.trace.events.length - 1} iterations`);
+  });
+});
