@@ -60,7 +60,9 @@ function button(text: string, title: string, onClick: () => void): HTMLButtonEle
   return b;
 }
 
-export function buildLayout(lesson: Lesson, link: Pick<LessonLink, 'mode' | 'figure'>, act: LayoutActions): LessonLayout {
+export function buildLayout(
+  lesson: Lesson, link: Pick<LessonLink, 'mode' | 'figure'>, act: LayoutActions,
+): LessonLayout {
   const embed = link.mode === 'embed';
   const root = el('div', 'lesson-view');
   root.classList.add(`lv-${link.mode}`);
@@ -71,7 +73,9 @@ export function buildLayout(lesson: Lesson, link: Pick<LessonLink, 'mode' | 'fig
   const titleEl = el('h1', 'lv-lesson-title', lesson.meta.title);
   const stepSel = el('select', 'lv-step-select');
   stepSel.setAttribute('aria-label', 'Step');
-  for (const s of lesson.steps) stepSel.add(new Option(`${s.number}. ${s.title ?? `Step ${s.number}`}`, String(s.number)));
+  for (const s of lesson.steps) {
+    stepSel.add(new Option(`${s.number}. ${s.title ?? `Step ${s.number}`}`, String(s.number)));
+  }
   stepSel.addEventListener('change', () => act.goStep(Number(stepSel.value) - 1));
   const prevBtn = button('← Back', 'Previous step (← or PageUp)', () => act.goStep(act.index() - 1));
   const nextBtn = button('Next →', 'Next step (→ or PageDown)', () => act.goStep(act.index() + 1));
@@ -84,7 +88,8 @@ export function buildLayout(lesson: Lesson, link: Pick<LessonLink, 'mode' | 'fig
   const openLink = el('a');
   if (!embed) {
     const present = button(link.mode === 'present' ? 'Leave presenter mode' : 'Present',
-      'Presenter mode: large type for a projector (F fullscreen, P presenter window, B blank)', () => act.togglePresent());
+      'Presenter mode: large type for a projector (F fullscreen, P presenter window, B blank)',
+      () => act.togglePresent());
     present.classList.add('lv-present-toggle');
     const notes = button('Presenter window', 'Open the presenter window with the notes, the next step and a timer (P)',
       () => act.openNotes());
@@ -109,8 +114,8 @@ export function buildLayout(lesson: Lesson, link: Pick<LessonLink, 'mode' | 'fig
   const explainEl = el('p', 'explain');
   const formula = new FormulaPanel();
   formulaBox.append(el('h3', undefined, 'The formula at the cursor'), explainEl, formula.element);
-  const keys = el('p', 'lv-keys', 'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace · space play'
-    + ' · Home / End · P presenter window · F fullscreen');
+  const keys = el('p', 'lv-keys', 'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace'
+    + ' · space play · Home / End · P presenter window · F fullscreen');
   text.append(stepTitle, faultEl, narration, formulaBox, keys);
 
   // ---- figures: 3D stage, θ-space, playback, plots ----
@@ -162,7 +167,7 @@ export function showFaults(layout: LessonLayout, lines: readonly string[]): void
   box.append(pre);
 }
 
-/** The header and the title for step `index` (from 0) of `lesson`: the menu, back and next, the link out of an embed. */
+/** The header and the title for step `index` (from 0): the menu, back and next, an embed's link out. */
 export function showStepHead(layout: LessonLayout, lesson: Lesson, index: number): void {
   const step = lesson.steps[index];
   layout.stepSel.value = String(step.number);

@@ -33,7 +33,8 @@ export function lessonLegend(state: StepState, run: StepRun): LegendItem[] {
     const seen = new Set(batchDots(trace.batch).colours);
     const items = [sw(palette.effector, 'effector (start pose)'), sw(palette.target, 'target: every method converged')];
     for (const sv of trace.batch.solvers) {
-      if (seen.has(methodColors[sv.kind])) items.push(sw(methodColors[sv.kind], `missed by ${methodShort[sv.kind]} only`));
+      const c = methodColors[sv.kind];
+      if (seen.has(c)) items.push(sw(c, `missed by ${methodShort[sv.kind]} only`));
     }
     if (seen.has(palette.step)) items.push(sw(palette.step, 'missed by several'));
     return items;
@@ -45,14 +46,19 @@ export function lessonLegend(state: StepState, run: StepRun): LegendItem[] {
     if (ov.has('residual')) items.push(sw(palette.residual, 'residual r'));
     if (ov.has('jacobian')) items.push(sw(palette.jacobian, 'columns of J'));
     if (ov.has('ghost') || ov.has('step')) items.push(sw(palette.step, 'ghost: the other end of the step Δθ'));
-    if (ov.has('ccd-vectors')) items.push(sw(palette.effector, 'e: joint → effector'), sw(palette.target, 't: joint → target'));
+    if (ov.has('ccd-vectors')) {
+      items.push(sw(palette.effector, 'e: joint → effector'), sw(palette.target, 't: joint → target'));
+    }
   }
-  if (ov.has('frames')) items.push(sw(palette.axisX, 'x'), sw(palette.axisY, 'y'), sw(palette.axisZ, 'z axes of each frame'));
+  if (ov.has('frames')) {
+    items.push(sw(palette.axisX, 'x'), sw(palette.axisY, 'y'), sw(palette.axisZ, 'z axes of each frame'));
+  }
   if (ov.has('workspace')) items.push(sw(palette.reachable, 'reachable'), sw(palette.unreachable, 'unreachable'));
   return items;
 }
 
 /** Writes the legend into `host`: a swatch then its name, for each item. */
 export function renderLegend(host: HTMLElement, items: readonly LegendItem[]): void {
-  host.innerHTML = items.map((i) => `<span class="sw" style="background:${i.colour}"></span>${escapeHtml(i.label)}`).join('');
+  const swatch = (i: LegendItem) => `<span class="sw" style="background:${i.colour}"></span>${escapeHtml(i.label)}`;
+  host.innerHTML = items.map(swatch).join('');
 }

@@ -61,7 +61,8 @@ export class LessonPlots {
   /** A race's error curves (event x of a race trace is position x on the shared axis). */
   private updateRace(wanted: readonly string[], run: StepRun): void {
     const trace = run.trace;
-    const show = trace.kind === 'race' && wanted.includes('error') && (this.link.mode !== 'embed' || this.link.figure === 'plots');
+    const here = this.link.mode !== 'embed' || this.link.figure === 'plots';
+    const show = trace.kind === 'race' && wanted.includes('error') && here;
     this.racePlotEl.hidden = !show;
     if (!show || trace.kind !== 'race') return;
     if (!this.racePlot || !this.raceTitle) {

@@ -13,7 +13,7 @@ import { mountNarration, liveValuesAt } from '../../ui/lesson/narration';
 import { createAnnouncer, describeCursor, type Announcer } from '../../ui/a11y/announcer';
 import { Projector } from '../../ui/presenter/projector';
 import { EmbedApi, type EmbedState } from '../../ui/embed/api';
-import { issueLines, type LessonEntry } from '../../ui/lesson-catalog/library';
+import type { LessonEntry } from '../../ui/lesson-catalog/library';
 import { lessonHash, type LessonLink, type StepOverrides } from '../../ui/lesson-catalog/link';
 import { prepareBvh, runLessonStep, type StepOutcome } from '../../ui/lesson-catalog/run-step';
 import { LessonScene } from './scene-host';
@@ -26,6 +26,7 @@ import { LessonPlots } from './lesson-plots';
 import { LessonThetaHost } from './theta-host';
 import { lessonLegend, renderLegend } from './legend';
 import { statusHtml } from './status-line';
+import { bvhLoadFault, missingStepFaults, stepFaults } from './step-faults';
 
 export class LessonView {
   private readonly lesson: Lesson;
@@ -62,21 +63,27 @@ export class LessonView {
     const L = (this.layout = buildLayout(this.lesson, link, {
       goStep: (i) => this.goStep(i),
       index: () => this.index,
-      togglePresent: () => this.ctx.navigate(
-        lessonHash(this.lesson.meta.id, this.index + 1, this.mode === 'present' ? 'normal' : 'present', this.overrides)),
+      togglePresent: () => {
+        const mode = this.mode === 'present' ? 'normal' : 'present';
+        this.ctx.navigate(lessonHash(this.lesson.meta.id, this.index + 1, mode, this.overrides));
+      },
       openNotes: () => this.projector?.openNotes(),
       setSolver: (solver) => this.setOverrides({ ...this.overrides, solver, t: undefined }),
     }));
     this.playback = new LessonPlayback({
       onMove: (i, playing) => this.moved(i, playing),
       onPlaying: (on) => this.playingChanged(on),
-      eventName: () => (this.outcome?.ok && this.outcome.state.solver ? eventName(this.outcome.state.solver.kind) : 'event'),
+      eventName: () => {
+        const solver = this.outcome?.ok ? this.outcome.state.solver : undefined;
+        return solver ? eventName(solver.kind) : 'event';
+      },
     });
     // The bar's own keys are off (a detached target): this view maps the keys itself (keys.ts).
     this.playbar = new PlaybackBar(this.playback.model(), document.createElement('div'));
     this.playbar.element.classList.add('lv-playbar');
     L.figures.after(this.playbar.element);
-    this.plots = new LessonPlots(L.plotsEl, L.racePlotEl, link, (stopAt) => this.playback.seekStop(stopAt(this.playback.stops)));
+    const pick = (stopAt: (stops: ArrayLike<number>) => number) => this.playback.seekStop(stopAt(this.playback.stops));
+    this.plots = new LessonPlots(L.plotsEl, L.racePlotEl, link, pick);
     this.theta = new LessonThetaHost(L.thetaHost, L.figures, link, (m) => this.ctx.toast(m));
     this.ctx.root.appendChild(L.root);
     this.announcer = createAnnouncer(L.root);
@@ -87,7 +94,8 @@ export class LessonView {
         state: () => this.embedState(),
         go: (step, t) => {
           const i = findStep(this.lesson, step);
-          if (i < 0) return `no step ${JSON.stringify(step)} in ${this.lesson.meta.id} (it has ${this.lesson.steps.length} steps)`;
+          const { meta, steps } = this.lesson;
+          if (i < 0) return `no step ${JSON.stringify(step)} in ${meta.id} (it has ${steps.length} steps)`;
           this.goStep(i, t === undefined ? {} : { t });
           return null;
         },
@@ -98,7 +106,10 @@ export class LessonView {
       this.projector = new Projector({
         where: () => ({ lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length }),
         go: (s) => this.goStep(s - 1),
-        notesHref: () => `${location.pathname}${location.search}${lessonHash(this.lesson.meta.id, this.index + 1, 'notes')}`,
+        notesHref: () => {
+          const hash = lessonHash(this.lesson.meta.id, this.index + 1, 'notes');
+          return `${location.pathname}${location.search}${hash}`;
+        },
       }, this.mode === 'present');
     }
     this.stopKeys = listenLessonKeys({
@@ -126,12 +137,7 @@ export class LessonView {
   show(index: number, ref: string | undefined, overrides: StepOverrides): void {
     const lesson = this.lesson;
     if (index < 0) {
-      const n = ref !== undefined && /^\d+$/.test(ref) ? Number(ref) : NaN;
-      const unresolved = n > lesson.steps.length && this.entry.issues.length > 0;
-      const ids = lesson.steps.filter((s) => s.id).map((s) => s.id);
-      showFaults(this.layout, unresolved
-        ? [`Step ${ref} cannot be shown: a step before it is broken.`, ...issueLines(this.entry)]
-        : [`No step "${ref ?? ''}" in ${lesson.meta.id}: it has ${lesson.steps.length} steps (1–${lesson.steps.length}${ids.length ? ` or ${ids.join(', ')}` : ''}).`]);
+      showFaults(this.layout, missingStepFaults(this.entry, ref));
       this.layout.stepTitle.textContent = 'No such step';
       this.layout.narration.textContent = '';
       return;
@@ -144,9 +150,10 @@ export class LessonView {
     const state = this.step.state;
     if (state.scene?.bvh) {
       this.layout.statusEl.textContent = 'loading the motion…';
-      void prepareBvh(this.entry.file, state).then(() => { if (mine === this.generation) this.render(changedStep); }, (err) => {
-        if (mine === this.generation) this.render(changedStep, String((err as Error).message));
-      });
+      void prepareBvh(this.entry.file, state).then(
+        () => { if (mine === this.generation) this.render(changedStep); },
+        (err) => { if (mine === this.generation) this.render(changedStep, err instanceof Error ? err.message : String(err)); },
+      );
       return;
     }
     this.render(changedStep);
@@ -164,20 +171,14 @@ export class LessonView {
     const L = this.layout;
     this.playback.pause();
     this.outcome = loadError
-      ? { ok: false, state: step.state, message: `${this.entry.file}:${step.lineOf(['scene', 'bvh', 'file'])}: scene.bvh.file: ${loadError}` }
+      ? { ok: false, state: step.state, message: bvhLoadFault(this.entry.file, step, loadError) }
       : runLessonStep(this.entry.file, step, this.overrides, this.cache);
     const outcome = this.outcome;
     const { state } = outcome;
 
     // Header and narration.
     showStepHead(L, lesson, this.index);
-    const faults: string[] = [];
-    if (!outcome.ok) faults.push(outcome.message);
-    // Faults of the file (a broken later step, a repeated id): said on its last working step.
-    if (this.index === lesson.steps.length - 1 && this.entry.issues.length > 0) {
-      faults.push('The lesson file has faults; steps after this one may be missing:', ...issueLines(this.entry));
-    }
-    showFaults(L, faults);
+    showFaults(L, stepFaults(this.entry, this.index, outcome.ok ? null : outcome.message));
     if (changedStep || !this.narrationView) {
       this.narrationView = mountNarration(L.narration, step.narration.text);
       if (changedStep && this.mode !== 'embed') L.text.scrollTop = 0;
@@ -206,7 +207,8 @@ export class LessonView {
     const key = JSON.stringify(state.scene);
     if (!this.scene || this.scene.key !== key) {
       this.scene?.dispose();
-      this.scene = new LessonScene(L.stage, key, run.skeleton, run, { onTarget: (x, y, z, done) => this.dragTarget(x, y, z, done) });
+      const onTarget = (x: number, y: number, z: number, done: boolean) => this.dragTarget(x, y, z, done);
+      this.scene = new LessonScene(L.stage, key, run.skeleton, run, { onTarget });
       L.stage.insertBefore(this.scene.canvas, L.stage.firstChild);
     }
     L.solverSel.hidden = run.trace.kind !== 'solve' || locked.has('solver') || this.mode === 'embed';
@@ -228,7 +230,8 @@ export class LessonView {
     if (changedStep) {
       const s = this.step!;
       const at = this.playback.index;
-      const where = this.outcome?.ok ? describeCursor(this.outcome.run.trace.events[at], at, this.outcome.run.trace.events.length) : '';
+      const events = this.outcome?.ok ? this.outcome.run.trace.events : null;
+      const where = events ? describeCursor(events[at], at, events.length) : '';
       this.announcer.announce(`Step ${s.number} of ${this.lesson.steps.length}: ${s.title ?? ''}. ${where}`);
       this.projector?.stepChanged();
       this.embed?.report(this.reported ? 'step' : 'ready');
@@ -289,7 +292,8 @@ export class LessonView {
     const cursor = this.playback.index;
     const step = this.step!;
     const locked = new Set(state.lock);
-    this.scene?.show(state, run, cursor, step.own.highlight?.objects ?? [], !locked.has('target') && this.mode !== 'embed');
+    const editable = !locked.has('target') && this.mode !== 'embed';
+    this.scene?.show(state, run, cursor, step.own.highlight?.objects ?? [], editable);
     this.narrationView?.update(liveValuesAt(run.trace, cursor));
     const terms = step.own.highlight?.terms ?? [];
     const f = lessonFormula({ state, trace: run.trace, cursor, skeleton: run.skeleton, problem: run.problem, terms });

@@ -44,7 +44,8 @@ export class LessonThetaHost {
     this.key = key;
     this.theta = mountThetaSpacePanel(this.host, {
       problem, trace, cursor, dofs, theta: run.theta0, resolution: 160,
-      onStartPose: () => this.toast('In a lesson the start pose is the step\'s own: open the θ-space view (#/theta-space) to start from anywhere.'),
+      onStartPose: () => this.toast('In a lesson the start pose is the step\'s own:'
+        + ' open the θ-space view (#/theta-space) to start from anywhere.'),
     });
   }
 
