@@ -203,7 +203,7 @@ export interface BatchSummary extends LessonRecord {
 
 interface TraceOf<K extends TraceKind, E extends LessonRecord, S extends LessonRecord> {
   readonly kind: K;
-  /** Event 0 is the start; each later event is one step of the method (a joint of FK, a CCD joint, an LM trial, …). */
+  /** Event 0 is the start; each later event is one step of the method (an FK joint, a CCD joint, an LM trial, …). */
   readonly events: readonly E[];
   /** Values of the whole trace: status, iterations, solver, targets, … */
   readonly summary: S;
@@ -216,7 +216,8 @@ interface Without<K extends 'solve' | 'race' | 'batch'> {
   readonly batch?: K extends 'batch' ? never : undefined;
 }
 
-export interface SolveLessonTrace extends TraceOf<'solve', LessonRecord, SolveSummary>, Omit<Without<'solve'>, 'solve'> {
+export interface SolveLessonTrace
+  extends TraceOf<'solve', LessonRecord, SolveSummary>, Omit<Without<'solve'>, 'solve'> {
   /** The solver's own trace. */
   readonly solve?: Trace;
 }
@@ -238,7 +239,8 @@ export interface BatchLessonTrace
  * What a lesson step plays, one record type per kind: `kind` tells them apart, so a
  * view narrows on it instead of casting a field.
  */
-export type LessonTrace = SolveLessonTrace | FkLessonTrace | FkLeafLessonTrace | ClipLessonTrace | RaceLessonTrace | BatchLessonTrace;
+export type LessonTrace =
+  | SolveLessonTrace | FkLessonTrace | FkLeafLessonTrace | ClipLessonTrace | RaceLessonTrace | BatchLessonTrace;
 
 /** Solver events seen as records: a lesson looks an event's fields up by name. */
 const asRecords = (events: readonly object[]): readonly LessonRecord[] => events as LessonRecord[];
