@@ -92,7 +92,8 @@ ${narration}
 });
 
 describe('the literal marker {{ !n }}', () => {
-  const trace: LessonTrace = { kind: 'fk', events: [{ type: 'start' }], summary: {} };
+  // A stand-in trace: the marker needs no event fields.
+  const trace = { kind: 'fk', events: [{ type: 'start' }], summary: {} } as unknown as LessonTrace;
 
   it('parses to a literal that shows as written', () => {
     const ref = parseLiveRef(' !16 turns ');

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { checkLesson, formatIssue } from '../../src/lessons';
 import { lessonSolver } from '../../src/lessons/solvers';
 import { signChanges, stepNormAt } from '../../src/lessons/expect-course';
+import type { LessonTrace } from '../../src/lessons/trace';
 
 const ARM = 'scene: { chain: { bones: [{ name: shoulder, length: 1 }, { name: elbow, length: 1 }], end: hand } }';
 
@@ -107,9 +108,10 @@ describe('checkExpect oscillation', () => {
 });
 
 describe('signChanges', () => {
+  // Stand-in traces with one field v per event: signChanges reads nothing else.
   const trace = (values: unknown[]) => ({
     kind: 'fk' as const, summary: {}, events: values.map((v) => ({ type: 'x', v })),
-  });
+  }) as unknown as LessonTrace;
 
   it('skips zeros and counts opposite signs of successive entries', () => {
     expect(signChanges(trace([1, 0, -1, -2, 0, 3]), 5, 'v', 'value')).toBe(2);
@@ -128,7 +130,7 @@ describe('signChanges', () => {
 describe('stepNormAt', () => {
   it('takes θ_k − θ_{k−1} where the event has no dTheta, and nothing at the start', () => {
     const events = [{ type: 'start', theta: [0, 0] }, { type: 'ccd-joint', theta: [3, 4] }];
-    const trace = { kind: 'solve' as const, summary: {}, events };
+    const trace = { kind: 'solve' as const, summary: {}, events } as unknown as LessonTrace;
     expect(stepNormAt(trace, 0)).toBeUndefined();
     expect(stepNormAt(trace, 1)).toBeCloseTo(5, 12);
   });
