@@ -11,19 +11,22 @@
  *  - from θ (Euler angles, what IK uses): our forwardKinematics = localFromTheta
  *    (trigonometry and the DOF products) + fkFromLocal, beside the bare trigonometry
  *    (one sin and one cos per rotation DOF) that no FK from θ can avoid.
+ * Ours (fk-tasks.ts) runs from an esbuild bundle, as the page and the CLI run it
+ * (native.ts says why); three.js is imported by Node natively, as before.
  */
 import { readFileSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
 import { afterAll, bench, describe } from 'vitest';
 import { AnimationMixer, LoopOnce } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { decodeClip, poseAtFrame, readBvh } from '../src/bvh';
-import { createFkState, fkFromLocal, forwardKinematics, localFromTheta, type FkState } from '../src/kinematics/fk';
+import type { fkTasks as FkTasksOf } from './fk-tasks';
+import { bundleNative } from './native';
 
 const text = readFileSync(new URL('../tests/fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
-const clip = readBvh(text);
-const { skeleton, frameCount: F } = clip;
-const n = skeleton.jointCount;
-const m = skeleton.dofCount;
+// Ours from an esbuild bundle that Node loads itself (native.ts says why), as the page and the CLI run it.
+const { fkTasks } = (await import(pathToFileURL(await bundleNative('./fk-tasks.ts')).href)) as { fkTasks: typeof FkTasksOf };
+const ours = fkTasks(text);
+const { frameCount: F, jointCount: n, dofCount: m } = ours;
 
 // ---- timing: every task is wrapped so the table can use the runs vitest makes.
 const samples = new Map<string, number[]>();
@@ -43,57 +46,6 @@ function stat(key: string, which: 'best' | 'median'): number {
   return which === 'best' ? s[0] : s[s.length >> 1];
 }
 
-// ---- ours: every frame decoded once into views, so the FK loop itself is all that is timed.
-const decoded = decodeClip(clip);
-const Q = new Float64Array(4 * n), p = new Float64Array(3 * n);
-const frames: FkState[] = Array.from({ length: F }, (_, f) => ({
-  R: decoded.R.subarray(4 * n * f, 4 * n * (f + 1)), t: decoded.t.subarray(3 * n * f, 3 * n * (f + 1)), Q, p,
-}));
-const thetas: Float64Array[] = Array.from({ length: F }, (_, f) => poseAtFrame(clip, f));
-const state = createFkState(skeleton);
-const last = 3 * (n - 1);
-
-function oursFromLocal(): number {
-  let check = 0;
-  for (let f = 0; f < F; f++) {
-    fkFromLocal(skeleton, frames[f]);
-    check += p[last];
-  }
-  return check;
-}
-
-function oursFromTheta(): number {
-  let check = 0;
-  for (let f = 0; f < F; f++) {
-    forwardKinematics(skeleton, thetas[f], state);
-    check += state.p[last];
-  }
-  return check;
-}
-
-function oursDecodeOnly(): number {
-  let check = 0;
-  for (let f = 0; f < F; f++) {
-    localFromTheta(skeleton, thetas[f], state);
-    check += state.R[3];
-  }
-  return check;
-}
-
-/** The floor for FK from θ: sin(θ/2) and cos(θ/2) of every rotation DOF, nothing else. */
-const rotationDofs = Int32Array.from(skeleton.dofs.filter((d) => d.kind === 'rotation').map((d) => d.index));
-function trigOnly(): number {
-  let check = 0;
-  for (let f = 0; f < F; f++) {
-    const theta = thetas[f];
-    for (let j = 0; j < rotationDofs.length; j++) {
-      const h = 0.5 * theta[rotationDofs[j]];
-      check += Math.sin(h) * Math.cos(h);
-    }
-  }
-  return check;
-}
-
 // ---- three.js: the mixer evaluates the quaternion and position tracks, then the scene graph composes.
 const three = new BVHLoader().parse(text);
 const root = three.skeleton.bones[0];
@@ -107,7 +59,7 @@ action.play();
 function threeMixer(): number {
   let check = 0;
   for (let f = 0; f < F; f++) {
-    mixer.setTime(f * clip.frameTime);
+    mixer.setTime(f * ours.frameTime);
     root.updateMatrixWorld(true);
     check += lastBone.matrixWorld.elements[12];
   }
@@ -124,10 +76,10 @@ function threeGraphOnly(): number {
 }
 
 describe(`FK of every frame of the walk (${F} frames × ${n} nodes, ${m} DOFs)`, () => {
-  bench('kinelab fkFromLocal (decoded rotations)', timed('local', oursFromLocal), { time: 1000 });
-  bench('kinelab forwardKinematics (from θ)', timed('theta', oursFromTheta), { time: 1000 });
-  bench('kinelab localFromTheta alone (decode θ)', timed('decode', oursDecodeOnly), { time: 1000 });
-  bench('sin + cos of every rotation DOF (the floor for θ)', timed('trig', trigOnly), { time: 1000 });
+  bench('kinelab fkFromLocal (decoded rotations)', timed('local', ours.fromLocal), { time: 1000 });
+  bench('kinelab forwardKinematics (from θ)', timed('theta', ours.fromTheta), { time: 1000 });
+  bench('kinelab localFromTheta alone (decode θ)', timed('decode', ours.decodeOnly), { time: 1000 });
+  bench('sin + cos of every rotation DOF (the floor for θ)', timed('trig', ours.trigOnly), { time: 1000 });
   bench('three AnimationMixer.setTime + updateMatrixWorld', timed('three', threeMixer), { time: 1000 });
   bench('three updateMatrixWorld alone', timed('threeGraph', threeGraphOnly), { time: 1000 });
 });
