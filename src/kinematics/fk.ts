@@ -8,13 +8,15 @@
  *
  * Everything writes into a preallocated FkState; nothing here allocates per call
  * (tests/kinematics/alloc.test.ts measures it). The two loops that run every frame for
- * every joint (localFromTheta, fkFromLocal) write their quaternion algebra out by hand;
- * the rest call the offset helpers of packed.ts on the packed Q, p, R, t.
+ * every joint (localFromTheta, fkFromLocal) are written-out twins of jointLocal and of
+ * quatMultiplyAt + quatTransformAt, for speed; the rest call the offset helpers of packed.ts.
  * Wrong sizes (θ or a state made for another skeleton) are programming errors and
  * throw a RangeError up front, rather than filling the state with NaN.
  */
 import type { Skeleton } from './skeleton';
-import { quatTransformAt } from './packed';
+import {
+  quatMultiplyAt, quatRotateVec3At, quatRotateXAt, quatRotateYAt, quatRotateZAt, quatTransformAt,
+} from './packed';
 
 export interface FkState {
   /** Local rotations R_i as quaternions, 4 per joint. */
@@ -49,8 +51,7 @@ export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, sta
   if (theta.length < skeleton.dofCount) throw new RangeError(`θ has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
   if (R.length < 4 * n || t.length < 3 * n) throw new RangeError(`the FK state holds ${R.length / 4} joints, the skeleton has ${n}`);
   for (let i = 0; i < n; i++) {
-    // R and t stay in locals across a joint's DOFs: the principal-axis products below are
-    // quatMultiplyAt with most terms zero, and this loop is most of FK's cost from θ.
+    // jointLocal's twin with R and t in locals: on the packed arrays, through the helpers, FK from θ is slower.
     let rx = 0, ry = 0, rz = 0, rw = 1;
     let tx = offsets[3 * i], ty = offsets[3 * i + 1], tz = offsets[3 * i + 2];
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
@@ -92,6 +93,48 @@ export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, sta
 }
 
 /**
+ * Joint j's local transform from θ (one joint of localFromTheta): R = I and t = l_j, then
+ * per DOF in order R ← R R_axis(θ) or t ← t + R (axis θ). Writes R at outR[ro…] and t at outT[to…].
+ */
+export function jointLocal(
+  skeleton: Skeleton, theta: ArrayLike<number>, j: number, outR: Float64Array, ro: number, outT: Float64Array, to: number,
+): void {
+  const { offsets, dofStart, dofKind } = skeleton;
+  outR[ro] = 0; outR[ro + 1] = 0; outR[ro + 2] = 0; outR[ro + 3] = 1;
+  outT[to] = offsets[3 * j]; outT[to + 1] = offsets[3 * j + 1]; outT[to + 2] = offsets[3 * j + 2];
+  for (let k = dofStart[j], end = dofStart[j + 1]; k < end; k++) {
+    if (dofKind[k] === 0) rotateByDof(outR, ro, skeleton, theta, k);
+    else translateByDof(outT, to, outR, ro, skeleton, theta, k);
+  }
+}
+
+/** q[o…] ← q[o…] R_axis(θ_k) for rotation DOF k (a principal axis skips the zero products). */
+export function rotateByDof(q: Float64Array, o: number, skeleton: Skeleton, theta: ArrayLike<number>, k: number): void {
+  const a = skeleton.dofPrincipal[k], th = theta[k];
+  if (a === 0) quatRotateXAt(q, o, q, o, th);
+  else if (a === 1) quatRotateYAt(q, o, q, o, th);
+  else if (a === 2) quatRotateZAt(q, o, q, o, th);
+  else {
+    // q ← q (sin(θ/2) axis, cos(θ/2)), the factor built in _b (a double passed to a call V8 does not inline is boxed).
+    const { dofAxis } = skeleton, h = 0.5 * th, sn = Math.sin(h);
+    _b[0] = dofAxis[3 * k] * sn; _b[1] = dofAxis[3 * k + 1] * sn; _b[2] = dofAxis[3 * k + 2] * sn; _b[3] = Math.cos(h);
+    quatMultiplyAt(q, o, q, o, _b, 0);
+  }
+}
+const _b = new Float64Array(4);
+
+const _v = new Float64Array(3);
+/** p[o…] ← p[o…] + q (axis_k θ_k) for translation DOF k, q the frame's rotation at q[qo…]. */
+export function translateByDof(
+  p: Float64Array, o: number, q: ArrayLike<number>, qo: number, skeleton: Skeleton, theta: ArrayLike<number>, k: number,
+): void {
+  const { dofAxis } = skeleton, th = theta[k];
+  _v[0] = dofAxis[3 * k] * th; _v[1] = dofAxis[3 * k + 1] * th; _v[2] = dofAxis[3 * k + 2] * th;
+  quatRotateVec3At(_v, 0, q, qo, _v, 0);
+  p[o] += _v[0]; p[o + 1] += _v[1]; p[o + 2] += _v[2];
+}
+
+/**
  * Root to leaf from local transforms already decoded (what playback uses):
  *   Q_i = Q_parent R_i,   p_i = p_parent + Q_parent t_i.
  * A root's parent is the world frame (Q = I, p = 0). R must hold unit quaternions.
@@ -111,8 +154,7 @@ export function fkFromLocal(skeleton: Skeleton, state: FkState): void {
       p[3 * i] = vx; p[3 * i + 1] = vy; p[3 * i + 2] = vz;
       continue;
     }
-    // quatMultiplyAt and quatTransformAt written out, sharing Q_parent's loads: through the helpers
-    // bench/fk.bench.ts's fkFromLocal row is slower.
+    // quatMultiplyAt and quatTransformAt written out, sharing Q_parent's loads: through the helpers it is slower.
     const ax = Q[4 * par], ay = Q[4 * par + 1], az = Q[4 * par + 2], aw = Q[4 * par + 3];
     // Q_i = Q_parent R_i
     Q[4 * i] = ax * bw + aw * bx + ay * bz - az * by;

@@ -100,3 +100,27 @@ export function vec3SubtractAt(
 export function vec3DotAt(a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number): number {
   return a[ia] * b[ib] + a[ia + 1] * b[ib + 1] + a[ia + 2] * b[ib + 2];
 }
+
+/** out[o…] = a[ia…] (sin(θ/2) e_x, cos(θ/2)): a turned by θ about its own x axis (gl-matrix's quat.rotateX). */
+export function quatRotateXAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
+  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
+  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
+  out[o] = ax * c + aw * s; out[o + 1] = ay * c + az * s; out[o + 2] = az * c - ay * s; out[o + 3] = aw * c - ax * s;
+  return out;
+}
+
+/** out[o…] = a[ia…] (sin(θ/2) e_y, cos(θ/2)) (gl-matrix's quat.rotateY). */
+export function quatRotateYAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
+  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
+  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
+  out[o] = ax * c - az * s; out[o + 1] = ay * c + aw * s; out[o + 2] = az * c + ax * s; out[o + 3] = aw * c - ay * s;
+  return out;
+}
+
+/** out[o…] = a[ia…] (sin(θ/2) e_z, cos(θ/2)) (gl-matrix's quat.rotateZ). */
+export function quatRotateZAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
+  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
+  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
+  out[o] = ax * c + ay * s; out[o + 1] = ay * c - ax * s; out[o + 2] = az * c + aw * s; out[o + 3] = aw * c - az * s;
+  return out;
+}

@@ -3,8 +3,8 @@
  * by a turn, and, for a pinned base, the subtree kept in place and the root following.
  */
 import { _d, _old, IDENTITY, type CcdState } from './ccd-state';
-import { jointLocal } from './joint-dofs';
-import { forwardKinematics, type FkState } from '../kinematics/fk';
+import { forwardKinematics, jointLocal, type FkState } from '../kinematics/fk';
+import { quatMultiplyAt, quatTransformAt, vec3SubtractAt } from '../kinematics/packed';
 import { applyPin, followRoot, type Pin } from './reroot';
 
 /**
@@ -14,24 +14,12 @@ import { applyPin, followRoot, type Pin } from './reroot';
  * trigonometry is redone here.
  */
 export function fkJoint(s: CcdState, j: number): void {
-  const { R, t, Q, p } = s.fk;
+  const { t, p } = s.fk;
   const par = s.problem.skeleton.parents[j];
-  const bx = R[4 * j], by = R[4 * j + 1], bz = R[4 * j + 2], bw = R[4 * j + 3];
-  const vx = t[3 * j], vy = t[3 * j + 1], vz = t[3 * j + 2];
-  if (par < 0) {
-    Q[4 * j] = bx; Q[4 * j + 1] = by; Q[4 * j + 2] = bz; Q[4 * j + 3] = bw;
-    p[3 * j] = vx; p[3 * j + 1] = vy; p[3 * j + 2] = vz;
-    return;
-  }
-  const ax = Q[4 * par], ay = Q[4 * par + 1], az = Q[4 * par + 2], aw = Q[4 * par + 3];
-  Q[4 * j] = ax * bw + aw * bx + ay * bz - az * by;
-  Q[4 * j + 1] = ay * bw + aw * by + az * bx - ax * bz;
-  Q[4 * j + 2] = az * bw + aw * bz + ax * by - ay * bx;
-  Q[4 * j + 3] = aw * bw - ax * bx - ay * by - az * bz;
-  const ux = 2 * (ay * vz - az * vy), uy = 2 * (az * vx - ax * vz), uz = 2 * (ax * vy - ay * vx);
-  p[3 * j] = p[3 * par] + vx + aw * ux + (ay * uz - az * uy);
-  p[3 * j + 1] = p[3 * par + 1] + vy + aw * uy + (az * ux - ax * uz);
-  p[3 * j + 2] = p[3 * par + 2] + vz + aw * uz + (ax * uy - ay * ux);
+  // p_j = p_parent + Q_parent t_j (t_j for a root)
+  if (par < 0) { p[3 * j] = t[3 * j]; p[3 * j + 1] = t[3 * j + 1]; p[3 * j + 2] = t[3 * j + 2]; }
+  else quatTransformAt(p, 3 * j, s.fk.Q, 4 * par, t, 3 * j, p, 3 * par);
+  composeRotation(s, j);
 }
 
 /** Joint j's local R (and t) from θ after its θ changed, then its Q. */
@@ -45,12 +33,7 @@ export function composeRotation(s: CcdState, j: number): void {
   const { R, Q } = s.fk;
   const par = s.problem.skeleton.parents[j];
   const A = par < 0 ? IDENTITY : Q, o = par < 0 ? 0 : 4 * par;
-  const ax = A[o], ay = A[o + 1], az = A[o + 2], aw = A[o + 3];
-  const bx = R[4 * j], by = R[4 * j + 1], bz = R[4 * j + 2], bw = R[4 * j + 3];
-  Q[4 * j] = ax * bw + aw * bx + ay * bz - az * by;
-  Q[4 * j + 1] = ay * bw + aw * by + az * bx - ax * bz;
-  Q[4 * j + 2] = az * bw + aw * bz + ax * by - ay * bx;
-  Q[4 * j + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  quatMultiplyAt(Q, 4 * j, A, o, R, 4 * j);
 }
 
 /** f_k = p_k + Q_k x₀ for every effector, from the current Q and p; then the error. */
@@ -58,13 +41,8 @@ export function effectorsFromFk(s: CcdState): void {
   const { Q, p } = s.fk;
   const effs = s.problem.effectors;
   for (let k = 0; k < effs.length; k++) {
-    const e = effs[k], j = e.joint;
-    const qx = Q[4 * j], qy = Q[4 * j + 1], qz = Q[4 * j + 2], qw = Q[4 * j + 3];
-    const vx = e.point[0], vy = e.point[1], vz = e.point[2];
-    const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-    s.f[3 * k] = p[3 * j] + vx + qw * ux + (qy * uz - qz * uy);
-    s.f[3 * k + 1] = p[3 * j + 1] + vy + qw * uy + (qz * ux - qx * uz);
-    s.f[3 * k + 2] = p[3 * j + 2] + vz + qw * uz + (qx * uy - qy * ux);
+    const j = effs[k].joint;
+    quatTransformAt(s.f, 3 * k, Q, 4 * j, effs[k].point, 0, p, 3 * j);
   }
   s.error = errorOf(s);
 }
@@ -87,27 +65,17 @@ export function errorOf(s: CcdState): number {
 export function moveEffectors(s: CcdState, j: number): void {
   const { p } = s.fk;
   const m = s.problem.effectors.length;
-  const px = p[3 * j], py = p[3 * j + 1], pz = p[3 * j + 2];
-  const qx = _d[0], qy = _d[1], qz = _d[2], qw = _d[3];
   for (let k = 0; k < m; k++) {
     if (!s.affects[j * m + k]) continue;
-    const vx = s.f[3 * k] - px, vy = s.f[3 * k + 1] - py, vz = s.f[3 * k + 2] - pz;
-    const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-    s.f[3 * k] = px + vx + qw * ux + (qy * uz - qz * uy);
-    s.f[3 * k + 1] = py + vy + qw * uy + (qz * ux - qx * uz);
-    s.f[3 * k + 2] = pz + vz + qw * uz + (qx * uy - qy * ux);
+    vec3SubtractAt(s.f, 3 * k, s.f, 3 * k, p, 3 * j);
+    quatTransformAt(s.f, 3 * k, _d, 0, s.f, 3 * k, p, 3 * j);
   }
 }
 
 /** Δ = Q_j' Q_jᵀ: the world rotation a change of joint j's θ made (Q_j' in fk.Q, Q_j in _old). */
 export function deltaFromOld(s: CcdState, j: number): void {
-  const { Q } = s.fk;
-  const ax = Q[4 * j], ay = Q[4 * j + 1], az = Q[4 * j + 2], aw = Q[4 * j + 3];
-  const bx = -_old[0], by = -_old[1], bz = -_old[2], bw = _old[3];
-  _d[0] = ax * bw + aw * bx + ay * bz - az * by;
-  _d[1] = ay * bw + aw * by + az * bx - ax * bz;
-  _d[2] = az * bw + aw * bz + ax * by - ay * bx;
-  _d[3] = aw * bw - ax * bx - ay * by - az * bz;
+  _d[0] = -_old[0]; _d[1] = -_old[1]; _d[2] = -_old[2]; _d[3] = _old[3];
+  quatMultiplyAt(_d, 0, s.fk.Q, 4 * j, _d, 0);
 }
 
 /**
@@ -130,13 +98,7 @@ export function keepSubtree(s: CcdState, j: number): void {
 export function keepSubtreePerDof(s: CcdState, j: number, par: number): void {
   const { Q } = s.fk;
   Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
-  const ax = _d[0], ay = _d[1], az = _d[2], aw = _d[3];
-  const o = 4 * par;
-  const bx = Q[o], by = Q[o + 1], bz = Q[o + 2], bw = Q[o + 3];
-  Q[o] = ax * bw + aw * bx + ay * bz - az * by;
-  Q[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
-  Q[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
-  Q[o + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  quatMultiplyAt(Q, 4 * par, _d, 0, Q, 4 * par);
 }
 
 /**

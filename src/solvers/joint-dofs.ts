@@ -11,6 +11,11 @@
 import type { Skeleton } from '../kinematics/skeleton';
 import type { EulerOrder } from '../kinematics/rotation';
 import { ProblemError } from './problem';
+import { rotateByDof } from '../kinematics/fk';
+import { quatRotateVec3At } from '../kinematics/packed';
+
+/** Joint j's local R and t from θ (fk.ts); CCD and motion blending take it from here. */
+export { jointLocal } from '../kinematics/fk';
 
 export type RotationKind = 'ball' | 'hinge' | 'dofs';
 
@@ -53,40 +58,6 @@ export function jointRotationInfo(skeleton: Skeleton, j: number): JointRotationI
 }
 
 /**
- * Joint j's local transform from θ, as localFromTheta in fk.ts does for every joint:
- * starting from R = I and t = l_j, each DOF applies R ← R R_axis(θ) or t ← t + R (axis θ).
- * Writes R at outR[ro..ro+3] and t at outT[to..to+2].
- */
-export function jointLocal(skeleton: Skeleton, theta: ArrayLike<number>, j: number, outR: Float64Array, ro: number, outT: Float64Array, to: number): void {
-  const { offsets, dofStart, dofKind, dofAxis } = skeleton;
-  let rx = 0, ry = 0, rz = 0, rw = 1;
-  let tx = offsets[3 * j], ty = offsets[3 * j + 1], tz = offsets[3 * j + 2];
-  for (let k = dofStart[j], end = dofStart[j + 1]; k < end; k++) {
-    const th = theta[k];
-    const ax = dofAxis[3 * k], ay = dofAxis[3 * k + 1], az = dofAxis[3 * k + 2];
-    if (dofKind[k] === 0) {
-      // R ← R (sin(θ/2) a, cos(θ/2))
-      const s = Math.sin(0.5 * th), c = Math.cos(0.5 * th);
-      const bx = ax * s, by = ay * s, bz = az * s;
-      const x = rx * c + rw * bx + ry * bz - rz * by;
-      const y = ry * c + rw * by + rz * bx - rx * bz;
-      const z = rz * c + rw * bz + rx * by - ry * bx;
-      const w = rw * c - rx * bx - ry * by - rz * bz;
-      rx = x; ry = y; rz = z; rw = w;
-    } else {
-      const vx = ax * th, vy = ay * th, vz = az * th;
-      // t ← t + R v, with R v = v + w u + q⃗ × u and u = 2 q⃗ × v
-      const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
-      tx += vx + rw * ux + (ry * uz - rz * uy);
-      ty += vy + rw * uy + (rz * ux - rx * uz);
-      tz += vz + rw * uz + (rx * uy - ry * ux);
-    }
-  }
-  outR[ro] = rx; outR[ro + 1] = ry; outR[ro + 2] = rz; outR[ro + 3] = rw;
-  outT[to] = tx; outT[to + 1] = ty; outT[to + 2] = tz;
-}
-
-/**
  * The world axis of rotation DOF k of joint j: a = Q_parent R_1 ⋯ R_{d−1} a_k, the
  * lecture's Euler axes carried to the global frame (a_x = Q_{i−1} e_x, a_y = Q_{i−1} R_x e_y, …).
  * Qp holds the parent's orientation at Qp[qo..qo+3] (identity for a root). out gets the unit axis.
@@ -94,24 +65,12 @@ export function jointLocal(skeleton: Skeleton, theta: ArrayLike<number>, j: numb
 export function dofWorldAxis(skeleton: Skeleton, theta: ArrayLike<number>, k: number, Qp: ArrayLike<number>, qo: number, out: Float64Array, oo: number): void {
   const { dofStart, dofKind, dofAxis } = skeleton;
   const j = skeleton.dofs[k].joint;
-  let rx = Qp[qo], ry = Qp[qo + 1], rz = Qp[qo + 2], rw = Qp[qo + 3];
-  for (let d = dofStart[j]; d < k; d++) {
-    if (dofKind[d] !== 0) continue;
-    const s = Math.sin(0.5 * theta[d]), c = Math.cos(0.5 * theta[d]);
-    const bx = dofAxis[3 * d] * s, by = dofAxis[3 * d + 1] * s, bz = dofAxis[3 * d + 2] * s;
-    const x = rx * c + rw * bx + ry * bz - rz * by;
-    const y = ry * c + rw * by + rz * bx - rx * bz;
-    const z = rz * c + rw * bz + rx * by - ry * bx;
-    const w = rw * c - rx * bx - ry * by - rz * bz;
-    rx = x; ry = y; rz = z; rw = w;
-  }
-  const vx = dofAxis[3 * k], vy = dofAxis[3 * k + 1], vz = dofAxis[3 * k + 2];
+  _q[0] = Qp[qo]; _q[1] = Qp[qo + 1]; _q[2] = Qp[qo + 2]; _q[3] = Qp[qo + 3];
+  for (let d = dofStart[j]; d < k; d++) if (dofKind[d] === 0) rotateByDof(_q, 0, skeleton, theta, d);
   // a = q v q̄
-  const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
-  out[oo] = vx + rw * ux + (ry * uz - rz * uy);
-  out[oo + 1] = vy + rw * uy + (rz * ux - rx * uz);
-  out[oo + 2] = vz + rw * uz + (rx * uy - ry * ux);
+  quatRotateVec3At(out, oo, _q, 0, dofAxis, 3 * k);
 }
+const _q = new Float64Array(4);
 
 const _R = new Float64Array(9);
 /** The axis indices (0 = x, 1 = y, 2 = z) of each order, three per order. */

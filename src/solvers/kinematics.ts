@@ -60,6 +60,7 @@ export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
   const { Q, p } = ev.fk;
   const { dofA, dofP } = ev;
   for (let i = 0; i < jointCount; i++) {
+    // (q, p) in locals, rotateByDof and translateByDof written out: on Q_i, p_i through the helpers it is slower.
     const par = parents[i];
     let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
     const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];

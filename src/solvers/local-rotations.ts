@@ -177,6 +177,7 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
   const { dofA, dofP } = ev;
   const { slot, firstDof, pivot, pure } = lr;
   for (let i = 0; i < jointCount; i++) {
+    // evaluateFk's twin (q, p in locals, the helpers written out, for speed) with the balls' R_j from qb.
     const par = parents[i];
     let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
     const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];

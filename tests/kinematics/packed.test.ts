@@ -3,10 +3,10 @@ import fc from 'fast-check';
 import { glMatrix, mat3, quat, vec3 as glVec3 } from 'gl-matrix';
 import '../test-utils';
 import {
-  mat3FromQuatAt, mat3MultiplyVec3At, quatMultiplyAt, quatRotateVec3At, quatTransformAt, vec3CrossAt, vec3DotAt,
-  vec3SubtractAt,
+  mat3FromQuatAt, mat3MultiplyVec3At, quatMultiplyAt, quatRotateVec3At, quatRotateXAt, quatRotateYAt,
+  quatRotateZAt, quatTransformAt, vec3CrossAt, vec3DotAt, vec3SubtractAt,
 } from '../../src/kinematics/packed';
-import { unitQuat, vec3 } from './arbitraries';
+import { angle, unitQuat, vec3 } from './arbitraries';
 
 glMatrix.setMatrixArrayType(Float64Array as unknown as typeof Float32Array);
 
@@ -57,6 +57,18 @@ describe('quatMultiplyAt', () => {
       checkAt([a, b], 4, expected, (out, o, buf, at) => quatMultiplyAt(out, o, buf, at[0], buf, at[1]));
     }));
   });
+});
+
+describe('quatRotateXAt, quatRotateYAt, quatRotateZAt', () => {
+  const cases = [['X', quatRotateXAt, quat.rotateX], ['Y', quatRotateYAt, quat.rotateY], ['Z', quatRotateZAt, quat.rotateZ]] as const;
+  for (const [name, ours, theirs] of cases) {
+    it(`quatRotate${name}At is gl-matrix quat.rotate${name} at offsets, and out may alias the quaternion`, () => {
+      fc.assert(fc.property(unitQuat, angle(7), (a, rad) => {
+        const expected = Array.from(theirs(quat.create(), Q(a), rad));
+        checkAt([a], 4, expected, (out, o, buf, at) => ours(out, o, buf, at[0], rad), 15);
+      }));
+    });
+  }
 });
 
 describe('quatRotateVec3At', () => {
