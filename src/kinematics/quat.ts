@@ -9,6 +9,8 @@
  * a zero or non-finite quaternion normalises to the identity, a zero axis gives the
  * identity rotation, and the identity has the x axis as its axis.
  */
+import { quatMultiplyAt } from './packed';
+
 export type Quat = Float64Array | number[];
 export type Vec3 = Float64Array | number[];
 
@@ -53,13 +55,7 @@ export function quatLength(q: ArrayLike<number>): number {
 
 /** out = a · b (apply b first, then a, when rotating vectors). */
 export function quatMultiply(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
-  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
-  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
-  out[0] = ax * bw + aw * bx + ay * bz - az * by;
-  out[1] = ay * bw + aw * by + az * bx - ax * bz;
-  out[2] = az * bw + aw * bz + ax * by - ay * bx;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
-  return out;
+  return quatMultiplyAt(out, 0, a, 0, b, 0);
 }
 
 /** out = q̄, the inverse of a unit quaternion (Qᵀ for its matrix). */
@@ -83,14 +79,9 @@ export function quatInvert(out: Quat, q: ArrayLike<number>): Quat {
 
 /** out = āb, the quaternion of Aᵀ B (for unit a). */
 export function quatConjugateMultiply(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
-  const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
-  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
-  out[0] = ax * bw + aw * bx + ay * bz - az * by;
-  out[1] = ay * bw + aw * by + az * bx - ax * bz;
-  out[2] = az * bw + aw * bz + ax * by - ay * bx;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
-  return out;
+  return quatMultiplyAt(out, 0, quatConjugate(_conj, a), 0, b, 0);
 }
+const _conj = new Float64Array(4);
 
 /**
  * Normalises q. A zero (or non-finite) quaternion has no direction, so it becomes the

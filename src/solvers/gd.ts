@@ -25,8 +25,8 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
+  acceptTrial, beginIterative, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
 
@@ -47,12 +47,8 @@ export const GD_DEFAULTS: Required<GdOptions> = {
   ...ITERATIVE_DEFAULTS, maxIterations: 1000, alpha: 1, lineSearch: 'armijo', armijoC: 1e-4, backtrack: 0.5, maxEvaluations: 40, divergeAfter: 10,
 };
 
-export interface GdState extends IterativeState {
-  readonly options: Required<GdOptions>;
-  /** The α of the last accepted step. */
-  alpha: number;
-  increases: number;
-}
+/** Gradient descent's state: its workspace. */
+export type GdState = GdWorkspace;
 
 const resolve = lastResolved(function resolveOptions(options?: GdOptions): Required<GdOptions> {
   const o = { ...GD_DEFAULTS, ...options } as Required<GdOptions>;
@@ -66,8 +62,9 @@ const resolve = lastResolved(function resolveOptions(options?: GdOptions): Requi
   return o;
 });
 
-class GdWorkspace extends IterativeWorkspace implements GdState {
+class GdWorkspace extends IterativeWorkspace {
   readonly options: Required<GdOptions>;
+  /** The α of the last accepted step. */
   alpha: number;
   increases = 0;
 
@@ -86,9 +83,7 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: GdOptions):
 
 function begin(s: GdState): void {
   s.increases = 0; s.alpha = s.options.alpha;
-  if (s.status !== 'running') return;
-  updateJacobian(s);
-  if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+  beginIterative(s);
 }
 
 /** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */

@@ -36,8 +36,8 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
+  acceptTrial, beginIterative, checkIterativeOptions, endIteration, evaluateTrial, finish, finishStopped, IterativeWorkspace, isStationary,
+  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import {
   choleskyFactor, choleskySolve, conditionNumber, createSvdWorkspace, gramAAt, gramAtA, maxDiag, norm, sigmaRange, svd,
@@ -64,34 +64,8 @@ export const GN_DEFAULTS: Required<Omit<GnOptions, 'pseudoinverse'>> = { ...ITER
 
 export type Pseudoinverse = 'left' | 'right' | 'truncated-svd';
 
-export interface GnState extends IterativeState {
-  readonly options: ResolvedGnOptions;
-  /** Why the forced pseudoinverse was not used at the last step ('' when it was, or none was forced). */
-  fallback: string;
-  /** The rows and columns taking part, compacted: Je (me × ne), re (me). */
-  readonly Je: Float64Array;
-  readonly re: Float64Array;
-  readonly rowOf: Int32Array;
-  readonly colOf: Int32Array;
-  me: number;
-  ne: number;
-  readonly gram: Float64Array;
-  readonly u: Float64Array;
-  readonly step: Float64Array;
-  readonly svd: SvdWorkspace;
-  readonly svdTmp: Float64Array;
-  sigmaMax: number;
-  sigmaMin: number;
-  cond: number;
-  singular: boolean;
-  rank: number;
-  pseudoinverse: Pseudoinverse;
-  /** Consecutive iterations that raised the error. */
-  increases: number;
-  /** The best error so far and the iterations since it was reached. */
-  bestError: number;
-  sinceBest: number;
-}
+/** Gauss–Newton's state: its workspace. */
+export type GnState = GnWorkspace;
 
 const resolve = lastResolved(function resolveOptions(options?: GnOptions): ResolvedGnOptions {
   const o = { ...GN_DEFAULTS, ...options } as ResolvedGnOptions;
@@ -107,9 +81,11 @@ const resolve = lastResolved(function resolveOptions(options?: GnOptions): Resol
   return o;
 });
 
-class GnWorkspace extends IterativeWorkspace implements GnState {
+class GnWorkspace extends IterativeWorkspace {
   readonly options: ResolvedGnOptions;
+  /** Why the forced pseudoinverse was not used at the last step ('' when it was, or none was forced). */
   fallback = '';
+  /** The rows and columns taking part, compacted: Je (me × ne), re (me). */
   readonly Je: Float64Array;
   readonly re: Float64Array;
   readonly rowOf: Int32Array;
@@ -127,7 +103,9 @@ class GnWorkspace extends IterativeWorkspace implements GnState {
   singular = false;
   rank = 0;
   pseudoinverse: Pseudoinverse = 'left';
+  /** Consecutive iterations that raised the error. */
   increases = 0;
+  /** The best error so far and the iterations since it was reached. */
   bestError = 0;
   sinceBest = 0;
 
@@ -155,9 +133,7 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: GnOptions):
 
 function begin(s: GnState): void {
   s.increases = 0; s.bestError = s.error; s.sinceBest = 0;
-  if (s.status !== 'running') return;
-  updateJacobian(s);
-  if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+  beginIterative(s);
 }
 
 /** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */

@@ -49,66 +49,6 @@ export const ITERATIVE_DEFAULTS = {
   gradientTolerance: 1e-12, stepTolerance: 1e-12,
 };
 
-export interface IterativeState extends SolverState {
-  readonly ev: Evaluator;
-  /** Weighted residual r = W (f − x̃), 3m. */
-  readonly r: Float64Array;
-  /** J at θ, 3m × n row-major. */
-  readonly J: Float64Array;
-  /** g = Jᵀ r, n: the gradient of F. */
-  readonly g: Float64Array;
-  /** The step of the current trial (projected), n. */
-  readonly dTheta: Float64Array;
-  readonly thetaTrial: Float64Array;
-  readonly fTrial: Float64Array;
-  readonly rTrial: Float64Array;
-  /** Per column: 1 free, 0 frozen at a limit for this step (limits.ts). */
-  readonly active: Uint8Array;
-  /** F = ½‖r‖². */
-  F: number;
-  errorTrial: number;
-  /** Whether a joint limit cut the last trial's step. */
-  clipped: boolean;
-  /** Why the solve ended, in words ('' while running). */
-  reason: string;
-  /**
-   * The error at which finishConverged ended the solve, ≥ 0, or −1: the reason
-   * "error E ≤ tolerance T" is then formatted only when someone reads it (a batch of
-   * solves never does, and toExponential costs more than an LM iteration's 3 × 3 solve).
-   */
-  convergedError: number;
-  /** For status 'unreachable': the reachable point nearest the target (one effector), or each target's (several). */
-  nearest: Vec3Tuple | Vec3Tuple[] | null;
-  /** The stall test (outcome.ts), restarted with every solve. */
-  readonly stall: StallWatch;
-  /** The paths' links for the reach test, made when a solve first ends short, for the start point of reachGeneration. */
-  reachLinks: ChainLinks[] | null;
-  reachGeneration: number;
-  /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial, or a start taken from the cache). */
-  fkCurrent: boolean;
-  /**
-   * The start cache: θ and f(θ) of the last start point that was evaluated afresh, and
-   * a count of such evaluations. A reset to the same θ₀ (every target of a batch, or a
-   * drag that restarts from one pose) takes f from here instead of running FK again;
-   * a solver can key its own start-point data (LM's J) on startGeneration.
-   */
-  readonly startTheta: Float64Array;
-  readonly startF: Float64Array;
-  startGeneration: number;
-  /** Whether a joint limit can bind (limits honoured and a moving DOF with a finite bound): else nothing is ever clamped or frozen. */
-  readonly bounded: boolean;
-  readonly jacobian: JacobianMethod;
-  readonly fdStep: number;
-  readonly fdMode: FdMode;
-  readonly gradientTolerance: number;
-  readonly stepTolerance: number;
-  readonly tolerance: number;
-  readonly maxIterations: number;
-  readonly geo: GeometricJacobian;
-  readonly fd: FdJacobian | null;
-  readonly ad: AdJacobian | null;
-}
-
 type Resolved = Required<IterativeOptions>;
 
 /**
@@ -142,12 +82,15 @@ export function checkIterativeOptions(o: Resolved, solver: string): void {
   if (!(o.stepTolerance >= 0)) throw new RangeError(`${solver}: option stepTolerance must be ≥ 0`);
 }
 
+/** The state every iterative solver's own state extends: the workspace below. */
+export type IterativeState = IterativeWorkspace;
+
 /**
  * The shared workspace, allocated once: clamps θ₀ into the limits and evaluates it.
  * A class (not an object literal extended later) so that every state has one fixed
  * shape: V8 then keeps the numeric fields unboxed and step() allocates nothing.
  */
-export class IterativeWorkspace implements IterativeState {
+export class IterativeWorkspace implements SolverState {
   readonly problem: Problem;
   readonly theta: Float64Array;
   readonly f: Float64Array;
@@ -155,27 +98,49 @@ export class IterativeWorkspace implements IterativeState {
   error = 0;
   status: SolveStatus = 'running';
   readonly ev: Evaluator;
+  /** Weighted residual r = W (f − x̃), 3m. */
   readonly r: Float64Array;
+  /** J at θ, 3m × n row-major. */
   readonly J: Float64Array;
+  /** g = Jᵀ r, n: the gradient of F. */
   readonly g: Float64Array;
+  /** The step of the current trial (projected), n. */
   readonly dTheta: Float64Array;
   readonly thetaTrial: Float64Array;
   readonly fTrial: Float64Array;
   readonly rTrial: Float64Array;
+  /** Per column: 1 free, 0 frozen at a limit for this step (limits.ts). */
   readonly active: Uint8Array;
+  /** F = ½‖r‖². */
   F = 0;
   errorTrial = 0;
+  /** Whether a joint limit cut the last trial's step. */
   clipped = false;
+  /**
+   * The error at which finishConverged ended the solve, ≥ 0, or −1: the reason
+   * "error E ≤ tolerance T" is then formatted only when someone reads it (a batch of
+   * solves never does, and toExponential costs more than an LM iteration's 3 × 3 solve).
+   */
   convergedError = -1;
-  private reasonText = '';
+  /** For status 'unreachable': the reachable point nearest the target (one effector), or each target's (several). */
   nearest: Vec3Tuple | Vec3Tuple[] | null = null;
+  /** The stall test (outcome.ts), restarted with every solve. */
   readonly stall = new StallWatch();
+  /** The paths' links for the reach test, made when a solve first ends short, for the start point of reachGeneration. */
   reachLinks: ChainLinks[] | null = null;
   reachGeneration = -1;
+  /** Whether ev.fk holds the FK of θ (false after evaluating a rejected trial, or a start taken from the cache). */
   fkCurrent = true;
+  /**
+   * The start cache: θ and f(θ) of the last start point that was evaluated afresh, and
+   * a count of such evaluations. A reset to the same θ₀ (every target of a batch, or a
+   * drag that restarts from one pose) takes f from here instead of running FK again;
+   * a solver can key its own start-point data (LM's J) on startGeneration.
+   */
   readonly startTheta: Float64Array;
   readonly startF: Float64Array;
   startGeneration = 0;
+  /** Whether a joint limit can bind (limits honoured and a moving DOF with a finite bound): else nothing is ever clamped or frozen. */
   readonly bounded: boolean;
   readonly jacobian: JacobianMethod;
   readonly fdStep: number;
@@ -187,6 +152,7 @@ export class IterativeWorkspace implements IterativeState {
   readonly geo: GeometricJacobian;
   readonly fd: FdJacobian | null;
   readonly ad: AdJacobian | null;
+  private reasonText = '';
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: Resolved) {
     const { skeleton, m, n } = problem;
@@ -224,6 +190,7 @@ export class IterativeWorkspace implements IterativeState {
     start(this);
   }
 
+  /** Why the solve ended, in words ('' while running). */
   get reason(): string {
     return this.convergedError >= 0 ? `error ${this.convergedError.toExponential(3)} ≤ tolerance ${this.tolerance}` : this.reasonText;
   }
@@ -232,6 +199,13 @@ export class IterativeWorkspace implements IterativeState {
     this.reasonText = text;
     this.convergedError = -1;
   }
+}
+
+/** Linearises at the start point (J, g); a start where Jᵀr already vanishes ends the solve there. */
+export function beginIterative(s: IterativeState): void {
+  if (s.status !== 'running') return;
+  updateJacobian(s);
+  if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
 }
 
 /** Evaluates θ, keeps it in the start cache and sets the start status. */

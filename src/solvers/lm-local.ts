@@ -61,7 +61,8 @@ export function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number)
       c += 2;
       continue;
     }
-    // Δθ = y = −Ĵᵀ u with Ĵ = J, and θ_trial = θ + Δθ for a DOF that stays additive
+    // Δθ = y = −Ĵᵀ u with Ĵ = J, and θ_trial = θ + Δθ for a DOF that stays additive (dampedTrialFast's
+    // column, written out: its sums stay in this loop's locals)
     const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
     const v = -(j0 * u0 + j1 * u1 + j2 * u2);
     const k = dofs[c];

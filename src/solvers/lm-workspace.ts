@@ -4,17 +4,20 @@
  */
 import { localUnsupported, type ResolvedLmOptions } from './lm-options';
 import type { Problem } from './problem';
-import { IterativeWorkspace, type IterativeState } from './iterative';
+import { IterativeWorkspace } from './iterative';
 import { LocalRotations } from './local-rotations';
 
-export interface LmState extends IterativeState {
+/** Levenberg–Marquardt's state: its workspace. */
+export type LmState = LmWorkspace;
+
+export class LmWorkspace extends IterativeWorkspace {
   readonly options: ResolvedLmOptions;
-  lambda: number;
-  nu: number;
+  lambda = 0;
+  nu = 2;
   /** Trust radius (trust-region form). */
-  mu: number;
+  mu = 0;
   /** ‖DΔθ‖ of the last trial. */
-  stepNorm: number;
+  stepNorm = 0;
   /** Diagonal of D, n. */
   readonly D: Float64Array;
   /** Ĵ = J D⁻¹ with frozen columns zeroed, 3m × n. */
@@ -30,9 +33,11 @@ export interface LmState extends IterativeState {
   readonly w: Float64Array;
   readonly y: Float64Array;
   readonly Jd: Float64Array;
-  lambdaMin: number;
+  lambdaMin = 0;
   /** max_c (ĴᵀĴ)_cc, the scale of λ; −1 on the fast path until columnScale() is asked for it. */
-  colScale: number;
+  colScale = 0;
+  trials = 0;
+  secularIterations = 0;
   /**
    * The fast path: one effector, 3 < n, the geometric J, D = I and no finite joint
    * limit on a moving DOF (so no column is ever frozen and Ĵ = J). J, g and ĴĴᵀ then
@@ -43,48 +48,15 @@ export interface LmState extends IterativeState {
   /** J, ĴĴᵀ and max_c ‖J_c‖² at the start point of start generation jGeneration (fast path only). */
   readonly J0: Float64Array;
   readonly gram0: Float64Array;
-  colScale0: number;
-  jGeneration: number;
-  /** Fast path: ‖g‖∞ from the last linearisation. */
-  gradInf: number;
-  /** ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
-  thetaTrial2: number;
-  /** Fast path: the (floored) λ that u = (ĴĴᵀ + λI)⁻¹ r in s.u was solved for at this linearisation, NaN when stale. */
-  uLambda: number;
-  trials: number;
-  secularIterations: number;
-  /** The ball joints stepped on SO(3) (rotations: 'local'), or null. */
-  readonly local: LocalRotations | null;
-}
-
-export class LmWorkspace extends IterativeWorkspace implements LmState {
-  readonly options: ResolvedLmOptions;
-  lambda = 0;
-  nu = 2;
-  mu = 0;
-  stepNorm = 0;
-  readonly D: Float64Array;
-  readonly Js: Float64Array;
-  readonly gs: Float64Array;
-  readonly wide: boolean;
-  readonly gram: Float64Array;
-  readonly fac: Float64Array;
-  readonly u: Float64Array;
-  readonly w: Float64Array;
-  readonly y: Float64Array;
-  readonly Jd: Float64Array;
-  lambdaMin = 0;
-  colScale = 0;
-  trials = 0;
-  secularIterations = 0;
-  readonly fused: boolean;
-  readonly J0: Float64Array;
-  readonly gram0: Float64Array;
   colScale0 = 0;
   jGeneration = -1;
+  /** Fast path: ‖g‖∞ from the last linearisation. */
   gradInf = 0;
+  /** ‖θ_trial‖² over the moving DOFs at the last fast-path trial. */
   thetaTrial2 = 0;
+  /** Fast path: the (floored) λ that u = (ĴĴᵀ + λI)⁻¹ r in s.u was solved for at this linearisation, NaN when stale. */
   uLambda = Number.NaN;
+  /** The ball joints stepped on SO(3) (rotations: 'local'), or null. */
   readonly local: LocalRotations | null;
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: ResolvedLmOptions) {

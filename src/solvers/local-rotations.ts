@@ -346,6 +346,7 @@ export function localJacobianGram(lr: LocalRotations, jac: GeometricJacobian, ev
       c += 2; // past the ball's three columns
       continue;
     }
+    // geometricJacobianGram's column, written out: its sums (g, G, ‖g‖∞) stay in this loop's locals.
     const o = colOffset[c], w = colWeight[c];
     const ax = dofA[o], ay = dofA[o + 1], az = dofA[o + 2];
     let j0: number, j1: number, j2: number;
