@@ -4,7 +4,7 @@
  */
 import { _d, _old, IDENTITY, type CcdState } from './ccd-state';
 import { forwardKinematics, jointLocal, type FkState } from '../kinematics/fk';
-import { quatMultiplyAt, quatTransformAt, vec3SubtractAt } from '../kinematics/packed';
+import { quatMultiplyAt, quatTransformAt } from '../kinematics/packed';
 import { applyPin, followRoot, type Pin } from './reroot';
 
 /**
@@ -65,10 +65,16 @@ export function errorOf(s: CcdState): number {
 export function moveEffectors(s: CcdState, j: number): void {
   const { p } = s.fk;
   const m = s.problem.effectors.length;
+  const px = p[3 * j], py = p[3 * j + 1], pz = p[3 * j + 2];
+  // vec3SubtractAt and quatTransformAt written out, Δ and p_j loaded once: through the helpers CCD is slower.
+  const qx = _d[0], qy = _d[1], qz = _d[2], qw = _d[3];
   for (let k = 0; k < m; k++) {
     if (!s.affects[j * m + k]) continue;
-    vec3SubtractAt(s.f, 3 * k, s.f, 3 * k, p, 3 * j);
-    quatTransformAt(s.f, 3 * k, _d, 0, s.f, 3 * k, p, 3 * j);
+    const vx = s.f[3 * k] - px, vy = s.f[3 * k + 1] - py, vz = s.f[3 * k + 2] - pz;
+    const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+    s.f[3 * k] = px + vx + qw * ux + (qy * uz - qz * uy);
+    s.f[3 * k + 1] = py + vy + qw * uy + (qz * ux - qx * uz);
+    s.f[3 * k + 2] = pz + vz + qw * uz + (qx * uy - qy * ux);
   }
 }
 

@@ -122,6 +122,7 @@ export class IterativeWorkspace implements SolverState {
    * solves never does, and toExponential costs more than an LM iteration's 3 × 3 solve).
    */
   convergedError = -1;
+  private reasonText = '';
   /** For status 'unreachable': the reachable point nearest the target (one effector), or each target's (several). */
   nearest: Vec3Tuple | Vec3Tuple[] | null = null;
   /** The stall test (outcome.ts), restarted with every solve. */
@@ -152,7 +153,6 @@ export class IterativeWorkspace implements SolverState {
   readonly geo: GeometricJacobian;
   readonly fd: FdJacobian | null;
   readonly ad: AdJacobian | null;
-  private reasonText = '';
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: Resolved) {
     const { skeleton, m, n } = problem;
