@@ -177,6 +177,7 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
   const { dofA, dofP } = ev;
   const { slot, firstDof, pivot, pure } = lr;
   for (let i = 0; i < jointCount; i++) {
+    // evaluateFk's twin (q, p in locals, the helpers written out, for speed) with the balls' R_j from qb.
     const par = parents[i];
     let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
     const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];
@@ -345,6 +346,7 @@ export function localJacobianGram(lr: LocalRotations, jac: GeometricJacobian, ev
       c += 2; // past the ball's three columns
       continue;
     }
+    // geometricJacobianGram's column, written out: its sums (g, G, ‖g‖∞) stay in this loop's locals.
     const o = colOffset[c], w = colWeight[c];
     const ax = dofA[o], ay = dofA[o + 1], az = dofA[o + 2];
     let j0: number, j1: number, j2: number;
