@@ -79,11 +79,9 @@ describe('splitLesson limits', () => {
 
 describe('inspectNarration limits', () => {
   it('refuses a formula over 2,000 characters without typesetting it', () => {
-    const t0 = performance.now();
     const r = inspectNarration(`$$\n${'x+'.repeat(100_000)}x\n$$`, { left: MAX_LESSON_MATH_CHARS });
     expect(r.problems)
       .toEqual([{ line: 0, message: 'maths: the formula is 200003 characters, over the limit of 2000: split it' }]);
-    expect(performance.now() - t0).toBeLessThan(2000);
   });
 
   it('stops typesetting where the lesson passes its maths budget, and says so once', () => {

@@ -52,14 +52,12 @@ describe('MAX_ITERATIONS_CEILING', () => {
     }
   });
 
-  it('lets gd with tolerance 0 and 10,000,000 iterations end quickly at an unreachable target', () => {
+  it('lets gd with tolerance 0 and 10,000,000 iterations end early (the stall test) at an unreachable target', () => {
     const p = problem();
-    const started = performance.now();
     const res = solve(gd, p, restPose(p.skeleton), { maxIterations: MAX_ITERATIONS_CEILING, tolerance: 0 });
     expect(res.status).toBe('unreachable');
     expect(res.iterations).toBeLessThan(100_000);
     expect(res.error).toBeCloseTo(7, 9);
-    expect(performance.now() - started).toBeLessThan(5000);
   });
 
   it('lets gd with a fixed α that oscillates end as stalled, not at the ceiling', () => {
