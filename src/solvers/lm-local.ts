@@ -45,9 +45,9 @@ export function dampedTrialLocal(s: LmState, lr: LocalRotations, lambda: number)
   for (let c = 0; c < n; c++) {
     const b = colFirstBall[c];
     if (b >= 0) {
-      // A ball's three columns c, c + 1, c + 2 (contiguous), unrolled (measured: 8.5 → 8.25 µs
-      // a 10-bone solve against a nested loop over them): ω_a = Δθ = −Ĵ_cᵀ u (a failed factorisation
-      // leaves u = 0, so ω = 0), ‖Δθ‖² and JΔθ, then q_trial = exp(ω/2) ⊗ q.
+      // A ball's three columns c, c + 1, c + 2 (contiguous), unrolled because this is the
+      // solve's innermost loop: ω_a = Δθ = −Ĵ_cᵀ u (a failed factorisation leaves u = 0,
+      // so ω = 0), ‖Δθ‖² and JΔθ, then q_trial = exp(ω/2) ⊗ q.
       const a0 = J[c], a1 = J[n + c], a2 = J[2 * n + c];
       const b0 = J[c + 1], b1 = J[n + c + 1], b2 = J[2 * n + c + 1];
       const e0 = J[c + 2], e1 = J[n + c + 2], e2 = J[2 * n + c + 2];

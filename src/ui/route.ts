@@ -2,7 +2,8 @@
  * Hash routes, readable and stable because instructors put them in slides:
  *   #/                       home
  *   #/playground?…           a chain, a target, a solver (the view state is the query)
- *   #/lesson/<id>/<step>     a lesson step (#7 registers the view)
+ *   #/lesson/<id>/<step>     a lesson step
+ *   #/motion, #/race, #/theta-space, #/basin   the other views (each route folder says its query)
  * A `?bvh=URL` before the hash (or in the hash's query) is kept on every route.
  */
 export interface Route {
