@@ -29,6 +29,7 @@ import {
   isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type IterativeState, type ResettableSolver, outcomeFields } from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
+import { checkCount, MAX_EVALUATIONS_CEILING } from './work-bounds';
 
 export interface GdOptions extends IterativeOptions {
   /** The step α (fixed), or the first α a line search tries (default 1). */
@@ -62,6 +63,7 @@ const resolve = lastResolved(function resolveOptions(options?: GdOptions): Requi
   if (!(o.armijoC > 0 && o.armijoC < 1)) throw new RangeError(`gd: option armijoC must be in (0, 1), got ${o.armijoC}`);
   if (!(o.backtrack > 0 && o.backtrack < 1)) throw new RangeError(`gd: option backtrack must be in (0, 1), got ${o.backtrack}`);
   if (!Number.isInteger(o.maxEvaluations) || o.maxEvaluations < 1) throw new RangeError(`gd: option maxEvaluations must be a positive integer, got ${o.maxEvaluations}`);
+  checkCount(o.maxEvaluations, 'maxEvaluations', 'MAX_EVALUATIONS_CEILING', MAX_EVALUATIONS_CEILING, 'gd');
   if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1) throw new RangeError(`gd: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
   return o;
 });

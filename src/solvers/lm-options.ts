@@ -3,6 +3,7 @@
  * (docs/solvers/lm.md explains each).
  */
 import type { Problem } from './problem';
+import { checkCount, MAX_SECULAR_ITERATIONS_CEILING, MAX_TRIALS_CEILING } from './work-bounds';
 import { checkIterativeOptions, ITERATIVE_DEFAULTS, lastResolved, type IterativeOptions } from './iterative';
 
 /** How ball joints are stepped: 'euler' (θ ← θ + Δθ on their angles), 'local' (R_j ← exp([ω]) R_j) or 'auto' (local where possible). */
@@ -65,6 +66,8 @@ export const resolve = lastResolved(function resolveOptions(options?: LmOptions)
   if (!['nielsen', 'classic'].includes(o.update)) throw new RangeError(`lm: option update must be 'nielsen' or 'classic', got ${String(o.update)}`);
   if (!Number.isInteger(o.maxTrials) || o.maxTrials < 1) throw new RangeError(`lm: option maxTrials must be a positive integer, got ${o.maxTrials}`);
   if (!Number.isInteger(o.maxSecularIterations) || o.maxSecularIterations < 1) throw new RangeError(`lm: option maxSecularIterations must be a positive integer`);
+  checkCount(o.maxTrials, 'maxTrials', 'MAX_TRIALS_CEILING', MAX_TRIALS_CEILING, 'lm');
+  checkCount(o.maxSecularIterations, 'maxSecularIterations', 'MAX_SECULAR_ITERATIONS_CEILING', MAX_SECULAR_ITERATIONS_CEILING, 'lm');
   if (o.rotations !== undefined && !LM_ROTATIONS.includes(o.rotations)) throw new RangeError(`lm: option rotations must be 'euler', 'local' or 'auto', got ${String(o.rotations)}`);
   return o;
 });
