@@ -13,12 +13,14 @@
  *
  * The reach test. A solve that stops short of its target (stalled, or out of
  * iterations) ends 'unreachable', with the nearest reachable point of each effector,
- * when some effector's target lies outside its path's workspace (reachability.ts);
+ * when some effector's target lies outside its path's workspace (reachability.ts's
+ * classifyLinks: the sphere shell about the first pivot, or the plane and annulus of
+ * parallel hinges);
  * else it keeps the status it stopped with. Every solver asks `shortOutcome`, so the
  * same problem gets the same verdict whichever method solved it.
  */
 import type { Problem, Vec3Tuple } from './problem';
-import { chainLinks, classifyTarget, type ChainLinks, type Reachability } from './reachability';
+import { chainLinks, classifyLinks, type ChainLinks, type Reachability } from './reachability';
 
 /** k: the iterations over which the stall test measures the decrease. */
 export const STALL_WINDOW = 50;
@@ -74,19 +76,27 @@ export function pathLinks(problem: Problem, theta: ArrayLike<number>): ChainLink
  * `tolerance` is the boundary tolerance; the default is relative to each chain's reach.
  */
 export function shortOutcome(problem: Problem, links: readonly ChainLinks[], tolerance?: number): ShortOutcome {
-  const reach = problem.effectors.map((e, k) => {
-    const l = links[k];
-    return classifyTarget(l.center, l.min, l.max, e.target, { tolerance, fallback: l.effector });
-  });
+  const reach = problem.effectors.map((e, k) => classifyLinks(links[k], e.target, tolerance));
   const first = reach.findIndex((r) => !r.reachable);
   let where = '';
   if (first >= 0) {
     const r = reach[first];
-    const side = r.class === 'unreachable-inside'
-      ? `closer than the inner radius ${r.inner.toPrecision(4)}`
-      : `beyond the reach ${r.outer.toPrecision(4)}`;
     const who = problem.effectors.length > 1 ? ` of effector "${problem.effectors[first].name}"` : '';
-    where = `the target${who} is ${side} (distance ${r.distance.toPrecision(4)} from the first pivot)`;
+    where = `the target${who} is ${whereText(r, links[first].plane !== null)}`;
   }
   return { unreachable: first >= 0, reach, nearest: reach.map((r) => r.nearest), where };
+}
+
+/** Where an unreachable target lies, in words: off the hinges' plane, or outside the (annulus's) radii. */
+function whereText(r: Reachability, planar: boolean): string {
+  const about = planar ? 'from the hinges\' axis' : 'from the first pivot';
+  if (r.class === 'unreachable-off-plane') {
+    return `${Math.abs(r.offPlane).toPrecision(4)} off the plane the parallel hinges keep the effector in`;
+  }
+  const side = r.class === 'unreachable-inside'
+    ? `closer than the inner radius ${r.inner.toPrecision(4)}`
+    : `beyond the reach ${r.outer.toPrecision(4)}`;
+  const h = Math.abs(r.offPlane);
+  const off = planar && h > 1e-9 * Math.max(1, r.outer) ? `, ${h.toPrecision(4)} off the hinges' plane` : '';
+  return `${side} (distance ${r.distance.toPrecision(4)} ${about}${off})`;
 }

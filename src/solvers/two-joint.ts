@@ -30,7 +30,7 @@
 import type { CommonOptions, EventSink, Solver, SolverState } from './solver';
 import { assertTargets, ProblemError, type Problem, type Vec3Tuple } from './problem';
 import { snapshot } from './run';
-import { classifyTarget, type Reachability } from './reachability';
+import { classifyLinks, hingePlane, type Reachability } from './reachability';
 import { clampDofs, dofWorldAxis, eulerIntoTheta, jointRotationInfo, type JointRotationInfo } from './joint-dofs';
 import { createFkState, forwardKinematics, pointToWorld, type FkState } from '../kinematics/fk';
 import {
@@ -306,7 +306,11 @@ function finish(s: TwoJointState): void {
   const l01 = Math.hypot(p[3 * B] - p[3 * A], p[3 * B + 1] - p[3 * A + 1], p[3 * B + 2] - p[3 * A + 2]);
   const l12 = Math.hypot(s.f[0] - p[3 * B], s.f[1] - p[3 * B + 1], s.f[2] - p[3 * B + 2]);
   const target = s.problem.effectors[0].target;
-  s.reach = classifyTarget(_p0, [l01, l12], [l01, l12], target, { fallback: s.f });
+  // Two parallel hinges keep x in a plane (reachability.ts): the same decision as the iterative solvers'.
+  const plane = s.A.kind === 'hinge' && s.B.kind === 'hinge'
+    ? hingePlane([hingeAxis(s, s.A, _ax).slice(), hingeAxis(s, s.B, _a).slice()], [_p0, _p1, _x]) : null;
+  const links = { center: tuple(_p0), min: [l01, l12], max: [l01, l12], pivots: [A, B], effector: tuple(s.f), plane };
+  s.reach = classifyLinks(links, target);
   if (s.error <= s.options.tolerance) {
     s.status = 'converged';
     s.nearest = null;
