@@ -16,7 +16,7 @@ import { solve } from '../solvers/run';
 import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
 import type { SolverKind } from '../trace/trace';
 import { gridX, gridY, resolveGrid, type Grid, type GridSpec } from './grid';
-import type { Job } from './job';
+import { checkJobWork, type Job } from './job';
 import { emptyStatusCounts, statusCode, STATUS_CODES, type StatusCounts } from './status';
 
 export interface BasinMap extends Grid {
@@ -44,6 +44,7 @@ export function basinJob<O extends CommonOptions>(
   const grid = resolveGrid(problem, { resolution: 100, ...spec });
   const { nx, ny, dofs: [a, b] } = grid;
   const total = nx * ny;
+  checkJobWork(total, solver.defaults(options).maxIterations ?? 100, `basin (${nx} × ${ny} starts)`);
   const iterations = new Int32Array(total);
   const status = new Uint8Array(total);
   const error = new Float64Array(total);

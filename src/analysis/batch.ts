@@ -15,7 +15,7 @@ import { solve } from '../solvers/run';
 import type { SolverState } from '../solvers/solver';
 import type { SolveStatus, SolverKind } from '../trace/trace';
 import { AnalysisError, createObjective, evaluateError } from './objective';
-import type { Job } from './job';
+import { checkJobWork, type Job } from './job';
 import { mulberry32 } from './random';
 import type { RaceContestant } from './race';
 import { emptyStatusCounts, type StatusCounts } from './status';
@@ -92,13 +92,20 @@ function histogram(values: number[], top: number, bins: number): Histogram {
   return { edges, counts };
 }
 
+/** Most histogram bins: a histogram wider than a plot has pixels says nothing more. */
+export const MAX_BINS = 1000;
+
 export function batchJob(problem: Problem, contestants: readonly RaceContestant[], spec: BatchSpec = {}): Job<BatchResult> {
   const count = spec.count ?? 200;
   const seed = spec.seed ?? 1;
   const bins = spec.bins ?? 20;
   if (!Number.isInteger(count) || count < 1 || count > 1_000_000) throw new AnalysisError(`batch.count: ${count} must be an integer in [1, 1000000]`);
-  if (!Number.isInteger(bins) || bins < 1) throw new AnalysisError(`batch.bins: ${bins} must be a positive integer`);
+  if (!Number.isInteger(bins) || bins < 1 || bins > MAX_BINS) {
+    throw new AnalysisError(`batch.bins: ${bins} must be an integer in [1, ${MAX_BINS}]`);
+  }
   if (contestants.length === 0) throw new AnalysisError('batch: no solvers to run');
+  const longest = Math.max(...contestants.map((c) => c.solver.defaults(c.options).maxIterations ?? 100));
+  checkJobWork(count * contestants.length, longest, `batch (${count} targets × ${contestants.length} solvers)`);
   const theta0 = new Float64Array(problem.skeleton.dofCount);
   if (spec.theta0) {
     if (spec.theta0.length !== theta0.length) throw new AnalysisError(`batch.theta0: expected ${theta0.length} values, got ${spec.theta0.length}`);
