@@ -6,6 +6,7 @@
  */
 import type { Problem } from './problem';
 import type { CommonOptions, Solver, SolverState, EventSink } from './solver';
+import { MAX_RECORDED_EVENTS } from './work-bounds';
 import type { EventFields, Trace, TraceEvent, TraceEventOf, TraceEventType } from '../trace/trace';
 
 export interface SolveResult {
@@ -70,7 +71,12 @@ export function record<O extends CommonOptions, S extends SolverState>(
 ): Trace {
   const events: TraceEvent[] = [];
   const s = solver.init(problem, theta0, options);
-  runRecorded(solver, s, (e) => events.push(e), options);
+  runRecorded(solver, s, (e) => {
+    if (events.push(e) > MAX_RECORDED_EVENTS) {
+      throw new RangeError(`${solver.kind}: a recorded trace may hold at most MAX_RECORDED_EVENTS = ${MAX_RECORDED_EVENTS} events; ` +
+        'ask for fewer iterations, or stream the events to a file');
+    }
+  }, options);
   return { ...traceHead(solver, problem, options), events, status: s.status, iterations: s.iteration };
 }
 

@@ -34,6 +34,14 @@ export const MAX_TRIALS_CEILING = 1_000;
  */
 export const MAX_SECULAR_ITERATIONS_CEILING = 1_000;
 
+/**
+ * The most events record() keeps in memory for one trace. A lesson's longest solve
+ * (2,000 GD iterations with a line search of up to 40 evaluations) records about 80,000;
+ * at a few hundred bytes to a kilobyte each, 1,000,000 events are under a gigabyte.
+ * Longer traces go to a sink that writes them out (runRecorded, the CLI's --trace).
+ */
+export const MAX_RECORDED_EVENTS = 1_000_000;
+
 /** Refuses a maxIterations above MAX_ITERATIONS_CEILING, naming the ceiling. */
 export function checkMaxIterations(maxIterations: number, solver: string): void {
   checkCount(maxIterations, 'maxIterations', 'MAX_ITERATIONS_CEILING', MAX_ITERATIONS_CEILING, solver);
