@@ -5,6 +5,8 @@
 import type { Command, Io } from './command';
 import { InputError, RunError, UsageError } from './errors';
 import { commands } from './commands';
+import { fsReason, isFsError } from './fs-errors';
+import { MAX_INPUT_TEXT } from './input-file';
 
 let processIo: Io | undefined;
 
@@ -19,7 +21,9 @@ function stdio(): Io {
   // error, so stop quietly instead of dying with an unhandled EPIPE.
   process.stdout.on('error', (err: NodeJS.ErrnoException) => {
     if (err.code === 'EPIPE') process.exit(process.exitCode ?? 0);
-    throw err;
+    // Any other failure of stdout (a full disk, `> /dev/full`): one line, exit 1.
+    process.stderr.write(`kinelab: cannot write the output: ${fsReason(err)}\n`);
+    process.exit(1);
   });
   processIo = {
     stdout: (text) => process.stdout.write(text),
@@ -39,6 +43,7 @@ export function helpText(): string {
     'Commands:',
   ];
   for (const c of commands) lines.push('', `  ${c.path.join(' ')}  ${c.summary}`, ...c.usage.split('\n').map((l) => `    ${l}`));
+  lines.push('', `Input files (FILE.bvh, --targets): a regular file or a pipe, at most ${MAX_INPUT_TEXT}.`);
   lines.push('', 'Exit codes: 0 success, 1 a problem in an input file (FILE:LINE:COLUMN: message), 2 a usage error.', '');
   return lines.join('\n');
 }
@@ -83,12 +88,12 @@ export async function main(args: string[], io: Io = stdio()): Promise<number> {
       io.stderr(`${err.format()}\n`);
       return 1;
     }
-    const e = err as { code?: string; path?: string; message?: string };
-    if (e && typeof e.code === 'string' && e.path) {
-      io.stderr(`${e.path}: ${e.code === 'ENOENT' ? 'no such file' : e.message}\n`);
+    // A file-system error no command turned into its own message: still one line, naming the file.
+    if (isFsError(err)) {
+      io.stderr(`${err.path ?? `kinelab ${command.path.join(' ')}`}: ${fsReason(err)}\n`);
       return 1;
     }
-    io.stderr(`kinelab: internal error: ${e?.message ?? String(err)}\n`);
+    io.stderr(`kinelab: internal error: ${(err as Error)?.message ?? String(err)}\n`);
     return 1;
   }
 }

@@ -111,7 +111,7 @@ describe('kinelab fk', () => {
     expect(stdout).toBe('');
     expect(stderr).toBe(`${file}:130:1: frame 5 has 62 values, expected 63\n`);
     const missing = await run('fk', join(tmpdir(), 'no-such-kinelab-file.bvh'));
-    expect(missing).toEqual({ code: 1, stdout: '', stderr: `${join(tmpdir(), 'no-such-kinelab-file.bvh')}: no such file\n` });
+    expect(missing).toEqual({ code: 1, stdout: '', stderr: `${join(tmpdir(), 'no-such-kinelab-file.bvh')}: no such file or folder (ENOENT)\n` });
   });
 
   it('runs as a real process: node bin/kinelab.mjs', () => {

@@ -3,17 +3,20 @@
  * of every node (joints and End Sites, in file order) in each selected frame, by
  * root-to-leaf FK (p_i = p_parent + Q_parent t_i).
  */
-import { readFileSync } from 'node:fs';
 import { BvhParseError, poseAtFrame, readBvh, type BvhClip } from '../../bvh';
 import { createFkState, forwardKinematics } from '../../kinematics/fk';
 import { parseChoice, parseFlags, parseFrameRange, resolveFrameRange, stringFlag } from '../args';
 import type { Command, Io } from '../command';
 import { InputError } from '../errors';
 import { firstNonFinite, nonFiniteError } from '../finite';
+import { readInputFile } from '../input-file';
 
-/** Reads and parses a BVH file; a malformed file becomes an InputError (FILE:LINE:COLUMN: message). */
+/**
+ * Reads and parses a BVH file (a regular file or a pipe, at most MAX_INPUT_BYTES); a malformed
+ * or unreadable file becomes an InputError (FILE:LINE:COLUMN: message).
+ */
 export function readClipFile(file: string): BvhClip {
-  const text = readFileSync(file, 'utf8');
+  const text = readInputFile(file);
   try {
     return readBvh(text);
   } catch (err) {

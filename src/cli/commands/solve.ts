@@ -8,7 +8,7 @@
  * Units are the file's: targets and --tol are lengths in its unit, DOF values are
  * printed as the file stores them (degrees for rotations).
  */
-import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { statSync, writeFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { BvhClipError, fileValue, makeClip, clipSpecs, writeBvh, type BvhClip } from '../../bvh';
 import { solve } from '../../solvers/run';
@@ -19,6 +19,8 @@ import { LM_FORMS, LM_ROTATIONS } from '../../solvers/lm';
 import { parseChoice, parseFlags, parseNumber, parseVec3, stringFlag, type ParsedFlags } from '../args';
 import type { Command, Io } from '../command';
 import { InputError, RunError, UsageError } from '../errors';
+import { fsReason, isFsError } from '../fs-errors';
+import { readInputFile } from '../input-file';
 import { readClipFile } from './fk';
 import { bytesOut, JsonLines } from './solve-output';
 import { initState, setUpSolve, setUpTargets, specOf, type SolveSpec } from './solve-setup';
@@ -27,6 +29,9 @@ import { solveTraced } from './solve-trace';
 import { MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, SolvePool, threadCount, workerUrl } from './solve-threads';
 
 export { readTargetsCsv } from './solve-targets';
+
+/** The longest line of --targets: far more than x,y,z at full precision and a comment. */
+export const MAX_TARGET_LINE_BYTES = 4096;
 
 const usage = `FILE.bvh --effector NAME --target x,y,z [--effector NAME --target x,y,z ...] [--base NAME]
       [--frame N] [--solver lm|gn|gd|ccd|two-joint] [--max-iter N] [--tol T] [--pole x,y,z]
@@ -54,8 +59,9 @@ effector turn (rotations only); other values stay as the frame has them. Prints 
                       the lecture's columns)
   --out FILE.bvh      write the whole clip back with frame N replaced by the solved pose
   --trace FILE.json   write the recorded trace (every event of the solve) as JSON, streamed to the file
-  --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped): solve each from
-                      the same start pose, print one JSON line per target (one --effector, no --target)
+  --targets FILE.csv  one x,y,z per line (blank lines and # comments skipped; a file or a pipe such as
+                      <(…), lines of at most \${MAX_TARGET_LINE_BYTES} bytes): solve each from the same start pose,
+                      print one JSON line per target (one --effector, no --target)
   --threads N|auto    --targets: solve on N threads; the output is the same for any N. auto (the
                       default): one per free core (the cores less the load average, this thread
                       counted; at most ${MAX_AUTO_THREADS}), and no more than one per ${MIN_TARGETS_PER_THREAD} targets`;
@@ -171,6 +177,18 @@ function solvedBvh(clip: BvhClip, out: string): string {
   }
 }
 
+/** Runs `write`, turning a failure of the file system into a RunError that names the flag, the file and the reason. */
+function writing(flag: string, file: string, write: () => void): void {
+  try {
+    write();
+  } catch (err) {
+    if (!isFsError(err)) throw err;
+    const reason = err.code === 'ENOENT'
+      ? `the folder ${dirname(resolve(file))} does not take new files (ENOENT)` : fsReason(err);
+    throw new RunError(`${flag} ${file}: not written: ${reason}`);
+  }
+}
+
 /** The clip of FILE.bvh, checked to have the frame --frame names. */
 function readStartClip(p: Parsed): BvhClip {
   const clip = readClipFile(p.file);
@@ -188,7 +206,7 @@ function readStartClip(p: Parsed): BvhClip {
  * The lines are the same for any number of threads.
  */
 async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promise<number> {
-  const text = readFileSync(p.targetsFile, 'utf8');
+  const text = readInputFile(p.targetsFile, { maxLineBytes: MAX_TARGET_LINE_BYTES, lineNoun: 'a line of --targets' });
   const url = workerUrl();
   const lines = countLines(text);
   const threads = threadCount(p.threads, lines, url !== undefined);
@@ -232,17 +250,22 @@ export const solveCommand: Command = {
     const setup = setUpSolve(clip, p.frame, p, p.targets);
     const { entry, problem, theta0, options, dofs, writer } = setup;
     const state = initState(setup);
-    if (p.trace !== undefined) solveTraced(entry.solver, problem, options, state, p.trace);
-    else solve(entry.solver, problem, theta0, options, state);
-    const out = JsonLines.forIo(io);
-    writer.write(state, out);
-    out.flush();
+    if (p.trace !== undefined) {
+      const file = p.trace;
+      writing('--trace', file, () => solveTraced(entry.solver, problem, options, state, file));
+    } else solve(entry.solver, problem, theta0, options, state);
+    // The files first, then the result: a printed result never stands for a file that was not written.
     if (p.out !== undefined) {
       // Whole turns the solve took are left out of the file, as in the printed values (unwrapTurns).
       const solved = Float64Array.from(state.theta);
       unwrapTurns(problem.skeleton, dofs, solved, theta0);
-      writeFileSync(p.out, solvedBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs), p.out));
+      const text = solvedBvh(clipWithFrame(clip, p.frame, solved, theta0, dofs), p.out);
+      const file = p.out;
+      writing('--out', file, () => writeFileSync(file, text));
     }
+    const out = JsonLines.forIo(io);
+    writer.write(state, out);
+    out.flush();
     return 0;
   },
 };
