@@ -54,3 +54,9 @@ export function bvhTooLargeMessage(shown: string, bytes?: number): string {
   const size = bytes === undefined ? 'larger than' : `${bytes} bytes, over`;
   return `${shown} is ${size} the limit of ${MAX_LESSON_BVH_BYTES} bytes (16 MiB) for a lesson's BVH file`;
 }
+
+/** The message for a file with more than one hard link (`what`: "a lesson's BVH file", "a lesson"). */
+export function hardLinkedMessage(shown: string, links: number, what: string): string {
+  return `${shown === '' ? 'the file' : shown} has ${links} hard links: refused for ${what}, because a hard link `
+    + 'cannot be told from the file it shares its bytes with, which may lie outside the lesson\'s folder; copy the file instead';
+}

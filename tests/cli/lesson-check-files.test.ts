@@ -9,6 +9,7 @@ const posix = process.platform !== 'win32';
 let dir = '';
 const rules: ReadRules = {
   maxBytes: 8, tooLarge: (n) => `too large (${n ?? '?'})`, notRegular: (kind) => `not regular: ${kind}`,
+  hardLinked: (links) => `${links} links`,
 };
 
 beforeAll(() => {

@@ -8,7 +8,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync, spawnSync } from 'node:child_process';
 import {
-  copyFileSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync,
+  copyFileSync, linkSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync,
 } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
@@ -34,6 +34,9 @@ const GENERATED: Record<string, () => string> = {
   'many-steps.md': () => front('many-steps') + Array(150).fill(chainStep + 'A step.\n').join('\n---\n\n'),
 };
 
+/** Lesson files the test makes as links: to the environment, and to a lesson outside the folder. */
+const LINKED_LESSONS = ['environ-link.md', 'md-link-out.md', 'md-hard-link.md'];
+
 let dir = '';
 let status: number | null = null;
 let stderr = '';
@@ -49,6 +52,11 @@ beforeAll(() => {
   writeFileSync(join(dir, 'secret.bvh'), `${SECRET}\n`);
   symlinkSync(join('..', 'secret.bvh'), join(lessons, 'link-out.bvh'));
   if (posix) execFileSync('mkfifo', [join(lessons, 'pipe.bvh')]);
+  linkSync(join(dir, 'secret.bvh'), join(lessons, 'hard-link.bvh'));
+  writeFileSync(join(dir, 'outside.md'), `${front('outside')}${chainStep}${SECRET}\n`);
+  symlinkSync('/proc/self/environ', join(lessons, 'environ-link.md'));
+  symlinkSync(join('..', 'outside.md'), join(lessons, 'md-link-out.md'));
+  linkSync(join(dir, 'outside.md'), join(lessons, 'md-hard-link.md'));
   const r = spawnSync(process.execPath, ['bin/kinelab.mjs', 'lesson', 'check', lessons], {
     encoding: 'utf8', timeout: 60_000, env: { ...process.env, KINELAB_HOSTILE_MARKER: MARKER },
   });
@@ -74,7 +82,7 @@ describe('kinelab lesson check on hostile lessons', () => {
     expect(status).toBe(1);
     expect(stdout).toBe('');
     const lines = stderr.trimEnd().split('\n');
-    const files = readdirSync(HOSTILE).length + Object.keys(GENERATED).length;
+    const files = readdirSync(HOSTILE).length + Object.keys(GENERATED).length + LINKED_LESSONS.length;
     expect(lines.at(-1)).toBe(`${lines.length - 1} faults in ${byFile.size} of ${files} lessons`);
     for (const line of lines.slice(0, -1)) expect(line).toMatch(/^[^\n]*\/lessons\/[a-z-]+\.md:\d+: [^\n]+$/);
   });
@@ -103,6 +111,21 @@ describe('kinelab lesson check on hostile lessons', () => {
   it('refuses a symbolic link that leads out of the folder, naming the link only', () => {
     expect(fault('symlink-out.md'))
       .toMatch(/^symlink-out\.md:10: scene\.bvh\.file: \S*lessons\/link-out\.bvh leads out of the lesson's folder/);
+  });
+
+  it('refuses a lesson file that is a symbolic link out of its folder, even to /proc/self/environ', () => {
+    for (const name of ['environ-link.md', 'md-link-out.md']) {
+      expect(fault(name)).toBe(`${name}:1: the file is a symbolic link out of its folder: `
+        + 'a lesson is read only from its own folder (a link inside the folder is fine)');
+    }
+  });
+
+  it('refuses a lesson file and a BVH file with more than one hard link, saying why, quoting neither', () => {
+    expect(fault('md-hard-link.md')).toBe('md-hard-link.md:1: the file has 2 hard links: refused for a lesson, because '
+      + 'a hard link cannot be told from the file it shares its bytes with, which may lie outside the lesson\'s folder; '
+      + 'copy the file instead');
+    expect(fault('hard-link.md'))
+      .toMatch(/^hard-link\.md:10: scene\.bvh\.file: \S*lessons\/hard-link\.bvh has 2 hard links: refused for a lesson's BVH/);
   });
 
   it.skipIf(!posix)('refuses a FIFO by its type instead of waiting for a writer', () => {

@@ -3,7 +3,9 @@
  * it read nothing but lesson files: regular files only (a FIFO, /dev/stdin or /dev/zero
  * is refused by its type before it is opened), a size limit checked before reading and
  * again while reading, and BVH files only inside the lesson's folder after every symbolic
- * link is followed. A refused file is named in the message, never quoted.
+ * link is followed. A file with more than one hard link is refused too: a hard link is
+ * the file it links to, wherever that lies, and nothing on the link tells where the other
+ * names are. A refused file is named in the message, never quoted.
  */
 import { closeSync, constants, fstatSync, openSync, readSync, realpathSync, statSync, type Stats } from 'node:fs';
 import { isAbsolute, relative, sep } from 'node:path';
@@ -15,6 +17,8 @@ export interface ReadRules {
   tooLarge(bytes?: number): string;
   /** The refusal for a directory, device, FIFO or socket (`kind` says which). */
   notRegular(kind: string): string;
+  /** The refusal for a file with `links` > 1 hard links. */
+  hardLinked(links: number): string;
 }
 
 /** What a file that is not a regular one is, for a message. */
@@ -54,6 +58,8 @@ export function readRegularFile(path: string, shown: string, rules: ReadRules): 
     throw new Error(errnoMessage(err, shown), { cause: err });
   }
   if (!st.isFile()) throw new Error(rules.notRegular(kindOf(st)));
+  // A hard link cannot be told from the file it shares its bytes with, which may lie outside the folder.
+  if (st.nlink > 1) throw new Error(rules.hardLinked(st.nlink));
   if (st.size > rules.maxBytes) throw new Error(rules.tooLarge(st.size));
   let fd: number;
   try {
@@ -65,6 +71,7 @@ export function readRegularFile(path: string, shown: string, rules: ReadRules): 
   try {
     const opened = fstatSync(fd);
     if (!opened.isFile()) throw new Error(rules.notRegular(kindOf(opened)));
+    if (opened.nlink > 1) throw new Error(rules.hardLinked(opened.nlink));
     const chunks: Buffer[] = [];
     let total = 0;
     for (;;) {
@@ -85,7 +92,9 @@ export function readRegularFile(path: string, shown: string, rules: ReadRules): 
  * The real path of `path` if it lies inside the real path of `folder` (every symbolic
  * link followed on both); otherwise an Error saying it leads out.
  */
-export function realPathInside(folder: string, path: string, shown: string): string {
+export function realPathInside(
+  folder: string, path: string, shown: string, leaves: (shown: string) => string = leavesFolderMessage,
+): string {
   let root: string;
   let real: string;
   try {
@@ -96,7 +105,7 @@ export function realPathInside(folder: string, path: string, shown: string): str
   }
   const rel = relative(root, real);
   if (rel === '' || rel === '..' || rel.startsWith(`..${sep}`) || isAbsolute(rel)) {
-    throw new Error(leavesFolderMessage(shown));
+    throw new Error(leaves(shown));
   }
   return real;
 }

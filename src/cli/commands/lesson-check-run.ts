@@ -9,7 +9,9 @@ import { checkLesson, sortIssues, type BvhLoader, type LessonIssue } from '../..
 import { lessonSolver } from '../../lessons/solvers';
 import { inspectNarration } from '../../explain/markdown';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
-import { bvhTooLargeMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES, notRegularMessage } from '../../lessons/bvh-path';
+import {
+  bvhTooLargeMessage, hardLinkedMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES, notRegularMessage,
+} from '../../lessons/bvh-path';
 import { lessonTooLargeMessage, MAX_LESSON_BYTES } from '../../lessons/limits';
 import { readRegularFile, realPathInside, type ReadRules } from './lesson-check-files';
 
@@ -31,6 +33,7 @@ function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoade
         maxBytes: MAX_LESSON_BVH_BYTES,
         tooLarge: (bytes) => bvhTooLargeMessage(shown, bytes),
         notRegular: (kind) => notRegularMessage(shown, kind),
+        hardLinked: (links) => hardLinkedMessage(shown, links, 'a lesson\'s BVH file'),
       });
       try {
         clip = readBvh(text);
@@ -48,7 +51,12 @@ const LESSON_FILE_RULES: ReadRules = {
   maxBytes: MAX_LESSON_BYTES,
   tooLarge: lessonTooLargeMessage,
   notRegular: (kind) => `this is ${kind}, not a regular file: a lesson is a Markdown file`,
+  hardLinked: (links) => hardLinkedMessage('', links, 'a lesson'),
 };
+
+/** The message for a lesson file that is a symbolic link to a place outside its folder. */
+const lessonLeavesFolder = (): string => 'the file is a symbolic link out of its folder: '
+  + 'a lesson is read only from its own folder (a link inside the folder is fine)';
 
 export interface CheckSummary {
   readonly files: number;
@@ -64,7 +72,9 @@ export function checkLessonFiles(files: readonly string[]): CheckSummary {
   for (const file of files) {
     let text: string;
     try {
-      text = readRegularFile(file, '', LESSON_FILE_RULES);
+      // Read through its real path, checked to lie in the folder the lesson is named in.
+      const real = realPathInside(dirname(resolve(file)), file, '', lessonLeavesFolder);
+      text = readRegularFile(real, '', LESSON_FILE_RULES);
     } catch (err) {
       issues.push({ file, line: 1, path: [], message: (err as Error).message });
       continue;
