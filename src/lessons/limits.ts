@@ -14,6 +14,12 @@ export function lessonTooLargeMessage(bytes?: number): string {
   return `the file is ${size} the limit of ${MAX_LESSON_BYTES} bytes (256 KiB) for a lesson`;
 }
 
+/**
+ * The most iterations a lesson's solve may take: 10,000. A lesson records every event of
+ * its solves in memory (the page steps through them); real lessons take at most 2,000.
+ */
+export const MAX_LESSON_ITERATIONS = 10_000;
+
 /** The most steps in a lesson: 100 (real lessons have at most a dozen). */
 export const MAX_STEPS = 100;
 

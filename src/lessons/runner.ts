@@ -91,9 +91,31 @@ function record_(state: StepState, options: RunOptions): StepRun {
   try {
     trace = record(solver, problem, theta0, opts as never);
   } catch (err) {
-    throw new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`);
+    throw optionFault(err, [{ at: ['solver'], kind, options: opts }])
+      ?? new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`);
   }
   return { skeleton, theta0, problem, trace: fromSolverTrace(trace), cursor: 0 };
+}
+
+/** Where a solver's options are in the step, for optionFault. */
+interface GivenOptions {
+  readonly at: Path;
+  readonly kind: string;
+  readonly options: Record<string, unknown>;
+}
+
+/**
+ * A solver's refusal of an option value it was given ("gd: option maxEvaluations must be …",
+ * a RangeError from its init), as a fault at that option's own field; undefined for any
+ * other error, or for an option the lesson did not set.
+ */
+function optionFault(err: unknown, given: readonly GivenOptions[]): StateError | undefined {
+  if (!(err instanceof RangeError)) return undefined;
+  const m = /^([\w-]+): option (\w+) /.exec(err.message);
+  if (!m) return undefined;
+  const [, kind, name] = m;
+  const hit = given.find((g) => g.kind === kind && Object.hasOwn(g.options, name));
+  return hit && new StateError([...hit.at, name], err.message.slice(kind.length + 2));
 }
 
 /** The solver of a kind, with its options checked against the solver's own names. */
@@ -120,6 +142,16 @@ function recordRace(state: StepState, skeleton: Skeleton, theta0: Float64Array, 
     if (before !== undefined) throw new StateError([...at, c.name ? 'name' : 'kind'], `"${name}" already names contestant ${before + 1}: give each contestant its own name (e.g. name: ${name}2)`);
     seen.set(name, i);
     return { kind, name, spec: c, solver: solverFor(kind, opts, at, options), options: opts as never };
+  });
+  // Each contestant's options checked by its own init first, so a refused value is a fault at that contestant's field.
+  contestants.forEach((c, i) => {
+    try {
+      c.solver.init(problem, theta0, c.options);
+    } catch (err) {
+      const given = { at: ['race', 'solvers', i], kind: c.kind, options: c.options as Record<string, unknown> };
+      const fault = optionFault(err, [given]);
+      if (fault) throw fault;
+    }
   });
   let trace: LessonTrace;
   try {

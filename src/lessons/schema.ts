@@ -11,6 +11,8 @@
  * (capitalised) messages into the same style.
  */
 import * as z from 'zod';
+import { MAX_COORDINATE } from '../kinematics/magnitudes';
+import { MAX_LESSON_ITERATIONS } from './limits';
 
 // No code generated with new Function: the page's Content-Security-Policy forbids eval, and zod's
 // test for it would itself be reported as a violation. Checking a lesson takes microseconds either way.
@@ -26,6 +28,14 @@ function oneOf<const T extends readonly [string, ...string[]]>(values: T, noun: 
 const finite = z.number({ error: (iss) => `expected a number, got ${describeInput(iss.input)}` })
   .refine(Number.isFinite, { message: 'expected a finite number' });
 
+/**
+ * A length, offset, target, position or DOF value: finite and within ±MAX_COORDINATE, so that
+ * every sum and square of the kinematics stays finite (src/kinematics/magnitudes.ts).
+ */
+const coordinate = finite.refine((v) => Math.abs(v) <= MAX_COORDINATE, {
+  message: `beyond ±${MAX_COORDINATE} (MAX_COORDINATE), the largest coordinate kinelab accepts`,
+});
+
 /** How an unexpected input reads in an error message. */
 export function describeInput(input: unknown): string {
   if (input === undefined) return 'nothing';
@@ -36,12 +46,12 @@ export function describeInput(input: unknown): string {
   return String(input);
 }
 
-export const Vec3Schema = z.tuple([finite, finite, finite], {
+export const Vec3Schema = z.tuple([coordinate, coordinate, coordinate], {
   error: (iss) => `expected [x, y, z], got ${describeInput(iss.input)}`,
 }).describe('A point or vector [x, y, z] in metres.');
 
 /** A [min, max] pair; degrees for rotations, metres for translations. */
-const RangeSchema = z.tuple([finite, finite], {
+const RangeSchema = z.tuple([coordinate, coordinate], {
   error: (iss) => `expected [min, max], got ${describeInput(iss.input)}`,
 });
 
@@ -71,7 +81,7 @@ export const SCENE_SPECIALS = ['target', 'effector', 'base', 'workspace', 'origi
 
 export const BoneSchema = z.strictObject({
   name: z.string().min(1).optional().describe('Name of the joint at the start of this bone (default joint0, joint1, …).'),
-  length: finite.refine((v) => v >= 0, { message: 'a bone length cannot be negative' })
+  length: coordinate.refine((v) => v >= 0, { message: 'a bone length cannot be negative' })
     .describe('Bone length l_i in metres.'),
   joint: oneOf(['hinge', 'ball', 'fixed'], 'joint type').default('hinge')
     .describe('The joint at the start of this bone: hinge (one rotation), ball (three, in `order`) or fixed.'),
@@ -125,7 +135,7 @@ export const EffectorTargetSchema = z.strictObject({
 });
 
 /** Degrees for rotation DOFs, metres for translations: a list in θ order, or DOF name → value. */
-export const PoseSchema = z.union([z.array(finite), z.record(z.string(), finite)], {
+export const PoseSchema = z.union([z.array(coordinate), z.record(z.string(), coordinate)], {
   error: () => 'expected a list of DOF values or a mapping from DOF name to value',
 }).describe('The pose θ in degrees (rotations) and metres (translations): a list in DOF order, or DOF name → value.');
 
@@ -133,7 +143,9 @@ const SolverOptionValue = z.union([z.number(), z.string(), z.boolean()]);
 
 export const SolverSchema = z.strictObject({
   kind: oneOf(SOLVER_KINDS, 'solver').describe('The IK method.'),
-  maxIterations: z.number().int().positive().optional(),
+  maxIterations: z.number().int().positive().max(MAX_LESSON_ITERATIONS, {
+    message: `at most ${MAX_LESSON_ITERATIONS} iterations in a lesson (MAX_LESSON_ITERATIONS: every event is kept in memory)`,
+  }).optional(),
   tolerance: finite.refine((v) => v > 0, { message: 'the tolerance must be positive' }).optional(),
 }).catchall(SolverOptionValue).describe('The solver and its options (the solver\'s own option names, e.g. lambda0).');
 
