@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parseOrigin, readEmbedTrust, trustedOrigin, withParent } from '../../src/ui/embed/origins';
+import { parentQuery, parseOrigin, readEmbedTrust, trustedOrigin, withParent } from '../../src/ui/embed/origins';
 
 describe('parseOrigin', () => {
   it('does accept scheme://host[:port] and normalise it as the browser writes origins', () => {
@@ -26,6 +26,23 @@ describe('readEmbedTrust', () => {
     const bad = readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example/talk.html'));
     expect(bad.parent).toBeNull();
     expect(bad.problem).toMatch(/got "https:\/\/deck\.example\/talk\.html"$/);
+  });
+});
+
+describe('readEmbedTrust with parent= twice', () => {
+  it('does refuse a repeated parent=, naming both, instead of letting one win', () => {
+    const trust = readEmbedTrust(parentQuery('#/lesson/ccd/2?embed&parent=https://a.example&parent=https://evil.example', ''));
+    expect(trust).toEqual({
+      parent: null, problem: 'parent: given 2 times ("https://a.example", "https://evil.example"): give one origin',
+    });
+  });
+});
+
+describe('parentQuery', () => {
+  it('does keep every parent= of the hash, and falls back to the page\'s query when the hash has none', () => {
+    expect(parentQuery('#/lesson/a/1?embed&parent=x&parent=y', '?parent=z').getAll('parent')).toEqual(['x', 'y']);
+    expect(parentQuery('#/lesson/a/1?embed', '?parent=z').getAll('parent')).toEqual(['z']);
+    expect(parentQuery('#/lesson/a/1', '').getAll('parent')).toEqual([]);
   });
 });
 

@@ -21,8 +21,7 @@
  *   addEventListener('message', (e) => { if (e.origin === KINELAB && e.data.type === 'kinelab:step') … });
  */
 import './embed.css';
-import { parseRoute } from '../route';
-import { readEmbedTrust, trustedOrigin, withParent, type EmbedTrust } from './origins';
+import { parentQuery, readEmbedTrust, trustedOrigin, withParent, type EmbedTrust } from './origins';
 
 export interface EmbedState {
   readonly lesson: string;
@@ -59,7 +58,7 @@ export class EmbedApi {
 
   constructor(
     private readonly host: EmbedHost,
-    private readonly trust: EmbedTrust = readEmbedTrust(parseRoute(location.hash, location.search).query),
+    private readonly trust: EmbedTrust = readEmbedTrust(parentQuery(location.hash, location.search)),
   ) {
     this.origin = trustedOrigin(trust, location.origin);
     document.documentElement.classList.add('kl-embed');

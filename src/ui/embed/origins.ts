@@ -33,10 +33,28 @@ export function parseOrigin(raw: string): { readonly origin: string } | { readon
   return url.pathname === '/' && !url.search && !url.hash ? { origin: url.origin } : problem;
 }
 
+/**
+ * Every `parent=` of the link: the hash's own when its query has any (the hash's query wins
+ * over the page's, as in route.ts), else the page's. Kept apart from parseRoute's merged
+ * query, which holds one value a key, so that a repeated parent= is seen and refused.
+ */
+export function parentQuery(hash: string, search: string): URLSearchParams {
+  const h = hash.replace(/^#/, '');
+  const q = h.indexOf('?');
+  const fromHash = q < 0 ? [] : new URLSearchParams(h.slice(q + 1)).getAll('parent');
+  const values = fromHash.length > 0 ? fromHash : new URLSearchParams(search).getAll('parent');
+  return new URLSearchParams(values.map((v) => ['parent', v]));
+}
+
 /** The trust an embed's link asks for: `parent` from its query, when it is an origin. */
 export function readEmbedTrust(query: URLSearchParams): EmbedTrust {
-  const raw = query.get('parent');
-  if (raw === null) return { parent: null, problem: null };
+  const all = query.getAll('parent');
+  if (all.length === 0) return { parent: null, problem: null };
+  // Two parents would mean the last one silently wins: refused, as a bad one is, so the link gets fixed.
+  if (all.length > 1) {
+    return { parent: null, problem: `parent: given ${all.length} times (${all.map((p) => `"${p}"`).join(', ')}): give one origin` };
+  }
+  const raw = all[0];
   const parsed = parseOrigin(raw.trim());
   return 'origin' in parsed ? { parent: parsed.origin, problem: null } : { parent: null, problem: parsed.problem };
 }
