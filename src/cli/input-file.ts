@@ -4,10 +4,12 @@
  * pipe), nothing else. A directory, a device (/dev/zero, a terminal) or a socket is
  * refused by its type before any byte is read; a file over MAX_INPUT_BYTES is refused
  * before reading (its size) and while reading (a pipe, or a file that grows), so that no
- * input can make the CLI hold more than the reader can. Every failure is an InputError
- * naming the file; the file's bytes never appear in the message.
+ * input can make the CLI hold more than the reader can. A pipe is opened without waiting
+ * for a writer: a named pipe that no writer opens within PIPE_WRITER_WAIT_MS is refused
+ * instead of blocking forever. Every failure is an InputError naming the file; the file's
+ * bytes never appear in the message.
  */
-import { closeSync, fstatSync, openSync, readSync, statSync, type Stats } from 'node:fs';
+import { closeSync, constants, fstatSync, openSync, readSync, statSync, type Stats } from 'node:fs';
 import { InputError } from './errors';
 import { fsReason } from './fs-errors';
 
@@ -36,6 +38,8 @@ export interface ReadInputOptions {
   readonly maxBytes?: number;
   /** The longest line, in bytes: a longer one is refused at its line (a stream with no line break ends there). */
   readonly maxLineBytes?: number;
+  /** How long a pipe may go without a writer (default PIPE_WRITER_WAIT_MS). */
+  readonly pipeWriterWaitMs?: number;
   /** Says what a line is, for the message about a line over maxLineBytes (e.g. "a line of --targets"). */
   readonly lineNoun?: string;
 }
@@ -44,6 +48,13 @@ const tooLarge = (file: string, max: number, bytes?: number): InputError => new 
   `${bytes === undefined ? 'larger than' : `${bytes} bytes, over`} the limit of ${max} bytes`
   + `${max === MAX_INPUT_BYTES ? ` (${MAX_INPUT_TEXT}, the longest text the reader can hold)` : ''} for an input file`, file,
 );
+
+/** How long a pipe may go without a writer before it is refused: 10 s. */
+export const PIPE_WRITER_WAIT_MS = 10_000;
+
+const SLEEP = new Int32Array(new SharedArrayBuffer(4));
+/** Blocks this thread for `ms` (the CLI reads synchronously; nothing else runs meanwhile). */
+const sleep = (ms: number): void => void Atomics.wait(SLEEP, 0, 0, ms);
 
 // Read in slices so that a pipe or a growing file is cut off at the limit, not after it.
 const SLICE = 1 << 20;
@@ -62,7 +73,8 @@ export function readInputFile(file: string, options: ReadInputOptions = {}): str
   if (st.isFile() && st.size > max) throw tooLarge(file, max, st.size);
   let fd: number;
   try {
-    fd = openSync(file, 'r');
+    // O_NONBLOCK: opening a named pipe returns at once instead of waiting for a writer.
+    fd = openSync(file, st.isFIFO() ? constants.O_RDONLY | constants.O_NONBLOCK : constants.O_RDONLY);
   } catch (err) {
     throw new InputError(fsReason(err), file);
   }
@@ -71,27 +83,49 @@ export function readInputFile(file: string, options: ReadInputOptions = {}): str
     const opened = fstatSync(fd);
     const openedKind = kindOf(opened);
     if (openedKind !== undefined) throw new InputError(`this is ${openedKind}, not a file: give a regular file or a pipe`, file);
-    return readAll(fd, file, max, options);
+    return readAll(fd, file, max, options, opened.isFIFO());
   } finally {
     closeSync(fd);
   }
 }
 
-function readAll(fd: number, file: string, max: number, options: ReadInputOptions): string {
+/**
+ * Reads `fd` to its end. A pipe opened without blocking reads 0 bytes both at its end and
+ * while no writer has it open, and fails with EAGAIN while a writer has written nothing
+ * yet: so it waits (sleeping, a few ms to 50 ms at a time) until a writer has shown up and
+ * gone, or PIPE_WRITER_WAIT_MS has passed with none.
+ */
+function readAll(fd: number, file: string, max: number, options: ReadInputOptions, pipe: boolean): string {
   const maxLine = options.maxLineBytes ?? Infinity;
   const chunks: Buffer[] = [];
   let total = 0;
   let line = 1;
   let lineBytes = 0;
+  let writerSeen = false;
+  const wait = options.pipeWriterWaitMs ?? PIPE_WRITER_WAIT_MS;
+  const start = Date.now();
+  let nap = 1;
   for (;;) {
     const chunk = Buffer.allocUnsafe(SLICE);
     let n: number;
     try {
       n = readSync(fd, chunk, 0, SLICE, null);
     } catch (err) {
-      throw new InputError(fsReason(err), file);
+      if (!pipe || (err as NodeJS.ErrnoException).code !== 'EAGAIN') throw new InputError(fsReason(err), file);
+      writerSeen = true;
+      n = -1;
     }
-    if (n === 0) break;
+    if (n === 0 && (!pipe || writerSeen)) break;
+    if (n <= 0) {
+      if (!writerSeen && Date.now() - start > wait) {
+        throw new InputError(`a pipe that nothing wrote to in ${wait / 1000} s (no writer opened it)`, file);
+      }
+      sleep(nap);
+      nap = Math.min(2 * nap, 50);
+      continue;
+    }
+    writerSeen = true;
+    nap = 1;
     total += n;
     if (total > max) throw tooLarge(file, max);
     if (maxLine !== Infinity) {

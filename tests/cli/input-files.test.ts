@@ -41,6 +41,21 @@ describe('readInputFile', () => {
     expect(readInputFile(fifoFedWith('ok.fifo', '1,2,3\n'))).toBe('1,2,3\n');
   });
 
+  it('does refuse a named pipe that no writer opens, instead of waiting forever', () => {
+    const path = join(dir, 'lonely.fifo');
+    execFileSync('mkfifo', [path]);
+    expect(() => readInputFile(path, { pipeWriterWaitMs: 200 }))
+      .toThrow('a pipe that nothing wrote to in 0.2 s (no writer opened it)');
+  });
+
+  it('does wait for a writer that comes late and read to its end', () => {
+    const path = join(dir, 'late.fifo');
+    writeFileSync(`${path}.txt`, '4,5,6\n');
+    execFileSync('mkfifo', [path]);
+    spawn('sh', ['-c', 'sleep 0.5; cat "$1" > "$2"', 'sh', `${path}.txt`, path], { stdio: 'ignore' });
+    expect(readInputFile(path)).toBe('4,5,6\n');
+  });
+
   it('does refuse a file over the size limit by its size, and a pipe over it while reading', () => {
     const big = join(dir, 'big.csv');
     writeFileSync(big, 'x'.repeat(5000));
