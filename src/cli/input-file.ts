@@ -46,7 +46,8 @@ export interface ReadInputOptions {
 
 const tooLarge = (file: string, max: number, bytes?: number): InputError => new InputError(
   `${bytes === undefined ? 'larger than' : `${bytes} bytes, over`} the limit of ${max} bytes`
-  + `${max === MAX_INPUT_BYTES ? ` (${MAX_INPUT_TEXT}, the longest text the reader can hold)` : ''} for an input file`, file,
+  + `${max === MAX_INPUT_BYTES ? ` (${MAX_INPUT_TEXT}, the longest text the reader can hold)` : ''}`
+  + ' for an input file', file,
 );
 
 /** How long a pipe may go without a writer before it is refused: 10 s. */
@@ -82,7 +83,9 @@ export function readInputFile(file: string, options: ReadInputOptions = {}): str
     // The path may have changed between the stat and the open: check what was opened.
     const opened = fstatSync(fd);
     const openedKind = kindOf(opened);
-    if (openedKind !== undefined) throw new InputError(`this is ${openedKind}, not a file: give a regular file or a pipe`, file);
+    if (openedKind !== undefined) {
+      throw new InputError(`this is ${openedKind}, not a file: give a regular file or a pipe`, file);
+    }
     return readAll(fd, file, max, options, opened.isFIFO());
   } finally {
     closeSync(fd);

@@ -85,7 +85,8 @@ describe('fsReason', () => {
 
 describe('kinelab with files that are not BVH files', () => {
   it('does refuse a directory or a device for FILE and --targets in one line, with no internal error', async () => {
-    for (const args of [['bvh', 'info', dir], ['fk', '/dev/zero'], ['solve', dir, '--effector', 'a', '--target', '0,0,0'],
+    for (const args of [['bvh', 'info', dir], ['fk', '/dev/zero'],
+      ['solve', dir, '--effector', 'a', '--target', '0,0,0'],
       ['solve', WALK, '--effector', 'lWrist', '--targets', '/dev/zero']]) {
       const r = await run(...args);
       expect(r.code, args.join(' ')).toBe(1);
@@ -99,7 +100,8 @@ describe('kinelab with files that are not BVH files', () => {
   });
 
   it('does solve targets from a pipe', async () => {
-    const r = await run('solve', WALK, '--effector', 'lWrist', '--targets', fifoFedWith('t.fifo', '0.3,1,0.3\n'), '--threads', '1');
+    const pipe = fifoFedWith('t.fifo', '0.3,1,0.3\n');
+    const r = await run('solve', WALK, '--effector', 'lWrist', '--targets', pipe, '--threads', '1');
     expect(r.code).toBe(0);
     expect(JSON.parse(r.stdout).status).toBe('converged');
   });

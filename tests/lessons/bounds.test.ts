@@ -25,7 +25,8 @@ describe('checkLesson on values beyond MAX_COORDINATE', () => {
   it('does refuse a target, an effector point and a pose value beyond the limit at their own lines', () => {
     expect(faults(`${CHAIN}\ntarget: [1e308, 0, 0]\nrun: { trace: solve, count: end }`))
       .toEqual([`12: target.0: ${BEYOND}`]);
-    expect(faults(`${CHAIN}\neffector:\n  joint: joint1\n  point: [0, 2e9, 0]\ntarget: [1, 0, 0]\nsolver: { kind: ccd }`))
+    const point = 'effector:\n  joint: joint1\n  point: [0, 2e9, 0]';
+    expect(faults(`${CHAIN}\n${point}\ntarget: [1, 0, 0]\nsolver: { kind: ccd }`))
       .toEqual([`14: effector.point.1: ${BEYOND}`]);
     expect(faults(`${CHAIN}\npose: [0, -1e12]\nrun: { trace: fk }`)).toEqual([`12: pose.1: ${BEYOND}`]);
   });

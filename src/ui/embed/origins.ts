@@ -52,7 +52,8 @@ export function readEmbedTrust(query: URLSearchParams): EmbedTrust {
   if (all.length === 0) return { parent: null, problem: null };
   // Two parents would mean the last one silently wins: refused, as a bad one is, so the link gets fixed.
   if (all.length > 1) {
-    return { parent: null, problem: `parent: given ${all.length} times (${all.map((p) => `"${p}"`).join(', ')}): give one origin` };
+    const given = all.map((p) => `"${p}"`).join(', ');
+    return { parent: null, problem: `parent: given ${all.length} times (${given}): give one origin` };
   }
   const raw = all[0];
   const parsed = parseOrigin(raw.trim());
