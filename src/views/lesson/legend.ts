@@ -1,24 +1,19 @@
 /**
  * The legend over a lesson's figure: a swatch and a name for each colour the figure
  * shows at this step (the effector, the target, each overlay that is on, a race's
- * methods, a batch's dots by outcome), and nothing the figure does not show.
+ * methods, a batch's dots by outcome), and nothing the figure does not show;
+ * ui/legend.ts's renderLegend() draws it.
  */
 import type { StepRun, StepState } from '../../lessons';
-import { escapeHtml } from '../../explain/markdown';
 import { methodColors, methodShort } from '../../explain/method-colors';
 import { palette } from '../../explain/palette';
+import type { LegendItem } from '../../ui/legend';
 import { batchDots } from './batch-dots';
-
-/** One swatch of the legend: its colour ('#rrggbb') and its name (plain text). */
-export interface LegendItem {
-  readonly colour: string;
-  readonly label: string;
-}
 
 /** What the figure of a step shows, in the order the legend names it. */
 export function lessonLegend(state: StepState, run: StepRun): LegendItem[] {
   const trace = run.trace;
-  const sw = (colour: string, label: string): LegendItem => ({ colour, label });
+  const sw = (colour: string, text: string): LegendItem => ({ colour, text });
   if (trace.kind === 'race') {
     // The figure is one arm per method, in the method's colour (scene-host.ts): say which is which.
     const names = trace.summary.contestants;
@@ -55,10 +50,4 @@ export function lessonLegend(state: StepState, run: StepRun): LegendItem[] {
   }
   if (ov.has('workspace')) items.push(sw(palette.reachable, 'reachable'), sw(palette.unreachable, 'unreachable'));
   return items;
-}
-
-/** Writes the legend into `host`: a swatch then its name, for each item. */
-export function renderLegend(host: HTMLElement, items: readonly LegendItem[]): void {
-  const swatch = (i: LegendItem) => `<span class="sw" style="background:${i.colour}"></span>${escapeHtml(i.label)}`;
-  host.innerHTML = items.map(swatch).join('');
 }

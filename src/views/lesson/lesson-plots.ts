@@ -10,7 +10,8 @@ import { RacePlot } from '../../ui/race/race-plot';
 import { methodColors, methodShort } from '../../explain/method-colors';
 import { raceSeries } from '../../analysis/race';
 import { el } from '../../ui/el';
-import { nearestStop, raceMeasureName, solvePlotSeries } from './plot-series';
+import { nearestStop, solveSeries } from '../../ui/plot-series';
+import { raceMeasureNames } from '../../explain/race-measures';
 
 export class LessonPlots {
   private readonly plots: TracePlots;
@@ -47,7 +48,7 @@ export class LessonPlots {
     this.plotsEl.classList.toggle('one', !trials);
     this.plots.errorHost.parentElement!.hidden = !wanted.includes('error') && trials;
     this.xs = plotX(solve.events);
-    this.plots.setData(solvePlotSeries(solve.events, this.xs));
+    this.plots.setData(solveSeries(solve.events, this.xs));
   }
 
   /** Moves the plots' cursor line to event `cursor`. */
@@ -75,7 +76,7 @@ export class LessonPlots {
     }
     const race = trace.race;
     const align = trace.summary.align;
-    const measure = raceMeasureName(align);
+    const measure = raceMeasureNames[align];
     this.raceTitle.textContent = `error ‖r‖ of every method against ${measure} (log scale)`;
     const colours = race.entries.map((e) => methodColors[e.kind]);
     this.racePlot.setData(raceSeries(race, align), colours, race.entries.map((e) => methodShort[e.kind]), measure);

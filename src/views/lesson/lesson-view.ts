@@ -24,7 +24,8 @@ import { LinkSync } from './link-sync';
 import { LessonPlayback } from './playback';
 import { LessonPlots } from './lesson-plots';
 import { LessonThetaHost } from './theta-host';
-import { lessonLegend, renderLegend } from './legend';
+import { renderLegend } from '../../ui/legend';
+import { lessonLegend } from './legend';
 import { statusHtml } from './status-line';
 import { bvhLoadFault, missingStepFaults, stepFaults } from './step-faults';
 

@@ -2,21 +2,13 @@
  * The playground's legend: a swatch and a name for each thing drawn in the 3D view,
  * and only for what is on screen (the mode, the solver and the overlays decide).
  *
- * Two steps, so that the list can be checked without a DOM and the drawing shared:
- * legendItems() says what to name, renderLegend() writes the swatches.
+ * legendItems() says what to name, without a DOM; ui/legend.ts's renderLegend() draws it.
  */
 import { palette } from '../../explain/palette';
 import type { PlaygroundOverlay } from '../../explain/overlays';
 import type { SolverKind } from '../../trace/trace';
+import type { LegendItem } from '../../ui/legend';
 import type { Mode } from './url-state';
-
-export interface LegendItem {
-  /** The swatch's CSS colour. */
-  readonly colour: string;
-  readonly text: string;
-  /** Starts a new line (a second group, e.g. the workspace's bands). */
-  readonly lineBefore?: boolean;
-}
 
 export interface LegendInput {
   readonly mode: Mode;
@@ -56,17 +48,4 @@ export function legendItems({ mode, solver, overlays, ellipsoidStep }: LegendInp
     );
   }
   return items;
-}
-
-/** The items as swatches in `host` (a `.legend` element); what was there before is replaced. */
-export function renderLegend(host: HTMLElement, items: readonly LegendItem[]): void {
-  const nodes: Node[] = [];
-  for (const i of items) {
-    if (i.lineBefore) nodes.push(document.createElement('br'));
-    const sw = document.createElement('span');
-    sw.className = 'sw';
-    sw.setAttribute('style', `background:${i.colour}`);
-    nodes.push(sw, document.createTextNode(i.text));
-  }
-  host.replaceChildren(...nodes);
 }

@@ -1,7 +1,7 @@
 /**
  * What the playground's plots show, built from the recorded trace (never re-computed):
  * playgroundPlotSeries() gives the error per iteration, LM's λ and ρ per trial, and the
- * method's own second plot; nearestStop() turns a click on the plots into a cursor stop.
+ * method's own second plot (the error and λ, ρ are ui/plot-series.ts's solveSeries).
  *
  * The second plot, for a method without LM's trials (methodPlot):
  *  - Gauss–Newton: the step length ‖Δθ‖ and cond(J) per iteration, both on log
@@ -12,6 +12,7 @@
  */
 import { palette } from '../../explain/palette';
 import { plotX, type MethodPlot, type PlotSeries } from '../../ui/plots';
+import { solveSeries } from '../../ui/plot-series';
 import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEventType } from '../../trace/trace';
 
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
@@ -25,30 +26,8 @@ const span = (colour: string, text: string) => `<span style="color:${colour}">${
 /** The plots' data for a trace (null: no trace recorded, empty plots); `xs` is plotX of its events. */
 export function playgroundPlotSeries(trace: Trace | null): { readonly series: PlotSeries; readonly xs: number[] } {
   const xs = trace ? plotX(trace.events) : [];
-  const x: number[] = [], error: number[] = [], trialX: number[] = [];
-  const lambda: (number | null)[] = [], rho: (number | null)[] = [], accepted: (boolean | null)[] = [];
-  trace?.events.forEach((e, i) => {
-    if (e.endsIteration) { x.push(xs[i]); error.push(e.error); }
-    if (e.type === 'lm-trial') {
-      trialX.push(xs[i]);
-      lambda.push(e.lambda);
-      // ρ is not finite when the model predicts no decrease: no point rather than a point at infinity.
-      rho.push(Number.isFinite(e.rho) ? e.rho : null);
-      accepted.push(e.accepted);
-    }
-  });
-  const series: PlotSeries = { x, error, trialX, lambda, rho, accepted, ...(trace ? methodPlot(trace, xs) : {}) };
+  const series: PlotSeries = { ...solveSeries(trace?.events ?? [], xs), ...(trace ? methodPlot(trace, xs) : {}) };
   return { series, xs };
-}
-
-/**
- * The stop (an index into `stops`, event indices) whose event lies nearest to `x` on the
- * plots' axis (`xs[i]`: event i's x); the first of equals, 0 when there are no stops.
- */
-export function nearestStop(xs: readonly number[], stops: ArrayLike<number>, x: number): number {
-  let best = 0;
-  for (let k = 1; k < stops.length; k++) if (Math.abs(xs[stops[k]] - x) < Math.abs(xs[stops[best]] - x)) best = k;
-  return best;
 }
 
 export interface MethodPlotContent {

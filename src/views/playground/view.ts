@@ -26,10 +26,12 @@ import { FkMode } from './fk-mode';
 import { Formulas } from './formulas';
 import { targetNudge } from './keyboard';
 import { buildLayout, showMode, type PlaygroundLayout } from './layout';
-import { legendItems, renderLegend } from './legend';
+import { renderLegend } from '../../ui/legend';
+import { legendItems } from './legend';
 import { LinkSync } from './link-sync';
 import { PlaygroundPlayback } from './playback';
-import { nearestStop, playgroundPlotSeries } from './plot-series';
+import { nearestStop } from '../../ui/plot-series';
+import { playgroundPlotSeries } from './plot-series';
 import { exposeForTests, playgroundProbe, unexpose } from './probe';
 import { PlaygroundScene } from './scene-host';
 import { PlaygroundSession, fromDegrees, toDegrees } from './session';
@@ -267,7 +269,7 @@ class Playground {
   /** A click on the plots: the cursor goes to the stop nearest to that iteration. */
   private seekToPlotX(x: number): void {
     this.playback.pause();
-    this.playback.seekStop(nearestStop(this.plotXs, this.playback.stops, x));
+    this.playback.seekStop(nearestStop(this.playback.stops, (i) => this.plotXs[i], x));
     this.playbar.refresh();
   }
 

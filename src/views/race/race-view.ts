@@ -30,6 +30,7 @@ import type { BatchResult } from '../../analysis/batch';
 import { RaceScene, type RaceLayout } from '../../scene/race/race-scene';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../../ui/analysis-client';
 import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
+import { raceMeasureNames } from '../../explain/race-measures';
 import { drawHistogram } from './histogram';
 import { RacePlot } from '../../ui/race/race-plot';
 import './race.css';
@@ -68,10 +69,6 @@ export interface RaceView {
   dispose(): void;
 }
 
-const MEASURE_LABELS: Record<AlignMeasure, string> = {
-  iteration: 'iterations', jacobian: 'Jacobian evaluations', function: 'function evaluations',
-};
-
 const fmtError = (v: number) => (v === 0 ? '0' : v.toExponential(2));
 
 /** A private copy of the problem whose targets the view moves. */
@@ -97,7 +94,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   }
   const measureSel = el('select');
   measureSel.setAttribute('aria-label', 'Align by');
-  for (const m of ALIGN_MEASURES) { const o = el('option', undefined, MEASURE_LABELS[m]); o.value = m; measureSel.append(o); }
+  for (const m of ALIGN_MEASURES) { const o = el('option', undefined, raceMeasureNames[m]); o.value = m; measureSel.append(o); }
   const back = el('button', 'race-step', '◀');
   back.title = 'Step back (←)';
   const play = el('button', 'race-play', '▶');
@@ -175,7 +172,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
       if (wasPlaying) cursor.play();
     }
     const s = raceSeries(race, measure);
-    plot.setData(s, race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), MEASURE_LABELS[measure]);
+    plot.setData(s, race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), raceMeasureNames[measure]);
     show();
   }
 
@@ -207,7 +204,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     const position = cursor.index;
     scrub.value = String(position);
     const extent = raceExtent(race, measure);
-    posLabel.textContent = `${position} / ${extent} ${MEASURE_LABELS[measure]}`;
+    posLabel.textContent = `${position} / ${extent} ${raceMeasureNames[measure]}`;
     root.dataset.position = String(position);
     root.dataset.measure = measure;
     const thetas: number[][] = [];

@@ -1,11 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { parseLesson, runStep, type StepRun, type StepState } from '../../../src/lessons';
-import type { AlignMeasure } from '../../../src/analysis/race';
 import { lessonSolver } from '../../../src/lessons/solvers';
 import { palette } from '../../../src/explain/palette';
 import { methodColors } from '../../../src/explain/method-colors';
 import { lessonLegend } from '../../../src/views/lesson/legend';
-import { nearestStop, raceMeasureName, solvePlotSeries } from '../../../src/views/lesson/plot-series';
 import { describeStop, stopsOf } from '../../../src/views/lesson/positions';
 import { raceStanding } from '../../../src/views/lesson/standings';
 import { statusHtml } from '../../../src/views/lesson/status-line';
@@ -24,47 +22,16 @@ function run(yaml: string): { state: StepState; run: StepRun } {
 describe('lessonLegend', () => {
   it('names the effector, the target and each overlay that is on, and nothing else', () => {
     const { state, run: r } = run(`${arm}solver: { kind: lm }\nview: { overlays: [residual, frames] }`);
-    const labels = lessonLegend(state, r).map((i) => i.label);
+    const labels = lessonLegend(state, r).map((i) => i.text);
     expect(labels).toEqual(['effector', 'target x̃', 'residual r', 'x', 'y', 'z axes of each frame']);
   });
 
   it('names each method of a race in its own colour, then the target', () => {
     const { state, run: r } = run(`${arm}race: { solvers: [{ kind: ccd }, { kind: lm, name: damped }] }\nrun: { trace: race }`);
     expect(lessonLegend(state, r)).toEqual([
-      { colour: methodColors.ccd, label: 'CCD' }, { colour: methodColors.lm, label: 'LM (damped)' },
-      { colour: palette.target, label: 'target x̃' },
+      { colour: methodColors.ccd, text: 'CCD' }, { colour: methodColors.lm, text: 'LM (damped)' },
+      { colour: palette.target, text: 'target x̃' },
     ]);
-  });
-});
-
-describe('solvePlotSeries', () => {
-  it('has the error at the start and at the end of every iteration, and one λ, ρ and verdict per LM trial', () => {
-    const { run: r } = run(`${arm}solver: { kind: lm }`);
-    const events = r.trace.solve!.events;
-    const d = solvePlotSeries(events);
-    const ends = events.filter((e, i) => i === 0 || e.endsIteration);
-    const trials = events.filter((e) => e.type === 'lm-trial');
-    expect(d.error).toEqual(ends.map((e) => e.error));
-    expect(d.x).toHaveLength(ends.length);
-    expect(d.lambda).toHaveLength(trials.length);
-    expect(d.accepted).toEqual(trials.map((e) => e.type === 'lm-trial' && e.accepted));
-  });
-});
-
-describe('nearestStop', () => {
-  it('gives the index of the stop whose x is nearest, the first of two equally near', () => {
-    const xs = [0, 0.5, 1, 2, 3];
-    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 1.4)).toBe(1);
-    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 1.5)).toBe(1);
-    expect(nearestStop([0, 2, 3, 4], (i) => xs[i], 9)).toBe(3);
-  });
-});
-
-describe('raceMeasureName', () => {
-  it('names what the shared axis counts', () => {
-    const aligns: AlignMeasure[] = ['iteration', 'jacobian', 'function'];
-    expect(aligns.map(raceMeasureName)).toEqual(
-      ['iterations', 'Jacobian evaluations', 'function evaluations']);
   });
 });
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { chainPreset } from '../../../src/explain/chains';
-import { methodPlot, nearestStop, playgroundPlotSeries } from '../../../src/views/playground/plot-series';
+import { methodPlot, playgroundPlotSeries } from '../../../src/views/playground/plot-series';
 import { PlaygroundSession } from '../../../src/views/playground/session';
 import type { SolverKind } from '../../../src/trace/trace';
 
@@ -66,16 +66,5 @@ describe('playgroundPlotSeries', () => {
     const gn = playgroundPlotSeries(traceOf('gn', 'arm2', [1.79, 0.05, 0], [0.5, 0.5]).t).series;
     expect(gn.trialX).toEqual([]);
     expect(gn.method?.series.map((m) => m.label)).toEqual(['‖Δθ‖', 'cond(J)']);
-  });
-});
-
-describe('nearestStop', () => {
-  it('picks the stop whose event lies nearest to x, the first of equals', () => {
-    const xs = [0, 0.5, 1, 1.5, 2];
-    const stops = [0, 2, 4];
-    expect(nearestStop(xs, stops, 1.2)).toBe(1);
-    expect(nearestStop(xs, stops, 9)).toBe(2);
-    expect(nearestStop(xs, stops, 0.5)).toBe(0);
-    expect(nearestStop(xs, [], 3)).toBe(0);
   });
 });
