@@ -16,7 +16,7 @@ import { solve } from '../solvers/run';
 import type { CommonOptions, Solver, SolverState } from '../solvers/solver';
 import type { SolverKind } from '../trace/trace';
 import { gridX, gridY, resolveGrid, type Grid, type GridSpec } from './grid';
-import type { Job } from './job';
+import { unitJob, type Job } from './job';
 import { emptyStatusCounts, statusCode, STATUS_CODES, type StatusCounts } from './status';
 
 export interface BasinMap extends Grid {
@@ -49,34 +49,24 @@ export function basinJob<O extends CommonOptions>(
   const error = new Float64Array(total);
   const counts = emptyStatusCounts();
   const theta0 = Float64Array.from(grid.theta);
-  let done = 0;
   let maxIterations = 0;
   let state: SolverState | null = null;
-  return {
-    total,
-    get done() { return done; },
-    advance(units: number): boolean {
-      const end = Math.min(total, done + Math.max(1, units));
-      for (; done < end; done++) {
-        const i = done % nx, j = (done - i) / nx;
-        theta0[a] = gridX(grid, i);
-        theta0[b] = gridY(grid, j);
-        if (reset) state = state ? reset(state, theta0) : solver.init(problem, theta0, options);
-        const r = solve(solver, problem, theta0, options, state ?? undefined);
-        iterations[done] = r.iterations;
-        status[done] = statusCode(r.status);
-        // A solver must never report NaN; if one does, the map shows it as a failure at +∞.
-        error[done] = Number.isNaN(r.error) ? Infinity : r.error;
-        counts[r.status] = (counts[r.status] ?? 0) + 1;
-        if (r.status === 'converged' && r.iterations > maxIterations) maxIterations = r.iterations;
-      }
-      return done >= total;
-    },
-    result(): BasinMap {
-      if (done < total) throw new Error('basinJob: result() before the job finished');
-      return { ...grid, solver: solver.kind, iterations, status, error, counts, successRate: counts.converged / total, maxIterations };
-    },
+  const unit = (k: number) => {
+    const i = k % nx, j = (k - i) / nx;
+    theta0[a] = gridX(grid, i);
+    theta0[b] = gridY(grid, j);
+    if (reset) state = state ? reset(state, theta0) : solver.init(problem, theta0, options);
+    const r = solve(solver, problem, theta0, options, state ?? undefined);
+    iterations[k] = r.iterations;
+    status[k] = statusCode(r.status);
+    // A solver must never report NaN; if one does, the map shows it as a failure at +∞.
+    error[k] = Number.isNaN(r.error) ? Infinity : r.error;
+    counts[r.status] = (counts[r.status] ?? 0) + 1;
+    if (r.status === 'converged' && r.iterations > maxIterations) maxIterations = r.iterations;
   };
+  return unitJob('basinJob', total, unit, () => ({
+    ...grid, solver: solver.kind, iterations, status, error, counts, successRate: counts.converged / total, maxIterations,
+  }));
 }
 
 export { STATUS_CODES };

@@ -15,7 +15,7 @@ import { solve } from '../solvers/run';
 import type { SolverState } from '../solvers/solver';
 import type { SolveStatus, SolverKind } from '../trace/trace';
 import { AnalysisError, createObjective, evaluateError } from './objective';
-import type { Job } from './job';
+import { unitJob, type Job } from './job';
 import { mulberry32 } from './random';
 import type { RaceContestant } from './race';
 import { emptyStatusCounts, type StatusCounts } from './status';
@@ -111,48 +111,38 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
     kind: c.solver.kind, iterations: new Int32Array(count), errors: new Float64Array(count), status: new Array<SolveStatus>(count), counts: emptyStatusCounts(),
   }));
   const total = count * contestants.length;
-  let done = 0;
   const states: (SolverState | null)[] = contestants.map(() => null);
-  return {
-    total,
-    get done() { return done; },
-    advance(units: number): boolean {
-      const end = Math.min(total, done + Math.max(1, units));
-      for (; done < end; done++) {
-        // Target-major order: every contestant solves target t before target t+1.
-        const s = done % contestants.length, t = (done - s) / contestants.length;
-        if (s === 0) {
-          local.effectors.forEach((e, i) => {
-            const o = t * problem.m + 3 * i;
-            e.target[0] = targets[o]; e.target[1] = targets[o + 1]; e.target[2] = targets[o + 2];
-          });
-        }
-        const c = contestants[s];
-        // With a reset, one workspace per contestant serves every target (the targets are read from the problem each step).
-        let st = states[s];
-        if (c.reset) st = states[s] = st ? c.reset(st, theta0) : c.solver.init(local, theta0, c.options);
-        const r = solve(c.solver, local, theta0, c.options, st ?? undefined);
-        const p = per[s];
-        p.iterations[t] = r.iterations;
-        p.errors[t] = Number.isNaN(r.error) ? Infinity : r.error;
-        p.status[t] = r.status;
-        p.counts[r.status] = (p.counts[r.status] ?? 0) + 1;
-      }
-      return done >= total;
-    },
-    result(): BatchResult {
-      if (done < total) throw new Error('batchJob: result() before the job finished');
-      const top = Math.max(1, ...contestants.map((c) => c.solver.defaults(c.options).maxIterations ?? 100));
-      const solvers = per.map((p): BatchSolverStats => {
-        const converged: number[] = [];
-        p.status.forEach((st, t) => { if (st === 'converged') converged.push(p.iterations[t]); });
-        const mean = converged.length ? converged.reduce((x, y) => x + y, 0) / converged.length : 0;
-        return {
-          kind: p.kind, statusCounts: p.counts, successRate: p.counts.converged / count, iterations: p.iterations, errors: p.errors,
-          status: p.status, histogram: histogram(converged, top, bins), meanIterations: mean,
-        };
+  const unit = (k: number) => {
+    // Target-major order: every contestant solves target t before target t+1.
+    const s = k % contestants.length, t = (k - s) / contestants.length;
+    if (s === 0) {
+      local.effectors.forEach((e, i) => {
+        const o = t * problem.m + 3 * i;
+        e.target[0] = targets[o]; e.target[1] = targets[o + 1]; e.target[2] = targets[o + 2];
       });
-      return { count, seed, targets, solvers };
-    },
+    }
+    const c = contestants[s];
+    // With a reset, one workspace per contestant serves every target (the targets are read from the problem each step).
+    let st = states[s];
+    if (c.reset) st = states[s] = st ? c.reset(st, theta0) : c.solver.init(local, theta0, c.options);
+    const r = solve(c.solver, local, theta0, c.options, st ?? undefined);
+    const p = per[s];
+    p.iterations[t] = r.iterations;
+    p.errors[t] = Number.isNaN(r.error) ? Infinity : r.error;
+    p.status[t] = r.status;
+    p.counts[r.status] = (p.counts[r.status] ?? 0) + 1;
   };
+  return unitJob('batchJob', total, unit, (): BatchResult => {
+    const top = Math.max(1, ...contestants.map((c) => c.solver.defaults(c.options).maxIterations ?? 100));
+    const solvers = per.map((p): BatchSolverStats => {
+      const converged: number[] = [];
+      p.status.forEach((st, t) => { if (st === 'converged') converged.push(p.iterations[t]); });
+      const mean = converged.length ? converged.reduce((x, y) => x + y, 0) / converged.length : 0;
+      return {
+        kind: p.kind, statusCounts: p.counts, successRate: p.counts.converged / count, iterations: p.iterations, errors: p.errors,
+        status: p.status, histogram: histogram(converged, top, bins), meanIterations: mean,
+      };
+    });
+    return { count, seed, targets, solvers };
+  });
 }

@@ -104,12 +104,17 @@ export class Scanner {
     }
   }
 
+  /** The current token begins, empty, at `pos` (where none is found, an error at the token still points here). */
+  private startToken(): void {
+    this.tokStart = this.tokEnd = this.pos;
+    this.tokLine = this.line;
+    this.tokColumn = this.column();
+  }
+
   /** Reads a token that starts at `pos` (the caller has skipped the whitespace before it). */
   readToken(): void {
     const text = this.text;
-    this.tokStart = this.pos;
-    this.tokLine = this.line;
-    this.tokColumn = this.column();
+    this.startToken();
     let p = this.pos;
     while (p < this.length && !isSeparator(text.charCodeAt(p))) p++;
     this.tokEnd = this.pos = p;
@@ -118,9 +123,7 @@ export class Scanner {
   /** Reads the next token, crossing line breaks. Returns false at the end of the text. */
   next(): boolean {
     if (!this.skipSpace()) {
-      this.tokStart = this.tokEnd = this.pos;
-      this.tokLine = this.line;
-      this.tokColumn = this.column();
+      this.startToken();
       return false;
     }
     this.readToken();
@@ -130,9 +133,7 @@ export class Scanner {
   /** Reads the next token on this line. Returns false (and reads nothing) if the line ends first. */
   nextOnLine(): boolean {
     if (this.skipInlineSpace()) {
-      this.tokStart = this.tokEnd = this.pos;
-      this.tokLine = this.line;
-      this.tokColumn = this.column();
+      this.startToken();
       return false;
     }
     this.readToken();
