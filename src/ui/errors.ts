@@ -39,6 +39,16 @@ export function renderError(host: HTMLElement, title: string, err: unknown): HTM
   return box;
 }
 
+/** A link that asks for what cannot be shown: its message in a box, the page otherwise empty. */
+export function linkErrorBox(host: HTMLElement, err: unknown): HTMLElement {
+  const box = document.createElement('div');
+  box.className = 'race-error';
+  box.setAttribute('role', 'alert');
+  box.textContent = err instanceof Error ? err.message : String(err);
+  host.append(box);
+  return box;
+}
+
 let toastHost: HTMLElement | null = null;
 
 export function toast(message: string, kind: 'info' | 'error' = 'info'): void {

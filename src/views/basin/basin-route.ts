@@ -8,6 +8,8 @@ import type { Route } from '../../ui/route';
 import { isSolverKind } from '../../solvers/registry';
 import type { SolverKind } from '../../trace/trace';
 import { createAnalysisClient } from '../../ui/analysis-client';
+import { linkErrorBox } from '../../ui/errors';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { readAnalysisState } from '../../ui/analysis-route-state';
 import { mountBasinView, type BasinView } from './basin-view';
 
@@ -37,19 +39,13 @@ export function mount(ctx: ViewContext): View {
         onSolverChange: (side, kind) => { const next = new URLSearchParams(route.query); next.set(side === 0 ? 'a' : 'b', kind); ctx.replaceQuery(next); },
       });
     } catch (e) {
-      box = document.createElement('div');
-      box.className = 'race-error';
-      box.setAttribute('role', 'alert');
-      box.textContent = e instanceof Error ? e.message : String(e);
-      ctx.root.append(box);
+      box = linkErrorBox(ctx.root, e);
     }
-    const w = window as unknown as { kinelab?: Record<string, unknown> };
-    w.kinelab ??= {};
-    w.kinelab.basin = view;
+    exposeView('basin', view);
   };
   open(ctx.route);
   return {
     update: (r) => open(r),
-    unmount() { view?.dispose(); box?.remove(); client.dispose(); delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.basin; },
+    unmount() { view?.dispose(); box?.remove(); client.dispose(); withdrawView('basin', view); },
   };
 }

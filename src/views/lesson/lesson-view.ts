@@ -25,6 +25,7 @@ import { LessonPlayback } from './playback';
 import { LessonPlots } from './lesson-plots';
 import { LessonThetaHost } from './theta-host';
 import { renderLegend } from '../../ui/legend';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { lessonLegend } from './legend';
 import { statusHtml } from './status-line';
 import { bvhLoadFault, missingStepFaults, stepFaults } from './step-faults';
@@ -124,7 +125,7 @@ export class LessonView {
       first: () => this.playback.first(),
       last: () => this.playback.last(),
     });
-    expose(this);
+    exposeView('lesson', this);
   }
 
   /** Whether a link can be shown by this view without rebuilding it (same lesson and mode). */
@@ -238,7 +239,7 @@ export class LessonView {
       this.embed?.report(this.reported ? 'step' : 'ready');
       this.reported = true;
     }
-    expose(this);
+    exposeView('lesson', this);
   }
 
   /** Moves to step `index`: a new link (a history entry), shown by open() → show(). */
@@ -304,7 +305,7 @@ export class LessonView {
     this.plots.setCursor(cursor);
     this.theta.setCursor(cursor);
     this.playbar.refresh();
-    expose(this);
+    exposeView('lesson', this);
   }
 
   // ---- the student's changes ----
@@ -374,14 +375,6 @@ export class LessonView {
     this.embed?.dispose();
     this.announcer.dispose();
     this.layout.root.remove();
-    const w = window as unknown as { kinelab?: Record<string, unknown> };
-    if (w.kinelab?.lesson === this) delete w.kinelab.lesson;
+    withdrawView('lesson', this);
   }
-}
-
-/** The lesson on screen, for tests and the embed host: window.kinelab.lesson. */
-function expose(v: LessonView): void {
-  const w = window as unknown as { kinelab?: Record<string, unknown> };
-  w.kinelab ??= {};
-  w.kinelab.lesson = v;
 }

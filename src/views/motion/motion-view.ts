@@ -40,6 +40,7 @@ import { LoadStatus } from './load-status';
 import { motionBounds } from './motion-bounds';
 import { MotionPlayback } from './playback';
 import { PoseMarkers } from './pose-markers';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { probeMotionView } from './probe';
 import { MotionToolbar } from './toolbar';
 import './motion.css';
@@ -219,8 +220,6 @@ class MotionView {
   }
 }
 
-interface KinelabGlobal { kinelab?: Record<string, unknown> }
-
 export function mountMotionView(container: HTMLElement, options: MotionViewOptions = {}): MotionViewHandle {
   const view = new MotionView(container, options);
   if (options.bvhUrl) void view.openUrl(options.bvhUrl);
@@ -231,13 +230,10 @@ export function mountMotionView(container: HTMLElement, options: MotionViewOptio
     exportBvh: () => view.exportBvh(),
     dispose: () => {
       view.dispose();
-      const g = globalThis as KinelabGlobal;
-      if (g.kinelab?.motion === testApi) delete g.kinelab.motion;
+      withdrawView('motion', testApi);
     },
   };
   const testApi = { ...handle, probe: () => view.probe(), frameValues: (k: number) => view.frameValues(k) };
-  const g = globalThis as KinelabGlobal;
-  g.kinelab ??= {};
-  g.kinelab.motion = testApi;
+  exposeView('motion', testApi);
   return handle;
 }

@@ -62,18 +62,3 @@ export function playgroundProbe(s: ProbeSources) {
     distinctColours: () => chain.distinctColours(),
   };
 }
-
-interface KinelabGlobal { kinelab?: { playground?: unknown } }
-
-/** Puts `view` at window.kinelab.playground (the page's one playground). */
-export function exposeForTests(view: unknown): void {
-  const w = window as unknown as KinelabGlobal;
-  w.kinelab ??= {};
-  w.kinelab.playground = view;
-}
-
-/** Takes `view` off window.kinelab, if it is the one there. */
-export function unexpose(view: unknown): void {
-  const w = window as unknown as KinelabGlobal;
-  if (w.kinelab && w.kinelab.playground === view) delete w.kinelab.playground;
-}

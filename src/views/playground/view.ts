@@ -32,7 +32,8 @@ import { LinkSync } from './link-sync';
 import { PlaygroundPlayback } from './playback';
 import { nearestStop } from '../../ui/plot-series';
 import { playgroundPlotSeries } from './plot-series';
-import { exposeForTests, playgroundProbe, unexpose } from './probe';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
+import { playgroundProbe } from './probe';
 import { PlaygroundScene } from './scene-host';
 import { PlaygroundSession, fromDegrees, toDegrees } from './session';
 import { NO_TRACE_STATUS, traceStatus } from './status';
@@ -148,7 +149,7 @@ class Playground {
     this.applyOverlays();
     this.setMode(state.mode, false);
     this.resolve(state.cursor);
-    exposeForTests(this);
+    exposeView('playground', this);
     // The budget script measures "interactive" as this mark: the chain is drawn and the target can be dragged.
     this.scene.chain.viewport.renderNow();
     performance.mark('kinelab:interactive');
@@ -360,6 +361,6 @@ class Playground {
     this.theta.dispose();
     this.scene.dispose();
     this.layout.root.remove();
-    unexpose(this);
+    withdrawView('playground', this);
   }
 }

@@ -13,6 +13,8 @@ import type { AlignMeasure, RaceContestant } from '../../analysis/race';
 import { ALIGN_MEASURES } from '../../analysis/race';
 import type { RaceLayout } from '../../scene/race/race-scene';
 import { createAnalysisClient } from '../../ui/analysis-client';
+import { linkErrorBox } from '../../ui/errors';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { mountRaceView, type RaceView } from './race-view';
 import { fmtMetres, readAnalysisState } from '../../ui/analysis-route-state';
 
@@ -29,15 +31,6 @@ function contestantsFrom(q: URLSearchParams): RaceContestant[] {
     const e = getSolver(kind);
     return { kind, solver: e.solver, reset: e.reset, options: RACE_OPTIONS[kind] };
   });
-}
-
-function errorBox(root: HTMLElement, e: unknown): View {
-  const box = document.createElement('div');
-  box.className = 'race-error';
-  box.setAttribute('role', 'alert');
-  box.textContent = e instanceof Error ? e.message : String(e);
-  root.append(box);
-  return { unmount: () => box.remove() };
 }
 
 export function mount(ctx: ViewContext): View {
@@ -63,10 +56,11 @@ export function mount(ctx: ViewContext): View {
   const open = (route: Route) => {
     view?.dispose(); failed?.unmount();
     view = null; failed = null;
-    try { view = build(route); } catch (e) { failed = errorBox(ctx.root, e); }
-    const w = window as unknown as { kinelab?: Record<string, unknown> };
-    w.kinelab ??= {};
-    w.kinelab.race = view;
+    try { view = build(route); } catch (e) {
+      const box = linkErrorBox(ctx.root, e);
+      failed = { unmount: () => box.remove() };
+    }
+    exposeView('race', view);
   };
   open(ctx.route);
   return {
@@ -74,8 +68,7 @@ export function mount(ctx: ViewContext): View {
     unmount() {
       view?.dispose(); failed?.unmount();
       client.dispose();
-      const w = window as unknown as { kinelab?: Record<string, unknown> };
-      if (w.kinelab?.race === view) delete w.kinelab.race;
+      withdrawView('race', view);
     },
   };
 }

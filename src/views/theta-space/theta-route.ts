@@ -20,6 +20,7 @@ import { fmtDegrees, readAnalysisState } from '../../ui/analysis-route-state';
 import { mountThetaSpacePanel, type ThetaSpacePanel } from '../../ui/theta-space/panel';
 import '../../ui/theta-space/theta-space.css';
 import { el } from '../../ui/el';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
 
 const fmt = (v: number) => (!Number.isFinite(v) ? '∞' : v === 0 ? '0' : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e4 ? v.toPrecision(4) : v.toExponential(2));
 
@@ -98,6 +99,8 @@ export function mount(ctx: ViewContext): View {
         onDofsChange: (d) => { dofs = d; },
       });
 
+      /** What window.kinelab.thetaSpace holds now (a new record at every cursor move). */
+      let hook: unknown = null;
       const show = () => {
         const cursor = player.index;
         scrub.max = String(trace.events.length - 1);
@@ -133,16 +136,15 @@ export function mount(ctx: ViewContext): View {
       };
       page.addEventListener('keydown', onKey);
       const expose = () => {
-        const w = window as unknown as { kinelab?: Record<string, unknown> };
-        w.kinelab ??= {};
-        w.kinelab.thetaSpace = { panel, cursor: player.index, trace, setCursor };
+        hook = { panel, cursor: player.index, trace, setCursor };
+        exposeView('thetaSpace', hook);
       };
       show();
       teardown = () => {
         player.dispose();
         panel.dispose();
         page.remove();
-        delete (window as unknown as { kinelab?: Record<string, unknown> }).kinelab?.thetaSpace;
+        withdrawView('thetaSpace', hook);
       };
     } catch (e) {
       const box = el('div', 'ts-error', e instanceof Error ? e.message : String(e));
