@@ -12,12 +12,11 @@ import {
 import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { Arrow, arrowMaterial } from './arrow';
+import { boneFrame } from './bone';
 import { palette } from '../explain/palette';
 
 const sphere = new SphereGeometry(1, 24, 16);
 const cylinder = new CylinderGeometry(1, 1, 1, 16);
-const _a = new Vector3();
-const _b = new Vector3();
 const _y = new Vector3(0, 1, 0);
 const _q = new Quaternion();
 const _qParent = new Quaternion();
@@ -154,17 +153,9 @@ export class ChainView extends Group {
       this.joints[i].position.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
       const bone = this.bones[i];
       if (bone) {
-        const par = skeleton.parents[i];
-        _a.set(p[3 * par], p[3 * par + 1], p[3 * par + 2]);
-        _b.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-        const len = _a.distanceTo(_b);
+        const len = boneFrame(p, skeleton.parents[i], i, bone.position, bone.quaternion);
         bone.visible = len > 1e-9;
-        if (bone.visible) {
-          bone.position.addVectors(_a, _b).multiplyScalar(0.5);
-          _b.sub(_a).divideScalar(len);
-          bone.quaternion.setFromUnitVectors(_y, _b);
-          bone.scale.set(this.boneRadius, len, this.boneRadius);
-        }
+        if (bone.visible) bone.scale.set(this.boneRadius, len, this.boneRadius);
       }
       if (this.frames.length > 0) {
         const f = this.frames[i];

@@ -11,14 +11,12 @@ import {
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { palette } from '../../explain/palette';
+import { boneFrame } from '../bone';
 
 const _m = new Matrix4();
 const _q = new Quaternion();
 const _a = new Vector3();
-const _b = new Vector3();
-const _d = new Vector3();
 const _s = new Vector3();
-const _y = new Vector3(0, 1, 0);
 const _c = new Color();
 const _ray = new Raycaster();
 const _ndc = new Vector2();
@@ -85,15 +83,11 @@ export class CharacterView extends Group {
     this.joints.instanceMatrix.needsUpdate = true;
     for (let b = 0; b < this.boneChild.length; b++) {
       const c = this.boneChild[b], par = this.boneParent[b];
-      _a.set(p[3 * par], p[3 * par + 1], p[3 * par + 2]);
-      _b.set(p[3 * c], p[3 * c + 1], p[3 * c + 2]);
-      _d.subVectors(_b, _a);
-      const len = _d.length();
+      const len = boneFrame(p, par, c, _a, _q);
       // A zero-length bone (a joint on its parent's origin) is drawn as nothing, not as NaN.
       if (len < 1e-12) { _m.makeScale(0, 0, 0); this.bones.setMatrixAt(b, _m); continue; }
-      _q.setFromUnitVectors(_y, _d.divideScalar(len));
       _s.set(this.boneRadius, len, this.boneRadius);
-      _m.compose(_a.add(_b).multiplyScalar(0.5), _q, _s);
+      _m.compose(_a, _q, _s);
       this.bones.setMatrixAt(b, _m);
     }
     this.bones.instanceMatrix.needsUpdate = true;

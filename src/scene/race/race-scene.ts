@@ -13,11 +13,12 @@
  */
 import {
   AmbientLight, Color, CylinderGeometry, DirectionalLight, GridHelper, Group, Mesh, MeshStandardMaterial, PerspectiveCamera, Plane,
-  Quaternion, Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
+  Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
+import { boneFrame } from '../bone';
 
 export type RaceLayout = 'overlay' | 'split';
 
@@ -30,10 +31,6 @@ export interface RaceSceneOptions {
 const _v = new Vector3();
 const _ndc = new Vector2();
 const _hit = new Vector3();
-const _a = new Vector3();
-const _b = new Vector3();
-const _up = new Vector3(0, 1, 0);
-const _q = new Quaternion();
 const sphere = new SphereGeometry(1, 16, 12);
 const cylinder = new CylinderGeometry(1, 1, 1, 12);
 
@@ -70,16 +67,9 @@ class PoseView extends Group {
       this.joints[i].position.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
       const bone = this.bones[i];
       if (!bone) continue;
-      const par = parents[i];
-      _a.set(p[3 * par], p[3 * par + 1], p[3 * par + 2]);
-      _b.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-      const len = _a.distanceTo(_b);
+      const len = boneFrame(p, parents[i], i, bone.position, bone.quaternion);
       bone.visible = len > 1e-9;
-      if (!bone.visible) continue;
-      // The unit cylinder lies along y: rotate y onto the bone, centre it, stretch it to the bone's length.
-      bone.position.copy(_a).add(_b).multiplyScalar(0.5);
-      bone.quaternion.copy(_q.setFromUnitVectors(_up, _b.sub(_a).divideScalar(len)));
-      bone.scale.set(0.45 * this.radius, len, 0.45 * this.radius);
+      if (bone.visible) bone.scale.set(0.45 * this.radius, len, 0.45 * this.radius);
     }
   }
 
