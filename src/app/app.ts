@@ -5,41 +5,35 @@
 import { formatRoute, parseRoute, type Route } from '../ui/route';
 import { findRoute, routes } from './routes';
 import type { View, ViewContext } from '../views/view';
+import { el } from '../ui/el';
 import { renderError, toast } from '../ui/errors';
 
 export function startApp(root: HTMLElement): void {
   root.textContent = '';
-  const bar = document.createElement('header');
-  bar.className = 'topbar';
-  const brand = document.createElement('a');
-  brand.className = 'brand';
+  const bar = el('header', 'topbar');
+  const brand = el('a', 'brand');
   brand.href = '#/';
-  const logo = document.createElement('img');
+  const logo = el('img');
   logo.src = './favicon.svg';
   logo.alt = '';
   brand.append(logo, 'Kinelab');
-  const nav = document.createElement('nav');
+  const nav = el('nav');
   nav.setAttribute('aria-label', 'Views');
   for (const r of routes.filter((x) => x.nav).sort((a, b) => a.nav!.order - b.nav!.order)) {
-    const a = document.createElement('a');
+    const a = el('a', undefined, r.nav!.label);
     a.href = r.nav!.href;
-    a.textContent = r.nav!.label;
     a.dataset.route = r.name;
     nav.appendChild(a);
   }
-  const spacer = document.createElement('div');
-  spacer.className = 'spacer';
-  const copy = document.createElement('button');
+  const copy = el('button', undefined, 'Copy link');
   copy.type = 'button';
-  copy.textContent = 'Copy link';
   copy.title = 'Copy a link that reopens exactly this view';
   copy.addEventListener('click', () => {
     const url = location.href;
     navigator.clipboard?.writeText(url).then(() => toast('Link copied: it reopens this exact view.'), () => toast(url));
   });
-  bar.append(brand, nav, spacer, copy);
-  const main = document.createElement('main');
-  main.className = 'view';
+  bar.append(brand, nav, el('div', 'spacer'), copy);
+  const main = el('main', 'view');
   root.append(bar, main);
 
   let current: { name: string; view: View } | null = null;
@@ -93,7 +87,7 @@ export function startApp(root: HTMLElement): void {
   }
 
   /**
-   * `?bvh=URL` on any route opens that file in the motion view (#4). The link is
+   * `?bvh=URL` on any route opens that file in the motion view. The link is
    * rewritten, without a new history entry, to `#/motion?bvh=URL`: the parameter moves
    * from before the hash into the motion route's own query, so that it does not send
    * every later route back to the motion view. Returns whether it navigated (the
@@ -134,22 +128,14 @@ function fileName(url: string): string {
 }
 
 function renderNotFound(host: HTMLElement, route: Route): void {
-  const box = document.createElement('div');
-  box.className = 'home';
-  const h = document.createElement('h1');
-  h.textContent = 'No such page';
-  const p = document.createElement('p');
-  p.className = 'lead';
-  p.textContent = `Kinelab has no view at "#/${route.path.join('/')}". The views are:`;
-  const ul = document.createElement('ul');
+  const box = el('div', 'home');
+  const lead = el('p', 'lead', `Kinelab has no view at "#/${route.path.join('/')}". The views are:`);
+  const ul = el('ul');
   for (const r of routes.filter((x) => x.nav)) {
-    const li = document.createElement('li');
-    const a = document.createElement('a');
+    const a = el('a', undefined, `${r.nav!.label} (${r.nav!.href})`);
     a.href = r.nav!.href;
-    a.textContent = `${r.nav!.label} (${r.nav!.href})`;
-    li.appendChild(a);
-    ul.appendChild(li);
+    ul.appendChild(el('li')).appendChild(a);
   }
-  box.append(h, p, ul);
+  box.append(el('h1', undefined, 'No such page'), lead, ul);
   host.appendChild(box);
 }

@@ -233,8 +233,10 @@ export class Scanner {
   /**
    * Reads the numbers on the rest of this line into out[base], out[base + 1], … (at
    * most `max` of them, counting the rest) in one pass, the hot loop of the MOTION
-   * section. Plain decimals ("-12.345678") take the fast path of tokenNumber inline;
-   * anything else goes through Number(). Returns how many numbers the line holds, or
+   * section. Plain decimals ("-12.345678") take the fast path of tokenNumber, written
+   * out here rather than shared: a shared reader would hand back four values (m, digits,
+   * fraction, position) for every channel of every frame. Anything else goes through
+   * Number(). Returns how many numbers the line holds, or
    * −(k + 1) if value k is not a finite number, with that value as the current token.
    */
   readNumberLine(out: Float64Array, base: number, max: number): number {

@@ -2,17 +2,14 @@
  * The home page's lesson list. The heading is drawn at once; the list itself (which
  * parses every lesson) is loaded after it, so the home page's first JavaScript stays small.
  */
+import { el } from '../../ui/el';
+
 export function homeSection(host: HTMLElement): void {
-  const sec = document.createElement('section');
-  sec.className = 'home-section lessons-section';
-  const h = document.createElement('h2');
-  h.textContent = 'Lessons';
-  const p = document.createElement('p');
-  p.textContent = 'The lecture step by step: each lesson walks through one topic with its formulas, their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).';
-  const slot = document.createElement('div');
-  slot.className = 'lessons-slot';
+  const sec = el('section', 'home-section lessons-section');
+  const p = el('p', undefined, 'The lecture step by step: each lesson walks through one topic with its formulas, their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).');
+  const slot = el('div', 'lessons-slot');
   slot.setAttribute('aria-busy', 'true');
-  sec.append(h, p, slot);
+  sec.append(el('h2', undefined, 'Lessons'), p, slot);
   // Lessons go first, before the playground's starting points.
   const cards = host.querySelector('h2');
   host.insertBefore(sec, cards ?? null);

@@ -3,6 +3,7 @@
  * one for the motion view (lessons-section.ts, motion-section.ts).
  */
 import type { View, ViewContext } from '../view';
+import { el } from '../../ui/el';
 import { homeSection as lessonsSection } from './lessons-section';
 import { homeSection as motionSection } from './motion-section';
 
@@ -21,29 +22,16 @@ const starts: Start[] = [
 const sections: readonly ((host: HTMLElement) => void)[] = [lessonsSection, motionSection];
 
 export function mount(ctx: ViewContext): View {
-  const page = document.createElement('div');
-  page.className = 'home';
-  const h = document.createElement('h1');
-  h.textContent = 'Kinelab';
-  const lead = document.createElement('p');
-  lead.className = 'lead';
-  lead.textContent = 'Character kinematics made visible (GAMES-105, lecture 3): forward kinematics of chains, and inverse kinematics by CCD, gradient descent, Gauss–Newton and Levenberg–Marquardt, each solve played back step by step with its formulas and their numbers.';
-  const h2 = document.createElement('h2');
-  h2.textContent = 'Start here';
-  const cards = document.createElement('div');
-  cards.className = 'cards';
+  const page = el('div', 'home');
+  const lead = el('p', 'lead', 'Character kinematics made visible (GAMES-105, lecture 3): forward kinematics of chains, and inverse kinematics by CCD, gradient descent, Gauss–Newton and Levenberg–Marquardt, each solve played back step by step with its formulas and their numbers.');
+  const cards = el('div', 'cards');
   for (const s of starts) {
-    const a = document.createElement('a');
-    a.className = 'card';
+    const a = el('a', 'card');
     a.href = s.href;
-    const t = document.createElement('h2');
-    t.textContent = s.title;
-    const p = document.createElement('p');
-    p.textContent = s.text;
-    a.append(t, p);
+    a.append(el('h2', undefined, s.title), el('p', undefined, s.text));
     cards.appendChild(a);
   }
-  page.append(h, lead, h2, cards);
+  page.append(el('h1', undefined, 'Kinelab'), lead, el('h2', undefined, 'Start here'), cards);
   for (const section of sections) section(page);
   ctx.root.appendChild(page);
   return { unmount: () => page.remove() };
