@@ -65,7 +65,8 @@ export function basinJob<O extends CommonOptions>(
     if (r.status === 'converged' && r.iterations > maxIterations) maxIterations = r.iterations;
   };
   return unitJob('basinJob', total, unit, () => ({
-    ...grid, solver: solver.kind, iterations, status, error, counts, successRate: counts.converged / total, maxIterations,
+    ...grid, solver: solver.kind, iterations, status, error, counts,
+    successRate: counts.converged / total, maxIterations,
   }));
 }
 

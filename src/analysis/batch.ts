@@ -139,8 +139,8 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
       p.status.forEach((st, t) => { if (st === 'converged') converged.push(p.iterations[t]); });
       const mean = converged.length ? converged.reduce((x, y) => x + y, 0) / converged.length : 0;
       return {
-        kind: p.kind, statusCounts: p.counts, successRate: p.counts.converged / count, iterations: p.iterations, errors: p.errors,
-        status: p.status, histogram: histogram(converged, top, bins), meanIterations: mean,
+        kind: p.kind, statusCounts: p.counts, successRate: p.counts.converged / count,
+        iterations: p.iterations, errors: p.errors, status: p.status, histogram: histogram(converged, top, bins), meanIterations: mean,
       };
     });
     return { count, seed, targets, solvers };

@@ -6,7 +6,8 @@ import { el } from '../../ui/el';
 
 export function homeSection(host: HTMLElement): void {
   const sec = el('section', 'home-section lessons-section');
-  const p = el('p', undefined, 'The lecture step by step: each lesson walks through one topic with its formulas, their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).');
+  const p = el('p', undefined, 'The lecture step by step: each lesson walks through one topic with its formulas, '
+    + 'their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).');
   const slot = el('div', 'lessons-slot');
   slot.setAttribute('aria-busy', 'true');
   sec.append(el('h2', undefined, 'Lessons'), p, slot);

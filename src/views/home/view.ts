@@ -23,7 +23,9 @@ const sections: readonly ((host: HTMLElement) => void)[] = [lessonsSection, moti
 
 export function mount(ctx: ViewContext): View {
   const page = el('div', 'home');
-  const lead = el('p', 'lead', 'Character kinematics made visible (GAMES-105, lecture 3): forward kinematics of chains, and inverse kinematics by CCD, gradient descent, Gauss–Newton and Levenberg–Marquardt, each solve played back step by step with its formulas and their numbers.');
+  const lead = el('p', 'lead', 'Character kinematics made visible (GAMES-105, lecture 3): forward kinematics of '
+    + 'chains, and inverse kinematics by CCD, gradient descent, Gauss–Newton and Levenberg–Marquardt, each solve '
+    + 'played back step by step with its formulas and their numbers.');
   const cards = el('div', 'cards');
   for (const s of starts) {
     const a = el('a', 'card');

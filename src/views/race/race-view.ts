@@ -94,7 +94,11 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   }
   const measureSel = el('select');
   measureSel.setAttribute('aria-label', 'Align by');
-  for (const m of ALIGN_MEASURES) { const o = el('option', undefined, raceMeasureNames[m]); o.value = m; measureSel.append(o); }
+  for (const m of ALIGN_MEASURES) {
+    const o = el('option', undefined, raceMeasureNames[m]);
+    o.value = m;
+    measureSel.append(o);
+  }
   const back = el('button', 'race-step', '◀');
   back.title = 'Step back (←)';
   const play = el('button', 'race-play', '▶');
@@ -172,7 +176,8 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
       if (wasPlaying) cursor.play();
     }
     const s = raceSeries(race, measure);
-    plot.setData(s, race.entries.map((e) => methodColors[e.kind]), race.entries.map((e) => methodShort[e.kind]), raceMeasureNames[measure]);
+    const colours = race.entries.map((e) => methodColors[e.kind]);
+    plot.setData(s, colours, race.entries.map((e) => methodShort[e.kind]), raceMeasureNames[measure]);
     show();
   }
 
