@@ -26,11 +26,14 @@ import { FkMode } from './fk-mode';
 import { Formulas } from './formulas';
 import { targetNudge } from './keyboard';
 import { buildLayout, showMode, type PlaygroundLayout } from './layout';
-import { legendItems, renderLegend } from './legend';
+import { renderLegend } from '../../ui/legend';
+import { legendItems } from './legend';
 import { LinkSync } from './link-sync';
 import { PlaygroundPlayback } from './playback';
-import { nearestStop, playgroundPlotSeries } from './plot-series';
-import { exposeForTests, playgroundProbe, unexpose } from './probe';
+import { nearestStop } from '../../ui/plot-series';
+import { playgroundPlotSeries } from './plot-series';
+import { exposeView, withdrawView } from '../../ui/test-hooks';
+import { playgroundProbe } from './probe';
 import { PlaygroundScene } from './scene-host';
 import { PlaygroundSession, fromDegrees, toDegrees } from './session';
 import { NO_TRACE_STATUS, traceStatus } from './status';
@@ -146,7 +149,7 @@ class Playground {
     this.applyOverlays();
     this.setMode(state.mode, false);
     this.resolve(state.cursor);
-    exposeForTests(this);
+    exposeView('playground', this);
     // The budget script measures "interactive" as this mark: the chain is drawn and the target can be dragged.
     this.scene.chain.viewport.renderNow();
     performance.mark('kinelab:interactive');
@@ -267,7 +270,7 @@ class Playground {
   /** A click on the plots: the cursor goes to the stop nearest to that iteration. */
   private seekToPlotX(x: number): void {
     this.playback.pause();
-    this.playback.seekStop(nearestStop(this.plotXs, this.playback.stops, x));
+    this.playback.seekStop(nearestStop(this.playback.stops, (i) => this.plotXs[i], x));
     this.playbar.refresh();
   }
 
@@ -358,6 +361,6 @@ class Playground {
     this.theta.dispose();
     this.scene.dispose();
     this.layout.root.remove();
-    unexpose(this);
+    withdrawView('playground', this);
   }
 }
