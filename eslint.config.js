@@ -9,18 +9,41 @@ import prettier from 'eslint-config-prettier';
 // The core and the explanations run the same in a page, a worker, Vitest and the CLI,
 // so they may use no DOM (and, by the layer order, no three.js: see docs/ARCHITECTURE.md).
 const coreFolders = [
-  'src/kinematics/**', 'src/bvh/**', 'src/solvers/**', 'src/trace/**', 'src/lessons/**', 'src/analysis/**',
-  'src/motion/**', 'src/explain/**',
+  'src/kinematics/**',
+  'src/bvh/**',
+  'src/solvers/**',
+  'src/trace/**',
+  'src/lessons/**',
+  'src/analysis/**',
+  'src/motion/**',
+  'src/explain/**',
 ];
 const domGlobals = [
-  'window', 'document', 'navigator', 'localStorage', 'location', 'HTMLElement', 'requestAnimationFrame',
+  'window',
+  'document',
+  'navigator',
+  'localStorage',
+  'location',
+  'HTMLElement',
+  'requestAnimationFrame',
 ];
 
 // The layers of src/ (docs/ARCHITECTURE.md), one element type per folder.
 
 /** Lowest first: a layer imports only from itself and the layers before it. */
 const LAYERS = [
-  'kinematics', 'trace', 'bvh', 'solvers', 'analysis', 'motion', 'lessons', 'explain', 'scene', 'ui', 'views', 'app',
+  'kinematics',
+  'trace',
+  'bvh',
+  'solvers',
+  'analysis',
+  'motion',
+  'lessons',
+  'explain',
+  'scene',
+  'ui',
+  'views',
+  'app',
 ];
 const ORDER = LAYERS.join(' → ');
 /** The layers below scene: all that the side entry points (cli, workers) may take. */
@@ -121,10 +144,13 @@ export default tseslint.config(
       // Type-only imports are erased, so only imports that run can close a cycle.
       'import-x/no-cycle': 'error',
       // import.meta.glob of modules is the route table's way to find the routes (src/app/routes.ts).
-      'no-restricted-syntax': ['error', {
-        selector: `${GLOB} > Literal[value=/\\.ts$/]`,
-        message: 'Only src/app globs modules (the route table); import what a layer needs by name.',
-      }],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: `${GLOB} > Literal[value=/\\.ts$/]`,
+          message: 'Only src/app globs modules (the route table); import what a layer needs by name.',
+        },
+      ],
     },
   },
   {
@@ -135,9 +161,13 @@ export default tseslint.config(
     files: coreFolders,
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
-      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({
-        name, message: 'The core and src/explain must not use the DOM.',
-      }))],
+      'no-restricted-globals': [
+        'error',
+        ...domGlobals.map((name) => ({
+          name,
+          message: 'The core and src/explain must not use the DOM.',
+        })),
+      ],
     },
   },
   // Last, so that it turns off the rules that would fight Prettier's output (no-unexpected-multiline).

@@ -22,7 +22,11 @@ const walkText = readFileSync(new URL('../tests/fixtures/bvh/games105_walk60.bvh
 function repeatedWalk(frames: number): string {
   const motionAt = walkText.indexOf('MOTION');
   const header = walkText.slice(0, motionAt);
-  const lines = walkText.slice(motionAt).split('\n').slice(3).filter((l) => l.trim() !== '');
+  const lines = walkText
+    .slice(motionAt)
+    .split('\n')
+    .slice(3)
+    .filter((l) => l.trim() !== '');
   const out = [header, 'MOTION\n', `Frames: ${frames}\n`, 'Frame Time: 0.016667\n'];
   for (let k = 0; k < frames; k++) out.push(lines[k % lines.length], '\n');
   return out.join('');
@@ -60,7 +64,12 @@ const sizes = [
 const loader = new BVHLoader();
 
 /** Big files take seconds (three.js: tens of seconds at 100,000 frames), so they get two runs and no warm-up. */
-function runsFor(frames: number): { time: number; iterations?: number; warmupIterations?: number; warmupTime?: number } {
+function runsFor(frames: number): {
+  time: number;
+  iterations?: number;
+  warmupIterations?: number;
+  warmupTime?: number;
+} {
   return frames > 10_000 ? { iterations: 2, time: 0, warmupIterations: 0, warmupTime: 0 } : { time: 1000 };
 }
 
@@ -68,8 +77,16 @@ for (const size of sizes) {
   const MB = size.text.length / 1e6;
   const options = runsFor(size.frames);
   describe(`parse ${size.label} (${MB.toFixed(2)} MB)`, () => {
-    bench('kinelab readBvh', timed(`parse:ours:${size.label}`, () => readBvh(size.text).frameCount), options);
-    bench('three BVHLoader.parse', timed(`parse:three:${size.label}`, () => loader.parse(size.text).clip.tracks.length), options);
+    bench(
+      'kinelab readBvh',
+      timed(`parse:ours:${size.label}`, () => readBvh(size.text).frameCount),
+      options,
+    );
+    bench(
+      'three BVHLoader.parse',
+      timed(`parse:three:${size.label}`, () => loader.parse(size.text).clip.tracks.length),
+      options,
+    );
   });
 }
 
@@ -110,30 +127,70 @@ function threeParseFk(text: string): number {
 for (const size of sizes.slice(0, 3)) {
   describe(`parse + FK of every frame, ${size.label}`, () => {
     const options = runsFor(size.frames);
-    bench('kinelab readBvh + forwardKinematics', timed(`clip:ours:${size.label}`, () => oursParseFk(size.text)), options);
-    bench('three parse + AnimationMixer + updateMatrixWorld', timed(`clip:three:${size.label}`, () => threeParseFk(size.text)), options);
+    bench(
+      'kinelab readBvh + forwardKinematics',
+      timed(`clip:ours:${size.label}`, () => oursParseFk(size.text)),
+      options,
+    );
+    bench(
+      'three parse + AnimationMixer + updateMatrixWorld',
+      timed(`clip:three:${size.label}`, () => threeParseFk(size.text)),
+      options,
+    );
   });
 }
 
 afterAll(() => {
   const rows: string[][] = [['BVH parse', 'MB', 'kinelab CPU ms', 'MB/s', 'three CPU ms', 'MB/s', 'kinelab faster by']];
   for (const s of sizes) {
-    const MB = s.text.length / 1e6, ours = best(`parse:ours:${s.label}`), three = best(`parse:three:${s.label}`);
-    rows.push([s.label, MB.toFixed(2), ours.toFixed(2), (MB / (ours / 1e3)).toFixed(0), three.toFixed(2), (MB / (three / 1e3)).toFixed(0), `${(three / ours).toFixed(1)}×`]);
+    const MB = s.text.length / 1e6,
+      ours = best(`parse:ours:${s.label}`),
+      three = best(`parse:three:${s.label}`);
+    rows.push([
+      s.label,
+      MB.toFixed(2),
+      ours.toFixed(2),
+      (MB / (ours / 1e3)).toFixed(0),
+      three.toFixed(2),
+      (MB / (three / 1e3)).toFixed(0),
+      `${(three / ours).toFixed(1)}×`,
+    ]);
   }
   rows.push([]);
-  rows.push(['parse + FK, whole clip', 'frames', 'kinelab CPU ms', 'µs/frame', 'three CPU ms', 'µs/frame', 'kinelab faster by (target ≥ 3×)']);
+  rows.push([
+    'parse + FK, whole clip',
+    'frames',
+    'kinelab CPU ms',
+    'µs/frame',
+    'three CPU ms',
+    'µs/frame',
+    'kinelab faster by (target ≥ 3×)',
+  ]);
   for (const s of sizes.slice(0, 3)) {
-    const ours = best(`clip:ours:${s.label}`), three = best(`clip:three:${s.label}`);
-    rows.push([s.label, String(s.frames), ours.toFixed(2), ((ours * 1e3) / s.frames).toFixed(2), three.toFixed(2), ((three * 1e3) / s.frames).toFixed(2), `${(three / ours).toFixed(1)}×`]);
+    const ours = best(`clip:ours:${s.label}`),
+      three = best(`clip:three:${s.label}`);
+    rows.push([
+      s.label,
+      String(s.frames),
+      ours.toFixed(2),
+      ((ours * 1e3) / s.frames).toFixed(2),
+      three.toFixed(2),
+      ((three * 1e3) / s.frames).toFixed(2),
+      `${(three / ours).toFixed(1)}×`,
+    ]);
   }
-  printTable('BVH benchmark: CPU time of the best run (process.cpuUsage), so MB/s and ratios do not depend on the machine\'s other load', rows);
+  printTable(
+    "BVH benchmark: CPU time of the best run (process.cpuUsage), so MB/s and ratios do not depend on the machine's other load",
+    rows,
+  );
   if (Number.isNaN(sink)) process.stdout.write('(checksum NaN)\n');
 });
 
 function printTable(title: string, rows: string[][]): void {
   const widths: number[] = [];
   for (const r of rows) r.forEach((c, i) => (widths[i] = Math.max(widths[i] ?? 0, c.length)));
-  const text = rows.map((r) => r.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  ')).join('\n');
+  const text = rows
+    .map((r) => r.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  '))
+    .join('\n');
   process.stdout.write(`\n${title}\n${text}\n\n`);
 }

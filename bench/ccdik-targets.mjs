@@ -13,7 +13,10 @@ const lines = readFileSync(process.argv[3], 'utf8').split('\n');
 const bones = [];
 for (let i = 0; i <= n; i++) {
   const b = new Bone();
-  if (i > 0) { b.position.set(1, 0, 0); bones[i - 1].add(b); }
+  if (i > 0) {
+    b.position.set(1, 0, 0);
+    bones[i - 1].add(b);
+  }
   bones.push(b);
 }
 const target = new Bone();
@@ -48,6 +51,10 @@ for (const line of lines) {
   const text = `${JSON.stringify({ status: error <= 1e-6 ? 'converged' : 'max-iterations', error, effector: [tip.x, tip.y, tip.z], dofs })}\n`;
   out.push(text);
   size += text.length;
-  if (size > 1 << 20) { process.stdout.write(out.join('')); out.length = 0; size = 0; }
+  if (size > 1 << 20) {
+    process.stdout.write(out.join(''));
+    out.length = 0;
+    size = 0;
+  }
 }
 process.stdout.write(out.join(''));

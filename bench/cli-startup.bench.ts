@@ -35,7 +35,9 @@ afterAll(() => {
   const own = best.kinelab - best.node;
   const bundleMB = statSync(join(root, 'build/cli/kinelab.mjs')).size / 1e6;
   const verdict = own < 200 ? 'met' : 'NOT met';
-  console.log(`\n  kinelab --help: ${own.toFixed(0)} ms more than a bare node (best of 10 each;`
-    + ` target < 200 ms: ${verdict});`
-    + ` the entry module is ${bundleMB.toFixed(2)} MB\n`);
+  console.log(
+    `\n  kinelab --help: ${own.toFixed(0)} ms more than a bare node (best of 10 each;` +
+      ` target < 200 ms: ${verdict});` +
+      ` the entry module is ${bundleMB.toFixed(2)} MB\n`,
+  );
 });

@@ -28,16 +28,23 @@ export function fkTasks(text: string): FkTasks {
   const { skeleton, frameCount: F } = clip;
   const n = skeleton.jointCount;
   const decoded = decodeClip(clip);
-  const Q = new Float64Array(4 * n), p = new Float64Array(3 * n);
+  const Q = new Float64Array(4 * n),
+    p = new Float64Array(3 * n);
   const frames: FkState[] = Array.from({ length: F }, (_, f) => ({
-    R: decoded.R.subarray(4 * n * f, 4 * n * (f + 1)), t: decoded.t.subarray(3 * n * f, 3 * n * (f + 1)), Q, p,
+    R: decoded.R.subarray(4 * n * f, 4 * n * (f + 1)),
+    t: decoded.t.subarray(3 * n * f, 3 * n * (f + 1)),
+    Q,
+    p,
   }));
   const thetas: Float64Array[] = Array.from({ length: F }, (_, f) => poseAtFrame(clip, f));
   const state = createFkState(skeleton);
   const last = 3 * (n - 1);
   const rotationDofs = Int32Array.from(skeleton.dofs.filter((d) => d.kind === 'rotation').map((d) => d.index));
   return {
-    frameCount: F, jointCount: n, dofCount: skeleton.dofCount, frameTime: clip.frameTime,
+    frameCount: F,
+    jointCount: n,
+    dofCount: skeleton.dofCount,
+    frameTime: clip.frameTime,
     fromLocal() {
       let check = 0;
       for (let f = 0; f < F; f++) {

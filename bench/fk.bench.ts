@@ -24,7 +24,9 @@ import { bundleNative } from './native';
 
 const text = readFileSync(new URL('../tests/fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
 // Ours from an esbuild bundle that Node loads itself (native.ts says why), as the page and the CLI run it.
-const { fkTasks } = (await import(pathToFileURL(await bundleNative('./fk-tasks.ts')).href)) as { fkTasks: typeof FkTasksOf };
+const { fkTasks } = (await import(pathToFileURL(await bundleNative('./fk-tasks.ts')).href)) as {
+  fkTasks: typeof FkTasksOf;
+};
 const ours = fkTasks(text);
 const { frameCount: F, jointCount: n, dofCount: m } = ours;
 
@@ -89,7 +91,12 @@ afterAll(() => {
   const three = per('three', 'best');
   const rows: string[][] = [['task', 'ns/joint (best)', 'ns/joint (median)', 'three mixer ÷ this']];
   const add = (label: string, key: string): void => {
-    rows.push([label, per(key, 'best').toFixed(1), per(key, 'median').toFixed(1), `${(three / per(key, 'best')).toFixed(1)}×`]);
+    rows.push([
+      label,
+      per(key, 'best').toFixed(1),
+      per(key, 'median').toFixed(1),
+      `${(three / per(key, 'best')).toFixed(1)}×`,
+    ]);
   };
   add('kinelab fkFromLocal (target ≤ 15 ns)', 'local');
   add('kinelab forwardKinematics from θ', 'theta');
@@ -99,7 +106,11 @@ afterAll(() => {
   add('three updateMatrixWorld alone', 'threeGraph');
   const widths: number[] = [];
   for (const r of rows) r.forEach((c, i) => (widths[i] = Math.max(widths[i] ?? 0, c.length)));
-  const table = rows.map((r) => r.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  ')).join('\n');
-  process.stdout.write(`\nFK benchmark, ns per joint per frame (${F} frames × ${n} nodes; ratios from the best runs)\n${table}\n\n`);
+  const table = rows
+    .map((r) => r.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  '))
+    .join('\n');
+  process.stdout.write(
+    `\nFK benchmark, ns per joint per frame (${F} frames × ${n} nodes; ratios from the best runs)\n${table}\n\n`,
+  );
   if (Number.isNaN(sink)) process.stdout.write('(checksum NaN)\n');
 });

@@ -13,29 +13,52 @@
  * back for at least SAMPLE_MS (one pass when a pass takes longer); 'pass' → the ms of one pass.
  */
 import { parentPort, workerData } from 'node:worker_threads';
-import { ccikRunner, makeTargets, newResult, oursRunner, threeRunner, type Runner, type RunResult, type Vec3 } from './ik-peers';
+import {
+  ccikRunner,
+  makeTargets,
+  newResult,
+  oursRunner,
+  threeRunner,
+  type Runner,
+  type RunResult,
+  type Vec3,
+} from './ik-peers';
 import { plainLmRunner } from './plain-lm';
 
 const SAMPLE_MS = 25;
 
-export type Contestant = 'kinelab LM' | 'kinelab LM (trust region, SO(3))' | 'plain LM (reference)' | 'kinelab CCD' | 'three CCDIKSolver' | 'closed-chain-ik';
+export type Contestant =
+  | 'kinelab LM'
+  | 'kinelab LM (trust region, SO(3))'
+  | 'plain LM (reference)'
+  | 'kinelab CCD'
+  | 'three CCDIKSolver'
+  | 'closed-chain-ik';
 
 /** The runner for a contestant name on n bones. */
 function contestantRunner(contestant: Contestant, n: number): Runner {
   switch (contestant) {
-    case 'kinelab LM': return oursRunner('lm', n);
+    case 'kinelab LM':
+      return oursRunner('lm', n);
     // What `kinelab solve` runs by default (--lm-form trust-region, --lm-rotations auto).
-    case 'kinelab LM (trust region, SO(3))': return { ...oursRunner('lm', n, { form: 'trust-region', rotations: 'auto' }), name: contestant };
-    case 'plain LM (reference)': return plainLmRunner(n);
-    case 'kinelab CCD': return oursRunner('ccd', n);
-    case 'three CCDIKSolver': return threeRunner(n);
-    case 'closed-chain-ik': return ccikRunner(n);
+    case 'kinelab LM (trust region, SO(3))':
+      return { ...oursRunner('lm', n, { form: 'trust-region', rotations: 'auto' }), name: contestant };
+    case 'plain LM (reference)':
+      return plainLmRunner(n);
+    case 'kinelab CCD':
+      return oursRunner('ccd', n);
+    case 'three CCDIKSolver':
+      return threeRunner(n);
+    case 'closed-chain-ik':
+      return ccikRunner(n);
   }
 }
 
 if (parentPort) {
   const { contestant, n, count } = workerData as { contestant: Contestant; n: number; count: number };
-  const runner = contestantRunner(contestant, n) as Runner & { sweepCounts?: (t: readonly Vec3[], into: RunResult) => void };
+  const runner = contestantRunner(contestant, n) as Runner & {
+    sweepCounts?: (t: readonly Vec3[], into: RunResult) => void;
+  };
   const targets = makeTargets(n, count);
   const port = parentPort;
   port.on('message', (cmd: 'accuracy' | 'sample' | 'pass') => {

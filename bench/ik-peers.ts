@@ -37,7 +37,9 @@ export function makeTargets(n: number, count: number, seed = 42, frac = 0.7): Ve
   const rand = seededRandom(seed + n);
   const out: Vec3[] = [];
   while (out.length < count) {
-    const x = 2 * rand() - 1, y = 2 * rand() - 1, z = 2 * rand() - 1;
+    const x = 2 * rand() - 1,
+      y = 2 * rand() - 1,
+      z = 2 * rand() - 1;
     const l = Math.hypot(x, y, z);
     if (l < 0.1 || l > 1) continue;
     const r = n * (0.05 + (frac - 0.05) * rand());
@@ -79,7 +81,11 @@ export function oursRunner(kind: 'lm' | 'ccd', n: number, options: Record<string
         entry.reset(state, theta0);
         solve(entry.solver, problem, theta0, options, state);
         if (into) {
-          into.errors[i] = Math.hypot(state.f[0] - eff.target[0], state.f[1] - eff.target[1], state.f[2] - eff.target[2]);
+          into.errors[i] = Math.hypot(
+            state.f[0] - eff.target[0],
+            state.f[1] - eff.target[1],
+            state.f[2] - eff.target[2],
+          );
           into.iterations[i] = state.iteration;
         }
       }
@@ -88,12 +94,18 @@ export function oursRunner(kind: 'lm' | 'ccd', n: number, options: Record<string
 }
 
 /** three.js's CCDIKSolver: bones 0…n−1 turn, bone n is the tip (effector), bone n+1 the target. */
-export function threeRunner(n: number, iteration = 100): Runner & { sweepCounts(targets: readonly Vec3[], into: RunResult): void } {
+export function threeRunner(
+  n: number,
+  iteration = 100,
+): Runner & { sweepCounts(targets: readonly Vec3[], into: RunResult): void } {
   const bones: Bone[] = [];
   for (let i = 0; i <= n; i++) {
     const b = new Bone();
     b.name = `bone${i}`;
-    if (i > 0) { b.position.set(1, 0, 0); bones[i - 1].add(b); }
+    if (i > 0) {
+      b.position.set(1, 0, 0);
+      bones[i - 1].add(b);
+    }
     bones.push(b);
   }
   const target = new Bone();
@@ -122,7 +134,10 @@ export function threeRunner(n: number, iteration = 100): Runner & { sweepCounts(
       for (let i = 0; i < targets.length; i++) {
         start(targets[i]);
         solver.update();
-        if (into) { into.errors[i] = distance(targets[i]); into.iterations[i] = Number.NaN; }
+        if (into) {
+          into.errors[i] = distance(targets[i]);
+          into.iterations[i] = Number.NaN;
+        }
       }
     },
     /**
@@ -141,7 +156,11 @@ export function threeRunner(n: number, iteration = 100): Runner & { sweepCounts(
           let moved = false;
           for (let j = 0; j < n && !moved; j++) {
             const q = bones[j].quaternion;
-            moved = q.x !== before[4 * j] || q.y !== before[4 * j + 1] || q.z !== before[4 * j + 2] || q.w !== before[4 * j + 3];
+            moved =
+              q.x !== before[4 * j] ||
+              q.y !== before[4 * j + 1] ||
+              q.z !== before[4 * j + 2] ||
+              q.w !== before[4 * j + 3];
           }
           if (!moved) break;
         }
@@ -205,8 +224,12 @@ export function share(errors: Float64Array, tol: number): number {
 }
 
 export function mean(a: Float64Array): number {
-  let s = 0, k = 0;
-  for (const v of a) if (!Number.isNaN(v)) { s += v; k++; }
+  let s = 0,
+    k = 0;
+  for (const v of a)
+    if (!Number.isNaN(v)) {
+      s += v;
+      k++;
+    }
   return k ? s / k : Number.NaN;
 }
-

@@ -24,7 +24,15 @@ export async function bundleNative(entry: string): Promise<string> {
   const file = fileURLToPath(new URL(entry, import.meta.url));
   const outfile = join(outdir, `${basename(file).replace(/\.ts$/, '')}.mjs`);
   mkdirSync(outdir, { recursive: true });
-  await build({ entryPoints: [file], outfile, bundle: true, platform: 'node', format: 'esm', target: 'node20', packages: 'external', logLevel: 'error' });
+  await build({
+    entryPoints: [file],
+    outfile,
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    packages: 'external',
+    logLevel: 'error',
+  });
   return outfile;
 }
-

@@ -17,7 +17,15 @@ import { cpus, loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 import { serve } from '../scripts/serve.mjs';
 
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 // KINELAB_DIST=/tmp/my-build measures another build than dist/ (see tests/browser/helpers.ts).
 const DIST = process.env.KINELAB_DIST || 'dist';
 const site = await serve({ dir: DIST, base: '/kinelab/' });
@@ -32,13 +40,19 @@ const ms = (x) => `${x.toFixed(2)} ms`;
 async function firstView(route, readyFn) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const js = new Set();
-  page.on('response', (r) => { if (r.url().endsWith('.js')) js.add(new URL(r.url()).pathname.replace('/kinelab/', '')); });
+  page.on('response', (r) => {
+    if (r.url().endsWith('.js')) js.add(new URL(r.url()).pathname.replace('/kinelab/', ''));
+  });
   await page.goto(site.url + route);
   await page.waitForFunction(readyFn, undefined, { timeout: 30_000 });
-  const interactive = await page.evaluate(() => performance.getEntriesByName('kinelab:interactive')[0]?.startTime ?? null);
+  const interactive = await page.evaluate(
+    () => performance.getEntriesByName('kinelab:interactive')[0]?.startTime ?? null,
+  );
   const start = await page.evaluate(() => performance.getEntriesByName('kinelab:start')[0]?.startTime ?? null);
-  if (interactive) console.log(`  (${route}: main.ts ran at ${start?.toFixed(0)} ms, interactive at ${interactive.toFixed(0)} ms)`);
-  let gz = 0, raw = 0;
+  if (interactive)
+    console.log(`  (${route}: main.ts ran at ${start?.toFixed(0)} ms, interactive at ${interactive.toFixed(0)} ms)`);
+  let gz = 0,
+    raw = 0;
   for (const f of js) {
     const body = await readFile(join(DIST, f));
     raw += body.length;
@@ -49,21 +63,33 @@ async function firstView(route, readyFn) {
 }
 
 const home = await firstView('#/', () => document.querySelector('.home .card') !== null);
-console.log(`home: ${home.files.length} JS files, ${(home.gz / 1024).toFixed(1)} KB gzipped (${(home.raw / 1024).toFixed(0)} KB raw)`);
+console.log(
+  `home: ${home.files.length} JS files, ${(home.gz / 1024).toFixed(1)} KB gzipped (${(home.raw / 1024).toFixed(0)} KB raw)`,
+);
 const pgRuns = [];
 let pg;
 for (let i = 0; i < 3; i++) {
-  pg = await firstView('#/playground?chain=arm3&solver=lm', () => performance.getEntriesByName('kinelab:interactive').length > 0);
+  pg = await firstView(
+    '#/playground?chain=arm3&solver=lm',
+    () => performance.getEntriesByName('kinelab:interactive').length > 0,
+  );
   pgRuns.push(pg.interactive);
 }
-console.log(`playground: ${pg.files.length} JS files before interactive, ${(pg.gz / 1024).toFixed(1)} KB gzipped (${(pg.raw / 1024).toFixed(0)} KB raw)`);
+console.log(
+  `playground: ${pg.files.length} JS files before interactive, ${(pg.gz / 1024).toFixed(1)} KB gzipped (${(pg.raw / 1024).toFixed(0)} KB raw)`,
+);
 console.log(`playground interactive after: ${pgRuns.map((t) => ms(t)).join(', ')} (fresh page each time)`);
 
 // Dragging the 20-joint chain with LM.
 const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
 await page.goto(site.url + '#/playground?chain=chain20&solver=lm');
 await page.waitForFunction(() => window.kinelab?.playground);
-const probe = () => page.evaluate(() => { const p = window.kinelab.playground.probe(); delete p.distinctColours; return p; });
+const probe = () =>
+  page.evaluate(() => {
+    const p = window.kinelab.playground.probe();
+    delete p.distinctColours;
+    return p;
+  });
 const box = await page.locator('.viewport-canvas').boundingBox();
 let p = await probe();
 let start = null;
@@ -82,25 +108,38 @@ for (let i = 0; i < 120; i++) {
 await page.mouse.up();
 p = await probe();
 const frames = p.frameTimes.slice(before - p.frameTimes.length);
-const f = stat(frames), r = stat(renderTimes);
-console.log(`drag chain20 + LM: ${f.n} frames; JS in frame callbacks (solve + scene): median ${ms(f.median)}, p95 ${ms(f.p95)}, max ${ms(f.max)}`);
+const f = stat(frames),
+  r = stat(renderTimes);
+console.log(
+  `drag chain20 + LM: ${f.n} frames; JS in frame callbacks (solve + scene): median ${ms(f.median)}, p95 ${ms(f.p95)}, max ${ms(f.max)}`,
+);
 console.log(`                   renderer.render JS: median ${ms(r.median)}, p95 ${ms(r.p95)}, max ${ms(r.max)}`);
-console.log(`                   target now (${p.target.map((v) => v.toFixed(2)).join(', ')}), recorded solve: error ${p.error?.toExponential(2)}, ${p.status}`);
+console.log(
+  `                   target now (${p.target.map((v) => v.toFixed(2)).join(', ')}), recorded solve: error ${p.error?.toExponential(2)}, ${p.status}`,
+);
 
 // The analysis views: the longest long task that starts while the worker computes.
 const WATCH = () => {
   window.__tasks = [];
-  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+  new PerformanceObserver((l) => {
+    for (const e of l.getEntries()) window.__tasks.push([e.startTime, e.duration]);
+  }).observe({ type: 'longtask', buffered: true });
   // From the first view's 'computing' (or the race batch's 'running') to every one 'ready' ('done').
   new MutationObserver(() => {
     const els = [...document.querySelectorAll('.basin-side, .theta-space')];
     const race = document.querySelector('.race');
-    if (!window.__from && (els.some((x) => x.dataset.state === 'computing') || race?.dataset.batch === 'running')) window.__from = performance.now();
-    const ready = race ? race.dataset.batch === 'done' : els.length > 0 && els.every((x) => x.dataset.state === 'ready');
+    if (!window.__from && (els.some((x) => x.dataset.state === 'computing') || race?.dataset.batch === 'running'))
+      window.__from = performance.now();
+    const ready = race
+      ? race.dataset.batch === 'done'
+      : els.length > 0 && els.every((x) => x.dataset.state === 'ready');
     if (window.__from && !window.__to && ready) window.__to = performance.now();
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state', 'data-batch'] });
 };
-const longestInWindow = () => page2.evaluate(() => Math.max(0, ...window.__tasks.filter(([t]) => t >= window.__from && t <= window.__to).map(([, d]) => d)));
+const longestInWindow = () =>
+  page2.evaluate(() =>
+    Math.max(0, ...window.__tasks.filter(([t]) => t >= window.__from && t <= window.__to).map(([, d]) => d)),
+  );
 let page2;
 async function analysisRun(route, viewport, start) {
   page2 = await browser.newPage({ viewport });
@@ -108,7 +147,17 @@ async function analysisRun(route, viewport, start) {
   await page2.goto(site.url + route);
   if (start) await start(page2);
   // One evaluate the page resolves: waitForFunction would poll from here and add its own tasks to the window.
-  await page2.evaluate(() => new Promise((ok) => { const t = setInterval(() => { if (window.__to) { clearInterval(t); ok(); } }, 50); }));
+  await page2.evaluate(
+    () =>
+      new Promise((ok) => {
+        const t = setInterval(() => {
+          if (window.__to) {
+            clearInterval(t);
+            ok();
+          }
+        }, 50);
+      }),
+  );
   // Let the task that drew the result end, so it is observed too.
   await page2.waitForTimeout(300);
   const longest = await longestInWindow();
@@ -128,10 +177,15 @@ const views = [
   ['race batch, 300 targets × 4', '#/race', raceStart],
 ];
 for (const [name, route, start] of views) {
-  for (const viewport of [{ width: 1280, height: 800 }, { width: 1920, height: 1080 }]) {
+  for (const viewport of [
+    { width: 1280, height: 800 },
+    { width: 1920, height: 1080 },
+  ]) {
     const runs = [];
     for (let i = 0; i < 3; i++) runs.push({ ...(await analysisRun(route, viewport, start)), load: loadavg()[0] });
-    console.log(`${name} at ${viewport.width}×${viewport.height}: longest main-thread task while computing ${runs.map((r) => `${r.longest.toFixed(0)} ms`).join(', ')} (window ${runs.map((r) => r.span.toFixed(0)).join(', ')} ms; load ${runs.map((r) => r.load.toFixed(1)).join(', ')} on ${cpus().length} cores)`);
+    console.log(
+      `${name} at ${viewport.width}×${viewport.height}: longest main-thread task while computing ${runs.map((r) => `${r.longest.toFixed(0)} ms`).join(', ')} (window ${runs.map((r) => r.span.toFixed(0)).join(', ')} ms; load ${runs.map((r) => r.load.toFixed(1)).join(', ')} on ${cpus().length} cores)`,
+    );
   }
 }
 await browser.close();

@@ -27,24 +27,56 @@ process.on('exit', () => rmSync(dir, { recursive: true, force: true }));
 
 // The chain as BVH: bone0 … bone9, each three rotation channels, then an End Site (bone9_end).
 const specs: BvhJointSpec[] = [];
-for (let i = 0; i < BONES; i++) specs.push({ name: `bone${i}`, parent: i - 1, offset: [i === 0 ? 0 : 1, 0, 0], channels: ['Xrotation', 'Yrotation', 'Zrotation'] });
+for (let i = 0; i < BONES; i++)
+  specs.push({
+    name: `bone${i}`,
+    parent: i - 1,
+    offset: [i === 0 ? 0 : 1, 0, 0],
+    channels: ['Xrotation', 'Yrotation', 'Zrotation'],
+  });
 specs.push({ parent: BONES - 1, offset: [1, 0, 0], endSite: true });
 const bvh = join(dir, 'chain.bvh');
 writeFileSync(bvh, writeBvh(makeClip(specs, new Float64Array(3 * BONES), 1, 1 / 30)));
 const csv = join(dir, 'targets.csv');
-writeFileSync(csv, makeTargets(BONES, COUNT, 7).map((t) => t.join(',')).join('\n') + '\n');
+writeFileSync(
+  csv,
+  makeTargets(BONES, COUNT, 7)
+    .map((t) => t.join(','))
+    .join('\n') + '\n',
+);
 
-interface Run { readonly name: string; readonly file: string; readonly args: string[]; best: number; lines: number; within: number }
+interface Run {
+  readonly name: string;
+  readonly file: string;
+  readonly args: string[];
+  best: number;
+  lines: number;
+  within: number;
+}
 const kinelab = [join(root, 'bin/kinelab.mjs'), 'solve', bvh, '--effector', `bone${BONES - 1}_end`, '--targets', csv];
 const runs: Run[] = [
   { name: 'kinelab solve --targets (LM)', file: 'auto', args: kinelab, best: Infinity, lines: 0, within: 0 },
   { name: '  … --threads 1', file: 'one', args: [...kinelab, '--threads', '1'], best: Infinity, lines: 0, within: 0 },
-  { name: 'node + three CCDIKSolver', file: 'three', args: [join(root, 'bench/ccdik-targets.mjs'), String(BONES), csv], best: Infinity, lines: 0, within: 0 },
+  {
+    name: 'node + three CCDIKSolver',
+    file: 'three',
+    args: [join(root, 'bench/ccdik-targets.mjs'), String(BONES), csv],
+    best: Infinity,
+    lines: 0,
+    within: 0,
+  },
   // A yardstick, not a contestant: the same process with no IK at all (each line is the
   // start pose, its numbers mostly 0), i.e. start-up, the files, the setup per target and
   // 50,000 lines of the same keys. What is left of the 10× budget after it is what the
   // solves and their digits may take.
-  { name: '  … no IK (--max-iter 0)', file: 'zero', args: [...kinelab, '--threads', '1', '--max-iter', '0'], best: Infinity, lines: 0, within: 0 },
+  {
+    name: '  … no IK (--max-iter 0)',
+    file: 'zero',
+    args: [...kinelab, '--threads', '1', '--max-iter', '0'],
+    best: Infinity,
+    lines: 0,
+    within: 0,
+  },
 ];
 const outFile = (r: Run): string => join(dir, `${r.file}.jsonl`);
 
@@ -74,9 +106,17 @@ for (let round = 0; round < ROUNDS; round++) for (const r of runs) runOnce(r, ro
   const [auto, one, three, zero] = runs;
   // The threads change the time, never the text.
   const same = readFileSync(outFile(auto)).equals(readFileSync(outFile(one)));
-  const lines = ['', `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of ${ROUNDS}), ${availableParallelism()} cores, load average ${loadavg().map((x) => x.toFixed(2)).join(' ')}`, ''];
+  const lines = [
+    '',
+    `${COUNT} targets, ${BONES}-bone ball chain, whole processes (best of ${ROUNDS}), ${availableParallelism()} cores, load average ${loadavg()
+      .map((x) => x.toFixed(2))
+      .join(' ')}`,
+    '',
+  ];
   for (const r of runs) {
-    lines.push(`  ${r.name.padEnd(30)} ${(r.best / 1000).toFixed(2).padStart(7)} s   ${((r.best * 1000) / COUNT).toFixed(2).padStart(7)} µs/target   ${r.lines} lines, ${((100 * r.within) / r.lines).toFixed(1)} % within 1e-6`);
+    lines.push(
+      `  ${r.name.padEnd(30)} ${(r.best / 1000).toFixed(2).padStart(7)} s   ${((r.best * 1000) / COUNT).toFixed(2).padStart(7)} µs/target   ${r.lines} lines, ${((100 * r.within) / r.lines).toFixed(1)} % within 1e-6`,
+    );
   }
   const ratio = three.best / auto.best;
   lines.push(
@@ -94,5 +134,12 @@ for (let round = 0; round < ROUNDS; round++) for (const r of runs) runOnce(r, ro
 for (const r of runs) rmSync(outFile(r), { force: true });
 
 describe(`${COUNT} targets as a whole process`, () => {
-  for (const r of runs) bench(r.name, () => { spawnSync(process.execPath, r.args, { cwd: root, stdio: 'ignore' }); }, { iterations: 1, time: 0, warmupIterations: 0, warmupTime: 0 });
+  for (const r of runs)
+    bench(
+      r.name,
+      () => {
+        spawnSync(process.execPath, r.args, { cwd: root, stdio: 'ignore' });
+      },
+      { iterations: 1, time: 0, warmupIterations: 0, warmupTime: 0 },
+    );
 });

@@ -32,7 +32,9 @@ export async function buildCli({ quiet = false } = {}) {
     metafile: true,
     logLevel: quiet ? 'error' : 'warning',
     // Bundled CommonJS may call require; ESM output has none of its own.
-    banner: { js: "import { createRequire as __kinelabCreateRequire } from 'node:module'; const require = __kinelabCreateRequire(import.meta.url);" },
+    banner: {
+      js: "import { createRequire as __kinelabCreateRequire } from 'node:module'; const require = __kinelabCreateRequire(import.meta.url);",
+    },
   });
   // The project's own files that went into the bundle: bin/kinelab.mjs compares their
   // times with the bundle's, so an edit to the page does not rebuild the CLI.
@@ -57,7 +59,12 @@ function linkOwnBin() {
   const link = join(dir, 'kinelab');
   if (!existsSync(join(root, 'node_modules'))) return;
   mkdirSync(dir, { recursive: true });
-  try { lstatSync(link); return; } catch { /* not there yet */ }
+  try {
+    lstatSync(link);
+    return;
+  } catch {
+    /* not there yet */
+  }
   symlinkSync('../../bin/kinelab.mjs', link);
 }
 

@@ -12,7 +12,11 @@ const out = join(root, 'lessons/schema.json');
 
 const result = await build({
   entryPoints: [join(root, 'src/lessons/json-schema.ts')],
-  bundle: true, platform: 'node', format: 'esm', write: false, logLevel: 'error',
+  bundle: true,
+  platform: 'node',
+  format: 'esm',
+  write: false,
+  logLevel: 'error',
 });
 const code = result.outputFiles[0].text;
 const { lessonJsonSchemaText } = await import(`data:text/javascript;base64,${Buffer.from(code).toString('base64')}`);
@@ -20,7 +24,11 @@ const text = lessonJsonSchemaText();
 
 if (process.argv.includes('--check')) {
   let current = '';
-  try { current = readFileSync(out, 'utf8'); } catch { /* missing counts as stale */ }
+  try {
+    current = readFileSync(out, 'utf8');
+  } catch {
+    /* missing counts as stale */
+  }
   if (current !== text) {
     process.stderr.write('lessons/schema.json is out of date: run node scripts/lesson-schema.mjs\n');
     process.exit(1);

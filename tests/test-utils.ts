@@ -24,23 +24,34 @@ function fmt(a: ArrayLike<number>): string {
 expect.extend({
   toBeCloseToArray(received: ArrayLike<number>, expected: ArrayLike<number>, tol: number) {
     if (received.length !== expected.length) {
-      return { pass: false, message: () => `expected length ${expected.length}, got ${received.length}: ${fmt(received)}` };
+      return {
+        pass: false,
+        message: () => `expected length ${expected.length}, got ${received.length}: ${fmt(received)}`,
+      };
     }
-    let worst = -1, worstErr = 0;
+    let worst = -1,
+      worstErr = 0;
     for (let i = 0; i < expected.length; i++) {
       const e = Math.abs(received[i] - expected[i]);
-      if (!(e <= tol) && (worst < 0 || !(e <= worstErr))) { worst = i; worstErr = e; }
+      if (!(e <= tol) && (worst < 0 || !(e <= worstErr))) {
+        worst = i;
+        worstErr = e;
+      }
     }
     return {
       pass: worst < 0,
-      message: () => worst < 0
-        ? `expected ${fmt(received)} not to be within ${tol} of ${fmt(expected)}`
-        : `entry ${worst}: ${received[worst]} vs ${expected[worst]} (|Δ| = ${worstErr.toExponential(3)} > ${tol})\n  received ${fmt(received)}\n  expected ${fmt(expected)}`,
+      message: () =>
+        worst < 0
+          ? `expected ${fmt(received)} not to be within ${tol} of ${fmt(expected)}`
+          : `entry ${worst}: ${received[worst]} vs ${expected[worst]} (|Δ| = ${worstErr.toExponential(3)} > ${tol})\n  received ${fmt(received)}\n  expected ${fmt(expected)}`,
     };
   },
   toBeSameRotation(received: ArrayLike<number>, expected: ArrayLike<number>, tol: number) {
     if (received.length !== 4 || expected.length !== 4) {
-      return { pass: false, message: () => `expected two quaternions, got lengths ${received.length} and ${expected.length}` };
+      return {
+        pass: false,
+        message: () => `expected two quaternions, got lengths ${received.length} and ${expected.length}`,
+      };
     }
     let dot = 0;
     for (let i = 0; i < 4; i++) dot += received[i] * expected[i];
@@ -49,7 +60,8 @@ expect.extend({
     for (let i = 0; i < 4; i++) err = Math.max(err, Math.abs(received[i] - s * expected[i]));
     return {
       pass: err <= tol,
-      message: () => `expected rotation ${fmt(received)} to equal ${fmt(expected)} up to sign (max |Δ| = ${err.toExponential(3)}, tol ${tol})`,
+      message: () =>
+        `expected rotation ${fmt(received)} to equal ${fmt(expected)} up to sign (max |Δ| = ${err.toExponential(3)}, tol ${tol})`,
     };
   },
   toBeUnitQuaternion(received: ArrayLike<number>, tol: number) {
@@ -57,7 +69,8 @@ expect.extend({
     const err = Math.abs(len - 1);
     return {
       pass: err <= tol,
-      message: () => `expected ${fmt(received)} to be a unit quaternion (‖q‖ = ${len}, |‖q‖ − 1| = ${err.toExponential(3)}, tol ${tol})`,
+      message: () =>
+        `expected ${fmt(received)} to be a unit quaternion (‖q‖ = ${len}, |‖q‖ − 1| = ${err.toExponential(3)}, tol ${tol})`,
     };
   },
 });
@@ -78,12 +91,15 @@ export function checkOutParam(
   tol = 0,
 ): void {
   const call = fn as (out: NumArray, ...inputs: unknown[]) => unknown;
-  const copies = inputs.map((a) => (ArrayBuffer.isView(a) || Array.isArray(a) ? Array.from(a as ArrayLike<number>) : a));
+  const copies = inputs.map((a) =>
+    ArrayBuffer.isView(a) || Array.isArray(a) ? Array.from(a as ArrayLike<number>) : a,
+  );
   const out = makeOut();
   const ret = call(out, ...inputs);
   expect(ret, `${fn.name} returns out`).toBe(out);
   inputs.forEach((a, i) => {
-    if (ArrayBuffer.isView(a) || Array.isArray(a)) expect(Array.from(a as ArrayLike<number>), `${fn.name} leaves input ${i} untouched`).toEqual(copies[i]);
+    if (ArrayBuffer.isView(a) || Array.isArray(a))
+      expect(Array.from(a as ArrayLike<number>), `${fn.name} leaves input ${i} untouched`).toEqual(copies[i]);
   });
   for (const i of aliases) {
     const src = inputs[i] as ArrayLike<number>;

@@ -39,10 +39,18 @@ export interface BasinMap extends Grid {
 export type ResetFn = (state: any, theta0: ArrayLike<number>) => SolverState;
 
 export function basinJob<O extends CommonOptions>(
-  problem: Problem, solver: Solver<O, SolverState>, spec: GridSpec = {}, options?: O, reset?: ResetFn,
+  problem: Problem,
+  solver: Solver<O, SolverState>,
+  spec: GridSpec = {},
+  options?: O,
+  reset?: ResetFn,
 ): Job<BasinMap> {
   const grid = resolveGrid(problem, { resolution: 100, ...spec });
-  const { nx, ny, dofs: [a, b] } = grid;
+  const {
+    nx,
+    ny,
+    dofs: [a, b],
+  } = grid;
   const total = nx * ny;
   checkJobWork(total, solver.defaults(options).maxIterations ?? 100, `basin (${nx} × ${ny} starts)`);
   const iterations = new Int32Array(total);
@@ -53,7 +61,8 @@ export function basinJob<O extends CommonOptions>(
   let maxIterations = 0;
   let state: SolverState | null = null;
   const unit = (k: number) => {
-    const i = k % nx, j = (k - i) / nx;
+    const i = k % nx,
+      j = (k - i) / nx;
     theta0[a] = gridX(grid, i);
     theta0[b] = gridY(grid, j);
     if (reset) state = state ? reset(state, theta0) : solver.init(problem, theta0, options);
@@ -66,8 +75,14 @@ export function basinJob<O extends CommonOptions>(
     if (r.status === 'converged' && r.iterations > maxIterations) maxIterations = r.iterations;
   };
   return unitJob('basinJob', total, unit, () => ({
-    ...grid, solver: solver.kind, iterations, status, error, counts,
-    successRate: counts.converged / total, maxIterations,
+    ...grid,
+    solver: solver.kind,
+    iterations,
+    status,
+    error,
+    counts,
+    successRate: counts.converged / total,
+    maxIterations,
   }));
 }
 

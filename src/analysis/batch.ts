@@ -62,7 +62,12 @@ export interface BatchResult {
 }
 
 /** count reachable targets for the problem: f(θ) at uniform random poses of the moving DOFs. */
-export function randomReachableTargets(problem: Problem, count: number, seed: number, theta0?: ArrayLike<number>): Float64Array {
+export function randomReachableTargets(
+  problem: Problem,
+  count: number,
+  seed: number,
+  theta0?: ArrayLike<number>,
+): Float64Array {
   const obj = createObjective(problem, theta0);
   const rand = mulberry32(seed);
   const theta = new Float64Array(problem.skeleton.dofCount);
@@ -95,11 +100,16 @@ function histogram(values: number[], top: number, bins: number): Histogram {
 /** Most histogram bins: a histogram wider than a plot has pixels says nothing more. */
 export const MAX_BINS = 1000;
 
-export function batchJob(problem: Problem, contestants: readonly RaceContestant[], spec: BatchSpec = {}): Job<BatchResult> {
+export function batchJob(
+  problem: Problem,
+  contestants: readonly RaceContestant[],
+  spec: BatchSpec = {},
+): Job<BatchResult> {
   const count = spec.count ?? 200;
   const seed = spec.seed ?? 1;
   const bins = spec.bins ?? 20;
-  if (!Number.isInteger(count) || count < 1 || count > 1_000_000) throw new AnalysisError(`batch.count: ${count} must be an integer in [1, 1000000]`);
+  if (!Number.isInteger(count) || count < 1 || count > 1_000_000)
+    throw new AnalysisError(`batch.count: ${count} must be an integer in [1, 1000000]`);
   if (!Number.isInteger(bins) || bins < 1 || bins > MAX_BINS) {
     throw new AnalysisError(`batch.bins: ${bins} must be an integer in [1, ${MAX_BINS}]`);
   }
@@ -108,24 +118,35 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
   checkJobWork(count * contestants.length, longest, `batch (${count} targets × ${contestants.length} solvers)`);
   const theta0 = new Float64Array(problem.skeleton.dofCount);
   if (spec.theta0) {
-    if (spec.theta0.length !== theta0.length) throw new AnalysisError(`batch.theta0: expected ${theta0.length} values, got ${spec.theta0.length}`);
+    if (spec.theta0.length !== theta0.length)
+      throw new AnalysisError(`batch.theta0: expected ${theta0.length} values, got ${spec.theta0.length}`);
     theta0.set(Array.from(spec.theta0));
   }
   const targets = randomReachableTargets(problem, count, seed, theta0);
   // A private copy of the problem whose targets this job moves; the caller's stays as it was.
-  const local: Problem = { ...problem, effectors: problem.effectors.map((e) => ({ ...e, target: [e.target[0], e.target[1], e.target[2]] })) };
+  const local: Problem = {
+    ...problem,
+    effectors: problem.effectors.map((e) => ({ ...e, target: [e.target[0], e.target[1], e.target[2]] })),
+  };
   const per = contestants.map((c) => ({
-    kind: c.solver.kind, iterations: new Int32Array(count), errors: new Float64Array(count), status: new Array<SolveStatus>(count), counts: emptyStatusCounts(),
+    kind: c.solver.kind,
+    iterations: new Int32Array(count),
+    errors: new Float64Array(count),
+    status: new Array<SolveStatus>(count),
+    counts: emptyStatusCounts(),
   }));
   const total = count * contestants.length;
   const states: (SolverState | null)[] = contestants.map(() => null);
   const unit = (k: number) => {
     // Target-major order: every contestant solves target t before target t+1.
-    const s = k % contestants.length, t = (k - s) / contestants.length;
+    const s = k % contestants.length,
+      t = (k - s) / contestants.length;
     if (s === 0) {
       local.effectors.forEach((e, i) => {
         const o = t * problem.m + 3 * i;
-        e.target[0] = targets[o]; e.target[1] = targets[o + 1]; e.target[2] = targets[o + 2];
+        e.target[0] = targets[o];
+        e.target[1] = targets[o + 1];
+        e.target[2] = targets[o + 2];
       });
     }
     const c = contestants[s];
@@ -143,11 +164,19 @@ export function batchJob(problem: Problem, contestants: readonly RaceContestant[
     const top = Math.max(1, ...contestants.map((c) => c.solver.defaults(c.options).maxIterations ?? 100));
     const solvers = per.map((p): BatchSolverStats => {
       const converged: number[] = [];
-      p.status.forEach((st, t) => { if (st === 'converged') converged.push(p.iterations[t]); });
+      p.status.forEach((st, t) => {
+        if (st === 'converged') converged.push(p.iterations[t]);
+      });
       const mean = converged.length ? converged.reduce((x, y) => x + y, 0) / converged.length : 0;
       return {
-        kind: p.kind, statusCounts: p.counts, successRate: p.counts.converged / count,
-        iterations: p.iterations, errors: p.errors, status: p.status, histogram: histogram(converged, top, bins), meanIterations: mean,
+        kind: p.kind,
+        statusCounts: p.counts,
+        successRate: p.counts.converged / count,
+        iterations: p.iterations,
+        errors: p.errors,
+        status: p.status,
+        histogram: histogram(converged, top, bins),
+        meanIterations: mean,
       };
     });
     return { count, seed, targets, solvers };

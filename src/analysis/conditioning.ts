@@ -58,15 +58,27 @@ export interface Ellipsoid {
  * Taking σ from the SVD rather than √eig(J_e J_eᵀ) keeps a flat direction at radius 0
  * instead of √(rounding) ≈ 1e−9.
  */
-export function manipulabilityEllipsoid(J: ArrayLike<number>, rows: number, cols: number, effector = 0, centre: ArrayLike<number> = [0, 0, 0]): Ellipsoid {
-  if (J.length !== rows * cols) throw new Error(`manipulabilityEllipsoid: a ${rows} × ${cols} J needs ${rows * cols} entries, got ${J.length}`);
-  if (!Number.isInteger(effector) || effector < 0 || 3 * effector + 3 > rows) throw new Error(`manipulabilityEllipsoid: no effector ${effector} in a J with ${rows} rows`);
+export function manipulabilityEllipsoid(
+  J: ArrayLike<number>,
+  rows: number,
+  cols: number,
+  effector = 0,
+  centre: ArrayLike<number> = [0, 0, 0],
+): Ellipsoid {
+  if (J.length !== rows * cols)
+    throw new Error(`manipulabilityEllipsoid: a ${rows} × ${cols} J needs ${rows * cols} entries, got ${J.length}`);
+  if (!Number.isInteger(effector) || effector < 0 || 3 * effector + 3 > rows)
+    throw new Error(`manipulabilityEllipsoid: no effector ${effector} in a J with ${rows} rows`);
   const Je = new Float64Array(3 * cols);
   for (let i = 0; i < 3 * cols; i++) Je[i] = J[3 * effector * cols + i];
   const { sigma, U } = sortedSvd(Je, 3, cols);
   const k = sigma.length;
   const radii = [0, 0, 0] as [number, number, number];
-  const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as Ellipsoid['axes'];
+  const axes = [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ] as Ellipsoid['axes'];
   for (let q = 0; q < k; q++) {
     radii[q] = sigma[q];
     for (let r = 0; r < 3; r++) axes[q][r] = U[r * k + q];
@@ -112,8 +124,13 @@ export function conditioningAt(problem: Problem, theta: ArrayLike<number>): Pose
   evaluateError(obj, theta);
   const J = new Float64Array(problem.m * problem.n);
   geometricJacobian(createGeometricJacobian(problem), obj.ev, theta, obj.f, J);
-  const ellipsoids = problem.effectors.map((_, e) => manipulabilityEllipsoid(J, problem.m, problem.n, e, obj.f.subarray(3 * e, 3 * e + 3)));
+  const ellipsoids = problem.effectors.map((_, e) =>
+    manipulabilityEllipsoid(J, problem.m, problem.n, e, obj.f.subarray(3 * e, 3 * e + 3)),
+  );
   // One effector: J is J_e, whose SVD the ellipsoid has just taken; σ(J) are its first min(3, n) radii.
-  const c = problem.effectors.length === 1 ? conditioningOfSigma(ellipsoids[0].radii.slice(0, Math.min(3, problem.n))) : conditioning(J, problem.m, problem.n);
+  const c =
+    problem.effectors.length === 1
+      ? conditioningOfSigma(ellipsoids[0].radii.slice(0, Math.min(3, problem.n)))
+      : conditioning(J, problem.m, problem.n);
   return { ...c, J, rows: problem.m, cols: problem.n, ellipsoids };
 }

@@ -13,7 +13,8 @@ export function isoLevels(min: number, max: number, count: number): number[] {
   if (!(max > 0) || count < 1 || !Number.isFinite(max)) return [];
   const floor = Math.max(min, max * 1e-6, Number.MIN_VALUE);
   if (!(max > floor)) return [];
-  const l0 = Math.log(floor), l1 = Math.log(max);
+  const l0 = Math.log(floor),
+    l1 = Math.log(max);
   const out: number[] = [];
   // Interior levels only: the extreme values themselves bound no region.
   for (let k = 1; k <= count; k++) out.push(Math.exp(l0 + ((l1 - l0) * k) / (count + 1)));
@@ -30,32 +31,68 @@ function crossing(level: number, a: number, b: number): number {
  * as x0, y0, x1, y1 in grid coordinates. A saddle cell is resolved by its centre value
  * (the mean of its corners), the usual choice that keeps lines from crossing.
  */
-export function isoSegments(values: ArrayLike<number>, nx: number, ny: number, level: number, out: number[] = []): number[] {
+export function isoSegments(
+  values: ArrayLike<number>,
+  nx: number,
+  ny: number,
+  level: number,
+  out: number[] = [],
+): number[] {
   for (let j = 0; j + 1 < ny; j++) {
     for (let i = 0; i + 1 < nx; i++) {
-      const v0 = values[j * nx + i], v1 = values[j * nx + i + 1];
-      const v2 = values[(j + 1) * nx + i + 1], v3 = values[(j + 1) * nx + i];
+      const v0 = values[j * nx + i],
+        v1 = values[j * nx + i + 1];
+      const v2 = values[(j + 1) * nx + i + 1],
+        v3 = values[(j + 1) * nx + i];
       // Corner bits: 0 = (i, j), 1 = (i+1, j), 2 = (i+1, j+1), 3 = (i, j+1).
       const c = (v0 > level ? 1 : 0) | (v1 > level ? 2 : 0) | (v2 > level ? 4 : 0) | (v3 > level ? 8 : 0);
       if (c === 0 || c === 15) continue;
       // Crossing points on the four edges: bottom (0–1), right (1–2), top (3–2), left (0–3).
       // (Computed only for cells the level crosses: most cells are skipped above.)
-      const bx = i + crossing(level, v0, v1), by = j;
-      const rx = i + 1, ry = j + crossing(level, v1, v2);
-      const tx = i + crossing(level, v3, v2), ty = j + 1;
-      const lx = i, ly = j + crossing(level, v0, v3);
+      const bx = i + crossing(level, v0, v1),
+        by = j;
+      const rx = i + 1,
+        ry = j + crossing(level, v1, v2);
+      const tx = i + crossing(level, v3, v2),
+        ty = j + 1;
+      const lx = i,
+        ly = j + crossing(level, v0, v3);
       switch (c) {
-        case 1: case 14: out.push(lx, ly, bx, by); break;
-        case 2: case 13: out.push(bx, by, rx, ry); break;
-        case 3: case 12: out.push(lx, ly, rx, ry); break;
-        case 4: case 11: out.push(rx, ry, tx, ty); break;
-        case 6: case 9: out.push(bx, by, tx, ty); break;
-        case 7: case 8: out.push(lx, ly, tx, ty); break;
-        case 5: case 10: {
+        case 1:
+        case 14:
+          out.push(lx, ly, bx, by);
+          break;
+        case 2:
+        case 13:
+          out.push(bx, by, rx, ry);
+          break;
+        case 3:
+        case 12:
+          out.push(lx, ly, rx, ry);
+          break;
+        case 4:
+        case 11:
+          out.push(rx, ry, tx, ty);
+          break;
+        case 6:
+        case 9:
+          out.push(bx, by, tx, ty);
+          break;
+        case 7:
+        case 8:
+          out.push(lx, ly, tx, ty);
+          break;
+        case 5:
+        case 10: {
           const centre = 0.25 * (v0 + v1 + v2 + v3) > level;
           // c = 5: corners 0 and 2 above. With the centre above they connect through it.
-          if ((c === 5) === centre) { out.push(lx, ly, tx, ty); out.push(bx, by, rx, ry); }
-          else { out.push(lx, ly, bx, by); out.push(rx, ry, tx, ty); }
+          if ((c === 5) === centre) {
+            out.push(lx, ly, tx, ty);
+            out.push(bx, by, rx, ry);
+          } else {
+            out.push(lx, ly, bx, by);
+            out.push(rx, ry, tx, ty);
+          }
           break;
         }
       }
@@ -75,6 +112,9 @@ const fmt = (v: number) => String(Math.round(v * 100) / 100);
 export function segmentsPathData(segments: ArrayLike<number>, ny: number): string {
   const top = ny - 1;
   const out: string[] = [];
-  for (let s = 0; s + 3 < segments.length; s += 4) out.push(`M${fmt(segments[s])} ${fmt(top - segments[s + 1])}L${fmt(segments[s + 2])} ${fmt(top - segments[s + 3])}`);
+  for (let s = 0; s + 3 < segments.length; s += 4)
+    out.push(
+      `M${fmt(segments[s])} ${fmt(top - segments[s + 1])}L${fmt(segments[s + 2])} ${fmt(top - segments[s + 3])}`,
+    );
   return out.join('');
 }

@@ -42,7 +42,8 @@ export function countEvaluations(trace: Pick<Trace, 'events'>): EvaluationCounts
   const fromEvents = n > 0 && events.every((e) => isCount(e.functionEvaluations) && isCount(e.jacobianEvaluations));
   const withLineSearch = new Set<number>();
   for (const e of events) if (e.type === 'line-search') withLineSearch.add(e.iteration);
-  let f = 0, j = 0;
+  let f = 0,
+    j = 0;
   let lmNeedsJ = true;
   for (let k = 0; k < n; k++) {
     const e: TraceEvent = events[k];
@@ -53,19 +54,34 @@ export function countEvaluations(trace: Pick<Trace, 'events'>): EvaluationCounts
       j = Math.max(j, e.jacobianEvaluations ?? 0);
     } else {
       switch (e.type) {
-        case 'start': f += 1; break;
-        case 'ccd-joint': f += 1; break;
-        case 'gd-iteration': j += 1; if (!withLineSearch.has(e.iteration)) f += 1; break;
-        case 'line-search': f += 1; break;
-        case 'gn-iteration': j += 1; f += 1; break;
+        case 'start':
+          f += 1;
+          break;
+        case 'ccd-joint':
+          f += 1;
+          break;
+        case 'gd-iteration':
+          j += 1;
+          if (!withLineSearch.has(e.iteration)) f += 1;
+          break;
+        case 'line-search':
+          f += 1;
+          break;
+        case 'gn-iteration':
+          j += 1;
+          f += 1;
+          break;
         case 'lm-trial':
           f += 1;
           if (lmNeedsJ) j += 1;
           // A rejected trial keeps θ, so the next trial reuses this J.
           lmNeedsJ = e.accepted !== false;
           break;
-        case 'two-joint-phase': f += 1; break;
-        default: break;
+        case 'two-joint-phase':
+          f += 1;
+          break;
+        default:
+          break;
       }
     }
     fe[k] = f;

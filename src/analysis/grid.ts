@@ -48,29 +48,39 @@ export function resolveGrid(problem: Problem, spec: GridSpec = {}): Grid {
   if (spec.dofs) {
     dofs = [spec.dofs[0], spec.dofs[1]];
   } else {
-    if (problem.n < 2) throw new AnalysisError(`grid: the problem has ${problem.n} moving DOF(s); a θ-space view needs two`);
+    if (problem.n < 2)
+      throw new AnalysisError(`grid: the problem has ${problem.n} moving DOF(s); a θ-space view needs two`);
     dofs = [problem.dofs[0], problem.dofs[1]];
   }
   for (const k of dofs) {
-    if (!Number.isInteger(k) || k < 0 || k >= skeleton.dofCount) throw new AnalysisError(`grid.dofs: no DOF with index ${k} (the skeleton has ${skeleton.dofCount})`);
+    if (!Number.isInteger(k) || k < 0 || k >= skeleton.dofCount)
+      throw new AnalysisError(`grid.dofs: no DOF with index ${k} (the skeleton has ${skeleton.dofCount})`);
   }
   if (dofs[0] === dofs[1]) throw new AnalysisError(`grid.dofs: the two DOFs must differ (both are ${dofs[0]})`);
   const ranges: [[number, number], [number, number]] = [defaultRange(problem, dofs[0]), defaultRange(problem, dofs[1])];
   if (spec.ranges) {
     for (let a = 0; a < 2; a++) {
       const [lo, hi] = spec.ranges[a];
-      if (!Number.isFinite(lo) || !Number.isFinite(hi) || !(hi > lo)) throw new AnalysisError(`grid.ranges[${a}]: [${lo}, ${hi}] is not an interval of finite numbers`);
+      if (!Number.isFinite(lo) || !Number.isFinite(hi) || !(hi > lo))
+        throw new AnalysisError(`grid.ranges[${a}]: [${lo}, ${hi}] is not an interval of finite numbers`);
       ranges[a] = [lo, hi];
     }
   }
   const res = spec.resolution ?? 200;
   const [nx, ny] = typeof res === 'number' ? [res, res] : [res[0], res[1]];
-  for (const [what, v] of [['nx', nx], ['ny', ny]] as const) {
-    if (!Number.isInteger(v) || v < 2 || v > MAX_RESOLUTION) throw new AnalysisError(`grid.resolution: ${what} = ${v} must be an integer in [2, ${MAX_RESOLUTION}]`);
+  for (const [what, v] of [
+    ['nx', nx],
+    ['ny', ny],
+  ] as const) {
+    if (!Number.isInteger(v) || v < 2 || v > MAX_RESOLUTION)
+      throw new AnalysisError(`grid.resolution: ${what} = ${v} must be an integer in [2, ${MAX_RESOLUTION}]`);
   }
   const theta = new Float64Array(skeleton.dofCount);
   if (spec.theta) {
-    if (spec.theta.length !== skeleton.dofCount) throw new AnalysisError(`grid.theta: expected ${skeleton.dofCount} values (one per DOF), got ${spec.theta.length}`);
+    if (spec.theta.length !== skeleton.dofCount)
+      throw new AnalysisError(
+        `grid.theta: expected ${skeleton.dofCount} values (one per DOF), got ${spec.theta.length}`,
+      );
     for (let k = 0; k < theta.length; k++) {
       const v = spec.theta[k];
       if (!Number.isFinite(v)) throw new AnalysisError(`grid.theta[${k}]: ${v} is not a finite number`);

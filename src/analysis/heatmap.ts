@@ -14,12 +14,25 @@ export const TABLE_LENGTH = 256 * 3;
  * entry round(255 t) of `table`. Image rows run top to bottom and θ_b grows upwards, so
  * grid row j is image row ny − 1 − j. A flat landscape is one colour, never NaN.
  */
-export function logHeatmap(out: Uint8ClampedArray, values: ArrayLike<number>, nx: number, ny: number, min: number, max: number, table: ArrayLike<number>): Uint8ClampedArray {
-  if (out.length !== 4 * nx * ny || values.length !== nx * ny) throw new Error(`logHeatmap: a ${nx} × ${ny} grid needs ${nx * ny} values and ${4 * nx * ny} bytes, got ${values.length} and ${out.length}`);
-  if (table.length !== TABLE_LENGTH) throw new Error(`logHeatmap: the colour table needs ${TABLE_LENGTH} entries (256 × RGB), got ${table.length}`);
+export function logHeatmap(
+  out: Uint8ClampedArray,
+  values: ArrayLike<number>,
+  nx: number,
+  ny: number,
+  min: number,
+  max: number,
+  table: ArrayLike<number>,
+): Uint8ClampedArray {
+  if (out.length !== 4 * nx * ny || values.length !== nx * ny)
+    throw new Error(
+      `logHeatmap: a ${nx} × ${ny} grid needs ${nx * ny} values and ${4 * nx * ny} bytes, got ${values.length} and ${out.length}`,
+    );
+  if (table.length !== TABLE_LENGTH)
+    throw new Error(`logHeatmap: the colour table needs ${TABLE_LENGTH} entries (256 × RGB), got ${table.length}`);
   // floor = max(F_max · 10⁻⁶, smallest double): an exact zero at the solution does not give −∞.
   const floor = Math.max(max * 1e-6, Number.MIN_VALUE);
-  const l0 = Math.log(Math.max(min, floor)), l1 = Math.log(Math.max(max, floor * 1.0001));
+  const l0 = Math.log(Math.max(min, floor)),
+    l1 = Math.log(Math.max(max, floor * 1.0001));
   const span = l1 > l0 ? l1 - l0 : 0;
   for (let j = 0; j < ny; j++) {
     for (let i = 0; i < nx; i++) {
@@ -29,7 +42,10 @@ export function logHeatmap(out: Uint8ClampedArray, values: ArrayLike<number>, nx
       const t = span > 0 ? (v - l0) / span : 0;
       const c = 3 * Math.max(0, Math.min(255, Math.round(t * 255)));
       const o = 4 * ((ny - 1 - j) * nx + i);
-      out[o] = table[c]; out[o + 1] = table[c + 1]; out[o + 2] = table[c + 2]; out[o + 3] = 255;
+      out[o] = table[c];
+      out[o + 1] = table[c + 1];
+      out[o + 2] = table[c + 2];
+      out[o + 3] = 255;
     }
   }
   return out;

@@ -24,7 +24,9 @@ export function unitJob<R>(name: string, total: number, unit: (k: number) => voi
   let done = 0;
   return {
     total,
-    get done() { return done; },
+    get done() {
+      return done;
+    },
     advance(units: number): boolean {
       const end = Math.min(total, done + Math.max(1, units));
       for (; done < end; done++) unit(done);
@@ -39,7 +41,9 @@ export function unitJob<R>(name: string, total: number, unit: (k: number) => voi
 
 /** Runs a job to the end in one call (tests, benchmarks, the CLI). */
 export function runJob<R>(job: Job<R>): R {
-  while (!job.advance(job.total - job.done || 1)) { /* each call does all that is left */ }
+  while (!job.advance(job.total - job.done || 1)) {
+    /* each call does all that is left */
+  }
   return job.result();
 }
 
@@ -58,7 +62,7 @@ export function checkJobWork(starts: number, maxIterations: number, what: string
   if (work > MAX_JOB_ITERATIONS) {
     throw new AnalysisError(
       `${what}: ${starts} solves × maxIterations ${maxIterations} = ${work} iterations, ` +
-      `more than MAX_JOB_ITERATIONS = ${MAX_JOB_ITERATIONS}; ask for fewer starts or iterations`,
+        `more than MAX_JOB_ITERATIONS = ${MAX_JOB_ITERATIONS}; ask for fewer starts or iterations`,
     );
   }
 }

@@ -55,15 +55,23 @@ export function landscapeJob(problem: Problem, spec: LandscapeSpec = {}): Job<La
   }
   const table = spec.colourTable === undefined ? null : Float64Array.from(spec.colourTable);
   if (table && (table.length !== TABLE_LENGTH || !table.every((v) => v >= 0 && v <= 255))) {
-    throw new AnalysisError(`landscape.colourTable: needs ${TABLE_LENGTH} numbers in [0, 255] (256 colours × RGB), got ${table.length}${table.length === TABLE_LENGTH ? ' with one outside [0, 255]' : ''}`);
+    throw new AnalysisError(
+      `landscape.colourTable: needs ${TABLE_LENGTH} numbers in [0, 255] (256 colours × RGB), got ${table.length}${table.length === TABLE_LENGTH ? ' with one outside [0, 255]' : ''}`,
+    );
   }
   const grid = resolveGrid(problem, spec);
   const obj = createObjective(problem, grid.theta);
-  const { nx, ny, dofs: [a, b] } = grid;
+  const {
+    nx,
+    ny,
+    dofs: [a, b],
+  } = grid;
   const values = new Float64Array(nx * ny);
   const theta = Float64Array.from(grid.theta);
   let row = 0;
-  let min = Infinity, max = -Infinity, argmin: [number, number] = [gridX(grid, 0), gridY(grid, 0)];
+  let min = Infinity,
+    max = -Infinity,
+    argmin: [number, number] = [gridX(grid, 0), gridY(grid, 0)];
   // Levels are known only once every value is (they span min … max); then one unit each.
   let levels: number[] | null = null;
   const iso: IsoLine[] = [];
@@ -75,7 +83,9 @@ export function landscapeJob(problem: Problem, spec: LandscapeSpec = {}): Job<La
   const finished = () => row >= ny && levels !== null && iso.length >= levels.length && (!table || rgba !== null);
   return {
     total,
-    get done() { return done(); },
+    get done() {
+      return done();
+    },
     advance(units: number): boolean {
       let left = Math.max(1, units);
       const end = Math.min(ny, row + left);
@@ -87,7 +97,10 @@ export function landscapeJob(problem: Problem, spec: LandscapeSpec = {}): Job<La
           // F(θ) = ½ ‖f(θ) − x̃‖²
           const F = evaluateObjective(obj, theta);
           values[row * nx + i] = F;
-          if (F < min) { min = F; argmin = [theta[a], theta[b]]; }
+          if (F < min) {
+            min = F;
+            argmin = [theta[a], theta[b]];
+          }
           if (F > max) max = F;
         }
       }
@@ -99,7 +112,8 @@ export function landscapeJob(problem: Problem, spec: LandscapeSpec = {}): Job<La
         const segments = Float64Array.from(isoSegments(values, nx, ny, level));
         iso.push({ level, segments, path: segmentsPathData(segments, ny) });
       }
-      if (table && !rgba && left > 0 && iso.length >= levels.length) rgba = logHeatmap(new Uint8ClampedArray(4 * nx * ny), values, nx, ny, min, max, table);
+      if (table && !rgba && left > 0 && iso.length >= levels.length)
+        rgba = logHeatmap(new Uint8ClampedArray(4 * nx * ny), values, nx, ny, min, max, table);
       return finished();
     },
     result(): Landscape {

@@ -52,7 +52,9 @@ export function raceEntry(trace: Trace): RaceEntry {
   const counts = countEvaluations(trace);
   const last = trace.events.length - 1;
   return {
-    kind: trace.solver, trace, counts,
+    kind: trace.solver,
+    trace,
+    counts,
     summary: {
       iterations: trace.iterations,
       functionEvaluations: counts.functionEvaluations[last],
@@ -70,7 +72,11 @@ export function runRace(problem: Problem, theta0: ArrayLike<number>, contestants
 
 /** The measure's value after each event of an entry (non-decreasing). */
 export function measureOf(entry: RaceEntry, measure: AlignMeasure): Int32Array {
-  return measure === 'iteration' ? entry.counts.iteration : measure === 'jacobian' ? entry.counts.jacobianEvaluations : entry.counts.functionEvaluations;
+  return measure === 'iteration'
+    ? entry.counts.iteration
+    : measure === 'jacobian'
+      ? entry.counts.jacobianEvaluations
+      : entry.counts.functionEvaluations;
 }
 
 /** The largest value of the measure over all entries: the scrubber runs 0 … extent. */
@@ -87,16 +93,26 @@ export function raceExtent(race: Race, measure: AlignMeasure): number {
 export function eventAt(entry: RaceEntry, measure: AlignMeasure, x: number): number {
   const m = measureOf(entry, measure);
   // Binary search for the last k with m[k] ≤ x.
-  let lo = 0, hi = m.length - 1, best = 0;
+  let lo = 0,
+    hi = m.length - 1,
+    best = 0;
   while (lo <= hi) {
     const mid = (lo + hi) >> 1;
-    if (m[mid] <= x) { best = mid; lo = mid + 1; } else hi = mid - 1;
+    if (m[mid] <= x) {
+      best = mid;
+      lo = mid + 1;
+    } else hi = mid - 1;
   }
   return best;
 }
 
 /** The event index of every entry at the shared position x. */
-export function raceCursor(race: Race, measure: AlignMeasure, x: number, out = new Int32Array(race.entries.length)): Int32Array {
+export function raceCursor(
+  race: Race,
+  measure: AlignMeasure,
+  x: number,
+  out = new Int32Array(race.entries.length),
+): Int32Array {
   race.entries.forEach((e, i) => (out[i] = eventAt(e, measure, x)));
   return out;
 }

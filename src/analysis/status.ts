@@ -1,7 +1,14 @@
 /** Solve statuses as small integer codes, for the typed arrays of the basin map and the batch. */
 import type { SolveStatus } from '../trace/trace';
 
-export const STATUS_CODES: readonly SolveStatus[] = ['converged', 'stalled', 'diverged', 'max-iterations', 'unreachable', 'running'];
+export const STATUS_CODES: readonly SolveStatus[] = [
+  'converged',
+  'stalled',
+  'diverged',
+  'max-iterations',
+  'unreachable',
+  'running',
+];
 
 export function statusCode(status: SolveStatus): number {
   const k = STATUS_CODES.indexOf(status);

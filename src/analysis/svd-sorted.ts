@@ -26,7 +26,8 @@ export interface Svd {
  * orthonormal set, so U and V stay orthonormal for any J.
  */
 export function sortedSvd(J: ArrayLike<number>, m: number, n: number): Svd {
-  if (!Number.isInteger(m) || !Number.isInteger(n) || m < 1 || n < 1) throw new Error(`sortedSvd: a matrix needs at least 1 × 1 entries, got ${m} × ${n}`);
+  if (!Number.isInteger(m) || !Number.isInteger(n) || m < 1 || n < 1)
+    throw new Error(`sortedSvd: a matrix needs at least 1 × 1 entries, got ${m} × ${n}`);
   if (J.length !== m * n) throw new Error(`sortedSvd: a ${m} × ${n} matrix needs ${m * n} entries, got ${J.length}`);
   let scale = 0;
   for (let i = 0; i < J.length; i++) scale = Math.max(scale, Math.abs(J[i]));
@@ -80,7 +81,10 @@ function completeOrthonormal(Q: Float64Array, rows: number, k: number, sigma: Fl
       }
       let len = 0;
       for (let r = 0; r < rows; r++) len += v[r] * v[r];
-      if (len > bestLen) { bestLen = len; best.set(v); }
+      if (len > bestLen) {
+        bestLen = len;
+        best.set(v);
+      }
     }
     const len = Math.sqrt(bestLen);
     for (let r = 0; r < rows; r++) Q[r * k + c] = best[r] / len;

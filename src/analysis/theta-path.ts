@@ -71,9 +71,14 @@ function trialOf(e: TraceEvent, ka: number, kb: number): [number, number] | null
  * @param dofs  the two DOFs of the plane, as indices into θ
  * @param columns  the moving DOFs (the problem's `dofs`: column c of J turns θ[columns[c]])
  */
-export function thetaPath(trace: Pick<Trace, 'events'>, dofs: readonly [number, number], columns: ArrayLike<number>): ThetaPath {
+export function thetaPath(
+  trace: Pick<Trace, 'events'>,
+  dofs: readonly [number, number],
+  columns: ArrayLike<number>,
+): ThetaPath {
   const [ka, kb] = dofs;
-  let ca = -1, cb = -1;
+  let ca = -1,
+    cb = -1;
   for (let c = 0; c < columns.length; c++) {
     if (columns[c] === ka) ca = c;
     if (columns[c] === kb) cb = c;
@@ -89,7 +94,8 @@ export function thetaPath(trace: Pick<Trace, 'events'>, dofs: readonly [number, 
     if (!dTheta) continue;
     const before = events[k - 1].theta;
     const centre: [number, number] = [before[ka] ?? 0, before[kb] ?? 0];
-    const da = ca >= 0 ? dTheta[ca] ?? 0 : 0, db = cb >= 0 ? dTheta[cb] ?? 0 : 0;
+    const da = ca >= 0 ? (dTheta[ca] ?? 0) : 0,
+      db = cb >= 0 ? (dTheta[cb] ?? 0) : 0;
     const Draw = numbers(e.D) ?? num(e.D);
     const circle = Draw === null || (typeof Draw === 'number' ? Draw === 1 : Draw.every((x) => x === 1));
     let mu = num(e.radius) ?? num(e.mu);
@@ -99,12 +105,21 @@ export function thetaPath(trace: Pick<Trace, 'events'>, dofs: readonly [number, 
       for (let c = 0; c < dTheta.length; c++) s += (dEntry(Draw, c) * dTheta[c]) ** 2;
       mu = Math.sqrt(s);
     }
-    const Da = dEntry(Draw, ca), Db = dEntry(Draw, cb);
+    const Da = dEntry(Draw, ca),
+      Db = dEntry(Draw, cb);
     // Semi-axis μ / D_k; a zero D_k (a column of J that is zero) leaves that direction unbounded.
     const radii: [number, number] = [Da > 0 ? mu / Da : Infinity, Db > 0 ? mu / Db : Infinity];
     trials.push({
-      event: k, iteration: e.iteration, centre, trial: trialOf(e, ka, kb) ?? [centre[0] + da, centre[1] + db], radii, circle, mu,
-      accepted: e.accepted !== false, rho: num(e.rho), lambda: num(e.lambda),
+      event: k,
+      iteration: e.iteration,
+      centre,
+      trial: trialOf(e, ka, kb) ?? [centre[0] + da, centre[1] + db],
+      radii,
+      circle,
+      mu,
+      accepted: e.accepted !== false,
+      rho: num(e.rho),
+      lambda: num(e.lambda),
     });
   }
   return { points, trials };

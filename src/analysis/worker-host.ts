@@ -11,14 +11,28 @@ import { batchJob } from './batch';
 import type { Job } from './job';
 import { landscapeJob } from './landscape';
 import type { RaceContestant } from './race';
-import { SLICE_MS, transferables, type AnalysisRequest, type AnalysisResponse, type JobRequest } from './worker-protocol';
+import {
+  SLICE_MS,
+  transferables,
+  type AnalysisRequest,
+  type AnalysisResponse,
+  type JobRequest,
+} from './worker-protocol';
 
 /** A solver by kind, with its reset when it has one (the registry's SolverEntry has this shape). */
-// eslint-disable-next-line @typescript-eslint/no-explicit-any
-export type SolverResolver = (kind: SolverKind) => { readonly solver: Solver<any, SolverState>; readonly reset?: ResetFn };
+export type SolverResolver = (kind: SolverKind) => {
+  // The registry holds solvers of different option types; each job passes its own options.
+  // eslint-disable-next-line @typescript-eslint/no-explicit-any
+  readonly solver: Solver<any, SolverState>;
+  readonly reset?: ResetFn;
+};
 export type Post = (message: AnalysisResponse, transfer?: ArrayBuffer[]) => void;
 
-interface Running { readonly id: number; readonly job: Job<unknown>; readonly started: number }
+interface Running {
+  readonly id: number;
+  readonly job: Job<unknown>;
+  readonly started: number;
+}
 
 /**
  * Runs `cb` after pending messages: mostly on a MessageChannel tick (no 4 ms timer
@@ -34,13 +48,20 @@ function defaultYield(): (cb: () => void) => void {
   (ch.port1 as unknown as { unref?: () => void }).unref?.();
   let n = 0;
   return (cb) => {
-    if (++n % 4 === 0) { setTimeout(cb, 0); return; }
+    if (++n % 4 === 0) {
+      setTimeout(cb, 0);
+      return;
+    }
     queue.push(cb);
     ch.port2.postMessage(0);
   };
 }
 
-export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, later = defaultYield()): (request: AnalysisRequest) => void {
+export function createAnalysisHost(
+  post: Post,
+  resolveSolver: SolverResolver,
+  later = defaultYield(),
+): (request: AnalysisRequest) => void {
   const queue: JobRequest[] = [];
   let running: Running | null = null;
   const cancelled = new Set<number>();
@@ -48,7 +69,8 @@ export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, la
 
   const makeJob = (r: JobRequest): Job<unknown> => {
     switch (r.type) {
-      case 'landscape': return landscapeJob(r.problem, r.grid);
+      case 'landscape':
+        return landscapeJob(r.problem, r.grid);
       case 'basin': {
         const e = resolveSolver(r.solver.kind);
         return basinJob(r.problem, e.solver, r.grid, r.solver.options, e.reset);
@@ -63,7 +85,8 @@ export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, la
     }
   };
 
-  const fail = (id: number, e: unknown) => post({ type: 'error', id, message: e instanceof Error ? e.message : String(e) });
+  const fail = (id: number, e: unknown) =>
+    post({ type: 'error', id, message: e instanceof Error ? e.message : String(e) });
 
   const tick = () => {
     scheduled = false;
@@ -90,7 +113,8 @@ export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, la
       // Advance in small steps until the slice's time is used, so one slice stays near SLICE_MS
       // whatever a unit costs (a landscape row or one LM solve).
       const t0 = performance.now();
-      let step = 1, finished = false;
+      let step = 1,
+        finished = false;
       while (!finished && performance.now() - t0 < SLICE_MS) {
         const before = performance.now();
         finished = r.job.advance(step);
@@ -121,8 +145,13 @@ export function createAnalysisHost(post: Post, resolveSolver: SolverResolver, la
   return (request: AnalysisRequest) => {
     if (request.type === 'cancel') {
       const k = queue.findIndex((q) => q.id === request.id);
-      if (k >= 0) { queue.splice(k, 1); post({ type: 'cancelled', id: request.id }); }
-      else if (running?.id === request.id) { cancelled.add(request.id); schedule(); }
+      if (k >= 0) {
+        queue.splice(k, 1);
+        post({ type: 'cancelled', id: request.id });
+      } else if (running?.id === request.id) {
+        cancelled.add(request.id);
+        schedule();
+      }
       return;
     }
     queue.push(request);

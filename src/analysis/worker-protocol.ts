@@ -28,16 +28,30 @@ export interface ContestantSpec {
   readonly options?: CommonOptions & Record<string, unknown>;
 }
 
-export interface LandscapeRequest { readonly type: 'landscape'; readonly id: number; readonly problem: Problem; readonly grid: LandscapeSpec }
+export interface LandscapeRequest {
+  readonly type: 'landscape';
+  readonly id: number;
+  readonly problem: Problem;
+  readonly grid: LandscapeSpec;
+}
 export interface BasinRequest {
-  readonly type: 'basin'; readonly id: number; readonly problem: Problem; readonly grid: GridSpec;
+  readonly type: 'basin';
+  readonly id: number;
+  readonly problem: Problem;
+  readonly grid: GridSpec;
   readonly solver: ContestantSpec;
 }
 export interface BatchRequest {
-  readonly type: 'batch'; readonly id: number; readonly problem: Problem;
-  readonly solvers: readonly ContestantSpec[]; readonly batch: BatchSpec;
+  readonly type: 'batch';
+  readonly id: number;
+  readonly problem: Problem;
+  readonly solvers: readonly ContestantSpec[];
+  readonly batch: BatchSpec;
 }
-export interface CancelRequest { readonly type: 'cancel'; readonly id: number }
+export interface CancelRequest {
+  readonly type: 'cancel';
+  readonly id: number;
+}
 
 export type JobRequest = LandscapeRequest | BasinRequest | BatchRequest;
 export type AnalysisRequest = JobRequest | CancelRequest;
@@ -48,26 +62,52 @@ export interface ResultTypes {
   batch: BatchResult;
 }
 
-export interface ProgressMessage { readonly type: 'progress'; readonly id: number; readonly done: number; readonly total: number }
-export interface ResultMessage { readonly type: 'result'; readonly id: number; readonly result: ResultTypes[JobRequest['type']]; readonly ms: number }
-export interface ErrorMessage { readonly type: 'error'; readonly id: number; readonly message: string }
-export interface CancelledMessage { readonly type: 'cancelled'; readonly id: number }
+export interface ProgressMessage {
+  readonly type: 'progress';
+  readonly id: number;
+  readonly done: number;
+  readonly total: number;
+}
+export interface ResultMessage {
+  readonly type: 'result';
+  readonly id: number;
+  readonly result: ResultTypes[JobRequest['type']];
+  readonly ms: number;
+}
+export interface ErrorMessage {
+  readonly type: 'error';
+  readonly id: number;
+  readonly message: string;
+}
+export interface CancelledMessage {
+  readonly type: 'cancelled';
+  readonly id: number;
+}
 
 export type AnalysisResponse = ProgressMessage | ResultMessage | ErrorMessage | CancelledMessage;
 
 /** The typed arrays of a result, for the transfer list (moved, not copied). */
 export function transferables(result: ResultTypes[JobRequest['type']]): ArrayBuffer[] {
   const out: ArrayBuffer[] = [];
-  const add = (a: { buffer: ArrayBufferLike }) => { if (a.buffer instanceof ArrayBuffer && !out.includes(a.buffer)) out.push(a.buffer); };
+  const add = (a: { buffer: ArrayBufferLike }) => {
+    if (a.buffer instanceof ArrayBuffer && !out.includes(a.buffer)) out.push(a.buffer);
+  };
   if ('values' in result) {
     add(result.values);
     for (const line of result.iso) add(line.segments);
     if (result.rgba) add(result.rgba);
   }
-  if ('iterations' in result && 'status' in result && 'error' in result) { add(result.iterations); add(result.status); add(result.error); }
+  if ('iterations' in result && 'status' in result && 'error' in result) {
+    add(result.iterations);
+    add(result.status);
+    add(result.error);
+  }
   if ('targets' in result && 'solvers' in result) {
     add(result.targets);
-    for (const s of result.solvers) { add(s.iterations); add(s.errors); }
+    for (const s of result.solvers) {
+      add(s.iterations);
+      add(s.errors);
+    }
   }
   return out;
 }

@@ -30,7 +30,10 @@ export function startApp(root: HTMLElement): void {
   copy.title = 'Copy a link that reopens exactly this view';
   copy.addEventListener('click', () => {
     const url = location.href;
-    navigator.clipboard?.writeText(url).then(() => toast('Link copied: it reopens this exact view.'), () => toast(url));
+    navigator.clipboard?.writeText(url).then(
+      () => toast('Link copied: it reopens this exact view.'),
+      () => toast(url),
+    );
   });
   bar.append(brand, nav, el('div', 'spacer'), copy);
   const main = el('main', 'view');
@@ -42,7 +45,9 @@ export function startApp(root: HTMLElement): void {
   const ctxFor = (route: Route): ViewContext => ({
     root: main,
     route,
-    navigate: (hash) => { location.hash = hash; },
+    navigate: (hash) => {
+      location.hash = hash;
+    },
     replaceQuery: (query) => {
       const path = location.hash.replace(/^#/, '').split('?')[0] || '/';
       const qs = query.toString().replace(/%2C/gi, ',').replace(/%2F/gi, '/');
@@ -77,7 +82,10 @@ export function startApp(root: HTMLElement): void {
       const mod = await def.load();
       if (mine !== generation) return;
       const view = await mod.mount(ctxFor(route));
-      if (mine !== generation) { view.unmount(); return; }
+      if (mine !== generation) {
+        view.unmount();
+        return;
+      }
       current = { name: def.name, view };
     } catch (err) {
       if (mine !== generation) return;
@@ -102,7 +110,10 @@ export function startApp(root: HTMLElement): void {
     const def = findRoute(route.path);
     const fromSearch = search.has('bvh');
     if (def === motion && !fromSearch) return false;
-    if (!motion) { toast(`This build has no motion view to open ${bvh} in.`, 'error'); return false; }
+    if (!motion) {
+      toast(`This build has no motion view to open ${bvh} in.`, 'error');
+      return false;
+    }
     search.delete('bvh');
     const query = def === motion ? new URLSearchParams(route.query) : new URLSearchParams();
     query.delete('bvh');
@@ -110,7 +121,8 @@ export function startApp(root: HTMLElement): void {
     const qs = search.toString();
     const hash = formatRoute(['motion'], query);
     history.replaceState(history.state, '', `${location.pathname}${qs ? '?' + qs : ''}${hash}`);
-    if (def !== motion) toast(`Opened ${fileName(bvh)} in the Motion view: a ?bvh= link opens its file there from any view.`);
+    if (def !== motion)
+      toast(`Opened ${fileName(bvh)} in the Motion view: a ?bvh= link opens its file there from any view.`);
     // replaceState fires no hashchange: show the motion view now.
     void show();
     return true;
@@ -124,7 +136,11 @@ export function startApp(root: HTMLElement): void {
 function fileName(url: string): string {
   const clean = url.split(/[?#]/)[0];
   const last = clean.slice(clean.lastIndexOf('/') + 1);
-  try { return decodeURIComponent(last) || url; } catch { return last || url; }
+  try {
+    return decodeURIComponent(last) || url;
+  } catch {
+    return last || url;
+  }
 }
 
 function renderNotFound(host: HTMLElement, route: Route): void {

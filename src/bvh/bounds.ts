@@ -52,7 +52,8 @@ export function clipBounds(clip: BvhClip): ClipBounds {
  */
 export function skeletonSize(skeleton: Skeleton): number {
   const state = forwardKinematics(skeleton, new Float64Array(skeleton.dofCount), createFkState(skeleton));
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < skeleton.jointCount; i++) {
     for (let a = 0; a < 3; a++) {
       lo[a] = Math.min(lo[a], state.p[3 * i + a]);

@@ -27,7 +27,14 @@ import { isCoordinate } from '../kinematics/magnitudes';
 import { coordinateProblem, frameTimeProblem } from './limits';
 
 export type ChannelName = 'Xposition' | 'Yposition' | 'Zposition' | 'Xrotation' | 'Yrotation' | 'Zrotation';
-export const CHANNEL_NAMES: readonly ChannelName[] = ['Xposition', 'Yposition', 'Zposition', 'Xrotation', 'Yrotation', 'Zrotation'];
+export const CHANNEL_NAMES: readonly ChannelName[] = [
+  'Xposition',
+  'Yposition',
+  'Zposition',
+  'Xrotation',
+  'Yrotation',
+  'Zrotation',
+];
 
 export interface BvhChannel {
   readonly name: ChannelName;
@@ -77,8 +84,12 @@ export class BvhClipError extends Error {
 }
 
 const CHANNEL_INFO: Record<ChannelName, { kind: DofKind; axis: AxisName }> = {
-  Xposition: { kind: 'translation', axis: 'X' }, Yposition: { kind: 'translation', axis: 'Y' }, Zposition: { kind: 'translation', axis: 'Z' },
-  Xrotation: { kind: 'rotation', axis: 'X' }, Yrotation: { kind: 'rotation', axis: 'Y' }, Zrotation: { kind: 'rotation', axis: 'Z' },
+  Xposition: { kind: 'translation', axis: 'X' },
+  Yposition: { kind: 'translation', axis: 'Y' },
+  Zposition: { kind: 'translation', axis: 'Z' },
+  Xrotation: { kind: 'rotation', axis: 'X' },
+  Yrotation: { kind: 'rotation', axis: 'Y' },
+  Zrotation: { kind: 'rotation', axis: 'Z' },
 };
 
 /** The canonical channel name for a spelling in any letter case, or undefined. */
@@ -108,7 +119,10 @@ export function endSiteNames(specs: readonly BvhJointSpec[]): string[] {
   for (const s of specs) if (!s.endSite && s.name !== undefined) used.add(s.name);
   const names: string[] = [];
   specs.forEach((s, i) => {
-    if (!s.endSite) { names.push(s.name ?? ''); return; }
+    if (!s.endSite) {
+      names.push(s.name ?? '');
+      return;
+    }
     const base = `${s.parent >= 0 ? names[s.parent] : `node${i}`}_end`;
     let name = base;
     for (let k = 2; used.has(name); k++) name = `${base}${k}`;
@@ -123,12 +137,19 @@ export function endSiteNames(specs: readonly BvhJointSpec[]): string[] {
  * frame-major, one column per channel in file order). Throws BvhClipError on a
  * hierarchy that a BVH file cannot express.
  */
-export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, frameCount: number, frameTime: number): BvhClip {
+export function makeClip(
+  specs: readonly BvhJointSpec[],
+  motion: Float64Array,
+  frameCount: number,
+  frameTime: number,
+): BvhClip {
   if (specs.length === 0) throw new BvhClipError('a clip needs at least one joint');
-  if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw new BvhClipError(`frame time must be a positive number of seconds, got ${frameTime}`);
+  if (!(frameTime > 0) || !Number.isFinite(frameTime))
+    throw new BvhClipError(`frame time must be a positive number of seconds, got ${frameTime}`);
   const timeProblem = frameTimeProblem(frameTime);
   if (timeProblem) throw new BvhClipError(timeProblem);
-  if (!Number.isSafeInteger(frameCount) || frameCount < 0) throw new BvhClipError(`frame count must be a whole number ≥ 0, got ${frameCount}`);
+  if (!Number.isSafeInteger(frameCount) || frameCount < 0)
+    throw new BvhClipError(`frame count must be a whole number ≥ 0, got ${frameCount}`);
   const names = endSiteNames(specs);
   const seen = new Map<string, number>();
   // Depth-first (pre-order) check: a node's parent must be on the path of open nodes.
@@ -143,12 +164,17 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
     if (!s.endSite) {
       const problem = jointNameProblem(name);
       if (problem) throw new BvhClipError(`node ${i}: ${problem}`);
-      if (seen.has(name)) throw new BvhClipError(`node ${i}: joint name "${name}" is already used by node ${seen.get(name)}`);
+      if (seen.has(name))
+        throw new BvhClipError(`node ${i}: joint name "${name}" is already used by node ${seen.get(name)}`);
       seen.set(name, i);
     }
     while (open.length > 0 && open[open.length - 1] !== s.parent) open.pop();
-    if (s.parent >= 0 && open.length === 0) throw new BvhClipError(`node ${i} ("${name}"): nodes must be listed depth-first, each right after its parent's subtree began`);
-    if (s.parent >= 0 && specs[s.parent].endSite) throw new BvhClipError(`node ${i} ("${name}"): an End Site cannot have children`);
+    if (s.parent >= 0 && open.length === 0)
+      throw new BvhClipError(
+        `node ${i} ("${name}"): nodes must be listed depth-first, each right after its parent's subtree began`,
+      );
+    if (s.parent >= 0 && specs[s.parent].endSite)
+      throw new BvhClipError(`node ${i} ("${name}"): an End Site cannot have children`);
     open.push(i);
     const bad = s.offset.findIndex((v) => !isCoordinate(v));
     if (bad >= 0) {
@@ -157,14 +183,19 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
     }
     const list = s.channels ?? [];
     if (s.endSite && list.length > 0) throw new BvhClipError(`node ${i}: an End Site has no channels`);
-    for (const c of list) if (!Object.hasOwn(CHANNEL_INFO, c)) throw new BvhClipError(`node ${i}: unknown channel "${String(c)}"`);
+    for (const c of list)
+      if (!Object.hasOwn(CHANNEL_INFO, c)) throw new BvhClipError(`node ${i}: unknown channel "${String(c)}"`);
     // Translations first (they act in the parent's frame), then rotations in file order.
     const translations = list.filter((c) => CHANNEL_INFO[c].kind === 'translation');
     const rotations = list.filter((c) => CHANNEL_INFO[c].kind === 'rotation');
     const dofOf = new Map<number, number>();
     let k = dof;
-    list.forEach((c, j) => { if (CHANNEL_INFO[c].kind === 'translation') dofOf.set(j, k++); });
-    list.forEach((c, j) => { if (CHANNEL_INFO[c].kind === 'rotation') dofOf.set(j, k++); });
+    list.forEach((c, j) => {
+      if (CHANNEL_INFO[c].kind === 'translation') dofOf.set(j, k++);
+    });
+    list.forEach((c, j) => {
+      if (CHANNEL_INFO[c].kind === 'rotation') dofOf.set(j, k++);
+    });
     list.forEach((c, j) => {
       const info = CHANNEL_INFO[c];
       channels.push({ name: c, joint: i, dof: dofOf.get(j)!, kind: info.kind, axis: info.axis });
@@ -174,20 +205,32 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
     const order = rotations.map((c) => CHANNEL_INFO[c].axis).join('');
     rotationOrder.push(isEulerOrder(order) ? order : null);
     jointSpecs.push({
-      name, parent: s.parent, offset: s.offset, endSite: s.endSite ?? false,
+      name,
+      parent: s.parent,
+      offset: s.offset,
+      endSite: s.endSite ?? false,
       dofs: [...translations, ...rotations].map((c) => ({ kind: CHANNEL_INFO[c].kind, axis: CHANNEL_INFO[c].axis })),
     });
   });
   const channelCount = channels.length;
   if (motion.length !== frameCount * channelCount) {
-    throw new BvhClipError(`motion has ${motion.length} values, expected ${frameCount} frames × ${channelCount} channels = ${frameCount * channelCount}`);
+    throw new BvhClipError(
+      `motion has ${motion.length} values, expected ${frameCount} frames × ${channelCount} channels = ${frameCount * channelCount}`,
+    );
   }
   const skeleton = createSkeleton(jointSpecs);
   const channelScale = new Float64Array(channelCount);
   channels.forEach((c, j) => (channelScale[j] = c.kind === 'rotation' ? Math.PI / 180 : 1));
   return {
-    skeleton, channels, channelCount, channelToDof: Int32Array.from(channelToDof), channelScale,
-    motion, frameCount, frameTime, rotationOrder,
+    skeleton,
+    channels,
+    channelCount,
+    channelToDof: Int32Array.from(channelToDof),
+    channelScale,
+    motion,
+    frameCount,
+    frameTime,
+    rotationOrder,
   };
 }
 
@@ -195,9 +238,11 @@ export function makeClip(specs: readonly BvhJointSpec[], motion: Float64Array, f
 export function clipSpecs(clip: BvhClip): BvhJointSpec[] {
   const perJoint: ChannelName[][] = clip.skeleton.joints.map(() => []);
   for (const c of clip.channels) perJoint[c.joint].push(c.name);
-  return clip.skeleton.joints.map((j, i) => (j.endSite
-    ? { parent: j.parent, offset: j.offset, endSite: true }
-    : { name: j.name, parent: j.parent, offset: j.offset, channels: perJoint[i] }));
+  return clip.skeleton.joints.map((j, i) =>
+    j.endSite
+      ? { parent: j.parent, offset: j.offset, endSite: true }
+      : { name: j.name, parent: j.parent, offset: j.offset, channels: perJoint[i] },
+  );
 }
 
 /** Duration of the clip in seconds, from the first frame to the last: (frameCount − 1) · frameTime. */

@@ -8,7 +8,11 @@ export class BvhParseError extends Error {
   override name = 'BvhParseError';
   /** The message without the "line L, column C: " prefix. */
   readonly reason: string;
-  constructor(reason: string, readonly line: number, readonly column: number) {
+  constructor(
+    reason: string,
+    readonly line: number,
+    readonly column: number,
+  ) {
     super(`line ${line}, column ${column}: ${reason}`);
     this.reason = reason;
   }

@@ -34,7 +34,12 @@ const CHANNEL_LIST = 'Xposition, Yposition, Zposition, Xrotation, Yrotation or Z
 /** Reads BVH text. Throws BvhParseError (with line and column) on anything malformed. */
 export function readBvh(text: string): BvhClip {
   const s = new Scanner(text);
-  if (!s.next()) throw s.errorAtToken(text.length === 0 ? 'the file is empty, expected HIERARCHY' : 'the file holds only whitespace, expected HIERARCHY');
+  if (!s.next())
+    throw s.errorAtToken(
+      text.length === 0
+        ? 'the file is empty, expected HIERARCHY'
+        : 'the file holds only whitespace, expected HIERARCHY',
+    );
   if (!s.tokenIs('HIERARCHY')) throw s.errorAtToken(`expected HIERARCHY, found ${s.found()}`);
   const hierarchyLine = s.tokLine;
 
@@ -62,8 +67,10 @@ function readHierarchy(s: Scanner): NodeSpec[] {
     if (open.length === 0) {
       if (s.tokenIs('ROOT')) pending = readNode(s, specs, nameLines, open, -1, 'ROOT');
       else if (s.tokenIs('MOTION') && specs.length > 0) return specs;
-      else if (s.tokEnd === s.tokStart) throw s.errorAtToken(`the file ends before MOTION: expected ${specs.length > 0 ? 'ROOT or MOTION' : 'ROOT'}`);
-      else if (s.tokenIs('}')) throw s.errorAtToken('found an extra } after the last joint was closed: expected ROOT or MOTION');
+      else if (s.tokEnd === s.tokStart)
+        throw s.errorAtToken(`the file ends before MOTION: expected ${specs.length > 0 ? 'ROOT or MOTION' : 'ROOT'}`);
+      else if (s.tokenIs('}'))
+        throw s.errorAtToken('found an extra } after the last joint was closed: expected ROOT or MOTION');
       else throw s.errorAtToken(`expected ${specs.length > 0 ? 'ROOT or MOTION' : 'ROOT'}, found ${s.found()}`);
       continue;
     }
@@ -71,9 +78,12 @@ function readHierarchy(s: Scanner): NodeSpec[] {
     if (s.tokenIs('JOINT')) pending = readNode(s, specs, nameLines, open, top.index, 'JOINT');
     else if (s.tokenIs('END')) readEndSite(s, specs, top.index);
     else if (s.tokenIs('}')) open.pop();
-    else if (s.tokEnd === s.tokStart) throw s.errorAtToken(`the file ends inside joint "${top.name}" (opened at line ${top.line}): expected }`);
+    else if (s.tokEnd === s.tokStart)
+      throw s.errorAtToken(`the file ends inside joint "${top.name}" (opened at line ${top.line}): expected }`);
     else if (s.tokenIs('MOTION') || s.tokenIs('ROOT')) {
-      throw s.errorAtToken(`found ${s.token()} while joint "${top.name}" (opened at line ${top.line}) is still open: expected }`);
+      throw s.errorAtToken(
+        `found ${s.token()} while joint "${top.name}" (opened at line ${top.line}) is still open: expected }`,
+      );
     } else throw s.errorAtToken(`expected JOINT, End Site or } in joint "${top.name}", found ${s.found()}`);
   }
 }
@@ -82,16 +92,27 @@ function readHierarchy(s: Scanner): NodeSpec[] {
  * ROOT or JOINT: name, {, OFFSET, optional CHANNELS. Pushes the joint on `open`.
  * Returns true if it read one token past the joint's header (when CHANNELS is absent).
  */
-function readNode(s: Scanner, specs: NodeSpec[], nameLines: Map<string, number>, open: OpenJoint[], parent: number, keyword: string): boolean {
+function readNode(
+  s: Scanner,
+  specs: NodeSpec[],
+  nameLines: Map<string, number>,
+  open: OpenJoint[],
+  parent: number,
+  keyword: string,
+): boolean {
   const line = s.tokLine;
   let name = s.restOfLine();
   let braceSeen = false;
   // "JOINT Hips {" on one line: the brace is not part of the name.
-  if (name.endsWith('{')) { name = name.slice(0, -1).trimEnd(); braceSeen = true; }
+  if (name.endsWith('{')) {
+    name = name.slice(0, -1).trimEnd();
+    braceSeen = true;
+  }
   if (name.length === 0) throw s.errorAtToken(`expected a joint name after ${keyword}, found end of line`);
   if (/[{}]/.test(name)) throw s.errorAtToken(`a joint name cannot contain a brace, found "${name}"`);
   const previous = nameLines.get(name);
-  if (previous !== undefined) throw s.errorAtToken(`joint name "${name}" is already used at line ${previous}: every joint needs its own name`);
+  if (previous !== undefined)
+    throw s.errorAtToken(`joint name "${name}" is already used at line ${previous}: every joint needs its own name`);
   nameLines.set(name, line);
   if (!braceSeen) expectBrace(s, `${keyword} ${name}`);
   const offset = readOffset(s, name);
@@ -114,7 +135,8 @@ function readEndSite(s: Scanner, specs: NodeSpec[], parent: number): void {
   const offset = readOffset(s, `End Site of "${specs[parent].name}"`);
   specs.push({ parent, offset, channels: [], endSite: true });
   s.next();
-  if (!s.tokenIs('}')) throw s.errorAtToken(`expected } to close the End Site (an End Site holds only an OFFSET), found ${s.found()}`);
+  if (!s.tokenIs('}'))
+    throw s.errorAtToken(`expected } to close the End Site (an End Site holds only an OFFSET), found ${s.found()}`);
 }
 
 function expectBrace(s: Scanner, after: string): void {
@@ -140,14 +162,16 @@ function readOffset(s: Scanner, owner: string): [number, number, number] {
 function readChannels(s: Scanner, out: ChannelName[]): void {
   if (!s.nextOnLine()) throw s.errorAtToken('expected the number of channels after CHANNELS, found end of line');
   const n = s.tokenNumber();
-  if (!Number.isSafeInteger(n) || n < 0) throw s.errorAtToken(`expected the number of channels (a whole number ≥ 0) after CHANNELS, found ${s.found()}`);
+  if (!Number.isSafeInteger(n) || n < 0)
+    throw s.errorAtToken(`expected the number of channels (a whole number ≥ 0) after CHANNELS, found ${s.found()}`);
   for (let j = 0; j < n; j++) {
     if (!s.nextOnLine()) throw s.errorAtToken(`expected ${n} channel names after CHANNELS ${n}, found ${j}`);
     const c = channelFromName(s.token());
     if (!c) throw s.errorAtToken(`unknown channel ${s.found()}: expected ${CHANNEL_LIST}`);
     out.push(c);
   }
-  if (s.nextOnLine()) throw s.errorAtToken(`CHANNELS ${n} lists more than ${n} channel names: expected end of line, found ${s.found()}`);
+  if (s.nextOnLine())
+    throw s.errorAtToken(`CHANNELS ${n} lists more than ${n} channel names: expected end of line, found ${s.found()}`);
 }
 
 /**
@@ -165,20 +189,25 @@ function readHeaderValue(s: Scanner, upperKey: string, what: string): void {
 
 function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; frameCount: number; frameTime: number } {
   s.next();
-  if (!s.tokenIs('FRAMES:') && !s.token().toUpperCase().startsWith('FRAMES:')) throw s.errorAtToken(`expected Frames: after MOTION, found ${s.found()}`);
+  if (!s.tokenIs('FRAMES:') && !s.token().toUpperCase().startsWith('FRAMES:'))
+    throw s.errorAtToken(`expected Frames: after MOTION, found ${s.found()}`);
   const framesLine = s.tokLine;
   readHeaderValue(s, 'FRAMES:', 'the number of frames after Frames:');
   const frameCount = s.tokenNumber();
-  if (!Number.isSafeInteger(frameCount) || frameCount < 0) throw s.errorAtToken(`expected the number of frames (a whole number ≥ 0), found ${s.found()}`);
-  const countLine = s.tokLine, countColumn = s.tokColumn;
+  if (!Number.isSafeInteger(frameCount) || frameCount < 0)
+    throw s.errorAtToken(`expected the number of frames (a whole number ≥ 0), found ${s.found()}`);
+  const countLine = s.tokLine,
+    countColumn = s.tokColumn;
   if (s.nextOnLine()) throw s.errorAtToken(`expected end of line after Frames: ${frameCount}, found ${s.found()}`);
 
   s.next();
   if (!s.tokenIs('FRAME')) throw s.errorAtToken(`expected Frame Time: after Frames:, found ${s.found()}`);
-  if (!s.nextOnLine() || !(s.tokenIs('TIME:') || s.token().toUpperCase().startsWith('TIME:'))) throw s.errorAtToken(`expected Time: after Frame, found ${s.found()}`);
+  if (!s.nextOnLine() || !(s.tokenIs('TIME:') || s.token().toUpperCase().startsWith('TIME:')))
+    throw s.errorAtToken(`expected Time: after Frame, found ${s.found()}`);
   readHeaderValue(s, 'TIME:', 'the frame time after Frame Time:');
   const frameTime = s.tokenNumber();
-  if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw s.errorAtToken(`expected the frame time (seconds, a number > 0), found ${s.found()}`);
+  if (!(frameTime > 0) || !Number.isFinite(frameTime))
+    throw s.errorAtToken(`expected the frame time (seconds, a number > 0), found ${s.found()}`);
   const timeProblem = frameTimeProblem(frameTime, s.found());
   if (timeProblem) throw s.errorAtToken(timeProblem);
   if (s.nextOnLine()) throw s.errorAtToken(`expected end of line after Frame Time: ${frameTime}, found ${s.found()}`);
@@ -195,14 +224,20 @@ function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; fram
     let room = 0;
     for (let p = s.pos; p < s.length; p++) if (s.text.charCodeAt(p) === 10) room++;
     if (frameCount > room) {
-      throw new BvhParseError(`Frames: ${frameCount} cannot fit: the skeleton has no channels, so each frame is an empty line, and the file has room for ${room}`, countLine, countColumn);
+      throw new BvhParseError(
+        `Frames: ${frameCount} cannot fit: the skeleton has no channels, so each frame is an empty line, and the file has room for ${room}`,
+        countLine,
+        countColumn,
+      );
     }
   }
   const motion = new Float64Array(capacity * C);
   if (C > 0) readFrames(s, specs, motion, frameCount, C, framesLine);
   if (s.next()) {
     const extra = Number.isFinite(s.tokenNumber()) ? 'more frame data' : s.found();
-    throw s.errorAtToken(`expected end of file after ${frameCount} frames (Frames: ${frameCount} at line ${framesLine}), found ${extra}`);
+    throw s.errorAtToken(
+      `expected end of file after ${frameCount} frames (Frames: ${frameCount} at line ${framesLine}), found ${extra}`,
+    );
   }
   return { motion, frameCount, frameTime };
 }
@@ -211,19 +246,30 @@ function readMotion(s: Scanner, specs: NodeSpec[]): { motion: Float64Array; fram
  * The frame lines: exactly C finite numbers on each, position channels within
  * ±MAX_COORDINATE. Blank lines between frames are skipped.
  */
-function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: number, C: number, framesLine: number): void {
+function readFrames(
+  s: Scanner,
+  specs: NodeSpec[],
+  motion: Float64Array,
+  N: number,
+  C: number,
+  framesLine: number,
+): void {
   const positions = positionColumns(specs);
   for (let f = 0; f < N; f++) {
     if (!s.skipSpace()) {
-      throw s.errorHere(`the file ends after ${f} frame${f === 1 ? '' : 's'}, expected ${N} (Frames: ${N} at line ${framesLine})`);
+      throw s.errorHere(
+        `the file ends after ${f} frame${f === 1 ? '' : 's'}, expected ${N} (Frames: ${N} at line ${framesLine})`,
+      );
     }
-    const line = s.line, start = s.pos;
+    const line = s.line,
+      start = s.pos;
     // f < capacity whenever this frame can be complete; a write past the end is a no-op.
     const count = s.readNumberLine(motion, f * C, C);
     if (count < 0) {
       const k = -count - 1;
       const where = `frame ${f}, value ${k + 1}${k < C ? ` (${channelLabel(specs, k)})` : ''}`;
-      if (Number.isNaN(s.tokenNumber()) && !s.tokenIs('NAN')) throw s.errorAtToken(`${where}: expected a number, found ${s.found()}`);
+      if (Number.isNaN(s.tokenNumber()) && !s.tokenIs('NAN'))
+        throw s.errorAtToken(`${where}: expected a number, found ${s.found()}`);
       throw s.errorAtToken(`${where}: ${s.found()} is not a finite number`);
     }
     if (count !== C) throw new BvhParseError(`frame ${f} has ${count} values, expected ${C}`, line, 1);
@@ -241,7 +287,11 @@ function readFrames(s: Scanner, specs: NodeSpec[], motion: Float64Array, N: numb
 function positionColumns(specs: NodeSpec[]): Int32Array {
   const out: number[] = [];
   let c = 0;
-  for (const spec of specs) for (const name of spec.channels) { if (name.endsWith('position')) out.push(c); c++; }
+  for (const spec of specs)
+    for (const name of spec.channels) {
+      if (name.endsWith('position')) out.push(c);
+      c++;
+    }
   return Int32Array.from(out);
 }
 

@@ -33,7 +33,11 @@ function clampFrame(clip: BvhClip, k: number): number {
  * rotations in radians, positions in file units. k is clamped to the clip; a clip
  * with no frames gives θ = 0 (the rest pose).
  */
-export function poseAtFrame(clip: BvhClip, k: number, theta: Float64Array = new Float64Array(clip.skeleton.dofCount)): Float64Array {
+export function poseAtFrame(
+  clip: BvhClip,
+  k: number,
+  theta: Float64Array = new Float64Array(clip.skeleton.dofCount),
+): Float64Array {
   const { motion, channelToDof, channelScale, channelCount: C } = clip;
   const f = clampFrame(clip, k);
   if (f < 0) return theta.fill(0);
@@ -135,7 +139,9 @@ export class ClipSampler {
     this.locate(time);
     if (this.alpha === 0) return this.localAtFrame(this.k0, state);
     const { skeleton } = this.clip;
-    const a = this.local0, b = this.local1, alpha = this.alpha;
+    const a = this.local0,
+      b = this.local1,
+      alpha = this.alpha;
     localFromTheta(skeleton, poseAtFrame(this.clip, this.k0, this.theta0), a);
     localFromTheta(skeleton, poseAtFrame(this.clip, this.k1, this.theta1), b);
     const n = skeleton.jointCount;
@@ -164,7 +170,8 @@ export class ClipSampler {
     const th1 = poseAtFrame(this.clip, this.k1, this.theta1);
     const alpha = this.alpha;
     for (let i = 0; i < skeleton.jointCount; i++) {
-      const start = dofStart[i], end = dofStart[i + 1];
+      const start = dofStart[i],
+        end = dofStart[i + 1];
       const order = rotationOrder[i];
       for (let k = start; k < end; k++) {
         if (dofKind[k] === 1) theta[k] = th0[k] + alpha * (th1[k] - th0[k]);
@@ -186,21 +193,33 @@ export class ClipSampler {
   /** R_i of one joint from θ: the product of its rotation DOFs in order, into state.R. */
   private jointRotation(i: number, theta: Float64Array, state: FkState): void {
     const { dofStart, dofKind, dofPrincipal } = this.clip.skeleton;
-    let x = 0, y = 0, z = 0, w = 1;
+    let x = 0,
+      y = 0,
+      z = 0,
+      w = 1;
     for (let k = dofStart[i]; k < dofStart[i + 1]; k++) {
       if (dofKind[k] !== 0) continue;
       const h = 0.5 * theta[k];
-      const s = Math.sin(h), c = Math.cos(h);
+      const s = Math.sin(h),
+        c = Math.cos(h);
       // R ← R · (s e_axis, c)
-      const ax = dofPrincipal[k] === 0 ? s : 0, ay = dofPrincipal[k] === 1 ? s : 0, az = dofPrincipal[k] === 2 ? s : 0;
+      const ax = dofPrincipal[k] === 0 ? s : 0,
+        ay = dofPrincipal[k] === 1 ? s : 0,
+        az = dofPrincipal[k] === 2 ? s : 0;
       const nx = x * c + w * ax + y * az - z * ay;
       const ny = y * c + w * ay + z * ax - x * az;
       const nz = z * c + w * az + x * ay - y * ax;
       const nw = w * c - x * ax - y * ay - z * az;
-      x = nx; y = ny; z = nz; w = nw;
+      x = nx;
+      y = ny;
+      z = nz;
+      w = nw;
     }
     const R = state.R;
-    R[4 * i] = x; R[4 * i + 1] = y; R[4 * i + 2] = z; R[4 * i + 3] = w;
+    R[4 * i] = x;
+    R[4 * i + 1] = y;
+    R[4 * i + 2] = z;
+    R[4 * i + 3] = w;
   }
 }
 
@@ -211,22 +230,47 @@ export class ClipSampler {
  * falling back to the normalised lerp when Ω ≈ 0, where that is exact to rounding.
  */
 function slerpAt(out: Float64Array, a: Float64Array, b: Float64Array, i: number, alpha: number, o = i): void {
-  const ax = a[i], ay = a[i + 1], az = a[i + 2], aw = a[i + 3];
-  let bx = b[i], by = b[i + 1], bz = b[i + 2], bw = b[i + 3];
+  const ax = a[i],
+    ay = a[i + 1],
+    az = a[i + 2],
+    aw = a[i + 3];
+  let bx = b[i],
+    by = b[i + 1],
+    bz = b[i + 2],
+    bw = b[i + 3];
   let cos = ax * bx + ay * by + az * bz + aw * bw;
-  if (cos < 0) { cos = -cos; bx = -bx; by = -by; bz = -bz; bw = -bw; }
+  if (cos < 0) {
+    cos = -cos;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    bw = -bw;
+  }
   let k0: number, k1: number;
   if (cos > 1 - 1e-9) {
-    k0 = 1 - alpha; k1 = alpha;
+    k0 = 1 - alpha;
+    k1 = alpha;
   } else {
     const omega = Math.acos(cos);
     const sin = Math.sin(omega);
     k0 = Math.sin((1 - alpha) * omega) / sin;
     k1 = Math.sin(alpha * omega) / sin;
   }
-  const x = k0 * ax + k1 * bx, y = k0 * ay + k1 * by, z = k0 * az + k1 * bz, w = k0 * aw + k1 * bw;
+  const x = k0 * ax + k1 * bx,
+    y = k0 * ay + k1 * by,
+    z = k0 * az + k1 * bz,
+    w = k0 * aw + k1 * bw;
   const len = Math.sqrt(x * x + y * y + z * z + w * w);
   const inv = len > 0 ? 1 / len : 0;
-  if (inv === 0) { out[o] = 0; out[o + 1] = 0; out[o + 2] = 0; out[o + 3] = 1; return; }
-  out[o] = x * inv; out[o + 1] = y * inv; out[o + 2] = z * inv; out[o + 3] = w * inv;
+  if (inv === 0) {
+    out[o] = 0;
+    out[o + 1] = 0;
+    out[o + 2] = 0;
+    out[o + 3] = 1;
+    return;
+  }
+  out[o] = x * inv;
+  out[o + 1] = y * inv;
+  out[o + 2] = z * inv;
+  out[o + 3] = w * inv;
 }

@@ -7,8 +7,19 @@
  */
 import { BvhParseError, quoteToken } from './errors';
 
-const SPACE = 32, TAB = 9, VT = 11, FF = 12, LF = 10, CR = 13;
-const MINUS = 45, PLUS = 43, DOT = 46, ZERO = 48, NINE = 57, LOWER_E = 101, UPPER_E = 69;
+const SPACE = 32,
+  TAB = 9,
+  VT = 11,
+  FF = 12,
+  LF = 10,
+  CR = 13;
+const MINUS = 45,
+  PLUS = 43,
+  DOT = 46,
+  ZERO = 48,
+  NINE = 57,
+  LOWER_E = 101,
+  UPPER_E = 69;
 
 /** 10^k for k = 0 … 22: every one is exact in a double, which the fast path needs. */
 const POW10 = new Float64Array(23);
@@ -99,7 +110,10 @@ export class Scanner {
     const text = this.text;
     while (this.pos < this.length) {
       const c = text.charCodeAt(this.pos);
-      if (c === LF || c === CR) { this.newline(); return; }
+      if (c === LF || c === CR) {
+        this.newline();
+        return;
+      }
       this.pos++;
     }
   }
@@ -163,7 +177,9 @@ export class Scanner {
     const t = this.token();
     // A control byte (other than whitespace) in a token means this is not text at all.
     // eslint-disable-next-line no-control-regex
-    return /[\u0000-\u0008\u000e-\u001f\ufffd]/.test(t) ? `${quoteToken(t)} (binary data, not BVH text)` : quoteToken(t);
+    return /[\u0000-\u0008\u000e-\u001f\ufffd]/.test(t)
+      ? `${quoteToken(t)} (binary data, not BVH text)`
+      : quoteToken(t);
   }
 
   /**
@@ -202,20 +218,41 @@ export class Scanner {
     let i = this.tokStart;
     let c = text.charCodeAt(i);
     let negative = false;
-    if (c === MINUS) { negative = true; c = text.charCodeAt(++i); } else if (c === PLUS) c = text.charCodeAt(++i);
-    let m = 0, digits = 0, fraction = 0;
-    while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; c = text.charCodeAt(++i); }
+    if (c === MINUS) {
+      negative = true;
+      c = text.charCodeAt(++i);
+    } else if (c === PLUS) c = text.charCodeAt(++i);
+    let m = 0,
+      digits = 0,
+      fraction = 0;
+    while (c >= ZERO && c <= NINE) {
+      m = m * 10 + (c - ZERO);
+      digits++;
+      c = text.charCodeAt(++i);
+    }
     if (c === DOT) {
       c = text.charCodeAt(++i);
-      while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; fraction++; c = text.charCodeAt(++i); }
+      while (c >= ZERO && c <= NINE) {
+        m = m * 10 + (c - ZERO);
+        digits++;
+        fraction++;
+        c = text.charCodeAt(++i);
+      }
     }
     let exponent = 0;
     if ((c === LOWER_E || c === UPPER_E) && digits > 0) {
       c = text.charCodeAt(++i);
       let expNegative = false;
-      if (c === MINUS) { expNegative = true; c = text.charCodeAt(++i); } else if (c === PLUS) c = text.charCodeAt(++i);
+      if (c === MINUS) {
+        expNegative = true;
+        c = text.charCodeAt(++i);
+      } else if (c === PLUS) c = text.charCodeAt(++i);
       let expDigits = 0;
-      while (c >= ZERO && c <= NINE && expDigits < 6) { exponent = exponent * 10 + (c - ZERO); expDigits++; c = text.charCodeAt(++i); }
+      while (c >= ZERO && c <= NINE && expDigits < 6) {
+        exponent = exponent * 10 + (c - ZERO);
+        expDigits++;
+        c = text.charCodeAt(++i);
+      }
       if (expDigits === 0) return this.slowNumber();
       if (expNegative) exponent = -exponent;
     }
@@ -240,20 +277,36 @@ export class Scanner {
    * −(k + 1) if value k is not a finite number, with that value as the current token.
    */
   readNumberLine(out: Float64Array, base: number, max: number): number {
-    const text = this.text, length = this.length;
-    let p = this.pos, count = 0;
+    const text = this.text,
+      length = this.length;
+    let p = this.pos,
+      count = 0;
     for (;;) {
       let c = text.charCodeAt(p);
       while (c === SPACE || c === TAB || c === VT || c === FF) c = text.charCodeAt(++p);
       if (p >= length || c === LF || c === CR) break;
       const start = p;
       let negative = false;
-      if (c === MINUS) { negative = true; c = text.charCodeAt(++p); } else if (c === PLUS) c = text.charCodeAt(++p);
-      let m = 0, digits = 0, fraction = 0;
-      while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; c = text.charCodeAt(++p); }
+      if (c === MINUS) {
+        negative = true;
+        c = text.charCodeAt(++p);
+      } else if (c === PLUS) c = text.charCodeAt(++p);
+      let m = 0,
+        digits = 0,
+        fraction = 0;
+      while (c >= ZERO && c <= NINE) {
+        m = m * 10 + (c - ZERO);
+        digits++;
+        c = text.charCodeAt(++p);
+      }
       if (c === DOT) {
         c = text.charCodeAt(++p);
-        while (c >= ZERO && c <= NINE) { m = m * 10 + (c - ZERO); digits++; fraction++; c = text.charCodeAt(++p); }
+        while (c >= ZERO && c <= NINE) {
+          m = m * 10 + (c - ZERO);
+          digits++;
+          fraction++;
+          c = text.charCodeAt(++p);
+        }
       }
       let v: number;
       if (digits > 0 && m < EXACT_LIMIT && fraction <= 22 && (p >= length || isSeparator(c))) {

@@ -34,6 +34,6 @@ function nextDouble(v: number, dir: 1 | -1): number {
   if (v === 0 || !Number.isFinite(v)) return v;
   F[0] = v;
   // The bits of a double of one sign are ordered like its magnitude.
-  I[0] += (v > 0) === (dir > 0) ? 1n : -1n;
+  I[0] += v > 0 === dir > 0 ? 1n : -1n;
   return F[0];
 }

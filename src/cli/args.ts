@@ -20,7 +20,12 @@ export interface ParsedFlags {
  * Parses `args` against `options`. `positionals` names the positional arguments the
  * command takes (e.g. ['FILE.bvh']); `extraPositionals` allows more after them.
  */
-export function parseFlags(args: string[], options: FlagSpec, positionals: readonly string[] = [], extraPositionals = false): ParsedFlags {
+export function parseFlags(
+  args: string[],
+  options: FlagSpec,
+  positionals: readonly string[] = [],
+  extraPositionals = false,
+): ParsedFlags {
   let parsed: ParsedFlags & { tokens: readonly { kind: string; name?: string; rawName?: string }[] };
   try {
     const all = joinNegativeValues(args, options);
@@ -38,7 +43,9 @@ export function parseFlags(args: string[], options: FlagSpec, positionals: reado
   const got = parsed.positionals;
   if (got.length < positionals.length) throw new UsageError(`missing ${positionals.slice(got.length).join(' ')}`);
   if (!extraPositionals && got.length > positionals.length) {
-    throw new UsageError(`unexpected argument "${got[positionals.length]}"${positionals.length ? ` after ${positionals.join(' ')}` : ''}`);
+    throw new UsageError(
+      `unexpected argument "${got[positionals.length]}"${positionals.length ? ` after ${positionals.join(' ')}` : ''}`,
+    );
   }
   return parsed;
 }
@@ -69,13 +76,17 @@ function describeParseArgsError(err: unknown, options: FlagSpec): string {
   const flag = /'(-{1,2}[^' ]+)/.exec(message)?.[1];
   switch (e?.code) {
     case 'ERR_PARSE_ARGS_UNKNOWN_OPTION': {
-      const known = Object.keys(options).map((k) => `--${k}`).join(', ');
+      const known = Object.keys(options)
+        .map((k) => `--${k}`)
+        .join(', ');
       return `unknown flag ${flag ?? message}${known ? ` (flags: ${known})` : ''}`;
     }
     case 'ERR_PARSE_ARGS_INVALID_OPTION_VALUE':
       if (!flag) return message;
       // "ambiguous": the next word starts with "-", so it may be a flag rather than the value.
-      return /ambiguous/.test(message) ? `${flag} needs a value (to give one that starts with "-", write ${flag}=VALUE)` : `${flag} needs a value`;
+      return /ambiguous/.test(message)
+        ? `${flag} needs a value (to give one that starts with "-", write ${flag}=VALUE)`
+        : `${flag} needs a value`;
     default:
       return message;
   }
@@ -93,7 +104,9 @@ export function stringFlag(flags: ParsedFlags, name: string, fallback?: string):
 /** One of a fixed set of words, e.g. --format json|csv. */
 export function parseChoice<T extends string>(flag: string, value: string, choices: readonly T[]): T {
   if ((choices as readonly string[]).includes(value)) return value as T;
-  throw new UsageError(`${flag} must be ${choices.slice(0, -1).join(', ')}${choices.length > 1 ? ' or ' : ''}${choices[choices.length - 1]}, not "${value}"`);
+  throw new UsageError(
+    `${flag} must be ${choices.slice(0, -1).join(', ')}${choices.length > 1 ? ' or ' : ''}${choices[choices.length - 1]}, not "${value}"`,
+  );
 }
 
 export interface NumberRule {
@@ -106,8 +119,10 @@ export interface NumberRule {
 export function parseNumber(flag: string, value: string, rule: NumberRule = {}): number {
   const v = value.trim() === '' ? Number.NaN : Number(value);
   const what = rule.integer ? 'a whole number' : 'a number';
-  if (!Number.isFinite(v) || (rule.integer && !Number.isSafeInteger(v))) throw new UsageError(`${flag} must be ${what}, not "${value}"`);
-  if (rule.min !== undefined && v < rule.min) throw new UsageError(`${flag} must be at least ${rule.min}, not ${value}`);
+  if (!Number.isFinite(v) || (rule.integer && !Number.isSafeInteger(v)))
+    throw new UsageError(`${flag} must be ${what}, not "${value}"`);
+  if (rule.min !== undefined && v < rule.min)
+    throw new UsageError(`${flag} must be at least ${rule.min}, not ${value}`);
   if (rule.max !== undefined && v > rule.max) throw new UsageError(`${flag} must be at most ${rule.max}, not ${value}`);
   return v;
 }
@@ -129,13 +144,16 @@ export function parseVec3(flag: string, value: string): [number, number, number]
  * B − 1, like a Python slice; either end may be left out: "A:" to the end, ":B" from 0).
  * Checked against the clip by resolveFrameRange.
  */
-export type FrameRange = { readonly kind: 'all' } | { readonly kind: 'range'; readonly start: number; readonly end?: number; readonly text: string };
+export type FrameRange =
+  | { readonly kind: 'all' }
+  | { readonly kind: 'range'; readonly start: number; readonly end?: number; readonly text: string };
 
 export function parseFrameRange(flag: string, value: string): FrameRange {
   const text = value.trim();
   if (text === 'all') return { kind: 'all' };
   const frame = (part: string): number => {
-    if (!/^\d+$/.test(part)) throw new UsageError(`${flag} must be all, N or A:B with frame numbers counted from 0, not "${value}"`);
+    if (!/^\d+$/.test(part))
+      throw new UsageError(`${flag} must be all, N or A:B with frame numbers counted from 0, not "${value}"`);
     return Number(part);
   };
   const colon = text.indexOf(':');
@@ -143,10 +161,14 @@ export function parseFrameRange(flag: string, value: string): FrameRange {
     const k = frame(text);
     return { kind: 'range', start: k, end: k + 1, text };
   }
-  const a = text.slice(0, colon), b = text.slice(colon + 1);
+  const a = text.slice(0, colon),
+    b = text.slice(colon + 1);
   const start = a === '' ? 0 : frame(a);
   const end = b === '' ? undefined : frame(b);
-  if (end !== undefined && end <= start) throw new UsageError(`${flag} ${value} selects no frames (A:B means frames A to B − 1, so B must be greater than A)`);
+  if (end !== undefined && end <= start)
+    throw new UsageError(
+      `${flag} ${value} selects no frames (A:B means frames A to B − 1, so B must be greater than A)`,
+    );
   return { kind: 'range', start, end, text };
 }
 

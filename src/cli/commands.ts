@@ -5,9 +5,4 @@ import { bvhInfoCommand } from './commands/bvh-info';
 import { lessonCheckCommand } from './commands/lesson-check';
 import { solveCommand } from './commands/solve';
 
-export const commands: Command[] = [
-  fkCommand,
-  bvhInfoCommand,
-  lessonCheckCommand,
-  solveCommand,
-];
+export const commands: Command[] = [fkCommand, bvhInfoCommand, lessonCheckCommand, solveCommand];

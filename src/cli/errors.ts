@@ -11,7 +11,12 @@ export class UsageError extends Error {
 
 export class InputError extends Error {
   override name = 'InputError';
-  constructor(message: string, readonly file: string, readonly line?: number, readonly column?: number) {
+  constructor(
+    message: string,
+    readonly file: string,
+    readonly line?: number,
+    readonly column?: number,
+  ) {
     super(message);
   }
   /** "file:line:column: message", leaving out what is not known. */

@@ -19,6 +19,8 @@ export function requireFinite(where: string, values: ArrayLike<number>, from = 0
 }
 
 export function nonFiniteError(where: string, value: number): RunError {
-  return new RunError(`${where}: the result ${value} is not a finite number, so nothing more is printed`
-    + ' (an input within kinelab\'s bounds should never lead here; please report it)');
+  return new RunError(
+    `${where}: the result ${value} is not a finite number, so nothing more is printed` +
+      " (an input within kinelab's bounds should never lead here; please report it)",
+  );
 }

@@ -44,11 +44,13 @@ export interface ReadInputOptions {
   readonly lineNoun?: string;
 }
 
-const tooLarge = (file: string, max: number, bytes?: number): InputError => new InputError(
-  `${bytes === undefined ? 'larger than' : `${bytes} bytes, over`} the limit of ${max} bytes`
-  + `${max === MAX_INPUT_BYTES ? ` (${MAX_INPUT_TEXT}, the longest text the reader can hold)` : ''}`
-  + ' for an input file', file,
-);
+const tooLarge = (file: string, max: number, bytes?: number): InputError =>
+  new InputError(
+    `${bytes === undefined ? 'larger than' : `${bytes} bytes, over`} the limit of ${max} bytes` +
+      `${max === MAX_INPUT_BYTES ? ` (${MAX_INPUT_TEXT}, the longest text the reader can hold)` : ''}` +
+      ' for an input file',
+    file,
+  );
 
 /** How long a pipe may go without a writer before it is refused: 10 s. */
 export const PIPE_WRITER_WAIT_MS = 10_000;
@@ -138,7 +140,9 @@ function readAll(fd: number, file: string, max: number, options: ReadInputOption
         lineBytes += end - from;
         if (lineBytes > maxLine) {
           throw new InputError(
-            `the line is longer than ${maxLine} bytes, the limit for ${options.lineNoun ?? 'a line'}`, file, line,
+            `the line is longer than ${maxLine} bytes, the limit for ${options.lineNoun ?? 'a line'}`,
+            file,
+            line,
           );
         }
         if (end === n) break;

@@ -42,16 +42,22 @@ export function helpText(): string {
     '',
     'Commands:',
   ];
-  for (const c of commands) lines.push('', `  ${c.path.join(' ')}  ${c.summary}`, ...c.usage.split('\n').map((l) => `    ${l}`));
+  for (const c of commands)
+    lines.push('', `  ${c.path.join(' ')}  ${c.summary}`, ...c.usage.split('\n').map((l) => `    ${l}`));
   lines.push('', `Input files (FILE.bvh, --targets): a regular file or a pipe, at most ${MAX_INPUT_TEXT}.`);
-  lines.push('', 'Exit codes: 0 success, 1 a problem in an input file (FILE:LINE:COLUMN: message), 2 a usage error.', '');
+  lines.push(
+    '',
+    'Exit codes: 0 success, 1 a problem in an input file (FILE:LINE:COLUMN: message), 2 a usage error.',
+    '',
+  );
   return lines.join('\n');
 }
 
 function findCommand(args: string[]): [Command, string[]] | undefined {
   let best: [Command, string[]] | undefined;
   for (const c of commands) {
-    if (c.path.every((w, i) => args[i] === w) && (!best || c.path.length > best[0].path.length)) best = [c, args.slice(c.path.length)];
+    if (c.path.every((w, i) => args[i] === w) && (!best || c.path.length > best[0].path.length))
+      best = [c, args.slice(c.path.length)];
   }
   return best;
 }

@@ -32,5 +32,8 @@ port.on('message', (message: WorkerMessage) => {
   if (job.test === 'fail') throw new Error(`injected fault (KINELAB_TEST_THREADS=fail) at chunk ${message.id}`);
   const parts = runner.solveChunk(message.xyz, 0, message.xyz.length / 3);
   const reply: ChunkReply = { id: message.id, parts };
-  port.postMessage(reply, parts.map((b) => b.buffer as ArrayBuffer));
+  port.postMessage(
+    reply,
+    parts.map((b) => b.buffer as ArrayBuffer),
+  );
 });

@@ -20,7 +20,14 @@ export interface ChainPreset {
   readonly target: readonly [number, number, number];
 }
 
-function preset(id: string, title: string, planar: boolean, skeleton: Skeleton, theta0Deg: number[], target: [number, number, number]): ChainPreset {
+function preset(
+  id: string,
+  title: string,
+  planar: boolean,
+  skeleton: Skeleton,
+  theta0Deg: number[],
+  target: [number, number, number],
+): ChainPreset {
   return { id, title, planar, skeleton, effector: skeleton.jointCount - 1, base: 0, theta0Deg, target };
 }
 
@@ -29,7 +36,9 @@ function twentyHinges(): Skeleton {
   const specs: JointSpec[] = [];
   for (let i = 0; i <= 20; i++) {
     specs.push({
-      name: i === 20 ? 'end' : `joint${i}`, parent: i - 1, offset: i === 0 ? [0, 0, 0] : [0, 0.15, 0],
+      name: i === 20 ? 'end' : `joint${i}`,
+      parent: i - 1,
+      offset: i === 0 ? [0, 0, 0] : [0, 0.15, 0],
       dofs: i === 20 ? [] : hingeJoint(i % 2 === 0 ? 'Z' : 'X'),
     });
   }
@@ -39,17 +48,45 @@ function twentyHinges(): Skeleton {
 const builders: (() => ChainPreset)[] = [
   () => preset('arm2', 'Planar arm, 2 links', true, planarArm([1, 0.8]), [20, 40], [1.1, 0.9, 0]),
   () => preset('arm3', 'Planar arm, 3 links', true, planarArm([1, 0.8, 0.6]), [15, 30, 30], [1.2, 1.0, 0]),
-  () => preset('arm4', 'Planar arm, 4 links with limits (±120°)', true,
-    planarArm([0.8, 0.7, 0.6, 0.5], { min: toRadians(-120), max: toRadians(120) }), [10, 20, 20, 20], [1.0, 1.2, 0]),
-  () => preset('ball3', 'Spatial chain, 3 ball joints', false,
-    serialChain({ lengths: [1, 0.8, 0.6], joint: 'ball', order: 'ZXY', direction: 'Y' }), [10, 10, 0, 20, 0, 0, 20, 0, 0], [0.9, 1.4, 0.6]),
-  () => preset('chain20', 'Spatial chain, 20 hinges', false, twentyHinges(), Array.from({ length: 20 }, (_, i) => (i % 2 ? 4 : 6)), [1.2, 2.0, 0.8]),
+  () =>
+    preset(
+      'arm4',
+      'Planar arm, 4 links with limits (±120°)',
+      true,
+      planarArm([0.8, 0.7, 0.6, 0.5], { min: toRadians(-120), max: toRadians(120) }),
+      [10, 20, 20, 20],
+      [1.0, 1.2, 0],
+    ),
+  () =>
+    preset(
+      'ball3',
+      'Spatial chain, 3 ball joints',
+      false,
+      serialChain({ lengths: [1, 0.8, 0.6], joint: 'ball', order: 'ZXY', direction: 'Y' }),
+      [10, 10, 0, 20, 0, 0, 20, 0, 0],
+      [0.9, 1.4, 0.6],
+    ),
+  () =>
+    preset(
+      'chain20',
+      'Spatial chain, 20 hinges',
+      false,
+      twentyHinges(),
+      Array.from({ length: 20 }, (_, i) => (i % 2 ? 4 : 6)),
+      [1.2, 2.0, 0.8],
+    ),
 ];
 
 let cache: Map<string, ChainPreset> | null = null;
 
 export function chainPresets(): ChainPreset[] {
-  if (!cache) cache = new Map(builders.map((b) => { const p = b(); return [p.id, p]; }));
+  if (!cache)
+    cache = new Map(
+      builders.map((b) => {
+        const p = b();
+        return [p.id, p];
+      }),
+    );
   return [...cache.values()];
 }
 
@@ -58,7 +95,12 @@ export const DEFAULT_CHAIN = 'arm3';
 /** The preset with this id; throws an error naming the ids that exist. */
 export function chainPreset(id: string): ChainPreset {
   const p = chainPresets().find((c) => c.id === id);
-  if (!p) throw new Error(`unknown chain "${id}" (expected one of ${chainPresets().map((c) => c.id).join(', ')})`);
+  if (!p)
+    throw new Error(
+      `unknown chain "${id}" (expected one of ${chainPresets()
+        .map((c) => c.id)
+        .join(', ')})`,
+    );
   return p;
 }
 
@@ -67,7 +109,8 @@ export function chainPreset(id: string): ChainPreset {
  * figure 9): r_max = Σ lᵢ and r_min = max(0, 2 max lᵢ − Σ lᵢ).
  */
 export function chainReach(skeleton: Skeleton, base: number, effector: number): { rMin: number; rMax: number } {
-  let sum = 0, longest = 0;
+  let sum = 0,
+    longest = 0;
   for (let j = effector; j >= 0 && j !== base; j = skeleton.parents[j]) {
     const l = Math.hypot(...skeleton.joints[j].offset);
     sum += l;

@@ -35,13 +35,20 @@ export function eventName(kind: SolverKind): string {
 
 export function eventLabel(e: TraceEvent): string {
   switch (e.type) {
-    case 'start': return 'start pose θ₀';
-    case 'end': return 'end';
-    case 'ccd-joint': return `joint ${e.joint}`;
-    case 'lm-trial': return `trial ${e.accepted ? 'accepted' : 'rejected'}`;
-    case 'line-search': return `line search α = ${e.alpha.toPrecision(3)}`;
-    case 'two-joint-phase': return `phase: ${e.phase}`;
-    default: return e.type.replace(/-/g, ' ');
+    case 'start':
+      return 'start pose θ₀';
+    case 'end':
+      return 'end';
+    case 'ccd-joint':
+      return `joint ${e.joint}`;
+    case 'lm-trial':
+      return `trial ${e.accepted ? 'accepted' : 'rejected'}`;
+    case 'line-search':
+      return `line search α = ${e.alpha.toPrecision(3)}`;
+    case 'two-joint-phase':
+      return `phase: ${e.phase}`;
+    default:
+      return e.type.replace(/-/g, ' ');
   }
 }
 
@@ -60,7 +67,12 @@ function residualOf(e: TraceEvent, target: readonly number[]): number[] {
   return [f[0] - target[0], f[1] - target[1], f[2] - target[2]];
 }
 
-export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | null, problem: Problem): EventDescription {
+export function describeEvent(
+  trace: Trace,
+  e: TraceEvent,
+  prev: TraceEvent | null,
+  problem: Problem,
+): EventDescription {
   const target = trace.targets[0] ?? [0, 0, 0];
   const errRow: FormulaRow = {
     key: 'error',
@@ -73,7 +85,10 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
         explain: `The start pose θ₀. The ${titleOf(trace.solver)} solve begins here; step forward (→) to see its first ${eventName(trace.solver)}.`,
         rows: [
           { text: 'Start pose θ₀' },
-          { key: 'residual', tex: `${C.r('r')} = ${C.f('f(\\theta_0)')} - ${C.x('\\tilde x')} = ${C.r(texVector(residualOf(e, target)))}` },
+          {
+            key: 'residual',
+            tex: `${C.r('r')} = ${C.f('f(\\theta_0)')} - ${C.x('\\tilde x')} = ${C.r(texVector(residualOf(e, target)))}`,
+          },
           errRow,
         ],
       };
@@ -88,9 +103,15 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
         explain: `CCD turns one joint at a time (${String(trace.options.order ?? 'leaf-to-root')}): joint ${e.joint} rotates about its axis a so that the vector to the effector e points at the vector to the target t.`,
         rows: [
           { text: `Iteration ${e.iteration}, joint ${e.joint}${e.clamped ? ' (clamped at its limit)' : ''}` },
-          { key: 'vectors', tex: `${C.f('e')} = ${C.f('f') } - p_i = ${C.f(texVector(ev))},\\quad ${C.x('t')} = ${C.x('\\tilde x')} - p_i = ${C.x(texVector(tv))}` },
+          {
+            key: 'vectors',
+            tex: `${C.f('e')} = ${C.f('f')} - p_i = ${C.f(texVector(ev))},\\quad ${C.x('t')} = ${C.x('\\tilde x')} - p_i = ${C.x(texVector(tv))}`,
+          },
           { key: 'axis', tex: `a = ${texVector(axis)}` },
-          { key: 'update', tex: `\\varphi = \\operatorname{atan2}\\big(a\\cdot(${C.f('e_\\perp')}\\times ${C.x('t_\\perp')}),\\ ${C.f('e_\\perp')}\\cdot ${C.x('t_\\perp')}\\big) = ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` },
+          {
+            key: 'update',
+            tex: `\\varphi = \\operatorname{atan2}\\big(a\\cdot(${C.f('e_\\perp')}\\times ${C.x('t_\\perp')}),\\ ${C.f('e_\\perp')}\\cdot ${C.x('t_\\perp')}\\big) = ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}`,
+          },
           { key: 'theta', tex: `\\theta_i \\leftarrow \\theta_i + \\varphi` },
           errRow,
         ],
@@ -100,14 +121,22 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
       const rows: FormulaRow[] = [{ text: `Two-joint IK, phase ${e.phase}: joint ${e.joint}` }];
       let explain: string;
       if (e.phase === 'bend') {
-        explain = 'Step 1: bend the middle joint so that the distance from the base to the effector equals the distance to the target (the law of cosines).';
-        rows.push({ key: 'update', tex: `\\cos\\beta = \\frac{l_{01}^2 + l_{12}^2 - \\|l_{0x}\\|^2}{2\\,l_{01}\\,l_{12}} = ${hl(num(e.cosBeta, 4))}` });
+        explain =
+          'Step 1: bend the middle joint so that the distance from the base to the effector equals the distance to the target (the law of cosines).';
+        rows.push({
+          key: 'update',
+          tex: `\\cos\\beta = \\frac{l_{01}^2 + l_{12}^2 - \\|l_{0x}\\|^2}{2\\,l_{01}\\,l_{12}} = ${hl(num(e.cosBeta, 4))}`,
+        });
         rows.push({ tex: `l_{01} = ${num(e.l01)},\\ l_{12} = ${num(e.l12)},\\ \\|l_{0x}\\| = ${num(e.l0x)}` });
       } else if (e.phase === 'align') {
         explain = 'Step 2: turn the base joint so that the line from the base to the effector points at the target.';
-        rows.push({ key: 'update', tex: `\\text{turn about } a = ${texVector(e.axis)} \\text{ by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
+        rows.push({
+          key: 'update',
+          tex: `\\text{turn about } a = ${texVector(e.axis)} \\text{ by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}`,
+        });
       } else {
-        explain = 'Step 3: twist about the base-to-target line to place the elbow toward the pole; the effector does not move.';
+        explain =
+          'Step 3: twist about the base-to-target line to place the elbow toward the pole; the effector does not move.';
         rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
       }
       rows.push(errRow);
@@ -119,13 +148,28 @@ export function describeEvent(trace: Trace, e: TraceEvent, prev: TraceEvent | nu
 }
 
 function titleOf(kind: SolverKind): string {
-  return ({ ccd: 'CCD', gd: 'gradient descent', gn: 'Gauss–Newton', lm: 'Levenberg–Marquardt', 'two-joint': 'two-joint' } as const)[kind];
+  return (
+    {
+      ccd: 'CCD',
+      gd: 'gradient descent',
+      gn: 'Gauss–Newton',
+      lm: 'Levenberg–Marquardt',
+      'two-joint': 'two-joint',
+    } as const
+  )[kind];
 }
 
 type IterativeEvent = Exclude<TraceEvent, { type: 'start' | 'end' | 'ccd-joint' | 'two-joint-phase' }>;
 
 /** GD, GN, LM and line-search events: J, r, Δθ and the method's own numbers. */
-function describeIterative(trace: Trace, e: IterativeEvent, prev: TraceEvent | null, problem: Problem, errRow: FormulaRow, n: number): EventDescription {
+function describeIterative(
+  trace: Trace,
+  e: IterativeEvent,
+  prev: TraceEvent | null,
+  problem: Problem,
+  errRow: FormulaRow,
+  n: number,
+): EventDescription {
   const rows: FormulaRow[] = [];
   const dTheta = e.type === 'line-search' ? null : e.dTheta;
   const lin = e.type === 'line-search' ? null : jr(e);
@@ -136,12 +180,22 @@ function describeIterative(trace: Trace, e: IterativeEvent, prev: TraceEvent | n
   const dtex = dTheta ? `${C.d(texVector(dTheta))}${unit}` : C.d('\\Delta\\theta');
   let explain: string;
   if (e.type === 'line-search') {
-    explain = 'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
-    rows.push({ text: `Iteration ${e.iteration}, evaluation ${num(e.evaluation)}: ${e.accepted ? 'accepted' : 'rejected'}` });
-    rows.push({ key: 'formula', tex: `F(\\theta - \\alpha g) \\le F(\\theta) + c\\, g^{\\mathsf T}${C.d('\\Delta\\theta')}` });
-    rows.push({ key: 'update', tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(e.bound - e.F0)}) = ${num(e.bound, 4)}` });
+    explain =
+      'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
+    rows.push({
+      text: `Iteration ${e.iteration}, evaluation ${num(e.evaluation)}: ${e.accepted ? 'accepted' : 'rejected'}`,
+    });
+    rows.push({
+      key: 'formula',
+      tex: `F(\\theta - \\alpha g) \\le F(\\theta) + c\\, g^{\\mathsf T}${C.d('\\Delta\\theta')}`,
+    });
+    rows.push({
+      key: 'update',
+      tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(e.bound - e.F0)}) = ${num(e.bound, 4)}`,
+    });
   } else if (e.type === 'gd-iteration') {
-    explain = 'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α: cheap, but slow and zig-zagging in narrow valleys.';
+    explain =
+      'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α: cheap, but slow and zig-zagging in narrow valleys.';
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
     rows.push({ key: 'formula', tex: `${C.d('\\Delta\\theta')} = -\\alpha\\, ${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${hl(dtex)} = -${hl(num(e.alpha))}\\, ${Jtex}^{\\mathsf T} ${rtex}` });
@@ -151,24 +205,47 @@ function describeIterative(trace: Trace, e: IterativeEvent, prev: TraceEvent | n
       ? 'Gauss–Newton with more DOFs than residuals: the right pseudoinverse gives the smallest step that zeroes the linearised residual. Near a singular J it blows up.'
       : 'Gauss–Newton solves the linearised problem exactly with the left pseudoinverse. Near a singular J the step blows up.';
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
-    rows.push({ key: 'formula', tex: right ? `${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}(${C.J('J')}${C.J('J')}^{\\mathsf T})^{-1} ${C.r('r')}` : `${C.d('\\Delta\\theta')} = -(${C.J('J')}^{\\mathsf T}${C.J('J')})^{-1}${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
+    rows.push({
+      key: 'formula',
+      tex: right
+        ? `${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}(${C.J('J')}${C.J('J')}^{\\mathsf T})^{-1} ${C.r('r')}`
+        : `${C.d('\\Delta\\theta')} = -(${C.J('J')}^{\\mathsf T}${C.J('J')})^{-1}${C.J('J')}^{\\mathsf T} ${C.r('r')}`,
+    });
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${hl(dtex)}` });
     {
       // The J this step used (at the step's start), which is what (JᵀJ)⁻¹ amplified.
-      rows.push({ key: 'conditioning', tex: `\\text{this step's } ${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}` });
+      rows.push({
+        key: 'conditioning',
+        tex: `\\text{this step's } ${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}`,
+      });
     }
   } else {
-    explain = 'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
+    explain =
+      'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
     const D = typeof trace.options.scaling === 'string' ? trace.options.scaling : 'identity';
     const Dtex = D === 'marquardt' ? 'D^2 = \\operatorname{diag}(J^{\\mathsf T}J)' : 'D = I';
     rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
-    rows.push({ key: 'formula', tex: `(${C.J('J')}^{\\mathsf T}${C.J('J')} + ${C.lambda('\\lambda')} D^{\\mathsf T}D)\\,${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}${C.r('r')},\\quad ${Dtex}` });
+    rows.push({
+      key: 'formula',
+      tex: `(${C.J('J')}^{\\mathsf T}${C.J('J')} + ${C.lambda('\\lambda')} D^{\\mathsf T}D)\\,${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}${C.r('r')},\\quad ${Dtex}`,
+    });
     rows.push({ key: 'update', tex: `${C.J('J')} = ${Jtex},\\quad ${C.r('r')} = ${rtex}` });
-    rows.push({ key: 'lambda', tex: `${C.lambda('\\lambda')} = ${hl(C.lambda(num(e.lambda)))},\\quad \\|D${C.d('\\Delta\\theta')}\\| = ${num(e.mu)}` });
+    rows.push({
+      key: 'lambda',
+      tex: `${C.lambda('\\lambda')} = ${hl(C.lambda(num(e.lambda)))},\\quad \\|D${C.d('\\Delta\\theta')}\\| = ${num(e.mu)}`,
+    });
     rows.push({ key: 'step', tex: `${C.d('\\Delta\\theta')} = ${dtex}` });
-    rows.push({ key: 'rho', tex: `${C.rho('\\rho')} = \\frac{F(\\theta) - F(\\theta + ${C.d('\\Delta\\theta')})}{L(0) - L(${C.d('\\Delta\\theta')})} = \\frac{${num(e.actual)}}{${num(e.predicted)}} = ${hl(C.rho(num(e.rho)))}` });
-    rows.push({ key: 'accepted', tex: e.accepted ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}` : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}` });
+    rows.push({
+      key: 'rho',
+      tex: `${C.rho('\\rho')} = \\frac{F(\\theta) - F(\\theta + ${C.d('\\Delta\\theta')})}{L(0) - L(${C.d('\\Delta\\theta')})} = \\frac{${num(e.actual)}}{${num(e.predicted)}} = ${hl(C.rho(num(e.rho)))}`,
+    });
+    rows.push({
+      key: 'accepted',
+      tex: e.accepted
+        ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}`
+        : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}`,
+    });
   }
   void prev;
   // J, r and Δθ above are at the iteration's start; the error is the one it leaves.
@@ -195,16 +272,24 @@ const NEARLY_SINGULAR = 100;
 export function describeConditioning(c: ConditioningNumbers, solver?: SolverKind): FormulaRow[] {
   const rows: FormulaRow[] = [
     { text: 'Conditioning of J at the pose shown' },
-    { key: 'pose-conditioning', tex: `${C.e(`\\sigma_{\\min}(${C.J('J')}) = ${num(c.sigmaMin)}`)},\\quad \\sigma_{\\max}(${C.J('J')}) = ${num(c.sigmaMax)}` },
-    { key: 'cond', tex: `\\operatorname{cond}(${C.J('J')}) = \\frac{\\sigma_{\\max}}{\\sigma_{\\min}} = ${C.e(num(c.cond))}` },
+    {
+      key: 'pose-conditioning',
+      tex: `${C.e(`\\sigma_{\\min}(${C.J('J')}) = ${num(c.sigmaMin)}`)},\\quad \\sigma_{\\max}(${C.J('J')}) = ${num(c.sigmaMax)}`,
+    },
+    {
+      key: 'cond',
+      tex: `\\operatorname{cond}(${C.J('J')}) = \\frac{\\sigma_{\\max}}{\\sigma_{\\min}} = ${C.e(num(c.cond))}`,
+    },
   ];
   let hint: string;
   if (!(c.sigmaMax > 0)) hint = 'J is zero here: no joint moves the effector.';
   else if (!Number.isFinite(c.cond) || c.sigmaMin <= 1e-12 * c.sigmaMax) {
-    hint = 'J has lost rank: the effector cannot move along the ellipsoid’s flat axis at all, so (JᵀJ)⁻¹ does not exist. Gauss–Newton’s step is undefined here; LM’s λ keeps it finite.';
+    hint =
+      'J has lost rank: the effector cannot move along the ellipsoid’s flat axis at all, so (JᵀJ)⁻¹ does not exist. Gauss–Newton’s step is undefined here; LM’s λ keeps it finite.';
   } else if (c.cond > NEARLY_SINGULAR) {
     hint = `Nearly singular (the arm is close to stretched or folded): a residual along the ellipsoid’s short axis needs a joint step 1/σ_min ≈ ${textNumber(1 / c.sigmaMin, 2)} rad per metre. Gauss–Newton takes it and overshoots; LM’s damping λ caps it.`;
-  } else hint = `Well conditioned: the effector moves about equally easily in every direction${solver === 'gn' || solver === 'lm' ? ', so the Gauss–Newton step is safe here' : ''}.`;
+  } else
+    hint = `Well conditioned: the effector moves about equally easily in every direction${solver === 'gn' || solver === 'lm' ? ', so the Gauss–Newton step is safe here' : ''}.`;
   rows.push({ key: 'conditioning-hint', hint: true, text: hint });
   return rows;
 }
@@ -228,9 +313,12 @@ export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof
   const par = joint.parent;
   mat3FromQuat(_m, fk.Q.subarray(4 * i, 4 * i + 4));
   mat3FromQuat(_mr, fk.R.subarray(4 * i, 4 * i + 4));
-  const rows: FormulaRow[] = [{ text: `Joint ${i} (${joint.name})${par >= 0 ? `, parent ${par} (${skeleton.joints[par].name})` : ', the root'}` }];
+  const rows: FormulaRow[] = [
+    { text: `Joint ${i} (${joint.name})${par >= 0 ? `, parent ${par} (${skeleton.joints[par].name})` : ', the root'}` },
+  ];
   const dofs = joint.dofs.map((d) => `\\theta_{${d.index + 1}}`).join(',');
-  const sub = `{${i}}`, psub = `{${par}}`;
+  const sub = `{${i}}`,
+    psub = `{${par}}`;
   if (par < 0) {
     rows.push({ key: 'Q', tex: `Q_${sub} = R_${sub} = ${hl(texMat3(_mr))}` });
     rows.push({ key: 'p', tex: `p_${sub} = l_${sub} = ${texVector(fk.p.subarray(3 * i, 3 * i + 3))}` });
@@ -239,10 +327,16 @@ export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof
     rows.push({ key: 'Qformula', tex: `Q_${sub} = Q_${psub}\\,R_${sub}${dofs ? `(${dofs})` : ''}` });
     rows.push({ key: 'Q', tex: `${texMat3(_m)} = ${texMat3(_mp)}\\,${hl(texMat3(_mr))}` });
     rows.push({ key: 'pformula', tex: `p_${sub} = p_${psub} + Q_${psub}\\, l_${sub}` });
-    rows.push({ key: 'p', tex: `${texVector(fk.p.subarray(3 * i, 3 * i + 3))} = ${texVector(fk.p.subarray(3 * par, 3 * par + 3))} + Q_${psub} ${texVector(fk.t.subarray(3 * i, 3 * i + 3))}` });
+    rows.push({
+      key: 'p',
+      tex: `${texVector(fk.p.subarray(3 * i, 3 * i + 3))} = ${texVector(fk.p.subarray(3 * par, 3 * par + 3))} + Q_${psub} ${texVector(fk.t.subarray(3 * i, 3 * i + 3))}`,
+    });
   }
   if (activeDof >= 0 && skeleton.dofs[activeDof].joint === i) {
-    rows.push({ hint: true, text: `The slider changed ${skeleton.dofs[activeDof].name}: only R_${i} changed, and with it Q and p of this joint and all below it.` });
+    rows.push({
+      hint: true,
+      text: `The slider changed ${skeleton.dofs[activeDof].name}: only R_${i} changed, and with it Q and p of this joint and all below it.`,
+    });
   } else rows.push({ hint: true, text: 'Move a slider (or click a row of the table) to pick a joint.' });
   return rows;
 }

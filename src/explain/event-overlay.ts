@@ -21,11 +21,18 @@ export interface EventOverlay {
 /** A row-major 3m × n matrix as recorded: a flat array, or an array of rows. */
 export function matrixOf(v: unknown, m: number, n: number): number[] | null {
   if (isNums(v) && v.length === m * n) return v;
-  if (Array.isArray(v) && v.length === m && v.every((row) => isNums(row) && row.length === n)) return (v as number[][]).flat();
+  if (Array.isArray(v) && v.length === m && v.every((row) => isNums(row) && row.length === n))
+    return (v as number[][]).flat();
   return null;
 }
 
-export function eventOverlay(e: TraceEvent, prev: TraceEvent | null, problem: Problem, fk: FkState, target: readonly number[]): EventOverlay {
+export function eventOverlay(
+  e: TraceEvent,
+  prev: TraceEvent | null,
+  problem: Problem,
+  fk: FkState,
+  target: readonly number[],
+): EventOverlay {
   const effector = e.effectors[0] ?? [0, 0, 0];
   const { m, n } = problem;
   let columns: EventOverlay['columns'] = null;
@@ -51,12 +58,22 @@ export function eventOverlay(e: TraceEvent, prev: TraceEvent | null, problem: Pr
   let ccd: EventOverlay['ccd'] = null;
   if (e.type === 'ccd-joint') {
     const { pivot, effectorVector: ev, targetVector: tv } = e;
-    ccd = { pivot, effector: [pivot[0] + ev[0], pivot[1] + ev[1], pivot[2] + ev[2]], target: [pivot[0] + tv[0], pivot[1] + tv[1], pivot[2] + tv[2]], axis: e.axis };
+    ccd = {
+      pivot,
+      effector: [pivot[0] + ev[0], pivot[1] + ev[1], pivot[2] + ev[2]],
+      target: [pivot[0] + tv[0], pivot[1] + tv[1], pivot[2] + tv[2]],
+      axis: e.axis,
+    };
   } else if (e.type === 'two-joint-phase') {
     const j = problem.skeleton.joints.findIndex((x) => x.name === e.joint);
     if (j >= 0) {
       const p = [fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]];
-      ccd = { pivot: p, effector: [...(prev?.effectors[0] ?? effector)], target: [target[0], target[1], target[2]], axis: e.axis };
+      ccd = {
+        pivot: p,
+        effector: [...(prev?.effectors[0] ?? effector)],
+        target: [target[0], target[1], target[2]],
+        axis: e.axis,
+      };
     }
   }
   return { effector, columns, ghostTheta, ccd };

@@ -12,7 +12,19 @@ import { isNums } from '../trace/fields';
 export type FormatMode = 'text' | 'tex';
 
 const MISSING = { text: '—', tex: '\\text{—}' };
-const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+const SUPERSCRIPT: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
 
 export function formatNumber(v: number, mode: FormatMode, digits = 4, sci = false): string {
   if (Number.isNaN(v)) return mode === 'tex' ? '\\text{NaN}' : 'NaN';
@@ -35,7 +47,7 @@ export function formatNumber(v: number, mode: FormatMode, digits = 4, sci = fals
 function quatAngleDeg(q: readonly number[]): number {
   const s = Math.hypot(q[0], q[1], q[2]);
   const angle = 2 * Math.atan2(s, Math.abs(q[3]));
-  return angle * 180 / Math.PI;
+  return (angle * 180) / Math.PI;
 }
 
 /** The unit axis of a quaternion (sign chosen so that w ≥ 0); [0, 0, 0] for no rotation. */
@@ -43,7 +55,7 @@ function quatAxis(q: readonly number[]): number[] {
   const s = Math.hypot(q[0], q[1], q[2]);
   if (!(s > 1e-15)) return [0, 0, 0];
   const sign = q[3] < 0 ? -1 : 1;
-  return [sign * q[0] / s, sign * q[1] / s, sign * q[2] / s];
+  return [(sign * q[0]) / s, (sign * q[1]) / s, (sign * q[2]) / s];
 }
 
 /** Below this fraction of the largest entry, an entry of a vector or matrix is rounding noise. */
@@ -71,33 +83,56 @@ function snapTinyMatrix(m: readonly (readonly number[])[]): number[][] {
 }
 
 /** `inline`: the value sits in inline maths ($…$), so vectors are rows and matrices small (TeX mode only). */
-export function formatValue(v: unknown, ref: Pick<LiveRef, 'filter' | 'digits'>, mode: FormatMode, inline = false): string {
+export function formatValue(
+  v: unknown,
+  ref: Pick<LiveRef, 'filter' | 'digits'>,
+  mode: FormatMode,
+  inline = false,
+): string {
   const digits = ref.digits ?? 4;
-  const num = (x: number, deg = false) => formatNumber(deg ? x * 180 / Math.PI : x, mode, digits, ref.filter === 'sci') + (deg ? (mode === 'tex' ? '^\\circ' : '°') : '');
+  const num = (x: number, deg = false) =>
+    formatNumber(deg ? (x * 180) / Math.PI : x, mode, digits, ref.filter === 'sci') +
+    (deg ? (mode === 'tex' ? '^\\circ' : '°') : '');
   if (v === undefined || v === null) return MISSING[mode];
   if (ref.filter === 'angle' || ref.filter === 'axis') {
     if (!isNums(v) || v.length !== 4) return MISSING[mode];
     if (ref.filter === 'angle') return formatNumber(quatAngleDeg(v), mode, digits) + (mode === 'tex' ? '^\\circ' : '°');
-    return formatList(snapTiny(quatAxis(v)).map((x) => num(x)), mode, inline);
+    return formatList(
+      snapTiny(quatAxis(v)).map((x) => num(x)),
+      mode,
+      inline,
+    );
   }
   const deg = ref.filter === 'deg';
   if (typeof v === 'number') return num(v, deg);
   if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : v ? 'yes' : 'no';
   if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : v;
-  if (isNums(v)) return formatList(snapTiny(v).map((x) => num(x, deg)), mode, inline);
-  if (Array.isArray(v) && v.every(isNums)) return formatMatrix(snapTinyMatrix(v as number[][]).map((row) => row.map((x) => num(x, deg))), mode, inline);
+  if (isNums(v))
+    return formatList(
+      snapTiny(v).map((x) => num(x, deg)),
+      mode,
+      inline,
+    );
+  if (Array.isArray(v) && v.every(isNums))
+    return formatMatrix(
+      snapTinyMatrix(v as number[][]).map((row) => row.map((x) => num(x, deg))),
+      mode,
+      inline,
+    );
   return MISSING[mode];
 }
 
 function formatList(items: string[], mode: FormatMode, inline: boolean): string {
   const shown = items.length > 8 ? [...items.slice(0, 7), '…'] : items;
   if (mode === 'tex' && inline) return `(${shown.map((s) => (s === '…' ? '\\ldots' : s)).join(', ')})`;
-  if (mode === 'tex') return `\\begin{pmatrix}${shown.map((s) => (s === '…' ? '\\vdots' : s)).join('\\\\')}\\end{pmatrix}`;
+  if (mode === 'tex')
+    return `\\begin{pmatrix}${shown.map((s) => (s === '…' ? '\\vdots' : s)).join('\\\\')}\\end{pmatrix}`;
   return `(${shown.join(', ')})`;
 }
 
 function formatMatrix(rows: string[][], mode: FormatMode, inline: boolean): string {
-  if (mode === 'tex' && inline) return `\\left[\\begin{smallmatrix}${rows.map((r) => r.join('&')).join('\\\\')}\\end{smallmatrix}\\right]`;
+  if (mode === 'tex' && inline)
+    return `\\left[\\begin{smallmatrix}${rows.map((r) => r.join('&')).join('\\\\')}\\end{smallmatrix}\\right]`;
   if (mode === 'tex') return `\\begin{bmatrix}${rows.map((r) => r.join('&')).join('\\\\')}\\end{bmatrix}`;
   return `[${rows.map((r) => r.join(', ')).join('; ')}]`;
 }

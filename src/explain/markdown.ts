@@ -26,10 +26,17 @@ const LIVE_IN_CODE = /\{\{\s*[^{}\s][^{}]*?\s*\}\}/;
 export const LIVE_IN_TEX = /\{\{\s+([^{}]+?)\s+\}\}/g;
 
 const KATEX_OPTIONS = {
-  throwOnError: false, trust: false, strict: 'ignore' as const, maxExpand: 1000, maxSize: 20, output: 'htmlAndMathml' as const,
+  throwOnError: false,
+  trust: false,
+  strict: 'ignore' as const,
+  maxExpand: 1000,
+  maxSize: 20,
+  output: 'htmlAndMathml' as const,
 };
 
-interface Env { values?: LiveValues }
+interface Env {
+  values?: LiveValues;
+}
 
 const SCHEME = /^([a-z][a-z0-9+.-]*):/i;
 
@@ -48,7 +55,12 @@ export function isLocalImage(src: string): boolean {
 }
 
 export function escapeHtml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&#39;');
+  return s
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;')
+    .replace(/'/g, '&#39;');
 }
 
 // ---- Parsing rules --------------------------------------------------------------
@@ -67,10 +79,16 @@ function mathInline(state: StateInline, silent: boolean): boolean {
   for (;;) {
     end = src.indexOf(display ? '$$' : '$', end);
     if (end < 0 || end >= posMax) return false;
-    if (src[end - 1] === '\\') { end++; continue; }
+    if (src[end - 1] === '\\') {
+      end++;
+      continue;
+    }
     // Inline maths never spans a code span or a blank line.
     if (/`|\n\s*\n/.test(src.slice(start, end))) return false;
-    if (!display && (/\s/.test(src[end - 1]) || /\d/.test(src[end + 1] ?? ''))) { end++; continue; }
+    if (!display && (/\s/.test(src[end - 1]) || /\d/.test(src[end + 1] ?? ''))) {
+      end++;
+      continue;
+    }
     break;
   }
   if (end === start) return false;
@@ -162,7 +180,10 @@ function renderMath(tex: string, display: boolean, env: Env): string {
     return `<span class="katex-error">${escapeHtml(formulaTooLongMessage(tex.length))}</span>`;
   }
   const live = new RegExp(LIVE_IN_TEX.source).test(tex);
-  const html = katex.renderToString(live ? substituteTex(tex, env.values, display) : tex, { ...KATEX_OPTIONS, displayMode: display });
+  const html = katex.renderToString(live ? substituteTex(tex, env.values, display) : tex, {
+    ...KATEX_OPTIONS,
+    displayMode: display,
+  });
   const tag = display ? 'div' : 'span';
   const cls = `kl-math${display ? ' kl-math-display' : ''}${live ? ' kl-live-math' : ''}`;
   const data = live ? ` data-tex="${escapeHtml(tex)}" data-display="${display ? 1 : 0}"` : '';
@@ -171,7 +192,8 @@ function renderMath(tex: string, display: boolean, env: Env): string {
 
 function renderLive(inner: string, env: Env): string {
   const ref = parseLiveRef(inner);
-  if (typeof ref === 'string') return `<span class="kl-live kl-live-error" title="${escapeHtml(ref)}">${escapeHtml(`{{ ${inner} }}`)}</span>`;
+  if (typeof ref === 'string')
+    return `<span class="kl-live kl-live-error" title="${escapeHtml(ref)}">${escapeHtml(`{{ ${inner} }}`)}</span>`;
   const text = formatValue(env.values ? env.values(ref) : undefined, ref, 'text');
   return `<span class="kl-live" data-live="${escapeHtml(inner)}">${escapeHtml(text)}</span>`;
 }
@@ -181,17 +203,23 @@ export function createNarrationMarkdown(): Md {
   md.validateLink = isAllowedLink;
   md.inline.ruler.after('escape', 'math_inline', mathInline);
   md.inline.ruler.after('math_inline', 'live', liveInline);
-  md.block.ruler.after('blockquote', 'math_block', mathBlock, { alt: ['paragraph', 'reference', 'blockquote', 'list'] });
-  md.renderer.rules.math_inline = (tokens, i, _o, env: unknown) => renderMath(tokens[i].content, tokens[i].markup === '$$', env as Env);
-  md.renderer.rules.math_block = (tokens, i, _o, env: unknown) => `${renderMath(tokens[i].content, true, env as Env)}\n`;
+  md.block.ruler.after('blockquote', 'math_block', mathBlock, {
+    alt: ['paragraph', 'reference', 'blockquote', 'list'],
+  });
+  md.renderer.rules.math_inline = (tokens, i, _o, env: unknown) =>
+    renderMath(tokens[i].content, tokens[i].markup === '$$', env as Env);
+  md.renderer.rules.math_block = (tokens, i, _o, env: unknown) =>
+    `${renderMath(tokens[i].content, true, env as Env)}\n`;
   md.renderer.rules.live = (tokens, i, _o, env: unknown) => renderLive(tokens[i].content, env as Env);
   const defaultImage = md.renderer.rules.image!;
   md.renderer.rules.image = (tokens, i, options, env, self) => {
     const src = String(tokens[i].attrGet('src') ?? '');
-    if (!isLocalImage(src)) return `<span class="kl-blocked">[image not shown: ${escapeHtml(self.renderInlineAsText(tokens[i].children ?? [], options, env))}]</span>`;
+    if (!isLocalImage(src))
+      return `<span class="kl-blocked">[image not shown: ${escapeHtml(self.renderInlineAsText(tokens[i].children ?? [], options, env))}]</span>`;
     return defaultImage(tokens, i, options, env, self);
   };
-  const defaultLinkOpen = md.renderer.rules.link_open ?? ((tokens, i, options, _env, self) => self.renderToken(tokens, i, options));
+  const defaultLinkOpen =
+    md.renderer.rules.link_open ?? ((tokens, i, options, _env, self) => self.renderToken(tokens, i, options));
   md.renderer.rules.link_open = (tokens, i, options, env, self) => {
     const href = String(tokens[i].attrGet('href') ?? '');
     if (SCHEME.test(href)) {
@@ -226,7 +254,8 @@ export function inspectNarration(markdown: string, budget?: MathBudget): Narrati
   const tokens = narrationMarkdown().parse(markdown, {});
   const refs: { text: string; line: number }[] = [];
   const problems: { line: number; message: string }[] = [];
-  const lineIn = (base: number, content: string, offset: number) => base + (content.slice(0, offset).match(/\n/g)?.length ?? 0);
+  const lineIn = (base: number, content: string, offset: number) =>
+    base + (content.slice(0, offset).match(/\n/g)?.length ?? 0);
   const checkTex = (tex: string, display: boolean, line: number) => {
     for (const m of tex.matchAll(LIVE_IN_TEX)) refs.push({ text: m[1], line: lineIn(line, tex, m.index ?? 0) });
     if (tex.length > MAX_FORMULA_CHARS) {
@@ -236,14 +265,21 @@ export function inspectNarration(markdown: string, budget?: MathBudget): Narrati
     if (budget) {
       // Reported once, at the formula that passes the limit; the ones after it are not typeset.
       if (budget.left >= 0 && tex.length > budget.left) {
-        problems.push({ line, message: `maths: the lesson's formulas pass the limit of ${MAX_LESSON_MATH_CHARS} `
-          + 'characters in all here: shorten them or split the lesson' });
+        problems.push({
+          line,
+          message:
+            `maths: the lesson's formulas pass the limit of ${MAX_LESSON_MATH_CHARS} ` +
+            'characters in all here: shorten them or split the lesson',
+        });
       }
       budget.left -= tex.length;
       if (budget.left < 0) return;
     }
     try {
-      katex.renderToString(substituteTex(tex, () => 1, display), { ...KATEX_OPTIONS, throwOnError: true, displayMode: display });
+      katex.renderToString(
+        substituteTex(tex, () => 1, display),
+        { ...KATEX_OPTIONS, throwOnError: true, displayMode: display },
+      );
     } catch (err) {
       problems.push({ line, message: `maths: ${(err as Error).message.replace(/^KaTeX parse error: /, '')}` });
     }
@@ -260,13 +296,25 @@ export function inspectNarration(markdown: string, budget?: MathBudget): Narrati
       else if (t.type === 'live') refs.push({ text: t.content, line });
       // Braces left in the text are a live value Markdown took apart (a `|` in a table cell).
       else if (t.type === 'text' && LIVE_IN_CODE.test(t.content)) {
-        problems.push({ line, message: `"${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''}" is not a live value here (in a table, a | inside it splits the cell: leave out the format)` });
+        problems.push({
+          line,
+          message: `"${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''}" is not a live value here (in a table, a | inside it splits the cell: leave out the format)`,
+        });
       } else if (t.type === 'text' && /\{\{[^{}]*$/.test(t.content)) {
-        problems.push({ line, message: `"{{" without its "}}": a live value split apart (in a table, a | inside it splits the cell: leave out the format)` });
+        problems.push({
+          line,
+          message: `"{{" without its "}}": a live value split apart (in a table, a | inside it splits the cell: leave out the format)`,
+        });
       }
       // Code is shown as written, so a live value there would read "{{ name }}" on the page.
-      else if ((t.type === 'code_inline' || t.type === 'fence' || t.type === 'code_block') && LIVE_IN_CODE.test(t.content)) {
-        problems.push({ line, message: `live value ${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''} inside code is shown as written: take it out of the backticks` });
+      else if (
+        (t.type === 'code_inline' || t.type === 'fence' || t.type === 'code_block') &&
+        LIVE_IN_CODE.test(t.content)
+      ) {
+        problems.push({
+          line,
+          message: `live value ${LIVE_IN_CODE.exec(t.content)?.[0] ?? ''} inside code is shown as written: take it out of the backticks`,
+        });
       }
       if (t.children) walk(t.children, t.map ? t.map[0] : line, t.content);
     }

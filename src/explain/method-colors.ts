@@ -16,9 +16,14 @@ export const methodColors: Readonly<Record<SolverKind, string>> = {
 };
 
 /** Menu, legend and title names by kind: the registry's labels, the one table of them. */
-export const methodLabels: Readonly<Record<SolverKind, string>> =
-  Object.fromEntries(listSolvers().map((e) => [e.kind, e.label])) as Record<SolverKind, string>;
+export const methodLabels: Readonly<Record<SolverKind, string>> = Object.fromEntries(
+  listSolvers().map((e) => [e.kind, e.label]),
+) as Record<SolverKind, string>;
 
 export const methodShort: Readonly<Record<SolverKind, string>> = {
-  ccd: 'CCD', gd: 'GD', gn: 'GN', lm: 'LM', 'two-joint': '2-joint',
+  ccd: 'CCD',
+  gd: 'GD',
+  gn: 'GN',
+  lm: 'LM',
+  'two-joint': '2-joint',
 };

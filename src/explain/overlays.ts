@@ -11,19 +11,36 @@ export type OverlayName = (typeof OVERLAYS)[number];
 
 /** The overlays the playground offers, in its menu's order. */
 export const PLAYGROUND_OVERLAYS = [
-  'frames', 'hinge-axes', 'workspace', 'jacobian', 'residual', 'ghost', 'manipulability', 'labels',
+  'frames',
+  'hinge-axes',
+  'workspace',
+  'jacobian',
+  'residual',
+  'ghost',
+  'manipulability',
+  'labels',
 ] as const satisfies readonly OverlayName[];
 export type PlaygroundOverlay = (typeof PLAYGROUND_OVERLAYS)[number];
 
 /** What the playground shows when its link does not say. */
 export const DEFAULT_PLAYGROUND_OVERLAYS: readonly PlaygroundOverlay[] = [
-  'hinge-axes', 'jacobian', 'residual', 'ghost', 'labels',
+  'hinge-axes',
+  'jacobian',
+  'residual',
+  'ghost',
+  'labels',
 ];
 
 /** The playground link's word for each overlay (show=…). */
 const LINK_WORDS: Readonly<Record<PlaygroundOverlay, string>> = {
-  frames: 'frames', 'hinge-axes': 'hinges', workspace: 'workspace', jacobian: 'jacobian', residual: 'residual',
-  ghost: 'ghost', manipulability: 'ellipsoid', labels: 'labels',
+  frames: 'frames',
+  'hinge-axes': 'hinges',
+  workspace: 'workspace',
+  jacobian: 'jacobian',
+  residual: 'residual',
+  ghost: 'ghost',
+  manipulability: 'ellipsoid',
+  labels: 'labels',
 };
 
 /** The playground menu's label for each overlay. */

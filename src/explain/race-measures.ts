@@ -2,5 +2,7 @@
 import type { AlignMeasure } from '../analysis/race';
 
 export const raceMeasureNames: Readonly<Record<AlignMeasure, string>> = {
-  iteration: 'iterations', jacobian: 'Jacobian evaluations', function: 'function evaluations',
+  iteration: 'iterations',
+  jacobian: 'Jacobian evaluations',
+  function: 'function evaluations',
 };

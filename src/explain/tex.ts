@@ -23,7 +23,11 @@ export function texNumber(x: number, digits = 3): string {
 
 /** Plain-text number for tables and labels, same rules as texNumber. */
 export function textNumber(x: number, digits = 3): string {
-  return texNumber(x, digits).replace('\\times 10^{', 'e').replace(/}$/, '').replace('\\text{--}', '–').replace('\\infty', '∞');
+  return texNumber(x, digits)
+    .replace('\\times 10^{', 'e')
+    .replace(/}$/, '')
+    .replace('\\text{--}', '–')
+    .replace('\\infty', '∞');
 }
 
 export const colored = (color: string, tex: string): string => `{\\color{${color}}${tex}}`;
@@ -38,23 +42,42 @@ export function texVector(v: ArrayLike<number>, digits = 3, maxRows = 8): string
 }
 
 /** A row-major m×n matrix, columns elided past `maxCols` and rows past `maxRows`. */
-export function texMatrix(a: ArrayLike<number>, m: number, n: number, digits = 3, maxCols = 6, maxRows = 6, columnColor?: (k: number) => string | null): string {
-  const rowIdx = elide(Array.from({ length: m }, (_, i) => i), maxRows);
-  const colIdx = elide(Array.from({ length: n }, (_, k) => k), maxCols);
-  const lines = rowIdx.map((i) => colIdx.map((k) => {
-    if (i === null) return k === null ? '\\ddots' : '\\vdots';
-    if (k === null) return '\\cdots';
-    const s = texNumber(a[i * n + k], digits);
-    const c = columnColor?.(k);
-    return c ? colored(c, s) : s;
-  }).join('&'));
+export function texMatrix(
+  a: ArrayLike<number>,
+  m: number,
+  n: number,
+  digits = 3,
+  maxCols = 6,
+  maxRows = 6,
+  columnColor?: (k: number) => string | null,
+): string {
+  const rowIdx = elide(
+    Array.from({ length: m }, (_, i) => i),
+    maxRows,
+  );
+  const colIdx = elide(
+    Array.from({ length: n }, (_, k) => k),
+    maxCols,
+  );
+  const lines = rowIdx.map((i) =>
+    colIdx
+      .map((k) => {
+        if (i === null) return k === null ? '\\ddots' : '\\vdots';
+        if (k === null) return '\\cdots';
+        const s = texNumber(a[i * n + k], digits);
+        const c = columnColor?.(k);
+        return c ? colored(c, s) : s;
+      })
+      .join('&'),
+  );
   return `\\begin{bmatrix}${lines.join('\\\\')}\\end{bmatrix}`;
 }
 
 /** Keeps the first and last entries of a long list with a null marking the gap. */
 function elide<T>(list: T[], max: number): (T | null)[] {
   if (list.length <= max) return list;
-  const head = Math.ceil((max - 1) / 2), tail = Math.floor((max - 1) / 2);
+  const head = Math.ceil((max - 1) / 2),
+    tail = Math.floor((max - 1) / 2);
   return [...list.slice(0, head), null, ...list.slice(list.length - tail)];
 }
 

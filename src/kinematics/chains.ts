@@ -5,8 +5,18 @@
  * so that a lesson's YAML can spell one out.
  */
 import {
-  ballJoint, createSkeleton, fixedJoint, freeJoint, hingeJoint, SkeletonError, stretchDof,
-  type AxisName, type DofSpec, type JointSpec, type Limits, type Skeleton,
+  ballJoint,
+  createSkeleton,
+  fixedJoint,
+  freeJoint,
+  hingeJoint,
+  SkeletonError,
+  stretchDof,
+  type AxisName,
+  type DofSpec,
+  type JointSpec,
+  type Limits,
+  type Skeleton,
 } from './skeleton';
 import type { EulerOrder } from './rotation';
 
@@ -34,7 +44,9 @@ export function serialChain(options: ChainOptions): Skeleton {
     lengths.map((l, i) => ({
       name: options.names?.[i],
       bone: l,
-      ...(joint === 'hinge' ? { type: 'hinge' as const, axis: 'Z' as const, limits } : { type: 'ball' as const, order, limits: [limits, limits, limits] as const }),
+      ...(joint === 'hinge'
+        ? { type: 'hinge' as const, axis: 'Z' as const, limits }
+        : { type: 'ball' as const, order, limits: [limits, limits, limits] as const }),
     })),
     { direction, endName: options.names?.[lengths.length] },
   );
@@ -86,7 +98,8 @@ export function mixedChain(links: readonly LinkSpec[], options: MixedChainOption
   const { direction = 'X', endName = 'end', base = [0, 0, 0] } = options;
   if (!Array.isArray(links) || links.length === 0) throw new SkeletonError('a chain needs at least one link');
   const axisIndex = { X: 0, Y: 1, Z: 2 }[direction];
-  if (axisIndex === undefined) throw new SkeletonError(`chain direction must be X, Y or Z, got ${JSON.stringify(direction)}`);
+  if (axisIndex === undefined)
+    throw new SkeletonError(`chain direction must be X, Y or Z, got ${JSON.stringify(direction)}`);
   const bones = links.map((link, i): [number, number, number] => {
     const b = link.bone;
     if (typeof b === 'number') {
@@ -95,7 +108,8 @@ export function mixedChain(links: readonly LinkSpec[], options: MixedChainOption
       v[axisIndex] = b;
       return v;
     }
-    if (!Array.isArray(b) || b.length !== 3 || !b.every(Number.isFinite)) throw new SkeletonError(`link ${i}: bone must be a length or three finite numbers`);
+    if (!Array.isArray(b) || b.length !== 3 || !b.every(Number.isFinite))
+      throw new SkeletonError(`link ${i}: bone must be a length or three finite numbers`);
     return [b[0], b[1], b[2]];
   });
   const specs: JointSpec[] = [];
@@ -105,10 +119,11 @@ export function mixedChain(links: readonly LinkSpec[], options: MixedChainOption
     const offset = i === 0 ? ([base[0], base[1], base[2]] as [number, number, number]) : bones[i - 1];
     let dofs: DofSpec[] = own;
     if (prev?.stretch) {
-      if (Math.hypot(...offset) === 0) throw new SkeletonError(`link ${i - 1}: a stretchable bone needs a non-zero length`);
+      if (Math.hypot(...offset) === 0)
+        throw new SkeletonError(`link ${i - 1}: a stretchable bone needs a non-zero length`);
       dofs = [stretchDof(offset, prev.stretch === true ? {} : prev.stretch), ...own];
     }
-    const name = i < links.length ? links[i].name ?? `joint${i}` : endName;
+    const name = i < links.length ? (links[i].name ?? `joint${i}`) : endName;
     specs.push({ name, parent: i - 1, offset, dofs });
   }
   return createSkeleton(specs);
@@ -116,10 +131,17 @@ export function mixedChain(links: readonly LinkSpec[], options: MixedChainOption
 
 function linkDofs(link: LinkSpec, i: number): DofSpec[] {
   switch (link.type) {
-    case 'fixed': return fixedJoint();
-    case 'hinge': return hingeJoint(link.axis ?? 'Z', link.limits ?? {});
-    case 'ball': return ballJoint(link.order ?? 'ZXY', link.limits ?? []);
-    case 'free': return freeJoint(link.order ?? 'ZXY');
-    default: throw new SkeletonError(`link ${i}: unknown joint type ${JSON.stringify((link as { type?: unknown }).type)} (expected fixed, hinge, ball or free)`);
+    case 'fixed':
+      return fixedJoint();
+    case 'hinge':
+      return hingeJoint(link.axis ?? 'Z', link.limits ?? {});
+    case 'ball':
+      return ballJoint(link.order ?? 'ZXY', link.limits ?? []);
+    case 'free':
+      return freeJoint(link.order ?? 'ZXY');
+    default:
+      throw new SkeletonError(
+        `link ${i}: unknown joint type ${JSON.stringify((link as { type?: unknown }).type)} (expected fixed, hinge, ball or free)`,
+      );
   }
 }

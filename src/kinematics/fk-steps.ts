@@ -56,18 +56,27 @@ export function fkRootToLeafSteps(skeleton: Skeleton, theta: ArrayLike<number>, 
     const Qparent: QuatTuple = j.parent < 0 ? [0, 0, 0, 1] : q4(s.Q, j.parent);
     quatRotateVec3(Qt, Qparent, v3(s.t, i));
     return {
-      joint: i, name: j.name, parent: j.parent,
-      R: q4(s.R, i), t: v3(s.t, i),
+      joint: i,
+      name: j.name,
+      parent: j.parent,
+      R: q4(s.R, i),
+      t: v3(s.t, i),
       Qparent,
       pParent: j.parent < 0 ? [0, 0, 0] : v3(s.p, j.parent),
       QparentT: [Qt[0], Qt[1], Qt[2]],
-      Q: q4(s.Q, i), p: v3(s.p, i),
+      Q: q4(s.Q, i),
+      p: v3(s.p, i),
     };
   });
 }
 
 /** x after each step of x ← t_i + R_i x from joint k up to the root, starting at x₀ in k's frame. */
-export function fkLeafToRootSteps(skeleton: Skeleton, theta: ArrayLike<number>, k: number, x0: ArrayLike<number>): LeafToRootStep[] {
+export function fkLeafToRootSteps(
+  skeleton: Skeleton,
+  theta: ArrayLike<number>,
+  k: number,
+  x0: ArrayLike<number>,
+): LeafToRootStep[] {
   checkJoint(skeleton, k);
   const s = createFkState(skeleton);
   localFromTheta(skeleton, theta, s);
@@ -78,13 +87,22 @@ export function fkLeafToRootSteps(skeleton: Skeleton, theta: ArrayLike<number>, 
     const R = q4(s.R, i);
     quatRotateVec3(Rx, R, before);
     const after: Vec3Tuple = [x[0], x[1], x[2]];
-    steps.push({ joint: i, name: skeleton.joints[i].name, R, t: v3(s.t, i), xBefore: before, Rx: [Rx[0], Rx[1], Rx[2]], x: after });
+    steps.push({
+      joint: i,
+      name: skeleton.joints[i].name,
+      R,
+      t: v3(s.t, i),
+      xBefore: before,
+      Rx: [Rx[0], Rx[1], Rx[2]],
+      x: after,
+    });
     before = after;
   });
   return steps;
 }
 
 function checkJoint(skeleton: Skeleton, k: number): number {
-  if (!Number.isInteger(k) || k < 0 || k >= skeleton.jointCount) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
+  if (!Number.isInteger(k) || k < 0 || k >= skeleton.jointCount)
+    throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
   return k;
 }

@@ -15,7 +15,12 @@
  */
 import type { Skeleton } from './skeleton';
 import {
-  quatMultiplyAt, quatRotateVec3At, quatRotateXAt, quatRotateYAt, quatRotateZAt, quatTransformAt,
+  quatMultiplyAt,
+  quatRotateVec3At,
+  quatRotateXAt,
+  quatRotateYAt,
+  quatRotateZAt,
+  quatTransformAt,
 } from './packed';
 
 export interface FkState {
@@ -32,7 +37,12 @@ export interface FkState {
 /** A fresh state for this skeleton: R = Q = identity, t = l, p = 0. */
 export function createFkState(skeleton: Skeleton): FkState {
   const n = skeleton.jointCount;
-  const state: FkState = { R: new Float64Array(4 * n), t: new Float64Array(3 * n), Q: new Float64Array(4 * n), p: new Float64Array(3 * n) };
+  const state: FkState = {
+    R: new Float64Array(4 * n),
+    t: new Float64Array(3 * n),
+    Q: new Float64Array(4 * n),
+    p: new Float64Array(3 * n),
+  };
   for (let i = 0; i < n; i++) {
     state.R[4 * i + 3] = 1;
     state.Q[4 * i + 3] = 1;
@@ -48,47 +58,87 @@ export function createFkState(skeleton: Skeleton): FkState {
 export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, state: FkState): void {
   const { jointCount: n, offsets, dofStart, dofKind, dofAxis, dofPrincipal } = skeleton;
   const { R, t } = state;
-  if (theta.length < skeleton.dofCount) throw new RangeError(`θ has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
-  if (R.length < 4 * n || t.length < 3 * n) throw new RangeError(`the FK state holds ${R.length / 4} joints, the skeleton has ${n}`);
+  if (theta.length < skeleton.dofCount)
+    throw new RangeError(`θ has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
+  if (R.length < 4 * n || t.length < 3 * n)
+    throw new RangeError(`the FK state holds ${R.length / 4} joints, the skeleton has ${n}`);
   for (let i = 0; i < n; i++) {
     // jointLocal's twin with R and t in locals: on the packed arrays, through the helpers, FK from θ is slower.
-    let rx = 0, ry = 0, rz = 0, rw = 1;
-    let tx = offsets[3 * i], ty = offsets[3 * i + 1], tz = offsets[3 * i + 2];
+    let rx = 0,
+      ry = 0,
+      rz = 0,
+      rw = 1;
+    let tx = offsets[3 * i],
+      ty = offsets[3 * i + 1],
+      tz = offsets[3 * i + 2];
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
       const th = theta[k];
       if (dofKind[k] === 0) {
         const h = 0.5 * th;
-        const s = Math.sin(h), c = Math.cos(h);
+        const s = Math.sin(h),
+          c = Math.cos(h);
         const a = dofPrincipal[k];
         // R ← R · (s a, c); for a principal axis most products vanish.
         if (a === 0) {
-          const x = rx * c + rw * s, y = ry * c + rz * s, z = rz * c - ry * s, w = rw * c - rx * s;
-          rx = x; ry = y; rz = z; rw = w;
+          const x = rx * c + rw * s,
+            y = ry * c + rz * s,
+            z = rz * c - ry * s,
+            w = rw * c - rx * s;
+          rx = x;
+          ry = y;
+          rz = z;
+          rw = w;
         } else if (a === 1) {
-          const x = rx * c - rz * s, y = ry * c + rw * s, z = rz * c + rx * s, w = rw * c - ry * s;
-          rx = x; ry = y; rz = z; rw = w;
+          const x = rx * c - rz * s,
+            y = ry * c + rw * s,
+            z = rz * c + rx * s,
+            w = rw * c - ry * s;
+          rx = x;
+          ry = y;
+          rz = z;
+          rw = w;
         } else if (a === 2) {
-          const x = rx * c + ry * s, y = ry * c - rx * s, z = rz * c + rw * s, w = rw * c - rz * s;
-          rx = x; ry = y; rz = z; rw = w;
+          const x = rx * c + ry * s,
+            y = ry * c - rx * s,
+            z = rz * c + rw * s,
+            w = rw * c - rz * s;
+          rx = x;
+          ry = y;
+          rz = z;
+          rw = w;
         } else {
-          const bx = dofAxis[3 * k] * s, by = dofAxis[3 * k + 1] * s, bz = dofAxis[3 * k + 2] * s;
+          const bx = dofAxis[3 * k] * s,
+            by = dofAxis[3 * k + 1] * s,
+            bz = dofAxis[3 * k + 2] * s;
           const x = rx * c + rw * bx + ry * bz - rz * by;
           const y = ry * c + rw * by + rz * bx - rx * bz;
           const z = rz * c + rw * bz + rx * by - ry * bx;
           const w = rw * c - rx * bx - ry * by - rz * bz;
-          rx = x; ry = y; rz = z; rw = w;
+          rx = x;
+          ry = y;
+          rz = z;
+          rw = w;
         }
       } else {
-        const vx = dofAxis[3 * k] * th, vy = dofAxis[3 * k + 1] * th, vz = dofAxis[3 * k + 2] * th;
+        const vx = dofAxis[3 * k] * th,
+          vy = dofAxis[3 * k + 1] * th,
+          vz = dofAxis[3 * k + 2] * th;
         // t ← t + R v, with R v = v + w u + q⃗ × u and u = 2 q⃗ × v.
-        const ux = 2 * (ry * vz - rz * vy), uy = 2 * (rz * vx - rx * vz), uz = 2 * (rx * vy - ry * vx);
+        const ux = 2 * (ry * vz - rz * vy),
+          uy = 2 * (rz * vx - rx * vz),
+          uz = 2 * (rx * vy - ry * vx);
         tx += vx + rw * ux + (ry * uz - rz * uy);
         ty += vy + rw * uy + (rz * ux - rx * uz);
         tz += vz + rw * uz + (rx * uy - ry * ux);
       }
     }
-    R[4 * i] = rx; R[4 * i + 1] = ry; R[4 * i + 2] = rz; R[4 * i + 3] = rw;
-    t[3 * i] = tx; t[3 * i + 1] = ty; t[3 * i + 2] = tz;
+    R[4 * i] = rx;
+    R[4 * i + 1] = ry;
+    R[4 * i + 2] = rz;
+    R[4 * i + 3] = rw;
+    t[3 * i] = tx;
+    t[3 * i + 1] = ty;
+    t[3 * i + 2] = tz;
   }
 }
 
@@ -97,11 +147,22 @@ export function localFromTheta(skeleton: Skeleton, theta: ArrayLike<number>, sta
  * per DOF in order R ← R R_axis(θ) or t ← t + R (axis θ). Writes R at outR[ro…] and t at outT[to…].
  */
 export function jointLocal(
-  skeleton: Skeleton, theta: ArrayLike<number>, j: number, outR: Float64Array, ro: number, outT: Float64Array, to: number,
+  skeleton: Skeleton,
+  theta: ArrayLike<number>,
+  j: number,
+  outR: Float64Array,
+  ro: number,
+  outT: Float64Array,
+  to: number,
 ): void {
   const { offsets, dofStart, dofKind } = skeleton;
-  outR[ro] = 0; outR[ro + 1] = 0; outR[ro + 2] = 0; outR[ro + 3] = 1;
-  outT[to] = offsets[3 * j]; outT[to + 1] = offsets[3 * j + 1]; outT[to + 2] = offsets[3 * j + 2];
+  outR[ro] = 0;
+  outR[ro + 1] = 0;
+  outR[ro + 2] = 0;
+  outR[ro + 3] = 1;
+  outT[to] = offsets[3 * j];
+  outT[to + 1] = offsets[3 * j + 1];
+  outT[to + 2] = offsets[3 * j + 2];
   for (let k = dofStart[j], end = dofStart[j + 1]; k < end; k++) {
     if (dofKind[k] === 0) rotateByDof(outR, ro, skeleton, theta, k);
     else translateByDof(outT, to, outR, ro, skeleton, theta, k);
@@ -110,14 +171,20 @@ export function jointLocal(
 
 /** q[o…] ← q[o…] R_axis(θ_k) for rotation DOF k (a principal axis skips the zero products). */
 export function rotateByDof(q: Float64Array, o: number, skeleton: Skeleton, theta: ArrayLike<number>, k: number): void {
-  const a = skeleton.dofPrincipal[k], th = theta[k];
+  const a = skeleton.dofPrincipal[k],
+    th = theta[k];
   if (a === 0) quatRotateXAt(q, o, q, o, th);
   else if (a === 1) quatRotateYAt(q, o, q, o, th);
   else if (a === 2) quatRotateZAt(q, o, q, o, th);
   else {
     // q ← q (sin(θ/2) axis, cos(θ/2)), the factor built in _b (a double passed to a call V8 does not inline is boxed).
-    const { dofAxis } = skeleton, h = 0.5 * th, sn = Math.sin(h);
-    _b[0] = dofAxis[3 * k] * sn; _b[1] = dofAxis[3 * k + 1] * sn; _b[2] = dofAxis[3 * k + 2] * sn; _b[3] = Math.cos(h);
+    const { dofAxis } = skeleton,
+      h = 0.5 * th,
+      sn = Math.sin(h);
+    _b[0] = dofAxis[3 * k] * sn;
+    _b[1] = dofAxis[3 * k + 1] * sn;
+    _b[2] = dofAxis[3 * k + 2] * sn;
+    _b[3] = Math.cos(h);
     quatMultiplyAt(q, o, q, o, _b, 0);
   }
 }
@@ -126,12 +193,23 @@ const _b = new Float64Array(4);
 const _v = new Float64Array(3);
 /** p[o…] ← p[o…] + q (axis_k θ_k) for translation DOF k, q the frame's rotation at q[qo…]. */
 export function translateByDof(
-  p: Float64Array, o: number, q: ArrayLike<number>, qo: number, skeleton: Skeleton, theta: ArrayLike<number>, k: number,
+  p: Float64Array,
+  o: number,
+  q: ArrayLike<number>,
+  qo: number,
+  skeleton: Skeleton,
+  theta: ArrayLike<number>,
+  k: number,
 ): void {
-  const { dofAxis } = skeleton, th = theta[k];
-  _v[0] = dofAxis[3 * k] * th; _v[1] = dofAxis[3 * k + 1] * th; _v[2] = dofAxis[3 * k + 2] * th;
+  const { dofAxis } = skeleton,
+    th = theta[k];
+  _v[0] = dofAxis[3 * k] * th;
+  _v[1] = dofAxis[3 * k + 1] * th;
+  _v[2] = dofAxis[3 * k + 2] * th;
   quatRotateVec3At(_v, 0, q, qo, _v, 0);
-  p[o] += _v[0]; p[o + 1] += _v[1]; p[o + 2] += _v[2];
+  p[o] += _v[0];
+  p[o + 1] += _v[1];
+  p[o + 2] += _v[2];
 }
 
 /**
@@ -147,22 +225,37 @@ export function fkFromLocal(skeleton: Skeleton, state: FkState): void {
   }
   for (let i = 0; i < n; i++) {
     const par = parents[i];
-    const bx = R[4 * i], by = R[4 * i + 1], bz = R[4 * i + 2], bw = R[4 * i + 3];
-    const vx = t[3 * i], vy = t[3 * i + 1], vz = t[3 * i + 2];
+    const bx = R[4 * i],
+      by = R[4 * i + 1],
+      bz = R[4 * i + 2],
+      bw = R[4 * i + 3];
+    const vx = t[3 * i],
+      vy = t[3 * i + 1],
+      vz = t[3 * i + 2];
     if (par < 0) {
-      Q[4 * i] = bx; Q[4 * i + 1] = by; Q[4 * i + 2] = bz; Q[4 * i + 3] = bw;
-      p[3 * i] = vx; p[3 * i + 1] = vy; p[3 * i + 2] = vz;
+      Q[4 * i] = bx;
+      Q[4 * i + 1] = by;
+      Q[4 * i + 2] = bz;
+      Q[4 * i + 3] = bw;
+      p[3 * i] = vx;
+      p[3 * i + 1] = vy;
+      p[3 * i + 2] = vz;
       continue;
     }
     // quatMultiplyAt and quatTransformAt written out, sharing Q_parent's loads: through the helpers it is slower.
-    const ax = Q[4 * par], ay = Q[4 * par + 1], az = Q[4 * par + 2], aw = Q[4 * par + 3];
+    const ax = Q[4 * par],
+      ay = Q[4 * par + 1],
+      az = Q[4 * par + 2],
+      aw = Q[4 * par + 3];
     // Q_i = Q_parent R_i
     Q[4 * i] = ax * bw + aw * bx + ay * bz - az * by;
     Q[4 * i + 1] = ay * bw + aw * by + az * bx - ax * bz;
     Q[4 * i + 2] = az * bw + aw * bz + ax * by - ay * bx;
     Q[4 * i + 3] = aw * bw - ax * bx - ay * by - az * bz;
     // p_i = p_parent + Q_parent t_i
-    const ux = 2 * (ay * vz - az * vy), uy = 2 * (az * vx - ax * vz), uz = 2 * (ax * vy - ay * vx);
+    const ux = 2 * (ay * vz - az * vy),
+      uy = 2 * (az * vx - ax * vz),
+      uz = 2 * (ax * vy - ay * vx);
     p[3 * i] = p[3 * par] + vx + aw * ux + (ay * uz - az * uy);
     p[3 * i + 1] = p[3 * par + 1] + vy + aw * uy + (az * ux - ax * uz);
     p[3 * i + 2] = p[3 * par + 2] + vz + aw * uz + (ax * uy - ay * ux);
@@ -177,7 +270,12 @@ export function forwardKinematics(skeleton: Skeleton, theta: ArrayLike<number>, 
 }
 
 /** out = p_k + Q_k x₀: a point given in joint k's frame, in world coordinates (out may alias x₀). */
-export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[]): Float64Array | number[] {
+export function pointToWorld(
+  state: FkState,
+  k: number,
+  x0: ArrayLike<number>,
+  out: Float64Array | number[],
+): Float64Array | number[] {
   return quatTransformAt(out, 0, state.Q, 4 * k, x0, 0, state.p, 3 * k);
 }
 
@@ -189,13 +287,20 @@ export function pointToWorld(state: FkState, k: number, x0: ArrayLike<number>, o
  * step (x is `out`, valid only during the call). out may alias x₀.
  */
 export function fkLeafToRoot(
-  skeleton: Skeleton, state: FkState, k: number, x0: ArrayLike<number>, out: Float64Array | number[],
+  skeleton: Skeleton,
+  state: FkState,
+  k: number,
+  x0: ArrayLike<number>,
+  out: Float64Array | number[],
   onStep?: (joint: number, x: Float64Array | number[]) => void,
 ): Float64Array | number[] {
   const { parents } = skeleton;
   const { R, t } = state;
-  if (!(k >= 0 && k < skeleton.jointCount) || !Number.isInteger(k)) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
-  out[0] = x0[0]; out[1] = x0[1]; out[2] = x0[2];
+  if (!(k >= 0 && k < skeleton.jointCount) || !Number.isInteger(k))
+    throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
+  out[0] = x0[0];
+  out[1] = x0[1];
+  out[2] = x0[2];
   for (let i = k; i >= 0; i = parents[i]) {
     // x ← t_i + R_i x
     quatTransformAt(out, 0, R, 4 * i, out, 0, t, 3 * i);
@@ -211,18 +316,43 @@ export function fkLeafToRoot(
 export function worldMatrices(skeleton: Skeleton, state: FkState, out: Float64Array): Float64Array {
   const n = skeleton.jointCount;
   const { Q, p } = state;
-  if (out.length < 16 * n) throw new RangeError(`out holds ${Math.floor(out.length / 16)} matrices, the skeleton has ${n} joints`);
+  if (out.length < 16 * n)
+    throw new RangeError(`out holds ${Math.floor(out.length / 16)} matrices, the skeleton has ${n} joints`);
   for (let i = 0; i < n; i++) {
-    const x = Q[4 * i], y = Q[4 * i + 1], z = Q[4 * i + 2], w = Q[4 * i + 3];
+    const x = Q[4 * i],
+      y = Q[4 * i + 1],
+      z = Q[4 * i + 2],
+      w = Q[4 * i + 3];
     const o = 16 * i;
     // R(q) = I + 2w[v]× + 2[v]×², column by column.
-    const x2 = x + x, y2 = y + y, z2 = z + z;
-    const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
-    const wx = w * x2, wy = w * y2, wz = w * z2;
-    out[o] = 1 - (yy + zz); out[o + 1] = xy + wz; out[o + 2] = xz - wy; out[o + 3] = 0;
-    out[o + 4] = xy - wz; out[o + 5] = 1 - (xx + zz); out[o + 6] = yz + wx; out[o + 7] = 0;
-    out[o + 8] = xz + wy; out[o + 9] = yz - wx; out[o + 10] = 1 - (xx + yy); out[o + 11] = 0;
-    out[o + 12] = p[3 * i]; out[o + 13] = p[3 * i + 1]; out[o + 14] = p[3 * i + 2]; out[o + 15] = 1;
+    const x2 = x + x,
+      y2 = y + y,
+      z2 = z + z;
+    const xx = x * x2,
+      xy = x * y2,
+      xz = x * z2,
+      yy = y * y2,
+      yz = y * z2,
+      zz = z * z2;
+    const wx = w * x2,
+      wy = w * y2,
+      wz = w * z2;
+    out[o] = 1 - (yy + zz);
+    out[o + 1] = xy + wz;
+    out[o + 2] = xz - wy;
+    out[o + 3] = 0;
+    out[o + 4] = xy - wz;
+    out[o + 5] = 1 - (xx + zz);
+    out[o + 6] = yz + wx;
+    out[o + 7] = 0;
+    out[o + 8] = xz + wy;
+    out[o + 9] = yz - wx;
+    out[o + 10] = 1 - (xx + yy);
+    out[o + 11] = 0;
+    out[o + 12] = p[3 * i];
+    out[o + 13] = p[3 * i + 1];
+    out[o + 14] = p[3 * i + 2];
+    out[o + 15] = 1;
   }
   return out;
 }

@@ -27,10 +27,23 @@ export function orientationsFromRotations(skeleton: Skeleton, R: ArrayLike<numbe
   checkLength('R', R, 4 * n, n);
   checkLength('outQ', outQ, 4 * n, n);
   for (let i = 0; i < n; i++) {
-    const o = 4 * i, par = parents[i];
-    const bx = R[o], by = R[o + 1], bz = R[o + 2], bw = R[o + 3];
-    if (par < 0) { outQ[o] = bx; outQ[o + 1] = by; outQ[o + 2] = bz; outQ[o + 3] = bw; continue; }
-    const ax = outQ[4 * par], ay = outQ[4 * par + 1], az = outQ[4 * par + 2], aw = outQ[4 * par + 3];
+    const o = 4 * i,
+      par = parents[i];
+    const bx = R[o],
+      by = R[o + 1],
+      bz = R[o + 2],
+      bw = R[o + 3];
+    if (par < 0) {
+      outQ[o] = bx;
+      outQ[o + 1] = by;
+      outQ[o + 2] = bz;
+      outQ[o + 3] = bw;
+      continue;
+    }
+    const ax = outQ[4 * par],
+      ay = outQ[4 * par + 1],
+      az = outQ[4 * par + 2],
+      aw = outQ[4 * par + 3];
     // Q_i = Q_parent R_i
     outQ[o] = ax * bw + aw * bx + ay * bz - az * by;
     outQ[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
@@ -41,7 +54,8 @@ export function orientationsFromRotations(skeleton: Skeleton, R: ArrayLike<numbe
 }
 
 function checkLength(what: string, a: ArrayLike<number>, need: number, n: number): void {
-  if (a.length < need) throw new RangeError(`${what} holds ${Math.floor(a.length / 4)} quaternions, the skeleton has ${n} joints`);
+  if (a.length < need)
+    throw new RangeError(`${what} holds ${Math.floor(a.length / 4)} quaternions, the skeleton has ${n} joints`);
 }
 
 /**
@@ -49,20 +63,40 @@ function checkLength(what: string, a: ArrayLike<number>, need: number, n: number
  * j < 0 means the world frame (R_i^world = Q_i). Q holds 4 values per joint (FkState.Q);
  * the Q's must be unit quaternions (Q_jᵀ is taken as the conjugate).
  */
-export function relativeRotation(Q: ArrayLike<number>, i: number, j: number, out: Float64Array | number[]): Float64Array | number[] {
+export function relativeRotation(
+  Q: ArrayLike<number>,
+  i: number,
+  j: number,
+  out: Float64Array | number[],
+): Float64Array | number[] {
   relativeRotationInto(Q, i, j, out, 0);
   return out;
 }
 
-function relativeRotationInto(Q: ArrayLike<number>, i: number, j: number, out: Float64Array | number[], o: number): void {
+function relativeRotationInto(
+  Q: ArrayLike<number>,
+  i: number,
+  j: number,
+  out: Float64Array | number[],
+  o: number,
+): void {
   // R_i^j = Q_jᵀ Q_i
-  const bx = Q[4 * i], by = Q[4 * i + 1], bz = Q[4 * i + 2], bw = Q[4 * i + 3];
+  const bx = Q[4 * i],
+    by = Q[4 * i + 1],
+    bz = Q[4 * i + 2],
+    bw = Q[4 * i + 3];
   if (j < 0) {
-    out[o] = bx; out[o + 1] = by; out[o + 2] = bz; out[o + 3] = bw;
+    out[o] = bx;
+    out[o + 1] = by;
+    out[o + 2] = bz;
+    out[o + 3] = bw;
     return;
   }
   // Q_jᵀ is the conjugate (−x, −y, −z, w) of a unit quaternion.
-  const ax = -Q[4 * j], ay = -Q[4 * j + 1], az = -Q[4 * j + 2], aw = Q[4 * j + 3];
+  const ax = -Q[4 * j],
+    ay = -Q[4 * j + 1],
+    az = -Q[4 * j + 2],
+    aw = Q[4 * j + 3];
   out[o] = ax * bw + aw * bx + ay * bz - az * by;
   out[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
   out[o + 2] = az * bw + aw * bz + ax * by - ay * bx;

@@ -10,10 +10,21 @@ type Out = Float64Array | number[];
 
 /** out[o…] = a[ia…] b[ib…], the Hamilton product (apply b first, then a, to a vector). */
 export function quatMultiplyAt(
-  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+  out: Out,
+  o: number,
+  a: ArrayLike<number>,
+  ia: number,
+  b: ArrayLike<number>,
+  ib: number,
 ): Out {
-  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
-  const bx = b[ib], by = b[ib + 1], bz = b[ib + 2], bw = b[ib + 3];
+  const ax = a[ia],
+    ay = a[ia + 1],
+    az = a[ia + 2],
+    aw = a[ia + 3];
+  const bx = b[ib],
+    by = b[ib + 1],
+    bz = b[ib + 2],
+    bw = b[ib + 3];
   out[o] = ax * bw + aw * bx + ay * bz - az * by;
   out[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
   out[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
@@ -23,12 +34,24 @@ export function quatMultiplyAt(
 
 /** out[o…] = q v q⁻¹ for a unit quaternion q[iq…] and a vector v[iv…]. */
 export function quatRotateVec3At(
-  out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number,
+  out: Out,
+  o: number,
+  q: ArrayLike<number>,
+  iq: number,
+  v: ArrayLike<number>,
+  iv: number,
 ): Out {
-  const qx = q[iq], qy = q[iq + 1], qz = q[iq + 2], qw = q[iq + 3];
-  const vx = v[iv], vy = v[iv + 1], vz = v[iv + 2];
+  const qx = q[iq],
+    qy = q[iq + 1],
+    qz = q[iq + 2],
+    qw = q[iq + 3];
+  const vx = v[iv],
+    vy = v[iv + 1],
+    vz = v[iv + 2];
   // u = 2 (q_v × v);  q v q⁻¹ = v + w u + q_v × u
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+  const ux = 2 * (qy * vz - qz * vy),
+    uy = 2 * (qz * vx - qx * vz),
+    uz = 2 * (qx * vy - qy * vx);
   out[o] = vx + qw * ux + (qy * uz - qz * uy);
   out[o + 1] = vy + qw * uy + (qz * ux - qx * uz);
   out[o + 2] = vz + qw * uz + (qx * uy - qy * ux);
@@ -37,13 +60,28 @@ export function quatRotateVec3At(
 
 /** out[o…] = t[it…] + q v q⁻¹: point v of frame (q, t) in the parent's coordinates (p_i = p_parent + Q_parent l_i). */
 export function quatTransformAt(
-  out: Out, o: number, q: ArrayLike<number>, iq: number, v: ArrayLike<number>, iv: number,
-  t: ArrayLike<number>, it: number,
+  out: Out,
+  o: number,
+  q: ArrayLike<number>,
+  iq: number,
+  v: ArrayLike<number>,
+  iv: number,
+  t: ArrayLike<number>,
+  it: number,
 ): Out {
-  const qx = q[iq], qy = q[iq + 1], qz = q[iq + 2], qw = q[iq + 3];
-  const vx = v[iv], vy = v[iv + 1], vz = v[iv + 2];
-  const tx = t[it], ty = t[it + 1], tz = t[it + 2];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+  const qx = q[iq],
+    qy = q[iq + 1],
+    qz = q[iq + 2],
+    qw = q[iq + 3];
+  const vx = v[iv],
+    vy = v[iv + 1],
+    vz = v[iv + 2];
+  const tx = t[it],
+    ty = t[it + 1],
+    tz = t[it + 2];
+  const ux = 2 * (qy * vz - qz * vy),
+    uy = 2 * (qz * vx - qx * vz),
+    uz = 2 * (qx * vy - qy * vx);
   out[o] = tx + vx + qw * ux + (qy * uz - qz * uy);
   out[o + 1] = ty + vy + qw * uy + (qz * ux - qx * uz);
   out[o + 2] = tz + vz + qw * uz + (qx * uy - qy * ux);
@@ -52,35 +90,71 @@ export function quatTransformAt(
 
 /** out[o…] = R(q), the column-major 3×3 rotation matrix of a unit quaternion q[iq…] (gl-matrix's mat3.fromQuat). */
 export function mat3FromQuatAt(out: Out, o: number, q: ArrayLike<number>, iq: number): Out {
-  const x = q[iq], y = q[iq + 1], z = q[iq + 2], w = q[iq + 3];
+  const x = q[iq],
+    y = q[iq + 1],
+    z = q[iq + 2],
+    w = q[iq + 3];
   // R(q) = I + 2w[v]× + 2[v]×², column by column.
-  const x2 = x + x, y2 = y + y, z2 = z + z;
-  const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
-  const wx = w * x2, wy = w * y2, wz = w * z2;
-  out[o] = 1 - (yy + zz); out[o + 1] = xy + wz; out[o + 2] = xz - wy;
-  out[o + 3] = xy - wz; out[o + 4] = 1 - (xx + zz); out[o + 5] = yz + wx;
-  out[o + 6] = xz + wy; out[o + 7] = yz - wx; out[o + 8] = 1 - (xx + yy);
+  const x2 = x + x,
+    y2 = y + y,
+    z2 = z + z;
+  const xx = x * x2,
+    xy = x * y2,
+    xz = x * z2,
+    yy = y * y2,
+    yz = y * z2,
+    zz = z * z2;
+  const wx = w * x2,
+    wy = w * y2,
+    wz = w * z2;
+  out[o] = 1 - (yy + zz);
+  out[o + 1] = xy + wz;
+  out[o + 2] = xz - wy;
+  out[o + 3] = xy - wz;
+  out[o + 4] = 1 - (xx + zz);
+  out[o + 5] = yz + wx;
+  out[o + 6] = xz + wy;
+  out[o + 7] = yz - wx;
+  out[o + 8] = 1 - (xx + yy);
   return out;
 }
 
 /** out[o…] = M v for a column-major 3×3 matrix m[im…] and a vector v[iv…]. */
 export function mat3MultiplyVec3At(
-  out: Out, o: number, m: ArrayLike<number>, im: number, v: ArrayLike<number>, iv: number,
+  out: Out,
+  o: number,
+  m: ArrayLike<number>,
+  im: number,
+  v: ArrayLike<number>,
+  iv: number,
 ): Out {
-  const x = v[iv], y = v[iv + 1], z = v[iv + 2];
+  const x = v[iv],
+    y = v[iv + 1],
+    z = v[iv + 2];
   const r0 = m[im] * x + m[im + 3] * y + m[im + 6] * z;
   const r1 = m[im + 1] * x + m[im + 4] * y + m[im + 7] * z;
   const r2 = m[im + 2] * x + m[im + 5] * y + m[im + 8] * z;
-  out[o] = r0; out[o + 1] = r1; out[o + 2] = r2;
+  out[o] = r0;
+  out[o + 1] = r1;
+  out[o + 2] = r2;
   return out;
 }
 
 /** out[o…] = a[ia…] × b[ib…]. */
 export function vec3CrossAt(
-  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+  out: Out,
+  o: number,
+  a: ArrayLike<number>,
+  ia: number,
+  b: ArrayLike<number>,
+  ib: number,
 ): Out {
-  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2];
-  const bx = b[ib], by = b[ib + 1], bz = b[ib + 2];
+  const ax = a[ia],
+    ay = a[ia + 1],
+    az = a[ia + 2];
+  const bx = b[ib],
+    by = b[ib + 1],
+    bz = b[ib + 2];
   out[o] = ay * bz - az * by;
   out[o + 1] = az * bx - ax * bz;
   out[o + 2] = ax * by - ay * bx;
@@ -89,10 +163,19 @@ export function vec3CrossAt(
 
 /** out[o…] = a[ia…] − b[ib…]. */
 export function vec3SubtractAt(
-  out: Out, o: number, a: ArrayLike<number>, ia: number, b: ArrayLike<number>, ib: number,
+  out: Out,
+  o: number,
+  a: ArrayLike<number>,
+  ia: number,
+  b: ArrayLike<number>,
+  ib: number,
 ): Out {
-  const x = a[ia] - b[ib], y = a[ia + 1] - b[ib + 1], z = a[ia + 2] - b[ib + 2];
-  out[o] = x; out[o + 1] = y; out[o + 2] = z;
+  const x = a[ia] - b[ib],
+    y = a[ia + 1] - b[ib + 1],
+    z = a[ia + 2] - b[ib + 2];
+  out[o] = x;
+  out[o + 1] = y;
+  out[o + 2] = z;
   return out;
 }
 
@@ -103,24 +186,48 @@ export function vec3DotAt(a: ArrayLike<number>, ia: number, b: ArrayLike<number>
 
 /** out[o…] = a[ia…] (sin(θ/2) e_x, cos(θ/2)): a turned by θ about its own x axis (gl-matrix's quat.rotateX). */
 export function quatRotateXAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
-  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
-  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
-  out[o] = ax * c + aw * s; out[o + 1] = ay * c + az * s; out[o + 2] = az * c - ay * s; out[o + 3] = aw * c - ax * s;
+  const h = 0.5 * rad,
+    s = Math.sin(h),
+    c = Math.cos(h);
+  const ax = a[ia],
+    ay = a[ia + 1],
+    az = a[ia + 2],
+    aw = a[ia + 3];
+  out[o] = ax * c + aw * s;
+  out[o + 1] = ay * c + az * s;
+  out[o + 2] = az * c - ay * s;
+  out[o + 3] = aw * c - ax * s;
   return out;
 }
 
 /** out[o…] = a[ia…] (sin(θ/2) e_y, cos(θ/2)) (gl-matrix's quat.rotateY). */
 export function quatRotateYAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
-  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
-  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
-  out[o] = ax * c - az * s; out[o + 1] = ay * c + aw * s; out[o + 2] = az * c + ax * s; out[o + 3] = aw * c - ay * s;
+  const h = 0.5 * rad,
+    s = Math.sin(h),
+    c = Math.cos(h);
+  const ax = a[ia],
+    ay = a[ia + 1],
+    az = a[ia + 2],
+    aw = a[ia + 3];
+  out[o] = ax * c - az * s;
+  out[o + 1] = ay * c + aw * s;
+  out[o + 2] = az * c + ax * s;
+  out[o + 3] = aw * c - ay * s;
   return out;
 }
 
 /** out[o…] = a[ia…] (sin(θ/2) e_z, cos(θ/2)) (gl-matrix's quat.rotateZ). */
 export function quatRotateZAt(out: Out, o: number, a: ArrayLike<number>, ia: number, rad: number): Out {
-  const h = 0.5 * rad, s = Math.sin(h), c = Math.cos(h);
-  const ax = a[ia], ay = a[ia + 1], az = a[ia + 2], aw = a[ia + 3];
-  out[o] = ax * c + ay * s; out[o + 1] = ay * c - ax * s; out[o + 2] = az * c + aw * s; out[o + 3] = aw * c - az * s;
+  const h = 0.5 * rad,
+    s = Math.sin(h),
+    c = Math.cos(h);
+  const ax = a[ia],
+    ay = a[ia + 1],
+    az = a[ia + 2],
+    aw = a[ia + 3];
+  out[o] = ax * c + ay * s;
+  out[o + 1] = ay * c - ax * s;
+  out[o + 2] = az * c + aw * s;
+  out[o + 3] = aw * c - az * s;
   return out;
 }

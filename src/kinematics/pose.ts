@@ -24,8 +24,15 @@ export interface PoseEntry {
 /** Every entry of θ with its joint, kind, axis, limits and unit, in order. */
 export function poseLayout(skeleton: Skeleton): PoseEntry[] {
   return skeleton.dofs.map((d) => ({
-    index: d.index, name: d.name, joint: skeleton.joints[d.joint].name, jointIndex: d.joint, kind: d.kind,
-    axis: d.axis, min: d.min, max: d.max, unit: d.kind === 'rotation' ? 'rad' : 'm',
+    index: d.index,
+    name: d.name,
+    joint: skeleton.joints[d.joint].name,
+    jointIndex: d.joint,
+    kind: d.kind,
+    axis: d.axis,
+    min: d.min,
+    max: d.max,
+    unit: d.kind === 'rotation' ? 'rad' : 'm',
   }));
 }
 
@@ -38,10 +45,15 @@ export function describePoseLayout(skeleton: Skeleton): string {
   const fmt = (v: number) => (Number.isFinite(v) ? String(Number(v.toPrecision(6))) : v > 0 ? '∞' : '−∞');
   const nameWidth = Math.max(4, ...rows.map((r) => r.name.length));
   const idxWidth = String(Math.max(0, rows.length - 1)).length;
-  const lines = rows.map((r) => [
-    String(r.index).padStart(idxWidth), r.name.padEnd(nameWidth), r.kind.padEnd(11),
-    `(${r.axis.map(fmt).join(', ')})`, `[${fmt(r.min)}, ${fmt(r.max)}] ${r.unit}`,
-  ].join('  '));
+  const lines = rows.map((r) =>
+    [
+      String(r.index).padStart(idxWidth),
+      r.name.padEnd(nameWidth),
+      r.kind.padEnd(11),
+      `(${r.axis.map(fmt).join(', ')})`,
+      `[${fmt(r.min)}, ${fmt(r.max)}] ${r.unit}`,
+    ].join('  '),
+  );
   return `${skeleton.dofCount} DOF${skeleton.dofCount === 1 ? '' : 's'} in ${skeleton.jointCount} joints\n${lines.join('\n')}`;
 }
 
@@ -50,17 +62,26 @@ export function describePoseLayout(skeleton: Skeleton): string {
  * value in `base` (θ = 0 if no base is given). Unknown names and non-finite values
  * are errors that say which name.
  */
-export function poseFromNamed(skeleton: Skeleton, values: Readonly<Record<string, number>>, base?: ArrayLike<number>): Float64Array {
+export function poseFromNamed(
+  skeleton: Skeleton,
+  values: Readonly<Record<string, number>>,
+  base?: ArrayLike<number>,
+): Float64Array {
   const theta = new Float64Array(skeleton.dofCount);
   if (base) {
-    if (base.length !== skeleton.dofCount) throw new SkeletonError(`base pose has ${base.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
+    if (base.length !== skeleton.dofCount)
+      throw new SkeletonError(`base pose has ${base.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
     for (let k = 0; k < theta.length; k++) theta[k] = base[k];
   }
   const index = new Map(skeleton.dofs.map((d) => [d.name, d.index]));
   for (const [name, value] of Object.entries(values)) {
     const k = index.get(name);
-    if (k === undefined) throw new SkeletonError(`unknown DOF "${name}" (the skeleton's DOFs are ${skeleton.dofs.map((d) => d.name).join(', ') || 'none'})`);
-    if (typeof value !== 'number' || !Number.isFinite(value)) throw new SkeletonError(`DOF "${name}": value must be a finite number, got ${String(value)}`);
+    if (k === undefined)
+      throw new SkeletonError(
+        `unknown DOF "${name}" (the skeleton's DOFs are ${skeleton.dofs.map((d) => d.name).join(', ') || 'none'})`,
+      );
+    if (typeof value !== 'number' || !Number.isFinite(value))
+      throw new SkeletonError(`DOF "${name}": value must be a finite number, got ${String(value)}`);
     theta[k] = value;
   }
   return theta;
@@ -68,7 +89,8 @@ export function poseFromNamed(skeleton: Skeleton, values: Readonly<Record<string
 
 /** θ as named values, { "joint0.Zrotation": θ_0, … }, in layout order. */
 export function namedPose(skeleton: Skeleton, theta: ArrayLike<number>): Record<string, number> {
-  if (theta.length !== skeleton.dofCount) throw new SkeletonError(`pose has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
+  if (theta.length !== skeleton.dofCount)
+    throw new SkeletonError(`pose has ${theta.length} values, the skeleton has ${skeleton.dofCount} DOFs`);
   const out: Record<string, number> = {};
   for (const d of skeleton.dofs) out[d.name] = theta[d.index];
   return out;

@@ -27,19 +27,31 @@ export function quatCreate(): Float64Array {
 /** A new quaternion [x, y, z, w] (not normalised). */
 export function quatFromValues(x: number, y: number, z: number, w: number): Float64Array {
   const q = new Float64Array(4);
-  q[0] = x; q[1] = y; q[2] = z; q[3] = w;
+  q[0] = x;
+  q[1] = y;
+  q[2] = z;
+  q[3] = w;
   return q;
 }
 
 export function quatIdentity(out: Quat): Quat {
-  out[0] = 0; out[1] = 0; out[2] = 0; out[3] = 1;
+  out[0] = 0;
+  out[1] = 0;
+  out[2] = 0;
+  out[3] = 1;
   return out;
 }
 
 /** out = a[offset … offset+3]; reads a quaternion out of a packed array (4 per joint). */
 export function quatCopy(out: Quat, a: ArrayLike<number>, offset = 0): Quat {
-  const x = a[offset], y = a[offset + 1], z = a[offset + 2], w = a[offset + 3];
-  out[0] = x; out[1] = y; out[2] = z; out[3] = w;
+  const x = a[offset],
+    y = a[offset + 1],
+    z = a[offset + 2],
+    w = a[offset + 3];
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  out[3] = w;
   return out;
 }
 
@@ -60,7 +72,10 @@ export function quatMultiply(out: Quat, a: ArrayLike<number>, b: ArrayLike<numbe
 
 /** out = q̄, the inverse of a unit quaternion (Qᵀ for its matrix). */
 export function quatConjugate(out: Quat, q: ArrayLike<number>): Quat {
-  out[0] = -q[0]; out[1] = -q[1]; out[2] = -q[2]; out[3] = q[3];
+  out[0] = -q[0];
+  out[1] = -q[1];
+  out[2] = -q[2];
+  out[3] = q[3];
   return out;
 }
 
@@ -69,11 +84,17 @@ export function quatConjugate(out: Quat, q: ArrayLike<number>): Quat {
  * non-finite) quaternion has no inverse; it gives the identity.
  */
 export function quatInvert(out: Quat, q: ArrayLike<number>): Quat {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
   const n2 = x * x + y * y + z * z + w * w;
   if (!(n2 > 0) || !Number.isFinite(n2)) return quatIdentity(out);
   const inv = 1 / n2;
-  out[0] = -x * inv; out[1] = -y * inv; out[2] = -z * inv; out[3] = w * inv;
+  out[0] = -x * inv;
+  out[1] = -y * inv;
+  out[2] = -z * inv;
+  out[3] = w * inv;
   return out;
 }
 
@@ -88,11 +109,17 @@ const _conj = new Float64Array(4);
  * identity rather than NaN, as three.js's Quaternion.normalize does.
  */
 export function quatNormalize(out: Quat, q: ArrayLike<number>): Quat {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
   const len = Math.sqrt(x * x + y * y + z * z + w * w);
   if (!(len > 0) || !Number.isFinite(len)) return quatIdentity(out);
   const inv = 1 / len;
-  out[0] = x * inv; out[1] = y * inv; out[2] = z * inv; out[3] = w * inv;
+  out[0] = x * inv;
+  out[1] = y * inv;
+  out[2] = z * inv;
+  out[3] = w * inv;
   return out;
 }
 
@@ -102,10 +129,16 @@ export function quatNormalize(out: Quat, q: ArrayLike<number>): Quat {
  * is made positive so that the choice is still unique.
  */
 export function quatCanonical(out: Quat, q: ArrayLike<number>): Quat {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
   const flip = w < 0 || (w === 0 && (z < 0 || (z === 0 && (y < 0 || (y === 0 && x < 0)))));
   const s = flip ? -1 : 1;
-  out[0] = s * x; out[1] = s * y; out[2] = s * z; out[3] = s * w;
+  out[0] = s * x;
+  out[1] = s * y;
+  out[2] = s * z;
+  out[3] = s * w;
   return out;
 }
 
@@ -114,11 +147,16 @@ export function quatCanonical(out: Quat, q: ArrayLike<number>): Quat {
  * unit; a zero or non-finite axis gives the identity.
  */
 export function quatFromAxisAngle(out: Quat, axis: ArrayLike<number>, theta: number): Quat {
-  const ax = axis[0], ay = axis[1], az = axis[2];
+  const ax = axis[0],
+    ay = axis[1],
+    az = axis[2];
   const len = Math.sqrt(ax * ax + ay * ay + az * az);
   if (!(len > 0) || !Number.isFinite(len)) return quatIdentity(out);
   const s = Math.sin(theta / 2) / len;
-  out[0] = ax * s; out[1] = ay * s; out[2] = az * s; out[3] = Math.cos(theta / 2);
+  out[0] = ax * s;
+  out[1] = ay * s;
+  out[2] = az * s;
+  out[3] = Math.cos(theta / 2);
   return out;
 }
 
@@ -127,15 +165,27 @@ export function quatFromAxisAngle(out: Quat, axis: ArrayLike<number>, theta: num
  * (and a zero or non-finite quaternion) has no axis: it returns the x axis and angle 0.
  */
 export function quatToAxisAngle(outAxis: Vec3, q: ArrayLike<number>): number {
-  let x = q[0], y = q[1], z = q[2], w = q[3];
+  let x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
   // q and −q are the same rotation; pick w ≥ 0 so that the angle is in [0, π].
-  if (w < 0) { x = -x; y = -y; z = -z; w = -w; }
+  if (w < 0) {
+    x = -x;
+    y = -y;
+    z = -z;
+    w = -w;
+  }
   const s = Math.sqrt(x * x + y * y + z * z);
   if (!(s > EPS_AXIS * Math.abs(w)) || !Number.isFinite(s + w)) {
-    outAxis[0] = 1; outAxis[1] = 0; outAxis[2] = 0;
+    outAxis[0] = 1;
+    outAxis[1] = 0;
+    outAxis[2] = 0;
     return 0;
   }
-  outAxis[0] = x / s; outAxis[1] = y / s; outAxis[2] = z / s;
+  outAxis[0] = x / s;
+  outAxis[1] = y / s;
+  outAxis[2] = z / s;
   // θ = 2 atan2(‖v‖, w) is accurate near 0 and π, unlike 2 acos(w), and ignores ‖q‖.
   return 2 * Math.atan2(s, w);
 }
@@ -146,27 +196,41 @@ export function quatToAxisAngle(outAxis: Vec3, q: ArrayLike<number>): number {
  * sin(θ/2)/θ so that there is no 0/0.
  */
 export function quatFromRotationVector(out: Quat, v: ArrayLike<number>): Quat {
-  const vx = v[0], vy = v[1], vz = v[2];
+  const vx = v[0],
+    vy = v[1],
+    vz = v[2];
   const theta = Math.sqrt(vx * vx + vy * vy + vz * vz);
   if (!Number.isFinite(theta)) return quatIdentity(out);
   // k = sin(θ/2)/θ, which tends to 1/2 − θ²/48 as θ → 0.
   const k = theta < 1e-4 ? 0.5 - (theta * theta) / 48 : Math.sin(theta / 2) / theta;
-  const x = vx * k, y = vy * k, z = vz * k;
-  out[0] = x; out[1] = y; out[2] = z; out[3] = Math.cos(theta / 2);
+  const x = vx * k,
+    y = vy * k,
+    z = vz * k;
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  out[3] = Math.cos(theta / 2);
   return out;
 }
 
 /** v = θ a, the rotation vector of q (angle in [0, π]); the identity gives 0. */
 export function quatToRotationVector(out: Vec3, q: ArrayLike<number>): Vec3 {
   const theta = quatToAxisAngle(out, q);
-  out[0] *= theta; out[1] *= theta; out[2] *= theta;
+  out[0] *= theta;
+  out[1] *= theta;
+  out[2] *= theta;
   return out;
 }
 
 /** out = q v q̄, the vector v rotated by the unit quaternion q. */
 export function quatRotateVec3(out: Vec3, q: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
-  const qx = q[0], qy = q[1], qz = q[2], qw = q[3];
-  const vx = v[0], vy = v[1], vz = v[2];
+  const qx = q[0],
+    qy = q[1],
+    qz = q[2],
+    qw = q[3];
+  const vx = v[0],
+    vy = v[1],
+    vz = v[2];
   // t = 2 q⃗ × v;  v' = v + w t + q⃗ × t
   const tx = 2 * (qy * vz - qz * vy);
   const ty = 2 * (qz * vx - qx * vz);
@@ -186,44 +250,82 @@ export function quatRotateVec3(out: Vec3, q: ArrayLike<number>, v: ArrayLike<num
  * non-finite vector gives the identity.
  */
 export function quatFromUnitVectors(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>): Quat {
-  const la = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), lb = Math.sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  const la = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]),
+    lb = Math.sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
   if (!(la > 0) || !(lb > 0) || !Number.isFinite(la * lb)) return quatIdentity(out);
-  const ux = a[0] / la, uy = a[1] / la, uz = a[2] / la;
-  const vx = b[0] / lb, vy = b[1] / lb, vz = b[2] / lb;
-  const sx = ux + vx, sy = uy + vy, sz = uz + vz;
+  const ux = a[0] / la,
+    uy = a[1] / la,
+    uz = a[2] / la;
+  const vx = b[0] / lb,
+    vy = b[1] / lb,
+    vz = b[2] / lb;
+  const sx = ux + vx,
+    sy = uy + vy,
+    sz = uz + vz;
   const s2 = sx * sx + sy * sy + sz * sz;
   if (s2 < 1e-16) {
     // â ≈ −b̂: rotate by π about â × e, e the world axis â is least aligned with.
     let px: number, py: number, pz: number;
-    if (Math.abs(ux) <= Math.abs(uy) && Math.abs(ux) <= Math.abs(uz)) { px = 0; py = -uz; pz = uy; }
-    else if (Math.abs(uy) <= Math.abs(uz)) { px = uz; py = 0; pz = -ux; }
-    else { px = -uy; py = ux; pz = 0; }
-    out[0] = px; out[1] = py; out[2] = pz; out[3] = 0;
+    if (Math.abs(ux) <= Math.abs(uy) && Math.abs(ux) <= Math.abs(uz)) {
+      px = 0;
+      py = -uz;
+      pz = uy;
+    } else if (Math.abs(uy) <= Math.abs(uz)) {
+      px = uz;
+      py = 0;
+      pz = -ux;
+    } else {
+      px = -uy;
+      py = ux;
+      pz = 0;
+    }
+    out[0] = px;
+    out[1] = py;
+    out[2] = pz;
+    out[3] = 0;
     return quatNormalize(out, out);
   }
   // q ∝ (â × b̂, 1 + â · b̂)
-  out[0] = uy * vz - uz * vy; out[1] = uz * vx - ux * vz; out[2] = ux * vy - uy * vx; out[3] = 0.5 * s2;
+  out[0] = uy * vz - uz * vy;
+  out[1] = uz * vx - ux * vz;
+  out[2] = ux * vy - uy * vx;
+  out[3] = 0.5 * s2;
   return quatNormalize(out, out);
 }
 
 /** Spherical linear interpolation along the shorter arc; out may alias a or b. */
 export function quatSlerp(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>, t: number): Quat {
-  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
-  let bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  const ax = a[0],
+    ay = a[1],
+    az = a[2],
+    aw = a[3];
+  let bx = b[0],
+    by = b[1],
+    bz = b[2],
+    bw = b[3];
   let cos = ax * bx + ay * by + az * bz + aw * bw;
-  if (cos < 0) { cos = -cos; bx = -bx; by = -by; bz = -bz; bw = -bw; }
+  if (cos < 0) {
+    cos = -cos;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    bw = -bw;
+  }
   let k0: number, k1: number;
   if (cos > 1 - 1e-9) {
     // Nearly parallel: the lerp is exact to rounding and avoids dividing by sin Ω ≈ 0.
-    k0 = 1 - t; k1 = t;
+    k0 = 1 - t;
+    k1 = t;
   } else {
     const omega = Math.acos(cos);
     const sin = Math.sin(omega);
     k0 = Math.sin((1 - t) * omega) / sin;
     k1 = Math.sin(t * omega) / sin;
   }
-  out[0] = k0 * ax + k1 * bx; out[1] = k0 * ay + k1 * by;
-  out[2] = k0 * az + k1 * bz; out[3] = k0 * aw + k1 * bw;
+  out[0] = k0 * ax + k1 * bx;
+  out[1] = k0 * ay + k1 * by;
+  out[2] = k0 * az + k1 * bz;
+  out[3] = k0 * aw + k1 * bw;
   return quatNormalize(out, out);
 }
 
@@ -234,8 +336,14 @@ export function quatSlerp(out: Quat, a: ArrayLike<number>, b: ArrayLike<number>,
  * non-finite input gives 0 rather than NaN.
  */
 export function quatAngleBetween(a: ArrayLike<number>, b: ArrayLike<number>): number {
-  const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
-  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  const ax = -a[0],
+    ay = -a[1],
+    az = -a[2],
+    aw = a[3];
+  const bx = b[0],
+    by = b[1],
+    bz = b[2],
+    bw = b[3];
   const x = ax * bw + aw * bx + ay * bz - az * by;
   const y = ay * bw + aw * by + az * bx - ax * bz;
   const z = az * bw + aw * bz + ax * by - ay * bx;

@@ -100,8 +100,11 @@ const PRINCIPAL: Record<AxisName, [number, number, number]> = { X: [1, 0, 0], Y:
 const JOINT_KINDS: readonly JointKind[] = ['fixed', 'hinge', 'ball', 'free', 'stretch', 'custom'];
 
 function isVec3(v: unknown): v is readonly [number, number, number] {
-  return (Array.isArray(v) || ArrayBuffer.isView(v)) && (v as ArrayLike<unknown>).length === 3
-    && Array.from(v as ArrayLike<unknown>).every((x) => typeof x === 'number' && Number.isFinite(x));
+  return (
+    (Array.isArray(v) || ArrayBuffer.isView(v)) &&
+    (v as ArrayLike<unknown>).length === 3 &&
+    Array.from(v as ArrayLike<unknown>).every((x) => typeof x === 'number' && Number.isFinite(x))
+  );
 }
 
 /**
@@ -118,8 +121,10 @@ export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
   const dofNames = new Set<string>();
 
   specs.forEach((spec, index) => {
-    if (spec === null || typeof spec !== 'object') throw new SkeletonError(`joint ${index}: expected a joint description, got ${String(spec)}`);
-    if (typeof spec.name !== 'string' || spec.name.length === 0) throw new SkeletonError(`joint ${index}: a joint needs a name`);
+    if (spec === null || typeof spec !== 'object')
+      throw new SkeletonError(`joint ${index}: expected a joint description, got ${String(spec)}`);
+    if (typeof spec.name !== 'string' || spec.name.length === 0)
+      throw new SkeletonError(`joint ${index}: a joint needs a name`);
     const where = `joint ${index} ("${spec.name}")`;
     let parent: number;
     if (spec.parent === null || spec.parent === -1) parent = -1;
@@ -171,13 +176,17 @@ export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
         suffix = principal >= 0 ? `${'XYZ'[principal]}${d.kind === 'rotation' ? 'rotation' : 'position'}` : d.kind;
       }
       if (d.label !== undefined) {
-        if (typeof d.label !== 'string' || d.label.length === 0) throw new SkeletonError(`${at}: label must be a non-empty string`);
+        if (typeof d.label !== 'string' || d.label.length === 0)
+          throw new SkeletonError(`${at}: label must be a non-empty string`);
         suffix = d.label;
       }
       const seen = counts.get(suffix) ?? 0;
       counts.set(suffix, seen + 1);
       const name = `${spec.name}.${seen === 0 ? suffix : suffix + (seen + 1)}`;
-      if (dofNames.has(name)) throw new SkeletonError(`${at}: DOF name "${name}" is used twice (joint names must be unique among joints with DOFs)`);
+      if (dofNames.has(name))
+        throw new SkeletonError(
+          `${at}: DOF name "${name}" is used twice (joint names must be unique among joints with DOFs)`,
+        );
       dofNames.add(name);
       const min = d.min ?? -Infinity;
       const max = d.max ?? Infinity;
@@ -189,13 +198,22 @@ export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
       jointDofs.push(dof);
     });
     if (spec.kind !== undefined && !JOINT_KINDS.includes(spec.kind)) {
-      throw new SkeletonError(`${where}: unknown joint kind ${JSON.stringify(spec.kind)} (expected ${JOINT_KINDS.join(', ')})`);
+      throw new SkeletonError(
+        `${where}: unknown joint kind ${JSON.stringify(spec.kind)} (expected ${JOINT_KINDS.join(', ')})`,
+      );
     }
     const kind: JointKind = spec.kind ?? inferKind(jointDofs, offset);
     checkKind(where, kind, jointDofs);
     const joint: Joint = {
-      name: spec.name, index, parent, offset: [offset[0], offset[1], offset[2]], dofs: jointDofs, dofStart,
-      kind, endSite: spec.endSite ?? false, children: [],
+      name: spec.name,
+      index,
+      parent,
+      offset: [offset[0], offset[1], offset[2]],
+      dofs: jointDofs,
+      dofStart,
+      kind,
+      endSite: spec.endSite ?? false,
+      children: [],
     };
     if (joint.endSite && jointDofs.length > 0) throw new SkeletonError(`${where}: an End Site has no DOFs`);
     children.push([]);
@@ -232,7 +250,20 @@ export function createSkeleton(specs: readonly JointSpec[]): Skeleton {
     dofMax[k] = d.max;
   });
   return {
-    joints, dofs, jointCount: n, dofCount: m, parents, offsets, dofStart, dofJoint, dofKind, dofAxis, dofPrincipal, dofMin, dofMax, roots,
+    joints,
+    dofs,
+    jointCount: n,
+    dofCount: m,
+    parents,
+    offsets,
+    dofStart,
+    dofJoint,
+    dofKind,
+    dofAxis,
+    dofPrincipal,
+    dofMin,
+    dofMax,
+    roots,
   };
 }
 
@@ -307,7 +338,8 @@ export function clampToLimits(skeleton: Skeleton, theta: Float64Array): Float64A
 
 /** The joints from the root down to joint k, root first. */
 export function pathFromRoot(skeleton: Skeleton, k: number): number[] {
-  if (!Number.isInteger(k) || k < 0 || k >= skeleton.jointCount) throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
+  if (!Number.isInteger(k) || k < 0 || k >= skeleton.jointCount)
+    throw new RangeError(`no joint ${k}: the skeleton has ${skeleton.jointCount} joints`);
   const path: number[] = [];
   for (let j = k; j >= 0; j = skeleton.parents[j]) path.push(j);
   return path.reverse();
@@ -315,7 +347,10 @@ export function pathFromRoot(skeleton: Skeleton, k: number): number[] {
 
 // ---- Joint types built from DOFs -----------------------------------------------
 
-export interface Limits { readonly min?: number; readonly max?: number }
+export interface Limits {
+  readonly min?: number;
+  readonly max?: number;
+}
 
 /** No DOFs: the joint is rigidly attached to its parent. */
 export function fixedJoint(): DofSpec[] {
@@ -332,14 +367,24 @@ export function hingeJoint(axis: AxisName | readonly [number, number, number] = 
  * for order "ABC"), with optional limits per axis in the same order.
  */
 export function ballJoint(order: EulerOrder = 'ZXY', limits: readonly [Limits?, Limits?, Limits?] = []): DofSpec[] {
-  if (!isEulerOrder(order)) throw new SkeletonError(`a ball joint needs an Euler order (one of ${EULER_ORDERS.join(', ')}), got ${JSON.stringify(order)}`);
-  return [...order].map((axis, k) => ({ kind: 'rotation' as const, axis: axis as AxisName, min: limits[k]?.min, max: limits[k]?.max }));
+  if (!isEulerOrder(order))
+    throw new SkeletonError(
+      `a ball joint needs an Euler order (one of ${EULER_ORDERS.join(', ')}), got ${JSON.stringify(order)}`,
+    );
+  return [...order].map((axis, k) => ({
+    kind: 'rotation' as const,
+    axis: axis as AxisName,
+    min: limits[k]?.min,
+    max: limits[k]?.max,
+  }));
 }
 
 /** The 6-DOF root: three translations in the parent (world) frame, then a ball. */
 export function freeJoint(order: EulerOrder = 'ZXY', limits: readonly [Limits?, Limits?, Limits?] = []): DofSpec[] {
   return [
-    { kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' },
+    { kind: 'translation', axis: 'X' },
+    { kind: 'translation', axis: 'Y' },
+    { kind: 'translation', axis: 'Z' },
     ...ballJoint(order, limits),
   ];
 }
@@ -360,6 +405,10 @@ export function stretchDof(offset: readonly [number, number, number], limits: Li
  * moves along the bone in the parent's frame, before the joint's own rotations turn
  * anything), then the joint's other DOFs, e.g. stretchJoint(l, hingeJoint('Z')).
  */
-export function stretchJoint(offset: readonly [number, number, number], rest: readonly DofSpec[] = [], limits: Limits = {}): DofSpec[] {
+export function stretchJoint(
+  offset: readonly [number, number, number],
+  rest: readonly DofSpec[] = [],
+  limits: Limits = {},
+): DofSpec[] {
   return [stretchDof(offset, limits), ...rest];
 }

@@ -57,7 +57,10 @@ function plan(skeleton: Skeleton, before: ArrayLike<number>, after: ArrayLike<nu
   for (let j = 0; j < skeleton.jointCount; j++) {
     info.push(jointRotationInfo(skeleton, j));
     for (let k = skeleton.dofStart[j]; k < skeleton.dofStart[j + 1]; k++) {
-      if (before[k] !== after[k]) { changed.push(j); break; }
+      if (before[k] !== after[k]) {
+        changed.push(j);
+        break;
+      }
     }
   }
   return { info, changed };
@@ -76,7 +79,12 @@ export function rangeSpan(motion: Motion, options: RangeOptions): [number, numbe
  * of the motion's frame k) on them; frame-major, one row per frame. The motion is
  * not changed: the caller records the rows as an edit (edits.ts).
  */
-export function blendEditIntoRange(motion: Motion, k: number, edited: ArrayLike<number>, options: RangeOptions): Float64Array {
+export function blendEditIntoRange(
+  motion: Motion,
+  k: number,
+  edited: ArrayLike<number>,
+  options: RangeOptions,
+): Float64Array {
   const { skeleton } = motion;
   const n = skeleton.dofCount;
   const frame = clampFrame(motion, k);
@@ -90,28 +98,42 @@ export function blendEditIntoRange(motion: Motion, k: number, edited: ArrayLike<
   const { info, changed } = plan(skeleton, base, edited);
   const J = skeleton.jointCount;
   // Local rotations of frame k before and after the edit, 4 per joint; translations 3 per joint.
-  const Rk = new Float64Array(4 * J), Re = new Float64Array(4 * J), tk = new Float64Array(3 * J), te = new Float64Array(3 * J);
+  const Rk = new Float64Array(4 * J),
+    Re = new Float64Array(4 * J),
+    tk = new Float64Array(3 * J),
+    te = new Float64Array(3 * J);
   const dR = new Float64Array(4 * J);
   for (const j of changed) {
     jointLocal(skeleton, base, j, Rk, 4 * j, tk, 3 * j);
     jointLocal(skeleton, edited, j, Re, 4 * j, te, 3 * j);
     // ΔR = R_kᵀ R'_k
-    const ax = -Rk[4 * j], ay = -Rk[4 * j + 1], az = -Rk[4 * j + 2], aw = Rk[4 * j + 3];
-    const bx = Re[4 * j], by = Re[4 * j + 1], bz = Re[4 * j + 2], bw = Re[4 * j + 3];
+    const ax = -Rk[4 * j],
+      ay = -Rk[4 * j + 1],
+      az = -Rk[4 * j + 2],
+      aw = Rk[4 * j + 3];
+    const bx = Re[4 * j],
+      by = Re[4 * j + 1],
+      bz = Re[4 * j + 2],
+      bw = Re[4 * j + 3];
     dR[4 * j] = ax * bw + aw * bx + ay * bz - az * by;
     dR[4 * j + 1] = ay * bw + aw * by + az * bx - ax * bz;
     dR[4 * j + 2] = az * bw + aw * bz + ax * by - ay * bx;
     dR[4 * j + 3] = aw * bw - ax * bx - ay * by - az * bz;
   }
-  const Rf = new Float64Array(4), tf = new Float64Array(3), q = new Float64Array(4), I = new Float64Array([0, 0, 0, 1]);
-  const dq = new Float64Array(4), target = new Float64Array(4);
+  const Rf = new Float64Array(4),
+    tf = new Float64Array(3),
+    q = new Float64Array(4),
+    I = new Float64Array([0, 0, 0, 1]);
+  const dq = new Float64Array(4),
+    target = new Float64Array(4);
   for (let f = first; f <= last; f++) {
     const w = blendWeight(f, from, to, fade);
     if (w === 0) continue;
     const row = out.subarray((f - first) * n, (f - first + 1) * n);
     const clipRow = motion.theta.subarray(f * n, (f + 1) * n);
     for (const j of changed) {
-      const s = skeleton.dofStart[j], e = skeleton.dofStart[j + 1];
+      const s = skeleton.dofStart[j],
+        e = skeleton.dofStart[j + 1];
       const ji = info[j];
       // Translations: t' = t + w Δt (offset) or lerp toward the edited value (pose), DOF by DOF.
       for (let d = s; d < e; d++) {
@@ -123,7 +145,14 @@ export function blendEditIntoRange(motion: Motion, k: number, edited: ArrayLike<
         if (mode === 'offset') {
           // R' = R_f · slerp(I, ΔR, w)
           quatSlerp(dq, I, dR.subarray(4 * j, 4 * j + 4), w);
-          const ax = Rf[0], ay = Rf[1], az = Rf[2], aw = Rf[3], bx = dq[0], by = dq[1], bz = dq[2], bw = dq[3];
+          const ax = Rf[0],
+            ay = Rf[1],
+            az = Rf[2],
+            aw = Rf[3],
+            bx = dq[0],
+            by = dq[1],
+            bz = dq[2],
+            bw = dq[3];
           q[0] = ax * bw + aw * bx + ay * bz - az * by;
           q[1] = ay * bw + aw * by + az * bx - ax * bz;
           q[2] = az * bw + aw * bz + ax * by - ay * bx;
@@ -140,7 +169,8 @@ export function blendEditIntoRange(motion: Motion, k: number, edited: ArrayLike<
         // A hinge or a free set of angles: blend each angle (for a hinge this is the slerp).
         for (let a = 0; a < ji.dofs.length; a++) {
           const d = ji.dofs[a];
-          row[d] = mode === 'offset' ? clipRow[d] + w * (edited[d] - base[d]) : clipRow[d] + w * (edited[d] - clipRow[d]);
+          row[d] =
+            mode === 'offset' ? clipRow[d] + w * (edited[d] - base[d]) : clipRow[d] + w * (edited[d] - clipRow[d]);
         }
       }
     }

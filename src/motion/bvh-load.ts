@@ -46,7 +46,11 @@ export function parseBvhPayload(text: string, name: string): MotionPayload {
   const { channelToDof, channelScale, channelCount: C, frameCount, skeleton } = clip;
   const n = skeleton.dofCount;
   let identity = true;
-  for (let c = 0; c < C; c++) if (channelToDof[c] !== c) { identity = false; break; }
+  for (let c = 0; c < C; c++)
+    if (channelToDof[c] !== c) {
+      identity = false;
+      break;
+    }
   let theta: Float64Array;
   if (frameCount === 0) theta = new Float64Array(n);
   else if (identity) {
@@ -55,7 +59,8 @@ export function parseBvhPayload(text: string, name: string): MotionPayload {
     for (let f = 0, o = 0; f < frameCount; f++, o += C) for (let c = 0; c < C; c++) theta[o + c] *= channelScale[c];
   } else {
     theta = new Float64Array(frameCount * n);
-    for (let f = 0; f < frameCount; f++) for (let c = 0; c < C; c++) theta[f * n + channelToDof[c]] = clip.motion[f * C + c] * channelScale[c];
+    for (let f = 0; f < frameCount; f++)
+      for (let c = 0; c < C; c++) theta[f * n + channelToDof[c]] = clip.motion[f * C + c] * channelScale[c];
   }
   return { name, specs: clipSpecs(clip), frameTime: clip.frameTime, theta };
 }

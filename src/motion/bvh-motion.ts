@@ -19,7 +19,8 @@ export function motionFromClip(clip: BvhClip, name: string): Motion {
   const frames = Math.max(1, frameCount);
   const theta = new Float64Array(frames * n);
   for (let f = 0; f < frameCount; f++) {
-    const o = f * n, m = f * C;
+    const o = f * n,
+      m = f * C;
     for (let c = 0; c < C; c++) theta[o + channelToDof[c]] = motion[m + c] * channelScale[c];
   }
   return createMotion(name, skeleton, theta, clip.frameTime);
@@ -28,7 +29,8 @@ export function motionFromClip(clip: BvhClip, name: string): Motion {
 /** The BVH channel of a DOF: a principal axis and its kind, or an error naming the DOF. */
 function channelOfDof(skeleton: Skeleton, k: number): ChannelName {
   const d = skeleton.dofs[k];
-  if (d.principal < 0) throw new MotionError(`DOF "${d.name}" turns about a general axis, which a BVH channel cannot express`);
+  if (d.principal < 0)
+    throw new MotionError(`DOF "${d.name}" turns about a general axis, which a BVH channel cannot express`);
   return `${'XYZ'[d.principal]}${d.kind === 'rotation' ? 'rotation' : 'position'}` as ChannelName;
 }
 
@@ -43,7 +45,10 @@ export function bvhSpecsOfSkeleton(skeleton: Skeleton): BvhJointSpec[] {
     let seenRotation = false;
     for (const d of j.dofs) {
       if (d.kind === 'rotation') seenRotation = true;
-      else if (seenRotation) throw new MotionError(`joint "${j.name}": translation ${d.name} follows a rotation; a BVH position channel always acts before the rotations`);
+      else if (seenRotation)
+        throw new MotionError(
+          `joint "${j.name}": translation ${d.name} follows a rotation; a BVH position channel always acts before the rotations`,
+        );
       channels.push(channelOfDof(skeleton, d.index));
     }
     return { name: j.name, parent: j.parent, offset: j.offset, channels };
@@ -59,7 +64,8 @@ export function clipFromMotion(motion: Motion): BvhClip {
   const probe = makeClip(specs, new Float64Array(0), 0, motion.frameTime);
   const { channelToDof, channelScale, channelCount: C } = probe;
   for (let f = 0; f < frameCount; f++) {
-    const o = f * n, m = f * C;
+    const o = f * n,
+      m = f * C;
     for (let c = 0; c < C; c++) values[m + c] = fileValue(theta[o + channelToDof[c]], channelScale[c]);
   }
   return makeClip(specs, values, frameCount, motion.frameTime);

@@ -64,7 +64,12 @@ export class CharacterIkError extends Error {
  * hip for a foot) unless pins lie outside it: then a pinned foot (or toe) on another
  * limb becomes the base, planted, with the root following; failing that the root.
  */
-export function resolveBase(skeleton: Skeleton, effector: number, pinJoints: readonly number[], base: number | 'auto' = 'auto'): number {
+export function resolveBase(
+  skeleton: Skeleton,
+  effector: number,
+  pinJoints: readonly number[],
+  base: number | 'auto' = 'auto',
+): number {
   if (base !== 'auto') return base;
   const limbBase = defaultBase(skeleton, effector);
   if (pinJoints.every((p) => isAncestor(skeleton, limbBase, p))) return limbBase;
@@ -81,7 +86,9 @@ const _p = new Float64Array(3);
 
 /** World position of joint j's origin after FK in `fk`. */
 function jointPosition(fk: FkState, j: number, out: Vec3Tuple): Vec3Tuple {
-  out[0] = fk.p[3 * j]; out[1] = fk.p[3 * j + 1]; out[2] = fk.p[3 * j + 2];
+  out[0] = fk.p[3 * j];
+  out[1] = fk.p[3 * j + 1];
+  out[2] = fk.p[3 * j + 2];
   return out;
 }
 
@@ -107,8 +114,12 @@ export class IkSession {
 
   constructor(skeleton: Skeleton, theta0: ArrayLike<number>, setup: IkSetup, choice: SolverChoice) {
     const n = skeleton.jointCount;
-    if (!Number.isInteger(setup.effector) || setup.effector < 0 || setup.effector >= n) throw new CharacterIkError(`no joint with index ${setup.effector} to drag`);
-    if (skeleton.parents[setup.effector] < 0) throw new CharacterIkError(`"${skeleton.joints[setup.effector].name}" is a root: move it with its translation channels, not IK`);
+    if (!Number.isInteger(setup.effector) || setup.effector < 0 || setup.effector >= n)
+      throw new CharacterIkError(`no joint with index ${setup.effector} to drag`);
+    if (skeleton.parents[setup.effector] < 0)
+      throw new CharacterIkError(
+        `"${skeleton.joints[setup.effector].name}" is a root: move it with its translation channels, not IK`,
+      );
     this.skeleton = skeleton;
     this.choice = choice;
     this.start = Float64Array.from(theta0);
@@ -116,11 +127,20 @@ export class IkSession {
     this.everyDof = Int32Array.from({ length: skeleton.dofCount }, (_, k) => k);
     this.fk = createFkState(skeleton);
     forwardKinematics(skeleton, this.start, this.fk);
-    const pins: IkPin[] = (setup.pins ?? []).map((p) => (typeof p === 'number' ? { joint: p, target: jointPosition(this.fk, p, [0, 0, 0]) } : p))
+    const pins: IkPin[] = (setup.pins ?? [])
+      .map((p) => (typeof p === 'number' ? { joint: p, target: jointPosition(this.fk, p, [0, 0, 0]) } : p))
       .filter((p) => p.joint !== setup.effector);
     this.effector = setup.effector;
-    this.base = resolveBase(skeleton, setup.effector, pins.map((p) => p.joint), setup.base);
-    if (this.base === this.effector) throw new CharacterIkError(`"${skeleton.joints[this.base].name}" cannot be both the base and the dragged effector`);
+    this.base = resolveBase(
+      skeleton,
+      setup.effector,
+      pins.map((p) => p.joint),
+      setup.base,
+    );
+    if (this.base === this.effector)
+      throw new CharacterIkError(
+        `"${skeleton.joints[this.base].name}" cannot be both the base and the dragged effector`,
+      );
     this.pins = pins.filter((p) => p.joint !== this.base);
     const pinWeight = setup.pinWeight ?? 4;
     this.problem = createProblem({
@@ -148,12 +168,16 @@ export class IkSession {
    * start). The solve runs with the chosen solver's own stopping rules.
    */
   dragTo(target: ArrayLike<number>): IkStep {
-    const x = target[0], y = target[1], z = target[2];
+    const x = target[0],
+      y = target[1],
+      z = target[2];
     if (!isCoordinate(x) || !isCoordinate(y) || !isCoordinate(z)) {
       throw new CharacterIkError(`the target must be three finite numbers within ±MAX_COORDINATE = ${MAX_COORDINATE}`);
     }
     const t = this.problem.effectors[0].target;
-    t[0] = x; t[1] = y; t[2] = z;
+    t[0] = x;
+    t[1] = y;
+    t[2] = z;
     const { solver, options } = this.choice;
     const state = solver.init(this.problem, this.theta, options);
     const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
@@ -161,7 +185,11 @@ export class IkSession {
     const status = state.status === 'running' ? 'max-iterations' : state.status;
     // A solver never hands back NaN, but a pose is only taken if every value is finite.
     let finite = true;
-    for (let i = 0; i < state.theta.length; i++) if (!Number.isFinite(state.theta[i])) { finite = false; break; }
+    for (let i = 0; i < state.theta.length; i++)
+      if (!Number.isFinite(state.theta[i])) {
+        finite = false;
+        break;
+      }
     if (finite) {
       this.theta.set(state.theta);
       // Whole turns a solve added are taken out (same pose): the edit stays near the frame's own angles.
@@ -191,7 +219,14 @@ export class IkSession {
     let worst = 0;
     for (const p of this.pins) {
       const j = p.joint;
-      worst = Math.max(worst, Math.hypot(this.fk.p[3 * j] - p.target[0], this.fk.p[3 * j + 1] - p.target[1], this.fk.p[3 * j + 2] - p.target[2]));
+      worst = Math.max(
+        worst,
+        Math.hypot(
+          this.fk.p[3 * j] - p.target[0],
+          this.fk.p[3 * j + 1] - p.target[1],
+          this.fk.p[3 * j + 2] - p.target[2],
+        ),
+      );
     }
     return worst;
   }

@@ -52,7 +52,8 @@ export class ClipTargetError extends Error {
 /** x̃ of one target on a frame whose clip pose has FK in `fk` (root: the tree's root joint). */
 export function targetOnFrame(target: ClipTarget, fk: FkState, root: number, out: Vec3Tuple): Vec3Tuple {
   for (let a = 0; a < 3; a++) {
-    const m = target.modes[a], v = target.values[a];
+    const m = target.modes[a],
+      v = target.values[a];
     out[a] = m === 'world' ? v : m === 'root' ? fk.p[3 * root + a] + v : fk.p[3 * target.joint + a] + v;
   }
   return out;
@@ -80,7 +81,8 @@ export class ClipTargetSolver {
     this.setup = setup;
     this.choice = choice;
     this.problem = createProblem({
-      skeleton, base: setup.base,
+      skeleton,
+      base: setup.base,
       effectors: setup.targets.map((t) => ({ joint: t.joint, target: [0, 0, 0] as Vec3Tuple, weight: t.weight })),
     });
     this.root = this.problem.root;
@@ -101,7 +103,9 @@ export class ClipTargetSolver {
     const t = this.t;
     this.setup.targets.forEach((target, i) => {
       targetOnFrame(target, this.fk, this.root, t);
-      out[3 * i] = t[0]; out[3 * i + 1] = t[1]; out[3 * i + 2] = t[2];
+      out[3 * i] = t[0];
+      out[3 * i + 1] = t[1];
+      out[3 * i + 2] = t[2];
     });
     return out;
   }
@@ -111,7 +115,8 @@ export class ClipTargetSolver {
     const { skeleton, problem, fk } = this;
     // Targets come from the clip's own pose on this frame.
     forwardKinematics(skeleton, thetaClip, fk);
-    for (let i = 0; i < this.setup.targets.length; i++) targetOnFrame(this.setup.targets[i], fk, this.root, problem.effectors[i].target);
+    for (let i = 0; i < this.setup.targets.length; i++)
+      targetOnFrame(this.setup.targets[i], fk, this.root, problem.effectors[i].target);
     // out may be θ_clip itself: keep the clip's pose for the pin before warm-starting over it.
     const clip = this.clip;
     clip.set(thetaClip);
@@ -154,7 +159,12 @@ export interface ClipSolveSummary {
 }
 
 /** Solves every frame of a clip in order (warm-started) and returns the new motion. */
-export function solveClipTargets(motion: Motion, setup: ClipTargetSetup, choice: SolverChoice, name = `${motion.name} (IK)`): ClipSolveSummary {
+export function solveClipTargets(
+  motion: Motion,
+  setup: ClipTargetSetup,
+  choice: SolverChoice,
+  name = `${motion.name} (IK)`,
+): ClipSolveSummary {
   const solver = new ClipTargetSolver(motion.skeleton, setup, choice);
   const theta = motion.theta.slice();
   const n = motion.skeleton.dofCount;

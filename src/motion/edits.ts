@@ -26,9 +26,11 @@ export const EMPTY_HISTORY: History = { edits: [], cursor: 0 };
 /** Builds an edit of frames first… from the motion's current rows and the new rows. */
 export function makeEdit(motion: Motion, label: string, first: number, after: Float64Array): Edit {
   const n = motion.skeleton.dofCount;
-  if (n > 0 && after.length % n !== 0) throw new RangeError(`an edit must hold whole frames of ${n} values, got ${after.length}`);
+  if (n > 0 && after.length % n !== 0)
+    throw new RangeError(`an edit must hold whole frames of ${n} values, got ${after.length}`);
   const rows = n === 0 ? 0 : after.length / n;
-  if (first < 0 || first + rows > motion.frameCount) throw new RangeError(`frames ${first}…${first + rows - 1} are outside the clip (0…${motion.frameCount - 1})`);
+  if (first < 0 || first + rows > motion.frameCount)
+    throw new RangeError(`frames ${first}…${first + rows - 1} are outside the clip (0…${motion.frameCount - 1})`);
   return { label, first, before: motion.theta.slice(first * n, (first + rows) * n), after: after.slice() };
 }
 

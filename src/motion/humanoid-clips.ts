@@ -17,7 +17,9 @@ import { HUMANOID_SIZES, humanoidSkeleton } from './humanoid';
 import { createMotion, type Motion } from './motion';
 
 const DEG = Math.PI / 180;
-const _qShank = new Float64Array(4), _qFoot = new Float64Array(4), _euler = new Float64Array(3);
+const _qShank = new Float64Array(4),
+  _qFoot = new Float64Array(4),
+  _euler = new Float64Array(3);
 
 export interface WalkOptions {
   /** Number of gait cycles (two steps each); default 2. */
@@ -40,7 +42,9 @@ export interface WaveOptions {
 function setZXY(skeleton: Skeleton, theta: Float64Array, o: number, j: number, z: number, x: number, y: number): void {
   // The root's three rotations follow its three translations.
   const s = o + skeleton.dofStart[j] + (skeleton.parents[j] < 0 ? 3 : 0);
-  theta[s] = z; theta[s + 1] = x; theta[s + 2] = y;
+  theta[s] = z;
+  theta[s + 1] = x;
+  theta[s + 2] = y;
 }
 
 /** 0 → 0, 1 → 1, with zero slope at both ends: ½ − ½ cos(π s). */
@@ -49,12 +53,19 @@ function ease(s: number): number {
   return 0.5 - 0.5 * Math.cos(Math.PI * c);
 }
 
-interface LegJoints { upLeg: number; leg: number; foot: number; toe: number }
+interface LegJoints {
+  upLeg: number;
+  leg: number;
+  foot: number;
+  toe: number;
+}
 
 function legJoints(skeleton: Skeleton, prefix: 'Left' | 'Right'): LegJoints {
   return {
-    upLeg: findJoint(skeleton, `${prefix}UpLeg`), leg: findJoint(skeleton, `${prefix}Leg`),
-    foot: findJoint(skeleton, `${prefix}Foot`), toe: findJoint(skeleton, `${prefix}Toe`),
+    upLeg: findJoint(skeleton, `${prefix}UpLeg`),
+    leg: findJoint(skeleton, `${prefix}Leg`),
+    foot: findJoint(skeleton, `${prefix}Foot`),
+    toe: findJoint(skeleton, `${prefix}Toe`),
   };
 }
 
@@ -65,14 +76,28 @@ function legJoints(skeleton: Skeleton, prefix: 'Left' | 'Right'): LegJoints {
  *   knee bend κ = π − acos((a² + b² − D²) / 2ab),   thigh ahead of the hip–ankle line by β = acos((a² + D² − b²) / 2aD).
  */
 function poseLeg(
-  skeleton: Skeleton, theta: Float64Array, o: number, leg: LegJoints,
-  hx: number, hy: number, hz: number, tx: number, ty: number, tz: number, pitch: number,
+  skeleton: Skeleton,
+  theta: Float64Array,
+  o: number,
+  leg: LegJoints,
+  hx: number,
+  hy: number,
+  hz: number,
+  tx: number,
+  ty: number,
+  tz: number,
+  pitch: number,
 ): void {
   const { thigh: a, shank: b, ankleDrop, footLength } = HUMANOID_SIZES;
   // Ankle = toe + R_x(pitch) (0, drop, −length): the foot turns about the toe joint.
-  const c = Math.cos(pitch), s = Math.sin(pitch);
-  const ax = tx, ay = ty + ankleDrop * c + footLength * s, az = tz + ankleDrop * s - footLength * c;
-  const dx = ax - hx, dy = ay - hy, dz = az - hz;
+  const c = Math.cos(pitch),
+    s = Math.sin(pitch);
+  const ax = tx,
+    ay = ty + ankleDrop * c + footLength * s,
+    az = tz + ankleDrop * s - footLength * c;
+  const dx = ax - hx,
+    dy = ay - hy,
+    dz = az - hz;
   // The leg's plane is the thigh's YZ plane after a roll r about Z: d = ρ (sin r, −cos r, 0) + dz e_z.
   const roll = Math.atan2(dx, -dy);
   const rho = Math.hypot(dx, dy);
@@ -97,7 +122,9 @@ function poseLeg(
 
 /** Toe-joint position (y, z) and foot pitch of one foot at gait time τ (cycles), phase offset `offset`. */
 function footAt(tau: number, offset: number, stride: number, out: Float64Array): void {
-  const STANCE = 0.6, LIFT = 0.07, TOE_OFF_PITCH = 35 * DEG;
+  const STANCE = 0.6,
+    LIFT = 0.07,
+    TOE_OFF_PITCH = 35 * DEG;
   const t = tau - offset;
   const n = Math.floor(t);
   const u = t - n;
@@ -153,7 +180,8 @@ export function humanoidWalk(options: WalkOptions = {}): Motion {
   const skeleton = humanoidSkeleton();
   const n = skeleton.dofCount;
   const j = jointMap(skeleton);
-  const left = legJoints(skeleton, 'Left'), right = legJoints(skeleton, 'Right');
+  const left = legJoints(skeleton, 'Left'),
+    right = legJoints(skeleton, 'Right');
   // Frames cover whole cycles without repeating the first pose at the end, so looping is seamless.
   const frames = Math.max(1, Math.round(cycles * period * fps));
   const theta = new Float64Array(frames * n);
@@ -168,7 +196,9 @@ export function humanoidWalk(options: WalkOptions = {}): Motion {
     // Sway over the supporting foot: left at u = 0.3, right at u = 0.8.
     const hx = 0.02 * Math.sin(2 * Math.PI * (u - 0.05));
     const hz = stride * tau;
-    theta[o] = hx; theta[o + 1] = hy; theta[o + 2] = hz;
+    theta[o] = hx;
+    theta[o + 1] = hy;
+    theta[o + 2] = hz;
     setZXY(skeleton, theta, o, j.Hips, 0, 0, 0);
     footAt(tau, 0, stride, foot);
     poseLeg(skeleton, theta, o, left, hx + hipSide, hy - hipDrop, hz, hipSide, foot[0], foot[1], foot[2]);
@@ -187,15 +217,20 @@ export function humanoidWave(options: WaveOptions = {}): Motion {
   const j = jointMap(skeleton);
   const frames = Math.max(1, Math.round(duration * fps));
   const theta = new Float64Array(frames * n);
-  const left = legJoints(skeleton, 'Left'), right = legJoints(skeleton, 'Right');
+  const left = legJoints(skeleton, 'Left'),
+    right = legJoints(skeleton, 'Right');
   const { hipSide, hipDrop, footLength } = HUMANOID_SIZES;
   for (let k = 0; k < frames; k++) {
     const o = k * n;
     const t = k / fps;
     // A whole number of waves fits the clip so that it loops.
     const w = Math.sin((2 * Math.PI * Math.max(1, Math.round(1.5 * duration)) * t) / duration);
-    const hx = -0.015 - 0.005 * w, hy = 0.9, hz = 0;
-    theta[o] = hx; theta[o + 1] = hy; theta[o + 2] = hz;
+    const hx = -0.015 - 0.005 * w,
+      hy = 0.9,
+      hz = 0;
+    theta[o] = hx;
+    theta[o + 1] = hy;
+    theta[o + 2] = hz;
     setZXY(skeleton, theta, o, j.Hips, 0, 0, 0);
     poseLeg(skeleton, theta, o, left, hx + hipSide, hy - hipDrop, hz, hipSide + 0.02, 0, footLength, 0);
     poseLeg(skeleton, theta, o, right, hx - hipSide, hy - hipDrop, hz, -hipSide - 0.02, 0, footLength, 0);

@@ -13,16 +13,21 @@ import type { EulerOrder } from '../kinematics/rotation';
 
 export const HUMANOID_ORDER: EulerOrder = 'ZXY';
 
-
 /** Bone lengths of the humanoid (metres); the clips are built on these. */
 export const HUMANOID_SIZES = {
   /** Hip joint below and beside the Hips joint. */
-  hipSide: 0.09, hipDrop: 0.05,
-  thigh: 0.42, shank: 0.41,
+  hipSide: 0.09,
+  hipDrop: 0.05,
+  thigh: 0.42,
+  shank: 0.41,
   /** Ankle to toe joint: down and forward. */
-  ankleDrop: 0.06, footLength: 0.12, toeLength: 0.06,
+  ankleDrop: 0.06,
+  footLength: 0.12,
+  toeLength: 0.06,
   /** Arm bones along ±X in the T-pose. */
-  upperArm: 0.28, foreArm: 0.25, hand: 0.18,
+  upperArm: 0.28,
+  foreArm: 0.25,
+  hand: 0.18,
   /** Hips height that puts the toe joints on the floor with straight legs. */
   standingHeight: 0.05 + 0.42 + 0.41 + 0.06,
 } as const;
@@ -59,7 +64,8 @@ export function humanoidSpecs(): JointSpec[] {
     { name: 'Head', parent: 'Neck', offset: [0, 0.1, 0.01], dofs: ball },
     { name: 'Head_end', parent: 'Head', offset: [0, 0.2, 0], endSite: true },
   ];
-  const left = limbs('Left', 1), right = limbs('Right', -1);
+  const left = limbs('Left', 1),
+    right = limbs('Right', -1);
   // Depth-first, as a BVH file lists them: the arms while UpperChest is open, then the legs.
   return [...torso, ...left.arm, ...right.arm, ...left.leg, ...right.leg];
 }
@@ -71,4 +77,3 @@ export function humanoidSkeleton(): Skeleton {
   cached ??= createSkeleton(humanoidSpecs());
   return cached;
 }
-

@@ -33,7 +33,8 @@ const FINGER = /finger|thumb|index|middle|ring|pinky|little/i;
 export function sideOfName(name: string): Side {
   const bare = name.replace(/^.*[:|]/, '');
   if (/^left|left$|[_\s.]left/i.test(bare) || /^l(?=[A-Z_.\s])|[_.\s]l$/.test(bare) || /^L_/.test(bare)) return 'left';
-  if (/^right|right$|[_\s.]right/i.test(bare) || /^r(?=[A-Z_.\s])|[_.\s]r$/.test(bare) || /^R_/.test(bare)) return 'right';
+  if (/^right|right$|[_\s.]right/i.test(bare) || /^r(?=[A-Z_.\s])|[_.\s]r$/.test(bare) || /^R_/.test(bare))
+    return 'right';
   return null;
 }
 
@@ -42,7 +43,12 @@ export function jointInfo(skeleton: Skeleton, j: number): JointInfo {
   const joint = skeleton.joints[j];
   const own = joint.endSite && joint.parent >= 0 ? skeleton.joints[joint.parent].name : joint.name;
   let role: JointRole = 'other';
-  if (!FINGER.test(own)) for (const [r, re] of ROLE_PATTERNS) if (re.test(own)) { role = r; break; }
+  if (!FINGER.test(own))
+    for (const [r, re] of ROLE_PATTERNS)
+      if (re.test(own)) {
+        role = r;
+        break;
+      }
   return { joint: j, name: joint.name, role, side: sideOfName(own), endSite: joint.endSite };
 }
 
@@ -56,10 +62,13 @@ const ROLE_RANK: Record<JointRole, number> = { hand: 0, foot: 1, head: 2, toe: 3
 export function effectorCandidates(skeleton: Skeleton): JointInfo[] {
   const infos = skeleton.joints.filter((x) => x.parent >= 0).map((x) => jointInfo(skeleton, x.index));
   const sideRank = (s: Side) => (s === 'left' ? 0 : s === 'right' ? 1 : 2);
-  return infos.sort((a, b) => Number(a.endSite) - Number(b.endSite)
-    || ROLE_RANK[a.role] - ROLE_RANK[b.role]
-    || (a.role === 'other' ? 0 : sideRank(a.side) - sideRank(b.side))
-    || a.joint - b.joint);
+  return infos.sort(
+    (a, b) =>
+      Number(a.endSite) - Number(b.endSite) ||
+      ROLE_RANK[a.role] - ROLE_RANK[b.role] ||
+      (a.role === 'other' ? 0 : sideRank(a.side) - sideRank(b.side)) ||
+      a.joint - b.joint,
+  );
 }
 
 /** The first non-End-Site joint with this role and side, or −1. */

@@ -37,28 +37,32 @@ export const LAB_PRESETS: readonly LabPreset[] = [
   {
     id: 'reach-waist-fixed',
     title: 'Left hand reaches, waist fixed',
-    description: 'Lab 2 part 1 (simple): the path runs from the waist (RootJoint) to the left hand (lWrist_end); target (0.5, 0.75, 0.5).',
+    description:
+      'Lab 2 part 1 (simple): the path runs from the waist (RootJoint) to the left hand (lWrist_end); target (0.5, 0.75, 0.5).',
     base: ['RootJoint', 'Hips'],
     targets: [{ joint: ['lWrist_end', 'LeftHand_end'], modes: WORLD, values: [0.5, 0.75, 0.5] }],
   },
   {
     id: 'reach-foot-planted',
     title: 'Left hand reaches, left foot planted',
-    description: 'Lab 2 part 1 (hard): the base is the left toe (lToeJoint_end), so the path runs up the leg, through the root and down the arm, and the root follows; target (0.5, 0.5, 0.5).',
+    description:
+      'Lab 2 part 1 (hard): the base is the left toe (lToeJoint_end), so the path runs up the leg, through the root and down the arm, and the root follows; target (0.5, 0.5, 0.5).',
     base: ['lToeJoint_end', 'LeftToe_end'],
     targets: [{ joint: ['lWrist_end', 'LeftHand_end'], modes: WORLD, values: [0.5, 0.5, 0.5] }],
   },
   {
     id: 'hand-height-while-walking',
     title: 'Left hand keeps its height while walking',
-    description: 'Lab 2 part 2: from the shoulder (lShoulder) to the wrist (lWrist), the hand stays 0.1 and 0.3 from the root in x and z and at height 1.4 while the walk plays.',
+    description:
+      'Lab 2 part 2: from the shoulder (lShoulder) to the wrist (lWrist), the hand stays 0.1 and 0.3 from the root in x and z and at height 1.4 while the walk plays.',
     base: ['lShoulder', 'LeftArm'],
     targets: [{ joint: ['lWrist', 'LeftHand'], modes: ['root', 'world', 'root'], values: [0.1, 1.4, 0.3] }],
   },
   {
     id: 'both-hands',
     title: 'Both hands at once, left foot planted',
-    description: 'Lab 2 bonus: two effectors solved jointly from the planted left toe; left hand (lWrist_end) at (0.5, 0.5, 0.5), right hand (rWrist_end) at (0, 0.5, 0.5).',
+    description:
+      'Lab 2 bonus: two effectors solved jointly from the planted left toe; left hand (lWrist_end) at (0.5, 0.5, 0.5), right hand (rWrist_end) at (0, 0.5, 0.5).',
     base: ['lToeJoint_end', 'LeftToe_end'],
     targets: [
       { joint: ['lWrist_end', 'LeftHand_end'], modes: WORLD, values: [0.5, 0.5, 0.5] },
@@ -76,7 +80,9 @@ function pick(skeleton: Skeleton, names: readonly string[], what: string, preset
     const j = skeleton.joints.findIndex((x) => x.name === name);
     if (j >= 0) return j;
   }
-  throw new PresetError(`preset "${preset.title}": this character has no ${what} joint named ${names.map((x) => `"${x}"`).join(' or ')}`);
+  throw new PresetError(
+    `preset "${preset.title}": this character has no ${what} joint named ${names.map((x) => `"${x}"`).join(' or ')}`,
+  );
 }
 
 /** The preset's setup for a skeleton, or a PresetError naming the joint it lacks. */
@@ -85,6 +91,10 @@ export function resolvePreset(skeleton: Skeleton, id: LabPresetId): ClipTargetSe
   if (!preset) throw new PresetError(`no preset "${id}"`);
   return {
     base: pick(skeleton, preset.base, 'base', preset),
-    targets: preset.targets.map((t) => ({ joint: pick(skeleton, t.joint, 'effector', preset), modes: t.modes, values: t.values })),
+    targets: preset.targets.map((t) => ({
+      joint: pick(skeleton, t.joint, 'effector', preset),
+      modes: t.modes,
+      values: t.values,
+    })),
   };
 }

@@ -26,12 +26,16 @@ export class MotionError extends Error {
 /** Checks the sizes and values of a motion's parts and builds it. */
 export function createMotion(name: string, skeleton: Skeleton, theta: Float64Array, frameTime: number): Motion {
   const n = skeleton.dofCount;
-  if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw new MotionError(`${name}: frame time must be a positive number of seconds, got ${frameTime}`);
+  if (!(frameTime > 0) || !Number.isFinite(frameTime))
+    throw new MotionError(`${name}: frame time must be a positive number of seconds, got ${frameTime}`);
   if (n === 0 ? theta.length !== 0 : theta.length % n !== 0) {
     throw new MotionError(`${name}: ${theta.length} values do not make whole frames of ${n} DOFs`);
   }
   for (let i = 0; i < theta.length; i++) {
-    if (!Number.isFinite(theta[i])) throw new MotionError(`${name}: frame ${Math.floor(i / n)}, DOF "${skeleton.dofs[i % n].name}" is not a finite number`);
+    if (!Number.isFinite(theta[i]))
+      throw new MotionError(
+        `${name}: frame ${Math.floor(i / n)}, DOF "${skeleton.dofs[i % n].name}" is not a finite number`,
+      );
   }
   const frameCount = n === 0 ? 1 : theta.length / n;
   return { name, skeleton, frameCount, frameTime, theta };

@@ -59,15 +59,25 @@ export class MotionSampler {
       const { qa, qb, q } = this;
       for (let i = 0; i < n; i++) {
         const o = 4 * i;
-        qa[0] = this.a.R[o]; qa[1] = this.a.R[o + 1]; qa[2] = this.a.R[o + 2]; qa[3] = this.a.R[o + 3];
-        qb[0] = this.b.R[o]; qb[1] = this.b.R[o + 1]; qb[2] = this.b.R[o + 2]; qb[3] = this.b.R[o + 3];
+        qa[0] = this.a.R[o];
+        qa[1] = this.a.R[o + 1];
+        qa[2] = this.a.R[o + 2];
+        qa[3] = this.a.R[o + 3];
+        qb[0] = this.b.R[o];
+        qb[1] = this.b.R[o + 1];
+        qb[2] = this.b.R[o + 2];
+        qb[3] = this.b.R[o + 3];
         quatSlerp(q, qa, qb, alpha);
-        this.fk.R[o] = q[0]; this.fk.R[o + 1] = q[1]; this.fk.R[o + 2] = q[2]; this.fk.R[o + 3] = q[3];
+        this.fk.R[o] = q[0];
+        this.fk.R[o + 1] = q[1];
+        this.fk.R[o + 2] = q[2];
+        this.fk.R[o + 3] = q[3];
       }
       // A looping clip that travels (a walk) would slide back across the seam: hold the last frame's root there.
       const wrap = k1 < k0;
       for (let i = 0; i < 3 * n; i++) {
-        const ta = this.a.t[i], tb = this.b.t[i];
+        const ta = this.a.t[i],
+          tb = this.b.t[i];
         this.fk.t[i] = wrap ? ta : ta + alpha * (tb - ta);
       }
     }

@@ -14,7 +14,12 @@ const _q = new Quaternion();
 
 export function arrowMaterial(color: string, opacity = 1): MeshStandardMaterial {
   return new MeshStandardMaterial({
-    color, roughness: 0.55, metalness: 0, transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
+    color,
+    roughness: 0.55,
+    metalness: 0,
+    transparent: opacity < 1,
+    opacity,
+    depthWrite: opacity >= 1,
   });
 }
 
@@ -23,7 +28,10 @@ export class Arrow extends Group {
   private readonly head: Mesh;
 
   /** `radius` is the shaft's radius in world units; the head is 2.6× wider. */
-  constructor(readonly material: MeshStandardMaterial, public radius: number) {
+  constructor(
+    readonly material: MeshStandardMaterial,
+    public radius: number,
+  ) {
     super();
     this.shaft = new Mesh(shaftGeometry, material);
     this.head = new Mesh(headGeometry, material);

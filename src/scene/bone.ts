@@ -13,7 +13,8 @@ const _d = new Vector3();
  * the cylinder's y scale). A zero-length bone has no direction and leaves `q` as it was.
  */
 export function boneFrame(p: ArrayLike<number>, from: number, to: number, centre: Vector3, q: Quaternion): number {
-  const a = 3 * from, b = 3 * to;
+  const a = 3 * from,
+    b = 3 * to;
   _d.set(p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]);
   const len = _d.length();
   centre.set((p[a] + p[b]) * 0.5, (p[a + 1] + p[b + 1]) * 0.5, (p[a + 2] + p[b + 2]) * 0.5);

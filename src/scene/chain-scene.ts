@@ -65,14 +65,21 @@ export class ChainScene {
   /** Contestants' poses in a race, one tinted view per colour (made on first use). */
   private readonly contestants = new Map<string, ChainView>();
 
-  constructor(host: HTMLElement, private readonly options: ChainSceneOptions) {
+  constructor(
+    host: HTMLElement,
+    private readonly options: ChainSceneOptions,
+  ) {
     const { skeleton, planar, rMax } = options;
     this.viewport = new Viewport(host);
     // Thicknesses follow the mean bone length, so a 20-joint chain is not all spheres.
-    let total = 0, bones = 0;
+    let total = 0,
+      bones = 0;
     for (const j of skeleton.joints) {
       const l = Math.hypot(...j.offset);
-      if (j.parent >= 0 && l > 1e-9) { total += l; bones++; }
+      if (j.parent >= 0 && l > 1e-9) {
+        total += l;
+        bones++;
+      }
     }
     const mean = bones > 0 ? total / bones : 1;
     // …but not thinner than a twelfth of the reach, or a 20-joint chain is a hairline on a projector.
@@ -89,7 +96,11 @@ export class ChainScene {
     // A spatial figure stands on the grid: at its lowest joint in the rest pose (a
     // character's feet), not through its base (a character's hips, where a grid seen
     // from the front is a bright line across the body).
-    grid.position.set(options.base[0], planar ? options.base[1] : Math.min(options.base[1], options.floor ?? restFloor(skeleton)), options.base[2] - (planar ? 0.004 * rMax : 0));
+    grid.position.set(
+      options.base[0],
+      planar ? options.base[1] : Math.min(options.base[1], options.floor ?? restFloor(skeleton)),
+      options.base[2] - (planar ? 0.004 * rMax : 0),
+    );
     this.viewport.scene.add(grid);
 
     this.workspace = new WorkspaceView(options.rMin, options.rMax, planar);
@@ -143,7 +154,10 @@ export class ChainScene {
       let view = this.contestants.get(key);
       if (!view) {
         // Each later contestant a little thinner, so coinciding poses show as rims (as on #/race).
-        view = new ChainView(this.options.skeleton, { scale: this.scale * Math.max(0.4, 1 - 0.17 * index), tint: colour });
+        view = new ChainView(this.options.skeleton, {
+          scale: this.scale * Math.max(0.4, 1 - 0.17 * index),
+          tint: colour,
+        });
         this.contestants.set(key, view);
         this.viewport.scene.add(view);
       }
@@ -174,15 +188,30 @@ export class ChainScene {
     this.handle.set(x, y, z);
   }
 
-  set showFrames(v: boolean) { this.chain.showFrames = v; this.viewport.requestRender(); }
-  set showHinges(v: boolean) { this.chain.showHinges = v; this.viewport.requestRender(); }
-  set showWorkspace(v: boolean) { this.workspace.visible = v; this.viewport.requestRender(); }
+  set showFrames(v: boolean) {
+    this.chain.showFrames = v;
+    this.viewport.requestRender();
+  }
+  set showHinges(v: boolean) {
+    this.chain.showHinges = v;
+    this.viewport.requestRender();
+  }
+  set showWorkspace(v: boolean) {
+    this.workspace.visible = v;
+    this.viewport.requestRender();
+  }
 
-  get stats(): FrameStats { return this.viewport.stats; }
+  get stats(): FrameStats {
+    return this.viewport.stats;
+  }
 
-  onFrame(cb: FrameCallback): () => void { return this.viewport.onFrame(cb); }
+  onFrame(cb: FrameCallback): () => void {
+    return this.viewport.onFrame(cb);
+  }
 
-  requestRender(): void { this.viewport.requestRender(); }
+  requestRender(): void {
+    this.viewport.requestRender();
+  }
 
   /** A world point in CSS pixels relative to the canvas's top-left corner. */
   toScreen(x: number, y: number, z: number): { x: number; y: number } {
@@ -193,12 +222,19 @@ export class ChainScene {
    * toScreen for a canvas of the given size: read the size once for many points, as
    * each getBoundingClientRect after a style write forces a layout.
    */
-  toScreenIn(size: { readonly width: number; readonly height: number }, x: number, y: number, z: number): { x: number; y: number } {
+  toScreenIn(
+    size: { readonly width: number; readonly height: number },
+    x: number,
+    y: number,
+    z: number,
+  ): { x: number; y: number } {
     _v.set(x, y, z).project(this.viewport.camera);
     return { x: ((_v.x + 1) / 2) * size.width, y: ((1 - _v.y) / 2) * size.height };
   }
 
-  distinctColours(): number { return this.viewport.distinctColours(); }
+  distinctColours(): number {
+    return this.viewport.distinctColours();
+  }
 
   dispose(): void {
     this.handle.dispose();

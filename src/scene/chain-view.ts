@@ -6,8 +6,17 @@
  * The same class draws the ghost pose (Δθ applied) with a translucent material.
  */
 import {
-  CylinderGeometry, DoubleSide, Group, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, RingGeometry,
-  SphereGeometry, Vector3,
+  CylinderGeometry,
+  DoubleSide,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  Quaternion,
+  RingGeometry,
+  SphereGeometry,
+  Vector3,
 } from 'three';
 import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
@@ -53,17 +62,27 @@ export class ChainView extends Group {
   private readonly boneRadius: number;
   private readonly frameLength: number;
 
-  constructor(readonly skeleton: Skeleton, readonly options: ChainViewOptions) {
+  constructor(
+    readonly skeleton: Skeleton,
+    readonly options: ChainViewOptions,
+  ) {
     super();
     const s = options.scale;
     this.boneRadius = 0.055 * s;
     this.frameLength = 0.38 * s;
     const ghost = (options.ghost ?? false) || options.tint !== undefined;
-    const mat = (color: string) => options.tint !== undefined
-      ? new MeshStandardMaterial({ color: options.tint, transparent: true, opacity: 0.8, roughness: 0.6 })
-      : ghost
-        ? new MeshStandardMaterial({ color: palette.step, transparent: true, opacity: 0.38, depthWrite: false, roughness: 0.8 })
-        : new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05 });
+    const mat = (color: string) =>
+      options.tint !== undefined
+        ? new MeshStandardMaterial({ color: options.tint, transparent: true, opacity: 0.8, roughness: 0.6 })
+        : ghost
+          ? new MeshStandardMaterial({
+              color: palette.step,
+              transparent: true,
+              opacity: 0.38,
+              depthWrite: false,
+              roughness: 0.8,
+            })
+          : new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05 });
     const boneMat = mat(palette.bone);
     const jointMat = mat(palette.joint);
     const ballMat = mat(palette.ball);
@@ -107,7 +126,13 @@ export class ChainView extends Group {
   private buildHinges(): void {
     const s = this.options.scale;
     const rodMat = new MeshStandardMaterial({ color: palette.hinge, roughness: 0.6 });
-    const arcMat = new MeshBasicMaterial({ color: palette.limitArc, side: DoubleSide, transparent: true, opacity: 0.55, depthWrite: false });
+    const arcMat = new MeshBasicMaterial({
+      color: palette.limitArc,
+      side: DoubleSide,
+      transparent: true,
+      opacity: 0.55,
+      depthWrite: false,
+    });
     const { skeleton } = this;
     for (const j of skeleton.joints) {
       if (j.dofs.length !== 1 || j.dofs[0].kind !== 'rotation') continue;
@@ -140,10 +165,18 @@ export class ChainView extends Group {
     }
   }
 
-  set showFrames(v: boolean) { this.framesGroup.visible = v; }
-  get showFrames(): boolean { return this.framesGroup.visible; }
-  set showHinges(v: boolean) { this.hingesGroup.visible = v; }
-  get showHinges(): boolean { return this.hingesGroup.visible; }
+  set showFrames(v: boolean) {
+    this.framesGroup.visible = v;
+  }
+  get showFrames(): boolean {
+    return this.framesGroup.visible;
+  }
+  set showHinges(v: boolean) {
+    this.hingesGroup.visible = v;
+  }
+  get showHinges(): boolean {
+    return this.hingesGroup.visible;
+  }
 
   /** Moves every mesh to the pose in `fk` (Q_i, p_i filled by forwardKinematics). */
   update(fk: FkState): void {
@@ -175,4 +208,3 @@ export class ChainView extends Group {
     }
   }
 }
-

@@ -7,9 +7,7 @@
  *    rotation axis and the angle between them as an arc;
  *  - the proposed step θ + Δθ as a ghost pose (drawn by a second ChainView).
  */
-import {
-  BufferAttribute, BufferGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, Vector3,
-} from 'three';
+import { BufferAttribute, BufferGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, Vector3 } from 'three';
 import { Arrow, arrowMaterial } from './arrow';
 import { palette } from '../explain/palette';
 
@@ -41,7 +39,16 @@ export class OverlayView extends Group {
     this.arcPositions = new Float32Array((ARC_SEGMENTS + 1) * 3 * 3);
     const g = new BufferGeometry();
     g.setAttribute('position', new BufferAttribute(this.arcPositions, 3));
-    this.arc = new Mesh(g, new MeshBasicMaterial({ color: palette.step, transparent: true, opacity: 0.45, side: DoubleSide, depthWrite: false }));
+    this.arc = new Mesh(
+      g,
+      new MeshBasicMaterial({
+        color: palette.step,
+        transparent: true,
+        opacity: 0.45,
+        side: DoubleSide,
+        depthWrite: false,
+      }),
+    );
     this.arc.frustumCulled = false;
     this.ccdGroup.add(this.toEffector, this.toTarget, this.axisArrow, this.arc);
     this.add(this.residual, this.columnGroup, this.ccdGroup);
@@ -59,7 +66,9 @@ export class OverlayView extends Group {
     this.residual.setVector(f[0], f[1], f[2], target[0] - f[0], target[1] - f[1], target[2] - f[2]);
   }
 
-  hideResidual(): void { this.residual.visible = false; }
+  hideResidual(): void {
+    this.residual.visible = false;
+  }
 
   /**
    * Columns J_k (3 numbers each, `cols[3k..3k+2]`) as arrows at the effector, each scaled
@@ -78,24 +87,42 @@ export class OverlayView extends Group {
     const s = longest > 1e-12 ? (1.2 * this.size) / longest : 0;
     for (let k = 0; k < this.columns.length; k++) {
       const a = this.columns[k];
-      if (k >= n) { a.visible = false; continue; }
+      if (k >= n) {
+        a.visible = false;
+        continue;
+      }
       a.radius = (k === highlight ? 0.03 : 0.016) * this.size;
       a.setVector(origin[0], origin[1], origin[2], s * cols[3 * k], s * cols[3 * k + 1], s * cols[3 * k + 2]);
     }
     this.columnGroup.visible = n > 0;
   }
 
-  hideColumns(): void { this.columnGroup.visible = false; }
+  hideColumns(): void {
+    this.columnGroup.visible = false;
+  }
 
   /**
    * CCD at joint i: the vector from the joint's origin to the effector, to the target,
    * the rotation axis and the fan of the angle between the two vectors.
    */
-  setCcd(pivot: ArrayLike<number>, effector: ArrayLike<number>, target: ArrayLike<number>, axis: ArrayLike<number> | null): void {
+  setCcd(
+    pivot: ArrayLike<number>,
+    effector: ArrayLike<number>,
+    target: ArrayLike<number>,
+    axis: ArrayLike<number> | null,
+  ): void {
     const [px, py, pz] = [pivot[0], pivot[1], pivot[2]];
     this.toEffector.setVector(px, py, pz, effector[0] - px, effector[1] - py, effector[2] - pz);
     this.toTarget.setVector(px, py, pz, target[0] - px, target[1] - py, target[2] - pz);
-    if (axis) this.axisArrow.setVector(px, py, pz, axis[0] * 0.6 * this.size, axis[1] * 0.6 * this.size, axis[2] * 0.6 * this.size);
+    if (axis)
+      this.axisArrow.setVector(
+        px,
+        py,
+        pz,
+        axis[0] * 0.6 * this.size,
+        axis[1] * 0.6 * this.size,
+        axis[2] * 0.6 * this.size,
+      );
     else this.axisArrow.visible = false;
     // The fan sweeps from û (to the effector) towards v̂ (to the target), radius 0.45 × scale.
     _u.set(effector[0] - px, effector[1] - py, effector[2] - pz);
@@ -112,9 +139,12 @@ export class OverlayView extends Group {
       _v.crossVectors(_w, _u);
       const P = this.arcPositions;
       for (let s = 0; s < ARC_SEGMENTS; s++) {
-        const a0 = (angle * s) / ARC_SEGMENTS, a1 = (angle * (s + 1)) / ARC_SEGMENTS;
+        const a0 = (angle * s) / ARC_SEGMENTS,
+          a1 = (angle * (s + 1)) / ARC_SEGMENTS;
         const o = 9 * s;
-        P[o] = px; P[o + 1] = py; P[o + 2] = pz;
+        P[o] = px;
+        P[o + 1] = py;
+        P[o + 2] = pz;
         P[o + 3] = px + r * (Math.cos(a0) * _u.x + Math.sin(a0) * _v.x);
         P[o + 4] = py + r * (Math.cos(a0) * _u.y + Math.sin(a0) * _v.y);
         P[o + 5] = pz + r * (Math.cos(a0) * _u.z + Math.sin(a0) * _v.z);
@@ -129,5 +159,7 @@ export class OverlayView extends Group {
     this.ccdGroup.visible = true;
   }
 
-  hideCcd(): void { this.ccdGroup.visible = false; }
+  hideCcd(): void {
+    this.ccdGroup.visible = false;
+  }
 }

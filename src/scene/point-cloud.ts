@@ -8,7 +8,17 @@
  * only the new dots when k grows (all of them when the arrays change), so playing a
  * batch of N targets through is O(N), not O(N²).
  */
-import { Color, Group, InstancedBufferAttribute, InstancedMesh, Matrix4, MeshBasicMaterial, Sphere, SphereGeometry, Vector3 } from 'three';
+import {
+  Color,
+  Group,
+  InstancedBufferAttribute,
+  InstancedMesh,
+  Matrix4,
+  MeshBasicMaterial,
+  Sphere,
+  SphereGeometry,
+  Vector3,
+} from 'three';
 
 const dot = new SphereGeometry(1, 10, 8);
 const _m = new Matrix4();
@@ -33,10 +43,14 @@ export class PointCloud extends Group {
   }
 
   /** How many dots are shown. */
-  get shownCount(): number { return this.shown; }
+  get shownCount(): number {
+    return this.shown;
+  }
 
   /** How many instances hold a dot of the current arrays (for tests: a grown cursor writes only the new ones). */
-  get writtenCount(): number { return this.written; }
+  get writtenCount(): number {
+    return this.written;
+  }
 
   /**
    * Shows dots at points[3i…3i+2] for i < count, dot i in colours[i] (0xrrggbb, sRGB);
@@ -47,7 +61,12 @@ export class PointCloud extends Group {
   set(points: ArrayLike<number>, colours: ArrayLike<number>, count: number): boolean {
     const same = points === this.points && colours === this.colours;
     if (count === this.shown && (same || count === 0)) return false;
-    if (!same) { this.points = points; this.colours = colours; this.written = 0; this.centres.makeEmpty(); }
+    if (!same) {
+      this.points = points;
+      this.colours = colours;
+      this.written = 0;
+      this.centres.makeEmpty();
+    }
     if (count > 0 && (!this.mesh || this.mesh.instanceMatrix.count < count)) this.grow(count);
     this.shown = count;
     if (!this.mesh) return true;

@@ -18,7 +18,12 @@ export class TargetHandle {
   readonly controls: TransformControls;
   private dragging = false;
 
-  constructor(private readonly viewport: Viewport, scale: number, planar: boolean, events: TargetHandleEvents) {
+  constructor(
+    private readonly viewport: Viewport,
+    scale: number,
+    planar: boolean,
+    events: TargetHandleEvents,
+  ) {
     const mat = new MeshStandardMaterial({ color: palette.target, roughness: 0.4 });
     const ball = new Mesh(new SphereGeometry(0.1 * scale, 24, 16), mat);
     ball.name = 'target';
@@ -38,7 +43,8 @@ export class TargetHandle {
       const on = Boolean((e as unknown as { value: boolean }).value);
       viewport.controls.enabled = !on;
       this.dragging = on;
-      if (on) events.onDragStart(); else events.onDragEnd();
+      if (on) events.onDragStart();
+      else events.onDragEnd();
       viewport.requestRender();
     });
     this.controls.addEventListener('objectChange', () => {
@@ -49,7 +55,9 @@ export class TargetHandle {
     this.controls.addEventListener('change', () => viewport.requestRender());
   }
 
-  get isDragging(): boolean { return this.dragging; }
+  get isDragging(): boolean {
+    return this.dragging;
+  }
 
   set(x: number, y: number, z: number): void {
     this.object.position.set(x, y, z);

@@ -6,7 +6,14 @@
  * frame (the live re-solve while dragging lives there) and may ask for another one.
  */
 import {
-  AmbientLight, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
+  AmbientLight,
+  Color,
+  DirectionalLight,
+  HemisphereLight,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+  WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { palette } from '../explain/palette';
@@ -117,7 +124,8 @@ export class Viewport {
   distinctColours(): number {
     this.renderNow();
     const gl = this.renderer.getContext();
-    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const w = gl.drawingBufferWidth,
+      h = gl.drawingBufferHeight;
     const px = new Uint8Array(4 * w * h);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const seen = new Set<number>();

@@ -6,18 +6,21 @@
  *
  * A planar chain gets flat discs in its plane; a spatial chain gets spherical shells.
  */
-import {
-  CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, SphereGeometry,
-} from 'three';
+import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, SphereGeometry } from 'three';
 import { palette } from '../explain/palette';
 
 export class WorkspaceView extends Group {
   constructor(rMin: number, rMax: number, planar: boolean) {
     super();
     this.name = 'workspace';
-    const mat = (color: string, opacity: number) => new MeshBasicMaterial({
-      color, transparent: true, opacity, side: DoubleSide, depthWrite: false,
-    });
+    const mat = (color: string, opacity: number) =>
+      new MeshBasicMaterial({
+        color,
+        transparent: true,
+        opacity,
+        side: DoubleSide,
+        depthWrite: false,
+      });
     if (planar) {
       const outside = new Mesh(new RingGeometry(rMax, rMax * 1.6 + 0.5, 96), mat(palette.unreachable, 0.1));
       const band = new Mesh(new RingGeometry(Math.max(rMin, 1e-4), rMax, 96), mat(palette.reachable, 0.18));

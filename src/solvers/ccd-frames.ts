@@ -17,8 +17,11 @@ export function fkJoint(s: CcdState, j: number): void {
   const { t, p } = s.fk;
   const par = s.problem.skeleton.parents[j];
   // p_j = p_parent + Q_parent t_j (t_j for a root)
-  if (par < 0) { p[3 * j] = t[3 * j]; p[3 * j + 1] = t[3 * j + 1]; p[3 * j + 2] = t[3 * j + 2]; }
-  else quatTransformAt(p, 3 * j, s.fk.Q, 4 * par, t, 3 * j, p, 3 * par);
+  if (par < 0) {
+    p[3 * j] = t[3 * j];
+    p[3 * j + 1] = t[3 * j + 1];
+    p[3 * j + 2] = t[3 * j + 2];
+  } else quatTransformAt(p, 3 * j, s.fk.Q, 4 * par, t, 3 * j, p, 3 * par);
   composeRotation(s, j);
 }
 
@@ -32,7 +35,8 @@ export function refreshRotation(s: CcdState, j: number): void {
 export function composeRotation(s: CcdState, j: number): void {
   const { R, Q } = s.fk;
   const par = s.problem.skeleton.parents[j];
-  const A = par < 0 ? IDENTITY : Q, o = par < 0 ? 0 : 4 * par;
+  const A = par < 0 ? IDENTITY : Q,
+    o = par < 0 ? 0 : 4 * par;
   quatMultiplyAt(Q, 4 * j, A, o, R, 4 * j);
 }
 
@@ -52,8 +56,11 @@ export function errorOf(s: CcdState): number {
   const effs = s.problem.effectors;
   let sum = 0;
   for (let k = 0; k < effs.length; k++) {
-    const t = effs[k].target, w = effs[k].weight;
-    const dx = s.f[3 * k] - t[0], dy = s.f[3 * k + 1] - t[1], dz = s.f[3 * k + 2] - t[2];
+    const t = effs[k].target,
+      w = effs[k].weight;
+    const dx = s.f[3 * k] - t[0],
+      dy = s.f[3 * k + 1] - t[1],
+      dz = s.f[3 * k + 2] - t[2];
     sum += w * w * (dx * dx + dy * dy + dz * dz);
   }
   return Math.sqrt(sum);
@@ -65,13 +72,22 @@ export function errorOf(s: CcdState): number {
 export function moveEffectors(s: CcdState, j: number): void {
   const { p } = s.fk;
   const m = s.problem.effectors.length;
-  const px = p[3 * j], py = p[3 * j + 1], pz = p[3 * j + 2];
+  const px = p[3 * j],
+    py = p[3 * j + 1],
+    pz = p[3 * j + 2];
   // vec3SubtractAt and quatTransformAt written out, Δ and p_j loaded once: through the helpers CCD is slower.
-  const qx = _d[0], qy = _d[1], qz = _d[2], qw = _d[3];
+  const qx = _d[0],
+    qy = _d[1],
+    qz = _d[2],
+    qw = _d[3];
   for (let k = 0; k < m; k++) {
     if (!s.affects[j * m + k]) continue;
-    const vx = s.f[3 * k] - px, vy = s.f[3 * k + 1] - py, vz = s.f[3 * k + 2] - pz;
-    const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+    const vx = s.f[3 * k] - px,
+      vy = s.f[3 * k + 1] - py,
+      vz = s.f[3 * k + 2] - pz;
+    const ux = 2 * (qy * vz - qz * vy),
+      uy = 2 * (qz * vx - qx * vz),
+      uz = 2 * (qx * vy - qy * vx);
     s.f[3 * k] = px + vx + qw * ux + (qy * uz - qz * uy);
     s.f[3 * k + 1] = py + vy + qw * uy + (qz * ux - qx * uz);
     s.f[3 * k + 2] = pz + vz + qw * uz + (qx * uy - qy * ux);
@@ -80,7 +96,10 @@ export function moveEffectors(s: CcdState, j: number): void {
 
 /** Δ = Q_j' Q_jᵀ: the world rotation a change of joint j's θ made (Q_j' in fk.Q, Q_j in _old). */
 export function deltaFromOld(s: CcdState, j: number): void {
-  _d[0] = -_old[0]; _d[1] = -_old[1]; _d[2] = -_old[2]; _d[3] = _old[3];
+  _d[0] = -_old[0];
+  _d[1] = -_old[1];
+  _d[2] = -_old[2];
+  _d[3] = _old[3];
   quatMultiplyAt(_d, 0, s.fk.Q, 4 * j, _d, 0);
 }
 
@@ -91,8 +110,13 @@ export function deltaFromOld(s: CcdState, j: number): void {
  */
 export function keepSubtree(s: CcdState, j: number): void {
   const { Q } = s.fk;
-  Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
-  _d[0] = -_d[0]; _d[1] = -_d[1]; _d[2] = -_d[2];
+  Q[4 * j] = _old[0];
+  Q[4 * j + 1] = _old[1];
+  Q[4 * j + 2] = _old[2];
+  Q[4 * j + 3] = _old[3];
+  _d[0] = -_d[0];
+  _d[1] = -_d[1];
+  _d[2] = -_d[2];
 }
 
 /**
@@ -103,7 +127,10 @@ export function keepSubtree(s: CcdState, j: number): void {
  */
 export function keepSubtreePerDof(s: CcdState, j: number, par: number): void {
   const { Q } = s.fk;
-  Q[4 * j] = _old[0]; Q[4 * j + 1] = _old[1]; Q[4 * j + 2] = _old[2]; Q[4 * j + 3] = _old[3];
+  Q[4 * j] = _old[0];
+  Q[4 * j + 1] = _old[1];
+  Q[4 * j + 2] = _old[2];
+  Q[4 * j + 3] = _old[3];
   quatMultiplyAt(Q, 4 * par, _d, 0, Q, 4 * par);
 }
 
@@ -122,5 +149,8 @@ export function repin(s: CcdState, pin: Pin): void {
 }
 
 export function copyFk(out: FkState, a: FkState): void {
-  out.R.set(a.R); out.t.set(a.t); out.Q.set(a.Q); out.p.set(a.p);
+  out.R.set(a.R);
+  out.t.set(a.t);
+  out.Q.set(a.Q);
+  out.p.set(a.p);
 }

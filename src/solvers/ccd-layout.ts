@@ -27,7 +27,8 @@ export function layoutOf(problem: Problem): CcdLayout {
   const cached = layouts.get(problem);
   if (cached) return cached;
   const { skeleton } = problem;
-  const n = skeleton.jointCount, m = problem.effectors.length;
+  const n = skeleton.jointCount,
+    m = problem.effectors.length;
   const onPath = new Uint8Array(n);
   const affects = new Uint8Array(n * m);
   const sense = new Int8Array(n).fill(1);
@@ -68,7 +69,10 @@ export function layoutOf(problem: Problem): CcdLayout {
     let seenRotation = false;
     for (const d of joint.dofs) {
       if (d.kind === 'rotation') seenRotation = true;
-      else if (seenRotation) throw new ProblemError(`joint "${joint.name}": translation DOF ${d.name} follows a rotation, so turning the joint would move its own origin; CCD needs translations first`);
+      else if (seenRotation)
+        throw new ProblemError(
+          `joint "${joint.name}": translation DOF ${d.name} follows a rotation, so turning the joint would move its own origin; CCD needs translations first`,
+        );
     }
     pivot[i] = 1;
     rotDofs[j] = Int32Array.from(rot, (d) => d.index);

@@ -63,6 +63,8 @@ export interface CcdState extends SolverState {
 export const EPS = 1e-14;
 // Workspace shared by the steps (one solve runs at a time; nothing here is re-entrant).
 export const _a = new Float64Array(3);
-export const _q = new Float64Array(4), _d = new Float64Array(4), _old = new Float64Array(4);
+export const _q = new Float64Array(4),
+  _d = new Float64Array(4),
+  _old = new Float64Array(4);
 export const _save = new Float64Array(3);
 export const IDENTITY = new Float64Array([0, 0, 0, 1]);

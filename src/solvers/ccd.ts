@@ -22,11 +22,18 @@ import { pathLinks, shortOutcome, STALL_REASON, StallWatch } from './outcome';
 import { checkMaxIterations } from './work-bounds';
 
 function sweep(s: CcdState, sink?: EventSink): void {
-  if (s.pin) { sweepPinned(s, s.pin, sink); return; }
+  if (s.pin) {
+    sweepPinned(s, s.pin, sink);
+    return;
+  }
   const { path, pivot } = s;
   let lastPivot = -1;
   if (s.options.order === 'root-to-leaf') {
-    for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = path.length - 1; i >= 0; i--)
+      if (pivot[i]) {
+        lastPivot = i;
+        break;
+      }
     // Each joint's Q and p are redone from its (already turned) parent when reached.
     for (let i = 0; i < path.length; i++) {
       const j = path[i];
@@ -34,7 +41,11 @@ function sweep(s: CcdState, sink?: EventSink): void {
       if (pivot[i]) turn(s, j, i === lastPivot, sink);
     }
   } else {
-    for (let i = 0; i < path.length; i++) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = 0; i < path.length; i++)
+      if (pivot[i]) {
+        lastPivot = i;
+        break;
+      }
     // Turning a joint moves only its descendants, which this order has already visited.
     for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) turn(s, path[i], i === lastPivot, sink);
     for (let i = 0; i < path.length; i++) fkJoint(s, path[i]);
@@ -53,16 +64,27 @@ function sweepPinned(s: CcdState, pin: Pin, sink?: EventSink): void {
   const { path, pivot, down } = s;
   let lastPivot = -1;
   if (s.options.order === 'root-to-leaf') {
-    for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = path.length - 1; i >= 0; i--)
+      if (pivot[i]) {
+        lastPivot = i;
+        break;
+      }
     for (let i = 0; i < path.length; i++) {
       const j = path[i];
       if (down[i]) fkJoint(s, j);
       if (!pivot[i]) continue;
       turn(s, j, i === lastPivot, sink);
-      if (!down[i]) { repin(s, pin); effectorsFromFk(s); }
+      if (!down[i]) {
+        repin(s, pin);
+        effectorsFromFk(s);
+      }
     }
   } else {
-    for (let i = 0; i < path.length; i++) if (pivot[i]) { lastPivot = i; break; }
+    for (let i = 0; i < path.length; i++)
+      if (pivot[i]) {
+        lastPivot = i;
+        break;
+      }
     for (let i = path.length - 1; i >= 0; i--) if (pivot[i]) turn(s, path[i], i === lastPivot, sink);
   }
   repin(s, pin);
@@ -84,16 +106,24 @@ function finalStatus(s: CcdState, status: 'max-iterations' | 'stalled'): void {
 /** Makes a used state start again from θ₀ (same problem, its targets as they are now), allocating nothing. */
 function reset(s: CcdState, theta0: ArrayLike<number>): CcdState {
   const { problem } = s;
-  if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
+  if (theta0.length !== s.theta.length)
+    throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
   let same = true;
-  for (let k = 0; k < theta0.length; k++) if (theta0[k] !== s.theta0[k]) { same = false; break; }
+  for (let k = 0; k < theta0.length; k++)
+    if (theta0[k] !== s.theta0[k]) {
+      same = false;
+      break;
+    }
   if (same) {
     // The same start pose (e.g. many targets from one frame): copy θ and its FK.
     s.theta.set(s.theta0);
     if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
     copyFk(s.fk, s.fk0);
   } else {
-    for (let k = 0; k < theta0.length; k++) { s.theta[k] = theta0[k]; s.theta0[k] = theta0[k]; }
+    for (let k = 0; k < theta0.length; k++) {
+      s.theta[k] = theta0[k];
+      s.theta0[k] = theta0[k];
+    }
     if (problem.limits) clampDofs(problem.skeleton, s.theta, problem.dofs);
     s.start.set(s.theta);
     if (s.pin) resetPin(s.pin, problem, s.theta, s.fk);
@@ -127,12 +157,15 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
   },
   init(problem: Problem, theta0, options = {}) {
     const { skeleton } = problem;
-    if (theta0.length !== skeleton.dofCount) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
+    if (theta0.length !== skeleton.dofCount)
+      throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
     for (let k = 0; k < theta0.length; k++) {
-      if (!Number.isFinite(theta0[k])) throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+      if (!Number.isFinite(theta0[k]))
+        throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
     const opts = this.defaults(options);
-    if (!(Number.isInteger(opts.maxIterations) && opts.maxIterations >= 0)) throw new ProblemError('maxIterations must be a non-negative integer');
+    if (!(Number.isInteger(opts.maxIterations) && opts.maxIterations >= 0))
+      throw new ProblemError('maxIterations must be a non-negative integer');
     checkMaxIterations(opts.maxIterations, 'ccd');
     assertTargets(problem);
     if (!(opts.tolerance >= 0)) throw new ProblemError('tolerance must be a non-negative number');
@@ -148,9 +181,32 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
     const fk0 = createFkState(skeleton);
     copyFk(fk0, fk);
     const s: CcdState = {
-      problem, theta, f: new Float64Array(3 * m), iteration: 0, error: 0, status: 'running',
-      fk, options: opts, path, pivot, kind, order, axes, rotDofs, affects, sense, down, pin, stall: new StallWatch(), reason: '',
-      reach: null, nearest: null, theta0: Float64Array.from(theta0), fk0, start: Float64Array.from(theta), links: null,
+      problem,
+      theta,
+      f: new Float64Array(3 * m),
+      iteration: 0,
+      error: 0,
+      status: 'running',
+      fk,
+      options: opts,
+      path,
+      pivot,
+      kind,
+      order,
+      axes,
+      rotDofs,
+      affects,
+      sense,
+      down,
+      pin,
+      stall: new StallWatch(),
+      reason: '',
+      reach: null,
+      nearest: null,
+      theta0: Float64Array.from(theta0),
+      fk0,
+      start: Float64Array.from(theta),
+      links: null,
     };
     effectorsFromFk(s);
     s.stall.restart(s.error);
@@ -167,6 +223,9 @@ export const ccd: Solver<CcdOptions, CcdState> & { reset: typeof reset } = {
     if (s.error <= s.options.tolerance) s.status = 'converged';
     else if (s.iteration >= s.options.maxIterations) finalStatus(s, 'max-iterations');
     else if (before - s.error <= s.options.minImprovement * before) finalStatus(s, 'stalled');
-    else if (s.stall.stalled(s.error)) { s.reason = STALL_REASON; finalStatus(s, 'stalled'); }
+    else if (s.stall.stalled(s.error)) {
+      s.reason = STALL_REASON;
+      finalStatus(s, 'stalled');
+    }
   },
 };

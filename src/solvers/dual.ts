@@ -43,11 +43,30 @@ export const dSqrt = (a: Dual): Dual => {
  * out = a ⊗ b for quaternions over dual numbers:
  *   (a ⊗ b)  = a b,     (a ⊗ b)′ = a′ b + a b′.
  */
-export function dualQuatMultiply(out: Float64Array, o: number, a: ArrayLike<number>, ai: number, b: ArrayLike<number>, bi: number): Float64Array {
-  const ax = a[ai], ay = a[ai + 1], az = a[ai + 2], aw = a[ai + 3];
-  const adx = a[ai + 4], ady = a[ai + 5], adz = a[ai + 6], adw = a[ai + 7];
-  const bx = b[bi], by = b[bi + 1], bz = b[bi + 2], bw = b[bi + 3];
-  const bdx = b[bi + 4], bdy = b[bi + 5], bdz = b[bi + 6], bdw = b[bi + 7];
+export function dualQuatMultiply(
+  out: Float64Array,
+  o: number,
+  a: ArrayLike<number>,
+  ai: number,
+  b: ArrayLike<number>,
+  bi: number,
+): Float64Array {
+  const ax = a[ai],
+    ay = a[ai + 1],
+    az = a[ai + 2],
+    aw = a[ai + 3];
+  const adx = a[ai + 4],
+    ady = a[ai + 5],
+    adz = a[ai + 6],
+    adw = a[ai + 7];
+  const bx = b[bi],
+    by = b[bi + 1],
+    bz = b[bi + 2],
+    bw = b[bi + 3];
+  const bdx = b[bi + 4],
+    bdy = b[bi + 5],
+    bdz = b[bi + 6],
+    bdw = b[bi + 7];
   out[o] = ax * bw + aw * bx + ay * bz - az * by;
   out[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
   out[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
@@ -65,12 +84,31 @@ export function dualQuatMultiply(out: Float64Array, o: number, a: ArrayLike<numb
  *   u = 2 q⃗ × v,  y = v + w u + q⃗ × u
  * term by term:  u′ = 2(q⃗′ × v + q⃗ × v′),  y′ = v′ + w′u + w u′ + q⃗′ × u + q⃗ × u′.
  */
-export function dualQuatRotate(out: Float64Array, o: number, q: ArrayLike<number>, qi: number, v: ArrayLike<number>, vi: number): Float64Array {
-  const qx = q[qi], qy = q[qi + 1], qz = q[qi + 2], qw = q[qi + 3];
-  const dqx = q[qi + 4], dqy = q[qi + 5], dqz = q[qi + 6], dqw = q[qi + 7];
-  const vx = v[vi], vy = v[vi + 1], vz = v[vi + 2];
-  const dvx = v[vi + 3], dvy = v[vi + 4], dvz = v[vi + 5];
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+export function dualQuatRotate(
+  out: Float64Array,
+  o: number,
+  q: ArrayLike<number>,
+  qi: number,
+  v: ArrayLike<number>,
+  vi: number,
+): Float64Array {
+  const qx = q[qi],
+    qy = q[qi + 1],
+    qz = q[qi + 2],
+    qw = q[qi + 3];
+  const dqx = q[qi + 4],
+    dqy = q[qi + 5],
+    dqz = q[qi + 6],
+    dqw = q[qi + 7];
+  const vx = v[vi],
+    vy = v[vi + 1],
+    vz = v[vi + 2];
+  const dvx = v[vi + 3],
+    dvy = v[vi + 4],
+    dvz = v[vi + 5];
+  const ux = 2 * (qy * vz - qz * vy),
+    uy = 2 * (qz * vx - qx * vz),
+    uz = 2 * (qx * vy - qy * vx);
   const dux = 2 * (dqy * vz - dqz * vy + qy * dvz - qz * dvy);
   const duy = 2 * (dqz * vx - dqx * vz + qz * dvx - qx * dvz);
   const duz = 2 * (dqx * vy - dqy * vx + qx * dvy - qy * dvx);
@@ -90,13 +128,27 @@ export function dualQuatConjugate(out: Float64Array, o: number, q: ArrayLike<num
 }
 
 /** out = a + b for vectors over duals (values and derivatives add). */
-export function dualVecAdd(out: Float64Array, o: number, a: ArrayLike<number>, ai: number, b: ArrayLike<number>, bi: number): Float64Array {
+export function dualVecAdd(
+  out: Float64Array,
+  o: number,
+  a: ArrayLike<number>,
+  ai: number,
+  b: ArrayLike<number>,
+  bi: number,
+): Float64Array {
   for (let i = 0; i < 6; i++) out[o + i] = a[ai + i] + b[bi + i];
   return out;
 }
 
 /** out = a − b for vectors over duals. */
-export function dualVecSub(out: Float64Array, o: number, a: ArrayLike<number>, ai: number, b: ArrayLike<number>, bi: number): Float64Array {
+export function dualVecSub(
+  out: Float64Array,
+  o: number,
+  a: ArrayLike<number>,
+  ai: number,
+  b: ArrayLike<number>,
+  bi: number,
+): Float64Array {
   for (let i = 0; i < 6; i++) out[o + i] = a[ai + i] - b[bi + i];
   return out;
 }

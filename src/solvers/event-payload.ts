@@ -10,7 +10,11 @@ export function matrixRows(A: ArrayLike<number>, rows: number, cols: number): nu
 }
 
 /** A trial point for an event: θ, the effector positions and the error there. */
-export function trialPoint(theta: ArrayLike<number>, f: ArrayLike<number>, error: number): { theta: number[]; effectors: [number, number, number][]; error: number } {
+export function trialPoint(
+  theta: ArrayLike<number>,
+  f: ArrayLike<number>,
+  error: number,
+): { theta: number[]; effectors: [number, number, number][]; error: number } {
   const effectors: [number, number, number][] = [];
   for (let i = 0; i < f.length; i += 3) effectors.push([f[i], f[i + 1], f[i + 2]]);
   return { theta: Array.from(theta), effectors, error: Number.isFinite(error) ? error : Number.MAX_VALUE };

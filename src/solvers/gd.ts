@@ -25,8 +25,27 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, beginIterative, checkIterativeOptions, endIteration, evaluateTrial, finish, finishShort, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, trialPoint, updateJacobian, lastResolved, type IterativeOptions, type ResettableSolver, outcomeFields } from './iterative';
+  acceptTrial,
+  beginIterative,
+  checkIterativeOptions,
+  endIteration,
+  evaluateTrial,
+  finish,
+  finishShort,
+  finishStopped,
+  IterativeWorkspace,
+  isStationary,
+  isTinyStep,
+  ITERATIVE_DEFAULTS,
+  matrixRows,
+  resetIterative,
+  trialPoint,
+  updateJacobian,
+  lastResolved,
+  type IterativeOptions,
+  type ResettableSolver,
+  outcomeFields,
+} from './iterative';
 import { freezeAtLimits } from './limits';
 import { dot, norm } from './linalg';
 import { checkCount, MAX_EVALUATIONS_CEILING } from './work-bounds';
@@ -45,7 +64,14 @@ export interface GdOptions extends IterativeOptions {
 }
 
 export const GD_DEFAULTS: Required<GdOptions> = {
-  ...ITERATIVE_DEFAULTS, maxIterations: 1000, alpha: 1, lineSearch: 'armijo', armijoC: 1e-4, backtrack: 0.5, maxEvaluations: 40, divergeAfter: 10,
+  ...ITERATIVE_DEFAULTS,
+  maxIterations: 1000,
+  alpha: 1,
+  lineSearch: 'armijo',
+  armijoC: 1e-4,
+  backtrack: 0.5,
+  maxEvaluations: 40,
+  divergeAfter: 10,
 };
 
 /** Gradient descent's state: its workspace. */
@@ -54,13 +80,18 @@ export type GdState = GdWorkspace;
 const resolve = lastResolved(function resolveOptions(options?: GdOptions): Required<GdOptions> {
   const o = { ...GD_DEFAULTS, ...options } as Required<GdOptions>;
   checkIterativeOptions(o, 'gd');
-  if (!(o.alpha > 0) || !Number.isFinite(o.alpha)) throw new RangeError(`gd: option alpha must be a positive number, got ${o.alpha}`);
-  if (!['none', 'armijo'].includes(o.lineSearch)) throw new RangeError(`gd: option lineSearch must be 'none' or 'armijo', got ${String(o.lineSearch)}`);
+  if (!(o.alpha > 0) || !Number.isFinite(o.alpha))
+    throw new RangeError(`gd: option alpha must be a positive number, got ${o.alpha}`);
+  if (!['none', 'armijo'].includes(o.lineSearch))
+    throw new RangeError(`gd: option lineSearch must be 'none' or 'armijo', got ${String(o.lineSearch)}`);
   if (!(o.armijoC > 0 && o.armijoC < 1)) throw new RangeError(`gd: option armijoC must be in (0, 1), got ${o.armijoC}`);
-  if (!(o.backtrack > 0 && o.backtrack < 1)) throw new RangeError(`gd: option backtrack must be in (0, 1), got ${o.backtrack}`);
-  if (!Number.isInteger(o.maxEvaluations) || o.maxEvaluations < 1) throw new RangeError(`gd: option maxEvaluations must be a positive integer, got ${o.maxEvaluations}`);
+  if (!(o.backtrack > 0 && o.backtrack < 1))
+    throw new RangeError(`gd: option backtrack must be in (0, 1), got ${o.backtrack}`);
+  if (!Number.isInteger(o.maxEvaluations) || o.maxEvaluations < 1)
+    throw new RangeError(`gd: option maxEvaluations must be a positive integer, got ${o.maxEvaluations}`);
   checkCount(o.maxEvaluations, 'maxEvaluations', 'MAX_EVALUATIONS_CEILING', MAX_EVALUATIONS_CEILING, 'gd');
-  if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1) throw new RangeError(`gd: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
+  if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1)
+    throw new RangeError(`gd: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
   return o;
 });
 
@@ -84,7 +115,8 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: GdOptions):
 }
 
 function begin(s: GdState): void {
-  s.increases = 0; s.alpha = s.options.alpha;
+  s.increases = 0;
+  s.alpha = s.options.alpha;
   beginIterative(s);
 }
 
@@ -108,9 +140,14 @@ function step(s: GdState, sink?: EventSink): void {
   const o = s.options;
   s.iteration++;
   freezeAtLimits(problem, s.theta, s.g, s.active);
-  const errorBefore = s.error, F0 = s.F;
-  const pre = sink ? { J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), gradientNorm: norm(s.g, n) } : null;
-  let alpha = o.alpha, evaluations = 0, accepted = false;
+  const errorBefore = s.error,
+    F0 = s.F;
+  const pre = sink
+    ? { J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), gradientNorm: norm(s.g, n) }
+    : null;
+  let alpha = o.alpha,
+    evaluations = 0,
+    accepted = false;
   if (o.lineSearch === 'none') {
     setStep(s, alpha);
     evaluateTrial(s);
@@ -129,7 +166,19 @@ function step(s: GdState, sink?: EventSink): void {
       if (sink) {
         const trial = trialPoint(s.thetaTrial, s.fTrial, s.errorTrial);
         if (accepted) acceptTrial(s);
-        sink(snapshot(s, 'line-search', { endsIteration: false, alpha, F: Number.isFinite(F) ? F : Number.MAX_VALUE, F0, bound, slope, accepted, evaluation: evaluations, trial }));
+        sink(
+          snapshot(s, 'line-search', {
+            endsIteration: false,
+            alpha,
+            F: Number.isFinite(F) ? F : Number.MAX_VALUE,
+            F0,
+            bound,
+            slope,
+            accepted,
+            evaluation: evaluations,
+            trial,
+          }),
+        );
         if (accepted) break;
       } else if (accepted) {
         acceptTrial(s);
@@ -143,20 +192,33 @@ function step(s: GdState, sink?: EventSink): void {
     updateJacobian(s);
     s.increases = s.error > errorBefore ? s.increases + 1 : 0;
     if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
-    else if (s.increases >= o.divergeAfter) finishShort(s, 'diverged', `the error rose ${s.increases} iterations in a row: α = ${alpha} is too large`);
+    else if (s.increases >= o.divergeAfter)
+      finishShort(s, 'diverged', `the error rose ${s.increases} iterations in a row: α = ${alpha} is too large`);
     else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
     else if (isTinyStep(s)) finishStopped(s, 'the step α‖Jᵀr‖ is negligible');
   } else {
     s.dTheta.fill(0);
     if (o.lineSearch === 'none') finishShort(s, 'diverged', 'the step gave a non-finite error');
-    else finishStopped(s, `the line search found no sufficient decrease in ${o.maxEvaluations} evaluations (down to α = ${(alpha / o.backtrack).toExponential(2)})`);
+    else
+      finishStopped(
+        s,
+        `the line search found no sufficient decrease in ${o.maxEvaluations} evaluations (down to α = ${(alpha / o.backtrack).toExponential(2)})`,
+      );
   }
   endIteration(s);
   if (sink && pre) {
-    sink(snapshot(s, 'gd-iteration', {
-      endsIteration: true, ...pre, alpha, dTheta: Array.from(s.dTheta), evaluations, errorBefore, clipped: s.clipped,
-      ...outcomeFields(s),
-    }));
+    sink(
+      snapshot(s, 'gd-iteration', {
+        endsIteration: true,
+        ...pre,
+        alpha,
+        dTheta: Array.from(s.dTheta),
+        evaluations,
+        errorBefore,
+        clipped: s.clipped,
+        ...outcomeFields(s),
+      }),
+    );
   }
 }
 

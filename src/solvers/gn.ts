@@ -37,12 +37,40 @@ import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, beginIterative, checkIterativeOptions, endIteration, evaluateTrial, finish, finishShort, finishStopped, IterativeWorkspace, isStationary,
-  isTinyStep, ITERATIVE_DEFAULTS, matrixRows, resetIterative, updateJacobian, lastResolved, type IterativeOptions, type ResettableSolver, outcomeFields } from './iterative';
+  acceptTrial,
+  beginIterative,
+  checkIterativeOptions,
+  endIteration,
+  evaluateTrial,
+  finish,
+  finishShort,
+  finishStopped,
+  IterativeWorkspace,
+  isStationary,
+  isTinyStep,
+  ITERATIVE_DEFAULTS,
+  matrixRows,
+  resetIterative,
+  updateJacobian,
+  lastResolved,
+  type IterativeOptions,
+  type ResettableSolver,
+  outcomeFields,
+} from './iterative';
 import { freezeAtLimits } from './limits';
 import {
-  choleskyFactor, choleskySolve, conditionNumber, createSvdWorkspace, gramAAt, gramAtA, maxDiag, norm, sigmaRange, svd,
-  svdPseudoinverseApply, type SvdWorkspace,
+  choleskyFactor,
+  choleskySolve,
+  conditionNumber,
+  createSvdWorkspace,
+  gramAAt,
+  gramAtA,
+  maxDiag,
+  norm,
+  sigmaRange,
+  svd,
+  svdPseudoinverseApply,
+  type SvdWorkspace,
 } from './linalg';
 
 export interface GnOptions extends IterativeOptions {
@@ -59,9 +87,17 @@ export interface GnOptions extends IterativeOptions {
 }
 
 /** The options after defaults; pseudoinverse is present only when it was given. */
-export type ResolvedGnOptions = Required<Omit<GnOptions, 'pseudoinverse'>> & { readonly pseudoinverse?: 'left' | 'right' };
+export type ResolvedGnOptions = Required<Omit<GnOptions, 'pseudoinverse'>> & {
+  readonly pseudoinverse?: 'left' | 'right';
+};
 
-export const GN_DEFAULTS: Required<Omit<GnOptions, 'pseudoinverse'>> = { ...ITERATIVE_DEFAULTS, rcond: 1e-12, divergeAfter: 5, maxStep: 1e6, noProgressAfter: 20 };
+export const GN_DEFAULTS: Required<Omit<GnOptions, 'pseudoinverse'>> = {
+  ...ITERATIVE_DEFAULTS,
+  rcond: 1e-12,
+  divergeAfter: 5,
+  maxStep: 1e6,
+  noProgressAfter: 20,
+};
 
 export type Pseudoinverse = 'left' | 'right' | 'truncated-svd';
 
@@ -76,8 +112,10 @@ const resolve = lastResolved(function resolveOptions(options?: GnOptions): Resol
   }
   checkIterativeOptions(o, 'gn');
   if (!(o.rcond >= 0 && o.rcond < 1)) throw new RangeError(`gn: option rcond must be in [0, 1), got ${o.rcond}`);
-  if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1) throw new RangeError(`gn: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
-  if (!Number.isInteger(o.noProgressAfter) || o.noProgressAfter < 1) throw new RangeError(`gn: option noProgressAfter must be a positive integer, got ${o.noProgressAfter}`);
+  if (!Number.isInteger(o.divergeAfter) || o.divergeAfter < 1)
+    throw new RangeError(`gn: option divergeAfter must be a positive integer, got ${o.divergeAfter}`);
+  if (!Number.isInteger(o.noProgressAfter) || o.noProgressAfter < 1)
+    throw new RangeError(`gn: option noProgressAfter must be a positive integer, got ${o.noProgressAfter}`);
   if (!(o.maxStep > 0)) throw new RangeError(`gn: option maxStep must be positive, got ${o.maxStep}`);
   return o;
 });
@@ -133,7 +171,9 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: GnOptions):
 }
 
 function begin(s: GnState): void {
-  s.increases = 0; s.bestError = s.error; s.sinceBest = 0;
+  s.increases = 0;
+  s.bestError = s.error;
+  s.sinceBest = 0;
   beginIterative(s);
 }
 
@@ -148,15 +188,25 @@ function reset(s: GnState, theta0: ArrayLike<number>): GnState {
 function compact(s: GnState): void {
   const { problem, J, r, active, Je, re, rowOf, colOf } = s;
   const { m, n } = problem;
-  let jmax = 0, rmax = 0;
-  for (let i = 0; i < m * n; i++) { const v = Math.abs(J[i]); if (v > jmax) jmax = v; }
-  for (let i = 0; i < m; i++) { const v = Math.abs(r[i]); if (v > rmax) rmax = v; }
+  let jmax = 0,
+    rmax = 0;
+  for (let i = 0; i < m * n; i++) {
+    const v = Math.abs(J[i]);
+    if (v > jmax) jmax = v;
+  }
+  for (let i = 0; i < m; i++) {
+    const v = Math.abs(r[i]);
+    if (v > rmax) rmax = v;
+  }
   let ne = 0;
   for (let c = 0; c < n; c++) if (active[c]) colOf[ne++] = c;
   let me = 0;
   for (let i = 0; i < m; i++) {
     let rowMax = 0;
-    for (let t = 0; t < ne; t++) { const v = Math.abs(J[i * n + colOf[t]]); if (v > rowMax) rowMax = v; }
+    for (let t = 0; t < ne; t++) {
+      const v = Math.abs(J[i * n + colOf[t]]);
+      if (v > rowMax) rowMax = v;
+    }
     // A row that neither J nor r can change or needs: 0 = 0 (a planar arm's z).
     if (rowMax <= 1e-14 * jmax && Math.abs(r[i]) <= 1e-14 * (rmax + 1)) continue;
     rowOf[me++] = i;
@@ -165,16 +215,22 @@ function compact(s: GnState): void {
     re[a] = r[rowOf[a]];
     for (let t = 0; t < ne; t++) Je[a * ne + t] = J[rowOf[a] * n + colOf[t]];
   }
-  s.me = me; s.ne = ne;
+  s.me = me;
+  s.ne = ne;
 }
 
 /** eq. 7: step = −(JᵀJ)⁻¹ Jᵀ r; false when JᵀJ does not factor. */
 function leftStep(s: GnState): boolean {
   const { Je, re, gram, step } = s;
-  const me = s.me, ne = s.ne;
+  const me = s.me,
+    ne = s.ne;
   gramAtA(gram, Je, me, ne);
   if (!choleskyFactor(gram, ne, 1e-300 + 1e-15 * maxDiag(gram, ne))) return false;
-  for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * re[a]; step[t] = -v; }
+  for (let t = 0; t < ne; t++) {
+    let v = 0;
+    for (let a = 0; a < me; a++) v += Je[a * ne + t] * re[a];
+    step[t] = -v;
+  }
   choleskySolve(gram, ne, step, step);
   s.pseudoinverse = 'left';
   return true;
@@ -183,11 +239,16 @@ function leftStep(s: GnState): boolean {
 /** eq. 8: step = −Jᵀ (JJᵀ)⁻¹ r; false when JJᵀ does not factor. */
 function rightStep(s: GnState): boolean {
   const { Je, re, gram, u, step } = s;
-  const me = s.me, ne = s.ne;
+  const me = s.me,
+    ne = s.ne;
   gramAAt(gram, Je, me, ne);
   if (!choleskyFactor(gram, me, 1e-300 + 1e-15 * maxDiag(gram, me))) return false;
   choleskySolve(gram, me, re, u);
-  for (let t = 0; t < ne; t++) { let v = 0; for (let a = 0; a < me; a++) v += Je[a * ne + t] * u[a]; step[t] = -v; }
+  for (let t = 0; t < ne; t++) {
+    let v = 0;
+    for (let a = 0; a < me; a++) v += Je[a * ne + t] * u[a];
+    step[t] = -v;
+  }
   s.pseudoinverse = 'right';
   return true;
 }
@@ -195,10 +256,12 @@ function rightStep(s: GnState): boolean {
 /** step (ne) = −J⁺ r by the lecture's formula, or the truncated SVD pseudoinverse when J is singular. */
 function gnStep(s: GnState): void {
   const { Je, re, step } = s;
-  const me = s.me, ne = s.ne;
+  const me = s.me,
+    ne = s.ne;
   svd(s.svd, Je, me, ne);
   const { max, min } = sigmaRange(s.svd);
-  s.sigmaMax = max; s.sigmaMin = min;
+  s.sigmaMax = max;
+  s.sigmaMin = min;
   s.cond = conditionNumber(max, min);
   s.singular = !(min > s.options.rcond * max);
   s.rank = 0;
@@ -240,38 +303,83 @@ function step(s: GnState, sink?: EventSink): void {
     gnStep(s);
     for (let t = 0; t < s.ne; t++) s.dTheta[s.colOf[t]] = s.step[t];
   } else {
-    s.sigmaMax = 0; s.sigmaMin = 0; s.cond = 1; s.singular = true; s.rank = 0; s.pseudoinverse = 'truncated-svd'; s.fallback = '';
+    s.sigmaMax = 0;
+    s.sigmaMin = 0;
+    s.cond = 1;
+    s.singular = true;
+    s.rank = 0;
+    s.pseudoinverse = 'truncated-svd';
+    s.fallback = '';
   }
   const stepNorm = norm(s.dTheta, n);
-  const extra = sink ? {
-    J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), pseudoinverse: s.pseudoinverse, rows: s.me, cols: s.ne,
-    sigma: Array.from(s.svd.s.subarray(0, s.me > 0 && s.ne > 0 ? s.svd.k : 0)).sort((a, b) => b - a),
-    sigmaMax: s.sigmaMax, sigmaMin: s.sigmaMin, cond: s.cond, singular: s.singular, rank: s.rank, errorBefore,
-    pseudoinverseFallback: s.fallback,
-  } : null;
+  const extra = sink
+    ? {
+        J: matrixRows(s.J, m, n),
+        r: Array.from(s.r),
+        g: Array.from(s.g),
+        pseudoinverse: s.pseudoinverse,
+        rows: s.me,
+        cols: s.ne,
+        sigma: Array.from(s.svd.s.subarray(0, s.me > 0 && s.ne > 0 ? s.svd.k : 0)).sort((a, b) => b - a),
+        sigmaMax: s.sigmaMax,
+        sigmaMin: s.sigmaMin,
+        cond: s.cond,
+        singular: s.singular,
+        rank: s.rank,
+        errorBefore,
+        pseudoinverseFallback: s.fallback,
+      }
+    : null;
   if (!Number.isFinite(stepNorm) || stepNorm > o.maxStep) {
     s.dTheta.fill(0);
-    finishShort(s, 'diverged', `the Gauss–Newton step is ${Number.isFinite(stepNorm) ? stepNorm.toExponential(2) : 'not finite'} long (cond(J) = ${s.cond.toExponential(2)}): J is near singular`);
+    finishShort(
+      s,
+      'diverged',
+      `the Gauss–Newton step is ${Number.isFinite(stepNorm) ? stepNorm.toExponential(2) : 'not finite'} long (cond(J) = ${s.cond.toExponential(2)}): J is near singular`,
+    );
   } else {
     evaluateTrial(s);
     acceptTrial(s);
     updateJacobian(s);
     s.increases = s.error > errorBefore ? s.increases + 1 : 0;
-    if (s.error < s.bestError) { s.bestError = s.error; s.sinceBest = 0; } else s.sinceBest++;
+    if (s.error < s.bestError) {
+      s.bestError = s.error;
+      s.sinceBest = 0;
+    } else s.sinceBest++;
     if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance ${s.tolerance}`);
     else if (s.increases >= o.divergeAfter) {
-      finishShort(s, 'diverged', `the error rose ${s.increases} iterations in a row (last cond(J) = ${s.cond.toExponential(2)}, σ_min = ${s.sigmaMin.toExponential(2)})`);
+      finishShort(
+        s,
+        'diverged',
+        `the error rose ${s.increases} iterations in a row (last cond(J) = ${s.cond.toExponential(2)}, σ_min = ${s.sigmaMin.toExponential(2)})`,
+      );
     } else if (s.sinceBest >= o.noProgressAfter) {
-      finishShort(s, 'diverged', `no progress in ${s.sinceBest} iterations: the error oscillates around ${s.error.toPrecision(3)} (best ${s.bestError.toPrecision(3)}); undamped steps overshoot where J is near singular`);
+      finishShort(
+        s,
+        'diverged',
+        `no progress in ${s.sinceBest} iterations: the error oscillates around ${s.error.toPrecision(3)} (best ${s.bestError.toPrecision(3)}); undamped steps overshoot where J is near singular`,
+      );
     } else if (isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at a positive error');
-    else if (isTinyStep(s)) finishStopped(s, s.singular ? `J is singular (σ_min = ${s.sigmaMin.toExponential(2)}) and the step left is negligible` : 'the step ‖Δθ‖ is negligible');
+    else if (isTinyStep(s))
+      finishStopped(
+        s,
+        s.singular
+          ? `J is singular (σ_min = ${s.sigmaMin.toExponential(2)}) and the step left is negligible`
+          : 'the step ‖Δθ‖ is negligible',
+      );
   }
   endIteration(s);
   if (sink && extra) {
-    sink(snapshot(s, 'gn-iteration', {
-      endsIteration: true, ...extra, dTheta: Array.from(s.dTheta), stepNorm: norm(s.dTheta, n), clipped: s.clipped,
-      ...outcomeFields(s),
-    }));
+    sink(
+      snapshot(s, 'gn-iteration', {
+        endsIteration: true,
+        ...extra,
+        dTheta: Array.from(s.dTheta),
+        stepNorm: norm(s.dTheta, n),
+        clipped: s.clipped,
+        ...outcomeFields(s),
+      }),
+    );
   }
 }
 

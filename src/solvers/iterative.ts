@@ -45,8 +45,13 @@ export interface IterativeOptions extends CommonOptions {
 }
 
 export const ITERATIVE_DEFAULTS = {
-  maxIterations: 100, tolerance: 1e-6, jacobian: 'geometric' as JacobianMethod, fdStep: 1e-6, fdMode: 'central' as FdMode,
-  gradientTolerance: 1e-12, stepTolerance: 1e-12,
+  maxIterations: 100,
+  tolerance: 1e-6,
+  jacobian: 'geometric' as JacobianMethod,
+  fdStep: 1e-6,
+  fdMode: 'central' as FdMode,
+  gradientTolerance: 1e-12,
+  stepTolerance: 1e-12,
 };
 
 type Resolved = Required<IterativeOptions>;
@@ -58,11 +63,13 @@ type Resolved = Required<IterativeOptions>;
  * a caller that mutates one between calls must pass a new object.
  */
 export function lastResolved<O extends object, R extends object>(resolve: (options?: O) => R): (options?: O) => R {
-  let lastIn: O | undefined, lastOut: R | null = null;
+  let lastIn: O | undefined,
+    lastOut: R | null = null;
   return (options?: O) => {
     if (lastOut !== null && options === lastIn) return lastOut;
     const out = Object.freeze(resolve(options));
-    lastIn = options; lastOut = out;
+    lastIn = options;
+    lastOut = out;
     return out;
   };
 }
@@ -70,14 +77,18 @@ export function lastResolved<O extends object, R extends object>(resolve: (optio
 /** Checks the shared options and says which one is wrong. */
 export function checkIterativeOptions(o: Resolved, solver: string): void {
   const positive = (v: number, name: string) => {
-    if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${solver}: option ${name} must be a positive number, got ${v}`);
+    if (!(v > 0) || !Number.isFinite(v))
+      throw new RangeError(`${solver}: option ${name} must be a positive number, got ${v}`);
   };
-  if (!Number.isInteger(o.maxIterations) || o.maxIterations < 0) throw new RangeError(`${solver}: option maxIterations must be a non-negative integer, got ${o.maxIterations}`);
+  if (!Number.isInteger(o.maxIterations) || o.maxIterations < 0)
+    throw new RangeError(`${solver}: option maxIterations must be a non-negative integer, got ${o.maxIterations}`);
   checkMaxIterations(o.maxIterations, solver);
   if (!(o.tolerance >= 0)) throw new RangeError(`${solver}: option tolerance must be ≥ 0, got ${o.tolerance}`);
   positive(o.fdStep, 'fdStep');
-  if (!['geometric', 'fd', 'ad'].includes(o.jacobian)) throw new RangeError(`${solver}: option jacobian must be 'geometric', 'fd' or 'ad', got ${String(o.jacobian)}`);
-  if (!['forward', 'central'].includes(o.fdMode)) throw new RangeError(`${solver}: option fdMode must be 'forward' or 'central', got ${String(o.fdMode)}`);
+  if (!['geometric', 'fd', 'ad'].includes(o.jacobian))
+    throw new RangeError(`${solver}: option jacobian must be 'geometric', 'fd' or 'ad', got ${String(o.jacobian)}`);
+  if (!['forward', 'central'].includes(o.fdMode))
+    throw new RangeError(`${solver}: option fdMode must be 'forward' or 'central', got ${String(o.fdMode)}`);
   if (!(o.gradientTolerance >= 0)) throw new RangeError(`${solver}: option gradientTolerance must be ≥ 0`);
   if (!(o.stepTolerance >= 0)) throw new RangeError(`${solver}: option stepTolerance must be ≥ 0`);
 }
@@ -156,9 +167,11 @@ export class IterativeWorkspace implements SolverState {
 
   constructor(problem: Problem, theta0: ArrayLike<number>, o: Resolved) {
     const { skeleton, m, n } = problem;
-    if (theta0.length !== skeleton.dofCount) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${skeleton.dofCount} DOFs`);
+    if (theta0.length !== skeleton.dofCount)
+      throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${skeleton.dofCount} DOFs`);
     for (let k = 0; k < theta0.length; k++) {
-      if (!Number.isFinite(theta0[k])) throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+      if (!Number.isFinite(theta0[k]))
+        throw new RangeError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
     assertTargets(problem);
     this.problem = problem;
@@ -192,7 +205,9 @@ export class IterativeWorkspace implements SolverState {
 
   /** Why the solve ended, in words ('' while running). */
   get reason(): string {
-    return this.convergedError >= 0 ? `error ${this.convergedError.toExponential(3)} ≤ tolerance ${this.tolerance}` : this.reasonText;
+    return this.convergedError >= 0
+      ? `error ${this.convergedError.toExponential(3)} ≤ tolerance ${this.tolerance}`
+      : this.reasonText;
   }
 
   set reason(text: string) {
@@ -235,13 +250,25 @@ function startStatus(s: IterativeState): void {
  */
 export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): void {
   const { problem, theta, startTheta } = s;
-  if (theta0.length !== theta.length) throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${theta.length} DOFs`);
+  if (theta0.length !== theta.length)
+    throw new RangeError(`θ₀ has ${theta0.length} entries, but the skeleton has ${theta.length} DOFs`);
   assertTargets(problem);
   let same = true;
-  for (let k = 0; k < theta0.length; k++) { const v = theta0[k]; theta[k] = v; if (v !== startTheta[k]) same = false; }
+  for (let k = 0; k < theta0.length; k++) {
+    const v = theta0[k];
+    theta[k] = v;
+    if (v !== startTheta[k]) same = false;
+  }
   if (s.bounded) {
     clampMoving(problem, theta);
-    if (!same) { same = true; for (let k = 0; k < theta.length; k++) if (theta[k] !== startTheta[k]) { same = false; break; } }
+    if (!same) {
+      same = true;
+      for (let k = 0; k < theta.length; k++)
+        if (theta[k] !== startTheta[k]) {
+          same = false;
+          break;
+        }
+    }
   }
   if (s.ev.pin && !same) resetPin(s.ev.pin, problem, theta, s.ev.fk);
   s.iteration = 0;
@@ -252,7 +279,10 @@ export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): vo
   s.fkCurrent = true;
   s.active.fill(1);
   s.dTheta.fill(0);
-  if (!same) { start(s); return; }
+  if (!same) {
+    start(s);
+    return;
+  }
   s.f.set(s.startF);
   s.error = residual(problem, s.f, s.r);
   s.fkCurrent = false;
@@ -266,7 +296,10 @@ export function resetIterative(s: IterativeState, theta0: ArrayLike<number>): vo
 export function updateJacobian(s: IterativeState, gradient = true): void {
   const { problem, theta, J } = s;
   if (s.jacobian === 'geometric') {
-    if (!s.fkCurrent) { evaluate(s.ev, theta, s.f, s.r); s.fkCurrent = true; }
+    if (!s.fkCurrent) {
+      evaluate(s.ev, theta, s.f, s.r);
+      s.fkCurrent = true;
+    }
     geometricJacobian(s.geo, s.ev, theta, s.f, J);
   } else if (s.jacobian === 'fd') fdJacobian(s.fd!, theta, J, s.fdStep, s.fdMode);
   else adJacobian(s.ad!, theta, J);
@@ -287,7 +320,10 @@ export function acceptTrial(s: IterativeState): void {
   s.theta.set(s.thetaTrial);
   // f and r hold 3 numbers per effector: a loop is cheaper than set() for so few.
   const { f, r, fTrial, rTrial } = s;
-  for (let i = 0; i < f.length; i++) { f[i] = fTrial[i]; r[i] = rTrial[i]; }
+  for (let i = 0; i < f.length; i++) {
+    f[i] = fTrial[i];
+    r[i] = rTrial[i];
+  }
   s.error = s.errorTrial;
   s.F = 0.5 * s.error * s.error;
   commitRoot(s.ev, s.theta);
@@ -300,7 +336,9 @@ export function acceptTrial(s: IterativeState): void {
  */
 export function outcomeFields(s: IterativeState): Outcome {
   if (s.status === 'running') return {};
-  return s.nearest ? { status: s.status, reason: s.reason, nearest: s.nearest } : { status: s.status, reason: s.reason };
+  return s.nearest
+    ? { status: s.status, reason: s.reason, nearest: s.nearest }
+    : { status: s.status, reason: s.reason };
 }
 
 export function finish(s: IterativeState, status: SolveStatus, reason: string): void {
@@ -327,7 +365,10 @@ export function isStationaryOf(s: IterativeState, gradientNormInf: number): bool
 /** An accepted step too small to matter: ‖Δθ‖ ≤ tol (‖θ‖ + tol) over the moving DOFs. */
 export function isTinyStep(s: IterativeState): boolean {
   let t2 = 0;
-  for (let c = 0; c < s.problem.n; c++) { const v = s.theta[s.problem.dofs[c]]; t2 += v * v; }
+  for (let c = 0; c < s.problem.n; c++) {
+    const v = s.theta[s.problem.dofs[c]];
+    t2 += v * v;
+  }
   const tol = s.stepTolerance;
   return norm(s.dTheta, s.problem.n) <= tol * (Math.sqrt(t2) + tol);
 }
@@ -372,5 +413,6 @@ export function endIteration(s: IterativeState): void {
   if (s.status !== 'running') return;
   if (s.error <= s.tolerance) finish(s, 'converged', `error ${s.error.toExponential(3)} ≤ tolerance`);
   else if (s.stall.stalled(s.error)) finishStopped(s, STALL_REASON);
-  else if (s.iteration >= s.maxIterations) finishShort(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
+  else if (s.iteration >= s.maxIterations)
+    finishShort(s, 'max-iterations', `stopped after ${s.maxIterations} iterations`);
 }

@@ -26,14 +26,23 @@ export interface FdJacobian {
 export function createFdJacobian(problem: Problem, theta0: ArrayLike<number>, pin?: Pin | null): FdJacobian {
   const m = problem.m;
   return {
-    problem, ev: createEvaluator(problem, theta0, pin),
+    problem,
+    ev: createEvaluator(problem, theta0, pin),
     theta: new Float64Array(problem.skeleton.dofCount),
-    f: new Float64Array(m), rPlus: new Float64Array(m), rMinus: new Float64Array(m),
+    f: new Float64Array(m),
+    rPlus: new Float64Array(m),
+    rMinus: new Float64Array(m),
   };
 }
 
 /** J at θ by finite differences with step h (default 1e-6, central). Never allocates. */
-export function fdJacobian(fd: FdJacobian, theta: ArrayLike<number>, J: Float64Array, h = 1e-6, mode: FdMode = 'central'): Float64Array {
+export function fdJacobian(
+  fd: FdJacobian,
+  theta: ArrayLike<number>,
+  J: Float64Array,
+  h = 1e-6,
+  mode: FdMode = 'central',
+): Float64Array {
   const { problem, ev, f, rPlus, rMinus } = fd;
   const { m, n, dofs } = problem;
   const th = fd.theta;
@@ -66,11 +75,17 @@ export interface FdErrorPoint {
  * The finite-difference error against h, measured against the geometric Jacobian,
  * for each step in `hs` (a lesson helper; allocates).
  */
-export function fdErrorCurve(problem: Problem, theta: ArrayLike<number>, hs: readonly number[], mode: FdMode = 'central'): FdErrorPoint[] {
+export function fdErrorCurve(
+  problem: Problem,
+  theta: ArrayLike<number>,
+  hs: readonly number[],
+  mode: FdMode = 'central',
+): FdErrorPoint[] {
   const fd = createFdJacobian(problem, theta);
   const ev = createEvaluator(problem, theta, fd.ev.pin);
   const size = problem.m * problem.n;
-  const Jg = new Float64Array(size), Jf = new Float64Array(size);
+  const Jg = new Float64Array(size),
+    Jf = new Float64Array(size);
   const f = new Float64Array(problem.m);
   evaluateFk(ev, theta);
   effectorPositions(ev, f);

@@ -46,7 +46,13 @@ export function createGeometricJacobian(problem: Problem): GeometricJacobian {
  * frames already hold it); it stays in the signature so that all three Jacobians
  * are called alike.
  */
-export function geometricJacobian(jac: GeometricJacobian, ev: Evaluator, _theta: ArrayLike<number>, f: ArrayLike<number>, J: Float64Array): Float64Array {
+export function geometricJacobian(
+  jac: GeometricJacobian,
+  ev: Evaluator,
+  _theta: ArrayLike<number>,
+  f: ArrayLike<number>,
+  J: Float64Array,
+): Float64Array {
   const { problem } = jac;
   if (problem.effectors.length === 1) return oneEffectorJacobian(problem, ev, f, J);
   const { skeleton, effectors, signs, n, dofs } = problem;
@@ -56,23 +62,36 @@ export function geometricJacobian(jac: GeometricJacobian, ev: Evaluator, _theta:
   for (let c = 0; c < n; c++) {
     const k = dofs[c];
     // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
-    const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
-    const px = dofP[3 * k], py = dofP[3 * k + 1], pz = dofP[3 * k + 2];
+    const ax = dofA[3 * k],
+      ay = dofA[3 * k + 1],
+      az = dofA[3 * k + 2];
+    const px = dofP[3 * k],
+      py = dofP[3 * k + 1],
+      pz = dofP[3 * k + 2];
     const rot = dofKind[k] === 0;
     for (let e = 0; e < me; e++) {
       const row = 3 * e * n + c;
       const s = signs[e * n + c];
-      if (s === 0) { J[row] = 0; J[row + n] = 0; J[row + 2 * n] = 0; continue; }
+      if (s === 0) {
+        J[row] = 0;
+        J[row + n] = 0;
+        J[row + 2 * n] = 0;
+        continue;
+      }
       const w = s * effectors[e].weight;
       if (rot) {
         // ∂x/∂θ = a × (x − p)
-        const dx = f[3 * e] - px, dy = f[3 * e + 1] - py, dz = f[3 * e + 2] - pz;
+        const dx = f[3 * e] - px,
+          dy = f[3 * e + 1] - py,
+          dz = f[3 * e + 2] - pz;
         J[row] = w * (ay * dz - az * dy);
         J[row + n] = w * (az * dx - ax * dz);
         J[row + 2 * n] = w * (ax * dy - ay * dx);
       } else {
         // ∂x/∂θ = a
-        J[row] = w * ax; J[row + n] = w * ay; J[row + 2 * n] = w * az;
+        J[row] = w * ax;
+        J[row + n] = w * ay;
+        J[row + 2 * n] = w * az;
       }
     }
   }
@@ -89,23 +108,36 @@ function oneEffectorJacobian(problem: Problem, ev: Evaluator, f: ArrayLike<numbe
   const { dofKind } = skeleton;
   const { dofA, dofP } = ev;
   const weight = problem.effectors[0].weight;
-  const fx = f[0], fy = f[1], fz = f[2];
+  const fx = f[0],
+    fy = f[1],
+    fz = f[2];
   for (let c = 0; c < n; c++) {
     const s = signs[c];
-    if (s === 0) { J[c] = 0; J[c + n] = 0; J[c + 2 * n] = 0; continue; }
+    if (s === 0) {
+      J[c] = 0;
+      J[c + n] = 0;
+      J[c + 2 * n] = 0;
+      continue;
+    }
     const k = dofs[c];
     // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
-    const ax = dofA[3 * k], ay = dofA[3 * k + 1], az = dofA[3 * k + 2];
+    const ax = dofA[3 * k],
+      ay = dofA[3 * k + 1],
+      az = dofA[3 * k + 2];
     const w = s * weight;
     if (dofKind[k] === 0) {
       // ∂x/∂θ = a × (x − p)
-      const dx = fx - dofP[3 * k], dy = fy - dofP[3 * k + 1], dz = fz - dofP[3 * k + 2];
+      const dx = fx - dofP[3 * k],
+        dy = fy - dofP[3 * k + 1],
+        dz = fz - dofP[3 * k + 2];
       J[c] = w * (ay * dz - az * dy);
       J[c + n] = w * (az * dx - ax * dz);
       J[c + 2 * n] = w * (ax * dy - ay * dx);
     } else {
       // ∂x/∂θ = a
-      J[c] = w * ax; J[c + n] = w * ay; J[c + 2 * n] = w * az;
+      J[c] = w * ax;
+      J[c + n] = w * ay;
+      J[c + 2 * n] = w * az;
     }
   }
   return J;
@@ -120,37 +152,80 @@ function oneEffectorJacobian(problem: Problem, ev: Evaluator, f: ArrayLike<numbe
  * separate passes (matTVec, gramAAt) give (a column that does not move the effector
  * is w · (a × d) with w = 0, a signed zero).
  */
-export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array): number {
+export function geometricJacobianGram(
+  jac: GeometricJacobian,
+  ev: Evaluator,
+  f: ArrayLike<number>,
+  r: ArrayLike<number>,
+  J: Float64Array,
+  g: Float64Array,
+  G: Float64Array,
+): number {
   const { problem, colOffset, colWeight, colRotation } = jac;
-  if (problem.effectors.length !== 1) throw new RangeError('geometricJacobianGram: the problem has more than one effector');
+  if (problem.effectors.length !== 1)
+    throw new RangeError('geometricJacobianGram: the problem has more than one effector');
   const { n } = problem;
   const { dofA, dofP } = ev;
-  const fx = f[0], fy = f[1], fz = f[2];
-  const r0 = r[0], r1 = r[1], r2 = r[2];
-  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, gMax = 0;
+  const fx = f[0],
+    fy = f[1],
+    fz = f[2];
+  const r0 = r[0],
+    r1 = r[1],
+    r2 = r[2];
+  let G00 = 0,
+    G01 = 0,
+    G02 = 0,
+    G11 = 0,
+    G12 = 0,
+    G22 = 0,
+    gMax = 0;
   for (let c = 0; c < n; c++) {
-    const o = colOffset[c], w = colWeight[c];
+    const o = colOffset[c],
+      w = colWeight[c];
     // a = q_k axis_k: the DOF's axis in the world, recorded by the FK.
-    const ax = dofA[o], ay = dofA[o + 1], az = dofA[o + 2];
+    const ax = dofA[o],
+      ay = dofA[o + 1],
+      az = dofA[o + 2];
     let j0: number, j1: number, j2: number;
     if (colRotation[c] === 1) {
       // ∂x/∂θ = a × (x − p)
-      const dx = fx - dofP[o], dy = fy - dofP[o + 1], dz = fz - dofP[o + 2];
-      j0 = w * (ay * dz - az * dy); j1 = w * (az * dx - ax * dz); j2 = w * (ax * dy - ay * dx);
+      const dx = fx - dofP[o],
+        dy = fy - dofP[o + 1],
+        dz = fz - dofP[o + 2];
+      j0 = w * (ay * dz - az * dy);
+      j1 = w * (az * dx - ax * dz);
+      j2 = w * (ax * dy - ay * dx);
     } else {
       // ∂x/∂θ = a
-      j0 = w * ax; j1 = w * ay; j2 = w * az;
+      j0 = w * ax;
+      j1 = w * ay;
+      j2 = w * az;
     }
-    J[c] = j0; J[c + n] = j1; J[c + 2 * n] = j2;
+    J[c] = j0;
+    J[c + n] = j1;
+    J[c + 2 * n] = j2;
     // g_c = J_cᵀ r
     const gc = j0 * r0 + j1 * r1 + j2 * r2;
     g[c] = gc;
     const ga = Math.abs(gc);
     if (ga > gMax) gMax = ga;
     // J Jᵀ = Σ_c J_c J_cᵀ
-    G00 += j0 * j0; G01 += j0 * j1; G02 += j0 * j2; G11 += j1 * j1; G12 += j1 * j2; G22 += j2 * j2;
+    G00 += j0 * j0;
+    G01 += j0 * j1;
+    G02 += j0 * j2;
+    G11 += j1 * j1;
+    G12 += j1 * j2;
+    G22 += j2 * j2;
   }
-  G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
+  G[0] = G00;
+  G[1] = G01;
+  G[2] = G02;
+  G[3] = G01;
+  G[4] = G11;
+  G[5] = G12;
+  G[6] = G02;
+  G[7] = G12;
+  G[8] = G22;
   return gMax;
 }
 
@@ -158,7 +233,9 @@ export function geometricJacobianGram(jac: GeometricJacobian, ev: Evaluator, f: 
 export function maxColumnNorm2(J: ArrayLike<number>, n: number): number {
   let colMax = 0;
   for (let c = 0; c < n; c++) {
-    const j0 = J[c], j1 = J[c + n], j2 = J[c + 2 * n];
+    const j0 = J[c],
+      j1 = J[c + n],
+      j2 = J[c + 2 * n];
     const c2 = j0 * j0 + j1 * j1 + j2 * j2;
     if (c2 > colMax) colMax = c2;
   }

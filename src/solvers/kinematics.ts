@@ -62,68 +62,124 @@ export function evaluateFk(ev: Evaluator, theta: ArrayLike<number>): FkState {
   for (let i = 0; i < jointCount; i++) {
     // (q, p) in locals, rotateByDof and translateByDof written out: on Q_i, p_i through the helpers it is slower.
     const par = parents[i];
-    let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
-    const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];
+    let qx = 0,
+      qy = 0,
+      qz = 0,
+      qw = 1,
+      px: number,
+      py: number,
+      pz: number;
+    const lx = offsets[3 * i],
+      ly = offsets[3 * i + 1],
+      lz = offsets[3 * i + 2];
     if (par >= 0) {
-      qx = Q[4 * par]; qy = Q[4 * par + 1]; qz = Q[4 * par + 2]; qw = Q[4 * par + 3];
+      qx = Q[4 * par];
+      qy = Q[4 * par + 1];
+      qz = Q[4 * par + 2];
+      qw = Q[4 * par + 3];
       // p = p_parent + Q_parent l_i
-      const ux = 2 * (qy * lz - qz * ly), uy = 2 * (qz * lx - qx * lz), uz = 2 * (qx * ly - qy * lx);
+      const ux = 2 * (qy * lz - qz * ly),
+        uy = 2 * (qz * lx - qx * lz),
+        uz = 2 * (qx * ly - qy * lx);
       px = p[3 * par] + lx + qw * ux + (qy * uz - qz * uy);
       py = p[3 * par + 1] + ly + qw * uy + (qz * ux - qx * uz);
       pz = p[3 * par + 2] + lz + qw * uz + (qx * uy - qy * ux);
-    } else { px = lx; py = ly; pz = lz; }
+    } else {
+      px = lx;
+      py = ly;
+      pz = lz;
+    }
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
-      dofP[3 * k] = px; dofP[3 * k + 1] = py; dofP[3 * k + 2] = pz;
+      dofP[3 * k] = px;
+      dofP[3 * k + 1] = py;
+      dofP[3 * k + 2] = pz;
       const th = theta[k];
       const a = dofPrincipal[k];
       if (dofKind[k] === 0) {
         // q ← q (s a, c) with s = sin(θ/2), c = cos(θ/2); principal axes skip the zero products.
-        const h = 0.5 * th, sn = Math.sin(h), cs = Math.cos(h);
+        const h = 0.5 * th,
+          sn = Math.sin(h),
+          cs = Math.cos(h);
         let nx: number, ny: number, nz: number, nw: number;
         if (a === 0) {
           dofA[3 * k] = 1 + (qy * (-2 * qy) - qz * (2 * qz));
-          dofA[3 * k + 1] = qw * (2 * qz) + (-(qx * (-2 * qy)));
-          dofA[3 * k + 2] = qw * (-2 * qy) + (qx * (2 * qz));
-          nx = qx * cs + qw * sn; ny = qy * cs + qz * sn; nz = qz * cs - qy * sn; nw = qw * cs - qx * sn;
+          dofA[3 * k + 1] = qw * (2 * qz) + -(qx * (-2 * qy));
+          dofA[3 * k + 2] = qw * (-2 * qy) + qx * (2 * qz);
+          nx = qx * cs + qw * sn;
+          ny = qy * cs + qz * sn;
+          nz = qz * cs - qy * sn;
+          nw = qw * cs - qx * sn;
         } else if (a === 1) {
-          dofA[3 * k] = qw * (-2 * qz) + (qy * (2 * qx));
+          dofA[3 * k] = qw * (-2 * qz) + qy * (2 * qx);
           dofA[3 * k + 1] = 1 + (qz * (-2 * qz) - qx * (2 * qx));
-          dofA[3 * k + 2] = qw * (2 * qx) + (-(qy * (-2 * qz)));
-          nx = qx * cs - qz * sn; ny = qy * cs + qw * sn; nz = qz * cs + qx * sn; nw = qw * cs - qy * sn;
+          dofA[3 * k + 2] = qw * (2 * qx) + -(qy * (-2 * qz));
+          nx = qx * cs - qz * sn;
+          ny = qy * cs + qw * sn;
+          nz = qz * cs + qx * sn;
+          nw = qw * cs - qy * sn;
         } else if (a === 2) {
-          dofA[3 * k] = qw * (2 * qy) + (-(qz * (-2 * qx)));
-          dofA[3 * k + 1] = qw * (-2 * qx) + (qz * (2 * qy));
+          dofA[3 * k] = qw * (2 * qy) + -(qz * (-2 * qx));
+          dofA[3 * k + 1] = qw * (-2 * qx) + qz * (2 * qy);
           dofA[3 * k + 2] = 1 + (qx * (-2 * qx) - qy * (2 * qy));
-          nx = qx * cs + qy * sn; ny = qy * cs - qx * sn; nz = qz * cs + qw * sn; nw = qw * cs - qz * sn;
+          nx = qx * cs + qy * sn;
+          ny = qy * cs - qx * sn;
+          nz = qz * cs + qw * sn;
+          nw = qw * cs - qz * sn;
         } else {
           worldAxis(dofA, 3 * k, qx, qy, qz, qw, dofAxis[3 * k], dofAxis[3 * k + 1], dofAxis[3 * k + 2]);
-          const bx = dofAxis[3 * k] * sn, by = dofAxis[3 * k + 1] * sn, bz = dofAxis[3 * k + 2] * sn;
+          const bx = dofAxis[3 * k] * sn,
+            by = dofAxis[3 * k + 1] * sn,
+            bz = dofAxis[3 * k + 2] * sn;
           nx = qx * cs + qw * bx + qy * bz - qz * by;
           ny = qy * cs + qw * by + qz * bx - qx * bz;
           nz = qz * cs + qw * bz + qx * by - qy * bx;
           nw = qw * cs - qx * bx - qy * by - qz * bz;
         }
-        qx = nx; qy = ny; qz = nz; qw = nw;
+        qx = nx;
+        qy = ny;
+        qz = nz;
+        qw = nw;
       } else {
         worldAxis(dofA, 3 * k, qx, qy, qz, qw, dofAxis[3 * k], dofAxis[3 * k + 1], dofAxis[3 * k + 2]);
         // p ← p + (q axis) θ
-        const vx = dofAxis[3 * k] * th, vy = dofAxis[3 * k + 1] * th, vz = dofAxis[3 * k + 2] * th;
-        const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+        const vx = dofAxis[3 * k] * th,
+          vy = dofAxis[3 * k + 1] * th,
+          vz = dofAxis[3 * k + 2] * th;
+        const ux = 2 * (qy * vz - qz * vy),
+          uy = 2 * (qz * vx - qx * vz),
+          uz = 2 * (qx * vy - qy * vx);
         px += vx + qw * ux + (qy * uz - qz * uy);
         py += vy + qw * uy + (qz * ux - qx * uz);
         pz += vz + qw * uz + (qx * uy - qy * ux);
       }
     }
-    Q[4 * i] = qx; Q[4 * i + 1] = qy; Q[4 * i + 2] = qz; Q[4 * i + 3] = qw;
-    p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
+    Q[4 * i] = qx;
+    Q[4 * i + 1] = qy;
+    Q[4 * i + 2] = qz;
+    Q[4 * i + 3] = qw;
+    p[3 * i] = px;
+    p[3 * i + 1] = py;
+    p[3 * i + 2] = pz;
   }
   if (ev.pin) applyPin(ev.pin, ev.fk, ev.problem.skeleton, dofA, dofP);
   return ev.fk;
 }
 
 /** out[o…o+2] = q v = v + w u + q⃗ × u, u = 2 q⃗ × v (any axis v). */
-function worldAxis(out: Float64Array, o: number, qx: number, qy: number, qz: number, qw: number, vx: number, vy: number, vz: number): void {
-  const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
+function worldAxis(
+  out: Float64Array,
+  o: number,
+  qx: number,
+  qy: number,
+  qz: number,
+  qw: number,
+  vx: number,
+  vy: number,
+  vz: number,
+): void {
+  const ux = 2 * (qy * vz - qz * vy),
+    uy = 2 * (qz * vx - qx * vz),
+    uz = 2 * (qx * vy - qy * vx);
   out[o] = vx + qw * ux + (qy * uz - qz * uy);
   out[o + 1] = vy + qw * uy + (qz * ux - qx * uz);
   out[o + 2] = vz + qw * uz + (qx * uy - qy * ux);
@@ -146,7 +202,8 @@ export function residual(problem: Problem, f: ArrayLike<number>, r: Float64Array
   const effs = problem.effectors;
   let s = 0;
   for (let e = 0; e < effs.length; e++) {
-    const w = effs[e].weight, x = effs[e].target;
+    const w = effs[e].weight,
+      x = effs[e].target;
     for (let a = 0; a < 3; a++) {
       const v = w * (f[3 * e + a] - x[a]);
       r[3 * e + a] = v;

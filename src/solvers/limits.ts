@@ -38,7 +38,12 @@ export function clampMoving(problem: Problem, theta: Float64Array): void {
  * projected step. Returns true when some DOF was clipped. A non-finite step entry
  * is treated as 0, so a projection never produces NaN.
  */
-export function projectStep(problem: Problem, theta: ArrayLike<number>, dTheta: Float64Array, thetaTrial: Float64Array): boolean {
+export function projectStep(
+  problem: Problem,
+  theta: ArrayLike<number>,
+  dTheta: Float64Array,
+  thetaTrial: Float64Array,
+): boolean {
   const { dofMin, dofMax } = problem.skeleton;
   for (let k = 0; k < thetaTrial.length; k++) thetaTrial[k] = theta[k];
   let clipped = false;
@@ -47,7 +52,13 @@ export function projectStep(problem: Problem, theta: ArrayLike<number>, dTheta: 
     const d = Number.isFinite(dTheta[c]) ? dTheta[c] : 0;
     let v = theta[k] + d;
     if (problem.limits) {
-      if (v < dofMin[k]) { v = dofMin[k]; clipped = true; } else if (v > dofMax[k]) { v = dofMax[k]; clipped = true; }
+      if (v < dofMin[k]) {
+        v = dofMin[k];
+        clipped = true;
+      } else if (v > dofMax[k]) {
+        v = dofMax[k];
+        clipped = true;
+      }
     }
     thetaTrial[k] = v;
     dTheta[c] = v - theta[k];
@@ -59,7 +70,12 @@ export function projectStep(problem: Problem, theta: ArrayLike<number>, dTheta: 
  * active[c] = 0 for a DOF on a bound with −g pointing outward (θ = θmin and g > 0, or
  * θ = θmax and g < 0), 1 otherwise. Returns the number of frozen DOFs.
  */
-export function freezeAtLimits(problem: Problem, theta: ArrayLike<number>, g: ArrayLike<number>, active: Uint8Array): number {
+export function freezeAtLimits(
+  problem: Problem,
+  theta: ArrayLike<number>,
+  g: ArrayLike<number>,
+  active: Uint8Array,
+): number {
   let frozen = 0;
   const { dofMin, dofMax } = problem.skeleton;
   for (let c = 0; c < problem.n; c++) {

@@ -35,7 +35,13 @@ export function gramAAt(out: Float64Array, A: ArrayLike<number>, rows: number, c
 }
 
 /** out (rows) = A x. `out` must not alias x. */
-export function matVec(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number, x: ArrayLike<number>): Float64Array {
+export function matVec(
+  out: Float64Array,
+  A: ArrayLike<number>,
+  rows: number,
+  cols: number,
+  x: ArrayLike<number>,
+): Float64Array {
   for (let i = 0; i < rows; i++) {
     let s = 0;
     for (let j = 0; j < cols; j++) s += A[i * cols + j] * x[j];
@@ -45,7 +51,13 @@ export function matVec(out: Float64Array, A: ArrayLike<number>, rows: number, co
 }
 
 /** out (cols) = Aᵀ x. `out` must not alias x. */
-export function matTVec(out: Float64Array, A: ArrayLike<number>, rows: number, cols: number, x: ArrayLike<number>): Float64Array {
+export function matTVec(
+  out: Float64Array,
+  A: ArrayLike<number>,
+  rows: number,
+  cols: number,
+  x: ArrayLike<number>,
+): Float64Array {
   for (let j = 0; j < cols; j++) out[j] = 0;
   for (let i = 0; i < rows; i++) {
     const xi = x[i];
@@ -69,7 +81,10 @@ export function norm(a: ArrayLike<number>, n: number): number {
 /** max |a_i| of the first n entries. */
 export function normInf(a: ArrayLike<number>, n: number): number {
   let m = 0;
-  for (let i = 0; i < n; i++) { const v = Math.abs(a[i]); if (v > m) m = v; }
+  for (let i = 0; i < n; i++) {
+    const v = Math.abs(a[i]);
+    if (v > m) m = v;
+  }
   return m;
 }
 
@@ -121,26 +136,43 @@ export function choleskySolve(L: ArrayLike<number>, n: number, b: ArrayLike<numb
  * positive and finite.
  */
 export function cholesky3(A: ArrayLike<number>, lambda: number, L: Float64Array): boolean {
-  const A00 = A[0] + lambda, A11 = A[4] + lambda, A22 = A[8] + lambda;
+  const A00 = A[0] + lambda,
+    A11 = A[4] + lambda,
+    A22 = A[8] + lambda;
   const L00 = Math.sqrt(A00);
-  const L10 = A[3] / L00, L20 = A[6] / L00;
+  const L10 = A[3] / L00,
+    L20 = A[6] / L00;
   // L₁₁² = A₁₁ − L₁₀²,  L₂₁ = (A₂₁ − L₂₀L₁₀) / L₁₁,  L₂₂² = A₂₂ − L₂₀² − L₂₁²
   const d1 = A11 - L10 * L10;
   const L11 = Math.sqrt(d1);
   const L21 = (A[7] - L20 * L10) / L11;
   const d2 = A22 - L20 * L20 - L21 * L21;
-  L[0] = L00; L[3] = L10; L[6] = L20; L[4] = L11; L[7] = L21; L[8] = Math.sqrt(d2);
+  L[0] = L00;
+  L[3] = L10;
+  L[6] = L20;
+  L[4] = L11;
+  L[7] = L21;
+  L[8] = Math.sqrt(d2);
   return A00 > 0 && Number.isFinite(A00) && d1 > 0 && Number.isFinite(d1) && d2 > 0 && Number.isFinite(d2);
 }
 
 /** choleskySolve for n = 3, unrolled: L Lᵀ x = b with L from cholesky3; `out` may alias b. */
 export function cholesky3Solve(L: ArrayLike<number>, b: ArrayLike<number>, out: Float64Array): void {
-  const L00 = L[0], L10 = L[3], L20 = L[6], L11 = L[4], L21 = L[7], L22 = L[8];
+  const L00 = L[0],
+    L10 = L[3],
+    L20 = L[6],
+    L11 = L[4],
+    L21 = L[7],
+    L22 = L[8];
   // L z = b, then Lᵀ x = z
-  const z0 = b[0] / L00, z1 = (b[1] - L10 * z0) / L11, z2 = (b[2] - L20 * z0 - L21 * z1) / L22;
+  const z0 = b[0] / L00,
+    z1 = (b[1] - L10 * z0) / L11,
+    z2 = (b[2] - L20 * z0 - L21 * z1) / L22;
   const x2 = z2 / L22;
   const x1 = (z1 - L21 * x2) / L11;
-  out[0] = (z0 - L10 * x1 - L20 * x2) / L00; out[1] = x1; out[2] = x2;
+  out[0] = (z0 - L10 * x1 - L20 * x2) / L00;
+  out[1] = x1;
+  out[2] = x2;
 }
 
 /**
@@ -164,7 +196,14 @@ export interface SvdWorkspace {
 
 export function createSvdWorkspace(maxRows: number, maxCols: number): SvdWorkspace {
   const k = Math.max(1, Math.min(maxRows, maxCols));
-  return { W: new Float64Array(Math.max(1, maxRows * maxCols)), V: new Float64Array(k * k), s: new Float64Array(k), rows: 0, cols: 0, k: 0 };
+  return {
+    W: new Float64Array(Math.max(1, maxRows * maxCols)),
+    V: new Float64Array(k * k),
+    s: new Float64Array(k),
+    rows: 0,
+    cols: 0,
+    k: 0,
+  };
 }
 
 /**
@@ -178,7 +217,9 @@ export function svd(ws: SvdWorkspace, A: ArrayLike<number>, rows: number, cols: 
   const len = tall ? rows : cols; // length of each column of W
   const k = tall ? cols : rows; // number of columns of W
   const { W, V, s } = ws;
-  ws.rows = rows; ws.cols = cols; ws.k = k;
+  ws.rows = rows;
+  ws.cols = cols;
+  ws.k = k;
   // W = A (tall) or Aᵀ (wide), stored len × k row-major.
   for (let i = 0; i < len; i++) for (let j = 0; j < k; j++) W[i * k + j] = tall ? A[i * cols + j] : A[j * cols + i];
   for (let i = 0; i < k; i++) for (let j = 0; j < k; j++) V[i * k + j] = i === j ? 1 : 0;
@@ -187,10 +228,15 @@ export function svd(ws: SvdWorkspace, A: ArrayLike<number>, rows: number, cols: 
     let rotated = false;
     for (let p = 0; p < k - 1; p++) {
       for (let q = p + 1; q < k; q++) {
-        let alpha = 0, beta = 0, gamma = 0;
+        let alpha = 0,
+          beta = 0,
+          gamma = 0;
         for (let i = 0; i < len; i++) {
-          const wp = W[i * k + p], wq = W[i * k + q];
-          alpha += wp * wp; beta += wq * wq; gamma += wp * wq;
+          const wp = W[i * k + p],
+            wq = W[i * k + q];
+          alpha += wp * wp;
+          beta += wq * wq;
+          gamma += wp * wq;
         }
         // Columns already orthogonal to working precision: no rotation.
         if (gamma === 0 || Math.abs(gamma) <= eps * Math.sqrt(alpha * beta)) continue;
@@ -198,14 +244,17 @@ export function svd(ws: SvdWorkspace, A: ArrayLike<number>, rows: number, cols: 
         // The Jacobi rotation that zeroes w_p · w_q: ζ = (β − α)/(2γ), t = sign(ζ)/(|ζ| + √(1 + ζ²)).
         const zeta = (beta - alpha) / (2 * gamma);
         const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + Math.sqrt(1 + zeta * zeta));
-        const c = 1 / Math.sqrt(1 + t * t), sn = c * t;
+        const c = 1 / Math.sqrt(1 + t * t),
+          sn = c * t;
         for (let i = 0; i < len; i++) {
-          const wp = W[i * k + p], wq = W[i * k + q];
+          const wp = W[i * k + p],
+            wq = W[i * k + q];
           W[i * k + p] = c * wp - sn * wq;
           W[i * k + q] = sn * wp + c * wq;
         }
         for (let i = 0; i < k; i++) {
-          const vp = V[i * k + p], vq = V[i * k + q];
+          const vp = V[i * k + p],
+            vq = V[i * k + q];
           V[i * k + p] = c * vp - sn * vq;
           V[i * k + q] = sn * vp + c * vq;
         }
@@ -223,8 +272,13 @@ export function svd(ws: SvdWorkspace, A: ArrayLike<number>, rows: number, cols: 
 
 /** The largest and smallest singular value of the last svd(). */
 export function sigmaRange(ws: SvdWorkspace): { max: number; min: number } {
-  let max = 0, min = Infinity;
-  for (let j = 0; j < ws.k; j++) { const v = ws.s[j]; if (v > max) max = v; if (v < min) min = v; }
+  let max = 0,
+    min = Infinity;
+  for (let j = 0; j < ws.k; j++) {
+    const v = ws.s[j];
+    if (v > max) max = v;
+    if (v < min) min = v;
+  }
   return { max, min: ws.k === 0 ? 0 : min };
 }
 
@@ -241,7 +295,13 @@ export function conditionNumber(sigmaMax: number, sigmaMin: number): number {
  * truncated pseudoinverse; they would give Infinity). Returns the rank used.
  * `tmp` needs k entries. Never allocates.
  */
-export function svdPseudoinverseApply(ws: SvdWorkspace, b: ArrayLike<number>, out: Float64Array, tmp: Float64Array, rcond = 1e-12): number {
+export function svdPseudoinverseApply(
+  ws: SvdWorkspace,
+  b: ArrayLike<number>,
+  out: Float64Array,
+  tmp: Float64Array,
+  rcond = 1e-12,
+): number {
   const { W, V, s, rows, cols, k } = ws;
   const tall = rows >= cols;
   const len = tall ? rows : cols;
@@ -253,7 +313,10 @@ export function svdPseudoinverseApply(ws: SvdWorkspace, b: ArrayLike<number>, ou
     if (tall) for (let i = 0; i < len; i++) c += W[i * k + j] * b[i];
     else for (let i = 0; i < k; i++) c += V[i * k + j] * b[i];
     const sj = s[j];
-    if (sj > rcond * max && sj > 0) { tmp[j] = c / (sj * sj); rank++; } else tmp[j] = 0;
+    if (sj > rcond * max && sj > 0) {
+      tmp[j] = c / (sj * sj);
+      rank++;
+    } else tmp[j] = 0;
   }
   const outLen = tall ? cols : len;
   for (let i = 0; i < outLen; i++) {
@@ -298,7 +361,8 @@ export function rightPseudoinverse(J: ArrayLike<number>, m: number, n: number): 
   const e = new Float64Array(m);
   for (let j = 0; j < m; j++) {
     // column j of Jᵀ(JJᵀ)⁻¹ is Jᵀ u with (JJᵀ) u = e_j
-    e.fill(0); e[j] = 1;
+    e.fill(0);
+    e[j] = 1;
     choleskySolve(G, m, e, e);
     for (let i = 0; i < n; i++) {
       let v = 0;
@@ -313,9 +377,12 @@ export function rightPseudoinverse(J: ArrayLike<number>, m: number, n: number): 
 export function pseudoinverseSvd(J: ArrayLike<number>, m: number, n: number, rcond = 1e-12): Float64Array {
   const ws = svd(createSvdWorkspace(m, n), J, m, n);
   const out = new Float64Array(n * m);
-  const e = new Float64Array(m), col = new Float64Array(n), tmp = new Float64Array(ws.k);
+  const e = new Float64Array(m),
+    col = new Float64Array(n),
+    tmp = new Float64Array(ws.k);
   for (let j = 0; j < m; j++) {
-    e.fill(0); e[j] = 1;
+    e.fill(0);
+    e[j] = 1;
     svdPseudoinverseApply(ws, e, col, tmp, rcond);
     for (let i = 0; i < n; i++) out[i * m + j] = col[i];
   }
@@ -324,6 +391,9 @@ export function pseudoinverseSvd(J: ArrayLike<number>, m: number, n: number, rco
 
 export function maxDiag(A: ArrayLike<number>, n: number): number {
   let m = 0;
-  for (let i = 0; i < n; i++) { const v = A[i * n + i]; if (v > m) m = v; }
+  for (let i = 0; i < n; i++) {
+    const v = A[i * n + i];
+    if (v > m) m = v;
+  }
   return m;
 }

@@ -18,7 +18,13 @@ export function dampedU3(s: LmState, lambda: number): void {
   // Gauss–Newton step that fits): u is at hand.
   if (lam === s.uLambda) return;
   // (ĴĴᵀ + λI) = L Lᵀ; a failed factorisation (not positive and finite) leaves u = 0
-  if (cholesky3(G, lam, s.fac)) { cholesky3Solve(s.fac, r, u); s.uLambda = lam; } else { u.fill(0); s.uLambda = Number.NaN; }
+  if (cholesky3(G, lam, s.fac)) {
+    cholesky3Solve(s.fac, r, u);
+    s.uLambda = lam;
+  } else {
+    u.fill(0);
+    s.uLambda = Number.NaN;
+  }
 }
 
 /**
@@ -34,12 +40,20 @@ export function dampedTrialFast(s: LmState, lambda: number): number {
   const { u, J, Jd, dTheta, theta, thetaTrial } = s;
   const { n, dofs } = s.problem;
   dampedU3(s, lambda);
-  const u0 = u[0], u1 = u[1], u2 = u[2];
+  const u0 = u[0],
+    u1 = u[1],
+    u2 = u[2];
   thetaTrial.set(theta);
-  let mu2 = 0, jd0 = 0, jd1 = 0, jd2 = 0, tt2 = 0;
+  let mu2 = 0,
+    jd0 = 0,
+    jd1 = 0,
+    jd2 = 0,
+    tt2 = 0;
   for (let c = 0; c < n; c++) {
     // Δθ = y = −Ĵᵀ u with Ĵ = J (a failed factorisation leaves u = 0, so Δθ = 0)
-    const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+    const j0 = J[c],
+      j1 = J[n + c],
+      j2 = J[2 * n + c];
     const v = -(j0 * u0 + j1 * u1 + j2 * u2);
     const k = dofs[c];
     const t0 = theta[k];
@@ -49,10 +63,14 @@ export function dampedTrialFast(s: LmState, lambda: number): number {
     dTheta[c] = d;
     mu2 += d * d;
     // JΔθ
-    jd0 += j0 * d; jd1 += j1 * d; jd2 += j2 * d;
+    jd0 += j0 * d;
+    jd1 += j1 * d;
+    jd2 += j2 * d;
     tt2 += t * t;
   }
-  Jd[0] = jd0; Jd[1] = jd1; Jd[2] = jd2;
+  Jd[0] = jd0;
+  Jd[1] = jd1;
+  Jd[2] = jd2;
   s.thetaTrial2 = tt2;
   s.clipped = false;
   s.errorTrial = evaluate(s.ev, thetaTrial, s.fTrial, s.rTrial);

@@ -8,7 +8,15 @@ import { freezeAtLimits } from './limits';
 import { evaluate } from './kinematics';
 import { geometricJacobianGram, maxColumnNorm2 } from './jacobian';
 import {
-  cholesky3Solve, choleskyFactor, choleskySolve, dot, gramAAt, gramAtA, matTVec, matVec, maxDiag
+  cholesky3Solve,
+  choleskyFactor,
+  choleskySolve,
+  dot,
+  gramAAt,
+  gramAtA,
+  matTVec,
+  matVec,
+  maxDiag,
 } from './linalg';
 import { evaluateLocal, evaluateLocalFk, localJacobianGram } from './local-rotations';
 
@@ -41,10 +49,19 @@ export function prepare(s: LmState): void {
   let colScale = 0;
   if (m === 3) {
     // One effector: the three rows of J and r held in registers, ĴĴᵀ summed as we go.
-    const r0 = r[0], r1 = r[1], r2 = r[2];
-    let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0;
+    const r0 = r[0],
+      r1 = r[1],
+      r2 = r[2];
+    let G00 = 0,
+      G01 = 0,
+      G02 = 0,
+      G11 = 0,
+      G12 = 0,
+      G22 = 0;
     for (let c = 0; c < n; c++) {
-      const j0 = J[c], j1 = J[n + c], j2 = J[2 * n + c];
+      const j0 = J[c],
+        j1 = J[n + c],
+        j2 = J[2 * n + c];
       // g = Jᵀ r
       const gc = j0 * r0 + j1 * r1 + j2 * r2;
       g[c] = gc;
@@ -54,18 +71,35 @@ export function prepare(s: LmState): void {
       active[c] = frozen ? 0 : 1;
       // Ĵ = J D⁻¹, frozen columns left out
       const sc = frozen ? 0 : marquardt ? 1 / D[c] : 1;
-      const v0 = j0 * sc, v1 = j1 * sc, v2 = j2 * sc;
-      Js[c] = v0; Js[n + c] = v1; Js[2 * n + c] = v2;
+      const v0 = j0 * sc,
+        v1 = j1 * sc,
+        v2 = j2 * sc;
+      Js[c] = v0;
+      Js[n + c] = v1;
+      Js[2 * n + c] = v2;
       const c2 = v0 * v0 + v1 * v1 + v2 * v2;
       if (c2 > colScale) colScale = c2;
       // ĝ = Ĵᵀ r
       gs[c] = v0 * r0 + v1 * r1 + v2 * r2;
       // ĴĴᵀ (3 × 3)
-      G00 += v0 * v0; G01 += v0 * v1; G02 += v0 * v2; G11 += v1 * v1; G12 += v1 * v2; G22 += v2 * v2;
+      G00 += v0 * v0;
+      G01 += v0 * v1;
+      G02 += v0 * v2;
+      G11 += v1 * v1;
+      G12 += v1 * v2;
+      G22 += v2 * v2;
     }
     if (s.wide) {
       const G = s.gram;
-      G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
+      G[0] = G00;
+      G[1] = G01;
+      G[2] = G02;
+      G[3] = G01;
+      G[4] = G11;
+      G[5] = G12;
+      G[6] = G02;
+      G[7] = G12;
+      G[8] = G22;
     } else gramAtA(s.gram, Js, m, n);
   } else {
     freezeAtLimits(problem, theta, g, active);
@@ -73,12 +107,21 @@ export function prepare(s: LmState): void {
     for (let c = 0; c < n; c++) {
       const k = active[c] ? 1 / D[c] : 0;
       let c2 = 0;
-      for (let i = 0; i < m; i++) { const v = J[i * n + c] * k; Js[i * n + c] = v; c2 += v * v; }
+      for (let i = 0; i < m; i++) {
+        const v = J[i * n + c] * k;
+        Js[i * n + c] = v;
+        c2 += v * v;
+      }
       if (c2 > colScale) colScale = c2;
     }
     // ĝ = Ĵᵀ r
-    for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * r[i]; gs[c] = v; }
-    if (s.wide) gramAAt(s.gram, Js, m, n); else gramAtA(s.gram, Js, m, n);
+    for (let c = 0; c < n; c++) {
+      let v = 0;
+      for (let i = 0; i < m; i++) v += Js[i * n + c] * r[i];
+      gs[c] = v;
+    }
+    if (s.wide) gramAAt(s.gram, Js, m, n);
+    else gramAtA(s.gram, Js, m, n);
   }
   s.colScale = colScale;
   const md = maxDiag(s.gram, s.wide ? m : n);
@@ -104,7 +147,9 @@ export function solveDamped(s: LmState, lambda: number): number {
     // u = (ĴĴᵀ + λI)⁻¹ r,  y = −Ĵᵀ u
     choleskySolve(fac, size, s.r, u);
     if (m === 3) {
-      const u0 = u[0], u1 = u[1], u2 = u[2];
+      const u0 = u[0],
+        u1 = u[1],
+        u2 = u[2];
       for (let c = 0; c < n; c++) {
         const v = -(Js[c] * u0 + Js[n + c] * u1 + Js[2 * n + c] * u2);
         y[c] = v;
@@ -114,14 +159,22 @@ export function solveDamped(s: LmState, lambda: number): number {
       }
       return Math.sqrt(y2);
     }
-    for (let c = 0; c < n; c++) { let v = 0; for (let i = 0; i < m; i++) v += Js[i * n + c] * u[i]; y[c] = -v; }
+    for (let c = 0; c < n; c++) {
+      let v = 0;
+      for (let i = 0; i < m; i++) v += Js[i * n + c] * u[i];
+      y[c] = -v;
+    }
   } else {
     // (ĴᵀĴ + λI) y = −ĝ
     for (let c = 0; c < n; c++) y[c] = -gs[c];
     choleskySolve(fac, size, y, y);
   }
   // Δθ = D⁻¹ y
-  for (let c = 0; c < n; c++) { const v = y[c]; y2 += v * v; dTheta[c] = identity ? v : v / D[c]; }
+  for (let c = 0; c < n; c++) {
+    const v = y[c];
+    y2 += v * v;
+    dTheta[c] = identity ? v : v / D[c];
+  }
   return Math.sqrt(y2);
 }
 
@@ -132,7 +185,8 @@ export function dNorm2(s: LmState, lambda: number): number {
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
   if (s.wide) {
     // ‖y‖² = uᵀGu, d/dλ = −2 uᵀ G (G + λI)⁻¹ u = −2 (u·u − λ u·w) with w = (G + λI)⁻¹ u
-    if (size === 3) cholesky3Solve(fac, u, w); else choleskySolve(fac, size, u, w);
+    if (size === 3) cholesky3Solve(fac, u, w);
+    else choleskySolve(fac, size, u, w);
     return -2 * (dot(u, u, size) - lam * dot(u, w, size));
   }
   // d‖y‖²/dλ = −2 yᵀ (H + λI)⁻¹ y
@@ -154,7 +208,9 @@ export function linearise(s: LmState): void {
     s.fkCurrent = true;
   }
   // J, g = Jᵀr and ĴĴᵀ = JJᵀ in one pass; Ĵ = J, ĝ = g (D = I, nothing frozen; the same arrays).
-  s.gradInf = s.local ? localJacobianGram(s.local, s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram) : geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
+  s.gradInf = s.local
+    ? localJacobianGram(s.local, s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram)
+    : geometricJacobianGram(s.geo, s.ev, s.f, s.r, s.J, s.g, s.gram);
   s.colScale = -1;
   const md = maxDiag(s.gram, 3);
   s.lambdaMin = md > 0 ? 1e-12 * md : 1e-300;
@@ -175,21 +231,33 @@ export function lambdaScale(s: LmState): number {
 /** linearise at the start point, from the J kept for this θ₀ when there is one (fast path). */
 export function lineariseStart(s: LmState): void {
   s.uLambda = Number.NaN;
-  if (!s.fused) { linearise(s); return; }
+  if (!s.fused) {
+    linearise(s);
+    return;
+  }
   if (s.jGeneration !== s.startGeneration) {
     // 'local': the axes and pivots of the ball joints' columns come from the local FK
     // (ev.fk holds the Euler FK of the start); f(θ₀) is the same point.
-    if (s.local) { evaluateLocalFk(s.local, s.ev, s.theta, s.local.q); s.fkCurrent = true; }
+    if (s.local) {
+      evaluateLocalFk(s.local, s.ev, s.theta, s.local.q);
+      s.fkCurrent = true;
+    }
     linearise(s);
-    s.J0.set(s.J); s.gram0.set(s.gram); s.colScale0 = columnScale(s);
+    s.J0.set(s.J);
+    s.gram0.set(s.gram);
+    s.colScale0 = columnScale(s);
     s.jGeneration = s.startGeneration;
     return;
   }
   const { J, g, r } = s;
   const n = s.problem.n;
-  J.set(s.J0); s.gram.set(s.gram0); s.colScale = s.colScale0;
+  J.set(s.J0);
+  s.gram.set(s.gram0);
+  s.colScale = s.colScale0;
   // g = Jᵀ r for this start's targets (Ĵ = J, ĝ = g)
-  const r0 = r[0], r1 = r[1], r2 = r[2];
+  const r0 = r[0],
+    r1 = r[1],
+    r2 = r[2];
   let gMax = 0;
   for (let c = 0; c < n; c++) {
     const gc = J[c] * r0 + J[n + c] * r1 + J[2 * n + c] * r2;
@@ -208,17 +276,26 @@ export function stepNormAndJd(s: LmState): number {
   const { m, n } = s.problem;
   let mu2 = 0;
   if (m === 3) {
-    let d0 = 0, d1 = 0, d2 = 0;
+    let d0 = 0,
+      d1 = 0,
+      d2 = 0;
     for (let c = 0; c < n; c++) {
       const d = dTheta[c];
       const v = D[c] * d;
       mu2 += v * v;
-      d0 += J[c] * d; d1 += J[n + c] * d; d2 += J[2 * n + c] * d;
+      d0 += J[c] * d;
+      d1 += J[n + c] * d;
+      d2 += J[2 * n + c] * d;
     }
-    Jd[0] = d0; Jd[1] = d1; Jd[2] = d2;
+    Jd[0] = d0;
+    Jd[1] = d1;
+    Jd[2] = d2;
     return mu2;
   }
-  for (let c = 0; c < n; c++) { const v = D[c] * dTheta[c]; mu2 += v * v; }
+  for (let c = 0; c < n; c++) {
+    const v = D[c] * dTheta[c];
+    mu2 += v * v;
+  }
   matVec(Jd, J, m, n, dTheta);
   return mu2;
 }

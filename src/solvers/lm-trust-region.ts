@@ -11,12 +11,17 @@ import { cholesky3, cholesky3Solve, norm } from './linalg';
  * Returns ‖y‖ and leaves Δθ; sets s.lambda to the λ used.
  */
 export function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: number) => number = solveDamped): number {
-  const mu = s.mu, sigma = s.options.secularTolerance;
+  const mu = s.mu,
+    sigma = s.options.secularTolerance;
   s.secularIterations = 0;
   let yn = stepNorm(s, 0);
-  if (yn >= 0 && yn <= (1 + sigma) * mu) { s.lambda = 0; return yn; }
+  if (yn >= 0 && yn <= (1 + sigma) * mu) {
+    s.lambda = 0;
+    return yn;
+  }
   // Bounds: φ(λ) = 1/μ − 1/‖y(λ)‖ is increasing; ‖y(λ)‖ ≤ ‖ĝ‖/λ gives hi = ‖ĝ‖/μ.
-  let lo = 0, hi = norm(s.gs, s.problem.n) / mu;
+  let lo = 0,
+    hi = norm(s.gs, s.problem.n) / mu;
   let lam = s.lambda > 0 && s.lambda < hi ? s.lambda : Math.max(1e-3 * hi, Math.sqrt(s.lambdaMin * hi));
   // The λ whose step was measured last (yn is its ‖y‖): the step taken is that one.
   let measured = lam;
@@ -24,18 +29,26 @@ export function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: numb
     s.secularIterations++;
     yn = stepNorm(s, lam);
     measured = lam;
-    if (yn < 0) { lo = lam; lam = Math.sqrt(lo * hi) || hi; continue; }
+    if (yn < 0) {
+      lo = lam;
+      lam = Math.sqrt(lo * hi) || hi;
+      continue;
+    }
     if (Math.abs(yn - mu) <= sigma * mu) break;
-    if (yn > mu) lo = lam; else hi = lam;
+    if (yn > mu) lo = lam;
+    else hi = lam;
     // Newton on φ: λ ← λ − φ/φ′, φ′ = (d‖y‖²/dλ) / (2‖y‖³)
     const d = dNorm2(s, lam);
-    let next = d < 0 ? lam - (1 / mu - 1 / yn) * 2 * yn * yn * yn / d : NaN;
+    let next = d < 0 ? lam - ((1 / mu - 1 / yn) * 2 * yn * yn * yn) / d : NaN;
     if (!(next > lo && next < hi)) next = Math.max(1e-3 * hi, Math.sqrt(lo * hi));
     lam = next;
   }
   // Out of iterations with no step, or with one still too long: the upper bound hi always
   // fits (‖y(hi)‖ ≤ μ: hi is ‖ĝ‖/μ or a λ whose step was measured inside μ).
-  if (yn < 0 || yn > (1 + sigma) * mu) { yn = stepNorm(s, hi); measured = hi; }
+  if (yn < 0 || yn > (1 + sigma) * mu) {
+    yn = stepNorm(s, hi);
+    measured = hi;
+  }
   s.lambda = measured;
   return yn;
 }
@@ -49,12 +62,20 @@ export function solveTrustRegion(s: LmState, stepNorm: (s: LmState, lambda: numb
 export function wideStepNorm(s: LmState, lambda: number): number {
   const { gram: G, fac, u, r } = s;
   const lam = lambda > s.lambdaMin ? lambda : s.lambdaMin;
-  if (!cholesky3(G, lam, fac)) { s.uLambda = Number.NaN; return -1; }
+  if (!cholesky3(G, lam, fac)) {
+    s.uLambda = Number.NaN;
+    return -1;
+  }
   cholesky3Solve(fac, r, u);
   s.uLambda = lam;
-  const u0 = u[0], u1 = u[1], u2 = u[2];
+  const u0 = u[0],
+    u1 = u[1],
+    u2 = u[2];
   // uᵀ G u
-  const q = u0 * (G[0] * u0 + G[1] * u1 + G[2] * u2) + u1 * (G[3] * u0 + G[4] * u1 + G[5] * u2) + u2 * (G[6] * u0 + G[7] * u1 + G[8] * u2);
+  const q =
+    u0 * (G[0] * u0 + G[1] * u1 + G[2] * u2) +
+    u1 * (G[3] * u0 + G[4] * u1 + G[5] * u2) +
+    u2 * (G[6] * u0 + G[7] * u1 + G[8] * u2);
   return Math.sqrt(q > 0 ? q : 0);
 }
 

@@ -81,7 +81,10 @@ export class LmWorkspace extends IterativeWorkspace {
     let local: LocalRotations | null = null;
     if (o.rotations === 'local') {
       const why = localUnsupported(problem, o, this.bounded);
-      if (why.length) throw new RangeError(`lm: rotations 'local' needs the fast path (one effector, D = I, no finite limit on a moving DOF, no pinned base, the geometric Jacobian, more than 3 moving DOFs), but ${why.join('; ')}`);
+      if (why.length)
+        throw new RangeError(
+          `lm: rotations 'local' needs the fast path (one effector, D = I, no finite limit on a moving DOF, no pinned base, the geometric Jacobian, more than 3 moving DOFs), but ${why.join('; ')}`,
+        );
       local = new LocalRotations(problem);
     } else if (o.rotations === 'auto' && localUnsupported(problem, o, this.bounded).length === 0) {
       local = new LocalRotations(problem);

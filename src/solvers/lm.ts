@@ -15,17 +15,43 @@ import { lambdaScale, linearise, lineariseStart, solveDamped, stepNormAndJd } fr
 import { adapt, solveTrustRegion, wideStepNorm } from './lm-trust-region';
 import { dampedTrialFast } from './lm-fast';
 import {
-  acceptTrialLocal, dampedTrialLocal, observeTrial, startRotations, stopAt, syncTheta, thetaNorm2Local
+  acceptTrialLocal,
+  dampedTrialLocal,
+  observeTrial,
+  startRotations,
+  stopAt,
+  syncTheta,
+  thetaNorm2Local,
 } from './lm-local';
 import type { EventSink } from './solver';
 import type { Problem } from './problem';
 import { snapshot } from './run';
 import {
-  acceptTrial, endIteration, evaluateTrial, finishConverged, finishStopped, isStationary, isStationaryOf, isTinyStep,
-  isTinyStepOf, matrixRows, outcomeFields, resetIterative, trialPoint, type ResettableSolver,
+  acceptTrial,
+  endIteration,
+  evaluateTrial,
+  finishConverged,
+  finishStopped,
+  isStationary,
+  isStationaryOf,
+  isTinyStep,
+  isTinyStepOf,
+  matrixRows,
+  outcomeFields,
+  resetIterative,
+  trialPoint,
+  type ResettableSolver,
 } from './iterative';
 import { dot } from './linalg';
-export { LM_DEFAULTS, LM_FORMS, LM_ROTATIONS, type LmForm, type LmOptions, type LmRotations, type ResolvedLmOptions } from './lm-options';
+export {
+  LM_DEFAULTS,
+  LM_FORMS,
+  LM_ROTATIONS,
+  type LmForm,
+  type LmOptions,
+  type LmRotations,
+  type ResolvedLmOptions,
+} from './lm-options';
 export type { LmState } from './lm-workspace';
 
 function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions): LmState {
@@ -37,13 +63,17 @@ function init(problem: Problem, theta0: ArrayLike<number>, options?: LmOptions):
 /** J, D, λ₀ and μ₀ at the start point. */
 function begin(s: LmState): void {
   const o = s.options;
-  s.nu = 2; s.trials = 0; s.secularIterations = 0; s.stepNorm = 0;
+  s.nu = 2;
+  s.trials = 0;
+  s.secularIterations = 0;
+  s.stepNorm = 0;
   if (s.local) startRotations(s, s.local);
   if (s.status !== 'running') return;
   lineariseStart(s);
   s.lambda = o.lambda0 === 'auto' ? o.tau * lambdaScale(s) : o.lambda0;
   s.mu = o.mu0 === 'auto' ? (s.error > 0 ? s.error : 1) : o.mu0;
-  if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
+  if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s))
+    finishStopped(s, 'the gradient Jᵀr vanishes at the start pose');
 }
 
 /** Restarts the state from θ₀ in its own workspace, allocating nothing (see resetIterative). */
@@ -71,8 +101,7 @@ function step(s: LmState, sink?: EventSink): void {
       if (o.form === 'trust-region') solveTrustRegion(s, wideStepNorm);
       const lam = o.form === 'damped' ? lambdaUsed : s.lambda;
       yn = Math.sqrt(local ? dampedTrialLocal(s, local, lam) : dampedTrialFast(s, lam));
-    }
-    else {
+    } else {
       yn = o.form === 'damped' ? solveDamped(s, lambdaUsed) : solveTrustRegion(s);
       if (yn < 0) s.dTheta.fill(0);
       evaluateTrial(s);
@@ -91,14 +120,28 @@ function step(s: LmState, sink?: EventSink): void {
     adapt(s, rho, accepted);
     if (sink && local) observeTrial(s, local);
     // Copies for the event before the current point moves on.
-    const extra = sink ? {
-      J: matrixRows(s.J, m, n), r: Array.from(s.r), g: Array.from(s.g), D: Array.from(s.D), lambda: lambdaTrial,
-      dTheta: Array.from(s.dTheta), predicted, actual: Number.isFinite(actual) ? actual : null, rho, accepted,
-      mu: yn, radius: o.form === 'damped' ? yn : radius, form: o.form, scaling: o.scaling, clipped,
-      secularIterations: o.form === 'trust-region' ? s.secularIterations : 0,
-      trial: trialPoint(s.thetaTrial, s.fTrial, s.errorTrial),
-      ...(local ? { rotations: 'local' as const } : {}),
-    } : null;
+    const extra = sink
+      ? {
+          J: matrixRows(s.J, m, n),
+          r: Array.from(s.r),
+          g: Array.from(s.g),
+          D: Array.from(s.D),
+          lambda: lambdaTrial,
+          dTheta: Array.from(s.dTheta),
+          predicted,
+          actual: Number.isFinite(actual) ? actual : null,
+          rho,
+          accepted,
+          mu: yn,
+          radius: o.form === 'damped' ? yn : radius,
+          form: o.form,
+          scaling: o.scaling,
+          clipped,
+          secularIterations: o.form === 'trust-region' ? s.secularIterations : 0,
+          trial: trialPoint(s.thetaTrial, s.fTrial, s.errorTrial),
+          ...(local ? { rotations: 'local' as const } : {}),
+        }
+      : null;
     let ends = false;
     if (accepted) {
       if (local) acceptTrialLocal(s, local);
@@ -108,8 +151,10 @@ function step(s: LmState, sink?: EventSink): void {
       if (s.error <= s.tolerance) finishConverged(s);
       else {
         linearise(s);
-        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s)) stopAt(s, 'the gradient Jᵀr vanishes at a positive error');
-        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s)) stopAt(s, 'the accepted step ‖Δθ‖ is negligible');
+        if (s.fused ? isStationaryOf(s, s.gradInf) : isStationary(s))
+          stopAt(s, 'the gradient Jᵀr vanishes at a positive error');
+        else if (fast ? isTinyStepOf(s, yn, s.thetaTrial2) : isTinyStep(s))
+          stopAt(s, 'the accepted step ‖Δθ‖ is negligible');
       }
     } else if ((local ? isTinyStepOf(s, yn, thetaNorm2Local(s, local)) : isTinyStep(s)) && s.error > s.tolerance) {
       ends = true;
@@ -125,10 +170,15 @@ function step(s: LmState, sink?: EventSink): void {
     // 'local': θ's ball entries are written when the solve has ended or an event shows θ.
     if (local && (sink || s.status !== 'running')) syncTheta(s);
     if (sink && extra) {
-      sink(snapshot(s, 'lm-trial', {
-        endsIteration: ends, ...extra, lambdaNext: s.lambda, radiusNext: o.form === 'damped' ? null : s.mu,
-        ...outcomeFields(s),
-      }));
+      sink(
+        snapshot(s, 'lm-trial', {
+          endsIteration: ends,
+          ...extra,
+          lambdaNext: s.lambda,
+          radiusNext: o.form === 'damped' ? null : s.mu,
+          ...outcomeFields(s),
+        }),
+      );
     }
     if (ends) return;
   }

@@ -65,7 +65,12 @@ export class LocalRotations {
     const colOf = new Int32Array(skeleton.dofCount).fill(-1);
     for (let c = 0; c < n; c++) colOf[dofs[c]] = c;
     this.slot = new Int32Array(jointCount).fill(-1);
-    const first: number[] = [], parent: number[] = [], pure: number[] = [], axisDof: number[] = [], axisCol: number[] = [], orderAxes: number[] = [];
+    const first: number[] = [],
+      parent: number[] = [],
+      pure: number[] = [],
+      axisDof: number[] = [],
+      axisCol: number[] = [],
+      orderAxes: number[] = [];
     const orderDofs: Int32Array[] = [];
     for (let j = 0; j < jointCount; j++) {
       // The joint's rotation DOFs; they must be exactly its moving DOFs.
@@ -89,7 +94,8 @@ export class LocalRotations {
       orderDofs.push(Int32Array.from(rot));
       for (let a = 0; a < 3; a++) {
         const k = rot[axes.indexOf(a)];
-        axisDof.push(k); axisCol.push(colOf[k]);
+        axisDof.push(k);
+        axisCol.push(colOf[k]);
       }
     }
     this.count = first.length;
@@ -98,7 +104,13 @@ export class LocalRotations {
     this.axisCol = Int32Array.from(axisCol);
     this.orderAxes = Int8Array.from(orderAxes);
     this.orderDofs = orderDofs;
-    this.orders = orderDofs.map((_, b) => orderAxes.slice(3 * b, 3 * b + 3).map((a) => 'XYZ'[a]).join('') as EulerOrder);
+    this.orders = orderDofs.map(
+      (_, b) =>
+        orderAxes
+          .slice(3 * b, 3 * b + 3)
+          .map((a) => 'XYZ'[a])
+          .join('') as EulerOrder,
+    );
     this.parent = Int32Array.from(parent);
     this.pure = Uint8Array.from(pure);
     this.pivot = new Float64Array(3 * this.count);
@@ -120,7 +132,10 @@ export function quatsFromTheta(lr: LocalRotations, theta: ArrayLike<number>, q: 
   for (let b = 0; b < lr.count; b++) {
     const d = lr.orderDofs[b];
     quatFromEuler(_q, theta[d[0]], theta[d[1]], theta[d[2]], lr.orders[b]);
-    q[4 * b] = _q[0]; q[4 * b + 1] = _q[1]; q[4 * b + 2] = _q[2]; q[4 * b + 3] = _q[3];
+    q[4 * b] = _q[0];
+    q[4 * b + 1] = _q[1];
+    q[4 * b + 2] = _q[2];
+    q[4 * b + 3] = _q[3];
   }
 }
 
@@ -143,23 +158,27 @@ const _R = new Float64Array(9);
 export function writeEuler(lr: LocalRotations, q: Float64Array, theta: Float64Array): void {
   const ax = lr.orderAxes;
   for (let bb = 0; bb < lr.count; bb++) {
-    const i = ax[3 * bb], j = ax[3 * bb + 1], k = ax[3 * bb + 2];
+    const i = ax[3 * bb],
+      j = ax[3 * bb + 1],
+      k = ax[3 * bb + 2];
     const dofs = lr.orderDofs[bb];
     const o = 4 * bb;
     const s = eulerSign(i, j);
     const R = _R;
     rowsFromQuat(R, q, o);
-    const Rii = R[4 * i], Rij = R[3 * i + j];
+    const Rii = R[4 * i],
+      Rij = R[3 * i + j];
     const cosB = Math.sqrt(Rii * Rii + Rij * Rij);
-    if (!(cosB >= DIRECT_COS_B)) { eulerAxesIntoTheta(q, o, i, j, k, theta, dofs); continue; }
+    if (!(cosB >= DIRECT_COS_B)) {
+      eulerAxesIntoTheta(q, o, i, j, k, theta, dofs);
+      continue;
+    }
     const b = Math.atan2(s * R[3 * i + k], cosB);
     const a = Math.atan2(-s * R[3 * j + k], R[4 * k]);
     const c = Math.atan2(-s * Rij, Rii);
     writeNearestEuler(theta, dofs, a, b, c);
   }
 }
-
-
 
 /**
  * FK with the ball joints' rotations R_j taken from q (4 per ball) and every other DOF
@@ -179,27 +198,51 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
   for (let i = 0; i < jointCount; i++) {
     // evaluateFk's twin (q, p in locals, the helpers written out, for speed) with the balls' R_j from qb.
     const par = parents[i];
-    let qx = 0, qy = 0, qz = 0, qw = 1, px: number, py: number, pz: number;
-    const lx = offsets[3 * i], ly = offsets[3 * i + 1], lz = offsets[3 * i + 2];
+    let qx = 0,
+      qy = 0,
+      qz = 0,
+      qw = 1,
+      px: number,
+      py: number,
+      pz: number;
+    const lx = offsets[3 * i],
+      ly = offsets[3 * i + 1],
+      lz = offsets[3 * i + 2];
     if (par >= 0) {
-      qx = Q[4 * par]; qy = Q[4 * par + 1]; qz = Q[4 * par + 2]; qw = Q[4 * par + 3];
+      qx = Q[4 * par];
+      qy = Q[4 * par + 1];
+      qz = Q[4 * par + 2];
+      qw = Q[4 * par + 3];
       // p = p_parent + Q_parent l_i  (Q l = l + w u + q⃗ × u, u = 2 q⃗ × l)
-      const ux = 2 * (qy * lz - qz * ly), uy = 2 * (qz * lx - qx * lz), uz = 2 * (qx * ly - qy * lx);
+      const ux = 2 * (qy * lz - qz * ly),
+        uy = 2 * (qz * lx - qx * lz),
+        uz = 2 * (qx * ly - qy * lx);
       px = p[3 * par] + lx + qw * ux + (qy * uz - qz * uy);
       py = p[3 * par + 1] + ly + qw * uy + (qz * ux - qx * uz);
       pz = p[3 * par + 2] + lz + qw * uz + (qx * uy - qy * ux);
-    } else { px = lx; py = ly; pz = lz; }
+    } else {
+      px = lx;
+      py = ly;
+      pz = lz;
+    }
     const b = slot[i];
     if (b >= 0 && pure[b] === 1) {
       // A joint that is just a ball (the common case): pivot p_j, then q ← q R_j.
-      pivot[3 * b] = px; pivot[3 * b + 1] = py; pivot[3 * b + 2] = pz;
+      pivot[3 * b] = px;
+      pivot[3 * b + 1] = py;
+      pivot[3 * b + 2] = pz;
       const o = 4 * b;
-      const bx = qb[o], by = qb[o + 1], bz = qb[o + 2], bw = qb[o + 3];
+      const bx = qb[o],
+        by = qb[o + 1],
+        bz = qb[o + 2],
+        bw = qb[o + 3];
       Q[4 * i] = qw * bx + qx * bw + qy * bz - qz * by;
       Q[4 * i + 1] = qw * by + qy * bw + qz * bx - qx * bz;
       Q[4 * i + 2] = qw * bz + qz * bw + qx * by - qy * bx;
       Q[4 * i + 3] = qw * bw - qx * bx - qy * by - qz * bz;
-      p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
+      p[3 * i] = px;
+      p[3 * i + 1] = py;
+      p[3 * i + 2] = pz;
       continue;
     }
     for (let k = dofStart[i], end = dofStart[i + 1]; k < end; k++) {
@@ -207,45 +250,84 @@ export function evaluateLocalFk(lr: LocalRotations, ev: Evaluator, theta: ArrayL
         if (k !== firstDof[b]) continue; // the ball's other two angles: R_j is applied once
         // The pivot; the axes Q_parent e_x, e_y, e_z are read from Q_parent by localJacobianGram
         // (only at accepted points, not at every trial).
-        pivot[3 * b] = px; pivot[3 * b + 1] = py; pivot[3 * b + 2] = pz;
+        pivot[3 * b] = px;
+        pivot[3 * b + 1] = py;
+        pivot[3 * b + 2] = pz;
         // q ← q R_j
         const o = 4 * b;
-        const bx = qb[o], by = qb[o + 1], bz = qb[o + 2], bw = qb[o + 3];
+        const bx = qb[o],
+          by = qb[o + 1],
+          bz = qb[o + 2],
+          bw = qb[o + 3];
         const nx = qw * bx + qx * bw + qy * bz - qz * by;
         const ny = qw * by + qy * bw + qz * bx - qx * bz;
         const nz = qw * bz + qz * bw + qx * by - qy * bx;
         const nw = qw * bw - qx * bx - qy * by - qz * bz;
-        qx = nx; qy = ny; qz = nz; qw = nw;
+        qx = nx;
+        qy = ny;
+        qz = nz;
+        qw = nw;
         continue;
       }
-      dofP[3 * k] = px; dofP[3 * k + 1] = py; dofP[3 * k + 2] = pz;
-      const vx = dofAxis[3 * k], vy = dofAxis[3 * k + 1], vz = dofAxis[3 * k + 2];
+      dofP[3 * k] = px;
+      dofP[3 * k + 1] = py;
+      dofP[3 * k + 2] = pz;
+      const vx = dofAxis[3 * k],
+        vy = dofAxis[3 * k + 1],
+        vz = dofAxis[3 * k + 2];
       // a_k = q axis_k = v + w u + q⃗ × u, u = 2 q⃗ × v
-      const ux = 2 * (qy * vz - qz * vy), uy = 2 * (qz * vx - qx * vz), uz = 2 * (qx * vy - qy * vx);
-      const ax = vx + qw * ux + (qy * uz - qz * uy), ay = vy + qw * uy + (qz * ux - qx * uz), az = vz + qw * uz + (qx * uy - qy * ux);
-      dofA[3 * k] = ax; dofA[3 * k + 1] = ay; dofA[3 * k + 2] = az;
+      const ux = 2 * (qy * vz - qz * vy),
+        uy = 2 * (qz * vx - qx * vz),
+        uz = 2 * (qx * vy - qy * vx);
+      const ax = vx + qw * ux + (qy * uz - qz * uy),
+        ay = vy + qw * uy + (qz * ux - qx * uz),
+        az = vz + qw * uz + (qx * uy - qy * ux);
+      dofA[3 * k] = ax;
+      dofA[3 * k + 1] = ay;
+      dofA[3 * k + 2] = az;
       const th = theta[k];
       if (dofKind[k] === 0) {
         // q ← q (sin(θ/2) axis, cos(θ/2))
-        const h = 0.5 * th, sn = Math.sin(h), cs = Math.cos(h);
-        const bx = vx * sn, by = vy * sn, bz = vz * sn;
+        const h = 0.5 * th,
+          sn = Math.sin(h),
+          cs = Math.cos(h);
+        const bx = vx * sn,
+          by = vy * sn,
+          bz = vz * sn;
         const nx = qx * cs + qw * bx + qy * bz - qz * by;
         const ny = qy * cs + qw * by + qz * bx - qx * bz;
         const nz = qz * cs + qw * bz + qx * by - qy * bx;
         const nw = qw * cs - qx * bx - qy * by - qz * bz;
-        qx = nx; qy = ny; qz = nz; qw = nw;
+        qx = nx;
+        qy = ny;
+        qz = nz;
+        qw = nw;
       } else {
         // p ← p + (q axis) θ
-        px += ax * th; py += ay * th; pz += az * th;
+        px += ax * th;
+        py += ay * th;
+        pz += az * th;
       }
     }
-    Q[4 * i] = qx; Q[4 * i + 1] = qy; Q[4 * i + 2] = qz; Q[4 * i + 3] = qw;
-    p[3 * i] = px; p[3 * i + 1] = py; p[3 * i + 2] = pz;
+    Q[4 * i] = qx;
+    Q[4 * i + 1] = qy;
+    Q[4 * i + 2] = qz;
+    Q[4 * i + 3] = qw;
+    p[3 * i] = px;
+    p[3 * i + 1] = py;
+    p[3 * i + 2] = pz;
   }
 }
 
 /** f(θ, q) and r into f and r (evaluateLocalFk, then the effectors and the residual); returns the error ‖r‖. */
-export function evaluateLocal(lr: LocalRotations, ev: Evaluator, theta: ArrayLike<number>, qb: Float64Array, f: Float64Array, r: Float64Array): number {
+export function evaluateLocal(
+  lr: LocalRotations,
+  ev: Evaluator,
+  theta: ArrayLike<number>,
+  qb: Float64Array,
+  f: Float64Array,
+  r: Float64Array,
+): number {
   evaluateLocalFk(lr, ev, theta, qb);
   effectorPositions(ev, f);
   return residual(ev.problem, f, r);
@@ -263,9 +345,14 @@ export function stepRotation(lr: LocalRotations, b: number, wx: number, wy: numb
   const h = 0.5 * phi;
   const k = phi > 1e-8 ? Math.sin(h) / phi : 0.5;
   const c = phi > 1e-8 ? Math.cos(h) : 1;
-  const ex = wx * k, ey = wy * k, ez = wz * k;
+  const ex = wx * k,
+    ey = wy * k,
+    ez = wz * k;
   const o = 4 * b;
-  const bx = q[o], by = q[o + 1], bz = q[o + 2], bw = q[o + 3];
+  const bx = q[o],
+    by = q[o + 1],
+    bz = q[o + 2],
+    bw = q[o + 3];
   // exp(ω/2) ⊗ q_b: ω is in the parent frame, so it multiplies from the left. Not
   // renormalised (measured: a fifth of this step's time in a micro-benchmark): exp(ω/2) is unit to
   // rounding, so ‖q‖ moves by ~1e-16 a step, at most ~1e-14 over a solve (q is rebuilt
@@ -274,7 +361,10 @@ export function stepRotation(lr: LocalRotations, b: number, wx: number, wy: numb
   const y = c * by + ey * bw + (ez * bx - ex * bz);
   const z = c * bz + ez * bw + (ex * by - ey * bx);
   const w = c * bw - (ex * bx + ey * by + ez * bz);
-  qTrial[o] = x; qTrial[o + 1] = y; qTrial[o + 2] = z; qTrial[o + 3] = w;
+  qTrial[o] = x;
+  qTrial[o + 1] = y;
+  qTrial[o + 2] = z;
+  qTrial[o + 3] = w;
   return 4 * (x * x + y * y + z * z);
 }
 
@@ -282,7 +372,10 @@ export function stepRotation(lr: LocalRotations, b: number, wx: number, wy: numb
 export function rotationsNorm2(lr: LocalRotations): number {
   const { q } = lr;
   let t2 = 0;
-  for (let b = 0; b < lr.count; b++) { const o = 4 * b; t2 += 4 * (q[o] * q[o] + q[o + 1] * q[o + 1] + q[o + 2] * q[o + 2]); }
+  for (let b = 0; b < lr.count; b++) {
+    const o = 4 * b;
+    t2 += 4 * (q[o] * q[o] + q[o + 1] * q[o + 1] + q[o + 2] * q[o + 2]);
+  }
   return t2;
 }
 
@@ -303,70 +396,153 @@ export function acceptRotations(lr: LocalRotations): void {
  * Since a_x, a_y, a_z are orthonormal a ball adds |d|²I − ddᵀ to G (d = w (x − p_j)): six
  * products instead of eighteen, and the same as the sum over its columns up to rounding.
  */
-export function localJacobianGram(lr: LocalRotations, jac: GeometricJacobian, ev: Evaluator, f: ArrayLike<number>, r: ArrayLike<number>, J: Float64Array, g: Float64Array, G: Float64Array): number {
+export function localJacobianGram(
+  lr: LocalRotations,
+  jac: GeometricJacobian,
+  ev: Evaluator,
+  f: ArrayLike<number>,
+  r: ArrayLike<number>,
+  J: Float64Array,
+  g: Float64Array,
+  G: Float64Array,
+): number {
   const { n } = jac.problem;
   const { colOffset, colWeight, colRotation } = jac;
   const { colFirstBall, parent, pivot, axisCol } = lr;
   const { dofA, dofP } = ev;
   const Q = ev.fk.Q;
-  const fx = f[0], fy = f[1], fz = f[2];
-  const r0 = r[0], r1 = r[1], r2 = r[2];
-  let G00 = 0, G01 = 0, G02 = 0, G11 = 0, G12 = 0, G22 = 0, gMax = 0;
+  const fx = f[0],
+    fy = f[1],
+    fz = f[2];
+  const r0 = r[0],
+    r1 = r[1],
+    r2 = r[2];
+  let G00 = 0,
+    G01 = 0,
+    G02 = 0,
+    G11 = 0,
+    G12 = 0,
+    G22 = 0,
+    gMax = 0;
   for (let c = 0; c < n; c++) {
     const b = colFirstBall[c];
     if (b >= 0) {
       const par = parent[b];
-      let qx = 0, qy = 0, qz = 0, qw = 1;
-      if (par >= 0) { qx = Q[4 * par]; qy = Q[4 * par + 1]; qz = Q[4 * par + 2]; qw = Q[4 * par + 3]; }
+      let qx = 0,
+        qy = 0,
+        qz = 0,
+        qw = 1;
+      if (par >= 0) {
+        qx = Q[4 * par];
+        qy = Q[4 * par + 1];
+        qz = Q[4 * par + 2];
+        qw = Q[4 * par + 3];
+      }
       // x − p_j, scaled by the weight w (the ball's three columns share it)
       const w = colWeight[c];
-      const dx = w * (fx - pivot[3 * b]), dy = w * (fy - pivot[3 * b + 1]), dz = w * (fz - pivot[3 * b + 2]);
+      const dx = w * (fx - pivot[3 * b]),
+        dy = w * (fy - pivot[3 * b + 1]),
+        dz = w * (fz - pivot[3 * b + 2]);
       // a = Q_parent e_x, e_y, e_z: the columns of R(Q_parent)
-      const xx = 1 - 2 * (qy * qy + qz * qz), xy = 2 * (qx * qy + qw * qz), xz = 2 * (qx * qz - qw * qy);
-      const yx = 2 * (qx * qy - qw * qz), yy = 1 - 2 * (qx * qx + qz * qz), yz = 2 * (qy * qz + qw * qx);
-      const zx = 2 * (qx * qz + qw * qy), zy = 2 * (qy * qz - qw * qx), zz = 1 - 2 * (qx * qx + qy * qy);
+      const xx = 1 - 2 * (qy * qy + qz * qz),
+        xy = 2 * (qx * qy + qw * qz),
+        xz = 2 * (qx * qz - qw * qy);
+      const yx = 2 * (qx * qy - qw * qz),
+        yy = 1 - 2 * (qx * qx + qz * qz),
+        yz = 2 * (qy * qz + qw * qx);
+      const zx = 2 * (qx * qz + qw * qy),
+        zy = 2 * (qy * qz - qw * qx),
+        zz = 1 - 2 * (qx * qx + qy * qy);
       // ∂x/∂ω_a = a × (x − p_j), unrolled over the three axes (no branch on the Euler order:
       // each column goes to the DOF about its axis, axisCol)
-      const X0 = xy * dz - xz * dy, X1 = xz * dx - xx * dz, X2 = xx * dy - xy * dx;
-      const Y0 = yy * dz - yz * dy, Y1 = yz * dx - yx * dz, Y2 = yx * dy - yy * dx;
-      const Z0 = zy * dz - zz * dy, Z1 = zz * dx - zx * dz, Z2 = zx * dy - zy * dx;
-      const cx = axisCol[3 * b], cy = axisCol[3 * b + 1], cz = axisCol[3 * b + 2];
-      J[cx] = X0; J[cx + n] = X1; J[cx + 2 * n] = X2;
-      J[cy] = Y0; J[cy + n] = Y1; J[cy + 2 * n] = Y2;
-      J[cz] = Z0; J[cz + n] = Z1; J[cz + 2 * n] = Z2;
+      const X0 = xy * dz - xz * dy,
+        X1 = xz * dx - xx * dz,
+        X2 = xx * dy - xy * dx;
+      const Y0 = yy * dz - yz * dy,
+        Y1 = yz * dx - yx * dz,
+        Y2 = yx * dy - yy * dx;
+      const Z0 = zy * dz - zz * dy,
+        Z1 = zz * dx - zx * dz,
+        Z2 = zx * dy - zy * dx;
+      const cx = axisCol[3 * b],
+        cy = axisCol[3 * b + 1],
+        cz = axisCol[3 * b + 2];
+      J[cx] = X0;
+      J[cx + n] = X1;
+      J[cx + 2 * n] = X2;
+      J[cy] = Y0;
+      J[cy + n] = Y1;
+      J[cy + 2 * n] = Y2;
+      J[cz] = Z0;
+      J[cz + n] = Z1;
+      J[cz + 2 * n] = Z2;
       // g_c = J_cᵀ r
-      const gx = X0 * r0 + X1 * r1 + X2 * r2, gy = Y0 * r0 + Y1 * r1 + Y2 * r2, gz = Z0 * r0 + Z1 * r1 + Z2 * r2;
-      g[cx] = gx; g[cy] = gy; g[cz] = gz;
+      const gx = X0 * r0 + X1 * r1 + X2 * r2,
+        gy = Y0 * r0 + Y1 * r1 + Y2 * r2,
+        gz = Z0 * r0 + Z1 * r1 + Z2 * r2;
+      g[cx] = gx;
+      g[cy] = gy;
+      g[cz] = gz;
       const ga = Math.max(Math.abs(gx), Math.abs(gy), Math.abs(gz));
       if (ga > gMax) gMax = ga;
       // J Jᵀ gains Σ_a (a × d)(a × d)ᵀ = |d|² I − d dᵀ over the orthonormal a_x, a_y, a_z
-      const xx2 = dx * dx, yy2 = dy * dy, zz2 = dz * dz;
-      G00 += yy2 + zz2; G11 += xx2 + zz2; G22 += xx2 + yy2;
-      G01 -= dx * dy; G02 -= dx * dz; G12 -= dy * dz;
+      const xx2 = dx * dx,
+        yy2 = dy * dy,
+        zz2 = dz * dz;
+      G00 += yy2 + zz2;
+      G11 += xx2 + zz2;
+      G22 += xx2 + yy2;
+      G01 -= dx * dy;
+      G02 -= dx * dz;
+      G12 -= dy * dz;
       c += 2; // past the ball's three columns
       continue;
     }
     // geometricJacobianGram's column, written out: its sums (g, G, ‖g‖∞) stay in this loop's locals.
-    const o = colOffset[c], w = colWeight[c];
-    const ax = dofA[o], ay = dofA[o + 1], az = dofA[o + 2];
+    const o = colOffset[c],
+      w = colWeight[c];
+    const ax = dofA[o],
+      ay = dofA[o + 1],
+      az = dofA[o + 2];
     let j0: number, j1: number, j2: number;
     if (colRotation[c] === 1) {
       // ∂x/∂θ = a × (x − p)
-      const dx = fx - dofP[o], dy = fy - dofP[o + 1], dz = fz - dofP[o + 2];
-      j0 = w * (ay * dz - az * dy); j1 = w * (az * dx - ax * dz); j2 = w * (ax * dy - ay * dx);
+      const dx = fx - dofP[o],
+        dy = fy - dofP[o + 1],
+        dz = fz - dofP[o + 2];
+      j0 = w * (ay * dz - az * dy);
+      j1 = w * (az * dx - ax * dz);
+      j2 = w * (ax * dy - ay * dx);
     } else {
       // ∂x/∂θ = a
-      j0 = w * ax; j1 = w * ay; j2 = w * az;
+      j0 = w * ax;
+      j1 = w * ay;
+      j2 = w * az;
     }
-    J[c] = j0; J[c + n] = j1; J[c + 2 * n] = j2;
+    J[c] = j0;
+    J[c + n] = j1;
+    J[c + 2 * n] = j2;
     // g_c = J_cᵀ r
     const gc = j0 * r0 + j1 * r1 + j2 * r2;
     g[c] = gc;
     const ga = Math.abs(gc);
     if (ga > gMax) gMax = ga;
     // J Jᵀ = Σ_c J_c J_cᵀ
-    G00 += j0 * j0; G01 += j0 * j1; G02 += j0 * j2; G11 += j1 * j1; G12 += j1 * j2; G22 += j2 * j2;
+    G00 += j0 * j0;
+    G01 += j0 * j1;
+    G02 += j0 * j2;
+    G11 += j1 * j1;
+    G12 += j1 * j2;
+    G22 += j2 * j2;
   }
-  G[0] = G00; G[1] = G01; G[2] = G02; G[3] = G01; G[4] = G11; G[5] = G12; G[6] = G02; G[7] = G12; G[8] = G22;
+  G[0] = G00;
+  G[1] = G01;
+  G[2] = G02;
+  G[3] = G01;
+  G[4] = G11;
+  G[5] = G12;
+  G[6] = G02;
+  G[7] = G12;
+  G[8] = G22;
   return gMax;
 }

@@ -44,7 +44,8 @@ export class StallWatch {
   stalled(error: number): boolean {
     if (error < this.best) this.best = error;
     if (++this.count < STALL_WINDOW) return false;
-    const reference = this.reference, best = this.best;
+    const reference = this.reference,
+      best = this.best;
     this.reference = best;
     this.count = 0;
     // B(i − k) − B(i) ≤ ε · B(i − k)
@@ -89,13 +90,14 @@ export function shortOutcome(problem: Problem, links: readonly ChainLinks[], tol
 
 /** Where an unreachable target lies, in words: off the hinges' plane, or outside the (annulus's) radii. */
 function whereText(r: Reachability, planar: boolean): string {
-  const about = planar ? 'from the hinges\' axis' : 'from the first pivot';
+  const about = planar ? "from the hinges' axis" : 'from the first pivot';
   if (r.class === 'unreachable-off-plane') {
     return `${Math.abs(r.offPlane).toPrecision(4)} off the plane the parallel hinges keep the effector in`;
   }
-  const side = r.class === 'unreachable-inside'
-    ? `closer than the inner radius ${r.inner.toPrecision(4)}`
-    : `beyond the reach ${r.outer.toPrecision(4)}`;
+  const side =
+    r.class === 'unreachable-inside'
+      ? `closer than the inner radius ${r.inner.toPrecision(4)}`
+      : `beyond the reach ${r.outer.toPrecision(4)}`;
   const h = Math.abs(r.offPlane);
   const off = planar && h > 1e-9 * Math.max(1, r.outer) ? `, ${h.toPrecision(4)} off the hinges' plane` : '';
   return `${side} (distance ${r.distance.toPrecision(4)} ${about}${off})`;

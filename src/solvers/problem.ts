@@ -81,7 +81,8 @@ export class ProblemError extends Error {
 
 function jointIndex(skeleton: Skeleton, j: number | string, what: string): number {
   if (typeof j === 'number') {
-    if (!Number.isInteger(j) || j < 0 || j >= skeleton.jointCount) throw new ProblemError(`${what}: no joint with index ${j}`);
+    if (!Number.isInteger(j) || j < 0 || j >= skeleton.jointCount)
+      throw new ProblemError(`${what}: no joint with index ${j}`);
     return j;
   }
   const k = skeleton.joints.findIndex((x) => x.name === j);
@@ -101,7 +102,8 @@ const finite3 = (v: readonly number[]) => v.length === 3 && v.every(Number.isFin
 function targetFault(v: ArrayLike<number>): string {
   if (v.length !== 3) return 'must be three numbers';
   for (let i = 0; i < 3; i++) {
-    if (!isCoordinate(v[i])) return `component ${i} is ${v[i]}, but every coordinate must be finite and within ±MAX_COORDINATE = ${MAX_COORDINATE}`;
+    if (!isCoordinate(v[i]))
+      return `component ${i} is ${v[i]}, but every coordinate must be finite and within ±MAX_COORDINATE = ${MAX_COORDINATE}`;
   }
   return '';
 }
@@ -131,12 +133,19 @@ function assertFreeRoot(skeleton: Skeleton, root: number, base: number, effector
   const trAxes = new Set(tr.map((d) => d.principal));
   const rotAxes = new Set(rot.map((d) => d.principal));
   const block = tr.length === 3 && tr[2].index - tr[0].index === 2;
-  const ok = ds.length === 6 && tr.length === 3 && block && !trAxes.has(-1) && trAxes.size === 3 && !rotAxes.has(-1) && rotAxes.size === 3;
+  const ok =
+    ds.length === 6 &&
+    tr.length === 3 &&
+    block &&
+    !trAxes.has(-1) &&
+    trAxes.size === 3 &&
+    !rotAxes.has(-1) &&
+    rotAxes.size === 3;
   if (!ok) {
     const what = ds.length === 0 ? 'no DOFs' : ds.map((d) => d.name.slice(j.name.length + 1)).join(' ');
     throw new ProblemError(
       `base "${skeleton.joints[base].name}" is not an ancestor of effector "${effectors.find((e) => !isAncestorOf(skeleton, base, e.joint))?.name}", ` +
-      `so the base stays fixed and the root "${j.name}" must follow it; that needs a free root (Xposition Yposition Zposition and three rotations about different axes), but "${j.name}" has ${what}`,
+        `so the base stays fixed and the root "${j.name}" must follow it; that needs a free root (Xposition Yposition Zposition and three rotations about different axes), but "${j.name}" has ${what}`,
     );
   }
 }
@@ -156,8 +165,15 @@ export function createProblem(spec: ProblemSpec): Problem {
     const fault = targetFault(e.target);
     if (fault) throw new ProblemError(`effector ${i}: target ${fault}`);
     const weight = e.weight ?? 1;
-    if (!(weight > 0) || !Number.isFinite(weight)) throw new ProblemError(`effector ${i}: weight must be a positive number`);
-    return { joint, name: skeleton.joints[joint].name, point: [point[0], point[1], point[2]], target: [e.target[0], e.target[1], e.target[2]], weight };
+    if (!(weight > 0) || !Number.isFinite(weight))
+      throw new ProblemError(`effector ${i}: weight must be a positive number`);
+    return {
+      joint,
+      name: skeleton.joints[joint].name,
+      point: [point[0], point[1], point[2]],
+      target: [e.target[0], e.target[1], e.target[2]],
+      weight,
+    };
   });
   const first = effectors[0].joint;
   const base = spec.base === undefined ? ancestors(skeleton, first).at(-1)! : jointIndex(skeleton, spec.base, 'base');
@@ -176,18 +192,27 @@ export function createProblem(spec: ProblemSpec): Problem {
       for (let i = 0; i <= at; i++) side[up[i]] = side[up[i]] || 1;
     } else {
       const lca = up.find((j) => baseUp.includes(j));
-      if (lca === undefined) throw new ProblemError(`effector "${e.name}" and base "${skeleton.joints[base].name}" are in different trees`);
+      if (lca === undefined)
+        throw new ProblemError(`effector "${e.name}" and base "${skeleton.joints[base].name}" are in different trees`);
       pinnedBase = true;
       // Effector side: below the common ancestor. Its own DOFs move both branches alike, so they do not count.
-      for (const j of up) { if (j === lca) break; side[j] = side[j] || 1; }
-      for (const j of baseUp) { if (j === lca) break; side[j] = -1; }
+      for (const j of up) {
+        if (j === lca) break;
+        side[j] = side[j] || 1;
+      }
+      for (const j of baseUp) {
+        if (j === lca) break;
+        side[j] = -1;
+      }
     }
   }
 
   let dofs: number[];
   if (spec.dofs) {
     dofs = [...spec.dofs];
-    for (const k of dofs) if (!Number.isInteger(k) || k < 0 || k >= skeleton.dofCount) throw new ProblemError(`dofs: no DOF with index ${k}`);
+    for (const k of dofs)
+      if (!Number.isInteger(k) || k < 0 || k >= skeleton.dofCount)
+        throw new ProblemError(`dofs: no DOF with index ${k}`);
     dofs.sort((a, b) => a - b);
   } else {
     dofs = [];
@@ -203,17 +228,28 @@ export function createProblem(spec: ProblemSpec): Problem {
   const isAncestor = (j: number, k: number) => isAncestorOf(skeleton, j, k);
   const n = dofs.length;
   const signs = new Int8Array(effectors.length * n);
-  effectors.forEach((e, ei) => dofs.forEach((k, c) => {
-    const j = skeleton.dofs[k].joint;
-    signs[ei * n + c] = (isAncestor(j, e.joint) ? 1 : 0) - (pinnedBase && isAncestor(j, base) ? 1 : 0);
-  }));
+  effectors.forEach((e, ei) =>
+    dofs.forEach((k, c) => {
+      const j = skeleton.dofs[k].joint;
+      signs[ei * n + c] = (isAncestor(j, e.joint) ? 1 : 0) - (pinnedBase && isAncestor(j, base) ? 1 : 0);
+    }),
+  );
   const dofSide = Int8Array.from(dofs, (k) => {
     const j = skeleton.dofs[k].joint;
     if (pinnedBase && isAncestor(j, base)) return effectors.every((e) => isAncestor(j, e.joint)) ? 0 : -1;
     return 1;
   });
   return {
-    skeleton, effectors, base, dofs: Int32Array.from(dofs), dofSide, signs, root, pinnedBase,
-    limits: spec.limits ?? true, m: 3 * effectors.length, n,
+    skeleton,
+    effectors,
+    base,
+    dofs: Int32Array.from(dofs),
+    dofSide,
+    signs,
+    root,
+    pinnedBase,
+    limits: spec.limits ?? true,
+    m: 3 * effectors.length,
+    n,
   };
 }

@@ -111,12 +111,17 @@ export function classifyDistance(d: number, inner: number, outer: number, tol: n
  * e.g. the current effector) gives it, then +x.
  */
 export function classifyTarget(
-  center: ArrayLike<number>, min: readonly number[], max: readonly number[], target: ArrayLike<number>,
+  center: ArrayLike<number>,
+  min: readonly number[],
+  max: readonly number[],
+  target: ArrayLike<number>,
   options: { tolerance?: number; fallback?: ArrayLike<number> } = {},
 ): Reachability {
   const { inner, outer } = reachRadii(min, max);
   const tol = options.tolerance ?? 1e-9 * Math.max(1, Number.isFinite(outer) ? outer : 1);
-  let dx = target[0] - center[0], dy = target[1] - center[1], dz = target[2] - center[2];
+  let dx = target[0] - center[0],
+    dy = target[1] - center[1],
+    dz = target[2] - center[2];
   const d = Math.hypot(dx, dy, dz);
   const cls = classifyDistance(d, inner, outer, tol);
   const reachable = cls !== 'unreachable-outside' && cls !== 'unreachable-inside';
@@ -125,13 +130,23 @@ export function classifyTarget(
     const r = cls === 'unreachable-outside' ? outer : inner;
     if (!(d > 0)) {
       const f = options.fallback;
-      if (f) { dx = f[0] - center[0]; dy = f[1] - center[1]; dz = f[2] - center[2]; }
-      if (!(Math.hypot(dx, dy, dz) > 0)) { dx = 1; dy = 0; dz = 0; }
+      if (f) {
+        dx = f[0] - center[0];
+        dy = f[1] - center[1];
+        dz = f[2] - center[2];
+      }
+      if (!(Math.hypot(dx, dy, dz) > 0)) {
+        dx = 1;
+        dy = 0;
+        dz = 0;
+      }
     }
     // x_near = p_0 + r (x̃ − p_0) / d
     // Scale by the largest component first: a tiny (subnormal) d has too few bits for a direction.
     const big = Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
-    dx /= big; dy /= big; dz /= big;
+    dx /= big;
+    dy /= big;
+    dz /= big;
     const unit = Math.hypot(dx, dy, dz);
     nearest = [center[0] + r * (dx / unit), center[1] + r * (dy / unit), center[2] + r * (dz / unit)];
   }
@@ -148,23 +163,31 @@ export const PARALLEL_TOLERANCE = 1e-9;
  * world `axes`, one per moving DOF; null unless every axis is parallel to the first.
  */
 export function hingePlane(
-  axes: readonly ArrayLike<number>[], points: readonly ArrayLike<number>[],
+  axes: readonly ArrayLike<number>[],
+  points: readonly ArrayLike<number>[],
 ): HingePlane | null {
   if (axes.length === 0) return null;
   const a0 = axes[0];
   const n0 = Math.hypot(a0[0], a0[1], a0[2]);
   if (!(n0 > 0)) return null;
-  const ax = a0[0] / n0, ay = a0[1] / n0, az = a0[2] / n0;
+  const ax = a0[0] / n0,
+    ay = a0[1] / n0,
+    az = a0[2] / n0;
   for (const b of axes) {
     const nb = Math.hypot(b[0], b[1], b[2]);
     // |a × b̂| ≤ ε
-    const cx = ay * b[2] - az * b[1], cy = az * b[0] - ax * b[2], cz = ax * b[1] - ay * b[0];
+    const cx = ay * b[2] - az * b[1],
+      cy = az * b[0] - ax * b[2],
+      cz = ax * b[1] - ay * b[0];
     if (!(nb > 0) || Math.hypot(cx, cy, cz) > PARALLEL_TOLERANCE * nb) return null;
   }
   const lengths: number[] = [];
   for (let i = 0; i + 1 < points.length; i++) {
-    const p = points[i], q = points[i + 1];
-    const vx = q[0] - p[0], vy = q[1] - p[1], vz = q[2] - p[2];
+    const p = points[i],
+      q = points[i + 1];
+    const vx = q[0] - p[0],
+      vy = q[1] - p[1],
+      vz = q[2] - p[2];
     // |P v| = |v − (a · v) a|
     const h = ax * vx + ay * vy + az * vz;
     lengths.push(Math.hypot(vx - h * ax, vy - h * ay, vz - h * az));
@@ -180,7 +203,9 @@ export function hingePlane(
  * point is o + clamp(ρ, r_in, r_out) w/ρ (docs/solvers/outcome.md derives it).
  */
 export function classifyPlanar(
-  center: ArrayLike<number>, plane: HingePlane, target: ArrayLike<number>,
+  center: ArrayLike<number>,
+  plane: HingePlane,
+  target: ArrayLike<number>,
   options: { tolerance?: number; fallback?: ArrayLike<number> } = {},
 ): Reachability {
   const { inner, outer } = reachRadii(plane.lengths);
@@ -188,10 +213,14 @@ export function classifyPlanar(
   const [ax, ay, az] = plane.axis;
   // o = p_0 + (height − a · p_0) a
   const lift = plane.height - (ax * center[0] + ay * center[1] + az * center[2]);
-  const ox = center[0] + lift * ax, oy = center[1] + lift * ay, oz = center[2] + lift * az;
+  const ox = center[0] + lift * ax,
+    oy = center[1] + lift * ay,
+    oz = center[2] + lift * az;
   const h = ax * target[0] + ay * target[1] + az * target[2] - plane.height;
   // w = (x̃ − o) − h a
-  let wx = target[0] - ox - h * ax, wy = target[1] - oy - h * ay, wz = target[2] - oz - h * az;
+  let wx = target[0] - ox - h * ax,
+    wy = target[1] - oy - h * ay,
+    wz = target[2] - oz - h * az;
   const rho = Math.hypot(wx, wy, wz);
   const radial = classifyDistance(rho, inner, outer, tol);
   const inAnnulus = radial !== 'unreachable-outside' && radial !== 'unreachable-inside';
@@ -204,13 +233,22 @@ export function classifyPlanar(
       const f = options.fallback;
       if (f) {
         const fh = ax * (f[0] - ox) + ay * (f[1] - oy) + az * (f[2] - oz);
-        wx = f[0] - ox - fh * ax; wy = f[1] - oy - fh * ay; wz = f[2] - oz - fh * az;
+        wx = f[0] - ox - fh * ax;
+        wy = f[1] - oy - fh * ay;
+        wz = f[2] - oz - fh * az;
       }
-      if (!(Math.hypot(wx, wy, wz) > 0)) { const u = anyPerpendicular(ax, ay, az); wx = u[0]; wy = u[1]; wz = u[2]; }
+      if (!(Math.hypot(wx, wy, wz) > 0)) {
+        const u = anyPerpendicular(ax, ay, az);
+        wx = u[0];
+        wy = u[1];
+        wz = u[2];
+      }
     }
     // x_near = o + clamp(ρ, r_in, r_out) w / ρ; scaled by the largest component first, as in classifyTarget.
     const big = Math.max(Math.abs(wx), Math.abs(wy), Math.abs(wz));
-    wx /= big; wy /= big; wz /= big;
+    wx /= big;
+    wy /= big;
+    wz /= big;
     const unit = Math.hypot(wx, wy, wz);
     nearest = [ox + r * (wx / unit), oy + r * (wy / unit), oz + r * (wz / unit)];
   }
@@ -222,8 +260,12 @@ export function classifyPlanar(
 /** A unit vector perpendicular to unit a: a × e for the basis vector e least aligned with a. */
 function anyPerpendicular(ax: number, ay: number, az: number): Vec3Tuple {
   const e = Math.abs(ax) <= Math.abs(ay) && Math.abs(ax) <= Math.abs(az) ? 0 : Math.abs(ay) <= Math.abs(az) ? 1 : 2;
-  const ex = e === 0 ? 1 : 0, ey = e === 1 ? 1 : 0, ez = e === 2 ? 1 : 0;
-  const cx = ay * ez - az * ey, cy = az * ex - ax * ez, cz = ax * ey - ay * ex;
+  const ex = e === 0 ? 1 : 0,
+    ey = e === 1 ? 1 : 0,
+    ez = e === 2 ? 1 : 0;
+  const cx = ay * ez - az * ey,
+    cy = az * ex - ax * ez,
+    cz = ax * ey - ay * ex;
   const n = Math.hypot(cx, cy, cz);
   return [cx / n, cy / n, cz / n];
 }
@@ -268,10 +310,14 @@ export function chainLinks(problem: Problem, theta?: ArrayLike<number>, e = 0, f
   const min: number[] = [];
   const max: number[] = [];
   for (let i = 0; i + 1 < points.length; i++) {
-    const a = points[i], b = points[i + 1];
-    const vx = b[0] - a[0], vy = b[1] - a[1], vz = b[2] - a[2];
+    const a = points[i],
+      b = points[i + 1];
+    const vx = b[0] - a[0],
+      vy = b[1] - a[1],
+      vz = b[2] - a[2];
     const L = Math.hypot(vx, vy, vz);
-    let lo = L, hi = L;
+    let lo = L,
+      hi = L;
     // Moving translation DOFs on the link's segments: a segment between consecutive path
     // joints has the child's translations (the child is below the parent in the skeleton,
     // whichever way the path runs through it).
@@ -281,7 +327,8 @@ export function chainLinks(problem: Problem, theta?: ArrayLike<number>, e = 0, f
       const j = skeleton.parents[path[q + 1]] === path[q] ? path[q + 1] : path[q];
       for (const d of skeleton.joints[j].dofs) {
         if (d.kind !== 'translation' || !moving[d.index]) continue;
-        const dmin = skeleton.dofMin[d.index] - th[d.index], dmax = skeleton.dofMax[d.index] - th[d.index];
+        const dmin = skeleton.dofMin[d.index] - th[d.index],
+          dmax = skeleton.dofMax[d.index] - th[d.index];
         // The DOF's axis in the world: Q_parent a (translations come before the joint's rotations).
         axisToWorld(state, skeleton.parents[j], d.axis, _y);
         const along = L > 0 ? (_y[0] * vx + _y[1] * vy + _y[2] * vz) / L : 0;
@@ -309,7 +356,12 @@ const IDENTITY_Q = Float64Array.of(0, 0, 0, 1);
  * effector (a non-zero sign) must be a rotation of a joint on the path.
  */
 function pathPlane(
-  problem: Problem, state: FkState, th: ArrayLike<number>, e: number, path: readonly number[], points: Vec3Tuple[],
+  problem: Problem,
+  state: FkState,
+  th: ArrayLike<number>,
+  e: number,
+  path: readonly number[],
+  points: Vec3Tuple[],
 ): HingePlane | null {
   const { skeleton, n } = problem;
   const onPath = new Set(path);
@@ -328,7 +380,12 @@ function pathPlane(
 }
 
 /** Reachability of effector e's target for the problem at θ (default: rest). */
-export function reachability(problem: Problem, theta?: ArrayLike<number>, e = 0, options: { tolerance?: number } = {}): Reachability {
+export function reachability(
+  problem: Problem,
+  theta?: ArrayLike<number>,
+  e = 0,
+  options: { tolerance?: number } = {},
+): Reachability {
   return classifyLinks(chainLinks(problem, theta, e), problem.effectors[e].target, options.tolerance);
 }
 
@@ -351,11 +408,21 @@ export function pathJoints(problem: Problem, k: number): number[] {
 }
 
 function axisToWorld(state: FkState, j: number, v: readonly number[], out: Float64Array): void {
-  if (j < 0) { out[0] = v[0]; out[1] = v[1]; out[2] = v[2]; return; }
+  if (j < 0) {
+    out[0] = v[0];
+    out[1] = v[1];
+    out[2] = v[2];
+    return;
+  }
   const { Q } = state;
-  const qx = Q[4 * j], qy = Q[4 * j + 1], qz = Q[4 * j + 2], qw = Q[4 * j + 3];
+  const qx = Q[4 * j],
+    qy = Q[4 * j + 1],
+    qz = Q[4 * j + 2],
+    qw = Q[4 * j + 3];
   // out = q v q̄
-  const ux = 2 * (qy * v[2] - qz * v[1]), uy = 2 * (qz * v[0] - qx * v[2]), uz = 2 * (qx * v[1] - qy * v[0]);
+  const ux = 2 * (qy * v[2] - qz * v[1]),
+    uy = 2 * (qz * v[0] - qx * v[2]),
+    uz = 2 * (qx * v[1] - qy * v[0]);
   out[0] = v[0] + qw * ux + (qy * uz - qz * uy);
   out[1] = v[1] + qw * uy + (qz * ux - qx * uz);
   out[2] = v[2] + qw * uz + (qx * uy - qy * ux);

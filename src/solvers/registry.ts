@@ -38,29 +38,59 @@ export const SOLVER_KINDS: readonly SolverKind[] = ['two-joint', 'ccd', 'gd', 'g
 
 const entries: Record<SolverKind, SolverEntry> = {
   'two-joint': {
-    kind: 'two-joint', label: 'Two-joint (analytic)', solver: twoJoint, reset: twoJoint.reset,
+    kind: 'two-joint',
+    label: 'Two-joint (analytic)',
+    solver: twoJoint,
+    reset: twoJoint.reset,
     description: 'Law of cosines at the middle joint, align the base joint, twist toward a pole: exact in one step.',
-    defaults: () => ({ ...twoJoint.defaults() }), multipleEffectors: false, pinnedBase: false, translations: false,
+    defaults: () => ({ ...twoJoint.defaults() }),
+    multipleEffectors: false,
+    pinnedBase: false,
+    translations: false,
   },
   ccd: {
-    kind: 'ccd', label: 'CCD', solver: ccd, reset: ccd.reset,
+    kind: 'ccd',
+    label: 'CCD',
+    solver: ccd,
+    reset: ccd.reset,
     description: 'Cyclic coordinate descent: turn one joint at a time so the effector vector points at the target.',
-    defaults: () => ({ ...ccd.defaults() }), multipleEffectors: true, pinnedBase: true, translations: false,
+    defaults: () => ({ ...ccd.defaults() }),
+    multipleEffectors: true,
+    pinnedBase: true,
+    translations: false,
   },
   gd: {
-    kind: 'gd', label: 'Gradient descent', solver: gd, reset: gd.reset,
+    kind: 'gd',
+    label: 'Gradient descent',
+    solver: gd,
+    reset: gd.reset,
     description: 'Δθ = −α Jᵀ r, with a fixed α or a backtracking (Armijo) line search.',
-    defaults: () => ({ ...gd.defaults() }), multipleEffectors: true, pinnedBase: true, translations: true,
+    defaults: () => ({ ...gd.defaults() }),
+    multipleEffectors: true,
+    pinnedBase: true,
+    translations: true,
   },
   gn: {
-    kind: 'gn', label: 'Gauss–Newton', solver: gn, reset: gn.reset,
+    kind: 'gn',
+    label: 'Gauss–Newton',
+    solver: gn,
+    reset: gn.reset,
     description: 'Δθ = −J⁺ r with the left or right pseudoinverse; blows up near singular poses.',
-    defaults: () => ({ ...gn.defaults() }), multipleEffectors: true, pinnedBase: true, translations: true,
+    defaults: () => ({ ...gn.defaults() }),
+    multipleEffectors: true,
+    pinnedBase: true,
+    translations: true,
   },
   lm: {
-    kind: 'lm', label: 'Levenberg–Marquardt', solver: lm, reset: lm.reset,
+    kind: 'lm',
+    label: 'Levenberg–Marquardt',
+    solver: lm,
+    reset: lm.reset,
     description: '(JᵀJ + λDᵀD) Δθ = −Jᵀ r with λ adapted from the gain ratio ρ.',
-    defaults: () => ({ ...lm.defaults() }), multipleEffectors: true, pinnedBase: true, translations: true,
+    defaults: () => ({ ...lm.defaults() }),
+    multipleEffectors: true,
+    pinnedBase: true,
+    translations: true,
   },
 };
 
@@ -74,7 +104,8 @@ export class UnknownSolverError extends Error {
 
 /** The entry for a kind; an unknown name throws an error that lists the known ones. */
 export function getSolver(kind: string): SolverEntry {
-  if (!isSolverKind(kind)) throw new UnknownSolverError(`unknown solver "${kind}"; the solvers are ${SOLVER_KINDS.join(', ')}`);
+  if (!isSolverKind(kind))
+    throw new UnknownSolverError(`unknown solver "${kind}"; the solvers are ${SOLVER_KINDS.join(', ')}`);
   return entries[kind];
 }
 
@@ -89,7 +120,8 @@ export function listSolvers(): SolverEntry[] {
  */
 export function unsupportedReason(kind: SolverKind, problem: Problem): string | null {
   const e = entries[kind];
-  if (!e.multipleEffectors && problem.effectors.length > 1) return `${e.label} solves one effector, not ${problem.effectors.length}`;
+  if (!e.multipleEffectors && problem.effectors.length > 1)
+    return `${e.label} solves one effector, not ${problem.effectors.length}`;
   if (!e.pinnedBase && problem.pinnedBase) return `${e.label} needs the base to be an ancestor of the effector`;
   try {
     e.solver.init(problem, new Float64Array(problem.skeleton.dofCount));
@@ -98,4 +130,3 @@ export function unsupportedReason(kind: SolverKind, problem: Problem): string | 
   }
   return null;
 }
-

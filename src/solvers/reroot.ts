@@ -51,7 +51,9 @@ export function createPin(problem: Problem, theta0: ArrayLike<number>, fk: FkSta
   const rot = joint.dofs.filter((d) => d.kind === 'rotation');
   const tr = joint.dofs.filter((d) => d.kind === 'translation');
   if (rot.length !== 3 || tr.length !== 3 || rot.some((d) => d.principal < 0) || tr.some((d) => d.principal < 0)) {
-    throw new RerootError(`root "${joint.name}" is not a free joint (three translations and three rotations about principal axes), so it cannot follow the pinned base`);
+    throw new RerootError(
+      `root "${joint.name}" is not a free joint (three translations and three rotations about principal axes), so it cannot follow the pinned base`,
+    );
   }
   const order = rot.map((d) => 'XYZ'[d.principal]).join('') as EulerOrder;
   forwardKinematics(skeleton, theta0, fk);
@@ -62,7 +64,8 @@ export function createPin(problem: Problem, theta0: ArrayLike<number>, fk: FkSta
     if (r === root) tree.push(i);
   }
   return {
-    base, root,
+    base,
+    root,
     q: Float64Array.from(fk.Q.subarray(4 * base, 4 * base + 4)),
     p: Float64Array.from(fk.p.subarray(3 * base, 3 * base + 3)),
     tree: Int32Array.from(tree),
@@ -94,16 +97,26 @@ export function resetPin(pin: Pin, problem: Problem, theta: ArrayLike<number>, f
 export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofA?: Float64Array, dofP?: Float64Array): void {
   const { Q, p } = fk;
   const b = pin.base;
-  const bx = -Q[4 * b], by = -Q[4 * b + 1], bz = -Q[4 * b + 2], bw = Q[4 * b + 3];
-  const ax = pin.q[0], ay = pin.q[1], az = pin.q[2], aw = pin.q[3];
+  const bx = -Q[4 * b],
+    by = -Q[4 * b + 1],
+    bz = -Q[4 * b + 2],
+    bw = Q[4 * b + 3];
+  const ax = pin.q[0],
+    ay = pin.q[1],
+    az = pin.q[2],
+    aw = pin.q[3];
   // q_C = q_pin q̄_base
   const cx = ax * bw + aw * bx + ay * bz - az * by;
   const cy = ay * bw + aw * by + az * bx - ax * bz;
   const cz = az * bw + aw * bz + ax * by - ay * bx;
   const cw = aw * bw - ax * bx - ay * by - az * bz;
   // p_C = p_pin − q_C p_base
-  const vx = p[3 * b], vy = p[3 * b + 1], vz = p[3 * b + 2];
-  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  const vx = p[3 * b],
+    vy = p[3 * b + 1],
+    vz = p[3 * b + 2];
+  const ux = 2 * (cy * vz - cz * vy),
+    uy = 2 * (cz * vx - cx * vz),
+    uz = 2 * (cx * vy - cy * vx);
   const pcx = pin.p[0] - (vx + cw * ux + (cy * uz - cz * uy));
   const pcy = pin.p[1] - (vy + cw * uy + (cz * ux - cx * uz));
   const pcz = pin.p[2] - (vz + cw * uz + (cx * uy - cy * ux));
@@ -122,23 +135,56 @@ export function applyPin(pin: Pin, fk: FkState, skeleton?: Skeleton, dofA?: Floa
 }
 
 /** v ← q_C v + t for the vector at offset o. */
-function rotateVector(v: Float64Array, o: number, cx: number, cy: number, cz: number, cw: number, tx: number, ty: number, tz: number): void {
-  const vx = v[o], vy = v[o + 1], vz = v[o + 2];
-  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+function rotateVector(
+  v: Float64Array,
+  o: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  cw: number,
+  tx: number,
+  ty: number,
+  tz: number,
+): void {
+  const vx = v[o],
+    vy = v[o + 1],
+    vz = v[o + 2];
+  const ux = 2 * (cy * vz - cz * vy),
+    uy = 2 * (cz * vx - cx * vz),
+    uz = 2 * (cx * vy - cy * vx);
   v[o] = tx + vx + cw * ux + (cy * uz - cz * uy);
   v[o + 1] = ty + vy + cw * uy + (cz * ux - cx * uz);
   v[o + 2] = tz + vz + cw * uz + (cx * uy - cy * ux);
 }
 
 /** (Q, p) ← (q_C Q, q_C p + p_C) for the frame at offsets qo, po. */
-function moveFrame(Q: Float64Array, qo: number, p: Float64Array, po: number, cx: number, cy: number, cz: number, cw: number, pcx: number, pcy: number, pcz: number): void {
-  const qx = Q[qo], qy = Q[qo + 1], qz = Q[qo + 2], qw = Q[qo + 3];
+function moveFrame(
+  Q: Float64Array,
+  qo: number,
+  p: Float64Array,
+  po: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  cw: number,
+  pcx: number,
+  pcy: number,
+  pcz: number,
+): void {
+  const qx = Q[qo],
+    qy = Q[qo + 1],
+    qz = Q[qo + 2],
+    qw = Q[qo + 3];
   Q[qo] = cx * qw + cw * qx + cy * qz - cz * qy;
   Q[qo + 1] = cy * qw + cw * qy + cz * qx - cx * qz;
   Q[qo + 2] = cz * qw + cw * qz + cx * qy - cy * qx;
   Q[qo + 3] = cw * qw - cx * qx - cy * qy - cz * qz;
-  const vx = p[po], vy = p[po + 1], vz = p[po + 2];
-  const ux = 2 * (cy * vz - cz * vy), uy = 2 * (cz * vx - cx * vz), uz = 2 * (cx * vy - cy * vx);
+  const vx = p[po],
+    vy = p[po + 1],
+    vz = p[po + 2];
+  const ux = 2 * (cy * vz - cz * vy),
+    uy = 2 * (cz * vx - cx * vz),
+    uz = 2 * (cx * vy - cy * vx);
   p[po] = pcx + vx + cw * ux + (cy * uz - cz * uy);
   p[po + 1] = pcy + vy + cw * uy + (cz * ux - cx * uz);
   p[po + 2] = pcz + vz + cw * uz + (cx * uy - cy * ux);
@@ -159,27 +205,56 @@ function unwrap(a: number, near: number): number {
 export function followRoot(pin: Pin, problem: Problem, fk: FkState, theta: Float64Array): void {
   const { skeleton } = problem;
   const r = pin.root;
-  const m3 = pin._m3, e = pin._e;
+  const m3 = pin._m3,
+    e = pin._e;
   mat3FromQuat(m3, fk.Q.subarray(4 * r, 4 * r + 4));
   eulerFromMat3(e, m3, pin.order);
-  const k0 = pin.rotDofs[0], k1 = pin.rotDofs[1], k2 = pin.rotDofs[2];
-  const a1 = unwrap(e[0], theta[k0]), b1 = unwrap(e[1], theta[k1]), c1 = unwrap(e[2], theta[k2]);
-  const a2 = unwrap(e[0] + Math.PI, theta[k0]), b2 = unwrap(Math.PI - e[1], theta[k1]), c2 = unwrap(e[2] + Math.PI, theta[k2]);
+  const k0 = pin.rotDofs[0],
+    k1 = pin.rotDofs[1],
+    k2 = pin.rotDofs[2];
+  const a1 = unwrap(e[0], theta[k0]),
+    b1 = unwrap(e[1], theta[k1]),
+    c1 = unwrap(e[2], theta[k2]);
+  const a2 = unwrap(e[0] + Math.PI, theta[k0]),
+    b2 = unwrap(Math.PI - e[1], theta[k1]),
+    c2 = unwrap(e[2] + Math.PI, theta[k2]);
   const d1 = (a1 - theta[k0]) ** 2 + (b1 - theta[k1]) ** 2 + (c1 - theta[k2]) ** 2;
   const d2 = (a2 - theta[k0]) ** 2 + (b2 - theta[k1]) ** 2 + (c2 - theta[k2]) ** 2;
-  if (d1 <= d2) { theta[k0] = a1; theta[k1] = b1; theta[k2] = c1; } else { theta[k0] = a2; theta[k1] = b2; theta[k2] = c2; }
+  if (d1 <= d2) {
+    theta[k0] = a1;
+    theta[k1] = b1;
+    theta[k2] = c1;
+  } else {
+    theta[k0] = a2;
+    theta[k1] = b2;
+    theta[k2] = c2;
+  }
 
   // t_root = l_root + R_pre v, where R_pre is the product of the rotation DOFs listed
   // before the translation block (none, for a BVH root); so v = R_preᵀ (p_root − l_root).
   const l = skeleton.offsets;
-  let vx = fk.p[3 * r] - l[3 * r], vy = fk.p[3 * r + 1] - l[3 * r + 1], vz = fk.p[3 * r + 2] - l[3 * r + 2];
+  let vx = fk.p[3 * r] - l[3 * r],
+    vy = fk.p[3 * r + 1] - l[3 * r + 1],
+    vz = fk.p[3 * r + 2] - l[3 * r + 2];
   for (let i = 0; i < pin.rotBeforeTr; i++) {
     // R_preᵀ = R_Bᵀ R_Aᵀ for R_pre = R_A R_B: v ← R_axis(−θ) v, first rotation first.
-    const k = pin.rotDofs[i], ax = skeleton.dofPrincipal[k];
-    const c = Math.cos(theta[k]), s = -Math.sin(theta[k]);
-    if (ax === 0) { const y = c * vy - s * vz; vz = s * vy + c * vz; vy = y; }
-    else if (ax === 1) { const z = c * vz - s * vx; vx = s * vz + c * vx; vz = z; }
-    else { const x = c * vx - s * vy; vy = s * vx + c * vy; vx = x; }
+    const k = pin.rotDofs[i],
+      ax = skeleton.dofPrincipal[k];
+    const c = Math.cos(theta[k]),
+      s = -Math.sin(theta[k]);
+    if (ax === 0) {
+      const y = c * vy - s * vz;
+      vz = s * vy + c * vz;
+      vy = y;
+    } else if (ax === 1) {
+      const z = c * vz - s * vx;
+      vx = s * vz + c * vx;
+      vz = z;
+    } else {
+      const x = c * vx - s * vy;
+      vy = s * vx + c * vy;
+      vx = x;
+    }
   }
   for (let i = 0; i < 3; i++) {
     const ax = pin.trAxes[i];

@@ -19,7 +19,11 @@ export interface SolveResult {
 
 /** Steps until the solver sets a final status, at most maxIterations + 1 times as a guard. */
 export function solve<O extends CommonOptions, S extends SolverState>(
-  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O, state?: S,
+  solver: Solver<O, S>,
+  problem: Problem,
+  theta0: ArrayLike<number>,
+  options?: O,
+  state?: S,
 ): SolveResult {
   const s = state ?? solver.init(problem, theta0, options);
   const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
@@ -31,7 +35,11 @@ export function solve<O extends CommonOptions, S extends SolverState>(
 /** What a Trace says before its events: the solver, its options and the names of J's columns and rows. */
 export type TraceHead = Omit<Trace, 'events' | 'status' | 'iterations'>;
 
-export function traceHead<O extends CommonOptions>(solver: Solver<O, SolverState>, problem: Problem, options?: O): TraceHead {
+export function traceHead<O extends CommonOptions>(
+  solver: Solver<O, SolverState>,
+  problem: Problem,
+  options?: O,
+): TraceHead {
   return {
     version: 1,
     solver: solver.kind,
@@ -50,14 +58,20 @@ export function traceHead<O extends CommonOptions>(solver: Solver<O, SolverState
  * --trace streams them to a file.
  */
 export function runRecorded<O extends CommonOptions, S extends SolverState>(
-  solver: Solver<O, S>, s: S, sink: EventSink, options?: O,
+  solver: Solver<O, S>,
+  s: S,
+  sink: EventSink,
+  options?: O,
 ): void {
   sink(snapshot(s, 'start', { endsIteration: true }));
   const limit = (solver.defaults(options).maxIterations ?? 100) + 1;
   for (let k = 0; s.status === 'running' && k <= limit; k++) solver.step(s, sink);
   if (s.status === 'running') s.status = 'max-iterations';
   const why = s as SolverState & { reason?: unknown; nearest?: unknown };
-  const end: { -readonly [K in keyof EventFields<'end'>]: EventFields<'end'>[K] } = { endsIteration: true, status: s.status };
+  const end: { -readonly [K in keyof EventFields<'end'>]: EventFields<'end'>[K] } = {
+    endsIteration: true,
+    status: s.status,
+  };
   if (typeof why.reason === 'string' && why.reason) end.reason = why.reason;
   if (why.nearest !== undefined && why.nearest !== null) {
     end.nearest = Array.isArray(why.nearest) ? why.nearest : Array.from(why.nearest as ArrayLike<number>);
@@ -67,16 +81,26 @@ export function runRecorded<O extends CommonOptions, S extends SolverState>(
 
 /** Runs the solver from θ₀ and records every event it reports. */
 export function record<O extends CommonOptions, S extends SolverState>(
-  solver: Solver<O, S>, problem: Problem, theta0: ArrayLike<number>, options?: O,
+  solver: Solver<O, S>,
+  problem: Problem,
+  theta0: ArrayLike<number>,
+  options?: O,
 ): Trace {
   const events: TraceEvent[] = [];
   const s = solver.init(problem, theta0, options);
-  runRecorded(solver, s, (e) => {
-    if (events.push(e) > MAX_RECORDED_EVENTS) {
-      throw new RangeError(`${solver.kind}: a recorded trace may hold at most MAX_RECORDED_EVENTS = ${MAX_RECORDED_EVENTS} events; ` +
-        'ask for fewer iterations, or stream the events to a file');
-    }
-  }, options);
+  runRecorded(
+    solver,
+    s,
+    (e) => {
+      if (events.push(e) > MAX_RECORDED_EVENTS) {
+        throw new RangeError(
+          `${solver.kind}: a recorded trace may hold at most MAX_RECORDED_EVENTS = ${MAX_RECORDED_EVENTS} events; ` +
+            'ask for fewer iterations, or stream the events to a file',
+        );
+      }
+    },
+    options,
+  );
   return { ...traceHead(solver, problem, options), events, status: s.status, iterations: s.iteration };
 }
 
@@ -85,5 +109,12 @@ export function snapshot<K extends TraceEventType>(s: SolverState, type: K, extr
   const effectors: [number, number, number][] = [];
   for (let i = 0; i < s.f.length; i += 3) effectors.push([s.f[i], s.f[i + 1], s.f[i + 2]]);
   // The key order (type, iteration, θ, effectors, error, then the method's fields) is the trace JSON's.
-  return { type, iteration: s.iteration, theta: Array.from(s.theta), effectors, error: s.error, ...(extra as object) } as TraceEventOf<K>;
+  return {
+    type,
+    iteration: s.iteration,
+    theta: Array.from(s.theta),
+    effectors,
+    error: s.error,
+    ...(extra as object),
+  } as TraceEventOf<K>;
 }

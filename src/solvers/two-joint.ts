@@ -34,7 +34,17 @@ import { classifyLinks, hingePlane, type Reachability } from './reachability';
 import { clampDofs, dofWorldAxis, eulerIntoTheta, jointRotationInfo, type JointRotationInfo } from './joint-dofs';
 import { createFkState, forwardKinematics, pointToWorld, type FkState } from '../kinematics/fk';
 import {
-  angleAbout, anyPerpendicular, cross, dot, norm, normalize, perp, rotate, sub, tuple, wrap
+  angleAbout,
+  anyPerpendicular,
+  cross,
+  dot,
+  norm,
+  normalize,
+  perp,
+  rotate,
+  sub,
+  tuple,
+  wrap,
 } from './two-joint-vectors';
 
 export type ElbowSolution = 'toward-pole' | 'away-from-pole';
@@ -63,12 +73,22 @@ export interface TwoJointState extends SolverState {
 }
 
 const EPS = 1e-12;
-const _p0 = new Float64Array(3), _p1 = new Float64Array(3), _x = new Float64Array(3);
-const _u = new Float64Array(3), _v = new Float64Array(3), _w = new Float64Array(3);
-const _a = new Float64Array(3), _n = new Float64Array(3), _t = new Float64Array(3);
-const _q = new Float64Array(4), _r = new Float64Array(4);
+const _p0 = new Float64Array(3),
+  _p1 = new Float64Array(3),
+  _x = new Float64Array(3);
+const _u = new Float64Array(3),
+  _v = new Float64Array(3),
+  _w = new Float64Array(3);
+const _a = new Float64Array(3),
+  _n = new Float64Array(3),
+  _t = new Float64Array(3);
+const _q = new Float64Array(4),
+  _r = new Float64Array(4);
 // Private to chooseBend, which runs while the temporaries above hold values.
-const _ax = new Float64Array(3), _lx = new Float64Array(3), _cv = new Float64Array(3), _ce = new Float64Array(3);
+const _ax = new Float64Array(3),
+  _lx = new Float64Array(3),
+  _cv = new Float64Array(3),
+  _ce = new Float64Array(3);
 
 function isAncestor(parents: Int32Array, a: number, b: number): boolean {
   for (let j = parents[b]; j >= 0; j = parents[j]) if (j === a) return true;
@@ -98,19 +118,32 @@ function turnJoint(s: TwoJointState, info: JointRotationInfo, n: ArrayLike<numbe
     s.theta[info.dofs[0]] += phi;
   } else {
     const { Q } = s.fk;
-    const j = info.joint, par = skeleton.parents[j];
+    const j = info.joint,
+      par = skeleton.parents[j];
     const h = Math.sin(0.5 * phi);
     // Δ = (sin(φ/2) n, cos(φ/2));  _r = Δ Q_j
-    const dx = n[0] * h, dy = n[1] * h, dz = n[2] * h, dw = Math.cos(0.5 * phi);
-    const bx = Q[4 * j], by = Q[4 * j + 1], bz = Q[4 * j + 2], bw = Q[4 * j + 3];
+    const dx = n[0] * h,
+      dy = n[1] * h,
+      dz = n[2] * h,
+      dw = Math.cos(0.5 * phi);
+    const bx = Q[4 * j],
+      by = Q[4 * j + 1],
+      bz = Q[4 * j + 2],
+      bw = Q[4 * j + 3];
     _r[0] = dx * bw + dw * bx + dy * bz - dz * by;
     _r[1] = dy * bw + dw * by + dz * bx - dx * bz;
     _r[2] = dz * bw + dw * bz + dx * by - dy * bx;
     _r[3] = dw * bw - dx * bx - dy * by - dz * bz;
     // R' = Q_parentᵀ (Δ Q_j); a root's parent is the world.
     if (par >= 0) {
-      const ax = -Q[4 * par], ay = -Q[4 * par + 1], az = -Q[4 * par + 2], aw = Q[4 * par + 3];
-      const x = _r[0], y = _r[1], z = _r[2], w = _r[3];
+      const ax = -Q[4 * par],
+        ay = -Q[4 * par + 1],
+        az = -Q[4 * par + 2],
+        aw = Q[4 * par + 3];
+      const x = _r[0],
+        y = _r[1],
+        z = _r[2],
+        w = _r[3];
       _q[0] = ax * w + aw * x + ay * z - az * y;
       _q[1] = ay * w + aw * y + az * x - ax * z;
       _q[2] = az * w + aw * z + ax * y - ay * x;
@@ -136,10 +169,17 @@ function hingeAxis(s: TwoJointState, info: JointRotationInfo, out: Float64Array)
 
 function readPoints(s: TwoJointState): void {
   const { p } = s.fk;
-  const A = s.A.joint, B = s.B.joint;
-  _p0[0] = p[3 * A]; _p0[1] = p[3 * A + 1]; _p0[2] = p[3 * A + 2];
-  _p1[0] = p[3 * B]; _p1[1] = p[3 * B + 1]; _p1[2] = p[3 * B + 2];
-  _x[0] = s.f[0]; _x[1] = s.f[1]; _x[2] = s.f[2];
+  const A = s.A.joint,
+    B = s.B.joint;
+  _p0[0] = p[3 * A];
+  _p0[1] = p[3 * A + 1];
+  _p0[2] = p[3 * A + 2];
+  _p1[0] = p[3 * B];
+  _p1[1] = p[3 * B + 1];
+  _p1[2] = p[3 * B + 2];
+  _x[0] = s.f[0];
+  _x[1] = s.f[1];
+  _x[2] = s.f[2];
 }
 
 /** Step 1: bend B so that |l₀₂| = clamp(|l₀ₓ|, ||l₀₁| − |l₁₂||, |l₀₁| + |l₁₂|). */
@@ -148,7 +188,8 @@ function bend(s: TwoJointState, sink?: EventSink): void {
   const target = s.problem.effectors[0].target;
   sub(_u, _p0, _p1); // u = p₀ − p₁ = −l₀₁
   sub(_v, _x, _p1); // v = x − p₁ = l₁₂
-  const l01 = norm(_u), l12 = norm(_v);
+  const l01 = norm(_u),
+    l12 = norm(_v);
   sub(_t, target, _p0); // l₀ₓ
   let d = norm(_t);
   // A hinge base can only swing l₀₂ about its axis a, keeping l₀₂·a: the nearest it can
@@ -156,7 +197,8 @@ function bend(s: TwoJointState, sink?: EventSink): void {
   // in its plane of motion (exact for a planar arm, whose axes are parallel).
   if (s.A.kind === 'hinge') {
     hingeAxis(s, s.A, _a);
-    const xa = dot(_t, _a), l02a = (_x[0] - _p0[0]) * _a[0] + (_x[1] - _p0[1]) * _a[1] + (_x[2] - _p0[2]) * _a[2];
+    const xa = dot(_t, _a),
+      l02a = (_x[0] - _p0[0]) * _a[0] + (_x[1] - _p0[1]) * _a[1] + (_x[2] - _p0[2]) * _a[2];
     d = Math.sqrt(Math.max(0, d * d - xa * xa + l02a * l02a));
   }
   // The distance the arm can make: d_c = clamp(d, |l₀₁ − l₁₂|, l₀₁ + l₁₂).
@@ -199,13 +241,28 @@ function bend(s: TwoJointState, sink?: EventSink): void {
   }
   const clamped = turnJoint(s, s.B, _a, phi);
   if (sink) {
-    const interiorAfter = l01 * l12 > 0
-      ? Math.acos(Math.max(-1, Math.min(1, dot(sub(_u, _p0, _p1), sub(_v, s.f, _p1)) / (l01 * l12)))) : 0;
-    sink(snapshot(s, 'two-joint-phase', {
-      endsIteration: false, phase: 'bend', joint: s.problem.skeleton.joints[s.B.joint].name, jointKind: s.B.kind,
-      l01, l12, l0x: d, reach: dc, cosBeta, interiorBefore, interiorAfter, axis: tuple(_a), angle: phi,
-      candidates, realisable, clamped,
-    }));
+    const interiorAfter =
+      l01 * l12 > 0 ? Math.acos(Math.max(-1, Math.min(1, dot(sub(_u, _p0, _p1), sub(_v, s.f, _p1)) / (l01 * l12)))) : 0;
+    sink(
+      snapshot(s, 'two-joint-phase', {
+        endsIteration: false,
+        phase: 'bend',
+        joint: s.problem.skeleton.joints[s.B.joint].name,
+        jointKind: s.B.kind,
+        l01,
+        l12,
+        l0x: d,
+        reach: dc,
+        cosBeta,
+        interiorBefore,
+        interiorAfter,
+        axis: tuple(_a),
+        angle: phi,
+        candidates,
+        realisable,
+        clamped,
+      }),
+    );
   }
 }
 
@@ -225,18 +282,23 @@ function chooseBend(s: TwoJointState, candidates: [number, number]): number {
   const sign = s.options.elbow === 'away-from-pole' ? -1 : 1;
   // h⊥ = sign (h − (h·x̂) x̂): the pole across l₀ₓ.
   perp(_ce, s.pole, _lx);
-  const hx = sign * _ce[0], hy = sign * _ce[1], hz = sign * _ce[2];
+  const hx = sign * _ce[0],
+    hy = sign * _ce[1],
+    hz = sign * _ce[2];
   const score = (phi: number) => {
     // x' = p₁ + R_a(φ) v;  l₀₂ = x' − p₀;  ψ aligns l₀₂ with l₀ₓ about A's axis.
     rotate(_cv, _a, phi, _v);
-    _cv[0] += _p1[0] - _p0[0]; _cv[1] += _p1[1] - _p0[1]; _cv[2] += _p1[2] - _p0[2];
+    _cv[0] += _p1[0] - _p0[0];
+    _cv[1] += _p1[1] - _p0[1];
+    _cv[2] += _p1[2] - _p0[2];
     const psi = angleAbout(_ax, _cv, _lx);
     // The elbow after the alignment, e = R_a(ψ)(p₁ − p₀), across l₀ₓ, against h⊥.
     rotate(_cv, _ax, psi, sub(_cv, _p1, _p0));
     perp(_cv, _cv, _lx);
     return _cv[0] * hx + _cv[1] * hy + _cv[2] * hz;
   };
-  const s0 = score(c0), s1 = score(c1);
+  const s0 = score(c0),
+    s1 = score(c1);
   if (Math.abs(s0 - s1) <= 1e-12 * Math.max(1, Math.abs(s0), Math.abs(s1))) return smaller;
   return s0 > s1 ? c0 : c1;
 }
@@ -252,23 +314,38 @@ function align(s: TwoJointState, sink?: EventSink): void {
     hingeAxis(s, s.A, _a);
     phi = angleAbout(_a, _u, _v);
   } else {
-    const a = norm(_u), b = norm(_v);
+    const a = norm(_u),
+      b = norm(_v);
     cross(_a, _u, _v);
     const sn = normalize(_a);
     if (a > EPS && b > EPS) {
       // The angle between l₀₂ and l₀ₓ: atan2(|l₀₂ × l₀ₓ|, l₀₂ · l₀ₓ).
       phi = Math.atan2(sn, dot(_u, _v));
       // Antiparallel: any axis perpendicular to l₀₂ turns it by π onto l₀ₓ.
-      if (!(sn > EPS * a * b)) { if (phi > 1) anyPerpendicular(_a, _u); else phi = 0; }
+      if (!(sn > EPS * a * b)) {
+        if (phi > 1) anyPerpendicular(_a, _u);
+        else phi = 0;
+      }
     } else {
-      _a[0] = 1; _a[1] = 0; _a[2] = 0;
+      _a[0] = 1;
+      _a[1] = 0;
+      _a[2] = 0;
     }
   }
   const clamped = turnJoint(s, s.A, _a, phi);
-  sink?.(snapshot(s, 'two-joint-phase', {
-    endsIteration: false, phase: 'align', joint: s.problem.skeleton.joints[s.A.joint].name, jointKind: s.A.kind,
-    l02, l0x, axis: tuple(_a), angle: phi, clamped,
-  }));
+  sink?.(
+    snapshot(s, 'two-joint-phase', {
+      endsIteration: false,
+      phase: 'align',
+      joint: s.problem.skeleton.joints[s.A.joint].name,
+      jointKind: s.A.kind,
+      l02,
+      l0x,
+      axis: tuple(_a),
+      angle: phi,
+      clamped,
+    }),
+  );
 }
 
 /** Step 3: twist A about l₀ₓ so that the elbow lies toward (or away from) the pole. */
@@ -283,7 +360,9 @@ function twist(s: TwoJointState, sink?: EventSink): void {
   let clamped = false;
   if (s.A.kind !== 'hinge' && lx > EPS) {
     sub(_u, _p1, _p0); // the elbow seen from the base
-    _v[0] = sign * s.pole[0]; _v[1] = sign * s.pole[1]; _v[2] = sign * s.pole[2];
+    _v[0] = sign * s.pole[0];
+    _v[1] = sign * s.pole[1];
+    _v[2] = sign * s.pole[2];
     perp(_n, _u, _a);
     perp(_w, _v, _a);
     // ψ = atan2(x̂ · (e⊥ × h⊥), e⊥ · h⊥): zero when the elbow or the pole lies on l₀ₓ.
@@ -291,24 +370,37 @@ function twist(s: TwoJointState, sink?: EventSink): void {
     clamped = turnJoint(s, s.A, _a, phi);
     applied = true;
   }
-  sink?.(snapshot(s, 'two-joint-phase', {
-    endsIteration: true, phase: 'twist', joint: s.problem.skeleton.joints[s.A.joint].name, jointKind: s.A.kind,
-    axis: tuple(_a), pole: tuple(s.pole), elbow: s.options.elbow, angle: phi, applied, clamped,
-    elbowPosition: [s.fk.p[3 * s.B.joint], s.fk.p[3 * s.B.joint + 1], s.fk.p[3 * s.B.joint + 2]],
-  }));
+  sink?.(
+    snapshot(s, 'two-joint-phase', {
+      endsIteration: true,
+      phase: 'twist',
+      joint: s.problem.skeleton.joints[s.A.joint].name,
+      jointKind: s.A.kind,
+      axis: tuple(_a),
+      pole: tuple(s.pole),
+      elbow: s.options.elbow,
+      angle: phi,
+      applied,
+      clamped,
+      elbowPosition: [s.fk.p[3 * s.B.joint], s.fk.p[3 * s.B.joint + 1], s.fk.p[3 * s.B.joint + 2]],
+    }),
+  );
 }
 
 function finish(s: TwoJointState): void {
   readPoints(s);
   const { p } = s.fk;
-  const A = s.A.joint, B = s.B.joint;
+  const A = s.A.joint,
+    B = s.B.joint;
   // |l₀₁| and |l₁₂| do not change with the rotations, so the final pose gives them.
   const l01 = Math.hypot(p[3 * B] - p[3 * A], p[3 * B + 1] - p[3 * A + 1], p[3 * B + 2] - p[3 * A + 2]);
   const l12 = Math.hypot(s.f[0] - p[3 * B], s.f[1] - p[3 * B + 1], s.f[2] - p[3 * B + 2]);
   const target = s.problem.effectors[0].target;
   // Two parallel hinges keep x in a plane (reachability.ts): the same decision as the iterative solvers'.
-  const plane = s.A.kind === 'hinge' && s.B.kind === 'hinge'
-    ? hingePlane([hingeAxis(s, s.A, _ax).slice(), hingeAxis(s, s.B, _a).slice()], [_p0, _p1, _x]) : null;
+  const plane =
+    s.A.kind === 'hinge' && s.B.kind === 'hinge'
+      ? hingePlane([hingeAxis(s, s.A, _ax).slice(), hingeAxis(s, s.B, _a).slice()], [_p0, _p1, _x])
+      : null;
   const links = { center: tuple(_p0), min: [l01, l12], max: [l01, l12], pivots: [A, B], effector: tuple(s.f), plane };
   s.reach = classifyLinks(links, target);
   if (s.error <= s.options.tolerance) {
@@ -323,14 +415,16 @@ function finish(s: TwoJointState): void {
 /** The default pole: the elbow's direction from the base, p₁ − p₀, in the current FK. */
 function defaultPole(s: TwoJointState): void {
   const { p } = s.fk;
-  const A = s.A.joint, B = s.B.joint;
+  const A = s.A.joint,
+    B = s.B.joint;
   const o = s.options.pole;
   for (let i = 0; i < 3; i++) s.pole[i] = o ? o[i] : p[3 * B + i] - p[3 * A + i];
 }
 
 /** Makes a used state start again from θ₀ (same problem, its target as it is now), allocating nothing. */
 function reset(s: TwoJointState, theta0: ArrayLike<number>): TwoJointState {
-  if (theta0.length !== s.theta.length) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
+  if (theta0.length !== s.theta.length)
+    throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${s.theta.length} DOFs`);
   assertTargets(s.problem);
   for (let k = 0; k < theta0.length; k++) s.theta[k] = theta0[k];
   refresh(s);
@@ -354,23 +448,32 @@ export const twoJoint: Solver<TwoJointOptions, TwoJointState> & { reset: typeof 
   },
   init(problem: Problem, theta0, options = {}) {
     const { skeleton } = problem;
-    if (problem.effectors.length !== 1) throw new ProblemError(`two-joint IK solves one effector, not ${problem.effectors.length}`);
-    if (problem.pinnedBase) throw new ProblemError('two-joint IK needs the base to be an ancestor of the effector (its grandparent)');
+    if (problem.effectors.length !== 1)
+      throw new ProblemError(`two-joint IK solves one effector, not ${problem.effectors.length}`);
+    if (problem.pinnedBase)
+      throw new ProblemError('two-joint IK needs the base to be an ancestor of the effector (its grandparent)');
     const eff = problem.effectors[0];
     const B = skeleton.parents[eff.joint];
     const A = problem.base;
     if (B < 0 || B === A || !isAncestor(skeleton.parents, A, B)) {
-      throw new ProblemError(`two-joint IK needs the base to be an ancestor of "${eff.name}"'s parent (e.g. its grandparent); "${skeleton.joints[A].name}" is not`);
+      throw new ProblemError(
+        `two-joint IK needs the base to be an ancestor of "${eff.name}"'s parent (e.g. its grandparent); "${skeleton.joints[A].name}" is not`,
+      );
     }
-    const infoA = jointRotationInfo(skeleton, A), infoB = jointRotationInfo(skeleton, B);
+    const infoA = jointRotationInfo(skeleton, A),
+      infoB = jointRotationInfo(skeleton, B);
     for (const info of [infoA, infoB]) {
       if (info.kind === 'dofs') {
-        throw new ProblemError(`two-joint IK needs ball joints (three Euler rotations) or hinges; "${skeleton.joints[info.joint].name}" has ${info.dofs.length} rotation DOF(s) of another kind`);
+        throw new ProblemError(
+          `two-joint IK needs ball joints (three Euler rotations) or hinges; "${skeleton.joints[info.joint].name}" has ${info.dofs.length} rotation DOF(s) of another kind`,
+        );
       }
     }
-    if (theta0.length !== skeleton.dofCount) throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
+    if (theta0.length !== skeleton.dofCount)
+      throw new ProblemError(`θ₀ has ${theta0.length} values; the skeleton has ${skeleton.dofCount} DOFs`);
     for (let k = 0; k < theta0.length; k++) {
-      if (!Number.isFinite(theta0[k])) throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
+      if (!Number.isFinite(theta0[k]))
+        throw new ProblemError(`θ₀[${k}] (${skeleton.dofs[k].name}) is not a finite number`);
     }
     const opts = this.defaults(options);
     if (opts.pole && !opts.pole.every(Number.isFinite)) throw new ProblemError('pole must be three finite numbers');
@@ -380,8 +483,19 @@ export const twoJoint: Solver<TwoJointOptions, TwoJointState> & { reset: typeof 
     const theta = Float64Array.from(theta0);
     forwardKinematics(skeleton, theta, fk);
     const s: TwoJointState = {
-      problem, theta, f: new Float64Array(3), iteration: 0, error: 0, status: 'running',
-      fk, A: infoA, B: infoB, options: opts, pole: [0, 0, 0], reach: null, nearest: null,
+      problem,
+      theta,
+      f: new Float64Array(3),
+      iteration: 0,
+      error: 0,
+      status: 'running',
+      fk,
+      A: infoA,
+      B: infoB,
+      options: opts,
+      pole: [0, 0, 0],
+      reach: null,
+      nearest: null,
     };
     s.error = effectorError(s);
     // Default pole: the elbow's direction from the base at θ₀.

@@ -26,14 +26,22 @@ export function unwrapTurn(theta: number, theta0: number, min = -Infinity, max =
 }
 
 /** Wraps θ's rotation DOFs among `dofs` to within half a turn of θ₀ (in place); returns how many changed. */
-export function unwrapTurns(skeleton: Skeleton, dofs: ArrayLike<number>, theta: Float64Array, theta0: ArrayLike<number>): number {
+export function unwrapTurns(
+  skeleton: Skeleton,
+  dofs: ArrayLike<number>,
+  theta: Float64Array,
+  theta0: ArrayLike<number>,
+): number {
   const { dofKind, dofMin, dofMax } = skeleton;
   let changed = 0;
   for (let c = 0; c < dofs.length; c++) {
     const k = dofs[c];
     if (dofKind[k] !== 0) continue;
     const v = unwrapTurn(theta[k], theta0[k], dofMin[k], dofMax[k]);
-    if (v !== theta[k]) { theta[k] = v; changed++; }
+    if (v !== theta[k]) {
+      theta[k] = v;
+      changed++;
+    }
   }
   return changed;
 }

@@ -32,7 +32,6 @@ import type { Trace, TraceEvent } from './trace';
 import { traceTimeline, type Granularity, type Timeline } from './timeline';
 export * from './timeline';
 
-
 /** The time source and timer play() uses; times in milliseconds. */
 export interface PlayerClock {
   now(): number;
@@ -100,7 +99,12 @@ export class PlaybackCursor<E = number> {
   private playStartTime = 0;
   private playStartStop = 0;
   private readonly listeners: { [K in keyof PlayerEvents<E>]: Set<Listener<E, K>> } = {
-    change: new Set(), play: new Set(), pause: new Set(), end: new Set(), granularity: new Set(), speed: new Set(),
+    change: new Set(),
+    play: new Set(),
+    pause: new Set(),
+    end: new Set(),
+    granularity: new Set(),
+    speed: new Set(),
   };
 
   constructor(timeline: Timeline<E>, options: PlayerOptions = {}) {
@@ -109,7 +113,8 @@ export class PlaybackCursor<E = number> {
     this._granularity = options.granularity ?? 'event';
     checkGranularity(this._granularity);
     this.rate = options.rate ?? 4;
-    if (!(this.rate > 0) || !Number.isFinite(this.rate)) throw new PlayerError(`rate must be a positive number of stops per second, got ${options.rate}`);
+    if (!(this.rate > 0) || !Number.isFinite(this.rate))
+      throw new PlayerError(`rate must be a positive number of stops per second, got ${options.rate}`);
     this._speed = checkSpeed(options.speed ?? 1);
     this.restartAtEnd = options.restartAtEnd ?? true;
     this._loop = options.loop ?? false;
@@ -120,28 +125,55 @@ export class PlaybackCursor<E = number> {
   // ---- State ---------------------------------------------------------------------
 
   /** The current position (for a trace, the index into trace.events). */
-  get index(): number { return this._index; }
+  get index(): number {
+    return this._index;
+  }
   /** What is recorded at the current position. */
-  get event(): E { return this.timeline.at(this._index); }
-  get length(): number { return this.timeline.length; }
-  get granularity(): Granularity { return this._granularity; }
-  get speed(): number { return this._speed; }
-  get playing(): boolean { return this._playing; }
+  get event(): E {
+    return this.timeline.at(this._index);
+  }
+  get length(): number {
+    return this.timeline.length;
+  }
+  get granularity(): Granularity {
+    return this._granularity;
+  }
+  get speed(): number {
+    return this._speed;
+  }
+  get playing(): boolean {
+    return this._playing;
+  }
   /** The stops (event indices) at the current granularity. */
-  get stops(): Int32Array { return this.stopsFor[this._granularity]; }
+  get stops(): Int32Array {
+    return this.stopsFor[this._granularity];
+  }
   /** Which stop the cursor is at, or the last stop before it (the cursor may sit between stops after a seek). */
-  get stop(): number { return this.stopAtOrBefore(this._index); }
-  get atStart(): boolean { return this._index === 0; }
-  get atEnd(): boolean { return this._index === this.length - 1; }
-  get loop(): boolean { return this._loop; }
+  get stop(): number {
+    return this.stopAtOrBefore(this._index);
+  }
+  get atStart(): boolean {
+    return this._index === 0;
+  }
+  get atEnd(): boolean {
+    return this._index === this.length - 1;
+  }
+  get loop(): boolean {
+    return this._loop;
+  }
   /** The iteration of the current position, or null for a timeline without iterations. */
-  get iteration(): number | null { return this.timeline.iterationOf ? this.timeline.iterationOf(this._index) : null; }
+  get iteration(): number | null {
+    return this.timeline.iterationOf ? this.timeline.iterationOf(this._index) : null;
+  }
   /** The number of iterations, or null for a timeline without iterations. */
-  get iterations(): number | null { return this.timeline.iterationOf ? this.timeline.iterations ?? null : null; }
+  get iterations(): number | null {
+    return this.timeline.iterationOf ? (this.timeline.iterations ?? null) : null;
+  }
 
   /** Where the cursor is, for the bar: "iteration 2 of 9", or "12 of 65" for a timeline without iterations. */
   positionText(): string {
-    const it = this.iteration, of = this.iterations;
+    const it = this.iteration,
+      of = this.iterations;
     if (it === null || of === null) return `${this._index} of ${this.length - 1}`;
     return it === 0 ? `start (${of} iteration${of === 1 ? '' : 's'})` : `iteration ${it} of ${of}`;
   }
@@ -191,14 +223,21 @@ export class PlaybackCursor<E = number> {
     return this.go(best);
   }
 
-  first(): boolean { return this.go(0); }
-  last(): boolean { return this.go(this.length - 1); }
+  first(): boolean {
+    return this.go(0);
+  }
+  last(): boolean {
+    return this.go(this.length - 1);
+  }
 
   setGranularity(granularity: Granularity): void {
     checkGranularity(granularity);
     if (granularity === this._granularity) return;
     this._granularity = granularity;
-    if (this._playing) { this.restartClock(); this.schedule(); }
+    if (this._playing) {
+      this.restartClock();
+      this.schedule();
+    }
     this.emit('granularity', { granularity });
   }
 
@@ -208,7 +247,10 @@ export class PlaybackCursor<E = number> {
 
   setSpeed(speed: number): void {
     this._speed = checkSpeed(speed);
-    if (this._playing) { this.restartClock(); this.schedule(); }
+    if (this._playing) {
+      this.restartClock();
+      this.schedule();
+    }
     this.emit('speed', { speed: this._speed });
   }
 
@@ -229,12 +271,16 @@ export class PlaybackCursor<E = number> {
   pause(): void {
     if (!this._playing) return;
     this._playing = false;
-    if (this.timer !== null) { this.clock.clearTimeout(this.timer); this.timer = null; }
+    if (this.timer !== null) {
+      this.clock.clearTimeout(this.timer);
+      this.timer = null;
+    }
     this.emit('pause', { index: this._index });
   }
 
   toggle(): void {
-    if (this._playing) this.pause(); else this.play();
+    if (this._playing) this.pause();
+    else this.play();
   }
 
   /** Stops playing and drops every listener. */
@@ -261,7 +307,10 @@ export class PlaybackCursor<E = number> {
   /** A move asked for by the user: while playing, playback carries on from there. */
   private go(index: number): boolean {
     const moved = this.moveTo(index);
-    if (moved && this._playing) { this.restartClock(); this.schedule(); }
+    if (moved && this._playing) {
+      this.restartClock();
+      this.schedule();
+    }
     return moved;
   }
 
@@ -276,10 +325,12 @@ export class PlaybackCursor<E = number> {
   /** The largest k with stops[k] ≤ index (binary search; stops[0] = 0 always). */
   private stopAtOrBefore(index: number): number {
     const stops = this.stops;
-    let lo = 0, hi = stops.length - 1;
+    let lo = 0,
+      hi = stops.length - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (stops[mid] <= index) lo = mid; else hi = mid - 1;
+      if (stops[mid] <= index) lo = mid;
+      else hi = mid - 1;
     }
     return lo;
   }
@@ -344,7 +395,8 @@ export class TracePlayer extends PlaybackCursor<TraceEvent> {
 }
 
 function checkGranularity(g: string): asserts g is Granularity {
-  if (g !== 'event' && g !== 'iteration') throw new PlayerError(`granularity must be 'event' or 'iteration', got "${g}"`);
+  if (g !== 'event' && g !== 'iteration')
+    throw new PlayerError(`granularity must be 'event' or 'iteration', got "${g}"`);
 }
 
 function checkSpeed(speed: number): number {

@@ -36,7 +36,9 @@ function withEnds(stops: ArrayLike<number>, length: number): Int32Array {
 export function traceTimeline(trace: Pick<Trace, 'events' | 'iterations'>): Timeline<Trace['events'][number]> {
   const { events } = trace;
   const ends: number[] = [];
-  events.forEach((e, i) => { if (e.endsIteration) ends.push(i); });
+  events.forEach((e, i) => {
+    if (e.endsIteration) ends.push(i);
+  });
   return {
     length: events.length,
     at: (i) => events[i],
@@ -58,13 +60,15 @@ export function frameTimeline(frameCount: number): Timeline<number> {
  * per granularity. Ends are always stops.
  */
 export function stopsTimeline<E>(
-  events: readonly E[], stops: ArrayLike<number> | Readonly<Record<Granularity, ArrayLike<number>>>,
+  events: readonly E[],
+  stops: ArrayLike<number> | Readonly<Record<Granularity, ArrayLike<number>>>,
 ): Timeline<E> {
   const n = events.length;
   if ('length' in stops) {
     const both = withEnds(stops, n);
     return { length: n, at: (i) => events[i], stops: { event: both, iteration: both } };
   }
-  const event = withEnds(stops.event, n), iteration = withEnds(stops.iteration, n);
+  const event = withEnds(stops.event, n),
+    iteration = withEnds(stops.iteration, n);
   return { length: n, at: (i) => events[i], stops: { event, iteration } };
 }

@@ -206,19 +206,28 @@ export type TwoJointPhaseEvent = TwoJointBendEvent | TwoJointAlignEvent | TwoJoi
 
 /** One record type per kind of event, told apart by `type` (and a two-joint phase by `phase`). */
 export type TraceEvent =
-  | StartEvent | EndEvent | CcdJointEvent | LineSearchEvent | GdIterationEvent | GnIterationEvent | LmTrialEvent
+  | StartEvent
+  | EndEvent
+  | CcdJointEvent
+  | LineSearchEvent
+  | GdIterationEvent
+  | GnIterationEvent
+  | LmTrialEvent
   | TwoJointPhaseEvent;
 
 export type TraceEventType =
-  | 'start' | 'end' | 'ccd-joint' | 'line-search' | 'gd-iteration' | 'gn-iteration' | 'lm-trial' | 'two-joint-phase';
+  'start' | 'end' | 'ccd-joint' | 'line-search' | 'gd-iteration' | 'gn-iteration' | 'lm-trial' | 'two-joint-phase';
 
 /** The event record of one `type`. */
 export type TraceEventOf<K extends TraceEventType> = Extract<TraceEvent, { readonly type: K }>;
 
 /** What a solver supplies for an event of type K: everything but the fields every snapshot copies from the state. */
-export type EventFields<K extends TraceEventType> = TraceEventOf<K> extends infer E
-  ? E extends TraceEvent ? Omit<E, 'type' | 'iteration' | 'theta' | 'effectors' | 'error'> : never
-  : never;
+export type EventFields<K extends TraceEventType> =
+  TraceEventOf<K> extends infer E
+    ? E extends TraceEvent
+      ? Omit<E, 'type' | 'iteration' | 'theta' | 'effectors' | 'error'>
+      : never
+    : never;
 
 export interface Trace {
   readonly version: 1;

@@ -15,7 +15,13 @@ import type { BasinMap } from '../analysis/basin';
 import type { BatchResult, BatchSpec } from '../analysis/batch';
 import type { GridSpec } from '../analysis/grid';
 import type { Landscape, LandscapeSpec } from '../analysis/landscape';
-import type { AnalysisRequest, AnalysisResponse, ContestantSpec, JobRequest, ResultTypes } from '../analysis/worker-protocol';
+import type {
+  AnalysisRequest,
+  AnalysisResponse,
+  ContestantSpec,
+  JobRequest,
+  ResultTypes,
+} from '../analysis/worker-protocol';
 import type { Problem } from '../solvers/problem';
 
 /** What the client needs of a Worker; tests pass an in-process stand-in. */
@@ -45,7 +51,12 @@ export interface AnalysisClient {
   /** The landscape F(θ) over a grid; `grid.isoLevels` asks the worker to trace that many iso-lines too. */
   landscape(problem: Problem, grid: LandscapeSpec, options?: JobOptions): Promise<JobOutcome<Landscape>>;
   basin(problem: Problem, grid: GridSpec, solver: ContestantSpec, options?: JobOptions): Promise<JobOutcome<BasinMap>>;
-  batch(problem: Problem, solvers: readonly ContestantSpec[], batch: BatchSpec, options?: JobOptions): Promise<JobOutcome<BatchResult>>;
+  batch(
+    problem: Problem,
+    solvers: readonly ContestantSpec[],
+    batch: BatchSpec,
+    options?: JobOptions,
+  ): Promise<JobOutcome<BatchResult>>;
   dispose(): void;
 }
 
@@ -57,7 +68,10 @@ interface Pending {
 }
 
 export function defaultAnalysisWorker(): WorkerLike {
-  return new Worker(new URL('../workers/analysis.worker.ts', import.meta.url), { type: 'module', name: 'kinelab-analysis' }) as unknown as WorkerLike;
+  return new Worker(new URL('../workers/analysis.worker.ts', import.meta.url), {
+    type: 'module',
+    name: 'kinelab-analysis',
+  }) as unknown as WorkerLike;
 }
 
 export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysisWorker): AnalysisClient {
@@ -75,10 +89,18 @@ export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysis
   const onMessage = (e: MessageEvent<AnalysisResponse>) => {
     const m = e.data;
     switch (m.type) {
-      case 'progress': pending.get(m.id)?.onProgress?.(m.done, m.total); break;
-      case 'result': settle(m.id)?.resolve({ result: m.result, ms: m.ms }); break;
-      case 'error': settle(m.id)?.reject(new Error(`analysis worker: ${m.message}`)); break;
-      case 'cancelled': settle(m.id)?.reject(new AnalysisCancelled('analysis cancelled')); break;
+      case 'progress':
+        pending.get(m.id)?.onProgress?.(m.done, m.total);
+        break;
+      case 'result':
+        settle(m.id)?.resolve({ result: m.result, ms: m.ms });
+        break;
+      case 'error':
+        settle(m.id)?.reject(new Error(`analysis worker: ${m.message}`));
+        break;
+      case 'cancelled':
+        settle(m.id)?.reject(new AnalysisCancelled('analysis cancelled'));
+        break;
     }
   };
 
@@ -88,13 +110,17 @@ export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysis
     w.addEventListener('message', onMessage);
     // A worker that fails to load or throws outside a job fails everything pending, with its message.
     w.addEventListener('error', (e: ErrorEvent) => {
-      for (const id of [...pending.keys()]) settle(id)?.reject(new Error(`analysis worker failed: ${e.message || 'could not start'}`));
+      for (const id of [...pending.keys()])
+        settle(id)?.reject(new Error(`analysis worker failed: ${e.message || 'could not start'}`));
     });
     worker = w;
     return w;
   };
 
-  function run<K extends JobRequest['type']>(request: Omit<Extract<JobRequest, { type: K }>, 'id'>, options: JobOptions = {}): Promise<JobOutcome<ResultTypes[K]>> {
+  function run<K extends JobRequest['type']>(
+    request: Omit<Extract<JobRequest, { type: K }>, 'id'>,
+    options: JobOptions = {},
+  ): Promise<JobOutcome<ResultTypes[K]>> {
     const { signal, onProgress } = options;
     if (signal?.aborted) return Promise.reject(new AnalysisCancelled('analysis cancelled'));
     const w = ensure();
@@ -103,7 +129,9 @@ export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysis
       const onAbort = () => w.postMessage({ type: 'cancel', id });
       signal?.addEventListener('abort', onAbort, { once: true });
       pending.set(id, {
-        resolve: resolve as (v: JobOutcome<unknown>) => void, reject, onProgress,
+        resolve: resolve as (v: JobOutcome<unknown>) => void,
+        reject,
+        onProgress,
         cleanup: () => signal?.removeEventListener('abort', onAbort),
       });
       w.postMessage({ ...request, id } as unknown as AnalysisRequest);

@@ -22,8 +22,10 @@ function numbers(q: URLSearchParams, key: string, count?: number): number[] | nu
   if (raw === null || raw === '') return null;
   const parts = raw.split(',');
   const vals = parts.map((s) => Number(s));
-  if (parts.some((s) => s.trim() === '') || !vals.every(Number.isFinite)) throw new Error(`link: ${key}=${raw} must be numbers separated by commas`);
-  if (count !== undefined && vals.length !== count) throw new Error(`link: ${key}=${raw} needs ${count} numbers, got ${vals.length}`);
+  if (parts.some((s) => s.trim() === '') || !vals.every(Number.isFinite))
+    throw new Error(`link: ${key}=${raw} must be numbers separated by commas`);
+  if (count !== undefined && vals.length !== count)
+    throw new Error(`link: ${key}=${raw} needs ${count} numbers, got ${vals.length}`);
   return vals;
 }
 
@@ -32,8 +34,14 @@ export function readAnalysisState(q: URLSearchParams, defaultChain = DEFAULT_CHA
   const t = numbers(q, 'target', 3) ?? [...preset.target];
   const target: [number, number, number] = [t[0], t[1], t[2]];
   const theta0Deg = numbers(q, 'theta0', preset.skeleton.dofCount) ?? [...preset.theta0Deg];
-  const theta0 = Float64Array.from(theta0Deg, (d, k) => (preset.skeleton.dofs[k].kind === 'rotation' ? toRadians(d) : d));
-  const problem = createProblem({ skeleton: preset.skeleton, effectors: [{ joint: preset.effector, target }], base: preset.base });
+  const theta0 = Float64Array.from(theta0Deg, (d, k) =>
+    preset.skeleton.dofs[k].kind === 'rotation' ? toRadians(d) : d,
+  );
+  const problem = createProblem({
+    skeleton: preset.skeleton,
+    effectors: [{ joint: preset.effector, target }],
+    base: preset.base,
+  });
   return { preset, problem, target, theta0, theta0Deg };
 }
 

@@ -6,7 +6,7 @@
 
 /** "file:line:col" of the first stack frame that is ours, or '' if the stack says nothing. */
 export function errorLocation(err: unknown): string {
-  const stack = err instanceof Error ? err.stack ?? '' : '';
+  const stack = err instanceof Error ? (err.stack ?? '') : '';
   for (const line of stack.split('\n').slice(1)) {
     const m = /\(?((?:https?|file):\/\/[^\s)]+):(\d+):(\d+)\)?\s*$/.exec(line.trim());
     if (m) {

@@ -25,7 +25,10 @@ export class FkPanel {
   private readonly rows: HTMLTableRowElement[] = [];
   private readonly cells: { p: HTMLTableCellElement; q: HTMLTableCellElement }[] = [];
 
-  constructor(private readonly skeleton: Skeleton, events: FkPanelEvents) {
+  constructor(
+    private readonly skeleton: Skeleton,
+    events: FkPanelEvents,
+  ) {
     const sliders = document.createElement('div');
     sliders.className = 'fk-sliders';
     for (const d of skeleton.dofs) {
@@ -99,8 +102,10 @@ export class FkPanel {
       const c = this.cells[i];
       c.p.textContent = `${textNumber(fk.p[3 * i], 3)}, ${textNumber(fk.p[3 * i + 1], 3)}, ${textNumber(fk.p[3 * i + 2], 3)}`;
       const angle = quatToAxisAngle(_axis, fk.Q.subarray(4 * i, 4 * i + 4));
-      c.q.textContent = angle < 1e-9 ? 'identity'
-        : `(${textNumber(_axis[0], 2)}, ${textNumber(_axis[1], 2)}, ${textNumber(_axis[2], 2)}), ${textNumber((angle * 180) / Math.PI, 3)}°`;
+      c.q.textContent =
+        angle < 1e-9
+          ? 'identity'
+          : `(${textNumber(_axis[0], 2)}, ${textNumber(_axis[1], 2)}, ${textNumber(_axis[2], 2)}), ${textNumber((angle * 180) / Math.PI, 3)}°`;
       this.rows[i].classList.toggle('active', i === active);
     }
   }

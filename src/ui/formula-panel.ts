@@ -28,30 +28,48 @@ export class FormulaPanel {
   constructor() {
     this.element.className = 'formula';
     this.element.setAttribute('aria-live', 'off');
-    afterFirstPaint(() => void loadKatex().then((k) => {
-      this.katex = k;
-      if (this.pending) this.show(this.pending);
-    }, (err) => {
-      this.element.textContent = `The formula renderer could not load: ${(err as Error).message}`;
-    }));
+    afterFirstPaint(
+      () =>
+        void loadKatex().then(
+          (k) => {
+            this.katex = k;
+            if (this.pending) this.show(this.pending);
+          },
+          (err) => {
+            this.element.textContent = `The formula renderer could not load: ${(err as Error).message}`;
+          },
+        ),
+    );
   }
 
   show(rows: readonly FormulaRow[]): void {
-    if (!this.katex) { this.pending = rows; return; }
+    if (!this.katex) {
+      this.pending = rows;
+      return;
+    }
     this.pending = null;
     const el = this.element;
     while (el.children.length > rows.length) el.lastElementChild!.remove();
     rows.forEach((row, i) => {
       const src = row.tex !== undefined ? `tex:${row.tex}` : `text${row.hint ? '-hint' : ''}:${row.text ?? ''}`;
       let div = el.children[i] as HTMLElement | undefined;
-      if (!div) { div = document.createElement('div'); el.appendChild(div); }
+      if (!div) {
+        div = document.createElement('div');
+        el.appendChild(div);
+      }
       div.className = row.tex !== undefined ? 'row' : row.hint ? 'row hint' : 'row event-title';
-      if (row.key) div.dataset.key = row.key; else delete div.dataset.key;
+      if (row.key) div.dataset.key = row.key;
+      else delete div.dataset.key;
       if (this.rendered[i] === src) return;
       this.rendered[i] = src;
       if (row.tex !== undefined) {
         div.dataset.tex = row.tex;
-        this.katex!.render(row.tex, div, { displayMode: true, throwOnError: false, strict: 'ignore', output: 'htmlAndMathml' });
+        this.katex!.render(row.tex, div, {
+          displayMode: true,
+          throwOnError: false,
+          strict: 'ignore',
+          output: 'htmlAndMathml',
+        });
       } else {
         delete div.dataset.tex;
         div.textContent = row.text ?? '';

@@ -12,7 +12,6 @@
 import type { Skeleton } from '../kinematics/skeleton';
 import { ViewWatch, type ScreenSize, type WatchedCamera } from './view-watch';
 
-
 /** What the labels need of the scene (a ChainScene fits). */
 export interface LabelScene {
   readonly viewport: { readonly camera: WatchedCamera; readonly canvas: Element };
@@ -30,7 +29,12 @@ export class JointLabels {
   /** The labelled joints' positions at the last place, 3 per label (NaN before the first). */
   private readonly placedAt: Float64Array;
 
-  constructor(host: HTMLElement, skeleton: Skeleton, effector: number, private readonly scene: LabelScene) {
+  constructor(
+    host: HTMLElement,
+    skeleton: Skeleton,
+    effector: number,
+    private readonly scene: LabelScene,
+  ) {
     this.element.className = 'joint-labels';
     this.element.setAttribute('aria-hidden', 'true');
     const crowded = skeleton.jointCount > CROWDED;
@@ -46,8 +50,12 @@ export class JointLabels {
     host.appendChild(this.element);
   }
 
-  set visible(v: boolean) { this.element.hidden = !v; }
-  get visible(): boolean { return !this.element.hidden; }
+  set visible(v: boolean) {
+    this.element.hidden = !v;
+  }
+  get visible(): boolean {
+    return !this.element.hidden;
+  }
 
   /**
    * Moves each label beside its joint at world positions p (3 per joint). Returns at
@@ -67,7 +75,10 @@ export class JointLabels {
     for (const l of this.labels) {
       const s = this.scene.toScreenIn(r, p[3 * l.joint], p[3 * l.joint + 1], p[3 * l.joint + 2]);
       const at = `translate(${Math.round(s.x + 10)}px, ${Math.round(s.y - 24)}px)`;
-      if (at !== l.at) { l.el.style.transform = at; l.at = at; }
+      if (at !== l.at) {
+        l.el.style.transform = at;
+        l.at = at;
+      }
     }
   }
 
@@ -79,14 +90,21 @@ export class JointLabels {
       const j = this.labels[i].joint;
       for (let k = 0; k < 3; k++) {
         const v = p[3 * j + k];
-        if (q[3 * i + k] !== v) { q[3 * i + k] = v; moved = true; }
+        if (q[3 * i + k] !== v) {
+          q[3 * i + k] = v;
+          moved = true;
+        }
       }
     }
     return moved;
   }
 
   /** The names shown, in joint order (for tests). */
-  get names(): string[] { return this.element.hidden ? [] : this.labels.map((l) => l.el.textContent ?? ''); }
+  get names(): string[] {
+    return this.element.hidden ? [] : this.labels.map((l) => l.el.textContent ?? '');
+  }
 
-  dispose(): void { this.element.remove(); }
+  dispose(): void {
+    this.element.remove();
+  }
 }

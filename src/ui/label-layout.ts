@@ -28,7 +28,9 @@ export function layoutLabels(boxes: readonly LabelBox[]): { x: number; y: number
       { x: b.x - GAP - b.w, y: b.y - b.h - GAP / 2 },
       { x: b.x - GAP - b.w, y: b.y + GAP / 2 },
     ];
-    const free = spots.find((s) => !placed.some((p) => s.x < p.x + p.w && p.x < s.x + b.w && s.y < p.y + p.h && p.y < s.y + b.h));
+    const free = spots.find(
+      (s) => !placed.some((p) => s.x < p.x + p.w && p.x < s.x + b.w && s.y < p.y + p.h && p.y < s.y + b.h),
+    );
     const at = free ?? spots[0];
     placed.push({ x: at.x, y: at.y, w: b.w, h: b.h });
     return at;

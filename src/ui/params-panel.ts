@@ -31,7 +31,13 @@ export const OPTION_META: Record<string, OptionMeta> = {
   lineSearch: { label: 'line search', choices: { armijo: 'Armijo backtracking', none: 'none (fixed α)' } },
   armijoC: { label: 'Armijo c', min: 1e-6, max: 0.5, when: { option: 'lineSearch', is: ['armijo'] } },
   backtrack: { label: 'backtrack factor', min: 0.05, max: 0.95, when: { option: 'lineSearch', is: ['armijo'] } },
-  maxEvaluations: { label: 'max evaluations', min: 1, max: 100, step: 1, when: { option: 'lineSearch', is: ['armijo'] } },
+  maxEvaluations: {
+    label: 'max evaluations',
+    min: 1,
+    max: 100,
+    step: 1,
+    when: { option: 'lineSearch', is: ['armijo'] },
+  },
   divergeAfter: { label: 'diverged after rises', min: 1, max: 100, step: 1 },
   rcond: { label: 'SVD rcond', min: 0, max: 1e-2 },
   maxStep: { label: 'max step ‖Δθ‖', min: 0 },
@@ -40,7 +46,11 @@ export const OPTION_META: Record<string, OptionMeta> = {
   lambda0: { label: 'λ₀ (number or auto)' },
   tau: { label: 'τ (λ₀ auto = τ max diag JᵀJ)', min: 1e-9, max: 1, when: { option: 'lambda0', is: ['auto'] } },
   scaling: { label: 'scaling D', choices: { identity: 'D = I (Levenberg)', marquardt: 'Marquardt: D² = diag(JᵀJ)' } },
-  update: { label: 'λ update', choices: { nielsen: 'Nielsen', classic: 'classic ×2 / ÷3' }, when: { option: 'form', is: ['damped'] } },
+  update: {
+    label: 'λ update',
+    choices: { nielsen: 'Nielsen', classic: 'classic ×2 / ÷3' },
+    when: { option: 'form', is: ['damped'] },
+  },
   lambdaUp: { label: 'λ up factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
   lambdaDown: { label: 'λ down factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
   mu0: { label: 'μ₀ (number or auto)', when: { option: 'form', is: ['trust-region'] } },
@@ -48,8 +58,18 @@ export const OPTION_META: Record<string, OptionMeta> = {
   muGrow: { label: 'μ grow', min: 1, max: 10, when: { option: 'form', is: ['trust-region'] } },
   maxTrials: { label: 'max trials per iteration', min: 1, max: 200, step: 1 },
   secularTolerance: { label: 'secular tolerance', min: 0.001, max: 1, when: { option: 'form', is: ['trust-region'] } },
-  maxSecularIterations: { label: 'max secular iterations', min: 1, max: 100, step: 1, when: { option: 'form', is: ['trust-region'] } },
-  fdMode: { label: 'FD scheme', choices: { forward: 'forward', central: 'central' }, when: { option: 'jacobian', is: ['fd'] } },
+  maxSecularIterations: {
+    label: 'max secular iterations',
+    min: 1,
+    max: 100,
+    step: 1,
+    when: { option: 'form', is: ['trust-region'] },
+  },
+  fdMode: {
+    label: 'FD scheme',
+    choices: { forward: 'forward', central: 'central' },
+    when: { option: 'jacobian', is: ['fd'] },
+  },
   gradientTolerance: { label: 'gradient tolerance', min: 0, max: 1 },
   stepTolerance: { label: 'step tolerance', min: 0, max: 1 },
   minImprovement: { label: 'min improvement', min: 0, max: 1 },
@@ -62,9 +82,15 @@ export const OPTION_META: Record<string, OptionMeta> = {
   rhoAccept: { label: 'ρ accept above', min: 0, max: 1 },
   form: { label: 'form', choices: { damped: 'damped (λ adapts from ρ)', 'trust-region': 'trust region ‖DΔθ‖ ≤ μ' } },
   order: { label: 'CCD order', choices: { 'leaf-to-root': 'leaf → root', 'root-to-leaf': 'root → leaf' } },
-  jacobian: { label: 'Jacobian', choices: { geometric: 'geometric a × r', fd: 'finite differences', ad: 'autodiff (dual numbers)' } },
+  jacobian: {
+    label: 'Jacobian',
+    choices: { geometric: 'geometric a × r', fd: 'finite differences', ad: 'autodiff (dual numbers)' },
+  },
   fdStep: { label: 'FD step h', min: 1e-12, max: 1e-1, when: { option: 'jacobian', is: ['fd'] } },
-  pseudoinverse: { label: 'pseudoinverse', choices: { auto: 'auto', left: 'left (JᵀJ)⁻¹Jᵀ', right: 'right Jᵀ(JJᵀ)⁻¹', svd: 'SVD' } },
+  pseudoinverse: {
+    label: 'pseudoinverse',
+    choices: { auto: 'auto', left: 'left (JᵀJ)⁻¹Jᵀ', right: 'right Jᵀ(JJᵀ)⁻¹', svd: 'SVD' },
+  },
 };
 
 export interface ParamsPanelSpec {
@@ -98,12 +124,25 @@ export class ParamsPanel {
   private solverFolder: GUI;
   private readonly controllers = new Map<string, Controller>();
 
-  constructor(container: HTMLElement, private spec: ParamsPanelSpec, private readonly events: ParamsPanelEvents) {
+  constructor(
+    container: HTMLElement,
+    private spec: ParamsPanelSpec,
+    private readonly events: ParamsPanelEvents,
+  ) {
     this.gui = new GUI({ container, title: 'Parameters', injectStyles: false });
     const top = { chain: spec.chain, solver: spec.solver, limits: spec.limits };
-    this.gui.add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id]))).name('chain').onChange((v: string) => events.onChain(v));
-    this.gui.add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind]))).name('solver').onChange((v: SolverKind) => events.onSolver(v));
-    this.gui.add(top, 'limits').name('joint limits').onChange((v: boolean) => events.onLimits(v));
+    this.gui
+      .add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id])))
+      .name('chain')
+      .onChange((v: string) => events.onChain(v));
+    this.gui
+      .add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind])))
+      .name('solver')
+      .onChange((v: SolverKind) => events.onSolver(v));
+    this.gui
+      .add(top, 'limits')
+      .name('joint limits')
+      .onChange((v: boolean) => events.onLimits(v));
     // Folded at first so the formulas stay in sight; the title opens them.
     this.solverFolder = this.gui.addFolder('Solver options').close();
     this.buildSolverFolder();
@@ -111,14 +150,23 @@ export class ParamsPanel {
     const show = this.gui.addFolder('Show').close();
     const flags = Object.fromEntries(PLAYGROUND_OVERLAYS.map((k) => [k, spec.overlays.includes(k)]));
     for (const k of PLAYGROUND_OVERLAYS) {
-      show.add(flags, k).name(OVERLAY_LABELS[k]).onChange((v: boolean) => events.onOverlay(k, v));
+      show
+        .add(flags, k)
+        .name(OVERLAY_LABELS[k])
+        .onChange((v: boolean) => events.onOverlay(k, v));
     }
     if (spec.thetaSpace !== undefined) {
       const ts = { on: spec.thetaSpace };
-      show.add(ts, 'on').name('θ-space panel').onChange((v: boolean) => events.onThetaSpace?.(v));
+      show
+        .add(ts, 'on')
+        .name('θ-space panel')
+        .onChange((v: boolean) => events.onThetaSpace?.(v));
     }
     const keys = { step: spec.keyStep };
-    show.add(keys, 'step', { '1 cm': 0.01, '5 cm': 0.05, '10 cm': 0.1, '25 cm': 0.25 }).name('arrow-key step').onChange((v: number) => events.onKeyStep(Number(v)));
+    show
+      .add(keys, 'step', { '1 cm': 0.01, '5 cm': 0.05, '10 cm': 0.1, '25 cm': 0.25 })
+      .name('arrow-key step')
+      .onChange((v: number) => events.onKeyStep(Number(v)));
     const actions = { useAsStart: () => events.onUseAsStart(), resetCamera: () => events.onResetCamera() };
     this.gui.add(actions, 'useAsStart').name('use this pose as start θ₀');
     this.gui.add(actions, 'resetCamera').name('reset camera');

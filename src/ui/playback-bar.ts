@@ -51,7 +51,8 @@ const ICONS: Record<string, string> = {
   forward: '<path d="M6 4v16l12-8z"/>',
   end: '<path d="M4 4v16l11.5-8zM16.5 4H19v16h-2.5z"/>',
 };
-const icon = (name: string) => `<svg viewBox="0 0 24 24" width="1.1em" height="1.1em" fill="currentColor" aria-hidden="true">${ICONS[name]}</svg>`;
+const icon = (name: string) =>
+  `<svg viewBox="0 0 24 24" width="1.1em" height="1.1em" fill="currentColor" aria-hidden="true">${ICONS[name]}</svg>`;
 
 function button(label: string, title: string, key: string): HTMLButtonElement {
   const b = document.createElement('button');
@@ -73,7 +74,8 @@ export class PlaybackBar {
   private readonly onKey: (e: KeyboardEvent) => void;
 
   constructor(
-    private readonly model: PlaybackModel, private readonly keyTarget: HTMLElement | Document = document,
+    private readonly model: PlaybackModel,
+    private readonly keyTarget: HTMLElement | Document = document,
     options: PlaybackBarOptions = {},
   ) {
     const el = this.element;
@@ -144,7 +146,10 @@ export class PlaybackBar {
 
   private step(d: number): void {
     const m = this.model;
-    if (!m.step) { this.go(m.position() + d); return; }
+    if (!m.step) {
+      this.go(m.position() + d);
+      return;
+    }
     m.setPlaying(false);
     m.step(d);
     this.refresh();
@@ -168,7 +173,10 @@ export class PlaybackBar {
     this.playBtn.innerHTML = icon(m.playing() ? 'pause' : 'play');
     this.playBtn.setAttribute('aria-pressed', String(m.playing()));
     const want = m.hasFinerEvents() ? ['iteration', m.eventName()] : ['iteration'];
-    if (this.granSel.options.length !== want.length || this.granSel.options[want.length - 1].text !== want[want.length - 1]) {
+    if (
+      this.granSel.options.length !== want.length ||
+      this.granSel.options[want.length - 1].text !== want[want.length - 1]
+    ) {
       this.granSel.textContent = '';
       this.granSel.add(new Option('iteration', 'iteration'));
       if (m.hasFinerEvents()) this.granSel.add(new Option(m.eventName(), 'event'));

@@ -15,7 +15,10 @@ export function solveSeries(events: readonly TraceEvent[], xs: readonly number[]
   events.forEach((e, i) => {
     // The recorded start ends iteration 0; event 0 is named too, so that a trace
     // recorded without that flag still starts its curve at θ₀.
-    if (e.endsIteration || i === 0) { d.x.push(xs[i]); d.error.push(e.error); }
+    if (e.endsIteration || i === 0) {
+      d.x.push(xs[i]);
+      d.error.push(e.error);
+    }
     if (e.type === 'lm-trial') {
       d.trialX.push(xs[i]);
       d.lambda.push(e.lambda);

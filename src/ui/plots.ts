@@ -53,7 +53,10 @@ export interface MethodSeries {
   readonly dash?: boolean;
 }
 
-const isDecade = (v: number) => { const e = Math.log10(v); return Math.abs(e - Math.round(e)) < 1e-9; };
+const isDecade = (v: number) => {
+  const e = Math.log10(v);
+  return Math.abs(e - Math.round(e)) < 1e-9;
+};
 /** 2 × 10ᵏ or 5 × 10ᵏ: the in-between ticks of a log axis that spans less than two decades. */
 const isHalfStep = (v: number) => {
   if (!(v > 0)) return false;
@@ -130,7 +133,10 @@ export class TracePlots {
   private U: UPlot | null = null;
   private readonly trialTitle: HTMLElement;
 
-  constructor(host: HTMLElement, private readonly onSeek: (x: number) => void) {
+  constructor(
+    host: HTMLElement,
+    private readonly onSeek: (x: number) => void,
+  ) {
     const box = (title: string, el: HTMLElement, key: string) => {
       const wrap = document.createElement('div');
       wrap.className = 'plot';
@@ -145,7 +151,13 @@ export class TracePlots {
     this.trialTitle = box(LM_TITLE, this.trialHost, 'trials').querySelector('h3')!;
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(host);
-    afterFirstPaint(() => void loadUplot().then((U) => { this.U = U; if (this.data) this.setData(this.data); }));
+    afterFirstPaint(
+      () =>
+        void loadUplot().then((U) => {
+          this.U = U;
+          if (this.data) this.setData(this.data);
+        }),
+    );
   }
 
   private size(el: HTMLElement): { width: number; height: number } {
@@ -194,24 +206,53 @@ export class TracePlots {
     this.trialHost.textContent = '';
     const font = `${Math.round(parseFloat(getComputedStyle(document.documentElement).fontSize) * 0.78)}px system-ui, sans-serif`;
     const axis = (extra: Partial<uPlotType.Axis> = {}, log = false): uPlotType.Axis => ({
-      font, stroke: palette.muted, ticks: { show: false },
-      grid: { stroke: '#e3e6ec', width: 1, ...(log ? { filter: decadeFilter } : {}) }, ...extra,
+      font,
+      stroke: palette.muted,
+      ticks: { show: false },
+      grid: { stroke: '#e3e6ec', width: 1, ...(log ? { filter: decadeFilter } : {}) },
+      ...extra,
     });
     const fmt = (_u: uPlotType, v: number | null) => (v === null ? '–' : textNumber(v, 3));
     // Both plots span the error plot's iterations, so the cursor lines stand at the same x.
-    const x0 = d.x.length ? d.x[0] : 0, x1 = d.x.length ? d.x[d.x.length - 1] : 1;
-    const xScale: uPlotType.Scale = { time: false, range: (_u, min, max) => [Math.min(min, x0), Math.max(max, x1, x0 + 1)] };
+    const x0 = d.x.length ? d.x[0] : 0,
+      x1 = d.x.length ? d.x[d.x.length - 1] : 1;
+    const xScale: uPlotType.Scale = {
+      time: false,
+      range: (_u, min, max) => [Math.min(min, x0), Math.max(max, x1, x0 + 1)],
+    };
     // The label sits right under the tick values (uPlot's default axis height leaves a gap).
-    const xAxis = () => axis({ label: 'iteration', labelFont: font, labelSize: 16, labelGap: 0, size: 26, incrs: WHOLE_INCRS, values: wholeValues });
-    this.errorPlot = new U({
-      ...this.size(this.errorHost),
-      legend: { show: false },
-      cursor: { drag: { x: false, y: false }, points: { show: false } },
-      scales: { x: xScale, y: { distr: 3 } },
-      axes: [xAxis(), axis({ size: 60, values: decades, filter: decadeFilter }, true)],
-      series: [{}, { label: '‖r‖', stroke: palette.residual, width: 2.5, points: { show: true, size: 6, fill: palette.residual }, value: fmt }],
-      hooks: { draw: [this.cursorHook()] },
-    }, [d.x, d.error.map(floorLog)], this.errorHost);
+    const xAxis = () =>
+      axis({
+        label: 'iteration',
+        labelFont: font,
+        labelSize: 16,
+        labelGap: 0,
+        size: 26,
+        incrs: WHOLE_INCRS,
+        values: wholeValues,
+      });
+    this.errorPlot = new U(
+      {
+        ...this.size(this.errorHost),
+        legend: { show: false },
+        cursor: { drag: { x: false, y: false }, points: { show: false } },
+        scales: { x: xScale, y: { distr: 3 } },
+        axes: [xAxis(), axis({ size: 60, values: decades, filter: decadeFilter }, true)],
+        series: [
+          {},
+          {
+            label: '‖r‖',
+            stroke: palette.residual,
+            width: 2.5,
+            points: { show: true, size: 6, fill: palette.residual },
+            value: fmt,
+          },
+        ],
+        hooks: { draw: [this.cursorHook()] },
+      },
+      [d.x, d.error.map(floorLog)],
+      this.errorHost,
+    );
     this.attachClick(this.errorPlot);
 
     if (d.trialX.length === 0 && d.method && d.method.x.length > 0) {
@@ -223,22 +264,53 @@ export class TracePlots {
       m.series.forEach((s, k) => {
         const key = `s${k}`;
         scales[key] = s.log ? { distr: 3 } : { auto: true };
-        axes.push(s.log
-          ? axis({ scale: key, side: k === 0 ? 3 : 1, size: 60, stroke: s.colour, values: decades, filter: decadeFilter, ...(k > 0 ? { grid: { show: false } } : {}) }, k === 0)
-          : axis({ scale: key, side: k === 0 ? 3 : 1, size: 50, stroke: s.colour, ...(k > 0 ? { grid: { show: false } } : {}) }));
+        axes.push(
+          s.log
+            ? axis(
+                {
+                  scale: key,
+                  side: k === 0 ? 3 : 1,
+                  size: 60,
+                  stroke: s.colour,
+                  values: decades,
+                  filter: decadeFilter,
+                  ...(k > 0 ? { grid: { show: false } } : {}),
+                },
+                k === 0,
+              )
+            : axis({
+                scale: key,
+                side: k === 0 ? 3 : 1,
+                size: 50,
+                stroke: s.colour,
+                ...(k > 0 ? { grid: { show: false } } : {}),
+              }),
+        );
       });
-      this.trialPlot = new U({
-        ...this.size(this.trialHost),
-        legend: { show: false },
-        cursor: { drag: { x: false, y: false }, points: { show: false } },
-        scales,
-        axes,
-        series: [{}, ...m.series.map((s, k) => ({
-          label: s.label, scale: `s${k}`, stroke: s.colour, width: s.dash ? 2 : 2.5, ...(s.dash ? { dash: [6, 4] } : {}),
-          points: { show: true, size: 6, fill: s.colour }, value: fmt,
-        }))],
-        hooks: { draw: [this.cursorHook()] },
-      }, [m.x, ...m.series.map((s) => (s.log ? s.values.map((v) => (v === null ? null : floorLog(v))) : s.values))], this.trialHost);
+      this.trialPlot = new U(
+        {
+          ...this.size(this.trialHost),
+          legend: { show: false },
+          cursor: { drag: { x: false, y: false }, points: { show: false } },
+          scales,
+          axes,
+          series: [
+            {},
+            ...m.series.map((s, k) => ({
+              label: s.label,
+              scale: `s${k}`,
+              stroke: s.colour,
+              width: s.dash ? 2 : 2.5,
+              ...(s.dash ? { dash: [6, 4] } : {}),
+              points: { show: true, size: 6, fill: s.colour },
+              value: fmt,
+            })),
+          ],
+          hooks: { draw: [this.cursorHook()] },
+        },
+        [m.x, ...m.series.map((s) => (s.log ? s.values.map((v) => (v === null ? null : floorLog(v))) : s.values))],
+        this.trialHost,
+      );
       this.attachClick(this.trialPlot);
     } else if (d.trialX.length === 0) {
       this.trialTitle.innerHTML = LM_TITLE;
@@ -250,24 +322,43 @@ export class TracePlots {
     } else {
       this.trialTitle.innerHTML = LM_TITLE;
       this.trialHost.parentElement!.dataset.plot = 'trials';
-      this.trialPlot = new U({
-        ...this.size(this.trialHost),
-        legend: { show: false },
-        cursor: { drag: { x: false, y: false }, points: { show: false } },
-        // ρ's scale always spans 0 … 1, where the accept and λ-update thresholds lie, whatever the outliers.
-        scales: { x: xScale, lambda: { distr: 3 }, rho: { auto: true, range: (_u, min, max) => rhoRange(min, max) } },
-        axes: [
-          xAxis(),
-          axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades, filter: decadeFilter }, true),
-          axis({ scale: 'rho', side: 1, size: 50, stroke: palette.rho, grid: { show: false } }),
-        ],
-        series: [
-          {},
-          { label: 'λ', scale: 'lambda', stroke: palette.lambda, width: 2.5, points: { show: true, size: 7, fill: palette.lambda }, value: fmt },
-          { label: 'ρ', scale: 'rho', stroke: palette.rho, width: 2, dash: [6, 4], points: { show: true, size: 7, fill: palette.rho }, value: fmt },
-        ],
-        hooks: { draw: [this.cursorHook()] },
-      }, [d.trialX, d.lambda.map((v) => (v === null ? null : floorLog(v))), d.rho], this.trialHost);
+      this.trialPlot = new U(
+        {
+          ...this.size(this.trialHost),
+          legend: { show: false },
+          cursor: { drag: { x: false, y: false }, points: { show: false } },
+          // ρ's scale always spans 0 … 1, where the accept and λ-update thresholds lie, whatever the outliers.
+          scales: { x: xScale, lambda: { distr: 3 }, rho: { auto: true, range: (_u, min, max) => rhoRange(min, max) } },
+          axes: [
+            xAxis(),
+            axis({ scale: 'lambda', size: 60, stroke: palette.lambda, values: decades, filter: decadeFilter }, true),
+            axis({ scale: 'rho', side: 1, size: 50, stroke: palette.rho, grid: { show: false } }),
+          ],
+          series: [
+            {},
+            {
+              label: 'λ',
+              scale: 'lambda',
+              stroke: palette.lambda,
+              width: 2.5,
+              points: { show: true, size: 7, fill: palette.lambda },
+              value: fmt,
+            },
+            {
+              label: 'ρ',
+              scale: 'rho',
+              stroke: palette.rho,
+              width: 2,
+              dash: [6, 4],
+              points: { show: true, size: 7, fill: palette.rho },
+              value: fmt,
+            },
+          ],
+          hooks: { draw: [this.cursorHook()] },
+        },
+        [d.trialX, d.lambda.map((v) => (v === null ? null : floorLog(v))), d.rho],
+        this.trialHost,
+      );
       this.attachClick(this.trialPlot);
     }
   }

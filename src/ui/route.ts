@@ -19,9 +19,16 @@ export function parseRoute(hash: string, search = ''): Route {
   const pathPart = q >= 0 ? h.slice(0, q) : h;
   const query = new URLSearchParams(search);
   if (q >= 0) for (const [k, v] of new URLSearchParams(h.slice(q + 1))) query.set(k, v);
-  const path = pathPart.split('/').filter((s) => s.length > 0).map((s) => {
-    try { return decodeURIComponent(s); } catch { return s; }
-  });
+  const path = pathPart
+    .split('/')
+    .filter((s) => s.length > 0)
+    .map((s) => {
+      try {
+        return decodeURIComponent(s);
+      } catch {
+        return s;
+      }
+    });
   return { path, query };
 }
 

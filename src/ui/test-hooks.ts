@@ -2,7 +2,9 @@
  * window.kinelab: what the views on screen offer the browser tests, the tours and the
  * embed host, one entry per view (window.kinelab.lesson, .playground, .race, …).
  */
-interface KinelabGlobal { kinelab?: Record<string, unknown> }
+interface KinelabGlobal {
+  kinelab?: Record<string, unknown>;
+}
 
 /** Puts `value` at window.kinelab[name]. */
 export function exposeView(name: string, value: unknown): void {

@@ -12,7 +12,10 @@ export interface WatchedCamera {
 }
 
 /** A canvas size in CSS pixels. */
-export interface ScreenSize { readonly width: number; readonly height: number }
+export interface ScreenSize {
+  readonly width: number;
+  readonly height: number;
+}
 
 /**
  * Remembers the camera's view matrix, its projection's scale and the canvas size it

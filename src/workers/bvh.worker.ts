@@ -12,14 +12,16 @@ import { makeClip } from '../bvh/clip';
 import { writeBvh } from '../bvh/write';
 import type { BvhWorkerRequest, BvhWorkerResponse } from '../motion/bvh-protocol';
 
-const post = (m: BvhWorkerResponse, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
+const post = (m: BvhWorkerResponse, transfer: Transferable[] = []) =>
+  (self as unknown as Worker).postMessage(m, transfer);
 
 /** Reads a byte stream to text, reporting progress at most every 1 % (or every 4 MB). */
 async function readStream(id: number, stream: ReadableStream<Uint8Array>, total: number): Promise<string> {
   const reader = stream.getReader();
   const decoder = new TextDecoder('utf-8');
   const parts: string[] = [];
-  let loaded = 0, reported = 0;
+  let loaded = 0,
+    reported = 0;
   for (;;) {
     const { done, value } = await reader.read();
     if (done) break;

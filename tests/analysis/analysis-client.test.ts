@@ -12,12 +12,24 @@ const problem = createProblem({ skeleton: planarArm([1, 0.7]), effectors: [{ joi
 function inProcessWorker(): WorkerLike & { terminated: boolean } {
   const listeners: ((e: MessageEvent<AnalysisResponse>) => void)[] = [];
   let alive = true;
-  const host = createAnalysisHost((m) => { if (alive) for (const l of listeners) l({ data: structuredClone(m) } as MessageEvent<AnalysisResponse>); }, () => { throw new Error('no solvers here'); });
+  const host = createAnalysisHost(
+    (m) => {
+      if (alive) for (const l of listeners) l({ data: structuredClone(m) } as MessageEvent<AnalysisResponse>);
+    },
+    () => {
+      throw new Error('no solvers here');
+    },
+  );
   return {
     terminated: false,
     postMessage: (m: AnalysisRequest) => host(structuredClone(m)),
-    addEventListener: ((type: string, l: (e: MessageEvent<AnalysisResponse>) => void) => { if (type === 'message') listeners.push(l); }) as WorkerLike['addEventListener'],
-    terminate() { alive = false; this.terminated = true; },
+    addEventListener: ((type: string, l: (e: MessageEvent<AnalysisResponse>) => void) => {
+      if (type === 'message') listeners.push(l);
+    }) as WorkerLike['addEventListener'],
+    terminate() {
+      alive = false;
+      this.terminated = true;
+    },
   };
 }
 
@@ -36,19 +48,25 @@ describe('createAnalysisClient', () => {
   it('rejects with AnalysisCancelled when the signal aborts, and serves the next job', async () => {
     const client = createAnalysisClient(inProcessWorker);
     const ctrl = new AbortController();
-    const slow = client.landscape(problem, { resolution: 2000 }, { signal: ctrl.signal, onProgress: () => ctrl.abort() });
+    const slow = client.landscape(
+      problem,
+      { resolution: 2000 },
+      { signal: ctrl.signal, onProgress: () => ctrl.abort() },
+    );
     await expect(slow).rejects.toBeInstanceOf(AnalysisCancelled);
     const next = await client.landscape(problem, { resolution: 10 });
     expect(next.result.values.length).toBe(100);
     client.dispose();
   });
 
-  it('rejects at once for an already aborted signal, and with the worker\'s message for bad input', async () => {
+  it("rejects at once for an already aborted signal, and with the worker's message for bad input", async () => {
     const client = createAnalysisClient(inProcessWorker);
     const ctrl = new AbortController();
     ctrl.abort();
     await expect(client.landscape(problem, {}, { signal: ctrl.signal })).rejects.toBeInstanceOf(AnalysisCancelled);
-    await expect(client.landscape(problem, { resolution: 1 })).rejects.toThrow(/analysis worker: grid.resolution: nx = 1/);
+    await expect(client.landscape(problem, { resolution: 1 })).rejects.toThrow(
+      /analysis worker: grid.resolution: nx = 1/,
+    );
     client.dispose();
   });
 

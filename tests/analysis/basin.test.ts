@@ -11,7 +11,8 @@ const problem = createProblem({ skeleton: planarArm([1, 0.8]), effectors: [{ joi
 
 describe('basinJob', () => {
   it('shows LM more robust than GN on the 2-link arm: more starts converge, and every start LM fails GN fails too', () => {
-    const lm = getSolver('lm'), gn = getSolver('gn');
+    const lm = getSolver('lm'),
+      gn = getSolver('gn');
     const spec = { resolution: 41 };
     const mapLm = runJob(basinJob(problem, lm.solver, spec, { maxIterations: 50 }, lm.reset));
     const mapGn = runJob(basinJob(problem, gn.solver, spec, { maxIterations: 50 }, gn.reset));
@@ -20,14 +21,20 @@ describe('basinJob', () => {
     // GN fails somewhere (near the stretched arm θ₂ = 0 its JᵀJ is singular); the map must show it.
     expect(mapGn.counts.converged).toBeLessThan(mapGn.nx * mapGn.ny);
     let lmOnlyFails = 0;
-    for (let k = 0; k < mapLm.status.length; k++) if (STATUS_CODES[mapLm.status[k]] !== 'converged' && STATUS_CODES[mapGn.status[k]] === 'converged') lmOnlyFails++;
+    for (let k = 0; k < mapLm.status.length; k++)
+      if (STATUS_CODES[mapLm.status[k]] !== 'converged' && STATUS_CODES[mapGn.status[k]] === 'converged') lmOnlyFails++;
     expect(lmOnlyFails).toBeLessThanOrEqual(mapGn.nx * mapGn.ny - mapGn.counts.converged);
   });
 
   it('records for each node exactly what a direct solve from that start gives', () => {
     const lm = getSolver('lm');
     const map = runJob(basinJob(problem, lm.solver, { resolution: 9 }, { maxIterations: 50 }, lm.reset));
-    for (const [i, j] of [[0, 0], [3, 5], [8, 8], [4, 4]]) {
+    for (const [i, j] of [
+      [0, 0],
+      [3, 5],
+      [8, 8],
+      [4, 4],
+    ]) {
       const r = solve(lm.solver, problem, [gridX(map, i), gridY(map, j)], { maxIterations: 50 });
       const k = j * map.nx + i;
       expect(map.iterations[k]).toBe(r.iterations);

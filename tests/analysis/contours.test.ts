@@ -20,7 +20,9 @@ describe('isoLevels', () => {
 
 describe('isoSegments', () => {
   it('traces a circle of the radial field r² at the level R², every point at radius R', () => {
-    const n = 81, c = 40, R = 25;
+    const n = 81,
+      c = 40,
+      R = 25;
     const values = new Float64Array(n * n);
     for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) values[j * n + i] = (i - c) ** 2 + (j - c) ** 2;
     const seg = isoSegments(values, n, n, R * R);
@@ -53,12 +55,18 @@ function commands(d: string): [string, number, number][] {
 describe('segmentsPathData', () => {
   it('writes each segment as M x y L x y, y flipped for an SVG viewBox of the grid, to two decimals', () => {
     // ny = 5: y' = 4 − y.
-    expect(commands(segmentsPathData([0, 0, 1, 2, 1.234, 0.5, 3.005, 3], 5))).toEqual([['M', 0, 4], ['L', 1, 2], ['M', 1.23, 3.5], ['L', 3.01, 1]]);
+    expect(commands(segmentsPathData([0, 0, 1, 2, 1.234, 0.5, 3.005, 3], 5))).toEqual([
+      ['M', 0, 4],
+      ['L', 1, 2],
+      ['M', 1.23, 3.5],
+      ['L', 3.01, 1],
+    ]);
     expect(segmentsPathData([], 5)).toBe('');
   });
 
   it('round-trips the circle of r² to within a hundredth of a cell', () => {
-    const n = 41, c = 20;
+    const n = 41,
+      c = 20;
     const values = new Float64Array(n * n);
     for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) values[j * n + i] = (i - c) ** 2 + (j - c) ** 2;
     const seg = isoSegments(values, n, n, 144);

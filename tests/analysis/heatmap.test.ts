@@ -12,7 +12,11 @@ describe('logHeatmap', () => {
   it('puts the minimum at entry 0 and the maximum at entry 255, on a log scale, grid row j at image row ny − 1 − j', () => {
     const land = runJob(landscapeJob(problem, { resolution: 31 }));
     const out = logHeatmap(new Uint8ClampedArray(4 * 31 * 31), land.values, 31, 31, land.min, land.max, ramp);
-    const index = (k: number) => { const i = k % 31, j = (k - i) / 31; return out[4 * ((30 - j) * 31 + i)]; };
+    const index = (k: number) => {
+      const i = k % 31,
+        j = (k - i) / 31;
+      return out[4 * ((30 - j) * 31 + i)];
+    };
     expect(index(land.values.indexOf(land.min))).toBe(0);
     expect(index(land.values.indexOf(land.max))).toBe(255);
     // Any node: round(255 · (log F − log F_min) / (log F_max − log F_min)), F_min above the floor here.
@@ -33,7 +37,11 @@ describe('logHeatmap', () => {
   });
 
   it('rejects a table or an output of the wrong size, saying which', () => {
-    expect(() => logHeatmap(new Uint8ClampedArray(16), new Float64Array(4), 2, 2, 0, 1, ramp.subarray(0, 700))).toThrow(/needs 768 entries \(256 × RGB\), got 700/);
-    expect(() => logHeatmap(new Uint8ClampedArray(12), new Float64Array(4), 2, 2, 0, 1, ramp)).toThrow(/2 × 2 grid needs 4 values and 16 bytes, got 4 and 12/);
+    expect(() => logHeatmap(new Uint8ClampedArray(16), new Float64Array(4), 2, 2, 0, 1, ramp.subarray(0, 700))).toThrow(
+      /needs 768 entries \(256 × RGB\), got 700/,
+    );
+    expect(() => logHeatmap(new Uint8ClampedArray(12), new Float64Array(4), 2, 2, 0, 1, ramp)).toThrow(
+      /2 × 2 grid needs 4 values and 16 bytes, got 4 and 12/,
+    );
   });
 });

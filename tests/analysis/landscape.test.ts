@@ -3,12 +3,23 @@ import '../test-utils';
 import { seededRandom } from '../test-utils';
 import { createFkState, forwardKinematics, planarArm, pointToWorld } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
-import { gridX, gridY, isoLevels, isoSegments, landscapeJob, logHeatmap, runJob, segmentsPathData, AnalysisError, resolveGrid } from '../../src/analysis';
+import {
+  gridX,
+  gridY,
+  isoLevels,
+  isoSegments,
+  landscapeJob,
+  logHeatmap,
+  runJob,
+  segmentsPathData,
+  AnalysisError,
+  resolveGrid,
+} from '../../src/analysis';
 
 const target: [number, number, number] = [0.6, 0.9, 0];
 
 describe('landscapeJob', () => {
-  it('gives F = ½‖f(θ) − x̃‖² by the 2-link arm\'s trigonometry at every node', () => {
+  it("gives F = ½‖f(θ) − x̃‖² by the 2-link arm's trigonometry at every node", () => {
     const l = [1, 0.7];
     const problem = createProblem({ skeleton: planarArm(l), effectors: [{ joint: 'end', target }] });
     const land = runJob(landscapeJob(problem, { resolution: [41, 37] }));
@@ -18,7 +29,8 @@ describe('landscapeJob', () => {
     let worst = 0;
     for (let j = 0; j < land.ny; j++) {
       for (let i = 0; i < land.nx; i++) {
-        const t1 = gridX(land, i), t2 = gridY(land, j);
+        const t1 = gridX(land, i),
+          t2 = gridY(land, j);
         // f(θ) = (l₁ cos θ₁ + l₂ cos(θ₁+θ₂), l₁ sin θ₁ + l₂ sin(θ₁+θ₂))
         const fx = l[0] * Math.cos(t1) + l[1] * Math.cos(t1 + t2);
         const fy = l[0] * Math.sin(t1) + l[1] * Math.sin(t1 + t2);
@@ -34,12 +46,23 @@ describe('landscapeJob', () => {
     const arm = planarArm([1, 0.8, 0.6, 0.4]);
     const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'end', target: [1, 1, 0], weight: 2 }] });
     const base = [0.3, -0.5, 0.9, 0.2];
-    const land = runJob(landscapeJob(problem, { dofs: [1, 3], theta: base, resolution: 25, ranges: [[-1, 2], [0, 3]] }));
+    const land = runJob(
+      landscapeJob(problem, {
+        dofs: [1, 3],
+        theta: base,
+        resolution: 25,
+        ranges: [
+          [-1, 2],
+          [0, 3],
+        ],
+      }),
+    );
     const fk = createFkState(arm);
     const x = [0, 0, 0];
     const rand = seededRandom(7);
     for (let s = 0; s < 50; s++) {
-      const i = Math.floor(rand() * 25), j = Math.floor(rand() * 25);
+      const i = Math.floor(rand() * 25),
+        j = Math.floor(rand() * 25);
       const theta = [...base];
       theta[1] = -1 + (3 * i) / 24;
       theta[3] = (3 * j) / 24;
@@ -58,7 +81,9 @@ describe('landscapeJob', () => {
     // Exact solutions: (0, π/2) and (π/2, −π/2); the grid has both nodes.
     expect(land.min).toBeCloseTo(0, 12);
     const [a, b] = land.argmin;
-    const ok = (Math.abs(a) < 1e-9 && Math.abs(b - Math.PI / 2) < 1e-9) || (Math.abs(a - Math.PI / 2) < 1e-9 && Math.abs(b + Math.PI / 2) < 1e-9);
+    const ok =
+      (Math.abs(a) < 1e-9 && Math.abs(b - Math.PI / 2) < 1e-9) ||
+      (Math.abs(a - Math.PI / 2) < 1e-9 && Math.abs(b + Math.PI / 2) < 1e-9);
     expect(ok).toBe(true);
   });
 
@@ -107,9 +132,18 @@ describe('landscapeJob', () => {
     expect(job.done).toBe(14);
     expect(job.advance(1)).toBe(true);
     const land = job.result();
-    expect(Array.from(land.rgba!)).toEqual(Array.from(logHeatmap(new Uint8ClampedArray(4 * 144), land.values, 12, 12, land.min, land.max, table)));
-    const bad = [new Uint8Array(767), Float64Array.from({ length: 768 }, (_, i) => (i === 5 ? 256 : 0)), Float64Array.from({ length: 768 }, () => NaN)];
-    for (const t of bad) expect(() => landscapeJob(problem, { colourTable: t })).toThrow(/landscape.colourTable: needs 768 numbers in \[0, 255\]/);
+    expect(Array.from(land.rgba!)).toEqual(
+      Array.from(logHeatmap(new Uint8ClampedArray(4 * 144), land.values, 12, 12, land.min, land.max, table)),
+    );
+    const bad = [
+      new Uint8Array(767),
+      Float64Array.from({ length: 768 }, (_, i) => (i === 5 ? 256 : 0)),
+      Float64Array.from({ length: 768 }, () => NaN),
+    ];
+    for (const t of bad)
+      expect(() => landscapeJob(problem, { colourTable: t })).toThrow(
+        /landscape.colourTable: needs 768 numbers in \[0, 255\]/,
+      );
   });
 
   it('finishes a flat landscape with no iso-lines (no level lies strictly inside it)', () => {
@@ -122,11 +156,17 @@ describe('landscapeJob', () => {
 
   it('rejects an isoLevels that is not a small whole number, naming the field', () => {
     const problem = createProblem({ skeleton: planarArm([1, 1]), effectors: [{ joint: 'end', target }] });
-    for (const bad of [-1, 2.5, 65, NaN]) expect(() => landscapeJob(problem, { isoLevels: bad })).toThrow(/landscape.isoLevels: .* must be an integer in \[0, 64\]/);
+    for (const bad of [-1, 2.5, 65, NaN])
+      expect(() => landscapeJob(problem, { isoLevels: bad })).toThrow(
+        /landscape.isoLevels: .* must be an integer in \[0, 64\]/,
+      );
   });
 
   it('uses finite DOF limits as the default range', () => {
-    const problem = createProblem({ skeleton: planarArm([1, 1], { min: -1, max: 2 }), effectors: [{ joint: 'end', target }] });
+    const problem = createProblem({
+      skeleton: planarArm([1, 1], { min: -1, max: 2 }),
+      effectors: [{ joint: 'end', target }],
+    });
     const grid = resolveGrid(problem, {});
     expect(grid.ranges[0]).toBeCloseToArray([-1, 2], 0);
   });
@@ -137,7 +177,14 @@ describe('resolveGrid', () => {
   it('names what is wrong with a bad spec', () => {
     expect(() => resolveGrid(problem, { dofs: [0, 0] })).toThrow(AnalysisError);
     expect(() => resolveGrid(problem, { dofs: [0, 5] })).toThrow(/no DOF with index 5/);
-    expect(() => resolveGrid(problem, { ranges: [[1, 0], [0, 1]] })).toThrow(/ranges\[0\]/);
+    expect(() =>
+      resolveGrid(problem, {
+        ranges: [
+          [1, 0],
+          [0, 1],
+        ],
+      }),
+    ).toThrow(/ranges\[0\]/);
     expect(() => resolveGrid(problem, { resolution: 1 })).toThrow(/nx = 1/);
     expect(() => resolveGrid(problem, { theta: [0] })).toThrow(/expected 2 values/);
     expect(() => resolveGrid(problem, { theta: [0, NaN] })).toThrow(/theta\[1\]/);

@@ -16,12 +16,19 @@ function commands(d: string): [string, number, number][] {
 }
 
 describe('overlayMarkup', () => {
-  const plane = new Plane({ x: 0, y: 0, w: 400, h: 300 }, [[-Math.PI, Math.PI], [-Math.PI, Math.PI]], [2 * Math.PI, 2 * Math.PI]);
+  const plane = new Plane(
+    { x: 0, y: 0, w: 400, h: 300 },
+    [
+      [-Math.PI, Math.PI],
+      [-Math.PI, Math.PI],
+    ],
+    [2 * Math.PI, 2 * Math.PI],
+  );
   const lm = getSolver('lm');
   const trace = record(lm.solver, problem, [2.5, -2.8], { scaling: 'marquardt' });
   const path: ThetaPath = thetaPath(trace, [0, 1], problem.dofs);
 
-  it('draws the events up to the cursor and puts the cursor dot at the iterate\'s pixel', () => {
+  it("draws the events up to the cursor and puts the cursor dot at the iterate's pixel", () => {
     for (const cursor of [0, 2, path.points.length - 1]) {
       const m = overlayMarkup(path, plane, cursor, '#7b3294', (k) => !!trace.events[k].endsIteration);
       expect(m.points).toBe(cursor + 1);
@@ -39,7 +46,12 @@ describe('overlayMarkup', () => {
 
   it('draws one trust region per LM trial up to the cursor, rejected ones dashed in red with a ×', () => {
     const m = overlayMarkup(path, plane, path.points.length - 1, '#7b3294', () => true);
-    const drawn = path.trials.filter((t) => Number.isFinite(t.radii[0] * plane.scale()[0]) && t.radii[0] * plane.scale()[0] < 4 * 400 && t.radii[1] * plane.scale()[1] < 4 * 300);
+    const drawn = path.trials.filter(
+      (t) =>
+        Number.isFinite(t.radii[0] * plane.scale()[0]) &&
+        t.radii[0] * plane.scale()[0] < 4 * 400 &&
+        t.radii[1] * plane.scale()[1] < 4 * 300,
+    );
     expect(drawn.length).toBeGreaterThan(0);
     expect(m.svg.match(/<ellipse /g)).toHaveLength(drawn.length);
     const rejected = path.trials.filter((t) => !t.accepted).length;
@@ -49,7 +61,13 @@ describe('overlayMarkup', () => {
   });
 
   it('breaks the path where it crosses a wrap seam instead of drawing a line across the plot', () => {
-    const wrapped: ThetaPath = { points: [{ a: 3.0, b: 0, event: 0, iteration: 0 }, { a: -3.0, b: 0, event: 1, iteration: 1 }], trials: [] };
+    const wrapped: ThetaPath = {
+      points: [
+        { a: 3.0, b: 0, event: 0, iteration: 0 },
+        { a: -3.0, b: 0, event: 1, iteration: 1 },
+      ],
+      trials: [],
+    };
     const m = overlayMarkup(wrapped, plane, 1, '#000', () => true);
     const d = m.svg.match(/<path d="([^"]+)"/)![1];
     expect(commands(d).map((c) => c[0])).toEqual(['M', 'M']);

@@ -1,33 +1,75 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import type { Trace, TraceEvent } from '../../src/trace/trace';
-import { countEvaluations, eventAt, raceCursor, raceEntry, raceExtent, raceSeries, type Race } from '../../src/analysis';
+import {
+  countEvaluations,
+  eventAt,
+  raceCursor,
+  raceEntry,
+  raceExtent,
+  raceSeries,
+  type Race,
+} from '../../src/analysis';
 
-function ev(type: TraceEvent['type'], iteration: number, error: number, extra: Record<string, unknown> = {}): TraceEvent {
+function ev(
+  type: TraceEvent['type'],
+  iteration: number,
+  error: number,
+  extra: Record<string, unknown> = {},
+): TraceEvent {
   // A partial event: only the fields these tests read.
-  return { type, iteration, theta: [iteration, 0], effectors: [[0, 0, 0]], error, endsIteration: false, ...extra } as TraceEvent;
+  return {
+    type,
+    iteration,
+    theta: [iteration, 0],
+    effectors: [[0, 0, 0]],
+    error,
+    endsIteration: false,
+    ...extra,
+  } as TraceEvent;
 }
 
 function trace(solver: Trace['solver'], events: TraceEvent[]): Trace {
   return {
-    version: 1, solver, options: {}, dofNames: ['a', 'b'], effectorNames: ['end'], targets: [[0, 0, 0]],
-    events, status: 'converged', iterations: events[events.length - 1].iteration,
+    version: 1,
+    solver,
+    options: {},
+    dofNames: ['a', 'b'],
+    effectorNames: ['end'],
+    targets: [[0, 0, 0]],
+    events,
+    status: 'converged',
+    iterations: events[events.length - 1].iteration,
   };
 }
 
 // LM: trial 1 accepted, trial 2 rejected (reuses J), trial 3 accepted, trial 4 accepted.
 const lm = trace('lm', [
-  ev('start', 0, 1), ev('lm-trial', 1, 0.5, { accepted: true }), ev('lm-trial', 2, 0.5, { accepted: false }),
-  ev('lm-trial', 2, 0.1, { accepted: true }), ev('lm-trial', 3, 0.001, { accepted: true }), ev('end', 3, 0.001),
+  ev('start', 0, 1),
+  ev('lm-trial', 1, 0.5, { accepted: true }),
+  ev('lm-trial', 2, 0.5, { accepted: false }),
+  ev('lm-trial', 2, 0.1, { accepted: true }),
+  ev('lm-trial', 3, 0.001, { accepted: true }),
+  ev('end', 3, 0.001),
 ]);
 // GD with a line search in iteration 1 (three α tried) and a plain step in iteration 2.
 const gd = trace('gd', [
-  ev('start', 0, 1), ev('line-search', 1, 2), ev('line-search', 1, 1.5), ev('line-search', 1, 0.8), ev('gd-iteration', 1, 0.8),
-  ev('gd-iteration', 2, 0.6), ev('end', 2, 0.6),
+  ev('start', 0, 1),
+  ev('line-search', 1, 2),
+  ev('line-search', 1, 1.5),
+  ev('line-search', 1, 0.8),
+  ev('gd-iteration', 1, 0.8),
+  ev('gd-iteration', 2, 0.6),
+  ev('end', 2, 0.6),
 ]);
 // CCD on 2 joints, two sweeps.
 const ccd = trace('ccd', [
-  ev('start', 0, 1), ev('ccd-joint', 1, 0.7), ev('ccd-joint', 1, 0.4), ev('ccd-joint', 2, 0.3), ev('ccd-joint', 2, 0.2), ev('end', 2, 0.2),
+  ev('start', 0, 1),
+  ev('ccd-joint', 1, 0.7),
+  ev('ccd-joint', 1, 0.4),
+  ev('ccd-joint', 2, 0.3),
+  ev('ccd-joint', 2, 0.2),
+  ev('end', 2, 0.2),
 ]);
 
 describe('countEvaluations', () => {
@@ -37,7 +79,7 @@ describe('countEvaluations', () => {
     expect(Array.from(c.jacobianEvaluations)).toEqual([0, 1, 2, 2, 3, 3]);
     expect(c.fromEvents).toBe(false);
   });
-  it('counts line-search evaluations as GD\'s function evaluations, one J per iteration', () => {
+  it("counts line-search evaluations as GD's function evaluations, one J per iteration", () => {
     const c = countEvaluations(gd);
     expect(Array.from(c.functionEvaluations)).toEqual([1, 2, 3, 4, 4, 5, 5]);
     expect(Array.from(c.jacobianEvaluations)).toEqual([0, 0, 0, 0, 1, 2, 2]);
@@ -48,7 +90,7 @@ describe('countEvaluations', () => {
     expect(Array.from(c.jacobianEvaluations)).toEqual([0, 0, 0, 0, 0, 0]);
     expect(Array.from(c.iteration)).toEqual([0, 1, 1, 2, 2, 2]);
   });
-  it('uses the events\' own cumulative counts when every event has them', () => {
+  it("uses the events' own cumulative counts when every event has them", () => {
     const own = trace('gn', [
       ev('start', 0, 1, { functionEvaluations: 1, jacobianEvaluations: 0 }),
       ev('gn-iteration', 1, 0.1, { functionEvaluations: 3, jacobianEvaluations: 1 }),
@@ -111,7 +153,13 @@ describe('raceSeries', () => {
 describe('raceEntry', () => {
   it('summarises iterations, evaluations, final error and status', () => {
     const e = raceEntry(lm);
-    expect(e.summary).toEqual({ iterations: 3, functionEvaluations: 5, jacobianEvaluations: 3, finalError: 0.001, status: 'converged' });
+    expect(e.summary).toEqual({
+      iterations: 3,
+      functionEvaluations: 5,
+      jacobianEvaluations: 3,
+      finalError: 0.001,
+      status: 'converged',
+    });
   });
   it('refuses an empty trace with a message naming the solver', () => {
     expect(() => raceEntry({ ...lm, events: [] })).toThrow(/lm trace has no events/);

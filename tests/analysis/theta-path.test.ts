@@ -4,7 +4,12 @@ import type { TraceEvent } from '../../src/trace/trace';
 import { thetaPath } from '../../src/analysis';
 
 // A partial event: only the fields thetaPath reads.
-const ev = (type: TraceEvent['type'], iteration: number, theta: number[], extra: Record<string, unknown> = {}): TraceEvent =>
+const ev = (
+  type: TraceEvent['type'],
+  iteration: number,
+  theta: number[],
+  extra: Record<string, unknown> = {},
+): TraceEvent =>
   ({ type, iteration, theta, effectors: [[0, 0, 0]], error: 1, endsIteration: true, ...extra }) as TraceEvent;
 
 describe('thetaPath', () => {
@@ -17,8 +22,13 @@ describe('thetaPath', () => {
   ];
   const path = thetaPath({ events }, [2, 0], [0, 2]);
 
-  it('projects every event\'s θ onto the two DOFs', () => {
-    expect(path.points.map((p) => [p.a, p.b])).toEqual([[0, 0], [0.2, 0.1], [0.2, 0.1], [0.2, 0.1]]);
+  it("projects every event's θ onto the two DOFs", () => {
+    expect(path.points.map((p) => [p.a, p.b])).toEqual([
+      [0, 0],
+      [0.2, 0.1],
+      [0.2, 0.1],
+      [0.2, 0.1],
+    ]);
   });
   it('centres each trial on the θ before it and puts the trial point at centre + Δθ', () => {
     expect(path.trials).toHaveLength(2);
@@ -28,7 +38,7 @@ describe('thetaPath', () => {
     expect(path.trials[1].trial).toBeCloseToArray([0.2 - 1, 0.1 + 1], 1e-15);
     expect(path.trials[1].accepted).toBe(false);
   });
-  it('gives a circle of radius μ for D = I and semi-axes μ/D_k for Marquardt\'s D', () => {
+  it("gives a circle of radius μ for D = I and semi-axes μ/D_k for Marquardt's D", () => {
     expect(path.trials[0].circle).toBe(true);
     expect(path.trials[0].radii).toEqual([0.5, 0.5]);
     // μ = ‖DΔθ‖ = ‖(2·1, 4·(−1))‖ = √20; plane axis a is DOF 2 (column 1, D = 4), b is DOF 0 (column 0, D = 2).
@@ -37,7 +47,11 @@ describe('thetaPath', () => {
     expect(path.trials[1].radii).toBeCloseToArray([Math.sqrt(20) / 4, Math.sqrt(20) / 2], 1e-14);
   });
   it('treats a DOF that is not a moving column as not stepping, and a zero D_k as unbounded', () => {
-    const p = thetaPath({ events: [events[0], ev('lm-trial', 1, [0, 9, 0], { dTheta: [0.3, 0.4], D: [0, 1], mu: 1, accepted: false })] }, [1, 0], [0, 2]);
+    const p = thetaPath(
+      { events: [events[0], ev('lm-trial', 1, [0, 9, 0], { dTheta: [0.3, 0.4], D: [0, 1], mu: 1, accepted: false })] },
+      [1, 0],
+      [0, 2],
+    );
     expect(p.trials[0].trial).toBeCloseToArray([9, 0.3], 1e-15);
     expect(p.trials[0].radii[1]).toBe(Infinity);
   });

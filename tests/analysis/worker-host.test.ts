@@ -7,14 +7,19 @@ import type { AnalysisResponse } from '../../src/analysis/worker-protocol';
 import { landscapeJob, runJob, type Landscape } from '../../src/analysis';
 
 const problem = createProblem({ skeleton: planarArm([1, 0.7]), effectors: [{ joint: 'end', target: [0.6, 0.9, 0] }] });
-const noSolvers = () => { throw new Error('no solver in this test'); };
+const noSolvers = () => {
+  throw new Error('no solver in this test');
+};
 
 /** A host whose replies are collected; resolves when `until` sees the message it waits for. */
 function harness(until: (m: AnalysisResponse) => boolean) {
   const messages: AnalysisResponse[] = [];
   let resolve!: () => void;
   const finished = new Promise<void>((r) => (resolve = r));
-  const host = createAnalysisHost((m) => { messages.push(m); if (until(m)) resolve(); }, noSolvers);
+  const host = createAnalysisHost((m) => {
+    messages.push(m);
+    if (until(m)) resolve();
+  }, noSolvers);
   return { host, messages, finished };
 }
 
@@ -64,7 +69,11 @@ describe('createAnalysisHost', () => {
     host({ type: 'landscape', id: 4, problem, grid: { dofs: [0, 9] } });
     host({ type: 'landscape', id: 5, problem, grid: { resolution: 5 } });
     await finished;
-    expect(messages.find((m) => m.type === 'error')).toEqual({ type: 'error', id: 4, message: expect.stringMatching(/no DOF with index 9/) });
+    expect(messages.find((m) => m.type === 'error')).toEqual({
+      type: 'error',
+      id: 4,
+      message: expect.stringMatching(/no DOF with index 9/),
+    });
   });
 });
 

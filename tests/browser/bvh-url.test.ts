@@ -8,7 +8,11 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { launch, newPage, serveDist, type Site } from './helpers';
 
-interface Host { readonly url: string; readonly port: number; close(): Promise<void> }
+interface Host {
+  readonly url: string;
+  readonly port: number;
+  close(): Promise<void>;
+}
 
 /** A server on a free port of 127.0.0.1 that answers every request with `status` (and CORS if asked). */
 function serveStatus(status: number, cors: boolean): Promise<Host> {
@@ -17,10 +21,12 @@ function serveStatus(status: number, cors: boolean): Promise<Host> {
     if (cors) headers['access-control-allow-origin'] = '*';
     res.writeHead(status, headers).end(status === 200 ? 'HIERARCHY\nROOT Hips\n' : 'not found');
   });
-  return new Promise((ok) => server.listen(0, '127.0.0.1', () => {
-    const { port } = server.address() as { port: number };
-    ok({ url: `http://127.0.0.1:${port}/`, port, close: () => new Promise((done) => server.close(() => done())) });
-  }));
+  return new Promise((ok) =>
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address() as { port: number };
+      ok({ url: `http://127.0.0.1:${port}/`, port, close: () => new Promise((done) => server.close(() => done())) });
+    }),
+  );
 }
 
 describe('motion view, ?bvh= errors', () => {
@@ -32,7 +38,10 @@ describe('motion view, ?bvh= errors', () => {
 
   beforeAll(async () => {
     [site, browser, missing, noCors] = await Promise.all([
-      serveDist(), launch(), serveStatus(404, true), serveStatus(200, false),
+      serveDist(),
+      launch(),
+      serveStatus(404, true),
+      serveStatus(200, false),
     ]);
     // A port that was free a moment ago: nothing listens there now.
     const gone = await serveStatus(200, true);
@@ -58,8 +67,9 @@ describe('motion view, ?bvh= errors', () => {
   }
 
   it('names a 404 by its HTTP status', async () => {
-    expect(await bannerFor(`${missing.url}walk.bvh`))
-      .toBe('walk.bvh: the server answered HTTP 404 Not Found: no file at this address');
+    expect(await bannerFor(`${missing.url}walk.bvh`)).toBe(
+      'walk.bvh: the server answered HTTP 404 Not Found: no file at this address',
+    );
   });
 
   it('blames CORS only on a host that answered without allowing the read', async () => {
@@ -75,12 +85,15 @@ describe('motion view, ?bvh= errors', () => {
   });
 
   it('names a port that browsers block before fetching from it', async () => {
-    expect(await bannerFor('http://127.0.0.1:6000/walk.bvh'))
-      .toMatch(/^walk\.bvh: browsers refuse to fetch from port 6000/);
+    expect(await bannerFor('http://127.0.0.1:6000/walk.bvh')).toMatch(
+      /^walk\.bvh: browsers refuse to fetch from port 6000/,
+    );
   });
 
   it('names the scheme of javascript:, file:, data: and blob: URLs', async () => {
-    expect(await bannerFor('javascript:alert(1)')).toMatch(/: a javascript: URL is not a file: \?bvh= takes an http\(s\)/);
+    expect(await bannerFor('javascript:alert(1)')).toMatch(
+      /: a javascript: URL is not a file: \?bvh= takes an http\(s\)/,
+    );
     expect(await bannerFor('file:///tmp/walk.bvh')).toMatch(/^walk\.bvh: a web page may not read file: URLs/);
     expect(await bannerFor('data:text/plain,HIERARCHY')).toMatch(/: a data: URL is not accepted/);
     expect(await bannerFor(`blob:${new URL(site.url).origin}/1b2c`)).toMatch(/: a blob: URL belongs to the page/);

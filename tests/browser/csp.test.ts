@@ -24,8 +24,12 @@ const ROUTES: readonly (readonly [string, string])[] = [
 /** Records every CSP violation of the page and its workers' reports in the console. */
 async function watchViolations(page: Page): Promise<string[]> {
   const seen: string[] = [];
-  page.on('console', (m) => { if (/Content Security Policy/i.test(m.text())) seen.push(`console: ${m.text()}`); });
-  await page.exposeFunction('__cspViolation', (v: string) => { seen.push(v); });
+  page.on('console', (m) => {
+    if (/Content Security Policy/i.test(m.text())) seen.push(`console: ${m.text()}`);
+  });
+  await page.exposeFunction('__cspViolation', (v: string) => {
+    seen.push(v);
+  });
   await page.addInitScript(() => {
     document.addEventListener('securitypolicyviolation', (e) => {
       const report = (window as unknown as { __cspViolation(v: string): void }).__cspViolation;
@@ -39,10 +43,15 @@ describe('Content-Security-Policy', () => {
   let site: Site;
   let browser: Browser;
 
-  beforeAll(async () => { [site, browser] = await Promise.all([serveDist(), launch()]); });
-  afterAll(async () => { await browser?.close(); await site?.close(); });
+  beforeAll(async () => {
+    [site, browser] = await Promise.all([serveDist(), launch()]);
+  });
+  afterAll(async () => {
+    await browser?.close();
+    await site?.close();
+  });
 
-  it('is a meta tag of the built page, before any script, allowing only the site\'s own scripts', async () => {
+  it("is a meta tag of the built page, before any script, allowing only the site's own scripts", async () => {
     const html = await readFile(join(DIST_DIR, 'index.html'), 'utf8');
     const meta = /<meta http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html);
     expect(meta).not.toBeNull();
@@ -72,15 +81,19 @@ describe('Content-Security-Policy', () => {
   });
 
   for (const [hash, drawn] of ROUTES) {
-    it(`lets ${hash} draw with no violation`, async () => {
-      const page = await newPage(browser);
-      const violations = await watchViolations(page);
-      await page.goto(`${site.url}${hash}`);
-      await page.locator(drawn).first().waitFor();
-      // Panels that load later (KaTeX, plots, workers' results) have their moment too.
-      await page.waitForTimeout(1500);
-      expect(violations).toEqual([]);
-      await page.close();
-    }, TEST_TIMEOUT);
+    it(
+      `lets ${hash} draw with no violation`,
+      async () => {
+        const page = await newPage(browser);
+        const violations = await watchViolations(page);
+        await page.goto(`${site.url}${hash}`);
+        await page.locator(drawn).first().waitFor();
+        // Panels that load later (KaTeX, plots, workers' results) have their moment too.
+        await page.waitForTimeout(1500);
+        expect(violations).toEqual([]);
+        await page.close();
+      },
+      TEST_TIMEOUT,
+    );
   }
 });

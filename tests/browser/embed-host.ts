@@ -6,7 +6,11 @@
  */
 import { createServer, type Server } from 'node:http';
 
-export interface HostServer { readonly origin: string; pageFor(src: string): string; close(): Promise<void> }
+export interface HostServer {
+  readonly origin: string;
+  pageFor(src: string): string;
+  close(): Promise<void>;
+}
 
 export function hostPageHtml(): string {
   return `<!doctype html><meta charset="utf-8"><title>Deck</title>
@@ -26,13 +30,15 @@ export function serveHostPage(): Promise<HostServer> {
   const server: Server = createServer((_req, res) => {
     res.writeHead(200, { 'content-type': 'text/html; charset=utf-8', 'cache-control': 'no-store' }).end(hostPageHtml());
   });
-  return new Promise((ok) => server.listen(0, '127.0.0.1', () => {
-    const { port } = server.address() as { port: number };
-    const origin = `http://127.0.0.1:${port}`;
-    ok({
-      origin,
-      pageFor: (src) => `${origin}/deck.html?src=${encodeURIComponent(src)}`,
-      close: () => new Promise((done) => server.close(() => done())),
-    });
-  }));
+  return new Promise((ok) =>
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address() as { port: number };
+      const origin = `http://127.0.0.1:${port}`;
+      ok({
+        origin,
+        pageFor: (src) => `${origin}/deck.html?src=${encodeURIComponent(src)}`,
+        close: () => new Promise((done) => server.close(() => done())),
+      });
+    }),
+  );
 }

@@ -19,39 +19,68 @@ let browser: Browser;
 let page: Page;
 let frame: Frame;
 
-interface Message { type: string; step?: number; id?: string | null; count?: number; playing?: boolean; t?: number; message?: string; lesson?: string }
-interface Received { origin: string; data: Message }
+interface Message {
+  type: string;
+  step?: number;
+  id?: string | null;
+  count?: number;
+  playing?: boolean;
+  t?: number;
+  message?: string;
+  lesson?: string;
+}
+interface Received {
+  origin: string;
+  data: Message;
+}
 
 const receivedBy = (p: Page) => p.evaluate(() => (window as unknown as { got: unknown[] }).got) as Promise<Received[]>;
 const messages = async () => (await receivedBy(page)).map((m) => m.data);
 /** Posts to the embed as a deck should: to the site's origin, not to '*'. */
-const sendFrom = (p: Page, m: unknown) => p.evaluate(([msg, to]) => {
-  (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, to as string);
-}, [m, siteOrigin] as const);
+const sendFrom = (p: Page, m: unknown) =>
+  p.evaluate(
+    ([msg, to]) => {
+      (document.querySelector('iframe') as HTMLIFrameElement).contentWindow!.postMessage(msg, to as string);
+    },
+    [m, siteOrigin] as const,
+  );
 const send = (m: unknown) => sendFrom(page, m);
 /** The embed's link, naming `parent` (the deck's origin unless told otherwise; null: none). */
-const embedLink = (hash: string, parent: string | null = deck.origin) => `${site.url}${hash}${parent ? `&parent=${parent}` : ''}`;
+const embedLink = (hash: string, parent: string | null = deck.origin) =>
+  `${site.url}${hash}${parent ? `&parent=${parent}` : ''}`;
 async function childFrame(p: Page): Promise<Frame> {
   await p.waitForFunction(() => document.querySelector('iframe') !== null);
   return p.frames().find((f) => f !== p.mainFrame())!;
 }
 /** Whether a page around an embed has received a message of `type` that satisfies `ok`. */
-const got = (p: Page, type: string, ok: (m: Message) => boolean = () => true) => async () =>
-  (await receivedBy(p)).some((m) => m.data.type === type && ok(m.data));
+const got =
+  (p: Page, type: string, ok: (m: Message) => boolean = () => true) =>
+  async () =>
+    (await receivedBy(p)).some((m) => m.data.type === type && ok(m.data));
 /** The newest message of a type, once it satisfies `ok`. */
 async function received(type: string, ok: (m: Message) => boolean = () => true): Promise<Message> {
   let found: Message | undefined;
-  await expect.poll(async () => {
-    found = (await messages()).filter((m) => m.type === type).reverse().find(ok);
-    return !!found;
-  }, { timeout: 15_000 }).toBe(true);
+  await expect
+    .poll(
+      async () => {
+        found = (await messages())
+          .filter((m) => m.type === type)
+          .reverse()
+          .find(ok);
+        return !!found;
+      },
+      { timeout: 15_000 },
+    )
+    .toBe(true);
   return found!;
 }
 
 beforeAll(async () => {
   const dist = process.env.KINELAB_DIST ?? 'dist';
   [site, browser, deck] = await Promise.all([
-    serve({ dir: dist, base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch(), serveHostPage(),
+    serve({ dir: dist, base: '/sub/kinelab/', port: 0 }) as Promise<Site>,
+    launch(),
+    serveHostPage(),
   ]);
   siteOrigin = new URL(site.url).origin;
   page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
@@ -100,15 +129,27 @@ describe('embed mode', () => {
     await send({ type: 'kinelab:goto', step: 99 });
     expect((await received('kinelab:error')).message).toMatch(/no step 99 in ccd \(it has 10 steps\)/);
     await send({ type: 'kinelab:jump' });
-    expect((await received('kinelab:error', (m) => /unknown request/.test(m.message ?? ''))).message).toMatch(/kinelab:jump/);
+    expect((await received('kinelab:error', (m) => /unknown request/.test(m.message ?? ''))).message).toMatch(
+      /kinelab:jump/,
+    );
   });
 
   it('shows the θ-space panel as its one figure with embed=theta-space', async () => {
-    await page.evaluate((src) => { (document.querySelector('iframe') as HTMLIFrameElement).src = src; }, embedLink('#/lesson/gradient-descent/2?embed=theta-space'));
-    await expect.poll(async () => {
-      const f = page.frames().find((x) => x !== page.mainFrame())!;
-      return f.locator('.theta-space[data-state="ready"]').count().catch(() => 0);
-    }, { timeout: 20_000 }).toBe(1);
+    await page.evaluate((src) => {
+      (document.querySelector('iframe') as HTMLIFrameElement).src = src;
+    }, embedLink('#/lesson/gradient-descent/2?embed=theta-space'));
+    await expect
+      .poll(
+        async () => {
+          const f = page.frames().find((x) => x !== page.mainFrame())!;
+          return f
+            .locator('.theta-space[data-state="ready"]')
+            .count()
+            .catch(() => 0);
+        },
+        { timeout: 20_000 },
+      )
+      .toBe(1);
     const f = page.frames().find((x) => x !== page.mainFrame())!;
     expect(await f.locator('.lv-stage').isHidden()).toBe(true);
   }, 40_000);
@@ -139,7 +180,12 @@ describe('embed mode, origins', () => {
     await own.goto(`${hostUrl}?src=${encodeURIComponent(embedLink('#/lesson/ccd/2?embed', null))}`);
     await expect.poll(got(own, 'kinelab:ready'), { timeout: 15_000 }).toBe(true);
     await sendFrom(own, { type: 'kinelab:goto', step: 5 });
-    await expect.poll(got(own, 'kinelab:step', (m) => m.step === 5), { timeout: 15_000 }).toBe(true);
+    await expect
+      .poll(
+        got(own, 'kinelab:step', (m) => m.step === 5),
+        { timeout: 15_000 },
+      )
+      .toBe(true);
     await own.close();
   });
 
@@ -150,7 +196,9 @@ describe('embed mode, origins', () => {
     const note = f.locator('.kl-embed-note');
     await note.waitFor();
     const text = await note.textContent();
-    expect(text).toMatch(/^Embed link: parent: expected an origin such as https:\/\/slides\.example\.org \(scheme:\/\/host\[:port\], no path\)/);
+    expect(text).toMatch(
+      /^Embed link: parent: expected an origin such as https:\/\/slides\.example\.org \(scheme:\/\/host\[:port\], no path\)/,
+    );
     expect(text).toMatch(/got "http:\/\/127\.0\.0\.1:\d+\/talk\.html"\. This embed obeys only its own origin\.$/);
     await other.screenshot({ path: 'test-results/embed-parent-note.png' });
     expect(await receivedBy(other)).toEqual([]);

@@ -13,8 +13,13 @@ import { serve } from '../../scripts/serve.mjs';
 
 export const CHROMIUM = '/usr/bin/chromium';
 export const CHROMIUM_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-  '--disable-sync', '--no-first-run',
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
 ];
 
 export interface Site {
@@ -36,9 +41,13 @@ export function launch(): Promise<Browser> {
 /** Console errors, page errors and failed requests (a 404 on load counts) of a page. */
 export function watchProblems(page: Page): string[] {
   const problems: string[] = [];
-  page.on('console', (m: ConsoleMessage) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('console', (m: ConsoleMessage) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
   page.on('requestfailed', (r) => problems.push(`failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
   return problems;
 }
@@ -72,7 +81,8 @@ export interface Probe {
 /** The playground's read-only facts (see probe() in src/views/playground/view.ts). */
 export function probe(page: Page): Promise<Probe> {
   return page.evaluate(() => {
-    const pg = (window as unknown as { kinelab: { playground: { probe(): Record<string, unknown> } } }).kinelab.playground;
+    const pg = (window as unknown as { kinelab: { playground: { probe(): Record<string, unknown> } } }).kinelab
+      .playground;
     const p = pg.probe();
     delete p.distinctColours;
     delete p.frameTimes;
@@ -83,10 +93,14 @@ export function probe(page: Page): Promise<Probe> {
 /** Opens a route and waits until the playground has drawn and its formulas rendered. */
 export async function openPlayground(page: Page, base: string, query: string): Promise<void> {
   await page.goto(`${base}#/playground?${query}`);
-  await page.waitForFunction(() => {
-    const w = window as unknown as { kinelab?: { playground?: unknown } };
-    return !!w.kinelab?.playground && document.querySelector('.formula .katex') !== null;
-  }, undefined, { timeout: ACTION_TIMEOUT });
+  await page.waitForFunction(
+    () => {
+      const w = window as unknown as { kinelab?: { playground?: unknown } };
+      return !!w.kinelab?.playground && document.querySelector('.formula .katex') !== null;
+    },
+    undefined,
+    { timeout: ACTION_TIMEOUT },
+  );
 }
 
 /** Small enough that software WebGL renders quickly, large enough for the full layout. */
@@ -134,7 +148,9 @@ export interface MainThreadTasks {
 
 /** Starts a trace of the page's renderer with the timeline and user-timing categories. */
 export function startMainThreadTrace(browser: Browser, page: Page): Promise<void> {
-  return browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'blink.user_timing'] });
+  return browser.startTracing(page, {
+    categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'blink.user_timing'],
+  });
 }
 
 /**
@@ -144,13 +160,27 @@ export function startMainThreadTrace(browser: Browser, page: Page): Promise<void
  * on a 2-core machine computing in a worker can be several times longer.
  */
 export async function stopMainThreadTrace(browser: Browser, from: string, to: string): Promise<MainThreadTasks> {
-  type Ev = { name: string; ph: string; ts: number; dur?: number; tdur?: number; pid: number; tid: number; args?: { name?: string } };
+  type Ev = {
+    name: string;
+    ph: string;
+    ts: number;
+    dur?: number;
+    tdur?: number;
+    pid: number;
+    tid: number;
+    args?: { name?: string };
+  };
   const { traceEvents } = JSON.parse((await browser.stopTracing()).toString('utf8')) as { traceEvents: Ev[] };
   const main = traceEvents.find((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
   const mark = (name: string) => traceEvents.find((e) => e.name === name && (main ? e.pid === main.pid : true));
-  const a = mark(from), b = mark(to);
-  if (!main || !a || !b) throw new Error(`the trace lacks ${!main ? 'the renderer main thread' : `the mark "${!a ? from : to}"`}`);
-  const tasks = traceEvents.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.name === 'RunTask' && e.ts >= a.ts && e.ts <= b.ts);
+  const a = mark(from),
+    b = mark(to);
+  if (!main || !a || !b)
+    throw new Error(`the trace lacks ${!main ? 'the renderer main thread' : `the mark "${!a ? from : to}"`}`);
+  const tasks = traceEvents.filter(
+    (e) =>
+      e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.name === 'RunTask' && e.ts >= a.ts && e.ts <= b.ts,
+  );
   return {
     count: tasks.length,
     longestWall: Math.max(0, ...tasks.map((e) => (e.dur ?? 0) / 1000)),
@@ -166,7 +196,9 @@ export async function watchLongTasks(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const w = window as unknown as { __tasks: [number, number][] };
     w.__tasks = [];
-    new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.__tasks.push([e.startTime, e.duration]);
+    }).observe({ type: 'longtask', buffered: true });
   });
 }
 
@@ -177,14 +209,23 @@ export async function watchLongTasks(page: Page): Promise<void> {
  * window.__to and COMPUTE_MARKS.to once at least `count` of them match and all are 'ready'.
  */
 export async function watchComputeWindow(page: Page, selector: string, count = 1): Promise<void> {
-  await page.addInitScript(([sel, n, marks]) => {
-    const w = window as unknown as { __from: number; __to: number };
-    new MutationObserver(() => {
-      const els = [...document.querySelectorAll(sel)] as HTMLElement[];
-      if (!w.__from && els.some((x) => x.dataset.state === 'computing')) { w.__from = performance.now(); performance.mark(marks.from); }
-      if (w.__from && !w.__to && els.length >= n && els.every((x) => x.dataset.state === 'ready')) { w.__to = performance.now(); performance.mark(marks.to); }
-    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
-  }, [selector, count, COMPUTE_MARKS] as const);
+  await page.addInitScript(
+    ([sel, n, marks]) => {
+      const w = window as unknown as { __from: number; __to: number };
+      new MutationObserver(() => {
+        const els = [...document.querySelectorAll(sel)] as HTMLElement[];
+        if (!w.__from && els.some((x) => x.dataset.state === 'computing')) {
+          w.__from = performance.now();
+          performance.mark(marks.from);
+        }
+        if (w.__from && !w.__to && els.length >= n && els.every((x) => x.dataset.state === 'ready')) {
+          w.__to = performance.now();
+          performance.mark(marks.to);
+        }
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-state'] });
+    },
+    [selector, count, COMPUTE_MARKS] as const,
+  );
 }
 
 /**
@@ -193,13 +234,22 @@ export async function watchComputeWindow(page: Page, selector: string, count = 1
  * test and add its own main-thread tasks (its injected script) to the window it measures.
  */
 export function computeWindowEnd(page: Page): Promise<void> {
-  return page.evaluate(() => new Promise<void>((resolve, reject) => {
-    const w = window as unknown as { __to?: number };
-    const started = performance.now();
-    const tick = setInterval(() => {
-      if (w.__to) { clearInterval(tick); resolve(); } else if (performance.now() - started > 60_000) { clearInterval(tick); reject(new Error('the compute window did not end within 60 s')); }
-    }, 50);
-  }));
+  return page.evaluate(
+    () =>
+      new Promise<void>((resolve, reject) => {
+        const w = window as unknown as { __to?: number };
+        const started = performance.now();
+        const tick = setInterval(() => {
+          if (w.__to) {
+            clearInterval(tick);
+            resolve();
+          } else if (performance.now() - started > 60_000) {
+            clearInterval(tick);
+            reject(new Error('the compute window did not end within 60 s'));
+          }
+        }, 50);
+      }),
+  );
 }
 
 /**
@@ -211,7 +261,10 @@ export function computeWindowEnd(page: Page): Promise<void> {
 export function longestInComputeWindow(page: Page): Promise<{ longest: number; span: number }> {
   return page.evaluate(() => {
     const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-    return { longest: Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)), span: w.__to - w.__from };
+    return {
+      longest: Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)),
+      span: w.__to - w.__from,
+    };
   });
 }
 
@@ -220,5 +273,14 @@ export function longestInComputeWindow(page: Page): Promise<{ longest: number; s
  * The task that delivers the result ends after `to` and is the result's own handling, not computing.
  */
 export function longestBetween(page: Page, from: number, to: number): Promise<number> {
-  return page.evaluate(([a, b]) => Math.max(0, ...(window as unknown as { __tasks: [number, number][] }).__tasks.filter(([t, d]) => t >= a && t + d <= b).map(([, d]) => d)), [from, to]);
+  return page.evaluate(
+    ([a, b]) =>
+      Math.max(
+        0,
+        ...(window as unknown as { __tasks: [number, number][] }).__tasks
+          .filter(([t, d]) => t >= a && t + d <= b)
+          .map(([, d]) => d),
+      ),
+    [from, to],
+  );
 }

@@ -24,23 +24,53 @@ let page: Page;
 let problems: string[];
 const shots = process.env.KINELAB_SHOTS;
 
-interface StepInfo { number: number; id: string | null; title: string | null }
+interface StepInfo {
+  number: number;
+  id: string | null;
+  title: string | null;
+}
 interface LessonProbe {
-  lesson: string; step: number; count: number; id: string | null; title: string | null; ok: boolean; fault: string | null;
-  cursor: number; events: number; error: number | null; canvas: boolean; announced: string; steps: StepInfo[]; mode: string;
-  racePoses: { colour: string; effector: [number, number, number] }[]; batchTargets: number; legend: string;
+  lesson: string;
+  step: number;
+  count: number;
+  id: string | null;
+  title: string | null;
+  ok: boolean;
+  fault: string | null;
+  cursor: number;
+  events: number;
+  error: number | null;
+  canvas: boolean;
+  announced: string;
+  steps: StepInfo[];
+  mode: string;
+  racePoses: { colour: string; effector: [number, number, number] }[];
+  batchTargets: number;
+  legend: string;
 }
 
-const probe = (p: Page) => p.evaluate(() => (window as unknown as { kinelab: { lesson: { probe(): unknown } } }).kinelab.lesson.probe()) as Promise<LessonProbe>;
+const probe = (p: Page) =>
+  p.evaluate(() =>
+    (window as unknown as { kinelab: { lesson: { probe(): unknown } } }).kinelab.lesson.probe(),
+  ) as Promise<LessonProbe>;
 
 /** Waits until the lesson view shows `lesson` at `step` with its formulas typeset. */
 async function showing(p: Page, lesson: string, step: number): Promise<LessonProbe> {
-  await p.waitForFunction(([l, s]) => {
-    const v = (window as unknown as { kinelab?: { lesson?: { probe(): { lesson: string; step: number } } } }).kinelab?.lesson;
-    if (!v) return false;
-    const pr = v.probe();
-    return pr.lesson === l && pr.step === s && document.querySelector('.lv-step-title')?.getAttribute('data-step') === String(s);
-  }, [lesson, step] as const, { timeout: 15_000 });
+  await p.waitForFunction(
+    ([l, s]) => {
+      const v = (window as unknown as { kinelab?: { lesson?: { probe(): { lesson: string; step: number } } } }).kinelab
+        ?.lesson;
+      if (!v) return false;
+      const pr = v.probe();
+      return (
+        pr.lesson === l &&
+        pr.step === s &&
+        document.querySelector('.lv-step-title')?.getAttribute('data-step') === String(s)
+      );
+    },
+    [lesson, step] as const,
+    { timeout: 15_000 },
+  );
   return probe(p);
 }
 
@@ -50,7 +80,10 @@ const real = () => problems.filter((x) => !x.includes('GPU stall') && !/^failed:
 
 beforeAll(async () => {
   // KINELAB_DIST serves another build (default dist/, as `npm run test:browser` builds it).
-  [site, browser] = await Promise.all([serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch()]);
+  [site, browser] = await Promise.all([
+    serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>,
+    launch(),
+  ]);
   // Software WebGL costs per pixel: screenshots at 1280×800, otherwise a smaller window.
   page = await browser.newPage({ viewport: shots ? { width: 1280, height: 800 } : { width: 1000, height: 680 } });
   problems = watchProblems(page);
@@ -67,13 +100,15 @@ describe('the lesson list', () => {
   it('lists every lesson on the home page with a title, a summary and a thumbnail, and each link opens it', async () => {
     await page.goto(`${site.url}#/`);
     await page.waitForSelector('.lesson-catalog .lesson-card');
-    lessons = await page.$$eval('.lesson-card', (cards) => cards.map((c) => ({
-      id: (c as HTMLElement).dataset.lesson ?? '',
-      title: c.querySelector('h3')?.textContent ?? '',
-      summary: c.querySelector('p')?.textContent ?? '',
-      svg: !!c.querySelector('.thumb svg line'),
-      faulty: c.classList.contains('faulty'),
-    }))) as unknown as { id: string; title: string; summary: string; svg: boolean; faulty: boolean }[];
+    lessons = (await page.$$eval('.lesson-card', (cards) =>
+      cards.map((c) => ({
+        id: (c as HTMLElement).dataset.lesson ?? '',
+        title: c.querySelector('h3')?.textContent ?? '',
+        summary: c.querySelector('p')?.textContent ?? '',
+        svg: !!c.querySelector('.thumb svg line'),
+        faulty: c.classList.contains('faulty'),
+      })),
+    )) as unknown as { id: string; title: string; summary: string; svg: boolean; faulty: boolean }[];
     expect(lessons.length).toBeGreaterThanOrEqual(9);
     for (const l of lessons as unknown as { id: string; summary: string; svg: boolean; faulty: boolean }[]) {
       expect(l.summary.length, l.id).toBeGreaterThan(20);
@@ -103,7 +138,9 @@ describe('a lesson', () => {
       expect(first.ok, first.fault ?? '').toBe(true);
       for (const s of first.steps) {
         const ref = s.id ?? String(s.number);
-        await page.evaluate((h) => { location.hash = h; }, `#/lesson/${l.id}/${ref}`);
+        await page.evaluate((h) => {
+          location.hash = h;
+        }, `#/lesson/${l.id}/${ref}`);
         const p = await showing(page, l.id, s.number);
         expect(p.ok, `${l.id}/${ref}: ${p.fault}`).toBe(true);
         expect(p.title).toBe(s.title);
@@ -115,7 +152,9 @@ describe('a lesson', () => {
 
   it('moves through all of its steps with → and back with ←, with no console error', async () => {
     for (const l of lessons) {
-      await page.evaluate((h) => { location.hash = h; }, `#/lesson/${l.id}/1`);
+      await page.evaluate((h) => {
+        location.hash = h;
+      }, `#/lesson/${l.id}/1`);
       let p = await showing(page, l.id, 1);
       const n = p.count;
       for (let s = 1; s <= n; s++) {
@@ -153,7 +192,9 @@ describe('a lesson', () => {
     await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/#\/lesson\/ccd\/2\?t=2$/);
     await page.keyboard.press('End');
     const end = await probe(page);
-    const focused = await page.evaluate(() => `${document.activeElement?.tagName}.${document.activeElement?.className}`);
+    const focused = await page.evaluate(
+      () => `${document.activeElement?.tagName}.${document.activeElement?.className}`,
+    );
     expect(end.cursor, `focus on ${focused}`).toBe(end.events - 1);
     expect(end.cursor).toBe(end.events - 1);
     expect(end.error!).toBeLessThan(1e-6);
@@ -183,7 +224,9 @@ describe('a lesson', () => {
     expect(two.cursor).toBe(one.cursor + 1);
     expect(two.racePoses.map((p) => p.effector)).not.toEqual(one.racePoses.map((p) => p.effector));
     // A batch draws its targets so far as dots, coloured by who missed them.
-    await page.evaluate(() => { location.hash = '#/lesson/race/8'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/race/8';
+    });
     const batch = await showing(page, 'race', 8);
     expect(batch.batchTargets).toBe(200);
     expect(batch.legend).toMatch(/every method converged.*missed by CCD/);
@@ -192,29 +235,46 @@ describe('a lesson', () => {
     await page.keyboard.press('Shift+ArrowRight');
     expect((await probe(page)).batchTargets).toBe(1);
     // A plain solve step draws the chain itself again, with no race arms.
-    await page.evaluate(() => { location.hash = '#/lesson/ccd/1'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/ccd/1';
+    });
     expect((await showing(page, 'ccd', 1)).racePoses).toEqual([]);
     expect(real()).toEqual([]);
   });
 
   it('says why a step does not exist or a lesson is unknown, and keeps working', async () => {
-    await page.evaluate(() => { location.hash = '#/lesson/ccd/99'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/ccd/99';
+    });
     await page.waitForFunction(() => document.querySelector('.lv-step-title')?.textContent === 'No such step');
     expect(await page.locator('.lv-step-fault').innerText()).toMatch(/No step "99" in ccd: it has \d+ steps/);
-    await page.evaluate(() => { location.hash = '#/lesson/no-such-lesson'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/no-such-lesson';
+    });
     await page.waitForSelector('.lv-fault');
     expect(await page.locator('.lv-fault').innerText()).toMatch(/No lesson "no-such-lesson"[\s\S]*fk-chain/);
-    await page.evaluate(() => { location.hash = '#/lesson/fk-chain'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/fk-chain';
+    });
     expect((await showing(page, 'fk-chain', 1)).ok).toBe(true);
     expect(real()).toEqual([]);
   });
 
   it('re-records the step for a target changed in the link (what a drag of the handle writes)', async () => {
-    await page.evaluate(() => { location.hash = '#/lesson/ccd/4'; });
+    await page.evaluate(() => {
+      location.hash = '#/lesson/ccd/4';
+    });
     const before = await showing(page, 'ccd', 4);
     // The same change as a drag, through the link: the trace is re-recorded for that target.
-    await page.evaluate(() => { location.hash = '#/lesson/ccd/4?target=-1,1.2,0'; });
-    await page.waitForFunction((e) => (window as unknown as { kinelab: { lesson: { probe(): { error: number } } } }).kinelab.lesson.probe().error !== e, before.error);
+    await page.evaluate(() => {
+      location.hash = '#/lesson/ccd/4?target=-1,1.2,0';
+    });
+    await page.waitForFunction(
+      (e) =>
+        (window as unknown as { kinelab: { lesson: { probe(): { error: number } } } }).kinelab.lesson.probe().error !==
+        e,
+      before.error,
+    );
     const after = await probe(page);
     expect(after.ok).toBe(true);
     expect(after.error).not.toBe(before.error);
@@ -224,9 +284,14 @@ describe('a lesson', () => {
 
 describe(buildLibrary, () => {
   it('keeps a lesson whose front matter is broken, with its faults as file:line: field: message, beside the good ones', () => {
-    const good = '---\nid: tiny\ntitle: Tiny\nsummary: One bone.\norder: 1\n---\n\n```yaml\nscene: { chain: { bones: [{ length: 1 }] } }\nrun: { trace: fk }\n```\n\nOne bone.\n';
+    const good =
+      '---\nid: tiny\ntitle: Tiny\nsummary: One bone.\norder: 1\n---\n\n```yaml\nscene: { chain: { bones: [{ length: 1 }] } }\nrun: { trace: fk }\n```\n\nOne bone.\n';
     const bad = '---\nid: Broken Id\ntitle: Broken\nsummary: x\norder: 2\n---\n\nText.\n';
-    const lib = buildLibrary({ '/lessons/01-tiny.md': good, '/lessons/02-broken.md': bad, '/lessons/README.md': '# not a lesson' });
+    const lib = buildLibrary({
+      '/lessons/01-tiny.md': good,
+      '/lessons/02-broken.md': bad,
+      '/lessons/README.md': '# not a lesson',
+    });
     expect(lib.entries.map((e) => e.id)).toEqual(['tiny', 'broken']);
     expect(lib.find('tiny')?.lesson?.steps.length).toBe(1);
     const broken = lib.find('broken')!;

@@ -22,41 +22,80 @@ import { createMotion } from '../../src/motion/motion';
 
 const SHARED = resolve('tests/fixtures/bvh');
 
-interface DataHost { url: string; close(): Promise<void> }
+interface DataHost {
+  url: string;
+  close(): Promise<void>;
+}
 
 /** Serves tests/fixtures/bvh (read in place) and generated files, with CORS, on its own port. */
 function serveData(extra: Map<string, string>): Promise<DataHost> {
   const server: Server = createServer(async (req, res) => {
     const name = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname).replace(/^\/+/, '');
-    const headers = { 'access-control-allow-origin': '*', 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store' };
+    const headers = {
+      'access-control-allow-origin': '*',
+      'content-type': 'text/plain; charset=utf-8',
+      'cache-control': 'no-store',
+    };
     try {
       const path = extra.get(name);
-      const body = path !== undefined ? await readFile(path) : /^[\w.-]+\.bvh$/.test(name) ? await readFile(join(SHARED, name)) : null;
-      if (!body) { res.writeHead(404, headers).end('not found'); return; }
+      const body =
+        path !== undefined
+          ? await readFile(path)
+          : /^[\w.-]+\.bvh$/.test(name)
+            ? await readFile(join(SHARED, name))
+            : null;
+      if (!body) {
+        res.writeHead(404, headers).end('not found');
+        return;
+      }
       res.writeHead(200, { ...headers, 'content-length': String(body.byteLength) }).end(body);
     } catch {
       res.writeHead(404, headers).end('not found');
     }
   });
-  return new Promise((ok) => server.listen(0, '127.0.0.1', () => {
-    const a = server.address() as { port: number };
-    ok({ url: `http://127.0.0.1:${a.port}/`, close: () => new Promise((done) => server.close(() => done())) });
-  }));
+  return new Promise((ok) =>
+    server.listen(0, '127.0.0.1', () => {
+      const a = server.address() as { port: number };
+      ok({ url: `http://127.0.0.1:${a.port}/`, close: () => new Promise((done) => server.close(() => done())) });
+    }),
+  );
 }
 
 type Probe = {
-  name: string; frameCount: number; frame: number; time: number; playing: boolean; jointCount: number;
-  effector: string | null; base: string | null; pins: string[]; error: string; canUndo: boolean; history: string[];
-  positions: Record<string, number[]>; onScreen: Record<string, { x: number; y: number }>; target: number[] | null;
-  ik: string; clip: string; stats: { update: number; render: number; frames: number }; dragging: boolean;
+  name: string;
+  frameCount: number;
+  frame: number;
+  time: number;
+  playing: boolean;
+  jointCount: number;
+  effector: string | null;
+  base: string | null;
+  pins: string[];
+  error: string;
+  canUndo: boolean;
+  history: string[];
+  positions: Record<string, number[]>;
+  onScreen: Record<string, { x: number; y: number }>;
+  target: number[] | null;
+  ik: string;
+  clip: string;
+  stats: { update: number; render: number; frames: number };
+  dragging: boolean;
 };
 
-const probe = (page: Page) => page.evaluate(() => (window as unknown as { kinelab: { motion: { probe(): unknown } } }).kinelab.motion.probe()) as Promise<Probe>;
+const probe = (page: Page) =>
+  page.evaluate(() =>
+    (window as unknown as { kinelab: { motion: { probe(): unknown } } }).kinelab.motion.probe(),
+  ) as Promise<Probe>;
 const dist = (a: number[], b: number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 async function openMotion(page: Page, url: string): Promise<void> {
   await page.goto(url);
-  await page.waitForFunction(() => !!(window as unknown as { kinelab?: { motion?: unknown } }).kinelab?.motion, undefined, { timeout: 20_000 });
+  await page.waitForFunction(
+    () => !!(window as unknown as { kinelab?: { motion?: unknown } }).kinelab?.motion,
+    undefined,
+    { timeout: 20_000 },
+  );
 }
 
 describe('motion view', () => {
@@ -88,7 +127,13 @@ describe('motion view', () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const problems = watchProblems(page);
     await openMotion(page, `${site.url}?bvh=${encodeURIComponent(`${data.url}games105_walk60.bvh`)}#/motion`);
-    await page.waitForFunction(() => (window as unknown as { kinelab: { motion: { probe(): { name: string } } } }).kinelab.motion.probe().name === 'games105_walk60.bvh', undefined, { timeout: 20_000 });
+    await page.waitForFunction(
+      () =>
+        (window as unknown as { kinelab: { motion: { probe(): { name: string } } } }).kinelab.motion.probe().name ===
+        'games105_walk60.bvh',
+      undefined,
+      { timeout: 20_000 },
+    );
     const p0 = await probe(page);
     expect(p0.jointCount).toBe(25);
     expect(p0.frameCount).toBe(182);
@@ -121,7 +166,13 @@ describe('motion view', () => {
     expect(p.name).toBe('Walk (built in)');
     expect(p.error).toBe(text);
     // And by link as well.
-    await page.evaluate((u) => (window as unknown as { kinelab: { motion: { openUrl(u: string): Promise<boolean> } } }).kinelab.motion.openUrl(u), `${data.url}broken.bvh`);
+    await page.evaluate(
+      (u) =>
+        (window as unknown as { kinelab: { motion: { openUrl(u: string): Promise<boolean> } } }).kinelab.motion.openUrl(
+          u,
+        ),
+      `${data.url}broken.bvh`,
+    );
     expect(await page.locator('.motion-error-text').textContent()).toMatch(/^broken\.bvh:130:/);
     await page.close();
   });
@@ -132,7 +183,8 @@ describe('motion view', () => {
     await openMotion(page, `${site.url}#/motion`);
     await page.locator('button[data-action="play"]').click();
     await page.locator('.pin-boxes input[data-joint]').first().waitFor();
-    for (const name of ['LeftFoot', 'RightFoot']) await page.locator('.pin', { hasText: name }).locator('input').check();
+    for (const name of ['LeftFoot', 'RightFoot'])
+      await page.locator('.pin', { hasText: name }).locator('input').check();
     await page.waitForTimeout(200);
     const before = await probe(page);
     expect(before.playing).toBe(false);
@@ -158,21 +210,33 @@ describe('motion view', () => {
 
     // Export, then open the downloaded file: every frame is the same motion.
     const edited = await page.evaluate(() => {
-      const m = (window as unknown as { kinelab: { motion: { probe(): { frameCount: number }; frameValues(k: number): number[] } } }).kinelab.motion;
+      const m = (
+        window as unknown as {
+          kinelab: { motion: { probe(): { frameCount: number }; frameValues(k: number): number[] } };
+        }
+      ).kinelab.motion;
       return Array.from({ length: m.probe().frameCount }, (_, k) => m.frameValues(k));
     });
-    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('button[data-action="export"]').click()]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('button[data-action="export"]').click(),
+    ]);
     expect(download.suggestedFilename()).toBe('walk-edited.bvh');
     const saved = join(tmp, 'walk-edited.bvh');
     await download.saveAs(saved);
     await page.locator('input.motion-file').setInputFiles(saved);
-    await page.waitForFunction(() => (window as unknown as { kinelab: { motion: { probe(): { name: string } } } }).kinelab.motion.probe().name === 'walk-edited.bvh');
+    await page.waitForFunction(
+      () =>
+        (window as unknown as { kinelab: { motion: { probe(): { name: string } } } }).kinelab.motion.probe().name ===
+        'walk-edited.bvh',
+    );
     const reopened = await page.evaluate((n) => {
       const m = (window as unknown as { kinelab: { motion: { frameValues(k: number): number[] } } }).kinelab.motion;
       return Array.from({ length: n }, (_, k) => m.frameValues(k));
     }, edited.length);
     let worst = 0;
-    for (let k = 0; k < edited.length; k++) for (let i = 0; i < edited[k].length; i++) worst = Math.max(worst, Math.abs(edited[k][i] - reopened[k][i]));
+    for (let k = 0; k < edited.length; k++)
+      for (let i = 0; i < edited[k].length; i++) worst = Math.max(worst, Math.abs(edited[k][i] - reopened[k][i]));
     expect(worst).toBeLessThan(1e-12);
     expect(problems.filter((x) => !x.includes('GPU stall'))).toEqual([]);
     await page.close();
@@ -183,22 +247,34 @@ describe('motion view', () => {
     await openMotion(page, `${site.url}#/motion`);
     await page.locator('.motion-clip-targets input[type="checkbox"]').check();
     await page.waitForTimeout(300);
-    const samples = await page.evaluate(() => new Promise<number[]>((done) => {
-      const m = (window as unknown as { kinelab: { motion: { probe(): { stats: { update: number; frames: number } } } } }).kinelab.motion;
-      const out: number[] = [];
-      let last = -1;
-      const tick = () => {
-        const s = m.probe().stats;
-        if (s.frames !== last) { out.push(s.update); last = s.frames; }
-        if (out.length < 120) requestAnimationFrame(tick); else done(out);
-      };
-      requestAnimationFrame(tick);
-    }));
+    const samples = await page.evaluate(
+      () =>
+        new Promise<number[]>((done) => {
+          const m = (
+            window as unknown as { kinelab: { motion: { probe(): { stats: { update: number; frames: number } } } } }
+          ).kinelab.motion;
+          const out: number[] = [];
+          let last = -1;
+          const tick = () => {
+            const s = m.probe().stats;
+            if (s.frames !== last) {
+              out.push(s.update);
+              last = s.frames;
+            }
+            if (out.length < 120) requestAnimationFrame(tick);
+            else done(out);
+          };
+          requestAnimationFrame(tick);
+        }),
+    );
     const p = await probe(page);
     expect(p.clip).toMatch(/^frame \d+: error/);
     const sorted = [...samples].sort((a, b) => a - b);
-    const median = sorted[Math.floor(sorted.length / 2)], p95 = sorted[Math.floor(sorted.length * 0.95)];
-    console.log(`motion budget (27-node humanoid, live LM on the left hand): median ${median.toFixed(2)} ms, p95 ${p95.toFixed(2)} ms, max ${sorted.at(-1)!.toFixed(2)} ms of JS per frame over ${samples.length} frames`);
+    const median = sorted[Math.floor(sorted.length / 2)],
+      p95 = sorted[Math.floor(sorted.length * 0.95)];
+    console.log(
+      `motion budget (27-node humanoid, live LM on the left hand): median ${median.toFixed(2)} ms, p95 ${p95.toFixed(2)} ms, max ${sorted.at(-1)!.toFixed(2)} ms of JS per frame over ${samples.length} frames`,
+    );
     expect(median).toBeLessThanOrEqual(4);
     await page.close();
   });
@@ -209,7 +285,8 @@ describe('motion view', () => {
     const n = walk.skeleton.dofCount;
     const frames = 190_000;
     const theta = new Float64Array(frames * n);
-    for (let f = 0; f < frames; f++) theta.set(walk.theta.subarray((f % walk.frameCount) * n, (f % walk.frameCount + 1) * n), f * n);
+    for (let f = 0; f < frames; f++)
+      theta.set(walk.theta.subarray((f % walk.frameCount) * n, ((f % walk.frameCount) + 1) * n), f * n);
     const text = writeBvh(clipFromMotion(createMotion('big', walk.skeleton, theta, walk.frameTime)));
     const big = join(tmp, 'big.bvh');
     await writeFile(big, text);
@@ -225,13 +302,27 @@ describe('motion view', () => {
     await page.evaluate(() => {
       const w = window as unknown as { longest: number };
       w.longest = 0;
-      new PerformanceObserver((list) => { for (const e of list.getEntries()) w.longest = Math.max(w.longest, e.duration); }).observe({ type: 'longtask', buffered: false });
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.longest = Math.max(w.longest, e.duration);
+      }).observe({ type: 'longtask', buffered: false });
     });
     const t0 = Date.now();
-    const opened = page.evaluate((u) => (window as unknown as { kinelab: { motion: { openUrl(u: string): Promise<boolean> } } }).kinelab.motion.openUrl(u), `${data.url}big.bvh`);
+    const opened = page.evaluate(
+      (u) =>
+        (window as unknown as { kinelab: { motion: { openUrl(u: string): Promise<boolean> } } }).kinelab.motion.openUrl(
+          u,
+        ),
+      `${data.url}big.bvh`,
+    );
     await page.waitForSelector('.motion-progress:not([hidden])', { timeout: 10_000 });
     // The page answers while the file loads.
-    const answer = await page.evaluate(() => new Promise<number>((done) => { const t = performance.now(); setTimeout(() => done(performance.now() - t), 0); }));
+    const answer = await page.evaluate(
+      () =>
+        new Promise<number>((done) => {
+          const t = performance.now();
+          setTimeout(() => done(performance.now() - t), 0);
+        }),
+    );
     expect(answer).toBeLessThan(500);
     expect(await opened).toBe(true);
     const seconds = (Date.now() - t0) / 1000;
@@ -239,19 +330,32 @@ describe('motion view', () => {
     expect(p.frameCount).toBe(frames);
     const longest = await page.evaluate(() => (window as unknown as { longest: number }).longest);
     // The main thread's own share of the load: rebuilding the skeleton from the worker's payload and showing it.
-    const mainMs = await page.evaluate(() => performance.getEntriesByType('measure')
-      .filter((e) => e.name === 'kinelab:motion-payload' || e.name === 'kinelab:motion-show').slice(-2).reduce((a, e) => a + e.duration, 0));
-    console.log(`100 MB load: ${mb.toFixed(0)} MB, ${frames} frames in ${seconds.toFixed(1)} s; main-thread work of the load ${mainMs.toFixed(0)} ms; longest main-thread task ${longest.toFixed(0)} ms (this machine's idle playback alone shows tasks of several hundred ms)`);
+    const mainMs = await page.evaluate(() =>
+      performance
+        .getEntriesByType('measure')
+        .filter((e) => e.name === 'kinelab:motion-payload' || e.name === 'kinelab:motion-show')
+        .slice(-2)
+        .reduce((a, e) => a + e.duration, 0),
+    );
+    console.log(
+      `100 MB load: ${mb.toFixed(0)} MB, ${frames} frames in ${seconds.toFixed(1)} s; main-thread work of the load ${mainMs.toFixed(0)} ms; longest main-thread task ${longest.toFixed(0)} ms (this machine's idle playback alone shows tasks of several hundred ms)`,
+    );
     expect(mainMs).toBeLessThan(500);
 
     // Exporting it again is written in the worker too: the page answers meanwhile and the file is whole.
     const downloaded = page.waitForEvent('download', { timeout: 120_000 });
     await page.locator('button[data-action="export"]').click();
     await expect.poll(() => page.locator('button[data-action="export"]').textContent()).toBe('Exporting…');
-    const during = await page.evaluate(() => new Promise<number>((done) => { const t = performance.now(); setTimeout(() => done(performance.now() - t), 0); }));
+    const during = await page.evaluate(
+      () =>
+        new Promise<number>((done) => {
+          const t = performance.now();
+          setTimeout(() => done(performance.now() - t), 0);
+        }),
+    );
     expect(during).toBeLessThan(500);
     const file = await (await downloaded).path();
-    const written = (await readFile(file, 'utf8'));
+    const written = await readFile(file, 'utf8');
     expect(written.length / 1048576).toBeGreaterThan(90);
     expect(written.trimEnd().split('\n').length).toBe(text.trimEnd().split('\n').length);
     expect(await page.locator('button[data-action="export"]').textContent()).toBe('Export BVH');

@@ -39,7 +39,11 @@ describe('the built page', { timeout: TEST_TIMEOUT }, () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
     await openPlayground(page, site.url, 'chain=arm3&solver=lm');
-    const colours = await page.evaluate(() => (window as unknown as { kinelab: { playground: { probe(): { distinctColours(): number } } } }).kinelab.playground.probe().distinctColours());
+    const colours = await page.evaluate(() =>
+      (window as unknown as { kinelab: { playground: { probe(): { distinctColours(): number } } } }).kinelab.playground
+        .probe()
+        .distinctColours(),
+    );
     // A blank canvas has one colour; the grid, bones, joints and target give many.
     expect(colours).toBeGreaterThan(8);
     await page.waitForSelector('.plot[data-plot="error"] canvas');
@@ -78,8 +82,16 @@ describe('a ?bvh= link', { timeout: TEST_TIMEOUT }, () => {
   const BVH = 'http://bvh.example/files/arm.bvh';
   const body = readFileSync('tests/lessons/fixtures/arm.bvh', 'utf8');
   /** The BVH host, answered by the browser itself: any CORS-enabled host would do the same. */
-  const withBvh = async (page: Page) => page.route(BVH, (r) => r.fulfill({ status: 200, body, headers: { 'access-control-allow-origin': '*', 'content-type': 'text/plain' } }));
-  const motionFile = (page: Page) => page.evaluate(() => (window as unknown as { kinelab?: { motion?: { probe(): { name: string } } } }).kinelab?.motion?.probe().name ?? null);
+  const withBvh = async (page: Page) =>
+    page.route(BVH, (r) =>
+      r.fulfill({ status: 200, body, headers: { 'access-control-allow-origin': '*', 'content-type': 'text/plain' } }),
+    );
+  const motionFile = (page: Page) =>
+    page.evaluate(
+      () =>
+        (window as unknown as { kinelab?: { motion?: { probe(): { name: string } } } }).kinelab?.motion?.probe().name ??
+        null,
+    );
 
   it('opens the file in the motion view from another route, says so, and lets the student leave', async () => {
     const page = await newPage(browser);
@@ -102,7 +114,7 @@ describe('a ?bvh= link', { timeout: TEST_TIMEOUT }, () => {
     await page.close();
   });
 
-  it('in a route\'s own query opens it in the motion view too', async () => {
+  it("in a route's own query opens it in the motion view too", async () => {
     const page = await newPage(browser);
     await withBvh(page);
     await page.goto(`${site.url}#/race?bvh=${encodeURIComponent(BVH)}`);

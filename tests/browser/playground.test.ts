@@ -6,7 +6,17 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launch, newPage, openPlayground, probe, serveDist, TEST_TIMEOUT, WAIT, watchProblems, type Site } from './helpers';
+import {
+  launch,
+  newPage,
+  openPlayground,
+  probe,
+  serveDist,
+  TEST_TIMEOUT,
+  WAIT,
+  watchProblems,
+  type Site,
+} from './helpers';
 
 let site: Site;
 let browser: Browser;
@@ -28,7 +38,8 @@ async function findHandle(page: Page): Promise<{ x: number; y: number }> {
   const box = await canvasBox(page);
   const p = await probe(page);
   for (let dx = 12; dx < 160; dx += 6) {
-    const x = box.x + p.targetOnScreen.x + dx, y = box.y + p.targetOnScreen.y;
+    const x = box.x + p.targetOnScreen.x + dx,
+      y = box.y + p.targetOnScreen.y;
     await page.mouse.move(x, y);
     if ((await probe(page)).handleAxis === 'X') return { x, y };
   }
@@ -128,7 +139,11 @@ describe('the playground', { timeout: TEST_TIMEOUT }, () => {
   it('shows σ_min, cond(J) and a flattened manipulability ellipse where GN starts at the stretched arm', async () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
-    await openPlayground(page, site.url, 'chain=arm2&solver=gn&target=1.79,0.05,0&theta0=0.5,0.5&show=hinges,residual,ellipsoid&t=0');
+    await openPlayground(
+      page,
+      site.url,
+      'chain=arm2&solver=gn&target=1.79,0.05,0&theta0=0.5,0.5&show=hinges,residual,ellipsoid&t=0',
+    );
     const start = (await probe(page)).conditioning!;
     expect(start.cond).toBeGreaterThan(100);
     expect(start.sigmaMin).toBeLessThan(0.01);
@@ -168,7 +183,9 @@ describe('the playground', { timeout: TEST_TIMEOUT }, () => {
     expect(p2.thetaSpace!.pathPoints).toBe(p2.eventIndex! + 1);
     expect(p2.thetaSpace!.cursorPx).not.toBe(at0);
     // The 3D view, the θ-space and the sidebar sit side by side without overlapping.
-    const [stage, theta, side] = await Promise.all(['.stage', '.theta-host', '.sidebar'].map(async (s) => (await page.locator(s).boundingBox())!));
+    const [stage, theta, side] = await Promise.all(
+      ['.stage', '.theta-host', '.sidebar'].map(async (s) => (await page.locator(s).boundingBox())!),
+    );
     expect(stage.x + stage.width).toBeLessThanOrEqual(theta.x + 1);
     expect(theta.x + theta.width).toBeLessThanOrEqual(side.x + 1);
     expect(theta.width).toBeGreaterThan(250);
@@ -229,7 +246,9 @@ describe('the playground', { timeout: TEST_TIMEOUT }, () => {
     const want = await probe(page);
     const wantFormula = await formulaText(page);
     // The link is written a moment after the last change: wait for this cursor's.
-    await expect.poll(() => page.evaluate(() => location.hash), WAIT).toMatch(new RegExp(`[?&]t=${want.eventIndex}(&|$)`));
+    await expect
+      .poll(() => page.evaluate(() => location.hash), WAIT)
+      .toMatch(new RegExp(`[?&]t=${want.eventIndex}(&|$)`));
     const link = await page.evaluate(() => location.href);
     const other = await newPage(browser);
     await other.goto(link);

@@ -14,7 +14,10 @@ let browser: Browser;
 let context: BrowserContext;
 
 beforeAll(async () => {
-  [site, browser] = await Promise.all([serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>, launch()]);
+  [site, browser] = await Promise.all([
+    serve({ dir: process.env.KINELAB_DIST ?? 'dist', base: '/sub/kinelab/', port: 0 }) as Promise<Site>,
+    launch(),
+  ]);
   context = await browser.newContext({ viewport: { width: 1000, height: 680 } });
 });
 afterAll(async () => {
@@ -22,7 +25,10 @@ afterAll(async () => {
   await site?.close();
 });
 
-const step = (p: Page) => p.evaluate(() => (window as unknown as { kinelab: { lesson: { probe(): { step: number } } } }).kinelab.lesson.probe().step);
+const step = (p: Page) =>
+  p.evaluate(
+    () => (window as unknown as { kinelab: { lesson: { probe(): { step: number } } } }).kinelab.lesson.probe().step,
+  );
 const notesTitle = (p: Page) => p.locator('.notes-now h1').innerText();
 
 describe('presenter mode', () => {
@@ -34,9 +40,17 @@ describe('presenter mode', () => {
     expect(await page.evaluate(() => document.documentElement.classList.contains('kl-present'))).toBe(true);
     expect(await page.locator('.topbar').isHidden()).toBe(true);
     // Larger type than the normal view's root size.
-    expect(await page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize))).toBeGreaterThan(16);
+    expect(await page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize))).toBeGreaterThan(
+      16,
+    );
 
-    for (const [key, want] of [['ArrowRight', 2], [' ', 3], ['PageDown', 4], ['PageUp', 3], ['ArrowLeft', 2]] as const) {
+    for (const [key, want] of [
+      ['ArrowRight', 2],
+      [' ', 3],
+      ['PageDown', 4],
+      ['PageUp', 3],
+      ['ArrowLeft', 2],
+    ] as const) {
       await page.keyboard.press(key);
       await expect.poll(() => step(page)).toBe(want);
     }

@@ -6,8 +6,17 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
-import { launch, longestBetween, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace, watchLongTasks, watchProblems, type Site } from './helpers';
-
+import {
+  launch,
+  longestBetween,
+  longTaskBound,
+  serveDist,
+  startMainThreadTrace,
+  stopMainThreadTrace,
+  watchLongTasks,
+  watchProblems,
+  type Site,
+} from './helpers';
 
 let site: Site;
 let browser: Browser;
@@ -23,22 +32,35 @@ afterAll(async () => {
 
 async function openRace(page: Page, query = ''): Promise<void> {
   await page.goto(`${site.url}#/race${query}`);
-  await page.waitForFunction(() => {
-    const w = window as unknown as { kinelab?: { race?: unknown } };
-    return !!w.kinelab?.race && document.querySelectorAll('.race-table tbody tr').length > 0;
-  }, undefined, { timeout: 20_000 });
+  await page.waitForFunction(
+    () => {
+      const w = window as unknown as { kinelab?: { race?: unknown } };
+      return !!w.kinelab?.race && document.querySelectorAll('.race-table tbody tr').length > 0;
+    },
+    undefined,
+    { timeout: 20_000 },
+  );
 }
 
-const rows = (page: Page) => page.$$eval('.race-table tbody tr', (trs) => trs.map((tr) => ({
-  method: (tr as HTMLElement).dataset.method, event: Number((tr as HTMLElement).dataset.event), status: tr.querySelector('.race-status')?.textContent,
-})));
+const rows = (page: Page) =>
+  page.$$eval('.race-table tbody tr', (trs) =>
+    trs.map((tr) => ({
+      method: (tr as HTMLElement).dataset.method,
+      event: Number((tr as HTMLElement).dataset.event),
+      status: tr.querySelector('.race-status')?.textContent,
+    })),
+  );
 
 async function scrubTo(page: Page, x: number): Promise<void> {
-  await page.$eval('.race-scrubber', (el, v) => {
-    const input = el as HTMLInputElement;
-    input.value = String(v);
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-  }, x);
+  await page.$eval(
+    '.race-scrubber',
+    (el, v) => {
+      const input = el as HTMLInputElement;
+      input.value = String(v);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    },
+    x,
+  );
 }
 
 describe('#/race', () => {
@@ -87,13 +109,23 @@ describe('#/race', () => {
   it('re-solves all four when the target is dragged, and writes the target into the link', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await openRace(page, '?chain=arm2');
-    const before = await page.evaluate(() => (window as unknown as { kinelab: { race: { race: { entries: { trace: { targets: number[][] } }[] } } } }).kinelab.race.race.entries.map((e) => e.trace.targets[0]));
-    const [x, y] = await page.evaluate(() => (window as unknown as { kinelab: { race: { targetOnPage(): [number, number] } } }).kinelab.race.targetOnPage());
+    const before = await page.evaluate(() =>
+      (
+        window as unknown as { kinelab: { race: { race: { entries: { trace: { targets: number[][] } }[] } } } }
+      ).kinelab.race.race.entries.map((e) => e.trace.targets[0]),
+    );
+    const [x, y] = await page.evaluate(() =>
+      (window as unknown as { kinelab: { race: { targetOnPage(): [number, number] } } }).kinelab.race.targetOnPage(),
+    );
     await page.mouse.move(x, y);
     await page.mouse.down();
     await page.mouse.move(x - 40, y + 30, { steps: 6 });
     await page.mouse.up();
-    const after = await page.evaluate(() => (window as unknown as { kinelab: { race: { race: { entries: { trace: { targets: number[][] } }[] } } } }).kinelab.race.race.entries.map((e) => e.trace.targets[0]));
+    const after = await page.evaluate(() =>
+      (
+        window as unknown as { kinelab: { race: { race: { entries: { trace: { targets: number[][] } }[] } } } }
+      ).kinelab.race.race.entries.map((e) => e.trace.targets[0]),
+    );
     expect(after).toHaveLength(4);
     for (let k = 0; k < 4; k++) {
       expect(Math.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1])).toBeGreaterThan(0.05);
@@ -117,19 +149,34 @@ describe('#/race', () => {
       const w = window as unknown as { __from: number; __to: number };
       const race = document.querySelector('.race') as HTMLElement;
       new MutationObserver(() => {
-        if (race.dataset.batch === 'running' && !w.__from) { w.__from = performance.now(); performance.mark('kinelab:batch-from'); }
-        if (race.dataset.batch === 'done' && !w.__to) { w.__to = performance.now(); performance.mark('kinelab:batch-to'); }
+        if (race.dataset.batch === 'running' && !w.__from) {
+          w.__from = performance.now();
+          performance.mark('kinelab:batch-from');
+        }
+        if (race.dataset.batch === 'done' && !w.__to) {
+          w.__to = performance.now();
+          performance.mark('kinelab:batch-to');
+        }
       }).observe(race, { attributes: true, attributeFilter: ['data-batch'] });
     });
     await startMainThreadTrace(browser, page);
     await page.click('.race-batch-run');
-    await page.waitForFunction(() => (document.querySelector('.race') as HTMLElement).dataset.batch === 'done', undefined, { timeout: 60_000 });
+    await page.waitForFunction(
+      () => (document.querySelector('.race') as HTMLElement).dataset.batch === 'done',
+      undefined,
+      { timeout: 60_000 },
+    );
     const traced = await stopMainThreadTrace(browser, 'kinelab:batch-from', 'kinelab:batch-to');
-    const [from, to] = await page.evaluate(() => { const w = window as unknown as { __from: number; __to: number }; return [w.__from, w.__to]; });
+    const [from, to] = await page.evaluate(() => {
+      const w = window as unknown as { __from: number; __to: number };
+      return [w.__from, w.__to];
+    });
     const cards = await page.$$eval('.race-batch-card', (cs) => cs.map((c) => (c as HTMLElement).dataset.method));
     expect(cards).toEqual(['ccd', 'gd', 'gn', 'lm']);
     const during = await longestBetween(page, from, to);
-    console.log(`race batch: ${(to - from).toFixed(0)} ms in the worker; longest main-thread task meanwhile ${during.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
+    console.log(
+      `race batch: ${(to - from).toFixed(0)} ms in the worker; longest main-thread task meanwhile ${during.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`,
+    );
     // The budget in CPU time (a 2-core machine's scheduling stretches wall time), and never frozen.
     expect(traced.longestCpu).toBeLessThan(50);
     expect(during).toBeLessThan(longTaskBound());
@@ -141,9 +188,17 @@ describe('#/race', () => {
     await openRace(page);
     await page.fill('.race-batch-bar input[type=number]', '100000');
     await page.click('.race-batch-run');
-    await page.waitForFunction(() => Number((document.querySelector('.race-batch-bar progress') as HTMLProgressElement).value) > 0, undefined, { timeout: 20_000 });
+    await page.waitForFunction(
+      () => Number((document.querySelector('.race-batch-bar progress') as HTMLProgressElement).value) > 0,
+      undefined,
+      { timeout: 20_000 },
+    );
     await page.click('.race-batch-cancel');
-    await page.waitForFunction(() => (document.querySelector('.race') as HTMLElement).dataset.batch === 'cancelled', undefined, { timeout: 10_000 });
+    await page.waitForFunction(
+      () => (document.querySelector('.race') as HTMLElement).dataset.batch === 'cancelled',
+      undefined,
+      { timeout: 10_000 },
+    );
     expect(await page.$eval('.race-batch-run', (b) => (b as HTMLButtonElement).disabled)).toBe(false);
     await page.close();
   });

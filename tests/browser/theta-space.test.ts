@@ -9,10 +9,19 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { loadavg } from 'node:os';
 import {
-  COMPUTE_MARKS, computeWindowEnd, launch, longestInComputeWindow, longTaskBound, serveDist, startMainThreadTrace, stopMainThreadTrace,
-  watchComputeWindow, watchLongTasks, watchProblems, type Site,
+  COMPUTE_MARKS,
+  computeWindowEnd,
+  launch,
+  longestInComputeWindow,
+  longTaskBound,
+  serveDist,
+  startMainThreadTrace,
+  stopMainThreadTrace,
+  watchComputeWindow,
+  watchLongTasks,
+  watchProblems,
+  type Site,
 } from './helpers';
-
 
 let site: Site;
 let browser: Browser;
@@ -26,21 +35,43 @@ afterAll(async () => {
   await site?.close();
 });
 
-interface ThetaProbe { cursor: number; events: number; first: number[] }
-const probe = (page: Page) => page.evaluate(() => {
-  const t = (window as unknown as { kinelab: { thetaSpace: { cursor: number; trace: { events: { theta: number[] }[] } } } }).kinelab.thetaSpace;
-  return { cursor: t.cursor, events: t.trace.events.length, first: t.trace.events[0].theta } as ThetaProbe;
-});
-const setCursor = (page: Page, i: number) => page.evaluate((k) => (window as unknown as { kinelab: { thetaSpace: { setCursor(i: number): void } } }).kinelab.thetaSpace.setCursor(k), i);
-const overlay = (page: Page) => page.$eval('.ts-overlay', (c) => ({ points: Number((c as HTMLElement).dataset.pathPoints), at: (c as HTMLElement).dataset.cursorPx ?? '' }));
+interface ThetaProbe {
+  cursor: number;
+  events: number;
+  first: number[];
+}
+const probe = (page: Page) =>
+  page.evaluate(() => {
+    const t = (
+      window as unknown as { kinelab: { thetaSpace: { cursor: number; trace: { events: { theta: number[] }[] } } } }
+    ).kinelab.thetaSpace;
+    return { cursor: t.cursor, events: t.trace.events.length, first: t.trace.events[0].theta } as ThetaProbe;
+  });
+const setCursor = (page: Page, i: number) =>
+  page.evaluate(
+    (k) =>
+      (window as unknown as { kinelab: { thetaSpace: { setCursor(i: number): void } } }).kinelab.thetaSpace.setCursor(
+        k,
+      ),
+    i,
+  );
+const overlay = (page: Page) =>
+  page.$eval('.ts-overlay', (c) => ({
+    points: Number((c as HTMLElement).dataset.pathPoints),
+    at: (c as HTMLElement).dataset.cursorPx ?? '',
+  }));
 
 async function openTheta(page: Page, query: string): Promise<void> {
   await page.goto(`${site.url}#/theta-space?${query}`);
-  await page.waitForFunction(() => (document.querySelector('.theta-space') as HTMLElement | null)?.dataset.state === 'ready', undefined, { timeout: 30_000 });
+  await page.waitForFunction(
+    () => (document.querySelector('.theta-space') as HTMLElement | null)?.dataset.state === 'ready',
+    undefined,
+    { timeout: 30_000 },
+  );
 }
 
 describe('#/theta-space', () => {
-  it('draws the worker\'s landscape and a path whose points follow the cursor', async () => {
+  it("draws the worker's landscape and a path whose points follow the cursor", async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const problems = watchProblems(page);
     await openTheta(page, 'chain=arm2&solver=lm&scaling=marquardt');
@@ -56,7 +87,10 @@ describe('#/theta-space', () => {
     // The current iterate moves as the cursor does (a rejected LM trial may repeat a point).
     expect(seen.size).toBeGreaterThan(2);
     // The scrubber drives the same cursor.
-    await page.$eval('.theta-scrubber', (el) => { (el as HTMLInputElement).value = '1'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+    await page.$eval('.theta-scrubber', (el) => {
+      (el as HTMLInputElement).value = '1';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
     expect((await overlay(page)).points).toBe(2);
     expect(await page.$eval('.theta-info', (e) => Number((e as HTMLElement).dataset.sigmaMin))).toBeGreaterThan(0);
     await page.screenshot({ path: 'build/theta-space.png' }).catch(() => {});
@@ -80,33 +114,56 @@ describe('#/theta-space', () => {
     await page.close();
   });
   it('reads on a projector: tick labels of at least 14 px at 1920 wide, none clipped, the plot a square as large as fits', async () => {
-    for (const viewport of [{ width: 1920, height: 1080 }, { width: 1280, height: 800 }, { width: 800, height: 700 }]) {
+    for (const viewport of [
+      { width: 1920, height: 1080 },
+      { width: 1280, height: 800 },
+      { width: 800, height: 700 },
+    ]) {
       const page = await browser.newPage({ viewport });
       await openTheta(page, 'chain=arm2&solver=lm');
       const where = `at ${viewport.width}×${viewport.height}`;
       const m = await page.evaluate(() => {
-        const box = (e: Element) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+        const box = (e: Element) => {
+          const r = e.getBoundingClientRect();
+          return { x: r.x, y: r.y, w: r.width, h: r.height };
+        };
         const panel = document.querySelector('.theta-space')!;
         return {
           panel: box(panel),
           plot: box(panel.querySelector('.pf-plot')!),
           overlay: box(panel.querySelector('.ts-overlay')!),
-          ticks: [...panel.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({ text: t.textContent, size: parseFloat(getComputedStyle(t).fontSize), ...box(t) })),
-          names: ['.pf-xname', '.pf-yname'].map((q) => panel.querySelector(q)!).map((n) => ({ text: n.textContent, ...box(n) })),
+          ticks: [...panel.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({
+            text: t.textContent,
+            size: parseFloat(getComputedStyle(t).fontSize),
+            ...box(t),
+          })),
+          names: ['.pf-xname', '.pf-yname']
+            .map((q) => panel.querySelector(q)!)
+            .map((n) => ({ text: n.textContent, ...box(n) })),
         };
       });
-      if (viewport.width >= 1920) for (const t of m.ticks) expect(t.size, `${t.text} ${where}`).toBeGreaterThanOrEqual(14);
+      if (viewport.width >= 1920)
+        for (const t of m.ticks) expect(t.size, `${t.text} ${where}`).toBeGreaterThanOrEqual(14);
       for (const t of m.ticks) expect(t.size, `${t.text} ${where}`).toBeGreaterThanOrEqual(12);
       // Both axes run −180° … 180°, and every label lies wholly inside the panel (nothing clips it).
-      expect(m.ticks.filter((t) => t.text === '180°'), where).toHaveLength(2);
-      expect(m.ticks.filter((t) => t.text === '-180°'), where).toHaveLength(2);
+      expect(
+        m.ticks.filter((t) => t.text === '180°'),
+        where,
+      ).toHaveLength(2);
+      expect(
+        m.ticks.filter((t) => t.text === '-180°'),
+        where,
+      ).toHaveLength(2);
       for (const t of [...m.ticks, ...m.names]) {
         expect(t.x, `${t.text} ${where}`).toBeGreaterThanOrEqual(m.panel.x);
         expect(t.x + t.w, `${t.text} ${where}`).toBeLessThanOrEqual(m.panel.x + m.panel.w + 0.5);
         expect(t.y, `${t.text} ${where}`).toBeGreaterThanOrEqual(m.panel.y);
         expect(t.y + t.h, `${t.text} ${where}`).toBeLessThanOrEqual(m.panel.y + m.panel.h + 0.5);
       }
-      expect(m.names.map((n) => n.text), where).toEqual(['joint0.Zrotation', 'joint1.Zrotation']);
+      expect(
+        m.names.map((n) => n.text),
+        where,
+      ).toEqual(['joint0.Zrotation', 'joint1.Zrotation']);
       // The overlay is the plot area: two full turns drawn to the same scale (a square, so
       // a D = I trust region is a circle), as large as the panel's shorter side allows.
       expect(m.overlay, where).toEqual(m.plot);
@@ -133,7 +190,9 @@ describe('#/theta-space', () => {
     // (the route's start-up task, which asked for the landscape, is not computing).
     const { longest, span } = await longestInComputeWindow(page);
     const status = await page.$eval('.ts-status', (e) => e.textContent);
-    console.log(`landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
+    console.log(
+      `landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`,
+    );
     expect(status).toMatch(/^200 × 200 in \d+ ms/);
     expect(traced.count).toBeGreaterThan(0);
     // The budget: no task of the page's own work over 50 ms, counted in CPU time so that a
@@ -161,14 +220,18 @@ describe('#/basin', () => {
     // Let the task that painted the second map end, so it is observed too.
     await page.waitForTimeout(300);
     const traced = await stopMainThreadTrace(browser, COMPUTE_MARKS.from, COMPUTE_MARKS.to);
-    const success = await page.$$eval('.basin-side', (ss) => ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })));
+    const success = await page.$$eval('.basin-side', (ss) =>
+      ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })),
+    );
     expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
     expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
     expect(success[1].rate).toBeGreaterThan(0.99);
     // Tasks that start in the window: progress, the first map's result and the second's (which
     // paint them) all count; the route's start-up task, which asked for the maps, does not.
     const { longest, span } = await longestInComputeWindow(page);
-    console.log(`basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`);
+    console.log(
+      `basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`,
+    );
     expect(traced.count).toBeGreaterThan(0);
     // As for the landscape: 50 ms of the page's own work at most, and never frozen.
     expect(traced.longestCpu).toBeLessThan(50);
@@ -179,15 +242,29 @@ describe('#/basin', () => {
   });
 
   it('aligns the two maps and shows every tick label whole, on a laptop, a projector and a narrow window', async () => {
-    for (const viewport of [{ width: 1280, height: 800 }, { width: 1920, height: 1080 }, { width: 800, height: 700 }]) {
+    for (const viewport of [
+      { width: 1280, height: 800 },
+      { width: 1920, height: 1080 },
+      { width: 800, height: 700 },
+    ]) {
       const page = await browser.newPage({ viewport });
       await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=40`);
-      await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'), undefined, { timeout: 60_000 });
+      await page.waitForFunction(
+        () => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'ready'),
+        undefined,
+        { timeout: 60_000 },
+      );
       const layout = await page.evaluate(() => {
-        const box = (e: Element) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+        const box = (e: Element) => {
+          const r = e.getBoundingClientRect();
+          return { x: r.x, y: r.y, w: r.width, h: r.height };
+        };
         return [...document.querySelectorAll('.basin-side')].map((side) => ({
           plot: box(side.querySelector('.pf-plot')!),
-          ticks: [...side.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({ text: t.textContent, ...box(t) })),
+          ticks: [...side.querySelectorAll('.pf-xticks > span, .pf-yticks > span')].map((t) => ({
+            text: t.textContent,
+            ...box(t),
+          })),
           status: side.querySelector('.basin-status')!.textContent,
         }));
       });
@@ -202,7 +279,10 @@ describe('#/basin', () => {
       expect(a.plot.w, where).toBeGreaterThan(viewport.width * 0.25);
       for (const side of layout) {
         // −180°, −90°, 0°, 90°, 180° on both axes, each wholly inside the window.
-        expect(side.ticks.map((t) => t.text).filter((t) => t === '180°'), where).toHaveLength(2);
+        expect(
+          side.ticks.map((t) => t.text).filter((t) => t === '180°'),
+          where,
+        ).toHaveLength(2);
         for (const t of side.ticks) {
           expect(t.x, `${t.text} ${where}`).toBeGreaterThanOrEqual(0);
           expect(t.x + t.w, `${t.text} ${where}`).toBeLessThanOrEqual(viewport.width);
@@ -222,7 +302,12 @@ describe('#/basin', () => {
     await page.goto(`${site.url}#/basin?chain=arm4&a=gd&b=lm&res=400`);
     await page.waitForSelector('.basin-side[data-state="computing"]', { timeout: 20_000 });
     await page.click('.basin-cancel');
-    await page.waitForFunction(() => [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'cancelled'), undefined, { timeout: 10_000 });
+    await page.waitForFunction(
+      () =>
+        [...document.querySelectorAll('.basin-side')].every((s) => (s as HTMLElement).dataset.state === 'cancelled'),
+      undefined,
+      { timeout: 10_000 },
+    );
     await page.close();
   });
 });

@@ -48,15 +48,75 @@ const splice = (text: string, [a, b]: [number, number], by: string): string =>
   `${text.slice(0, a)}${by}${text.slice(b)}`;
 const utf8 = (text: string): Buffer => Buffer.from(text, 'utf8');
 
-const WORDS = ['{', '}', 'ROOT', 'JOINT', 'End', 'Site', 'OFFSET', 'CHANNELS', 'MOTION', 'Frames:', 'Frame', 'Time:',
-  'HIERARCHY', 'Xrotation', 'Zposition', 'Wrotation', '6', '3', '0', '-1', '1.5', '1e3', 'x', '', '{}', 'Frames:-1',
-  'Time:0', '2.5.1'];
-const HUGE = ['1e308', '-1e308', '1e400', '-1e400', '1000000001', '-2e9', '1e9', '5e-324', '1e-320', '9007199254740993',
-  '1e21', '-1.7976931348623157e308'];
-const NOT_FINITE = ['NaN', '-NaN', 'nan', 'Infinity', '-Infinity', '+Infinity', 'inf', '-inf', 'INF', '1/0', '0x',
-  'NaN0'];
-const BYTES = [[0xff], [0xc3, 0x28], [0x80], [0xe2, 0x82], [0xfe, 0xff], [0x00], [0xef, 0xbb, 0xbf], [0xed, 0xa0, 0x80],
-  [0xf4, 0x90, 0x80, 0x80]];
+const WORDS = [
+  '{',
+  '}',
+  'ROOT',
+  'JOINT',
+  'End',
+  'Site',
+  'OFFSET',
+  'CHANNELS',
+  'MOTION',
+  'Frames:',
+  'Frame',
+  'Time:',
+  'HIERARCHY',
+  'Xrotation',
+  'Zposition',
+  'Wrotation',
+  '6',
+  '3',
+  '0',
+  '-1',
+  '1.5',
+  '1e3',
+  'x',
+  '',
+  '{}',
+  'Frames:-1',
+  'Time:0',
+  '2.5.1',
+];
+const HUGE = [
+  '1e308',
+  '-1e308',
+  '1e400',
+  '-1e400',
+  '1000000001',
+  '-2e9',
+  '1e9',
+  '5e-324',
+  '1e-320',
+  '9007199254740993',
+  '1e21',
+  '-1.7976931348623157e308',
+];
+const NOT_FINITE = [
+  'NaN',
+  '-NaN',
+  'nan',
+  'Infinity',
+  '-Infinity',
+  '+Infinity',
+  'inf',
+  '-inf',
+  'INF',
+  '1/0',
+  '0x',
+  'NaN0',
+];
+const BYTES = [
+  [0xff],
+  [0xc3, 0x28],
+  [0x80],
+  [0xe2, 0x82],
+  [0xfe, 0xff],
+  [0x00],
+  [0xef, 0xbb, 0xbf],
+  [0xed, 0xa0, 0x80],
+  [0xf4, 0x90, 0x80, 0x80],
+];
 
 /** Each class: a mutant of the base file from two arbitrary naturals and an arbitrary choice. */
 type Mutate = (b: Base, i: number, j: number, k: number) => Buffer;
@@ -68,7 +128,9 @@ const CLASSES: Record<string, Mutate> = {
     return utf8(l.join('\n'));
   },
   'lines swapped': (b, i, j) => {
-    const l = [...b.lines], x = i % l.length, y = j % l.length;
+    const l = [...b.lines],
+      x = i % l.length,
+      y = j % l.length;
     [l[x], l[y]] = [l[y], l[x]];
     return utf8(l.join('\n'));
   },
@@ -76,12 +138,13 @@ const CLASSES: Record<string, Mutate> = {
   'huge number': (b, i, j, k) => {
     if (j % 2 === 0) return utf8(splice(b.text, pick(b.numbers, i), pick(HUGE, k)));
     // Every number on one line (an OFFSET, a frame) at once, so that sums of them overflow unless refused.
-    const l = [...b.lines], n = i % l.length;
+    const l = [...b.lines],
+      n = i % l.length;
     l[n] = l[n].replace(/\S+/g, (t) => (Number.isFinite(Number(t)) ? pick(HUGE, k) : t));
     return utf8(l.join('\n'));
   },
   'NaN or Infinity text': (b, i, _j, k) => utf8(splice(b.text, pick(b.numbers, i), pick(NOT_FINITE, k))),
-  'truncated': (b, i) => b.bytes.subarray(0, i % b.bytes.length),
+  truncated: (b, i) => b.bytes.subarray(0, i % b.bytes.length),
   'BOM and line ends': (b, _i, _j, k) => {
     const eol = pick(['\r\n', '\r', '\n', '\r\n', '\n\r'], k);
     return utf8(`${k % 2 === 0 ? '\ufeff' : ''}${b.text.replace(/\n/g, eol)}`);
@@ -92,7 +155,8 @@ const CLASSES: Record<string, Mutate> = {
   },
   'deep nesting': (b, i, j, k) => {
     // A chain of `depth` joints, with or without a channel each, put in at a line boundary.
-    const depth = 1 + (j % 3000), channels = k % 3 === 0 ? 'CHANNELS 1 Zrotation' : 'CHANNELS 0';
+    const depth = 1 + (j % 3000),
+      channels = k % 3 === 0 ? 'CHANNELS 1 Zrotation' : 'CHANNELS 0';
     const open = Array.from({ length: depth }, (_, n) => `JOINT fuzz${n}\n{\nOFFSET 0 0.1 0\n${channels}`).join('\n');
     const l = [...b.lines];
     // Half of them right after a CHANNELS line of the hierarchy, where a joint may begin.
@@ -118,8 +182,12 @@ function outcome(bytes: Buffer): { outcome: Outcome; why?: string } {
   } catch (err) {
     if (!(err instanceof BvhParseError)) return { outcome: 'failed', why: `threw ${String(err)}` };
     const lines = text.split(/\r\n|\r|\n/).length;
-    const located = Number.isInteger(err.line) && err.line >= 1 && err.line <= lines
-      && Number.isInteger(err.column) && err.column >= 1;
+    const located =
+      Number.isInteger(err.line) &&
+      err.line >= 1 &&
+      err.line <= lines &&
+      Number.isInteger(err.column) &&
+      err.column >= 1;
     if (!located || /[\r\n]/.test(err.message)) {
       return { outcome: 'failed', why: `not a located one-line error: ${JSON.stringify(err.message)}` };
     }
@@ -133,8 +201,15 @@ function outcome(bytes: Buffer): { outcome: Outcome; why?: string } {
     if (!state.p.every(Number.isFinite)) return { outcome: 'failed', why: `FK of frame ${f} is not finite` };
   }
   const bounds = clipBounds(clip);
-  const numbers = [...bounds.min, ...bounds.max, ...bounds.allMin, ...bounds.allMax,
-    clipDuration(clip), 1 / clip.frameTime, clip.frameCount * clip.frameTime];
+  const numbers = [
+    ...bounds.min,
+    ...bounds.max,
+    ...bounds.allMin,
+    ...bounds.allMax,
+    clipDuration(clip),
+    1 / clip.frameTime,
+    clip.frameCount * clip.frameTime,
+  ];
   if (!numbers.every(Number.isFinite)) return { outcome: 'failed', why: 'the bounds, duration or fps are not finite' };
   const json = JSON.stringify(infoJson('fuzz.bvh', clip, bounds));
   // Outside its strings (a joint may be named NaN), the JSON holds no NaN or Infinity.
@@ -150,20 +225,35 @@ describe('readBvh, FK and bvh info on mutated real files', () => {
     const counts = new Map(NAMES.map((n) => [n, { accepted: 0, refused: 0, failed: 0 }]));
     const failures: string[] = [];
     const mutant = fc.record({
-      cls: fc.constantFrom(...NAMES), base: fc.nat(bases.length - 1), i: fc.nat(), j: fc.nat(), k: fc.nat(),
+      cls: fc.constantFrom(...NAMES),
+      base: fc.nat(bases.length - 1),
+      i: fc.nat(),
+      j: fc.nat(),
+      k: fc.nat(),
     });
-    fc.assert(fc.property(mutant, ({ cls, base, i, j, k }) => {
-      const r = outcome(CLASSES[cls](bases[base], i, j, k));
-      counts.get(cls)![r.outcome]++;
-      if (r.outcome === 'failed') failures.push(`${cls} of ${bases[base].name} (i=${i}, j=${j}, k=${k}): ${r.why}`);
-      return r.outcome !== 'failed';
-    }), { seed: 20261222, numRuns: RUNS, endOnFailure: true });
+    fc.assert(
+      fc.property(mutant, ({ cls, base, i, j, k }) => {
+        const r = outcome(CLASSES[cls](bases[base], i, j, k));
+        counts.get(cls)![r.outcome]++;
+        if (r.outcome === 'failed') failures.push(`${cls} of ${bases[base].name} (i=${i}, j=${j}, k=${k}): ${r.why}`);
+        return r.outcome !== 'failed';
+      }),
+      { seed: 20261222, numRuns: RUNS, endOnFailure: true },
+    );
     const cell = (v: number, w: number): string => String(v).padStart(w);
-    const rows = [...counts].map(([cls, c]) => `| ${cls.padEnd(20)} | ${cell(c.accepted + c.refused + c.failed, 5)}`
-      + ` | ${cell(c.accepted, 8)} | ${cell(c.refused, 7)} | ${cell(c.failed, 6)} |`);
-    console.log([`BVH fuzz, ${RUNS} mutants (seed 20261222):`,
-      '| class                | tried | accepted | refused | failed |',
-      '|----------------------|------:|---------:|--------:|-------:|', ...rows].join('\n'));
+    const rows = [...counts].map(
+      ([cls, c]) =>
+        `| ${cls.padEnd(20)} | ${cell(c.accepted + c.refused + c.failed, 5)}` +
+        ` | ${cell(c.accepted, 8)} | ${cell(c.refused, 7)} | ${cell(c.failed, 6)} |`,
+    );
+    console.log(
+      [
+        `BVH fuzz, ${RUNS} mutants (seed 20261222):`,
+        '| class                | tried | accepted | refused | failed |',
+        '|----------------------|------:|---------:|--------:|-------:|',
+        ...rows,
+      ].join('\n'),
+    );
     expect(failures).toEqual([]);
   });
 });

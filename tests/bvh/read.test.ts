@@ -55,8 +55,15 @@ describe('readBvh', () => {
   it('turns every CHANNELS line into DOFs with the lecture names and radians in θ', () => {
     const clip = readBvh(bvh(twoJoints, ['1 2 3 90 0 0 0 0 45']));
     expect(clip.skeleton.dofs.map((d) => d.name)).toEqual([
-      'hips.Xposition', 'hips.Yposition', 'hips.Zposition', 'hips.Zrotation', 'hips.Xrotation', 'hips.Yrotation',
-      'spine.Zrotation', 'spine.Xrotation', 'spine.Yrotation',
+      'hips.Xposition',
+      'hips.Yposition',
+      'hips.Zposition',
+      'hips.Zrotation',
+      'hips.Xrotation',
+      'hips.Yrotation',
+      'spine.Zrotation',
+      'spine.Xrotation',
+      'spine.Yrotation',
     ]);
     expect(clip.rotationOrder).toEqual(['ZXY', 'ZXY', null]);
     expect(clip.channels[3]).toEqual({ name: 'Zrotation', joint: 0, dof: 3, kind: 'rotation', axis: 'Z' });
@@ -92,7 +99,11 @@ describe('readBvh', () => {
       lf.replace(/\n/g, '\r\n'),
       lf.replace(/\n/g, '\r'),
       lf.replace(/ {2}/g, '\t').replace(/ /g, ' \t '),
-      lf.replace('HIERARCHY', 'hierarchy').replace('End Site', 'END SITE').replace(/Xrotation/g, 'XROTATION').replace('MOTION', 'Motion'),
+      lf
+        .replace('HIERARCHY', 'hierarchy')
+        .replace('End Site', 'END SITE')
+        .replace(/Xrotation/g, 'XROTATION')
+        .replace('MOTION', 'Motion'),
     ];
     for (const text of variants) {
       const clip = readBvh(text);
@@ -103,7 +114,19 @@ describe('readBvh', () => {
   });
 
   it('reads every number form JavaScript reads', () => {
-    const values = ['.0083', '1e-3', '-0', '+5', '1E+2', '5.', '-.5', '0x10', '123456789012345678901234', '2.2250738585072014e-308', '4.9e-324'];
+    const values = [
+      '.0083',
+      '1e-3',
+      '-0',
+      '+5',
+      '1E+2',
+      '5.',
+      '-.5',
+      '0x10',
+      '123456789012345678901234',
+      '2.2250738585072014e-308',
+      '4.9e-324',
+    ];
     const body = `ROOT r\n{\n OFFSET .5 -0 1e1\n CHANNELS ${values.length}${' Xrotation'.repeat(values.length)}\n}`;
     const clip = readBvh(bvh(body, [values.join(' ')]));
     expect(Array.from(clip.motion)).toEqual(values.map(Number));
@@ -160,7 +183,15 @@ describe('readBvh', () => {
  }
 }`;
     const clip = readBvh(bvh(body, []));
-    expect(clip.skeleton.joints.map((j) => j.name)).toEqual(['a', 'b', 'b_end2', 'b_end', 'b_end_end', 'a_end', 'a_end2']);
+    expect(clip.skeleton.joints.map((j) => j.name)).toEqual([
+      'a',
+      'b',
+      'b_end2',
+      'b_end',
+      'b_end_end',
+      'a_end',
+      'a_end2',
+    ]);
     expect(clip.skeleton.parents).toEqual(Int32Array.from([-1, 0, 1, 0, 3, 0, 0]));
     expect(clip.frameCount).toBe(0);
     expect(clip.channelCount).toBe(0);
@@ -179,7 +210,8 @@ describe('readBvh', () => {
   it('reads a 20,000-joint chain without recursion', () => {
     const depth = 20_000;
     const parts: string[] = ['HIERARCHY'];
-    for (let i = 0; i < depth; i++) parts.push(`${i === 0 ? 'ROOT' : 'JOINT'} j${i}`, '{', 'OFFSET 0 1 0', 'CHANNELS 1 Zrotation');
+    for (let i = 0; i < depth; i++)
+      parts.push(`${i === 0 ? 'ROOT' : 'JOINT'} j${i}`, '{', 'OFFSET 0 1 0', 'CHANNELS 1 Zrotation');
     parts.push('End Site', '{', 'OFFSET 0 1 0', '}');
     for (let i = 0; i < depth; i++) parts.push('}');
     parts.push('MOTION', 'Frames: 1', 'Frame Time: 0.1', new Array(depth).fill('0').join(' '), '');
@@ -200,17 +232,26 @@ describe('Scanner.tokenNumber', () => {
       s.next();
       return s.tokenNumber();
     };
-    fc.assert(fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (v) => {
-      const t = String(v);
-      expect(Object.is(read(t), Number(t))).toBe(true);
-    }), { seed: 42, numRuns: 2000 });
-    fc.assert(fc.property(
-      fc.boolean(), fc.stringMatching(/^[0-9]{1,20}$/), fc.stringMatching(/^[0-9]{0,20}$/), fc.integer({ min: -40, max: 40 }),
-      (neg, whole, frac, e) => {
-        const t = `${neg ? '-' : ''}${whole}.${frac}e${e}`;
+    fc.assert(
+      fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (v) => {
+        const t = String(v);
         expect(Object.is(read(t), Number(t))).toBe(true);
-      },
-    ), { seed: 42, numRuns: 2000 });
+      }),
+      { seed: 42, numRuns: 2000 },
+    );
+    fc.assert(
+      fc.property(
+        fc.boolean(),
+        fc.stringMatching(/^[0-9]{1,20}$/),
+        fc.stringMatching(/^[0-9]{0,20}$/),
+        fc.integer({ min: -40, max: 40 }),
+        (neg, whole, frac, e) => {
+          const t = `${neg ? '-' : ''}${whole}.${frac}e${e}`;
+          expect(Object.is(read(t), Number(t))).toBe(true);
+        },
+      ),
+      { seed: 42, numRuns: 2000 },
+    );
   });
 
   it('gives NaN for what is not a number', () => {

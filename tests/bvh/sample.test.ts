@@ -1,8 +1,24 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
-import { ClipSampler, clipBounds, decodeClip, loadDecodedFrame, makeClip, poseAtFrame, readBvh, skeletonSize } from '../../src/bvh';
-import { createFkState, fkFromLocal, forwardKinematics, localFromTheta, quatAngleBetween, quatSlerp } from '../../src/kinematics';
+import {
+  ClipSampler,
+  clipBounds,
+  decodeClip,
+  loadDecodedFrame,
+  makeClip,
+  poseAtFrame,
+  readBvh,
+  skeletonSize,
+} from '../../src/bvh';
+import {
+  createFkState,
+  fkFromLocal,
+  forwardKinematics,
+  localFromTheta,
+  quatAngleBetween,
+  quatSlerp,
+} from '../../src/kinematics';
 
 const DATA = new URL('../fixtures/bvh/', import.meta.url);
 const walk = readBvh(readFileSync(new URL('games105_walk60.bvh', DATA), 'utf8'));
@@ -24,13 +40,18 @@ describe('poseAtFrame', () => {
     expect(poseAtFrame(walk, -5)).toEqual(poseAtFrame(walk, 0));
     expect(poseAtFrame(walk, 1e9)).toEqual(poseAtFrame(walk, walk.frameCount - 1));
     expect(poseAtFrame(walk, Number.NaN)).toEqual(poseAtFrame(walk, 0));
-    const empty = makeClip([{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Xrotation'] }], new Float64Array(0), 0, 0.1);
+    const empty = makeClip(
+      [{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Xrotation'] }],
+      new Float64Array(0),
+      0,
+      0.1,
+    );
     expect(poseAtFrame(empty, 3, Float64Array.of(7))).toEqual(Float64Array.of(0));
   });
 });
 
 describe('ClipSampler.thetaAtTime', () => {
-  it('gives exactly the frame\'s θ at a frame time, and clamps times outside the clip', () => {
+  it("gives exactly the frame's θ at a frame time, and clamps times outside the clip", () => {
     const sampler = new ClipSampler(walk);
     const theta = new Float64Array(walk.skeleton.dofCount);
     for (const k of [0, 1, 57, walk.frameCount - 1]) {
@@ -41,13 +62,19 @@ describe('ClipSampler.thetaAtTime', () => {
     expect(sampler.thetaAtTime(Number.NaN, theta)).toEqual(poseAtFrame(walk, 0));
   });
 
-  it('slerps each joint\'s rotation and blends translations linearly', () => {
+  it("slerps each joint's rotation and blends translations linearly", () => {
     const sampler = new ClipSampler(run);
     const { skeleton } = run;
     const theta = new Float64Array(skeleton.dofCount);
-    const a = createFkState(skeleton), b = createFkState(skeleton), mid = createFkState(skeleton);
+    const a = createFkState(skeleton),
+      b = createFkState(skeleton),
+      mid = createFkState(skeleton);
     const q = new Float64Array(4);
-    for (const [k, alpha] of [[0, 0.5], [10, 0.25], [30, 0.9]]) {
+    for (const [k, alpha] of [
+      [0, 0.5],
+      [10, 0.25],
+      [30, 0.9],
+    ]) {
       sampler.thetaAtTime((k + alpha) * run.frameTime, theta);
       localFromTheta(skeleton, poseAtFrame(run, k), a);
       localFromTheta(skeleton, poseAtFrame(run, k + 1), b);
@@ -62,16 +89,28 @@ describe('ClipSampler.thetaAtTime', () => {
   });
 
   it('turns a one-axis joint along the shorter arc: 170° to −170° passes through 180°', () => {
-    const clip = makeClip([{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Zrotation'] }], Float64Array.of(170, -170), 2, 1);
+    const clip = makeClip(
+      [{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Zrotation'] }],
+      Float64Array.of(170, -170),
+      2,
+      1,
+    );
     const theta = new ClipSampler(clip).thetaAtTime(0.5, new Float64Array(1));
     expect(theta[0]).toBeCloseTo(Math.PI, 12);
   });
 
-  it('keeps the angles near frame k0\'s, not a 2π away', () => {
-    const clip = makeClip([{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Zrotation', 'Xrotation', 'Yrotation'] }],
-      Float64Array.of(350, 10, 5, 352, 12, 6), 2, 1);
+  it("keeps the angles near frame k0's, not a 2π away", () => {
+    const clip = makeClip(
+      [{ name: 'a', parent: -1, offset: [0, 0, 0], channels: ['Zrotation', 'Xrotation', 'Yrotation'] }],
+      Float64Array.of(350, 10, 5, 352, 12, 6),
+      2,
+      1,
+    );
     const theta = new ClipSampler(clip).thetaAtTime(0.5, new Float64Array(3));
-    expect(theta).toBeCloseToArray([351, 11, 5.5].map((d) => (d * Math.PI) / 180), 2e-3);
+    expect(theta).toBeCloseToArray(
+      [351, 11, 5.5].map((d) => (d * Math.PI) / 180),
+      2e-3,
+    );
   });
 });
 
@@ -79,12 +118,14 @@ describe('ClipSampler.localAtTime', () => {
   it('matches thetaAtTime decoded, and frame transforms at frame times', () => {
     const sampler = new ClipSampler(walk);
     const { skeleton } = walk;
-    const fromTheta = createFkState(skeleton), local = createFkState(skeleton);
+    const fromTheta = createFkState(skeleton),
+      local = createFkState(skeleton);
     const theta = new Float64Array(skeleton.dofCount);
     for (const time of [0, 0.3 * walk.frameTime, 1.234, 2.5]) {
       localFromTheta(skeleton, sampler.thetaAtTime(time, theta), fromTheta);
       sampler.localAtTime(time, local);
-      for (let i = 0; i < skeleton.jointCount; i++) expect(quatAt(local.R, i)).toBeSameRotation(quatAt(fromTheta.R, i), 1e-12);
+      for (let i = 0; i < skeleton.jointCount; i++)
+        expect(quatAt(local.R, i)).toBeSameRotation(quatAt(fromTheta.R, i), 1e-12);
       expect(local.t).toBeCloseToArray(fromTheta.t, 1e-12);
     }
   });
@@ -106,7 +147,8 @@ describe('decodeClip', () => {
   it('decodes every frame once so that fkFromLocal gives the same positions as forwardKinematics', () => {
     const decoded = decodeClip(walk);
     const { skeleton } = walk;
-    const a = createFkState(skeleton), b = createFkState(skeleton);
+    const a = createFkState(skeleton),
+      b = createFkState(skeleton);
     for (const k of [0, 90, walk.frameCount - 1]) {
       fkFromLocal(skeleton, loadDecodedFrame(decoded, k, a));
       forwardKinematics(skeleton, poseAtFrame(walk, k), b);

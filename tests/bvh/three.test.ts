@@ -13,7 +13,9 @@ import { poseAtFrame, readBvh, skeletonSize } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics';
 
 const DATA = new URL('../fixtures/bvh/', import.meta.url);
-const files = readdirSync(DATA).filter((f) => f.endsWith('.bvh')).sort();
+const files = readdirSync(DATA)
+  .filter((f) => f.endsWith('.bvh'))
+  .sort();
 
 describe('readBvh + forwardKinematics against three.js', () => {
   it('finds the sample files', () => {
@@ -44,18 +46,29 @@ describe('readBvh + forwardKinematics against three.js', () => {
     const state = createFkState(skeleton);
     const theta = new Float64Array(skeleton.dofCount);
     const v = new Vector3();
-    let worst = 0, worstAt = '';
+    let worst = 0,
+      worstAt = '';
     for (let k = 0; k < clip.frameCount; k++) {
       mixer.setTime(k * clip.frameTime);
       root.updateMatrixWorld(true);
       forwardKinematics(skeleton, poseAtFrame(clip, k, theta), state);
       for (let i = 0; i < bones.length; i++) {
         bones[i].getWorldPosition(v);
-        const err = Math.max(Math.abs(v.x - state.p[3 * i]), Math.abs(v.y - state.p[3 * i + 1]), Math.abs(v.z - state.p[3 * i + 2]));
-        if (err > worst) { worst = err; worstAt = `frame ${k}, ${skeleton.joints[i].name}`; }
+        const err = Math.max(
+          Math.abs(v.x - state.p[3 * i]),
+          Math.abs(v.y - state.p[3 * i + 1]),
+          Math.abs(v.z - state.p[3 * i + 2]),
+        );
+        if (err > worst) {
+          worst = err;
+          worstAt = `frame ${k}, ${skeleton.joints[i].name}`;
+        }
       }
     }
-    expect(worst, `worst |Δp| ${worst.toExponential(2)} at ${worstAt}, tolerance ${tol.toExponential(2)}`).toBeLessThanOrEqual(tol);
+    expect(
+      worst,
+      `worst |Δp| ${worst.toExponential(2)} at ${worstAt}, tolerance ${tol.toExponential(2)}`,
+    ).toBeLessThanOrEqual(tol);
     // The check can fail: the clip really moves (so agreement is not about a still pose).
     expect(clip.frameCount).toBeGreaterThan(10);
   });

@@ -2,7 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { parseFlags, parseVec3, stringFlag } from '../../src/cli/args';
 import { UsageError } from '../../src/cli/errors';
 
-const options = { target: { type: 'string' as const, multiple: true }, frame: { type: 'string' as const }, verbose: { type: 'boolean' as const } };
+const options = {
+  target: { type: 'string' as const, multiple: true },
+  frame: { type: 'string' as const },
+  verbose: { type: 'boolean' as const },
+};
 
 describe('parseFlags', () => {
   it('takes a negative number as the value of a flag, not as another flag', () => {

@@ -12,8 +12,16 @@ const FILE = (name: string): string => fileURLToPath(new URL(`../fixtures/bvh/${
 const WALK = FILE('games105_walk60.bvh');
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
@@ -26,8 +34,12 @@ describe('kinelab bvh info', () => {
     expect(lines[1]).toBe('nodes       25 (20 joints, 5 End Sites), 1 root: RootJoint');
     expect(lines[2]).toBe('DOFs        63 (60 rotations, 3 translations), one per channel');
     expect(lines[3]).toBe('frames      182, frame time 0.016667 s (60 fps)');
-    expect(lines[4]).toBe('duration    3.01673 s from the first frame to the last (182 × 0.016667 s = 3.03339 s of playback)');
-    expect(lines[5]).toMatch(/^bounds {6}\(-0\.246637, -0\.0335973, 0\.0382971\) to \(0\.218101, 1\.56605, 4\.50423\) over every node and frame$/);
+    expect(lines[4]).toBe(
+      'duration    3.01673 s from the first frame to the last (182 × 0.016667 s = 3.03339 s of playback)',
+    );
+    expect(lines[5]).toMatch(
+      /^bounds {6}\(-0\.246637, -0\.0335973, 0\.0382971\) to \(0\.218101, 1\.56605, 4\.50423\) over every node and frame$/,
+    );
     // The node table: one row per node, indented by depth, with channel orders.
     expect(lines[7]).toMatch(/^node +DOFs +channels \(file order\) +min over frames +max over frames$/);
     expect(lines[8]).toMatch(/^RootJoint +6 +Xposition Yposition Zposition Xrotation Yrotation Zrotation +\(/);
@@ -40,13 +52,26 @@ describe('kinelab bvh info', () => {
     expect(code).toBe(0);
     const info = JSON.parse(stdout);
     expect(info).toMatchObject({
-      file: 'games105_walk60.bvh', nodeCount: 25, jointCount: 20, endSiteCount: 5, roots: ['RootJoint'],
-      dofCount: 63, channelCount: 63, frameCount: 182, frameTime: 0.016667,
+      file: 'games105_walk60.bvh',
+      nodeCount: 25,
+      jointCount: 20,
+      endSiteCount: 5,
+      roots: ['RootJoint'],
+      dofCount: 63,
+      channelCount: 63,
+      frameCount: 182,
+      frameTime: 0.016667,
     });
     expect(info.duration).toBeCloseTo(181 * 0.016667, 12);
     const clip = readBvh(readFileSync(WALK, 'utf8'));
     const bounds = clipBounds(clip);
-    expect(info.nodes[11]).toMatchObject({ name: 'lWrist', parent: 10, endSite: false, channels: ['Xrotation', 'Yrotation', 'Zrotation'], rotationOrder: 'XYZ' });
+    expect(info.nodes[11]).toMatchObject({
+      name: 'lWrist',
+      parent: 10,
+      endSite: false,
+      channels: ['Xrotation', 'Yrotation', 'Zrotation'],
+      rotationOrder: 'XYZ',
+    });
     expect(info.nodes[11].dofs).toEqual(['lWrist.Xrotation', 'lWrist.Yrotation', 'lWrist.Zrotation']);
     expect(info.nodes[12]).toMatchObject({ name: 'lWrist_end', endSite: true, channels: [], dofs: [] });
     expect(info.nodes[12].min).toEqual(Array.from(bounds.min.subarray(36, 39)));
@@ -63,12 +88,23 @@ describe('kinelab bvh info', () => {
 
   it('reports a malformed file as FILE:LINE:COLUMN: message with exit 1, and bad flags with exit 2', async () => {
     const file = join(mkdtempSync(join(tmpdir(), 'kinelab-info-')), 'bad.bvh');
-    writeFileSync(file, readFileSync(WALK, 'utf8').replace('CHANNELS 3 Xrotation Yrotation Zrotation', 'CHANNELS 3 Xrotation Yrotation Wrotation'));
+    writeFileSync(
+      file,
+      readFileSync(WALK, 'utf8').replace(
+        'CHANNELS 3 Xrotation Yrotation Zrotation',
+        'CHANNELS 3 Xrotation Yrotation Wrotation',
+      ),
+    );
     expect(await run('bvh', 'info', file)).toEqual({
-      code: 1, stdout: '',
+      code: 1,
+      stdout: '',
       stderr: `${file}:9:40: unknown channel "Wrotation": expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation\n`,
     });
-    expect(await run('bvh', 'info', WALK, '--format', 'yaml')).toEqual({ code: 2, stdout: '', stderr: 'kinelab bvh info: --format must be text or json, not "yaml"\n' });
+    expect(await run('bvh', 'info', WALK, '--format', 'yaml')).toEqual({
+      code: 2,
+      stdout: '',
+      stderr: 'kinelab bvh info: --format must be text or json, not "yaml"\n',
+    });
     expect(await run('bvh', 'info')).toEqual({ code: 2, stdout: '', stderr: 'kinelab bvh info: missing FILE.bvh\n' });
   });
 
@@ -81,12 +117,13 @@ describe('kinelab bvh info', () => {
 
 describe('infoText and infoJson', () => {
   /** `a` behind a proxy that counts reads of its elements in reads.n. */
-  const counted = <T extends object>(a: readonly T[], reads: { n: number }): readonly T[] => new Proxy(a, {
-    get(target, key, receiver) {
-      if (typeof key === 'string' && /^\d+$/.test(key)) reads.n++;
-      return Reflect.get(target, key, receiver) as unknown;
-    },
-  });
+  const counted = <T extends object>(a: readonly T[], reads: { n: number }): readonly T[] =>
+    new Proxy(a, {
+      get(target, key, receiver) {
+        if (typeof key === 'string' && /^\d+$/.test(key)) reads.n++;
+        return Reflect.get(target, key, receiver) as unknown;
+      },
+    });
 
   it('read each channel and each node a bounded number of times however many nodes there are (linear)', () => {
     for (const joints of [200, 2000]) {
@@ -96,7 +133,8 @@ describe('infoText and infoJson', () => {
       }
       const clip = makeClip(specs, new Float64Array(joints), 1, 0.1);
       const bounds = clipBounds(clip);
-      const channelReads = { n: 0 }, nodeReads = { n: 0 };
+      const channelReads = { n: 0 },
+        nodeReads = { n: 0 };
       const skeleton = { ...clip.skeleton, joints: counted(clip.skeleton.joints, nodeReads) };
       const watched = { ...clip, channels: counted(clip.channels, channelReads), skeleton };
       const text = infoText('chain.bvh', watched, bounds);

@@ -13,17 +13,46 @@ const dir = mkdtempSync(join(tmpdir(), 'kinelab-finite-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
 const chain = ({ offset = '0 1 0', value = '0', frameTime = '0.1' } = {}): string => {
   const path = join(dir, `chain-${offset}-${value}-${frameTime}.bvh`.replace(/ /g, '_'));
-  writeFileSync(path, ['HIERARCHY', 'ROOT hips', '{', 'OFFSET 0 0 0', 'CHANNELS 2 Xposition Zrotation', 'JOINT leg',
-    '{',
-    `OFFSET ${offset}`, 'CHANNELS 1 Xrotation', 'End Site', '{', 'OFFSET 0 -1 0', '}', '}', '}',
-    'MOTION', 'Frames: 1', `Frame Time: ${frameTime}`, `${value} 30 10`, ''].join('\n'));
+  writeFileSync(
+    path,
+    [
+      'HIERARCHY',
+      'ROOT hips',
+      '{',
+      'OFFSET 0 0 0',
+      'CHANNELS 2 Xposition Zrotation',
+      'JOINT leg',
+      '{',
+      `OFFSET ${offset}`,
+      'CHANNELS 1 Xrotation',
+      'End Site',
+      '{',
+      'OFFSET 0 -1 0',
+      '}',
+      '}',
+      '}',
+      'MOTION',
+      'Frames: 1',
+      `Frame Time: ${frameTime}`,
+      `${value} 30 10`,
+      '',
+    ].join('\n'),
+  );
   return path;
 };
 
@@ -31,20 +60,27 @@ describe('kinelab fk and bvh info on huge numbers', () => {
   it('refuse an OFFSET or a position beyond ±1e9 as FILE:LINE:COL, exit 1, nothing on stdout', async () => {
     for (const cmd of [['fk'], ['bvh', 'info']]) {
       const big = chain({ offset: '1e308 0 0' });
-      expect(await run(...cmd, big)).toEqual({ code: 1, stdout: '',
-        stderr: `${big}:8:8: an OFFSET number: "1e308" is beyond ±1e9, the largest coordinate kinelab accepts\n` });
+      expect(await run(...cmd, big)).toEqual({
+        code: 1,
+        stdout: '',
+        stderr: `${big}:8:8: an OFFSET number: "1e308" is beyond ±1e9, the largest coordinate kinelab accepts\n`,
+      });
       const far = chain({ value: '1e308' });
       expect((await run(...cmd, far)).stderr).toBe(
-        `${far}:19:1: frame 0, value 1 (hips.Xposition): "1e308" is beyond ±1e9, the largest coordinate`
-        + ' kinelab accepts\n');
+        `${far}:19:1: frame 0, value 1 (hips.Xposition): "1e308" is beyond ±1e9, the largest coordinate` +
+          ' kinelab accepts\n',
+      );
     }
   });
 
   it('refuse a frame time of 1e-320 or 1e308 s, naming the range', async () => {
     for (const t of ['1e-320', '1e308']) {
       const f = chain({ frameTime: t });
-      expect(await run('bvh', 'info', f)).toEqual({ code: 1, stdout: '',
-        stderr: `${f}:18:13: the frame time "${t}" is outside 1e-6 … 3600 s, the frame times kinelab accepts\n` });
+      expect(await run('bvh', 'info', f)).toEqual({
+        code: 1,
+        stdout: '',
+        stderr: `${f}:18:13: the frame time "${t}" is outside 1e-6 … 3600 s, the frame times kinelab accepts\n`,
+      });
     }
   });
 
@@ -66,9 +102,13 @@ describe('kinelab solve on huge targets', () => {
   it('refuses a --target component beyond ±1e9 in one line, exit 2, for every solver', async () => {
     for (const solver of ['lm', 'gn', 'gd', 'ccd']) {
       const r = await run('solve', WALK, '--effector', 'lWrist', '--target=-1e154,1e154,0', '--solver', solver);
-      expect(r).toEqual({ code: 2, stdout: '',
-        stderr: 'kinelab solve: --target: "-1e154" in "-1e154,1e154,0" is beyond ±1e9,'
-          + ' the largest coordinate kinelab accepts\n' });
+      expect(r).toEqual({
+        code: 2,
+        stdout: '',
+        stderr:
+          'kinelab solve: --target: "-1e154" in "-1e154,1e154,0" is beyond ±1e9,' +
+          ' the largest coordinate kinelab accepts\n',
+      });
     }
   });
 
@@ -76,15 +116,26 @@ describe('kinelab solve on huge targets', () => {
     const csv = join(dir, 'far.csv');
     writeFileSync(csv, '0.1,0.2,0.3\n0.1, 2e9,0.3\n');
     expect(await run('solve', WALK, '--effector', 'lWrist', '--targets', csv, '--threads', '1')).toEqual({
-      code: 1, stdout: '',
-      stderr: `${csv}:2:6: "2e9" is beyond ±1e9, the largest coordinate kinelab accepts\n` });
+      code: 1,
+      stdout: '',
+      stderr: `${csv}:2:6: "2e9" is beyond ±1e9, the largest coordinate kinelab accepts\n`,
+    });
   });
 
   it('solves the farthest target it accepts with finite numbers and writes a BVH it reads back', async () => {
     for (const solver of ['lm', 'gn', 'gd', 'ccd']) {
       const out = join(dir, `far-${solver}.bvh`);
-      const r = await run('solve', WALK, '--effector', 'lWrist', '--target=-1e9,1e9,1e9', '--solver', solver,
-        '--out', out);
+      const r = await run(
+        'solve',
+        WALK,
+        '--effector',
+        'lWrist',
+        '--target=-1e9,1e9,1e9',
+        '--solver',
+        solver,
+        '--out',
+        out,
+      );
       expect(r.code, r.stderr).toBe(0);
       expect(r.stdout).not.toMatch(/NaN|Infinity|null/);
       const result = JSON.parse(r.stdout);
@@ -98,8 +149,9 @@ describe('requireFinite', () => {
   it('passes finite values and names the place of the first that is not', () => {
     expect(() => requireFinite('frame 3', [1, 2, 3])).not.toThrow();
     expect(() => requireFinite('frame 3', [1, Number.NaN, Infinity])).toThrow(RunError);
-    expect(() => requireFinite('frame 3', [1, -Infinity]))
-      .toThrow(/^frame 3: the result -Infinity is not a finite number/);
+    expect(() => requireFinite('frame 3', [1, -Infinity])).toThrow(
+      /^frame 3: the result -Infinity is not a finite number/,
+    );
     expect(() => requireFinite('frame 3', [Number.NaN, 1], 1)).not.toThrow();
   });
 });

@@ -17,8 +17,16 @@ const walk = readBvh(readFileSync(WALK, 'utf8'));
 
 /** Runs `kinelab args…` in-process and captures what it prints. */
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
@@ -34,7 +42,7 @@ function positionsAt(k: number): Float64Array {
 }
 
 describe('kinelab fk', () => {
-  it('prints names, parents, frameTime and every frame\'s positions as JSON', async () => {
+  it("prints names, parents, frameTime and every frame's positions as JSON", async () => {
     const { code, stdout, stderr } = await run('fk', WALK);
     expect(stderr).toBe('');
     expect(code).toBe(0);
@@ -53,7 +61,8 @@ describe('kinelab fk', () => {
   });
 
   it('selects frames with --frames N, A:B (B excluded), A: and :B', async () => {
-    const frames = async (sel: string): Promise<number[]> => JSON.parse((await run('fk', WALK, '--frames', sel)).stdout).frames.map((f: { frame: number }) => f.frame);
+    const frames = async (sel: string): Promise<number[]> =>
+      JSON.parse((await run('fk', WALK, '--frames', sel)).stdout).frames.map((f: { frame: number }) => f.frame);
     expect(await frames('7')).toEqual([7]);
     expect(await frames('3:6')).toEqual([3, 4, 5]);
     expect(await frames('179:')).toEqual([179, 180, 181]);
@@ -65,7 +74,10 @@ describe('kinelab fk', () => {
   it('prints CSV: a header frame,time,NAME.x,NAME.y,NAME.z,… and one row per frame', async () => {
     const { code, stdout } = await run('fk', WALK, '--frames', '10:13', '--format', 'csv');
     expect(code).toBe(0);
-    const rows = stdout.trimEnd().split('\n').map((r) => r.split(','));
+    const rows = stdout
+      .trimEnd()
+      .split('\n')
+      .map((r) => r.split(','));
     expect(rows.length).toBe(4);
     expect(rows[0].slice(0, 5)).toEqual(['frame', 'time', 'RootJoint.x', 'RootJoint.y', 'RootJoint.z']);
     expect(rows[0].length).toBe(2 + 3 * 25);
@@ -76,7 +88,10 @@ describe('kinelab fk', () => {
   });
 
   it('quotes CSV names that hold commas or quotes', async () => {
-    const file = tempFile('odd.bvh', 'HIERARCHY\nROOT a,b "c"\n{\n OFFSET 1 2 3\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n');
+    const file = tempFile(
+      'odd.bvh',
+      'HIERARCHY\nROOT a,b "c"\n{\n OFFSET 1 2 3\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n',
+    );
     const { code, stdout } = await run('fk', file, '--format', 'csv');
     expect(code).toBe(0);
     expect(stdout).toBe('frame,time,"a,b ""c"".x","a,b ""c"".y","a,b ""c"".z"\n0,0,1,2,3\n');
@@ -86,10 +101,22 @@ describe('kinelab fk', () => {
     const cases: [string[], string][] = [
       [['fk', WALK, '--frames', '182'], 'kinelab fk: --frames 182: the clip has 182 frames, 0 to 181\n'],
       [['fk', WALK, '--frames', '0:500'], 'kinelab fk: --frames 0:500: the clip has 182 frames, 0 to 181\n'],
-      [['fk', WALK, '--frames', '5:5'], 'kinelab fk: --frames 5:5 selects no frames (A:B means frames A to B − 1, so B must be greater than A)\n'],
-      [['fk', WALK, '--frames', '-1'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n'],
-      [['fk', WALK, '--frames=-1'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n'],
-      [['fk', WALK, '--frames', 'x'], 'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "x"\n'],
+      [
+        ['fk', WALK, '--frames', '5:5'],
+        'kinelab fk: --frames 5:5 selects no frames (A:B means frames A to B − 1, so B must be greater than A)\n',
+      ],
+      [
+        ['fk', WALK, '--frames', '-1'],
+        'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n',
+      ],
+      [
+        ['fk', WALK, '--frames=-1'],
+        'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "-1"\n',
+      ],
+      [
+        ['fk', WALK, '--frames', 'x'],
+        'kinelab fk: --frames must be all, N or A:B with frame numbers counted from 0, not "x"\n',
+      ],
       [['fk', WALK, '--frames'], 'kinelab fk: --frames needs a value\n'],
       [['fk', WALK, '--format', 'xml'], 'kinelab fk: --format must be json or csv, not "xml"\n'],
       [['fk', WALK, '--color'], 'kinelab fk: unknown flag --color (flags: --frames, --format)\n'],
@@ -111,16 +138,26 @@ describe('kinelab fk', () => {
     expect(stdout).toBe('');
     expect(stderr).toBe(`${file}:130:1: frame 5 has 62 values, expected 63\n`);
     const missing = await run('fk', join(tmpdir(), 'no-such-kinelab-file.bvh'));
-    expect(missing).toEqual({ code: 1, stdout: '', stderr: `${join(tmpdir(), 'no-such-kinelab-file.bvh')}: no such file or folder (ENOENT)\n` });
+    expect(missing).toEqual({
+      code: 1,
+      stdout: '',
+      stderr: `${join(tmpdir(), 'no-such-kinelab-file.bvh')}: no such file or folder (ENOENT)\n`,
+    });
   });
 
   it('runs as a real process: node bin/kinelab.mjs', () => {
     const out = execFileSync('node', ['bin/kinelab.mjs', 'fk', WALK, '--frames', '2'], { cwd: ROOT, encoding: 'utf8' });
     expect(JSON.parse(out).frames[0].positions.flat()).toEqual(Array.from(positionsAt(2)));
-    const bad = spawnSync('node', ['bin/kinelab.mjs', 'fk', tempFile('empty.bvh', '')], { cwd: ROOT, encoding: 'utf8' });
+    const bad = spawnSync('node', ['bin/kinelab.mjs', 'fk', tempFile('empty.bvh', '')], {
+      cwd: ROOT,
+      encoding: 'utf8',
+    });
     expect(bad.status).toBe(1);
     expect(bad.stderr).toMatch(/^.*empty\.bvh:1:1: the file is empty, expected HIERARCHY\n$/);
-    const usage = spawnSync('node', ['bin/kinelab.mjs', 'fk', WALK, '--format', 'yaml'], { cwd: ROOT, encoding: 'utf8' });
+    const usage = spawnSync('node', ['bin/kinelab.mjs', 'fk', WALK, '--format', 'yaml'], {
+      cwd: ROOT,
+      encoding: 'utf8',
+    });
     expect(usage.status).toBe(2);
   });
 });
@@ -143,8 +180,11 @@ describe('parseFrameRange', () => {
     expect(resolveFrameRange('--frames', parseFrameRange('--frames', '2:5'), 10)).toEqual([2, 5]);
     expect(resolveFrameRange('--frames', parseFrameRange('--frames', '7:'), 10)).toEqual([7, 10]);
     expect(resolveFrameRange('--frames', parseFrameRange('--frames', ':3'), 10)).toEqual([0, 3]);
-    expect(() => resolveFrameRange('--frames', parseFrameRange('--frames', '0'), 0)).toThrow('--frames 0: the clip has 0 frames');
-    for (const bad of ['', '1.5', 'a:b', '3:1', '1:2:3', '-2']) expect(() => parseFrameRange('--frames', bad)).toThrow(UsageError);
+    expect(() => resolveFrameRange('--frames', parseFrameRange('--frames', '0'), 0)).toThrow(
+      '--frames 0: the clip has 0 frames',
+    );
+    for (const bad of ['', '1.5', 'a:b', '3:1', '1:2:3', '-2'])
+      expect(() => parseFrameRange('--frames', bad)).toThrow(UsageError);
   });
 });
 
@@ -161,7 +201,9 @@ describe('parseNumber', () => {
   it('checks finiteness, whole numbers and bounds, naming the flag', () => {
     expect(parseNumber('--lambda', '0.01', { min: 0 })).toBe(0.01);
     expect(parseNumber('--iterations', '20', { integer: true, min: 1 })).toBe(20);
-    expect(() => parseNumber('--iterations', '2.5', { integer: true })).toThrow('--iterations must be a whole number, not "2.5"');
+    expect(() => parseNumber('--iterations', '2.5', { integer: true })).toThrow(
+      '--iterations must be a whole number, not "2.5"',
+    );
     expect(() => parseNumber('--lambda', '-1', { min: 0 })).toThrow('--lambda must be at least 0, not -1');
     expect(() => parseNumber('--lambda', 'Infinity')).toThrow('--lambda must be a number, not "Infinity"');
     expect(() => parseNumber('--lambda', ' ')).toThrow(UsageError);

@@ -14,8 +14,16 @@ const dir = mkdtempSync(join(tmpdir(), 'kinelab-input-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
@@ -44,8 +52,9 @@ describe('readInputFile', () => {
   it('does refuse a named pipe that no writer opens, instead of waiting forever', () => {
     const path = join(dir, 'lonely.fifo');
     execFileSync('mkfifo', [path]);
-    expect(() => readInputFile(path, { pipeWriterWaitMs: 200 }))
-      .toThrow('a pipe that nothing wrote to in 0.2 s (no writer opened it)');
+    expect(() => readInputFile(path, { pipeWriterWaitMs: 200 })).toThrow(
+      'a pipe that nothing wrote to in 0.2 s (no writer opened it)',
+    );
   });
 
   it('does wait for a writer that comes late and read to its end', () => {
@@ -85,9 +94,12 @@ describe('fsReason', () => {
 
 describe('kinelab with files that are not BVH files', () => {
   it('does refuse a directory or a device for FILE and --targets in one line, with no internal error', async () => {
-    for (const args of [['bvh', 'info', dir], ['fk', '/dev/zero'],
+    for (const args of [
+      ['bvh', 'info', dir],
+      ['fk', '/dev/zero'],
       ['solve', dir, '--effector', 'a', '--target', '0,0,0'],
-      ['solve', WALK, '--effector', 'lWrist', '--targets', '/dev/zero']]) {
+      ['solve', WALK, '--effector', 'lWrist', '--targets', '/dev/zero'],
+    ]) {
       const r = await run(...args);
       expect(r.code, args.join(' ')).toBe(1);
       expect(r.stderr, args.join(' ')).toMatch(/^\S+: this is a (directory|character device), not a file[^\n]*\n$/);
@@ -112,14 +124,17 @@ describe.runIf(existsSync('/dev/full'))('kinelab solve writing to a full device'
     for (const flag of ['--out', '--trace']) {
       const r = await run('solve', WALK, '--effector', 'lWrist', '--target', '0.3,1,0.3', flag, '/dev/full');
       expect([r.code, r.stdout, r.stderr], flag).toEqual([
-        1, '', `kinelab solve: ${flag} /dev/full: not written: no space left on the device (ENOSPC)\n`,
+        1,
+        '',
+        `kinelab solve: ${flag} /dev/full: not written: no space left on the device (ENOSPC)\n`,
       ]);
     }
   });
 
   it('does report a full stdout in one line, exit 1', () => {
     const r = execFileSync('sh', ['-c', `node bin/kinelab.mjs fk "${WALK}" 2>&1 > /dev/full; echo "exit $?"`], {
-      cwd: ROOT, encoding: 'utf8',
+      cwd: ROOT,
+      encoding: 'utf8',
     });
     expect(r).toBe('kinelab: cannot write the output: no space left on the device (ENOSPC)\nexit 1\n');
   }, 30_000);

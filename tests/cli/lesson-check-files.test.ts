@@ -8,7 +8,9 @@ import { readRegularFile, realPathInside, type ReadRules } from '../../src/cli/c
 const posix = process.platform !== 'win32';
 let dir = '';
 const rules: ReadRules = {
-  maxBytes: 8, tooLarge: (n) => `too large (${n ?? '?'})`, notRegular: (kind) => `not regular: ${kind}`,
+  maxBytes: 8,
+  tooLarge: (n) => `too large (${n ?? '?'})`,
+  notRegular: (kind) => `not regular: ${kind}`,
   hardLinked: (links) => `${links} links`,
 };
 
@@ -39,8 +41,9 @@ describe('readRegularFile', () => {
   });
 
   it.skipIf(!posix)('refuses a FIFO without opening it, so it never waits for a writer', () => {
-    expect(() => readRegularFile(join(dir, 'lessons/fifo.bvh'), 'f', rules))
-      .toThrow('not regular: a FIFO (named pipe)');
+    expect(() => readRegularFile(join(dir, 'lessons/fifo.bvh'), 'f', rules)).toThrow(
+      'not regular: a FIFO (named pipe)',
+    );
   });
 
   it('says "no such file" with the name it was given', () => {
@@ -60,7 +63,9 @@ describe('realPathInside', () => {
     } catch (err) {
       message = (err as Error).message;
     }
-    expect(message).toBe("lessons/out.bvh leads out of the lesson's folder (a symbolic link): "
-      + "a lesson's BVH files live in its folder or below it");
+    expect(message).toBe(
+      "lessons/out.bvh leads out of the lesson's folder (a symbolic link): " +
+        "a lesson's BVH files live in its folder or below it",
+    );
   });
 });

@@ -4,8 +4,16 @@ import { main } from '../../src/cli/main';
 import { lessonFiles } from '../../src/cli/commands/lesson-check';
 
 async function run(args: string[]) {
-  let out = '', err = '';
-  const code = await main(args, { stdout: (t) => { out += t; }, stderr: (t) => { err += t; } });
+  let out = '',
+    err = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      out += t;
+    },
+    stderr: (t) => {
+      err += t;
+    },
+  });
   return { code, out, err };
 }
 
@@ -18,25 +26,37 @@ describe('kinelab lesson check', () => {
   });
 
   it('exits 1 with one file:line: message per fault, and keeps checking the other files', async () => {
-    const r = await run(['lesson', 'check', `${fixtures}/schema-faults.md`, `${fixtures}/valid.md`, `${fixtures}/no-front-matter.md`]);
+    const r = await run([
+      'lesson',
+      'check',
+      `${fixtures}/schema-faults.md`,
+      `${fixtures}/valid.md`,
+      `${fixtures}/no-front-matter.md`,
+    ]);
     expect(r.code).toBe(1);
     expect(r.out).toBe('');
     const lines = r.err.trimEnd().split('\n');
     expect(lines.at(-1)).toBe('7 faults in 2 of 3 lessons');
     for (const l of lines.slice(0, -1)) expect(l).toMatch(/^tests\/lessons\/fixtures\/[a-z-]+\.md:\d+: /);
-    expect(lines).toContain(`${fixtures}/schema-faults.md:16: solver.kind: unknown solver "lmm" (expected one of two-joint, ccd, gd, gn, lm)`);
-    expect(lines).toContain(`${fixtures}/no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)`);
+    expect(lines).toContain(
+      `${fixtures}/schema-faults.md:16: solver.kind: unknown solver "lmm" (expected one of two-joint, ccd, gd, gn, lm)`,
+    );
+    expect(lines).toContain(
+      `${fixtures}/no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)`,
+    );
   });
 
   it('loads BVH scenes relative to the lesson file, and reports a frame past the end or a missing file', async () => {
     const r = await run(['lesson', 'check', `${fixtures}/bvh-scene.md`]);
     expect(r.code).toBe(1);
-    expect(r.err).toBe([
-      `${fixtures}/bvh-scene.md:36: scene.bvh.frame: frame 5 is past the clip's last frame, 1`,
-      `${fixtures}/bvh-scene.md:44: scene.bvh.file: no such file ${fixtures}/missing.bvh`,
-      '2 faults in 1 of 1 lesson',
-      '',
-    ].join('\n'));
+    expect(r.err).toBe(
+      [
+        `${fixtures}/bvh-scene.md:36: scene.bvh.frame: frame 5 is past the clip's last frame, 1`,
+        `${fixtures}/bvh-scene.md:44: scene.bvh.file: no such file ${fixtures}/missing.bvh`,
+        '2 faults in 1 of 1 lesson',
+        '',
+      ].join('\n'),
+    );
   });
 
   it('reports a lesson id used by two files', async () => {
@@ -46,7 +66,11 @@ describe('kinelab lesson check', () => {
   });
 
   it('exits 2 for a path that does not exist or an unknown flag', async () => {
-    expect(await run(['lesson', 'check', 'no/such/dir'])).toEqual({ code: 2, out: '', err: 'kinelab lesson check: no/such/dir: no such file or directory\n' });
+    expect(await run(['lesson', 'check', 'no/such/dir'])).toEqual({
+      code: 2,
+      out: '',
+      err: 'kinelab lesson check: no/such/dir: no such file or directory\n',
+    });
     expect((await run(['lesson', 'check', '--fast'])).code).toBe(2);
   });
 
@@ -71,8 +95,12 @@ describe('kinelab lesson check (a real process)', () => {
   });
 
   it('exits 1 on a broken fixture', () => {
-    const r = spawnSync(process.execPath, ['bin/kinelab.mjs', 'lesson', 'check', `${fixtures}/yaml-syntax.md`], { encoding: 'utf8' });
+    const r = spawnSync(process.execPath, ['bin/kinelab.mjs', 'lesson', 'check', `${fixtures}/yaml-syntax.md`], {
+      encoding: 'utf8',
+    });
     expect(r.status).toBe(1);
-    expect(r.stderr).toBe(`${fixtures}/yaml-syntax.md:20: YAML: All mapping items must start at the same column\n1 fault in 1 of 1 lesson\n`);
+    expect(r.stderr).toBe(
+      `${fixtures}/yaml-syntax.md:20: YAML: All mapping items must start at the same column\n1 fault in 1 of 1 lesson\n`,
+    );
   });
 });

@@ -6,7 +6,13 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { seededRandom } from '../test-utils';
 import { main } from '../../src/cli/main';
-import { chunkSize, MAX_AUTO_THREADS, MIN_TARGETS_PER_THREAD, threadCount, workerUrl } from '../../src/cli/commands/solve-threads';
+import {
+  chunkSize,
+  MAX_AUTO_THREADS,
+  MIN_TARGETS_PER_THREAD,
+  threadCount,
+  workerUrl,
+} from '../../src/cli/commands/solve-threads';
 import { JsonLines } from '../../src/cli/commands/solve-output';
 import { setUpTargets } from '../../src/cli/commands/solve-setup';
 import { readTargets, TargetRunner } from '../../src/cli/commands/solve-targets';
@@ -19,12 +25,25 @@ afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 /** The built CLI as a process (bin/kinelab.mjs rebuilds build/cli when a source is newer). */
 function kinelab(args: string[], env: Record<string, string> = {}): SpawnSyncReturns<Buffer> {
-  return spawnSync(process.execPath, ['bin/kinelab.mjs', ...args], { cwd: ROOT, env: { ...process.env, ...env }, maxBuffer: 1 << 28, timeout: 120_000 });
+  return spawnSync(process.execPath, ['bin/kinelab.mjs', ...args], {
+    cwd: ROOT,
+    env: { ...process.env, ...env },
+    maxBuffer: 1 << 28,
+    timeout: 120_000,
+  });
 }
 
 async function inProcess(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
@@ -32,11 +51,25 @@ async function inProcess(...args: string[]): Promise<{ code: number; stdout: str
 // ancestor (the left ankle stays put, the root moves): every kind of line.
 const COUNT = 3000;
 const csv = join(dir, 'targets.csv');
-const args = ['solve', WALK, '--effector', 'lWrist', '--base', 'lAnkle', '--frame', '20', '--max-iter', '30', '--targets', csv];
+const args = [
+  'solve',
+  WALK,
+  '--effector',
+  'lWrist',
+  '--base',
+  'lAnkle',
+  '--frame',
+  '20',
+  '--max-iter',
+  '30',
+  '--targets',
+  csv,
+];
 beforeAll(() => {
   const rand = seededRandom(11);
   const rows = ['# x,y,z'];
-  for (let i = 0; i < COUNT; i++) rows.push([0.3 + 1.2 * (rand() - 0.5), 1.0 + 1.2 * (rand() - 0.5), 0.3 + 1.2 * (rand() - 0.5)].join(','));
+  for (let i = 0; i < COUNT; i++)
+    rows.push([0.3 + 1.2 * (rand() - 0.5), 1.0 + 1.2 * (rand() - 0.5), 0.3 + 1.2 * (rand() - 0.5)].join(','));
   writeFileSync(csv, `${rows.join('\n')}\n`);
   kinelab(['--version']); // build once here, not inside a timed spawn
 });
@@ -78,13 +111,20 @@ describe('kinelab solve --threads', () => {
     // Enough targets that the main thread is still solving when the workers fail on their first chunk.
     const many = join(dir, 'many.csv');
     const rand = seededRandom(5);
-    writeFileSync(many, Array.from({ length: 20_000 }, () => `${0.3 + 0.4 * (rand() - 0.5)},${1 + 0.4 * (rand() - 0.5)},0.3`).join('\n'));
-    const r = kinelab(['solve', WALK, '--effector', 'lWrist', '--targets', many, '--threads', '3'], { KINELAB_TEST_THREADS: 'fail' });
+    writeFileSync(
+      many,
+      Array.from({ length: 20_000 }, () => `${0.3 + 0.4 * (rand() - 0.5)},${1 + 0.4 * (rand() - 0.5)},0.3`).join('\n'),
+    );
+    const r = kinelab(['solve', WALK, '--effector', 'lWrist', '--targets', many, '--threads', '3'], {
+      KINELAB_TEST_THREADS: 'fail',
+    });
     expect(r.error).toBeUndefined(); // not killed by the timeout
     expect(r.status).toBe(1);
     const stderr = r.stderr.toString();
     expect(stderr.split('\n').length, stderr).toBe(2);
-    expect(stderr).toMatch(/^kinelab solve: solver thread [12] failed: injected fault \(KINELAB_TEST_THREADS=fail\) at chunk \d+\n$/);
+    expect(stderr).toMatch(
+      /^kinelab solve: solver thread [12] failed: injected fault \(KINELAB_TEST_THREADS=fail\) at chunk \d+\n$/,
+    );
   }, 120_000);
 
   it('refuses --threads 0, --threads x and --threads without --targets as usage errors (exit 2)', async () => {
@@ -127,7 +167,9 @@ describe('TargetRunner.solveChunk', () => {
     const spec = { effectors: ['lWrist'], base: 'lAnkle', solver: 'lm', maxIter: 30 } as const;
     const xyz = readTargets(csv, readFileSync(csv, 'utf8')).subarray(0, 3 * 60);
     let whole = '';
-    const out = new JsonLines((t) => { whole += t; });
+    const out = new JsonLines((t) => {
+      whole += t;
+    });
     new TargetRunner(setUpTargets(clip, 20, spec)).run(xyz, 0, 60, out);
     out.flush();
     // A fresh runner, as a worker has: three chunks of 20, one after another on one state.

@@ -18,8 +18,16 @@ const dir = mkdtempSync(join(tmpdir(), 'kinelab-trace-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 async function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '', stderr = '';
-  const code = await main(args, { stdout: (t) => { stdout += t; }, stderr: (t) => { stderr += t; } });
+  let stdout = '',
+    stderr = '';
+  const code = await main(args, {
+    stdout: (t) => {
+      stdout += t;
+    },
+    stderr: (t) => {
+      stderr += t;
+    },
+  });
   return { code, stdout, stderr };
 }
 
@@ -29,9 +37,28 @@ async function run(...args: string[]): Promise<{ code: number; stdout: string; s
  * of J is 1000 times shorter, so each Armijo step moves it a hair and the error falls a
  * little in every one of 2,000,000 iterations (it neither converges with --tol 0 nor stalls).
  */
-const CRAWL = ['HIERARCHY', 'ROOT base', '{', 'OFFSET 0 0 0', 'CHANNELS 1 Zrotation', 'JOINT tip', '{', 'OFFSET 1 0 0',
-  'CHANNELS 1 Zrotation', 'End Site', '{', 'OFFSET 0.001 0 0', '}', '}', '}', 'MOTION', 'Frames: 1', 'Frame Time: 0.1',
-  '0 45', ''].join('\n');
+const CRAWL = [
+  'HIERARCHY',
+  'ROOT base',
+  '{',
+  'OFFSET 0 0 0',
+  'CHANNELS 1 Zrotation',
+  'JOINT tip',
+  '{',
+  'OFFSET 1 0 0',
+  'CHANNELS 1 Zrotation',
+  'End Site',
+  '{',
+  'OFFSET 0.001 0 0',
+  '}',
+  '}',
+  '}',
+  'MOTION',
+  'Frames: 1',
+  'Frame Time: 0.1',
+  '0 45',
+  '',
+].join('\n');
 const crawl = join(dir, 'crawl.bvh');
 writeFileSync(crawl, CRAWL);
 
@@ -47,8 +74,19 @@ describe('solveTraced', () => {
       solveTraced(setup.entry.solver, setup.problem, setup.options, state, file);
       const recorded = record(setup.entry.solver, setup.problem, setup.theta0, setup.options);
       expect(readFileSync(file, 'utf8'), solver).toBe(JSON.stringify(recorded));
-      const args = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1.0,0.3', '--solver', solver,
-        '--max-iter', '30', ...(base ? ['--base', base] : [])];
+      const args = [
+        'solve',
+        WALK,
+        '--effector',
+        'lWrist',
+        '--target',
+        '0.3,1.0,0.3',
+        '--solver',
+        solver,
+        '--max-iter',
+        '30',
+        ...(base ? ['--base', base] : []),
+      ];
       const traced = await run(...args, '--trace', file);
       expect(traced.code).toBe(0);
       expect(traced.stdout).toBe((await run(...args)).stdout);
@@ -59,11 +97,15 @@ describe('solveTraced', () => {
 describe('kinelab solve --max-iter', () => {
   it(`refuses more than ${MAX_ITERATIONS_CEILING} iterations with exit 2, and says so in --help`, async () => {
     const solve = ['solve', WALK, '--effector', 'lWrist', '--target', '0.3,1,0.3'];
-    expect(await run(...solve, '--max-iter', '9007199254740991')).toEqual({ code: 2, stdout: '',
-      stderr: `kinelab solve: --max-iter must be at most ${MAX_ITERATIONS_CEILING}, not 9007199254740991\n` });
+    expect(await run(...solve, '--max-iter', '9007199254740991')).toEqual({
+      code: 2,
+      stdout: '',
+      stderr: `kinelab solve: --max-iter must be at most ${MAX_ITERATIONS_CEILING}, not 9007199254740991\n`,
+    });
     expect((await run(...solve, '--max-iter', '10000000', '--solver', 'ccd')).code).toBe(0);
-    expect((await run('solve', '--help')).stdout)
-      .toContain(`--max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING}`);
+    expect((await run('solve', '--help')).stdout).toContain(
+      `--max-iter N        iteration limit, at most ${MAX_ITERATIONS_CEILING}`,
+    );
   });
 });
 
@@ -72,8 +114,24 @@ describe('kinelab solve --trace', () => {
     // The trace of this solve is about 540 MB of JSON, a million events: held in memory they
     // would take gigabytes. /dev/null takes the file without filling the disk. (The same at
     // 2,000,000 iterations and 256 MB takes four times as long.)
-    const args = ['--max-old-space-size=64', 'bin/kinelab.mjs', 'solve', crawl, '--effector', 'tip_end',
-      '--target', '1,0.001,0', '--solver', 'gd', '--tol', '0', '--max-iter', '500000', '--trace', '/dev/null'];
+    const args = [
+      '--max-old-space-size=64',
+      'bin/kinelab.mjs',
+      'solve',
+      crawl,
+      '--effector',
+      'tip_end',
+      '--target',
+      '1,0.001,0',
+      '--solver',
+      'gd',
+      '--tol',
+      '0',
+      '--max-iter',
+      '500000',
+      '--trace',
+      '/dev/null',
+    ];
     const p = spawnSync(process.execPath, args, { cwd: ROOT, encoding: 'utf8' });
     expect(p.stderr).toBe('');
     expect(p.status).toBe(0);
@@ -82,14 +140,40 @@ describe('kinelab solve --trace', () => {
 
   it('writes a Trace the readers of trace files read: every event, then the status and iterations', async () => {
     const file = join(dir, 'crawl.json');
-    const r = await run('solve', crawl, '--effector', 'tip_end', '--target', '1,0.001,0', '--solver', 'gd',
-      '--tol', '0', '--max-iter', '2000', '--trace', file);
+    const r = await run(
+      'solve',
+      crawl,
+      '--effector',
+      'tip_end',
+      '--target',
+      '1,0.001,0',
+      '--solver',
+      'gd',
+      '--tol',
+      '0',
+      '--max-iter',
+      '2000',
+      '--trace',
+      file,
+    );
     const text = readFileSync(file, 'utf8');
     const t = JSON.parse(text);
-    expect(Object.keys(t)).toEqual(
-      ['version', 'solver', 'options', 'dofNames', 'effectorNames', 'targets', 'events', 'status', 'iterations']);
+    expect(Object.keys(t)).toEqual([
+      'version',
+      'solver',
+      'options',
+      'dofNames',
+      'effectorNames',
+      'targets',
+      'events',
+      'status',
+      'iterations',
+    ]);
     expect(t).toMatchObject({
-      version: 1, solver: 'gd', status: 'max-iterations', iterations: 2000,
+      version: 1,
+      solver: 'gd',
+      status: 'max-iterations',
+      iterations: 2000,
       dofNames: ['base.Zrotation', 'tip.Zrotation'],
     });
     const iterations = t.events.filter((e: { type: string }) => e.type === 'gd-iteration');

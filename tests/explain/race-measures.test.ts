@@ -4,7 +4,10 @@ import { raceMeasureNames } from '../../src/explain/race-measures';
 
 describe('raceMeasureNames', () => {
   it('names what the shared axis counts, for every measure', () => {
-    expect(ALIGN_MEASURES.map((m) => raceMeasureNames[m])).toEqual(
-      ['iterations', 'Jacobian evaluations', 'function evaluations']);
+    expect(ALIGN_MEASURES.map((m) => raceMeasureNames[m])).toEqual([
+      'iterations',
+      'Jacobian evaluations',
+      'function evaluations',
+    ]);
   });
 });

@@ -14,17 +14,46 @@
 import { PerformanceObserver, performance } from 'node:perf_hooks';
 import { describe, expect, it } from 'vitest';
 import {
-  ballJoint, clampToLimits, createFkState, createSkeleton, eulerFromQuat, fkFromLocal, fkLeafToRoot, forwardKinematics,
-  freeJoint, localFromTheta, mat3FromQuat, orientationsFromRotations, pointToWorld, quatFromEuler, quatFromMat3, quatMultiply,
-  quatSlerp, relativeRotation, quatFromMat4, mat3FromEuler, eulerFromMat3, quatFromAxisAngle, quatRotateVec3,
-  quatNormalize, rotationsFromOrientations, stretchJoint, hingeJoint, worldMatrices, type JointSpec,
+  ballJoint,
+  clampToLimits,
+  createFkState,
+  createSkeleton,
+  eulerFromQuat,
+  fkFromLocal,
+  fkLeafToRoot,
+  forwardKinematics,
+  freeJoint,
+  localFromTheta,
+  mat3FromQuat,
+  orientationsFromRotations,
+  pointToWorld,
+  quatFromEuler,
+  quatFromMat3,
+  quatMultiply,
+  quatSlerp,
+  relativeRotation,
+  quatFromMat4,
+  mat3FromEuler,
+  eulerFromMat3,
+  quatFromAxisAngle,
+  quatRotateVec3,
+  quatNormalize,
+  rotationsFromOrientations,
+  stretchJoint,
+  hingeJoint,
+  worldMatrices,
+  type JointSpec,
 } from '../../src/kinematics';
 import { seededRandom } from '../test-utils';
 
 const CALLS = 5000;
 const TRIALS = 9;
 
-interface Trial { start: number; end: number; bytes: number }
+interface Trial {
+  start: number;
+  end: number;
+  bytes: number;
+}
 
 async function bytesPerCall(f: () => void): Promise<number> {
   // Warm up until the optimising compiler has taken the function (interpreted code boxes doubles).
@@ -45,7 +74,10 @@ async function bytesPerCall(f: () => void): Promise<number> {
   // GC entries arrive asynchronously.
   await new Promise((r) => setTimeout(r, 20));
   obs.disconnect();
-  const clean = trials.filter((tr) => !gcs.some((g) => g.start <= tr.end && g.end >= tr.start)).map((tr) => tr.bytes).sort((a, b) => a - b);
+  const clean = trials
+    .filter((tr) => !gcs.some((g) => g.start <= tr.end && g.end >= tr.start))
+    .map((tr) => tr.bytes)
+    .sort((a, b) => a - b);
   if (clean.length < 3) throw new Error(`only ${clean.length} of ${TRIALS} trials ran without a GC`);
   return clean[Math.floor(clean.length / 2)] / CALLS;
 }
@@ -101,8 +133,12 @@ const hot: [string, () => void][] = [
 
 describe('bytesPerCall', () => {
   it('sees an allocation of one small array per call', async () => {
-    const bytes = await bytesPerCall(() => { sink = [x[0], x[1], x[2]]; });
-    const empty = await bytesPerCall(() => { sink = x; });
+    const bytes = await bytesPerCall(() => {
+      sink = [x[0], x[1], x[2]];
+    });
+    const empty = await bytesPerCall(() => {
+      sink = x;
+    });
     expect(bytes - empty).toBeGreaterThanOrEqual(16);
     expect(sink).toBe(x);
   });
@@ -111,7 +147,9 @@ describe('bytesPerCall', () => {
 for (const [name, f] of hot) {
   describe(name, () => {
     it('allocates nothing per call', async () => {
-      const empty = await bytesPerCall(() => { sink = x; });
+      const empty = await bytesPerCall(() => {
+        sink = x;
+      });
       const bytes = await bytesPerCall(f);
       // One heap number or the smallest object would be ≥ 16 bytes per call.
       expect(bytes - empty, `${name}: ${(bytes - empty).toFixed(2)} bytes per call`).toBeLessThan(1);

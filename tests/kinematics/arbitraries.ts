@@ -6,8 +6,17 @@
  */
 import fc from 'fast-check';
 import {
-  ballJoint, createSkeleton, EULER_ORDERS, fixedJoint, freeJoint, hingeJoint, stretchDof,
-  type DofSpec, type EulerOrder, type JointSpec, type Skeleton,
+  ballJoint,
+  createSkeleton,
+  EULER_ORDERS,
+  fixedJoint,
+  freeJoint,
+  hingeJoint,
+  stretchDof,
+  type DofSpec,
+  type EulerOrder,
+  type JointSpec,
+  type Skeleton,
 } from '../../src/kinematics';
 
 export const angle = (max = Math.PI) => fc.double({ min: -max, max, noNaN: true, noDefaultInfinity: true });
@@ -16,7 +25,8 @@ export const vec3 = (max = 1) => fc.tuple(coord(max), coord(max), coord(max));
 export const eulerOrder = fc.constantFrom<EulerOrder>(...EULER_ORDERS);
 
 /** A unit quaternion, uniformly enough over rotations for property tests. */
-export const unitQuat = fc.tuple(coord(), coord(), coord(), coord())
+export const unitQuat = fc
+  .tuple(coord(), coord(), coord(), coord())
   .filter(([x, y, z, w]) => Math.hypot(x, y, z, w) > 0.1)
   .map(([x, y, z, w]) => {
     const n = Math.hypot(x, y, z, w);
@@ -52,33 +62,44 @@ const jointDraw: fc.Arbitrary<JointDraw> = fc.record({
 
 function dofsFor(d: JointDraw): DofSpec[] {
   switch (d.type) {
-    case 'fixed': return fixedJoint();
-    case 'hinge': return hingeJoint(d.axis);
-    case 'ball': return ballJoint(d.order);
-    case 'free': return freeJoint(d.order);
-    case 'stretch': return [stretchDof(d.offset), ...hingeJoint(d.axis)];
+    case 'fixed':
+      return fixedJoint();
+    case 'hinge':
+      return hingeJoint(d.axis);
+    case 'ball':
+      return ballJoint(d.order);
+    case 'free':
+      return freeJoint(d.order);
+    case 'stretch':
+      return [stretchDof(d.offset), ...hingeJoint(d.axis)];
     // A rotation then a translation along a (rotated) axis, then another rotation.
-    case 'custom': return [
-      { kind: 'rotation', axis: d.axis }, { kind: 'translation', axis: d.axis2 }, { kind: 'rotation', axis: d.axis2 },
-    ];
+    case 'custom':
+      return [
+        { kind: 'rotation', axis: d.axis },
+        { kind: 'translation', axis: d.axis2 },
+        { kind: 'rotation', axis: d.axis2 },
+      ];
   }
 }
 
 /** Joint specs for a random tree of 1 … maxJoints joints (sometimes with a second root). */
-export const skeletonSpecs = (maxJoints = 8) => fc.array(jointDraw, { minLength: 1, maxLength: maxJoints }).map((draws) =>
-  draws.map((d, i): JointSpec => ({
-    name: `j${i}`,
-    // Joint 0 is a root; a later joint is a second root with small probability.
-    parent: i === 0 || d.parentPick > 0.95 ? null : Math.floor(d.parentPick * i),
-    offset: d.offset,
-    dofs: dofsFor(d),
-  })));
+export const skeletonSpecs = (maxJoints = 8) =>
+  fc.array(jointDraw, { minLength: 1, maxLength: maxJoints }).map((draws) =>
+    draws.map((d, i): JointSpec => ({
+      name: `j${i}`,
+      // Joint 0 is a root; a later joint is a second root with small probability.
+      parent: i === 0 || d.parentPick > 0.95 ? null : Math.floor(d.parentPick * i),
+      offset: d.offset,
+      dofs: dofsFor(d),
+    })),
+  );
 
 export const skeleton = (maxJoints = 8) => skeletonSpecs(maxJoints).map(createSkeleton);
 
 /** θ for a skeleton: angles in [−π, π], translations in [−0.5, 0.5]. */
 export function thetaFor(sk: Skeleton): fc.Arbitrary<Float64Array> {
-  return fc.tuple(...sk.dofs.map((d) => (d.kind === 'rotation' ? angle() : coord(0.5))))
+  return fc
+    .tuple(...sk.dofs.map((d) => (d.kind === 'rotation' ? angle() : coord(0.5))))
     .map((v) => Float64Array.from(v));
 }
 

@@ -34,7 +34,8 @@ function sceneFromTheta(sk: Skeleton, theta: ArrayLike<number>): { scene: Object
 }
 
 function expectSameWorld(sk: Skeleton, frames: Object3D[], s: { Q: Float64Array; p: Float64Array }, tol: number): void {
-  const p = new Vector3(), q = new Quaternion();
+  const p = new Vector3(),
+    q = new Quaternion();
   for (let i = 0; i < sk.jointCount; i++) {
     frames[i].getWorldPosition(p);
     frames[i].getWorldQuaternion(q);
@@ -45,48 +46,61 @@ function expectSameWorld(sk: Skeleton, frames: Object3D[], s: { Q: Float64Array;
 
 describe('forwardKinematics', () => {
   it('agrees with three.js Object3D hierarchies on random skeletons (every joint type)', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const { frames } = sceneFromTheta(sk, theta);
-      expectSameWorld(sk, frames, s, 1e-12);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const { frames } = sceneFromTheta(sk, theta);
+        expectSameWorld(sk, frames, s, 1e-12);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 });
 
 describe('fkFromLocal', () => {
   it('agrees with three.js when each joint is one Object3D with position t_i and quaternion R_i', () => {
-    const posed = skeleton(10).chain((sk) => fc.tuple(
-      fc.constant(sk),
-      fc.array(unitQuat, { minLength: sk.jointCount, maxLength: sk.jointCount }),
-      fc.array(vec3(2), { minLength: sk.jointCount, maxLength: sk.jointCount }),
-    ));
-    fc.assert(fc.property(posed, ([sk, Rs, ts]) => {
-      const s = createFkState(sk);
-      const frames: Object3D[] = [];
-      const scene = new Object3D();
-      sk.joints.forEach((j, i) => {
-        s.R.set(Rs[i], 4 * i);
-        s.t.set(ts[i], 3 * i);
-        const o = new Object3D();
-        o.position.set(...ts[i]);
-        o.quaternion.set(...Rs[i]);
-        (j.parent < 0 ? scene : frames[j.parent]).add(o);
-        frames.push(o);
-      });
-      scene.updateMatrixWorld(true);
-      fkFromLocal(sk, s);
-      expectSameWorld(sk, frames, s, 1e-12);
-    }), { seed: 42, numRuns: 200 });
+    const posed = skeleton(10).chain((sk) =>
+      fc.tuple(
+        fc.constant(sk),
+        fc.array(unitQuat, { minLength: sk.jointCount, maxLength: sk.jointCount }),
+        fc.array(vec3(2), { minLength: sk.jointCount, maxLength: sk.jointCount }),
+      ),
+    );
+    fc.assert(
+      fc.property(posed, ([sk, Rs, ts]) => {
+        const s = createFkState(sk);
+        const frames: Object3D[] = [];
+        const scene = new Object3D();
+        sk.joints.forEach((j, i) => {
+          s.R.set(Rs[i], 4 * i);
+          s.t.set(ts[i], 3 * i);
+          const o = new Object3D();
+          o.position.set(...ts[i]);
+          o.quaternion.set(...Rs[i]);
+          (j.parent < 0 ? scene : frames[j.parent]).add(o);
+          frames.push(o);
+        });
+        scene.updateMatrixWorld(true);
+        fkFromLocal(sk, s);
+        expectSameWorld(sk, frames, s, 1e-12);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 });
 
 describe('worldMatrices', () => {
   it('equals three.js matrixWorld.elements', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const { frames } = sceneFromTheta(sk, theta);
-      const M = worldMatrices(sk, s, new Float64Array(16 * sk.jointCount));
-      frames.forEach((f, i) => expect(M.subarray(16 * i, 16 * i + 16)).toBeCloseToArray(f.matrixWorld.elements, 1e-12));
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const { frames } = sceneFromTheta(sk, theta);
+        const M = worldMatrices(sk, s, new Float64Array(16 * sk.jointCount));
+        frames.forEach((f, i) =>
+          expect(M.subarray(16 * i, 16 * i + 16)).toBeCloseToArray(f.matrixWorld.elements, 1e-12),
+        );
+      }),
+      { seed: 42, numRuns: 100 },
+    );
   });
 });

@@ -2,9 +2,24 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  ballJoint, createFkState, createSkeleton, fkFromLocal, fkLeafToRoot, forwardKinematics, freeJoint, hingeJoint,
-  localFromTheta, mat3FromQuat, mat4FromRotationTranslation, planarArm, pointToWorld, quatFromAxisAngle, quatRotateVec3,
-  serialChain, worldMatrices, type Skeleton,
+  ballJoint,
+  createFkState,
+  createSkeleton,
+  fkFromLocal,
+  fkLeafToRoot,
+  forwardKinematics,
+  freeJoint,
+  hingeJoint,
+  localFromTheta,
+  mat3FromQuat,
+  mat4FromRotationTranslation,
+  planarArm,
+  pointToWorld,
+  quatFromAxisAngle,
+  quatRotateVec3,
+  serialChain,
+  worldMatrices,
+  type Skeleton,
 } from '../../src/kinematics';
 import { posedSkeleton, vec3 } from './arbitraries';
 import { referenceLocal, referenceWorld, rotationBlock } from './reference-fk';
@@ -56,7 +71,7 @@ describe('forwardKinematics', () => {
     const arm = planarArm([1, 1, 1]);
     const s = forwardKinematics(arm, [Math.PI / 2, Math.PI / 2, Math.PI / 2], createFkState(arm));
     expect(s.p).toBeCloseToArray([0, 0, 0, 0, 1, 0, -1, 1, 0, -1, 0, 0], 1e-15);
-    expect(q4(s.Q, 3)).toBeSameRotation(zRot(3 * Math.PI / 2), 1e-15);
+    expect(q4(s.Q, 3)).toBeSameRotation(zRot((3 * Math.PI) / 2), 1e-15);
   });
 
   it('places a 3-link planar arm: p_end = Σ l_i (cos Σθ, sin Σθ)', () => {
@@ -64,10 +79,14 @@ describe('forwardKinematics', () => {
     const th = [0.3, -0.7, 1.1];
     const arm = planarArm(l);
     const s = forwardKinematics(arm, th, createFkState(arm));
-    let x = 0, y = 0, phi = 0;
+    let x = 0,
+      y = 0,
+      phi = 0;
     for (let i = 0; i < 3; i++) {
       expect(v3(s, i)).toBeCloseToArray([x, y, 0], 1e-15);
-      phi += th[i]; x += l[i] * Math.cos(phi); y += l[i] * Math.sin(phi);
+      phi += th[i];
+      x += l[i] * Math.cos(phi);
+      y += l[i] * Math.sin(phi);
     }
     expect(v3(s, 3)).toBeCloseToArray([x, y, 0], 1e-14);
     // Q_3 is a rotation about z by Σθ.
@@ -106,14 +125,30 @@ describe('forwardKinematics', () => {
   });
 
   it('applies a translation DOF after a rotation in the rotated frame (DOFs compose in order)', () => {
-    const sk = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 5], dofs: [{ kind: 'rotation', axis: 'Z' }, { kind: 'translation', axis: 'X' }] }]);
+    const sk = createSkeleton([
+      {
+        name: 'a',
+        parent: null,
+        offset: [0, 0, 5],
+        dofs: [
+          { kind: 'rotation', axis: 'Z' },
+          { kind: 'translation', axis: 'X' },
+        ],
+      },
+    ]);
     const s = forwardKinematics(sk, [Math.PI / 2, 2], createFkState(sk));
     expect(s.t).toBeCloseToArray([0, 2, 5], 1e-15);
   });
 
   it('rotates about a negative principal axis the other way (−x at θ equals +x at −θ)', () => {
-    const neg = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint([-1, 0, 0]) }, { name: 'b', parent: 0, offset: [0, 1, 0] }]);
-    const pos = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X') }, { name: 'b', parent: 0, offset: [0, 1, 0] }]);
+    const neg = createSkeleton([
+      { name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint([-1, 0, 0]) },
+      { name: 'b', parent: 0, offset: [0, 1, 0] },
+    ]);
+    const pos = createSkeleton([
+      { name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X') },
+      { name: 'b', parent: 0, offset: [0, 1, 0] },
+    ]);
     const a = forwardKinematics(neg, [0.7], createFkState(neg));
     const b = forwardKinematics(pos, [-0.7], createFkState(pos));
     expect(a.p).toBeCloseToArray(b.p, 1e-15);
@@ -128,41 +163,59 @@ describe('forwardKinematics', () => {
   });
 
   it('satisfies p_c = p_parent + Q_parent t_c, t_c from the DOFs by 4×4 matrices (translation DOFs too)', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const expectedP: number[] = [], expectedR: number[] = [], gotR: number[] = [];
-      for (let c = 0; c < sk.jointCount; c++) {
-        const T = referenceLocal(sk, theta, c);
-        const tc = [T[12], T[13], T[14]];
-        const par = sk.parents[c];
-        expectedP.push(...(par < 0 ? tc : Array.from(quatRotateVec3([0, 0, 0], q4(s.Q, par), tc), (v, k) => v + s.p[3 * par + k])));
-        // And the local rotation is the matrices' R_i.
-        expectedR.push(...rotationBlock(T));
-        gotR.push(...mat3FromQuat(new Float64Array(9), q4(s.R, c)));
-      }
-      expect(s.p).toBeCloseToArray(expectedP, 1e-13);
-      expect(gotR).toBeCloseToArray(expectedR, 1e-14);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const expectedP: number[] = [],
+          expectedR: number[] = [],
+          gotR: number[] = [];
+        for (let c = 0; c < sk.jointCount; c++) {
+          const T = referenceLocal(sk, theta, c);
+          const tc = [T[12], T[13], T[14]];
+          const par = sk.parents[c];
+          expectedP.push(
+            ...(par < 0 ? tc : Array.from(quatRotateVec3([0, 0, 0], q4(s.Q, par), tc), (v, k) => v + s.p[3 * par + k])),
+          );
+          // And the local rotation is the matrices' R_i.
+          expectedR.push(...rotationBlock(T));
+          gotR.push(...mat3FromQuat(new Float64Array(9), q4(s.R, c)));
+        }
+        expect(s.p).toBeCloseToArray(expectedP, 1e-13);
+        expect(gotR).toBeCloseToArray(expectedR, 1e-14);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('agrees with a chain of 4×4 matrices W_i = W_parent T_i', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const W = referenceWorld(sk, theta);
-      expect(s.p).toBeCloseToArray(W.flatMap((w) => [w[12], w[13], w[14]]), 1e-12);
-      const gotQ = Array.from({ length: sk.jointCount }, (_, i) => Array.from(mat3FromQuat(new Float64Array(9), q4(s.Q, i)))).flat();
-      expect(gotQ).toBeCloseToArray(W.flatMap(rotationBlock), 1e-13);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const W = referenceWorld(sk, theta);
+        expect(s.p).toBeCloseToArray(
+          W.flatMap((w) => [w[12], w[13], w[14]]),
+          1e-12,
+        );
+        const gotQ = Array.from({ length: sk.jointCount }, (_, i) =>
+          Array.from(mat3FromQuat(new Float64Array(9), q4(s.Q, i))),
+        ).flat();
+        expect(gotQ).toBeCloseToArray(W.flatMap(rotationBlock), 1e-13);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('keeps every Q_i and R_i a unit quaternion', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      for (let i = 0; i < sk.jointCount; i++) {
-        expect(q4(s.Q, i)).toBeUnitQuaternion(1e-14);
-        expect(q4(s.R, i)).toBeUnitQuaternion(1e-14);
-      }
-    }), { seed: 42, numRuns: 300 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        for (let i = 0; i < sk.jointCount; i++) {
+          expect(q4(s.Q, i)).toBeUnitQuaternion(1e-14);
+          expect(q4(s.R, i)).toBeUnitQuaternion(1e-14);
+        }
+      }),
+      { seed: 42, numRuns: 300 },
+    );
   });
 
   it('keeps Q unit down a 2,000-joint chain of ball joints', () => {
@@ -187,7 +240,9 @@ describe('forwardKinematics', () => {
   it('refuses θ that is too short and a state made for another skeleton', () => {
     const arm = planarArm([1, 1]);
     expect(() => forwardKinematics(arm, [0.1], createFkState(arm))).toThrow('θ has 1 values, the skeleton has 2 DOFs');
-    expect(() => forwardKinematics(arm, [0.1, 0.2], createFkState(planarArm([1])))).toThrow('the FK state holds 2 joints, the skeleton has 3');
+    expect(() => forwardKinematics(arm, [0.1, 0.2], createFkState(planarArm([1])))).toThrow(
+      'the FK state holds 2 joints, the skeleton has 3',
+    );
     expect(() => fkFromLocal(arm, createFkState(planarArm([1])))).toThrow(RangeError);
   });
 });
@@ -239,15 +294,18 @@ describe('fkLeafToRoot', () => {
   });
 
   it('equals root-to-leaf to 1e-12 on random skeletons, joints and points', () => {
-    fc.assert(fc.property(posedSkeleton(), fc.nat(), vec3(2), ([sk, theta], kPick, x0) => {
-      const k = kPick % sk.jointCount;
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const rootToLeaf = pointToWorld(s, k, x0, [0, 0, 0]);
-      // A fresh state that has only the local transforms: leaf-to-root must not need Q or p.
-      const local = createFkState(sk);
-      localFromTheta(sk, theta, local);
-      expect(fkLeafToRoot(sk, local, k, x0, new Float64Array(3))).toBeCloseToArray(rootToLeaf, 1e-12);
-    }), { seed: 42, numRuns: 500 });
+    fc.assert(
+      fc.property(posedSkeleton(), fc.nat(), vec3(2), ([sk, theta], kPick, x0) => {
+        const k = kPick % sk.jointCount;
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const rootToLeaf = pointToWorld(s, k, x0, [0, 0, 0]);
+        // A fresh state that has only the local transforms: leaf-to-root must not need Q or p.
+        const local = createFkState(sk);
+        localFromTheta(sk, theta, local);
+        expect(fkLeafToRoot(sk, local, k, x0, new Float64Array(3))).toBeCloseToArray(rootToLeaf, 1e-12);
+      }),
+      { seed: 42, numRuns: 500 },
+    );
   });
 
   it('reports x after each step, from joint k up to the root', () => {
@@ -277,18 +335,26 @@ describe('fkLeafToRoot', () => {
 
 describe('worldMatrices', () => {
   it('writes [Q_i p_i; 0 1] per joint, column-major', () => {
-    fc.assert(fc.property(posedSkeleton(), ([sk, theta]) => {
-      const s = forwardKinematics(sk, theta, createFkState(sk));
-      const out = new Float64Array(16 * sk.jointCount);
-      expect(worldMatrices(sk, s, out)).toBe(out);
-      for (let i = 0; i < sk.jointCount; i++) {
-        expect(out.subarray(16 * i, 16 * i + 16)).toBeCloseToArray(mat4FromRotationTranslation(new Float64Array(16), q4(s.Q, i), v3(s, i)), 1e-15);
-      }
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(posedSkeleton(), ([sk, theta]) => {
+        const s = forwardKinematics(sk, theta, createFkState(sk));
+        const out = new Float64Array(16 * sk.jointCount);
+        expect(worldMatrices(sk, s, out)).toBe(out);
+        for (let i = 0; i < sk.jointCount; i++) {
+          expect(out.subarray(16 * i, 16 * i + 16)).toBeCloseToArray(
+            mat4FromRotationTranslation(new Float64Array(16), q4(s.Q, i), v3(s, i)),
+            1e-15,
+          );
+        }
+      }),
+      { seed: 42, numRuns: 100 },
+    );
   });
 
   it('refuses an output that is too short', () => {
     const arm = planarArm([1]);
-    expect(() => worldMatrices(arm, createFkState(arm), new Float64Array(16))).toThrow('out holds 1 matrices, the skeleton has 2 joints');
+    expect(() => worldMatrices(arm, createFkState(arm), new Float64Array(16))).toThrow(
+      'out holds 1 matrices, the skeleton has 2 joints',
+    );
   });
 });

@@ -2,9 +2,26 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { checkOutParam } from '../test-utils';
 import {
-  quatAngleBetween, quatCanonical, quatConjugate, quatConjugateMultiply, quatCopy, quatCreate, quatDot, quatFromAxisAngle,
-  quatFromRotationVector, quatFromUnitVectors, quatFromValues, quatIdentity, quatInvert, quatLength, quatMultiply,
-  quatNormalize, quatRotateVec3, quatSlerp, quatToAxisAngle, quatToRotationVector,
+  quatAngleBetween,
+  quatCanonical,
+  quatConjugate,
+  quatConjugateMultiply,
+  quatCopy,
+  quatCreate,
+  quatDot,
+  quatFromAxisAngle,
+  quatFromRotationVector,
+  quatFromUnitVectors,
+  quatFromValues,
+  quatIdentity,
+  quatInvert,
+  quatLength,
+  quatMultiply,
+  quatNormalize,
+  quatRotateVec3,
+  quatSlerp,
+  quatToAxisAngle,
+  quatToRotationVector,
 } from '../../src/kinematics';
 import { angle, unitQuat, vec3 } from './arbitraries';
 
@@ -56,20 +73,26 @@ describe('quatMultiply', () => {
   });
 
   it('rotating by a·b equals rotating by b then by a', () => {
-    fc.assert(fc.property(unitQuat, unitQuat, vec3(), (a, b, v) => {
-      const ab = quatMultiply(q4(), a, b);
-      const direct = quatRotateVec3(v3(), ab, v);
-      const twice = quatRotateVec3(v3(), a, quatRotateVec3(v3(), b, v));
-      expect(direct).toBeCloseToArray(twice, 1e-14);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(unitQuat, unitQuat, vec3(), (a, b, v) => {
+        const ab = quatMultiply(q4(), a, b);
+        const direct = quatRotateVec3(v3(), ab, v);
+        const twice = quatRotateVec3(v3(), a, quatRotateVec3(v3(), b, v));
+        expect(direct).toBeCloseToArray(twice, 1e-14);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('keeps unit quaternions unit', () => {
-    fc.assert(fc.property(fc.array(unitQuat, { minLength: 1, maxLength: 50 }), (qs) => {
-      const q = quatCreate();
-      for (const r of qs) quatMultiply(q, q, r);
-      expect(q).toBeUnitQuaternion(1e-13);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(fc.array(unitQuat, { minLength: 1, maxLength: 50 }), (qs) => {
+        const q = quatCreate();
+        for (const r of qs) quatMultiply(q, q, r);
+        expect(q).toBeUnitQuaternion(1e-13);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('follows the out-param contract, out may alias a or b', () => {
@@ -79,9 +102,12 @@ describe('quatMultiply', () => {
 
 describe('quatConjugate', () => {
   it('inverts a unit quaternion: q q̄ = I', () => {
-    fc.assert(fc.property(unitQuat, (q) => {
-      expect(quatMultiply(q4(), q, quatConjugate(q4(), q))).toBeSameRotation([0, 0, 0, 1], 1e-15);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, (q) => {
+        expect(quatMultiply(q4(), q, quatConjugate(q4(), q))).toBeSameRotation([0, 0, 0, 1], 1e-15);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
     checkOutParam(quatConjugate, q4, [qa], [0]);
   });
 });
@@ -101,10 +127,13 @@ describe('quatInvert', () => {
 
 describe('quatConjugateMultiply', () => {
   it('equals conjugate(a) · b', () => {
-    fc.assert(fc.property(unitQuat, unitQuat, (a, b) => {
-      const expected = quatMultiply(q4(), quatConjugate(q4(), a), b);
-      expect(quatConjugateMultiply(q4(), a, b)).toBeCloseToArray(expected, 1e-15);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, unitQuat, (a, b) => {
+        const expected = quatMultiply(q4(), quatConjugate(q4(), a), b);
+        expect(quatConjugateMultiply(q4(), a, b)).toBeCloseToArray(expected, 1e-15);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
     checkOutParam(quatConjugateMultiply, q4, [qa, qb], [0, 1], 1e-16);
   });
 });
@@ -125,11 +154,14 @@ describe('quatLength', () => {
 
 describe('quatNormalize', () => {
   it('makes any non-zero quaternion unit without changing its rotation', () => {
-    fc.assert(fc.property(unitQuat, fc.double({ min: 1e-6, max: 1e6, noNaN: true }), (q, s) => {
-      const n = quatNormalize(q4(), [s * q[0], s * q[1], s * q[2], s * q[3]]);
-      expect(n).toBeUnitQuaternion(1e-15);
-      expect(n).toBeCloseToArray(q, 1e-15);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, fc.double({ min: 1e-6, max: 1e6, noNaN: true }), (q, s) => {
+        const n = quatNormalize(q4(), [s * q[0], s * q[1], s * q[2], s * q[3]]);
+        expect(n).toBeUnitQuaternion(1e-15);
+        expect(n).toBeCloseToArray(q, 1e-15);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
     checkOutParam(quatNormalize, q4, [qa], [0]);
   });
 
@@ -148,11 +180,14 @@ describe('quatCanonical', () => {
   });
 
   it('makes q and −q identical, also at w = 0', () => {
-    fc.assert(fc.property(unitQuat, fc.boolean(), (q, zeroW) => {
-      const p = zeroW ? quatNormalize(q4(), [q[0], q[1], q[2], 0]) : Float64Array.from(q);
-      const neg = [-p[0], -p[1], -p[2], -p[3]];
-      expect(quatCanonical(q4(), p)).toBeCloseToArray(quatCanonical(q4(), neg), 0);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, fc.boolean(), (q, zeroW) => {
+        const p = zeroW ? quatNormalize(q4(), [q[0], q[1], q[2], 0]) : Float64Array.from(q);
+        const neg = [-p[0], -p[1], -p[2], -p[3]];
+        expect(quatCanonical(q4(), p)).toBeCloseToArray(quatCanonical(q4(), neg), 0);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
   });
 });
 
@@ -179,26 +214,37 @@ describe('quatFromAxisAngle', () => {
 
 describe('quatToAxisAngle', () => {
   it('round-trips with quatFromAxisAngle for angles in (0, π)', () => {
-    fc.assert(fc.property(vec3().filter((v) => Math.hypot(...v) > 0.1), fc.double({ min: 1e-6, max: Math.PI - 1e-6, noNaN: true }), (a, th) => {
-      const q = quatFromAxisAngle(q4(), a, th);
-      const axisOut = v3();
-      const thOut = quatToAxisAngle(axisOut, q);
-      const n = Math.hypot(...a);
-      expect(thOut).toBeCloseTo(th, 12);
-      expect(axisOut).toBeCloseToArray([a[0] / n, a[1] / n, a[2] / n], 1e-9);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(
+        vec3().filter((v) => Math.hypot(...v) > 0.1),
+        fc.double({ min: 1e-6, max: Math.PI - 1e-6, noNaN: true }),
+        (a, th) => {
+          const q = quatFromAxisAngle(q4(), a, th);
+          const axisOut = v3();
+          const thOut = quatToAxisAngle(axisOut, q);
+          const n = Math.hypot(...a);
+          expect(thOut).toBeCloseTo(th, 12);
+          expect(axisOut).toBeCloseToArray([a[0] / n, a[1] / n, a[2] / n], 1e-9);
+        },
+      ),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('treats q and −q alike: the angle is in [0, π]', () => {
-    fc.assert(fc.property(unitQuat, (q) => {
-      const a1 = v3(), a2 = v3();
-      const t1 = quatToAxisAngle(a1, q);
-      const t2 = quatToAxisAngle(a2, [-q[0], -q[1], -q[2], -q[3]]);
-      expect(t1).toBeGreaterThanOrEqual(0);
-      expect(t1).toBeLessThanOrEqual(Math.PI);
-      expect(t2).toBeCloseTo(t1, 14);
-      expect(a2).toBeCloseToArray(a1, 1e-12);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, (q) => {
+        const a1 = v3(),
+          a2 = v3();
+        const t1 = quatToAxisAngle(a1, q);
+        const t2 = quatToAxisAngle(a2, [-q[0], -q[1], -q[2], -q[3]]);
+        expect(t1).toBeGreaterThanOrEqual(0);
+        expect(t1).toBeLessThanOrEqual(Math.PI);
+        expect(t2).toBeCloseTo(t1, 14);
+        expect(a2).toBeCloseToArray(a1, 1e-12);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
   });
 
   it('ignores the length of a non-unit quaternion', () => {
@@ -208,7 +254,12 @@ describe('quatToAxisAngle', () => {
   });
 
   it('returns the x axis and angle 0 for the identity, a zero and a NaN quaternion', () => {
-    for (const q of [[0, 0, 0, 1], [0, 0, 0, -1], [0, 0, 0, 0], [NaN, 0, 0, 1]]) {
+    for (const q of [
+      [0, 0, 0, 1],
+      [0, 0, 0, -1],
+      [0, 0, 0, 0],
+      [NaN, 0, 0, 1],
+    ]) {
       const axisOut = v3();
       expect(quatToAxisAngle(axisOut, q)).toBe(0);
       expect(axisOut).toBeCloseToArray([1, 0, 0], 0);
@@ -223,11 +274,14 @@ describe('quatToAxisAngle', () => {
 
 describe('quatFromRotationVector', () => {
   it('is the rotation by ‖v‖ about v', () => {
-    fc.assert(fc.property(vec3(3), (v) => {
-      const th = Math.hypot(...v);
-      const expected = quatFromAxisAngle(q4(), v, th);
-      expect(quatFromRotationVector(q4(), v)).toBeSameRotation(th === 0 ? [0, 0, 0, 1] : expected, 1e-15);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(vec3(3), (v) => {
+        const th = Math.hypot(...v);
+        const expected = quatFromAxisAngle(q4(), v, th);
+        expect(quatFromRotationVector(q4(), v)).toBeSameRotation(th === 0 ? [0, 0, 0, 1] : expected, 1e-15);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('is smooth through zero: tiny vectors give unit quaternions near the identity, no NaN', () => {
@@ -238,9 +292,12 @@ describe('quatFromRotationVector', () => {
   });
 
   it('round-trips with quatToRotationVector for ‖v‖ < π', () => {
-    fc.assert(fc.property(vec3(1.8), (v) => {
-      expect(quatToRotationVector(v3(), quatFromRotationVector(q4(), v))).toBeCloseToArray(v, 1e-12);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(vec3(1.8), (v) => {
+        expect(quatToRotationVector(v3(), quatFromRotationVector(q4(), v))).toBeCloseToArray(v, 1e-12);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
     checkOutParam(quatFromRotationVector, q4, [[0.1, 0.2, 0.3]]);
     checkOutParam(quatToRotationVector, v3, [qa]);
   });
@@ -252,9 +309,12 @@ describe('quatRotateVec3', () => {
   });
 
   it('keeps lengths', () => {
-    fc.assert(fc.property(unitQuat, vec3(), (q, v) => {
-      expect(Math.hypot(...quatRotateVec3(v3(), q, v))).toBeCloseTo(Math.hypot(...v), 14);
-    }), { seed: 42, numRuns: 100 });
+    fc.assert(
+      fc.property(unitQuat, vec3(), (q, v) => {
+        expect(Math.hypot(...quatRotateVec3(v3(), q, v))).toBeCloseTo(Math.hypot(...v), 14);
+      }),
+      { seed: 42, numRuns: 100 },
+    );
   });
 
   it('follows the out-param contract, out may alias v', () => {
@@ -264,27 +324,36 @@ describe('quatRotateVec3', () => {
 
 describe('quatFromUnitVectors', () => {
   const nonZero = vec3().filter((v) => Math.hypot(...v) > 0.1);
-  const unit = (v: ArrayLike<number>) => { const n = Math.hypot(v[0], v[1], v[2]); return [v[0] / n, v[1] / n, v[2] / n]; };
+  const unit = (v: ArrayLike<number>) => {
+    const n = Math.hypot(v[0], v[1], v[2]);
+    return [v[0] / n, v[1] / n, v[2] / n];
+  };
 
   it('turns a into b along the shortest arc', () => {
-    fc.assert(fc.property(nonZero, nonZero, (a, b) => {
-      const q = quatFromUnitVectors(q4(), a, b);
-      expect(q).toBeUnitQuaternion(1e-14);
-      // Nearly opposite vectors are ill-conditioned: the axis of â × b̂ is only known
-      // to ~1e-16/‖â + b̂‖, so the image is exact to 1e-8 in the worst case.
-      expect(quatRotateVec3(v3(), q, unit(a))).toBeCloseToArray(unit(b), 1e-8);
-      // Shortest arc: the angle is the angle between the vectors, atan2(‖a × b‖, a · b).
-      const c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-      const between = Math.atan2(Math.hypot(c[0], c[1], c[2]), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-      expect(quatToAxisAngle(v3(), q)).toBeCloseTo(between, 8);
-    }), { seed: 42, numRuns: 300 });
+    fc.assert(
+      fc.property(nonZero, nonZero, (a, b) => {
+        const q = quatFromUnitVectors(q4(), a, b);
+        expect(q).toBeUnitQuaternion(1e-14);
+        // Nearly opposite vectors are ill-conditioned: the axis of â × b̂ is only known
+        // to ~1e-16/‖â + b̂‖, so the image is exact to 1e-8 in the worst case.
+        expect(quatRotateVec3(v3(), q, unit(a))).toBeCloseToArray(unit(b), 1e-8);
+        // Shortest arc: the angle is the angle between the vectors, atan2(‖a × b‖, a · b).
+        const c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+        const between = Math.atan2(Math.hypot(c[0], c[1], c[2]), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+        expect(quatToAxisAngle(v3(), q)).toBeCloseTo(between, 8);
+      }),
+      { seed: 42, numRuns: 300 },
+    );
   });
 
   it('is exact to rounding for vectors that are not nearly opposite', () => {
-    fc.assert(fc.property(nonZero, nonZero, (a, b) => {
-      fc.pre(Math.hypot(...unit(a).map((x, i) => x + unit(b)[i])) > 0.1);
-      expect(quatRotateVec3(v3(), quatFromUnitVectors(q4(), a, b), unit(a))).toBeCloseToArray(unit(b), 1e-14);
-    }), { seed: 42, numRuns: 300 });
+    fc.assert(
+      fc.property(nonZero, nonZero, (a, b) => {
+        fc.pre(Math.hypot(...unit(a).map((x, i) => x + unit(b)[i])) > 0.1);
+        expect(quatRotateVec3(v3(), quatFromUnitVectors(q4(), a, b), unit(a))).toBeCloseToArray(unit(b), 1e-14);
+      }),
+      { seed: 42, numRuns: 300 },
+    );
   });
 
   it('keeps its digits for nearly opposite vectors (δ = 1e-6 from antiparallel)', () => {
@@ -294,7 +363,12 @@ describe('quatFromUnitVectors', () => {
   });
 
   it('turns a vector into its opposite by π about a perpendicular axis', () => {
-    for (const a of [[1, 0, 0], [0, 2, 0], [0, 0, -1], [1, 1, 1]]) {
+    for (const a of [
+      [1, 0, 0],
+      [0, 2, 0],
+      [0, 0, -1],
+      [1, 1, 1],
+    ]) {
       const q = quatFromUnitVectors(q4(), a, [-a[0], -a[1], -a[2]]);
       expect(quatRotateVec3(v3(), q, a)).toBeCloseToArray([-a[0], -a[1], -a[2]], 1e-15);
       expect(quatToAxisAngle(v3(), q)).toBeCloseTo(Math.PI, 15);
@@ -303,7 +377,10 @@ describe('quatFromUnitVectors', () => {
 
   it('gives the identity for a zero vector', () => {
     expect(quatFromUnitVectors(q4(), [0, 0, 0], [1, 0, 0])).toBeCloseToArray([0, 0, 0, 1], 0);
-    checkOutParam(quatFromUnitVectors, q4, [[1, 0, 0], [0, 1, 0]]);
+    checkOutParam(quatFromUnitVectors, q4, [
+      [1, 0, 0],
+      [0, 1, 0],
+    ]);
   });
 });
 
@@ -324,12 +401,15 @@ describe('quatSlerp', () => {
   });
 
   it('stays unit and splits the angle in proportion t : 1 − t', () => {
-    fc.assert(fc.property(unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (a, b, t) => {
-      const q = quatSlerp(q4(), a, b, t);
-      expect(q).toBeUnitQuaternion(1e-14);
-      const total = quatAngleBetween(a, b);
-      expect(quatAngleBetween(a, q)).toBeCloseTo(t * total, 7);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (a, b, t) => {
+        const q = quatSlerp(q4(), a, b, t);
+        expect(q).toBeUnitQuaternion(1e-14);
+        const total = quatAngleBetween(a, b);
+        expect(quatAngleBetween(a, q)).toBeCloseTo(t * total, 7);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('follows the out-param contract, out may alias a or b', () => {
@@ -339,11 +419,14 @@ describe('quatSlerp', () => {
 
 describe('quatAngleBetween', () => {
   it('is the angle of āb, the same for −b, in [0, π]', () => {
-    fc.assert(fc.property(unitQuat, angle(), (a, th) => {
-      const b = quatMultiply(q4(), a, quatFromAxisAngle(q4(), [1, 2, 3], th));
-      expect(quatAngleBetween(a, b)).toBeCloseTo(Math.abs(th), 12);
-      expect(quatAngleBetween(a, [-b[0], -b[1], -b[2], -b[3]])).toBeCloseTo(Math.abs(th), 12);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(unitQuat, angle(), (a, th) => {
+        const b = quatMultiply(q4(), a, quatFromAxisAngle(q4(), [1, 2, 3], th));
+        expect(quatAngleBetween(a, b)).toBeCloseTo(Math.abs(th), 12);
+        expect(quatAngleBetween(a, [-b[0], -b[1], -b[2], -b[3]])).toBeCloseTo(Math.abs(th), 12);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('resolves tiny angles that 2 acos|a·b| would round to zero', () => {

@@ -15,9 +15,10 @@ export function referenceLocal(sk: Skeleton, theta: ArrayLike<number>, i: number
   const T = mat4.fromTranslation(m4(), j.offset as unknown as vec3);
   for (const d of j.dofs) {
     const th = theta[d.index];
-    const D = d.kind === 'rotation'
-      ? mat4.fromRotation(m4(), th, d.axis as unknown as vec3)
-      : mat4.fromTranslation(m4(), [d.axis[0] * th, d.axis[1] * th, d.axis[2] * th]);
+    const D =
+      d.kind === 'rotation'
+        ? mat4.fromRotation(m4(), th, d.axis as unknown as vec3)
+        : mat4.fromTranslation(m4(), [d.axis[0] * th, d.axis[1] * th, d.axis[2] * th]);
     mat4.multiply(T, T, D);
   }
   return T as unknown as Float64Array;
@@ -29,7 +30,9 @@ export function referenceWorld(sk: Skeleton, theta: ArrayLike<number>): Float64A
   for (let i = 0; i < sk.jointCount; i++) {
     const T = referenceLocal(sk, theta, i);
     const par = sk.parents[i];
-    W.push(par < 0 ? T : (mat4.multiply(m4(), W[par] as unknown as mat4, T as unknown as mat4) as unknown as Float64Array));
+    W.push(
+      par < 0 ? T : (mat4.multiply(m4(), W[par] as unknown as mat4, T as unknown as mat4) as unknown as Float64Array),
+    );
   }
   return W;
 }

@@ -1,14 +1,39 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  ballJoint, clampToLimits, createFkState, createSkeleton, dofNames, findDof, findJoint, fixedJoint, forwardKinematics,
-  freeJoint, hingeJoint, pathFromRoot, restPose, SkeletonError, stretchDof, stretchJoint, type JointSpec,
+  ballJoint,
+  clampToLimits,
+  createFkState,
+  createSkeleton,
+  dofNames,
+  findDof,
+  findJoint,
+  fixedJoint,
+  forwardKinematics,
+  freeJoint,
+  hingeJoint,
+  pathFromRoot,
+  restPose,
+  SkeletonError,
+  stretchDof,
+  stretchJoint,
+  type JointSpec,
 } from '../../src/kinematics';
 
 const arm: JointSpec[] = [
   { name: 'Hips', parent: null, offset: [0, 1, 0], dofs: freeJoint('ZXY') },
-  { name: 'RightArm', parent: 'Hips', offset: [0.2, 0.5, 0], dofs: ballJoint('ZXY', [{ min: -1, max: 1 }, undefined, { max: 0.5 }]) },
-  { name: 'RightForeArm', parent: 1, offset: [0.3, 0, 0], dofs: stretchJoint([0.3, 0, 0], hingeJoint('Y', { min: 0, max: 2.5 })) },
+  {
+    name: 'RightArm',
+    parent: 'Hips',
+    offset: [0.2, 0.5, 0],
+    dofs: ballJoint('ZXY', [{ min: -1, max: 1 }, undefined, { max: 0.5 }]),
+  },
+  {
+    name: 'RightForeArm',
+    parent: 1,
+    offset: [0.3, 0, 0],
+    dofs: stretchJoint([0.3, 0, 0], hingeJoint('Y', { min: 0, max: 2.5 })),
+  },
   { name: 'RightHand', parent: 'RightForeArm', offset: [0.25, 0, 0], dofs: fixedJoint(), endSite: true },
 ];
 
@@ -18,9 +43,17 @@ describe('createSkeleton', () => {
     expect(sk.jointCount).toBe(4);
     expect(sk.dofCount).toBe(6 + 3 + 2);
     expect(dofNames(sk)).toEqual([
-      'Hips.Xposition', 'Hips.Yposition', 'Hips.Zposition', 'Hips.Zrotation', 'Hips.Xrotation', 'Hips.Yrotation',
-      'RightArm.Zrotation', 'RightArm.Xrotation', 'RightArm.Yrotation',
-      'RightForeArm.stretch', 'RightForeArm.Yrotation',
+      'Hips.Xposition',
+      'Hips.Yposition',
+      'Hips.Zposition',
+      'Hips.Zrotation',
+      'Hips.Xrotation',
+      'Hips.Yrotation',
+      'RightArm.Zrotation',
+      'RightArm.Xrotation',
+      'RightArm.Yrotation',
+      'RightForeArm.stretch',
+      'RightForeArm.Yrotation',
     ]);
     expect(Array.from(sk.dofStart)).toEqual([0, 6, 9, 11, 11]);
     expect(Array.from(sk.dofJoint)).toEqual([0, 0, 0, 0, 0, 0, 1, 1, 1, 2, 2]);
@@ -34,7 +67,17 @@ describe('createSkeleton', () => {
     expect(sk.joints.map((j) => j.kind)).toEqual(['free', 'ball', 'stretch', 'fixed']);
     const hinge = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint([0, 1, 1]) }]);
     expect(hinge.joints[0].kind).toBe('hinge');
-    const custom = createSkeleton([{ name: 'a', parent: null, offset: [1, 0, 0], dofs: [{ kind: 'rotation', axis: 'X' }, { kind: 'translation', axis: 'X' }] }]);
+    const custom = createSkeleton([
+      {
+        name: 'a',
+        parent: null,
+        offset: [1, 0, 0],
+        dofs: [
+          { kind: 'rotation', axis: 'X' },
+          { kind: 'translation', axis: 'X' },
+        ],
+      },
+    ]);
     expect(custom.joints[0].kind).toBe('custom');
   });
 
@@ -51,15 +94,26 @@ describe('createSkeleton', () => {
 
   it('normalises a general axis and keeps the fast path only for +x, +y, +z', () => {
     const sk = createSkeleton([
-      { name: 'a', parent: null, offset: [0, 0, 0], dofs: [...hingeJoint([0, 0, 2]), ...hingeJoint([-1, 0, 0]), ...hingeJoint([3, 4, 0])] },
+      {
+        name: 'a',
+        parent: null,
+        offset: [0, 0, 0],
+        dofs: [...hingeJoint([0, 0, 2]), ...hingeJoint([-1, 0, 0]), ...hingeJoint([3, 4, 0])],
+      },
     ]);
-    expect(sk.dofs.map((d) => d.axis)).toEqual([[0, 0, 1], [-1, 0, 0], [0.6, 0.8, 0]]);
+    expect(sk.dofs.map((d) => d.axis)).toEqual([
+      [0, 0, 1],
+      [-1, 0, 0],
+      [0.6, 0.8, 0],
+    ]);
     expect(Array.from(sk.dofPrincipal)).toEqual([2, -1, -1]);
     expect(dofNames(sk)).toEqual(['a.Zrotation', 'a.rotation', 'a.rotation2']);
   });
 
   it('numbers repeated DOF names of one joint', () => {
-    const sk = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [...hingeJoint('X'), ...hingeJoint('X')] }]);
+    const sk = createSkeleton([
+      { name: 'a', parent: null, offset: [0, 0, 0], dofs: [...hingeJoint('X'), ...hingeJoint('X')] },
+    ]);
     expect(dofNames(sk)).toEqual(['a.Xrotation', 'a.Xrotation2']);
   });
 
@@ -77,23 +131,67 @@ describe('createSkeleton', () => {
     const bad: [string, unknown][] = [
       ['a skeleton needs at least one joint', []],
       ['joint 0: a joint needs a name', [{ name: '', parent: null, offset: [0, 0, 0] }]],
-      ['joint 1 ("b"): parent "x" is not a joint listed before it', [{ name: 'a', parent: null, offset: [0, 0, 0] }, { name: 'b', parent: 'x', offset: [0, 0, 0] }]],
-      ['joint 1 ("b"): parent 1 must be the index of a joint listed before it', [{ name: 'a', parent: null, offset: [0, 0, 0] }, { name: 'b', parent: 1, offset: [0, 0, 0] }]],
-      ['joint 0 ("a"): parent must be a joint index, a joint name, or null for a root', [{ name: 'a', offset: [0, 0, 0] }]],
+      [
+        'joint 1 ("b"): parent "x" is not a joint listed before it',
+        [
+          { name: 'a', parent: null, offset: [0, 0, 0] },
+          { name: 'b', parent: 'x', offset: [0, 0, 0] },
+        ],
+      ],
+      [
+        'joint 1 ("b"): parent 1 must be the index of a joint listed before it',
+        [
+          { name: 'a', parent: null, offset: [0, 0, 0] },
+          { name: 'b', parent: 1, offset: [0, 0, 0] },
+        ],
+      ],
+      [
+        'joint 0 ("a"): parent must be a joint index, a joint name, or null for a root',
+        [{ name: 'a', offset: [0, 0, 0] }],
+      ],
       ['joint 0 ("a"): offset must be three finite numbers', [{ name: 'a', parent: null, offset: [0, NaN, 0] }]],
       ['joint 0 ("a"): offset must be three finite numbers', [{ name: 'a', parent: null, offset: [0, 0] }]],
       ['joint 0 ("a"): offset must be three finite numbers', [{ name: 'a', parent: null }]],
-      ['joint 0 ("a"), DOF 0: kind must be "rotation" or "translation", got "spin"', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'spin', axis: 'X' }] }]],
-      ['joint 0 ("a"), DOF 0: unknown axis "W"', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'rotation', axis: 'W' }] }]],
-      ['joint 0 ("a"), DOF 0: a DOF axis must be a non-zero vector', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint([0, 0, 0]) }]],
-      ['joint 0 ("a"), DOF 0 ("a.Xrotation"): limits [1, -1] are not an interval', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X', { min: 1, max: -1 }) }]],
-      ['joint 0 ("a"), DOF 0 ("a.Xrotation"): limits [NaN, Infinity] are not an interval', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X', { min: NaN }) }]],
-      ['joint 1 ("a"), DOF 0: DOF name "a.Xrotation" is used twice', [
-        { name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X') }, { name: 'a', parent: 0, offset: [0, 0, 0], dofs: hingeJoint('X') }]],
-      ['joint 0 ("a"): a hinge joint needs exactly one rotation, but it has 3 rotations and 0 translations', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: ballJoint(), kind: 'hinge' }]],
-      ['joint 0 ("a"): a fixed joint needs no DOFs, but it has 1 rotation and 0 translations', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint(), kind: 'fixed' }]],
+      [
+        'joint 0 ("a"), DOF 0: kind must be "rotation" or "translation", got "spin"',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'spin', axis: 'X' }] }],
+      ],
+      [
+        'joint 0 ("a"), DOF 0: unknown axis "W"',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'rotation', axis: 'W' }] }],
+      ],
+      [
+        'joint 0 ("a"), DOF 0: a DOF axis must be a non-zero vector',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint([0, 0, 0]) }],
+      ],
+      [
+        'joint 0 ("a"), DOF 0 ("a.Xrotation"): limits [1, -1] are not an interval',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X', { min: 1, max: -1 }) }],
+      ],
+      [
+        'joint 0 ("a"), DOF 0 ("a.Xrotation"): limits [NaN, Infinity] are not an interval',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X', { min: NaN }) }],
+      ],
+      [
+        'joint 1 ("a"), DOF 0: DOF name "a.Xrotation" is used twice',
+        [
+          { name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint('X') },
+          { name: 'a', parent: 0, offset: [0, 0, 0], dofs: hingeJoint('X') },
+        ],
+      ],
+      [
+        'joint 0 ("a"): a hinge joint needs exactly one rotation, but it has 3 rotations and 0 translations',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: ballJoint(), kind: 'hinge' }],
+      ],
+      [
+        'joint 0 ("a"): a fixed joint needs no DOFs, but it has 1 rotation and 0 translations',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint(), kind: 'fixed' }],
+      ],
       ['joint 0 ("a"): unknown joint kind "elbow"', [{ name: 'a', parent: null, offset: [0, 0, 0], kind: 'elbow' }]],
-      ['joint 0 ("a"): an End Site has no DOFs', [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint(), endSite: true }]],
+      [
+        'joint 0 ("a"): an End Site has no DOFs',
+        [{ name: 'a', parent: null, offset: [0, 0, 0], dofs: hingeJoint(), endSite: true }],
+      ],
     ];
     for (const [message, specs] of bad) {
       expect(() => createSkeleton(specs as JointSpec[]), message).toThrow(SkeletonError);
@@ -126,14 +224,23 @@ describe('ballJoint', () => {
   });
 
   it('refuses an order that is not one of the six', () => {
-    expect(() => ballJoint('XXY' as never)).toThrow('a ball joint needs an Euler order (one of XYZ, XZY, YXZ, YZX, ZXY, ZYX), got "XXY"');
+    expect(() => ballJoint('XXY' as never)).toThrow(
+      'a ball joint needs an Euler order (one of XYZ, XZY, YXZ, YZX, ZXY, ZYX), got "XXY"',
+    );
   });
 });
 
 describe('freeJoint', () => {
   it('translates first, then rotates in the order', () => {
     const sk = createSkeleton([{ name: 'root', parent: null, offset: [0, 0, 0], dofs: freeJoint('ZYX') }]);
-    expect(dofNames(sk)).toEqual(['root.Xposition', 'root.Yposition', 'root.Zposition', 'root.Zrotation', 'root.Yrotation', 'root.Xrotation']);
+    expect(dofNames(sk)).toEqual([
+      'root.Xposition',
+      'root.Yposition',
+      'root.Zposition',
+      'root.Zrotation',
+      'root.Yrotation',
+      'root.Xrotation',
+    ]);
     expect(sk.joints[0].kind).toBe('free');
   });
 });
@@ -172,7 +279,14 @@ describe('findDof', () => {
 
 describe('restPose', () => {
   it('is θ = 0 moved into the limits', () => {
-    const sk = createSkeleton([{ name: 'a', parent: null, offset: [0, 0, 0], dofs: [...hingeJoint('X', { min: 0.2, max: 1 }), ...hingeJoint('Y', { max: -0.1 }), ...hingeJoint('Z')] }]);
+    const sk = createSkeleton([
+      {
+        name: 'a',
+        parent: null,
+        offset: [0, 0, 0],
+        dofs: [...hingeJoint('X', { min: 0.2, max: 1 }), ...hingeJoint('Y', { max: -0.1 }), ...hingeJoint('Z')],
+      },
+    ]);
     expect(Array.from(restPose(sk))).toEqual([0.2, -0.1, 0]);
   });
 });

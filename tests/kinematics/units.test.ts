@@ -13,8 +13,11 @@ describe('toRadians', () => {
 describe('toDegrees', () => {
   it('converts hand-checked angles and round-trips with toRadians', () => {
     expect(toDegrees(Math.PI / 4)).toBeCloseTo(45, 13);
-    fc.assert(fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), (deg) => {
-      expect(toDegrees(toRadians(deg))).toBeCloseTo(deg, 9);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), (deg) => {
+        expect(toDegrees(toRadians(deg))).toBeCloseTo(deg, 9);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 });

@@ -34,7 +34,9 @@ describe('blendEditIntoRange', () => {
   const arm = findJoint(s, 'LeftArm');
   // The edit: the left arm raised by 40° about its Z axis.
   edited[s.dofStart[arm]] += (40 * Math.PI) / 180;
-  const a = createFkState(s), b = createFkState(s), c = createFkState(s);
+  const a = createFkState(s),
+    b = createFkState(s),
+    c = createFkState(s);
   const qOf = (st: typeof a, j: number) => st.R.subarray(4 * j, 4 * j + 4);
 
   it('lays the edit on each frame of the range as an offset, exactly the edited pose on frame k', () => {
@@ -53,13 +55,15 @@ describe('blendEditIntoRange', () => {
     expect(qOf(c, arm)).toBeSameRotation(quatMultiply(new Float64Array(4), qOf(a, arm), dR), 1e-12);
     // Joints the edit did not change are the clip's own, on every frame.
     for (let f = first; f <= last; f++) {
-      for (const d of s.dofs) if (d.joint !== arm) expect(rows[(f - first) * n + d.index]).toBe(walk.theta[f * n + d.index]);
+      for (const d of s.dofs)
+        if (d.joint !== arm) expect(rows[(f - first) * n + d.index]).toBe(walk.theta[f * n + d.index]);
     }
     // At the outer edge of the fade (weight s(1/5) ≈ 0.104) only a tenth of the 40° remains.
     localFromTheta(s, frameView(walk, 4), a);
     localFromTheta(s, rows.subarray(0, n), c);
-    const angle = 2 * Math.acos(Math.min(1, Math.abs(quatConjugateMultiply(new Float64Array(4), qOf(a, arm), qOf(c, arm))[3])));
-    expect(angle).toBeCloseTo(blendWeight(4, 8, 16, 4) * (40 * Math.PI) / 180, 9);
+    const angle =
+      2 * Math.acos(Math.min(1, Math.abs(quatConjugateMultiply(new Float64Array(4), qOf(a, arm), qOf(c, arm))[3])));
+    expect(angle).toBeCloseTo((blendWeight(4, 8, 16, 4) * (40 * Math.PI)) / 180, 9);
   });
 
   it("blends toward the edited pose itself in 'pose' mode", () => {

@@ -17,7 +17,8 @@ describe('parseBvhPayload', () => {
   });
 
   it('moves values to their DOFs when a joint lists rotations before positions', () => {
-    const text = 'HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 4 Zrotation Xposition Yposition Zposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n90 1 2 3\n';
+    const text =
+      'HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 4 Zrotation Xposition Yposition Zposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n90 1 2 3\n';
     const m = motionFromPayload(parseBvhPayload(text, 'mixed.bvh'));
     // DOFs: translations first, then the rotation in radians.
     expect(Array.from(m.theta)).toBeCloseToArray([1, 2, 3, Math.PI / 2], 1e-15);
@@ -29,9 +30,15 @@ describe('failureOf', () => {
     const lines = walkText.split('\n');
     lines[129] = lines[129].trim().split(/\s+/).slice(0, -1).join(' ');
     let f;
-    try { parseBvhPayload(lines.join('\n'), 'broken.bvh'); } catch (e) { f = failureOf('broken.bvh', e); }
+    try {
+      parseBvhPayload(lines.join('\n'), 'broken.bvh');
+    } catch (e) {
+      f = failureOf('broken.bvh', e);
+    }
     expect(f?.line).toBe(130);
     expect(describeFailure(f!)).toMatch(/^broken\.bvh:130:\d+: frame 5 has 62 values, expected 63$/);
-    expect(describeFailure({ name: 'x.bvh', message: 'could not fetch it: HTTP 404' })).toBe('x.bvh: could not fetch it: HTTP 404');
+    expect(describeFailure({ name: 'x.bvh', message: 'could not fetch it: HTTP 404' })).toBe(
+      'x.bvh: could not fetch it: HTTP 404',
+    );
   });
 });

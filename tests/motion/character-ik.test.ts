@@ -43,9 +43,16 @@ describe('IkSession.dragTo', () => {
 
   it('keeps both pinned feet within 1e-3 of their pins while the hand is dragged (planted left foot, root follows)', () => {
     const theta0 = frameView(walk, 3);
-    const session = new IkSession(s, theta0, { effector: J('LeftHand'), pins: [J('LeftFoot'), J('RightFoot')] }, { solver: lm });
+    const session = new IkSession(
+      s,
+      theta0,
+      { effector: J('LeftHand'), pins: [J('LeftFoot'), J('RightFoot')] },
+      { solver: lm },
+    );
     expect(s.joints[session.base].name).toBe('LeftFoot');
-    const left0 = pos(theta0, 'LeftFoot'), right0 = pos(theta0, 'RightFoot'), hand0 = pos(theta0, 'LeftHand');
+    const left0 = pos(theta0, 'LeftFoot'),
+      right0 = pos(theta0, 'RightFoot'),
+      hand0 = pos(theta0, 'LeftHand');
     // A target beyond the arm's reach from the shoulder: the body has to lean.
     const target = [hand0[0] + 0.45, hand0[1] + 0.1, hand0[2] + 0.35];
     const before = Math.hypot(hand0[0] - target[0], hand0[1] - target[1], hand0[2] - target[2]);
@@ -60,10 +67,12 @@ describe('IkSession.dragTo', () => {
     const after = session.lastStep.error;
     expect(after).toBeLessThan(0.05 * before);
     // The root moved (it follows the planted foot) while the foot stayed.
-    expect(Math.hypot(session.theta[0] - theta0[0], session.theta[1] - theta0[1], session.theta[2] - theta0[2])).toBeGreaterThan(1e-3);
+    expect(
+      Math.hypot(session.theta[0] - theta0[0], session.theta[1] - theta0[1], session.theta[2] - theta0[2]),
+    ).toBeGreaterThan(1e-3);
   });
 
-  it('hands back every rotation within half a turn of the frame\'s own angle, whatever turns the solve took', () => {
+  it("hands back every rotation within half a turn of the frame's own angle, whatever turns the solve took", () => {
     const theta0 = frameView(walk, 10);
     const hand0 = pos(theta0, 'LeftHand');
     // Jumps to targets all round the shoulder, each from the frame's pose: some make LM turn the arm a long way.
@@ -72,12 +81,14 @@ describe('IkSession.dragTo', () => {
       const a = (i / 24) * 2 * Math.PI;
       const target = [hand0[0] + 0.45 * Math.cos(a), hand0[1] + 0.45 * Math.sin(a), hand0[2] + 0.3 * Math.cos(3 * a)];
       const step = session.dragTo(target);
-      for (const d of s.dofs) if (d.kind === 'rotation') expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
+      for (const d of s.dofs)
+        if (d.kind === 'rotation')
+          expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
       if (step.status === 'converged') expect(pos(session.theta, 'LeftHand')).toBeCloseToArray(target, 1e-6);
     }
   });
 
-  it('keeps the root\'s rotations, which follow a planted foot, within half a turn of the frame\'s own angles', () => {
+  it("keeps the root's rotations, which follow a planted foot, within half a turn of the frame's own angles", () => {
     const theta0 = frameView(walk, 3);
     const hand0 = pos(theta0, 'LeftHand');
     const session = new IkSession(s, theta0, { effector: J('LeftHand'), pins: [J('LeftFoot')] }, { solver: lm });
@@ -87,10 +98,12 @@ describe('IkSession.dragTo', () => {
     expect(rootRotations.some((d) => session.problem.dofs.includes(d.index))).toBe(false);
     // Targets round the body, some out of reach, so the body spins about the planted foot.
     for (let i = 0; i < 30; i++) {
-      const a = (i / 40) * 2 * Math.PI, r = 0.3 + (1.2 * ((i * 37) % 11)) / 11;
+      const a = (i / 40) * 2 * Math.PI,
+        r = 0.3 + (1.2 * ((i * 37) % 11)) / 11;
       session.dragTo([hand0[0] + r * Math.cos(a), hand0[1] + 0.8 * Math.sin(1.3 * a), hand0[2] + r * Math.sin(a)]);
       expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(pos(theta0, 'LeftFoot'), 1e-9);
-      for (const d of rootRotations) expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
+      for (const d of rootRotations)
+        expect(Math.abs(session.theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
     }
   });
 
@@ -105,7 +118,12 @@ describe('IkSession.dragTo', () => {
 
   it('runs with another registered solver (CCD) on a limb', () => {
     const theta0 = frameView(walk, 10);
-    const session = new IkSession(s, theta0, { effector: J('RightHand') }, { solver: ccd, options: { maxIterations: 200, tolerance: 1e-5 } });
+    const session = new IkSession(
+      s,
+      theta0,
+      { effector: J('RightHand') },
+      { solver: ccd, options: { maxIterations: 200, tolerance: 1e-5 } },
+    );
     const hand0 = pos(theta0, 'RightHand');
     const step = session.dragTo([hand0[0] - 0.1, hand0[1] + 0.2, hand0[2] + 0.1]);
     expect(step.error).toBeLessThan(1e-4);
@@ -115,7 +133,8 @@ describe('IkSession.dragTo', () => {
     const theta0 = frameView(walk, 10);
     const setup = { effector: J('RightHand'), base: J('LeftFoot') };
     const session = new IkSession(s, theta0, setup, { solver: ccd, options: { maxIterations: 500, tolerance: 1e-6 } });
-    const hand0 = pos(theta0, 'RightHand'), foot0 = pos(theta0, 'LeftFoot');
+    const hand0 = pos(theta0, 'RightHand'),
+      foot0 = pos(theta0, 'LeftFoot');
     const target = [hand0[0] - 0.1, hand0[1] - 0.3, hand0[2] + 0.2];
     const step = session.dragTo(target);
     expect(step.status).toBe('converged');
@@ -127,7 +146,8 @@ describe('IkSession.dragTo', () => {
     const theta0 = frameView(walk, 10);
     const setup = { effector: J('RightHand'), pins: [J('LeftFoot'), J('RightFoot')] };
     const session = new IkSession(s, theta0, setup, { solver: ccd, options: { maxIterations: 500, tolerance: 1e-6 } });
-    const hand0 = pos(theta0, 'RightHand'), left0 = pos(theta0, 'LeftFoot');
+    const hand0 = pos(theta0, 'RightHand'),
+      left0 = pos(theta0, 'LeftFoot');
     const step = session.dragTo([hand0[0] - 0.05, hand0[1] - 0.1, hand0[2] + 0.1]);
     expect(['converged', 'stalled', 'max-iterations']).toContain(step.status);
     expect(pos(session.theta, 'LeftFoot')).toBeCloseToArray(left0, 1e-9);

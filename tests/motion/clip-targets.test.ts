@@ -19,7 +19,12 @@ describe('targetOnFrame', () => {
     const s = walk60.skeleton;
     const fk = forwardKinematics(s, frameView(walk60, 30), createFkState(s));
     const hand = findJoint(s, 'lWrist');
-    const t = targetOnFrame({ joint: hand, modes: ['root', 'world', 'clip'], values: [0.1, 1.4, 0.05] }, fk, 0, [0, 0, 0]);
+    const t = targetOnFrame(
+      { joint: hand, modes: ['root', 'world', 'clip'], values: [0.1, 1.4, 0.05] },
+      fk,
+      0,
+      [0, 0, 0],
+    );
     expect(t).toBeCloseToArray([fk.p[0] + 0.1, 1.4, fk.p[3 * hand + 2] + 0.05], 1e-15);
   });
 });
@@ -34,9 +39,13 @@ describe('solveClipTargets', () => {
     const hand = findJoint(s, 'lWrist');
     const moving = new Set(['lShoulder', 'lElbow', 'lWrist'].map((x) => findJoint(s, x)));
     for (const f of [0, 60, 181]) {
-      const row = frameView(result.motion, f), clip = frameView(walk60, f);
+      const row = frameView(result.motion, f),
+        clip = frameView(walk60, f);
       forwardKinematics(s, row, fk);
-      expect([fk.p[3 * hand], fk.p[3 * hand + 1], fk.p[3 * hand + 2]]).toBeCloseToArray([clip[0] + 0.1, 1.4, clip[2] + 0.3], 1e-6);
+      expect([fk.p[3 * hand], fk.p[3 * hand + 1], fk.p[3 * hand + 2]]).toBeCloseToArray(
+        [clip[0] + 0.1, 1.4, clip[2] + 0.3],
+        1e-6,
+      );
       for (const d of s.dofs) if (!moving.has(d.joint)) expect(row[d.index]).toBe(clip[d.index]);
     }
   });
@@ -47,7 +56,8 @@ describe('solveClipTargets', () => {
     const result = solveClipTargets(wave, setup, { solver: lm });
     const s = wave.skeleton;
     const fk = createFkState(s);
-    const toe = findJoint(s, 'LeftToe_end'), hand = findJoint(s, 'LeftHand_end');
+    const toe = findJoint(s, 'LeftToe_end'),
+      hand = findJoint(s, 'LeftHand_end');
     expect(result.worstError).toBeLessThan(1e-6);
     for (let f = 0; f < wave.frameCount; f += 7) {
       forwardKinematics(s, frameView(wave, f), fk);
@@ -72,7 +82,14 @@ describe('solveClipTargets', () => {
 describe('ClipTargetSolver.solveFrame', () => {
   it('never hands back a non-finite pose, even for a target out of reach', () => {
     const s = walk60.skeleton;
-    const solver = new ClipTargetSolver(s, { base: findJoint(s, 'lShoulder'), targets: [{ joint: findJoint(s, 'lWrist'), modes: ['world', 'world', 'world'], values: [50, 50, 50] }] }, { solver: lm });
+    const solver = new ClipTargetSolver(
+      s,
+      {
+        base: findJoint(s, 'lShoulder'),
+        targets: [{ joint: findJoint(s, 'lWrist'), modes: ['world', 'world', 'world'], values: [50, 50, 50] }],
+      },
+      { solver: lm },
+    );
     const out = new Float64Array(s.dofCount);
     const r = solver.solveFrame(frameView(walk60, 0), out);
     expect(out.every(Number.isFinite)).toBe(true);

@@ -10,13 +10,41 @@ describe('humanoidSkeleton', () => {
   it('has 22 joints with channels and 5 End Sites, named as mocap files name them', () => {
     const s = humanoidSkeleton();
     expect(s.jointCount).toBe(27);
-    expect(s.joints.filter((j) => j.endSite).map((j) => j.name)).toEqual(['Head_end', 'LeftHand_end', 'RightHand_end', 'LeftToe_end', 'RightToe_end']);
-    for (const name of ['Hips', 'Spine', 'Chest', 'Neck', 'Head', 'LeftShoulder', 'LeftArm', 'LeftForeArm', 'LeftHand', 'LeftUpLeg', 'LeftLeg', 'LeftFoot', 'LeftToe', 'RightToe']) {
+    expect(s.joints.filter((j) => j.endSite).map((j) => j.name)).toEqual([
+      'Head_end',
+      'LeftHand_end',
+      'RightHand_end',
+      'LeftToe_end',
+      'RightToe_end',
+    ]);
+    for (const name of [
+      'Hips',
+      'Spine',
+      'Chest',
+      'Neck',
+      'Head',
+      'LeftShoulder',
+      'LeftArm',
+      'LeftForeArm',
+      'LeftHand',
+      'LeftUpLeg',
+      'LeftLeg',
+      'LeftFoot',
+      'LeftToe',
+      'RightToe',
+    ]) {
       expect(findJoint(s, name)).toBeGreaterThanOrEqual(0);
     }
     // A 6-DOF root and a 3-DOF ball everywhere else: 6 + 21 · 3.
     expect(s.dofCount).toBe(69);
-    expect(s.dofs.slice(0, 6).map((d) => d.name)).toEqual(['Hips.Xposition', 'Hips.Yposition', 'Hips.Zposition', 'Hips.Zrotation', 'Hips.Xrotation', 'Hips.Yrotation']);
+    expect(s.dofs.slice(0, 6).map((d) => d.name)).toEqual([
+      'Hips.Xposition',
+      'Hips.Yposition',
+      'Hips.Zposition',
+      'Hips.Zrotation',
+      'Hips.Xrotation',
+      'Hips.Yrotation',
+    ]);
   });
 
   it('stands in a T-pose at θ = 0, Y up, left on +X, toes on the floor at standing height', () => {
@@ -49,7 +77,8 @@ describe('humanoidWalk', () => {
   it('walks forward along +Z at stride / period, two cycles at 30 frames a second', () => {
     expect(walk.frameCount).toBe(66);
     expect(walk.frameTime).toBeCloseTo(1 / 30, 12);
-    const z0 = walk.theta[2], z1 = frameView(walk, 33)[2];
+    const z0 = walk.theta[2],
+      z1 = frameView(walk, 33)[2];
     expect(z1 - z0).toBeCloseTo(1.1, 12);
   });
 
@@ -64,7 +93,8 @@ describe('humanoidWalk', () => {
   });
 
   it('loops: one cycle later every value repeats except the root moving forward', () => {
-    const a = frameView(walk, 5), b = frameView(walk, 38);
+    const a = frameView(walk, 5),
+      b = frameView(walk, 38);
     const shifted = Array.from(a);
     shifted[2] += 1.1;
     expect(b).toBeCloseToArray(shifted, 1e-12);
@@ -91,7 +121,9 @@ describe('humanoidWave', () => {
     const wave = humanoidWave();
     const s = wave.skeleton;
     const fk = createFkState(s);
-    const hand = findJoint(s, 'RightHand'), head = findJoint(s, 'Head'), lt = findJoint(s, 'LeftToe');
+    const hand = findJoint(s, 'RightHand'),
+      head = findJoint(s, 'Head'),
+      lt = findJoint(s, 'LeftToe');
     const xs: number[] = [];
     forwardKinematics(s, frameView(wave, 0), fk);
     const toe0 = Array.from(fk.p.subarray(3 * lt, 3 * lt + 3));

@@ -9,7 +9,13 @@ const lab = readBvh(readFileSync('tests/fixtures/bvh/games105_walk60.bvh', 'utf8
 
 describe('sideOfName', () => {
   it('reads the side from the usual spellings', () => {
-    expect(['LeftHand', 'lWrist', 'L_Hand', 'hand_l', 'mixamorig:LeftHand'].map(sideOfName)).toEqual(['left', 'left', 'left', 'left', 'left']);
+    expect(['LeftHand', 'lWrist', 'L_Hand', 'hand_l', 'mixamorig:LeftHand'].map(sideOfName)).toEqual([
+      'left',
+      'left',
+      'left',
+      'left',
+      'left',
+    ]);
     expect(['RightFoot', 'rAnkle', 'R_Foot', 'foot_r'].map(sideOfName)).toEqual(['right', 'right', 'right', 'right']);
     expect(['Hips', 'RootJoint', 'lowerback_torso', 'Spine'].map(sideOfName)).toEqual([null, null, null, null]);
   });
@@ -18,8 +24,16 @@ describe('sideOfName', () => {
 describe('effectorCandidates', () => {
   it('offers hands and feet first, left before right', () => {
     const s = humanoidSkeleton();
-    expect(effectorCandidates(s).slice(0, 4).map((c) => c.name)).toEqual(['LeftHand', 'RightHand', 'LeftFoot', 'RightFoot']);
-    expect(effectorCandidates(lab).slice(0, 4).map((c) => c.name)).toEqual(['lWrist', 'rWrist', 'lAnkle', 'rAnkle']);
+    expect(
+      effectorCandidates(s)
+        .slice(0, 4)
+        .map((c) => c.name),
+    ).toEqual(['LeftHand', 'RightHand', 'LeftFoot', 'RightFoot']);
+    expect(
+      effectorCandidates(lab)
+        .slice(0, 4)
+        .map((c) => c.name),
+    ).toEqual(['lWrist', 'rWrist', 'lAnkle', 'rAnkle']);
   });
 });
 

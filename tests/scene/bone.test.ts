@@ -5,7 +5,8 @@ import { boneFrame } from '../../src/scene/bone';
 describe('boneFrame', () => {
   it('centres the bone between its joints, turns y onto it and gives its length', () => {
     const p = [0, 0, 0, 1, 2, 3, 1, 1, 1];
-    const c = new Vector3(), q = new Quaternion();
+    const c = new Vector3(),
+      q = new Quaternion();
     const len = boneFrame(p, 2, 1, c, q);
     expect(len).toBeCloseTo(Math.sqrt(5), 12);
     expect([c.x, c.y, c.z].map((v) => +v.toFixed(12))).toEqual([1, 1.5, 2]);

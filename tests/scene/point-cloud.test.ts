@@ -26,14 +26,18 @@ function countCalls(name: 'setColorAt' | 'computeBoundingSphere'): { n: number }
 }
 
 describe('PointCloud.set', () => {
-  afterEach(() => { vi.restoreAllMocks(); });
+  afterEach(() => {
+    vi.restoreAllMocks();
+  });
 
   it('does write dot i at points[3i…3i+2], scaled to the radius, in colours[i]', () => {
     // (The instance matrices are float32: 6 digits.)
     const cloud = new PointCloud(0.1);
     const { points, rgb } = dots(5);
     expect(cloud.set(points, rgb, 5)).toBe(true);
-    const m = new Matrix4(), p = new Vector3(), c = new Color();
+    const m = new Matrix4(),
+      p = new Vector3(),
+      c = new Color();
     for (let i = 0; i < 5; i++) {
       mesh(cloud).getMatrixAt(i, m);
       p.setFromMatrixPosition(m);
@@ -72,7 +76,8 @@ describe('PointCloud.set', () => {
     cloud.set(b.points, b.rgb, 300);
     expect(write.n).toBe(300);
     expect(cloud.writtenCount).toBe(300);
-    const m = new Matrix4(), p = new Vector3();
+    const m = new Matrix4(),
+      p = new Vector3();
     mesh(cloud).getMatrixAt(299, m);
     p.setFromMatrixPosition(m);
     expect(p.x).toBeCloseTo(b.points[3 * 299], 6);
@@ -99,7 +104,9 @@ describe('PointCloud.set', () => {
     cloud.set(a.points, a.rgb, 200);
     expect(mesh(cloud)).not.toBe(first);
     expect(cloud.children).toHaveLength(1);
-    const m = new Matrix4(), p = new Vector3(), c = new Color();
+    const m = new Matrix4(),
+      p = new Vector3(),
+      c = new Color();
     for (const i of [0, 9, 10, 199]) {
       mesh(cloud).getMatrixAt(i, m);
       p.setFromMatrixPosition(m);
@@ -113,7 +120,10 @@ describe('PointCloud.set', () => {
     const cloud = new PointCloud(0.05);
     const a = dots(5000, 6);
     const meshes = new Set<InstancedMesh>();
-    for (let k = 1; k <= 5000; k++) { cloud.set(a.points, a.rgb, k); meshes.add(mesh(cloud)); }
+    for (let k = 1; k <= 5000; k++) {
+      cloud.set(a.points, a.rgb, k);
+      meshes.add(mesh(cloud));
+    }
     // 64, 128, …, 8192.
     expect(meshes.size).toBe(8);
   });

@@ -1,7 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  ballJoint, createFkState, createSkeleton, forwardKinematics, pointToWorld, type Skeleton,
+  ballJoint,
+  createFkState,
+  createSkeleton,
+  forwardKinematics,
+  pointToWorld,
+  type Skeleton,
 } from '../../src/kinematics';
 import { poseAtFrame } from '../../src/bvh';
 import { createProblem, type Problem } from '../../src/solvers/problem';
@@ -28,7 +33,9 @@ function effectorAt(problem: Problem, theta: ArrayLike<number>, e = 0): V {
 
 /** v rotated by angle about the unit axis a (Rodrigues). */
 function rotate(v: V, a: V, angle: number): V {
-  const c = Math.cos(angle), s = Math.sin(angle), d = (v[0] * a[0] + v[1] * a[1] + v[2] * a[2]) * (1 - c);
+  const c = Math.cos(angle),
+    s = Math.sin(angle),
+    d = (v[0] * a[0] + v[1] * a[1] + v[2] * a[2]) * (1 - c);
   const x: V = [a[1] * v[2] - a[2] * v[1], a[2] * v[0] - a[0] * v[2], a[0] * v[1] - a[1] * v[0]];
   return [v[0] * c + x[0] * s + a[0] * d, v[1] * c + x[1] * s + a[1] * d, v[2] * c + x[2] * s + a[2] * d];
 }
@@ -85,13 +92,20 @@ describe('ccd', () => {
       expect(names.has('lKnee')).toBe(true);
       expect(names.has('rElbow')).toBe(true);
       for (const e of joints) {
-        const ev = e.effectorVector as V, tv = e.targetVector as V, axis = e.axis as V, angle = e.angle as number;
+        const ev = e.effectorVector as V,
+          tv = e.targetVector as V,
+          axis = e.axis as V,
+          angle = e.angle as number;
         for (const v of [...ev, ...tv, ...axis, angle]) expect(Number.isFinite(v)).toBe(true);
         if (e.mode !== 'axis-angle' || e.clamped || angle === 0) continue;
         // An unclamped whole-joint turn points e at t.
         const turned = rotate(ev, axis, angle);
-        const n = Math.hypot(...turned), m = Math.hypot(...tv);
-        expect(turned.map((x) => x / n)).toBeCloseToArray(tv.map((x) => x / m), 1e-9);
+        const n = Math.hypot(...turned),
+          m = Math.hypot(...tv);
+        expect(turned.map((x) => x / n)).toBeCloseToArray(
+          tv.map((x) => x / m),
+          1e-9,
+        );
       }
       // Every event's θ shows the base where it started, and the error FK gives for it.
       const pinned = jointAt(skeleton, theta0, base);
@@ -127,13 +141,20 @@ describe('ccd', () => {
       { name: 'other', parent: 0, offset: [0, 1, 0], dofs: ballJoint() },
       { name: 'otherHand', parent: 6, offset: [-1, 0, 0] },
     ]);
-    const targets: V[] = [[1.2, 0.8, 0.5], [-0.6, 0.9, 0.3]];
-    const effectors = [{ joint: 'hand', target: targets[0] }, { joint: 'otherHand', target: targets[1] }];
+    const targets: V[] = [
+      [1.2, 0.8, 0.5],
+      [-0.6, 0.9, 0.3],
+    ];
+    const effectors = [
+      { joint: 'hand', target: targets[0] },
+      { joint: 'otherHand', target: targets[1] },
+    ];
     const problem = createProblem({ skeleton: sk, base: 'foot', effectors });
     const theta = new Float64Array(sk.dofCount);
     const res = solve(ccd, problem, theta, { maxIterations: 2000, tolerance: 1e-8 });
     expect(jointAt(sk, res.theta, 2)).toBeCloseToArray(jointAt(sk, theta, 2), 1e-9);
-    const f0 = effectorAt(problem, res.theta, 0), f1 = effectorAt(problem, res.theta, 1);
+    const f0 = effectorAt(problem, res.theta, 0),
+      f1 = effectorAt(problem, res.theta, 1);
     const d = [0, 1, 2].flatMap((i) => [f0[i] - targets[0][i], f1[i] - targets[1][i]]);
     const error = Math.hypot(...d);
     expect(error).toBeCloseTo(res.error, 9);
@@ -145,7 +166,8 @@ describe('ccd', () => {
     for (let seed = 1; seed <= 60; seed++) {
       const rand = seededRandom(seed);
       const sk = randomSkeleton(rand, { joints: 10 });
-      const base = 1 + Math.floor(rand() * 9), effector = 1 + Math.floor(rand() * 9);
+      const base = 1 + Math.floor(rand() * 9),
+        effector = 1 + Math.floor(rand() * 9);
       const theta0 = randomTheta(rand, sk, 1);
       let problem: Problem;
       try {
@@ -158,7 +180,8 @@ describe('ccd', () => {
         throw err;
       }
       tried++;
-      const order = ORDERS[seed % 2], ball = BALLS[(seed >> 1) % 2];
+      const order = ORDERS[seed % 2],
+        ball = BALLS[(seed >> 1) % 2];
       const trace = record(ccd, problem, theta0, { order, ball, maxIterations: 6 });
       const pinned = jointAt(sk, theta0, base);
       for (const e of trace.events) {
@@ -166,7 +189,8 @@ describe('ccd', () => {
         if (e.type !== 'ccd-joint') continue;
         expect(e.errorAfter as number).toBeLessThanOrEqual((e.errorBefore as number) + 1e-12);
       }
-      const at = effectorAt(problem, trace.events.at(-1)!.theta), t = problem.effectors[0].target;
+      const at = effectorAt(problem, trace.events.at(-1)!.theta),
+        t = problem.effectors[0].target;
       expect(Math.hypot(at[0] - t[0], at[1] - t[1], at[2] - t[2])).toBeCloseTo(trace.events.at(-1)!.error, 9);
     }
     expect(tried).toBeGreaterThanOrEqual(10);

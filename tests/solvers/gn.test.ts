@@ -9,7 +9,8 @@ import { ballChain, planarArm, targetsInReach } from './test-problems';
 
 /** −J⁺ r by the lecture's formula, from an event's J and r. */
 function lectureStep(J: number[][], r: number[], which: 'left' | 'right'): number[] {
-  const m = J.length, n = J[0].length;
+  const m = J.length,
+    n = J[0].length;
   const pinv = which === 'left' ? leftPseudoinverse(J.flat(), m, n)! : rightPseudoinverse(J.flat(), m, n)!;
   return Array.from({ length: n }, (_, i) => -r.reduce((s, ri, j) => s + pinv[i * m + j] * ri, 0));
 }
@@ -32,7 +33,11 @@ describe('gn', () => {
 
   it('takes the right-pseudoinverse step Δθ = −Jᵀ(JJᵀ)⁻¹ r when m < n (eq. 8)', () => {
     const problem = createProblem({ skeleton: ballChain(4), effectors: [{ joint: 'end', target: [1.5, 2, 0.5] }] });
-    const trace = record(gn, problem, Float64Array.from({ length: 12 }, (_, i) => 0.1 * Math.sin(i + 1)));
+    const trace = record(
+      gn,
+      problem,
+      Float64Array.from({ length: 12 }, (_, i) => 0.1 * Math.sin(i + 1)),
+    );
     const iters = trace.events.filter((e) => e.type === 'gn-iteration');
     expect(iters.length).toBeGreaterThan(1);
     for (const e of iters) {
@@ -46,15 +51,29 @@ describe('gn', () => {
     // Two effectors (elbow and hand) on a 2-hinge planar arm: 4 useful rows, 2 columns; the targets
     // are not consistent, so GN finds the least-squares pose.
     const arm = planarArm([1, 1]);
-    const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'joint1', target: [0.6, 0.9, 0] }, { joint: 'end', target: [0.2, 1.9, 0] }] });
+    const problem = createProblem({
+      skeleton: arm,
+      effectors: [
+        { joint: 'joint1', target: [0.6, 0.9, 0] },
+        { joint: 'end', target: [0.2, 1.9, 0] },
+      ],
+    });
     const trace = record(gn, problem, Float64Array.from([0.4, 0.4]), { tolerance: 1e-9 });
     const iters = trace.events.filter((e) => e.type === 'gn-iteration');
     for (const e of iters) {
       expect(e.pseudoinverse).toBe('left');
       expect(e.rows).toBe(4);
-      const J = e.J as number[][], r = e.r as number[];
+      const J = e.J as number[][],
+        r = e.r as number[];
       const rows = [0, 1, 3, 4];
-      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
+      expect(e.dTheta as number[]).toBeCloseToArray(
+        lectureStep(
+          rows.map((i) => J[i]),
+          rows.map((i) => r[i]),
+          'left',
+        ),
+        1e-9,
+      );
     }
     // A least-squares optimum with positive error: the gradient vanishes there, and the elbow's
     // target (1.08 from the shoulder) is beyond its one bone, so the solve says 'unreachable'.
@@ -93,7 +112,10 @@ describe('gn', () => {
 
   it('ends "diverged" with the reason when a near-singular J asks for an absurd step, keeping θ finite', () => {
     // Almost straight (θ₂ = 1e-6), target well inside: Δθ = −J⁺r is millions of radians long.
-    const problem = createProblem({ skeleton: planarArm([1, 1, 1]), effectors: [{ joint: 'end', target: [0.5, 0.5, 0] }] });
+    const problem = createProblem({
+      skeleton: planarArm([1, 1, 1]),
+      effectors: [{ joint: 'end', target: [0.5, 0.5, 0] }],
+    });
     const st = gn.init(problem, Float64Array.from([0, 1e-6, 0]), { maxIterations: 200 });
     const res = solve(gn, problem, Float64Array.from([0, 1e-6, 0]), {}, st);
     expect(res.status).toBe('diverged');
@@ -133,60 +155,87 @@ describe('gn', () => {
     expect(converged / targets.length).toBeGreaterThan(0.8);
   });
 
-describe('option pseudoinverse', () => {
-  // Tall J: two effectors (elbow and hand) on a 2-hinge planar arm, 4 useful rows and 2 columns.
-  const tall = () => createProblem({
-    skeleton: planarArm([1, 1]), effectors: [{ joint: 'joint1', target: [0.5, 0.7, 0] }, { joint: 'end', target: [0.2, 1.6, 0] }],
-  });
-  // Wide J: one effector on a 4-bone ball chain, 3 rows and 12 columns.
-  const wide = () => createProblem({ skeleton: ballChain(4), effectors: [{ joint: 'end', target: [1.5, 2, 0.5] }] });
-  const wideStart = () => Float64Array.from({ length: 12 }, (_, i) => 0.1 * Math.sin(i + 1));
-  const rows = [0, 1, 3, 4];
+  describe('option pseudoinverse', () => {
+    // Tall J: two effectors (elbow and hand) on a 2-hinge planar arm, 4 useful rows and 2 columns.
+    const tall = () =>
+      createProblem({
+        skeleton: planarArm([1, 1]),
+        effectors: [
+          { joint: 'joint1', target: [0.5, 0.7, 0] },
+          { joint: 'end', target: [0.2, 1.6, 0] },
+        ],
+      });
+    // Wide J: one effector on a 4-bone ball chain, 3 rows and 12 columns.
+    const wide = () => createProblem({ skeleton: ballChain(4), effectors: [{ joint: 'end', target: [1.5, 2, 0.5] }] });
+    const wideStart = () => Float64Array.from({ length: 12 }, (_, i) => 0.1 * Math.sin(i + 1));
+    const rows = [0, 1, 3, 4];
 
-  it("takes the left step −(JᵀJ)⁻¹Jᵀ r on a tall J when 'left' is asked", () => {
-    const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'left', maxIterations: 5 });
-    expect(trace.options.pseudoinverse).toBe('left');
-    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
-      expect(e.pseudoinverse).toBe('left');
-      expect(e.pseudoinverseFallback).toBe('');
-      const J = e.J as number[][], r = e.r as number[];
-      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
-    }
-  });
+    it("takes the left step −(JᵀJ)⁻¹Jᵀ r on a tall J when 'left' is asked", () => {
+      const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'left', maxIterations: 5 });
+      expect(trace.options.pseudoinverse).toBe('left');
+      for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+        expect(e.pseudoinverse).toBe('left');
+        expect(e.pseudoinverseFallback).toBe('');
+        const J = e.J as number[][],
+          r = e.r as number[];
+        expect(e.dTheta as number[]).toBeCloseToArray(
+          lectureStep(
+            rows.map((i) => J[i]),
+            rows.map((i) => r[i]),
+            'left',
+          ),
+          1e-9,
+        );
+      }
+    });
 
-  it("takes the right step −Jᵀ(JJᵀ)⁻¹ r on a wide J when 'right' is asked", () => {
-    const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'right', maxIterations: 5 });
-    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
-      expect(e.pseudoinverse).toBe('right');
-      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
-    }
-  });
+    it("takes the right step −Jᵀ(JJᵀ)⁻¹ r on a wide J when 'right' is asked", () => {
+      const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'right', maxIterations: 5 });
+      for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+        expect(e.pseudoinverse).toBe('right');
+        expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
+      }
+    });
 
-  it("falls back to the truncated SVD with the reason when 'right' is asked of a tall J (JJᵀ singular)", () => {
-    const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'right', maxIterations: 5 });
-    const iters = trace.events.filter((x) => x.type === 'gn-iteration');
-    expect(iters.length).toBeGreaterThan(0);
-    for (const e of iters) {
-      expect(e.pseudoinverse).toBe('truncated-svd');
-      expect(e.pseudoinverseFallback).toMatch(/right pseudoinverse asked, but JJᵀ \(4 × 4\) is singular: J has rank 2 < 4/);
-      // J has full column rank, so the truncated SVD step is the least-squares (left) step.
-      const J = e.J as number[][], r = e.r as number[];
-      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(rows.map((i) => J[i]), rows.map((i) => r[i]), 'left'), 1e-9);
-    }
-  });
+    it("falls back to the truncated SVD with the reason when 'right' is asked of a tall J (JJᵀ singular)", () => {
+      const trace = record(gn, tall(), Float64Array.from([0.4, 0.4]), { pseudoinverse: 'right', maxIterations: 5 });
+      const iters = trace.events.filter((x) => x.type === 'gn-iteration');
+      expect(iters.length).toBeGreaterThan(0);
+      for (const e of iters) {
+        expect(e.pseudoinverse).toBe('truncated-svd');
+        expect(e.pseudoinverseFallback).toMatch(
+          /right pseudoinverse asked, but JJᵀ \(4 × 4\) is singular: J has rank 2 < 4/,
+        );
+        // J has full column rank, so the truncated SVD step is the least-squares (left) step.
+        const J = e.J as number[][],
+          r = e.r as number[];
+        expect(e.dTheta as number[]).toBeCloseToArray(
+          lectureStep(
+            rows.map((i) => J[i]),
+            rows.map((i) => r[i]),
+            'left',
+          ),
+          1e-9,
+        );
+      }
+    });
 
-  it("falls back to the truncated SVD with the reason when 'left' is asked of a wide J (JᵀJ singular)", () => {
-    const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'left', maxIterations: 5 });
-    for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
-      expect(e.pseudoinverse).toBe('truncated-svd');
-      expect(e.pseudoinverseFallback).toMatch(/left pseudoinverse asked, but JᵀJ \(12 × 12\) is singular: J has rank 3 < 12/);
-      expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
-    }
-  });
+    it("falls back to the truncated SVD with the reason when 'left' is asked of a wide J (JᵀJ singular)", () => {
+      const trace = record(gn, wide(), wideStart(), { pseudoinverse: 'left', maxIterations: 5 });
+      for (const e of trace.events.filter((x) => x.type === 'gn-iteration')) {
+        expect(e.pseudoinverse).toBe('truncated-svd');
+        expect(e.pseudoinverseFallback).toMatch(
+          /left pseudoinverse asked, but JᵀJ \(12 × 12\) is singular: J has rank 3 < 12/,
+        );
+        expect(e.dTheta as number[]).toBeCloseToArray(lectureStep(e.J as number[][], e.r as number[], 'right'), 1e-9);
+      }
+    });
 
-  it('is left out of the options unless given, and refuses another value', () => {
-    expect('pseudoinverse' in gn.defaults()).toBe(false);
-    expect(() => gn.defaults({ pseudoinverse: 'middle' as 'left' })).toThrow(/pseudoinverse must be 'left' or 'right'/);
+    it('is left out of the options unless given, and refuses another value', () => {
+      expect('pseudoinverse' in gn.defaults()).toBe(false);
+      expect(() => gn.defaults({ pseudoinverse: 'middle' as 'left' })).toThrow(
+        /pseudoinverse must be 'left' or 'right'/,
+      );
+    });
   });
-});
 });

@@ -28,7 +28,7 @@ function solveKeeping(kind: string, p: Problem, theta0: ArrayLike<number>, optio
   const state = solver.init(p, theta0, options);
   const res = solve(solver, p, theta0, options, state);
   const nearest = (state as unknown as { nearest: number[] | number[][] | null }).nearest;
-  return { ...res, nearest: nearest && (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[] };
+  return { ...res, nearest: nearest && ((Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[]) };
 }
 
 /** The sweep's planar.bvh: three unit Z hinges along x, at 10°, 20°, 30°. */
@@ -42,24 +42,49 @@ function planar(): { skeleton: Skeleton; theta0: Float64Array } {
 /** Three hinges about the tilted axis (0, 1, 1)/√2, bones with a component along it, off the origin. */
 function tilted(): Skeleton {
   const axis: Vec3 = [0, 1, 1];
-  return mixedChain([
-    { type: 'hinge', axis, bone: [1, 0.3, 0.3] },
-    { type: 'hinge', axis, bone: [0.8, -0.2, 0.1] },
-    { type: 'hinge', axis, bone: [0.5, 0, 0] },
-  ], { base: [0.2, -0.1, 0.4] });
+  return mixedChain(
+    [
+      { type: 'hinge', axis, bone: [1, 0.3, 0.3] },
+      { type: 'hinge', axis, bone: [0.8, -0.2, 0.1] },
+      { type: 'hinge', axis, bone: [0.5, 0, 0] },
+    ],
+    { base: [0.2, -0.1, 0.4] },
+  );
 }
 
 describe('hingePlane', () => {
   it('gives the common axis, the effector plane and the in-plane link lengths |P l|', () => {
     const s = Math.SQRT1_2;
-    const plane = hingePlane([[0, 1, 1], [0, -2, -2]], [[0, 0, 0], [1, 0.3, 0.3], [1.5, 0.3, 0.3]]);
+    const plane = hingePlane(
+      [
+        [0, 1, 1],
+        [0, -2, -2],
+      ],
+      [
+        [0, 0, 0],
+        [1, 0.3, 0.3],
+        [1.5, 0.3, 0.3],
+      ],
+    );
     expect(plane!.axis).toBeCloseToArray([0, s, s], 1e-15);
     expect(plane!.height).toBeCloseTo(0.6 * s, 14);
     expect(plane!.lengths).toBeCloseToArray([1, 0.5], 1e-15);
   });
 
   it('is null when two hinge axes are not parallel, or there is none', () => {
-    expect(hingePlane([[0, 0, 1], [0, 1e-6, 1]], [[0, 0, 0], [1, 0, 0], [2, 0, 0]])).toBeNull();
+    expect(
+      hingePlane(
+        [
+          [0, 0, 1],
+          [0, 1e-6, 1],
+        ],
+        [
+          [0, 0, 0],
+          [1, 0, 0],
+          [2, 0, 0],
+        ],
+      ),
+    ).toBeNull();
     expect(hingePlane([], [[0, 0, 0]])).toBeNull();
   });
 });
@@ -77,7 +102,11 @@ describe('classifyPlanar', () => {
   });
 
   it('keeps an in-plane target within the annulus reachable, and gives an on-axis target a direction', () => {
-    expect(classifyPlanar([0, 0, 0], plane, [0.6, 0.6, 2])).toMatchObject({ class: 'reachable', reachable: true, offPlane: 0 });
+    expect(classifyPlanar([0, 0, 0], plane, [0.6, 0.6, 2])).toMatchObject({
+      class: 'reachable',
+      reachable: true,
+      offPlane: 0,
+    });
     const onAxis = classifyPlanar([0, 0, 0], plane, [0, 0, 7], { fallback: [0, 2, 2] });
     expect(onAxis.nearest).toBeCloseToArray([0, 0.5, 2], 1e-15);
     expect(classifyPlanar([0, 0, 0], plane, [0, 0, 7]).nearest.every(Number.isFinite)).toBe(true);
@@ -89,12 +118,20 @@ describe('chainLinks', () => {
     const { skeleton, theta0 } = planar();
     const p = createProblem({ skeleton, effectors: [{ joint: 'end', target: [1, 1, 1] }] });
     expect(chainLinks(p, theta0).plane).toMatchObject({ axis: [0, 0, 1], height: 0 });
-    const balls = mixedChain([{ type: 'ball', bone: 1 }, { type: 'ball', bone: 1 }]);
-    expect(chainLinks(createProblem({ skeleton: balls, effectors: [{ joint: 'end', target: [1, 1, 1] }] })).plane).toBeNull();
+    const balls = mixedChain([
+      { type: 'ball', bone: 1 },
+      { type: 'ball', bone: 1 },
+    ]);
+    expect(
+      chainLinks(createProblem({ skeleton: balls, effectors: [{ joint: 'end', target: [1, 1, 1] }] })).plane,
+    ).toBeNull();
   });
 
   it('takes no plane when a stretchable bone moves', () => {
-    const skeleton = mixedChain([{ type: 'hinge', axis: 'Z', bone: 1, stretch: true }, { type: 'hinge', axis: 'Z', bone: 1 }]);
+    const skeleton = mixedChain([
+      { type: 'hinge', axis: 'Z', bone: 1, stretch: true },
+      { type: 'hinge', axis: 'Z', bone: 1 },
+    ]);
     const p = createProblem({ skeleton, includeTranslations: true, effectors: [{ joint: 'end', target: [1, 1, 1] }] });
     expect(chainLinks(p).plane).toBeNull();
   });
@@ -102,11 +139,14 @@ describe('chainLinks', () => {
 
 describe('unreachable', () => {
   const { skeleton, theta0 } = planar();
-  const problem = (kind: string, target: Vec3) => createProblem({
-    skeleton, base: kind === 'two-joint' ? 'joint1' : undefined, effectors: [{ joint: 'end', target }],
-  });
+  const problem = (kind: string, target: Vec3) =>
+    createProblem({
+      skeleton,
+      base: kind === 'two-joint' ? 'joint1' : undefined,
+      effectors: [{ joint: 'end', target }],
+    });
 
-  it.each(FORMS)('is what %s says, with the nearest point, for a target off the hinges\' plane', (_, kind, options) => {
+  it.each(FORMS)("is what %s says, with the nearest point, for a target off the hinges' plane", (_, kind, options) => {
     const res = solveKeeping(kind, problem(kind, [1, 1, 1]), theta0, options);
     expect(res.status).toBe('unreachable');
     expect(res.nearest).toBeCloseToArray(reachability(problem(kind, [1, 1, 1]), theta0).nearest, 1e-9);
@@ -115,7 +155,8 @@ describe('unreachable', () => {
   });
 
   it.each(FORMS.filter(([, kind]) => kind !== 'two-joint'))(
-    'is what %s says for an in-plane target beyond the in-plane reach of tilted hinges', (_, kind, options) => {
+    'is what %s says for an in-plane target beyond the in-plane reach of tilted hinges',
+    (_, kind, options) => {
       const sk = tilted();
       const links = chainLinks(createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [0, 0, 0] }] }));
       const { axis, lengths } = links.plane!;
@@ -132,7 +173,8 @@ describe('unreachable', () => {
       expect(res.nearest).toBeCloseToArray(reach.nearest, 1e-9);
       // Gauss–Newton stops where its undamped steps left it, not at the nearest pose (lesson 10).
       if (kind !== 'gn') expect(res.error).toBeCloseTo(reach.distance - outer, 5);
-    });
+    },
+  );
 
   it('is not said for random in-plane targets within the annulus, by the reach test or a solver', () => {
     const sk = tilted();
@@ -146,7 +188,8 @@ describe('unreachable', () => {
     const v: Vec3 = [axis[1] * u[2] - axis[2] * u[1], axis[2] * u[0] - axis[0] * u[2], axis[0] * u[1] - axis[1] * u[0]];
     const rand = seededRandom(12);
     for (let t = 0; t < 200; t++) {
-      const rho = outer * (0.02 + 0.96 * rand()), phi = 2 * Math.PI * rand();
+      const rho = outer * (0.02 + 0.96 * rand()),
+        phi = 2 * Math.PI * rand();
       const target = o.map((c, i) => c + rho * (Math.cos(phi) * u[i] + Math.sin(phi) * v[i])) as Vec3;
       const p = createProblem({ skeleton: sk, effectors: [{ joint: 'end', target }] });
       expect(reachability(p).reachable, `${target}`).toBe(true);

@@ -13,7 +13,11 @@ import type { IterativeOptions, IterativeState, ResettableSolver } from '../../s
 import { createFkState, createSkeleton, ballJoint, forwardKinematics, restPose } from '../../src/kinematics';
 import { ballChain } from './test-problems';
 
-const solvers = [['gd', gd], ['gn', gn], ['lm', lm]] as [string, ResettableSolver<IterativeOptions, IterativeState>][];
+const solvers = [
+  ['gd', gd],
+  ['gn', gn],
+  ['lm', lm],
+] as [string, ResettableSolver<IterativeOptions, IterativeState>][];
 
 /** A Y-shaped tree: a trunk, two 3-bone ball-joint arms. */
 function yTree() {
@@ -23,7 +27,11 @@ function yTree() {
     { name: `${side}3`, parent: `${side}2`, offset: [x, 1, 0] as [number, number, number], dofs: ballJoint('ZXY') },
     { name: `${side}End`, parent: `${side}3`, offset: [x, 1, 0] as [number, number, number] },
   ];
-  return createSkeleton([{ name: 'trunk', parent: null, offset: [0, 0, 0], dofs: ballJoint('ZXY') }, ...arm('l', -0.5), ...arm('r', 0.5)]);
+  return createSkeleton([
+    { name: 'trunk', parent: null, offset: [0, 0, 0], dofs: ballJoint('ZXY') },
+    ...arm('l', -0.5),
+    ...arm('r', 0.5),
+  ]);
 }
 
 describe('record (GD, GN, LM)', () => {
@@ -37,8 +45,11 @@ describe('record (GD, GN, LM)', () => {
       const end = events.at(-1)!;
       expect(end.type === 'end' ? end.status : null).toBe(trace.status);
       // Iterations never go back; each iteration 1…N has exactly one event that ends it.
-      for (let i = 1; i < events.length; i++) expect(events[i].iteration).toBeGreaterThanOrEqual(events[i - 1].iteration);
-      const ends = events.filter((e) => e.endsIteration && e.type !== 'start' && e.type !== 'end').map((e) => e.iteration);
+      for (let i = 1; i < events.length; i++)
+        expect(events[i].iteration).toBeGreaterThanOrEqual(events[i - 1].iteration);
+      const ends = events
+        .filter((e) => e.endsIteration && e.type !== 'start' && e.type !== 'end')
+        .map((e) => e.iteration);
       expect(ends).toEqual(Array.from({ length: trace.iterations }, (_, k) => k + 1));
       // θ copies are independent of each other and of the solver.
       const before = events.map((e) => [...e.theta]);
@@ -47,7 +58,11 @@ describe('record (GD, GN, LM)', () => {
       expect(events[2].theta[0]).toBe(before[2][0]);
       events[1].theta[0] = before[1][0];
       // Each event's error is the distance of its effector positions to the target.
-      for (const e of events) expect(e.error).toBeCloseTo(Math.hypot(e.effectors[0][0] - 1.5, e.effectors[0][1] - 2, e.effectors[0][2] - 0.5), 12);
+      for (const e of events)
+        expect(e.error).toBeCloseTo(
+          Math.hypot(e.effectors[0][0] - 1.5, e.effectors[0][1] - 2, e.effectors[0][2] - 0.5),
+          12,
+        );
       // JSON round trip gives the same trace.
       expect(JSON.parse(JSON.stringify(trace))).toEqual(trace);
       expect(trace.dofNames.length).toBe(12);
@@ -62,13 +77,26 @@ describe('several effectors solved jointly', () => {
       // Targets from a known pose, so an exact solution exists.
       const known = Float64Array.from({ length: skeleton.dofCount }, (_, i) => 0.4 * Math.sin(1.3 * i + 0.5));
       const fk = forwardKinematics(skeleton, known, createFkState(skeleton));
-      const at = (j: string): [number, number, number] => { const k = skeleton.joints.findIndex((x) => x.name === j); return [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]]; };
-      const problem = createProblem({ skeleton, effectors: [{ joint: 'lEnd', target: at('lEnd') }, { joint: 'rEnd', target: at('rEnd'), weight: 2 }] });
+      const at = (j: string): [number, number, number] => {
+        const k = skeleton.joints.findIndex((x) => x.name === j);
+        return [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]];
+      };
+      const problem = createProblem({
+        skeleton,
+        effectors: [
+          { joint: 'lEnd', target: at('lEnd') },
+          { joint: 'rEnd', target: at('rEnd'), weight: 2 },
+        ],
+      });
       expect([problem.m, problem.n]).toEqual([6, 21]);
-      const res = solve(solver, problem, restPose(skeleton), { tolerance: 1e-7, maxIterations: name === 'gd' ? 20000 : 100 });
+      const res = solve(solver, problem, restPose(skeleton), {
+        tolerance: 1e-7,
+        maxIterations: name === 'gd' ? 20000 : 100,
+      });
       expect(res.status).toBe('converged');
       const out = forwardKinematics(skeleton, res.theta, createFkState(skeleton));
-      const l = skeleton.joints.findIndex((x) => x.name === 'lEnd'), r = skeleton.joints.findIndex((x) => x.name === 'rEnd');
+      const l = skeleton.joints.findIndex((x) => x.name === 'lEnd'),
+        r = skeleton.joints.findIndex((x) => x.name === 'rEnd');
       expect(out.p.subarray(3 * l, 3 * l + 3)).toBeCloseToArray(at('lEnd'), 1e-7);
       expect(out.p.subarray(3 * r, 3 * r + 3)).toBeCloseToArray(at('rEnd'), 1e-7);
     });
@@ -79,13 +107,21 @@ describe('joint limits', () => {
   for (const [name, solver] of solvers) {
     it(`${name}: every event's θ stays in [min, max] on a chain with tight limits`, () => {
       const lim = { min: -0.6, max: 0.6 };
-      const skeleton = createSkeleton(Array.from({ length: 5 }, (_, i) => ({
-        name: i === 4 ? 'end' : `j${i}`, parent: i - 1, offset: (i === 0 ? [0, 0, 0] : [1, 0, 0]) as [number, number, number],
-        dofs: i === 4 ? [] : ballJoint('ZXY', [lim, lim, lim]),
-      })));
+      const skeleton = createSkeleton(
+        Array.from({ length: 5 }, (_, i) => ({
+          name: i === 4 ? 'end' : `j${i}`,
+          parent: i - 1,
+          offset: (i === 0 ? [0, 0, 0] : [1, 0, 0]) as [number, number, number],
+          dofs: i === 4 ? [] : ballJoint('ZXY', [lim, lim, lim]),
+        })),
+      );
       const problem = createProblem({ skeleton, effectors: [{ joint: 'end', target: [-0.5, 2, 1] }] });
       const trace = record(solver, problem, restPose(skeleton), { maxIterations: 200 });
-      for (const e of trace.events) for (const v of e.theta) { expect(v).toBeGreaterThanOrEqual(-0.6); expect(v).toBeLessThanOrEqual(0.6); }
+      for (const e of trace.events)
+        for (const v of e.theta) {
+          expect(v).toBeGreaterThanOrEqual(-0.6);
+          expect(v).toBeLessThanOrEqual(0.6);
+        }
       expect(JSON.stringify(trace)).not.toMatch(/NaN|Infinity/);
     });
   }
@@ -117,7 +153,8 @@ describe('bad input', () => {
     expect(() => gd.init(problem, theta0, { alpha: 0 })).toThrow(/gd: option alpha/);
     expect(() => gn.init(problem, theta0, { rcond: 2 })).toThrow(/gn: option rcond/);
     expect(() => gn.init(problem, [0, 0], {})).toThrow(/θ₀ has 2 entries/);
-    const bad = Float64Array.from(theta0); bad[3] = NaN;
+    const bad = Float64Array.from(theta0);
+    bad[3] = NaN;
     expect(() => lm.init(problem, bad, {})).toThrow(/θ₀\[3\] \(joint1\.Zrotation\) is not a finite number/);
   });
 });

@@ -5,7 +5,15 @@ import { createProblem } from '../../src/solvers/problem';
 import { lm, type LmOptions, type LmState } from '../../src/solvers/lm';
 import { record, solve } from '../../src/solvers/run';
 import { createFkState, forwardKinematics, restPose, createSkeleton, hingeJoint } from '../../src/kinematics';
-import { ballChain, chainProblem, generalPathChainProblem, planarArm, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
+import {
+  ballChain,
+  chainProblem,
+  generalPathChainProblem,
+  planarArm,
+  randomPointInBall,
+  seededRandom,
+  targetsInReach,
+} from './test-problems';
 import type { Problem } from '../../src/solvers/problem';
 
 /** The twin problems of the fast/general comparisons really take the two paths. */
@@ -14,7 +22,6 @@ function expectPaths(fast: Problem, general: Problem): void {
   expect((lm.init(general, restPose(general.skeleton)) as LmState).fused).toBe(false);
 }
 
-
 describe('lm', () => {
   for (let bones = 5; bones <= 20; bones++) {
     it(`converges 100 % to 1e-6 from rest on 200 targets inside 0.7 of the reach (${bones} unit bones, 3-DOF balls)`, () => {
@@ -22,7 +29,8 @@ describe('lm', () => {
       const problem = chainProblem(bones, [0, 0, 0]);
       const theta0 = restPose(problem.skeleton);
       const fk = createFkState(problem.skeleton);
-      let worst = 0, iterations = 0;
+      let worst = 0,
+        iterations = 0;
       for (const t of targets) {
         problem.effectors[0].target = [t[0], t[1], t[2]];
         const res = solve(lm, problem, theta0, { tolerance: 1e-6, maxIterations: 100 });
@@ -39,8 +47,12 @@ describe('lm', () => {
   }
 
   for (const options of [
-    { scaling: 'marquardt' }, { form: 'trust-region' }, { form: 'trust-region', scaling: 'marquardt' },
-    { update: 'classic' }, { jacobian: 'ad' }, { jacobian: 'fd' },
+    { scaling: 'marquardt' },
+    { form: 'trust-region' },
+    { form: 'trust-region', scaling: 'marquardt' },
+    { update: 'classic' },
+    { jacobian: 'ad' },
+    { jacobian: 'fd' },
   ] as LmOptions[]) {
     it(`converges with ${JSON.stringify(options)} on 10 bones`, () => {
       const problem = chainProblem(10, [0, 0, 0]);
@@ -54,24 +66,37 @@ describe('lm', () => {
   }
 
   it('never raises the error with an accepted step (property, all forms and scalings)', () => {
-    fc.assert(fc.property(
-      fc.integer({ min: 2, max: 8 }), fc.integer({ min: 1, max: 1e9 }),
-      fc.constantFrom<LmOptions>({}, { scaling: 'marquardt' }, { form: 'trust-region' }, { update: 'classic', lambda0: 1e-6 }),
-      (bones, seed, options) => {
-        const rand = seededRandom(seed);
-        // Reachable or not: radius up to 1.3 × reach.
-        const t = randomPointInBall(rand, 1.3 * bones);
-        const trace = record(lm, chainProblem(bones, t), restPose(ballChain(bones)), { ...options, maxIterations: 40 });
-        let error = trace.events[0].error;
-        for (const e of trace.events.slice(1)) {
-          if (e.type !== 'lm-trial') continue;
-          if (e.accepted) {
-            expect(e.error).toBeLessThanOrEqual(error);
-            expect(e.rho as number).toBeGreaterThan(0);
-          } else expect(e.error).toBe(error);
-          error = e.error;
-        }
-      }), { seed: 42, numRuns: 150 });
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 2, max: 8 }),
+        fc.integer({ min: 1, max: 1e9 }),
+        fc.constantFrom<LmOptions>(
+          {},
+          { scaling: 'marquardt' },
+          { form: 'trust-region' },
+          { update: 'classic', lambda0: 1e-6 },
+        ),
+        (bones, seed, options) => {
+          const rand = seededRandom(seed);
+          // Reachable or not: radius up to 1.3 × reach.
+          const t = randomPointInBall(rand, 1.3 * bones);
+          const trace = record(lm, chainProblem(bones, t), restPose(ballChain(bones)), {
+            ...options,
+            maxIterations: 40,
+          });
+          let error = trace.events[0].error;
+          for (const e of trace.events.slice(1)) {
+            if (e.type !== 'lm-trial') continue;
+            if (e.accepted) {
+              expect(e.error).toBeLessThanOrEqual(error);
+              expect(e.rho as number).toBeGreaterThan(0);
+            } else expect(e.error).toBe(error);
+            error = e.error;
+          }
+        },
+      ),
+      { seed: 42, numRuns: 150 },
+    );
   });
 
   it('reports one event per trial with J, r, λ, D, Δθ, predicted and actual reduction, ρ, accepted and μ', () => {
@@ -84,10 +109,12 @@ describe('lm', () => {
       expect((e.r as number[]).length).toBe(3);
       expect((e.D as number[]).length).toBe(12);
       expect((e.dTheta as number[]).length).toBe(12);
-      for (const k of ['lambda', 'predicted', 'actual', 'rho', 'mu'] as const) expect(Number.isFinite(e[k]), k).toBe(true);
+      for (const k of ['lambda', 'predicted', 'actual', 'rho', 'mu'] as const)
+        expect(Number.isFinite(e[k]), k).toBe(true);
       // ρ = actual / predicted, μ = ‖DΔθ‖
       expect(e.rho as number).toBeCloseTo((e.actual as number) / (e.predicted as number), 12);
-      const D = e.D as number[], d = e.dTheta as number[];
+      const D = e.D as number[],
+        d = e.dTheta as number[];
       expect(e.mu as number).toBeCloseTo(Math.hypot(...d.map((v, i) => v * D[i])), 12);
     }
     expect(trace.status).toBe('converged');
@@ -96,10 +123,15 @@ describe('lm', () => {
   it('keeps ‖DΔθ‖ within the trust radius in the trust-region form, even when the secular iterations run out', () => {
     for (const maxSecularIterations of [10, 1]) {
       // The fast path (one effector, D = I) and the general one (far limits).
-      const fast = chainProblem(6, [2, 3, -1]), general = generalPathChainProblem(6, [2, 3, -1]);
+      const fast = chainProblem(6, [2, 3, -1]),
+        general = generalPathChainProblem(6, [2, 3, -1]);
       expectPaths(fast, general);
       for (const problem of [fast, general]) {
-        const trace = record(lm, problem, restPose(problem.skeleton), { form: 'trust-region', mu0: 0.05, maxSecularIterations });
+        const trace = record(lm, problem, restPose(problem.skeleton), {
+          form: 'trust-region',
+          mu0: 0.05,
+          maxSecularIterations,
+        });
         const trials = trace.events.filter((e) => e.type === 'lm-trial');
         expect(trials.some((e) => (e.secularIterations as number) > 0)).toBe(true);
         for (const e of trials) expect(e.mu as number).toBeLessThanOrEqual(1.1 * (e.radius as number) + 1e-15);
@@ -112,17 +144,25 @@ describe('lm', () => {
     // Far limits (never reached) send the same problem down the general path: n × 1 steps
     // and ‖DΔθ‖ summed over the columns, where the fast path solves the secular equation
     // with 3 × 3 algebra only (‖y‖² = uᵀ(JJᵀ)u). They may differ only by rounding.
-    for (const [t, mu0] of [[[2, 3, -1], 0.05], [[0.5, -1, 0.2], 1], [[4, 1, 1], 'auto']] as const) {
-      const fast = chainProblem(6, t), general = generalPathChainProblem(6, t);
+    for (const [t, mu0] of [
+      [[2, 3, -1], 0.05],
+      [[0.5, -1, 0.2], 1],
+      [[4, 1, 1], 'auto'],
+    ] as const) {
+      const fast = chainProblem(6, t),
+        general = generalPathChainProblem(6, t);
       expectPaths(fast, general);
       const options: LmOptions = { form: 'trust-region', mu0 };
-      const a = record(lm, fast, restPose(fast.skeleton), options), b = record(lm, general, restPose(general.skeleton), options);
+      const a = record(lm, fast, restPose(fast.skeleton), options),
+        b = record(lm, general, restPose(general.skeleton), options);
       expect(a.status).toBe('converged');
       expect(b.status).toBe(a.status);
-      const ta = a.events.filter((e) => e.type === 'lm-trial'), tb = b.events.filter((e) => e.type === 'lm-trial');
+      const ta = a.events.filter((e) => e.type === 'lm-trial'),
+        tb = b.events.filter((e) => e.type === 'lm-trial');
       expect(tb.length).toBe(ta.length);
       for (let i = 0; i < ta.length; i++) {
-        const ea = ta[i], eb = tb[i];
+        const ea = ta[i],
+          eb = tb[i];
         expect(eb.accepted).toBe(ea.accepted);
         expect(eb.secularIterations).toBe(ea.secularIterations);
         expect(eb.lambda as number).toBeCloseTo(ea.lambda as number, 9);
@@ -145,7 +185,7 @@ describe('lm', () => {
     expect(res.status).toBe('unreachable');
     const fk = forwardKinematics(problem.skeleton, res.theta, createFkState(problem.skeleton));
     const dir = Math.hypot(4, 5, 2);
-    expect(Array.from(fk.p.subarray(15, 18))).toBeCloseToArray([5 * 4 / dir, 5 * 5 / dir, 5 * 2 / dir], 1e-4);
+    expect(Array.from(fk.p.subarray(15, 18))).toBeCloseToArray([(5 * 4) / dir, (5 * 5) / dir, (5 * 2) / dir], 1e-4);
   });
 
   it('gives a status, never NaN, for degenerate problems', () => {
@@ -182,7 +222,11 @@ describe('lm', () => {
     const arm = planarArm([1, 1, 1], { min: -1, max: 1 });
     const problem = createProblem({ skeleton: arm, effectors: [{ joint: 'end', target: [0.5, 2.2, 0] }] });
     const trace = record(lm, problem, new Float64Array(3), {});
-    for (const e of trace.events) for (const v of e.theta) { expect(v).toBeGreaterThanOrEqual(-1); expect(v).toBeLessThanOrEqual(1); }
+    for (const e of trace.events)
+      for (const v of e.theta) {
+        expect(v).toBeGreaterThanOrEqual(-1);
+        expect(v).toBeLessThanOrEqual(1);
+      }
     expect(trace.status).toBe('converged');
   });
 });

@@ -37,7 +37,10 @@ describe('StallWatch', () => {
     const w = new StallWatch();
     w.restart(1);
     let e = 1;
-    for (let i = 0; i < 10 * STALL_WINDOW; i++) { e *= 1 - 1e-6; expect(w.stalled(e)).toBe(false); }
+    for (let i = 0; i < 10 * STALL_WINDOW; i++) {
+      e *= 1 - 1e-6;
+      expect(w.stalled(e)).toBe(false);
+    }
   });
 });
 
@@ -47,8 +50,9 @@ describe('MAX_ITERATIONS_CEILING', () => {
   it('is refused by every iterative solver above it, naming the ceiling', () => {
     for (const solver of [gd, gn, lm, ccd]) {
       const options = { maxIterations: Number.MAX_SAFE_INTEGER, tolerance: 0 };
-      expect(() => solver.init(problem(), restPose(ballChain(3)), options), solver.kind)
-        .toThrow(new RegExp(`MAX_ITERATIONS_CEILING = ${MAX_ITERATIONS_CEILING}`));
+      expect(() => solver.init(problem(), restPose(ballChain(3)), options), solver.kind).toThrow(
+        new RegExp(`MAX_ITERATIONS_CEILING = ${MAX_ITERATIONS_CEILING}`),
+      );
     }
   });
 
@@ -87,15 +91,18 @@ function solveKeeping(kind: string, p: Problem, theta0: ArrayLike<number>, optio
   const state = solver.init(p, theta0, options);
   const res = solve(solver, p, theta0, options, state);
   const nearest = (state as unknown as { nearest: number[] | number[][] | null }).nearest;
-  return { ...res, nearest: nearest && (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[] };
+  return { ...res, nearest: nearest && ((Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[]) };
 }
 
 describe('unreachable', () => {
   const clip = bvhClip('games105_walk60.bvh');
   const theta0 = poseAtFrame(clip, 0);
-  const problem = () => createProblem({
-    skeleton: clip.skeleton, base: 'lShoulder', effectors: [{ joint: 'lWrist', target: [3, 3, 3] }],
-  });
+  const problem = () =>
+    createProblem({
+      skeleton: clip.skeleton,
+      base: 'lShoulder',
+      effectors: [{ joint: 'lWrist', target: [3, 3, 3] }],
+    });
   const reach = reachability(problem(), theta0);
 
   it.each(FORMS)('is what %s says, with the nearest point, for a target beyond the arm', (_, kind, options) => {
@@ -138,11 +145,16 @@ describe('finite numbers', () => {
   });
 
   it('never returns a NaN error or θ for targets at ±MAX_COORDINATE on a short chain, from any solver', () => {
-    for (const target of [[1e9, -1e9, 1e9], [-1e9, 0, 0], [0, 1e9, -1e9]] as [number, number, number][]) {
+    for (const target of [
+      [1e9, -1e9, 1e9],
+      [-1e9, 0, 0],
+      [0, 1e9, -1e9],
+    ] as [number, number, number][]) {
       for (const kind of SOLVER_KINDS) {
-        const p = kind === 'two-joint'
-          ? createProblem({ skeleton: ballChain(2), base: 'joint0', effectors: [{ joint: 'end', target }] })
-          : chainProblem(3, target);
+        const p =
+          kind === 'two-joint'
+            ? createProblem({ skeleton: ballChain(2), base: 'joint0', effectors: [{ joint: 'end', target }] })
+            : chainProblem(3, target);
         const res = solve(getSolver(kind).solver, p, restPose(p.skeleton), { maxIterations: 1000 });
         expect(Number.isFinite(res.error), `${kind} ${target}`).toBe(true);
         expect(Array.from(res.theta).every(Number.isFinite), `${kind} ${target}`).toBe(true);

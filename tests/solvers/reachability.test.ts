@@ -55,13 +55,16 @@ describe('classifyTarget', () => {
   it('puts the nearest point on the workspace for any target (property)', () => {
     const len = fc.double({ min: 0, max: 3, noNaN: true });
     const coord = fc.double({ min: -8, max: 8, noNaN: true });
-    fc.assert(fc.property(fc.array(len, { minLength: 1, maxLength: 5 }), fc.tuple(coord, coord, coord), (l, x) => {
-      const r = classifyTarget([0, 0, 0], l, l, x);
-      const d = Math.hypot(...r.nearest);
-      expect(d).toBeGreaterThanOrEqual(r.inner - 1e-9);
-      expect(d).toBeLessThanOrEqual(r.outer + 1e-9);
-      expect(r.nearest.every(Number.isFinite)).toBe(true);
-    }), { seed: 42, numRuns: 300 });
+    fc.assert(
+      fc.property(fc.array(len, { minLength: 1, maxLength: 5 }), fc.tuple(coord, coord, coord), (l, x) => {
+        const r = classifyTarget([0, 0, 0], l, l, x);
+        const d = Math.hypot(...r.nearest);
+        expect(d).toBeGreaterThanOrEqual(r.inner - 1e-9);
+        expect(d).toBeLessThanOrEqual(r.outer + 1e-9);
+        expect(r.nearest.every(Number.isFinite)).toBe(true);
+      }),
+      { seed: 42, numRuns: 300 },
+    );
   });
 });
 
@@ -97,7 +100,11 @@ describe('chainLinks', () => {
       { name: 'b', parent: 0, offset: [1, 0, 0], dofs: [stretchDof([1, 0, 0], { min: -0.5, max: 1 }), ...ballJoint()] },
       { name: 'tip', parent: 1, offset: [0.5, 0, 0] },
     ]);
-    const p = createProblem({ skeleton: sk, includeTranslations: true, effectors: [{ joint: 'tip', target: [0, 0, 0] }] });
+    const p = createProblem({
+      skeleton: sk,
+      includeTranslations: true,
+      effectors: [{ joint: 'tip', target: [0, 0, 0] }],
+    });
     const links = chainLinks(p);
     expect(links.min).toBeCloseToArray([0.5, 0.5], 1e-15);
     expect(links.max).toBeCloseToArray([2, 0.5], 1e-15);
@@ -110,7 +117,8 @@ describe('chainLinks', () => {
 describe('reachability', () => {
   it('classifies targets against a two-bone arm, including its exact straight reach', () => {
     const sk = serialChain({ lengths: [1, 0.6], joint: 'ball' });
-    const at = (target: [number, number, number]) => reachability(createProblem({ skeleton: sk, effectors: [{ joint: 'end', target }] })).class;
+    const at = (target: [number, number, number]) =>
+      reachability(createProblem({ skeleton: sk, effectors: [{ joint: 'end', target }] })).class;
     expect(at([0, 2, 0])).toBe('unreachable-outside');
     expect(at([0, 1.6, 0])).toBe('boundary-outer');
     expect(at([0, 1, 0.5])).toBe('reachable');
@@ -120,7 +128,17 @@ describe('reachability', () => {
 
   it('measures a pinned-base path through the common ancestor', () => {
     const sk = createSkeleton([
-      { name: 'hips', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' }, ...ballJoint()] },
+      {
+        name: 'hips',
+        parent: null,
+        offset: [0, 0, 0],
+        dofs: [
+          { kind: 'translation', axis: 'X' },
+          { kind: 'translation', axis: 'Y' },
+          { kind: 'translation', axis: 'Z' },
+          ...ballJoint(),
+        ],
+      },
       { name: 'leg', parent: 0, offset: [0, -1, 0], dofs: ballJoint() },
       { name: 'foot', parent: 1, offset: [0, -1, 0], dofs: ballJoint() },
       { name: 'arm', parent: 0, offset: [0, 1, 0], dofs: ballJoint() },

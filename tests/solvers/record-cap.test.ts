@@ -6,7 +6,8 @@ import { chainProblem } from './test-problems';
 
 // A small cap, so that the test records a few hundred events rather than a million.
 vi.mock('../../src/solvers/work-bounds', async (original) => ({
-  ...(await original<typeof import('../../src/solvers/work-bounds')>()), MAX_RECORDED_EVENTS: 300,
+  ...(await original<typeof import('../../src/solvers/work-bounds')>()),
+  MAX_RECORDED_EVENTS: 300,
 }));
 
 describe('record', () => {
@@ -14,8 +15,11 @@ describe('record', () => {
     // A fixed tiny α keeps making progress, so neither the stall test nor convergence ends it soon.
     const p = chainProblem(2, [1, 1, 0]);
     const options = { lineSearch: 'none', alpha: 1e-4, maxIterations: 100_000, tolerance: 0 } as const;
-    expect(() => record(gd, p, restPose(p.skeleton), options))
-      .toThrow(new RangeError('gd: a recorded trace may hold at most MAX_RECORDED_EVENTS = 300 events; ask for fewer iterations, or stream the events to a file'));
+    expect(() => record(gd, p, restPose(p.skeleton), options)).toThrow(
+      new RangeError(
+        'gd: a recorded trace may hold at most MAX_RECORDED_EVENTS = 300 events; ask for fewer iterations, or stream the events to a file',
+      ),
+    );
   });
 
   it('records a trace below the ceiling in full', () => {

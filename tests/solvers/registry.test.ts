@@ -64,7 +64,17 @@ describe('getSolver', () => {
 describe('unsupportedReason', () => {
   it('says why a solver cannot take a problem, and null when it can', () => {
     const sk = createSkeleton([
-      { name: 'hips', parent: null, offset: [0, 0, 0], dofs: [{ kind: 'translation', axis: 'X' }, { kind: 'translation', axis: 'Y' }, { kind: 'translation', axis: 'Z' }, ...ballJoint()] },
+      {
+        name: 'hips',
+        parent: null,
+        offset: [0, 0, 0],
+        dofs: [
+          { kind: 'translation', axis: 'X' },
+          { kind: 'translation', axis: 'Y' },
+          { kind: 'translation', axis: 'Z' },
+          ...ballJoint(),
+        ],
+      },
       { name: 'leg', parent: 0, offset: [0, -1, 0], dofs: ballJoint() },
       { name: 'arm', parent: 0, offset: [0, 1, 0], dofs: ballJoint() },
       { name: 'fore', parent: 2, offset: [1, 0, 0], dofs: ballJoint() },
@@ -76,6 +86,11 @@ describe('unsupportedReason', () => {
     expect(unsupportedReason('lm', pinned)).toBeNull();
     const short = createProblem({ skeleton: sk, base: 'fore', effectors: [{ joint: 'hand', target: [1, 1, 0] }] });
     expect(unsupportedReason('two-joint', short)).toMatch(/grandparent/);
-    expect(unsupportedReason('two-joint', createProblem({ skeleton: sk, base: 'arm', effectors: [{ joint: 'hand', target: [1, 1, 0] }] }))).toBeNull();
+    expect(
+      unsupportedReason(
+        'two-joint',
+        createProblem({ skeleton: sk, base: 'arm', effectors: [{ joint: 'hand', target: [1, 1, 0] }] }),
+      ),
+    ).toBeNull();
   });
 });

@@ -10,13 +10,24 @@ import { lm } from '../../src/solvers/lm';
 import { gn } from '../../src/solvers/gn';
 import { solve } from '../../src/solvers/run';
 import { poseAtFrame, readBvh } from '../../src/bvh';
-import { createFkState, forwardKinematics, freeJoint, createSkeleton, EULER_ORDERS, type Skeleton } from '../../src/kinematics';
+import {
+  createFkState,
+  forwardKinematics,
+  freeJoint,
+  createSkeleton,
+  EULER_ORDERS,
+  type Skeleton,
+} from '../../src/kinematics';
 import { ballChain, randomSkeleton, randomTheta, seededRandom } from './test-problems';
 
 const DATA = new URL('../fixtures/bvh/', import.meta.url);
 
 /** three.js's scene graph as an independent FK: bones from BVHLoader, local transforms from θ. */
-function threeWorld(text: string, skeleton: Skeleton, theta: ArrayLike<number>): { positions: Vector3[]; quaternions: Quaternion[] } {
+function threeWorld(
+  text: string,
+  skeleton: Skeleton,
+  theta: ArrayLike<number>,
+): { positions: Vector3[]; quaternions: Quaternion[] } {
   const bones: Bone[] = new BVHLoader().parse(text).skeleton.bones;
   expect(bones.length).toBe(skeleton.jointCount);
   bones.forEach((bone, i) => {
@@ -26,7 +37,10 @@ function threeWorld(text: string, skeleton: Skeleton, theta: ArrayLike<number>):
     const t = [...j.offset];
     for (const d of j.dofs) {
       if (d.kind === 'translation') t[d.principal] += theta[d.index];
-      else { angles[d.principal] = theta[d.index]; order += 'XYZ'[d.principal]; }
+      else {
+        angles[d.principal] = theta[d.index];
+        order += 'XYZ'[d.principal];
+      }
     }
     bone.position.set(t[0], t[1], t[2]);
     // three's Euler takes the angle about x, y, z and an order string read as we read it (XYZ: R_X R_Y R_Z).
@@ -54,7 +68,11 @@ describe('pinned base (reroot)', () => {
       const fk0 = forwardKinematics(skeleton, theta0, createFkState(skeleton));
       const e = skeleton.joints.findIndex((j) => j.name === effector);
       const b = skeleton.joints.findIndex((j) => j.name === base);
-      const target: [number, number, number] = [fk0.p[3 * e] + offset[0], fk0.p[3 * e + 1] + offset[1], fk0.p[3 * e + 2] + offset[2]];
+      const target: [number, number, number] = [
+        fk0.p[3 * e] + offset[0],
+        fk0.p[3 * e + 1] + offset[1],
+        fk0.p[3 * e + 2] + offset[2],
+      ];
       const problem = createProblem({ skeleton, base, effectors: [{ joint: effector, target }] });
       expect(problem.pinnedBase).toBe(true);
       // The base side turns the other way.
@@ -65,7 +83,9 @@ describe('pinned base (reroot)', () => {
       const rootDofs = skeleton.joints[0].dofs.map((d) => d.index);
       expect(Math.max(...rootDofs.map((k) => Math.abs(res.theta[k] - theta0[k])))).toBeGreaterThan(1e-3);
       const moving = new Set(problem.dofs);
-      skeleton.dofs.forEach((d) => { if (!moving.has(d.index) && !rootDofs.includes(d.index)) expect(res.theta[d.index]).toBe(theta0[d.index]); });
+      skeleton.dofs.forEach((d) => {
+        if (!moving.has(d.index) && !rootDofs.includes(d.index)) expect(res.theta[d.index]).toBe(theta0[d.index]);
+      });
 
       // Our plain FK of θ alone (no pin machinery): the base is where it was, the effector on target.
       const fk = forwardKinematics(skeleton, res.theta, createFkState(skeleton));
@@ -79,39 +99,53 @@ describe('pinned base (reroot)', () => {
       expect(after.positions[b].toArray()).toBeCloseToArray(before.positions[b].toArray(), 1e-9);
       expect(after.quaternions[b].toArray()).toBeSameRotation(before.quaternions[b].toArray(), 1e-9);
       expect(after.positions[e].toArray()).toBeCloseToArray(target, 1e-9);
-      for (let i = 0; i < skeleton.jointCount; i++) expect(after.positions[i].toArray()).toBeCloseToArray(Array.from(fk.p.subarray(3 * i, 3 * i + 3)), 1e-12);
+      for (let i = 0; i < skeleton.jointCount; i++)
+        expect(after.positions[i].toArray()).toBeCloseToArray(Array.from(fk.p.subarray(3 * i, 3 * i + 3)), 1e-12);
     });
   }
 
   it('writes the root so that plain FK of θ reproduces the pinned FK, for every Euler order of the root (property)', () => {
-    fc.assert(fc.property(fc.integer({ min: 1, max: 1e9 }), fc.constantFrom(...EULER_ORDERS), (seed, order) => {
-      const rand = seededRandom(seed);
-      const base = randomSkeleton(rand, { joints: 6 });
-      // Re-root the random tree on a free root in the given order.
-      const skeleton = createSkeleton(base.joints.map((j, i) => ({
-        name: j.name, parent: j.parent, offset: j.offset,
-        dofs: i === 0 ? freeJoint(order) : j.dofs.map((d) => ({ kind: d.kind, axis: d.axis, min: d.min, max: d.max })),
-      })));
-      const problem = pinnedProblem(skeleton, rand);
-      if (!problem) return;
-      const theta0 = randomTheta(rand, skeleton);
-      const ev = createEvaluator(problem, theta0);
-      const theta = Float64Array.from(theta0);
-      for (const k of problem.dofs) theta[k] += 0.5 * (rand() - 0.5);
-      const f = new Float64Array(problem.m), r = new Float64Array(problem.m);
-      evaluate(ev, theta, f, r);
-      const pinnedP = Float64Array.from(ev.fk.p), pinnedQ = Float64Array.from(ev.fk.Q);
-      commitRoot(ev, theta);
-      const plain = forwardKinematics(skeleton, theta, createFkState(skeleton));
-      expect(plain.p).toBeCloseToArray(pinnedP, 1e-9);
-      for (let i = 0; i < skeleton.jointCount; i++) expect(plain.Q.subarray(4 * i, 4 * i + 4)).toBeSameRotation(pinnedQ.subarray(4 * i, 4 * i + 4), 1e-9);
-      // The base is at its start transform.
-      const start = forwardKinematics(skeleton, theta0, createFkState(skeleton));
-      const b = problem.base;
-      expect(plain.p.subarray(3 * b, 3 * b + 3)).toBeCloseToArray(start.p.subarray(3 * b, 3 * b + 3), 1e-9);
-      // The written root angles are the ones nearest the old ones (continuity): within π of each.
-      for (const d of skeleton.joints[0].dofs) if (d.kind === 'rotation') expect(Math.abs(theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
-    }), { seed: 42, numRuns: 200 });
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 1e9 }), fc.constantFrom(...EULER_ORDERS), (seed, order) => {
+        const rand = seededRandom(seed);
+        const base = randomSkeleton(rand, { joints: 6 });
+        // Re-root the random tree on a free root in the given order.
+        const skeleton = createSkeleton(
+          base.joints.map((j, i) => ({
+            name: j.name,
+            parent: j.parent,
+            offset: j.offset,
+            dofs:
+              i === 0 ? freeJoint(order) : j.dofs.map((d) => ({ kind: d.kind, axis: d.axis, min: d.min, max: d.max })),
+          })),
+        );
+        const problem = pinnedProblem(skeleton, rand);
+        if (!problem) return;
+        const theta0 = randomTheta(rand, skeleton);
+        const ev = createEvaluator(problem, theta0);
+        const theta = Float64Array.from(theta0);
+        for (const k of problem.dofs) theta[k] += 0.5 * (rand() - 0.5);
+        const f = new Float64Array(problem.m),
+          r = new Float64Array(problem.m);
+        evaluate(ev, theta, f, r);
+        const pinnedP = Float64Array.from(ev.fk.p),
+          pinnedQ = Float64Array.from(ev.fk.Q);
+        commitRoot(ev, theta);
+        const plain = forwardKinematics(skeleton, theta, createFkState(skeleton));
+        expect(plain.p).toBeCloseToArray(pinnedP, 1e-9);
+        for (let i = 0; i < skeleton.jointCount; i++)
+          expect(plain.Q.subarray(4 * i, 4 * i + 4)).toBeSameRotation(pinnedQ.subarray(4 * i, 4 * i + 4), 1e-9);
+        // The base is at its start transform.
+        const start = forwardKinematics(skeleton, theta0, createFkState(skeleton));
+        const b = problem.base;
+        expect(plain.p.subarray(3 * b, 3 * b + 3)).toBeCloseToArray(start.p.subarray(3 * b, 3 * b + 3), 1e-9);
+        // The written root angles are the ones nearest the old ones (continuity): within π of each.
+        for (const d of skeleton.joints[0].dofs)
+          if (d.kind === 'rotation')
+            expect(Math.abs(theta[d.index] - theta0[d.index])).toBeLessThanOrEqual(Math.PI + 1e-9);
+      }),
+      { seed: 42, numRuns: 200 },
+    );
   });
 
   it('solves a planted-foot reach with GN too, base fixed', () => {
@@ -121,7 +155,11 @@ describe('pinned base (reroot)', () => {
     const fk0 = forwardKinematics(clip.skeleton, theta0, createFkState(clip.skeleton));
     const e = clip.skeleton.joints.findIndex((j) => j.name === 'rWrist');
     const target: [number, number, number] = [fk0.p[3 * e] + 0.1, fk0.p[3 * e + 1] - 0.2, fk0.p[3 * e + 2]];
-    const problem = createProblem({ skeleton: clip.skeleton, base: 'lToeJoint', effectors: [{ joint: 'rWrist', target }] });
+    const problem = createProblem({
+      skeleton: clip.skeleton,
+      base: 'lToeJoint',
+      effectors: [{ joint: 'rWrist', target }],
+    });
     const res = solve(gn, problem, theta0, { tolerance: 1e-9 });
     expect(res.status).toBe('converged');
     const ev = createEvaluator(problem, theta0);
@@ -133,12 +171,21 @@ describe('pinned base (reroot)', () => {
   it('refuses a pinned base whose root is not a free joint, saying why', () => {
     // A ball chain's root has only rotations.
     const chain = ballChain(4);
-    const tree = createSkeleton([...chain.joints.map((j) => ({ name: j.name, parent: j.parent, offset: j.offset, dofs: j.dofs.map((d) => ({ kind: d.kind, axis: d.axis })) })),
-      { name: 'side', parent: 'joint0', offset: [0, 1, 0], dofs: [{ kind: 'rotation', axis: 'Z' }] }]);
-    expect(() => createProblem({ skeleton: tree, base: 'side', effectors: [{ joint: 'end', target: [1, 1, 1] }] }))
-      .toThrow(ProblemError);
-    expect(() => createProblem({ skeleton: tree, base: 'side', effectors: [{ joint: 'end', target: [1, 1, 1] }] }))
-      .toThrow(/root "joint0" must follow.*free root/);
+    const tree = createSkeleton([
+      ...chain.joints.map((j) => ({
+        name: j.name,
+        parent: j.parent,
+        offset: j.offset,
+        dofs: j.dofs.map((d) => ({ kind: d.kind, axis: d.axis })),
+      })),
+      { name: 'side', parent: 'joint0', offset: [0, 1, 0], dofs: [{ kind: 'rotation', axis: 'Z' }] },
+    ]);
+    expect(() =>
+      createProblem({ skeleton: tree, base: 'side', effectors: [{ joint: 'end', target: [1, 1, 1] }] }),
+    ).toThrow(ProblemError);
+    expect(() =>
+      createProblem({ skeleton: tree, base: 'side', effectors: [{ joint: 'end', target: [1, 1, 1] }] }),
+    ).toThrow(/root "joint0" must follow.*free root/);
   });
 });
 
@@ -151,7 +198,12 @@ function pinnedProblem(skeleton: Skeleton, rand: () => number): Problem | null {
     let anc = false;
     for (let j = e; j >= 0; j = skeleton.parents[j]) if (j === b) anc = true;
     if (anc) continue;
-    return createProblem({ skeleton, base: b, includeTranslations: true, effectors: [{ joint: e, target: [0, 0, 0] }] });
+    return createProblem({
+      skeleton,
+      base: b,
+      includeTranslations: true,
+      effectors: [{ joint: e, target: [0, 0, 0] }],
+    });
   }
   return null;
 }

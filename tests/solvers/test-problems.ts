@@ -4,8 +4,17 @@
  * planar arms, and seeded random targets.
  */
 import {
-  ballJoint, createSkeleton, EULER_ORDERS, freeJoint, hingeJoint, serialChain, planarArm, stretchDof,
-  type DofSpec, type JointSpec, type Skeleton,
+  ballJoint,
+  createSkeleton,
+  EULER_ORDERS,
+  freeJoint,
+  hingeJoint,
+  serialChain,
+  planarArm,
+  stretchDof,
+  type DofSpec,
+  type JointSpec,
+  type Skeleton,
 } from '../../src/kinematics';
 import { createProblem, type Problem } from '../../src/solvers/problem';
 import { seededRandom } from '../test-utils';
@@ -20,7 +29,11 @@ export function ballChain(bones: number, order: (typeof EULER_ORDERS)[number] = 
 }
 
 /** ballChain(bones, order) with its tip "end" as the one effector, aimed at `target`. */
-export function chainProblem(bones: number, target: readonly [number, number, number], order?: (typeof EULER_ORDERS)[number]): Problem {
+export function chainProblem(
+  bones: number,
+  target: readonly [number, number, number],
+  order?: (typeof EULER_ORDERS)[number],
+): Problem {
   return createProblem({ skeleton: ballChain(bones, order), effectors: [{ joint: 'end', target }] });
 }
 
@@ -31,20 +44,24 @@ export function chainProblem(bones: number, target: readonly [number, number, nu
  */
 export function generalPathChainProblem(bones: number, target: readonly [number, number, number]): Problem {
   const problem = chainProblem(bones, target);
-  problem.skeleton.dofMin.fill(-1e9); problem.skeleton.dofMax.fill(1e9);
+  problem.skeleton.dofMin.fill(-1e9);
+  problem.skeleton.dofMax.fill(1e9);
   return problem;
 }
 
 /** A random unit vector. */
 export function randomDirection(rand: () => number): Vec3 {
   // Uniform on the sphere: z uniform in [−1, 1], azimuth uniform.
-  const z = 2 * rand() - 1, phi = 2 * Math.PI * rand(), s = Math.sqrt(1 - z * z);
+  const z = 2 * rand() - 1,
+    phi = 2 * Math.PI * rand(),
+    s = Math.sqrt(1 - z * z);
   return [s * Math.cos(phi), s * Math.sin(phi), z];
 }
 
 /** A point uniform in the ball of radius R about `centre`. */
 export function randomPointInBall(rand: () => number, R: number, centre: Vec3 = [0, 0, 0]): Vec3 {
-  const d = randomDirection(rand), r = R * Math.cbrt(rand());
+  const d = randomDirection(rand),
+    r = R * Math.cbrt(rand());
   return [centre[0] + r * d[0], centre[1] + r * d[1], centre[2] + r * d[2]];
 }
 
@@ -71,7 +88,11 @@ export function randomSkeleton(rand: () => number, options: RandomSkeletonOption
   for (let i = 0; i < options.joints; i++) {
     const offset: Vec3 = i === 0 ? [rnd(-1, 1), rnd(-1, 1), rnd(-1, 1)] : [rnd(-1, 1), rnd(-1, 1), rnd(-1, 1)];
     let dofs: DofSpec[];
-    if (i === 0) dofs = options.freeRoot === false ? ballJoint(EULER_ORDERS[Math.floor(rand() * 6)]) : freeJoint(EULER_ORDERS[Math.floor(rand() * 6)]);
+    if (i === 0)
+      dofs =
+        options.freeRoot === false
+          ? ballJoint(EULER_ORDERS[Math.floor(rand() * 6)])
+          : freeJoint(EULER_ORDERS[Math.floor(rand() * 6)]);
     else {
       const kind = rand();
       if (kind < 0.3) dofs = hingeJoint(randomDirection(rand));

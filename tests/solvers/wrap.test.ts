@@ -9,7 +9,8 @@ describe(unwrapTurns, () => {
   it('takes whole turns out of each rotation DOF and leaves every joint where it was', () => {
     const theta0 = new Float64Array(chain.dofCount);
     const theta = Float64Array.from(all, (k) => 0.3 * k - 1 + (k % 3) * 2 * Math.PI * (k % 2 ? 2 : -1));
-    const before = createFkState(chain), after = createFkState(chain);
+    const before = createFkState(chain),
+      after = createFkState(chain);
     forwardKinematics(chain, theta, before);
     const changed = unwrapTurns(chain, all, theta, theta0);
     expect(changed).toBeGreaterThan(0);

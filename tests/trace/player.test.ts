@@ -1,8 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  frameTimeline, PlaybackCursor, PlayerError, stopsTimeline, traceTimeline, TracePlayer,
-  type PlayerChange, type PlayerClock,
+  frameTimeline,
+  PlaybackCursor,
+  PlayerError,
+  stopsTimeline,
+  traceTimeline,
+  TracePlayer,
+  type PlayerChange,
+  type PlayerClock,
 } from '../../src/trace/player';
 import type { Trace, TraceEvent } from '../../src/trace/trace';
 import { serialChain } from '../../src/kinematics';
@@ -15,10 +21,20 @@ class FakeClock implements PlayerClock {
   time = 0;
   private timers: { at: number; id: number; cb: () => void }[] = [];
   private nextId = 1;
-  now() { return this.time; }
-  setTimeout(cb: () => void, ms: number) { const id = this.nextId++; this.timers.push({ at: this.time + ms, id, cb }); return id; }
-  clearTimeout(h: unknown) { this.timers = this.timers.filter((t) => t.id !== h); }
-  get pending() { return this.timers.length; }
+  now() {
+    return this.time;
+  }
+  setTimeout(cb: () => void, ms: number) {
+    const id = this.nextId++;
+    this.timers.push({ at: this.time + ms, id, cb });
+    return id;
+  }
+  clearTimeout(h: unknown) {
+    this.timers = this.timers.filter((t) => t.id !== h);
+  }
+  get pending() {
+    return this.timers.length;
+  }
   advance(ms: number) {
     const end = this.time + ms;
     for (;;) {
@@ -39,14 +55,23 @@ function handTrace(): Trace {
   const ev = (type: TraceEvent['type'], iteration: number, error: number, endsIteration: boolean): TraceEvent =>
     ({ type, iteration, theta: [error], effectors: [[error, 0, 0]], error, endsIteration }) as TraceEvent;
   return {
-    version: 1, solver: 'ccd', options: {}, dofNames: ['a'], effectorNames: ['e'], targets: [[0, 0, 0]],
+    version: 1,
+    solver: 'ccd',
+    options: {},
+    dofNames: ['a'],
+    effectorNames: ['e'],
+    targets: [[0, 0, 0]],
     events: [
       ev('start', 0, 10, true),
-      ev('ccd-joint', 1, 9, false), ev('ccd-joint', 1, 8, false), ev('ccd-joint', 1, 7, true),
-      ev('ccd-joint', 2, 6, false), ev('ccd-joint', 2, 5, true),
+      ev('ccd-joint', 1, 9, false),
+      ev('ccd-joint', 1, 8, false),
+      ev('ccd-joint', 1, 7, true),
+      ev('ccd-joint', 2, 6, false),
+      ev('ccd-joint', 2, 5, true),
       ev('end', 2, 5, true),
     ],
-    status: 'converged', iterations: 2,
+    status: 'converged',
+    iterations: 2,
   };
 }
 
@@ -116,7 +141,10 @@ describe('TracePlayer', () => {
     p.next();
     p.seek(1); // no move, no event
     p.seek(4);
-    expect(changes.map((c) => [c.previous, c.index, c.event.error])).toEqual([[0, 1, 9], [1, 4, 6]]);
+    expect(changes.map((c) => [c.previous, c.index, c.event.error])).toEqual([
+      [0, 1, 9],
+      [1, 4, 6],
+    ]);
     off();
     p.next();
     expect(changes.length).toBe(2);
@@ -144,7 +172,16 @@ describe('TracePlayer', () => {
     expect(p.index).toBe(6);
     expect(p.playing).toBe(false);
     expect(clock.pending).toBe(0);
-    expect(log).toEqual(['change 1 @250', 'change 2 @500', 'change 3 @750', 'change 4 @875', 'change 5 @1000', 'change 6 @1125', 'end @1125', 'pause @1125']);
+    expect(log).toEqual([
+      'change 1 @250',
+      'change 2 @500',
+      'change 3 @750',
+      'change 4 @875',
+      'change 5 @1000',
+      'change 6 @1125',
+      'end @1125',
+      'pause @1125',
+    ]);
   });
 
   it('plays iterations, pauses and resumes, and restarts from the start at the end', () => {
@@ -196,10 +233,15 @@ describe('TracePlayer', () => {
 
   it('plays a recorded CCD trace exactly: every stop is the recorded event itself', () => {
     const sk = serialChain({ lengths: [1, 1, 1], joint: 'ball' });
-    const trace = record(ccd, createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [1, 1.5, 0.5] }] }), new Float64Array(9));
+    const trace = record(
+      ccd,
+      createProblem({ skeleton: sk, effectors: [{ joint: 'end', target: [1, 1.5, 0.5] }] }),
+      new Float64Array(9),
+    );
     const p = new TracePlayer(trace, { granularity: 'iteration', clock: new FakeClock() });
     const iterations: number[] = [];
-    do iterations.push(p.event.iteration); while (p.next());
+    do iterations.push(p.event.iteration);
+    while (p.next());
     expect(iterations).toEqual([...Array(trace.iterations + 1).keys(), trace.iterations]);
     p.seek(5);
     expect(p.event).toBe(trace.events[5]);
@@ -248,7 +290,8 @@ describe('PlaybackCursor', () => {
     expect(c.positionText()).toBe('0 of 65');
     expect(c.iteration).toBeNull();
     expect(c.iterations).toBeNull();
-    c.next(); c.next();
+    c.next();
+    c.next();
     expect(c.event).toBe(2);
     c.setGranularity('iteration');
     c.next();

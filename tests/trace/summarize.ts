@@ -71,7 +71,8 @@ function summarizeValue(v: unknown, digits: number): unknown {
   if (ArrayBuffer.isView(v)) return `[${(v as unknown as ArrayLike<number>).length}]`;
   if (typeof v === 'object' && v !== undefined) {
     const out: Record<string, unknown> = {};
-    for (const key of Object.keys(v as object).sort()) out[key] = summarizeValue((v as Record<string, unknown>)[key], digits);
+    for (const key of Object.keys(v as object).sort())
+      out[key] = summarizeValue((v as Record<string, unknown>)[key], digits);
     return out;
   }
   return String(v);
@@ -85,12 +86,19 @@ function summarizeEvent(e: SummarisableEvent, digits: number): EventSummary {
     if (v === undefined) continue;
     fields[key] = summarizeValue(v, digits);
   }
-  return { type: e.type, iteration: e.iteration, error: roundNum(e.error, digits), endsIteration: e.endsIteration, fields };
+  return {
+    type: e.type,
+    iteration: e.iteration,
+    error: roundNum(e.error, digits),
+    endsIteration: e.endsIteration,
+    fields,
+  };
 }
 
 export function summarizeTrace(trace: SummarisableTrace, options: SummaryOptions = {}): TraceSummary {
   const digits = options.digits ?? 6;
-  if (!Number.isInteger(digits) || digits < 0 || digits > 15) throw new RangeError(`digits must be a whole number from 0 to 15, got ${digits}`);
+  if (!Number.isInteger(digits) || digits < 0 || digits > 15)
+    throw new RangeError(`digits must be a whole number from 0 to 15, got ${digits}`);
   const counts: Record<string, number> = {};
   for (const e of trace.events) counts[e.type] = (counts[e.type] ?? 0) + 1;
   const eventTypes: Record<string, number> = {};

@@ -8,7 +8,9 @@ import { methodColors } from '../../src/explain/method-colors';
 function batch(status: Record<'ccd' | 'lm', SolveStatus[]>): BatchResult {
   const count = status.ccd.length;
   const targets = new Float64Array(3 * count).map((_, i) => i / 10);
-  const solvers = (['ccd', 'lm'] as const).map((kind) => ({ kind, status: status[kind] }) as unknown as BatchSolverStats);
+  const solvers = (['ccd', 'lm'] as const).map(
+    (kind) => ({ kind, status: status[kind] }) as unknown as BatchSolverStats,
+  );
   return { count, seed: 1, targets, solvers };
 }
 
@@ -26,7 +28,10 @@ describe(hexColour, () => {
 
 describe(batchDots, () => {
   it('does give each target its colour as a string and as the same number, once per batch', () => {
-    const b = batch({ ccd: ['converged', 'max-iterations', 'max-iterations'], lm: ['converged', 'converged', 'stalled'] });
+    const b = batch({
+      ccd: ['converged', 'max-iterations', 'max-iterations'],
+      lm: ['converged', 'converged', 'stalled'],
+    });
     const d = batchDots(b);
     expect(d.colours).toEqual([batchDotColour([]), batchDotColour(['ccd']), batchDotColour(['ccd', 'lm'])]);
     expect(d.colours).toEqual([palette.target, methodColors.ccd, palette.step]);

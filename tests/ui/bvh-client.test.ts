@@ -8,8 +8,12 @@ class PostRecorder {
   static last: PostRecorder | null = null;
   readonly posts: { message: BvhWorkerRequest; transfer: Transferable[] }[] = [];
   private listener: ((e: { data: unknown }) => void) | null = null;
-  constructor() { PostRecorder.last = this; }
-  addEventListener(type: string, l: (e: { data: unknown }) => void): void { if (type === 'message') this.listener = l; }
+  constructor() {
+    PostRecorder.last = this;
+  }
+  addEventListener(type: string, l: (e: { data: unknown }) => void): void {
+    if (type === 'message') this.listener = l;
+  }
   postMessage(message: BvhWorkerRequest, transfer: Transferable[]): void {
     this.posts.push({ message, transfer });
     queueMicrotask(() => this.listener?.({ data: { type: 'written', id: message.id, blob: new Blob(['ok']) } }));
@@ -18,14 +22,21 @@ class PostRecorder {
 }
 
 const specs: BvhJointSpec[] = [
-  { name: 'Hips', parent: -1, offset: [0, 0, 0], channels: ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Xrotation', 'Yrotation'] },
+  {
+    name: 'Hips',
+    parent: -1,
+    offset: [0, 0, 0],
+    channels: ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Xrotation', 'Yrotation'],
+  },
   { parent: 0, offset: [0, 1, 0], endSite: true },
 ];
 
 describe('createBvhClient', () => {
-  afterEach(() => { vi.unstubAllGlobals(); });
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
 
-  it('does hand a big export\'s motion to the worker by transferring its own buffer, without a copy', async () => {
+  it("does hand a big export's motion to the worker by transferring its own buffer, without a copy", async () => {
     vi.stubGlobal('Worker', PostRecorder);
     const frames = 50;
     const motion = Float64Array.from({ length: 6 * frames }, (_, k) => k * 0.5);

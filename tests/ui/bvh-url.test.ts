@@ -20,7 +20,7 @@ describe('refuseBvhUrl', () => {
     expect(refuseBvhUrl('ftp://files.example/walk.bvh', PAGE)).toMatch(/^the ftp: scheme is not supported/);
   });
 
-  it('does refuse the Fetch standard\'s bad ports before any request, and only those', () => {
+  it("does refuse the Fetch standard's bad ports before any request, and only those", () => {
     expect(refuseBvhUrl('http://127.0.0.1:6000/walk.bvh', LOCAL_PAGE)).toMatch(/refuse to fetch from port 6000/);
     expect(refuseBvhUrl('https://data.example:22/walk.bvh', PAGE)).toMatch(/port 22/);
     expect(refuseBvhUrl('https://data.example:8443/walk.bvh', PAGE)).toBeNull();
@@ -40,8 +40,9 @@ describe('refuseBvhUrl', () => {
 
 describe('describeHttpStatus', () => {
   it('does give the status, its text and what it means', () => {
-    expect(describeHttpStatus(404, 'Not Found'))
-      .toBe('the server answered HTTP 404 Not Found: no file at this address');
+    expect(describeHttpStatus(404, 'Not Found')).toBe(
+      'the server answered HTTP 404 Not Found: no file at this address',
+    );
     expect(describeHttpStatus(403, '')).toBe('the server answered HTTP 403: the server refuses access');
     expect(describeHttpStatus(418, "I'm a teapot")).toMatch(/HTTP 418 I'm a teapot: the server refused the request$/);
     expect(describeHttpStatus(599, '')).toMatch(/the server failed$/);
@@ -94,8 +95,10 @@ describe('fetchBvh', () => {
   it('does give the HTTP status of an answer that is not a file, and fetches nothing for a refused URL', async () => {
     const { fn, calls } = fakeFetch(new Response('nope', { status: 404, statusText: 'Not Found' }), null);
     expect(await fetchBvh('walk.bvh', PAGE, fn)).toEqual({ ok: false, message: describeHttpStatus(404, 'Not Found') });
-    expect(await fetchBvh('javascript:alert(1)', PAGE, fn))
-      .toEqual({ ok: false, message: expect.stringMatching(/javascript:/) });
+    expect(await fetchBvh('javascript:alert(1)', PAGE, fn)).toEqual({
+      ok: false,
+      message: expect.stringMatching(/javascript:/),
+    });
     expect(calls).toHaveLength(1);
   });
 });

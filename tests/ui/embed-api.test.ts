@@ -26,8 +26,11 @@ const recorder = (name: string) => ({
 function install(hash: string, framer: string | undefined): { parent: ReturnType<typeof recorder> } {
   const parent = recorder('parent');
   const self = {
-    ...recorder('self'), parent,
-    addEventListener: (_t: string, l: typeof listener) => { listener = l; },
+    ...recorder('self'),
+    parent,
+    addEventListener: (_t: string, l: typeof listener) => {
+      listener = l;
+    },
     removeEventListener: () => {},
   };
   vi.stubGlobal('window', self);
@@ -35,29 +38,49 @@ function install(hash: string, framer: string | undefined): { parent: ReturnType
   vi.stubGlobal('location', { origin: OWN, hash, search: '', ancestorOrigins });
   const body = { appendChild: <T>(x: T) => x };
   vi.stubGlobal('document', {
-    documentElement: { classList: { add: () => {}, remove: () => {} } }, body,
+    documentElement: { classList: { add: () => {}, remove: () => {} } },
+    body,
     createElement: () => ({ setAttribute: () => {}, remove: () => {}, textContent: '', className: '' }),
   });
-  vi.spyOn(console, 'warn').mockImplementation((m: string) => { warnings.push(m); });
+  vi.spyOn(console, 'warn').mockImplementation((m: string) => {
+    warnings.push(m);
+  });
   return { parent };
 }
 
 const state: EmbedState = {
-  lesson: 'ccd', step: 2, id: 'first-joint', title: 'First joint', count: 10, t: 1, events: 9, playing: false,
+  lesson: 'ccd',
+  step: 2,
+  id: 'first-joint',
+  title: 'First joint',
+  count: 10,
+  t: 1,
+  events: 9,
+  playing: false,
 };
 function api() {
   const calls: string[] = [];
   const e = new EmbedApi({
     state: () => state,
-    go: (s) => { calls.push(`go ${s}`); return null; },
+    go: (s) => {
+      calls.push(`go ${s}`);
+      return null;
+    },
     play: () => calls.push('play'),
     pause: () => calls.push('pause'),
   });
   return { e, calls };
 }
 
-beforeEach(() => { posts = []; listener = null; warnings = []; });
-afterEach(() => { vi.unstubAllGlobals(); vi.restoreAllMocks(); });
+beforeEach(() => {
+  posts = [];
+  listener = null;
+  warnings = [];
+});
+afterEach(() => {
+  vi.unstubAllGlobals();
+  vi.restoreAllMocks();
+});
 
 describe('EmbedApi', () => {
   it('does obey and answer the parent= origin only, posting to that origin', () => {
@@ -71,9 +94,13 @@ describe('EmbedApi', () => {
     listener!({ data: { type: 'kinelab:play' }, origin: 'https://evil.example', source: deck as unknown as Window });
     expect(calls).toEqual(['go 3']);
     expect(posts.map((p) => [p.to, p.message.type, p.target])).toEqual([
-      ['parent', 'kinelab:ready', DECK], ['deck', 'kinelab:state', DECK], ['deck', 'kinelab:error', DECK],
+      ['parent', 'kinelab:ready', DECK],
+      ['deck', 'kinelab:state', DECK],
+      ['deck', 'kinelab:error', DECK],
     ]);
-    expect(warnings).toEqual([expect.stringMatching(/evil\.example sent it a message.*add &parent=https:\/\/evil\.example/)]);
+    expect(warnings).toEqual([
+      expect.stringMatching(/evil\.example sent it a message.*add &parent=https:\/\/evil\.example/),
+    ]);
     expect(e.link('#/lesson/ccd/3?embed')).toBe('#/lesson/ccd/3?embed&parent=https://deck.example');
   });
 

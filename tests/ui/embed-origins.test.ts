@@ -10,18 +10,30 @@ describe('parseOrigin', () => {
   });
 
   it('does refuse paths, queries, credentials, other schemes, "*" and "null"', () => {
-    for (const bad of ['https://slides.example.org/deck', 'https://slides.example.org?x',
+    for (const bad of [
+      'https://slides.example.org/deck',
+      'https://slides.example.org?x',
       'https://a@slides.example.org',
-      'ftp://slides.example.org', 'slides.example.org', '*', 'null', 'https://', 'javascript:alert(1)']) {
-      expect(parseOrigin(bad), bad).toEqual({ problem: expect.stringMatching(/^parent: expected an origin such as https:/) });
+      'ftp://slides.example.org',
+      'slides.example.org',
+      '*',
+      'null',
+      'https://',
+      'javascript:alert(1)',
+    ]) {
+      expect(parseOrigin(bad), bad).toEqual({
+        problem: expect.stringMatching(/^parent: expected an origin such as https:/),
+      });
     }
   });
 });
 
 describe('readEmbedTrust', () => {
   it('does read parent= from the link, and say why a value that is not an origin is not used', () => {
-    expect(readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example')))
-      .toEqual({ parent: 'https://deck.example', problem: null });
+    expect(readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example'))).toEqual({
+      parent: 'https://deck.example',
+      problem: null,
+    });
     expect(readEmbedTrust(new URLSearchParams('embed'))).toEqual({ parent: null, problem: null });
     const bad = readEmbedTrust(new URLSearchParams('embed&parent=https://deck.example/talk.html'));
     expect(bad.parent).toBeNull();
@@ -31,15 +43,18 @@ describe('readEmbedTrust', () => {
 
 describe('readEmbedTrust with parent= twice', () => {
   it('does refuse a repeated parent=, naming both, instead of letting one win', () => {
-    const trust = readEmbedTrust(parentQuery('#/lesson/ccd/2?embed&parent=https://a.example&parent=https://evil.example', ''));
+    const trust = readEmbedTrust(
+      parentQuery('#/lesson/ccd/2?embed&parent=https://a.example&parent=https://evil.example', ''),
+    );
     expect(trust).toEqual({
-      parent: null, problem: 'parent: given 2 times ("https://a.example", "https://evil.example"): give one origin',
+      parent: null,
+      problem: 'parent: given 2 times ("https://a.example", "https://evil.example"): give one origin',
     });
   });
 });
 
 describe('parentQuery', () => {
-  it('does keep every parent= of the hash, and falls back to the page\'s query when the hash has none', () => {
+  it("does keep every parent= of the hash, and falls back to the page's query when the hash has none", () => {
     expect(parentQuery('#/lesson/a/1?embed&parent=x&parent=y', '?parent=z').getAll('parent')).toEqual(['x', 'y']);
     expect(parentQuery('#/lesson/a/1?embed', '?parent=z').getAll('parent')).toEqual(['z']);
     expect(parentQuery('#/lesson/a/1', '').getAll('parent')).toEqual([]);
@@ -47,9 +62,10 @@ describe('parentQuery', () => {
 });
 
 describe('trustedOrigin', () => {
-  it('does trust the parent when given, else the embed\'s own origin, and never an opaque one', () => {
-    expect(trustedOrigin({ parent: 'https://deck.example', problem: null }, 'https://kinelab.example'))
-      .toBe('https://deck.example');
+  it("does trust the parent when given, else the embed's own origin, and never an opaque one", () => {
+    expect(trustedOrigin({ parent: 'https://deck.example', problem: null }, 'https://kinelab.example')).toBe(
+      'https://deck.example',
+    );
     expect(trustedOrigin({ parent: null, problem: null }, 'https://kinelab.example')).toBe('https://kinelab.example');
     expect(trustedOrigin({ parent: null, problem: null }, 'null')).toBeNull();
   });

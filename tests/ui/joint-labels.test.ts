@@ -11,7 +11,9 @@ function fakeCamera() {
     matrixWorld: { elements: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1] },
     projectionMatrix: { elements: [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, -1, -1, 0, 0, -0.2, 0] },
     updates: 0,
-    updateMatrixWorld() { camera.updates++; },
+    updateMatrixWorld() {
+      camera.updates++;
+    },
   };
   return camera;
 }
@@ -48,7 +50,9 @@ describe('ViewWatch', () => {
 
 describe('JointLabels', () => {
   beforeEach(installFakeDom);
-  afterEach(() => { vi.unstubAllGlobals(); });
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
 
   /** A scene that counts its layout reads and projections: x, y straight to pixels. */
   function fakeScene() {
@@ -57,11 +61,16 @@ describe('JointLabels', () => {
       camera: fakeCamera(),
       viewport: {
         camera: undefined as never,
-        canvas: { getBoundingClientRect() { counts.rects++; return { width: 800, height: 600 }; } } as unknown as Element,
+        canvas: {
+          getBoundingClientRect() {
+            counts.rects++;
+            return { width: 800, height: 600 };
+          },
+        } as unknown as Element,
       },
       toScreenIn(size, x, y) {
         counts.projections++;
-        return { x: (x + 1) * size.width / 2, y: (1 - y) * size.height / 2 };
+        return { x: ((x + 1) * size.width) / 2, y: ((1 - y) * size.height) / 2 };
       },
     };
     (scene.viewport as { camera: unknown }).camera = scene.camera;

@@ -13,7 +13,10 @@ describe(layoutLabels, () => {
 
   it('moves a label that would cover an earlier one to a free side', () => {
     // Two joints 20 px apart on a line, like a character's two feet seen from the front.
-    const boxes = [{ x: 100, y: 200, w: 90, h: 20 }, { x: 120, y: 200, w: 90, h: 20 }];
+    const boxes = [
+      { x: 100, y: 200, w: 90, h: 20 },
+      { x: 120, y: 200, w: 90, h: 20 },
+    ];
     const [a, b] = layoutLabels(boxes);
     expect(overlap(a, b, 90, 20)).toBe(false);
   });

@@ -10,7 +10,8 @@ describe('renderLegend', () => {
     const host = new FakeElement('div');
     host.append(new FakeElement('p'));
     renderLegend(host as unknown as HTMLElement, [
-      { colour: '#ff0000', text: 'effector' }, { colour: '#00ff00', text: 'target x̃' },
+      { colour: '#ff0000', text: 'effector' },
+      { colour: '#00ff00', text: 'target x̃' },
     ]);
     expect(host.children.map((c) => c.tagName)).toEqual(['span', '#text', 'span', '#text']);
     expect(host.children[0].className).toBe('sw');
@@ -21,7 +22,8 @@ describe('renderLegend', () => {
   it('starts a new line before an item that asks for one, and keeps a name as text, not markup', () => {
     const host = new FakeElement('div');
     renderLegend(host as unknown as HTMLElement, [
-      { colour: '#111111', text: 'a' }, { colour: '#222222', text: '<b>band</b>', lineBefore: true },
+      { colour: '#111111', text: 'a' },
+      { colour: '#222222', text: '<b>band</b>', lineBefore: true },
     ]);
     expect(host.children.map((c) => c.tagName)).toEqual(['span', '#text', 'br', 'span', '#text']);
     expect(host.children[4].textContent).toBe('<b>band</b>');

@@ -12,9 +12,14 @@ export class RecordingWorker implements WorkerLike {
   readonly posted: AnalysisRequest[] = [];
   private readonly listeners: ((e: MessageEvent<AnalysisResponse>) => void)[] = [];
   private alive = true;
-  private readonly host = createAnalysisHost((m) => {
-    if (this.alive) for (const l of this.listeners) l({ data: structuredClone(m) } as MessageEvent<AnalysisResponse>);
-  }, () => { throw new Error('no solvers here'); });
+  private readonly host = createAnalysisHost(
+    (m) => {
+      if (this.alive) for (const l of this.listeners) l({ data: structuredClone(m) } as MessageEvent<AnalysisResponse>);
+    },
+    () => {
+      throw new Error('no solvers here');
+    },
+  );
   postMessage(m: AnalysisRequest): void {
     this.posted.push(m);
     this.host(structuredClone(m));
@@ -22,9 +27,13 @@ export class RecordingWorker implements WorkerLike {
   addEventListener(type: 'message' | 'error', l: (e: never) => void): void {
     if (type === 'message') this.listeners.push(l as (e: MessageEvent<AnalysisResponse>) => void);
   }
-  terminate(): void { this.alive = false; }
+  terminate(): void {
+    this.alive = false;
+  }
   /** The landscape jobs started so far. */
-  get jobs(): LandscapeRequest[] { return this.posted.filter((m): m is LandscapeRequest => m.type === 'landscape'); }
+  get jobs(): LandscapeRequest[] {
+    return this.posted.filter((m): m is LandscapeRequest => m.type === 'landscape');
+  }
 }
 
 /** Lets the task end: the θ-space panel posts what a task asked for in a microtask. */

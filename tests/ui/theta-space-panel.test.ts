@@ -8,7 +8,9 @@ import { endOfTask, RecordingWorker } from './recording-worker';
 
 describe('mountThetaSpacePanel', () => {
   beforeEach(installFakeDom);
-  afterEach(() => { vi.unstubAllGlobals(); });
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
 
   function mount() {
     const preset = chainPreset('arm3');
@@ -17,7 +19,13 @@ describe('mountThetaSpacePanel', () => {
     const client = createAnalysisClient(() => worker);
     const container = new FakeElement('div');
     const theta = fromDegrees(preset, preset.theta0Deg);
-    const panel = mountThetaSpacePanel(container as unknown as HTMLElement, { problem: session.problem, dofs: [0, 1], theta, client, resolution: 40 });
+    const panel = mountThetaSpacePanel(container as unknown as HTMLElement, {
+      problem: session.problem,
+      dofs: [0, 1],
+      theta,
+      client,
+      resolution: 40,
+    });
     return { session, worker, client, panel, theta };
   }
 
@@ -48,7 +56,11 @@ describe('mountThetaSpacePanel', () => {
     panel.setDofs([1, 2]);
     panel.setProblem(session.problem);
     await panel.ready();
-    expect(worker.jobs.map((j) => j.grid.dofs)).toEqual([[0, 1], [0, 2], [1, 2]]);
+    expect(worker.jobs.map((j) => j.grid.dofs)).toEqual([
+      [0, 1],
+      [0, 2],
+      [1, 2],
+    ]);
     expect(panel.element.dataset.state).toBe('ready');
     panel.dispose();
     client.dispose();

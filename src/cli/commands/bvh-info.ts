@@ -30,7 +30,9 @@ export const bvhInfoCommand: Command = {
     const clip = readClipFile(file);
     const bounds = clipBounds(clip);
     checkFinite(clip, bounds);
-    io.stdout(format === 'json' ? `${JSON.stringify(infoJson(file, clip, bounds), null, 2)}\n` : infoText(file, clip, bounds));
+    io.stdout(
+      format === 'json' ? `${JSON.stringify(infoJson(file, clip, bounds), null, 2)}\n` : infoText(file, clip, bounds),
+    );
     return 0;
   },
 };
@@ -97,7 +99,8 @@ export function infoText(file: string, clip: BvhClip, bounds: ClipBounds): strin
   const channelsOf = channelsByNode(clip);
   const endSites = skeleton.joints.filter((j) => j.endSite).length;
   const rotations = skeleton.dofs.filter((d) => d.kind === 'rotation').length;
-  const N = clip.frameCount, dt = clip.frameTime;
+  const N = clip.frameCount,
+    dt = clip.frameTime;
   const fps = Number((1 / dt).toPrecision(4));
   const lines = [
     `file        ${file}`,
@@ -123,7 +126,11 @@ export function infoText(file: string, clip: BvhClip, bounds: ClipBounds): strin
   });
   const head = ['node', 'DOFs', 'channels (file order)', 'min over frames', 'max over frames'];
   const widths = head.map((h, c) => rows.reduce((w, r) => Math.max(w, r[c].length), h.length));
-  const line = (r: string[]): string => r.map((cell, c) => (c === r.length - 1 ? cell : cell.padEnd(widths[c]))).join('  ').trimEnd();
+  const line = (r: string[]): string =>
+    r
+      .map((cell, c) => (c === r.length - 1 ? cell : cell.padEnd(widths[c])))
+      .join('  ')
+      .trimEnd();
   lines.push(line(head), ...rows.map(line), '');
   return lines.join('\n');
 }

@@ -29,7 +29,10 @@ export function readClipFile(file: string): BvhClip {
 export class OutputBuffer {
   private parts: string[] = [];
   private size = 0;
-  constructor(private readonly io: Io, private readonly limit = 1 << 20) {}
+  constructor(
+    private readonly io: Io,
+    private readonly limit = 1 << 20,
+  ) {}
   write(text: string): void {
     this.parts.push(text);
     this.size += text.length;
@@ -99,7 +102,9 @@ function forEachFrame(clip: BvhClip, start: number, end: number, emit: (k: numbe
 
 function writeJson(clip: BvhClip, start: number, end: number, out: OutputBuffer): void {
   const { joints, jointCount: n } = clip.skeleton;
-  out.write(`{"names":${JSON.stringify(joints.map((j) => j.name))},"parents":${JSON.stringify(joints.map((j) => j.parent))},`);
+  out.write(
+    `{"names":${JSON.stringify(joints.map((j) => j.name))},"parents":${JSON.stringify(joints.map((j) => j.parent))},`,
+  );
   out.write(`"frameTime":${num(clip.frameTime)},"frames":[`);
   forEachFrame(clip, start, end, (k, p) => {
     const points: string[] = new Array(n);

@@ -93,7 +93,10 @@ export function readRegularFile(path: string, shown: string, rules: ReadRules): 
  * link followed on both); otherwise an Error saying it leads out.
  */
 export function realPathInside(
-  folder: string, path: string, shown: string, leaves: (shown: string) => string = leavesFolderMessage,
+  folder: string,
+  path: string,
+  shown: string,
+  leaves: (shown: string) => string = leavesFolderMessage,
 ): string {
   let root: string;
   let real: string;

@@ -10,7 +10,11 @@ import { lessonSolver } from '../../lessons/solvers';
 import { inspectNarration } from '../../explain/markdown';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
 import {
-  bvhTooLargeMessage, hardLinkedMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES, notRegularMessage,
+  bvhTooLargeMessage,
+  hardLinkedMessage,
+  lessonBvhPath,
+  MAX_LESSON_BVH_BYTES,
+  notRegularMessage,
 } from '../../lessons/bvh-path';
 import { lessonTooLargeMessage, MAX_LESSON_BYTES } from '../../lessons/limits';
 import { readRegularFile, realPathInside, type ReadRules } from './lesson-check-files';
@@ -33,7 +37,7 @@ function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoade
         maxBytes: MAX_LESSON_BVH_BYTES,
         tooLarge: (bytes) => bvhTooLargeMessage(shown, bytes),
         notRegular: (kind) => notRegularMessage(shown, kind),
-        hardLinked: (links) => hardLinkedMessage(shown, links, 'a lesson\'s BVH file'),
+        hardLinked: (links) => hardLinkedMessage(shown, links, "a lesson's BVH file"),
       });
       try {
         clip = readBvh(text);
@@ -43,7 +47,12 @@ function bvhLoaderFor(lessonFile: string, clips: Map<string, BvhClip>): BvhLoade
       clips.set(real, clip);
     }
     const c = clip;
-    return { skeleton: c.skeleton, frameCount: c.frameCount, frameTime: c.frameTime, pose: (frame) => poseAtFrame(c, frame) };
+    return {
+      skeleton: c.skeleton,
+      frameCount: c.frameCount,
+      frameTime: c.frameTime,
+      pose: (frame) => poseAtFrame(c, frame),
+    };
   };
 }
 
@@ -55,8 +64,9 @@ const LESSON_FILE_RULES: ReadRules = {
 };
 
 /** The message for a lesson file that is a symbolic link to a place outside its folder. */
-const lessonLeavesFolder = (): string => 'the file is a symbolic link out of its folder: '
-  + 'a lesson is read only from its own folder (a link inside the folder is fine)';
+const lessonLeavesFolder = (): string =>
+  'the file is a symbolic link out of its folder: ' +
+  'a lesson is read only from its own folder (a link inside the folder is fine)';
 
 export interface CheckSummary {
   readonly files: number;
@@ -92,7 +102,13 @@ export function checkLessonFiles(files: readonly string[]): CheckSummary {
     if (!lesson) continue;
     steps += lesson.steps.length;
     const other = ids.get(lesson.meta.id);
-    if (other) issues.push({ file, line: idLine(text), path: ['id'], message: `lesson id "${lesson.meta.id}" is already used by ${other}` });
+    if (other)
+      issues.push({
+        file,
+        line: idLine(text),
+        path: ['id'],
+        message: `lesson id "${lesson.meta.id}" is already used by ${other}`,
+      });
     else ids.set(lesson.meta.id, file);
   }
   return { files: files.length, steps, issues: sortIssues(issues) };
@@ -102,4 +118,3 @@ function idLine(text: string): number {
   const i = text.split(/\r\n|\r|\n/).findIndex((l) => /^id\s*:/.test(l));
   return i < 0 ? 1 : i + 1;
 }
-

@@ -25,7 +25,9 @@ export function lessonFiles(args: readonly string[]): string[] {
       throw new UsageError(`${a}: no such file or directory`);
     }
     if (st.isDirectory()) {
-      const names = readdirSync(a).filter((n) => n.endsWith('.md') && n.toLowerCase() !== 'readme.md').sort();
+      const names = readdirSync(a)
+        .filter((n) => n.endsWith('.md') && n.toLowerCase() !== 'readme.md')
+        .sort();
       for (const n of names) out.push(join(a, n));
     } else out.push(a);
   }
@@ -34,7 +36,7 @@ export function lessonFiles(args: readonly string[]): string[] {
 
 export const lessonCheckCommand: Command = {
   path: ['lesson', 'check'],
-  summary: 'validate lesson files and check every step\'s expectations headless',
+  summary: "validate lesson files and check every step's expectations headless",
   usage: USAGE,
   async run(args: string[], io: Io): Promise<number> {
     const flag = args.find((a) => a.startsWith('-'));

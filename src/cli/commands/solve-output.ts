@@ -33,7 +33,8 @@ const P10_HI_L = new Float64Array(46);
 const INV_P10 = new Float64Array(9);
 for (let k = 0; k < 46; k++) {
   const exact = BigInt(10) ** BigInt(k);
-  const b = Number(exact), t = SPLIT * b;
+  const b = Number(exact),
+    t = SPLIT * b;
   P10_HI[k] = b;
   P10_LO[k] = Number(exact - BigInt(b));
   P10_HI_H[k] = t - (t - b);
@@ -43,10 +44,13 @@ for (let k = 0; k < 46; k++) {
 /** Half the gap above a double of biased exponent be: 2^(be − 1023 − 53) (used for be > 54). */
 const HALF_GAP = new Float64Array(2048);
 for (let be = 55; be < 2047; be++) HALF_GAP[be] = 2 ** (be - 1076);
-const LOG10_2 = 0.30102999566398120;
+const LOG10_2 = 0.3010299956639812;
 /** "00" … "99" in ASCII: the digits of i are PAIRS[2i] and PAIRS[2i + 1]. */
 const PAIRS = new Uint8Array(200);
-for (let i = 0; i < 100; i++) { PAIRS[2 * i] = 48 + Math.floor(i / 10); PAIRS[2 * i + 1] = 48 + (i % 10); }
+for (let i = 0; i < 100; i++) {
+  PAIRS[2 * i] = 48 + Math.floor(i / 10);
+  PAIRS[2 * i + 1] = 48 + (i % 10);
+}
 /** Decisions closer than this (in units of the 17th digit) to a boundary go to String(x). */
 const MARGIN = 1e-6;
 
@@ -68,7 +72,11 @@ export class JsonLines {
   private readonly digits = new Uint8Array(20);
 
   /** `sink` takes the text when there is no `bytesSink` (one of the two is needed). */
-  constructor(private readonly sink: ((text: string) => void) | undefined, private readonly chunk = 1 << 20, private readonly bytesSink?: (bytes: Uint8Array) => void) {
+  constructor(
+    private readonly sink: ((text: string) => void) | undefined,
+    private readonly chunk = 1 << 20,
+    private readonly bytesSink?: (bytes: Uint8Array) => void,
+  ) {
     if (!sink && !bytesSink) throw new Error('JsonLines needs a text sink or a bytes sink');
     this.buf = JsonLines.alloc(chunk);
   }
@@ -150,10 +158,18 @@ export class JsonLines {
 
   /** A non-negative integer below 2^31. */
   int(n: number): void {
-    if (!(n >= 0 && n < 2147483648 && n === Math.floor(n))) { this.text(String(n)); return; }
+    if (!(n >= 0 && n < 2147483648 && n === Math.floor(n))) {
+      this.text(String(n));
+      return;
+    }
     const d = this.digits;
-    let a = n | 0, len = 0;
-    do { const q = (a / 10) | 0; d[len++] = 48 + a - 10 * q; a = q; } while (a > 0);
+    let a = n | 0,
+      len = 0;
+    do {
+      const q = (a / 10) | 0;
+      d[len++] = 48 + a - 10 * q;
+      a = q;
+    } while (a > 0);
     this.reserve(len);
     const { buf } = this;
     for (let i = len - 1; i >= 0; i--) buf[this.pos++] = d[i];
@@ -167,8 +183,14 @@ export class JsonLines {
 
   /** A finite number as JSON prints it (−0 as 0); null for NaN or ±Infinity. */
   number(x: number): void {
-    if (x === 0) { this.byte(48); return; }
-    if (!Number.isFinite(x)) { this.text('null'); return; }
+    if (x === 0) {
+      this.byte(48);
+      return;
+    }
+    if (!Number.isFinite(x)) {
+      this.text('null');
+      return;
+    }
     this.reserve(32);
     // x goes over in X, not as an argument: a double passed to a call that is not
     // inlined is boxed (a heap allocation per number, 1.7 million for 50,000 targets).
@@ -193,10 +215,16 @@ export class JsonLines {
       // V = v (P_hi + P_lo): Dekker's exact product v P_hi = hi + err, plus v P_lo.
       hi = v * P10_HI[k];
       const t = SPLIT * v;
-      const ah = t - (t - v), al = v - ah;
-      const bh = P10_HI_H[k], bl = P10_HI_L[k];
-      lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl + v * P10_LO[k];
-      if (hi > 1e17 || (hi === 1e17 && lo >= 0)) { if (pass > 0 || k === 0) return false; k--; continue; }
+      const ah = t - (t - v),
+        al = v - ah;
+      const bh = P10_HI_H[k],
+        bl = P10_HI_L[k];
+      lo = ah * bh - hi + ah * bl + al * bh + al * bl + v * P10_LO[k];
+      if (hi > 1e17 || (hi === 1e17 && lo >= 0)) {
+        if (pass > 0 || k === 0) return false;
+        k--;
+        continue;
+      }
       if (hi < 1e16 || (hi === 1e16 && lo < 0)) return false;
       break;
     }
@@ -208,12 +236,26 @@ export class JsonLines {
     // ⌊hi · 10^-8⌋ may be one off ⌊hi / 10^8⌋ (a multiply is faster than a divide): the tests below put it right.
     let A = Math.floor(hi * 1e-8);
     let B = hi - A * 1e8; // exact: A·10^8 (A·5^8 < 2^53) and the difference are representable
-    if (B < 0) { A -= 1; B += 1e8; } else if (B >= 1e8) { A += 1; B -= 1e8; }
+    if (B < 0) {
+      A -= 1;
+      B += 1e8;
+    } else if (B >= 1e8) {
+      A += 1;
+      B -= 1e8;
+    }
     let t = B + lo;
-    if (t < 0) { A -= 1; t += 1e8; } else if (t >= 1e8) { A += 1; t -= 1e8; }
+    if (t < 0) {
+      A -= 1;
+      t += 1e8;
+    } else if (t >= 1e8) {
+      A += 1;
+      t -= 1e8;
+    }
     if (A < 1e8 || A >= 1e9) return false;
     // The largest j with a multiple of 10^j in (V − wLo, V + wHi); j = 0 always has one (the width is > 1).
-    let j = 0, r = 0, down = false;
+    let j = 0,
+      r = 0,
+      down = false;
     for (let jj = 0; jj <= 17; jj++) {
       let rr: number, up: number;
       if (jj <= 8) {
@@ -221,7 +263,8 @@ export class JsonLines {
         // q may be one off ⌊t / M⌋ (a multiply, not a divide): rr is exact either way and put right below.
         const q = Math.floor(t * INV_P10[jj]);
         rr = t - q * M;
-        if (rr < 0) rr += M; else if (rr >= M) rr -= M;
+        if (rr < 0) rr += M;
+        else if (rr >= M) rr -= M;
         up = M - rr;
       } else {
         // A multiple of 10^jj (> 10^8) is within W of V only when A mod 10^(jj−8) is 0 (and t ≈ 0) or all nines (and t ≈ 10^8).
@@ -230,10 +273,16 @@ export class JsonLines {
         up = a === P10_HI[jj - 8] - 1 ? 1e8 - t : Infinity;
       }
       if (Math.abs(rr - wLo) <= MARGIN || Math.abs(up - wHi) <= MARGIN) return false;
-      const inDown = rr < wLo, inUp = up < wHi;
-      if (!inDown && !inUp) { if (jj === 0) return false; break; }
+      const inDown = rr < wLo,
+        inUp = up < wHi;
+      if (!inDown && !inUp) {
+        if (jj === 0) return false;
+        break;
+      }
       if (inDown && inUp && Math.abs(rr - up) <= MARGIN) return false; // a tie: let String(x) choose
-      j = jj; r = rr; down = inDown && (!inUp || rr < up);
+      j = jj;
+      r = rr;
+      down = inDown && (!inUp || rr < up);
     }
     // The chosen multiple C = A·10^8 + T of 10^j.
     let T: number;
@@ -241,7 +290,10 @@ export class JsonLines {
       const M = P10_HI[j];
       T = t - r; // exact: a multiple of 10^j
       if (!down) T += M;
-      if (T >= 1e8) { A += 1; T -= 1e8; }
+      if (T >= 1e8) {
+        A += 1;
+        T -= 1e8;
+      }
     } else {
       T = 0;
       if (!down) A = A - (A % P10_HI[j - 8]) + P10_HI[j - 8];
@@ -277,7 +329,8 @@ export class JsonLines {
       pos += p + 1;
     } else if (-6 < n && n <= 0) {
       // 0.000ddd
-      buf[pos++] = 48; buf[pos++] = 46;
+      buf[pos++] = 48;
+      buf[pos++] = 46;
       for (let i = n; i < 0; i++) buf[pos++] = 48;
       digits17(buf, pos, A, T);
       pos += p;
@@ -285,14 +338,23 @@ export class JsonLines {
       // d.ddde±x
       digits17(buf, pos + 1, A, T);
       buf[pos] = buf[pos + 1];
-      if (p > 1) { buf[pos + 1] = 46; pos += p + 1; } else pos += 1;
+      if (p > 1) {
+        buf[pos + 1] = 46;
+        pos += p + 1;
+      } else pos += 1;
       buf[pos++] = 101; // e
       let e = n - 1;
       buf[pos++] = e < 0 ? 45 : 43;
       if (e < 0) e = -e;
-      if (e >= 100) { buf[pos++] = 48 + ((e / 100) | 0); e %= 100; buf[pos++] = 48 + ((e / 10) | 0); buf[pos++] = 48 + (e % 10); }
-      else if (e >= 10) { buf[pos++] = 48 + ((e / 10) | 0); buf[pos++] = 48 + (e % 10); }
-      else buf[pos++] = 48 + e;
+      if (e >= 100) {
+        buf[pos++] = 48 + ((e / 100) | 0);
+        e %= 100;
+        buf[pos++] = 48 + ((e / 10) | 0);
+        buf[pos++] = 48 + (e % 10);
+      } else if (e >= 10) {
+        buf[pos++] = 48 + ((e / 10) | 0);
+        buf[pos++] = 48 + (e % 10);
+      } else buf[pos++] = 48 + e;
     }
     this.pos = pos;
   }
@@ -307,14 +369,28 @@ export class JsonLines {
  */
 function digits17(buf: Uint8Array, at: number, A: number, T: number): void {
   let a = A | 0;
-  for (let i = at + 7; i > at; i -= 2) { const q = (a * 0.01) | 0; const r = (a - 100 * q) << 1; buf[i] = PAIRS[r]; buf[i + 1] = PAIRS[r + 1]; a = q; }
+  for (let i = at + 7; i > at; i -= 2) {
+    const q = (a * 0.01) | 0;
+    const r = (a - 100 * q) << 1;
+    buf[i] = PAIRS[r];
+    buf[i + 1] = PAIRS[r + 1];
+    a = q;
+  }
   buf[at] = 48 + a;
   let b = T | 0;
-  for (let i = at + 15; i > at + 8; i -= 2) { const q = (b * 0.01) | 0; const r = (b - 100 * q) << 1; buf[i] = PAIRS[r]; buf[i + 1] = PAIRS[r + 1]; b = q; }
+  for (let i = at + 15; i > at + 8; i -= 2) {
+    const q = (b * 0.01) | 0;
+    const r = (b - 100 * q) << 1;
+    buf[i] = PAIRS[r];
+    buf[i + 1] = PAIRS[r + 1];
+    b = q;
+  }
 }
 
 let scratchText = '';
-const scratch = new JsonLines((text) => { scratchText = text; }, 64);
+const scratch = new JsonLines((text) => {
+  scratchText = text;
+}, 64);
 
 /** The text JsonLines.number writes for x (for tests and single values). */
 export function numberText(x: number): string {

@@ -22,10 +22,17 @@ export class ResultWriter {
   /** The frame's own value of each DOF in file units, printed as-is when the solve left it alone. */
   private readonly fileValue: Float64Array;
   private readonly ascii: boolean;
-  constructor(clip: BvhClip, frame: number, private readonly problem: Problem, private readonly dofs: readonly number[], private readonly theta0: Float64Array) {
+  constructor(
+    clip: BvhClip,
+    frame: number,
+    private readonly problem: Problem,
+    private readonly dofs: readonly number[],
+    private readonly theta0: Float64Array,
+  ) {
     const { skeleton } = clip;
     const byDof = new Float64Array(skeleton.dofCount);
-    for (let c = 0; c < clip.channelCount; c++) byDof[clip.channelToDof[c]] = clip.motion[frame * clip.channelCount + c];
+    for (let c = 0; c < clip.channelCount; c++)
+      byDof[clip.channelToDof[c]] = clip.motion[frame * clip.channelCount + c];
     this.fileValue = Float64Array.from(dofs, (k) => byDof[k]);
     // ,"NAME": and ,"NAME": for the effectors, as UTF-8 once.
     const names = dofs.map((k) => JSON.stringify(skeleton.dofs[k].name));
@@ -40,19 +47,27 @@ export class ResultWriter {
   write(s: SolverState, out: JsonLines): void {
     this.check(s);
     if (!this.ascii) out.notAscii();
-    out.text('{"status":"'); out.text(s.status);
-    out.text('","iterations":'); out.int(s.iteration);
-    out.text(',"error":'); out.number(s.error);
-    out.text(',"effector":'); vec(out, s.f, 0);
+    out.text('{"status":"');
+    out.text(s.status);
+    out.text('","iterations":');
+    out.int(s.iteration);
+    out.text(',"error":');
+    out.number(s.error);
+    out.text(',"effector":');
+    vec(out, s.f, 0);
     if (this.problem.effectors.length > 1) {
       out.text(',"effectors":{');
-      for (let i = 0; i < this.effKeys.length; i++) { out.bytes(this.effKeys[i]); vec(out, s.f, 3 * i); }
+      for (let i = 0; i < this.effKeys.length; i++) {
+        out.bytes(this.effKeys[i]);
+        vec(out, s.f, 3 * i);
+      }
       out.byte(125);
     }
     const nearest = (s as SolverState & { nearest?: unknown }).nearest;
     if (s.status === 'unreachable' && Array.isArray(nearest)) {
       const first = (Array.isArray(nearest[0]) ? nearest[0] : nearest) as number[];
-      out.text(',"nearest":'); vec(out, first, 0);
+      out.text(',"nearest":');
+      vec(out, first, 0);
     }
     out.text(',"dofs":{');
     const { theta } = s;
@@ -70,7 +85,7 @@ export class ResultWriter {
 
   /** Every number the line holds is finite, or a RunError before any of it is written. */
   private check(s: SolverState): void {
-    if (!Number.isFinite(s.error)) throw nonFiniteError('the solve\'s error', s.error);
+    if (!Number.isFinite(s.error)) throw nonFiniteError("the solve's error", s.error);
     requireFinite('the effector positions', s.f);
     const nearest = (s as SolverState & { nearest?: unknown }).nearest;
     if (s.status === 'unreachable' && Array.isArray(nearest)) {
@@ -82,5 +97,11 @@ export class ResultWriter {
 
 /** [x,y,z] of a[o…o+2]. */
 function vec(out: JsonLines, a: ArrayLike<number>, o: number): void {
-  out.byte(91); out.number(a[o]); out.byte(44); out.number(a[o + 1]); out.byte(44); out.number(a[o + 2]); out.byte(93);
+  out.byte(91);
+  out.number(a[o]);
+  out.byte(44);
+  out.number(a[o + 1]);
+  out.byte(44);
+  out.number(a[o + 2]);
+  out.byte(93);
 }

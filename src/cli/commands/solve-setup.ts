@@ -46,13 +46,25 @@ export interface SolveSetup {
  */
 export function specOf(p: SolveSpec): SolveSpec {
   const spec: { [K in keyof Required<SolveSpec>]: SolveSpec[K] } = {
-    effectors: p.effectors, base: p.base, solver: p.solver, maxIter: p.maxIter, tol: p.tol, pole: p.pole, lmForm: p.lmForm, lmRotations: p.lmRotations,
+    effectors: p.effectors,
+    base: p.base,
+    solver: p.solver,
+    maxIter: p.maxIter,
+    tol: p.tol,
+    pole: p.pole,
+    lmForm: p.lmForm,
+    lmRotations: p.lmRotations,
   };
   return spec;
 }
 
 /** Everything a solve of `spec` at frame `frame` of `clip` needs; the effectors start with `targets`. */
-export function setUpSolve(clip: BvhClip, frame: number, spec: SolveSpec, targets: readonly (readonly [number, number, number])[]): SolveSetup {
+export function setUpSolve(
+  clip: BvhClip,
+  frame: number,
+  spec: SolveSpec,
+  targets: readonly (readonly [number, number, number])[],
+): SolveSetup {
   const problem = buildProblem(clip, spec, targets);
   const entry = getSolver(spec.solver);
   const options = solverOptions(entry, spec);
@@ -70,7 +82,12 @@ const STAND_IN = [0, 0, 0] as const;
  * start at a stand-in target (any finite point does), since each solve sets its own.
  */
 export function setUpTargets(clip: BvhClip, frame: number, spec: SolveSpec): SolveSetup {
-  return setUpSolve(clip, frame, spec, spec.effectors.map(() => STAND_IN));
+  return setUpSolve(
+    clip,
+    frame,
+    spec,
+    spec.effectors.map(() => STAND_IN),
+  );
 }
 
 function jointIndex(clip: BvhClip, name: string, flag: string): number {
@@ -78,7 +95,9 @@ function jointIndex(clip: BvhClip, name: string, flag: string): number {
   if (k >= 0) return k;
   const names = clip.skeleton.joints.map((j) => j.name);
   const near = names.filter((n) => n.toLowerCase().includes(name.toLowerCase())).slice(0, 5);
-  throw new UsageError(`${flag}: no joint named "${name}"${near.length ? ` (did you mean ${near.map((n) => `"${n}"`).join(', ')}?)` : ''}`);
+  throw new UsageError(
+    `${flag}: no joint named "${name}"${near.length ? ` (did you mean ${near.map((n) => `"${n}"`).join(', ')}?)` : ''}`,
+  );
 }
 
 function buildProblem(clip: BvhClip, p: SolveSpec, targets: readonly (readonly [number, number, number])[]): Problem {
@@ -94,13 +113,22 @@ function buildProblem(clip: BvhClip, p: SolveSpec, targets: readonly (readonly [
     const parent = skeleton.parents[e];
     const grand = parent >= 0 ? skeleton.parents[parent] : -1;
     if (eff.length > 1) throw new UsageError('--solver two-joint solves one effector');
-    if (grand < 0) throw new UsageError(`--solver two-joint needs an effector with a grandparent; "${skeleton.joints[e].name}" has none`);
+    if (grand < 0)
+      throw new UsageError(
+        `--solver two-joint needs an effector with a grandparent; "${skeleton.joints[e].name}" has none`,
+      );
     if (base !== grand) {
-      throw new UsageError(`--solver two-joint needs --base to be the effector's grandparent: --base ${skeleton.joints[grand].name} (its parent ${skeleton.joints[parent].name} is the middle joint)`);
+      throw new UsageError(
+        `--solver two-joint needs --base to be the effector's grandparent: --base ${skeleton.joints[grand].name} (its parent ${skeleton.joints[parent].name} is the middle joint)`,
+      );
     }
   }
   try {
-    return createProblem({ skeleton, base, effectors: eff.map((joint, i) => ({ joint, target: [targets[i][0], targets[i][1], targets[i][2]] })) });
+    return createProblem({
+      skeleton,
+      base,
+      effectors: eff.map((joint, i) => ({ joint, target: [targets[i][0], targets[i][1], targets[i][2]] })),
+    });
   } catch (err) {
     if (err instanceof ProblemError) throw new UsageError(err.message);
     throw err;
@@ -132,7 +160,8 @@ export function initState(setup: SolveSetup): SolverState {
   try {
     return entry.solver.init(setup.problem, setup.theta0, setup.options);
   } catch (err) {
-    if (err instanceof ProblemError || err instanceof RangeError || err instanceof UnknownSolverError) throw new UsageError(`--solver ${entry.kind}: ${err.message}`);
+    if (err instanceof ProblemError || err instanceof RangeError || err instanceof UnknownSolverError)
+      throw new UsageError(`--solver ${entry.kind}: ${err.message}`);
     throw err;
   }
 }

@@ -30,10 +30,14 @@ function quickRow(text: string, start: number, end: number): boolean {
   if (c3 >= 0 && c3 < end) return false;
   const first = text.charCodeAt(start);
   if (first === 35 || first === 0xfeff) return false; // '#', a BOM
-  const x = Number(text.slice(start, c1)), y = Number(text.slice(c1 + 1, c2)), z = Number(text.slice(c2 + 1, end));
+  const x = Number(text.slice(start, c1)),
+    y = Number(text.slice(c1 + 1, c2)),
+    z = Number(text.slice(c2 + 1, end));
   // Number() accepts what the careful path accepts except that it reads a blank field as 0.
   if (!(isCoordinate(x) && isCoordinate(y) && isCoordinate(z)) || x === 0 || y === 0 || z === 0) return false;
-  ROW[0] = x; ROW[1] = y; ROW[2] = z;
+  ROW[0] = x;
+  ROW[1] = y;
+  ROW[2] = z;
   return true;
 }
 
@@ -54,7 +58,9 @@ export function readTargets(file: string, text: string, lines = countLines(text)
   const xyz = new Float64Array(3 * lines);
   let n = 0;
   const push = (x: number, y: number, z: number): void => {
-    xyz[n] = x; xyz[n + 1] = y; xyz[n + 2] = z;
+    xyz[n] = x;
+    xyz[n + 1] = y;
+    xyz[n + 2] = z;
     n += 3;
   };
   let line = 0;
@@ -62,7 +68,11 @@ export function readTargets(file: string, text: string, lines = countLines(text)
     let end = text.indexOf('\n', start);
     if (end < 0) end = text.length;
     line++;
-    if (quickRow(text, start, end)) { push(ROW[0], ROW[1], ROW[2]); start = end + 1; continue; }
+    if (quickRow(text, start, end)) {
+      push(ROW[0], ROW[1], ROW[2]);
+      start = end + 1;
+      continue;
+    }
     let row = text.slice(start, end);
     start = end + 1;
     if (row.endsWith('\r')) row = row.slice(0, -1);
@@ -70,7 +80,13 @@ export function readTargets(file: string, text: string, lines = countLines(text)
     const trimmed = row.trim();
     if (trimmed === '' || trimmed.startsWith('#')) continue;
     const parts = row.split(',');
-    if (parts.length !== 3) throw new InputError(`expected three numbers x,y,z, found ${parts.length} field${parts.length === 1 ? '' : 's'}`, file, line, 1);
+    if (parts.length !== 3)
+      throw new InputError(
+        `expected three numbers x,y,z, found ${parts.length} field${parts.length === 1 ? '' : 's'}`,
+        file,
+        line,
+        1,
+      );
     let column = 1;
     for (let k = 0; k < 3; k++) {
       const p = parts[k];
@@ -113,7 +129,10 @@ export class TargetRunner {
   private parts: Uint8Array[] = [];
 
   /** `state`: one init already made for this setup (the usage checks make one), used for the first target. */
-  constructor(private readonly setup: SolveSetup, state?: SolverState) {
+  constructor(
+    private readonly setup: SolveSetup,
+    state?: SolverState,
+  ) {
     // The problem's own target, changed in place for each solve.
     this.target = setup.problem.effectors[0].target;
     this.state = state;
@@ -124,7 +143,9 @@ export class TargetRunner {
     const { entry, problem, theta0, options, writer } = this.setup;
     const target = this.target;
     for (let i = from; i < to; i++) {
-      target[0] = xyz[3 * i]; target[1] = xyz[3 * i + 1]; target[2] = xyz[3 * i + 2];
+      target[0] = xyz[3 * i];
+      target[1] = xyz[3 * i + 1];
+      target[2] = xyz[3 * i + 2];
       // The first solve starts from init's fresh state, every later one from a reset to θ₀.
       if (this.state) entry.reset(this.state, theta0);
       else this.state = initState(this.setup);

@@ -34,10 +34,16 @@ export interface WorkerJob {
 
 /** main → worker: first the job (once), then chunks of targets xyz (x, y, z of each in turn). */
 export type WorkerMessage = { readonly job: WorkerJob } | ChunkRequest;
-export interface ChunkRequest { readonly id: number; readonly xyz: Float64Array }
+export interface ChunkRequest {
+  readonly id: number;
+  readonly xyz: Float64Array;
+}
 /** worker → main: set up and ready for chunks; then each chunk's JSON lines, in order, in buffers handed over with the message. */
 export type WorkerReply = { readonly ready: true } | ChunkReply;
-export interface ChunkReply { readonly id: number; readonly parts: Uint8Array[] }
+export interface ChunkReply {
+  readonly id: number;
+  readonly parts: Uint8Array[];
+}
 
 /** The most threads `auto` uses: past this, writing and memory bandwidth gain little. */
 export const MAX_AUTO_THREADS = 8;
@@ -76,12 +82,19 @@ export function workerUrl(): URL | undefined {
  * 50,000 targets and slower at 2,000–20,000; at load 8–9 they took 1.5× as long
  * (bench/README.md). Never more threads than chunks; 1 without workers.
  */
-export function threadCount(requested: number | 'auto', count: number, haveWorkers: boolean, cores = availableParallelism(), load = loadavg()[0]): number {
+export function threadCount(
+  requested: number | 'auto',
+  count: number,
+  haveWorkers: boolean,
+  cores = availableParallelism(),
+  load = loadavg()[0],
+): number {
   if (!haveWorkers) return 1;
   const free = Math.max(0, Math.floor(cores - load));
-  const wanted = requested === 'auto'
-    ? Math.min(cores, MAX_AUTO_THREADS, 1 + free, Math.floor(count / MIN_TARGETS_PER_THREAD))
-    : requested;
+  const wanted =
+    requested === 'auto'
+      ? Math.min(cores, MAX_AUTO_THREADS, 1 + free, Math.floor(count / MIN_TARGETS_PER_THREAD))
+      : requested;
   return Math.max(1, Math.min(wanted, Math.ceil(count / chunkSize(count, Math.max(1, wanted)))));
 }
 
@@ -95,7 +108,8 @@ export function chunkSize(count: number, threads: number): number {
 }
 
 /** A chunk's status: 0 not yet handed out, SENT in a worker's hands, SOLVED (its lines kept or written). */
-const SENT = 1, SOLVED = 2;
+const SENT = 1,
+  SOLVED = 2;
 
 /** One run() of the pool: the targets, their chunks and what became of each. */
 interface Batch {
@@ -140,7 +154,9 @@ export class SolvePool {
       const worker = new Worker(url);
       // An exception in a worker (its setup or a chunk) ends it and arrives here.
       worker.on('error', (err) => this.fail(new RunError(`solver thread ${w + 1} failed: ${err.message}`)));
-      worker.on('exit', (code) => this.fail(new RunError(`solver thread ${w + 1} stopped (exit code ${code}) before it finished its targets`)));
+      worker.on('exit', (code) =>
+        this.fail(new RunError(`solver thread ${w + 1} stopped (exit code ${code}) before it finished its targets`)),
+      );
       worker.on('message', (reply: WorkerReply) => this.received(w, reply));
       this.workers.push(worker);
       this.ready.push(false);
@@ -165,17 +181,39 @@ export class SolvePool {
     const size = chunkSize(count, this.workers.length + 1);
     const chunks = Math.ceil(count / size);
     let finish: () => void = () => {};
-    const finished = new Promise<void>((resolve, reject) => { finish = resolve; this.reject = reject; });
+    const finished = new Promise<void>((resolve, reject) => {
+      finish = resolve;
+      this.reject = reject;
+    });
     // A failure while this thread is busy with a chunk is awaited below, not unhandled.
     finished.catch(() => {});
-    const batch: Batch = { xyz, count, size, chunks, status: new Uint8Array(chunks), lines: new Array(chunks), next: 0, written: 0, write, finish };
+    const batch: Batch = {
+      xyz,
+      count,
+      size,
+      chunks,
+      status: new Uint8Array(chunks),
+      lines: new Array(chunks),
+      next: 0,
+      written: 0,
+      write,
+      finish,
+    };
     this.batch = batch;
     for (let w = 0; w < this.workers.length; w++) this.feed(w);
-    if (this.job?.test === 'workers-only') { await finished; return; }
+    if (this.job?.test === 'workers-only') {
+      await finished;
+      return;
+    }
     while (this.state === 'running') {
       let id = batch.next < chunks ? batch.next++ : -1;
       // Nothing left to hand out: take over the first chunk a worker still has.
-      if (id < 0) for (let k = batch.written; k < chunks; k++) if (batch.status[k] === SENT) { id = k; break; }
+      if (id < 0)
+        for (let k = batch.written; k < chunks; k++)
+          if (batch.status[k] === SENT) {
+            id = k;
+            break;
+          }
       if (id < 0) break;
       this.solved(id, local.solveChunk(xyz, id * size, Math.min(count, (id + 1) * size)));
       // Let the workers' replies in (and send them more) before the next chunk here.
@@ -193,7 +231,10 @@ export class SolvePool {
   private received(w: number, reply: WorkerReply): void {
     if (this.state !== 'running') return;
     if ('ready' in reply) this.ready[w] = true;
-    else { this.inFlight[w]--; this.solved(reply.id, reply.parts); }
+    else {
+      this.inFlight[w]--;
+      this.solved(reply.id, reply.parts);
+    }
     this.feed(w);
   }
 
@@ -223,7 +264,10 @@ export class SolvePool {
       b.lines[b.written++] = undefined;
       for (const bytes of ready) b.write(bytes);
     }
-    if (b.written === b.chunks && this.state === 'running') { this.state = 'done'; b.finish(); }
+    if (b.written === b.chunks && this.state === 'running') {
+      this.state = 'done';
+      b.finish();
+    }
   }
 
   private fail(err: Error): void {

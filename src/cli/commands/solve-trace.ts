@@ -38,7 +38,11 @@ class FileText {
 export function solveTraced<S extends SolverState>(
   // The registry holds solvers of different option types; the caller passes each its own options.
   // eslint-disable-next-line @typescript-eslint/no-explicit-any
-  solver: Solver<any, S>, problem: Problem, options: Record<string, unknown>, state: S, file: string,
+  solver: Solver<any, S>,
+  problem: Problem,
+  options: Record<string, unknown>,
+  state: S,
+  file: string,
 ): void {
   const fd = openSync(file, 'w');
   try {

@@ -83,13 +83,26 @@ const list = (flags: ParsedFlags, name: string): string[] => {
 };
 
 function parse(args: string[]): Parsed {
-  const flags = parseFlags(args, {
-    effector: { type: 'string', multiple: true }, target: { type: 'string', multiple: true },
-    base: { type: 'string' }, frame: { type: 'string' }, solver: { type: 'string' },
-    'max-iter': { type: 'string' }, tol: { type: 'string' }, pole: { type: 'string' },
-    out: { type: 'string' }, trace: { type: 'string' }, targets: { type: 'string' }, threads: { type: 'string' },
-    'lm-form': { type: 'string' }, 'lm-rotations': { type: 'string' },
-  }, ['FILE.bvh']);
+  const flags = parseFlags(
+    args,
+    {
+      effector: { type: 'string', multiple: true },
+      target: { type: 'string', multiple: true },
+      base: { type: 'string' },
+      frame: { type: 'string' },
+      solver: { type: 'string' },
+      'max-iter': { type: 'string' },
+      tol: { type: 'string' },
+      pole: { type: 'string' },
+      out: { type: 'string' },
+      trace: { type: 'string' },
+      targets: { type: 'string' },
+      threads: { type: 'string' },
+      'lm-form': { type: 'string' },
+      'lm-rotations': { type: 'string' },
+    },
+    ['FILE.bvh'],
+  );
   const effectors = list(flags, 'effector');
   const targetTexts = list(flags, 'target');
   const targetsFile = stringFlag(flags, 'targets');
@@ -97,12 +110,16 @@ function parse(args: string[]): Parsed {
   if (targetsFile !== undefined) {
     if (effectors.length !== 1) throw new UsageError('--targets solves one effector: give exactly one --effector');
     if (targetTexts.length > 0) throw new UsageError('--targets takes the targets from the file: leave out --target');
-    if (stringFlag(flags, 'out') !== undefined) throw new UsageError('--out writes one solved frame; it cannot be used with --targets');
-    if (stringFlag(flags, 'trace') !== undefined) throw new UsageError('--trace records one solve; it cannot be used with --targets');
+    if (stringFlag(flags, 'out') !== undefined)
+      throw new UsageError('--out writes one solved frame; it cannot be used with --targets');
+    if (stringFlag(flags, 'trace') !== undefined)
+      throw new UsageError('--trace records one solve; it cannot be used with --targets');
   } else if (stringFlag(flags, 'threads') !== undefined) {
     throw new UsageError('--threads shares the targets of --targets FILE.csv among threads; one --target is one solve');
   } else if (targetTexts.length !== effectors.length) {
-    throw new UsageError(`each --effector needs its --target: got ${effectors.length} --effector and ${targetTexts.length} --target`);
+    throw new UsageError(
+      `each --effector needs its --target: got ${effectors.length} --effector and ${targetTexts.length} --target`,
+    );
   }
   const solverText = stringFlag(flags, 'solver', 'lm');
   const solver = parseChoice('--solver', solverText, SOLVER_KINDS);
@@ -110,7 +127,10 @@ function parse(args: string[]): Parsed {
   if (poleText !== undefined && solver !== 'two-joint') throw new UsageError('--pole is for --solver two-joint');
   const lmFormText = stringFlag(flags, 'lm-form');
   const lmRotationsText = stringFlag(flags, 'lm-rotations');
-  for (const [flag, text] of [['--lm-form', lmFormText], ['--lm-rotations', lmRotationsText]] as const) {
+  for (const [flag, text] of [
+    ['--lm-form', lmFormText],
+    ['--lm-rotations', lmRotationsText],
+  ] as const) {
     if (text !== undefined && solver !== 'lm') throw new UsageError(`${flag} is for --solver lm`);
   }
   for (const flag of ['out', 'trace']) {
@@ -127,8 +147,10 @@ function parse(args: string[]): Parsed {
     base: stringFlag(flags, 'base'),
     frame: parseNumber('--frame', stringFlag(flags, 'frame', '0'), { integer: true, min: 0 }),
     solver,
-    maxIter: maxIterText === undefined
-      ? undefined : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
+    maxIter:
+      maxIterText === undefined
+        ? undefined
+        : parseNumber('--max-iter', maxIterText, { integer: true, min: 0, max: MAX_ITERATIONS_CEILING }),
     tol: tolText === undefined ? undefined : parseNumber('--tol', tolText, { min: 0 }),
     pole: poleText === undefined ? undefined : parseVec3('--pole', poleText),
     lmForm: parseChoice('--lm-form', lmFormText ?? 'trust-region', LM_FORMS),
@@ -155,7 +177,13 @@ function checkOutputPath(flag: string, path: string): void {
  * The clip with frame N's values replaced by θ for the DOFs the solve changed. Every
  * other value is the file's own number, untouched (not sent through radians and back).
  */
-export function clipWithFrame(clip: BvhClip, frame: number, theta: ArrayLike<number>, theta0: ArrayLike<number>, dofs: readonly number[]): BvhClip {
+export function clipWithFrame(
+  clip: BvhClip,
+  frame: number,
+  theta: ArrayLike<number>,
+  theta0: ArrayLike<number>,
+  dofs: readonly number[],
+): BvhClip {
   const motion = Float64Array.from(clip.motion);
   const changed = new Uint8Array(clip.skeleton.dofCount);
   for (const k of dofs) if (theta[k] !== theta0[k]) changed[k] = 1;
@@ -183,8 +211,8 @@ function writing(flag: string, file: string, write: () => void): void {
     write();
   } catch (err) {
     if (!isFsError(err)) throw err;
-    const reason = err.code === 'ENOENT'
-      ? `the folder ${dirname(resolve(file))} does not take new files (ENOENT)` : fsReason(err);
+    const reason =
+      err.code === 'ENOENT' ? `the folder ${dirname(resolve(file))} does not take new files (ENOENT)` : fsReason(err);
     throw new RunError(`${flag} ${file}: not written: ${reason}`);
   }
 }
@@ -194,7 +222,9 @@ function readStartClip(p: Parsed): BvhClip {
   const clip = readClipFile(p.file);
   if (clip.frameCount === 0) throw new InputError('the clip has no frames to solve', p.file);
   if (p.frame >= clip.frameCount) {
-    throw new UsageError(`--frame ${p.frame}: the clip has ${clip.frameCount} frame${clip.frameCount === 1 ? '' : 's'}, 0 to ${clip.frameCount - 1}`);
+    throw new UsageError(
+      `--frame ${p.frame}: the clip has ${clip.frameCount} frame${clip.frameCount === 1 ? '' : 's'}, 0 to ${clip.frameCount - 1}`,
+    );
   }
   return clip;
 }
@@ -226,7 +256,9 @@ async function solveTargets(p: Parsed & { targetsFile: string }, io: Io): Promis
     }
     const C = clip.channelCount;
     pool.start({
-      specs: clipSpecs(clip), motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C), frameTime: clip.frameTime,
+      specs: clipSpecs(clip),
+      motion: clip.motion.slice(p.frame * C, (p.frame + 1) * C),
+      frameTime: clip.frameTime,
       spec: specOf(p),
       test: process.env.KINELAB_TEST_THREADS,
     });

@@ -5,7 +5,17 @@
  * one by one (selected, hovered, effector, pinned) and picked with a ray.
  */
 import {
-  Color, CylinderGeometry, Group, InstancedMesh, Matrix4, MeshStandardMaterial, Quaternion, Raycaster, SphereGeometry, Vector2, Vector3,
+  Color,
+  CylinderGeometry,
+  Group,
+  InstancedMesh,
+  Matrix4,
+  MeshStandardMaterial,
+  Quaternion,
+  Raycaster,
+  SphereGeometry,
+  Vector2,
+  Vector3,
   type Camera,
 } from 'three';
 import type { FkState } from '../../kinematics/fk';
@@ -31,7 +41,12 @@ const boneMaterial = new MeshStandardMaterial({ color: palette.bone, roughness: 
 export type JointMark = 'none' | 'selected' | 'hover' | 'effector' | 'pinned' | 'base';
 
 const MARK_COLOURS: Record<JointMark, string> = {
-  none: palette.joint, selected: palette.jacobian, hover: palette.rho, effector: palette.effector, pinned: palette.lambda, base: palette.hinge,
+  none: palette.joint,
+  selected: palette.jacobian,
+  hover: palette.rho,
+  effector: palette.effector,
+  pinned: palette.lambda,
+  base: palette.hinge,
 };
 
 export class CharacterView extends Group {
@@ -45,16 +60,23 @@ export class CharacterView extends Group {
   private readonly marks: JointMark[];
 
   /** `size`: a length for the whole character (e.g. its height); thicknesses are fractions of it. */
-  constructor(readonly skeleton: Skeleton, size: number) {
+  constructor(
+    readonly skeleton: Skeleton,
+    size: number,
+  ) {
     super();
     const n = skeleton.jointCount;
     const jointR = 0.016 * size;
     this.boneRadius = 0.007 * size;
     this.radius = new Float64Array(n);
-    const children: number[] = [], parents: number[] = [];
+    const children: number[] = [],
+      parents: number[] = [];
     for (const j of skeleton.joints) {
       this.radius[j.index] = j.endSite ? 0.6 * jointR : j.parent < 0 ? 1.4 * jointR : jointR;
-      if (j.parent >= 0) { children.push(j.index); parents.push(j.parent); }
+      if (j.parent >= 0) {
+        children.push(j.index);
+        parents.push(j.parent);
+      }
     }
     this.boneChild = Int32Array.from(children);
     this.boneParent = Int32Array.from(parents);
@@ -82,10 +104,15 @@ export class CharacterView extends Group {
     }
     this.joints.instanceMatrix.needsUpdate = true;
     for (let b = 0; b < this.boneChild.length; b++) {
-      const c = this.boneChild[b], par = this.boneParent[b];
+      const c = this.boneChild[b],
+        par = this.boneParent[b];
       const len = boneFrame(p, par, c, _a, _q);
       // A zero-length bone (a joint on its parent's origin) is drawn as nothing, not as NaN.
-      if (len < 1e-12) { _m.makeScale(0, 0, 0); this.bones.setMatrixAt(b, _m); continue; }
+      if (len < 1e-12) {
+        _m.makeScale(0, 0, 0);
+        this.bones.setMatrixAt(b, _m);
+        continue;
+      }
       _s.set(this.boneRadius, len, this.boneRadius);
       _m.compose(_a, _q, _s);
       this.bones.setMatrixAt(b, _m);

@@ -5,7 +5,16 @@
  * and can follow the root (it moves with the root's horizontal position, keeping
  * the angle the user chose).
  */
-import { GridHelper, Group, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry, Vector3 } from 'three';
+import {
+  GridHelper,
+  Group,
+  LineBasicMaterial,
+  Mesh,
+  MeshStandardMaterial,
+  SphereGeometry,
+  TorusGeometry,
+  Vector3,
+} from 'three';
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { Viewport } from '../viewport';
@@ -45,24 +54,38 @@ export class MotionScene {
   private readonly targetMarkers: Mesh[] = [];
   private readonly gridMaterial = new LineBasicMaterial({ vertexColors: true, toneMapped: false });
   private readonly pinMaterial = new MeshStandardMaterial({ color: hexNumber(palette.lambda) });
-  private readonly targetMaterial = new MeshStandardMaterial({ color: hexNumber(palette.target), emissive: hexNumber(palette.target), emissiveIntensity: 0.2 });
+  private readonly targetMaterial = new MeshStandardMaterial({
+    color: hexNumber(palette.target),
+    emissive: hexNumber(palette.target),
+    emissiveIntensity: 0.2,
+  });
 
   constructor(host: HTMLElement, events: MotionSceneEvents) {
     this.viewport = new Viewport(host);
     this.viewport.scene.add(this.markers);
-    this.handle = new TargetHandle(this.viewport, 1, false, { onDragStart: events.onDragStart, onMove: events.onDragMove, onDragEnd: events.onDragEnd });
+    this.handle = new TargetHandle(this.viewport, 1, false, {
+      onDragStart: events.onDragStart,
+      onMove: events.onDragMove,
+      onDragEnd: events.onDragEnd,
+    });
     this.handle.enabled = false;
     this.handle.object.visible = false;
   }
 
   /** Shows a new character; frames the camera on the motion's bounds. */
   setCharacter(skeleton: Skeleton, bounds: MotionBounds): void {
-    if (this.character) { this.viewport.scene.remove(this.character); this.character.dispose(); }
+    if (this.character) {
+      this.viewport.scene.remove(this.character);
+      this.character.dispose();
+    }
     this.character = new CharacterView(skeleton, bounds.size);
     this.viewport.scene.add(this.character);
     this.size = bounds.size;
     this.handle.object.scale.setScalar(0.12 * bounds.size);
-    if (this.grid) { this.viewport.scene.remove(this.grid); this.grid.geometry.dispose(); }
+    if (this.grid) {
+      this.viewport.scene.remove(this.grid);
+      this.grid.geometry.dispose();
+    }
     // A floor under the whole motion, in steps of a tenth of the character's size rounded to 1, 2 or 5.
     const extent = Math.max(bounds.max[0] - bounds.min[0], bounds.max[2] - bounds.min[2], bounds.size) * 1.4;
     const raw = bounds.size / 4;
@@ -73,15 +96,24 @@ export class MotionScene {
     // One line material for every grid, so its shader program survives a new file.
     (this.grid.material as LineBasicMaterial).dispose();
     this.grid.material = this.gridMaterial;
-    this.grid.position.set((bounds.min[0] + bounds.max[0]) / 2, Math.min(0, bounds.min[1]), (bounds.min[2] + bounds.max[2]) / 2);
+    this.grid.position.set(
+      (bounds.min[0] + bounds.max[0]) / 2,
+      Math.min(0, bounds.min[1]),
+      (bounds.min[2] + bounds.max[2]) / 2,
+    );
     this.viewport.scene.add(this.grid);
     this.frameAll(bounds);
   }
 
   /** Looks at the whole motion from the front-left, a little above. */
   frameAll(bounds: MotionBounds): void {
-    _v.set((bounds.min[0] + bounds.max[0]) / 2, (bounds.min[1] + bounds.max[1]) / 2, (bounds.min[2] + bounds.max[2]) / 2);
-    const radius = 0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]);
+    _v.set(
+      (bounds.min[0] + bounds.max[0]) / 2,
+      (bounds.min[1] + bounds.max[1]) / 2,
+      (bounds.min[2] + bounds.max[2]) / 2,
+    );
+    const radius =
+      0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]);
     this.viewport.frame(_v, Math.max(radius, 0.5 * bounds.size), _dir.set(0.9, 0.45, 1.4));
     this.hasRoot = false;
   }
@@ -106,11 +138,16 @@ export class MotionScene {
     if (this.follow) {
       _v.set(fk.p[3 * root], this.lastRoot.y, fk.p[3 * root + 2]);
       if (this.hasRoot) {
-        const dx = _v.x - this.lastRoot.x, dz = _v.z - this.lastRoot.z;
-        this.viewport.camera.position.x += dx; this.viewport.camera.position.z += dz;
-        this.viewport.controls.target.x += dx; this.viewport.controls.target.z += dz;
+        const dx = _v.x - this.lastRoot.x,
+          dz = _v.z - this.lastRoot.z;
+        this.viewport.camera.position.x += dx;
+        this.viewport.camera.position.z += dz;
+        this.viewport.controls.target.x += dx;
+        this.viewport.controls.target.z += dz;
         this.viewport.controls.update();
-      } else { _v.y = fk.p[3 * root + 1]; }
+      } else {
+        _v.y = fk.p[3 * root + 1];
+      }
       this.lastRoot.copy(_v);
       this.hasRoot = true;
     }
@@ -130,7 +167,11 @@ export class MotionScene {
   pick(clientX: number, clientY: number): number {
     if (!this.character) return -1;
     const r = this.viewport.canvas.getBoundingClientRect();
-    return this.character.pick(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1, this.viewport.camera);
+    return this.character.pick(
+      ((clientX - r.left) / r.width) * 2 - 1,
+      -((clientY - r.top) / r.height) * 2 + 1,
+      this.viewport.camera,
+    );
   }
 
   /** Where a world point appears, in CSS pixels relative to the canvas. */
@@ -162,7 +203,11 @@ export class MotionScene {
   setMarkers(pins: readonly (readonly number[])[], targets: readonly (readonly number[])[]): void {
     const s = this.size;
     const sync = (list: Mesh[], points: readonly (readonly number[])[], make: () => Mesh) => {
-      while (list.length < points.length) { const m = make(); list.push(m); this.markers.add(m); }
+      while (list.length < points.length) {
+        const m = make();
+        list.push(m);
+        this.markers.add(m);
+      }
       list.forEach((m, i) => {
         m.visible = i < points.length;
         if (m.visible) m.position.set(points[i][0], points[i][1], points[i][2]);

@@ -12,8 +12,22 @@
  * Renders on demand (after a change), not every frame.
  */
 import {
-  AmbientLight, Color, CylinderGeometry, DirectionalLight, GridHelper, Group, Mesh, MeshStandardMaterial, PerspectiveCamera, Plane,
-  Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
+  AmbientLight,
+  Color,
+  CylinderGeometry,
+  DirectionalLight,
+  GridHelper,
+  Group,
+  Mesh,
+  MeshStandardMaterial,
+  PerspectiveCamera,
+  Plane,
+  Raycaster,
+  Scene,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
@@ -41,7 +55,12 @@ class PoseView extends Group {
   /** One cylinder per joint with a parent: the bone from the parent to it. */
   private readonly bones: (Mesh | null)[] = [];
 
-  constructor(readonly skeleton: Skeleton, colour: string, private readonly radius: number, private readonly effector: number) {
+  constructor(
+    readonly skeleton: Skeleton,
+    colour: string,
+    private readonly radius: number,
+    private readonly effector: number,
+  ) {
     super();
     this.fk = createFkState(skeleton);
     const n = skeleton.jointCount;
@@ -63,7 +82,9 @@ class PoseView extends Group {
     const { p } = this.fk;
     const { parents } = this.skeleton;
     for (let i = 0; i < this.skeleton.jointCount; i++) {
-      this.positions[3 * i] = p[3 * i]; this.positions[3 * i + 1] = p[3 * i + 1]; this.positions[3 * i + 2] = p[3 * i + 2];
+      this.positions[3 * i] = p[3 * i];
+      this.positions[3 * i + 1] = p[3 * i + 1];
+      this.positions[3 * i + 2] = p[3 * i + 2];
       this.joints[i].position.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
       const bone = this.bones[i];
       if (!bone) continue;
@@ -75,7 +96,11 @@ class PoseView extends Group {
 
   /** The effector's world position after the last setPose. */
   effectorPosition(out: Vector3): Vector3 {
-    return out.set(this.positions[3 * this.effector], this.positions[3 * this.effector + 1], this.positions[3 * this.effector + 2]);
+    return out.set(
+      this.positions[3 * this.effector],
+      this.positions[3 * this.effector + 1],
+      this.positions[3 * this.effector + 2],
+    );
   }
 }
 
@@ -97,7 +122,13 @@ export class RaceScene {
   private readonly ro: ResizeObserver;
   private readonly reach: number;
 
-  constructor(private readonly host: HTMLElement, skeleton: Skeleton, effector: number, colours: readonly string[], private readonly options: RaceSceneOptions = {}) {
+  constructor(
+    private readonly host: HTMLElement,
+    skeleton: Skeleton,
+    effector: number,
+    colours: readonly string[],
+    private readonly options: RaceSceneOptions = {},
+  ) {
     this.layout = options.layout ?? 'overlay';
     this.renderer = new WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
@@ -105,14 +136,20 @@ export class RaceScene {
     this.canvas = this.renderer.domElement;
     this.canvas.className = 'race-canvas';
     this.canvas.tabIndex = 0;
-    this.canvas.setAttribute('aria-label', 'The race: every method\'s pose. Drag the black target to re-solve all of them.');
+    this.canvas.setAttribute(
+      'aria-label',
+      "The race: every method's pose. Drag the black target to re-solve all of them.",
+    );
     host.appendChild(this.canvas);
 
     // The chain's reach Σ|l_i| sets the camera distance and every thickness.
     let reach = 0;
-    for (let i = 0; i < skeleton.jointCount; i++) reach += Math.hypot(skeleton.offsets[3 * i], skeleton.offsets[3 * i + 1], skeleton.offsets[3 * i + 2]);
+    for (let i = 0; i < skeleton.jointCount; i++)
+      reach += Math.hypot(skeleton.offsets[3 * i], skeleton.offsets[3 * i + 1], skeleton.offsets[3 * i + 2]);
     this.reach = reach > 0 ? reach : 1;
-    const planar = skeleton.dofs.every((d) => d.kind === 'rotation' && d.axis[2] === 1) && Array.from({ length: skeleton.jointCount }, (_, i) => skeleton.offsets[3 * i + 2]).every((z) => z === 0);
+    const planar =
+      skeleton.dofs.every((d) => d.kind === 'rotation' && d.axis[2] === 1) &&
+      Array.from({ length: skeleton.jointCount }, (_, i) => skeleton.offsets[3 * i + 2]).every((z) => z === 0);
     if (planar) this.camera.position.set(0, 0, 3.2 * this.reach);
     else this.camera.position.set(1.6 * this.reach, 1.4 * this.reach, 2.2 * this.reach);
     this.camera.lookAt(0, 0, 0);
@@ -134,7 +171,10 @@ export class RaceScene {
       // LM often do), the one beneath still shows as a rim instead of vanishing.
       const pose = new PoseView(skeleton, c, radius * (1 - 0.17 * i), effector);
       scene.add(pose);
-      const target = new Mesh(new SphereGeometry(radius * 1.8, 20, 14), new MeshStandardMaterial({ color: '#1b2230', roughness: 0.4 }));
+      const target = new Mesh(
+        new SphereGeometry(radius * 1.8, 20, 14),
+        new MeshStandardMaterial({ color: '#1b2230', roughness: 0.4 }),
+      );
       scene.add(target);
       this.scenes.push(scene);
       this.poses.push(pose);
@@ -182,13 +222,14 @@ export class RaceScene {
     this.canvas.removeEventListener('pointermove', this.onMove);
     this.canvas.removeEventListener('pointerup', this.onUp);
     this.canvas.removeEventListener('pointercancel', this.onUp);
-    for (const s of this.scenes) s.traverse((o) => {
-      const m = o as Mesh;
-      // The shared unit sphere and cylinder stay for the next scene.
-      if (m.geometry && m.geometry !== sphere && m.geometry !== cylinder) m.geometry.dispose();
-      const mat = m.material as { dispose?: () => void } | undefined;
-      mat?.dispose?.();
-    });
+    for (const s of this.scenes)
+      s.traverse((o) => {
+        const m = o as Mesh;
+        // The shared unit sphere and cylinder stay for the next scene.
+        if (m.geometry && m.geometry !== sphere && m.geometry !== cylinder) m.geometry.dispose();
+        const mat = m.material as { dispose?: () => void } | undefined;
+        mat?.dispose?.();
+      });
     this.renderer.dispose();
     this.canvas.remove();
   }
@@ -197,16 +238,20 @@ export class RaceScene {
     if (this.layout === 'overlay') return { x: 0, y: 0, w, h };
     // A near-square grid of panes (2 × 2 for four methods), first row at the top.
     const n = this.scenes.length;
-    const cols = Math.ceil(Math.sqrt(n)), rows = Math.ceil(n / cols);
-    const cw = w / cols, ch = h / rows;
-    const c = k % cols, r = Math.floor(k / cols);
+    const cols = Math.ceil(Math.sqrt(n)),
+      rows = Math.ceil(n / cols);
+    const cw = w / cols,
+      ch = h / rows;
+    const c = k % cols,
+      r = Math.floor(k / cols);
     return { x: c * cw, y: h - (r + 1) * ch, w: cw, h: ch };
   }
 
   private lastSize = '';
 
   private resize(): void {
-    const w = Math.max(1, this.host.clientWidth), h = Math.max(1, this.host.clientHeight);
+    const w = Math.max(1, this.host.clientWidth),
+      h = Math.max(1, this.host.clientHeight);
     // Re-allocating the drawing buffer is costly (in software rendering ~100 ms): only on a real change.
     const key = `${w}x${h}x${this.layout}`;
     if (key === this.lastSize) return;
@@ -233,11 +278,15 @@ export class RaceScene {
 
   private invalidate(): void {
     if (this.raf) return;
-    this.raf = requestAnimationFrame(() => { this.raf = 0; this.render(); });
+    this.raf = requestAnimationFrame(() => {
+      this.raf = 0;
+      this.render();
+    });
   }
 
   private render(): void {
-    const w = this.canvas.clientWidth || 1, h = this.canvas.clientHeight || 1;
+    const w = this.canvas.clientWidth || 1,
+      h = this.canvas.clientHeight || 1;
     if (this.layout === 'overlay') {
       // One viewport: the first scene draws its background, grid and target; the other poses are drawn over it.
       this.renderer.setViewport(0, 0, w, h);
@@ -268,13 +317,17 @@ export class RaceScene {
 
   private pick(e: PointerEvent): boolean {
     const r = this.canvas.getBoundingClientRect();
-    const x = e.clientX - r.left, y = e.clientY - r.top;
+    const x = e.clientX - r.left,
+      y = e.clientY - r.top;
     // The pane under the pointer (rects are in GL coordinates, y up).
     const yGl = r.height - y;
     let rect = this.viewportRect(0, r.width, r.height);
     for (let k = 0; k < (this.layout === 'split' ? this.scenes.length : 1); k++) {
       const q = this.viewportRect(k, r.width, r.height);
-      if (x >= q.x && x <= q.x + q.w && yGl >= q.y && yGl <= q.y + q.h) { rect = q; break; }
+      if (x >= q.x && x <= q.x + q.w && yGl >= q.y && yGl <= q.y + q.h) {
+        rect = q;
+        break;
+      }
     }
     _ndc.set(((x - rect.x) / rect.w) * 2 - 1, ((yGl - rect.y) / rect.h) * 2 - 1);
     this.raycaster.setFromCamera(_ndc, this.camera);

@@ -32,21 +32,28 @@ export function createAnnouncer(host: HTMLElement): Announcer {
   let timer = 0;
   return {
     element: el,
-    get last() { return last; },
+    get last() {
+      return last;
+    },
     announce(text: string) {
       last = text;
       clearTimeout(timer);
       // Clear first, then write in the next task: the change is what gets read.
       el.textContent = '';
-      timer = window.setTimeout(() => { el.textContent = text; }, 30);
+      timer = window.setTimeout(() => {
+        el.textContent = text;
+      }, 30);
     },
-    dispose() { clearTimeout(timer); el.remove(); },
+    dispose() {
+      clearTimeout(timer);
+      el.remove();
+    },
   };
 }
 
 const num = (v: unknown, digits = 2): string | null => (typeof v === 'number' ? textNumber(v, digits) : null);
-const vec = (v: unknown): string | null => (isNums(v)
-  ? `(${v.map((x) => textNumber(Math.abs(x) < 1e-12 ? 0 : x, 3)).join(', ')})` : null);
+const vec = (v: unknown): string | null =>
+  isNums(v) ? `(${v.map((x) => textNumber(Math.abs(x) < 1e-12 ? 0 : x, 3)).join(', ')})` : null;
 
 /** A trace event in one spoken line. */
 export function describeCursor(e: Readonly<Record<string, unknown>> | undefined, index: number, count: number): string {
@@ -59,7 +66,8 @@ export function describeCursor(e: Readonly<Record<string, unknown>> | undefined,
   else if (typeof e.iteration === 'number') parts.push(`iteration ${e.iteration}`);
   const bits: string[] = [];
   if (type === 'ccd-joint' && e.joint !== undefined) bits.push(`joint ${String(e.joint)}`);
-  if (typeof e.angle === 'number' && type !== 'fk-joint') bits.push(`angle ${textNumber((e.angle * 180) / Math.PI, 3)}°`);
+  if (typeof e.angle === 'number' && type !== 'fk-joint')
+    bits.push(`angle ${textNumber((e.angle * 180) / Math.PI, 3)}°`);
   const err = num(e.error);
   if (err !== null) bits.push(`error ${err}`);
   const lambda = num(e.lambda);
@@ -69,8 +77,14 @@ export function describeCursor(e: Readonly<Record<string, unknown>> | undefined,
   const alpha = num(e.alpha);
   if (alpha !== null) bits.push(`α ${alpha}`);
   if (typeof e.accepted === 'boolean') bits.push(e.accepted ? 'step accepted' : 'step rejected');
-  if (type === 'fk-joint') { const p = vec(e.p); if (p) bits.push(`position ${p}`); }
-  if (type === 'fk-leaf-step') { const x = vec(e.x); if (x) bits.push(`x ${x}`); }
+  if (type === 'fk-joint') {
+    const p = vec(e.p);
+    if (p) bits.push(`position ${p}`);
+  }
+  if (type === 'fk-leaf-step') {
+    const x = vec(e.x);
+    if (x) bits.push(`x ${x}`);
+  }
   if (type === 'end' && typeof e.reason === 'string' && e.reason) bits.push(e.reason);
   const head = parts.join(' ');
   return `${head}${bits.length ? `: ${bits.join(', ')}` : ''} (event ${index} of ${count - 1})`;

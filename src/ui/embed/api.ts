@@ -45,7 +45,10 @@ export interface EmbedHost {
 export type EmbedReport = 'ready' | 'step' | 'state';
 
 /** Where a reply goes: the window that asked, at the origin it asked from. */
-interface ReplyTo { readonly source: Window; readonly origin: string }
+interface ReplyTo {
+  readonly source: Window;
+  readonly origin: string;
+}
 
 const REPORTS = new Set(['kinelab:ready', 'kinelab:step', 'kinelab:state', 'kinelab:error']);
 
@@ -79,11 +82,20 @@ export class EmbedApi {
    */
   report(type: EmbedReport, to: ReplyTo | null = null): void {
     const message = { type: `kinelab:${type}`, ...this.host.state() };
-    if (to) { to.source.postMessage(message, to.origin); return; }
-    if (window.parent === window) { window.postMessage(message, '/'); return; }
+    if (to) {
+      to.source.postMessage(message, to.origin);
+      return;
+    }
+    if (window.parent === window) {
+      window.postMessage(message, '/');
+      return;
+    }
     if (!this.origin) return;
     const framer = location.ancestorOrigins?.[0];
-    if (framer !== undefined && framer !== this.origin) { this.warn(framer, 'frames it'); return; }
+    if (framer !== undefined && framer !== this.origin) {
+      this.warn(framer, 'frames it');
+      return;
+    }
     window.parent.postMessage(message, this.origin);
   }
 
@@ -101,16 +113,29 @@ export class EmbedApi {
     const fail = (message: string) => source.postMessage({ type: 'kinelab:error', message }, e.origin);
     switch (d.type) {
       case 'kinelab:goto': {
-        if (typeof d.step !== 'number' && typeof d.step !== 'string') { fail('goto needs step: a number from 1 or a step id'); return; }
-        if (d.t !== undefined && !(typeof d.t === 'number' && Number.isInteger(d.t) && d.t >= 0)) { fail('goto: t must be an event index ≥ 0'); return; }
+        if (typeof d.step !== 'number' && typeof d.step !== 'string') {
+          fail('goto needs step: a number from 1 or a step id');
+          return;
+        }
+        if (d.t !== undefined && !(typeof d.t === 'number' && Number.isInteger(d.t) && d.t >= 0)) {
+          fail('goto: t must be an event index ≥ 0');
+          return;
+        }
         const err = this.host.go(d.step, d.t as number | undefined);
         if (err) fail(err);
         return;
       }
-      case 'kinelab:play': this.host.play(); return;
-      case 'kinelab:pause': this.host.pause(); return;
-      case 'kinelab:get': this.report('state', reply); return;
-      default: fail(`unknown request ${d.type} (expected kinelab:goto, kinelab:play, kinelab:pause or kinelab:get)`);
+      case 'kinelab:play':
+        this.host.play();
+        return;
+      case 'kinelab:pause':
+        this.host.pause();
+        return;
+      case 'kinelab:get':
+        this.report('state', reply);
+        return;
+      default:
+        fail(`unknown request ${d.type} (expected kinelab:goto, kinelab:play, kinelab:pause or kinelab:get)`);
     }
   }
 
@@ -118,9 +143,10 @@ export class EmbedApi {
   private warn(origin: string, did: string): void {
     if (this.warned.has(`${did} ${origin}`)) return;
     this.warned.add(`${did} ${origin}`);
-    const fix = origin === 'null'
-      ? 'a page with an opaque origin (file:, a sandboxed frame) cannot be trusted.'
-      : `add &parent=${origin} to the embed's link to let that page drive it.`;
+    const fix =
+      origin === 'null'
+        ? 'a page with an opaque origin (file:, a sandboxed frame) cannot be trusted.'
+        : `add &parent=${origin} to the embed's link to let that page drive it.`;
     const text = `A page at ${origin} ${did}, but this embed obeys and tells only ${this.origin ?? 'no page'}: ${fix}`;
     console.warn(`Kinelab embed: ${text}`);
     if (did !== 'frames it') this.note(text);

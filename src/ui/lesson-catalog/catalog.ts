@@ -31,10 +31,16 @@ export function renderLessonCatalog(host: HTMLElement): HTMLElement {
     else thumb.classList.add('none');
     // A BVH file next to the lesson is fetched first; the card is drawn meanwhile.
     if (!svg && first?.state.scene?.bvh?.file) {
-      void prepareBvh(entry.file, first.state).then(() => {
-        const late = thumbnailSvg(first, lesson!.meta.title, loaderFor(entry.file));
-        if (late) { thumb.innerHTML = late; thumb.classList.remove('none'); }
-      }, () => undefined);
+      void prepareBvh(entry.file, first.state).then(
+        () => {
+          const late = thumbnailSvg(first, lesson!.meta.title, loaderFor(entry.file));
+          if (late) {
+            thumb.innerHTML = late;
+            thumb.classList.remove('none');
+          }
+        },
+        () => undefined,
+      );
     }
     const text = document.createElement('div');
     text.className = 'text';
@@ -56,7 +62,8 @@ export function renderLessonCatalog(host: HTMLElement): HTMLElement {
       a.classList.add('faulty');
       const f = document.createElement('code');
       f.className = 'fault';
-      f.textContent = formatIssue(entry.issues[0]) + (entry.issues.length > 1 ? ` (and ${entry.issues.length - 1} more)` : '');
+      f.textContent =
+        formatIssue(entry.issues[0]) + (entry.issues.length > 1 ? ` (and ${entry.issues.length - 1} more)` : '');
       text.appendChild(f);
     }
     a.append(thumb, text);

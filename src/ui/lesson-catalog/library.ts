@@ -49,12 +49,18 @@ export function buildLibrary(files: Readonly<Record<string, string>>): LessonLib
       result = parseLesson(text, file);
     } catch (err) {
       // A parser bug must not take the other lessons down with it.
-      result = { issues: [{ file, line: 1, path: [], message: `internal error while parsing: ${(err as Error).message}` }] };
+      result = {
+        issues: [{ file, line: 1, path: [], message: `internal error while parsing: ${(err as Error).message}` }],
+      };
     }
     const lesson = result.lesson;
     entries.push({
-      id: lesson?.meta.id ?? idFromFile(file), file, text, lesson,
-      issues: sortIssues(result.issues), order: lesson?.meta.order ?? Number.MAX_SAFE_INTEGER,
+      id: lesson?.meta.id ?? idFromFile(file),
+      file,
+      text,
+      lesson,
+      issues: sortIssues(result.issues),
+      order: lesson?.meta.order ?? Number.MAX_SAFE_INTEGER,
     });
   }
   entries.sort((a, b) => a.order - b.order || (a.file < b.file ? -1 : 1));

@@ -44,7 +44,13 @@ export function readLessonLink(route: Route): LessonLink {
   const [, lesson, step] = route.path;
   const q = route.query;
   const problems: string[] = [];
-  const mode: LessonMode = q.has('notes') ? 'notes' : q.has('embed') ? 'embed' : q.has('present') ? 'present' : 'normal';
+  const mode: LessonMode = q.has('notes')
+    ? 'notes'
+    : q.has('embed')
+      ? 'embed'
+      : q.has('present')
+        ? 'present'
+        : 'normal';
   let figure: EmbedFigure = 'scene';
   const e = q.get('embed');
   if (e) {
@@ -76,7 +82,13 @@ export function readLessonLink(route: Route): LessonLink {
 const q4 = (x: number) => Math.round(x * 1e4) / 1e4 + 0;
 
 /** The link of a step: its id if it has one (stable when steps are inserted), else its number. */
-export function lessonHash(lesson: string, step: string | number | undefined, mode: LessonMode, overrides: StepOverrides = {}, figure: EmbedFigure = 'scene'): string {
+export function lessonHash(
+  lesson: string,
+  step: string | number | undefined,
+  mode: LessonMode,
+  overrides: StepOverrides = {},
+  figure: EmbedFigure = 'scene',
+): string {
   const q = new URLSearchParams();
   if (overrides.target) q.set('target', overrides.target.map(q4).join(','));
   if (overrides.solver) q.set('solver', overrides.solver);

@@ -7,7 +7,15 @@
  * when a step needs one, parsed once, and handed to the runner's synchronous loader.
  * A fault becomes `file:line: field: message` at the line the field came from.
  */
-import { formatIssue, runStep, StateError, type BvhLoader, type LessonStep, type StepRun, type StepState } from '../../lessons';
+import {
+  formatIssue,
+  runStep,
+  StateError,
+  type BvhLoader,
+  type LessonStep,
+  type StepRun,
+  type StepState,
+} from '../../lessons';
 import { lessonSolver } from '../../lessons/solvers';
 import { poseAtFrame, readBvh, type BvhClip } from '../../bvh';
 import { bvhTooLargeMessage, lessonBvhPath, MAX_LESSON_BVH_BYTES } from '../../lessons/bvh-path';
@@ -36,7 +44,8 @@ export async function prepareBvh(lessonFile: string, state: StepState): Promise<
   if (!load) return; // the loader reports the missing file with its line
   const text = await load();
   // UTF-16 length ≤ UTF-8 bytes, so a text this long is over the limit in bytes too.
-  if (text.length > MAX_LESSON_BVH_BYTES) throw new StateError(['scene', 'bvh', 'file'], bvhTooLargeMessage(path.slice(1)));
+  if (text.length > MAX_LESSON_BVH_BYTES)
+    throw new StateError(['scene', 'bvh', 'file'], bvhTooLargeMessage(path.slice(1)));
   try {
     clips.set(path, readBvh(text));
   } catch (err) {
@@ -49,7 +58,12 @@ export function loaderFor(lessonFile: string): BvhLoader {
   return (file) => {
     const path = resolvePath(lessonFile, file);
     const clip = clips.get(path);
-    if (!clip) throw new Error(bvhFiles[path] ? `${file} is still loading` : `no such file ${path.slice(1)} in the site (BVH files for lessons live next to them in lessons/)`);
+    if (!clip)
+      throw new Error(
+        bvhFiles[path]
+          ? `${file} is still loading`
+          : `no such file ${path.slice(1)} in the site (BVH files for lessons live next to them in lessons/)`,
+      );
     return { skeleton: clip.skeleton, frameCount: clip.frameCount, pose: (frame) => poseAtFrame(clip, frame) };
   };
 }
@@ -63,7 +77,8 @@ export function withOverrides(state: StepState, o: StepOverrides): StepState {
     const solver: NonNullable<StepState['solver']> = { kind: o.solver };
     // The step's budget and tolerance carry over where the new method has them.
     const known = lessonSolver(o.solver)?.defaults() as Record<string, unknown> | undefined;
-    if (s.solver.maxIterations !== undefined && known && 'maxIterations' in known) solver.maxIterations = s.solver.maxIterations;
+    if (s.solver.maxIterations !== undefined && known && 'maxIterations' in known)
+      solver.maxIterations = s.solver.maxIterations;
     if (s.solver.tolerance !== undefined && known && 'tolerance' in known) solver.tolerance = s.solver.tolerance;
     // A count of one method's events (ccd-joint, lm-trial) means nothing to another: count iterations.
     const g = s.run.granularity;
@@ -77,14 +92,23 @@ export type StepOutcome =
   | { readonly ok: false; readonly message: string; readonly state: StepState };
 
 /** Runs a step; never throws for a fault in the lesson (it comes back as a located message). */
-export function runLessonStep(file: string, step: LessonStep, overrides: StepOverrides, cache: Map<string, StepRun>): StepOutcome {
+export function runLessonStep(
+  file: string,
+  step: LessonStep,
+  overrides: StepOverrides,
+  cache: Map<string, StepRun>,
+): StepOutcome {
   const state = withOverrides(step.state, overrides);
   try {
     const run = runStep({ state }, { solvers: lessonSolver, loadBvh: loaderFor(file), cache });
     return { ok: true, run, state };
   } catch (err) {
     if (err instanceof StateError) {
-      return { ok: false, state, message: formatIssue({ file, line: step.lineOf(err.path), path: err.path, message: err.message }) };
+      return {
+        ok: false,
+        state,
+        message: formatIssue({ file, line: step.lineOf(err.path), path: err.path, message: err.message }),
+      };
     }
     return { ok: false, state, message: `${file}:${step.line}: ${(err as Error).message}` };
   }

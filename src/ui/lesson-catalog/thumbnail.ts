@@ -8,7 +8,9 @@ import { createFkState, forwardKinematics } from '../../kinematics/fk';
 import { buildScene, poseToTheta, type BvhLoader, type LessonStep } from '../../lessons';
 import { palette } from '../../explain/palette';
 
-const W = 160, H = 100, PAD = 12;
+const W = 160,
+  H = 100,
+  PAD = 12;
 
 /** SVG markup, or null when the step's scene cannot be built (a BVH clip, a fault). */
 export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoader): string | null {
@@ -25,15 +27,22 @@ export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoade
   }
   const planar = pts.every((p) => Math.abs(p[2]) < 1e-9);
   // Oblique projection: a point's z moves it 0.45 left and 0.35 down per metre.
-  const proj = (p: readonly number[]): [number, number] => (planar ? [p[0], p[1]] : [p[0] - 0.45 * p[2], p[1] - 0.35 * p[2]]);
+  const proj = (p: readonly number[]): [number, number] =>
+    planar ? [p[0], p[1]] : [p[0] - 0.45 * p[2], p[1] - 0.35 * p[2]];
   const t = step.state.target;
   const xy = pts.map(proj);
   const all = t ? [...xy, proj(t)] : xy;
-  const minX = Math.min(...all.map((p) => p[0])), maxX = Math.max(...all.map((p) => p[0]));
-  const minY = Math.min(...all.map((p) => p[1])), maxY = Math.max(...all.map((p) => p[1]));
+  const minX = Math.min(...all.map((p) => p[0])),
+    maxX = Math.max(...all.map((p) => p[0]));
+  const minY = Math.min(...all.map((p) => p[1])),
+    maxY = Math.max(...all.map((p) => p[1]));
   const span = Math.max(maxX - minX, maxY - minY, 1e-6);
-  const s = Math.min((W - 2 * PAD) / Math.max(maxX - minX, span * 0.3), (H - 2 * PAD) / Math.max(maxY - minY, span * 0.3));
-  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2;
+  const s = Math.min(
+    (W - 2 * PAD) / Math.max(maxX - minX, span * 0.3),
+    (H - 2 * PAD) / Math.max(maxY - minY, span * 0.3),
+  );
+  const cx = (minX + maxX) / 2,
+    cy = (minY + maxY) / 2;
   const X = (p: [number, number]) => (W / 2 + (p[0] - cx) * s).toFixed(1);
   const Y = (p: [number, number]) => (H / 2 - (p[1] - cy) * s).toFixed(1);
   const bones: string[] = [];
@@ -41,14 +50,19 @@ export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoade
     if (par < 0) return;
     bones.push(`<line x1="${X(xy[par])}" y1="${Y(xy[par])}" x2="${X(xy[i])}" y2="${Y(xy[i])}"/>`);
   });
-  const joints = xy.map((p, i) => `<circle cx="${X(p)}" cy="${Y(p)}" r="${i === xy.length - 1 ? 4.5 : 3.5}" fill="${i === xy.length - 1 ? palette.effector : palette.joint}"/>`);
+  const joints = xy.map(
+    (p, i) =>
+      `<circle cx="${X(p)}" cy="${Y(p)}" r="${i === xy.length - 1 ? 4.5 : 3.5}" fill="${i === xy.length - 1 ? palette.effector : palette.joint}"/>`,
+  );
   let target = '';
   if (t) {
     const p = proj(t);
     target = `<g stroke="${palette.target}" stroke-width="2"><circle cx="${X(p)}" cy="${Y(p)}" r="6" fill="none"/><line x1="${Number(X(p)) - 9}" y1="${Y(p)}" x2="${Number(X(p)) + 9}" y2="${Y(p)}"/><line x1="${X(p)}" y1="${Number(Y(p)) - 9}" x2="${X(p)}" y2="${Number(Y(p)) + 9}"/></g>`;
   }
   const label = title.replace(/[<>&"]/g, '');
-  return `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" aria-label="${label}: the first step's figure">`
-    + `<rect width="${W}" height="${H}" rx="8" fill="${palette.background}"/>`
-    + `<g stroke="${palette.bone}" stroke-width="4" stroke-linecap="round">${bones.join('')}</g>${joints.join('')}${target}</svg>`;
+  return (
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" aria-label="${label}: the first step's figure">` +
+    `<rect width="${W}" height="${H}" rx="8" fill="${palette.background}"/>` +
+    `<g stroke="${palette.bone}" stroke-width="4" stroke-linecap="round">${bones.join('')}</g>${joints.join('')}${target}</svg>`
+  );
 }

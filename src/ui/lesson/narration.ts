@@ -20,8 +20,32 @@ export type { LiveValues } from '../../explain/markdown';
 export { inspectNarration, narrationToHtml } from '../../explain/markdown';
 export { formatNumber, formatValue } from '../../explain/format';
 
-const FORBID_TAGS = ['script', 'style', 'iframe', 'frame', 'object', 'embed', 'form', 'input', 'button', 'textarea', 'select',
-  'link', 'meta', 'base', 'video', 'audio', 'source', 'track', 'picture', 'foreignObject', 'use', 'image', 'animate', 'set'];
+const FORBID_TAGS = [
+  'script',
+  'style',
+  'iframe',
+  'frame',
+  'object',
+  'embed',
+  'form',
+  'input',
+  'button',
+  'textarea',
+  'select',
+  'link',
+  'meta',
+  'base',
+  'video',
+  'audio',
+  'source',
+  'track',
+  'picture',
+  'foreignObject',
+  'use',
+  'image',
+  'animate',
+  'set',
+];
 const URL_ATTRS = ['href', 'src', 'xlink:href', 'action', 'formaction', 'srcset', 'poster', 'background'];
 
 let hooked = false;
@@ -93,7 +117,12 @@ export function mountNarration(container: HTMLElement, markdown: string, values?
       for (const m of maths) {
         const display = m.dataset.display === '1';
         katex.render(substituteTex(m.dataset.tex ?? '', v, display), m, {
-          throwOnError: false, trust: false, strict: 'ignore', maxExpand: 1000, maxSize: 20, displayMode: display,
+          throwOnError: false,
+          trust: false,
+          strict: 'ignore',
+          maxExpand: 1000,
+          maxSize: 20,
+          displayMode: display,
         });
       }
     },

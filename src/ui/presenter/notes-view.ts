@@ -29,7 +29,12 @@ export class NotesView {
   private connected = false;
   private readonly onKey = (e: KeyboardEvent) => this.key(e);
 
-  constructor(root: HTMLElement, private lesson: Lesson, private step: number, private readonly host: NotesHost) {
+  constructor(
+    root: HTMLElement,
+    private lesson: Lesson,
+    private step: number,
+    private readonly host: NotesHost,
+  ) {
     document.documentElement.classList.add('kl-notes');
     this.el.className = 'notes-view';
     const bar = document.createElement('div');

@@ -24,7 +24,10 @@ export class Projector {
   private startedAt = talkStart();
   private notesWindow: Window | null = null;
 
-  constructor(private readonly host: ProjectorHost, present: boolean) {
+  constructor(
+    private readonly host: ProjectorHost,
+    present: boolean,
+  ) {
     this.setPresent(present);
     this.blankEl.className = 'kl-blank';
     this.blankEl.hidden = true;
@@ -39,7 +42,9 @@ export class Projector {
     document.documentElement.classList.toggle('kl-present', on);
   }
 
-  get isBlank(): boolean { return this.blanked; }
+  get isBlank(): boolean {
+    return this.blanked;
+  }
 
   setBlank(on: boolean): void {
     this.blanked = on;
@@ -67,7 +72,10 @@ export class Projector {
   /** F, P and B; returns whether the key was one of them. */
   handleKey(e: KeyboardEvent): boolean {
     const k = e.key.toLowerCase();
-    if (this.blanked && (k === 'escape' || k === 'b')) { this.setBlank(false); return true; }
+    if (this.blanked && (k === 'escape' || k === 'b')) {
+      this.setBlank(false);
+      return true;
+    }
     if (k === 'f') this.toggleFullscreen();
     else if (k === 'p') this.openNotes();
     else if (k === 'b') this.setBlank(!this.blanked);
@@ -81,7 +89,14 @@ export class Projector {
 
   private broadcast(): void {
     const w = this.host.where();
-    this.channel.post({ kind: 'state', lesson: w.lesson, step: w.step, count: w.count, blanked: this.blanked, startedAt: this.startedAt });
+    this.channel.post({
+      kind: 'state',
+      lesson: w.lesson,
+      step: w.step,
+      count: w.count,
+      blanked: this.blanked,
+      startedAt: this.startedAt,
+    });
   }
 
   private onMessage(m: PresenterMessage): void {
@@ -89,7 +104,10 @@ export class Projector {
     if (m.kind === 'hello') this.broadcast();
     else if (m.kind === 'go' && m.lesson === w.lesson && m.step !== w.step) this.host.go(m.step);
     else if (m.kind === 'blank') this.setBlank(m.on);
-    else if (m.kind === 'timer') { this.startedAt = m.startedAt; this.broadcast(); }
+    else if (m.kind === 'timer') {
+      this.startedAt = m.startedAt;
+      this.broadcast();
+    }
   }
 
   dispose(): void {

@@ -27,7 +27,10 @@ export class RacePlot {
   private readonly ro: ResizeObserver;
   private disposed = false;
 
-  constructor(private readonly host: HTMLElement, private readonly onSeek: (x: number) => void) {
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly onSeek: (x: number) => void,
+  ) {
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(host);
     void loadUplot().then((U) => {
@@ -67,15 +70,27 @@ export class RacePlot {
     const U = this.U!;
     const { series, colours, labels, xLabel } = this.pending!;
     this.plot?.destroy();
-    const data: uPlotType.AlignedData = [series.x, ...series.errors.map((ys) => ys.map((v) => (v === null ? null : Math.max(v, FLOOR))))];
+    const data: uPlotType.AlignedData = [
+      series.x,
+      ...series.errors.map((ys) => ys.map((v) => (v === null ? null : Math.max(v, FLOOR)))),
+    ];
     const opts: uPlotType.Options = {
       ...this.size(),
       scales: { x: { time: false }, y: { distr: 3, log: 10 } },
       axes: [
         // Iterations and evaluations are counts: whole-number ticks only (uPlot would also try 0.5 steps).
-        { label: xLabel, stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, incrs: WHOLE_INCRS, values: (_u, vals) => vals.map((v) => (v == null ? '' : String(Math.round(Number(v))))) },
         {
-          label: 'error ‖r‖ (log)', stroke: '#1b2230', grid: { stroke: '#d5d9e1' }, size: 60,
+          label: xLabel,
+          stroke: '#1b2230',
+          grid: { stroke: '#d5d9e1' },
+          incrs: WHOLE_INCRS,
+          values: (_u, vals) => vals.map((v) => (v == null ? '' : String(Math.round(Number(v))))),
+        },
+        {
+          label: 'error ‖r‖ (log)',
+          stroke: '#1b2230',
+          grid: { stroke: '#d5d9e1' },
+          size: 60,
           // One tick per decade (uPlot's log axis would put nine in each).
           splits: (_u, _i, min, max) => {
             const out: number[] = [];
@@ -86,25 +101,35 @@ export class RacePlot {
           values: (_u, vals) => vals.map((v) => (v == null ? '' : `1e${Math.round(Math.log10(Number(v)))}`)),
         },
       ],
-      series: [{ label: xLabel }, ...labels.map((label, k) => ({ label, stroke: colours[k], width: 2.5, points: { show: series.x.length < 60 } }))],
+      series: [
+        { label: xLabel },
+        ...labels.map((label, k) => ({
+          label,
+          stroke: colours[k],
+          width: 2.5,
+          points: { show: series.x.length < 60 },
+        })),
+      ],
       // Names and colours only: a live legend reads "CCD: --" for every method until the pointer is on the plot.
       legend: { show: true, live: false },
       cursor: { drag: { x: false, y: false } },
       hooks: {
-        draw: [(u: uPlotType) => {
-          // The scrubber's position as a vertical line.
-          const x = Math.round(u.valToPos(this.cursorX, 'x', true));
-          const { ctx } = u;
-          ctx.save();
-          ctx.strokeStyle = '#1b2230';
-          ctx.lineWidth = 1.5 * devicePixelRatio;
-          ctx.setLineDash([6, 4]);
-          ctx.beginPath();
-          ctx.moveTo(x, u.bbox.top);
-          ctx.lineTo(x, u.bbox.top + u.bbox.height);
-          ctx.stroke();
-          ctx.restore();
-        }],
+        draw: [
+          (u: uPlotType) => {
+            // The scrubber's position as a vertical line.
+            const x = Math.round(u.valToPos(this.cursorX, 'x', true));
+            const { ctx } = u;
+            ctx.save();
+            ctx.strokeStyle = '#1b2230';
+            ctx.lineWidth = 1.5 * devicePixelRatio;
+            ctx.setLineDash([6, 4]);
+            ctx.beginPath();
+            ctx.moveTo(x, u.bbox.top);
+            ctx.lineTo(x, u.bbox.top + u.bbox.height);
+            ctx.stroke();
+            ctx.restore();
+          },
+        ],
       },
     };
     this.plot = new U(opts, data, this.host);

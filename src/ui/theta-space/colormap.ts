@@ -4,8 +4,17 @@
  * viewers) is sampled at its published control points and interpolated in RGB.
  */
 const VIRIDIS: readonly [number, number, number][] = [
-  [68, 1, 84], [72, 35, 116], [64, 67, 135], [52, 94, 141], [41, 120, 142], [32, 144, 140],
-  [34, 167, 132], [68, 190, 112], [121, 209, 81], [189, 222, 38], [253, 231, 37],
+  [68, 1, 84],
+  [72, 35, 116],
+  [64, 67, 135],
+  [52, 94, 141],
+  [41, 120, 142],
+  [32, 144, 140],
+  [34, 167, 132],
+  [68, 190, 112],
+  [121, 209, 81],
+  [189, 222, 38],
+  [253, 231, 37],
 ];
 
 function lut(stops: readonly [number, number, number][]): Uint8ClampedArray {
@@ -29,4 +38,8 @@ export function lutCss(table: Uint8ClampedArray, t: number): string {
 }
 
 /** What a colour-mapped image is written into: an ImageData, or anything with its shape (tests). */
-export interface Pixels { readonly data: Uint8ClampedArray; readonly width: number; readonly height: number }
+export interface Pixels {
+  readonly data: Uint8ClampedArray;
+  readonly width: number;
+  readonly height: number;
+}

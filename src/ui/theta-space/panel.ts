@@ -89,11 +89,14 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const root = el('div', 'theta-space');
   root.dataset.state = 'computing';
   const bar = el('div', 'ts-bar');
-  const pickA = el('select'), pickB = el('select');
+  const pickA = el('select'),
+    pickB = el('select');
   pickA.setAttribute('aria-label', 'DOF along the horizontal axis');
   pickB.setAttribute('aria-label', 'DOF along the vertical axis');
-  const labelA = el('label', undefined, 'x:'), labelB = el('label', undefined, 'y:');
-  labelA.append(pickA); labelB.append(pickB);
+  const labelA = el('label', undefined, 'x:'),
+    labelB = el('label', undefined, 'y:');
+  labelA.append(pickA);
+  labelB.append(pickB);
   const status = el('span', 'ts-status', '');
   bar.append(labelA, labelB, status);
   const stage = el('div', 'ts-stage');
@@ -106,8 +109,10 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   iso.setAttribute('class', 'ts-iso');
   iso.setAttribute('preserveAspectRatio', 'none');
   iso.setAttribute('aria-hidden', 'true');
-  const isoMinor = document.createElementNS(SVG_NS, 'path'), isoMajor = document.createElementNS(SVG_NS, 'path');
-  isoMinor.setAttribute('class', 'minor'); isoMajor.setAttribute('class', 'major');
+  const isoMinor = document.createElementNS(SVG_NS, 'path'),
+    isoMajor = document.createElementNS(SVG_NS, 'path');
+  isoMinor.setAttribute('class', 'minor');
+  isoMajor.setAttribute('class', 'major');
   iso.append(isoMinor, isoMajor);
   const overlay = document.createElementNS(SVG_NS, 'svg');
   overlay.setAttribute('class', 'ts-overlay');
@@ -127,23 +132,30 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   let readyPromise: Promise<void> = Promise.resolve();
   let disposed = false;
   /** The plot area's size in CSS pixels, from the ResizeObserver (reading it would force a layout). */
-  let plotW = 0, plotH = 0;
+  let plotW = 0,
+    plotH = 0;
 
   function sliceFrom(theta?: ArrayLike<number>): Float64Array {
     const out = new Float64Array(problem.skeleton.dofCount);
     const src = theta ?? trace?.events[0]?.theta;
-    if (src && src.length === out.length) for (let k = 0; k < out.length; k++) out[k] = Number.isFinite(src[k]) ? src[k] : 0;
+    if (src && src.length === out.length)
+      for (let k = 0; k < out.length; k++) out[k] = Number.isFinite(src[k]) ? src[k] : 0;
     return out;
   }
 
   function fillPickers() {
     const moving = Array.from(problem.dofs);
-    for (const [sel, value] of [[pickA, dofs[0]], [pickB, dofs[1]]] as const) {
-      sel.replaceChildren(...moving.map((k) => {
-        const o = el('option', undefined, problem.skeleton.dofs[k].name);
-        o.value = String(k);
-        return o;
-      }));
+    for (const [sel, value] of [
+      [pickA, dofs[0]],
+      [pickB, dofs[1]],
+    ] as const) {
+      sel.replaceChildren(
+        ...moving.map((k) => {
+          const o = el('option', undefined, problem.skeleton.dofs[k].name);
+          o.value = String(k);
+          return o;
+        }),
+      );
       sel.value = String(value);
     }
     // A 2-DOF chain has nothing to pick; the pickers still name the axes.
@@ -151,8 +163,11 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   }
 
   const onPick = () => {
-    const a = Number(pickA.value), b = Number(pickB.value);
-    if (a === b) { pickB.value = String(dofs[1] === a ? dofs[0] : dofs[1]); }
+    const a = Number(pickA.value),
+      b = Number(pickB.value);
+    if (a === b) {
+      pickB.value = String(dofs[1] === a ? dofs[0] : dofs[1]);
+    }
     const next: [number, number] = [a, Number(pickB.value)];
     if (next[0] === dofs[0] && next[1] === dofs[1]) return;
     dofs = next;
@@ -195,30 +210,39 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     // that has not warmed up, the contours took 50–75 ms and the colours and path data 25–55 ms.
     let job: Promise<JobOutcome<Landscape>>;
     try {
-      job = client.landscape(problem, { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS, colourTable: viridis }, {
-        signal: ctrl.signal,
-        onProgress: (d, t) => { if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`; },
-      });
+      job = client.landscape(
+        problem,
+        { dofs, resolution, theta: slice, isoLevels: ISO_LEVELS, colourTable: viridis },
+        {
+          signal: ctrl.signal,
+          onProgress: (d, t) => {
+            if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`;
+          },
+        },
+      );
     } catch (e) {
       // A worker that cannot even be created: shown like one that fails to load.
       job = Promise.reject(e);
     }
-    return job.then(({ result, ms }) => {
-      if (ctrl.signal.aborted || disposed) return;
-      landscape = result;
-      status.textContent = `${result.nx} × ${result.ny} in ${ms.toFixed(0)} ms · min F = ${result.min.toExponential(2)}`;
-      root.dataset.state = 'ready';
-      rebuildPath();
-      drawBase();
-      drawOverlay();
-      drawLegend();
-    }, (e: unknown) => {
-      if (e instanceof AnalysisCancelled || ctrl.signal.aborted || disposed) return;
-      root.dataset.state = 'error';
-      status.textContent = '';
-      errorBox.textContent = e instanceof Error ? e.message : String(e);
-      throw e;
-    });
+    return job.then(
+      ({ result, ms }) => {
+        if (ctrl.signal.aborted || disposed) return;
+        landscape = result;
+        status.textContent = `${result.nx} × ${result.ny} in ${ms.toFixed(0)} ms · min F = ${result.min.toExponential(2)}`;
+        root.dataset.state = 'ready';
+        rebuildPath();
+        drawBase();
+        drawOverlay();
+        drawLegend();
+      },
+      (e: unknown) => {
+        if (e instanceof AnalysisCancelled || ctrl.signal.aborted || disposed) return;
+        root.dataset.state = 'error';
+        status.textContent = '';
+        errorBox.textContent = e instanceof Error ? e.message : String(e);
+        throw e;
+      },
+    );
   }
 
   function rebuildPath() {
@@ -227,24 +251,35 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
 
   /** The θ plane the landscape (or, before it arrives, the grid it will have) spans, mapped onto the plot area. */
   function layout() {
-    let ranges: readonly [readonly [number, number], readonly [number, number]] = [[-Math.PI, Math.PI], [-Math.PI, Math.PI]];
+    let ranges: readonly [readonly [number, number], readonly [number, number]] = [
+      [-Math.PI, Math.PI],
+      [-Math.PI, Math.PI],
+    ];
     // A landscape of other DOFs (a new pair is being computed) does not give this plane's ranges.
     if (landscape && landscape.dofs[0] === dofs[0] && landscape.dofs[1] === dofs[1]) ranges = landscape.ranges;
     else {
-      try { ranges = resolveGrid(problem, { dofs, resolution: 2, theta: slice }).ranges; } catch { /* shown by recompute's error */ }
+      try {
+        ranges = resolveGrid(problem, { dofs, resolution: 2, theta: slice }).ranges;
+      } catch {
+        /* shown by recompute's error */
+      }
     }
     const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
     // Two DOFs of one kind share a unit: draw them to the same scale, so a trust region
     // ‖Δθ‖ ≤ μ with D = I is a circle on screen, as the legend says, not an ellipse.
     const same = rot(dofs[0]) === rot(dofs[1]);
-    const spanA = ranges[0][1] - ranges[0][0], spanB = ranges[1][1] - ranges[1][0];
+    const spanA = ranges[0][1] - ranges[0][0],
+      spanB = ranges[1][1] - ranges[1][0];
     stage.classList.toggle('equal', same && spanA > 0 && spanB > 0);
     if (same && spanA > 0 && spanB > 0) stage.style.setProperty('--ts-aspect', String(spanA / spanB));
     frame.setAxes(
       { range: ranges[0], angle: rot(dofs[0]), name: problem.skeleton.dofs[dofs[0]].name },
       { range: ranges[1], angle: rot(dofs[1]), name: problem.skeleton.dofs[dofs[1]].name },
     );
-    plane = new Plane({ x: 0, y: 0, w: Math.max(1, plotW), h: Math.max(1, plotH) }, ranges, [periodOf(ranges[0], rot(dofs[0])), periodOf(ranges[1], rot(dofs[1]))]);
+    plane = new Plane({ x: 0, y: 0, w: Math.max(1, plotW), h: Math.max(1, plotH) }, ranges, [
+      periodOf(ranges[0], rot(dofs[0])),
+      periodOf(ranges[1], rot(dofs[1])),
+    ]);
   }
 
   /** The heat map (one pixel per node) and the iso-lines (SVG in grid coordinates); CSS scales both. */
@@ -254,7 +289,8 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     if (!ctx) return;
     if (!landscape) {
       ctx.clearRect(0, 0, base.width, base.height);
-      isoMinor.removeAttribute('d'); isoMajor.removeAttribute('d');
+      isoMinor.removeAttribute('d');
+      isoMajor.removeAttribute('d');
       return;
     }
     const { nx, ny } = landscape;
@@ -262,12 +298,27 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     if (base.height !== ny) base.height = ny;
     // The worker's colours (log F through viridis): every job the panel posts asks for them (colourTable).
     const { rgba } = landscape;
-    if (!rgba || rgba.length !== 4 * nx * ny) throw new Error(`θ-space panel: the ${nx} × ${ny} landscape came without its ${4 * nx * ny} colour bytes (rgba), though the job asked for them`);
+    if (!rgba || rgba.length !== 4 * nx * ny)
+      throw new Error(
+        `θ-space panel: the ${nx} × ${ny} landscape came without its ${4 * nx * ny} colour bytes (rgba), though the job asked for them`,
+      );
     ctx.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, nx, ny), 0, 0);
     // Every third level is brighter, so the bowl's shape reads at a glance.
     iso.setAttribute('viewBox', `0 0 ${nx - 1} ${ny - 1}`);
-    isoMinor.setAttribute('d', landscape.iso.filter((_, k) => k % 3 !== 2).map((l) => l.path).join(''));
-    isoMajor.setAttribute('d', landscape.iso.filter((_, k) => k % 3 === 2).map((l) => l.path).join(''));
+    isoMinor.setAttribute(
+      'd',
+      landscape.iso
+        .filter((_, k) => k % 3 !== 2)
+        .map((l) => l.path)
+        .join(''),
+    );
+    isoMajor.setAttribute(
+      'd',
+      landscape.iso
+        .filter((_, k) => k % 3 === 2)
+        .map((l) => l.path)
+        .join(''),
+    );
   }
 
   function drawOverlay() {
@@ -285,13 +336,21 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     const parts: string[] = [];
     if (landscape) {
       const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
-      parts.push(`<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>F(θ) = ½‖f(θ) − x̃‖², log scale, ${fmtSci(Math.max(landscape.min, landscape.max * 1e-6))} … ${fmtSci(landscape.max)}; white lines: iso-levels</span>`);
+      parts.push(
+        `<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>F(θ) = ½‖f(θ) − x̃‖², log scale, ${fmtSci(Math.max(landscape.min, landscape.max * 1e-6))} … ${fmtSci(landscape.max)}; white lines: iso-levels</span>`,
+      );
     }
     if (trace) {
-      parts.push(`<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${methodShort[trace.solver]} iterates (ring: start)</span>`);
+      parts.push(
+        `<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${methodShort[trace.solver]} iterates (ring: start)</span>`,
+      );
       if (path && path.trials.length) {
-        const shape = path.trials.some((t) => !t.circle) ? 'ellipse ‖DΔθ‖ ≤ μ (Marquardt D)' : 'circle ‖Δθ‖ ≤ μ (D = I)';
-        parts.push(`<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>trust region, ${shape}</span>`);
+        const shape = path.trials.some((t) => !t.circle)
+          ? 'ellipse ‖DΔθ‖ ≤ μ (Marquardt D)'
+          : 'circle ‖Δθ‖ ≤ μ (D = I)';
+        parts.push(
+          `<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>trust region, ${shape}</span>`,
+        );
         parts.push(`<span style="color:${REJECTED}">× rejected trial (ρ too small)</span>`);
       }
     }
@@ -309,7 +368,10 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   };
   const onMove = (e: MouseEvent) => {
     const th = thetaAt(e);
-    if (!th || !landscape) { readout.style.display = 'none'; return; }
+    if (!th || !landscape) {
+      readout.style.display = 'none';
+      return;
+    }
     const { nx, ny, ranges, values } = landscape;
     const i = Math.round(((th[0] - ranges[0][0]) / (ranges[0][1] - ranges[0][0])) * (nx - 1));
     const j = Math.round(((th[1] - ranges[1][0]) / (ranges[1][1] - ranges[1][0])) * (ny - 1));
@@ -322,7 +384,9 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     readout.style.left = `${Math.max(0, Math.min(e.clientX - r.left + 12, r.width - 170))}px`;
     readout.style.top = `${Math.max(0, e.clientY - r.top - 26)}px`;
   };
-  const onLeave = () => { readout.style.display = 'none'; };
+  const onLeave = () => {
+    readout.style.display = 'none';
+  };
   const onClick = (e: MouseEvent) => {
     const th = thetaAt(e);
     if (!th || !options.onStartPose) return;
@@ -339,7 +403,8 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const ro = new ResizeObserver((entries) => {
     const r = entries[entries.length - 1].contentRect;
     if (r.width === plotW && r.height === plotH) return;
-    plotW = r.width; plotH = r.height;
+    plotW = r.width;
+    plotH = r.height;
     layout();
     drawOverlay();
   });

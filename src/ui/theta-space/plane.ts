@@ -3,7 +3,12 @@
  * by the θ-space panel and the basin map: θ_a runs left to right, θ_b bottom to top.
  * A full turn [−π, π] of a rotation wraps, so an iterate at 200° is drawn at −160°.
  */
-export interface PlotRect { x: number; y: number; w: number; h: number }
+export interface PlotRect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
 
 export class Plane {
   constructor(
@@ -33,20 +38,26 @@ export class Plane {
 
   /** Pixels per radian (or metre) along each axis. */
   scale(): [number, number] {
-    return [this.rect.w / (this.ranges[0][1] - this.ranges[0][0]), this.rect.h / (this.ranges[1][1] - this.ranges[1][0])];
+    return [
+      this.rect.w / (this.ranges[0][1] - this.ranges[0][0]),
+      this.rect.h / (this.ranges[1][1] - this.ranges[1][0]),
+    ];
   }
 
   /** θ at a pixel, or null outside the plot area. */
   theta(x: number, y: number): [number, number] | null {
     const { rect } = this;
     if (x < rect.x || x > rect.x + rect.w || y < rect.y || y > rect.y + rect.h) return null;
-    const [a0, a1] = this.ranges[0], [b0, b1] = this.ranges[1];
+    const [a0, a1] = this.ranges[0],
+      [b0, b1] = this.ranges[1];
     return [a0 + ((x - rect.x) / rect.w) * (a1 - a0), b0 + ((rect.y + rect.h - y) / rect.h) * (b1 - b0)];
   }
 
   /** True when a segment crosses a wrap seam (drawn as two pieces: it is not broken). */
   jumps(a0: number, b0: number, a1: number, b1: number): boolean {
-    return Math.abs(this.px(a1) - this.px(a0)) > this.rect.w / 2 || Math.abs(this.py(b1) - this.py(b0)) > this.rect.h / 2;
+    return (
+      Math.abs(this.px(a1) - this.px(a0)) > this.rect.w / 2 || Math.abs(this.py(b1) - this.py(b0)) > this.rect.h / 2
+    );
   }
 }
 

@@ -59,14 +59,15 @@ export function createPlotFrame(): PlotFrame {
   element.append(yName, yTicks, plot, xTicks, xName);
   let shown = '';
 
-  const tickSpans = (axis: AxisSpec, vertical: boolean): HTMLElement[] => ticks(axis.range[0], axis.range[1], axis.angle).map((t) => {
-    const s = document.createElement('span');
-    s.textContent = tickLabel(t, axis.angle);
-    // θ_b grows upwards, so its low end is at the bottom.
-    if (vertical) s.style.top = `${100 - percent(t, axis.range)}%`;
-    else s.style.left = `${percent(t, axis.range)}%`;
-    return s;
-  });
+  const tickSpans = (axis: AxisSpec, vertical: boolean): HTMLElement[] =>
+    ticks(axis.range[0], axis.range[1], axis.angle).map((t) => {
+      const s = document.createElement('span');
+      s.textContent = tickLabel(t, axis.angle);
+      // θ_b grows upwards, so its low end is at the bottom.
+      if (vertical) s.style.top = `${100 - percent(t, axis.range)}%`;
+      else s.style.left = `${percent(t, axis.range)}%`;
+      return s;
+    });
 
   return {
     element,

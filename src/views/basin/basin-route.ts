@@ -24,19 +24,34 @@ export function mount(ctx: ViewContext): View {
   let view: BasinView | null = null;
   let box: HTMLElement | null = null;
   const open = (route: Route) => {
-    view?.dispose(); box?.remove(); view = null; box = null;
+    view?.dispose();
+    box?.remove();
+    view = null;
+    box = null;
     const q = route.query;
     try {
       const state = readAnalysisState(q, 'arm2');
       const res = Number(q.get('res') ?? 100);
-      if (!Number.isInteger(res) || res < 2 || res > 400) throw new Error(`link: res=${q.get('res')} must be an integer in [2, 400]`);
+      if (!Number.isInteger(res) || res < 2 || res > 400)
+        throw new Error(`link: res=${q.get('res')} must be an integer in [2, 400]`);
       const maxIterations = Number(q.get('maxIterations') ?? 100);
-      if (!Number.isInteger(maxIterations) || maxIterations < 1) throw new Error(`link: maxIterations=${q.get('maxIterations')} must be a positive integer`);
-      const a = kindOf(q, 'a', 'gn'), b = kindOf(q, 'b', 'lm');
+      if (!Number.isInteger(maxIterations) || maxIterations < 1)
+        throw new Error(`link: maxIterations=${q.get('maxIterations')} must be a positive integer`);
+      const a = kindOf(q, 'a', 'gn'),
+        b = kindOf(q, 'b', 'lm');
       const options = Object.fromEntries((['ccd', 'gd', 'gn', 'lm'] as const).map((k) => [k, { maxIterations }]));
       view = mountBasinView(ctx.root, {
-        problem: state.problem, solvers: [a, b], client, resolution: res, theta: state.theta0, options,
-        onSolverChange: (side, kind) => { const next = new URLSearchParams(route.query); next.set(side === 0 ? 'a' : 'b', kind); ctx.replaceQuery(next); },
+        problem: state.problem,
+        solvers: [a, b],
+        client,
+        resolution: res,
+        theta: state.theta0,
+        options,
+        onSolverChange: (side, kind) => {
+          const next = new URLSearchParams(route.query);
+          next.set(side === 0 ? 'a' : 'b', kind);
+          ctx.replaceQuery(next);
+        },
       });
     } catch (e) {
       box = linkErrorBox(ctx.root, e);
@@ -46,6 +61,11 @@ export function mount(ctx: ViewContext): View {
   open(ctx.route);
   return {
     update: (r) => open(r),
-    unmount() { view?.dispose(); box?.remove(); client.dispose(); withdrawView('basin', view); },
+    unmount() {
+      view?.dispose();
+      box?.remove();
+      client.dispose();
+      withdrawView('basin', view);
+    },
   };
 }

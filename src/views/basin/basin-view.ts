@@ -85,7 +85,11 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const head = el('div', 'basin-head');
     const select = el('select');
     select.setAttribute('aria-label', `Solver of map ${i + 1}`);
-    for (const k of BASIN_KINDS) { const o = el('option', undefined, methodLabels[k]); o.value = k; select.append(o); }
+    for (const k of BASIN_KINDS) {
+      const o = el('option', undefined, methodLabels[k]);
+      o.value = k;
+      select.append(o);
+    }
     select.value = kind;
     const progress = el('progress');
     progress.max = 1;
@@ -99,7 +103,19 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     stage.append(frame.element);
     box.append(head, stage);
     grid.append(box);
-    const side: Side = { kind, box, select, frame, canvas, progress, status, image: null, map: null, abort: null, done: Promise.resolve() };
+    const side: Side = {
+      kind,
+      box,
+      select,
+      frame,
+      canvas,
+      progress,
+      status,
+      image: null,
+      map: null,
+      abort: null,
+      done: Promise.resolve(),
+    };
     select.addEventListener('change', () => {
       side.kind = select.value as SolverKind;
       options.onSolverChange?.(i as 0 | 1, side.kind);
@@ -108,7 +124,9 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     return side;
   });
   legend.append(cancelAll);
-  cancelAll.addEventListener('click', () => { for (const s of sides) s.abort?.abort(); });
+  cancelAll.addEventListener('click', () => {
+    for (const s of sides) s.abort?.abort();
+  });
 
   /**
    * The axes before the worker answers: the grid the job will use, resolved here (cheap),
@@ -117,9 +135,14 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
    */
   function showAxes(side: Side) {
     let g: Grid;
-    try { g = resolveGrid(problem, { resolution, dofs: options.dofs, theta: options.theta }); } catch { return; }
+    try {
+      g = resolveGrid(problem, { resolution, dofs: options.dofs, theta: options.theta });
+    } catch {
+      return;
+    }
     const half = (k: 0 | 1, n: number) => (g.ranges[k][1] - g.ranges[k][0]) / (2 * (n - 1));
-    const hx = half(0, g.nx), hy = half(1, g.ny);
+    const hx = half(0, g.nx),
+      hy = half(1, g.ny);
     const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
     side.frame.setAxes(
       { range: [g.ranges[0][0] - hx, g.ranges[0][1] + hx], angle: rot(g.dofs[0]), name: `start ${g.names[0]}` },
@@ -150,35 +173,54 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     side.status.textContent = 'computing…';
     showAxes(side);
     paint(side);
-    side.done = client.basin(problem, { resolution, dofs: options.dofs, theta: options.theta }, { kind: side.kind, options: options.options?.[side.kind] }, {
-      signal: ctrl.signal,
-      onProgress: (d, t) => {
-        // A report of a job this side has already replaced must not move the new bar.
-        if (ctrl.signal.aborted) return;
-        pendingProgress.set(side, d / t);
-        progressFrame ||= requestAnimationFrame(flushProgress);
-      },
-    }).then(({ result, ms }) => {
-      if (ctrl.signal.aborted) return;
-      pendingProgress.delete(side);
-      side.map = result;
-      side.box.dataset.state = 'ready';
-      side.box.dataset.success = String(result.successRate);
-      side.progress.value = 1;
-      const fails = Object.entries(result.counts).filter(([k, v]) => k !== 'converged' && v > 0).map(([k, v]) => `${k} ${v}`).join(', ');
-      side.status.textContent = `${(100 * result.successRate).toFixed(1)} % converge${fails ? ` · ${fails}` : ''} · ${(ms / 1000).toFixed(2)} s`;
-      // The other map is repainted only when the shared colour scale changed.
-      const top = sharedTop();
-      if (top !== paintedTop) { paintedTop = top; sides.forEach(paint); } else paint(side);
-      drawLegend();
-    }, (e: unknown) => {
-      if (e instanceof AnalysisCancelled) {
-        if (side.abort === ctrl) { side.box.dataset.state = 'cancelled'; side.status.textContent = 'cancelled'; }
-        return;
-      }
-      side.box.dataset.state = 'error';
-      side.status.textContent = e instanceof Error ? e.message : String(e);
-    });
+    side.done = client
+      .basin(
+        problem,
+        { resolution, dofs: options.dofs, theta: options.theta },
+        { kind: side.kind, options: options.options?.[side.kind] },
+        {
+          signal: ctrl.signal,
+          onProgress: (d, t) => {
+            // A report of a job this side has already replaced must not move the new bar.
+            if (ctrl.signal.aborted) return;
+            pendingProgress.set(side, d / t);
+            progressFrame ||= requestAnimationFrame(flushProgress);
+          },
+        },
+      )
+      .then(
+        ({ result, ms }) => {
+          if (ctrl.signal.aborted) return;
+          pendingProgress.delete(side);
+          side.map = result;
+          side.box.dataset.state = 'ready';
+          side.box.dataset.success = String(result.successRate);
+          side.progress.value = 1;
+          const fails = Object.entries(result.counts)
+            .filter(([k, v]) => k !== 'converged' && v > 0)
+            .map(([k, v]) => `${k} ${v}`)
+            .join(', ');
+          side.status.textContent = `${(100 * result.successRate).toFixed(1)} % converge${fails ? ` · ${fails}` : ''} · ${(ms / 1000).toFixed(2)} s`;
+          // The other map is repainted only when the shared colour scale changed.
+          const top = sharedTop();
+          if (top !== paintedTop) {
+            paintedTop = top;
+            sides.forEach(paint);
+          } else paint(side);
+          drawLegend();
+        },
+        (e: unknown) => {
+          if (e instanceof AnalysisCancelled) {
+            if (side.abort === ctrl) {
+              side.box.dataset.state = 'cancelled';
+              side.status.textContent = 'cancelled';
+            }
+            return;
+          }
+          side.box.dataset.state = 'error';
+          side.status.textContent = e instanceof Error ? e.message : String(e);
+        },
+      );
   }
 
   /** The map into its canvas, one pixel per start pose; without a map the canvas is cleared (the plot's grey shows). */
@@ -186,7 +228,10 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const ctx = side.canvas.getContext('2d');
     if (!ctx) return;
     const map = side.map;
-    if (!map) { ctx.clearRect(0, 0, side.canvas.width, side.canvas.height); return; }
+    if (!map) {
+      ctx.clearRect(0, 0, side.canvas.width, side.canvas.height);
+      return;
+    }
     const { nx, ny } = map;
     if (side.canvas.width !== nx) side.canvas.width = nx;
     if (side.canvas.height !== ny) side.canvas.height = ny;
@@ -198,8 +243,12 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
   function drawLegend() {
     const top = Math.max(0, ...sides.map((s) => s.map?.maxIterations ?? 0));
     const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
-    const items = [`<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>iterations to converge, log scale: 0 … ${top} (dark = fast)</span>`];
-    for (const [k, c] of Object.entries(FAIL)) if (k !== 'running') items.push(`<span><span class="swatch" style="background:rgb(${c.join(',')})"></span>${k}</span>`);
+    const items = [
+      `<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>iterations to converge, log scale: 0 … ${top} (dark = fast)</span>`,
+    ];
+    for (const [k, c] of Object.entries(FAIL))
+      if (k !== 'running')
+        items.push(`<span><span class="swatch" style="background:rgb(${c.join(',')})"></span>${k}</span>`);
     const text = el('div', 'basin-keys');
     text.innerHTML = items.join('');
     legend.replaceChildren(text, cancelAll);
@@ -216,9 +265,18 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
 
   return {
     element: root,
-    setSolver(i: 0 | 1, kind: SolverKind) { sides[i].kind = kind; sides[i].select.value = kind; compute(sides[i]); },
-    update(p: Problem) { problem = p; sides.forEach(compute); },
-    cancel() { for (const s of sides) s.abort?.abort(); },
+    setSolver(i: 0 | 1, kind: SolverKind) {
+      sides[i].kind = kind;
+      sides[i].select.value = kind;
+      compute(sides[i]);
+    },
+    update(p: Problem) {
+      problem = p;
+      sides.forEach(compute);
+    },
+    cancel() {
+      for (const s of sides) s.abort?.abort();
+    },
     ready: () => Promise.all(sides.map((s) => s.done)).then(() => undefined),
     dispose() {
       for (const s of sides) s.abort?.abort();

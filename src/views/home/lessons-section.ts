@@ -6,19 +6,26 @@ import { el } from '../../ui/el';
 
 export function homeSection(host: HTMLElement): void {
   const sec = el('section', 'home-section lessons-section');
-  const p = el('p', undefined, 'The lecture step by step: each lesson walks through one topic with its formulas, '
-    + 'their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).');
+  const p = el(
+    'p',
+    undefined,
+    'The lecture step by step: each lesson walks through one topic with its formulas, ' +
+      'their numbers and a figure. Press → to move on; instructors can present them (P opens the presenter window).',
+  );
   const slot = el('div', 'lessons-slot');
   slot.setAttribute('aria-busy', 'true');
   sec.append(el('h2', undefined, 'Lessons'), p, slot);
   // Lessons go first, before the playground's starting points.
   const cards = host.querySelector('h2');
   host.insertBefore(sec, cards ?? null);
-  void import('../../ui/lesson-catalog/catalog').then(({ renderLessonCatalog }) => {
-    renderLessonCatalog(slot);
-    slot.removeAttribute('aria-busy');
-  }, (err: unknown) => {
-    slot.textContent = `The lessons could not be loaded: ${(err as Error).message}`;
-    slot.removeAttribute('aria-busy');
-  });
+  void import('../../ui/lesson-catalog/catalog').then(
+    ({ renderLessonCatalog }) => {
+      renderLessonCatalog(slot);
+      slot.removeAttribute('aria-busy');
+    },
+    (err: unknown) => {
+      slot.textContent = `The lessons could not be loaded: ${(err as Error).message}`;
+      slot.removeAttribute('aria-busy');
+    },
+  );
 }

@@ -48,7 +48,10 @@ export function batchDots(batch: BatchResult): BatchDots {
     const c = batchDotColour(batch.solvers.filter((sv) => sv.status[t] !== 'converged').map((sv) => sv.kind));
     colours.push(c);
     let v = parsed.get(c);
-    if (v === undefined) { v = hexColour(c); parsed.set(c, v); }
+    if (v === undefined) {
+      v = hexColour(c);
+      parsed.set(c, v);
+    }
     rgb[t] = v;
   }
   dots = { points, colours, rgb };

@@ -14,7 +14,10 @@ import { batchDots } from './batch-dots';
 type Vec3 = [number, number, number];
 
 const DIRECTIONS: Record<string, Vec3> = {
-  front: [0, 0, 1], side: [1, 0, 0], top: [0, 1, 0.01], iso: [1.1, 0.7, 1.6],
+  front: [0, 0, 1],
+  side: [1, 0, 0],
+  top: [0, 1, 0.01],
+  iso: [1.1, 0.7, 1.6],
 };
 
 export class CameraFraming {
@@ -23,13 +26,17 @@ export class CameraFraming {
   private readonly fk: FkState;
 
   constructor(
-    private readonly scene: ChainScene, private readonly skeleton: Skeleton,
-    private readonly planar: boolean, private readonly effector: number,
+    private readonly scene: ChainScene,
+    private readonly skeleton: Skeleton,
+    private readonly planar: boolean,
+    private readonly effector: number,
   ) {
     this.fk = createFkState(skeleton);
   }
 
-  private get canvas(): HTMLCanvasElement { return this.scene.viewport.canvas; }
+  private get canvas(): HTMLCanvasElement {
+    return this.scene.viewport.canvas;
+  }
 
   /** Frames the same content again (after the canvas changed size). */
   refit(): void {
@@ -88,7 +95,11 @@ export class CameraFraming {
     const minHalf = 0.35;
     let distance = Math.max((minHalf * marginX) / tanH, (minHalf * marginY) / tanV);
     for (let c = 0; c < 8; c++) {
-      const q = [(c & 1 ? box[3] : box[0]) - center[0], (c & 2 ? box[4] : box[1]) - center[1], (c & 4 ? box[5] : box[2]) - center[2]];
+      const q = [
+        (c & 1 ? box[3] : box[0]) - center[0],
+        (c & 2 ? box[4] : box[1]) - center[1],
+        (c & 4 ? box[5] : box[2]) - center[2],
+      ];
       const across = Math.abs(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) * marginX;
       const up = Math.abs(q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) * marginY;
       const depth = q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
@@ -114,19 +125,33 @@ export class CameraFraming {
     // Only the frame's own margin is spare: content past the framed box would be cut off at
     // the canvas edge (lesson 4's stretched arm put its target half outside the picture).
     const pad = 0;
-    return box[0] < f[0] - pad || box[1] < f[1] - pad || box[2] < f[2] - pad || box[3] > f[3] + pad || box[4] > f[4] + pad || box[5] > f[5] + pad;
+    return (
+      box[0] < f[0] - pad ||
+      box[1] < f[1] - pad ||
+      box[2] < f[2] - pad ||
+      box[3] > f[3] + pad ||
+      box[4] > f[4] + pad ||
+      box[5] > f[5] + pad
+    );
   }
 
   /** [minX, minY, minZ, maxX, maxY, maxZ] over the trace's poses (up to 200 of each trace) and the target. */
   private contentBox(run: StepRun, workspace: boolean, marker: Vec3 | null): number[] {
     const b = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
     const add = (x: number, y: number, z: number) => {
-      b[0] = Math.min(b[0], x); b[1] = Math.min(b[1], y); b[2] = Math.min(b[2], z);
-      b[3] = Math.max(b[3], x); b[4] = Math.max(b[4], y); b[5] = Math.max(b[5], z);
+      b[0] = Math.min(b[0], x);
+      b[1] = Math.min(b[1], y);
+      b[2] = Math.min(b[2], z);
+      b[3] = Math.max(b[3], x);
+      b[4] = Math.max(b[4], y);
+      b[5] = Math.max(b[5], z);
     };
     const fk = this.fk;
     // A race draws every contestant's poses: frame all of their traces, not only the first's.
-    const traces = run.trace.kind === 'race' && run.trace.race ? run.trace.race.entries.map((e) => e.trace.events) : [run.trace.events];
+    const traces =
+      run.trace.kind === 'race' && run.trace.race
+        ? run.trace.race.entries.map((e) => e.trace.events)
+        : [run.trace.events];
     for (const ev of traces) {
       const every = Math.max(1, Math.ceil(ev.length / 200));
       for (let i = 0; i < ev.length; i = i === ev.length - 1 ? ev.length : Math.min(i + every, ev.length - 1)) {

@@ -14,8 +14,18 @@ import { mat3FromQuat } from '../../kinematics/rotation';
 import type { Skeleton } from '../../kinematics/skeleton';
 import type { LessonTrace, StepState } from '../../lessons';
 import type {
-  BatchLessonTrace, ClipLessonTrace, FkJointRecord, FkLeafLessonTrace, FkLeafStartRecord, FkLeafStepRecord, FkStartRecord,
-  BatchStartRecord, BatchTargetRecord, ClipFrameRecord, RaceLessonTrace, RaceRecord,
+  BatchLessonTrace,
+  ClipLessonTrace,
+  FkJointRecord,
+  FkLeafLessonTrace,
+  FkLeafStartRecord,
+  FkLeafStepRecord,
+  FkStartRecord,
+  BatchStartRecord,
+  BatchTargetRecord,
+  ClipFrameRecord,
+  RaceLessonTrace,
+  RaceRecord,
 } from '../../lessons/trace';
 import type { Problem } from '../../solvers/problem';
 import type { TraceEvent } from '../../trace/trace';
@@ -72,7 +82,11 @@ export function texRotation(q: unknown): string {
   if (s < 1e-12) return 'I';
   // angle = 2 atan2(|v|, w); a single-axis turn names that axis.
   const angle = 2 * Math.atan2(s, w);
-  const axes: [number, string][] = [[x, 'x'], [y, 'y'], [z, 'z']];
+  const axes: [number, string][] = [
+    [x, 'x'],
+    [y, 'y'],
+    [z, 'z'],
+  ];
   const only = axes.filter(([c]) => Math.abs(c) > 1e-12);
   if (only.length === 1) return `R_${only[0][1]}(${deg(Math.sign(only[0][0]) * angle)})`;
   mat3FromQuat(_m, q);
@@ -88,7 +102,8 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   if (formula === 'none' && trace.kind !== 'race' && trace.kind !== 'batch') return null;
   const marked = new Set(ctx.terms.map(termKey));
   /** A term, highlighted when the step names it. */
-  const T = (key: string, tex: string) => (marked.has(termKey(key)) ? `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}` : tex);
+  const T = (key: string, tex: string) =>
+    marked.has(termKey(key)) ? `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}` : tex;
   const e = trace.events[ctx.cursor];
   if (!e) return null;
   if (trace.kind === 'race') return raceRows(trace, trace.events[ctx.cursor]);
@@ -115,7 +130,10 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
   if (state.view.overlays.includes('manipulability')) {
     const c = conditioningAt(ctx.problem, ev.theta);
     // At the pose shown (after the step), which is not the J the step used: say so.
-    rows.push({ key: 'conditioning', tex: `\\text{at the pose shown: } \\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}` });
+    rows.push({
+      key: 'conditioning',
+      tex: `\\text{at the pose shown: } \\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}`,
+    });
   }
   return { explain, rows };
 }
@@ -129,23 +147,42 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
   const rotations = state.view.formula === 'rotations' || state.view.formula === 'relative-rotation';
   if (e.type === 'start') {
     const theta = isNums(e.theta) ? e.theta : [];
-    const shown = theta.map((v, k) => (skeleton.dofs[k]?.kind === 'translation' ? `${texNumber(v)}\\,\\text{m}` : deg(v)));
+    const shown = theta.map((v, k) =>
+      skeleton.dofs[k]?.kind === 'translation' ? `${texNumber(v)}\\,\\text{m}` : deg(v),
+    );
     rows.push({ text: 'Root to leaf: every joint from its parent' });
-    rows.push({ key: 'formula', tex: rotations ? `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')} \\iff ${T('R_i', 'R_i')} = ${T('Q_{i-1}^T', 'Q_{i-1}^{\\mathsf T}')}\\,${T('Q_i', 'Q_i')}`
-      : `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')},\\qquad ${T('p_{i+1}', 'p_{i+1}')} = ${T('p_i', 'p_i')} + ${T('Q_i', 'Q_i')}\\,${T('l_i', 'l_i')}` });
+    rows.push({
+      key: 'formula',
+      tex: rotations
+        ? `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')} \\iff ${T('R_i', 'R_i')} = ${T('Q_{i-1}^T', 'Q_{i-1}^{\\mathsf T}')}\\,${T('Q_i', 'Q_i')}`
+        : `${T('Q_i', 'Q_i')} = ${T('Q_{i-1}', 'Q_{i-1}')}\\,${T('R_i', 'R_i')},\\qquad ${T('p_{i+1}', 'p_{i+1}')} = ${T('p_i', 'p_i')} + ${T('Q_i', 'Q_i')}\\,${T('l_i', 'l_i')}`,
+    });
     if (shown.length) rows.push({ key: 'theta', tex: `\\theta = (${shown.join(',\\ ')})` });
-    return { explain: 'The pose θ is given; forward kinematics computes every joint\'s orientation Q and position p from it, starting at the root.', rows };
+    return {
+      explain:
+        "The pose θ is given; forward kinematics computes every joint's orientation Q and position p from it, starting at the root.",
+      rows,
+    };
   }
   const j = e.joint;
   const k = e.parent;
   const name = e.name;
-  rows.push({ text: k < 0 ? `Joint ${j}, ${name}: the root` : `Joint ${j}, ${name}; its parent is joint ${k}, ${skeleton.joints[k]?.name ?? '?'}` });
-  const J = `{${j}}`, K = `{${k}}`;
+  rows.push({
+    text:
+      k < 0
+        ? `Joint ${j}, ${name}: the root`
+        : `Joint ${j}, ${name}; its parent is joint ${k}, ${skeleton.joints[k]?.name ?? '?'}`,
+  });
+  const J = `{${j}}`,
+    K = `{${k}}`;
   if (k < 0) {
     rows.push({ key: 'Q', tex: `${T(`Q_${j}`, `Q_${J}`)} = ${T(`R_${j}`, `R_${J}`)} = ${texRotation(e.Q)}` });
     rows.push({ key: 'p', tex: `${T(`p_${j}`, `p_${J}`)} = ${vec(e.p)}` });
   } else {
-    rows.push({ key: 'pformula', tex: `${T(`p_${j}`, `p_${J}`)} = ${T(`p_${k}`, `p_${K}`)} + ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`l_${k}`, `l_${K}`)}` });
+    rows.push({
+      key: 'pformula',
+      tex: `${T(`p_${j}`, `p_${J}`)} = ${T(`p_${k}`, `p_${K}`)} + ${T(`Q_${k}`, `Q_${K}`)}\\,${T(`l_${k}`, `l_${K}`)}`,
+    });
     // A parent orientation that is a 3 × 3 matrix stays a symbol here (its matrix is in the Q row), so the row fits.
     const Qk = texRotation(e.Qparent);
     rows.push({ key: 'p', tex: `${vec(e.p)} = ${vec(e.pParent)} + ${isMatrixTex(Qk) ? `Q_${K}` : Qk}\\,${vec(e.l)}` });
@@ -158,37 +195,57 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
     } else rows.push({ key: 'Qformula', tex: `${product} = ${Q}` });
   }
   if (rotations && k >= 0) {
-    rows.push({ key: 'recovered', tex: `${T(`R_${j}`, `R_${J}`)} = ${T(`Q_${k}^T`, `Q_${K}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrecovered)}` });
+    rows.push({
+      key: 'recovered',
+      tex: `${T(`R_${j}`, `R_${J}`)} = ${T(`Q_${k}^T`, `Q_${K}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrecovered)}`,
+    });
   }
   if (relTo !== undefined && e.Rrel !== undefined) {
     const m = skeleton.joints.findIndex((x) => x.name === relTo);
     const M = `{${m}}`;
     // The step is about this row: it goes first, under the joint's title, where a
     // short panel still shows it (the FK rows below are the context).
-    rows.splice(1, 0, { key: 'relative', tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})` });
+    rows.splice(1, 0, {
+      key: 'relative',
+      tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})`,
+    });
   }
   return {
-    explain: k < 0 ? 'The root\'s parent is the world: its orientation is its own rotation.'
-      : 'The parent\'s orientation turns the bone into world axes; adding it to the parent\'s position places this joint. Orientations compose parent on the left.',
+    explain:
+      k < 0
+        ? "The root's parent is the world: its orientation is its own rotation."
+        : "The parent's orientation turns the bone into world axes; adding it to the parent's position places this joint. Orientations compose parent on the left.",
     rows,
   };
 }
 
 function leafRows(
-  ctx: FormulaContext, trace: FkLeafLessonTrace, e: FkLeafStartRecord | FkLeafStepRecord, T: Mark,
+  ctx: FormulaContext,
+  trace: FkLeafLessonTrace,
+  e: FkLeafStartRecord | FkLeafStepRecord,
+  T: Mark,
 ): FormulaContent {
   const { skeleton } = ctx;
   const rows: FormulaRow[] = [];
   if (e.type === 'start') {
     rows.push({ text: `Leaf to root: the point x₀ in the frame of ${String(e.name)}` });
-    rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${T('l_{i-1}', 'l_{i-1}')} + ${T('R_i', 'R_i')}\\,${T('x', 'x')}` });
+    rows.push({
+      key: 'formula',
+      tex: `${T('x', 'x')} \\leftarrow ${T('l_{i-1}', 'l_{i-1}')} + ${T('R_i', 'R_i')}\\,${T('x', 'x')}`,
+    });
     rows.push({ key: 'x', tex: `${T('x_0', 'x_0')} = ${vec(e.x)}` });
-    return { explain: 'Start with the point in its own joint\'s frame and move it up one frame per joint, towards the root.', rows };
+    return {
+      explain: "Start with the point in its own joint's frame and move it up one frame per joint, towards the root.",
+      rows,
+    };
   }
   const j = e.joint;
   const k = skeleton.parents[j];
-  const J = `{${j}}`, K = `{${k}}`;
-  rows.push({ text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}` });
+  const J = `{${j}}`,
+    K = `{${k}}`;
+  rows.push({
+    text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}`,
+  });
   // The root has no parent bone: its own position p_0 takes the place of l_{k} (not "l_{-1}").
   const L = k >= 0 ? T(`l_${k}`, `l_${K}`) : T(`p_${j}`, `p_${J}`);
   rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${L} + ${T(`R_${j}`, `R_${J}`)}\\,${T('x', 'x')}` });
@@ -196,7 +253,11 @@ function leafRows(
   if (ctx.cursor === trace.events.length - 1) {
     rows.push({ key: 'check', tex: `\\text{root to leaf: } p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}` });
   }
-  return { explain: 'Each step rotates the point by the joint\'s own rotation and adds the bone that leads to it: the point is now in the parent\'s frame.', rows };
+  return {
+    explain:
+      "Each step rotates the point by the joint's own rotation and adds the bone that leads to it: the point is now in the parent's frame.",
+    rows,
+  };
 }
 
 function reachRows(ctx: FormulaContext, T: Mark): FormulaRow[] {
@@ -205,9 +266,17 @@ function reachRows(ctx: FormulaContext, T: Mark): FormulaRow[] {
   const eff = problem.effectors[0].joint;
   const { rMin, rMax } = chainReach(problem.skeleton, problem.base, eff);
   const d = Math.hypot(state.target[0], state.target[1], state.target[2]);
-  const where = d > rMax ? 'outside the reach: unreachable' : d < rMin ? 'inside the inner hole: unreachable' : 'in the reachable band';
+  const where =
+    d > rMax
+      ? 'outside the reach: unreachable'
+      : d < rMin
+        ? 'inside the inner hole: unreachable'
+        : 'in the reachable band';
   return [
-    { key: 'reach', tex: `${T('r_{min}', 'r_{\\min}')} = ${texNumber(rMin)} \\le ${T('\\|\\tilde x - p_0\\|', '\\|\\tilde x - p_0\\|')} = ${texNumber(d)} \\le ${T('r_{max}', 'r_{\\max}')} = ${texNumber(rMax)}` },
+    {
+      key: 'reach',
+      tex: `${T('r_{min}', 'r_{\\min}')} = ${texNumber(rMin)} \\le ${T('\\|\\tilde x - p_0\\|', '\\|\\tilde x - p_0\\|')} = ${texNumber(d)} \\le ${T('r_{max}', 'r_{\\max}')} = ${texNumber(rMax)}`,
+    },
     { hint: true, text: `The target is ${where}.` },
   ];
 }
@@ -218,24 +287,44 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
   const J = 'J' in e ? matrixOf(e.J, m, n) : null;
   const o = ctx.trace.solve?.options ?? {};
   const method = String(o.jacobian ?? 'geometric');
-  const methodText = method === 'fd' ? `finite differences, ${String(o.fdMode ?? 'central')}, h = ${String(o.fdStep ?? 1e-6)}` : method === 'ad' || method === 'autodiff' ? 'automatic differentiation' : 'geometric';
+  const methodText =
+    method === 'fd'
+      ? `finite differences, ${String(o.fdMode ?? 'central')}, h = ${String(o.fdStep ?? 1e-6)}`
+      : method === 'ad' || method === 'autodiff'
+        ? 'automatic differentiation'
+        : 'geometric';
   const rows: FormulaRow[] = [{ text: `The Jacobian at the start of iteration ${e.iteration} (${methodText})` }];
   const col = (k: number) => colored(palette.jacobian, `\\frac{\\partial f}{\\partial \\theta_{${k + 1}}}`);
-  rows.push({ key: 'formula', tex: `${T('J', colored(palette.jacobian, 'J'))} = \\begin{bmatrix}${Array.from({ length: Math.min(n, 6) }, (_, k) => col(k)).join('&')}${n > 6 ? '&\\cdots' : ''}\\end{bmatrix}` });
-  rows.push({ key: 'column', tex: `\\text{hinge } i:\\ ${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})` });
-  if (J) rows.push({ key: 'J', tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(snapNoise(Array.from(J.slice(0, 3 * n))), 3, n, 4))}` });
-  const explain = method === 'geometric'
-    ? 'Each column is how fast the effector moves per radian of one joint: for a hinge, the axis a crossed with the lever from the joint to the effector.'
-    : method === 'fd'
-      ? 'Finite differences: move one DOF by a small h, run FK again and divide the change of the effector by h.'
-      : 'Automatic differentiation: FK run once on dual numbers gives each column exactly.';
+  rows.push({
+    key: 'formula',
+    tex: `${T('J', colored(palette.jacobian, 'J'))} = \\begin{bmatrix}${Array.from({ length: Math.min(n, 6) }, (_, k) => col(k)).join('&')}${n > 6 ? '&\\cdots' : ''}\\end{bmatrix}`,
+  });
+  rows.push({
+    key: 'column',
+    tex: `\\text{hinge } i:\\ ${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})`,
+  });
+  if (J)
+    rows.push({
+      key: 'J',
+      tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(snapNoise(Array.from(J.slice(0, 3 * n))), 3, n, 4))}`,
+    });
+  const explain =
+    method === 'geometric'
+      ? 'Each column is how fast the effector moves per radian of one joint: for a hinge, the axis a crossed with the lever from the joint to the effector.'
+      : method === 'fd'
+        ? 'Finite differences: move one DOF by a small h, run FK again and divide the change of the effector by h.'
+        : 'Automatic differentiation: FK run once on dual numbers gives each column exactly.';
   return { explain, rows };
 }
 
 const pct = (v: unknown) => (typeof v === 'number' ? `${Math.round(v * 100)}\\%` : '--');
 
 /** The race's align measure as a noun for "after 3 … of work". */
-const ALIGN_UNITS: Readonly<Record<string, string>> = { iteration: 'iteration', jacobian: 'Jacobian evaluation', function: 'function evaluation' };
+const ALIGN_UNITS: Readonly<Record<string, string>> = {
+  iteration: 'iteration',
+  jacobian: 'Jacobian evaluation',
+  function: 'function evaluation',
+};
 
 /** A race: one row per contestant, at the shared position of the cursor. */
 function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
@@ -245,15 +334,24 @@ function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
   for (const n of trace.summary.contestants) {
     const c = raceStanding(e, n);
     if (!c) continue;
-    const how = c.done ? `${c.status} after ${c.iterations} iteration${c.iterations === 1 ? '' : 's'}` : `iteration ${c.iteration}`;
-    rows.push({ key: `race-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error, 3)}\\quad \\text{(${how})}` });
+    const how = c.done
+      ? `${c.status} after ${c.iterations} iteration${c.iterations === 1 ? '' : 's'}`
+      : `iteration ${c.iteration}`;
+    rows.push({
+      key: `race-${n}`,
+      tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error, 3)}\\quad \\text{(${how})}`,
+    });
   }
   const ranking = trace.summary.ranking;
   if (ranking) {
     const by = `the converged first, by ${unit}s to converge; the others by final error`;
     rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (${by}).` });
   }
-  return { explain: 'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.', rows };
+  return {
+    explain:
+      'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.',
+    rows,
+  };
 }
 
 /** A batch: one row per contestant, the running totals after the cursor's target. */
@@ -267,10 +365,14 @@ function batchRows(trace: BatchLessonTrace, e: BatchStartRecord | BatchTargetRec
       const c = batchStanding(e, n);
       if (!c) continue;
       const mean = texNumber(c.meanIterations, 3);
-      rows.push({ key: `batch-${n}`, tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${mean} \\text{ iterations}` });
+      rows.push({
+        key: `batch-${n}`,
+        tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${mean} \\text{ iterations}`,
+      });
     }
   }
-  const explain = 'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.';
+  const explain =
+    'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.';
   return { explain, rows };
 }
 
@@ -278,7 +380,8 @@ function clipRows(trace: ClipLessonTrace, e: ClipFrameRecord): FormulaContent {
   const n = trace.summary.frameCount;
   const time = typeof e.time === 'number' ? `, t = ${texNumber(e.time, 3)}\\,\\text{s}` : '';
   return {
-    explain: 'Each frame of the MOTION section is one pose θ: the character is drawn by forward kinematics of that row.',
+    explain:
+      'Each frame of the MOTION section is one pose θ: the character is drawn by forward kinematics of that row.',
     rows: [{ key: 'frame', tex: `\\text{frame } ${e.frame} \\text{ of } ${n - 1}${time}` }],
   };
 }

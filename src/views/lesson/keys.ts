@@ -33,14 +33,19 @@ export function listenLessonKeys(act: KeyActions): () => void {
     const trace = act.canPlay();
     const k = e.key;
     let handled = true;
-    if ((k === 'ArrowRight' && e.shiftKey) || k === '.') { if (trace) act.stepTrace(1); }
-    else if ((k === 'ArrowLeft' && e.shiftKey) || k === ',') { if (trace) act.stepTrace(-1); }
-    else if (k === 'ArrowRight' || k === 'PageDown' || (k === ' ' && act.present)) act.nextStep();
+    if ((k === 'ArrowRight' && e.shiftKey) || k === '.') {
+      if (trace) act.stepTrace(1);
+    } else if ((k === 'ArrowLeft' && e.shiftKey) || k === ',') {
+      if (trace) act.stepTrace(-1);
+    } else if (k === 'ArrowRight' || k === 'PageDown' || (k === ' ' && act.present)) act.nextStep();
     else if (k === 'ArrowLeft' || k === 'PageUp') act.prevStep();
-    else if (k === ' ') { if (trace) act.togglePlay(); }
-    else if (k === 'Home') { if (trace) act.first(); }
-    else if (k === 'End') { if (trace) act.last(); }
-    else handled = act.projector?.handleKey(e) ?? false;
+    else if (k === ' ') {
+      if (trace) act.togglePlay();
+    } else if (k === 'Home') {
+      if (trace) act.first();
+    } else if (k === 'End') {
+      if (trace) act.last();
+    } else handled = act.projector?.handleKey(e) ?? false;
     if (handled) e.preventDefault();
   };
   document.addEventListener('keydown', onKey);

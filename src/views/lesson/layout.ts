@@ -61,7 +61,9 @@ function button(text: string, title: string, onClick: () => void): HTMLButtonEle
 }
 
 export function buildLayout(
-  lesson: Lesson, link: Pick<LessonLink, 'mode' | 'figure'>, act: LayoutActions,
+  lesson: Lesson,
+  link: Pick<LessonLink, 'mode' | 'figure'>,
+  act: LayoutActions,
 ): LessonLayout {
   const embed = link.mode === 'embed';
   const root = el('div', 'lesson-view');
@@ -87,12 +89,17 @@ export function buildLayout(
   const tools = el('div', 'lv-tools');
   const openLink = el('a');
   if (!embed) {
-    const present = button(link.mode === 'present' ? 'Leave presenter mode' : 'Present',
+    const present = button(
+      link.mode === 'present' ? 'Leave presenter mode' : 'Present',
       'Presenter mode: large type for a projector (F fullscreen, P presenter window, B blank)',
-      () => act.togglePresent());
+      () => act.togglePresent(),
+    );
     present.classList.add('lv-present-toggle');
-    const notes = button('Presenter window', 'Open the presenter window with the notes, the next step and a timer (P)',
-      () => act.openNotes());
+    const notes = button(
+      'Presenter window',
+      'Open the presenter window with the notes, the next step and a timer (P)',
+      () => act.openNotes(),
+    );
     tools.append(present, notes);
   } else {
     openLink.className = 'lv-open';
@@ -114,8 +121,12 @@ export function buildLayout(
   const explainEl = el('p', 'explain');
   const formula = new FormulaPanel();
   formulaBox.append(el('h3', undefined, 'The formula at the cursor'), explainEl, formula.element);
-  const keys = el('p', 'lv-keys', 'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace'
-    + ' · space play · Home / End · P presenter window · F fullscreen');
+  const keys = el(
+    'p',
+    'lv-keys',
+    'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace' +
+      ' · space play · Home / End · P presenter window · F fullscreen',
+  );
   text.append(stepTitle, faultEl, narration, formulaBox, keys);
 
   // ---- figures: 3D stage, θ-space, playback, plots ----
@@ -151,8 +162,27 @@ export function buildLayout(
 
   root.append(head, text, main);
   return {
-    root, stepSel, prevBtn, nextBtn, openLink, text, stepTitle, narration, faultEl, formulaBox, explainEl, formula,
-    main, figures, stage, statusEl, legend, solverSel, thetaHost, plotsEl, racePlotEl,
+    root,
+    stepSel,
+    prevBtn,
+    nextBtn,
+    openLink,
+    text,
+    stepTitle,
+    narration,
+    faultEl,
+    formulaBox,
+    explainEl,
+    formula,
+    main,
+    figures,
+    stage,
+    statusEl,
+    legend,
+    solverSel,
+    thetaHost,
+    plotsEl,
+    racePlotEl,
   };
 }
 

@@ -23,7 +23,8 @@ export class LessonPlots {
   private xs: number[] = [];
 
   constructor(
-    private readonly plotsEl: HTMLElement, private readonly racePlotEl: HTMLElement,
+    private readonly plotsEl: HTMLElement,
+    private readonly racePlotEl: HTMLElement,
     private readonly link: Pick<LessonLink, 'mode' | 'figure'>,
     /** A click on a plot at x: `stopAt` gives the stop (an index into `stops`) nearest to it. */
     private readonly onPick: (stopAt: (stops: ArrayLike<number>) => number) => void,
@@ -34,7 +35,11 @@ export class LessonPlots {
   /** Which plots a step shows (`wanted`: its view.plots) for its run; none for a step that cannot run. */
   update(wanted: readonly string[], run: StepRun | null): void {
     this.run = run;
-    if (!run) { this.plotsEl.hidden = true; this.racePlotEl.hidden = true; return; }
+    if (!run) {
+      this.plotsEl.hidden = true;
+      this.racePlotEl.hidden = true;
+      return;
+    }
     const solve = run.trace.solve;
     const embed = this.link.mode === 'embed';
     // An embed of the plots shows at least the error curve, whatever the step lists.
@@ -79,13 +84,18 @@ export class LessonPlots {
     const measure = raceMeasureNames[align];
     this.raceTitle.textContent = `error ‖r‖ of every method against ${measure} (log scale)`;
     const colours = race.entries.map((e) => methodColors[e.kind]);
-    this.racePlot.setData(raceSeries(race, align), colours, race.entries.map((e) => methodShort[e.kind]), measure);
+    this.racePlot.setData(
+      raceSeries(race, align),
+      colours,
+      race.entries.map((e) => methodShort[e.kind]),
+      measure,
+    );
   }
 
   /** Position x on a race's shared axis of event i. */
   private raceX(i: number): number {
     const trace = this.run?.trace;
-    return trace?.kind === 'race' ? trace.events[i]?.x ?? 0 : 0;
+    return trace?.kind === 'race' ? (trace.events[i]?.x ?? 0) : 0;
   }
 
   dispose(): void {

@@ -58,7 +58,11 @@ export class LessonView {
   readonly mode: LessonLink['mode'];
   private readonly figure: LessonLink['figure'];
 
-  constructor(private readonly ctx: ViewContext, private readonly entry: LessonEntry, link: LessonLink) {
+  constructor(
+    private readonly ctx: ViewContext,
+    private readonly entry: LessonEntry,
+    link: LessonLink,
+  ) {
     this.lesson = entry.lesson!;
     this.mode = link.mode;
     this.figure = link.figure;
@@ -105,19 +109,22 @@ export class LessonView {
         pause: () => this.playback.pause(),
       });
     } else {
-      this.projector = new Projector({
-        where: () => ({ lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length }),
-        go: (s) => this.goStep(s - 1),
-        notesHref: () => {
-          const hash = lessonHash(this.lesson.meta.id, this.index + 1, 'notes');
-          return `${location.pathname}${location.search}${hash}`;
+      this.projector = new Projector(
+        {
+          where: () => ({ lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length }),
+          go: (s) => this.goStep(s - 1),
+          notesHref: () => {
+            const hash = lessonHash(this.lesson.meta.id, this.index + 1, 'notes');
+            return `${location.pathname}${location.search}${hash}`;
+          },
         },
-      }, this.mode === 'present');
+        this.mode === 'present',
+      );
     }
     this.stopKeys = listenLessonKeys({
       present: this.mode === 'present',
       projector: this.projector,
-      canPlay: () => !(this.outcome?.state.lock.includes('playback')),
+      canPlay: () => !this.outcome?.state.lock.includes('playback'),
       nextStep: () => this.goStep(this.index + 1),
       prevStep: () => this.goStep(this.index - 1),
       stepTrace: (d) => this.playback.step(d),
@@ -153,8 +160,12 @@ export class LessonView {
     if (state.scene?.bvh) {
       this.layout.statusEl.textContent = 'loading the motion…';
       void prepareBvh(this.entry.file, state).then(
-        () => { if (mine === this.generation) this.render(changedStep); },
-        (err) => { if (mine === this.generation) this.render(changedStep, err instanceof Error ? err.message : String(err)); },
+        () => {
+          if (mine === this.generation) this.render(changedStep);
+        },
+        (err) => {
+          if (mine === this.generation) this.render(changedStep, err instanceof Error ? err.message : String(err));
+        },
       );
       return;
     }
@@ -164,7 +175,11 @@ export class LessonView {
   /** Everything for the current step and overrides. */
   private render(changedStep: boolean, loadError?: string): void {
     const t0 = performance.now();
-    try { this.render_(changedStep, loadError); } finally { this.renderMs = performance.now() - t0; }
+    try {
+      this.render_(changedStep, loadError);
+    } finally {
+      this.renderMs = performance.now() - t0;
+    }
   }
 
   private render_(changedStep: boolean, loadError?: string): void {
@@ -339,8 +354,14 @@ export class LessonView {
     const s = this.step;
     const ev = this.outcome?.ok ? this.outcome.run.trace.events.length : 0;
     return {
-      lesson: this.lesson.meta.id, step: this.index + 1, id: s?.id ?? null, title: s?.title ?? null,
-      count: this.lesson.steps.length, t: this.playback.index, events: ev, playing: this.playback.playing,
+      lesson: this.lesson.meta.id,
+      step: this.index + 1,
+      id: s?.id ?? null,
+      title: s?.title ?? null,
+      count: this.lesson.steps.length,
+      t: this.playback.index,
+      events: ev,
+      playing: this.playback.playing,
     };
   }
 
@@ -349,13 +370,27 @@ export class LessonView {
     const cursor = this.playback.index;
     const e = o?.ok ? o.run.trace.events[cursor] : undefined;
     return {
-      lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length, id: this.step?.id ?? null,
-      mode: this.mode, ok: !!o?.ok, fault: o && !o.ok ? o.message : null,
-      cursor, stops: this.playback.stopCount, position: this.playback.stop,
-      events: o?.ok ? o.run.trace.events.length : 0, error: typeof e?.error === 'number' ? e.error : null,
-      eventType: e?.type ?? null, playing: this.playback.playing, announced: this.announcer.last,
-      theta: this.theta.shown, canvas: !!this.scene, title: this.step?.title ?? null, renderMs: this.renderMs,
-      racePoses: this.scene?.racePosesShown ?? [], batchTargets: this.scene?.batchTargetsShown ?? 0,
+      lesson: this.lesson.meta.id,
+      step: this.index + 1,
+      count: this.lesson.steps.length,
+      id: this.step?.id ?? null,
+      mode: this.mode,
+      ok: !!o?.ok,
+      fault: o && !o.ok ? o.message : null,
+      cursor,
+      stops: this.playback.stopCount,
+      position: this.playback.stop,
+      events: o?.ok ? o.run.trace.events.length : 0,
+      error: typeof e?.error === 'number' ? e.error : null,
+      eventType: e?.type ?? null,
+      playing: this.playback.playing,
+      announced: this.announcer.last,
+      theta: this.theta.shown,
+      canvas: !!this.scene,
+      title: this.step?.title ?? null,
+      renderMs: this.renderMs,
+      racePoses: this.scene?.racePosesShown ?? [],
+      batchTargets: this.scene?.batchTargetsShown ?? 0,
       legend: this.layout.legend.textContent ?? '',
       steps: this.lesson.steps.map((x) => ({ number: x.number, id: x.id ?? null, title: x.title ?? null })),
     };

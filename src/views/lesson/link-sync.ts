@@ -19,7 +19,8 @@ export class LinkSync {
   private readonly onHashChange = (): void => clearTimeout(this.timer);
 
   constructor(
-    private readonly lesson: Lesson, private readonly link: Pick<LessonLink, 'mode' | 'figure'>,
+    private readonly lesson: Lesson,
+    private readonly link: Pick<LessonLink, 'mode' | 'figure'>,
     /** An embed's own form of a link (EmbedApi.link), or none. */
     private readonly embedLink: ((hash: string) => string) | null,
   ) {

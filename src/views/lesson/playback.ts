@@ -39,7 +39,10 @@ export class LessonPlayback {
   private starting = false;
 
   /** `clock`: what playing counts time on (the system's by default; tests pass a fake one). */
-  constructor(private readonly hooks: PlaybackHooks, private readonly clock?: PlayerClock) {}
+  constructor(
+    private readonly hooks: PlaybackHooks,
+    private readonly clock?: PlayerClock,
+  ) {}
 
   /**
    * A new recording (null: the step has none), standing at event `at`; `own` is the
@@ -53,7 +56,10 @@ export class LessonPlayback {
     this.granularity_ = granularity;
     if (!trace || trace.events.length === 0) return;
     const cursor = new PlaybackCursor(stepTimeline(trace, [own, at]), {
-      granularity, speed: this.speed_, rate: prefersReducedMotion() ? REDUCED_RATE : RATE, clock: this.clock,
+      granularity,
+      speed: this.speed_,
+      rate: prefersReducedMotion() ? REDUCED_RATE : RATE,
+      clock: this.clock,
     });
     cursor.seek(at);
     this.off = [
@@ -66,14 +72,26 @@ export class LessonPlayback {
   }
 
   /** The event the cursor stands on (0 without a trace). */
-  get index(): number { return this.cursor?.index ?? 0; }
+  get index(): number {
+    return this.cursor?.index ?? 0;
+  }
   /** Which stop that is, and how many stops there are, at the current granularity. */
-  get stop(): number { return this.cursor?.stop ?? 0; }
-  get stopCount(): number { return this.cursor?.stops.length ?? 1; }
-  get playing(): boolean { return this.cursor?.playing ?? false; }
-  get granularity(): Granularity { return this.granularity_; }
+  get stop(): number {
+    return this.cursor?.stop ?? 0;
+  }
+  get stopCount(): number {
+    return this.cursor?.stops.length ?? 1;
+  }
+  get playing(): boolean {
+    return this.cursor?.playing ?? false;
+  }
+  get granularity(): Granularity {
+    return this.granularity_;
+  }
   /** The stops (event indices) at the current granularity. */
-  get stops(): ArrayLike<number> { return this.cursor?.stops ?? [0]; }
+  get stops(): ArrayLike<number> {
+    return this.cursor?.stops ?? [0];
+  }
 
   /** To stop k of the current granularity (clamped), pausing. */
   seekStop(k: number): void {
@@ -84,14 +102,20 @@ export class LessonPlayback {
   /** One stop forward (+1) or back (−1), pausing. */
   step(d: 1 | -1): void {
     this.pause();
-    if (d > 0) this.cursor?.next(); else this.cursor?.prev();
+    if (d > 0) this.cursor?.next();
+    else this.cursor?.prev();
   }
 
-  first(): void { this.seekStop(0); }
-  last(): void { this.seekStop(this.stopCount - 1); }
+  first(): void {
+    this.seekStop(0);
+  }
+  last(): void {
+    this.seekStop(this.stopCount - 1);
+  }
 
   setPlaying(on: boolean): void {
-    if (on) this.play(); else this.pause();
+    if (on) this.play();
+    else this.pause();
   }
 
   /** Plays from the cursor, or from the start when it is at the end; a trace with one stop does not play. */
@@ -100,10 +124,16 @@ export class LessonPlayback {
     if (!c || c.playing || c.stops.length <= 1) return;
     // At the end, the cursor starts again from the first stop.
     this.starting = true;
-    try { c.play(); } finally { this.starting = false; }
+    try {
+      c.play();
+    } finally {
+      this.starting = false;
+    }
   }
 
-  pause(): void { this.cursor?.pause(); }
+  pause(): void {
+    this.cursor?.pause();
+  }
 
   setSpeed(speed: number): void {
     this.speed_ = speed;
@@ -113,7 +143,10 @@ export class LessonPlayback {
   /** Steps by `g` from now on; the event the cursor is at becomes a stop of `g` if it is not one. */
   setGranularity(g: Granularity): void {
     const c = this.cursor;
-    if (!c || !this.trace) { this.granularity_ = g; return; }
+    if (!c || !this.trace) {
+      this.granularity_ = g;
+      return;
+    }
     const at = c.index;
     if (c.timeline.stops[g].includes(at)) {
       this.granularity_ = g;

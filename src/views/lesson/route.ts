@@ -5,7 +5,9 @@
 import type { RouteDef } from '../view';
 
 export const route: RouteDef = {
-  name: 'lesson', title: 'Lessons · Kinelab', nav: { label: 'Lessons', href: '#/lesson', order: 5 },
+  name: 'lesson',
+  title: 'Lessons · Kinelab',
+  nav: { label: 'Lessons', href: '#/lesson', order: 5 },
   match: (p) => p[0] === 'lesson' || p[0] === 'lessons',
   load: () => import('./view'),
 };

@@ -28,15 +28,24 @@ export interface SceneEvents {
 
 /** A chain moving in the xy plane: hinges about z and bones with z = 0. */
 export function isPlanar(skeleton: Skeleton): boolean {
-  return skeleton.dofs.every((d) => (d.kind === 'rotation' ? Math.abs(d.axis[0]) < 1e-12 && Math.abs(d.axis[1]) < 1e-12 : Math.abs(d.axis[2]) < 1e-12))
-    && skeleton.joints.every((j) => Math.abs(j.offset[2]) < 1e-12);
+  return (
+    skeleton.dofs.every((d) =>
+      d.kind === 'rotation' ? Math.abs(d.axis[0]) < 1e-12 && Math.abs(d.axis[1]) < 1e-12 : Math.abs(d.axis[2]) < 1e-12,
+    ) && skeleton.joints.every((j) => Math.abs(j.offset[2]) < 1e-12)
+  );
 }
 
 /** The empty points and colours of a step without a batch. */
 const NO_POINTS = new Float64Array(0);
 
-interface Label { el: HTMLElement; joint: number; special?: string; hl: boolean; w?: number; h?: number }
-
+interface Label {
+  el: HTMLElement;
+  joint: number;
+  special?: string;
+  hl: boolean;
+  w?: number;
+  h?: number;
+}
 
 export class LessonScene {
   readonly scene: ChainScene;
@@ -62,7 +71,13 @@ export class LessonScene {
   private pointMarker: [number, number, number] | null = null;
   private markerEl = document.createElement('div');
 
-  constructor(host: HTMLElement, readonly key: string, readonly skeleton: Skeleton, run: StepRun, events: SceneEvents) {
+  constructor(
+    host: HTMLElement,
+    readonly key: string,
+    readonly skeleton: Skeleton,
+    run: StepRun,
+    events: SceneEvents,
+  ) {
     this.planar = isPlanar(skeleton);
     this.fk = createFkState(skeleton);
     this.fkGhost = createFkState(skeleton);
@@ -74,11 +89,17 @@ export class LessonScene {
     this.scene = new ChainScene(host, {
       // The floor under the start pose: a character's feet, wherever its root channels put the hips.
       floor: lowestJointY(this.fk, skeleton.jointCount),
-      skeleton, planar: this.planar, effector: this.effector,
+      skeleton,
+      planar: this.planar,
+      effector: this.effector,
       base: [this.fk.p[3 * base], this.fk.p[3 * base + 1], this.fk.p[3 * base + 2]],
-      rMin: reach.rMin, rMax: Math.max(reach.rMax, 1e-3), target: [0, 0, 0],
+      rMin: reach.rMin,
+      rMax: Math.max(reach.rMax, 1e-3),
+      target: [0, 0, 0],
       handle: {
-        onDragStart: () => { this.dragging = true; },
+        onDragStart: () => {
+          this.dragging = true;
+        },
         onMove: (x, y, z) => events.onTarget(x, y, z, false),
         onDragEnd: () => {
           this.dragging = false;
@@ -92,11 +113,18 @@ export class LessonScene {
     this.layer.setAttribute('aria-hidden', 'true');
     this.markerEl.className = 'lv-point';
     host.appendChild(this.layer);
-    this.unsubscribe = this.scene.onFrame(() => { this.placeIfMoved(); return false; });
+    this.unsubscribe = this.scene.onFrame(() => {
+      this.placeIfMoved();
+      return false;
+    });
   }
 
-  get canvas(): HTMLCanvasElement { return this.scene.viewport.canvas; }
-  get isDragging(): boolean { return this.dragging; }
+  get canvas(): HTMLCanvasElement {
+    return this.scene.viewport.canvas;
+  }
+  get isDragging(): boolean {
+    return this.dragging;
+  }
 
   /** Draws the event at `cursor` of the step's trace, with the step's overlays and highlights. */
   show(state: StepState, run: StepRun, cursor: number, highlights: readonly string[], targetEditable: boolean): void {
@@ -106,7 +134,12 @@ export class LessonScene {
     const ov = new Set(state.view.overlays);
     const s = this.scene;
     // A step about the Jacobian shows the pose J was taken at: the start of the iteration.
-    const atJ = state.view.formula === 'jacobian' && trace.kind === 'solve' && cursor > 0 && solved !== undefined && 'J' in solved;
+    const atJ =
+      state.view.formula === 'jacobian' &&
+      trace.kind === 'solve' &&
+      cursor > 0 &&
+      solved !== undefined &&
+      'J' in solved;
     const shown = atJ ? trace.solve?.events[cursor - 1] : solved;
     const theta = shown?.theta ?? (isNums(e?.theta) ? e.theta : Array.from(run.theta0));
     forwardKinematics(this.skeleton, theta, this.fk);
@@ -121,7 +154,8 @@ export class LessonScene {
     // A batch's event is one of its targets: the handle shows that one.
     const batchTarget = trace.kind === 'batch' && e && isNums(e.target) ? e.target : null;
     if (batchTarget) this.target = [batchTarget[0], batchTarget[1], batchTarget[2]];
-    s.handle.object.visible = this.target !== null && (ov.has('target') || trace.kind === 'solve' || batchTarget !== null);
+    s.handle.object.visible =
+      this.target !== null && (ov.has('target') || trace.kind === 'solve' || batchTarget !== null);
     if (this.target && !this.dragging) s.setTarget(...this.target);
     s.handle.enabled = this.target !== null && targetEditable;
 
@@ -132,12 +166,16 @@ export class LessonScene {
     const poses = trace.kind === 'race' && e ? this.racePoses(trace, trace.events[cursor]) : null;
     s.setContestants(poses);
     const k = this.effector;
-    this.racePosesShown = (poses ?? []).map(({ fk, colour }) => ({ colour, effector: [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]] }));
+    this.racePosesShown = (poses ?? []).map(({ fk, colour }) => ({
+      colour,
+      effector: [fk.p[3 * k], fk.p[3 * k + 1], fk.p[3 * k + 2]],
+    }));
     if (solved && run.problem && trace.kind === 'solve') {
-      const prev = cursor > 0 ? trace.solve?.events[cursor - 1] ?? null : null;
+      const prev = cursor > 0 ? (trace.solve?.events[cursor - 1] ?? null) : null;
       const d = eventOverlay(solved, prev, run.problem, this.fk, run.problem.effectors[0].target);
       if (ov.has('residual')) o.setResidual(shown?.effectors[0] ?? d.effector, run.problem.effectors[0].target);
-      if (ov.has('jacobian') && d.columns) o.setColumns(d.columns.origin, d.columns.cols, d.columns.n, d.columns.highlight);
+      if (ov.has('jacobian') && d.columns)
+        o.setColumns(d.columns.origin, d.columns.cols, d.columns.n, d.columns.highlight);
       if (ov.has('ccd-vectors') && d.ccd) o.setCcd(d.ccd.pivot, d.ccd.effector, d.ccd.target, d.ccd.axis);
       if ((ov.has('ghost') || ov.has('step')) && d.ghostTheta && !atJ) {
         this.ghostTheta.set(d.ghostTheta);
@@ -181,7 +219,11 @@ export class LessonScene {
   private showBatchTargets(trace: LessonTrace, cursor: number): void {
     const e = trace.kind === 'batch' ? trace.events[cursor] : undefined;
     // No dots: the cloud returns at once when it shows none already (every non-batch step).
-    if (trace.kind !== 'batch' || !e) { this.scene.setPoints(NO_POINTS, NO_POINTS, 0); this.batchTargetsShown = 0; return; }
+    if (trace.kind !== 'batch' || !e) {
+      this.scene.setPoints(NO_POINTS, NO_POINTS, 0);
+      this.batchTargetsShown = 0;
+      return;
+    }
     const batch = trace.batch;
     const dots = batchDots(batch);
     const index = e.type === 'batch-target' ? e.index : 0;
@@ -200,8 +242,12 @@ export class LessonScene {
     const hl = new Set(highlights);
     // In FK the joints after the cursor's are not computed yet; leaf to root, the point is now in the parent's frame.
     const fkJoint = trace.kind === 'fk' && e && typeof e.joint === 'number' && e.type !== 'start' ? e.joint : Infinity;
-    const frameJoint = trace.kind === 'fk-leaf-to-root' && e && typeof e.joint === 'number'
-      ? (e.type === 'start' ? e.joint : this.skeleton.parents[e.joint]) : -2;
+    const frameJoint =
+      trace.kind === 'fk-leaf-to-root' && e && typeof e.joint === 'number'
+        ? e.type === 'start'
+          ? e.joint
+          : this.skeleton.parents[e.joint]
+        : -2;
     // In a race the figure is four arms: names on one of them would mislead.
     const wantNames = ov.has('labels') || ov.has('positions');
     const showNames = wantNames && trace.kind !== 'race';
@@ -235,7 +281,12 @@ export class LessonScene {
     // not on every camera move; the DOM order, and so what is drawn on top, is unchanged.
     this.labels.sort((a, b) => Number(b.hl) - Number(a.hl));
     for (const name of highlights) {
-      const joint = name === 'effector' ? this.effector : name === 'base' || name === 'origin' ? 0 : this.skeleton.joints.findIndex((j) => j.name === name);
+      const joint =
+        name === 'effector'
+          ? this.effector
+          : name === 'base' || name === 'origin'
+            ? 0
+            : this.skeleton.joints.findIndex((j) => j.name === name);
       if (joint < 0 && name !== 'target') continue;
       if (name === 'target' && !this.target) continue;
       const ring = document.createElement('div');
@@ -264,13 +315,20 @@ export class LessonScene {
   private place(): void {
     // this.labels is in layout order already: highlighted first (buildLabels).
     const order = this.labels;
-    const spots = layoutLabels(order.map((l) => {
-      // A label's size is read once (its text is fixed until the next buildLabels), even when it is 0.
-      if (l.w === undefined || l.h === undefined) { l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
-      const s = this.screenOf(l.special === 'target' ? -1 : l.joint);
-      return { x: s.x, y: s.y, w: l.w, h: l.h };
-    }));
-    order.forEach((l, i) => { l.el.style.transform = `translate(${Math.round(spots[i].x)}px, ${Math.round(spots[i].y)}px)`; });
+    const spots = layoutLabels(
+      order.map((l) => {
+        // A label's size is read once (its text is fixed until the next buildLabels), even when it is 0.
+        if (l.w === undefined || l.h === undefined) {
+          l.w = l.el.offsetWidth;
+          l.h = l.el.offsetHeight;
+        }
+        const s = this.screenOf(l.special === 'target' ? -1 : l.joint);
+        return { x: s.x, y: s.y, w: l.w, h: l.h };
+      }),
+    );
+    order.forEach((l, i) => {
+      l.el.style.transform = `translate(${Math.round(spots[i].x)}px, ${Math.round(spots[i].y)}px)`;
+    });
     for (const r of this.rings) {
       const s = this.screenOf(Number(r.dataset.joint));
       r.style.transform = `translate(${Math.round(s.x)}px, ${Math.round(s.y)}px)`;
@@ -284,14 +342,17 @@ export class LessonScene {
   /** Re-places the labels when the camera or the canvas size changed (checked once per frame). */
   private placeIfMoved(): void {
     const c = this.canvas;
-    const w = c.clientWidth, h = c.clientHeight;
+    const w = c.clientWidth,
+      h = c.clientHeight;
     // A new size (the θ-space panel opened, the window changed): frame the same content again.
     if (this.view.resized(w, h)) this.framing.refit();
     // The view matrix, the canvas size and the projection's scale (the aspect changes after a resize).
     if (this.view.changed(this.scene.viewport.camera, w, h)) this.place();
   }
 
-  requestRender(): void { this.scene.requestRender(); }
+  requestRender(): void {
+    this.scene.requestRender();
+  }
 
   dispose(): void {
     this.unsubscribe();

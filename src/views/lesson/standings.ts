@@ -12,8 +12,13 @@ function isRaceStanding(v: unknown): v is RaceStanding {
 }
 
 function isBatchStanding(v: unknown): v is BatchStanding {
-  return isObject(v) && 'successRate' in v && typeof v.successRate === 'number'
-    && 'meanIterations' in v && typeof v.meanIterations === 'number';
+  return (
+    isObject(v) &&
+    'successRate' in v &&
+    typeof v.successRate === 'number' &&
+    'meanIterations' in v &&
+    typeof v.meanIterations === 'number'
+  );
 }
 
 /** Contestant `name`'s standing at a race position, if the record has one. */

@@ -24,8 +24,10 @@ export function statusHtml(run: StepRun, cursor: number, jacobianStep = false): 
     const { status, solver, iterations } = trace.summary;
     const cls = status === 'converged' ? 'converged' : 'failed';
     const error = textNumber(typeof e.error === 'number' ? e.error : NaN, 3);
-    return `${methodLabels[solver] ?? solver} · <span class="err">error ${error}</span> · `
-      + (last ? `<span class="st ${cls}">${status}</span>` : `iteration ${String(e.iteration)} of ${iterations}`);
+    return (
+      `${methodLabels[solver] ?? solver} · <span class="err">error ${error}</span> · ` +
+      (last ? `<span class="st ${cls}">${status}</span>` : `iteration ${String(e.iteration)} of ${iterations}`)
+    );
   }
   if (trace.kind === 'clip') return `BVH clip · ${describeStop(trace, cursor)}`;
   if (trace.kind === 'race') return `race of ${trace.summary.contestants.join(', ')} · ${describeStop(trace, cursor)}`;

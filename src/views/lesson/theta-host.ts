@@ -12,11 +12,15 @@ export class LessonThetaHost {
   private key = '';
 
   constructor(
-    private readonly host: HTMLElement, private readonly figures: HTMLElement,
-    private readonly link: Pick<LessonLink, 'mode' | 'figure'>, private readonly toast: (message: string) => void,
+    private readonly host: HTMLElement,
+    private readonly figures: HTMLElement,
+    private readonly link: Pick<LessonLink, 'mode' | 'figure'>,
+    private readonly toast: (message: string) => void,
   ) {}
 
-  get shown(): boolean { return this.theta !== null; }
+  get shown(): boolean {
+    return this.theta !== null;
+  }
 
   /** Shows (or closes) the panel for a step's `thetaSpace` view with its run, at event `cursor`. */
   update(spec: boolean | { dofs: [string, string] }, step: LessonStep, run: StepRun, cursor: number): void {
@@ -26,7 +30,10 @@ export class LessonThetaHost {
     // An embed of the θ-space shows it for any solve with two or more moving DOFs.
     const asked = spec !== false || (embed && this.link.figure === 'theta-space');
     const wanted = asked && !!problem && !!trace && problem.n >= 2 && (!embed || this.link.figure === 'theta-space');
-    if (!wanted || !problem || !trace) { this.close(); return; }
+    if (!wanted || !problem || !trace) {
+      this.close();
+      return;
+    }
     let dofs: [number, number] = [problem.dofs[0], problem.dofs[1]];
     if (typeof spec === 'object') {
       const a = run.skeleton.dofs.findIndex((d) => d.name === spec.dofs[0]);
@@ -43,13 +50,23 @@ export class LessonThetaHost {
     this.open();
     this.key = key;
     this.theta = mountThetaSpacePanel(this.host, {
-      problem, trace, cursor, dofs, theta: run.theta0, resolution: 160,
-      onStartPose: () => this.toast('In a lesson the start pose is the step\'s own:'
-        + ' open the θ-space view (#/theta-space) to start from anywhere.'),
+      problem,
+      trace,
+      cursor,
+      dofs,
+      theta: run.theta0,
+      resolution: 160,
+      onStartPose: () =>
+        this.toast(
+          "In a lesson the start pose is the step's own:" +
+            ' open the θ-space view (#/theta-space) to start from anywhere.',
+        ),
     });
   }
 
-  setCursor(cursor: number): void { this.theta?.setCursor(cursor); }
+  setCursor(cursor: number): void {
+    this.theta?.setCursor(cursor);
+  }
 
   private open(): void {
     this.host.hidden = false;

@@ -26,7 +26,10 @@ export function mount(ctx: ViewContext): View {
   window.addEventListener(LESSONS_UPDATED, onUpdate);
   return {
     update: (route) => page.open(route),
-    unmount() { window.removeEventListener(LESSONS_UPDATED, onUpdate); page.dispose(); },
+    unmount() {
+      window.removeEventListener(LESSONS_UPDATED, onUpdate);
+      page.dispose();
+    },
   };
 }
 
@@ -53,12 +56,18 @@ class LessonPage {
       if (link.lesson === undefined) {
         document.title = 'Lessons · Kinelab';
         this.other.append(el('h1', undefined, 'Lessons'));
-        const lead = el('p', 'lead', 'The lecture as walkthroughs: each lesson steps through one topic with the formulas and their numbers. → moves to the next step; P in a lesson opens the presenter window.');
+        const lead = el(
+          'p',
+          'lead',
+          'The lecture as walkthroughs: each lesson steps through one topic with the formulas and their numbers. → moves to the next step; P in a lesson opens the presenter window.',
+        );
         this.other.append(lead);
         renderLessonCatalog(this.other);
       } else if (!entry) {
         document.title = 'No such lesson · Kinelab';
-        renderFault(this.other, `No lesson "${link.lesson}"`, [`The lessons are: ${lib.entries.map((e) => e.id).join(', ')}.`]);
+        renderFault(this.other, `No lesson "${link.lesson}"`, [
+          `The lessons are: ${lib.entries.map((e) => e.id).join(', ')}.`,
+        ]);
       } else {
         document.title = `${entry.file} · Kinelab`;
         renderFault(this.other, `The lesson ${entry.file} cannot be read`, issueLines(entry));
@@ -75,7 +84,12 @@ class LessonPage {
       if (this.notes) this.notes.setStep(lesson, step);
       else {
         this.notes = new NotesView(this.ctx.root, lesson, step, {
-          show: (s) => history.replaceState(history.state, '', `${location.pathname}${location.search}${lessonHash(lesson.meta.id, s, 'notes')}`),
+          show: (s) =>
+            history.replaceState(
+              history.state,
+              '',
+              `${location.pathname}${location.search}${lessonHash(lesson.meta.id, s, 'notes')}`,
+            ),
           valuesAt: (s) => {
             const out = runLessonStep(entry.file, lesson.steps[s - 1], {}, this.notesCache);
             return out.ok ? liveValuesAt(out.run.trace, out.run.cursor) : undefined;
@@ -116,7 +130,9 @@ class LessonPage {
     this.removeOther();
   }
 
-  dispose(): void { this.clear(); }
+  dispose(): void {
+    this.clear();
+  }
 }
 
 function renderFault(host: HTMLElement, title: string, lines: readonly string[]): void {

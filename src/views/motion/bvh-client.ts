@@ -12,7 +12,8 @@ import { clipSpecs, type BvhClip } from '../../bvh/clip';
 import { writeBvh } from '../../bvh/write';
 import { fetchBvh } from './bvh-url';
 
-export type LoadResult = { readonly ok: true; readonly motion: Motion } | { readonly ok: false; readonly failure: LoadFailure };
+export type LoadResult =
+  { readonly ok: true; readonly motion: Motion } | { readonly ok: false; readonly failure: LoadFailure };
 
 export interface LoadOptions {
   /** Called with the phase and bytes (reading) or characters (parsing) done so far. */
@@ -51,18 +52,25 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
 
   function ensureWorker(): Worker {
     if (worker) return worker;
-    worker = new Worker(new URL('../../workers/bvh.worker.ts', import.meta.url), { type: 'module', name: 'kinelab-bvh' });
+    worker = new Worker(new URL('../../workers/bvh.worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'kinelab-bvh',
+    });
     worker.addEventListener('message', (e: MessageEvent<BvhWorkerResponse>) => {
       const m = e.data;
       if (m.type === 'written' || m.type === 'write-error') {
         const w = writes.get(m.id);
         writes.delete(m.id);
-        if (m.type === 'written') w?.resolve(m.blob); else w?.reject(new Error(m.message));
+        if (m.type === 'written') w?.resolve(m.blob);
+        else w?.reject(new Error(m.message));
         return;
       }
       const job = pending.get(m.id);
       if (!job) return;
-      if (m.type === 'progress') { job.options?.onProgress?.(m.phase, m.loaded, m.total); return; }
+      if (m.type === 'progress') {
+        job.options?.onProgress?.(m.phase, m.loaded, m.total);
+        return;
+      }
       pending.delete(m.id);
       if (m.type === 'done') {
         try {
@@ -70,17 +78,29 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
           const motion = motionFromPayload(m.payload);
           performance.measure('kinelab:motion-payload', { start: t0, end: performance.now() });
           job.resolve({ ok: true, motion });
-        } catch (err) { job.resolve({ ok: false, failure: failureOf(m.payload.name, err) }); }
+        } catch (err) {
+          job.resolve({ ok: false, failure: failureOf(m.payload.name, err) });
+        }
       } else job.resolve({ ok: false, failure: m.failure });
     });
     worker.addEventListener('error', (e) => {
-      for (const [id, job] of pending) { pending.delete(id); job.resolve({ ok: false, failure: { name: 'BVH worker', message: e.message || 'the worker failed' } }); }
-      for (const [id, w] of writes) { writes.delete(id); w.reject(new Error(`the BVH worker failed: ${e.message || 'no message'}`)); }
+      for (const [id, job] of pending) {
+        pending.delete(id);
+        job.resolve({ ok: false, failure: { name: 'BVH worker', message: e.message || 'the worker failed' } });
+      }
+      for (const [id, w] of writes) {
+        writes.delete(id);
+        w.reject(new Error(`the BVH worker failed: ${e.message || 'no message'}`));
+      }
     });
     return worker;
   }
 
-  function viaWorker(req: Omit<Extract<BvhWorkerRequest, { type: 'parse' }>, 'id'>, options?: LoadOptions, transfer: Transferable[] = []): Promise<LoadResult> {
+  function viaWorker(
+    req: Omit<Extract<BvhWorkerRequest, { type: 'parse' }>, 'id'>,
+    options?: LoadOptions,
+    transfer: Transferable[] = [],
+  ): Promise<LoadResult> {
     const id = nextId++;
     return new Promise((resolve) => {
       pending.set(id, { resolve, options });
@@ -100,7 +120,11 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
     writeFile(clip) {
       // About 10 characters per value ("-123.4567 "): the worker takes what would be a big file.
       if (clip.motion.length * 10 <= workerThreshold || typeof Worker === 'undefined') {
-        try { return Promise.resolve(new Blob([writeBvh(clip)], { type: 'text/plain' })); } catch (err) { return Promise.reject(err as Error); }
+        try {
+          return Promise.resolve(new Blob([writeBvh(clip)], { type: 'text/plain' }));
+        } catch (err) {
+          return Promise.reject(err as Error);
+        }
       }
       const id = nextId++;
       // writeFile owns clip.motion (see BvhClient): its buffer goes to the worker as it is,
@@ -108,12 +132,20 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
       const { motion } = clip;
       return new Promise<Blob>((resolve, reject) => {
         writes.set(id, { resolve, reject });
-        const req: BvhWorkerRequest = { type: 'write', id, specs: clipSpecs(clip), motion, frameCount: clip.frameCount, frameTime: clip.frameTime };
+        const req: BvhWorkerRequest = {
+          type: 'write',
+          id,
+          specs: clipSpecs(clip),
+          motion,
+          frameCount: clip.frameCount,
+          frameTime: clip.frameTime,
+        };
         ensureWorker().postMessage(req, [motion.buffer]);
       });
     },
     async openFile(file, options) {
-      if (file.size > workerThreshold && typeof Worker !== 'undefined') return viaWorker({ type: 'parse', name: file.name, file }, options);
+      if (file.size > workerThreshold && typeof Worker !== 'undefined')
+        return viaWorker({ type: 'parse', name: file.name, file }, options);
       try {
         return parseHere(await file.text(), file.name);
       } catch (err) {
@@ -138,15 +170,21 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
             const { done, value } = await reader.read();
             if (done) break;
             loaded += value.byteLength;
-            chunks.push(value.buffer.byteLength === value.byteLength ? value.buffer as ArrayBuffer : value.slice().buffer);
+            chunks.push(
+              value.buffer.byteLength === value.byteLength ? (value.buffer as ArrayBuffer) : value.slice().buffer,
+            );
             options?.onProgress?.('reading', loaded, Math.max(total, loaded));
           }
         }
       } catch (err) {
-        return { ok: false, failure: { name, message: `the download stopped: ${err instanceof Error ? err.message : String(err)}` } };
+        return {
+          ok: false,
+          failure: { name, message: `the download stopped: ${err instanceof Error ? err.message : String(err)}` },
+        };
       }
       const bytes = chunks.reduce((a, c) => a + c.byteLength, 0);
-      if (bytes > workerThreshold && typeof Worker !== 'undefined') return viaWorker({ type: 'parse', name, chunks }, options, chunks);
+      if (bytes > workerThreshold && typeof Worker !== 'undefined')
+        return viaWorker({ type: 'parse', name, chunks }, options, chunks);
       const decoder = new TextDecoder('utf-8');
       const text = chunks.map((c, i) => decoder.decode(c, { stream: i < chunks.length - 1 })).join('');
       return parseHere(text, name);
@@ -154,7 +192,10 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
     dispose() {
       worker?.terminate();
       worker = null;
-      for (const [id, job] of pending) { pending.delete(id); job.resolve({ ok: false, failure: { name: 'BVH worker', message: 'cancelled' } }); }
+      for (const [id, job] of pending) {
+        pending.delete(id);
+        job.resolve({ ok: false, failure: { name: 'BVH worker', message: 'cancelled' } });
+      }
     },
   };
 }

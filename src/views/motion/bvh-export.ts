@@ -15,9 +15,12 @@ export class BvhExport {
   /** Downloads started (for tests). */
   exported = 0;
 
-  constructor(private readonly doc: ClipDocument, private readonly client: BvhClient,
+  constructor(
+    private readonly doc: ClipDocument,
+    private readonly client: BvhClient,
     private readonly button: HTMLButtonElement,
-    private readonly onError?: (message: string, failure: LoadFailure) => void) {}
+    private readonly onError?: (message: string, failure: LoadFailure) => void,
+  ) {}
 
   text(): string {
     return writeBvh(clipFromMotion(this.doc.motion));
@@ -25,8 +28,12 @@ export class BvhExport {
 
   /** The download's name: the motion's, in file-name characters, "-edited" once edited. */
   fileName(): string {
-    const base = this.doc.motion.name.replace(/\.bvh$/i, '').replace(/\s*\(built in\)$/i, '')
-      .replace(/[^\w.-]+/g, '-').toLowerCase() || 'motion';
+    const base =
+      this.doc.motion.name
+        .replace(/\.bvh$/i, '')
+        .replace(/\s*\(built in\)$/i, '')
+        .replace(/[^\w.-]+/g, '-')
+        .toLowerCase() || 'motion';
     return `${base}${this.doc.canUndo ? '-edited' : ''}.bvh`;
   }
 

@@ -14,10 +14,10 @@
  * refusal gives, so the page must recognise the port before it asks.
  */
 export const BAD_PORTS: ReadonlySet<number> = new Set([
-  0, 1, 7, 9, 11, 13, 15, 17, 19, 20, 21, 22, 23, 25, 37, 42, 43, 53, 69, 77, 79, 87, 95, 101, 102, 103, 104,
-  109, 110, 111, 113, 115, 117, 119, 123, 135, 137, 139, 143, 161, 179, 389, 427, 465, 512, 513, 514, 515, 526,
-  530, 531, 532, 540, 548, 554, 556, 563, 587, 601, 636, 989, 990, 993, 995, 1719, 1720, 1723, 2049, 3659, 4045,
-  4190, 5060, 5061, 6000, 6566, 6665, 6666, 6667, 6668, 6669, 6679, 6697, 10080,
+  0, 1, 7, 9, 11, 13, 15, 17, 19, 20, 21, 22, 23, 25, 37, 42, 43, 53, 69, 77, 79, 87, 95, 101, 102, 103, 104, 109, 110,
+  111, 113, 115, 117, 119, 123, 135, 137, 139, 143, 161, 179, 389, 427, 465, 512, 513, 514, 515, 526, 530, 531, 532,
+  540, 548, 554, 556, 563, 587, 601, 636, 989, 990, 993, 995, 1719, 1720, 1723, 2049, 3659, 4045, 4190, 5060, 5061,
+  6000, 6566, 6665, 6666, 6667, 6668, 6669, 6679, 6697, 10080,
 ]);
 
 const TAKES = '?bvh= takes an http(s) URL or a path relative to this page';
@@ -40,8 +40,10 @@ export function refuseBvhUrl(raw: string, page: string): string | null {
     return 'a web page may not read file: URLs; open the file with "Open BVH file…" or drop it on the view';
   }
   if (scheme === 'blob:') {
-    return 'a blob: URL belongs to the page that made it and cannot be shared in a link; '
-      + 'open the file with "Open BVH file…" or drop it on the view';
+    return (
+      'a blob: URL belongs to the page that made it and cannot be shared in a link; ' +
+      'open the file with "Open BVH file…" or drop it on the view'
+    );
   }
   if (scheme === 'javascript:') return `a javascript: URL is not a file: ${TAKES}`;
   if (scheme === 'data:') return `a data: URL is not accepted: ${TAKES}`;
@@ -49,8 +51,10 @@ export function refuseBvhUrl(raw: string, page: string): string | null {
   if (url.username || url.password) return 'the URL holds a user name or password, which fetch refuses; remove them';
   // URL leaves the port empty when it is the scheme's default (80, 443), which is never a bad port.
   if (url.port !== '' && BAD_PORTS.has(Number(url.port))) {
-    return `browsers refuse to fetch from port ${url.port} (a port of mail, ssh or similar services); `
-      + 'serve the file on another port, such as 8000 or 8080';
+    return (
+      `browsers refuse to fetch from port ${url.port} (a port of mail, ssh or similar services); ` +
+      'serve the file on another port, such as 8000 or 8080'
+    );
   }
   if (url.protocol === 'http:' && new URL(page).protocol === 'https:' && !isLoopback(url.hostname)) {
     return 'an https page may not fetch an http: URL (mixed content); use the https address of the file';
@@ -64,23 +68,28 @@ function isLoopback(host: string): boolean {
 }
 
 const REASONS: Readonly<Record<number, string>> = {
-  400: 'bad request', 401: 'the server asks for a login', 403: 'the server refuses access',
+  400: 'bad request',
+  401: 'the server asks for a login',
+  403: 'the server refuses access',
   404: 'no file at this address',
-  410: 'the file was removed', 429: 'too many requests; try again later', 500: 'the server failed',
-  502: 'the server failed (bad gateway)', 503: 'the server is unavailable', 504: 'the server timed out',
+  410: 'the file was removed',
+  429: 'too many requests; try again later',
+  500: 'the server failed',
+  502: 'the server failed (bad gateway)',
+  503: 'the server is unavailable',
+  504: 'the server timed out',
 };
 
 /** "HTTP 404 Not Found: no file at this address" (HTTP/2 has no status text: the reason stands alone). */
 export function describeHttpStatus(status: number, statusText: string): string {
   const head = `HTTP ${status}${statusText ? ` ${statusText}` : ''}`;
-  const reason = REASONS[status]
-    ?? (status >= 500 ? 'the server failed' : status >= 400 ? 'the server refused the request' : '');
+  const reason =
+    REASONS[status] ?? (status >= 500 ? 'the server failed' : status >= 400 ? 'the server refused the request' : '');
   return reason ? `the server answered ${head}: ${reason}` : `the server answered ${head}`;
 }
 
 export type FetchBvhResult =
-  | { readonly ok: true; readonly response: Response }
-  | { readonly ok: false; readonly message: string };
+  { readonly ok: true; readonly response: Response } | { readonly ok: false; readonly message: string };
 
 /**
  * Fetches `raw` for reading, or says why it cannot. A cross-origin fetch that the host
@@ -107,13 +116,15 @@ export async function fetchBvh(raw: string, page: string, fetcher: typeof fetch 
     const host = url.host;
     const unreachable = `no server answered at ${host}${detail}: check the address, and that the host is up`;
     if (url.origin === new URL(page).origin) return { ok: false, message: unreachable };
-    const answered = await fetcher(url.href, { mode: 'no-cors', cache: 'no-store' })
-      .then((r) => r.type === 'opaque', () => false);
+    const answered = await fetcher(url.href, { mode: 'no-cors', cache: 'no-store' }).then(
+      (r) => r.type === 'opaque',
+      () => false,
+    );
     return {
       ok: false,
       message: answered
-        ? `${host} answered but does not let other sites read the file: the host must allow `
-          + 'cross-origin requests (CORS: Access-Control-Allow-Origin), or the file must sit beside this page'
+        ? `${host} answered but does not let other sites read the file: the host must allow ` +
+          'cross-origin requests (CORS: Access-Control-Allow-Origin), or the file must sit beside this page'
         : unreachable,
     };
   }

@@ -34,21 +34,39 @@ export class ClipDocument {
     this.lastFrameEdit = null;
   }
 
-  get loaded(): boolean { return this.motion !== undefined; }
-  get canUndo(): boolean { return canUndo(this.history); }
-  get canRedo(): boolean { return canRedo(this.history); }
+  get loaded(): boolean {
+    return this.motion !== undefined;
+  }
+  get canUndo(): boolean {
+    return canUndo(this.history);
+  }
+  get canRedo(): boolean {
+    return canRedo(this.history);
+  }
   /** The labels of the edits in force, oldest first. */
-  get applied(): string[] { return this.history.edits.slice(0, this.history.cursor).map((e) => e.label); }
+  get applied(): string[] {
+    return this.history.edits.slice(0, this.history.cursor).map((e) => e.label);
+  }
   /** The newest edit in force (what Undo takes back). */
-  get lastEdit(): string | null { return this.history.edits[this.history.cursor - 1]?.label ?? null; }
+  get lastEdit(): string | null {
+    return this.history.edits[this.history.cursor - 1]?.label ?? null;
+  }
   /** The edit Redo puts back. */
-  get nextEdit(): string | null { return this.history.edits[this.history.cursor]?.label ?? null; }
+  get nextEdit(): string | null {
+    return this.history.edits[this.history.cursor]?.label ?? null;
+  }
 
   /** Writes `rows` (whole frames of θ from frame `first`) into the motion as one undoable edit. */
   edit(label: string, first: number, rows: Float64Array): void {
     this.history = commit(this.history, this.motion, makeEdit(this.motion, label, first, rows));
   }
 
-  undo(): void { this.history = undo(this.history, this.motion); this.lastFrameEdit = null; }
-  redo(): void { this.history = redo(this.history, this.motion); this.lastFrameEdit = null; }
+  undo(): void {
+    this.history = undo(this.history, this.motion);
+    this.lastFrameEdit = null;
+  }
+  redo(): void {
+    this.history = redo(this.history, this.motion);
+    this.lastFrameEdit = null;
+  }
 }

@@ -15,7 +15,9 @@ import { labelled, messageOf, numberInput } from './fields';
 import type { IkPanel } from './ik-panel';
 
 const AXIS_MODES: readonly (readonly [AxisMode, string])[] = [
-  ['world', 'world'], ['root', 'root +'], ['clip', 'clip +'],
+  ['world', 'world'],
+  ['root', 'root +'],
+  ['clip', 'clip +'],
 ];
 const CUSTOM = 'Each axis: fixed in the world, relative to the root, or where the clip has it, plus the value.';
 /** How often (ms) the live status line changes while playing: it is for reading. */
@@ -39,8 +41,11 @@ export class ClipTargetsPanel {
   private lastStatus = -Infinity;
   private readonly targetPoints: (readonly number[])[] = [];
 
-  constructor(private readonly doc: ClipDocument, private readonly ik: IkPanel,
-    private readonly host: ClipTargetsHost) {
+  constructor(
+    private readonly doc: ClipDocument,
+    private readonly ik: IkPanel,
+    private readonly host: ClipTargetsHost,
+  ) {
     const sec = this.element;
     sec.append(el('h3', '', 'Targets over the whole clip'));
     this.presetSel.add(new Option('Custom: the effector above', ''));
@@ -78,7 +83,9 @@ export class ClipTargetsPanel {
   }
 
   /** Whether the frame shown is solved live (its pose is the solver's, not the clip's). */
-  get live(): boolean { return this.solver !== null; }
+  get live(): boolean {
+    return this.solver !== null;
+  }
   /** The live targets, to draw (one reused array: read every frame while playing). */
   get targets(): readonly (readonly number[])[] {
     const out = this.targetPoints;
@@ -94,7 +101,9 @@ export class ClipTargetsPanel {
   }
 
   /** The clip changed under the live solver (undo, redo): it starts again from the frame shown. */
-  clipChanged(): void { this.solver?.reset(); }
+  clipChanged(): void {
+    this.solver?.reset();
+  }
 
   /**
    * Solves frame k into θ and its FK, warm-started from the previous frame while
@@ -137,16 +146,24 @@ export class ClipTargetsPanel {
     const value = (i: number) => Number(this.axisValues[i].value) || 0;
     return {
       base: this.ik.resolvedBase(),
-      targets: [{
-        joint: this.ik.effector, modes: [mode(0), mode(1), mode(2)], values: [value(0), value(1), value(2)],
-      }],
+      targets: [
+        {
+          joint: this.ik.effector,
+          modes: [mode(0), mode(1), mode(2)],
+          values: [value(0), value(1), value(2)],
+        },
+      ],
     };
   }
 
   private restart(): void {
     this.solver = null;
     this.liveFrame = -2;
-    if (!this.liveBox.checked) { this.status.textContent = ''; this.host.requestRender(); return; }
+    if (!this.liveBox.checked) {
+      this.status.textContent = '';
+      this.host.requestRender();
+      return;
+    }
     try {
       this.solver = new ClipTargetSolver(this.doc.motion.skeleton, this.setup(), this.ik.choice());
       this.status.textContent = 'Solving each frame as it plays (not saved: “Solve whole clip” makes it an edit).';
@@ -167,8 +184,9 @@ export class ClipTargetsPanel {
       this.restart();
       const its = r.iterations.reduce((a, b) => a + b, 0);
       const ms = (performance.now() - t0).toFixed(0);
-      this.status.textContent = `Solved ${doc.motion.frameCount} frames in ${ms} ms (${its} iterations), `
-        + `worst error ${r.worstError.toExponential(2)}.`;
+      this.status.textContent =
+        `Solved ${doc.motion.frameCount} frames in ${ms} ms (${its} iterations), ` +
+        `worst error ${r.worstError.toExponential(2)}.`;
       this.host.edited();
     } catch (err) {
       this.status.textContent = messageOf(err);

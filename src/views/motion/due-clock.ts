@@ -17,14 +17,18 @@ export class DueClock implements PlayerClock {
 
   constructor(private readonly base: PlayerClock = systemClock) {}
 
-  now(): number { return this.base.now(); }
+  now(): number {
+    return this.base.now();
+  }
 
   setTimeout(callback: () => void, ms: number): unknown {
     this.due = this.base.now() + ms;
     return this.base.setTimeout(callback, ms);
   }
 
-  clearTimeout(handle: unknown): void { this.base.clearTimeout(handle); }
+  clearTimeout(handle: unknown): void {
+    this.base.clearTimeout(handle);
+  }
 
   /** φ for stops `intervalMs` apart, at least 0 (a timer set further off than one interval holds it at 0). */
   phase(intervalMs: number): number {

@@ -21,8 +21,11 @@ export interface LoadTarget {
 export class FileLoading {
   private token = 0;
 
-  constructor(private readonly client: BvhClient, private readonly status: LoadStatus,
-    private readonly target: LoadTarget) {}
+  constructor(
+    private readonly client: BvhClient,
+    private readonly status: LoadStatus,
+    private readonly target: LoadTarget,
+  ) {}
 
   openBuiltIn(id: BuiltInId): void {
     this.token++;
@@ -41,7 +44,9 @@ export class FileLoading {
   }
 
   /** Makes any load still running stale (the view is going away). */
-  cancel(): void { this.token++; }
+  cancel(): void {
+    this.token++;
+  }
 
   /** Opens a .bvh file dropped anywhere on `area`. */
   acceptDrops(area: HTMLElement): void {

@@ -28,7 +28,10 @@ export class HierarchyPanel {
   private readonly visible = new Set<number>();
   private readonly observer: IntersectionObserver;
 
-  constructor(private readonly skeleton: Skeleton, private readonly onSelect: (joint: number) => void) {
+  constructor(
+    private readonly skeleton: Skeleton,
+    private readonly onSelect: (joint: number) => void,
+  ) {
     const el = this.element;
     el.className = 'motion-hierarchy';
     const h = document.createElement('h3');
@@ -50,12 +53,16 @@ export class HierarchyPanel {
       name.textContent = j.name;
       const ch = document.createElement('span');
       ch.className = 'joint-channels';
-      ch.textContent = j.endSite ? 'End Site' : `${j.dofs.length} DOF${j.dofs.length === 1 ? '' : 's'}: ${j.dofs.map((d) => d.name.slice(j.name.length + 1)).join(' ')}`;
+      ch.textContent = j.endSite
+        ? 'End Site'
+        : `${j.dofs.length} DOF${j.dofs.length === 1 ? '' : 's'}: ${j.dofs.map((d) => d.name.slice(j.name.length + 1)).join(' ')}`;
       const val = document.createElement('span');
       val.className = 'joint-values';
       li.append(name, ch, val);
       li.addEventListener('click', () => onSelect(i));
-      li.addEventListener('keydown', (e) => { if (e.key === 'Enter') onSelect(i); });
+      li.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') onSelect(i);
+      });
       this.rows.push(li);
       this.values.push(val);
       this.list.appendChild(li);
@@ -64,7 +71,8 @@ export class HierarchyPanel {
     this.observer = new IntersectionObserver((entries) => {
       for (const e of entries) {
         const i = Number((e.target as HTMLElement).dataset.joint);
-        if (e.isIntersecting) this.visible.add(i); else this.visible.delete(i);
+        if (e.isIntersecting) this.visible.add(i);
+        else this.visible.delete(i);
       }
     });
     for (const r of this.rows) this.observer.observe(r);
@@ -80,7 +88,10 @@ export class HierarchyPanel {
     if (this.selected >= 0) this.rows[this.selected]?.classList.remove('selected');
     this.selected = j;
     const row = this.rows[j];
-    if (row) { row.classList.add('selected'); row.scrollIntoView({ block: 'nearest' }); }
+    if (row) {
+      row.classList.add('selected');
+      row.scrollIntoView({ block: 'nearest' });
+    }
     this.lastRefresh = -Infinity;
   }
 
@@ -93,12 +104,20 @@ export class HierarchyPanel {
       const j = s.joints[i];
       if (j.dofs.length === 0) continue;
       let text = '';
-      for (const d of j.dofs) text += (text ? ' ' : '') + (d.kind === 'rotation' ? `${fmt(theta[d.index] * DEG, 1)}°` : fmt(theta[d.index], 3));
+      for (const d of j.dofs)
+        text +=
+          (text ? ' ' : '') + (d.kind === 'rotation' ? `${fmt(theta[d.index] * DEG, 1)}°` : fmt(theta[d.index], 3));
       if (this.values[i].textContent !== text) this.values[i].textContent = text;
     }
     const k = this.selected;
-    if (k < 0 || k >= s.jointCount) { this.detail.textContent = 'Click a joint (here or in the scene) to see its Qᵢ and pᵢ.'; return; }
-    const x = fk.Q[4 * k], y = fk.Q[4 * k + 1], z = fk.Q[4 * k + 2], w = fk.Q[4 * k + 3];
+    if (k < 0 || k >= s.jointCount) {
+      this.detail.textContent = 'Click a joint (here or in the scene) to see its Qᵢ and pᵢ.';
+      return;
+    }
+    const x = fk.Q[4 * k],
+      y = fk.Q[4 * k + 1],
+      z = fk.Q[4 * k + 2],
+      w = fk.Q[4 * k + 3];
     // The rotation matrix of Q_i, row by row.
     const R = [
       [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
@@ -116,12 +135,27 @@ export class HierarchyPanel {
       const th = document.createElement('th');
       th.textContent = label;
       tr.appendChild(th);
-      for (const c of cells) { const td = document.createElement('td'); td.textContent = c; tr.appendChild(td); }
+      for (const c of cells) {
+        const td = document.createElement('td');
+        td.textContent = c;
+        tr.appendChild(td);
+      }
       table.appendChild(tr);
     };
-    row('Qᵢ (x y z w)', [x, y, z, w].map((v) => fmt(v, 4)));
-    R.forEach((r, i) => row(i === 0 ? 'Qᵢ as R' : '', r.map((v) => fmt(v, 4))));
-    row('pᵢ', p.map((v) => fmt(v, 4)));
+    row(
+      'Qᵢ (x y z w)',
+      [x, y, z, w].map((v) => fmt(v, 4)),
+    );
+    R.forEach((r, i) =>
+      row(
+        i === 0 ? 'Qᵢ as R' : '',
+        r.map((v) => fmt(v, 4)),
+      ),
+    );
+    row(
+      'pᵢ',
+      p.map((v) => fmt(v, 4)),
+    );
     this.detail.append(title, table);
   }
 

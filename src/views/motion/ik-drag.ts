@@ -27,15 +27,25 @@ export class IkDrag {
   private session: IkSession | null = null;
   private sessionFrame = 0;
 
-  constructor(private readonly doc: ClipDocument, private readonly ik: IkPanel,
-    private readonly scene: MotionScene, private readonly host: DragHost) {}
+  constructor(
+    private readonly doc: ClipDocument,
+    private readonly ik: IkPanel,
+    private readonly scene: MotionScene,
+    private readonly host: DragHost,
+  ) {}
 
-  get dragging(): boolean { return this.session !== null; }
+  get dragging(): boolean {
+    return this.session !== null;
+  }
   /** Where the drag's target is, while dragging. */
-  get target(): number[] | null { return this.session ? [...this.session.target] : null; }
+  get target(): number[] | null {
+    return this.session ? [...this.session.target] : null;
+  }
 
   /** A new motion: any drag of the old one is dropped. */
-  reset(): void { this.session = null; }
+  reset(): void {
+    this.session = null;
+  }
 
   start(): void {
     const ik = this.ik;
@@ -43,9 +53,16 @@ export class IkDrag {
     const k = this.host.pauseAt();
     const motion = this.doc.motion;
     try {
-      this.session = new IkSession(motion.skeleton, frameView(motion, k), {
-        effector: ik.effector, base: ik.base, pins: ik.pinList,
-      }, ik.choice());
+      this.session = new IkSession(
+        motion.skeleton,
+        frameView(motion, k),
+        {
+          effector: ik.effector,
+          base: ik.base,
+          pins: ik.pinList,
+        },
+        ik.choice(),
+      );
       this.sessionFrame = k;
     } catch (err) {
       this.session = null;
@@ -69,7 +86,10 @@ export class IkDrag {
     forwardKinematics(doc.motion.skeleton, session.theta, doc.fk);
     doc.theta.set(session.theta);
     scene.draw(doc.fk, doc.motion.skeleton.roots[0] ?? 0);
-    scene.setMarkers(session.pins.map((p) => p.target), []);
+    scene.setMarkers(
+      session.pins.map((p) => p.target),
+      [],
+    );
     this.host.posed(t0);
     const pins = session.pins.length ? ` · pins within ${r.pinError.toExponential(1)}` : '';
     const ms = (performance.now() - t0).toFixed(2);
@@ -85,7 +105,11 @@ export class IkDrag {
     const k = this.sessionFrame;
     const before = Float64Array.from(frameView(doc.motion, k));
     let changed = false;
-    for (let i = 0; i < before.length; i++) if (before[i] !== session.theta[i]) { changed = true; break; }
+    for (let i = 0; i < before.length; i++)
+      if (before[i] !== session.theta[i]) {
+        changed = true;
+        break;
+      }
     if (!changed) return;
     const label = `IK on ${doc.motion.skeleton.joints[session.effector].name}, frame ${k}`;
     doc.edit(label, k, session.theta.slice());
@@ -98,7 +122,10 @@ export class IkDrag {
   applyRange(): void {
     const { doc, ik } = this;
     const e = doc.lastFrameEdit;
-    if (!e) { ik.status.textContent = 'Drag an effector first: the range takes the last edited frame.'; return; }
+    if (!e) {
+      ik.status.textContent = 'Drag an effector first: the range takes the last edited frame.';
+      return;
+    }
     if (doc.lastEdit !== e.label) {
       ik.status.textContent = 'The last edit is no longer the frame edit; drag again.';
       return;

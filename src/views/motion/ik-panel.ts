@@ -16,7 +16,8 @@ import { MOTION_SOLVERS, solverByKind } from './solvers';
 /** Pins offered as check boxes: the hands and feet. */
 const PIN_ROLES = new Set(['hand', 'foot']);
 const BLEND_MODES: readonly (readonly [BlendMode, string])[] = [
-  ['offset', 'as an offset (the motion plays on)'], ['pose', 'as the pose (hold it)'],
+  ['offset', 'as an offset (the motion plays on)'],
+  ['pose', 'as the pose (hold it)'],
 ];
 
 export interface IkPanelHost {
@@ -45,8 +46,12 @@ export class IkPanel {
   constructor(private readonly host: IkPanelHost) {
     const sec = this.element;
     sec.append(el('h3', '', 'Character IK'));
-    const p = el('p', 'muted', 'Pause, click a joint (or pick one here), then drag the handle. '
-      + 'Pinned joints hold still; the edit goes into the undo history.');
+    const p = el(
+      'p',
+      'muted',
+      'Pause, click a joint (or pick one here), then drag the handle. ' +
+        'Pinned joints hold still; the edit goes into the undo history.',
+    );
     this.effectorSel.addEventListener('change', () => this.setEffector(Number(this.effectorSel.value)));
     this.baseSel.addEventListener('change', () => {
       this.baseChoice = this.baseSel.value === 'auto' ? 'auto' : Number(this.baseSel.value);
@@ -64,16 +69,34 @@ export class IkPanel {
     rangeBtn.onclick = () => this.host.applyRange();
     const range = el('div', 'range-row');
     range.append(labelled('from', this.rangeFrom), labelled('to', this.rangeTo), labelled('fade', this.rangeFade));
-    sec.append(p, labelled('Effector', this.effectorSel), labelled('Base', this.baseSel),
-      labelled('Solver', this.solverSel), el('div', 'field-label', 'Pins'), this.pinBox, this.status,
-      el('h4', '', 'Apply the edit to frames'), range, labelled('blend', this.rangeMode), rangeBtn);
+    sec.append(
+      p,
+      labelled('Effector', this.effectorSel),
+      labelled('Base', this.baseSel),
+      labelled('Solver', this.solverSel),
+      el('div', 'field-label', 'Pins'),
+      this.pinBox,
+      this.status,
+      el('h4', '', 'Apply the edit to frames'),
+      range,
+      labelled('blend', this.rangeMode),
+      rangeBtn,
+    );
   }
 
   /** The joint dragged, or −1. */
-  get effector(): number { return this._effector; }
-  get pins(): ReadonlySet<number> { return this._pins; }
-  get pinList(): number[] { return [...this._pins]; }
-  get base(): number | 'auto' { return this.baseChoice; }
+  get effector(): number {
+    return this._effector;
+  }
+  get pins(): ReadonlySet<number> {
+    return this._pins;
+  }
+  get pinList(): number[] {
+    return [...this._pins];
+  }
+  get base(): number | 'auto' {
+    return this.baseChoice;
+  }
 
   /** The base joint in force (auto resolved from the effector and the pins). */
   resolvedBase(): number {
@@ -88,7 +111,9 @@ export class IkPanel {
   /** The frames "apply to range" covers and how. */
   range(): RangeOptions {
     const mode = BLEND_MODES.find(([m]) => m === this.rangeMode.value)?.[0] ?? 'offset';
-    const from = Number(this.rangeFrom.value), to = Number(this.rangeTo.value), fade = Number(this.rangeFade.value);
+    const from = Number(this.rangeFrom.value),
+      to = Number(this.rangeTo.value),
+      fade = Number(this.rangeFade.value);
     return { from, to, fade, mode };
   }
 
@@ -125,7 +150,8 @@ export class IkPanel {
       box.type = 'checkbox';
       box.dataset.joint = String(c.joint);
       box.addEventListener('change', () => {
-        if (box.checked) this._pins.add(c.joint); else this._pins.delete(c.joint);
+        if (box.checked) this._pins.add(c.joint);
+        else this._pins.delete(c.joint);
         this.host.choiceChanged();
         this.describeBase();
       });
@@ -157,7 +183,11 @@ export class IkPanel {
     const s = this.skeleton;
     if (!s) return;
     const auto = this.baseSel.options[0];
-    if (this._effector < 0) { auto.text = 'auto'; this.status.textContent = 'Choose an effector to drag.'; return; }
+    if (this._effector < 0) {
+      auto.text = 'auto';
+      this.status.textContent = 'Choose an effector to drag.';
+      return;
+    }
     const b = this.resolvedBase();
     const planted = !jointInfo(s, b).endSite && b !== defaultBase(s, this._effector) && this._pins.has(b);
     auto.text = `auto (${s.joints[b].name}${planted ? ', planted' : ''})`;

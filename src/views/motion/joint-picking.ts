@@ -16,8 +16,11 @@ export class JointPicking {
   private selected = -1;
   private skeleton: Skeleton | null = null;
 
-  constructor(private readonly scene: MotionScene, private readonly ik: IkPanel,
-    private readonly onSelect: (j: number) => void) {
+  constructor(
+    private readonly scene: MotionScene,
+    private readonly ik: IkPanel,
+    private readonly onSelect: (j: number) => void,
+  ) {
     this.hoverLabel.hidden = true;
     this.wirePointer();
   }
@@ -44,20 +47,36 @@ export class JointPicking {
     const ik = this.ik;
     const base = ik.effector >= 0 ? ik.resolvedBase() : -1;
     for (let j = 0; j < s.jointCount; j++) {
-      const m = j === ik.effector ? 'effector' : ik.pins.has(j) ? 'pinned' : j === base ? 'base'
-        : j === this.selected ? 'selected' : 'none';
+      const m =
+        j === ik.effector
+          ? 'effector'
+          : ik.pins.has(j)
+            ? 'pinned'
+            : j === base
+              ? 'base'
+              : j === this.selected
+                ? 'selected'
+                : 'none';
       this.scene.mark(j, m);
     }
   }
 
   private wirePointer(): void {
-    const scene = this.scene, label = this.hoverLabel;
+    const scene = this.scene,
+      label = this.hoverLabel;
     const canvas = scene.viewport.canvas;
     let downAt: { x: number; y: number } | null = null;
     const move = (e: PointerEvent) => {
-      if (scene.dragging) { label.hidden = true; return; }
+      if (scene.dragging) {
+        label.hidden = true;
+        return;
+      }
       const j = scene.pick(e.clientX, e.clientY);
-      if (j < 0 || !this.skeleton) { label.hidden = true; canvas.style.cursor = ''; return; }
+      if (j < 0 || !this.skeleton) {
+        label.hidden = true;
+        canvas.style.cursor = '';
+        return;
+      }
       const r = canvas.getBoundingClientRect();
       label.hidden = false;
       label.textContent = this.skeleton.joints[j].name;
@@ -65,7 +84,9 @@ export class JointPicking {
       label.style.top = `${e.clientY - r.top - 8}px`;
       canvas.style.cursor = 'pointer';
     };
-    const down = (e: PointerEvent) => { downAt = { x: e.clientX, y: e.clientY }; };
+    const down = (e: PointerEvent) => {
+      downAt = { x: e.clientX, y: e.clientY };
+    };
     const up = (e: PointerEvent) => {
       // A click, not the end of an orbit drag or a handle drag.
       const moved = downAt ? Math.hypot(e.clientX - downAt.x, e.clientY - downAt.y) : Infinity;
@@ -77,6 +98,8 @@ export class JointPicking {
     canvas.addEventListener('pointermove', move);
     canvas.addEventListener('pointerdown', down);
     canvas.addEventListener('pointerup', up);
-    canvas.addEventListener('pointerleave', () => { label.hidden = true; });
+    canvas.addEventListener('pointerleave', () => {
+      label.hidden = true;
+    });
   }
 }

@@ -14,9 +14,16 @@ export function listenForMotionKeys(actions: MotionKeyActions): () => void {
     if (target?.closest('input, select, textarea, [contenteditable="true"]')) return;
     const key = e.key.toLowerCase();
     const command = e.ctrlKey || e.metaKey;
-    if (command && key === 'z') { e.preventDefault(); actions.undoRedo(e.shiftKey ? 1 : -1); }
-    else if (command && key === 'y') { e.preventDefault(); actions.undoRedo(1); }
-    else if (!command && !e.altKey && key === 'l') { e.preventDefault(); actions.toggleLoop(); }
+    if (command && key === 'z') {
+      e.preventDefault();
+      actions.undoRedo(e.shiftKey ? 1 : -1);
+    } else if (command && key === 'y') {
+      e.preventDefault();
+      actions.undoRedo(1);
+    } else if (!command && !e.altKey && key === 'l') {
+      e.preventDefault();
+      actions.toggleLoop();
+    }
   };
   document.addEventListener('keydown', onKey);
   return () => document.removeEventListener('keydown', onKey);

@@ -24,10 +24,17 @@ export class LoadStatus {
     this.element.hidden = false;
     this.progress.hidden = false;
     if (phase === 'parsing' || total <= 0) this.progress.removeAttribute('value');
-    else { this.progress.max = total; this.progress.value = loaded; }
+    else {
+      this.progress.max = total;
+      this.progress.value = loaded;
+    }
     const mb = (b: number) => (b / 1048576).toFixed(1);
-    this.progressText.textContent = phase === 'parsing' ? `Parsing ${what}…`
-      : total > 0 ? `Reading ${what}: ${mb(loaded)} of ${mb(total)} MB` : `Opening ${what}…`;
+    this.progressText.textContent =
+      phase === 'parsing'
+        ? `Parsing ${what}…`
+        : total > 0
+          ? `Reading ${what}: ${mb(loaded)} of ${mb(total)} MB`
+          : `Opening ${what}…`;
   }
 
   /** Ends the progress; an error stays until dismissed. */
@@ -49,7 +56,11 @@ export class LoadStatus {
     const keep = el('p', '', kept !== null ? `“${kept}” is still loaded.` : '');
     const close = el('button', '', 'Dismiss');
     close.type = 'button';
-    close.onclick = () => { this.errorText = ''; this.errorBox.innerHTML = ''; this.clear(); };
+    close.onclick = () => {
+      this.errorText = '';
+      this.errorBox.innerHTML = '';
+      this.clear();
+    };
     this.errorBox.append(pre, keep, close);
     return text;
   }

@@ -86,10 +86,14 @@ class MotionView {
   constructor(host: HTMLElement, options: MotionViewOptions) {
     const { doc } = this;
     this.toolbar = new MotionToolbar({
-      openFile: (f) => { void this.openFile(f); },
+      openFile: (f) => {
+        void this.openFile(f);
+      },
       openBuiltIn: (id) => this.openBuiltIn(id),
       undoRedo: (d) => this.undoRedo(d),
-      exportFile: () => { void this.exporter.download(); },
+      exportFile: () => {
+        void this.exporter.download();
+      },
     });
     host.appendChild(this.root);
     this.root.append(this.toolbar.element, this.status.element, this.stage, this.sidebar);
@@ -101,14 +105,24 @@ class MotionView {
     const render = () => this.scene.viewport.requestRender();
     this.playback = new MotionPlayback({ changed: render, setFollowRoot: (on) => this.setFollowRoot(on) });
     this.ik = new IkPanel({
-      choiceChanged: () => { this.picking.refreshMarks(); render(); },
+      choiceChanged: () => {
+        this.picking.refreshMarks();
+        render();
+      },
       applyRange: () => this.drag.applyRange(),
     });
     this.picking = new JointPicking(this.scene, this.ik, (j) => this.hierarchy?.select(j));
     this.stage.appendChild(this.picking.hoverLabel);
-    const edited = () => { this.toolbar.showHistory(doc); render(); };
+    const edited = () => {
+      this.toolbar.showHistory(doc);
+      render();
+    };
     this.drag = new IkDrag(doc, this.ik, this.scene, {
-      pauseAt: () => { this.playback.pause(); render(); return this.playback.frame; },
+      pauseAt: () => {
+        this.playback.pause();
+        render();
+        return this.playback.frame;
+      },
       posed: (t0) => this.hierarchy?.refresh(doc.theta, doc.fk, t0, true),
       edited,
     });
@@ -130,10 +144,18 @@ class MotionView {
     );
   }
 
-  openBuiltIn(id: BuiltInId): void { this.loading.openBuiltIn(id); }
-  openFile(file: File): Promise<boolean> { return this.loading.openFile(file); }
-  openUrl(url: string): Promise<boolean> { return this.loading.openUrl(url); }
-  exportBvh(): string { return this.exporter.text(); }
+  openBuiltIn(id: BuiltInId): void {
+    this.loading.openBuiltIn(id);
+  }
+  openFile(file: File): Promise<boolean> {
+    return this.loading.openFile(file);
+  }
+  openUrl(url: string): Promise<boolean> {
+    return this.loading.openUrl(url);
+  }
+  exportBvh(): string {
+    return this.exporter.text();
+  }
 
   private setMotion(motion: Motion): void {
     const { doc, scene } = this;
@@ -161,7 +183,8 @@ class MotionView {
   }
 
   private undoRedo(d: -1 | 1): void {
-    if (d < 0) this.doc.undo(); else this.doc.redo();
+    if (d < 0) this.doc.undo();
+    else this.doc.redo();
     this.clipTargets.clipChanged();
     this.toolbar.showHistory(this.doc);
     this.scene.viewport.requestRender();
@@ -176,7 +199,8 @@ class MotionView {
       return false;
     }
     const m = doc.motion;
-    const playing = playback.playing, loop = playback.loop;
+    const playing = playback.playing,
+      loop = playback.loop;
     const time = playback.time();
     if (clipTargets.live) {
       const k = clampFrame(m, Math.floor(doc.sampler.framePosition(time, loop)));
@@ -199,8 +223,14 @@ class MotionView {
   probe(): Record<string, unknown> {
     const { doc, scene, playback, ik, drag } = this;
     return probeMotionView({
-      doc, scene, playback, ik, drag, clipStatus: this.clipTargets.status.textContent ?? '',
-      error: this.status.errorText, exported: this.exporter.exported,
+      doc,
+      scene,
+      playback,
+      ik,
+      drag,
+      clipStatus: this.clipTargets.status.textContent ?? '',
+      error: this.status.errorText,
+      exported: this.exporter.exported,
     });
   }
 

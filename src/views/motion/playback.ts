@@ -44,7 +44,10 @@ export class MotionPlayback {
 
   constructor(private readonly host: PlaybackHost) {
     this.bar = new PlaybackBar(this.model(), document, {
-      label: 'Motion playback', scrubLabel: 'Frame', speeds: SPEEDS, granularity: false,
+      label: 'Motion playback',
+      scrubLabel: 'Frame',
+      speeds: SPEEDS,
+      granularity: false,
     });
     this.bar.element.classList.add('motion-playbar');
     this.loopBox.type = 'checkbox';
@@ -66,9 +69,15 @@ export class MotionPlayback {
     this.cursor.dispose();
     this.frameTime = frameTime;
     this.cursor = new PlaybackCursor(frameTimeline(frameCount), {
-      rate: 1 / frameTime, speed: this.speed, loop: this.looping, clock: this.clock,
+      rate: 1 / frameTime,
+      speed: this.speed,
+      loop: this.looping,
+      clock: this.clock,
     });
-    const changed = () => { this.stale = true; this.host.changed(); };
+    const changed = () => {
+      this.stale = true;
+      this.host.changed();
+    };
     this.cursor.on('change', changed);
     this.cursor.on('play', changed);
     this.cursor.on('pause', changed);
@@ -76,26 +85,42 @@ export class MotionPlayback {
     changed();
   }
 
-  get frameCount(): number { return this.cursor.length; }
+  get frameCount(): number {
+    return this.cursor.length;
+  }
   /** The whole frame the cursor is at. */
-  get frame(): number { return this.cursor.index; }
-  get playing(): boolean { return this.cursor.playing; }
-  get followRoot(): boolean { return this.follow; }
-  get loop(): boolean { return this.looping; }
+  get frame(): number {
+    return this.cursor.index;
+  }
+  get playing(): boolean {
+    return this.cursor.playing;
+  }
+  get followRoot(): boolean {
+    return this.follow;
+  }
+  get loop(): boolean {
+    return this.looping;
+  }
 
   /** The frame position u = k + φ to draw (u = k when paused). */
   position(): number {
     const c = this.cursor;
     if (!c.playing) return c.index;
-    const u = c.index + this.clock.phase(1000 * this.frameTime / this.speed);
+    const u = c.index + this.clock.phase((1000 * this.frameTime) / this.speed);
     return this.looping ? u : Math.min(u, c.length - 1);
   }
 
   /** The clip time of position(), in seconds. */
-  time(): number { return this.position() * this.frameTime; }
+  time(): number {
+    return this.position() * this.frameTime;
+  }
 
-  pause(): void { this.cursor.pause(); }
-  seek(frame: number): void { this.cursor.seek(frame); }
+  pause(): void {
+    this.cursor.pause();
+  }
+  seek(frame: number): void {
+    this.cursor.seek(frame);
+  }
 
   setLoop(on: boolean): void {
     this.looping = on;
@@ -104,7 +129,9 @@ export class MotionPlayback {
     this.host.changed();
   }
 
-  toggleLoop(): void { this.setLoop(!this.looping); }
+  toggleLoop(): void {
+    this.setLoop(!this.looping);
+  }
 
   setFollowRoot(on: boolean): void {
     this.follow = on;
@@ -137,13 +164,20 @@ export class MotionPlayback {
       position: () => this.cursor.index,
       seek: (i) => this.cursor.seek(i),
       playing: () => this.cursor.playing,
-      setPlaying: (on) => { if (on && this.cursor.length > 1) this.cursor.play(); else this.cursor.pause(); },
+      setPlaying: (on) => {
+        if (on && this.cursor.length > 1) this.cursor.play();
+        else this.cursor.pause();
+      },
       speed: () => this.speed,
-      setSpeed: (s) => { this.speed = s; this.cursor.setSpeed(s); },
+      setSpeed: (s) => {
+        this.speed = s;
+        this.cursor.setSpeed(s);
+      },
       granularity: () => 'event',
       setGranularity: () => {},
       describe: () => {
-        const k = this.cursor.index, n = this.cursor.length;
+        const k = this.cursor.index,
+          n = this.cursor.length;
         return `frame ${k} / ${n - 1} · ${(k * this.frameTime).toFixed(3)} s`;
       },
       hasFinerEvents: () => false,

@@ -17,14 +17,18 @@ export class PoseMarkers {
     const p = fk.p;
     if (effector >= 0) {
       const h = this.handleAt;
-      h[0] = p[3 * effector]; h[1] = p[3 * effector + 1]; h[2] = p[3 * effector + 2];
+      h[0] = p[3 * effector];
+      h[1] = p[3 * effector + 1];
+      h[2] = p[3 * effector + 2];
     }
     this.scene.showHandle(effector >= 0 ? this.handleAt : null);
     const points = this.pinPoints;
     let i = 0;
     for (const j of pins) {
       const q = (points[i] ??= [0, 0, 0]);
-      q[0] = p[3 * j]; q[1] = p[3 * j + 1]; q[2] = p[3 * j + 2];
+      q[0] = p[3 * j];
+      q[1] = p[3 * j + 1];
+      q[2] = p[3 * j + 2];
       i++;
     }
     points.length = i;

@@ -15,6 +15,8 @@ export function mount(ctx: ViewContext): View {
       if (next && next !== url) void view.openUrl(next);
       url = next;
     },
-    unmount() { view.dispose(); },
+    unmount() {
+      view.dispose();
+    },
   };
 }

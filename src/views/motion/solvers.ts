@@ -8,13 +8,20 @@ import type { SolverKind } from '../../trace/trace';
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 function isSolver(x: unknown): x is Solver<any, SolverState> {
-  return typeof x === 'object' && x !== null && typeof (x as Solver).kind === 'string' && typeof (x as Solver).init === 'function' && typeof (x as Solver).step === 'function';
+  return (
+    typeof x === 'object' &&
+    x !== null &&
+    typeof (x as Solver).kind === 'string' &&
+    typeof (x as Solver).init === 'function' &&
+    typeof (x as Solver).step === 'function'
+  );
 }
 
 const ORDER: SolverKind[] = ['lm', 'gn', 'gd', 'ccd', 'two-joint'];
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
-export const MOTION_SOLVERS: readonly Solver<any, SolverState>[] = (Object.values(solvers) as unknown[]).filter(isSolver)
+export const MOTION_SOLVERS: readonly Solver<any, SolverState>[] = (Object.values(solvers) as unknown[])
+  .filter(isSolver)
   .sort((a, b) => ORDER.indexOf(a.kind) - ORDER.indexOf(b.kind));
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any

@@ -60,8 +60,16 @@ export class MotionToolbar {
     this.redoBtn.dataset.action = 'redo';
     this.exportBtn.dataset.action = 'export';
     const hint = el('span', 'muted', 'or drop a .bvh file on the view');
-    this.element.append(this.nameLabel, open, sel, hint, el('span', 'spacer'),
-      this.undoBtn, this.redoBtn, this.exportBtn);
+    this.element.append(
+      this.nameLabel,
+      open,
+      sel,
+      hint,
+      el('span', 'spacer'),
+      this.undoBtn,
+      this.redoBtn,
+      this.exportBtn,
+    );
   }
 
   showMotion(motion: Motion): void {

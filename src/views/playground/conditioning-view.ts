@@ -16,14 +16,20 @@ export class ConditioningView {
   readonly step: number;
   private cond: PanelConditioning | null = null;
 
-  constructor(private readonly scene: PlaygroundScene, private readonly preset: ChainPreset, problem: Problem) {
+  constructor(
+    private readonly scene: PlaygroundScene,
+    private readonly preset: ChainPreset,
+    problem: Problem,
+  ) {
     const { rMax } = chainReach(preset.skeleton, preset.base, preset.effector);
     const { sigmaMax } = poseConditioning(problem, fromDegrees(preset, preset.theta0Deg), preset.planar);
     this.step = ellipsoidStepFor(sigmaMax, rMax);
   }
 
   /** At the pose on screen; null while there is none to speak of (a drag, no trace). */
-  get current(): PanelConditioning | null { return this.cond; }
+  get current(): PanelConditioning | null {
+    return this.cond;
+  }
 
   /** σ_min, cond(J) and the ellipsoid at pose θ; the ellipsoid drawn when `showEllipsoid`. */
   update(problem: Problem, theta: ArrayLike<number>, showEllipsoid: boolean): void {
@@ -33,7 +39,7 @@ export class ConditioningView {
       // A pose the Jacobian cannot take (it should not happen for the presets): show no numbers rather than wrong ones.
       this.cond = null;
     }
-    this.scene.setEllipsoid(showEllipsoid ? this.cond?.ellipsoid ?? null : null, this.step);
+    this.scene.setEllipsoid(showEllipsoid ? (this.cond?.ellipsoid ?? null) : null, this.step);
   }
 
   /** No numbers and no ellipsoid. */

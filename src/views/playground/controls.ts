@@ -22,19 +22,31 @@ export interface ControlsSpec {
 }
 
 export function createControls(
-  host: HTMLElement, ctx: ViewContext, spec: ControlsSpec, events: ParamsPanelEvents,
+  host: HTMLElement,
+  ctx: ViewContext,
+  spec: ControlsSpec,
+  events: ParamsPanelEvents,
 ): ParamsPanel {
   const { preset, state } = spec;
   const choices = solverChoices(spec.problem);
-  const solvers = choices.filter((c) => c.unsupported === null || c.kind === state.solver)
+  const solvers = choices
+    .filter((c) => c.unsupported === null || c.kind === state.solver)
     .map((c) => ({ kind: c.kind, title: c.title }));
   const cannot = choices.find((c) => c.kind === state.solver)?.unsupported;
   if (cannot) ctx.toast(`${methodLabels[state.solver]}: ${cannot}`, 'error');
-  return new ParamsPanel(host, {
-    chains: chainPresets().map((c) => ({ id: c.id, title: c.title })), chain: preset.id,
-    solvers: solvers.length ? solvers : [{ kind: state.solver, title: methodLabels[state.solver] }],
-    solver: state.solver, options: spec.options, limits: state.limits,
-    overlays: state.overlays, keyStep: spec.keyStep,
-    thetaSpace: preset.skeleton.dofCount >= 2 ? state.thetaSpace : undefined,
-  }, events);
+  return new ParamsPanel(
+    host,
+    {
+      chains: chainPresets().map((c) => ({ id: c.id, title: c.title })),
+      chain: preset.id,
+      solvers: solvers.length ? solvers : [{ kind: state.solver, title: methodLabels[state.solver] }],
+      solver: state.solver,
+      options: spec.options,
+      limits: state.limits,
+      overlays: state.overlays,
+      keyStep: spec.keyStep,
+      thetaSpace: preset.skeleton.dofCount >= 2 ? state.thetaSpace : undefined,
+    },
+    events,
+  );
 }

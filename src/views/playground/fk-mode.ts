@@ -30,7 +30,11 @@ export class FkMode {
   private dof = -1;
 
   /** The sliders go into `host`. */
-  constructor(host: HTMLElement, private readonly preset: ChainPreset, private readonly h: FkModeHost) {
+  constructor(
+    host: HTMLElement,
+    private readonly preset: ChainPreset,
+    private readonly h: FkModeHost,
+  ) {
     const { skeleton } = preset;
     this.panel = new FkPanel(skeleton, {
       onChange: (k, v) => {
@@ -42,7 +46,11 @@ export class FkMode {
         this.show();
         h.onStartPose();
       },
-      onActivate: (j) => { this.joint = j; h.refreshFormulas(); this.panel.setFk(h.scene.fk, j); },
+      onActivate: (j) => {
+        this.joint = j;
+        h.refreshFormulas();
+        this.panel.setFk(h.scene.fk, j);
+      },
     });
     host.appendChild(this.panel.element);
   }

@@ -11,19 +11,25 @@ import type { SolverKind, Trace, TraceEvent } from '../../trace/trace';
 import type { FormulaPanel } from '../../ui/formula-panel';
 import type { PanelConditioning } from './conditioning';
 
-const FK_EXPLAIN = 'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s '
-  + 'own rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
+const FK_EXPLAIN =
+  'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s ' +
+  'own rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
 
 export type FormulaMoment =
   | { readonly mode: 'fk'; readonly fk: FkState; readonly joint: number; readonly dof: number }
   | {
-    readonly mode: 'ik'; readonly solver: SolverKind; readonly trace: Trace | null;
-    readonly event: TraceEvent | null; readonly previous: TraceEvent | null;
-  };
+      readonly mode: 'ik';
+      readonly solver: SolverKind;
+      readonly trace: Trace | null;
+      readonly event: TraceEvent | null;
+      readonly previous: TraceEvent | null;
+    };
 
 export class Formulas {
   constructor(
-    private readonly explain: HTMLElement, private readonly formula: FormulaPanel, private readonly preset: ChainPreset,
+    private readonly explain: HTMLElement,
+    private readonly formula: FormulaPanel,
+    private readonly preset: ChainPreset,
   ) {}
 
   show(m: FormulaMoment, problem: Problem, conditioning: PanelConditioning | null): void {
@@ -33,7 +39,10 @@ export class Formulas {
       this.formula.show([...describeFk(this.preset.skeleton, m.fk, m.joint, m.dof), ...cond]);
       return;
     }
-    if (!m.event || !m.trace) { this.formula.show([]); return; }
+    if (!m.event || !m.trace) {
+      this.formula.show([]);
+      return;
+    }
     const d = describeEvent(m.trace, m.event, m.previous, problem);
     this.explain.textContent = d.explain;
     this.formula.show([...d.rows, ...cond]);

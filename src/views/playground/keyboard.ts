@@ -11,12 +11,19 @@ export function targetNudge(e: KeyLike, keyStep: number, planar: boolean): [numb
   if (e.altKey || e.ctrlKey || e.metaKey) return null;
   const s = keyStep * (e.shiftKey ? 0.2 : 1);
   switch (e.key) {
-    case 'ArrowLeft': return [-s, 0, 0];
-    case 'ArrowRight': return [s, 0, 0];
-    case 'ArrowUp': return [0, s, 0];
-    case 'ArrowDown': return [0, -s, 0];
-    case 'PageUp': return planar ? null : [0, 0, -s];
-    case 'PageDown': return planar ? null : [0, 0, s];
-    default: return null;
+    case 'ArrowLeft':
+      return [-s, 0, 0];
+    case 'ArrowRight':
+      return [s, 0, 0];
+    case 'ArrowUp':
+      return [0, s, 0];
+    case 'ArrowDown':
+      return [0, -s, 0];
+    case 'PageUp':
+      return planar ? null : [0, 0, -s];
+    case 'PageDown':
+      return planar ? null : [0, 0, s];
+    default:
+      return null;
   }
 }

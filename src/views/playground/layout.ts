@@ -83,7 +83,10 @@ export function showMode(layout: PlaygroundLayout, mode: Mode, planar: boolean):
   layout.fk.hidden = mode !== 'fk';
   layout.plots.hidden = mode === 'fk';
   layout.explainTitle.textContent = mode === 'fk' ? 'What forward kinematics does' : 'What the solver does';
-  layout.keyhint.textContent = mode === 'fk' ? 'Move the joint sliders on the right. Drag the empty space to orbit.'
-    : planar ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
-      : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
+  layout.keyhint.textContent =
+    mode === 'fk'
+      ? 'Move the joint sliders on the right. Drag the empty space to orbit.'
+      : planar
+        ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
+        : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
 }

@@ -16,7 +16,9 @@ export class LinkSync {
 
   /** `base`: the chain's own defaults, which the link leaves out. */
   constructor(
-    private readonly ctx: ViewContext, private readonly base: PlaygroundState, private readonly dofCount: number,
+    private readonly ctx: ViewContext,
+    private readonly base: PlaygroundState,
+    private readonly dofCount: number,
   ) {}
 
   read(route: Route): PlaygroundState {

@@ -36,11 +36,19 @@ export class PlaygroundPlayback {
     this.model = {
       count: () => this.player?.stops.length ?? 1,
       position: () => this.player?.stop ?? 0,
-      seek: (k) => { this.player?.seekStop(k); },
+      seek: (k) => {
+        this.player?.seekStop(k);
+      },
       playing: () => this.player?.playing ?? false,
-      setPlaying: (on) => { if (on) this.player?.play(); else this.player?.pause(); },
+      setPlaying: (on) => {
+        if (on) this.player?.play();
+        else this.player?.pause();
+      },
       speed: () => this.speed,
-      setSpeed: (s) => { this.speed = s; this.player?.setSpeed(s); },
+      setSpeed: (s) => {
+        this.speed = s;
+        this.player?.setSpeed(s);
+      },
       granularity: () => this.asked,
       setGranularity: (g) => this.setGranularity(g),
       describe: () => this.describe(),
@@ -59,7 +67,8 @@ export class PlaygroundPlayback {
     if (!trace || trace.events.length === 0) return;
     const player = new TracePlayer(trace, { granularity: this.effective(trace), rate: BASE_RATE, speed: this.speed });
     this.player = player;
-    if (cursor >= 0) this.seekStopAtOrAfter(cursor); else player.last();
+    if (cursor >= 0) this.seekStopAtOrAfter(cursor);
+    else player.last();
     this.unsubscribe = [
       player.on('change', () => this.events.onMove()),
       player.on('play', () => this.events.onPlaying()),
@@ -67,25 +76,45 @@ export class PlaygroundPlayback {
     ];
   }
 
-  get trace(): Trace | null { return this.player?.trace ?? null; }
+  get trace(): Trace | null {
+    return this.player?.trace ?? null;
+  }
   /** The event index at the cursor, or null without a trace. */
-  get index(): number | null { return this.player?.index ?? null; }
-  get event(): TraceEvent | null { return this.player?.event ?? null; }
+  get index(): number | null {
+    return this.player?.index ?? null;
+  }
+  get event(): TraceEvent | null {
+    return this.player?.event ?? null;
+  }
   /** The event before the cursor's (what a step started from), or null at the first. */
   get previous(): TraceEvent | null {
     const p = this.player;
     return p && p.index > 0 ? p.trace.events[p.index - 1] : null;
   }
-  get atEnd(): boolean { return this.player?.atEnd ?? true; }
+  get atEnd(): boolean {
+    return this.player?.atEnd ?? true;
+  }
   /** The stop the cursor is at, and how many there are (what the bar shows). */
-  get stop(): number { return this.model.position(); }
-  get stopCount(): number { return this.player?.stops.length ?? 0; }
-  get stops(): ArrayLike<number> { return this.player?.stops ?? []; }
+  get stop(): number {
+    return this.model.position();
+  }
+  get stopCount(): number {
+    return this.player?.stops.length ?? 0;
+  }
+  get stops(): ArrayLike<number> {
+    return this.player?.stops ?? [];
+  }
 
-  seekStop(k: number): void { this.player?.seekStop(k); }
-  pause(): void { this.player?.pause(); }
+  seekStop(k: number): void {
+    this.player?.seekStop(k);
+  }
+  pause(): void {
+    this.player?.pause();
+  }
 
-  dispose(): void { this.release(); }
+  dispose(): void {
+    this.release();
+  }
 
   private release(): void {
     for (const u of this.unsubscribe) u();

@@ -18,7 +18,7 @@ import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEven
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 /** ‖Δθ‖ of an event's step, or null when it has none. */
 const stepNorm = (e: StepEvent): number | null =>
-  (e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta));
+  e.type === 'gn-iteration' ? finite(e.stepNorm) : Math.hypot(...e.dTheta);
 /** The events that carry a whole iteration's step. */
 type StepEvent = GdIterationEvent | GnIterationEvent;
 const span = (colour: string, text: string) => `<span style="color:${colour}">${text}</span>`;
@@ -37,38 +37,53 @@ export interface MethodPlotContent {
 
 /** `xs[i]` is event i's position on the plots' iteration axis. */
 export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotContent {
-  const pick = <K extends TraceEventType>(type: K) => trace.events.map((e, i) => ({ e, x: xs[i] }))
-    .filter((p): p is { e: TraceEventOf<K>; x: number } => p.e.type === type);
+  const pick = <K extends TraceEventType>(type: K) =>
+    trace.events
+      .map((e, i) => ({ e, x: xs[i] }))
+      .filter((p): p is { e: TraceEventOf<K>; x: number } => p.e.type === type);
   switch (trace.solver) {
     case 'gn':
       // The step's blow-up beside the conditioning that causes it.
-      return stepAndSecond(pick('gn-iteration'),
+      return stepAndSecond(
+        pick('gn-iteration'),
         `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
-        'cond(J)', palette.ellipsoid, (e) => finite(e.cond));
+        'cond(J)',
+        palette.ellipsoid,
+        (e) => finite(e.cond),
+      );
     case 'gd':
-      return stepAndSecond(pick('gd-iteration'),
+      return stepAndSecond(
+        pick('gd-iteration'),
         `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
-        'α', palette.muted, (e) => finite(e.alpha));
+        'α',
+        palette.muted,
+        (e) => finite(e.alpha),
+      );
     case 'ccd': {
       const steps = pick('ccd-joint');
       return {
         method: {
           title: `CCD: each joint’s turn ${span(palette.step, '|φ|')} in degrees (log)`,
           x: steps.map((p) => p.x),
-          series: [{
-            label: '|φ|°', colour: palette.step, log: true,
-            values: steps.map((p) => {
-              const a = finite(p.e.angle);
-              return a === null ? null : (Math.abs(a) * 180) / Math.PI;
-            }),
-          }],
+          series: [
+            {
+              label: '|φ|°',
+              colour: palette.step,
+              log: true,
+              values: steps.map((p) => {
+                const a = finite(p.e.angle);
+                return a === null ? null : (Math.abs(a) * 180) / Math.PI;
+              }),
+            },
+          ],
         },
       };
     }
     case 'two-joint':
       return {
-        emptyText: 'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes '
-          + 'to plot. Step through the phases with “step by: phase”.',
+        emptyText:
+          'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes ' +
+          'to plot. Step through the phases with “step by: phase”.',
       };
     default:
       return {};
@@ -77,7 +92,11 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
 
 /** ‖Δθ‖ per iteration and a second quantity (dashed), both on log scales. */
 function stepAndSecond<E extends StepEvent>(
-  it: readonly { e: E; x: number }[], title: string, label: string, colour: string, value: (e: E) => number | null,
+  it: readonly { e: E; x: number }[],
+  title: string,
+  label: string,
+  colour: string,
+  value: (e: E) => number | null,
 ): MethodPlotContent {
   return {
     method: {

@@ -48,13 +48,16 @@ export function playgroundProbe(s: ProbeSources) {
     handleAxis: chain.handle.controls.axis,
     frameTimes: [...chain.viewport.updateTimes],
     effectorOnScreen: chain.toScreen(fk.p[3 * j], fk.p[3 * j + 1], fk.p[3 * j + 2]),
-    thetaSpace: s.theta.visible ? {
-      state: dataOf(s.theta.element, '.theta-space')?.state ?? 'loading',
-      pathPoints: Number(dataOf(s.theta.element, '.ts-overlay')?.pathPoints ?? 0),
-      cursorPx: dataOf(s.theta.element, '.ts-overlay')?.cursorPx ?? null,
-    } : null,
+    thetaSpace: s.theta.visible
+      ? {
+          state: dataOf(s.theta.element, '.theta-space')?.state ?? 'loading',
+          pathPoints: Number(dataOf(s.theta.element, '.ts-overlay')?.pathPoints ?? 0),
+          cursorPx: dataOf(s.theta.element, '.ts-overlay')?.cursorPx ?? null,
+        }
+      : null,
     conditioning: c && {
-      sigmaMin: c.sigmaMin, cond: c.cond,
+      sigmaMin: c.sigmaMin,
+      cond: c.cond,
       radii: c.ellipsoid ? [...c.ellipsoid.radii] : null,
       ellipsoidShown: chain.ellipsoid.visible,
     },

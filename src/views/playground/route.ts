@@ -2,7 +2,9 @@
 import type { RouteDef } from '../view';
 
 export const route: RouteDef = {
-  name: 'playground', title: 'Playground · Kinelab', nav: { label: 'Playground', href: '#/playground', order: 10 },
+  name: 'playground',
+  title: 'Playground · Kinelab',
+  nav: { label: 'Playground', href: '#/playground', order: 10 },
   match: (p) => p[0] === 'playground',
   load: () => import('./view'),
 };

@@ -28,8 +28,12 @@ export class PlaygroundScene {
 
   /** The canvas goes into `stage` before `hud`; `theta0` is the pose drawn first. */
   constructor(
-    stage: HTMLElement, hud: HTMLElement, private readonly preset: ChainPreset,
-    theta0: Float64Array, target: readonly [number, number, number], handle: TargetHandleEvents,
+    stage: HTMLElement,
+    hud: HTMLElement,
+    private readonly preset: ChainPreset,
+    theta0: Float64Array,
+    target: readonly [number, number, number],
+    handle: TargetHandleEvents,
   ) {
     const { skeleton } = preset;
     this.fk = createFkState(skeleton);
@@ -39,18 +43,28 @@ export class PlaygroundScene {
     forwardKinematics(skeleton, theta0, this.fk);
     const b = preset.base;
     this.chain = new ChainScene(stage, {
-      skeleton, planar: preset.planar, effector: preset.effector,
-      base: [this.fk.p[3 * b], this.fk.p[3 * b + 1], this.fk.p[3 * b + 2]], rMin: reach.rMin, rMax: reach.rMax,
-      target, handle,
+      skeleton,
+      planar: preset.planar,
+      effector: preset.effector,
+      base: [this.fk.p[3 * b], this.fk.p[3 * b + 1], this.fk.p[3 * b + 2]],
+      rMin: reach.rMin,
+      rMax: reach.rMax,
+      target,
+      handle,
     });
     stage.insertBefore(this.chain.viewport.canvas, hud);
     this.labels = new JointLabels(stage, skeleton, preset.effector, this.chain);
     // Runs on every animation-frame tick, drawn or not: the names follow the joints after a
     // camera move or a new pose, and place returns at once when neither changed.
-    this.unsubscribeLabels = this.chain.onFrame(() => { this.labels.place(this.fk.p); return false; });
+    this.unsubscribeLabels = this.chain.onFrame(() => {
+      this.labels.place(this.fk.p);
+      return false;
+    });
   }
 
-  get canvas(): HTMLCanvasElement { return this.chain.viewport.canvas; }
+  get canvas(): HTMLCanvasElement {
+    return this.chain.viewport.canvas;
+  }
 
   /** Draws pose θ (radians / metres per DOF). */
   showPose(theta: ArrayLike<number>): void {
@@ -60,23 +74,32 @@ export class PlaygroundScene {
 
   /** The effector's position in the pose on screen, in a buffer reused every frame. */
   effector(): Float64Array {
-    const j = this.preset.effector, e = this.effectorTmp;
-    e[0] = this.fk.p[3 * j]; e[1] = this.fk.p[3 * j + 1]; e[2] = this.fk.p[3 * j + 2];
+    const j = this.preset.effector,
+      e = this.effectorTmp;
+    e[0] = this.fk.p[3 * j];
+    e[1] = this.fk.p[3 * j + 1];
+    e[2] = this.fk.p[3 * j + 2];
     return e;
   }
 
   /** What event `e` (after `prev`) draws over the pose on screen, for the overlays switched on. */
   showEventOverlays(
-    e: TraceEvent, prev: TraceEvent | null, problem: Problem, target: readonly [number, number, number],
+    e: TraceEvent,
+    prev: TraceEvent | null,
+    problem: Problem,
+    target: readonly [number, number, number],
     overlays: readonly PlaygroundOverlay[],
   ): void {
     const ov = eventOverlay(e, prev, problem, this.fk, target);
     const show = (o: PlaygroundOverlay) => overlays.includes(o);
     const o = this.chain.overlays;
-    if (show('residual')) o.setResidual(ov.effector, target); else o.hideResidual();
+    if (show('residual')) o.setResidual(ov.effector, target);
+    else o.hideResidual();
     const cols = show('jacobian') ? ov.columns : undefined;
-    if (cols) o.setColumns(cols.origin, cols.cols, cols.n, cols.highlight); else o.hideColumns();
-    if (ov.ccd) o.setCcd(ov.ccd.pivot, ov.ccd.effector, ov.ccd.target, ov.ccd.axis); else o.hideCcd();
+    if (cols) o.setColumns(cols.origin, cols.cols, cols.n, cols.highlight);
+    else o.hideColumns();
+    if (ov.ccd) o.setCcd(ov.ccd.pivot, ov.ccd.effector, ov.ccd.target, ov.ccd.axis);
+    else o.hideCcd();
     if (show('ghost') && ov.ghostTheta) {
       this.ghostTheta.set(ov.ghostTheta);
       forwardKinematics(this.preset.skeleton, this.ghostTheta, this.fkGhost);

@@ -72,11 +72,15 @@ export class PlaygroundSession {
     });
   }
 
-  get target(): readonly [number, number, number] { return this.problem.effectors[0].target; }
+  get target(): readonly [number, number, number] {
+    return this.problem.effectors[0].target;
+  }
 
   setTarget(x: number, y: number, z: number): void {
     const t = this.problem.effectors[0].target;
-    t[0] = x; t[1] = y; t[2] = z;
+    t[0] = x;
+    t[1] = y;
+    t[2] = z;
   }
 
   /** The options for live solves, built once per change (not per frame). */
@@ -84,7 +88,11 @@ export class PlaygroundSession {
 
   private live: LiveSolver | null = null;
   /** What solveLive() returns: one object, overwritten every frame. */
-  private readonly liveResult: { error: number; iterations: number; status: SolveStatus } = { error: 0, iterations: 0, status: 'running' };
+  private readonly liveResult: { error: number; iterations: number; status: SolveStatus } = {
+    error: 0,
+    iterations: 0,
+    status: 'running',
+  };
   /** How many times the live state was built (init); the tests check that a drag builds it once. */
   liveInits = 0;
 
@@ -125,7 +133,9 @@ export class PlaygroundSession {
     if (s.status === 'running') s.status = 'max-iterations';
     this.theta.set(s.theta);
     const r = this.liveResult;
-    r.error = s.error; r.iterations = s.iteration; r.status = s.status;
+    r.error = s.error;
+    r.iterations = s.iteration;
+    r.status = s.status;
     return r;
   }
 
@@ -136,7 +146,12 @@ export class PlaygroundSession {
     const state = entry.solver.init(this.problem, this.theta, this.liveOptions);
     this.liveInits++;
     const max = entry.solver.defaults(this.liveOptions).maxIterations;
-    this.live = { entry, state, problem: this.problem, limit: (typeof max === 'number' ? max : LIVE_MAX_ITERATIONS) + 1 };
+    this.live = {
+      entry,
+      state,
+      problem: this.problem,
+      limit: (typeof max === 'number' ? max : LIVE_MAX_ITERATIONS) + 1,
+    };
     return this.live;
   }
 
@@ -169,13 +184,18 @@ export class PlaygroundSession {
 }
 
 function liveOptionsOf(options: Record<string, OptionValue>): Record<string, unknown> {
-  const max = typeof options.maxIterations === 'number' ? Math.min(options.maxIterations, LIVE_MAX_ITERATIONS) : LIVE_MAX_ITERATIONS;
+  const max =
+    typeof options.maxIterations === 'number'
+      ? Math.min(options.maxIterations, LIVE_MAX_ITERATIONS)
+      : LIVE_MAX_ITERATIONS;
   return { ...options, maxIterations: max };
 }
 
 /** θ in radians/metres → degrees/metres per DOF, quantised (0.01°, 0.1 mm). */
 export function toDegrees(preset: ChainPreset, theta: ArrayLike<number>): number[] {
-  return preset.skeleton.dofs.map((d, k) => (d.kind === 'rotation' ? quantiseDegrees((theta[k] * 180) / Math.PI) : quantiseMetres(theta[k])));
+  return preset.skeleton.dofs.map((d, k) =>
+    d.kind === 'rotation' ? quantiseDegrees((theta[k] * 180) / Math.PI) : quantiseMetres(theta[k]),
+  );
 }
 
 export function fromDegrees(preset: ChainPreset, deg: readonly number[]): Float64Array {

@@ -25,7 +25,12 @@ export interface SolverChoice {
 
 /** The menu for a problem: every solver with a reason where it cannot solve this one. */
 export function solverChoices(problem: Problem): SolverChoice[] {
-  return listSolvers().map((e) => ({ kind: e.kind, title: e.label, description: e.description, unsupported: unsupportedReason(e.kind, problem) }));
+  return listSolvers().map((e) => ({
+    kind: e.kind,
+    title: e.label,
+    description: e.description,
+    unsupported: unsupportedReason(e.kind, problem),
+  }));
 }
 
 /** The solver object of a kind; an unknown kind throws an error that lists the known ones. */

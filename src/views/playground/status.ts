@@ -13,8 +13,10 @@ export function traceStatus(trace: Trace, event: TraceEvent, index: number): str
   const final = index === trace.events.length - 1;
   const st = final ? trace.status : 'running';
   const cls = st === 'converged' ? 'converged' : st === 'running' ? '' : 'failed';
-  return `${methodLabels[trace.solver]} · <span class="err">error ${textNumber(event.error, 3)}</span> · `
-    + `<span class="st ${cls}">${final ? trace.status : `iteration ${event.iteration} of ${trace.iterations}`}</span>`;
+  return (
+    `${methodLabels[trace.solver]} · <span class="err">error ${textNumber(event.error, 3)}</span> · ` +
+    `<span class="st ${cls}">${final ? trace.status : `iteration ${event.iteration} of ${trace.iterations}`}</span>`
+  );
 }
 
 /** While the target is dragged: the live solve's error and its iterations this frame. */

@@ -31,16 +31,24 @@ export class TargetDrag {
   readonly handle: TargetHandleEvents;
   private scene: PlaygroundScene | null = null;
 
-  constructor(private readonly session: PlaygroundSession, private readonly hooks: DragHooks) {
+  constructor(
+    private readonly session: PlaygroundSession,
+    private readonly hooks: DragHooks,
+  ) {
     this.handle = {
       onDragStart: () => this.begin(),
-      onMove: (x, y, z) => { this.session.setTarget(x, y, z); this.pending = true; },
+      onMove: (x, y, z) => {
+        this.session.setTarget(x, y, z);
+        this.pending = true;
+      },
       onDragEnd: () => this.end(),
     };
   }
 
   /** The scene is made after the handle's events it takes: attach it once it exists. */
-  attach(scene: PlaygroundScene): void { this.scene = scene; }
+  attach(scene: PlaygroundScene): void {
+    this.scene = scene;
+  }
 
   /** The target moved by `d` at once (a key press): one move from start to end. */
   nudge(d: readonly [number, number, number]): void {

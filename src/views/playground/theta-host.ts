@@ -38,14 +38,18 @@ export interface ThetaView {
 
 /** The two DOFs to show: the chosen ones if both move, else the first two moving DOFs. */
 export function thetaDofsFor(problem: Problem, chosen: readonly [number, number] | null): [number, number] {
-  if (chosen && chosen[0] !== chosen[1] && problem.dofs.includes(chosen[0]) && problem.dofs.includes(chosen[1])) return [chosen[0], chosen[1]];
+  if (chosen && chosen[0] !== chosen[1] && problem.dofs.includes(chosen[0]) && problem.dofs.includes(chosen[1]))
+    return [chosen[0], chosen[1]];
   return [problem.dofs[0], problem.dofs[1]];
 }
 
 /** What the landscape depends on; the panel recomputes when it changes. */
 export function landscapeKey(v: ThetaView): string {
   const t = v.problem.effectors.map((e) => Array.from(e.target).join(',')).join(';');
-  const held = Array.from(v.problem.dofs).filter((k) => k !== v.dofs[0] && k !== v.dofs[1]).map((k) => v.theta0[k]).join(',');
+  const held = Array.from(v.problem.dofs)
+    .filter((k) => k !== v.dofs[0] && k !== v.dofs[1])
+    .map((k) => v.theta0[k])
+    .join(',');
   return `${t}|${v.problem.limits ? 'limits' : 'free'}|${v.dofs.join(',')}|${held}`;
 }
 
@@ -63,7 +67,10 @@ export class ThetaSpaceHost {
   private disposed = false;
 
   /** `worker` makes the analysis worker (default: the page's module worker); tests pass a stand-in. */
-  constructor(private readonly events: ThetaHostEvents, private readonly worker?: () => WorkerLike) {
+  constructor(
+    private readonly events: ThetaHostEvents,
+    private readonly worker?: () => WorkerLike,
+  ) {
     this.element.className = 'theta-host';
     this.element.setAttribute('aria-label', 'θ-space');
     this.heading.textContent = 'θ-space: F(θ) = ½‖f(θ) − x̃‖²';
@@ -73,12 +80,18 @@ export class ThetaSpaceHost {
     this.element.hidden = true;
   }
 
-  get visible(): boolean { return !this.element.hidden; }
+  get visible(): boolean {
+    return !this.element.hidden;
+  }
 
   /** The panel, once it is loaded (for the tests' probe). */
-  get loaded(): ThetaSpacePanel | null { return this.panel; }
+  get loaded(): ThetaSpacePanel | null {
+    return this.panel;
+  }
 
-  hide(): void { this.element.hidden = true; }
+  hide(): void {
+    this.element.hidden = true;
+  }
 
   /** Shows the panel with this problem, trace and cursor, loading it on first use. */
   show(v: ThetaView): void {
@@ -86,11 +99,17 @@ export class ThetaSpaceHost {
     this.element.hidden = false;
     const moving = v.problem.n;
     const names = v.problem.skeleton.dofs;
-    const held = Array.from(v.problem.dofs).filter((k) => k !== v.dofs[0] && k !== v.dofs[1]).map((k) => names[k].name);
-    this.note.textContent = moving > 2
-      ? `A slice through the start pose θ₀: ${held.length === 1 ? `${held[0]} is` : `the other ${held.length} DOFs are`} held at θ₀, so the path leaves the slice as ${held.length === 1 ? 'it moves' : 'they move'}. Click: start there.`
-      : 'The whole landscape of this arm, with the recorded solve as a path. Click: start there.';
-    if (this.panel) { this.sync(); return; }
+    const held = Array.from(v.problem.dofs)
+      .filter((k) => k !== v.dofs[0] && k !== v.dofs[1])
+      .map((k) => names[k].name);
+    this.note.textContent =
+      moving > 2
+        ? `A slice through the start pose θ₀: ${held.length === 1 ? `${held[0]} is` : `the other ${held.length} DOFs are`} held at θ₀, so the path leaves the slice as ${held.length === 1 ? 'it moves' : 'they move'}. Click: start there.`
+        : 'The whole landscape of this arm, with the recorded solve as a path. Click: start there.';
+    if (this.panel) {
+      this.sync();
+      return;
+    }
     this.loading ??= this.load();
   }
 
@@ -102,13 +121,19 @@ export class ThetaSpaceHost {
   private async load(): Promise<void> {
     try {
       const [{ mountThetaSpacePanel }, { createAnalysisClient }] = await Promise.all([
-        import('../../ui/theta-space/panel'), import('../../ui/analysis-client'),
+        import('../../ui/theta-space/panel'),
+        import('../../ui/analysis-client'),
       ]);
       if (this.disposed || !this.view) return;
       const v = this.view;
       this.client = createAnalysisClient(this.worker);
       this.panel = mountThetaSpacePanel(this.body, {
-        problem: v.problem, trace: v.trace, cursor: v.cursor, dofs: v.dofs, theta: v.theta0, client: this.client,
+        problem: v.problem,
+        trace: v.trace,
+        cursor: v.cursor,
+        dofs: v.dofs,
+        theta: v.theta0,
+        client: this.client,
         onStartPose: (theta) => this.events.onStartPose(theta),
         onDofsChange: (d) => this.events.onDofs(d),
       });
@@ -122,7 +147,8 @@ export class ThetaSpaceHost {
   }
 
   private sync(): void {
-    const p = this.panel, v = this.view;
+    const p = this.panel,
+      v = this.view;
     if (!p || !v) return;
     const key = landscapeKey(v);
     if (key !== this.shownKey) {

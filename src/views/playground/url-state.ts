@@ -9,7 +9,11 @@ import { SOLVER_KINDS } from '../../solvers/registry';
 import type { Granularity } from '../../trace/player';
 import type { OptionValue } from '../../ui/params-panel';
 import {
-  DEFAULT_PLAYGROUND_OVERLAYS, linkWordOf, overlayOfLinkWord, PLAYGROUND_OVERLAYS, type PlaygroundOverlay,
+  DEFAULT_PLAYGROUND_OVERLAYS,
+  linkWordOf,
+  overlayOfLinkWord,
+  PLAYGROUND_OVERLAYS,
+  type PlaygroundOverlay,
 } from '../../explain/overlays';
 
 export type Mode = 'ik' | 'fk';
@@ -36,11 +40,25 @@ export interface PlaygroundState {
 }
 
 /** `thetaSpace`: whether the chain's playground opens with the θ-space panel (its own default). */
-export function defaultState(chain: string, target: readonly number[], theta0Deg: readonly number[], thetaSpace = false): PlaygroundState {
+export function defaultState(
+  chain: string,
+  target: readonly number[],
+  theta0Deg: readonly number[],
+  thetaSpace = false,
+): PlaygroundState {
   return {
-    chain, mode: 'ik', solver: 'lm', options: {}, limits: true, target: [target[0], target[1], target[2]],
-    theta0Deg: [...theta0Deg], cursor: -1, granularity: 'iteration', overlays: [...DEFAULT_PLAYGROUND_OVERLAYS],
-    thetaSpace, thetaDofs: null,
+    chain,
+    mode: 'ik',
+    solver: 'lm',
+    options: {},
+    limits: true,
+    target: [target[0], target[1], target[2]],
+    theta0Deg: [...theta0Deg],
+    cursor: -1,
+    granularity: 'iteration',
+    overlays: [...DEFAULT_PLAYGROUND_OVERLAYS],
+    thetaSpace,
+    thetaDofs: null,
   };
 }
 
@@ -78,23 +96,36 @@ export function writeState(s: PlaygroundState, base: PlaygroundState): URLSearch
  * Reads a link over the defaults of its chain. A bad field is reported (`problems`)
  * and left at its default, so one typo in a slide's link still opens the page.
  */
-export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: number): { state: PlaygroundState; problems: string[] } {
+export function readState(
+  q: URLSearchParams,
+  base: PlaygroundState,
+  dofCount: number,
+): { state: PlaygroundState; problems: string[] } {
   const s: PlaygroundState = {
-    ...base, options: {}, target: [...base.target], theta0Deg: [...base.theta0Deg], overlays: [...base.overlays],
+    ...base,
+    options: {},
+    target: [...base.target],
+    theta0Deg: [...base.theta0Deg],
+    overlays: [...base.overlays],
     thetaDofs: base.thetaDofs ? [base.thetaDofs[0], base.thetaDofs[1]] : null,
   };
   const problems: string[] = [];
   const field = (name: string, f: (v: string) => void) => {
     const v = q.get(name);
     if (v === null) return;
-    try { f(v); } catch (e) { problems.push(`${name}: ${(e as Error).message}`); }
+    try {
+      f(v);
+    } catch (e) {
+      problems.push(`${name}: ${(e as Error).message}`);
+    }
   };
   field('mode', (v) => {
     if (v !== 'ik' && v !== 'fk') throw new Error(`unknown mode "${v}" (expected ik or fk)`);
     s.mode = v;
   });
   field('solver', (v) => {
-    if (!(SOLVER_KINDS as readonly string[]).includes(v)) throw new Error(`unknown solver "${v}" (expected one of ${SOLVER_KINDS.join(', ')})`);
+    if (!(SOLVER_KINDS as readonly string[]).includes(v))
+      throw new Error(`unknown solver "${v}" (expected one of ${SOLVER_KINDS.join(', ')})`);
     s.solver = v as SolverKind;
   });
   field('target', (v) => {
@@ -107,7 +138,9 @@ export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: n
     if (t.length !== dofCount) throw new Error(`expected ${dofCount} angles (one per DOF), got ${t.length}`);
     s.theta0Deg = t;
   });
-  field('limits', (v) => { s.limits = !(v === 'off' || v === 'false' || v === '0'); });
+  field('limits', (v) => {
+    s.limits = !(v === 'off' || v === 'false' || v === '0');
+  });
   field('g', (v) => {
     if (v !== 'iteration' && v !== 'event') throw new Error(`unknown granularity "${v}" (expected iteration or event)`);
     s.granularity = v;
@@ -141,7 +174,8 @@ export function readState(q: URLSearchParams, base: PlaygroundState, dofCount: n
   for (const [k, v] of q) {
     if (!k.startsWith('o.')) continue;
     const name = k.slice(2);
-    s.options[name] = v === 'true' ? true : v === 'false' ? false : v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : v;
+    s.options[name] =
+      v === 'true' ? true : v === 'false' ? false : v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : v;
   }
   return { state: s, problems };
 }

@@ -53,9 +53,15 @@ export function mount(ctx: ViewContext): View {
       // A link for another chain rebuilds the scene; otherwise the state is applied in place.
       const chain = route.query.get('chain') ?? DEFAULT_CHAIN;
       if (pg && chain === pg.preset.id) pg.apply(route);
-      else { pg?.dispose(); pg = new Playground(ctx, route); }
+      else {
+        pg?.dispose();
+        pg = new Playground(ctx, route);
+      }
     },
-    unmount() { pg?.dispose(); pg = null; },
+    unmount() {
+      pg?.dispose();
+      pg = null;
+    },
   };
 }
 
@@ -83,23 +89,32 @@ class Playground {
   private readonly unsubscribe: () => void;
   private keyStep = 0.05;
 
-  constructor(private readonly ctx: ViewContext, route: Route) {
+  constructor(
+    private readonly ctx: ViewContext,
+    route: Route,
+  ) {
     const chainId = route.query.get('chain') ?? DEFAULT_CHAIN;
     let preset: ChainPreset;
-    try { preset = chainPreset(chainId); } catch (e) {
+    try {
+      preset = chainPreset(chainId);
+    } catch (e) {
       ctx.toast(`chain: ${messageOf(e)}; showing ${DEFAULT_CHAIN}`, 'error');
       preset = chainPreset(DEFAULT_CHAIN);
     }
     this.preset = preset;
     const { skeleton } = preset;
     this.link = new LinkSync(ctx, baseState(preset), skeleton.dofCount);
-    const state = this.state = this.link.read(route);
+    const state = (this.state = this.link.read(route));
     this.session = new PlaygroundSession(preset, state.solver, state.options, state.limits, state.target);
 
     this.playback = new PlaygroundPlayback({
       onMove: () => this.onCursorMove(),
       onPlaying: () => this.playbar.refresh(),
-      onGranularity: (g) => { this.state.granularity = g; this.showCursor(); this.saveUrl(); },
+      onGranularity: (g) => {
+        this.state.granularity = g;
+        this.showCursor();
+        this.saveUrl();
+      },
     });
     this.playbar = new PlaybackBar(this.playback.model);
     this.theta = new ThetaSpaceHost({
@@ -108,11 +123,17 @@ class Playground {
         this.state.cursor = -1;
         this.resolve();
       },
-      onDofs: (d) => { this.state.thetaDofs = d; this.saveUrl(); this.updateThetaSpace(); },
+      onDofs: (d) => {
+        this.state.thetaDofs = d;
+        this.saveUrl();
+        this.updateThetaSpace();
+      },
       onError: (m) => ctx.toast(m, 'error'),
     });
     this.layout = buildLayout({
-      theta: this.theta.element, playbar: this.playbar.element, formula: this.formula.element,
+      theta: this.theta.element,
+      playbar: this.playbar.element,
+      formula: this.formula.element,
       onMode: (m) => this.setMode(m),
     });
     ctx.root.appendChild(this.layout.root);
@@ -121,27 +142,42 @@ class Playground {
     this.drag = new TargetDrag(this.session, {
       canMove: () => this.state.mode === 'ik',
       overlays: () => this.state.overlays,
-      onBegin: () => { this.playback.pause(); this.conditioning.clear(); },
+      onBegin: () => {
+        this.playback.pause();
+        this.conditioning.clear();
+      },
       onEnd: (theta0Deg, target) => {
         this.state.theta0Deg = theta0Deg;
         this.state.target = target;
         this.state.cursor = -1;
         this.resolve();
       },
-      status: (html) => { this.layout.status.innerHTML = html; },
+      status: (html) => {
+        this.layout.status.innerHTML = html;
+      },
       toast: (m) => ctx.toast(m, 'error'),
     });
-    this.scene = new PlaygroundScene(this.layout.stage, this.layout.hud, preset,
-      fromDegrees(preset, state.theta0Deg), state.target, this.drag.handle);
+    this.scene = new PlaygroundScene(
+      this.layout.stage,
+      this.layout.hud,
+      preset,
+      fromDegrees(preset, state.theta0Deg),
+      state.target,
+      this.drag.handle,
+    );
     this.drag.attach(this.scene);
     this.scene.canvas.addEventListener('keydown', (e) => this.onCanvasKey(e));
     this.unsubscribe = this.scene.chain.onFrame(() => this.drag.frame());
     this.conditioning = new ConditioningView(this.scene, preset, this.session.problem);
 
     this.fkMode = new FkMode(this.layout.fk, preset, {
-      scene: this.scene, conditioning: this.conditioning, status: this.layout.status,
-      state: () => this.state, problem: () => this.session.problem,
-      onStartPose: () => this.saveUrl(), refreshFormulas: () => this.refreshFormulas(),
+      scene: this.scene,
+      conditioning: this.conditioning,
+      status: this.layout.status,
+      state: () => this.state,
+      problem: () => this.session.problem,
+      onStartPose: () => this.saveUrl(),
+      refreshFormulas: () => this.refreshFormulas(),
     });
     this.params = this.createParams();
     this.plots = new TracePlots(this.layout.plots, (x) => this.seekToPlotX(x));
@@ -157,10 +193,16 @@ class Playground {
 
   private createParams(): ParamsPanel {
     const spec = {
-      preset: this.preset, problem: this.session.problem, state: this.state,
-      options: this.safeOptions(), keyStep: this.keyStep,
+      preset: this.preset,
+      problem: this.session.problem,
+      state: this.state,
+      options: this.safeOptions(),
+      keyStep: this.keyStep,
     };
-    const restart = () => { this.state.cursor = -1; this.resolve(); };
+    const restart = () => {
+      this.state.cursor = -1;
+      this.resolve();
+    };
     return createControls(this.layout.gui, this.ctx, spec, {
       onChain: (id) => this.ctx.navigate(`#/playground?chain=${encodeURIComponent(id)}`),
       onSolver: (kind) => {
@@ -170,13 +212,25 @@ class Playground {
         restart();
         this.params.setSolverOptions(this.safeOptions());
       },
-      onOption: (name, value) => { this.state.options[name] = value; restart(); },
-      onLimits: (on) => { this.state.limits = on; restart(); },
+      onOption: (name, value) => {
+        this.state.options[name] = value;
+        restart();
+      },
+      onLimits: (on) => {
+        this.state.limits = on;
+        restart();
+      },
       onOverlay: (o, on) => this.setOverlay(o, on),
-      onKeyStep: (s) => { this.keyStep = s; },
+      onKeyStep: (s) => {
+        this.keyStep = s;
+      },
       onResetCamera: () => this.scene.chain.resetCamera(),
       onUseAsStart: () => this.useCurrentAsStart(),
-      onThetaSpace: (on) => { this.state.thetaSpace = on; this.updateThetaSpace(); this.saveUrl(); },
+      onThetaSpace: (on) => {
+        this.state.thetaSpace = on;
+        this.updateThetaSpace();
+        this.saveUrl();
+      },
     });
   }
 
@@ -201,7 +255,11 @@ class Playground {
   }
 
   private safeOptions(): Record<string, unknown> {
-    try { return this.session.resolvedOptions(); } catch { return {}; }
+    try {
+      return this.session.resolvedOptions();
+    } catch {
+      return {};
+    }
   }
 
   // ---- solving ----
@@ -229,7 +287,10 @@ class Playground {
   private updateThetaSpace(): void {
     const on = this.state.thetaSpace && this.state.mode === 'ik' && this.session.problem.n >= 2;
     this.layout.root.classList.toggle('with-theta', on);
-    if (!on) { this.theta.hide(); return; }
+    if (!on) {
+      this.theta.hide();
+      return;
+    }
     this.theta.show({
       problem: this.session.problem,
       trace: this.session.trace,
@@ -262,7 +323,7 @@ class Playground {
 
   /** The cursor moved: the link records where it is, and the moment is drawn. */
   private onCursorMove(): void {
-    this.state.cursor = this.playback.atEnd ? -1 : this.playback.index ?? -1;
+    this.state.cursor = this.playback.atEnd ? -1 : (this.playback.index ?? -1);
     this.showCursor();
     this.saveUrl();
   }
@@ -276,7 +337,10 @@ class Playground {
 
   /** Draws the trace at the cursor: pose, overlays, formula, status, plot cursor. */
   private showCursor(): void {
-    if (this.state.mode === 'fk') { this.fkMode.show(); return; }
+    if (this.state.mode === 'fk') {
+      this.fkMode.show();
+      return;
+    }
     const { trace, event: e, index } = this.playback;
     if (!trace || !e || index === null) {
       this.scene.showPose(fromDegrees(this.preset, this.state.theta0Deg));
@@ -303,7 +367,8 @@ class Playground {
       this.state.mode === 'fk'
         ? this.fkMode.moment()
         : { mode: 'ik', solver: this.state.solver, trace: p.trace, event: p.event, previous: p.previous },
-      this.session.problem, this.conditioning.current,
+      this.session.problem,
+      this.conditioning.current,
     );
   }
 
@@ -325,7 +390,8 @@ class Playground {
 
   private setOverlay(o: PlaygroundOverlay, on: boolean): void {
     const set = new Set(this.state.overlays);
-    if (on) set.add(o); else set.delete(o);
+    if (on) set.add(o);
+    else set.delete(o);
     this.state.overlays = PLAYGROUND_OVERLAYS.filter((x) => set.has(x));
     this.applyOverlays();
     this.showCursor();
@@ -346,8 +412,14 @@ class Playground {
   /** For the browser tests and for instructors' scripts: read-only facts about the view. */
   probe() {
     return playgroundProbe({
-      preset: this.preset, state: this.state, session: this.session, scene: this.scene, playback: this.playback,
-      theta: this.theta, conditioning: this.conditioning.current, liveError: this.drag.liveError,
+      preset: this.preset,
+      state: this.state,
+      session: this.session,
+      scene: this.scene,
+      playback: this.playback,
+      theta: this.theta,
+      conditioning: this.conditioning.current,
+      liveError: this.drag.liveError,
     });
   }
 

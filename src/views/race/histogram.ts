@@ -3,7 +3,8 @@ import type { Histogram } from '../../analysis/batch';
 
 export function drawHistogram(canvas: HTMLCanvasElement, h: Histogram, colour: string): void {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
-  const w = Math.max(120, canvas.clientWidth), ht = Math.max(70, canvas.clientHeight);
+  const w = Math.max(120, canvas.clientWidth),
+    ht = Math.max(70, canvas.clientHeight);
   canvas.width = Math.round(w * dpr);
   canvas.height = Math.round(ht * dpr);
   const ctx = canvas.getContext('2d');

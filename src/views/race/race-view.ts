@@ -24,7 +24,14 @@ import type { Problem } from '../../solvers/problem';
 import { frameTimeline, PlaybackCursor } from '../../trace/player';
 import type { SolverKind } from '../../trace/trace';
 import {
-  ALIGN_MEASURES, eventAt, raceExtent, raceSeries, runRace, type AlignMeasure, type Race, type RaceContestant,
+  ALIGN_MEASURES,
+  eventAt,
+  raceExtent,
+  raceSeries,
+  runRace,
+  type AlignMeasure,
+  type Race,
+  type RaceContestant,
 } from '../../analysis/race';
 import type { BatchResult } from '../../analysis/batch';
 import { RaceScene, type RaceLayout } from '../../scene/race/race-scene';
@@ -89,8 +96,13 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   const bar = el('div', 'race-bar');
   const layoutSel = el('select');
   layoutSel.setAttribute('aria-label', 'Layout');
-  for (const [v, t] of [['overlay', 'ghost poses in one view'], ['split', 'side by side']] as const) {
-    const o = el('option', undefined, t); o.value = v; layoutSel.append(o);
+  for (const [v, t] of [
+    ['overlay', 'ghost poses in one view'],
+    ['split', 'side by side'],
+  ] as const) {
+    const o = el('option', undefined, t);
+    o.value = v;
+    layoutSel.append(o);
   }
   const measureSel = el('select');
   measureSel.setAttribute('aria-label', 'Align by');
@@ -106,10 +118,16 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   const fwd = el('button', 'race-step', '▶|');
   fwd.title = 'Step forward (→)';
   const scrub = el('input', 'race-scrubber');
-  scrub.type = 'range'; scrub.min = '0'; scrub.step = '1';
+  scrub.type = 'range';
+  scrub.min = '0';
+  scrub.step = '1';
   scrub.setAttribute('aria-label', 'Shared position of every method');
   const posLabel = el('span', 'race-pos');
-  const lab = (t: string, c: HTMLElement) => { const l = el('label', undefined, t); l.append(c); return l; };
+  const lab = (t: string, c: HTMLElement) => {
+    const l = el('label', undefined, t);
+    l.append(c);
+    return l;
+  };
   bar.append(lab('Show: ', layoutSel), lab('Align by: ', measureSel), back, play, fwd, scrub, posLabel);
 
   const main = el('div', 'race-main');
@@ -123,23 +141,41 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   const batchBox = el('section', 'race-batch');
   const batchHead = el('div', 'race-batch-bar');
   const countInput = el('input');
-  countInput.type = 'number'; countInput.min = '1'; countInput.max = '100000'; countInput.value = String(options.batchCount ?? 200);
+  countInput.type = 'number';
+  countInput.min = '1';
+  countInput.max = '100000';
+  countInput.value = String(options.batchCount ?? 200);
   countInput.setAttribute('aria-label', 'Number of random targets');
   const runBatch = el('button', 'race-batch-run', 'Run batch');
   const cancelBatch = el('button', 'race-batch-cancel', 'Cancel');
   cancelBatch.disabled = true;
   const progress = el('progress');
-  progress.max = 1; progress.value = 0;
+  progress.max = 1;
+  progress.value = 0;
   const batchStatus = el('span', 'race-batch-status', '');
-  batchHead.append(el('strong', undefined, 'Batch: '), lab('random reachable targets ', countInput), runBatch, cancelBatch, progress, batchStatus);
+  batchHead.append(
+    el('strong', undefined, 'Batch: '),
+    lab('random reachable targets ', countInput),
+    runBatch,
+    cancelBatch,
+    progress,
+    batchStatus,
+  );
   const batchResults = el('div', 'race-batch-results');
   batchBox.append(batchHead, batchResults);
   root.append(bar, main, batchBox);
   container.appendChild(root);
 
-  let scene = new RaceScene(sceneHost, problem.skeleton, problem.effectors[0].joint, contestants.map((c) => methodColors[c.kind]), {
-    layout, onTargetDrag: (t, phase) => onDrag(t, phase),
-  });
+  let scene = new RaceScene(
+    sceneHost,
+    problem.skeleton,
+    problem.effectors[0].joint,
+    contestants.map((c) => methodColors[c.kind]),
+    {
+      layout,
+      onTargetDrag: (t, phase) => onDrag(t, phase),
+    },
+  );
   const plot = new RacePlot(plotHost, (x) => setPosition(x));
 
   let race: Race = { entries: [] };
@@ -152,7 +188,9 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     const c = new PlaybackCursor(frameTimeline(raceExtent(race, measure) + 1), { rate: PLAY_RATE });
     c.seek(at);
     c.on('change', () => show());
-    const playing = () => { play.textContent = c.playing ? '❚❚' : '▶'; };
+    const playing = () => {
+      play.textContent = c.playing ? '❚❚' : '▶';
+    };
     c.on('play', playing);
     c.on('pause', playing);
     return c;
@@ -177,7 +215,12 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     }
     const s = raceSeries(race, measure);
     const colours = race.entries.map((e) => methodColors[e.kind]);
-    plot.setData(s, colours, race.entries.map((e) => methodShort[e.kind]), raceMeasureNames[measure]);
+    plot.setData(
+      s,
+      colours,
+      race.entries.map((e) => methodShort[e.kind]),
+      raceMeasureNames[measure],
+    );
     show();
   }
 
@@ -185,7 +228,8 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   function buildTable() {
     rows.clear();
     const head = el('tr');
-    for (const h of ['method', 'status', 'iterations', 'f evals', 'J evals', 'final error', 'error here']) head.append(el('th', undefined, h));
+    for (const h of ['method', 'status', 'iterations', 'f evals', 'J evals', 'final error', 'error here'])
+      head.append(el('th', undefined, h));
     const body = race.entries.map((e) => {
       const tr = el('tr');
       tr.dataset.method = e.kind;
@@ -195,13 +239,22 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
       name.append(sw, methodLabels[e.kind]);
       const status = el('td', `race-status status-${e.summary.status}`, e.summary.status);
       const now = el('td', 'race-now');
-      tr.append(name, status, el('td', 'num', String(e.summary.iterations)), el('td', 'num', String(e.summary.functionEvaluations)),
-        el('td', 'num', String(e.summary.jacobianEvaluations)), el('td', 'num', fmtError(e.summary.finalError)), now);
+      tr.append(
+        name,
+        status,
+        el('td', 'num', String(e.summary.iterations)),
+        el('td', 'num', String(e.summary.functionEvaluations)),
+        el('td', 'num', String(e.summary.jacobianEvaluations)),
+        el('td', 'num', fmtError(e.summary.finalError)),
+        now,
+      );
       rows.set(e.kind, { row: tr, now });
       return tr;
     });
-    const thead = el('thead'); thead.append(head);
-    const tbody = el('tbody'); tbody.append(...body);
+    const thead = el('thead');
+    thead.append(head);
+    const tbody = el('tbody');
+    tbody.append(...body);
     table.replaceChildren(thead, tbody);
   }
 
@@ -240,19 +293,26 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   function onDrag(t: [number, number, number], phase: 'move' | 'end') {
     pendingTarget = t;
     if (phase === 'end') {
-      cancelAnimationFrame(dragRaf); dragRaf = 0;
+      cancelAnimationFrame(dragRaf);
+      dragRaf = 0;
       applyTarget();
       options.onTargetChange?.(t);
       return;
     }
-    if (!dragRaf) dragRaf = requestAnimationFrame(() => { dragRaf = 0; applyTarget(); });
+    if (!dragRaf)
+      dragRaf = requestAnimationFrame(() => {
+        dragRaf = 0;
+        applyTarget();
+      });
   }
   function applyTarget() {
     if (!pendingTarget) return;
     const t = pendingTarget;
     pendingTarget = null;
     const e = problem.effectors[0];
-    e.target[0] = t[0]; e.target[1] = t[1]; e.target[2] = t[2];
+    e.target[0] = t[0];
+    e.target[1] = t[1];
+    e.target[2] = t[2];
     solveAll();
     setPosition(raceExtent(race, measure));
   }
@@ -262,7 +322,10 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
 
   layoutSel.value = layout;
   measureSel.value = measure;
-  layoutSel.addEventListener('change', () => { layout = layoutSel.value as RaceLayout; scene.setLayout(layout); });
+  layoutSel.addEventListener('change', () => {
+    layout = layoutSel.value as RaceLayout;
+    scene.setLayout(layout);
+  });
   measureSel.addEventListener('change', () => setMeasure(measureSel.value as AlignMeasure));
   scrub.addEventListener('input', () => setPosition(Number(scrub.value)));
   back.addEventListener('click', () => cursor.prev());
@@ -271,11 +334,22 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   const onKey = (e: KeyboardEvent) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'range') return;
     if (e.target instanceof HTMLSelectElement) return;
-    if (e.key === 'ArrowLeft') { cursor.prev(); e.preventDefault(); }
-    else if (e.key === 'ArrowRight') { cursor.next(); e.preventDefault(); }
-    else if (e.key === 'Home') { cursor.first(); e.preventDefault(); }
-    else if (e.key === 'End') { cursor.last(); e.preventDefault(); }
-    else if (e.key === ' ' && !(e.target instanceof HTMLButtonElement)) { togglePlay(); e.preventDefault(); }
+    if (e.key === 'ArrowLeft') {
+      cursor.prev();
+      e.preventDefault();
+    } else if (e.key === 'ArrowRight') {
+      cursor.next();
+      e.preventDefault();
+    } else if (e.key === 'Home') {
+      cursor.first();
+      e.preventDefault();
+    } else if (e.key === 'End') {
+      cursor.last();
+      e.preventDefault();
+    } else if (e.key === ' ' && !(e.target instanceof HTMLButtonElement)) {
+      togglePlay();
+      e.preventDefault();
+    }
   };
   root.addEventListener('keydown', onKey);
   root.tabIndex = -1;
@@ -288,7 +362,12 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     measureSel.value = m;
     refreshScale();
     if (first) {
-      const next = m === 'iteration' ? first.counts.iteration[k] : m === 'jacobian' ? first.counts.jacobianEvaluations[k] : first.counts.functionEvaluations[k];
+      const next =
+        m === 'iteration'
+          ? first.counts.iteration[k]
+          : m === 'jacobian'
+            ? first.counts.jacobianEvaluations[k]
+            : first.counts.functionEvaluations[k];
       setPosition(next);
     }
   }
@@ -298,60 +377,89 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   let lastProgress = 0;
   runBatch.addEventListener('click', () => {
     const count = Math.round(Number(countInput.value));
-    if (!(count >= 1 && count <= 100_000)) { batchStatus.textContent = 'the number of targets must be between 1 and 100000'; return; }
+    if (!(count >= 1 && count <= 100_000)) {
+      batchStatus.textContent = 'the number of targets must be between 1 and 100000';
+      return;
+    }
     batchAbort?.abort();
     const ctrl = new AbortController();
     batchAbort = ctrl;
     client ??= createAnalysisClient();
-    runBatch.disabled = true; cancelBatch.disabled = false;
+    runBatch.disabled = true;
+    cancelBatch.disabled = false;
     progress.value = 0;
     batchStatus.textContent = 'running…';
     root.dataset.batch = 'running';
-    client.batch(problem, contestants.map((c) => ({ kind: c.kind, options: c.options })), { count, seed: 1, theta0 }, {
-      signal: ctrl.signal,
-      onProgress: (d, t) => {
-        // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
-        const now = performance.now();
-        if (now - lastProgress < 120 && d < t) return;
-        lastProgress = now;
-        progress.value = d / t;
-        batchStatus.textContent = `${d} / ${t} solves`;
-      },
-    }).then(({ result, ms }) => {
-      batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
-      root.dataset.batch = 'done';
-      showBatch(result);
-    }, (e: unknown) => {
-      root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
-      batchStatus.textContent = e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
-    }).finally(() => {
-      if (batchAbort === ctrl) { runBatch.disabled = false; cancelBatch.disabled = true; batchAbort = null; }
-    });
+    client
+      .batch(
+        problem,
+        contestants.map((c) => ({ kind: c.kind, options: c.options })),
+        { count, seed: 1, theta0 },
+        {
+          signal: ctrl.signal,
+          onProgress: (d, t) => {
+            // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
+            const now = performance.now();
+            if (now - lastProgress < 120 && d < t) return;
+            lastProgress = now;
+            progress.value = d / t;
+            batchStatus.textContent = `${d} / ${t} solves`;
+          },
+        },
+      )
+      .then(
+        ({ result, ms }) => {
+          batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
+          root.dataset.batch = 'done';
+          showBatch(result);
+        },
+        (e: unknown) => {
+          root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
+          batchStatus.textContent =
+            e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
+        },
+      )
+      .finally(() => {
+        if (batchAbort === ctrl) {
+          runBatch.disabled = false;
+          cancelBatch.disabled = true;
+          batchAbort = null;
+        }
+      });
   });
   cancelBatch.addEventListener('click', () => batchAbort?.abort());
 
   function showBatch(result: BatchResult) {
-    batchResults.replaceChildren(...result.solvers.map((s) => {
-      const card = el('div', 'race-batch-card');
-      card.dataset.method = s.kind;
-      const h = el('h4');
-      const sw = el('span', 'swatch');
-      sw.style.background = methodColors[s.kind];
-      h.append(sw, methodShort[s.kind]);
-      const pct = (100 * s.successRate).toFixed(1);
-      const bar = el('div', 'race-success');
-      const fill = el('div', 'race-success-fill');
-      fill.style.width = `${pct}%`;
-      fill.style.background = methodColors[s.kind];
-      bar.append(fill);
-      const fails = Object.entries(s.statusCounts).filter(([k, v]) => k !== 'converged' && v > 0).map(([k, v]) => `${k} ${v}`).join(', ');
-      const text = el('p', undefined, `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`);
-      const canvas = el('canvas', 'race-histogram');
-      canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
-      card.append(h, bar, text, canvas);
-      requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
-      return card;
-    }));
+    batchResults.replaceChildren(
+      ...result.solvers.map((s) => {
+        const card = el('div', 'race-batch-card');
+        card.dataset.method = s.kind;
+        const h = el('h4');
+        const sw = el('span', 'swatch');
+        sw.style.background = methodColors[s.kind];
+        h.append(sw, methodShort[s.kind]);
+        const pct = (100 * s.successRate).toFixed(1);
+        const bar = el('div', 'race-success');
+        const fill = el('div', 'race-success-fill');
+        fill.style.width = `${pct}%`;
+        fill.style.background = methodColors[s.kind];
+        bar.append(fill);
+        const fails = Object.entries(s.statusCounts)
+          .filter(([k, v]) => k !== 'converged' && v > 0)
+          .map(([k, v]) => `${k} ${v}`)
+          .join(', ');
+        const text = el(
+          'p',
+          undefined,
+          `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`,
+        );
+        const canvas = el('canvas', 'race-histogram');
+        canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
+        card.append(h, bar, text, canvas);
+        requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
+        return card;
+      }),
+    );
   }
 
   solveAll();
@@ -359,26 +467,46 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
 
   return {
     element: root,
-    get race() { return race; },
-    get position() { return cursor.index; },
+    get race() {
+      return race;
+    },
+    get position() {
+      return cursor.index;
+    },
     update(next: RaceUpdate) {
       const kindsBefore = contestants.map((c) => c.kind).join();
       if (next.problem) problem = ownProblem(next.problem);
       if (next.theta0) theta0 = Float64Array.from(next.theta0);
       if (next.contestants) contestants = [...next.contestants];
-      if (next.target) { const e = problem.effectors[0]; e.target[0] = next.target[0]; e.target[1] = next.target[1]; e.target[2] = next.target[2]; }
+      if (next.target) {
+        const e = problem.effectors[0];
+        e.target[0] = next.target[0];
+        e.target[1] = next.target[1];
+        e.target[2] = next.target[2];
+      }
       if (next.problem || contestants.map((c) => c.kind).join() !== kindsBefore) {
         scene.dispose();
-        scene = new RaceScene(sceneHost, problem.skeleton, problem.effectors[0].joint, contestants.map((c) => methodColors[c.kind]), {
-          layout, onTargetDrag: (t, phase) => onDrag(t, phase),
-        });
+        scene = new RaceScene(
+          sceneHost,
+          problem.skeleton,
+          problem.effectors[0].joint,
+          contestants.map((c) => methodColors[c.kind]),
+          {
+            layout,
+            onTargetDrag: (t, phase) => onDrag(t, phase),
+          },
+        );
       }
       solveAll();
       setPosition(raceExtent(race, measure));
     },
     setMeasure,
     setPosition,
-    setLayout(l: RaceLayout) { layout = l; layoutSel.value = l; scene.setLayout(l); },
+    setLayout(l: RaceLayout) {
+      layout = l;
+      layoutSel.value = l;
+      scene.setLayout(l);
+    },
     targetOnPage() {
       const [x, y] = scene.targetScreen();
       const r = scene.canvas.getBoundingClientRect();

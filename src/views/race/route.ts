@@ -2,7 +2,9 @@
 import type { RouteDef } from '../view';
 
 export const route: RouteDef = {
-  name: 'race', title: 'Race · Kinelab', nav: { label: 'Race', href: '#/race', order: 30 },
+  name: 'race',
+  title: 'Race · Kinelab',
+  nav: { label: 'Race', href: '#/race', order: 30 },
   match: (p) => p[0] === 'race',
   load: () => import('./race-route'),
 };

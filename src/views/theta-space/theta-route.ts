@@ -22,7 +22,14 @@ import '../../ui/theta-space/theta-space.css';
 import { el } from '../../ui/el';
 import { exposeView, withdrawView } from '../../ui/test-hooks';
 
-const fmt = (v: number) => (!Number.isFinite(v) ? '∞' : v === 0 ? '0' : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e4 ? v.toPrecision(4) : v.toExponential(2));
+const fmt = (v: number) =>
+  !Number.isFinite(v)
+    ? '∞'
+    : v === 0
+      ? '0'
+      : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e4
+        ? v.toPrecision(4)
+        : v.toExponential(2);
 
 export function mount(ctx: ViewContext): View {
   const client = createAnalysisClient();
@@ -36,19 +43,32 @@ export function mount(ctx: ViewContext): View {
     try {
       const state = readAnalysisState(q, 'arm2');
       const kind = q.get('solver') ?? 'lm';
-      if (!isSolverKind(kind) || kind === 'two-joint') throw new Error(`link: solver=${kind} must be one of lm, gn, gd, ccd`);
+      if (!isSolverKind(kind) || kind === 'two-joint')
+        throw new Error(`link: solver=${kind} must be one of lm, gn, gd, ccd`);
       const options: Record<string, unknown> = {};
       const scaling = q.get('scaling');
-      if (scaling !== null) { if (scaling !== 'identity' && scaling !== 'marquardt') throw new Error(`link: scaling=${scaling} must be identity or marquardt`); options.scaling = scaling; }
+      if (scaling !== null) {
+        if (scaling !== 'identity' && scaling !== 'marquardt')
+          throw new Error(`link: scaling=${scaling} must be identity or marquardt`);
+        options.scaling = scaling;
+      }
       const form = q.get('form');
-      if (form !== null) { if (form !== 'damped' && form !== 'trust-region') throw new Error(`link: form=${form} must be damped or trust-region`); options.form = form; }
+      if (form !== null) {
+        if (form !== 'damped' && form !== 'trust-region')
+          throw new Error(`link: form=${form} must be damped or trust-region`);
+        options.form = form;
+      }
       const problem = state.problem;
-      if (problem.n < 2) throw new Error(`the chain "${state.preset.id}" has ${problem.n} moving DOF; the θ-space view needs two`);
+      if (problem.n < 2)
+        throw new Error(`the chain "${state.preset.id}" has ${problem.n} moving DOF; the θ-space view needs two`);
       let dofs: [number, number] = [problem.dofs[0], problem.dofs[1]];
       const dq = q.get('dofs');
       if (dq) {
         const d = dq.split(',').map(Number);
-        if (d.length !== 2 || !d.every((k) => problem.dofs.includes(k)) || d[0] === d[1]) throw new Error(`link: dofs=${dq} must be two different moving DOF indices (${Array.from(problem.dofs).join(', ')})`);
+        if (d.length !== 2 || !d.every((k) => problem.dofs.includes(k)) || d[0] === d[1])
+          throw new Error(
+            `link: dofs=${dq} must be two different moving DOF indices (${Array.from(problem.dofs).join(', ')})`,
+          );
         dofs = [d[0], d[1]];
       }
       const solver = getSolver(kind).solver;
@@ -68,7 +88,9 @@ export function mount(ctx: ViewContext): View {
       const title = el('h2', undefined, `θ-space of ${state.preset.title}: ${methodLabels[kind]}`);
       title.style.color = methodColors[kind];
       const scrub = el('input', 'theta-scrubber');
-      scrub.type = 'range'; scrub.min = '0'; scrub.step = '1';
+      scrub.type = 'range';
+      scrub.min = '0';
+      scrub.step = '1';
       scrub.setAttribute('aria-label', 'Trace position');
       const where = el('span', 'theta-where');
       head.append(title, scrub, where);
@@ -80,13 +102,23 @@ export function mount(ctx: ViewContext): View {
 
       const writeLink = () => {
         const next = new URLSearchParams(route.query);
-        next.set('theta0', Array.from(theta0, (v, k) => (problem.skeleton.dofs[k].kind === 'rotation' ? fmtDegrees((v * 180) / Math.PI) : fmtDegrees(v))).join(','));
+        next.set(
+          'theta0',
+          Array.from(theta0, (v, k) =>
+            problem.skeleton.dofs[k].kind === 'rotation' ? fmtDegrees((v * 180) / Math.PI) : fmtDegrees(v),
+          ).join(','),
+        );
         next.set('cursor', String(player.index));
         ctx.replaceQuery(next);
       };
 
       const panel: ThetaSpacePanel = mountThetaSpacePanel(panelHost, {
-        problem, trace, cursor: player.index, dofs, theta: theta0, client,
+        problem,
+        trace,
+        cursor: player.index,
+        dofs,
+        theta: theta0,
+        client,
         onStartPose: (theta) => {
           theta0 = theta;
           trace = record(solver, problem, theta0, options);
@@ -96,7 +128,9 @@ export function mount(ctx: ViewContext): View {
           show();
           writeLink();
         },
-        onDofsChange: (d) => { dofs = d; },
+        onDofsChange: (d) => {
+          dofs = d;
+        },
       });
 
       /** What window.kinelab.thetaSpace holds now (a new record at every cursor move). */
@@ -112,23 +146,34 @@ export function mount(ctx: ViewContext): View {
         const c = conditioningAt(problem, e.theta);
         const ell = c.ellipsoids[0];
         const rows: [string, string][] = [
-          ['σ_min(J)', fmt(c.sigmaMin)], ['σ_max(J)', fmt(c.sigmaMax)], ['cond(J) = σ_max/σ_min', fmt(c.cond)],
+          ['σ_min(J)', fmt(c.sigmaMin)],
+          ['σ_max(J)', fmt(c.sigmaMax)],
+          ['cond(J) = σ_max/σ_min', fmt(c.cond)],
           ['ellipse radii (J Jᵀ)', `${fmt(ell.radii[0])}, ${fmt(ell.radii[1])}`],
         ];
         if (e.type === 'lm-trial') {
-          rows.push(['λ', fmt(e.lambda)], ['ρ', fmt(e.rho)], ['μ = ‖DΔθ‖', fmt(e.mu)], ['trial', e.accepted ? 'accepted' : 'rejected']);
+          rows.push(
+            ['λ', fmt(e.lambda)],
+            ['ρ', fmt(e.rho)],
+            ['μ = ‖DΔθ‖', fmt(e.mu)],
+            ['trial', e.accepted ? 'accepted' : 'rejected'],
+          );
         }
-        info.replaceChildren(...rows.map(([k, v]) => {
-          const r = el('div', 'theta-row');
-          r.append(el('span', 'k', k), el('span', 'v', v));
-          return r;
-        }));
+        info.replaceChildren(
+          ...rows.map(([k, v]) => {
+            const r = el('div', 'theta-row');
+            r.append(el('span', 'k', k), el('span', 'v', v));
+            return r;
+          }),
+        );
         info.dataset.sigmaMin = String(c.sigmaMin);
         info.dataset.cond = String(c.cond);
         expose();
       };
       /** To event i (clamped); drawn even when the cursor is there already. */
-      const setCursor = (i: number) => { if (!player.seek(Number.isFinite(i) ? i : 0)) show(); };
+      const setCursor = (i: number) => {
+        if (!player.seek(Number.isFinite(i) ? i : 0)) show();
+      };
       scrub.addEventListener('input', () => setCursor(Number(scrub.value)));
       const onKey = (ev: KeyboardEvent) => {
         if (ev.key === 'ArrowRight') player.next();
@@ -154,5 +199,11 @@ export function mount(ctx: ViewContext): View {
     }
   };
   open(ctx.route);
-  return { update: (r) => open(r), unmount() { teardown?.(); client.dispose(); } };
+  return {
+    update: (r) => open(r),
+    unmount() {
+      teardown?.();
+      client.dispose();
+    },
+  };
 }

@@ -8,9 +8,17 @@ class FakeClock implements PlayerClock {
   time = 0;
   private timers: { at: number; id: number; cb: () => void }[] = [];
   private nextId = 1;
-  now() { return this.time; }
-  setTimeout(cb: () => void, ms: number) { const id = this.nextId++; this.timers.push({ at: this.time + ms, id, cb }); return id; }
-  clearTimeout(h: unknown) { this.timers = this.timers.filter((t) => t.id !== h); }
+  now() {
+    return this.time;
+  }
+  setTimeout(cb: () => void, ms: number) {
+    const id = this.nextId++;
+    this.timers.push({ at: this.time + ms, id, cb });
+    return id;
+  }
+  clearTimeout(h: unknown) {
+    this.timers = this.timers.filter((t) => t.id !== h);
+  }
   advance(ms: number) {
     const end = this.time + ms;
     for (;;) {
@@ -43,11 +51,14 @@ const trace: LessonTrace = {
 function setup() {
   const clock = new FakeClock();
   const log: string[] = [];
-  const p = new LessonPlayback({
-    onMove: (i, playing) => log.push(`move ${i}${playing ? ' playing' : ''}`),
-    onPlaying: (on) => log.push(on ? 'play' : 'pause'),
-    eventName: () => 'joint',
-  }, clock);
+  const p = new LessonPlayback(
+    {
+      onMove: (i, playing) => log.push(`move ${i}${playing ? ' playing' : ''}`),
+      onPlaying: (on) => log.push(on ? 'play' : 'pause'),
+      eventName: () => 'joint',
+    },
+    clock,
+  );
   return { p, clock, log };
 }
 
@@ -107,7 +118,8 @@ describe('LessonPlayback', () => {
   it('does not play a trace with one stop, nor without a trace', () => {
     const { p, log } = setup();
     const one: LessonTrace = {
-      kind: 'solve', summary: { solver: 'ccd', status: 'converged', iterations: 0 },
+      kind: 'solve',
+      summary: { solver: 'ccd', status: 'converged', iterations: 0 },
       events: [{ type: 'start', iteration: 0, endsIteration: true }],
     };
     p.load(one, 'iteration', 0, 0);

@@ -27,9 +27,12 @@ describe('lessonLegend', () => {
   });
 
   it('names each method of a race in its own colour, then the target', () => {
-    const { state, run: r } = run(`${arm}race: { solvers: [{ kind: ccd }, { kind: lm, name: damped }] }\nrun: { trace: race }`);
+    const { state, run: r } = run(
+      `${arm}race: { solvers: [{ kind: ccd }, { kind: lm, name: damped }] }\nrun: { trace: race }`,
+    );
     expect(lessonLegend(state, r)).toEqual([
-      { colour: methodColors.ccd, text: 'CCD' }, { colour: methodColors.lm, text: 'LM (damped)' },
+      { colour: methodColors.ccd, text: 'CCD' },
+      { colour: methodColors.lm, text: 'LM (damped)' },
       { colour: palette.target, text: 'target x̃' },
     ]);
   });
@@ -57,15 +60,17 @@ describe('statusHtml', () => {
     expect(statusHtml(r, 99)).toBe('');
   });
 
-  it('gives a solve\'s method, error and outcome at the last event', () => {
+  it("gives a solve's method, error and outcome at the last event", () => {
     const { run: r } = run(`${arm}solver: { kind: lm }`);
     const last = r.trace.events.length - 1;
-    expect(statusHtml(r, last)).toMatch(/^Levenberg–Marquardt · <span class="err">error [^<]+<\/span> · <span class="st converged">converged<\/span>$/);
+    expect(statusHtml(r, last)).toMatch(
+      /^Levenberg–Marquardt · <span class="err">error [^<]+<\/span> · <span class="st converged">converged<\/span>$/,
+    );
   });
 });
 
 describe('raceStanding', () => {
-  it('reads a contestant\'s standing at a race position by its name, and nothing for another name', () => {
+  it("reads a contestant's standing at a race position by its name, and nothing for another name", () => {
     const { run: r } = run(`${arm}race: { solvers: [{ kind: ccd }, { kind: lm }] }\nrun: { trace: race }`);
     if (r.trace.kind !== 'race') throw new Error('expected a race');
     const e = r.trace.events[1];

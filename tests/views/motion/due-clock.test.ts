@@ -11,13 +11,17 @@ class FakeClock implements PlayerClock {
   time = 0;
   private timers: { at: number; id: number; cb: () => void }[] = [];
   private nextId = 1;
-  now() { return this.time; }
+  now() {
+    return this.time;
+  }
   setTimeout(cb: () => void, ms: number) {
     const id = this.nextId++;
     this.timers.push({ at: this.time + ms, id, cb });
     return id;
   }
-  clearTimeout(h: unknown) { this.timers = this.timers.filter((t) => t.id !== h); }
+  clearTimeout(h: unknown) {
+    this.timers = this.timers.filter((t) => t.id !== h);
+  }
   advance(ms: number) {
     const end = this.time + ms;
     for (;;) {
@@ -51,7 +55,7 @@ describe('DueClock.phase', () => {
     expect(position()).toBeCloseTo(0.5, 9);
     fake.advance(1000 / 30);
     expect(position()).toBeCloseTo(1.5, 9);
-    fake.advance(4 * 1000 / 30);
+    fake.advance((4 * 1000) / 30);
     expect(position()).toBeCloseTo(5.5, 9);
   });
 
@@ -70,7 +74,7 @@ describe('DueClock.phase', () => {
 
   it('when looping, runs from the last frame towards the first, then on from frame 0', () => {
     const { fake, cursor, position } = playing(4, 1, true);
-    fake.advance(3 * 1000 / 30 + 1000 / 120);
+    fake.advance((3 * 1000) / 30 + 1000 / 120);
     expect(cursor.index).toBe(3);
     expect(position()).toBeCloseTo(3.25, 9);
     fake.advance(1000 / 30);

@@ -44,16 +44,23 @@ describe('poseConditioning', () => {
 });
 
 describe('describeConditioning', () => {
-  const hint = (c: { sigmaMin: number; sigmaMax: number; cond: number }) => describeConditioning(c).find((r) => r.key === 'conditioning-hint')!.text!;
+  const hint = (c: { sigmaMin: number; sigmaMax: number; cond: number }) =>
+    describeConditioning(c).find((r) => r.key === 'conditioning-hint')!.text!;
 
   it('says why GN blows up at a nearly singular pose, with the amplification 1/σ_min', () => {
-    expect(hint({ sigmaMin: 0.004, sigmaMax: 2, cond: 500 })).toMatch(/Nearly singular.*1\/σ_min ≈ 250 rad per metre.*Gauss–Newton/);
+    expect(hint({ sigmaMin: 0.004, sigmaMax: 2, cond: 500 })).toMatch(
+      /Nearly singular.*1\/σ_min ≈ 250 rad per metre.*Gauss–Newton/,
+    );
   });
 
   it('names a lost rank and a well-conditioned pose, never printing NaN', () => {
     expect(hint({ sigmaMin: 0, sigmaMax: 2, cond: Infinity })).toContain('lost rank');
     expect(hint({ sigmaMin: 0.8, sigmaMax: 1.2, cond: 1.5 })).toContain('Well conditioned');
-    expect(describeConditioning({ sigmaMin: 0.8, sigmaMax: 1.2, cond: 1.5 }, 'gn').find((r) => r.key === 'conditioning-hint')!.text).toContain('Gauss–Newton step is safe');
+    expect(
+      describeConditioning({ sigmaMin: 0.8, sigmaMax: 1.2, cond: 1.5 }, 'gn').find(
+        (r) => r.key === 'conditioning-hint',
+      )!.text,
+    ).toContain('Gauss–Newton step is safe');
     expect(hint({ sigmaMin: 0, sigmaMax: 0, cond: 1 })).toContain('J is zero');
     const rows = describeConditioning({ sigmaMin: 0, sigmaMax: 2, cond: Infinity });
     expect(rows.map((r) => r.tex ?? r.text).join(' ')).not.toContain('NaN');

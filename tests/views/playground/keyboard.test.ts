@@ -2,7 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { targetNudge, type KeyLike } from '../../../src/views/playground/keyboard';
 
 const key = (k: string, more: Partial<KeyLike> = {}): KeyLike => ({
-  key: k, altKey: false, ctrlKey: false, metaKey: false, shiftKey: false, ...more,
+  key: k,
+  altKey: false,
+  ctrlKey: false,
+  metaKey: false,
+  shiftKey: false,
+  ...more,
 });
 
 describe('targetNudge', () => {

@@ -20,7 +20,9 @@ describe('legendItems', () => {
     const overlays = ['manipulability', 'workspace', 'residual'] as const;
     const items = legendItems({ mode: 'fk', solver: 'lm', overlays: [...overlays], ellipsoidStep: 0.25 });
     expect(texts(items)).toEqual([
-      'effector f(θ)', 'ellipsoid: f + JΔθ for ‖Δθ‖ ≤ 0.25 rad', 'reachable band',
+      'effector f(θ)',
+      'ellipsoid: f + JΔθ for ‖Δθ‖ ≤ 0.25 rad',
+      'reachable band',
       'unreachable (outside, inner hole); joint limits ignored',
     ]);
     expect(items.map((i) => i.lineBefore ?? false)).toEqual([false, false, true, false]);

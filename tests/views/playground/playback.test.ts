@@ -13,7 +13,9 @@ function playback() {
   const moves: (number | null)[] = [];
   const asked: Granularity[] = [];
   const p = new PlaygroundPlayback({
-    onMove: () => moves.push(p.index), onPlaying: () => {}, onGranularity: (g) => asked.push(g),
+    onMove: () => moves.push(p.index),
+    onPlaying: () => {},
+    onGranularity: (g) => asked.push(g),
   });
   return { p, moves, asked };
 }

@@ -21,7 +21,11 @@ const problemOf = (id: string) => {
 
 describe('poseConditioning', () => {
   it('decomposes J once per pose, for a planar and a spatial chain', () => {
-    for (const [id, planar] of [['arm2', true], ['arm3', true], ['ball3', false]] as const) {
+    for (const [id, planar] of [
+      ['arm2', true],
+      ['arm3', true],
+      ['ball3', false],
+    ] as const) {
       const { preset, problem } = problemOf(id);
       const theta = fromDegrees(preset, preset.theta0Deg);
       svdCalls.mockClear();
@@ -33,11 +37,19 @@ describe('poseConditioning', () => {
 
   it('gives the σ of J’s x and y rows for a planar arm, and of all of J for a spatial chain, as separate decompositions would', () => {
     const rand = seededRandom(7);
-    for (const [id, planar] of [['arm2', true], ['arm3', true], ['arm4', true], ['ball3', false]] as const) {
+    for (const [id, planar] of [
+      ['arm2', true],
+      ['arm3', true],
+      ['arm4', true],
+      ['ball3', false],
+    ] as const) {
       const { preset, problem } = problemOf(id);
       const { n } = problem;
       for (let trial = 0; trial < 20; trial++) {
-        const theta = fromDegrees(preset, preset.theta0Deg.map(() => -170 + 340 * rand()));
+        const theta = fromDegrees(
+          preset,
+          preset.theta0Deg.map(() => -170 + 340 * rand()),
+        );
         const c = poseConditioning(problem, theta, planar);
         const whole = conditioningAt(problem, theta);
         // The reference: σ of J's first 2 rows (planar) or of the whole J, decomposed on their own.

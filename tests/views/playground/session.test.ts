@@ -10,7 +10,11 @@ import type { SolverKind } from '../../../src/trace/trace';
 function drag(session: PlaygroundSession, from: readonly number[], to: readonly number[], frames: number): void {
   for (let i = 1; i <= frames; i++) {
     const t = i / frames;
-    session.setTarget(from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2]));
+    session.setTarget(
+      from[0] + t * (to[0] - from[0]),
+      from[1] + t * (to[1] - from[1]),
+      from[2] + t * (to[2] - from[2]),
+    );
     session.solveLive();
   }
 }
@@ -74,7 +78,13 @@ describe('PlaygroundSession.solveLive', () => {
   it('caps the iterations per frame at the live budget even when the options allow more', () => {
     const preset = chainPreset('arm2');
     // A tiny fixed step: gradient descent would need hundreds of iterations.
-    const s = new PlaygroundSession(preset, 'gd', { maxIterations: 500, lineSearch: 'none', alpha: 0.01 }, true, [0.3, 1.2, 0]);
+    const s = new PlaygroundSession(
+      preset,
+      'gd',
+      { maxIterations: 500, lineSearch: 'none', alpha: 0.01 },
+      true,
+      [0.3, 1.2, 0],
+    );
     s.theta.set(fromDegrees(preset, preset.theta0Deg));
     const r = s.solveLive();
     expect(r.iterations).toBe(LIVE_MAX_ITERATIONS);

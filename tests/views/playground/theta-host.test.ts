@@ -5,26 +5,53 @@ import { fromDegrees, PlaygroundSession } from '../../../src/views/playground/se
 import { installFakeDom, type FakeElement } from '../../ui/fake-dom';
 import { endOfTask, RecordingWorker } from '../../ui/recording-worker';
 
-
 describe('ThetaSpaceHost', () => {
   beforeEach(installFakeDom);
-  afterEach(() => { vi.unstubAllGlobals(); });
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
 
   async function setup() {
     const preset = chainPreset('arm3');
     const session = new PlaygroundSession(preset, 'lm', {}, true, preset.target);
     const trace = session.recordFrom(preset.theta0Deg);
     const worker = new RecordingWorker();
-    let view: ThetaView = { problem: session.problem, trace, cursor: 0, theta0: fromDegrees(preset, preset.theta0Deg), dofs: [0, 1] };
+    let view: ThetaView = {
+      problem: session.problem,
+      trace,
+      cursor: 0,
+      theta0: fromDegrees(preset, preset.theta0Deg),
+      dofs: [0, 1],
+    };
     // As the playground does: a pick in the panel moves the host's view.
-    const host: ThetaSpaceHost = new ThetaSpaceHost({
-      onStartPose: () => {}, onError: (m) => { throw new Error(m); },
-      onDofs: (d) => { view = { ...view, dofs: d }; host.show(view); },
-    }, () => worker);
+    const host: ThetaSpaceHost = new ThetaSpaceHost(
+      {
+        onStartPose: () => {},
+        onError: (m) => {
+          throw new Error(m);
+        },
+        onDofs: (d) => {
+          view = { ...view, dofs: d };
+          host.show(view);
+        },
+      },
+      () => worker,
+    );
     host.show(view);
     await vi.waitFor(() => expect(host.loaded).not.toBeNull());
     await endOfTask();
-    return { session, worker, host, get view() { return view; }, set view(v: ThetaView) { view = v; host.show(v); } };
+    return {
+      session,
+      worker,
+      host,
+      get view() {
+        return view;
+      },
+      set view(v: ThetaView) {
+        view = v;
+        host.show(v);
+      },
+    };
   }
 
   it('does start one landscape job when the host changes the DOFs and the problem together', async () => {
@@ -49,7 +76,8 @@ describe('ThetaSpaceHost', () => {
     const t = await setup();
     t.view = { ...t.view, cursor: 3 };
     const theta0 = Float64Array.from(t.view.theta0);
-    theta0[0] += 0.3; theta0[1] -= 0.2;
+    theta0[0] += 0.3;
+    theta0[1] -= 0.2;
     t.view = { ...t.view, theta0 };
     await endOfTask();
     expect(t.worker.jobs.length).toBe(1);

@@ -7,8 +7,17 @@ const base = defaultState('arm3', [1.2, 1, 0], [15, 30, 30]);
 
 describe('writeState', () => {
   it('writes a link that readState turns back into the same state', () => {
-    const s = { ...base, solver: 'gd' as const, target: [0.1234, -1.5, 0] as [number, number, number], theta0Deg: [1.5, -20, 0.01],
-      options: { alpha: 0.25, lineSearch: 'none', lambda0: 'auto' }, limits: false, cursor: 7, granularity: 'event' as const, overlays: ['frames' as const] };
+    const s = {
+      ...base,
+      solver: 'gd' as const,
+      target: [0.1234, -1.5, 0] as [number, number, number],
+      theta0Deg: [1.5, -20, 0.01],
+      options: { alpha: 0.25, lineSearch: 'none', lambda0: 'auto' },
+      limits: false,
+      cursor: 7,
+      granularity: 'event' as const,
+      overlays: ['frames' as const],
+    };
     const q = writeState(s, base);
     const { state, problems } = readState(new URLSearchParams(q.toString()), base, 3);
     expect(problems).toEqual([]);
@@ -39,11 +48,17 @@ describe('readState', () => {
       expect(state.thetaDofs).toBeNull();
       expect(problems[0]).toMatch(/^dofs: /);
     }
-    expect(readState(new URLSearchParams('ts=maybe'), base, 3).problems).toEqual(['ts: expected on or off, got "maybe"']);
+    expect(readState(new URLSearchParams('ts=maybe'), base, 3).problems).toEqual([
+      'ts: expected on or off, got "maybe"',
+    ]);
   });
 
   it('reports each bad field and keeps its default', () => {
-    const { state, problems } = readState(new URLSearchParams('solver=lmm&target=1,x,0&theta0=1,2&t=-1&show=frames,nope'), base, 3);
+    const { state, problems } = readState(
+      new URLSearchParams('solver=lmm&target=1,x,0&theta0=1,2&t=-1&show=frames,nope'),
+      base,
+      3,
+    );
     expect(problems).toEqual([
       'solver: unknown solver "lmm" (expected one of two-joint, ccd, gd, gn, lm)',
       'target: "x" is not a number',
