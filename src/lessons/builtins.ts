@@ -19,7 +19,8 @@ const clips = new Map<BuiltInClip, BvhScene & { readonly bvh: string }>();
 export function builtInCharacter(name: BuiltInCharacter): Skeleton {
   // One character so far; the switch keeps a new one from being silently the humanoid.
   switch (name) {
-    case 'humanoid': return humanoidSkeleton();
+    case 'humanoid':
+      return humanoidSkeleton();
   }
 }
 
@@ -29,7 +30,13 @@ export function builtInClip(name: BuiltInClip): BvhScene & { readonly bvh: strin
   if (!scene) {
     const { bvh } = builtInMotion(name);
     const clip = readBvh(bvh);
-    scene = { skeleton: clip.skeleton, frameCount: clip.frameCount, frameTime: clip.frameTime, pose: (frame) => poseAtFrame(clip, frame), bvh };
+    scene = {
+      skeleton: clip.skeleton,
+      frameCount: clip.frameCount,
+      frameTime: clip.frameTime,
+      pose: (frame) => poseAtFrame(clip, frame),
+      bvh,
+    };
     clips.set(name, scene);
   }
   return scene;

@@ -40,8 +40,10 @@ export function lessonBvhPath(file: string): string {
 
 /** The message for a path that resolves (through a symbolic link) to a place outside the lesson's folder. */
 export function leavesFolderMessage(shown: string): string {
-  return `${shown} leads out of the lesson's folder (a symbolic link): `
-    + 'a lesson\'s BVH files live in its folder or below it';
+  return (
+    `${shown} leads out of the lesson's folder (a symbolic link): ` +
+    "a lesson's BVH files live in its folder or below it"
+  );
 }
 
 /** The message for a path that names something other than a regular file. */
@@ -57,6 +59,8 @@ export function bvhTooLargeMessage(shown: string, bytes?: number): string {
 
 /** The message for a file with more than one hard link (`what`: "a lesson's BVH file", "a lesson"). */
 export function hardLinkedMessage(shown: string, links: number, what: string): string {
-  return `${shown === '' ? 'the file' : shown} has ${links} hard links: refused for ${what}, because a hard link `
-    + 'cannot be told from the file it shares its bytes with, which may lie outside the lesson\'s folder; copy the file instead';
+  return (
+    `${shown === '' ? 'the file' : shown} has ${links} hard links: refused for ${what}, because a hard link ` +
+    "cannot be told from the file it shares its bytes with, which may lie outside the lesson's folder; copy the file instead"
+  );
 }

@@ -82,9 +82,12 @@ function checkClaims(step: LessonStep, run: StepRun, fault: (line: number, messa
   const settings = settingNumbers(step.state, run.trace);
   for (const c of claims) {
     if (isCovered(c, asserted) || isCovered(c, settings)) continue;
-    fault(c.line, `the number ${c.text} reads as a claim that no expect on this step asserts: `
-      + `write it as a live value, assert it in expect, or mark it {{ !${c.text} }} if it is not a claim `
-      + '(lessons/README.md, "Claims in the narration")');
+    fault(
+      c.line,
+      `the number ${c.text} reads as a claim that no expect on this step asserts: ` +
+        `write it as a live value, assert it in expect, or mark it {{ !${c.text} }} if it is not a claim ` +
+        '(lessons/README.md, "Claims in the narration")',
+    );
   }
 }
 
@@ -95,19 +98,31 @@ function checkNames(step: LessonStep, run: StepRun, fault: (path: Path, message:
   const dofs = run.skeleton.dofs.map((d) => d.name);
   own.highlight?.objects?.forEach((name, i) => {
     if (!joints.includes(name) && !(SCENE_SPECIALS as readonly string[]).includes(name)) {
-      fault(['highlight', 'objects', i], `unknown object "${name}" (expected a joint, ${listNames(joints)}, or one of ${SCENE_SPECIALS.join(', ')})`);
+      fault(
+        ['highlight', 'objects', i],
+        `unknown object "${name}" (expected a joint, ${listNames(joints)}, or one of ${SCENE_SPECIALS.join(', ')})`,
+      );
     }
   });
   own.highlight?.series?.forEach((name, i) => {
-    if (!state.view.plots.includes(name)) fault(['highlight', 'series', i], `"${name}" is not plotted in this step (view.plots: ${listNames(state.view.plots)})`);
+    if (!state.view.plots.includes(name))
+      fault(
+        ['highlight', 'series', i],
+        `"${name}" is not plotted in this step (view.plots: ${listNames(state.view.plots)})`,
+      );
   });
   const ts = state.view.thetaSpace;
   if (typeof ts === 'object') {
     ts.dofs.forEach((name, i) => {
-      if (!dofs.includes(name)) fault(['view', 'thetaSpace', 'dofs', i], `unknown DOF "${name}" (expected one of ${listNames(dofs)})`);
+      if (!dofs.includes(name))
+        fault(['view', 'thetaSpace', 'dofs', i], `unknown DOF "${name}" (expected one of ${listNames(dofs)})`);
     });
   } else if (ts === true) {
     const n = run.problem?.n ?? run.skeleton.dofCount;
-    if (n !== 2) fault(['view', 'thetaSpace'], `the θ-space panel needs two moving DOFs, this step has ${n}: name two with { dofs: [a, b] }`);
+    if (n !== 2)
+      fault(
+        ['view', 'thetaSpace'],
+        `the θ-space panel needs two moving DOFs, this step has ${n}: name two with { dofs: [a, b] }`,
+      );
   }
 }

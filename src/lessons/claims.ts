@@ -35,20 +35,27 @@ export interface NumberClaim {
   readonly line: number;
 }
 
-const LABELS = 'steps?|lessons?|lectures?|figures?|fig\\.|equations?|eqs?\\.|sections?|§|chapters?|slides?|pages?'
-  + '|parts?|items?|frames?|joints?|bones?|rows?|columns?|entries|entry|index|lines?|events?|trials?|#';
+const LABELS =
+  'steps?|lessons?|lectures?|figures?|fig\\.|equations?|eqs?\\.|sections?|§|chapters?|slides?|pages?' +
+  '|parts?|items?|frames?|joints?|bones?|rows?|columns?|entries|entry|index|lines?|events?|trials?|#';
 /** A label word and any list of numbers after it, right before the number. */
 const LABEL_BEFORE = new RegExp(
-  String.raw`(?:^|[^\p{L}])(?:${LABELS})\s*(?:\d+\s*(?:,|and|or|to|–|-|through)\s*)*$`, 'iu');
+  String.raw`(?:^|[^\p{L}])(?:${LABELS})\s*(?:\d+\s*(?:,|and|or|to|–|-|through)\s*)*$`,
+  'iu',
+);
 const SUPER = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 
-interface Segment { readonly start: number; readonly end: number; readonly math: boolean }
+interface Segment {
+  readonly start: number;
+  readonly end: number;
+  readonly math: boolean;
+}
 
 /** Every number in the narration that counts as a claim. */
 export function findNumberClaims(markdown: string): NumberClaim[] {
   const text = blankFences(markdown);
   const claims: NumberClaim[] = [];
-  const lineAt = (i: number) => (text.slice(0, i).match(/\n/g)?.length ?? 0);
+  const lineAt = (i: number) => text.slice(0, i).match(/\n/g)?.length ?? 0;
   for (const seg of segments(text)) {
     const body = text.slice(seg.start, seg.end);
     const found = seg.math ? mathNumbers(body) : proseNumbers(text, seg);
@@ -61,15 +68,20 @@ export function findNumberClaims(markdown: string): NumberClaim[] {
 function blankFences(s: string): string {
   const lines = s.split('\n');
   let fence: string | undefined;
-  return lines.map((l) => {
-    const m = /^ {0,3}(`{3,}|~{3,})/.exec(l);
-    if (fence) {
-      if (m && m[1][0] === fence[0] && m[1].length >= fence.length && l.trim() === m[1]) fence = undefined;
-      return '';
-    }
-    if (m) { fence = m[1]; return ''; }
-    return l;
-  }).join('\n');
+  return lines
+    .map((l) => {
+      const m = /^ {0,3}(`{3,}|~{3,})/.exec(l);
+      if (fence) {
+        if (m && m[1][0] === fence[0] && m[1].length >= fence.length && l.trim() === m[1]) fence = undefined;
+        return '';
+      }
+      if (m) {
+        fence = m[1];
+        return '';
+      }
+      return l;
+    })
+    .join('\n');
 }
 
 /** Prose and maths, with code spans, live values and link targets left out. */
@@ -84,7 +96,10 @@ function segments(s: string): Segment[] {
   };
   for (let i = 0; i < s.length;) {
     const c = s[i];
-    if (c === '\\') { i += 2; continue; }
+    if (c === '\\') {
+      i += 2;
+      continue;
+    }
     if (c === '`') {
       const run = /^`+/.exec(s.slice(i))![0];
       const close = s.indexOf(run, i + run.length);
@@ -124,21 +139,33 @@ function mathEnd(s: string, i: number): { close: number; open: number } | undefi
     end = s.indexOf(display ? '$$' : '$', end);
     if (end < 0) return undefined;
     if (/\n\s*\n/.test(s.slice(start, end)) && !display) return undefined;
-    if (s[end - 1] === '\\') { end++; continue; }
-    if (!display && (/\s/.test(s[end - 1]) || /\d/.test(s[end + 1] ?? ''))) { end++; continue; }
+    if (s[end - 1] === '\\') {
+      end++;
+      continue;
+    }
+    if (!display && (/\s/.test(s[end - 1]) || /\d/.test(s[end + 1] ?? ''))) {
+      end++;
+      continue;
+    }
     return end === start ? undefined : { close: end, open };
   }
 }
 
-interface Found extends Omit<NumberClaim, 'line'> { readonly at: number }
+interface Found extends Omit<NumberClaim, 'line'> {
+  readonly at: number;
+}
 
 /** A superscript exponent, ⁻⁶. */
 const SUP_EXP = '[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+';
 /** 12, 0.5, 1,000, 5.2e-10, 2×10⁻⁴, 10⁻⁶, with a sign. */
 const PROSE_NUMBER = new RegExp(
-  String.raw`[-−]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?(?:[eE][-+−]?\d+|\s?[×x]\s?10${SUP_EXP}|${SUP_EXP})?`, 'gu');
+  String.raw`[-−]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?(?:[eE][-+−]?\d+|\s?[×x]\s?10${SUP_EXP}|${SUP_EXP})?`,
+  'gu',
+);
 const PARSED_NUMBER = new RegExp(
-  String.raw`^(-?)(\d+)(?:\.(\d+))?(?:[eE]([-+]?\d+)|\s?[×x]\s?10(${SUP_EXP})|(${SUP_EXP}))?$`, 'u');
+  String.raw`^(-?)(\d+)(?:\.(\d+))?(?:[eE]([-+]?\d+)|\s?[×x]\s?10(${SUP_EXP})|(${SUP_EXP}))?$`,
+  'u',
+);
 
 function proseNumbers(text: string, seg: Segment): Found[] {
   const out: Found[] = [];
@@ -147,8 +174,12 @@ function proseNumbers(text: string, seg: Segment): Found[] {
     let raw = m[0];
     let at = seg.start + m.index!;
     // A hyphen is a minus only after a space or an opening bracket.
-    if (/^[-−]/.test(raw) && /[\p{L}\p{N}_)\]]/u.test(text[at - 1] ?? ' ')) { raw = raw.slice(1); at++; }
-    const before = text[at - 1] ?? ' ', after = text[at + raw.length] ?? ' ';
+    if (/^[-−]/.test(raw) && /[\p{L}\p{N}_)\]]/u.test(text[at - 1] ?? ' ')) {
+      raw = raw.slice(1);
+      at++;
+    }
+    const before = text[at - 1] ?? ' ',
+      after = text[at + raw.length] ?? ' ';
     if (/[\p{L}\p{N}_.^]/u.test(before) || SUPER.includes(before)) continue;
     if (/[-–(]/.test(before) && /[\p{L}\p{N}]/u.test(text[at - 2] ?? ' ')) continue;
     if (/[\p{L}_]/u.test(after) || (/[-–]/.test(after) && /\p{L}/u.test(text[at + raw.length + 1] ?? ''))) continue;
@@ -205,7 +236,9 @@ const TEX_UNIT = String.raw`(\^\\circ|\^\{\\circ\}|°|\\%)?`;
 const TEX_ONLY_NUMBER = new RegExp(String.raw`^\s*(${TEX_NUMBER})\s*${TEX_UNIT}\s*$`);
 /** The number after ≈ (\approx, \sim), past thin spaces. */
 const TEX_APPROX = new RegExp(
-  String.raw`(?:\\approx|≈|\\sim)\s*(?:\\[,;:!]\s*)*(${TEX_NUMBER})(?![\d.^])\s*${TEX_UNIT}`, 'g');
+  String.raw`(?:\\approx|≈|\\sim)\s*(?:\\[,;:!]\s*)*(${TEX_NUMBER})(?![\d.^])\s*${TEX_UNIT}`,
+  'g',
+);
 
 /** Numbers in maths: a formula that is only a number, and the number after ≈. */
 function mathNumbers(tex: string): Found[] {
@@ -219,7 +252,10 @@ function mathNumbers(tex: string): Found[] {
     const kind: NumberClaim['unit'] = !unit ? '' : percent ? 'percent' : 'deg';
     out.push({ ...parsed, text: num.trim() + (unit ? (percent ? '%' : '°') : ''), unit: kind, at: 0 });
   };
-  if (only) { add(only[1], only[2]); return out; }
+  if (only) {
+    add(only[1], only[2]);
+    return out;
+  }
   for (const m of t.matchAll(TEX_APPROX)) add(m[1], m[2]);
   return out;
 }
@@ -241,14 +277,20 @@ export function assertedNumbers(expect: Expect | undefined, trace: LessonTrace, 
   const out: number[] = [];
   const walk = (v: unknown, key?: string) => {
     if (key === 'tol') return;
-    if (typeof v === 'number') { if (Number.isFinite(v)) out.push(v); return; }
+    if (typeof v === 'number') {
+      if (Number.isFinite(v)) out.push(v);
+      return;
+    }
     if (typeof v === 'string' && key !== undefined && ['below', 'above', 'atMost', 'atLeast', 'near'].includes(key)) {
       const path = parseValuePath(v);
       const r = path && lookupValue(trace, cursor, path);
       if (r && r.found) walk(r.value);
       return;
     }
-    if (Array.isArray(v)) { v.forEach((x) => walk(x)); return; }
+    if (Array.isArray(v)) {
+      v.forEach((x) => walk(x));
+      return;
+    }
     if (v && typeof v === 'object') for (const [k, x] of Object.entries(v)) walk(x, k);
   };
   walk(expect);
@@ -265,8 +307,14 @@ export function assertedNumbers(expect: Expect | undefined, trace: LessonTrace, 
 export function settingNumbers(state: unknown, trace: LessonTrace): number[] {
   const out: number[] = [];
   const walk = (v: unknown) => {
-    if (typeof v === 'number') { if (Number.isFinite(v)) out.push(v); return; }
-    if (Array.isArray(v)) { v.forEach(walk); return; }
+    if (typeof v === 'number') {
+      if (Number.isFinite(v)) out.push(v);
+      return;
+    }
+    if (Array.isArray(v)) {
+      v.forEach(walk);
+      return;
+    }
     if (v && typeof v === 'object') Object.values(v).forEach(walk);
   };
   walk(state);
@@ -281,7 +329,10 @@ export function isCovered(claim: Pick<NumberClaim, 'value' | 'halfUlp' | 'unit'>
   // Prose gives magnitudes ("bends back by 40°", "0.94 below the hips"), so a value counts by its size too.
   const near = (v: number) => Math.abs(v - claim.value) <= claim.halfUlp * (1 + 1e-9) + 1e-15 * Math.abs(claim.value);
   const within = (v: number) => near(v) || near(-v);
-  return numbers.some((v) => within(v)
-    || (claim.unit === 'deg' && within(v * 180 / Math.PI))
-    || (claim.unit === 'percent' && within(v * 100)));
+  return numbers.some(
+    (v) =>
+      within(v) ||
+      (claim.unit === 'deg' && within((v * 180) / Math.PI)) ||
+      (claim.unit === 'percent' && within(v * 100)),
+  );
 }

@@ -12,7 +12,12 @@ import { lookupValue, parseValuePath, showPath } from './values';
 const DEFAULT_TOL = 1e-9;
 
 /** A failure message, or undefined when the value at `path` satisfies the comparator. */
-export function compareAt(trace: LessonTrace, cursor: number, path: readonly (string | number)[], c: Comparator): string | undefined {
+export function compareAt(
+  trace: LessonTrace,
+  cursor: number,
+  path: readonly (string | number)[],
+  c: Comparator,
+): string | undefined {
   const got = lookupValue(trace, cursor, path);
   if (!got.found) return got.reason;
   return compareValue(trace, cursor, showPath(path), got.value, c);
@@ -20,7 +25,11 @@ export function compareAt(trace: LessonTrace, cursor: number, path: readonly (st
 
 /** The same for a value the check computed (‖Δθ‖, …), `name` in messages; a bound may name a value. */
 export function compareValue(
-  trace: LessonTrace, cursor: number, name: string, v: unknown, c: Comparator,
+  trace: LessonTrace,
+  cursor: number,
+  name: string,
+  v: unknown,
+  c: Comparator,
 ): string | undefined {
   const bound = (b: unknown, what: string): number | number[] | undefined | string => {
     if (typeof b !== 'string') return b as number | number[] | undefined;
@@ -40,8 +49,10 @@ export function compareValue(
   if (typeof c === 'number' || Array.isArray(c)) return near(name, v, c as number | number[], DEFAULT_TOL);
   const num = (x: unknown) => (typeof x === 'number' ? x : undefined);
   const checks: [keyof typeof c, (x: number, b: number) => boolean, string][] = [
-    ['below', (x, b) => x < b, 'below'], ['above', (x, b) => x > b, 'above'],
-    ['atMost', (x, b) => x <= b, 'at most'], ['atLeast', (x, b) => x >= b, 'at least'],
+    ['below', (x, b) => x < b, 'below'],
+    ['above', (x, b) => x > b, 'above'],
+    ['atMost', (x, b) => x <= b, 'at most'],
+    ['atLeast', (x, b) => x >= b, 'at least'],
   ];
   for (const [key, test, words] of checks) {
     if (c[key] === undefined) continue;
@@ -66,14 +77,20 @@ function near(name: string, v: unknown, expected: number | readonly number[], to
     if (typeof v !== 'number') return `${name} is ${show(v)}, not a number`;
     if (Math.abs(v - expected) <= tol) return undefined;
     // Close misses need more digits than show() gives to tell the two numbers apart.
-    const precise = (x: number) => (Math.abs(v - expected) < 1e-4 * Math.max(1, Math.abs(expected)) ? String(x) : show(x));
+    const precise = (x: number) =>
+      Math.abs(v - expected) < 1e-4 * Math.max(1, Math.abs(expected)) ? String(x) : show(x);
     return `${name} is ${precise(v)}, expected ${precise(expected)} ± ${show(tol)}`;
   }
-  if (!Array.isArray(v) || v.length !== expected.length) return `${name} is ${show(v)}, expected a list of ${expected.length} numbers`;
-  let worst = -1, worstErr = 0;
+  if (!Array.isArray(v) || v.length !== expected.length)
+    return `${name} is ${show(v)}, expected a list of ${expected.length} numbers`;
+  let worst = -1,
+    worstErr = 0;
   for (let i = 0; i < expected.length; i++) {
     const e = Math.abs((v[i] as number) - expected[i]);
-    if (!(e <= tol) && (worst < 0 || !(e <= worstErr))) { worst = i; worstErr = e; }
+    if (!(e <= tol) && (worst < 0 || !(e <= worstErr))) {
+      worst = i;
+      worstErr = e;
+    }
   }
   if (worst < 0) return undefined;
   return `${name} is ${show(v)}, expected ${show(expected)} ± ${show(tol)} (entry ${worst} is off by ${show(worstErr)})`;
@@ -84,7 +101,9 @@ export function show(v: unknown): string {
   if (typeof v === 'number') {
     if (!Number.isFinite(v)) return String(v);
     const a = Math.abs(v);
-    return a !== 0 && (a < 1e-4 || a >= 1e6) ? v.toExponential(3).replace(/\.?0+e/, 'e') : String(Number(v.toPrecision(6)));
+    return a !== 0 && (a < 1e-4 || a >= 1e6)
+      ? v.toExponential(3).replace(/\.?0+e/, 'e')
+      : String(Number(v.toPrecision(6)));
   }
   if (Array.isArray(v)) return `[${v.map(show).join(', ')}]`;
   if (typeof v === 'string') return JSON.stringify(v);

@@ -33,7 +33,8 @@ export function stepNormAt(trace: LessonTrace, k: number): number | undefined {
   const e = trace.events[k];
   const d = e?.dTheta;
   if (Array.isArray(d)) return norm(d as number[]);
-  const now = e?.theta, before = trace.events[k - 1]?.theta;
+  const now = e?.theta,
+    before = trace.events[k - 1]?.theta;
   if (!Array.isArray(now) || !Array.isArray(before) || now.length !== before.length) return undefined;
   // Δθ = θ_k − θ_{k−1}; ‖Δθ‖ = √Σ Δθ_i²
   let s = 0;
@@ -57,10 +58,14 @@ export function checkStepNorms(expect: Expect, trace: LessonTrace, cursor: numbe
     }
   }
   if (expect.maxStepNorm !== undefined) {
-    let max = -1, where = -1;
+    let max = -1,
+      where = -1;
     for (let k = 1; k <= cursor; k++) {
       const v = stepNormAt(trace, k);
-      if (v !== undefined && v > max) { max = v; where = k; }
+      if (v !== undefined && v > max) {
+        max = v;
+        where = k;
+      }
     }
     if (where < 0) fail(['maxStepNorm'], `no step from the start to the cursor (${at})`);
     else {
@@ -76,9 +81,14 @@ export function checkNonIncreasing(expect: Expect, trace: LessonTrace, cursor: n
     const whole = typeof entry !== 'string' && entry.over === 'solve';
     const key: Path = typeof entry === 'string' ? ['nonIncreasing', i] : ['nonIncreasing', i, 'value'];
     const path = parseValuePath(name);
-    if (!path) { fail(key, `"${name}" is not a value name`); return; }
+    if (!path) {
+      fail(key, `"${name}" is not a value name`);
+      return;
+    }
     const last = whole ? trace.events.length - 1 : cursor;
-    let prev: number | undefined, prevAt = -1, count = 0;
+    let prev: number | undefined,
+      prevAt = -1,
+      count = 0;
     for (let k = 0; k <= last; k++) {
       const v = lookupValue(trace, k, path);
       if (!v.found || typeof v.value !== 'number') continue;
@@ -88,7 +98,8 @@ export function checkNonIncreasing(expect: Expect, trace: LessonTrace, cursor: n
         fail(key, `${name} rose from ${show(prev)} (event ${prevAt}) to ${show(v.value)} (event ${k})`);
         return;
       }
-      prev = v.value; prevAt = k;
+      prev = v.value;
+      prevAt = k;
     }
     if (count === 0) fail(key, `no event ${whole ? 'of the trace' : 'up to the cursor'} has a number ${name}`);
   });
@@ -162,7 +173,10 @@ export function checkOscillation(expect: Expect, trace: LessonTrace, cursor: num
     return;
   }
   const n = signChanges(trace, cursor, o.value, o.of);
-  if (typeof n === 'string') { fail(['oscillation', 'value'], n); return; }
+  if (typeof n === 'string') {
+    fail(['oscillation', 'value'], n);
+    return;
+  }
   const what = o.of === 'change' ? `the changes of ${o.value}` : o.value;
   const found = `${what} changed sign ${n} times up to the cursor`;
   if (o.atLeast !== undefined && n < o.atLeast) {
@@ -177,7 +191,7 @@ export function checkOscillation(expect: Expect, trace: LessonTrace, cursor: num
 function finishOf(trace: LessonTrace, cursor: number, name: string): number {
   if (trace.kind === 'batch') {
     const c = trace.events[cursor]?.[name] as { converged?: number; meanIterations?: number } | undefined;
-    return c && c.converged ? c.meanIterations ?? Infinity : Infinity;
+    return c && c.converged ? (c.meanIterations ?? Infinity) : Infinity;
   }
   for (let x = 0; x < trace.events.length; x++) {
     if ((trace.events[x][name] as { done?: boolean } | undefined)?.done) return x;

@@ -22,7 +22,6 @@ export interface ExpectFault {
   readonly message: string;
 }
 
-
 export function checkExpect(expect: Expect | undefined, trace: LessonTrace, cursor: number): ExpectFault[] {
   if (!expect) return [];
   const faults: ExpectFault[] = [];
@@ -31,14 +30,18 @@ export function checkExpect(expect: Expect | undefined, trace: LessonTrace, curs
   const solveOnly = (key: string) => {
     if (trace.kind === 'solve') return true;
     const article = /^(fk|[aeiou])/.test(trace.kind) ? 'an' : 'a';
-    fail([key], `${article} ${trace.kind} trace has no ${key}; it applies to solve steps${trace.kind === 'race' || trace.kind === 'batch' ? ' (a contestant\'s is at.<name>.status, e.g. lm.status)' : ''}`);
+    fail(
+      [key],
+      `${article} ${trace.kind} trace has no ${key}; it applies to solve steps${trace.kind === 'race' || trace.kind === 'batch' ? " (a contestant's is at.<name>.status, e.g. lm.status)" : ''}`,
+    );
     return false;
   };
 
   if (expect.status !== undefined && solveOnly('status')) {
     const allowed = Array.isArray(expect.status) ? expect.status : [expect.status];
     const status = String(trace.summary.status);
-    if (!allowed.includes(status as never)) fail(['status'], `the solve ended ${status}, expected ${allowed.join(' or ')}`);
+    if (!allowed.includes(status as never))
+      fail(['status'], `the solve ended ${status}, expected ${allowed.join(' or ')}`);
   }
   if (expect.iterations !== undefined && solveOnly('iterations')) {
     const m = inRange(trace.summary.iterations as number, expect.iterations);
@@ -58,23 +61,43 @@ export function checkExpect(expect: Expect | undefined, trace: LessonTrace, curs
   }
   for (const [name, comparator] of Object.entries(expect.at ?? {})) {
     const path = parseValuePath(name);
-    if (!path) { fail(['at', name], `"${name}" is not a value name (e.g. rho, theta[1], p[2])`); continue; }
+    if (!path) {
+      fail(['at', name], `"${name}" is not a value name (e.g. rho, theta[1], p[2])`);
+      continue;
+    }
     const m = compareAt(trace, cursor, path, comparator);
     if (m) fail(['at', name], `${m} (${at})`);
   }
-  const trend = (key: 'shrinks' | 'grows', names: readonly string[]) => names.forEach((name, i) => {
-    const path = parseValuePath(name);
-    if (!path) { fail([key, i], `"${name}" is not a value name`); return; }
-    const now = lookupValue(trace, cursor, path);
-    if (!now.found) { fail([key, i], now.reason!); return; }
-    if (typeof now.value !== 'number') { fail([key, i], `${name} is ${show(now.value)}, not a number`); return; }
-    let prev = cursor - 1;
-    while (prev >= 0 && !hasNumber(trace, prev, path)) prev--;
-    if (prev < 0) { fail([key, i], `no event before the cursor has ${name} to compare with (${at})`); return; }
-    const before = lookupValue(trace, prev, path).value as number;
-    const ok = key === 'shrinks' ? now.value < before : now.value > before;
-    if (!ok) fail([key, i], `${name} went from ${show(before)} (event ${prev}) to ${show(now.value)}, expected it to ${key === 'shrinks' ? 'shrink' : 'grow'} (${at})`);
-  });
+  const trend = (key: 'shrinks' | 'grows', names: readonly string[]) =>
+    names.forEach((name, i) => {
+      const path = parseValuePath(name);
+      if (!path) {
+        fail([key, i], `"${name}" is not a value name`);
+        return;
+      }
+      const now = lookupValue(trace, cursor, path);
+      if (!now.found) {
+        fail([key, i], now.reason!);
+        return;
+      }
+      if (typeof now.value !== 'number') {
+        fail([key, i], `${name} is ${show(now.value)}, not a number`);
+        return;
+      }
+      let prev = cursor - 1;
+      while (prev >= 0 && !hasNumber(trace, prev, path)) prev--;
+      if (prev < 0) {
+        fail([key, i], `no event before the cursor has ${name} to compare with (${at})`);
+        return;
+      }
+      const before = lookupValue(trace, prev, path).value as number;
+      const ok = key === 'shrinks' ? now.value < before : now.value > before;
+      if (!ok)
+        fail(
+          [key, i],
+          `${name} went from ${show(before)} (event ${prev}) to ${show(now.value)}, expected it to ${key === 'shrinks' ? 'shrink' : 'grow'} (${at})`,
+        );
+    });
   trend('shrinks', expect.shrinks ?? []);
   trend('grows', expect.grows ?? []);
   checkNonIncreasing(expect, trace, cursor, fail);

@@ -12,7 +12,16 @@ export { splitLesson, type Block, type LessonSource, type StepSource } from './s
 export { parseLesson, findStep, type Lesson, type LessonStep, type ParseResult } from './parse';
 export { mergeState } from './merge';
 export { buildScene, poseToTheta, StateError, type BvhLoader, type BvhScene, type BuiltScene } from './scene';
-export { clipTrace, cursorOf, eulerOrderOf, fkLeafToRootTrace, fkRootToLeafTrace, fromSolverTrace, type LessonTrace, type TraceKind } from './trace';
+export {
+  clipTrace,
+  cursorOf,
+  eulerOrderOf,
+  fkLeafToRootTrace,
+  fkRootToLeafTrace,
+  fromSolverTrace,
+  type LessonTrace,
+  type TraceKind,
+} from './trace';
 export { batchTrace, contestantName, raceTrace, type NamedContestant } from './race-trace';
 export { builtInCharacter, builtInClip, type BuiltInCharacter, type BuiltInClip } from './builtins';
 export { runStep, type RunOptions, type SolverLookup, type StepRun } from './runner';
@@ -21,8 +30,17 @@ export { compareAt, compareValue, show } from './expect-compare';
 export { signChanges, stepNormAt } from './expect-course';
 export { assertedNumbers, findNumberClaims, isCovered, parseNumber, settingNumbers, type NumberClaim } from './claims';
 export {
-  lookupValue, parseLiveRef, parseValuePath, valueNames, showPath, LIVE_FILTERS, LITERAL,
-  type LiveFilter, type LiveRef, type Lookup, type ValuePath,
+  lookupValue,
+  parseLiveRef,
+  parseValuePath,
+  valueNames,
+  showPath,
+  LIVE_FILTERS,
+  LITERAL,
+  type LiveFilter,
+  type LiveRef,
+  type Lookup,
+  type ValuePath,
 } from './values';
 export { checkLesson, type CheckOptions, type CheckResult, type NarrationReport } from './check';
 export { lessonJsonSchema, lessonJsonSchemaText } from './json-schema';

@@ -9,7 +9,10 @@ import { LessonMetaSchema } from './schema';
 import { StepSchema } from './partial';
 
 function definition(schema: z.ZodType): Record<string, unknown> {
-  const { $schema: _drop, ...rest } = z.toJSONSchema(schema, { io: 'input', unrepresentable: 'any' }) as Record<string, unknown>;
+  const { $schema: _drop, ...rest } = z.toJSONSchema(schema, { io: 'input', unrepresentable: 'any' }) as Record<
+    string,
+    unknown
+  >;
   return rest;
 }
 
@@ -18,7 +21,7 @@ export function lessonJsonSchema(): Record<string, unknown> {
     $schema: 'https://json-schema.org/draft/2020-12/schema',
     title: 'Kinelab lesson',
     description:
-      'The YAML of a Kinelab lesson file (lessons/README.md): the front matter, and each step\'s state. ' +
+      "The YAML of a Kinelab lesson file (lessons/README.md): the front matter, and each step's state. " +
       'Generated from src/lessons/schema.ts by scripts/lesson-schema.mjs; do not edit by hand.',
     $defs: { frontMatter: definition(LessonMetaSchema), step: definition(StepSchema) },
     anyOf: [{ $ref: '#/$defs/frontMatter' }, { $ref: '#/$defs/step' }],

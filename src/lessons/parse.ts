@@ -78,7 +78,13 @@ export function parseLesson(text: string, file: string): ParseResult {
     }
     if (own.id !== undefined) {
       const prev = ids.get(own.id);
-      if (prev !== undefined) issues.push({ file, line: block!.lineOf(['id']), path: ['id'], message: `step id "${own.id}" is already used by step ${prev + 1}` });
+      if (prev !== undefined)
+        issues.push({
+          file,
+          line: block!.lineOf(['id']),
+          path: ['id'],
+          message: `step id "${own.id}" is already used by step ${prev + 1}`,
+        });
       else ids.set(own.id, s.index);
     }
     if (s.index >= resolvedSteps) continue;
@@ -93,8 +99,16 @@ export function parseLesson(text: string, file: string): ParseResult {
       continue;
     }
     steps.push({
-      index: s.index, number: s.index + 1, id: own.id, title: own.title, state, own, narration: s.narration, line: s.line,
-      lineOf, sets: (path) => block?.has(path) ?? false,
+      index: s.index,
+      number: s.index + 1,
+      id: own.id,
+      title: own.title,
+      state,
+      own,
+      narration: s.narration,
+      line: s.line,
+      lineOf,
+      sets: (path) => block?.has(path) ?? false,
     });
   }
   if (!meta) return { issues };

@@ -29,7 +29,15 @@ import { measureOf, eventAt, raceEntry, type AlignMeasure, type Race, type RaceC
 import { batchJob } from '../analysis/batch';
 import { runJob } from '../analysis/job';
 import { record } from '../solvers/run';
-import type { BatchLessonTrace, BatchStanding, BatchStartRecord, BatchTargetRecord, RaceLessonTrace, RaceRecord, RaceStanding } from './trace';
+import type {
+  BatchLessonTrace,
+  BatchStanding,
+  BatchStartRecord,
+  BatchTargetRecord,
+  RaceLessonTrace,
+  RaceRecord,
+  RaceStanding,
+} from './trace';
 import type { Contestant } from './schema';
 
 /** A contestant ready to run: its name for values, and the solver with its options. */
@@ -44,7 +52,12 @@ export function contestantName(c: Pick<Contestant, 'kind' | 'name'>): string {
   return c.name ?? c.kind.replace(/-/g, '_');
 }
 
-export function raceTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], align: AlignMeasure): RaceLessonTrace {
+export function raceTrace(
+  problem: Problem,
+  theta0: Float64Array,
+  contestants: readonly NamedContestant[],
+  align: AlignMeasure,
+): RaceLessonTrace {
   const entries = contestants.map((c) => {
     try {
       return raceEntry(record(c.solver, problem, theta0, c.options));
@@ -66,35 +79,66 @@ export function raceTrace(problem: Problem, theta0: Float64Array, contestants: r
       const ev = entry.trace.events[k];
       const m = measures[i];
       standings[contestants[i].name] = {
-        kind: entry.kind, error: ev.error, theta: Array.from(ev.theta), iteration: entry.counts.iteration[k], event: k,
-        functionEvaluations: entry.counts.functionEvaluations[k], jacobianEvaluations: entry.counts.jacobianEvaluations[k],
-        done: x >= m[m.length - 1], status: entry.summary.status, iterations: entry.summary.iterations,
-        finalError: entry.summary.finalError, totalFunctionEvaluations: entry.summary.functionEvaluations,
+        kind: entry.kind,
+        error: ev.error,
+        theta: Array.from(ev.theta),
+        iteration: entry.counts.iteration[k],
+        event: k,
+        functionEvaluations: entry.counts.functionEvaluations[k],
+        jacobianEvaluations: entry.counts.jacobianEvaluations[k],
+        done: x >= m[m.length - 1],
+        status: entry.summary.status,
+        iterations: entry.summary.iterations,
+        finalError: entry.summary.finalError,
+        totalFunctionEvaluations: entry.summary.functionEvaluations,
         totalJacobianEvaluations: entry.summary.jacobianEvaluations,
       };
     });
-    events.push({ type: x === 0 ? 'start' : 'race-step', x, theta: Array.from(first.theta), effectors: first.effectors, ...standings });
+    events.push({
+      type: x === 0 ? 'start' : 'race-step',
+      x,
+      theta: Array.from(first.theta),
+      effectors: first.effectors,
+      ...standings,
+    });
   }
   const names = contestants.map((c) => c.name);
   // Converged first, by the work to converge on the align axis; then the rest by final error.
   const cost = (i: number) => measures[i][measures[i].length - 1] ?? 0;
-  const ranking = names.map((_, i) => i).sort((a, b) => {
-    const ca = entries[a].summary.status === 'converged', cb = entries[b].summary.status === 'converged';
-    if (ca !== cb) return ca ? -1 : 1;
-    if (ca && cost(a) !== cost(b)) return cost(a) - cost(b);
-    return entries[a].summary.finalError - entries[b].summary.finalError;
-  }).map((i) => names[i]);
+  const ranking = names
+    .map((_, i) => i)
+    .sort((a, b) => {
+      const ca = entries[a].summary.status === 'converged',
+        cb = entries[b].summary.status === 'converged';
+      if (ca !== cb) return ca ? -1 : 1;
+      if (ca && cost(a) !== cost(b)) return cost(a) - cost(b);
+      return entries[a].summary.finalError - entries[b].summary.finalError;
+    })
+    .map((i) => names[i]);
   return {
-    kind: 'race', events, race,
+    kind: 'race',
+    events,
+    race,
     summary: {
-      align, extent, contestants: names, ranking, target: Array.from(problem.effectors[0].target),
-      targets: problem.effectors.map((f) => Array.from(f.target)), dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
+      align,
+      extent,
+      contestants: names,
+      ranking,
+      target: Array.from(problem.effectors[0].target),
+      targets: problem.effectors.map((f) => Array.from(f.target)),
+      dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
       eventCount: events.length,
     },
   };
 }
 
-export function batchTrace(problem: Problem, theta0: Float64Array, contestants: readonly NamedContestant[], count: number, seed: number): BatchLessonTrace {
+export function batchTrace(
+  problem: Problem,
+  theta0: Float64Array,
+  contestants: readonly NamedContestant[],
+  count: number,
+  seed: number,
+): BatchLessonTrace {
   const batch = runJob(batchJob(problem, contestants, { count, seed, theta0 }));
   const names = contestants.map((c) => c.name);
   const converged = new Array<number>(names.length).fill(0);
@@ -107,13 +151,21 @@ export function batchTrace(problem: Problem, theta0: Float64Array, contestants: 
     const standings: Record<string, BatchStanding> = {};
     batch.solvers.forEach((s, i) => {
       const ok = s.status[t] === 'converged';
-      if (ok) { converged[i]++; iterationSum[i] += s.iterations[t]; }
+      if (ok) {
+        converged[i]++;
+        iterationSum[i] += s.iterations[t];
+      }
       const key = s.status[t] === 'max-iterations' ? 'maxIterations' : s.status[t];
       if (key in counts[i]) counts[i][key as keyof (typeof counts)[number]]++;
       standings[names[i]] = {
-        kind: s.kind, status: s.status[t], iterations: s.iterations[t], error: s.errors[t],
+        kind: s.kind,
+        status: s.status[t],
+        iterations: s.iterations[t],
+        error: s.errors[t],
         // Running totals over targets 1 … t+1: success rate = converged / solved.
-        converged: converged[i], successRate: converged[i] / (t + 1), meanIterations: converged[i] ? iterationSum[i] / converged[i] : 0,
+        converged: converged[i],
+        successRate: converged[i] / (t + 1),
+        meanIterations: converged[i] ? iterationSum[i] / converged[i] : 0,
         counts: { ...counts[i] },
       };
     });
@@ -121,7 +173,15 @@ export function batchTrace(problem: Problem, theta0: Float64Array, contestants: 
     events.push({ type: 'batch-target', index: t + 1, theta: Array.from(theta0), target, ...standings });
   }
   return {
-    kind: 'batch', events, batch,
-    summary: { count, seed, contestants: names, dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name), eventCount: events.length },
+    kind: 'batch',
+    events,
+    batch,
+    summary: {
+      count,
+      seed,
+      contestants: names,
+      dofNames: Array.from(problem.dofs, (k) => problem.skeleton.dofs[k].name),
+      eventCount: events.length,
+    },
   };
 }

@@ -70,13 +70,22 @@ function record_(state: StepState, options: RunOptions): StepRun {
     return { skeleton, theta0, trace: fkRootToLeafTrace(skeleton, theta0, j, clip), cursor: 0 };
   }
   if (run.trace === 'clip') {
-    if (!scene.clip) throw new StateError(['run', 'trace'], 'a clip trace plays the frames of a BVH clip: set scene.bvh (a file or a builtin)');
-    return { skeleton, theta0: Float64Array.from(scene.clip.pose(0)), trace: clipTrace(skeleton, scene.clip), cursor: 0 };
+    if (!scene.clip)
+      throw new StateError(
+        ['run', 'trace'],
+        'a clip trace plays the frames of a BVH clip: set scene.bvh (a file or a builtin)',
+      );
+    return {
+      skeleton,
+      theta0: Float64Array.from(scene.clip.pose(0)),
+      trace: clipTrace(skeleton, scene.clip),
+      cursor: 0,
+    };
   }
   if (run.trace === 'fk-leaf-to-root') {
     const fallback = state.effector?.joint ?? (scene.end === undefined ? undefined : skeleton.joints[scene.end].name);
     const name = run.joint ?? fallback;
-    if (name === undefined) throw new StateError(['run', 'joint'], 'missing: which joint\'s frame the point x₀ is in');
+    if (name === undefined) throw new StateError(['run', 'joint'], "missing: which joint's frame the point x₀ is in");
     const k = jointByName(skeleton, name, run.joint ? ['run', 'joint'] : ['effector', 'joint']);
     const x0 = run.point ?? (state.effector?.point as [number, number, number] | undefined) ?? [0, 0, 0];
     return { skeleton, theta0, trace: fkLeafToRootTrace(skeleton, theta0, k, x0), cursor: 0 };
@@ -91,8 +100,10 @@ function record_(state: StepState, options: RunOptions): StepRun {
   try {
     trace = record(solver, problem, theta0, opts as never);
   } catch (err) {
-    throw optionFault(err, [{ at: ['solver'], kind, options: opts }])
-      ?? new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`);
+    throw (
+      optionFault(err, [{ at: ['solver'], kind, options: opts }]) ??
+      new StateError(['solver'], `${kind} cannot solve this problem: ${(err as Error).message}`)
+    );
   }
   return { skeleton, theta0, problem, trace: fromSolverTrace(trace), cursor: 0 };
 }
@@ -124,22 +135,37 @@ function solverFor(kind: SolverKind, opts: Record<string, unknown>, at: Path, op
   if (!solver) throw new StateError([...at, 'kind'], `the ${kind} solver is not available in this build`);
   const known = [...Object.keys(solver.defaults()), ...(solver.optionalOptions ?? [])];
   for (const name of Object.keys(opts)) {
-    if (!known.includes(name)) throw new StateError([...at, name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
+    if (!known.includes(name))
+      throw new StateError([...at, name], `unknown option for ${kind} (expected one of ${listNames(known, 30)})`);
   }
   return solver;
 }
 
 /** A race (one target, aligned traces) or a batch (many random targets) over `race.solvers`. */
-function recordRace(state: StepState, skeleton: Skeleton, theta0: Float64Array, problem: Problem, options: RunOptions): StepRun {
+function recordRace(
+  state: StepState,
+  skeleton: Skeleton,
+  theta0: Float64Array,
+  problem: Problem,
+  options: RunOptions,
+): StepRun {
   const spec = state.race;
-  if (!spec) throw new StateError(['race'], `missing: a ${state.run.trace} step needs race: { solvers: [{ kind: ccd }, { kind: lm }, …] }`);
+  if (!spec)
+    throw new StateError(
+      ['race'],
+      `missing: a ${state.run.trace} step needs race: { solvers: [{ kind: ccd }, { kind: lm }, …] }`,
+    );
   const seen = new Map<string, number>();
   const contestants: NamedContestant[] = spec.solvers.map((c, i) => {
     const { kind, name: _name, ...opts } = c;
     const at: Path = ['race', 'solvers', i];
     const name = contestantName(c);
     const before = seen.get(name);
-    if (before !== undefined) throw new StateError([...at, c.name ? 'name' : 'kind'], `"${name}" already names contestant ${before + 1}: give each contestant its own name (e.g. name: ${name}2)`);
+    if (before !== undefined)
+      throw new StateError(
+        [...at, c.name ? 'name' : 'kind'],
+        `"${name}" already names contestant ${before + 1}: give each contestant its own name (e.g. name: ${name}2)`,
+      );
     seen.set(name, i);
     return { kind, name, spec: c, solver: solverFor(kind, opts, at, options), options: opts as never };
   });
@@ -155,9 +181,10 @@ function recordRace(state: StepState, skeleton: Skeleton, theta0: Float64Array, 
   });
   let trace: LessonTrace;
   try {
-    trace = state.run.trace === 'race'
-      ? raceTrace(problem, theta0, contestants, spec.align)
-      : batchTrace(problem, theta0, contestants, spec.targets, spec.seed);
+    trace =
+      state.run.trace === 'race'
+        ? raceTrace(problem, theta0, contestants, spec.align)
+        : batchTrace(problem, theta0, contestants, spec.targets, spec.seed);
   } catch (err) {
     throw new StateError(['race', 'solvers'], `the ${state.run.trace} cannot run: ${(err as Error).message}`);
   }
@@ -165,16 +192,25 @@ function recordRace(state: StepState, skeleton: Skeleton, theta0: Float64Array, 
 }
 
 function buildProblem(state: StepState, skeleton: Skeleton, end: number | undefined): Problem {
-  if (state.target && state.effectors) throw new StateError(['effectors'], 'set either target (one effector) or effectors (several), not both: set the other to null');
+  if (state.target && state.effectors)
+    throw new StateError(
+      ['effectors'],
+      'set either target (one effector) or effectors (several), not both: set the other to null',
+    );
   let effectors: EffectorSpec[];
   if (state.effectors) {
     effectors = state.effectors.map((e, i) => ({
-      joint: jointByName(skeleton, e.joint, ['effectors', i, 'joint']), point: e.point, target: e.target, weight: e.weight,
+      joint: jointByName(skeleton, e.joint, ['effectors', i, 'joint']),
+      point: e.point,
+      target: e.target,
+      weight: e.weight,
     }));
   } else {
-    if (!state.target) throw new StateError(['target'], 'missing: a solve step needs a target [x, y, z] (or effectors)');
+    if (!state.target)
+      throw new StateError(['target'], 'missing: a solve step needs a target [x, y, z] (or effectors)');
     const name = state.effector?.joint;
-    if (name === undefined && end === undefined) throw new StateError(['effector'], 'missing: a BVH scene needs effector: { joint: … }');
+    if (name === undefined && end === undefined)
+      throw new StateError(['effector'], 'missing: a BVH scene needs effector: { joint: … }');
     const joint = name === undefined ? end! : jointByName(skeleton, name, ['effector', 'joint']);
     effectors = [{ joint, point: state.effector?.point, target: state.target }];
   }
@@ -186,6 +222,9 @@ function buildProblem(state: StepState, skeleton: Skeleton, end: number | undefi
     return createProblem({ skeleton, effectors, base, includeTranslations });
   } catch (err) {
     const message = (err as Error).message;
-    throw new StateError(state.base !== undefined && /base/.test(message) ? ['base'] : state.effectors ? ['effectors'] : ['effector'], message);
+    throw new StateError(
+      state.base !== undefined && /base/.test(message) ? ['base'] : state.effectors ? ['effectors'] : ['effector'],
+      message,
+    );
   }
 }

@@ -3,7 +3,15 @@
  * Faults are thrown as StateError with the field's path, which the runner turns
  * into `file:line: field: message`.
  */
-import { ballJoint, createSkeleton, hingeJoint, stretchDof, type DofSpec, type JointSpec, type Skeleton } from '../kinematics/skeleton';
+import {
+  ballJoint,
+  createSkeleton,
+  hingeJoint,
+  stretchDof,
+  type DofSpec,
+  type JointSpec,
+  type Skeleton,
+} from '../kinematics/skeleton';
 import { toRadians } from '../kinematics/units';
 import type { EulerOrder } from '../kinematics/rotation';
 import type { Chain, Pose, Scene } from './schema';
@@ -15,7 +23,10 @@ export type { BvhLoader, BvhScene } from './bvh-scene';
 
 export class StateError extends Error {
   override name = 'StateError';
-  constructor(readonly path: Path, message: string) {
+  constructor(
+    readonly path: Path,
+    message: string,
+  ) {
     super(message);
   }
 }
@@ -33,27 +44,45 @@ export interface BuiltScene {
 
 export function buildScene(scene: Scene | undefined, loadBvh?: BvhLoader): BuiltScene {
   const kinds = scene ? (['chain', 'bvh', 'character'] as const).filter((k) => scene[k] !== undefined) : [];
-  if (!scene || kinds.length === 0) throw new StateError(['scene'], 'missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)');
-  if (kinds.length > 1) throw new StateError(['scene'], `set one of chain, bvh and character, not ${kinds.join(' and ')} (set the others to null)`);
+  if (!scene || kinds.length === 0)
+    throw new StateError(
+      ['scene'],
+      'missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)',
+    );
+  if (kinds.length > 1)
+    throw new StateError(
+      ['scene'],
+      `set one of chain, bvh and character, not ${kinds.join(' and ')} (set the others to null)`,
+    );
   if (scene.character) {
     const skeleton = builtInCharacter(scene.character);
     return { skeleton, theta: new Float64Array(skeleton.dofCount) };
   }
   if (scene.bvh) {
     const { file, builtin, frame } = scene.bvh;
-    if (file !== undefined && builtin !== undefined) throw new StateError(['scene', 'bvh'], 'set either file or builtin, not both (set the other to null)');
-    if (file === undefined && builtin === undefined) throw new StateError(['scene', 'bvh'], 'missing: file (a BVH file next to the lesson) or builtin (one of the project\'s own clips)');
+    if (file !== undefined && builtin !== undefined)
+      throw new StateError(['scene', 'bvh'], 'set either file or builtin, not both (set the other to null)');
+    if (file === undefined && builtin === undefined)
+      throw new StateError(
+        ['scene', 'bvh'],
+        "missing: file (a BVH file next to the lesson) or builtin (one of the project's own clips)",
+      );
     let clip: BvhScene;
     if (builtin !== undefined) clip = builtInClip(builtin);
     else {
-      if (!loadBvh) throw new StateError(['scene', 'bvh'], 'BVH scenes cannot be loaded here (no BVH loader was given)');
+      if (!loadBvh)
+        throw new StateError(['scene', 'bvh'], 'BVH scenes cannot be loaded here (no BVH loader was given)');
       try {
         clip = loadBvh(file!);
       } catch (err) {
         throw new StateError(['scene', 'bvh', 'file'], (err as Error).message);
       }
     }
-    if (frame >= clip.frameCount) throw new StateError(['scene', 'bvh', 'frame'], `frame ${frame} is past the clip's last frame, ${clip.frameCount - 1}`);
+    if (frame >= clip.frameCount)
+      throw new StateError(
+        ['scene', 'bvh', 'frame'],
+        `frame ${frame} is past the clip's last frame, ${clip.frameCount - 1}`,
+      );
     return { skeleton: clip.skeleton, theta: Float64Array.from(clip.pose(frame)), clip, frame };
   }
   const skeleton = buildChain(scene.chain!);
@@ -75,15 +104,20 @@ function buildChain(chain: Chain): Skeleton {
     if (bone.joint === 'hinge') {
       if (bone.order !== undefined) throw new StateError(at(i, 'order'), 'a hinge has one axis: use axis, not order');
       const lim = bone.limits;
-      if (lim !== undefined && !isRange(lim)) throw new StateError(at(i, 'limits'), 'a hinge takes one [min, max] pair in degrees');
-      if (lim && lim[0] > lim[1]) throw new StateError(at(i, 'limits'), `[${lim[0]}, ${lim[1]}] is not an interval (min > max)`);
+      if (lim !== undefined && !isRange(lim))
+        throw new StateError(at(i, 'limits'), 'a hinge takes one [min, max] pair in degrees');
+      if (lim && lim[0] > lim[1])
+        throw new StateError(at(i, 'limits'), `[${lim[0]}, ${lim[1]}] is not an interval (min > max)`);
       dofs = hingeJoint(bone.axis ?? 'Z', lim ? { min: DEG(lim[0]), max: DEG(lim[1]) } : {});
-      if (typeof bone.axis === 'object' && Math.hypot(...bone.axis) === 0) throw new StateError(at(i, 'axis'), 'a hinge axis cannot be the zero vector');
+      if (typeof bone.axis === 'object' && Math.hypot(...bone.axis) === 0)
+        throw new StateError(at(i, 'axis'), 'a hinge axis cannot be the zero vector');
     } else if (bone.joint === 'ball') {
-      if (bone.axis !== undefined) throw new StateError(at(i, 'axis'), 'a ball joint turns about three axes: use order, not axis');
+      if (bone.axis !== undefined)
+        throw new StateError(at(i, 'axis'), 'a ball joint turns about three axes: use order, not axis');
       const order = (bone.order ?? 'ZXY') as EulerOrder;
       const lim = bone.limits;
-      if (lim !== undefined && isRange(lim)) throw new StateError(at(i, 'limits'), `a ball joint takes three [min, max] pairs, one per axis of ${order}`);
+      if (lim !== undefined && isRange(lim))
+        throw new StateError(at(i, 'limits'), `a ball joint takes three [min, max] pairs, one per axis of ${order}`);
       const pairs = lim as [number, number][] | undefined;
       pairs?.forEach((p, k) => {
         if (p[0] > p[1]) throw new StateError(at(i, 'limits', k), `[${p[0]}, ${p[1]}] is not an interval (min > max)`);
@@ -92,7 +126,10 @@ function buildChain(chain: Chain): Skeleton {
       dofs = ballJoint(order, [L(0), L(1), L(2)]);
     } else {
       if (bone.axis !== undefined || bone.order !== undefined || bone.limits !== undefined) {
-        throw new StateError(at(i, bone.axis !== undefined ? 'axis' : bone.order !== undefined ? 'order' : 'limits'), 'a fixed joint has no DOFs, so no axis, order or limits');
+        throw new StateError(
+          at(i, bone.axis !== undefined ? 'axis' : bone.order !== undefined ? 'order' : 'limits'),
+          'a fixed joint has no DOFs, so no axis, order or limits',
+        );
       }
       dofs = [];
     }
@@ -100,11 +137,18 @@ function buildChain(chain: Chain): Skeleton {
     // A stretchable bone i lengthens l_{i}, the offset of joint i+1: its DOF sits on the next joint.
     specs.push({ name, parent: i - 1, offset, dofs });
   });
-  if (names.has(chain.end)) throw new StateError(['scene', 'chain', 'end'], `"${chain.end}" is already the name of a bone's joint`);
-  specs.push({ name: chain.end, parent: chain.bones.length - 1, offset: dir(chain.bones[chain.bones.length - 1].length), dofs: [] });
+  if (names.has(chain.end))
+    throw new StateError(['scene', 'chain', 'end'], `"${chain.end}" is already the name of a bone's joint`);
+  specs.push({
+    name: chain.end,
+    parent: chain.bones.length - 1,
+    offset: dir(chain.bones[chain.bones.length - 1].length),
+    dofs: [],
+  });
   chain.bones.forEach((bone, i) => {
     if (!bone.stretch) return;
-    if (bone.length === 0) throw new StateError(at(i, 'stretch'), 'a bone of length 0 has no direction to stretch along');
+    if (bone.length === 0)
+      throw new StateError(at(i, 'stretch'), 'a bone of length 0 has no direction to stretch along');
     const lim = bone.stretch === true ? {} : { min: bone.stretch[0], max: bone.stretch[1] };
     const next = specs[i + 1];
     specs[i + 1] = { ...next, dofs: [stretchDof(next.offset, lim), ...(next.dofs ?? [])] };
@@ -132,20 +176,27 @@ export function poseToTheta(skeleton: Skeleton, base: Float64Array, pose: Pose |
     const value = d.kind === 'rotation' ? DEG(v) : v;
     if (value < d.min - 1e-12 || value > d.max + 1e-12) {
       const unit = d.kind === 'rotation' ? '°' : ' m';
-      const show = (x: number) => (d.kind === 'rotation' ? fmt(x * 180 / Math.PI) : fmt(x));
+      const show = (x: number) => (d.kind === 'rotation' ? fmt((x * 180) / Math.PI) : fmt(x));
       throw new StateError(path, `${v}${unit} is outside ${d.name}'s limits [${show(d.min)}, ${show(d.max)}]${unit}`);
     }
     theta[k] = value;
   };
   if (Array.isArray(pose)) {
     if (pose.length > skeleton.dofCount) {
-      throw new StateError(['pose'], `${pose.length} values for ${skeleton.dofCount} DOFs (${listNames(skeleton.dofs.map((d) => d.name))})`);
+      throw new StateError(
+        ['pose'],
+        `${pose.length} values for ${skeleton.dofCount} DOFs (${listNames(skeleton.dofs.map((d) => d.name))})`,
+      );
     }
     pose.forEach((v, k) => set(k, v, ['pose', k]));
   } else {
     for (const [name, v] of Object.entries(pose)) {
       const k = skeleton.dofs.findIndex((d) => d.name === name);
-      if (k < 0) throw new StateError(['pose', name], `unknown DOF "${name}" (expected one of ${listNames(skeleton.dofs.map((d) => d.name))})`);
+      if (k < 0)
+        throw new StateError(
+          ['pose', name],
+          `unknown DOF "${name}" (expected one of ${listNames(skeleton.dofs.map((d) => d.name))})`,
+        );
       set(k, v, ['pose', name]);
     }
   }
@@ -159,6 +210,10 @@ function fmt(x: number): string {
 /** A joint by name, or a StateError at `path` listing the names there are. */
 export function jointByName(skeleton: Skeleton, name: string, path: Path): number {
   const k = skeleton.joints.findIndex((j) => j.name === name);
-  if (k < 0) throw new StateError(path, `unknown joint "${name}" (expected one of ${listNames(skeleton.joints.map((j) => j.name))})`);
+  if (k < 0)
+    throw new StateError(
+      path,
+      `unknown joint "${name}" (expected one of ${listNames(skeleton.joints.map((j) => j.name))})`,
+    );
   return k;
 }

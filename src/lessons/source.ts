@@ -78,11 +78,18 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
       continue;
     }
     const m = FENCE_OPEN.exec(l);
-    if (m) { fence = m[1]; fenceLine = i; continue; }
+    if (m) {
+      fence = m[1];
+      fenceLine = i;
+      continue;
+    }
     if (SEPARATOR.test(l)) {
       if (chunks.length + 1 === MAX_STEPS) {
-        fault(i + 1, `a lesson has at most ${MAX_STEPS} steps (the limit), and step ${MAX_STEPS + 1} starts here: `
-          + 'split the lesson in two');
+        fault(
+          i + 1,
+          `a lesson has at most ${MAX_STEPS} steps (the limit), and step ${MAX_STEPS + 1} starts here: ` +
+            'split the lesson in two',
+        );
         bodyEnd = i;
         break;
       }
@@ -120,8 +127,11 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
       fault(c.start + 1, `step ${index + 1} is empty: give it a yaml block or narration, or remove the extra ---`);
     }
     if (narration.text.length > MAX_NARRATION_CHARS) {
-      fault(narration.line, `step ${index + 1}: the narration is ${narration.text.length} characters, over the limit `
-        + `of ${MAX_NARRATION_CHARS} for a step: split the step`);
+      fault(
+        narration.line,
+        `step ${index + 1}: the narration is ${narration.text.length} characters, over the limit ` +
+          `of ${MAX_NARRATION_CHARS} for a step: split the step`,
+      );
       narration = { text: '', line: narration.line };
     }
     steps.push({ index, line: c.start + 1, yaml, narration });

@@ -242,7 +242,7 @@ export interface BatchLessonTrace
  * view narrows on it instead of casting a field.
  */
 export type LessonTrace =
-  | SolveLessonTrace | FkLessonTrace | FkLeafLessonTrace | ClipLessonTrace | RaceLessonTrace | BatchLessonTrace;
+  SolveLessonTrace | FkLessonTrace | FkLeafLessonTrace | ClipLessonTrace | RaceLessonTrace | BatchLessonTrace;
 
 /** Solver events seen as records: a lesson looks an event's fields up by name. */
 const asRecords = (events: readonly object[]): readonly LessonRecord[] => events as LessonRecord[];
@@ -253,8 +253,14 @@ export function fromSolverTrace(trace: Trace): SolveLessonTrace {
     events: asRecords(trace.events),
     solve: trace,
     summary: {
-      status: trace.status, iterations: trace.iterations, solver: trace.solver, options: trace.options,
-      dofNames: trace.dofNames, effectorNames: trace.effectorNames, targets: trace.targets, target: trace.targets[0],
+      status: trace.status,
+      iterations: trace.iterations,
+      solver: trace.solver,
+      options: trace.options,
+      dofNames: trace.dofNames,
+      effectorNames: trace.effectorNames,
+      targets: trace.targets,
+      target: trace.targets[0],
       eventCount: trace.events.length,
       // Every event by index, so a value can name one the cursor has passed: events[1].angle.
       events: trace.events,
@@ -277,22 +283,34 @@ export function eulerOrderOf(joint: Joint): string | null {
 
 /** What a joint is, for lessons about joint types: its kind, Euler order, DOF names and where they start in θ. */
 function jointFacts(joint: Joint): JointFacts {
-  return { jointKind: joint.kind, eulerOrder: eulerOrderOf(joint), jointDofs: joint.dofs.map((d) => d.name), dofStart: joint.dofStart };
+  return {
+    jointKind: joint.kind,
+    eulerOrder: eulerOrderOf(joint),
+    jointDofs: joint.dofs.map((d) => d.name),
+    dofStart: joint.dofStart,
+  };
 }
 
 /** Joint positions from a flat p (3 per joint) as a list by index and a mapping by name. */
-function positionsOf(skeleton: Skeleton, p: ArrayLike<number>): { positions: number[][]; position: Record<string, number[]> } {
+function positionsOf(
+  skeleton: Skeleton,
+  p: ArrayLike<number>,
+): { positions: number[][]; position: Record<string, number[]> } {
   const positions = skeleton.joints.map((j) => tuple(p, 3 * j.index, 3));
   const position: Record<string, number[]> = {};
-  skeleton.joints.forEach((j, i) => { if (!(j.name in position)) position[j.name] = positions[i]; });
+  skeleton.joints.forEach((j, i) => {
+    if (!(j.name in position)) position[j.name] = positions[i];
+  });
   return { positions, position };
 }
 
 /** Values every kinematic trace of a skeleton shares. */
 function skeletonFacts(skeleton: Skeleton): SkeletonFacts {
   return {
-    joints: skeleton.joints.map((j) => j.name), dofNames: skeleton.dofs.map((d) => d.name),
-    jointCount: skeleton.jointCount, dofCount: skeleton.dofCount,
+    joints: skeleton.joints.map((j) => j.name),
+    dofNames: skeleton.dofs.map((d) => d.name),
+    jointCount: skeleton.jointCount,
+    dofCount: skeleton.dofCount,
     parents: skeleton.joints.map((j) => (j.parent < 0 ? null : skeleton.joints[j.parent].name)),
   };
 }
@@ -304,7 +322,10 @@ function skeletonFacts(skeleton: Skeleton): SkeletonFacts {
  * Q_parentᵀ Q_i (which must equal R_i), and with `relativeTo` = j, Rrel = Q_jᵀ Q_i.
  */
 export function fkRootToLeafTrace(
-  skeleton: Skeleton, theta: Float64Array, relativeTo?: number, extra: Record<string, unknown> = {},
+  skeleton: Skeleton,
+  theta: Float64Array,
+  relativeTo?: number,
+  extra: Record<string, unknown> = {},
 ): FkLessonTrace {
   const steps = fkRootToLeafSteps(skeleton, theta);
   const s = forwardKinematics(skeleton, theta, createFkState(skeleton));
@@ -313,19 +334,40 @@ export function fkRootToLeafTrace(
   const events: (FkStartRecord | FkJointRecord)[] = [{ type: 'start', theta: th, joint: -1 }];
   for (const st of steps) {
     const e: FkJointRecord = {
-      type: 'fk-joint', theta: th, joint: st.joint, name: st.name, parent: st.parent,
-      R: st.R, l: st.t, Qparent: st.Qparent, pParent: st.pParent, Ql: st.QparentT, Q: st.Q, p: st.p,
-      Rrecovered: tuple(recovered, 4 * st.joint, 4), ...jointFacts(skeleton.joints[st.joint]),
+      type: 'fk-joint',
+      theta: th,
+      joint: st.joint,
+      name: st.name,
+      parent: st.parent,
+      R: st.R,
+      l: st.t,
+      Qparent: st.Qparent,
+      pParent: st.pParent,
+      Ql: st.QparentT,
+      Q: st.Q,
+      p: st.p,
+      Rrecovered: tuple(recovered, 4 * st.joint, 4),
+      ...jointFacts(skeleton.joints[st.joint]),
     };
-    events.push(relativeTo === undefined ? e : { ...e, Rrel: Array.from(relativeRotation(s.Q, st.joint, relativeTo, [0, 0, 0, 0])) });
+    events.push(
+      relativeTo === undefined
+        ? e
+        : { ...e, Rrel: Array.from(relativeRotation(s.Q, st.joint, relativeTo, [0, 0, 0, 0])) },
+    );
   }
   const last = skeleton.jointCount - 1;
   const { position } = positionsOf(skeleton, s.p);
   return {
-    kind: 'fk', events,
+    kind: 'fk',
+    events,
     summary: {
-      ...skeletonFacts(skeleton), ...extra,
-      positions: steps.map((x) => x.p), position, orientations: steps.map((x) => x.Q), end: steps[last]?.p, eventCount: events.length,
+      ...skeletonFacts(skeleton),
+      ...extra,
+      positions: steps.map((x) => x.p),
+      position,
+      orientations: steps.map((x) => x.Q),
+      end: steps[last]?.p,
+      eventCount: events.length,
     },
   };
 }
@@ -337,22 +379,36 @@ export function fkRootToLeafTrace(
  * the list of events, so a value can name another frame: `frames[20].position.LeftToe`.
  */
 export function clipTrace(
-  skeleton: Skeleton, clip: { frameCount: number; frameTime?: number; pose(frame: number): Float64Array },
+  skeleton: Skeleton,
+  clip: { frameCount: number; frameTime?: number; pose(frame: number): Float64Array },
 ): ClipLessonTrace {
   const fk = createFkState(skeleton);
   const events: ClipFrameRecord[] = [];
   for (let f = 0; f < clip.frameCount; f++) {
     const theta = clip.pose(f);
     forwardKinematics(skeleton, theta, fk);
-    const e: ClipFrameRecord = { type: f === 0 ? 'start' : 'frame', frame: f, theta: Array.from(theta), ...positionsOf(skeleton, fk.p) };
+    const e: ClipFrameRecord = {
+      type: f === 0 ? 'start' : 'frame',
+      frame: f,
+      theta: Array.from(theta),
+      ...positionsOf(skeleton, fk.p),
+    };
     events.push(clip.frameTime === undefined ? e : { ...e, time: f * clip.frameTime });
   }
   const summary: ClipSummary = {
-    ...skeletonFacts(skeleton), frameCount: clip.frameCount, channelCount: skeleton.dofCount, frames: events, eventCount: events.length,
+    ...skeletonFacts(skeleton),
+    frameCount: clip.frameCount,
+    channelCount: skeleton.dofCount,
+    frames: events,
+    eventCount: events.length,
   };
   if (clip.frameTime === undefined) return { kind: 'clip', events, summary };
   // fps = 1 / frame time; duration = (frames − 1) · frame time, first frame to last.
-  const timing = { frameTime: clip.frameTime, fps: 1 / clip.frameTime, duration: (clip.frameCount - 1) * clip.frameTime };
+  const timing = {
+    frameTime: clip.frameTime,
+    fps: 1 / clip.frameTime,
+    duration: (clip.frameCount - 1) * clip.frameTime,
+  };
   return { kind: 'clip', events, summary: { ...summary, ...timing } };
 }
 
@@ -362,21 +418,41 @@ export function clipTrace(
  * holds the same point by root-to-leaf FK, xRootToLeaf = p_k + Q_k x₀, to compare.
  */
 export function fkLeafToRootTrace(
-  skeleton: Skeleton, theta: Float64Array, k: number, x0: readonly [number, number, number],
+  skeleton: Skeleton,
+  theta: Float64Array,
+  k: number,
+  x0: readonly [number, number, number],
 ): FkLeafLessonTrace {
   const steps = fkLeafToRootSteps(skeleton, theta, k, x0);
   const s = forwardKinematics(skeleton, theta, createFkState(skeleton));
   const xRootToLeaf = Array.from(pointToWorld(s, k, x0, [0, 0, 0]));
   const th = Array.from(theta);
-  const events: (FkLeafStartRecord | FkLeafStepRecord)[] = [{ type: 'start', theta: th, joint: k, name: skeleton.joints[k].name, x: [...x0] }];
+  const events: (FkLeafStartRecord | FkLeafStepRecord)[] = [
+    { type: 'start', theta: th, joint: k, name: skeleton.joints[k].name, x: [...x0] },
+  ];
   for (const st of steps) {
-    events.push({ type: 'fk-leaf-step', theta: th, joint: st.joint, name: st.name, R: st.R, l: st.t, xBefore: st.xBefore, Rx: st.Rx, x: st.x });
+    events.push({
+      type: 'fk-leaf-step',
+      theta: th,
+      joint: st.joint,
+      name: st.name,
+      R: st.R,
+      l: st.t,
+      xBefore: st.xBefore,
+      Rx: st.Rx,
+      x: st.x,
+    });
   }
   return {
-    kind: 'fk-leaf-to-root', events,
+    kind: 'fk-leaf-to-root',
+    events,
     summary: {
       ...skeletonFacts(skeleton),
-      x0: [...x0], frame: skeleton.joints[k].name, xRootToLeaf, xLeafToRoot: steps.at(-1)?.x ?? [...x0], eventCount: events.length,
+      x0: [...x0],
+      frame: skeleton.joints[k].name,
+      xRootToLeaf,
+      xLeafToRoot: steps.at(-1)?.x ?? [...x0],
+      eventCount: events.length,
     },
   };
 }
@@ -396,7 +472,10 @@ export function cursorOf(trace: LessonTrace, run: Pick<RunSpec, 'granularity' | 
   const fk = trace.kind !== 'solve';
   if (g !== 'event' && g !== 'iteration' && !events.some((e) => e.type === g)) {
     const types = [...new Set(events.map((e) => String(e.type)))];
-    throw new StateError(['run', 'granularity'], `no "${g}" events in this ${trace.kind === 'solve' ? `${String(trace.summary.solver)} ` : ''}trace (expected iteration, event, or one of its event types: ${listNames(types)})`);
+    throw new StateError(
+      ['run', 'granularity'],
+      `no "${g}" events in this ${trace.kind === 'solve' ? `${String(trace.summary.solver)} ` : ''}trace (expected iteration, event, or one of its event types: ${listNames(types)})`,
+    );
   }
   if (run.count === 'end') return last;
   const n = run.count;
@@ -405,7 +484,8 @@ export function cursorOf(trace: LessonTrace, run: Pick<RunSpec, 'granularity' | 
   let seen = 0;
   for (let i = 1; i < events.length; i++) {
     const e = events[i];
-    if (g === 'iteration' ? e.endsIteration === true && (e.iteration as number) >= n : e.type === g && ++seen === n) return i;
+    if (g === 'iteration' ? e.endsIteration === true && (e.iteration as number) >= n : e.type === g && ++seen === n)
+      return i;
   }
   return last;
 }

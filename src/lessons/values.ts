@@ -48,13 +48,22 @@ export function lookupValue(trace: LessonTrace, cursor: number, path: ValuePath)
   let v: unknown;
   if (event && Object.prototype.hasOwnProperty.call(event, name)) v = event[name];
   else if (Object.prototype.hasOwnProperty.call(trace.summary, name)) v = trace.summary[name];
-  else return { found: false, reason: `no value "${name}" at the cursor (there are: ${valueNames(trace, cursor).join(', ')})` };
+  else
+    return {
+      found: false,
+      reason: `no value "${name}" at the cursor (there are: ${valueNames(trace, cursor).join(', ')})`,
+    };
   for (let i = 1; i < path.length; i++) {
     const seg = path[i];
     if (typeof seg === 'number') {
-      if (!Array.isArray(v) && !ArrayBuffer.isView(v)) return { found: false, reason: `${showPath(path.slice(0, i))} is not a list` };
+      if (!Array.isArray(v) && !ArrayBuffer.isView(v))
+        return { found: false, reason: `${showPath(path.slice(0, i))} is not a list` };
       const arr = v as ArrayLike<unknown>;
-      if (seg >= arr.length) return { found: false, reason: `${showPath(path.slice(0, i))} has ${arr.length} entries, so [${seg}] is past its end` };
+      if (seg >= arr.length)
+        return {
+          found: false,
+          reason: `${showPath(path.slice(0, i))} has ${arr.length} entries, so [${seg}] is past its end`,
+        };
       v = arr[seg];
     } else {
       if (typeof v !== 'object' || v === null || !Object.prototype.hasOwnProperty.call(v, seg)) {

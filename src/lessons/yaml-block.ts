@@ -30,7 +30,12 @@ export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]
   // Only the first syntax error: the ones after it are nearly always its echoes.
   const first = doc.errors[0];
   if (first) {
-    issues.push({ file, line: toFileLine(first.pos[0]), path: [], message: `YAML: ${yamlMessage(first.message)}${hint(first.message)}` });
+    issues.push({
+      file,
+      line: toFileLine(first.pos[0]),
+      path: [],
+      message: `YAML: ${yamlMessage(first.message)}${hint(first.message)}`,
+    });
     return undefined;
   }
   const aliases = aliasFault(doc);
@@ -57,16 +62,24 @@ export function parseYamlBlock(block: Block, file: string, issues: LessonIssue[]
 /** What usually causes the yaml package's less obvious messages in a lesson. */
 function hint(message: string): string {
   if (/Nested mappings are not allowed in compact mappings/.test(message)) return ' (quote a value that contains ": ")';
-  if (/flow sequence items|flow-map-start|flow collection/i.test(message)) return ' (quote an item that contains {, }, [, ] or a comma, e.g. \'l_{02}\')';
+  if (/flow sequence items|flow-map-start|flow collection/i.test(message))
+    return " (quote an item that contains {, }, [, ] or a comma, e.g. 'l_{02}')";
   return '';
 }
 
 /** The first line of yaml's message, without its own position suffix. */
 function yamlMessage(message: string): string {
-  return message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '').trim();
+  return message
+    .split('\n')[0]
+    .replace(/ at line \d+, column \d+:?$/, '')
+    .trim();
 }
 
-interface Found { node: Node | null; keyOffset: number | undefined; complete: boolean }
+interface Found {
+  node: Node | null;
+  keyOffset: number | undefined;
+  complete: boolean;
+}
 
 function find(doc: Document, path: Path): Found {
   let node = doc.contents as Node | null;
@@ -75,10 +88,15 @@ function find(doc: Document, path: Path): Found {
   for (const seg of path) {
     if (isMap(node)) {
       const pair = node.items.find((p) => isPair(p) && isScalar(p.key) && String(p.key.value) === String(seg));
-      if (!pair) { complete = false; break; }
+      if (!pair) {
+        complete = false;
+        break;
+      }
       keyOffset = (pair.key as Node).range?.[0] ?? keyOffset;
       node = (pair.value as Node | null) ?? null;
-      if (node === null) { keyOffset = (pair.key as Node).range?.[0] ?? keyOffset; }
+      if (node === null) {
+        keyOffset = (pair.key as Node).range?.[0] ?? keyOffset;
+      }
     } else if (isSeq(node) && typeof seg === 'number' && seg < node.items.length) {
       node = node.items[seg] as Node;
       keyOffset = node?.range?.[0] ?? keyOffset;

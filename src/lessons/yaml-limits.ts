@@ -45,7 +45,10 @@ export function tooDeep(text: string): YamlLimitFault | undefined {
 }
 
 class Fault extends Error {
-  constructor(readonly offset: number, message: string) {
+  constructor(
+    readonly offset: number,
+    message: string,
+  ) {
     super(message);
   }
 }
@@ -85,8 +88,11 @@ export function aliasFault(doc: Document): YamlLimitFault | undefined {
       n += isPair(item) ? size(item.key) + size(item.value) : size(item);
       if (n > MAX_YAML_VALUES) {
         const at = isPair(item) ? (item.value as Node | null)?.range?.[0] : (item as Node).range?.[0];
-        throw new Fault(at ?? node.range?.[0] ?? 0, 'with its aliases expanded this block has more than '
-          + `${MAX_YAML_VALUES} values (the limit for a lesson block; an alias bomb?): write the values out instead`);
+        throw new Fault(
+          at ?? node.range?.[0] ?? 0,
+          'with its aliases expanded this block has more than ' +
+            `${MAX_YAML_VALUES} values (the limit for a lesson block; an alias bomb?): write the values out instead`,
+        );
       }
     }
     open.delete(node);

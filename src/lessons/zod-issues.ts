@@ -11,7 +11,12 @@ type Issue = z.core.$ZodIssue & { input?: unknown };
 
 /** Validates `value` against `schema`; faults go to `issues` with their lines. Returns the parsed data or undefined. */
 export function validate<T extends z.ZodType>(
-  schema: T, value: unknown, block: YamlBlock, file: string, issues: LessonIssue[], pathPrefix: Path = [],
+  schema: T,
+  value: unknown,
+  block: YamlBlock,
+  file: string,
+  issues: LessonIssue[],
+  pathPrefix: Path = [],
 ): z.output<T> | undefined {
   const r = schema.safeParse(value, { reportInput: true });
   if (r.success) return r.data;
@@ -29,7 +34,10 @@ function describeIssue(schema: z.ZodType, iss: Issue): [Path, string][] {
   switch (iss.code) {
     case 'unrecognized_keys': {
       const known = keysAt(schema, path);
-      return iss.keys.map((k) => [[...path, k], `unknown field "${k}"${known ? ` (expected one of ${listNames(known, 20)})` : ''}`]);
+      return iss.keys.map((k) => [
+        [...path, k],
+        `unknown field "${k}"${known ? ` (expected one of ${listNames(known, 20)})` : ''}`,
+      ]);
     }
     case 'invalid_type':
       if (own) return [[path, iss.message]];
@@ -37,16 +45,31 @@ function describeIssue(schema: z.ZodType, iss: Issue): [Path, string][] {
       return [[path, `expected ${article(iss.expected)}, got ${describeInput(iss.input)}`]];
     case 'invalid_value':
       if (own) return [[path, iss.message]];
-      return [[path, `expected ${iss.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${describeInput(iss.input)}`]];
+      return [
+        [path, `expected ${iss.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${describeInput(iss.input)}`],
+      ];
     case 'too_small':
     case 'too_big': {
       if (own) return [[path, iss.message]];
       const small = iss.code === 'too_small';
-      const bound = small ? (iss as { minimum: number | bigint }).minimum : (iss as { maximum: number | bigint }).maximum;
+      const bound = small
+        ? (iss as { minimum: number | bigint }).minimum
+        : (iss as { maximum: number | bigint }).maximum;
       const incl = iss.inclusive !== false;
-      if (iss.origin === 'array') return [[path, `needs ${small ? 'at least' : 'at most'} ${bound} item${Number(bound) === 1 ? '' : 's'}`]];
-      if (iss.origin === 'string') return [[path, Number(bound) === 1 && small ? 'cannot be empty' : `needs ${small ? 'at least' : 'at most'} ${bound} characters`]];
-      return [[path, `must be ${small ? (incl ? '≥' : '>') : incl ? '≤' : '<'} ${bound}, got ${describeInput(iss.input)}`]];
+      if (iss.origin === 'array')
+        return [[path, `needs ${small ? 'at least' : 'at most'} ${bound} item${Number(bound) === 1 ? '' : 's'}`]];
+      if (iss.origin === 'string')
+        return [
+          [
+            path,
+            Number(bound) === 1 && small
+              ? 'cannot be empty'
+              : `needs ${small ? 'at least' : 'at most'} ${bound} characters`,
+          ],
+        ];
+      return [
+        [path, `must be ${small ? (incl ? '≥' : '>') : incl ? '≤' : '<'} ${bound}, got ${describeInput(iss.input)}`],
+      ];
     }
     case 'invalid_union':
       if (own) return [[path, iss.message]];
@@ -57,7 +80,13 @@ function describeIssue(schema: z.ZodType, iss: Issue): [Path, string][] {
 }
 
 function article(type: string): string {
-  const names: Record<string, string> = { object: 'a mapping', array: 'a list', string: 'text', number: 'a number', boolean: 'true or false' };
+  const names: Record<string, string> = {
+    object: 'a mapping',
+    array: 'a list',
+    string: 'text',
+    number: 'a number',
+    boolean: 'true or false',
+  };
   return names[type] ?? type;
 }
 

@@ -9,8 +9,9 @@ describe('lessonBvhPath', () => {
 
   it('refuses an absolute path, naming it and saying what to give instead', () => {
     for (const file of ['/etc/passwd', '/proc/self/environ', '/dev/zero', '/dev/stdin', '\\\\host\\share\\a.bvh']) {
-      expect(() => lessonBvhPath(file))
-        .toThrow(`"${file}" is an absolute path: give a path relative to the lesson, e.g. walk.bvh`);
+      expect(() => lessonBvhPath(file)).toThrow(
+        `"${file}" is an absolute path: give a path relative to the lesson, e.g. walk.bvh`,
+      );
     }
   });
 

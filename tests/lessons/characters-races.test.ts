@@ -1,8 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  batchTrace, builtInClip, buildScene, checkExpect, clipTrace, contestantName, eulerOrderOf, fkRootToLeafTrace, parseLesson,
-  raceTrace, runStep, StateError, type LessonStep, type NamedContestant,
+  batchTrace,
+  builtInClip,
+  buildScene,
+  checkExpect,
+  clipTrace,
+  contestantName,
+  eulerOrderOf,
+  fkRootToLeafTrace,
+  parseLesson,
+  raceTrace,
+  runStep,
+  StateError,
+  type LessonStep,
+  type NamedContestant,
 } from '../../src/lessons';
 import { lessonSolver } from '../../src/lessons/solvers';
 import { createSkeleton, ballJoint, hingeJoint, planarArm } from '../../src/kinematics';
@@ -13,7 +25,10 @@ import { poseAtFrame, readBvh } from '../../src/bvh';
 
 const header = '---\nid: t\ntitle: T\nsummary: S\norder: 1\n---\n';
 function steps(...yaml: string[]): LessonStep[] {
-  const { lesson, issues } = parseLesson(header + yaml.map((y) => `\`\`\`yaml\n${y}\n\`\`\`\n\ntext\n`).join('\n---\n'), 't.md');
+  const { lesson, issues } = parseLesson(
+    header + yaml.map((y) => `\`\`\`yaml\n${y}\n\`\`\`\n\ntext\n`).join('\n---\n'),
+    't.md',
+  );
   expect(issues).toEqual([]);
   return lesson!.steps;
 }
@@ -28,9 +43,14 @@ function stateError(f: () => unknown): StateError {
   throw new Error('expected a StateError');
 }
 
-const contestants = (kinds: ('ccd' | 'gd' | 'gn' | 'lm')[]): NamedContestant[] => kinds.map((kind) => ({
-  kind, name: kind, spec: { kind }, solver: getSolver(kind).solver, reset: getSolver(kind).reset,
-}));
+const contestants = (kinds: ('ccd' | 'gd' | 'gn' | 'lm')[]): NamedContestant[] =>
+  kinds.map((kind) => ({
+    kind,
+    name: kind,
+    spec: { kind },
+    solver: getSolver(kind).solver,
+    reset: getSolver(kind).reset,
+  }));
 
 describe('buildScene', () => {
   it('builds the humanoid at θ = 0 from scene.character', () => {
@@ -49,32 +69,55 @@ describe('buildScene', () => {
   });
 
   it('refuses two scene kinds at once, or a bvh with neither or both of file and builtin', () => {
-    expect(stateError(() => buildScene({ character: 'humanoid', chain: { bones: [{ length: 1, joint: 'hinge' }], direction: 'X', end: 'end' } })).message)
-      .toBe('set one of chain, bvh and character, not chain and character (set the others to null)');
+    expect(
+      stateError(() =>
+        buildScene({
+          character: 'humanoid',
+          chain: { bones: [{ length: 1, joint: 'hinge' }], direction: 'X', end: 'end' },
+        }),
+      ).message,
+    ).toBe('set one of chain, bvh and character, not chain and character (set the others to null)');
     expect(stateError(() => buildScene({ bvh: { frame: 0 } })).message).toMatch(/^missing: file .* or builtin/);
-    expect(stateError(() => buildScene({ bvh: { file: 'a.bvh', builtin: 'walk', frame: 0 } })).path).toEqual(['scene', 'bvh']);
+    expect(stateError(() => buildScene({ bvh: { file: 'a.bvh', builtin: 'walk', frame: 0 } })).path).toEqual([
+      'scene',
+      'bvh',
+    ]);
     const past = stateError(() => buildScene({ bvh: { builtin: 'wave', frame: 100000 } }));
     expect(past.path).toEqual(['scene', 'bvh', 'frame']);
   });
 });
 
 describe('eulerOrderOf', () => {
-  it('reads a ball joint\'s order and gives null for anything that is not three distinct principal axes', () => {
+  it("reads a ball joint's order and gives null for anything that is not three distinct principal axes", () => {
     const sk = createSkeleton([
       { name: 'a', parent: null, offset: [0, 0, 0], dofs: ballJoint('XZY') },
       { name: 'b', parent: 0, offset: [1, 0, 0], dofs: hingeJoint('Z') },
-      { name: 'c', parent: 1, offset: [1, 0, 0], dofs: [{ kind: 'rotation', axis: 'X' }, { kind: 'rotation', axis: 'X' }, { kind: 'rotation', axis: 'Y' }] },
+      {
+        name: 'c',
+        parent: 1,
+        offset: [1, 0, 0],
+        dofs: [
+          { kind: 'rotation', axis: 'X' },
+          { kind: 'rotation', axis: 'X' },
+          { kind: 'rotation', axis: 'Y' },
+        ],
+      },
     ]);
     expect(sk.joints.map(eulerOrderOf)).toEqual(['XZY', null, null]);
   });
 });
 
 describe('fkRootToLeafTrace', () => {
-  it('tells each joint\'s kind, order, DOFs and where they start in θ, and positions by name', () => {
+  it("tells each joint's kind, order, DOFs and where they start in θ, and positions by name", () => {
     const sk = humanoidSkeleton();
     const t = fkRootToLeafTrace(sk, new Float64Array(sk.dofCount));
     const arm = t.events[1 + sk.joints.findIndex((j) => j.name === 'LeftArm')];
-    expect(arm).toMatchObject({ jointKind: 'ball', eulerOrder: 'ZXY', dofStart: 24, jointDofs: ['LeftArm.Zrotation', 'LeftArm.Xrotation', 'LeftArm.Yrotation'] });
+    expect(arm).toMatchObject({
+      jointKind: 'ball',
+      eulerOrder: 'ZXY',
+      dofStart: 24,
+      jointDofs: ['LeftArm.Zrotation', 'LeftArm.Xrotation', 'LeftArm.Yrotation'],
+    });
     expect(t.events[1]).toMatchObject({ jointKind: 'free', dofStart: 0 });
     expect(t.summary).toMatchObject({ jointCount: 27, dofCount: 69 });
     // In the T-pose a joint's position is the sum of the offsets on its path.
@@ -94,7 +137,10 @@ describe('clipTrace', () => {
     expect(t.summary.fps).toBeCloseTo(30, 9);
     expect(t.summary.frames).toBe(t.events);
     const fk = fkRootToLeafTrace(clip.skeleton, clip.pose(12));
-    expect((t.events[12].position as Record<string, number[]>).RightToe).toBeCloseToArray((fk.summary.position as Record<string, number[]>).RightToe, 1e-15);
+    expect((t.events[12].position as Record<string, number[]>).RightToe).toBeCloseToArray(
+      (fk.summary.position as Record<string, number[]>).RightToe,
+      1e-15,
+    );
   });
 
   it('leaves out time when the loader does not know the frame time', () => {
@@ -142,13 +188,16 @@ describe('raceTrace', () => {
 });
 
 describe('batchTrace', () => {
-  it('keeps running success rates that end at the batch\'s own', () => {
+  it("keeps running success rates that end at the batch's own", () => {
     const arm = planarArm([1, 1]);
     const problem = createProblem({ skeleton: arm, effectors: [{ joint: 2, target: [1, 1, 0] }] });
     const t = batchTrace(problem, new Float64Array(2), contestants(['ccd', 'lm']), 30, 7);
     expect(t.events).toHaveLength(31);
     const stats = t.batch!.solvers;
-    const last = t.events[30] as Record<string, { successRate: number; converged: number; counts: Record<string, number>; meanIterations: number }>;
+    const last = t.events[30] as Record<
+      string,
+      { successRate: number; converged: number; counts: Record<string, number>; meanIterations: number }
+    >;
     expect(last.ccd.successRate).toBeCloseTo(stats[0].successRate, 15);
     expect(last.lm.meanIterations).toBeCloseTo(stats[1].meanIterations, 12);
     const total = Object.values(last.ccd.counts).reduce((a, b) => a + b, 0);
@@ -170,7 +219,7 @@ describe('contestantName', () => {
 describe('runStep', () => {
   const chain = 'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [10, 20]\ntarget: [1, 1, 0]';
 
-  it('runs a race over race.solvers, with each contestant\'s options, and ignores solver', () => {
+  it("runs a race over race.solvers, with each contestant's options, and ignores solver", () => {
     const [a, b] = steps(
       `${chain}\nsolver: { kind: gn }\nrace: { solvers: [{ kind: gd, name: gd_fixed, lineSearch: none, alpha: 0.1 }, { kind: lm }] }\nrun: { trace: race, count: 2 }`,
       'solver: { kind: ccd }\nrun: { count: end }',
@@ -181,12 +230,16 @@ describe('runStep', () => {
     expect(ra.trace.summary.contestants).toEqual(['gd_fixed', 'lm']);
     expect(ra.trace.race!.entries[0].trace.options).toMatchObject({ lineSearch: 'none', alpha: 0.1 });
     expect(ra.cursor).toBe(2);
-    expect(checkExpect({ at: { 'gd_fixed.iteration': 2, 'lm.error': { below: 'gd_fixed.error' } } }, ra.trace, ra.cursor)).toEqual([]);
+    expect(
+      checkExpect({ at: { 'gd_fixed.iteration': 2, 'lm.error': { below: 'gd_fixed.error' } } }, ra.trace, ra.cursor),
+    ).toEqual([]);
   });
 
-  it('reports a race\'s faults at the contestant\'s field', () => {
+  it("reports a race's faults at the contestant's field", () => {
     const [dup] = steps(`${chain}\nrace: { solvers: [{ kind: lm }, { kind: lm }] }\nrun: { trace: race }`);
-    expect(stateError(() => runStep(dup, { solvers: lessonSolver }))).toMatchObject({ path: ['race', 'solvers', 1, 'kind'] });
+    expect(stateError(() => runStep(dup, { solvers: lessonSolver }))).toMatchObject({
+      path: ['race', 'solvers', 1, 'kind'],
+    });
     const [opt] = steps(`${chain}\nrace: { solvers: [{ kind: lm, alfa: 1 }] }\nrun: { trace: race }`);
     const e = stateError(() => runStep(opt, { solvers: lessonSolver }));
     expect(e.path).toEqual(['race', 'solvers', 0, 'alfa']);
@@ -209,8 +262,26 @@ describe('checkExpect', () => {
   it('compares null and lists of names exactly', () => {
     const sk = humanoidSkeleton();
     const t = fkRootToLeafTrace(sk, new Float64Array(sk.dofCount));
-    expect(checkExpect({ at: { 'parents[0]': null, 'jointDofs': ['Hips.Xposition', 'Hips.Yposition', 'Hips.Zposition', 'Hips.Zrotation', 'Hips.Xrotation', 'Hips.Yrotation'] } }, t, 1)).toEqual([]);
-    const faults = checkExpect({ at: { 'parents[1]': null, 'joints': ['Hips', 'Spine'] } }, t, 1);
+    expect(
+      checkExpect(
+        {
+          at: {
+            'parents[0]': null,
+            jointDofs: [
+              'Hips.Xposition',
+              'Hips.Yposition',
+              'Hips.Zposition',
+              'Hips.Zrotation',
+              'Hips.Xrotation',
+              'Hips.Yrotation',
+            ],
+          },
+        },
+        t,
+        1,
+      ),
+    ).toEqual([]);
+    const faults = checkExpect({ at: { 'parents[1]': null, joints: ['Hips', 'Spine'] } }, t, 1);
     expect(faults.map((f) => f.message)).toEqual([
       'parents[1] is "Hips", expected null (at event 1 of 27, fk-joint)',
       expect.stringMatching(/^joints is \["Hips", "Spine", "Chest", .*expected \["Hips", "Spine"\]/),
@@ -219,7 +290,14 @@ describe('checkExpect', () => {
 
   it('says where a race keeps its statuses', () => {
     const arm = planarArm([1, 1]);
-    const t = raceTrace(createProblem({ skeleton: arm, effectors: [{ joint: 2, target: [1, 1, 0] }] }), new Float64Array(2), contestants(['lm']), 'iteration');
-    expect(checkExpect({ status: 'converged' }, t, 0)[0].message).toBe('a race trace has no status; it applies to solve steps (a contestant\'s is at.<name>.status, e.g. lm.status)');
+    const t = raceTrace(
+      createProblem({ skeleton: arm, effectors: [{ joint: 2, target: [1, 1, 0] }] }),
+      new Float64Array(2),
+      contestants(['lm']),
+      'iteration',
+    );
+    expect(checkExpect({ status: 'converged' }, t, 0)[0].message).toBe(
+      "a race trace has no status; it applies to solve steps (a contestant's is at.<name>.status, e.g. lm.status)",
+    );
   });
 });

@@ -10,13 +10,18 @@ const texts = (md: string) => findNumberClaims(md).map((c) => c.text);
 describe('findNumberClaims', () => {
   it('finds the numbers of prose, with their units and lines', () => {
     const claims = findNumberClaims('It converges in 6 iterations.\nThe step is 100.9 rad, a 16° turn, 93 % of them.');
-    expect(claims.map((c) => [c.text, c.line, c.unit]))
-      .toEqual([['6', 0, ''], ['100.9', 1, ''], ['16°', 1, 'deg'], ['93%', 1, 'percent']]);
+    expect(claims.map((c) => [c.text, c.line, c.unit])).toEqual([
+      ['6', 0, ''],
+      ['100.9', 1, ''],
+      ['16°', 1, 'deg'],
+      ['93%', 1, 'percent'],
+    ]);
   });
 
   it('reads scientific forms: 5.2e-10, 2×10⁻⁴, 10⁻⁶, −3, 1,000', () => {
-    expect(findNumberClaims('to 5.2e-10, 2×10⁻⁴ and 10⁻⁶, then −3 and 1,000 more').map((c) => c.value))
-      .toEqual([5.2e-10, 2e-4, 1e-6, -3, 1000]);
+    expect(findNumberClaims('to 5.2e-10, 2×10⁻⁴ and 10⁻⁶, then −3 and 1,000 more').map((c) => c.value)).toEqual([
+      5.2e-10, 2e-4, 1e-6, -3, 1000,
+    ]);
   });
 
   it('leaves out names, compounds, labels, years and list markers', () => {
@@ -31,8 +36,13 @@ describe('findNumberClaims', () => {
   });
 
   it('in maths, reads a formula that is only a number and the number after ≈, nothing else', () => {
-    expect(texts('$1.0$, $124°$, $10^{-8}$, $x \\approx 2.94$, $y \\sim 3 \\times 10^{-4}$'))
-      .toEqual(['1.0', '124°', '10^{-8}', '2.94', '3 \\times 10^{-4}']);
+    expect(texts('$1.0$, $124°$, $10^{-8}$, $x \\approx 2.94$, $y \\sim 3 \\times 10^{-4}$')).toEqual([
+      '1.0',
+      '124°',
+      '10^{-8}',
+      '2.94',
+      '3 \\times 10^{-4}',
+    ]);
     expect(texts('$Q_1 = R_2$, $h = 0.01$, $i = 3$, $x^2 + l_{i-1}$, $$p_{i+1} = p_i + Q_i l_i$$')).toEqual([]);
     expect(texts('$\\lVert x \\rVert \\approx {{ !2.55 }}$ costs $5 and $6')).toEqual(['5', '6']);
   });
@@ -69,14 +79,14 @@ ${expectYaml}
 
 ${narration}
 `;
-  const faults = (e: string, n: string) => checkLesson(lesson(e, n), 't.md', { solvers: lessonSolver })
-    .issues.map(formatIssue);
+  const faults = (e: string, n: string) =>
+    checkLesson(lesson(e, n), 't.md', { solvers: lessonSolver }).issues.map(formatIssue);
 
   it('flags an outcome number no expect asserts, at its line', () => {
     expect(faults('expect: { status: converged }', 'It converges\nin 6 iterations.')).toEqual([
-      't.md:18: narration: the number 6 reads as a claim that no expect on this step asserts: '
-        + 'write it as a live value, assert it in expect, or mark it {{ !6 }} if it is not a claim '
-        + '(lessons/README.md, "Claims in the narration")',
+      't.md:18: narration: the number 6 reads as a claim that no expect on this step asserts: ' +
+        'write it as a live value, assert it in expect, or mark it {{ !6 }} if it is not a claim ' +
+        '(lessons/README.md, "Claims in the narration")',
     ]);
   });
 

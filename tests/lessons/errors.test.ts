@@ -15,10 +15,10 @@ function faults(name: string): string[] {
 // Each broken fixture with every fault it must produce, in order: file:line: field: message.
 const EXPECTED: Record<string, (string | RegExp)[]> = {
   'bad-meta.md': [
-    "bad-meta.md:2: id: a lesson id is lowercase letters, digits and hyphens, starting with a letter",
-    "bad-meta.md:2: summary: missing: this field is required",
-    "bad-meta.md:4: order: expected a number, got \"first\"",
-    "bad-meta.md:5: colour: unknown field \"colour\" (expected one of id, title, summary, order, thumbnail, lecture, tags)",
+    'bad-meta.md:2: id: a lesson id is lowercase letters, digits and hyphens, starting with a letter',
+    'bad-meta.md:2: summary: missing: this field is required',
+    'bad-meta.md:4: order: expected a number, got "first"',
+    'bad-meta.md:5: colour: unknown field "colour" (expected one of id, title, summary, order, thumbnail, lecture, tags)',
   ],
   'expect-faults.md': [
     'expect-faults.md:15: expect.status: an fk trace has no status; it applies to solve steps',
@@ -38,46 +38,42 @@ const EXPECTED: Record<string, (string | RegExp)[]> = {
   ],
 
   'narration-faults.md': [
-    "narration-faults.md:17: narration: {{ lamda }}: no value \"lamda\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)",
-    "narration-faults.md:17: narration: {{ p | furlongs }}: unknown format \"furlongs\" (expected deg, angle, axis, sci or a number of digits 1–15)",
+    'narration-faults.md:17: narration: {{ lamda }}: no value "lamda" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)',
+    'narration-faults.md:17: narration: {{ p | furlongs }}: unknown format "furlongs" (expected deg, angle, axis, sci or a number of digits 1–15)',
     "narration-faults.md:18: narration: maths: Unexpected end of input in a macro argument, expected '}' at end of input: \\frac{1}{",
-    "narration-faults.md:21: narration: {{ nope }}: no value \"nope\" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)",
+    'narration-faults.md:21: narration: {{ nope }}: no value "nope" at the cursor (there are: Q, Ql, Qparent, R, Rrecovered, dofCount, dofNames, dofStart, end, eulerOrder, eventCount, joint, jointCount, jointDofs, jointKind, joints, l, name, orientations, p, pParent, parent, parents, position, positions, theta, type)',
   ],
   'no-front-matter.md': [
-    "no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)",
+    'no-front-matter.md:1: a lesson starts with YAML front matter between two --- lines (id, title, summary, order)',
   ],
   'resolve-faults.md': [
-    "resolve-faults.md:9: scene: missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)",
-    "resolve-faults.md:31: pose: 3 values for 2 DOFs (shoulder.Zrotation, elbow.Zrotation)",
+    'resolve-faults.md:9: scene: missing: set scene.chain (bones inline), scene.bvh (a clip) or scene.character (a built-in character)',
+    'resolve-faults.md:31: pose: 3 values for 2 DOFs (shoulder.Zrotation, elbow.Zrotation)',
     "resolve-faults.md:39: pose[0]: 120° is outside shoulder.Zrotation's limits [-90, 90]°",
-    "resolve-faults.md:47: pose.elbow.Yrotation: unknown DOF \"elbow.Yrotation\" (expected one of shoulder.Zrotation, elbow.Zrotation)",
-    "resolve-faults.md:55: target: missing: a solve step needs a target [x, y, z] (or effectors)",
-    "resolve-faults.md:66: effector.joint: unknown joint \"hnd\" (expected one of shoulder, elbow, hand)",
-    "resolve-faults.md:75: solver.lamda0: unknown option for lm (expected one of maxIterations, tolerance, jacobian, fdStep, fdMode, gradientTolerance, stepTolerance, lambda0, tau, scaling, form, update, rhoAccept, rhoLow, rhoHigh, lambdaUp, lambdaDown, mu0, muShrink, muGrow, maxTrials, secularTolerance, maxSecularIterations, rotations)",
-    "resolve-faults.md:84: run.granularity: no \"ccd-joint\" events in this lm trace (expected iteration, event, or one of its event types: start, lm-trial, end)",
-    "resolve-faults.md:93: highlight.objects[1]: unknown object \"wrist\" (expected a joint, shoulder, elbow, hand, or one of target, effector, base, workspace, origin)",
-    "resolve-faults.md:93: highlight.series[0]: \"rho\" is not plotted in this step (view.plots: none)",
-    "resolve-faults.md:94: view.thetaSpace.dofs[1]: unknown DOF \"knee\" (expected one of shoulder.Zrotation, elbow.Zrotation)",
+    'resolve-faults.md:47: pose.elbow.Yrotation: unknown DOF "elbow.Yrotation" (expected one of shoulder.Zrotation, elbow.Zrotation)',
+    'resolve-faults.md:55: target: missing: a solve step needs a target [x, y, z] (or effectors)',
+    'resolve-faults.md:66: effector.joint: unknown joint "hnd" (expected one of shoulder, elbow, hand)',
+    'resolve-faults.md:75: solver.lamda0: unknown option for lm (expected one of maxIterations, tolerance, jacobian, fdStep, fdMode, gradientTolerance, stepTolerance, lambda0, tau, scaling, form, update, rhoAccept, rhoLow, rhoHigh, lambdaUp, lambdaDown, mu0, muShrink, muGrow, maxTrials, secularTolerance, maxSecularIterations, rotations)',
+    'resolve-faults.md:84: run.granularity: no "ccd-joint" events in this lm trace (expected iteration, event, or one of its event types: start, lm-trial, end)',
+    'resolve-faults.md:93: highlight.objects[1]: unknown object "wrist" (expected a joint, shoulder, elbow, hand, or one of target, effector, base, workspace, origin)',
+    'resolve-faults.md:93: highlight.series[0]: "rho" is not plotted in this step (view.plots: none)',
+    'resolve-faults.md:94: view.thetaSpace.dofs[1]: unknown DOF "knee" (expected one of shoulder.Zrotation, elbow.Zrotation)',
   ],
   'schema-faults.md': [
-    "schema-faults.md:13: scene.chain.bones[1].length: expected a number, got \"abc\"",
-    "schema-faults.md:14: target: expected [x, y, z], got a list of 2",
-    "schema-faults.md:16: solver.kind: unknown solver \"lmm\" (expected one of two-joint, ccd, gd, gn, lm)",
-    "schema-faults.md:17: targt: unknown field \"targt\" (expected one of id, title, notes, highlight, expect, scene, pose, target, effector, effectors, base, solver, race, run, view, lock)",
-    "schema-faults.md:18: run.count: must be ≥ 0, got -1",
-    "schema-faults.md:20: view.overlays[0]: unknown overlay \"frame\" (expected one of frames, hinge-axes, limits, ball-joints, labels, positions, effector, target, grid, workspace, leaf-to-root, ccd-vectors, jacobian, residual, step, ghost, manipulability, trust-region)",
+    'schema-faults.md:13: scene.chain.bones[1].length: expected a number, got "abc"',
+    'schema-faults.md:14: target: expected [x, y, z], got a list of 2',
+    'schema-faults.md:16: solver.kind: unknown solver "lmm" (expected one of two-joint, ccd, gd, gn, lm)',
+    'schema-faults.md:17: targt: unknown field "targt" (expected one of id, title, notes, highlight, expect, scene, pose, target, effector, effectors, base, solver, race, run, view, lock)',
+    'schema-faults.md:18: run.count: must be ≥ 0, got -1',
+    'schema-faults.md:20: view.overlays[0]: unknown overlay "frame" (expected one of frames, hinge-axes, limits, ball-joints, labels, positions, effector, target, grid, workspace, leaf-to-root, ccd-vectors, jacobian, residual, step, ghost, manipulability, trust-region)',
   ],
   'structure-faults.md': [
-    "structure-faults.md:17: step 2 is empty: give it a yaml block or narration, or remove the extra ---",
-    "structure-faults.md:21: id: step id \"one\" is already used by step 1",
-    "structure-faults.md:28: step 4: the yaml block is not closed with ```",
+    'structure-faults.md:17: step 2 is empty: give it a yaml block or narration, or remove the extra ---',
+    'structure-faults.md:21: id: step id "one" is already used by step 1',
+    'structure-faults.md:28: step 4: the yaml block is not closed with ```',
   ],
-  'unclosed-front-matter.md': [
-    "unclosed-front-matter.md:1: the front matter is not closed: add a --- line after it",
-  ],
-  'yaml-syntax.md': [
-    "yaml-syntax.md:20: YAML: All mapping items must start at the same column",
-  ],
+  'unclosed-front-matter.md': ['unclosed-front-matter.md:1: the front matter is not closed: add a --- line after it'],
+  'yaml-syntax.md': ['yaml-syntax.md:20: YAML: All mapping items must start at the same column'],
 };
 
 describe('checkLesson', () => {

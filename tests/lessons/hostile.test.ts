@@ -8,7 +8,15 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync, spawnSync } from 'node:child_process';
 import {
-  copyFileSync, linkSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync,
+  copyFileSync,
+  linkSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  symlinkSync,
+  writeFileSync,
 } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
@@ -27,11 +35,18 @@ const chainStep = '```yaml\nscene:\n  chain:\n    bones: [{ length: 1 }]\nrun: {
 const GENERATED: Record<string, () => string> = {
   'huge-formula.md': () => `${front('huge-formula')}${chainStep}$$\n${'x+'.repeat(100_000)}x\n$$\n`,
   'long-formula.md': () => `${front('long-formula')}${chainStep}$$\n${'x+'.repeat(1500)}x\n$$\n`,
-  'maths-budget.md': () => front('maths-budget')
-    + Array(8).fill(`${chainStep}$$${'x+'.repeat(900)}x$$\n`).join('\n---\n\n'),
+  'maths-budget.md': () =>
+    front('maths-budget') +
+    Array(8)
+      .fill(`${chainStep}$$${'x+'.repeat(900)}x$$\n`)
+      .join('\n---\n\n'),
   'huge-narration.md': () => `${front('huge-narration')}${chainStep}${`${'word '.repeat(20)}\n`.repeat(200_000)}`,
   'long-narration.md': () => `${front('long-narration')}${chainStep}${'word '.repeat(4000)}\n`,
-  'many-steps.md': () => front('many-steps') + Array(150).fill(chainStep + 'A step.\n').join('\n---\n\n'),
+  'many-steps.md': () =>
+    front('many-steps') +
+    Array(150)
+      .fill(chainStep + 'A step.\n')
+      .join('\n---\n\n'),
 };
 
 /** Lesson files the test makes as links: to the environment, and to a lesson outside the folder. */
@@ -58,7 +73,9 @@ beforeAll(() => {
   symlinkSync(join('..', 'outside.md'), join(lessons, 'md-link-out.md'));
   linkSync(join(dir, 'outside.md'), join(lessons, 'md-hard-link.md'));
   const r = spawnSync(process.execPath, ['bin/kinelab.mjs', 'lesson', 'check', lessons], {
-    encoding: 'utf8', timeout: 60_000, env: { ...process.env, KINELAB_HOSTILE_MARKER: MARKER },
+    encoding: 'utf8',
+    timeout: 60_000,
+    env: { ...process.env, KINELAB_HOSTILE_MARKER: MARKER },
   });
   status = r.status;
   stderr = r.stderr;
@@ -94,79 +111,107 @@ describe('kinelab lesson check on hostile lessons', () => {
   });
 
   it('refuses absolute paths, devices and /proc at the scene.bvh.file line, before opening them', () => {
-    for (const [name, path] of [['absolute-path.md', '/etc/passwd'], ['proc-environ.md', '/proc/self/environ'],
-      ['dev-zero.md', '/dev/zero'], ['dev-stdin.md', '/dev/stdin']]) {
-      expect(fault(name)).toBe(`${name}:10: scene.bvh.file: "${path}" is an absolute path: `
-        + 'give a path relative to the lesson, e.g. walk.bvh');
+    for (const [name, path] of [
+      ['absolute-path.md', '/etc/passwd'],
+      ['proc-environ.md', '/proc/self/environ'],
+      ['dev-zero.md', '/dev/zero'],
+      ['dev-stdin.md', '/dev/stdin'],
+    ]) {
+      expect(fault(name)).toBe(
+        `${name}:10: scene.bvh.file: "${path}" is an absolute path: ` +
+          'give a path relative to the lesson, e.g. walk.bvh',
+      );
     }
   });
 
   it('refuses .. (even to a real BVH file of the project) and a URL', () => {
-    expect(fault('dot-dot.md')).toBe('dot-dot.md:10: scene.bvh.file: "../../bvh/games105_walk60.bvh" leaves the '
-      + 'lesson\'s folder (..): a lesson\'s BVH files live in its folder or below it');
-    expect(fault('url.md')).toBe('url.md:10: scene.bvh.file: "file:///etc/passwd" is a URL or a drive: '
-      + 'give a path relative to the lesson, e.g. walk.bvh');
+    expect(fault('dot-dot.md')).toBe(
+      'dot-dot.md:10: scene.bvh.file: "../../bvh/games105_walk60.bvh" leaves the ' +
+        "lesson's folder (..): a lesson's BVH files live in its folder or below it",
+    );
+    expect(fault('url.md')).toBe(
+      'url.md:10: scene.bvh.file: "file:///etc/passwd" is a URL or a drive: ' +
+        'give a path relative to the lesson, e.g. walk.bvh',
+    );
   });
 
   it('refuses a symbolic link that leads out of the folder, naming the link only', () => {
-    expect(fault('symlink-out.md'))
-      .toMatch(/^symlink-out\.md:10: scene\.bvh\.file: \S*lessons\/link-out\.bvh leads out of the lesson's folder/);
+    expect(fault('symlink-out.md')).toMatch(
+      /^symlink-out\.md:10: scene\.bvh\.file: \S*lessons\/link-out\.bvh leads out of the lesson's folder/,
+    );
   });
 
   it('refuses a lesson file that is a symbolic link out of its folder, even to /proc/self/environ', () => {
     for (const name of ['environ-link.md', 'md-link-out.md']) {
-      expect(fault(name)).toBe(`${name}:1: the file is a symbolic link out of its folder: `
-        + 'a lesson is read only from its own folder (a link inside the folder is fine)');
+      expect(fault(name)).toBe(
+        `${name}:1: the file is a symbolic link out of its folder: ` +
+          'a lesson is read only from its own folder (a link inside the folder is fine)',
+      );
     }
   });
 
   it('refuses a lesson file and a BVH file with more than one hard link, saying why, quoting neither', () => {
-    expect(fault('md-hard-link.md')).toBe('md-hard-link.md:1: the file has 2 hard links: refused for a lesson, because '
-      + 'a hard link cannot be told from the file it shares its bytes with, which may lie outside the lesson\'s folder; '
-      + 'copy the file instead');
-    expect(fault('hard-link.md'))
-      .toMatch(/^hard-link\.md:10: scene\.bvh\.file: \S*lessons\/hard-link\.bvh has 2 hard links: refused for a lesson's BVH/);
+    expect(fault('md-hard-link.md')).toBe(
+      'md-hard-link.md:1: the file has 2 hard links: refused for a lesson, because ' +
+        "a hard link cannot be told from the file it shares its bytes with, which may lie outside the lesson's folder; " +
+        'copy the file instead',
+    );
+    expect(fault('hard-link.md')).toMatch(
+      /^hard-link\.md:10: scene\.bvh\.file: \S*lessons\/hard-link\.bvh has 2 hard links: refused for a lesson's BVH/,
+    );
   });
 
   it.skipIf(!posix)('refuses a FIFO by its type instead of waiting for a writer', () => {
-    expect(fault('fifo.md'))
-      .toMatch(/^fifo\.md:10: scene\.bvh\.file: \S*lessons\/pipe\.bvh is a FIFO \(named pipe\), not a regular file/);
+    expect(fault('fifo.md')).toMatch(
+      /^fifo\.md:10: scene\.bvh\.file: \S*lessons\/pipe\.bvh is a FIFO \(named pipe\), not a regular file/,
+    );
   });
 
   it('refuses an alias bomb at the alias where it passes the limit, and an alias cycle at the alias', () => {
-    expect(fault('alias-bomb.md')).toBe('alias-bomb.md:18: YAML: with its aliases expanded this block has more than '
-      + '10000 values (the limit for a lesson block; an alias bomb?): write the values out instead');
+    expect(fault('alias-bomb.md')).toBe(
+      'alias-bomb.md:18: YAML: with its aliases expanded this block has more than ' +
+        '10000 values (the limit for a lesson block; an alias bomb?): write the values out instead',
+    );
     expect(fault('alias-cycle.md')).toBe('alias-cycle.md:13: YAML: alias *v is inside the value it names (a cycle)');
   });
 
   it('refuses 2,000 levels of nested mappings at their line', () => {
-    expect(fault('deep-nesting.md'))
-      .toBe('deep-nesting.md:13: YAML: nested more than 64 levels deep (the limit for a lesson)');
+    expect(fault('deep-nesting.md')).toBe(
+      'deep-nesting.md:13: YAML: nested more than 64 levels deep (the limit for a lesson)',
+    );
   });
 
   it('refuses oversize formulas, narration, maths in all, files and step counts by their stated limits', () => {
-    expect(fault('huge-formula.md')).toBe('huge-formula.md:15: step 1: the narration is 200007 characters, over the '
-      + 'limit of 16000 for a step: split the step');
-    expect(fault('long-formula.md'))
-      .toBe('long-formula.md:15: narration: maths: the formula is 3003 characters, over the limit of 2000: split it');
-    expect(fault('maths-budget.md'))
-      .toMatch(/^maths-budget\.md:\d+: narration: maths: the lesson's formulas pass the limit of 8000 characters/);
-    expect(fault('huge-narration.md'))
-      .toMatch(/^huge-narration\.md:1: the file is \d+ bytes, over the limit of 262144 bytes \(256 KiB\)/);
-    expect(fault('long-narration.md')).toBe('long-narration.md:15: step 1: the narration is 19999 characters, over the '
-      + 'limit of 16000 for a step: split the step');
-    expect(fault('many-steps.md'))
-      .toMatch(/^many-steps\.md:\d+: a lesson has at most 100 steps \(the limit\), and step 101 starts here/);
+    expect(fault('huge-formula.md')).toBe(
+      'huge-formula.md:15: step 1: the narration is 200007 characters, over the ' +
+        'limit of 16000 for a step: split the step',
+    );
+    expect(fault('long-formula.md')).toBe(
+      'long-formula.md:15: narration: maths: the formula is 3003 characters, over the limit of 2000: split it',
+    );
+    expect(fault('maths-budget.md')).toMatch(
+      /^maths-budget\.md:\d+: narration: maths: the lesson's formulas pass the limit of 8000 characters/,
+    );
+    expect(fault('huge-narration.md')).toMatch(
+      /^huge-narration\.md:1: the file is \d+ bytes, over the limit of 262144 bytes \(256 KiB\)/,
+    );
+    expect(fault('long-narration.md')).toBe(
+      'long-narration.md:15: step 1: the narration is 19999 characters, over the ' +
+        'limit of 16000 for a step: split the step',
+    );
+    expect(fault('many-steps.md')).toMatch(
+      /^many-steps\.md:\d+: a lesson has at most 100 steps \(the limit\), and step 101 starts here/,
+    );
   });
 
   it('keeps each message on one line when a name holds a line break or a bidi override', () => {
     const lines = byFile.get('control-name.md') ?? [];
     expect(lines.map((l) => l.slice(l.indexOf('control-name.md')))).toEqual([
-      'control-name.md:13: highlight.objects[0]: unknown object "joint0\\nfile.md:1: fake" '
-        + '(expected a joint, joint0, end, '
-        + 'or one of target, effector, base, workspace, origin)',
-      'control-name.md:13: highlight.objects[1]: unknown object "\\u202eend" (expected a joint, joint0, end, '
-        + 'or one of target, effector, base, workspace, origin)',
+      'control-name.md:13: highlight.objects[0]: unknown object "joint0\\nfile.md:1: fake" ' +
+        '(expected a joint, joint0, end, ' +
+        'or one of target, effector, base, workspace, origin)',
+      'control-name.md:13: highlight.objects[1]: unknown object "\\u202eend" (expected a joint, joint0, end, ' +
+        'or one of target, effector, base, workspace, origin)',
     ]);
   });
 

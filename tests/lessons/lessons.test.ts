@@ -13,12 +13,24 @@ const files = lessonFiles(['lessons']);
 function loaderFor(file: string): BvhLoader {
   return (bvh) => {
     const clip = readBvh(readFileSync(resolve(dirname(file), bvh), 'utf8'));
-    return { skeleton: clip.skeleton, frameCount: clip.frameCount, frameTime: clip.frameTime, pose: (f) => poseAtFrame(clip, f) };
+    return {
+      skeleton: clip.skeleton,
+      frameCount: clip.frameCount,
+      frameTime: clip.frameTime,
+      pose: (f) => poseAtFrame(clip, f),
+    };
   };
 }
 
 describe('the lessons in lessons/', () => {
-  const results = files.map((file) => ({ file, ...checkLesson(readFileSync(file, 'utf8'), file, { solvers: lessonSolver, loadBvh: loaderFor(file), inspectNarration }) }));
+  const results = files.map((file) => ({
+    file,
+    ...checkLesson(readFileSync(file, 'utf8'), file, {
+      solvers: lessonSolver,
+      loadBvh: loaderFor(file),
+      inspectNarration,
+    }),
+  }));
 
   for (const { file, lesson, issues } of results) {
     it(`${file} has no fault, 5–12 steps, each with a title, narration and presenter notes`, () => {

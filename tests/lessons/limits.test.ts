@@ -30,7 +30,12 @@ describe('aliasFault', () => {
 
   it('refuses a billion laughs at the alias where the expansion passes MAX_YAML_VALUES', () => {
     const lines = ['a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1]'];
-    for (let i = 1; i < 9; i++) lines.push(`a${i}: &a${i} [${Array(9).fill(`*a${i - 1}`).join(', ')}]`);
+    for (let i = 1; i < 9; i++)
+      lines.push(
+        `a${i}: &a${i} [${Array(9)
+          .fill(`*a${i - 1}`)
+          .join(', ')}]`,
+      );
     const text = lines.join('\n');
     const fault = aliasFault(parseDocument(text));
     expect(fault?.message).toContain(`more than ${MAX_YAML_VALUES} values`);
@@ -39,8 +44,9 @@ describe('aliasFault', () => {
   });
 
   it('refuses an alias inside the value it names', () => {
-    expect(aliasFault(parseDocument('notes: &x [1, *x]'))?.message)
-      .toBe('alias *x is inside the value it names (a cycle)');
+    expect(aliasFault(parseDocument('notes: &x [1, *x]'))?.message).toBe(
+      'alias *x is inside the value it names (a cycle)',
+    );
   });
 });
 
@@ -54,21 +60,25 @@ describe('splitLesson limits', () => {
   it('refuses a file over MAX_LESSON_BYTES counted in UTF-8 bytes', () => {
     expect(lessonTooLarge('a'.repeat(MAX_LESSON_BYTES))).toBe(false);
     expect(lessonTooLarge('é'.repeat(MAX_LESSON_BYTES / 2 + 1))).toBe(true);
-    expect(split(FRONT + 'x'.repeat(MAX_LESSON_BYTES)).issues)
-      .toEqual(['1: the file is larger than the limit of 262144 bytes (256 KiB) for a lesson']);
+    expect(split(FRONT + 'x'.repeat(MAX_LESSON_BYTES)).issues).toEqual([
+      '1: the file is larger than the limit of 262144 bytes (256 KiB) for a lesson',
+    ]);
   });
 
   it('refuses step MAX_STEPS + 1 at its separator and keeps the first MAX_STEPS', () => {
     const r = split(FRONT + Array.from({ length: 150 }, (_, i) => `step ${i + 1}`).join('\n---\n'));
     expect(r.source.steps).toHaveLength(MAX_STEPS);
-    expect(r.issues).toEqual([`${7 + 2 * MAX_STEPS}: a lesson has at most 100 steps (the limit), `
-      + 'and step 101 starts here: split the lesson in two']);
+    expect(r.issues).toEqual([
+      `${7 + 2 * MAX_STEPS}: a lesson has at most 100 steps (the limit), ` +
+        'and step 101 starts here: split the lesson in two',
+    ]);
   });
 
   it('refuses a narration over 16,000 characters at its first line and drops it', () => {
     const r = split(`${FRONT}ok\n---\n${'word '.repeat(4000)}`);
-    expect(r.issues)
-      .toEqual(['10: step 2: the narration is 19999 characters, over the limit of 16000 for a step: split the step']);
+    expect(r.issues).toEqual([
+      '10: step 2: the narration is 19999 characters, over the limit of 16000 for a step: split the step',
+    ]);
     expect(r.source.steps[1].narration.text).toBe('');
   });
 
@@ -80,8 +90,9 @@ describe('splitLesson limits', () => {
 describe('inspectNarration limits', () => {
   it('refuses a formula over 2,000 characters without typesetting it', () => {
     const r = inspectNarration(`$$\n${'x+'.repeat(100_000)}x\n$$`, { left: MAX_LESSON_MATH_CHARS });
-    expect(r.problems)
-      .toEqual([{ line: 0, message: 'maths: the formula is 200003 characters, over the limit of 2000: split it' }]);
+    expect(r.problems).toEqual([
+      { line: 0, message: 'maths: the formula is 200003 characters, over the limit of 2000: split it' },
+    ]);
   });
 
   it('stops typesetting where the lesson passes its maths budget, and says so once', () => {
@@ -90,11 +101,14 @@ describe('inspectNarration limits', () => {
     const first = inspectNarration(Array(4).fill(formula).join('\n\n'), budget);
     expect(first.problems).toEqual([]);
     const second = inspectNarration(Array(6).fill(formula).join('\n\n'), budget);
-    expect(second.problems).toEqual([{
-      line: 0,
-      message: "maths: the lesson's formulas pass the limit of 8000 characters in all here: "
-        + 'shorten them or split the lesson',
-    }]);
+    expect(second.problems).toEqual([
+      {
+        line: 0,
+        message:
+          "maths: the lesson's formulas pass the limit of 8000 characters in all here: " +
+          'shorten them or split the lesson',
+      },
+    ]);
     expect(budget.left).toBeLessThan(0);
   });
 });

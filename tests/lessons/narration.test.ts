@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { formatNumber, formatValue } from '../../src/explain/format';
-import { inspectNarration, isAllowedLink, isLocalImage, narrationToHtml, substituteTex } from '../../src/explain/markdown';
+import {
+  inspectNarration,
+  isAllowedLink,
+  isLocalImage,
+  narrationToHtml,
+  substituteTex,
+} from '../../src/explain/markdown';
 import type { LiveRef } from '../../src/lessons';
 
 const values = (table: Record<string, unknown>) => (ref: LiveRef) => table[String(ref.path[0])] ?? undefined;
@@ -24,7 +30,10 @@ describe('narrationToHtml', () => {
 
   it('fills live values in text and in maths, formatted', () => {
     const v = values({ error: 0.000012346, lambda: 0.5, p: [1, 0.25, 0], accepted: true });
-    const html = narrationToHtml('Error {{ error }}, λ = $\\lambda = {{ lambda }}$, p = {{ p }}, {{ accepted }}, {{ missing }}.', v);
+    const html = narrationToHtml(
+      'Error {{ error }}, λ = $\\lambda = {{ lambda }}$, p = {{ p }}, {{ accepted }}, {{ missing }}.',
+      v,
+    );
     expect(html).toContain('<span class="kl-live" data-live="error">1.235×10⁻⁵</span>');
     expect(html).toContain('<span class="kl-live" data-live="p">(1, 0.25, 0)</span>');
     expect(html).toContain('<span class="kl-live" data-live="accepted">yes</span>');
@@ -79,8 +88,12 @@ describe('narrationToHtml with hostile input', () => {
   });
 
   it('keeps safe links and local images, opening external links safely', () => {
-    const html = narrationToHtml('[lecture](https://games-cn.org/games105/) [step](#/lesson/ccd/2) ![arm](img/arm.png)');
-    expect(html).toContain('<a href="https://games-cn.org/games105/" rel="noopener noreferrer" target="_blank">lecture</a>');
+    const html = narrationToHtml(
+      '[lecture](https://games-cn.org/games105/) [step](#/lesson/ccd/2) ![arm](img/arm.png)',
+    );
+    expect(html).toContain(
+      '<a href="https://games-cn.org/games105/" rel="noopener noreferrer" target="_blank">lecture</a>',
+    );
     expect(html).toContain('<a href="#/lesson/ccd/2">step</a>');
     expect(html).toContain('<img src="img/arm.png" alt="arm">');
   });
@@ -88,19 +101,25 @@ describe('narrationToHtml with hostile input', () => {
 
 describe('isAllowedLink', () => {
   it('allows http(s), mailto, relative paths and anchors only', () => {
-    for (const ok of ['https://a.b', 'http://a.b', 'mailto:x@y.z', 'a/b.html', '#/lesson/x', './x']) expect(isAllowedLink(ok)).toBe(true);
-    for (const bad of ['javascript:x', 'data:text/html,x', 'file:///etc/passwd', '//evil.example', 'ftp://x']) expect(isAllowedLink(bad)).toBe(false);
+    for (const ok of ['https://a.b', 'http://a.b', 'mailto:x@y.z', 'a/b.html', '#/lesson/x', './x'])
+      expect(isAllowedLink(ok)).toBe(true);
+    for (const bad of ['javascript:x', 'data:text/html,x', 'file:///etc/passwd', '//evil.example', 'ftp://x'])
+      expect(isAllowedLink(bad)).toBe(false);
   });
   it('allows only relative images', () => {
     expect(isLocalImage('img/a.png')).toBe(true);
-    for (const bad of ['https://a/b.png', '//a/b.png', 'data:image/png;base64,AAAA']) expect(isLocalImage(bad)).toBe(false);
+    for (const bad of ['https://a/b.png', '//a/b.png', 'data:image/png;base64,AAAA'])
+      expect(isLocalImage(bad)).toBe(false);
   });
 });
 
 describe('inspectNarration', () => {
   it('finds live values and maths faults with their lines', () => {
     const r = inspectNarration('Line {{ error }}\nand $\\frac{1}{$ here\n\n$$\nx = {{ rho | 2 }}\n$$\n\n`{{ code }}`');
-    expect(r.refs).toEqual([{ text: 'error', line: 0 }, { text: 'rho | 2', line: 4 }]);
+    expect(r.refs).toEqual([
+      { text: 'error', line: 0 },
+      { text: 'rho | 2', line: 4 },
+    ]);
     // The code span's {{ code }} is no live value, but a fault: the page would show it as written.
     expect(r.problems.map((p) => p.line)).toEqual([1, 7]);
     expect(r.problems[0].message).toMatch(/^maths: /);
@@ -129,7 +148,16 @@ describe('formatValue', () => {
     expect(formatValue(q, { filter: 'axis' }, 'text')).toBe('(0, 0, 1)');
     expect(formatValue([0, 0, 0, 1], { filter: 'axis' }, 'text')).toBe('(0, 0, 0)');
     expect(formatValue([1, 2, 3], {}, 'tex')).toBe('\\begin{pmatrix}1\\\\2\\\\3\\end{pmatrix}');
-    expect(formatValue([[1, 2], [3, 4]], {}, 'text')).toBe('[1, 2; 3, 4]');
+    expect(
+      formatValue(
+        [
+          [1, 2],
+          [3, 4],
+        ],
+        {},
+        'text',
+      ),
+    ).toBe('[1, 2; 3, 4]');
     expect(formatValue(0.123456, { digits: 2 }, 'text')).toBe('0.12');
     expect(formatValue(undefined, {}, 'text')).toBe('—');
     expect(formatValue('a}b\\c', {}, 'tex')).toBe('\\text{abc}');
@@ -152,12 +180,26 @@ describe('formatValue of a vector', () => {
 
 describe('formatValue of a matrix', () => {
   it('shows entries below 1e-12 of the largest entry as 0, and inline as a small matrix', () => {
-    const J = [[-1.5, 3.331e-16], [0.5, 1]];
+    const J = [
+      [-1.5, 3.331e-16],
+      [0.5, 1],
+    ];
     expect(formatValue(J, {}, 'text')).toBe('[−1.5, 0; 0.5, 1]');
     expect(formatValue(J, {}, 'tex')).toBe('\\begin{bmatrix}-1.5&0\\\\0.5&1\\end{bmatrix}');
-    expect(formatValue(J, {}, 'tex', true)).toBe('\\left[\\begin{smallmatrix}-1.5&0\\\\0.5&1\\end{smallmatrix}\\right]');
+    expect(formatValue(J, {}, 'tex', true)).toBe(
+      '\\left[\\begin{smallmatrix}-1.5&0\\\\0.5&1\\end{smallmatrix}\\right]',
+    );
     // A small matrix as a whole keeps its entries: the threshold is relative to its own scale.
-    expect(formatValue([[1e-14, 0], [0, 2e-14]], {}, 'text')).toBe('[1×10⁻¹⁴, 0; 0, 2×10⁻¹⁴]');
+    expect(
+      formatValue(
+        [
+          [1e-14, 0],
+          [0, 2e-14],
+        ],
+        {},
+        'text',
+      ),
+    ).toBe('[1×10⁻¹⁴, 0; 0, 2×10⁻¹⁴]');
   });
 });
 

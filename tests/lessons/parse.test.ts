@@ -5,12 +5,20 @@ import { findStep, mergeState, parseLesson, splitLesson, type LessonIssue } from
 const valid = readFileSync('tests/lessons/fixtures/valid.md', 'utf8');
 
 describe('splitLesson', () => {
-  it('finds the front matter, each step\'s yaml block and narration with their lines', () => {
+  it("finds the front matter, each step's yaml block and narration with their lines", () => {
     const issues: LessonIssue[] = [];
     const s = splitLesson(valid, 'valid.md', issues);
     expect(issues).toEqual([]);
-    expect(s.frontMatter).toEqual({ text: 'id: valid\ntitle: A valid lesson\nsummary: Used by the tests.\norder: 99', line: 2 });
-    expect(s.steps.map((x) => [x.line, x.yaml?.line, x.narration.line])).toEqual([[7, 9, 23], [26, 28, 31], [40, undefined, 41], [44, 46, 54]]);
+    expect(s.frontMatter).toEqual({
+      text: 'id: valid\ntitle: A valid lesson\nsummary: Used by the tests.\norder: 99',
+      line: 2,
+    });
+    expect(s.steps.map((x) => [x.line, x.yaml?.line, x.narration.line])).toEqual([
+      [7, 9, 23],
+      [26, 28, 31],
+      [40, undefined, 41],
+      [44, 46, 54],
+    ]);
     expect(s.steps[0].yaml!.text.split('\n')[0]).toBe('id: start');
   });
 
@@ -36,14 +44,27 @@ describe('splitLesson', () => {
 
 describe('mergeState', () => {
   it('merges mappings, replaces lists and scalars, removes on null', () => {
-    const base = { solver: { kind: 'lm', lambda0: 0.1, maxIterations: 5 }, pose: [1, 2, 3], target: [1, 0, 0], view: { plots: ['error'], formula: 'lm' } };
+    const base = {
+      solver: { kind: 'lm', lambda0: 0.1, maxIterations: 5 },
+      pose: [1, 2, 3],
+      target: [1, 0, 0],
+      view: { plots: ['error'], formula: 'lm' },
+    };
     const patch = { solver: { maxIterations: 9, lambda0: null }, pose: [4], target: null, view: { plots: ['rho'] } };
-    expect(mergeState(base, patch)).toEqual({ solver: { kind: 'lm', maxIterations: 9 }, pose: [4], view: { plots: ['rho'], formula: 'lm' } });
+    expect(mergeState(base, patch)).toEqual({
+      solver: { kind: 'lm', maxIterations: 9 },
+      pose: [4],
+      view: { plots: ['rho'], formula: 'lm' },
+    });
   });
 
   it('replaces a mapping whose kind changes', () => {
-    expect(mergeState({ solver: { kind: 'gd', alpha: 0.1, maxIterations: 5 } }, { solver: { kind: 'lm' } })).toEqual({ solver: { kind: 'lm' } });
-    expect(mergeState({ solver: { kind: 'lm', tau: 1 } }, { solver: { kind: 'lm' } })).toEqual({ solver: { kind: 'lm', tau: 1 } });
+    expect(mergeState({ solver: { kind: 'gd', alpha: 0.1, maxIterations: 5 } }, { solver: { kind: 'lm' } })).toEqual({
+      solver: { kind: 'lm' },
+    });
+    expect(mergeState({ solver: { kind: 'lm', tau: 1 } }, { solver: { kind: 'lm' } })).toEqual({
+      solver: { kind: 'lm', tau: 1 },
+    });
   });
 
   it('changes neither input and shares no arrays with them', () => {
@@ -126,9 +147,17 @@ describe('findStep', () => {
 
 describe('parseLesson with broken YAML', () => {
   it('reports only the first syntax error of a block, with a hint for the usual causes', () => {
-    const colon = parseLesson('---\nid: a\ntitle: T\nsummary: three steps: bend, align\norder: 1\n---\ntext\n', 'c.md').issues;
-    expect(colon.map((i) => `${i.line}: ${i.message}`)).toEqual(['4: YAML: Nested mappings are not allowed in compact mappings (quote a value that contains ": ")']);
-    const braces = parseLesson('---\nid: a\ntitle: T\nsummary: S\norder: 1\n---\n```yaml\nhighlight:\n  terms: [l_{02}, x]\nview: {}\n```\ntext\n', 'b.md').issues;
+    const colon = parseLesson(
+      '---\nid: a\ntitle: T\nsummary: three steps: bend, align\norder: 1\n---\ntext\n',
+      'c.md',
+    ).issues;
+    expect(colon.map((i) => `${i.line}: ${i.message}`)).toEqual([
+      '4: YAML: Nested mappings are not allowed in compact mappings (quote a value that contains ": ")',
+    ]);
+    const braces = parseLesson(
+      '---\nid: a\ntitle: T\nsummary: S\norder: 1\n---\n```yaml\nhighlight:\n  terms: [l_{02}, x]\nview: {}\n```\ntext\n',
+      'b.md',
+    ).issues;
     expect(braces).toHaveLength(1);
     expect(braces[0].line).toBe(9);
     expect(braces[0].message).toMatch(/quote an item that contains/);

@@ -1,26 +1,40 @@
 import { describe, expect, it } from 'vitest';
 import '../test-utils';
 import {
-  checkExpect, cursorOf, fkLeafToRootTrace, fkRootToLeafTrace, lookupValue, parseLesson, parseLiveRef, parseValuePath, runStep,
-  type LessonTrace, type StepRun,
+  checkExpect,
+  cursorOf,
+  fkLeafToRootTrace,
+  fkRootToLeafTrace,
+  lookupValue,
+  parseLesson,
+  parseLiveRef,
+  parseValuePath,
+  runStep,
+  type LessonTrace,
+  type StepRun,
 } from '../../src/lessons';
 import { lessonSolver } from '../../src/lessons/solvers';
 import { planarArm, serialChain } from '../../src/kinematics';
 
 const header = '---\nid: t\ntitle: T\nsummary: S\norder: 1\n---\n';
 function steps(...yaml: string[]) {
-  const { lesson, issues } = parseLesson(header + yaml.map((y) => `\`\`\`yaml\n${y}\n\`\`\`\n\ntext\n`).join('\n---\n'), 't.md');
+  const { lesson, issues } = parseLesson(
+    header + yaml.map((y) => `\`\`\`yaml\n${y}\n\`\`\`\n\ntext\n`).join('\n---\n'),
+    't.md',
+  );
   expect(issues).toEqual([]);
   return lesson!.steps;
 }
 
 describe('fkRootToLeafTrace', () => {
-  it('gives each joint\'s p and Q as the planar sums of lengths and angles', () => {
+  it("gives each joint's p and Q as the planar sums of lengths and angles", () => {
     const l = [1, 2, 0.5];
     const th = [0.3, -0.7, 1.1];
     const t = fkRootToLeafTrace(planarArm(l), Float64Array.from(th));
     expect(t.events.map((e) => e.type)).toEqual(['start', 'fk-joint', 'fk-joint', 'fk-joint', 'fk-joint']);
-    let x = 0, y = 0, phi = 0;
+    let x = 0,
+      y = 0,
+      phi = 0;
     for (let i = 0; i < 3; i++) {
       phi += th[i];
       x += l[i] * Math.cos(phi);
@@ -57,7 +71,8 @@ describe('fkLeafToRootTrace', () => {
 
 describe('cursorOf', () => {
   const trace: LessonTrace = {
-    kind: 'solve', summary: { solver: 'ccd', status: 'converged', iterations: 2 },
+    kind: 'solve',
+    summary: { solver: 'ccd', status: 'converged', iterations: 2 },
     events: [
       { type: 'start', iteration: 0, endsIteration: true },
       { type: 'ccd-joint', iteration: 1, endsIteration: false },
@@ -77,7 +92,9 @@ describe('cursorOf', () => {
     expect(cursorOf(trace, { granularity: 'ccd-joint', count: 'end' })).toBe(5);
   });
   it('names the event types there are when asked for one that is missing', () => {
-    expect(() => cursorOf(trace, { granularity: 'lm-trial', count: 1 })).toThrow('no "lm-trial" events in this ccd trace (expected iteration, event, or one of its event types: start, ccd-joint, end)');
+    expect(() => cursorOf(trace, { granularity: 'lm-trial', count: 1 })).toThrow(
+      'no "lm-trial" events in this ccd trace (expected iteration, event, or one of its event types: start, ccd-joint, end)',
+    );
   });
 });
 
@@ -98,8 +115,9 @@ describe('runStep', () => {
     expect(ra.problem!.n).toBe(2);
   });
 
-  it('passes the options that have no default: GN\'s pseudoinverse and LM\'s rotations', () => {
-    const arm = 'scene: { chain: { bones: [{ length: 1 }, { length: 1 }, { length: 1 }] } }\npose: [20, 20, 20]\ntarget: [1, 1, 0]';
+  it("passes the options that have no default: GN's pseudoinverse and LM's rotations", () => {
+    const arm =
+      'scene: { chain: { bones: [{ length: 1 }, { length: 1 }, { length: 1 }] } }\npose: [20, 20, 20]\ntarget: [1, 1, 0]';
     const [gnRight, lmLocal] = steps(
       `${arm}\nsolver: { kind: gn, pseudoinverse: right }\nrun: { count: 1 }`,
       `${arm}\nsolver: { kind: lm, rotations: euler }\nrun: { count: end }`,
@@ -111,7 +129,9 @@ describe('runStep', () => {
   });
 
   it('converts the pose from degrees, and a stretch DOF in metres', () => {
-    const [s] = steps('scene: { chain: { bones: [{ length: 1, stretch: [0, 1] }, { length: 1 }] } }\npose: { joint0.Zrotation: 90, joint1.stretch: 0.5 }\nrun: { trace: fk }');
+    const [s] = steps(
+      'scene: { chain: { bones: [{ length: 1, stretch: [0, 1] }, { length: 1 }] } }\npose: { joint0.Zrotation: 90, joint1.stretch: 0.5 }\nrun: { trace: fk }',
+    );
     const r = runStep(s);
     expect(r.skeleton.dofs.map((d) => d.name)).toEqual(['joint0.Zrotation', 'joint1.stretch', 'joint1.Zrotation']);
     expect(Array.from(r.theta0)).toBeCloseToArray([Math.PI / 2, 0.5, 0], 1e-15);
@@ -122,7 +142,8 @@ describe('runStep', () => {
 
 describe('checkExpect', () => {
   const trace: LessonTrace = {
-    kind: 'solve', summary: { solver: 'lm', status: 'converged', iterations: 3, other: [1, 2] },
+    kind: 'solve',
+    summary: { solver: 'lm', status: 'converged', iterations: 3, other: [1, 2] },
     events: [
       { type: 'start', error: 1, lambda: 1 },
       { type: 'lm-trial', error: 0.5, lambda: 2, accepted: false, theta: [0.1, 0.2] },
@@ -130,17 +151,39 @@ describe('checkExpect', () => {
     ],
   };
   it('passes when every assertion holds', () => {
-    expect(checkExpect({
-      status: ['converged', 'stalled'], iterations: { min: 3, max: 3 }, events: 3, event: 'lm-trial',
-      error: { atMost: 0.5, atLeast: 0.5 }, at: { accepted: true, 'theta[1]': { near: 0.25, tol: 1e-12 }, theta: [0.1, 0.25], lambda: { atMost: 'error' } },
-      shrinks: ['lambda'], nonIncreasing: ['error'],
-    }, trace, 2)).toEqual([]);
+    expect(
+      checkExpect(
+        {
+          status: ['converged', 'stalled'],
+          iterations: { min: 3, max: 3 },
+          events: 3,
+          event: 'lm-trial',
+          error: { atMost: 0.5, atLeast: 0.5 },
+          at: {
+            accepted: true,
+            'theta[1]': { near: 0.25, tol: 1e-12 },
+            theta: [0.1, 0.25],
+            lambda: { atMost: 'error' },
+          },
+          shrinks: ['lambda'],
+          nonIncreasing: ['error'],
+        },
+        trace,
+        2,
+      ),
+    ).toEqual([]);
   });
   it('reports each assertion that fails at its own field', () => {
-    const faults = checkExpect({ grows: ['lambda'], at: { accepted: true, 'other[5]': 1 }, error: { below: 'nope' } }, trace, 1);
+    const faults = checkExpect(
+      { grows: ['lambda'], at: { accepted: true, 'other[5]': 1 }, error: { below: 'nope' } },
+      trace,
+      1,
+    );
     expect(faults.map((f) => f.path.join('.'))).toEqual(['expect.error', 'expect.at.accepted', 'expect.at.other[5]']);
     expect(faults[2].message).toContain('other has 2 entries, so [5] is past its end');
-    expect(checkExpect({ shrinks: ['lambda'] }, trace, 1)[0].message).toContain('lambda went from 1 (event 0) to 2, expected it to shrink');
+    expect(checkExpect({ shrinks: ['lambda'] }, trace, 1)[0].message).toContain(
+      'lambda went from 1 (event 0) to 2, expected it to shrink',
+    );
   });
 });
 
@@ -159,9 +202,10 @@ describe('parseValuePath', () => {
 });
 
 describe('lookupValue', () => {
-  it('prefers the event\'s field and falls back to the trace\'s', () => {
+  it("prefers the event's field and falls back to the trace's", () => {
     const t: LessonTrace = {
-      kind: 'solve', events: [{ type: 'start', p: [1, 2, 3] }],
+      kind: 'solve',
+      events: [{ type: 'start', p: [1, 2, 3] }],
       summary: { solver: 'lm', status: 'converged', iterations: 0, p: 'no', end: [4, 5, 6] },
     };
     expect(lookupValue(t, 0, ['p', 1])).toEqual({ found: true, value: 2 });
@@ -169,10 +213,10 @@ describe('lookupValue', () => {
     expect(lookupValue(t, 0, ['q']).found).toBe(false);
   });
 
-  it('names an event the cursor has passed through a solve\'s events, and a race contestant\'s pose', () => {
+  it("names an event the cursor has passed through a solve's events, and a race contestant's pose", () => {
     const [solve, race] = steps(
-      'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [0, 90]\ntarget: [1.5, 0.5, 0]\n'
-        + 'solver: { kind: ccd }\nrun: { count: end }',
+      'scene: { chain: { bones: [{ length: 1 }, { length: 1 }] } }\npose: [0, 90]\ntarget: [1.5, 0.5, 0]\n' +
+        'solver: { kind: ccd }\nrun: { count: end }',
       'race: { solvers: [{ kind: ccd }, { kind: lm }] }\nrun: { trace: race, count: 1 }',
     );
     const s = runStep(solve, { solvers: lessonSolver });

@@ -11,7 +11,15 @@ import { build } from 'esbuild';
 import { chromium, type Browser, type Page } from 'playwright-core';
 
 const CHROMIUM = '/usr/bin/chromium';
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 const haveChromium = existsSync(CHROMIUM);
 
 const HOSTILE = [
@@ -39,11 +47,18 @@ describe.skipIf(!haveChromium)('renderNarration in Chromium', () => {
   beforeAll(async () => {
     const bundle = await build({
       stdin: { contents: "export * from './src/ui/lesson/narration';", resolveDir: process.cwd(), loader: 'ts' },
-      bundle: true, format: 'iife', globalName: 'narration', write: false, platform: 'browser', logLevel: 'error',
+      bundle: true,
+      format: 'iife',
+      globalName: 'narration',
+      write: false,
+      platform: 'browser',
+      logLevel: 'error',
     });
     browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS, headless: true });
     page = await browser.newPage();
-    page.on('request', (r) => { if (!r.url().startsWith('data:') && r.url() !== 'about:blank') requests.push(r.url()); });
+    page.on('request', (r) => {
+      if (!r.url().startsWith('data:') && r.url() !== 'about:blank') requests.push(r.url());
+    });
     await page.setContent('<!doctype html><html><body><div id="n"></div></body></html>');
     await page.addScriptTag({ content: bundle.outputFiles[0].text });
   }, 60_000);
@@ -57,21 +72,28 @@ describe.skipIf(!haveChromium)('renderNarration in Chromium', () => {
       const w = window as unknown as { narration: typeof import('../../src/ui/lesson/narration'); __pwned?: number };
       const el = document.getElementById('n')!;
       const view = w.narration.mountNarration(el, md);
-      view.update((ref) => ({ lambda: 0.25, error: 1e-7 } as Record<string, number>)[String(ref.path[0])]);
+      view.update((ref) => (({ lambda: 0.25, error: 1e-7 }) as Record<string, number>)[String(ref.path[0])]);
       await new Promise((r) => setTimeout(r, 200));
       const all = Array.from(el.querySelectorAll('*'));
       return {
         pwned: w.__pwned ?? null,
         tags: [...new Set(all.map((e) => e.tagName.toLowerCase()))],
-        handlers: all.flatMap((e) => Array.from(e.attributes).filter((a) => a.name.startsWith('on')).map((a) => a.name)),
-        urls: all.flatMap((e) => ['href', 'src', 'xlink:href'].map((a) => e.getAttribute(a)).filter((v): v is string => v !== null)),
+        handlers: all.flatMap((e) =>
+          Array.from(e.attributes)
+            .filter((a) => a.name.startsWith('on'))
+            .map((a) => a.name),
+        ),
+        urls: all.flatMap((e) =>
+          ['href', 'src', 'xlink:href'].map((a) => e.getAttribute(a)).filter((v): v is string => v !== null),
+        ),
         styles: all.map((e) => e.getAttribute('style') ?? '').filter((s) => /url\(/i.test(s)),
         live: Array.from(el.querySelectorAll('[data-live]')).map((e) => e.textContent),
         liveMath: el.querySelector('.kl-live-math annotation')?.textContent ?? null,
       };
     }, HOSTILE);
     expect(report.pwned).toBeNull();
-    for (const t of ['script', 'iframe', 'style', 'object', 'embed', 'img', 'foreignobject']) expect(report.tags).not.toContain(t);
+    for (const t of ['script', 'iframe', 'style', 'object', 'embed', 'img', 'foreignobject'])
+      expect(report.tags).not.toContain(t);
     expect(report.handlers).toEqual([]);
     for (const u of report.urls) expect(u).not.toMatch(/^(javascript|data|vbscript):|^(https?:)?\/\/evil/i);
     expect(report.styles).toEqual([]);
@@ -85,13 +107,13 @@ describe.skipIf(!haveChromium)('renderNarration in Chromium', () => {
       const w = window as unknown as { narration: typeof import('../../src/ui/lesson/narration') };
       return w.narration.sanitizeNarrationHtml(
         '<img src="https://evil.example/a.png" onerror="x()"><img src="img/ok.png"><a href="javascript:x()">j</a>' +
-        '<a href="https://ok.example/" target="_blank">k</a><span style="background:url(https://evil.example/b)">s</span>' +
-        '<span style="height:1.2em">t</span><script>x()</script><iframe src="https://evil.example"></iframe>',
+          '<a href="https://ok.example/" target="_blank">k</a><span style="background:url(https://evil.example/b)">s</span>' +
+          '<span style="height:1.2em">t</span><script>x()</script><iframe src="https://evil.example"></iframe>',
       );
     });
     expect(out).toBe(
       '<img><img src="img/ok.png"><a>j</a><a href="https://ok.example/" target="_blank" rel="noopener noreferrer">k</a>' +
-      '<span>s</span><span style="height:1.2em">t</span>',
+        '<span>s</span><span style="height:1.2em">t</span>',
     );
   });
 });

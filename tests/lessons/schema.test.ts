@@ -8,7 +8,12 @@ describe('lessonJsonSchemaText', () => {
   });
 
   it('describes the front matter and a step, with every field optional in a step and null allowed', () => {
-    const s = lessonJsonSchema() as { $defs: Record<string, { properties: Record<string, unknown>; required?: string[]; additionalProperties: boolean }> };
+    const s = lessonJsonSchema() as {
+      $defs: Record<
+        string,
+        { properties: Record<string, unknown>; required?: string[]; additionalProperties: boolean }
+      >;
+    };
     expect(s.$defs.frontMatter.required).toEqual(['id', 'title', 'summary', 'order']);
     expect(s.$defs.frontMatter.additionalProperties).toBe(false);
     expect(s.$defs.step.required ?? []).toEqual([]);
@@ -19,7 +24,9 @@ describe('lessonJsonSchemaText', () => {
 
 describe('StepSchema', () => {
   it('accepts partial nested state and null, and refuses unknown fields', () => {
-    expect(StepSchema.safeParse({ solver: { maxIterations: 3 }, target: null, view: { camera: { zoom: 2 } } }).success).toBe(true);
+    expect(
+      StepSchema.safeParse({ solver: { maxIterations: 3 }, target: null, view: { camera: { zoom: 2 } } }).success,
+    ).toBe(true);
     expect(StepSchema.safeParse({ solver: { maxIterations: 3, kind: null } }).success).toBe(true);
     expect(StepSchema.safeParse({ view: { cam: {} } }).success).toBe(false);
     expect(StepSchema.safeParse({ id: 'Step 1' }).success).toBe(false);
