@@ -313,11 +313,9 @@ export const HighlightSchema = z.strictObject({
 // ---- Expectations ---------------------------------------------------------------
 
 /** The name of another value at the cursor, e.g. xRootToLeaf or theta[1]. */
-const ValueName = z
-  .string()
-  .regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*$/, {
-    message: 'expected a number or a value name such as theta[1]',
-  });
+const ValueName = z.string().regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*$/, {
+  message: 'expected a number or a value name such as theta[1]',
+});
 const BoundSchema = z.union([finite, ValueName], { error: () => 'expected a number or a value name such as theta[1]' });
 
 export const ComparatorSchema = z.union(
@@ -473,11 +471,9 @@ export const INHERITED_KEYS = Object.keys(StateSchema.shape) as (keyof typeof St
 export const STEP_OWN_KEYS = Object.keys(StepOwnSchema.shape) as (keyof typeof StepOwnSchema.shape)[];
 
 export const LessonMetaSchema = z.strictObject({
-  id: z
-    .string()
-    .regex(/^[a-z][a-z0-9-]*$/, {
-      message: 'a lesson id is lowercase letters, digits and hyphens, starting with a letter',
-    }),
+  id: z.string().regex(/^[a-z][a-z0-9-]*$/, {
+    message: 'a lesson id is lowercase letters, digits and hyphens, starting with a letter',
+  }),
   title: z.string().min(1),
   summary: z.string().min(1).describe('One line for the home page.'),
   order: z.number().int().nonnegative().describe('Position in the lesson list.'),
