@@ -5,9 +5,9 @@
 import type { LmState } from './lm-workspace';
 import { dampedU3 } from './lm-fast';
 import { finishStopped } from './iterative';
+import { evaluateLocal } from './local-rotations-fk';
 import {
   acceptRotations,
-  evaluateLocal,
   LocalRotations,
   quatsFromTheta,
   rotationsNorm2,

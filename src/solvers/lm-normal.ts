@@ -18,7 +18,8 @@ import {
   matVec,
   maxDiag,
 } from './linalg';
-import { evaluateLocal, evaluateLocalFk, localJacobianGram } from './local-rotations';
+import { evaluateLocal, evaluateLocalFk } from './local-rotations-fk';
+import { localJacobianGram } from './local-rotations-jacobian';
 
 /**
  * After J changed: g = Jᵀr, the active set, D, Ĵ = J D⁻¹, ĝ = Ĵᵀr and the Gram

@@ -23,13 +23,9 @@ import {
 } from '../../src/kinematics';
 import { createGeometricJacobian } from '../../src/solvers/jacobian';
 import { createEvaluator } from '../../src/solvers/kinematics';
-import {
-  evaluateLocal,
-  evaluateLocalFk,
-  localJacobianGram,
-  LocalRotations,
-  writeEuler,
-} from '../../src/solvers/local-rotations';
+import { evaluateLocal, evaluateLocalFk } from '../../src/solvers/local-rotations-fk';
+import { localJacobianGram } from '../../src/solvers/local-rotations-jacobian';
+import { LocalRotations, writeEuler } from '../../src/solvers/local-rotations';
 import { poseAtFrame, readBvh } from '../../src/bvh';
 import { ballChain, chainProblem, randomPointInBall, seededRandom, targetsInReach } from './test-problems';
 
