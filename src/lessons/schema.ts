@@ -2,7 +2,8 @@
  * The one schema of a lesson file. Everything else is derived from it: the
  * TypeScript types (z.infer), the per-step authoring schema (every field optional,
  * null allowed, see partial.ts) and lessons/schema.json for editor completion
- * (json-schema.ts).
+ * (json-schema.ts). Its parts: the building blocks (schema-primitives.ts), the named
+ * choices (schema-choices.ts) and the `expect` block (schema-expect.ts).
  *
  * Units at this edge: angles in degrees (a lesson author thinks in degrees, the
  * solvers in radians; the runner converts), lengths in metres.
@@ -11,100 +12,25 @@
  * (capitalised) messages into the same style.
  */
 import * as z from 'zod';
-import { MAX_COORDINATE } from '../kinematics/magnitudes';
 import { MAX_LESSON_ITERATIONS } from './limits';
+import { coordinate, describeInput, finite, oneOf, RangeSchema, Vec3Schema } from './schema-primitives';
+import {
+  BUILTIN_CHARACTERS,
+  BUILTIN_CLIPS,
+  CAMERA_PRESETS,
+  FORMULAS,
+  LOCKABLE,
+  OVERLAYS,
+  PLOTS,
+  RACE_ALIGNMENTS,
+  SOLVER_KINDS,
+  TRACE_KINDS,
+} from './schema-choices';
+import { ComparatorSchema, ExpectSchema } from './schema-expect';
 
-// No code generated with new Function: the page's Content-Security-Policy forbids eval, and zod's
-// test for it would itself be reported as a violation. Checking a lesson takes microseconds either way.
-z.config({ jitless: true });
-
-/** A list of choices whose error names what was given and what is allowed. */
-function oneOf<const T extends readonly [string, ...string[]]>(values: T, noun: string) {
-  return z.enum(values, {
-    error: (iss) => `unknown ${noun} ${JSON.stringify(iss.input)} (expected one of ${values.join(', ')})`,
-  });
-}
-
-const finite = z
-  .number({ error: (iss) => `expected a number, got ${describeInput(iss.input)}` })
-  .refine(Number.isFinite, { message: 'expected a finite number' });
-
-/**
- * A length, offset, target, position or DOF value: finite and within ±MAX_COORDINATE, so that
- * every sum and square of the kinematics stays finite (src/kinematics/magnitudes.ts).
- */
-const coordinate = finite.refine((v) => Math.abs(v) <= MAX_COORDINATE, {
-  message: `beyond ±${MAX_COORDINATE} (MAX_COORDINATE), the largest coordinate kinelab accepts`,
-});
-
-/** How an unexpected input reads in an error message. */
-export function describeInput(input: unknown): string {
-  if (input === undefined) return 'nothing';
-  if (input === null) return 'null';
-  if (Array.isArray(input)) return `a list of ${input.length}`;
-  if (typeof input === 'object') return 'a mapping';
-  if (typeof input === 'string') return JSON.stringify(input);
-  return String(input);
-}
-
-export const Vec3Schema = z
-  .tuple([coordinate, coordinate, coordinate], {
-    error: (iss) => `expected [x, y, z], got ${describeInput(iss.input)}`,
-  })
-  .describe('A point or vector [x, y, z] in metres.');
-
-/** A [min, max] pair; degrees for rotations, metres for translations. */
-const RangeSchema = z.tuple([coordinate, coordinate], {
-  error: (iss) => `expected [min, max], got ${describeInput(iss.input)}`,
-});
-
-export const SOLVER_KINDS = ['two-joint', 'ccd', 'gd', 'gn', 'lm'] as const;
-export const TRACE_KINDS = ['solve', 'fk', 'fk-leaf-to-root', 'clip', 'race', 'batch'] as const;
-/** The project's own characters (src/motion/humanoid.ts), at θ = 0 (the T-pose). */
-export const BUILTIN_CHARACTERS = ['humanoid'] as const;
-/** The project's own clips (src/motion/builtins.ts), written as BVH by src/bvh and read back. */
-export const BUILTIN_CLIPS = ['walk', 'wave'] as const;
-/** The shared axis of a race (src/analysis/race.ts). */
-export const RACE_ALIGNMENTS = ['iteration', 'jacobian', 'function'] as const;
-export const SOLVE_STATUSES = ['converged', 'stalled', 'diverged', 'max-iterations', 'unreachable'] as const;
-export const OVERLAYS = [
-  'frames',
-  'hinge-axes',
-  'limits',
-  'ball-joints',
-  'labels',
-  'positions',
-  'effector',
-  'target',
-  'grid',
-  'workspace',
-  'leaf-to-root',
-  'ccd-vectors',
-  'jacobian',
-  'residual',
-  'step',
-  'ghost',
-  'manipulability',
-  'trust-region',
-] as const;
-export const PLOTS = ['error', 'lambda', 'rho', 'mu', 'alpha', 'step-size', 'fd-error'] as const;
-export const FORMULAS = [
-  'none',
-  'fk-root-to-leaf',
-  'fk-leaf-to-root',
-  'rotations',
-  'relative-rotation',
-  'reachability',
-  'two-joint',
-  'ccd',
-  'jacobian',
-  'gd',
-  'gn',
-  'lm',
-] as const;
-export const CAMERA_PRESETS = ['front', 'top', 'side', 'iso'] as const;
-export const LOCKABLE = ['scene', 'pose', 'target', 'solver', 'parameters', 'playback', 'camera'] as const;
-export const SCENE_SPECIALS = ['target', 'effector', 'base', 'workspace', 'origin'] as const;
+export * from './schema-choices';
+export { describeInput, Vec3Schema } from './schema-primitives';
+export { ComparatorSchema, ExpectSchema } from './schema-expect';
 
 // ---- Scene ----------------------------------------------------------------------
 
@@ -310,119 +236,6 @@ export const HighlightSchema = z.strictObject({
   series: z.array(oneOf(PLOTS, 'plot series')).optional(),
 });
 
-// ---- Expectations ---------------------------------------------------------------
-
-/** The name of another value at the cursor, e.g. xRootToLeaf or theta[1]. */
-const ValueName = z
-  .string()
-  .regex(/^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*$/, {
-    message: 'expected a number or a value name such as theta[1]',
-  });
-const BoundSchema = z.union([finite, ValueName], { error: () => 'expected a number or a value name such as theta[1]' });
-
-export const ComparatorSchema = z.union(
-  [
-    finite,
-    z.boolean(),
-    z.string(),
-    z.null(),
-    z.array(finite),
-    z.array(z.union([z.string(), z.null()])),
-    z.strictObject({
-      below: BoundSchema.optional(),
-      above: BoundSchema.optional(),
-      atMost: BoundSchema.optional(),
-      atLeast: BoundSchema.optional(),
-      near: z.union([finite, z.array(finite), ValueName]).optional(),
-      tol: finite.refine((v) => v >= 0, { message: 'tol cannot be negative' }).optional(),
-      equals: z.union([finite, z.boolean(), z.string()]).optional(),
-    }),
-  ],
-  {
-    error: () =>
-      'expected a value, null, a list of numbers or of names, or { below, above, atMost, atLeast, near, tol, equals }',
-  },
-);
-
-const CountRange = z.union(
-  [
-    z.number().int().nonnegative(),
-    z.strictObject({
-      min: z.number().int().nonnegative().optional(),
-      max: z.number().int().nonnegative().optional(),
-    }),
-  ],
-  { error: () => 'expected a whole number or { min, max }' },
-);
-
-export const ExpectSchema = z.strictObject({
-  status: z
-    .union([oneOf(SOLVE_STATUSES, 'status'), z.array(oneOf(SOLVE_STATUSES, 'status'))])
-    .optional()
-    .describe('How the whole solve ended (one status or a list of allowed ones).'),
-  iterations: CountRange.optional().describe('Iterations of the whole solve.'),
-  events: CountRange.optional().describe('Events in the whole trace.'),
-  event: z.string().min(1).optional().describe('The type of the event at the cursor, e.g. lm-trial.'),
-  error: ComparatorSchema.optional().describe('The error ‖f(θ) − x̃‖ at the cursor.'),
-  at: z
-    .record(z.string(), ComparatorSchema)
-    .optional()
-    .describe('Values at the cursor by name, e.g. rho, accepted, theta[1], p[2], Q.'),
-  shrinks: z
-    .array(z.string().min(1))
-    .optional()
-    .describe('Values smaller at the cursor than at the previous event that has them.'),
-  grows: z
-    .array(z.string().min(1))
-    .optional()
-    .describe('Values larger at the cursor than at the previous event that has them.'),
-  nonIncreasing: z
-    .array(
-      z.union(
-        [
-          z.string().min(1),
-          z.strictObject({
-            value: z.string().min(1).describe('The value, e.g. error or lm.error.'),
-            over: oneOf(['cursor', 'solve'], 'span')
-              .default('cursor')
-              .describe('cursor: from the start to the cursor; solve: the whole trace, whatever the cursor.'),
-          }),
-        ],
-        { error: () => 'expected a value name or { value, over: cursor | solve }' },
-      ),
-    )
-    .optional()
-    .describe(
-      'Values that never rise: a name (from the start to the cursor) or { value, over: solve } ' + '(the whole trace).',
-    ),
-  stepNorm: ComparatorSchema.optional().describe(
-    '‖Δθ‖ of the step at the cursor: its dTheta (the step the method computed), ' +
-      'else θ minus θ at the event before.',
-  ),
-  maxStepNorm: ComparatorSchema.optional().describe('The largest ‖Δθ‖ of the steps from the start to the cursor.'),
-  oscillation: z
-    .strictObject({
-      value: z.string().min(1).describe('A number or list of numbers at the events, e.g. error, dTheta[0], theta.'),
-      of: oneOf(['value', 'change'], 'oscillation basis')
-        .default('value')
-        .describe('value: sign changes of the value itself; change: of its successive differences.'),
-      atLeast: z.number().int().nonnegative().optional(),
-      atMost: z.number().int().nonnegative().optional(),
-    })
-    .optional()
-    .describe('Sign changes between successive iterations (for a list: successive ones with a negative dot product).'),
-  finishOrder: z
-    .array(z.union([z.string().min(1), z.array(z.string().min(1)).min(1)]), {
-      error: () => 'expected a list of contestant names (a list of names inside it is a group, in any order)',
-    })
-    .min(2, { message: 'an order needs at least two contestants' })
-    .optional()
-    .describe(
-      'Race or batch: the contestants in the order they finish, each strictly before the next; ' +
-        'a nested list is a group.',
-    ),
-});
-
 // ---- A step and the lesson ------------------------------------------------------
 
 /** The keys a step inherits from the previous one. */
@@ -473,11 +286,9 @@ export const INHERITED_KEYS = Object.keys(StateSchema.shape) as (keyof typeof St
 export const STEP_OWN_KEYS = Object.keys(StepOwnSchema.shape) as (keyof typeof StepOwnSchema.shape)[];
 
 export const LessonMetaSchema = z.strictObject({
-  id: z
-    .string()
-    .regex(/^[a-z][a-z0-9-]*$/, {
-      message: 'a lesson id is lowercase letters, digits and hyphens, starting with a letter',
-    }),
+  id: z.string().regex(/^[a-z][a-z0-9-]*$/, {
+    message: 'a lesson id is lowercase letters, digits and hyphens, starting with a letter',
+  }),
   title: z.string().min(1),
   summary: z.string().min(1).describe('One line for the home page.'),
   order: z.number().int().nonnegative().describe('Position in the lesson list.'),
