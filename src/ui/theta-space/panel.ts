@@ -27,6 +27,9 @@
  * frame in Chromium's software compositing (their pixels copied for the compositor),
  * and were reallocated on every redraw; now a landscape costs one putImageData of
  * 4·10⁴ pixels, a cursor move a few SVG nodes, and a resize only the overlay.
+ *
+ * The layers and the drawing of a landscape are in landscape-layers.ts, the legend's
+ * markup in legend-markup.ts, the path overlay's in overlay-svg.ts.
  */
 import type { Problem } from '../../solvers/problem';
 import type { Trace } from '../../trace/trace';
@@ -34,9 +37,11 @@ import type { Landscape } from '../../analysis/landscape';
 import { thetaPath, type ThetaPath } from '../../analysis/theta-path';
 import { resolveGrid } from '../../analysis/grid';
 import { AnalysisCancelled, createAnalysisClient, type AnalysisClient, type JobOutcome } from '../analysis-client';
-import { methodColors, methodShort } from '../../explain/method-colors';
-import { viridis, lutCss } from './colormap';
-import { overlayMarkup, REJECTED } from './overlay-svg';
+import { methodColors } from '../../explain/method-colors';
+import { viridis } from './colormap';
+import { overlayMarkup } from './overlay-svg';
+import { createLandscapeLayers, drawLandscape } from './landscape-layers';
+import { legendMarkup } from './legend-markup';
 import { Plane, degrees, periodOf } from './plane';
 import { createPlotFrame } from './plot-frame';
 import './theta-space.css';
@@ -74,7 +79,6 @@ export interface ThetaSpacePanel {
 }
 
 const ISO_LEVELS = 12;
-const SVG_NS = 'http://www.w3.org/2000/svg';
 
 export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpaceOptions): ThetaSpacePanel {
   let problem = options.problem;
@@ -104,19 +108,8 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const plotArea = frame.plot;
   plotArea.setAttribute('role', 'img');
   plotArea.setAttribute('aria-label', 'θ-space landscape; click to start the solver from that pose');
-  const base = el('canvas', 'ts-base');
-  const iso = document.createElementNS(SVG_NS, 'svg');
-  iso.setAttribute('class', 'ts-iso');
-  iso.setAttribute('preserveAspectRatio', 'none');
-  iso.setAttribute('aria-hidden', 'true');
-  const isoMinor = document.createElementNS(SVG_NS, 'path'),
-    isoMajor = document.createElementNS(SVG_NS, 'path');
-  isoMinor.setAttribute('class', 'minor');
-  isoMajor.setAttribute('class', 'major');
-  iso.append(isoMinor, isoMajor);
-  const overlay = document.createElementNS(SVG_NS, 'svg');
-  overlay.setAttribute('class', 'ts-overlay');
-  overlay.setAttribute('aria-hidden', 'true');
+  const layers = createLandscapeLayers();
+  const { base, iso, overlay } = layers;
   const readout = el('div', 'ts-readout');
   plotArea.append(base, iso, overlay, readout);
   stage.append(frame.element);
@@ -282,43 +275,10 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     ]);
   }
 
-  /** The heat map (one pixel per node) and the iso-lines (SVG in grid coordinates); CSS scales both. */
+  /** The θ plane's layout, then the heat map and the iso-lines. */
   function drawBase() {
     layout();
-    const ctx = base.getContext('2d');
-    if (!ctx) return;
-    if (!landscape) {
-      ctx.clearRect(0, 0, base.width, base.height);
-      isoMinor.removeAttribute('d');
-      isoMajor.removeAttribute('d');
-      return;
-    }
-    const { nx, ny } = landscape;
-    if (base.width !== nx) base.width = nx;
-    if (base.height !== ny) base.height = ny;
-    // The worker's colours (log F through viridis): every job the panel posts asks for them (colourTable).
-    const { rgba } = landscape;
-    if (!rgba || rgba.length !== 4 * nx * ny)
-      throw new Error(
-        `θ-space panel: the ${nx} × ${ny} landscape came without its ${4 * nx * ny} colour bytes (rgba), though the job asked for them`,
-      );
-    ctx.putImageData(new ImageData(rgba as Uint8ClampedArray<ArrayBuffer>, nx, ny), 0, 0);
-    // Every third level is brighter, so the bowl's shape reads at a glance.
-    iso.setAttribute('viewBox', `0 0 ${nx - 1} ${ny - 1}`);
-    isoMinor.setAttribute(
-      'd',
-      landscape.iso
-        .filter((_, k) => k % 3 !== 2)
-        .map((l) => l.path)
-        .join(''),
-    );
-    isoMajor.setAttribute(
-      'd',
-      landscape.iso
-        .filter((_, k) => k % 3 === 2)
-        .map((l) => l.path)
-        .join(''),
-    );
+    drawLandscape(layers, landscape);
   }
 
   function drawOverlay() {
@@ -333,32 +293,8 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   }
 
   function drawLegend() {
-    const parts: string[] = [];
-    if (landscape) {
-      const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
-      parts.push(
-        `<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>F(θ) = ½‖f(θ) − x̃‖², log scale, ${fmtSci(Math.max(landscape.min, landscape.max * 1e-6))} … ${fmtSci(landscape.max)}; white lines: iso-levels</span>`,
-      );
-    }
-    if (trace) {
-      parts.push(
-        `<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${methodShort[trace.solver]} iterates (ring: start)</span>`,
-      );
-      if (path && path.trials.length) {
-        const shape = path.trials.some((t) => !t.circle)
-          ? 'ellipse ‖DΔθ‖ ≤ μ (Marquardt D)'
-          : 'circle ‖Δθ‖ ≤ μ (D = I)';
-        parts.push(
-          `<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>trust region, ${shape}</span>`,
-        );
-        parts.push(`<span style="color:${REJECTED}">× rejected trial (ρ too small)</span>`);
-      }
-    }
-    parts.push('<span>click: start from that pose</span>');
-    legend.innerHTML = parts.join('');
+    legend.innerHTML = legendMarkup(landscape, trace, path);
   }
-
-  const fmtSci = (v: number) => (v === 0 ? '0' : v.toExponential(1));
 
   // Hover: θ and F under the pointer; click: the start pose.
   const thetaAt = (e: MouseEvent): [number, number] | null => {

@@ -19,12 +19,14 @@
  *
  * For tests: the root has data-position and data-measure; each table row has
  * data-method and data-event (the event index shown for that method).
+ *
+ * The control bar is built in race-controls.ts, the table in race-table.ts and the batch
+ * section in race-batch.ts; this file wires them to the solves, the scene and the plot.
  */
 import type { Problem } from '../../solvers/problem';
 import { frameTimeline, PlaybackCursor } from '../../trace/player';
 import type { SolverKind } from '../../trace/trace';
 import {
-  ALIGN_MEASURES,
   eventAt,
   raceExtent,
   raceSeries,
@@ -33,15 +35,16 @@ import {
   type Race,
   type RaceContestant,
 } from '../../analysis/race';
-import type { BatchResult } from '../../analysis/batch';
 import { RaceScene, type RaceLayout } from '../../scene/race/race-scene';
-import { AnalysisCancelled, createAnalysisClient, type AnalysisClient } from '../../ui/analysis-client';
-import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
+import { createAnalysisClient, type AnalysisClient } from '../../ui/analysis-client';
+import { methodColors, methodShort } from '../../explain/method-colors';
 import { raceMeasureNames } from '../../explain/race-measures';
-import { drawHistogram } from './histogram';
 import { RacePlot } from '../../ui/race/race-plot';
 import './race.css';
 import { el } from '../../ui/el';
+import { buildRaceControls } from './race-controls';
+import { buildRaceTable, fmtError, type RaceTableRow } from './race-table';
+import { mountRaceBatch } from './race-batch';
 
 export interface RaceViewOptions {
   readonly problem: Problem;
@@ -76,8 +79,6 @@ export interface RaceView {
   dispose(): void;
 }
 
-const fmtError = (v: number) => (v === 0 ? '0' : v.toExponential(2));
-
 /** A private copy of the problem whose targets the view moves. */
 function ownProblem(p: Problem): Problem {
   return { ...p, effectors: p.effectors.map((e) => ({ ...e, target: [e.target[0], e.target[1], e.target[2]] })) };
@@ -93,42 +94,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   let client: AnalysisClient | null = options.client ?? null;
 
   const root = el('div', 'race');
-  const bar = el('div', 'race-bar');
-  const layoutSel = el('select');
-  layoutSel.setAttribute('aria-label', 'Layout');
-  for (const [v, t] of [
-    ['overlay', 'ghost poses in one view'],
-    ['split', 'side by side'],
-  ] as const) {
-    const o = el('option', undefined, t);
-    o.value = v;
-    layoutSel.append(o);
-  }
-  const measureSel = el('select');
-  measureSel.setAttribute('aria-label', 'Align by');
-  for (const m of ALIGN_MEASURES) {
-    const o = el('option', undefined, raceMeasureNames[m]);
-    o.value = m;
-    measureSel.append(o);
-  }
-  const back = el('button', 'race-step', '◀');
-  back.title = 'Step back (←)';
-  const play = el('button', 'race-play', '▶');
-  play.title = 'Play / pause (space)';
-  const fwd = el('button', 'race-step', '▶|');
-  fwd.title = 'Step forward (→)';
-  const scrub = el('input', 'race-scrubber');
-  scrub.type = 'range';
-  scrub.min = '0';
-  scrub.step = '1';
-  scrub.setAttribute('aria-label', 'Shared position of every method');
-  const posLabel = el('span', 'race-pos');
-  const lab = (t: string, c: HTMLElement) => {
-    const l = el('label', undefined, t);
-    l.append(c);
-    return l;
-  };
-  bar.append(lab('Show: ', layoutSel), lab('Align by: ', measureSel), back, play, fwd, scrub, posLabel);
+  const { bar, layoutSel, measureSel, back, play, fwd, scrub, posLabel } = buildRaceControls();
 
   const main = el('div', 'race-main');
   const sceneHost = el('div', 'race-scene');
@@ -138,32 +104,15 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
   side.append(plotHost, table);
   main.append(sceneHost, side);
 
-  const batchBox = el('section', 'race-batch');
-  const batchHead = el('div', 'race-batch-bar');
-  const countInput = el('input');
-  countInput.type = 'number';
-  countInput.min = '1';
-  countInput.max = '100000';
-  countInput.value = String(options.batchCount ?? 200);
-  countInput.setAttribute('aria-label', 'Number of random targets');
-  const runBatch = el('button', 'race-batch-run', 'Run batch');
-  const cancelBatch = el('button', 'race-batch-cancel', 'Cancel');
-  cancelBatch.disabled = true;
-  const progress = el('progress');
-  progress.max = 1;
-  progress.value = 0;
-  const batchStatus = el('span', 'race-batch-status', '');
-  batchHead.append(
-    el('strong', undefined, 'Batch: '),
-    lab('random reachable targets ', countInput),
-    runBatch,
-    cancelBatch,
-    progress,
-    batchStatus,
-  );
-  const batchResults = el('div', 'race-batch-results');
-  batchBox.append(batchHead, batchResults);
-  root.append(bar, main, batchBox);
+  const batch = mountRaceBatch({
+    root,
+    count: options.batchCount ?? 200,
+    problem: () => problem,
+    theta0: () => theta0,
+    contestants: () => contestants,
+    client: () => (client ??= createAnalysisClient()),
+  });
+  root.append(bar, main, batch.element);
   container.appendChild(root);
 
   let scene = new RaceScene(
@@ -224,38 +173,9 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     show();
   }
 
-  const rows = new Map<SolverKind, { row: HTMLTableRowElement; now: HTMLTableCellElement }>();
+  let rows = new Map<SolverKind, RaceTableRow>();
   function buildTable() {
-    rows.clear();
-    const head = el('tr');
-    for (const h of ['method', 'status', 'iterations', 'f evals', 'J evals', 'final error', 'error here'])
-      head.append(el('th', undefined, h));
-    const body = race.entries.map((e) => {
-      const tr = el('tr');
-      tr.dataset.method = e.kind;
-      const name = el('td', 'race-method');
-      const sw = el('span', 'swatch');
-      sw.style.background = methodColors[e.kind];
-      name.append(sw, methodLabels[e.kind]);
-      const status = el('td', `race-status status-${e.summary.status}`, e.summary.status);
-      const now = el('td', 'race-now');
-      tr.append(
-        name,
-        status,
-        el('td', 'num', String(e.summary.iterations)),
-        el('td', 'num', String(e.summary.functionEvaluations)),
-        el('td', 'num', String(e.summary.jacobianEvaluations)),
-        el('td', 'num', fmtError(e.summary.finalError)),
-        now,
-      );
-      rows.set(e.kind, { row: tr, now });
-      return tr;
-    });
-    const thead = el('thead');
-    thead.append(head);
-    const tbody = el('tbody');
-    tbody.append(...body);
-    table.replaceChildren(thead, tbody);
+    rows = buildRaceTable(table, race);
   }
 
   function show() {
@@ -372,96 +292,6 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     }
   }
 
-  // Batch in the worker.
-  let batchAbort: AbortController | null = null;
-  let lastProgress = 0;
-  runBatch.addEventListener('click', () => {
-    const count = Math.round(Number(countInput.value));
-    if (!(count >= 1 && count <= 100_000)) {
-      batchStatus.textContent = 'the number of targets must be between 1 and 100000';
-      return;
-    }
-    batchAbort?.abort();
-    const ctrl = new AbortController();
-    batchAbort = ctrl;
-    client ??= createAnalysisClient();
-    runBatch.disabled = true;
-    cancelBatch.disabled = false;
-    progress.value = 0;
-    batchStatus.textContent = 'running…';
-    root.dataset.batch = 'running';
-    client
-      .batch(
-        problem,
-        contestants.map((c) => ({ kind: c.kind, options: c.options })),
-        { count, seed: 1, theta0 },
-        {
-          signal: ctrl.signal,
-          onProgress: (d, t) => {
-            // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
-            const now = performance.now();
-            if (now - lastProgress < 120 && d < t) return;
-            lastProgress = now;
-            progress.value = d / t;
-            batchStatus.textContent = `${d} / ${t} solves`;
-          },
-        },
-      )
-      .then(
-        ({ result, ms }) => {
-          batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
-          root.dataset.batch = 'done';
-          showBatch(result);
-        },
-        (e: unknown) => {
-          root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
-          batchStatus.textContent =
-            e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
-        },
-      )
-      .finally(() => {
-        if (batchAbort === ctrl) {
-          runBatch.disabled = false;
-          cancelBatch.disabled = true;
-          batchAbort = null;
-        }
-      });
-  });
-  cancelBatch.addEventListener('click', () => batchAbort?.abort());
-
-  function showBatch(result: BatchResult) {
-    batchResults.replaceChildren(
-      ...result.solvers.map((s) => {
-        const card = el('div', 'race-batch-card');
-        card.dataset.method = s.kind;
-        const h = el('h4');
-        const sw = el('span', 'swatch');
-        sw.style.background = methodColors[s.kind];
-        h.append(sw, methodShort[s.kind]);
-        const pct = (100 * s.successRate).toFixed(1);
-        const bar = el('div', 'race-success');
-        const fill = el('div', 'race-success-fill');
-        fill.style.width = `${pct}%`;
-        fill.style.background = methodColors[s.kind];
-        bar.append(fill);
-        const fails = Object.entries(s.statusCounts)
-          .filter(([k, v]) => k !== 'converged' && v > 0)
-          .map(([k, v]) => `${k} ${v}`)
-          .join(', ');
-        const text = el(
-          'p',
-          undefined,
-          `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`,
-        );
-        const canvas = el('canvas', 'race-histogram');
-        canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
-        card.append(h, bar, text, canvas);
-        requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
-        return card;
-      }),
-    );
-  }
-
   solveAll();
   setPosition(raceExtent(race, measure));
 
@@ -515,7 +345,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     dispose() {
       cursor.dispose();
       cancelAnimationFrame(dragRaf);
-      batchAbort?.abort();
+      batch.abort();
       if (ownClient) client?.dispose();
       scene.dispose();
       plot.dispose();

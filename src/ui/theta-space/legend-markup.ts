@@ -1,0 +1,37 @@
+/**
+ * The θ-space panel's legend as HTML: the colour scale of F(θ) with its range, the
+ * solver's iterates, LM's trust regions and rejected trials when the path has any, and
+ * what a click does.
+ */
+import type { Landscape } from '../../analysis/landscape';
+import type { ThetaPath } from '../../analysis/theta-path';
+import type { Trace } from '../../trace/trace';
+import { methodColors, methodShort } from '../../explain/method-colors';
+import { viridis, lutCss } from './colormap';
+import { REJECTED } from './overlay-svg';
+
+const fmtSci = (v: number) => (v === 0 ? '0' : v.toExponential(1));
+
+export function legendMarkup(landscape: Landscape | null, trace: Trace | null, path: ThetaPath | null): string {
+  const parts: string[] = [];
+  if (landscape) {
+    const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
+    parts.push(
+      `<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>F(θ) = ½‖f(θ) − x̃‖², log scale, ${fmtSci(Math.max(landscape.min, landscape.max * 1e-6))} … ${fmtSci(landscape.max)}; white lines: iso-levels</span>`,
+    );
+  }
+  if (trace) {
+    parts.push(
+      `<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${methodShort[trace.solver]} iterates (ring: start)</span>`,
+    );
+    if (path && path.trials.length) {
+      const shape = path.trials.some((t) => !t.circle) ? 'ellipse ‖DΔθ‖ ≤ μ (Marquardt D)' : 'circle ‖Δθ‖ ≤ μ (D = I)';
+      parts.push(
+        `<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>trust region, ${shape}</span>`,
+      );
+      parts.push(`<span style="color:${REJECTED}">× rejected trial (ρ too small)</span>`);
+    }
+  }
+  parts.push('<span>click: start from that pose</span>');
+  return parts.join('');
+}

@@ -1,0 +1,156 @@
+/**
+ * The race view's batch section: every contestant solved over many random reachable
+ * targets in the analysis worker, with progress and cancel, then one card per method with
+ * its success rate and iteration histogram. The view's root carries
+ * data-batch = running | done | cancelled | error.
+ */
+import type { Problem } from '../../solvers/problem';
+import type { RaceContestant } from '../../analysis/race';
+import type { BatchResult, BatchSolverStats } from '../../analysis/batch';
+import { AnalysisCancelled, type AnalysisClient } from '../../ui/analysis-client';
+import { methodColors, methodLabels, methodShort } from '../../explain/method-colors';
+import { el } from '../../ui/el';
+import { drawHistogram } from './histogram';
+import { labelled } from './race-controls';
+
+export interface RaceBatchSource {
+  /** The element whose data-batch tells the batch's state. */
+  readonly root: HTMLElement;
+  /** Number of random targets shown at first. */
+  readonly count: number;
+  problem(): Problem;
+  theta0(): Float64Array;
+  contestants(): readonly RaceContestant[];
+  /** The client to run the batch in, made on first use if the view has none. */
+  client(): AnalysisClient;
+}
+
+export interface RaceBatch {
+  readonly element: HTMLElement;
+  /** Stops a running batch. */
+  abort(): void;
+}
+
+export function mountRaceBatch(source: RaceBatchSource): RaceBatch {
+  const { root } = source;
+  const batchBox = el('section', 'race-batch');
+  const batchHead = el('div', 'race-batch-bar');
+  const countInput = el('input');
+  countInput.type = 'number';
+  countInput.min = '1';
+  countInput.max = '100000';
+  countInput.value = String(source.count);
+  countInput.setAttribute('aria-label', 'Number of random targets');
+  const runBatch = el('button', 'race-batch-run', 'Run batch');
+  const cancelBatch = el('button', 'race-batch-cancel', 'Cancel');
+  cancelBatch.disabled = true;
+  const progress = el('progress');
+  progress.max = 1;
+  progress.value = 0;
+  const batchStatus = el('span', 'race-batch-status', '');
+  batchHead.append(
+    el('strong', undefined, 'Batch: '),
+    labelled('random reachable targets ', countInput),
+    runBatch,
+    cancelBatch,
+    progress,
+    batchStatus,
+  );
+  const batchResults = el('div', 'race-batch-results');
+  batchBox.append(batchHead, batchResults);
+
+  let batchAbort: AbortController | null = null;
+  let lastProgress = 0;
+  runBatch.addEventListener('click', () => {
+    const count = Math.round(Number(countInput.value));
+    if (!(count >= 1 && count <= 100_000)) {
+      batchStatus.textContent = 'the number of targets must be between 1 and 100000';
+      return;
+    }
+    batchAbort?.abort();
+    const ctrl = new AbortController();
+    batchAbort = ctrl;
+    const client = source.client();
+    runBatch.disabled = true;
+    cancelBatch.disabled = false;
+    progress.value = 0;
+    batchStatus.textContent = 'running…';
+    root.dataset.batch = 'running';
+    client
+      .batch(
+        source.problem(),
+        source.contestants().map((c) => ({ kind: c.kind, options: c.options })),
+        { count, seed: 1, theta0: source.theta0() },
+        {
+          signal: ctrl.signal,
+          onProgress: (d, t) => {
+            // At most ~8 updates a second: the numbers stay readable and the page does no needless layout.
+            const now = performance.now();
+            if (now - lastProgress < 120 && d < t) return;
+            lastProgress = now;
+            progress.value = d / t;
+            batchStatus.textContent = `${d} / ${t} solves`;
+          },
+        },
+      )
+      .then(
+        ({ result, ms }) => {
+          batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
+          root.dataset.batch = 'done';
+          showBatch(result);
+        },
+        (e: unknown) => {
+          root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
+          batchStatus.textContent =
+            e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
+        },
+      )
+      .finally(() => {
+        if (batchAbort === ctrl) {
+          runBatch.disabled = false;
+          cancelBatch.disabled = true;
+          batchAbort = null;
+        }
+      });
+  });
+  cancelBatch.addEventListener('click', () => batchAbort?.abort());
+
+  function showBatch(result: BatchResult) {
+    batchResults.replaceChildren(...result.solvers.map(batchCard));
+  }
+
+  return {
+    element: batchBox,
+    abort: () => batchAbort?.abort(),
+  };
+}
+
+/** One method's card: its success rate as a bar and in words, and its histogram of iterations. */
+function batchCard(s: BatchSolverStats): HTMLDivElement {
+  const card = el('div', 'race-batch-card');
+  card.dataset.method = s.kind;
+  const h = el('h4');
+  const sw = el('span', 'swatch');
+  sw.style.background = methodColors[s.kind];
+  h.append(sw, methodShort[s.kind]);
+  const pct = (100 * s.successRate).toFixed(1);
+  const bar = el('div', 'race-success');
+  const fill = el('div', 'race-success-fill');
+  fill.style.width = `${pct}%`;
+  fill.style.background = methodColors[s.kind];
+  bar.append(fill);
+  const fails = Object.entries(s.statusCounts)
+    .filter(([k, v]) => k !== 'converged' && v > 0)
+    .map(([k, v]) => `${k} ${v}`)
+    .join(', ');
+  const text = el(
+    'p',
+    undefined,
+    `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`,
+  );
+  const canvas = el('canvas', 'race-histogram');
+  canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
+  card.append(h, bar, text, canvas);
+  requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
+  return card;
+}
