@@ -31,19 +31,11 @@ import type { Trace, TraceEvent } from './trace';
 // Timelines and their stops live in timeline.ts; re-exported so a view imports one module.
 import { traceTimeline, type Granularity, type Timeline } from './timeline';
 export * from './timeline';
-
-/** The time source and timer play() uses; times in milliseconds. */
-export interface PlayerClock {
-  now(): number;
-  setTimeout(callback: () => void, ms: number): unknown;
-  clearTimeout(handle: unknown): void;
-}
-
-export const systemClock: PlayerClock = {
-  now: () => performance.now(),
-  setTimeout: (callback, ms) => globalThis.setTimeout(callback, ms),
-  clearTimeout: (handle) => globalThis.clearTimeout(handle as ReturnType<typeof globalThis.setTimeout>),
-};
+// The clock and the listener types live beside this module; re-exported for the same reason.
+import { systemClock, type PlayerClock } from './player-clock';
+import { PlayerEmitter, type PlayerEvents, type PlayerListener } from './player-events';
+export * from './player-clock';
+export type { PlayerChange, PlayerEvents } from './player-events';
 
 export interface PlayerOptions {
   readonly granularity?: Granularity;
@@ -57,26 +49,6 @@ export interface PlayerOptions {
   readonly loop?: boolean;
   readonly clock?: PlayerClock;
 }
-
-export interface PlayerChange<E = TraceEvent> {
-  readonly index: number;
-  readonly previous: number;
-  /** What is recorded at the new position. */
-  readonly event: E;
-}
-
-export interface PlayerEvents<E = TraceEvent> {
-  /** The cursor moved. */
-  change: PlayerChange<E>;
-  play: { readonly index: number };
-  pause: { readonly index: number };
-  /** Playing reached the last stop (then pause follows). */
-  end: { readonly index: number };
-  granularity: { readonly granularity: Granularity };
-  speed: { readonly speed: number };
-}
-
-type Listener<E, K extends keyof PlayerEvents<E>> = (payload: PlayerEvents<E>[K]) => void;
 
 export class PlayerError extends Error {
   override name = 'PlayerError';
@@ -98,14 +70,7 @@ export class PlaybackCursor<E = number> {
   /** While playing: the clock time and stop number that elapsed time is counted from. */
   private playStartTime = 0;
   private playStartStop = 0;
-  private readonly listeners: { [K in keyof PlayerEvents<E>]: Set<Listener<E, K>> } = {
-    change: new Set(),
-    play: new Set(),
-    pause: new Set(),
-    end: new Set(),
-    granularity: new Set(),
-    speed: new Set(),
-  };
+  private readonly emitter = new PlayerEmitter<E>();
 
   constructor(timeline: Timeline<E>, options: PlayerOptions = {}) {
     if (!(timeline.length >= 1)) throw new PlayerError('a timeline to play needs at least one position');
@@ -286,22 +251,20 @@ export class PlaybackCursor<E = number> {
   /** Stops playing and drops every listener. */
   dispose(): void {
     this.pause();
-    for (const set of Object.values(this.listeners)) set.clear();
+    this.emitter.clear();
   }
 
   // ---- Listeners -------------------------------------------------------------------
 
   /** Adds a listener; returns the function that removes it. */
-  on<K extends keyof PlayerEvents<E>>(type: K, listener: Listener<E, K>): () => void {
-    const set = this.listeners[type] as Set<Listener<E, K>>;
-    set.add(listener);
-    return () => set.delete(listener);
+  on<K extends keyof PlayerEvents<E>>(type: K, listener: PlayerListener<E, K>): () => void {
+    return this.emitter.on(type, listener);
   }
 
   // ---- Internals -------------------------------------------------------------------
 
   private emit<K extends keyof PlayerEvents<E>>(type: K, payload: PlayerEvents<E>[K]): void {
-    for (const l of [...(this.listeners[type] as Set<Listener<E, K>>)]) l(payload);
+    this.emitter.emit(type, payload);
   }
 
   /** A move asked for by the user: while playing, playback carries on from there. */

@@ -2,20 +2,21 @@
  * One lesson on screen, in normal, presenter or embed mode: the step's narration
  * (with live values that follow the cursor), its 3D figure, playback of its recorded
  * trace, the formula panel with the numbers at the cursor, plots, θ-space and step
- * navigation. Each of those is a module of its own; this class puts them together
- * and keeps the step, its run and the reader's changes.
+ * navigation, and the embed API or the presenter's projector (embed-or-projector.ts).
+ * Each of those is a module of its own; this class puts them together and keeps the step, its run and the reader's changes.
  */
 import type { ViewContext } from '../view';
-import { findStep, type Lesson, type LessonStep, type StepRun } from '../../lessons';
+import type { Lesson, LessonStep, StepRun } from '../../lessons';
 import { eventName } from '../../explain/describe';
 import { PlaybackBar } from '../../ui/playback-bar';
 import { mountNarration, liveValuesAt } from '../../ui/lesson/narration';
 import { createAnnouncer, describeCursor, type Announcer } from '../../ui/a11y/announcer';
-import { Projector } from '../../ui/presenter/projector';
-import { EmbedApi, type EmbedState } from '../../ui/embed/api';
+import type { Projector } from '../../ui/presenter/projector';
+import type { EmbedApi } from '../../ui/embed/api';
 import type { LessonEntry } from '../../ui/lesson-catalog/library';
 import { lessonHash, type LessonLink, type StepOverrides } from '../../ui/lesson-catalog/link';
 import { prepareBvh, runLessonStep, type StepOutcome } from '../../ui/lesson-catalog/run-step';
+import { connectEmbedOrProjector } from './embed-or-projector';
 import { LessonScene } from './scene-host';
 import { lessonFormula } from './formulas';
 import { buildLayout, showFaults, showStepHead, type LessonLayout } from './layout';
@@ -39,8 +40,8 @@ export class LessonView {
   private readonly theta: LessonThetaHost;
   private readonly link: LinkSync;
   private readonly announcer: Announcer;
-  private readonly projector: Projector | null = null;
-  private readonly embed: EmbedApi | null = null;
+  private readonly projector: Projector | null;
+  private readonly embed: EmbedApi | null;
   private readonly cache = new Map<string, StepRun>();
   private readonly stopKeys: () => void;
   private scene: LessonScene | null = null;
@@ -95,32 +96,21 @@ export class LessonView {
     this.announcer = createAnnouncer(L.root);
     this.link = new LinkSync(this.lesson, link, (hash) => this.embed?.link(hash) ?? hash);
 
-    if (this.mode === 'embed') {
-      this.embed = new EmbedApi({
-        state: () => this.embedState(),
-        go: (step, t) => {
-          const i = findStep(this.lesson, step);
-          const { meta, steps } = this.lesson;
-          if (i < 0) return `no step ${JSON.stringify(step)} in ${meta.id} (it has ${steps.length} steps)`;
-          this.goStep(i, t === undefined ? {} : { t });
-          return null;
-        },
-        play: () => this.playback.play(),
-        pause: () => this.playback.pause(),
-      });
-    } else {
-      this.projector = new Projector(
-        {
-          where: () => ({ lesson: this.lesson.meta.id, step: this.index + 1, count: this.lesson.steps.length }),
-          go: (s) => this.goStep(s - 1),
-          notesHref: () => {
-            const hash = lessonHash(this.lesson.meta.id, this.index + 1, 'notes');
-            return `${location.pathname}${location.search}${hash}`;
-          },
-        },
-        this.mode === 'present',
-      );
-    }
+    const remote = connectEmbedOrProjector(this.mode, {
+      lesson: this.lesson,
+      index: () => this.index,
+      step: () => this.step,
+      goStep: (i, overrides) => this.goStep(i, overrides),
+      cursor: () => ({
+        t: this.playback.index,
+        events: this.outcome?.ok ? this.outcome.run.trace.events.length : 0,
+        playing: this.playback.playing,
+      }),
+      play: () => this.playback.play(),
+      pause: () => this.playback.pause(),
+    });
+    this.embed = remote.embed;
+    this.projector = remote.projector;
     this.stopKeys = listenLessonKeys({
       present: this.mode === 'present',
       projector: this.projector,
@@ -348,22 +338,7 @@ export class LessonView {
     this.setOverrides({ ...this.overrides, target: [q(x), q(y), q(z)], t: undefined });
   }
 
-  // ---- for embeds and tests ----
-
-  private embedState(): EmbedState {
-    const s = this.step;
-    const ev = this.outcome?.ok ? this.outcome.run.trace.events.length : 0;
-    return {
-      lesson: this.lesson.meta.id,
-      step: this.index + 1,
-      id: s?.id ?? null,
-      title: s?.title ?? null,
-      count: this.lesson.steps.length,
-      t: this.playback.index,
-      events: ev,
-      playing: this.playback.playing,
-    };
-  }
+  // ---- for tests ----
 
   probe() {
     const o = this.outcome;

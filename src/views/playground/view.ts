@@ -8,9 +8,10 @@
  * Everything on screen is in the link (url-state.ts, link-sync.ts), so a copied link
  * reopens it. This file puts the parts together: the page (layout.ts), the 3D view
  * (scene-host.ts), moving the target (target-drag.ts, keyboard.ts), the playback cursor
- * (playback.ts), the plots (plot-series.ts), the legend (legend.ts), the status line
- * (status.ts), the formulas (formulas.ts), J's conditioning (conditioning-view.ts), FK
- * mode's sliders (fk-mode.ts) and the parameter panel (controls.ts).
+ * (playback.ts), what is drawn at the cursor (cursor-drawing.ts), the plots (plot-series.ts),
+ * the legend (legend.ts), the status line (status.ts), the formulas (formulas.ts), J's
+ * conditioning (conditioning-view.ts), FK mode's sliders (fk-mode.ts) and the parameter
+ * panel (controls.ts).
  */
 import { chainPreset, DEFAULT_CHAIN, type ChainPreset } from '../../explain/chains';
 import { PLAYGROUND_OVERLAYS, type PlaygroundOverlay } from '../../explain/overlays';
@@ -22,6 +23,7 @@ import type { Route } from '../../ui/route';
 import type { View, ViewContext } from '../view';
 import { ConditioningView } from './conditioning-view';
 import { createControls } from './controls';
+import { CursorDrawing } from './cursor-drawing';
 import { FkMode } from './fk-mode';
 import { Formulas } from './formulas';
 import { targetNudge } from './keyboard';
@@ -36,9 +38,8 @@ import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { playgroundProbe } from './probe';
 import { PlaygroundScene } from './scene-host';
 import { PlaygroundSession, fromDegrees, toDegrees } from './session';
-import { NO_TRACE_STATUS, traceStatus } from './status';
 import { TargetDrag } from './target-drag';
-import { ThetaSpaceHost, thetaDofsFor } from './theta-host';
+import { ThetaSpaceHost } from './theta-host';
 import { defaultState, type Mode, type PlaygroundState } from './url-state';
 
 /** A chain with two DOFs (the lecture's planar arm) opens with its θ-space beside the 3D view. */
@@ -78,8 +79,7 @@ class Playground {
   private readonly playback: PlaygroundPlayback;
   private readonly playbar: PlaybackBar;
   private readonly plots: TracePlots;
-  /** x of every event of the trace on the plots (plotX). */
-  private plotXs: number[] = [];
+  private readonly drawing: CursorDrawing;
   private readonly formula = new FormulaPanel();
   private readonly formulas: Formulas;
   private readonly fkMode: FkMode;
@@ -112,7 +112,7 @@ class Playground {
       onPlaying: () => this.playbar.refresh(),
       onGranularity: (g) => {
         this.state.granularity = g;
-        this.showCursor();
+        this.drawing.show(this.state);
         this.saveUrl();
       },
     });
@@ -126,7 +126,7 @@ class Playground {
       onDofs: (d) => {
         this.state.thetaDofs = d;
         this.saveUrl();
-        this.updateThetaSpace();
+        this.drawing.thetaSpace(this.state);
       },
       onError: (m) => ctx.toast(m, 'error'),
     });
@@ -177,10 +177,23 @@ class Playground {
       state: () => this.state,
       problem: () => this.session.problem,
       onStartPose: () => this.saveUrl(),
-      refreshFormulas: () => this.refreshFormulas(),
+      refreshFormulas: () => this.drawing.formulas(this.state),
     });
     this.params = this.createParams();
     this.plots = new TracePlots(this.layout.plots, (x) => this.seekToPlotX(x));
+    this.drawing = new CursorDrawing({
+      preset,
+      session: this.session,
+      layout: this.layout,
+      scene: this.scene,
+      playback: this.playback,
+      playbar: this.playbar,
+      plots: this.plots,
+      formulas: this.formulas,
+      fkMode: this.fkMode,
+      conditioning: this.conditioning,
+      theta: this.theta,
+    });
 
     this.applyOverlays();
     this.setMode(state.mode, false);
@@ -228,7 +241,7 @@ class Playground {
       onUseAsStart: () => this.useCurrentAsStart(),
       onThetaSpace: (on) => {
         this.state.thetaSpace = on;
-        this.updateThetaSpace();
+        this.drawing.thetaSpace(this.state);
         this.saveUrl();
       },
     });
@@ -276,28 +289,11 @@ class Playground {
     }
     this.playback.load(this.session.trace, this.state.granularity, cursor);
     const { series, xs } = playgroundPlotSeries(this.session.trace);
-    this.plotXs = xs;
+    this.drawing.plotXs = xs;
     this.plots.setData(series);
-    this.showCursor();
-    this.updateThetaSpace();
+    this.drawing.show(this.state);
+    this.drawing.thetaSpace(this.state);
     this.saveUrl();
-  }
-
-  /** Shows or hides the θ-space panel and gives it the current problem, trace and cursor. */
-  private updateThetaSpace(): void {
-    const on = this.state.thetaSpace && this.state.mode === 'ik' && this.session.problem.n >= 2;
-    this.layout.root.classList.toggle('with-theta', on);
-    if (!on) {
-      this.theta.hide();
-      return;
-    }
-    this.theta.show({
-      problem: this.session.problem,
-      trace: this.session.trace,
-      cursor: this.playback.index ?? 0,
-      theta0: fromDegrees(this.preset, this.state.theta0Deg),
-      dofs: thetaDofsFor(this.session.problem, this.state.thetaDofs),
-    });
   }
 
   private onCanvasKey(e: KeyboardEvent): void {
@@ -324,52 +320,15 @@ class Playground {
   /** The cursor moved: the link records where it is, and the moment is drawn. */
   private onCursorMove(): void {
     this.state.cursor = this.playback.atEnd ? -1 : (this.playback.index ?? -1);
-    this.showCursor();
+    this.drawing.show(this.state);
     this.saveUrl();
   }
 
   /** A click on the plots: the cursor goes to the stop nearest to that iteration. */
   private seekToPlotX(x: number): void {
     this.playback.pause();
-    this.playback.seekStop(nearestStop(this.playback.stops, (i) => this.plotXs[i], x));
+    this.playback.seekStop(nearestStop(this.playback.stops, (i) => this.drawing.plotXs[i], x));
     this.playbar.refresh();
-  }
-
-  /** Draws the trace at the cursor: pose, overlays, formula, status, plot cursor. */
-  private showCursor(): void {
-    if (this.state.mode === 'fk') {
-      this.fkMode.show();
-      return;
-    }
-    const { trace, event: e, index } = this.playback;
-    if (!trace || !e || index === null) {
-      this.scene.showPose(fromDegrees(this.preset, this.state.theta0Deg));
-      this.conditioning.clear();
-      this.layout.status.textContent = NO_TRACE_STATUS;
-      this.playbar.refresh();
-      return;
-    }
-    this.session.showEvent(index);
-    this.scene.showPose(this.session.theta);
-    const { problem, target } = this.session;
-    this.scene.showEventOverlays(e, this.playback.previous, problem, target, this.state.overlays);
-    this.conditioning.update(this.session.problem, this.session.theta, this.state.overlays.includes('manipulability'));
-    this.layout.status.innerHTML = traceStatus(trace, e, index);
-    this.plots.setCursor(this.plotXs[index]);
-    this.theta.setCursor(index);
-    this.refreshFormulas();
-    this.playbar.refresh();
-  }
-
-  private refreshFormulas(): void {
-    const p = this.playback;
-    this.formulas.show(
-      this.state.mode === 'fk'
-        ? this.fkMode.moment()
-        : { mode: 'ik', solver: this.state.solver, trace: p.trace, event: p.event, previous: p.previous },
-      this.session.problem,
-      this.conditioning.current,
-    );
   }
 
   // ---- mode and overlays ----
@@ -378,13 +337,13 @@ class Playground {
     this.state.mode = m;
     showMode(this.layout, m, this.preset.planar);
     this.playbar.element.hidden = m === 'fk';
-    this.updateThetaSpace();
+    this.drawing.thetaSpace(this.state);
     this.updateLegend();
     this.scene.setHandle(m === 'ik');
     this.playback.pause();
     if (m === 'fk') this.fkMode.show();
     else if (save) this.resolve();
-    else this.showCursor();
+    else this.drawing.show(this.state);
     if (save) this.saveUrl();
   }
 
@@ -394,7 +353,7 @@ class Playground {
     else set.delete(o);
     this.state.overlays = PLAYGROUND_OVERLAYS.filter((x) => set.has(x));
     this.applyOverlays();
-    this.showCursor();
+    this.drawing.show(this.state);
     this.saveUrl();
   }
 
