@@ -10,17 +10,16 @@
  * KINELAB_FUZZ_RUNS raises the number of mutants for an offline sweep, e.g.
  *   KINELAB_FUZZ_RUNS=3000 npx vitest run --project unit tests/bvh/fuzz.test.ts
  */
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { BvhParseError, clipBounds, clipDuration, poseAtFrame, readBvh } from '../../src/bvh';
 import { createFkState, forwardKinematics } from '../../src/kinematics/fk';
 import { infoJson, infoText } from '../../src/cli/commands/bvh-info';
 
-/** A BVH file from the test fixtures, or from ../shared/data/bvh where they have not been copied. */
+/** A BVH file from the test fixtures. */
 function bvhFixture(name: string): Buffer {
-  const own = new URL(`../fixtures/bvh/${name}`, import.meta.url);
-  return readFileSync(existsSync(own) ? own : new URL(`../../../shared/data/bvh/${name}`, import.meta.url));
+  return readFileSync(new URL(`../fixtures/bvh/${name}`, import.meta.url));
 }
 
 const RUNS = Number(process.env.KINELAB_FUZZ_RUNS ?? 400);

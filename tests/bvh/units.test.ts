@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { fileValue, readBvh, writeBvh } from '../../src/bvh';
 import { clipFromMotion, motionFromClip } from '../../src/motion/bvh-motion';
 
-const WALK = readFileSync(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
+const WALK = readFileSync(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url), 'utf8');
 const DEG = Math.PI / 180;
 
 describe('fileValue', () => {

@@ -8,7 +8,7 @@ import { parseFlags } from '../../src/cli/args';
 import { UsageError } from '../../src/cli/errors';
 import { readBvh } from '../../src/bvh';
 
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-details-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 

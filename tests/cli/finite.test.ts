@@ -8,7 +8,7 @@ import { readBvh } from '../../src/bvh';
 import { requireFinite } from '../../src/cli/finite';
 import { RunError } from '../../src/cli/errors';
 
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-finite-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 

@@ -13,7 +13,7 @@ import { MAX_ITERATIONS_CEILING } from '../../src/solvers/work-bounds';
 import type { SolverKind } from '../../src/trace/trace';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const WALK = fileURLToPath(new URL('../../../shared/data/bvh/games105_walk60.bvh', import.meta.url));
+const WALK = fileURLToPath(new URL('../fixtures/bvh/games105_walk60.bvh', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'kinelab-trace-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 

@@ -1,21 +1,12 @@
-/**
- * A real BVH file for a test, read where it is: tests/fixtures/bvh/ when the project
- * carries it, else ../shared/data/bvh beside the repository. Nothing is copied.
- */
-import { existsSync, readFileSync } from 'node:fs';
+/** A real BVH file for a test, from tests/fixtures/bvh/ (the files and their licences). */
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { readBvh } from '../../src/bvh';
 import type { BvhClip } from '../../src/bvh/clip';
 
-const PLACES = ['../fixtures/bvh/', '../../../shared/data/bvh/'];
-
-/** The text of `name` from the first place that has it; throws naming both places otherwise. */
+/** The text of tests/fixtures/bvh/`name`. */
 export function bvhText(name: string): string {
-  for (const place of PLACES) {
-    const path = fileURLToPath(new URL(place + name, import.meta.url));
-    if (existsSync(path)) return readFileSync(path, 'utf8');
-  }
-  throw new Error(`${name} is in neither tests/fixtures/bvh nor ../shared/data/bvh`);
+  return readFileSync(fileURLToPath(new URL(`../fixtures/bvh/${name}`, import.meta.url)), 'utf8');
 }
 
 /** The clip of `name` (see bvhText). */
