@@ -27,7 +27,7 @@ export const STALL_WINDOW = 50;
 /** ε: the smallest relative decrease over STALL_WINDOW iterations that counts as progress. */
 export const STALL_RATIO = 1e-9;
 
-/** The stall test's state: the best error so far, and the best at the start of the current window. */
+/** The stall test's state: the best error so far, and the best when the current run of STALL_WINDOW iterations began. */
 export class StallWatch {
   private reference = Infinity;
   private best = Infinity;

@@ -1,37 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import type { PlayerClock } from '../../../src/trace/player';
+import { FakeClock } from '../../fake-clock';
 import type { LessonTrace } from '../../../src/lessons';
 import { LessonPlayback } from '../../../src/views/lesson/playback';
-
-/** A clock whose time moves only when the test says so; due timers run in time order. */
-class FakeClock implements PlayerClock {
-  time = 0;
-  private timers: { at: number; id: number; cb: () => void }[] = [];
-  private nextId = 1;
-  now() {
-    return this.time;
-  }
-  setTimeout(cb: () => void, ms: number) {
-    const id = this.nextId++;
-    this.timers.push({ at: this.time + ms, id, cb });
-    return id;
-  }
-  clearTimeout(h: unknown) {
-    this.timers = this.timers.filter((t) => t.id !== h);
-  }
-  advance(ms: number) {
-    const end = this.time + ms;
-    for (;;) {
-      this.timers.sort((a, b) => a.at - b.at || a.id - b.id);
-      const t = this.timers[0];
-      if (!t || t.at > end) break;
-      this.timers.shift();
-      this.time = t.at;
-      t.cb();
-    }
-    this.time = end;
-  }
-}
 
 /** CCD-like: start, iteration 1 of three joints, iteration 2 of two, end (events 0 … 6). */
 const trace: LessonTrace = {
