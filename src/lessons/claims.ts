@@ -45,7 +45,7 @@ const LABEL_BEFORE = new RegExp(
 );
 const SUPER = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 
-interface Segment {
+export interface Segment {
   readonly start: number;
   readonly end: number;
   readonly math: boolean;
@@ -65,7 +65,7 @@ export function findNumberClaims(markdown: string): NumberClaim[] {
 }
 
 /** Fenced code blocks as blanks (newlines kept, so lines still count). */
-function blankFences(s: string): string {
+export function blankFences(s: string): string {
   const lines = s.split('\n');
   let fence: string | undefined;
   return lines
@@ -85,7 +85,7 @@ function blankFences(s: string): string {
 }
 
 /** Prose and maths, with code spans, live values and link targets left out. */
-function segments(s: string): Segment[] {
+export function segments(s: string): Segment[] {
   const out: Segment[] = [];
   let prose = 0;
   const cut = (from: number, to: number, next: number, math?: Segment) => {

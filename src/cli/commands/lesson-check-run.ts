@@ -18,6 +18,7 @@ import {
 } from '../../lessons/bvh-path';
 import { lessonTooLargeMessage, MAX_LESSON_BYTES } from '../../lessons/limits';
 import { readRegularFile, realPathInside, type ReadRules } from './lesson-check-files';
+import { checkTranslations } from './lesson-check-translations';
 
 export { formatIssue } from '../../lessons';
 
@@ -103,6 +104,7 @@ export function checkLessonFiles(files: readonly string[]): CheckSummary {
     const lesson = result.lesson;
     if (!lesson) continue;
     steps += lesson.steps.length;
+    checkTranslations(lesson, issues);
     const other = ids.get(lesson.meta.id);
     if (other)
       issues.push({
