@@ -41,6 +41,7 @@ const LAYERS = [
   'motion',
   'lessons',
   'exercises',
+  'i18n',
   'explain',
   'scene',
   'ui',

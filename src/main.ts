@@ -2,10 +2,12 @@
 import './ui/styles.css';
 import { installGlobalErrorHandlers, renderError } from './ui/errors';
 import { startApp } from './app/app';
+import { startLanguage } from './i18n';
 
 performance.mark('kinelab:start');
 const root = document.getElementById('app')!;
 installGlobalErrorHandlers();
+startLanguage();
 try {
   startApp(root);
 } catch (err) {

@@ -7,37 +7,25 @@ import { findRoute, routes } from './routes';
 import type { View, ViewContext } from '../views/view';
 import { el } from '../ui/el';
 import { renderError, toast } from '../ui/errors';
+import { keepLanguageInLink, markCurrentRoute, renderTopBar, routeWords } from './top-bar';
+import { language, rememberLanguage, t, useLanguage, type Language } from '../i18n';
 
 export function startApp(root: HTMLElement): void {
   root.textContent = '';
   const bar = el('header', 'topbar');
-  const brand = el('a', 'brand');
-  brand.href = '#/';
-  const logo = el('img');
-  logo.src = './favicon.svg';
-  logo.alt = '';
-  brand.append(logo, 'Kinelab');
-  const nav = el('nav');
-  nav.setAttribute('aria-label', 'Views');
-  for (const r of routes.filter((x) => x.nav).sort((a, b) => a.nav!.order - b.nav!.order)) {
-    const a = el('a', undefined, r.nav!.label);
-    a.href = r.nav!.href;
-    a.dataset.route = r.name;
-    nav.appendChild(a);
-  }
-  const copy = el('button', undefined, 'Copy link');
-  copy.type = 'button';
-  copy.title = 'Copy a link that reopens exactly this view';
-  copy.addEventListener('click', () => {
-    const url = location.href;
-    navigator.clipboard?.writeText(url).then(
-      () => toast('Link copied: it reopens this exact view.'),
-      () => toast(url),
-    );
-  });
-  bar.append(brand, nav, el('div', 'spacer'), copy);
   const main = el('main', 'view');
   root.append(bar, main);
+  const switchLanguage = (next: Language) => {
+    if (next === language()) return;
+    // The view writes what its link lacks (a playing cursor) before it goes.
+    current?.view.persist?.();
+    useLanguage(next);
+    rememberLanguage(next);
+    keepLanguageInLink(next);
+    renderTopBar(bar, switchLanguage);
+    void show(true);
+  };
+  renderTopBar(bar, switchLanguage);
 
   let current: { name: string; view: View } | null = null;
   let generation = 0;
@@ -56,15 +44,13 @@ export function startApp(root: HTMLElement): void {
     toast,
   });
 
-  async function show(): Promise<void> {
+  /** Shows the route of the link; `remount` mounts it again even when it is the view shown (a new language). */
+  async function show(remount = false): Promise<void> {
     if (openBvhInMotion()) return;
     const route = parseRoute(location.hash, location.search);
     const def = findRoute(route.path);
-    for (const a of nav.querySelectorAll('a')) {
-      if (def && a.dataset.route === def.name) a.setAttribute('aria-current', 'page');
-      else a.removeAttribute('aria-current');
-    }
-    if (current && def && current.name === def.name && current.view.update) {
+    markCurrentRoute(bar, def?.name);
+    if (!remount && current && def && current.name === def.name && current.view.update) {
       current.view.update(route);
       return;
     }
@@ -73,11 +59,11 @@ export function startApp(root: HTMLElement): void {
     current = null;
     main.textContent = '';
     if (!def) {
-      document.title = 'Not found · Kinelab';
+      document.title = t().app.notFoundTitle;
       renderNotFound(main, route);
       return;
     }
-    document.title = def.title;
+    document.title = routeWords(def.name)?.title ?? def.title;
     try {
       const mod = await def.load();
       if (mine !== generation) return;
@@ -90,7 +76,7 @@ export function startApp(root: HTMLElement): void {
     } catch (err) {
       if (mine !== generation) return;
       main.textContent = '';
-      renderError(main, `The ${def.name} view could not start`, err);
+      renderError(main, t().app.viewFailed(routeWords(def.name)?.label ?? def.name), err);
     }
   }
 
@@ -111,7 +97,7 @@ export function startApp(root: HTMLElement): void {
     const fromSearch = search.has('bvh');
     if (def === motion && !fromSearch) return false;
     if (!motion) {
-      toast(`This build has no motion view to open ${bvh} in.`, 'error');
+      toast(t().app.noMotionView(bvh), 'error');
       return false;
     }
     search.delete('bvh');
@@ -121,8 +107,7 @@ export function startApp(root: HTMLElement): void {
     const qs = search.toString();
     const hash = formatRoute(['motion'], query);
     history.replaceState(history.state, '', `${location.pathname}${qs ? '?' + qs : ''}${hash}`);
-    if (def !== motion)
-      toast(`Opened ${fileName(bvh)} in the Motion view: a ?bvh= link opens its file there from any view.`);
+    if (def !== motion) toast(t().app.openedInMotion(fileName(bvh)));
     // replaceState fires no hashchange: show the motion view now.
     void show();
     return true;
@@ -145,13 +130,13 @@ function fileName(url: string): string {
 
 function renderNotFound(host: HTMLElement, route: Route): void {
   const box = el('div', 'home');
-  const lead = el('p', 'lead', `Kinelab has no view at "#/${route.path.join('/')}". The views are:`);
+  const lead = el('p', 'lead', t().app.noView(route.path.join('/')));
   const ul = el('ul');
   for (const r of routes.filter((x) => x.nav)) {
-    const a = el('a', undefined, `${r.nav!.label} (${r.nav!.href})`);
+    const a = el('a', undefined, `${routeWords(r.name)?.label ?? r.nav!.label} (${r.nav!.href})`);
     a.href = r.nav!.href;
     ul.appendChild(el('li')).appendChild(a);
   }
-  box.append(el('h1', undefined, 'No such page'), lead, ul);
+  box.append(el('h1', undefined, t().app.notFound), lead, ul);
   host.appendChild(box);
 }

@@ -23,6 +23,11 @@ export interface ViewContext {
 export interface View {
   /** The same route with a new query (the user edited the link): update in place. */
   update?(route: Route): void;
+  /**
+   * Writes into the link what it does not yet hold (a playing cursor), just before the
+   * view is mounted again from that link (a change of language).
+   */
+  persist?(): void;
   unmount(): void;
 }
 

@@ -1,0 +1,2 @@
+/** The analysis area's words in English. */
+export const analysis = {};

@@ -1,0 +1,2 @@
+/** The basin area's words in English. */
+export const basin = {};

@@ -1,0 +1,2 @@
+/** The embed area's words in English. */
+export const embed = {};

@@ -1,0 +1,2 @@
+/** The errors area's words in English. */
+export const errors = {};

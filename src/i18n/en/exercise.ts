@@ -1,0 +1,2 @@
+/** The exercise area's words in English. */
+export const exercise = {};

@@ -1,0 +1,2 @@
+/** The explain area's words in English. */
+export const explain = {};

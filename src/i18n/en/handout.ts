@@ -1,0 +1,2 @@
+/** The handout area's words in English. */
+export const handout = {};

@@ -1,0 +1,2 @@
+/** The home area's words in English. */
+export const home = {};

@@ -1,0 +1,2 @@
+/** The lesson area's words in English. */
+export const lesson = {};

@@ -1,0 +1,2 @@
+/** The motion area's words in English. */
+export const motion = {};

@@ -1,0 +1,2 @@
+/** The notation area's words in English. */
+export const notation = {};

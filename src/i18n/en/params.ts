@@ -1,0 +1,2 @@
+/** The params area's words in English. */
+export const params = {};

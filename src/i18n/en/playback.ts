@@ -1,0 +1,2 @@
+/** The playback area's words in English. */
+export const playback = {};

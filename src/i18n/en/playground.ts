@@ -1,0 +1,2 @@
+/** The playground area's words in English. */
+export const playground = {};

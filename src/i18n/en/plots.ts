@@ -1,0 +1,2 @@
+/** The plots area's words in English. */
+export const plots = {};

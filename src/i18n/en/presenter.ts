@@ -1,0 +1,2 @@
+/** The presenter area's words in English. */
+export const presenter = {};

@@ -1,0 +1,2 @@
+/** The race area's words in English. */
+export const race = {};

@@ -1,0 +1,2 @@
+/** The scene area's words in English. */
+export const scene = {};

@@ -1,0 +1,2 @@
+/** The theta-space area's words in English. */
+export const thetaSpace = {};
