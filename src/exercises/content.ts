@@ -94,3 +94,13 @@ export function parseExerciseText(text: string): { content?: ExerciseContent; fa
   };
   return faults.length ? { faults } : { content, faults };
 }
+
+export {
+  checkExerciseWords,
+  exerciseWordsFile,
+  locateExerciseWords,
+  readExerciseWords,
+  type ExerciseWords,
+  type LocatedWords,
+  type WordsFault,
+} from './words';

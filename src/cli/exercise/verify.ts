@@ -9,6 +9,9 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { EXERCISES } from '../../exercises/catalog';
 import { parseExerciseText } from '../../exercises/content';
+import { TRANSLATED } from '../../lessons/languages';
+import { folderLanguages } from '../commands/lesson-check-translations';
+import { verifyExerciseWords } from './verify-words';
 import { drawCases, gradeSubmission } from '../../exercises/grade';
 import { moduleToScript } from '../../exercises/module-source';
 import { inspectNarration } from '../../explain/markdown';
@@ -19,6 +22,18 @@ export interface ExerciseFault {
   readonly file: string;
   readonly line: number;
   readonly message: string;
+}
+
+/**
+ * The languages besides English the exercises are written in: those of the lessons folder
+ * (a lessons/<language>/ folder, as for the lessons), and any of which one exercise has its words.
+ */
+function exerciseLanguages(root: string, folders: readonly string[]): string[] {
+  // root is lessons/exercises, a name inside the lessons folder, as a lesson file is.
+  const fromLessons: string[] = folderLanguages(root);
+  return TRANSLATED.filter(
+    (l) => fromLessons.includes(l) || folders.some((name) => existsSync(join(root, name, `exercise.${l}.md`))),
+  );
 }
 
 /** Checks every exercise below `root` (lessons/exercises); `lessonIds` are the lessons an exercise may name. */
@@ -39,6 +54,8 @@ export async function verifyExercises(
   for (const name of folders)
     if (name !== 'data' && !EXERCISES.some((e) => e.id === name))
       fault(join(root, name), 1, `no exercise "${name}" in src/exercises/catalog.ts`);
+
+  const languages = exerciseLanguages(root, folders);
 
   // One exercise at a time, its files in turn: a sandbox's time limit is wall-clock time, which
   // many sandboxes at once on a busy machine would eat into.
@@ -61,6 +78,8 @@ export async function verifyExercises(
         const first = text.slice(0, text.indexOf(part)).split('\n').length;
         for (const p of inspectNarration(part).problems) fault(mdFile, first + p.line, p.message);
       }
+      for (const language of languages)
+        for (const f of verifyExerciseWords(dir, language, content)) fault(f.file, f.line, f.message);
       const read = (file: string): string | undefined => {
         const path = join(dir, file);
         if (!existsSync(path)) return void fault(path, 1, `missing: ${def.id} needs ${file}`);
