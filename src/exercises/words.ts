@@ -73,8 +73,8 @@ export function locateExerciseWords(text: string): { words?: LocatedWords; fault
   }
   const parsed = frontMatter.safeParse(data ?? {});
   if (!parsed.success) {
-    const issue = parsed.error.issues[0];
-    const keys = issue.code === 'unrecognized_keys' ? issue.keys : [];
+    const unknown = parsed.error.issues.find((i) => i.code === 'unrecognized_keys');
+    const keys = unknown?.keys ?? [];
     if (keys.length) {
       const at = lines.findIndex((l, i) => i > 0 && i < close && l.startsWith(`${keys[0]}:`));
       return fail(
@@ -111,7 +111,7 @@ export function locateExerciseWords(text: string): { words?: LocatedWords; fault
     return { text: body.join('\n').trim(), line: start + Math.max(skip, 0) };
   });
   const [statement, ...hints] = located;
-  if (!statement.text) return fail(statement.line - 1, 'the statement is empty');
+  if (!statement.text) return fail(statement.line, 'the statement is empty');
   if (hints.length === 0) return fail(lines.length, `at least one "${HINT_HEADING}" section is needed`);
   const empty = hints.find((h) => !h.text);
   if (empty) return fail(empty.line - 1, `this "${HINT_HEADING}" section is empty`);
@@ -166,26 +166,28 @@ export function checkExerciseWords(words: LocatedWords, english: ExerciseContent
       `${words.hints.length} "${HINT_HEADING}" sections, but exercise.md has ${english.hints.length} hints: ` +
         'one per English hint, in the same order',
     );
-  const pairs: [string, WordsPart, string][] = [['the statement', words.statement, english.statement]];
+  const pairs: [string, string, WordsPart, string][] = [
+    ['the statement', 'the English statement', words.statement, english.statement],
+  ];
   words.hints.forEach((h, i) => {
-    if (i < english.hints.length) pairs.push([`hint ${i + 1}`, h, english.hints[i]]);
+    if (i < english.hints.length) pairs.push([`hint ${i + 1}`, `the English hint ${i + 1}`, h, english.hints[i]]);
   });
-  for (const [name, part, source] of pairs) {
+  for (const [name, theEnglish, part, source] of pairs) {
     const lineOf = (s: string) => {
       const at = part.text.indexOf(s);
       return part.line + (at < 0 ? 0 : (part.text.slice(0, at).match(/\n/g)?.length ?? 0));
     };
     const { missing, extra } = compareInvariants(narrationInvariants(source), narrationInvariants(part.text), source);
-    if (missing.length) fault(part.line, `${name} lacks the English ${name}'s ${missing.join(', ')}`);
-    for (const e of extra) fault(lineOf(e), `${name} has ${e}, which the English ${name} has not`);
+    if (missing.length) fault(part.line, `${name} lacks ${missing.join(', ')}, which ${theEnglish} has`);
+    for (const e of extra) fault(lineOf(e), `${name} has ${e}, which ${theEnglish} has not`);
     const want = fencedBlocks(source);
     const got = fencedBlocks(part.text);
     if (want.length !== got.length)
-      fault(part.line, `${name} has ${got.length} code blocks, but the English ${name} has ${want.length}`);
+      fault(part.line, `${name} has ${got.length} code blocks, but ${theEnglish} has ${want.length}`);
     else
       want.forEach((w, i) => {
         if (got[i] !== w)
-          fault(lineOf(got[i]), `${name}'s code block ${i + 1} differs from the English one: copy it unchanged`);
+          fault(lineOf(got[i]), `${name}: code block ${i + 1} differs from ${theEnglish}'s: copy it unchanged`);
       });
   }
   return faults;
