@@ -69,7 +69,12 @@ export function locateExerciseWords(text: string): { words?: LocatedWords; fault
   try {
     data = parseYaml(lines.slice(1, close).join('\n'));
   } catch (err) {
-    return fail(2, `front matter: ${(err as Error).message.split('\n')[0]}`);
+    // The YAML's own line 1 is the file's line 2, below the opening ---.
+    const at = (err as { linePos?: { line: number }[] }).linePos?.[0]?.line ?? 1;
+    return fail(
+      at + 1,
+      `front matter: ${(err as Error).message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '')}`,
+    );
   }
   const parsed = frontMatter.safeParse(data ?? {});
   if (!parsed.success) {

@@ -78,6 +78,12 @@ describe('readExerciseWords', () => {
     );
   });
 
+  it('throws at the line of bad YAML in the front matter', () => {
+    expect(() => readExerciseWords(GOOD.replace('title: 由朝向求局部旋转', 'title: a\ntitle: b'), 'f')).toThrow(
+      /^f:3: front matter: Map keys must be unique$/,
+    );
+  });
+
   it('refuses the fields written once in English, at their line', () => {
     const text = GOOD.replace('title: 由朝向求局部旋转', 'title: 由朝向求局部旋转\nlesson: rotations-orientations');
     expect(() => readExerciseWords(text, 'f')).toThrow(/^f:3: front matter: lesson: only title belongs here/);
