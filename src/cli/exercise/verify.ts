@@ -9,14 +9,14 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { EXERCISES } from '../../exercises/catalog';
 import { parseExerciseText } from '../../exercises/content';
-import { TRANSLATED } from '../../lessons/languages';
-import { folderLanguages } from '../commands/lesson-check-translations';
-import { verifyExerciseWords } from './verify-words';
 import { drawCases, gradeSubmission } from '../../exercises/grade';
 import { moduleToScript } from '../../exercises/module-source';
 import { inspectNarration } from '../../explain/markdown';
 import { nodeSandbox } from './node-sandbox';
 import { exerciseData } from './library';
+import { TRANSLATED } from '../../lessons/languages';
+import { folderLanguages } from '../commands/lesson-check-translations';
+import { verifyExerciseWords } from './verify-words';
 
 export interface ExerciseFault {
   readonly file: string;
