@@ -31,7 +31,7 @@ describe('the notation page', () => {
     // Every row's lecture symbol is KaTeX output, without an error box.
     expect(await page.locator('.nt-symbols tbody tr td:first-child .katex').count()).toBe(NOTATION.length);
     expect(await page.locator('.nt-table .katex-error').count()).toBe(0);
-    expect(await rows.nth(0).innerText()).toContain(NOTATION[0].meaning);
+    expect(await rows.nth(0).innerText()).toContain(NOTATION[0].meaning.en);
     const hrefs = await page.$$eval('.nt-symbols a', (as) => as.map((a) => a.getAttribute('href')));
     expect(hrefs).toContain('#/lesson/jacobians/ball-joint');
     expect(problems).toEqual([]);

@@ -8,9 +8,10 @@
 import 'katex/dist/katex.min.css';
 import './exercise.css';
 import type { View, ViewContext } from '../view';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import { renderNarration } from '../../ui/lesson/narration';
-import { exerciseHref, pageExercise, pageExercises, type PageExercise } from '../../ui/exercise/library';
+import { exerciseHref, exerciseWords, pageExercise, pageExercises, type PageExercise } from '../../ui/exercise/library';
 import { frameSandbox, type FrameSandbox } from '../../ui/exercise/frame-sandbox';
 import type { CodeEditor } from '../../ui/exercise/code-editor';
 import type { GhostChainView } from '../../scene/ghost-chain-view';
@@ -18,30 +19,20 @@ import { drawCases } from '../../exercises/grade';
 import { checkSubmission } from './check';
 import { renderError, renderGrade, renderRunning } from './result';
 import { forgetCode, loadCode, saveCode } from './code-store';
-
-const KEYS =
-  'Keys in the editor: Tab and Shift-Tab indent; to leave the editor with the keyboard, press Escape, then Tab. ' +
-  'Ctrl-Enter (⌘-Enter) checks. Ctrl-Z undoes, Ctrl-F searches, Ctrl-/ comments a line.';
+import { failureSentence } from './failure-words';
 
 function listPage(root: HTMLElement): void {
   const page = el('div', 'exercise-page exercise-list');
+  const w = t().exercise;
   const list = el('ul', 'ex-list');
   for (const e of pageExercises()) {
     const li = el('li');
-    const a = el('a', undefined, e.content?.title ?? e.def.id);
+    const a = el('a', undefined, exerciseWords(e)?.title ?? e.def.id);
     a.href = exerciseHref(e.def.id);
     li.append(a, el('code', 'ex-list-id', e.def.id));
     list.appendChild(li);
   }
-  page.append(
-    el('h1', undefined, 'Exercises'),
-    el(
-      'p',
-      undefined,
-      'Write the lecture’s code yourself: each exercise checks your function on fixed and random cases.',
-    ),
-    list,
-  );
+  page.append(el('h1', undefined, w.list.heading), el('p', undefined, w.list.intro), list);
   root.appendChild(page);
 }
 
@@ -59,24 +50,25 @@ class ExercisePage {
   private readonly sandbox: FrameSandbox;
   private readonly status = el('div', 'ex-result');
   private readonly sceneBox = el('section', 'ex-scene');
-  private readonly check = button('Check', 'ex-check');
+  private readonly check = button(t().exercise.check, 'ex-check');
 
   constructor(
     private readonly ctx: ViewContext,
     private readonly ex: PageExercise,
   ) {
     const content = ex.content;
-    const title = content?.title ?? ex.def.id;
+    const w = t().exercise;
+    const title = exerciseWords(ex)?.title ?? ex.def.id;
     document.title = `${title} · Kinelab`;
     const header = el('header', 'ex-header');
     const crumbs = el('p', 'ex-crumbs');
-    const all = el('a', undefined, 'Exercises');
+    const all = el('a', undefined, w.crumbsAll);
     all.href = '#/exercise';
     crumbs.append(all);
     if (content) {
-      const lesson = el('a', 'ex-lesson-link', `the lesson “${content.lesson}”`);
+      const lesson = el('a', 'ex-lesson-link', w.lessonLink(content.lesson));
       lesson.href = `#/lesson/${encodeURIComponent(content.lesson)}`;
-      crumbs.append(' · from ', lesson);
+      crumbs.append(w.fromLesson, lesson);
     }
     header.append(crumbs, el('h1', undefined, title));
     const columns = el('div', 'ex-columns');
@@ -89,19 +81,21 @@ class ExercisePage {
 
   private statement(): HTMLElement {
     const sec = el('section', 'ex-statement');
+    const w = t().exercise;
+    const words = exerciseWords(this.ex);
     const text = el('div', 'ex-text');
-    if (this.ex.content) text.innerHTML = renderNarration(this.ex.content.statement);
+    if (words) text.innerHTML = renderNarration(words.statement);
     else for (const f of this.ex.faults) text.appendChild(el('p', 'ex-fault', f));
     sec.appendChild(text);
     this.sceneBox.hidden = true;
-    const hints = this.ex.content?.hints ?? [];
+    const hints = words?.hints ?? [];
     if (hints.length) {
       const list = el('ol', 'ex-hints');
-      list.setAttribute('aria-label', 'Hints');
+      list.setAttribute('aria-label', w.hints);
       const more = button('', 'ex-hint-button');
       const label = () => {
         const shown = list.childElementCount;
-        more.textContent = shown < hints.length ? `Show a hint (${shown + 1} of ${hints.length})` : 'No more hints';
+        more.textContent = shown < hints.length ? w.showHint(String(shown + 1), String(hints.length)) : w.noMoreHints;
         more.disabled = shown >= hints.length;
       };
       more.addEventListener('click', () => {
@@ -115,32 +109,33 @@ class ExercisePage {
         li.focus();
       });
       label();
-      sec.append(el('h2', undefined, 'Hints'), list, more);
+      sec.append(el('h2', undefined, w.hints), list, more);
     }
     sec.append(this.sceneBox);
     return sec;
   }
 
   private work(): HTMLElement {
+    const w = t().exercise;
     const sec = el('section', 'ex-work');
     const bar = el('div', 'ex-toolbar');
     bar.setAttribute('role', 'toolbar');
-    bar.setAttribute('aria-label', 'Your code');
-    const reset = button('Reset to starter', 'ex-reset');
-    const download = button('Download', 'ex-download');
-    const upload = button('Upload…', 'ex-upload');
+    bar.setAttribute('aria-label', w.toolbar);
+    const reset = button(w.reset, 'ex-reset');
+    const download = button(w.download, 'ex-download');
+    const upload = button(w.upload, 'ex-upload');
     const file = el('input', 'ex-file');
     file.type = 'file';
     file.accept = '.js,.mjs,text/javascript';
     file.hidden = true;
-    file.setAttribute('aria-label', 'Upload a .js file');
+    file.setAttribute('aria-label', w.uploadLabel);
     this.check.disabled = true;
     this.check.addEventListener('click', () => void this.runCheck());
     reset.addEventListener('click', () => {
       if (!this.editor) return;
       this.editor.setText(this.ex.starter);
       forgetCode(this.ex.def.id);
-      this.ctx.toast('Reset to the starter code (Ctrl-Z brings yours back).');
+      this.ctx.toast(w.resetDone);
     });
     download.addEventListener('click', () => this.download());
     upload.addEventListener('click', () => file.click());
@@ -150,18 +145,18 @@ class ExercisePage {
       if (!f) return;
       f.text().then(
         (t) => this.editor?.setText(t),
-        (err: unknown) => this.ctx.toast(`${f.name}: could not be read (${(err as Error).message})`, 'error'),
+        (err: unknown) => this.ctx.toast(w.unreadable(f.name, (err as Error).message), 'error'),
       );
     });
     bar.append(this.check, reset, download, upload, file);
     const editorBox = el('div', 'ex-editor');
     editorBox.setAttribute('aria-busy', 'true');
-    editorBox.textContent = 'Loading the editor…';
+    editorBox.textContent = w.loadingEditor;
     this.status.setAttribute('role', 'status');
     this.status.setAttribute('aria-live', 'polite');
     this.status.dataset.state = 'idle';
-    this.status.appendChild(el('p', 'ex-summary', `Press Check to run your function on every case.`));
-    sec.append(bar, el('p', 'ex-keys', KEYS), editorBox, this.status);
+    this.status.appendChild(el('p', 'ex-summary', w.pressCheck));
+    sec.append(bar, el('p', 'ex-keys', w.keys), editorBox, this.status);
     return sec;
   }
 
@@ -172,8 +167,9 @@ class ExercisePage {
       if (this.disposed) return;
       box.textContent = '';
       const id = this.ex.def.id;
-      this.editor = createCodeEditor(box, loadCode(id) ?? this.ex.starter, `Your code: ${id}.js`, (t) => {
-        saveCode(id, t);
+      const label = t().exercise.editorLabel(id);
+      this.editor = createCodeEditor(box, loadCode(id) ?? this.ex.starter, label, (text) => {
+        saveCode(id, text);
         this.editor?.clearErrors();
       });
       this.editor.view.dom.addEventListener('keydown', (e) => {
@@ -185,7 +181,7 @@ class ExercisePage {
       box.removeAttribute('aria-busy');
       this.check.disabled = false;
     } catch (err) {
-      box.textContent = `The editor could not be loaded: ${(err as Error).message}`;
+      box.textContent = t().exercise.editorFailed((err as Error).message);
     }
   }
 
@@ -211,7 +207,7 @@ class ExercisePage {
       if (this.disposed) return;
       renderGrade(this.status, result.grade);
       const first = result.grade.first;
-      if (first?.line) this.editor.showError(first.line, first.column ?? 0, first.message);
+      if (first?.line) this.editor.showError(first.line, first.column ?? 0, failureSentence(first));
       await this.draw(result.drawn);
     } catch (err) {
       renderError(this.status, (err as Error).message);
@@ -235,12 +231,13 @@ class ExercisePage {
       this.ghost = new GhostChainView(canvasBox);
     }
     const caption = this.sceneBox.querySelector('.ex-scene-caption')!;
-    const legend = [el('span', 'ex-key ex-key-reference', 'reference'), el('span', 'ex-key ex-key-ghost', 'yours')];
+    const w = t().exercise.scene;
+    const legend = [el('span', 'ex-key ex-key-reference', w.reference), el('span', 'ex-key ex-key-ghost', w.yours)];
     caption.replaceChildren(
-      `Case “${drawn.name}”: `,
+      w.caseLabel(t().exercise.caseName(drawn.name)),
       legend[0],
-      drawn.submitted ? ' and ' : ' (your function returned no chain to draw) ',
-      ...(drawn.submitted ? [legend[1], ' as a ghost over it.'] : []),
+      drawn.submitted ? w.and : w.noChain,
+      ...(drawn.submitted ? [legend[1], w.asGhost] : []),
     );
     this.ghost.show(drawn.reference, drawn.submitted);
   }
@@ -264,13 +261,16 @@ export function mount(ctx: ViewContext): View {
   if (!ex) {
     const page = el('div', 'exercise-page');
     page.append(
-      el('h1', undefined, 'No such exercise'),
+      el('h1', undefined, t().exercise.notFound),
       el(
         'p',
         undefined,
-        `There is no exercise “${id}”. The exercises are: ${pageExercises()
-          .map((e) => e.def.id)
-          .join(', ')}.`,
+        t().exercise.noSuch(
+          id,
+          pageExercises()
+            .map((e) => e.def.id)
+            .join(', '),
+        ),
       ),
     );
     ctx.root.appendChild(page);

@@ -2,19 +2,16 @@
  * The home page's list of exercises: each a link to its page (#/exercise/<id>), with the
  * lesson it belongs to. Loaded after the heading, like the lessons, in the catalog's order.
  */
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 
 export function homeSection(host: HTMLElement): void {
+  const w = t().home.exercises;
   const sec = el('section', 'home-section exercises-section');
-  const p = el(
-    'p',
-    undefined,
-    'Write the lecture’s code yourself, in the page: each exercise checks your function on fixed and random ' +
-      'cases, shows the first wrong value and draws your chain over the right one.',
-  );
+  const p = el('p', undefined, w.intro);
   const slot = el('ul', 'exercises-slot');
   slot.setAttribute('aria-busy', 'true');
-  sec.append(el('h2', undefined, 'Exercises'), p, slot);
+  sec.append(el('h2', undefined, w.heading), p, slot);
   // After the lessons, before the playground's starting points.
   const lessons = host.querySelector('.lessons-section');
   host.insertBefore(sec, lessons?.nextSibling ?? host.querySelector('h2'));
@@ -24,7 +21,7 @@ export function homeSection(host: HTMLElement): void {
         const li = el('li');
         const a = el('a', undefined, x.title);
         a.href = x.href;
-        const lesson = el('a', 'exercise-lesson', 'lesson');
+        const lesson = el('a', 'exercise-lesson', t().home.exercises.lesson);
         lesson.href = `#/lesson/${encodeURIComponent(x.lesson)}`;
         li.append(a, ' (', lesson, ')');
         slot.appendChild(li);
@@ -32,7 +29,7 @@ export function homeSection(host: HTMLElement): void {
       slot.removeAttribute('aria-busy');
     },
     (err: unknown) => {
-      slot.textContent = `The exercises could not be loaded: ${(err as Error).message}`;
+      slot.textContent = t().home.exercises.failed((err as Error).message);
       slot.removeAttribute('aria-busy');
     },
   );

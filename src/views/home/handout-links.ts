@@ -2,20 +2,22 @@
  * The home page's lesson list with a "Handout" link under each lesson (its printable
  * page, #/handout/<id>), one for every lesson (#/handout) and one to the notation (#/notation).
  */
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 
 export function addHandoutLinks(list: HTMLElement): void {
+  const w = t().home.lessons;
   for (const card of list.querySelectorAll<HTMLAnchorElement>('a.lesson-card[data-lesson]')) {
-    const a = el('a', 'handout-link', 'Handout');
+    const a = el('a', 'handout-link', w.handout);
     a.href = `#/handout/${encodeURIComponent(card.dataset.lesson!)}`;
-    a.title = 'The whole lesson on one page to print';
+    a.title = w.handoutTitle;
     a.style.cssText = 'display:inline-block;font-size:0.85rem;margin:0.2rem 0 0 0.4rem';
     card.after(a);
   }
   const all = el('p', 'handout-all');
-  const a = el('a', undefined, 'Handout of every lesson (to print)');
+  const a = el('a', undefined, w.handoutAll);
   a.href = '#/handout';
-  const notation = el('a', undefined, 'Notation: the lecture’s symbols, the lessons’ and the lecture’s typos');
+  const notation = el('a', undefined, w.notation);
   notation.href = '#/notation';
   all.append(a, ' · ', notation);
   list.after(all);

@@ -1,11 +1,14 @@
 /** The motion view's entry on the home page. */
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 
 export function homeSection(host: HTMLElement): void {
+  const w = t().home.motion;
   const sec = el('section', 'home-section');
-  const p = el('p');
-  p.innerHTML =
-    'A character walking, made by Kinelab itself: play it, open your own BVH file, drag a hand with IK while the feet stay pinned, and export the result. <a href="#/motion">Open the motion view</a>.';
-  sec.append(el('h2', undefined, 'Motion'), p);
+  const open = el('a', undefined, w.open);
+  open.href = '#/motion';
+  const p = el('p', undefined, `${w.text} `);
+  p.append(open, w.after);
+  sec.append(el('h2', undefined, w.heading), p);
   host.appendChild(sec);
 }

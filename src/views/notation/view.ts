@@ -8,23 +8,20 @@ import 'katex/dist/katex.min.css';
 import katex from 'katex';
 import type { View, ViewContext } from '../view';
 import { LECTURE_CORRECTIONS, NOTATION, type LessonRef } from '../../explain/notation';
+import { language, t } from '../../i18n';
 import { el } from '../../ui/el';
 import './notation.css';
 
 export function mount(ctx: ViewContext): View {
-  document.title = 'Notation · Kinelab';
+  const w = t().notation;
+  document.title = t().app.routes.notation.title;
   const page = el('div', 'home notation');
   page.append(
-    el('h1', undefined, 'Notation'),
-    el(
-      'p',
-      'lead',
-      'The lecture’s symbols and how the lessons write them, and the places where the lecture prints a formula ' +
-        'wrong, with the correct form and the lesson step that shows it.',
-    ),
-    el('h2', undefined, 'Symbols'),
+    el('h1', undefined, w.heading),
+    el('p', 'lead', w.lead),
+    el('h2', undefined, w.symbols),
     symbolTable(),
-    el('h2', undefined, 'The lecture’s typos and their corrections'),
+    el('h2', undefined, w.corrections),
     correctionTable(),
   );
   ctx.root.appendChild(page);
@@ -55,45 +52,51 @@ function links(refs: readonly LessonRef[]): HTMLElement {
 }
 
 function table(caption: string, heads: readonly string[]): HTMLTableElement {
-  const t = el('table', 'nt-table');
-  t.createCaption().textContent = caption;
-  const tr = t.createTHead().insertRow();
+  const table = el('table', 'nt-table');
+  table.createCaption().textContent = caption;
+  const tr = table.createTHead().insertRow();
   for (const h of heads) {
     const th = el('th', undefined, h);
     th.scope = 'col';
     tr.append(th);
   }
-  t.createTBody();
-  return t;
+  table.createTBody();
+  return table;
 }
 
 function symbolTable(): HTMLTableElement {
-  const t = table('The lecture’s symbols and the lessons’', ['lecture', 'lessons', 'meaning', 'in code', 'see']);
-  t.classList.add('nt-symbols');
+  const w = t().notation;
+  const lang = language();
+  const h = w.symbolHeads;
+  const symbols = table(w.symbolsCaption, [h.lecture, h.lessons, h.meaning, h.code, h.see]);
+  symbols.classList.add('nt-symbols');
   for (const n of NOTATION) {
-    const row = t.tBodies[0].insertRow();
+    const row = symbols.tBodies[0].insertRow();
     cell(row, tex(n.lecture));
-    cell(row, n.lessons === n.lecture ? el('span', 'nt-same', 'the same') : tex(n.lessons));
-    const meaning = cell(row, n.meaning);
-    if (n.note) meaning.append(el('span', 'nt-note', n.note));
+    cell(row, n.lessons === n.lecture ? el('span', 'nt-same', w.same) : tex(n.lessons));
+    const meaning = cell(row, n.meaning[lang]);
+    if (n.note) meaning.append(el('span', 'nt-note', n.note[lang]));
     cell(row, n.code ? el('code', undefined, n.code) : '');
     cell(row, links(n.seeIn));
   }
-  return t;
+  return symbols;
 }
 
 function correctionTable(): HTMLTableElement {
-  const t = table('Where the lecture prints a formula wrong', ['formula', 'the lecture prints', 'correct', 'see']);
-  t.classList.add('nt-corrections');
+  const w = t().notation;
+  const lang = language();
+  const h = w.correctionHeads;
+  const corrections = table(w.correctionsCaption, [h.formula, h.printed, h.correct, h.see]);
+  corrections.classList.add('nt-corrections');
   for (const c of LECTURE_CORRECTIONS) {
-    const row = t.tBodies[0].insertRow();
+    const row = corrections.tBodies[0].insertRow();
     row.dataset.correction = c.id;
-    const topic = cell(row, el('strong', undefined, c.topic));
-    topic.append(el('span', 'nt-where', c.where));
-    cell(row, c.printed === null ? el('span', 'nt-same', 'compare your copy of the slides') : tex(c.printed));
+    const topic = cell(row, el('strong', undefined, c.topic[lang]));
+    topic.append(el('span', 'nt-where', c.where[lang]));
+    cell(row, c.printed === null ? el('span', 'nt-same', w.compareSlides) : tex(c.printed));
     const correct = cell(row, tex(c.correct));
-    correct.append(el('span', 'nt-note', c.why));
+    correct.append(el('span', 'nt-note', c.why[lang]));
     cell(row, links(c.seeIn));
   }
-  return t;
+  return corrections;
 }
