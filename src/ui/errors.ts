@@ -1,8 +1,10 @@
 /**
  * Errors in the page, never a blank page: an uncaught error or rejected promise is
  * shown with where it happened (file:line:column from the stack, or the location a
- * parser put in the message), and the rest of the page keeps working.
+ * parser put in the message), and the rest of the page keeps working. The message itself is
+ * quoted as it was thrown; the words around it are the page's language.
  */
+import { t } from '../i18n';
 
 /** "file:line:col" of the first stack frame that is ours, or '' if the stack says nothing. */
 export function errorLocation(err: unknown): string {
@@ -29,11 +31,15 @@ export function renderError(host: HTMLElement, title: string, err: unknown): HTM
   box.setAttribute('role', 'alert');
   const h = document.createElement('h2');
   h.textContent = title;
+  const w = t().errors;
   const msg = document.createElement('pre');
   const where = errorLocation(err);
-  msg.textContent = describeError(err) + (where ? `\n  at ${where}` : '');
+  msg.textContent = describeError(err) + (where ? `\n  ${w.at(where)}` : '');
   const hint = document.createElement('p');
-  hint.innerHTML = 'The rest of Kinelab still works: <a href="#/">go to the home page</a> or reload.';
+  const home = document.createElement('a');
+  home.href = '#/';
+  home.textContent = w.home;
+  hint.append(w.stillWorks, home, w.orReload);
   box.append(h, msg, hint);
   host.appendChild(box);
   return box;
@@ -72,10 +78,10 @@ export function installGlobalErrorHandlers(): void {
   window.addEventListener('error', (e) => {
     const err = e.error ?? new Error(`${e.message} (${e.filename}:${e.lineno}:${e.colno})`);
     const where = errorLocation(err);
-    toast(`${describeError(err)}${where ? ` (at ${where})` : ''}`, 'error');
+    toast(where ? t().errors.toastAt(describeError(err), where) : describeError(err), 'error');
   });
   window.addEventListener('unhandledrejection', (e) => {
     const where = errorLocation(e.reason);
-    toast(`${describeError(e.reason)}${where ? ` (at ${where})` : ''}`, 'error');
+    toast(where ? t().errors.toastAt(describeError(e.reason), where) : describeError(e.reason), 'error');
   });
 }

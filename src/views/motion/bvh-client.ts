@@ -10,6 +10,7 @@ import type { Motion } from '../../motion/motion';
 import type { BvhWorkerRequest, BvhWorkerResponse, LoadPhase } from '../../motion/bvh-protocol';
 import { clipSpecs, type BvhClip } from '../../bvh/clip';
 import { writeBvh } from '../../bvh/write';
+import { t } from '../../i18n';
 import { fetchBvh } from './bvh-url';
 
 export type LoadResult =
@@ -84,13 +85,14 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
       } else job.resolve({ ok: false, failure: m.failure });
     });
     worker.addEventListener('error', (e) => {
+      const words = t().motion.url;
       for (const [id, job] of pending) {
         pending.delete(id);
-        job.resolve({ ok: false, failure: { name: 'BVH worker', message: e.message || 'the worker failed' } });
+        job.resolve({ ok: false, failure: { name: words.worker, message: e.message || words.workerFailed } });
       }
       for (const [id, w] of writes) {
         writes.delete(id);
-        w.reject(new Error(`the BVH worker failed: ${e.message || 'no message'}`));
+        w.reject(new Error(words.workerWriteFailed(e.message || words.noMessage)));
       }
     });
     return worker;
@@ -179,7 +181,10 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
       } catch (err) {
         return {
           ok: false,
-          failure: { name, message: `the download stopped: ${err instanceof Error ? err.message : String(err)}` },
+          failure: {
+            name,
+            message: t().motion.url.downloadStopped(err instanceof Error ? err.message : String(err)),
+          },
         };
       }
       const bytes = chunks.reduce((a, c) => a + c.byteLength, 0);
@@ -194,7 +199,7 @@ export function createBvhClient(workerThreshold = 2 << 20): BvhClient {
       worker = null;
       for (const [id, job] of pending) {
         pending.delete(id);
-        job.resolve({ ok: false, failure: { name: 'BVH worker', message: 'cancelled' } });
+        job.resolve({ ok: false, failure: { name: t().motion.url.worker, message: t().motion.url.cancelled } });
       }
     },
   };

@@ -6,6 +6,7 @@
 import { writeBvh } from '../../bvh/write';
 import { clipFromMotion } from '../../motion/bvh-motion';
 import type { LoadFailure } from '../../motion/bvh-load';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import type { BvhClient } from './bvh-client';
 import type { ClipDocument } from './clip-document';
@@ -44,12 +45,12 @@ export class BvhExport {
     const name = this.fileName();
     const label = button.textContent;
     button.disabled = true;
-    button.textContent = 'Exporting…';
+    button.textContent = t().motion.toolbar.exporting;
     let blob: Blob;
     try {
       blob = await this.client.writeFile(clipFromMotion(motion));
     } catch (err) {
-      const message = `export failed: ${messageOf(err)}`;
+      const message = t().motion.toolbar.exportFailed(messageOf(err));
       this.onError?.(message, { name: motion.name, message });
       return;
     } finally {

@@ -4,8 +4,10 @@
  * a host that does not allow cross-origin reads (CORS), or no server at all.
  *
  * `refuseBvhUrl` and `describeHttpStatus` are pure (tested in Node); `fetchBvh` runs
- * the fetch with a fetch function passed in, so its reasoning is tested with fakes.
+ * the fetch with a fetch function passed in, so its reasoning is tested with fakes. The words
+ * are the page's language (the motion area's url messages).
  */
+import { t } from '../../i18n';
 
 /**
  * The Fetch standard's bad ports (fetch.spec.whatwg.org, "port blocking"): ports of
@@ -20,8 +22,6 @@ export const BAD_PORTS: ReadonlySet<number> = new Set([
   6000, 6566, 6665, 6666, 6667, 6668, 6669, 6679, 6697, 10080,
 ]);
 
-const TAKES = '?bvh= takes an http(s) URL or a path relative to this page';
-
 /**
  * Why the page will not fetch `raw` (resolved against `page`, the page's own URL), or
  * null when it may try. Only http(s) is fetched: a relative path resolves to the page's
@@ -29,36 +29,23 @@ const TAKES = '?bvh= takes an http(s) URL or a path relative to this page';
  * file on a host, and the page's Content-Security-Policy lets it connect to http(s) only.
  */
 export function refuseBvhUrl(raw: string, page: string): string | null {
+  const w = t().motion.url;
   let url: URL;
   try {
     url = new URL(raw, page);
   } catch {
-    return `"${raw}" is not a URL: ${TAKES}`;
+    return w.notUrl(raw, w.takes);
   }
   const scheme = url.protocol;
-  if (scheme === 'file:') {
-    return 'a web page may not read file: URLs; open the file with "Open BVH file…" or drop it on the view';
-  }
-  if (scheme === 'blob:') {
-    return (
-      'a blob: URL belongs to the page that made it and cannot be shared in a link; ' +
-      'open the file with "Open BVH file…" or drop it on the view'
-    );
-  }
-  if (scheme === 'javascript:') return `a javascript: URL is not a file: ${TAKES}`;
-  if (scheme === 'data:') return `a data: URL is not accepted: ${TAKES}`;
-  if (scheme !== 'http:' && scheme !== 'https:') return `the ${scheme} scheme is not supported: ${TAKES}`;
-  if (url.username || url.password) return 'the URL holds a user name or password, which fetch refuses; remove them';
+  if (scheme === 'file:') return w.file;
+  if (scheme === 'blob:') return w.blob;
+  if (scheme === 'javascript:') return w.javascript(w.takes);
+  if (scheme === 'data:') return w.data(w.takes);
+  if (scheme !== 'http:' && scheme !== 'https:') return w.scheme(scheme, w.takes);
+  if (url.username || url.password) return w.credentials;
   // URL leaves the port empty when it is the scheme's default (80, 443), which is never a bad port.
-  if (url.port !== '' && BAD_PORTS.has(Number(url.port))) {
-    return (
-      `browsers refuse to fetch from port ${url.port} (a port of mail, ssh or similar services); ` +
-      'serve the file on another port, such as 8000 or 8080'
-    );
-  }
-  if (url.protocol === 'http:' && new URL(page).protocol === 'https:' && !isLoopback(url.hostname)) {
-    return 'an https page may not fetch an http: URL (mixed content); use the https address of the file';
-  }
+  if (url.port !== '' && BAD_PORTS.has(Number(url.port))) return w.badPort(url.port);
+  if (url.protocol === 'http:' && new URL(page).protocol === 'https:' && !isLoopback(url.hostname)) return w.mixed;
   return null;
 }
 
@@ -67,25 +54,12 @@ function isLoopback(host: string): boolean {
   return host === 'localhost' || host.endsWith('.localhost') || host === '[::1]' || /^127\.\d+\.\d+\.\d+$/.test(host);
 }
 
-const REASONS: Readonly<Record<number, string>> = {
-  400: 'bad request',
-  401: 'the server asks for a login',
-  403: 'the server refuses access',
-  404: 'no file at this address',
-  410: 'the file was removed',
-  429: 'too many requests; try again later',
-  500: 'the server failed',
-  502: 'the server failed (bad gateway)',
-  503: 'the server is unavailable',
-  504: 'the server timed out',
-};
-
 /** "HTTP 404 Not Found: no file at this address" (HTTP/2 has no status text: the reason stands alone). */
 export function describeHttpStatus(status: number, statusText: string): string {
+  const w = t().motion.url;
   const head = `HTTP ${status}${statusText ? ` ${statusText}` : ''}`;
-  const reason =
-    REASONS[status] ?? (status >= 500 ? 'the server failed' : status >= 400 ? 'the server refused the request' : '');
-  return reason ? `the server answered ${head}: ${reason}` : `the server answered ${head}`;
+  const reason = w.reasons[status] ?? (status >= 500 ? w.serverFailed : status >= 400 ? w.serverRefused : '');
+  return reason ? w.answeredBecause(head, reason) : w.answered(head);
 }
 
 export type FetchBvhResult =
@@ -114,7 +88,8 @@ export async function fetchBvh(raw: string, page: string, fetcher: typeof fetch 
   } catch (err) {
     const detail = err instanceof Error && err.message ? ` (${err.message})` : '';
     const host = url.host;
-    const unreachable = `no server answered at ${host}${detail}: check the address, and that the host is up`;
+    const w = t().motion.url;
+    const unreachable = w.unreachable(host, detail);
     if (url.origin === new URL(page).origin) return { ok: false, message: unreachable };
     const answered = await fetcher(url.href, { mode: 'no-cors', cache: 'no-store' }).then(
       (r) => r.type === 'opaque',
@@ -122,10 +97,7 @@ export async function fetchBvh(raw: string, page: string, fetcher: typeof fetch 
     );
     return {
       ok: false,
-      message: answered
-        ? `${host} answered but does not let other sites read the file: the host must allow ` +
-          'cross-origin requests (CORS: Access-Control-Allow-Origin), or the file must sit beside this page'
-        : unreachable,
+      message: answered ? w.cors(host) : unreachable,
     };
   }
   if (!response.ok) return { ok: false, message: describeHttpStatus(response.status, response.statusText) };

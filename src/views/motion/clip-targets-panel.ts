@@ -11,20 +11,16 @@
 import type { FkState } from '../../kinematics/fk';
 import { forwardKinematics } from '../../kinematics/fk';
 import { ClipTargetSolver, solveClipTargets, type AxisMode, type ClipTargetSetup } from '../../motion/clip-targets';
-import { describePoseTask, solvePoseTask } from '../../motion/lab-pose-task';
+import { solvePoseTask, type PoseTaskResult } from '../../motion/lab-pose-task';
 import { LAB_PRESETS, resolvePreset, type LabPreset } from '../../motion/lab-presets';
 import { createMotion, frameView, type Motion } from '../../motion/motion';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import type { ClipDocument } from './clip-document';
 import { labelled, messageOf, numberInput } from './fields';
 import type { IkPanel } from './ik-panel';
 
-const AXIS_MODES: readonly (readonly [AxisMode, string])[] = [
-  ['world', 'world'],
-  ['root', 'root +'],
-  ['clip', 'clip +'],
-];
-const CUSTOM = 'Each axis: fixed in the world, relative to the root, or where the clip has it, plus the value.';
+const AXIS_MODES: readonly AxisMode[] = ['world', 'root', 'clip'];
 /** How often (ms) the live status line changes while playing: it is for reading. */
 const STATUS_EVERY = 250;
 
@@ -43,7 +39,7 @@ export class ClipTargetsPanel {
   private readonly axisModes: HTMLSelectElement[] = [];
   private readonly axisValues: HTMLInputElement[] = [];
   private readonly liveBox = el('input');
-  private readonly bakeBtn = el('button', '', 'Solve whole clip');
+  private readonly bakeBtn = el('button', '', t().motion.ik.clip.solveClip);
   private readonly backBtn = el('button', 'motion-back', '');
   /** The custom target's modes and values, kept while a preset fills the fields. */
   private custom: { modes: string[]; values: string[] } | null = null;
@@ -59,26 +55,27 @@ export class ClipTargetsPanel {
     private readonly ik: IkPanel,
     private readonly host: ClipTargetsHost,
   ) {
+    const w = t().motion.ik.clip;
     const sec = this.element;
-    sec.append(el('h3', '', 'Targets over the whole clip'));
-    this.presetSel.add(new Option('Custom: the effector above', ''));
-    for (const p of LAB_PRESETS) this.presetSel.add(new Option(`GAMES-105: ${p.title}`, p.id));
-    this.presetSel.setAttribute('aria-label', 'Clip target preset');
-    const desc = el('p', 'muted', CUSTOM);
+    sec.append(el('h3', '', w.heading));
+    this.presetSel.add(new Option(w.custom, ''));
+    for (const p of LAB_PRESETS) this.presetSel.add(new Option(w.presetOption(presetWords(p).title), p.id));
+    this.presetSel.setAttribute('aria-label', w.presetLabel);
+    const desc = el('p', 'muted', w.customText);
     this.presetSel.addEventListener('change', () => {
       const preset = this.preset();
-      desc.textContent = preset ? `${preset.description} ${appliesText(preset)}` : CUSTOM;
+      desc.textContent = preset ? `${presetWords(preset).description} ${appliesText(preset)}` : w.customText;
       this.showPreset(preset);
       this.restart();
     });
     const axes = el('div', 'axis-rows');
     ['x', 'y', 'z'].forEach((a, i) => {
       const mode = el('select');
-      for (const [m, text] of AXIS_MODES) mode.add(new Option(text, m));
+      for (const m of AXIS_MODES) mode.add(new Option(w.axisModes[m], m));
       mode.value = i === 1 ? 'world' : 'root';
       const value = numberInput(i === 1 ? 1.4 : i === 0 ? 0.1 : 0.3, 0.01);
-      mode.setAttribute('aria-label', `${a} axis`);
-      value.setAttribute('aria-label', `${a} value`);
+      mode.setAttribute('aria-label', w.axis(a));
+      value.setAttribute('aria-label', w.value(a));
       mode.addEventListener('change', () => this.restart());
       value.addEventListener('change', () => this.restart());
       this.axisModes.push(mode);
@@ -90,7 +87,7 @@ export class ClipTargetsPanel {
     this.liveBox.type = 'checkbox';
     this.liveBox.addEventListener('change', () => this.restart());
     const live = el('label', 'pin');
-    live.append(this.liveBox, ' solve live while playing');
+    live.append(this.liveBox, w.live);
     const bakeBtn = this.bakeBtn;
     bakeBtn.type = 'button';
     bakeBtn.dataset.action = 'solve-clip-targets';
@@ -98,7 +95,7 @@ export class ClipTargetsPanel {
     this.backBtn.type = 'button';
     this.backBtn.hidden = true;
     this.backBtn.onclick = () => this.back();
-    sec.append(labelled('Preset', this.presetSel), desc, axes, live, bakeBtn, this.status, this.backBtn);
+    sec.append(labelled(w.preset, this.presetSel), desc, axes, live, bakeBtn, this.status, this.backBtn);
   }
 
   /** Whether the frame shown is solved live (its pose is the solver's, not the clip's). */
@@ -148,7 +145,9 @@ export class ClipTargetsPanel {
     if (!playing || now - this.lastStatus > STATUS_EVERY) {
       this.lastStatus = now;
       const error = r.error.toExponential(2);
-      this.status.textContent = `frame ${k}: error ${error} m, ${r.iterations} iterations (${r.status})`;
+      const w = t().motion.ik;
+      const status = w.statuses[r.status] ?? r.status;
+      this.status.textContent = w.clip.liveFrame(String(k), error, String(r.iterations), status);
     }
     forwardKinematics(m.skeleton, theta, fk);
     return true;
@@ -162,8 +161,8 @@ export class ClipTargetsPanel {
     const s = this.doc.motion.skeleton;
     const preset = this.preset();
     if (preset) return resolvePreset(s, preset.id);
-    if (this.ik.effector < 0) throw new Error('choose an effector in Character IK first');
-    const mode = (i: number) => AXIS_MODES.find(([m]) => m === this.axisModes[i].value)?.[0] ?? 'world';
+    if (this.ik.effector < 0) throw new Error(t().motion.ik.clip.chooseEffector);
+    const mode = (i: number) => AXIS_MODES.find((m) => m === this.axisModes[i].value) ?? 'world';
     const value = (i: number) => Number(this.axisValues[i].value) || 0;
     return {
       base: this.ik.resolvedBase(),
@@ -187,7 +186,7 @@ export class ClipTargetsPanel {
     }
     try {
       this.solver = new ClipTargetSolver(this.doc.motion.skeleton, this.setup(), this.ik.choice());
-      this.status.textContent = 'Solving each frame as it plays (not saved: “Solve whole clip” makes it an edit).';
+      this.status.textContent = t().motion.ik.clip.solving;
     } catch (err) {
       this.liveBox.checked = false;
       this.status.textContent = messageOf(err);
@@ -213,26 +212,28 @@ export class ClipTargetsPanel {
     const onePose = preset?.appliesTo === 't-pose';
     this.liveBox.disabled = onePose;
     if (onePose) this.liveBox.checked = false;
-    this.bakeBtn.textContent = onePose ? 'Solve on the T-pose' : 'Solve whole clip';
+    const w = t().motion.ik.clip;
+    this.bakeBtn.textContent = onePose ? w.solveTPose : w.solveClip;
   }
 
   /** A one-pose task of the lab: solved on the T-pose and opened as a one-frame clip beside this one. */
   private solvePose(preset: LabPreset): void {
     const m = this.doc.motion;
+    const w = t().motion.ik.clip;
     const r = solvePoseTask(m.skeleton, preset.id, this.ik.choice());
-    const name = `${m.name} · T-pose, ${preset.title}`;
+    const name = w.tPoseName(m.name, presetWords(preset).title);
     this.host.open(createMotion(name, m.skeleton, r.theta, m.frameTime));
     this.previous = m;
-    this.backBtn.textContent = `Back to ${m.name}`;
+    this.backBtn.textContent = w.backTo(m.name);
     this.backBtn.hidden = false;
-    this.status.textContent = describePoseTask(r);
+    this.status.textContent = poseTaskWords(r);
   }
 
   private back(): void {
     const m = this.previous;
     if (!m) return;
     this.host.open(m);
-    this.status.textContent = `Back to ${m.name}: its frames as they were; the undo history starts afresh.`;
+    this.status.textContent = t().motion.ik.clip.backed(m.name);
   }
 
   private bake(): void {
@@ -243,17 +244,17 @@ export class ClipTargetsPanel {
         this.solvePose(preset);
         return;
       }
+      const w = t().motion.ik.clip;
       const t0 = performance.now();
       const r = solveClipTargets(doc.motion, this.setup(), this.ik.choice());
-      doc.edit(`Clip target (${this.presetSel.selectedOptions[0]?.text ?? 'custom'})`, 0, r.motion.theta);
+      doc.edit(w.editLabel(this.presetSel.selectedOptions[0]?.text ?? w.customName), 0, r.motion.theta);
       this.liveBox.checked = false;
       this.restart();
       const its = r.iterations.reduce((a, b) => a + b, 0);
       const ms = (performance.now() - t0).toFixed(0);
-      const what = preset ? `${preset.title}: ` : '';
-      this.status.textContent =
-        `${what}solved ${doc.motion.frameCount} frames in ${ms} ms (${its} iterations), ` +
-        `worst error ${r.worstError.toExponential(2)} m.`;
+      const what = preset ? w.solvedWhat(presetWords(preset).title) : '';
+      const frames = String(doc.motion.frameCount);
+      this.status.textContent = w.solved(what, frames, ms, String(its), r.worstError.toExponential(2));
       this.host.edited();
     } catch (err) {
       this.status.textContent = messageOf(err);
@@ -263,7 +264,23 @@ export class ClipTargetsPanel {
 
 /** Where a preset applies, for its description. */
 function appliesText(preset: LabPreset): string {
-  return preset.appliesTo === 't-pose'
-    ? 'As in the lab, it is solved on the T-pose (θ = 0) and opens as a one-frame clip; this clip stays as it is.'
-    : 'Solved on every frame, the target following the root.';
+  const w = t().motion.ik.clip;
+  return preset.appliesTo === 't-pose' ? w.onTPose : w.everyFrame;
+}
+
+/** A preset's title and description in the page's language. */
+function presetWords(preset: LabPreset): { title: string; description: string } {
+  return t().motion.ik.clip.presetWords(preset.id, preset.title, preset.description);
+}
+
+/**
+ * What a pose task did, in one line: the fixed joint, each effector and where it went, the error
+ * reached (numbers as src/motion/lab-pose-task.ts's describePoseTask writes them).
+ */
+function poseTaskWords(r: PoseTaskResult): string {
+  const w = t().motion.ik;
+  const v = (p: readonly number[]) => `(${p.map((x) => x.toFixed(3)).join(', ')})`;
+  const moved = r.effectors.map((e) => w.clip.movedTo(e.joint, v(e.target))).join(w.clip.and);
+  const status = w.statuses[r.status] ?? r.status;
+  return w.clip.poseTask(r.fixed, moved, r.error.toExponential(2), String(r.iterations), status);
 }

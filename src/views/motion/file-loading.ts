@@ -9,6 +9,7 @@ import type { LoadFailure } from '../../motion/bvh-load';
 import type { Motion } from '../../motion/motion';
 import type { BvhClient, LoadResult } from './bvh-client';
 import type { LoadStatus } from './load-status';
+import { t } from '../../i18n';
 
 export interface LoadTarget {
   /** Shows a newly loaded motion. */
@@ -78,7 +79,7 @@ export class FileLoading {
     if (token !== this.token) return false;
     if (!result.ok) {
       const text = this.status.showError(result.failure, this.target.currentName());
-      this.target.onError?.(text, result.failure);
+      this.target.onError?.(t().motion.load.toast(text), result.failure);
       return false;
     }
     // Measured so that the load's main-thread cost can be read from the performance timeline.

@@ -7,6 +7,7 @@
  */
 import type { FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
+import { t } from '../../i18n';
 
 const MAX_ROWS = 400;
 const DEG = 180 / Math.PI;
@@ -32,10 +33,11 @@ export class HierarchyPanel {
     private readonly skeleton: Skeleton,
     private readonly onSelect: (joint: number) => void,
   ) {
+    const w = t().motion.hierarchy;
     const el = this.element;
     el.className = 'motion-hierarchy';
     const h = document.createElement('h3');
-    h.textContent = `Hierarchy · ${skeleton.jointCount} joints, ${skeleton.dofCount} DOFs`;
+    h.textContent = w.heading(String(skeleton.jointCount), String(skeleton.dofCount));
     this.list.className = 'joint-tree';
     this.detail.className = 'joint-detail';
     this.detail.setAttribute('aria-live', 'polite');
@@ -55,7 +57,7 @@ export class HierarchyPanel {
       ch.className = 'joint-channels';
       ch.textContent = j.endSite
         ? 'End Site'
-        : `${j.dofs.length} DOF${j.dofs.length === 1 ? '' : 's'}: ${j.dofs.map((d) => d.name.slice(j.name.length + 1)).join(' ')}`;
+        : w.dofs(j.dofs.length, j.dofs.map((d) => d.name.slice(j.name.length + 1)).join(' '));
       const val = document.createElement('span');
       val.className = 'joint-values';
       li.append(name, ch, val);
@@ -79,7 +81,7 @@ export class HierarchyPanel {
     if (skeleton.jointCount > shown) {
       const more = document.createElement('p');
       more.className = 'muted';
-      more.textContent = `… and ${skeleton.jointCount - shown} more joints (click one in the scene to see it above).`;
+      more.textContent = w.more(String(skeleton.jointCount - shown));
       el.appendChild(more);
     }
   }
@@ -111,7 +113,7 @@ export class HierarchyPanel {
     }
     const k = this.selected;
     if (k < 0 || k >= s.jointCount) {
-      this.detail.textContent = 'Click a joint (here or in the scene) to see its Qᵢ and pᵢ.';
+      this.detail.textContent = t().motion.hierarchy.clickJoint;
       return;
     }
     const x = fk.Q[4 * k],
@@ -142,13 +144,14 @@ export class HierarchyPanel {
       }
       table.appendChild(tr);
     };
+    const words = t().motion.hierarchy;
     row(
-      'Qᵢ (x y z w)',
+      words.quaternion,
       [x, y, z, w].map((v) => fmt(v, 4)),
     );
     R.forEach((r, i) =>
       row(
-        i === 0 ? 'Qᵢ as R' : '',
+        i === 0 ? words.matrix : '',
         r.map((v) => fmt(v, 4)),
       ),
     );

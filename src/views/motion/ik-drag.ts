@@ -10,6 +10,7 @@ import { IkSession, type IkStep } from '../../motion/character-ik';
 import { frameView } from '../../motion/motion';
 import type { MotionScene } from '../../scene/motion/motion-scene';
 import { methodLabels } from '../../explain/method-colors';
+import { t } from '../../i18n';
 import type { ClipDocument } from './clip-document';
 import { messageOf } from './fields';
 import type { IkPanel } from './ik-panel';
@@ -127,7 +128,9 @@ export class IkDrag {
       r = solve();
     } catch (err) {
       // e.g. the two-joint method asked for a chain it cannot solve: say so, keep the pose.
-      this.ik.status.textContent = `${methodLabels[session.choice.solver.kind] ?? 'The solver'}: ${messageOf(err)}`;
+      const w = t().motion.ik;
+      const solver = methodLabels[session.choice.solver.kind] ?? w.theSolver;
+      this.ik.status.textContent = w.solverFailed(solver, messageOf(err));
       return false;
     }
     this.solves++;
@@ -146,11 +149,12 @@ export class IkDrag {
   private report(session: IkSession, r: IkStep, now: number, ms: number | null): void {
     this.lastStatus = now;
     this.host.posed(now);
-    const pins = session.pins.length ? ` · pins within ${r.pinError.toExponential(1)}` : '';
+    const w = t().motion.ik;
+    const pins = session.pins.length ? w.pinsWithin(r.pinError.toExponential(1)) : '';
     const error = r.error.toExponential(2);
-    const status = r.status === 'running' ? 'solving' : r.status;
-    const took = ms === null ? '' : ` · ${ms.toFixed(2)} ms`;
-    this.ik.status.textContent = `${status} in ${r.iterations} iterations · error ${error}${pins}${took}`;
+    const status = w.statuses[r.status] ?? r.status;
+    const took = ms === null ? '' : w.took(ms.toFixed(2));
+    this.ik.status.textContent = w.dragStatus(status, String(r.iterations), error, pins, took);
   }
 
   /**
@@ -164,7 +168,7 @@ export class IkDrag {
     if (ik.effector < 0 || this.session) return null;
     const k = this.host.pauseAt();
     const name = doc.motion.skeleton.joints[ik.effector].name;
-    const label = `IK on ${name}, frame ${k} (keys)`;
+    const label = t().motion.ik.keysEditLabel(name, String(k));
     const run = this.keyRun;
     const target: [number, number, number] =
       run && run.label === label && doc.lastEdit === label ? run.target : this.effectorOn(k, ik.effector);
@@ -178,7 +182,7 @@ export class IkDrag {
     const error = session.lastStep.error;
     this.keyRun = { label, target };
     const at = target.map((v) => v.toFixed(3)).join(', ');
-    return `${name} target (${at}) · error ${error.toExponential(1)} m`;
+    return t().motion.ik.nudged(name, at, error.toExponential(1));
   }
 
   /** World position of joint j on frame k of the clip. */
@@ -207,7 +211,7 @@ export class IkDrag {
         break;
       }
     if (!changed) return;
-    const name = label ?? `IK on ${doc.motion.skeleton.joints[session.effector].name}, frame ${k}`;
+    const name = label ?? t().motion.ik.editLabel(doc.motion.skeleton.joints[session.effector].name, String(k));
     doc.edit(name, k, session.theta.slice());
     doc.lastFrameEdit = { frame: k, before, after: session.theta.slice(), label: name };
     this.ik.proposeRange(k, doc.motion.frameCount);
@@ -217,13 +221,14 @@ export class IkDrag {
   /** Replaces the last frame edit by the same edit laid over a range with a smooth blend. */
   applyRange(): void {
     const { doc, ik } = this;
+    const w = t().motion.ik;
     const e = doc.lastFrameEdit;
     if (!e) {
-      ik.status.textContent = 'Drag an effector first: the range takes the last edited frame.';
+      ik.status.textContent = w.dragFirst;
       return;
     }
     if (doc.lastEdit !== e.label) {
-      ik.status.textContent = 'The last edit is no longer the frame edit; drag again.';
+      ik.status.textContent = w.notFrameEdit;
       return;
     }
     // Back to the clip without the frame edit, then one edit for the whole range.
@@ -231,8 +236,9 @@ export class IkDrag {
     const opts = ik.range();
     const [first, lastFrame] = rangeSpan(doc.motion, opts);
     const rows = blendEditIntoRange(doc.motion, e.frame, e.after, opts);
-    doc.edit(`${e.label} → frames ${first}–${lastFrame}`, first, rows);
-    ik.status.textContent = `Applied to frames ${first}–${lastFrame} (${opts.mode}, fade ${opts.fade}).`;
+    doc.edit(w.rangeEditLabel(e.label, String(first), String(lastFrame)), first, rows);
+    const mode = w.modeNames[opts.mode ?? 'offset'];
+    ik.status.textContent = w.applied(String(first), String(lastFrame), mode, String(opts.fade));
     this.host.edited();
   }
 }

@@ -9,16 +9,14 @@ import type { BlendMode, RangeOptions } from '../../motion/blend';
 import { resolveBase, type SolverChoice } from '../../motion/character-ik';
 import { defaultBase, effectorCandidates, jointInfo } from '../../motion/joint-roles';
 import { methodLabels } from '../../explain/method-colors';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import { labelled, numberInput } from './fields';
 import { MOTION_SOLVERS, solverByKind } from './solvers';
 
 /** Pins offered as check boxes: the hands and feet. */
 const PIN_ROLES = new Set(['hand', 'foot']);
-const BLEND_MODES: readonly (readonly [BlendMode, string])[] = [
-  ['offset', 'as an offset (the motion plays on)'],
-  ['pose', 'as the pose (hold it)'],
-];
+const BLEND_MODES: readonly BlendMode[] = ['offset', 'pose'];
 
 export interface IkPanelHost {
   /** The effector, base or pins changed: mark the joints again and draw. */
@@ -44,15 +42,10 @@ export class IkPanel {
   private _pins = new Set<number>();
 
   constructor(private readonly host: IkPanelHost) {
+    const w = t().motion.ik;
     const sec = this.element;
-    sec.append(el('h3', '', 'Character IK'));
-    const p = el(
-      'p',
-      'muted',
-      'Pause, click a joint (or pick one here), then drag the handle, or focus the 3D view and ' +
-        'press A/D, S/W, Q/E to move it along x, y, z. ' +
-        'Pinned joints hold still; the edit goes into the undo history.',
-    );
+    sec.append(el('h3', '', w.heading));
+    const p = el('p', 'muted', w.intro);
     this.effectorSel.addEventListener('change', () => this.setEffector(Number(this.effectorSel.value)));
     this.baseSel.addEventListener('change', () => {
       this.baseChoice = this.baseSel.value === 'auto' ? 'auto' : Number(this.baseSel.value);
@@ -61,26 +54,26 @@ export class IkPanel {
     });
     for (const s of MOTION_SOLVERS) this.solverSel.add(new Option(methodLabels[s.kind] ?? s.kind, s.kind));
     this.solverSel.value = 'lm';
-    this.effectorSel.setAttribute('aria-label', 'End effector');
-    this.baseSel.setAttribute('aria-label', 'Base');
-    this.solverSel.setAttribute('aria-label', 'Solver');
-    for (const [mode, text] of BLEND_MODES) this.rangeMode.add(new Option(text, mode));
-    const rangeBtn = el('button', '', 'Apply last edit to range');
+    this.effectorSel.setAttribute('aria-label', w.effectorLabel);
+    this.baseSel.setAttribute('aria-label', w.base);
+    this.solverSel.setAttribute('aria-label', w.solver);
+    for (const mode of BLEND_MODES) this.rangeMode.add(new Option(w.blendModes[mode], mode));
+    const rangeBtn = el('button', '', w.applyRange);
     rangeBtn.type = 'button';
     rangeBtn.onclick = () => this.host.applyRange();
     const range = el('div', 'range-row');
-    range.append(labelled('from', this.rangeFrom), labelled('to', this.rangeTo), labelled('fade', this.rangeFade));
+    range.append(labelled(w.from, this.rangeFrom), labelled(w.to, this.rangeTo), labelled(w.fade, this.rangeFade));
     sec.append(
       p,
-      labelled('Effector', this.effectorSel),
-      labelled('Base', this.baseSel),
-      labelled('Solver', this.solverSel),
-      el('div', 'field-label', 'Pins'),
+      labelled(w.effector, this.effectorSel),
+      labelled(w.base, this.baseSel),
+      labelled(w.solver, this.solverSel),
+      el('div', 'field-label', w.pins),
       this.pinBox,
       this.status,
-      el('h4', '', 'Apply the edit to frames'),
+      el('h4', '', w.rangeHeading),
       range,
-      labelled('blend', this.rangeMode),
+      labelled(w.blend, this.rangeMode),
       rangeBtn,
     );
   }
@@ -111,7 +104,7 @@ export class IkPanel {
 
   /** The frames "apply to range" covers and how. */
   range(): RangeOptions {
-    const mode = BLEND_MODES.find(([m]) => m === this.rangeMode.value)?.[0] ?? 'offset';
+    const mode = BLEND_MODES.find((m) => m === this.rangeMode.value) ?? 'offset';
     const from = Number(this.rangeFrom.value),
       to = Number(this.rangeTo.value),
       fade = Number(this.rangeFade.value);
@@ -129,20 +122,21 @@ export class IkPanel {
     this.skeleton = s;
     this._pins = new Set();
     this.baseChoice = 'auto';
+    const w = t().motion.ik;
     const cands = effectorCandidates(s);
     this.effectorSel.textContent = '';
-    this.effectorSel.add(new Option('(none)', '-1'));
+    this.effectorSel.add(new Option(w.none, '-1'));
     const limbs = el('optgroup');
-    limbs.label = 'Hands and feet';
+    limbs.label = w.handsAndFeet;
     const rest = el('optgroup');
-    rest.label = 'Other joints';
+    rest.label = w.otherJoints;
     for (const c of cands) {
       const group = (c.role === 'hand' || c.role === 'foot') && !c.endSite ? limbs : rest;
       group.appendChild(new Option(c.name, String(c.joint)));
     }
     this.effectorSel.append(limbs, rest);
     this.baseSel.textContent = '';
-    this.baseSel.add(new Option('auto', 'auto'));
+    this.baseSel.add(new Option(w.auto, 'auto'));
     for (const j of s.joints) this.baseSel.add(new Option(j.name, String(j.index)));
     this.pinBox.textContent = '';
     for (const c of cands) {
@@ -183,15 +177,16 @@ export class IkPanel {
   private describeBase(): void {
     const s = this.skeleton;
     if (!s) return;
+    const w = t().motion.ik;
     const auto = this.baseSel.options[0];
     if (this._effector < 0) {
-      auto.text = 'auto';
-      this.status.textContent = 'Choose an effector to drag.';
+      auto.text = w.auto;
+      this.status.textContent = w.chooseEffector;
       return;
     }
     const b = this.resolvedBase();
     const planted = !jointInfo(s, b).endSite && b !== defaultBase(s, this._effector) && this._pins.has(b);
-    auto.text = `auto (${s.joints[b].name}${planted ? ', planted' : ''})`;
-    this.status.textContent = `Drag ${s.joints[this._effector].name}; the path from ${s.joints[b].name} moves.`;
+    auto.text = planted ? w.autoPlanted(s.joints[b].name) : w.autoBase(s.joints[b].name);
+    this.status.textContent = w.dragWhat(s.joints[this._effector].name, s.joints[b].name);
   }
 }

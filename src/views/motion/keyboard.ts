@@ -6,6 +6,8 @@
  * A / D along −x / +x, S / W along −y / +y, Q / E along −z / +z, Shift for a fifth
  * of the step. Returns the function that removes the listener.
  */
+import { t } from '../../i18n';
+
 export interface MotionKeyActions {
   undoRedo(d: -1 | 1): void;
   toggleLoop(): void;
@@ -18,11 +20,8 @@ export interface MotionKeyActions {
 
 export type KeyLike = Pick<KeyboardEvent, 'key' | 'altKey' | 'ctrlKey' | 'metaKey' | 'shiftKey'>;
 
-/** What the canvas's label says about its keys (kept beside the keys it describes). */
-export const VIEW_KEYS_LABEL =
-  '3D view of the character. Left and right arrows step one frame, Home and End jump, space plays. ' +
-  'With an effector chosen, A and D move its IK handle along x, S and W along y, Q and E along z ' +
-  '(Shift for a finer step); the new target is announced.';
+/** What the canvas's label says about its keys, in the page's language (the words are the motion area's viewKeys). */
+export const viewKeysLabel = (): string => t().motion.viewKeys;
 
 const AXIS_KEYS: Readonly<Record<string, readonly [number, number]>> = {
   a: [0, -1],

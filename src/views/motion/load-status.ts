@@ -4,6 +4,7 @@
  * the motion still loaded and a Dismiss button). Hidden when there is nothing to say.
  */
 import { describeFailure, type LoadFailure } from '../../motion/bvh-load';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 
 export class LoadStatus {
@@ -29,12 +30,9 @@ export class LoadStatus {
       this.progress.value = loaded;
     }
     const mb = (b: number) => (b / 1048576).toFixed(1);
+    const w = t().motion.load;
     this.progressText.textContent =
-      phase === 'parsing'
-        ? `Parsing ${what}…`
-        : total > 0
-          ? `Reading ${what}: ${mb(loaded)} of ${mb(total)} MB`
-          : `Opening ${what}…`;
+      phase === 'parsing' ? w.parsing(what) : total > 0 ? w.reading(what, mb(loaded), mb(total)) : w.opening(what);
   }
 
   /** Ends the progress; an error stays until dismissed or a motion opens (clearError). */
@@ -44,20 +42,25 @@ export class LoadStatus {
     if (!this.errorText) this.element.hidden = true;
   }
 
-  /** Shows the failure; `kept` names the motion still loaded, if any. Returns the text shown. */
+  /**
+   * Shows the failure ("name:line:column: message", as the file's reader gives it, under a line in
+   * the page's language); `kept` names the motion still loaded, if any. Returns the error's text.
+   */
   showError(f: LoadFailure, kept: string | null): string {
+    const w = t().motion.load;
     const text = describeFailure(f);
     this.errorText = text;
     this.progress.hidden = true;
     this.progressText.textContent = '';
     this.element.hidden = false;
     this.errorBox.innerHTML = '';
+    const lead = el('p', 'motion-error-lead', w.failed);
     const pre = el('pre', 'motion-error-text', text);
-    const keep = el('p', '', kept !== null ? `“${kept}” is still loaded.` : '');
-    const close = el('button', '', 'Dismiss');
+    const keep = el('p', '', kept !== null ? w.stillLoaded(kept) : '');
+    const close = el('button', '', w.dismiss);
     close.type = 'button';
     close.onclick = () => this.clearError();
-    this.errorBox.append(pre, keep, close);
+    this.errorBox.append(lead, pre, keep, close);
     return text;
   }
 

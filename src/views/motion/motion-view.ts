@@ -26,6 +26,7 @@ import type { LoadFailure } from '../../motion/bvh-load';
 import { clampFrame, frameView, type Motion } from '../../motion/motion';
 import { MotionScene } from '../../scene/motion/motion-scene';
 import { createAnnouncer } from '../../ui/a11y/announcer';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import { createBvhClient } from './bvh-client';
 import { BvhExport } from './bvh-export';
@@ -36,7 +37,7 @@ import { HierarchyPanel } from './hierarchy-panel';
 import { IkDrag } from './ik-drag';
 import { IkPanel } from './ik-panel';
 import { JointPicking } from './joint-picking';
-import { listenForMotionKeys, VIEW_KEYS_LABEL } from './keyboard';
+import { listenForMotionKeys, viewKeysLabel } from './keyboard';
 import { LoadStatus } from './load-status';
 import { motionBounds } from './motion-bounds';
 import { MotionPlayback } from './playback';
@@ -115,13 +116,14 @@ class MotionView {
       },
     });
     host.appendChild(this.root);
+    this.root.dataset.dropText = t().motion.toolbar.dropHere;
     this.root.append(this.toolbar.element, this.status.element, this.stage, this.sidebar);
     this.scene = new MotionScene(this.stage, {
       onDragStart: () => this.drag.start(),
       onDragMove: (x, y, z) => this.drag.move(x, y, z),
       onDragEnd: () => this.drag.end(),
     });
-    this.scene.viewport.canvas.setAttribute('aria-label', VIEW_KEYS_LABEL);
+    this.scene.viewport.canvas.setAttribute('aria-label', viewKeysLabel());
     this.setBody(options.body ?? false);
     const render = () => this.redraw();
     this.playback = new MotionPlayback({ changed: render, setFollowRoot: (on) => this.setFollowRoot(on) });
@@ -230,7 +232,7 @@ class MotionView {
   private nudge(d: [number, number, number]): void {
     const said = this.drag.nudge(d);
     if (said) this.announcer.announce(said);
-    else if (this.ik.effector < 0) this.announcer.announce('Choose an effector first: the keys move its IK handle.');
+    else if (this.ik.effector < 0) this.announcer.announce(t().motion.ik.keysNeedEffector);
   }
 
   private setFollowRoot(on: boolean): void {

@@ -19,6 +19,7 @@
  */
 import { frameTimeline, PlaybackCursor } from '../../trace/player';
 import { PlaybackBar, type PlaybackModel } from '../../ui/playback-bar';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import { DueClock } from './due-clock';
 
@@ -44,9 +45,10 @@ export class MotionPlayback {
   private stale = true;
 
   constructor(private readonly host: PlaybackHost) {
+    const w = t().motion.playback;
     this.bar = new PlaybackBar(this.model(), document, {
-      label: 'Motion playback',
-      scrubLabel: 'Frame',
+      label: w.label,
+      scrubLabel: w.scrub,
       speeds: SPEEDS,
       granularity: false,
     });
@@ -56,9 +58,9 @@ export class MotionPlayback {
     this.followBox.type = 'checkbox';
     this.followBox.addEventListener('change', () => this.setFollowRoot(this.followBox.checked));
     const loop = el('label');
-    loop.append(this.loopBox, ' loop');
+    loop.append(this.loopBox, w.loop);
     const follow = el('label');
-    follow.append(this.followBox, ' follow root');
+    follow.append(this.followBox, w.follow);
     // Loop before the speed and follow root last, where the motion page has always had them.
     this.bar.element.insertBefore(loop, this.bar.element.querySelector('label'));
     this.bar.element.append(follow);
@@ -185,10 +187,10 @@ export class MotionPlayback {
       describe: () => {
         const k = this.cursor.index,
           n = this.cursor.length;
-        return `frame ${k} / ${n - 1} · ${(k * this.frameTime).toFixed(3)} s`;
+        return t().motion.playback.describe(String(k), String(n - 1), (k * this.frameTime).toFixed(3));
       },
       hasFinerEvents: () => false,
-      eventName: () => 'frame',
+      eventName: () => t().motion.playback.frame,
       step: (d) => this.step(d),
     };
   }

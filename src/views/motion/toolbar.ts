@@ -4,6 +4,7 @@
  */
 import { BUILT_IN_IDS, type BuiltInId } from '../../motion/builtins';
 import type { Motion } from '../../motion/motion';
+import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import type { ClipDocument } from './clip-document';
 
@@ -18,21 +19,22 @@ export interface ToolbarActions {
 
 export class MotionToolbar {
   readonly element = el('div', 'motion-toolbar');
-  readonly exportBtn = el('button', '', 'Export BVH');
+  readonly exportBtn = el('button', '', t().motion.toolbar.export);
   private readonly nameLabel = el('span', 'motion-name');
   private readonly fileInput = el('input');
   private readonly builtInSel = el('select');
-  private readonly undoBtn = el('button', '', 'Undo');
-  private readonly redoBtn = el('button', '', 'Redo');
+  private readonly undoBtn = el('button', '', t().motion.toolbar.undo);
+  private readonly redoBtn = el('button', '', t().motion.toolbar.redo);
   /** Draws a body (capsules) around the skeleton; a checkbox, so Tab and Space work as anywhere. */
   readonly bodyBox = el('input');
 
   constructor(actions: ToolbarActions) {
+    const w = t().motion.toolbar;
     const input = this.fileInput;
     input.type = 'file';
     input.accept = '.bvh,text/plain';
     input.className = 'motion-file';
-    input.setAttribute('aria-label', 'Open a BVH file');
+    input.setAttribute('aria-label', w.openLabel);
     input.addEventListener('change', () => {
       const f = input.files?.[0];
       if (f) actions.openFile(f);
@@ -40,7 +42,7 @@ export class MotionToolbar {
     });
     // The browser's own file control reads "Choose File · No file chosen", cut short in a
     // toolbar: a plain button opens it instead, and the input itself stays out of sight.
-    const openBtn = el('button', 'motion-open', 'Open BVH file…');
+    const openBtn = el('button', 'motion-open', w.open);
     openBtn.type = 'button';
     openBtn.dataset.action = 'open';
     openBtn.onclick = () => input.click();
@@ -48,14 +50,14 @@ export class MotionToolbar {
     const open = el('span', 'motion-open-wrap');
     open.append(openBtn, input);
     const sel = this.builtInSel;
-    sel.add(new Option('built-in…', ''));
-    for (const id of BUILT_IN_IDS) sel.add(new Option(id === 'walk' ? 'Walk (built in)' : 'Wave (built in)', id));
+    sel.add(new Option(w.builtIn, ''));
+    for (const id of BUILT_IN_IDS) sel.add(new Option(w.builtIns[id] ?? id, id));
     sel.addEventListener('change', () => {
       const id = BUILT_IN_IDS.find((b) => b === sel.value);
       if (id) actions.openBuiltIn(id);
       sel.value = '';
     });
-    sel.setAttribute('aria-label', 'Open a built-in motion');
+    sel.setAttribute('aria-label', w.builtInLabel);
     this.undoBtn.onclick = () => actions.undoRedo(-1);
     this.redoBtn.onclick = () => actions.undoRedo(1);
     this.exportBtn.onclick = () => actions.exportFile();
@@ -63,14 +65,14 @@ export class MotionToolbar {
     this.undoBtn.dataset.action = 'undo';
     this.redoBtn.dataset.action = 'redo';
     this.exportBtn.dataset.action = 'export';
-    const hint = el('span', 'muted', 'or drop a .bvh file on the view');
+    const hint = el('span', 'muted', w.drop);
     const box = this.bodyBox;
     box.type = 'checkbox';
     box.name = 'body';
     box.addEventListener('change', () => actions.showBody(box.checked));
     const body = el('label', 'motion-body');
-    body.title = 'Draw a body around the skeleton (B); the joints stay in front to pick';
-    body.append(box, ' Body');
+    body.title = w.bodyTitle;
+    body.append(box, w.body);
     this.element.append(
       this.nameLabel,
       open,
@@ -88,14 +90,20 @@ export class MotionToolbar {
     const s = motion.skeleton;
     this.nameLabel.textContent = motion.name;
     const fps = (1 / motion.frameTime).toFixed(1);
-    this.nameLabel.title = `${s.jointCount} joints, ${s.dofCount} DOFs, ${motion.frameCount} frames at ${fps} fps`;
+    this.nameLabel.title = t().motion.toolbar.summary(
+      String(s.jointCount),
+      String(s.dofCount),
+      String(motion.frameCount),
+      fps,
+    );
   }
 
   /** Undo and Redo say what they would take back or put back. */
   showHistory(doc: ClipDocument): void {
     this.undoBtn.disabled = !doc.canUndo;
     this.redoBtn.disabled = !doc.canRedo;
-    this.undoBtn.title = doc.canUndo ? `Undo: ${doc.lastEdit} (Ctrl+Z)` : 'Nothing to undo';
-    this.redoBtn.title = doc.canRedo ? `Redo: ${doc.nextEdit} (Ctrl+Shift+Z)` : 'Nothing to redo';
+    const w = t().motion.toolbar;
+    this.undoBtn.title = doc.canUndo ? w.undoTitle(doc.lastEdit ?? '') : w.nothingToUndo;
+    this.redoBtn.title = doc.canRedo ? w.redoTitle(doc.nextEdit ?? '') : w.nothingToRedo;
   }
 }
