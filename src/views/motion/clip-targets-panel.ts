@@ -17,6 +17,7 @@ import { createMotion, frameView, type Motion } from '../../motion/motion';
 import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import type { ClipDocument } from './clip-document';
+import { motionDisplayName } from './display-name';
 import { labelled, messageOf, numberInput } from './fields';
 import type { IkPanel } from './ik-panel';
 
@@ -221,10 +222,10 @@ export class ClipTargetsPanel {
     const m = this.doc.motion;
     const w = t().motion.ik.clip;
     const r = solvePoseTask(m.skeleton, preset.id, this.ik.choice());
-    const name = w.tPoseName(m.name, presetWords(preset).title);
+    const name = w.tPoseName(motionDisplayName(m.name), presetWords(preset).title);
     this.host.open(createMotion(name, m.skeleton, r.theta, m.frameTime));
     this.previous = m;
-    this.backBtn.textContent = w.backTo(m.name);
+    this.backBtn.textContent = w.backTo(motionDisplayName(m.name));
     this.backBtn.hidden = false;
     this.status.textContent = poseTaskWords(r);
   }
@@ -233,7 +234,7 @@ export class ClipTargetsPanel {
     const m = this.previous;
     if (!m) return;
     this.host.open(m);
-    this.status.textContent = t().motion.ik.clip.backed(m.name);
+    this.status.textContent = t().motion.ik.clip.backed(motionDisplayName(m.name));
   }
 
   private bake(): void {

@@ -6,6 +6,7 @@
 import { describeFailure, type LoadFailure } from '../../motion/bvh-load';
 import { t } from '../../i18n';
 import { el } from '../../ui/el';
+import { motionDisplayName } from './display-name';
 
 export class LoadStatus {
   readonly element = el('div', 'motion-status');
@@ -56,7 +57,7 @@ export class LoadStatus {
     this.errorBox.innerHTML = '';
     const lead = el('p', 'motion-error-lead', w.failed);
     const pre = el('pre', 'motion-error-text', text);
-    const keep = el('p', '', kept !== null ? w.stillLoaded(kept) : '');
+    const keep = el('p', '', kept !== null ? w.stillLoaded(motionDisplayName(kept)) : '');
     const close = el('button', '', w.dismiss);
     close.type = 'button';
     close.onclick = () => this.clearError();

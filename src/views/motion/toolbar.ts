@@ -7,6 +7,7 @@ import type { Motion } from '../../motion/motion';
 import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import type { ClipDocument } from './clip-document';
+import { motionDisplayName } from './display-name';
 
 export interface ToolbarActions {
   openFile(file: File): void;
@@ -88,7 +89,7 @@ export class MotionToolbar {
 
   showMotion(motion: Motion): void {
     const s = motion.skeleton;
-    this.nameLabel.textContent = motion.name;
+    this.nameLabel.textContent = motionDisplayName(motion.name);
     const fps = (1 / motion.frameTime).toFixed(1);
     this.nameLabel.title = t().motion.toolbar.summary(
       String(s.jointCount),

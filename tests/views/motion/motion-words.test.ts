@@ -1,6 +1,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { useLanguage } from '../../../src/i18n';
 import { describeHttpStatus, refuseBvhUrl } from '../../../src/views/motion/bvh-url';
+import { motionDisplayName } from '../../../src/views/motion/display-name';
 import { viewKeysLabel } from '../../../src/views/motion/keyboard';
 
 afterEach(() => useLanguage('en'));
@@ -33,5 +34,14 @@ describe('viewKeysLabel', () => {
     useLanguage('zh');
     expect(viewKeysLabel()).toMatch(/^角色的 3D 视图/);
     expect(viewKeysLabel()).toContain('A 和 D');
+  });
+});
+
+describe('motionDisplayName', () => {
+  it('names a built-in clip in the page’s language and a file as it is', () => {
+    expect(motionDisplayName('Walk (built in)')).toBe('Walk (built in)');
+    useLanguage('zh');
+    expect(motionDisplayName('Walk (built in)')).toBe('行走（内置）');
+    expect(motionDisplayName('walk.bvh')).toBe('walk.bvh');
   });
 });
