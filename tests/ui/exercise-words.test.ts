@@ -1,5 +1,6 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { useLanguage } from '../../src/i18n';
+import { exerciseLinks } from '../../src/ui/exercise/exercise-list';
 import { exerciseWords, pageExercise, type PageExercise } from '../../src/ui/exercise/library';
 import { readExerciseWords } from '../../src/ui/exercise/words';
 
@@ -55,5 +56,17 @@ describe('exerciseWords', () => {
     useLanguage('zh');
     const english: PageExercise = { ...en, translations: {} };
     expect(exerciseWords(english)?.statement).toBe(en.content!.statement);
+  });
+});
+
+describe('exerciseLinks', () => {
+  it('titles each link in the page’s language: the Chinese file’s title when there is one, else the English', () => {
+    useLanguage('zh');
+    for (const link of exerciseLinks()) {
+      const ex = pageExercise(link.id)!;
+      expect(link.title, link.id).toBe(ex.translations.zh?.title ?? ex.content!.title);
+    }
+    useLanguage('en');
+    expect(exerciseLinks().map((l) => l.title)).toEqual(exerciseLinks().map((l) => pageExercise(l.id)!.content!.title));
   });
 });

@@ -55,6 +55,9 @@ export const home = {
       'Write the lecture’s code yourself, in the page: each exercise checks your function on fixed and random ' +
       'cases, shows the first wrong value and draws your chain over the right one.',
     lesson: 'lesson',
+    /** Around the lesson link after an exercise's title. */
+    lessonOpen: ' (',
+    lessonClose: ')',
     failed: (message: string) => `The exercises could not be loaded: ${message}`,
   },
   motion: {

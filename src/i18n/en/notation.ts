@@ -12,4 +12,6 @@ export const notation = {
   correctionsCaption: 'Where the lecture prints a formula wrong',
   correctionHeads: { formula: 'formula', printed: 'the lecture prints', correct: 'correct', see: 'see' },
   compareSlides: 'compare your copy of the slides',
+  /** Between two lesson links. */
+  separator: ', ',
 };

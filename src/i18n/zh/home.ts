@@ -51,6 +51,8 @@ export const home: Messages['home'] = {
     intro:
       '在页面里亲手写出课上的代码：每个练习都用固定用例和随机用例检查你的函数，指出第一个错误的值，并把你的关节链画在正确的关节链上。',
     lesson: '课程',
+    lessonOpen: '（',
+    lessonClose: '）',
     failed: (message) => `练习无法加载：${message}`,
   },
   motion: {

@@ -11,4 +11,5 @@ export const notation: Messages['notation'] = {
   correctionsCaption: '课件把公式印错的地方',
   correctionHeads: { formula: '公式', printed: '课件印的是', correct: '正确形式', see: '参见' },
   compareSlides: '请对照你手上的课件',
+  separator: '、',
 };

@@ -11,6 +11,7 @@ import type { View, ViewContext } from '../view';
 import { t } from '../../i18n';
 import { el } from '../../ui/el';
 import { renderNarration } from '../../ui/lesson/narration';
+import { lessonLibrary } from '../../ui/lesson-catalog/library';
 import { exerciseHref, exerciseWords, pageExercise, pageExercises, type PageExercise } from '../../ui/exercise/library';
 import { frameSandbox, type FrameSandbox } from '../../ui/exercise/frame-sandbox';
 import type { CodeEditor } from '../../ui/exercise/code-editor';
@@ -66,7 +67,9 @@ class ExercisePage {
     all.href = '#/exercise';
     crumbs.append(all);
     if (content) {
-      const lesson = el('a', 'ex-lesson-link', w.lessonLink(content.lesson));
+      // The lesson by its title in the page's language (its id when the library has no such lesson).
+      const lessonTitle = lessonLibrary().find(content.lesson)?.lesson?.meta.title ?? content.lesson;
+      const lesson = el('a', 'ex-lesson-link', w.lessonLink(lessonTitle));
       lesson.href = `#/lesson/${encodeURIComponent(content.lesson)}`;
       crumbs.append(w.fromLesson, lesson);
     }

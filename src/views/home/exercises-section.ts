@@ -23,7 +23,8 @@ export function homeSection(host: HTMLElement): void {
         a.href = x.href;
         const lesson = el('a', 'exercise-lesson', t().home.exercises.lesson);
         lesson.href = `#/lesson/${encodeURIComponent(x.lesson)}`;
-        li.append(a, ' (', lesson, ')');
+        const w = t().home.exercises;
+        li.append(a, w.lessonOpen, lesson, w.lessonClose);
         slot.appendChild(li);
       }
       slot.removeAttribute('aria-busy');

@@ -12,6 +12,10 @@ export function addHandoutLinks(list: HTMLElement): void {
     a.href = `#/handout/${encodeURIComponent(card.dataset.lesson!)}`;
     a.title = w.handoutTitle;
     a.style.cssText = 'display:inline-block;font-size:0.85rem;margin:0.2rem 0 0 0.4rem';
+    // The card fills its grid cell: the cell becomes a column so that the link sits under the card, not in the gap.
+    const cell = card.parentElement;
+    if (cell) cell.style.cssText = 'display:flex;flex-direction:column';
+    card.style.cssText = 'flex:1;height:auto';
     card.after(a);
   }
   const all = el('p', 'handout-all');

@@ -1,7 +1,7 @@
 /**
  * #/notation: two tables from src/explain/notation.ts. The symbols: the lecture's,
  * the lessons' (when they differ), what each means, its name in the code and the
- * lessons that use it. The corrections: where the lecture prints a formula wrong, the
+ * lessons that use it (by their titles in the page's language). The corrections: where the lecture prints a formula wrong, the
  * correct form, why, and the lesson step that shows it.
  */
 import 'katex/dist/katex.min.css';
@@ -10,6 +10,7 @@ import type { View, ViewContext } from '../view';
 import { LECTURE_CORRECTIONS, NOTATION, type LessonRef } from '../../explain/notation';
 import { language, t } from '../../i18n';
 import { el } from '../../ui/el';
+import { lessonLibrary } from '../../ui/lesson-catalog/library';
 import './notation.css';
 
 export function mount(ctx: ViewContext): View {
@@ -40,12 +41,21 @@ function cell(row: HTMLTableRowElement, ...content: (Node | string)[]): HTMLTabl
   return td;
 }
 
+/** "Lesson › step" by their titles in the page's language (the ids when a lesson is not in the library). */
+function refTitle(r: LessonRef): string {
+  const lesson = lessonLibrary().find(r.lesson)?.lesson;
+  const title = lesson?.meta.title ?? r.lesson;
+  if (!r.step) return title;
+  const step = lesson?.steps.find((s) => s.id === r.step);
+  return `${title} › ${step?.title ?? r.step}`;
+}
+
 function links(refs: readonly LessonRef[]): HTMLElement {
   const span = el('span', 'nt-links');
   refs.forEach((r, i) => {
-    const a = el('a', undefined, r.step ? `${r.lesson} › ${r.step}` : r.lesson);
+    const a = el('a', undefined, refTitle(r));
     a.href = `#/lesson/${encodeURIComponent(r.lesson)}${r.step ? `/${encodeURIComponent(r.step)}` : ''}`;
-    if (i > 0) span.append(', ');
+    if (i > 0) span.append(t().notation.separator);
     span.append(a);
   });
   return span;
