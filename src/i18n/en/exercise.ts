@@ -28,6 +28,8 @@ export const exercise = {
   editorLabel: (id: string) => `Your code: ${id}.js`,
   editorFailed: (message: string) => `The editor could not be loaded: ${message}`,
   pressCheck: 'Press Check to run your function on every case.',
+  /** The hidden frame the submission runs in. */
+  sandboxTitle: 'exercise sandbox',
   keys:
     'Keys in the editor: Tab and Shift-Tab indent; to leave the editor with the keyboard, press Escape, then Tab. ' +
     'Ctrl-Enter (⌘-Enter) checks. Ctrl-Z undoes, Ctrl-F searches, Ctrl-/ comments a line.',

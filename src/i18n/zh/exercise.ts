@@ -39,6 +39,7 @@ export const exercise: Messages['exercise'] = {
   editorLabel: (id) => `你的代码：${id}.js`,
   editorFailed: (message) => `编辑器无法加载：${message}`,
   pressCheck: '按“检查”，在每个用例上运行你的函数。',
+  sandboxTitle: '练习的沙箱',
   keys:
     '编辑器中的按键：Tab 和 Shift-Tab 缩进；要用键盘离开编辑器，先按 Escape，再按 Tab。' +
     'Ctrl-Enter（⌘-Enter）检查。Ctrl-Z 撤销，Ctrl-F 查找，Ctrl-/ 注释一行。',

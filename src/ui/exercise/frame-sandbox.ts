@@ -16,6 +16,7 @@ import { harnessSource } from '../../exercises/harness';
 import { SUBMISSION_BINDING } from '../../exercises/module-source';
 import type { Sandbox, SandboxResult } from '../../exercises/grade';
 import type { CaseOutcome } from '../../exercises/harness';
+import { t } from '../../i18n';
 
 /** The file name the submission is compiled under, so that a line in a stack is the student's line. */
 export const SUBMISSION_FILE = 'submission.js';
@@ -106,7 +107,7 @@ class Frame {
     f.hidden = true;
     f.tabIndex = -1;
     f.setAttribute('aria-hidden', 'true');
-    f.title = 'exercise sandbox';
+    f.title = t().exercise.sandboxTitle;
     window.addEventListener('message', this.onMessage);
     f.src = new URL('exercise-sandbox.html', document.baseURI).href;
     host.appendChild(f);
