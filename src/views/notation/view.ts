@@ -1,8 +1,8 @@
 /**
  * #/notation: two tables from src/explain/notation.ts. The symbols: the lecture's,
  * the lessons' (when they differ), what each means, its name in the code and the
- * lessons that use it (by their titles in the page's language). The corrections: where the lecture prints a formula wrong, the
- * correct form, why, and the lesson step that shows it.
+ * lessons that use it (by their titles in the page's language). The corrections: where
+ * the lecture prints a formula wrong, the correct form, why, and the lesson step that shows it.
  */
 import 'katex/dist/katex.min.css';
 import katex from 'katex';
