@@ -2,14 +2,12 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { useLanguage } from '../../src/i18n';
 import { exerciseLinks } from '../../src/ui/exercise/exercise-list';
 import { exerciseWords, pageExercise, type PageExercise } from '../../src/ui/exercise/library';
-import { readExerciseWords } from '../../src/ui/exercise/words';
+import { readExerciseWords } from '../../src/exercises/content';
 
 afterEach(() => useLanguage('en'));
 
 const ZH = `---
-id: fk-chain
 title: 关节链的正向运动学
-lesson: fk-chain
 ---
 为 $n$ 个关节的关节链写出正向运动学。
 
@@ -29,16 +27,7 @@ describe('readExerciseWords', () => {
     expect(w.statement).toBe('为 $n$ 个关节的关节链写出正向运动学。');
     expect(w.hints).toEqual(['从单位矩阵开始。', '注意乘法的顺序。']);
   });
-
-  it('names the file and line of what is wrong', () => {
-    const file = 'x/exercise.zh.md';
-    expect(() => readExerciseWords('no front matter', file)).toThrow(/^x\/exercise\.zh\.md:1: /);
-    expect(() => readExerciseWords('---\nid: a\n---\n正文\n', file)).toThrow(/:2: front matter: title/);
-    expect(() => readExerciseWords('---\ntitle: 标题\n---\n正文\n', file)).toThrow(/:4: at least one "## 提示"/);
-    expect(() => readExerciseWords('---\ntitle: 标题\n---\n正文\n## 提示\n\n## 提示\n二\n', file)).toThrow(
-      /:5: this "## 提示" section is empty/,
-    );
-  });
+  // Its faults, with their lines, are tested with the reader itself (tests/exercises/words.test.ts).
 });
 
 describe('exerciseWords', () => {

@@ -7,7 +7,7 @@
 import './zod-jitless';
 import { parseExerciseText } from '../../exercises/content';
 import { language, t, type Language } from '../../i18n';
-import { readExerciseWords } from './words';
+import { readExerciseWords } from '../../exercises/content';
 
 const texts = import.meta.glob<string>('/lessons/exercises/*/exercise.md', {
   query: '?raw',

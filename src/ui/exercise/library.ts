@@ -11,7 +11,7 @@ import { EXERCISES } from '../../exercises/catalog';
 import type { ExerciseDefinition } from '../../exercises/exercise';
 import { language, type Language } from '../../i18n';
 import { TRANSLATED } from '../../lessons/languages';
-import { readExerciseWords, type ExerciseWords } from './words';
+import { readExerciseWords, type ExerciseWords } from '../../exercises/content';
 
 const files = import.meta.glob<string>('/lessons/exercises/**/*.{md,js,bvh}', {
   query: '?raw',
