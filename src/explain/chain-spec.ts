@@ -14,6 +14,10 @@
  * joint is a hinge about z, so `bones=1,0.8,0.6` is the planar 3-link arm.
  */
 import { isEulerOrder, type EulerOrder } from '../kinematics/rotation';
+import { t } from '../i18n';
+
+/** The link errors' words, in the page's language. */
+const L = () => t().playground.links;
 
 export type Vec3 = readonly [number, number, number];
 export type BoneAxis = 'x' | 'y' | 'z' | Vec3;
@@ -35,25 +39,27 @@ export const MAX_BONES = 32;
 export const MAX_BONE = 100;
 
 export class ChainSpecError extends Error {
-  /** Index of the bone at fault (0-based), or −1 for the list as a whole. */
+  /** Index of the bone at fault (0-based), or −1 for the list as a whole; `detail`: what is wrong with it. */
   constructor(
     readonly bone: number,
-    message: string,
+    readonly detail: string,
   ) {
-    super(bone >= 0 ? `bone ${bone + 1}: ${message}` : message);
+    super(bone >= 0 ? t().playground.links.bone(String(bone + 1), detail) : detail);
     this.name = 'ChainSpecError';
   }
 }
 
-function number(s: string, what: string, bone: number): number {
+type Field = keyof ReturnType<typeof t>['playground']['links']['what'];
+
+function number(s: string, what: Field, bone: number): number {
   const v = Number(s);
-  if (s.trim() === '' || !Number.isFinite(v)) throw new ChainSpecError(bone, `${what} "${s}" is not a number`);
+  if (s.trim() === '' || !Number.isFinite(v)) throw new ChainSpecError(bone, L().fieldNotNumber(L().what[what], s));
   return v;
 }
 
-function vector(s: string, what: string, bone: number): Vec3 {
+function vector(s: string, what: Field, bone: number): Vec3 {
   const parts = s.split('/');
-  if (parts.length !== 3) throw new ChainSpecError(bone, `${what} "${s}" needs three numbers x/y/z`);
+  if (parts.length !== 3) throw new ChainSpecError(bone, L().fieldVector(L().what[what], s));
   const [x, y, z] = parts.map((p) => number(p, what, bone));
   return [x, y, z];
 }
@@ -62,32 +68,29 @@ function boneOf(s: string, i: number): number | Vec3 {
   if (s.includes('/')) {
     const v = vector(s, 'bone', i);
     const l = Math.hypot(...v);
-    if (l === 0 || l > MAX_BONE)
-      throw new ChainSpecError(i, `bone vector "${s}" must have a length in (0, ${MAX_BONE}]`);
+    if (l === 0 || l > MAX_BONE) throw new ChainSpecError(i, L().boneVectorLength(s, String(MAX_BONE)));
     return v;
   }
   const l = number(s, 'length', i);
-  if (l <= 0 || l > MAX_BONE) throw new ChainSpecError(i, `length ${s} must be in (0, ${MAX_BONE}] metres`);
+  if (l <= 0 || l > MAX_BONE) throw new ChainSpecError(i, L().boneLength(s, String(MAX_BONE)));
   return l;
 }
 
 function limitsOf(rest: readonly string[], i: number): readonly [number, number] | null {
   if (rest.length === 0) return null;
-  if (rest.length !== 2)
-    throw new ChainSpecError(i, `limits need two numbers min:max in degrees, got "${rest.join(':')}"`);
+  if (rest.length !== 2) throw new ChainSpecError(i, L().limitsCount(rest.join(':')));
   const min = number(rest[0], 'limit', i);
   const max = number(rest[1], 'limit', i);
-  if (!(min < max) || min < -360 || max > 360)
-    throw new ChainSpecError(i, `limits ${min}:${max} must have min < max, within ±360°`);
+  if (!(min < max) || min < -360 || max > 360) throw new ChainSpecError(i, L().limitsOrder(String(min), String(max)));
   return [min, max];
 }
 
 function axisOf(s: string, i: number): BoneAxis {
   const a = s.toLowerCase();
   if (a === 'x' || a === 'y' || a === 'z') return a;
-  if (!s.includes('/')) throw new ChainSpecError(i, `unknown axis "${s}" (expected x, y, z or a vector like 0/1/1)`);
+  if (!s.includes('/')) throw new ChainSpecError(i, L().unknownAxis(s));
   const v = vector(s, 'axis', i);
-  if (Math.hypot(...v) === 0) throw new ChainSpecError(i, `axis "${s}" is the zero vector`);
+  if (Math.hypot(...v) === 0) throw new ChainSpecError(i, L().zeroAxis(s));
   return v;
 }
 
@@ -106,23 +109,22 @@ function jointOf(fields: readonly string[], i: number): BoneJoint {
     case 'ball': {
       const hasOrder = rest.length % 2 === 1 || /^[a-z]{3}$/i.test(rest[0] ?? '');
       const order = hasOrder ? rest[0].toUpperCase() : 'ZXY';
-      if (!isEulerOrder(order))
-        throw new ChainSpecError(i, `unknown Euler order "${rest[0]}" (expected three different axes, like zxy)`);
+      if (!isEulerOrder(order)) throw new ChainSpecError(i, L().unknownOrder(rest[0]));
       return { type: 'ball', order, limitsDeg: limitsOf(hasOrder ? rest.slice(1) : rest, i) };
     }
     case 'fixed':
-      if (rest.length) throw new ChainSpecError(i, `a fixed joint takes nothing after it, got "${rest.join(':')}"`);
+      if (rest.length) throw new ChainSpecError(i, L().fixedTakesNothing(rest.join(':')));
       return { type: 'fixed' };
     default:
-      throw new ChainSpecError(i, `unknown joint type "${type}" (expected hinge, ball or fixed)`);
+      throw new ChainSpecError(i, L().unknownJointType(type));
   }
 }
 
 /** Reads `bones=`; throws a ChainSpecError that names the bone (1-based) and what is wrong with it. */
 export function parseChainSpec(text: string): BoneSpec[] {
-  if (text.trim() === '') throw new ChainSpecError(-1, 'the chain needs at least one bone');
+  if (text.trim() === '') throw new ChainSpecError(-1, L().noBones);
   const items = text.split(',');
-  if (items.length > MAX_BONES) throw new ChainSpecError(-1, `${items.length} bones is more than ${MAX_BONES}`);
+  if (items.length > MAX_BONES) throw new ChainSpecError(-1, L().tooManyBones(String(items.length), String(MAX_BONES)));
   return items.map((item, i) => {
     const [bone, ...joint] = item.trim().split(':');
     return { bone: boneOf(bone, i), joint: jointOf(joint, i) };

@@ -5,6 +5,7 @@
 import { createSkeleton, hingeJoint, type JointSpec, type Skeleton } from '../kinematics/skeleton';
 import { planarArm, serialChain } from '../kinematics/chains';
 import { toRadians } from '../kinematics/units';
+import { t } from '../i18n';
 
 export interface ChainPreset {
   readonly id: string;
@@ -22,15 +23,30 @@ export interface ChainPreset {
   readonly bones?: string;
 }
 
+/** The presets' ids, the names links use. */
+type PresetId = keyof ReturnType<typeof t>['playground']['chains'];
+
 function preset(
-  id: string,
-  title: string,
+  id: PresetId,
   planar: boolean,
   skeleton: Skeleton,
   theta0Deg: number[],
   target: [number, number, number],
 ): ChainPreset {
-  return { id, title, planar, skeleton, effector: skeleton.jointCount - 1, base: 0, theta0Deg, target };
+  const effector = skeleton.jointCount - 1;
+  // The title is read when it is shown, so a preset made once speaks the page's current language.
+  return {
+    id,
+    get title() {
+      return t().playground.chains[id];
+    },
+    planar,
+    skeleton,
+    effector,
+    base: 0,
+    theta0Deg,
+    target,
+  };
 }
 
 /** 20 hinges alternating about z and x, bones along y: a long spatial chain (the speed budget's chain). */
@@ -48,12 +64,11 @@ function twentyHinges(): Skeleton {
 }
 
 const builders: (() => ChainPreset)[] = [
-  () => preset('arm2', 'Planar arm, 2 links', true, planarArm([1, 0.8]), [20, 40], [1.1, 0.9, 0]),
-  () => preset('arm3', 'Planar arm, 3 links', true, planarArm([1, 0.8, 0.6]), [15, 30, 30], [1.2, 1.0, 0]),
+  () => preset('arm2', true, planarArm([1, 0.8]), [20, 40], [1.1, 0.9, 0]),
+  () => preset('arm3', true, planarArm([1, 0.8, 0.6]), [15, 30, 30], [1.2, 1.0, 0]),
   () =>
     preset(
       'arm4',
-      'Planar arm, 4 links with limits (±120°)',
       true,
       planarArm([0.8, 0.7, 0.6, 0.5], { min: toRadians(-120), max: toRadians(120) }),
       [10, 20, 20, 20],
@@ -62,7 +77,6 @@ const builders: (() => ChainPreset)[] = [
   () =>
     preset(
       'ball3',
-      'Spatial chain, 3 ball joints',
       false,
       serialChain({ lengths: [1, 0.8, 0.6], joint: 'ball', order: 'ZXY', direction: 'Y' }),
       [10, 10, 0, 20, 0, 0, 20, 0, 0],
@@ -71,7 +85,6 @@ const builders: (() => ChainPreset)[] = [
   () =>
     preset(
       'chain20',
-      'Spatial chain, 20 hinges',
       false,
       twentyHinges(),
       Array.from({ length: 20 }, (_, i) => (i % 2 ? 4 : 6)),
@@ -99,9 +112,12 @@ export function chainPreset(id: string): ChainPreset {
   const p = chainPresets().find((c) => c.id === id);
   if (!p)
     throw new Error(
-      `unknown chain "${id}" (expected one of ${chainPresets()
-        .map((c) => c.id)
-        .join(', ')})`,
+      t().playground.links.unknownChain(
+        id,
+        chainPresets()
+          .map((c) => c.id)
+          .join(', '),
+      ),
     );
   return p;
 }

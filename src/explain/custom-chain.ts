@@ -5,6 +5,7 @@
  */
 import { mixedChain, type LinkSpec } from '../kinematics/chains';
 import { toRadians } from '../kinematics/units';
+import { t } from '../i18n';
 import { chainPreset, chainReach, DEFAULT_CHAIN, type ChainPreset } from './chains';
 import { isEulerOrder } from '../kinematics/rotation';
 import type { Skeleton } from '../kinematics/skeleton';
@@ -55,7 +56,9 @@ export function customChainPreset(bones: readonly BoneSpec[]): ChainPreset {
   const spec = formatChainSpec(bones);
   return {
     id: CUSTOM_CHAIN,
-    title: `Your chain, ${bones.length} bone${bones.length === 1 ? '' : 's'}`,
+    get title() {
+      return t().playground.customChain(String(bones.length));
+    },
     planar,
     skeleton,
     effector,
@@ -80,15 +83,15 @@ export function chainOfLink(query: URLSearchParams): ChainPreset {
     try {
       return chainPreset(chain);
     } catch (e) {
-      throw new Error(`chain: ${e instanceof Error ? e.message : String(e)}`, { cause: e });
+      throw new Error(t().playground.links.chainField(e instanceof Error ? e.message : String(e)), { cause: e });
     }
   }
   const bones = query.get('bones');
-  if (bones === null) throw new Error('bones: chain=custom needs bones=, e.g. bones=1:hinge:z,0.8:ball');
+  if (bones === null) throw new Error(t().playground.links.bonesMissing);
   try {
     return customChainPreset(parseChainSpec(bones));
   } catch (e) {
-    throw new Error(`bones: ${e instanceof Error ? e.message : String(e)}`, { cause: e });
+    throw new Error(t().playground.links.bonesField(e instanceof Error ? e.message : String(e)), { cause: e });
   }
 }
 

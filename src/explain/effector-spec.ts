@@ -5,6 +5,10 @@
  * scales the effector's three rows of r and J.
  */
 import type { Skeleton } from '../kinematics/skeleton';
+import { t } from '../i18n';
+
+/** The link errors' words, in the page's language. */
+const L = () => t().playground.links;
 
 export interface ExtraEffector {
   readonly joint: number;
@@ -23,23 +27,22 @@ const short = (x: number): string => String(Math.round(x * 1e4) / 1e4 + 0);
 export function parseEffectorSpec(text: string, skeleton: Skeleton, base: number): ExtraEffector[] {
   const items = text.split(';');
   if (items.length > MAX_EXTRA_EFFECTORS)
-    throw new Error(`${items.length} effectors is more than ${MAX_EXTRA_EFFECTORS}`);
+    throw new Error(L().tooManyEffectors(String(items.length), String(MAX_EXTRA_EFFECTORS)));
   return items.map((item, i) => {
-    const fail = (m: string) => new Error(`effector ${i + 1} ("${item}"): ${m}`);
+    const fail = (m: string) => new Error(L().effector(String(i + 1), item, m));
     const at = item.indexOf('@');
-    if (at < 0) throw fail('expected joint@x,y,z or joint@x,y,z*w');
+    if (at < 0) throw fail(L().effForm);
     const name = item.slice(0, at);
     const joint = skeleton.joints.findIndex((j) => j.name === name);
-    if (joint < 0) throw fail(`no joint "${name}" (expected one of ${skeleton.joints.map((j) => j.name).join(', ')})`);
-    if (joint === base) throw fail(`"${name}" is the base: it cannot move`);
+    if (joint < 0) throw fail(L().noJoint(name, skeleton.joints.map((j) => j.name).join(', ')));
+    if (joint === base) throw fail(L().isBase(name));
     const [xyz, w = '1', ...more] = item.slice(at + 1).split('*');
-    if (more.length) throw fail('one * weight at most');
+    if (more.length) throw fail(L().oneWeight);
     const t = xyz.split(',').map(Number);
     if (t.length !== 3 || xyz.split(',').some((s) => s.trim() === '') || !t.every(Number.isFinite))
-      throw fail(`target "${xyz}" needs three numbers x,y,z`);
+      throw fail(L().effTarget(xyz));
     const weight = Number(w);
-    if (w.trim() === '' || !(weight > 0) || weight > MAX_WEIGHT)
-      throw fail(`weight "${w}" must be a number in (0, ${MAX_WEIGHT}]`);
+    if (w.trim() === '' || !(weight > 0) || weight > MAX_WEIGHT) throw fail(L().effWeight(w, String(MAX_WEIGHT)));
     return { joint, target: [t[0], t[1], t[2]], weight };
   });
 }

@@ -4,7 +4,8 @@
  * same blue everywhere. Chosen from Okabe–Ito plus a purple, distinct from each other
  * for the common colour-blindnesses; the target is drawn in ink so it never competes.
  */
-import { listSolvers } from '../solvers/registry';
+import { t } from '../i18n';
+import { SOLVER_KINDS } from '../solvers/registry';
 import type { SolverKind } from '../trace/trace';
 
 export const methodColors: Readonly<Record<SolverKind, string>> = {
@@ -15,15 +16,15 @@ export const methodColors: Readonly<Record<SolverKind, string>> = {
   'two-joint': '#e69f00',
 };
 
-/** Menu, legend and title names by kind: the registry's labels, the one table of them. */
-export const methodLabels: Readonly<Record<SolverKind, string>> = Object.fromEntries(
-  listSolvers().map((e) => [e.kind, e.label]),
-) as Record<SolverKind, string>;
+/** A table by kind whose entries are read when they are looked up, so they follow the page's language. */
+function byKind(word: (kind: SolverKind) => string): Readonly<Record<SolverKind, string>> {
+  const table = {} as Record<SolverKind, string>;
+  for (const kind of SOLVER_KINDS) Object.defineProperty(table, kind, { get: () => word(kind), enumerable: true });
+  return table;
+}
 
-export const methodShort: Readonly<Record<SolverKind, string>> = {
-  ccd: 'CCD',
-  gd: 'GD',
-  gn: 'GN',
-  lm: 'LM',
-  'two-joint': '2-joint',
-};
+/** Menu, legend and title names by kind, in the current language. */
+export const methodLabels: Readonly<Record<SolverKind, string>> = byKind((k) => t().analysis.methods[k]);
+
+/** Short names for legends and plot series, in the current language. */
+export const methodShort: Readonly<Record<SolverKind, string>> = byKind((k) => t().analysis.methodsShort[k]);

@@ -4,6 +4,7 @@
  * own (show=hinges, show=ellipsoid), because links in slides already use them, and reads
  * the lesson names as well.
  */
+import { t } from '../i18n';
 import type { OVERLAYS } from '../lessons/schema';
 
 /** An overlay, by the name a lesson file uses. */
@@ -43,17 +44,11 @@ const LINK_WORDS: Readonly<Record<PlaygroundOverlay, string>> = {
   labels: 'labels',
 };
 
-/** The playground menu's label for each overlay. */
-export const OVERLAY_LABELS: Readonly<Record<PlaygroundOverlay, string>> = {
-  frames: 'local frames (RGB axes)',
-  'hinge-axes': 'hinge axes and limits',
-  workspace: 'reachable workspace',
-  jacobian: 'columns of J',
-  residual: 'residual r',
-  ghost: 'ghost: other end of Δθ',
-  manipulability: 'manipulability ellipsoid (J Jᵀ)',
-  labels: 'joint names',
-};
+/** The playground menu's label for each overlay, read at look-up so it follows the page's language. */
+export const OVERLAY_LABELS: Readonly<Record<PlaygroundOverlay, string>> = Object.defineProperties(
+  {} as Record<PlaygroundOverlay, string>,
+  Object.fromEntries(PLAYGROUND_OVERLAYS.map((o) => [o, { get: () => t().playground.overlays[o], enumerable: true }])),
+);
 
 export const linkWordOf = (o: PlaygroundOverlay): string => LINK_WORDS[o];
 

@@ -1,96 +1,90 @@
 /**
  * The parameter panel (lil-gui): the chain, the solver and its options, and what
  * the scene shows. Solver options are built from the solver's own defaults() so a
- * new option appears without a UI change; OPTION_META only adds labels, ranges and
- * choices for the ones the lecture names.
+ * new option appears without a UI change; OPTION_META only adds ranges, and the
+ * catalogue (params) the names and value labels, for the ones the lecture names.
  */
 import GUI, { type Controller } from 'lil-gui';
 // The page's Content-Security-Policy refuses injected <style>: lil-gui's stylesheet is bundled instead.
 import 'lil-gui/dist/lil-gui.css';
 import type { SolverKind } from '../trace/trace';
 import { OVERLAY_LABELS, PLAYGROUND_OVERLAYS, type PlaygroundOverlay } from '../explain/overlays';
+import { t } from '../i18n';
+
+/** An option's row name in the page's language (its own name when the catalogue has none). */
+const optionLabel = (name: string): string => (t().params.options as Record<string, string>)[name] ?? name;
+
+/** A string option's values and their labels in the page's language; undefined for a free value. */
+const optionChoices = (name: string): Record<string, string> | undefined =>
+  (t().params.choices as Record<string, Record<string, string>>)[name];
 
 /** A solver option's value as the panel edits it. */
 export type OptionValue = number | string | boolean;
 
+/** The ranges of a solver option's row; its name and its values' labels are in the catalogue (params). */
 export interface OptionMeta {
-  readonly label?: string;
   readonly min?: number;
   readonly max?: number;
   readonly step?: number;
-  /** For a string option: its values and their labels. */
-  readonly choices?: Record<string, string>;
   /** Hidden unless another option has this value, e.g. h only for finite differences. */
   readonly when?: { readonly option: string; readonly is: readonly OptionValue[] };
 }
 
 export const OPTION_META: Record<string, OptionMeta> = {
-  maxIterations: { label: 'max iterations', min: 1, max: 1000, step: 1 },
-  tolerance: { label: 'tolerance ‖r‖', min: 1e-12, max: 1 },
-  alpha: { label: 'step α', min: 1e-4, max: 10 },
-  lineSearch: { label: 'line search', choices: { armijo: 'Armijo backtracking', none: 'none (fixed α)' } },
-  armijoC: { label: 'Armijo c', min: 1e-6, max: 0.5, when: { option: 'lineSearch', is: ['armijo'] } },
-  backtrack: { label: 'backtrack factor', min: 0.05, max: 0.95, when: { option: 'lineSearch', is: ['armijo'] } },
+  maxIterations: { min: 1, max: 1000, step: 1 },
+  tolerance: { min: 1e-12, max: 1 },
+  alpha: { min: 1e-4, max: 10 },
+  lineSearch: {},
+  armijoC: { min: 1e-6, max: 0.5, when: { option: 'lineSearch', is: ['armijo'] } },
+  backtrack: { min: 0.05, max: 0.95, when: { option: 'lineSearch', is: ['armijo'] } },
   maxEvaluations: {
-    label: 'max evaluations',
     min: 1,
     max: 100,
     step: 1,
     when: { option: 'lineSearch', is: ['armijo'] },
   },
-  divergeAfter: { label: 'diverged after rises', min: 1, max: 100, step: 1 },
-  rcond: { label: 'SVD rcond', min: 0, max: 1e-2 },
-  maxStep: { label: 'max step ‖Δθ‖', min: 0 },
-  noProgressAfter: { label: 'stalled after', min: 1, max: 100, step: 1 },
-  lambda: { label: 'λ', min: 1e-9, max: 1e6 },
-  lambda0: { label: 'λ₀ (number or auto)' },
-  tau: { label: 'τ (λ₀ auto = τ max diag JᵀJ)', min: 1e-9, max: 1, when: { option: 'lambda0', is: ['auto'] } },
-  scaling: { label: 'scaling D', choices: { identity: 'D = I (Levenberg)', marquardt: 'Marquardt: D² = diag(JᵀJ)' } },
+  divergeAfter: { min: 1, max: 100, step: 1 },
+  rcond: { min: 0, max: 1e-2 },
+  maxStep: { min: 0 },
+  noProgressAfter: { min: 1, max: 100, step: 1 },
+  lambda: { min: 1e-9, max: 1e6 },
+  lambda0: {},
+  tau: { min: 1e-9, max: 1, when: { option: 'lambda0', is: ['auto'] } },
+  scaling: {},
   update: {
-    label: 'λ update',
-    choices: { nielsen: 'Nielsen', classic: 'classic ×2 / ÷3' },
     when: { option: 'form', is: ['damped'] },
   },
-  lambdaUp: { label: 'λ up factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
-  lambdaDown: { label: 'λ down factor', min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
-  mu0: { label: 'μ₀ (number or auto)', when: { option: 'form', is: ['trust-region'] } },
-  muShrink: { label: 'μ shrink', min: 0.01, max: 1, when: { option: 'form', is: ['trust-region'] } },
-  muGrow: { label: 'μ grow', min: 1, max: 10, when: { option: 'form', is: ['trust-region'] } },
-  maxTrials: { label: 'max trials per iteration', min: 1, max: 200, step: 1 },
-  secularTolerance: { label: 'secular tolerance', min: 0.001, max: 1, when: { option: 'form', is: ['trust-region'] } },
+  lambdaUp: { min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
+  lambdaDown: { min: 1, max: 100, when: { option: 'update', is: ['classic'] } },
+  mu0: { when: { option: 'form', is: ['trust-region'] } },
+  muShrink: { min: 0.01, max: 1, when: { option: 'form', is: ['trust-region'] } },
+  muGrow: { min: 1, max: 10, when: { option: 'form', is: ['trust-region'] } },
+  maxTrials: { min: 1, max: 200, step: 1 },
+  secularTolerance: { min: 0.001, max: 1, when: { option: 'form', is: ['trust-region'] } },
   maxSecularIterations: {
-    label: 'max secular iterations',
     min: 1,
     max: 100,
     step: 1,
     when: { option: 'form', is: ['trust-region'] },
   },
   fdMode: {
-    label: 'FD scheme',
-    choices: { forward: 'forward', central: 'central' },
     when: { option: 'jacobian', is: ['fd'] },
   },
-  gradientTolerance: { label: 'gradient tolerance', min: 0, max: 1 },
-  stepTolerance: { label: 'step tolerance', min: 0, max: 1 },
-  minImprovement: { label: 'min improvement', min: 0, max: 1 },
-  ball: { label: 'ball joints', choices: { 'axis-angle': 'one axis-angle turn', 'per-dof': 'one turn per Euler DOF' } },
-  elbow: { label: 'elbow', choices: { 'toward-pole': 'toward the pole', 'away-from-pole': 'away from the pole' } },
-  rho1: { label: 'ρ shrink below', min: 0, max: 1 },
-  rho2: { label: 'ρ grow above', min: 0, max: 1 },
-  rhoLow: { label: 'ρ shrink below', min: 0, max: 1 },
-  rhoHigh: { label: 'ρ grow above', min: 0, max: 1 },
-  rhoAccept: { label: 'ρ accept above', min: 0, max: 1 },
-  form: { label: 'form', choices: { damped: 'damped (λ adapts from ρ)', 'trust-region': 'trust region ‖DΔθ‖ ≤ μ' } },
-  order: { label: 'CCD order', choices: { 'leaf-to-root': 'leaf → root', 'root-to-leaf': 'root → leaf' } },
-  jacobian: {
-    label: 'Jacobian',
-    choices: { geometric: 'geometric a × r', fd: 'finite differences', ad: 'autodiff (dual numbers)' },
-  },
-  fdStep: { label: 'FD step h', min: 1e-12, max: 1e-1, when: { option: 'jacobian', is: ['fd'] } },
-  pseudoinverse: {
-    label: 'pseudoinverse',
-    choices: { auto: 'by the shape of J', left: 'left (JᵀJ)⁻¹Jᵀ', right: 'right Jᵀ(JJᵀ)⁻¹' },
-  },
+  gradientTolerance: { min: 0, max: 1 },
+  stepTolerance: { min: 0, max: 1 },
+  minImprovement: { min: 0, max: 1 },
+  ball: {},
+  elbow: {},
+  rho1: { min: 0, max: 1 },
+  rho2: { min: 0, max: 1 },
+  rhoLow: { min: 0, max: 1 },
+  rhoHigh: { min: 0, max: 1 },
+  rhoAccept: { min: 0, max: 1 },
+  form: {},
+  order: {},
+  jacobian: {},
+  fdStep: { min: 1e-12, max: 1e-1, when: { option: 'jacobian', is: ['fd'] } },
+  pseudoinverse: {},
 };
 
 export interface ParamsPanelSpec {
@@ -132,27 +126,28 @@ export class ParamsPanel {
     private spec: ParamsPanelSpec,
     private readonly events: ParamsPanelEvents,
   ) {
-    this.gui = new GUI({ container, title: 'Parameters', injectStyles: false });
+    const w = t().params;
+    this.gui = new GUI({ container, title: w.title, injectStyles: false });
     const top = (this.top = { chain: spec.chain, solver: spec.solver, limits: spec.limits });
     this.topControllers.push(
       this.gui
         .add(top, 'chain', Object.fromEntries(spec.chains.map((c) => [c.title, c.id])))
-        .name('chain')
+        .name(w.chain)
         .onChange((v: string) => events.onChain(v)),
       this.gui
         .add(top, 'solver', Object.fromEntries(spec.solvers.map((s) => [s.title, s.kind])))
-        .name('solver')
+        .name(w.solver)
         .onChange((v: SolverKind) => events.onSolver(v)),
       this.gui
         .add(top, 'limits')
-        .name('joint limits')
+        .name(w.limits)
         .onChange((v: boolean) => events.onLimits(v)),
     );
     // Folded at first so the formulas stay in sight; the title opens them.
-    this.solverFolder = this.gui.addFolder('Solver options').close();
+    this.solverFolder = this.gui.addFolder(w.solverOptions).close();
     this.buildSolverFolder();
 
-    const show = this.gui.addFolder('Show').close();
+    const show = this.gui.addFolder(w.show).close();
     const flags = Object.fromEntries(PLAYGROUND_OVERLAYS.map((k) => [k, spec.overlays.includes(k)]));
     for (const k of PLAYGROUND_OVERLAYS) {
       show
@@ -164,17 +159,17 @@ export class ParamsPanel {
       const ts = { on: spec.thetaSpace };
       show
         .add(ts, 'on')
-        .name('θ-space panel')
+        .name(w.thetaSpace)
         .onChange((v: boolean) => events.onThetaSpace?.(v));
     }
     const keys = { step: spec.keyStep };
     show
       .add(keys, 'step', { '1 cm': 0.01, '5 cm': 0.05, '10 cm': 0.1, '25 cm': 0.25 })
-      .name('arrow-key step')
+      .name(w.keyStep)
       .onChange((v: number) => events.onKeyStep(Number(v)));
     const actions = { useAsStart: () => events.onUseAsStart(), resetCamera: () => events.onResetCamera() };
-    this.gui.add(actions, 'useAsStart').name('use this pose as start θ₀');
-    this.gui.add(actions, 'resetCamera').name('reset camera');
+    this.gui.add(actions, 'useAsStart').name(w.useAsStart);
+    this.gui.add(actions, 'resetCamera').name(w.resetCamera);
   }
 
   /** The solver's options changed (another solver, or defaults): rebuild its folder. */
@@ -201,12 +196,13 @@ export class ParamsPanel {
     for (const [name, value] of Object.entries(values)) {
       if (typeof value !== 'number' && typeof value !== 'string' && typeof value !== 'boolean') continue;
       const meta = OPTION_META[name] ?? {};
+      const choices = optionChoices(name);
       let c: Controller;
-      if (typeof value === 'string' && !meta.choices) {
+      if (typeof value === 'string' && !choices) {
         // A free value such as λ₀ = 'auto' or a number: a text field, read back as a number when it is one.
         const text = { v: value };
         c = this.solverFolder.add(text, 'v');
-        c.name(meta.label ?? name);
+        c.name(optionLabel(name));
         c.domElement.dataset.option = name;
         c.onFinishChange((v: string) => {
           const t = v.trim();
@@ -218,8 +214,7 @@ export class ParamsPanel {
         this.controllers.set(name, c);
         continue;
       } else if (typeof value === 'string') {
-        const choices = meta.choices ?? {};
-        const opts = Object.fromEntries(Object.entries(choices).map(([v, l]) => [l, v]));
+        const opts = Object.fromEntries(Object.entries(choices ?? {}).map(([v, l]) => [l, v]));
         if (!Object.values(opts).includes(value)) opts[value] = value;
         c = this.solverFolder.add(values, name, opts);
       } else if (typeof value === 'number') {
@@ -230,7 +225,7 @@ export class ParamsPanel {
       } else {
         c = this.solverFolder.add(values, name);
       }
-      c.name(meta.label ?? name);
+      c.name(optionLabel(name));
       c.domElement.dataset.option = name;
       c.onFinishChange((v: OptionValue) => {
         this.events.onOption(name, v);

@@ -10,6 +10,7 @@ import type { ViewContext } from '../view';
 import { ChainEditor, customChainLink } from './chain-editor';
 import { EffectorEditor } from './effector-editor';
 import { baseState, writeState, type PlaygroundState } from './url-state';
+import { t } from '../../i18n';
 
 export interface BuilderSources {
   readonly preset: ChainPreset;
@@ -40,7 +41,7 @@ export function presetOfLink(route: Route, ctx: ViewContext): { preset: ChainPre
     return { preset: chainOfLink(route.query), error: null };
   } catch (e) {
     const error = e instanceof Error ? e.message : String(e);
-    ctx.toast(`${error}; showing ${DEFAULT_CHAIN}`, 'error');
+    ctx.toast(t().playground.chainFallback(error, DEFAULT_CHAIN), 'error');
     return { preset: chainPreset(DEFAULT_CHAIN), error };
   }
 }

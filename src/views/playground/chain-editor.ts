@@ -9,10 +9,18 @@ import { readBvh } from '../../bvh/read';
 import type { BvhClip } from '../../bvh/clip';
 import { bvhChainBones, bvhChainEnds, MAX_BVH_BYTES } from '../../explain/bvh-chain';
 import type { ChainPreset } from '../../explain/chains';
-import { formatChainSpec, MAX_BONES, parseChainSpec, type BoneSpec, type BoneJoint } from '../../explain/chain-spec';
+import {
+  ChainSpecError,
+  formatChainSpec,
+  MAX_BONES,
+  parseChainSpec,
+  type BoneSpec,
+  type BoneJoint,
+} from '../../explain/chain-spec';
 import { bonesOfSkeleton, CUSTOM_CHAIN } from '../../explain/custom-chain';
 import { el } from '../../ui/el';
 import './chain-editor.css';
+import { t } from '../../i18n';
 
 export interface ChainEditorHooks {
   /** Open the chain with these bones (the link's form). */
@@ -32,9 +40,16 @@ function labelled<K extends 'input' | 'select'>(tag: K, label: string, key: stri
   return e;
 }
 
-function select(label: string, key: string, values: readonly string[], value: string): HTMLSelectElement {
+/** A menu of link words `values`, each shown by its label (the word itself when it has none). */
+function select(
+  label: string,
+  key: string,
+  values: readonly string[],
+  value: string,
+  labels: Readonly<Record<string, string>> = {},
+): HTMLSelectElement {
   const s = labelled('select', label, key);
-  for (const v of values) s.append(new Option(v, v, false, v === value));
+  for (const v of values) s.append(new Option(labels[v] ?? v, v, false, v === value));
   return s;
 }
 
@@ -64,14 +79,15 @@ export class ChainEditor {
     this.bones = bonesOfSkeleton(preset.skeleton) ?? [];
     const root = (this.element = el('details', 'chain-editor bone-editor'));
     root.open = preset.id === CUSTOM_CHAIN || linkError !== null || refocus !== null;
-    root.append(el('summary', undefined, 'Build your own chain'));
+    const w = t().playground.editors;
+    root.append(el('summary', undefined, w.buildChain));
     this.error = el('p', 'chain-error');
     this.error.setAttribute('role', 'alert');
     root.append(this.error);
-    this.showError(linkError ? `The link's chain could not be read: ${linkError}. Showing ${preset.id}.` : '');
+    this.showError(linkError ? w.linkChainUnread(linkError, preset.id) : '');
     const list = el('ol', 'bones');
     this.bones.forEach((b, i) => list.append(this.row(b, i)));
-    const add = el('button', undefined, 'Add bone');
+    const add = el('button', undefined, w.addBone);
     add.type = 'button';
     add.dataset.key = 'add';
     add.disabled = this.bones.length >= MAX_BONES || this.bones.length === 0;
@@ -80,13 +96,9 @@ export class ChainEditor {
       const l = round(0.8 * lengthOf(last));
       this.edit('add', [...this.bones, { bone: l, joint: { type: 'hinge', axis: 'z', limitsDeg: null } }]);
     };
-    const notes = el(
-      'p',
-      'chain-note',
-      `Bones from the base; the effector is at the tip. Link: bones=${preset.bones ?? ''}`,
-    );
-    if (preset.bones === undefined) notes.textContent = 'Edit this preset: any change makes it your own chain.';
-    if (this.bones.length === 0) notes.textContent = 'This chain cannot be edited here; read one from a BVH file.';
+    const notes = el('p', 'chain-note', w.bonesNote(preset.bones ?? ''));
+    if (preset.bones === undefined) notes.textContent = w.presetNote;
+    if (this.bones.length === 0) notes.textContent = w.cannotEdit;
     root.append(list, add, notes, this.bvhPart());
     if (refocus) {
       const key = refocus;
@@ -123,20 +135,22 @@ export class ChainEditor {
 
   private row(b: BoneSpec, i: number): HTMLLIElement {
     const li = el('li', 'bone');
+    const w = t().playground.editors;
     const n = i + 1;
+    const N = String(n);
     const name = this.preset.skeleton.joints[i].name;
     li.append(el('span', 'bone-name', `${n}. ${name}`));
-    const length = numberInput(`Bone ${n} length (m)`, `b${i}-length`, round(lengthOf(b)), '0.05');
+    const length = numberInput(w.boneLength(N), `b${i}-length`, round(lengthOf(b)), '0.05');
     length.min = '0.01';
     length.onchange = () => {
       const l = Number(length.value);
       const s = l / lengthOf(b);
       const bone = typeof b.bone === 'number' ? l : ([b.bone[0] * s, b.bone[1] * s, b.bone[2] * s] as const);
-      if (!(l > 0)) return this.showError(`bone ${n}: length must be a positive number, got "${length.value}"`);
+      if (!(l > 0)) return this.showError(w.lengthPositive(N, length.value));
       this.replace(i, length.dataset.key!, { ...b, bone });
     };
     const j = b.joint;
-    const type = select(`Bone ${n} joint type`, `b${i}-type`, ['hinge', 'ball', 'fixed'], j.type);
+    const type = select(w.jointType(N), `b${i}-type`, ['hinge', 'ball', 'fixed'], j.type, w.jointTypes);
     type.onchange = () => {
       const lim = j.type === 'fixed' ? null : j.limitsDeg;
       const joint: BoneJoint =
@@ -150,8 +164,10 @@ export class ChainEditor {
     li.append(length, type);
     if (j.type === 'hinge') {
       const vector = typeof j.axis !== 'string';
-      const axis = select(`Bone ${n} hinge axis`, `b${i}-axis`, ['x', 'y', 'z', 'vector'], vector ? 'vector' : j.axis);
-      const v = labelled('input', `Bone ${n} hinge axis vector x/y/z`, `b${i}-vector`);
+      const axis = select(w.hingeAxis(N), `b${i}-axis`, ['x', 'y', 'z', 'vector'], vector ? 'vector' : j.axis, {
+        vector: w.axisVector,
+      });
+      const v = labelled('input', w.hingeVector(N), `b${i}-vector`);
       v.value = typeof j.axis === 'string' ? '' : j.axis.join('/');
       v.placeholder = 'x/y/z';
       v.size = 7;
@@ -169,16 +185,16 @@ export class ChainEditor {
           const parsed = parseChainSpec(`1:hinge:${v.value}`)[0].joint;
           if (parsed.type === 'hinge') this.replace(i, v.dataset.key!, { ...b, joint: { ...j, axis: parsed.axis } });
         } catch (e) {
-          this.showError(`bone ${n}: ${messageOf(e).replace(/^bone 1: /, '')}`);
+          this.showError(t().playground.links.bone(N, e instanceof ChainSpecError ? e.detail : messageOf(e)));
         }
       };
       li.append(axis, v);
     }
     if (j.type !== 'fixed') {
-      const min = numberInput(`Bone ${n} lower limit (°)`, `b${i}-min`, j.limitsDeg?.[0] ?? null, '5');
-      const max = numberInput(`Bone ${n} upper limit (°)`, `b${i}-max`, j.limitsDeg?.[1] ?? null, '5');
-      min.placeholder = 'min°';
-      max.placeholder = 'max°';
+      const min = numberInput(w.lowerLimit(N), `b${i}-min`, j.limitsDeg?.[0] ?? null, '5');
+      const max = numberInput(w.upperLimit(N), `b${i}-max`, j.limitsDeg?.[1] ?? null, '5');
+      min.placeholder = w.minPlaceholder;
+      max.placeholder = w.maxPlaceholder;
       const onLimit = (input: HTMLInputElement) => () => {
         if (min.value.trim() === '' && max.value.trim() === '')
           return this.replace(i, input.dataset.key!, { ...b, joint: { ...j, limitsDeg: null } });
@@ -194,8 +210,8 @@ export class ChainEditor {
     const remove = el('button', 'bone-remove', '×');
     remove.type = 'button';
     remove.dataset.key = i > 0 ? `b${i - 1}-remove` : 'add';
-    remove.setAttribute('aria-label', `Remove bone ${n}`);
-    remove.title = `Remove bone ${n}`;
+    remove.setAttribute('aria-label', w.removeBone(N));
+    remove.title = w.removeBone(N);
     remove.disabled = this.bones.length <= 1;
     remove.onclick = () =>
       this.edit(
@@ -209,31 +225,31 @@ export class ChainEditor {
   /** A BVH file (picked or dropped) and the joint its chain ends at. */
   private bvhPart(): HTMLElement {
     const box = el('div', 'chain-bvh');
-    const file = labelled('input', 'Read a chain from a BVH file', 'bvh-file');
+    const w = t().playground.editors;
+    const file = labelled('input', w.bvhFile, 'bvh-file');
     file.type = 'file';
     file.accept = '.bvh';
-    const end = labelled('select', 'End joint of the chain from the BVH root', 'bvh-end');
+    const end = labelled('select', w.bvhEnd, 'bvh-end');
     end.hidden = true;
-    const use = el('button', undefined, 'Use this chain');
+    const use = el('button', undefined, w.useChain);
     use.type = 'button';
     use.hidden = true;
     const read = async (f: File) => {
       this.clip = null;
       end.hidden = use.hidden = true;
-      if (f.size > MAX_BVH_BYTES)
-        return this.showError(`${f.name}: ${f.size} bytes is more than the ${MAX_BVH_BYTES} this page reads`);
+      if (f.size > MAX_BVH_BYTES) return this.showError(w.bvhTooBig(f.name, String(f.size), String(MAX_BVH_BYTES)));
       try {
         const clip = readBvh(await f.text());
         const ends = bvhChainEnds(clip);
-        if (ends.length === 0) return this.showError(`${f.name}: no joint has a bone from the root`);
-        end.replaceChildren(...ends.map((e) => new Option(`${e.name} (${e.bones} bones)`, String(e.joint))));
+        if (ends.length === 0) return this.showError(w.bvhNoBone(f.name));
+        end.replaceChildren(...ends.map((e) => new Option(w.bvhEndOption(e.name, String(e.bones)), String(e.joint))));
         end.selectedIndex = ends.length - 1;
         this.clip = clip;
         end.hidden = use.hidden = false;
         this.showError('');
         end.focus();
       } catch (e) {
-        this.showError(`${f.name}: ${messageOf(e)}`);
+        this.showError(w.fileError(f.name, messageOf(e)));
       }
     };
     file.onchange = () => {
@@ -255,7 +271,7 @@ export class ChainEditor {
       e.preventDefault();
       void read(f);
     });
-    box.append(el('span', undefined, 'From a BVH file (root to a joint):'), file, end, use);
+    box.append(el('span', undefined, w.fromBvh), file, end, use);
     return box;
   }
 }

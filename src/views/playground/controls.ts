@@ -11,6 +11,7 @@ import { ParamsPanel, type ParamsPanelEvents } from '../../ui/params-panel';
 import type { ViewContext } from '../view';
 import { solverChoices } from './solver-host';
 import type { PlaygroundState } from './url-state';
+import { t } from '../../i18n';
 
 export interface ControlsSpec {
   readonly preset: ChainPreset;
@@ -33,7 +34,7 @@ export function createControls(
     .filter((c) => c.unsupported === null || c.kind === state.solver)
     .map((c) => ({ kind: c.kind, title: c.title }));
   const cannot = choices.find((c) => c.kind === state.solver)?.unsupported;
-  if (cannot) ctx.toast(`${methodLabels[state.solver]}: ${cannot}`, 'error');
+  if (cannot) ctx.toast(t().playground.solverCannot(methodLabels[state.solver], cannot), 'error');
   return new ParamsPanel(
     host,
     {

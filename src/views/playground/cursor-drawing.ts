@@ -14,7 +14,7 @@ import type { PlaygroundLayout } from './layout';
 import type { PlaygroundPlayback } from './playback';
 import type { PlaygroundScene } from './scene-host';
 import { fromDegrees, type PlaygroundSession } from './session';
-import { NO_TRACE_STATUS, traceStatus } from './status';
+import { noTraceStatus, traceStatus } from './status';
 import { thetaDofsFor, type ThetaSpaceHost } from './theta-host';
 import type { PlaygroundState } from './url-state';
 
@@ -59,7 +59,7 @@ export class CursorDrawing {
       scene.showPose(fromDegrees(preset, state.theta0Deg));
       conditioning.clear();
       this.jacobians.setPose(session.problem, fromDegrees(preset, state.theta0Deg), state.jacobians);
-      layout.status.textContent = NO_TRACE_STATUS;
+      layout.status.textContent = noTraceStatus();
       this.formulas(state);
       playbar.refresh();
       return;

@@ -21,6 +21,7 @@ import { hexNumber, palette } from '../../explain/palette';
 import type { PlaygroundSession } from './session';
 import { fromDegrees } from './session';
 import type { PlaygroundState } from './url-state';
+import { t } from '../../i18n';
 
 const messageOf = (e: unknown): string => (e instanceof Error ? e.message : String(e));
 const round = (x: number): number => Math.round(x * 1e4) / 1e4 + 0;
@@ -33,7 +34,7 @@ export function applyExtraEffectors(session: PlaygroundSession, state: Playgroun
     return null;
   } catch (e) {
     state.eff = '';
-    return `eff: ${messageOf(e)}`;
+    return t().playground.links.effField(messageOf(e));
   }
 }
 
@@ -47,11 +48,11 @@ export function showExtraTargets(scene: ChainScene, problem: Problem): void {
 /** J's shape and what it means for Gauss–Newton, in words. */
 export function stackedShape(problem: Problem): string {
   const { m, n } = problem;
-  const effectors = m / 3;
-  const shape = `J is ${m}×${n} (${effectors} effector${effectors === 1 ? '' : 's'} × 3 rows, ${n} DOFs)`;
-  if (m > n) return `${shape}: over-determined (3m > n), so Gauss–Newton uses the left pseudoinverse (JᵀJ)⁻¹Jᵀ.`;
-  if (m < n) return `${shape}: redundant (3m < n), so Gauss–Newton uses the right pseudoinverse Jᵀ(JJᵀ)⁻¹.`;
-  return `${shape}: square.`;
+  const w = t().playground.editors;
+  const shape = w.shape(String(m), String(n), String(m / 3));
+  if (m > n) return w.overDetermined(shape);
+  if (m < n) return w.redundant(shape);
+  return w.square(shape);
 }
 
 export class EffectorEditor {
@@ -70,16 +71,17 @@ export class EffectorEditor {
     this.effectors = state.eff ? parseEffectorSpec(state.eff, skeleton, preset.base) : [];
     const root = (this.element = el('details', 'chain-editor effector-editor'));
     root.open = this.effectors.length > 0 || linkError !== null;
-    root.append(el('summary', undefined, 'Several effectors'));
+    const w = t().playground.editors;
+    root.append(el('summary', undefined, w.severalEffectors));
     this.error = el('p', 'chain-error');
     this.error.setAttribute('role', 'alert');
-    this.error.textContent = linkError ? `The link's effectors could not be read: ${linkError}.` : '';
+    this.error.textContent = linkError ? w.linkEffectorsUnread(linkError) : '';
     this.error.hidden = !linkError;
-    const first = el('p', 'chain-note', `1. ${skeleton.joints[preset.effector].name}: target x̃ (drag it), w = 1`);
+    const first = el('p', 'chain-note', w.firstEffector(skeleton.joints[preset.effector].name));
     const list = el('ol', 'bones');
     list.start = 2;
     this.effectors.forEach((e, i) => list.append(this.row(e, i)));
-    const add = el('button', undefined, 'Add effector');
+    const add = el('button', undefined, w.addEffector);
     add.type = 'button';
     add.disabled = this.effectors.length >= MAX_EXTRA_EFFECTORS;
     add.onclick = () => this.edit([...this.effectors, this.fresh(state)]);
@@ -109,26 +111,27 @@ export class EffectorEditor {
 
   private row(e: ExtraEffector, i: number): HTMLLIElement {
     const li = el('li', 'bone');
-    const n = i + 2;
+    const w = t().playground.editors;
+    const n = String(i + 2);
     const replace = (next: ExtraEffector) => this.edit(this.effectors.map((x, k) => (k === i ? next : x)));
     const joint = el('select');
-    joint.setAttribute('aria-label', `Effector ${n} joint`);
+    joint.setAttribute('aria-label', w.effectorJoint(n));
     this.preset.skeleton.joints.forEach((j, k) => {
       if (k !== this.preset.base) joint.append(new Option(j.name, String(k), false, k === e.joint));
     });
     joint.onchange = () => replace({ ...e, joint: Number(joint.value) });
-    li.append(el('span', 'bone-name', `${n}. on ${this.preset.skeleton.joints[e.joint].name}`), joint);
+    li.append(el('span', 'bone-name', w.effectorOn(n, this.preset.skeleton.joints[e.joint].name)), joint);
     const number = (label: string, value: number, step: string, set: (v: number) => ExtraEffector) => {
       const input = el('input');
       input.type = 'number';
       input.step = step;
       input.value = String(value);
-      input.setAttribute('aria-label', `Effector ${n} ${label}`);
-      input.title = `Effector ${n} ${label}`;
+      input.setAttribute('aria-label', w.effectorField(n, label));
+      input.title = w.effectorField(n, label);
       input.onchange = () => {
         const v = Number(input.value);
         if (input.value.trim() === '' || !Number.isFinite(v)) {
-          this.error.textContent = `effector ${n}: ${label} "${input.value}" is not a number`;
+          this.error.textContent = w.fieldNotNumber(n, label, input.value);
           this.error.hidden = false;
           return;
         }
@@ -137,16 +140,16 @@ export class EffectorEditor {
       li.append(input);
     };
     (['x', 'y', 'z'] as const).forEach((c, k) =>
-      number(`target ${c}`, e.target[k], '0.05', (v) => ({
+      number(w.targetField(c), e.target[k], '0.05', (v) => ({
         ...e,
         target: e.target.map((t, q) => (q === k ? v : t)) as [number, number, number],
       })),
     );
-    number('weight w', e.weight, '0.1', (v) => ({ ...e, weight: v }));
+    number(w.weightField, e.weight, '0.1', (v) => ({ ...e, weight: v }));
     const remove = el('button', 'bone-remove', '×');
     remove.type = 'button';
-    remove.setAttribute('aria-label', `Remove effector ${n}`);
-    remove.title = `Remove effector ${n}`;
+    remove.setAttribute('aria-label', w.removeEffector(n));
+    remove.title = w.removeEffector(n);
     remove.onclick = () => this.edit(this.effectors.filter((_, k) => k !== i));
     li.append(remove);
     return li;

@@ -8,6 +8,7 @@ import type { FdSweep } from '../../analysis/jacobian-compare';
 import type { FdMode } from '../../solvers/jacobian-fd';
 import { palette } from '../../explain/palette';
 import { logTickLabels } from '../../ui/plots';
+import { t } from '../../i18n';
 
 type UPlot = typeof uPlotType;
 let uplotPromise: Promise<UPlot> | null = null;
@@ -42,8 +43,11 @@ export class FdErrorPlot {
     this.pending = d;
     this.element.setAttribute(
       'aria-label',
-      `FD error against h, log-log: central best at h = ${d.central.best.h.toExponential(0)}, ` +
-        `forward at ${d.forward.best.h.toExponential(0)}; current h = ${d.h.toExponential(1)}`,
+      t().playground.jacobians.plotLabel(
+        d.central.best.h.toExponential(0),
+        d.forward.best.h.toExponential(0),
+        d.h.toExponential(1),
+      ),
     );
     void loadUplot().then((U) => {
       if (this.disposed || this.pending !== d) return;
@@ -52,6 +56,7 @@ export class FdErrorPlot {
   }
 
   private draw(U: UPlot, d: FdPlotData): void {
+    const w = t().playground.jacobians;
     const xs = d.central.points.map((p) => p.h);
     const data: uPlotType.AlignedData = [
       xs,
@@ -92,7 +97,7 @@ export class FdErrorPlot {
         scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
         axes: [
           {
-            label: 'step h',
+            label: w.plotStep,
             splits: decades,
             values: everyThird,
             size: 40,
@@ -112,10 +117,10 @@ export class FdErrorPlot {
         ],
         series: [
           {},
-          { label: 'central', stroke: palette.jacobian, width: 2 },
-          { label: 'forward', stroke: palette.step, width: 2, dash: [5, 4] },
+          { label: w.plotCentral, stroke: palette.jacobian, width: 2 },
+          { label: w.plotForward, stroke: palette.step, width: 2, dash: [5, 4] },
           {
-            label: 'this h',
+            label: w.plotThis,
             stroke: palette.residual,
             width: 0,
             points: { show: true, size: 9, fill: palette.residual },

@@ -12,10 +12,7 @@ import type { FormulaPanel } from '../../ui/formula-panel';
 import type { PanelConditioning } from './conditioning';
 import { pinvExplain } from './pinv-form';
 import './formula-fit.css';
-
-const FK_EXPLAIN =
-  'Forward kinematics, root to leaf: each joint’s orientation is its parent’s turned by the joint’s ' +
-  'own rotation, and each joint sits at its parent’s position plus the parent’s bone, turned into the world.';
+import { t } from '../../i18n';
 
 export type FormulaMoment =
   | { readonly mode: 'fk'; readonly fk: FkState; readonly joint: number; readonly dof: number }
@@ -37,7 +34,7 @@ export class Formulas {
   show(m: FormulaMoment, problem: Problem, conditioning: PanelConditioning | null): void {
     const cond = conditioning ? describeConditioning(conditioning, m.mode === 'ik' ? m.solver : undefined) : [];
     if (m.mode === 'fk') {
-      this.explain.textContent = FK_EXPLAIN;
+      this.explain.textContent = t().playground.fkExplain;
       this.formula.show([...describeFk(this.preset.skeleton, m.fk, m.joint, m.dof), ...cond]);
       return;
     }

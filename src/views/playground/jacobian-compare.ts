@@ -18,6 +18,7 @@ import type { FdMode } from '../../solvers/jacobian-fd';
 import { el } from '../../ui/el';
 import { FdErrorPlot } from './fd-error-plot';
 import { quantiseStep, type JacobianWords } from './jacobian-link';
+import { t } from '../../i18n';
 
 export interface ComparePose {
   readonly problem: Problem;
@@ -43,18 +44,14 @@ export class JacobianCompare {
     private readonly words: JacobianWords,
     private readonly onChange: () => void,
   ) {
-    this.element.setAttribute('aria-label', 'The three Jacobians compared');
-    const intro = el(
-      'p',
-      'jac-note',
-      'J at the pose on screen three ways: geometric a × (x − p), finite differences of f(θ) with step h, and ' +
-        'forward-mode autodiff (dual numbers). AD agrees with the geometric J to rounding; FD only to its error.',
-    );
+    const w = t().playground.jacobians;
+    this.element.setAttribute('aria-label', w.compareLabel);
+    const intro = el('p', 'jac-note', w.compareIntro);
     const controls = el('div', 'jac-controls');
-    const stepLabel = el('label', undefined, 'FD step h ');
+    const stepLabel = el('label', undefined, w.fdStep);
     Object.assign(this.slider, { type: 'range', min: String(Math.log10(H_MIN)), max: String(Math.log10(H_MAX)) });
     this.slider.step = '0.05';
-    this.slider.setAttribute('aria-label', 'FD step h (log scale)');
+    this.slider.setAttribute('aria-label', w.fdStepSlider);
     this.slider.value = String(Math.log10(words.h));
     this.slider.addEventListener('input', () => {
       this.words.h = quantiseStep(10 ** Number(this.slider.value));
@@ -63,12 +60,12 @@ export class JacobianCompare {
     });
     stepLabel.append(this.slider, this.stepOut);
     for (const m of ['central', 'forward'] as const) {
-      const o = el('option', undefined, m === 'central' ? 'central (h²)' : 'forward (h)');
+      const o = el('option', undefined, w.fdModes[m]);
       o.value = m;
       this.modeSelect.append(o);
     }
     this.modeSelect.value = words.fd;
-    this.modeSelect.setAttribute('aria-label', 'FD difference');
+    this.modeSelect.setAttribute('aria-label', w.fdDifference);
     this.modeSelect.addEventListener('change', () => {
       this.words.fd = this.modeSelect.value as FdMode;
       this.refresh();
@@ -77,15 +74,16 @@ export class JacobianCompare {
     controls.append(stepLabel, this.modeSelect);
     const table = el('table', 'jac-table');
     const head = el('tr');
-    for (const [t, title] of [
-      ['entry', 'J row and column'],
-      ['J', 'geometric J: a × (x − p)'],
-      ['FD', 'finite differences with step h'],
-      ['AD', 'autodiff (dual numbers)'],
-      ['J − FD', 'geometric − FD'],
-      ['J − AD', 'geometric − AD'],
+    const c = w.columns;
+    for (const [text, title] of [
+      [w.entry, c.entry],
+      ['J', c.geometric],
+      ['FD', c.fd],
+      ['AD', c.ad],
+      ['J − FD', c.geomMinusFd],
+      ['J − AD', c.geomMinusAd],
     ]) {
-      const th = el('th', undefined, t);
+      const th = el('th', undefined, text);
       th.title = title;
       th.scope = 'col';
       head.append(th);
@@ -94,9 +92,9 @@ export class JacobianCompare {
     table.tHead!.append(head);
     const box = el('div', 'jac-table-box');
     box.tabIndex = 0;
-    box.setAttribute('aria-label', 'J entries, scrollable');
+    box.setAttribute('aria-label', w.tableBox);
     box.append(table);
-    this.element.append(el('h2', undefined, 'J three ways'), intro, controls, this.summary, box, this.plot.element);
+    this.element.append(el('h2', undefined, w.heading), intro, controls, this.summary, box, this.plot.element);
     this.element.append(this.slopes);
   }
 
@@ -108,9 +106,10 @@ export class JacobianCompare {
 
   private refresh(): void {
     const { words, pose } = this;
+    const w = t().playground.jacobians;
     this.stepOut.textContent = ` = ${words.h.toExponential(1).replace('-', '−')}`;
     if (!pose) {
-      this.summary.textContent = 'No pose to differentiate while the target is dragged.';
+      this.summary.textContent = w.noPose;
       this.body.replaceChildren();
       this.last = null;
       return;
@@ -118,7 +117,7 @@ export class JacobianCompare {
     const c = (this.last = compareJacobians(pose.problem, pose.theta, words.h, words.fd));
     this.summary.textContent =
       `max |J − J_FD| = ${formatDifference(c.maxFd)} · max |J − J_AD| = ${formatDifference(c.maxAd)}` +
-      (pose.planar ? ' · z rows not shown (0 in all three: a planar chain)' : '');
+      (pose.planar ? w.planarRows : '');
     this.body.replaceChildren(
       ...jacobianTableRows(c, pose.planar).map((r) => {
         const tr = el('tr');
@@ -133,9 +132,13 @@ export class JacobianCompare {
     }
     const { central, forward } = this.sweeps;
     const sw = words.fd === 'central' ? central : forward;
-    this.slopes.textContent =
-      `${words.fd}: error ∝ h^${sw.truncationSlope.toFixed(1)} above the best step h* ≈ ${sw.best.h.toExponential(0)} ` +
-      `(truncation), ∝ h^${sw.roundoffSlope.toFixed(1)} below it (round-off ε/h).`.replaceAll('-', '−');
+    const minus = (s: string) => s.replaceAll('-', '−');
+    this.slopes.textContent = w.slopes(
+      w.fdNames[words.fd],
+      minus(sw.truncationSlope.toFixed(1)),
+      sw.best.h.toExponential(0),
+      minus(sw.roundoffSlope.toFixed(1)),
+    );
     this.plot.show({ central, forward, h: words.h, mode: words.fd, error: c.maxFd });
   }
 

@@ -6,6 +6,10 @@
 import { H_MAX, H_MIN } from '../../analysis/jacobian-compare';
 import { NULL_OBJECTIVES, type NullObjective } from '../../analysis/null-space';
 import type { FdMode } from '../../solvers/jacobian-fd';
+import { t } from '../../i18n';
+
+/** The link errors' words, in the page's language. */
+const L = () => t().playground.links;
 
 export interface JacobianWords {
   /** The comparison panel is shown. */
@@ -44,23 +48,23 @@ export function readJacobianWords(q: URLSearchParams, problems: string[]): Jacob
   const jac = q.get('jac');
   if (jac !== null) {
     if (jac === 'on' || jac === 'off') w.compare = jac === 'on';
-    else problems.push(`jac: expected on or off, got "${jac}"`);
+    else problems.push(L().jacOnOff(jac));
   }
   const h = q.get('jac.h');
   if (h !== null) {
     const v = Number(h);
     if (h.trim() !== '' && Number.isFinite(v) && v >= H_MIN && v <= H_MAX) w.h = quantiseStep(v);
-    else problems.push(`jac.h: expected a step between ${H_MIN} and ${H_MAX}, got "${h}"`);
+    else problems.push(L().jacStep(String(H_MIN), String(H_MAX), h));
   }
   const fd = q.get('jac.fd');
   if (fd !== null) {
     if (fd === 'central' || fd === 'forward') w.fd = fd;
-    else problems.push(`jac.fd: expected central or forward, got "${fd}"`);
+    else problems.push(L().jacFd(fd));
   }
   const ns = q.get('null');
   if (ns !== null) {
     if ((NULL_OBJECTIVES as readonly string[]).includes(ns)) w.nullSpace = ns as NullObjective;
-    else if (ns !== 'off') problems.push(`null: expected ${NULL_OBJECTIVES.join(', ')} or off, got "${ns}"`);
+    else if (ns !== 'off') problems.push(L().nullObjective(NULL_OBJECTIVES.join(', '), ns));
   }
   return w;
 }

@@ -11,6 +11,7 @@ import { el } from '../../ui/el';
 import { JacobianCompare, type ComparePose } from './jacobian-compare';
 import type { JacobianWords } from './jacobian-link';
 import { NullSpaceView } from './null-space-view';
+import { t } from '../../i18n';
 
 export interface JacobianPanelsHost {
   /** The parameter panel's lil-gui, where the folder goes; the panels go right after its host. */
@@ -21,11 +22,11 @@ export interface JacobianPanelsHost {
   onChange(): void;
 }
 
-const NULL_MENU: Readonly<Record<string, NullObjective | 'off'>> = {
-  off: 'off',
-  'rest pose θ = 0': 'rest',
-  'joint-limit distance': 'limits',
-};
+/** The null-space menu: label → value, the labels in the page's language. */
+function nullMenu(): Record<string, NullObjective | 'off'> {
+  const o = t().playground.jacobians.objectives;
+  return { [o.off]: 'off', [o.rest]: 'rest', [o.limits]: 'limits' };
+}
 
 export class JacobianPanels {
   readonly element = el('div', 'jac-panels');
@@ -37,10 +38,11 @@ export class JacobianPanels {
   private words: JacobianWords | null = null;
 
   constructor(private readonly host: JacobianPanelsHost) {
-    const folder = host.gui.addFolder('Jacobians').close();
+    const w = t().playground.jacobians;
+    const folder = host.gui.addFolder(w.folder).close();
     folder
       .add(this.flags, 'compare')
-      .name('compare J three ways')
+      .name(w.compareToggle)
       .onChange((v: boolean) => {
         if (!this.words) return;
         this.words.compare = v;
@@ -48,8 +50,8 @@ export class JacobianPanels {
         host.onChange();
       });
     folder
-      .add(this.flags, 'nullSpace', NULL_MENU)
-      .name('null space')
+      .add(this.flags, 'nullSpace', nullMenu())
+      .name(w.nullToggle)
       .onChange((v: NullObjective | 'off') => {
         if (!this.words) return;
         this.words.nullSpace = (NULL_OBJECTIVES as readonly string[]).includes(v) ? (v as NullObjective) : null;

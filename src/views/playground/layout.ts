@@ -6,6 +6,7 @@
  */
 import { el } from '../../ui/el';
 import type { Mode } from './url-state';
+import { t } from '../../i18n';
 
 export interface PlaygroundLayout {
   readonly root: HTMLDivElement;
@@ -36,11 +37,12 @@ export interface LayoutParts {
 export function buildLayout(parts: LayoutParts): PlaygroundLayout {
   const root = el('div', 'playground');
   const stage = el('section', 'stage');
-  stage.setAttribute('aria-label', '3D view');
+  const w = t().playground;
+  stage.setAttribute('aria-label', w.stage);
   const hud = el('div', 'hud');
   const modebar = el('div', 'modebar');
   modebar.setAttribute('role', 'group');
-  modebar.setAttribute('aria-label', 'Mode');
+  modebar.setAttribute('aria-label', w.mode);
   const modeButton = (m: Mode, label: string, title: string) => {
     const b = el('button', undefined, label);
     b.type = 'button';
@@ -51,8 +53,8 @@ export function buildLayout(parts: LayoutParts): PlaygroundLayout {
     return b;
   };
   const modeButtons = {
-    ik: modeButton('ik', 'IK: drag the target', 'Inverse kinematics: drag the target and the solver follows'),
-    fk: modeButton('fk', 'FK: set the joints', 'Forward kinematics: a slider per joint'),
+    ik: modeButton('ik', w.modeIk, w.modeIkTitle),
+    fk: modeButton('fk', w.modeFk, w.modeFkTitle),
   };
   const status = el('div', 'status');
   status.setAttribute('aria-live', 'polite');
@@ -64,11 +66,11 @@ export function buildLayout(parts: LayoutParts): PlaygroundLayout {
   stage.append(hud, foot);
 
   const plots = el('section', 'plots');
-  plots.setAttribute('aria-label', 'Plots');
+  plots.setAttribute('aria-label', w.plots);
   const side = el('aside', 'sidebar');
   const gui = el('div', 'gui-host');
   const fk = el('div');
-  fk.append(el('h2', undefined, 'Joints'));
+  fk.append(el('h2', undefined, w.joints));
   const explainTitle = el('h2');
   const explain = el('p', 'explain');
   // The sliders (FK mode only) come first: they are what FK mode is for.
@@ -82,11 +84,7 @@ export function showMode(layout: PlaygroundLayout, mode: Mode, planar: boolean):
   for (const k of ['ik', 'fk'] as const) layout.modeButtons[k].setAttribute('aria-pressed', String(k === mode));
   layout.fk.hidden = mode !== 'fk';
   layout.plots.hidden = mode === 'fk';
-  layout.explainTitle.textContent = mode === 'fk' ? 'What forward kinematics does' : 'What the solver does';
-  layout.keyhint.textContent =
-    mode === 'fk'
-      ? 'Move the joint sliders on the right. Drag the empty space to orbit.'
-      : planar
-        ? 'Click the view, then arrow keys move the target. Drag the empty space to orbit.'
-        : 'Click the view, then arrow keys move the target (PageUp/PageDown: z). Drag the empty space to orbit.';
+  const w = t().playground;
+  layout.explainTitle.textContent = mode === 'fk' ? w.explainFk : w.explainIk;
+  layout.keyhint.textContent = mode === 'fk' ? w.keyhintFk : planar ? w.keyhintPlanar : w.keyhintSpatial;
 }

@@ -9,6 +9,7 @@ import type { PlaygroundOverlay } from '../../explain/overlays';
 import type { SolverKind } from '../../trace/trace';
 import type { LegendItem } from '../../ui/legend';
 import type { Mode } from './url-state';
+import { t } from '../../i18n';
 
 export interface LegendInput {
   readonly mode: Mode;
@@ -23,28 +24,26 @@ const WITH_JACOBIAN: readonly SolverKind[] = ['gd', 'gn', 'lm'];
 
 export function legendItems({ mode, solver, overlays, ellipsoidStep }: LegendInput): LegendItem[] {
   const has = (o: PlaygroundOverlay) => overlays.includes(o);
-  const items: LegendItem[] = [{ colour: palette.effector, text: 'effector f(θ)' }];
+  const w = t().playground.legend;
+  const items: LegendItem[] = [{ colour: palette.effector, text: w.effector }];
   if (mode === 'ik') {
-    items.push({ colour: palette.target, text: 'target x̃' });
-    if (has('residual')) items.push({ colour: palette.residual, text: '−r = x̃ − f(θ)' });
+    items.push({ colour: palette.target, text: w.target });
+    if (has('residual')) items.push({ colour: palette.residual, text: w.residual });
     if (has('jacobian') && WITH_JACOBIAN.includes(solver)) {
-      items.push({ colour: palette.jacobian, text: 'columns of J' });
+      items.push({ colour: palette.jacobian, text: w.columns });
     }
-    if (has('ghost')) items.push({ colour: palette.step, text: 'ghost: other end of the step Δθ' });
+    if (has('ghost')) items.push({ colour: palette.step, text: w.ghost });
     if (solver === 'ccd') {
-      items.push(
-        { colour: palette.effector, text: 'e: joint → effector' },
-        { colour: palette.target, text: 't: joint → target' },
-      );
+      items.push({ colour: palette.effector, text: w.ccdE }, { colour: palette.target, text: w.ccdT });
     }
   }
   if (has('manipulability')) {
-    items.push({ colour: palette.ellipsoid, text: `ellipsoid: f + JΔθ for ‖Δθ‖ ≤ ${ellipsoidStep} rad` });
+    items.push({ colour: palette.ellipsoid, text: w.ellipsoid(String(ellipsoidStep)) });
   }
   if (has('workspace')) {
     items.push(
-      { colour: palette.reachable, text: 'reachable band', lineBefore: true },
-      { colour: palette.unreachable, text: 'unreachable (outside, inner hole); joint limits ignored' },
+      { colour: palette.reachable, text: w.reachable, lineBefore: true },
+      { colour: palette.unreachable, text: w.unreachable },
     );
   }
   return items;

@@ -8,6 +8,7 @@
 import type { Route } from '../../ui/route';
 import type { ViewContext } from '../view';
 import { readState, writeState, type PlaygroundState } from './url-state';
+import { t } from '../../i18n';
 
 /** The shortest time between two writes of the link while the state keeps changing (ms). */
 const WRITE_DELAY = 120;
@@ -25,7 +26,7 @@ export class LinkSync {
 
   read(route: Route): PlaygroundState {
     const { state, problems } = readState(route.query, this.base, this.dofCount);
-    for (const p of problems) this.ctx.toast(`Link: ${p}`, 'error');
+    for (const p of problems) this.ctx.toast(t().playground.links.problem(p), 'error');
     return state;
   }
 

@@ -9,14 +9,10 @@ import { formatDifference } from '../../explain/jacobian-table';
 import { el } from '../../ui/el';
 import type { ComparePose } from './jacobian-compare';
 import type { JacobianWords } from './jacobian-link';
+import { t } from '../../i18n';
 
 /** Slider positions after the start: 100 small re-linearised steps. */
 const STEPS = 100;
-
-const OBJECTIVE_TEXT: Readonly<Record<NullObjective, string>> = {
-  rest: 'stay near the rest pose: h(θ) = ½‖θ‖²',
-  limits: 'keep away from joint limits: h(θ) = 1/(2n) Σ ((θ − c)/range)²',
-};
 
 export class NullSpaceView {
   readonly element = el('section', 'null-space');
@@ -32,13 +28,14 @@ export class NullSpaceView {
     private readonly showPose: (theta: ArrayLike<number>) => void,
     private readonly onChange: () => void,
   ) {
-    this.element.setAttribute('aria-label', 'Null space');
+    const w = t().playground.jacobians;
+    this.element.setAttribute('aria-label', w.nullLabel);
     for (const o of ['rest', 'limits'] as const) {
-      const opt = el('option', undefined, o === 'rest' ? 'rest pose θ = 0' : 'joint-limit distance');
+      const opt = el('option', undefined, w.objectives[o]);
       opt.value = o;
       this.select.append(opt);
     }
-    this.select.setAttribute('aria-label', 'Secondary objective');
+    this.select.setAttribute('aria-label', w.objectiveMenu);
     this.select.addEventListener('change', () => {
       this.words.nullSpace = this.select.value as NullObjective;
       this.path = null;
@@ -47,13 +44,13 @@ export class NullSpaceView {
       this.onChange();
     });
     Object.assign(this.slider, { type: 'range', min: '0', max: String(STEPS), step: '1', value: '0' });
-    this.slider.setAttribute('aria-label', 'Move along the null space');
+    this.slider.setAttribute('aria-label', w.nullSlider);
     this.slider.addEventListener('input', () => this.move());
-    const objective = el('label', undefined, 'objective ');
+    const objective = el('label', undefined, w.objective);
     objective.append(this.select);
-    const along = el('label', 'null-slider', 'move along (I − J⁺J)∇h ');
+    const along = el('label', 'null-slider', w.moveAlong);
     along.append(this.slider);
-    this.element.append(el('h2', undefined, 'Null space'), this.note, objective, along, this.readout);
+    this.element.append(el('h2', undefined, w.nullLabel), this.note, objective, along, this.readout);
   }
 
   /** The slider's position, 0 … 100. */
@@ -73,8 +70,9 @@ export class NullSpaceView {
     const objective = this.words.nullSpace ?? 'rest';
     this.select.value = objective;
     const { pose } = this;
+    const w = t().playground.jacobians;
     if (!pose) {
-      this.note.textContent = 'No pose while the target is dragged.';
+      this.note.textContent = w.nullNoPose;
       this.slider.disabled = true;
       this.readout.textContent = '';
       return;
@@ -83,15 +81,11 @@ export class NullSpaceView {
     const { n } = pose.problem;
     const task = pose.planar ? 2 : pose.problem.m;
     if (path.nullity === 0) {
-      this.note.textContent =
-        `No null space: ${n} joints for a ${task}-row task, J has rank ${n} and J⁺J = I, so (I − J⁺J) = 0. ` +
-        'Every joint motion moves the hand.';
+      this.note.textContent = w.noNullSpace(String(n), String(task));
     } else if (path.flat) {
-      this.note.textContent = `dim null(J) = ${path.nullity}, but this chain has no joint limits: h is 0 everywhere.`;
+      this.note.textContent = w.flat(String(path.nullity));
     } else {
-      this.note.textContent =
-        `dim null(J) = n − rank J = ${path.nullity}. Each step Δθ = −α(I − J⁺J)∇h, then θ ← θ + J⁺(x̃ − f(θ)) ` +
-        `puts the hand back; J is re-linearised every step. Objective: ${OBJECTIVE_TEXT[objective]}.`;
+      this.note.textContent = w.nullSteps(String(path.nullity), w.objectiveText[objective]);
     }
     this.slider.disabled = path.nullity === 0 || path.flat;
     this.move();
@@ -103,9 +97,14 @@ export class NullSpaceView {
     const k = this.position;
     this.showPose(path.thetas[k]);
     const maxDrift = Math.max(...path.drift.slice(0, k + 1));
-    this.readout.textContent =
-      `step ${k} of ${STEPS}: h = ${path.h[k].toPrecision(4)} (from ${path.h[0].toPrecision(4)}); ` +
-      `hand drift ‖f(θ) − x̃‖ = ${formatDifference(path.drift[k])} m (worst so far ${formatDifference(maxDrift)} m)`;
+    this.readout.textContent = t().playground.jacobians.nullReadout(
+      String(k),
+      String(STEPS),
+      path.h[k].toPrecision(4),
+      path.h[0].toPrecision(4),
+      formatDifference(path.drift[k]),
+      formatDifference(maxDrift),
+    );
   }
 
   /** For the probe. */

@@ -4,6 +4,7 @@
  */
 import { textNumber } from '../../explain/tex';
 import type { TraceEvent } from '../../trace/trace';
+import { t } from '../../i18n';
 
 /** The event's orientation error in radians, or null when no effector has a target orientation. */
 export function orientationErrorOf(e: TraceEvent | null | undefined): number | null {
@@ -16,5 +17,5 @@ export function orientationErrorOf(e: TraceEvent | null | undefined): number | n
 /** The status line's part for it (empty without a target orientation). */
 export function orientationStatus(e: TraceEvent): string {
   const a = orientationErrorOf(e);
-  return a === null ? '' : ` · <span class="err">orientation error ${textNumber(a, 3)} rad</span>`;
+  return a === null ? '' : ` · <span class="err">${t().playground.orientationError(textNumber(a, 3))}</span>`;
 }

@@ -5,16 +5,13 @@
  * aim positions only: with one of them and an orientation set, the status says so and
  * offers to clear the orientation, instead of a solve that cannot start.
  */
-import type { SolverKind } from '../../trace/trace';
 import { el } from '../../ui/el';
 import type { PlaygroundLayout } from './layout';
 import { quantiseQuaternion } from './orient-link';
 import type { PlaygroundScene } from './scene-host';
 import type { PlaygroundSession } from './session';
 import type { PlaygroundState } from './url-state';
-
-/** The solvers that cannot aim an orientation. */
-const POSITION_ONLY: Partial<Record<SolverKind, string>> = { ccd: 'CCD', 'two-joint': 'The two-joint solver' };
+import { t } from '../../i18n';
 
 export class OrientationTarget {
   readonly button: HTMLButtonElement;
@@ -28,9 +25,10 @@ export class OrientationTarget {
     /** Re-solves from θ₀ with the state as it is now. */
     private readonly resolve: () => void,
   ) {
-    const b = (this.button = el('button', 'rotate-toggle', 'Rotate target (R)'));
+    const w = t().playground;
+    const b = (this.button = el('button', 'rotate-toggle', w.rotate));
     b.type = 'button';
-    b.title = 'R: the gizmo turns the target (its orientation) instead of moving it';
+    b.title = w.rotateTitle;
     b.setAttribute('aria-pressed', 'false');
     b.onclick = () => this.toggle();
     layout.hud.querySelector('.modebar')?.appendChild(b);
@@ -52,9 +50,7 @@ export class OrientationTarget {
     const on = !this.rotating;
     this.scene.chain.handle.mode = on ? 'rotate' : 'translate';
     this.button.setAttribute('aria-pressed', String(on));
-    this.layout.status.textContent = on
-      ? 'Rotate mode: drag the gizmo’s rings to turn the target orientation (R: move the target).'
-      : 'Move mode: drag the gizmo to move the target (R: turn it).';
+    this.layout.status.textContent = on ? t().playground.rotateOn : t().playground.rotateOff;
   }
 
   /**
@@ -66,10 +62,10 @@ export class OrientationTarget {
     this.session.setOrientation(orientation);
     const q = orientation ?? [0, 0, 0, 1];
     this.scene.chain.handle.setOrientation(q[0], q[1], q[2], q[3]);
-    this.refusal =
-      orientation && POSITION_ONLY[solver]
-        ? `${POSITION_ONLY[solver]} cannot aim an orientation: choose GD, GN or LM`
-        : null;
+    const w = t().playground;
+    // CCD and the two-joint solver aim positions only.
+    const positionOnly = solver === 'ccd' || solver === 'two-joint';
+    this.refusal = orientation && positionOnly ? w.cannotAim(w.positionOnly[solver]) : null;
     if (this.refusal) this.session.trace = null;
     return this.refusal !== null;
   }
@@ -85,16 +81,13 @@ export class OrientationTarget {
     if (!this.refusal) return;
     const status = this.layout.status;
     status.replaceChildren(el('span', 'st failed', this.refusal), ' ');
-    const clear = el('button', 'clear-orientation', 'Clear the orientation');
+    const clear = el('button', 'clear-orientation', t().playground.clearOrientation);
     clear.type = 'button';
     clear.onclick = () => {
       this.state().orientation = null;
       this.resolve();
     };
     status.append(clear);
-    this.layout.explain.textContent =
-      'CCD turns one joint at a time to bring the effector point onto the target point, and the two-joint ' +
-      'solver places a point by the law of cosines: neither has a rotation residual to reduce. GD, GN and LM ' +
-      'stack the rotation residual ω = log(Q Q̃ᵀ) under the position rows of r, so J has six rows.';
+    this.layout.explain.textContent = t().playground.cannotAimExplain;
   }
 }

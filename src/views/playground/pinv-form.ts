@@ -4,21 +4,16 @@
  * the form the options forced (pseudoinverse=left|right) cannot be taken, and why.
  */
 import type { TraceEvent, TraceEventOf } from '../../trace/trace';
+import { t } from '../../i18n';
 
 type GnEvent = TraceEventOf<'gn-iteration'>;
-
-const FORM_NAMES: Record<GnEvent['pseudoinverse'], string> = {
-  left: 'left',
-  right: 'right',
-  'truncated-svd': 'truncated SVD',
-};
 
 const gnEvent = (e: TraceEvent): GnEvent | null => (e.type === 'gn-iteration' ? e : null);
 
 /** " · J⁺ left" for a GN step (plain text for the status line), '' for any other event. */
 export function pinvStatus(e: TraceEvent): string {
   const g = gnEvent(e);
-  return g ? ` · J⁺ ${FORM_NAMES[g.pseudoinverse]}` : '';
+  return g ? ` · J⁺ ${t().playground.pinvForms[g.pseudoinverse]}` : '';
 }
 
 /**
@@ -29,9 +24,7 @@ export function pinvStatus(e: TraceEvent): string {
 export function pinvExplain(e: TraceEvent): string | null {
   const g = gnEvent(e);
   if (!g) return null;
-  if (g.pseudoinverseFallback)
-    return `Gauss–Newton: ${g.pseudoinverseFallback}, so this step used the truncated-SVD pseudoinverse (directions with tiny σ dropped) instead.`;
-  if (g.pseudoinverse === 'truncated-svd')
-    return 'Gauss–Newton at a singular J: this step used the truncated-SVD pseudoinverse (directions with tiny σ dropped).';
+  if (g.pseudoinverseFallback) return t().playground.pinvFallback(g.pseudoinverseFallback);
+  if (g.pseudoinverse === 'truncated-svd') return t().playground.pinvSingular;
   return null;
 }

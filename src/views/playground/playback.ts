@@ -12,6 +12,7 @@ import { eventLabel, eventName } from '../../explain/describe';
 import { TracePlayer, type Granularity } from '../../trace/player';
 import type { Trace, TraceEvent } from '../../trace/trace';
 import type { PlaybackModel } from '../../ui/playback-bar';
+import { t } from '../../i18n';
 
 /** Cursor stops per second at 1× speed. */
 const BASE_RATE = 3;
@@ -53,7 +54,7 @@ export class PlaygroundPlayback {
       setGranularity: (g) => this.setGranularity(g),
       describe: () => this.describe(),
       hasFinerEvents: () => this.hasFinerEvents(),
-      eventName: () => (this.player ? eventName(this.player.trace.solver) : 'event'),
+      eventName: () => (this.player ? eventName(this.player.trace.solver) : t().playground.event),
     };
   }
 
@@ -151,7 +152,7 @@ export class PlaygroundPlayback {
 
   private describe(): string {
     const p = this.player;
-    if (!p) return 'no trace';
-    return `${eventLabel(p.event)} · iteration ${p.event.iteration} of ${p.trace.iterations}`;
+    if (!p) return t().playground.noTraceShort;
+    return `${eventLabel(p.event)} · ${t().playground.iterationOf(String(p.event.iteration), String(p.trace.iterations))}`;
   }
 }

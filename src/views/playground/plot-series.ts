@@ -14,6 +14,7 @@ import { palette } from '../../explain/palette';
 import { plotX, type MethodPlot, type PlotSeries } from '../../ui/plots';
 import { solveSeries } from '../../ui/plot-series';
 import type { GdIterationEvent, GnIterationEvent, Trace, TraceEventOf, TraceEventType } from '../../trace/trace';
+import { t } from '../../i18n';
 
 const finite = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
 /** ‖Δθ‖ of an event's step, or null when it has none. */
@@ -46,7 +47,7 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
       // The step's blow-up beside the conditioning that causes it.
       return stepAndSecond(
         pick('gn-iteration'),
-        `GN: step ${span(palette.step, '‖Δθ‖')} and ${span(palette.ellipsoid, 'cond(J)')} per iteration (log)`,
+        t().playground.plotGn(span(palette.step, '‖Δθ‖'), span(palette.ellipsoid, 'cond(J)')),
         'cond(J)',
         palette.ellipsoid,
         (e) => finite(e.cond),
@@ -54,7 +55,7 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
     case 'gd':
       return stepAndSecond(
         pick('gd-iteration'),
-        `GD: step ${span(palette.step, '‖Δθ‖')} and its length ${span(palette.muted, 'α')} per iteration (log)`,
+        t().playground.plotGd(span(palette.step, '‖Δθ‖'), span(palette.muted, 'α')),
         'α',
         palette.muted,
         (e) => finite(e.alpha),
@@ -63,7 +64,7 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
       const steps = pick('ccd-joint');
       return {
         method: {
-          title: `CCD: each joint’s turn ${span(palette.step, '|φ|')} in degrees (log)`,
+          title: t().playground.plotCcd(span(palette.step, '|φ|')),
           x: steps.map((p) => p.x),
           series: [
             {
@@ -81,9 +82,7 @@ export function methodPlot(trace: Trace, xs: readonly number[]): MethodPlotConte
     }
     case 'two-joint':
       return {
-        emptyText:
-          'Two-joint IK is analytic: one iteration of three phases (bend, align, twist), with no step sizes ' +
-          'to plot. Step through the phases with “step by: phase”.',
+        emptyText: t().playground.plotTwoJoint,
       };
     default:
       return {};

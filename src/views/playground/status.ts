@@ -7,8 +7,10 @@ import { textNumber } from '../../explain/tex';
 import type { Trace, TraceEvent } from '../../trace/trace';
 import { orientationStatus } from './orientation-error';
 import { pinvStatus } from './pinv-form';
+import { t } from '../../i18n';
 
-export const NO_TRACE_STATUS = 'No trace recorded.';
+/** The status line when nothing is recorded, in the page's language. */
+export const noTraceStatus = (): string => t().playground.noTrace;
 
 /**
  * At event `index` of the trace: the method, the error, and the iteration (or, at the
@@ -18,21 +20,26 @@ export function traceStatus(trace: Trace, event: TraceEvent, index: number): str
   const final = index === trace.events.length - 1;
   const st = final ? trace.status : 'running';
   const cls = st === 'converged' ? 'converged' : st === 'running' ? '' : 'failed';
+  const w = t();
+  const where = final
+    ? w.analysis.statuses[trace.status]
+    : w.playground.iterationOf(String(event.iteration), String(trace.iterations));
   return (
-    `${methodLabels[trace.solver]} · <span class="err">error ${textNumber(event.error, 3)}</span>` +
+    `${methodLabels[trace.solver]} · <span class="err">${w.playground.error(textNumber(event.error, 3))}</span>` +
     `${orientationStatus(event)} · ` +
-    `<span class="st ${cls}">${final ? trace.status : `iteration ${event.iteration} of ${trace.iterations}`}</span>` +
+    `<span class="st ${cls}">${where}</span>` +
     pinvStatus(event)
   );
 }
 
 /** While the target is dragged: the live solve's error and its iterations this frame. */
 export function dragStatus(error: number, iterations: number): string {
-  return `dragging · <span class="err">error ${textNumber(error, 3)}</span> after ${iterations} iterations`;
+  const w = t().playground;
+  return w.drag(`<span class="err">${w.error(textNumber(error, 3))}</span>`, String(iterations));
 }
 
 /** FK mode: where the effector is. */
 export function fkStatus(effector: ArrayLike<number>): string {
   const [x, y, z] = [0, 1, 2].map((k) => textNumber(effector[k], 3));
-  return `FK · effector at (${x}, ${y}, ${z})`;
+  return t().playground.fkAt(x, y, z);
 }

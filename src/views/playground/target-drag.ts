@@ -13,6 +13,7 @@ import type { TargetHandleEvents } from '../../scene/target-handle';
 import type { PlaygroundScene } from './scene-host';
 import type { PlaygroundSession } from './session';
 import { dragStatus } from './status';
+import { t } from '../../i18n';
 
 export interface DragHooks {
   /** Whether the target can move now (IK mode). */
@@ -122,7 +123,7 @@ export class TargetDrag {
       this.previousError = r.error;
     } catch (e) {
       this.carry = 0;
-      this.hooks.toast(`Could not solve: ${e instanceof Error ? e.message : String(e)}`);
+      this.hooks.toast(t().playground.couldNotSolve(e instanceof Error ? e.message : String(e)));
       return;
     }
     this.scene?.showPose(this.session.theta);

@@ -16,6 +16,7 @@ import type { Problem } from '../../solvers/problem';
 import type { Trace } from '../../trace/trace';
 import type { ThetaSpacePanel } from '../../ui/theta-space/panel';
 import type { AnalysisClient, WorkerLike } from '../../ui/analysis-client';
+import { t } from '../../i18n';
 
 export interface ThetaHostEvents {
   /** A click on the landscape: the full pose vector to start from (a fresh array). */
@@ -72,8 +73,8 @@ export class ThetaSpaceHost {
     private readonly worker?: () => WorkerLike,
   ) {
     this.element.className = 'theta-host';
-    this.element.setAttribute('aria-label', 'θ-space');
-    this.heading.textContent = 'θ-space: F(θ) = ½‖f(θ) − x̃‖²';
+    this.element.setAttribute('aria-label', t().playground.thetaLabel);
+    this.heading.textContent = t().playground.thetaHeading;
     this.note.className = 'theta-note';
     this.body.className = 'theta-body-host';
     this.element.append(this.heading, this.note, this.body);
@@ -102,10 +103,13 @@ export class ThetaSpaceHost {
     const held = Array.from(v.problem.dofs)
       .filter((k) => k !== v.dofs[0] && k !== v.dofs[1])
       .map((k) => names[k].name);
+    const w = t().playground;
     this.note.textContent =
       moving > 2
-        ? `A slice through the start pose θ₀: ${held.length === 1 ? `${held[0]} is` : `the other ${held.length} DOFs are`} held at θ₀, so the path leaves the slice as ${held.length === 1 ? 'it moves' : 'they move'}. Click: start there.`
-        : 'The whole landscape of this arm, with the recorded solve as a path. Click: start there.';
+        ? held.length === 1
+          ? w.thetaSliceOne(held[0])
+          : w.thetaSliceMany(String(held.length))
+        : w.thetaWhole;
     if (this.panel) {
       this.sync();
       return;
@@ -142,7 +146,7 @@ export class ThetaSpaceHost {
       // Anything that changed while the module loaded.
       this.sync();
     } catch (e) {
-      this.events.onError(`The θ-space panel could not load: ${(e as Error).message}`);
+      this.events.onError(t().playground.thetaCouldNotLoad((e as Error).message));
     }
   }
 

@@ -18,6 +18,10 @@ import {
 } from '../../explain/overlays';
 import { parseOrient, type Quaternion } from './orient-link';
 import { defaultJacobianWords, readJacobianWords, writeJacobianWords, type JacobianWords } from './jacobian-link';
+import { t } from '../../i18n';
+
+/** The link errors' words, in the page's language. */
+const L = () => t().playground.links;
 
 export type Mode = 'ik' | 'fk';
 
@@ -88,7 +92,7 @@ export const quantiseDegrees = (x: number): number => Math.round(x * 100) / 100 
 
 const num = (s: string): number => {
   const v = Number(s);
-  if (s.trim() === '' || !Number.isFinite(v)) throw new Error(`"${s}" is not a number`);
+  if (s.trim() === '' || !Number.isFinite(v)) throw new Error(L().notNumber(s));
   return v;
 };
 
@@ -144,17 +148,17 @@ export function readState(
   };
   field('eff', (v) => (s.eff = v));
   field('mode', (v) => {
-    if (v !== 'ik' && v !== 'fk') throw new Error(`unknown mode "${v}" (expected ik or fk)`);
+    if (v !== 'ik' && v !== 'fk') throw new Error(L().unknownMode(v));
     s.mode = v;
   });
   field('solver', (v) => {
     if (!(SOLVER_KINDS as readonly string[]).includes(v))
-      throw new Error(`unknown solver "${v}" (expected one of ${SOLVER_KINDS.join(', ')})`);
+      throw new Error(L().unknownSolver(v, SOLVER_KINDS.join(', ')));
     s.solver = v as SolverKind;
   });
   field('target', (v) => {
     const t = v.split(',').map(num);
-    if (t.length !== 3) throw new Error(`expected three numbers x,y,z, got ${t.length}`);
+    if (t.length !== 3) throw new Error(L().threeNumbers(String(t.length)));
     s.target = [t[0], t[1], t[2]];
   });
   field('orient', (v) => {
@@ -162,19 +166,19 @@ export function readState(
   });
   field('theta0', (v) => {
     const t = v.split(',').map(num);
-    if (t.length !== dofCount) throw new Error(`expected ${dofCount} angles (one per DOF), got ${t.length}`);
+    if (t.length !== dofCount) throw new Error(L().angles(String(dofCount), String(t.length)));
     s.theta0Deg = t;
   });
   field('limits', (v) => {
     s.limits = !(v === 'off' || v === 'false' || v === '0');
   });
   field('g', (v) => {
-    if (v !== 'iteration' && v !== 'event') throw new Error(`unknown granularity "${v}" (expected iteration or event)`);
+    if (v !== 'iteration' && v !== 'event') throw new Error(L().unknownGranularity(v));
     s.granularity = v;
   });
   field('t', (v) => {
     const t = num(v);
-    if (!Number.isInteger(t) || t < 0) throw new Error(`expected an event index ≥ 0, got ${v}`);
+    if (!Number.isInteger(t) || t < 0) throw new Error(L().eventIndex(v));
     s.cursor = t;
   });
   field('show', (v) => {
@@ -182,19 +186,19 @@ export function readState(
     const overlays = list.map((o) => {
       const overlay = overlayOfLinkWord(o);
       const expected = PLAYGROUND_OVERLAYS.map(linkWordOf).join(', ');
-      if (!overlay) throw new Error(`unknown overlay "${o}" (expected ${expected})`);
+      if (!overlay) throw new Error(L().unknownOverlay(o, expected));
       return overlay;
     });
     s.overlays = overlays;
   });
   field('ts', (v) => {
-    if (!['on', 'off', 'true', 'false', '1', '0'].includes(v)) throw new Error(`expected on or off, got "${v}"`);
+    if (!['on', 'off', 'true', 'false', '1', '0'].includes(v)) throw new Error(L().onOrOff(v));
     s.thetaSpace = v === 'on' || v === 'true' || v === '1';
   });
   field('dofs', (v) => {
     const d = v.split(',').map(num);
     if (d.length !== 2 || !d.every((k) => Number.isInteger(k) && k >= 0 && k < dofCount) || d[0] === d[1]) {
-      throw new Error(`expected two different DOF indices between 0 and ${dofCount - 1}, got "${v}"`);
+      throw new Error(L().dofPair(String(dofCount - 1), v));
     }
     s.thetaDofs = [d[0], d[1]];
   });

@@ -45,6 +45,7 @@ import { TargetDrag } from './target-drag';
 import { panelOptions, withOption } from './unset-options';
 import { ThetaSpaceHost } from './theta-host';
 import { baseState, type Mode, type PlaygroundState } from './url-state';
+import { t } from '../../i18n';
 
 export function mount(ctx: ViewContext): View {
   let pg: Playground | null = new Playground(ctx, ctx.route);
@@ -291,7 +292,7 @@ class Playground {
       if (!this.orient.sync()) this.session.recordFrom(this.state.theta0Deg);
     } catch (e) {
       this.session.trace = null;
-      this.ctx.toast(`Could not solve: ${messageOf(e)}`, 'error');
+      this.ctx.toast(t().playground.couldNotSolve(messageOf(e)), 'error');
     }
     this.playback.load(this.session.trace, this.state.granularity, cursor);
     const { series, xs } = playgroundPlotSeries(this.session.trace);

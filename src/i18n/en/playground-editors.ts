@@ -1,0 +1,50 @@
+/** The playground's two builders: the chain editor (bones, a BVH file) and the extra effectors. */
+export const playgroundEditors = {
+  buildChain: 'Build your own chain',
+  linkChainUnread: (error: string, id: string) => `The link's chain could not be read: ${error}. Showing ${id}.`,
+  addBone: 'Add bone',
+  bonesNote: (bones: string) => `Bones from the base; the effector is at the tip. Link: bones=${bones}`,
+  presetNote: 'Edit this preset: any change makes it your own chain.',
+  cannotEdit: 'This chain cannot be edited here; read one from a BVH file.',
+  boneLength: (n: string) => `Bone ${n} length (m)`,
+  lengthPositive: (n: string, got: string) => `bone ${n}: length must be a positive number, got "${got}"`,
+  jointType: (n: string) => `Bone ${n} joint type`,
+  /** The joint type menu's labels; the values (hinge, ball, fixed) are the link's words. */
+  jointTypes: { hinge: 'hinge', ball: 'ball', fixed: 'fixed' },
+  hingeAxis: (n: string) => `Bone ${n} hinge axis`,
+  axisVector: 'vector',
+  hingeVector: (n: string) => `Bone ${n} hinge axis vector x/y/z`,
+  lowerLimit: (n: string) => `Bone ${n} lower limit (°)`,
+  upperLimit: (n: string) => `Bone ${n} upper limit (°)`,
+  minPlaceholder: 'min°',
+  maxPlaceholder: 'max°',
+  removeBone: (n: string) => `Remove bone ${n}`,
+  bvhFile: 'Read a chain from a BVH file',
+  bvhEnd: 'End joint of the chain from the BVH root',
+  useChain: 'Use this chain',
+  bvhTooBig: (file: string, size: string, max: string) =>
+    `${file}: ${size} bytes is more than the ${max} this page reads`,
+  bvhNoBone: (file: string) => `${file}: no joint has a bone from the root`,
+  bvhEndOption: (name: string, bones: string) => `${name} (${bones} bones)`,
+  fileError: (file: string, m: string) => `${file}: ${m}`,
+  fromBvh: 'From a BVH file (root to a joint):',
+  /** Several effectors. */
+  severalEffectors: 'Several effectors',
+  linkEffectorsUnread: (error: string) => `The link's effectors could not be read: ${error}.`,
+  firstEffector: (name: string) => `1. ${name}: target x̃ (drag it), w = 1`,
+  addEffector: 'Add effector',
+  effectorOn: (n: string, name: string) => `${n}. on ${name}`,
+  effectorJoint: (n: string) => `Effector ${n} joint`,
+  effectorField: (n: string, field: string) => `Effector ${n} ${field}`,
+  targetField: (c: string) => `target ${c}`,
+  weightField: 'weight w',
+  fieldNotNumber: (n: string, field: string, got: string) => `effector ${n}: ${field} "${got}" is not a number`,
+  removeEffector: (n: string) => `Remove effector ${n}`,
+  /** J's shape and what it means for Gauss–Newton. */
+  shape: (m: string, n: string, effectors: string) =>
+    `J is ${m}×${n} (${effectors} effector${effectors === '1' ? '' : 's'} × 3 rows, ${n} DOFs)`,
+  overDetermined: (shape: string) =>
+    `${shape}: over-determined (3m > n), so Gauss–Newton uses the left pseudoinverse (JᵀJ)⁻¹Jᵀ.`,
+  redundant: (shape: string) => `${shape}: redundant (3m < n), so Gauss–Newton uses the right pseudoinverse Jᵀ(JJᵀ)⁻¹.`,
+  square: (shape: string) => `${shape}: square.`,
+};
