@@ -23,6 +23,7 @@ import type {
   ResultTypes,
 } from '../analysis/worker-protocol';
 import type { Problem } from '../solvers/problem';
+import { t } from '../i18n';
 
 /** What the client needs of a Worker; tests pass an in-process stand-in. */
 export interface WorkerLike {
@@ -96,7 +97,7 @@ export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysis
         settle(m.id)?.resolve({ result: m.result, ms: m.ms });
         break;
       case 'error':
-        settle(m.id)?.reject(new Error(`analysis worker: ${m.message}`));
+        settle(m.id)?.reject(new Error(t().analysis.workerError(m.message)));
         break;
       case 'cancelled':
         settle(m.id)?.reject(new AnalysisCancelled('analysis cancelled'));
@@ -111,7 +112,7 @@ export function createAnalysisClient(factory: () => WorkerLike = defaultAnalysis
     // A worker that fails to load or throws outside a job fails everything pending, with its message.
     w.addEventListener('error', (e: ErrorEvent) => {
       for (const id of [...pending.keys()])
-        settle(id)?.reject(new Error(`analysis worker failed: ${e.message || 'could not start'}`));
+        settle(id)?.reject(new Error(t().analysis.workerFailed(e.message || t().analysis.workerNoStart)));
     });
     worker = w;
     return w;

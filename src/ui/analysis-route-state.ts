@@ -7,6 +7,7 @@
 import { chainPreset, DEFAULT_CHAIN, type ChainPreset } from '../explain/chains';
 import { toRadians } from '../kinematics/units';
 import { createProblem, type Problem } from '../solvers/problem';
+import { t } from '../i18n';
 
 export interface AnalysisRouteState {
   readonly preset: ChainPreset;
@@ -23,9 +24,9 @@ function numbers(q: URLSearchParams, key: string, count?: number): number[] | nu
   const parts = raw.split(',');
   const vals = parts.map((s) => Number(s));
   if (parts.some((s) => s.trim() === '') || !vals.every(Number.isFinite))
-    throw new Error(`link: ${key}=${raw} must be numbers separated by commas`);
+    throw new Error(t().analysis.notNumbers(key, raw));
   if (count !== undefined && vals.length !== count)
-    throw new Error(`link: ${key}=${raw} needs ${count} numbers, got ${vals.length}`);
+    throw new Error(t().analysis.countNumbers(key, raw, String(count), String(vals.length)));
   return vals;
 }
 

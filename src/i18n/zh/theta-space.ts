@@ -1,3 +1,35 @@
 import type { Messages } from '../messages';
 
-export const thetaSpace: Messages['thetaSpace'] = {};
+export const thetaSpace: Messages['thetaSpace'] = {
+  title: (chain, method) => `${chain} 的 θ 空间：${method}`,
+  tracePosition: '求解过程中的位置',
+  solverMenu: '求解器',
+  formMenu: 'LM 的形式',
+  solverLabel: '求解器 ',
+  formLabel: '形式 ',
+  forms: { damped: '阻尼（λ 自适应）', 'trust-region': '信赖域 ‖DΔθ‖ ≤ μ' },
+  where: (event, last, iteration, label, error, status) =>
+    `事件 ${event} / ${last} · 第 ${iteration} 次迭代 · ${label} · 误差 ${error} · ${status}`,
+  ellipseRadii: '椭圆半径（J Jᵀ）',
+  trial: '试探步',
+  accepted: '接受',
+  rejected: '拒绝',
+  badSolver: (kind, kinds) => `链接：solver=${kind} 必须是 ${kinds} 之一`,
+  badScaling: (scaling) => `链接：scaling=${scaling} 必须是 identity 或 marquardt`,
+  badForm: (form) => `链接：form=${form} 必须是 damped 或 trust-region`,
+  tooFewDofs: (chain, n) => `关节链 “${chain}” 只有 ${n} 个可动自由度；θ 空间视图需要两个`,
+  badDofs: (dofs, moving) => `链接：dofs=${dofs} 必须是两个不同的可动自由度序号（${moving}）`,
+  horizontal: '横轴上的自由度',
+  vertical: '纵轴上的自由度',
+  landscape: 'θ 空间地形图；点击即可让求解器从该姿态开始',
+  computing: '正在计算地形图…',
+  computingPercent: (pct) => `正在计算地形图… ${pct} %`,
+  computed: (nx, ny, ms, min) => `${nx} × ${ny}，用时 ${ms} ms · F 最小值 = ${min}`,
+  legendF: (low, high) => `F(θ) = ½‖f(θ) − x̃‖²，对数刻度，${low} … ${high}；白线：等值线`,
+  legendIterates: (method) => `${method} 的迭代点（圆环：起点）`,
+  legendEllipse: '椭圆 ‖DΔθ‖ ≤ μ（马夸尔特缩放 D）',
+  legendCircle: '圆 ‖Δθ‖ ≤ μ（D = I）',
+  legendTrust: (shape) => `信赖域，${shape}`,
+  legendRejected: '× 被拒绝的试探步（ρ 过小）',
+  legendClick: '点击：从该姿态开始',
+};

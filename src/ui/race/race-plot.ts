@@ -11,6 +11,7 @@
  */
 import type uPlotType from 'uplot';
 import type { RaceSeries } from '../../analysis/race';
+import { t } from '../../i18n';
 
 type UPlot = typeof uPlotType;
 let uplotPromise: Promise<UPlot> | null = null;
@@ -170,7 +171,7 @@ export class RacePlot {
       axes: [
         // Iterations and evaluations are counts: whole-number ticks only (uPlot would also try 0.5 steps).
         {
-          label: `${xLabel}${log ? ' (log scale)' : ''}${xMax < extent ? `, clipped at ${xMax}` : ''}`,
+          label: t().race.xAxis(xLabel, log, xMax < extent ? String(xMax) : null),
           stroke: '#1b2230',
           grid: { stroke: '#d5d9e1' },
           incrs: WHOLE_INCRS,
@@ -178,7 +179,7 @@ export class RacePlot {
           values: (_u, vals) => vals.map((v) => (v == null ? '' : String(Math.round(Number(v))))),
         },
         {
-          label: 'error ‖r‖ (log)',
+          label: t().race.yAxis,
           stroke: '#1b2230',
           grid: { stroke: '#d5d9e1' },
           size: 60,

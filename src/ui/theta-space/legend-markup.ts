@@ -9,29 +9,31 @@ import type { Trace } from '../../trace/trace';
 import { methodColors, methodShort } from '../../explain/method-colors';
 import { viridis, lutCss } from './colormap';
 import { REJECTED } from './overlay-svg';
+import { t } from '../../i18n';
 
 const fmtSci = (v: number) => (v === 0 ? '0' : v.toExponential(1));
 
 export function legendMarkup(landscape: Landscape | null, trace: Trace | null, path: ThetaPath | null): string {
   const parts: string[] = [];
+  const w = t().thetaSpace;
   if (landscape) {
-    const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
+    const stops = [0, 0.25, 0.5, 0.75, 1].map((x) => lutCss(viridis, x)).join(', ');
     parts.push(
-      `<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>F(θ) = ½‖f(θ) − x̃‖², log scale, ${fmtSci(Math.max(landscape.min, landscape.max * 1e-6))} … ${fmtSci(landscape.max)}; white lines: iso-levels</span>`,
+      `<span><span class="swatch" style="background:linear-gradient(90deg, ${stops})"></span>${w.legendF(fmtSci(Math.max(landscape.min, landscape.max * 1e-6)), fmtSci(landscape.max))}</span>`,
     );
   }
   if (trace) {
     parts.push(
-      `<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${methodShort[trace.solver]} iterates (ring: start)</span>`,
+      `<span><span class="swatch" style="background:${methodColors[trace.solver]}"></span>${w.legendIterates(methodShort[trace.solver])}</span>`,
     );
     if (path && path.trials.length) {
-      const shape = path.trials.some((t) => !t.circle) ? 'ellipse ‖DΔθ‖ ≤ μ (Marquardt D)' : 'circle ‖Δθ‖ ≤ μ (D = I)';
+      const shape = path.trials.some((x) => !x.circle) ? w.legendEllipse : w.legendCircle;
       parts.push(
-        `<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>trust region, ${shape}</span>`,
+        `<span><span class="swatch" style="border:2px solid #fff;background:#444"></span>${w.legendTrust(shape)}</span>`,
       );
-      parts.push(`<span style="color:${REJECTED}">× rejected trial (ρ too small)</span>`);
+      parts.push(`<span style="color:${REJECTED}">${w.legendRejected}</span>`);
     }
   }
-  parts.push('<span>click: start from that pose</span>');
+  parts.push(`<span>${w.legendClick}</span>`);
   return parts.join('');
 }

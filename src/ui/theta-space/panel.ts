@@ -46,6 +46,7 @@ import { Plane, degrees, periodOf } from './plane';
 import { createPlotFrame } from './plot-frame';
 import './theta-space.css';
 import { el } from '../el';
+import { t } from '../../i18n';
 
 export interface ThetaSpaceOptions {
   readonly problem: Problem;
@@ -95,8 +96,9 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const bar = el('div', 'ts-bar');
   const pickA = el('select'),
     pickB = el('select');
-  pickA.setAttribute('aria-label', 'DOF along the horizontal axis');
-  pickB.setAttribute('aria-label', 'DOF along the vertical axis');
+  const w = t().thetaSpace;
+  pickA.setAttribute('aria-label', w.horizontal);
+  pickB.setAttribute('aria-label', w.vertical);
   const labelA = el('label', undefined, 'x:'),
     labelB = el('label', undefined, 'y:');
   labelA.append(pickA);
@@ -107,7 +109,7 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
   const frame = createPlotFrame();
   const plotArea = frame.plot;
   plotArea.setAttribute('role', 'img');
-  plotArea.setAttribute('aria-label', 'θ-space landscape; click to start the solver from that pose');
+  plotArea.setAttribute('aria-label', w.landscape);
   const layers = createLandscapeLayers();
   const { base, iso, overlay } = layers;
   const readout = el('div', 'ts-readout');
@@ -184,7 +186,7 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
     abort?.abort();
     abort = null;
     root.dataset.state = 'computing';
-    status.textContent = 'computing the landscape…';
+    status.textContent = w.computing;
     errorBox.textContent = '';
     if (due) return;
     due = true;
@@ -209,7 +211,7 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
         {
           signal: ctrl.signal,
           onProgress: (d, t) => {
-            if (!ctrl.signal.aborted) status.textContent = `computing the landscape… ${Math.round((100 * d) / t)} %`;
+            if (!ctrl.signal.aborted) status.textContent = w.computingPercent(String(Math.round((100 * d) / t)));
           },
         },
       );
@@ -221,7 +223,12 @@ export function mountThetaSpacePanel(container: HTMLElement, options: ThetaSpace
       ({ result, ms }) => {
         if (ctrl.signal.aborted || disposed) return;
         landscape = result;
-        status.textContent = `${result.nx} × ${result.ny} in ${ms.toFixed(0)} ms · min F = ${result.min.toExponential(2)}`;
+        status.textContent = w.computed(
+          String(result.nx),
+          String(result.ny),
+          ms.toFixed(0),
+          result.min.toExponential(2),
+        );
         root.dataset.state = 'ready';
         rebuildPath();
         drawBase();

@@ -13,10 +13,11 @@ import { linkErrorBox } from '../../ui/errors';
 import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { fmtMetres, readAnalysisState, theta0Text } from '../../ui/analysis-route-state';
 import { mountBasinView, type BasinView } from './basin-view';
+import { t } from '../../i18n';
 
 function kindOf(q: URLSearchParams, key: string, fallback: SolverKind): SolverKind {
   const v = q.get(key) ?? fallback;
-  if (!isSolverKind(v) || v === 'two-joint') throw new Error(`link: ${key}=${v} must be one of ccd, gd, gn, lm`);
+  if (!isSolverKind(v) || v === 'two-joint') throw new Error(t().basin.badSolver(key, v));
   return v;
 }
 
@@ -33,11 +34,10 @@ export function mount(ctx: ViewContext): View {
     try {
       const state = readAnalysisState(q, 'arm2');
       const res = Number(q.get('res') ?? 100);
-      if (!Number.isInteger(res) || res < 2 || res > 400)
-        throw new Error(`link: res=${q.get('res')} must be an integer in [2, 400]`);
+      if (!Number.isInteger(res) || res < 2 || res > 400) throw new Error(t().basin.badRes(q.get('res') ?? ''));
       const maxIterations = Number(q.get('maxIterations') ?? 100);
       if (!Number.isInteger(maxIterations) || maxIterations < 1)
-        throw new Error(`link: maxIterations=${q.get('maxIterations')} must be a positive integer`);
+        throw new Error(t().basin.badMaxIterations(q.get('maxIterations') ?? ''));
       const a = kindOf(q, 'a', 'gn'),
         b = kindOf(q, 'b', 'lm');
       const options = Object.fromEntries((['ccd', 'gd', 'gn', 'lm'] as const).map((k) => [k, { maxIterations }]));

@@ -30,6 +30,8 @@ import { FAIL, paintBasin } from './paint';
 import { cellAt } from './cell-pose';
 import './basin.css';
 import { el } from '../../ui/el';
+import { t } from '../../i18n';
+import type { SolveStatus } from '../../trace/trace';
 
 export interface BasinViewOptions {
   readonly problem: Problem;
@@ -76,10 +78,11 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
   const resolution = options.resolution ?? 100;
   const ownClient = !options.client;
   const client = options.client ?? createAnalysisClient();
+  const w = t().basin;
   const root = el('div', 'basin');
   const grid = el('div', 'basin-grid');
   const legend = el('div', 'basin-legend');
-  const cancelAll = el('button', 'basin-cancel', 'Cancel');
+  const cancelAll = el('button', 'basin-cancel', w.cancel);
   root.append(grid, legend);
   container.appendChild(root);
 
@@ -87,7 +90,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const box = el('section', 'basin-side');
     const head = el('div', 'basin-head');
     const select = el('select');
-    select.setAttribute('aria-label', `Solver of map ${i + 1}`);
+    select.setAttribute('aria-label', w.mapSolver(String(i + 1)));
     for (const k of BASIN_KINDS) {
       const o = el('option', undefined, methodLabels[k]);
       o.value = k;
@@ -102,7 +105,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const frame = createPlotFrame();
     const canvas = el('canvas');
     canvas.setAttribute('role', 'img');
-    canvas.title = 'Click a start pose to open it in the playground';
+    canvas.title = w.clickCell;
     frame.plot.append(canvas);
     stage.append(frame.element);
     box.append(head, stage);
@@ -157,8 +160,8 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
       hy = half(1, g.ny);
     const rot = (k: number) => problem.skeleton.dofs[k].kind === 'rotation';
     side.frame.setAxes(
-      { range: [g.ranges[0][0] - hx, g.ranges[0][1] + hx], angle: rot(g.dofs[0]), name: `start ${g.names[0]}` },
-      { range: [g.ranges[1][0] - hy, g.ranges[1][1] + hy], angle: rot(g.dofs[1]), name: `start ${g.names[1]}` },
+      { range: [g.ranges[0][0] - hx, g.ranges[0][1] + hx], angle: rot(g.dofs[0]), name: w.axis(g.names[0]) },
+      { range: [g.ranges[1][0] - hy, g.ranges[1][1] + hy], angle: rot(g.dofs[1]), name: w.axis(g.names[1]) },
     );
   }
 
@@ -180,9 +183,9 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     side.box.dataset.state = 'computing';
     delete side.box.dataset.success;
     side.box.style.setProperty('--method', methodColors[side.kind]);
-    side.canvas.setAttribute('aria-label', `${methodLabels[side.kind]}: iterations to converge from each start pose`);
+    side.canvas.setAttribute('aria-label', w.mapLabel(methodLabels[side.kind]));
     side.progress.value = 0;
-    side.status.textContent = 'computing…';
+    side.status.textContent = w.computing;
     updateCancel();
     showAxes(side);
     paint(side);
@@ -209,11 +212,12 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
           side.box.dataset.state = 'ready';
           side.box.dataset.success = String(result.successRate);
           side.progress.value = 1;
-          const fails = Object.entries(result.counts)
+          const statuses = t().analysis.statuses;
+          const fails = (Object.entries(result.counts) as [SolveStatus, number][])
             .filter(([k, v]) => k !== 'converged' && v > 0)
-            .map(([k, v]) => `${k} ${v}`)
+            .map(([k, v]) => w.failCount(statuses[k], String(v)))
             .join(', ');
-          side.status.textContent = `${(100 * result.successRate).toFixed(1)} % converge${fails ? ` · ${fails}` : ''} · ${(ms / 1000).toFixed(2)} s`;
+          side.status.textContent = w.done((100 * result.successRate).toFixed(1), fails, (ms / 1000).toFixed(2));
           // The other map is repainted only when the shared colour scale changed.
           const top = sharedTop();
           if (top !== paintedTop) {
@@ -227,7 +231,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
           if (e instanceof AnalysisCancelled) {
             if (side.abort === ctrl) {
               side.box.dataset.state = 'cancelled';
-              side.status.textContent = 'cancelled';
+              side.status.textContent = w.cancelled;
             }
             updateCancel();
             return;
@@ -260,11 +264,12 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const top = Math.max(0, ...sides.map((s) => s.map?.maxIterations ?? 0));
     const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
     const items = [
-      `<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>iterations to converge, log scale: 0 … ${top} (dark = fast)</span>`,
+      `<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>${w.legendScale(String(top))}</span>`,
     ];
-    for (const [k, c] of Object.entries(FAIL))
+    const statuses = t().analysis.statuses;
+    for (const [k, c] of Object.entries(FAIL) as [SolveStatus, readonly number[]][])
       if (k !== 'running')
-        items.push(`<span><span class="swatch" style="background:rgb(${c.join(',')})"></span>${k}</span>`);
+        items.push(`<span><span class="swatch" style="background:rgb(${c.join(',')})"></span>${statuses[k]}</span>`);
     const text = el('div', 'basin-keys');
     text.innerHTML = items.join('');
     legend.replaceChildren(text, cancelAll);

@@ -1,5 +1,6 @@
 /** A small bar chart of a batch's iteration histogram on a Canvas 2D, in the method's colour. */
 import type { Histogram } from '../../analysis/batch';
+import { t } from '../../i18n';
 
 export function drawHistogram(canvas: HTMLCanvasElement, h: Histogram, colour: string): void {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
@@ -26,5 +27,5 @@ export function drawHistogram(canvas: HTMLCanvasElement, h: Histogram, colour: s
   ctx.textAlign = 'left';
   ctx.fillText(String(h.edges[0]), pad.l, ht);
   ctx.textAlign = 'right';
-  ctx.fillText(`${h.edges[n]} iterations`, w - pad.r, ht);
+  ctx.fillText(t().race.histogramAxis(String(h.edges[n])), w - pad.r, ht);
 }

@@ -12,6 +12,8 @@ import { methodColors, methodLabels, methodShort } from '../../explain/method-co
 import { el } from '../../ui/el';
 import { drawHistogram } from './histogram';
 import { labelled } from './race-controls';
+import { t } from '../../i18n';
+import type { SolveStatus } from '../../trace/trace';
 
 export interface RaceBatchSource {
   /** The element whose data-batch tells the batch's state. */
@@ -44,17 +46,18 @@ export function mountRaceBatch(source: RaceBatchSource): RaceBatch {
   countInput.min = '1';
   countInput.max = '100000';
   countInput.value = String(source.count);
-  countInput.setAttribute('aria-label', 'Number of random targets');
-  const runBatch = el('button', 'race-batch-run', 'Run batch');
-  const cancelBatch = el('button', 'race-batch-cancel', 'Cancel');
+  const w = t().race;
+  countInput.setAttribute('aria-label', w.targetsCount);
+  const runBatch = el('button', 'race-batch-run', w.runBatch);
+  const cancelBatch = el('button', 'race-batch-cancel', w.cancel);
   cancelBatch.disabled = true;
   const progress = el('progress');
   progress.max = 1;
   progress.value = 0;
   const batchStatus = el('span', 'race-batch-status', '');
   batchHead.append(
-    el('strong', undefined, 'Batch: '),
-    labelled('random reachable targets ', countInput),
+    el('strong', undefined, w.batch),
+    labelled(w.randomTargets, countInput),
     runBatch,
     cancelBatch,
     progress,
@@ -68,7 +71,7 @@ export function mountRaceBatch(source: RaceBatchSource): RaceBatch {
   runBatch.addEventListener('click', () => {
     const count = Math.round(Number(countInput.value));
     if (!validCount(count)) {
-      batchStatus.textContent = 'the number of targets must be between 1 and 100000';
+      batchStatus.textContent = w.badCount;
       return;
     }
     batchAbort?.abort();
@@ -78,7 +81,7 @@ export function mountRaceBatch(source: RaceBatchSource): RaceBatch {
     runBatch.disabled = true;
     cancelBatch.disabled = false;
     progress.value = 0;
-    batchStatus.textContent = 'running…';
+    batchStatus.textContent = w.running;
     root.dataset.batch = 'running';
     client
       .batch(
@@ -93,20 +96,24 @@ export function mountRaceBatch(source: RaceBatchSource): RaceBatch {
             if (now - lastProgress < 120 && d < t) return;
             lastProgress = now;
             progress.value = d / t;
-            batchStatus.textContent = `${d} / ${t} solves`;
+            batchStatus.textContent = w.solves(String(d), String(t));
           },
         },
       )
       .then(
         ({ result, ms }) => {
-          batchStatus.textContent = `${result.count} targets × ${result.solvers.length} methods in ${(ms / 1000).toFixed(2)} s`;
+          batchStatus.textContent = w.batchDone(
+            String(result.count),
+            String(result.solvers.length),
+            (ms / 1000).toFixed(2),
+          );
           root.dataset.batch = 'done';
           showBatch(result);
         },
         (e: unknown) => {
           root.dataset.batch = e instanceof AnalysisCancelled ? 'cancelled' : 'error';
           batchStatus.textContent =
-            e instanceof AnalysisCancelled ? 'cancelled' : e instanceof Error ? e.message : String(e);
+            e instanceof AnalysisCancelled ? w.cancelled : e instanceof Error ? e.message : String(e);
         },
       )
       .finally(() => {
@@ -151,17 +158,14 @@ function batchCard(s: BatchSolverStats): HTMLDivElement {
   fill.style.width = `${pct}%`;
   fill.style.background = methodColors[s.kind];
   bar.append(fill);
-  const fails = Object.entries(s.statusCounts)
+  const w = t();
+  const fails = (Object.entries(s.statusCounts) as [SolveStatus, number][])
     .filter(([k, v]) => k !== 'converged' && v > 0)
-    .map(([k, v]) => `${k} ${v}`)
+    .map(([k, v]) => w.race.failCount(w.analysis.statuses[k], String(v)))
     .join(', ');
-  const text = el(
-    'p',
-    undefined,
-    `${pct} % converged · mean ${s.meanIterations.toFixed(1)} iterations${fails ? ` · ${fails}` : ''}`,
-  );
+  const text = el('p', undefined, w.race.card(pct, s.meanIterations.toFixed(1), fails));
   const canvas = el('canvas', 'race-histogram');
-  canvas.setAttribute('aria-label', `${methodLabels[s.kind]}: histogram of iterations to converge`);
+  canvas.setAttribute('aria-label', w.race.histogram(methodLabels[s.kind]));
   card.append(h, bar, text, canvas);
   requestAnimationFrame(() => drawHistogram(canvas, s.histogram, methodColors[s.kind]));
   return card;

@@ -5,6 +5,7 @@
 import { ALIGN_MEASURES } from '../../analysis/race';
 import { raceMeasureNames } from '../../explain/race-measures';
 import { el } from '../../ui/el';
+import { t } from '../../i18n';
 
 export interface RaceControls {
   readonly bar: HTMLDivElement;
@@ -26,35 +27,33 @@ export function labelled(text: string, control: HTMLElement): HTMLLabelElement {
 
 export function buildRaceControls(): RaceControls {
   const bar = el('div', 'race-bar');
+  const w = t().race;
   const layoutSel = el('select');
-  layoutSel.setAttribute('aria-label', 'Layout');
-  for (const [v, t] of [
-    ['overlay', 'ghost poses in one view'],
-    ['split', 'side by side'],
-  ] as const) {
-    const o = el('option', undefined, t);
+  layoutSel.setAttribute('aria-label', w.layout);
+  for (const v of ['overlay', 'split'] as const) {
+    const o = el('option', undefined, w.layouts[v]);
     o.value = v;
     layoutSel.append(o);
   }
   const measureSel = el('select');
-  measureSel.setAttribute('aria-label', 'Align by');
+  measureSel.setAttribute('aria-label', w.alignBy);
   for (const m of ALIGN_MEASURES) {
     const o = el('option', undefined, raceMeasureNames[m]);
     o.value = m;
     measureSel.append(o);
   }
   const back = el('button', 'race-step', '◀');
-  back.title = 'Step back (←)';
+  back.title = w.stepBack;
   const play = el('button', 'race-play', '▶');
-  play.title = 'Play / pause (space)';
+  play.title = w.playPause;
   const fwd = el('button', 'race-step', '▶|');
-  fwd.title = 'Step forward (→)';
+  fwd.title = w.stepForward;
   const scrub = el('input', 'race-scrubber');
   scrub.type = 'range';
   scrub.min = '0';
   scrub.step = '1';
-  scrub.setAttribute('aria-label', 'Shared position of every method');
+  scrub.setAttribute('aria-label', w.scrubber);
   const posLabel = el('span', 'race-pos');
-  bar.append(labelled('Show: ', layoutSel), labelled('Align by: ', measureSel), back, play, fwd, scrub, posLabel);
+  bar.append(labelled(w.showLabel, layoutSel), labelled(w.alignByLabel, measureSel), back, play, fwd, scrub, posLabel);
   return { bar, layoutSel, measureSel, back, play, fwd, scrub, posLabel };
 }

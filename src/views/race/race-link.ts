@@ -9,6 +9,7 @@ import { ALIGN_MEASURES, type AlignMeasure } from '../../analysis/race';
 import type { RaceLayout } from '../../scene/race/race-scene';
 import { validCount } from './race-batch';
 import type { RaceViewState } from './race-view';
+import { t } from '../../i18n';
 
 export const DEFAULT_BATCH_COUNT = 200;
 
@@ -23,18 +24,16 @@ export interface RaceLink {
 /** The view's keys of a link; a bad value throws an error that names the key and what it takes. */
 export function readRaceLink(q: URLSearchParams): RaceLink {
   const measure = (q.get('measure') ?? 'iteration') as AlignMeasure;
-  if (!ALIGN_MEASURES.includes(measure))
-    throw new Error(`link: measure=${measure} must be one of ${ALIGN_MEASURES.join(', ')}`);
+  if (!ALIGN_MEASURES.includes(measure)) throw new Error(t().race.badMeasure(measure, ALIGN_MEASURES.join(', ')));
   const layout = (q.get('layout') ?? 'overlay') as RaceLayout;
-  if (layout !== 'overlay' && layout !== 'split') throw new Error(`link: layout=${layout} must be overlay or split`);
-  const t = q.get('t');
-  const position = t === null ? undefined : Number(t);
-  if (position !== undefined && !(t!.trim() !== '' && Number.isInteger(position) && position >= 0))
-    throw new Error(`link: t=${t} must be a whole number ≥ 0 (a position on the align-by axis)`);
+  if (layout !== 'overlay' && layout !== 'split') throw new Error(t().race.badLayout(layout));
+  const at = q.get('t');
+  const position = at === null ? undefined : Number(at);
+  if (position !== undefined && !(at!.trim() !== '' && Number.isInteger(position) && position >= 0))
+    throw new Error(t().race.badPosition(at ?? ''));
   const b = q.get('batch');
   const batchCount = b === null ? DEFAULT_BATCH_COUNT : Number(b);
-  if (b !== null && !(b.trim() !== '' && validCount(batchCount)))
-    throw new Error(`link: batch=${b} must be a whole number of targets from 1 to 100000`);
+  if (b !== null && !(b.trim() !== '' && validCount(batchCount))) throw new Error(t().race.badBatch(b));
   return { layout, measure, position, batchCount };
 }
 

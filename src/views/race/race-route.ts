@@ -17,6 +17,7 @@ import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { mountRaceView, type RaceView, type RaceViewState } from './race-view';
 import { fmtMetres, readAnalysisState } from '../../ui/analysis-route-state';
 import { readRaceLink, writeRaceLink } from './race-link';
+import { t } from '../../i18n';
 
 /** The shortest time between two writes of the link while the cursor plays (ms). */
 const WRITE_DELAY = 120;
@@ -31,10 +32,9 @@ const RACE_OPTIONS: Partial<Record<SolverKind, Record<string, unknown>>> = {
 function contestantsFrom(q: URLSearchParams): RaceContestant[] {
   const asked = (q.get('methods') ?? RACE_KINDS.join(',')).split(',').filter(Boolean) as SolverKind[];
   for (const k of asked)
-    if (!RACE_KINDS.includes(k))
-      throw new Error(`link: methods=${q.get('methods')}: "${k}" is not one of ${RACE_KINDS.join(', ')}`);
+    if (!RACE_KINDS.includes(k)) throw new Error(t().race.badMethod(q.get('methods') ?? '', k, RACE_KINDS.join(', ')));
   const kinds = RACE_KINDS.filter((k) => asked.includes(k));
-  if (kinds.length === 0) throw new Error('link: methods= names no method; use some of ccd,gd,gn,lm');
+  if (kinds.length === 0) throw new Error(t().race.noMethod);
   return kinds.map((kind) => {
     const e = getSolver(kind);
     return { kind, solver: e.solver, reset: e.reset, options: RACE_OPTIONS[kind] };

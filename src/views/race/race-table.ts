@@ -7,6 +7,7 @@ import type { Race } from '../../analysis/race';
 import type { SolverKind } from '../../trace/trace';
 import { methodColors, methodLabels } from '../../explain/method-colors';
 import { el } from '../../ui/el';
+import { t } from '../../i18n';
 
 export const fmtError = (v: number) => (v === 0 ? '0' : v.toExponential(2));
 
@@ -19,8 +20,8 @@ export interface RaceTableRow {
 export function buildRaceTable(table: HTMLTableElement, race: Race): Map<SolverKind, RaceTableRow> {
   const rows = new Map<SolverKind, RaceTableRow>();
   const head = el('tr');
-  for (const h of ['method', 'status', 'iterations', 'f evals', 'J evals', 'final error', 'error here'])
-    head.append(el('th', undefined, h));
+  const w = t();
+  head.append(...Object.values(w.race.columns).map((h) => el('th', undefined, h)));
   const body = race.entries.map((e) => {
     const tr = el('tr');
     tr.dataset.method = e.kind;
@@ -28,7 +29,7 @@ export function buildRaceTable(table: HTMLTableElement, race: Race): Map<SolverK
     const sw = el('span', 'swatch');
     sw.style.background = methodColors[e.kind];
     name.append(sw, methodLabels[e.kind]);
-    const status = el('td', `race-status status-${e.summary.status}`, e.summary.status);
+    const status = el('td', `race-status status-${e.summary.status}`, w.analysis.statuses[e.summary.status]);
     const now = el('td', 'race-now');
     tr.append(
       name,

@@ -45,6 +45,7 @@ import { el } from '../../ui/el';
 import { buildRaceControls } from './race-controls';
 import { buildRaceTable, fmtError, type RaceTableRow } from './race-table';
 import { mountRaceBatch } from './race-batch';
+import { t } from '../../i18n';
 
 export interface RaceViewOptions {
   readonly problem: Problem;
@@ -202,7 +203,7 @@ export function mountRaceView(container: HTMLElement, options: RaceViewOptions):
     const position = cursor.index;
     scrub.value = String(position);
     const extent = raceExtent(race, measure);
-    posLabel.textContent = `${position} / ${extent} ${raceMeasureNames[measure]}`;
+    posLabel.textContent = t().race.position(String(position), String(extent), raceMeasureNames[measure]);
     root.dataset.position = String(position);
     root.dataset.measure = measure;
     const thetas: number[][] = [];

@@ -5,14 +5,13 @@
 import { methodLabels } from '../../explain/method-colors';
 import { el } from '../../ui/el';
 import type { SolverKind } from '../../trace/trace';
+import { t } from '../../i18n';
 
 /** The solvers the θ-space page records (two-joint has no iterations to draw). */
 export const THETA_SOLVERS: readonly SolverKind[] = ['lm', 'gn', 'gd', 'ccd'];
 
-const FORMS: readonly [string, string][] = [
-  ['damped', 'damped (λ adapts)'],
-  ['trust-region', 'trust region ‖DΔθ‖ ≤ μ'],
-];
+/** LM's forms by their link word. */
+const FORMS = ['damped', 'trust-region'] as const;
 
 function labelled(text: string, control: HTMLElement): HTMLLabelElement {
   const l = el('label', undefined, text);
@@ -39,16 +38,21 @@ export function thetaControls(
   onPick: (key: 'solver' | 'form', value: string) => void,
 ): HTMLElement {
   const box = el('div', 'theta-controls');
+  const w = t().thetaSpace;
   const solver = select(
-    'Solver',
+    w.solverMenu,
     THETA_SOLVERS.map((k) => [k, methodLabels[k]]),
     kind,
   );
-  const lmForm = select('LM form', FORMS, form);
+  const lmForm = select(
+    w.formMenu,
+    FORMS.map((f) => [f, w.forms[f]]),
+    form,
+  );
   solver.addEventListener('change', () => onPick('solver', solver.value));
   lmForm.addEventListener('change', () => onPick('form', lmForm.value));
-  const formLabel = labelled('form ', lmForm);
+  const formLabel = labelled(w.formLabel, lmForm);
   formLabel.hidden = kind !== 'lm';
-  box.append(labelled('solver ', solver), formLabel);
+  box.append(labelled(w.solverLabel, solver), formLabel);
   return box;
 }

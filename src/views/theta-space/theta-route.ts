@@ -23,6 +23,8 @@ import '../../ui/theta-space/theta-space.css';
 import { el } from '../../ui/el';
 import { exposeView, withdrawView } from '../../ui/test-hooks';
 import { thetaControls, THETA_SOLVERS } from './theta-controls';
+import { t } from '../../i18n';
+import { eventLabel } from '../../explain/describe';
 
 const fmt = (v: number) =>
   !Number.isFinite(v)
@@ -43,34 +45,30 @@ export function mount(ctx: ViewContext): View {
     const page = el('div', 'theta-page');
     ctx.root.append(page);
     try {
+      const w = t().thetaSpace;
       const state = readAnalysisState(q, 'arm2');
       const kind = q.get('solver') ?? 'lm';
       if (!isSolverKind(kind) || !THETA_SOLVERS.includes(kind))
-        throw new Error(`link: solver=${kind} must be one of ${THETA_SOLVERS.join(', ')}`);
+        throw new Error(w.badSolver(kind, THETA_SOLVERS.join(', ')));
       const options: Record<string, unknown> = {};
       const scaling = q.get('scaling');
       if (scaling !== null) {
-        if (scaling !== 'identity' && scaling !== 'marquardt')
-          throw new Error(`link: scaling=${scaling} must be identity or marquardt`);
+        if (scaling !== 'identity' && scaling !== 'marquardt') throw new Error(w.badScaling(scaling));
         options.scaling = scaling;
       }
       const form = q.get('form');
       if (form !== null) {
-        if (form !== 'damped' && form !== 'trust-region')
-          throw new Error(`link: form=${form} must be damped or trust-region`);
+        if (form !== 'damped' && form !== 'trust-region') throw new Error(w.badForm(form));
         options.form = form;
       }
       const problem = state.problem;
-      if (problem.n < 2)
-        throw new Error(`the chain "${state.preset.id}" has ${problem.n} moving DOF; the θ-space view needs two`);
+      if (problem.n < 2) throw new Error(w.tooFewDofs(state.preset.id, String(problem.n)));
       let dofs: [number, number] = [problem.dofs[0], problem.dofs[1]];
       const dq = q.get('dofs');
       if (dq) {
         const d = dq.split(',').map(Number);
         if (d.length !== 2 || !d.every((k) => problem.dofs.includes(k)) || d[0] === d[1])
-          throw new Error(
-            `link: dofs=${dq} must be two different moving DOF indices (${Array.from(problem.dofs).join(', ')})`,
-          );
+          throw new Error(w.badDofs(dq, Array.from(problem.dofs).join(', ')));
         dofs = [d[0], d[1]];
       }
       const solver = getSolver(kind).solver;
@@ -87,13 +85,13 @@ export function mount(ctx: ViewContext): View {
       let player = playerAt(trace, asked);
 
       const head = el('div', 'theta-head');
-      const title = el('h2', undefined, `θ-space of ${state.preset.title}: ${methodLabels[kind]}`);
+      const title = el('h2', undefined, w.title(state.preset.title, methodLabels[kind]));
       title.style.color = methodColors[kind];
       const scrub = el('input', 'theta-scrubber');
       scrub.type = 'range';
       scrub.min = '0';
       scrub.step = '1';
-      scrub.setAttribute('aria-label', 'Trace position');
+      scrub.setAttribute('aria-label', w.tracePosition);
       const where = el('span', 'theta-where');
       const controls = thetaControls(kind, form ?? 'damped', (key, value) => {
         const next = new URLSearchParams(route.query);
@@ -151,7 +149,14 @@ export function mount(ctx: ViewContext): View {
         scrub.max = String(trace.events.length - 1);
         scrub.value = String(cursor);
         const e = trace.events[cursor];
-        where.textContent = `event ${cursor} / ${trace.events.length - 1} · iteration ${e.iteration} · ${e.type} · error ${fmt(e.error)} · ${trace.status}`;
+        where.textContent = w.where(
+          String(cursor),
+          String(trace.events.length - 1),
+          String(e.iteration),
+          eventLabel(e),
+          fmt(e.error),
+          t().analysis.statuses[trace.status],
+        );
         panel.setCursor(cursor);
         // Conditioning at the cursor's pose: why GN jumps near the stretched arm and LM's λ helps.
         const c = conditioningAt(problem, e.theta);
@@ -160,14 +165,14 @@ export function mount(ctx: ViewContext): View {
           ['σ_min(J)', fmt(c.sigmaMin)],
           ['σ_max(J)', fmt(c.sigmaMax)],
           ['cond(J) = σ_max/σ_min', fmt(c.cond)],
-          ['ellipse radii (J Jᵀ)', `${fmt(ell.radii[0])}, ${fmt(ell.radii[1])}`],
+          [w.ellipseRadii, `${fmt(ell.radii[0])}, ${fmt(ell.radii[1])}`],
         ];
         if (e.type === 'lm-trial') {
           rows.push(
             ['λ', fmt(e.lambda)],
             ['ρ', fmt(e.rho)],
             ['μ = ‖DΔθ‖', fmt(e.mu)],
-            ['trial', e.accepted ? 'accepted' : 'rejected'],
+            [w.trial, e.accepted ? w.accepted : w.rejected],
           );
         }
         info.replaceChildren(
