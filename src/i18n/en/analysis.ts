@@ -22,6 +22,8 @@ export const analysis = {
     'max-iterations': 'max-iterations',
     unreachable: 'unreachable',
   },
+  /** Between the items of a short list ("stalled 3, diverged 1"). */
+  listSeparator: ', ',
   /** What a race's shared axis counts. */
   measures: { iteration: 'iterations', jacobian: 'Jacobian evaluations', function: 'function evaluations' },
   notNumbers: (key: string, raw: string) => `link: ${key}=${raw} must be numbers separated by commas`,

@@ -17,6 +17,7 @@ export const analysis: Messages['analysis'] = {
     'max-iterations': '达到迭代上限',
     unreachable: '不可达',
   },
+  listSeparator: '、',
   measures: { iteration: '迭代次数', jacobian: '雅可比矩阵求值次数', function: '函数求值次数' },
   notNumbers: (key, raw) => `链接：${key}=${raw} 必须是用逗号分隔的数字`,
   countNumbers: (key, raw, count, got) => `链接：${key}=${raw} 需要 ${count} 个数字，实际为 ${got} 个`,

@@ -9,7 +9,7 @@ export const playgroundJacobians: Messages['playground']['jacobians'] = {
   compareIntro:
     '在屏幕上的姿态处用三种方法求 J：几何法 a × (x − p)、以步长 h 对 f(θ) 做有限差分、' +
     '前向模式自动微分（对偶数）。自动微分与几何法的 J 只差舍入误差；有限差分则带有它自身的误差。',
-  fdStep: '有限差分步长 h ',
+  fdStep: '步长 h ',
   fdStepSlider: '有限差分步长 h（对数刻度）',
   fdModes: { central: '中心差分（h²）', forward: '前向差分（h）' },
   fdDifference: '差分方式',

@@ -216,7 +216,7 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
           const fails = (Object.entries(result.counts) as [SolveStatus, number][])
             .filter(([k, v]) => k !== 'converged' && v > 0)
             .map(([k, v]) => w.failCount(statuses[k], String(v)))
-            .join(', ');
+            .join(t().analysis.listSeparator);
           side.status.textContent = w.done((100 * result.successRate).toFixed(1), fails, (ms / 1000).toFixed(2));
           // The other map is repainted only when the shared colour scale changed.
           const top = sharedTop();

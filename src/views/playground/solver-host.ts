@@ -7,6 +7,7 @@ import { getSolver as registryEntry, listSolvers, unsupportedReason } from '../.
 import type { Problem } from '../../solvers/problem';
 import type { Solver } from '../../solvers/solver';
 import type { SolverKind } from '../../trace/trace';
+import { methodLabels } from '../../explain/method-colors';
 
 type AnySolver = Solver<Record<string, unknown>>;
 
@@ -27,7 +28,7 @@ export interface SolverChoice {
 export function solverChoices(problem: Problem): SolverChoice[] {
   return listSolvers().map((e) => ({
     kind: e.kind,
-    title: e.label,
+    title: methodLabels[e.kind],
     description: e.description,
     unsupported: unsupportedReason(e.kind, problem),
   }));

@@ -58,6 +58,10 @@ export function mount(ctx: ViewContext): View {
         pg = new Playground(ctx, route);
       }
     },
+    // Before the view is mounted again in another language: the link takes what it has not yet written.
+    persist() {
+      pg?.persist();
+    },
     unmount() {
       pg?.dispose();
       pg = null;
@@ -268,6 +272,11 @@ class Playground {
     this.resolve(next.cursor);
     // The panel shows what the link asks for: the next pick in it is a change from that.
     this.params.sync({ solver: next.solver, limits: next.limits, options: this.safeOptions() });
+  }
+
+  /** Writes the state the link has not yet taken (a moment ago's drag or cursor move). */
+  persist(): void {
+    this.link.flush();
   }
 
   private saveUrl(): void {

@@ -162,7 +162,7 @@ function batchCard(s: BatchSolverStats): HTMLDivElement {
   const fails = (Object.entries(s.statusCounts) as [SolveStatus, number][])
     .filter(([k, v]) => k !== 'converged' && v > 0)
     .map(([k, v]) => w.race.failCount(w.analysis.statuses[k], String(v)))
-    .join(', ');
+    .join(w.analysis.listSeparator);
   const text = el('p', undefined, w.race.card(pct, s.meanIterations.toFixed(1), fails));
   const canvas = el('canvas', 'race-histogram');
   canvas.setAttribute('aria-label', w.race.histogram(methodLabels[s.kind]));

@@ -51,6 +51,9 @@ export function mount(ctx: ViewContext): View {
     let pending: RaceViewState | null = null;
     let lastWrite = -Infinity;
     let playing = false;
+    persistLink = () => {
+      if (pending) flush();
+    };
     const flush = () => {
       clearTimeout(timer);
       timer = 0;
@@ -84,6 +87,8 @@ export function mount(ctx: ViewContext): View {
   };
   const client = createAnalysisClient();
   let timer = 0;
+  /** Writes the view's state the link has not yet taken (the shared cursor while it plays). */
+  let persistLink = (): void => {};
   let view: RaceView | null = null;
   let failed: View | null = null;
   const open = (route: Route) => {
@@ -104,6 +109,7 @@ export function mount(ctx: ViewContext): View {
   open(ctx.route);
   return {
     update: (route) => open(route),
+    persist: () => persistLink(),
     unmount() {
       clearTimeout(timer);
       view?.dispose();
