@@ -5,6 +5,8 @@
 export const playgroundLinks = {
   /** The toast for each bad field of a link. */
   problem: (p: string) => `Link: ${p}`,
+  /** A link key and what is wrong with its value. */
+  field: (key: string, m: string) => `${key}: ${m}`,
   notNumber: (s: string) => `"${s}" is not a number`,
   unknownMode: (v: string) => `unknown mode "${v}" (expected ik or fk)`,
   unknownSolver: (v: string, kinds: string) => `unknown solver "${v}" (expected one of ${kinds})`,

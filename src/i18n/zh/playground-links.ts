@@ -2,6 +2,7 @@ import type { Messages } from '../messages';
 
 export const playgroundLinks: Messages['playground']['links'] = {
   problem: (p) => `链接：${p}`,
+  field: (key, m) => `${key}：${m}`,
   notNumber: (s) => `“${s}” 不是数字`,
   unknownMode: (v) => `未知的模式 “${v}”（应为 ik 或 fk）`,
   unknownSolver: (v, kinds) => `未知的求解器 “${v}”（应为 ${kinds} 之一）`,

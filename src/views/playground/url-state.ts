@@ -143,7 +143,7 @@ export function readState(
     try {
       f(v);
     } catch (e) {
-      problems.push(`${name}: ${(e as Error).message}`);
+      problems.push(L().field(name, (e as Error).message));
     }
   };
   field('eff', (v) => (s.eff = v));
