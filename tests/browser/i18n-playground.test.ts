@@ -134,7 +134,7 @@ describe('the playground side in Chinese', { timeout: TEST_TIMEOUT }, () => {
     const problems = watchProblems(page);
     await page.goto(`${site.url}?lang=zh#/theta-space?chain=arm2&solver=gn&target=0.9,1.1,0`);
     await page.waitForSelector('.theta-space[data-state=ready]', WAIT);
-    expect(await text(page, '.theta-head h2')).toBe('平面机械臂，2 节 的 θ 空间：高斯-牛顿法');
+    expect(await text(page, '.theta-head h2')).toBe('平面机械臂，2 节的 θ 空间：高斯-牛顿法');
     expect(await attr(page, '.theta-controls select', 'aria-label')).toBe('求解器');
     expect(await optionLabels(page, '.theta-controls label:nth-of-type(1) select')).toEqual([
       '列文伯格-马夸尔特法（LM）',

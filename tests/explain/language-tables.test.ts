@@ -11,6 +11,7 @@ import { methodLabels, methodShort } from '../../src/explain/method-colors';
 import { OVERLAY_LABELS } from '../../src/explain/overlays';
 import { raceMeasureNames } from '../../src/explain/race-measures';
 import { useLanguage } from '../../src/i18n';
+import { thenChinese } from '../../src/i18n/zh/latin-space';
 
 afterEach(() => useLanguage('en'));
 
@@ -81,5 +82,14 @@ describe('parseEffectorSpec', () => {
     expect(() => parseEffectorSpec('joint1@1,2', arm.skeleton, arm.base)).toThrow(
       '第 1 个末端执行器（“joint1@1,2”）：目标点 “1,2” 需要三个数字 x,y,z',
     );
+  });
+});
+
+describe('thenChinese', () => {
+  it('puts a space between a Latin word and Chinese, none between Chinese and Chinese', () => {
+    expect(thenChinese('CCD', '的迭代点')).toBe('CCD 的迭代点');
+    expect(thenChinese('两关节解析 IK', '无法')).toBe('两关节解析 IK 无法');
+    expect(thenChinese('梯度下降', '的迭代点')).toBe('梯度下降的迭代点');
+    expect(thenChinese('循环坐标下降（CCD）', '无法')).toBe('循环坐标下降（CCD）无法');
   });
 });

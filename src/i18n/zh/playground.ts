@@ -1,4 +1,5 @@
 import type { Messages } from '../messages';
+import { thenChinese } from './latin-space';
 import { playgroundLinks } from './playground-links';
 import { playgroundEditors } from './playground-editors';
 import { playgroundJacobians } from './playground-jacobians';
@@ -48,7 +49,7 @@ export const playground: Messages['playground'] = {
   event: '事件',
   couldNotSolve: (m) => `无法求解：${m}`,
   chainFallback: (error, id) => `${error}；改为显示 ${id}`,
-  solverCannot: (label, reason) => `${label} 无法求解这个问题：${reason}`,
+  solverCannot: (label, reason) => thenChinese(label, `无法求解这个问题：${reason}`),
   legend: {
     effector: '末端执行器 f(θ)',
     target: '目标点 x̃',
@@ -66,7 +67,7 @@ export const playground: Messages['playground'] = {
   rotateOn: '旋转模式：拖动操纵器的圆环来旋转目标朝向（按 R：改为移动目标点）。',
   rotateOff: '移动模式：拖动操纵器来移动目标点（按 R：改为旋转）。',
   positionOnly: { ccd: 'CCD', 'two-joint': '两关节解析 IK' },
-  cannotAim: (who) => `${who} 无法对准朝向：请选择梯度下降、高斯-牛顿法或 LM`,
+  cannotAim: (who) => thenChinese(who, '无法对准朝向：请选择梯度下降、高斯-牛顿法或 LM'),
   clearOrientation: '清除朝向',
   cannotAimExplain:
     'CCD 每次转动一个关节，把末端点移到目标点上；两关节解析 IK 用余弦定理确定一个点的位置：' +

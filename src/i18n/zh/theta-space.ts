@@ -1,7 +1,8 @@
 import type { Messages } from '../messages';
+import { thenChinese } from './latin-space';
 
 export const thetaSpace: Messages['thetaSpace'] = {
-  title: (chain, method) => `${chain} 的 θ 空间：${method}`,
+  title: (chain, method) => `${chain}的 θ 空间：${method}`,
   tracePosition: '求解过程中的位置',
   solverMenu: '求解器',
   formMenu: 'LM 的形式',
@@ -26,7 +27,7 @@ export const thetaSpace: Messages['thetaSpace'] = {
   computingPercent: (pct) => `正在计算地形图… ${pct} %`,
   computed: (nx, ny, ms, min) => `${nx} × ${ny}，用时 ${ms} ms · F 最小值 = ${min}`,
   legendF: (low, high) => `F(θ) = ½‖f(θ) − x̃‖²，对数刻度，${low} … ${high}；白线：等值线`,
-  legendIterates: (method) => `${method} 的迭代点（圆环：起点）`,
+  legendIterates: (method) => thenChinese(method, '的迭代点（圆环：起点）'),
   legendEllipse: '椭圆 ‖DΔθ‖ ≤ μ（马夸尔特缩放 D）',
   legendCircle: '圆 ‖Δθ‖ ≤ μ（D = I）',
   legendTrust: (shape) => `信赖域，${shape}`,
