@@ -58,7 +58,7 @@ export const playground: Messages['playground'] = {
     ghost: '虚影：步长 Δθ 的另一端',
     ccdE: 'e：关节 → 末端',
     ccdT: 't：关节 → 目标点',
-    ellipsoid: (step) => `椭球：‖Δθ‖ ≤ ${step} rad 时的 f + JΔθ`,
+    ellipsoid: (step) => `椭球：f + JΔθ（‖Δθ‖ ≤ ${step} rad）`,
     reachable: '可达环带',
     unreachable: '不可达（外侧与内部空洞）；未考虑关节限位',
   },
