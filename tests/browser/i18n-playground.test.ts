@@ -44,7 +44,7 @@ async function toEnglish(page: Page, selector: string, english: string): Promise
 }
 
 describe('the playground side in Chinese', { timeout: TEST_TIMEOUT }, () => {
-  it('#/playground: mode buttons, panel rows, solver menu and labels in Chinese; English keeps chain, target and solver', async () => {
+  it('#/playground: buttons, panel, menus, labels in Chinese; English keeps chain, target and solver', async () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(`${site.url}?lang=zh#/playground?chain=arm2&solver=gn&target=1.2,0.7,0`);
@@ -87,7 +87,7 @@ describe('the playground side in Chinese', { timeout: TEST_TIMEOUT }, () => {
     await page.close();
   });
 
-  it('#/race: layout and measure menus, step buttons and table heads in Chinese; English keeps chain, target and methods', async () => {
+  it('#/race: menus, step buttons and table heads in Chinese; English keeps chain, target, methods', async () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(`${site.url}?lang=zh#/race?chain=arm3&target=1.1,1,0&methods=gn,lm`);
@@ -129,7 +129,7 @@ describe('the playground side in Chinese', { timeout: TEST_TIMEOUT }, () => {
     await page.close();
   });
 
-  it('#/theta-space: solver and form menus, axis pickers and scrubber in Chinese; English keeps chain, target and solver', async () => {
+  it('#/theta-space: menus, axis pickers and scrubber in Chinese; English keeps chain, target, solver', async () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(`${site.url}?lang=zh#/theta-space?chain=arm2&solver=gn&target=0.9,1.1,0`);
@@ -156,7 +156,7 @@ describe('the playground side in Chinese', { timeout: TEST_TIMEOUT }, () => {
     await page.close();
   });
 
-  it('#/basin: the solver menus, cancel button and map labels in Chinese; English keeps chain, target and solvers', async () => {
+  it('#/basin: menus, cancel button and map labels in Chinese; English keeps chain, target, solvers', async () => {
     const page = await newPage(browser);
     const problems = watchProblems(page);
     await page.goto(`${site.url}?lang=zh#/basin?chain=arm2&target=1,1,0&a=gd&b=lm&res=20`);

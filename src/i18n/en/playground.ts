@@ -84,16 +84,19 @@ export const playground = {
   /** Which pseudoinverse a Gauss–Newton step used. */
   pinvForms: { left: 'left', right: 'right', 'truncated-svd': 'truncated SVD' },
   pinvFallback: (reason: string) =>
-    `Gauss–Newton: ${reason}, so this step used the truncated-SVD pseudoinverse (directions with tiny σ dropped) instead.`,
+    `Gauss–Newton: ${reason}, so this step used the truncated-SVD pseudoinverse ` +
+    '(directions with tiny σ dropped) instead.',
   pinvSingular:
     'Gauss–Newton at a singular J: this step used the truncated-SVD pseudoinverse (directions with tiny σ dropped).',
   /** The θ-space panel beside the 3D view. */
   thetaLabel: 'θ-space',
   thetaHeading: 'θ-space: F(θ) = ½‖f(θ) − x̃‖²',
   thetaSliceOne: (name: string) =>
-    `A slice through the start pose θ₀: ${name} is held at θ₀, so the path leaves the slice as it moves. Click: start there.`,
+    `A slice through the start pose θ₀: ${name} is held at θ₀, so the path leaves the slice as it moves. ` +
+    'Click: start there.',
   thetaSliceMany: (count: string) =>
-    `A slice through the start pose θ₀: the other ${count} DOFs are held at θ₀, so the path leaves the slice as they move. Click: start there.`,
+    `A slice through the start pose θ₀: the other ${count} DOFs are held at θ₀, ` +
+    'so the path leaves the slice as they move. Click: start there.',
   thetaWhole: 'The whole landscape of this arm, with the recorded solve as a path. Click: start there.',
   thetaCouldNotLoad: (m: string) => `The θ-space panel could not load: ${m}`,
   /** The method's plot under the 3D view; the symbols come as coloured HTML. */

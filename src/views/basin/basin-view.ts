@@ -264,7 +264,8 @@ export function mountBasinView(container: HTMLElement, options: BasinViewOptions
     const top = Math.max(0, ...sides.map((s) => s.map?.maxIterations ?? 0));
     const stops = [0, 0.25, 0.5, 0.75, 1].map((t) => lutCss(viridis, t)).join(', ');
     const items = [
-      `<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>${w.legendScale(String(top))}</span>`,
+      `<span><span class="swatch wide" style="background:linear-gradient(90deg, ${stops})"></span>` +
+        `${w.legendScale(String(top))}</span>`,
     ];
     const statuses = t().analysis.statuses;
     for (const [k, c] of Object.entries(FAIL) as [SolveStatus, readonly number[]][])

@@ -153,6 +153,7 @@ export class PlaygroundPlayback {
   private describe(): string {
     const p = this.player;
     if (!p) return t().playground.noTraceShort;
-    return `${eventLabel(p.event)} · ${t().playground.iterationOf(String(p.event.iteration), String(p.trace.iterations))}`;
+    const iteration = t().playground.iterationOf(String(p.event.iteration), String(p.trace.iterations));
+    return `${eventLabel(p.event)} · ${iteration}`;
   }
 }
