@@ -1,8 +1,7 @@
 /**
- * #/playground: a chain, a target, a solver. Drag the target (or move it with the
- * arrow keys) and the chosen solver re-solves every frame; let go and the solve from
- * the start pose θ₀ is recorded and can be played back event by event, with the
- * method's state drawn in the scene, its formula with numbers, and its plots.
+ * #/playground: a chain, a target, a solver. Drag the target (or move it with the arrow keys) and the chosen
+ * solver re-solves every frame; let go and the solve from the start pose θ₀ is recorded and can be played back
+ * event by event, with the method's state drawn in the scene, its formula with numbers, and its plots.
  * FK mode instead gives a slider per DOF and shows Q_i and p_i.
  *
  * Everything on screen is in the link (url-state.ts, link-sync.ts), so a copied link reopens it. This file
@@ -59,9 +58,7 @@ export function mount(ctx: ViewContext): View {
       }
     },
     // Before the view is mounted again in another language: the link takes what it has not yet written.
-    persist() {
-      pg?.persist();
-    },
+    persist: () => pg?.link.flush(),
     unmount() {
       pg?.dispose();
       pg = null;
@@ -69,13 +66,11 @@ export function mount(ctx: ViewContext): View {
   };
 }
 
-const messageOf = (e: unknown): string => (e instanceof Error ? e.message : String(e));
-
 class Playground {
   readonly preset: ChainPreset;
   readonly key: string;
   private state: PlaygroundState;
-  private readonly link: LinkSync;
+  readonly link: LinkSync;
   private readonly session: PlaygroundSession;
   private readonly layout: PlaygroundLayout;
   private readonly scene: PlaygroundScene;
@@ -274,11 +269,6 @@ class Playground {
     this.params.sync({ solver: next.solver, limits: next.limits, options: this.safeOptions() });
   }
 
-  /** Writes the state the link has not yet taken (a moment ago's drag or cursor move). */
-  persist(): void {
-    this.link.flush();
-  }
-
   private saveUrl(): void {
     this.link.save(() => this.state);
   }
@@ -301,7 +291,7 @@ class Playground {
       if (!this.orient.sync()) this.session.recordFrom(this.state.theta0Deg);
     } catch (e) {
       this.session.trace = null;
-      this.ctx.toast(t().playground.couldNotSolve(messageOf(e)), 'error');
+      this.ctx.toast(t().playground.couldNotSolve(e instanceof Error ? e.message : String(e)), 'error');
     }
     this.playback.load(this.session.trace, this.state.granularity, cursor);
     const { series, xs } = playgroundPlotSeries(this.session.trace);
