@@ -13,6 +13,8 @@ import type { Problem } from '../solvers/problem';
 import type { Linearisation, SolverKind, Trace, TraceEvent } from '../trace/trace';
 import { palette } from './palette';
 import { colored, texMatrix, texNumber, texVector, textNumber, type FormulaRow } from './tex';
+import { t } from '../i18n';
+import { methodInText, statusWord } from './words';
 
 const C = {
   r: (s: string) => colored(palette.residual, s),
@@ -30,25 +32,26 @@ const C = {
 const hl = (tex: string) => `\\colorbox{#fff0c2}{$\\displaystyle ${tex}$}`;
 const num = (v: unknown, digits = 3) => (typeof v === 'number' ? texNumber(v, digits) : '\\text{--}');
 
-/** What a finer-than-iteration event is called, for the granularity menu. */
-export function eventName(kind: SolverKind): string {
-  return ({ ccd: 'joint', lm: 'trial', gd: 'evaluation', gn: 'evaluation', 'two-joint': 'phase' } as const)[kind];
+/** What a finer-than-iteration event is called, for the granularity menu ("event" without a solver). */
+export function eventName(kind?: SolverKind): string {
+  return (kind && t().explain.eventNames[kind]) ?? t().explain.event;
 }
 
 export function eventLabel(e: TraceEvent): string {
+  const w = t().explain;
   switch (e.type) {
     case 'start':
-      return 'start pose θ₀';
+      return w.startPose;
     case 'end':
-      return 'end';
+      return w.end;
     case 'ccd-joint':
-      return `joint ${e.joint}`;
+      return w.joint(String(e.joint));
     case 'lm-trial':
-      return `trial ${e.accepted ? 'accepted' : 'rejected'}`;
+      return w.trial(e.accepted);
     case 'line-search':
-      return `line search α = ${e.alpha.toPrecision(3)}`;
+      return w.lineSearch(e.alpha.toPrecision(3));
     case 'two-joint-phase':
-      return `phase: ${e.phase}`;
+      return w.phase(e.phase);
     default:
       return e.type.replace(/-/g, ' ');
   }
@@ -81,12 +84,13 @@ export function describeEvent(
     tex: `\\|${C.r('r')}\\| = \\|${C.f('f(\\theta)')} - ${C.x('\\tilde x')}\\| = ${C.r(num(e.error, 4))}`,
   };
   const n = problem.n;
+  const w = t().explain;
   switch (e.type) {
     case 'start':
       return {
-        explain: `The start pose θ₀. The ${titleOf(trace.solver)} solve begins here; step forward (→) to see its first ${eventName(trace.solver)}.`,
+        explain: w.startExplain(methodInText(trace.solver), eventName(trace.solver)),
         rows: [
-          { text: 'Start pose θ₀' },
+          { text: w.startRow },
           {
             key: 'residual',
             tex: `${C.r('r')} = ${C.f('f(\\theta_0)')} - ${C.x('\\tilde x')} = ${C.r(texVector(residualOf(e, target)))}`,
@@ -94,17 +98,20 @@ export function describeEvent(
           errRow,
         ],
       };
-    case 'end':
+    case 'end': {
+      const status = statusWord(trace.status);
+      const iterations = w.iterations(String(trace.iterations));
       return {
-        explain: `The solve ended: ${trace.status}${typeof e.reason === 'string' && e.reason ? ` (${e.reason})` : ''}, after ${iterationsText(trace.iterations)}.`,
-        rows: [{ text: `Result: ${trace.status} after ${iterationsText(trace.iterations)}` }, errRow],
+        explain: w.endExplain(status, typeof e.reason === 'string' ? e.reason : '', iterations),
+        rows: [{ text: w.endRow(status, iterations) }, errRow],
       };
+    }
     case 'ccd-joint': {
       const { effectorVector: ev, targetVector: tv, axis } = e;
       return {
-        explain: `CCD turns one joint at a time (${String(trace.options.order ?? 'leaf-to-root')}): joint ${e.joint} rotates about its axis a so that the vector to the effector e points at the vector to the target t.`,
+        explain: w.ccdExplain(String(trace.options.order ?? 'leaf-to-root'), String(e.joint)),
         rows: [
-          { text: `Iteration ${e.iteration}, joint ${e.joint}${e.clamped ? ' (clamped at its limit)' : ''}` },
+          { text: w.ccdRow(String(e.iteration), String(e.joint), !!e.clamped) },
           {
             key: 'vectors',
             tex: `${C.ccdE('e')} = ${C.f('f')} - p_i = ${C.ccdE(texVector(ev))},\\quad ${C.ccdT('t')} = ${C.x('\\tilde x')} - p_i = ${C.ccdT(texVector(tv))}`,
@@ -120,25 +127,23 @@ export function describeEvent(
       };
     }
     case 'two-joint-phase': {
-      const rows: FormulaRow[] = [{ text: `Two-joint IK, phase ${e.phase}: joint ${e.joint}` }];
+      const rows: FormulaRow[] = [{ text: w.twoJointRow(e.phase, String(e.joint)) }];
       let explain: string;
       if (e.phase === 'bend') {
-        explain =
-          'Step 1: bend the middle joint so that the distance from the base to the effector equals the distance to the target (the law of cosines).';
+        explain = w.twoJointBend;
         rows.push({
           key: 'update',
           tex: `\\cos\\beta = \\frac{l_{01}^2 + l_{12}^2 - \\|l_{0x}\\|^2}{2\\,l_{01}\\,l_{12}} = ${hl(num(e.cosBeta, 4))}`,
         });
         rows.push({ tex: `l_{01} = ${num(e.l01)},\\ l_{12} = ${num(e.l12)},\\ \\|l_{0x}\\| = ${num(e.l0x)}` });
       } else if (e.phase === 'align') {
-        explain = 'Step 2: turn the base joint so that the line from the base to the effector points at the target.';
+        explain = w.twoJointAlign;
         rows.push({
           key: 'update',
           tex: `\\text{turn about } a = ${texVector(e.axis)} \\text{ by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}`,
         });
       } else {
-        explain =
-          'Step 3: twist about the base-to-target line to place the elbow toward the pole; the effector does not move.';
+        explain = w.twoJointTwist;
         rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
       }
       rows.push(errRow);
@@ -147,18 +152,6 @@ export function describeEvent(
     default:
       return describeIterative(trace, e, prev, problem, errRow, n);
   }
-}
-
-function titleOf(kind: SolverKind): string {
-  return (
-    {
-      ccd: 'CCD',
-      gd: 'gradient descent',
-      gn: 'Gauss–Newton',
-      lm: 'Levenberg–Marquardt',
-      'two-joint': 'two-joint',
-    } as const
-  )[kind];
 }
 
 type IterativeEvent = Exclude<TraceEvent, { type: 'start' | 'end' | 'ccd-joint' | 'two-joint-phase' }>;
@@ -181,12 +174,10 @@ function describeIterative(
   const unit = problem.dofs.every((k) => problem.skeleton.dofKind[k] === 0) ? '\\,\\text{rad}' : '';
   const dtex = dTheta ? `${C.d(texVector(dTheta))}${unit}` : C.d('\\Delta\\theta');
   let explain: string;
+  const w = t().explain;
   if (e.type === 'line-search') {
-    explain =
-      'Line search: try the step length α along −g, and keep it only if F falls enough (the Armijo condition); otherwise shrink α and try again.';
-    rows.push({
-      text: `Iteration ${e.iteration}, evaluation ${num(e.evaluation)}: ${e.accepted ? 'accepted' : 'rejected'}`,
-    });
+    explain = w.lineSearchExplain;
+    rows.push({ text: w.lineSearchRow(String(e.iteration), textNumber(e.evaluation, 3), e.accepted) });
     rows.push({
       key: 'formula',
       tex: `F(\\theta - \\alpha g) \\le F(\\theta) + c\\, g^{\\mathsf T}${C.d('\\Delta\\theta')}`,
@@ -196,9 +187,8 @@ function describeIterative(
       tex: `\\alpha = ${hl(num(e.alpha))}:\\quad ${num(e.F, 4)} ${e.accepted ? '\\le' : '>'} ${num(e.F0, 4)} + (${num(e.bound - e.F0)}) = ${num(e.bound, 4)}`,
     });
   } else if (e.type === 'gd-iteration') {
-    explain =
-      'Gradient descent steps against the gradient g = Jᵀr of F = ½‖r‖², scaled by α: cheap, but slow and zig-zagging in narrow valleys.';
-    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    explain = w.gdExplain;
+    rows.push({ text: w.iterationRow(String(e.iteration), eventLabel(e)) });
     rows.push({ key: 'formula', tex: `${C.d('\\Delta\\theta')} = -\\alpha\\, ${C.J('J')}^{\\mathsf T} ${C.r('r')}` });
     rows.push({ key: 'update', tex: `${hl(dtex)} = -${hl(num(e.alpha))}\\, ${Jtex}^{\\mathsf T} ${rtex}` });
     // The gradient itself, which the step only scales.
@@ -206,10 +196,8 @@ function describeIterative(
     rows.push({ key: 'gradient', tex: `${g} = ${texVector(e.g)},\\quad \\|${g}\\| = ${num(e.gradientNorm)}` });
   } else if (e.type === 'gn-iteration') {
     const right = e.pseudoinverse === 'right';
-    explain = right
-      ? 'Gauss–Newton with more DOFs than residuals: the right pseudoinverse gives the smallest step that zeroes the linearised residual. Near a singular J it blows up.'
-      : 'Gauss–Newton solves the linearised problem exactly with the left pseudoinverse. Near a singular J the step blows up.';
-    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    explain = right ? w.gnRightExplain : w.gnLeftExplain;
+    rows.push({ text: w.iterationRow(String(e.iteration), eventLabel(e)) });
     rows.push({
       key: 'formula',
       tex: right
@@ -226,11 +214,10 @@ function describeIterative(
       });
     }
   } else {
-    explain =
-      'Levenberg–Marquardt damps the Gauss–Newton step by λ. A trial is accepted when the gain ratio ρ (actual over predicted decrease of F) is large enough; λ then shrinks, otherwise it grows and the trial is repeated.';
+    explain = w.lmExplain;
     const D = typeof trace.options.scaling === 'string' ? trace.options.scaling : 'identity';
     const Dtex = D === 'marquardt' ? 'D^2 = \\operatorname{diag}(J^{\\mathsf T}J)' : 'D = I';
-    rows.push({ text: `Iteration ${e.iteration}: ${eventLabel(e)}` });
+    rows.push({ text: w.iterationRow(String(e.iteration), eventLabel(e)) });
     rows.push({
       key: 'formula',
       tex: `(${C.J('J')}^{\\mathsf T}${C.J('J')} + ${C.lambda('\\lambda')} D^{\\mathsf T}D)\\,${C.d('\\Delta\\theta')} = -${C.J('J')}^{\\mathsf T}${C.r('r')},\\quad ${Dtex}`,
@@ -277,8 +264,9 @@ const NEARLY_SINGULAR = 100;
  * it (and overshoots); LM's λ adds to every σ² and keeps the step bounded.
  */
 export function describeConditioning(c: ConditioningNumbers, solver?: SolverKind): FormulaRow[] {
+  const w = t().explain;
   const rows: FormulaRow[] = [
-    { text: 'Conditioning of J at the pose shown' },
+    { text: w.conditioningRow },
     {
       key: 'pose-conditioning',
       tex: `${C.e(`\\sigma_{\\min}(${C.J('J')}) = ${num(c.sigmaMin)}`)},\\quad \\sigma_{\\max}(${C.J('J')}) = ${num(c.sigmaMax)}`,
@@ -290,14 +278,10 @@ export function describeConditioning(c: ConditioningNumbers, solver?: SolverKind
   ];
   if (c.manipulability) rows.push(manipulabilityRow(c.manipulability));
   let hint: string;
-  if (!(c.sigmaMax > 0)) hint = 'J is zero here: no joint moves the effector.';
-  else if (!Number.isFinite(c.cond) || c.sigmaMin <= 1e-12 * c.sigmaMax) {
-    hint =
-      'J has lost rank: the effector cannot move along the ellipsoid’s flat axis at all, so (JᵀJ)⁻¹ does not exist. Gauss–Newton’s step is undefined here; LM’s λ keeps it finite.';
-  } else if (c.cond > NEARLY_SINGULAR) {
-    hint = `Nearly singular (the arm is close to stretched or folded): a residual along the ellipsoid’s short axis needs a joint step 1/σ_min ≈ ${textNumber(1 / c.sigmaMin, 2)} rad per metre. Gauss–Newton takes it and overshoots; LM’s damping λ caps it.`;
-  } else
-    hint = `Well conditioned: the effector moves about equally easily in every direction${solver === 'gn' || solver === 'lm' ? ', so the Gauss–Newton step is safe here' : ''}.`;
+  if (!(c.sigmaMax > 0)) hint = w.jZero;
+  else if (!Number.isFinite(c.cond) || c.sigmaMin <= 1e-12 * c.sigmaMax) hint = w.jLostRank;
+  else if (c.cond > NEARLY_SINGULAR) hint = w.nearlySingular(textNumber(1 / c.sigmaMin, 2));
+  else hint = w.wellConditioned(solver === 'gn' || solver === 'lm');
   rows.push({ key: 'conditioning-hint', hint: true, text: hint });
   return rows;
 }
@@ -336,8 +320,10 @@ export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof
   const par = joint.parent;
   mat3FromQuat(_m, fk.Q.subarray(4 * i, 4 * i + 4));
   mat3FromQuat(_mr, fk.R.subarray(4 * i, 4 * i + 4));
+  const w = t().explain;
+  const parent = par >= 0 ? String(par) : null;
   const rows: FormulaRow[] = [
-    { text: `Joint ${i} (${joint.name})${par >= 0 ? `, parent ${par} (${skeleton.joints[par].name})` : ', the root'}` },
+    { text: w.fkJointRow(String(i), joint.name, parent, par >= 0 ? skeleton.joints[par].name : '') },
   ];
   const dofs = joint.dofs.map((d) => `\\theta_{${d.index + 1}}`).join(',');
   const sub = `{${i}}`,
@@ -356,15 +342,7 @@ export function describeFk(skeleton: Skeleton, fk: FkState, i: number, activeDof
     });
   }
   if (activeDof >= 0 && skeleton.dofs[activeDof].joint === i) {
-    rows.push({
-      hint: true,
-      text: `The slider changed ${skeleton.dofs[activeDof].name}: only R_${i} changed, and with it Q and p of this joint and all below it.`,
-    });
-  } else rows.push({ hint: true, text: 'Move a slider (or click a row of the table) to pick a joint.' });
+    rows.push({ hint: true, text: w.sliderChanged(skeleton.dofs[activeDof].name, String(i)) });
+  } else rows.push({ hint: true, text: w.pickJoint });
   return rows;
-}
-
-/** "1 iteration", "4 iterations". */
-function iterationsText(n: number): string {
-  return `${n} iteration${n === 1 ? '' : 's'}`;
 }

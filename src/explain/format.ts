@@ -8,6 +8,7 @@
  */
 import type { LiveRef } from '../lessons/values';
 import { isNums } from '../trace/fields';
+import { valueWord, yesNo } from './words';
 
 export type FormatMode = 'text' | 'tex';
 
@@ -105,8 +106,9 @@ export function formatValue(
   }
   const deg = ref.filter === 'deg';
   if (typeof v === 'number') return num(v, deg);
-  if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : v ? 'yes' : 'no';
-  if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : v;
+  // Words follow the page's language; in TeX they stay as the trace holds them (no Chinese inside TeX).
+  if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : yesNo(v);
+  if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : valueWord(v);
   if (isNums(v))
     return formatList(
       snapTiny(v).map((x) => num(x, deg)),

@@ -13,6 +13,7 @@ import { createGeometricJacobian, geometricJacobian } from '../solvers/jacobian'
 import { createObjective, evaluateError } from '../analysis/objective';
 import { palette } from './palette';
 import { colored, texMatrix, textNumber, texVector, type FormulaRow } from './tex';
+import { t as words } from '../i18n';
 
 export interface NewtonTerms {
   readonly n: number;
@@ -133,18 +134,14 @@ const step = (v: number[] | null) => (v ? `${d(texVector(v))}\\,\\text{rad}` : '
  * (Sylvester's criterion) of a 2 × 2 Hessian; larger ones are described by their trace only.
  */
 export function definiteness(h: readonly number[], n: number): string {
-  if (n === 1)
-    return h[0] > 0 ? 'Here ∇²F > 0: Newton’s model has a minimum.' : 'Here ∇²F ≤ 0: Newton’s model has no minimum.';
-  if (n !== 2) return 'JᵀJ is positive semi-definite for every pose; ∇²F need not be.';
+  const w = words().explain;
+  if (n === 1) return h[0] > 0 ? w.newtonMin1 : w.newtonNoMin1;
+  if (n !== 2) return w.newtonLarge;
   // det ∇²F = h₁₁h₂₂ − h₁₂h₂₁
   const det = h[0] * h[3] - h[1] * h[2];
-  if (det < 0)
-    return (
-      `Here ∇²F is indefinite (det = ${textNumber(det, 3)} < 0): Newton’s model has a saddle, not a minimum, ` +
-      'while JᵀJ is positive semi-definite at every pose.'
-    );
-  if (h[0] > 0 && det > 0) return 'Here ∇²F is positive definite: Newton’s model has a minimum, as does JᵀJ’s.';
-  return `Here ∇²F is not positive definite (det = ${textNumber(det, 3)}): Newton’s model has no minimum.`;
+  if (det < 0) return w.newtonIndefinite(textNumber(det, 3));
+  if (h[0] > 0 && det > 0) return w.newtonDefinite;
+  return w.newtonNotDefinite(textNumber(det, 3));
 }
 
 /** The formula panel's rows for Newton's method and its Gauss–Newton approximation. */
@@ -153,7 +150,7 @@ export function newtonRows(t: NewtonTerms, mark: (key: string, tex: string) => s
   const JtJ = `${J('J')}^{\\mathsf T}${J('J')}`;
   const S = '\\textstyle\\sum_k r_k \\nabla^2 r_k';
   return [
-    { text: "Newton's method on F(θ) = ½‖r‖², at the pose shown" },
+    { text: words().explain.newtonRow },
     {
       key: 'gradient',
       tex: `${mark('\\nabla F', '\\nabla F')} = ${J('J')}^{\\mathsf T}${r('r')} = ${texVector(t.gradient)}`,
@@ -172,11 +169,6 @@ export function newtonRows(t: NewtonTerms, mark: (key: string, tex: string) => s
       tex: `\\text{Gauss–Newton: } ${d('\\Delta\\theta')} = -(${JtJ})^{-1}${J('J')}^{\\mathsf T}${r('r')} = ${step(t.gaussNewtonStep)}`,
     },
     { hint: true, text: definiteness(t.hessian, n) },
-    {
-      hint: true,
-      text:
-        `Gauss–Newton drops Σ r_k ∇²r_k: it needs no second derivatives, JᵀJ is never indefinite, and the ` +
-        `dropped term shrinks with the residual (‖r‖ = ${textNumber(t.error, 3)} here) and vanishes at an exact solution.`,
-    },
+    { hint: true, text: words().explain.gaussNewtonDrops(textNumber(t.error, 3)) },
   ];
 }

@@ -13,6 +13,7 @@
 import type { LmTrialEvent } from '../trace/trace';
 import { palette } from './palette';
 import { colored, texNumber, texVector, type FormulaRow } from './tex';
+import { t } from '../i18n';
 
 const J = (s: string) => colored(palette.jacobian, s);
 const r = (s: string) => colored(palette.residual, s);
@@ -45,7 +46,7 @@ export function trustRegionRows(
   const DDt = e.scaling === 'marquardt' ? 'D^2 = \\operatorname{diag}(J^{\\mathsf T}J)' : 'D = I';
   const Dd = `\\|D${d('\\Delta\\theta')}\\|`;
   const rows: FormulaRow[] = [
-    { text: `Iteration ${e.iteration}: trial ${e.accepted ? 'accepted' : 'rejected'} (trust-region form)` },
+    { text: t().explain.trustRegionRow(String(e.iteration), e.accepted) },
     {
       key: 'constrained',
       tex: `\\text{lesson: } \\min_{${d('\\Delta\\theta')}} L(${d('\\Delta\\theta')}) = \\tfrac12\\|${r('r')} + ${J('J')}${d('\\Delta\\theta')}\\|^2 \\ \\text{ s.t. } ${mark('\\|D\\Delta\\theta\\| \\le \\mu', `${Dd} \\le ${mark('\\mu', '\\mu')}`)}`,

@@ -8,6 +8,8 @@ import { Group } from 'three';
 import { Arrow, arrowMaterial } from './arrow';
 import type { OverlayLabel } from './overlay-label';
 import { palette } from '../explain/palette';
+import { t } from '../i18n';
+import { jointName } from '../explain/words';
 
 const AXIS_COLOURS = [palette.axisX, palette.axisY, palette.axisZ] as const;
 const NAMES = ['x', 'y', 'z'] as const;
@@ -50,10 +52,14 @@ export class CursorFrameView extends Group {
       const v = axes[k];
       a.setVector(origin[0], origin[1], origin[2], L * v[0], L * v[1], L * v[2]);
       const at: [number, number, number] = [origin[0] + L * v[0], origin[1] + L * v[1], origin[2] + L * v[2]];
-      this.labels.push({ text: `${NAMES[k]} of ${name}`, at, colour: AXIS_COLOURS[k] });
+      this.labels.push({ text: t().scene.axisOf(NAMES[k], jointName(name)), at, colour: AXIS_COLOURS[k] });
     });
     this.worldX.setVector(origin[0], origin[1], origin[2], 0.75 * L, 0, 0);
-    this.labels.push({ text: 'world x', at: [origin[0] + 0.75 * L, origin[1], origin[2]], colour: palette.muted });
+    this.labels.push({
+      text: t().scene.worldX,
+      at: [origin[0] + 0.75 * L, origin[1], origin[2]],
+      colour: palette.muted,
+    });
   }
 
   hide(): void {

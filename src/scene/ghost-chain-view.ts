@@ -18,6 +18,7 @@ import {
 import { hexNumber, palette } from '../explain/palette';
 import { boneFrame } from './bone';
 import { Viewport } from './viewport';
+import { t } from '../i18n';
 
 const _centre = new Vector3();
 const _q = new Quaternion();
@@ -69,10 +70,7 @@ export class GhostChainView {
 
   constructor(host: HTMLElement) {
     this.viewport = new Viewport(host);
-    this.viewport.canvas.setAttribute(
-      'aria-label',
-      'The reference chain (dark) and your chain as a pale ghost over it, for the first failed case. Drag to orbit.',
-    );
+    this.viewport.canvas.setAttribute('aria-label', t().scene.ghost);
     this.viewport.scene.add(this.content);
   }
 

@@ -11,6 +11,8 @@ import type { OverlayLabel } from './overlay-label';
 import { palette } from '../explain/palette';
 import type { LeafFrameX } from '../explain/leaf-to-root-frames';
 import { textNumber } from '../explain/tex';
+import { t } from '../i18n';
+import { jointName } from '../explain/words';
 
 const AXIS_COLOURS = [palette.axisX, palette.axisY, palette.axisZ] as const;
 
@@ -81,8 +83,9 @@ export class LeafFramesView extends Group {
       (o[1] + last.point[1]) / 2,
       (o[2] + last.point[2]) / 2,
     ];
-    const where = last.frame < 0 ? 'in the world' : `in the ${last.name}'s frame`;
-    this.labels.push({ text: `x ${where} = (${coords})`, at: mid, colour: palette.step });
+    const w = t().scene;
+    const text = last.frame < 0 ? w.xInWorld(coords) : w.xInFrame(jointName(last.name), coords);
+    this.labels.push({ text, at: mid, colour: palette.step });
   }
 
   hide(): void {

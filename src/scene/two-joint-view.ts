@@ -12,6 +12,7 @@ import { Ring } from './ring';
 import type { OverlayLabel } from './overlay-label';
 import { palette } from '../explain/palette';
 import { poleDirection, type SwivelCircle } from '../solvers/two-joint-swivel';
+import { t } from '../i18n';
 
 export class TwoJointView extends Group {
   private readonly axis: Arrow;
@@ -54,7 +55,7 @@ export class TwoJointView extends Group {
     const k = 1 + (0.25 * this.size) / Math.max(Math.hypot(dx, dy, dz), 1e-9);
     this.axis.setVector(p0[0], p0[1], p0[2], k * dx, k * dy, k * dz);
     this.labels.push({
-      text: 'l₀ₓ axis',
+      text: t().scene.l0xAxis,
       at: [p0[0] + k * dx, p0[1] + k * dy, p0[2] + k * dz],
       colour: palette.axis,
     });
@@ -71,7 +72,7 @@ export class TwoJointView extends Group {
           this.poleAcross.setVector(c[0], c[1], c[2], r * h[0], r * h[1], r * h[2]);
           const q = [n[1] * h[2] - n[2] * h[1], n[2] * h[0] - n[0] * h[2], n[0] * h[1] - n[1] * h[0]];
           this.labels.push({
-            text: 'swivel circle',
+            text: t().scene.swivel,
             at: [c[0] + r * q[0], c[1] + r * q[1], c[2] + r * q[2]],
             colour: palette.step,
           });
@@ -84,7 +85,7 @@ export class TwoJointView extends Group {
       const s = l0 / hn;
       this.pole.setVector(p0[0], p0[1], p0[2], s * pole[0], s * pole[1], s * pole[2]);
       this.labels.push({
-        text: 'pole h',
+        text: t().scene.pole,
         at: [p0[0] + s * pole[0], p0[1] + s * pole[1], p0[2] + s * pole[2]],
         colour: palette.rho,
       });
@@ -101,7 +102,7 @@ export class TwoJointView extends Group {
     target: ArrayLike<number>,
     pivot: ArrayLike<number>,
     turnAxis: ArrayLike<number> | null,
-    turnName = 'bend axis',
+    turnName = t().scene.bendAxis,
   ): void {
     const ax = f[0] - p0[0],
       ay = f[1] - p0[1],

@@ -17,6 +17,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { palette } from '../explain/palette';
+import { t } from '../i18n';
 
 export type FrameCallback = (now: number) => boolean | void;
 
@@ -49,7 +50,7 @@ export class Viewport {
     this.canvas = this.renderer.domElement;
     this.canvas.className = 'viewport-canvas';
     this.canvas.tabIndex = 0;
-    this.canvas.setAttribute('aria-label', '3D view. Arrow keys move the target when this view has focus.');
+    this.canvas.setAttribute('aria-label', t().scene.viewport);
     host.appendChild(this.canvas);
     this.scene.background = new Color(palette.background);
 

@@ -8,6 +8,8 @@ import type { FkState } from '../kinematics/fk';
 import type { Skeleton } from '../kinematics/skeleton';
 import { quatToAxisAngle } from '../kinematics/quat';
 import { textNumber } from '../explain/tex';
+import { t } from '../i18n';
+import { jointName } from '../explain/words';
 
 export interface FkPanelEvents {
   /** A slider or number field changed DOF k to `value` (degrees or metres). */
@@ -37,7 +39,7 @@ export class FkPanel {
       const label = document.createElement('label');
       label.htmlFor = id;
       label.textContent = `θ${sub(d.index + 1)} ${d.name}`;
-      label.title = rot ? `${d.name}, degrees` : `${d.name}, metres`;
+      label.title = rot ? t().scene.degrees(d.name) : t().scene.metres(d.name);
       const range = document.createElement('input');
       range.type = 'range';
       range.id = id;
@@ -52,7 +54,7 @@ export class FkPanel {
       num.min = range.min;
       num.max = range.max;
       num.step = rot ? '1' : '0.01';
-      num.setAttribute('aria-label', `${d.name} value`);
+      num.setAttribute('aria-label', t().scene.value(d.name));
       const fire = (v: number) => {
         if (!Number.isFinite(v)) return;
         events.onChange(d.index, Math.max(lo, Math.min(hi, v)));
@@ -68,12 +70,15 @@ export class FkPanel {
 
     const table = document.createElement('table');
     table.className = 'numbers';
-    table.innerHTML = '<thead><tr><th>joint</th><th>pᵢ (x, y, z)</th><th>Qᵢ (axis, angle)</th></tr></thead>';
+    const w = t().scene;
+    const head = table.createTHead().insertRow();
+    for (const text of [w.jointColumn, w.positionColumn, w.orientationColumn])
+      head.appendChild(document.createElement('th')).textContent = text;
     const body = document.createElement('tbody');
     for (const j of skeleton.joints) {
       const tr = document.createElement('tr');
       const name = document.createElement('td');
-      name.textContent = `${j.index} ${j.name}`;
+      name.textContent = `${j.index} ${jointName(j.name)}`;
       const p = document.createElement('td');
       const q = document.createElement('td');
       tr.append(name, p, q);
@@ -84,7 +89,7 @@ export class FkPanel {
     }
     table.appendChild(body);
     const h = document.createElement('h2');
-    h.textContent = 'Global frames';
+    h.textContent = w.globalFrames;
     this.element.append(sliders, h, table);
   }
 

@@ -5,6 +5,7 @@
  */
 import type { FormulaRow } from '../explain/tex';
 import { wrappingDisplayTex } from './presenter/tex-breaks';
+import { t } from '../i18n';
 
 type Katex = typeof import('katex').default;
 
@@ -38,7 +39,7 @@ export class FormulaPanel {
             if (this.pending) this.show(this.pending);
           },
           (err) => {
-            this.element.textContent = `The formula renderer could not load: ${(err as Error).message}`;
+            this.element.textContent = t().explain.rendererFailed((err as Error).message);
           },
         ),
     );

@@ -11,6 +11,7 @@
  */
 import type { Skeleton } from '../kinematics/skeleton';
 import { ViewWatch, type ScreenSize, type WatchedCamera } from './view-watch';
+import { jointName } from '../explain/words';
 
 /** What the labels need of the scene (a ChainScene fits). */
 export interface LabelScene {
@@ -42,7 +43,7 @@ export class JointLabels {
       if (crowded && j.parent >= 0 && j.index !== effector) continue;
       const el = document.createElement('div');
       el.className = j.index === effector ? 'joint-label effector' : 'joint-label';
-      el.textContent = j.name;
+      el.textContent = jointName(j.name);
       this.element.appendChild(el);
       this.labels.push({ el, joint: j.index, at: '' });
     }

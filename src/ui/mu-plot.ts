@@ -12,10 +12,11 @@ import type uPlotType from 'uplot';
 import { palette } from '../explain/palette';
 import { decadeFilter, decades } from './plot-axes';
 import type { PlotSeries } from './plots';
+import { t } from '../i18n';
 
-export const MU_TITLE =
-  `<span style="color:${palette.ink}">μ</span> and ` +
-  `<span style="color:${palette.step}">‖DΔθ‖</span> per trial (log)`;
+/** The μ plot's heading, as HTML, in the page's language. */
+export const muTitle = (): string =>
+  t().plots.muTitle(`<span style="color:${palette.ink}">μ</span>`, `<span style="color:${palette.step}">‖DΔθ‖</span>`);
 
 /** What the trace plots share with this one: the x scale and axis, an axis maker, a y scale from the whole solve. */
 export interface PlotKit {

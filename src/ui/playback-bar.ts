@@ -7,6 +7,7 @@
  * Home / End jump.
  */
 import type { Granularity } from '../trace/player';
+import { t } from '../i18n';
 
 export interface PlaybackModel {
   /** Number of cursor positions at the current granularity. */
@@ -81,12 +82,13 @@ export class PlaybackBar {
     const el = this.element;
     el.className = 'playbar';
     el.setAttribute('role', 'toolbar');
-    el.setAttribute('aria-label', options.label ?? 'Playback of the recorded solve');
-    const start = button('start', 'Jump to the start (Home)', 'start');
-    const back = button('back', 'Step back (←)', 'back');
-    this.playBtn = button('play', 'Play / pause (space)', 'play');
-    const fwd = button('forward', 'Step forward (→)', 'forward');
-    const end = button('end', 'Jump to the end (End)', 'end');
+    const w = t().playback;
+    el.setAttribute('aria-label', options.label ?? w.label);
+    const start = button('start', w.start, 'start');
+    const back = button('back', w.back, 'back');
+    this.playBtn = button('play', w.play, 'play');
+    const fwd = button('forward', w.forward, 'forward');
+    const end = button('end', w.end, 'end');
     start.onclick = () => this.go(0);
     back.onclick = () => this.step(-1);
     fwd.onclick = () => this.step(1);
@@ -96,21 +98,21 @@ export class PlaybackBar {
     this.scrub.type = 'range';
     this.scrub.min = '0';
     this.scrub.step = '1';
-    this.scrub.setAttribute('aria-label', options.scrubLabel ?? 'Trace position');
+    this.scrub.setAttribute('aria-label', options.scrubLabel ?? w.position);
     this.scrub.addEventListener('input', () => this.go(Number(this.scrub.value)));
     this.pos.className = 'pos';
     this.pos.setAttribute('aria-live', 'polite');
 
     const speedLabel = document.createElement('label');
-    speedLabel.append('speed');
+    speedLabel.append(w.speed);
     for (const s of options.speeds ?? SPEEDS) this.speedSel.add(new Option(`${s}×`, String(s)));
     this.speedSel.value = String(model.speed());
     this.speedSel.addEventListener('change', () => model.setSpeed(Number(this.speedSel.value)));
     speedLabel.appendChild(this.speedSel);
 
     const granLabel = document.createElement('label');
-    granLabel.append('step by');
-    this.granSel.setAttribute('aria-label', 'Step by iteration or by the method’s finer events');
+    granLabel.append(w.stepBy);
+    this.granSel.setAttribute('aria-label', w.stepByTitle);
     this.granSel.addEventListener('change', () => {
       model.setGranularity(this.granSel.value as Granularity);
       this.refresh();
@@ -172,13 +174,14 @@ export class PlaybackBar {
     this.pos.textContent = m.describe();
     this.playBtn.innerHTML = icon(m.playing() ? 'pause' : 'play');
     this.playBtn.setAttribute('aria-pressed', String(m.playing()));
-    const want = m.hasFinerEvents() ? ['iteration', m.eventName()] : ['iteration'];
+    const iteration = t().playback.iteration;
+    const want = m.hasFinerEvents() ? [iteration, m.eventName()] : [iteration];
     if (
       this.granSel.options.length !== want.length ||
       this.granSel.options[want.length - 1].text !== want[want.length - 1]
     ) {
       this.granSel.textContent = '';
-      this.granSel.add(new Option('iteration', 'iteration'));
+      this.granSel.add(new Option(iteration, 'iteration'));
       if (m.hasFinerEvents()) this.granSel.add(new Option(m.eventName(), 'event'));
     }
     this.granSel.value = m.granularity() === 'event' && m.hasFinerEvents() ? 'event' : 'iteration';

@@ -15,7 +15,8 @@ import { afterFirstPaint } from './formula-panel';
 import type { TraceEvent } from '../trace/trace';
 import { decadeFilter, decades, floorLog, rhoRange, WHOLE_INCRS, wholeValues, yRange } from './plot-axes';
 import { extentOf, seriesUpTo } from './plot-reveal';
-import { MU_TITLE, muPlotOptions } from './mu-plot';
+import { muPlotOptions, muTitle } from './mu-plot';
+import { t } from '../i18n';
 
 export { logTickLabels, rhoRange, WHOLE_INCRS } from './plot-axes';
 
@@ -64,7 +65,9 @@ export interface MethodSeries {
   readonly dash?: boolean;
 }
 
-const LM_TITLE = `LM: <span style="color:${palette.lambda}">λ</span> (log) and <span style="color:${palette.rho}">ρ</span> per trial`;
+/** The LM plot's heading, as HTML, in the page's language. */
+const lmTitle = () =>
+  t().plots.lmTitle(`<span style="color:${palette.lambda}">λ</span>`, `<span style="color:${palette.rho}">ρ</span>`);
 
 /** A log scale's values, with 0 (a converged error, λ = 0) at the floor and gaps kept. */
 const logValues = (v: readonly (number | null)[]) => v.map((x) => (x === null ? null : floorLog(x)));
@@ -107,9 +110,9 @@ export class TracePlots {
       host.appendChild(wrap);
       return wrap;
     };
-    box(`error <span style="color:${palette.residual}">‖r‖</span> per iteration (log scale)`, this.errorHost, 'error');
-    this.trialTitle = box(LM_TITLE, this.trialHost, 'trials').querySelector('h3')!;
-    box(MU_TITLE, this.muHost, 'mu').hidden = true;
+    box(t().plots.errorTitle(`<span style="color:${palette.residual}">‖r‖</span>`), this.errorHost, 'error');
+    this.trialTitle = box(lmTitle(), this.trialHost, 'trials').querySelector('h3')!;
+    box(muTitle(), this.muHost, 'mu').hidden = true;
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(host);
     afterFirstPaint(
@@ -197,7 +200,7 @@ export class TracePlots {
     // The label sits right under the tick values (uPlot's default axis height leaves a gap).
     const xAxis = () =>
       axis({
-        label: 'iteration',
+        label: t().plots.iteration,
         labelFont: font,
         labelSize: 16,
         labelGap: 0,
@@ -293,14 +296,14 @@ export class TracePlots {
         (sd) => [sd.method!.x, ...sd.method!.series.map((s) => (s.log ? logValues(s.values) : s.values))],
       );
     } else if (d.trialX.length === 0) {
-      this.trialTitle.innerHTML = LM_TITLE;
+      this.trialTitle.innerHTML = lmTitle();
       this.trialHost.parentElement!.dataset.plot = 'trials';
       const p = document.createElement('p');
       p.className = 'empty';
-      p.textContent = d.emptyText ?? 'Only Levenberg–Marquardt has trials with a damping λ and a gain ratio ρ.';
+      p.textContent = d.emptyText ?? t().plots.onlyLm;
       this.trialHost.appendChild(p);
     } else {
-      this.trialTitle.innerHTML = LM_TITLE;
+      this.trialTitle.innerHTML = lmTitle();
       this.trialHost.parentElement!.dataset.plot = 'trials';
       const rho = extentOf(d.rho);
       this.draw(

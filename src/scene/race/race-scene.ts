@@ -33,6 +33,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createFkState, forwardKinematics, type FkState } from '../../kinematics/fk';
 import type { Skeleton } from '../../kinematics/skeleton';
 import { boneFrame } from '../bone';
+import { t } from '../../i18n';
 
 export type RaceLayout = 'overlay' | 'split';
 
@@ -136,10 +137,7 @@ export class RaceScene {
     this.canvas = this.renderer.domElement;
     this.canvas.className = 'race-canvas';
     this.canvas.tabIndex = 0;
-    this.canvas.setAttribute(
-      'aria-label',
-      "The race: every method's pose. Drag the black target to re-solve all of them.",
-    );
+    this.canvas.setAttribute('aria-label', t().scene.race);
     host.appendChild(this.canvas);
 
     // The chain's reach Σ|l_i| sets the camera distance and every thickness.

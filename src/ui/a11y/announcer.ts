@@ -11,6 +11,8 @@
  */
 import { isNums } from '../../trace/fields';
 import { textNumber } from '../../explain/tex';
+import { t } from '../../i18n';
+import { jointName } from '../../explain/words';
 
 export interface Announcer {
   readonly element: HTMLElement;
@@ -57,37 +59,36 @@ const vec = (v: unknown): string | null =>
 
 /** A trace event in one spoken line. */
 export function describeCursor(e: Readonly<Record<string, unknown>> | undefined, index: number, count: number): string {
-  if (!e) return 'no trace';
+  const w = t().a11y;
+  if (!e) return w.noTrace;
   const parts: string[] = [];
   const type = String(e.type);
-  if (type === 'start') parts.push('start');
-  else if (type === 'end') parts.push('end of the solve');
-  else if (type === 'fk-joint' || type === 'fk-leaf-step') parts.push(`joint ${String(e.name)}`);
-  else if (typeof e.iteration === 'number') parts.push(`iteration ${e.iteration}`);
+  if (type === 'start') parts.push(w.start);
+  else if (type === 'end') parts.push(w.endOfSolve);
+  else if (type === 'fk-joint' || type === 'fk-leaf-step') parts.push(w.joint(jointName(String(e.name))));
+  else if (typeof e.iteration === 'number') parts.push(w.iteration(String(e.iteration)));
   const bits: string[] = [];
-  if (type === 'ccd-joint' && e.joint !== undefined) bits.push(`joint ${String(e.joint)}`);
-  if (typeof e.angle === 'number' && type !== 'fk-joint')
-    bits.push(`angle ${textNumber((e.angle * 180) / Math.PI, 3)}°`);
+  if (type === 'ccd-joint' && e.joint !== undefined) bits.push(w.joint(String(e.joint)));
+  if (typeof e.angle === 'number' && type !== 'fk-joint') bits.push(w.angle(textNumber((e.angle * 180) / Math.PI, 3)));
   const err = num(e.error);
-  if (err !== null) bits.push(`error ${err}`);
+  if (err !== null) bits.push(w.error(err));
   const lambda = num(e.lambda);
   if (lambda !== null) bits.push(`λ ${lambda}`);
   const rho = num(e.rho);
   if (rho !== null) bits.push(`ρ ${rho}`);
   const alpha = num(e.alpha);
   if (alpha !== null) bits.push(`α ${alpha}`);
-  if (typeof e.accepted === 'boolean') bits.push(e.accepted ? 'step accepted' : 'step rejected');
+  if (typeof e.accepted === 'boolean') bits.push(e.accepted ? w.accepted : w.rejected);
   if (type === 'fk-joint') {
     const p = vec(e.p);
-    if (p) bits.push(`position ${p}`);
+    if (p) bits.push(w.position(p));
   }
   if (type === 'fk-leaf-step') {
     const x = vec(e.x);
     if (x) bits.push(`x ${x}`);
   }
   if (type === 'end' && typeof e.reason === 'string' && e.reason) bits.push(e.reason);
-  const head = parts.join(' ');
-  return `${head}${bits.length ? `: ${bits.join(', ')}` : ''} (event ${index} of ${count - 1})`;
+  return w.line(parts.join(' '), bits, String(index), String(count - 1));
 }
 
 /** Whether the user asked the system for less motion (animations off, slower playback). */

@@ -22,6 +22,7 @@
  */
 import './embed.css';
 import { parentQuery, readEmbedTrust, trustedOrigin, withParent, type EmbedTrust } from './origins';
+import { t } from '../../i18n';
 
 export interface EmbedState {
   readonly lesson: string;
@@ -66,7 +67,7 @@ export class EmbedApi {
     this.origin = trustedOrigin(trust, location.origin);
     document.documentElement.classList.add('kl-embed');
     window.addEventListener('message', this.onMessage);
-    if (trust.problem) this.note(`Embed link: ${trust.problem}. This embed obeys only its own origin.`);
+    if (trust.problem) this.note(t().embed.badLink(trust.problem));
   }
 
   /** The embed's hash with its parent= kept (the view rewrites its link on each step). */
@@ -149,7 +150,9 @@ export class EmbedApi {
         : `add &parent=${origin} to the embed's link to let that page drive it.`;
     const text = `A page at ${origin} ${did}, but this embed obeys and tells only ${this.origin ?? 'no page'}: ${fix}`;
     console.warn(`Kinelab embed: ${text}`);
-    if (did !== 'frames it') this.note(text);
+    const w = t().embed;
+    const shownFix = origin === 'null' ? w.opaque : w.addParent(origin);
+    if (did !== 'frames it') this.note(w.ignored(origin, did, this.origin ?? w.noPage, shownFix));
   }
 
   /** A one-line note over the figure: the embed has no toast (embed.css hides it). */

@@ -10,11 +10,13 @@ import { lessonLibrary } from './library';
 import { loaderFor, prepareBvh } from './run-step';
 import { thumbnailSvg } from './thumbnail';
 import './catalog.css';
+import { t } from '../../i18n';
 
 export function renderLessonCatalog(host: HTMLElement): HTMLElement {
   const list = document.createElement('ol');
   list.className = 'lesson-catalog';
-  list.setAttribute('aria-label', 'Lessons');
+  const w = t().lesson;
+  list.setAttribute('aria-label', w.listLabel);
   for (const entry of lessonLibrary().entries) {
     const li = document.createElement('li');
     const a = document.createElement('a');
@@ -51,11 +53,11 @@ export function renderLessonCatalog(host: HTMLElement): HTMLElement {
       p.textContent = lesson.meta.summary;
       const meta = document.createElement('span');
       meta.className = 'meta';
-      meta.textContent = `${lesson.steps.length} steps`;
+      meta.textContent = w.stepCount(String(lesson.steps.length));
       text.append(h, p, meta);
     } else {
       h.textContent = entry.file;
-      p.textContent = 'This lesson cannot be read.';
+      p.textContent = w.cannotReadShort;
       text.append(h, p);
     }
     if (entry.issues.length > 0) {
@@ -63,7 +65,7 @@ export function renderLessonCatalog(host: HTMLElement): HTMLElement {
       const f = document.createElement('code');
       f.className = 'fault';
       f.textContent =
-        formatIssue(entry.issues[0]) + (entry.issues.length > 1 ? ` (and ${entry.issues.length - 1} more)` : '');
+        formatIssue(entry.issues[0]) + (entry.issues.length > 1 ? w.andMore(String(entry.issues.length - 1)) : '');
       text.appendChild(f);
     }
     a.append(thumb, text);

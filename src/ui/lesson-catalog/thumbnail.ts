@@ -7,6 +7,7 @@
 import { createFkState, forwardKinematics } from '../../kinematics/fk';
 import { buildScene, poseToTheta, type BvhLoader, type LessonStep } from '../../lessons';
 import { palette } from '../../explain/palette';
+import { t as words } from '../../i18n';
 
 const W = 160,
   H = 100,
@@ -61,7 +62,7 @@ export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoade
   }
   const label = title.replace(/[<>&"]/g, '');
   return (
-    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" aria-label="${label}: the first step's figure">` +
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" aria-label="${words().lesson.thumbnailLabel(label)}">` +
     `<rect width="${W}" height="${H}" rx="8" fill="${palette.background}"/>` +
     `<g stroke="${palette.bone}" stroke-width="4" stroke-linecap="round">${bones.join('')}</g>${joints.join('')}${target}</svg>`
   );

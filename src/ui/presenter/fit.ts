@@ -12,6 +12,7 @@
  * type only shrinks (never grows back within a step), so it does not jitter during playback.
  */
 import './present-fit.css';
+import { t } from '../../i18n';
 
 export interface FitParts {
   /** The lesson view's root: carries the fold classes. */
@@ -137,7 +138,7 @@ export class PresentFit {
     root.classList.toggle('lv-fold-formula', this.folded);
     root.classList.toggle('lv-formula-open', this.folded && this.formulaOpen);
     toggle.hidden = !this.folded;
-    toggle.textContent = this.formulaOpen ? '← Back to the text (M)' : 'Show the formula (M)';
+    toggle.textContent = this.formulaOpen ? t().lesson.backToText : t().lesson.showFormula;
     toggle.setAttribute('aria-expanded', String(this.formulaOpen));
   }
 

@@ -9,6 +9,7 @@ import type { Lesson } from '../../lessons';
 import { renderNarration, type LiveValues } from '../lesson/narration';
 import { formatElapsed, openChannel, talkStart, type PresenterChannel } from './channel';
 import './presenter.css';
+import { t } from '../../i18n';
 
 export interface NotesHost {
   /** Changes this window's own link to another step (from 1), without telling the projector. */
@@ -41,10 +42,11 @@ export class NotesView {
     bar.className = 'notes-bar';
     this.timerEl.className = 'notes-timer';
     this.timerEl.setAttribute('role', 'timer');
-    this.timerEl.setAttribute('aria-label', 'Time since the talk started');
+    const w = t().presenter;
+    this.timerEl.setAttribute('aria-label', w.timer);
     const reset = document.createElement('button');
     reset.type = 'button';
-    reset.textContent = 'Restart timer';
+    reset.textContent = w.restartTimer;
     reset.onclick = () => {
       this.startedAt = talkStart(true);
       this.channel.post({ kind: 'timer', startedAt: this.startedAt });
@@ -52,15 +54,15 @@ export class NotesView {
     };
     const prev = document.createElement('button');
     prev.type = 'button';
-    prev.textContent = '← Previous';
+    prev.textContent = w.previous;
     prev.onclick = () => this.go(this.step - 1);
     const next = document.createElement('button');
     next.type = 'button';
-    next.textContent = 'Next →';
+    next.textContent = w.next;
     next.onclick = () => this.go(this.step + 1);
     const blank = document.createElement('button');
     blank.type = 'button';
-    blank.textContent = 'Blank (B)';
+    blank.textContent = w.blank;
     blank.onclick = () => this.channel.post({ kind: 'blank', on: !this.blanked });
     this.linkEl.className = 'notes-link';
     bar.append(this.timerEl, prev, next, blank, reset, this.linkEl);
@@ -122,26 +124,27 @@ export class NotesView {
     const cur = steps[step - 1];
     const next = steps[step];
     this.tick();
-    this.linkEl.textContent = `${this.connected ? 'following the projector' : 'projector not found: press P in the lesson window'}${this.blanked ? ' · screen blanked' : ''}`;
+    const w = t().presenter;
+    this.linkEl.textContent = `${this.connected ? w.following : w.notFound}${this.blanked ? w.blanked : ''}`;
     this.linkEl.classList.toggle('warn', !this.connected || this.blanked);
     this.body.textContent = '';
     const head = document.createElement('div');
     head.className = 'notes-now';
     const count = document.createElement('div');
     count.className = 'notes-count';
-    count.textContent = `${lesson.meta.title} · step ${step} of ${steps.length}`;
+    count.textContent = w.count(lesson.meta.title, String(step), String(steps.length));
     const h = document.createElement('h1');
-    h.textContent = cur?.title ?? `Step ${step}`;
+    h.textContent = cur?.title ?? w.stepFallback(String(step));
     const notes = document.createElement('div');
     notes.className = 'notes-text';
     notes.dataset.notes = '';
     if (cur?.own.notes) notes.innerHTML = renderNarration(cur.own.notes);
-    else notes.textContent = 'No notes for this step.';
+    else notes.textContent = w.noNotes;
     head.append(count, h, notes);
     const after = document.createElement('div');
     after.className = 'notes-next';
     const nh = document.createElement('h2');
-    nh.textContent = next ? `Next: ${next.title ?? `step ${step + 1}`}` : 'This is the last step.';
+    nh.textContent = next ? w.nextStep(next.title ?? w.nextFallback(String(step + 1))) : w.lastStep;
     after.appendChild(nh);
     if (next) {
       const preview = document.createElement('div');

@@ -9,6 +9,7 @@
 import { openChannel, talkStart, type PresenterChannel, type PresenterMessage } from './channel';
 import { PresentFit, type FitParts } from './fit';
 import './presenter.css';
+import { t } from '../../i18n';
 
 export interface ProjectorHost {
   /** The lesson id and the step shown, from 1. */
@@ -37,7 +38,7 @@ export class Projector {
     this.fit = present && fitParts ? new PresentFit(fitParts) : null;
     this.blankEl.className = 'kl-blank';
     this.blankEl.hidden = true;
-    this.blankEl.setAttribute('aria-label', 'Screen blanked: press B to show it again');
+    this.blankEl.setAttribute('aria-label', t().presenter.screenBlanked);
     this.blankEl.tabIndex = -1;
     this.blankEl.addEventListener('click', () => this.setBlank(false));
     document.body.appendChild(this.blankEl);

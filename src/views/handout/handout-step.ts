@@ -9,6 +9,7 @@ import { FormulaPanel } from '../../ui/formula-panel';
 import { liveValuesAt, mountNarration } from '../../ui/lesson/narration';
 import type { StepParts } from '../../ui/lesson/step-parts';
 import { STILL_HEIGHT, STILL_WIDTH } from './stills';
+import { t } from '../../i18n';
 
 export interface HandoutStep {
   readonly element: HTMLElement;
@@ -40,7 +41,7 @@ export function handoutStep(
   const contest = run.trace.kind === 'race' || run.trace.kind === 'batch';
   if (f && f.rows.length > 0 && (state.view.formula !== 'none' || contest)) {
     const box = el('section', 'ho-formula');
-    box.setAttribute('aria-label', 'The formula at the step');
+    box.setAttribute('aria-label', t().handout.formula);
     const panel = new FormulaPanel({ wrap: true });
     panel.show(f.rows);
     box.append(panel.element);
@@ -48,7 +49,7 @@ export function handoutStep(
   }
   const figure = el('figure', 'ho-figure');
   const still = el('img', 'ho-still');
-  still.alt = `The scene of step ${step.number}: ${step.title ?? ''}`;
+  still.alt = t().handout.still(String(step.number), step.title ?? '');
   still.width = STILL_WIDTH;
   still.height = STILL_HEIGHT;
   still.dataset.step = String(step.number);
@@ -70,8 +71,9 @@ export function faultyStep(lesson: Lesson, step: LessonStep, message: string): H
 function stepShell(lesson: Lesson, step: LessonStep): HTMLElement {
   const article = el('article', 'ho-step');
   article.dataset.step = String(step.number);
-  const h = el('h3', 'ho-step-title', `${step.number}. ${step.title ?? `Step ${step.number}`}`);
-  const link = el('a', 'ho-step-link', 'open');
+  const w = t().handout;
+  const h = el('h3', 'ho-step-title', `${step.number}. ${step.title ?? w.stepFallback(String(step.number))}`);
+  const link = el('a', 'ho-step-link', w.open);
   link.href = `#/lesson/${encodeURIComponent(lesson.meta.id)}/${step.number}`;
   h.append(' ', link);
   article.append(h);

@@ -16,6 +16,7 @@ import { loadStepParts, type StepParts } from '../../ui/lesson/step-parts';
 import { faultyStep, handoutStep } from './handout-step';
 import { StillRenderer } from './stills';
 import './handout.css';
+import { t } from '../../i18n';
 
 export function mount(ctx: ViewContext): View {
   const page = new HandoutPage(ctx);
@@ -43,28 +44,27 @@ class HandoutPage {
     const entries = id === undefined ? lib.entries.filter((e) => e.lesson) : [lib.find(id)].filter((e) => !!e);
     root.append(this.bar(id, entries));
     if (entries.length === 0 || !entries[0].lesson) {
-      document.title = 'No such handout · Kinelab';
+      document.title = t().handout.noSuchTitle;
       const box = el('div', 'error-box');
       box.setAttribute('role', 'alert');
       box.append(
         el(
           'h2',
           undefined,
-          entries.length === 0 ? `No lesson "${id}"` : `The lesson ${entries[0].file} cannot be read`,
+          entries.length === 0 ? t().lesson.noLesson(id ?? '') : t().lesson.cannotRead(entries[0].file),
         ),
-        el('p', undefined, `The lessons are: ${lib.entries.map((e) => e.id).join(', ')}.`),
+        el('p', undefined, t().lesson.theLessonsAre(lib.entries.map((e) => e.id).join(', '))),
       );
       root.append(box);
       root.dataset.state = 'ready';
       return;
     }
-    document.title =
-      entries.length === 1 ? `Handout: ${entries[0].lesson!.meta.title} · Kinelab` : 'Handout: every lesson · Kinelab';
+    document.title = entries.length === 1 ? t().handout.oneTitle(entries[0].lesson!.meta.title) : t().handout.allTitle;
     let parts: StepParts;
     try {
       parts = await loadStepParts();
     } catch (err) {
-      this.ctx.toast(`The handout cannot draw the lessons: ${(err as Error).message}`, 'error');
+      this.ctx.toast(t().handout.cannotDraw((err as Error).message), 'error');
       return;
     }
     if (mine !== this.generation) return;
@@ -77,7 +77,7 @@ class HandoutPage {
       root.append(section);
       for (const step of entry.lesson!.steps) {
         if (mine !== this.generation) return;
-        status.textContent = `Drawing the stills: ${drawn} of ${total}…`;
+        status.textContent = t().handout.drawing(String(drawn), String(total));
         try {
           if (step.state.scene?.bvh) await prepareBvh(entry.file, step.state);
         } catch (err) {
@@ -99,7 +99,7 @@ class HandoutPage {
         drawn++;
       }
     }
-    status.textContent = `${total} steps, ready to print.`;
+    status.textContent = t().handout.ready(String(total));
     this.stills.dispose();
     this.stills = null;
     root.dataset.state = 'ready';
@@ -108,13 +108,14 @@ class HandoutPage {
   /** The screen-only bar: what this is, print, and the way back. */
   private bar(id: string | undefined, entries: readonly (LessonEntry | undefined)[]): HTMLElement {
     const bar = el('header', 'ho-bar');
-    const print = el('button', 'ho-print', 'Print');
+    const w = t().handout;
+    const print = el('button', 'ho-print', w.print);
     print.type = 'button';
-    print.title = 'Print the handout (A4)';
+    print.title = w.printTitle;
     print.addEventListener('click', () => window.print());
-    const back = el('a', undefined, id === undefined ? 'All lessons' : 'Back to the lesson');
+    const back = el('a', undefined, id === undefined ? w.allLessons : w.backToLesson);
     back.href = id === undefined ? '#/lesson' : `#/lesson/${encodeURIComponent(id)}`;
-    const all = el('a', undefined, 'Handout of every lesson');
+    const all = el('a', undefined, w.everyLesson);
     all.href = '#/handout';
     bar.append(el('span', 'ho-status'), print, back);
     if (id !== undefined && entries.length > 0) bar.append(all);

@@ -40,6 +40,8 @@ import { colored, texMatrix, texNumber, texVector } from '../../explain/tex';
 import { isNums } from '../../trace/fields';
 import { batchStanding, raceOver, raceStanding } from './standings';
 import { solverFormula } from './solver-formulas';
+import { t } from '../../i18n';
+import { jointName, valueWord } from '../../explain/words';
 
 export interface FormulaContext {
   readonly state: StepState;
@@ -157,7 +159,7 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
     const shown = theta.map((v, k) =>
       skeleton.dofs[k]?.kind === 'translation' ? `${texNumber(v)}\\,\\text{m}` : deg(v),
     );
-    rows.push({ text: 'Root to leaf: every joint from its parent' });
+    rows.push({ text: t().lesson.formulas.rootToLeaf });
     rows.push({
       key: 'formula',
       tex: rotations
@@ -166,19 +168,19 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
     });
     if (shown.length) rows.push({ key: 'theta', tex: `\\theta = (${shown.join(',\\ ')})` });
     return {
-      explain:
-        "The pose θ is given; forward kinematics computes every joint's orientation Q and position p from it, starting at the root.",
+      explain: t().lesson.formulas.fkStartExplain,
       rows,
     };
   }
   const j = e.joint;
   const k = e.parent;
   const name = e.name;
+  const w = t().lesson.formulas;
   rows.push({
     text:
       k < 0
-        ? `Joint ${j}, ${name}: the root`
-        : `Joint ${j}, ${name}; its parent is joint ${k}, ${skeleton.joints[k]?.name ?? '?'}`,
+        ? w.fkRoot(String(j), jointName(name))
+        : w.fkJoint(String(j), jointName(name), String(k), jointName(skeleton.joints[k]?.name ?? '?')),
   });
   const J = `{${j}}`,
     K = `{${k}}`;
@@ -218,10 +220,7 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
     });
   }
   return {
-    explain:
-      k < 0
-        ? "The root's parent is the world: its orientation is its own rotation."
-        : "The parent's orientation turns the bone into world axes; adding it to the parent's position places this joint. Orientations compose parent on the left.",
+    explain: k < 0 ? w.fkRootExplain : w.fkJointExplain,
     rows,
   };
 }
@@ -235,14 +234,14 @@ function leafRows(
   const { skeleton } = ctx;
   const rows: FormulaRow[] = [];
   if (e.type === 'start') {
-    rows.push({ text: `Leaf to root: the point x₀ in the frame of ${String(e.name)}` });
+    rows.push({ text: t().lesson.formulas.leafStart(jointName(String(e.name))) });
     rows.push({
       key: 'formula',
       tex: `${T('x', 'x')} \\leftarrow ${T('l_{i-1}', 'l_{i-1}')} + ${T('R_i', 'R_i')}\\,${T('x', 'x')}`,
     });
     rows.push({ key: 'x', tex: `${T('x_0', 'x_0')} = ${vec(e.x)}` });
     return {
-      explain: "Start with the point in its own joint's frame and move it up one frame per joint, towards the root.",
+      explain: t().lesson.formulas.leafStartExplain,
       rows,
     };
   }
@@ -251,7 +250,11 @@ function leafRows(
   const J = `{${j}}`,
     K = `{${k}}`;
   rows.push({
-    text: `Joint ${j}, ${String(e.name)}: into the frame of ${k >= 0 ? skeleton.joints[k].name : 'the world'}`,
+    text: t().lesson.formulas.leafStep(
+      String(j),
+      jointName(String(e.name)),
+      k >= 0 ? jointName(skeleton.joints[k].name) : null,
+    ),
   });
   // The root has no parent bone: its own position p_0 takes the place of l_{k} (not "l_{-1}").
   const L = k >= 0 ? T(`l_${k}`, `l_${K}`) : T(`p_${j}`, `p_${J}`);
@@ -261,8 +264,7 @@ function leafRows(
     rows.push({ key: 'check', tex: `\\text{root to leaf: } p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}` });
   }
   return {
-    explain:
-      "Each step rotates the point by the joint's own rotation and adds the bone that leads to it: the point is now in the parent's frame.",
+    explain: t().lesson.formulas.leafStepExplain,
     rows,
   };
 }
@@ -273,18 +275,14 @@ function reachRows(ctx: FormulaContext, T: Mark): FormulaRow[] {
   const eff = problem.effectors[0].joint;
   const { rMin, rMax } = chainReach(problem.skeleton, problem.base, eff);
   const d = Math.hypot(state.target[0], state.target[1], state.target[2]);
-  const where =
-    d > rMax
-      ? 'outside the reach: unreachable'
-      : d < rMin
-        ? 'inside the inner hole: unreachable'
-        : 'in the reachable band';
+  const w = t().lesson.formulas;
+  const where = d > rMax ? w.outsideReach : d < rMin ? w.insideHole : w.inBand;
   return [
     {
       key: 'reach',
       tex: `${T('r_{min}', 'r_{\\min}')} = ${texNumber(rMin)} \\le ${T('\\|\\tilde x - p_0\\|', '\\|\\tilde x - p_0\\|')} = ${texNumber(d)} \\le ${T('r_{max}', 'r_{\\max}')} = ${texNumber(rMax)}`,
     },
-    { hint: true, text: `The target is ${where}.` },
+    { hint: true, text: where },
   ];
 }
 
@@ -294,13 +292,14 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
   const J = 'J' in e ? matrixOf(e.J, m, n) : null;
   const o = ctx.trace.solve?.options ?? {};
   const method = String(o.jacobian ?? 'geometric');
+  const w = t().lesson.formulas;
   const methodText =
     method === 'fd'
-      ? `finite differences, ${String(o.fdMode ?? 'central')}, h = ${String(o.fdStep ?? 1e-6)}`
+      ? w.finiteDifferences(String(o.fdMode ?? 'central'), String(o.fdStep ?? 1e-6))
       : method === 'ad' || method === 'autodiff'
-        ? 'automatic differentiation'
-        : 'geometric';
-  const rows: FormulaRow[] = [{ text: `The Jacobian at the start of iteration ${e.iteration} (${methodText})` }];
+        ? w.autodiff
+        : w.geometric;
+  const rows: FormulaRow[] = [{ text: w.jacobianAt(String(e.iteration), methodText) }];
   const col = (k: number) => colored(palette.jacobian, `\\frac{\\partial f}{\\partial \\theta_{${k + 1}}}`);
   rows.push({
     key: 'formula',
@@ -318,32 +317,22 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
       key: 'J',
       tex: `${T('J', colored(palette.jacobian, 'J'))} = ${colored(palette.jacobian, texMatrix(snapNoise(Array.from(J.slice(0, 3 * n))), 3, n, 4))}`,
     });
-  const explain =
-    method === 'geometric'
-      ? 'Each column is how fast the effector moves per radian of one joint: for a hinge, the axis a crossed with the lever from the joint to the effector.'
-      : method === 'fd'
-        ? 'Finite differences: move one DOF by a small h, run FK again and divide the change of the effector by h.'
-        : 'Automatic differentiation: FK run once on dual numbers gives each column exactly.';
+  const explain = method === 'geometric' ? w.geometricExplain : method === 'fd' ? w.fdExplain : w.adExplain;
   return { explain, rows };
 }
 
 const pct = (v: unknown) => (typeof v === 'number' ? `${Math.round(v * 100)}\\%` : '--');
 
-/** The race's align measure as a noun for "after 3 … of work". */
-const ALIGN_UNITS: Readonly<Record<string, string>> = {
-  iteration: 'iteration',
-  jacobian: 'Jacobian evaluation',
-  function: 'function evaluation',
-};
-
 /** A race: one row per contestant, at the shared position of the cursor. */
 function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
   const rows: FormulaRow[] = [];
-  const unit = ALIGN_UNITS[trace.summary.align] ?? String(trace.summary.align);
-  rows.push({ text: `The race after ${e.x} ${unit}${e.x === 1 ? '' : 's'} of work each` });
+  const w = t().lesson.formulas;
+  const align = String(trace.summary.align);
+  rows.push({ text: w.raceAfter(String(e.x), align) });
   for (const n of trace.summary.contestants) {
     const c = raceStanding(e, n);
     if (!c) continue;
+    // Inside TeX: the words stay as the trace has them (no Chinese inside TeX).
     const how = c.done
       ? `${c.status} after ${c.iterations} iteration${c.iterations === 1 ? '' : 's'}`
       : `iteration ${c.iteration}`;
@@ -354,12 +343,10 @@ function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
   }
   const ranking = trace.summary.ranking;
   if (ranking && raceOver(e, trace.summary.contestants)) {
-    const by = `the converged first, by ${unit}s to converge; the others by final error`;
-    rows.push({ hint: true, text: `Ranking: ${ranking.join(', ')} (${by}).` });
+    rows.push({ hint: true, text: w.raceRanking(ranking.map(valueWord).join(', '), align) });
   }
   return {
-    explain:
-      'Every method starts from the same pose on the same target; the cursor is the same amount of work for each.',
+    explain: w.raceExplain,
     rows,
   };
 }
@@ -369,7 +356,8 @@ function batchRows(trace: BatchLessonTrace, e: BatchStartRecord | BatchTargetRec
   const rows: FormulaRow[] = [];
   const count = trace.summary.count;
   const k = e.type === 'batch-target' ? e.index : 0;
-  rows.push({ text: k === 0 ? `A batch of ${count} random reachable targets` : `After ${k} of ${count} targets` });
+  const w = t().lesson.formulas;
+  rows.push({ text: k === 0 ? w.batchStart(String(count)) : w.batchAfter(String(k), String(count)) });
   if (e.type === 'batch-target' && k > 0) {
     for (const n of trace.summary.contestants) {
       const c = batchStanding(e, n);
@@ -381,8 +369,7 @@ function batchRows(trace: BatchLessonTrace, e: BatchStartRecord | BatchTargetRec
       });
     }
   }
-  const explain =
-    'Each method solves every target from the same start pose; the running success rate counts the converged solves so far.';
+  const explain = w.batchExplain;
   return { explain, rows };
 }
 
@@ -390,8 +377,7 @@ function clipRows(trace: ClipLessonTrace, e: ClipFrameRecord): FormulaContent {
   const n = trace.summary.frameCount;
   const time = typeof e.time === 'number' ? `, t = ${texNumber(e.time, 3)}\\,\\text{s}` : '';
   return {
-    explain:
-      'Each frame of the MOTION section is one pose θ: the character is drawn by forward kinematics of that row.',
+    explain: t().lesson.formulas.clipExplain,
     rows: [{ key: 'frame', tex: `\\text{frame } ${e.frame} \\text{ of } ${n - 1}${time}` }],
   };
 }

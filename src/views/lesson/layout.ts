@@ -13,6 +13,8 @@ import { SOLVER_KINDS } from '../../solvers/registry';
 import { methodLabels } from '../../explain/method-colors';
 import { el } from '../../ui/el';
 import { lessonExerciseLinks } from '../../ui/exercise/exercise-list';
+import { t } from '../../i18n';
+import { methodName } from '../../explain/words';
 
 /** What the header's controls do. */
 export interface LayoutActions {
@@ -74,42 +76,37 @@ export function buildLayout(
   if (embed) root.classList.add(`lv-figure-${link.figure}`);
 
   // ---- header: lesson, step menu, navigation, presenter controls ----
+  const w = t().lesson;
   const head = el('header', 'lv-head');
   const titleEl = el('h1', 'lv-lesson-title', lesson.meta.title);
   const stepSel = el('select', 'lv-step-select');
-  stepSel.setAttribute('aria-label', 'Step');
+  stepSel.setAttribute('aria-label', w.stepMenu);
   for (const s of lesson.steps) {
-    stepSel.add(new Option(`${s.number}. ${s.title ?? `Step ${s.number}`}`, String(s.number)));
+    stepSel.add(new Option(`${s.number}. ${s.title ?? w.stepFallback(String(s.number))}`, String(s.number)));
   }
   stepSel.addEventListener('change', () => act.goStep(Number(stepSel.value) - 1));
-  const prevBtn = button('← Back', 'Previous step (← or PageUp)', () => act.goStep(act.index() - 1));
-  const nextBtn = button('Next →', 'Next step (→ or PageDown)', () => act.goStep(act.index() + 1));
+  const prevBtn = button(w.back, w.backTitle, () => act.goStep(act.index() - 1));
+  const nextBtn = button(w.next, w.nextTitle, () => act.goStep(act.index() + 1));
   prevBtn.classList.add('lv-prev');
   nextBtn.classList.add('lv-next');
   const nav = el('nav', 'lv-nav');
-  nav.setAttribute('aria-label', 'Steps');
+  nav.setAttribute('aria-label', w.stepsNav);
   nav.append(prevBtn, stepSel, nextBtn);
   const tools = el('div', 'lv-tools');
   const openLink = el('a');
   if (!embed) {
-    const present = button(
-      link.mode === 'present' ? 'Leave presenter mode' : 'Present',
-      'Presenter mode: large type for a projector (F fullscreen, P presenter window, B blank)',
-      () => act.togglePresent(),
+    const present = button(link.mode === 'present' ? w.leavePresent : w.present, w.presentTitle, () =>
+      act.togglePresent(),
     );
     present.classList.add('lv-present-toggle');
-    const notes = button(
-      'Presenter window',
-      'Open the presenter window with the notes, the next step and a timer (P)',
-      () => act.openNotes(),
-    );
-    const handout = el('a', 'lv-handout', 'Handout');
+    const notes = button(w.presenterWindow, w.presenterWindowTitle, () => act.openNotes());
+    const handout = el('a', 'lv-handout', w.handout);
     handout.href = `#/handout/${encodeURIComponent(lesson.meta.id)}`;
-    handout.title = 'The whole lesson on one page to print: every step with its formula and a still';
+    handout.title = w.handoutTitle;
     tools.append(handout, present, notes);
   } else {
     openLink.className = 'lv-open';
-    openLink.textContent = 'Open in Kinelab ↗';
+    openLink.textContent = w.openInKinelab;
     openLink.target = '_blank';
     openLink.rel = 'noopener';
     tools.append(openLink);
@@ -129,16 +126,11 @@ export function buildLayout(
   const explainEl = el('p', 'explain');
   // On a projector the formula's rows wrap to the column instead of scrolling sideways.
   const formula = new FormulaPanel({ wrap: link.mode === 'present' });
-  const formulaToggle = button('Show the formula (M)', 'Show the formula (M)', () => undefined);
+  const formulaToggle = button(w.showFormula, w.showFormula, () => undefined);
   formulaToggle.className = 'lv-formula-toggle';
   formulaToggle.hidden = true;
-  formulaBox.append(el('h3', undefined, 'The formula at the cursor'), explainEl, formula.element);
-  const keys = el(
-    'p',
-    'lv-keys',
-    'Keys: → / ← next and previous step · Shift+→ / Shift+← step the trace' +
-      ' · space play · Home / End · P presenter window · F fullscreen',
-  );
+  formulaBox.append(el('h3', undefined, w.formulaHeading), explainEl, formula.element);
+  const keys = el('p', 'lv-keys', w.keys);
   text.append(stepTitle, faultEl, narration, formulaToggle, formulaBox, keys);
 
   // ---- figures: 3D stage, θ-space, playback, plots ----
@@ -146,8 +138,8 @@ export function buildLayout(
   const statusEl = el('div', 'status');
   statusEl.setAttribute('aria-hidden', 'true');
   const solverSel = el('select', 'lv-solver');
-  solverSel.setAttribute('aria-label', 'Solver for this step');
-  for (const [kind, title] of Object.entries(methodLabels)) solverSel.add(new Option(title, kind));
+  solverSel.setAttribute('aria-label', w.solverMenu);
+  for (const kind of Object.keys(methodLabels)) solverSel.add(new Option(methodName(kind), kind));
   solverSel.addEventListener('change', () => {
     const kind = SOLVER_KINDS.find((k) => k === solverSel.value);
     if (kind) act.setSolver(kind);
@@ -157,17 +149,17 @@ export function buildLayout(
   const foot = el('div', 'foot');
   foot.append(legend);
   const stage = el('section', 'stage lv-stage');
-  stage.setAttribute('aria-label', '3D view of the step');
+  stage.setAttribute('aria-label', w.stageLabel);
   stage.append(hud, foot);
   const thetaHost = el('section', 'lv-theta');
-  thetaHost.setAttribute('aria-label', 'θ-space: the error landscape over two joint angles');
+  thetaHost.setAttribute('aria-label', w.thetaLabel);
   thetaHost.hidden = true;
   const figures = el('div', 'lv-figures');
   figures.append(stage, thetaHost);
   const plotsEl = el('section', 'plots lv-plots');
-  plotsEl.setAttribute('aria-label', 'Plots of the trace');
+  plotsEl.setAttribute('aria-label', w.plotsLabel);
   const racePlotEl = el('section', 'plots lv-plots one lv-race-plot');
-  racePlotEl.setAttribute('aria-label', 'Error of every method');
+  racePlotEl.setAttribute('aria-label', w.racePlotLabel);
   racePlotEl.hidden = true;
   const main = el('div', 'lv-main');
   main.append(figures, plotsEl, racePlotEl);

@@ -15,6 +15,7 @@ import { el } from '../../ui/el';
 import { nearestStop, solveSeries } from '../../ui/plot-series';
 import { raceMeasureNames } from '../../explain/race-measures';
 import { exposeView, withdrawView } from '../../ui/test-hooks';
+import { t } from '../../i18n';
 
 export class LessonPlots {
   private readonly plots: TracePlots;
@@ -98,7 +99,7 @@ export class LessonPlots {
     const race = trace.race;
     const align = trace.summary.align;
     const measure = raceMeasureNames[align];
-    this.raceTitle.textContent = `error ‖r‖ of every method against ${measure} (log scale)`;
+    this.raceTitle.textContent = t().lesson.raceTitle(measure);
     const colours = race.entries.map((e) => methodColors[e.kind]);
     this.racePlot.setData(
       raceSeries(race, align),

@@ -9,7 +9,8 @@ import type { Lesson, LessonStep, StepRun } from '../../lessons';
 import { eventName } from '../../explain/describe';
 import { PlaybackBar } from '../../ui/playback-bar';
 import { mountNarration, liveValuesAt } from '../../ui/lesson/narration';
-import { createAnnouncer, describeCursor, type Announcer } from '../../ui/a11y/announcer';
+import { createAnnouncer, type Announcer } from '../../ui/a11y/announcer';
+import { cursorAnnouncement, stepAnnouncement } from './announce';
 import type { Projector } from '../../ui/presenter/projector';
 import type { EmbedApi } from '../../ui/embed/api';
 import type { LessonEntry } from '../../ui/lesson-catalog/library';
@@ -30,6 +31,7 @@ import { lessonLegend } from './legend';
 import { statusHtml } from './status-line';
 import { bvhLoadFault, missingStepFaults, stepFaults } from './step-faults';
 import { LessonPredict } from './predict-panel';
+import { t as words } from '../../i18n';
 
 export class LessonView {
   private readonly lesson: Lesson;
@@ -81,10 +83,7 @@ export class LessonView {
     this.playback = new LessonPlayback({
       onMove: (i, playing) => this.moved(i, playing),
       onPlaying: (on) => this.playingChanged(on),
-      eventName: () => {
-        const solver = this.outcome?.ok ? this.outcome.state.solver : undefined;
-        return solver ? eventName(solver.kind) : 'event';
-      },
+      eventName: () => eventName(this.outcome?.ok ? this.outcome.state.solver?.kind : undefined),
     });
     // The bar's own keys are off (a detached target): this view maps the keys itself (keys.ts).
     this.playbar = new PlaybackBar(this.playback.model(), document.createElement('div'));
@@ -143,7 +142,7 @@ export class LessonView {
     const lesson = this.lesson;
     if (index < 0) {
       showFaults(this.layout, missingStepFaults(this.entry, ref));
-      this.layout.stepTitle.textContent = 'No such step';
+      this.layout.stepTitle.textContent = words().lesson.noSuchStep;
       this.layout.narration.textContent = '';
       return;
     }
@@ -154,7 +153,7 @@ export class LessonView {
     const mine = ++this.generation;
     const state = this.step.state;
     if (state.scene?.bvh) {
-      this.layout.statusEl.textContent = 'loading the motion…';
+      this.layout.statusEl.textContent = words().lesson.loadingMotion;
       void prepareBvh(this.entry.file, state).then(
         () => {
           if (mine === this.generation) this.render(changedStep);
@@ -205,7 +204,7 @@ export class LessonView {
     if (!outcome.ok) {
       this.scene?.dispose();
       this.scene = null;
-      L.statusEl.textContent = 'This step cannot be run: see the message beside it.';
+      L.statusEl.textContent = words().lesson.cannotRun;
       this.playback.load(null, 'iteration', 0, 0);
       this.narrationView.update(() => undefined);
       L.formula.show([]);
@@ -243,11 +242,8 @@ export class LessonView {
 
   private afterStepChange(changedStep: boolean): void {
     if (changedStep) {
-      const s = this.step!;
-      const at = this.playback.index;
       const events = this.outcome?.ok ? this.outcome.run.trace.events : null;
-      const where = events ? describeCursor(events[at], at, events.length) : '';
-      this.announcer.announce(`Step ${s.number} of ${this.lesson.steps.length}: ${s.title ?? ''}. ${where}`);
+      this.announcer.announce(stepAnnouncement(this.step!, this.lesson.steps.length, events, this.playback.index));
       this.projector?.stepChanged();
       this.embed?.report(this.reported ? 'step' : 'ready');
       this.reported = true;
@@ -274,6 +270,11 @@ export class LessonView {
     this.render(false);
   }
 
+  /** Writes the step and the cursor (`moved` keeps it in the overrides) into the link now, not 150 ms later. */
+  persist(): void {
+    if (this.step) this.link.write(this.index, this.overrides);
+  }
+
   // ---- cursor and playback ----
 
   /** The cursor moved: the link's `t` follows it (the step's own cursor needs none). */
@@ -292,10 +293,8 @@ export class LessonView {
   }
 
   private announceCursor(): void {
-    if (!this.outcome?.ok) return;
-    const ev = this.outcome.run.trace.events;
-    const i = this.playback.index;
-    this.announcer.announce(describeCursor(ev[i], i, ev.length));
+    if (this.outcome?.ok)
+      this.announcer.announce(cursorAnnouncement(this.outcome.run.trace.events, this.playback.index));
   }
 
   /** Draws the trace at the cursor: scene, narration's live values, formula, status, plots, θ-space. */

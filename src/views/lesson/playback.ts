@@ -14,6 +14,7 @@ import { PlaybackCursor, type Granularity, type PlayerClock } from '../../trace/
 import type { PlaybackModel } from '../../ui/playback-bar';
 import { prefersReducedMotion } from '../../ui/a11y/announcer';
 import { describeStop, hasFinerEvents, stepTimeline } from './positions';
+import { t } from '../../i18n';
 
 /** Cursor positions per second while playing (one per second with reduced motion). */
 const RATE = 3;
@@ -168,7 +169,7 @@ export class LessonPlayback {
       setSpeed: (v) => this.setSpeed(v),
       granularity: () => this.granularity_,
       setGranularity: (g) => this.setGranularity(g),
-      describe: () => (this.trace ? describeStop(this.trace, this.index) : 'no trace'),
+      describe: () => (this.trace ? describeStop(this.trace, this.index) : t().lesson.positions.noTrace),
       hasFinerEvents: () => !!this.trace && hasFinerEvents(this.trace),
       eventName: () => this.hooks.eventName(),
     };

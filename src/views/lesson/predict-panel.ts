@@ -13,6 +13,8 @@ import type { LessonLayout } from './layout';
 import { judgePredict } from '../../lessons';
 import { el } from '../../ui/el';
 import './predict.css';
+import { t } from '../../i18n';
+import { valueWord } from '../../explain/words';
 
 export interface PredictHooks {
   /** The scene shown, whose pointOnPlane gives the world point under a click (CSS pixels of its canvas). */
@@ -59,11 +61,11 @@ export class LessonPredict {
     const tools = layout.root.querySelector('.lv-tools');
     layout.narration.before(this.element);
     this.element.hidden = true;
-    this.element.setAttribute('aria-label', 'Predict before you see');
+    this.element.setAttribute('aria-label', t().lesson.predict.label);
     if (mode === 'present') {
       const b = (this.toggle = el('button', 'lv-predict-toggle'));
       b.type = 'button';
-      b.title = "Predict: ask each step's question before it reveals itself, as a show of hands (on or off)";
+      b.title = t().lesson.predict.toggleTitle;
       b.setAttribute('aria-pressed', 'false');
       b.onclick = () => this.setPresenterOn(!this.presenterOn);
       this.label();
@@ -115,7 +117,7 @@ export class LessonPredict {
     const L = this.layout;
     if (!this.held) return;
     for (const e of [L.plotsEl, L.racePlotEl, L.formulaBox, L.thetaHost, playbar]) e.hidden = true;
-    L.statusEl.textContent = 'Answer the question to see what happens.';
+    L.statusEl.textContent = t().lesson.predict.answerFirst;
   }
 
   /** Shows the question of step `s`, its verdict, or nothing. */
@@ -135,18 +137,19 @@ export class LessonPredict {
     const hands = this.mode === 'present';
     box.classList.toggle('hands', hands);
     const form = el('form', 'lv-predict-form');
-    form.setAttribute('aria-label', 'Predict');
+    const w = t().lesson.predict;
+    form.setAttribute('aria-label', w.form);
     const fieldset = el('fieldset');
     fieldset.append(el('legend', 'lv-predict-q', p.question));
     form.append(fieldset);
     const status = el('p', 'lv-predict-verdict');
     status.setAttribute('role', 'status');
-    box.append(el('p', 'lv-predict-kicker', done ? 'Your prediction' : 'Predict before you see'), form, status);
+    box.append(el('p', 'lv-predict-kicker', done ? w.yours : w.label), form, status);
 
     if (p.choices) this.choices(p, s, fieldset, done, hands);
     else this.typed(p, s, fieldset, done, hands);
     if (hands && !done) {
-      const reveal = el('button', 'lv-predict-reveal', 'Reveal');
+      const reveal = el('button', 'lv-predict-reveal', w.reveal);
       reveal.type = 'button';
       reveal.onclick = () => this.answer(s, undefined);
       form.append(reveal);
@@ -194,18 +197,19 @@ export class LessonPredict {
       return i;
     };
     const point = p.point;
-    const inputs = point ? [input('x', 'x'), input('y', 'y')] : [input('Your answer', 'number')];
+    const w = t().lesson.predict;
+    const inputs = point ? [input('x', 'x'), input('y', 'y')] : [input(w.yourAnswer, 'number')];
     if (p.number?.unit) row.append(el('span', 'lv-predict-unit', p.number.unit));
     const given = done?.answer;
     if (given && 'number' in given) inputs[0].value = String(given.number);
     if (given && 'point' in given) given.point.slice(0, 2).forEach((v, k) => (inputs[k].value = String(round(v))));
     box.append(row);
     if (point && !done && !hands) {
-      box.append(el('p', 'lv-predict-hint', 'Click the point in the scene, or type its coordinates.'));
+      box.append(el('p', 'lv-predict-hint', w.clickPoint));
       this.stage.classList.add('lv-predict-pick');
     }
     if (done || hands) return;
-    const submit = el('button', 'lv-predict-submit', 'Answer');
+    const submit = el('button', 'lv-predict-submit', w.answer);
     submit.type = 'submit';
     row.append(submit);
     submit.onclick = (e) => {
@@ -220,16 +224,29 @@ export class LessonPredict {
   }
 
   private verdict(p: Predict, s: PredictStep, status: HTMLElement, done: Answered): void {
-    const truth = done.verdict?.truth ?? this.truth(p, s);
+    const w = t().lesson.predict;
+    const truth = this.shownTruth(p, s, done.verdict?.truth ?? this.truth(p, s));
     if (done.verdict) {
       status.classList.add(done.verdict.right ? 'right' : 'wrong');
       status.append(
-        el('strong', undefined, done.verdict.right ? 'Right. ' : 'Not quite. '),
-        document.createTextNode(`The answer: ${truth}. ${done.verdict.why}`),
+        el('strong', undefined, done.verdict.right ? w.right : w.notQuite),
+        document.createTextNode(w.theAnswer + w.answerRest(truth, done.verdict.why)),
       );
     } else {
-      status.append(el('strong', undefined, 'The answer: '), document.createTextNode(`${truth}. ${p.why ?? ''}`));
+      status.append(el('strong', undefined, w.theAnswer), document.createTextNode(w.answerRest(truth, p.why ?? '')));
     }
+  }
+
+  /**
+   * The answer in the page's words: the right choices' texts joined in its language, or a
+   * value that is a word (a method, a status) as the narration shows it; numbers as judged.
+   */
+  private shownTruth(p: Predict, s: PredictStep, truth: string): string {
+    if (p.choices) {
+      const right = [...this.rightChoices(p, s)].map((i) => p.choices![i].text);
+      if (right.length > 0) return right.join(t().lesson.predict.or);
+    }
+    return valueWord(truth);
   }
 
   private rightChoices(p: Predict, s: PredictStep): Set<number> {
@@ -277,7 +294,7 @@ export class LessonPredict {
   private label(): void {
     if (!this.toggle) return;
     // One short word: the header of presenter mode has room for little more (aria-pressed says on or off).
-    this.toggle.textContent = 'Predict';
+    this.toggle.textContent = t().lesson.predict.toggle;
     this.toggle.setAttribute('aria-pressed', String(this.presenterOn));
   }
 

@@ -28,6 +28,8 @@ import { LessonOverlays } from '../../scene/lesson-overlays';
 import { SceneBody } from '../../scene/scene-body';
 import { showGeometryOverlays } from './geometry-overlays';
 import type { Label } from './scene-label';
+import { t } from '../../i18n';
+import { jointName } from '../../explain/words';
 
 export interface SceneEvents {
   /** The student dragged the target to (x, y, z); `done` when the drag ended. */
@@ -267,16 +269,16 @@ export class LessonScene {
       if (j.index === fkJoint || j.index === frameJoint) el.classList.add('current');
       const p = this.fk.p;
       el.textContent = ov.has('positions')
-        ? `${j.name} (${textNumber(p[3 * j.index], 3)}, ${textNumber(p[3 * j.index + 1], 3)}${this.planar ? '' : `, ${textNumber(p[3 * j.index + 2], 3)}`})`
-        : j.name;
-      if (j.index > fkJoint) el.title = 'not computed yet';
+        ? `${jointName(j.name)} (${textNumber(p[3 * j.index], 3)}, ${textNumber(p[3 * j.index + 1], 3)}${this.planar ? '' : `, ${textNumber(p[3 * j.index + 2], 3)}`})`
+        : jointName(j.name);
+      if (j.index > fkJoint) el.title = t().lesson.notComputed;
       this.layer.appendChild(el);
       this.labels.push({ el, joint: j.index, hl: isHl });
     });
     if (this.target && this.scene.handle.object.visible && (wantNames || hl.has('target'))) {
       const el = document.createElement('div');
       el.className = 'lv-label target' + (hl.has('target') ? ' hl' : '');
-      el.textContent = 'target x̃';
+      el.textContent = t().lesson.target;
       this.layer.appendChild(el);
       this.labels.push({ el, joint: -1, special: 'target', hl: hl.has('target') });
     }

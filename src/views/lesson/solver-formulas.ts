@@ -11,6 +11,7 @@ import type { Trace, TraceEvent } from '../../trace/trace';
 import { newtonRows, newtonTerms } from '../../explain/newton';
 import { trustRegionRows } from '../../explain/trust-region';
 import type { FormulaRow } from '../../explain/tex';
+import { t } from '../../i18n';
 
 export interface SolverFormula {
   readonly explain: string;
@@ -26,17 +27,13 @@ export function solverFormula(
 ): SolverFormula | null {
   if (formula === 'newton') {
     return {
-      explain:
-        "Newton's method minimises the quadratic model of F with its true Hessian; Gauss–Newton keeps only JᵀJ, " +
-        'the part that needs first derivatives alone.',
+      explain: t().lesson.formulas.newtonExplain,
       rows: newtonRows(newtonTerms(problem, e.theta), mark),
     };
   }
   if (formula === 'lm-trust-region' && e.type === 'lm-trial') {
     return {
-      explain:
-        'The trust-region form minimises the linear model inside the region ‖DΔθ‖ ≤ μ; its λ is the one whose ' +
-        'damped step reaches the boundary. The gain ratio ρ then grows or shrinks μ.',
+      explain: t().lesson.formulas.trustRegionExplain,
       rows: trustRegionRows(e, solve.options, mark),
     };
   }

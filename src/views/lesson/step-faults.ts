@@ -5,6 +5,7 @@
  */
 import type { LessonStep } from '../../lessons';
 import { issueLines, type LessonEntry } from '../../ui/lesson-catalog/library';
+import { t } from '../../i18n';
 
 /** A link named step `ref`, which the lesson does not have (or which a broken step before it hides). */
 export function missingStepFaults(entry: LessonEntry, ref: string | undefined): string[] {
@@ -12,11 +13,12 @@ export function missingStepFaults(entry: LessonEntry, ref: string | undefined): 
   const count = lesson.steps.length;
   const n = ref !== undefined && /^\d+$/.test(ref) ? Number(ref) : NaN;
   if (n > count && entry.issues.length > 0) {
-    return [`Step ${ref} cannot be shown: a step before it is broken.`, ...issueLines(entry)];
+    return [t().lesson.stepBehindBroken(ref ?? ''), ...issueLines(entry)];
   }
+  const w = t().lesson;
   const ids = lesson.steps.filter((s) => s.id).map((s) => s.id);
-  const which = `1–${count}${ids.length ? ` or ${ids.join(', ')}` : ''}`;
-  return [`No step "${ref ?? ''}" in ${lesson.meta.id}: it has ${count} steps (${which}).`];
+  const which = w.stepRange(String(count), ids.join(', '));
+  return [w.noStep(ref ?? '', lesson.meta.id, String(count), which)];
 }
 
 /** The faults shown on step `index` (from 0): its own (`message`, if it cannot run) and the file's on its last step. */
@@ -25,7 +27,7 @@ export function stepFaults(entry: LessonEntry, index: number, message: string | 
   if (message !== null) faults.push(message);
   // Faults of the file (a broken later step, a repeated id): said on its last working step.
   if (index === entry.lesson!.steps.length - 1 && entry.issues.length > 0) {
-    faults.push('The lesson file has faults; steps after this one may be missing:', ...issueLines(entry));
+    faults.push(t().lesson.fileFaults, ...issueLines(entry));
   }
   return faults;
 }

@@ -6,6 +6,7 @@
 import type { LessonStep, StepRun } from '../../lessons';
 import type { LessonLink } from '../../ui/lesson-catalog/link';
 import { mountThetaSpacePanel, type ThetaSpacePanel } from '../../ui/theta-space/panel';
+import { t } from '../../i18n';
 
 export class LessonThetaHost {
   private theta: ThetaSpacePanel | null = null;
@@ -56,11 +57,7 @@ export class LessonThetaHost {
       dofs,
       theta: run.theta0,
       resolution: 160,
-      onStartPose: () =>
-        this.toast(
-          "In a lesson the start pose is the step's own:" +
-            ' open the θ-space view (#/theta-space) to start from anywhere.',
-        ),
+      onStartPose: () => this.toast(t().lesson.thetaStartPose),
     });
   }
 

@@ -18,6 +18,7 @@ import { runLessonStep } from '../../ui/lesson-catalog/run-step';
 import { LessonView } from './lesson-view';
 import './lesson-view.css';
 import { el } from '../../ui/el';
+import { t } from '../../i18n';
 
 export function mount(ctx: ViewContext): View {
   const page = new LessonPage(ctx);
@@ -26,6 +27,7 @@ export function mount(ctx: ViewContext): View {
   window.addEventListener(LESSONS_UPDATED, onUpdate);
   return {
     update: (route) => page.open(route),
+    persist: () => page.persist(),
     unmount() {
       window.removeEventListener(LESSONS_UPDATED, onUpdate);
       page.dispose();
@@ -46,7 +48,8 @@ class LessonPage {
   open(route: Route): void {
     this.route = route;
     const link = readLessonLink(route);
-    for (const p of link.problems) this.ctx.toast(`Link: ${p}`, 'error');
+    const w = t().lesson;
+    for (const p of link.problems) this.ctx.toast(w.linkProblem(p), 'error');
     const lib = lessonLibrary();
     const entry = link.lesson === undefined ? undefined : lib.find(link.lesson);
     if (link.lesson === undefined || !entry || !entry.lesson) {
@@ -54,23 +57,16 @@ class LessonPage {
       this.other = el('div', 'home lv-index');
       this.ctx.root.appendChild(this.other);
       if (link.lesson === undefined) {
-        document.title = 'Lessons · Kinelab';
-        this.other.append(el('h1', undefined, 'Lessons'));
-        const lead = el(
-          'p',
-          'lead',
-          'The lecture as walkthroughs: each lesson steps through one topic with the formulas and their numbers. → moves to the next step; P in a lesson opens the presenter window.',
-        );
-        this.other.append(lead);
+        document.title = t().app.routes.lesson.title;
+        this.other.append(el('h1', undefined, w.heading));
+        this.other.append(el('p', 'lead', w.lead));
         renderLessonCatalog(this.other);
       } else if (!entry) {
-        document.title = 'No such lesson · Kinelab';
-        renderFault(this.other, `No lesson "${link.lesson}"`, [
-          `The lessons are: ${lib.entries.map((e) => e.id).join(', ')}.`,
-        ]);
+        document.title = w.noSuchLessonTitle;
+        renderFault(this.other, w.noLesson(link.lesson), [w.theLessonsAre(lib.entries.map((e) => e.id).join(', '))]);
       } else {
-        document.title = `${entry.file} · Kinelab`;
-        renderFault(this.other, `The lesson ${entry.file} cannot be read`, issueLines(entry));
+        document.title = w.fileTitle(entry.file);
+        renderFault(this.other, w.cannotRead(entry.file), issueLines(entry));
       }
       return;
     }
@@ -96,7 +92,7 @@ class LessonPage {
           },
         });
       }
-      document.title = `Presenter: ${lesson.meta.title} · Kinelab`;
+      document.title = w.presenterTitle(lesson.meta.title);
       return;
     }
     this.notes?.dispose();
@@ -108,6 +104,11 @@ class LessonPage {
     }
     this.lessonView ??= new LessonView(this.ctx, entry, link);
     this.lessonView.show(index, link.step, link.overrides);
+  }
+
+  /** The step and the cursor on screen go into the link, which the view is mounted from again. */
+  persist(): void {
+    this.lessonView?.persist();
   }
 
   /** The lesson files changed (dev server): the same link, re-read. */
@@ -142,8 +143,13 @@ function renderFault(host: HTMLElement, title: string, lines: readonly string[])
   const pre = el('pre');
   pre.textContent = lines.join('\n');
   box.append(pre);
-  const p = el('p');
-  p.innerHTML = 'The other lessons still work: <a href="#/lesson">all lessons</a> · <a href="#/">home</a>.';
+  const w = t().lesson;
+  const p = el('p', undefined, `${w.otherLessonsWork} `);
+  const all = el('a', undefined, w.allLessons);
+  all.href = '#/lesson';
+  const home = el('a', undefined, w.home);
+  home.href = '#/';
+  p.append(all, ' · ', home);
   box.append(p);
   host.appendChild(box);
 }
