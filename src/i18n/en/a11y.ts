@@ -3,7 +3,10 @@ export const a11y = {
   noTrace: 'no trace',
   start: 'start',
   endOfSolve: 'end of the solve',
-  joint: (name: string) => `joint ${name}`,
+  /** A joint by its index (CCD's). */
+  joint: (index: string) => `joint ${index}`,
+  /** A joint by its name (FK's). */
+  jointNamed: (name: string) => `joint ${name}`,
   iteration: (n: string) => `iteration ${n}`,
   angle: (deg: string) => `angle ${deg}°`,
   error: (e: string) => `error ${e}`,

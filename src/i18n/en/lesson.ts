@@ -87,6 +87,7 @@ export const lesson = {
     fkRootToLeaf: 'FK root to leaf',
     fkLeafToRoot: 'FK leaf to root',
     start: 'start',
+    /** The joint FK stands on, by its name. */
     joint: (name: string) => `joint ${name}`,
   },
   // ---- the playback bar's position ----

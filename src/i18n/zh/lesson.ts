@@ -73,7 +73,7 @@ export const lesson: Messages['lesson'] = {
     fkRootToLeaf: 'FK 从根到叶',
     fkLeafToRoot: 'FK 从叶到根',
     start: '开始',
-    joint: (name) => `关节 ${name}`,
+    joint: (name) => name,
   },
   positions: {
     noTrace: '没有轨迹',

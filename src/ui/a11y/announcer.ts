@@ -65,7 +65,7 @@ export function describeCursor(e: Readonly<Record<string, unknown>> | undefined,
   const type = String(e.type);
   if (type === 'start') parts.push(w.start);
   else if (type === 'end') parts.push(w.endOfSolve);
-  else if (type === 'fk-joint' || type === 'fk-leaf-step') parts.push(w.joint(jointName(String(e.name))));
+  else if (type === 'fk-joint' || type === 'fk-leaf-step') parts.push(w.jointNamed(jointName(String(e.name))));
   else if (typeof e.iteration === 'number') parts.push(w.iteration(String(e.iteration)));
   const bits: string[] = [];
   if (type === 'ccd-joint' && e.joint !== undefined) bits.push(w.joint(String(e.joint)));
