@@ -15,6 +15,7 @@ import katex from 'katex';
 import { parseLiveRef, type LiveRef } from '../lessons/values';
 import { MAX_FORMULA_CHARS, MAX_LESSON_MATH_CHARS, type MathBudget } from '../lessons/limits';
 import { formatValue } from './format';
+import { joinCjkLines } from './cjk-breaks';
 
 /** The value of a live reference at the cursor (undefined shows as —). */
 export type LiveValues = (ref: LiveRef) => unknown;
@@ -201,6 +202,7 @@ function renderLive(inner: string, env: Env): string {
 export function createNarrationMarkdown(): Md {
   const md = new MarkdownIt({ html: false, linkify: false, typographer: true, breaks: false });
   md.validateLink = isAllowedLink;
+  joinCjkLines(md);
   md.inline.ruler.after('escape', 'math_inline', mathInline);
   md.inline.ruler.after('math_inline', 'live', liveInline);
   md.block.ruler.after('blockquote', 'math_block', mathBlock, {

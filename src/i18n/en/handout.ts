@@ -15,4 +15,6 @@ export const handout = {
   still: (n: string, title: string) => `The scene of step ${n}: ${title}`,
   stepFallback: (n: string) => `Step ${n}`,
   open: 'open',
+  /** The lesson's `lecture:` line, as the source writes it. */
+  lecture: (text: string) => text,
 };

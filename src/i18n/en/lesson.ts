@@ -56,6 +56,12 @@ export const lesson = {
   thetaLabel: 'θ-space: the error landscape over two joint angles',
   plotsLabel: 'Plots of the trace',
   racePlotLabel: 'Error of every method',
+  /** What a race's shared axis counts, by its align measure. */
+  measureNames: {
+    iteration: 'iterations',
+    jacobian: 'Jacobian evaluations',
+    function: 'function evaluations',
+  } as Readonly<Record<string, string>>,
   raceTitle: (measure: string) => `error ‖r‖ of every method against ${measure} (log scale)`,
   thetaStartPose:
     "In a lesson the start pose is the step's own: open the θ-space view (#/theta-space) to start from anywhere.",
@@ -80,6 +86,10 @@ export const lesson = {
     iteration: (n: string) => `iteration ${n}`,
     clip: 'BVH clip',
     race: (names: string) => `race of ${names}`,
+    /** Between the racing methods' names. */
+    separator: ', ',
+    /** A racing method's name in the line, by kind (English: the trace's own name). */
+    racer: {} as Readonly<Record<string, string>>,
     batch: 'batch',
     nullSpace: 'null-space motion',
     drift: (m: string) => `drift ${m} m`,

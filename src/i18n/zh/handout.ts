@@ -16,4 +16,7 @@ export const handout: Messages['handout'] = {
   still: (n, title) => `第 ${n} 步的场景：${title}`,
   stepFallback: (n) => `第 ${n} 步`,
   open: '打开',
+  // The source's line is English ("GAMES-105 lecture 3, forward kinematics"): its lecture number is what a reader
+  // needs, the topic is the lesson's title above it.
+  lecture: (text) => text.replace(/^GAMES-105 lecture (\d+)\b.*$/, 'GAMES-105 第 $1 讲'),
 };

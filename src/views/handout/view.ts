@@ -129,7 +129,7 @@ class HandoutPage {
       el('h2', 'ho-lesson-title', `${lesson.meta.order}. ${lesson.meta.title}`),
       el('p', 'ho-summary', lesson.meta.summary),
     );
-    if (lesson.meta.lecture) section.append(el('p', 'ho-lecture', lesson.meta.lecture));
+    if (lesson.meta.lecture) section.append(el('p', 'ho-lecture', t().handout.lecture(lesson.meta.lecture)));
     return section;
   }
 

@@ -98,7 +98,7 @@ export class LessonPlots {
     }
     const race = trace.race;
     const align = trace.summary.align;
-    const measure = raceMeasureNames[align];
+    const measure = t().lesson.measureNames[align] ?? raceMeasureNames[align];
     this.raceTitle.textContent = t().lesson.raceTitle(measure);
     const colours = race.entries.map((e) => methodColors[e.kind]);
     this.racePlot.setData(

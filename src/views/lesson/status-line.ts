@@ -7,7 +7,7 @@
  */
 import type { StepRun } from '../../lessons';
 import { t } from '../../i18n';
-import { jointName, methodName, statusWord, valueWord } from '../../explain/words';
+import { jointName, methodName, statusWord } from '../../explain/words';
 import { textNumber } from '../../explain/tex';
 import { describeStop } from './positions';
 
@@ -41,7 +41,7 @@ export function statusHtml(run: StepRun, cursor: number, jacobianStep = false): 
   }
   if (trace.kind === 'clip') return `${escape(w.clip)} · ${escape(describeStop(trace, cursor))}`;
   if (trace.kind === 'race') {
-    const names = trace.summary.contestants.map(valueWord).join(', ');
+    const names = trace.summary.contestants.map((n) => w.racer[n] ?? n).join(w.separator);
     return `${escape(w.race(names))} · ${escape(describeStop(trace, cursor))}`;
   }
   if (trace.kind === 'batch') return `${escape(w.batch)} · ${escape(describeStop(trace, cursor))}`;
