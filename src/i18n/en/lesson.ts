@@ -31,6 +31,7 @@ export const lesson = {
   stepMenu: 'Step',
   stepsNav: 'Steps',
   stepFallback: (n: string) => `Step ${n}`,
+  stepWord: 'step',
   back: '← Back',
   backTitle: 'Previous step (← or PageUp)',
   next: 'Next →',

@@ -25,6 +25,7 @@ export const lesson: Messages['lesson'] = {
   stepMenu: '步骤',
   stepsNav: '步骤',
   stepFallback: (n) => `第 ${n} 步`,
+  stepWord: '步骤',
   back: '← 上一步',
   backTitle: '上一步（← 或 PageUp）',
   next: '下一步 →',

@@ -209,7 +209,9 @@ export function showStepHead(layout: LessonLayout, lesson: Lesson, index: number
   layout.openLink.href = `${location.pathname}${location.search}${lessonHash(lesson.meta.id, step.number, 'normal')}`;
   layout.prevBtn.disabled = index === 0;
   layout.nextBtn.disabled = index >= lesson.steps.length - 1;
-  layout.stepTitle.textContent = step.title ?? `Step ${step.number}`;
+  const w = t().lesson;
+  const title = step.title ?? w.stepFallback(String(step.number));
+  layout.stepTitle.textContent = title;
   layout.stepTitle.dataset.step = String(step.number);
-  document.title = `${lesson.meta.title} · ${step.number}. ${step.title ?? 'step'} · Kinelab`;
+  document.title = w.lessonTitle(`${lesson.meta.title} · ${step.number}. ${step.title ?? w.stepWord}`);
 }
