@@ -102,7 +102,7 @@ export function describeEvent(
       const status = statusWord(trace.status);
       const iterations = w.iterations(String(trace.iterations));
       return {
-        explain: w.endExplain(status, typeof e.reason === 'string' ? e.reason : '', iterations),
+        explain: w.endExplain(status, typeof e.reason === 'string' ? w.reason(e.reason) : '', iterations),
         rows: [{ text: w.endRow(status, iterations) }, errRow],
       };
     }

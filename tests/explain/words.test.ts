@@ -1,5 +1,5 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { useLanguage } from '../../src/i18n';
+import { t, useLanguage } from '../../src/i18n';
 import { jointName, methodName, statusWord, valueWord, yesNo } from '../../src/explain/words';
 import { formatValue } from '../../src/explain/format';
 
@@ -83,5 +83,16 @@ describe('formatValue', () => {
   it('reads yes and no in English as before', () => {
     expect(formatValue(true, {}, 'text')).toBe('yes');
     expect(formatValue('converged', {}, 'text')).toBe('converged');
+  });
+});
+
+describe('explain.reason', () => {
+  it("puts a converged solve's reason into Chinese with its numbers as they are, and quotes any other", () => {
+    useLanguage('zh');
+    const w = t().explain;
+    expect(w.reason('error 6.232e-8 ≤ tolerance 0.000001')).toBe('误差 6.232e-8 ≤ 容差 0.000001');
+    expect(w.reason('maxIterations is 0')).toBe('maxIterations is 0');
+    useLanguage('en');
+    expect(t().explain.reason('error 6.232e-8 ≤ tolerance 0.000001')).toBe('error 6.232e-8 ≤ tolerance 0.000001');
   });
 });

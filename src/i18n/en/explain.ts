@@ -3,6 +3,8 @@ const s = (n: string) => (n === '1' ? '' : 's');
 
 export const explain = {
   rendererFailed: (message: string) => `The formula renderer could not load: ${message}`,
+  /** A solver's reason for ending, as the solver wrote it (it is shared with the CLI). */
+  reason: (text: string) => text,
   yes: 'yes',
   no: 'no',
   /** A solve's status by SolveStatus (the value stays in links and the CLI). */

@@ -36,6 +36,11 @@ const joints = {
 
 export const explain: Messages['explain'] = {
   rendererFailed: (message) => `公式渲染器无法加载：${message}`,
+  // The common reason, a converged solve's, in Chinese; any other stays the solver's words, quoted as they are.
+  reason: (text) =>
+    text.replace(/^error (\S+) ≤ tolerance(?: (\S+))?$/, (_m, e: string, tol?: string) =>
+      tol ? `误差 ${e} ≤ 容差 ${tol}` : `误差 ${e} ≤ 容差`,
+    ),
   yes: '是',
   no: '否',
   status,

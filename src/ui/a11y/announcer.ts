@@ -87,7 +87,7 @@ export function describeCursor(e: Readonly<Record<string, unknown>> | undefined,
     const x = vec(e.x);
     if (x) bits.push(`x ${x}`);
   }
-  if (type === 'end' && typeof e.reason === 'string' && e.reason) bits.push(e.reason);
+  if (type === 'end' && typeof e.reason === 'string' && e.reason) bits.push(t().explain.reason(e.reason));
   return w.line(parts.join(' '), bits, String(index), String(count - 1));
 }
 
