@@ -71,7 +71,7 @@ describe('buildLibrary', () => {
     expect(entry.file).toBe('lessons/01-arm.md');
   });
 
-  it("keeps the source's words for a step whose Chinese words are at fault, and lists the fault with the lesson's", () => {
+  it("keeps the source's words for a step whose Chinese words are at fault, and lists the faults with its own", () => {
     const lib = buildLibrary(files, { '/lessons/zh/01-arm.md': words('仍是 {{ dofCount }} 个自由度。') }, 'zh');
     const entry = lib.find('arm')!;
     expect(entry.lesson!.steps[0].title).toBe('第一步');

@@ -62,7 +62,8 @@ export function thumbnailSvg(step: LessonStep, title: string, loadBvh?: BvhLoade
   }
   const label = title.replace(/[<>&"]/g, '');
   return (
-    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" aria-label="${words().lesson.thumbnailLabel(label)}">` +
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" role="img" ` +
+    `aria-label="${words().lesson.thumbnailLabel(label)}">` +
     `<rect width="${W}" height="${H}" rx="8" fill="${palette.background}"/>` +
     `<g stroke="${palette.bone}" stroke-width="4" stroke-linecap="round">${bones.join('')}</g>${joints.join('')}${target}</svg>`
   );

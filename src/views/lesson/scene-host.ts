@@ -268,9 +268,8 @@ export class LessonScene {
       if (j.index > fkJoint) el.classList.add('pending');
       if (j.index === fkJoint || j.index === frameJoint) el.classList.add('current');
       const p = this.fk.p;
-      el.textContent = ov.has('positions')
-        ? `${jointName(j.name)} (${textNumber(p[3 * j.index], 3)}, ${textNumber(p[3 * j.index + 1], 3)}${this.planar ? '' : `, ${textNumber(p[3 * j.index + 2], 3)}`})`
-        : jointName(j.name);
+      const xyz = [0, 1, 2].slice(0, this.planar ? 2 : 3).map((k) => textNumber(p[3 * j.index + k], 3));
+      el.textContent = ov.has('positions') ? `${jointName(j.name)} (${xyz.join(', ')})` : jointName(j.name);
       if (j.index > fkJoint) el.title = t().lesson.notComputed;
       this.layer.appendChild(el);
       this.labels.push({ el, joint: j.index, hl: isHl });
