@@ -14,6 +14,11 @@ describe('joinCjkLines', () => {
     );
   });
 
+  it('puts no space beside full-width punctuation, even next to Latin letters', () => {
+    expect(narrationToHtml('例如 Madsen、\nNielsen 的讲义')).toBe('<p>例如 Madsen、Nielsen 的讲义</p>\n');
+    expect(narrationToHtml('the lecture\n（第 3 讲）')).toBe('<p>the lecture（第 3 讲）</p>\n');
+  });
+
   it('keeps the space between Chinese and Latin letters, digits or English lines', () => {
     expect(narrationToHtml('目标点为\nx。')).toBe('<p>目标点为\nx。</p>\n');
     expect(narrationToHtml('the error\nfalls')).toBe('<p>the error\nfalls</p>\n');
