@@ -8,7 +8,7 @@ afterEach(() => useLanguage('en'));
 describe('statusWord', () => {
   it('names a status in Chinese with the glossary’s terms, and as the trace has it in English', () => {
     useLanguage('zh');
-    expect(statusWord('converged')).toBe('收敛');
+    expect(statusWord('converged')).toBe('已收敛');
     expect(statusWord('diverged')).toBe('发散');
     expect(statusWord('stalled')).toBe('停滞');
     useLanguage('en');
@@ -52,7 +52,7 @@ describe('valueWord', () => {
     useLanguage('zh');
     expect(['lm', 'converged', 'wrist', 'ZYX'].map(valueWord)).toEqual([
       '列文伯格-马夸尔特法（LM）',
-      '收敛',
+      '已收敛',
       '腕关节',
       'ZYX',
     ]);
@@ -66,7 +66,7 @@ describe('valueWord', () => {
 describe('formatValue', () => {
   it('shows live words and booleans in Chinese in text and keeps numbers to the same digits', () => {
     useLanguage('zh');
-    expect(formatValue('converged', {}, 'text')).toBe('收敛');
+    expect(formatValue('converged', {}, 'text')).toBe('已收敛');
     expect(formatValue(true, {}, 'text')).toBe('是');
     expect(formatValue(false, {}, 'text')).toBe('否');
     expect(formatValue(0.000123456, {}, 'text')).toBe('1.235×10⁻⁴');

@@ -1,4 +1,6 @@
 /** The explanations' words in English: the formula panel's captions and hints, live values that are words. */
+import { analysis } from './analysis';
+
 const s = (n: string) => (n === '1' ? '' : 's');
 
 export const explain = {
@@ -8,22 +10,9 @@ export const explain = {
   yes: 'yes',
   no: 'no',
   /** A solve's status by SolveStatus (the value stays in links and the CLI). */
-  status: {
-    running: 'running',
-    converged: 'converged',
-    stalled: 'stalled',
-    diverged: 'diverged',
-    'max-iterations': 'max-iterations',
-    unreachable: 'unreachable',
-  } as Readonly<Record<string, string>>,
+  status: analysis.statuses as Readonly<Record<string, string>>,
   /** The methods' names by SolverKind, in menus, titles and live values. */
-  methods: {
-    'two-joint': 'Two-joint (analytic)',
-    ccd: 'CCD',
-    gd: 'Gradient descent',
-    gn: 'Gauss–Newton',
-    lm: 'Levenberg–Marquardt',
-  } as Readonly<Record<string, string>>,
+  methods: analysis.methods as Readonly<Record<string, string>>,
   /** The same in a sentence ("the gradient descent solve"). */
   methodsInText: {
     'two-joint': 'two-joint',

@@ -1,20 +1,9 @@
 import type { Messages } from '../messages';
+import { analysis } from './analysis';
 
-const status = {
-  running: '运行中',
-  converged: '收敛',
-  stalled: '停滞',
-  diverged: '发散',
-  'max-iterations': '达到最大迭代次数',
-  unreachable: '不可达',
-};
-const methods = {
-  'two-joint': '两关节解析 IK',
-  ccd: '循环坐标下降（CCD）',
-  gd: '梯度下降',
-  gn: '高斯-牛顿法',
-  lm: '列文伯格-马夸尔特法（LM）',
-};
+// One name per status and method on every view: the analysis area's.
+const status = analysis.statuses;
+const methods = analysis.methods;
 const joints = {
   base: '基座',
   root: '根关节',

@@ -32,7 +32,7 @@ describe('statusHtml', () => {
     useLanguage('zh');
     const zh = text(statusHtml(run, end));
     expect(en).toMatch(/^Levenberg–Marquardt · error \S+ · iteration \d+ · converged$/);
-    expect(zh).toMatch(/^列文伯格-马夸尔特法（LM） · 误差 \S+ · 第 \d+ 次迭代 · 收敛$/);
+    expect(zh).toMatch(/^列文伯格-马夸尔特法（LM） · 误差 \S+ · 第 \d+ 次迭代 · 已收敛$/);
     // The numbers are the same in both languages.
     expect(numbers(zh)).toEqual(numbers(en));
     expect(numbers(en)).toHaveLength(2);
