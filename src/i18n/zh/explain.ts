@@ -23,6 +23,16 @@ const joints = {
   head: '头',
 };
 
+/** A joint's kind (JointKind), as `{{ jointKind }}` shows it. */
+const jointKinds = {
+  fixed: '固定关节',
+  hinge: '铰链关节',
+  ball: '球关节',
+  free: '六自由度关节',
+  stretch: '可伸缩关节',
+  custom: '自定义关节',
+};
+
 export const explain: Messages['explain'] = {
   rendererFailed: (message) => `公式渲染器无法加载：${message}`,
   // The common reason, a converged solve's, in Chinese; any other stays the solver's words, quoted as they are.
@@ -50,7 +60,7 @@ export const explain: Messages['explain'] = {
   },
   event: '事件',
   joints,
-  liveWords: { ...status, ...methods, ...joints },
+  liveWords: { ...status, ...methods, ...joints, ...jointKinds },
   numberedJoint: (n) => `关节 ${n}`,
   startPose: '初始姿态 θ₀',
   end: '结束',
