@@ -14,7 +14,7 @@ import type { Linearisation, SolverKind, Trace, TraceEvent } from '../trace/trac
 import { palette } from './palette';
 import { colored, texMatrix, texNumber, texVector, textNumber, type FormulaRow } from './tex';
 import { t } from '../i18n';
-import { methodInText, statusWord } from './words';
+import { jointName, methodInText, statusWord } from './words';
 
 const C = {
   r: (s: string) => colored(palette.residual, s),
@@ -37,6 +37,11 @@ export function eventName(kind?: SolverKind): string {
   return (kind && t().explain.eventNames[kind]) ?? t().explain.event;
 }
 
+/** CCD's order in the page's language. */
+function orderWord(order: string): string {
+  return t().explain.orders[order] ?? order;
+}
+
 export function eventLabel(e: TraceEvent): string {
   const w = t().explain;
   switch (e.type) {
@@ -45,15 +50,15 @@ export function eventLabel(e: TraceEvent): string {
     case 'end':
       return w.end;
     case 'ccd-joint':
-      return w.joint(String(e.joint));
+      return w.joint(jointName(String(e.joint)));
     case 'lm-trial':
       return w.trial(e.accepted);
     case 'line-search':
       return w.lineSearch(e.alpha.toPrecision(3));
     case 'two-joint-phase':
-      return w.phase(e.phase);
+      return w.phase(w.phases[e.phase] ?? e.phase);
     default:
-      return e.type.replace(/-/g, ' ');
+      return w.eventTypes[e.type] ?? e.type.replace(/-/g, ' ');
   }
 }
 
@@ -109,9 +114,9 @@ export function describeEvent(
     case 'ccd-joint': {
       const { effectorVector: ev, targetVector: tv, axis } = e;
       return {
-        explain: w.ccdExplain(String(trace.options.order ?? 'leaf-to-root'), String(e.joint)),
+        explain: w.ccdExplain(orderWord(String(trace.options.order ?? 'leaf-to-root')), jointName(String(e.joint))),
         rows: [
-          { text: w.ccdRow(String(e.iteration), String(e.joint), !!e.clamped) },
+          { text: w.ccdRow(String(e.iteration), jointName(String(e.joint)), !!e.clamped) },
           {
             key: 'vectors',
             tex: `${C.ccdE('e')} = ${C.f('f')} - p_i = ${C.ccdE(texVector(ev))},\\quad ${C.ccdT('t')} = ${C.x('\\tilde x')} - p_i = ${C.ccdT(texVector(tv))}`,
@@ -127,7 +132,7 @@ export function describeEvent(
       };
     }
     case 'two-joint-phase': {
-      const rows: FormulaRow[] = [{ text: w.twoJointRow(e.phase, String(e.joint)) }];
+      const rows: FormulaRow[] = [{ text: w.twoJointRow(w.phases[e.phase] ?? e.phase, jointName(String(e.joint))) }];
       let explain: string;
       if (e.phase === 'bend') {
         explain = w.twoJointBend;

@@ -10,6 +10,7 @@ import { eulerAxesOf } from './euler-axes';
 import { palette } from './palette';
 import { colored, texVector, type FormulaRow } from './tex';
 import { t } from '../i18n';
+import { jointName } from './words';
 
 const COLOUR = { x: palette.axisX, y: palette.axisY, z: palette.axisZ } as const;
 
@@ -26,7 +27,7 @@ export function eulerAxesRows(
   const rows: FormulaRow[] = [];
   for (const j of eulerAxesOf(skeleton, theta, fk)) {
     const letters = j.axes.map((a) => a.letter);
-    const name = skeleton.joints[j.joint].name;
+    const name = jointName(skeleton.joints[j.joint].name);
     rows.push({ text: t().explain.ballJointRow(name, letters.map((l) => `R_${l}`).join(' ')) });
     j.axes.forEach(({ letter, a }, k) => {
       // a_k = Q_{i−1} R_A ⋯ (the rotations before k) e_k

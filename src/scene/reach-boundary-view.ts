@@ -9,6 +9,7 @@ import { Group } from 'three';
 import { Ring } from './ring';
 import type { OverlayLabel } from './overlay-label';
 import { palette } from '../explain/palette';
+import { t } from '../i18n';
 
 export class ReachBoundaryView extends Group {
   private readonly outer = new Ring(palette.unreachable, 0.9);
@@ -53,14 +54,14 @@ export class ReachBoundaryView extends Group {
     ];
     this.labels = [
       {
-        text: twoLinks ? 'stretched: d = l₀ + l₁' : 'stretched: d = Σ lᵢ',
+        text: t().scene.stretched(twoLinks ? 'd = l₀ + l₁' : 'd = Σ lᵢ'),
         at: at(rMax, Math.cos(Math.PI / 3), Math.sin(Math.PI / 3)),
         colour: palette.unreachable,
       },
     ];
     if (rMin > 1e-9)
       this.labels.push({
-        text: twoLinks ? 'folded: d = |l₀ − l₁|' : 'folded: d = r_min',
+        text: t().scene.folded(twoLinks ? 'd = |l₀ − l₁|' : 'd = r_min'),
         at: at(rMin, 0, -1),
         colour: palette.unreachable,
       });

@@ -11,19 +11,27 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launch, newPage, serveDist, TEST_TIMEOUT, watchProblems, type Site } from './helpers';
 import { parseLesson } from '../../src/lessons';
+import { humanoidSkeleton } from '../../src/motion/humanoid';
 
 const lessons = readdirSync('lessons')
   .filter((f) => /^\d+-.*\.md$/.test(f))
   .map((f) => parseLesson(readFileSync(`lessons/${f}`, 'utf8'), `lessons/${f}`).lesson!);
 const exercises = readdirSync('lessons/exercises').filter((d) => d !== 'data');
 
-/** Names, abbreviations and units that read the same in a Chinese text. */
-const SAME_IN_BOTH = new Set(
-  (
-    'Kinelab BVH CCD FK IK GD GN LM DLS DOF DOFs SVD JSON CSV GAMES WebGL PNG SVG URL Esc Shift ' +
-    'rad deg fps ms px sin cos tan atan atan2 arg min max exp log det diag rank cond'
-  ).split(' '),
-);
+/**
+ * Words that read the same in a Chinese text: names (the project's, people's, the built-in
+ * humanoid's joints), keys as printed on a keyboard, BVH's keywords, values a reader types
+ * (auto) and units. Acronyms and identifiers (all capitals, CamelCase, with a dot, an
+ * underscore or a digit: XYZ, LeftUpLeg, shoulder.Zrotation, walk60) are names too.
+ */
+const SAME_IN_BOTH = new Set([
+  ...'Kinelab kinelab GAMES WebGL autograd auto'.split(' '),
+  ...'Levenberg Marquardt Nielsen Armijo Moré Madsen Tingleff Rodrigues Newton Gauss Jacobi Euler Shepperd'.split(' '),
+  ...'Shift Ctrl Alt Tab Enter Escape Esc Home End Space PageUp PageDown Backspace'.split(' '),
+  ...'End Site Frames Frame Time'.split(' '),
+  ...'rad deg fps sin cos tan atan atan2 arg min max exp log det diag rank cond'.split(' '),
+  ...humanoidSkeleton().joints.map((j) => j.name),
+]);
 
 interface Found {
   readonly where: string;
@@ -49,20 +57,46 @@ function walk(args: { lang: 'zh' | 'en'; same: string[] }): Found[] {
       );
     return parts.join(' > ');
   };
+  // A name: an acronym, CamelCase, a BVH channel, or with a dot, an underscore or a digit.
+  const isName = (w: string) =>
+    same.has(w) ||
+    /^[A-Z]{2,}s?$/.test(w) ||
+    /\p{Ll}\p{Lu}/u.test(w) ||
+    /^[XYZ](position|rotation)$/.test(w) ||
+    /[._\d]/.test(w);
   const offends = (text: string): boolean => {
     if (/\b(undefined|NaN)\b|\[object Object\]/.test(text)) return true;
     if (args.lang === 'en') return /[\u3400-\u9fff\u3000-\u303f\uff00-\uffef]/.test(text);
-    // The English term at its first use, in parentheses after the Chinese one, is wanted.
-    const prose = text.replace(/([\u3400-\u9fff])\s*[（(][^）)]*[）)]/g, '$1');
-    const words = prose.match(/[A-Za-z][A-Za-z'’-]*[A-Za-z]/g) ?? [];
-    return words.some((w) => w.length >= 3 && !same.has(w));
+    // Glosses are wanted: the English term in full-width parentheses, or in parentheses after a Chinese
+    // word, at its first use. What the page quotes (a link, an input) is the reader's own.
+    const prose = text
+      .replace(/（[^）]*）/g, '')
+      .replace(/([\u3400-\u9fff])\s*\([^)]*\)/g, '$1')
+      .replace(/“[^”]*”/g, '');
+    const tokens = prose.match(/[A-Za-z\u00c0-\u024f\d._'’-]+/g) ?? [];
+    return tokens.some((token) => {
+      const w = token.replace(/^['’-]+|[.'’-]+$/g, '');
+      if (isName(w)) return false;
+      return w.split('-').some((part) => /[A-Za-z\u00c0-\u024f]{3,}/.test(part) && !isName(part));
+    });
   };
+  // A sentence is judged whole (its bold words and links are in other text nodes), without its
+  // formulas and code, which stand in as a neutral character.
+  const BLOCK =
+    'p, li, h1, h2, h3, h4, h5, h6, td, th, dt, dd, caption, figcaption, legend, summary, label, button, option, a';
+  const blocks = new Map<Element, string>();
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const el = n.parentElement;
-    const text = n.textContent?.trim() ?? '';
-    if (!el || !text || el.closest(SKIP) || otherLang(el)) continue;
-    if (offends(text)) out.push({ where: where(el), text: text.slice(0, 120) });
+    if (!el || otherLang(el)) continue;
+    const block = el.closest(BLOCK) ?? el;
+    const text = el.closest(SKIP) ? '·' : (n.textContent ?? '');
+    // Text nodes apart: a legend's "x", "y", "z" are three words, not "xyz".
+    blocks.set(block, (blocks.get(block) ?? '') + ' ' + text);
+  }
+  for (const [block, text] of blocks) {
+    const t = text.replace(/\s+/g, ' ').trim();
+    if (t && offends(t)) out.push({ where: where(block), text: t.slice(0, 160) });
   }
   for (const el of document.body.querySelectorAll('*')) {
     if (el.closest(SKIP) || otherLang(el)) continue;
@@ -119,12 +153,14 @@ afterAll(async () => {
 });
 
 async function visit(page: Page, route: string, lang: 'zh' | 'en'): Promise<Found[]> {
-  await page.goto(`${site.url}?lang=${lang}${route}`);
-  await page.waitForLoadState('networkidle');
+  // A fresh page for every route: a hash change alone would update the view in place.
+  await page.goto('about:blank');
+  await page.goto(`${site.url}?lang=${lang}${route}`, { waitUntil: 'load' });
+  await page.waitForSelector('main.view > *');
   if (route.startsWith('#/handout/'))
     await page.waitForSelector('.handout[data-state="ready"]', { timeout: TEST_TIMEOUT });
   // Views fill in after their first frame (solves, workers): give them a moment.
-  await page.waitForTimeout(300);
+  await page.waitForTimeout(500);
   expect(await page.evaluate(() => document.documentElement.lang)).toBe(lang === 'zh' ? 'zh-CN' : 'en');
   const found = await page.evaluate(walk, { lang, same: [...SAME_IN_BOTH] });
   return found.map((f) => ({ where: `${route} ${f.where}`, text: f.text }));

@@ -45,6 +45,12 @@ export const explain = {
   trial: (accepted: boolean) => `trial ${accepted ? 'accepted' : 'rejected'}`,
   lineSearch: (alpha: string) => `line search α = ${alpha}`,
   phase: (phase: string) => `phase: ${phase}`,
+  /** The two-joint solver's phases (TwoJointPhase), as rows and labels name them. */
+  phases: { align: 'align', bend: 'bend', twist: 'twist' } as Readonly<Record<string, string>>,
+  /** CCD's order, as its explanation names it. */
+  orders: { 'leaf-to-root': 'leaf-to-root', 'root-to-leaf': 'root-to-leaf' } as Readonly<Record<string, string>>,
+  /** An event without a label of its own, by its type. */
+  eventTypes: { 'gd-iteration': 'gd iteration', 'gn-iteration': 'gn iteration' } as Readonly<Record<string, string>>,
   iterations: (n: string) => `${n} iteration${s(n)}`,
   startExplain: (method: string, event: string) =>
     `The start pose θ₀. The ${method} solve begins here; step forward (→) to see its first ${event}.`,

@@ -11,6 +11,9 @@ export const scene = {
   swivel: 'swivel circle',
   pole: 'pole h',
   bendAxis: 'bend axis',
+  /** The reachable shell's two circles: the arm stretched, the arm folded (the formula after the colon). */
+  stretched: (d: string) => `stretched: ${d}`,
+  folded: (d: string) => `folded: ${d}`,
   // ---- the FK panel (sliders and the table of global frames) ----
   degrees: (dof: string) => `${dof}, degrees`,
   metres: (dof: string) => `${dof}, metres`,

@@ -12,6 +12,8 @@ export const scene: Messages['scene'] = {
   swivel: '肘部旋转圆',
   pole: '极向量 h',
   bendAxis: '弯曲轴',
+  stretched: (d) => `伸直：${d}`,
+  folded: (d) => `折叠：${d}`,
   degrees: (dof) => `${dof}，单位：度`,
   metres: (dof) => `${dof}，单位：米`,
   value: (dof) => `${dof} 的值`,

@@ -21,6 +21,7 @@ import { bonesOfSkeleton, CUSTOM_CHAIN } from '../../explain/custom-chain';
 import { el } from '../../ui/el';
 import './chain-editor.css';
 import { t } from '../../i18n';
+import { jointName } from '../../explain/words';
 
 export interface ChainEditorHooks {
   /** Open the chain with these bones (the link's form). */
@@ -138,7 +139,7 @@ export class ChainEditor {
     const w = t().playground.editors;
     const n = i + 1;
     const N = String(n);
-    const name = this.preset.skeleton.joints[i].name;
+    const name = jointName(this.preset.skeleton.joints[i].name);
     li.append(el('span', 'bone-name', `${n}. ${name}`));
     const length = numberInput(w.boneLength(N), `b${i}-length`, round(lengthOf(b)), '0.05');
     length.min = '0.01';

@@ -22,6 +22,7 @@ import type { PlaygroundSession } from './session';
 import { fromDegrees } from './session';
 import type { PlaygroundState } from './url-state';
 import { t } from '../../i18n';
+import { jointName } from '../../explain/words';
 
 const messageOf = (e: unknown): string => (e instanceof Error ? e.message : String(e));
 const round = (x: number): number => Math.round(x * 1e4) / 1e4 + 0;
@@ -77,7 +78,7 @@ export class EffectorEditor {
     this.error.setAttribute('role', 'alert');
     this.error.textContent = linkError ? w.linkEffectorsUnread(linkError) : '';
     this.error.hidden = !linkError;
-    const first = el('p', 'chain-note', w.firstEffector(skeleton.joints[preset.effector].name));
+    const first = el('p', 'chain-note', w.firstEffector(jointName(skeleton.joints[preset.effector].name)));
     const list = el('ol', 'bones');
     list.start = 2;
     this.effectors.forEach((e, i) => list.append(this.row(e, i)));
@@ -120,7 +121,7 @@ export class EffectorEditor {
       if (k !== this.preset.base) joint.append(new Option(j.name, String(k), false, k === e.joint));
     });
     joint.onchange = () => replace({ ...e, joint: Number(joint.value) });
-    li.append(el('span', 'bone-name', w.effectorOn(n, this.preset.skeleton.joints[e.joint].name)), joint);
+    li.append(el('span', 'bone-name', w.effectorOn(n, jointName(this.preset.skeleton.joints[e.joint].name))), joint);
     const number = (label: string, value: number, step: string, set: (v: number) => ExtraEffector) => {
       const input = el('input');
       input.type = 'number';
