@@ -8,7 +8,7 @@ import type { View, ViewContext } from '../views/view';
 import { el } from '../ui/el';
 import { renderError, toast } from '../ui/errors';
 import { keepLanguageInLink, markCurrentRoute, renderTopBar, routeWords } from './top-bar';
-import { language, rememberLanguage, t, useLanguage, type Language } from '../i18n';
+import { language, languageOf, rememberLanguage, t, useLanguage, LANGUAGE_KEY, type Language } from '../i18n';
 
 export function startApp(root: HTMLElement): void {
   root.textContent = '';
@@ -26,6 +26,11 @@ export function startApp(root: HTMLElement): void {
     void show(true);
   };
   renderTopBar(bar, switchLanguage);
+  // Another window of Kinelab switched (the presenter's window beside the lecture's): follow it.
+  window.addEventListener('storage', (e) => {
+    const next = e.key === LANGUAGE_KEY ? languageOf(e.newValue) : undefined;
+    if (next) switchLanguage(next);
+  });
 
   let current: { name: string; view: View } | null = null;
   let generation = 0;

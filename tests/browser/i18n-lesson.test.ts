@@ -153,4 +153,19 @@ describe('a lesson step in Chinese', () => {
     expect(await page.textContent('.lv-narration')).not.toMatch(CJK);
     expect(problems).toEqual([]);
   });
+
+  it("switches the presenter's other window too: every open window follows the switch", async () => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, locale: 'en-GB' });
+    const [lecture, presenter] = [await context.newPage(), await context.newPage()];
+    for (const p of [lecture, presenter]) {
+      await p.goto(`${site.url}?lang=zh#/lesson/levenberg-marquardt/${STEP}`);
+      await waitForStep(p, 'zh-CN');
+    }
+    await lecture.click('.lang-switch button[data-lang="en"]');
+    const after = await waitForStep(presenter, 'en');
+    expect(after.step).toBe(STEP);
+    expect(await presenter.textContent('.lv-step-title')).toBe(source.steps[STEP - 1].title);
+    expect(await presenter.getAttribute('.lang-switch button[data-lang="en"]', 'aria-pressed')).toBe('true');
+    await context.close();
+  });
 });
