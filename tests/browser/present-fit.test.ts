@@ -4,7 +4,7 @@
  * header, the text column, the scene, θ-space, the plots, the playback bar) scrolls,
  * and no element of the lesson leaves the screen or the panel it belongs to. The text
  * column gets there by shrinking its type (ui/presenter/fit.ts), never below the floor
- * a room can read, and wide formulas wrap.
+ * a room can read, and wide formulas wrap. In English and in Chinese.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -120,26 +120,28 @@ describe('presenter mode at 1280 × 720', () => {
     expect(LESSONS.length).toBeGreaterThanOrEqual(12);
   });
 
-  for (const { id, steps } of LESSONS) {
-    it(
-      `fits every step of ${id} on the screen: narration, formula and scene, nothing scrolls`,
-      async () => {
-        await page.goto(`${site.url}#/lesson/${id}/1?present`);
-        const misfits: string[] = [];
-        for (let n = 1; n <= steps; n++) {
-          if (n > 1) await page.keyboard.press('ArrowRight');
-          await settle(page, n);
-          const found = await overflows(page);
-          if (found.length > 0) misfits.push(`${id}/${n}: ${found.slice(0, 6).join('; ')}`);
-          // The type shrinks to fit, but never below what a room can read.
-          expect(await fitFactor(page)).toBeGreaterThanOrEqual(0.66);
-        }
-        expect(misfits.join('\n')).toBe('');
-        expect(problems).toEqual([]);
-      },
-      TEST_TIMEOUT,
-    );
-  }
+  // In both languages: Chinese sets the same formulas beside other words.
+  for (const lang of ['en', 'zh'] as const)
+    for (const { id, steps } of LESSONS) {
+      it(
+        `fits every step of ${id} on the screen in ${lang}: narration, formula and scene, nothing scrolls`,
+        async () => {
+          await page.goto(`${site.url}?lang=${lang}#/lesson/${id}/1?present`);
+          const misfits: string[] = [];
+          for (let n = 1; n <= steps; n++) {
+            if (n > 1) await page.keyboard.press('ArrowRight');
+            await settle(page, n);
+            const found = await overflows(page);
+            if (found.length > 0) misfits.push(`${id}/${n}: ${found.slice(0, 6).join('; ')}`);
+            // The type shrinks to fit, but never below what a room can read.
+            expect(await fitFactor(page)).toBeGreaterThanOrEqual(0.66);
+          }
+          expect(misfits.join('\n')).toBe('');
+          expect(problems).toEqual([]);
+        },
+        TEST_TIMEOUT,
+      );
+    }
 
   it(
     'folds the formula behind a toggle (M) when even the smallest type does not fit, and swaps it with the text',
