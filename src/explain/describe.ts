@@ -145,11 +145,11 @@ export function describeEvent(
         explain = w.twoJointAlign;
         rows.push({
           key: 'update',
-          tex: `\\text{turn about } a = ${texVector(e.axis)} \\text{ by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}`,
+          tex: t().explain.tex.turn(texVector(e.axis), hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))),
         });
       } else {
         explain = w.twoJointTwist;
-        rows.push({ key: 'update', tex: `\\text{twist by } ${hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))}` });
+        rows.push({ key: 'update', tex: t().explain.tex.twist(hl(C.d(`${num((e.angle * 180) / Math.PI)}^\\circ`))) });
       }
       rows.push(errRow);
       return { explain, rows };
@@ -215,7 +215,9 @@ function describeIterative(
       // The J this step used (at the step's start), which is what (JᵀJ)⁻¹ amplified.
       rows.push({
         key: 'conditioning',
-        tex: `\\text{this step's } ${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? '\\quad\\text{(singular)}' : ''}`,
+        tex: w.tex.thisStep(
+          `${C.J('J')}:\\ \\sigma_{\\min} = ${num(e.sigmaMin)},\\ \\operatorname{cond}(${C.J('J')}) = ${num(e.cond)}${e.singular ? w.tex.singular : ''}`,
+        ),
       });
     }
   } else {
@@ -240,13 +242,13 @@ function describeIterative(
     rows.push({
       key: 'accepted',
       tex: e.accepted
-        ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}`
-        : `\\text{rejected: } \\theta \\text{ stays}, ${C.lambda('\\lambda')} \\text{ grows}`,
+        ? w.tex.accepted(`\\theta \\leftarrow \\theta + ${C.d('\\Delta\\theta')}`)
+        : w.tex.rejectedGrows(C.lambda('\\lambda')),
     });
   }
   void prev;
   // J, r and Δθ above are at the iteration's start; the error is the one it leaves.
-  rows.push({ ...errRow, tex: `\\text{then } ${errRow.tex}` });
+  rows.push({ ...errRow, tex: w.tex.then(errRow.tex ?? '') });
   return { explain, rows };
 }
 
@@ -297,7 +299,7 @@ function manipulabilityRow(w: NonNullable<ConditioningNumbers['manipulability']>
   if (w.tall && w.volume !== null) {
     return {
       key: 'manipulability',
-      tex: `w = \\sqrt{\\det(${J}${J}^\\top)} = 0 \\text{ (J is tall)},\\quad \\sqrt{\\det(${J}^\\top${J})} = \\textstyle\\prod_i \\sigma_i = ${num(w.volume)}`,
+      tex: `w = \\sqrt{\\det(${J}${J}^\\top)} = 0 ${t().explain.tex.jTall},\\quad \\sqrt{\\det(${J}^\\top${J})} = \\textstyle\\prod_i \\sigma_i = ${num(w.volume)}`,
     };
   }
   return {

@@ -106,9 +106,10 @@ export function formatValue(
   }
   const deg = ref.filter === 'deg';
   if (typeof v === 'number') return num(v, deg);
-  // Words follow the page's language; in TeX they stay as the trace holds them (no Chinese inside TeX).
-  if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${v ? 'yes' : 'no'}}` : yesNo(v);
-  if (typeof v === 'string') return mode === 'tex' ? `\\text{${v.replace(/[\\{}$&#^_%~]/g, '')}}` : valueWord(v);
+  // Words follow the page's language, inside maths too (KaTeX sets CJK in \\text).
+  if (typeof v === 'boolean') return mode === 'tex' ? `\\text{${yesNo(v)}}` : yesNo(v);
+  if (typeof v === 'string')
+    return mode === 'tex' ? `\\text{${valueWord(v).replace(/[\\{}$&#^_%~]/g, '')}}` : valueWord(v);
   if (isNums(v))
     return formatList(
       snapTiny(v).map((x) => num(x, deg)),

@@ -127,7 +127,7 @@ const J = (s: string) => colored(palette.jacobian, s);
 const r = (s: string) => colored(palette.residual, s);
 const d = (s: string) => colored(palette.step, s);
 const mat = (a: readonly number[], n: number) => texMatrix(a, n, n, 3);
-const step = (v: number[] | null) => (v ? `${d(texVector(v))}\\,\\text{rad}` : '\\text{(singular: no step)}');
+const step = (v: number[] | null) => (v ? `${d(texVector(v))}\\,\\text{rad}` : words().explain.tex.noStep);
 
 /**
  * What the sign of ∇²F means for Newton's step, from the leading principal minors
@@ -162,11 +162,13 @@ export function newtonRows(t: NewtonTerms, mark: (key: string, tex: string) => s
     { key: 'hessian-numbers', tex: `${mat(t.hessian, n)} = ${mat(t.gramian, n)} + ${mat(t.secondOrder, n)}` },
     {
       key: 'newton',
-      tex: `\\text{Newton: } ${d('\\Delta\\theta')} = -(\\nabla^2 F)^{-1}\\nabla F = ${step(t.newtonStep)}`,
+      tex: words().explain.tex.newton(`${d('\\Delta\\theta')} = -(\\nabla^2 F)^{-1}\\nabla F = ${step(t.newtonStep)}`),
     },
     {
       key: 'gauss-newton',
-      tex: `\\text{Gauss–Newton: } ${d('\\Delta\\theta')} = -(${JtJ})^{-1}${J('J')}^{\\mathsf T}${r('r')} = ${step(t.gaussNewtonStep)}`,
+      tex: words().explain.tex.gaussNewton(
+        `${d('\\Delta\\theta')} = -(${JtJ})^{-1}${J('J')}^{\\mathsf T}${r('r')} = ${step(t.gaussNewtonStep)}`,
+      ),
     },
     { hint: true, text: definiteness(t.hessian, n) },
     { hint: true, text: words().explain.gaussNewtonDrops(textNumber(t.error, 3)) },

@@ -49,11 +49,16 @@ export function trustRegionRows(
     { text: t().explain.trustRegionRow(String(e.iteration), e.accepted) },
     {
       key: 'constrained',
-      tex: `\\text{lesson: } \\min_{${d('\\Delta\\theta')}} L(${d('\\Delta\\theta')}) = \\tfrac12\\|${r('r')} + ${J('J')}${d('\\Delta\\theta')}\\|^2 \\ \\text{ s.t. } ${mark('\\|D\\Delta\\theta\\| \\le \\mu', `${Dd} \\le ${mark('\\mu', '\\mu')}`)}`,
+      tex: t().explain.tex.lessonForm(
+        `\\min_{${d('\\Delta\\theta')}} L(${d('\\Delta\\theta')}) = \\tfrac12\\|${r('r')} + ${J('J')}${d('\\Delta\\theta')}\\|^2`,
+        mark('\\|D\\Delta\\theta\\| \\le \\mu', `${Dd} \\le ${mark('\\mu', '\\mu')}`),
+      ),
     },
     {
       key: 'damped',
-      tex: `\\text{lecture: } (${J('J')}^{\\mathsf T}${J('J')} + ${mark('\\lambda', lam('\\lambda'))} D^{\\mathsf T}D)\\,${d('\\Delta\\theta')} = -${J('J')}^{\\mathsf T}${r('r')},\\quad ${DDt}`,
+      tex: t().explain.tex.lectureForm(
+        `(${J('J')}^{\\mathsf T}${J('J')} + ${mark('\\lambda', lam('\\lambda'))} D^{\\mathsf T}D)\\,${d('\\Delta\\theta')} = -${J('J')}^{\\mathsf T}${r('r')},\\quad ${DDt}`,
+      ),
     },
   ];
   const relation = radiusRelation(yn, mu, sigma);
@@ -68,8 +73,8 @@ export function trustRegionRows(
     key: 'lambda',
     tex:
       e.lambda === 0
-        ? `${lam('\\lambda')} = 0:\\ \\text{the Gauss–Newton step fits inside } \\mu`
-        : `${lam('\\lambda')} = ${lam(num(e.lambda, 3))}:\\ \\|D${d('\\Delta\\theta')}(${lam('\\lambda')})\\| = \\mu \\text{ to } \\sigma`,
+        ? `${lam('\\lambda')} = 0:\\ ${t().explain.tex.gnFits('\\mu')}`
+        : `${lam('\\lambda')} = ${lam(num(e.lambda, 3))}:\\ ${t().explain.tex.toTolerance(`\\|D${d('\\Delta\\theta')}(${lam('\\lambda')})\\| = \\mu`, '\\sigma')}`,
   });
   rows.push({
     key: 'step',
@@ -98,13 +103,13 @@ export function trustRegionRows(
       ? `${rho('\\rho')} < ${num(lo)}:\\ \\mu \\leftarrow ${num(shrink)} \\min(\\mu, ${Dd}) = ${next}`
       : e.rho > hi
         ? `${rho('\\rho')} > ${num(hi)}:\\ \\mu \\leftarrow \\max(\\mu, ${num(grow)}\\,${Dd}) = ${next}`
-        : `${num(lo)} \\le ${rho('\\rho')} \\le ${num(hi)}:\\ \\mu \\text{ stays } ${next}`;
+        : `${num(lo)} \\le ${rho('\\rho')} \\le ${num(hi)}:\\ ${t().explain.tex.muStays('\\mu', next)}`;
   rows.push({ key: 'radius-next', tex: rule });
   rows.push({
     key: 'accepted',
     tex: e.accepted
-      ? `\\text{accepted: } \\theta \\leftarrow \\theta + ${d('\\Delta\\theta')}`
-      : `\\text{rejected: } \\theta \\text{ stays}`,
+      ? t().explain.tex.accepted(`\\theta \\leftarrow \\theta + ${d('\\Delta\\theta')}`)
+      : t().explain.tex.rejected,
   });
   return rows;
 }

@@ -1,4 +1,6 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it } from 'vitest';
+import katex from 'katex';
+import { useLanguage } from '../../src/i18n';
 import { planarArm } from '../../src/kinematics';
 import { createProblem } from '../../src/solvers/problem';
 import { getSolver } from '../../src/solvers/registry';
@@ -57,5 +59,23 @@ describe('trustRegionRows', () => {
       expect(0.5 * (e.lambda * e.mu * e.mu - gd)).toBeCloseTo(e.predicted, 9);
     }
     expect(rowTex(trials[0], 'predicted')).toMatch(/= 0\.499$/);
+  });
+});
+
+describe('trustRegionRows in Chinese', () => {
+  afterEach(() => useLanguage('en'));
+
+  it('writes the words between the symbols in Chinese, with the same symbols and numbers, and typesets', () => {
+    const english = trustRegionRows(trials[0], trace.options, plain).map((r) => r.tex ?? '');
+    useLanguage('zh');
+    const chinese = trustRegionRows(trials[0], trace.options, plain).map((r) => r.tex ?? '');
+    expect(english.join(' ')).toMatch(/\\text\{lesson: \}.*\\text\{ s\.t\. \}/);
+    expect(chinese.join(' ')).toMatch(/\\text\{本课：\}.*\\text\{ 约束 \}/);
+    expect(chinese.join(' ')).not.toMatch(/\\text\{[^}]*[a-z]{3,}/);
+    const numbers = (tex: string) => tex.match(/\d+(\.\d+)?/g) ?? [];
+    chinese.forEach((tex, i) => {
+      expect(numbers(tex)).toEqual(numbers(english[i]));
+      expect(() => katex.renderToString(tex, { throwOnError: true, strict: 'error' })).not.toThrow();
+    });
   });
 });

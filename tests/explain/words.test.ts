@@ -74,10 +74,12 @@ describe('formatValue', () => {
     expect(yesNo(true)).toBe('是');
   });
 
-  it('keeps words out of TeX in Chinese: no Chinese inside a formula', () => {
+  it('writes a word inside a formula in the page’s language too, as TeX text', () => {
     useLanguage('zh');
+    expect(formatValue('converged', {}, 'tex')).toBe('\\text{已收敛}');
+    expect(formatValue(true, {}, 'tex')).toBe('\\text{是}');
+    useLanguage('en');
     expect(formatValue('converged', {}, 'tex')).toBe('\\text{converged}');
-    expect(formatValue(true, {}, 'tex')).toBe('\\text{yes}');
   });
 
   it('reads yes and no in English as before', () => {

@@ -1,9 +1,12 @@
 /** The explanations' words in English: the formula panel's captions and hints, live values that are words. */
 import { analysis } from './analysis';
+import { explainTex } from './explain-tex';
 
 const s = (n: string) => (n === '1' ? '' : 's');
 
 export const explain = {
+  /** Words inside the formula panels' TeX. */
+  tex: explainTex,
   rendererFailed: (message: string) => `The formula renderer could not load: ${message}`,
   /** A solver's reason for ending, as the solver wrote it (it is shared with the CLI). */
   reason: (text: string) => text,

@@ -1,5 +1,6 @@
 import type { Messages } from '../messages';
 import { analysis } from './analysis';
+import { explainTex } from './explain-tex';
 
 // One name per status and method on every view: the analysis area's.
 const status = analysis.statuses;
@@ -34,6 +35,7 @@ const jointKinds = {
 };
 
 export const explain: Messages['explain'] = {
+  tex: explainTex,
   rendererFailed: (message) => `公式渲染器无法加载：${message}`,
   // The common reason, a converged solve's, in Chinese; any other stays the solver's words, quoted as they are.
   reason: (text) =>

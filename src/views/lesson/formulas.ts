@@ -41,7 +41,7 @@ import { isNums } from '../../trace/fields';
 import { batchStanding, raceOver, raceStanding } from './standings';
 import { solverFormula } from './solver-formulas';
 import { t } from '../../i18n';
-import { jointName, valueWord } from '../../explain/words';
+import { jointName, statusWord, valueWord } from '../../explain/words';
 
 export interface FormulaContext {
   readonly state: StepState;
@@ -141,7 +141,9 @@ export function lessonFormula(ctx: FormulaContext): FormulaContent | null {
     // At the pose shown (after the step), which is not the J the step used: say so.
     rows.push({
       key: 'conditioning',
-      tex: `\\text{at the pose shown: } \\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}`,
+      tex: t().explain.tex.atPoseShown(
+        `\\sigma_{\\min}(J) = ${texNumber(c.sigmaMin)},\\quad \\operatorname{cond}(J) = ${texNumber(c.cond)}`,
+      ),
     });
   }
   return { explain, rows };
@@ -216,7 +218,7 @@ function fkRows(ctx: FormulaContext, e: FkStartRecord | FkJointRecord, T: Mark):
     // short panel still shows it (the FK rows below are the context).
     rows.splice(1, 0, {
       key: 'relative',
-      tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad(\\text{relative to ${relTo.replace(/[^A-Za-z0-9 _-]/g, '')}})`,
+      tex: `${T(`R_${j}^${m}`, `R_${J}^${M}`)} = ${T(`Q_${m}^T`, `Q_${M}^{\\mathsf T}`)}\\,${T(`Q_${j}`, `Q_${J}`)} = ${texRotation(e.Rrel)}\\quad${t().explain.tex.relativeTo(relTo.replace(/[^A-Za-z0-9 _-]/g, ''))}`,
     });
   }
   return {
@@ -261,7 +263,7 @@ function leafRows(
   rows.push({ key: 'formula', tex: `${T('x', 'x')} \\leftarrow ${L} + ${T(`R_${j}`, `R_${J}`)}\\,${T('x', 'x')}` });
   rows.push({ key: 'x', tex: `${vec(e.x)} = ${vec(e.l)} + ${texRotation(e.R)}\\,${vec(e.xBefore)}` });
   if (ctx.cursor === trace.events.length - 1) {
-    rows.push({ key: 'check', tex: `\\text{root to leaf: } p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}` });
+    rows.push({ key: 'check', tex: t().explain.tex.rootToLeaf(`p_k + Q_k x_0 = ${vec(trace.summary.xRootToLeaf)}`) });
   }
   return {
     explain: t().lesson.formulas.leafStepExplain,
@@ -307,7 +309,7 @@ function jacobianRows(ctx: FormulaContext, e: TraceEvent, T: Mark): FormulaConte
   });
   rows.push({
     key: 'column',
-    tex: `\\text{hinge } i:\\ ${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})`,
+    tex: t().explain.tex.hinge(`${T('J_i', 'J_i')} = ${T('a_i', 'a_i')} \\times (${T('x', 'x')} - ${T('p_i', 'p_i')})`),
   });
   // The pose J was taken at: the start of its iteration.
   const at = ctx.trace.solve?.events[ctx.cursor - 1]?.theta ?? e.theta;
@@ -332,13 +334,12 @@ function raceRows(trace: RaceLessonTrace, e: RaceRecord): FormulaContent {
   for (const n of trace.summary.contestants) {
     const c = raceStanding(e, n);
     if (!c) continue;
-    // Inside TeX: the words stay as the trace has them (no Chinese inside TeX).
     const how = c.done
-      ? `${c.status} after ${c.iterations} iteration${c.iterations === 1 ? '' : 's'}`
-      : `iteration ${c.iteration}`;
+      ? t().explain.tex.raceDone(statusWord(String(c.status)), Number(c.iterations))
+      : t().explain.tex.raceRunning(String(c.iteration));
     rows.push({
       key: `race-${n}`,
-      tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error, 3)}\\quad \\text{(${how})}`,
+      tex: `\\text{${n.replace(/_/g, '-')}}:\\ \\|r\\| = ${texNumber(c.error, 3)}\\quad ${how}`,
     });
   }
   const ranking = trace.summary.ranking;
@@ -365,7 +366,7 @@ function batchRows(trace: BatchLessonTrace, e: BatchStartRecord | BatchTargetRec
       const mean = texNumber(c.meanIterations, 3);
       rows.push({
         key: `batch-${n}`,
-        tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${pct(c.successRate)}\\ \\text{converged, mean } ${mean} \\text{ iterations}`,
+        tex: `\\text{${n.replace(/_/g, '-')}}:\\ ${t().explain.tex.batch(pct(c.successRate), mean)}`,
       });
     }
   }
@@ -378,6 +379,6 @@ function clipRows(trace: ClipLessonTrace, e: ClipFrameRecord): FormulaContent {
   const time = typeof e.time === 'number' ? `, t = ${texNumber(e.time, 3)}\\,\\text{s}` : '';
   return {
     explain: t().lesson.formulas.clipExplain,
-    rows: [{ key: 'frame', tex: `\\text{frame } ${e.frame} \\text{ of } ${n - 1}${time}` }],
+    rows: [{ key: 'frame', tex: `${t().explain.tex.frameOf(String(e.frame), String(n - 1))}${time}` }],
   };
 }
