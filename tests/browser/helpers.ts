@@ -38,7 +38,7 @@ export function launch(): Promise<Browser> {
   return chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
 }
 
-/** Console errors, page errors and failed requests (a 404 on load counts) of a page. */
+/** Console errors, page errors and failed requests (a 404 on load counts; a load a navigation cut short does not). */
 export function watchProblems(page: Page): string[] {
   const problems: string[] = [];
   page.on('console', (m: ConsoleMessage) => {
@@ -48,7 +48,12 @@ export function watchProblems(page: Page): string[] {
   page.on('response', (r) => {
     if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
   });
-  page.on('requestfailed', (r) => problems.push(`failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('requestfailed', (r) => {
+    const error = r.failure()?.errorText ?? '';
+    // A load cut short by the next navigation (the test moving on) is not the page's fault; a 404 is seen above.
+    if (error === 'net::ERR_ABORTED') return;
+    problems.push(`failed: ${r.url()} ${error}`);
+  });
   return problems;
 }
 
