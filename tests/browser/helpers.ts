@@ -247,22 +247,6 @@ export function computeWindowEnd(page: Page): Promise<void> {
 }
 
 /**
- * The longest task (watchLongTasks) that started inside the compute window
- * (watchComputeWindow), 0 if none, and the window's length, ms. Tasks that start in the
- * window count, so the one that handles the result and draws it does too; the route's
- * start-up task, which asked for the result, is not computing and does not.
- */
-export function longestInComputeWindow(page: Page): Promise<{ longest: number; span: number }> {
-  return page.evaluate(() => {
-    const w = window as unknown as { __tasks: [number, number][]; __from: number; __to: number };
-    return {
-      longest: Math.max(0, ...w.__tasks.filter(([t]) => t >= w.__from && t <= w.__to).map(([, d]) => d)),
-      span: w.__to - w.__from,
-    };
-  });
-}
-
-/**
  * The longest task (watchLongTasks) that ran wholly inside [from, to) (performance.now() times); 0 if none.
  * The task that delivers the result ends after `to` and is the result's own handling, not computing.
  */

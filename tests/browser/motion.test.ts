@@ -316,16 +316,10 @@ describe('motion view', () => {
       `${data.url}big.bvh`,
     );
     await page.waitForSelector('.motion-progress:not([hidden])', { timeout: 10_000 });
-    // The page answers while the file loads.
-    const answer = await page.evaluate(
-      () =>
-        new Promise<number>((done) => {
-          const t = performance.now();
-          setTimeout(() => done(performance.now() - t), 0);
-        }),
+    // The page answers while the file loads: a timer of its own fires, and the progress bar is still up.
+    expect(await page.evaluate(() => new Promise<string>((done) => setTimeout(() => done('answered'), 0)))).toBe(
+      'answered',
     );
-    // It answered while the file was still loading: the progress bar is still up.
-    expect(answer).toBeGreaterThanOrEqual(0);
     expect(await page.locator('.motion-progress').isHidden()).toBe(false);
     expect(await opened).toBe(true);
     const seconds = (Date.now() - t0) / 1000;
@@ -343,22 +337,16 @@ describe('motion view', () => {
     console.log(
       `100 MB load: ${mb.toFixed(0)} MB, ${frames} frames in ${seconds.toFixed(1)} s; main-thread work of the load ${mainMs.toFixed(0)} ms; longest main-thread task ${longest.toFixed(0)} ms (this machine's idle playback alone shows tasks of several hundred ms)`,
     );
-    // The load's main-thread work is printed above (a figure, not a timed assertion); it was measured at all.
-    expect(mainMs).toBeGreaterThan(0);
+    // The load's main-thread work is a figure, printed above, not an assertion.
 
     // Exporting it again is written in the worker too: the page answers meanwhile and the file is whole.
     const downloaded = page.waitForEvent('download', { timeout: 120_000 });
     await page.locator('button[data-action="export"]').click();
     await expect.poll(() => page.locator('button[data-action="export"]').textContent()).toBe('Exporting…');
-    const during = await page.evaluate(
-      () =>
-        new Promise<number>((done) => {
-          const t = performance.now();
-          setTimeout(() => done(performance.now() - t), 0);
-        }),
+    // It answers while the export is still being written: the button still says so.
+    expect(await page.evaluate(() => new Promise<string>((done) => setTimeout(() => done('answered'), 0)))).toBe(
+      'answered',
     );
-    // It answered while the export was still being written: the button still says so.
-    expect(during).toBeGreaterThanOrEqual(0);
     expect(await page.locator('button[data-action="export"]').textContent()).toBe('Exporting…');
     const file = await (await downloaded).path();
     const written = await readFile(file, 'utf8');

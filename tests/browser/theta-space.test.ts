@@ -2,25 +2,13 @@
  * The θ-space panel (#/theta-space) and the basin maps (#/basin) in Chromium: the
  * landscape is computed in the worker and drawn, the iterate path follows the cursor
  * point by point, a click on the landscape starts the solver there; both basin maps
- * finish (LM converging from at least as many starts as GN) without a main-thread task
- * over 50 ms while they compute, and a running map can be cancelled.
+ * finish in the worker (LM converging from at least as many starts as GN), and a running
+ * map can be cancelled. How long the main thread's tasks are meanwhile is a figure of
+ * `node bench/page-budget.mjs`, not of these tests.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { loadavg } from 'node:os';
-import {
-  COMPUTE_MARKS,
-  computeWindowEnd,
-  launch,
-  longestInComputeWindow,
-  serveDist,
-  startMainThreadTrace,
-  stopMainThreadTrace,
-  watchComputeWindow,
-  watchLongTasks,
-  watchProblems,
-  type Site,
-} from './helpers';
+import { computeWindowEnd, launch, serveDist, watchComputeWindow, watchProblems, type Site } from './helpers';
 
 let site: Site;
 let browser: Browser;
@@ -173,63 +161,34 @@ describe('#/theta-space', () => {
     }
   });
 
-  it('computes the 200 × 200 landscape in the worker while the main thread only draws it', async () => {
+  it('computes the 200 × 200 landscape in the worker and draws it', async () => {
     const page = await browser.newPage({ viewport: { width: 1920, height: 1080 } });
-    await watchLongTasks(page);
-    // The compute window: from the panel's first 'computing' to its 'ready' (the result drawn).
+    // From the panel's first 'computing' to its 'ready' (the result drawn).
     await watchComputeWindow(page, '.theta-space');
     const problems = watchProblems(page);
-    await startMainThreadTrace(browser, page);
     await page.goto(`${site.url}#/theta-space?chain=arm2&solver=lm&scaling=marquardt`);
     await computeWindowEnd(page);
-    // Let the task that drew the result end, so it is observed too.
-    await page.waitForTimeout(300);
-    const traced = await stopMainThreadTrace(browser, COMPUTE_MARKS.from, COMPUTE_MARKS.to);
-    // Tasks that start in the window, so the one that handles the result and draws it counts
-    // (the route's start-up task, which asked for the landscape, is not computing).
-    const { longest, span } = await longestInComputeWindow(page);
     const status = await page.$eval('.ts-status', (e) => e.textContent);
-    console.log(
-      `landscape 200 × 200 at 1920 × 1080: ${status}; ${span.toFixed(0)} ms from request to drawn; longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`,
-    );
     expect(status).toMatch(/^200 × 200 in \d+ ms/);
-    expect(traced.count).toBeGreaterThan(0);
-    // The budget (no task of the page's own over 50 ms) is a figure of `node bench/page-budget.mjs`,
-    // printed above, not an assertion: on a loaded machine the scheduler moves it.
     expect(problems).toEqual([]);
     await page.close();
   });
 });
 
 describe('#/basin', () => {
-  it('finishes both maps in the worker, LM converging from at least as many starts as GN, without blocking the page', async () => {
+  it('finishes both maps in the worker, LM converging from at least as many starts as GN', async () => {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    await watchLongTasks(page);
-    // The compute window: from the first map's 'computing' until both are 'ready'.
+    // From the first map's 'computing' until both are 'ready'.
     await watchComputeWindow(page, '.basin-side', 2);
     const problems = watchProblems(page);
-    await startMainThreadTrace(browser, page);
-    const t0 = Date.now();
     await page.goto(`${site.url}#/basin?chain=arm2&a=gn&b=lm&res=100`);
     await computeWindowEnd(page);
-    const wall = Date.now() - t0;
-    // Let the task that painted the second map end, so it is observed too.
-    await page.waitForTimeout(300);
-    const traced = await stopMainThreadTrace(browser, COMPUTE_MARKS.from, COMPUTE_MARKS.to);
     const success = await page.$$eval('.basin-side', (ss) =>
       ss.map((s) => ({ method: (s as HTMLElement).dataset.method, rate: Number((s as HTMLElement).dataset.success) })),
     );
     expect(success.map((s) => s.method)).toEqual(['gn', 'lm']);
     expect(success[1].rate).toBeGreaterThanOrEqual(success[0].rate);
     expect(success[1].rate).toBeGreaterThan(0.99);
-    // Tasks that start in the window: progress, the first map's result and the second's (which
-    // paint them) all count; the route's start-up task, which asked for the maps, does not.
-    const { longest, span } = await longestInComputeWindow(page);
-    console.log(
-      `basin 2 × 100 × 100 (GN then LM): ${span.toFixed(0)} ms computing (${wall} ms from navigation); longest main-thread task meanwhile ${longest.toFixed(0)} ms wall, ${traced.longestCpu.toFixed(1)} ms CPU (${traced.count} tasks traced; load ${loadavg()[0].toFixed(1)})`,
-    );
-    expect(traced.count).toBeGreaterThan(0);
-    // As for the landscape, the 50 ms budget is the bench's figure, printed above.
     await page.screenshot({ path: 'build/basin.png' }).catch(() => {});
     expect(problems).toEqual([]);
     await page.close();
