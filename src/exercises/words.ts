@@ -19,6 +19,7 @@
 import { parse as parseYaml } from 'yaml';
 import { z } from 'zod';
 import { compareInvariants, narrationInvariants } from '../lessons/narration-invariants';
+import { closesFence, fenceOpening } from '../lessons/source';
 import type { ExerciseContent } from './content';
 
 export interface ExerciseWords {
@@ -99,11 +100,11 @@ export function locateExerciseWords(text: string): { words?: LocatedWords; fault
   let fence: string | undefined;
   for (let i = close + 1; i < lines.length; i++) {
     const l = lines[i];
-    const f = /^ {0,3}(`{3,}|~{3,})/.exec(l)?.[1];
     if (fence) {
-      if (f && f[0] === fence[0] && f.length >= fence.length && l.trim() === f) fence = undefined;
-    } else if (f) fence = f;
-    else if (HINT.test(l)) {
+      if (closesFence(l, fence)) fence = undefined;
+    } else if ((fence = fenceOpening(l))) {
+      // The fence's own line is the part's text.
+    } else if (HINT.test(l)) {
       parts.push({ start: i + 2, body: [] });
       continue;
     } else if (ENGLISH_HINT.test(l)) return fail(i + 1, `a hint is headed "${HINT_HEADING}" here, not "## Hint"`);
@@ -137,16 +138,15 @@ export function fencedBlocks(markdown: string): string[] {
   let fence: string | undefined;
   let block: string[] = [];
   for (const l of markdown.split('\n')) {
-    const f = /^ {0,3}(`{3,}|~{3,})/.exec(l)?.[1];
     if (fence) {
       block.push(l);
-      if (f && f[0] === fence[0] && f.length >= fence.length && l.trim() === f) {
+      if (closesFence(l, fence)) {
         out.push(block.join('\n'));
         fence = undefined;
       }
-    } else if (f) {
-      fence = f;
-      block = [l];
+    } else {
+      fence = fenceOpening(l);
+      if (fence) block = [l];
     }
   }
   return out;

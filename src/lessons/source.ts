@@ -42,6 +42,11 @@ export interface LessonSource {
 
 const SEPARATOR = /^---[ \t]*$/;
 const FENCE_OPEN = /^ {0,3}(`{3,}|~{3,})(.*)$/;
+
+/** The fence a line opens (``` or ~~~ and longer), or undefined. */
+export function fenceOpening(line: string): string | undefined {
+  return FENCE_OPEN.exec(line)?.[1];
+}
 const YAML_FENCE = /^(`{3,}|~{3,})[ \t]*ya?ml[ \t]*$/;
 
 /** Splits the text; faults in the file's structure are added to `issues`. */
@@ -143,7 +148,8 @@ export function splitLesson(text: string, file: string, issues: LessonIssue[]): 
 }
 
 /** A closing fence: the opening fence's character, at least as many, nothing else. */
-function closesFence(line: string, open: string): boolean {
+/** Whether `line` closes the code fence opened with `open` (``` or ~~~, at least as long, nothing after). */
+export function closesFence(line: string, open: string): boolean {
   const t = line.trim();
   return t.length >= open.length && t === open[0].repeat(t.length);
 }

@@ -62,6 +62,11 @@ export function buildLibrary(
   translations: Translations = {},
   language: Language = 'en',
 ): LessonLibrary {
+  const source = sourceLibrary(files);
+  return language === 'en' ? source : translatedLibrary(source, translations, language);
+}
+
+function sourceLibrary(files: Readonly<Record<string, string>>): LessonLibrary {
   const entries: LessonEntry[] = [];
   for (const [path, text] of Object.entries(files)) {
     const file = path.replace(/^\//, '');
@@ -76,18 +81,22 @@ export function buildLibrary(
       };
     }
     const lesson = result.lesson;
-    const entry: LessonEntry = {
+    entries.push({
       id: lesson?.meta.id ?? idFromFile(file),
       file,
       text,
       lesson,
       issues: sortIssues(result.issues),
       order: lesson?.meta.order ?? Number.MAX_SAFE_INTEGER,
-    };
-    entries.push(language === 'en' ? entry : localizeEntry(entry, translations, language));
+    });
   }
   entries.sort((a, b) => a.order - b.order || (a.file < b.file ? -1 : 1));
   return libraryOf(entries);
+}
+
+/** The source's lessons in `language`: its parsed entries with the words laid over them, not parsed again. */
+function translatedLibrary(source: LessonLibrary, translations: Translations, language: Language): LessonLibrary {
+  return libraryOf(source.entries.map((entry) => localizeEntry(entry, translations, language)));
 }
 
 const libraries = new Map<Language, LessonLibrary>();
@@ -99,7 +108,10 @@ export function lessonLibrary(language: Language = currentLanguage()): LessonLib
   if (updated) return updated(language);
   let lib = libraries.get(language);
   if (!lib) {
-    lib = buildLibrary(sources, language === 'zh' ? zhSources : {}, language);
+    lib =
+      language === 'en'
+        ? sourceLibrary(sources)
+        : translatedLibrary(lessonLibrary('en'), language === 'zh' ? zhSources : {}, language);
     libraries.set(language, lib);
   }
   return lib;
