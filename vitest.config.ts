@@ -10,6 +10,7 @@ export default defineConfig({
           exclude: ['tests/browser/**'],
           environment: 'node',
           testTimeout: 30_000,
+          setupFiles: ['tests/setup/catalogues.ts'],
         },
       },
       {

@@ -7,10 +7,12 @@ import { startLanguage } from './i18n';
 performance.mark('kinelab:start');
 const root = document.getElementById('app')!;
 installGlobalErrorHandlers();
-startLanguage();
-try {
-  startApp(root);
-} catch (err) {
-  root.textContent = '';
-  renderError(root, 'Kinelab could not start', err);
-}
+// The page starts once the chosen language's words are there (English is in this script).
+void startLanguage().then(() => {
+  try {
+    startApp(root);
+  } catch (err) {
+    root.textContent = '';
+    renderError(root, 'Kinelab could not start', err);
+  }
+});

@@ -8,7 +8,16 @@ import type { View, ViewContext } from '../views/view';
 import { el } from '../ui/el';
 import { renderError, toast } from '../ui/errors';
 import { keepLanguageInLink, markCurrentRoute, renderTopBar, routeWords } from './top-bar';
-import { language, languageOf, rememberLanguage, t, useLanguage, LANGUAGE_KEY, type Language } from '../i18n';
+import {
+  language,
+  languageOf,
+  loadCatalogue,
+  rememberLanguage,
+  t,
+  useLanguage,
+  LANGUAGE_KEY,
+  type Language,
+} from '../i18n';
 
 export function startApp(root: HTMLElement): void {
   root.textContent = '';
@@ -17,13 +26,18 @@ export function startApp(root: HTMLElement): void {
   root.append(bar, main);
   const switchLanguage = (next: Language) => {
     if (next === language()) return;
-    // The view writes what its link lacks (a playing cursor) before it goes.
+    // The view writes what its link lacks (a playing cursor) now, as the reader clicked, before it goes.
     current?.view.persist?.();
-    useLanguage(next);
-    rememberLanguage(next);
-    keepLanguageInLink(next);
-    renderTopBar(bar, switchLanguage);
-    void show(true);
+    loadCatalogue(next).then(
+      () => {
+        useLanguage(next);
+        rememberLanguage(next);
+        keepLanguageInLink(next);
+        renderTopBar(bar, switchLanguage);
+        void show(true);
+      },
+      (err: unknown) => toast(t().app.languageFailed((err as Error).message), 'error'),
+    );
   };
   renderTopBar(bar, switchLanguage);
   // Another window of Kinelab switched (the presenter's window beside the lecture's): follow it.

@@ -5,7 +5,7 @@
  */
 import type { Language } from '../lessons/languages';
 import { chooseLanguage, htmlLang } from './choose';
-import { catalogue, type Messages } from './messages';
+import { catalogue, loadCatalogue, type Messages } from './messages';
 
 /** The localStorage key of the reader's choice. */
 export const LANGUAGE_KEY = 'kinelab:lang';
@@ -46,11 +46,20 @@ function storedLanguage(): string | null {
   }
 }
 
-/** Chooses the language from the link (`?lang=` before or inside the hash), the stored choice and the browser. */
-export function startLanguage(): Language {
+/**
+ * Chooses the language from the link (`?lang=` before or inside the hash), the stored choice and the
+ * browser, and fetches its words; the page starts once they are there.
+ */
+export async function startLanguage(): Promise<Language> {
   const hashQuery = location.hash.includes('?') ? location.hash.slice(location.hash.indexOf('?') + 1) : '';
   const param = new URLSearchParams(hashQuery).get('lang') ?? new URLSearchParams(location.search).get('lang');
-  const chosen = chooseLanguage({ param, stored: storedLanguage(), preferred: navigator.languages ?? [] });
+  let chosen = chooseLanguage({ param, stored: storedLanguage(), preferred: navigator.languages ?? [] });
+  try {
+    await loadCatalogue(chosen);
+  } catch {
+    // Its words could not be fetched (offline): the page starts in English rather than not at all.
+    chosen = 'en';
+  }
   useLanguage(chosen);
   return chosen;
 }

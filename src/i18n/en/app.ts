@@ -5,6 +5,8 @@ export const app = {
   copyLinkTitle: 'Copy a link that reopens exactly this view',
   linkCopied: 'Link copied: it reopens this exact view.',
   language: 'Language',
+  languageFailed: (message: string) =>
+    `The other language's words could not be loaded (${message}); the page stays as it is.`,
   languageTitle: 'Show Kinelab in this language; the step and the view stay where they are',
   /** Each route's name in the top bar and its window title, by route name. */
   routes: {

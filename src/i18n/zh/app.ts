@@ -6,6 +6,7 @@ export const app: Messages['app'] = {
   copyLinkTitle: '复制一个能原样重新打开此视图的链接',
   linkCopied: '链接已复制：打开它会回到这个视图。',
   language: '语言',
+  languageFailed: (message) => `无法加载另一种语言的文字（${message}）；页面保持不变。`,
   languageTitle: '切换 Kinelab 的显示语言；当前步骤和视图保持不变',
   routes: {
     home: { label: '首页', title: 'Kinelab' },
